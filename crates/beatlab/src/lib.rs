@@ -1,0 +1,27 @@
+//! # beatlab
+//!
+//! Vibration analysis of coupled, lumped-parameter mechanical oscillators:
+//! models assembled from kinetic and potential energy (Lagrange's equations of
+//! the second kind), modal analysis of K φ = k² M φ with self-checks, beat
+//! periods, and the exact free response by modal superposition.
+//!
+//! All quantities are SI: kg, m, s, N/m, rad/s, Hz, J.
+//!
+//! ```
+//! use beatlab::{model::Model, modal::ModalAnalysis};
+//! let model = Model::load("paper")?;
+//! let system = model.assemble()?;
+//! let modes = ModalAnalysis::new(&system)?;
+//! assert!((modes.modes[0].omega_rad_s - 18.6518).abs() < 5e-5);
+//! # Ok::<(), beatlab::Error>(())
+//! ```
+
+pub mod error;
+pub mod expr;
+pub mod linalg;
+pub mod modal;
+pub mod model;
+pub mod response;
+pub mod units;
+
+pub use error::{Error, Result};

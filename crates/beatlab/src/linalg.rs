@@ -1,0 +1,164 @@
+//! Dense square matrices in row-major order, and the few vector operations the
+//! rest of the library needs.
+//!
+//! [`Matrix`] is a plain value type (serialised as a list of rows) so that the
+//! public API does not expose a linear-algebra crate's types; heavy lifting
+//! (Cholesky, symmetric eigen) is done by `faer` in [`crate::modal`].
+//!
+//! Norms: [`Matrix::norm_fro`] is the Frobenius norm ‖A‖_F = √(Σ a_ij²), which
+//! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
+
+use serde::{Serialize, Serializer};
+
+/// A dense n × n matrix stored row-major.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Matrix {
+    n: usize,
+    data: Vec<f64>,
+}
+
+impl Matrix {
+    /// The n × n zero matrix.
+    pub fn zeros(n: usize) -> Self {
+        Self {
+            n,
+            data: vec![0.0; n * n],
+        }
+    }
+
+    /// The n × n identity.
+    pub fn identity(n: usize) -> Self {
+        let mut m = Self::zeros(n);
+        for i in 0..n {
+            m[(i, i)] = 1.0;
+        }
+        m
+    }
+
+    /// A matrix from rows.
+    ///
+    /// # Panics
+    /// If the rows are not all of length `rows.len()`.
+    pub fn from_rows(rows: &[Vec<f64>]) -> Self {
+        let n = rows.len();
+        let mut m = Self::zeros(n);
+        for (i, r) in rows.iter().enumerate() {
+            assert_eq!(r.len(), n, "row {i} has {} entries, expected {n}", r.len());
+            m.data[i * n..(i + 1) * n].copy_from_slice(r);
+        }
+        m
+    }
+
+    /// The dimension n.
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
+    /// The rows as vectors.
+    pub fn to_rows(&self) -> Vec<Vec<f64>> {
+        self.data.chunks(self.n.max(1)).map(|r| r.to_vec()).collect()
+    }
+
+    /// The entries, row-major.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data
+    }
+
+    /// Row `i` as a slice.
+    pub fn row(&self, i: usize) -> &[f64] {
+        &self.data[i * self.n..(i + 1) * self.n]
+    }
+
+    /// Adds `value · g gᵀ` for a sparse vector g given as (index, coefficient).
+    /// Only the upper triangle is computed and then mirrored, so the result is
+    /// exactly symmetric.
+    pub fn add_rank_one(&mut self, value: f64, g: &[(usize, f64)]) {
+        for &(i, gi) in g {
+            for &(j, gj) in g {
+                if i <= j {
+                    let v = value * gi * gj;
+                    self[(i, j)] += v;
+                    if i != j {
+                        self[(j, i)] += v;
+                    }
+                }
+            }
+        }
+    }
+
+    /// y = A x.
+    pub fn mul_vec(&self, x: &[f64]) -> Vec<f64> {
+        (0..self.n).map(|i| dot(self.row(i), x)).collect()
+    }
+
+    /// Frobenius norm.
+    pub fn norm_fro(&self) -> f64 {
+        self.data.iter().map(|v| v * v).sum::<f64>().sqrt()
+    }
+
+    /// Largest |a_ij|.
+    pub fn max_abs(&self) -> f64 {
+        self.data.iter().fold(0.0, |m, v| m.max(v.abs()))
+    }
+
+    /// The first (i, j) with i < j where |a_ij − a_ji| > tol, if any.
+    pub fn asymmetry(&self, tol: f64) -> Option<(usize, usize)> {
+        for i in 0..self.n {
+            for j in i + 1..self.n {
+                if (self[(i, j)] - self[(j, i)]).abs() > tol {
+                    return Some((i, j));
+                }
+            }
+        }
+        None
+    }
+
+    /// As a faer matrix.
+    pub(crate) fn to_faer(&self) -> faer::Mat<f64> {
+        faer::Mat::from_fn(self.n, self.n, |i, j| self[(i, j)])
+    }
+}
+
+impl std::ops::Index<(usize, usize)> for Matrix {
+    type Output = f64;
+    fn index(&self, (i, j): (usize, usize)) -> &f64 {
+        &self.data[i * self.n + j]
+    }
+}
+
+impl std::ops::IndexMut<(usize, usize)> for Matrix {
+    fn index_mut(&mut self, (i, j): (usize, usize)) -> &mut f64 {
+        &mut self.data[i * self.n + j]
+    }
+}
+
+impl Serialize for Matrix {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.to_rows().serialize(s)
+    }
+}
+
+/// Σ aᵢ bᵢ.
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Euclidean norm.
+pub fn norm2(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rank_one_is_symmetric_and_correct() {
+        let mut m = Matrix::zeros(3);
+        m.add_rank_one(8.0, &[(0, 1.0), (1, 0.5)]);
+        assert_eq!(m.to_rows(), vec![vec![8.0, 4.0, 0.0], vec![4.0, 2.0, 0.0], vec![0.0; 3]]);
+        assert!(m.asymmetry(0.0).is_none());
+        assert_eq!(m.mul_vec(&[1.0, 2.0, 3.0]), vec![16.0, 8.0, 0.0]);
+        assert_eq!(Matrix::identity(2).norm_fro(), 2f64.sqrt());
+    }
+}

@@ -1,0 +1,75 @@
+//! Beat periods of adjacent modes.
+//!
+//! Two modes with ω₁ < ω₂ superpose to a carrier at (ω₁ + ω₂)/2 modulated by
+//! an envelope |cos((ω₂ − ω₁)t/2)|, whose period is
+//!
+//! ```text
+//! T_b = 2π / |ω₂ − ω₁|   (s),   with ω₂ − ω₁ = (k²₂ − k²₁)/(ω₁ + ω₂)
+//! ```
+//!
+//! (the second form avoids cancellation when the frequencies are close).
+//! Frequencies with |ω₂ − ω₁| ≤ [`DEGENERATE_RELATIVE_GAP`]·ω₂ are coincident:
+//! the pair is `degenerate` and `beat_period_s` is `None` (T_b = ∞), never a
+//! huge number or NaN.
+
+use super::Mode;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Relative gap below which two frequencies count as coincident.
+pub const DEGENERATE_RELATIVE_GAP: f64 = 1e-9;
+
+/// The beat of modes `modes[0]` and `modes[1]` (1-based indices).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BeatPeriod {
+    /// The two mode indices, 1-based.
+    pub modes: [usize; 2],
+    /// |ω₂ − ω₁|, rad/s.
+    pub omega_difference_rad_s: f64,
+    /// T_b = 2π/|ω₂ − ω₁|, s; `None` when degenerate.
+    pub beat_period_s: Option<f64>,
+    /// Whether the two frequencies coincide.
+    pub degenerate: bool,
+}
+
+impl BeatPeriod {
+    /// From eigenvalues k²₁ ≤ k²₂ (rad²/s²) of modes `i` and `j`.
+    pub fn from_eigenvalues(modes: [usize; 2], k2_lo: f64, k2_hi: f64) -> Self {
+        let (w1, w2) = (k2_lo.sqrt(), k2_hi.sqrt());
+        let sum = w1 + w2;
+        let diff = if sum > 0.0 { ((k2_hi - k2_lo) / sum).abs() } else { 0.0 };
+        let degenerate = diff <= DEGENERATE_RELATIVE_GAP * w2.max(w1);
+        Self {
+            modes,
+            omega_difference_rad_s: diff,
+            beat_period_s: (!degenerate).then(|| 2.0 * PI / diff),
+            degenerate,
+        }
+    }
+}
+
+/// Beats of every adjacent pair (1,2), (2,3), ….
+pub(super) fn adjacent(modes: &[Mode]) -> Vec<BeatPeriod> {
+    modes
+        .windows(2)
+        .map(|w| BeatPeriod::from_eigenvalues([w[0].index, w[1].index], w[0].eigenvalue, w[1].eigenvalue))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn beat_formula_and_degeneracy() {
+        let b = BeatPeriod::from_eigenvalues([1, 2], 100.0, 121.0);
+        assert!((b.beat_period_s.unwrap() - 2.0 * PI).abs() < 1e-14);
+        let b = BeatPeriod::from_eigenvalues([1, 2], 100.0, 100.0);
+        assert!(b.degenerate && b.beat_period_s.is_none());
+        // Just above the threshold: a finite (long) beat.
+        let b = BeatPeriod::from_eigenvalues([1, 2], 100.0, 100.0 * (1.0 + 1e-7));
+        assert!(!b.degenerate && b.beat_period_s.unwrap() > 1e6);
+        let b = BeatPeriod::from_eigenvalues([1, 2], 0.0, 0.0);
+        assert!(b.degenerate);
+    }
+}

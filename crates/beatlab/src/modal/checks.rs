@@ -1,0 +1,117 @@
+//! Self-checks carried by every modal result.
+//!
+//! ```text
+//! residual_max      = maxᵢ ‖K φᵢ − k²ᵢ M φᵢ‖₂ / ((‖K‖_F + |k²ᵢ|·‖M‖_F)·‖φᵢ‖₂)
+//! orthogonality_max = max_ij |(Φᵀ M Φ − I)_ij|     (Φ mass-normalised)
+//! symmetry_max      = max_ij |a_ij − a_ji| / max|a|  over M and K
+//! ```
+//!
+//! The residual is the normwise backward error of each eigenpair (it is
+//! ‖Kφ − k²Mφ‖/(‖K‖‖φ‖) of the issue with |k²|‖M‖ added to the scale, so that
+//! it stays meaningful when K = 0). Tolerances grow with n, ε and κ(M),
+//! the quantities rounding errors of the Cholesky reduction scale with:
+//! τ_res = τ_orth = 256·n·ε·max(1, κ(M)). For n = 2 the roots of the
+//! characteristic polynomial must agree with the solver's eigenvalues to
+//! τ_poly = 64·ε·max(1, κ(M)) relative to the largest eigenvalue.
+
+use super::{CharacteristicPolynomial, Mode};
+use crate::error::{Error, Result};
+use crate::linalg::{dot, norm2, Matrix};
+use serde::Serialize;
+
+/// The values of the self-checks and the tolerances they met.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SelfChecks {
+    /// Largest normwise backward error of an eigenpair.
+    pub residual_max: f64,
+    /// Largest |ΦᵀMΦ − I| entry.
+    pub orthogonality_max: f64,
+    /// Largest relative asymmetry of M and K.
+    pub symmetry_max: f64,
+    /// κ₂(M) = λ_max(M)/λ_min(M).
+    pub mass_condition_number: f64,
+    /// For n = 2: max |k²_poly − k²_solver| / k²_max.
+    pub characteristic_polynomial_max_relative_difference: Option<f64>,
+    /// Tolerance of the residual and orthogonality checks.
+    pub tolerance: f64,
+}
+
+impl SelfChecks {
+    pub(super) fn compute(
+        mass: &Matrix,
+        stiffness: &Matrix,
+        modes: &[Mode],
+        condition: f64,
+        poly: Option<&CharacteristicPolynomial>,
+    ) -> Result<Self> {
+        let n = mass.dim();
+        let (mn, kn) = (mass.norm_fro(), stiffness.norm_fro());
+        let mut residual_max = 0.0f64;
+        for m in modes {
+            let phi = &m.shape_mass_normalized;
+            let kphi = stiffness.mul_vec(phi);
+            let mphi = mass.mul_vec(phi);
+            let r: Vec<f64> = kphi.iter().zip(&mphi).map(|(a, b)| a - m.eigenvalue * b).collect();
+            let scale = (kn + m.eigenvalue.abs() * mn) * norm2(phi);
+            if scale > 0.0 {
+                residual_max = residual_max.max(norm2(&r) / scale);
+            }
+        }
+        let mut orthogonality_max = 0.0f64;
+        for (i, a) in modes.iter().enumerate() {
+            let ma = mass.mul_vec(&a.shape_mass_normalized);
+            for b in &modes[i..] {
+                let target = if a.index == b.index { 1.0 } else { 0.0 };
+                orthogonality_max = orthogonality_max.max((dot(&ma, &b.shape_mass_normalized) - target).abs());
+            }
+        }
+        let symmetry_max = [mass, stiffness]
+            .iter()
+            .map(|a| {
+                let s = a.max_abs();
+                let mut worst = 0.0f64;
+                for i in 0..n {
+                    for j in i + 1..n {
+                        worst = worst.max((a[(i, j)] - a[(j, i)]).abs());
+                    }
+                }
+                if s > 0.0 { worst / s } else { 0.0 }
+            })
+            .fold(0.0, f64::max);
+        let scale = condition.max(1.0);
+        let tolerance = 256.0 * n as f64 * f64::EPSILON * scale;
+        let poly_diff = poly.map(|p| {
+            let top = modes.last().map_or(0.0, |m| m.eigenvalue.abs()).max(f64::MIN_POSITIVE);
+            modes.iter().zip(p.roots).map(|(m, r)| (m.eigenvalue - r).abs() / top).fold(0.0, f64::max)
+        });
+        let checks = Self {
+            residual_max,
+            orthogonality_max,
+            symmetry_max,
+            mass_condition_number: condition,
+            characteristic_polynomial_max_relative_difference: poly_diff,
+            tolerance,
+        };
+        checks.enforce(64.0 * f64::EPSILON * scale)?;
+        Ok(checks)
+    }
+
+    fn enforce(&self, poly_tolerance: f64) -> Result<()> {
+        let fail = |check, value, tolerance| Err(Error::SelfCheckFailed { check, value, tolerance });
+        if !(self.residual_max <= self.tolerance) {
+            return fail("residual ‖Kφ − k²Mφ‖ (relative)", self.residual_max, self.tolerance);
+        }
+        if !(self.orthogonality_max <= self.tolerance) {
+            return fail("orthogonality max|ΦᵀMΦ − I|", self.orthogonality_max, self.tolerance);
+        }
+        if !(self.symmetry_max <= 16.0 * f64::EPSILON) {
+            return fail("symmetry max|a_ij − a_ji|/max|a|", self.symmetry_max, 16.0 * f64::EPSILON);
+        }
+        if let Some(d) = self.characteristic_polynomial_max_relative_difference {
+            if !(d <= poly_tolerance) {
+                return fail("characteristic polynomial vs solver (relative)", d, poly_tolerance);
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,66 @@
+//! The generalised symmetric-definite eigenproblem K φ = λ M φ, λ = k² = ω².
+//!
+//! Reduction to a standard problem by Cholesky (M = L Lᵀ):
+//!
+//! ```text
+//! C = L⁻¹ K L⁻ᵀ,   C y = λ y,   φ = L⁻ᵀ y,   so   Φᵀ M Φ = Yᵀ Y = I.
+//! ```
+//!
+//! C is formed with two triangular solves and symmetrised; its eigenpairs come
+//! from faer's self-adjoint eigensolver (ascending order). The eigenvectors φ
+//! returned are therefore mass-normalised. The eigenvalues of M are computed
+//! too: they give κ(M), on which the rounding tolerances depend.
+
+use crate::error::{Error, Result};
+use crate::linalg::Matrix;
+use faer::{Mat, Side};
+
+/// Eigenvalues (ascending, rad²/s²) and mass-normalised eigenvectors (as
+/// columns `vectors[i]`), with the extreme eigenvalues of M.
+#[derive(Debug, Clone)]
+pub(crate) struct GeneralizedEigen {
+    pub values: Vec<f64>,
+    pub vectors: Vec<Vec<f64>>,
+    pub mass_min_eigenvalue: f64,
+    pub mass_max_eigenvalue: f64,
+}
+
+/// Solves K φ = λ M φ for symmetric K and symmetric positive definite M.
+///
+/// # Errors
+/// [`Error::MassNotPositiveDefinite`] if the Cholesky factorisation fails,
+/// [`Error::Solver`] if the eigensolver does not converge.
+pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
+    let n = mass.dim();
+    let m = mass.to_faer();
+    let k = stiffness.to_faer();
+    let mass_eigs = m
+        .self_adjoint_eigenvalues(Side::Lower)
+        .map_err(|e| Error::Solver { message: format!("eigenvalues of M: {e:?}") })?;
+    let (mass_min, mass_max) = (mass_eigs[0], mass_eigs[n - 1]);
+    let llt = m
+        .llt(Side::Lower)
+        .map_err(|_| Error::MassNotPositiveDefinite { min_eigenvalue: mass_min })?;
+    let l = llt.L();
+    // X = L⁻¹ K; then C = L⁻¹ Xᵀ = L⁻¹ K L⁻ᵀ.
+    let mut x = k.clone();
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut c: Mat<f64> = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(c.as_mut());
+    for i in 0..n {
+        for j in i + 1..n {
+            let v = 0.5 * (c[(i, j)] + c[(j, i)]);
+            c[(i, j)] = v;
+            c[(j, i)] = v;
+        }
+    }
+    let evd = c
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Solver { message: format!("{e:?}") })?;
+    let mut y = evd.U().to_owned();
+    l.transpose().solve_upper_triangular_in_place(y.as_mut());
+    let s = evd.S();
+    let values: Vec<f64> = (0..n).map(|i| s[i]).collect();
+    let vectors = (0..n).map(|j| (0..n).map(|i| y[(i, j)]).collect()).collect();
+    Ok(GeneralizedEigen { values, vectors, mass_min_eigenvalue: mass_min, mass_max_eigenvalue: mass_max })
+}

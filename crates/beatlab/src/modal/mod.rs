@@ -1,0 +1,159 @@
+//! Modal analysis of M q̈ + K q = 0.
+//!
+//! Harmonic motion q = φ sin(kt + β) turns the equations into the generalised
+//! eigenproblem (K − k² M) φ = 0 (Eq. 9). For each mode, ascending:
+//!
+//! - eigenvalue k² (rad²/s²), ω = √k² (rad/s), f = ω/2π (Hz), period 2π/ω (s);
+//! - `shape_unit`: φ/‖φ‖₂, signed so that its first non-zero component is positive
+//!   (a component counts as zero when |φ_j| ≤ √ε·‖φ‖∞);
+//! - `shape_mass_normalized`: the same direction scaled so that φᵀ M φ = 1;
+//! - `amplitude_ratios`: φ_j/φ_1 for every j (the paper's r_i is the last entry
+//!   when n = 2), `None` when φ_1 is zero.
+//!
+//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M)) are rigid-body modes:
+//! ω = 0, `rigid_body = true`, period `None`. A k² < −τ₀ is an error.
+//!
+//! Every result carries [`SelfChecks`]; a result that fails them is returned
+//! as [`Error::SelfCheckFailed`], never as numbers. For n = 2 the
+//! characteristic polynomial (Eqs. 10–11) is solved independently and its
+//! roots must agree with the solver's.
+
+mod beat;
+mod charpoly;
+mod checks;
+mod eigen;
+
+pub use beat::{BeatPeriod, DEGENERATE_RELATIVE_GAP};
+pub use charpoly::CharacteristicPolynomial;
+pub use checks::SelfChecks;
+
+use crate::error::{Error, Result};
+use crate::linalg::{norm2, Matrix};
+use crate::model::System;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Largest accepted condition number of M.
+pub const MASS_CONDITION_LIMIT: f64 = 1e12;
+
+/// One natural mode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// 1-based index in ascending order of frequency.
+    pub index: usize,
+    /// k² = ω², rad²/s².
+    pub eigenvalue: f64,
+    /// ω, rad/s.
+    pub omega_rad_s: f64,
+    /// f = ω/2π, Hz.
+    pub frequency_hz: f64,
+    /// 2π/ω, s; `None` for a rigid-body mode.
+    pub period_s: Option<f64>,
+    /// Unit-length shape, first non-zero component positive.
+    pub shape_unit: Vec<f64>,
+    /// Shape with φᵀMφ = 1 (units 1/√kg for translational coordinates).
+    pub shape_mass_normalized: Vec<f64>,
+    /// φ_j/φ_1 for every j; `None` where φ_1 = 0.
+    pub amplitude_ratios: Vec<Option<f64>>,
+    /// Whether ω = 0 (a rigid-body mode).
+    pub rigid_body: bool,
+}
+
+/// The modes of a system with their beat periods and self-checks.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModalAnalysis {
+    /// Modes in ascending order.
+    pub modes: Vec<Mode>,
+    /// Beat periods of each adjacent pair of modes (lowest pair first).
+    pub beats: Vec<BeatPeriod>,
+    /// For n = 2, the characteristic polynomial of Eq. (11).
+    pub characteristic_polynomial: Option<CharacteristicPolynomial>,
+    /// The self-checks this result passed.
+    pub checks: SelfChecks,
+}
+
+impl ModalAnalysis {
+    /// Solves the eigenproblem of `system` and checks the result.
+    ///
+    /// # Errors
+    /// [`Error::IllConditioned`] if κ(M) > [`MASS_CONDITION_LIMIT`],
+    /// [`Error::NegativeEigenvalue`], [`Error::SelfCheckFailed`], [`Error::Solver`].
+    pub fn new(system: &System) -> Result<Self> {
+        Self::from_matrices(&system.mass_matrix, &system.stiffness_matrix)
+    }
+
+    /// As [`ModalAnalysis::new`] for bare matrices (symmetric, M positive definite).
+    ///
+    /// # Errors
+    /// As [`ModalAnalysis::new`], and [`Error::MassNotPositiveDefinite`].
+    pub fn from_matrices(mass: &Matrix, stiffness: &Matrix) -> Result<Self> {
+        let n = mass.dim();
+        let eig = eigen::solve(mass, stiffness)?;
+        let condition = eig.mass_max_eigenvalue / eig.mass_min_eigenvalue;
+        if condition > MASS_CONDITION_LIMIT {
+            return Err(Error::IllConditioned { condition, limit: MASS_CONDITION_LIMIT });
+        }
+        let zero_tol = 64.0 * n as f64 * f64::EPSILON * stiffness.norm_fro() / eig.mass_min_eigenvalue;
+        let mut modes = Vec::with_capacity(n);
+        for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
+            if lambda < -zero_tol {
+                return Err(Error::NegativeEigenvalue { index: i + 1, eigenvalue: lambda, tolerance: zero_tol });
+            }
+            let rigid = lambda.abs() <= zero_tol;
+            let lambda = if rigid { 0.0 } else { lambda };
+            modes.push(make_mode(i + 1, lambda, phi.clone(), rigid));
+        }
+        let characteristic_polynomial = (n == 2).then(|| {
+            CharacteristicPolynomial::new(
+                [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]],
+                [[stiffness[(0, 0)], stiffness[(0, 1)]], [stiffness[(1, 0)], stiffness[(1, 1)]]],
+            )
+        });
+        let checks = SelfChecks::compute(mass, stiffness, &modes, condition, characteristic_polynomial.as_ref())?;
+        let beats = beat::adjacent(&modes);
+        Ok(Self { modes, beats, characteristic_polynomial, checks })
+    }
+
+    /// T_b of the two lowest modes, s; `None` if degenerate or n = 1.
+    pub fn beat_period_s(&self) -> Option<f64> {
+        self.beats.first().and_then(|b| b.beat_period_s)
+    }
+
+    /// Whether the two lowest frequencies coincide (T_b = ∞).
+    pub fn degenerate(&self) -> bool {
+        self.beats.first().is_some_and(|b| b.degenerate)
+    }
+
+    /// Angular frequencies ω_i, rad/s, ascending.
+    pub fn omegas(&self) -> Vec<f64> {
+        self.modes.iter().map(|m| m.omega_rad_s).collect()
+    }
+}
+
+/// Builds a mode from its eigenvalue and mass-normalised vector.
+fn make_mode(index: usize, eigenvalue: f64, mut phi: Vec<f64>, rigid_body: bool) -> Mode {
+    let inf_norm = phi.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let zero = f64::EPSILON.sqrt() * inf_norm;
+    let first = phi.iter().position(|v| v.abs() > zero).unwrap_or(0);
+    if phi[first] < 0.0 {
+        phi.iter_mut().for_each(|v| *v = -*v);
+    }
+    let len = norm2(&phi);
+    let unit: Vec<f64> = phi.iter().map(|v| v / len).collect();
+    let ratios = phi
+        .iter()
+        .map(|v| if phi[0].abs() > zero { Some(v / phi[0]) } else { None })
+        .collect();
+    let omega = eigenvalue.sqrt();
+    Mode {
+        index,
+        eigenvalue,
+        omega_rad_s: omega,
+        frequency_hz: omega / (2.0 * PI),
+        period_s: (!rigid_body).then(|| 2.0 * PI / omega),
+        shape_unit: unit,
+        shape_mass_normalized: phi,
+        amplitude_ratios: ratios,
+        rigid_body,
+    }
+}

@@ -1,0 +1,177 @@
+//! The TOML model format.
+//!
+//! ```toml
+//! name = "paper"                       # required
+//! description = "..."                  # optional
+//! coordinates = ["x1", "x2"]           # required, generalised coordinates
+//! [parameters]                         # numbers are SI; strings may carry units
+//! m3 = "8 kg"
+//! R = 0.4
+//! [[inertia]]                          # T += ½·value·(velocity·q̇)²
+//! name = "m3 rolling"                  # optional label
+//! value = "m3*R^2/2"                   # expression over parameters
+//! velocity = { x1 = "1/R", x2 = "1/(2*R)" }
+//! [[spring]]                           # U += ½·value·(stretch·q)²
+//! value = "c3"
+//! stretch = { x1 = 1, x2 = 0.5 }
+//! # mass_matrix = [[...], ...] and stiffness_matrix = [[...], ...] may be
+//! # given directly (numbers or expressions); they add to the element sums.
+//! ```
+//!
+//! Every key is checked: an unknown one is an error that names it, lists the
+//! allowed keys and suggests the closest.
+
+use super::{kind_section, map_key, matrix_key, ElementKind, Model};
+use crate::error::{Error, Result, Suggestion};
+use crate::expr::Expr;
+use toml::{Table, Value};
+
+const TOP_KEYS: &[&str] = &[
+    "name",
+    "description",
+    "coordinates",
+    "parameters",
+    "inertia",
+    "spring",
+    "mass_matrix",
+    "stiffness_matrix",
+];
+
+/// Parses a model from TOML text.
+pub(super) fn parse(text: &str) -> Result<Model> {
+    let table: Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
+        message: e.to_string().trim_end().replace('\n', " "),
+    })?;
+    check_keys("the model", &table, TOP_KEYS)?;
+    let name = match table.get("name") {
+        Some(v) => str_of("name", v)?.to_string(),
+        None => return Err(missing("the model", "name")),
+    };
+    let coords_v = table.get("coordinates").ok_or_else(|| missing("the model", "coordinates"))?;
+    let coords: Vec<&str> = array_of("coordinates", coords_v)?
+        .iter()
+        .enumerate()
+        .map(|(i, v)| str_of(&format!("coordinates[{}]", i + 1), v))
+        .collect::<Result<_>>()?;
+    let mut model = Model::new(&name, &coords)?;
+
+    if let Some(p) = table.get("parameters") {
+        let p = table_of("parameters", p)?;
+        for (key, v) in p {
+            let field = format!("parameters.{key}");
+            let text = match v {
+                Value::String(s) => s.clone(),
+                Value::Integer(i) => i.to_string(),
+                Value::Float(f) => f.to_string(),
+                other => return Err(wrong(&field, "a number or a string with a unit", other)),
+            };
+            model = model.with_parameter(key, &text)?;
+        }
+    }
+
+    for kind in [ElementKind::Inertia, ElementKind::Spring] {
+        let key = if kind == ElementKind::Inertia { "inertia" } else { "spring" };
+        let Some(list) = table.get(key) else { continue };
+        let list = array_of(key, list)?;
+        for (i, item) in list.iter().enumerate() {
+            let section = format!("{} #{}", kind_section(kind), i + 1);
+            let t = table_of(&section, item)?;
+            check_keys(&section, t, &["name", "value", map_key(kind)])?;
+            let label = match t.get("name") {
+                Some(v) => format!("\"{}\"", str_of(&format!("{section}: name"), v)?),
+                None => format!("#{}", i + 1),
+            };
+            let value = t.get("value").ok_or_else(|| missing(&section, "value"))?;
+            let value = expr_text(&format!("{section}: value"), value)?;
+            let map_v = t.get(map_key(kind)).ok_or_else(|| missing(&section, map_key(kind)))?;
+            let map_t = table_of(&format!("{section}: {}", map_key(kind)), map_v)?;
+            let mut map = Vec::new();
+            for (coord, coef) in map_t {
+                map.push((coord.as_str(), expr_text(&format!("{section}: {}.{coord}", map_key(kind)), coef)?));
+            }
+            let map_ref: Vec<(&str, &str)> = map.iter().map(|(c, e)| (*c, e.as_str())).collect();
+            model = model.with_element(kind, &label, &value, &map_ref)?;
+        }
+    }
+
+    for kind in [ElementKind::Inertia, ElementKind::Spring] {
+        let key = matrix_key(kind);
+        let Some(v) = table.get(key) else { continue };
+        let rows = array_of(key, v)?;
+        let n = model.dof();
+        if rows.len() != n {
+            return Err(Error::WrongLength { field: key.into(), what: "rows", found: rows.len(), expected: n });
+        }
+        let mut out: Vec<Vec<Expr>> = Vec::with_capacity(n);
+        for (i, row) in rows.iter().enumerate() {
+            let field = format!("{key}[{}]", i + 1);
+            let row = array_of(&field, row)?;
+            if row.len() != n {
+                return Err(Error::WrongLength { field, what: "entries", found: row.len(), expected: n });
+            }
+            let mut r = Vec::with_capacity(n);
+            for (j, e) in row.iter().enumerate() {
+                let f = format!("{key}[{}][{}]", i + 1, j + 1);
+                r.push(model.expr(&f, &expr_text(&f, e)?)?);
+            }
+            out.push(r);
+        }
+        model.set_matrix(kind, out);
+    }
+
+    if !model.elements.iter().any(|e| e.kind == ElementKind::Inertia) && model.mass_matrix.is_none() {
+        return Err(Error::EmptyModel {
+            what: "the model has no inertia: give [[inertia]] elements or mass_matrix".into(),
+        });
+    }
+    Ok(model)
+}
+
+fn check_keys(section: &str, t: &Table, allowed: &[&str]) -> Result<()> {
+    for key in t.keys() {
+        if !allowed.contains(&key.as_str()) {
+            return Err(Error::UnknownKey {
+                section: section.to_string(),
+                key: key.clone(),
+                suggestion: Suggestion::closest(key, allowed.iter().copied()),
+                allowed: allowed.join(", "),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn missing(section: &str, key: &str) -> Error {
+    Error::MissingKey { section: section.to_string(), key: key.to_string() }
+}
+
+fn wrong(field: &str, expected: &str, found: &Value) -> Error {
+    Error::WrongType {
+        field: field.to_string(),
+        expected: expected.to_string(),
+        found: format!("{} {}", found.type_str(), found),
+    }
+}
+
+fn str_of<'a>(field: &str, v: &'a Value) -> Result<&'a str> {
+    v.as_str().ok_or_else(|| wrong(field, "a string", v))
+}
+
+fn array_of<'a>(field: &str, v: &'a Value) -> Result<&'a Vec<Value>> {
+    v.as_array().ok_or_else(|| wrong(field, "an array", v))
+}
+
+fn table_of<'a>(field: &str, v: &'a Value) -> Result<&'a Table> {
+    v.as_table().ok_or_else(|| wrong(field, "a table", v))
+}
+
+/// A number or an expression string, as expression text.
+fn expr_text(field: &str, v: &Value) -> Result<String> {
+    match v {
+        Value::String(s) => Ok(s.clone()),
+        Value::Integer(i) => Ok(i.to_string()),
+        Value::Float(f) if f.is_finite() => Ok(format!("{f:e}")),
+        Value::Float(f) => Err(Error::NonFinite { field: field.to_string(), value: *f }),
+        other => Err(wrong(field, "a number or an expression string", other)),
+    }
+}

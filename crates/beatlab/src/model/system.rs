@@ -1,0 +1,151 @@
+//! An assembled, validated system M q̈ + K q = 0.
+//!
+//! Invariants established by [`System::new`]:
+//! - every entry is finite;
+//! - M and K are symmetric (entries that differ by more than 16·ε·max|a| are
+//!   an error; smaller differences are averaged away);
+//! - M is positive definite (its Cholesky factorisation exists);
+//! - K is positive semidefinite: its smallest eigenvalue is ≥ −τ_K with
+//!   τ_K = 64·n·ε·‖K‖_F. Zero eigenvalues are allowed (rigid-body modes).
+//!
+//! Units: M in kg (or kg·m² for rotational coordinates), K in N/m (or N·m/rad).
+
+use crate::error::{Error, Result};
+use crate::linalg::Matrix;
+
+/// Relative tolerance factor for symmetry checks, in units of ε·max|a|.
+const SYMMETRY_ULPS: f64 = 16.0;
+
+/// M and K of a model, with the coordinate names.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct System {
+    /// Coordinate names.
+    pub coordinates: Vec<String>,
+    /// Mass matrix M (kg, kg·m²).
+    pub mass_matrix: Matrix,
+    /// Stiffness matrix K (N/m, N·m/rad).
+    pub stiffness_matrix: Matrix,
+}
+
+impl System {
+    /// Validates and wraps M and K.
+    ///
+    /// # Errors
+    /// [`Error::WrongLength`] for mismatched sizes, [`Error::NonFinite`],
+    /// [`Error::NotSymmetric`], [`Error::MassNotPositiveDefinite`] and
+    /// [`Error::StiffnessIndefinite`].
+    pub fn new(coordinates: Vec<String>, mass: Matrix, stiffness: Matrix) -> Result<Self> {
+        let n = coordinates.len();
+        for (name, m) in [("mass_matrix", &mass), ("stiffness_matrix", &stiffness)] {
+            if m.dim() != n {
+                return Err(Error::WrongLength { field: name.into(), what: "rows", found: m.dim(), expected: n });
+            }
+            if let Some(i) = m.as_slice().iter().position(|v| !v.is_finite()) {
+                return Err(Error::NonFinite {
+                    field: format!("{name}[{}][{}]", i / n + 1, i % n + 1),
+                    value: m.as_slice()[i],
+                });
+            }
+        }
+        let mass = symmetrise("mass", mass)?;
+        let stiffness = symmetrise("stiffness", stiffness)?;
+        check_mass(&mass)?;
+        check_stiffness(&stiffness)?;
+        Ok(Self { coordinates, mass_matrix: mass, stiffness_matrix: stiffness })
+    }
+
+    /// Number of degrees of freedom.
+    pub fn dof(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// Kinetic energy T = ½ vᵀ M v, J.
+    pub fn kinetic_energy(&self, v: &[f64]) -> f64 {
+        0.5 * crate::linalg::dot(v, &self.mass_matrix.mul_vec(v))
+    }
+
+    /// Potential energy U = ½ xᵀ K x, J.
+    pub fn potential_energy(&self, x: &[f64]) -> f64 {
+        0.5 * crate::linalg::dot(x, &self.stiffness_matrix.mul_vec(x))
+    }
+}
+
+fn symmetrise(matrix: &'static str, mut a: Matrix) -> Result<Matrix> {
+    let tol = SYMMETRY_ULPS * f64::EPSILON * a.max_abs();
+    if let Some((i, j)) = a.asymmetry(tol) {
+        return Err(Error::NotSymmetric { matrix, row: i + 1, col: j + 1, a_ij: a[(i, j)], a_ji: a[(j, i)] });
+    }
+    let n = a.dim();
+    for i in 0..n {
+        for j in i + 1..n {
+            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
+            a[(i, j)] = v;
+            a[(j, i)] = v;
+        }
+    }
+    Ok(a)
+}
+
+fn check_mass(m: &Matrix) -> Result<()> {
+    if m.to_faer().llt(faer::Side::Lower).is_ok() {
+        return Ok(());
+    }
+    let min = smallest_eigenvalue(m)?;
+    Err(Error::MassNotPositiveDefinite { min_eigenvalue: min })
+}
+
+fn check_stiffness(k: &Matrix) -> Result<()> {
+    let n = k.dim() as f64;
+    let tolerance = 64.0 * n * f64::EPSILON * k.norm_fro();
+    // Fast accept: a Cholesky factor of K + τI exists for any PSD K.
+    let mut shifted = k.to_faer();
+    for i in 0..k.dim() {
+        shifted[(i, i)] += tolerance.max(f64::MIN_POSITIVE);
+    }
+    if shifted.llt(faer::Side::Lower).is_ok() {
+        return Ok(());
+    }
+    let min = smallest_eigenvalue(k)?;
+    if min >= -tolerance {
+        return Ok(());
+    }
+    Err(Error::StiffnessIndefinite { min_eigenvalue: min, tolerance })
+}
+
+fn smallest_eigenvalue(a: &Matrix) -> Result<f64> {
+    let ev = a
+        .to_faer()
+        .self_adjoint_eigenvalues(faer::Side::Lower)
+        .map_err(|e| Error::Solver { message: format!("{e:?}") })?;
+    Ok(ev.first().copied().unwrap_or(0.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sys(m: &[Vec<f64>], k: &[Vec<f64>]) -> Result<System> {
+        System::new(vec!["a".into(), "b".into()], Matrix::from_rows(m), Matrix::from_rows(k))
+    }
+
+    #[test]
+    fn validation() {
+        let m = vec![vec![2.0, 0.0], vec![0.0, 1.0]];
+        assert!(sys(&m, &[vec![1.0, -1.0], vec![-1.0, 1.0]]).is_ok(), "PSD K with a rigid mode is fine");
+        let e = sys(&m, &[vec![1.0, 2.0], vec![2.0, 1.0]]).unwrap_err();
+        assert!(matches!(e, Error::StiffnessIndefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12));
+        let e = sys(&[vec![1.0, 2.0], vec![2.0, 1.0]], &m).unwrap_err();
+        assert!(matches!(e, Error::MassNotPositiveDefinite { min_eigenvalue } if (min_eigenvalue + 1.0).abs() < 1e-12));
+        let e = sys(&m, &[vec![1.0, 0.5], vec![0.4, 1.0]]).unwrap_err();
+        assert!(e.to_string().contains("(1,2) = 0.5 but (2,1) = 0.4"), "{e}");
+        let e = sys(&m, &[vec![f64::NAN, 0.0], vec![0.0, 1.0]]).unwrap_err();
+        assert!(e.to_string().contains("stiffness_matrix[1][1]"), "{e}");
+    }
+
+    #[test]
+    fn energies() {
+        let s = sys(&[vec![2.0, 0.0], vec![0.0, 4.0]], &[vec![3.0, 0.0], vec![0.0, 5.0]]).unwrap();
+        assert_eq!(s.kinetic_energy(&[1.0, 1.0]), 3.0);
+        assert_eq!(s.potential_energy(&[1.0, 2.0]), 11.5);
+    }
+}

@@ -1,0 +1,9 @@
+//! Free response of M q̈ + K q = 0 from initial conditions.
+//!
+//! [`modal::FreeResponse`] is the exact solution by modal superposition
+//! (Eq. 13 of the paper), the reference against which numerical integrators
+//! are measured.
+
+pub mod modal;
+
+pub use modal::{FreeResponse, ModalTerm};
