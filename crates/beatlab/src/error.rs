@@ -31,7 +31,13 @@ impl Suggestion {
         let allowed_edits = (name.chars().count() / 3).max(1);
         let best = candidates
             .into_iter()
-            .map(|c| (strsim::levenshtein(name, c), strsim::jaro_winkler(name, c), c))
+            .map(|c| {
+                (
+                    strsim::levenshtein(name, c),
+                    strsim::jaro_winkler(name, c),
+                    c,
+                )
+            })
             .filter(|(d, jw, _)| *d <= allowed_edits || *jw >= 0.85)
             .min_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)));
         Suggestion(best.map(|(_, _, c)| c.to_string()))
@@ -219,7 +225,9 @@ pub enum Error {
         expected: usize,
     },
     /// A matrix that should be symmetric and is not.
-    #[error("{matrix} matrix is not symmetric: entry ({row},{col}) = {a_ij} but ({col},{row}) = {a_ji}")]
+    #[error(
+        "{matrix} matrix is not symmetric: entry ({row},{col}) = {a_ij} but ({col},{row}) = {a_ji}"
+    )]
     NotSymmetric {
         /// `mass` or `stiffness`.
         matrix: &'static str,

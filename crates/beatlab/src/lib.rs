@@ -21,6 +21,7 @@ pub mod expr;
 pub mod linalg;
 pub mod modal;
 pub mod model;
+pub mod report;
 pub mod response;
 pub mod units;
 

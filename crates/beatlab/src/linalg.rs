@@ -56,7 +56,10 @@ impl Matrix {
 
     /// The rows as vectors.
     pub fn to_rows(&self) -> Vec<Vec<f64>> {
-        self.data.chunks(self.n.max(1)).map(|r| r.to_vec()).collect()
+        self.data
+            .chunks(self.n.max(1))
+            .map(|r| r.to_vec())
+            .collect()
     }
 
     /// The entries, row-major.
@@ -156,7 +159,10 @@ mod tests {
     fn rank_one_is_symmetric_and_correct() {
         let mut m = Matrix::zeros(3);
         m.add_rank_one(8.0, &[(0, 1.0), (1, 0.5)]);
-        assert_eq!(m.to_rows(), vec![vec![8.0, 4.0, 0.0], vec![4.0, 2.0, 0.0], vec![0.0; 3]]);
+        assert_eq!(
+            m.to_rows(),
+            vec![vec![8.0, 4.0, 0.0], vec![4.0, 2.0, 0.0], vec![0.0; 3]]
+        );
         assert!(m.asymmetry(0.0).is_none());
         assert_eq!(m.mul_vec(&[1.0, 2.0, 3.0]), vec![16.0, 8.0, 0.0]);
         assert_eq!(Matrix::identity(2).norm_fro(), 2f64.sqrt());

@@ -315,7 +315,10 @@ mod tests {
     fn bad_quantities() {
         let e = parse_quantity("c1", "20 N/cn", None).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("`cn`") && msg.contains("did you mean `cm`"), "{msg}");
+        assert!(
+            msg.contains("`cn`") && msg.contains("did you mean `cm`"),
+            "{msg}"
+        );
         assert!(parse_quantity("c1", "abc", None).is_err());
         assert!(matches!(
             parse_quantity("c1", "inf", None),

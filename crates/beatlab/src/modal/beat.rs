@@ -37,7 +37,11 @@ impl BeatPeriod {
     pub fn from_eigenvalues(modes: [usize; 2], k2_lo: f64, k2_hi: f64) -> Self {
         let (w1, w2) = (k2_lo.sqrt(), k2_hi.sqrt());
         let sum = w1 + w2;
-        let diff = if sum > 0.0 { ((k2_hi - k2_lo) / sum).abs() } else { 0.0 };
+        let diff = if sum > 0.0 {
+            ((k2_hi - k2_lo) / sum).abs()
+        } else {
+            0.0
+        };
         let degenerate = diff <= DEGENERATE_RELATIVE_GAP * w2.max(w1);
         Self {
             modes,
@@ -52,7 +56,9 @@ impl BeatPeriod {
 pub(super) fn adjacent(modes: &[Mode]) -> Vec<BeatPeriod> {
     modes
         .windows(2)
-        .map(|w| BeatPeriod::from_eigenvalues([w[0].index, w[1].index], w[0].eigenvalue, w[1].eigenvalue))
+        .map(|w| {
+            BeatPeriod::from_eigenvalues([w[0].index, w[1].index], w[0].eigenvalue, w[1].eigenvalue)
+        })
         .collect()
 }
 

@@ -53,7 +53,13 @@ impl CharacteristicPolynomial {
         let disc = (d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22)).max(0.0);
         let q = 0.5 * (b + disc.sqrt());
         let roots = if q > 0.0 { [c / q, q / a] } else { [0.0, 0.0] };
-        Self { a, b, c, discriminant: disc, roots }
+        Self {
+            a,
+            b,
+            c,
+            discriminant: disc,
+            roots,
+        }
     }
 }
 
@@ -71,15 +77,18 @@ mod tests {
         assert_eq!(p.discriminant, 78500f64.powi(2) - 4.0 * 48.0 * 21.5e6);
         let s = 125.0 * 8137f64.sqrt() / 24.0;
         let exact = [19625.0 / 24.0 - s, 19625.0 / 24.0 + s];
-        for i in 0..2 {
-            assert!((p.roots[i] - exact[i]).abs() <= 1e-12 * exact[i], "{} vs {}", p.roots[i], exact[i]);
+        for (r, e) in p.roots.iter().zip(exact) {
+            assert!((r - e).abs() <= 1e-12 * e, "{r} vs {e}");
         }
     }
 
     #[test]
     fn coincident_roots_are_exact() {
         // K = 250·M: both roots are 250 with Δ = 0 exactly.
-        let p = CharacteristicPolynomial::new([[14.0, 6.0], [6.0, 6.0]], [[3500.0, 1500.0], [1500.0, 1500.0]]);
+        let p = CharacteristicPolynomial::new(
+            [[14.0, 6.0], [6.0, 6.0]],
+            [[3500.0, 1500.0], [1500.0, 1500.0]],
+        );
         assert_eq!(p.discriminant, 0.0);
         assert_eq!(p.roots, [250.0, 250.0]);
     }

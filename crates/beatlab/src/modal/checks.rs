@@ -51,7 +51,11 @@ impl SelfChecks {
             let phi = &m.shape_mass_normalized;
             let kphi = stiffness.mul_vec(phi);
             let mphi = mass.mul_vec(phi);
-            let r: Vec<f64> = kphi.iter().zip(&mphi).map(|(a, b)| a - m.eigenvalue * b).collect();
+            let r: Vec<f64> = kphi
+                .iter()
+                .zip(&mphi)
+                .map(|(a, b)| a - m.eigenvalue * b)
+                .collect();
             let scale = (kn + m.eigenvalue.abs() * mn) * norm2(phi);
             if scale > 0.0 {
                 residual_max = residual_max.max(norm2(&r) / scale);
@@ -62,7 +66,8 @@ impl SelfChecks {
             let ma = mass.mul_vec(&a.shape_mass_normalized);
             for b in &modes[i..] {
                 let target = if a.index == b.index { 1.0 } else { 0.0 };
-                orthogonality_max = orthogonality_max.max((dot(&ma, &b.shape_mass_normalized) - target).abs());
+                orthogonality_max =
+                    orthogonality_max.max((dot(&ma, &b.shape_mass_normalized) - target).abs());
             }
         }
         let symmetry_max = [mass, stiffness]
@@ -75,14 +80,25 @@ impl SelfChecks {
                         worst = worst.max((a[(i, j)] - a[(j, i)]).abs());
                     }
                 }
-                if s > 0.0 { worst / s } else { 0.0 }
+                if s > 0.0 {
+                    worst / s
+                } else {
+                    0.0
+                }
             })
             .fold(0.0, f64::max);
         let scale = condition.max(1.0);
         let tolerance = 256.0 * n as f64 * f64::EPSILON * scale;
         let poly_diff = poly.map(|p| {
-            let top = modes.last().map_or(0.0, |m| m.eigenvalue.abs()).max(f64::MIN_POSITIVE);
-            modes.iter().zip(p.roots).map(|(m, r)| (m.eigenvalue - r).abs() / top).fold(0.0, f64::max)
+            let top = modes
+                .last()
+                .map_or(0.0, |m| m.eigenvalue.abs())
+                .max(f64::MIN_POSITIVE);
+            modes
+                .iter()
+                .zip(p.roots)
+                .map(|(m, r)| (m.eigenvalue - r).abs() / top)
+                .fold(0.0, f64::max)
         });
         let checks = Self {
             residual_max,
@@ -97,21 +113,51 @@ impl SelfChecks {
     }
 
     fn enforce(&self, poly_tolerance: f64) -> Result<()> {
-        let fail = |check, value, tolerance| Err(Error::SelfCheckFailed { check, value, tolerance });
-        if !(self.residual_max <= self.tolerance) {
-            return fail("residual ‖Kφ − k²Mφ‖ (relative)", self.residual_max, self.tolerance);
+        let fail = |check, value, tolerance| {
+            Err(Error::SelfCheckFailed {
+                check,
+                value,
+                tolerance,
+            })
+        };
+        if exceeds(self.residual_max, self.tolerance) {
+            return fail(
+                "residual ‖Kφ − k²Mφ‖ (relative)",
+                self.residual_max,
+                self.tolerance,
+            );
         }
-        if !(self.orthogonality_max <= self.tolerance) {
-            return fail("orthogonality max|ΦᵀMΦ − I|", self.orthogonality_max, self.tolerance);
+        if exceeds(self.orthogonality_max, self.tolerance) {
+            return fail(
+                "orthogonality max|ΦᵀMΦ − I|",
+                self.orthogonality_max,
+                self.tolerance,
+            );
         }
-        if !(self.symmetry_max <= 16.0 * f64::EPSILON) {
-            return fail("symmetry max|a_ij − a_ji|/max|a|", self.symmetry_max, 16.0 * f64::EPSILON);
+        if exceeds(self.symmetry_max, 16.0 * f64::EPSILON) {
+            return fail(
+                "symmetry max|a_ij − a_ji|/max|a|",
+                self.symmetry_max,
+                16.0 * f64::EPSILON,
+            );
         }
         if let Some(d) = self.characteristic_polynomial_max_relative_difference {
-            if !(d <= poly_tolerance) {
-                return fail("characteristic polynomial vs solver (relative)", d, poly_tolerance);
+            if exceeds(d, poly_tolerance) {
+                return fail(
+                    "characteristic polynomial vs solver (relative)",
+                    d,
+                    poly_tolerance,
+                );
             }
         }
         Ok(())
     }
+}
+
+/// True when `value` is above `tolerance` or NaN (a NaN never passes).
+fn exceeds(value: f64, tolerance: f64) -> bool {
+    !matches!(
+        value.partial_cmp(&tolerance),
+        Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+    )
 }

@@ -36,11 +36,15 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
     let k = stiffness.to_faer();
     let mass_eigs = m
         .self_adjoint_eigenvalues(Side::Lower)
-        .map_err(|e| Error::Solver { message: format!("eigenvalues of M: {e:?}") })?;
+        .map_err(|e| Error::Solver {
+            message: format!("eigenvalues of M: {e:?}"),
+        })?;
     let (mass_min, mass_max) = (mass_eigs[0], mass_eigs[n - 1]);
     let llt = m
         .llt(Side::Lower)
-        .map_err(|_| Error::MassNotPositiveDefinite { min_eigenvalue: mass_min })?;
+        .map_err(|_| Error::MassNotPositiveDefinite {
+            min_eigenvalue: mass_min,
+        })?;
     let l = llt.L();
     // X = L⁻¹ K; then C = L⁻¹ Xᵀ = L⁻¹ K L⁻ᵀ.
     let mut x = k.clone();
@@ -56,11 +60,20 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
     }
     let evd = c
         .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Solver { message: format!("{e:?}") })?;
+        .map_err(|e| Error::Solver {
+            message: format!("{e:?}"),
+        })?;
     let mut y = evd.U().to_owned();
     l.transpose().solve_upper_triangular_in_place(y.as_mut());
     let s = evd.S();
     let values: Vec<f64> = (0..n).map(|i| s[i]).collect();
-    let vectors = (0..n).map(|j| (0..n).map(|i| y[(i, j)]).collect()).collect();
-    Ok(GeneralizedEigen { values, vectors, mass_min_eigenvalue: mass_min, mass_max_eigenvalue: mass_max })
+    let vectors = (0..n)
+        .map(|j| (0..n).map(|i| y[(i, j)]).collect())
+        .collect();
+    Ok(GeneralizedEigen {
+        values,
+        vectors,
+        mass_min_eigenvalue: mass_min,
+        mass_max_eigenvalue: mass_max,
+    })
 }

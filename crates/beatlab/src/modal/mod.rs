@@ -91,13 +91,21 @@ impl ModalAnalysis {
         let eig = eigen::solve(mass, stiffness)?;
         let condition = eig.mass_max_eigenvalue / eig.mass_min_eigenvalue;
         if condition > MASS_CONDITION_LIMIT {
-            return Err(Error::IllConditioned { condition, limit: MASS_CONDITION_LIMIT });
+            return Err(Error::IllConditioned {
+                condition,
+                limit: MASS_CONDITION_LIMIT,
+            });
         }
-        let zero_tol = 64.0 * n as f64 * f64::EPSILON * stiffness.norm_fro() / eig.mass_min_eigenvalue;
+        let zero_tol =
+            64.0 * n as f64 * f64::EPSILON * stiffness.norm_fro() / eig.mass_min_eigenvalue;
         let mut modes = Vec::with_capacity(n);
         for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
             if lambda < -zero_tol {
-                return Err(Error::NegativeEigenvalue { index: i + 1, eigenvalue: lambda, tolerance: zero_tol });
+                return Err(Error::NegativeEigenvalue {
+                    index: i + 1,
+                    eigenvalue: lambda,
+                    tolerance: zero_tol,
+                });
             }
             let rigid = lambda.abs() <= zero_tol;
             let lambda = if rigid { 0.0 } else { lambda };
@@ -106,12 +114,26 @@ impl ModalAnalysis {
         let characteristic_polynomial = (n == 2).then(|| {
             CharacteristicPolynomial::new(
                 [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]],
-                [[stiffness[(0, 0)], stiffness[(0, 1)]], [stiffness[(1, 0)], stiffness[(1, 1)]]],
+                [
+                    [stiffness[(0, 0)], stiffness[(0, 1)]],
+                    [stiffness[(1, 0)], stiffness[(1, 1)]],
+                ],
             )
         });
-        let checks = SelfChecks::compute(mass, stiffness, &modes, condition, characteristic_polynomial.as_ref())?;
+        let checks = SelfChecks::compute(
+            mass,
+            stiffness,
+            &modes,
+            condition,
+            characteristic_polynomial.as_ref(),
+        )?;
         let beats = beat::adjacent(&modes);
-        Ok(Self { modes, beats, characteristic_polynomial, checks })
+        Ok(Self {
+            modes,
+            beats,
+            characteristic_polynomial,
+            checks,
+        })
     }
 
     /// T_b of the two lowest modes, s; `None` if degenerate or n = 1.
@@ -142,7 +164,13 @@ fn make_mode(index: usize, eigenvalue: f64, mut phi: Vec<f64>, rigid_body: bool)
     let unit: Vec<f64> = phi.iter().map(|v| v / len).collect();
     let ratios = phi
         .iter()
-        .map(|v| if phi[0].abs() > zero { Some(v / phi[0]) } else { None })
+        .map(|v| {
+            if phi[0].abs() > zero {
+                Some(v / phi[0])
+            } else {
+                None
+            }
+        })
         .collect();
     let omega = eigenvalue.sqrt();
     Mode {

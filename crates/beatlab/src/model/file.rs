@@ -47,13 +47,18 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         Some(v) => str_of("name", v)?.to_string(),
         None => return Err(missing("the model", "name")),
     };
-    let coords_v = table.get("coordinates").ok_or_else(|| missing("the model", "coordinates"))?;
+    let coords_v = table
+        .get("coordinates")
+        .ok_or_else(|| missing("the model", "coordinates"))?;
     let coords: Vec<&str> = array_of("coordinates", coords_v)?
         .iter()
         .enumerate()
         .map(|(i, v)| str_of(&format!("coordinates[{}]", i + 1), v))
         .collect::<Result<_>>()?;
     let mut model = Model::new(&name, &coords)?;
+    if let Some(d) = table.get("description") {
+        model = model.with_description(str_of("description", d)?);
+    }
 
     if let Some(p) = table.get("parameters") {
         let p = table_of("parameters", p)?;
@@ -70,7 +75,11 @@ pub(super) fn parse(text: &str) -> Result<Model> {
     }
 
     for kind in [ElementKind::Inertia, ElementKind::Spring] {
-        let key = if kind == ElementKind::Inertia { "inertia" } else { "spring" };
+        let key = if kind == ElementKind::Inertia {
+            "inertia"
+        } else {
+            "spring"
+        };
         let Some(list) = table.get(key) else { continue };
         let list = array_of(key, list)?;
         for (i, item) in list.iter().enumerate() {
@@ -83,11 +92,16 @@ pub(super) fn parse(text: &str) -> Result<Model> {
             };
             let value = t.get("value").ok_or_else(|| missing(&section, "value"))?;
             let value = expr_text(&format!("{section}: value"), value)?;
-            let map_v = t.get(map_key(kind)).ok_or_else(|| missing(&section, map_key(kind)))?;
+            let map_v = t
+                .get(map_key(kind))
+                .ok_or_else(|| missing(&section, map_key(kind)))?;
             let map_t = table_of(&format!("{section}: {}", map_key(kind)), map_v)?;
             let mut map = Vec::new();
             for (coord, coef) in map_t {
-                map.push((coord.as_str(), expr_text(&format!("{section}: {}.{coord}", map_key(kind)), coef)?));
+                map.push((
+                    coord.as_str(),
+                    expr_text(&format!("{section}: {}.{coord}", map_key(kind)), coef)?,
+                ));
             }
             let map_ref: Vec<(&str, &str)> = map.iter().map(|(c, e)| (*c, e.as_str())).collect();
             model = model.with_element(kind, &label, &value, &map_ref)?;
@@ -100,14 +114,24 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         let rows = array_of(key, v)?;
         let n = model.dof();
         if rows.len() != n {
-            return Err(Error::WrongLength { field: key.into(), what: "rows", found: rows.len(), expected: n });
+            return Err(Error::WrongLength {
+                field: key.into(),
+                what: "rows",
+                found: rows.len(),
+                expected: n,
+            });
         }
         let mut out: Vec<Vec<Expr>> = Vec::with_capacity(n);
         for (i, row) in rows.iter().enumerate() {
             let field = format!("{key}[{}]", i + 1);
             let row = array_of(&field, row)?;
             if row.len() != n {
-                return Err(Error::WrongLength { field, what: "entries", found: row.len(), expected: n });
+                return Err(Error::WrongLength {
+                    field,
+                    what: "entries",
+                    found: row.len(),
+                    expected: n,
+                });
             }
             let mut r = Vec::with_capacity(n);
             for (j, e) in row.iter().enumerate() {
@@ -119,7 +143,12 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         model.set_matrix(kind, out);
     }
 
-    if !model.elements.iter().any(|e| e.kind == ElementKind::Inertia) && model.mass_matrix.is_none() {
+    if !model
+        .elements
+        .iter()
+        .any(|e| e.kind == ElementKind::Inertia)
+        && model.mass_matrix.is_none()
+    {
         return Err(Error::EmptyModel {
             what: "the model has no inertia: give [[inertia]] elements or mass_matrix".into(),
         });
@@ -142,7 +171,10 @@ fn check_keys(section: &str, t: &Table, allowed: &[&str]) -> Result<()> {
 }
 
 fn missing(section: &str, key: &str) -> Error {
-    Error::MissingKey { section: section.to_string(), key: key.to_string() }
+    Error::MissingKey {
+        section: section.to_string(),
+        key: key.to_string(),
+    }
 }
 
 fn wrong(field: &str, expected: &str, found: &Value) -> Error {
@@ -171,7 +203,10 @@ fn expr_text(field: &str, v: &Value) -> Result<String> {
         Value::String(s) => Ok(s.clone()),
         Value::Integer(i) => Ok(i.to_string()),
         Value::Float(f) if f.is_finite() => Ok(format!("{f:e}")),
-        Value::Float(f) => Err(Error::NonFinite { field: field.to_string(), value: *f }),
+        Value::Float(f) => Err(Error::NonFinite {
+            field: field.to_string(),
+            value: *f,
+        }),
         other => Err(wrong(field, "a number or an expression string", other)),
     }
 }

@@ -66,6 +66,7 @@ pub struct Element {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
     name: String,
+    description: String,
     coordinates: Vec<String>,
     parameters: Vec<Parameter>,
     elements: Vec<Element>,
@@ -130,6 +131,7 @@ impl Model {
         }
         Ok(Self {
             name: name.to_string(),
+            description: String::new(),
             coordinates: seen,
             parameters: Vec::new(),
             elements: Vec::new(),
@@ -225,6 +227,17 @@ impl Model {
         &self.name
     }
 
+    /// A one-line description (may be empty).
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// Sets the description.
+    pub fn with_description(mut self, text: &str) -> Self {
+        self.description = text.to_string();
+        self
+    }
+
     /// Coordinate names, in order.
     pub fn coordinates(&self) -> &[String] {
         &self.coordinates
@@ -256,7 +269,10 @@ impl Model {
             .ok_or_else(|| Error::UnknownParameter {
                 name: name.to_string(),
                 field: "the model".to_string(),
-                suggestion: Suggestion::closest(name, self.parameters.iter().map(|p| p.name.as_str())),
+                suggestion: Suggestion::closest(
+                    name,
+                    self.parameters.iter().map(|p| p.name.as_str()),
+                ),
                 allowed: join_names(self.parameters.iter().map(|p| p.name.as_str())),
             })
     }
@@ -331,10 +347,17 @@ impl Model {
             (ElementKind::Spring, &self.stiffness_matrix),
         ] {
             let Some(rows) = rows else { continue };
-            let target = if kind == ElementKind::Inertia { &mut m } else { &mut k };
+            let target = if kind == ElementKind::Inertia {
+                &mut m
+            } else {
+                &mut k
+            };
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let v = finite(&format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1), e.eval(params))?;
+                    let v = finite(
+                        &format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1),
+                        e.eval(params),
+                    )?;
                     target[(i, j)] += v;
                 }
             }
@@ -345,10 +368,16 @@ impl Model {
             let value = finite(&format!("{section}: value"), el.value.eval(params))?;
             match el.kind {
                 ElementKind::Inertia if value <= 0.0 => {
-                    return Err(Error::NonPositiveInertia { element: section, value })
+                    return Err(Error::NonPositiveInertia {
+                        element: section,
+                        value,
+                    })
                 }
                 ElementKind::Spring if value < 0.0 => {
-                    return Err(Error::NegativeStiffness { element: section, value })
+                    return Err(Error::NegativeStiffness {
+                        element: section,
+                        value,
+                    })
                 }
                 _ => {}
             }
@@ -357,7 +386,11 @@ impl Model {
                 let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
                 g.push((*idx, finite(&field, coef.eval(params))?));
             }
-            let target = if el.kind == ElementKind::Inertia { &mut m } else { &mut k };
+            let target = if el.kind == ElementKind::Inertia {
+                &mut m
+            } else {
+                &mut k
+            };
             target.add_rank_one(value, &g);
         }
         Ok((m, k))
@@ -368,7 +401,10 @@ fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::NonFinite { field: field.to_string(), value: v })
+        Err(Error::NonFinite {
+            field: field.to_string(),
+            value: v,
+        })
     }
 }
 

@@ -35,6 +35,9 @@ pub fn preset(name: &str) -> Result<Model> {
 /// x1 + x2/2 (Eqs. 1 and 3).
 fn paper() -> Result<Model> {
     Model::new("paper", &["x1", "x2"])?
+        .with_description(
+            "masses m1, m2 and a rolling rigid body m3 (radius R) coupled by springs c1, c2, c3",
+        )
         .with_parameter("m1", "2 kg")?
         .with_parameter("m2", "3 kg")?
         .with_parameter("m3", "8 kg")?
@@ -44,8 +47,18 @@ fn paper() -> Result<Model> {
         .with_parameter("c3", "30 N/cm")?
         .with_element(Inertia, "\"m1\"", "m1", &[("x1", "1")])?
         .with_element(Inertia, "\"m2\"", "m2", &[("x2", "1")])?
-        .with_element(Inertia, "\"m3 translation\"", "m3", &[("x1", "1"), ("x2", "1/2")])?
-        .with_element(Inertia, "\"m3 rotation\"", "m3*R^2/2", &[("x1", "1/R"), ("x2", "1/(2*R)")])?
+        .with_element(
+            Inertia,
+            "\"m3 translation\"",
+            "m3",
+            &[("x1", "1"), ("x2", "1/2")],
+        )?
+        .with_element(
+            Inertia,
+            "\"m3 rotation\"",
+            "m3*R^2/2",
+            &[("x1", "1/R"), ("x2", "1/(2*R)")],
+        )?
         .with_element(Spring, "\"c1\"", "c1", &[("x1", "1")])?
         .with_element(Spring, "\"c2\"", "c2", &[("x2", "1")])?
         .with_element(Spring, "\"c3\"", "c3", &[("x1", "1"), ("x2", "1/2")])

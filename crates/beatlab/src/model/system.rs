@@ -38,7 +38,12 @@ impl System {
         let n = coordinates.len();
         for (name, m) in [("mass_matrix", &mass), ("stiffness_matrix", &stiffness)] {
             if m.dim() != n {
-                return Err(Error::WrongLength { field: name.into(), what: "rows", found: m.dim(), expected: n });
+                return Err(Error::WrongLength {
+                    field: name.into(),
+                    what: "rows",
+                    found: m.dim(),
+                    expected: n,
+                });
             }
             if let Some(i) = m.as_slice().iter().position(|v| !v.is_finite()) {
                 return Err(Error::NonFinite {
@@ -51,7 +56,11 @@ impl System {
         let stiffness = symmetrise("stiffness", stiffness)?;
         check_mass(&mass)?;
         check_stiffness(&stiffness)?;
-        Ok(Self { coordinates, mass_matrix: mass, stiffness_matrix: stiffness })
+        Ok(Self {
+            coordinates,
+            mass_matrix: mass,
+            stiffness_matrix: stiffness,
+        })
     }
 
     /// Number of degrees of freedom.
@@ -73,7 +82,13 @@ impl System {
 fn symmetrise(matrix: &'static str, mut a: Matrix) -> Result<Matrix> {
     let tol = SYMMETRY_ULPS * f64::EPSILON * a.max_abs();
     if let Some((i, j)) = a.asymmetry(tol) {
-        return Err(Error::NotSymmetric { matrix, row: i + 1, col: j + 1, a_ij: a[(i, j)], a_ji: a[(j, i)] });
+        return Err(Error::NotSymmetric {
+            matrix,
+            row: i + 1,
+            col: j + 1,
+            a_ij: a[(i, j)],
+            a_ji: a[(j, i)],
+        });
     }
     let n = a.dim();
     for i in 0..n {
@@ -91,7 +106,9 @@ fn check_mass(m: &Matrix) -> Result<()> {
         return Ok(());
     }
     let min = smallest_eigenvalue(m)?;
-    Err(Error::MassNotPositiveDefinite { min_eigenvalue: min })
+    Err(Error::MassNotPositiveDefinite {
+        min_eigenvalue: min,
+    })
 }
 
 fn check_stiffness(k: &Matrix) -> Result<()> {
@@ -109,14 +126,19 @@ fn check_stiffness(k: &Matrix) -> Result<()> {
     if min >= -tolerance {
         return Ok(());
     }
-    Err(Error::StiffnessIndefinite { min_eigenvalue: min, tolerance })
+    Err(Error::StiffnessIndefinite {
+        min_eigenvalue: min,
+        tolerance,
+    })
 }
 
 fn smallest_eigenvalue(a: &Matrix) -> Result<f64> {
     let ev = a
         .to_faer()
         .self_adjoint_eigenvalues(faer::Side::Lower)
-        .map_err(|e| Error::Solver { message: format!("{e:?}") })?;
+        .map_err(|e| Error::Solver {
+            message: format!("{e:?}"),
+        })?;
     Ok(ev.first().copied().unwrap_or(0.0))
 }
 
@@ -125,17 +147,28 @@ mod tests {
     use super::*;
 
     fn sys(m: &[Vec<f64>], k: &[Vec<f64>]) -> Result<System> {
-        System::new(vec!["a".into(), "b".into()], Matrix::from_rows(m), Matrix::from_rows(k))
+        System::new(
+            vec!["a".into(), "b".into()],
+            Matrix::from_rows(m),
+            Matrix::from_rows(k),
+        )
     }
 
     #[test]
     fn validation() {
         let m = vec![vec![2.0, 0.0], vec![0.0, 1.0]];
-        assert!(sys(&m, &[vec![1.0, -1.0], vec![-1.0, 1.0]]).is_ok(), "PSD K with a rigid mode is fine");
+        assert!(
+            sys(&m, &[vec![1.0, -1.0], vec![-1.0, 1.0]]).is_ok(),
+            "PSD K with a rigid mode is fine"
+        );
         let e = sys(&m, &[vec![1.0, 2.0], vec![2.0, 1.0]]).unwrap_err();
-        assert!(matches!(e, Error::StiffnessIndefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12));
+        assert!(
+            matches!(e, Error::StiffnessIndefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12)
+        );
         let e = sys(&[vec![1.0, 2.0], vec![2.0, 1.0]], &m).unwrap_err();
-        assert!(matches!(e, Error::MassNotPositiveDefinite { min_eigenvalue } if (min_eigenvalue + 1.0).abs() < 1e-12));
+        assert!(
+            matches!(e, Error::MassNotPositiveDefinite { min_eigenvalue } if (min_eigenvalue + 1.0).abs() < 1e-12)
+        );
         let e = sys(&m, &[vec![1.0, 0.5], vec![0.4, 1.0]]).unwrap_err();
         assert!(e.to_string().contains("(1,2) = 0.5 but (2,1) = 0.4"), "{e}");
         let e = sys(&m, &[vec![f64::NAN, 0.0], vec![0.0, 1.0]]).unwrap_err();
@@ -144,7 +177,11 @@ mod tests {
 
     #[test]
     fn energies() {
-        let s = sys(&[vec![2.0, 0.0], vec![0.0, 4.0]], &[vec![3.0, 0.0], vec![0.0, 5.0]]).unwrap();
+        let s = sys(
+            &[vec![2.0, 0.0], vec![0.0, 4.0]],
+            &[vec![3.0, 0.0], vec![0.0, 5.0]],
+        )
+        .unwrap();
         assert_eq!(s.kinetic_energy(&[1.0, 1.0]), 3.0);
         assert_eq!(s.potential_energy(&[1.0, 2.0]), 11.5);
     }

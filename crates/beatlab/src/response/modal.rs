@@ -62,10 +62,18 @@ impl FreeResponse {
         let n = system.dof();
         for (field, v) in [("x0", x0), ("v0", v0)] {
             if v.len() != n {
-                return Err(Error::WrongLength { field: field.into(), what: "components", found: v.len(), expected: n });
+                return Err(Error::WrongLength {
+                    field: field.into(),
+                    what: "components",
+                    found: v.len(),
+                    expected: n,
+                });
             }
             if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
-                return Err(Error::NonFinite { field: field.into(), value: *bad });
+                return Err(Error::NonFinite {
+                    field: field.into(),
+                    value: *bad,
+                });
             }
         }
         let mx0 = system.mass_matrix.mul_vec(x0);

@@ -1,0 +1,215 @@
+//! `beatlab modes`: the paper's derivation for any model.
+
+use super::load_model;
+use crate::cli::ModesArgs;
+use crate::format::{g, opt, vec};
+use beatlab::linalg::Matrix;
+use beatlab::report::ModesReport;
+use std::fmt::Write;
+
+pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
+    let model = load_model(&args.model)?;
+    let report = ModesReport::new(&model)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", render(&model, &report));
+    }
+    Ok(())
+}
+
+/// The text report.
+pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
+    let mut s = String::new();
+    let n = r.coordinates.len();
+    let _ = writeln!(
+        s,
+        "model {} — {} degrees of freedom: {}",
+        r.model,
+        n,
+        r.coordinates.join(", ")
+    );
+    if !model.description().is_empty() {
+        let _ = writeln!(s, "  {}", model.description());
+    }
+    let _ = writeln!(s, "\nparameters (SI)");
+    for p in model.parameters() {
+        let written = if p.written.trim() == g(p.value_si, 12) {
+            String::new()
+        } else {
+            format!("   ({})", p.written.trim())
+        };
+        let _ = writeln!(s, "  {:<8} = {}{}", p.name, g(p.value_si, 12), written);
+    }
+    let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
+    coefficients(&mut s, "a", &r.mass_matrix);
+    let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
+    coefficients(&mut s, "c", &r.stiffness_matrix);
+    let _ = writeln!(s, "\nM =");
+    matrix(&mut s, &r.mass_matrix);
+    let _ = writeln!(s, "K =");
+    matrix(&mut s, &r.stiffness_matrix);
+    if let Some(p) = &r.characteristic_polynomial {
+        let _ = writeln!(
+            s,
+            "\ncharacteristic equation A k⁴ − B k² + C = 0 (Eqs. 10–11)"
+        );
+        let _ = writeln!(s, "  A = a11·a22 − a12²                = {}", g(p.a, 12));
+        let _ = writeln!(s, "  B = a11·c22 + a22·c11 − 2·a12·c12 = {}", g(p.b, 12));
+        let _ = writeln!(s, "  C = c11·c22 − c12²                = {}", g(p.c, 12));
+        let _ = writeln!(
+            s,
+            "  k²₁,₂ = (B ∓ √(B² − 4AC))/(2A)    = {}, {} rad²/s²",
+            g(p.roots[0], 12),
+            g(p.roots[1], 12)
+        );
+    }
+    let _ = writeln!(s, "\nmodes (K − k² M) φ = 0");
+    let _ = writeln!(
+        s,
+        "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}  shape (unit length)",
+        "mode", "k² (rad²/s²)", "ω (rad/s)", "f (Hz)", "period (s)"
+    );
+    for m in &r.modes {
+        let _ = writeln!(
+            s,
+            "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}  {}{}",
+            m.index,
+            g(m.eigenvalue, 12),
+            g(m.omega_rad_s, 10),
+            g(m.frequency_hz, 9),
+            opt(m.period_s, 9, "∞"),
+            vec(&clean(&m.shape_unit), 7),
+            if m.rigid_body {
+                "  (rigid-body mode)"
+            } else {
+                ""
+            }
+        );
+    }
+    let _ = writeln!(s, "\nmass-normalised shapes (φᵀ M φ = 1)");
+    for m in &r.modes {
+        let _ = writeln!(
+            s,
+            "  φ{} = {}",
+            m.index,
+            vec(&clean(&m.shape_mass_normalized), 9)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\namplitude ratios φ_j/φ_1 (the paper's r_i = A₂⁽ⁱ⁾/A₁⁽ⁱ⁾ is the last entry for n = 2)"
+    );
+    for m in &r.modes {
+        let ratios: Vec<String> = m
+            .amplitude_ratios
+            .iter()
+            .zip(clean(&m.shape_unit))
+            .map(|(v, c)| {
+                if c == 0.0 && v.is_some() {
+                    "0".to_string()
+                } else {
+                    opt(*v, 9, "— (φ₁ = 0)")
+                }
+            })
+            .collect();
+        let _ = writeln!(s, "  r{} = [{}]", m.index, ratios.join(", "));
+    }
+    let _ = writeln!(s, "\nbeat period T_b = 2π/|ω_{{i+1}} − ω_i|");
+    if r.beat_periods.is_empty() {
+        let _ = writeln!(s, "  (one mode: no beat)");
+    }
+    for b in &r.beat_periods {
+        let tb = if b.degenerate {
+            "∞ (coincident frequencies)".to_string()
+        } else {
+            format!("{} s", opt(b.beat_period_s, 9, "∞"))
+        };
+        let _ = writeln!(
+            s,
+            "  modes {}–{}: |Δω| = {} rad/s, T_b = {}",
+            b.modes[0],
+            b.modes[1],
+            g(b.omega_difference_rad_s, 9),
+            tb
+        );
+    }
+    let c = &r.checks;
+    let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
+    let _ = writeln!(
+        s,
+        "  residual max ‖Kφ − k²Mφ‖/((‖K‖ + k²‖M‖)‖φ‖) = {}",
+        g(c.residual_max, 3)
+    );
+    let _ = writeln!(
+        s,
+        "  orthogonality max |ΦᵀMΦ − I|              = {}",
+        g(c.orthogonality_max, 3)
+    );
+    let _ = writeln!(
+        s,
+        "  symmetry max |a_ij − a_ji|/max|a|          = {}",
+        g(c.symmetry_max, 3)
+    );
+    let _ = writeln!(
+        s,
+        "  condition number κ(M)                      = {}",
+        g(c.mass_condition_number, 4)
+    );
+    if let Some(d) = c.characteristic_polynomial_max_relative_difference {
+        let _ = writeln!(
+            s,
+            "  characteristic polynomial vs solver        = {}",
+            g(d, 3)
+        );
+    }
+    let _ = writeln!(s, "  all passed");
+    s
+}
+
+/// Shape components below 1e-12·max|φ| shown as 0 (rounding noise of
+/// components that vanish exactly, e.g. nodes of symmetric modes).
+fn clean(v: &[f64]) -> Vec<f64> {
+    let top = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    v.iter()
+        .map(|x| if x.abs() <= 1e-12 * top { 0.0 } else { *x })
+        .collect()
+}
+
+/// Upper-triangle coefficients; for n > 3 the zero off-diagonal ones are omitted.
+fn coefficients(s: &mut String, letter: &str, m: &Matrix) {
+    let n = m.dim();
+    let mut parts = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            if n > 3 && i != j && m[(i, j)] == 0.0 {
+                continue;
+            }
+            parts.push(format!("{letter}{}{} = {}", i + 1, j + 1, g(m[(i, j)], 12)));
+        }
+    }
+    if n > 3 {
+        parts.push("(others 0)".into());
+    }
+    for chunk in parts.chunks(4) {
+        let _ = writeln!(s, "  {}", chunk.join("   "));
+    }
+}
+
+fn matrix(s: &mut String, m: &Matrix) {
+    let cells: Vec<Vec<String>> = m
+        .to_rows()
+        .iter()
+        .map(|r| r.iter().map(|v| g(*v, 10)).collect())
+        .collect();
+    let width = cells
+        .iter()
+        .flatten()
+        .map(|c| c.chars().count())
+        .max()
+        .unwrap_or(1);
+    for row in cells {
+        let row: Vec<String> = row.iter().map(|c| format!("{c:>width$}")).collect();
+        let _ = writeln!(s, "  [ {} ]", row.join("  "));
+    }
+}

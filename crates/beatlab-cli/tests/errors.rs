@@ -1,0 +1,304 @@
+//! Bad inputs: each gives a message naming the field, the value and what is
+//! allowed, exit status 2, and nothing on stdout.
+
+use assert_cmd::Command;
+use std::io::Write;
+
+const GOOD: &str = r#"
+name = "t"
+coordinates = ["x1", "x2"]
+[parameters]
+m1 = "2 kg"
+m2 = 3
+k = "1 kN/m"
+[[inertia]]
+value = "m1"
+velocity = { x1 = 1 }
+[[inertia]]
+value = "m2"
+velocity = { x2 = 1 }
+[[spring]]
+value = "k"
+stretch = { x1 = 1, x2 = -1 }
+[[spring]]
+value = "k"
+stretch = { x1 = 1 }
+"#;
+
+fn beatlab() -> Command {
+    Command::cargo_bin("beatlab").unwrap()
+}
+
+/// Runs `beatlab modes <args>` and checks exit 2, empty stdout and that
+/// stderr contains every `needles`.
+#[track_caller]
+fn fails(args: &[&str], needles: &[&str]) {
+    let out = beatlab().arg("modes").args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "args {args:?}: status {:?}, stderr {err}",
+        out.status
+    );
+    assert!(
+        out.stdout.is_empty(),
+        "args {args:?}: stdout not empty: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    for n in needles {
+        assert!(err.contains(n), "args {args:?}: stderr lacks {n:?}:\n{err}");
+    }
+}
+
+/// A model file: GOOD with `from` replaced by `to`.
+fn file_with(from: &str, to: &str) -> tempfile::NamedTempFile {
+    assert!(GOOD.contains(from), "fixture lacks {from:?}");
+    let mut f = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    f.write_all(GOOD.replacen(from, to, 1).as_bytes()).unwrap();
+    f
+}
+
+#[track_caller]
+fn file_fails(from: &str, to: &str, needles: &[&str]) {
+    let f = file_with(from, to);
+    fails(&[f.path().to_str().unwrap()], needles);
+}
+
+#[test]
+fn the_fixture_itself_is_good() {
+    let f = file_with("name", "name");
+    beatlab()
+        .args(["modes", f.path().to_str().unwrap()])
+        .assert()
+        .success();
+}
+
+#[test]
+fn unknown_preset() {
+    fails(
+        &["papr"],
+        &["`papr`", "did you mean `paper`", "presets: paper"],
+    );
+}
+
+#[test]
+fn missing_file() {
+    fails(
+        &["no/such/model.toml"],
+        &["no/such/model.toml", "No such file"],
+    );
+}
+
+#[test]
+fn override_unknown_parameter() {
+    fails(
+        &["--set", "m4=2"],
+        &[
+            "unknown parameter `m4`",
+            "did you mean `m1`",
+            "m1, m2, m3, R, c1, c2, c3",
+        ],
+    );
+}
+
+#[test]
+fn override_without_equals() {
+    fails(&["--set", "c1"], &["--set \"c1\"", "expected NAME=VALUE"]);
+}
+
+#[test]
+fn override_unknown_unit() {
+    fails(
+        &["--set", "c1=20 N/cn"],
+        &["unknown unit `cn`", "did you mean `cm`", "known units:"],
+    );
+}
+
+#[test]
+fn override_not_a_number() {
+    fails(
+        &["--set", "c1=abc"],
+        &["--set c1 = \"abc\" is not a number", "\"20 N/cm\""],
+    );
+}
+
+#[test]
+fn override_not_finite() {
+    fails(&["--set", "c1=inf"], &["--set c1 = inf is not finite"]);
+}
+
+#[test]
+fn negative_mass() {
+    fails(
+        &["--set", "m1=-2"],
+        &["[[inertia]] \"m1\"", "value = -2", "must be > 0"],
+    );
+}
+
+#[test]
+fn negative_spring() {
+    fails(
+        &["--set", "c2=-1 N/cm"],
+        &["[[spring]] \"c2\"", "value = -100", "must be ≥ 0"],
+    );
+}
+
+#[test]
+fn unknown_top_level_key() {
+    file_fails(
+        "coordinates =",
+        "coordinate =",
+        &[
+            "unknown key `coordinate`",
+            "did you mean `coordinates`",
+            "allowed keys:",
+        ],
+    );
+}
+
+#[test]
+fn unknown_element_key() {
+    file_fails(
+        "stretch = { x1 = 1, x2",
+        "strech = { x1 = 1, x2",
+        &[
+            "unknown key `strech` in [[spring]] #1",
+            "did you mean `stretch`",
+        ],
+    );
+}
+
+#[test]
+fn unknown_coordinate() {
+    file_fails(
+        "velocity = { x2 = 1 }",
+        "velocity = { y2 = 1 }",
+        &[
+            "unknown coordinate `y2`",
+            "[[inertia]] #2",
+            "did you mean `x2`",
+            "coordinates: x1, x2",
+        ],
+    );
+}
+
+#[test]
+fn unknown_parameter_in_expression() {
+    file_fails(
+        "value = \"m2\"",
+        "value = \"m3*2\"",
+        &[
+            "unknown parameter `m3`",
+            "value = \"m3*2\"",
+            "parameters: m1, m2, k",
+        ],
+    );
+}
+
+#[test]
+fn bad_expression() {
+    file_fails(
+        "value = \"m2\"",
+        "value = \"m2*(1+\"",
+        &["cannot parse expression \"m2*(1+\"", "column"],
+    );
+}
+
+#[test]
+fn toml_syntax_error() {
+    file_fails(
+        "coordinates = [\"x1\", \"x2\"]",
+        "coordinates = [\"x1\", \"x2\"",
+        &["not valid TOML"],
+    );
+}
+
+#[test]
+fn unknown_unit_in_file() {
+    file_fails(
+        "m1 = \"2 kg\"",
+        "m1 = \"2 kilo\"",
+        &["unknown unit `kilo`", "parameters.m1"],
+    );
+}
+
+#[test]
+fn reserved_parameter_name() {
+    file_fails(
+        "m2 = 3",
+        "pi = 3",
+        &["parameter name `pi` is not allowed", "reserved"],
+    );
+}
+
+#[test]
+fn duplicate_coordinate() {
+    file_fails(
+        "[\"x1\", \"x2\"]",
+        "[\"x1\", \"x1\"]",
+        &["coordinate `x1` is defined twice"],
+    );
+}
+
+#[test]
+fn wrong_type() {
+    file_fails(
+        "coordinates = [\"x1\", \"x2\"]",
+        "coordinates = \"x1\"",
+        &["`coordinates` must be an array", "string"],
+    );
+}
+
+#[test]
+fn coordinate_without_inertia() {
+    file_fails(
+        "velocity = { x2 = 1 }",
+        "velocity = { x1 = 1 }",
+        &[
+            "mass matrix is not positive definite",
+            "smallest eigenvalue",
+        ],
+    );
+}
+
+#[test]
+fn unstable_stiffness() {
+    file_fails(
+        "coordinates = [\"x1\", \"x2\"]",
+        "coordinates = [\"x1\", \"x2\"]\nstiffness_matrix = [[-5000, 0], [0, 0]]",
+        &[
+            "stiffness matrix is not positive semidefinite",
+            "smallest eigenvalue -",
+        ],
+    );
+}
+
+#[test]
+fn asymmetric_matrix_and_wrong_shape() {
+    let mut f = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    f.write_all(b"name = \"m\"\ncoordinates = [\"a\", \"b\"]\nmass_matrix = [[1, 0.5], [0.4, 1]]\nstiffness_matrix = [[1, 0], [0, 1]]\n").unwrap();
+    fails(
+        &[f.path().to_str().unwrap()],
+        &[
+            "mass matrix is not symmetric",
+            "(1,2) = 0.5 but (2,1) = 0.4",
+        ],
+    );
+    let mut f = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    f.write_all(b"name = \"m\"\ncoordinates = [\"a\", \"b\"]\nmass_matrix = [[1, 0], [0, 1]]\nstiffness_matrix = [[1, 0]]\n").unwrap();
+    fails(
+        &[f.path().to_str().unwrap()],
+        &["stiffness_matrix has 1 rows, expected 2"],
+    );
+}
+
+#[test]
+fn missing_name() {
+    file_fails("name = \"t\"", "", &["missing key `name` in the model"]);
+}
+
+#[test]
+fn unknown_option_is_a_usage_error() {
+    fails(&["--frequency", "3"], &["--frequency"]);
+}

@@ -1,0 +1,75 @@
+//! Serialisable result documents, one per command, with units in field names.
+//!
+//! These structs are the single source of every exported number: the CLI
+//! prints them as JSON, and text output and files are rendered from them.
+
+use crate::error::Result;
+use crate::linalg::Matrix;
+use crate::modal::{BeatPeriod, CharacteristicPolynomial, ModalAnalysis, Mode, SelfChecks};
+use crate::model::{Model, Parameter, System};
+use serde::{Serialize, Serializer};
+
+/// The result of `beatlab modes`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModesReport {
+    /// Model name.
+    pub model: String,
+    /// Coordinate names.
+    pub coordinates: Vec<String>,
+    /// Parameters by name, SI values.
+    #[serde(serialize_with = "parameters_as_map")]
+    pub parameters: Vec<Parameter>,
+    /// M (kg, kg·m²).
+    pub mass_matrix: Matrix,
+    /// K (N/m, N·m/rad).
+    pub stiffness_matrix: Matrix,
+    /// A, B, C and roots for n = 2, else null.
+    pub characteristic_polynomial: Option<CharacteristicPolynomial>,
+    /// Modes, ascending.
+    pub modes: Vec<Mode>,
+    /// T_b of modes 1 and 2, s; null when degenerate or n = 1.
+    pub beat_period_s: Option<f64>,
+    /// Whether ω1 = ω2.
+    pub degenerate: bool,
+    /// Beats of every adjacent pair.
+    pub beat_periods: Vec<BeatPeriod>,
+    /// Self-checks.
+    pub checks: SelfChecks,
+}
+
+impl ModesReport {
+    /// Assembles, analyses and reports `model`.
+    ///
+    /// # Errors
+    /// Any assembly, validation or self-check error.
+    pub fn new(model: &Model) -> Result<Self> {
+        let system = model.assemble()?;
+        let modal = ModalAnalysis::new(&system)?;
+        Ok(Self::from_parts(model, system, modal))
+    }
+
+    /// From an already assembled and analysed model.
+    pub fn from_parts(model: &Model, system: System, modal: ModalAnalysis) -> Self {
+        Self {
+            model: model.name().to_string(),
+            coordinates: system.coordinates,
+            parameters: model.parameters().to_vec(),
+            mass_matrix: system.mass_matrix,
+            stiffness_matrix: system.stiffness_matrix,
+            characteristic_polynomial: modal.characteristic_polynomial,
+            beat_period_s: modal.beat_period_s(),
+            degenerate: modal.degenerate(),
+            modes: modal.modes,
+            beat_periods: modal.beats,
+            checks: modal.checks,
+        }
+    }
+}
+
+/// Serialises parameters as an ordered `{name: value_si}` map.
+pub fn parameters_as_map<S: Serializer>(
+    p: &[Parameter],
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.collect_map(p.iter().map(|p| (&p.name, p.value_si)))
+}
