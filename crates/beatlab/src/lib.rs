@@ -18,11 +18,13 @@
 
 pub mod error;
 pub mod expr;
+pub mod integrate;
 pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod report;
 pub mod response;
+pub mod spectrum;
 pub mod units;
 
 pub use error::{Error, Result};

@@ -141,6 +141,65 @@ impl Serialize for Matrix {
     }
 }
 
+/// A Cholesky factor A = L Lᵀ of a symmetric positive definite matrix,
+/// factored by faer and kept as a plain lower-triangular [`Matrix`] so that
+/// the per-step solves of the time integrators (small n, called 10⁴–10⁶
+/// times) are two allocation-free triangular sweeps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cholesky {
+    l: Matrix,
+}
+
+impl Cholesky {
+    /// Factors `a`; `None` if it is not positive definite.
+    pub fn new(a: &Matrix) -> Option<Self> {
+        let llt = a.to_faer().llt(faer::Side::Lower).ok()?;
+        let f = llt.L();
+        let n = a.dim();
+        let mut l = Matrix::zeros(n);
+        for i in 0..n {
+            for j in 0..=i {
+                l[(i, j)] = f[(i, j)];
+            }
+        }
+        Some(Self { l })
+    }
+
+    /// Overwrites `b` with A⁻¹ b.
+    pub fn solve_in_place(&self, b: &mut [f64]) {
+        let n = self.l.dim();
+        for i in 0..n {
+            let row = self.l.row(i);
+            let s: f64 = b[..i].iter().zip(&row[..i]).map(|(x, l)| x * l).sum();
+            b[i] = (b[i] - s) / row[i];
+        }
+        for i in (0..n).rev() {
+            let mut s = 0.0;
+            for k in i + 1..n {
+                s += self.l[(k, i)] * b[k];
+            }
+            b[i] = (b[i] - s) / self.l[(i, i)];
+        }
+    }
+
+    /// A⁻¹ B for a square B (column by column).
+    pub fn solve_matrix(&self, b: &Matrix) -> Matrix {
+        let n = b.dim();
+        let mut out = Matrix::zeros(n);
+        let mut col = vec![0.0; n];
+        for j in 0..n {
+            for i in 0..n {
+                col[i] = b[(i, j)];
+            }
+            self.solve_in_place(&mut col);
+            for i in 0..n {
+                out[(i, j)] = col[i];
+            }
+        }
+        out
+    }
+}
+
 /// Σ aᵢ bᵢ.
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
@@ -166,5 +225,20 @@ mod tests {
         assert!(m.asymmetry(0.0).is_none());
         assert_eq!(m.mul_vec(&[1.0, 2.0, 3.0]), vec![16.0, 8.0, 0.0]);
         assert_eq!(Matrix::identity(2).norm_fro(), 2f64.sqrt());
+    }
+
+    #[test]
+    fn cholesky_solves() {
+        let a = Matrix::from_rows(&[vec![4.0, 2.0, 0.0], vec![2.0, 5.0, 1.0], vec![0.0, 1.0, 3.0]]);
+        let c = Cholesky::new(&a).unwrap();
+        let x = [1.0, -2.0, 0.5];
+        let mut b = a.mul_vec(&x);
+        c.solve_in_place(&mut b);
+        for (p, q) in b.iter().zip(x) {
+            assert!((p - q).abs() < 1e-15, "{b:?}");
+        }
+        let inv = c.solve_matrix(&a);
+        assert!((inv[(0, 0)] - 1.0).abs() < 1e-15 && inv[(1, 0)].abs() < 1e-15);
+        assert!(Cholesky::new(&Matrix::from_rows(&[vec![1.0, 2.0], vec![2.0, 1.0]])).is_none());
     }
 }

@@ -5,5 +5,7 @@
 //! are measured.
 
 pub mod modal;
+pub mod trajectory;
 
 pub use modal::{FreeResponse, ModalTerm};
+pub use trajectory::{EnergyHistory, TimeGrid, Trajectory};

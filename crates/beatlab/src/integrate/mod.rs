@@ -1,0 +1,114 @@
+//! Numerical time integration of M ẍ + C ẋ + K x = f(t).
+//!
+//! Integrators are written for the general linear second-order system
+//! ([`LinearDynamics`]): damping C and forcing f(t) default to zero, so the
+//! paper's undamped free vibration is the special case, not the shape of the
+//! code. All methods sample onto a uniform [`TimeGrid`] and return a
+//! [`Trajectory`] (x in m, v in m/s, a in m/s²).
+//!
+//! | method | order | character |
+//! |---|---|---|
+//! | [`Method::Exact`] | — | modal superposition (undamped, unforced only): the reference |
+//! | [`Method::Verlet`] | 2 | velocity Verlet, symplectic: energy error bounded, O(Δt²) |
+//! | [`Method::Newmark`] | 2 | Newmark average acceleration (β = ¼, γ = ½), unconditionally stable, conserves E of undamped systems |
+//! | [`Method::Rk45`] | 5 (4) | Dormand–Prince 5(4) with adaptive steps (as scipy's RK45) or fixed steps |
+
+mod dynamics;
+mod newmark;
+mod rk45;
+mod verlet;
+
+pub use dynamics::LinearDynamics;
+pub use rk45::{Rk45Options, Rk45Stats, StepControl};
+
+use crate::error::{Error, Result};
+use crate::modal::ModalAnalysis;
+use crate::model::System;
+use crate::response::{FreeResponse, TimeGrid, Trajectory};
+
+/// A time-integration method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    /// Exact modal superposition.
+    Exact,
+    /// Velocity Verlet with step Δt of the grid.
+    Verlet,
+    /// Newmark average acceleration with step Δt of the grid.
+    Newmark,
+    /// Dormand–Prince 5(4).
+    Rk45(Rk45Options),
+}
+
+impl Method {
+    /// The method's name as used on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Verlet => "verlet",
+            Self::Newmark => "newmark",
+            Self::Rk45(_) => "rk45",
+        }
+    }
+}
+
+/// What an integration run reports besides the trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct RunStats {
+    /// Steps taken (accepted steps for rk45).
+    pub steps: usize,
+    /// Rejected steps (rk45 only).
+    pub rejected_steps: usize,
+    /// Right-hand-side (acceleration) evaluations.
+    pub evaluations: usize,
+}
+
+/// Integrates the undamped free vibration of `system` from x₀ (m), v₀ (m/s).
+///
+/// # Errors
+/// [`Error::WrongLength`]/[`Error::NonFinite`] for bad initial conditions;
+/// modal-analysis errors for [`Method::Exact`]; [`Error::OutOfRange`] for bad
+/// RK tolerances.
+pub fn simulate(
+    system: &System,
+    modal: &ModalAnalysis,
+    method: Method,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+) -> Result<(Trajectory, RunStats)> {
+    let response = FreeResponse::new(system, modal, x0, v0)?;
+    match method {
+        Method::Exact => {
+            let stats = RunStats { steps: 0, rejected_steps: 0, evaluations: 0 };
+            Ok((response.sample(grid), stats))
+        }
+        _ => {
+            let dyn_ = LinearDynamics::new(system)?;
+            integrate(&dyn_, method, x0, v0, grid)
+        }
+    }
+}
+
+/// Integrates `dynamics` numerically (any method but [`Method::Exact`]).
+///
+/// # Errors
+/// [`Error::OutOfRange`] if `method` is [`Method::Exact`] (which needs a
+/// modal solution: use [`simulate`]) or the RK options are invalid.
+pub fn integrate(
+    dynamics: &LinearDynamics,
+    method: Method,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+) -> Result<(Trajectory, RunStats)> {
+    match method {
+        Method::Exact => Err(Error::OutOfRange {
+            field: "method".into(),
+            value: "exact".into(),
+            allowed: "verlet, newmark or rk45 for numerical integration".into(),
+        }),
+        Method::Verlet => Ok(verlet::run(dynamics, x0, v0, grid)),
+        Method::Newmark => newmark::run(dynamics, x0, v0, grid),
+        Method::Rk45(opts) => rk45::run(dynamics, x0, v0, grid, opts),
+    }
+}

@@ -1,0 +1,132 @@
+//! One-sided amplitude spectra, sub-bin peak location and phase measurement.
+//!
+//! # Contract
+//! For N samples xₙ = x(n·Δt) and window wₙ, the real FFT
+//! Xₖ = Σₙ wₙ xₙ e^{−2πikn/N} (via `realfft`) is scaled to a one-sided
+//! amplitude spectrum
+//!
+//! ```text
+//! Aₖ = 2|Xₖ| / Σₙwₙ   (0 < k < N/2),     A₀ = |X₀| / Σₙwₙ,     A_{N/2} = |X_{N/2}| / Σₙwₙ (N even)
+//! ```
+//!
+//! at fₖ = k/(N·Δt) Hz, k = 0 … ⌊N/2⌋, so a sinusoid of amplitude a centred on a
+//! bin reads Aₖ = a (units of x). The resolution is Δf = 1/(N·Δt): 0.1 Hz for a
+//! 10 s record. Windows: [`Window::Hann`] (periodic, wₙ = ½(1 − cos 2πn/N);
+//! main lobe ±2 bins, side lobes ≤ −31 dB) and [`Window::Rectangular`].
+//!
+//! Peaks ([`peaks`]) are bins that are the largest within ±3 bins and at
+//! least [`peaks::RELATIVE_THRESHOLD`] of the signal's largest bin; each is
+//! refined below the bin width by maximising the windowed discrete-time
+//! Fourier transform |Σ wₙxₙe^{−2πifnΔt}| over f ∈ [f_{k−1}, f_{k+1}]
+//! (golden-section search to 1e-9 bins). The phase of that transform at a
+//! given f gives [`phase::phase_lead_deg`].
+//!
+//! # Panics
+//! Never on finite input; empty signals give empty spectra.
+
+pub mod peaks;
+pub mod phase;
+
+use realfft::RealFftPlanner;
+
+/// A window applied before the FFT.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Window {
+    /// Periodic Hann window (default).
+    #[default]
+    Hann,
+    /// No window (rectangular).
+    Rectangular,
+}
+
+impl Window {
+    /// The N window weights.
+    pub fn weights(self, n: usize) -> Vec<f64> {
+        match self {
+            Self::Rectangular => vec![1.0; n],
+            Self::Hann => (0..n).map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos())).collect(),
+        }
+    }
+
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Hann => "hann",
+            Self::Rectangular => "rect",
+        }
+    }
+}
+
+/// A one-sided amplitude spectrum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AmplitudeSpectrum {
+    /// Bin frequencies fₖ = k/(NΔt), Hz.
+    pub frequency_hz: Vec<f64>,
+    /// Amplitudes Aₖ, units of the signal.
+    pub amplitude: Vec<f64>,
+    /// Δf = 1/(NΔt), Hz.
+    pub resolution_hz: f64,
+}
+
+/// The amplitude spectrum of `signal` sampled every `dt_s` seconds.
+pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> AmplitudeSpectrum {
+    let n = signal.len();
+    if n == 0 {
+        return AmplitudeSpectrum { frequency_hz: vec![], amplitude: vec![], resolution_hz: f64::NAN };
+    }
+    let w = window.weights(n);
+    let sum_w: f64 = w.iter().sum();
+    let mut input: Vec<f64> = signal.iter().zip(&w).map(|(x, w)| x * w).collect();
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut out = fft.make_output_vec();
+    fft.process(&mut input, &mut out).expect("buffer sizes come from the plan");
+    let df = 1.0 / (n as f64 * dt_s);
+    let last = out.len() - 1;
+    let amplitude = out
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let single = k == 0 || (n % 2 == 0 && k == last);
+            c.norm() / sum_w * if single { 1.0 } else { 2.0 }
+        })
+        .collect();
+    AmplitudeSpectrum { frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(), amplitude, resolution_hz: df }
+}
+
+/// The windowed DTFT Σ wₙxₙe^{−2πifnΔt} as (re, im), by phase rotation
+/// (re-seeded every 256 samples to bound rounding).
+pub(crate) fn dtft(signal: &[f64], weights: &[f64], dt_s: f64, f_hz: f64) -> (f64, f64) {
+    let theta = -2.0 * std::f64::consts::PI * f_hz * dt_s;
+    let (rs, rc) = theta.sin_cos();
+    let (mut s, mut c) = (0.0f64, 1.0f64);
+    let (mut re, mut im) = (0.0, 0.0);
+    for (i, (x, w)) in signal.iter().zip(weights).enumerate() {
+        if i % 256 == 0 {
+            (s, c) = (theta * i as f64).sin_cos();
+        }
+        let v = x * w;
+        re += v * c;
+        im += v * s;
+        (s, c) = (s * rc + c * rs, c * rc - s * rs);
+    }
+    (re, im)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn amplitude_scaling_on_bin() {
+        let (n, dt) = (1000, 0.01);
+        // 5 Hz = bin 50 exactly; amplitude 0.3 plus offset 0.1.
+        let x: Vec<f64> = (0..n).map(|i| 0.1 + 0.3 * (2.0 * std::f64::consts::PI * 5.0 * i as f64 * dt).sin()).collect();
+        for w in [Window::Hann, Window::Rectangular] {
+            let s = amplitude_spectrum(&x, dt, w);
+            assert!((s.resolution_hz - 0.1).abs() < 1e-15);
+            assert!((s.amplitude[50] - 0.3).abs() < 1e-12, "{w:?}: {}", s.amplitude[50]);
+            assert!((s.amplitude[0] - 0.1).abs() < 1e-12, "{w:?} DC: {}", s.amplitude[0]);
+            assert_eq!(s.frequency_hz.len(), n / 2 + 1);
+        }
+    }
+}

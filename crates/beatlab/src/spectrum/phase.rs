@@ -1,0 +1,46 @@
+//! Phase differences measured from signals.
+//!
+//! The phase of a signal at frequency f is arg Σ wₙxₙe^{−2πifnΔt} (the windowed
+//! DTFT); the lead of signal b over signal a at f is arg(B) − arg(A), wrapped
+//! to (−180°, 180°]. For harmonic motion v = V cos(ωt + φ), a = dv/dt =
+//! ωV cos(ωt + φ + 90°): acceleration leads velocity by +90°.
+
+use super::peaks::find_peaks;
+use super::{dtft, Window};
+
+/// The phase lead (degrees) of `b` over `a` at frequency `f_hz`.
+pub fn phase_lead_at_deg(a: &[f64], b: &[f64], dt_s: f64, window: Window, f_hz: f64) -> f64 {
+    let w = window.weights(a.len());
+    let (ar, ai) = dtft(a, &w, dt_s, f_hz);
+    let (br, bi) = dtft(b, &w, dt_s, f_hz);
+    // arg(B · conj(A))
+    let (re, im) = (br * ar + bi * ai, bi * ar - br * ai);
+    let deg = im.atan2(re).to_degrees();
+    if deg <= -180.0 { deg + 360.0 } else { deg }
+}
+
+/// The phase lead (degrees) of `b` over `a` at the strongest spectral peak of
+/// `a`; `None` if `a` has no peak (e.g. it is zero).
+pub fn phase_lead_deg(a: &[f64], b: &[f64], dt_s: f64, window: Window) -> Option<f64> {
+    let peak = find_peaks(a, dt_s, window).into_iter().next()?;
+    Some(phase_lead_at_deg(a, b, dt_s, window, peak.frequency_hz))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn derivative_leads_by_ninety_degrees() {
+        let (n, dt, f) = (5000, 1e-3, 3.3);
+        let w = 2.0 * PI * f;
+        let v: Vec<f64> = (0..n).map(|i| (w * i as f64 * dt + 0.4).cos()).collect();
+        let a: Vec<f64> = (0..n).map(|i| -w * (w * i as f64 * dt + 0.4).sin()).collect();
+        let lead = phase_lead_deg(&v, &a, dt, Window::Hann).unwrap();
+        assert!((lead - 90.0).abs() < 1e-3, "{lead}");
+        let lag = phase_lead_deg(&a, &v, dt, Window::Hann).unwrap();
+        assert!((lag + 90.0).abs() < 1e-3, "{lag}");
+        assert!(phase_lead_deg(&vec![0.0; 100], &a[..100], dt, Window::Hann).is_none());
+    }
+}
