@@ -17,6 +17,7 @@
 //! ```
 
 pub mod error;
+pub mod export;
 pub mod expr;
 pub mod integrate;
 pub mod linalg;
@@ -24,6 +25,7 @@ pub mod modal;
 pub mod model;
 pub mod report;
 pub mod response;
+pub mod simulation;
 pub mod spectrum;
 pub mod units;
 

@@ -229,7 +229,11 @@ mod tests {
 
     #[test]
     fn cholesky_solves() {
-        let a = Matrix::from_rows(&[vec![4.0, 2.0, 0.0], vec![2.0, 5.0, 1.0], vec![0.0, 1.0, 3.0]]);
+        let a = Matrix::from_rows(&[
+            vec![4.0, 2.0, 0.0],
+            vec![2.0, 5.0, 1.0],
+            vec![0.0, 1.0, 3.0],
+        ]);
         let c = Cholesky::new(&a).unwrap();
         let x = [1.0, -2.0, 0.5];
         let mut b = a.mul_vec(&x);

@@ -37,7 +37,11 @@ fn observed_order(method: Method, dts: [f64; 3], duration: f64) -> (f64, f64, [f
 fn verlet_and_newmark_are_second_order() {
     for method in [Method::Verlet, Method::Newmark] {
         let (p1, p2, e) = observed_order(method, [4e-3, 2e-3, 1e-3], 2.0);
-        assert!((1.9..2.1).contains(&p1) && (1.9..2.1).contains(&p2), "{}: orders {p1:.3} {p2:.3}, errors {e:?}", method.name());
+        assert!(
+            (1.9..2.1).contains(&p1) && (1.9..2.1).contains(&p2),
+            "{}: orders {p1:.3} {p2:.3}, errors {e:?}",
+            method.name()
+        );
     }
 }
 
@@ -49,13 +53,18 @@ fn dormand_prince_is_fifth_order() {
     let e: Vec<f64> = [1usize, 2, 4]
         .iter()
         .map(|&substeps| {
-            let opts = Rk45Options { control: StepControl::Fixed { substeps } };
+            let opts = Rk45Options {
+                control: StepControl::Fixed { substeps },
+            };
             let (tr, _) = simulate(&s, &m, Method::Rk45(opts), &X0, &V0, grid).unwrap();
             tr.max_relative_error(&exact)
         })
         .collect();
     let (p1, p2) = ((e[0] / e[1]).log2(), (e[1] / e[2]).log2());
-    assert!((4.7..5.4).contains(&p1) && (4.7..5.4).contains(&p2), "orders {p1:.3} {p2:.3}, errors {e:?}");
+    assert!(
+        (4.7..5.4).contains(&p1) && (4.7..5.4).contains(&p2),
+        "orders {p1:.3} {p2:.3}, errors {e:?}"
+    );
 }
 
 #[test]
@@ -64,7 +73,12 @@ fn adaptive_rk45_meets_its_tolerance() {
     let grid = TimeGrid::new(10.0, 1e-3, 2).unwrap();
     let (exact, _) = simulate(&s, &m, Method::Exact, &X0, &V0, grid).unwrap();
     for (rtol, bound) in [(1e-6, 1e-4), (1e-10, 1e-8)] {
-        let opts = Rk45Options { control: StepControl::Adaptive { rtol, atol: rtol * 1e-3 } };
+        let opts = Rk45Options {
+            control: StepControl::Adaptive {
+                rtol,
+                atol: rtol * 1e-3,
+            },
+        };
         let (tr, stats) = simulate(&s, &m, Method::Rk45(opts), &X0, &V0, grid).unwrap();
         let err = tr.max_relative_error(&exact);
         assert!(err < bound, "rtol {rtol}: error {err:e}");
@@ -88,13 +102,24 @@ fn exact_sampling_matches_closed_form_and_conserves_energy() {
         let tol = 128.0 * f64::EPSILON * (1.0 + w2 * t) * scale;
         let (x, v, a) = r.state(t);
         for j in 0..2 {
-            assert!((tr.x[2 * k + j] - x[j]).abs() <= tol, "x at k={k}: {}", (tr.x[2 * k + j] - x[j]).abs());
+            assert!(
+                (tr.x[2 * k + j] - x[j]).abs() <= tol,
+                "x at k={k}: {}",
+                (tr.x[2 * k + j] - x[j]).abs()
+            );
             assert!((tr.v[2 * k + j] - v[j]).abs() <= tol * w2, "v at k={k}");
-            assert!((tr.a[2 * k + j] - a[j]).abs() <= tol * w2 * w2, "a at k={k}");
+            assert!(
+                (tr.a[2 * k + j] - a[j]).abs() <= tol * w2 * w2,
+                "a at k={k}"
+            );
         }
     }
     let e = EnergyHistory::new(&tr, &s.mass_matrix, &s.stiffness_matrix);
-    assert!(e.max_relative_drift <= 1e-12, "exact drift {:e}", e.max_relative_drift);
+    assert!(
+        e.max_relative_drift <= 1e-12,
+        "exact drift {:e}",
+        e.max_relative_drift
+    );
     assert!(e.initial_j > 0.0);
 }
 
@@ -109,7 +134,11 @@ fn energy_behaviour_of_the_integrators() {
     // Newmark average acceleration conserves the energy of an undamped linear
     // system exactly; what remains is rounding, at most ~16ε per step.
     let bound = 16.0 * f64::EPSILON * grid.samples as f64;
-    assert!(drift(Method::Newmark) < bound, "newmark {:e} > {bound:e}", drift(Method::Newmark));
+    assert!(
+        drift(Method::Newmark) < bound,
+        "newmark {:e} > {bound:e}",
+        drift(Method::Newmark)
+    );
     // Verlet's energy error is bounded and O((ωh)²): (35.9e-3)²/8 ≈ 1.6e-4.
     let dv = drift(Method::Verlet);
     assert!(dv < 5e-4 && dv > 1e-6, "verlet {dv:e}");
@@ -125,9 +154,20 @@ fn fft_peaks_are_within_1e4_of_the_analytic_frequencies() {
         let peaks = find_peaks(&tr.x_of(j), grid.dt_s, Window::Hann);
         assert_eq!(peaks.len(), 2, "coordinate {j}: {peaks:?}");
         for fi in &f {
-            let p = peaks.iter().min_by(|a, b| (a.frequency_hz - fi).abs().total_cmp(&(b.frequency_hz - fi).abs())).unwrap();
+            let p = peaks
+                .iter()
+                .min_by(|a, b| {
+                    (a.frequency_hz - fi)
+                        .abs()
+                        .total_cmp(&(b.frequency_hz - fi).abs())
+                })
+                .unwrap();
             let rel = ((p.frequency_hz - fi) / fi).abs();
-            assert!(rel <= 1e-4, "coordinate {j}, f = {fi}: found {} (rel {rel:e})", p.frequency_hz);
+            assert!(
+                rel <= 1e-4,
+                "coordinate {j}, f = {fi}: found {} (rel {rel:e})",
+                p.frequency_hz
+            );
             // The plain FFT bin is off by up to half a bin (~1 % at 3 Hz).
             assert!(((p.bin_frequency_hz - fi) / fi).abs() < 0.02);
         }
@@ -143,7 +183,11 @@ fn acceleration_leads_velocity_by_90_degrees_in_a_pure_mode() {
         let (tr, _) = simulate(&s, &m, Method::Exact, &x0, &V0, grid).unwrap();
         for j in 0..2 {
             let lead = phase_lead_deg(&tr.v_of(j), &tr.a_of(j), grid.dt_s, Window::Hann).unwrap();
-            assert!((lead - 90.0).abs() < 1.0, "mode {} coordinate {j}: {lead}", mode.index);
+            assert!(
+                (lead - 90.0).abs() < 1.0,
+                "mode {} coordinate {j}: {lead}",
+                mode.index
+            );
         }
     }
 }
@@ -151,19 +195,33 @@ fn acceleration_leads_velocity_by_90_degrees_in_a_pure_mode() {
 #[test]
 fn damped_single_dof_matches_closed_form() {
     // m = 1 kg, k = 100 N/m, ζ = 0.05: x = e^{−ζωt}(cos ω_d t + ζω/ω_d sin ω_d t).
-    let s = System::new(vec!["x".into()], Matrix::identity(1), Matrix::from_rows(&[vec![100.0]])).unwrap();
+    let s = System::new(
+        vec!["x".into()],
+        Matrix::identity(1),
+        Matrix::from_rows(&[vec![100.0]]),
+    )
+    .unwrap();
     let (w, zeta) = (10.0f64, 0.05f64);
     let wd = w * (1.0 - zeta * zeta).sqrt();
     let exact = |t: f64| (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin());
     let err = |method: Method, dt: f64| {
-        let d = LinearDynamics::new(&s).unwrap().with_damping(Matrix::from_rows(&[vec![2.0 * zeta * w]])).unwrap();
+        let d = LinearDynamics::new(&s)
+            .unwrap()
+            .with_damping(Matrix::from_rows(&[vec![2.0 * zeta * w]]))
+            .unwrap();
         let grid = TimeGrid::new(3.0, dt, 1).unwrap();
         let (tr, _): (Trajectory, _) = integrate(&d, method, &[1.0], &[0.0], grid).unwrap();
-        (0..grid.samples).map(|k| (tr.x[k] - exact(grid.time(k))).abs()).fold(0.0, f64::max)
+        (0..grid.samples)
+            .map(|k| (tr.x[k] - exact(grid.time(k))).abs())
+            .fold(0.0, f64::max)
     };
     for method in [Method::Verlet, Method::Newmark] {
         let order = (err(method, 2e-3) / err(method, 1e-3)).log2();
-        assert!((1.9..2.1).contains(&order), "{}: order {order}", method.name());
+        assert!(
+            (1.9..2.1).contains(&order),
+            "{}: order {order}",
+            method.name()
+        );
     }
     let e = err(Method::Rk45(Rk45Options::default()), 1e-3);
     assert!(e < 1e-9, "rk45 damped error {e:e}");
@@ -174,5 +232,8 @@ fn bad_time_grids_are_rejected() {
     assert!(TimeGrid::new(10.0, 0.0, 2).is_err());
     assert!(TimeGrid::new(10.0, -1e-3, 2).is_err());
     assert!(TimeGrid::new(f64::NAN, 1e-3, 2).is_err());
-    assert!(TimeGrid::new(1e9, 1e-3, 2).unwrap_err().to_string().contains("samples"));
+    assert!(TimeGrid::new(1e9, 1e-3, 2)
+        .unwrap_err()
+        .to_string()
+        .contains("samples"));
 }

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 mod modes;
+mod simulate;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use beatlab::model::Model;
@@ -9,6 +10,7 @@ use beatlab::model::Model;
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
     }
 }
 

@@ -38,7 +38,10 @@ impl<'a> LinearDynamics<'a> {
     /// # Errors
     /// [`Error::MassNotPositiveDefinite`] (cannot happen for a validated [`System`]).
     pub fn new(system: &System) -> Result<Self> {
-        let mass_factor = Cholesky::new(&system.mass_matrix).ok_or(Error::MassNotPositiveDefinite { min_eigenvalue: f64::NAN })?;
+        let mass_factor =
+            Cholesky::new(&system.mass_matrix).ok_or(Error::MassNotPositiveDefinite {
+                min_eigenvalue: f64::NAN,
+            })?;
         let minv_k = mass_factor.solve_matrix(&system.stiffness_matrix);
         Ok(Self {
             mass: system.mass_matrix.clone(),
@@ -57,7 +60,12 @@ impl<'a> LinearDynamics<'a> {
     /// [`Error::WrongLength`] for a wrong size.
     pub fn with_damping(mut self, c: Matrix) -> Result<Self> {
         if c.dim() != self.dof() {
-            return Err(Error::WrongLength { field: "damping matrix".into(), what: "rows", found: c.dim(), expected: self.dof() });
+            return Err(Error::WrongLength {
+                field: "damping matrix".into(),
+                what: "rows",
+                found: c.dim(),
+                expected: self.dof(),
+            });
         }
         self.minv_c = Some(self.mass_factor.solve_matrix(&c));
         self.damping = Some(c);
@@ -89,7 +97,14 @@ impl<'a> LinearDynamics<'a> {
     }
 
     /// ẍ = M⁻¹(f − Cv − Kx) into `out`; `scratch` has length n.
-    pub(crate) fn acceleration(&self, t: f64, x: &[f64], v: &[f64], out: &mut [f64], scratch: &mut [f64]) {
+    pub(crate) fn acceleration(
+        &self,
+        t: f64,
+        x: &[f64],
+        v: &[f64],
+        out: &mut [f64],
+        scratch: &mut [f64],
+    ) {
         let n = self.dof();
         if self.forced() {
             self.force(t, scratch);

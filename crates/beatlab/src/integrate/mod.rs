@@ -79,7 +79,11 @@ pub fn simulate(
     let response = FreeResponse::new(system, modal, x0, v0)?;
     match method {
         Method::Exact => {
-            let stats = RunStats { steps: 0, rejected_steps: 0, evaluations: 0 };
+            let stats = RunStats {
+                steps: 0,
+                rejected_steps: 0,
+                evaluations: 0,
+            };
             Ok((response.sample(grid), stats))
         }
         _ => {

@@ -21,11 +21,24 @@ use crate::response::{TimeGrid, Trajectory};
 const BETA: f64 = 0.25;
 const GAMMA: f64 = 0.5;
 
-pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid) -> Result<(Trajectory, RunStats)> {
+pub(super) fn run(
+    d: &LinearDynamics,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+) -> Result<(Trajectory, RunStats)> {
     let n = d.dof();
     let h = grid.dt_s;
-    let (c0, c1, c2) = (1.0 / (BETA * h * h), 1.0 / (BETA * h), 1.0 / (2.0 * BETA) - 1.0);
-    let (d0, d1, d2) = (GAMMA / (BETA * h), GAMMA / BETA - 1.0, h * (GAMMA / (2.0 * BETA) - 1.0));
+    let (c0, c1, c2) = (
+        1.0 / (BETA * h * h),
+        1.0 / (BETA * h),
+        1.0 / (2.0 * BETA) - 1.0,
+    );
+    let (d0, d1, d2) = (
+        GAMMA / (BETA * h),
+        GAMMA / BETA - 1.0,
+        h * (GAMMA / (2.0 * BETA) - 1.0),
+    );
     let mut keff = Matrix::zeros(n);
     for i in 0..n {
         for j in 0..n {
@@ -33,13 +46,16 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid) ->
             keff[(i, j)] = d.stiffness[(i, j)] + d0 * c + c0 * d.mass[(i, j)];
         }
     }
-    let fac = Cholesky::new(&keff).ok_or(Error::Solver { message: "Newmark effective stiffness is not positive definite".into() })?;
+    let fac = Cholesky::new(&keff).ok_or(Error::Solver {
+        message: "Newmark effective stiffness is not positive definite".into(),
+    })?;
     let mut tr = Trajectory::zeros(grid, n);
     let (mut x, mut v) = (x0.to_vec(), v0.to_vec());
     let (mut a, mut scratch) = (vec![0.0; n], vec![0.0; n]);
     d.acceleration(0.0, &x, &v, &mut a, &mut scratch);
     store(&mut tr, 0, &x, &v, &a);
-    let (mut p, mut mterm, mut cterm, mut f) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut p, mut mterm, mut cterm, mut f) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let x_prev = &mut vec![0.0; n];
     for k in 1..grid.samples {
         d.force(grid.time(k), &mut f);
@@ -65,5 +81,12 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid) ->
         }
         store(&mut tr, k, &x, &v, &a);
     }
-    Ok((tr, RunStats { steps: grid.samples - 1, rejected_steps: 0, evaluations: 1 }))
+    Ok((
+        tr,
+        RunStats {
+            steps: grid.samples - 1,
+            rejected_steps: 0,
+            evaluations: 1,
+        },
+    ))
 }

@@ -49,7 +49,12 @@ pub struct Rk45Options {
 
 impl Default for Rk45Options {
     fn default() -> Self {
-        Self { control: StepControl::Adaptive { rtol: 1e-10, atol: 1e-13 } }
+        Self {
+            control: StepControl::Adaptive {
+                rtol: 1e-10,
+                atol: 1e-13,
+            },
+        }
     }
 }
 
@@ -62,19 +67,76 @@ const A: [[f64; 5]; 6] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+    ],
 ];
-const B: [f64; 6] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
-const E: [f64; 7] = [-71.0 / 57600.0, 0.0, 71.0 / 16695.0, -71.0 / 1920.0, 17253.0 / 339200.0, -22.0 / 525.0, 1.0 / 40.0];
+const B: [f64; 6] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+];
+const E: [f64; 7] = [
+    -71.0 / 57600.0,
+    0.0,
+    71.0 / 16695.0,
+    -71.0 / 1920.0,
+    17253.0 / 339200.0,
+    -22.0 / 525.0,
+    1.0 / 40.0,
+];
 const P: [[f64; 4]; 7] = [
-    [1.0, -8048581381.0 / 2820520608.0, 8663915743.0 / 2820520608.0, -12715105075.0 / 11282082432.0],
+    [
+        1.0,
+        -8048581381.0 / 2820520608.0,
+        8663915743.0 / 2820520608.0,
+        -12715105075.0 / 11282082432.0,
+    ],
     [0.0, 0.0, 0.0, 0.0],
-    [0.0, 131558114200.0 / 32700410799.0, -68118460800.0 / 10900136933.0, 87487479700.0 / 32700410799.0],
-    [0.0, -1754552775.0 / 470086768.0, 14199869525.0 / 1410260304.0, -10690763975.0 / 1880347072.0],
-    [0.0, 127303824393.0 / 49829197408.0, -318862633887.0 / 49829197408.0, 701980252875.0 / 199316789632.0],
-    [0.0, -282668133.0 / 205662961.0, 2019193451.0 / 616988883.0, -1453857185.0 / 822651844.0],
-    [0.0, 40617522.0 / 29380423.0, -110615467.0 / 29380423.0, 69997945.0 / 29380423.0],
+    [
+        0.0,
+        131558114200.0 / 32700410799.0,
+        -68118460800.0 / 10900136933.0,
+        87487479700.0 / 32700410799.0,
+    ],
+    [
+        0.0,
+        -1754552775.0 / 470086768.0,
+        14199869525.0 / 1410260304.0,
+        -10690763975.0 / 1880347072.0,
+    ],
+    [
+        0.0,
+        127303824393.0 / 49829197408.0,
+        -318862633887.0 / 49829197408.0,
+        701980252875.0 / 199316789632.0,
+    ],
+    [
+        0.0,
+        -282668133.0 / 205662961.0,
+        2019193451.0 / 616988883.0,
+        -1453857185.0 / 822651844.0,
+    ],
+    [
+        0.0,
+        40617522.0 / 29380423.0,
+        -110615467.0 / 29380423.0,
+        69997945.0 / 29380423.0,
+    ],
 ];
 const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
@@ -92,32 +154,55 @@ impl Rhs<'_, '_> {
         let n = self.d.dof();
         out[..n].copy_from_slice(&y[n..]);
         let (x, v) = y.split_at(n);
-        self.d.acceleration(t, x, v, &mut out[n..], &mut self.scratch);
+        self.d
+            .acceleration(t, x, v, &mut out[n..], &mut self.scratch);
         self.evaluations += 1;
     }
 }
 
-pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid, opts: Rk45Options) -> Result<(Trajectory, RunStats)> {
+pub(super) fn run(
+    d: &LinearDynamics,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+    opts: Rk45Options,
+) -> Result<(Trajectory, RunStats)> {
     let n = d.dof();
     let m = 2 * n;
     let (rtol, atol, fixed) = match opts.control {
         StepControl::Adaptive { rtol, atol } => {
             if !(rtol > 0.0 && rtol < 1.0) {
-                return Err(Error::OutOfRange { field: "rtol".into(), value: format!("{rtol}"), allowed: "0 < rtol < 1".into() });
+                return Err(Error::OutOfRange {
+                    field: "rtol".into(),
+                    value: format!("{rtol}"),
+                    allowed: "0 < rtol < 1".into(),
+                });
             }
             if !(atol >= 0.0 && atol.is_finite()) {
-                return Err(Error::OutOfRange { field: "atol".into(), value: format!("{atol}"), allowed: "a finite atol ≥ 0".into() });
+                return Err(Error::OutOfRange {
+                    field: "atol".into(),
+                    value: format!("{atol}"),
+                    allowed: "a finite atol ≥ 0".into(),
+                });
             }
             (rtol, atol, None)
         }
         StepControl::Fixed { substeps } => {
             if substeps == 0 {
-                return Err(Error::OutOfRange { field: "substeps".into(), value: "0".into(), allowed: "≥ 1".into() });
+                return Err(Error::OutOfRange {
+                    field: "substeps".into(),
+                    value: "0".into(),
+                    allowed: "≥ 1".into(),
+                });
             }
             (0.0, 0.0, Some(grid.dt_s / substeps as f64))
         }
     };
-    let mut rhs = Rhs { d, scratch: vec![0.0; n], evaluations: 0 };
+    let mut rhs = Rhs {
+        d,
+        scratch: vec![0.0; n],
+        evaluations: 0,
+    };
     let mut tr = Trajectory::zeros(grid, n);
     let mut y: Vec<f64> = x0.iter().chain(v0).copied().collect();
     let mut k = vec![vec![0.0; m]; 7];
@@ -141,7 +226,9 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid, op
             h = h.min(t_end - t);
         }
         if !(h > 16.0 * f64::EPSILON * t.abs().max(1.0)) {
-            return Err(Error::Solver { message: format!("rk45 step size underflow at t = {t} s (h = {h:e} s)") });
+            return Err(Error::Solver {
+                message: format!("rk45 step size underflow at t = {t} s (h = {h:e} s)"),
+            });
         }
         for s in 1..6 {
             for i in 0..m {
@@ -179,7 +266,10 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid, op
                 for i in 0..m {
                     let mut q = 0.0;
                     for j in 0..7 {
-                        let pj = P[j][0] * powers[0] + P[j][1] * powers[1] + P[j][2] * powers[2] + P[j][3] * powers[3];
+                        let pj = P[j][0] * powers[0]
+                            + P[j][1] * powers[1]
+                            + P[j][2] * powers[2]
+                            + P[j][3] * powers[3];
                         q += k[j][i] * pj;
                     }
                     sample[i] = y[i] + h * q;
@@ -193,7 +283,11 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid, op
             k.swap(0, 6);
             steps += 1;
             if fixed.is_none() {
-                let mut factor = if err_norm == 0.0 { MAX_FACTOR } else { (SAFETY * err_norm.powf(-0.2)).min(MAX_FACTOR) };
+                let mut factor = if err_norm == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    (SAFETY * err_norm.powf(-0.2)).min(MAX_FACTOR)
+                };
                 if prev_rejected {
                     factor = factor.min(1.0);
                 }
@@ -206,21 +300,38 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid, op
             prev_rejected = true;
         }
     }
-    Ok((tr, RunStats { steps, rejected_steps: rejected, evaluations: rhs.evaluations }))
+    Ok((
+        tr,
+        RunStats {
+            steps,
+            rejected_steps: rejected,
+            evaluations: rhs.evaluations,
+        },
+    ))
 }
 
 /// Hairer, Nørsett & Wanner's initial step for an order-4 error estimator.
 fn initial_step(rhs: &mut Rhs, y0: &[f64], f0: &[f64], t_end: f64, rtol: f64, atol: f64) -> f64 {
     let m = y0.len();
-    let rms = |v: &dyn Fn(usize) -> f64| ((0..m).map(|i| v(i).powi(2)).sum::<f64>() / m as f64).sqrt();
+    let rms =
+        |v: &dyn Fn(usize) -> f64| ((0..m).map(|i| v(i).powi(2)).sum::<f64>() / m as f64).sqrt();
     let scale: Vec<f64> = y0.iter().map(|y| atol + y.abs() * rtol).collect();
     let d0 = rms(&|i| y0[i] / scale[i]);
     let d1 = rms(&|i| f0[i] / scale[i]);
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }.min(t_end);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(t_end);
     let y1: Vec<f64> = (0..m).map(|i| y0[i] + h0 * f0[i]).collect();
     let mut f1 = vec![0.0; m];
     rhs.eval(h0, &y1, &mut f1);
     let d2 = rms(&|i| (f1[i] - f0[i]) / scale[i]) / h0;
-    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(1.0 / 5.0) };
+    let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / 5.0)
+    };
     (100.0 * h0).min(h1).min(t_end)
 }

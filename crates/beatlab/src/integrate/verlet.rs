@@ -16,7 +16,12 @@ use super::{LinearDynamics, RunStats};
 use crate::linalg::{Cholesky, Matrix};
 use crate::response::{TimeGrid, Trajectory};
 
-pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid) -> (Trajectory, RunStats) {
+pub(super) fn run(
+    d: &LinearDynamics,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+) -> (Trajectory, RunStats) {
     let n = d.dof();
     let h = grid.dt_s;
     let mut tr = Trajectory::zeros(grid, n);
@@ -61,7 +66,14 @@ pub(super) fn run(d: &LinearDynamics, x0: &[f64], v0: &[f64], grid: TimeGrid) ->
         evaluations += 1;
         store(&mut tr, k, &x, &v, &a);
     }
-    (tr, RunStats { steps: grid.samples - 1, rejected_steps: 0, evaluations })
+    (
+        tr,
+        RunStats {
+            steps: grid.samples - 1,
+            rejected_steps: 0,
+            evaluations,
+        },
+    )
 }
 
 /// Writes one sample into the trajectory.

@@ -42,7 +42,11 @@ impl TimeGrid {
         }
         let steps = (duration_s / dt_s + 1e-9).floor();
         if steps < 1.0 {
-            return Err(bad("duration", duration_s, &format!("at least one step dt = {dt_s} s")));
+            return Err(bad(
+                "duration",
+                duration_s,
+                &format!("at least one step dt = {dt_s} s"),
+            ));
         }
         let cap = MAX_VALUES / dof.max(1);
         if steps + 1.0 > cap as f64 {
@@ -52,7 +56,10 @@ impl TimeGrid {
                 allowed: format!("at most {cap} samples for {dof} coordinates ({MAX_VALUES} values); lengthen dt or shorten duration"),
             });
         }
-        Ok(Self { dt_s, samples: steps as usize + 1 })
+        Ok(Self {
+            dt_s,
+            samples: steps as usize + 1,
+        })
     }
 
     /// tₖ = k·Δt, s.
@@ -80,7 +87,13 @@ impl Trajectory {
     /// A zero trajectory for `dof` coordinates on `grid`.
     pub fn zeros(grid: TimeGrid, dof: usize) -> Self {
         let len = grid.samples * dof;
-        Self { grid, dof, x: vec![0.0; len], v: vec![0.0; len], a: vec![0.0; len] }
+        Self {
+            grid,
+            dof,
+            x: vec![0.0; len],
+            v: vec![0.0; len],
+            a: vec![0.0; len],
+        }
     }
 
     /// Coordinate j's displacement history.
@@ -108,10 +121,22 @@ impl Trajectory {
     /// # Panics
     /// If the trajectories have different shapes.
     pub fn max_relative_error(&self, reference: &Trajectory) -> f64 {
-        assert_eq!(self.x.len(), reference.x.len(), "trajectories differ in shape");
-        let err = self.x.iter().zip(&reference.x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert_eq!(
+            self.x.len(),
+            reference.x.len(),
+            "trajectories differ in shape"
+        );
+        let err = self
+            .x
+            .iter()
+            .zip(&reference.x)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         let scale = reference.max_abs_x();
-        if scale > 0.0 { err / scale } else { err }
+        if scale > 0.0 {
+            err / scale
+        } else {
+            err
+        }
     }
 }
 
@@ -142,15 +167,28 @@ impl EnergyHistory {
             kinetic.push(0.5 * quad(m, v, &mut tmp));
             potential.push(0.5 * quad(k, x, &mut tmp));
         }
-        let e0 = kinetic.first().copied().unwrap_or(0.0) + potential.first().copied().unwrap_or(0.0);
-        let drift = kinetic.iter().zip(&potential).fold(0.0f64, |d, (t, u)| d.max((t + u - e0).abs()));
+        let e0 =
+            kinetic.first().copied().unwrap_or(0.0) + potential.first().copied().unwrap_or(0.0);
+        let drift = kinetic
+            .iter()
+            .zip(&potential)
+            .fold(0.0f64, |d, (t, u)| d.max((t + u - e0).abs()));
         let max_relative_drift = if e0 > 0.0 { drift / e0 } else { drift };
-        Self { kinetic_j: kinetic, potential_j: potential, initial_j: e0, max_relative_drift }
+        Self {
+            kinetic_j: kinetic,
+            potential_j: potential,
+            initial_j: e0,
+            max_relative_drift,
+        }
     }
 
     /// E = T + U per sample, J.
     pub fn total_j(&self) -> Vec<f64> {
-        self.kinetic_j.iter().zip(&self.potential_j).map(|(t, u)| t + u).collect()
+        self.kinetic_j
+            .iter()
+            .zip(&self.potential_j)
+            .map(|(t, u)| t + u)
+            .collect()
     }
 }
 

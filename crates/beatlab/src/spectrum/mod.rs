@@ -44,7 +44,9 @@ impl Window {
     pub fn weights(self, n: usize) -> Vec<f64> {
         match self {
             Self::Rectangular => vec![1.0; n],
-            Self::Hann => (0..n).map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos())).collect(),
+            Self::Hann => (0..n)
+                .map(|i| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos()))
+                .collect(),
         }
     }
 
@@ -72,14 +74,19 @@ pub struct AmplitudeSpectrum {
 pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> AmplitudeSpectrum {
     let n = signal.len();
     if n == 0 {
-        return AmplitudeSpectrum { frequency_hz: vec![], amplitude: vec![], resolution_hz: f64::NAN };
+        return AmplitudeSpectrum {
+            frequency_hz: vec![],
+            amplitude: vec![],
+            resolution_hz: f64::NAN,
+        };
     }
     let w = window.weights(n);
     let sum_w: f64 = w.iter().sum();
     let mut input: Vec<f64> = signal.iter().zip(&w).map(|(x, w)| x * w).collect();
     let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
     let mut out = fft.make_output_vec();
-    fft.process(&mut input, &mut out).expect("buffer sizes come from the plan");
+    fft.process(&mut input, &mut out)
+        .expect("buffer sizes come from the plan");
     let df = 1.0 / (n as f64 * dt_s);
     let last = out.len() - 1;
     let amplitude = out
@@ -90,7 +97,11 @@ pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> Amplitud
             c.norm() / sum_w * if single { 1.0 } else { 2.0 }
         })
         .collect();
-    AmplitudeSpectrum { frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(), amplitude, resolution_hz: df }
+    AmplitudeSpectrum {
+        frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(),
+        amplitude,
+        resolution_hz: df,
+    }
 }
 
 /// The windowed DTFT Σ wₙxₙe^{−2πifnΔt} as (re, im), by phase rotation
@@ -120,12 +131,22 @@ mod tests {
     fn amplitude_scaling_on_bin() {
         let (n, dt) = (1000, 0.01);
         // 5 Hz = bin 50 exactly; amplitude 0.3 plus offset 0.1.
-        let x: Vec<f64> = (0..n).map(|i| 0.1 + 0.3 * (2.0 * std::f64::consts::PI * 5.0 * i as f64 * dt).sin()).collect();
+        let x: Vec<f64> = (0..n)
+            .map(|i| 0.1 + 0.3 * (2.0 * std::f64::consts::PI * 5.0 * i as f64 * dt).sin())
+            .collect();
         for w in [Window::Hann, Window::Rectangular] {
             let s = amplitude_spectrum(&x, dt, w);
             assert!((s.resolution_hz - 0.1).abs() < 1e-15);
-            assert!((s.amplitude[50] - 0.3).abs() < 1e-12, "{w:?}: {}", s.amplitude[50]);
-            assert!((s.amplitude[0] - 0.1).abs() < 1e-12, "{w:?} DC: {}", s.amplitude[0]);
+            assert!(
+                (s.amplitude[50] - 0.3).abs() < 1e-12,
+                "{w:?}: {}",
+                s.amplitude[50]
+            );
+            assert!(
+                (s.amplitude[0] - 0.1).abs() < 1e-12,
+                "{w:?} DC: {}",
+                s.amplitude[0]
+            );
             assert_eq!(s.frequency_hz.len(), n / 2 + 1);
         }
     }

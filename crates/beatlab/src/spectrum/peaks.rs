@@ -48,8 +48,17 @@ pub fn find_peaks(signal: &[f64], dt_s: f64, window: Window) -> Vec<Peak> {
             let (re, im) = dtft(signal, &weights, dt_s, f);
             re.hypot(im)
         };
-        let f = golden_max(&magnitude, (k as f64 - 1.0) * df, (k as f64 + 1.0) * df, 1e-9 * df);
-        peaks.push(Peak { frequency_hz: f, amplitude: 2.0 * magnitude(f) / sum_w, bin_frequency_hz: spec.frequency_hz[k] });
+        let f = golden_max(
+            &magnitude,
+            (k as f64 - 1.0) * df,
+            (k as f64 + 1.0) * df,
+            1e-9 * df,
+        );
+        peaks.push(Peak {
+            frequency_hz: f,
+            amplitude: 2.0 * magnitude(f) / sum_w,
+            bin_frequency_hz: spec.frequency_hz[k],
+        });
     }
     peaks.sort_by(|p, q| q.amplitude.total_cmp(&p.amplitude));
     peaks
@@ -88,19 +97,29 @@ mod tests {
     fn two_tones_off_bin_are_found_to_1e6() {
         let (n, dt) = (10_001, 1e-3);
         let (f1, f2) = (2.968523215, 5.710819383);
-        let x: Vec<f64> = (0..n).map(|i| {
-            let t = i as f64 * dt;
-            0.7 * (2.0 * PI * f1 * t + 0.3).sin() + 0.2 * (2.0 * PI * f2 * t - 1.0).cos()
-        }).collect();
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = i as f64 * dt;
+                0.7 * (2.0 * PI * f1 * t + 0.3).sin() + 0.2 * (2.0 * PI * f2 * t - 1.0).cos()
+            })
+            .collect();
         for w in [Window::Hann, Window::Rectangular] {
             let p = find_peaks(&x, dt, w);
             assert_eq!(p.len(), 2, "{w:?}: {p:?}");
             let tol = if w == Window::Hann { 1e-6 } else { 1e-3 };
             assert!(((p[0].frequency_hz - f1) / f1).abs() < tol, "{w:?}: {p:?}");
             assert!(((p[1].frequency_hz - f2) / f2).abs() < tol, "{w:?}: {p:?}");
-            assert!((p[0].amplitude - 0.7).abs() < 0.7 * 1e-3 * (1.0 / tol).log10(), "{w:?} amplitude {}", p[0].amplitude);
+            assert!(
+                (p[0].amplitude - 0.7).abs() < 0.7 * 1e-3 * (1.0 / tol).log10(),
+                "{w:?} amplitude {}",
+                p[0].amplitude
+            );
             // A plain FFT is off by up to half a bin (0.05 Hz here).
-            assert!((p[0].bin_frequency_hz - 3.0).abs() < 1e-3, "{}", p[0].bin_frequency_hz);
+            assert!(
+                (p[0].bin_frequency_hz - 3.0).abs() < 1e-3,
+                "{}",
+                p[0].bin_frequency_hz
+            );
         }
     }
 }

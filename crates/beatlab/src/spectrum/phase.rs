@@ -16,7 +16,11 @@ pub fn phase_lead_at_deg(a: &[f64], b: &[f64], dt_s: f64, window: Window, f_hz: 
     // arg(B · conj(A))
     let (re, im) = (br * ar + bi * ai, bi * ar - br * ai);
     let deg = im.atan2(re).to_degrees();
-    if deg <= -180.0 { deg + 360.0 } else { deg }
+    if deg <= -180.0 {
+        deg + 360.0
+    } else {
+        deg
+    }
 }
 
 /// The phase lead (degrees) of `b` over `a` at the strongest spectral peak of
@@ -36,7 +40,9 @@ mod tests {
         let (n, dt, f) = (5000, 1e-3, 3.3);
         let w = 2.0 * PI * f;
         let v: Vec<f64> = (0..n).map(|i| (w * i as f64 * dt + 0.4).cos()).collect();
-        let a: Vec<f64> = (0..n).map(|i| -w * (w * i as f64 * dt + 0.4).sin()).collect();
+        let a: Vec<f64> = (0..n)
+            .map(|i| -w * (w * i as f64 * dt + 0.4).sin())
+            .collect();
         let lead = phase_lead_deg(&v, &a, dt, Window::Hann).unwrap();
         assert!((lead - 90.0).abs() < 1e-3, "{lead}");
         let lag = phase_lead_deg(&a, &v, dt, Window::Hann).unwrap();

@@ -1,0 +1,159 @@
+//! `beatlab simulate`: time response, energies, spectra.
+
+use super::load_model;
+use crate::cli::{MethodArg, SimulateArgs, WindowArg};
+use crate::output::write_atomic_with;
+use anyhow::{bail, Context, Result};
+use beatlab::export::{write_response_csv, write_spectrum_csv};
+use beatlab::integrate::{Method, Rk45Options, StepControl};
+use beatlab::modal::ModalAnalysis;
+use beatlab::response::TimeGrid;
+use beatlab::simulation::{Simulation, SimulationSpec};
+use beatlab::spectrum::Window;
+use beatlab::units::{parse_quantity, Dimension};
+
+pub fn run(args: &SimulateArgs) -> Result<()> {
+    let model = load_model(&args.model)?;
+    let system = model.assemble()?;
+    let modal = ModalAnalysis::new(&system)?;
+    let n = system.dof();
+    let spec = spec_from_args(args, n, &modal)?;
+    let sim = Simulation::run(model.name(), &system, &modal, &spec)?;
+    let json = serde_json::to_string_pretty(&sim.summary)?;
+    let coords = &system.coordinates;
+    // Everything is computed before the first file is written.
+    write_atomic_with(&args.out.join("response.csv"), |w| {
+        Ok(write_response_csv(w, coords, &sim.trajectory, &sim.energy)?)
+    })?;
+    write_atomic_with(&args.out.join("spectrum.csv"), |w| {
+        Ok(write_spectrum_csv(w, coords, &sim.spectra)?)
+    })?;
+    write_atomic_with(&args.out.join("summary.json"), |w| {
+        Ok(writeln!(w, "{json}")?)
+    })?;
+    if args.json {
+        println!("{json}");
+    } else {
+        let s = &sim.summary;
+        println!(
+            "{} on {}: {} samples, dt = {} s",
+            s.method, s.model, s.samples, s.dt_s
+        );
+        println!(
+            "energy E0 = {:.6e} J, max relative drift {:.3e}",
+            s.energy.initial_j, s.energy.max_relative_drift
+        );
+        println!("max error vs exact {:.3e}", s.max_error_vs_exact);
+        for p in &s.spectrum_peaks {
+            println!(
+                "peak {:>4}: {:.6} Hz (FFT bin {:.4} Hz), amplitude {:.4e}; analytic f{} = {:.6} Hz, relative error {:.2e}",
+                p.coordinate, p.frequency_hz, p.bin_frequency_hz, p.amplitude, p.mode, p.analytic_hz, p.relative_error
+            );
+        }
+        for (q, lead) in s.coordinates.iter().zip(&s.phase_lead_acc_vs_vel_deg) {
+            println!(
+                "phase lead of a over v, {q}: {}",
+                lead.map_or("—".to_string(), |d| format!("{d:.4}°"))
+            );
+        }
+        println!("wrote {}", args.out.display());
+    }
+    Ok(())
+}
+
+/// Validates every option before anything is computed or written.
+fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Result<SimulationSpec> {
+    let duration = parse_quantity("--duration", &args.duration, Some(Dimension::TIME))?.si;
+    let dt = parse_quantity("--dt", &args.dt, Some(Dimension::TIME))?.si;
+    let grid = TimeGrid::new(duration, dt, n)?;
+    let mut x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
+    let mut v0 = match &args.v0 {
+        Some(text) => components(
+            "--v0",
+            text,
+            n,
+            &[Dimension::VELOCITY, Dimension::FREQUENCY],
+        )?,
+        None => vec![0.0; n],
+    };
+    if let Some(k) = args.mode {
+        let Some(mode) = modal.modes.get(k.wrapping_sub(1)) else {
+            bail!("--mode {k} is out of range: the model has modes 1 to {n}");
+        };
+        let amp = x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let top = mode.shape_unit.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        x0 = mode.shape_unit.iter().map(|v| amp * v / top).collect();
+        v0 = vec![0.0; n];
+    }
+    let method = match args.method {
+        MethodArg::Exact => Method::Exact,
+        MethodArg::Verlet => Method::Verlet,
+        MethodArg::Newmark => Method::Newmark,
+        MethodArg::Rk45 => {
+            let d = Rk45Options::default();
+            let StepControl::Adaptive { rtol, atol } = d.control else {
+                unreachable!("default is adaptive")
+            };
+            let rtol = args.rtol.unwrap_or(rtol);
+            let atol = args.atol.unwrap_or(atol);
+            if !(rtol > 0.0 && rtol < 1.0) {
+                bail!("--rtol = {rtol} is out of range: 0 < rtol < 1");
+            }
+            if !(atol >= 0.0 && atol.is_finite()) {
+                bail!("--atol = {atol} is out of range: a finite atol ≥ 0");
+            }
+            Method::Rk45(Rk45Options {
+                control: StepControl::Adaptive { rtol, atol },
+            })
+        }
+    };
+    if args.method != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {
+        bail!(
+            "--rtol and --atol apply only to --method rk45 (got --method {:?})",
+            args.method
+        );
+    }
+    let window = match args.window {
+        WindowArg::Hann => Window::Hann,
+        WindowArg::Rect => Window::Rectangular,
+    };
+    Ok(SimulationSpec {
+        x0,
+        v0,
+        grid,
+        method,
+        window,
+    })
+}
+
+/// "a,b,c" with optional units, exactly `n` components of an allowed dimension.
+fn components(field: &str, text: &str, n: usize, allowed: &[Dimension]) -> Result<Vec<f64>> {
+    let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() != n {
+        bail!(
+            "{field} = \"{text}\" has {} components, but the model has {n} coordinates",
+            parts.len()
+        );
+    }
+    parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let q = parse_quantity(&format!("{field}[{}]", i + 1), p, None)?;
+            if let Some(d) = q.dimension {
+                if !allowed.contains(&d) {
+                    let names: Vec<String> = allowed.iter().map(|d| d.describe()).collect();
+                    bail!(
+                        "{field}[{}] = \"{}\" is {}, but must be {}",
+                        i + 1,
+                        p.trim(),
+                        d.describe(),
+                        names.join(" or ")
+                    );
+                }
+            }
+            Ok(q.si)
+        })
+        .collect::<Result<Vec<f64>>>()
+        .with_context(|| format!("reading {field}"))
+}

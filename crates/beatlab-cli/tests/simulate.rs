@@ -1,0 +1,165 @@
+//! `beatlab simulate`: files, summary and bad inputs.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn run(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::cargo_bin("beatlab")
+        .unwrap()
+        .arg("simulate")
+        .arg("--out")
+        .arg(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn default_run_writes_three_files_and_prints_the_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(dir.path(), &["--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "method",
+        "dt_s",
+        "samples",
+        "energy",
+        "max_error_vs_exact",
+        "modal",
+        "spectrum_peaks",
+        "phase_lead_acc_vs_vel_deg",
+    ] {
+        assert!(v.get(key).is_some(), "summary lacks {key}");
+    }
+    assert_eq!(v["method"], "exact");
+    assert_eq!(v["samples"], 10001);
+    assert_eq!(v["dt_s"], 0.001);
+    assert!(v["energy"]["max_relative_drift"].as_f64().unwrap() < 1e-12);
+    assert_eq!(v["modal"]["amplitudes"].as_array().unwrap().len(), 2);
+    let peaks = v["spectrum_peaks"].as_array().unwrap();
+    assert_eq!(peaks.len(), 4, "two peaks in each coordinate");
+    for p in peaks {
+        assert!(p["relative_error"].as_f64().unwrap() <= 1e-4, "{p}");
+    }
+    for lead in v["phase_lead_acc_vs_vel_deg"].as_array().unwrap() {
+        assert!((lead.as_f64().unwrap() - 90.0).abs() < 1.0);
+    }
+    let csv = std::fs::read_to_string(dir.path().join("response.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap(), "t,x1,x2,v1,v2,a1,a2,T,U,E");
+    assert_eq!(csv.lines().count(), 10002);
+    let first: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
+    // x(0) = x0 up to the rounding of the modal projection.
+    assert_eq!(first[0], 0.0);
+    assert!(
+        (first[1] - 0.01).abs() < 1e-17 && first[2].abs() < 1e-17,
+        "{first:?}"
+    );
+    let spec = std::fs::read_to_string(dir.path().join("spectrum.csv")).unwrap();
+    assert_eq!(spec.lines().next().unwrap(), "f,x1,x2");
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary, v);
+}
+
+#[test]
+fn integrators_report_their_error_against_exact() {
+    let dir = tempfile::tempdir().unwrap();
+    for (method, bound) in [("verlet", 1e-2), ("newmark", 1e-2), ("rk45", 1e-8)] {
+        let out = run(
+            dir.path(),
+            &[
+                "--method",
+                method,
+                "--duration",
+                "2 s",
+                "--dt",
+                "1 ms",
+                "--json",
+            ],
+        );
+        assert!(
+            out.status.success(),
+            "{method}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let e = v["max_error_vs_exact"].as_f64().unwrap();
+        assert!(e > 0.0 && e < bound, "{method}: {e}");
+    }
+}
+
+#[test]
+fn pure_mode_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(dir.path(), &["--mode", "2", "--json"]);
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let amps: Vec<f64> = v["modal"]["amplitudes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a.as_f64().unwrap())
+        .collect();
+    assert!(amps[0] < 1e-15 * amps[1], "only mode 2 excited: {amps:?}");
+}
+
+#[track_caller]
+fn fails(args: &[&str], needle: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("sim");
+    let out = run(&target, args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty());
+    assert!(
+        err.contains(needle),
+        "{args:?}: stderr lacks {needle:?}: {err}"
+    );
+    assert!(
+        !target.exists(),
+        "{args:?}: output folder was created on error"
+    );
+}
+
+#[test]
+fn bad_inputs_exit_2_and_write_nothing() {
+    fails(&["--dt", "0"], "dt = 0 is out of range");
+    fails(&["--dt", "-1 ms"], "dt = -0.001 is out of range");
+    fails(&["--dt", "nan"], "not finite");
+    fails(
+        &["--dt", "1 cm"],
+        "--dt = \"1 cm\" is a length (m), but --dt must be a time (s)",
+    );
+    fails(&["--duration", "1e9"], "samples");
+    fails(
+        &["--x0", "0.01"],
+        "has 1 components, but the model has 2 coordinates",
+    );
+    fails(
+        &["--x0", "0.01,1 kg"],
+        "must be a length (m) or dimensionless",
+    );
+    fails(&["--method", "euler"], "invalid value 'euler'");
+    fails(
+        &["--rtol", "1e-8"],
+        "--rtol and --atol apply only to --method rk45",
+    );
+    fails(
+        &["--method", "rk45", "--rtol", "2"],
+        "--rtol = 2 is out of range",
+    );
+    fails(&["--mode", "3"], "--mode 3 is out of range");
+    fails(&["--mode", "1", "--v0", "0,0"], "cannot be used with");
+}

@@ -1,0 +1,228 @@
+//! A complete free-vibration run: trajectory, energies, error against the
+//! exact solution, spectra, peaks matched to the analytic frequencies, and
+//! the measured phase lead of acceleration over velocity.
+//!
+//! The reference for `max_error_vs_exact` is modal superposition on the same
+//! grid: max_k,j |x_kj − x_kj^exact| / max_k,j |x_kj^exact|. Energies are
+//! T = ½vᵀMv, U = ½xᵀKx (J). Spectra follow the contract of
+//! [`crate::spectrum`]; each peak is matched to the nearest natural frequency
+//! f_i and reported with |f − f_i|/f_i.
+
+use crate::error::{Error, Result};
+use crate::integrate::{simulate, Method, RunStats};
+use crate::modal::ModalAnalysis;
+use crate::model::System;
+use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
+use crate::spectrum::{
+    amplitude_spectrum, peaks::find_peaks, phase::phase_lead_deg, AmplitudeSpectrum, Window,
+};
+use serde::Serialize;
+
+/// What to simulate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationSpec {
+    /// Initial displacement x₀, m (one per coordinate).
+    pub x0: Vec<f64>,
+    /// Initial velocity v₀, m/s.
+    pub v0: Vec<f64>,
+    /// Output grid.
+    pub grid: TimeGrid,
+    /// Integration method.
+    pub method: Method,
+    /// Window of the spectra.
+    pub window: Window,
+}
+
+/// One spectral peak matched to a natural frequency.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MatchedPeak {
+    /// Coordinate name.
+    pub coordinate: String,
+    /// Refined frequency, Hz.
+    pub frequency_hz: f64,
+    /// Amplitude, units of the coordinate (m).
+    pub amplitude: f64,
+    /// Centre of the FFT bin (the plain-FFT estimate), Hz.
+    pub bin_frequency_hz: f64,
+    /// The nearest natural frequency f_i, Hz.
+    pub analytic_hz: f64,
+    /// Mode index of `analytic_hz`.
+    pub mode: usize,
+    /// |f − f_i| / f_i.
+    pub relative_error: f64,
+    /// |f_bin − f_i| / f_i (what an unrefined FFT would give).
+    pub bin_relative_error: f64,
+}
+
+/// Amplitudes and phases of Eq. (13).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModalSummary {
+    /// A_i, m, along the unit shapes (0 for rigid-body modes).
+    pub amplitudes: Vec<f64>,
+    /// β_i, rad.
+    pub phases_rad: Vec<f64>,
+    /// f_i, Hz.
+    pub frequencies_hz: Vec<f64>,
+}
+
+/// The energy part of the summary.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergySummary {
+    /// E(0), J.
+    pub initial_j: f64,
+    /// max |E − E₀|/E₀.
+    pub max_relative_drift: f64,
+}
+
+/// The summary written to `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulationSummary {
+    /// Model name.
+    pub model: String,
+    /// Coordinate names.
+    pub coordinates: Vec<String>,
+    /// Method name.
+    pub method: String,
+    /// Δt, s.
+    pub dt_s: f64,
+    /// Last sample time, s.
+    pub duration_s: f64,
+    /// Number of samples.
+    pub samples: usize,
+    /// x₀, m.
+    pub x0_m: Vec<f64>,
+    /// v₀, m/s.
+    pub v0_m_s: Vec<f64>,
+    /// Energy balance.
+    pub energy: EnergySummary,
+    /// max|x − x_exact| / max|x_exact| (0 for the exact method).
+    pub max_error_vs_exact: f64,
+    /// Integrator counters.
+    pub stats: RunStats,
+    /// Eq. (13) amplitudes and phases.
+    pub modal: ModalSummary,
+    /// Window name.
+    pub window: String,
+    /// Spectral resolution Δf = 1/(NΔt), Hz.
+    pub spectrum_resolution_hz: f64,
+    /// Peaks of every coordinate, matched to natural frequencies.
+    pub spectrum_peaks: Vec<MatchedPeak>,
+    /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0).
+    pub phase_lead_acc_vs_vel_deg: Vec<Option<f64>>,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The sampled motion.
+    pub trajectory: Trajectory,
+    /// T, U per sample.
+    pub energy: EnergyHistory,
+    /// One spectrum per coordinate (of x).
+    pub spectra: Vec<AmplitudeSpectrum>,
+    /// The summary.
+    pub summary: SimulationSummary,
+}
+
+impl Simulation {
+    /// Runs `spec` on `system` with its modal analysis `modal`.
+    ///
+    /// # Errors
+    /// Bad initial conditions or integrator options.
+    pub fn run(
+        model_name: &str,
+        system: &System,
+        modal: &ModalAnalysis,
+        spec: &SimulationSpec,
+    ) -> Result<Self> {
+        let n = system.dof();
+        let (traj, stats) = simulate(system, modal, spec.method, &spec.x0, &spec.v0, spec.grid)?;
+        if traj.x.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Solver {
+                message: format!(
+                    "{} produced non-finite values (unstable step?)",
+                    spec.method.name()
+                ),
+            });
+        }
+        let max_error_vs_exact = if spec.method == Method::Exact {
+            0.0
+        } else {
+            let (exact, _) = simulate(system, modal, Method::Exact, &spec.x0, &spec.v0, spec.grid)?;
+            traj.max_relative_error(&exact)
+        };
+        let energy = EnergyHistory::new(&traj, &system.mass_matrix, &system.stiffness_matrix);
+        let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
+        let dt = spec.grid.dt_s;
+        let mut spectra = Vec::with_capacity(n);
+        let mut peaks = Vec::new();
+        let mut leads = Vec::with_capacity(n);
+        for j in 0..n {
+            let x = traj.x_of(j);
+            spectra.push(amplitude_spectrum(&x, dt, spec.window));
+            for p in find_peaks(&x, dt, spec.window) {
+                peaks.push(match_peak(&system.coordinates[j], p, modal));
+            }
+            leads.push(phase_lead_deg(
+                &traj.v_of(j),
+                &traj.a_of(j),
+                dt,
+                spec.window,
+            ));
+        }
+        let summary = SimulationSummary {
+            model: model_name.to_string(),
+            coordinates: system.coordinates.clone(),
+            method: spec.method.name().to_string(),
+            dt_s: dt,
+            duration_s: spec.grid.time(spec.grid.samples - 1),
+            samples: spec.grid.samples,
+            x0_m: spec.x0.clone(),
+            v0_m_s: spec.v0.clone(),
+            energy: EnergySummary {
+                initial_j: energy.initial_j,
+                max_relative_drift: energy.max_relative_drift,
+            },
+            max_error_vs_exact,
+            stats,
+            modal: ModalSummary {
+                amplitudes: free.terms().iter().map(|t| t.amplitude_m).collect(),
+                phases_rad: free.terms().iter().map(|t| t.phase_rad).collect(),
+                frequencies_hz: modal.modes.iter().map(|m| m.frequency_hz).collect(),
+            },
+            window: spec.window.name().to_string(),
+            spectrum_resolution_hz: spectra.first().map_or(f64::NAN, |s| s.resolution_hz),
+            spectrum_peaks: peaks,
+            phase_lead_acc_vs_vel_deg: leads,
+        };
+        Ok(Self {
+            trajectory: traj,
+            energy,
+            spectra,
+            summary,
+        })
+    }
+}
+
+fn match_peak(
+    coordinate: &str,
+    p: crate::spectrum::peaks::Peak,
+    modal: &ModalAnalysis,
+) -> MatchedPeak {
+    let nearest = modal.modes.iter().filter(|m| !m.rigid_body).min_by(|a, b| {
+        (a.frequency_hz - p.frequency_hz)
+            .abs()
+            .total_cmp(&(b.frequency_hz - p.frequency_hz).abs())
+    });
+    let (f, mode) = nearest.map_or((f64::NAN, 0), |m| (m.frequency_hz, m.index));
+    MatchedPeak {
+        coordinate: coordinate.to_string(),
+        frequency_hz: p.frequency_hz,
+        amplitude: p.amplitude,
+        bin_frequency_hz: p.bin_frequency_hz,
+        analytic_hz: f,
+        mode,
+        relative_error: ((p.frequency_hz - f) / f).abs(),
+        bin_relative_error: ((p.bin_frequency_hz - f) / f).abs(),
+    }
+}
