@@ -39,7 +39,7 @@ pub fn write_response_csv(
     tr: &Trajectory,
     e: &EnergyHistory,
 ) -> io::Result<()> {
-    let n = tr.dof;
+    let n = tr.dof();
     let mut header = vec!["t".to_string()];
     header.extend(coordinates.iter().cloned());
     header.extend(coordinates.iter().map(|q| derivative_names(q).0));
@@ -49,10 +49,10 @@ pub fn write_response_csv(
     let mut buf = ryu::Buffer::new();
     for k in 0..tr.grid.samples {
         write_f64(w, tr.grid.time(k), &mut buf)?;
-        for col in [&tr.x, &tr.v, &tr.a] {
-            for v in &col[k * n..(k + 1) * n] {
+        for col in [Trajectory::x, Trajectory::v, Trajectory::a] {
+            for j in 0..n {
                 w.write_all(b",")?;
-                write_f64(w, *v, &mut buf)?;
+                write_f64(w, col(tr, j)[k], &mut buf)?;
             }
         }
         let (t, u) = (e.kinetic_j[k], e.potential_j[k]);

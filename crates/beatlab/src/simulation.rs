@@ -137,7 +137,7 @@ impl Simulation {
     ) -> Result<Self> {
         let n = system.dof();
         let (traj, stats) = simulate(system, modal, spec.method, &spec.x0, &spec.v0, spec.grid)?;
-        if traj.x.iter().any(|v| !v.is_finite()) {
+        if !traj.is_finite() {
             return Err(Error::Solver {
                 message: format!(
                     "{} produced non-finite values (unstable step?)",
@@ -158,17 +158,12 @@ impl Simulation {
         let mut peaks = Vec::new();
         let mut leads = Vec::with_capacity(n);
         for j in 0..n {
-            let x = traj.x_of(j);
-            spectra.push(amplitude_spectrum(&x, dt, spec.window));
-            for p in find_peaks(&x, dt, spec.window) {
+            let x = traj.x(j);
+            spectra.push(amplitude_spectrum(x, dt, spec.window));
+            for p in find_peaks(x, dt, spec.window) {
                 peaks.push(match_peak(&system.coordinates[j], p, modal));
             }
-            leads.push(phase_lead_deg(
-                &traj.v_of(j),
-                &traj.a_of(j),
-                dt,
-                spec.window,
-            ));
+            leads.push(phase_lead_deg(traj.v(j), traj.a(j), dt, spec.window));
         }
         let summary = SimulationSummary {
             model: model_name.to_string(),

@@ -103,15 +103,12 @@ fn exact_sampling_matches_closed_form_and_conserves_energy() {
         let (x, v, a) = r.state(t);
         for j in 0..2 {
             assert!(
-                (tr.x[2 * k + j] - x[j]).abs() <= tol,
+                (tr.x(j)[k] - x[j]).abs() <= tol,
                 "x at k={k}: {}",
-                (tr.x[2 * k + j] - x[j]).abs()
+                (tr.x(j)[k] - x[j]).abs()
             );
-            assert!((tr.v[2 * k + j] - v[j]).abs() <= tol * w2, "v at k={k}");
-            assert!(
-                (tr.a[2 * k + j] - a[j]).abs() <= tol * w2 * w2,
-                "a at k={k}"
-            );
+            assert!((tr.v(j)[k] - v[j]).abs() <= tol * w2, "v at k={k}");
+            assert!((tr.a(j)[k] - a[j]).abs() <= tol * w2 * w2, "a at k={k}");
         }
     }
     let e = EnergyHistory::new(&tr, &s.mass_matrix, &s.stiffness_matrix);
@@ -151,7 +148,7 @@ fn fft_peaks_are_within_1e4_of_the_analytic_frequencies() {
     let (tr, _) = simulate(&s, &m, Method::Exact, &X0, &V0, grid).unwrap();
     let f: Vec<f64> = m.modes.iter().map(|m| m.frequency_hz).collect();
     for j in 0..2 {
-        let peaks = find_peaks(&tr.x_of(j), grid.dt_s, Window::Hann);
+        let peaks = find_peaks(tr.x(j), grid.dt_s, Window::Hann);
         assert_eq!(peaks.len(), 2, "coordinate {j}: {peaks:?}");
         for fi in &f {
             let p = peaks
@@ -182,7 +179,7 @@ fn acceleration_leads_velocity_by_90_degrees_in_a_pure_mode() {
         let x0: Vec<f64> = mode.shape_unit.iter().map(|v| 0.01 * v).collect();
         let (tr, _) = simulate(&s, &m, Method::Exact, &x0, &V0, grid).unwrap();
         for j in 0..2 {
-            let lead = phase_lead_deg(&tr.v_of(j), &tr.a_of(j), grid.dt_s, Window::Hann).unwrap();
+            let lead = phase_lead_deg(tr.v(j), tr.a(j), grid.dt_s, Window::Hann).unwrap();
             assert!(
                 (lead - 90.0).abs() < 1.0,
                 "mode {} coordinate {j}: {lead}",
@@ -212,7 +209,7 @@ fn damped_single_dof_matches_closed_form() {
         let grid = TimeGrid::new(3.0, dt, 1).unwrap();
         let (tr, _): (Trajectory, _) = integrate(&d, method, &[1.0], &[0.0], grid).unwrap();
         (0..grid.samples)
-            .map(|k| (tr.x[k] - exact(grid.time(k))).abs())
+            .map(|k| (tr.x(0)[k] - exact(grid.time(k))).abs())
             .fold(0.0, f64::max)
     };
     for method in [Method::Verlet, Method::Newmark] {

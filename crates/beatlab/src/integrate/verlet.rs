@@ -78,8 +78,5 @@ pub(super) fn run(
 
 /// Writes one sample into the trajectory.
 pub(super) fn store(tr: &mut Trajectory, k: usize, x: &[f64], v: &[f64], a: &[f64]) {
-    let n = x.len();
-    tr.x[k * n..(k + 1) * n].copy_from_slice(x);
-    tr.v[k * n..(k + 1) * n].copy_from_slice(v);
-    tr.a[k * n..(k + 1) * n].copy_from_slice(a);
+    tr.set(k, x, v, a);
 }

@@ -146,54 +146,149 @@ impl FreeResponse {
     }
 }
 
-/// Exact samples are re-seeded with `sin_cos` every this many steps.
-const RESEED: usize = 64;
+/// Samples per block; each block re-seeds its phases from `sin_cos`.
+const BLOCK: usize = 256;
+/// Independent phase recurrences per mode (samples k ≡ ℓ mod LANES).
+const LANES: usize = 8;
 
 impl FreeResponse {
-    /// The exact response on a uniform grid.
+    /// The exact response on a uniform grid (allocates the trajectory).
     ///
-    /// Each mode's phase e^{iωtₖ} is advanced by one complex multiplication
-    /// per sample and re-seeded from `sin_cos(ω·tₖ)` every 64 samples, so the
-    /// rounding error stays below ~64·ε relative (measured ≤ 1e-14) while the
-    /// cost is a few multiply-adds per sample and mode.
+    /// In blocks of 256 samples, each mode's phase e^{iωtₖ} starts from
+    /// `sin_cos(ω·tₖ)` in 8 interleaved lanes and advances by the exact
+    /// rotation e^{8iωΔt}, so each value carries at most 33 rounded complex
+    /// multiplications (error ≲ 33·ε relative, far below 1e-12). The modal
+    /// coordinates ηᵢ, η̇ᵢ of a block are then combined into x, v, a with
+    /// contiguous multiply-adds (AVX2/FMA when the processor has them).
     pub fn sample(&self, grid: TimeGrid) -> Trajectory {
-        let n = self.n;
-        let mut tr = Trajectory::zeros(grid, n);
-        let dt = grid.dt_s;
-        for (term, phi) in self.terms.iter().zip(&self.shapes) {
-            let (a0, ad) = (term.initial_modal_displacement, term.initial_modal_velocity);
-            if term.rigid_body {
-                for k in 0..grid.samples {
-                    let t = grid.time(k);
-                    add_mode(&mut tr, k, phi, a0 + ad * t, ad, 0.0);
-                }
-                continue;
-            }
-            let w = term.omega_rad_s;
-            let b = ad / w;
-            let (rs, rc) = (w * dt).sin_cos();
-            let (mut s, mut c) = (0.0f64, 1.0f64);
-            for k in 0..grid.samples {
-                if k % RESEED == 0 {
-                    (s, c) = (w * grid.time(k)).sin_cos();
-                }
-                let eta = a0 * c + b * s;
-                add_mode(&mut tr, k, phi, eta, w * (b * c - a0 * s), -w * w * eta);
-                (s, c) = (s * rc + c * rs, c * rc - s * rs);
-            }
-        }
+        let mut tr = Trajectory::zeros(grid, self.n);
+        self.sample_into(&mut tr);
         tr
     }
-}
 
-#[inline]
-fn add_mode(tr: &mut Trajectory, k: usize, phi: &[f64], eta: f64, eta_d: f64, eta_dd: f64) {
-    let n = phi.len();
-    let base = k * n;
-    for j in 0..n {
-        tr.x[base + j] += phi[j] * eta;
-        tr.v[base + j] += phi[j] * eta_d;
-        tr.a[base + j] += phi[j] * eta_dd;
+    /// As [`FreeResponse::sample`], into an existing trajectory (its grid is
+    /// kept; its buffers are overwritten), so repeated runs reuse memory.
+    ///
+    /// # Panics
+    /// If `tr` has a different number of coordinates.
+    pub fn sample_into(&self, tr: &mut Trajectory) {
+        assert_eq!(
+            tr.dof(),
+            self.n,
+            "trajectory has the wrong number of coordinates"
+        );
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the features the function is compiled for are present.
+            unsafe { self.sample_avx2(tr) };
+            return;
+        }
+        self.sample_kernel(tr);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn sample_avx2(&self, tr: &mut Trajectory) {
+        self.sample_kernel(tr);
+    }
+
+    #[inline(always)]
+    fn sample_kernel(&self, tr: &mut Trajectory) {
+        let n = self.n;
+        let grid = tr.grid;
+        let vib: Vec<&ModalTerm> = self.terms.iter().filter(|t| !t.rigid_body).collect();
+        let shapes: Vec<&Vec<f64>> = self
+            .terms
+            .iter()
+            .zip(&self.shapes)
+            .filter(|(t, _)| !t.rigid_body)
+            .map(|(_, s)| s)
+            .collect();
+        let nm = vib.len();
+        let mut eta = vec![0.0; nm * BLOCK];
+        let mut eta_d = vec![0.0; nm * BLOCK];
+        let dt = grid.dt_s;
+        let offsets: Vec<[(f64, f64); LANES]> = vib
+            .iter()
+            .map(|t| std::array::from_fn(|l| (t.omega_rad_s * dt * l as f64).sin_cos()))
+            .collect();
+        for start in (0..grid.samples).step_by(BLOCK) {
+            let len = BLOCK.min(grid.samples - start);
+            for (m, t) in vib.iter().enumerate() {
+                let (a, w) = (t.initial_modal_displacement, t.omega_rad_s);
+                let b = t.initial_modal_velocity / w;
+                let (rs, rc) = (w * dt * LANES as f64).sin_cos();
+                // Lane l starts at e^{iω(t₀ + lΔt)} = e^{iωt₀}·e^{iωlΔt}.
+                let (s0, c0) = (w * grid.time(start)).sin_cos();
+                let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
+                for l in 0..LANES {
+                    let (sl, cl) = offsets[m][l];
+                    (s[l], c[l]) = (s0 * cl + c0 * sl, c0 * cl - s0 * sl);
+                }
+                let e = &mut eta[m * BLOCK..(m + 1) * BLOCK];
+                let ed = &mut eta_d[m * BLOCK..(m + 1) * BLOCK];
+                let (wa, wb) = (w * a, w * b);
+                for (ee, eed) in e.chunks_exact_mut(LANES).zip(ed.chunks_exact_mut(LANES)) {
+                    let (mut ns, mut nc) = ([0.0; LANES], [0.0; LANES]);
+                    for l in 0..LANES {
+                        ee[l] = a * c[l] + b * s[l];
+                        eed[l] = wb * c[l] - wa * s[l];
+                        ns[l] = s[l] * rc + c[l] * rs;
+                        nc[l] = c[l] * rc - s[l] * rs;
+                    }
+                    (s, c) = (ns, nc);
+                }
+            }
+            for j in 0..n {
+                let (x, v, acc) = tr.columns_mut(j);
+                let (x, v, acc) = (
+                    &mut x[start..start + len],
+                    &mut v[start..start + len],
+                    &mut acc[start..start + len],
+                );
+                if nm == 0 {
+                    x.fill(0.0);
+                    v.fill(0.0);
+                    acc.fill(0.0);
+                }
+                for m in 0..nm {
+                    let p = shapes[m][j];
+                    let pa = -p * vib[m].omega_rad_s * vib[m].omega_rad_s;
+                    let (e, ed) = (
+                        &eta[m * BLOCK..m * BLOCK + len],
+                        &eta_d[m * BLOCK..m * BLOCK + len],
+                    );
+                    if m == 0 {
+                        for q in 0..len {
+                            x[q] = p * e[q];
+                            v[q] = p * ed[q];
+                            acc[q] = pa * e[q];
+                        }
+                    } else {
+                        for q in 0..len {
+                            x[q] += p * e[q];
+                            v[q] += p * ed[q];
+                            acc[q] += pa * e[q];
+                        }
+                    }
+                }
+            }
+        }
+        for (term, phi) in self
+            .terms
+            .iter()
+            .zip(&self.shapes)
+            .filter(|(t, _)| t.rigid_body)
+        {
+            let (q0, qd) = (term.initial_modal_displacement, term.initial_modal_velocity);
+            for j in 0..n {
+                let (x, v, _) = tr.columns_mut(j);
+                for k in 0..grid.samples {
+                    x[k] += phi[j] * (q0 + qd * grid.time(k));
+                    v[k] += phi[j] * qd;
+                }
+            }
+        }
     }
 }
 

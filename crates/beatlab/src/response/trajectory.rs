@@ -6,7 +6,7 @@
 //! T = ½ vᵀ M v, U = ½ xᵀ K x, E = T + U (J).
 
 use crate::error::{Error, Result};
-use crate::linalg::{dot, Matrix};
+use crate::linalg::Matrix;
 use serde::Serialize;
 
 /// The largest number of samples × coordinates a trajectory may hold
@@ -68,19 +68,16 @@ impl TimeGrid {
     }
 }
 
-/// x, v, a at every sample of a [`TimeGrid`].
+/// x, v, a at every sample of a [`TimeGrid`], stored coordinate-major: the
+/// history of coordinate j is one contiguous slice ([`Trajectory::x`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
     /// The grid.
     pub grid: TimeGrid,
-    /// Number of coordinates n.
-    pub dof: usize,
-    /// Displacements, sample-major.
-    pub x: Vec<f64>,
-    /// Velocities, sample-major.
-    pub v: Vec<f64>,
-    /// Accelerations, sample-major.
-    pub a: Vec<f64>,
+    dof: usize,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
 }
 
 impl Trajectory {
@@ -96,22 +93,58 @@ impl Trajectory {
         }
     }
 
-    /// Coordinate j's displacement history.
-    pub fn x_of(&self, j: usize) -> Vec<f64> {
-        self.x.iter().skip(j).step_by(self.dof).copied().collect()
+    /// Number of coordinates n.
+    pub fn dof(&self) -> usize {
+        self.dof
     }
 
-    /// Coordinate j's velocity history.
-    pub fn v_of(&self, j: usize) -> Vec<f64> {
-        self.v.iter().skip(j).step_by(self.dof).copied().collect()
+    /// Displacement history of coordinate j (m or rad).
+    pub fn x(&self, j: usize) -> &[f64] {
+        let n = self.grid.samples;
+        &self.x[j * n..(j + 1) * n]
     }
 
-    /// Coordinate j's acceleration history.
-    pub fn a_of(&self, j: usize) -> Vec<f64> {
-        self.a.iter().skip(j).step_by(self.dof).copied().collect()
+    /// Velocity history of coordinate j (m/s or rad/s).
+    pub fn v(&self, j: usize) -> &[f64] {
+        let n = self.grid.samples;
+        &self.v[j * n..(j + 1) * n]
     }
 
-    /// Largest |x| over all samples and coordinates, m.
+    /// Acceleration history of coordinate j (m/s² or rad/s²).
+    pub fn a(&self, j: usize) -> &[f64] {
+        let n = self.grid.samples;
+        &self.a[j * n..(j + 1) * n]
+    }
+
+    /// Mutable histories (x, v, a) of coordinate j.
+    pub fn columns_mut(&mut self, j: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
+        let n = self.grid.samples;
+        let r = j * n..(j + 1) * n;
+        (
+            &mut self.x[r.clone()],
+            &mut self.v[r.clone()],
+            &mut self.a[r],
+        )
+    }
+
+    /// Stores the state of sample k.
+    pub fn set(&mut self, k: usize, x: &[f64], v: &[f64], a: &[f64]) {
+        let n = self.grid.samples;
+        for j in 0..self.dof {
+            self.x[j * n + k] = x[j];
+            self.v[j * n + k] = v[j];
+            self.a[j * n + k] = a[j];
+        }
+    }
+
+    /// Whether every stored value is finite.
+    pub fn is_finite(&self) -> bool {
+        [&self.x, &self.v, &self.a]
+            .iter()
+            .all(|c| c.iter().all(|v| v.is_finite()))
+    }
+
+    /// Largest |x| over all samples and coordinates.
     pub fn max_abs_x(&self) -> f64 {
         self.x.iter().fold(0.0, |m, v| m.max(v.abs()))
     }
@@ -158,15 +191,8 @@ pub struct EnergyHistory {
 impl EnergyHistory {
     /// Energies of `traj` for mass matrix `m` and stiffness matrix `k`.
     pub fn new(traj: &Trajectory, m: &Matrix, k: &Matrix) -> Self {
-        let n = traj.dof;
-        let mut kinetic = Vec::with_capacity(traj.grid.samples);
-        let mut potential = Vec::with_capacity(traj.grid.samples);
-        let mut tmp = vec![0.0; n];
-        for s in 0..traj.grid.samples {
-            let (x, v) = (&traj.x[s * n..(s + 1) * n], &traj.v[s * n..(s + 1) * n]);
-            kinetic.push(0.5 * quad(m, v, &mut tmp));
-            potential.push(0.5 * quad(k, x, &mut tmp));
-        }
+        let kinetic = quadratic_history(m, |j| traj.v(j), traj.grid.samples);
+        let potential = quadratic_history(k, |j| traj.x(j), traj.grid.samples);
         let e0 =
             kinetic.first().copied().unwrap_or(0.0) + potential.first().copied().unwrap_or(0.0);
         let drift = kinetic
@@ -192,10 +218,21 @@ impl EnergyHistory {
     }
 }
 
-/// zᵀ A z using `tmp` as scratch.
-fn quad(a: &Matrix, z: &[f64], tmp: &mut [f64]) -> f64 {
-    for (i, t) in tmp.iter_mut().enumerate() {
-        *t = dot(a.row(i), z);
+/// ½ z(t)ᵀ A z(t) for every sample, with z's histories given per coordinate.
+fn quadratic_history<'a>(a: &Matrix, z: impl Fn(usize) -> &'a [f64], samples: usize) -> Vec<f64> {
+    let n = a.dim();
+    let mut out = vec![0.0; samples];
+    for i in 0..n {
+        for j in i..n {
+            let w = if i == j { 0.5 * a[(i, i)] } else { a[(i, j)] };
+            if w == 0.0 {
+                continue;
+            }
+            let (zi, zj) = (z(i), z(j));
+            for ((o, p), q) in out.iter_mut().zip(zi).zip(zj) {
+                *o += w * p * q;
+            }
+        }
     }
-    dot(z, tmp)
+    out
 }

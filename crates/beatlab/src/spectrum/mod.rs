@@ -93,7 +93,7 @@ pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> Amplitud
         .iter()
         .enumerate()
         .map(|(k, c)| {
-            let single = k == 0 || (n % 2 == 0 && k == last);
+            let single = k == 0 || (n.is_multiple_of(2) && k == last);
             c.norm() / sum_w * if single { 1.0 } else { 2.0 }
         })
         .collect();

@@ -1,0 +1,64 @@
+"""Ratios for `beatlab simulate` against scipy (see bench/README.md).
+
+Compute time: divan medians (bench/benches/simulate.rs) against the best of
+several in-process runs of simulate_scipy.py. End to end: best of 5 wall-clock
+runs of each command, from process start to the CSV written.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from divan_parse import run_divan  # noqa: E402
+
+
+def wall(cmd, n=5):
+    best = float("inf")
+    for _ in range(n):
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True)
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def main():
+    subprocess.run(["cargo", "build", "-q", "--release"], cwd=ROOT, check=True)
+    rust = run_divan("simulate", ROOT)
+    py = json.loads(subprocess.run([sys.executable, os.path.join(HERE, "simulate_scipy.py")],
+                                   capture_output=True, text=True, check=True).stdout)
+    exe = os.path.join(ROOT, "target", "release", "beatlab")
+    with tempfile.TemporaryDirectory() as d:
+        args = ["simulate", "--duration", "10", "--dt", "0.1 ms", "--out", d]
+        r_exact = json.loads(subprocess.run([exe, *args, "--json"], capture_output=True, text=True, check=True).stdout)
+        r_rk = json.loads(subprocess.run([exe, *args, "--method", "rk45", "--rtol", "1e-10", "--json"],
+                                         capture_output=True, text=True, check=True).stdout)
+        e2e_exact = wall([exe, *args])
+        e2e_rk = wall([exe, *args, "--method", "rk45", "--rtol", "1e-10"])
+        e2e_py = wall([sys.executable, os.path.join(HERE, "simulate_scipy.py"), "--csv", os.path.join(d, "py.csv")], n=3)
+    t_py = py["dop853_seconds"]
+    rows = [
+        ("exact, 1e5 samples (fresh buffers)", rust["exact_1e5"]["median_s"], t_py, 0.0),
+        ("exact, 1e5 samples (reused buffer)", rust["exact_1e5_reused_buffer"]["median_s"], t_py, 0.0),
+        ("rk45 rtol 1e-10, 1e5 samples", rust["rk45_rtol_1e10_1e5"]["median_s"], t_py, r_rk["max_error_vs_exact"]),
+    ]
+    print("| compute | beatlab | scipy DOP853 | ratio | beatlab error vs exact | scipy error vs exact |")
+    print("|---|---|---|---|---|---|")
+    for name, t_r, t_p, err in rows:
+        print(f"| {name} | {t_r * 1e3:.3f} ms | {t_p * 1e3:.1f} ms | {t_p / t_r:.0f}× | {err:.1e} | {py['dop853_max_error_vs_exact']:.1e} |")
+    print()
+    print("| end to end (start → CSV written) | beatlab | python (scipy + savetxt) | ratio |")
+    print("|---|---|---|---|")
+    print(f"| exact | {e2e_exact * 1e3:.1f} ms | {e2e_py * 1e3:.0f} ms | {e2e_py / e2e_exact:.0f}× |")
+    print(f"| rk45 rtol 1e-10 | {e2e_rk * 1e3:.1f} ms | {e2e_py * 1e3:.0f} ms | {e2e_py / e2e_rk:.0f}× |")
+    print()
+    print(f"exact energy drift {r_exact['energy']['max_relative_drift']:.1e}; scipy DOP853 nfev {py['dop853_nfev']}, "
+          f"beatlab rk45 evaluations {r_rk['stats']['evaluations']}")
+
+
+if __name__ == "__main__":
+    main()
