@@ -30,8 +30,10 @@ pub fn write_atomic_with(
             .with_context(|| format!("cannot create {}", tmp.display()))?;
         let mut w = std::io::BufWriter::new(file);
         fill(&mut w)?;
-        let file = w.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all().ok();
+        // No fsync: the rename makes the file appear whole or not at all, which
+        // is the guarantee a failed run needs; durability across power loss
+        // would cost more than the computation itself here.
+        w.into_inner().map_err(|e| e.into_error())?;
         std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
         Ok(())
     })();

@@ -13,9 +13,7 @@ use crate::integrate::{simulate, Method, RunStats};
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
-use crate::spectrum::{
-    amplitude_spectrum, peaks::find_peaks, phase::phase_lead_deg, AmplitudeSpectrum, Window,
-};
+use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Window};
 use serde::Serialize;
 
 /// What to simulate.
@@ -157,13 +155,15 @@ impl Simulation {
         let mut spectra = Vec::with_capacity(n);
         let mut peaks = Vec::new();
         let mut leads = Vec::with_capacity(n);
+        let an = Analyzer::new(spec.grid.samples, dt, spec.window);
         for j in 0..n {
             let x = traj.x(j);
-            spectra.push(amplitude_spectrum(x, dt, spec.window));
-            for p in find_peaks(x, dt, spec.window) {
+            let spectrum = an.spectrum(x);
+            for p in peaks_in(&an, x, &spectrum, usize::MAX) {
                 peaks.push(match_peak(&system.coordinates[j], p, modal));
             }
-            leads.push(phase_lead_deg(traj.v(j), traj.a(j), dt, spec.window));
+            spectra.push(spectrum);
+            leads.push(phase::lead(&an, traj.v(j), traj.a(j)));
         }
         let summary = SimulationSummary {
             model: model_name.to_string(),

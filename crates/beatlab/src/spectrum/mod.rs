@@ -70,38 +70,104 @@ pub struct AmplitudeSpectrum {
     pub resolution_hz: f64,
 }
 
+/// Window weights and an FFT plan for signals of one length and sampling
+/// step, reused across the spectra, peaks and phases of a run.
+pub struct Analyzer {
+    dt_s: f64,
+    window: Window,
+    weights: Vec<f64>,
+    sum_w: f64,
+    fft: std::sync::Arc<dyn realfft::RealToComplex<f64>>,
+}
+
+impl std::fmt::Debug for Analyzer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Analyzer")
+            .field("n", &self.weights.len())
+            .field("dt_s", &self.dt_s)
+            .field("window", &self.window)
+            .finish()
+    }
+}
+
+impl Analyzer {
+    /// For signals of `n` samples taken every `dt_s` seconds.
+    pub fn new(n: usize, dt_s: f64, window: Window) -> Self {
+        let weights = window.weights(n);
+        let sum_w = weights.iter().sum();
+        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n.max(1));
+        Self {
+            dt_s,
+            window,
+            weights,
+            sum_w,
+            fft,
+        }
+    }
+
+    /// The window.
+    pub fn window(&self) -> Window {
+        self.window
+    }
+
+    /// Sampling step, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// The weights wₙ and their sum.
+    pub(crate) fn weights(&self) -> (&[f64], f64) {
+        (&self.weights, self.sum_w)
+    }
+
+    /// The amplitude spectrum of `signal`.
+    ///
+    /// # Panics
+    /// If `signal` does not have the analyzer's length.
+    pub fn spectrum(&self, signal: &[f64]) -> AmplitudeSpectrum {
+        let n = signal.len();
+        assert_eq!(
+            n,
+            self.weights.len(),
+            "signal length differs from the analyzer's"
+        );
+        if n == 0 {
+            return AmplitudeSpectrum {
+                frequency_hz: vec![],
+                amplitude: vec![],
+                resolution_hz: f64::NAN,
+            };
+        }
+        let mut input: Vec<f64> = signal
+            .iter()
+            .zip(&self.weights)
+            .map(|(x, w)| x * w)
+            .collect();
+        let mut out = self.fft.make_output_vec();
+        self.fft
+            .process(&mut input, &mut out)
+            .expect("buffer sizes come from the plan");
+        let df = 1.0 / (n as f64 * self.dt_s);
+        let last = out.len() - 1;
+        let amplitude = out
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                let single = k == 0 || (n.is_multiple_of(2) && k == last);
+                c.norm() / self.sum_w * if single { 1.0 } else { 2.0 }
+            })
+            .collect();
+        AmplitudeSpectrum {
+            frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(),
+            amplitude,
+            resolution_hz: df,
+        }
+    }
+}
+
 /// The amplitude spectrum of `signal` sampled every `dt_s` seconds.
 pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> AmplitudeSpectrum {
-    let n = signal.len();
-    if n == 0 {
-        return AmplitudeSpectrum {
-            frequency_hz: vec![],
-            amplitude: vec![],
-            resolution_hz: f64::NAN,
-        };
-    }
-    let w = window.weights(n);
-    let sum_w: f64 = w.iter().sum();
-    let mut input: Vec<f64> = signal.iter().zip(&w).map(|(x, w)| x * w).collect();
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
-    let mut out = fft.make_output_vec();
-    fft.process(&mut input, &mut out)
-        .expect("buffer sizes come from the plan");
-    let df = 1.0 / (n as f64 * dt_s);
-    let last = out.len() - 1;
-    let amplitude = out
-        .iter()
-        .enumerate()
-        .map(|(k, c)| {
-            let single = k == 0 || (n.is_multiple_of(2) && k == last);
-            c.norm() / sum_w * if single { 1.0 } else { 2.0 }
-        })
-        .collect();
-    AmplitudeSpectrum {
-        frequency_hz: (0..out.len()).map(|k| k as f64 * df).collect(),
-        amplitude,
-        resolution_hz: df,
-    }
+    Analyzer::new(signal.len(), dt_s, window).spectrum(signal)
 }
 
 /// The windowed DTFT Σ wₙxₙe^{−2πifnΔt} as (re, im), by phase rotation
