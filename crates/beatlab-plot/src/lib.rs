@@ -7,53 +7,88 @@
 //!
 //! It knows nothing about mechanics; callers hand it plain vectors. It
 //! needs no system libraries: drawing is done with `plotters` (bitmap and
-//! SVG backends only) and text with the DejaVu Sans font compiled into the
-//! binary (crate `dejavu`, rendered by `ab_glyph`), so it works unchanged on
-//! a fresh machine without fontconfig or installed fonts.
+//! SVG backends only, no default features) and text with DejaVu Sans
+//! compiled into the binary (crate `dejavu`, rasterised by `ab_glyph`), so
+//! it works unchanged on a fresh machine without fontconfig, freetype or
+//! installed fonts.
+//!
+//! ## Line panels
 //!
 //! ```
-//! use beatlab_plot::{render_png, render_svg, Figure, LinePanel, Series, Style};
+//! use beatlab_plot::{render_png, render_svg, Annotation, Figure, LinePanel, Series, Style};
 //!
-//! let t: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
-//! let x: Vec<f64> = t.iter().map(|t| (3.0 * t).sin() * (0.2 * t).cos()).collect();
-//! let panel = LinePanel::new("Displacement", "t (s)", "x (m)")
-//!     .series(Series::new("x₁", t.clone(), x.clone()))
-//!     .series(Series::new("envelope", t, x.iter().map(|v| v.abs()).collect()).style(Style::Dashed));
+//! let t: Vec<f64> = (0..400).map(|i| i as f64 * 0.01).collect();
+//! let x: Vec<f64> = t.iter().map(|t| (30.0 * t).cos() + (33.0 * t).cos()).collect();
+//! let env: Vec<f64> = t.iter().map(|t| 2.0 * (1.5 * t).cos().abs()).collect();
+//! let panel = LinePanel::new("Displacement", "t (s)", "x (mm)")
+//!     .series(Series::new("x₁", t.clone(), x).width(1))
+//!     .series(Series::new("envelope", t, env).style(Style::Dashed))
+//!     .annotation(Annotation::vline(2.094, "T_b"));
 //! let fig = Figure::new(vec![panel.into()]).columns(1);
 //! let png = render_png(&fig).unwrap();
 //! assert_eq!(&png[1..4], b"PNG");
-//! assert!(render_svg(&fig).unwrap().contains(">Displacement</text>"));
+//! let svg = render_svg(&fig).unwrap();
+//! assert!(svg.contains("\nDisplacement\n</text>"));
 //! ```
 //!
-//! Conventions:
+//! ## Maps
+//!
+//! ```
+//! use beatlab_plot::{log_levels, render_svg, Annotation, Figure, MapPanel};
+//!
+//! let c: Vec<f64> = (0..50).map(|i| 10f64.powf(3.0 + i as f64 / 49.0)).collect();
+//! let tb: Vec<f64> = c
+//!     .iter()
+//!     .flat_map(|&c2| c.iter().map(move |&c1| 6.28 / (c1.sqrt() - c2.sqrt()).abs()))
+//!     .collect(); // +inf on the diagonal: hatched, listed as "∞"
+//! let map = MapPanel::new("T_b(c₁, c₂)", "c₁ (N/m)", "c₂ (N/m)", c.clone(), c, tb)
+//!     .log_x()
+//!     .log_y()
+//!     .log_color()
+//!     .colorbar_label("T_b (s)")
+//!     .contour_levels(log_levels(0.1, 10.0, 3))
+//!     .point(Annotation::point(2000.0, 4000.0, "nominal"));
+//! let svg = render_svg(&Figure::new(vec![map.into()]).columns(1)).unwrap();
+//! assert!(svg.contains("<image")); // the raster is one embedded PNG
+//! ```
+//!
+//! ## Conventions
+//!
+//! * Sizes are pixels. A figure is `columns × rows` panels of
+//!   `panel_width × panel_height` (plus a title strip); all text scales with
+//!   `font_size` (default 14 px).
 //! * Non-finite points, and points `<= 0` on a log axis, are skipped and
 //!   break lines; a series whose finite values on a log axis are all `<= 0`
 //!   is an error ([`PlotError::NonPositiveOnLogAxis`]).
-//! * Map cells: `+inf` is hatched and listed as "∞" by the colour bar,
-//!   `NaN` (and non-positive values on a log colour scale) is grey ("n/a").
-//! * SVG keeps text as `<text>`; map rasters are embedded as PNG images so a
-//!   400×400 grid stays a few hundred kilobytes.
-//!
-//! Modules: [`series`] and [`panel`] hold the data model, [`figure`] the
-//! layout and the `render_*` entry points, [`contours`] the public contour
-//! extraction; the rest is internal drawing machinery.
+//! * Automatic ranges: data extent plus 5 % padding, constant data widened;
+//!   maps span exactly their grid.
+//! * Map cells: `+inf` is hatched and listed as "∞" beside the colour bar;
+//!   `NaN`, `-inf` and non-positive values on a log colour scale are grey
+//!   ("n/a"). Contour lines avoid such cells.
+//! * PNG is drawn at twice the size and downsampled (antialiasing). SVG keeps
+//!   text as `<text>` elements (font family "DejaVu Sans, Verdana,
+//!   sans-serif"); map rasters are embedded as PNG `<image>`s at plot
+//!   resolution, so a 400×400 grid costs a few hundred kilobytes, not
+//!   160 000 `<rect>`s.
+//! * Ten-colour palette (tab10) with marker shapes cycling per colour;
+//!   viridis for maps.
 
 mod axes;
 mod canvas;
 mod colorbar;
-pub mod contours;
+mod contours;
 mod encode;
 mod error;
-pub mod figure;
+mod figure;
 mod geom;
 mod legend;
 mod line_panel;
 mod map_panel;
 mod marks;
-pub mod palette;
-pub mod panel;
+mod palette;
+mod panel;
 mod raster;
-pub mod series;
+mod series;
 mod ticks;
 
 pub use contours::{contour_lines, Polyline};

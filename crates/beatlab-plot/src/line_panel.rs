@@ -19,7 +19,7 @@ use crate::legend::{self, marker_radius, Entry, Placement};
 use crate::marks::{self, MarkColors};
 use crate::palette::{marker_for, series_color, ANNOTATION};
 use crate::panel::LinePanel;
-use crate::series::{to_axis, LegendPos, Scale, Style};
+use crate::series::{to_axis, Annotation, LegendPos, Scale, Style};
 use crate::ticks::padded_range;
 
 /// A checked line panel with its axis-space ranges.
@@ -172,12 +172,27 @@ fn device_points(f: &Frame, p: &LinePanel) -> DevicePoints {
         .collect()
 }
 
-/// A subsample (≤ ~2000 per series) of the drawn points inside the plot.
-fn visible(f: &Frame, pts: &DevicePoints) -> Vec<(f64, f64)> {
-    pts.iter()
+/// A subsample (≤ ~2000 per series) of the drawn points inside the plot,
+/// plus points along vertical annotation lines and around point
+/// annotations, for the legend to avoid.
+fn visible(f: &Frame, pts: &DevicePoints, marks: &[Annotation]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = pts
+        .iter()
         .flat_map(|s| s.iter().step_by((s.len() / 2000).max(1)).flatten().copied())
-        .filter(|&q| f.plot.contains(q))
-        .collect()
+        .collect();
+    let p = &f.plot;
+    for a in marks {
+        let Some(x) = f.x.data(a.x) else { continue };
+        match a.y.and_then(|y| f.y.data(y)) {
+            None if a.y.is_none() => {
+                out.extend((0..=40).map(|i| (x, p.y0 + p.h() * f64::from(i) / 40.0)));
+            }
+            Some(y) => out.extend((0..20).map(|i| (x + f64::from(i) * 4.0, y))),
+            None => {}
+        }
+    }
+    out.retain(|&q| p.contains(q));
+    out
 }
 
 fn entries(p: &LinePanel) -> Vec<Entry> {
@@ -226,7 +241,14 @@ pub(crate) fn draw<DB: DrawingBackend>(
     let mut placement = None;
     if show {
         let can_grow = p.y_range.is_none();
-        let plan = legend::plan(c, &entries, &f.plot, p.legend, &visible(&f, &pts), can_grow)?;
+        let plan = legend::plan(
+            c,
+            &entries,
+            &f.plot,
+            p.legend,
+            &visible(&f, &pts, &p.annotations),
+            can_grow,
+        )?;
         match plan {
             Placement::Outside(w) => {
                 f = axes::layout(c, area, has_title, &xs, &ys, w, p.equal_aspect)?;

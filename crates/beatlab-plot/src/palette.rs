@@ -10,7 +10,7 @@
 use plotters::style::RGBColor;
 
 /// Matplotlib's tab10 palette.
-pub const TAB10: [RGBColor; 10] = [
+const TAB10: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xff, 0x7f, 0x0e),
     RGBColor(0x2c, 0xa0, 0x2c),
@@ -24,7 +24,7 @@ pub const TAB10: [RGBColor; 10] = [
 ];
 
 /// The palette colour for index `i` (modulo 10).
-pub fn series_color(i: usize) -> RGBColor {
+pub(crate) fn series_color(i: usize) -> RGBColor {
     TAB10[i % TAB10.len()]
 }
 
@@ -44,7 +44,7 @@ pub(crate) const INF_HATCH: RGBColor = RGBColor(0x99, 0x99, 0x99);
 pub(crate) const NAN_FILL: RGBColor = RGBColor(0xcc, 0xcc, 0xcc);
 
 /// Viridis at `t` in `[0, 1]` (clamped) as RGB bytes.
-pub fn viridis(t: f64) -> [u8; 3] {
+pub(crate) fn viridis(t: f64) -> [u8; 3] {
     const C: [[f64; 3]; 7] = [
         [
             0.277_727_327_223_417_7,

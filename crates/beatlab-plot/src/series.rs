@@ -4,7 +4,8 @@
 //! A [`Series`] is a list of `(x, y)` points. Points with a non-finite
 //! coordinate, or a coordinate `<= 0` on a logarithmic axis, are skipped and
 //! break the line there. Colours are indices into the ten-colour palette
-//! ([`crate::palette`]); `None` means "the series' position in its panel".
+//! (matplotlib's tab10: blue, orange, green, red, purple, brown, pink, grey,
+//! olive, cyan); `None` means "the series' position in its panel".
 
 /// How values map onto an axis (or onto the colour bar of a map).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -61,7 +62,8 @@ pub struct Series {
     pub style: Style,
     /// Palette index (0–9, taken modulo 10); `None` = position in the panel.
     pub color: Option<usize>,
-    /// Line width in pixels (default 2); markers scale with it.
+    /// Line width in pixels (default 2, 0 is taken as 1); markers scale
+    /// with it.
     pub width: u32,
 }
 
