@@ -6,7 +6,7 @@
 //! 1.15 F bold, axis labels 1.0 F, tick labels 0.9 F. Tick sets are chosen
 //! so that labels never overlap (x: label widths plus a gap; y: 2.6 label
 //! heights). Titles and axis labels too long for the panel are shrunk (down
-//! to 70 %) before they would be clipped.
+//! to 70 %), then shortened with an ellipsis, before they would be clipped.
 
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::HPos;
@@ -300,7 +300,8 @@ pub(crate) fn draw_axes<DB: DrawingBackend>(
         c.text(m, p.x0, base, tick_fs, false, ink, HPos::Left, false)?;
     }
     let avail = f.panel.w() - 2.0 * c.px(PAD);
-    let fs = fit_size(c, x_label, label_fs, avail.min(p.w() * 1.3))?;
+    let (x_label, fs) = fit_text(c, x_label, label_fs, avail.min(p.w() * 1.3), false)?;
+    let x_label = x_label.as_str();
     c.text(
         x_label,
         0.5 * (p.x0 + p.x1),
@@ -311,7 +312,8 @@ pub(crate) fn draw_axes<DB: DrawingBackend>(
         HPos::Center,
         false,
     )?;
-    let fs = fit_size(c, y_label, label_fs, f.panel.h() - 2.0 * c.px(PAD))?;
+    let (y_label, fs) = fit_text(c, y_label, label_fs, f.panel.h() - 2.0 * c.px(PAD), false)?;
+    let y_label = y_label.as_str();
     let yl_base = f.panel.x0 + c.px(PAD) + 0.8 * fs;
     c.text(
         y_label,
@@ -324,30 +326,43 @@ pub(crate) fn draw_axes<DB: DrawingBackend>(
         true,
     )?;
     if !title.is_empty() {
-        let title_fs = fit_size(c, title, c.fs(1.15), avail)?;
+        let (title, title_fs) = fit_text(c, title, c.fs(1.15), avail, true)?;
+        let title = title.as_str();
         let tw = c.text_width(title, title_fs, true)?;
-        let mut cx = 0.5 * (p.x0 + p.x1);
-        cx = cx.clamp(
+        let (lo, hi) = (
             f.panel.x0 + c.px(PAD) + 0.5 * tw,
             f.panel.x1 - c.px(PAD) - 0.5 * tw,
         );
+        let cx = if lo <= hi {
+            (0.5 * (p.x0 + p.x1)).clamp(lo, hi)
+        } else {
+            0.5 * (f.panel.x0 + f.panel.x1)
+        };
         let base = f.panel.y0 + c.px(PAD) + c.cap_height(title_fs);
         c.text(title, cx, base, title_fs, true, ink, HPos::Center, false)?;
     }
     Ok(())
 }
 
-/// The font size (≤ `size`, ≥ 70 % of it) at which `text` fits in `avail`.
-pub(crate) fn fit_size<DB: DrawingBackend>(
+/// `text` fitted into `avail` device pixels: the font shrinks down to 70 %
+/// of `size`, then the text is shortened with an ellipsis.
+pub(crate) fn fit_text<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     text: &str,
     size: f64,
     avail: f64,
-) -> Result<f64, PlotError> {
-    let w = c.text_width(text, size, false)?;
-    Ok(if w > avail && w > 0.0 {
-        (size * avail / w).max(0.7 * size)
-    } else {
-        size
-    })
+    bold: bool,
+) -> Result<(String, f64), PlotError> {
+    let w = c.text_width(text, size, bold)?;
+    if w <= avail || w == 0.0 {
+        return Ok((text.to_string(), size));
+    }
+    let fs = (size * avail / w).max(0.7 * size);
+    let mut chars: Vec<char> = text.chars().collect();
+    let mut out = text.to_string();
+    while c.text_width(&out, fs, bold)? > avail && chars.len() > 1 {
+        chars.pop();
+        out = format!("{}…", chars.iter().collect::<String>().trim_end());
+    }
+    Ok((out, fs))
 }

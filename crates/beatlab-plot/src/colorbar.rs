@@ -11,7 +11,7 @@ use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::HPos;
 use plotters::style::{Color, BLACK};
 
-use crate::axes::{fit_size, Frame, Mapping};
+use crate::axes::{fit_text, Frame, Mapping};
 use crate::canvas::{Canvas, Rect};
 use crate::error::PlotError;
 use crate::map_panel::Checked;
@@ -183,7 +183,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     }
     let label = label_text(k, &t);
     if !label.is_empty() {
-        let lfs = fit_size(c, &label, c.fs(1.0), f.plot.h())?;
+        let (label, lfs) = fit_text(c, &label, c.fs(1.0), f.plot.h(), false)?;
         let base = text_x + widest + c.px(6.0) + 0.8 * lfs;
         c.text(
             &label,

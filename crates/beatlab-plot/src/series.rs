@@ -67,6 +67,13 @@ pub struct Series {
     pub width: u32,
 }
 
+impl Default for Series {
+    /// An empty, unlabelled solid line of width 2 with automatic colour.
+    fn default() -> Self {
+        Series::new("", Vec::new(), Vec::new())
+    }
+}
+
 impl Series {
     /// A solid line series of width 2 with automatic colour.
     pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
@@ -106,7 +113,7 @@ impl Series {
 /// labelled point marker (e.g. a coalescence point on a map). Labels are
 /// written next to the mark; labels of neighbouring vertical lines are
 /// staggered so that they do not overlap.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Annotation {
     /// Abscissa of the line or point.
     pub x: f64,

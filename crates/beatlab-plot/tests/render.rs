@@ -340,3 +340,39 @@ fn write_degenerate_map() {
     )
     .unwrap();
 }
+
+#[test]
+#[ignore = "writes /tmp/plot-stress.png for visual inspection"]
+fn write_stress_figure() {
+    let x: Vec<f64> = (1..=200).map(|i| f64::from(i) * 0.05).collect();
+    let mut many = LinePanel::new(
+        "A rather long panel title that needs to shrink to fit the narrow panel",
+        "a very long x axis label with units (N·m/rad)",
+        "response amplitude |X| (m)",
+    )
+    .log_y();
+    for k in 0..10 {
+        let y = x
+            .iter()
+            .map(|&x| (x * (k + 1) as f64).sin().abs() * 10f64.powi(-k))
+            .collect();
+        many = many.series(Series::new(format!("coordinate q{k}"), x.clone(), y));
+    }
+    let tiny = LinePanel::new("tiny values", "t", "y").series(
+        Series::new("s", x.clone(), x.iter().map(|v| v * 1e-7).collect()).style(Style::LineMarkers),
+    );
+    let huge = LinePanel::new("huge values", "t", "y").series(Series::new(
+        "s",
+        x.iter().map(|v| v * 1e6).collect(),
+        x.iter().map(|v| -v * 3e5).collect(),
+    ));
+    let fig = Figure::new(vec![
+        many.into(),
+        tiny.into(),
+        huge.into(),
+        bowl_map(50).into(),
+    ])
+    .panel_size(360, 260)
+    .font_size(12.0);
+    std::fs::write("/tmp/plot-stress.png", render_png(&fig).unwrap()).unwrap();
+}
