@@ -1,5 +1,7 @@
 //! Renders a demonstration figure with every panel kind to
-//! `/tmp/plot-demo.png` and `/tmp/plot-demo.svg` and prints render timings.
+//! `/tmp/plot-demo.png` and `/tmp/plot-demo.svg` (plus the ten line panels
+//! as a 5 × 2 grid in `/tmp/plot-demo-wide.png` and the map alone in
+//! `/tmp/plot-map.{png,svg}`) and prints render timings.
 //!
 //! The data are synthetic (closed-form two-mode beats, a ten-mass chain, a
 //! beat-period map with a degenerate diagonal); this crate knows nothing
@@ -211,6 +213,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         t_svg.as_secs_f64() * 1e3,
         svg.len() / 1024
     );
+    let mut wide = panels();
+    wide.pop();
+    let wide = Figure::new(wide)
+        .columns(5)
+        .panel_size(400, 300)
+        .font_size(12.0);
+    std::fs::write("/tmp/plot-demo-wide.png", render_png(&wide)?)?;
     let map = Figure::new(vec![beat_map(400).into()])
         .columns(1)
         .panel_size(640, 520);
