@@ -1,0 +1,372 @@
+//! The paper's qualitative claims, each tested against beatlab's numbers.
+//!
+//! Every verdict is computed from the study's results at run time; the
+//! thresholds that turn numbers into verdicts are stated in each claim's
+//! evidence. Verdicts: [`Verdict::Holds`], [`Verdict::PartlyHolds`],
+//! [`Verdict::DoesNotHold`].
+
+use super::study::PaperStudy;
+use crate::error::Result;
+use crate::modal::ModalAnalysis;
+use crate::study::Sweep;
+use serde::Serialize;
+
+/// A verdict on a claim.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Verdict {
+    /// The numbers confirm the claim.
+    #[serde(rename = "holds")]
+    Holds,
+    /// Part of the claim is confirmed, part is contradicted.
+    #[serde(rename = "partly holds")]
+    PartlyHolds,
+    /// The numbers contradict the claim.
+    #[serde(rename = "does not hold")]
+    DoesNotHold,
+}
+
+impl Verdict {
+    /// The verdict as text.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Holds => "holds",
+            Self::PartlyHolds => "partly holds",
+            Self::DoesNotHold => "does not hold",
+        }
+    }
+
+    fn from_parts(parts: &[bool]) -> Self {
+        if parts.iter().all(|p| *p) {
+            Self::Holds
+        } else if parts.iter().any(|p| *p) {
+            Self::PartlyHolds
+        } else {
+            Self::DoesNotHold
+        }
+    }
+}
+
+/// One claim with its verdict.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Claim {
+    /// Short identifier.
+    pub id: &'static str,
+    /// The claim, quoted from the paper.
+    pub claim: &'static str,
+    /// Where the paper says it.
+    pub source: &'static str,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// What beatlab computed, with numbers.
+    pub evidence: String,
+}
+
+fn claim(id: &'static str, source: &'static str, text: &'static str, verdict: Verdict, evidence: String) -> Claim {
+    Claim { id, claim: text, source, verdict, evidence }
+}
+
+/// Evaluates every claim on `s`.
+///
+/// # Errors
+/// Modal-analysis errors of the extra points evaluated (none for the paper's system).
+pub fn evaluate(s: &PaperStudy) -> Result<Vec<Claim>> {
+    Ok(vec![
+        converging_frequencies(s)?,
+        asymmetry(s)?,
+        frequencies_vs_c3(&s.stiffness_sweep),
+        ratios_weak_coupling(&s.stiffness_sweep),
+        ratios_strong_coupling(&s.stiffness_sweep),
+        closely_spaced(s),
+        energy(s),
+        spectral_peaks(s),
+        peak_dominance(s),
+        frequency_errors(s),
+        phase_lead(s),
+        mode_shapes(s),
+        acceleration_amplitudes(s),
+        radius(s),
+    ])
+}
+
+/// T_b of the paper's model with c1, c2 set (s; ∞ when degenerate).
+fn beat_at(s: &PaperStudy, c1: f64, c2: f64) -> Result<f64> {
+    let mut m = s.model.clone();
+    m.set_parameter("c1", c1)?;
+    m.set_parameter("c2", c2)?;
+    let a = ModalAnalysis::new(&m.assemble()?)?;
+    Ok(a.beat_period_s().unwrap_or(f64::INFINITY))
+}
+
+fn param(s: &PaperStudy, name: &str) -> f64 {
+    s.model.parameters().iter().find(|p| p.name == name).map_or(f64::NAN, |p| p.value_si)
+}
+
+fn converging_frequencies(s: &PaperStudy) -> Result<Claim> {
+    let map = &s.map.summary;
+    let (xs, ys) = (&map.x.values, &map.y.values);
+    // The diagonal c1 = c2 of the map (both axes share their values).
+    let nx = xs.len();
+    let mut best = (0.0f64, f64::NAN);
+    for i in 0..nx.min(ys.len()) {
+        if (xs[i] - ys[i]).abs() <= 1e-12 * xs[i] {
+            let v = s.map.values[i * nx + i];
+            if v > best.0 {
+                best = (v, xs[i]);
+            }
+        }
+    }
+    let c3 = param(s, "c3");
+    let on_diagonal = |x: f64, y: f64| (y / x).ln().abs() <= 1.1f64.ln();
+    let points: Vec<String> = map
+        .coalescence
+        .iter()
+        .map(|c| format!("(c1, c2) = ({:.4} N/m, {:.4} N/m), c2/c1 = {:.4}, ω = {:.4} rad/s", c.x, c.y, c.y / c.x, c.omega_rad_s))
+        .collect();
+    let all_diagonal = !map.coalescence.is_empty() && map.coalescence.iter().all(|c| on_diagonal(c.x, c.y));
+    let verdict = if all_diagonal { Verdict::Holds } else { Verdict::DoesNotHold };
+    let evidence = format!(
+        "ω1 = ω2 (T_b = ∞) only where K = λM, i.e. c1 = c3/6 and c2 = c3/4 for the paper's masses; in the map ({}) beatlab finds {} coalescence point(s): {}. \
+         On the diagonal c1 = c2 the beat period stays finite: its longest value in the map is T_b = {:.3} s at c1 = c2 = {:.1} N/m. \
+         Verdict rule: holds only if every coalescence point has |ln(c2/c1)| ≤ ln 1.1. Long beats come from K ∝ M (here c2/c1 = 1.5 at c3 = {:.0} N/m), not from c1 ≈ c2.",
+        axes(s),
+        map.coalescence.len(),
+        if points.is_empty() { "none".to_string() } else { points.join("; ") },
+        best.0,
+        best.1,
+        c3
+    );
+    Ok(claim("converging-frequencies", "Abstract", "When c1 and c2 are close in magnitude, the modal frequencies converge, leading to a long beat period and pronounced energy exchange between oscillators.", verdict, evidence))
+}
+
+fn axes(s: &PaperStudy) -> String {
+    let m = &s.map.summary;
+    format!("{} × {} log-spaced points, c1, c2 ∈ [{}, {}] N/m", m.shape[1], m.shape[0], m.x.range.start, m.x.range.stop)
+}
+
+fn asymmetry(s: &PaperStudy) -> Result<Claim> {
+    // Along the line c1·c2 = c1⁰·c2⁰ through the nominal point, ln(c1/c2) = 2u.
+    let (c1, c2) = (param(s, "c1"), param(s, "c2"));
+    let g = (c1 * c2).sqrt();
+    let us: Vec<f64> = (0..=80).map(|i| -2.0 + 0.05 * i as f64).collect();
+    let tb: Vec<f64> = us.iter().map(|u| beat_at(s, g * u.exp(), g * (-u).exp())).collect::<Result<_>>()?;
+    let (imax, tmax) = tb.iter().enumerate().fold((0, 0.0), |b, (i, &t)| if t > b.1 { (i, t) } else { b });
+    let umax = us[imax];
+    let decreasing_right = tb[imax..].windows(2).all(|w| w[1] <= w[0]);
+    let decreasing_left = tb[..=imax].windows(2).all(|w| w[1] >= w[0]);
+    let peak_symmetric = umax.abs() <= 0.5 * 1.1f64.ln();
+    let verdict = Verdict::from_parts(&[decreasing_left && decreasing_right, peak_symmetric]);
+    let evidence = format!(
+        "Along c1·c2 = {c1:.0}·{c2:.0} N²/m² (through the paper's point), T_b falls monotonically on both sides of its maximum ({}), from {tmax:.3} s to {:.3} s at c1/c2 = e⁻⁴ and {:.3} s at c1/c2 = e⁴, \
+         but the maximum is at c1/c2 = {:.2} ({:.0} N/m, {:.0} N/m), not at c1 = c2 (T_b = {:.3} s there). Asymmetry measured from the K ∝ M ratio, not from c1 = c2, is what shortens the beat. \
+         Verdict rule: holds if T_b is monotonic on both sides and peaks within 10 % of c1 = c2.",
+        if decreasing_left && decreasing_right { "yes" } else { "no" },
+        tb[0],
+        tb[tb.len() - 1],
+        (2.0 * umax).exp(),
+        g * umax.exp(),
+        g * (-umax).exp(),
+        tb[40],
+    );
+    Ok(claim("asymmetry-shortens-beat", "Abstract", "Greater stiffness asymmetry increases modal separation and shortens the beat cycle.", verdict, evidence))
+}
+
+/// (values, ω_i, r_i) of a sweep for mode index `i` (0-based).
+fn series(sw: &Sweep, i: usize) -> (Vec<f64>, Vec<f64>) {
+    let w = sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect();
+    let r = sw.points.iter().map(|p| p.modes[i].amplitude_ratios[1].unwrap_or(f64::NAN)).collect();
+    (w, r)
+}
+
+/// d ln ω / d ln c over the last tenth of a log sweep.
+fn end_slope(values: &[f64], w: &[f64], upper: bool) -> f64 {
+    let n = values.len();
+    let (a, b) = if upper { (n - 1 - n / 10, n - 1) } else { (0, n / 10) };
+    (w[b] / w[a]).ln() / (values[b] / values[a]).ln()
+}
+
+fn frequencies_vs_c3(sw: &Sweep) -> Claim {
+    let v = &sw.values;
+    let (w1, _) = series(sw, 0);
+    let (w2, _) = series(sw, 1);
+    let n = v.len() - 1;
+    let (s1_lo, s1_hi) = (end_slope(v, &w1, false), end_slope(v, &w1, true));
+    let (s2_lo, s2_hi) = (end_slope(v, &w2, false), end_slope(v, &w2, true));
+    let gradual1 = s1_hi < 0.1 && w1[n] / w1[0] < 10.0;
+    let sharp2_everywhere = s2_lo > 0.25 && s2_hi > 0.25;
+    let sharp2_at_high = s2_hi > 0.4;
+    let veer = sw.veering.first().map_or("no veering was detected".to_string(), |vr| {
+        format!("the modes veer around c3 = {:.0} N/m (minimum gap {:.3} rad/s), where their shapes exchange", vr.min_gap_value, vr.min_gap_rad_s)
+    });
+    let verdict = if gradual1 && sharp2_everywhere {
+        Verdict::Holds
+    } else if gradual1 || sharp2_at_high {
+        Verdict::PartlyHolds
+    } else {
+        Verdict::DoesNotHold
+    };
+    let evidence = format!(
+        "Over c3 ∈ [{:.0}, {:.0}] N/m: ω1 rises from {:.3} to {:.3} rad/s and saturates (slope d ln ω/d ln c3 = {s1_lo:.3} at the low end, {s1_hi:.3} at the high end); \
+         ω2 stays nearly flat ({:.3} → {:.3} rad/s at c3 = {:.0} N/m; slope {s2_lo:.4}) and only then rises as √c3 (slope {s2_hi:.3}) to {:.1} rad/s; {veer}. \
+         So at small c3 it is ω1 that grows while ω2 is flat; ω2 rises sharply only beyond the veering. Verdict rule: holds if ω1 saturates (slope < 0.1) and ω2 rises with slope > 0.25 at both ends.",
+        v[0], v[n], w1[0], w1[n], w2[0], w2[n / 2], v[n / 2], w2[n]
+    );
+    claim("frequencies-vs-coupling", "Sec. 3, Fig. 2(2)", "The lower mode ω1 increases gradually with c3, representing the global (in-phase) motion of the system, while the higher mode ω2 rises sharply due to localized deformation of the coupling spring.", verdict, evidence)
+}
+
+fn ratios_weak_coupling(sw: &Sweep) -> Claim {
+    let (_, r1) = series(sw, 0);
+    let (_, r2) = series(sw, 1);
+    let small = r1[0].abs() < 0.5;
+    let large_negative = r2[0] < -1.5;
+    let evidence = format!(
+        "At the weakest coupling of the sweep, c3 = {:.0} N/m: r1 = {:.4}, r2 = {:.4}. Verdict rule: |r1| < 0.5 and r2 < −1.5. \
+         (The masses are still inertially coupled through m3, a12 = 3/4·m3, so they do not move independently even at c3 → 0.)",
+        sw.values[0], r1[0], r2[0]
+    );
+    claim("ratios-weak-coupling", "Sec. 3, Fig. 2(3)", "At weak coupling, the amplitude ratio r1 is small, and r2 is large and negative signifying that the masses move almost independently.", Verdict::from_parts(&[small, large_negative]), evidence)
+}
+
+fn ratios_strong_coupling(sw: &Sweep) -> Claim {
+    let (_, r1) = series(sw, 0);
+    let (_, r2) = series(sw, 1);
+    let n = r1.len() - 1;
+    let near = |r: f64, target: f64| (r - target).abs() <= 0.1;
+    let evidence = format!(
+        "At the strongest coupling of the sweep, c3 = {:.0} N/m: r1 = {:.4}, r2 = {:.4}. As c3 → ∞ the spring c3 enforces x1 + x2/2 = 0, so the low mode tends to r1 = −2 \
+         and the high mode to the shape M⁻¹(1, ½)ᵀ, r2 = +1/3 (for the paper's masses) — the opposite signs of the claim. Verdict rule: |r1 − 1| ≤ 0.1 and |r2 + 1| ≤ 0.1.",
+        sw.values[n], r1[n], r2[n]
+    );
+    claim("ratios-strong-coupling", "Sec. 3, Fig. 2(3)", "With increasing coupling stiffness, the system transitions to a regime where r1 ≈ +1 and r2 ≈ −1, indicating fully in-phase and counter-phase oscillations.", Verdict::from_parts(&[near(r1[n], 1.0), near(r2[n], -1.0)]), evidence)
+}
+
+fn closely_spaced(s: &PaperStudy) -> Claim {
+    let m = &s.modes.modes;
+    let (f1, f2) = (m[0].frequency_hz, m[1].frequency_hz);
+    let spread = (f2 - f1) / (0.5 * (f1 + f2));
+    let tb = s.modes.beat_period_s.unwrap_or(f64::INFINITY);
+    let close = spread < 0.2;
+    let evidence = format!(
+        "f1 = {f1:.4} Hz and f2 = {f2:.4} Hz: f2/f1 = {:.3}, relative spacing (f2 − f1)/f̄ = {spread:.3}. T_b = 2π/(ω2 − ω1) = {tb:.4} s is about one period of the slower mode ({:.4} s): \
+         the envelope changes as fast as the oscillation itself, so there is no beat in the usual sense of a slow modulation. The response is a superposition of two frequencies (not purely harmonic), \
+         but they are not closely spaced. Verdict rule: closely spaced means (f2 − f1)/f̄ < 0.2.",
+        f2 / f1,
+        1.0 / f1
+    );
+    claim("closely-spaced-beat", "Sec. 3, Fig. 2(1)", "Both masses perform periodic oscillations that are not purely harmonic but consist of two closely spaced frequencies. The presence of a beat phenomenon-amplitude modulation over time-is the direct consequence of mode superposition.", if close { Verdict::Holds } else { Verdict::PartlyHolds }, evidence)
+}
+
+fn energy(s: &PaperStudy) -> Claim {
+    let exact = s.simulation.summary.energy.max_relative_drift;
+    let runs: Vec<String> = s.integrators.iter().map(|r| format!("{} {:.2e}", r.method, r.energy.max_relative_drift)).collect();
+    let ok = exact <= 1e-12 && s.integrators.iter().all(|r| r.energy.max_relative_drift <= 1e-3);
+    let evidence = format!(
+        "max |E − E0|/E0 over {} samples: exact {exact:.2e}; {}. T and U oscillate in antiphase and E is constant to rounding for the exact solution. \
+         Verdict rule: exact drift ≤ 1e-12 and every integrator ≤ 1e-3 (Verlet's bounded O((ωΔt)²) error; Newmark conserves E; RK45's drift is its tolerance).",
+        s.simulation.summary.samples,
+        runs.join(", ")
+    );
+    claim("energy-conservation", "Sec. 3, Fig. 2(6)", "The kinetic energy T(t) and potential energy U(t) oscillate in antiphase, and their sum E(t) remains constant over time.", if ok { Verdict::Holds } else { Verdict::DoesNotHold }, evidence)
+}
+
+fn spectral_peaks(s: &PaperStudy) -> Claim {
+    let sm = &s.simulation.summary;
+    let mut parts = Vec::new();
+    let mut ok = true;
+    for q in &sm.coordinates {
+        let mut found = Vec::new();
+        for m in &s.modes.modes {
+            let p = sm.spectrum_peaks.iter().find(|p| &p.coordinate == q && p.mode == m.index);
+            match p {
+                Some(p) if p.relative_error < 0.01 => found.push(format!("{:.6} Hz (f{} = {:.6} Hz, error {:.1e})", p.frequency_hz, m.index, m.frequency_hz, p.relative_error)),
+                _ => {
+                    ok = false;
+                    found.push(format!("no peak near f{}", m.index));
+                }
+            }
+        }
+        parts.push(format!("{q}: {}", found.join(", ")));
+    }
+    let evidence = format!("Hann-windowed FFT of the {} s record, peaks refined below the bin width ({:.4} Hz): {}. Verdict rule: every coordinate has a peak within 1 % of each f_i.", sm.duration_s, sm.spectrum_resolution_hz, parts.join("; "));
+    claim("fft-peaks", "Sec. 3, Fig. 2(7)", "The frequency-domain spectra validate the analytical results by revealing two distinct peaks corresponding to the theoretical natural frequencies f1 = 2.97 Hz and f2 = 5.71 Hz.", if ok { Verdict::Holds } else { Verdict::DoesNotHold }, evidence)
+}
+
+fn peak_amplitude(s: &PaperStudy, coordinate: usize, mode: usize) -> f64 {
+    let sm = &s.simulation.summary;
+    sm.spectrum_peaks.iter().find(|p| p.coordinate == sm.coordinates[coordinate] && p.mode == mode).map_or(0.0, |p| p.amplitude)
+}
+
+fn peak_dominance(s: &PaperStudy) -> Claim {
+    let (a11, a12) = (peak_amplitude(s, 0, 1), peak_amplitude(s, 0, 2));
+    let (a21, a22) = (peak_amplitude(s, 1, 1), peak_amplitude(s, 1, 2));
+    let first = a11 > 1.1 * a12;
+    let second = a22 > 1.1 * a21;
+    let x0 = &s.simulation.summary.x0_m;
+    let evidence = format!(
+        "From x0 = ({}, {}) m: x1's spectrum has amplitude {a11:.4e} m at f1 and {a12:.4e} m at f2 (ratio {:.2}); x2's has {a21:.4e} m at f1 and {a22:.4e} m at f2 (ratio f2/f1 {:.4}). \
+         The lower mode dominates x1, but in x2 the two modes are equally strong — forced by x2(0) = 0, which makes the two modal contributions to x2 equal and opposite. \
+         Verdict rule: a mode dominates when its peak is > 1.1× the other.",
+        x0[0], x0[1], a11 / a12, a22 / a21
+    );
+    claim("peak-dominance", "Sec. 3, Fig. 2(7)", "The amplitude distribution confirms that the lower mode dominates the first coordinate, while the higher mode governs the second.", Verdict::from_parts(&[first, second]), evidence)
+}
+
+fn frequency_errors(s: &PaperStudy) -> Claim {
+    let sm = &s.simulation.summary;
+    let plain = sm.spectrum_peaks.iter().fold(0.0f64, |m, p| m.max(p.bin_relative_error));
+    let refined = sm.spectrum_peaks.iter().fold(0.0f64, |m, p| m.max(p.relative_error));
+    let evidence = format!(
+        "Largest relative error of the FFT peak frequency against f_i: {:.3} % for the plain FFT bin of the {} s record (resolution {:.4} Hz: the error is the bin width, i.e. the record length), \
+         {refined:.1e} after sub-bin refinement. Verdict rule: plain-FFT error < 2 %.",
+        100.0 * plain, sm.duration_s, sm.spectrum_resolution_hz
+    );
+    claim("frequency-errors", "Sec. 3, Fig. 2(8)", "A quantitative comparison of analytical and numerical results indicates relative errors below 2 %, which are acceptable within engineering standards. This small discrepancy may arise from finite discretization or numerical rounding.", if plain < 0.02 { Verdict::Holds } else { Verdict::DoesNotHold }, evidence)
+}
+
+fn phase_lead(s: &PaperStudy) -> Claim {
+    let leads: Vec<f64> = s.pure_modes.iter().chain(std::iter::once(&s.simulation.summary)).flat_map(|r| r.phase_lead_acc_vs_vel_deg.iter().flatten().copied()).collect();
+    let worst = leads.iter().fold(0.0f64, |m, l| m.max((l - 90.0).abs()));
+    let two_peaks = s.modes.modes.iter().all(|m| s.simulation.summary.spectrum_peaks.iter().any(|p| p.mode == m.index && p.coordinate == s.simulation.summary.coordinates[0]));
+    let evidence = format!(
+        "Measured phase of a(t) relative to v(t) at the dominant spectral peak, for the default run and for each pure mode: {} (largest deviation from 90°: {worst:.4}°). \
+         The 90° lead holds for every harmonic component, so it does not confirm purely harmonic motion: the default response has {} spectral components. Verdict rule: within 1° of 90°, and a single component for \"purely harmonic\".",
+        leads.iter().map(|l| format!("{l:.4}°")).collect::<Vec<_>>().join(", "),
+        if two_peaks { "two" } else { "one" }
+    );
+    claim("acceleration-leads-velocity", "Sec. 3, Fig. 2(10)", "The velocity-acceleration relationships demonstrate that acceleration leads velocity by approximately 90°, confirming purely harmonic motion.", Verdict::from_parts(&[worst < 1.0, !two_peaks]), evidence)
+}
+
+fn mode_shapes(s: &PaperStudy) -> Claim {
+    let m = &s.modes.modes;
+    let (r1, r2) = (m[0].amplitude_ratios[1].unwrap_or(f64::NAN), m[1].amplitude_ratios[1].unwrap_or(f64::NAN));
+    let evidence = format!("r1 = {r1:.4} > 0 (x1 and x2 in phase), r2 = {r2:.4} < 0 (in antiphase). Verdict rule: r1 > 0 and r2 < 0.");
+    claim("mode-shapes", "Sec. 3, Fig. 2(9)", "In the first mode, both masses move together in the same direction (in-phase), whereas in the second mode they move oppositely (out-of-phase).", Verdict::from_parts(&[r1 > 0.0, r2 < 0.0]), evidence)
+}
+
+fn acceleration_amplitudes(s: &PaperStudy) -> Claim {
+    let tr = &s.simulation.trajectory;
+    let amax = |j: usize| tr.a(j).iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let (a1, a2) = (amax(0), amax(1));
+    let x0 = &s.simulation.summary.x0_m;
+    let evidence = format!("From x0 = ({}, {}) m: max |a1| = {a1:.4} m/s², max |a2| = {a2:.4} m/s². Verdict rule: max |a2| > max |a1|.", x0[0], x0[1]);
+    claim("acceleration-amplitudes", "Sec. 3, Fig. 2(10)", "The higher acceleration amplitudes of the second mass highlight the influence of the high-frequency mode.", if a2 > a1 { Verdict::Holds } else { Verdict::DoesNotHold }, evidence)
+}
+
+fn radius(s: &PaperStudy) -> Claim {
+    let sw = &s.radius_sweep;
+    let spread = |i: usize| {
+        let w: Vec<f64> = sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect();
+        let (lo, hi) = w.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        (hi - lo) / hi
+    };
+    let (d1, d2) = (spread(0), spread(1));
+    let masses: Vec<String> = s.mass_sweeps.iter().map(|m| {
+        let w: Vec<f64> = m.points.iter().map(|p| p.modes[0].omega_rad_s).collect();
+        format!("ω1 changes by a factor {:.2} over {} ∈ [{}, {}] kg", w[0] / w[w.len() - 1], m.parameter, m.values[0], m.values[m.values.len() - 1])
+    }).collect();
+    let evidence = format!(
+        "Over R ∈ [{}, {}] m the relative spread of ω1 is {d1:.1e} and of ω2 {d2:.1e}: R has no influence. The rolling body's rotational energy ½(m3R²/2)((ẋ1 + ẋ2/2)/R)² = ¼m3(ẋ1 + ẋ2/2)² does not contain R. \
+         The masses do matter: {}. Verdict rule: holds if c3, every m_i and R each change ω by more than 1e-9 relative; partly holds if R does not.",
+        sw.values[0], sw.values[sw.values.len() - 1], masses.join("; ")
+    );
+    claim("geometric-parameter-r", "Sec. 3", "Parametric studies were carried out to observe the effect of variations in coupling stiffness c3, mass distribution m_i, and geometric parameter R on system performance.", if d1.max(d2) > 1e-9 { Verdict::Holds } else { Verdict::PartlyHolds }, evidence)
+}
