@@ -316,6 +316,84 @@ pub enum Error {
         /// The allowed range.
         allowed: String,
     },
+    /// A `NAME=START:STOP:COUNT` range that cannot be read.
+    #[error("{flag} \"{text}\": {reason}")]
+    BadRange {
+        /// The option (`--param`, `--x`, `--y`).
+        flag: String,
+        /// The text as given.
+        text: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// A range with fewer than two points.
+    #[error("{flag} {name}: COUNT = {count} must be at least 2")]
+    RangeCount {
+        /// The option.
+        flag: String,
+        /// The parameter.
+        name: String,
+        /// The count given.
+        count: usize,
+    },
+    /// A range whose ends coincide.
+    #[error("{flag} {name}: START = STOP = {value} (SI); a range needs two different ends")]
+    EmptyRange {
+        /// The option.
+        flag: String,
+        /// The parameter.
+        name: String,
+        /// The common value, SI.
+        value: f64,
+    },
+    /// A logarithmic range with an end ≤ 0.
+    #[error("{flag} {name}: --log needs START > 0 and STOP > 0 (SI), got START = {start}, STOP = {stop}")]
+    LogRangeNotPositive {
+        /// The option.
+        flag: String,
+        /// The parameter.
+        name: String,
+        /// START, SI.
+        start: f64,
+        /// STOP, SI.
+        stop: f64,
+    },
+    /// A study with more points than allowed.
+    #[error("{what} has {points} points, more than the limit of {limit}; use fewer points")]
+    TooManyPoints {
+        /// What (`sweep of c1`, `map c1 × c2`).
+        what: String,
+        /// The number of points asked for.
+        points: u128,
+        /// The limit.
+        limit: usize,
+    },
+    /// A study that needs more degrees of freedom than the model has.
+    #[error("{what} needs at least {needed} degrees of freedom; model `{model}` has {found}")]
+    TooFewDof {
+        /// What needs them.
+        what: String,
+        /// The model.
+        model: String,
+        /// How many are needed.
+        needed: usize,
+        /// How many the model has.
+        found: usize,
+    },
+    /// A map whose two axes are the same parameter.
+    #[error("--x and --y are both `{name}`; a map needs two different parameters")]
+    SameAxis {
+        /// The parameter.
+        name: String,
+    },
+    /// An error at one point of a sweep or map.
+    #[error("at {point}: {cause}")]
+    AtPoint {
+        /// The point, e.g. `c1 = 500, c2 = 750`.
+        point: String,
+        /// What went wrong there.
+        cause: Box<Error>,
+    },
 }
 
 /// Joins names with `, ` for messages; `(none)` if empty.

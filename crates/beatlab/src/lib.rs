@@ -23,6 +23,7 @@ pub mod modal;
 pub mod model;
 pub mod report;
 pub mod response;
+pub mod study;
 pub mod units;
 
 pub use error::{Error, Result};

@@ -258,6 +258,15 @@ impl Model {
         &self.elements
     }
 
+    /// The mass and stiffness matrices given directly (entries are
+    /// expressions), if any; they add to the element sums.
+    pub(crate) fn direct_matrices(&self) -> [(ElementKind, Option<&[Vec<Expr>]>); 2] {
+        [
+            (ElementKind::Inertia, self.mass_matrix.as_deref()),
+            (ElementKind::Spring, self.stiffness_matrix.as_deref()),
+        ]
+    }
+
     /// The index of parameter `name`.
     ///
     /// # Errors

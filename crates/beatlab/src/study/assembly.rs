@@ -1,0 +1,286 @@
+//! M and K of a model as a function of the swept parameters, assembled at
+//! every grid point without allocating.
+//!
+//! The assembly is the model's own (see [`crate::model`]):
+//!
+//! ```text
+//! M = M_direct + Σ_inertia value_e · g_e g_eᵀ   (kg, kg·m²)
+//! K = K_direct + Σ_spring  value_s · h_s h_sᵀ   (N/m, N·m/rad)
+//! ```
+//!
+//! Loop-invariant work is hoisted: the elements and direct-matrix entries
+//! whose expressions do not depend on a swept parameter are summed once into
+//! a static part; at each point only the dependent ones are evaluated and
+//! added (same rank-one update, upper triangle mirrored, so M and K stay
+//! exactly symmetric). The checks of [`Model::assemble_with`] are kept: every
+//! value finite, inertia > 0, springs ≥ 0; their messages are only formatted
+//! when a check fails.
+
+use crate::error::{Error, Result};
+use crate::expr::Expr;
+use crate::model::{kind_section, map_key, matrix_key, Element, ElementKind, Model};
+
+/// The assembly of one model with some parameters free.
+#[derive(Debug, Clone)]
+pub(crate) struct Parametric<'m> {
+    model: &'m Model,
+    n: usize,
+    swept: Vec<usize>,
+    base: Vec<f64>,
+    m_static: Vec<f64>,
+    k_static: Vec<f64>,
+    elements: Vec<&'m Element>,
+    entries: Vec<(ElementKind, usize, usize, &'m Expr)>,
+    mass_constant: bool,
+}
+
+impl<'m> Parametric<'m> {
+    /// Prepares the assembly of `model` with the parameters `swept` free.
+    ///
+    /// # Errors
+    /// The errors of [`Model::assemble_with`] for the static part.
+    pub(crate) fn new(model: &'m Model, swept: &[usize]) -> Result<Self> {
+        let n = model.dof();
+        let base = model.parameter_values();
+        let depends = |e: &Expr| swept.iter().any(|&i| e.depends_on(i));
+        let mut m_static = vec![0.0; n * n];
+        let mut k_static = vec![0.0; n * n];
+        let mut entries = Vec::new();
+        for (kind, rows) in model.direct_matrices() {
+            let Some(rows) = rows else { continue };
+            for (i, row) in rows.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    if depends(e) {
+                        entries.push((kind, i, j, e));
+                    } else {
+                        let target = match kind {
+                            ElementKind::Inertia => &mut m_static,
+                            ElementKind::Spring => &mut k_static,
+                        };
+                        target[i * n + j] += finite(|| entry_field(kind, i, j), e.eval(&base))?;
+                    }
+                }
+            }
+        }
+        let mut elements = Vec::new();
+        let mut g = Vec::with_capacity(n);
+        for el in model.elements() {
+            if depends(&el.value) || el.map.iter().any(|(_, c)| depends(c)) {
+                elements.push(el);
+                continue;
+            }
+            let value = element_value(el, &base)?;
+            element_map(el, model, &base, &mut g)?;
+            let target = match el.kind {
+                ElementKind::Inertia => &mut m_static,
+                ElementKind::Spring => &mut k_static,
+            };
+            rank_one(target, n, value, &g);
+        }
+        let mass_constant = !elements.iter().any(|e| e.kind == ElementKind::Inertia)
+            && !entries.iter().any(|e| e.0 == ElementKind::Inertia);
+        Ok(Self {
+            model,
+            n,
+            swept: swept.to_vec(),
+            base,
+            m_static,
+            k_static,
+            elements,
+            entries,
+            mass_constant,
+        })
+    }
+
+    /// Degrees of freedom.
+    pub(crate) fn dof(&self) -> usize {
+        self.n
+    }
+
+    /// The model.
+    pub(crate) fn model(&self) -> &'m Model {
+        self.model
+    }
+
+    /// Whether M is the same at every point (no swept parameter enters it).
+    pub(crate) fn mass_constant(&self) -> bool {
+        self.mass_constant
+    }
+
+    /// A scratch buffer for [`Parametric::assemble`].
+    pub(crate) fn scratch(&self) -> Scratch {
+        Scratch {
+            params: self.base.clone(),
+            g: Vec::with_capacity(self.n),
+        }
+    }
+
+    /// Writes M and K (row-major, n × n) at the swept parameter values `at`.
+    ///
+    /// # Errors
+    /// Non-finite values, non-positive inertia, negative springs, naming the element.
+    pub(crate) fn assemble(
+        &self,
+        at: &[f64],
+        s: &mut Scratch,
+        m: &mut [f64],
+        k: &mut [f64],
+    ) -> Result<()> {
+        for (&i, &v) in self.swept.iter().zip(at) {
+            s.params[i] = v;
+        }
+        m.copy_from_slice(&self.m_static);
+        k.copy_from_slice(&self.k_static);
+        let n = self.n;
+        for &(kind, i, j, e) in &self.entries {
+            let v = finite(|| entry_field(kind, i, j), e.eval(&s.params))?;
+            match kind {
+                ElementKind::Inertia => m[i * n + j] += v,
+                ElementKind::Spring => k[i * n + j] += v,
+            }
+        }
+        for el in &self.elements {
+            let value = element_value(el, &s.params)?;
+            element_map(el, self.model, &s.params, &mut s.g)?;
+            let target = match el.kind {
+                ElementKind::Inertia => &mut *m,
+                ElementKind::Spring => &mut *k,
+            };
+            rank_one(target, n, value, &s.g);
+        }
+        Ok(())
+    }
+}
+
+/// Per-thread buffers of [`Parametric::assemble`].
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    params: Vec<f64>,
+    g: Vec<(usize, f64)>,
+}
+
+fn element_value(el: &Element, params: &[f64]) -> Result<f64> {
+    let value = finite(
+        || format!("{} {}: value", kind_section(el.kind), el.label),
+        el.value.eval(params),
+    )?;
+    match el.kind {
+        ElementKind::Inertia if value <= 0.0 => Err(Error::NonPositiveInertia {
+            element: format!("{} {}", kind_section(el.kind), el.label),
+            value,
+        }),
+        ElementKind::Spring if value < 0.0 => Err(Error::NegativeStiffness {
+            element: format!("{} {}", kind_section(el.kind), el.label),
+            value,
+        }),
+        _ => Ok(value),
+    }
+}
+
+fn element_map(
+    el: &Element,
+    model: &Model,
+    params: &[f64],
+    g: &mut Vec<(usize, f64)>,
+) -> Result<()> {
+    g.clear();
+    for (idx, coef) in &el.map {
+        let field = || {
+            format!(
+                "{} {}: {}.{}",
+                kind_section(el.kind),
+                el.label,
+                map_key(el.kind),
+                model.coordinates()[*idx]
+            )
+        };
+        g.push((*idx, finite(field, coef.eval(params))?));
+    }
+    Ok(())
+}
+
+/// `target += value · g gᵀ`, as [`crate::linalg::Matrix::add_rank_one`].
+fn rank_one(target: &mut [f64], n: usize, value: f64, g: &[(usize, f64)]) {
+    for &(i, gi) in g {
+        for &(j, gj) in g {
+            if i <= j {
+                let v = value * gi * gj;
+                target[i * n + j] += v;
+                if i != j {
+                    target[j * n + i] += v;
+                }
+            }
+        }
+    }
+}
+
+fn entry_field(kind: ElementKind, i: usize, j: usize) -> String {
+    format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
+}
+
+fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::NonFinite {
+            field: field(),
+            value: v,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matches_the_model_assembly() {
+        for (name, swept) in [
+            ("paper", ["c1", "c2"]),
+            ("paper", ["m3", "R"]),
+            ("chain", ["k", "m"]),
+        ] {
+            let model = Model::load(name).unwrap();
+            let idx: Vec<usize> = swept
+                .iter()
+                .map(|s| model.parameter_index(s).unwrap())
+                .collect();
+            let p = Parametric::new(&model, &idx).unwrap();
+            let n = p.dof();
+            let (mut m, mut k) = (vec![0.0; n * n], vec![0.0; n * n]);
+            let mut s = p.scratch();
+            for at in [[1.5, 2.5], [700.0, 0.3], [3.0, 9000.0]] {
+                p.assemble(&at, &mut s, &mut m, &mut k).unwrap();
+                let mut params = model.parameter_values();
+                params[idx[0]] = at[0];
+                params[idx[1]] = at[1];
+                let (m0, k0) = model.assemble_with(&params).unwrap();
+                for (a, b) in m
+                    .iter()
+                    .chain(&k)
+                    .zip(m0.as_slice().iter().chain(k0.as_slice()))
+                {
+                    assert!(
+                        (a - b).abs() <= 1e-14 * b.abs().max(1.0),
+                        "{name}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn checks_values_at_each_point() {
+        let model = Model::load("paper").unwrap();
+        let p = Parametric::new(&model, &[model.parameter_index("m1").unwrap()]).unwrap();
+        assert!(!p.mass_constant());
+        let (mut m, mut k) = (vec![0.0; 4], vec![0.0; 4]);
+        let e = p
+            .assemble(&[-1.0], &mut p.scratch(), &mut m, &mut k)
+            .unwrap_err();
+        assert!(
+            matches!(e, Error::NonPositiveInertia { value, .. } if value == -1.0),
+            "{e}"
+        );
+    }
+}

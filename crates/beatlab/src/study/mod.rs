@@ -1,0 +1,40 @@
+//! Parametric studies: sweeps of one parameter and maps over two.
+//!
+//! - [`range`]: checked ranges `NAME=START:STOP:COUNT` (units allowed, linear or log).
+//! - [`sweep`]: the full modal result at every value, with veering and
+//!   crossing detection ([`veering`], by the modal assurance criterion).
+//! - [`map`]: T_b, ω₁, ω₂ or ω₂ − ω₁ over a grid of two parameters, computed
+//!   in parallel row chunks (general path for any model, closed form for n = 2).
+//! - [`coalescence`]: the points where ω₁ = ω₂, located by solving K = λM.
+//! - [`npy`]: a streaming writer of NumPy `.npy` files.
+//!
+//! All values are SI: parameters in their SI unit, ω in rad/s, T_b in s.
+//!
+//! ```
+//! use beatlab::model::Model;
+//! use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing};
+//! let model = Model::load("paper")?;
+//! let x = ParamRange::parse("--x", "c1=100:2000:41", Spacing::Linear, &model)?;
+//! let y = ParamRange::parse("--y", "c2=100:2000:41", Spacing::Linear, &model)?;
+//! let map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
+//! let summary = map.run(|_chunk| Ok::<(), beatlab::Error>(()))?;
+//! let c = &summary.coalescence[0];
+//! assert!((c.x - 500.0).abs() < 1e-9 * 500.0 && (c.y - 750.0).abs() < 1e-9 * 750.0);
+//! # Ok::<(), beatlab::Error>(())
+//! ```
+
+mod assembly;
+pub mod coalescence;
+pub mod map;
+pub mod npy;
+mod pencil;
+pub mod range;
+pub mod sweep;
+pub mod veering;
+
+pub use coalescence::Coalescence;
+pub use map::{Axis, BeatMap, Location, MapChunk, MapPath, MapSummary, Quantity};
+pub use npy::NpyWriter;
+pub use range::{ParamRange, Spacing};
+pub use sweep::{Sweep, SweepPoint};
+pub use veering::{Crossing, Veering};

@@ -1,0 +1,187 @@
+//! A streaming writer of NumPy `.npy` files (format version 1.0).
+//!
+//! Layout (<https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html>):
+//!
+//! ```text
+//! \x93NUMPY  0x01 0x00  HEADER_LEN (u16, little-endian)  HEADER  DATA
+//! HEADER = "{'descr': '<f8', 'fortran_order': False, 'shape': (ny, nx), }"
+//!          padded with spaces and ended by '\n' so that 10 + HEADER_LEN is a
+//!          multiple of 64
+//! DATA   = ny·nx float64 values, little-endian, C order (row i = y_i)
+//! ```
+//!
+//! The format is simple enough that a hand-written writer (and the header
+//! parser used to check it) is shorter than a dependency. Rows are streamed:
+//! [`NpyWriter::write`] takes any number of values at a time and
+//! [`NpyWriter::finish`] checks that exactly ny·nx were written.
+
+use std::io::{self, Write};
+
+const MAGIC: &[u8] = b"\x93NUMPY";
+
+/// Writes one float64 array of a fixed shape, values streamed in C order.
+#[derive(Debug)]
+pub struct NpyWriter<W: Write> {
+    out: W,
+    expected: u64,
+    written: u64,
+    buf: Vec<u8>,
+}
+
+/// The header bytes (magic to final newline) for a float64 array of `shape`.
+pub fn header(shape: &[usize]) -> Vec<u8> {
+    let dims = match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let mut dict = format!("{{'descr': '<f8', 'fortran_order': False, 'shape': {dims}, }}");
+    let unpadded = MAGIC.len() + 4 + dict.len() + 1;
+    dict.push_str(&" ".repeat((64 - unpadded % 64) % 64));
+    dict.push('\n');
+    let mut h = Vec::with_capacity(MAGIC.len() + 4 + dict.len());
+    h.extend_from_slice(MAGIC);
+    h.extend_from_slice(&[1, 0]);
+    h.extend_from_slice(&(dict.len() as u16).to_le_bytes());
+    h.extend_from_slice(dict.as_bytes());
+    h
+}
+
+impl<W: Write> NpyWriter<W> {
+    /// Writes the header for an array of `shape` (e.g. `[ny, nx]`).
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn new(mut out: W, shape: &[usize]) -> io::Result<Self> {
+        out.write_all(&header(shape))?;
+        Ok(Self {
+            out,
+            expected: shape.iter().map(|&d| d as u64).product(),
+            written: 0,
+            buf: Vec::new(),
+        })
+    }
+
+    /// Appends values (C order).
+    ///
+    /// # Errors
+    /// The writer's, or [`io::ErrorKind::InvalidInput`] past the array's size.
+    pub fn write(&mut self, values: &[f64]) -> io::Result<()> {
+        self.written += values.len() as u64;
+        if self.written > self.expected {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!(
+                    "{} values written to an array of {}",
+                    self.written, self.expected
+                ),
+            ));
+        }
+        self.buf.clear();
+        self.buf.reserve(values.len() * 8);
+        for v in values {
+            self.buf.extend_from_slice(&v.to_le_bytes());
+        }
+        self.out.write_all(&self.buf)
+    }
+
+    /// Checks the count, flushes and returns the inner writer.
+    ///
+    /// # Errors
+    /// [`io::ErrorKind::InvalidData`] if fewer values than the shape holds were written.
+    pub fn finish(mut self) -> io::Result<W> {
+        if self.written != self.expected {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!("{} of {} values written", self.written, self.expected),
+            ));
+        }
+        self.out.flush()?;
+        Ok(self.out)
+    }
+}
+
+/// A parsed `.npy` header: the shape and the offset of the data.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NpyHeader {
+    /// The array's shape.
+    pub shape: Vec<usize>,
+    /// Offset of the first value, bytes.
+    pub data_offset: usize,
+}
+
+/// Reads back the header of a little-endian float64 C-order `.npy` file
+/// (version 1.0), as written by [`NpyWriter`]; `None` if it is not one.
+pub fn parse_header(bytes: &[u8]) -> Option<NpyHeader> {
+    if bytes.len() < 10 || &bytes[..6] != MAGIC || bytes[6..8] != [1, 0] {
+        return None;
+    }
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let dict = std::str::from_utf8(bytes.get(10..10 + len)?).ok()?;
+    if (10 + len) % 64 != 0 || !dict.ends_with('\n') {
+        return None;
+    }
+    if !dict.contains("'descr': '<f8'") || !dict.contains("'fortran_order': False") {
+        return None;
+    }
+    let start = dict.find("'shape': (")? + "'shape': (".len();
+    let end = start + dict[start..].find(')')?;
+    let shape = dict[start..end]
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().ok())
+        .collect::<Option<Vec<usize>>>()?;
+    Some(NpyHeader {
+        shape,
+        data_offset: 10 + len,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip() {
+        let mut w = NpyWriter::new(Vec::new(), &[2, 3]).unwrap();
+        w.write(&[1.0, 2.0]).unwrap();
+        w.write(&[3.0, f64::INFINITY, -0.5, 6.0]).unwrap();
+        let bytes = w.finish().unwrap();
+        let h = parse_header(&bytes).unwrap();
+        assert_eq!(h.shape, vec![2, 3]);
+        // numpy pads this header to 128 bytes as well.
+        assert_eq!(h.data_offset, 128);
+        assert_eq!(bytes.len(), 128 + 6 * 8);
+        let text = std::str::from_utf8(&bytes[10..128]).unwrap();
+        assert!(text.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }"));
+        let v: Vec<f64> = bytes[128..]
+            .chunks(8)
+            .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(v, vec![1.0, 2.0, 3.0, f64::INFINITY, -0.5, 6.0]);
+    }
+
+    #[test]
+    fn counts_are_checked() {
+        let mut w = NpyWriter::new(Vec::new(), &[2, 2]).unwrap();
+        w.write(&[1.0; 3]).unwrap();
+        assert!(w.finish().is_err());
+        let mut w = NpyWriter::new(Vec::new(), &[1, 2]).unwrap();
+        assert!(w.write(&[1.0; 3]).is_err());
+        assert_eq!(parse_header(&header(&[7])).unwrap().shape, vec![7]);
+        // Byte for byte what numpy.save writes for a (2, 3) float64 array.
+        let mut expected = b"\x93NUMPY\x01\x00v\x00".to_vec();
+        expected.extend_from_slice(b"{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }");
+        expected.extend_from_slice(&[b' '; 58]);
+        expected.push(b'\n');
+        assert_eq!(header(&[2, 3]), expected);
+        assert!(parse_header(b"not an npy file").is_none());
+    }
+}

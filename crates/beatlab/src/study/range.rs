@@ -1,0 +1,300 @@
+//! Checked parameter ranges `NAME=START:STOP:COUNT`.
+//!
+//! START and STOP are quantities with optional units (`c3=1 N/cm:1000 N/cm:200`,
+//! a bare number is SI); COUNT is an integer ≥ 2. The points are
+//!
+//! ```text
+//! linear:  v_i = START + i·(STOP − START)/(COUNT − 1)               (as numpy.linspace)
+//! log:     v_i = exp(ln START + i·(ln STOP − ln START)/(COUNT − 1))  (as numpy.geomspace)
+//! ```
+//!
+//! for i = 0 … COUNT − 1, with v_0 = START and v_{COUNT−1} = STOP exactly, in
+//! the parameter's SI unit. A [`ParamRange`] can only be built valid: both ends
+//! finite, START ≠ STOP, both ends > 0 for [`Spacing::Log`], COUNT ≥ 2 and at
+//! most [`MAX_AXIS_POINTS`]; the parameter exists in the model and, when the
+//! model wrote it with a unit, the ends have the same dimension.
+
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::units::{parse_quantity, Dimension};
+use serde::Serialize;
+
+/// Largest COUNT of one range.
+pub const MAX_AXIS_POINTS: usize = 1_000_000;
+
+/// How the points of a range are spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Spacing {
+    /// Equal steps.
+    Linear,
+    /// Equal ratios (both ends > 0).
+    Log,
+}
+
+/// A checked range of one model parameter, in SI units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParamRange {
+    /// The parameter's name.
+    pub parameter: String,
+    /// Its index in [`Model::parameters`].
+    #[serde(skip)]
+    pub index: usize,
+    /// The SI unit of the values (`N/m`, `kg`, …; `SI` when the model gave a bare number).
+    pub unit: String,
+    /// Linear or logarithmic.
+    pub spacing: Spacing,
+    /// First value, SI.
+    pub start: f64,
+    /// Last value, SI.
+    pub stop: f64,
+    /// Number of points (≥ 2).
+    pub count: usize,
+}
+
+impl ParamRange {
+    /// Parses `NAME=START:STOP:COUNT` for a parameter of `model`; `flag`
+    /// (`--param`, `--x`) names the input in errors.
+    ///
+    /// # Errors
+    /// [`Error::BadRange`] for a malformed text, [`Error::UnknownParameter`]
+    /// (with the closest name), the errors of [`parse_quantity`] for the ends
+    /// (including [`Error::NonFinite`] and [`Error::WrongDimension`]), and
+    /// those of [`ParamRange::new`].
+    pub fn parse(flag: &str, text: &str, spacing: Spacing, model: &Model) -> Result<Self> {
+        let bad = |reason: &str| Error::BadRange {
+            flag: flag.to_string(),
+            text: text.to_string(),
+            reason: reason.to_string(),
+        };
+        let Some((name, rest)) = text.split_once('=') else {
+            return Err(bad(
+                "expected NAME=START:STOP:COUNT, e.g. c1=500:8000:200 or \"c3=1 N/cm:1000 N/cm:200\"",
+            ));
+        };
+        let name = name.trim();
+        let parts: Vec<&str> = rest.split(':').collect();
+        if parts.len() != 3 {
+            return Err(bad(&format!(
+                "expected START:STOP:COUNT after `{name}=`, found {} part(s) separated by ':'",
+                parts.len()
+            )));
+        }
+        let index = model.parameter_index(name).map_err(|e| match e {
+            Error::UnknownParameter {
+                name,
+                suggestion,
+                allowed,
+                ..
+            } => Error::UnknownParameter {
+                name,
+                field: flag.to_string(),
+                suggestion,
+                allowed,
+            },
+            other => other,
+        })?;
+        let written = &model.parameters()[index].written;
+        let dimension = parse_quantity(name, written, None)
+            .ok()
+            .and_then(|q| q.dimension);
+        let start = parse_quantity(&format!("{flag} {name} START"), parts[0], dimension)?;
+        let stop = parse_quantity(&format!("{flag} {name} STOP"), parts[1], dimension)?;
+        if let (Some(a), Some(b)) = (start.dimension, stop.dimension) {
+            if a != b {
+                return Err(Error::WrongDimension {
+                    field: format!("{flag} {name} STOP"),
+                    text: parts[1].trim().to_string(),
+                    expected: a.describe(),
+                    found: b.describe(),
+                });
+            }
+        }
+        let count_text = parts[2].trim();
+        if count_text.is_empty() || !count_text.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(bad(&format!(
+                "COUNT = \"{count_text}\" must be a whole number of points ≥ 2"
+            )));
+        }
+        let count = count_text.parse::<usize>().unwrap_or(usize::MAX);
+        let unit = dimension
+            .or(start.dimension)
+            .map_or_else(|| "SI".to_string(), si_unit);
+        Self::new(flag, name, index, unit, spacing, start.si, stop.si, count)
+    }
+
+    /// A range from SI values.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::EmptyRange`], [`Error::LogRangeNotPositive`],
+    /// [`Error::RangeCount`] and [`Error::TooManyPoints`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        flag: &str,
+        parameter: &str,
+        index: usize,
+        unit: String,
+        spacing: Spacing,
+        start: f64,
+        stop: f64,
+        count: usize,
+    ) -> Result<Self> {
+        for (end, v) in [("START", start), ("STOP", stop)] {
+            if !v.is_finite() {
+                return Err(Error::NonFinite {
+                    field: format!("{flag} {parameter} {end}"),
+                    value: v,
+                });
+            }
+        }
+        if count < 2 {
+            return Err(Error::RangeCount {
+                flag: flag.to_string(),
+                name: parameter.to_string(),
+                count,
+            });
+        }
+        if count > MAX_AXIS_POINTS {
+            return Err(Error::TooManyPoints {
+                what: format!("{flag} {parameter}"),
+                points: count as u128,
+                limit: MAX_AXIS_POINTS,
+            });
+        }
+        if start == stop {
+            return Err(Error::EmptyRange {
+                flag: flag.to_string(),
+                name: parameter.to_string(),
+                value: start,
+            });
+        }
+        if spacing == Spacing::Log && (start <= 0.0 || stop <= 0.0) {
+            return Err(Error::LogRangeNotPositive {
+                flag: flag.to_string(),
+                name: parameter.to_string(),
+                start,
+                stop,
+            });
+        }
+        Ok(Self {
+            parameter: parameter.to_string(),
+            index,
+            unit,
+            spacing,
+            start,
+            stop,
+            count,
+        })
+    }
+
+    /// The i-th value, SI (i < count).
+    pub fn value(&self, i: usize) -> f64 {
+        let last = self.count - 1;
+        if i == 0 {
+            return self.start;
+        }
+        if i >= last {
+            return self.stop;
+        }
+        match self.spacing {
+            Spacing::Linear => i as f64 * ((self.stop - self.start) / last as f64) + self.start,
+            Spacing::Log => {
+                let (a, b) = (self.start.ln(), self.stop.ln());
+                (i as f64 * ((b - a) / last as f64) + a).exp()
+            }
+        }
+    }
+
+    /// All values, SI.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.count).map(|i| self.value(i)).collect()
+    }
+
+    /// The smallest and largest end.
+    pub fn bounds(&self) -> (f64, f64) {
+        (self.start.min(self.stop), self.start.max(self.stop))
+    }
+}
+
+/// The SI unit symbol of a dimension (`N/m` for a stiffness).
+pub fn si_unit(d: Dimension) -> String {
+    let named = [
+        (Dimension::NONE, "1"),
+        (Dimension::MASS, "kg"),
+        (Dimension::LENGTH, "m"),
+        (Dimension::TIME, "s"),
+        (Dimension::VELOCITY, "m/s"),
+        (Dimension::FREQUENCY, "1/s"),
+        (Dimension::STIFFNESS, "N/m"),
+        (Dimension::new(1, 2, 0), "kg·m²"),
+        (Dimension::new(1, 1, -2), "N"),
+        (Dimension::new(0, 1, -2), "m/s²"),
+        (Dimension::new(1, 2, -2), "N·m"),
+    ];
+    named
+        .iter()
+        .find(|(n, _)| *n == d)
+        .map_or_else(|| d.to_string(), |(_, s)| s.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper() -> Model {
+        Model::load("paper").unwrap()
+    }
+
+    #[test]
+    fn parses_units_and_spacing() {
+        let r = ParamRange::parse(
+            "--param",
+            "c3=1 N/cm:1000 N/cm:200",
+            Spacing::Linear,
+            &paper(),
+        )
+        .unwrap();
+        assert_eq!((r.start, r.stop, r.count), (100.0, 100_000.0, 200));
+        assert_eq!(r.unit, "N/m");
+        let v = r.values();
+        assert_eq!((v[0], v[199]), (100.0, 100_000.0));
+        assert!((v[1] - (100.0 + 99_900.0 / 199.0)).abs() < 1e-9);
+        let r = ParamRange::parse("--param", "c1=10:1000:3", Spacing::Log, &paper()).unwrap();
+        assert!((r.value(1) - 100.0).abs() < 1e-12);
+        // Descending ranges are fine.
+        let r = ParamRange::parse("--x", "m1=3 kg:1 kg:3", Spacing::Linear, &paper()).unwrap();
+        assert_eq!(r.values(), vec![3.0, 2.0, 1.0]);
+    }
+
+    #[test]
+    fn rejects_bad_ranges() {
+        let m = paper();
+        let err = |t: &str, s| ParamRange::parse("--x", t, s, &m).unwrap_err();
+        let lin = Spacing::Linear;
+        assert!(matches!(
+            err("c1=1:2:1", lin),
+            Error::RangeCount { count: 1, .. }
+        ));
+        assert!(matches!(err("c1=5:5:10", lin), Error::EmptyRange { value, .. } if value == 5.0));
+        assert!(matches!(err("c1=inf:5:10", lin), Error::NonFinite { .. }));
+        assert!(matches!(err("c1=1e400:5:10", lin), Error::NonFinite { .. }));
+        assert!(matches!(
+            err("c1=0:5:10", Spacing::Log),
+            Error::LogRangeNotPositive { .. }
+        ));
+        assert!(matches!(
+            err("c1=1:5:2000000", lin),
+            Error::TooManyPoints { .. }
+        ));
+        assert!(matches!(err("c1=1:5:2.5", lin), Error::BadRange { .. }));
+        assert!(matches!(err("c1=1:5", lin), Error::BadRange { .. }));
+        assert!(matches!(err("c1", lin), Error::BadRange { .. }));
+        let e = err("c4=1:5:3", lin);
+        assert!(
+            e.to_string().contains("`c4` in --x; did you mean `c1`?"),
+            "{e}"
+        );
+        let e = err("c1=1 kg:5 kg:3", lin);
+        assert!(matches!(e, Error::WrongDimension { .. }), "{e}");
+    }
+}

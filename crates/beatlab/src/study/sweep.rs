@@ -1,0 +1,146 @@
+//! One-parameter sweeps: the full modal result at every value of a range.
+//!
+//! At each value v of a [`ParamRange`] the model is assembled and validated
+//! exactly as `beatlab modes` does it ([`Model::assemble_with`], then
+//! [`System::new`] and [`ModalAnalysis::new`]), so a sweep point and `modes`
+//! with `--set NAME=v` give the same numbers. Modes are in ascending order of
+//! ω (rad/s) at every point; T_b = 2π/|ω₂ − ω₁| (s), `null` when degenerate.
+//!
+//! Neighbouring modes i, i+1 are then examined where their relative gap
+//! (ω_{i+1} − ω_i)/ω_{i+1} has an interior local minimum (see
+//! [`super::veering`]): a true crossing when the refined gap falls to
+//! ≤ [`crate::modal::DEGENERATE_RELATIVE_GAP`], a veering when the gap stays
+//! open but the shapes exchange character, measured by the modal assurance
+//! criterion MAC(a, b) = (aᵀb)²/((aᵀa)(bᵀb)).
+//!
+//! Points are computed in parallel (rayon); at most [`MAX_SWEEP_POINTS`].
+
+use super::range::{ParamRange, Spacing};
+use super::veering::{self, Crossing, Veering};
+use crate::error::{Error, Result};
+use crate::modal::{ModalAnalysis, Mode};
+use crate::model::{Model, System};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Largest number of points of one sweep.
+pub const MAX_SWEEP_POINTS: usize = 100_000;
+
+/// The modal result at one value of the swept parameter.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepPoint {
+    /// The parameter's value, SI.
+    pub value: f64,
+    /// The modes, ascending (the fields of `modes --json`).
+    pub modes: Vec<Mode>,
+    /// T_b of modes 1 and 2, s; `None` when degenerate or n = 1.
+    pub beat_period_s: Option<f64>,
+    /// Whether ω₁ = ω₂ (within the degenerate threshold).
+    pub degenerate: bool,
+}
+
+/// A sweep's result (`beatlab sweep --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sweep {
+    /// The model's name.
+    pub model: String,
+    /// The swept parameter.
+    pub parameter: String,
+    /// SI unit of the values.
+    pub unit: String,
+    /// Linear or logarithmic spacing.
+    pub spacing: Spacing,
+    /// The values, SI.
+    pub values: Vec<f64>,
+    /// The modal result at each value.
+    pub points: Vec<SweepPoint>,
+    /// Intervals where neighbouring modes veer (shapes exchange, gap stays open).
+    pub veering: Vec<Veering>,
+    /// Values where neighbouring frequencies truly coincide.
+    pub crossings: Vec<Crossing>,
+}
+
+impl Sweep {
+    /// Sweeps `range.parameter` of `model` (other parameters as in the model).
+    ///
+    /// # Errors
+    /// [`Error::TooManyPoints`] past [`MAX_SWEEP_POINTS`]; any assembly,
+    /// validation or self-check error, wrapped in [`Error::AtPoint`].
+    pub fn run(model: &Model, range: &ParamRange) -> Result<Self> {
+        if range.count > MAX_SWEEP_POINTS {
+            return Err(Error::TooManyPoints {
+                what: format!("sweep of {}", range.parameter),
+                points: range.count as u128,
+                limit: MAX_SWEEP_POINTS,
+            });
+        }
+        let values = range.values();
+        let analyse = |v: f64| modal_at(model, range, v);
+        let modal: Vec<ModalAnalysis> = values
+            .par_iter()
+            .map(|&v| analyse(v))
+            .collect::<Result<_>>()?;
+        let (veering, crossings) = veering::analyse(&values, &modal, &analyse)?;
+        let points = values
+            .iter()
+            .zip(modal)
+            .map(|(&value, m)| SweepPoint {
+                value,
+                beat_period_s: m.beat_period_s(),
+                degenerate: m.degenerate(),
+                modes: m.modes,
+            })
+            .collect();
+        Ok(Self {
+            model: model.name().to_string(),
+            parameter: range.parameter.clone(),
+            unit: range.unit.clone(),
+            spacing: range.spacing,
+            values,
+            points,
+            veering,
+            crossings,
+        })
+    }
+}
+
+/// The modal analysis of `model` with `range.parameter` = `value`, as `modes` computes it.
+///
+/// # Errors
+/// As [`Sweep::run`].
+pub fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
+    let mut params = model.parameter_values();
+    params[range.index] = value;
+    let solve = || -> Result<ModalAnalysis> {
+        let (m, k) = model.assemble_with(&params)?;
+        let system = System::new(model.coordinates().to_vec(), m, k)?;
+        ModalAnalysis::new(&system)
+    };
+    solve().map_err(|e| Error::AtPoint {
+        point: format!("{} = {value} {}", range.parameter, range.unit),
+        cause: Box::new(e),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn too_many_points() {
+        let model = Model::load("paper").unwrap();
+        let r = ParamRange::parse("--param", "c1=1:2:100001", Spacing::Linear, &model).unwrap();
+        assert!(matches!(
+            Sweep::run(&model, &r),
+            Err(Error::TooManyPoints { .. })
+        ));
+    }
+
+    #[test]
+    fn errors_name_the_point() {
+        let model = Model::load("paper").unwrap();
+        let r = ParamRange::parse("--param", "m1=1:0:2", Spacing::Linear, &model).unwrap();
+        let e = Sweep::run(&model, &r).unwrap_err();
+        assert!(e.to_string().starts_with("at m1 = 0 kg: "), "{e}");
+    }
+}

@@ -1,0 +1,192 @@
+//! Veering and crossing of neighbouring modes along a sweep.
+//!
+//! For modes i and i+1 the eigenvalue gap g(v) = k²_{i+1} − k²_i (rad²/s²;
+//! the distance of the eigenvalue loci of the classical veering literature)
+//! is examined at its interior local minima p* on the grid. The minimum is
+//! refined by golden-section search on [v_{p*−1}, v_{p*+1}], solving the
+//! model at each trial value, and then, with the relative frequency gap
+//! (ω_{i+1} − ω_i)/ω_{i+1} there:
+//!
+//! - **crossing**: the relative gap is ≤ [`DEGENERATE_RELATIVE_GAP`] — the
+//!   frequencies coincide there (sorted modes meet in a V). For a 2-DOF
+//!   symmetric-definite pencil this needs K = λM, which one parameter can
+//!   reach only in special (e.g. decoupled or symmetric) models;
+//! - **veering**: the gap stays open but the shapes exchange character across
+//!   the valley [p_l, p_r] of g around p* (g decreasing into p*, increasing
+//!   after it): MAC(φ_i(p_l), φ_{i+1}(p_r)) ≥ ½ and MAC(φ_{i+1}(p_l), φ_i(p_r)) ≥ ½,
+//!   with MAC(a, b) = (aᵀb)²/((aᵀa)(bᵀb)) on the unit shapes.
+//!
+//! The reported veering interval runs from the last point before p* where
+//! mode i is still ≥ 90 % (MAC ≥ 0.9) its shape at p_l, to the first point
+//! after p* where it is ≥ 90 % its shape at p_r. `neighbour_mac_min`, the
+//! smallest MAC of mode i between neighbouring points inside the interval,
+//! says how abruptly the exchange happens per step (below ½: the sweep is too
+//! coarse to resolve it). Values are in the swept parameter's SI unit,
+//! frequencies in rad/s.
+
+use crate::error::Result;
+use crate::linalg::dot;
+use crate::modal::{ModalAnalysis, DEGENERATE_RELATIVE_GAP};
+use serde::Serialize;
+
+/// An interval where modes i and i+1 veer.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Veering {
+    /// The two modes (1-based).
+    pub modes: [usize; 2],
+    /// Start of the exchange interval, SI.
+    pub start_value: f64,
+    /// End of the exchange interval, SI.
+    pub end_value: f64,
+    /// Where k²_{i+1} − k²_i is smallest (refined), SI.
+    pub min_gap_value: f64,
+    /// ω_{i+1} − ω_i there, rad/s.
+    pub min_gap_rad_s: f64,
+    /// (ω_{i+1} − ω_i)/ω_{i+1} there.
+    pub min_gap_relative: f64,
+    /// min of the two exchange MACs across the valley (1 = full exchange).
+    pub exchange_mac: f64,
+    /// Smallest MAC of mode i between neighbouring points of the interval.
+    pub neighbour_mac_min: f64,
+}
+
+/// A value where modes i and i+1 have the same frequency.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossing {
+    /// The two modes (1-based).
+    pub modes: [usize; 2],
+    /// The parameter value, SI.
+    pub value: f64,
+    /// The common frequency, rad/s.
+    pub omega_rad_s: f64,
+    /// (ω_{i+1} − ω_i)/ω_{i+1} there (≤ 1e-9).
+    pub gap_relative: f64,
+}
+
+/// MAC of two shapes.
+pub fn mac(a: &[f64], b: &[f64]) -> f64 {
+    let ab = dot(a, b);
+    let d = dot(a, a) * dot(b, b);
+    if d > 0.0 {
+        ab * ab / d
+    } else {
+        0.0
+    }
+}
+
+/// (k²_{i+1} − k²_i, (ω_{i+1} − ω_i)/ω_{i+1}, ω_{i+1} − ω_i) of modes i, i+1.
+fn gaps(m: &ModalAnalysis, i: usize) -> (f64, f64, f64) {
+    let (lo, hi) = (m.modes[i].omega_rad_s, m.modes[i + 1].omega_rad_s);
+    let eig = (m.modes[i + 1].eigenvalue - m.modes[i].eigenvalue).max(0.0);
+    let diff = if lo + hi > 0.0 { eig / (lo + hi) } else { 0.0 };
+    (eig, if hi > 0.0 { diff / hi } else { 0.0 }, diff)
+}
+
+/// Finds veerings and crossings; `solve(v)` is the modal analysis at value v.
+pub(crate) fn analyse(
+    values: &[f64],
+    points: &[ModalAnalysis],
+    solve: &(dyn Fn(f64) -> Result<ModalAnalysis> + Sync),
+) -> Result<(Vec<Veering>, Vec<Crossing>)> {
+    let mut veerings = Vec::new();
+    let mut crossings = Vec::new();
+    let np = points.len();
+    let n = points.first().map_or(0, |m| m.modes.len());
+    for i in 0..n.saturating_sub(1) {
+        let g: Vec<f64> = points.iter().map(|m| gaps(m, i).0).collect();
+        for p in 1..np.saturating_sub(1) {
+            let is_min =
+                g[p] <= g[p - 1] && g[p] <= g[p + 1] && (g[p] < g[p - 1] || g[p] < g[p + 1]);
+            // A flat bottom counts once, at its first point.
+            if !is_min || (g[p] == g[p - 1]) {
+                continue;
+            }
+            let (v_min, gap_rel, gap, omega) = refine(values[p - 1], values[p + 1], i, solve)?;
+            if gap_rel <= DEGENERATE_RELATIVE_GAP {
+                crossings.push(Crossing {
+                    modes: [i + 1, i + 2],
+                    value: v_min,
+                    omega_rad_s: omega,
+                    gap_relative: gap_rel,
+                });
+                continue;
+            }
+            let mut pl = p;
+            while pl > 0 && g[pl - 1] >= g[pl] {
+                pl -= 1;
+            }
+            let mut pr = p;
+            while pr + 1 < np && g[pr + 1] >= g[pr] {
+                pr += 1;
+            }
+            let shape = |q: usize, j: usize| points[q].modes[j].shape_unit.as_slice();
+            let exchange =
+                mac(shape(pl, i), shape(pr, i + 1)).min(mac(shape(pl, i + 1), shape(pr, i)));
+            if exchange < 0.5 {
+                continue;
+            }
+            let start = (pl..=p)
+                .rev()
+                .find(|&q| mac(shape(q, i), shape(pl, i)) >= 0.9)
+                .unwrap_or(pl);
+            let end = (p..=pr)
+                .find(|&q| mac(shape(q, i), shape(pr, i)) >= 0.9)
+                .unwrap_or(pr);
+            let neighbour_mac_min = (start..end)
+                .map(|q| mac(shape(q, i), shape(q + 1, i)))
+                .fold(1.0, f64::min);
+            veerings.push(Veering {
+                modes: [i + 1, i + 2],
+                start_value: values[start],
+                end_value: values[end],
+                min_gap_value: v_min,
+                min_gap_rad_s: gap,
+                min_gap_relative: gap_rel,
+                exchange_mac: exchange,
+                neighbour_mac_min,
+            });
+        }
+    }
+    Ok((veerings, crossings))
+}
+
+/// Golden-section minimisation of k²_{i+1} − k²_i on [a, b]: (value,
+/// relative ω gap, ω gap rad/s, mean ω rad/s) at the best point found.
+fn refine(
+    a: f64,
+    b: f64,
+    i: usize,
+    solve: &(dyn Fn(f64) -> Result<ModalAnalysis> + Sync),
+) -> Result<(f64, f64, f64, f64)> {
+    let eval = |v: f64| -> Result<(f64, f64, f64, f64, f64)> {
+        let m = solve(v)?;
+        let (eig, rel, gap) = gaps(&m, i);
+        let omega = 0.5 * (m.modes[i].omega_rad_s + m.modes[i + 1].omega_rad_s);
+        Ok((v, eig, rel, gap, omega))
+    };
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut lo, mut hi) = (a, b);
+    let mut c = eval(hi - r * (hi - lo))?;
+    let mut d = eval(lo + r * (hi - lo))?;
+    let mut best = if c.1 <= d.1 { c } else { d };
+    for _ in 0..80 {
+        if c.1 <= d.1 {
+            hi = d.0;
+            d = c;
+            c = eval(hi - r * (hi - lo))?;
+        } else {
+            lo = c.0;
+            c = d;
+            d = eval(lo + r * (hi - lo))?;
+        }
+        for t in [c, d] {
+            if t.1 < best.1 {
+                best = t;
+            }
+        }
+        if best.1 <= 0.0 || (hi - lo).abs() <= 4.0 * f64::EPSILON * lo.abs().max(hi.abs()) {
+            break;
+        }
+    }
+    Ok((best.0, best.2, best.3, best.4))
+}

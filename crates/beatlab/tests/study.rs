@@ -1,0 +1,289 @@
+//! Parametric studies: sweeps agree with `modes`, veering and crossings are
+//! told apart, coalescence points match their closed form, and the n = 2
+//! fast path of maps agrees with the general path.
+
+mod common;
+
+use beatlab::model::{ElementKind, Model};
+use beatlab::report::ModesReport;
+use beatlab::study::{BeatMap, MapPath, ParamRange, Quantity, Spacing, Sweep};
+use common::assert_rel;
+
+fn range(model: &Model, text: &str) -> ParamRange {
+    ParamRange::parse("--x", text, Spacing::Linear, model).unwrap()
+}
+
+fn paper_with_c3(c3: f64) -> Model {
+    let mut m = Model::load("paper").unwrap();
+    m.set_parameter("c3", c3).unwrap();
+    m
+}
+
+/// Two unit masses on springs ka, kb to the ground, coupled by kc.
+fn pair(kc: &str) -> Model {
+    Model::new("pair", &["x1", "x2"])
+        .unwrap()
+        .with_parameter("ka", "100")
+        .unwrap()
+        .with_parameter("kb", "400")
+        .unwrap()
+        .with_parameter("kc", kc)
+        .unwrap()
+        .with_element(ElementKind::Inertia, "m1", "1", &[("x1", "1")])
+        .unwrap()
+        .with_element(ElementKind::Inertia, "m2", "1", &[("x2", "1")])
+        .unwrap()
+        .with_element(ElementKind::Spring, "ka", "ka", &[("x1", "1")])
+        .unwrap()
+        .with_element(ElementKind::Spring, "kb", "kb", &[("x2", "1")])
+        .unwrap()
+        .with_element(
+            ElementKind::Spring,
+            "kc",
+            "kc",
+            &[("x1", "1"), ("x2", "-1")],
+        )
+        .unwrap()
+}
+
+#[test]
+fn sweep_points_equal_modes_at_the_same_value() {
+    let model = Model::load("paper").unwrap();
+    let r = ParamRange::parse("--param", "c3=1 N/cm:1000 N/cm:37", Spacing::Log, &model).unwrap();
+    let sweep = Sweep::run(&model, &r).unwrap();
+    assert_eq!(sweep.points.len(), 37);
+    assert_eq!(sweep.unit, "N/m");
+    for p in sweep.points.iter().step_by(6) {
+        let mut m = model.clone();
+        m.set_parameter("c3", p.value).unwrap();
+        let modes = ModesReport::new(&m).unwrap();
+        for (a, b) in p.modes.iter().zip(&modes.modes) {
+            assert_rel(a.omega_rad_s, b.omega_rad_s, 1e-12, "ω");
+            assert_rel(a.eigenvalue, b.eigenvalue, 1e-12, "k²");
+            for (x, y) in a.shape_unit.iter().zip(&b.shape_unit) {
+                assert!((x - y).abs() <= 1e-12, "shape {x} vs {y}");
+            }
+        }
+        assert_rel(
+            p.beat_period_s.unwrap(),
+            modes.beat_period_s.unwrap(),
+            1e-12,
+            "T_b",
+        );
+    }
+    // The paper's system veers in c3 (no true crossing): below ~1.6e4 N/m
+    // mode 2 barely stretches c3 (x1 + x2/2 ≈ 0) and ω1 rises towards it;
+    // above, the roles swap. A dense numpy/scipy scan (20001 log points)
+    // puts the smallest k² gap at c3 ≈ 15834 N/m, ω2 − ω1 = 1.1501 rad/s.
+    assert!(sweep.crossings.is_empty(), "{:?}", sweep.crossings);
+    assert_eq!(sweep.veering.len(), 1, "{:?}", sweep.veering);
+    let v = &sweep.veering[0];
+    assert_rel(
+        v.min_gap_value,
+        15834.3,
+        1e-3,
+        "veering of the paper's system",
+    );
+    assert_rel(v.min_gap_rad_s, 1.1501, 1e-3, "its smallest gap");
+    assert!(v.start_value < v.min_gap_value && v.min_gap_value < v.end_value);
+}
+
+#[test]
+fn a_weakly_coupled_pair_veers_where_the_uncoupled_frequencies_cross() {
+    // ka swept through kb = 400 N/m; kc = 4 N/m couples weakly. The gap of
+    // k² is √((ka − kb)² + 4kc²): smallest, 2kc, at ka = kb.
+    let model = pair("4");
+    let r = range(&model, "ka=200:600:81");
+    let sweep = Sweep::run(&model, &r).unwrap();
+    assert!(sweep.crossings.is_empty(), "{:?}", sweep.crossings);
+    assert_eq!(sweep.veering.len(), 1, "{:?}", sweep.veering);
+    let v = &sweep.veering[0];
+    assert_eq!(v.modes, [1, 2]);
+    assert!(v.start_value < 400.0 && v.end_value > 400.0, "{v:?}");
+    assert!(v.end_value - v.start_value < 100.0, "{v:?}");
+    assert_rel(v.min_gap_value, 400.0, 1e-6, "veering centre");
+    let (lo, hi) = (20.0, (408.0f64).sqrt());
+    assert_rel(v.min_gap_rad_s, hi - lo, 1e-9, "smallest gap");
+    assert!(v.exchange_mac > 0.9, "{v:?}");
+    // Stronger coupling: the shapes do not exchange within the sweep.
+    let strong = Sweep::run(&pair("150"), &range(&pair("150"), "ka=350:450:21")).unwrap();
+    assert!(strong.veering.is_empty(), "{:?}", strong.veering);
+}
+
+#[test]
+fn an_uncoupled_pair_truly_crosses() {
+    let model = pair("0");
+    let sweep = Sweep::run(&model, &range(&model, "ka=200:600:80")).unwrap();
+    assert!(sweep.veering.is_empty(), "{:?}", sweep.veering);
+    assert_eq!(sweep.crossings.len(), 1, "{:?}", sweep.crossings);
+    let c = &sweep.crossings[0];
+    assert_rel(c.value, 400.0, 1e-9, "crossing");
+    assert_rel(c.omega_rad_s, 20.0, 1e-9, "ω at the crossing");
+}
+
+#[test]
+fn coalescence_of_the_paper_system_is_at_c3_over_6_and_c3_over_4() {
+    // K = λM with M = [[14, 6], [6, 6]]: c3/2 = 6λ, c1 + c3 = 14λ, c2 + c3/4 = 6λ,
+    // so λ = c3/12, c1 = c3/6, c2 = c3/4.
+    for (c3, domain) in [
+        (3000.0, ("c1=100:8000:157", "c2=100:8000:211")),
+        (1200.0, ("c1=20:4000:90", "c2=10:900:70")),
+    ] {
+        let model = paper_with_c3(c3);
+        let map = BeatMap::new(
+            &model,
+            range(&model, domain.0),
+            range(&model, domain.1),
+            Quantity::BeatPeriod,
+        )
+        .unwrap();
+        assert_eq!(map.path(), MapPath::ClosedForm2Dof);
+        let s = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap();
+        assert_eq!(s.coalescence.len(), 1, "{:?}", s.coalescence);
+        let c = s.coalescence[0];
+        assert_rel(c.x, c3 / 6.0, 1e-9, "c1 at coalescence");
+        assert_rel(c.y, c3 / 4.0, 1e-9, "c2 at coalescence");
+        assert_rel(
+            c.omega_rad_s,
+            (c3 / 12.0f64).sqrt(),
+            1e-9,
+            "ω at coalescence",
+        );
+        assert!(c.gap_relative <= 1e-9);
+    }
+    // Outside the domain: none.
+    let model = paper_with_c3(3000.0);
+    let map = BeatMap::new(
+        &model,
+        range(&model, "c1=1000:8000:50"),
+        range(&model, "c2=100:8000:50"),
+        Quantity::BeatPeriod,
+    )
+    .unwrap();
+    assert!(map
+        .run(|_| Ok::<(), beatlab::Error>(()))
+        .unwrap()
+        .coalescence
+        .is_empty());
+}
+
+#[test]
+fn coalescence_on_the_general_path_of_a_three_dof_model() {
+    // The paper's system plus a decoupled, much stiffer third oscillator:
+    // ω₁ = ω₂ still at (c1, c2) = (c3/6, c3/4), now found through the
+    // projected pencil (n = 3).
+    let text = include_str!("../../../models/paper.toml").to_string()
+        + "\n[[inertia]]\nvalue = 1\nvelocity = { x3 = 1 }\n[[spring]]\nvalue = 1e6\nstretch = { x3 = 1 }\n";
+    let text = text.replace(
+        "coordinates = [\"x1\", \"x2\"]",
+        "coordinates = [\"x1\", \"x2\", \"x3\"]",
+    );
+    let model = Model::from_toml(&text).unwrap();
+    let map = BeatMap::new(
+        &model,
+        range(&model, "c1=100:3000:60"),
+        range(&model, "c2=100:3000:70"),
+        Quantity::Omega1,
+    )
+    .unwrap();
+    assert_eq!(map.path(), MapPath::General);
+    let s = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap();
+    assert_eq!(s.coalescence.len(), 1, "{:?}", s.coalescence);
+    assert_rel(s.coalescence[0].x, 500.0, 1e-9, "c1");
+    assert_rel(s.coalescence[0].y, 750.0, 1e-9, "c2");
+}
+
+#[test]
+fn closed_form_and_general_path_agree() {
+    for (name, xs, ys) in [
+        ("paper", "c1=100:8000:120", "c2=100:8000:130"),
+        ("paper", "m1=0.5:20:40", "R=0.05:2:50"),
+        ("pendulums", "k=1:500:60", "L=0.2:3:40"),
+    ] {
+        let model = Model::load(name).unwrap();
+        for q in Quantity::ALL {
+            let fast = BeatMap::new(&model, range(&model, xs), range(&model, ys), q).unwrap();
+            let general = fast.clone().with_path(MapPath::General);
+            let [ny, nx] = fast.shape();
+            let (mut a, mut b) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+            let (mut ga, mut gb) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+            fast.compute_rows(0..ny, &mut a, &mut ga).unwrap();
+            general.compute_rows(0..ny, &mut b, &mut gb).unwrap();
+            let mut worst = 0.0f64;
+            for (x, y) in a.iter().zip(&b) {
+                if x != y {
+                    worst = worst.max(((x - y) / y).abs());
+                }
+            }
+            assert!(
+                worst <= 1e-12,
+                "{name} {q:?}: worst relative difference {worst:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn degenerate_cells_are_infinite_and_counted() {
+    let model = paper_with_c3(3000.0);
+    let map = BeatMap::new(
+        &model,
+        range(&model, "c1=250:750:3"),
+        range(&model, "c2=375:1125:3"),
+        Quantity::BeatPeriod,
+    )
+    .unwrap();
+    let mut cells = Vec::new();
+    let s = map
+        .run(|c| {
+            cells.extend_from_slice(c.values);
+            Ok::<(), beatlab::Error>(())
+        })
+        .unwrap();
+    assert_eq!(cells.len(), 9);
+    assert!(cells[4].is_infinite(), "{cells:?}");
+    assert_eq!(cells.iter().filter(|v| v.is_infinite()).count(), 1);
+    assert_eq!(s.degenerate_cells, 1);
+    assert_eq!(s.max, None);
+    let at = s.argmax.unwrap();
+    assert_eq!(
+        (at.row, at.column, at.x, at.y, at.value),
+        (1, 1, 500.0, 750.0, None)
+    );
+    assert!(s.max_finite.unwrap().is_finite());
+    let json = serde_json::to_value(&s).unwrap();
+    assert!(json["max"].is_null() && json["argmax"]["value"].is_null());
+    assert_eq!(json["quantity"], "beat-period");
+    assert_eq!(json["unit"], "s");
+    assert_eq!(json["x"]["values"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn map_errors() {
+    let model = Model::load("paper").unwrap();
+    let e = BeatMap::new(
+        &model,
+        range(&model, "c1=1:2:3"),
+        range(&model, "c1=1:2:3"),
+        Quantity::Omega1,
+    )
+    .unwrap_err();
+    assert!(matches!(e, beatlab::Error::SameAxis { .. }), "{e}");
+    let e = BeatMap::new(
+        &model,
+        range(&model, "c1=1:2:20000"),
+        range(&model, "c2=1:2:20000"),
+        Quantity::Omega1,
+    )
+    .unwrap_err();
+    assert!(matches!(e, beatlab::Error::TooManyPoints { .. }), "{e}");
+    let map = BeatMap::new(
+        &model,
+        range(&model, "m1=1:-1:3"),
+        range(&model, "c2=1:2:3"),
+        Quantity::Omega1,
+    )
+    .unwrap();
+    let e = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap_err();
+    assert!(e.to_string().contains("m1 = 0 kg"), "{e}");
+}
