@@ -25,6 +25,22 @@ pub enum Command {
     /// polynomial A k⁴ − B k² + C (n = 2), eigenvalues k² (rad²/s²), ω (rad/s),
     /// f (Hz), periods (s), shapes, ratios r_i, T_b (s) and the self-checks.
     Modes(ModesArgs),
+
+    /// Sweep one parameter: the modal result at every value of a range.
+    ///
+    /// For each value: ω (rad/s), f (Hz), shapes and T_b (s), modes in
+    /// ascending order. Reports where neighbouring modes veer (their shapes
+    /// exchange, measured by the modal assurance criterion) and where their
+    /// frequencies truly cross.
+    Sweep(SweepArgs),
+
+    /// Map the beat period (or ω1, ω2, ω2 − ω1) over two parameters.
+    ///
+    /// Writes DIR/map.npy (float64, shape (ny, nx), row i = y[i]), DIR/map.csv
+    /// (long format: x, y, value) and DIR/summary.json (axes, min, max and
+    /// where, and every coalescence point ω1 = ω2, located by solving).
+    /// Degenerate cells (ω1 = ω2) hold inf in map.npy and "inf" in map.csv.
+    Map(MapArgs),
 }
 
 /// Which model, and parameter overrides.
@@ -47,6 +63,81 @@ pub struct ModesArgs {
     pub model: ModelArgs,
 
     /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `beatlab sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The parameter and its range, NAME=START:STOP:COUNT: COUNT ≥ 2 values
+    /// from START to STOP, each in SI or with a unit (e.g. --param
+    /// c1=500:8000:100 or --param "c3=1 N/cm:1000 N/cm:200"). At most 100000 points.
+    #[arg(long, value_name = "NAME=START:STOP:COUNT")]
+    pub param: String,
+
+    /// Space the values logarithmically (START and STOP must be > 0).
+    #[arg(long)]
+    pub log: bool,
+
+    /// Also write the table to this CSV file: the value (SI), ω_i (rad/s),
+    /// f_i (Hz), T_b (s, "inf" when degenerate) and the degenerate flag.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<std::path::PathBuf>,
+
+    /// Print one JSON object instead of text:
+    /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// What `beatlab map` computes in each cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum QuantityArg {
+    /// T_b = 2π/|ω2 − ω1| in s (inf where ω1 = ω2).
+    BeatPeriod,
+    /// ω1, the lowest angular frequency, in rad/s.
+    Omega1,
+    /// ω2, the second angular frequency, in rad/s.
+    Omega2,
+    /// ω2 − ω1 in rad/s (0 where ω1 = ω2).
+    Separation,
+}
+
+/// `beatlab map`.
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The parameter along x (columns of the map), NAME=START:STOP:COUNT,
+    /// START and STOP in SI or with a unit (e.g. --x c1=100:8000:400 or
+    /// --x "c1=1 N/cm:80 N/cm:400"). nx·ny is at most 1e8.
+    #[arg(long = "x", value_name = "NAME=START:STOP:COUNT")]
+    pub x: String,
+
+    /// The parameter along y (rows of the map: row i is y[i]), like --x.
+    #[arg(long = "y", value_name = "NAME=START:STOP:COUNT")]
+    pub y: String,
+
+    /// The quantity in each cell.
+    #[arg(long, value_enum, default_value = "beat-period")]
+    pub quantity: QuantityArg,
+
+    /// The folder for map.npy, map.csv and summary.json (created if needed;
+    /// files are replaced only when the whole run succeeds).
+    #[arg(long, value_name = "DIR", default_value = "out/map")]
+    pub out: std::path::PathBuf,
+
+    /// No progress bar (it is shown on stderr only when stderr is a terminal
+    /// and the run takes more than about a second).
+    #[arg(long)]
+    pub quiet: bool,
+
+    /// Print summary.json on stdout instead of the text summary.
     #[arg(long)]
     pub json: bool,
 }

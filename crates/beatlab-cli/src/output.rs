@@ -48,3 +48,85 @@ fn temp_name(path: &Path) -> PathBuf {
         .unwrap_or_default();
     path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
 }
+
+/// A file written under a temporary name next to `path` and renamed into
+/// place by [`commit_all`]; dropped uncommitted, the temporary is removed.
+/// For commands that stream several files in one pass.
+pub struct AtomicFile {
+    path: PathBuf,
+    tmp: PathBuf,
+    writer: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl AtomicFile {
+    /// Creates the folder if needed and the temporary file.
+    pub fn create(path: &Path) -> Result<Self> {
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create folder {}", dir.display()))?;
+        let tmp = temp_name(path);
+        let file = std::fs::File::create(&tmp)
+            .with_context(|| format!("cannot create {}", tmp.display()))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            tmp,
+            writer: Some(std::io::BufWriter::with_capacity(1 << 20, file)),
+        })
+    }
+
+    /// The writer.
+    pub fn writer(&mut self) -> &mut std::io::BufWriter<std::fs::File> {
+        self.writer.as_mut().expect("writer present until commit")
+    }
+
+    /// The final path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.writer.is_some() {
+            self.writer = None;
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+/// Flushes and renames every file into place, in order; if one fails, the
+/// ones already renamed are removed again, so a run leaves all or nothing.
+pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
+    let mut done: Vec<PathBuf> = Vec::new();
+    let mut result = Ok(());
+    for mut f in files {
+        let w = f.writer.take().expect("committed once");
+        let step = (|| -> Result<()> {
+            let file = w
+                .into_inner()
+                .map_err(|e| e.into_error())
+                .with_context(|| format!("cannot write {}", f.tmp.display()))?;
+            file.sync_all().ok();
+            std::fs::rename(&f.tmp, &f.path)
+                .with_context(|| format!("cannot write {}", f.path.display()))?;
+            Ok(())
+        })();
+        match step {
+            Ok(()) => done.push(f.path.clone()),
+            Err(e) => {
+                let _ = std::fs::remove_file(&f.tmp);
+                result = Err(e);
+                break;
+            }
+        }
+    }
+    if result.is_err() {
+        for p in done {
+            let _ = std::fs::remove_file(p);
+        }
+    }
+    result
+}

@@ -364,7 +364,7 @@ pub enum Error {
         /// What (`sweep of c1`, `map c1 × c2`).
         what: String,
         /// The number of points asked for.
-        points: u128,
+        points: u64,
         /// The limit.
         limit: usize,
     },

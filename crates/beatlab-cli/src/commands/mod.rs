@@ -1,6 +1,8 @@
 //! One module per subcommand.
 
+mod map;
 mod modes;
+mod sweep;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use beatlab::model::Model;
@@ -9,6 +11,8 @@ use beatlab::model::Model;
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Map(a) => map::run(&a),
     }
 }
 

@@ -120,7 +120,7 @@ impl Seeds {
             let lo = j.saturating_sub(1);
             let hi = (j + 1).min(nx - 1);
             let ok = |r: &Vec<f64>| r[lo..=hi].iter().all(|&v| g <= v);
-            if ok(row) && above.map_or(true, ok) && below.map_or(true, ok) {
+            if ok(row) && above.is_none_or(ok) && below.is_none_or(ok) {
                 found.push(Candidate(g, i, j));
             }
         }
@@ -358,7 +358,7 @@ fn norm3(v: &[f64; 3]) -> f64 {
 fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
     for c in 0..3 {
         let p = (c..3).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if !(a[p][c].abs() > 0.0) {
+        if a[p][c] == 0.0 || a[p][c].is_nan() {
             return None;
         }
         a.swap(c, p);

@@ -87,6 +87,7 @@ impl Quantity {
 #[serde(rename_all = "kebab-case")]
 pub enum MapPath {
     /// Closed form of A k⁴ − B k² + C = 0 (n = 2 only).
+    #[serde(rename = "closed-form-2dof")]
     ClosedForm2Dof,
     /// Cholesky reduction and a symmetric eigensolver (any n ≥ 2).
     General,
@@ -206,8 +207,8 @@ impl<'m> BeatMap<'m> {
                 found: model.dof(),
             });
         }
-        let points = x.count as u128 * y.count as u128;
-        if points > MAX_MAP_POINTS as u128 {
+        let points = x.count as u64 * y.count as u64;
+        if points > MAX_MAP_POINTS as u64 {
             return Err(Error::TooManyPoints {
                 what: format!("map {} × {}", x.parameter, y.parameter),
                 points,
@@ -453,14 +454,14 @@ impl Stats {
             if g == 0.0 {
                 self.degenerate += 1;
             }
-            if self.max.map_or(true, |m| v > m.2) {
+            if self.max.is_none_or(|m| v > m.2) {
                 self.max = Some(at);
             }
             if v.is_finite() {
-                if self.min.map_or(true, |m| v < m.2) {
+                if self.min.is_none_or(|m| v < m.2) {
                     self.min = Some(at);
                 }
-                if self.max_finite.map_or(true, |m| v > m.2) {
+                if self.max_finite.is_none_or(|m| v > m.2) {
                     self.max_finite = Some(at);
                 }
             }

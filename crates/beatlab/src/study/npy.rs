@@ -124,7 +124,7 @@ pub fn parse_header(bytes: &[u8]) -> Option<NpyHeader> {
     }
     let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
     let dict = std::str::from_utf8(bytes.get(10..10 + len)?).ok()?;
-    if (10 + len) % 64 != 0 || !dict.ends_with('\n') {
+    if !(10 + len).is_multiple_of(64) || !dict.ends_with('\n') {
         return None;
     }
     if !dict.contains("'descr': '<f8'") || !dict.contains("'fortran_order': False") {

@@ -196,7 +196,7 @@ fn cholesky(a: &[f64], n: usize, l: &mut [f64]) -> bool {
         for p in 0..j {
             d -= l[j * n + p] * l[j * n + p];
         }
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();

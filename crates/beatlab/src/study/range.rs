@@ -157,7 +157,7 @@ impl ParamRange {
         if count > MAX_AXIS_POINTS {
             return Err(Error::TooManyPoints {
                 what: format!("{flag} {parameter}"),
-                points: count as u128,
+                points: count as u64,
                 limit: MAX_AXIS_POINTS,
             });
         }

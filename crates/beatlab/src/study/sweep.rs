@@ -70,7 +70,7 @@ impl Sweep {
         if range.count > MAX_SWEEP_POINTS {
             return Err(Error::TooManyPoints {
                 what: format!("sweep of {}", range.parameter),
-                points: range.count as u128,
+                points: range.count as u64,
                 limit: MAX_SWEEP_POINTS,
             });
         }

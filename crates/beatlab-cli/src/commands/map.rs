@@ -1,0 +1,232 @@
+//! `beatlab map`: a quantity over two parameters, streamed to map.npy and
+//! map.csv chunk by chunk, with summary.json; all three files appear only
+//! when the whole run succeeded.
+
+use super::load_model;
+use crate::cli::{MapArgs, QuantityArg};
+use crate::format::g;
+use crate::output::{commit_all, AtomicFile};
+use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::io::{IsTerminal, Write};
+use std::time::{Duration, Instant};
+
+pub fn run(args: &MapArgs) -> anyhow::Result<()> {
+    let model = load_model(&args.model)?;
+    let x = ParamRange::parse("--x", &args.x, Spacing::Linear, &model)?;
+    let y = ParamRange::parse("--y", &args.y, Spacing::Linear, &model)?;
+    let quantity = match args.quantity {
+        QuantityArg::BeatPeriod => Quantity::BeatPeriod,
+        QuantityArg::Omega1 => Quantity::Omega1,
+        QuantityArg::Omega2 => Quantity::Omega2,
+        QuantityArg::Separation => Quantity::Separation,
+    };
+    let map = BeatMap::new(&model, x, y, quantity)?;
+    let [ny, nx] = map.shape();
+
+    let mut npy_file = AtomicFile::create(&args.out.join("map.npy"))?;
+    let mut csv_file = AtomicFile::create(&args.out.join("map.csv"))?;
+    let (xr, yr) = map.ranges();
+    writeln!(
+        csv_file.writer(),
+        "{},{},{}",
+        xr.parameter,
+        yr.parameter,
+        field_name(quantity)
+    )?;
+    let xs = numbers(map.xs());
+    let ys = numbers(map.ys());
+    let progress = Progress::new(ny as u64, args.quiet);
+    let summary = {
+        let mut npy = NpyWriter::new(npy_file.writer(), &[ny, nx])?;
+        let csv = csv_file.writer();
+        let summary = map.run(|chunk: MapChunk<'_>| -> anyhow::Result<()> {
+            npy.write(chunk.values)?;
+            for block in csv_rows(&chunk, &xs, &ys) {
+                csv.write_all(&block)?;
+            }
+            progress.advance(chunk.rows.len() as u64);
+            Ok(())
+        })?;
+        npy.finish()?;
+        summary
+    };
+    progress.finish();
+    let json = serde_json::to_string_pretty(&summary)?;
+    let mut summary_file = AtomicFile::create(&args.out.join("summary.json"))?;
+    writeln!(summary_file.writer(), "{json}")?;
+    let paths = [&npy_file, &csv_file, &summary_file].map(|f| f.path().display().to_string());
+    commit_all(vec![npy_file, csv_file, summary_file])?;
+    if args.json {
+        println!("{json}");
+    } else {
+        print!("{}", render(&summary, &paths));
+    }
+    Ok(())
+}
+
+/// The CSV column of the quantity, with its unit.
+fn field_name(q: Quantity) -> &'static str {
+    match q {
+        Quantity::BeatPeriod => "beat_period_s",
+        Quantity::Omega1 => "omega1_rad_s",
+        Quantity::Omega2 => "omega2_rad_s",
+        Quantity::Separation => "separation_rad_s",
+    }
+}
+
+/// Shortest round-trip decimal forms ("inf" for +∞).
+fn numbers(v: &[f64]) -> Vec<String> {
+    let mut buf = zmij::Buffer::new();
+    v.iter().map(|x| buf.format(*x).to_string()).collect()
+}
+
+/// The chunk's CSV lines `x,y,value`, formatted in parallel in blocks of rows.
+fn csv_rows(chunk: &MapChunk<'_>, xs: &[String], ys: &[String]) -> Vec<Vec<u8>> {
+    let nx = chunk.nx;
+    let rows_per_block = (8192 / nx).max(1);
+    chunk
+        .values
+        .par_chunks(rows_per_block * nx)
+        .enumerate()
+        .map(|(b, block)| {
+            let mut out = Vec::with_capacity(block.len() * 40);
+            let mut buf = zmij::Buffer::new();
+            for (k, row) in block.chunks(nx).enumerate() {
+                let y = ys[chunk.rows.start + b * rows_per_block + k].as_bytes();
+                for (xj, v) in xs.iter().zip(row) {
+                    out.extend_from_slice(xj.as_bytes());
+                    out.push(b',');
+                    out.extend_from_slice(y);
+                    out.push(b',');
+                    out.extend_from_slice(buf.format(*v).as_bytes());
+                    out.push(b'\n');
+                }
+            }
+            out
+        })
+        .collect()
+}
+
+/// A progress bar on stderr, drawn only when stderr is a terminal, `--quiet`
+/// is not given, and the run has lasted over a second.
+struct Progress {
+    bar: Option<ProgressBar>,
+    start: Instant,
+    shown: std::cell::Cell<bool>,
+}
+
+impl Progress {
+    fn new(rows: u64, quiet: bool) -> Self {
+        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
+            let bar = ProgressBar::with_draw_target(Some(rows), ProgressDrawTarget::hidden());
+            if let Ok(style) =
+                ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {elapsed} (eta {eta})")
+            {
+                bar.set_style(style);
+            }
+            bar
+        });
+        Self {
+            bar,
+            start: Instant::now(),
+            shown: std::cell::Cell::new(false),
+        }
+    }
+
+    fn advance(&self, rows: u64) {
+        if let Some(bar) = &self.bar {
+            if !self.shown.get() && self.start.elapsed() > Duration::from_secs(1) {
+                bar.set_draw_target(ProgressDrawTarget::stderr());
+                self.shown.set(true);
+            }
+            bar.inc(rows);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+fn render(s: &MapSummary, paths: &[String; 3]) -> String {
+    let mut out = String::new();
+    let axis = |a: &beatlab::study::Axis| {
+        format!(
+            "{} = {} … {} {} ({} values)",
+            a.range.parameter,
+            g(a.range.start, 9),
+            g(a.range.stop, 9),
+            a.range.unit,
+            a.range.count
+        )
+    };
+    let _ = writeln!(
+        out,
+        "map of {} ({}) in model {}, {} path",
+        s.quantity.name(),
+        s.unit,
+        s.model,
+        serde_json::to_value(s.path)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(out, "  x: {}", axis(&s.x));
+    let _ = writeln!(out, "  y: {}", axis(&s.y));
+    let (xn, yn) = (&s.x.range.parameter, &s.y.range.parameter);
+    let at =
+        |l: &beatlab::study::Location| format!("at {xn} = {}, {yn} = {}", g(l.x, 9), g(l.y, 9));
+    let _ = writeln!(out, "  min          {} {}", opt_g(s.min), s.unit);
+    if let Some(l) = &s.argmax {
+        let _ = writeln!(
+            out,
+            "  max          {} {} {}",
+            opt_g(l.value),
+            s.unit,
+            at(l)
+        );
+    }
+    if s.max.is_none() {
+        if let Some(l) = &s.argmax_finite {
+            let _ = writeln!(
+                out,
+                "  max (finite) {} {} {}",
+                opt_g(l.value),
+                s.unit,
+                at(l)
+            );
+        }
+    }
+    let _ = writeln!(out, "  degenerate cells (ω1 = ω2): {}", s.degenerate_cells);
+    if s.coalescence.is_empty() {
+        let _ = writeln!(out, "no coalescence (ω1 = ω2) inside the domain");
+    } else {
+        let _ = writeln!(
+            out,
+            "coalescence (ω1 = ω2, T_b → ∞), located by solving K = λM:"
+        );
+        for c in &s.coalescence {
+            let _ = writeln!(
+                out,
+                "  {xn} = {} {}, {yn} = {} {}: ω = {} rad/s (relative gap {})",
+                g(c.x, 12),
+                s.x.range.unit,
+                g(c.y, 12),
+                s.y.range.unit,
+                g(c.omega_rad_s, 10),
+                g(c.gap_relative, 2)
+            );
+        }
+    }
+    let _ = writeln!(out, "wrote {}, {}, {}", paths[0], paths[1], paths[2]);
+    out
+}
+
+fn opt_g(v: Option<f64>) -> String {
+    v.map_or_else(|| "∞".to_string(), |x| g(x, 9))
+}

@@ -1,0 +1,137 @@
+//! `beatlab sweep`: the modal result along one parameter.
+
+use super::load_model;
+use crate::cli::SweepArgs;
+use crate::format::{g, opt};
+use crate::output::write_atomic_with;
+use beatlab::study::{ParamRange, Spacing, Sweep};
+use std::fmt::Write as _;
+use std::io::Write;
+
+pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
+    let model = load_model(&args.model)?;
+    let spacing = if args.log {
+        Spacing::Log
+    } else {
+        Spacing::Linear
+    };
+    let range = ParamRange::parse("--param", &args.param, spacing, &model)?;
+    let sweep = Sweep::run(&model, &range)?;
+    if let Some(path) = &args.out {
+        write_atomic_with(path, |w| write_csv(w, &sweep))?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&sweep)?);
+    } else {
+        print!("{}", render(&sweep));
+        if let Some(path) = &args.out {
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}
+
+fn write_csv(w: &mut dyn Write, s: &Sweep) -> anyhow::Result<()> {
+    let n = s.points.first().map_or(0, |p| p.modes.len());
+    let mut head = s.parameter.clone();
+    for i in 1..=n {
+        let _ = write!(head, ",omega{i}_rad_s");
+    }
+    for i in 1..=n {
+        let _ = write!(head, ",frequency{i}_hz");
+    }
+    head.push_str(",beat_period_s,degenerate");
+    writeln!(w, "{head}")?;
+    let mut buf = zmij::Buffer::new();
+    for p in &s.points {
+        let mut line = buf.format(p.value).to_string();
+        for m in &p.modes {
+            line.push(',');
+            line.push_str(buf.format(m.omega_rad_s));
+        }
+        for m in &p.modes {
+            line.push(',');
+            line.push_str(buf.format(m.frequency_hz));
+        }
+        line.push(',');
+        line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
+        let _ = write!(line, ",{}", p.degenerate);
+        writeln!(w, "{line}")?;
+    }
+    Ok(())
+}
+
+fn render(s: &Sweep) -> String {
+    let mut out = String::new();
+    let spacing = match s.spacing {
+        Spacing::Linear => "linear",
+        Spacing::Log => "log",
+    };
+    let _ = writeln!(
+        out,
+        "sweep of {} ({}) in model {}: {} values, {spacing} spacing",
+        s.parameter,
+        s.unit,
+        s.model,
+        s.values.len()
+    );
+    let n = s.points.first().map_or(0, |p| p.modes.len());
+    let mut head = format!("  {:>14}", format!("{} ({})", s.parameter, s.unit));
+    for i in 1..=n {
+        let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
+    }
+    let _ = write!(head, "  {:>13}", "T_b (s)");
+    let _ = writeln!(out, "{head}");
+    for p in &s.points {
+        let mut line = format!("  {:>14}", g(p.value, 9));
+        for m in &p.modes {
+            let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
+        }
+        let _ = write!(line, "  {:>13}", opt(p.beat_period_s, 9, "∞"));
+        let _ = writeln!(out, "{line}");
+    }
+    if s.veering.is_empty() && s.crossings.is_empty() {
+        let _ = writeln!(
+            out,
+            "\nno veering and no crossing of neighbouring modes in this range"
+        );
+    }
+    for v in &s.veering {
+        let _ = writeln!(
+            out,
+            "\nveering of modes {}–{} between {p} = {} and {} {u}: shapes exchange (MAC {}), \
+             smallest gap ω{} − ω{} = {} rad/s ({} relative) at {p} = {} {u}{}",
+            v.modes[0],
+            v.modes[1],
+            g(v.start_value, 9),
+            g(v.end_value, 9),
+            g(v.exchange_mac, 3),
+            v.modes[1],
+            v.modes[0],
+            g(v.min_gap_rad_s, 6),
+            g(v.min_gap_relative, 3),
+            g(v.min_gap_value, 9),
+            if v.neighbour_mac_min < 0.5 {
+                " — under-resolved: refine the range"
+            } else {
+                ""
+            },
+            p = s.parameter,
+            u = s.unit,
+        );
+    }
+    for c in &s.crossings {
+        let _ = writeln!(
+            out,
+            "\ncrossing of modes {}–{} at {} = {} {}: ω = {} rad/s (relative gap {})",
+            c.modes[0],
+            c.modes[1],
+            s.parameter,
+            g(c.value, 12),
+            s.unit,
+            g(c.omega_rad_s, 10),
+            g(c.gap_relative, 3)
+        );
+    }
+    out
+}

@@ -1,0 +1,291 @@
+//! `beatlab sweep` and `beatlab map`: outputs agree with `modes`, files are
+//! complete and readable, and every bad input exits 2 leaving no file.
+
+use assert_cmd::Command;
+use beatlab::study::npy::parse_header;
+use serde_json::Value;
+use std::path::Path;
+
+fn beatlab() -> Command {
+    Command::cargo_bin("beatlab").unwrap()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = beatlab().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Two unit masses on springs ka, kb to the ground, not coupled.
+const PAIR: &str = r#"
+name = "pair"
+coordinates = ["x1", "x2"]
+[parameters]
+ka = 100
+kb = 400
+[[inertia]]
+value = 1
+velocity = { x1 = 1 }
+[[inertia]]
+value = 1
+velocity = { x2 = 1 }
+[[spring]]
+value = "ka"
+stretch = { x1 = 1 }
+[[spring]]
+value = "kb"
+stretch = { x2 = 1 }
+"#;
+
+fn files_in(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .map(|d| {
+            d.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+#[test]
+fn sweep_json_equals_modes_at_each_value() {
+    let s = json(&["sweep", "--param", "c3=1 N/cm:1000 N/cm:9", "--json"]);
+    assert_eq!(s["parameter"], "c3");
+    assert_eq!(s["values"].as_array().unwrap().len(), 9);
+    for p in s["points"].as_array().unwrap().iter().step_by(4) {
+        let v = p["value"].as_f64().unwrap();
+        let m = json(&["modes", "--set", &format!("c3={v:?}"), "--json"]);
+        for (a, b) in p["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(m["modes"].as_array().unwrap())
+        {
+            let (a, b) = (
+                a["omega_rad_s"].as_f64().unwrap(),
+                b["omega_rad_s"].as_f64().unwrap(),
+            );
+            assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+        }
+        let (a, b) = (
+            p["beat_period_s"].as_f64().unwrap(),
+            m["beat_period_s"].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+    }
+}
+
+#[test]
+fn sweep_csv_and_crossing() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("pair.toml");
+    std::fs::write(&model, PAIR).unwrap();
+    let csv = dir.path().join("s.csv");
+    let out = beatlab()
+        .args([
+            "sweep",
+            model.to_str().unwrap(),
+            "--param",
+            "ka=200:600:5",
+            "--out",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("crossing of modes 1–2 at ka = 400 SI"),
+        "{text}"
+    );
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(
+        lines[0],
+        "ka,omega1_rad_s,omega2_rad_s,frequency1_hz,frequency2_hz,beat_period_s,degenerate"
+    );
+    assert_eq!(lines.len(), 6);
+    // ka = 400 = kb: coincident frequencies, T_b = inf.
+    assert!(
+        lines[3].starts_with("400.0,20.0,20.0,") && lines[3].ends_with(",inf,true"),
+        "{}",
+        lines[3]
+    );
+}
+
+#[test]
+fn map_writes_npy_csv_and_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    // The grid holds the coalescence point (500, 750) N/m exactly.
+    let args = [
+        "map",
+        "--x",
+        "c1=250:750:3",
+        "--y",
+        "c2=375:1125:3",
+        "--quiet",
+        "--json",
+        "--out",
+    ];
+    let o = beatlab().args(args).arg(&out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let printed: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(printed, summary);
+    assert_eq!(summary["shape"], serde_json::json!([3, 3]));
+    assert_eq!(summary["quantity"], "beat-period");
+    assert_eq!(summary["unit"], "s");
+    assert_eq!(summary["path"], "closed-form-2dof");
+    assert!(summary["max"].is_null());
+    assert_eq!(summary["argmax"]["x"], 500.0);
+    let c = &summary["coalescence"][0];
+    assert!((c["x"].as_f64().unwrap() - 500.0).abs() < 1e-9 * 500.0);
+    assert!((c["y"].as_f64().unwrap() - 750.0).abs() < 1e-9 * 750.0);
+
+    let bytes = std::fs::read(out.join("map.npy")).unwrap();
+    let h = parse_header(&bytes).unwrap();
+    assert_eq!(h.shape, vec![3, 3]);
+    let v: Vec<f64> = bytes[h.data_offset..]
+        .chunks(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    assert_eq!(v.len(), 9);
+    assert!(
+        v[4].is_infinite() && v.iter().filter(|x| x.is_finite()).count() == 8,
+        "{v:?}"
+    );
+
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "c1,c2,beat_period_s");
+    assert_eq!(lines.len(), 10);
+    assert_eq!(lines[5], "500.0,750.0,inf");
+    // Row-major: row i is y[i], column j is x[j].
+    let first: Vec<f64> = lines[2].split(',').map(|t| t.parse().unwrap()).collect();
+    assert_eq!((first[0], first[1]), (500.0, 375.0));
+    assert_eq!(first[2], v[1]);
+
+    // If numpy is installed, it reads the file too (optional).
+    let py = std::process::Command::new("python3")
+        .arg("-c")
+        .arg(format!(
+            "import numpy as n; a = n.load({:?}); assert a.shape == (3, 3) and n.isinf(a[1, 1]); print('ok')",
+            out.join("map.npy")
+        ))
+        .output();
+    if let Ok(py) = py {
+        if py.status.success() || !String::from_utf8_lossy(&py.stderr).contains("No module named") {
+            assert_eq!(
+                String::from_utf8_lossy(&py.stdout).trim(),
+                "ok",
+                "{}",
+                String::from_utf8_lossy(&py.stderr)
+            );
+        }
+    }
+}
+
+#[test]
+fn map_text_summary_names_the_coalescence() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = beatlab()
+        .args([
+            "map",
+            "--x",
+            "c1=100:8000:101",
+            "--y",
+            "c2=100:8000:90",
+            "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success());
+    assert!(
+        text.contains("c1 = 500 N/m, c2 = 750 N/m: ω = 15.8113883 rad/s"),
+        "{text}"
+    );
+    assert!(
+        o.stderr.is_empty(),
+        "no progress bar when stderr is not a terminal"
+    );
+}
+
+/// Runs beatlab with `args` (plus `--out`/file into a fresh folder) and checks
+/// exit 2, empty stdout, stderr containing `needles`, and no file written.
+#[track_caller]
+fn fails(args: &[&str], needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("out");
+    let mut cmd = beatlab();
+    cmd.args(args);
+    if args[0] == "map" {
+        cmd.arg("--out").arg(&target);
+    } else {
+        cmd.arg("--out").arg(target.join("s.csv"));
+    }
+    let o = cmd.output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(o.stdout.is_empty(), "{args:?}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}: {err}");
+    }
+    assert!(
+        files_in(&target).is_empty(),
+        "{args:?} left {:?}",
+        files_in(&target)
+    );
+}
+
+#[test]
+fn bad_ranges_exit_2_and_write_nothing() {
+    let y = ["--y", "c2=1:2:3"];
+    let map = |x: &'static str| -> Vec<&'static str> { [&["map", "--x", x][..], &y[..]].concat() };
+    fails(&map("c1=1:2:1"), &["--x c1: COUNT = 1 must be at least 2"]);
+    fails(&map("c1=5:5:3"), &["START = STOP = 5"]);
+    fails(&map("c1=inf:5:3"), &["not finite"]);
+    fails(&map("c1=1:5:x"), &["COUNT = \"x\""]);
+    fails(&map("c1=1:5"), &["expected START:STOP:COUNT"]);
+    fails(
+        &map("c4=1:5:3"),
+        &["unknown parameter `c4` in --x; did you mean `c1`?"],
+    );
+    fails(&map("c2=1:5:3"), &["--x and --y are both `c2`"]);
+    fails(
+        &["map", "--x", "c1=1:2:20000", "--y", "c2=1:2:20000"],
+        &["400000000 points", "limit of 100000000"],
+    );
+    fails(&map("c1=1 kg:2 kg:3"), &["must be a stiffness (N/m)"]);
+    // An error inside the grid: a negative mass at one cell.
+    fails(
+        &["map", "--x", "m1=1:-1:3", "--y", "c2=1:2:3"],
+        &["at m1 = 0 kg", "must be > 0"],
+    );
+    fails(
+        &["sweep", "--param", "c1=0:5:3", "--log"],
+        &["--log needs START > 0"],
+    );
+    fails(
+        &["sweep", "--param", "c1=1:5:100001"],
+        &["100001 points", "limit of 100000"],
+    );
+    fails(
+        &["sweep", "--param", "c1x=1:5:3"],
+        &["unknown parameter `c1x` in --param; did you mean `c1`?"],
+    );
+    fails(
+        &["sweep", "chain", "--param", "k=1:5:2", "--set", "m=0"],
+        &["must be > 0"],
+    );
+}
