@@ -24,9 +24,11 @@ pub mod linalg;
 pub mod modal;
 pub mod model;
 pub mod report;
+pub mod paper;
 pub mod response;
 pub mod simulation;
 pub mod spectrum;
+pub mod study;
 pub mod units;
 
 pub use error::{Error, Result};

@@ -1,7 +1,9 @@
 //! One module per subcommand.
 
+mod map;
 mod modes;
 mod simulate;
+mod sweep;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use beatlab::model::Model;
@@ -11,6 +13,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Map(a) => map::run(&a),
     }
 }
 
