@@ -48,6 +48,20 @@ pub enum Command {
     /// where, and every coalescence point ω1 = ω2, located by solving).
     /// Degenerate cells (ω1 = ω2) hold inf in map.npy and "inf" in map.csv.
     Map(MapArgs),
+
+    /// The paper's whole study on its system: figures, report and data.
+    ///
+    /// Writes to --out: report.md, report.html (self-contained), figure.png
+    /// and .svg (the ten panels of Fig. 2), beat_period_map.png/.svg,
+    /// parameter_sweeps.png/.svg, panels/ (each panel alone), results.json
+    /// (paper_numbers, claims, modes, simulation, sweeps, map) and data/
+    /// (CSV and NPY behind every figure). Existing files are replaced only
+    /// when the whole run succeeds.
+    Paper(PaperArgs),
+
+    /// Draw one panel of Fig. 2 (1–10 or its name), the beat-period map or the
+    /// parameter sweeps, for any model.
+    Plot(PlotArgs),
 }
 
 /// Which model, and parameter overrides.
@@ -242,4 +256,57 @@ pub struct MapArgs {
     /// Print summary.json on stdout instead of the text summary.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `beatlab paper`.
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// Output folder (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out/paper")]
+    pub out: std::path::PathBuf,
+}
+
+/// `beatlab plot`.
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// The panel: 1–10 (as in the paper's Fig. 2) or displacement, frequencies,
+    /// ratios, phase-portrait, orbit, energy, spectrum, frequency-errors,
+    /// mode-shapes, velocity-acceleration, beat-period-map, parameter-sweeps.
+    #[arg(value_name = "PANEL")]
+    pub panel: String,
+
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// For panels 2 and 3 and parameter-sweeps: the swept parameter,
+    /// NAME=START:STOP:COUNT (log-spaced; units allowed). Default for models
+    /// with a parameter c3: "c3=100:1e6:241".
+    #[arg(long, value_name = "NAME=START:STOP:COUNT")]
+    pub param: Option<String>,
+
+    /// For beat-period-map: the x axis, NAME=START:STOP:COUNT (log-spaced).
+    /// Default for models with c1 and c2: "c1=100:1e4:400".
+    #[arg(long = "x", value_name = "NAME=START:STOP:COUNT")]
+    pub x: Option<String>,
+
+    /// For beat-period-map: the y axis. Default: "c2=100:1e4:400".
+    #[arg(long = "y", value_name = "NAME=START:STOP:COUNT")]
+    pub y: Option<String>,
+
+    /// Initial displacement for time-domain panels, m; default 0.01 m on the
+    /// first coordinate, 0 elsewhere.
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    pub x0: Option<String>,
+
+    /// Duration of the time-domain record, s (units allowed).
+    #[arg(long, value_name = "TIME", default_value = "10")]
+    pub duration: String,
+
+    /// Time step, s (units allowed).
+    #[arg(long, value_name = "TIME", default_value = "0.001")]
+    pub dt: String,
+
+    /// Output file; the extension chooses the format (.png or .svg).
+    #[arg(long, value_name = "FILE.png|FILE.svg", default_value = "out/plot.png")]
+    pub out: std::path::PathBuf,
 }

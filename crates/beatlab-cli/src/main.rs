@@ -5,8 +5,10 @@
 
 mod cli;
 mod commands;
+mod figures;
 mod format;
 mod output;
+mod report;
 
 use std::process::ExitCode;
 

@@ -107,11 +107,10 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
     for mut f in files {
         let w = f.writer.take().expect("committed once");
         let step = (|| -> Result<()> {
-            let file = w
-                .into_inner()
+            w.into_inner()
                 .map_err(|e| e.into_error())
                 .with_context(|| format!("cannot write {}", f.tmp.display()))?;
-            file.sync_all().ok();
+            // No fsync, as in write_atomic: the renames give all-or-nothing.
             std::fs::rename(&f.tmp, &f.path)
                 .with_context(|| format!("cannot write {}", f.path.display()))?;
             Ok(())

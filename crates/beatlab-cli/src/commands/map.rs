@@ -68,7 +68,7 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
 }
 
 /// The CSV column of the quantity, with its unit.
-fn field_name(q: Quantity) -> &'static str {
+pub(crate) fn field_name(q: Quantity) -> &'static str {
     match q {
         Quantity::BeatPeriod => "beat_period_s",
         Quantity::Omega1 => "omega1_rad_s",
@@ -78,13 +78,13 @@ fn field_name(q: Quantity) -> &'static str {
 }
 
 /// Shortest round-trip decimal forms ("inf" for +∞).
-fn numbers(v: &[f64]) -> Vec<String> {
+pub(crate) fn numbers(v: &[f64]) -> Vec<String> {
     let mut buf = zmij::Buffer::new();
     v.iter().map(|x| buf.format(*x).to_string()).collect()
 }
 
 /// The chunk's CSV lines `x,y,value`, formatted in parallel in blocks of rows.
-fn csv_rows(chunk: &MapChunk<'_>, xs: &[String], ys: &[String]) -> Vec<Vec<u8>> {
+pub(crate) fn csv_rows(chunk: &MapChunk<'_>, xs: &[String], ys: &[String]) -> Vec<Vec<u8>> {
     let nx = chunk.nx;
     let rows_per_block = (8192 / nx).max(1);
     chunk

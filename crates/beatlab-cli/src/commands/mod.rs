@@ -2,6 +2,8 @@
 
 mod map;
 mod modes;
+mod paper;
+mod plot;
 mod simulate;
 mod sweep;
 
@@ -15,6 +17,8 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Simulate(a) => simulate::run(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::Map(a) => map::run(&a),
+        Command::Paper(a) => paper::run(&a),
+        Command::Plot(a) => plot::run(&a),
     }
 }
 

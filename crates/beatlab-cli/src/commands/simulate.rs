@@ -127,7 +127,12 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
 }
 
 /// "a,b,c" with optional units, exactly `n` components of an allowed dimension.
-fn components(field: &str, text: &str, n: usize, allowed: &[Dimension]) -> Result<Vec<f64>> {
+pub(crate) fn components(
+    field: &str,
+    text: &str,
+    n: usize,
+    allowed: &[Dimension],
+) -> Result<Vec<f64>> {
     let parts: Vec<&str> = text.split(',').collect();
     if parts.len() != n {
         bail!(

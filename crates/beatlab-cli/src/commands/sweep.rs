@@ -31,7 +31,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn write_csv(w: &mut dyn Write, s: &Sweep) -> anyhow::Result<()> {
+pub(crate) fn write_csv(w: &mut dyn Write, s: &Sweep) -> anyhow::Result<()> {
     let n = s.points.first().map_or(0, |p| p.modes.len());
     let mut head = s.parameter.clone();
     for i in 1..=n {

@@ -61,8 +61,20 @@ pub struct Claim {
     pub evidence: String,
 }
 
-fn claim(id: &'static str, source: &'static str, text: &'static str, verdict: Verdict, evidence: String) -> Claim {
-    Claim { id, claim: text, source, verdict, evidence }
+fn claim(
+    id: &'static str,
+    source: &'static str,
+    text: &'static str,
+    verdict: Verdict,
+    evidence: String,
+) -> Claim {
+    Claim {
+        id,
+        claim: text,
+        source,
+        verdict,
+        evidence,
+    }
 }
 
 /// Evaluates every claim on `s`.
@@ -98,7 +110,11 @@ fn beat_at(s: &PaperStudy, c1: f64, c2: f64) -> Result<f64> {
 }
 
 fn param(s: &PaperStudy, name: &str) -> f64 {
-    s.model.parameters().iter().find(|p| p.name == name).map_or(f64::NAN, |p| p.value_si)
+    s.model
+        .parameters()
+        .iter()
+        .find(|p| p.name == name)
+        .map_or(f64::NAN, |p| p.value_si)
 }
 
 fn converging_frequencies(s: &PaperStudy) -> Result<Claim> {
@@ -120,10 +136,23 @@ fn converging_frequencies(s: &PaperStudy) -> Result<Claim> {
     let points: Vec<String> = map
         .coalescence
         .iter()
-        .map(|c| format!("(c1, c2) = ({:.4} N/m, {:.4} N/m), c2/c1 = {:.4}, ω = {:.4} rad/s", c.x, c.y, c.y / c.x, c.omega_rad_s))
+        .map(|c| {
+            format!(
+                "(c1, c2) = ({:.4} N/m, {:.4} N/m), c2/c1 = {:.4}, ω = {:.4} rad/s",
+                c.x,
+                c.y,
+                c.y / c.x,
+                c.omega_rad_s
+            )
+        })
         .collect();
-    let all_diagonal = !map.coalescence.is_empty() && map.coalescence.iter().all(|c| on_diagonal(c.x, c.y));
-    let verdict = if all_diagonal { Verdict::Holds } else { Verdict::DoesNotHold };
+    let all_diagonal =
+        !map.coalescence.is_empty() && map.coalescence.iter().all(|c| on_diagonal(c.x, c.y));
+    let verdict = if all_diagonal {
+        Verdict::Holds
+    } else {
+        Verdict::DoesNotHold
+    };
     let evidence = format!(
         "ω1 = ω2 (T_b = ∞) only where K = λM, i.e. c1 = c3/6 and c2 = c3/4 for the paper's masses; in the map ({}) beatlab finds {} coalescence point(s): {}. \
          On the diagonal c1 = c2 the beat period stays finite: its longest value in the map is T_b = {:.3} s at c1 = c2 = {:.1} N/m. \
@@ -140,7 +169,10 @@ fn converging_frequencies(s: &PaperStudy) -> Result<Claim> {
 
 fn axes(s: &PaperStudy) -> String {
     let m = &s.map.summary;
-    format!("{} × {} log-spaced points, c1, c2 ∈ [{}, {}] N/m", m.shape[1], m.shape[0], m.x.range.start, m.x.range.stop)
+    format!(
+        "{} × {} log-spaced points, c1, c2 ∈ [{}, {}] N/m",
+        m.shape[1], m.shape[0], m.x.range.start, m.x.range.stop
+    )
 }
 
 fn asymmetry(s: &PaperStudy) -> Result<Claim> {
@@ -148,8 +180,14 @@ fn asymmetry(s: &PaperStudy) -> Result<Claim> {
     let (c1, c2) = (param(s, "c1"), param(s, "c2"));
     let g = (c1 * c2).sqrt();
     let us: Vec<f64> = (0..=80).map(|i| -2.0 + 0.05 * i as f64).collect();
-    let tb: Vec<f64> = us.iter().map(|u| beat_at(s, g * u.exp(), g * (-u).exp())).collect::<Result<_>>()?;
-    let (imax, tmax) = tb.iter().enumerate().fold((0, 0.0), |b, (i, &t)| if t > b.1 { (i, t) } else { b });
+    let tb: Vec<f64> = us
+        .iter()
+        .map(|u| beat_at(s, g * u.exp(), g * (-u).exp()))
+        .collect::<Result<_>>()?;
+    let (imax, tmax) = tb
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |b, (i, &t)| if t > b.1 { (i, t) } else { b });
     let umax = us[imax];
     let decreasing_right = tb[imax..].windows(2).all(|w| w[1] <= w[0]);
     let decreasing_left = tb[..=imax].windows(2).all(|w| w[1] >= w[0]);
@@ -167,20 +205,34 @@ fn asymmetry(s: &PaperStudy) -> Result<Claim> {
         g * (-umax).exp(),
         tb[40],
     );
-    Ok(claim("asymmetry-shortens-beat", "Abstract", "Greater stiffness asymmetry increases modal separation and shortens the beat cycle.", verdict, evidence))
+    Ok(claim(
+        "asymmetry-shortens-beat",
+        "Abstract",
+        "Greater stiffness asymmetry increases modal separation and shortens the beat cycle.",
+        verdict,
+        evidence,
+    ))
 }
 
 /// (values, ω_i, r_i) of a sweep for mode index `i` (0-based).
 fn series(sw: &Sweep, i: usize) -> (Vec<f64>, Vec<f64>) {
     let w = sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect();
-    let r = sw.points.iter().map(|p| p.modes[i].amplitude_ratios[1].unwrap_or(f64::NAN)).collect();
+    let r = sw
+        .points
+        .iter()
+        .map(|p| p.modes[i].amplitude_ratios[1].unwrap_or(f64::NAN))
+        .collect();
     (w, r)
 }
 
 /// d ln ω / d ln c over the last tenth of a log sweep.
 fn end_slope(values: &[f64], w: &[f64], upper: bool) -> f64 {
     let n = values.len();
-    let (a, b) = if upper { (n - 1 - n / 10, n - 1) } else { (0, n / 10) };
+    let (a, b) = if upper {
+        (n - 1 - n / 10, n - 1)
+    } else {
+        (0, n / 10)
+    };
     (w[b] / w[a]).ln() / (values[b] / values[a]).ln()
 }
 
@@ -257,8 +309,15 @@ fn closely_spaced(s: &PaperStudy) -> Claim {
 
 fn energy(s: &PaperStudy) -> Claim {
     let exact = s.simulation.summary.energy.max_relative_drift;
-    let runs: Vec<String> = s.integrators.iter().map(|r| format!("{} {:.2e}", r.method, r.energy.max_relative_drift)).collect();
-    let ok = exact <= 1e-12 && s.integrators.iter().all(|r| r.energy.max_relative_drift <= 1e-3);
+    let runs: Vec<String> = s
+        .integrators
+        .iter()
+        .map(|r| format!("{} {:.2e}", r.method, r.energy.max_relative_drift))
+        .collect();
+    let ok = exact <= 1e-12
+        && s.integrators
+            .iter()
+            .all(|r| r.energy.max_relative_drift <= 1e-3);
     let evidence = format!(
         "max |E − E0|/E0 over {} samples: exact {exact:.2e}; {}. T and U oscillate in antiphase and E is constant to rounding for the exact solution. \
          Verdict rule: exact drift ≤ 1e-12 and every integrator ≤ 1e-3 (Verlet's bounded O((ωΔt)²) error; Newmark conserves E; RK45's drift is its tolerance).",
@@ -275,9 +334,15 @@ fn spectral_peaks(s: &PaperStudy) -> Claim {
     for q in &sm.coordinates {
         let mut found = Vec::new();
         for m in &s.modes.modes {
-            let p = sm.spectrum_peaks.iter().find(|p| &p.coordinate == q && p.mode == m.index);
+            let p = sm
+                .spectrum_peaks
+                .iter()
+                .find(|p| &p.coordinate == q && p.mode == m.index);
             match p {
-                Some(p) if p.relative_error < 0.01 => found.push(format!("{:.6} Hz (f{} = {:.6} Hz, error {:.1e})", p.frequency_hz, m.index, m.frequency_hz, p.relative_error)),
+                Some(p) if p.relative_error < 0.01 => found.push(format!(
+                    "{:.6} Hz (f{} = {:.6} Hz, error {:.1e})",
+                    p.frequency_hz, m.index, m.frequency_hz, p.relative_error
+                )),
                 _ => {
                     ok = false;
                     found.push(format!("no peak near f{}", m.index));
@@ -292,7 +357,10 @@ fn spectral_peaks(s: &PaperStudy) -> Claim {
 
 fn peak_amplitude(s: &PaperStudy, coordinate: usize, mode: usize) -> f64 {
     let sm = &s.simulation.summary;
-    sm.spectrum_peaks.iter().find(|p| p.coordinate == sm.coordinates[coordinate] && p.mode == mode).map_or(0.0, |p| p.amplitude)
+    sm.spectrum_peaks
+        .iter()
+        .find(|p| p.coordinate == sm.coordinates[coordinate] && p.mode == mode)
+        .map_or(0.0, |p| p.amplitude)
 }
 
 fn peak_dominance(s: &PaperStudy) -> Claim {
@@ -312,8 +380,14 @@ fn peak_dominance(s: &PaperStudy) -> Claim {
 
 fn frequency_errors(s: &PaperStudy) -> Claim {
     let sm = &s.simulation.summary;
-    let plain = sm.spectrum_peaks.iter().fold(0.0f64, |m, p| m.max(p.bin_relative_error));
-    let refined = sm.spectrum_peaks.iter().fold(0.0f64, |m, p| m.max(p.relative_error));
+    let plain = sm
+        .spectrum_peaks
+        .iter()
+        .fold(0.0f64, |m, p| m.max(p.bin_relative_error));
+    let refined = sm
+        .spectrum_peaks
+        .iter()
+        .fold(0.0f64, |m, p| m.max(p.relative_error));
     let evidence = format!(
         "Largest relative error of the FFT peak frequency against f_i: {:.3} % for the plain FFT bin of the {} s record (resolution {:.4} Hz: the error is the bin width, i.e. the record length), \
          {refined:.1e} after sub-bin refinement. Verdict rule: plain-FFT error < 2 %.",
@@ -323,9 +397,20 @@ fn frequency_errors(s: &PaperStudy) -> Claim {
 }
 
 fn phase_lead(s: &PaperStudy) -> Claim {
-    let leads: Vec<f64> = s.pure_modes.iter().chain(std::iter::once(&s.simulation.summary)).flat_map(|r| r.phase_lead_acc_vs_vel_deg.iter().flatten().copied()).collect();
+    let leads: Vec<f64> = s
+        .pure_modes
+        .iter()
+        .chain(std::iter::once(&s.simulation.summary))
+        .flat_map(|r| r.phase_lead_acc_vs_vel_deg.iter().flatten().copied())
+        .collect();
     let worst = leads.iter().fold(0.0f64, |m, l| m.max((l - 90.0).abs()));
-    let two_peaks = s.modes.modes.iter().all(|m| s.simulation.summary.spectrum_peaks.iter().any(|p| p.mode == m.index && p.coordinate == s.simulation.summary.coordinates[0]));
+    let two_peaks = s.modes.modes.iter().all(|m| {
+        s.simulation
+            .summary
+            .spectrum_peaks
+            .iter()
+            .any(|p| p.mode == m.index && p.coordinate == s.simulation.summary.coordinates[0])
+    });
     let evidence = format!(
         "Measured phase of a(t) relative to v(t) at the dominant spectral peak, for the default run and for each pure mode: {} (largest deviation from 90°: {worst:.4}°). \
          The 90° lead holds for every harmonic component, so it does not confirm purely harmonic motion: the default response has {} spectral components. Verdict rule: within 1° of 90°, and a single component for \"purely harmonic\".",
@@ -337,7 +422,10 @@ fn phase_lead(s: &PaperStudy) -> Claim {
 
 fn mode_shapes(s: &PaperStudy) -> Claim {
     let m = &s.modes.modes;
-    let (r1, r2) = (m[0].amplitude_ratios[1].unwrap_or(f64::NAN), m[1].amplitude_ratios[1].unwrap_or(f64::NAN));
+    let (r1, r2) = (
+        m[0].amplitude_ratios[1].unwrap_or(f64::NAN),
+        m[1].amplitude_ratios[1].unwrap_or(f64::NAN),
+    );
     let evidence = format!("r1 = {r1:.4} > 0 (x1 and x2 in phase), r2 = {r2:.4} < 0 (in antiphase). Verdict rule: r1 > 0 and r2 < 0.");
     claim("mode-shapes", "Sec. 3, Fig. 2(9)", "In the first mode, both masses move together in the same direction (in-phase), whereas in the second mode they move oppositely (out-of-phase).", Verdict::from_parts(&[r1 > 0.0, r2 < 0.0]), evidence)
 }
@@ -355,14 +443,26 @@ fn radius(s: &PaperStudy) -> Claim {
     let sw = &s.radius_sweep;
     let spread = |i: usize| {
         let w: Vec<f64> = sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect();
-        let (lo, hi) = w.iter().fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        let (lo, hi) = w
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
         (hi - lo) / hi
     };
     let (d1, d2) = (spread(0), spread(1));
-    let masses: Vec<String> = s.mass_sweeps.iter().map(|m| {
-        let w: Vec<f64> = m.points.iter().map(|p| p.modes[0].omega_rad_s).collect();
-        format!("ω1 changes by a factor {:.2} over {} ∈ [{}, {}] kg", w[0] / w[w.len() - 1], m.parameter, m.values[0], m.values[m.values.len() - 1])
-    }).collect();
+    let masses: Vec<String> = s
+        .mass_sweeps
+        .iter()
+        .map(|m| {
+            let w: Vec<f64> = m.points.iter().map(|p| p.modes[0].omega_rad_s).collect();
+            format!(
+                "ω1 changes by a factor {:.2} over {} ∈ [{}, {}] kg",
+                w[0] / w[w.len() - 1],
+                m.parameter,
+                m.values[0],
+                m.values[m.values.len() - 1]
+            )
+        })
+        .collect();
     let evidence = format!(
         "Over R ∈ [{}, {}] m the relative spread of ω1 is {d1:.1e} and of ω2 {d2:.1e}: R has no influence. The rolling body's rotational energy ½(m3R²/2)((ẋ1 + ẋ2/2)/R)² = ¼m3(ẋ1 + ẋ2/2)² does not contain R. \
          The masses do matter: {}. Verdict rule: holds if c3, every m_i and R each change ω by more than 1e-9 relative; partly holds if R does not.",

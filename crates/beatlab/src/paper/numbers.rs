@@ -45,9 +45,15 @@ fn entry(quantity: &str, paper: f64, beatlab: f64, decimals: i32, note: &str) ->
 /// # Panics
 /// If the report is not of a 2-DOF model.
 pub fn paper_numbers(r: &ModesReport) -> Vec<PaperNumber> {
-    assert_eq!(r.coordinates.len(), 2, "the paper's numbers are for its 2-DOF system");
+    assert_eq!(
+        r.coordinates.len(),
+        2,
+        "the paper's numbers are for its 2-DOF system"
+    );
     let (m, k) = (&r.mass_matrix, &r.stiffness_matrix);
-    let p = r.characteristic_polynomial.expect("n = 2 has a characteristic polynomial");
+    let p = r
+        .characteristic_polynomial
+        .expect("n = 2 has a characteristic polynomial");
     let (m1, m2) = (&r.modes[0], &r.modes[1]);
     let ratio = |m: &crate::modal::Mode| m.amplitude_ratios[1].unwrap_or(f64::NAN);
     let flip = "the paper prints Φ₁ = (−0.9765, −0.2154); a shape's sign is arbitrary and beatlab's first component is positive, so −Φ₁ is compared";

@@ -41,7 +41,14 @@ pub struct PaperOptions {
 
 impl Default for PaperOptions {
     fn default() -> Self {
-        Self { x0: vec![0.01, 0.0], duration_s: 10.0, dt_s: 1e-3, sweep_points: 241, map_points: 400, map_range_n_m: (100.0, 10_000.0) }
+        Self {
+            x0: vec![0.01, 0.0],
+            duration_s: 10.0,
+            dt_s: 1e-3,
+            sweep_points: 241,
+            map_points: 400,
+            map_range_n_m: (100.0, 10_000.0),
+        }
     }
 }
 
@@ -117,12 +124,30 @@ impl PaperStudy {
         let modal = ModalAnalysis::new(&system)?;
         let n = system.dof();
         let grid = TimeGrid::new(opts.duration_s, opts.dt_s, n)?;
-        let spec = |method, x0: Vec<f64>| SimulationSpec { x0, v0: vec![0.0; n], grid, method, window: Window::Hann };
-        let simulation = Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, opts.x0.clone()))?;
-        let integrators = [Method::Verlet, Method::Newmark, Method::Rk45(Rk45Options::default())]
-            .into_iter()
-            .map(|m| Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone())).map(|s| s.summary))
-            .collect::<Result<Vec<_>>>()?;
+        let spec = |method, x0: Vec<f64>| SimulationSpec {
+            x0,
+            v0: vec![0.0; n],
+            grid,
+            method,
+            window: Window::Hann,
+        };
+        let simulation = Simulation::run(
+            model.name(),
+            &system,
+            &modal,
+            &spec(Method::Exact, opts.x0.clone()),
+        )?;
+        let integrators = [
+            Method::Verlet,
+            Method::Newmark,
+            Method::Rk45(Rk45Options::default()),
+        ]
+        .into_iter()
+        .map(|m| {
+            Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone()))
+                .map(|s| s.summary)
+        })
+        .collect::<Result<Vec<_>>>()?;
         let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let pure_modes = modal
             .modes
@@ -130,21 +155,43 @@ impl PaperStudy {
             .map(|m| {
                 let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
                 let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
-                Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0)).map(|s| s.summary)
+                Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0))
+                    .map(|s| s.summary)
             })
             .collect::<Result<Vec<_>>>()?;
         let sweep = |name: &str, lo: f64, hi: f64, unit: &str| -> Result<Sweep> {
             let index = model.parameter_index(name)?;
-            let range = ParamRange::new("paper", name, index, unit.to_string(), Spacing::Log, lo, hi, opts.sweep_points)?;
+            let range = ParamRange::new(
+                "paper",
+                name,
+                index,
+                unit.to_string(),
+                Spacing::Log,
+                lo,
+                hi,
+                opts.sweep_points,
+            )?;
             Sweep::run(&model, &range)
         };
         let stiffness_sweep = sweep("c3", 1e2, 1e6, "N/m")?;
-        let mass_sweeps = ["m1", "m2", "m3"].iter().map(|m| sweep(m, 0.1, 100.0, "kg")).collect::<Result<Vec<_>>>()?;
+        let mass_sweeps = ["m1", "m2", "m3"]
+            .iter()
+            .map(|m| sweep(m, 0.1, 100.0, "kg"))
+            .collect::<Result<Vec<_>>>()?;
         let radius_sweep = sweep("R", 0.01, 10.0, "m")?;
         let axis = |name: &str| -> Result<ParamRange> {
             let index = model.parameter_index(name)?;
             let (lo, hi) = opts.map_range_n_m;
-            ParamRange::new("paper", name, index, "N/m".into(), Spacing::Log, lo, hi, opts.map_points)
+            ParamRange::new(
+                "paper",
+                name,
+                index,
+                "N/m".into(),
+                Spacing::Log,
+                lo,
+                hi,
+                opts.map_points,
+            )
         };
         let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
         let mut values = Vec::with_capacity(opts.map_points * opts.map_points);

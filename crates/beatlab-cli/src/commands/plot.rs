@@ -1,0 +1,177 @@
+//! `beatlab plot PANEL`: one panel of Fig. 2 (or the beat-period map, or the
+//! parameter sweeps) for any model. Only the data the panel needs is
+//! computed; the file is written atomically, PNG or SVG by its extension.
+
+use super::load_model;
+use crate::cli::PlotArgs;
+use crate::figures::{self, FigureData, Needs, PanelId};
+use crate::output::write_atomic;
+use anyhow::{bail, Context, Result};
+use beatlab::integrate::Method;
+use beatlab::modal::ModalAnalysis;
+use beatlab::model::Model;
+use beatlab::paper::MapData;
+use beatlab::report::ModesReport;
+use beatlab::response::TimeGrid;
+use beatlab::simulation::{Simulation, SimulationSpec};
+use beatlab::spectrum::Window;
+use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::units::{parse_quantity, Dimension};
+
+/// Output formats, chosen by the file's extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Png,
+    Svg,
+}
+
+pub fn run(args: &PlotArgs) -> Result<()> {
+    let id = PanelId::parse(args.panel.trim()).map_err(|e| anyhow::anyhow!("PANEL: {e}"))?;
+    let format = match args
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("png") => Format::Png,
+        Some("svg") => Format::Svg,
+        other => bail!(
+            "--out: unsupported extension `{}` in {}; allowed: .png or .svg",
+            other.unwrap_or(""),
+            args.out.display()
+        ),
+    };
+    let model = load_model(&args.model)?;
+    let system = model.assemble()?;
+    let modal = ModalAnalysis::new(&system)?;
+    let n = system.dof();
+
+    let mut simulation = None;
+    let mut sweep = None;
+    let mut map = None;
+    let mut parameter_sweeps = Vec::new();
+    match id.needs() {
+        Needs::Simulation => {
+            let duration = parse_quantity("--duration", &args.duration, Some(Dimension::TIME))?.si;
+            let dt = parse_quantity("--dt", &args.dt, Some(Dimension::TIME))?.si;
+            let grid = TimeGrid::new(duration, dt, n)?;
+            let x0 = match &args.x0 {
+                Some(text) => super::simulate::components(
+                    "--x0",
+                    text,
+                    n,
+                    &[Dimension::LENGTH, Dimension::NONE],
+                )?,
+                None => {
+                    let mut x = vec![0.0; n];
+                    x[0] = 0.01;
+                    x
+                }
+            };
+            let spec = SimulationSpec {
+                x0,
+                v0: vec![0.0; n],
+                grid,
+                method: Method::Exact,
+                window: Window::Hann,
+            };
+            simulation = Some(Simulation::run(model.name(), &system, &modal, &spec)?);
+        }
+        Needs::Sweep => {
+            let text = default_or(&args.param, &model, &["c3"], "c3=100:1e6:241", "--param")?;
+            let range = ParamRange::parse("--param", &text, Spacing::Log, &model)?;
+            sweep = Some(Sweep::run(&model, &range)?);
+        }
+        Needs::Map => {
+            let x = default_or(&args.x, &model, &["c1", "c2"], "c1=100:1e4:400", "--x")?;
+            let y = default_or(&args.y, &model, &["c1", "c2"], "c2=100:1e4:400", "--y")?;
+            let x = ParamRange::parse("--x", &x, Spacing::Log, &model)?;
+            let y = ParamRange::parse("--y", &y, Spacing::Log, &model)?;
+            let beat_map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
+            let mut values = Vec::new();
+            let summary = beat_map.run(|chunk| {
+                values.extend_from_slice(chunk.values);
+                Ok::<(), beatlab::Error>(())
+            })?;
+            map = Some(MapData { summary, values });
+        }
+        Needs::ParameterSweeps => {
+            let texts = match &args.param {
+                Some(t) => vec![t.clone()],
+                None => default_parameter_sweeps(&model),
+            };
+            if texts.is_empty() {
+                bail!("--param: model {} has no positive parameter to sweep; give --param NAME=START:STOP:COUNT", model.name());
+            }
+            for t in texts {
+                let range = ParamRange::parse("--param", &t, Spacing::Log, &model)?;
+                parameter_sweeps.push(Sweep::run(&model, &range)?);
+            }
+        }
+    }
+    let modes = ModesReport::from_parts(&model, system, modal);
+    let sweeps: Vec<&Sweep> = parameter_sweeps.iter().collect();
+    let data = FigureData {
+        modes: &modes,
+        simulation: simulation.as_ref(),
+        sweep: sweep.as_ref(),
+        map: map.as_ref(),
+        parameter_sweeps: &sweeps,
+    };
+    let figure = match id {
+        PanelId::Parameters => figures::parameter_figure(&data),
+        _ => figures::single(figures::panel(id, &data)),
+    };
+    let bytes = match format {
+        Format::Png => beatlab_plot::render_png(&figure)?,
+        Format::Svg => beatlab_plot::render_svg(&figure)?.into_bytes(),
+    };
+    write_atomic(&args.out, &bytes).with_context(|| format!("--out {}", args.out.display()))?;
+    println!("wrote {} ({})", args.out.display(), id.name());
+    Ok(())
+}
+
+/// The given range, or `default` when the model has all of `needs`.
+fn default_or(
+    given: &Option<String>,
+    model: &Model,
+    needs: &[&str],
+    default: &str,
+    flag: &str,
+) -> Result<String> {
+    if let Some(t) = given {
+        return Ok(t.clone());
+    }
+    if needs.iter().all(|n| model.parameter_index(n).is_ok()) {
+        return Ok(default.to_string());
+    }
+    bail!(
+        "{flag}: model {} has no parameter {}, so there is no default; give {flag} NAME=START:STOP:COUNT (parameters: {})",
+        model.name(),
+        needs.join(" and "),
+        model
+            .parameters()
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
+/// Each positive parameter from a tenth to ten times its value, 241 log-spaced points.
+fn default_parameter_sweeps(model: &Model) -> Vec<String> {
+    model
+        .parameters()
+        .iter()
+        .filter(|p| p.value_si > 0.0 && p.value_si.is_finite())
+        .map(|p| {
+            format!(
+                "{}={:e}:{:e}:241",
+                p.name,
+                p.value_si / 10.0,
+                p.value_si * 10.0
+            )
+        })
+        .collect()
+}

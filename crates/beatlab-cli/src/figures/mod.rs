@@ -1,0 +1,240 @@
+//! The paper's figures, built from beatlab's results with `beatlab-plot`.
+//!
+//! Panels (numbered as in the paper's Fig. 2): 1 displacement with beat
+//! envelope, 2 ω vs a stiffness (log axis), 3 amplitude ratios vs that
+//! stiffness, 4 phase portraits, 5 orbit, 6 energies, 7 FFT spectra with the
+//! analytic frequencies, 8 frequency errors, 9 mode shapes, 10 velocity vs
+//! acceleration; and beyond Fig. 2: the beat-period map and ω vs each mass
+//! and R. Every panel shows all coordinates or modes of any model (colours
+//! and markers cycle through ten).
+
+mod modal;
+mod spectra;
+mod time;
+
+use beatlab::paper::MapData;
+use beatlab::report::ModesReport;
+use beatlab::simulation::Simulation;
+use beatlab::study::Sweep;
+use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
+
+/// A panel that `beatlab plot` can draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PanelId {
+    Displacement,
+    Frequencies,
+    Ratios,
+    PhasePortrait,
+    Orbit,
+    Energy,
+    Spectrum,
+    FrequencyErrors,
+    ModeShapes,
+    VelocityAcceleration,
+    BeatMap,
+    Parameters,
+}
+
+impl PanelId {
+    /// The ten panels of Fig. 2, in order.
+    pub const FIG2: [Self; 10] = [
+        Self::Displacement,
+        Self::Frequencies,
+        Self::Ratios,
+        Self::PhasePortrait,
+        Self::Orbit,
+        Self::Energy,
+        Self::Spectrum,
+        Self::FrequencyErrors,
+        Self::ModeShapes,
+        Self::VelocityAcceleration,
+    ];
+
+    /// Every panel.
+    pub const ALL: [Self; 12] = [
+        Self::Displacement,
+        Self::Frequencies,
+        Self::Ratios,
+        Self::PhasePortrait,
+        Self::Orbit,
+        Self::Energy,
+        Self::Spectrum,
+        Self::FrequencyErrors,
+        Self::ModeShapes,
+        Self::VelocityAcceleration,
+        Self::BeatMap,
+        Self::Parameters,
+    ];
+
+    /// The name used on the command line and in file names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Displacement => "displacement",
+            Self::Frequencies => "frequencies",
+            Self::Ratios => "ratios",
+            Self::PhasePortrait => "phase-portrait",
+            Self::Orbit => "orbit",
+            Self::Energy => "energy",
+            Self::Spectrum => "spectrum",
+            Self::FrequencyErrors => "frequency-errors",
+            Self::ModeShapes => "mode-shapes",
+            Self::VelocityAcceleration => "velocity-acceleration",
+            Self::BeatMap => "beat-period-map",
+            Self::Parameters => "parameter-sweeps",
+        }
+    }
+
+    /// File stem, e.g. `panel-07-spectrum`.
+    pub fn file_stem(self) -> String {
+        match Self::FIG2.iter().position(|p| *p == self) {
+            Some(i) => format!("panel-{:02}-{}", i + 1, self.name()),
+            None => self.name().to_string(),
+        }
+    }
+
+    /// Parses a number 1–10 or a name.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        if let Ok(k) = s.parse::<usize>() {
+            if (1..=10).contains(&k) {
+                return Ok(Self::FIG2[k - 1]);
+            }
+        }
+        Self::ALL
+            .iter()
+            .copied()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|p| p.name()).collect();
+                format!("unknown panel `{s}`; allowed: 1–10 or {}", names.join(", "))
+            })
+    }
+
+    /// Whether the panel needs a parameter sweep, a map, the mass/R sweeps.
+    pub fn needs(self) -> Needs {
+        match self {
+            Self::Frequencies | Self::Ratios => Needs::Sweep,
+            Self::BeatMap => Needs::Map,
+            Self::Parameters => Needs::ParameterSweeps,
+            _ => Needs::Simulation,
+        }
+    }
+}
+
+/// What data a panel needs beyond the modal analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Needs {
+    Simulation,
+    Sweep,
+    Map,
+    ParameterSweeps,
+}
+
+/// Everything the panels draw from.
+pub struct FigureData<'a> {
+    pub modes: &'a ModesReport,
+    pub simulation: Option<&'a Simulation>,
+    pub sweep: Option<&'a Sweep>,
+    pub map: Option<&'a MapData>,
+    pub parameter_sweeps: &'a [&'a Sweep],
+}
+
+impl FigureData<'_> {
+    /// The model's value of parameter `name`, SI.
+    pub fn parameter(&self, name: &str) -> Option<f64> {
+        self.modes
+            .parameters
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| p.value_si)
+    }
+}
+
+/// One panel.
+///
+/// # Panics
+/// If the data the panel needs (see [`PanelId::needs`]) is missing.
+pub fn panel(id: PanelId, d: &FigureData) -> Panel {
+    let sim = || d.simulation.expect("panel needs a simulation");
+    match id {
+        PanelId::Displacement => time::displacement(d.modes, sim()).into(),
+        PanelId::PhasePortrait => time::phase_portrait(d.modes, sim()).into(),
+        PanelId::Orbit => time::orbit(d.modes, sim()).into(),
+        PanelId::Energy => time::energy(sim()).into(),
+        PanelId::VelocityAcceleration => time::velocity_acceleration(d.modes, sim()).into(),
+        PanelId::Spectrum => spectra::spectrum(d.modes, sim()).into(),
+        PanelId::FrequencyErrors => spectra::frequency_errors(d.modes, sim()).into(),
+        PanelId::Frequencies => modal::frequencies(d, d.sweep.expect("panel needs a sweep")).into(),
+        PanelId::Ratios => modal::ratios(d, d.sweep.expect("panel needs a sweep")).into(),
+        PanelId::ModeShapes => modal::mode_shapes(d.modes).into(),
+        PanelId::BeatMap => beat_map(d, d.map.expect("panel needs a map")).into(),
+        PanelId::Parameters => modal::parameter_panel(d, d.parameter_sweeps),
+    }
+}
+
+/// The ten panels of Fig. 2 as one figure (2 columns × 5 rows).
+pub fn fig2(d: &FigureData, title: &str) -> Figure {
+    Figure::new(PanelId::FIG2.iter().map(|id| panel(*id, d)).collect())
+        .title(title)
+        .columns(2)
+        .panel_size(620, 430)
+}
+
+/// A single panel as a figure.
+pub fn single(panel: Panel) -> Figure {
+    Figure::new(vec![panel]).columns(1).panel_size(760, 520)
+}
+
+/// ω vs each swept parameter (one panel per sweep).
+pub fn parameter_figure(d: &FigureData) -> Figure {
+    let panels = d
+        .parameter_sweeps
+        .iter()
+        .map(|s| modal::parameter_sweep(d, s).into())
+        .collect();
+    Figure::new(panels)
+        .title("Natural frequencies vs mass and radius")
+        .columns(2)
+        .panel_size(620, 430)
+}
+
+/// The beat-period map: log colours, contour lines, coalescence and nominal points.
+pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
+    let s = &map.summary;
+    let (xn, yn) = (&s.x.range.parameter, &s.y.range.parameter);
+    let finite: Vec<f64> = map
+        .values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .collect();
+    let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+    let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
+    let mut p = MapPanel::new(
+        format!("Beat period T_b({xn}, {yn}) of {}", d.modes.model),
+        format!("{xn} ({})", s.x.range.unit),
+        format!("{yn} ({})", s.y.range.unit),
+        s.x.values.clone(),
+        s.y.values.clone(),
+        map.values.clone(),
+    )
+    .colorbar_label("T_b (s)")
+    .log_color()
+    .contour_levels(log_levels(lo.max(1e-12), hi, 3));
+    if s.x.range.spacing == beatlab::study::Spacing::Log {
+        p = p.log_x();
+    }
+    if s.y.range.spacing == beatlab::study::Spacing::Log {
+        p = p.log_y();
+    }
+    if let (Some(x), Some(y)) = (d.parameter(xn), d.parameter(yn)) {
+        p = p.point(Annotation::point(x, y, format!("model ({x:.0}, {y:.0})")));
+    }
+    for c in &s.coalescence {
+        p = p.point(Annotation::point(
+            c.x,
+            c.y,
+            format!("ω1 = ω2 ({:.0}, {:.0})", c.x, c.y),
+        ));
+    }
+    p
+}

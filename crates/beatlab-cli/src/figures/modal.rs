@@ -1,0 +1,131 @@
+//! Modal panels: ω vs a swept parameter (2), amplitude ratios vs it (3),
+//! normalised mode shapes (9), and ω vs the masses and R.
+
+use super::FigureData;
+use beatlab::report::ModesReport;
+use beatlab::study::{Spacing, Sweep};
+use beatlab_plot::{Annotation, LinePanel, Panel, Series, Style};
+
+fn omega(sw: &Sweep, i: usize) -> Vec<f64> {
+    sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect()
+}
+
+fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
+    if let Some(v) = d.parameter(&sw.parameter) {
+        p = p.annotation(Annotation::vline(
+            v,
+            format!("model {} = {v:.4} {}", sw.parameter, sw.unit),
+        ));
+    }
+    if sw.spacing == Spacing::Log {
+        p = p.log_x();
+    }
+    p
+}
+
+/// Panel 2: every ω_i against the swept parameter.
+pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
+    let mut p = LinePanel::new(
+        format!("(2) Natural frequencies vs {}", sw.parameter),
+        format!("{} ({})", sw.parameter, sw.unit),
+        "ω (rad/s)",
+    );
+    for i in 0..d.modes.modes.len() {
+        p = p.series(
+            Series::new(format!("ω{}", i + 1), sw.values.clone(), omega(sw, i))
+                .color(i)
+                .width(2),
+        );
+    }
+    for v in &sw.veering {
+        p = p.annotation(Annotation::vline(
+            v.min_gap_value,
+            format!("veering at {}", crate::format::g(v.min_gap_value, 3)),
+        ));
+    }
+    with_nominal(p, d, sw)
+}
+
+/// Panel 3: the last amplitude ratio φ_n/φ_1 of every mode (r_i for n = 2).
+pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
+    let n = d.modes.coordinates.len();
+    let q = &d.modes.coordinates;
+    let label = format!("r = {}/{}", q[n - 1], q[0]);
+    let mut p = LinePanel::new(
+        format!("(3) Mode amplitude ratios vs {}", sw.parameter),
+        format!("{} ({})", sw.parameter, sw.unit),
+        label,
+    );
+    for i in 0..d.modes.modes.len() {
+        let r: Vec<f64> = sw
+            .points
+            .iter()
+            .map(|pt| pt.modes[i].amplitude_ratios[n - 1].unwrap_or(f64::NAN))
+            .collect();
+        p = p.series(
+            Series::new(format!("r{}", i + 1), sw.values.clone(), r)
+                .color(i)
+                .width(2),
+        );
+    }
+    for (y, l) in [(1.0, "+1"), (-1.0, "−1")] {
+        p = p.series(
+            Series::new(
+                format!("r = {l} (the paper's limit)"),
+                vec![sw.values[0], sw.values[sw.values.len() - 1]],
+                vec![y, y],
+            )
+            .style(Style::Dashed)
+            .color(7),
+        );
+    }
+    with_nominal(p, d, sw)
+}
+
+/// Panel 9: unit-length mode shapes against the coordinate index.
+pub fn mode_shapes(modes: &ModesReport) -> LinePanel {
+    let x: Vec<f64> = (1..=modes.coordinates.len()).map(|j| j as f64).collect();
+    let mut p = LinePanel::new(
+        "(9) Normalised mode shapes",
+        format!("coordinate (1 = {}, …)", modes.coordinates[0]),
+        "unit-length shape φ",
+    );
+    for m in &modes.modes {
+        let label = format!("mode {} ({:.3} Hz)", m.index, m.frequency_hz);
+        p = p.series(
+            Series::new(label, x.clone(), m.shape_unit.clone())
+                .style(Style::LineMarkers)
+                .color(m.index - 1)
+                .width(2),
+        );
+    }
+    p.series(
+        Series::new("", vec![0.8, x.len() as f64 + 0.2], vec![0.0, 0.0])
+            .style(Style::Dashed)
+            .color(7),
+    )
+    .x_range(0.8, x.len() as f64 + 0.2)
+}
+
+/// ω_i against one swept parameter (mass or length).
+pub fn parameter_sweep(d: &FigureData, sw: &Sweep) -> LinePanel {
+    let mut p = LinePanel::new(
+        format!("Natural frequencies vs {}", sw.parameter),
+        format!("{} ({})", sw.parameter, sw.unit),
+        "ω (rad/s)",
+    );
+    for i in 0..d.modes.modes.len() {
+        p = p.series(
+            Series::new(format!("ω{}", i + 1), sw.values.clone(), omega(sw, i))
+                .color(i)
+                .width(2),
+        );
+    }
+    with_nominal(p, d, sw)
+}
+
+/// The first parameter sweep as a panel (for `beatlab plot parameter-sweeps`
+/// the whole set is drawn by [`super::parameter_figure`]).
+pub fn parameter_panel(d: &FigureData, sweeps: &[&Sweep]) -> Panel {
+    parameter_sweep(d, sweeps.first().expect("panel needs a parameter sweep")).into()
+}

@@ -1,0 +1,91 @@
+//! Frequency-domain panels: FFT amplitude spectra with the analytic
+//! frequencies marked (7), and analytic-vs-numerical frequency errors (8).
+
+use beatlab::report::ModesReport;
+use beatlab::simulation::Simulation;
+use beatlab_plot::{Annotation, LinePanel, Series, Style};
+
+/// Panel 7: one-sided amplitude spectrum of each coordinate up to 2·f_max
+/// (log amplitude), with vertical lines at the natural frequencies.
+pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
+    let fmax = modes
+        .modes
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.frequency_hz));
+    let f_hi = if fmax > 0.0 {
+        2.0 * fmax
+    } else {
+        f64::INFINITY
+    };
+    let mut p = LinePanel::new(
+        format!(
+            "(7) FFT amplitude spectra ({} window, Δf = {:.3} Hz)",
+            sim.summary.window, sim.summary.spectrum_resolution_hz
+        ),
+        "frequency f (Hz)",
+        "amplitude (m)",
+    )
+    .log_y();
+    for (j, (q, s)) in modes.coordinates.iter().zip(&sim.spectra).enumerate() {
+        let keep: Vec<usize> = (0..s.frequency_hz.len())
+            .filter(|&k| s.frequency_hz[k] <= f_hi && s.amplitude[k] > 0.0)
+            .collect();
+        let f = keep.iter().map(|&k| s.frequency_hz[k]).collect();
+        let a = keep.iter().map(|&k| s.amplitude[k]).collect();
+        p = p.series(Series::new(q.clone(), f, a).color(j).width(1));
+    }
+    for m in modes.modes.iter().filter(|m| !m.rigid_body) {
+        p = p.annotation(Annotation::vline(
+            m.frequency_hz,
+            format!("f{} = {:.3} Hz", m.index, m.frequency_hz),
+        ));
+    }
+    p
+}
+
+/// Panel 8: |f − f_i|/f_i for each mode: the plain FFT bin (what the paper
+/// did) and the refined peak, per coordinate (log scale).
+pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
+    let mut p = LinePanel::new(
+        "(8) Frequency errors: FFT vs analytic",
+        "mode",
+        "relative error |f − f_i|/f_i",
+    )
+    .log_y();
+    let n = modes.coordinates.len();
+    for (j, q) in modes.coordinates.iter().enumerate() {
+        let peaks: Vec<_> = sim
+            .summary
+            .spectrum_peaks
+            .iter()
+            .filter(|pk| &pk.coordinate == q)
+            .collect();
+        let offset = (j as f64 - (n as f64 - 1.0) / 2.0) * 0.08;
+        let xs: Vec<f64> = peaks.iter().map(|pk| pk.mode as f64 + offset).collect();
+        let plain: Vec<f64> = peaks
+            .iter()
+            .map(|pk| pk.bin_relative_error.max(1e-17))
+            .collect();
+        let refined: Vec<f64> = peaks
+            .iter()
+            .map(|pk| pk.relative_error.max(1e-17))
+            .collect();
+        p = p.series(
+            Series::new(format!("{q}: plain FFT bin"), xs.clone(), plain)
+                .style(Style::Stems)
+                .color(j),
+        );
+        p = p.series(
+            Series::new(format!("{q}: refined peak"), xs, refined)
+                .style(Style::Markers)
+                .color(j + n),
+        );
+    }
+    let top = modes.modes.len() as f64 + 0.5;
+    p.series(
+        Series::new("2 % (the paper's bound)", vec![0.5, top], vec![0.02, 0.02])
+            .style(Style::Dashed)
+            .color(7),
+    )
+    .x_range(0.5, top)
+}

@@ -1,0 +1,171 @@
+//! What the report says: every number and verdict comes from the study.
+
+use super::Block;
+use crate::format::g;
+use beatlab::paper::PaperStudy;
+
+/// The report's blocks.
+pub fn build(s: &PaperStudy) -> Vec<Block> {
+    let mut b = Vec::new();
+    let modes = &s.modes;
+    let (m1, m2) = (&modes.modes[0], &modes.modes[1]);
+    b.push(Block::Heading(1, "The beat-period study of Zhauyt, Bauyrzhan & Tursynkali, reproduced and checked by beatlab".into()));
+    b.push(Block::Paragraph(format!(
+        "Paper: *Influence of stiffness parameters on the beat period of a coupled two degree of freedom oscillatory system*. \
+         System: masses m1, m2 and a rolling rigid body m3 (radius R, inertia m3R²/2) coupled by springs c1, c2, c3; parameters {}. \
+         Every number below was computed by `beatlab paper` (beatlab {}); every verdict is derived from those numbers by the rule stated beside it.",
+        modes.parameters.iter().map(|p| format!("{} = {} ({})", p.name, g(p.value_si, 6), p.written.trim())).collect::<Vec<_>>().join(", "),
+        env!("CARGO_PKG_VERSION")
+    )));
+    let matched = s.paper_numbers.iter().filter(|n| n.matches).count();
+    let verdicts = |v: &str| s.claims.iter().filter(|c| c.verdict.as_str() == v).count();
+    b.push(Block::Heading(2, "Summary".into()));
+    b.push(Block::List(vec![
+        format!("**{matched} of {}** printed numbers (a_ij, c_ij, A, B, C, k², ω, f, Φ, r) match beatlab at the paper's printed precision.", s.paper_numbers.len()),
+        format!("Natural frequencies: ω1 = {} rad/s (f1 = {} Hz), ω2 = {} rad/s (f2 = {} Hz); beat period T_b = 2π/(ω2 − ω1) = {} s.", g(m1.omega_rad_s, 9), g(m1.frequency_hz, 6), g(m2.omega_rad_s, 9), g(m2.frequency_hz, 6), modes.beat_period_s.map_or("∞".into(), |t| g(t, 6))),
+        format!("Of {} qualitative claims, {} hold, {} partly hold and {} do not hold.", s.claims.len(), verdicts("holds"), verdicts("partly holds"), verdicts("does not hold")),
+        coalescence_sentence(s),
+    ]));
+    b.push(Block::Image { file: "figure.png".into(), caption: "Fig. 2 recomputed: the ten panels of the paper's figure for the paper's system (x0 = (0.01, 0) m, v0 = 0, exact modal superposition, 10 s at 1 ms).".into() });
+
+    b.push(Block::Heading(2, "The paper's numbers".into()));
+    b.push(Block::Paragraph("A value matches when beatlab's value rounds to the printed one at the printed number of decimals.".into()));
+    b.push(Block::Table {
+        head: vec![
+            "quantity".into(),
+            "paper".into(),
+            "beatlab".into(),
+            "match".into(),
+            "note".into(),
+        ],
+        rows: s
+            .paper_numbers
+            .iter()
+            .map(|n| {
+                vec![
+                    n.quantity.clone(),
+                    format!("{:.*}", n.decimals.max(0) as usize, n.paper),
+                    g(n.beatlab, 12),
+                    if n.matches { "yes".into() } else { "no".into() },
+                    n.note.clone(),
+                ]
+            })
+            .collect(),
+        verdict_column: Some(3),
+    });
+
+    b.push(Block::Heading(2, "The paper's claims".into()));
+    b.push(Block::Paragraph("Each claim is quoted from the paper and treated as a hypothesis. The evidence is computed on every run; the verdict follows from it by the stated rule.".into()));
+    b.push(Block::Table {
+        head: vec![
+            "claim (quoted)".into(),
+            "where".into(),
+            "verdict".into(),
+            "evidence".into(),
+        ],
+        rows: s
+            .claims
+            .iter()
+            .map(|c| {
+                vec![
+                    format!("“{}”", c.claim),
+                    c.source.to_string(),
+                    c.verdict.as_str().to_string(),
+                    c.evidence.clone(),
+                ]
+            })
+            .collect(),
+        verdict_column: Some(2),
+    });
+
+    b.push(Block::Heading(2, "Beat period over (c1, c2)".into()));
+    b.push(Block::Image { file: "beat_period_map.png".into(), caption: format!("T_b(c1, c2) for c3 = {} N/m on a {} × {} log grid; contour lines on a log scale; hatched cells are degenerate (ω1 = ω2, T_b = ∞).", g(param(s, "c3"), 6), s.map.summary.shape[1], s.map.summary.shape[0]) });
+    let m = &s.map.summary;
+    let mut items = vec![
+        format!(
+            "Shortest T_b in the map: {} s; longest finite: {} s at (c1, c2) = ({}, {}) N/m.",
+            m.min.map_or("—".into(), |v| g(v, 6)),
+            m.max_finite.map_or("—".into(), |v| g(v, 6)),
+            m.argmax_finite.map_or("—".into(), |l| g(l.x, 6)),
+            m.argmax_finite.map_or("—".into(), |l| g(l.y, 6))
+        ),
+        format!("Cells with ω1 = ω2 on the grid: {}.", m.degenerate_cells),
+    ];
+    for c in &m.coalescence {
+        items.push(format!("Coalescence ω1 = ω2 = {} rad/s at (c1, c2) = ({}, {}) N/m, located by solving K = λM (relative gap there {:.1e}).", g(c.omega_rad_s, 9), g(c.x, 10), g(c.y, 10), c.gap_relative));
+    }
+    b.push(Block::List(items));
+
+    b.push(Block::Heading(
+        2,
+        "Frequencies against the masses and R".into(),
+    ));
+    b.push(Block::Image { file: "parameter_sweeps.png".into(), caption: "ω1, ω2 against m1, m2, m3 and R (log axes; the dashed line is the paper's value). R has no effect: it cancels from the rolling body's kinetic energy.".into() });
+
+    b.push(Block::Heading(
+        2,
+        "Time integration against the exact solution".into(),
+    ));
+    let mut rows = vec![row_of(&s.simulation.summary)];
+    rows.extend(s.integrators.iter().map(row_of));
+    b.push(Block::Table {
+        head: vec![
+            "method".into(),
+            "max error vs exact".into(),
+            "energy drift".into(),
+            "steps".into(),
+            "evaluations".into(),
+        ],
+        rows,
+        verdict_column: None,
+    });
+
+    b.push(Block::Heading(2, "The ten panels, one by one".into()));
+    for id in crate::figures::PanelId::FIG2 {
+        b.push(Block::Image {
+            file: format!("panels/{}.png", id.file_stem()),
+            caption: format!(
+                "Panel {}: {}.",
+                id.file_stem().trim_start_matches("panel-"),
+                id.name().replace('-', " ")
+            ),
+        });
+    }
+
+    b.push(Block::Heading(2, "Files".into()));
+    b.push(Block::List(vec![
+        "`results.json` — every number of this report (`paper_numbers`, `claims`, `modes`, `simulation`, `integrators`, `sweeps`, `map`).".into(),
+        "`figure.png`, `figure.svg` — the ten panels; `panels/` — each panel alone (PNG and SVG).".into(),
+        "`beat_period_map.png`/`.svg`, `parameter_sweeps.png`/`.svg`.".into(),
+        "`data/response.csv` (t, x, v, a, T, U, E), `data/spectrum.csv`, `data/sweep_<param>.csv`, `data/map.npy` (float64, shape (ny, nx), row i = c2[i]), `data/map.csv` (c1, c2, T_b; inf where degenerate).".into(),
+    ]));
+    b
+}
+
+fn param(s: &PaperStudy, name: &str) -> f64 {
+    s.modes
+        .parameters
+        .iter()
+        .find(|p| p.name == name)
+        .map_or(f64::NAN, |p| p.value_si)
+}
+
+fn coalescence_sentence(s: &PaperStudy) -> String {
+    match s.map.summary.coalescence.first() {
+        Some(c) => format!(
+            "The beat period is infinite only where K ∝ M: at (c1, c2) = ({}, {}) N/m for c3 = {} N/m, where c2/c1 = {} — not on the diagonal c1 = c2 as the paper states.",
+            g(c.x, 6), g(c.y, 6), g(param(s, "c3"), 6), g(c.y / c.x, 4)
+        ),
+        None => "No point with ω1 = ω2 lies inside the mapped domain.".into(),
+    }
+}
+
+fn row_of(r: &beatlab::simulation::SimulationSummary) -> Vec<String> {
+    vec![
+        r.method.clone(),
+        format!("{:.2e}", r.max_error_vs_exact),
+        format!("{:.2e}", r.energy.max_relative_drift),
+        r.stats.steps.to_string(),
+        r.stats.evaluations.to_string(),
+    ]
+}
