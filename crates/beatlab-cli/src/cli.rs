@@ -223,6 +223,17 @@ pub enum QuantityArg {
     Separation,
 }
 
+/// Which map axes are log-spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogAxes {
+    /// Only x.
+    X,
+    /// Only y.
+    Y,
+    /// Both axes.
+    Both,
+}
+
 /// `beatlab map`.
 #[derive(Debug, Args)]
 pub struct MapArgs {
@@ -242,6 +253,11 @@ pub struct MapArgs {
     /// The quantity in each cell.
     #[arg(long, value_enum, default_value = "beat-period")]
     pub quantity: QuantityArg,
+
+    /// Space the values of these axes logarithmically (their START and STOP
+    /// must be > 0); the others are linear.
+    #[arg(long, value_enum, value_name = "AXES")]
+    pub log: Option<LogAxes>,
 
     /// The folder for map.npy, map.csv and summary.json (created if needed;
     /// files are replaced only when the whole run succeeds).
@@ -299,11 +315,21 @@ pub struct PlotArgs {
     pub x0: Option<String>,
 
     /// Duration of the time-domain record, s (units allowed).
-    #[arg(long, value_name = "TIME", default_value = "10")]
+    #[arg(
+        long,
+        value_name = "TIME",
+        default_value = "10",
+        allow_hyphen_values = true
+    )]
     pub duration: String,
 
     /// Time step, s (units allowed).
-    #[arg(long, value_name = "TIME", default_value = "0.001")]
+    #[arg(
+        long,
+        value_name = "TIME",
+        default_value = "0.001",
+        allow_hyphen_values = true
+    )]
     pub dt: String,
 
     /// Output file; the extension chooses the format (.png or .svg).

@@ -3,7 +3,7 @@
 //! when the whole run succeeded.
 
 use super::load_model;
-use crate::cli::{MapArgs, QuantityArg};
+use crate::cli::{LogAxes, MapArgs, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
@@ -15,8 +15,15 @@ use std::time::{Duration, Instant};
 
 pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     let model = load_model(&args.model)?;
-    let x = ParamRange::parse("--x", &args.x, Spacing::Linear, &model)?;
-    let y = ParamRange::parse("--y", &args.y, Spacing::Linear, &model)?;
+    let spacing = |log: bool| if log { Spacing::Log } else { Spacing::Linear };
+    let (log_x, log_y) = match args.log {
+        None => (false, false),
+        Some(LogAxes::X) => (true, false),
+        Some(LogAxes::Y) => (false, true),
+        Some(LogAxes::Both) => (true, true),
+    };
+    let x = ParamRange::parse("--x", &args.x, spacing(log_x), &model)?;
+    let y = ParamRange::parse("--y", &args.y, spacing(log_y), &model)?;
     let quantity = match args.quantity {
         QuantityArg::BeatPeriod => Quantity::BeatPeriod,
         QuantityArg::Omega1 => Quantity::Omega1,

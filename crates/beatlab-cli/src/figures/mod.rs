@@ -210,7 +210,7 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
     let mut p = MapPanel::new(
-        format!("Beat period T_b({xn}, {yn}) of {}", d.modes.model),
+        format!("Beat period T_b({xn}, {yn}), model {}", d.modes.model),
         format!("{xn} ({})", s.x.range.unit),
         format!("{yn} ({})", s.y.range.unit),
         s.x.values.clone(),

@@ -14,7 +14,12 @@ fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
     if let Some(v) = d.parameter(&sw.parameter) {
         p = p.annotation(Annotation::vline(
             v,
-            format!("model {} = {v:.4} {}", sw.parameter, sw.unit),
+            format!(
+                "model {} = {} {}",
+                sw.parameter,
+                crate::format::g(v, 6),
+                sw.unit
+            ),
         ));
     }
     if sw.spacing == Spacing::Log {
@@ -56,17 +61,23 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
         format!("{} ({})", sw.parameter, sw.unit),
         label,
     );
+    // Near a veering φ_1 of a mode passes through zero and its ratio through
+    // ±∞; the axis is limited to twice the largest ratio at the ends of the
+    // sweep (at least ±2) so that the asymptotes stay readable.
+    let mut bound = 1.0f64;
     for i in 0..d.modes.modes.len() {
         let r: Vec<f64> = sw
             .points
             .iter()
             .map(|pt| pt.modes[i].amplitude_ratios[n - 1].unwrap_or(f64::NAN))
             .collect();
-        p = p.series(
-            Series::new(format!("r{}", i + 1), sw.values.clone(), r)
-                .color(i)
-                .width(2),
-        );
+        for end in [r[0], r[r.len() - 1]] {
+            if end.is_finite() {
+                bound = bound.max(end.abs());
+            }
+        }
+        let (x, r) = break_at_poles(&sw.values, &r);
+        p = p.series(Series::new(format!("r{}", i + 1), x, r).color(i).width(2));
     }
     for (y, l) in [(1.0, "+1"), (-1.0, "−1")] {
         p = p.series(
@@ -79,7 +90,24 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
             .color(7),
         );
     }
-    with_nominal(p, d, sw)
+    with_nominal(p.y_range(-2.0 * bound, 2.0 * bound), d, sw)
+}
+
+/// Inserts a gap (NaN) where the ratio jumps through ±∞ between two
+/// samples (a sign change with both magnitudes above 1), so that no vertical
+/// line joins the two branches of the pole.
+fn break_at_poles(x: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut xo = Vec::with_capacity(x.len() + 4);
+    let mut ro = Vec::with_capacity(r.len() + 4);
+    for k in 0..r.len() {
+        if k > 0 && r[k - 1] * r[k] < 0.0 && r[k - 1].abs() > 1.0 && r[k].abs() > 1.0 {
+            xo.push(0.5 * (x[k - 1] + x[k]));
+            ro.push(f64::NAN);
+        }
+        xo.push(x[k]);
+        ro.push(r[k]);
+    }
+    (xo, ro)
 }
 
 /// Panel 9: unit-length mode shapes against the coordinate index.

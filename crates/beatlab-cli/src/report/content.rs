@@ -11,10 +11,10 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
     let (m1, m2) = (&modes.modes[0], &modes.modes[1]);
     b.push(Block::Heading(1, "The beat-period study of Zhauyt, Bauyrzhan & Tursynkali, reproduced and checked by beatlab".into()));
     b.push(Block::Paragraph(format!(
-        "Paper: *Influence of stiffness parameters on the beat period of a coupled two degree of freedom oscillatory system*. \
+        "Paper: “Influence of stiffness parameters on the beat period of a coupled two degree of freedom oscillatory system”. \
          System: masses m1, m2 and a rolling rigid body m3 (radius R, inertia m3R²/2) coupled by springs c1, c2, c3; parameters {}. \
          Every number below was computed by `beatlab paper` (beatlab {}); every verdict is derived from those numbers by the rule stated beside it.",
-        modes.parameters.iter().map(|p| format!("{} = {} ({})", p.name, g(p.value_si, 6), p.written.trim())).collect::<Vec<_>>().join(", "),
+        modes.parameters.iter().map(parameter_text).collect::<Vec<_>>().join(", "),
         env!("CARGO_PKG_VERSION")
     )));
     let matched = s.paper_numbers.iter().filter(|n| n.matches).count();
@@ -79,7 +79,23 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
     });
 
     b.push(Block::Heading(2, "Beat period over (c1, c2)".into()));
-    b.push(Block::Image { file: "beat_period_map.png".into(), caption: format!("T_b(c1, c2) for c3 = {} N/m on a {} × {} log grid; contour lines on a log scale; hatched cells are degenerate (ω1 = ω2, T_b = ∞).", g(param(s, "c3"), 6), s.map.summary.shape[1], s.map.summary.shape[0]) });
+    let degenerate = if s.map.summary.degenerate_cells > 0 {
+        format!(
+            "; {} cells are degenerate (ω1 = ω2 within 1e-9, T_b = ∞)",
+            s.map.summary.degenerate_cells
+        )
+    } else {
+        String::new()
+    };
+    b.push(Block::Image {
+        file: "beat_period_map.png".into(),
+        caption: format!(
+            "T_b(c1, c2) for c3 = {} N/m on a {} × {} log grid; contour lines on a log scale{degenerate}; the dots mark the paper's (c1, c2) and the coalescence point(s).",
+            g(param(s, "c3"), 6),
+            s.map.summary.shape[1],
+            s.map.summary.shape[0]
+        ),
+    });
     let m = &s.map.summary;
     let mut items = vec![
         format!(
@@ -100,7 +116,25 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
         2,
         "Frequencies against the masses and R".into(),
     ));
-    b.push(Block::Image { file: "parameter_sweeps.png".into(), caption: "ω1, ω2 against m1, m2, m3 and R (log axes; the dashed line is the paper's value). R has no effect: it cancels from the rolling body's kinetic energy.".into() });
+    let spread = |sw: &beatlab::study::Sweep, k: usize| {
+        let w: Vec<f64> = sw.points.iter().map(|p| p.modes[k].omega_rad_s).collect();
+        let (lo, hi) = w
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        (hi - lo) / hi
+    };
+    let r = &s.radius_sweep;
+    let r_spread = spread(r, 0).max(spread(r, 1));
+    b.push(Block::Image {
+        file: "parameter_sweeps.png".into(),
+        caption: format!(
+            "ω1, ω2 against m1, m2, m3 and R (log axes; the dashed line is the paper's value). Over R ∈ [{}, {}] m the frequencies vary by {:.1e} relative: {}",
+            g(r.values[0], 3),
+            g(r.values[r.values.len() - 1], 3),
+            r_spread,
+            if r_spread < 1e-12 { "R cancels from the rolling body's kinetic energy (½·m3R²/2·(v/R)² = ¼m3v²), so it has no effect." } else { "R does change the frequencies of this model." }
+        ),
+    });
 
     b.push(Block::Heading(
         2,
@@ -168,4 +202,21 @@ fn row_of(r: &beatlab::simulation::SimulationSummary) -> Vec<String> {
         r.stats.steps.to_string(),
         r.stats.evaluations.to_string(),
     ]
+}
+
+/// `c1 = 20 N/cm (2000 N/m)`: the value as written and, when its unit is not
+/// the SI one, the SI value with its unit.
+fn parameter_text(p: &beatlab::model::Parameter) -> String {
+    let written = p.written.trim();
+    let unit = beatlab::units::parse_quantity(&p.name, written, None)
+        .ok()
+        .and_then(|q| q.dimension)
+        .map(beatlab::study::range::si_unit);
+    match unit {
+        Some(u) if written != format!("{} {u}", g(p.value_si, 12)) => {
+            format!("{} = {written} ({} {u})", p.name, g(p.value_si, 6))
+        }
+        Some(_) => format!("{} = {written}", p.name),
+        None => format!("{} = {}", p.name, g(p.value_si, 6)),
+    }
 }
