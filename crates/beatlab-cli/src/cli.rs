@@ -223,6 +223,15 @@ pub enum QuantityArg {
     Separation,
 }
 
+/// The data files of `beatlab map`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MapFile {
+    /// map.npy: float64, shape (ny, nx).
+    Npy,
+    /// map.csv: long format x,y,value.
+    Csv,
+}
+
 /// Which map axes are log-spaced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum LogAxes {
@@ -253,6 +262,18 @@ pub struct MapArgs {
     /// The quantity in each cell.
     #[arg(long, value_enum, default_value = "beat-period")]
     pub quantity: QuantityArg,
+
+    /// The data files to write besides summary.json, comma separated
+    /// (map.csv has one line per cell, about 55 bytes each: skip it for
+    /// huge maps).
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        value_name = "FILES",
+        default_value = "npy,csv"
+    )]
+    pub files: Vec<MapFile>,
 
     /// Space the values of these axes logarithmically (their START and STOP
     /// must be > 0); the others are linear.

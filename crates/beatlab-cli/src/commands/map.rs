@@ -3,7 +3,7 @@
 //! when the whole run succeeded.
 
 use super::load_model;
-use crate::cli::{LogAxes, MapArgs, QuantityArg};
+use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
@@ -33,39 +33,63 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     let map = BeatMap::new(&model, x, y, quantity)?;
     let [ny, nx] = map.shape();
 
-    let mut npy_file = AtomicFile::create(&args.out.join("map.npy"))?;
-    let mut csv_file = AtomicFile::create(&args.out.join("map.csv"))?;
+    let want = |f: MapFile| args.files.contains(&f);
+    let mut npy_file = want(MapFile::Npy)
+        .then(|| AtomicFile::create(&args.out.join("map.npy")))
+        .transpose()?;
+    let mut csv_file = want(MapFile::Csv)
+        .then(|| AtomicFile::create(&args.out.join("map.csv")))
+        .transpose()?;
     let (xr, yr) = map.ranges();
-    writeln!(
-        csv_file.writer(),
-        "{},{},{}",
-        xr.parameter,
-        yr.parameter,
-        field_name(quantity)
-    )?;
+    if let Some(csv) = csv_file.as_mut() {
+        writeln!(
+            csv.writer(),
+            "{},{},{}",
+            xr.parameter,
+            yr.parameter,
+            field_name(quantity)
+        )?;
+    }
     let xs = numbers(map.xs());
     let ys = numbers(map.ys());
     let progress = Progress::new(ny as u64, args.quiet);
     let summary = {
-        let mut npy = NpyWriter::new(npy_file.writer(), &[ny, nx])?;
-        let csv = csv_file.writer();
+        let mut npy = npy_file
+            .as_mut()
+            .map(|f| NpyWriter::new(f.writer(), &[ny, nx]))
+            .transpose()?;
+        let mut csv = csv_file.as_mut().map(|f| f.writer());
         let summary = map.run(|chunk: MapChunk<'_>| -> anyhow::Result<()> {
-            npy.write(chunk.values)?;
-            for block in csv_rows(&chunk, &xs, &ys) {
-                csv.write_all(&block)?;
+            if let Some(npy) = npy.as_mut() {
+                npy.write(chunk.values)?;
+            }
+            if let Some(csv) = csv.as_mut() {
+                for block in csv_rows(&chunk, &xs, &ys) {
+                    csv.write_all(&block)?;
+                }
             }
             progress.advance(chunk.rows.len() as u64);
             Ok(())
         })?;
-        npy.finish()?;
+        if let Some(npy) = npy {
+            npy.finish()?;
+        }
         summary
     };
     progress.finish();
     let json = serde_json::to_string_pretty(&summary)?;
     let mut summary_file = AtomicFile::create(&args.out.join("summary.json"))?;
     writeln!(summary_file.writer(), "{json}")?;
-    let paths = [&npy_file, &csv_file, &summary_file].map(|f| f.path().display().to_string());
-    commit_all(vec![npy_file, csv_file, summary_file])?;
+    let files: Vec<AtomicFile> = npy_file
+        .into_iter()
+        .chain(csv_file)
+        .chain(std::iter::once(summary_file))
+        .collect();
+    let paths: Vec<String> = files
+        .iter()
+        .map(|f| f.path().display().to_string())
+        .collect();
+    commit_all(files)?;
     if args.json {
         println!("{json}");
     } else {
@@ -160,7 +184,7 @@ impl Progress {
     }
 }
 
-fn render(s: &MapSummary, paths: &[String; 3]) -> String {
+fn render(s: &MapSummary, paths: &[String]) -> String {
     let mut out = String::new();
     let axis = |a: &beatlab::study::Axis| {
         format!(
@@ -230,7 +254,7 @@ fn render(s: &MapSummary, paths: &[String; 3]) -> String {
             );
         }
     }
-    let _ = writeln!(out, "wrote {}, {}, {}", paths[0], paths[1], paths[2]);
+    let _ = writeln!(out, "wrote {}", paths.join(", "));
     out
 }
 
