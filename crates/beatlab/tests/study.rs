@@ -277,13 +277,26 @@ fn map_errors() {
     )
     .unwrap_err();
     assert!(matches!(e, beatlab::Error::TooManyPoints { .. }), "{e}");
-    let map = BeatMap::new(
+    // A cell where m1 = 0: found while tabulating m1 (before any cell is solved).
+    let e = BeatMap::new(
         &model,
         range(&model, "m1=1:-1:3"),
         range(&model, "c2=1:2:3"),
         Quantity::Omega1,
     )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("at m1 = 0 kg: "), "{e}");
+    // An element that depends on both axes is checked cell by cell.
+    let text =
+        include_str!("../../../models/paper.toml").replace("value = \"c2\"", "value = \"c2 - c1\"");
+    let model = Model::from_toml(&text).unwrap();
+    let map = BeatMap::new(
+        &model,
+        range(&model, "c1=100:3000:30"),
+        range(&model, "c2=1000:4000:30"),
+        Quantity::Omega1,
+    )
     .unwrap();
     let e = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap_err();
-    assert!(e.to_string().contains("m1 = 0 kg"), "{e}");
+    assert!(e.to_string().contains("must be ≥ 0"), "{e}");
 }

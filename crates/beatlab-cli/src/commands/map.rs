@@ -11,6 +11,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 pub fn run(args: &MapArgs) -> anyhow::Result<()> {
@@ -146,7 +147,7 @@ pub(crate) fn csv_rows(chunk: &MapChunk<'_>, xs: &[String], ys: &[String]) -> Ve
 struct Progress {
     bar: Option<ProgressBar>,
     start: Instant,
-    shown: std::cell::Cell<bool>,
+    shown: std::sync::atomic::AtomicBool,
 }
 
 impl Progress {
@@ -163,15 +164,16 @@ impl Progress {
         Self {
             bar,
             start: Instant::now(),
-            shown: std::cell::Cell::new(false),
+            shown: std::sync::atomic::AtomicBool::new(false),
         }
     }
 
     fn advance(&self, rows: u64) {
         if let Some(bar) = &self.bar {
-            if !self.shown.get() && self.start.elapsed() > Duration::from_secs(1) {
+            if !self.shown.load(Ordering::Relaxed) && self.start.elapsed() > Duration::from_secs(1)
+            {
                 bar.set_draw_target(ProgressDrawTarget::stderr());
-                self.shown.set(true);
+                self.shown.store(true, Ordering::Relaxed);
             }
             bar.inc(rows);
         }

@@ -24,13 +24,13 @@ use crate::model::{kind_section, map_key, matrix_key, Element, ElementKind, Mode
 #[derive(Debug, Clone)]
 pub(crate) struct Parametric<'m> {
     model: &'m Model,
-    n: usize,
-    swept: Vec<usize>,
-    base: Vec<f64>,
-    m_static: Vec<f64>,
-    k_static: Vec<f64>,
-    elements: Vec<&'m Element>,
-    entries: Vec<(ElementKind, usize, usize, &'m Expr)>,
+    pub(super) n: usize,
+    pub(super) swept: Vec<usize>,
+    pub(super) base: Vec<f64>,
+    pub(super) m_static: Vec<f64>,
+    pub(super) k_static: Vec<f64>,
+    pub(super) elements: Vec<&'m Element>,
+    pub(super) entries: Vec<(ElementKind, usize, usize, &'m Expr)>,
     mass_constant: bool,
 }
 
@@ -159,7 +159,7 @@ pub(crate) struct Scratch {
     g: Vec<(usize, f64)>,
 }
 
-fn element_value(el: &Element, params: &[f64]) -> Result<f64> {
+pub(super) fn element_value(el: &Element, params: &[f64]) -> Result<f64> {
     let value = finite(
         || format!("{} {}: value", kind_section(el.kind), el.label),
         el.value.eval(params),

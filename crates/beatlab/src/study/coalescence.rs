@@ -25,6 +25,7 @@
 //! gap stays open (a veering) converges to a positive residual and is
 //! dropped. Two coalescences closer than a grid cell can be reported as one.
 
+use super::grid::ChunkBuf;
 use super::map::BeatMap;
 use crate::error::Result;
 use crate::linalg::Matrix;
@@ -51,10 +52,13 @@ pub struct Coalescence {
     pub gap_relative: f64,
 }
 
-/// Local minima of the relative gap, gathered row by row.
-#[derive(Debug)]
+/// Local minima of the relative gap, gathered chunk by chunk: each row's
+/// candidates (≤ their left and right neighbours) are checked against the
+/// rows above and below; those of a chunk's last row wait for the next chunk.
+#[derive(Debug, Default)]
 pub(crate) struct Seeds {
-    window: Vec<(usize, Vec<f64>)>,
+    previous: Vec<f64>,
+    pending: Vec<Candidate>,
     heap: BinaryHeap<Candidate>,
 }
 
@@ -74,62 +78,74 @@ impl Ord for Candidate {
     }
 }
 
+/// Keeps the [`MAX_SEEDS`] smallest candidates.
+fn keep(heap: &mut BinaryHeap<Candidate>, c: Candidate) {
+    heap.push(c);
+    if heap.len() > MAX_SEEDS {
+        heap.pop();
+    }
+}
+
+/// Whether `g` is ≤ row[j−1..=j+1].
+fn not_above(g: f64, row: &[f64], j: usize) -> bool {
+    let lo = j.saturating_sub(1);
+    let hi = (j + 1).min(row.len() - 1);
+    row[lo..=hi].iter().all(|&v| g <= v)
+}
+
 impl Seeds {
-    pub(crate) fn new(_nx: usize) -> Self {
-        Self {
-            window: Vec::with_capacity(3),
-            heap: BinaryHeap::new(),
-        }
+    pub(crate) fn new() -> Self {
+        Self::default()
     }
 
-    /// Adds row `i` (rows arrive in order).
-    pub(crate) fn push_row(&mut self, i: usize, gaps: &[f64]) {
-        if self.window.len() == 3 {
-            let (_, old) = self.window.remove(0);
-            self.window.push((i, old));
-            self.window[2].1.copy_from_slice(gaps);
-        } else {
-            self.window.push((i, gaps.to_vec()));
+    /// Adds a computed chunk (chunks arrive in row order).
+    pub(crate) fn push_chunk(&mut self, chunk: &ChunkBuf) {
+        let nrows = chunk.rows.len();
+        if nrows == 0 {
+            return;
         }
-        if self.window.len() >= 2 {
-            let mid = self.window.len() - 2;
-            self.scan(mid, true);
+        let first = chunk.gap_row(0);
+        for c in std::mem::take(&mut self.pending) {
+            if not_above(c.0, first, c.2) {
+                keep(&mut self.heap, c);
+            }
         }
+        for k in 0..nrows {
+            let row = chunk.gap_row(k);
+            let above = if k > 0 {
+                Some(chunk.gap_row(k - 1))
+            } else if !self.previous.is_empty() {
+                Some(&self.previous[..])
+            } else {
+                None
+            };
+            for &j in &chunk.stats[k].candidates {
+                let g = row[j];
+                if !above.is_none_or(|r| not_above(g, r, j)) {
+                    continue;
+                }
+                let c = Candidate(g, chunk.rows.start + k, j);
+                if k + 1 < nrows {
+                    if not_above(g, chunk.gap_row(k + 1), j) {
+                        keep(&mut self.heap, c);
+                    }
+                } else {
+                    self.pending.push(c);
+                }
+            }
+        }
+        self.previous.clear();
+        self.previous.extend_from_slice(chunk.gap_row(nrows - 1));
     }
 
     /// The seeds, smallest gap first: (row, column).
     pub(crate) fn finish(mut self) -> Vec<(usize, usize)> {
-        if let Some(last) = self.window.len().checked_sub(1) {
-            self.scan(last, false);
+        for c in std::mem::take(&mut self.pending) {
+            keep(&mut self.heap, c);
         }
         let mut v = self.heap.into_vec();
         v.sort();
         v.into_iter().map(|c| (c.1, c.2)).collect()
-    }
-
-    /// Examines the row at `w` of the window against its neighbours.
-    fn scan(&mut self, w: usize, has_next: bool) {
-        let row = &self.window[w].1;
-        let i = self.window[w].0;
-        let above = (w > 0).then(|| &self.window[w - 1].1);
-        let below = has_next.then(|| &self.window[w + 1].1);
-        let nx = row.len();
-        let mut found = Vec::new();
-        for j in 0..nx {
-            let g = row[j];
-            let lo = j.saturating_sub(1);
-            let hi = (j + 1).min(nx - 1);
-            let ok = |r: &Vec<f64>| r[lo..=hi].iter().all(|&v| g <= v);
-            if ok(row) && above.is_none_or(ok) && below.is_none_or(ok) {
-                found.push(Candidate(g, i, j));
-            }
-        }
-        for c in found {
-            self.heap.push(c);
-            if self.heap.len() > MAX_SEEDS {
-                self.heap.pop();
-            }
-        }
     }
 }
 

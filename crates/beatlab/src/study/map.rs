@@ -26,19 +26,20 @@
 
 use super::assembly::{Parametric, Scratch};
 use super::coalescence::{self, Coalescence, Seeds};
+use super::grid::{ChunkBuf, RowStats, Stats};
 use super::pencil::{self, Pencil};
 use super::range::ParamRange;
+use super::rows::RowPlan;
 use crate::error::{Error, Result};
 use crate::modal::BeatPeriod;
 use crate::model::{Model, Parameter};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::ops::Range;
 
 /// Largest number of cells of one map.
 pub const MAX_MAP_POINTS: usize = 100_000_000;
 /// Cells computed per chunk (rounded to whole rows).
-pub const CHUNK_CELLS: usize = 1 << 18;
+pub const CHUNK_CELLS: usize = 1 << 16;
 
 /// What a map holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -175,8 +176,9 @@ pub struct BeatMap<'m> {
     ys: Vec<f64>,
     quantity: Quantity,
     path: MapPath,
-    pencil: Option<Pencil>,
-    mass_min: Option<f64>,
+    pub(crate) pencil: Option<Pencil>,
+    pub(crate) mass_min: Option<f64>,
+    pub(crate) plan: Option<RowPlan<'m>>,
 }
 
 /// Per-thread buffers.
@@ -186,6 +188,12 @@ pub(crate) struct Workspace {
     pub(crate) k: Vec<f64>,
     ev: Vec<f64>,
     pencil: Pencil,
+}
+
+impl Workspace {
+    pub(crate) fn pencil_mut(&mut self) -> &mut Pencil {
+        &mut self.pencil
+    }
 }
 
 impl<'m> BeatMap<'m> {
@@ -226,6 +234,7 @@ impl<'m> BeatMap<'m> {
             path: MapPath::General,
             pencil: None,
             mass_min: None,
+            plan: None,
         };
         if map.sys.mass_constant() {
             let n = map.sys.dof();
@@ -243,6 +252,11 @@ impl<'m> BeatMap<'m> {
                 map.mass_min = Some(pencil::check_mass_2x2(&ws.m)?);
             }
         }
+        let linv = map.pencil.as_ref().map(Pencil::cholesky_inverse);
+        let plan = RowPlan::new(&map.sys, &map.xs, &map.ys, linv.as_deref(), &|x, y| {
+            map.point_name(x, y)
+        })?;
+        map.plan = plan;
         Ok(map.with_path(if model.dof() == 2 {
             MapPath::ClosedForm2Dof
         } else {
@@ -280,6 +294,23 @@ impl<'m> BeatMap<'m> {
         &self.ys
     }
 
+    /// The quantity mapped.
+    pub fn quantity(&self) -> Quantity {
+        self.quantity
+    }
+
+    /// `x = …, y = …` for messages (either may be absent).
+    pub(crate) fn point_name(&self, x: Option<f64>, y: Option<f64>) -> String {
+        let mut parts = Vec::new();
+        if let Some(x) = x {
+            parts.push(format!("{} = {x} {}", self.x.parameter, self.x.unit));
+        }
+        if let Some(y) = y {
+            parts.push(format!("{} = {y} {}", self.y.parameter, self.y.unit));
+        }
+        parts.join(", ")
+    }
+
     /// The x and y ranges.
     pub fn ranges(&self) -> (&ParamRange, &ParamRange) {
         (&self.x, &self.y)
@@ -313,32 +344,15 @@ impl<'m> BeatMap<'m> {
             }
         };
         run(ws).map_err(|e| Error::AtPoint {
-            point: format!(
-                "{} = {x} {}, {} = {y} {}",
-                self.x.parameter, self.x.unit, self.y.parameter, self.y.unit
-            ),
+            point: self.point_name(Some(x), Some(y)),
             cause: Box::new(e),
         })
     }
 
-    /// (value of the quantity, relative gap (ω₂ − ω₁)/ω₂ — exactly 0 when degenerate).
+    /// (value of the quantity, relative gap) of a cell; see [`cell_value`].
     #[inline]
     pub(crate) fn cell(&self, ev: [f64; 2]) -> (f64, f64) {
-        let b = BeatPeriod::from_eigenvalues([1, 2], ev[0], ev[1]);
-        let w2 = ev[1].sqrt();
-        let gap = if b.degenerate {
-            0.0
-        } else {
-            b.omega_difference_rad_s / w2
-        };
-        let value = match self.quantity {
-            Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
-            Quantity::Omega1 => ev[0].sqrt(),
-            Quantity::Omega2 => w2,
-            Quantity::Separation if b.degenerate => 0.0,
-            Quantity::Separation => b.omega_difference_rad_s,
-        };
-        (value, gap)
+        cell_value(self.quantity, ev)
     }
 
     /// Computes rows `rows` into `values` and `gaps` (row-major, in parallel).
@@ -351,54 +365,47 @@ impl<'m> BeatMap<'m> {
         values: &mut [f64],
         gaps: &mut [f64],
     ) -> Result<()> {
-        let nx = self.xs.len();
-        let r0 = rows.start;
-        values
-            .par_chunks_mut(nx)
-            .zip(gaps.par_chunks_mut(nx))
-            .enumerate()
-            .try_for_each_init(
-                || self.workspace(),
-                |ws, (k, (vrow, grow))| {
-                    let y = self.ys[r0 + k];
-                    for (j, &x) in self.xs.iter().enumerate() {
-                        let (v, g) = self.cell(self.eigenvalues_at(x, y, ws)?);
-                        vrow[j] = v;
-                        grow[j] = g;
-                    }
-                    Ok(())
-                },
-            )
+        let mut stats = vec![RowStats::default(); rows.len()];
+        self.compute_chunk(rows, values, gaps, &mut stats)
     }
 
     /// Computes the whole map chunk by chunk, handing each chunk to `sink`
-    /// in row order, then locates the coalescence points.
+    /// in row order (while the next chunk is computed), then locates the
+    /// coalescence points.
     ///
     /// # Errors
     /// Any error at a cell, or the sink's.
-    pub fn run<E: From<Error>>(
+    pub fn run<E: From<Error> + Send>(
         &self,
-        mut sink: impl FnMut(MapChunk<'_>) -> std::result::Result<(), E>,
+        mut sink: impl FnMut(MapChunk<'_>) -> std::result::Result<(), E> + Send,
     ) -> std::result::Result<MapSummary, E> {
         let [ny, nx] = self.shape();
         let per_chunk = (CHUNK_CELLS / nx).clamp(1, ny);
-        let mut values = vec![0.0; per_chunk * nx];
-        let mut gaps = vec![0.0; per_chunk * nx];
+        let starts: Vec<usize> = (0..ny).step_by(per_chunk).collect();
+        let rows = |s: usize| s..(s + per_chunk).min(ny);
+        let mut bufs = [ChunkBuf::new(per_chunk, nx), ChunkBuf::new(per_chunk, nx)];
         let mut stats = Stats::default();
-        let mut seeds = Seeds::new(nx);
-        for r0 in (0..ny).step_by(per_chunk) {
-            let r1 = (r0 + per_chunk).min(ny);
-            let cells = (r1 - r0) * nx;
-            self.compute_rows(r0..r1, &mut values[..cells], &mut gaps[..cells])?;
-            stats.update(r0, nx, &values[..cells], &gaps[..cells]);
-            for (k, row) in gaps[..cells].chunks(nx).enumerate() {
-                seeds.push_row(r0 + k, row);
-            }
-            sink(MapChunk {
-                rows: r0..r1,
-                nx,
-                values: &values[..cells],
-            })?;
+        let mut seeds = Seeds::new();
+        bufs[0].compute(self, rows(0))?;
+        for (c, _) in starts.iter().enumerate() {
+            let (a, b) = bufs.split_at_mut(1);
+            let (cur, next) = if c % 2 == 0 {
+                (&mut a[0], &mut b[0])
+            } else {
+                (&mut b[0], &mut a[0])
+            };
+            let next_rows = starts.get(c + 1).map(|&s| rows(s));
+            let cur: &ChunkBuf = cur;
+            let (computed, sunk) = rayon::join(
+                || next_rows.map_or(Ok(()), |r| next.compute(self, r)),
+                || {
+                    stats.merge(cur);
+                    seeds.push_chunk(cur);
+                    sink(cur.chunk())
+                },
+            );
+            sunk?;
+            computed?;
         }
         let coalescence = coalescence::locate(self, &seeds.finish())?;
         Ok(self.summary(stats, coalescence))
@@ -438,33 +445,24 @@ impl<'m> BeatMap<'m> {
     }
 }
 
-/// Running extremes: (row, column, value).
-#[derive(Debug, Default)]
-struct Stats {
-    min: Option<(usize, usize, f64)>,
-    max: Option<(usize, usize, f64)>,
-    max_finite: Option<(usize, usize, f64)>,
-    degenerate: usize,
-}
-
-impl Stats {
-    fn update(&mut self, r0: usize, nx: usize, values: &[f64], gaps: &[f64]) {
-        for (c, (&v, &g)) in values.iter().zip(gaps).enumerate() {
-            let at = (r0 + c / nx, c % nx, v);
-            if g == 0.0 {
-                self.degenerate += 1;
-            }
-            if self.max.is_none_or(|m| v > m.2) {
-                self.max = Some(at);
-            }
-            if v.is_finite() {
-                if self.min.is_none_or(|m| v < m.2) {
-                    self.min = Some(at);
-                }
-                if self.max_finite.is_none_or(|m| v > m.2) {
-                    self.max_finite = Some(at);
-                }
-            }
-        }
-    }
+/// (value of `q`, relative gap (ω₂ − ω₁)/ω₂ — exactly 0 when degenerate)
+/// from the two lowest eigenvalues k²₁ ≤ k²₂ (rad²/s²), with the rules of
+/// [`BeatPeriod::from_eigenvalues`].
+#[inline(always)]
+pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
+    let b = BeatPeriod::from_eigenvalues([1, 2], ev[0], ev[1]);
+    let w2 = ev[1].sqrt();
+    let gap = if b.degenerate {
+        0.0
+    } else {
+        b.omega_difference_rad_s / w2
+    };
+    let value = match q {
+        Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
+        Quantity::Omega1 => ev[0].sqrt(),
+        Quantity::Omega2 => w2,
+        Quantity::Separation if b.degenerate => 0.0,
+        Quantity::Separation => b.omega_difference_rad_s,
+    };
+    (value, gap)
 }

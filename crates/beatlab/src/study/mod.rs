@@ -25,10 +25,12 @@
 
 mod assembly;
 pub mod coalescence;
+mod grid;
 pub mod map;
 pub mod npy;
 mod pencil;
 pub mod range;
+mod rows;
 pub mod sweep;
 pub mod veering;
 

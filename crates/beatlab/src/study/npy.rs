@@ -83,6 +83,9 @@ impl<W: Write> NpyWriter<W> {
                 ),
             ));
         }
+        if cfg!(target_endian = "little") {
+            return self.out.write_all(bytemuck::cast_slice(values));
+        }
         self.buf.clear();
         self.buf.reserve(values.len() * 8);
         for v in values {

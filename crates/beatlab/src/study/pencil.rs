@@ -68,6 +68,27 @@ impl Pencil {
         Ok(())
     }
 
+    /// λ_min(M) of the matrix last given to [`Pencil::set_mass`], kg.
+    pub(crate) fn mass_min(&self) -> f64 {
+        self.mass_min
+    }
+
+    /// L⁻¹ (row-major, lower triangular) of the matrix last given to [`Pencil::set_mass`].
+    pub(crate) fn cholesky_inverse(&self) -> Vec<f64> {
+        let n = self.n;
+        let mut inv = vec![0.0; n * n];
+        for c in 0..n {
+            for i in c..n {
+                let mut s = if i == c { 1.0 } else { 0.0 };
+                for p in c..i {
+                    s -= self.l[i * n + p] * inv[p * n + c];
+                }
+                inv[i * n + c] = s / self.l[i * n + i];
+            }
+        }
+        inv
+    }
+
     /// Eigenvalues of (K, M) ascending into `out` (length n), with M the
     /// matrix last given to [`Pencil::set_mass`].
     ///
@@ -171,7 +192,7 @@ fn zero_tolerance(n: usize, k: &[f64], mass_min: f64) -> f64 {
     64.0 * n as f64 * f64::EPSILON * norm / mass_min
 }
 
-fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
+pub(crate) fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
     for (i, v) in out.iter_mut().enumerate() {
         if *v < -tol || v.is_nan() {
             return Err(Error::NegativeEigenvalue {
