@@ -300,3 +300,55 @@ fn map_errors() {
     let e = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap_err();
     assert!(e.to_string().contains("must be ≥ 0"), "{e}");
 }
+
+/// Every cell of a 3-DOF map (the closed-form 3 × 3 kernel where it accepts,
+/// Jacobi elsewhere) equals `modes` (faer) at the same parameters, to 1e-12
+/// relative or to the accuracy both backward-stable solvers guarantee when
+/// the spectrum is stiff: |δλ| ≤ 16·n·ε·λ3 (T_b amplifies it by 1/(ω2 − ω1)).
+#[test]
+fn three_dof_maps_equal_modes_cell_by_cell() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/three-mass.toml");
+    let base = Model::load(path).unwrap();
+    // Wide ranges: k1 from far below to far above the other springs, so that
+    // both kernels are used (stiff spectra make the closed form decline).
+    for (xs, ys) in [
+        ("k1=100:5000:23", "k2=100:5000:19"),
+        ("k1=1:1e6:17", "m3=0.001:100:21"),
+    ] {
+        let cells = |q: Quantity| {
+            let map = BeatMap::new(&base, range(&base, xs), range(&base, ys), q).unwrap();
+            assert_eq!(map.path(), MapPath::General);
+            let [ny, nx] = map.shape();
+            let (mut v, mut g) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+            map.compute_rows(0..ny, &mut v, &mut g).unwrap();
+            (map, v)
+        };
+        let (map, tb) = cells(Quantity::BeatPeriod);
+        let (_, w1) = cells(Quantity::Omega1);
+        let (_, w2) = cells(Quantity::Omega2);
+        let [ny, nx] = map.shape();
+        let (xr, yr) = map.ranges();
+        for i in 0..ny {
+            for j in 0..nx {
+                let mut m = base.clone();
+                m.set_parameter(&xr.parameter, map.xs()[j]).unwrap();
+                m.set_parameter(&yr.parameter, map.ys()[i]).unwrap();
+                let r = ModesReport::new(&m).unwrap();
+                let at = format!("{xs} {ys} cell ({i}, {j})");
+                let (o1, o2, o3) = (
+                    r.modes[0].omega_rad_s,
+                    r.modes[1].omega_rad_s,
+                    r.modes[2].omega_rad_s,
+                );
+                let k = i * nx + j;
+                // Backward-stable solvers: |δλ| ≤ 16·n·ε·λ3, so |δω_i| ≤ δλ/(2ω_i).
+                let dl = 16.0 * 3.0 * f64::EPSILON * o3 * o3;
+                let (d1, d2) = (dl / (2.0 * o1), dl / (2.0 * o2));
+                assert_rel(w1[k], o1, (d1 / o1).max(1e-12), &format!("ω1 {at}"));
+                assert_rel(w2[k], o2, (d2 / o2).max(1e-12), &format!("ω2 {at}"));
+                let tol = ((d1 + d2) / (o2 - o1)).max(1e-12);
+                assert_rel(tb[k], r.beat_period_s.unwrap(), tol, &format!("T_b {at}"));
+            }
+        }
+    }
+}

@@ -32,6 +32,7 @@ mod pencil;
 pub mod range;
 mod rows;
 pub mod sweep;
+mod sym3;
 pub mod veering;
 
 pub use coalescence::Coalescence;

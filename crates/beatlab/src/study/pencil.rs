@@ -9,6 +9,9 @@
 //! n ≤ [`JACOBI_MAX_DOF`] its fixed cost per call is most of the work. Larger
 //! models use faer. κ(M) comes from the Jacobi eigenvalues of M.
 //!
+//! For n = 3 the closed form of [`super::sym3`] is tried first; it declines
+//! (and Jacobi runs) wherever it would be less accurate.
+//!
 //! Fast path (n = 2): the closed form of [`CharacteristicPolynomial`], the
 //! same formula `modes` cross-checks its solver with.
 //!
@@ -123,7 +126,12 @@ impl Pencil {
                 self.c[j * n + i] = v;
             }
         }
-        if n <= JACOBI_MAX_DOF {
+        if let Some(ev) = (n == 3)
+            .then(|| super::sym3::eigenvalues(&self.c))
+            .flatten()
+        {
+            out.copy_from_slice(&ev);
+        } else if n <= JACOBI_MAX_DOF {
             jacobi_eigenvalues(&mut self.c, n, out);
         } else {
             let c = faer::Mat::from_fn(n, n, |i, j| self.c[i * n + j]);

@@ -337,7 +337,10 @@ impl<'m> RowPlan<'m> {
                     kfull[s * n + r] = c;
                     norm2 += if r == s { kv * kv } else { 2.0 * kv * kv };
                 }
-                jacobi_eigenvalues(kfull, n, ev);
+                match (n == 3).then(|| super::sym3::eigenvalues(kfull)).flatten() {
+                    Some(e3) => ev.copy_from_slice(&e3),
+                    None => jacobi_eigenvalues(kfull, n, ev),
+                }
                 let tol = 64.0 * n as f64 * f64::EPSILON * norm2.sqrt() / mass_min;
                 pencil::clean_eigenvalues(ev, tol).is_ok()
             } else {
