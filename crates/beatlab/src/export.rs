@@ -6,10 +6,62 @@
 //! a coordinate `q` has columns `q` (displacement), and for velocity and
 //! acceleration `v…`/`a…` with the leading `x` replaced when `q` starts with
 //! `x` (`x1 → v1, a1`, as in the paper), else `v_q`, `a_q`.
+//!
+//! Rows are formatted in parallel (rayon) in blocks of [`BLOCK_ROWS`] rows,
+//! a bounded batch of blocks at a time, and written in order: the bytes are
+//! identical to a sequential writer's, and memory stays bounded.
 
 use crate::response::{EnergyHistory, Trajectory};
 use crate::spectrum::AmplitudeSpectrum;
+use rayon::prelude::*;
 use std::io::{self, Write};
+
+/// Rows formatted by one parallel task.
+pub const BLOCK_ROWS: usize = 2048;
+
+/// Blocks formatted per batch before they are written.
+const BATCH_BLOCKS: usize = 32;
+
+/// Writes `rows` rows, each formatted by `row(k, out, buf)` (which appends
+/// the row without its newline), in parallel blocks and in order.
+fn write_rows(
+    w: &mut dyn Write,
+    rows: usize,
+    row: impl Fn(usize, &mut Vec<u8>, &mut ryu::Buffer) + Sync,
+) -> io::Result<()> {
+    let blocks = rows.div_ceil(BLOCK_ROWS);
+    for batch in (0..blocks).step_by(BATCH_BLOCKS) {
+        let out: Vec<Vec<u8>> = (batch..(batch + BATCH_BLOCKS).min(blocks))
+            .into_par_iter()
+            .map(|b| {
+                let mut out = Vec::with_capacity(BLOCK_ROWS * 64);
+                let mut buf = ryu::Buffer::new();
+                for k in b * BLOCK_ROWS..((b + 1) * BLOCK_ROWS).min(rows) {
+                    row(k, &mut out, &mut buf);
+                    out.push(b'\n');
+                }
+                out
+            })
+            .collect();
+        for block in out {
+            w.write_all(&block)?;
+        }
+    }
+    Ok(())
+}
+
+/// Appends one number to `out` (see [`write_f64`]).
+fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut ryu::Buffer) {
+    if v.is_finite() {
+        out.extend_from_slice(buf.format_finite(v).as_bytes());
+    } else if v.is_nan() {
+        out.extend_from_slice(b"nan");
+    } else if v > 0.0 {
+        out.extend_from_slice(b"inf");
+    } else {
+        out.extend_from_slice(b"-inf");
+    }
+}
 
 /// Velocity and acceleration column names of coordinate `q`.
 pub fn derivative_names(q: &str) -> (String, String) {
@@ -46,23 +98,20 @@ pub fn write_response_csv(
     header.extend(coordinates.iter().map(|q| derivative_names(q).1));
     header.extend(["T", "U", "E"].map(String::from));
     writeln!(w, "{}", header.join(","))?;
-    let mut buf = ryu::Buffer::new();
-    for k in 0..tr.grid.samples {
-        write_f64(w, tr.grid.time(k), &mut buf)?;
+    write_rows(w, tr.grid.samples, |k, out, buf| {
+        push_f64(out, tr.grid.time(k), buf);
         for col in [Trajectory::x, Trajectory::v, Trajectory::a] {
             for j in 0..n {
-                w.write_all(b",")?;
-                write_f64(w, col(tr, j)[k], &mut buf)?;
+                out.push(b',');
+                push_f64(out, col(tr, j)[k], buf);
             }
         }
         let (t, u) = (e.kinetic_j[k], e.potential_j[k]);
         for v in [t, u, t + u] {
-            w.write_all(b",")?;
-            write_f64(w, v, &mut buf)?;
+            out.push(b',');
+            push_f64(out, v, buf);
         }
-        w.write_all(b"\n")?;
-    }
-    Ok(())
+    })
 }
 
 /// `f,<q1>,<q2>,…` — amplitude per coordinate at each bin frequency (Hz).
@@ -72,17 +121,14 @@ pub fn write_spectrum_csv(
     spectra: &[AmplitudeSpectrum],
 ) -> io::Result<()> {
     writeln!(w, "f,{}", coordinates.join(","))?;
-    let mut buf = ryu::Buffer::new();
     let Some(first) = spectra.first() else {
         return Ok(());
     };
-    for (k, f) in first.frequency_hz.iter().enumerate() {
-        write_f64(w, *f, &mut buf)?;
+    write_rows(w, first.frequency_hz.len(), |k, out, buf| {
+        push_f64(out, first.frequency_hz[k], buf);
         for s in spectra {
-            w.write_all(b",")?;
-            write_f64(w, s.amplitude[k], &mut buf)?;
+            out.push(b',');
+            push_f64(out, s.amplitude[k], buf);
         }
-        w.write_all(b"\n")?;
-    }
-    Ok(())
+    })
 }

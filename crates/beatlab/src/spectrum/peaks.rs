@@ -11,6 +11,7 @@
 //! bin grid.
 
 use super::{dtft, AmplitudeSpectrum, Analyzer, Window};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// Smallest peak amplitude, relative to the largest bin, that is reported.
@@ -65,8 +66,9 @@ pub fn peaks_in(
     let (weights, sum_w) = an.weights();
     let dt_s = an.dt_s();
     let df = spec.resolution_hz;
+    // Each refinement passes over the whole record several times: in parallel.
     let mut peaks: Vec<Peak> = candidates
-        .into_iter()
+        .into_par_iter()
         .map(|k| {
             let f = refine(signal, weights, dt_s, k, a, df);
             let (re, im) = dtft(signal, weights, dt_s, f);

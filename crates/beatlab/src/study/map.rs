@@ -39,7 +39,7 @@ use std::ops::Range;
 /// Largest number of cells of one map.
 pub const MAX_MAP_POINTS: usize = 100_000_000;
 /// Cells computed per chunk (rounded to whole rows).
-pub const CHUNK_CELLS: usize = 1 << 16;
+pub const CHUNK_CELLS: usize = 1 << 18;
 
 /// What a map holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
