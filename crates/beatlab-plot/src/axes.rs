@@ -137,7 +137,7 @@ pub(crate) fn layout<DB: DrawingBackend>(
             x1: right.max(left + 10.0),
             y1: bottom.max(top + 10.0),
         };
-        if equal_aspect && x.scale == Scale::Linear && y.scale == Scale::Linear && pass < 2 {
+        if equal_aspect && x.scale != Scale::Log10 && y.scale != Scale::Log10 && pass < 2 {
             (xr, yr) = equalise((x.lo, x.hi), (y.lo, y.hi), plot.w(), plot.h());
         }
         let xm = Mapping {

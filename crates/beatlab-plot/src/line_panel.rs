@@ -236,8 +236,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     let mut f = axes::layout(c, area, has_title, &xs, &ys, 0.0, p.equal_aspect)?;
     let mut pts = device_points(&f, p);
     let entries = entries(p);
-    let show = p.legend != LegendPos::Hidden
-        && (entries.len() >= 2 || (entries.len() == 1 && !p.annotations.is_empty()));
+    let show = p.legend != LegendPos::Hidden && !entries.is_empty();
     let mut placement = None;
     if show {
         let can_grow = p.y_range.is_none();
@@ -287,7 +286,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
         }
         if s.style == Style::Stems {
             let base = match p.y_scale {
-                Scale::Linear => f.y.at(0.0).clamp(plot.y0, plot.y1),
+                Scale::Linear | Scale::Index => f.y.at(0.0).clamp(plot.y0, plot.y1),
                 Scale::Log10 => plot.y1,
             };
             for &(x, y) in pts.iter().flatten() {

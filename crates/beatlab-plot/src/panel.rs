@@ -33,8 +33,8 @@ pub struct LinePanel {
     /// the automatic ranges are widened to achieve it. Only meaningful when
     /// both axes are linear; ignored otherwise.
     pub equal_aspect: bool,
-    /// Legend placement. A legend is drawn when at least two series carry a
-    /// label, or one labelled series is shown together with annotations.
+    /// Legend placement. A legend is drawn when at least one series carries
+    /// a label.
     pub legend: LegendPos,
 }
 
@@ -74,6 +74,12 @@ impl LinePanel {
     /// Makes the y axis logarithmic.
     pub fn log_y(mut self) -> Self {
         self.y_scale = Scale::Log10;
+        self
+    }
+
+    /// Ticks on whole numbers only along x (mode numbers, coordinate indices).
+    pub fn index_x(mut self) -> Self {
+        self.x_scale = Scale::Index;
         self
     }
 

@@ -16,6 +16,9 @@ pub enum Scale {
     /// Base-10 logarithmic axis with ticks at decades (and 2…9 minor grid
     /// lines); values `<= 0` cannot be shown.
     Log10,
+    /// Linear axis whose ticks fall on whole numbers only (mode numbers,
+    /// coordinate indices).
+    Index,
 }
 
 /// How a series is drawn.
@@ -172,7 +175,7 @@ pub enum LegendPos {
 /// value cannot be shown (non-finite, or `<= 0` on a log axis).
 pub(crate) fn to_axis(scale: Scale, v: f64) -> Option<f64> {
     match scale {
-        Scale::Linear => v.is_finite().then_some(v),
+        Scale::Linear | Scale::Index => v.is_finite().then_some(v),
         Scale::Log10 => (v.is_finite() && v > 0.0).then(|| v.log10()),
     }
 }
@@ -180,7 +183,7 @@ pub(crate) fn to_axis(scale: Scale, v: f64) -> Option<f64> {
 /// Inverse of [`to_axis`].
 pub(crate) fn from_axis(scale: Scale, t: f64) -> f64 {
     match scale {
-        Scale::Linear => t,
+        Scale::Linear | Scale::Index => t,
         Scale::Log10 => 10f64.powf(t),
     }
 }

@@ -38,8 +38,8 @@ pub(crate) fn padded_range(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
     if span <= tiny {
         let d = match scale {
             Scale::Log10 => 0.5,
-            Scale::Linear if lo == 0.0 => 1.0,
-            Scale::Linear => 0.1 * lo.abs(),
+            Scale::Linear | Scale::Index if lo == 0.0 => 1.0,
+            Scale::Linear | Scale::Index => 0.1 * lo.abs(),
         };
         (lo - d, hi + d)
     } else {
@@ -61,6 +61,27 @@ pub(crate) fn nondegenerate(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
 pub(crate) fn candidates(scale: Scale, lo: f64, hi: f64) -> Vec<Ticks> {
     match scale {
         Scale::Linear => linear_candidates(lo, hi),
+        Scale::Index => {
+            let whole: Vec<Ticks> = linear_steps(lo, hi)
+                .into_iter()
+                .filter(|s| *s >= 1.0 && s.fract() == 0.0)
+                .map(|step| {
+                    let first = (lo / step - 1e-9).ceil() as i64;
+                    let last = (hi / step + 1e-9).floor() as i64;
+                    let values: Vec<f64> = (first..=last).map(|i| i as f64 * step).collect();
+                    linear_labels(&values, step)
+                })
+                .collect();
+            if whole.is_empty() {
+                // Less than one unit wide: a tick at each whole number inside.
+                let values: Vec<f64> = ((lo.ceil() as i64)..=(hi.floor() as i64))
+                    .map(|i| i as f64)
+                    .collect();
+                vec![linear_labels(&values, 1.0)]
+            } else {
+                whole
+            }
+        }
         Scale::Log10 => log_candidates(lo, hi),
     }
 }
@@ -320,6 +341,24 @@ pub(crate) fn superscript(n: i32) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn index_ticks_are_whole_numbers() {
+        for (lo, hi) in [(0.8, 2.2), (0.5, 10.5), (0.6, 1.4), (-3.0, 250.0)] {
+            let all = candidates(Scale::Index, lo, hi);
+            assert!(!all.is_empty(), "{lo}..{hi}");
+            for t in all {
+                assert!(!t.major.is_empty(), "{lo}..{hi}");
+                for tick in &t.major {
+                    assert_eq!(tick.pos.fract(), 0.0, "{lo}..{hi}: {}", tick.pos);
+                    assert!(!tick.label.contains('.'), "{}", tick.label);
+                }
+            }
+        }
+        let first = &candidates(Scale::Index, 0.8, 2.2)[0];
+        let at: Vec<f64> = first.major.iter().map(|t| t.pos).collect();
+        assert_eq!(at, vec![1.0, 2.0]);
+    }
 
     #[test]
     fn linear_ticks_are_nice() {

@@ -57,8 +57,9 @@ pub struct MatchedPeak {
 pub struct ModalSummary {
     /// A_i, m, along the unit shapes (0 for rigid-body modes).
     pub amplitudes: Vec<f64>,
-    /// β_i, rad.
-    pub phases_rad: Vec<f64>,
+    /// β_i, rad; `None` (null) for a mode that is not excited, i.e. whose
+    /// amplitude is at most 1e-12 of the largest (its phase is rounding noise).
+    pub phases_rad: Vec<Option<f64>>,
     /// f_i, Hz.
     pub frequencies_hz: Vec<f64>,
 }
@@ -182,7 +183,16 @@ impl Simulation {
             stats,
             modal: ModalSummary {
                 amplitudes: free.terms().iter().map(|t| t.amplitude_m).collect(),
-                phases_rad: free.terms().iter().map(|t| t.phase_rad).collect(),
+                phases_rad: {
+                    let top = free
+                        .terms()
+                        .iter()
+                        .fold(0.0f64, |m, t| m.max(t.amplitude_m.abs()));
+                    free.terms()
+                        .iter()
+                        .map(|t| (t.amplitude_m.abs() > 1e-12 * top).then_some(t.phase_rad))
+                        .collect()
+                },
                 frequencies_hz: modal.modes.iter().map(|m| m.frequency_hz).collect(),
             },
             window: spec.window.name().to_string(),

@@ -115,7 +115,7 @@ pub fn mode_shapes(modes: &ModesReport) -> LinePanel {
     let x: Vec<f64> = (1..=modes.coordinates.len()).map(|j| j as f64).collect();
     let mut p = LinePanel::new(
         "(9) Normalised mode shapes",
-        format!("coordinate (1 = {}, …)", modes.coordinates[0]),
+        coordinate_axis(&modes.coordinates),
         "unit-length shape φ",
     );
     for m in &modes.modes {
@@ -133,6 +133,7 @@ pub fn mode_shapes(modes: &ModesReport) -> LinePanel {
             .color(7),
     )
     .x_range(0.8, x.len() as f64 + 0.2)
+    .index_x()
 }
 
 /// ω_i against one swept parameter (mass or length).
@@ -156,4 +157,23 @@ pub fn parameter_sweep(d: &FigureData, sw: &Sweep) -> LinePanel {
 /// the whole set is drawn by [`super::parameter_figure`]).
 pub fn parameter_panel(d: &FigureData, sweeps: &[&Sweep]) -> Panel {
     parameter_sweep(d, sweeps.first().expect("panel needs a parameter sweep")).into()
+}
+
+/// "coordinate (1 = x1, 2 = x2)" — or the first and last for long lists.
+fn coordinate_axis(q: &[String]) -> String {
+    if q.len() <= 4 {
+        let named: Vec<String> = q
+            .iter()
+            .enumerate()
+            .map(|(i, c)| format!("{} = {c}", i + 1))
+            .collect();
+        format!("coordinate ({})", named.join(", "))
+    } else {
+        format!(
+            "coordinate (1 = {}, …, {} = {})",
+            q[0],
+            q.len(),
+            q[q.len() - 1]
+        )
+    }
 }

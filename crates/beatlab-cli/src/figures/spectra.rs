@@ -48,10 +48,11 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
 pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let mut p = LinePanel::new(
         "(8) Frequency errors: FFT vs analytic",
-        "mode",
+        "mode i (one stem per coordinate)",
         "relative error |f − f_i|/f_i",
     )
-    .log_y();
+    .log_y()
+    .index_x();
     let n = modes.coordinates.len();
     for (j, q) in modes.coordinates.iter().enumerate() {
         let peaks: Vec<_> = sim

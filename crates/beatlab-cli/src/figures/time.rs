@@ -63,7 +63,12 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
                 .map(|t| {
                     (a * a
                         + b * b
-                        + 2.0 * a * b * ((w2 - w1) * t + m.phases_rad[1] - m.phases_rad[0]).cos())
+                        + 2.0
+                            * a
+                            * b
+                            * ((w2 - w1) * t + m.phases_rad[1].unwrap_or(0.0)
+                                - m.phases_rad[0].unwrap_or(0.0))
+                            .cos())
                     .max(0.0)
                     .sqrt()
                 })

@@ -147,8 +147,9 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
             "method".into(),
             "max error vs exact".into(),
             "energy drift".into(),
-            "steps".into(),
-            "evaluations".into(),
+            "steps (rejected)".into(),
+            "acceleration evaluations".into(),
+            "linear solves".into(),
         ],
         rows,
         verdict_column: None,
@@ -199,8 +200,9 @@ fn row_of(r: &beatlab::simulation::SimulationSummary) -> Vec<String> {
         r.method.clone(),
         format!("{:.2e}", r.max_error_vs_exact),
         format!("{:.2e}", r.energy.max_relative_drift),
-        r.stats.steps.to_string(),
+        format!("{} ({})", r.stats.steps, r.stats.rejected_steps),
         r.stats.evaluations.to_string(),
+        r.stats.linear_solves.to_string(),
     ]
 }
 

@@ -58,8 +58,14 @@ pub struct RunStats {
     pub steps: usize,
     /// Rejected steps (rk45 only).
     pub rejected_steps: usize,
-    /// Right-hand-side (acceleration) evaluations.
+    /// Evaluations of the acceleration M⁻¹(f − C v − K x) made by the
+    /// integration itself (the accelerations written at the output samples
+    /// are not counted): 1 + steps for verlet, 1 (the initial acceleration)
+    /// for newmark, 6 per attempted step + 2 (initial slope and step-size
+    /// selection) for rk45 (as scipy counts nfev), 0 for exact.
     pub evaluations: usize,
+    /// Solves with the factored effective stiffness (newmark: one per step).
+    pub linear_solves: usize,
 }
 
 /// Integrates the undamped free vibration of `system` from x₀ (m), v₀ (m/s).
@@ -83,6 +89,7 @@ pub fn simulate(
                 steps: 0,
                 rejected_steps: 0,
                 evaluations: 0,
+                linear_solves: 0,
             };
             Ok((response.sample(grid), stats))
         }

@@ -87,6 +87,7 @@ pub(super) fn run(
             steps: grid.samples - 1,
             rejected_steps: 0,
             evaluations: 1,
+            linear_solves: grid.samples - 1,
         },
     ))
 }

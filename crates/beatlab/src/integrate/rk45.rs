@@ -275,6 +275,7 @@ pub(super) fn run(
                     sample[i] = y[i] + h * q;
                 }
                 rhs.eval(grid.time(next_sample), &sample, &mut acc);
+                rhs.evaluations -= 1; // an output, not part of the integration
                 store(&mut tr, next_sample, &sample[..n], &sample[n..], &acc[n..]);
                 next_sample += 1;
             }
@@ -306,6 +307,7 @@ pub(super) fn run(
             steps,
             rejected_steps: rejected,
             evaluations: rhs.evaluations,
+            linear_solves: 0,
         },
     ))
 }

@@ -72,6 +72,7 @@ pub(super) fn run(
             steps: grid.samples - 1,
             rejected_steps: 0,
             evaluations,
+            linear_solves: 0,
         },
     )
 }

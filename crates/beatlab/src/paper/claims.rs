@@ -397,11 +397,30 @@ fn frequency_errors(s: &PaperStudy) -> Claim {
 }
 
 fn phase_lead(s: &PaperStudy) -> Claim {
-    let leads: Vec<f64> = s
-        .pure_modes
+    let runs: Vec<(String, &crate::simulation::SimulationSummary)> =
+        std::iter::once(("default run".to_string(), &s.simulation.summary))
+            .chain(
+                s.pure_modes
+                    .iter()
+                    .enumerate()
+                    .map(|(i, r)| (format!("pure mode {}", i + 1), r)),
+            )
+            .collect();
+    let leads: Vec<f64> = runs
         .iter()
-        .chain(std::iter::once(&s.simulation.summary))
-        .flat_map(|r| r.phase_lead_acc_vs_vel_deg.iter().flatten().copied())
+        .flat_map(|(_, r)| r.phase_lead_acc_vs_vel_deg.iter().flatten().copied())
+        .collect();
+    let listed: Vec<String> = runs
+        .iter()
+        .map(|(name, r)| {
+            let per: Vec<String> = r
+                .coordinates
+                .iter()
+                .zip(&r.phase_lead_acc_vs_vel_deg)
+                .map(|(q, l)| format!("{q} {}", l.map_or("—".to_string(), |l| format!("{l:.4}°"))))
+                .collect();
+            format!("{name}: {}", per.join(", "))
+        })
         .collect();
     let worst = leads.iter().fold(0.0f64, |m, l| m.max((l - 90.0).abs()));
     let two_peaks = s.modes.modes.iter().all(|m| {
@@ -412,9 +431,9 @@ fn phase_lead(s: &PaperStudy) -> Claim {
             .any(|p| p.mode == m.index && p.coordinate == s.simulation.summary.coordinates[0])
     });
     let evidence = format!(
-        "Measured phase of a(t) relative to v(t) at the dominant spectral peak, for the default run and for each pure mode: {} (largest deviation from 90°: {worst:.4}°). \
+        "Measured phase of a(t) relative to v(t) at the dominant spectral peak — {} (largest deviation from 90°: {worst:.4}°). \
          The 90° lead holds for every harmonic component, so it does not confirm purely harmonic motion: the default response has {} spectral components. Verdict rule: within 1° of 90°, and a single component for \"purely harmonic\".",
-        leads.iter().map(|l| format!("{l:.4}°")).collect::<Vec<_>>().join(", "),
+        listed.join("; "),
         if two_peaks { "two" } else { "one" }
     );
     claim("acceleration-leads-velocity", "Sec. 3, Fig. 2(10)", "The velocity-acceleration relationships demonstrate that acceleration leads velocity by approximately 90°, confirming purely harmonic motion.", Verdict::from_parts(&[worst < 1.0, !two_peaks]), evidence)
