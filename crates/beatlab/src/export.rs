@@ -1,7 +1,7 @@
 //! CSV writers for bulk data (time histories, spectra).
 //!
 //! Numbers are written in the shortest form that reads back to the same f64
-//! (`ryu`), so files round-trip exactly; non-finite values are written as
+//! (`zmij`, a Schubfach-based shortest round-trip formatter), so files round-trip exactly; non-finite values are written as
 //! `inf`, `-inf` or `nan`. Column names use the model's coordinate names:
 //! a coordinate `q` has columns `q` (displacement), and for velocity and
 //! acceleration `v…`/`a…` with the leading `x` replaced when `q` starts with
@@ -27,31 +27,34 @@ const BATCH_BLOCKS: usize = 32;
 fn write_rows(
     w: &mut dyn Write,
     rows: usize,
-    row: impl Fn(usize, &mut Vec<u8>, &mut ryu::Buffer) + Sync,
+    row: impl Fn(usize, &mut Vec<u8>, &mut zmij::Buffer) + Sync,
 ) -> io::Result<()> {
     let blocks = rows.div_ceil(BLOCK_ROWS);
+    // The block buffers are reused from batch to batch (no fresh pages).
+    let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); BATCH_BLOCKS.min(blocks)];
     for batch in (0..blocks).step_by(BATCH_BLOCKS) {
-        let out: Vec<Vec<u8>> = (batch..(batch + BATCH_BLOCKS).min(blocks))
-            .into_par_iter()
-            .map(|b| {
-                let mut out = Vec::with_capacity(BLOCK_ROWS * 64);
-                let mut buf = ryu::Buffer::new();
+        let here = (blocks - batch).min(BATCH_BLOCKS);
+        bufs[..here]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, out)| {
+                let b = batch + i;
+                out.clear();
+                let mut buf = zmij::Buffer::new();
                 for k in b * BLOCK_ROWS..((b + 1) * BLOCK_ROWS).min(rows) {
-                    row(k, &mut out, &mut buf);
+                    row(k, out, &mut buf);
                     out.push(b'\n');
                 }
-                out
-            })
-            .collect();
-        for block in out {
-            w.write_all(&block)?;
+            });
+        for block in &bufs[..here] {
+            w.write_all(block)?;
         }
     }
     Ok(())
 }
 
 /// Appends one number to `out` (see [`write_f64`]).
-fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut ryu::Buffer) {
+fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
     if v.is_finite() {
         out.extend_from_slice(buf.format_finite(v).as_bytes());
     } else if v.is_nan() {
@@ -72,7 +75,7 @@ pub fn derivative_names(q: &str) -> (String, String) {
 }
 
 /// Writes one number.
-pub fn write_f64(w: &mut dyn Write, v: f64, buf: &mut ryu::Buffer) -> io::Result<()> {
+pub fn write_f64(w: &mut dyn Write, v: f64, buf: &mut zmij::Buffer) -> io::Result<()> {
     if v.is_finite() {
         w.write_all(buf.format_finite(v).as_bytes())
     } else if v.is_nan() {
