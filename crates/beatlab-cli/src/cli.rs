@@ -77,6 +77,29 @@ pub struct ModelArgs {
     pub set: Vec<String>,
 }
 
+/// The time grid of a free-response record.
+#[derive(Debug, Args, Clone)]
+pub struct RecordArgs {
+    /// Duration, s unless a unit is given (e.g. "10", "500 ms").
+    #[arg(
+        long,
+        value_name = "TIME",
+        default_value = "10",
+        allow_hyphen_values = true
+    )]
+    pub duration: String,
+
+    /// Output time step (and the step of verlet/newmark), s unless a unit is
+    /// given (e.g. "1 ms").
+    #[arg(
+        long,
+        value_name = "TIME",
+        default_value = "0.001",
+        allow_hyphen_values = true
+    )]
+    pub dt: String,
+}
+
 /// `beatlab modes`.
 #[derive(Debug, Args)]
 pub struct ModesArgs {
@@ -140,23 +163,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "N")]
     pub mode: Option<usize>,
 
-    /// Duration, s unless a unit is given (e.g. "10", "500 ms").
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "10",
-        allow_hyphen_values = true
-    )]
-    pub duration: String,
-
-    /// Output time step (and step of verlet/newmark), s unless a unit is given (e.g. "1 ms").
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "0.001",
-        allow_hyphen_values = true
-    )]
-    pub dt: String,
+    #[command(flatten)]
+    pub record: RecordArgs,
 
     /// Integration method.
     #[arg(long, value_enum, default_value_t = MethodArg::Exact)]
@@ -335,23 +343,8 @@ pub struct PlotArgs {
     #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
     pub x0: Option<String>,
 
-    /// Duration of the time-domain record, s (units allowed).
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "10",
-        allow_hyphen_values = true
-    )]
-    pub duration: String,
-
-    /// Time step, s (units allowed).
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "0.001",
-        allow_hyphen_values = true
-    )]
-    pub dt: String,
+    #[command(flatten)]
+    pub record: RecordArgs,
 
     /// Output file; the extension chooses the format (.png or .svg).
     #[arg(long, value_name = "FILE.png|FILE.svg", default_value = "out/plot.png")]

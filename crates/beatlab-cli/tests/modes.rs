@@ -1,22 +1,14 @@
 //! `beatlab modes`: text and JSON output.
 
-use assert_cmd::Command;
+mod common;
+
 use serde_json::Value;
 
 fn json(args: &[&str]) -> Value {
-    let out = Command::cargo_bin("beatlab")
-        .unwrap()
-        .arg("modes")
-        .args(args)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is exactly one JSON object")
+    let mut all = vec!["modes"];
+    all.extend_from_slice(args);
+    all.push("--json");
+    common::json(&all)
 }
 
 #[test]
@@ -71,8 +63,7 @@ fn degenerate_beat_is_null_in_json_and_infinity_in_text() {
     let v = json(&["--set", "c1=500", "--set", "c2=7.5 N/cm"]);
     assert_eq!(v["degenerate"], true);
     assert!(v["beat_period_s"].is_null());
-    let out = Command::cargo_bin("beatlab")
-        .unwrap()
+    let out = common::beatlab()
         .args(["modes", "--set", "c1=500", "--set", "c2=750"])
         .output()
         .unwrap();
@@ -95,11 +86,7 @@ fn rigid_body_mode_reported() {
 
 #[test]
 fn text_reads_like_the_paper() {
-    let out = Command::cargo_bin("beatlab")
-        .unwrap()
-        .arg("modes")
-        .output()
-        .unwrap();
+    let out = common::beatlab().arg("modes").output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     for needle in [
@@ -129,8 +116,7 @@ fn text_reads_like_the_paper() {
 
 #[test]
 fn help_explains_options_with_units() {
-    let out = Command::cargo_bin("beatlab")
-        .unwrap()
+    let out = common::beatlab()
         .args(["modes", "--help"])
         .output()
         .unwrap();
@@ -140,10 +126,6 @@ fn help_explains_options_with_units() {
         text.contains("--set") && text.contains("N/cm") && text.contains("--json"),
         "{text}"
     );
-    let out = Command::cargo_bin("beatlab")
-        .unwrap()
-        .arg("--help")
-        .output()
-        .unwrap();
+    let out = common::beatlab().arg("--help").output().unwrap();
     assert!(out.status.success());
 }

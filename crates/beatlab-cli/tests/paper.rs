@@ -2,24 +2,12 @@
 //! figures are real pictures, the HTML is self-contained, and `results.json`
 //! says exactly what `modes`, `simulate`, `sweep` and `map` say.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{beatlab, json};
 use serde_json::Value;
 use std::path::Path;
 use std::sync::OnceLock;
-
-fn beatlab() -> Command {
-    Command::cargo_bin("beatlab").unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = beatlab().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
 
 /// One run of `beatlab paper` shared by the tests of this file.
 fn paper_dir() -> &'static Path {

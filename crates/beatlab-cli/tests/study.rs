@@ -1,24 +1,12 @@
 //! `beatlab sweep` and `beatlab map`: outputs agree with `modes`, files are
 //! complete and readable, and every bad input exits 2 leaving no file.
 
-use assert_cmd::Command;
+mod common;
+
 use beatlab::study::npy::parse_header;
+use common::{beatlab, json};
 use serde_json::Value;
 use std::path::Path;
-
-fn beatlab() -> Command {
-    Command::cargo_bin("beatlab").unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = beatlab().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
 
 /// Two unit masses on springs ka, kb to the ground, not coupled.
 const PAIR: &str = r#"

@@ -53,8 +53,9 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     let mut parameter_sweeps = Vec::new();
     match id.needs() {
         Needs::Simulation => {
-            let duration = parse_quantity("--duration", &args.duration, Some(Dimension::TIME))?.si;
-            let dt = parse_quantity("--dt", &args.dt, Some(Dimension::TIME))?.si;
+            let duration =
+                parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
+            let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
             let grid = TimeGrid::new(duration, dt, n)?;
             let x0 = match &args.x0 {
                 Some(text) => super::simulate::components(

@@ -63,8 +63,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
 
 /// Validates every option before anything is computed or written.
 fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Result<SimulationSpec> {
-    let duration = parse_quantity("--duration", &args.duration, Some(Dimension::TIME))?.si;
-    let dt = parse_quantity("--dt", &args.dt, Some(Dimension::TIME))?.si;
+    let duration = parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
+    let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
     let grid = TimeGrid::new(duration, dt, n)?;
     let mut x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
     let mut v0 = match &args.v0 {

@@ -28,10 +28,10 @@ fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
     p
 }
 
-/// Panel 2: every ω_i against the swept parameter.
-pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
+/// Every ω_i against the swept parameter, titled `title`.
+fn omega_panel(title: String, d: &FigureData, sw: &Sweep) -> LinePanel {
     let mut p = LinePanel::new(
-        format!("(2) Natural frequencies vs {}", sw.parameter),
+        title,
         format!("{} ({})", sw.parameter, sw.unit),
         "ω (rad/s)",
     );
@@ -42,6 +42,16 @@ pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
                 .width(2),
         );
     }
+    p
+}
+
+/// Panel 2: every ω_i against the swept parameter, with any veering marked.
+pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
+    let mut p = omega_panel(
+        format!("(2) Natural frequencies vs {}", sw.parameter),
+        d,
+        sw,
+    );
     for v in &sw.veering {
         p = p.annotation(Annotation::vline(
             v.min_gap_value,
@@ -138,18 +148,7 @@ pub fn mode_shapes(modes: &ModesReport) -> LinePanel {
 
 /// ω_i against one swept parameter (mass or length).
 pub fn parameter_sweep(d: &FigureData, sw: &Sweep) -> LinePanel {
-    let mut p = LinePanel::new(
-        format!("Natural frequencies vs {}", sw.parameter),
-        format!("{} ({})", sw.parameter, sw.unit),
-        "ω (rad/s)",
-    );
-    for i in 0..d.modes.modes.len() {
-        p = p.series(
-            Series::new(format!("ω{}", i + 1), sw.values.clone(), omega(sw, i))
-                .color(i)
-                .width(2),
-        );
-    }
+    let p = omega_panel(format!("Natural frequencies vs {}", sw.parameter), d, sw);
     with_nominal(p, d, sw)
 }
 
