@@ -29,15 +29,36 @@ pub(crate) struct RowStats {
 impl RowStats {
     fn record(&mut self, values: &[f64], gaps: &[f64]) {
         // Extremes by value first (branch-free folds), then their first column.
-        let (mut max, mut min_f, mut max_f) = (f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-        let mut degenerate = 0usize;
-        for (&v, &g) in values.iter().zip(gaps) {
-            max = if v > max { v } else { max };
+        // Eight independent lanes so that the folds vectorise (min and max are
+        // exact, so the lane order does not change the result).
+        const L: usize = 8;
+        let (mut mx, mut mn, mut mxf) = (
+            [f64::NEG_INFINITY; L],
+            [f64::INFINITY; L],
+            [f64::NEG_INFINITY; L],
+        );
+        let mut deg = [0usize; L];
+        let mut fold = |l: usize, v: f64, g: f64| {
+            mx[l] = if v > mx[l] { v } else { mx[l] };
             let finite = v.is_finite();
-            min_f = if finite && v < min_f { v } else { min_f };
-            max_f = if finite && v > max_f { v } else { max_f };
-            degenerate += usize::from(g == 0.0);
+            mn[l] = if finite && v < mn[l] { v } else { mn[l] };
+            mxf[l] = if finite && v > mxf[l] { v } else { mxf[l] };
+            deg[l] += usize::from(g == 0.0);
+        };
+        let (vc, gc) = (values.chunks_exact(L), gaps.chunks_exact(L));
+        let (vr, gr) = (vc.remainder(), gc.remainder());
+        for (v, g) in vc.zip(gc) {
+            for l in 0..L {
+                fold(l, v[l], g[l]);
+            }
         }
+        for (&v, &g) in vr.iter().zip(gr) {
+            fold(0, v, g);
+        }
+        let max = mx.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+        let min_f = mn.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+        let max_f = mxf.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+        let degenerate: usize = deg.iter().sum();
         let first = |x: f64| values.iter().position(|&v| v == x).map(|j| (j, x));
         self.max = first(max);
         self.min = if min_f.is_finite() {
