@@ -415,3 +415,40 @@ fn plot_rejects_bad_input_without_writing() {
     plot_fails(&["plot", "1", "--x0", "0.01"], "--x0");
     plot_fails(&["plot", "1", "--dt", "-1"], "dt = -1");
 }
+
+/// Ten coordinates: every panel still draws (one colour and marker per
+/// coordinate or mode; the palette cycles through ten).
+#[test]
+fn plot_handles_ten_degrees_of_freedom() {
+    let dir = tempfile::tempdir().unwrap();
+    let n = 10;
+    let coords: Vec<String> = (1..=n).map(|i| format!("\"x{i}\"")).collect();
+    let mut toml = format!(
+        "name = \"chain10\"\ncoordinates = [{}]\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\n",
+        coords.join(", ")
+    );
+    for i in 1..=n {
+        toml += &format!("[[inertia]]\nvalue = \"m\"\nvelocity = {{ x{i} = 1 }}\n");
+    }
+    toml += "[[spring]]\nvalue = \"k\"\nstretch = { x1 = 1 }\n";
+    for i in 1..n {
+        toml += &format!(
+            "[[spring]]\nvalue = \"k\"\nstretch = {{ x{i} = -1, x{} = 1 }}\n",
+            i + 1
+        );
+    }
+    toml += &format!("[[spring]]\nvalue = \"k\"\nstretch = {{ x{n} = -1 }}\n");
+    let model = dir.path().join("chain10.toml");
+    std::fs::write(&model, toml).unwrap();
+    for p in 1..=10 {
+        let f = dir.path().join(format!("{p}.png"));
+        beatlab()
+            .args(["plot", &p.to_string()])
+            .arg(&model)
+            .args(["--param", "k=10:1000:40", "--out"])
+            .arg(&f)
+            .assert()
+            .success();
+        assert_not_blank(&format!("n = 10, panel {p}"), &std::fs::read(&f).unwrap());
+    }
+}
