@@ -14,6 +14,7 @@ use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
 use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Window};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// What to simulate.
@@ -153,18 +154,35 @@ impl Simulation {
         let energy = EnergyHistory::new(&traj, &system.mass_matrix, &system.stiffness_matrix);
         let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
         let dt = spec.grid.dt_s;
+        let an = Analyzer::new(spec.grid.samples, dt, spec.window);
+        // Per coordinate, in parallel: the spectrum of x with its peaks, and
+        // the phase of a against v (each FFT and refinement is independent).
+        let per: Vec<_> = (0..n)
+            .into_par_iter()
+            .map(|j| {
+                let x = traj.x(j);
+                let ((spectrum, found), lead) = rayon::join(
+                    || {
+                        let spectrum = an.spectrum(x);
+                        let found = peaks_in(&an, x, &spectrum, usize::MAX);
+                        (spectrum, found)
+                    },
+                    || phase::lead(&an, traj.v(j), traj.a(j)),
+                );
+                let matched: Vec<_> = found
+                    .into_iter()
+                    .map(|p| match_peak(&system.coordinates[j], p, modal))
+                    .collect();
+                (spectrum, matched, lead)
+            })
+            .collect();
         let mut spectra = Vec::with_capacity(n);
         let mut peaks = Vec::new();
         let mut leads = Vec::with_capacity(n);
-        let an = Analyzer::new(spec.grid.samples, dt, spec.window);
-        for j in 0..n {
-            let x = traj.x(j);
-            let spectrum = an.spectrum(x);
-            for p in peaks_in(&an, x, &spectrum, usize::MAX) {
-                peaks.push(match_peak(&system.coordinates[j], p, modal));
-            }
+        for (spectrum, matched, lead) in per {
             spectra.push(spectrum);
-            leads.push(phase::lead(&an, traj.v(j), traj.a(j)));
+            peaks.extend(matched);
+            leads.push(lead);
         }
         let summary = SimulationSummary {
             model: model_name.to_string(),
