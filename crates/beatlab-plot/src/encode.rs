@@ -3,8 +3,8 @@
 //!
 //! PNG: the figure is drawn at [`SUPERSAMPLE`]× resolution and box-filtered
 //! down, which antialiases lines and markers (plotters' bitmap backend draws
-//! them aliased). Encoding uses the `png` crate (default compression,
-//! adaptive filtering).
+//! them aliased). Encoding uses the `png` crate (its fast fdeflate
+//! compression, adaptive filtering).
 //!
 //! SVG: each map raster (and colour bar) is embedded once as a base64 PNG
 //! `<image>` at the plot's pixel resolution instead of one `<rect>` per
@@ -39,6 +39,28 @@ pub(crate) fn downsample(src: &[u8], w: u32, h: u32, f: u32) -> Vec<u8> {
     }
     let (w, h, f) = (w as usize, h as usize, f as usize);
     let sw = w * f;
+    if f == 2 {
+        // The common case, with fixed-size inner loops.
+        let mut out = vec![0u8; w * h * 3];
+        for (y, orow) in out.chunks_exact_mut(3 * w).enumerate() {
+            let r0 = &src[(2 * y) * sw * 3..(2 * y + 1) * sw * 3];
+            let r1 = &src[(2 * y + 1) * sw * 3..(2 * y + 2) * sw * 3];
+            for ((o, a), b) in orow
+                .chunks_exact_mut(3)
+                .zip(r0.chunks_exact(6))
+                .zip(r1.chunks_exact(6))
+            {
+                for ch in 0..3 {
+                    let sum = u16::from(a[ch])
+                        + u16::from(a[ch + 3])
+                        + u16::from(b[ch])
+                        + u16::from(b[ch + 3]);
+                    o[ch] = ((sum + 2) / 4) as u8;
+                }
+            }
+        }
+        return out;
+    }
     let mut out = vec![0u8; w * h * 3];
     let n = (f * f) as u32;
     for y in 0..h {
@@ -69,6 +91,9 @@ pub(crate) fn png_bytes(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError
         let mut enc = png::Encoder::new(&mut out, w, h);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
+        // fdeflate's PNG-tuned mode: several times faster than the default
+        // at ~10-20 % larger files (plots are mostly flat colour).
+        enc.set_compression(png::Compression::Fast);
         let mut writer = enc.write_header().map_err(backend)?;
         writer.write_image_data(rgb).map_err(backend)?;
         writer.finish().map_err(backend)?;

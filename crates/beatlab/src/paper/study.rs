@@ -20,6 +20,7 @@ use crate::response::TimeGrid;
 use crate::simulation::{Simulation, SimulationSpec, SimulationSummary};
 use crate::spectrum::Window;
 use crate::study::{BeatMap, MapSummary, ParamRange, Quantity, Spacing, Sweep};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// Settings of the study.
@@ -131,27 +132,35 @@ impl PaperStudy {
             method,
             window: Window::Hann,
         };
-        let simulation = Simulation::run(
-            model.name(),
-            &system,
-            &modal,
-            &spec(Method::Exact, opts.x0.clone()),
-        )?;
-        let integrators = [
-            Method::Verlet,
-            Method::Newmark,
-            Method::Rk45(Rk45Options::default()),
-        ]
-        .into_iter()
-        .map(|m| {
-            Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone()))
-                .map(|s| s.summary)
-        })
-        .collect::<Result<Vec<_>>>()?;
+        // The runs are independent: in parallel (each is also parallel inside).
+        let (simulation, integrators) = rayon::join(
+            || {
+                Simulation::run(
+                    model.name(),
+                    &system,
+                    &modal,
+                    &spec(Method::Exact, opts.x0.clone()),
+                )
+            },
+            || {
+                [
+                    Method::Verlet,
+                    Method::Newmark,
+                    Method::Rk45(Rk45Options::default()),
+                ]
+                .into_par_iter()
+                .map(|m| {
+                    Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone()))
+                        .map(|s| s.summary)
+                })
+                .collect::<Result<Vec<_>>>()
+            },
+        );
+        let (simulation, integrators) = (simulation?, integrators?);
         let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let pure_modes = modal
             .modes
-            .iter()
+            .par_iter()
             .map(|m| {
                 let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
                 let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
@@ -173,12 +182,20 @@ impl PaperStudy {
             )?;
             Sweep::run(&model, &range)
         };
-        let stiffness_sweep = sweep("c3", 1e2, 1e6, "N/m")?;
-        let mass_sweeps = ["m1", "m2", "m3"]
-            .iter()
-            .map(|m| sweep(m, 0.1, 100.0, "kg"))
-            .collect::<Result<Vec<_>>>()?;
-        let radius_sweep = sweep("R", 0.01, 10.0, "m")?;
+        let mut sweeps = [
+            ("c3", 1e2, 1e6, "N/m"),
+            ("m1", 0.1, 100.0, "kg"),
+            ("m2", 0.1, 100.0, "kg"),
+            ("m3", 0.1, 100.0, "kg"),
+            ("R", 0.01, 10.0, "m"),
+        ]
+        .into_par_iter()
+        .map(|(p, lo, hi, unit)| sweep(p, lo, hi, unit))
+        .collect::<Result<Vec<_>>>()?
+        .into_iter();
+        let stiffness_sweep = sweeps.next().expect("five sweeps");
+        let mass_sweeps: Vec<Sweep> = sweeps.by_ref().take(3).collect();
+        let radius_sweep = sweeps.next().expect("five sweeps");
         let axis = |name: &str| -> Result<ParamRange> {
             let index = model.parameter_index(name)?;
             let (lo, hi) = opts.map_range_n_m;
