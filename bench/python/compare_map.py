@@ -14,6 +14,7 @@
 usage: python3 bench/python/compare_map.py
 """
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -26,9 +27,16 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 EXE = os.path.join(ROOT, "target", "release", "beatlab")
 
 
-def wall(cmd, n=5):
+def wall(cmd, n=5, out=None):
+    """Best wall-clock time of `cmd` over n runs; `out` (a file or folder the
+    command writes) is removed before each run, outside the timing."""
     best = float("inf")
     for _ in range(n):
+        if out is not None:
+            if os.path.isdir(out):
+                shutil.rmtree(out)
+            elif os.path.exists(out):
+                os.remove(out)
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, capture_output=True)
         best = min(best, time.perf_counter() - t0)
@@ -48,7 +56,7 @@ def main():
         rs = [EXE, "map", "--x", f"c1=100:8000:{n}", "--y", f"c2=100:8000:{n}",
               "--files", "npy", "--quiet", "--out", os.path.join(d, "rs")]
         py = [sys.executable, os.path.join(HERE, "map_numpy.py"), str(n), str(n), os.path.join(d, "np.npy")]
-        t_rs, t_np = wall(rs), wall(py)
+        t_rs, t_np = wall(rs, out=os.path.join(d, "rs")), wall(py, out=os.path.join(d, "np.npy"))
         diff = rel_diff(np.load(os.path.join(d, "rs", "map.npy")), np.load(os.path.join(d, "np.npy")))
         print("| 2000 × 2000 T_b map, paper's system (start → map.npy) | beatlab | numpy | ratio | max relative difference |")
         print("|---|---|---|---|---|")
@@ -58,7 +66,7 @@ def main():
         model = os.path.join(ROOT, "models", "three-mass.toml")
         big = [EXE, "map", model, "--x", f"k1=100:5000:{n}", "--y", f"k2=100:5000:{n}",
                "--files", "npy", "--quiet", "--out", os.path.join(d, "g")]
-        t_big = wall(big, n=3)
+        t_big = wall(big, n=3, out=os.path.join(d, "g"))
         m = 200
         small = [EXE, "map", model, "--x", f"k1=100:5000:{m}", "--y", f"k2=100:5000:{m}",
                  "--files", "npy", "--quiet", "--out", os.path.join(d, "gs")]

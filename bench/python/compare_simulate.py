@@ -6,6 +6,7 @@ runs of each command, from process start to the CSV written.
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -17,9 +18,18 @@ sys.path.insert(0, HERE)
 from divan_parse import run_divan  # noqa: E402
 
 
-def wall(cmd, n=5):
+def wall(cmd, n=5, out=None):
+    """Best wall-clock time of `cmd` over n runs. `out` (a file or folder the
+    command writes) is removed before each run, outside the timing, so every
+    run writes fresh files: replacing existing files on ext4 also pays for
+    the flush that rename-over and truncate trigger (auto_da_alloc)."""
     best = float("inf")
     for _ in range(n):
+        if out is not None:
+            if os.path.isdir(out):
+                shutil.rmtree(out)
+            elif os.path.exists(out):
+                os.remove(out)
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, capture_output=True)
         best = min(best, time.perf_counter() - t0)
@@ -44,9 +54,16 @@ def main():
         exact_err = float(np.abs(xs - xe).max() / np.abs(xe).max())
         r_rk = json.loads(subprocess.run([exe, *args, "--method", "rk45", "--rtol", "1e-10", "--json"],
                                          capture_output=True, text=True, check=True).stdout)
-        e2e_exact = wall([exe, *args])
-        e2e_rk = wall([exe, *args, "--method", "rk45", "--rtol", "1e-10"])
-        e2e_py = wall([sys.executable, os.path.join(HERE, "simulate_scipy.py"), "--csv", os.path.join(d, "py.csv")], n=3)
+        fresh = os.path.join(d, "e2e")
+        args = ["simulate", "--duration", "10", "--dt", "0.1 ms", "--out", fresh]
+        py_csv = os.path.join(d, "py.csv")
+        py_cmd = [sys.executable, os.path.join(HERE, "simulate_scipy.py"), "--csv", py_csv]
+        e2e_exact = wall([exe, *args], out=fresh)
+        e2e_rk = wall([exe, *args, "--method", "rk45", "--rtol", "1e-10"], out=fresh)
+        e2e_py = wall(py_cmd, n=3, out=py_csv)
+        # The same, replacing the files of the previous run.
+        rep_exact = wall([exe, *args])
+        rep_py = wall(py_cmd, n=3)
     t_py = py["dop853_seconds"]
     rows = [
         ("exact, 1e5 samples (fresh buffers)", rust["exact_1e5"]["median_s"], t_py, exact_err),
@@ -64,6 +81,7 @@ def main():
     print("|---|---|---|---|")
     print(f"| exact | {e2e_exact * 1e3:.1f} ms | {e2e_py * 1e3:.0f} ms | {e2e_py / e2e_exact:.0f}× |")
     print(f"| rk45 rtol 1e-10 | {e2e_rk * 1e3:.1f} ms | {e2e_py * 1e3:.0f} ms | {e2e_py / e2e_rk:.0f}× |")
+    print(f"| exact, replacing the previous run's files | {rep_exact * 1e3:.1f} ms | {rep_py * 1e3:.0f} ms | {rep_py / rep_exact:.0f}× |")
     print()
     print(f"numpy vectorised modal superposition (same 1e5 samples): {py['numpy_exact_seconds'] * 1e3:.2f} ms, "
           f"{py['numpy_exact_seconds'] / rust['exact_1e5']['median_s']:.0f}x beatlab exact")
