@@ -84,6 +84,24 @@ impl PanelId {
         }
     }
 
+    /// What the panel shows, as a sentence (for captions).
+    pub fn caption(self) -> &'static str {
+        match self {
+            Self::Displacement => "the displacements x_i(t) over the first beat periods, with the beat envelope of each coordinate (n = 2) and T_b marked.",
+            Self::Frequencies => "the natural frequencies ω_i against the swept stiffness (log axis), with the model's value and any veering marked.",
+            Self::Ratios => "the amplitude ratios r_i = φ_n/φ_1 of each mode against the swept stiffness; the dashed lines are the paper's claimed limits ±1.",
+            Self::PhasePortrait => "phase portraits: velocity ẋ_i against displacement x_i for each coordinate.",
+            Self::Orbit => "the orbit of the motion in the (x1, x2) plane.",
+            Self::Energy => "kinetic energy T, potential energy U and their sum E against time, with E's maximal relative drift.",
+            Self::Spectrum => "Hann-windowed one-sided amplitude spectra of each coordinate (log scale), with the analytic frequencies f_i marked.",
+            Self::FrequencyErrors => "relative errors of the spectral peaks against the analytic f_i: the plain FFT bin (what the paper did) and beatlab's sub-bin refinement, with the paper's 2 % bound.",
+            Self::ModeShapes => "the unit-length mode shapes φ_i against the coordinate index.",
+            Self::VelocityAcceleration => "acceleration against velocity for each coordinate, with the measured phase lead of a over v.",
+            Self::BeatMap => "the beat period over two parameters, log colour scale, contour lines, coalescence points and the model's point marked.",
+            Self::Parameters => "the natural frequencies against each swept parameter.",
+        }
+    }
+
     /// File stem, e.g. `panel-07-spectrum`.
     pub fn file_stem(self) -> String {
         match Self::FIG2.iter().position(|p| *p == self) {

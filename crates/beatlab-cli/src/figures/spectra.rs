@@ -20,7 +20,12 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let mut p = LinePanel::new(
         format!(
             "(7) FFT amplitude spectra ({} window, Δf = {:.3} Hz)",
-            sim.summary.window, sim.summary.spectrum_resolution_hz
+            match sim.summary.window.as_str() {
+                "hann" => "Hann",
+                "rect" | "rectangular" => "rectangular",
+                other => other,
+            },
+            sim.summary.spectrum_resolution_hz
         ),
         "frequency f (Hz)",
         "amplitude (m)",

@@ -156,14 +156,10 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
     });
 
     b.push(Block::Heading(2, "The ten panels, one by one".into()));
-    for id in crate::figures::PanelId::FIG2 {
+    for (k, id) in crate::figures::PanelId::FIG2.iter().enumerate() {
         b.push(Block::Image {
             file: format!("panels/{}.png", id.file_stem()),
-            caption: format!(
-                "Panel {}: {}.",
-                id.file_stem().trim_start_matches("panel-"),
-                id.name().replace('-', " ")
-            ),
+            caption: format!("Fig. 2({}): {}", k + 1, id.caption()),
         });
     }
 
