@@ -308,15 +308,28 @@ fn map_errors() {
 #[test]
 fn three_dof_maps_equal_modes_cell_by_cell() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/three-mass.toml");
-    let base = Model::load(path).unwrap();
+    let shipped = Model::load(path).unwrap();
+    // A light first mass and soft springs: λ_min and a gap both near 1e-3·λ_max,
+    // where an earlier acceptance rule let the closed form lose 1e-11 (review).
+    let mut corner = shipped.clone();
+    for (p, v) in [
+        ("m1", 0.005),
+        ("m2", 1.0),
+        ("m3", 1.0),
+        ("k1", 1.0),
+        ("k2", 1.0),
+    ] {
+        corner.set_parameter(p, v).unwrap();
+    }
     // Wide ranges: k1 from far below to far above the other springs, so that
     // both kernels are used (stiff spectra make the closed form decline).
-    for (xs, ys) in [
-        ("k1=100:5000:23", "k2=100:5000:19"),
-        ("k1=1:1e6:17", "m3=0.001:100:21"),
+    for (base, xs, ys) in [
+        (&shipped, "k1=100:5000:23", "k2=100:5000:19"),
+        (&shipped, "k1=1:1e6:17", "m3=0.001:100:21"),
+        (&corner, "k3=0.25:0.35:11", "k4=0.45:0.55:11"),
     ] {
         let cells = |q: Quantity| {
-            let map = BeatMap::new(&base, range(&base, xs), range(&base, ys), q).unwrap();
+            let map = BeatMap::new(base, range(base, xs), range(base, ys), q).unwrap();
             assert_eq!(map.path(), MapPath::General);
             let [ny, nx] = map.shape();
             let (mut v, mut g) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);

@@ -1,34 +1,58 @@
 //! Eigenvalues of a symmetric 3 × 3 matrix in closed form, for maps of
 //! 3-DOF models (the reduced matrix C = L⁻¹ K L⁻ᵀ at every cell).
 //!
-//! With m = tr C / 3, B = C − m I, p = ‖B‖²_F / 6 and q = det B / 2, the
-//! eigenvalues are (Smith 1961, with atan2 instead of acos for accuracy)
+//! With C scaled by a power of two (exact) so that its largest entry is in
+//! [1, 2), m = tr C / 3, B = C − m I, p = ‖B‖²_F / 6 and r = det(B/√p)/2 =
+//! cos 3φ, the eigenvalues are (Smith 1961, with atan2 instead of acos)
 //!
 //! ```text
-//! φ = atan2(√(p³ − q²), q) / 3,      0 ≤ φ ≤ π/3
+//! φ = atan2(√((1 − r)(1 + r)), r) / 3,      0 ≤ φ ≤ π/3
 //! λ_max = m + 2√p cos φ
 //! λ_min = m − √p (cos φ + √3 sin φ)
 //! λ_mid = m − √p (cos φ − √3 sin φ)
 //! ```
 //!
-//! The formula's absolute error is a few ε‖C‖ when the eigenvalues are well
-//! apart, but it grows like ε‖C‖/gap as two of them meet, and a small λ_min
-//! keeps only the absolute accuracy. So [`eigenvalues`] declines (returns
-//! `None`) unless every gap and λ_min itself exceed [`ACCEPT`]·λ_max; the
-//! caller then uses the Jacobi kernel. Where it accepts, its relative error
-//! is below 1e-12 (tested on random matrices of known spectrum, within a small
-//! factor of the Jacobi kernel's).
+//! The formula's error grows as the eigenvalues meet (φ is ill-determined
+//! near 0 and π/3) and as λ_min becomes small against λ_max (it keeps only
+//! absolute accuracy): measured on random matrices of known spectrum, its
+//! relative error is at most about 0.6·ε·λ_max²/(λ_min·gap_min).
+//! So [`eigenvalues`] declines (returns `None`) unless
+//! λ_min·gap_min ≥ [`ACCEPT`]·λ_max², and the caller uses the Jacobi kernel.
 
-/// Relative size of λ_min and of each gap (to λ_max) below which the closed
-/// form declines.
+/// The closed form accepts only where (λ_min/λ_max)·(gap_min/λ_max) is at
+/// least this; its relative error is then below 0.6ε/ACCEPT ≈ 1.3e-13
+/// (the measured constant 0.6, see the tests) — where a backward-stable
+/// solver such as Jacobi guarantees about ε·λ_max/λ_min.
 pub(crate) const ACCEPT: f64 = 1e-3;
 
 /// Ascending eigenvalues of the symmetric matrix `a` (row-major 3 × 3, only
 /// the upper triangle is read), or `None` where the closed form would lose
-/// accuracy (see the module docs).
+/// accuracy (see the module docs), for a zero, subnormal or non-finite
+/// matrix, and for one that is not positive definite.
 #[inline]
 pub(crate) fn eigenvalues(a: &[f64]) -> Option<[f64; 3]> {
+    let [lo, mid, hi] = closed_form(a)?;
+    // As ratios: no overflow whatever the scale.
+    let gap = ((mid - lo).min(hi - mid)) / hi;
+    let ok = hi > 0.0 && lo > 0.0 && gap > 0.0 && (lo / hi) * gap >= ACCEPT;
+    ok.then_some([lo, mid, hi])
+}
+
+/// The closed form without the acceptance test (`None` only for a zero,
+/// subnormal or non-finite matrix, or one with three equal eigenvalues).
+#[inline]
+fn closed_form(a: &[f64]) -> Option<[f64; 3]> {
     let (a00, a01, a02, a11, a12, a22) = (a[0], a[1], a[2], a[4], a[5], a[8]);
+    // Scale by the power of two at or below the largest entry (exact), so
+    // that nothing below over- or underflows whatever the units.
+    let big = [a00, a01, a02, a11, a12, a22]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    if !(big >= f64::MIN_POSITIVE && big.is_finite()) {
+        return None;
+    }
+    let s = f64::from_bits(big.to_bits() & 0x7ff0_0000_0000_0000);
+    let [a00, a01, a02, a11, a12, a22] = [a00, a01, a02, a11, a12, a22].map(|v| v / s);
     let m = (a00 + a11 + a22) / 3.0;
     let (b00, b11, b22) = (a00 - m, a11 - m, a22 - m);
     let off = a01 * a01 + a02 * a02 + a12 * a12;
@@ -38,18 +62,16 @@ pub(crate) fn eigenvalues(a: &[f64]) -> Option<[f64; 3]> {
     }
     let det = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
         + a02 * (a01 * a12 - b11 * a02);
-    let q = 0.5 * det;
     let sp = p.sqrt();
-    let disc = (p * p * p - q * q).max(0.0);
-    let phi = disc.sqrt().atan2(q) / 3.0;
-    let (s, c) = phi.sin_cos();
-    let r3s = 3f64.sqrt() * s;
+    // r = det(B/√p)/2 = cos 3φ, clamped against rounding.
+    let r = (0.5 * det / (p * sp)).clamp(-1.0, 1.0);
+    let phi = ((1.0 - r) * (1.0 + r)).sqrt().atan2(r) / 3.0;
+    let (sn, c) = phi.sin_cos();
+    let r3s = 3f64.sqrt() * sn;
     let hi = m + 2.0 * sp * c;
     let lo = m - sp * (c + r3s);
     let mid = m - sp * (c - r3s);
-    let tol = ACCEPT * hi;
-    let ok = hi > 0.0 && lo > tol && mid - lo > tol && hi - mid > tol;
-    ok.then_some([lo, mid, hi])
+    Some([lo * s, mid * s, hi * s])
 }
 
 #[cfg(test)]
@@ -91,6 +113,66 @@ mod tests {
         a
     }
 
+    /// Sorted spectrum [l, m, 1]·scale with l and the gaps log-uniform down
+    /// to 1e-5 (so that the corner where both are small is sampled densely).
+    fn spectrum(seed: &mut u64, scale: f64) -> [f64; 3] {
+        let l = 10f64.powf(-5.0 * rng(seed));
+        let g = (1.0 - l) * 10f64.powf(-5.0 * rng(seed));
+        let m = if rng(seed) < 0.5 { l + g } else { 1.0 - g };
+        [l * scale, m.clamp(l, 1.0) * scale, scale]
+    }
+
+    /// Where it accepts, the closed form is accurate to 2e-13 relative, at
+    /// any scale; where it declines, λ_min·gap_min < ACCEPT·λ_max² indeed. Also
+    /// checks the error model of the module docs: err ≲ 0.6ε·λ_max²/(λ_min·gap).
+    #[test]
+    fn accurate_where_it_accepts_at_any_scale() {
+        let mut seed = 7;
+        let (mut accepted, mut worst, mut worst_jacobi, mut worst_model) =
+            (0, 0.0f64, 0.0f64, 0.0f64);
+        for k in 0..40_000 {
+            let scale = 10f64.powf(500.0 * rng(&mut seed) - 250.0);
+            let lam = spectrum(&mut seed, scale);
+            if lam[1] == lam[0] || lam[1] == lam[2] {
+                continue;
+            }
+            let a = matrix(lam, &mut seed);
+            let rel = |ev: [f64; 3]| {
+                (0..3)
+                    .map(|i| ((ev[i] - lam[i]) / lam[i]).abs())
+                    .fold(0.0, f64::max)
+            };
+            let gap = (lam[1] - lam[0]).min(lam[2] - lam[1]);
+            let product = (lam[0] / lam[2]) * (gap / lam[2]);
+            if let Some(ev) = closed_form(&a) {
+                // The error model (skipping the cases the matrix's own
+                // rounding, ε/l relative, dominates).
+                if product > 1e-8 {
+                    worst_model = worst_model.max(rel(ev) * product / f64::EPSILON);
+                }
+            }
+            match eigenvalues(&a) {
+                Some(ev) => {
+                    accepted += 1;
+                    worst = worst.max(rel(ev));
+                    if k % 4 == 0 {
+                        let (mut full, mut jac) = (a.clone(), [0.0; 3]);
+                        jacobi_eigenvalues(&mut full, 3, &mut jac);
+                        worst_jacobi = worst_jacobi.max(rel(jac));
+                    }
+                    assert!(rel(ev) < 2e-13, "{lam:?}: {ev:?} ({:e})", rel(ev));
+                }
+                None => assert!(
+                    product < 1.01 * ACCEPT,
+                    "{lam:?} declined (product {product:e})"
+                ),
+            }
+        }
+        eprintln!("accepted {accepted}: worst {worst:e} (Jacobi {worst_jacobi:e}); error·product/ε ≤ {worst_model:.1}");
+        assert!(accepted > 1_000, "accepted only {accepted}");
+        assert!(worst_model < 2.0, "error model constant {worst_model}");
+    }
+
     #[test]
     fn agrees_with_jacobi_where_it_accepts() {
         let mut seed = 7;
@@ -117,13 +199,10 @@ mod tests {
             } else {
                 let (lo, hi) = (jac[0], jac[2]);
                 let gap = (jac[1] - jac[0]).min(jac[2] - jac[1]);
-                assert!(
-                    lo < 1.01 * ACCEPT * hi || gap < 1.01 * ACCEPT * hi,
-                    "{jac:?} declined"
-                );
+                assert!(lo * gap < 1.01 * ACCEPT * hi * hi, "{jac:?} declined");
             }
         }
-        assert!(accepted > 10_000, "accepted only {accepted}");
+        assert!(accepted > 5_000, "accepted only {accepted}");
         // Where it accepts, the closed form is within a small factor of Jacobi.
         assert!(
             worst < 50.0 * worst_jacobi.max(f64::EPSILON),
@@ -142,6 +221,30 @@ mod tests {
             [2.0, 2.0, 2.0],
         ] {
             assert!(eigenvalues(&matrix(lam, &mut seed)).is_none(), "{lam:?}");
+        }
+        // Zero, NaN, infinite, subnormal, indefinite and negative definite.
+        let nan = f64::NAN;
+        for a in [
+            [0.0; 9],
+            [nan, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0],
+            [f64::INFINITY, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0],
+            [1e-310, 0.0, 0.0, 0.0, 2e-310, 0.0, 0.0, 0.0, 3e-310],
+            [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0],
+            [-3.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -2.0],
+        ] {
+            assert!(eigenvalues(&a).is_none(), "{a:?}");
+        }
+        // Where p³ and q² would overflow or underflow unscaled (the review's
+        // cases): accurate.
+        for scale in [1e-150, 3e-54, 1e51, 1e150, 1e300] {
+            let lam = [scale, 3.0 * scale, 3.5 * scale];
+            let ev = eigenvalues(&matrix(lam, &mut seed)).unwrap();
+            for i in 0..3 {
+                assert!(
+                    ((ev[i] - lam[i]) / lam[i]).abs() < 1e-13,
+                    "{scale:e}: {ev:?}"
+                );
+            }
         }
         // Diagonal with distinct entries: exact.
         let ev = eigenvalues(&[3.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0]).unwrap();
