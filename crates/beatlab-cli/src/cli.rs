@@ -273,7 +273,8 @@ pub struct MapArgs {
 
     /// The data files to write besides summary.json, comma separated
     /// (map.csv has one line per cell, about 55 bytes each: skip it for
-    /// huge maps).
+    /// huge maps). A data file of an earlier run that is not written again
+    /// is removed, so that DIR never mixes two runs.
     #[arg(
         long,
         value_enum,

@@ -99,24 +99,50 @@ impl Drop for AtomicFile {
     }
 }
 
-/// Flushes and renames every file into place, in order; if one fails, the
-/// ones already renamed are removed again, so a run leaves all or nothing.
+/// Flushes and renames every file into place, in order, all or nothing: an
+/// existing file at a target is first moved aside to a backup name, and if
+/// any step fails, the files already renamed are removed and the backups
+/// restored, so a failed run leaves the previous files exactly as they were.
 pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
-    let mut done: Vec<PathBuf> = Vec::new();
+    // Nothing is touched if a target is a folder (or unreadable as a path).
+    for f in &files {
+        if let Ok(meta) = std::fs::symlink_metadata(&f.path) {
+            if meta.is_dir() {
+                anyhow::bail!(
+                    "cannot write {}: a folder of that name is in the way",
+                    f.path.display()
+                );
+            }
+        }
+    }
+    // (target, backup of the previous file if there was one)
+    let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
     let mut result = Ok(());
     for mut f in files {
         let w = f.writer.take().expect("committed once");
-        let step = (|| -> Result<()> {
+        let step = (|| -> Result<Option<PathBuf>> {
             w.into_inner()
                 .map_err(|e| e.into_error())
                 .with_context(|| format!("cannot write {}", f.tmp.display()))?;
+            let backup = if std::fs::symlink_metadata(&f.path).is_ok() {
+                let b = backup_name(&f.path);
+                std::fs::rename(&f.path, &b)
+                    .with_context(|| format!("cannot replace {}", f.path.display()))?;
+                Some(b)
+            } else {
+                None
+            };
             // No fsync, as in write_atomic: the renames give all-or-nothing.
-            std::fs::rename(&f.tmp, &f.path)
-                .with_context(|| format!("cannot write {}", f.path.display()))?;
-            Ok(())
+            if let Err(e) = std::fs::rename(&f.tmp, &f.path) {
+                if let Some(b) = &backup {
+                    let _ = std::fs::rename(b, &f.path);
+                }
+                return Err(e).with_context(|| format!("cannot write {}", f.path.display()));
+            }
+            Ok(backup)
         })();
         match step {
-            Ok(()) => done.push(f.path.clone()),
+            Ok(backup) => done.push((f.path.clone(), backup)),
             Err(e) => {
                 let _ = std::fs::remove_file(&f.tmp);
                 result = Err(e);
@@ -124,10 +150,31 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
             }
         }
     }
-    if result.is_err() {
-        for p in done {
-            let _ = std::fs::remove_file(p);
+    match result {
+        Ok(()) => {
+            for (_, backup) in done {
+                if let Some(b) = backup {
+                    let _ = std::fs::remove_file(b);
+                }
+            }
+            Ok(())
+        }
+        Err(e) => {
+            for (path, backup) in done.into_iter().rev() {
+                let _ = std::fs::remove_file(&path);
+                if let Some(b) = backup {
+                    let _ = std::fs::rename(b, &path);
+                }
+            }
+            Err(e)
         }
     }
-    result
+}
+
+fn backup_name(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.old-{}", std::process::id()))
 }

@@ -452,3 +452,55 @@ fn plot_handles_ten_degrees_of_freedom() {
         assert_not_blank(&format!("n = 10, panel {p}"), &std::fs::read(&f).unwrap());
     }
 }
+
+/// A run that fails while committing leaves the previous report exactly as it
+/// was (the review's case: a folder in the way of report.html).
+#[test]
+fn a_failed_paper_run_keeps_the_previous_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    beatlab()
+        .args(["paper", "--out"])
+        .arg(&out)
+        .assert()
+        .success();
+    // Mark every file so that a rewrite would show.
+    let mut files = Vec::new();
+    let mut stack = vec![out.clone()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                files.push(p);
+            }
+        }
+    }
+    for f in &files {
+        std::fs::write(f, b"previous").unwrap();
+    }
+    std::fs::remove_file(out.join("report.html")).unwrap();
+    std::fs::create_dir_all(out.join("report.html").join("x")).unwrap();
+    let run = beatlab()
+        .args(["paper", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("report.html"), "{err}");
+    for f in files.iter().filter(|f| !f.ends_with("report.html")) {
+        assert_eq!(
+            std::fs::read(f).unwrap(),
+            b"previous",
+            "{} was touched",
+            f.display()
+        );
+    }
+    // No temporary or backup file is left.
+    for e in std::fs::read_dir(&out).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(!name.starts_with('.'), "left behind: {name}");
+    }
+}

@@ -277,3 +277,53 @@ fn bad_ranges_exit_2_and_write_nothing() {
         &["must be > 0"],
     );
 }
+
+/// `--files npy` writes no CSV and removes the CSV of an earlier run, so the
+/// folder never mixes two runs.
+#[test]
+fn map_files_option_keeps_the_folder_consistent() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    json(&[
+        "map",
+        "--x",
+        "c1=100:8000:10",
+        "--y",
+        "c2=100:8000:10",
+        "--out",
+        out,
+        "--json",
+    ]);
+    assert!(dir.path().join("map.csv").exists());
+    let s = json(&[
+        "map",
+        "--x",
+        "c1=100:200:3",
+        "--y",
+        "c2=100:200:3",
+        "--files",
+        "npy",
+        "--out",
+        out,
+        "--json",
+    ]);
+    assert_eq!(s["shape"], serde_json::json!([3, 3]));
+    assert!(!dir.path().join("map.csv").exists(), "stale map.csv left");
+    let npy = std::fs::read(dir.path().join("map.npy")).unwrap();
+    assert_eq!(npy.len(), 128 + 9 * 8);
+    let run = beatlab()
+        .args([
+            "map",
+            "--x",
+            "c1=100:200:3",
+            "--y",
+            "c2=100:200:3",
+            "--files",
+            "",
+            "--out",
+            out,
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+}

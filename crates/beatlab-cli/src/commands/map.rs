@@ -6,6 +6,7 @@ use super::load_model;
 use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
+use anyhow::Context;
 use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -91,6 +92,15 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         .map(|f| f.path().display().to_string())
         .collect();
     commit_all(files)?;
+    // A data file of an earlier run that this run did not write would no
+    // longer match summary.json: remove it.
+    for (kind, name) in [(MapFile::Npy, "map.npy"), (MapFile::Csv, "map.csv")] {
+        let stale = args.out.join(name);
+        if !want(kind) && stale.is_file() {
+            std::fs::remove_file(&stale)
+                .with_context(|| format!("cannot remove the stale {}", stale.display()))?;
+        }
+    }
     if args.json {
         println!("{json}");
     } else {
