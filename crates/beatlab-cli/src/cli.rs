@@ -54,7 +54,8 @@ pub enum Command {
     /// Writes to --out: report.md, report.html (self-contained), figure.png
     /// and .svg (the ten panels of Fig. 2), beat_period_map.png/.svg,
     /// parameter_sweeps.png/.svg, panels/ (each panel alone), results.json
-    /// (paper_numbers, claims, modes, simulation, sweeps, map) and data/
+    /// (model, paper_numbers, claims, modes, simulation, integrators,
+    /// pure_modes, sweeps, map) and data/
     /// (CSV and NPY behind every figure). Existing files are replaced only
     /// when the whole run succeeds.
     Paper(PaperArgs),

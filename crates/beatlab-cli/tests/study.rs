@@ -262,7 +262,7 @@ fn bad_ranges_exit_2_and_write_nothing() {
     );
     fails(
         &["sweep", "--param", "c1=0:5:3", "--log"],
-        &["--log needs START > 0"],
+        &["log-spaced range needs START > 0"],
     );
     fails(
         &["sweep", "--param", "c1=1:5:100001"],

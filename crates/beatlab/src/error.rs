@@ -347,7 +347,7 @@ pub enum Error {
         value: f64,
     },
     /// A logarithmic range with an end ≤ 0.
-    #[error("{flag} {name}: --log needs START > 0 and STOP > 0 (SI), got START = {start}, STOP = {stop}")]
+    #[error("{flag} {name}: a log-spaced range needs START > 0 and STOP > 0 (SI), got START = {start}, STOP = {stop}")]
     LogRangeNotPositive {
         /// The option.
         flag: String,

@@ -145,7 +145,7 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
     b.push(Block::Table {
         head: vec![
             "method".into(),
-            "max error vs exact".into(),
+            "max |x − x_exact| / max |x_exact|".into(),
             "energy drift".into(),
             "steps (rejected)".into(),
             "acceleration evaluations".into(),
@@ -165,7 +165,7 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
 
     b.push(Block::Heading(2, "Files".into()));
     b.push(Block::List(vec![
-        "`results.json` — every number of this report (`paper_numbers`, `claims`, `modes`, `simulation`, `integrators`, `sweeps`, `map`).".into(),
+        "`results.json` — every number of this report (`model`, `paper_numbers`, `claims`, `modes`, `simulation`, `integrators`, `pure_modes`, `sweeps`, `map`).".into(),
         "`figure.png`, `figure.svg` — the ten panels; `panels/` — each panel alone (PNG and SVG).".into(),
         "`beat_period_map.png`/`.svg`, `parameter_sweeps.png`/`.svg`.".into(),
         "`data/response.csv` (t, x, v, a, T, U, E), `data/spectrum.csv`, `data/sweep_<param>.csv`, `data/map.npy` (float64, shape (ny, nx), row i = c2[i]), `data/map.csv` (c1, c2, T_b; inf where degenerate).".into(),

@@ -62,7 +62,8 @@ pub struct RunStats {
     /// integration itself (the accelerations written at the output samples
     /// are not counted): 1 + steps for verlet, 1 (the initial acceleration)
     /// for newmark, 6 per attempted step + 2 (initial slope and step-size
-    /// selection) for rk45 (as scipy counts nfev), 0 for exact.
+    /// selection) for adaptive rk45 (as scipy counts nfev) and 6 per step + 1
+    /// for fixed-step rk45, 0 for exact.
     pub evaluations: usize,
     /// Solves with the factored effective stiffness (newmark: one per step).
     pub linear_solves: usize,

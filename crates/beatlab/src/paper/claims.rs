@@ -195,7 +195,7 @@ fn asymmetry(s: &PaperStudy) -> Result<Claim> {
     let verdict = Verdict::from_parts(&[decreasing_left && decreasing_right, peak_symmetric]);
     let evidence = format!(
         "Along c1·c2 = {c1:.0}·{c2:.0} N²/m² (through the paper's point), T_b falls monotonically on both sides of its maximum ({}), from {tmax:.3} s to {:.3} s at c1/c2 = e⁻⁴ and {:.3} s at c1/c2 = e⁴, \
-         but the maximum is at c1/c2 = {:.2} ({:.0} N/m, {:.0} N/m), not at c1 = c2 (T_b = {:.3} s there). Asymmetry measured from the K ∝ M ratio, not from c1 = c2, is what shortens the beat. \
+         but the maximum is at c1/c2 = {:.2} ({:.0} N/m, {:.0} N/m), not at c1 = c2 (T_b = {:.3} s there): measured from c1 = c2, asymmetry first lengthens the beat and only then shortens it. \
          Verdict rule: holds if T_b is monotonic on both sides and peaks within 10 % of c1 = c2.",
         if decreasing_left && decreasing_right { "yes" } else { "no" },
         tb[0],
@@ -370,10 +370,18 @@ fn peak_dominance(s: &PaperStudy) -> Claim {
     let second = a22 > 1.1 * a21;
     let x0 = &s.simulation.summary.x0_m;
     let evidence = format!(
-        "From x0 = ({}, {}) m: x1's spectrum has amplitude {a11:.4e} m at f1 and {a12:.4e} m at f2 (ratio {:.2}); x2's has {a21:.4e} m at f1 and {a22:.4e} m at f2 (ratio f2/f1 {:.4}). \
-         The lower mode dominates x1, but in x2 the two modes are equally strong — forced by x2(0) = 0, which makes the two modal contributions to x2 equal and opposite. \
+        "From x0 = ({}, {}) m: x1's spectrum has amplitude {a11:.4e} m at f1 and {a12:.4e} m at f2 (f1 peak / f2 peak = {:.2}); x2's has {a21:.4e} m at f1 and {a22:.4e} m at f2 (f2 peak / f1 peak = {:.4}). \
+         {} {} \
          Verdict rule: a mode dominates when its peak is > 1.1× the other.",
-        x0[0], x0[1], a11 / a12, a22 / a21
+        x0[0], x0[1], a11 / a12, a22 / a21,
+        if first { "The lower mode dominates x1." } else { "The lower mode does not dominate x1." },
+        if second {
+            "The higher mode governs x2."
+        } else if (a22 / a21 - 1.0).abs() < 1e-3 && x0.get(1) == Some(&0.0) {
+            "In x2 the two modes are equally strong — forced by x2(0) = 0 (with v0 = 0), which makes the two modal contributions to x2 equal and opposite at t = 0."
+        } else {
+            "The higher mode does not govern x2."
+        }
     );
     claim("peak-dominance", "Sec. 3, Fig. 2(7)", "The amplitude distribution confirms that the lower mode dominates the first coordinate, while the higher mode governs the second.", Verdict::from_parts(&[first, second]), evidence)
 }
@@ -389,7 +397,7 @@ fn frequency_errors(s: &PaperStudy) -> Claim {
         .iter()
         .fold(0.0f64, |m, p| m.max(p.relative_error));
     let evidence = format!(
-        "Largest relative error of the FFT peak frequency against f_i: {:.3} % for the plain FFT bin of the {} s record (resolution {:.4} Hz: the error is the bin width, i.e. the record length), \
+        "Largest relative error of the FFT peak frequency against f_i: {:.3} % for the plain FFT bin of the {} s record (resolution {:.4} Hz: the error of a plain bin is at most half the bin width, set by the record length), \
          {refined:.1e} after sub-bin refinement. Verdict rule: plain-FFT error < 2 %.",
         100.0 * plain, sm.duration_s, sm.spectrum_resolution_hz
     );

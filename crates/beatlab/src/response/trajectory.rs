@@ -42,11 +42,11 @@ impl TimeGrid {
         }
         let steps = (duration_s / dt_s + 1e-9).floor();
         if steps < 1.0 {
-            return Err(bad(
-                "duration",
-                duration_s,
-                &format!("at least one step dt = {dt_s} s"),
-            ));
+            return Err(Error::OutOfRange {
+                field: "dt".into(),
+                value: format!("{dt_s}"),
+                allowed: format!("a step no longer than the duration {duration_s} s"),
+            });
         }
         let cap = MAX_VALUES / dof.max(1);
         if steps + 1.0 > cap as f64 {
