@@ -14,33 +14,17 @@
 usage: python3 bench/python/compare_map.py
 """
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 EXE = os.path.join(ROOT, "target", "release", "beatlab")
-
-
-def wall(cmd, n=5, out=None):
-    """Best wall-clock time of `cmd` over n runs; `out` (a file or folder the
-    command writes) is removed before each run, outside the timing."""
-    best = float("inf")
-    for _ in range(n):
-        if out is not None:
-            if os.path.isdir(out):
-                shutil.rmtree(out)
-            elif os.path.exists(out):
-                os.remove(out)
-        t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True)
-        best = min(best, time.perf_counter() - t0)
-    return best
+sys.path.insert(0, HERE)
+from timing import wall  # noqa: E402
 
 
 def rel_diff(a, b):

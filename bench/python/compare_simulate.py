@@ -6,34 +6,15 @@ runs of each command, from process start to the CSV written.
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from divan_parse import run_divan  # noqa: E402
-
-
-def wall(cmd, n=5, out=None):
-    """Best wall-clock time of `cmd` over n runs. `out` (a file or folder the
-    command writes) is removed before each run, outside the timing, so every
-    run writes fresh files: replacing existing files on ext4 also pays for
-    the flush that rename-over and truncate trigger (auto_da_alloc)."""
-    best = float("inf")
-    for _ in range(n):
-        if out is not None:
-            if os.path.isdir(out):
-                shutil.rmtree(out)
-            elif os.path.exists(out):
-                os.remove(out)
-        t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True)
-        best = min(best, time.perf_counter() - t0)
-    return best
+from timing import wall  # noqa: E402
 
 
 def main():

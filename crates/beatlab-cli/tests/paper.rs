@@ -52,6 +52,23 @@ const FIG2: [&str; 10] = [
     "panel-10-velocity-acceleration",
 ];
 
+/// Every file below `dir`, recursively.
+fn all_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut files = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                files.push(p);
+            }
+        }
+    }
+    files
+}
+
 /// Decodes a PNG; returns (width, height, RGBA or RGB pixels, channels).
 fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>, usize) {
     let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
@@ -111,18 +128,10 @@ fn every_file_exists() {
         assert!(meta.len() > 100, "{f} has {} bytes", meta.len());
     }
     // Nothing else: no temporary file is left behind.
-    let mut found = Vec::new();
-    let mut stack = vec![o.clone()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                found.push(p.strip_prefix(&o).unwrap().to_string_lossy().into_owned());
-            }
-        }
-    }
+    let mut found: Vec<String> = all_files(&o)
+        .iter()
+        .map(|p| p.strip_prefix(&o).unwrap().to_string_lossy().into_owned())
+        .collect();
     found.sort();
     let mut want = files.clone();
     want.sort();
@@ -465,18 +474,7 @@ fn a_failed_paper_run_keeps_the_previous_report() {
         .assert()
         .success();
     // Mark every file so that a rewrite would show.
-    let mut files = Vec::new();
-    let mut stack = vec![out.clone()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                files.push(p);
-            }
-        }
-    }
+    let files = all_files(&out);
     for f in &files {
         std::fs::write(f, b"previous").unwrap();
     }
