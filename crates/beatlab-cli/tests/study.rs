@@ -327,3 +327,40 @@ fn map_files_option_keeps_the_folder_consistent() {
         .unwrap();
     assert_eq!(run.status.code(), Some(2));
 }
+
+/// Uncoupled pendulums (k = 0) have ω1 = ω2 for every length: the text says
+/// it is a line of coalescence; the JSON lists every located point on it.
+#[test]
+fn map_reports_a_line_of_coalescence_as_a_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let run = beatlab()
+        .args([
+            "map",
+            "pendulums",
+            "--x",
+            "k=0:10:20",
+            "--y",
+            "L=0.5:2:12",
+            "--out",
+            out,
+        ])
+        .output()
+        .unwrap();
+    assert!(run.status.success());
+    let text = String::from_utf8(run.stdout).unwrap();
+    assert!(
+        text.contains("12 points, all on the line k = 0 N/m"),
+        "{text}"
+    );
+    let s: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("summary.json")).unwrap()).unwrap();
+    let points = s["coalescence"].as_array().unwrap();
+    assert_eq!(points.len(), 12);
+    for p in points {
+        assert_eq!(p["x"].as_f64().unwrap(), 0.0);
+        // ω = √(g/L) there.
+        let (l, w) = (p["y"].as_f64().unwrap(), p["omega_rad_s"].as_f64().unwrap());
+        assert!((w - (9.81 / l).sqrt()).abs() <= 1e-12 * w, "{p}");
+    }
+}

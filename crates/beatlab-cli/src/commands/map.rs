@@ -253,7 +253,41 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
             out,
             "coalescence (ω1 = ω2, T_b → ∞), located by solving K = λM:"
         );
-        for c in &s.coalescence {
+        // Many points on one grid line are a curve of coalescence (e.g. an
+        // uncoupled parameter value): say so, and show its two ends.
+        let same = |v: &dyn Fn(&beatlab::study::Coalescence) -> f64| {
+            let v0 = v(&s.coalescence[0]);
+            s.coalescence
+                .iter()
+                .all(|c| (v(c) - v0).abs() <= 1e-9 * v0.abs().max(f64::MIN_POSITIVE))
+        };
+        let n = s.coalescence.len();
+        let line = if n > 4 && same(&|c| c.x) {
+            Some(format!(
+                "{xn} = {} {}",
+                g(s.coalescence[0].x, 12),
+                s.x.range.unit
+            ))
+        } else if n > 4 && same(&|c| c.y) {
+            Some(format!(
+                "{yn} = {} {}",
+                g(s.coalescence[0].y, 12),
+                s.y.range.unit
+            ))
+        } else {
+            None
+        };
+        let shown: Vec<&beatlab::study::Coalescence> = match &line {
+            Some(l) => {
+                let _ = writeln!(
+                    out,
+                    "  {n} points, all on the line {l}: ω1 = ω2 along it (a curve of coalescence, not isolated points); its ends:"
+                );
+                vec![&s.coalescence[0], &s.coalescence[n - 1]]
+            }
+            None => s.coalescence.iter().collect(),
+        };
+        for c in shown {
             let _ = writeln!(
                 out,
                 "  {xn} = {} {}, {yn} = {} {}: ω = {} rad/s (relative gap {})",
