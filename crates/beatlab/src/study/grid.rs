@@ -27,65 +27,81 @@ pub(crate) struct RowStats {
 }
 
 impl RowStats {
+    /// The statistics of one row. Eight independent lanes carry each extreme
+    /// with the column where it first occurs (strict comparisons keep the
+    /// first), so the loop vectorises; the lanes are then merged, ties going
+    /// to the smaller column — the same result as a sequential scan.
     fn record(&mut self, values: &[f64], gaps: &[f64]) {
-        // Extremes by value first (branch-free folds), then their first column.
-        // Eight independent lanes so that the folds vectorise (min and max are
-        // exact, so the lane order does not change the result).
         const L: usize = 8;
-        let (mut mx, mut mn, mut mxf) = (
-            [f64::NEG_INFINITY; L],
-            [f64::INFINITY; L],
-            [f64::NEG_INFINITY; L],
-        );
+        const NONE: usize = usize::MAX;
+        let mut mx = [(f64::NEG_INFINITY, NONE); L];
+        let mut mn = [(f64::INFINITY, NONE); L];
+        let mut mxf = [(f64::NEG_INFINITY, NONE); L];
         let mut deg = [0usize; L];
-        let mut fold = |l: usize, v: f64, g: f64| {
-            mx[l] = if v > mx[l] { v } else { mx[l] };
+        let mut fold = |l: usize, j: usize, v: f64, g: f64| {
+            if v > mx[l].0 {
+                mx[l] = (v, j);
+            }
             let finite = v.is_finite();
-            mn[l] = if finite && v < mn[l] { v } else { mn[l] };
-            mxf[l] = if finite && v > mxf[l] { v } else { mxf[l] };
+            if finite && v < mn[l].0 {
+                mn[l] = (v, j);
+            }
+            if finite && v > mxf[l].0 {
+                mxf[l] = (v, j);
+            }
             deg[l] += usize::from(g == 0.0);
         };
-        let (vc, gc) = (values.chunks_exact(L), gaps.chunks_exact(L));
-        let (vr, gr) = (vc.remainder(), gc.remainder());
-        for (v, g) in vc.zip(gc) {
+        let full = values.len() / L * L;
+        for base in (0..full).step_by(L) {
             for l in 0..L {
-                fold(l, v[l], g[l]);
+                fold(l, base + l, values[base + l], gaps[base + l]);
             }
         }
-        for (&v, &g) in vr.iter().zip(gr) {
-            fold(0, v, g);
+        for j in full..values.len() {
+            fold(0, j, values[j], gaps[j]);
         }
-        let max = mx.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-        let min_f = mn.iter().fold(f64::INFINITY, |a, &b| a.min(b));
-        let max_f = mxf.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-        let degenerate: usize = deg.iter().sum();
-        let first = |x: f64| values.iter().position(|&v| v == x).map(|j| (j, x));
-        self.max = first(max);
-        self.min = if min_f.is_finite() {
-            first(min_f)
-        } else {
-            None
+        let pick = |lanes: &[(f64, usize); L], better: fn(f64, f64) -> bool| {
+            let mut best = (0.0, NONE);
+            for &(v, j) in lanes.iter().filter(|c| c.1 != NONE) {
+                if best.1 == NONE || better(v, best.0) || (v == best.0 && j < best.1) {
+                    best = (v, j);
+                }
+            }
+            (best.1 != NONE).then_some((best.1, best.0))
         };
-        self.max_finite = if max_f.is_finite() {
-            first(max_f)
-        } else {
-            None
-        };
-        self.degenerate = degenerate;
+        self.max = pick(&mx, |a, b| a > b);
+        self.min = pick(&mn, |a, b| a < b);
+        self.max_finite = pick(&mxf, |a, b| a > b);
+        self.degenerate = deg.iter().sum();
+        // Local minima of the gap along the row (the ends compare with their
+        // one neighbour): a bit mask per eight columns, then its set bits.
         self.candidates.clear();
         let nx = gaps.len();
-        for j in 0..nx {
+        let at = |j: usize| -> bool {
             let g = gaps[j];
-            let left = if j > 0 { gaps[j - 1] } else { f64::INFINITY };
-            let right = if j + 1 < nx {
-                gaps[j + 1]
-            } else {
-                f64::INFINITY
-            };
-            if g <= left && g <= right {
-                self.candidates.push(j);
-            }
+            (j == 0 || g <= gaps[j - 1]) && (j + 1 == nx || g <= gaps[j + 1])
+        };
+        if nx < 2 + L {
+            self.candidates.extend((0..nx).filter(|&j| at(j)));
+            return;
         }
+        if at(0) {
+            self.candidates.push(0);
+        }
+        let mut j = 1;
+        while j + L < nx {
+            let mut mask = 0u32;
+            for l in 0..L {
+                let (g, left, right) = (gaps[j + l], gaps[j + l - 1], gaps[j + l + 1]);
+                mask |= u32::from(g <= left && g <= right) << l;
+            }
+            while mask != 0 {
+                self.candidates.push(j + mask.trailing_zeros() as usize);
+                mask &= mask - 1;
+            }
+            j += L;
+        }
+        self.candidates.extend((j..nx).filter(|&k| at(k)));
     }
 }
 
@@ -230,5 +246,61 @@ impl BeatMap<'_> {
             (vrow[j], grow[j]) = self.cell(self.eigenvalues_at(x, y, ws)?);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RowStats;
+
+    /// The plain sequential definition the lane version must equal.
+    fn reference(values: &[f64], gaps: &[f64]) -> RowStats {
+        let first = |x: f64| values.iter().position(|&v| v == x).map(|j| (j, x));
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let fin: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+        let nx = gaps.len();
+        RowStats {
+            max: if values.is_empty() { None } else { first(max) },
+            min: fin.iter().copied().reduce(f64::min).and_then(first),
+            max_finite: fin.iter().copied().reduce(f64::max).and_then(first),
+            degenerate: gaps.iter().filter(|g| **g == 0.0).count(),
+            candidates: (0..nx)
+                .filter(|&j| {
+                    let g = gaps[j];
+                    (j == 0 || g <= gaps[j - 1]) && (j + 1 == nx || g <= gaps[j + 1])
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn lane_statistics_equal_a_sequential_scan() {
+        let mut seed = 3u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) as f64 / (1u64 << 31) as f64
+        };
+        for nx in [0usize, 1, 2, 3, 7, 8, 9, 10, 16, 17, 31, 64, 100, 257] {
+            for _ in 0..50 {
+                // Few distinct values (ties), some infinities, some zero gaps.
+                let values: Vec<f64> = (0..nx)
+                    .map(|_| match (next() * 10.0) as u32 {
+                        0 => f64::INFINITY,
+                        k => f64::from(k % 4),
+                    })
+                    .collect();
+                let gaps: Vec<f64> = (0..nx).map(|_| f64::from((next() * 3.0) as u32)).collect();
+                let mut got = RowStats::default();
+                got.record(&values, &gaps);
+                let want = reference(&values, &gaps);
+                assert_eq!(got.max, want.max, "{values:?}");
+                assert_eq!(got.min, want.min, "{values:?}");
+                assert_eq!(got.max_finite, want.max_finite, "{values:?}");
+                assert_eq!(got.degenerate, want.degenerate);
+                assert_eq!(got.candidates, want.candidates, "{gaps:?}");
+            }
+        }
     }
 }
