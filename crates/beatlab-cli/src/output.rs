@@ -1,7 +1,6 @@
 //! Writing files atomically: each file is written to a temporary name in the
 //! same folder and renamed into place, so a failed run never leaves a
 //! partial file behind.
-#![allow(dead_code)]
 
 use anyhow::{Context, Result};
 use std::io::Write;

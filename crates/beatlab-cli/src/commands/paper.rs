@@ -115,9 +115,9 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
         files.push(f);
         Ok(())
     };
-    let images: HashMap<String, Vec<u8>> = rendered
+    let images: HashMap<String, &[u8]> = rendered
         .iter()
-        .map(|r| (format!("{}.png", r.stem), r.png.clone()))
+        .map(|r| (format!("{}.png", r.stem), r.png.as_slice()))
         .collect();
     for r in &rendered {
         put(&format!("{}.png", r.stem), &r.png)?;

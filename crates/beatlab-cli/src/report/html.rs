@@ -6,7 +6,7 @@ use base64::Engine as _;
 use std::collections::HashMap;
 
 /// The report as HTML; `images` maps each figure's file name to its PNG bytes.
-pub fn render(title: &str, blocks: &[Block], images: &HashMap<String, Vec<u8>>) -> String {
+pub fn render(title: &str, blocks: &[Block], images: &HashMap<String, &[u8]>) -> String {
     let mut s = String::new();
     s.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     s.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
