@@ -170,23 +170,66 @@ pub fn amplitude_spectrum(signal: &[f64], dt_s: f64, window: Window) -> Amplitud
     Analyzer::new(signal.len(), dt_s, window).spectrum(signal)
 }
 
-/// The windowed DTFT Σ wₙxₙe^{−2πifnΔt} as (re, im), by phase rotation
-/// (re-seeded every 256 samples to bound rounding).
+/// The windowed DTFT Σ wₙxₙ e^{−2πi f n Δt} at any f (Hz), as (re, im).
 pub(crate) fn dtft(signal: &[f64], weights: &[f64], dt_s: f64, f_hz: f64) -> (f64, f64) {
     let theta = -2.0 * std::f64::consts::PI * f_hz * dt_s;
-    let (rs, rc) = theta.sin_cos();
-    let (mut s, mut c) = (0.0f64, 1.0f64);
-    let (mut re, mut im) = (0.0, 0.0);
-    for (i, (x, w)) in signal.iter().zip(weights).enumerate() {
-        if i % 256 == 0 {
-            (s, c) = (theta * i as f64).sin_cos();
+    moments::<1>(signal, weights, theta)[0]
+}
+
+/// Σₙ uₙ nᵏ e^{iθn} for k = 0 … K−1, with uₙ = signalₙ·weightsₙ, as (re, im).
+///
+/// The phase e^{iθn} comes from a rotation recurrence in four interleaved
+/// lanes (each advanced by 4θ, so the four chains run in parallel), re-anchored
+/// with an exact `sin_cos` every 256 samples: rounding grows over at most 64
+/// steps of a lane.
+pub(crate) fn moments<const K: usize>(
+    signal: &[f64],
+    weights: &[f64],
+    theta: f64,
+) -> [(f64, f64); K] {
+    const LANES: usize = 4;
+    const ANCHOR: usize = 256;
+    let nlen = signal.len().min(weights.len());
+    let (rs, rc) = (LANES as f64 * theta).sin_cos();
+    let mut acc = [[(0.0f64, 0.0f64); K]; LANES];
+    let add = |acc: &mut [(f64, f64); K], u: f64, n: f64, (s, c): (f64, f64)| {
+        let (re, im) = (u * c, u * s);
+        let mut p = 1.0;
+        for a in acc.iter_mut() {
+            a.0 += p * re;
+            a.1 += p * im;
+            p *= n;
         }
-        let v = x * w;
-        re += v * c;
-        im += v * s;
-        (s, c) = (s * rc + c * rs, c * rc - s * rs);
+    };
+    let mut start = 0;
+    while start < nlen {
+        let end = (start + ANCHOR).min(nlen);
+        let mut sc: [(f64, f64); LANES] =
+            std::array::from_fn(|l| (theta * (start + l) as f64).sin_cos());
+        let mut i = start;
+        while i + LANES <= end {
+            for l in 0..LANES {
+                let n = i + l;
+                add(&mut acc[l], signal[n] * weights[n], n as f64, sc[l]);
+                let (s, c) = sc[l];
+                sc[l] = (s * rc + c * rs, c * rc - s * rs);
+            }
+            i += LANES;
+        }
+        for n in i..end {
+            add(
+                &mut acc[0],
+                signal[n] * weights[n],
+                n as f64,
+                (theta * n as f64).sin_cos(),
+            );
+        }
+        start = end;
     }
-    (re, im)
+    std::array::from_fn(|k| {
+        acc.iter()
+            .fold((0.0, 0.0), |t, lane| (t.0 + lane[k].0, t.1 + lane[k].1))
+    })
 }
 
 #[cfg(test)]

@@ -154,25 +154,8 @@ fn golden_max(g: &dyn Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> f64
 /// P′(f) and P″(f) of P = |X|², X(f) = Σ wₙxₙe^{−iθn}, θ = 2πfΔt.
 fn power_derivatives(signal: &[f64], w: &[f64], dt_s: f64, f: f64) -> (f64, f64) {
     let theta = -2.0 * std::f64::consts::PI * f * dt_s;
-    let (rs, rc) = theta.sin_cos();
-    let (mut s, mut c) = (0.0f64, 1.0f64);
     // Σ u e^{−iθn}, Σ n·u e^{−iθn}, Σ n²·u e^{−iθn} with u = w·x.
-    let (mut x0, mut x1, mut x2) = ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0));
-    for (i, (x, wi)) in signal.iter().zip(w).enumerate() {
-        if i % 256 == 0 {
-            (s, c) = (theta * i as f64).sin_cos();
-        }
-        let u = x * wi;
-        let n = i as f64;
-        let (re, im) = (u * c, u * s);
-        x0.0 += re;
-        x0.1 += im;
-        x1.0 += n * re;
-        x1.1 += n * im;
-        x2.0 += n * n * re;
-        x2.1 += n * n * im;
-        (s, c) = (s * rc + c * rs, c * rc - s * rs);
-    }
+    let [x0, x1, x2] = super::moments::<3>(signal, w, theta);
     // dX/df = −i·g·X1, d²X/df² = −g²·X2 with g = 2πΔt.
     let g = 2.0 * std::f64::consts::PI * dt_s;
     let dx = (g * x1.1, -g * x1.0);
