@@ -50,21 +50,12 @@ impl PanelId {
         Self::VelocityAcceleration,
     ];
 
-    /// Every panel.
-    pub const ALL: [Self; 12] = [
-        Self::Displacement,
-        Self::Frequencies,
-        Self::Ratios,
-        Self::PhasePortrait,
-        Self::Orbit,
-        Self::Energy,
-        Self::Spectrum,
-        Self::FrequencyErrors,
-        Self::ModeShapes,
-        Self::VelocityAcceleration,
-        Self::BeatMap,
-        Self::Parameters,
-    ];
+    /// Every panel: Fig. 2's ten, then the map and the parameter sweeps.
+    pub fn all() -> impl Iterator<Item = Self> {
+        Self::FIG2
+            .into_iter()
+            .chain([Self::BeatMap, Self::Parameters])
+    }
 
     /// The name used on the command line and in file names.
     pub fn name(self) -> &'static str {
@@ -117,14 +108,10 @@ impl PanelId {
                 return Ok(Self::FIG2[k - 1]);
             }
         }
-        Self::ALL
-            .iter()
-            .copied()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Self::ALL.iter().map(|p| p.name()).collect();
-                format!("unknown panel `{s}`; allowed: 1–10 or {}", names.join(", "))
-            })
+        Self::all().find(|p| p.name() == s).ok_or_else(|| {
+            let names: Vec<&str> = Self::all().map(|p| p.name()).collect();
+            format!("unknown panel `{s}`; allowed: 1–10 or {}", names.join(", "))
+        })
     }
 
     /// Whether the panel needs a parameter sweep, a map, the mass/R sweeps.
