@@ -27,54 +27,77 @@ pub(crate) struct RowStats {
 }
 
 impl RowStats {
-    /// The statistics of one row. Eight independent lanes carry each extreme
-    /// with the column where it first occurs (strict comparisons keep the
-    /// first), so the loop vectorises; the lanes are then merged, ties going
-    /// to the smaller column — the same result as a sequential scan.
+    /// The statistics of one row. The extremes are reduced in eight
+    /// independent lanes of plain values (the loop vectorises), then the
+    /// first column holding each extreme is found by a scan — the same
+    /// result as a sequential scan with strict comparisons.
     fn record(&mut self, values: &[f64], gaps: &[f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { self.record_avx2(values, gaps) };
+        }
+        self.record_kernel(values, gaps);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn record_avx2(&mut self, values: &[f64], gaps: &[f64]) {
+        self.record_kernel(values, gaps);
+    }
+
+    #[inline(always)]
+    fn record_kernel(&mut self, values: &[f64], gaps: &[f64]) {
         const L: usize = 8;
-        const NONE: usize = usize::MAX;
-        let mut mx = [(f64::NEG_INFINITY, NONE); L];
-        let mut mn = [(f64::INFINITY, NONE); L];
-        let mut mxf = [(f64::NEG_INFINITY, NONE); L];
-        let mut deg = [0usize; L];
-        let mut fold = |l: usize, j: usize, v: f64, g: f64| {
-            if v > mx[l].0 {
-                mx[l] = (v, j);
-            }
-            let finite = v.is_finite();
-            if finite && v < mn[l].0 {
-                mn[l] = (v, j);
-            }
-            if finite && v > mxf[l].0 {
-                mxf[l] = (v, j);
-            }
-            deg[l] += usize::from(g == 0.0);
+        let mut mx = [f64::NEG_INFINITY; L];
+        let mut mn = [f64::INFINITY; L];
+        let mut mxf = [f64::NEG_INFINITY; L];
+        let mut deg = [0u64; L];
+        let (vc, gc) = (values.chunks_exact(L), gaps.chunks_exact(L));
+        let (vr, gr) = (vc.remainder(), gc.remainder());
+        let mut fold = |l: usize, v: f64, g: f64| {
+            // NaN is skipped, like the scan (f64::max/min ignore it).
+            let finite = v.abs() < f64::INFINITY;
+            mx[l] = mx[l].max(v);
+            mn[l] = mn[l].min(if finite { v } else { f64::INFINITY });
+            mxf[l] = mxf[l].max(if finite { v } else { f64::NEG_INFINITY });
+            deg[l] += u64::from(g == 0.0);
         };
-        let full = values.len() / L * L;
-        for base in (0..full).step_by(L) {
+        for (v, g) in vc.zip(gc) {
             for l in 0..L {
-                fold(l, base + l, values[base + l], gaps[base + l]);
+                fold(l, v[l], g[l]);
             }
         }
-        for j in full..values.len() {
-            fold(0, j, values[j], gaps[j]);
+        for (&v, &g) in vr.iter().zip(gr) {
+            fold(0, v, g);
         }
-        let pick = |lanes: &[(f64, usize); L], better: fn(f64, f64) -> bool| {
-            let mut best = (0.0, NONE);
-            for &(v, j) in lanes.iter().filter(|c| c.1 != NONE) {
-                if best.1 == NONE || better(v, best.0) || (v == best.0 && j < best.1) {
-                    best = (v, j);
-                }
-            }
-            (best.1 != NONE).then_some((best.1, best.0))
+        let top = |lanes: [f64; L], better: fn(f64, f64) -> bool| {
+            lanes
+                .into_iter()
+                .reduce(|a, b| if better(b, a) { b } else { a })
+                .unwrap_or(f64::NAN)
         };
-        self.max = pick(&mx, |a, b| a > b);
-        self.min = pick(&mn, |a, b| a < b);
-        self.max_finite = pick(&mxf, |a, b| a > b);
-        self.degenerate = deg.iter().sum();
+        let first = |x: f64| -> Option<(usize, f64)> {
+            if x.is_infinite() && (x < 0.0) {
+                return None;
+            }
+            first_equal(values, x).map(|j| (j, values[j]))
+        };
+        let (max, min, max_f) = (
+            top(mx, |a, b| a > b),
+            top(mn, |a, b| a < b),
+            top(mxf, |a, b| a > b),
+        );
+        self.max = first(max);
+        self.min = if min < f64::INFINITY {
+            first(min)
+        } else {
+            None
+        };
+        self.max_finite = first(max_f);
+        self.degenerate = deg.iter().sum::<u64>() as usize;
         // Local minima of the gap along the row (the ends compare with their
-        // one neighbour): a bit mask per eight columns, then its set bits.
+        // one neighbour): eight columns at a time, then their set bits.
         self.candidates.clear();
         let nx = gaps.len();
         let at = |j: usize| -> bool {
@@ -90,19 +113,36 @@ impl RowStats {
         }
         let mut j = 1;
         while j + L < nx {
-            let mut mask = 0u32;
-            for l in 0..L {
-                let (g, left, right) = (gaps[j + l], gaps[j + l - 1], gaps[j + l + 1]);
-                mask |= u32::from(g <= left && g <= right) << l;
-            }
-            while mask != 0 {
-                self.candidates.push(j + mask.trailing_zeros() as usize);
-                mask &= mask - 1;
+            let w: &[f64; L + 2] = gaps[j - 1..j + L + 1].try_into().expect("window");
+            let hit: [bool; L] =
+                std::array::from_fn(|l| (w[l + 1] <= w[l]) & (w[l + 1] <= w[l + 2]));
+            if hit.iter().any(|&h| h) {
+                for (l, &h) in hit.iter().enumerate() {
+                    if h {
+                        self.candidates.push(j + l);
+                    }
+                }
             }
             j += L;
         }
         self.candidates.extend((j..nx).filter(|&k| at(k)));
     }
+}
+
+#[inline(always)]
+/// The first index holding x: whole blocks of eight are tested with one
+/// branch each (the comparisons vectorise), then the block is searched.
+fn first_equal(values: &[f64], x: f64) -> Option<usize> {
+    const L: usize = 8;
+    let blocks = values.chunks_exact(L);
+    let tail = blocks.remainder();
+    for (b, c) in blocks.enumerate() {
+        if c.iter().fold(false, |hit, &v| hit | (v == x)) {
+            return c.iter().position(|&v| v == x).map(|p| b * L + p);
+        }
+    }
+    let start = values.len() - tail.len();
+    tail.iter().position(|&v| v == x).map(|p| start + p)
 }
 
 /// Running extremes of the whole map: (row, column, value).
