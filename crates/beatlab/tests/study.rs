@@ -223,6 +223,68 @@ fn closed_form_and_general_path_agree() {
     }
 }
 
+/// The fast path's reciprocal form overflows (λ ≈ 1e160 rad²/s²) or
+/// underflows (λ ≈ 1e-160) its intermediate |Δλ|·Σω·ω₂; such rows must fall
+/// back to direct division and still agree with the general path.
+#[test]
+fn closed_form_at_extreme_eigenvalue_scales_agrees_with_the_general_path() {
+    for (mass, k) in [(1e-10, 1e150), (1e10, 1e-150), (1.0, 1.0)] {
+        let model = Model::new("scaled", &["x1", "x2"])
+            .unwrap()
+            .with_parameter("m", &mass.to_string())
+            .unwrap()
+            .with_parameter("ka", &(100.0 * k).to_string())
+            .unwrap()
+            .with_parameter("kb", &(400.0 * k).to_string())
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m1", "m", &[("x1", "1")])
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m2", "2 * m", &[("x2", "1")])
+            .unwrap()
+            .with_element(ElementKind::Spring, "ka", "ka", &[("x1", "1")])
+            .unwrap()
+            .with_element(ElementKind::Spring, "kb", "kb", &[("x2", "1")])
+            .unwrap()
+            .with_element(
+                ElementKind::Spring,
+                "kc",
+                &(30.0 * k).to_string(),
+                &[("x1", "1"), ("x2", "-1")],
+            )
+            .unwrap();
+        let xs = format!("ka={}:{}:7", 50.0 * k, 500.0 * k);
+        let ys = format!("kb={}:{}:5", 50.0 * k, 900.0 * k);
+        let fast = BeatMap::new(
+            &model,
+            range(&model, &xs),
+            range(&model, &ys),
+            Quantity::BeatPeriod,
+        )
+        .unwrap();
+        assert_eq!(fast.path(), MapPath::ClosedForm2Dof);
+        let general = fast.clone().with_path(MapPath::General);
+        let (mut a, mut b) = (vec![0.0; 35], vec![0.0; 35]);
+        let (mut ga, mut gb) = (vec![0.0; 35], vec![0.0; 35]);
+        fast.compute_rows(0..5, &mut a, &mut ga).unwrap();
+        general.compute_rows(0..5, &mut b, &mut gb).unwrap();
+        for (cell, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert!(
+                x.is_finite() && *x > 0.0,
+                "mass {mass:e}, k {k:e}: cell {cell} = {x}"
+            );
+            assert_rel(
+                *x,
+                *y,
+                1e-12,
+                &format!("mass {mass:e}, k {k:e}: cell {cell}"),
+            );
+        }
+        for (x, y) in ga.iter().zip(&gb) {
+            assert_rel(*x, *y, 1e-12, &format!("mass {mass:e}, k {k:e}: gap"));
+        }
+    }
+}
+
 #[test]
 fn degenerate_cells_are_infinite_and_counted() {
     let model = paper_with_c3(3000.0);

@@ -20,6 +20,16 @@
 //! closed-form kernel is compiled for AVX-512 and AVX2 as well and picked at
 //! run time; any cell that fails a check makes the caller recompute the row
 //! cell by cell, which reports the error exactly.
+//!
+//! The n = 2 kernel is division-bound, so it trades divisions for
+//! multiplications by reciprocals (two per cell with M constant, instead of
+//! five): λ₁ = C·(1/q), λ₂ = q·(1/A), and with u = 1/(|Δλ|·Σω·ω₂)
+//!
+//! ```text
+//! T_b = 2π·Σω·(Σω·ω₂·u),   Δω/ω₂ = |Δλ|·(|Δλ|·u),   Σω = ω₁ + ω₂, Δλ = λ₂ − λ₁,
+//! ```
+//!
+//! which differs from the per-cell path's direct divisions by a few ulps.
 
 use super::assembly::{element_value, Parametric};
 use super::map::{cell_value, Quantity};
@@ -363,7 +373,7 @@ impl<'m> RowPlan<'m> {
 }
 
 /// The closed form of [`pencil::closed_form`] and the cell rules of
-/// [`cell_value`] for arrays, with the same arithmetic; dispatches on the
+/// [`cell_value`] for arrays, by reciprocals (see the module header); dispatches on the
 /// quantity and on whether M varies, so that the loop has no branches.
 #[inline(always)]
 fn closed_form_kernel(
@@ -403,32 +413,34 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
     let (m0, m1, m2) = (&m[0][..nx], &m[1][..nx], &m[2][..nx]);
     let (k0, k1, k2) = (&k[0][..nx], &k[1][..nx], &k[2][..nx]);
     let gaps = &mut gaps[..nx];
+    // With M constant along the row, 1/det M is computed once.
+    let inv_det_m = match (MASS_VARIES, nx) {
+        (false, 1..) => 1.0 / (m0[0] * m2[0] - m1[0] * m1[0]),
+        _ => 0.0,
+    };
     for j in 0..nx {
         let (a11, a12, a22) = (m0[j], m1[j], m2[j]);
         let (c11, c12, c22) = (k0[j], k1[j], k2[j]);
-        let mass_min = if MASS_VARIES {
+        let a = a11 * a22 - a12 * a12;
+        let (mass_min, inv_a) = if MASS_VARIES {
             let half_tr = 0.5 * (a11 + a22);
             let r = (0.25 * (a11 - a22) * (a11 - a22) + a12 * a12).sqrt();
             let hi = half_tr + r;
-            let lo = if hi > 0.0 {
-                (a11 * a22 - a12 * a12) / hi
-            } else {
-                half_tr - r
-            };
+            let lo = if hi > 0.0 { a / hi } else { half_tr - r };
             bad |= !(lo > 0.0) | !(a11 > 0.0) | (hi / lo > MASS_CONDITION_LIMIT);
-            lo
+            (lo, 1.0 / a)
         } else {
-            mm
+            (mm, inv_det_m)
         };
-        let a = a11 * a22 - a12 * a12;
         let b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12;
         let c = c11 * c22 - c12 * c12;
         let d1 = a11 * c22 - a22 * c11;
         let disc = (d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22)).max(0.0);
         let qq = 0.5 * (b + disc.sqrt());
         let pos = qq > 0.0;
-        let l1 = if pos { c / qq } else { 0.0 };
-        let l2 = if pos { qq / a } else { 0.0 };
+        // λ₁ = C/q and λ₂ = q/A (Vieta, no cancellation), by reciprocals.
+        let l1 = if pos { c * (1.0 / qq) } else { 0.0 };
+        let l2 = if pos { qq * inv_a } else { 0.0 };
         // τ₀ = 128·ε·‖K‖_F/λ_min(M), compared squared (no square root).
         let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
         let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
@@ -437,22 +449,28 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
         bad |= (l1 < 0.0 && !s1) | l1.is_nan() | (l2 < 0.0 && !s2) | l2.is_nan();
         let l1 = if s1 { 0.0 } else { l1 };
         let l2 = if s2 { 0.0 } else { l2 };
-        // BeatPeriod::from_eigenvalues and cell_value, inlined.
+        // The rules of BeatPeriod::from_eigenvalues with one division:
+        // Δω = |λ₂ − λ₁|/(ω₁ + ω₂), degenerate when Δω ≤ 1e-9·max ω; with
+        // u = 1/(|Δλ|·Σω·ω₂): T_b = 2π·Σω·(Σω·ω₂·u), gap Δω/ω₂ = |Δλ|·(|Δλ|·u).
         let (w1, w2) = (l1.sqrt(), l2.sqrt());
         let sum = w1 + w2;
-        let diff = if sum > 0.0 {
-            ((l2 - l1) / sum).abs()
-        } else {
-            0.0
-        };
-        let degenerate = diff <= DEGENERATE_RELATIVE_GAP * w2.max(w1);
-        gaps[j] = if degenerate { 0.0 } else { diff / w2 };
+        let dl = (l2 - l1).abs();
+        let degenerate = dl <= DEGENERATE_RELATIVE_GAP * w2.max(w1) * sum;
+        let t1 = sum * w2;
+        let prod = dl * t1;
+        // A product outside the normal range (|λ| beyond ~1e150) sends the
+        // row to the per-cell path, which divides directly.
+        bad |= !degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod);
+        let u = 1.0 / prod;
+        let inv_dl = t1 * u;
+        let gap = dl * (dl * u);
+        gaps[j] = if degenerate { 0.0 } else { gap };
         values[j] = match Q {
             0 => {
                 if degenerate {
                     f64::INFINITY
                 } else {
-                    2.0 * std::f64::consts::PI / diff
+                    2.0 * std::f64::consts::PI * sum * inv_dl
                 }
             }
             1 => w1,
@@ -461,7 +479,7 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
                 if degenerate {
                     0.0
                 } else {
-                    diff
+                    w2 * gap
                 }
             }
         };
