@@ -170,4 +170,21 @@ fn free_response_of_rigid_mode_drifts() {
             "{x:?} {v:?} {a:?}"
         );
     }
+    // Sampled over several parallel pieces (4096 samples each), with the
+    // vibrating mode excited as well: every sample equals the closed form.
+    let r = FreeResponse::new(&s, &m, &[0.01, -0.01], &[1.0, 1.0]).unwrap();
+    let grid = beatlab::response::TimeGrid::new(10.0, 1e-3, 2).unwrap();
+    let tr = r.sample(grid);
+    for k in [0, 1, 4095, 4096, 4097, 8192, 10_000] {
+        let (x, v, a) = r.state(grid.time(k));
+        for j in 0..2 {
+            let got = [tr.x(j)[k], tr.v(j)[k], tr.a(j)[k]];
+            for (g, want) in got.iter().zip([x[j], v[j], a[j]]) {
+                assert!(
+                    (g - want).abs() < 1e-11 * (1.0 + want.abs()),
+                    "k={k}: {g} vs {want}"
+                );
+            }
+        }
+    }
 }

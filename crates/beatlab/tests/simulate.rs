@@ -97,7 +97,10 @@ fn exact_sampling_matches_closed_form_and_conserves_energy() {
     // recurrence adds at most 64 steps of ε each.
     let w2 = m.modes[1].omega_rad_s;
     let scale = tr.max_abs_x();
-    for k in [0usize, 1, 63, 64, 65, 12_345, 100_000] {
+    // Block (256) and parallel-piece (4096) boundaries included.
+    for k in [
+        0usize, 1, 63, 64, 65, 255, 256, 4095, 4096, 4097, 12_345, 100_000,
+    ] {
         let t = grid.time(k);
         let tol = 128.0 * f64::EPSILON * (1.0 + w2 * t) * scale;
         let (x, v, a) = r.state(t);

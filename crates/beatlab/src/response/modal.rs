@@ -150,6 +150,16 @@ impl FreeResponse {
 const BLOCK: usize = 256;
 /// Independent phase recurrences per mode (samples k ≡ ℓ mod LANES).
 const LANES: usize = 8;
+/// Samples per parallel task (a whole number of blocks).
+const PIECE: usize = 16 * BLOCK;
+
+/// The vibrating modes' data the sampling kernel needs.
+struct Vibrating<'a> {
+    terms: Vec<&'a ModalTerm>,
+    shapes: Vec<&'a [f64]>,
+    /// e^{iωℓΔt} per mode and lane, as (sin, cos).
+    offsets: Vec<[(f64, f64); LANES]>,
+}
 
 impl FreeResponse {
     /// The exact response on a uniform grid (allocates the trajectory).
@@ -160,6 +170,8 @@ impl FreeResponse {
     /// multiplications (error ≲ 33·ε relative, far below 1e-12). The modal
     /// coordinates ηᵢ, η̇ᵢ of a block are then combined into x, v, a with
     /// contiguous multiply-adds (AVX2/FMA when the processor has them).
+    /// Pieces of 4096 samples are computed in parallel (rayon); each sample's
+    /// value does not depend on how the grid is cut.
     pub fn sample(&self, grid: TimeGrid) -> Trajectory {
         let mut tr = Trajectory::zeros(grid, self.n);
         self.sample_into(&mut tr);
@@ -172,57 +184,89 @@ impl FreeResponse {
     /// # Panics
     /// If `tr` has a different number of coordinates.
     pub fn sample_into(&self, tr: &mut Trajectory) {
+        use rayon::prelude::*;
         assert_eq!(
             tr.dof(),
             self.n,
             "trajectory has the wrong number of coordinates"
         );
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the features the function is compiled for are present.
-            unsafe { self.sample_avx2(tr) };
-            return;
-        }
-        self.sample_kernel(tr);
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn sample_avx2(&self, tr: &mut Trajectory) {
-        self.sample_kernel(tr);
-    }
-
-    #[inline(always)]
-    fn sample_kernel(&self, tr: &mut Trajectory) {
-        let n = self.n;
         let grid = tr.grid;
-        let vib: Vec<&ModalTerm> = self.terms.iter().filter(|t| !t.rigid_body).collect();
-        let shapes: Vec<&Vec<f64>> = self
+        let (terms, shapes): (Vec<&ModalTerm>, Vec<&[f64]>) = self
             .terms
             .iter()
             .zip(&self.shapes)
             .filter(|(t, _)| !t.rigid_body)
-            .map(|(_, s)| s)
+            .map(|(t, s)| (t, s.as_slice()))
+            .unzip();
+        let offsets = terms
+            .iter()
+            .map(|t| std::array::from_fn(|l| (t.omega_rad_s * grid.dt_s * l as f64).sin_cos()))
             .collect();
-        let nm = vib.len();
+        let vib = Vibrating {
+            terms,
+            shapes,
+            offsets,
+        };
+        tr.pieces_mut(PIECE)
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(c, mut cols)| self.sample_piece(&vib, grid, c * PIECE, &mut cols));
+    }
+
+    /// Samples `start …` into the 3n column pieces `cols` (x…, v…, a…).
+    fn sample_piece(
+        &self,
+        vib: &Vibrating<'_>,
+        grid: TimeGrid,
+        start: usize,
+        cols: &mut [&mut [f64]],
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the features the function is compiled for are present.
+            unsafe { self.sample_piece_avx2(vib, grid, start, cols) };
+            return;
+        }
+        self.sample_piece_kernel(vib, grid, start, cols);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn sample_piece_avx2(
+        &self,
+        vib: &Vibrating<'_>,
+        grid: TimeGrid,
+        start: usize,
+        cols: &mut [&mut [f64]],
+    ) {
+        self.sample_piece_kernel(vib, grid, start, cols);
+    }
+
+    #[inline(always)]
+    fn sample_piece_kernel(
+        &self,
+        vib: &Vibrating<'_>,
+        grid: TimeGrid,
+        start: usize,
+        cols: &mut [&mut [f64]],
+    ) {
+        let n = self.n;
+        let nm = vib.terms.len();
+        let len = cols.first().map_or(0, |c| c.len());
         let mut eta = vec![0.0; nm * BLOCK];
         let mut eta_d = vec![0.0; nm * BLOCK];
         let dt = grid.dt_s;
-        let offsets: Vec<[(f64, f64); LANES]> = vib
-            .iter()
-            .map(|t| std::array::from_fn(|l| (t.omega_rad_s * dt * l as f64).sin_cos()))
-            .collect();
-        for start in (0..grid.samples).step_by(BLOCK) {
-            let len = BLOCK.min(grid.samples - start);
-            for (m, t) in vib.iter().enumerate() {
+        for b0 in (0..len).step_by(BLOCK) {
+            let bl = BLOCK.min(len - b0);
+            for (m, t) in vib.terms.iter().enumerate() {
                 let (a, w) = (t.initial_modal_displacement, t.omega_rad_s);
                 let b = t.initial_modal_velocity / w;
                 let (rs, rc) = (w * dt * LANES as f64).sin_cos();
                 // Lane l starts at e^{iω(t₀ + lΔt)} = e^{iωt₀}·e^{iωlΔt}.
-                let (s0, c0) = (w * grid.time(start)).sin_cos();
+                let (s0, c0) = (w * grid.time(start + b0)).sin_cos();
                 let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
                 for l in 0..LANES {
-                    let (sl, cl) = offsets[m][l];
+                    let (sl, cl) = vib.offsets[m][l];
                     (s[l], c[l]) = (s0 * cl + c0 * sl, c0 * cl - s0 * sl);
                 }
                 let e = &mut eta[m * BLOCK..(m + 1) * BLOCK];
@@ -239,12 +283,13 @@ impl FreeResponse {
                     (s, c) = (ns, nc);
                 }
             }
+            let (xs, rest) = cols.split_at_mut(n);
+            let (vs, accs) = rest.split_at_mut(n);
             for j in 0..n {
-                let (x, v, acc) = tr.columns_mut(j);
                 let (x, v, acc) = (
-                    &mut x[start..start + len],
-                    &mut v[start..start + len],
-                    &mut acc[start..start + len],
+                    &mut xs[j][b0..b0 + bl],
+                    &mut vs[j][b0..b0 + bl],
+                    &mut accs[j][b0..b0 + bl],
                 );
                 if nm == 0 {
                     x.fill(0.0);
@@ -252,20 +297,21 @@ impl FreeResponse {
                     acc.fill(0.0);
                 }
                 for m in 0..nm {
-                    let p = shapes[m][j];
-                    let pa = -p * vib[m].omega_rad_s * vib[m].omega_rad_s;
+                    let p = vib.shapes[m][j];
+                    let w = vib.terms[m].omega_rad_s;
+                    let pa = -p * w * w;
                     let (e, ed) = (
-                        &eta[m * BLOCK..m * BLOCK + len],
-                        &eta_d[m * BLOCK..m * BLOCK + len],
+                        &eta[m * BLOCK..m * BLOCK + bl],
+                        &eta_d[m * BLOCK..m * BLOCK + bl],
                     );
                     if m == 0 {
-                        for q in 0..len {
+                        for q in 0..bl {
                             x[q] = p * e[q];
                             v[q] = p * ed[q];
                             acc[q] = pa * e[q];
                         }
                     } else {
-                        for q in 0..len {
+                        for q in 0..bl {
                             x[q] += p * e[q];
                             v[q] += p * ed[q];
                             acc[q] += pa * e[q];
@@ -282,10 +328,10 @@ impl FreeResponse {
         {
             let (q0, qd) = (term.initial_modal_displacement, term.initial_modal_velocity);
             for j in 0..n {
-                let (x, v, _) = tr.columns_mut(j);
-                for k in 0..grid.samples {
-                    x[k] += phi[j] * (q0 + qd * grid.time(k));
-                    v[k] += phi[j] * qd;
+                let (x, v) = cols.split_at_mut(n);
+                for k in 0..len {
+                    x[j][k] += phi[j] * (q0 + qd * grid.time(start + k));
+                    v[j][k] += phi[j] * qd;
                 }
             }
         }

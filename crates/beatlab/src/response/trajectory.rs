@@ -1,8 +1,8 @@
 //! Sampled motion on a uniform time grid tₖ = k·Δt, k = 0 … N−1.
 //!
 //! Displacements x (m or rad), velocities v (m/s or rad/s) and accelerations
-//! a (m/s² or rad/s²) are stored sample-major: coordinate j of sample k is at
-//! `k·n + j`. Energies follow from the system matrices:
+//! a (m/s² or rad/s²) are stored coordinate-major: coordinate j of sample k
+//! is at `j·N + k`. Energies follow from the system matrices:
 //! T = ½ vᵀ M v, U = ½ xᵀ K x, E = T + U (J).
 
 use crate::error::{Error, Result};
@@ -125,6 +125,28 @@ impl Trajectory {
             &mut self.v[r.clone()],
             &mut self.a[r],
         )
+    }
+
+    /// The histories cut into pieces of `len` samples (the last may be
+    /// shorter), for filling in parallel: piece c holds the 3n slices
+    /// x₁ … xₙ, v₁ … vₙ, a₁ … aₙ over samples c·len … .
+    ///
+    /// # Panics
+    /// If `len` is 0.
+    pub fn pieces_mut(&mut self, len: usize) -> Vec<Vec<&mut [f64]>> {
+        assert!(len > 0, "pieces of 0 samples");
+        let n = self.grid.samples;
+        let mut pieces: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(len))
+            .map(|_| Vec::with_capacity(3 * self.dof))
+            .collect();
+        for buf in [&mut self.x, &mut self.v, &mut self.a] {
+            for column in buf.chunks_mut(n.max(1)) {
+                for (piece, part) in pieces.iter_mut().zip(column.chunks_mut(len)) {
+                    piece.push(part);
+                }
+            }
+        }
+        pieces
     }
 
     /// Stores the state of sample k.
