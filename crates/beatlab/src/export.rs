@@ -53,10 +53,45 @@ fn write_rows(
     Ok(())
 }
 
+/// Appends a short byte string with two overlapping fixed-size copies
+/// instead of a variable-length `memcpy` call (numbers are ≤ 24 bytes; the
+/// call was 12 % of `beatlab simulate`'s time).
+#[inline(always)]
+fn push_short(out: &mut Vec<u8>, s: &[u8]) {
+    let n = s.len();
+    if !(4..=32).contains(&n) {
+        out.extend_from_slice(s);
+        return;
+    }
+    out.reserve(n);
+    let len = out.len();
+    // SAFETY: `reserve` made room for n more bytes after `len`; each copy
+    // reads W ≤ n bytes inside `s` and writes W bytes inside [len, len + n),
+    // so after it all n bytes are initialised and `set_len` is sound.
+    unsafe {
+        let (src, dst) = (s.as_ptr(), out.as_mut_ptr().add(len));
+        macro_rules! two {
+            ($t:ty) => {{
+                let w = std::mem::size_of::<$t>();
+                let head = src.cast::<$t>().read_unaligned();
+                let tail = src.add(n - w).cast::<$t>().read_unaligned();
+                dst.cast::<$t>().write_unaligned(head);
+                dst.add(n - w).cast::<$t>().write_unaligned(tail);
+            }};
+        }
+        match n {
+            16.. => two!(u128),
+            8.. => two!(u64),
+            _ => two!(u32),
+        }
+        out.set_len(len + n);
+    }
+}
+
 /// Appends one number to `out` (see [`write_f64`]).
 fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
     if v.is_finite() {
-        out.extend_from_slice(buf.format_finite(v).as_bytes());
+        push_short(out, buf.format_finite(v).as_bytes());
     } else if v.is_nan() {
         out.extend_from_slice(b"nan");
     } else if v > 0.0 {
@@ -134,4 +169,20 @@ pub fn write_spectrum_csv(
             push_f64(out, s.amplitude[k], buf);
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::push_short;
+
+    #[test]
+    fn short_pushes_append_exactly_the_bytes() {
+        let text: Vec<u8> = (0..40u8).map(|i| b'a' + i % 26).collect();
+        for n in 0..=40 {
+            let mut out = b"x,".to_vec();
+            push_short(&mut out, &text[..n]);
+            assert_eq!(&out[..2], b"x,");
+            assert_eq!(&out[2..], &text[..n], "length {n}");
+        }
+    }
 }
