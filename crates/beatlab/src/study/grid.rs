@@ -268,7 +268,8 @@ impl BeatMap<'_> {
         let y = self.ys()[i];
         if let (Some(plan), Some(rb)) = (&self.plan, rb.as_mut()) {
             let reduced = self.path() == MapPath::General;
-            plan.fill(i, y, self.xs(), rb, reduced, &|x, y| self.point_name(x, y))?;
+            let point = |x, y| self.point_name(x, y);
+            plan.fill(i, y, self.xs(), rb, reduced, &point)?;
             let bad = match self.path() {
                 MapPath::ClosedForm2Dof => {
                     plan.closed_form_row(self.quantity(), self.mass_min, rb, vrow, grow)

@@ -26,6 +26,7 @@
 mod assembly;
 pub mod coalescence;
 mod grid;
+mod kernels;
 pub mod map;
 pub mod npy;
 mod pencil;
@@ -33,6 +34,7 @@ pub mod range;
 mod rows;
 pub mod sweep;
 mod sym3;
+mod trig;
 pub mod veering;
 
 pub use coalescence::Coalescence;

@@ -20,22 +20,11 @@
 //! closed-form kernel is compiled for AVX-512 and AVX2 as well and picked at
 //! run time; any cell that fails a check makes the caller recompute the row
 //! cell by cell, which reports the error exactly.
-//!
-//! The n = 2 kernel is division-bound, so it trades divisions for
-//! multiplications by reciprocals (two per cell with M constant, instead of
-//! five): λ₁ = C·(1/q), λ₂ = q·(1/A), and with u = 1/(|Δλ|·Σω·ω₂)
-//!
-//! ```text
-//! T_b = 2π·Σω·(Σω·ω₂·u),   Δω/ω₂ = |Δλ|·(|Δλ|·u),   Σω = ω₁ + ω₂, Δλ = λ₂ − λ₁,
-//! ```
-//!
-//! which differs from the per-cell path's direct divisions by a few ulps.
 
 use super::assembly::{element_value, Parametric};
 use super::map::{cell_value, Quantity};
 use super::pencil::{self, jacobi_eigenvalues};
 use crate::error::{Error, Result};
-use crate::modal::{DEGENERATE_RELATIVE_GAP, MASS_CONDITION_LIMIT};
 use crate::model::{Element, ElementKind};
 
 #[derive(Debug, Clone)]
@@ -77,6 +66,11 @@ pub(crate) struct RowBuf {
     params: Vec<f64>,
     full: Vec<f64>,
     ev: Vec<f64>,
+    /// n = 3: the row's closed-form eigenvalues and acceptance flags.
+    ev3: [Vec<f64>; 3],
+    ok3: Vec<bool>,
+    /// [`RowPlan::fill`]'s row constants of the entries still uniform.
+    uniform: Vec<Option<f64>>,
 }
 
 fn upper_pairs(n: usize) -> Vec<(usize, usize)> {
@@ -213,11 +207,20 @@ impl<'m> RowPlan<'m> {
             params: sys.base.clone(),
             full: vec![0.0; 2 * self.n * self.n],
             ev: vec![0.0; self.n],
+            ev3: std::array::from_fn(|_| vec![0.0; if self.n == 3 { nx } else { 0 }]),
+            ok3: vec![false; if self.n == 3 { nx } else { 0 }],
+            uniform: Vec::with_capacity(3 * np),
         }
     }
 
     /// Fills the upper entries of K (and M, C) for row y over `xs`.
     /// `reduced`: also build C = L⁻¹KL⁻ᵀ (general path with constant M).
+    ///
+    /// An entry stays a single number while only row constants (its static
+    /// part and terms of y alone) have been added to it, and becomes an
+    /// array when the first term that varies along the row reaches it; the
+    /// additions are those of the per-cell assembly, in its order, so the
+    /// entries are identical to it.
     pub(crate) fn fill(
         &self,
         i: usize,
@@ -227,46 +230,49 @@ impl<'m> RowPlan<'m> {
         reduced: bool,
         point: &dyn Fn(Option<f64>, Option<f64>) -> String,
     ) -> Result<()> {
+        use super::kernels::{add_scaled, add_to_all, set_all};
         let reduced = reduced && self.c0.is_some();
         let nx = xs.len();
-        for (p, &v) in self.k0.iter().enumerate() {
-            b.k[p * nx..(p + 1) * nx].fill(v);
-        }
-        if !self.mass_constant {
-            for (p, &v) in self.m0.iter().enumerate() {
-                b.m[p * nx..(p + 1) * nx].fill(v);
-            }
-        }
-        if let (Some(c0), true) = (&self.c0, reduced) {
-            for (p, &v) in c0.iter().enumerate() {
-                b.c[p * nx..(p + 1) * nx].fill(v);
-            }
+        let np = self.pairs.len();
+        // The entries' row constants while uniform (None once materialised):
+        // K pairs, then M pairs, then C pairs.
+        let uni = &mut b.uniform;
+        uni.clear();
+        uni.extend(self.k0.iter().map(|&v| Some(v)));
+        uni.extend(self.m0.iter().map(|&v| (!self.mass_constant).then_some(v)));
+        match (&self.c0, reduced) {
+            (Some(c0), true) => uni.extend(c0.iter().map(|&v| Some(v))),
+            _ => uni.extend(std::iter::repeat_n(None, np)),
         }
         b.params[self.swept[1]] = y;
         for t in &self.terms {
+            let (arr, base) = match t.el.kind {
+                ElementKind::Inertia => (&mut b.m, np),
+                ElementKind::Spring => (&mut b.k, 0),
+            };
+            if let Source::Y(table) = &t.source {
+                let v = table[i];
+                let add = |u: &mut Option<f64>, dst: &mut [f64], add: f64| match u {
+                    Some(c) => *c += add,
+                    None => add_to_all(dst, add),
+                };
+                for &(p, gi, gj) in &t.pairs {
+                    add(
+                        &mut uni[base + p],
+                        &mut arr[p * nx..(p + 1) * nx],
+                        v * gi * gj,
+                    );
+                }
+                if reduced {
+                    for (p, &h) in t.reduced.iter().enumerate().filter(|(_, h)| **h != 0.0) {
+                        add(&mut uni[2 * np + p], &mut b.c[p * nx..(p + 1) * nx], v * h);
+                    }
+                }
+                continue;
+            }
             let vals: &[f64] = match &t.source {
                 Source::X(table) => table,
-                Source::Y(table) => {
-                    let v = table[i];
-                    let target = match t.el.kind {
-                        ElementKind::Inertia => &mut b.m,
-                        ElementKind::Spring => &mut b.k,
-                    };
-                    for &(p, gi, gj) in &t.pairs {
-                        let add = v * gi * gj;
-                        target[p * nx..(p + 1) * nx]
-                            .iter_mut()
-                            .for_each(|e| *e += add);
-                    }
-                    if reduced {
-                        for (p, &h) in t.reduced.iter().enumerate() {
-                            let add = v * h;
-                            b.c[p * nx..(p + 1) * nx].iter_mut().for_each(|e| *e += add);
-                        }
-                    }
-                    continue;
-                }
-                Source::Xy => {
+                _ => {
                     for (j, &x) in xs.iter().enumerate() {
                         b.params[self.swept[0]] = x;
                         b.vals[j] = element_value(t.el, &b.params).map_err(|e| Error::AtPoint {
@@ -277,21 +283,33 @@ impl<'m> RowPlan<'m> {
                     &b.vals
                 }
             };
-            let target = match t.el.kind {
-                ElementKind::Inertia => &mut b.m,
-                ElementKind::Spring => &mut b.k,
+            let add = |u: &mut Option<f64>, dst: &mut [f64], g: [f64; 2]| {
+                if let Some(c) = u.take() {
+                    set_all(dst, c);
+                }
+                add_scaled(dst, vals, g);
             };
             for &(p, gi, gj) in &t.pairs {
-                for (e, &v) in target[p * nx..(p + 1) * nx].iter_mut().zip(vals) {
-                    *e += v * gi * gj;
-                }
+                add(&mut uni[base + p], &mut arr[p * nx..(p + 1) * nx], [gi, gj]);
             }
             if reduced {
-                for (p, &h) in t.reduced.iter().enumerate() {
-                    for (e, &v) in b.c[p * nx..(p + 1) * nx].iter_mut().zip(vals) {
-                        *e += v * h;
-                    }
+                for (p, &h) in t.reduced.iter().enumerate().filter(|(_, h)| **h != 0.0) {
+                    add(
+                        &mut uni[2 * np + p],
+                        &mut b.c[p * nx..(p + 1) * nx],
+                        [h, 1.0],
+                    );
                 }
+            }
+        }
+        for (q, u) in uni.iter().enumerate() {
+            if let Some(c) = *u {
+                let (arr, p) = match q / np {
+                    0 => (&mut b.k, q),
+                    1 => (&mut b.m, q - np),
+                    _ => (&mut b.c, q - 2 * np),
+                };
+                set_all(&mut arr[p * nx..(p + 1) * nx], c);
             }
         }
         Ok(())
@@ -307,20 +325,9 @@ impl<'m> RowPlan<'m> {
         gaps: &mut [f64],
     ) -> bool {
         let nx = values.len();
-        let m = [&b.m[..nx], &b.m[nx..2 * nx], &b.m[2 * nx..3 * nx]];
-        let k = [&b.k[..nx], &b.k[nx..2 * nx], &b.k[2 * nx..3 * nx]];
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F (checked just above).
-                return unsafe { closed_form_avx512(q, mass_min, m, k, values, gaps) };
-            }
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the CPU supports AVX2 (checked just above).
-                return unsafe { closed_form_avx2(q, mass_min, m, k, values, gaps) };
-            }
-        }
-        closed_form_kernel(q, mass_min, m, k, values, gaps)
+        let m = [0, 1, 2].map(|p| &b.m[p * nx..(p + 1) * nx]);
+        let k = [0, 1, 2].map(|p| &b.k[p * nx..(p + 1) * nx]);
+        super::kernels::closed_form_row(q, mass_min, m, k, values, gaps)
     }
 
     /// The general path over the row; true if a cell failed a check.
@@ -334,23 +341,25 @@ impl<'m> RowPlan<'m> {
         gaps: &mut [f64],
     ) -> bool {
         let (n, nx) = (self.n, values.len());
+        let reduced = mass_min.is_some() && !b.c.is_empty() && self.mass_constant;
+        if let (Some(mass_min), true, 3) = (mass_min, reduced, n) {
+            return self.three_dof_row(q, mass_min, b, values, gaps);
+        }
         let (mfull, kfull) = b.full.split_at_mut(n * n);
         for j in 0..nx {
             let ev = &mut b.ev;
-            let ok = if let (Some(mass_min), false) =
-                (mass_min, b.c.is_empty() || !self.mass_constant)
-            {
+            let ok = if let (Some(mass_min), true) = (mass_min, reduced) {
                 let mut norm2 = 0.0;
                 for (p, &(r, s)) in self.pairs.iter().enumerate() {
-                    let (c, kv) = (b.c[p * nx + j], b.k[p * nx + j]);
-                    kfull[r * n + s] = c;
-                    kfull[s * n + r] = c;
+                    let kv = b.k[p * nx + j];
                     norm2 += if r == s { kv * kv } else { 2.0 * kv * kv };
                 }
-                match (n == 3).then(|| super::sym3::eigenvalues(kfull)).flatten() {
-                    Some(e3) => ev.copy_from_slice(&e3),
-                    None => jacobi_eigenvalues(kfull, n, ev),
+                for (p, &(r, s)) in self.pairs.iter().enumerate() {
+                    let c = b.c[p * nx + j];
+                    kfull[r * n + s] = c;
+                    kfull[s * n + r] = c;
                 }
+                jacobi_eigenvalues(kfull, n, ev);
                 let tol = 64.0 * n as f64 * f64::EPSILON * norm2.sqrt() / mass_min;
                 pencil::clean_eigenvalues(ev, tol).is_ok()
             } else {
@@ -370,145 +379,116 @@ impl<'m> RowPlan<'m> {
         }
         false
     }
-}
 
-/// The closed form of [`pencil::closed_form`] and the cell rules of
-/// [`cell_value`] for arrays, by reciprocals (see the module header); dispatches on the
-/// quantity and on whether M varies, so that the loop has no branches.
-#[inline(always)]
-fn closed_form_kernel(
-    q: Quantity,
-    mass_min: Option<f64>,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    macro_rules! go {
-        ($q:expr) => {
-            match mass_min {
-                Some(mm) => closed_form_loop::<$q, false>(mm, m, k, values, gaps),
-                None => closed_form_loop::<$q, true>(1.0, m, k, values, gaps),
+    /// The general path for n = 3 with M constant (C = L⁻¹KL⁻ᵀ assembled):
+    /// the closed form of [`super::sym3`] over the whole row, Jacobi for the
+    /// cells it declines, then the cell rules, all but Jacobi vectorised.
+    /// True if a cell failed a check.
+    fn three_dof_row(
+        &self,
+        q: Quantity,
+        mass_min: f64,
+        b: &mut RowBuf,
+        values: &mut [f64],
+        gaps: &mut [f64],
+    ) -> bool {
+        let nx = values.len();
+        let c: [&[f64]; 6] = std::array::from_fn(|p| &b.c[p * nx..(p + 1) * nx]);
+        let [e0, e1, e2] = &mut b.ev3;
+        let (e0, e1, e2) = (&mut e0[..nx], &mut e1[..nx], &mut e2[..nx]);
+        super::sym3::eigenvalues_row(c, [&mut *e0, &mut *e1, &mut *e2], &mut b.ok3[..nx]);
+        let full = &mut b.full[..9];
+        for j in (0..nx).filter(|&j| !b.ok3[j]) {
+            for (p, &(r, s)) in self.pairs.iter().enumerate() {
+                (full[r * 3 + s], full[s * 3 + r]) = (c[p][j], c[p][j]);
             }
-        };
-    }
-    match q {
-        Quantity::BeatPeriod => go!(0),
-        Quantity::Omega1 => go!(1),
-        Quantity::Omega2 => go!(2),
-        Quantity::Separation => go!(3),
+            jacobi_eigenvalues(full, 3, &mut b.ev);
+            (e0[j], e1[j], e2[j]) = (b.ev[0], b.ev[1], b.ev[2]);
+        }
+        let k: [&[f64]; 6] = std::array::from_fn(|p| &b.k[p * nx..(p + 1) * nx]);
+        super::kernels::three_dof_row(q, mass_min, k, [&*e0, &*e1, &*e2], values, gaps)
     }
 }
 
-#[inline(always)]
-fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
-    mm: f64,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    let mut bad = false;
-    let nx = values.len();
-    let (m0, m1, m2) = (&m[0][..nx], &m[1][..nx], &m[2][..nx]);
-    let (k0, k1, k2) = (&k[0][..nx], &k[1][..nx], &k[2][..nx]);
-    let gaps = &mut gaps[..nx];
-    // With M constant along the row, 1/det M is computed once.
-    let inv_det_m = match (MASS_VARIES, nx) {
-        (false, 1..) => 1.0 / (m0[0] * m2[0] - m1[0] * m1[0]),
-        _ => 0.0,
-    };
-    for j in 0..nx {
-        let (a11, a12, a22) = (m0[j], m1[j], m2[j]);
-        let (c11, c12, c22) = (k0[j], k1[j], k2[j]);
-        let a = a11 * a22 - a12 * a12;
-        let (mass_min, inv_a) = if MASS_VARIES {
-            let half_tr = 0.5 * (a11 + a22);
-            let r = (0.25 * (a11 - a22) * (a11 - a22) + a12 * a12).sqrt();
-            let hi = half_tr + r;
-            let lo = if hi > 0.0 { a / hi } else { half_tr - r };
-            bad |= !(lo > 0.0) | !(a11 > 0.0) | (hi / lo > MASS_CONDITION_LIMIT);
-            (lo, 1.0 / a)
-        } else {
-            (mm, inv_det_m)
-        };
-        let b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12;
-        let c = c11 * c22 - c12 * c12;
-        let d1 = a11 * c22 - a22 * c11;
-        let disc = (d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22)).max(0.0);
-        let qq = 0.5 * (b + disc.sqrt());
-        let pos = qq > 0.0;
-        // λ₁ = C/q and λ₂ = q/A (Vieta, no cancellation), by reciprocals.
-        let l1 = if pos { c * (1.0 / qq) } else { 0.0 };
-        let l2 = if pos { qq * inv_a } else { 0.0 };
-        // τ₀ = 128·ε·‖K‖_F/λ_min(M), compared squared (no square root).
-        let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
-        let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
-        let tol2 = scale * scale * norm2;
-        let (s1, s2) = (l1 * l1 <= tol2, l2 * l2 <= tol2);
-        bad |= (l1 < 0.0 && !s1) | l1.is_nan() | (l2 < 0.0 && !s2) | l2.is_nan();
-        let l1 = if s1 { 0.0 } else { l1 };
-        let l2 = if s2 { 0.0 } else { l2 };
-        // The rules of BeatPeriod::from_eigenvalues with one division:
-        // Δω = |λ₂ − λ₁|/(ω₁ + ω₂), degenerate when Δω ≤ 1e-9·max ω; with
-        // u = 1/(|Δλ|·Σω·ω₂): T_b = 2π·Σω·(Σω·ω₂·u), gap Δω/ω₂ = |Δλ|·(|Δλ|·u).
-        let (w1, w2) = (l1.sqrt(), l2.sqrt());
-        let sum = w1 + w2;
-        let dl = (l2 - l1).abs();
-        let degenerate = dl <= DEGENERATE_RELATIVE_GAP * w2.max(w1) * sum;
-        let t1 = sum * w2;
-        let prod = dl * t1;
-        // A product outside the normal range (|λ| beyond ~1e150) sends the
-        // row to the per-cell path, which divides directly.
-        bad |= !degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod);
-        let u = 1.0 / prod;
-        let inv_dl = t1 * u;
-        let gap = dl * (dl * u);
-        gaps[j] = if degenerate { 0.0 } else { gap };
-        values[j] = match Q {
-            0 => {
-                if degenerate {
-                    f64::INFINITY
-                } else {
-                    2.0 * std::f64::consts::PI * sum * inv_dl
+#[cfg(test)]
+mod tests {
+    use super::RowPlan;
+    use crate::model::{ElementKind, Model};
+    use crate::study::assembly::Parametric;
+
+    /// Terms of x alone, y alone and both, interleaved, and a mass that
+    /// depends on y: every entry the row assembly builds is bit for bit the
+    /// per-cell assembly's.
+    #[test]
+    fn row_entries_equal_the_per_cell_assembly_exactly() {
+        let model = Model::new("mixed", &["x1", "x2", "x3"])
+            .unwrap()
+            .with_parameter("a", "100")
+            .unwrap()
+            .with_parameter("b", "7")
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m1", "1.3", &[("x1", "1")])
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m2", "2 + b/10", &[("x2", "1")])
+            .unwrap()
+            .with_element(
+                ElementKind::Inertia,
+                "m3",
+                "0.7",
+                &[("x3", "1"), ("x1", "0.25")],
+            )
+            .unwrap()
+            .with_element(ElementKind::Spring, "k1", "b * 3.1", &[("x1", "1")])
+            .unwrap()
+            .with_element(ElementKind::Spring, "k2", "a", &[("x1", "-1"), ("x2", "1")])
+            .unwrap()
+            .with_element(
+                ElementKind::Spring,
+                "k3",
+                "a * b / 3",
+                &[("x2", "-1"), ("x3", "0.3")],
+            )
+            .unwrap()
+            .with_element(
+                ElementKind::Spring,
+                "k4",
+                "b + 0.1",
+                &[("x3", "1"), ("x1", "0.7")],
+            )
+            .unwrap()
+            .with_element(ElementKind::Spring, "k5", "17", &[("x2", "1")])
+            .unwrap();
+        let (ia, ib) = (
+            model.parameter_index("a").unwrap(),
+            model.parameter_index("b").unwrap(),
+        );
+        let sys = Parametric::new(&model, &[ia, ib]).unwrap();
+        let xs: Vec<f64> = (0..37).map(|j| 10.0 + 3.7 * j as f64).collect();
+        let ys: Vec<f64> = (0..5).map(|i| 0.3 + 1.9 * i as f64).collect();
+        let plan = RowPlan::new(&sys, &xs, &ys, None, &|_, _| String::new())
+            .unwrap()
+            .expect("tabulated");
+        let mut b = plan.buffer(&sys, xs.len());
+        let (mut s, mut m, mut k) = (sys.scratch(), vec![0.0; 9], vec![0.0; 9]);
+        let nx = xs.len();
+        for (i, &y) in ys.iter().enumerate() {
+            plan.fill(i, y, &xs, &mut b, false, &|_, _| String::new())
+                .unwrap();
+            for (j, &x) in xs.iter().enumerate() {
+                sys.assemble(&[x, y], &mut s, &mut m, &mut k).unwrap();
+                for (p, &(r, c)) in plan.pairs.iter().enumerate() {
+                    assert_eq!(
+                        b.k[p * nx + j].to_bits(),
+                        k[r * 3 + c].to_bits(),
+                        "K[{r}][{c}] at ({x}, {y})"
+                    );
+                    assert_eq!(
+                        b.m[p * nx + j].to_bits(),
+                        m[r * 3 + c].to_bits(),
+                        "M[{r}][{c}] at ({x}, {y})"
+                    );
                 }
             }
-            1 => w1,
-            2 => w2,
-            _ => {
-                if degenerate {
-                    0.0
-                } else {
-                    w2 * gap
-                }
-            }
-        };
+        }
     }
-    bad
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn closed_form_avx512(
-    q: Quantity,
-    mass_min: Option<f64>,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    closed_form_kernel(q, mass_min, m, k, values, gaps)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn closed_form_avx2(
-    q: Quantity,
-    mass_min: Option<f64>,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    closed_form_kernel(q, mass_min, m, k, values, gaps)
 }

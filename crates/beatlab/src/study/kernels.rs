@@ -1,0 +1,334 @@
+//! Vectorised per-row kernels of maps: the n = 2 closed form, and the cell
+//! rules applied to a row of n = 3 eigenvalues.
+//!
+//! Both apply, per cell, the rules of [`super::map::cell_value`] and of the
+//! per-cell path — zero-eigenvalue tolerance τ₀ = 64·n·ε·‖K‖_F/λ_min(M)
+//! (compared squared: no square root), an eigenvalue below −τ₀ or NaN
+//! fails the cell, and the beat rules of `BeatPeriod::from_eigenvalues` —
+//! but branch-free, so that the loops vectorise; they are compiled for
+//! AVX-512 and AVX2 as well and picked at run time. A failed cell makes the
+//! caller recompute the row cell by cell, which reports the error exactly.
+//!
+//! The loops are division-bound, so they trade divisions for
+//! multiplications by reciprocals. For n = 2 (two divisions per cell with M
+//! constant, instead of five): with A = det M, C = det K and q = (B + √D)/2,
+//! λ₁ = C·(1/q), λ₂ = q·(1/A). The beat rules, with
+//! u = 1/(|Δλ|·Σω·ω₂):
+//!
+//! ```text
+//! T_b = 2π·Σω·(Σω·ω₂·u),   Δω/ω₂ = |Δλ|·(|Δλ|·u),   Σω = ω₁ + ω₂, Δλ = λ₂ − λ₁,
+//! degenerate ⇔ |Δλ| ≤ 1e-9·max(ω₁, ω₂)·Σω   (Δω ≤ 1e-9·max ω, as Δω = |Δλ|/Σω).
+//! ```
+//!
+//! The results differ from the per-cell path's direct divisions by a few
+//! ulps (more near coalescence, where T_b itself is ill-conditioned). Where
+//! |Δλ|·Σω·ω₂ leaves the normal range (|λ| beyond about 1e±150) the cell
+//! fails and the per-cell path divides directly.
+
+use super::map::Quantity;
+
+/// Calls `$f` compiled for AVX-512 or AVX2 when the CPU has it (an array loop).
+macro_rules! dispatch {
+    ($f:ident($($arg:expr),*)) => {{
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            #[target_feature(enable = "avx512f")]
+            fn widest(f: impl FnOnce()) {
+                f()
+            }
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe { widest(|| $f($($arg),*)) };
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            #[target_feature(enable = "avx2")]
+            fn wide(f: impl FnOnce()) {
+                f()
+            }
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { wide(|| $f($($arg),*)) };
+        }
+        $f($($arg),*)
+    }};
+}
+use crate::modal::{DEGENERATE_RELATIVE_GAP, MASS_CONDITION_LIMIT};
+
+/// The n = 2 closed form over a row: M and K as upper entries (11, 12, 22)
+/// per cell. `mass_min`: λ_min(M) when M is constant along the row (else it
+/// is checked per cell). True if a cell failed.
+pub(crate) fn closed_form_row(
+    q: Quantity,
+    mass_min: Option<f64>,
+    m: [&[f64]; 3],
+    k: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe { closed_form_avx512(q, mass_min, m, k, values, gaps) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
+            return unsafe { closed_form_avx2(q, mass_min, m, k, values, gaps) };
+        }
+    }
+    closed_form_kernel(q, mass_min, m, k, values, gaps)
+}
+
+/// The cell rules over a row of n = 3 eigenvalues `ev` (ascending, per
+/// cell), with K's upper entries (00, 01, 02, 11, 12, 22) for τ₀ and
+/// λ_min(M) = `mass_min`. True if a cell failed.
+pub(crate) fn three_dof_row(
+    q: Quantity,
+    mass_min: f64,
+    k: [&[f64]; 6],
+    ev: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked just above).
+            return unsafe { three_dof_avx512(q, mass_min, k, ev, values, gaps) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
+            return unsafe { three_dof_avx2(q, mass_min, k, ev, values, gaps) };
+        }
+    }
+    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+}
+
+/// dst[j] += v·c (the same constant added to every cell).
+pub(crate) fn add_to_all(dst: &mut [f64], c: f64) {
+    dispatch!(add_to_all_kernel(dst, c));
+}
+
+/// dst[j] += (src[j]·g₀)·g₁, the rank-one assembly term of one cell.
+pub(crate) fn add_scaled(dst: &mut [f64], src: &[f64], g: [f64; 2]) {
+    dispatch!(add_scaled_kernel(dst, src, g));
+}
+
+/// dst[j] = c.
+pub(crate) fn set_all(dst: &mut [f64], c: f64) {
+    dispatch!(set_all_kernel(dst, c));
+}
+
+#[inline(always)]
+fn set_all_kernel(dst: &mut [f64], c: f64) {
+    dst.fill(c);
+}
+
+#[inline(always)]
+fn add_to_all_kernel(dst: &mut [f64], c: f64) {
+    dst.iter_mut().for_each(|e| *e += c);
+}
+
+#[inline(always)]
+fn add_scaled_kernel(dst: &mut [f64], src: &[f64], g: [f64; 2]) {
+    for (e, &v) in dst.iter_mut().zip(src) {
+        *e += v * g[0] * g[1];
+    }
+}
+
+/// Dispatches on the quantity, so that the loops have no branches.
+macro_rules! by_quantity {
+    ($q:expr, $f:ident::<_ $(, $c:tt)*>($($arg:expr),*)) => {
+        match $q {
+            Quantity::BeatPeriod => $f::<0 $(, $c)*>($($arg),*),
+            Quantity::Omega1 => $f::<1 $(, $c)*>($($arg),*),
+            Quantity::Omega2 => $f::<2 $(, $c)*>($($arg),*),
+            Quantity::Separation => $f::<3 $(, $c)*>($($arg),*),
+        }
+    };
+}
+
+#[inline(always)]
+fn closed_form_kernel(
+    q: Quantity,
+    mass_min: Option<f64>,
+    m: [&[f64]; 3],
+    k: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    match mass_min {
+        Some(mm) => by_quantity!(q, closed_form_loop::<_, false>(mm, m, k, values, gaps)),
+        None => by_quantity!(q, closed_form_loop::<_, true>(1.0, m, k, values, gaps)),
+    }
+}
+
+#[inline(always)]
+fn three_dof_kernel(
+    q: Quantity,
+    mass_min: f64,
+    k: [&[f64]; 6],
+    ev: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    by_quantity!(q, three_dof_loop::<_>(mass_min, k, ev, values, gaps))
+}
+
+/// The cell's (value, relative gap Δω/ω₂, failed) from its two lowest
+/// eigenvalues (rad²/s²), given τ₀² (see the module docs).
+#[inline(always)]
+fn beat_cell<const Q: u8>(l1: f64, l2: f64, tol2: f64) -> (f64, f64, bool) {
+    let (s1, s2) = (l1 * l1 <= tol2, l2 * l2 <= tol2);
+    let bad = (l1 < 0.0 && !s1) | l1.is_nan() | (l2 < 0.0 && !s2) | l2.is_nan();
+    let l1 = if s1 { 0.0 } else { l1 };
+    let l2 = if s2 { 0.0 } else { l2 };
+    let (w1, w2) = (l1.sqrt(), l2.sqrt());
+    let sum = w1 + w2;
+    let dl = (l2 - l1).abs();
+    let degenerate = dl <= DEGENERATE_RELATIVE_GAP * w2.max(w1) * sum;
+    let t1 = sum * w2;
+    let prod = dl * t1;
+    let bad = bad | (!degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod));
+    let u = 1.0 / prod;
+    let gap = dl * (dl * u);
+    let value = match Q {
+        0 if degenerate => f64::INFINITY,
+        0 => 2.0 * std::f64::consts::PI * sum * (t1 * u),
+        1 => w1,
+        2 => w2,
+        _ if degenerate => 0.0,
+        _ => w2 * gap,
+    };
+    (value, if degenerate { 0.0 } else { gap }, bad)
+}
+
+#[inline(always)]
+fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
+    mm: f64,
+    m: [&[f64]; 3],
+    k: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    let mut bad = false;
+    let nx = values.len();
+    let (m0, m1, m2) = (&m[0][..nx], &m[1][..nx], &m[2][..nx]);
+    let (k0, k1, k2) = (&k[0][..nx], &k[1][..nx], &k[2][..nx]);
+    let gaps = &mut gaps[..nx];
+    // With M constant along the row, 1/det M is computed once.
+    let inv_det_m = match (MASS_VARIES, nx) {
+        (false, 1..) => 1.0 / (m0[0] * m2[0] - m1[0] * m1[0]),
+        _ => 0.0,
+    };
+    for j in 0..nx {
+        let (a11, a12, a22) = (m0[j], m1[j], m2[j]);
+        let (c11, c12, c22) = (k0[j], k1[j], k2[j]);
+        let a = a11 * a22 - a12 * a12;
+        let (mass_min, inv_a) = if MASS_VARIES {
+            let half_tr = 0.5 * (a11 + a22);
+            let r = (0.25 * (a11 - a22) * (a11 - a22) + a12 * a12).sqrt();
+            let hi = half_tr + r;
+            let lo = if hi > 0.0 { a / hi } else { half_tr - r };
+            bad |= !(lo > 0.0) | !(a11 > 0.0) | (hi / lo > MASS_CONDITION_LIMIT);
+            (lo, 1.0 / a)
+        } else {
+            (mm, inv_det_m)
+        };
+        let b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12;
+        let c = c11 * c22 - c12 * c12;
+        let d1 = a11 * c22 - a22 * c11;
+        let disc = (d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22)).max(0.0);
+        let qq = 0.5 * (b + disc.sqrt());
+        let pos = qq > 0.0;
+        // λ₁ = C/q and λ₂ = q/A (Vieta, no cancellation), by reciprocals.
+        let l1 = if pos { c * (1.0 / qq) } else { 0.0 };
+        let l2 = if pos { qq * inv_a } else { 0.0 };
+        let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
+        let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
+        let (value, gap, failed) = beat_cell::<Q>(l1, l2, scale * scale * norm2);
+        bad |= failed;
+        (values[j], gaps[j]) = (value, gap);
+    }
+    bad
+}
+
+#[inline(always)]
+fn three_dof_loop<const Q: u8>(
+    mass_min: f64,
+    k: [&[f64]; 6],
+    ev: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    let mut bad = false;
+    let nx = values.len();
+    let k = k.map(|v| &v[..nx]);
+    let ev = ev.map(|v| &v[..nx]);
+    let gaps = &mut gaps[..nx];
+    let scale = 64.0 * 3.0 * f64::EPSILON / mass_min;
+    for j in 0..nx {
+        let (k00, k01, k02, k11, k12, k22) = (k[0][j], k[1][j], k[2][j], k[3][j], k[4][j], k[5][j]);
+        let norm2 = k00 * k00 + k11 * k11 + k22 * k22 + 2.0 * (k01 * k01 + k02 * k02 + k12 * k12);
+        let tol2 = scale * scale * norm2;
+        let l3 = ev[2][j];
+        bad |= (l3 < 0.0 && !(l3 * l3 <= tol2)) | l3.is_nan();
+        let (value, gap, failed) = beat_cell::<Q>(ev[0][j], ev[1][j], tol2);
+        bad |= failed;
+        (values[j], gaps[j]) = (value, gap);
+    }
+    bad
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn closed_form_avx512(
+    q: Quantity,
+    mass_min: Option<f64>,
+    m: [&[f64]; 3],
+    k: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    closed_form_kernel(q, mass_min, m, k, values, gaps)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn closed_form_avx2(
+    q: Quantity,
+    mass_min: Option<f64>,
+    m: [&[f64]; 3],
+    k: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    closed_form_kernel(q, mass_min, m, k, values, gaps)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn three_dof_avx512(
+    q: Quantity,
+    mass_min: f64,
+    k: [&[f64]; 6],
+    ev: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn three_dof_avx2(
+    q: Quantity,
+    mass_min: f64,
+    k: [&[f64]; 6],
+    ev: [&[f64]; 3],
+    values: &mut [f64],
+    gaps: &mut [f64],
+) -> bool {
+    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+}
