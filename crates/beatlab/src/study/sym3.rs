@@ -18,6 +18,10 @@
 //! relative error is at most about 0.6·ε·λ_max²/(λ_min·gap_min).
 //! So [`eigenvalues`] declines (returns `None`) unless
 //! λ_min·gap_min ≥ [`ACCEPT`]·λ_max², and the caller uses the Jacobi kernel.
+//!
+//! The evaluation is branch-free and call-free (polynomial arctangent and
+//! sine/cosine from [`super::trig`], r never formed, one division), so that
+//! [`eigenvalues_row`] vectorises over the cells of a map row.
 
 /// The closed form accepts only where (λ_min/λ_max)·(gap_min/λ_max) is at
 /// least this; its relative error is then below 0.6ε/ACCEPT ≈ 1.3e-13
@@ -287,6 +291,55 @@ mod tests {
             "{worst:e} vs Jacobi {worst_jacobi:e}"
         );
         eprintln!("closed form {worst:e}, Jacobi {worst_jacobi:e} (max relative error, {accepted} accepted)");
+    }
+
+    /// The row kernel (vectorised, AVX-512/AVX2) gives the scalar results
+    /// bit for bit, including which cells it declines.
+    #[test]
+    fn row_kernel_equals_the_scalar_closed_form() {
+        let mut seed = 5;
+        let cells: Vec<Vec<f64>> = (0..1003)
+            .map(|k| {
+                let lam = match k % 3 {
+                    0 => {
+                        let scale = 10f64.powf(20.0 * rng(&mut seed) - 10.0);
+                        spectrum(&mut seed, scale)
+                    }
+                    1 => [1.0, 1.0 + 1e-7, 2.0],
+                    _ => [rng(&mut seed), 1.0 + rng(&mut seed), 2.5],
+                };
+                matrix(lam, &mut seed)
+            })
+            .collect();
+        let upper = [0, 1, 2, 4, 5, 8];
+        let cols: Vec<Vec<f64>> = upper
+            .iter()
+            .map(|&e| cells.iter().map(|a| a[e]).collect())
+            .collect();
+        let n = cells.len();
+        let (mut lo, mut mid, mut hi, mut ok) =
+            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![false; n]);
+        eigenvalues_row(
+            std::array::from_fn(|p| cols[p].as_slice()),
+            [&mut lo, &mut mid, &mut hi],
+            &mut ok,
+        );
+        let mut declined = 0;
+        for (j, a) in cells.iter().enumerate() {
+            match eigenvalues(a) {
+                Some(ev) => {
+                    assert!(ok[j], "cell {j}");
+                    for (got, want) in [lo[j], mid[j], hi[j]].iter().zip(ev) {
+                        assert_eq!(got.to_bits(), want.to_bits(), "cell {j}");
+                    }
+                }
+                None => {
+                    declined += 1;
+                    assert!(!ok[j], "cell {j}");
+                }
+            }
+        }
+        assert!(declined > 300 && declined < n, "declined {declined}");
     }
 
     #[test]
