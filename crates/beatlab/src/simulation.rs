@@ -7,6 +7,12 @@
 //! T = ½vᵀMv, U = ½xᵀKx (J). Spectra follow the contract of
 //! [`crate::spectrum`]; each peak is matched to the nearest natural frequency
 //! f_i and reported with |f − f_i|/f_i.
+//!
+//! Spectra, peaks and phases are taken over the half-open record
+//! [0, T), T = (N − 1)·Δt: the first N − 1 of the N samples, the last one
+//! closing the period. So the bins are exactly fₖ = k/T (0.1 Hz for a 10 s
+//! record) and, on the usual grids, the FFT length is smooth (10 s at
+//! 0.1 ms: 10⁵ = 2⁵·5⁵ rather than the prime-factor-heavy 100 001).
 
 use crate::error::{Error, Result};
 use crate::integrate::{simulate, Method, RunStats};
@@ -103,7 +109,7 @@ pub struct SimulationSummary {
     pub modal: ModalSummary,
     /// Window name.
     pub window: String,
-    /// Spectral resolution Δf = 1/(NΔt), Hz.
+    /// Spectral resolution Δf = 1/T = 1/((N − 1)Δt), Hz (module docs).
     pub spectrum_resolution_hz: f64,
     /// Peaks of every coordinate, matched to natural frequencies.
     pub spectrum_peaks: Vec<MatchedPeak>,
@@ -154,20 +160,22 @@ impl Simulation {
         let energy = EnergyHistory::new(&traj, &system.mass_matrix, &system.stiffness_matrix);
         let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
         let dt = spec.grid.dt_s;
-        let an = Analyzer::new(spec.grid.samples, dt, spec.window);
+        // The half-open record [0, T) (module docs).
+        let len = spectral_length(spec.grid.samples);
+        let an = Analyzer::new(len, dt, spec.window);
         // Per coordinate, in parallel: the spectrum of x with its peaks, and
         // the phase of a against v (each FFT and refinement is independent).
         let per: Vec<_> = (0..n)
             .into_par_iter()
             .map(|j| {
-                let x = traj.x(j);
+                let x = &traj.x(j)[..len];
                 let ((spectrum, found), lead) = rayon::join(
                     || {
                         let spectrum = an.spectrum(x);
                         let found = peaks_in(&an, x, &spectrum, usize::MAX);
                         (spectrum, found)
                     },
-                    || phase::lead(&an, traj.v(j), traj.a(j)),
+                    || phase::lead(&an, &traj.v(j)[..len], &traj.a(j)[..len]),
                 );
                 let matched: Vec<_> = found
                     .into_iter()
@@ -224,6 +232,16 @@ impl Simulation {
             spectra,
             summary,
         })
+    }
+}
+
+/// Samples of the half-open record [0, T): all but the last (which closes
+/// the period), or all of them for a record of fewer than 3.
+pub fn spectral_length(samples: usize) -> usize {
+    if samples >= 3 {
+        samples - 1
+    } else {
+        samples
     }
 }
 

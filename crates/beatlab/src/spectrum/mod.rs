@@ -10,8 +10,9 @@
 //! ```
 //!
 //! at fₖ = k/(N·Δt) Hz, k = 0 … ⌊N/2⌋, so a sinusoid of amplitude a centred on a
-//! bin reads Aₖ = a (units of x). The resolution is Δf = 1/(N·Δt): 0.1 Hz for a
-//! 10 s record. Windows: [`Window::Hann`] (periodic, wₙ = ½(1 − cos 2πn/N);
+//! bin reads Aₖ = a (units of x). The resolution is Δf = 1/(N·Δt). (A
+//! simulation passes its half-open record [0, T), N − 1 of its samples, so
+//! that Δf = 1/T: 0.1 Hz for a 10 s record; see [`crate::simulation`].) Windows: [`Window::Hann`] (periodic, wₙ = ½(1 − cos 2πn/N);
 //! main lobe ±2 bins, side lobes ≤ −31 dB) and [`Window::Rectangular`].
 //!
 //! Peaks ([`peaks`]) are bins that are the largest within ±3 bins and at
