@@ -12,34 +12,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 }
 
 /// Calls `fill` with a buffered writer on a temporary file next to `path`,
-/// then renames it to `path`. On any error the temporary file is removed.
+/// then moves it into place with [`commit_all`] (a previous file is moved
+/// aside first and removed after, so a failed run keeps it). On any error
+/// the temporary file is removed.
 pub fn write_atomic_with(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> Result<()>,
 ) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create folder {}", dir.display()))?;
-    let tmp = temp_name(path);
-    let result = (|| -> Result<()> {
-        let file = std::fs::File::create(&tmp)
-            .with_context(|| format!("cannot create {}", tmp.display()))?;
-        let mut w = std::io::BufWriter::new(file);
-        fill(&mut w)?;
-        // No fsync: the rename makes the file appear whole or not at all, which
-        // is the guarantee a failed run needs; durability across power loss
-        // would cost more than the computation itself here.
-        w.into_inner().map_err(|e| e.into_error())?;
-        std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    let mut file = AtomicFile::create(path)?;
+    fill(file.writer())?;
+    commit_all(vec![file])
 }
 
 fn temp_name(path: &Path) -> PathBuf {
@@ -131,7 +113,11 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
             } else {
                 None
             };
-            // No fsync, as in write_atomic: the renames give all-or-nothing.
+            // No fsync: the renames make the files appear whole or not at
+            // all, which is the guarantee a failed run needs; durability
+            // across power loss would cost more than the computation. Moving
+            // the old file aside first (rather than renaming over it) also
+            // spares ext4's flush-on-replace (auto_da_alloc).
             if let Err(e) = std::fs::rename(&f.tmp, &f.path) {
                 if let Some(b) = &backup {
                     let _ = std::fs::rename(b, &f.path);

@@ -2,7 +2,7 @@
 
 use super::load_model;
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
-use crate::output::write_atomic_with;
+use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
 use beatlab::export::{write_response_csv, write_spectrum_csv};
 use beatlab::integrate::{Method, Rk45Options, StepControl};
@@ -11,6 +11,7 @@ use beatlab::response::TimeGrid;
 use beatlab::simulation::{Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
 use beatlab::units::{parse_quantity, Dimension};
+use std::io::Write;
 
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let model = load_model(&args.model)?;
@@ -21,16 +22,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let sim = Simulation::run(model.name(), &system, &modal, &spec)?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &system.coordinates;
-    // Everything is computed before the first file is written.
-    write_atomic_with(&args.out.join("response.csv"), |w| {
-        Ok(write_response_csv(w, coords, &sim.trajectory, &sim.energy)?)
-    })?;
-    write_atomic_with(&args.out.join("spectrum.csv"), |w| {
-        Ok(write_spectrum_csv(w, coords, &sim.spectra)?)
-    })?;
-    write_atomic_with(&args.out.join("summary.json"), |w| {
-        Ok(writeln!(w, "{json}")?)
-    })?;
+    // Everything is computed before the first file is written, and the
+    // three files replace the previous ones together or not at all.
+    let mut response = AtomicFile::create(&args.out.join("response.csv"))?;
+    let mut spectrum = AtomicFile::create(&args.out.join("spectrum.csv"))?;
+    let mut summary = AtomicFile::create(&args.out.join("summary.json"))?;
+    write_response_csv(response.writer(), coords, &sim.trajectory, &sim.energy)?;
+    write_spectrum_csv(spectrum.writer(), coords, &sim.spectra)?;
+    writeln!(summary.writer(), "{json}")?;
+    commit_all(vec![response, spectrum, summary])?;
     if args.json {
         println!("{json}");
     } else {
