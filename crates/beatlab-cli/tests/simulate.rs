@@ -163,3 +163,51 @@ fn bad_inputs_exit_2_and_write_nothing() {
     fails(&["--mode", "3"], "--mode 3 is out of range");
     fails(&["--mode", "1", "--v0", "0,0"], "cannot be used with");
 }
+
+/// The three files are replaced together or not at all: with a folder in
+/// the way of spectrum.csv the run fails (exit 2) and the previous
+/// response.csv and summary.json are untouched, with no temporary left.
+/// A successful run then replaces them and leaves no backup behind.
+#[test]
+fn files_are_replaced_together_or_not_at_all() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["response.csv", "summary.json"] {
+        std::fs::write(dir.path().join(name), "old").unwrap();
+    }
+    std::fs::create_dir(dir.path().join("spectrum.csv")).unwrap();
+    let out = run(dir.path(), &["--duration", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("spectrum.csv"));
+    let names = |d: &std::path::Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(
+        names(dir.path()),
+        ["response.csv", "spectrum.csv", "summary.json"]
+    );
+    for name in ["response.csv", "summary.json"] {
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join(name)).unwrap(),
+            "old"
+        );
+    }
+    std::fs::remove_dir(dir.path().join("spectrum.csv")).unwrap();
+    let out = run(dir.path(), &["--duration", "1"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        names(dir.path()),
+        ["response.csv", "spectrum.csv", "summary.json"]
+    );
+    assert!(std::fs::read_to_string(dir.path().join("response.csv"))
+        .unwrap()
+        .starts_with("t,x1,x2,"));
+}
