@@ -37,17 +37,19 @@ impl RowStats {
             // SAFETY: the CPU supports AVX2 (checked just above).
             return unsafe { self.record_avx2(values, gaps) };
         }
-        self.record_kernel(values, gaps);
+        self.record_kernel::<false>(values, gaps);
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn record_avx2(&mut self, values: &[f64], gaps: &[f64]) {
-        self.record_kernel(values, gaps);
+        self.record_kernel::<true>(values, gaps);
     }
 
+    /// `AVX2`: find the interior minima with [`interior_minima_avx2`]
+    /// (only from [`RowStats::record_avx2`]).
     #[inline(always)]
-    fn record_kernel(&mut self, values: &[f64], gaps: &[f64]) {
+    fn record_kernel<const AVX2: bool>(&mut self, values: &[f64], gaps: &[f64]) {
         const L: usize = 8;
         let mut mx = [f64::NEG_INFINITY; L];
         let mut mn = [f64::INFINITY; L];
@@ -97,36 +99,76 @@ impl RowStats {
         self.max_finite = first(max_f);
         self.degenerate = deg.iter().sum::<u64>() as usize;
         // Local minima of the gap along the row (the ends compare with their
-        // one neighbour): eight columns at a time, then their set bits.
+        // one neighbour).
         self.candidates.clear();
         let nx = gaps.len();
-        let at = |j: usize| -> bool {
-            let g = gaps[j];
-            (j == 0 || g <= gaps[j - 1]) && (j + 1 == nx || g <= gaps[j + 1])
-        };
-        if nx < 2 + L {
+        if nx < 3 {
+            let at = |j: usize| {
+                (j == 0 || gaps[j] <= gaps[j - 1]) && (j + 1 == nx || gaps[j] <= gaps[j + 1])
+            };
             self.candidates.extend((0..nx).filter(|&j| at(j)));
             return;
         }
-        if at(0) {
+        if gaps[0] <= gaps[1] {
             self.candidates.push(0);
         }
-        let mut j = 1;
-        while j + L < nx {
-            let w: &[f64; L + 2] = gaps[j - 1..j + L + 1].try_into().expect("window");
-            let hit: [bool; L] =
-                std::array::from_fn(|l| (w[l + 1] <= w[l]) & (w[l + 1] <= w[l + 2]));
-            if hit.iter().any(|&h| h) {
-                for (l, &h) in hit.iter().enumerate() {
-                    if h {
-                        self.candidates.push(j + l);
-                    }
-                }
-            }
-            j += L;
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            // SAFETY: only instantiated from `record_avx2`, on a CPU with AVX2.
+            unsafe { interior_minima_avx2(gaps, &mut self.candidates) };
+        } else {
+            interior_minima(gaps, 1, &mut self.candidates);
         }
-        self.candidates.extend((j..nx).filter(|&k| at(k)));
+        #[cfg(not(target_arch = "x86_64"))]
+        interior_minima(gaps, 1, &mut self.candidates);
+        if gaps[nx - 1] <= gaps[nx - 2] {
+            self.candidates.push(nx - 1);
+        }
     }
+}
+
+/// Appends the interior columns from `j` to nx−2 whose gap is ≤ both
+/// neighbours', in order.
+fn interior_minima(gaps: &[f64], j: usize, out: &mut Vec<usize>) {
+    let nx = gaps.len();
+    out.extend(
+        (j..nx.saturating_sub(1)).filter(|&j| gaps[j] <= gaps[j - 1] && gaps[j] <= gaps[j + 1]),
+    );
+}
+
+/// Appends the interior columns 1 … nx−2 whose gap is ≤ both neighbours',
+/// in order, comparing four columns at a time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn interior_minima_avx2(gaps: &[f64], out: &mut Vec<usize>) {
+    use std::arch::x86_64::{
+        _mm256_and_pd, _mm256_cmp_pd, _mm256_loadu_pd, _mm256_movemask_pd, _CMP_LE_OQ,
+    };
+    let nx = gaps.len();
+    let mut j = 1;
+    while j + 5 <= nx {
+        // SAFETY: j − 1 ≥ 0 and j + 4 < nx, so all three loads of four
+        // values are inside `gaps`.
+        let mask = unsafe {
+            let p = gaps.as_ptr();
+            let (l, m, r) = (
+                _mm256_loadu_pd(p.add(j - 1)),
+                _mm256_loadu_pd(p.add(j)),
+                _mm256_loadu_pd(p.add(j + 1)),
+            );
+            _mm256_movemask_pd(_mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_LE_OQ>(m, l),
+                _mm256_cmp_pd::<_CMP_LE_OQ>(m, r),
+            ))
+        };
+        let mut mask = mask as u32;
+        while mask != 0 {
+            out.push(j + mask.trailing_zeros() as usize);
+            mask &= mask - 1;
+        }
+        j += 4;
+    }
+    interior_minima(gaps, j, out);
 }
 
 #[inline(always)]
@@ -333,14 +375,18 @@ mod tests {
                     })
                     .collect();
                 let gaps: Vec<f64> = (0..nx).map(|_| f64::from((next() * 3.0) as u32)).collect();
-                let mut got = RowStats::default();
-                got.record(&values, &gaps);
                 let want = reference(&values, &gaps);
-                assert_eq!(got.max, want.max, "{values:?}");
-                assert_eq!(got.min, want.min, "{values:?}");
-                assert_eq!(got.max_finite, want.max_finite, "{values:?}");
-                assert_eq!(got.degenerate, want.degenerate);
-                assert_eq!(got.candidates, want.candidates, "{gaps:?}");
+                // The dispatched version (AVX2 here) and the portable one.
+                let (mut fast, mut plain) = (RowStats::default(), RowStats::default());
+                fast.record(&values, &gaps);
+                plain.record_kernel::<false>(&values, &gaps);
+                for got in [fast, plain] {
+                    assert_eq!(got.max, want.max, "{values:?}");
+                    assert_eq!(got.min, want.min, "{values:?}");
+                    assert_eq!(got.max_finite, want.max_finite, "{values:?}");
+                    assert_eq!(got.degenerate, want.degenerate);
+                    assert_eq!(got.candidates, want.candidates, "{gaps:?}");
+                }
             }
         }
     }
