@@ -350,16 +350,17 @@ def run_summary(method, m, M, K, x0, v0, t, x, v, a, stats, exact_x, an):
     err = 0.0 if exact_x is None else np.abs(x - exact_x).max() / np.abs(exact_x).max()
     amps, phases = modal_amplitudes(m, M, x0, v0)
     spectra, peaks, leads = [], [], []
+    n = an.n
     for j, q in enumerate(COORDS):
-        amp = an.spectrum(x[:, j])
+        amp = an.spectrum(x[:n, j])
         spectra.append(amp)
-        for pk in an.peaks(x[:, j], amp):
+        for pk in an.peaks(x[:n, j], amp):
             i = int(np.argmin(np.abs(m.freq - pk["frequency_hz"])))
             fi = m.freq[i]
             peaks.append(dict(coordinate=q, **pk, analytic_hz=fi, mode=i + 1,
                               relative_error=abs(pk["frequency_hz"] - fi) / fi,
                               bin_relative_error=abs(pk["bin_frequency_hz"] - fi) / fi))
-        leads.append(an.phase_lead_deg(v[:, j], a[:, j]))
+        leads.append(an.phase_lead_deg(v[:n, j], a[:n, j]))
     summary = dict(
         model="paper", coordinates=COORDS, method=method, dt_s=DT, duration_s=t[-1],
         samples=len(t), x0_m=x0, v0_m_s=v0,
@@ -372,7 +373,9 @@ def run_summary(method, m, M, K, x0, v0, t, x, v, a, stats, exact_x, an):
 
 def simulations(m, M, K):
     t = np.arange(int(round(T_END / DT)) + 1) * DT
-    an = Analyzer(len(t), DT)
+    # Spectra over the half-open record [0, T): every sample but the last,
+    # which closes the period (as beatlab: bins exactly k/T).
+    an = Analyzer(len(t) - 1, DT)
     xe, ve, ae = exact_response(m, M, X0, V0, t)
     none = dict(steps=0, rejected_steps=0, evaluations=0)
     exact, traj = run_summary("exact", m, M, K, X0, V0, t, xe, ve, ae, none, None, an)
