@@ -80,12 +80,12 @@ pub(crate) fn closed_form_row(
 }
 
 /// The cell rules over a row of n = 3 eigenvalues `ev` (ascending, per
-/// cell), with K's upper entries (00, 01, 02, 11, 12, 22) for τ₀ and
-/// λ_min(M) = `mass_min`. True if a cell failed.
+/// cell), with ‖K‖²_F per cell (`knorm2`) for τ₀ and λ_min(M) = `mass_min`.
+/// True if a cell failed.
 pub(crate) fn three_dof_row(
     q: Quantity,
     mass_min: f64,
-    k: [&[f64]; 6],
+    knorm2: &[f64],
     ev: [&[f64]; 3],
     values: &mut [f64],
     gaps: &mut [f64],
@@ -94,15 +94,15 @@ pub(crate) fn three_dof_row(
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { three_dof_avx512(q, mass_min, k, ev, values, gaps) };
+            return unsafe { three_dof_avx512(q, mass_min, knorm2, ev, values, gaps) };
         }
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
             // SAFETY: the CPU supports AVX2 and FMA (checked just above).
-            return unsafe { three_dof_avx2(q, mass_min, k, ev, values, gaps) };
+            return unsafe { three_dof_avx2(q, mass_min, knorm2, ev, values, gaps) };
         }
     }
-    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
 }
 
 /// dst[j] += v·c (the same constant added to every cell).
@@ -113,6 +113,18 @@ pub(crate) fn add_to_all(dst: &mut [f64], c: f64) {
 /// dst[j] += (src[j]·g₀)·g₁, the rank-one assembly term of one cell.
 pub(crate) fn add_scaled(dst: &mut [f64], src: &[f64], g: [f64; 2]) {
     dispatch!(add_scaled_kernel(dst, src, g));
+}
+
+/// dst[j] += w·src[j]² (a term of ‖K‖²_F).
+pub(crate) fn add_squares(dst: &mut [f64], src: &[f64], w: f64) {
+    dispatch!(add_squares_kernel(dst, src, w));
+}
+
+#[inline(always)]
+fn add_squares_kernel(dst: &mut [f64], src: &[f64], w: f64) {
+    for (e, &v) in dst.iter_mut().zip(src) {
+        *e += w * v * v;
+    }
 }
 
 /// dst[j] = c.
@@ -168,12 +180,12 @@ fn closed_form_kernel(
 fn three_dof_kernel(
     q: Quantity,
     mass_min: f64,
-    k: [&[f64]; 6],
+    knorm2: &[f64],
     ev: [&[f64]; 3],
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    by_quantity!(q, three_dof_loop::<_>(mass_min, k, ev, values, gaps))
+    by_quantity!(q, three_dof_loop::<_>(mass_min, knorm2, ev, values, gaps))
 }
 
 /// The cell's (value, relative gap Δω/ω₂, failed) from its two lowest
@@ -257,20 +269,19 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
 #[inline(always)]
 fn three_dof_loop<const Q: u8>(
     mass_min: f64,
-    k: [&[f64]; 6],
+    knorm2: &[f64],
     ev: [&[f64]; 3],
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
     let mut bad = false;
     let nx = values.len();
-    let k = k.map(|v| &v[..nx]);
+    let knorm2 = &knorm2[..nx];
     let ev = ev.map(|v| &v[..nx]);
     let gaps = &mut gaps[..nx];
     let scale = 64.0 * 3.0 * f64::EPSILON / mass_min;
     for j in 0..nx {
-        let (k00, k01, k02, k11, k12, k22) = (k[0][j], k[1][j], k[2][j], k[3][j], k[4][j], k[5][j]);
-        let norm2 = k00 * k00 + k11 * k11 + k22 * k22 + 2.0 * (k01 * k01 + k02 * k02 + k12 * k12);
+        let norm2 = knorm2[j];
         let tol2 = scale * scale * norm2;
         let l3 = ev[2][j];
         bad |= (l3 < 0.0 && !(l3 * l3 <= tol2)) | l3.is_nan();
@@ -312,12 +323,12 @@ fn closed_form_avx2(
 fn three_dof_avx512(
     q: Quantity,
     mass_min: f64,
-    k: [&[f64]; 6],
+    knorm2: &[f64],
     ev: [&[f64]; 3],
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -325,10 +336,10 @@ fn three_dof_avx512(
 fn three_dof_avx2(
     q: Quantity,
     mass_min: f64,
-    k: [&[f64]; 6],
+    knorm2: &[f64],
     ev: [&[f64]; 3],
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    three_dof_kernel(q, mass_min, k, ev, values, gaps)
+    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
 }

@@ -71,6 +71,8 @@ pub(crate) struct RowBuf {
     ok3: Vec<bool>,
     /// [`RowPlan::fill`]'s row constants of the entries still uniform.
     uniform: Vec<Option<f64>>,
+    /// ‖K‖²_F per cell (general path with C assembled; K is not).
+    knorm2: Vec<f64>,
 }
 
 fn upper_pairs(n: usize) -> Vec<(usize, usize)> {
@@ -210,6 +212,7 @@ impl<'m> RowPlan<'m> {
             ev3: std::array::from_fn(|_| vec![0.0; if self.n == 3 { nx } else { 0 }]),
             ok3: vec![false; if self.n == 3 { nx } else { 0 }],
             uniform: Vec::with_capacity(3 * np),
+            knorm2: vec![0.0; if self.c0.is_some() { nx } else { 0 }],
         }
     }
 
@@ -302,9 +305,30 @@ impl<'m> RowPlan<'m> {
                 }
             }
         }
+        if reduced {
+            // The general path with C assembled needs K only for ‖K‖²_F (the
+            // zero-eigenvalue tolerance): uniform entries add a row constant,
+            // and are not written out.
+            let weight = |p: usize| {
+                if self.pairs[p].0 == self.pairs[p].1 {
+                    1.0
+                } else {
+                    2.0
+                }
+            };
+            let constant: f64 = (0..np)
+                .filter_map(|p| uni[p].map(|c| weight(p) * c * c))
+                .sum();
+            let norm2 = &mut b.knorm2[..nx];
+            set_all(norm2, constant);
+            for p in (0..np).filter(|&p| uni[p].is_none()) {
+                super::kernels::add_squares(norm2, &b.k[p * nx..(p + 1) * nx], weight(p));
+            }
+        }
         for (q, u) in uni.iter().enumerate() {
             if let Some(c) = *u {
                 let (arr, p) = match q / np {
+                    0 if reduced => continue,
                     0 => (&mut b.k, q),
                     1 => (&mut b.m, q - np),
                     _ => (&mut b.c, q - 2 * np),
@@ -349,11 +373,7 @@ impl<'m> RowPlan<'m> {
         for j in 0..nx {
             let ev = &mut b.ev;
             let ok = if let (Some(mass_min), true) = (mass_min, reduced) {
-                let mut norm2 = 0.0;
-                for (p, &(r, s)) in self.pairs.iter().enumerate() {
-                    let kv = b.k[p * nx + j];
-                    norm2 += if r == s { kv * kv } else { 2.0 * kv * kv };
-                }
+                let norm2 = b.knorm2[j];
                 for (p, &(r, s)) in self.pairs.iter().enumerate() {
                     let c = b.c[p * nx + j];
                     kfull[r * n + s] = c;
@@ -405,8 +425,14 @@ impl<'m> RowPlan<'m> {
             jacobi_eigenvalues(full, 3, &mut b.ev);
             (e0[j], e1[j], e2[j]) = (b.ev[0], b.ev[1], b.ev[2]);
         }
-        let k: [&[f64]; 6] = std::array::from_fn(|p| &b.k[p * nx..(p + 1) * nx]);
-        super::kernels::three_dof_row(q, mass_min, k, [&*e0, &*e1, &*e2], values, gaps)
+        super::kernels::three_dof_row(
+            q,
+            mass_min,
+            &b.knorm2[..nx],
+            [&*e0, &*e1, &*e2],
+            values,
+            gaps,
+        )
     }
 }
 
