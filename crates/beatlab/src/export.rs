@@ -136,15 +136,20 @@ pub fn write_response_csv(
     header.extend(coordinates.iter().map(|q| derivative_names(q).1));
     header.extend(["T", "U", "E"].map(String::from));
     writeln!(w, "{}", header.join(","))?;
-    write_rows(w, tr.grid.samples, |k, out, buf| {
+    // The columns as slices of one length, taken once (not per row).
+    let samples = tr.grid.samples;
+    let columns: Vec<&[f64]> = [Trajectory::x, Trajectory::v, Trajectory::a]
+        .iter()
+        .flat_map(|col| (0..n).map(move |j| &col(tr, j)[..samples]))
+        .collect();
+    let (kin, pot) = (&e.kinetic_j[..samples], &e.potential_j[..samples]);
+    write_rows(w, samples, |k, out, buf| {
         push_f64(out, tr.grid.time(k), buf);
-        for col in [Trajectory::x, Trajectory::v, Trajectory::a] {
-            for j in 0..n {
-                out.push(b',');
-                push_f64(out, col(tr, j)[k], buf);
-            }
+        for c in &columns {
+            out.push(b',');
+            push_f64(out, c[k], buf);
         }
-        let (t, u) = (e.kinetic_j[k], e.potential_j[k]);
+        let (t, u) = (kin[k], pot[k]);
         for v in [t, u, t + u] {
             out.push(b',');
             push_f64(out, v, buf);
