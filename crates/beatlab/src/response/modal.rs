@@ -169,7 +169,8 @@ impl FreeResponse {
     /// rotation e^{8iωΔt}, so each value carries at most 33 rounded complex
     /// multiplications (error ≲ 33·ε relative, far below 1e-12). The modal
     /// coordinates ηᵢ, η̇ᵢ of a block are then combined into x, v, a with
-    /// contiguous multiply-adds (AVX2/FMA when the processor has them).
+    /// contiguous multiply-adds (compiled for AVX-512/AVX2 too, see
+    /// [`crate::simd`]).
     /// Pieces of 4096 samples are computed in parallel (rayon); each sample's
     /// value does not depend on how the grid is cut.
     pub fn sample(&self, grid: TimeGrid) -> Trajectory {
@@ -221,25 +222,7 @@ impl FreeResponse {
         start: usize,
         cols: &mut [&mut [f64]],
     ) {
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the features the function is compiled for are present.
-            unsafe { self.sample_piece_avx2(vib, grid, start, cols) };
-            return;
-        }
-        self.sample_piece_kernel(vib, grid, start, cols);
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn sample_piece_avx2(
-        &self,
-        vib: &Vibrating<'_>,
-        grid: TimeGrid,
-        start: usize,
-        cols: &mut [&mut [f64]],
-    ) {
-        self.sample_piece_kernel(vib, grid, start, cols);
+        crate::simd::dispatch!(Self::sample_piece_kernel, self, vib, grid, start, cols)
     }
 
     #[inline(always)]

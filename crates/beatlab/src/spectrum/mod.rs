@@ -182,25 +182,14 @@ pub(crate) fn dtft(signal: &[f64], weights: &[f64], dt_s: f64, f_hz: f64) -> (f6
 /// The phase e^{iθn} comes from a rotation recurrence in four interleaved
 /// lanes (each advanced by 4θ, so the four chains run in parallel), re-anchored
 /// with an exact `sin_cos` every 256 samples: rounding grows over at most 64
-/// steps of a lane. Compiled for AVX2 as well (same operations, so the same
-/// results) and picked at run time.
+/// steps of a lane. Compiled for AVX-512 and AVX2 as well (same operations,
+/// so the same results) and picked at run time ([`crate::simd`]).
 pub(crate) fn moments<const K: usize>(
     signal: &[f64],
     weights: &[f64],
     theta: f64,
 ) -> [(f64, f64); K] {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2 (checked just above).
-        return unsafe { moments_avx2::<K>(signal, weights, theta) };
-    }
-    moments_kernel::<K>(signal, weights, theta)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn moments_avx2<const K: usize>(signal: &[f64], weights: &[f64], theta: f64) -> [(f64, f64); K] {
-    moments_kernel::<K>(signal, weights, theta)
+    crate::simd::dispatch!(moments_kernel::<K>, signal, weights, theta)
 }
 
 #[inline(always)]

@@ -6,7 +6,7 @@
 //! (compared squared: no square root), an eigenvalue below −τ₀ or NaN
 //! fails the cell, and the beat rules of `BeatPeriod::from_eigenvalues` —
 //! but branch-free, so that the loops vectorise; they are compiled for
-//! AVX-512 and AVX2 as well and picked at run time. A failed cell makes the
+//! AVX-512 and AVX2 as well and picked at run time (`dispatch!`). A failed cell makes the
 //! caller recompute the row cell by cell, which reports the error exactly.
 //!
 //! The loops are division-bound, so they trade divisions for
@@ -27,31 +27,8 @@
 
 use super::map::Quantity;
 
-/// Calls `$f` compiled for AVX-512 or AVX2 when the CPU has it (an array loop).
-macro_rules! dispatch {
-    ($f:ident($($arg:expr),*)) => {{
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            #[target_feature(enable = "avx512f")]
-            fn widest(f: impl FnOnce()) {
-                f()
-            }
-            // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { widest(|| $f($($arg),*)) };
-        }
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            #[target_feature(enable = "avx2")]
-            fn wide(f: impl FnOnce()) {
-                f()
-            }
-            // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { wide(|| $f($($arg),*)) };
-        }
-        $f($($arg),*)
-    }};
-}
 use crate::modal::{DEGENERATE_RELATIVE_GAP, MASS_CONDITION_LIMIT};
+use crate::simd::dispatch;
 
 /// The n = 2 closed form over a row: M and K as upper entries (11, 12, 22)
 /// per cell. `mass_min`: λ_min(M) when M is constant along the row (else it
@@ -64,19 +41,7 @@ pub(crate) fn closed_form_row(
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { closed_form_avx512(q, mass_min, m, k, values, gaps) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
-            return unsafe { closed_form_avx2(q, mass_min, m, k, values, gaps) };
-        }
-    }
-    closed_form_kernel(q, mass_min, m, k, values, gaps)
+    dispatch!(closed_form_kernel(q, mass_min, m, k, values, gaps))
 }
 
 /// The cell rules over a row of n = 3 eigenvalues `ev` (ascending, per
@@ -90,19 +55,7 @@ pub(crate) fn three_dof_row(
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { three_dof_avx512(q, mass_min, knorm2, ev, values, gaps) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
-            return unsafe { three_dof_avx2(q, mass_min, knorm2, ev, values, gaps) };
-        }
-    }
-    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
+    dispatch!(three_dof_kernel(q, mass_min, knorm2, ev, values, gaps))
 }
 
 /// dst[j] += v·c (the same constant added to every cell).
@@ -290,56 +243,4 @@ fn three_dof_loop<const Q: u8>(
         (values[j], gaps[j]) = (value, gap);
     }
     bad
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn closed_form_avx512(
-    q: Quantity,
-    mass_min: Option<f64>,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    closed_form_kernel(q, mass_min, m, k, values, gaps)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn closed_form_avx2(
-    q: Quantity,
-    mass_min: Option<f64>,
-    m: [&[f64]; 3],
-    k: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    closed_form_kernel(q, mass_min, m, k, values, gaps)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn three_dof_avx512(
-    q: Quantity,
-    mass_min: f64,
-    knorm2: &[f64],
-    ev: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn three_dof_avx2(
-    q: Quantity,
-    mass_min: f64,
-    knorm2: &[f64],
-    ev: [&[f64]; 3],
-    values: &mut [f64],
-    gaps: &mut [f64],
-) -> bool {
-    three_dof_kernel(q, mass_min, knorm2, ev, values, gaps)
 }

@@ -49,31 +49,7 @@ pub(crate) fn eigenvalues(a: &[f64]) -> Option<[f64; 3]> {
 /// # Panics
 /// If the slices are shorter than `ok`.
 pub(crate) fn eigenvalues_row(c: [&[f64]; 6], out: [&mut [f64]; 3], ok: &mut [bool]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { row_avx512(c, out, ok) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
-            return unsafe { row_avx2(c, out, ok) };
-        }
-    }
-    row_kernel(c, out, ok);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn row_avx512(c: [&[f64]; 6], out: [&mut [f64]; 3], ok: &mut [bool]) {
-    row_kernel(c, out, ok);
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn row_avx2(c: [&[f64]; 6], out: [&mut [f64]; 3], ok: &mut [bool]) {
-    row_kernel(c, out, ok);
+    crate::simd::dispatch!(row_kernel(c, out, ok))
 }
 
 #[inline(always)]
