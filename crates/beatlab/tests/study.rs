@@ -21,17 +21,23 @@ fn paper_with_c3(c3: f64) -> Model {
 
 /// Two unit masses on springs ka, kb to the ground, coupled by kc.
 fn pair(kc: &str) -> Model {
-    Model::new("pair", &["x1", "x2"])
+    scaled_pair(["1", "1"], ["100", "400", kc])
+}
+
+/// Masses m1, m2 (kg) on springs ka, kb (N/m) to the ground, coupled by kc;
+/// every value is a model parameter of that name.
+fn scaled_pair(m: [&str; 2], k: [&str; 3]) -> Model {
+    let mut model = Model::new("pair", &["x1", "x2"]).unwrap();
+    for (name, value) in ["m1", "m2", "ka", "kb", "kc"]
+        .into_iter()
+        .zip(m.into_iter().chain(k))
+    {
+        model = model.with_parameter(name, value).unwrap();
+    }
+    model
+        .with_element(ElementKind::Inertia, "m1", "m1", &[("x1", "1")])
         .unwrap()
-        .with_parameter("ka", "100")
-        .unwrap()
-        .with_parameter("kb", "400")
-        .unwrap()
-        .with_parameter("kc", kc)
-        .unwrap()
-        .with_element(ElementKind::Inertia, "m1", "1", &[("x1", "1")])
-        .unwrap()
-        .with_element(ElementKind::Inertia, "m2", "1", &[("x2", "1")])
+        .with_element(ElementKind::Inertia, "m2", "m2", &[("x2", "1")])
         .unwrap()
         .with_element(ElementKind::Spring, "ka", "ka", &[("x1", "1")])
         .unwrap()
@@ -229,29 +235,9 @@ fn closed_form_and_general_path_agree() {
 #[test]
 fn closed_form_at_extreme_eigenvalue_scales_agrees_with_the_general_path() {
     for (mass, k) in [(1e-10, 1e150), (1e10, 1e-150), (1.0, 1.0)] {
-        let model = Model::new("scaled", &["x1", "x2"])
-            .unwrap()
-            .with_parameter("m", &mass.to_string())
-            .unwrap()
-            .with_parameter("ka", &(100.0 * k).to_string())
-            .unwrap()
-            .with_parameter("kb", &(400.0 * k).to_string())
-            .unwrap()
-            .with_element(ElementKind::Inertia, "m1", "m", &[("x1", "1")])
-            .unwrap()
-            .with_element(ElementKind::Inertia, "m2", "2 * m", &[("x2", "1")])
-            .unwrap()
-            .with_element(ElementKind::Spring, "ka", "ka", &[("x1", "1")])
-            .unwrap()
-            .with_element(ElementKind::Spring, "kb", "kb", &[("x2", "1")])
-            .unwrap()
-            .with_element(
-                ElementKind::Spring,
-                "kc",
-                &(30.0 * k).to_string(),
-                &[("x1", "1"), ("x2", "-1")],
-            )
-            .unwrap();
+        let (m, k2) = (mass.to_string(), (2.0 * mass).to_string());
+        let ks = [100.0, 400.0, 30.0].map(|v| (v * k).to_string());
+        let model = scaled_pair([&m, &k2], [&ks[0], &ks[1], &ks[2]]);
         let xs = format!("ka={}:{}:7", 50.0 * k, 500.0 * k);
         let ys = format!("kb={}:{}:5", 50.0 * k, 900.0 * k);
         let fast = BeatMap::new(
