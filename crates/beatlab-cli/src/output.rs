@@ -24,12 +24,14 @@ pub fn write_atomic_with(
     commit_all(vec![file])
 }
 
-fn temp_name(path: &Path) -> PathBuf {
+/// `.NAME.KIND-PID` next to `path`: the hidden name of a temporary
+/// (`tmp`) or of the previous file moved aside (`old`).
+fn hidden_name(path: &Path, kind: &str) -> PathBuf {
     let name = path
         .file_name()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
+    path.with_file_name(format!(".{name}.{kind}-{}", std::process::id()))
 }
 
 /// A file written under a temporary name next to `path` and renamed into
@@ -50,7 +52,7 @@ impl AtomicFile {
             .unwrap_or(Path::new("."));
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create folder {}", dir.display()))?;
-        let tmp = temp_name(path);
+        let tmp = hidden_name(path, "tmp");
         let file = std::fs::File::create(&tmp)
             .with_context(|| format!("cannot create {}", tmp.display()))?;
         Ok(Self {
@@ -106,7 +108,7 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
                 .map_err(|e| e.into_error())
                 .with_context(|| format!("cannot write {}", f.tmp.display()))?;
             let backup = if std::fs::symlink_metadata(&f.path).is_ok() {
-                let b = backup_name(&f.path);
+                let b = hidden_name(&f.path, "old");
                 std::fs::rename(&f.path, &b)
                     .with_context(|| format!("cannot replace {}", f.path.display()))?;
                 Some(b)
@@ -154,12 +156,4 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
             Err(e)
         }
     }
-}
-
-fn backup_name(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.old-{}", std::process::id()))
 }

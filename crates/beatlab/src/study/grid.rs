@@ -80,7 +80,7 @@ impl RowStats {
                 .unwrap_or(f64::NAN)
         };
         let first = |x: f64| -> Option<(usize, f64)> {
-            if x.is_infinite() && (x < 0.0) {
+            if x == f64::NEG_INFINITY {
                 return None;
             }
             first_equal(values, x).map(|j| (j, values[j]))
