@@ -271,6 +271,35 @@ fn closed_form_at_extreme_eigenvalue_scales_agrees_with_the_general_path() {
     }
 }
 
+/// A free pair has a rigid-body mode at every cell (ω₁ = 0): the n = 2
+/// kernel hands such rows to the per-cell path, which cleans the zero
+/// eigenvalue; T_b = 2π/ω₂ with ω₂² = k(1/m1 + 1/m2).
+#[test]
+fn maps_of_a_free_pair_have_the_rigid_body_beat_period() {
+    let model = Model::load("free-pair").unwrap();
+    let map = BeatMap::new(
+        &model,
+        range(&model, "k=100:5000:9"),
+        range(&model, "m2=0.5:8:7"),
+        Quantity::BeatPeriod,
+    )
+    .unwrap();
+    assert_eq!(map.path(), MapPath::ClosedForm2Dof);
+    let [ny, nx] = map.shape();
+    let (mut v, mut g) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+    map.compute_rows(0..ny, &mut v, &mut g).unwrap();
+    let (ks, m2s) = (map.xs(), map.ys());
+    for i in 0..ny {
+        for j in 0..nx {
+            let w2 = (ks[j] * (1.0 / 1.0 + 1.0 / m2s[i])).sqrt();
+            let want = 2.0 * std::f64::consts::PI / w2;
+            assert_rel(v[i * nx + j], want, 1e-12, &format!("cell ({i}, {j})"));
+            // (Δω/ω₂)² = 1 when ω₁ = 0.
+            assert_rel(g[i * nx + j], 1.0, 1e-12, "squared relative gap");
+        }
+    }
+}
+
 #[test]
 fn degenerate_cells_are_infinite_and_counted() {
     let model = paper_with_c3(3000.0);

@@ -9,21 +9,39 @@
 //! AVX-512 and AVX2 as well and picked at run time (`dispatch!`). A failed cell makes the
 //! caller recompute the row cell by cell, which reports the error exactly.
 //!
-//! The loops are division-bound, so they trade divisions for
-//! multiplications by reciprocals. For n = 2 (two divisions per cell with M
-//! constant, instead of five): with A = det M, C = det K and q = (B + √D)/2,
-//! λ₁ = C·(1/q), λ₂ = q·(1/A). The beat rules, with
-//! u = 1/(|Δλ|·Σω·ω₂):
+//! Each cell also gives the squared relative gap (Δω/ω₂)², exactly 0 where
+//! degenerate (the convention of [`super::map::cell_value`]).
+//!
+//! The loops are bound by the divider (square roots and divisions), so they
+//! trade divisions for multiplications by reciprocals. With A = det M,
+//! C = det K, D = B² − 4AC (in its cancellation-free form) and
+//! q = (B + √D)/2, the n = 2 beat period forms no eigenvalue: with
+//! P = B + 2√(AC) = A·(ω₁ + ω₂)² and D = A²·(λ₂ − λ₁)²,
 //!
 //! ```text
-//! T_b = 2π·Σω·(Σω·ω₂·u),   Δω/ω₂ = |Δλ|·(|Δλ|·u),   Σω = ω₁ + ω₂, Δλ = λ₂ − λ₁,
+//! T_b² = (2π)²·A·P/D,   (Δω/ω₂)² = D/(P·q),   both from u = 1/(D·P·q),
+//! degenerate ⇔ D ≤ (1e-9)²·P·q   (Δω ≤ 1e-9·ω₂),
+//! ```
+//!
+//! so one division and three square roots per cell; λ₂ − λ₁ = √D/A carries
+//! no cancellation, which makes it more accurate near coalescence than the
+//! difference of the two eigenvalues (on the paper's map it differs from
+//! that by up to 2.2e-13, at T_b ≈ 278 s, and is the closer to the exact
+//! value). The checks of λ₁ = C/q and λ₂ = q/A are made without dividing;
+//! a zero eigenvalue within τ₀ (a rigid-body mode) fails the cell, and the
+//! per-cell path cleans it. The other quantities (ω₁, ω₂, Δω) and the n = 3
+//! rules use λ₁ = C·(1/q), λ₂ = q·(1/A) and, with u = 1/(|Δλ|·Σω·ω₂),
+//!
+//! ```text
+//! Δω/ω₂ = |Δλ|·(|Δλ|·u),   Σω = ω₁ + ω₂, Δλ = λ₂ − λ₁,
 //! degenerate ⇔ |Δλ| ≤ 1e-9·max(ω₁, ω₂)·Σω   (Δω ≤ 1e-9·max ω, as Δω = |Δλ|/Σω).
 //! ```
 //!
 //! The results differ from the per-cell path's direct divisions by a few
 //! ulps (more near coalescence, where T_b itself is ill-conditioned). Where
-//! |Δλ|·Σω·ω₂ leaves the normal range (|λ| beyond about 1e±150) the cell
-//! fails and the per-cell path divides directly.
+//! an intermediate product (D·P·q, |Δλ|·Σω·ω₂) leaves the normal range
+//! (|λ| beyond about 1e±150) the cell fails and the per-cell path divides
+//! directly.
 
 use super::map::Quantity;
 
@@ -141,8 +159,8 @@ fn three_dof_kernel(
     by_quantity!(q, three_dof_loop::<_>(mass_min, knorm2, ev, values, gaps))
 }
 
-/// The cell's (value, relative gap Δω/ω₂, failed) from its two lowest
-/// eigenvalues (rad²/s²), given τ₀² (see the module docs).
+/// The cell's (value, squared relative gap (Δω/ω₂)², failed) from its two
+/// lowest eigenvalues (rad²/s²), given τ₀² (see the module docs).
 #[inline(always)]
 fn beat_cell<const Q: u8>(l1: f64, l2: f64, tol2: f64) -> (f64, f64, bool) {
     let (s1, s2) = (l1 * l1 <= tol2, l2 * l2 <= tol2);
@@ -166,7 +184,39 @@ fn beat_cell<const Q: u8>(l1: f64, l2: f64, tol2: f64) -> (f64, f64, bool) {
         _ if degenerate => 0.0,
         _ => w2 * gap,
     };
-    (value, if degenerate { 0.0 } else { gap }, bad)
+    (value, if degenerate { 0.0 } else { gap * gap }, bad)
+}
+
+/// T_b and (Δω/ω₂)² of an n = 2 cell with one division and no eigenvalue
+/// formed (see the module docs), and whether the cell fails: a zero
+/// eigenvalue within τ₀ (a rigid-body mode; the per-cell path cleans it), a
+/// negative one, NaN, or |D|·P·q outside the normal range.
+#[inline(always)]
+fn beat_period_cell(
+    a: f64,
+    b: f64,
+    c: f64,
+    disc: f64,
+    qq: f64,
+    inv_a: f64,
+    tol2: f64,
+) -> (f64, f64, bool) {
+    // λ₁ = C/q, λ₂ = q/A: their checks without dividing (q > 0, A > 0).
+    let (qq2, l2) = (qq * qq, qq * inv_a);
+    let bad = !(qq > 0.0) | !(c * c > tol2 * qq2) | (c < 0.0) | !(l2 * l2 > tol2);
+    // P = B + 2√(AC) = A(ω₁ + ω₂)²; D = A²(λ₂ − λ₁)².
+    let p = b + 2.0 * (a * c).max(0.0).sqrt();
+    let prod = disc * p * qq;
+    let degenerate = disc <= DEGENERATE_RELATIVE_GAP * DEGENERATE_RELATIVE_GAP * p * qq;
+    let bad = bad | (!degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod));
+    let inv = 1.0 / prod;
+    // T_b² = (2π)²·A·P/D and (Δω/ω₂)² = D/(P·q).
+    let tb = 2.0 * std::f64::consts::PI * (a * p * p * qq * inv).sqrt();
+    if degenerate {
+        (f64::INFINITY, 0.0, bad)
+    } else {
+        (tb, disc * disc * inv, bad)
+    }
 }
 
 #[inline(always)]
@@ -207,12 +257,19 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
         let disc = (d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22)).max(0.0);
         let qq = 0.5 * (b + disc.sqrt());
         let pos = qq > 0.0;
+        let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
+        let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
+        let tol2 = scale * scale * norm2;
+        if Q == 0 {
+            let (value, gap2, failed) = beat_period_cell(a, b, c, disc, qq, inv_a, tol2);
+            bad |= failed;
+            (values[j], gaps[j]) = (value, gap2);
+            continue;
+        }
         // λ₁ = C/q and λ₂ = q/A (Vieta, no cancellation), by reciprocals.
         let l1 = if pos { c * (1.0 / qq) } else { 0.0 };
         let l2 = if pos { qq * inv_a } else { 0.0 };
-        let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
-        let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
-        let (value, gap, failed) = beat_cell::<Q>(l1, l2, scale * scale * norm2);
+        let (value, gap, failed) = beat_cell::<Q>(l1, l2, tol2);
         bad |= failed;
         (values[j], gaps[j]) = (value, gap);
     }

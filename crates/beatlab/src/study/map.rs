@@ -349,13 +349,17 @@ impl<'m> BeatMap<'m> {
         })
     }
 
-    /// (value of the quantity, relative gap) of a cell; see [`cell_value`].
+    /// (value of the quantity, squared relative gap) of a cell; see [`cell_value`].
     #[inline]
     pub(crate) fn cell(&self, ev: [f64; 2]) -> (f64, f64) {
         cell_value(self.quantity, ev)
     }
 
-    /// Computes rows `rows` into `values` and `gaps` (row-major, in parallel).
+    /// Computes rows `rows` into `values` and `gaps` (row-major, in parallel):
+    /// the quantity, and the squared relative gap ((ω₂ − ω₁)/ω₂)², exactly 0
+    /// where ω₁ = ω₂ (degenerate). Squared, because only its order and its
+    /// zeros matter (the coalescence seeds are its local minima) and the
+    /// n = 2 kernel then needs no square root for it.
     ///
     /// # Errors
     /// Any error at a cell, wrapped in [`Error::AtPoint`].
@@ -445,9 +449,9 @@ impl<'m> BeatMap<'m> {
     }
 }
 
-/// (value of `q`, relative gap (ω₂ − ω₁)/ω₂ — exactly 0 when degenerate)
-/// from the two lowest eigenvalues k²₁ ≤ k²₂ (rad²/s²), with the rules of
-/// [`BeatPeriod::from_eigenvalues`].
+/// (value of `q`, squared relative gap ((ω₂ − ω₁)/ω₂)² — exactly 0 when
+/// degenerate) from the two lowest eigenvalues k²₁ ≤ k²₂ (rad²/s²), with the
+/// rules of [`BeatPeriod::from_eigenvalues`].
 #[inline(always)]
 pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
     let b = BeatPeriod::from_eigenvalues([1, 2], ev[0], ev[1]);
@@ -457,6 +461,7 @@ pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
     } else {
         b.omega_difference_rad_s / w2
     };
+    let gap = gap * gap;
     let value = match q {
         Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
         Quantity::Omega1 => ev[0].sqrt(),
