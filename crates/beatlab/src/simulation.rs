@@ -237,7 +237,7 @@ impl Simulation {
 
 /// Samples of the half-open record [0, T): all but the last (which closes
 /// the period), or all of them for a record of fewer than 3.
-pub fn spectral_length(samples: usize) -> usize {
+fn spectral_length(samples: usize) -> usize {
     if samples >= 3 {
         samples - 1
     } else {

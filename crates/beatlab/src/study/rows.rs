@@ -365,7 +365,8 @@ impl<'m> RowPlan<'m> {
         gaps: &mut [f64],
     ) -> bool {
         let (n, nx) = (self.n, values.len());
-        let reduced = mass_min.is_some() && !b.c.is_empty() && self.mass_constant;
+        // C (and ‖K‖²_F) were assembled by `fill`: M is constant, L⁻¹ known.
+        let reduced = mass_min.is_some() && self.c0.is_some();
         if let (Some(mass_min), true, 3) = (mass_min, reduced, n) {
             return self.three_dof_row(q, mass_min, b, values, gaps);
         }
