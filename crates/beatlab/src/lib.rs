@@ -26,6 +26,7 @@ pub mod model;
 pub mod paper;
 pub mod report;
 pub mod response;
+pub mod rules;
 mod simd;
 pub mod simulation;
 pub mod spectrum;

@@ -35,20 +35,45 @@ pub struct BeatPeriod {
 impl BeatPeriod {
     /// From eigenvalues k²₁ ≤ k²₂ (rad²/s²) of modes `i` and `j`.
     pub fn from_eigenvalues(modes: [usize; 2], k2_lo: f64, k2_hi: f64) -> Self {
-        let (w1, w2) = (k2_lo.sqrt(), k2_hi.sqrt());
-        let sum = w1 + w2;
-        let diff = if sum > 0.0 {
-            ((k2_hi - k2_lo) / sum).abs()
-        } else {
-            0.0
-        };
-        let degenerate = diff <= DEGENERATE_RELATIVE_GAP * w2.max(w1);
+        let diff = omega_difference(k2_lo, k2_hi);
+        let degenerate = is_degenerate(diff, k2_lo.sqrt(), k2_hi.sqrt());
         Self {
             modes,
             omega_difference_rad_s: diff,
             beat_period_s: (!degenerate).then(|| 2.0 * PI / diff),
             degenerate,
         }
+    }
+}
+
+/// |ω₂ − ω₁| = |k²₂ − k²₁|/(ω₁ + ω₂) (rad/s), without the cancellation of
+/// the difference of two square roots; 0 when both eigenvalues are 0.
+#[inline(always)]
+pub fn omega_difference(k2_lo: f64, k2_hi: f64) -> f64 {
+    let sum = k2_lo.sqrt() + k2_hi.sqrt();
+    if sum > 0.0 {
+        ((k2_hi - k2_lo) / sum).abs()
+    } else {
+        0.0
+    }
+}
+
+/// The degenerate-pair rule: |ω₂ − ω₁| ≤ [`DEGENERATE_RELATIVE_GAP`]·max(ω₁, ω₂).
+#[inline(always)]
+pub fn is_degenerate(omega_difference: f64, w_lo: f64, w_hi: f64) -> bool {
+    omega_difference <= DEGENERATE_RELATIVE_GAP * w_hi.max(w_lo)
+}
+
+/// The relative gap (ω₂ − ω₁)/ω₂ of eigenvalues k²₁ ≤ k²₂ (0 when ω₂ = 0):
+/// the measure the degenerate rule bounds, which maps and the coalescence
+/// search minimise.
+#[inline(always)]
+pub fn relative_gap(k2_lo: f64, k2_hi: f64) -> f64 {
+    let w2 = k2_hi.sqrt();
+    if w2 > 0.0 {
+        omega_difference(k2_lo, k2_hi) / w2
+    } else {
+        0.0
     }
 }
 
@@ -77,5 +102,18 @@ mod tests {
         assert!(!b.degenerate && b.beat_period_s.unwrap() > 1e6);
         let b = BeatPeriod::from_eigenvalues([1, 2], 0.0, 0.0);
         assert!(b.degenerate);
+    }
+
+    #[test]
+    fn gap_rules_match_their_closed_forms() {
+        // ω = 10 and 11 rad/s: Δω = 1, relative gap 1/11.
+        assert!((omega_difference(100.0, 121.0) - 1.0).abs() < 1e-15);
+        assert!((relative_gap(100.0, 121.0) - 1.0 / 11.0).abs() < 1e-16);
+        assert_eq!(relative_gap(0.0, 0.0), 0.0);
+        // A rigid-body mode and an elastic one: the gap is the whole ω₂.
+        assert_eq!(relative_gap(0.0, 4.0), 1.0);
+        // The threshold is inclusive and relative to the larger frequency.
+        assert!(is_degenerate(1e-9 * 2.0, 1.0, 2.0));
+        assert!(!is_degenerate(1.0000001e-9 * 2.0, 1.0, 2.0));
     }
 }

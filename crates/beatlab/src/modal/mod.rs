@@ -10,7 +10,7 @@
 //! - `amplitude_ratios`: φ_j/φ_1 for every j (the paper's r_i is the last entry
 //!   when n = 2), `None` when φ_1 is zero.
 //!
-//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M)) are rigid-body modes:
+//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M), the rule of [`crate::rules`]) are rigid-body modes:
 //! ω = 0, `rigid_body = true`, period `None`. A k² < −τ₀ is an error.
 //!
 //! Every result carries [`SelfChecks`]; a result that fails them is returned
@@ -23,7 +23,11 @@ mod charpoly;
 mod checks;
 mod eigen;
 
-pub use beat::{BeatPeriod, DEGENERATE_RELATIVE_GAP};
+use crate::rules::zero_eigenvalue_tolerance;
+pub use crate::rules::MASS_CONDITION_LIMIT;
+pub use beat::{
+    is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
+};
 pub use charpoly::CharacteristicPolynomial;
 pub use checks::SelfChecks;
 
@@ -32,9 +36,6 @@ use crate::linalg::{norm2, Matrix};
 use crate::model::System;
 use serde::Serialize;
 use std::f64::consts::PI;
-
-/// Largest accepted condition number of M.
-pub const MASS_CONDITION_LIMIT: f64 = 1e12;
 
 /// One natural mode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -96,8 +97,7 @@ impl ModalAnalysis {
                 limit: MASS_CONDITION_LIMIT,
             });
         }
-        let zero_tol =
-            64.0 * n as f64 * f64::EPSILON * stiffness.norm_fro() / eig.mass_min_eigenvalue;
+        let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
         let mut modes = Vec::with_capacity(n);
         for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
             if lambda < -zero_tol {

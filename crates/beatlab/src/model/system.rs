@@ -12,6 +12,7 @@
 
 use crate::error::{Error, Result};
 use crate::linalg::Matrix;
+use crate::rules::zero_eigenvalue_tolerance;
 
 /// Relative tolerance factor for symmetry checks, in units of ε·max|a|.
 const SYMMETRY_ULPS: f64 = 16.0;
@@ -112,8 +113,8 @@ fn check_mass(m: &Matrix) -> Result<()> {
 }
 
 fn check_stiffness(k: &Matrix) -> Result<()> {
-    let n = k.dim() as f64;
-    let tolerance = 64.0 * n * f64::EPSILON * k.norm_fro();
+    // The rigid-body rule with M = I.
+    let tolerance = zero_eigenvalue_tolerance(k.dim(), k.norm_fro(), 1.0);
     // Fast accept: a Cholesky factor of K + τI exists for any PSD K.
     let mut shifted = k.to_faer();
     for i in 0..k.dim() {

@@ -9,18 +9,12 @@
 //! - the map T_b(c1, c2) on 400 × 400 log-spaced points, c1, c2 ∈ [10², 10⁴] N/m,
 //!   with its coalescence points located by solving.
 
-use super::claims::{evaluate, Claim};
-use super::numbers::{paper_numbers, PaperNumber};
-use crate::error::Result;
-use crate::integrate::{Method, Rk45Options};
-use crate::modal::ModalAnalysis;
+use super::numbers::PaperNumber;
+use super::verdict::Claim;
 use crate::model::{Model, System};
 use crate::report::ModesReport;
-use crate::response::TimeGrid;
-use crate::simulation::{Simulation, SimulationSpec, SimulationSummary};
-use crate::spectrum::Window;
-use crate::study::{BeatMap, MapSummary, ParamRange, Quantity, Spacing, Sweep};
-use rayon::prelude::*;
+use crate::simulation::{Simulation, SimulationSummary};
+use crate::study::{MapSummary, Sweep};
 use serde::Serialize;
 
 /// Settings of the study.
@@ -115,128 +109,6 @@ pub struct PaperResults<'a> {
 }
 
 impl PaperStudy {
-    /// Runs the study on the paper's preset with `opts`.
-    ///
-    /// # Errors
-    /// Any error of the underlying computations (none for the defaults).
-    pub fn run(opts: &PaperOptions) -> Result<Self> {
-        let model = Model::load("paper")?;
-        let system = model.assemble()?;
-        let modal = ModalAnalysis::new(&system)?;
-        let n = system.dof();
-        let grid = TimeGrid::new(opts.duration_s, opts.dt_s, n)?;
-        let spec = |method, x0: Vec<f64>| SimulationSpec {
-            x0,
-            v0: vec![0.0; n],
-            grid,
-            method,
-            window: Window::Hann,
-        };
-        // The runs are independent: in parallel (each is also parallel inside).
-        let (simulation, integrators) = rayon::join(
-            || {
-                Simulation::run(
-                    model.name(),
-                    &system,
-                    &modal,
-                    &spec(Method::Exact, opts.x0.clone()),
-                )
-            },
-            || {
-                [
-                    Method::Verlet,
-                    Method::Newmark,
-                    Method::Rk45(Rk45Options::default()),
-                ]
-                .into_par_iter()
-                .map(|m| {
-                    Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone()))
-                        .map(|s| s.summary)
-                })
-                .collect::<Result<Vec<_>>>()
-            },
-        );
-        let (simulation, integrators) = (simulation?, integrators?);
-        let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let pure_modes = modal
-            .modes
-            .par_iter()
-            .map(|m| {
-                let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-                let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
-                Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0))
-                    .map(|s| s.summary)
-            })
-            .collect::<Result<Vec<_>>>()?;
-        let sweep = |name: &str, lo: f64, hi: f64, unit: &str| -> Result<Sweep> {
-            let index = model.parameter_index(name)?;
-            let range = ParamRange::new(
-                "paper",
-                name,
-                index,
-                unit.to_string(),
-                Spacing::Log,
-                lo,
-                hi,
-                opts.sweep_points,
-            )?;
-            Sweep::run(&model, &range)
-        };
-        let mut sweeps = [
-            ("c3", 1e2, 1e6, "N/m"),
-            ("m1", 0.1, 100.0, "kg"),
-            ("m2", 0.1, 100.0, "kg"),
-            ("m3", 0.1, 100.0, "kg"),
-            ("R", 0.01, 10.0, "m"),
-        ]
-        .into_par_iter()
-        .map(|(p, lo, hi, unit)| sweep(p, lo, hi, unit))
-        .collect::<Result<Vec<_>>>()?
-        .into_iter();
-        let stiffness_sweep = sweeps.next().expect("five sweeps");
-        let mass_sweeps: Vec<Sweep> = sweeps.by_ref().take(3).collect();
-        let radius_sweep = sweeps.next().expect("five sweeps");
-        let axis = |name: &str| -> Result<ParamRange> {
-            let index = model.parameter_index(name)?;
-            let (lo, hi) = opts.map_range_n_m;
-            ParamRange::new(
-                "paper",
-                name,
-                index,
-                "N/m".into(),
-                Spacing::Log,
-                lo,
-                hi,
-                opts.map_points,
-            )
-        };
-        let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
-        let mut values = Vec::with_capacity(opts.map_points * opts.map_points);
-        let summary = beat_map.run(|chunk| {
-            values.extend_from_slice(chunk.values);
-            Ok::<(), crate::Error>(())
-        })?;
-        let map = MapData { summary, values };
-        let modes = ModesReport::from_parts(&model, system.clone(), modal);
-        let paper_numbers = paper_numbers(&modes);
-        let mut study = Self {
-            model,
-            system,
-            modes,
-            simulation,
-            integrators,
-            pure_modes,
-            stiffness_sweep,
-            mass_sweeps,
-            radius_sweep,
-            map,
-            paper_numbers,
-            claims: Vec::new(),
-        };
-        study.claims = evaluate(&study)?;
-        Ok(study)
-    }
-
     /// The document written to `results.json`.
     pub fn results(&self) -> PaperResults<'_> {
         let mut sweeps = vec![&self.stiffness_sweep];

@@ -25,11 +25,12 @@
 //! gap stays open (a veering) converges to a positive residual and is
 //! dropped. Two coalescences closer than a grid cell can be reported as one.
 
+use super::engine::{Engine, Workspace};
 use super::grid::ChunkBuf;
-use super::map::BeatMap;
 use crate::error::Result;
+use crate::linalg::small::solve3;
 use crate::linalg::Matrix;
-use crate::modal::ModalAnalysis;
+use crate::modal::{relative_gap, ModalAnalysis};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BinaryHeap;
@@ -150,12 +151,12 @@ impl Seeds {
 }
 
 /// Solves from every seed; keeps the accepted, distinct points.
-pub(crate) fn locate(map: &BeatMap<'_>, seeds: &[(usize, usize)]) -> Result<Vec<Coalescence>> {
+pub(crate) fn locate(map: &Engine<'_>, seeds: &[(usize, usize)]) -> Result<Vec<Coalescence>> {
     let found: Vec<Option<Coalescence>> = seeds
         .par_iter()
-        .map(|&(i, j)| solve(map, map.xs()[j], map.ys()[i]))
+        .map(|&(i, j)| solve(map, map.xs[j], map.ys[i]))
         .collect::<Result<_>>()?;
-    let (x, y) = map.ranges();
+    let (x, y) = (&map.x, &map.y);
     let (sx, sy) = (span(x.bounds()), span(y.bounds()));
     let mut out: Vec<Coalescence> = Vec::new();
     for c in found.into_iter().flatten() {
@@ -176,8 +177,8 @@ fn span((lo, hi): (f64, f64)) -> f64 {
 
 /// The residual Φᵀ(K − λM)Φ (upper triangle) at z = (x, y, λ), divided by `scale`.
 struct Residual<'a, 'm> {
-    map: &'a BeatMap<'m>,
-    ws: super::map::Workspace,
+    map: &'a Engine<'m>,
+    ws: Workspace,
     basis: Option<[Vec<f64>; 2]>,
 }
 
@@ -232,10 +233,10 @@ impl Residual<'_, '_> {
 }
 
 /// Levenberg–Marquardt from the seed (x0, y0); `None` when no coalescence is there.
-fn solve(map: &BeatMap<'_>, x0: f64, y0: f64) -> Result<Option<Coalescence>> {
+fn solve(map: &Engine<'_>, x0: f64, y0: f64) -> Result<Option<Coalescence>> {
     let mut ws = map.workspace();
     let ev = map.eigenvalues_at(x0, y0, &mut ws)?;
-    let (xr, yr) = map.ranges();
+    let (xr, yr) = (&map.x, &map.y);
     let (xb, yb) = (xr.bounds(), yr.bounds());
     let lambda0 = 0.5 * (ev[0] + ev[1]);
     let scales = [span(xb), span(yb), lambda0.abs().max(f64::MIN_POSITIVE)];
@@ -321,12 +322,7 @@ fn solve(map: &BeatMap<'_>, x0: f64, y0: f64) -> Result<Option<Coalescence>> {
     let Ok(ev) = map.eigenvalues_at(x, y, &mut ws) else {
         return Ok(None);
     };
-    let (w1, w2) = (ev[0].sqrt(), ev[1].sqrt());
-    let gap = if w2 > 0.0 {
-        (ev[1] - ev[0]) / (w1 + w2) / w2
-    } else {
-        0.0
-    };
+    let gap = relative_gap(ev[0], ev[1]);
     Ok((gap <= ACCEPT_RELATIVE_GAP).then(|| Coalescence {
         x,
         y,
@@ -370,27 +366,100 @@ fn norm3(v: &[f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
 
-/// Solves a 3 × 3 system by Gaussian elimination with partial pivoting.
-fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
-    for c in 0..3 {
-        let p = (c..3).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c] == 0.0 || a[p][c].is_nan() {
-            return None;
+/// A grid line on which every located coalescence point lies: ω₁ = ω₂ along
+/// it (e.g. a parameter value that uncouples the system), a curve of
+/// coalescence rather than isolated points.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CoalescenceLine {
+    /// x = this value (SI) for every point.
+    X(f64),
+    /// y = this value (SI) for every point.
+    Y(f64),
+}
+
+/// Fewest points that make a line rather than a few isolated coalescences.
+pub const LINE_MIN_POINTS: usize = 5;
+
+/// The line holding all `points`, if there are at least
+/// [`LINE_MIN_POINTS`] and they share x (checked first) or y to a relative
+/// 1e-9; its value is the first point's.
+pub fn common_line(points: &[Coalescence]) -> Option<CoalescenceLine> {
+    let first = points.first()?;
+    let same = |v: fn(&Coalescence) -> f64| {
+        let v0 = v(first);
+        points
+            .iter()
+            .all(|c| (v(c) - v0).abs() <= 1e-9 * v0.abs().max(f64::MIN_POSITIVE))
+    };
+    if points.len() < LINE_MIN_POINTS {
+        None
+    } else if same(|c| c.x) {
+        Some(CoalescenceLine::X(first.x))
+    } else if same(|c| c.y) {
+        Some(CoalescenceLine::Y(first.y))
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(x: f64, y: f64) -> Coalescence {
+        Coalescence {
+            x,
+            y,
+            omega_rad_s: 1.0,
+            gap_relative: 0.0,
         }
-        a.swap(c, p);
-        b.swap(c, p);
-        for r in c + 1..3 {
-            let f = a[r][c] / a[c][c];
-            for q in c..3 {
-                a[r][q] -= f * a[c][q];
+    }
+
+    #[test]
+    fn a_line_needs_five_points_sharing_one_coordinate() {
+        let on_x: Vec<_> = (0..5).map(|i| at(2.0, f64::from(i))).collect();
+        assert_eq!(common_line(&on_x), Some(CoalescenceLine::X(2.0)));
+        assert_eq!(common_line(&on_x[..4]), None);
+        let on_y: Vec<_> = (0..6)
+            .map(|i| at(f64::from(i), 7.0 * (1.0 + 1e-12)))
+            .collect();
+        assert_eq!(
+            common_line(&on_y),
+            Some(CoalescenceLine::Y(7.0 * (1.0 + 1e-12)))
+        );
+        let mut scattered = on_x.clone();
+        scattered[4].x = 2.0 * (1.0 + 1e-8);
+        assert_eq!(common_line(&scattered), None);
+        assert_eq!(common_line(&[]), None);
+    }
+
+    #[test]
+    fn seeds_are_local_minima_across_chunks() {
+        // A 4 × 3 gap field with minima at (1, 1) and (3, 0), split in two
+        // chunks of two rows: the minimum on a chunk's last row is confirmed
+        // by the next chunk.
+        let gaps = [
+            [5.0, 4.0, 5.0],
+            [3.0, 0.5, 3.0],
+            [2.0, 1.0, 2.0],
+            [0.1, 3.0, 4.0],
+        ];
+        let mut seeds = Seeds::new();
+        for rows in [0..2, 2..4] {
+            let mut chunk = ChunkBuf::new(2, 3);
+            chunk.rows = rows.clone();
+            for (k, i) in rows.enumerate() {
+                chunk.gaps[k * 3..(k + 1) * 3].copy_from_slice(&gaps[i]);
+                let row = &gaps[i];
+                chunk.stats[k].candidates = (0..3)
+                    .filter(|&j| {
+                        (j == 0 || row[j] <= row[j - 1]) && (j == 2 || row[j] <= row[j + 1])
+                    })
+                    .collect();
             }
-            b[r] -= f * b[c];
+            seeds.push_chunk(&chunk);
         }
+        assert_eq!(seeds.finish(), vec![(3, 0), (1, 1)]);
     }
-    let mut x = [0.0; 3];
-    for c in (0..3).rev() {
-        let s: f64 = (c + 1..3).map(|q| a[c][q] * x[q]).sum();
-        x[c] = (b[c] - s) / a[c][c];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }

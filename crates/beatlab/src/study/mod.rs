@@ -5,6 +5,13 @@
 //!   crossing detection ([`veering`], by the modal assurance criterion).
 //! - [`map`]: T_b, ω₁, ω₂ or ω₂ − ω₁ over a grid of two parameters, computed
 //!   in parallel row chunks (general path for any model, closed form for n = 2).
+//!   The public API of the map engine, whose private parts are layered
+//!   bottom-up, each importing only those below it:
+//!   `cell` (the rules of one cell: quantity, value, degeneracy, gap) ←
+//!   `kernels` (vectorised row loops: fill, cells, 3 × 3 closed form, row
+//!   scan) ← `engine` (per-cell solver, row-wise plan, pencil, assembly) ←
+//!   `grid` (chunks of rows in parallel, statistics) ← [`coalescence`] ←
+//!   [`map`].
 //! - [`coalescence`]: the points where ω₁ = ω₂, located by solving K = λM.
 //! - [`npy`]: a streaming writer of NumPy `.npy` files.
 //!
@@ -23,21 +30,18 @@
 //! # Ok::<(), beatlab::Error>(())
 //! ```
 
-mod assembly;
+mod cell;
 pub mod coalescence;
+mod engine;
 mod grid;
 mod kernels;
 pub mod map;
 pub mod npy;
-mod pencil;
 pub mod range;
-mod rows;
 pub mod sweep;
-mod sym3;
-mod trig;
 pub mod veering;
 
-pub use coalescence::Coalescence;
+pub use coalescence::{Coalescence, CoalescenceLine};
 pub use map::{Axis, BeatMap, Location, MapChunk, MapPath, MapSummary, Quantity};
 pub use npy::NpyWriter;
 pub use range::{ParamRange, Spacing};

@@ -187,6 +187,42 @@ impl ParamRange {
         })
     }
 
+    /// The parameter's name.
+    pub fn parameter(&self) -> &str {
+        &self.parameter
+    }
+
+    /// The parameter's index in [`Model::parameters`] of the model it was
+    /// built for.
+    pub fn index(&self) -> usize {
+        self.index
+    }
+
+    /// The SI unit of the values (`N/m`, `kg`, …; `SI` when the model gave a bare number).
+    pub fn unit(&self) -> &str {
+        &self.unit
+    }
+
+    /// Linear or logarithmic.
+    pub fn spacing(&self) -> Spacing {
+        self.spacing
+    }
+
+    /// First value, SI.
+    pub fn start(&self) -> f64 {
+        self.start
+    }
+
+    /// Last value, SI.
+    pub fn stop(&self) -> f64 {
+        self.stop
+    }
+
+    /// Number of points (≥ 2).
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
     /// The i-th value, SI (i < count).
     pub fn value(&self, i: usize) -> f64 {
         let last = self.count - 1;

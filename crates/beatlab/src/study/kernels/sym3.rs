@@ -134,7 +134,7 @@ fn closed_form_scaled(a: [f64; 6]) -> ([f64; 3], f64, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::pencil::jacobi_eigenvalues;
+    use crate::linalg::small::jacobi_eigenvalues;
 
     /// A deterministic generator (SplitMix64) for test matrices.
     fn rng(seed: &mut u64) -> f64 {
@@ -215,7 +215,7 @@ mod tests {
                     worst = worst.max(rel(ev));
                     if k % 4 == 0 {
                         let (mut full, mut jac) = (a.clone(), [0.0; 3]);
-                        jacobi_eigenvalues(&mut full, 3, &mut jac);
+                        jacobi_eigenvalues(&mut full, 3, &mut jac).unwrap();
                         worst_jacobi = worst_jacobi.max(rel(jac));
                     }
                     assert!(rel(ev) < 2e-13, "{lam:?}: {ev:?} ({:e})", rel(ev));
@@ -243,7 +243,7 @@ mod tests {
             let a = matrix(lam, &mut seed);
             let mut full = a.clone();
             let mut jac = [0.0; 3];
-            jacobi_eigenvalues(&mut full, 3, &mut jac);
+            jacobi_eigenvalues(&mut full, 3, &mut jac).unwrap();
             if let Some(ev) = eigenvalues(&a) {
                 accepted += 1;
                 for k in 0..3 {

@@ -1,8 +1,9 @@
 //! Vectorised per-row kernels of maps: the n = 2 closed form, and the cell
 //! rules applied to a row of n = 3 eigenvalues.
 //!
-//! Both apply, per cell, the rules of [`super::map::cell_value`] and of the
+//! Both apply, per cell, the rules of [`crate::study::cell`] and of the
 //! per-cell path — zero-eigenvalue tolerance τ₀ = 64·n·ε·‖K‖_F/λ_min(M)
+//! ([`crate::rules`])
 //! (compared squared: no square root), an eigenvalue below −τ₀ or NaN
 //! fails the cell, and the beat rules of `BeatPeriod::from_eigenvalues` —
 //! but branch-free, so that the loops vectorise; they are compiled for
@@ -10,7 +11,10 @@
 //! caller recompute the row cell by cell, which reports the error exactly.
 //!
 //! Each cell also gives the squared relative gap (Δω/ω₂)², exactly 0 where
-//! degenerate (the convention of [`super::map::cell_value`]).
+//! degenerate (the convention of [`crate::study::cell`]). The degeneracy test
+//! below is the rule of [`crate::modal::is_degenerate`] restated without
+//! square roots or divisions; the tests of the engine hold the kernels to
+//! the per-cell path.
 //!
 //! The loops are bound by the divider (square roots and divisions), so they
 //! trade divisions for multiplications by reciprocals. With A = det M,
@@ -43,10 +47,10 @@
 //! (|λ| beyond about 1e±150) the cell fails and the per-cell path divides
 //! directly.
 
-use super::map::Quantity;
-
-use crate::modal::{DEGENERATE_RELATIVE_GAP, MASS_CONDITION_LIMIT};
+use crate::modal::DEGENERATE_RELATIVE_GAP;
+use crate::rules::{zero_tolerance_per_stiffness, MASS_CONDITION_LIMIT};
 use crate::simd::dispatch;
+use crate::study::cell::Quantity;
 
 /// The n = 2 closed form over a row: M and K as upper entries (11, 12, 22)
 /// per cell. `mass_min`: λ_min(M) when M is constant along the row (else it
@@ -74,50 +78,6 @@ pub(crate) fn three_dof_row(
     gaps: &mut [f64],
 ) -> bool {
     dispatch!(three_dof_kernel(q, mass_min, knorm2, ev, values, gaps))
-}
-
-/// dst[j] += v·c (the same constant added to every cell).
-pub(crate) fn add_to_all(dst: &mut [f64], c: f64) {
-    dispatch!(add_to_all_kernel(dst, c));
-}
-
-/// dst[j] += (src[j]·g₀)·g₁, the rank-one assembly term of one cell.
-pub(crate) fn add_scaled(dst: &mut [f64], src: &[f64], g: [f64; 2]) {
-    dispatch!(add_scaled_kernel(dst, src, g));
-}
-
-/// dst[j] += w·src[j]² (a term of ‖K‖²_F).
-pub(crate) fn add_squares(dst: &mut [f64], src: &[f64], w: f64) {
-    dispatch!(add_squares_kernel(dst, src, w));
-}
-
-#[inline(always)]
-fn add_squares_kernel(dst: &mut [f64], src: &[f64], w: f64) {
-    for (e, &v) in dst.iter_mut().zip(src) {
-        *e += w * v * v;
-    }
-}
-
-/// dst[j] = c.
-pub(crate) fn set_all(dst: &mut [f64], c: f64) {
-    dispatch!(set_all_kernel(dst, c));
-}
-
-#[inline(always)]
-fn set_all_kernel(dst: &mut [f64], c: f64) {
-    dst.fill(c);
-}
-
-#[inline(always)]
-fn add_to_all_kernel(dst: &mut [f64], c: f64) {
-    dst.iter_mut().for_each(|e| *e += c);
-}
-
-#[inline(always)]
-fn add_scaled_kernel(dst: &mut [f64], src: &[f64], g: [f64; 2]) {
-    for (e, &v) in dst.iter_mut().zip(src) {
-        *e += v * g[0] * g[1];
-    }
 }
 
 /// Dispatches on the quantity, so that the loops have no branches.
@@ -258,7 +218,7 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
         let qq = 0.5 * (b + disc.sqrt());
         let pos = qq > 0.0;
         let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
-        let scale = 64.0 * 2.0 * f64::EPSILON / mass_min;
+        let scale = zero_tolerance_per_stiffness(2, mass_min);
         let tol2 = scale * scale * norm2;
         if Q == 0 {
             let (value, gap2, failed) = beat_period_cell(a, b, c, disc, qq, inv_a, tol2);
@@ -289,7 +249,7 @@ fn three_dof_loop<const Q: u8>(
     let knorm2 = &knorm2[..nx];
     let ev = ev.map(|v| &v[..nx]);
     let gaps = &mut gaps[..nx];
-    let scale = 64.0 * 3.0 * f64::EPSILON / mass_min;
+    let scale = zero_tolerance_per_stiffness(3, mass_min);
     for j in 0..nx {
         let norm2 = knorm2[j];
         let tol2 = scale * scale * norm2;

@@ -1,29 +1,31 @@
 //! Eigenvalues of small pencils K φ = λ M φ at every grid point, without
-//! allocating: the engine of maps and of the coalescence search.
+//! allocating: the per-cell solver of maps and of the coalescence search.
 //!
 //! General path (any n): M = L Lᵀ (Cholesky), C = L⁻¹ K L⁻ᵀ (two triangular
-//! solves, symmetrised), eigenvalues of C by cyclic Jacobi rotations — the
-//! method is backward stable (absolute error a small multiple of ε‖C‖) and
-//! needs no workspace beyond C, which is why it is hand-written here: faer's
-//! dense eigensolver allocates and is built for large matrices, and for
-//! n ≤ [`JACOBI_MAX_DOF`] its fixed cost per call is most of the work. Larger
-//! models use faer. κ(M) comes from the Jacobi eigenvalues of M.
+//! solves, symmetrised), eigenvalues of C by cyclic Jacobi rotations, all
+//! from [`crate::linalg::small`] — backward stable (absolute error a small
+//! multiple of ε‖C‖), no workspace beyond C; past [`JACOBI_MAX_DOF`] faer
+//! takes the eigenvalues (the measured crossover, see that module). κ(M)
+//! comes from the eigenvalues of M by the same kernels.
 //!
-//! For n = 3 the closed form of [`super::sym3`] is tried first; it declines
+//! For n = 3 the closed form of `kernels::sym3` is tried first; it declines
 //! (and Jacobi runs) wherever it would be less accurate.
 //!
 //! Fast path (n = 2): the closed form of [`CharacteristicPolynomial`], the
 //! same formula `modes` cross-checks its solver with.
 //!
-//! Both apply the rules of [`crate::modal`]: κ(M) ≤ [`MASS_CONDITION_LIMIT`];
+//! Both apply the rules of [`crate::rules`]: κ(M) ≤ [`MASS_CONDITION_LIMIT`];
 //! |λ| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M) is a rigid-body zero; λ < −τ₀ is an error.
 //! Units: λ = k² = ω² in rad²/s².
 
 use crate::error::{Error, Result};
-use crate::modal::{CharacteristicPolynomial, MASS_CONDITION_LIMIT};
-
-/// Largest n solved by the Jacobi kernel; larger pencils go to faer.
-pub const JACOBI_MAX_DOF: usize = 12;
+use crate::linalg::small::{
+    cholesky, extreme_eigenvalues, inverse_lower, jacobi_eigenvalues, reduce_congruence,
+    NotConverged, JACOBI_MAX_DOF,
+};
+use crate::modal::CharacteristicPolynomial;
+use crate::rules::{zero_eigenvalue_tolerance, MASS_CONDITION_LIMIT};
+use crate::study::kernels::sym3;
 
 /// A reusable solver for pencils of one size.
 #[derive(Debug, Clone)]
@@ -55,7 +57,7 @@ impl Pencil {
     pub(crate) fn set_mass(&mut self, m: &[f64]) -> Result<()> {
         let n = self.n;
         self.c.copy_from_slice(m);
-        let (lo, hi) = extreme_eigenvalues(&mut self.c, n, &mut self.x);
+        let (lo, hi) = extreme_eigenvalues(&mut self.c, n, &mut self.x).map_err(no_convergence)?;
         if !cholesky(m, n, &mut self.l) || lo <= 0.0 {
             return Err(Error::MassNotPositiveDefinite { min_eigenvalue: lo });
         }
@@ -80,15 +82,7 @@ impl Pencil {
     pub(crate) fn cholesky_inverse(&self) -> Vec<f64> {
         let n = self.n;
         let mut inv = vec![0.0; n * n];
-        for c in 0..n {
-            for i in c..n {
-                let mut s = if i == c { 1.0 } else { 0.0 };
-                for p in c..i {
-                    s -= self.l[i * n + p] * inv[p * n + c];
-                }
-                inv[i * n + c] = s / self.l[i * n + i];
-            }
-        }
+        inverse_lower(&self.l, n, &mut inv);
         inv
     }
 
@@ -96,43 +90,16 @@ impl Pencil {
     /// matrix last given to [`Pencil::set_mass`].
     ///
     /// # Errors
-    /// [`Error::NegativeEigenvalue`], [`Error::Solver`] (n > [`JACOBI_MAX_DOF`] only).
+    /// [`Error::NegativeEigenvalue`], [`Error::Solver`] (an eigenvalue iteration that did not converge).
     pub(crate) fn eigenvalues(&mut self, k: &[f64], out: &mut [f64]) -> Result<()> {
         debug_assert!(self.mass_known);
         let n = self.n;
         // X = L⁻¹ K, then C = L⁻¹ Xᵀ = L⁻¹ K L⁻ᵀ.
-        for j in 0..n {
-            for i in 0..n {
-                let mut s = k[i * n + j];
-                for p in 0..i {
-                    s -= self.l[i * n + p] * self.x[p * n + j];
-                }
-                self.x[i * n + j] = s / self.l[i * n + i];
-            }
-        }
-        for j in 0..n {
-            for i in 0..n {
-                let mut s = self.x[j * n + i];
-                for p in 0..i {
-                    s -= self.l[i * n + p] * self.c[p * n + j];
-                }
-                self.c[i * n + j] = s / self.l[i * n + i];
-            }
-        }
-        for i in 0..n {
-            for j in i + 1..n {
-                let v = 0.5 * (self.c[i * n + j] + self.c[j * n + i]);
-                self.c[i * n + j] = v;
-                self.c[j * n + i] = v;
-            }
-        }
-        if let Some(ev) = (n == 3)
-            .then(|| super::sym3::eigenvalues(&self.c))
-            .flatten()
-        {
+        reduce_congruence(&self.l, k, n, &mut self.x, &mut self.c);
+        if let Some(ev) = (n == 3).then(|| sym3::eigenvalues(&self.c)).flatten() {
             out.copy_from_slice(&ev);
         } else if n <= JACOBI_MAX_DOF {
-            jacobi_eigenvalues(&mut self.c, n, out);
+            jacobi_eigenvalues(&mut self.c, n, out).map_err(no_convergence)?;
         } else {
             let c = faer::Mat::from_fn(n, n, |i, j| self.c[i * n + j]);
             let ev = c
@@ -195,9 +162,17 @@ pub(crate) fn check_mass_2x2(m: &[f64]) -> Result<f64> {
     Ok(lo)
 }
 
+/// τ₀ of [`crate::rules`] for the row-major K.
 fn zero_tolerance(n: usize, k: &[f64], mass_min: f64) -> f64 {
     let norm = k.iter().map(|v| v * v).sum::<f64>().sqrt();
-    64.0 * n as f64 * f64::EPSILON * norm / mass_min
+    zero_eigenvalue_tolerance(n, norm, mass_min)
+}
+
+/// A Jacobi iteration that did not converge, as the library's error.
+pub(crate) fn no_convergence(e: NotConverged) -> Error {
+    Error::Solver {
+        message: e.to_string(),
+    }
 }
 
 pub(crate) fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
@@ -214,124 +189,6 @@ pub(crate) fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// Lower Cholesky factor of the symmetric n × n `a` into `l`; false if `a`
-/// is not positive definite.
-fn cholesky(a: &[f64], n: usize, l: &mut [f64]) -> bool {
-    l.fill(0.0);
-    for j in 0..n {
-        let mut d = a[j * n + j];
-        for p in 0..j {
-            d -= l[j * n + p] * l[j * n + p];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return false;
-        }
-        let d = d.sqrt();
-        l[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for p in 0..j {
-                s -= l[i * n + p] * l[j * n + p];
-            }
-            l[i * n + j] = s / d;
-        }
-    }
-    true
-}
-
-/// Smallest and largest eigenvalue of the symmetric `a` (destroyed).
-fn extreme_eigenvalues(a: &mut [f64], n: usize, out: &mut [f64]) -> (f64, f64) {
-    let ev = &mut out[..n];
-    if n <= JACOBI_MAX_DOF {
-        jacobi_eigenvalues(a, n, ev);
-    } else {
-        let m = faer::Mat::from_fn(n, n, |i, j| a[i * n + j]);
-        match m.self_adjoint_eigenvalues(faer::Side::Lower) {
-            Ok(v) => ev.copy_from_slice(&v),
-            Err(_) => return (f64::NAN, f64::NAN),
-        }
-    }
-    (ev[0], ev[n - 1])
-}
-
-/// Eigenvalues (ascending, into `out`) of the symmetric n × n `a`
-/// (row-major, destroyed) by cyclic Jacobi rotations.
-///
-/// Rotation (p, q) with θ = (a_qq − a_pp)/(2a_pq), t = sgn θ/(|θ| + √(θ² + 1)),
-/// c = 1/√(t² + 1), s = t·c annihilates a_pq. Threshold strategy of
-/// Rutishauser: in the first three sweeps only entries above 0.2·Σ|a_pq|/n²
-/// are rotated; later, entries negligible next to both diagonal entries are
-/// set to zero. The iteration ends when the off-diagonal part is exactly 0.
-pub(crate) fn jacobi_eigenvalues(a: &mut [f64], n: usize, out: &mut [f64]) {
-    for sweep in 0..64 {
-        let mut off = 0.0;
-        for p in 0..n {
-            for q in p + 1..n {
-                off += a[p * n + q].abs();
-            }
-        }
-        if off == 0.0 {
-            break;
-        }
-        let thresh = if sweep < 3 {
-            0.2 * off / (n * n) as f64
-        } else {
-            0.0
-        };
-        for p in 0..n {
-            for q in p + 1..n {
-                let apq = a[p * n + q];
-                let g = 100.0 * apq.abs();
-                let (app, aqq) = (a[p * n + p], a[q * n + q]);
-                if sweep > 3 && app.abs() + g == app.abs() && aqq.abs() + g == aqq.abs() {
-                    a[p * n + q] = 0.0;
-                    a[q * n + p] = 0.0;
-                    continue;
-                }
-                if apq.abs() <= thresh || apq == 0.0 {
-                    continue;
-                }
-                let h = aqq - app;
-                let t = if h.abs() + g == h.abs() {
-                    apq / h
-                } else {
-                    let theta = 0.5 * h / apq;
-                    let t = 1.0 / (theta.abs() + (theta * theta + 1.0).sqrt());
-                    if theta < 0.0 {
-                        -t
-                    } else {
-                        t
-                    }
-                };
-                let c = 1.0 / (t * t + 1.0).sqrt();
-                let s = t * c;
-                let tau = s / (1.0 + c);
-                a[p * n + p] = app - t * apq;
-                a[q * n + q] = aqq + t * apq;
-                a[p * n + q] = 0.0;
-                a[q * n + p] = 0.0;
-                for r in 0..n {
-                    if r == p || r == q {
-                        continue;
-                    }
-                    let arp = a[r * n + p];
-                    let arq = a[r * n + q];
-                    let new_rp = arp - s * (arq + tau * arp);
-                    let new_rq = arq + s * (arp - tau * arq);
-                    a[r * n + p] = new_rp;
-                    a[p * n + r] = new_rp;
-                    a[r * n + q] = new_rq;
-                    a[q * n + r] = new_rq;
-                }
-            }
-        }
-    }
-    for i in 0..n {
-        out[i] = a[i * n + i];
-    }
-    out[..n].sort_by(f64::total_cmp);
 }
 
 #[cfg(test)]

@@ -2,11 +2,22 @@
 //! rest of the library needs.
 //!
 //! [`Matrix`] is a plain value type (serialised as a list of rows) so that the
-//! public API does not expose a linear-algebra crate's types; heavy lifting
-//! (Cholesky, symmetric eigen) is done by `faer` in [`crate::modal`].
+//! public API does not expose a linear-algebra crate's types. Two engines do
+//! the work:
+//!
+//! - `faer`, for the modal analysis proper ([`crate::modal`]: the symmetric
+//!   generalised eigenproblem with vectors) and for the factor of
+//!   [`Cholesky`];
+//! - [`small`], allocation-free kernels on row-major slices for the tiny
+//!   pencils solved once per grid cell by the map engine and the coalescence
+//!   search (Cholesky, triangular solves, inverse factor, congruences,
+//!   Jacobi eigenvalues, 3 × 3 solves, rank-one updates); its module doc gives
+//!   the measured crossover with faer.
 //!
 //! Norms: [`Matrix::norm_fro`] is the Frobenius norm ‖A‖_F = √(Σ a_ij²), which
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
+
+pub mod small;
 
 use serde::{Serialize, Serializer};
 
@@ -76,17 +87,7 @@ impl Matrix {
     /// Only the upper triangle is computed and then mirrored, so the result is
     /// exactly symmetric.
     pub fn add_rank_one(&mut self, value: f64, g: &[(usize, f64)]) {
-        for &(i, gi) in g {
-            for &(j, gj) in g {
-                if i <= j {
-                    let v = value * gi * gj;
-                    self[(i, j)] += v;
-                    if i != j {
-                        self[(j, i)] += v;
-                    }
-                }
-            }
-        }
+        small::add_rank_one(&mut self.data, self.n, value, g);
     }
 
     /// y = A x.

@@ -18,6 +18,7 @@
 
 use crate::error::{Error, Result};
 use crate::expr::Expr;
+use crate::linalg::small::add_rank_one;
 use crate::model::{kind_section, map_key, matrix_key, Element, ElementKind, Model};
 
 /// The assembly of one model with some parameters free.
@@ -75,7 +76,7 @@ impl<'m> Parametric<'m> {
                 ElementKind::Inertia => &mut m_static,
                 ElementKind::Spring => &mut k_static,
             };
-            rank_one(target, n, value, &g);
+            add_rank_one(target, n, value, &g);
         }
         let mass_constant = !elements.iter().any(|e| e.kind == ElementKind::Inertia)
             && !entries.iter().any(|e| e.0 == ElementKind::Inertia);
@@ -146,7 +147,7 @@ impl<'m> Parametric<'m> {
                 ElementKind::Inertia => &mut *m,
                 ElementKind::Spring => &mut *k,
             };
-            rank_one(target, n, value, &s.g);
+            add_rank_one(target, n, value, &s.g);
         }
         Ok(())
     }
@@ -197,21 +198,6 @@ fn element_map(
         g.push((*idx, finite(field, coef.eval(params))?));
     }
     Ok(())
-}
-
-/// `target += value · g gᵀ`, as [`crate::linalg::Matrix::add_rank_one`].
-fn rank_one(target: &mut [f64], n: usize, value: f64, g: &[(usize, f64)]) {
-    for &(i, gi) in g {
-        for &(j, gj) in g {
-            if i <= j {
-                let v = value * gi * gj;
-                target[i * n + j] += v;
-                if i != j {
-                    target[j * n + i] += v;
-                }
-            }
-        }
-    }
 }
 
 fn entry_field(kind: ElementKind, i: usize, j: usize) -> String {

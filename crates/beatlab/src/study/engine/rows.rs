@@ -22,10 +22,10 @@
 //! cell by cell, which reports the error exactly.
 
 use super::assembly::{element_value, Parametric};
-use super::map::{cell_value, Quantity};
-use super::pencil::{self, jacobi_eigenvalues};
 use crate::error::{Error, Result};
+use crate::linalg::small::{congruence, mul_vec};
 use crate::model::{Element, ElementKind};
+use crate::study::kernels::fill::{add_scaled, add_squares, add_to_all, set_all};
 
 #[derive(Debug, Clone)]
 enum Source {
@@ -47,32 +47,32 @@ struct Term<'m> {
 /// The row-wise assembly of one map.
 #[derive(Debug, Clone)]
 pub(crate) struct RowPlan<'m> {
-    n: usize,
-    pairs: Vec<(usize, usize)>,
+    pub(super) n: usize,
+    pub(super) pairs: Vec<(usize, usize)>,
     m0: Vec<f64>,
     k0: Vec<f64>,
-    c0: Option<Vec<f64>>,
+    pub(super) c0: Option<Vec<f64>>,
     terms: Vec<Term<'m>>,
-    mass_constant: bool,
+    pub(super) mass_constant: bool,
     swept: [usize; 2],
 }
 
 /// Per-thread row buffers: upper entries, pair-major (`k[p * nx + j]`).
 pub(crate) struct RowBuf {
-    k: Vec<f64>,
-    m: Vec<f64>,
-    c: Vec<f64>,
+    pub(super) k: Vec<f64>,
+    pub(super) m: Vec<f64>,
+    pub(super) c: Vec<f64>,
     vals: Vec<f64>,
     params: Vec<f64>,
-    full: Vec<f64>,
-    ev: Vec<f64>,
+    pub(super) full: Vec<f64>,
+    pub(super) ev: Vec<f64>,
     /// n = 3: the row's closed-form eigenvalues and acceptance flags.
-    ev3: [Vec<f64>; 3],
-    ok3: Vec<bool>,
+    pub(super) ev3: [Vec<f64>; 3],
+    pub(super) ok3: Vec<bool>,
     /// [`RowPlan::fill`]'s row constants of the entries still uniform.
     uniform: Vec<Option<f64>>,
     /// ‖K‖²_F per cell (general path with C assembled; K is not).
-    knorm2: Vec<f64>,
+    pub(super) knorm2: Vec<f64>,
 }
 
 fn upper_pairs(n: usize) -> Vec<(usize, usize)> {
@@ -156,9 +156,8 @@ impl<'m> RowPlan<'m> {
                     for &(i, gi) in &g {
                         dense[i] += gi;
                     }
-                    let u: Vec<f64> = (0..n)
-                        .map(|p| (0..n).map(|q| l[p * n + q] * dense[q]).sum())
-                        .collect();
+                    let mut u = vec![0.0; n];
+                    mul_vec(l, n, &dense, &mut u);
                     reduce(&u)
                 }
                 _ => Vec::new(),
@@ -170,18 +169,11 @@ impl<'m> RowPlan<'m> {
                 reduced,
             });
         }
+        // C_static = L⁻¹ K_static L⁻ᵀ, upper pairs.
         let c0 = linv.map(|l| {
-            let k = &sys.k_static;
-            let mut lk = vec![0.0; n * n];
-            for p in 0..n {
-                for q in 0..n {
-                    lk[p * n + q] = (0..n).map(|r| l[p * n + r] * k[r * n + q]).sum();
-                }
-            }
-            pairs
-                .iter()
-                .map(|&(p, q)| (0..n).map(|r| lk[p * n + r] * l[q * n + r]).sum())
-                .collect()
+            let (mut lk, mut c) = (vec![0.0; n * n], vec![0.0; n * n]);
+            congruence(l, &sys.k_static, n, &mut lk, &mut c);
+            upper(&c)
         });
         Ok(Some(Self {
             n,
@@ -233,7 +225,6 @@ impl<'m> RowPlan<'m> {
         reduced: bool,
         point: &dyn Fn(Option<f64>, Option<f64>) -> String,
     ) -> Result<()> {
-        use super::kernels::{add_scaled, add_to_all, set_all};
         let reduced = reduced && self.c0.is_some();
         let nx = xs.len();
         let np = self.pairs.len();
@@ -322,7 +313,7 @@ impl<'m> RowPlan<'m> {
             let norm2 = &mut b.knorm2[..nx];
             set_all(norm2, constant);
             for p in (0..np).filter(|&p| uni[p].is_none()) {
-                super::kernels::add_squares(norm2, &b.k[p * nx..(p + 1) * nx], weight(p));
+                add_squares(norm2, &b.k[p * nx..(p + 1) * nx], weight(p));
             }
         }
         for (q, u) in uni.iter().enumerate() {
@@ -338,110 +329,13 @@ impl<'m> RowPlan<'m> {
         }
         Ok(())
     }
-
-    /// The n = 2 closed form over the row; true if a cell failed a check.
-    pub(crate) fn closed_form_row(
-        &self,
-        q: Quantity,
-        mass_min: Option<f64>,
-        b: &RowBuf,
-        values: &mut [f64],
-        gaps: &mut [f64],
-    ) -> bool {
-        let nx = values.len();
-        let m = [0, 1, 2].map(|p| &b.m[p * nx..(p + 1) * nx]);
-        let k = [0, 1, 2].map(|p| &b.k[p * nx..(p + 1) * nx]);
-        super::kernels::closed_form_row(q, mass_min, m, k, values, gaps)
-    }
-
-    /// The general path over the row; true if a cell failed a check.
-    pub(crate) fn general_row(
-        &self,
-        q: Quantity,
-        pencil: &mut pencil::Pencil,
-        mass_min: Option<f64>,
-        b: &mut RowBuf,
-        values: &mut [f64],
-        gaps: &mut [f64],
-    ) -> bool {
-        let (n, nx) = (self.n, values.len());
-        // C (and ‖K‖²_F) were assembled by `fill`: M is constant, L⁻¹ known.
-        let reduced = mass_min.is_some() && self.c0.is_some();
-        if let (Some(mass_min), true, 3) = (mass_min, reduced, n) {
-            return self.three_dof_row(q, mass_min, b, values, gaps);
-        }
-        let (mfull, kfull) = b.full.split_at_mut(n * n);
-        for j in 0..nx {
-            let ev = &mut b.ev;
-            let ok = if let (Some(mass_min), true) = (mass_min, reduced) {
-                let norm2 = b.knorm2[j];
-                for (p, &(r, s)) in self.pairs.iter().enumerate() {
-                    let c = b.c[p * nx + j];
-                    kfull[r * n + s] = c;
-                    kfull[s * n + r] = c;
-                }
-                jacobi_eigenvalues(kfull, n, ev);
-                let tol = 64.0 * n as f64 * f64::EPSILON * norm2.sqrt() / mass_min;
-                pencil::clean_eigenvalues(ev, tol).is_ok()
-            } else {
-                for (p, &(r, s)) in self.pairs.iter().enumerate() {
-                    for (full, src) in [(&mut *mfull, &b.m), (&mut *kfull, &b.k)] {
-                        full[r * n + s] = src[p * nx + j];
-                        full[s * n + r] = src[p * nx + j];
-                    }
-                }
-                (self.mass_constant || pencil.set_mass(mfull).is_ok())
-                    && pencil.eigenvalues(kfull, ev).is_ok()
-            };
-            if !ok {
-                return true;
-            }
-            (values[j], gaps[j]) = cell_value(q, [ev[0], ev[1]]);
-        }
-        false
-    }
-
-    /// The general path for n = 3 with M constant (C = L⁻¹KL⁻ᵀ assembled):
-    /// the closed form of [`super::sym3`] over the whole row, Jacobi for the
-    /// cells it declines, then the cell rules, all but Jacobi vectorised.
-    /// True if a cell failed a check.
-    fn three_dof_row(
-        &self,
-        q: Quantity,
-        mass_min: f64,
-        b: &mut RowBuf,
-        values: &mut [f64],
-        gaps: &mut [f64],
-    ) -> bool {
-        let nx = values.len();
-        let c: [&[f64]; 6] = std::array::from_fn(|p| &b.c[p * nx..(p + 1) * nx]);
-        let [e0, e1, e2] = &mut b.ev3;
-        let (e0, e1, e2) = (&mut e0[..nx], &mut e1[..nx], &mut e2[..nx]);
-        super::sym3::eigenvalues_row(c, [&mut *e0, &mut *e1, &mut *e2], &mut b.ok3[..nx]);
-        let full = &mut b.full[..9];
-        for j in (0..nx).filter(|&j| !b.ok3[j]) {
-            for (p, &(r, s)) in self.pairs.iter().enumerate() {
-                (full[r * 3 + s], full[s * 3 + r]) = (c[p][j], c[p][j]);
-            }
-            jacobi_eigenvalues(full, 3, &mut b.ev);
-            (e0[j], e1[j], e2[j]) = (b.ev[0], b.ev[1], b.ev[2]);
-        }
-        super::kernels::three_dof_row(
-            q,
-            mass_min,
-            &b.knorm2[..nx],
-            [&*e0, &*e1, &*e2],
-            values,
-            gaps,
-        )
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::RowPlan;
     use crate::model::{ElementKind, Model};
-    use crate::study::assembly::Parametric;
+    use crate::study::engine::assembly::Parametric;
 
     /// Terms of x alone, y alone and both, interleaved, and a mass that
     /// depends on y: every entry the row assembly builds is bit for bit the

@@ -1,0 +1,141 @@
+//! [`PaperStudy::run`]: the study's pipeline — computes every part of
+//! [`PaperStudy`] (see [`super::study`] for the defaults), then the printed
+//! numbers ([`super::numbers`]) and the verdicts on the claims
+//! ([`super::claims`]) from them.
+
+use super::claims::evaluate;
+use super::numbers::paper_numbers;
+use super::study::{MapData, PaperOptions, PaperStudy};
+use crate::error::Result;
+use crate::integrate::{Method, Rk45Options};
+use crate::modal::ModalAnalysis;
+use crate::model::Model;
+use crate::report::ModesReport;
+use crate::response::TimeGrid;
+use crate::simulation::{Simulation, SimulationSpec};
+use crate::spectrum::Window;
+use crate::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use rayon::prelude::*;
+impl PaperStudy {
+    /// Runs the study on the paper's preset with `opts`.
+    ///
+    /// # Errors
+    /// Any error of the underlying computations (none for the defaults).
+    pub fn run(opts: &PaperOptions) -> Result<Self> {
+        let model = Model::load("paper")?;
+        let system = model.assemble()?;
+        let modal = ModalAnalysis::new(&system)?;
+        let n = system.dof();
+        let grid = TimeGrid::new(opts.duration_s, opts.dt_s, n)?;
+        let spec = |method, x0: Vec<f64>| SimulationSpec {
+            x0,
+            v0: vec![0.0; n],
+            grid,
+            method,
+            window: Window::Hann,
+        };
+        // The runs are independent: in parallel (each is also parallel inside).
+        let (simulation, integrators) = rayon::join(
+            || {
+                Simulation::run(
+                    model.name(),
+                    &system,
+                    &modal,
+                    &spec(Method::Exact, opts.x0.clone()),
+                )
+            },
+            || {
+                [
+                    Method::Verlet,
+                    Method::Newmark,
+                    Method::Rk45(Rk45Options::default()),
+                ]
+                .into_par_iter()
+                .map(|m| {
+                    Simulation::run(model.name(), &system, &modal, &spec(m, opts.x0.clone()))
+                        .map(|s| s.summary)
+                })
+                .collect::<Result<Vec<_>>>()
+            },
+        );
+        let (simulation, integrators) = (simulation?, integrators?);
+        let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let pure_modes = modal
+            .modes
+            .par_iter()
+            .map(|m| {
+                let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
+                Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0))
+                    .map(|s| s.summary)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let sweep = |name: &str, lo: f64, hi: f64, unit: &str| -> Result<Sweep> {
+            let index = model.parameter_index(name)?;
+            let range = ParamRange::new(
+                "paper",
+                name,
+                index,
+                unit.to_string(),
+                Spacing::Log,
+                lo,
+                hi,
+                opts.sweep_points,
+            )?;
+            Sweep::run(&model, &range)
+        };
+        let mut sweeps = [
+            ("c3", 1e2, 1e6, "N/m"),
+            ("m1", 0.1, 100.0, "kg"),
+            ("m2", 0.1, 100.0, "kg"),
+            ("m3", 0.1, 100.0, "kg"),
+            ("R", 0.01, 10.0, "m"),
+        ]
+        .into_par_iter()
+        .map(|(p, lo, hi, unit)| sweep(p, lo, hi, unit))
+        .collect::<Result<Vec<_>>>()?
+        .into_iter();
+        let stiffness_sweep = sweeps.next().expect("five sweeps");
+        let mass_sweeps: Vec<Sweep> = sweeps.by_ref().take(3).collect();
+        let radius_sweep = sweeps.next().expect("five sweeps");
+        let axis = |name: &str| -> Result<ParamRange> {
+            let index = model.parameter_index(name)?;
+            let (lo, hi) = opts.map_range_n_m;
+            ParamRange::new(
+                "paper",
+                name,
+                index,
+                "N/m".into(),
+                Spacing::Log,
+                lo,
+                hi,
+                opts.map_points,
+            )
+        };
+        let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
+        let mut values = Vec::with_capacity(opts.map_points * opts.map_points);
+        let summary = beat_map.run(|chunk| {
+            values.extend_from_slice(chunk.values);
+            Ok::<(), crate::Error>(())
+        })?;
+        let map = MapData { summary, values };
+        let modes = ModesReport::from_parts(&model, system.clone(), modal);
+        let paper_numbers = paper_numbers(&modes);
+        let mut study = Self {
+            model,
+            system,
+            modes,
+            simulation,
+            integrators,
+            pure_modes,
+            stiffness_sweep,
+            mass_sweeps,
+            radius_sweep,
+            map,
+            paper_numbers,
+            claims: Vec::new(),
+        };
+        study.claims = evaluate(&study)?;
+        Ok(study)
+    }
+}
