@@ -13,8 +13,8 @@ fn main() {
 
 fn map_of(model: &Model, x: &str, y: &str) -> BeatMap<'static> {
     let model: &'static Model = Box::leak(Box::new(model.clone()));
-    let x = ParamRange::parse("--x", x, Spacing::Linear, model).unwrap();
-    let y = ParamRange::parse("--y", y, Spacing::Linear, model).unwrap();
+    let x = ParamRange::parse(x, Spacing::Linear, model).unwrap();
+    let y = ParamRange::parse(y, Spacing::Linear, model).unwrap();
     BeatMap::new(model, x, y, Quantity::BeatPeriod).unwrap()
 }
 

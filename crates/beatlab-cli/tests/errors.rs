@@ -82,6 +82,19 @@ fn unknown_preset() {
     );
 }
 
+/// The operating system's message is the I/O error's source, printed once.
+#[test]
+fn an_io_error_is_printed_once() {
+    let out = beatlab()
+        .args(["modes", "no/such/model.toml"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+}
+
 #[test]
 fn missing_file() {
     fails(
@@ -104,7 +117,10 @@ fn override_unknown_parameter() {
 
 #[test]
 fn override_without_equals() {
-    fails(&["--set", "c1"], &["--set \"c1\"", "expected NAME=VALUE"]);
+    fails(
+        &["--set", "c1"],
+        &["--set: override \"c1\"", "expected NAME=VALUE"],
+    );
 }
 
 #[test]
@@ -119,13 +135,19 @@ fn override_unknown_unit() {
 fn override_not_a_number() {
     fails(
         &["--set", "c1=abc"],
-        &["--set c1 = \"abc\" is not a number", "\"20 N/cm\""],
+        &[
+            "--set: override c1 = \"abc\" is not a number",
+            "\"20 N/cm\"",
+        ],
     );
 }
 
 #[test]
 fn override_not_finite() {
-    fails(&["--set", "c1=inf"], &["--set c1 = inf is not finite"]);
+    fails(
+        &["--set", "c1=inf"],
+        &["--set: override c1 = inf is not finite"],
+    );
 }
 
 #[test]

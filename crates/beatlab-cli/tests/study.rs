@@ -240,16 +240,16 @@ fn fails(args: &[&str], needles: &[&str]) {
 fn bad_ranges_exit_2_and_write_nothing() {
     let y = ["--y", "c2=1:2:3"];
     let map = |x: &'static str| -> Vec<&'static str> { [&["map", "--x", x][..], &y[..]].concat() };
-    fails(&map("c1=1:2:1"), &["--x c1: COUNT = 1 must be at least 2"]);
+    fails(&map("c1=1:2:1"), &["--x: c1: COUNT = 1 must be at least 2"]);
     fails(&map("c1=5:5:3"), &["START = STOP = 5"]);
     fails(&map("c1=inf:5:3"), &["not finite"]);
     fails(&map("c1=1:5:x"), &["COUNT = \"x\""]);
     fails(&map("c1=1:5"), &["expected START:STOP:COUNT"]);
     fails(
         &map("c4=1:5:3"),
-        &["unknown parameter `c4` in --x; did you mean `c1`?"],
+        &["--x: unknown parameter `c4` in the range; did you mean `c1`?"],
     );
-    fails(&map("c2=1:5:3"), &["--x and --y are both `c2`"]);
+    fails(&map("c2=1:5:3"), &["both axes are `c2`"]);
     fails(
         &["map", "--x", "c1=1:2:20000", "--y", "c2=1:2:20000"],
         &["400000000 points", "limit of 100000000"],
@@ -258,7 +258,7 @@ fn bad_ranges_exit_2_and_write_nothing() {
     // An error inside the grid: a negative mass at one cell.
     fails(
         &["map", "--x", "m1=1:-1:3", "--y", "c2=1:2:3"],
-        &["at m1 = 0 kg", "must be > 0"],
+        &["at m1 = 0 kg: ", "must be > 0"],
     );
     fails(
         &["sweep", "--param", "c1=0:5:3", "--log"],
@@ -270,7 +270,7 @@ fn bad_ranges_exit_2_and_write_nothing() {
     );
     fails(
         &["sweep", "--param", "c1x=1:5:3"],
-        &["unknown parameter `c1x` in --param; did you mean `c1`?"],
+        &["--param: unknown parameter `c1x` in the range; did you mean `c1`?"],
     );
     fails(
         &["sweep", "chain", "--param", "k=1:5:2", "--set", "m=0"],

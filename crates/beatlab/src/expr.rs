@@ -16,7 +16,7 @@
 //! `tan`; constant: `pi`. Names are bound to parameter indices when parsed, so
 //! evaluation is a tree walk over a slice of SI values with no lookups.
 
-use crate::error::{join_names, Error, Result, Suggestion};
+use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 
 /// Reserved names that cannot be parameters.
 pub const RESERVED: &[&str] = &[
@@ -101,8 +101,8 @@ impl Expr {
     /// Parses `text`, binding names to their index in `names`.
     ///
     /// # Errors
-    /// [`Error::Expression`] for a syntax error (with its column),
-    /// [`Error::UnknownParameter`] for a name not in `names`.
+    /// [`ModelError::Expression`] for a syntax error (with its column),
+    /// [`ModelError::UnknownParameter`] for a name not in `names`.
     pub fn parse(field: &str, text: &str, names: &[&str]) -> Result<Self> {
         let mut p = Parser {
             field,
@@ -184,12 +184,12 @@ struct Parser<'a> {
 
 impl Parser<'_> {
     fn error(&self, message: &str) -> Error {
-        Error::Expression {
+        Error::from(ModelError::Expression {
             field: self.field.to_string(),
             expr: self.text.to_string(),
             column: self.pos + 1,
             message: message.to_string(),
-        }
+        })
     }
 
     fn skip_ws(&mut self) {
@@ -316,12 +316,13 @@ impl Parser<'_> {
         }
         match self.names.iter().position(|n| *n == name) {
             Some(i) => Ok(Node::Var(i)),
-            None => Err(Error::UnknownParameter {
+            None => Err(ModelError::UnknownParameter {
                 suggestion: Suggestion::closest(&name, self.names.iter().copied()),
                 name,
                 field: format!("{} = \"{}\"", self.field, self.text),
                 allowed: join_names(self.names.iter().copied()),
-            }),
+            }
+            .into()),
         }
     }
 }

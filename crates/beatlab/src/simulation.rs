@@ -14,7 +14,7 @@
 //! record) and, on the usual grids, the FFT length is smooth (10 s at
 //! 0.1 ms: 10⁵ = 2⁵·5⁵ rather than the prime-factor-heavy 100 001).
 
-use crate::error::{Error, Result};
+use crate::error::{NumericError, Result};
 use crate::integrate::{simulate, Method, RunStats};
 use crate::modal::ModalAnalysis;
 use crate::model::System;
@@ -144,12 +144,11 @@ impl Simulation {
         let n = system.dof();
         let (traj, stats) = simulate(system, modal, spec.method, &spec.x0, &spec.v0, spec.grid)?;
         if !traj.is_finite() {
-            return Err(Error::Solver {
-                message: format!(
-                    "{} produced non-finite values (unstable step?)",
-                    spec.method.name()
-                ),
-            });
+            return Err(NumericError::Integration {
+                method: spec.method.name(),
+                reason: "non-finite values (unstable step?)".into(),
+            }
+            .into());
         }
         let max_error_vs_exact = if spec.method == Method::Exact {
             0.0

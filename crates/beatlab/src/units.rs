@@ -10,7 +10,7 @@
 //! dimensionless, so `rad/s` is a frequency and `N·m/rad` a torque stiffness).
 //! A bare number is already SI.
 
-use crate::error::{Error, Result, Suggestion};
+use crate::error::{ModelError, Result, Suggestion};
 use std::fmt;
 
 /// Physical dimension as exponents of (kg, m, s).
@@ -149,24 +149,25 @@ pub fn known_units() -> String {
 /// unit's dimension must match it; a bare number is accepted as SI.
 ///
 /// # Errors
-/// [`Error::InvalidNumber`] if the number is missing or malformed,
-/// [`Error::UnknownUnit`] for an unknown symbol, [`Error::WrongDimension`] if
-/// the dimension differs from `expected`, [`Error::NonFinite`] for inf/NaN.
+/// [`ModelError::InvalidNumber`] if the number is missing or malformed,
+/// [`ModelError::UnknownUnit`] for an unknown symbol, [`ModelError::WrongDimension`] if
+/// the dimension differs from `expected`, [`ModelError::NonFinite`] for inf/NaN.
 pub fn parse_quantity(field: &str, text: &str, expected: Option<Dimension>) -> Result<Quantity> {
     let t = text.trim();
     let split = number_prefix_len(t);
     let (num, unit) = t.split_at(split);
-    let value: f64 = num.parse().map_err(|_| Error::InvalidNumber {
+    let value: f64 = num.parse().map_err(|_| ModelError::InvalidNumber {
         field: field.to_string(),
         text: text.to_string(),
         hint: "; write a number with an optional unit, e.g. \"20 N/cm\", \"0.4 m\", \"5 ms\""
             .to_string(),
     })?;
     if !value.is_finite() {
-        return Err(Error::NonFinite {
+        return Err(ModelError::NonFinite {
             field: field.to_string(),
             value,
-        });
+        }
+        .into());
     }
     let unit = unit.trim();
     if unit.is_empty() {
@@ -178,12 +179,13 @@ pub fn parse_quantity(field: &str, text: &str, expected: Option<Dimension>) -> R
     let (factor, dim) = parse_unit(field, text, unit)?;
     if let Some(exp) = expected {
         if exp != dim {
-            return Err(Error::WrongDimension {
+            return Err(ModelError::WrongDimension {
                 field: field.to_string(),
                 text: text.to_string(),
                 expected: exp.describe(),
                 found: dim.describe(),
-            });
+            }
+            .into());
         }
     }
     Ok(Quantity {
@@ -233,36 +235,38 @@ fn parse_unit(field: &str, text: &str, unit: &str) -> Result<(f64, Dimension)> {
     let mut dim = Dimension::NONE;
     let mut sign: i8 = 1;
     let mut token = String::new();
-    let flush = |token: &mut String, sign: i8, factor: &mut f64, dim: &mut Dimension| {
-        if token.is_empty() {
-            return Ok(());
-        }
-        let (sym, pow) = match token.split_once('^') {
-            Some((s, p)) => {
-                let p: i8 = p.parse().map_err(|_| Error::InvalidNumber {
+    let flush =
+        |token: &mut String, sign: i8, factor: &mut f64, dim: &mut Dimension| -> Result<()> {
+            if token.is_empty() {
+                return Ok(());
+            }
+            let (sym, pow) = match token.split_once('^') {
+                Some((s, p)) => {
+                    let p: i8 = p.parse().map_err(|_| ModelError::InvalidNumber {
+                        field: field.to_string(),
+                        text: text.to_string(),
+                        hint: format!("; unit power `{p}` must be an integer"),
+                    })?;
+                    (s.to_string(), p)
+                }
+                None => (token.clone(), 1),
+            };
+            let Some(&(_, f, d)) = units().iter().find(|u| u.0 == sym) else {
+                return Err(ModelError::UnknownUnit {
                     field: field.to_string(),
                     text: text.to_string(),
-                    hint: format!("; unit power `{p}` must be an integer"),
-                })?;
-                (s.to_string(), p)
-            }
-            None => (token.clone(), 1),
+                    unit: sym.clone(),
+                    suggestion: Suggestion::closest(&sym, units().iter().map(|u| u.0)),
+                    allowed: known_units(),
+                }
+                .into());
+            };
+            let p = pow * sign;
+            *factor *= f.powi(p as i32);
+            *dim = dim.mul(d.pow(p));
+            token.clear();
+            Ok(())
         };
-        let Some(&(_, f, d)) = units().iter().find(|u| u.0 == sym) else {
-            return Err(Error::UnknownUnit {
-                field: field.to_string(),
-                text: text.to_string(),
-                unit: sym.clone(),
-                suggestion: Suggestion::closest(&sym, units().iter().map(|u| u.0)),
-                allowed: known_units(),
-            });
-        };
-        let p = pow * sign;
-        *factor *= f.powi(p as i32);
-        *dim = dim.mul(d.pow(p));
-        token.clear();
-        Ok(())
-    };
     for ch in normal.chars() {
         match ch {
             '*' | ' ' => flush(&mut token, sign, &mut factor, &mut dim)?,
@@ -322,7 +326,9 @@ mod tests {
         assert!(parse_quantity("c1", "abc", None).is_err());
         assert!(matches!(
             parse_quantity("c1", "inf", None),
-            Err(Error::NonFinite { .. })
+            Err(crate::Error::Model(
+                crate::error::ModelError::NonFinite { .. }
+            ))
         ));
         assert!(parse_quantity("c1", "1 m^x", None).is_err());
     }

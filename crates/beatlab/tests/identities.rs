@@ -57,5 +57,11 @@ fn ill_conditioned_mass_is_refused() {
     let m = Matrix::from_rows(&[vec![1.0, 0.0], vec![0.0, 1e-14]]);
     let k = Matrix::identity(2);
     let e = ModalAnalysis::from_matrices(&m, &k).unwrap_err();
-    assert!(matches!(e, beatlab::Error::IllConditioned { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            beatlab::Error::Numeric(beatlab::error::NumericError::IllConditioned { .. })
+        ),
+        "{e}"
+    );
 }

@@ -10,7 +10,7 @@ use beatlab::study::{BeatMap, MapPath, ParamRange, Quantity, Spacing, Sweep};
 use common::assert_rel;
 
 fn range(model: &Model, text: &str) -> ParamRange {
-    ParamRange::parse("--x", text, Spacing::Linear, model).unwrap()
+    ParamRange::parse(text, Spacing::Linear, model).unwrap()
 }
 
 fn paper_with_c3(c3: f64) -> Model {
@@ -55,7 +55,7 @@ fn scaled_pair(m: [&str; 2], k: [&str; 3]) -> Model {
 #[test]
 fn sweep_points_equal_modes_at_the_same_value() {
     let model = Model::load("paper").unwrap();
-    let r = ParamRange::parse("--param", "c3=1 N/cm:1000 N/cm:37", Spacing::Log, &model).unwrap();
+    let r = ParamRange::parse("c3=1 N/cm:1000 N/cm:37", Spacing::Log, &model).unwrap();
     let sweep = Sweep::run(&model, &r).unwrap();
     assert_eq!(sweep.points.len(), 37);
     assert_eq!(sweep.unit, "N/m");
@@ -345,7 +345,13 @@ fn map_errors() {
         Quantity::Omega1,
     )
     .unwrap_err();
-    assert!(matches!(e, beatlab::Error::SameAxis { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            beatlab::Error::Study(beatlab::error::StudyError::SameAxis { .. })
+        ),
+        "{e}"
+    );
     let e = BeatMap::new(
         &model,
         range(&model, "c1=1:2:20000"),
@@ -353,7 +359,13 @@ fn map_errors() {
         Quantity::Omega1,
     )
     .unwrap_err();
-    assert!(matches!(e, beatlab::Error::TooManyPoints { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            beatlab::Error::Study(beatlab::error::StudyError::TooManyPoints { .. })
+        ),
+        "{e}"
+    );
     // A cell where m1 = 0: found while tabulating m1 (before any cell is solved).
     let e = BeatMap::new(
         &model,
@@ -362,7 +374,7 @@ fn map_errors() {
         Quantity::Omega1,
     )
     .unwrap_err();
-    assert!(e.to_string().starts_with("at m1 = 0 kg: "), "{e}");
+    assert!(e.report().starts_with("at m1 = 0 kg: "), "{}", e.report());
     // An element that depends on both axes is checked cell by cell.
     let text =
         include_str!("../../../models/paper.toml").replace("value = \"c2\"", "value = \"c2 - c1\"");
@@ -375,7 +387,7 @@ fn map_errors() {
     )
     .unwrap();
     let e = map.run(|_| Ok::<(), beatlab::Error>(())).unwrap_err();
-    assert!(e.to_string().contains("must be ≥ 0"), "{e}");
+    assert!(e.report().contains("must be ≥ 0"), "{}", e.report());
 }
 
 /// Every cell of a 3-DOF map (the closed-form 3 × 3 kernel where it accepts,
@@ -421,8 +433,8 @@ fn three_dof_maps_equal_modes_cell_by_cell() {
         for i in 0..ny {
             for j in 0..nx {
                 let mut m = base.clone();
-                m.set_parameter(&xr.parameter, map.xs()[j]).unwrap();
-                m.set_parameter(&yr.parameter, map.ys()[i]).unwrap();
+                m.set_parameter(xr.parameter(), map.xs()[j]).unwrap();
+                m.set_parameter(yr.parameter(), map.ys()[i]).unwrap();
                 let r = ModesReport::new(&m).unwrap();
                 let at = format!("{xs} {ys} cell ({i}, {j})");
                 let (o1, o2, o3) = (

@@ -2,12 +2,12 @@
 //! map.csv chunk by chunk, with summary.json; all three files appear only
 //! when the whole run succeeded.
 
-use super::load_model;
+use super::{load_model, parse_range};
 use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
-use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
+use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, Quantity, Spacing};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -24,8 +24,8 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         Some(LogAxes::Y) => (false, true),
         Some(LogAxes::Both) => (true, true),
     };
-    let x = ParamRange::parse("--x", &args.x, spacing(log_x), &model)?;
-    let y = ParamRange::parse("--y", &args.y, spacing(log_y), &model)?;
+    let x = parse_range("--x", &args.x, spacing(log_x), &model)?;
+    let y = parse_range("--y", &args.y, spacing(log_y), &model)?;
     let quantity = match args.quantity {
         QuantityArg::BeatPeriod => Quantity::BeatPeriod,
         QuantityArg::Omega1 => Quantity::Omega1,
@@ -47,8 +47,8 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         writeln!(
             csv.writer(),
             "{},{},{}",
-            xr.parameter,
-            yr.parameter,
+            xr.parameter(),
+            yr.parameter(),
             field_name(quantity)
         )?;
     }
@@ -201,11 +201,11 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
     let axis = |a: &beatlab::study::Axis| {
         format!(
             "{} = {} … {} {} ({} values)",
-            a.range.parameter,
-            g(a.range.start, 9),
-            g(a.range.stop, 9),
-            a.range.unit,
-            a.range.count
+            a.range.parameter(),
+            g(a.range.start(), 9),
+            g(a.range.stop(), 9),
+            a.range.unit(),
+            a.range.count()
         )
     };
     let _ = writeln!(
@@ -221,7 +221,7 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
     );
     let _ = writeln!(out, "  x: {}", axis(&s.x));
     let _ = writeln!(out, "  y: {}", axis(&s.y));
-    let (xn, yn) = (&s.x.range.parameter, &s.y.range.parameter);
+    let (xn, yn) = (&s.x.range.parameter(), &s.y.range.parameter());
     let at =
         |l: &beatlab::study::Location| format!("at {xn} = {}, {yn} = {}", g(l.x, 9), g(l.y, 9));
     let _ = writeln!(out, "  min          {} {}", opt_g(s.min), s.unit);
@@ -266,13 +266,13 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
             Some(format!(
                 "{xn} = {} {}",
                 g(s.coalescence[0].x, 12),
-                s.x.range.unit
+                s.x.range.unit()
             ))
         } else if n > 4 && same(&|c| c.y) {
             Some(format!(
                 "{yn} = {} {}",
                 g(s.coalescence[0].y, 12),
-                s.y.range.unit
+                s.y.range.unit()
             ))
         } else {
             None
@@ -292,9 +292,9 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
                 out,
                 "  {xn} = {} {}, {yn} = {} {}: ω = {} rad/s (relative gap {})",
                 g(c.x, 12),
-                s.x.range.unit,
+                s.x.range.unit(),
                 g(c.y, 12),
-                s.y.range.unit,
+                s.y.range.unit(),
                 g(c.omega_rad_s, 10),
                 g(c.gap_relative, 2)
             );

@@ -8,7 +8,9 @@ mod simulate;
 mod sweep;
 
 use crate::cli::{Cli, Command, ModelArgs};
+use anyhow::Context;
 use beatlab::model::Model;
+use beatlab::study::{ParamRange, Spacing};
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
@@ -22,11 +24,22 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
-/// Loads the model and applies `--set` overrides in order.
-pub fn load_model(args: &ModelArgs) -> beatlab::Result<Model> {
+/// Loads the model and applies `--set` overrides in order (errors of an
+/// override name the option).
+pub fn load_model(args: &ModelArgs) -> anyhow::Result<Model> {
     let mut model = Model::load(&args.model)?;
     for s in &args.set {
-        model.apply_override(s)?;
+        model.apply_override(s).context("--set")?;
     }
     Ok(model)
+}
+
+/// Parses the range `text` given with the option `flag` (errors name the option).
+pub fn parse_range(
+    flag: &str,
+    text: &str,
+    spacing: Spacing,
+    model: &Model,
+) -> anyhow::Result<ParamRange> {
+    ParamRange::parse(text, spacing, model).with_context(|| flag.to_string())
 }

@@ -148,8 +148,8 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
     writeln!(
         buf,
         "{},{},{}",
-        m.summary.x.range.parameter,
-        m.summary.y.range.parameter,
+        m.summary.x.range.parameter(),
+        m.summary.y.range.parameter(),
         super::map::field_name(m.summary.quantity)
     )?;
     let chunk = MapChunk {

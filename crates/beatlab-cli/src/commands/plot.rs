@@ -2,7 +2,7 @@
 //! parameter sweeps) for any model. Only the data the panel needs is
 //! computed; the file is written atomically, PNG or SVG by its extension.
 
-use super::load_model;
+use super::{load_model, parse_range};
 use crate::cli::PlotArgs;
 use crate::figures::{self, FigureData, Needs, PanelId};
 use crate::output::write_atomic;
@@ -15,7 +15,7 @@ use beatlab::report::ModesReport;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::{Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
-use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, Quantity, Spacing, Sweep};
 use beatlab::units::{parse_quantity, Dimension};
 
 /// Output formats, chosen by the file's extension.
@@ -81,14 +81,14 @@ pub fn run(args: &PlotArgs) -> Result<()> {
         }
         Needs::Sweep => {
             let text = default_or(&args.param, &model, &["c3"], "c3=100:1e6:241", "--param")?;
-            let range = ParamRange::parse("--param", &text, Spacing::Log, &model)?;
+            let range = parse_range("--param", &text, Spacing::Log, &model)?;
             sweep = Some(Sweep::run(&model, &range)?);
         }
         Needs::Map => {
             let x = default_or(&args.x, &model, &["c1", "c2"], "c1=100:1e4:400", "--x")?;
             let y = default_or(&args.y, &model, &["c1", "c2"], "c2=100:1e4:400", "--y")?;
-            let x = ParamRange::parse("--x", &x, Spacing::Log, &model)?;
-            let y = ParamRange::parse("--y", &y, Spacing::Log, &model)?;
+            let x = parse_range("--x", &x, Spacing::Log, &model)?;
+            let y = parse_range("--y", &y, Spacing::Log, &model)?;
             let beat_map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
             let mut values = Vec::new();
             let summary = beat_map.run(|chunk| {
@@ -106,7 +106,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
                 bail!("--param: model {} has no positive parameter to sweep; give --param NAME=START:STOP:COUNT", model.name());
             }
             for t in texts {
-                let range = ParamRange::parse("--param", &t, Spacing::Log, &model)?;
+                let range = parse_range("--param", &t, Spacing::Log, &model)?;
                 parameter_sweeps.push(Sweep::run(&model, &range)?);
             }
         }

@@ -1,10 +1,10 @@
 //! `beatlab sweep`: the modal result along one parameter.
 
-use super::load_model;
+use super::{load_model, parse_range};
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use crate::output::write_atomic_with;
-use beatlab::study::{ParamRange, Spacing, Sweep};
+use beatlab::study::{Spacing, Sweep};
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -15,7 +15,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     } else {
         Spacing::Linear
     };
-    let range = ParamRange::parse("--param", &args.param, spacing, &model)?;
+    let range = parse_range("--param", &args.param, spacing, &model)?;
     let sweep = Sweep::run(&model, &range)?;
     if let Some(path) = &args.out {
         write_atomic_with(path, |w| write_csv(w, &sweep))?;

@@ -205,7 +205,7 @@ pub fn parameter_figure(d: &FigureData) -> Figure {
 /// The beat-period map: log colours, contour lines, coalescence and nominal points.
 pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let s = &map.summary;
-    let (xn, yn) = (&s.x.range.parameter, &s.y.range.parameter);
+    let (xn, yn) = (&s.x.range.parameter(), &s.y.range.parameter());
     let finite: Vec<f64> = map
         .values
         .iter()
@@ -216,8 +216,8 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
     let mut p = MapPanel::new(
         format!("Beat period T_b({xn}, {yn}), model {}", d.modes.model),
-        format!("{xn} ({})", s.x.range.unit),
-        format!("{yn} ({})", s.y.range.unit),
+        format!("{xn} ({})", s.x.range.unit()),
+        format!("{yn} ({})", s.y.range.unit()),
         s.x.values.clone(),
         s.y.values.clone(),
         map.values.clone(),
@@ -225,10 +225,10 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     .colorbar_label("T_b (s)")
     .log_color()
     .contour_levels(log_levels(lo.max(1e-12), hi, 3));
-    if s.x.range.spacing == beatlab::study::Spacing::Log {
+    if s.x.range.spacing() == beatlab::study::Spacing::Log {
         p = p.log_x();
     }
-    if s.y.range.spacing == beatlab::study::Spacing::Log {
+    if s.y.range.spacing() == beatlab::study::Spacing::Log {
         p = p.log_y();
     }
     if let (Some(x), Some(y)) = (d.parameter(xn), d.parameter(yn)) {

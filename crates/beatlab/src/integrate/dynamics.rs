@@ -4,7 +4,7 @@
 //! Cholesky factor of M, so one evaluation costs O(n²) multiply-adds.
 //! Units: M kg, C N·s/m, K N/m, f N (or the rotational equivalents).
 
-use crate::error::{Error, Result};
+use crate::error::{ModelError, NumericError, Result};
 use crate::linalg::{dot, Cholesky, Matrix};
 use crate::model::System;
 
@@ -36,10 +36,10 @@ impl<'a> LinearDynamics<'a> {
     /// Undamped, unforced dynamics of an assembled system (C = 0, f = 0).
     ///
     /// # Errors
-    /// [`Error::MassNotPositiveDefinite`] (cannot happen for a validated [`System`]).
+    /// [`NumericError::MassNotPositiveDefinite`] (cannot happen for a validated [`System`]).
     pub fn new(system: &System) -> Result<Self> {
         let mass_factor =
-            Cholesky::new(&system.mass_matrix).ok_or(Error::MassNotPositiveDefinite {
+            Cholesky::new(&system.mass_matrix).ok_or(NumericError::MassNotPositiveDefinite {
                 min_eigenvalue: f64::NAN,
             })?;
         let minv_k = mass_factor.solve_matrix(&system.stiffness_matrix);
@@ -57,15 +57,16 @@ impl<'a> LinearDynamics<'a> {
     /// Adds a viscous damping matrix C (N·s/m), symmetric of size n.
     ///
     /// # Errors
-    /// [`Error::WrongLength`] for a wrong size.
+    /// [`ModelError::WrongLength`] for a wrong size.
     pub fn with_damping(mut self, c: Matrix) -> Result<Self> {
         if c.dim() != self.dof() {
-            return Err(Error::WrongLength {
+            return Err(ModelError::WrongLength {
                 field: "damping matrix".into(),
                 what: "rows",
                 found: c.dim(),
                 expected: self.dof(),
-            });
+            }
+            .into());
         }
         self.minv_c = Some(self.mass_factor.solve_matrix(&c));
         self.damping = Some(c);

@@ -21,7 +21,7 @@ mod verlet;
 pub use dynamics::LinearDynamics;
 pub use rk45::{Rk45Options, Rk45Stats, StepControl};
 
-use crate::error::{Error, Result};
+use crate::error::{ModelError, Result};
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{FreeResponse, TimeGrid, Trajectory};
@@ -72,8 +72,8 @@ pub struct RunStats {
 /// Integrates the undamped free vibration of `system` from x₀ (m), v₀ (m/s).
 ///
 /// # Errors
-/// [`Error::WrongLength`]/[`Error::NonFinite`] for bad initial conditions;
-/// modal-analysis errors for [`Method::Exact`]; [`Error::OutOfRange`] for bad
+/// [`ModelError::WrongLength`]/[`ModelError::NonFinite`] for bad initial conditions;
+/// modal-analysis errors for [`Method::Exact`]; [`ModelError::OutOfRange`] for bad
 /// RK tolerances.
 pub fn simulate(
     system: &System,
@@ -104,7 +104,7 @@ pub fn simulate(
 /// Integrates `dynamics` numerically (any method but [`Method::Exact`]).
 ///
 /// # Errors
-/// [`Error::OutOfRange`] if `method` is [`Method::Exact`] (which needs a
+/// [`ModelError::OutOfRange`] if `method` is [`Method::Exact`] (which needs a
 /// modal solution: use [`simulate`]) or the RK options are invalid.
 pub fn integrate(
     dynamics: &LinearDynamics,
@@ -114,11 +114,12 @@ pub fn integrate(
     grid: TimeGrid,
 ) -> Result<(Trajectory, RunStats)> {
     match method {
-        Method::Exact => Err(Error::OutOfRange {
+        Method::Exact => Err(ModelError::OutOfRange {
             field: "method".into(),
             value: "exact".into(),
             allowed: "verlet, newmark or rk45 for numerical integration".into(),
-        }),
+        }
+        .into()),
         Method::Verlet => Ok(verlet::run(dynamics, x0, v0, grid)),
         Method::Newmark => newmark::run(dynamics, x0, v0, grid),
         Method::Rk45(opts) => rk45::run(dynamics, x0, v0, grid, opts),

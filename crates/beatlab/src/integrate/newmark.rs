@@ -14,7 +14,7 @@
 
 use super::verlet::store;
 use super::{LinearDynamics, RunStats};
-use crate::error::{Error, Result};
+use crate::error::{NumericError, Result};
 use crate::linalg::{dot, Cholesky, Matrix};
 use crate::response::{TimeGrid, Trajectory};
 
@@ -46,8 +46,9 @@ pub(super) fn run(
             keff[(i, j)] = d.stiffness[(i, j)] + d0 * c + c0 * d.mass[(i, j)];
         }
     }
-    let fac = Cholesky::new(&keff).ok_or(Error::Solver {
-        message: "Newmark effective stiffness is not positive definite".into(),
+    let fac = Cholesky::new(&keff).ok_or(NumericError::Integration {
+        method: "newmark",
+        reason: "the effective stiffness is not positive definite".into(),
     })?;
     let mut tr = Trajectory::zeros(grid, n);
     let (mut x, mut v) = (x0.to_vec(), v0.to_vec());

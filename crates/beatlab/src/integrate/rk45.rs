@@ -19,7 +19,7 @@
 
 use super::verlet::store;
 use super::{LinearDynamics, RunStats};
-use crate::error::{Error, Result};
+use crate::error::{ModelError, NumericError, Result};
 use crate::response::{TimeGrid, Trajectory};
 
 /// How RK45 chooses its steps.
@@ -172,28 +172,31 @@ pub(super) fn run(
     let (rtol, atol, fixed) = match opts.control {
         StepControl::Adaptive { rtol, atol } => {
             if !(rtol > 0.0 && rtol < 1.0) {
-                return Err(Error::OutOfRange {
+                return Err(ModelError::OutOfRange {
                     field: "rtol".into(),
                     value: format!("{rtol}"),
                     allowed: "0 < rtol < 1".into(),
-                });
+                }
+                .into());
             }
             if !(atol >= 0.0 && atol.is_finite()) {
-                return Err(Error::OutOfRange {
+                return Err(ModelError::OutOfRange {
                     field: "atol".into(),
                     value: format!("{atol}"),
                     allowed: "a finite atol ≥ 0".into(),
-                });
+                }
+                .into());
             }
             (rtol, atol, None)
         }
         StepControl::Fixed { substeps } => {
             if substeps == 0 {
-                return Err(Error::OutOfRange {
+                return Err(ModelError::OutOfRange {
                     field: "substeps".into(),
                     value: "0".into(),
                     allowed: "≥ 1".into(),
-                });
+                }
+                .into());
             }
             (0.0, 0.0, Some(grid.dt_s / substeps as f64))
         }
@@ -226,9 +229,11 @@ pub(super) fn run(
             h = h.min(t_end - t);
         }
         if !(h > 16.0 * f64::EPSILON * t.abs().max(1.0)) {
-            return Err(Error::Solver {
-                message: format!("rk45 step size underflow at t = {t} s (h = {h:e} s)"),
-            });
+            return Err(NumericError::Integration {
+                method: "rk45",
+                reason: format!("step size underflow at t = {t} s (h = {h:e} s)"),
+            }
+            .into());
         }
         for s in 1..6 {
             for i in 0..m {

@@ -15,7 +15,7 @@
 //! τ_poly = 64·ε·max(1, κ(M)) relative to the largest eigenvalue.
 
 use super::{CharacteristicPolynomial, Mode};
-use crate::error::{Error, Result};
+use crate::error::{NumericError, Result};
 use crate::linalg::{dot, norm2, Matrix};
 use serde::Serialize;
 
@@ -114,11 +114,12 @@ impl SelfChecks {
 
     fn enforce(&self, poly_tolerance: f64) -> Result<()> {
         let fail = |check, value, tolerance| {
-            Err(Error::SelfCheckFailed {
+            Err(NumericError::SelfCheckFailed {
                 check,
                 value,
                 tolerance,
-            })
+            }
+            .into())
         };
         if exceeds(self.residual_max, self.tolerance) {
             return fail(

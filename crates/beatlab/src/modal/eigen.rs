@@ -11,7 +11,7 @@
 //! returned are therefore mass-normalised. The eigenvalues of M are computed
 //! too: they give κ(M), on which the rounding tolerances depend.
 
-use crate::error::{Error, Result};
+use crate::error::{NumericError, Result};
 use crate::linalg::Matrix;
 use faer::{Mat, Side};
 
@@ -28,21 +28,22 @@ pub(crate) struct GeneralizedEigen {
 /// Solves K φ = λ M φ for symmetric K and symmetric positive definite M.
 ///
 /// # Errors
-/// [`Error::MassNotPositiveDefinite`] if the Cholesky factorisation fails,
-/// [`Error::Solver`] if the eigensolver does not converge.
+/// [`NumericError::MassNotPositiveDefinite`] if the Cholesky factorisation fails,
+/// [`NumericError::Eigensolver`] if the eigensolver does not converge.
 pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
     let n = mass.dim();
     let m = mass.to_faer();
     let k = stiffness.to_faer();
-    let mass_eigs = m
-        .self_adjoint_eigenvalues(Side::Lower)
-        .map_err(|e| Error::Solver {
-            message: format!("eigenvalues of M: {e:?}"),
-        })?;
+    let mass_eigs =
+        m.self_adjoint_eigenvalues(Side::Lower)
+            .map_err(|e| NumericError::Eigensolver {
+                what: "the mass matrix",
+                source: e.into(),
+            })?;
     let (mass_min, mass_max) = (mass_eigs[0], mass_eigs[n - 1]);
     let llt = m
         .llt(Side::Lower)
-        .map_err(|_| Error::MassNotPositiveDefinite {
+        .map_err(|_| NumericError::MassNotPositiveDefinite {
             min_eigenvalue: mass_min,
         })?;
     let l = llt.L();
@@ -60,8 +61,9 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
     }
     let evd = c
         .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Solver {
-            message: format!("{e:?}"),
+        .map_err(|e| NumericError::Eigensolver {
+            what: "the reduced stiffness matrix L⁻¹KL⁻ᵀ",
+            source: e.into(),
         })?;
     let mut y = evd.U().to_owned();
     l.transpose().solve_upper_triangular_in_place(y.as_mut());

@@ -14,7 +14,7 @@
 //! ω = 0, `rigid_body = true`, period `None`. A k² < −τ₀ is an error.
 //!
 //! Every result carries [`SelfChecks`]; a result that fails them is returned
-//! as [`Error::SelfCheckFailed`], never as numbers. For n = 2 the
+//! as [`NumericError::SelfCheckFailed`], never as numbers. For n = 2 the
 //! characteristic polynomial (Eqs. 10–11) is solved independently and its
 //! roots must agree with the solver's.
 
@@ -31,7 +31,7 @@ pub use beat::{
 pub use charpoly::CharacteristicPolynomial;
 pub use checks::SelfChecks;
 
-use crate::error::{Error, Result};
+use crate::error::{NumericError, Result};
 use crate::linalg::{norm2, Matrix};
 use crate::model::System;
 use serde::Serialize;
@@ -77,8 +77,8 @@ impl ModalAnalysis {
     /// Solves the eigenproblem of `system` and checks the result.
     ///
     /// # Errors
-    /// [`Error::IllConditioned`] if κ(M) > [`MASS_CONDITION_LIMIT`],
-    /// [`Error::NegativeEigenvalue`], [`Error::SelfCheckFailed`], [`Error::Solver`].
+    /// [`NumericError::IllConditioned`] if κ(M) > [`MASS_CONDITION_LIMIT`],
+    /// [`NumericError::NegativeEigenvalue`], [`NumericError::SelfCheckFailed`], [`NumericError::Eigensolver`].
     pub fn new(system: &System) -> Result<Self> {
         Self::from_matrices(&system.mass_matrix, &system.stiffness_matrix)
     }
@@ -86,26 +86,28 @@ impl ModalAnalysis {
     /// As [`ModalAnalysis::new`] for bare matrices (symmetric, M positive definite).
     ///
     /// # Errors
-    /// As [`ModalAnalysis::new`], and [`Error::MassNotPositiveDefinite`].
+    /// As [`ModalAnalysis::new`], and [`NumericError::MassNotPositiveDefinite`].
     pub fn from_matrices(mass: &Matrix, stiffness: &Matrix) -> Result<Self> {
         let n = mass.dim();
         let eig = eigen::solve(mass, stiffness)?;
         let condition = eig.mass_max_eigenvalue / eig.mass_min_eigenvalue;
         if condition > MASS_CONDITION_LIMIT {
-            return Err(Error::IllConditioned {
+            return Err(NumericError::IllConditioned {
                 condition,
                 limit: MASS_CONDITION_LIMIT,
-            });
+            }
+            .into());
         }
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
         let mut modes = Vec::with_capacity(n);
         for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
             if lambda < -zero_tol {
-                return Err(Error::NegativeEigenvalue {
+                return Err(NumericError::NegativeEigenvalue {
                     index: i + 1,
                     eigenvalue: lambda,
                     tolerance: zero_tol,
-                });
+                }
+                .into());
             }
             let rigid = lambda.abs() <= zero_tol;
             let lambda = if rigid { 0.0 } else { lambda };

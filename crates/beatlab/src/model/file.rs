@@ -22,7 +22,7 @@
 //! allowed keys and suggests the closest.
 
 use super::{kind_section, map_key, matrix_key, ElementKind, Model};
-use crate::error::{Error, Result, Suggestion};
+use crate::error::{Error, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use toml::{Table, Value};
 
@@ -39,9 +39,11 @@ const TOP_KEYS: &[&str] = &[
 
 /// Parses a model from TOML text.
 pub(super) fn parse(text: &str) -> Result<Model> {
-    let table: Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
-        message: e.to_string().trim_end().replace('\n', " "),
-    })?;
+    let table: Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| ModelError::Syntax {
+            message: e.to_string().trim_end().replace('\n', " "),
+        })?;
     check_keys("the model", &table, TOP_KEYS)?;
     let name = match table.get("name") {
         Some(v) => str_of("name", v)?.to_string(),
@@ -114,24 +116,26 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         let rows = array_of(key, v)?;
         let n = model.dof();
         if rows.len() != n {
-            return Err(Error::WrongLength {
+            return Err(ModelError::WrongLength {
                 field: key.into(),
                 what: "rows",
                 found: rows.len(),
                 expected: n,
-            });
+            }
+            .into());
         }
         let mut out: Vec<Vec<Expr>> = Vec::with_capacity(n);
         for (i, row) in rows.iter().enumerate() {
             let field = format!("{key}[{}]", i + 1);
             let row = array_of(&field, row)?;
             if row.len() != n {
-                return Err(Error::WrongLength {
+                return Err(ModelError::WrongLength {
                     field,
                     what: "entries",
                     found: row.len(),
                     expected: n,
-                });
+                }
+                .into());
             }
             let mut r = Vec::with_capacity(n);
             for (j, e) in row.iter().enumerate() {
@@ -149,9 +153,10 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         .any(|e| e.kind == ElementKind::Inertia)
         && model.mass_matrix.is_none()
     {
-        return Err(Error::EmptyModel {
+        return Err(ModelError::EmptyModel {
             what: "the model has no inertia: give [[inertia]] elements or mass_matrix".into(),
-        });
+        }
+        .into());
     }
     Ok(model)
 }
@@ -159,30 +164,33 @@ pub(super) fn parse(text: &str) -> Result<Model> {
 fn check_keys(section: &str, t: &Table, allowed: &[&str]) -> Result<()> {
     for key in t.keys() {
         if !allowed.contains(&key.as_str()) {
-            return Err(Error::UnknownKey {
+            return Err(ModelError::UnknownKey {
                 section: section.to_string(),
                 key: key.clone(),
                 suggestion: Suggestion::closest(key, allowed.iter().copied()),
                 allowed: allowed.join(", "),
-            });
+            }
+            .into());
         }
     }
     Ok(())
 }
 
 fn missing(section: &str, key: &str) -> Error {
-    Error::MissingKey {
+    ModelError::MissingKey {
         section: section.to_string(),
         key: key.to_string(),
     }
+    .into()
 }
 
 fn wrong(field: &str, expected: &str, found: &Value) -> Error {
-    Error::WrongType {
+    ModelError::WrongType {
         field: field.to_string(),
         expected: expected.to_string(),
         found: format!("{} {}", found.type_str(), found),
     }
+    .into()
 }
 
 fn str_of<'a>(field: &str, v: &'a Value) -> Result<&'a str> {
@@ -203,10 +211,11 @@ fn expr_text(field: &str, v: &Value) -> Result<String> {
         Value::String(s) => Ok(s.clone()),
         Value::Integer(i) => Ok(i.to_string()),
         Value::Float(f) if f.is_finite() => Ok(format!("{f:e}")),
-        Value::Float(f) => Err(Error::NonFinite {
+        Value::Float(f) => Err(ModelError::NonFinite {
             field: field.to_string(),
             value: *f,
-        }),
+        }
+        .into()),
         other => Err(wrong(field, "a number or an expression string", other)),
     }
 }

@@ -25,7 +25,7 @@ mod system;
 pub use presets::{preset, PRESETS};
 pub use system::System;
 
-use crate::error::{join_names, Error, Result, Suggestion};
+use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 use crate::expr::{Expr, RESERVED};
 use crate::units::parse_quantity;
 
@@ -99,7 +99,7 @@ impl Model {
     /// A preset name (`paper`, …) or a path to a TOML file.
     ///
     /// # Errors
-    /// [`Error::UnknownPreset`] if `spec` is neither; otherwise as [`Model::from_path`].
+    /// [`ModelError::UnknownPreset`] if `spec` is neither; otherwise as [`Model::from_path`].
     pub fn load(spec: &str) -> Result<Self> {
         let path = std::path::Path::new(spec);
         if path.exists() || spec.ends_with(".toml") {
@@ -111,21 +111,23 @@ impl Model {
     /// Starts a model with the given coordinate names and no parameters.
     ///
     /// # Errors
-    /// [`Error::InvalidName`], [`Error::Duplicate`] or [`Error::EmptyModel`].
+    /// [`ModelError::InvalidName`], [`ModelError::Duplicate`] or [`ModelError::EmptyModel`].
     pub fn new(name: &str, coordinates: &[&str]) -> Result<Self> {
         if coordinates.is_empty() {
-            return Err(Error::EmptyModel {
+            return Err(ModelError::EmptyModel {
                 what: "`coordinates` is empty: a model needs at least one coordinate".into(),
-            });
+            }
+            .into());
         }
         let mut seen: Vec<String> = Vec::new();
         for c in coordinates {
             check_name("coordinate", c)?;
             if seen.iter().any(|s| s == c) {
-                return Err(Error::Duplicate {
+                return Err(ModelError::Duplicate {
                     kind: "coordinate",
                     name: c.to_string(),
-                });
+                }
+                .into());
             }
             seen.push(c.to_string());
         }
@@ -147,10 +149,11 @@ impl Model {
     pub fn with_parameter(mut self, name: &str, value: &str) -> Result<Self> {
         check_name("parameter", name)?;
         if self.parameters.iter().any(|p| p.name == name) {
-            return Err(Error::Duplicate {
+            return Err(ModelError::Duplicate {
                 kind: "parameter",
                 name: name.to_string(),
-            });
+            }
+            .into());
         }
         let q = parse_quantity(&format!("parameters.{name}"), value, None)?;
         self.parameters.push(Parameter {
@@ -214,11 +217,17 @@ impl Model {
         self.coordinates
             .iter()
             .position(|c| c == name)
-            .ok_or_else(|| Error::UnknownCoordinate {
-                name: name.to_string(),
-                field: field.to_string(),
-                suggestion: Suggestion::closest(name, self.coordinates.iter().map(String::as_str)),
-                allowed: join_names(self.coordinates.iter().map(String::as_str)),
+            .ok_or_else(|| {
+                ModelError::UnknownCoordinate {
+                    name: name.to_string(),
+                    field: field.to_string(),
+                    suggestion: Suggestion::closest(
+                        name,
+                        self.coordinates.iter().map(String::as_str),
+                    ),
+                    allowed: join_names(self.coordinates.iter().map(String::as_str)),
+                }
+                .into()
             })
     }
 
@@ -270,19 +279,22 @@ impl Model {
     /// The index of parameter `name`.
     ///
     /// # Errors
-    /// [`Error::UnknownParameter`] with the closest name.
+    /// [`ModelError::UnknownParameter`] with the closest name.
     pub fn parameter_index(&self, name: &str) -> Result<usize> {
         self.parameters
             .iter()
             .position(|p| p.name == name)
-            .ok_or_else(|| Error::UnknownParameter {
-                name: name.to_string(),
-                field: "the model".to_string(),
-                suggestion: Suggestion::closest(
-                    name,
-                    self.parameters.iter().map(|p| p.name.as_str()),
-                ),
-                allowed: join_names(self.parameters.iter().map(|p| p.name.as_str())),
+            .ok_or_else(|| {
+                ModelError::UnknownParameter {
+                    name: name.to_string(),
+                    field: "the model".to_string(),
+                    suggestion: Suggestion::closest(
+                        name,
+                        self.parameters.iter().map(|p| p.name.as_str()),
+                    ),
+                    allowed: join_names(self.parameters.iter().map(|p| p.name.as_str())),
+                }
+                .into()
             })
     }
 
@@ -298,10 +310,11 @@ impl Model {
     pub fn set_parameter(&mut self, name: &str, value_si: f64) -> Result<()> {
         let i = self.parameter_index(name)?;
         if !value_si.is_finite() {
-            return Err(Error::NonFinite {
+            return Err(ModelError::NonFinite {
                 field: format!("parameter {name}"),
                 value: value_si,
-            });
+            }
+            .into());
         }
         self.parameters[i].value_si = value_si;
         self.parameters[i].written = format!("{value_si}");
@@ -311,18 +324,19 @@ impl Model {
     /// Applies a `NAME=VALUE` override, VALUE a number (SI) or a quantity with unit.
     ///
     /// # Errors
-    /// [`Error::BadOverride`] for a malformed text, or the errors of
+    /// [`ModelError::BadOverride`] for a malformed text, or the errors of
     /// [`Model::parameter_index`] and [`parse_quantity`].
     pub fn apply_override(&mut self, text: &str) -> Result<()> {
         let Some((name, value)) = text.split_once('=') else {
-            return Err(Error::BadOverride {
+            return Err(ModelError::BadOverride {
                 text: text.to_string(),
                 reason: "expected NAME=VALUE, e.g. c1=2500 or \"c1=25 N/cm\"".into(),
-            });
+            }
+            .into());
         };
         let name = name.trim();
         let i = self.parameter_index(name)?;
-        let q = parse_quantity(&format!("--set {name}"), value, None)?;
+        let q = parse_quantity(&format!("override {name}"), value, None)?;
         self.parameters[i].value_si = q.si;
         self.parameters[i].written = value.trim().to_string();
         Ok(())
@@ -377,16 +391,18 @@ impl Model {
             let value = finite(&format!("{section}: value"), el.value.eval(params))?;
             match el.kind {
                 ElementKind::Inertia if value <= 0.0 => {
-                    return Err(Error::NonPositiveInertia {
+                    return Err(ModelError::NonPositiveInertia {
                         element: section,
                         value,
-                    })
+                    }
+                    .into())
                 }
                 ElementKind::Spring if value < 0.0 => {
-                    return Err(Error::NegativeStiffness {
+                    return Err(ModelError::NegativeStiffness {
                         element: section,
                         value,
-                    })
+                    }
+                    .into())
                 }
                 _ => {}
             }
@@ -410,10 +426,11 @@ fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::NonFinite {
+        Err(ModelError::NonFinite {
             field: field.to_string(),
             value: v,
-        })
+        }
+        .into())
     }
 }
 
@@ -444,19 +461,21 @@ fn check_name(kind: &'static str, name: &str) -> Result<()> {
     let mut chars = name.chars();
     let ok_first = chars.next().is_some_and(|c| c.is_alphabetic() || c == '_');
     if !ok_first || !chars.all(|c| c.is_alphanumeric() || c == '_') {
-        return Err(Error::InvalidName {
+        return Err(ModelError::InvalidName {
             kind,
             name: name.to_string(),
             reason: "names start with a letter or '_' and contain only letters, digits and '_'"
                 .into(),
-        });
+        }
+        .into());
     }
     if RESERVED.contains(&name) {
-        return Err(Error::InvalidName {
+        return Err(ModelError::InvalidName {
             kind,
             name: name.to_string(),
             reason: format!("it is reserved ({})", RESERVED.join(", ")),
-        });
+        }
+        .into());
     }
     Ok(())
 }

@@ -6,7 +6,7 @@
 //! time; each has a closed-form answer (see the file headers).
 
 use super::{ElementKind::Inertia, ElementKind::Spring, Model};
-use crate::error::{Error, Result, Suggestion};
+use crate::error::{ModelError, Result, Suggestion};
 
 /// Preset names.
 pub const PRESETS: &[&str] = &["paper", "chain", "pendulums", "free-pair"];
@@ -14,18 +14,19 @@ pub const PRESETS: &[&str] = &["paper", "chain", "pendulums", "free-pair"];
 /// A built-in model by name.
 ///
 /// # Errors
-/// [`Error::UnknownPreset`] with the closest preset name.
+/// [`ModelError::UnknownPreset`] with the closest preset name.
 pub fn preset(name: &str) -> Result<Model> {
     match name {
         "paper" => paper(),
         "chain" => Model::from_toml(include_str!("../../../../models/chain.toml")),
         "pendulums" => Model::from_toml(include_str!("../../../../models/pendulums.toml")),
         "free-pair" => Model::from_toml(include_str!("../../../../models/free-pair.toml")),
-        _ => Err(Error::UnknownPreset {
+        _ => Err(ModelError::UnknownPreset {
             name: name.to_string(),
             suggestion: Suggestion::closest(name, PRESETS.iter().copied()),
             allowed: PRESETS.join(", "),
-        }),
+        }
+        .into()),
     }
 }
 

@@ -10,7 +10,7 @@
 //!
 //! Units: M in kg (or kg·m² for rotational coordinates), K in N/m (or N·m/rad).
 
-use crate::error::{Error, Result};
+use crate::error::{ModelError, NumericError, Result};
 use crate::linalg::Matrix;
 use crate::rules::zero_eigenvalue_tolerance;
 
@@ -32,25 +32,27 @@ impl System {
     /// Validates and wraps M and K.
     ///
     /// # Errors
-    /// [`Error::WrongLength`] for mismatched sizes, [`Error::NonFinite`],
-    /// [`Error::NotSymmetric`], [`Error::MassNotPositiveDefinite`] and
-    /// [`Error::StiffnessIndefinite`].
+    /// [`ModelError::WrongLength`] for mismatched sizes, [`ModelError::NonFinite`],
+    /// [`ModelError::NotSymmetric`], [`NumericError::MassNotPositiveDefinite`] and
+    /// [`NumericError::StiffnessIndefinite`].
     pub fn new(coordinates: Vec<String>, mass: Matrix, stiffness: Matrix) -> Result<Self> {
         let n = coordinates.len();
         for (name, m) in [("mass_matrix", &mass), ("stiffness_matrix", &stiffness)] {
             if m.dim() != n {
-                return Err(Error::WrongLength {
+                return Err(ModelError::WrongLength {
                     field: name.into(),
                     what: "rows",
                     found: m.dim(),
                     expected: n,
-                });
+                }
+                .into());
             }
             if let Some(i) = m.as_slice().iter().position(|v| !v.is_finite()) {
-                return Err(Error::NonFinite {
+                return Err(ModelError::NonFinite {
                     field: format!("{name}[{}][{}]", i / n + 1, i % n + 1),
                     value: m.as_slice()[i],
-                });
+                }
+                .into());
             }
         }
         let mass = symmetrise("mass", mass)?;
@@ -83,13 +85,14 @@ impl System {
 fn symmetrise(matrix: &'static str, mut a: Matrix) -> Result<Matrix> {
     let tol = SYMMETRY_ULPS * f64::EPSILON * a.max_abs();
     if let Some((i, j)) = a.asymmetry(tol) {
-        return Err(Error::NotSymmetric {
+        return Err(ModelError::NotSymmetric {
             matrix,
             row: i + 1,
             col: j + 1,
             a_ij: a[(i, j)],
             a_ji: a[(j, i)],
-        });
+        }
+        .into());
     }
     let n = a.dim();
     for i in 0..n {
@@ -107,9 +110,10 @@ fn check_mass(m: &Matrix) -> Result<()> {
         return Ok(());
     }
     let min = smallest_eigenvalue(m)?;
-    Err(Error::MassNotPositiveDefinite {
+    Err(NumericError::MassNotPositiveDefinite {
         min_eigenvalue: min,
-    })
+    }
+    .into())
 }
 
 fn check_stiffness(k: &Matrix) -> Result<()> {
@@ -127,18 +131,20 @@ fn check_stiffness(k: &Matrix) -> Result<()> {
     if min >= -tolerance {
         return Ok(());
     }
-    Err(Error::StiffnessIndefinite {
+    Err(NumericError::StiffnessIndefinite {
         min_eigenvalue: min,
         tolerance,
-    })
+    }
+    .into())
 }
 
 fn smallest_eigenvalue(a: &Matrix) -> Result<f64> {
     let ev = a
         .to_faer()
         .self_adjoint_eigenvalues(faer::Side::Lower)
-        .map_err(|e| Error::Solver {
-            message: format!("{e:?}"),
+        .map_err(|e| NumericError::Eigensolver {
+            what: "a system matrix (its smallest eigenvalue)",
+            source: e.into(),
         })?;
     Ok(ev.first().copied().unwrap_or(0.0))
 }
@@ -164,11 +170,11 @@ mod tests {
         );
         let e = sys(&m, &[vec![1.0, 2.0], vec![2.0, 1.0]]).unwrap_err();
         assert!(
-            matches!(e, Error::StiffnessIndefinite { min_eigenvalue, .. } if (min_eigenvalue + 1.0).abs() < 1e-12)
+            matches!(e, crate::Error::Numeric(crate::error::NumericError::StiffnessIndefinite { min_eigenvalue, .. }) if (min_eigenvalue + 1.0).abs() < 1e-12)
         );
         let e = sys(&[vec![1.0, 2.0], vec![2.0, 1.0]], &m).unwrap_err();
         assert!(
-            matches!(e, Error::MassNotPositiveDefinite { min_eigenvalue } if (min_eigenvalue + 1.0).abs() < 1e-12)
+            matches!(e, crate::Error::Numeric(crate::error::NumericError::MassNotPositiveDefinite { min_eigenvalue }) if (min_eigenvalue + 1.0).abs() < 1e-12)
         );
         let e = sys(&m, &[vec![1.0, 0.5], vec![0.4, 1.0]]).unwrap_err();
         assert!(e.to_string().contains("(1,2) = 0.5 but (2,1) = 0.4"), "{e}");

@@ -105,7 +105,10 @@ fn axes(s: &PaperStudy) -> String {
     let m = &s.map.summary;
     format!(
         "{} × {} log-spaced points, c1, c2 ∈ [{}, {}] N/m",
-        m.shape[1], m.shape[0], m.x.range.start, m.x.range.stop
+        m.shape[1],
+        m.shape[0],
+        m.x.range.start(),
+        m.x.range.stop()
     )
 }
 

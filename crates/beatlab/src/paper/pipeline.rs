@@ -70,47 +70,28 @@ impl PaperStudy {
                     .map(|s| s.summary)
             })
             .collect::<Result<Vec<_>>>()?;
-        let sweep = |name: &str, lo: f64, hi: f64, unit: &str| -> Result<Sweep> {
-            let index = model.parameter_index(name)?;
-            let range = ParamRange::new(
-                "paper",
-                name,
-                index,
-                unit.to_string(),
-                Spacing::Log,
-                lo,
-                hi,
-                opts.sweep_points,
-            )?;
+        let sweep = |name: &str, lo: f64, hi: f64| -> Result<Sweep> {
+            let range = ParamRange::new(&model, name, Spacing::Log, lo, hi, opts.sweep_points)?;
             Sweep::run(&model, &range)
         };
+        // SI ends: c3 in N/m, masses in kg, R in m (the units the model writes).
         let mut sweeps = [
-            ("c3", 1e2, 1e6, "N/m"),
-            ("m1", 0.1, 100.0, "kg"),
-            ("m2", 0.1, 100.0, "kg"),
-            ("m3", 0.1, 100.0, "kg"),
-            ("R", 0.01, 10.0, "m"),
+            ("c3", 1e2, 1e6),
+            ("m1", 0.1, 100.0),
+            ("m2", 0.1, 100.0),
+            ("m3", 0.1, 100.0),
+            ("R", 0.01, 10.0),
         ]
         .into_par_iter()
-        .map(|(p, lo, hi, unit)| sweep(p, lo, hi, unit))
+        .map(|(p, lo, hi)| sweep(p, lo, hi))
         .collect::<Result<Vec<_>>>()?
         .into_iter();
         let stiffness_sweep = sweeps.next().expect("five sweeps");
         let mass_sweeps: Vec<Sweep> = sweeps.by_ref().take(3).collect();
         let radius_sweep = sweeps.next().expect("five sweeps");
         let axis = |name: &str| -> Result<ParamRange> {
-            let index = model.parameter_index(name)?;
             let (lo, hi) = opts.map_range_n_m;
-            ParamRange::new(
-                "paper",
-                name,
-                index,
-                "N/m".into(),
-                Spacing::Log,
-                lo,
-                hi,
-                opts.map_points,
-            )
+            ParamRange::new(&model, name, Spacing::Log, lo, hi, opts.map_points)
         };
         let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
         let mut values = Vec::with_capacity(opts.map_points * opts.map_points);

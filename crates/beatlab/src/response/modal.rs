@@ -20,7 +20,7 @@
 //! form at any t (s).
 
 use super::trajectory::{TimeGrid, Trajectory};
-use crate::error::{Error, Result};
+use crate::error::{ModelError, Result};
 use crate::linalg::dot;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
@@ -57,24 +57,26 @@ impl FreeResponse {
     /// Projects x₀ (m) and v₀ (m/s) onto the modes.
     ///
     /// # Errors
-    /// [`Error::WrongLength`] if x₀ or v₀ does not have one entry per
-    /// coordinate; [`Error::NonFinite`] for a non-finite entry.
+    /// [`ModelError::WrongLength`] if x₀ or v₀ does not have one entry per
+    /// coordinate; [`ModelError::NonFinite`] for a non-finite entry.
     pub fn new(system: &System, modal: &ModalAnalysis, x0: &[f64], v0: &[f64]) -> Result<Self> {
         let n = system.dof();
         for (field, v) in [("x0", x0), ("v0", v0)] {
             if v.len() != n {
-                return Err(Error::WrongLength {
+                return Err(ModelError::WrongLength {
                     field: field.into(),
                     what: "components",
                     found: v.len(),
                     expected: n,
-                });
+                }
+                .into());
             }
             if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
-                return Err(Error::NonFinite {
+                return Err(ModelError::NonFinite {
                     field: field.into(),
                     value: *bad,
-                });
+                }
+                .into());
             }
         }
         let mx0 = system.mass_matrix.mul_vec(x0);

@@ -5,7 +5,7 @@
 //! is at `j·N + k`. Energies follow from the system matrices:
 //! T = ½ vᵀ M v, U = ½ xᵀ K x, E = T + U (J).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result};
 use crate::linalg::Matrix;
 use serde::Serialize;
 
@@ -26,13 +26,16 @@ impl TimeGrid {
     /// The grid 0, Δt, …, up to and including `duration_s` (within 1e-9·Δt).
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] if Δt ≤ 0, duration ≤ 0, either is non-finite,
+    /// [`ModelError::OutOfRange`] if Δt ≤ 0, duration ≤ 0, either is non-finite,
     /// or N·n exceeds [`MAX_VALUES`] for `dof` coordinates.
     pub fn new(duration_s: f64, dt_s: f64, dof: usize) -> Result<Self> {
-        let bad = |field: &str, v: f64, allowed: &str| Error::OutOfRange {
-            field: field.into(),
-            value: format!("{v}"),
-            allowed: allowed.into(),
+        let bad = |field: &str, v: f64, allowed: &str| -> Error {
+            ModelError::OutOfRange {
+                field: field.into(),
+                value: format!("{v}"),
+                allowed: allowed.into(),
+            }
+            .into()
         };
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(bad("dt", dt_s, "a finite time step > 0 s"));
@@ -42,19 +45,20 @@ impl TimeGrid {
         }
         let steps = (duration_s / dt_s + 1e-9).floor();
         if steps < 1.0 {
-            return Err(Error::OutOfRange {
+            return Err(ModelError::OutOfRange {
                 field: "dt".into(),
                 value: format!("{dt_s}"),
                 allowed: format!("a step no longer than the duration {duration_s} s"),
-            });
+            }
+            .into());
         }
         let cap = MAX_VALUES / dof.max(1);
         if steps + 1.0 > cap as f64 {
-            return Err(Error::OutOfRange {
+            return Err(ModelError::OutOfRange {
                 field: "duration/dt".into(),
                 value: format!("{} samples", steps + 1.0),
                 allowed: format!("at most {cap} samples for {dof} coordinates ({MAX_VALUES} values); lengthen dt or shorten duration"),
-            });
+            }.into());
         }
         Ok(Self {
             dt_s,

@@ -27,7 +27,7 @@ pub use super::grid::MapChunk;
 use super::grid::{ChunkBuf, Stats};
 use super::kernels::scan::RowStats;
 use super::range::ParamRange;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, StudyError};
 use crate::model::{Model, Parameter};
 use serde::Serialize;
 use std::ops::Range;
@@ -118,30 +118,35 @@ impl<'m> BeatMap<'m> {
     /// Prepares the map of `quantity` over `x` × `y`.
     ///
     /// # Errors
-    /// [`Error::SameAxis`], [`Error::TooFewDof`] (n < 2),
-    /// [`Error::TooManyPoints`] past [`MAX_MAP_POINTS`], and the model's
+    /// [`StudyError::SameAxis`], [`StudyError::TooFewDof`] (n < 2),
+    /// [`StudyError::TooManyPoints`] past [`MAX_MAP_POINTS`], and the model's
     /// errors for the parts that do not depend on x and y.
     pub fn new(model: &'m Model, x: ParamRange, y: ParamRange, quantity: Quantity) -> Result<Self> {
+        x.check_model(model)?;
+        y.check_model(model)?;
         if x.index() == y.index() {
-            return Err(Error::SameAxis {
+            return Err(StudyError::SameAxis {
                 name: x.parameter().to_string(),
-            });
+            }
+            .into());
         }
         if model.dof() < 2 {
-            return Err(Error::TooFewDof {
+            return Err(StudyError::TooFewDof {
                 what: "a map of ω₁, ω₂ or T_b".into(),
                 model: model.name().into(),
                 needed: 2,
                 found: model.dof(),
-            });
+            }
+            .into());
         }
         let points = x.count() as u64 * y.count() as u64;
         if points > MAX_MAP_POINTS as u64 {
-            return Err(Error::TooManyPoints {
+            return Err(StudyError::TooManyPoints {
                 what: format!("map {} × {}", x.parameter(), y.parameter()),
                 points,
                 limit: MAX_MAP_POINTS,
-            });
+            }
+            .into());
         }
         Ok(Self {
             engine: Engine::new(model, x, y, quantity)?,

@@ -21,8 +21,8 @@
 //! use beatlab::model::Model;
 //! use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing};
 //! let model = Model::load("paper")?;
-//! let x = ParamRange::parse("--x", "c1=100:2000:41", Spacing::Linear, &model)?;
-//! let y = ParamRange::parse("--y", "c2=100:2000:41", Spacing::Linear, &model)?;
+//! let x = ParamRange::parse("c1=100:2000:41", Spacing::Linear, &model)?;
+//! let y = ParamRange::parse("c2=100:2000:41", Spacing::Linear, &model)?;
 //! let map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
 //! let summary = map.run(|_chunk| Ok::<(), beatlab::Error>(()))?;
 //! let c = &summary.coalescence[0];

@@ -9,12 +9,14 @@
 //! ```
 //!
 //! for i = 0 … COUNT − 1, with v_0 = START and v_{COUNT−1} = STOP exactly, in
-//! the parameter's SI unit. A [`ParamRange`] can only be built valid: both ends
+//! the parameter's SI unit. A [`ParamRange`] can only be built valid (its fields are private; it is
+//! made by [`ParamRange::parse`] or [`ParamRange::new`], and is bound to the
+//! model it was built for, see [`ParamRange::check_model`]): both ends
 //! finite, START ≠ STOP, both ends > 0 for [`Spacing::Log`], COUNT ≥ 2 and at
 //! most [`MAX_AXIS_POINTS`]; the parameter exists in the model and, when the
 //! model wrote it with a unit, the ends have the same dimension.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ModelError, Result, StudyError};
 use crate::model::Model;
 use crate::units::{parse_quantity, Dimension};
 use serde::Serialize;
@@ -36,41 +38,42 @@ pub enum Spacing {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ParamRange {
     /// The parameter's name.
-    pub parameter: String,
+    parameter: String,
     /// Its index in [`Model::parameters`].
     #[serde(skip)]
-    pub index: usize,
+    index: usize,
     /// The SI unit of the values (`N/m`, `kg`, …; `SI` when the model gave a bare number).
-    pub unit: String,
+    unit: String,
     /// Linear or logarithmic.
-    pub spacing: Spacing,
+    spacing: Spacing,
     /// First value, SI.
-    pub start: f64,
+    start: f64,
     /// Last value, SI.
-    pub stop: f64,
+    stop: f64,
     /// Number of points (≥ 2).
-    pub count: usize,
+    count: usize,
 }
 
 impl ParamRange {
-    /// Parses `NAME=START:STOP:COUNT` for a parameter of `model`; `flag`
-    /// (`--param`, `--x`) names the input in errors.
+    /// Parses `NAME=START:STOP:COUNT` for a parameter of `model`. Errors
+    /// name the range's text and parameter; the caller adds where the text
+    /// came from (a command-line option, a file).
     ///
     /// # Errors
-    /// [`Error::BadRange`] for a malformed text, [`Error::UnknownParameter`]
+    /// [`StudyError::BadRange`] for a malformed text, [`ModelError::UnknownParameter`]
     /// (with the closest name), the errors of [`parse_quantity`] for the ends
-    /// (including [`Error::NonFinite`] and [`Error::WrongDimension`]), and
+    /// (including [`ModelError::NonFinite`] and [`ModelError::WrongDimension`]), and
     /// those of [`ParamRange::new`].
-    pub fn parse(flag: &str, text: &str, spacing: Spacing, model: &Model) -> Result<Self> {
-        let bad = |reason: &str| Error::BadRange {
-            flag: flag.to_string(),
+    pub fn parse(text: &str, spacing: Spacing, model: &Model) -> Result<Self> {
+        let bad = |reason: &str| StudyError::BadRange {
             text: text.to_string(),
             reason: reason.to_string(),
         };
         let Some((name, rest)) = text.split_once('=') else {
             return Err(bad(
                 "expected NAME=START:STOP:COUNT, e.g. c1=500:8000:200 or \"c3=1 N/cm:1000 N/cm:200\"",
-            ));
+            )
+            .into());
         };
         let name = name.trim();
         let parts: Vec<&str> = rest.split(':').collect();
@@ -78,59 +81,79 @@ impl ParamRange {
             return Err(bad(&format!(
                 "expected START:STOP:COUNT after `{name}=`, found {} part(s) separated by ':'",
                 parts.len()
-            )));
+            ))
+            .into());
         }
-        let index = model.parameter_index(name).map_err(|e| match e {
-            Error::UnknownParameter {
-                name,
-                suggestion,
-                allowed,
-                ..
-            } => Error::UnknownParameter {
-                name,
-                field: flag.to_string(),
-                suggestion,
-                allowed,
-            },
-            other => other,
-        })?;
-        let written = &model.parameters()[index].written;
-        let dimension = parse_quantity(name, written, None)
-            .ok()
-            .and_then(|q| q.dimension);
-        let start = parse_quantity(&format!("{flag} {name} START"), parts[0], dimension)?;
-        let stop = parse_quantity(&format!("{flag} {name} STOP"), parts[1], dimension)?;
+        let index = lookup(model, name)?;
+        let dimension = dimension_of(model, index);
+        let start = parse_quantity(&format!("{name} START"), parts[0], dimension)?;
+        let stop = parse_quantity(&format!("{name} STOP"), parts[1], dimension)?;
         if let (Some(a), Some(b)) = (start.dimension, stop.dimension) {
             if a != b {
-                return Err(Error::WrongDimension {
-                    field: format!("{flag} {name} STOP"),
+                return Err(ModelError::WrongDimension {
+                    field: format!("{name} STOP"),
                     text: parts[1].trim().to_string(),
                     expected: a.describe(),
                     found: b.describe(),
-                });
+                }
+                .into());
             }
         }
         let count_text = parts[2].trim();
         if count_text.is_empty() || !count_text.bytes().all(|b| b.is_ascii_digit()) {
             return Err(bad(&format!(
                 "COUNT = \"{count_text}\" must be a whole number of points ≥ 2"
-            )));
+            ))
+            .into());
         }
         let count = count_text.parse::<usize>().unwrap_or(usize::MAX);
         let unit = dimension
             .or(start.dimension)
             .map_or_else(|| "SI".to_string(), si_unit);
-        Self::new(flag, name, index, unit, spacing, start.si, stop.si, count)
+        Self::checked(name, index, unit, spacing, start.si, stop.si, count)
     }
 
-    /// A range from SI values.
+    /// A range of `model`'s parameter `parameter` from SI values; its unit
+    /// is the SI unit of the dimension the model wrote the parameter with
+    /// (`SI` for a bare number).
     ///
     /// # Errors
-    /// [`Error::NonFinite`], [`Error::EmptyRange`], [`Error::LogRangeNotPositive`],
-    /// [`Error::RangeCount`] and [`Error::TooManyPoints`].
-    #[allow(clippy::too_many_arguments)]
+    /// [`ModelError::UnknownParameter`] (with the closest name),
+    /// [`ModelError::NonFinite`], [`StudyError::EmptyRange`],
+    /// [`StudyError::LogRangeNotPositive`], [`StudyError::RangeCount`] and
+    /// [`StudyError::TooManyPoints`].
     pub fn new(
-        flag: &str,
+        model: &Model,
+        parameter: &str,
+        spacing: Spacing,
+        start: f64,
+        stop: f64,
+        count: usize,
+    ) -> Result<Self> {
+        let index = lookup(model, parameter)?;
+        let unit = dimension_of(model, index).map_or_else(|| "SI".to_string(), si_unit);
+        Self::checked(parameter, index, unit, spacing, start, stop, count)
+    }
+
+    /// Checks that this range indexes `model`'s parameter of its name (a
+    /// range is bound to the model it was built for).
+    ///
+    /// # Errors
+    /// [`StudyError::RangeNotOfModel`].
+    pub fn check_model(&self, model: &Model) -> Result<()> {
+        match model.parameters().get(self.index) {
+            Some(p) if p.name == self.parameter => Ok(()),
+            other => Err(StudyError::RangeNotOfModel {
+                parameter: self.parameter.clone(),
+                index: self.index,
+                model: model.name().to_string(),
+                found: other.map_or_else(|| "(none)".to_string(), |p| p.name.clone()),
+            }
+            .into()),
+        }
+    }
+
+    fn checked(
         parameter: &str,
         index: usize,
         unit: String,
@@ -141,40 +164,42 @@ impl ParamRange {
     ) -> Result<Self> {
         for (end, v) in [("START", start), ("STOP", stop)] {
             if !v.is_finite() {
-                return Err(Error::NonFinite {
-                    field: format!("{flag} {parameter} {end}"),
+                return Err(ModelError::NonFinite {
+                    field: format!("{parameter} {end}"),
                     value: v,
-                });
+                }
+                .into());
             }
         }
         if count < 2 {
-            return Err(Error::RangeCount {
-                flag: flag.to_string(),
+            return Err(StudyError::RangeCount {
                 name: parameter.to_string(),
                 count,
-            });
+            }
+            .into());
         }
         if count > MAX_AXIS_POINTS {
-            return Err(Error::TooManyPoints {
-                what: format!("{flag} {parameter}"),
+            return Err(StudyError::TooManyPoints {
+                what: format!("the range of {parameter}"),
                 points: count as u64,
                 limit: MAX_AXIS_POINTS,
-            });
+            }
+            .into());
         }
         if start == stop {
-            return Err(Error::EmptyRange {
-                flag: flag.to_string(),
+            return Err(StudyError::EmptyRange {
                 name: parameter.to_string(),
                 value: start,
-            });
+            }
+            .into());
         }
         if spacing == Spacing::Log && (start <= 0.0 || stop <= 0.0) {
-            return Err(Error::LogRangeNotPositive {
-                flag: flag.to_string(),
+            return Err(StudyError::LogRangeNotPositive {
                 name: parameter.to_string(),
                 start,
                 stop,
-            });
+            }
+            .into());
         }
         Ok(Self {
             parameter: parameter.to_string(),
@@ -252,6 +277,33 @@ impl ParamRange {
     }
 }
 
+/// The index of `model`'s parameter `name`, the error naming the range.
+fn lookup(model: &Model, name: &str) -> Result<usize> {
+    model.parameter_index(name).map_err(|e| match e {
+        Error::Model(ModelError::UnknownParameter {
+            name,
+            suggestion,
+            allowed,
+            ..
+        }) => ModelError::UnknownParameter {
+            name,
+            field: "the range".to_string(),
+            suggestion,
+            allowed,
+        }
+        .into(),
+        other => other,
+    })
+}
+
+/// The dimension `model` wrote parameter `index` with (`None` for a bare number).
+fn dimension_of(model: &Model, index: usize) -> Option<Dimension> {
+    let p = &model.parameters()[index];
+    parse_quantity(&p.name, &p.written, None)
+        .ok()
+        .and_then(|q| q.dimension)
+}
+
 /// The SI unit symbol of a dimension (`N/m` for a stiffness).
 pub fn si_unit(d: Dimension) -> String {
     let named = [
@@ -283,54 +335,72 @@ mod tests {
 
     #[test]
     fn parses_units_and_spacing() {
-        let r = ParamRange::parse(
-            "--param",
-            "c3=1 N/cm:1000 N/cm:200",
-            Spacing::Linear,
-            &paper(),
-        )
-        .unwrap();
+        let r = ParamRange::parse("c3=1 N/cm:1000 N/cm:200", Spacing::Linear, &paper()).unwrap();
         assert_eq!((r.start, r.stop, r.count), (100.0, 100_000.0, 200));
         assert_eq!(r.unit, "N/m");
         let v = r.values();
         assert_eq!((v[0], v[199]), (100.0, 100_000.0));
         assert!((v[1] - (100.0 + 99_900.0 / 199.0)).abs() < 1e-9);
-        let r = ParamRange::parse("--param", "c1=10:1000:3", Spacing::Log, &paper()).unwrap();
+        let r = ParamRange::parse("c1=10:1000:3", Spacing::Log, &paper()).unwrap();
         assert!((r.value(1) - 100.0).abs() < 1e-12);
         // Descending ranges are fine.
-        let r = ParamRange::parse("--x", "m1=3 kg:1 kg:3", Spacing::Linear, &paper()).unwrap();
+        let r = ParamRange::parse("m1=3 kg:1 kg:3", Spacing::Linear, &paper()).unwrap();
         assert_eq!(r.values(), vec![3.0, 2.0, 1.0]);
     }
 
     #[test]
     fn rejects_bad_ranges() {
         let m = paper();
-        let err = |t: &str, s| ParamRange::parse("--x", t, s, &m).unwrap_err();
+        let err = |t: &str, s| ParamRange::parse(t, s, &m).unwrap_err();
         let lin = Spacing::Linear;
         assert!(matches!(
             err("c1=1:2:1", lin),
-            Error::RangeCount { count: 1, .. }
+            crate::Error::Study(crate::error::StudyError::RangeCount { count: 1, .. })
         ));
-        assert!(matches!(err("c1=5:5:10", lin), Error::EmptyRange { value, .. } if value == 5.0));
-        assert!(matches!(err("c1=inf:5:10", lin), Error::NonFinite { .. }));
-        assert!(matches!(err("c1=1e400:5:10", lin), Error::NonFinite { .. }));
+        assert!(
+            matches!(err("c1=5:5:10", lin), crate::Error::Study(crate::error::StudyError::EmptyRange { value, .. }) if value == 5.0)
+        );
+        assert!(matches!(
+            err("c1=inf:5:10", lin),
+            crate::Error::Model(crate::error::ModelError::NonFinite { .. })
+        ));
+        assert!(matches!(
+            err("c1=1e400:5:10", lin),
+            crate::Error::Model(crate::error::ModelError::NonFinite { .. })
+        ));
         assert!(matches!(
             err("c1=0:5:10", Spacing::Log),
-            Error::LogRangeNotPositive { .. }
+            crate::Error::Study(crate::error::StudyError::LogRangeNotPositive { .. })
         ));
         assert!(matches!(
             err("c1=1:5:2000000", lin),
-            Error::TooManyPoints { .. }
+            crate::Error::Study(crate::error::StudyError::TooManyPoints { .. })
         ));
-        assert!(matches!(err("c1=1:5:2.5", lin), Error::BadRange { .. }));
-        assert!(matches!(err("c1=1:5", lin), Error::BadRange { .. }));
-        assert!(matches!(err("c1", lin), Error::BadRange { .. }));
+        assert!(matches!(
+            err("c1=1:5:2.5", lin),
+            crate::Error::Study(crate::error::StudyError::BadRange { .. })
+        ));
+        assert!(matches!(
+            err("c1=1:5", lin),
+            crate::Error::Study(crate::error::StudyError::BadRange { .. })
+        ));
+        assert!(matches!(
+            err("c1", lin),
+            crate::Error::Study(crate::error::StudyError::BadRange { .. })
+        ));
         let e = err("c4=1:5:3", lin);
         assert!(
-            e.to_string().contains("`c4` in --x; did you mean `c1`?"),
+            e.to_string()
+                .contains("`c4` in the range; did you mean `c1`?"),
             "{e}"
         );
         let e = err("c1=1 kg:5 kg:3", lin);
-        assert!(matches!(e, Error::WrongDimension { .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                crate::Error::Model(crate::error::ModelError::WrongDimension { .. })
+            ),
+            "{e}"
+        );
     }
 }

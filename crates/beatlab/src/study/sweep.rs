@@ -17,7 +17,7 @@
 
 use super::range::{ParamRange, Spacing};
 use super::veering::{self, Crossing, Veering};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, StudyError};
 use crate::modal::{ModalAnalysis, Mode};
 use crate::model::{Model, System};
 use rayon::prelude::*;
@@ -61,18 +61,21 @@ pub struct Sweep {
 }
 
 impl Sweep {
-    /// Sweeps `range.parameter` of `model` (other parameters as in the model).
+    /// Sweeps `range.parameter()` of `model` (other parameters as in the model).
     ///
     /// # Errors
-    /// [`Error::TooManyPoints`] past [`MAX_SWEEP_POINTS`]; any assembly,
+    /// [`StudyError::RangeNotOfModel`], [`StudyError::TooManyPoints`] past
+    /// [`MAX_SWEEP_POINTS`]; any assembly,
     /// validation or self-check error, wrapped in [`Error::AtPoint`].
     pub fn run(model: &Model, range: &ParamRange) -> Result<Self> {
-        if range.count > MAX_SWEEP_POINTS {
-            return Err(Error::TooManyPoints {
-                what: format!("sweep of {}", range.parameter),
-                points: range.count as u64,
+        range.check_model(model)?;
+        if range.count() > MAX_SWEEP_POINTS {
+            return Err(StudyError::TooManyPoints {
+                what: format!("sweep of {}", range.parameter()),
+                points: range.count() as u64,
                 limit: MAX_SWEEP_POINTS,
-            });
+            }
+            .into());
         }
         let values = range.values();
         let analyse = |v: f64| modal_at(model, range, v);
@@ -93,9 +96,9 @@ impl Sweep {
             .collect();
         Ok(Self {
             model: model.name().to_string(),
-            parameter: range.parameter.clone(),
-            unit: range.unit.clone(),
-            spacing: range.spacing,
+            parameter: range.parameter().to_string(),
+            unit: range.unit().to_string(),
+            spacing: range.spacing(),
             values,
             points,
             veering,
@@ -104,20 +107,20 @@ impl Sweep {
     }
 }
 
-/// The modal analysis of `model` with `range.parameter` = `value`, as `modes` computes it.
+/// The modal analysis of `model` with `range.parameter()` = `value`, as `modes` computes it.
 ///
 /// # Errors
 /// As [`Sweep::run`].
 pub fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
     let mut params = model.parameter_values();
-    params[range.index] = value;
+    params[range.index()] = value;
     let solve = || -> Result<ModalAnalysis> {
         let (m, k) = model.assemble_with(&params)?;
         let system = System::new(model.coordinates().to_vec(), m, k)?;
         ModalAnalysis::new(&system)
     };
     solve().map_err(|e| Error::AtPoint {
-        point: format!("{} = {value} {}", range.parameter, range.unit),
+        point: format!("{} = {value} {}", range.parameter(), range.unit()),
         cause: Box::new(e),
     })
 }
@@ -129,18 +132,32 @@ mod tests {
     #[test]
     fn too_many_points() {
         let model = Model::load("paper").unwrap();
-        let r = ParamRange::parse("--param", "c1=1:2:100001", Spacing::Linear, &model).unwrap();
+        let r = ParamRange::parse("c1=1:2:100001", Spacing::Linear, &model).unwrap();
         assert!(matches!(
             Sweep::run(&model, &r),
-            Err(Error::TooManyPoints { .. })
+            Err(crate::Error::Study(
+                crate::error::StudyError::TooManyPoints { .. }
+            ))
         ));
     }
 
     #[test]
     fn errors_name_the_point() {
         let model = Model::load("paper").unwrap();
-        let r = ParamRange::parse("--param", "m1=1:0:2", Spacing::Linear, &model).unwrap();
+        let r = ParamRange::parse("m1=1:0:2", Spacing::Linear, &model).unwrap();
         let e = Sweep::run(&model, &r).unwrap_err();
-        assert!(e.to_string().starts_with("at m1 = 0 kg: "), "{e}");
+        // The point is this level's message; the cause is its source, and
+        // the report shows each once.
+        assert_eq!(e.to_string(), "at m1 = 0 kg");
+        let report = e.report();
+        assert!(report.starts_with("at m1 = 0 kg: "), "{report}");
+        assert!(
+            matches!(
+                e.root(),
+                crate::Error::Model(crate::error::ModelError::NonPositiveInertia { .. })
+            ),
+            "{report}"
+        );
+        assert_eq!(report.matches("must be > 0").count(), 1, "{report}");
     }
 }

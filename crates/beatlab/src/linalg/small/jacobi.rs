@@ -53,13 +53,26 @@ fn off_diagonal(a: &[f64], n: usize) -> f64 {
 /// Eigenvalues (ascending, into `out[..n]`) of the symmetric n × n `a`
 /// (row-major, destroyed: left diagonal).
 ///
+/// Non-finite entries propagate to the eigenvalues (the callers' checks
+/// refuse them).
+///
 /// # Errors
 /// [`NotConverged`] when the off-diagonal part is not 0 after
-/// [`JACOBI_MAX_SWEEPS`] sweeps (NaN entries never converge); `out` is then
-/// filled with the diagonal as it stands.
+/// [`JACOBI_MAX_SWEEPS`] sweeps; `out` is then filled with the diagonal as
+/// it stands.
 pub fn jacobi_eigenvalues(a: &mut [f64], n: usize, out: &mut [f64]) -> Result<(), NotConverged> {
+    jacobi_sweeps(a, n, out, JACOBI_MAX_SWEEPS)
+}
+
+/// [`jacobi_eigenvalues`] with at most `max_sweeps` sweeps.
+pub(super) fn jacobi_sweeps(
+    a: &mut [f64],
+    n: usize,
+    out: &mut [f64],
+    max_sweeps: usize,
+) -> Result<(), NotConverged> {
     let mut converged = false;
-    for sweep in 0..JACOBI_MAX_SWEEPS {
+    for sweep in 0..max_sweeps {
         let off = off_diagonal(a, n);
         if off == 0.0 {
             converged = true;
@@ -85,7 +98,7 @@ pub fn jacobi_eigenvalues(a: &mut [f64], n: usize, out: &mut [f64]) -> Result<()
         Ok(())
     } else {
         Err(NotConverged {
-            sweeps: JACOBI_MAX_SWEEPS,
+            sweeps: max_sweeps,
             off_diagonal: off,
         })
     }

@@ -151,12 +151,18 @@ fn jacobi_matches_faer_and_reports_failure() {
             assert!((lo - want[0]).abs() <= tol && (hi - want[n - 1]).abs() <= tol);
         }
     }
-    // A NaN never converges, and says so.
-    let mut a = [1.0, f64::NAN, f64::NAN, 2.0];
-    let mut ev = [0.0; 2];
-    let e = jacobi_eigenvalues(&mut a, 2, &mut ev).unwrap_err();
-    assert_eq!(e.sweeps, JACOBI_MAX_SWEEPS);
-    assert!(e.to_string().contains("did not converge"), "{e}");
+    // Cut short, the iteration says so (one sweep cannot diagonalise a
+    // dense 4 × 4 matrix: each rotation refills entries zeroed before).
+    let mut st = 21u64;
+    let mut a = spd(&mut st, 4, 0.0);
+    let mut ev = [0.0; 4];
+    let e = super::jacobi::jacobi_sweeps(&mut a, 4, &mut ev, 1).unwrap_err();
+    assert_eq!(e.sweeps, 1);
+    assert!(e.off_diagonal > 0.0);
+    assert!(
+        e.to_string().contains("did not converge in 1 sweeps"),
+        "{e}"
+    );
 }
 
 #[test]

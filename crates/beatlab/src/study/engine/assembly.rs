@@ -16,7 +16,7 @@
 //! value finite, inertia > 0, springs ≥ 0; their messages are only formatted
 //! when a check fails.
 
-use crate::error::{Error, Result};
+use crate::error::{ModelError, Result};
 use crate::expr::Expr;
 use crate::linalg::small::add_rank_one;
 use crate::model::{kind_section, map_key, matrix_key, Element, ElementKind, Model};
@@ -166,14 +166,16 @@ pub(super) fn element_value(el: &Element, params: &[f64]) -> Result<f64> {
         el.value.eval(params),
     )?;
     match el.kind {
-        ElementKind::Inertia if value <= 0.0 => Err(Error::NonPositiveInertia {
+        ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
             element: format!("{} {}", kind_section(el.kind), el.label),
             value,
-        }),
-        ElementKind::Spring if value < 0.0 => Err(Error::NegativeStiffness {
+        }
+        .into()),
+        ElementKind::Spring if value < 0.0 => Err(ModelError::NegativeStiffness {
             element: format!("{} {}", kind_section(el.kind), el.label),
             value,
-        }),
+        }
+        .into()),
         _ => Ok(value),
     }
 }
@@ -208,10 +210,11 @@ fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::NonFinite {
+        Err(ModelError::NonFinite {
             field: field(),
             value: v,
-        })
+        }
+        .into())
     }
 }
 
@@ -265,7 +268,7 @@ mod tests {
             .assemble(&[-1.0], &mut p.scratch(), &mut m, &mut k)
             .unwrap_err();
         assert!(
-            matches!(e, Error::NonPositiveInertia { value, .. } if value == -1.0),
+            matches!(e, crate::Error::Model(crate::error::ModelError::NonPositiveInertia { value, .. }) if value == -1.0),
             "{e}"
         );
     }

@@ -18,7 +18,7 @@
 //! |λ| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M) is a rigid-body zero; λ < −τ₀ is an error.
 //! Units: λ = k² = ω² in rad²/s².
 
-use crate::error::{Error, Result};
+use crate::error::{Error, NumericError, Result};
 use crate::linalg::small::{
     cholesky, extreme_eigenvalues, inverse_lower, jacobi_eigenvalues, reduce_congruence,
     NotConverged, JACOBI_MAX_DOF,
@@ -53,20 +53,22 @@ impl Pencil {
     /// Factors M (row-major) and checks it: positive definite, κ(M) ≤ 1e12.
     ///
     /// # Errors
-    /// [`Error::MassNotPositiveDefinite`], [`Error::IllConditioned`].
+    /// [`NumericError::MassNotPositiveDefinite`], [`NumericError::IllConditioned`].
     pub(crate) fn set_mass(&mut self, m: &[f64]) -> Result<()> {
         let n = self.n;
         self.c.copy_from_slice(m);
-        let (lo, hi) = extreme_eigenvalues(&mut self.c, n, &mut self.x).map_err(no_convergence)?;
+        let (lo, hi) =
+            extreme_eigenvalues(&mut self.c, n, &mut self.x).map_err(no_convergence(MASS))?;
         if !cholesky(m, n, &mut self.l) || lo <= 0.0 {
-            return Err(Error::MassNotPositiveDefinite { min_eigenvalue: lo });
+            return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
         }
         let condition = hi / lo;
         if condition > MASS_CONDITION_LIMIT {
-            return Err(Error::IllConditioned {
+            return Err(NumericError::IllConditioned {
                 condition,
                 limit: MASS_CONDITION_LIMIT,
-            });
+            }
+            .into());
         }
         self.mass_min = lo;
         self.mass_known = true;
@@ -90,7 +92,7 @@ impl Pencil {
     /// matrix last given to [`Pencil::set_mass`].
     ///
     /// # Errors
-    /// [`Error::NegativeEigenvalue`], [`Error::Solver`] (an eigenvalue iteration that did not converge).
+    /// [`NumericError::NegativeEigenvalue`], [`NumericError::Eigensolver`] (an eigenvalue iteration that did not converge).
     pub(crate) fn eigenvalues(&mut self, k: &[f64], out: &mut [f64]) -> Result<()> {
         debug_assert!(self.mass_known);
         let n = self.n;
@@ -99,14 +101,15 @@ impl Pencil {
         if let Some(ev) = (n == 3).then(|| sym3::eigenvalues(&self.c)).flatten() {
             out.copy_from_slice(&ev);
         } else if n <= JACOBI_MAX_DOF {
-            jacobi_eigenvalues(&mut self.c, n, out).map_err(no_convergence)?;
+            jacobi_eigenvalues(&mut self.c, n, out).map_err(no_convergence(REDUCED))?;
         } else {
             let c = faer::Mat::from_fn(n, n, |i, j| self.c[i * n + j]);
-            let ev = c
-                .self_adjoint_eigenvalues(faer::Side::Lower)
-                .map_err(|e| Error::Solver {
-                    message: format!("{e:?}"),
-                })?;
+            let ev = c.self_adjoint_eigenvalues(faer::Side::Lower).map_err(|e| {
+                NumericError::Eigensolver {
+                    what: REDUCED,
+                    source: e.into(),
+                }
+            })?;
             out.copy_from_slice(&ev);
         }
         let tol = zero_tolerance(n, k, self.mass_min);
@@ -119,7 +122,7 @@ impl Pencil {
 /// when it was validated before.
 ///
 /// # Errors
-/// [`Error::MassNotPositiveDefinite`], [`Error::IllConditioned`], [`Error::NegativeEigenvalue`].
+/// [`NumericError::MassNotPositiveDefinite`], [`NumericError::IllConditioned`], [`NumericError::NegativeEigenvalue`].
 #[inline]
 pub(crate) fn closed_form(m: &[f64], k: &[f64], mass_min: Option<f64>) -> Result<[f64; 2]> {
     let mass_min = match mass_min {
@@ -137,7 +140,7 @@ pub(crate) fn closed_form(m: &[f64], k: &[f64], mass_min: Option<f64>) -> Result
 /// Checks a 2 × 2 mass matrix (positive definite, κ ≤ 1e12); returns λ_min(M).
 ///
 /// # Errors
-/// [`Error::MassNotPositiveDefinite`], [`Error::IllConditioned`].
+/// [`NumericError::MassNotPositiveDefinite`], [`NumericError::IllConditioned`].
 pub(crate) fn check_mass_2x2(m: &[f64]) -> Result<f64> {
     let (a, b, d) = (m[0], m[1], m[3]);
     let half_tr = 0.5 * (a + d);
@@ -150,14 +153,15 @@ pub(crate) fn check_mass_2x2(m: &[f64]) -> Result<f64> {
         half_tr - r
     };
     if !(lo > 0.0 && a > 0.0) {
-        return Err(Error::MassNotPositiveDefinite { min_eigenvalue: lo });
+        return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
     }
     let condition = hi / lo;
     if condition > MASS_CONDITION_LIMIT {
-        return Err(Error::IllConditioned {
+        return Err(NumericError::IllConditioned {
             condition,
             limit: MASS_CONDITION_LIMIT,
-        });
+        }
+        .into());
     }
     Ok(lo)
 }
@@ -168,21 +172,30 @@ fn zero_tolerance(n: usize, k: &[f64], mass_min: f64) -> f64 {
     zero_eigenvalue_tolerance(n, norm, mass_min)
 }
 
-/// A Jacobi iteration that did not converge, as the library's error.
-pub(crate) fn no_convergence(e: NotConverged) -> Error {
-    Error::Solver {
-        message: e.to_string(),
+/// What the pencil's eigenvalue iterations solve, for errors.
+const REDUCED: &str = "the reduced matrix L⁻¹KL⁻ᵀ of a cell";
+const MASS: &str = "the mass matrix of a cell";
+
+/// A Jacobi iteration on `what` that did not converge, as the library's error.
+fn no_convergence(what: &'static str) -> impl Fn(NotConverged) -> Error {
+    move |e| {
+        NumericError::Eigensolver {
+            what,
+            source: e.into(),
+        }
+        .into()
     }
 }
 
 pub(crate) fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
     for (i, v) in out.iter_mut().enumerate() {
         if *v < -tol || v.is_nan() {
-            return Err(Error::NegativeEigenvalue {
+            return Err(NumericError::NegativeEigenvalue {
                 index: i + 1,
                 eigenvalue: *v,
                 tolerance: tol,
-            });
+            }
+            .into());
         }
         if v.abs() <= tol {
             *v = 0.0;
@@ -255,16 +268,30 @@ mod tests {
     fn refuses_bad_pencils() {
         let mut p = Pencil::new(2);
         let e = p.set_mass(&[1.0, 2.0, 2.0, 1.0]).unwrap_err();
-        assert!(matches!(e, Error::MassNotPositiveDefinite { .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                crate::Error::Numeric(crate::error::NumericError::MassNotPositiveDefinite { .. })
+            ),
+            "{e}"
+        );
         assert!(matches!(
             p.set_mass(&[1.0, 0.0, 0.0, 1e-13]),
-            Err(Error::IllConditioned { .. })
+            Err(crate::Error::Numeric(
+                crate::error::NumericError::IllConditioned { .. }
+            ))
         ));
         p.set_mass(&[1.0, 0.0, 0.0, 1.0]).unwrap();
         let mut ev = [0.0; 2];
         let e = p.eigenvalues(&[1.0, 2.0, 2.0, 1.0], &mut ev).unwrap_err();
         assert!(
-            matches!(e, Error::NegativeEigenvalue { index: 1, .. }),
+            matches!(
+                e,
+                crate::Error::Numeric(crate::error::NumericError::NegativeEigenvalue {
+                    index: 1,
+                    ..
+                })
+            ),
             "{e}"
         );
         assert!(closed_form(&[1.0, 0.0, 0.0, 1.0], &[1.0, 2.0, 2.0, 1.0], None).is_err());

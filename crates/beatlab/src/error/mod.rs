@@ -1,0 +1,133 @@
+//! The library's errors, in layers joined into one [`Error`]:
+//!
+//! - [`ModelError`] (`model.rs`): model files and the values given with them;
+//! - [`NumericError`] (`numeric.rs`): matrices, solvers, self-checks;
+//! - [`StudyError`] (`study.rs`): ranges, sweeps and maps;
+//! - I/O: [`Error::Io`], the file and the operating system's error as its
+//!   source; and [`Error::AtPoint`], any error with the point of a sweep or
+//!   map where it happened, as its source.
+//!
+//! Every variant carries the offending name and value and, where the input
+//! came from a closed set (keys, parameters, coordinates, units, presets), the
+//! closest valid name, so that a message can be acted on without reading the
+//! source. Causes are [`std::error::Error::source`]s, never repeated in the
+//! message. No variant carries command-line words: the CLI adds the option
+//! as context. The CLI maps every error to exit status 2.
+
+mod model;
+mod numeric;
+mod study;
+
+pub use model::ModelError;
+pub use numeric::{EigenFailure, NumericError};
+pub use study::StudyError;
+
+use std::fmt;
+
+/// Result alias used throughout beatlab.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// A suggestion rendered as `; did you mean `x`?` (or nothing).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Suggestion(pub Option<String>);
+
+impl fmt::Display for Suggestion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.0 {
+            Some(s) => write!(f, "; did you mean `{s}`?"),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Suggestion {
+    /// The closest of `candidates` to `name`: the smallest edit distance (at
+    /// most one edit per three characters, and at least one), ties broken by
+    /// Jaro–Winkler similarity; or a candidate with similarity ≥ 0.85.
+    pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Self {
+        let allowed_edits = (name.chars().count() / 3).max(1);
+        let best = candidates
+            .into_iter()
+            .map(|c| {
+                (
+                    strsim::levenshtein(name, c),
+                    strsim::jaro_winkler(name, c),
+                    c,
+                )
+            })
+            .filter(|(d, jw, _)| *d <= allowed_edits || *jw >= 0.85)
+            .min_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)));
+        Suggestion(best.map(|(_, _, c)| c.to_string()))
+    }
+}
+
+/// Everything that can go wrong in beatlab: one layer's error, or a cause
+/// with the place it happened.
+///
+/// Display shows this level only; the cause is [`std::error::Error::source`]
+/// (print the chain, e.g. with [`Error::report`], to see every level once).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A model or a value given with it.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A matrix, a solver or a self-check.
+    #[error(transparent)]
+    Numeric(#[from] NumericError),
+    /// The set-up of a sweep or map.
+    #[error(transparent)]
+    Study(#[from] StudyError),
+    /// A file could not be read or written.
+    #[error("{path}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What the operating system said.
+        #[source]
+        source: std::io::Error,
+    },
+    /// An error at one point of a sweep or map.
+    #[error("at {point}")]
+    AtPoint {
+        /// The point, e.g. `c1 = 500, c2 = 750`.
+        point: String,
+        /// What went wrong there.
+        #[source]
+        cause: Box<Error>,
+    },
+}
+
+impl Error {
+    /// The message with every cause, outermost first, joined by `: `
+    /// (each level once).
+    pub fn report(&self) -> String {
+        let mut out = self.to_string();
+        let mut cause = std::error::Error::source(self);
+        while let Some(c) = cause {
+            out.push_str(": ");
+            out.push_str(&c.to_string());
+            cause = c.source();
+        }
+        out
+    }
+
+    /// The innermost error of the library's own layers (through
+    /// [`Error::AtPoint`]).
+    pub fn root(&self) -> &Error {
+        match self {
+            Error::AtPoint { cause, .. } => cause.root(),
+            other => other,
+        }
+    }
+}
+
+/// Joins names with `, ` for messages; `(none)` if empty.
+pub(crate) fn join_names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
+    let v: Vec<&str> = names.into_iter().collect();
+    if v.is_empty() {
+        "(none)".to_string()
+    } else {
+        v.join(", ")
+    }
+}

@@ -1,0 +1,224 @@
+//! Errors of the model layer: a model file, or a value given with it
+//! (overrides, quantities with units, expressions, initial conditions,
+//! options), that cannot be used. Every variant names the field and the
+//! offending value and, for a closed set of names, the closest valid one.
+
+use super::Suggestion;
+
+/// A model, or a value given with it, that cannot be used.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The model text is not valid TOML.
+    #[error("model is not valid TOML: {message}")]
+    Syntax {
+        /// The TOML parser's message (with line and column).
+        message: String,
+    },
+    /// A key that the schema does not know.
+    #[error("unknown key `{key}` in {section}{suggestion}; allowed keys: {allowed}")]
+    UnknownKey {
+        /// Where the key stands (`model`, `[[spring]] #2`, ...).
+        section: String,
+        /// The key as written.
+        key: String,
+        /// The closest allowed key.
+        suggestion: Suggestion,
+        /// Every allowed key, comma separated.
+        allowed: String,
+    },
+    /// A required key is absent.
+    #[error("missing key `{key}` in {section}")]
+    MissingKey {
+        /// Where it was expected.
+        section: String,
+        /// The key.
+        key: String,
+    },
+    /// A value has the wrong TOML type or shape.
+    #[error("`{field}` must be {expected}, found {found}")]
+    WrongType {
+        /// The field.
+        field: String,
+        /// What is allowed.
+        expected: String,
+        /// What was given.
+        found: String,
+    },
+    /// An expression or parameter names a parameter that does not exist.
+    #[error("unknown parameter `{name}` in {field}{suggestion}; parameters: {allowed}")]
+    UnknownParameter {
+        /// The name as written.
+        name: String,
+        /// Where it was used.
+        field: String,
+        /// The closest parameter.
+        suggestion: Suggestion,
+        /// All parameters, comma separated (or `(none)`).
+        allowed: String,
+    },
+    /// A map names a coordinate that does not exist.
+    #[error("unknown coordinate `{name}` in {field}{suggestion}; coordinates: {allowed}")]
+    UnknownCoordinate {
+        /// The name as written.
+        name: String,
+        /// Where it was used.
+        field: String,
+        /// The closest coordinate.
+        suggestion: Suggestion,
+        /// All coordinates, comma separated.
+        allowed: String,
+    },
+    /// A unit that beatlab does not know.
+    #[error("unknown unit `{unit}` in {field} = \"{text}\"{suggestion}; known units: {allowed}")]
+    UnknownUnit {
+        /// The field the quantity was given for.
+        field: String,
+        /// The whole text.
+        text: String,
+        /// The unit symbol that was not recognised.
+        unit: String,
+        /// The closest known unit.
+        suggestion: Suggestion,
+        /// The known unit symbols.
+        allowed: String,
+    },
+    /// A quantity of the wrong physical dimension.
+    #[error("{field} = \"{text}\" is {found}, but {field} must be {expected}")]
+    WrongDimension {
+        /// The field.
+        field: String,
+        /// The text as given.
+        text: String,
+        /// The expected dimension (e.g. `a time (s)`).
+        expected: String,
+        /// The dimension found.
+        found: String,
+    },
+    /// A quantity or number that could not be read.
+    #[error("{field} = \"{text}\" is not a number{hint}")]
+    InvalidNumber {
+        /// The field.
+        field: String,
+        /// The text.
+        text: String,
+        /// What is allowed.
+        hint: String,
+    },
+    /// An arithmetic expression that does not parse.
+    #[error("{field}: cannot parse expression \"{expr}\" at column {column}: {message}")]
+    Expression {
+        /// The field holding the expression.
+        field: String,
+        /// The expression.
+        expr: String,
+        /// 1-based column of the problem.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value that is NaN or infinite.
+    #[error("{field} = {value} is not finite; every number must be finite")]
+    NonFinite {
+        /// The field.
+        field: String,
+        /// The value.
+        value: f64,
+    },
+    /// An inertia element (mass or rotary inertia) that is not positive.
+    #[error("{element}: inertia value = {value} must be > 0 (kg or kg·m²)")]
+    NonPositiveInertia {
+        /// The element (`[[inertia]] "m1"`).
+        element: String,
+        /// The value.
+        value: f64,
+    },
+    /// A spring with negative stiffness.
+    #[error("{element}: spring value = {value} must be ≥ 0 (N/m or N·m/rad)")]
+    NegativeStiffness {
+        /// The element.
+        element: String,
+        /// The value.
+        value: f64,
+    },
+    /// A name given twice.
+    #[error("{kind} `{name}` is defined twice")]
+    Duplicate {
+        /// What kind of name.
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+    /// A name that is reserved or malformed.
+    #[error("{kind} name `{name}` is not allowed: {reason}")]
+    InvalidName {
+        /// What kind of name.
+        kind: &'static str,
+        /// The name.
+        name: String,
+        /// Why.
+        reason: String,
+    },
+    /// A model without coordinates or without any inertia.
+    #[error("{what}")]
+    EmptyModel {
+        /// What is missing.
+        what: String,
+    },
+    /// A matrix or vector of the wrong size.
+    #[error("{field} has {found} {what}, expected {expected}")]
+    WrongLength {
+        /// The field.
+        field: String,
+        /// Rows, entries, components.
+        what: &'static str,
+        /// How many were given.
+        found: usize,
+        /// How many are needed.
+        expected: usize,
+    },
+    /// A matrix that should be symmetric and is not.
+    #[error(
+        "{matrix} matrix is not symmetric: entry ({row},{col}) = {a_ij} but ({col},{row}) = {a_ji}"
+    )]
+    NotSymmetric {
+        /// `mass` or `stiffness`.
+        matrix: &'static str,
+        /// 1-based row.
+        row: usize,
+        /// 1-based column.
+        col: usize,
+        /// The (row, col) entry.
+        a_ij: f64,
+        /// The (col, row) entry.
+        a_ji: f64,
+    },
+    /// A `NAME=VALUE` override that cannot be applied.
+    #[error("override \"{text}\": {reason}")]
+    BadOverride {
+        /// The text as given.
+        text: String,
+        /// Why.
+        reason: String,
+    },
+    /// A preset name that does not exist (and is not a file).
+    #[error("model `{name}` is neither a file nor a preset{suggestion}; presets: {allowed}")]
+    UnknownPreset {
+        /// The name.
+        name: String,
+        /// The closest preset.
+        suggestion: Suggestion,
+        /// All presets.
+        allowed: String,
+    },
+    /// A value outside its allowed range.
+    #[error("{field} = {value} is out of range: {allowed}")]
+    OutOfRange {
+        /// The field.
+        field: String,
+        /// The value, as text.
+        value: String,
+        /// The allowed range.
+        allowed: String,
+    },
+}

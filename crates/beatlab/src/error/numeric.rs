@@ -1,0 +1,90 @@
+//! Errors of the numeric layer: matrices that cannot be solved, solvers
+//! that fail, and self-checks that refuse a result. Each carries the values
+//! (eigenvalues, condition numbers, tolerances) that decided it.
+
+use crate::linalg::small::NotConverged;
+
+/// A matrix, solver or self-check that makes a result untrustworthy.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum NumericError {
+    /// The mass matrix is not positive definite.
+    #[error("mass matrix is not positive definite (smallest eigenvalue {min_eigenvalue:.6e} kg); every coordinate needs inertia")]
+    MassNotPositiveDefinite {
+        /// The smallest eigenvalue of M.
+        min_eigenvalue: f64,
+    },
+    /// The stiffness matrix has a negative eigenvalue.
+    #[error("stiffness matrix is not positive semidefinite (smallest eigenvalue {min_eigenvalue:.6e}, tolerance {tolerance:.3e}): the model is statically unstable")]
+    StiffnessIndefinite {
+        /// The smallest eigenvalue of K.
+        min_eigenvalue: f64,
+        /// How negative an eigenvalue may be and still count as zero.
+        tolerance: f64,
+    },
+    /// A generalised eigenvalue k² that is clearly negative.
+    #[error("mode {index}: eigenvalue k² = {eigenvalue:.6e} rad²/s² is negative beyond rounding (tolerance {tolerance:.3e}): the model is unstable")]
+    NegativeEigenvalue {
+        /// 1-based mode index.
+        index: usize,
+        /// The eigenvalue, rad²/s².
+        eigenvalue: f64,
+        /// The rounding tolerance it exceeded.
+        tolerance: f64,
+    },
+    /// The mass matrix is too ill-conditioned for trustworthy results.
+    #[error("mass matrix condition number {condition:.3e} exceeds {limit:.0e}: results would have too few correct digits")]
+    IllConditioned {
+        /// The 2-norm condition number of M.
+        condition: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// A self-check on a computed result failed; the numbers are withheld.
+    #[error("self-check failed: {check} = {value:.3e} exceeds tolerance {tolerance:.3e}; results withheld")]
+    SelfCheckFailed {
+        /// Which check.
+        check: &'static str,
+        /// Its value.
+        value: f64,
+        /// The tolerance it had to meet.
+        tolerance: f64,
+    },
+    /// An eigenvalue iteration did not converge.
+    #[error("eigen solver failed on {what}")]
+    Eigensolver {
+        /// The matrix or pencil it was solving (`the mass matrix`, …).
+        what: &'static str,
+        /// Which iteration failed, and how.
+        #[source]
+        source: EigenFailure,
+    },
+    /// A time integrator could not produce a trustworthy response.
+    #[error("{method} failed: {reason}")]
+    Integration {
+        /// The method (`verlet`, `newmark`, `rk45`, `exact`).
+        method: &'static str,
+        /// What went wrong, with the values involved.
+        reason: String,
+    },
+}
+
+/// How an eigenvalue iteration failed.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum EigenFailure {
+    /// faer's symmetric eigensolver reached its iteration limit.
+    #[error("faer's symmetric eigensolver did not converge")]
+    Faer,
+    /// The small-matrix Jacobi iteration did not converge.
+    #[error(transparent)]
+    Jacobi(#[from] NotConverged),
+}
+
+impl From<faer::linalg::evd::EvdError> for EigenFailure {
+    fn from(e: faer::linalg::evd::EvdError) -> Self {
+        match e {
+            faer::linalg::evd::EvdError::NoConvergence => Self::Faer,
+        }
+    }
+}

@@ -1,0 +1,82 @@
+//! Errors of the study layer: ranges, sweeps and maps that cannot be set
+//! up. No command-line words: the CLI adds the option that gave the text.
+
+/// A parametric study that cannot be set up.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum StudyError {
+    /// A `NAME=START:STOP:COUNT` range that cannot be read.
+    #[error("range \"{text}\": {reason}")]
+    BadRange {
+        /// The text as given.
+        text: String,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// A range with fewer than two points.
+    #[error("{name}: COUNT = {count} must be at least 2")]
+    RangeCount {
+        /// The parameter.
+        name: String,
+        /// The count given.
+        count: usize,
+    },
+    /// A range whose ends coincide.
+    #[error("{name}: START = STOP = {value} (SI); a range needs two different ends")]
+    EmptyRange {
+        /// The parameter.
+        name: String,
+        /// The common value, SI.
+        value: f64,
+    },
+    /// A logarithmic range with an end ≤ 0.
+    #[error("{name}: a log-spaced range needs START > 0 and STOP > 0 (SI), got START = {start}, STOP = {stop}")]
+    LogRangeNotPositive {
+        /// The parameter.
+        name: String,
+        /// START, SI.
+        start: f64,
+        /// STOP, SI.
+        stop: f64,
+    },
+    /// A study with more points than allowed.
+    #[error("{what} has {points} points, more than the limit of {limit}; use fewer points")]
+    TooManyPoints {
+        /// What (`sweep of c1`, `map c1 × c2`).
+        what: String,
+        /// The number of points asked for.
+        points: u64,
+        /// The limit.
+        limit: usize,
+    },
+    /// A study that needs more degrees of freedom than the model has.
+    #[error("{what} needs at least {needed} degrees of freedom; model `{model}` has {found}")]
+    TooFewDof {
+        /// What needs them.
+        what: String,
+        /// The model.
+        model: String,
+        /// How many are needed.
+        needed: usize,
+        /// How many the model has.
+        found: usize,
+    },
+    /// A map whose two axes are the same parameter.
+    #[error("both axes are `{name}`; a map needs two different parameters")]
+    SameAxis {
+        /// The parameter.
+        name: String,
+    },
+    /// A range used with a model other than the one it was built for.
+    #[error("the range of `{parameter}` was built for another model: parameter {index} of model `{model}` is `{found}`")]
+    RangeNotOfModel {
+        /// The range's parameter.
+        parameter: String,
+        /// Its index in the model it was built for.
+        index: usize,
+        /// The model it was used with.
+        model: String,
+        /// That model's parameter at the index (or `(none)`).
+        found: String,
+    },
+}
