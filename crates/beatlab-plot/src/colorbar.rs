@@ -14,7 +14,7 @@ use plotters::style::{Color, BLACK};
 use crate::axes::{fit_text, Frame, Mapping};
 use crate::canvas::{Canvas, Rect};
 use crate::error::PlotError;
-use crate::map_panel::Checked;
+use crate::map_check::Checked;
 use crate::palette::{INK, NAN_FILL};
 use crate::raster::hatch;
 use crate::ticks::{self, Ticks};

@@ -19,7 +19,7 @@ use crate::encode::{downsample, embed_rasters, png_bytes, SUPERSAMPLE};
 use crate::error::{backend, PlotError};
 use crate::palette::INK;
 use crate::panel::Panel;
-use crate::{line_panel, map_panel};
+use crate::{line_panel, map_check, map_panel};
 
 /// A grid of panels.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,7 +112,7 @@ impl Figure {
 
 enum Checked<'a> {
     Lines(line_panel::Checked<'a>),
-    Map(map_panel::Checked<'a>),
+    Map(map_check::Checked<'a>),
 }
 
 fn check(fig: &Figure) -> Result<Vec<Checked<'_>>, PlotError> {
@@ -141,7 +141,7 @@ fn check(fig: &Figure) -> Result<Vec<Checked<'_>>, PlotError> {
         .enumerate()
         .map(|(i, p)| match p {
             Panel::Lines(l) => line_panel::check(i, l).map(Checked::Lines),
-            Panel::Map(m) => map_panel::check(i, m).map(Checked::Map),
+            Panel::Map(m) => map_check::check(i, m).map(Checked::Map),
         })
         .collect()
 }

@@ -83,6 +83,7 @@ mod figure;
 mod geom;
 mod legend;
 mod line_panel;
+mod map_check;
 mod map_panel;
 mod marks;
 mod palette;
