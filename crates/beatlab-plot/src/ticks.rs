@@ -143,7 +143,8 @@ fn linear_labels(values: &[f64], step: f64) -> Ticks {
     let decimals = (0..=12)
         .find(|&d| {
             let f = scaled * 10f64.powi(d);
-            (f - f.round()).abs() < 1e-6 * f.max(1.0)
+            // f ≥ ½: a step far below the label unit needs its digits.
+            f.round() >= 1.0 && (f - f.round()).abs() < 1e-6 * f.max(1.0)
         })
         .unwrap_or(12) as usize;
     let major = values
@@ -339,78 +340,4 @@ pub(crate) fn superscript(n: i32) -> String {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn index_ticks_are_whole_numbers() {
-        for (lo, hi) in [(0.8, 2.2), (0.5, 10.5), (0.6, 1.4), (-3.0, 250.0)] {
-            let all = candidates(Scale::Index, lo, hi);
-            assert!(!all.is_empty(), "{lo}..{hi}");
-            for t in all {
-                assert!(!t.major.is_empty(), "{lo}..{hi}");
-                for tick in &t.major {
-                    assert_eq!(tick.pos.fract(), 0.0, "{lo}..{hi}: {}", tick.pos);
-                    assert!(!tick.label.contains('.'), "{}", tick.label);
-                }
-            }
-        }
-        let first = &candidates(Scale::Index, 0.8, 2.2)[0];
-        let at: Vec<f64> = first.major.iter().map(|t| t.pos).collect();
-        assert_eq!(at, vec![1.0, 2.0]);
-    }
-
-    #[test]
-    fn linear_ticks_are_nice() {
-        let t = &candidates(Scale::Linear, 0.0, 1.0)[0];
-        assert!(t.major.len() >= 5 && t.major.len() <= 12);
-        let sparse = candidates(Scale::Linear, -0.3, 2.7).pop().unwrap();
-        let labels: Vec<_> = sparse.major.iter().map(|t| t.label.as_str()).collect();
-        assert!(labels.len() <= 3, "{labels:?}");
-    }
-
-    #[test]
-    fn large_values_get_a_multiplier() {
-        let t = &candidates(Scale::Linear, 0.0, 5e4)[0];
-        assert_eq!(t.multiplier.as_deref(), Some("×10³"));
-        assert!(t.major.iter().any(|t| t.label == "50"));
-        let t = &candidates(Scale::Linear, -2e-3, 2e-3)[0];
-        assert_eq!(t.multiplier.as_deref(), Some("×10⁻³"));
-        assert!(t.major.iter().any(|t| t.label == "−2" || t.label == "−2.0"));
-    }
-
-    #[test]
-    fn log_ticks_at_decades() {
-        let t = &candidates(Scale::Log10, 0.0, 3.0)[0];
-        let labels: Vec<_> = t.major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["10⁰", "10¹", "10²", "10³"]);
-        assert_eq!(t.minor.len(), 24);
-        let wide = candidates(Scale::Log10, -16.0, 0.0);
-        assert!(wide.iter().any(|t| t.major.len() <= 5));
-        let narrow = &candidates(Scale::Log10, 2.4f64.log10(), 8.0f64.log10())[0];
-        assert!(narrow.major.len() >= 2);
-        let tiny = &candidates(Scale::Log10, 300f64.log10(), 420f64.log10())[0];
-        assert!(tiny.major.len() >= 2, "{tiny:?}");
-        let one = candidates(Scale::Log10, 3.0, 4.0);
-        let labels: Vec<_> = one[1].major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["10³", "2×10³", "5×10³", "10⁴"]);
-    }
-
-    #[test]
-    fn values_format_compactly() {
-        assert_eq!(format_value(0.5), "0.5");
-        assert_eq!(format_value(1234.0), "1234");
-        assert_eq!(format_value(2e5), "2×10⁵");
-        assert_eq!(format_value(1e-6), "10⁻⁶");
-        assert_eq!(format_value(-2.5e-4), "−2.5×10⁻⁴");
-        assert_eq!(superscript(-12), "⁻¹²");
-    }
-
-    #[test]
-    fn degenerate_ranges_are_widened() {
-        assert_eq!(padded_range(Scale::Linear, 0.0, 0.0), (-1.0, 1.0));
-        let (lo, hi) = padded_range(Scale::Linear, 5.0, 5.0);
-        assert!(lo < 5.0 && hi > 5.0);
-        assert_eq!(nondegenerate(Scale::Log10, 1.0, 1.0), (0.5, 1.5));
-    }
-}
+mod tests;
