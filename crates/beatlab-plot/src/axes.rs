@@ -366,3 +366,6 @@ pub(crate) fn fit_text<DB: DrawingBackend>(
     }
     Ok((out, fs))
 }
+
+#[cfg(test)]
+mod tests;

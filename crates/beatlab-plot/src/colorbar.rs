@@ -50,6 +50,45 @@ fn label_text(k: &Checked<'_>, t: &Ticks) -> String {
     }
 }
 
+/// Swatches for the map's special cells: "∞" (hatched) for `+inf`, "n/a"
+/// (grey) for missing values.
+fn swatches(k: &Checked<'_>) -> Vec<&'static str> {
+    let mut out = Vec::new();
+    if k.has_inf {
+        out.push("∞");
+    }
+    if k.has_missing {
+        out.push("n/a");
+    }
+    out
+}
+
+/// The swatches, stacked down from the top of the plot (each a bar width
+/// square, 0.6 of it apart), and the bar below them down to the bottom.
+fn stack(plot: &Rect, g: &Geometry, k: &Checked<'_>) -> (Vec<(&'static str, Rect)>, Rect) {
+    let x0 = plot.x1 + g.gap;
+    let x1 = x0 + g.bar_w;
+    let mut top = plot.y0;
+    let mut out = Vec::new();
+    for name in swatches(k) {
+        let r = Rect {
+            x0,
+            y0: top,
+            x1,
+            y1: top + g.bar_w,
+        };
+        out.push((name, r));
+        top += g.bar_w + 0.6 * g.bar_w;
+    }
+    let bar = Rect {
+        x0,
+        y0: top,
+        x1,
+        y1: plot.y1,
+    };
+    (out, bar)
+}
+
 /// Device width to reserve right of the plot for a panel `panel_h` high.
 pub(crate) fn width<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
@@ -88,24 +127,9 @@ pub(crate) fn draw<DB: DrawingBackend>(
     let fs = c.fs(0.9);
     let ink = INK.to_rgba();
     let w = c.px(1.0);
-    let x0 = f.plot.x1 + g.gap;
-    let x1 = x0 + g.bar_w;
-    let mut top = f.plot.y0;
-    let mut swatches = Vec::new();
-    if k.has_inf {
-        swatches.push("∞");
-    }
-    if k.has_missing {
-        swatches.push("n/a");
-    }
-    let text_x = x1 + g.tick + c.px(3.0);
-    for name in swatches {
-        let r = Rect {
-            x0,
-            y0: top,
-            x1,
-            y1: top + g.bar_w,
-        };
+    let (swatches, bar) = stack(&f.plot, &g, k);
+    let text_x = bar.x1 + g.tick + c.px(3.0);
+    for (name, r) in swatches {
         let (ix, iy) = (r.x0.round() as i32, r.y0.round() as i32);
         let (iw, ih) = (
             (r.x1.round() as i32 - ix) as u32,
@@ -134,14 +158,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
             ink,
             HPos::Left,
         )?;
-        top += g.bar_w + 0.6 * g.bar_w;
     }
-    let bar = Rect {
-        x0,
-        y0: top,
-        x1,
-        y1: f.plot.y1,
-    };
     let m = Mapping {
         scale: k.p.color_scale,
         lo: k.cmap.lo,
@@ -198,3 +215,6 @@ pub(crate) fn draw<DB: DrawingBackend>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests;

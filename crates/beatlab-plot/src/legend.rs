@@ -171,14 +171,14 @@ pub(crate) fn plan<DB: DrawingBackend>(
     Ok(Placement::Inside(best))
 }
 
-/// Draws the legend at its planned place.
-pub(crate) fn draw<DB: DrawingBackend>(
+/// The layout and device rectangle of a legend at its planned place.
+fn frame<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     plot: &Rect,
     placement: &Placement,
-) -> Result<(), PlotError> {
-    let (l, rect) = match *placement {
+) -> Result<(Layout, Rect), PlotError> {
+    Ok(match *placement {
         Placement::Inside(pos) | Placement::Headroom(pos, _) => {
             let l = measure(c, entries, 0.45 * plot.h())?;
             let r = place(pos, plot, l.w, l.h, c.px(INSET));
@@ -195,7 +195,28 @@ pub(crate) fn draw<DB: DrawingBackend>(
             };
             (l, r)
         }
-    };
+    })
+}
+
+impl Layout {
+    /// Left end of the sample and vertical centre of entry `i` (entries
+    /// fill columns top to bottom) in a legend box at `rect`.
+    fn entry_at(&self, rect: &Rect, i: usize, fs: f64) -> (f64, f64) {
+        let (col, row) = (i / self.rows, i % self.rows);
+        let x = rect.x0 + self.pad + col as f64 * self.col_w;
+        let cy = rect.y0 + self.pad + (row as f64 + 0.5) * self.row_h - 0.15 * fs;
+        (x, cy)
+    }
+}
+
+/// Draws the legend at its planned place.
+pub(crate) fn draw<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    entries: &[Entry],
+    plot: &Rect,
+    placement: &Placement,
+) -> Result<(), PlotError> {
+    let (l, rect) = frame(c, entries, plot, placement)?;
     c.rect(
         &rect,
         Some(RGBColor(255, 255, 255).mix(0.88)),
@@ -203,9 +224,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     )?;
     let fs = c.fs(0.85);
     for (i, e) in entries.iter().enumerate() {
-        let (col, row) = (i / l.rows, i % l.rows);
-        let x = rect.x0 + l.pad + col as f64 * l.col_w;
-        let cy = rect.y0 + l.pad + (row as f64 + 0.5) * l.row_h - 0.15 * fs;
+        let (x, cy) = l.entry_at(&rect, i, fs);
         sample(c, e, x, cy, l.sample)?;
         c.text_mid(
             &e.label,
@@ -270,3 +289,6 @@ fn sample<DB: DrawingBackend>(
 pub(crate) fn marker_radius<DB: DrawingBackend>(c: &Canvas<'_, DB>, width: f64) -> f64 {
     c.px(2.5 + 0.75 * width)
 }
+
+#[cfg(test)]
+mod tests;

@@ -90,6 +90,8 @@ mod palette;
 mod panel;
 mod raster;
 mod series;
+#[cfg(test)]
+mod testkit;
 mod ticks;
 
 pub use contours::{contour_lines, Polyline};
