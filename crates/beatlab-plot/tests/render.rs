@@ -1,6 +1,8 @@
 //! End-to-end tests: rendered PNGs decode with the right size and real
-//! content (series colours, text pixels), SVGs carry their text, maps with
-//! special cells render, and bad input is refused with the right error.
+//! content (series colours in the expected panels, text pixels, the ∞ hatch
+//! and n/a grey in map and colour bar), SVGs carry their text (inside the
+//! figure), large maps stay small, and bad input is refused with the right
+//! error.
 
 use beatlab_plot::{
     log_levels, render_png, render_svg, Annotation, Figure, LinePanel, MapFill, MapPanel, Panel,
@@ -24,6 +26,66 @@ fn pixels(rgb: &[u8]) -> impl Iterator<Item = [u8; 3]> + '_ {
 fn near(a: [u8; 3], b: [u8; 3], tol: u8) -> bool {
     a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= tol)
 }
+
+/// Pixels of the `w`-wide image inside `[x0, x1) × [y0, y1)` near `colour`.
+fn count_in(
+    rgb: &[u8],
+    w: u32,
+    (x0, y0, x1, y1): (u32, u32, u32, u32),
+    colour: [u8; 3],
+    tol: u8,
+) -> usize {
+    let mut n = 0;
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let i = 3 * (y * w + x) as usize;
+            n += usize::from(near([rgb[i], rgb[i + 1], rgb[i + 2]], colour, tol));
+        }
+    }
+    n
+}
+
+/// The `<text>` elements of an SVG: anchor position and content.
+fn svg_texts(svg: &str) -> Vec<(f64, f64, String)> {
+    let attr = |tag: &str, name: &str| -> f64 {
+        let start = tag.find(&format!(" {name}=\"")).expect("attribute") + name.len() + 3;
+        let len = tag[start..].find('"').expect("closing quote");
+        tag[start..start + len].parse().expect("number")
+    };
+    svg.split("<text")
+        .skip(1)
+        .map(|t| {
+            let (tag, rest) = t.split_once('>').expect("tag end");
+            let text = rest
+                .split("</text>")
+                .next()
+                .unwrap_or("")
+                .trim()
+                .to_string();
+            (attr(tag, "x"), attr(tag, "y"), text)
+        })
+        .collect()
+}
+
+/// The font size of the `<text>` element showing `text`.
+fn font_size_of(svg: &str, text: &str) -> Option<f64> {
+    svg.split("<text").skip(1).find_map(|t| {
+        let (tag, rest) = t.split_once('>')?;
+        if rest.split("</text>").next()?.trim() != text {
+            return None;
+        }
+        let start = tag.find(" font-size=\"")? + 12;
+        tag[start..].split('"').next()?.parse().ok()
+    })
+}
+
+fn has_text(svg: &str, text: &str) -> bool {
+    svg_texts(svg).iter().any(|t| t.2 == text)
+}
+
+/// viridis(0.5) and the first palette colour (tab10 blue).
+const VIRIDIS_MID: [u8; 3] = [0x21, 0x91, 0x8c];
+const BLUE: [u8; 3] = [0x1f, 0x77, 0xb4];
 
 fn sine_panel(title: &str) -> LinePanel {
     let t: Vec<f64> = (0..500).map(|i| i as f64 * 0.02).collect();
@@ -258,7 +320,7 @@ fn infinite_and_missing_cells_render() {
 }
 
 #[test]
-fn constant_and_sparse_data_do_not_crash() {
+fn constant_and_sparse_data_render() {
     let fig = Figure::new(vec![
         LinePanel::new("constant", "x", "y")
             .series(Series::new("c", vec![1.0, 2.0, 3.0], vec![5.0; 3]))
@@ -293,8 +355,52 @@ fn constant_and_sparse_data_do_not_crash() {
         .contour_levels(vec![3.0])
         .into(),
     ]);
-    render_png(&fig).unwrap();
-    render_svg(&fig).unwrap();
+    // Six 560 × 400 panels in two columns.
+    let (w, h, rgb) = decode(&render_png(&fig).unwrap());
+    assert_eq!((w, h), (1120, 1200));
+    let panel = |i: u32| {
+        let (x0, y0) = (560 * (i % 2), 400 * (i / 2));
+        (x0, y0, x0 + 560, y0 + 400)
+    };
+    // Constant data: widened to 4.5 … 5.5, the line drawn across.
+    assert!(count_in(&rgb, w, panel(0), BLUE, 12) > 300);
+    // A single marker at (0, 0), centred in its widened ±1 ranges.
+    // (The legend shows the marker too.)
+    let (x0, y0, ..) = panel(1);
+    let markers = count_in(&rgb, w, panel(1), BLUE, 12);
+    let centre = count_in(&rgb, w, (x0 + 250, y0 + 150, x0 + 350, y0 + 250), BLUE, 12);
+    assert!(
+        centre >= 10 && markers < 400,
+        "{centre} of {markers} marker pixels"
+    );
+    // The gappy series still draws its finite pieces.
+    assert!(count_in(&rgb, w, panel(3), BLUE, 12) > 100);
+    // A flat map has one colour: the middle of its widened colour range.
+    let flat = count_in(&rgb, w, panel(5), VIRIDIS_MID, 8);
+    assert!(flat > 60_000, "{flat} pixels of viridis(0.5)");
+
+    let svg = render_svg(&fig).unwrap();
+    for text in [
+        "constant",
+        "single",
+        "log const",
+        "gaps",
+        "two",
+        "only a line",
+        "one",
+        "flat map",
+        "5.0",
+        "0.0",
+    ] {
+        assert!(has_text(&svg, text), "no text {text:?}");
+    }
+    // Every text anchor lies inside the figure.
+    for (x, y, text) in svg_texts(&svg) {
+        assert!(
+            (0.0..=1120.0).contains(&x) && (0.0..=1200.0).contains(&y),
+            "{text:?} at {x}, {y}"
+        );
+    }
 }
 
 #[test]
@@ -313,7 +419,32 @@ fn large_map_stays_fast_and_small() {
         png.len(),
         svg.len()
     );
-    assert!(png.len() < 5 << 20 && svg.len() < 5 << 20);
+    // About 0.1 s each in release builds; the bound allows debug builds and a
+    // busy machine but catches a per-cell drawing path.
+    assert!(t_png.as_secs() < 30 && t_svg.as_secs() < 30);
+    let (w, h, rgb) = decode(&png);
+    assert_eq!((w, h), (640, 520));
+    // The 160 000 cells are one raster: small files, two <image>s (map and
+    // colour bar), no per-cell elements.
+    assert!(png.len() < 400 << 10, "PNG {} B", png.len());
+    assert!(svg.len() < 800 << 10, "SVG {} B", svg.len());
+    assert_eq!(svg.matches("<image").count(), 2);
+    assert!(svg.matches("<rect").count() < 50);
+    assert!(svg.matches("<polyline").count() + svg.matches("<path").count() < 2000);
+    // The bowl's minimum (0.1, dark) is in the middle, its rim (8.1,
+    // yellow) in the corners.
+    let at = |x: u32, y: u32| {
+        let i = 3 * (y * w + x) as usize;
+        [rgb[i], rgb[i + 1], rgb[i + 2]]
+    };
+    let dark = (0..w * h)
+        .filter(|&i| near(at(i % w, i / w), [0x44, 0x01, 0x54], 16))
+        .count();
+    let yellow = (0..w * h)
+        .filter(|&i| near(at(i % w, i / w), [0xfd, 0xe7, 0x25], 16))
+        .count();
+    assert!(dark > 200 && yellow > 200, "dark {dark}, yellow {yellow}");
+    assert!(has_text(&svg, "f(x, y)") && has_text(&svg, "minimum"));
 }
 
 #[test]
@@ -331,22 +462,44 @@ fn panels_convert_and_keep_titles() {
     assert_eq!(p.title(), "t");
 }
 
-#[test]
-#[ignore = "writes /tmp/plot-degenerate.png for visual inspection"]
-fn write_degenerate_map() {
-    std::fs::write(
-        "/tmp/plot-degenerate.png",
-        render_png(&degenerate_map(true)).unwrap(),
-    )
-    .unwrap();
+/// Writes `bytes` for visual inspection to the temporary directory.
+fn keep(name: &str, bytes: &[u8]) {
+    let path = std::env::temp_dir().join(format!("{name}-{}.png", std::process::id()));
+    std::fs::write(&path, bytes).unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), bytes);
+    eprintln!("wrote {}", path.display());
 }
 
 #[test]
-#[ignore = "writes /tmp/plot-stress.png for visual inspection"]
+fn write_degenerate_map() {
+    let fig = degenerate_map(true);
+    let png = render_png(&fig).unwrap();
+    keep("plot-degenerate", &png);
+    let (w, h, rgb) = decode(&png);
+    assert_eq!((w, h), (560, 400));
+    // The colour bar (right quarter) carries the hatched "∞" swatch and the
+    // grey "n/a" swatch above the bar, in the plot's top 80 px.
+    let bar_top = (w * 3 / 4, 0, w, 80);
+    let hatch = count_in(&rgb, w, bar_top, [0x99, 0x99, 0x99], 0x18);
+    let grey = count_in(&rgb, w, bar_top, [0xcc, 0xcc, 0xcc], 0);
+    assert!(hatch > 20 && grey > 100, "hatch {hatch}, grey {grey}");
+    let plain = decode(&render_png(&degenerate_map(false)).unwrap()).2;
+    assert_eq!(count_in(&plain, w, bar_top, [0xcc, 0xcc, 0xcc], 0), 0);
+    // The map itself: hatching along the diagonal and in the 8 × 8 block.
+    let map = (0, 0, w * 3 / 4, h);
+    assert!(count_in(&rgb, w, map, [0x99, 0x99, 0x99], 0x18) > 800);
+    let svg = render_svg(&fig).unwrap();
+    for text in ["degenerate diagonal", "∞", "n/a", "T_b (s)", "c₁", "c₂"] {
+        assert!(has_text(&svg, text), "no text {text:?}");
+    }
+}
+
+#[test]
 fn write_stress_figure() {
     let x: Vec<f64> = (1..=200).map(|i| f64::from(i) * 0.05).collect();
+    let title = "A rather long panel title that needs to shrink to fit the narrow panel";
     let mut many = LinePanel::new(
-        "A rather long panel title that needs to shrink to fit the narrow panel",
+        title,
         "a very long x axis label with units (N·m/rad)",
         "response amplitude |X| (m)",
     )
@@ -374,5 +527,33 @@ fn write_stress_figure() {
     ])
     .panel_size(360, 260)
     .font_size(12.0);
-    std::fs::write("/tmp/plot-stress.png", render_png(&fig).unwrap()).unwrap();
+    let png = render_png(&fig).unwrap();
+    keep("plot-stress", &png);
+    let (w, h, _) = decode(&png);
+    assert_eq!((w, h), (720, 520));
+    let svg = render_svg(&fig).unwrap();
+    let texts = svg_texts(&svg);
+    // The long title shrinks (to no less than 70 %) instead of being
+    // clipped: SVG font size (one em) (2048 / 2384) · 1.15 · 12 px at 100 %.
+    let full = 2048.0 / 2384.0 * 1.15 * 12.0;
+    let size = font_size_of(&svg, title).expect("title element");
+    assert!(
+        size < 0.95 * full && size >= 0.7 * full - 1e-9,
+        "{size} vs {full}"
+    );
+    // Tiny and huge values get multipliers; all ten legend entries show.
+    assert!(has_text(&svg, "×10⁻⁶"), "tiny y: ×10⁻⁶");
+    assert!(has_text(&svg, "×10⁶"), "huge x and y: ×10⁶");
+    for k in 0..10 {
+        assert!(
+            has_text(&svg, &format!("coordinate q{k}")),
+            "legend entry {k}"
+        );
+    }
+    for (x, y, text) in texts {
+        assert!(
+            (0.0..=720.0).contains(&x) && (0.0..=520.0).contains(&y),
+            "{text:?} at {x}, {y}"
+        );
+    }
 }
