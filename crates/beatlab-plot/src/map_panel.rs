@@ -101,34 +101,51 @@ fn draw_contours<DB: DrawingBackend>(
         let text = format_value(from_axis(k.p.color_scale, *level));
         let tw = c.text_width(&text, fs, false)?;
         device.sort_by(|a, b| arc_length(b).total_cmp(&arc_length(a)));
-        let mut count = 0;
-        for l in &device {
-            if count == 2 || arc_length(l) < 3.0 * tw {
-                break;
-            }
-            for frac in [0.5, 0.3, 0.7, 0.15, 0.85] {
-                let (x, y) = point_at(l, frac * arc_length(l));
-                let r = Rect {
-                    x0: x - 0.6 * tw,
-                    y0: y - 0.7 * fs,
-                    x1: x + 0.6 * tw,
-                    y1: y + 0.7 * fs,
-                };
-                let inside =
-                    r.x0 > f.plot.x0 && r.x1 < f.plot.x1 && r.y0 > f.plot.y0 && r.y1 < f.plot.y1;
-                if inside && !placed.iter().any(|q| q.intersects(&r)) {
-                    placed.push(r);
-                    labels.push((text.clone(), x, y));
-                    count += 1;
-                    break;
-                }
-            }
+        for (x, y) in label_spots(&device, tw, fs, &f.plot, &mut placed) {
+            labels.push((text.clone(), x, y));
         }
     }
     for (text, x, y) in labels {
         label_box(c, &text, x, y, fs, HPos::Center)?;
     }
     Ok(())
+}
+
+/// Centres of the labels (`tw` wide, font size `fs`) of one level on its
+/// pieces `device`, longest first: at most two, only on pieces at least
+/// three label widths long, each at the first of the fractions 0.5, 0.3,
+/// 0.7, 0.15, 0.85 of the piece's length where the label's box (1.2 × its
+/// width, 1.4 × `fs` high) lies inside `plot` and clear of every box in
+/// `placed`, to which it is then added.
+fn label_spots(
+    device: &[Vec<(f64, f64)>],
+    tw: f64,
+    fs: f64,
+    plot: &Rect,
+    placed: &mut Vec<Rect>,
+) -> Vec<(f64, f64)> {
+    let mut spots = Vec::new();
+    for l in device {
+        if spots.len() == 2 || arc_length(l) < 3.0 * tw {
+            break;
+        }
+        for frac in [0.5, 0.3, 0.7, 0.15, 0.85] {
+            let (x, y) = point_at(l, frac * arc_length(l));
+            let r = Rect {
+                x0: x - 0.6 * tw,
+                y0: y - 0.7 * fs,
+                x1: x + 0.6 * tw,
+                y1: y + 0.7 * fs,
+            };
+            let inside = r.x0 > plot.x0 && r.x1 < plot.x1 && r.y0 > plot.y0 && r.y1 < plot.y1;
+            if inside && !placed.iter().any(|q| q.intersects(&r)) {
+                placed.push(r);
+                spots.push((x, y));
+                break;
+            }
+        }
+    }
+    spots
 }
 
 fn arc_length(l: &[(f64, f64)]) -> f64 {
@@ -150,4 +167,72 @@ fn point_at(l: &[(f64, f64)], mut s: f64) -> (f64, f64) {
         s -= d;
     }
     l[l.len() - 1]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testkit::assert_disjoint;
+
+    const PLOT: Rect = Rect {
+        x0: 0.0,
+        y0: 0.0,
+        x1: 400.0,
+        y1: 300.0,
+    };
+
+    fn hline(y: f64, x0: f64, x1: f64) -> Vec<(f64, f64)> {
+        vec![(x0, y), (0.5 * (x0 + x1), y), (x1, y)]
+    }
+
+    #[test]
+    fn arc_length_and_points_along_a_polyline() {
+        let l = [(0.0, 0.0), (3.0, 4.0), (3.0, 10.0)];
+        assert_eq!(arc_length(&l), 11.0);
+        assert_eq!(point_at(&l, 2.5), (1.5, 2.0));
+        assert_eq!(point_at(&l, 8.0), (3.0, 7.0));
+        assert_eq!(point_at(&l, 99.0), (3.0, 10.0));
+    }
+
+    #[test]
+    fn contour_labels_avoid_each_other_and_the_frame() {
+        let (tw, fs) = (20.0, 10.0);
+        let mut placed = Vec::new();
+        // Two long pieces: one label each, at their middles.
+        let level = [hline(100.0, 0.0, 400.0), hline(200.0, 50.0, 350.0)];
+        let spots = label_spots(&level, tw, fs, &PLOT, &mut placed);
+        assert_eq!(spots, [(200.0, 100.0), (200.0, 200.0)]);
+        // A second level 8 px below the first: its middle would overlap the
+        // first label (14 px high boxes); 0.3 of its length is free.
+        let close = [hline(108.0, 0.0, 400.0)];
+        let spots = label_spots(&close, tw, fs, &PLOT, &mut placed);
+        assert_eq!(spots.len(), 1);
+        assert!((spots[0].0 - 120.0).abs() < 1e-9 && spots[0].1 == 108.0);
+        // At most two labels per level; pieces shorter than three label
+        // widths get none; a piece along the frame gets none.
+        let many = [
+            hline(20.0, 0.0, 400.0),
+            hline(40.0, 0.0, 400.0),
+            hline(60.0, 0.0, 400.0),
+        ];
+        assert_eq!(label_spots(&many, tw, fs, &PLOT, &mut placed).len(), 2);
+        let short = [hline(250.0, 0.0, 59.0)];
+        assert!(label_spots(&short, tw, fs, &PLOT, &mut placed).is_empty());
+        let edge = [hline(3.0, 0.0, 400.0)];
+        assert!(label_spots(&edge, tw, fs, &PLOT, &mut placed).is_empty());
+        assert_eq!(placed.len(), 5);
+        assert_disjoint(&placed);
+        for r in &placed {
+            assert!(r.x0 > PLOT.x0 && r.x1 < PLOT.x1 && r.y0 > PLOT.y0 && r.y1 < PLOT.y1);
+        }
+        // A marked point's box blocks the middle of a piece.
+        let mut placed = vec![Rect {
+            x0: 190.0,
+            y0: 140.0,
+            x1: 210.0,
+            y1: 160.0,
+        }];
+        let spots = label_spots(&[hline(150.0, 0.0, 400.0)], tw, fs, &PLOT, &mut placed);
+        assert!((spots[0].0 - 120.0).abs() < 1e-9, "{spots:?}");
+    }
 }

@@ -62,18 +62,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
         } else {
             (*x - gap - w, *x - gap, HPos::Right)
         };
-        let row = (0..)
-            .find(|&r| {
-                let free = |spans: &Vec<(f64, f64)>| {
-                    spans.iter().all(|s| x1 + gap < s.0 || x0 > s.1 + gap)
-                };
-                rows.get(r).map(free).unwrap_or(true)
-            })
-            .unwrap_or(0);
-        if rows.len() <= row {
-            rows.resize(row + 1, Vec::new());
-        }
-        rows[row].push((x0, x1));
+        let row = stagger(&mut rows, (x0, x1), gap);
         let cy = p.y0 + c.px(4.0) + (row as f64 + 0.5) * row_h;
         let ax = if matches!(anchor, HPos::Left) { x0 } else { x1 };
         labels.push((a.label.clone(), ax, cy, anchor));
@@ -92,6 +81,23 @@ pub(crate) fn draw<DB: DrawingBackend>(
         label_box(c, &text, x, cy, fs, anchor)?;
     }
     Ok(())
+}
+
+/// The first label row (0 = top) where the span `x0..x1` keeps `gap` clear
+/// of every span already there; the span is added to that row.
+fn stagger(rows: &mut Vec<Vec<(f64, f64)>>, (x0, x1): (f64, f64), gap: f64) -> usize {
+    let row = (0..)
+        .find(|&r| {
+            let free =
+                |spans: &Vec<(f64, f64)>| spans.iter().all(|s| x1 + gap < s.0 || x0 > s.1 + gap);
+            rows.get(r).map(free).unwrap_or(true)
+        })
+        .unwrap_or(0);
+    if rows.len() <= row {
+        rows.resize(row + 1, Vec::new());
+    }
+    rows[row].push((x0, x1));
+    row
 }
 
 /// Text centred at height `cy`, anchored at `x`, on a translucent white box.
@@ -187,4 +193,40 @@ pub(crate) fn occupied<DB: DrawingBackend>(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testkit::assert_disjoint;
+
+    #[test]
+    fn close_vline_labels_move_down_a_row() {
+        let mut rows = Vec::new();
+        let spans = [
+            (10.0, 50.0),
+            (40.0, 80.0),
+            (85.0, 120.0),
+            (20.0, 30.0),
+            (52.0, 60.0),
+        ];
+        let got: Vec<usize> = spans.iter().map(|&s| stagger(&mut rows, s, 4.0)).collect();
+        // (85, 120) is 35 px right of (10, 50) in row 0; (20, 30) ends 10 px
+        // before (40, 80) in row 1; (52, 60) is within 4 px of row 0's
+        // (10, 50) and overlaps rows 1's (40, 80).
+        assert_eq!(got, [0, 1, 0, 1, 2]);
+        assert_eq!(rows[0], [(10.0, 50.0), (85.0, 120.0)]);
+        // Label boxes: span × row band (1.35 F per row), never overlapping.
+        let boxes: Vec<Rect> = spans
+            .iter()
+            .zip(&got)
+            .map(|(&(x0, x1), &r)| Rect {
+                x0,
+                y0: r as f64 * 13.5,
+                x1,
+                y1: r as f64 * 13.5 + 13.0,
+            })
+            .collect();
+        assert_disjoint(&boxes);
+    }
 }
