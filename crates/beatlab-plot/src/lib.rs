@@ -72,6 +72,47 @@
 //!   160 000 `<rect>`s.
 //! * Ten-colour palette (tab10) with marker shapes cycling per colour;
 //!   viridis for maps.
+//!
+//! ## What plotters does, and what is hand-written
+//!
+//! `plotters` (0.3.7, no default features) provides the drawing backends
+//! (bitmap and SVG), text measurement and rasterisation through `ab_glyph`,
+//! and the primitives (paths, polygons, rectangles, circles, text, bitmap
+//! blits). The chart parts on top of them are this crate's own, each in one
+//! module: axes and layout (`axes`), tick choice and labels (`ticks`),
+//! legends (`legend`), clipping and dashes (`geom`), annotation labels
+//! (`marks`), contour labels (`map_panel`) and the colour bar (`colorbar`).
+//! plotters' chart API (`ChartBuilder`, `configure_mesh`,
+//! `configure_series_labels`) is not used, because:
+//!
+//! * the figures of `beatlab paper` must stay byte-identical (issue 9), and
+//!   drawing them through `ChartBuilder` would change their layout and
+//!   bytes;
+//! * its mesh picks ticks from a maximum label count (`x_labels(n)`) without
+//!   measuring the labels, so it cannot drop a tick set whose labels would
+//!   collide; here the densest 1-2-2.5-5 set whose measured labels keep
+//!   1.2 F apart is taken, with one "×10ᵏ" multiplier for huge or tiny
+//!   values;
+//! * its log axis (`LogCoord`) gives powers of the base and evenly spaced
+//!   light points, labelled by formatting the value; here log axes get 10ᵏ labels
+//!   every n-th decade with minor ticks at 2…9 × 10ᵏ, or 1, 2, 5 × 10ᵏ on
+//!   narrow ranges;
+//! * its legend is one column at one of nine fixed positions (or a given
+//!   coordinate); here the corner that hides no data is chosen, the y range
+//!   grows to make headroom, long legends wrap into columns or move outside;
+//! * its `DashedPathElement` takes whole-pixel dash and gap lengths and
+//!   hands each dash to the backend as one path (a wide path is filled as
+//!   one polygon there); here dash lengths are fractional (scaled with the
+//!   line width and the 2× supersampling), and each dash is clipped to the
+//!   frame and drawn by the same wide-line code as solid lines, so PNG and
+//!   SVG show the same pattern;
+//! * it has no colour bar (with hatched "∞" and grey "n/a" swatches) and no
+//!   contour labels that avoid each other and the marked points.
+//!
+//! Each part has unit tests in its module (tick steps, counts and labels;
+//! data ↔ pixel mapping; tick-label, contour-label and annotation-label
+//! collisions; legend sizes and placement; colour-bar ticks and swatches;
+//! clipping and dash lengths), and `tests/render.rs` checks whole figures.
 
 mod axes;
 mod canvas;
