@@ -325,7 +325,7 @@ fn labels_format_exactly() {
     assert_eq!(format_value(-0.5), "−0.5");
     assert_eq!(format_value(0.0), "0");
     assert_eq!(format_value(-0.0), "0");
-    assert_eq!(format_value(3.14159), "3.142");
+    assert_eq!(format_value(1.23456), "1.235");
     assert_eq!(format_value(f64::INFINITY), "inf");
     assert_eq!(format_value(f64::NEG_INFINITY), "−inf");
     assert_eq!(format_sci(9.999e3), "10⁴");
