@@ -1,10 +1,6 @@
-//! Checking and drawing of [`MapPanel`]s: colour raster, contour lines with
-//! inline labels, marked points, axes and colour bar.
-//!
-//! Checks: `values.len() == nx·ny`, grid coordinates finite, strictly
-//! ascending and positive on log axes, at least one drawable value, contour
-//! levels finite (and positive on a log colour scale), marked points finite
-//! (and positive on log axes). The axes span exactly the grid.
+//! Drawing of checked [`MapPanel`](crate::MapPanel)s (see
+//! [`crate::map_check`]): colour raster, contour lines with inline labels,
+//! marked points, axes and colour bar. The axes span exactly the grid.
 //!
 //! Contour labels (0.75 F, e.g. "2", "10³") are placed at the middle of the
 //! longest pieces of each level, at most two per level, skipping spots where
@@ -17,129 +13,13 @@ use plotters::style::{Color, BLACK, WHITE};
 use crate::axes::{self, AxisSpec, Frame};
 use crate::canvas::{Canvas, Rect};
 use crate::colorbar;
-use crate::contours::{check_grid, lines_at};
-use crate::error::{panel_name, PlotError};
+use crate::contours::lines_at;
+use crate::error::PlotError;
+use crate::map_check::Checked;
 use crate::marks::{self, label_box, MarkColors};
-use crate::panel::{MapFill, MapPanel};
-use crate::raster::{rasterise, ColorMap, Grid, Node};
-use crate::series::{from_axis, to_axis, Scale};
-use crate::ticks::{format_value, nondegenerate};
-
-/// A checked map in axis/colour space.
-pub(crate) struct Checked<'a> {
-    pub p: &'a MapPanel,
-    pub tx: Vec<f64>,
-    pub ty: Vec<f64>,
-    pub nodes: Vec<Node>,
-    pub cmap: ColorMap,
-    /// Contour levels in colour space, sorted.
-    pub levels: Vec<f64>,
-    pub has_inf: bool,
-    pub has_missing: bool,
-}
-
-fn on_axis(name: &str, axis: &'static str, scale: Scale, v: f64) -> Result<f64, PlotError> {
-    if !v.is_finite() {
-        return Err(PlotError::NotFinite {
-            panel: name.into(),
-            what: format!("{axis} value"),
-            value: v,
-        });
-    }
-    to_axis(scale, v).ok_or(PlotError::NonPositiveOnLogAxis {
-        panel: name.into(),
-        axis,
-        value: v,
-    })
-}
-
-/// Checks a map panel.
-pub(crate) fn check(index: usize, p: &MapPanel) -> Result<Checked<'_>, PlotError> {
-    let name = panel_name(index, &p.title);
-    check_grid(&name, &p.x, &p.y, p.values.len())?;
-    let tx =
-        p.x.iter()
-            .map(|&v| on_axis(&name, "x", p.x_scale, v))
-            .collect::<Result<Vec<_>, _>>()?;
-    let ty =
-        p.y.iter()
-            .map(|&v| on_axis(&name, "y", p.y_scale, v))
-            .collect::<Result<Vec<_>, _>>()?;
-    let nodes: Vec<Node> = p
-        .values
-        .iter()
-        .map(|&v| match to_axis(p.color_scale, v) {
-            Some(t) => Node::Value(t),
-            None if v == f64::INFINITY => Node::Inf,
-            None => Node::Missing,
-        })
-        .collect();
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for n in &nodes {
-        if let Node::Value(t) = *n {
-            lo = lo.min(t);
-            hi = hi.max(t);
-        }
-    }
-    if lo > hi {
-        let finite = p.values.iter().find(|v| v.is_finite());
-        return Err(match finite {
-            Some(&value) => PlotError::NonPositiveOnLogAxis {
-                panel: name,
-                axis: "colour",
-                value,
-            },
-            None => PlotError::EmptyData { panel: name },
-        });
-    }
-    let (lo, hi) = match p.color_range {
-        Some((a, b)) => {
-            if !(a.is_finite() && b.is_finite() && a < b) {
-                return Err(PlotError::InvalidRange {
-                    panel: name,
-                    axis: "colour",
-                    lo: a,
-                    hi: b,
-                });
-            }
-            (
-                on_axis(&name, "colour", p.color_scale, a)?,
-                on_axis(&name, "colour", p.color_scale, b)?,
-            )
-        }
-        None => nondegenerate(p.color_scale, lo, hi),
-    };
-    let mut levels = p
-        .contour_levels
-        .iter()
-        .map(|&v| on_axis(&name, "colour", p.color_scale, v))
-        .collect::<Result<Vec<_>, _>>()?;
-    levels.sort_by(f64::total_cmp);
-    levels.dedup();
-    for a in &p.points {
-        on_axis(&name, "x", p.x_scale, a.x)?;
-        if let Some(y) = a.y {
-            on_axis(&name, "y", p.y_scale, y)?;
-        }
-    }
-    let bands = if p.fill == MapFill::Bands {
-        levels.clone()
-    } else {
-        Vec::new()
-    };
-    let has_inf = nodes.contains(&Node::Inf);
-    let has_missing = nodes.contains(&Node::Missing);
-    Ok(Checked {
-        p,
-        tx,
-        ty,
-        nodes,
-        cmap: ColorMap { lo, hi, bands },
-        levels,
-        has_inf,
-        has_missing,
-    })
-}
+use crate::raster::{rasterise, Grid, Node};
+use crate::series::from_axis;
+use crate::ticks::format_value;
 
 /// Draws a checked map into `area` (device pixels).
 pub(crate) fn draw<DB: DrawingBackend>(
@@ -221,34 +101,51 @@ fn draw_contours<DB: DrawingBackend>(
         let text = format_value(from_axis(k.p.color_scale, *level));
         let tw = c.text_width(&text, fs, false)?;
         device.sort_by(|a, b| arc_length(b).total_cmp(&arc_length(a)));
-        let mut count = 0;
-        for l in &device {
-            if count == 2 || arc_length(l) < 3.0 * tw {
-                break;
-            }
-            for frac in [0.5, 0.3, 0.7, 0.15, 0.85] {
-                let (x, y) = point_at(l, frac * arc_length(l));
-                let r = Rect {
-                    x0: x - 0.6 * tw,
-                    y0: y - 0.7 * fs,
-                    x1: x + 0.6 * tw,
-                    y1: y + 0.7 * fs,
-                };
-                let inside =
-                    r.x0 > f.plot.x0 && r.x1 < f.plot.x1 && r.y0 > f.plot.y0 && r.y1 < f.plot.y1;
-                if inside && !placed.iter().any(|q| q.intersects(&r)) {
-                    placed.push(r);
-                    labels.push((text.clone(), x, y));
-                    count += 1;
-                    break;
-                }
-            }
+        for (x, y) in label_spots(&device, tw, fs, &f.plot, &mut placed) {
+            labels.push((text.clone(), x, y));
         }
     }
     for (text, x, y) in labels {
         label_box(c, &text, x, y, fs, HPos::Center)?;
     }
     Ok(())
+}
+
+/// Centres of the labels (`tw` wide, font size `fs`) of one level on its
+/// pieces `device`, longest first: at most two, only on pieces at least
+/// three label widths long, each at the first of the fractions 0.5, 0.3,
+/// 0.7, 0.15, 0.85 of the piece's length where the label's box (1.2 × its
+/// width, 1.4 × `fs` high) lies inside `plot` and clear of every box in
+/// `placed`, to which it is then added.
+fn label_spots(
+    device: &[Vec<(f64, f64)>],
+    tw: f64,
+    fs: f64,
+    plot: &Rect,
+    placed: &mut Vec<Rect>,
+) -> Vec<(f64, f64)> {
+    let mut spots = Vec::new();
+    for l in device {
+        if spots.len() == 2 || arc_length(l) < 3.0 * tw {
+            break;
+        }
+        for frac in [0.5, 0.3, 0.7, 0.15, 0.85] {
+            let (x, y) = point_at(l, frac * arc_length(l));
+            let r = Rect {
+                x0: x - 0.6 * tw,
+                y0: y - 0.7 * fs,
+                x1: x + 0.6 * tw,
+                y1: y + 0.7 * fs,
+            };
+            let inside = r.x0 > plot.x0 && r.x1 < plot.x1 && r.y0 > plot.y0 && r.y1 < plot.y1;
+            if inside && !placed.iter().any(|q| q.intersects(&r)) {
+                placed.push(r);
+                spots.push((x, y));
+                break;
+            }
+        }
+    }
+    spots
 }
 
 fn arc_length(l: &[(f64, f64)]) -> f64 {
@@ -270,4 +167,72 @@ fn point_at(l: &[(f64, f64)], mut s: f64) -> (f64, f64) {
         s -= d;
     }
     l[l.len() - 1]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testkit::assert_disjoint;
+
+    const PLOT: Rect = Rect {
+        x0: 0.0,
+        y0: 0.0,
+        x1: 400.0,
+        y1: 300.0,
+    };
+
+    fn hline(y: f64, x0: f64, x1: f64) -> Vec<(f64, f64)> {
+        vec![(x0, y), (0.5 * (x0 + x1), y), (x1, y)]
+    }
+
+    #[test]
+    fn arc_length_and_points_along_a_polyline() {
+        let l = [(0.0, 0.0), (3.0, 4.0), (3.0, 10.0)];
+        assert_eq!(arc_length(&l), 11.0);
+        assert_eq!(point_at(&l, 2.5), (1.5, 2.0));
+        assert_eq!(point_at(&l, 8.0), (3.0, 7.0));
+        assert_eq!(point_at(&l, 99.0), (3.0, 10.0));
+    }
+
+    #[test]
+    fn contour_labels_avoid_each_other_and_the_frame() {
+        let (tw, fs) = (20.0, 10.0);
+        let mut placed = Vec::new();
+        // Two long pieces: one label each, at their middles.
+        let level = [hline(100.0, 0.0, 400.0), hline(200.0, 50.0, 350.0)];
+        let spots = label_spots(&level, tw, fs, &PLOT, &mut placed);
+        assert_eq!(spots, [(200.0, 100.0), (200.0, 200.0)]);
+        // A second level 8 px below the first: its middle would overlap the
+        // first label (14 px high boxes); 0.3 of its length is free.
+        let close = [hline(108.0, 0.0, 400.0)];
+        let spots = label_spots(&close, tw, fs, &PLOT, &mut placed);
+        assert_eq!(spots.len(), 1);
+        assert!((spots[0].0 - 120.0).abs() < 1e-9 && spots[0].1 == 108.0);
+        // At most two labels per level; pieces shorter than three label
+        // widths get none; a piece along the frame gets none.
+        let many = [
+            hline(20.0, 0.0, 400.0),
+            hline(40.0, 0.0, 400.0),
+            hline(60.0, 0.0, 400.0),
+        ];
+        assert_eq!(label_spots(&many, tw, fs, &PLOT, &mut placed).len(), 2);
+        let short = [hline(250.0, 0.0, 59.0)];
+        assert!(label_spots(&short, tw, fs, &PLOT, &mut placed).is_empty());
+        let edge = [hline(3.0, 0.0, 400.0)];
+        assert!(label_spots(&edge, tw, fs, &PLOT, &mut placed).is_empty());
+        assert_eq!(placed.len(), 5);
+        assert_disjoint(&placed);
+        for r in &placed {
+            assert!(r.x0 > PLOT.x0 && r.x1 < PLOT.x1 && r.y0 > PLOT.y0 && r.y1 < PLOT.y1);
+        }
+        // A marked point's box blocks the middle of a piece.
+        let mut placed = vec![Rect {
+            x0: 190.0,
+            y0: 140.0,
+            x1: 210.0,
+            y1: 160.0,
+        }];
+        let spots = label_spots(&[hline(150.0, 0.0, 400.0)], tw, fs, &PLOT, &mut placed);
+        assert!((spots[0].0 - 120.0).abs() < 1e-9, "{spots:?}");
+    }
 }

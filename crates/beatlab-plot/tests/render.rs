@@ -1,59 +1,16 @@
-//! End-to-end tests: rendered PNGs decode with the right size and real
-//! content (series colours, text pixels), SVGs carry their text, maps with
-//! special cells render, and bad input is refused with the right error.
+//! End-to-end tests of figures and line panels: rendered PNGs decode with
+//! the right size and real content (series colours in the expected panels,
+//! text pixels), SVGs carry their text (inside the figure), long titles
+//! shrink, tiny and huge values get multipliers, and bad input is refused
+//! with the right error. Maps: `tests/maps.rs`.
+
+mod common;
 
 use beatlab_plot::{
-    log_levels, render_png, render_svg, Annotation, Figure, LinePanel, MapFill, MapPanel, Panel,
-    PlotError, Series, Style,
+    log_levels, render_png, render_svg, Annotation, Figure, LinePanel, MapPanel, Panel, PlotError,
+    Series, Style,
 };
-
-fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
-    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-    let mut reader = decoder.read_info().expect("PNG header");
-    let mut buf = vec![0; reader.output_buffer_size().expect("buffer size")];
-    let info = reader.next_frame(&mut buf).expect("PNG frame");
-    assert_eq!(info.color_type, png::ColorType::Rgb);
-    buf.truncate(info.buffer_size());
-    (info.width, info.height, buf)
-}
-
-fn pixels(rgb: &[u8]) -> impl Iterator<Item = [u8; 3]> + '_ {
-    rgb.chunks_exact(3).map(|p| [p[0], p[1], p[2]])
-}
-
-fn near(a: [u8; 3], b: [u8; 3], tol: u8) -> bool {
-    a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= tol)
-}
-
-fn sine_panel(title: &str) -> LinePanel {
-    let t: Vec<f64> = (0..500).map(|i| i as f64 * 0.02).collect();
-    LinePanel::new(title, "time t (s)", "displacement x (m)")
-        .series(Series::new(
-            "first mass",
-            t.clone(),
-            t.iter().map(|t| t.sin()).collect(),
-        ))
-        .series(Series::new(
-            "second mass",
-            t.clone(),
-            t.iter().map(|t| 0.5 * t.cos()).collect(),
-        ))
-}
-
-fn bowl_map(n: usize) -> MapPanel {
-    let x: Vec<f64> = (0..n)
-        .map(|j| -2.0 + 4.0 * j as f64 / (n - 1) as f64)
-        .collect();
-    let values = x
-        .iter()
-        .flat_map(|&y| x.iter().map(move |&x| x * x + y * y + 0.1))
-        .collect();
-    MapPanel::new("bowl", "x", "y", x.clone(), x, values)
-        .log_color()
-        .colorbar_label("f(x, y)")
-        .contour_levels(vec![0.5, 1.0, 2.0, 4.0])
-        .point(Annotation::point(0.0, 0.0, "minimum"))
-}
+use common::*;
 
 #[test]
 fn png_has_figure_size_colours_and_text() {
@@ -205,60 +162,8 @@ fn errors_are_reported() {
     ));
 }
 
-fn degenerate_map(special: bool) -> Figure {
-    let x: Vec<f64> = (1..=30).map(f64::from).collect();
-    let mut values: Vec<f64> = x
-        .iter()
-        .flat_map(|&a| x.iter().map(move |&b| 2.0 / ((a - b).abs() + 0.5)))
-        .collect();
-    if special {
-        for i in 0..30 {
-            values[i * 30 + i] = f64::INFINITY;
-        }
-        for i in 20..28 {
-            for j in 2..10 {
-                values[i * 30 + j] = f64::INFINITY;
-                values[j * 30 + i] = f64::NAN;
-            }
-        }
-        values[5] = -3.0;
-    }
-    let map = MapPanel::new("degenerate diagonal", "c₁", "c₂", x.clone(), x, values)
-        .log_color()
-        .colorbar_label("T_b (s)")
-        .contour_levels(log_levels(0.05, 2.0, 3))
-        .fill(MapFill::Bands);
-    Figure::new(vec![map.into()]).columns(1)
-}
-
 #[test]
-fn infinite_and_missing_cells_render() {
-    let count = |fig: &Figure| {
-        let (_, _, rgb) = decode(&render_png(fig).unwrap());
-        let hatch = pixels(&rgb)
-            .filter(|&p| near(p, [0x99, 0x99, 0x99], 0x18))
-            .count();
-        let grey = pixels(&rgb).filter(|&p| p == [0xcc, 0xcc, 0xcc]).count();
-        (hatch, grey)
-    };
-    let (hatch, grey) = count(&degenerate_map(true));
-    let (hatch0, grey0) = count(&degenerate_map(false));
-    assert!(
-        hatch > hatch0 + 500,
-        "hatch pixels {hatch} vs {hatch0} without +inf cells"
-    );
-    assert!(
-        grey > grey0 + 2000,
-        "grey pixels {grey} vs {grey0} without NaN cells"
-    );
-    let svg = render_svg(&degenerate_map(true)).unwrap();
-    assert!(svg.contains("\n∞\n") && svg.contains("\nn/a\n"));
-    let svg = render_svg(&degenerate_map(false)).unwrap();
-    assert!(!svg.contains("\n∞\n") && !svg.contains("\nn/a\n"));
-}
-
-#[test]
-fn constant_and_sparse_data_do_not_crash() {
+fn constant_and_sparse_data_render() {
     let fig = Figure::new(vec![
         LinePanel::new("constant", "x", "y")
             .series(Series::new("c", vec![1.0, 2.0, 3.0], vec![5.0; 3]))
@@ -293,27 +198,52 @@ fn constant_and_sparse_data_do_not_crash() {
         .contour_levels(vec![3.0])
         .into(),
     ]);
-    render_png(&fig).unwrap();
-    render_svg(&fig).unwrap();
-}
-
-#[test]
-fn large_map_stays_fast_and_small() {
-    let fig = Figure::new(vec![bowl_map(400).into()])
-        .columns(1)
-        .panel_size(640, 520);
-    let t = std::time::Instant::now();
-    let png = render_png(&fig).unwrap();
-    let t_png = t.elapsed();
-    let t = std::time::Instant::now();
-    let svg = render_svg(&fig).unwrap();
-    let t_svg = t.elapsed();
-    eprintln!(
-        "400×400 map: PNG {t_png:?} ({} B), SVG {t_svg:?} ({} B)",
-        png.len(),
-        svg.len()
+    // Six 560 × 400 panels in two columns.
+    let (w, h, rgb) = decode(&render_png(&fig).unwrap());
+    assert_eq!((w, h), (1120, 1200));
+    let panel = |i: u32| {
+        let (x0, y0) = (560 * (i % 2), 400 * (i / 2));
+        (x0, y0, x0 + 560, y0 + 400)
+    };
+    // Constant data: widened to 4.5 … 5.5, the line drawn across.
+    assert!(count_in(&rgb, w, panel(0), BLUE, 12) > 300);
+    // A single marker at (0, 0), centred in its widened ±1 ranges.
+    // (The legend shows the marker too.)
+    let (x0, y0, ..) = panel(1);
+    let markers = count_in(&rgb, w, panel(1), BLUE, 12);
+    let centre = count_in(&rgb, w, (x0 + 250, y0 + 150, x0 + 350, y0 + 250), BLUE, 12);
+    assert!(
+        centre >= 10 && markers < 400,
+        "{centre} of {markers} marker pixels"
     );
-    assert!(png.len() < 5 << 20 && svg.len() < 5 << 20);
+    // The gappy series still draws its finite pieces.
+    assert!(count_in(&rgb, w, panel(3), BLUE, 12) > 100);
+    // A flat map has one colour: the middle of its widened colour range.
+    let flat = count_in(&rgb, w, panel(5), VIRIDIS_MID, 8);
+    assert!(flat > 60_000, "{flat} pixels of viridis(0.5)");
+
+    let svg = render_svg(&fig).unwrap();
+    for text in [
+        "constant",
+        "single",
+        "log const",
+        "gaps",
+        "two",
+        "only a line",
+        "one",
+        "flat map",
+        "5.0",
+        "0.0",
+    ] {
+        assert!(has_text(&svg, text), "no text {text:?}");
+    }
+    // Every text anchor lies inside the figure.
+    for (x, y, text) in svg_texts(&svg) {
+        assert!(
+            (0.0..=1120.0).contains(&x) && (0.0..=1200.0).contains(&y),
+            "{text:?} at {x}, {y}"
+        );
+    }
 }
 
 #[test]
@@ -332,21 +262,11 @@ fn panels_convert_and_keep_titles() {
 }
 
 #[test]
-#[ignore = "writes /tmp/plot-degenerate.png for visual inspection"]
-fn write_degenerate_map() {
-    std::fs::write(
-        "/tmp/plot-degenerate.png",
-        render_png(&degenerate_map(true)).unwrap(),
-    )
-    .unwrap();
-}
-
-#[test]
-#[ignore = "writes /tmp/plot-stress.png for visual inspection"]
 fn write_stress_figure() {
     let x: Vec<f64> = (1..=200).map(|i| f64::from(i) * 0.05).collect();
+    let title = "A rather long panel title that needs to shrink to fit the narrow panel";
     let mut many = LinePanel::new(
-        "A rather long panel title that needs to shrink to fit the narrow panel",
+        title,
         "a very long x axis label with units (N·m/rad)",
         "response amplitude |X| (m)",
     )
@@ -374,5 +294,33 @@ fn write_stress_figure() {
     ])
     .panel_size(360, 260)
     .font_size(12.0);
-    std::fs::write("/tmp/plot-stress.png", render_png(&fig).unwrap()).unwrap();
+    let png = render_png(&fig).unwrap();
+    keep("plot-stress", &png);
+    let (w, h, _) = decode(&png);
+    assert_eq!((w, h), (720, 520));
+    let svg = render_svg(&fig).unwrap();
+    let texts = svg_texts(&svg);
+    // The long title shrinks (to no less than 70 %) instead of being
+    // clipped: SVG font size (one em) (2048 / 2384) · 1.15 · 12 px at 100 %.
+    let full = 2048.0 / 2384.0 * 1.15 * 12.0;
+    let size = font_size_of(&svg, title).expect("title element");
+    assert!(
+        size < 0.95 * full && size >= 0.7 * full - 1e-9,
+        "{size} vs {full}"
+    );
+    // Tiny and huge values get multipliers; all ten legend entries show.
+    assert!(has_text(&svg, "×10⁻⁶"), "tiny y: ×10⁻⁶");
+    assert!(has_text(&svg, "×10⁶"), "huge x and y: ×10⁶");
+    for k in 0..10 {
+        assert!(
+            has_text(&svg, &format!("coordinate q{k}")),
+            "legend entry {k}"
+        );
+    }
+    for (x, y, text) in texts {
+        assert!(
+            (0.0..=720.0).contains(&x) && (0.0..=520.0).contains(&y),
+            "{text:?} at {x}, {y}"
+        );
+    }
 }
