@@ -7,9 +7,9 @@ use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
+use beatlab::export::MapCsv;
 use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, ParamRange, Quantity, Spacing};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::Ordering;
@@ -43,17 +43,10 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         .then(|| AtomicFile::create(&args.out.join("map.csv")))
         .transpose()?;
     let (xr, yr) = map.ranges();
+    let csv_format = MapCsv::new(&xr.parameter, &yr.parameter, quantity, map.xs(), map.ys());
     if let Some(csv) = csv_file.as_mut() {
-        writeln!(
-            csv.writer(),
-            "{},{},{}",
-            xr.parameter,
-            yr.parameter,
-            field_name(quantity)
-        )?;
+        csv_format.write_header(csv.writer())?;
     }
-    let xs = numbers(map.xs());
-    let ys = numbers(map.ys());
     let progress = Progress::new(ny as u64, args.quiet);
     let summary = {
         let mut npy = npy_file
@@ -66,9 +59,7 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
                 npy.write(chunk.values)?;
             }
             if let Some(csv) = csv.as_mut() {
-                for block in csv_rows(&chunk, &xs, &ys) {
-                    csv.write_all(&block)?;
-                }
+                csv_format.write_chunk(*csv, &chunk)?;
             }
             progress.advance(chunk.rows.len() as u64);
             Ok(())
@@ -107,49 +98,6 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         print!("{}", render(&summary, &paths));
     }
     Ok(())
-}
-
-/// The CSV column of the quantity, with its unit.
-pub(crate) fn field_name(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BeatPeriod => "beat_period_s",
-        Quantity::Omega1 => "omega1_rad_s",
-        Quantity::Omega2 => "omega2_rad_s",
-        Quantity::Separation => "separation_rad_s",
-    }
-}
-
-/// Shortest round-trip decimal forms ("inf" for +∞).
-pub(crate) fn numbers(v: &[f64]) -> Vec<String> {
-    let mut buf = zmij::Buffer::new();
-    v.iter().map(|x| buf.format(*x).to_string()).collect()
-}
-
-/// The chunk's CSV lines `x,y,value`, formatted in parallel in blocks of rows.
-pub(crate) fn csv_rows(chunk: &MapChunk<'_>, xs: &[String], ys: &[String]) -> Vec<Vec<u8>> {
-    let nx = chunk.nx;
-    let rows_per_block = (8192 / nx).max(1);
-    chunk
-        .values
-        .par_chunks(rows_per_block * nx)
-        .enumerate()
-        .map(|(b, block)| {
-            let mut out = Vec::with_capacity(block.len() * 40);
-            let mut buf = zmij::Buffer::new();
-            for (k, row) in block.chunks(nx).enumerate() {
-                let y = ys[chunk.rows.start + b * rows_per_block + k].as_bytes();
-                for (xj, v) in xs.iter().zip(row) {
-                    out.extend_from_slice(xj.as_bytes());
-                    out.push(b',');
-                    out.extend_from_slice(y);
-                    out.push(b',');
-                    out.extend_from_slice(buf.format(*v).as_bytes());
-                    out.push(b'\n');
-                }
-            }
-            out
-        })
-        .collect()
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal, `--quiet`

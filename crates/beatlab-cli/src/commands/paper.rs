@@ -15,9 +15,9 @@ use crate::figures::{self, FigureData, PanelId};
 use crate::output::{commit_all, AtomicFile};
 use crate::report;
 use anyhow::{Context, Result};
-use beatlab::export::{write_response_csv, write_spectrum_csv};
+use beatlab::export::{write_map_csv, write_response_csv, write_spectrum_csv, write_sweep_csv};
 use beatlab::paper::{PaperOptions, PaperStudy};
-use beatlab::study::{MapChunk, NpyWriter, Sweep};
+use beatlab::study::{NpyWriter, Sweep};
 use beatlab_plot::{render_png, render_svg, Figure};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -134,7 +134,7 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
     put("data/spectrum.csv", &buf)?;
     for sw in std::iter::once(&study.stiffness_sweep).chain(sweeps.iter().copied()) {
         buf.clear();
-        super::sweep::write_csv(&mut buf, sw)?;
+        write_sweep_csv(&mut buf, sw)?;
         put(&format!("data/sweep_{}.csv", sw.parameter), &buf)?;
     }
     let m = &study.map;
@@ -145,23 +145,7 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
     npy.finish()?;
     put("data/map.npy", &buf)?;
     buf.clear();
-    writeln!(
-        buf,
-        "{},{},{}",
-        m.summary.x.range.parameter,
-        m.summary.y.range.parameter,
-        super::map::field_name(m.summary.quantity)
-    )?;
-    let chunk = MapChunk {
-        rows: 0..ny,
-        nx,
-        values: &m.values,
-    };
-    let xs = super::map::numbers(&m.summary.x.values);
-    let ys = super::map::numbers(&m.summary.y.values);
-    for block in super::map::csv_rows(&chunk, &xs, &ys) {
-        buf.extend_from_slice(&block);
-    }
+    write_map_csv(&mut buf, &m.summary, &m.values)?;
     put("data/map.csv", &buf)?;
 
     let json = serde_json::to_string_pretty(&study.results())?;

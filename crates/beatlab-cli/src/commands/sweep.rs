@@ -4,9 +4,9 @@ use super::load_model;
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use crate::output::write_atomic_with;
+use beatlab::export::write_sweep_csv;
 use beatlab::study::{ParamRange, Spacing, Sweep};
 use std::fmt::Write as _;
-use std::io::Write;
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let model = load_model(&args.model)?;
@@ -18,7 +18,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let range = ParamRange::parse("--param", &args.param, spacing, &model)?;
     let sweep = Sweep::run(&model, &range)?;
     if let Some(path) = &args.out {
-        write_atomic_with(path, |w| write_csv(w, &sweep))?;
+        write_atomic_with(path, |w| Ok(write_sweep_csv(w, &sweep)?))?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&sweep)?);
@@ -27,36 +27,6 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         if let Some(path) = &args.out {
             println!("wrote {}", path.display());
         }
-    }
-    Ok(())
-}
-
-pub(crate) fn write_csv(w: &mut dyn Write, s: &Sweep) -> anyhow::Result<()> {
-    let n = s.points.first().map_or(0, |p| p.modes.len());
-    let mut head = s.parameter.clone();
-    for i in 1..=n {
-        let _ = write!(head, ",omega{i}_rad_s");
-    }
-    for i in 1..=n {
-        let _ = write!(head, ",frequency{i}_hz");
-    }
-    head.push_str(",beat_period_s,degenerate");
-    writeln!(w, "{head}")?;
-    let mut buf = zmij::Buffer::new();
-    for p in &s.points {
-        let mut line = buf.format(p.value).to_string();
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.omega_rad_s));
-        }
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.frequency_hz));
-        }
-        line.push(',');
-        line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
-        let _ = write!(line, ",{}", p.degenerate);
-        writeln!(w, "{line}")?;
     }
     Ok(())
 }
