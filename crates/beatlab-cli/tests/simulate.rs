@@ -158,9 +158,20 @@ fn bad_inputs_exit_2_and_write_nothing() {
     );
     fails(
         &["--method", "rk45", "--rtol", "2"],
-        "--rtol = 2 is out of range",
+        "--rtol = 2 is out of range: 0 < rtol < 1",
     );
-    fails(&["--mode", "3"], "--mode 3 is out of range");
+    fails(
+        &["--method", "rk45", "--atol=-1"],
+        "--atol = -1 is out of range: a finite atol ≥ 0",
+    );
+    fails(
+        &["--mode", "3"],
+        "--mode = 3 is out of range: the model has modes 1 to 2",
+    );
+    fails(
+        &["--mode", "0"],
+        "--mode = 0 is out of range: the model has modes 1 to 2",
+    );
     fails(&["--mode", "1", "--v0", "0,0"], "cannot be used with");
 }
 

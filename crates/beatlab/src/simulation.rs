@@ -38,6 +38,32 @@ pub struct SimulationSpec {
     pub window: Window,
 }
 
+/// The start of a free vibration in mode `mode` (1-based) alone: x₀ along
+/// its unit shape φ, scaled so that its largest component has the magnitude
+/// of the largest component of `x0` (x₀' = a·φ/max|φᵢ|, a = max|x0ᵢ|), and
+/// v₀ = 0. Returns (x₀', v₀').
+///
+/// # Errors
+/// [`Error::OutOfRange`] (field `mode`) if the model has no mode `mode`.
+pub fn pure_mode_start(
+    modal: &ModalAnalysis,
+    mode: usize,
+    x0: &[f64],
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let n = modal.modes.len();
+    let Some(m) = modal.modes.get(mode.wrapping_sub(1)) else {
+        return Err(Error::OutOfRange {
+            field: "mode".into(),
+            value: mode.to_string(),
+            allowed: format!("the model has modes 1 to {n}"),
+        });
+    };
+    let amp = x0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let start = m.shape_unit.iter().map(|v| amp * v / top).collect();
+    Ok((start, vec![0.0; m.shape_unit.len()]))
+}
+
 /// One spectral peak matched to a natural frequency.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MatchedPeak {

@@ -237,3 +237,99 @@ fn bad_time_grids_are_rejected() {
         .to_string()
         .contains("samples"));
 }
+
+/// The eigenvalues k² of the 2-DOF paper system from Eq. (11),
+/// A k⁴ − B k² + C = 0, computed here from M and K (not from the solver).
+fn characteristic_roots(s: &System) -> [f64; 2] {
+    let (a, c) = (&s.mass_matrix, &s.stiffness_matrix);
+    let big_a = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(0, 1)];
+    let big_b = a[(0, 0)] * c[(1, 1)] + a[(1, 1)] * c[(0, 0)] - 2.0 * a[(0, 1)] * c[(0, 1)];
+    let big_c = c[(0, 0)] * c[(1, 1)] - c[(0, 1)] * c[(0, 1)];
+    let root = (big_b * big_b - 4.0 * big_a * big_c).sqrt();
+    [
+        (big_b - root) / (2.0 * big_a),
+        (big_b + root) / (2.0 * big_a),
+    ]
+}
+
+#[test]
+fn pure_mode_start_is_an_eigenvector_scaled_to_the_largest_displacement() {
+    use beatlab::simulation::pure_mode_start;
+    let (s, m) = paper();
+    let x0 = [0.004, -0.01];
+    for (k, lambda) in (1..=2).zip(characteristic_roots(&s)) {
+        let (x, v) = pure_mode_start(&m, k, &x0).unwrap();
+        assert_eq!(v, vec![0.0; 2], "mode {k}: v0 must be 0");
+        let top = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!((top - 0.01).abs() <= 1e-17, "mode {k}: max |x0| = {top}");
+        // K x = k² M x with k² from the characteristic polynomial.
+        let (kx, mx) = (s.stiffness_matrix.mul_vec(&x), s.mass_matrix.mul_vec(&x));
+        for j in 0..2 {
+            let r = (kx[j] - lambda * mx[j]).abs();
+            assert!(
+                r <= 1e-10 * s.stiffness_matrix.max_abs() * top,
+                "mode {k}: residual {r:e} in row {j}"
+            );
+        }
+        // The free response from it has no component in the other mode.
+        let free = FreeResponse::new(&s, &m, &x, &v).unwrap();
+        let other = free.terms()[2 - k].amplitude_m.abs();
+        let own = free.terms()[k - 1].amplitude_m.abs();
+        assert!(
+            other <= 1e-12 * own,
+            "mode {k}: other mode's amplitude {other:e}"
+        );
+    }
+    for k in [0, 3] {
+        let e = pure_mode_start(&m, k, &x0).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!("mode = {k} is out of range: the model has modes 1 to 2")
+        );
+    }
+}
+
+#[test]
+fn step_tolerances_are_validated_in_one_place() {
+    assert_eq!(
+        StepControl::adaptive(1e-8, 1e-12).unwrap(),
+        StepControl::Adaptive {
+            rtol: 1e-8,
+            atol: 1e-12
+        }
+    );
+    assert!(StepControl::adaptive(0.5, 0.0).is_ok());
+    let err = |rtol: f64, atol: f64| StepControl::adaptive(rtol, atol).unwrap_err().to_string();
+    for rtol in [0.0, 1.0, -1e-6, f64::NAN] {
+        assert_eq!(
+            err(rtol, 1e-12),
+            format!("rtol = {rtol} is out of range: 0 < rtol < 1")
+        );
+    }
+    for atol in [-1e-300, f64::INFINITY, f64::NAN] {
+        assert_eq!(
+            err(1e-6, atol),
+            format!("atol = {atol} is out of range: a finite atol ≥ 0")
+        );
+    }
+    // The integrator applies the same rule to options built directly.
+    let (s, _) = paper();
+    let d = LinearDynamics::new(&s).unwrap();
+    let grid = TimeGrid::new(0.1, 1e-3, 2).unwrap();
+    let run = |control| {
+        integrate(&d, Method::Rk45(Rk45Options { control }), &X0, &V0, grid)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    let bad = StepControl::Adaptive {
+        rtol: 2.0,
+        atol: 0.0,
+    };
+    assert_eq!(run(bad), Err(bad.validate().unwrap_err().to_string()));
+    let fixed = StepControl::Fixed { substeps: 0 };
+    assert_eq!(
+        run(fixed),
+        Err("substeps = 0 is out of range: ≥ 1".to_string())
+    );
+    assert!(run(StepControl::Fixed { substeps: 2 }).is_ok());
+}

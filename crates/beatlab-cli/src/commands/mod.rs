@@ -30,3 +30,22 @@ pub fn load_model(args: &ModelArgs) -> beatlab::Result<Model> {
     }
     Ok(model)
 }
+
+/// A library error about a value the user gave as flag `--F`, where `F` is
+/// the field the library names (`rtol`, `atol`, `mode`): the message names
+/// the flag (`--rtol = 2 is out of range: 0 < rtol < 1`). Other errors pass
+/// unchanged.
+pub fn flagged(e: beatlab::Error) -> beatlab::Error {
+    match e {
+        beatlab::Error::OutOfRange {
+            field,
+            value,
+            allowed,
+        } => beatlab::Error::OutOfRange {
+            field: format!("--{field}"),
+            value,
+            allowed,
+        },
+        e => e,
+    }
+}

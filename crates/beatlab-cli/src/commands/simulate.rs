@@ -1,6 +1,6 @@
 //! `beatlab simulate`: time response, energies, spectra.
 
-use super::load_model;
+use super::{flagged, load_model};
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
@@ -8,7 +8,7 @@ use beatlab::export::{write_response_csv, write_spectrum_csv};
 use beatlab::integrate::{Method, Rk45Options, StepControl};
 use beatlab::modal::ModalAnalysis;
 use beatlab::response::TimeGrid;
-use beatlab::simulation::{Simulation, SimulationSpec};
+use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
 use beatlab::units::{parse_quantity, Dimension};
 use std::io::Write;
@@ -77,34 +77,20 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
         None => vec![0.0; n],
     };
     if let Some(k) = args.mode {
-        let Some(mode) = modal.modes.get(k.wrapping_sub(1)) else {
-            bail!("--mode {k} is out of range: the model has modes 1 to {n}");
-        };
-        let amp = x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let top = mode.shape_unit.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        x0 = mode.shape_unit.iter().map(|v| amp * v / top).collect();
-        v0 = vec![0.0; n];
+        (x0, v0) = pure_mode_start(modal, k, &x0).map_err(flagged)?;
     }
     let method = match args.method {
         MethodArg::Exact => Method::Exact,
         MethodArg::Verlet => Method::Verlet,
         MethodArg::Newmark => Method::Newmark,
         MethodArg::Rk45 => {
-            let d = Rk45Options::default();
-            let StepControl::Adaptive { rtol, atol } = d.control else {
+            let StepControl::Adaptive { rtol, atol } = Rk45Options::default().control else {
                 unreachable!("default is adaptive")
             };
             let rtol = args.rtol.unwrap_or(rtol);
             let atol = args.atol.unwrap_or(atol);
-            if !(rtol > 0.0 && rtol < 1.0) {
-                bail!("--rtol = {rtol} is out of range: 0 < rtol < 1");
-            }
-            if !(atol >= 0.0 && atol.is_finite()) {
-                bail!("--atol = {atol} is out of range: a finite atol ≥ 0");
-            }
-            Method::Rk45(Rk45Options {
-                control: StepControl::Adaptive { rtol, atol },
-            })
+            let control = StepControl::adaptive(rtol, atol).map_err(flagged)?;
+            Method::Rk45(Rk45Options { control })
         }
     };
     if args.method != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {

@@ -40,6 +40,54 @@ pub enum StepControl {
     },
 }
 
+impl StepControl {
+    /// Adaptive steps, validated (see [`StepControl::validate`]).
+    ///
+    /// # Errors
+    /// As [`StepControl::validate`].
+    pub fn adaptive(rtol: f64, atol: f64) -> Result<Self> {
+        let control = Self::Adaptive { rtol, atol };
+        control.validate()?;
+        Ok(control)
+    }
+
+    /// Checks the tolerances: 0 < rtol < 1 and a finite atol ≥ 0 (adaptive),
+    /// substeps ≥ 1 (fixed).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the field (`rtol`, `atol` or `substeps`).
+    pub fn validate(&self) -> Result<()> {
+        match *self {
+            Self::Adaptive { rtol, atol } => {
+                if !(rtol > 0.0 && rtol < 1.0) {
+                    return Err(Error::OutOfRange {
+                        field: "rtol".into(),
+                        value: format!("{rtol}"),
+                        allowed: "0 < rtol < 1".into(),
+                    });
+                }
+                if !(atol >= 0.0 && atol.is_finite()) {
+                    return Err(Error::OutOfRange {
+                        field: "atol".into(),
+                        value: format!("{atol}"),
+                        allowed: "a finite atol ≥ 0".into(),
+                    });
+                }
+            }
+            Self::Fixed { substeps } => {
+                if substeps == 0 {
+                    return Err(Error::OutOfRange {
+                        field: "substeps".into(),
+                        value: "0".into(),
+                        allowed: "≥ 1".into(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Options of the RK45 integrator.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rk45Options {
@@ -169,34 +217,10 @@ pub(super) fn run(
 ) -> Result<(Trajectory, RunStats)> {
     let n = d.dof();
     let m = 2 * n;
+    opts.control.validate()?;
     let (rtol, atol, fixed) = match opts.control {
-        StepControl::Adaptive { rtol, atol } => {
-            if !(rtol > 0.0 && rtol < 1.0) {
-                return Err(Error::OutOfRange {
-                    field: "rtol".into(),
-                    value: format!("{rtol}"),
-                    allowed: "0 < rtol < 1".into(),
-                });
-            }
-            if !(atol >= 0.0 && atol.is_finite()) {
-                return Err(Error::OutOfRange {
-                    field: "atol".into(),
-                    value: format!("{atol}"),
-                    allowed: "a finite atol ≥ 0".into(),
-                });
-            }
-            (rtol, atol, None)
-        }
-        StepControl::Fixed { substeps } => {
-            if substeps == 0 {
-                return Err(Error::OutOfRange {
-                    field: "substeps".into(),
-                    value: "0".into(),
-                    allowed: "≥ 1".into(),
-                });
-            }
-            (0.0, 0.0, Some(grid.dt_s / substeps as f64))
-        }
+        StepControl::Adaptive { rtol, atol } => (rtol, atol, None),
+        StepControl::Fixed { substeps } => (0.0, 0.0, Some(grid.dt_s / substeps as f64)),
     };
     let mut rhs = Rhs {
         d,

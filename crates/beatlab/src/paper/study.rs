@@ -17,7 +17,7 @@ use crate::modal::ModalAnalysis;
 use crate::model::{Model, System};
 use crate::report::ModesReport;
 use crate::response::TimeGrid;
-use crate::simulation::{Simulation, SimulationSpec, SimulationSummary};
+use crate::simulation::{pure_mode_start, Simulation, SimulationSpec, SimulationSummary};
 use crate::spectrum::Window;
 use crate::study::{BeatMap, MapSummary, ParamRange, Quantity, Spacing, Sweep};
 use rayon::prelude::*;
@@ -157,13 +157,10 @@ impl PaperStudy {
             },
         );
         let (simulation, integrators) = (simulation?, integrators?);
-        let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let pure_modes = modal
-            .modes
-            .par_iter()
-            .map(|m| {
-                let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-                let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
+        let pure_modes = (1..=modal.modes.len())
+            .into_par_iter()
+            .map(|k| {
+                let (x0, _) = pure_mode_start(&modal, k, &opts.x0)?;
                 Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0))
                     .map(|s| s.summary)
             })
