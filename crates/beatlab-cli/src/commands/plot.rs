@@ -90,12 +90,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             let x = ParamRange::parse("--x", &x, Spacing::Log, &model)?;
             let y = ParamRange::parse("--y", &y, Spacing::Log, &model)?;
             let beat_map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
-            let mut values = Vec::new();
-            let summary = beat_map.run(|chunk| {
-                values.extend_from_slice(chunk.values);
-                Ok::<(), beatlab::Error>(())
-            })?;
-            map = Some(MapData { summary, values });
+            map = Some(MapData::compute(&beat_map)?);
         }
         Needs::ParameterSweeps => {
             let texts = match &args.param {

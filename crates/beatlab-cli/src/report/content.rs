@@ -2,7 +2,7 @@
 
 use super::Block;
 use crate::format::g;
-use beatlab::paper::PaperStudy;
+use beatlab::paper::{frequency_spread, PaperStudy};
 
 /// The report's blocks.
 pub fn build(s: &PaperStudy) -> Vec<Block> {
@@ -116,15 +116,8 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
         2,
         "Frequencies against the masses and R".into(),
     ));
-    let spread = |sw: &beatlab::study::Sweep, k: usize| {
-        let w: Vec<f64> = sw.points.iter().map(|p| p.modes[k].omega_rad_s).collect();
-        let (lo, hi) = w
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
-        (hi - lo) / hi
-    };
     let r = &s.radius_sweep;
-    let r_spread = spread(r, 0).max(spread(r, 1));
+    let r_spread = frequency_spread(r, 0).max(frequency_spread(r, 1));
     b.push(Block::Image {
         file: "parameter_sweeps.png".into(),
         caption: format!(

@@ -466,16 +466,20 @@ fn acceleration_amplitudes(s: &PaperStudy) -> Claim {
     claim("acceleration-amplitudes", "Sec. 3, Fig. 2(10)", "The higher acceleration amplitudes of the second mass highlight the influence of the high-frequency mode.", if a2 > a1 { Verdict::Holds } else { Verdict::DoesNotHold }, evidence)
 }
 
+/// The relative spread (max ω − min ω)/max ω of mode `mode` (0-based) over
+/// a sweep: how much the swept parameter moves that frequency.
+pub fn frequency_spread(sw: &Sweep, mode: usize) -> f64 {
+    let (lo, hi) = sw
+        .points
+        .iter()
+        .map(|p| p.modes[mode].omega_rad_s)
+        .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+    (hi - lo) / hi
+}
+
 fn radius(s: &PaperStudy) -> Claim {
     let sw = &s.radius_sweep;
-    let spread = |i: usize| {
-        let w: Vec<f64> = sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect();
-        let (lo, hi) = w
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
-        (hi - lo) / hi
-    };
-    let (d1, d2) = (spread(0), spread(1));
+    let (d1, d2) = (frequency_spread(sw, 0), frequency_spread(sw, 1));
     let masses: Vec<String> = s
         .mass_sweeps
         .iter()

@@ -11,6 +11,6 @@ pub mod claims;
 pub mod numbers;
 pub mod study;
 
-pub use claims::{Claim, Verdict};
+pub use claims::{frequency_spread, Claim, Verdict};
 pub use numbers::{paper_numbers, PaperNumber};
 pub use study::{MapData, PaperOptions, PaperResults, PaperStudy};

@@ -62,6 +62,22 @@ pub struct MapData {
     pub values: Vec<f64>,
 }
 
+impl MapData {
+    /// Runs `map` and keeps all its values.
+    ///
+    /// # Errors
+    /// Any error of [`BeatMap::run`].
+    pub fn compute(map: &BeatMap<'_>) -> Result<Self> {
+        let [ny, nx] = map.shape();
+        let mut values = Vec::with_capacity(ny * nx);
+        let summary = map.run(|chunk| {
+            values.extend_from_slice(chunk.values);
+            Ok::<(), crate::Error>(())
+        })?;
+        Ok(Self { summary, values })
+    }
+}
+
 /// Everything the study computed.
 #[derive(Debug, Clone)]
 pub struct PaperStudy {
@@ -208,12 +224,7 @@ impl PaperStudy {
             )
         };
         let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
-        let mut values = Vec::with_capacity(opts.map_points * opts.map_points);
-        let summary = beat_map.run(|chunk| {
-            values.extend_from_slice(chunk.values);
-            Ok::<(), crate::Error>(())
-        })?;
-        let map = MapData { summary, values };
+        let map = MapData::compute(&beat_map)?;
         let modes = ModesReport::from_parts(&model, system.clone(), modal);
         let paper_numbers = paper_numbers(&modes);
         let mut study = Self {
