@@ -1,0 +1,178 @@
+//! The CSV writers of sweeps and maps: exact headers, one line per point or
+//! cell in order, numbers that read back to the written f64, and values
+//! checked against closed forms.
+
+mod common;
+use beatlab::export::{map_column, write_map_csv, write_sweep_csv, MapCsv};
+use beatlab::model::{Model, System};
+use beatlab::paper::{frequency_spread, MapData};
+use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
+use common::*;
+use std::f64::consts::PI;
+
+fn param(model: &Model, name: &str) -> f64 {
+    model
+        .parameters()
+        .iter()
+        .find(|p| p.name == name)
+        .unwrap_or_else(|| panic!("no parameter {name}"))
+        .value_si
+}
+
+/// Reads a CSV number as written (`inf` for +∞).
+fn number(s: &str) -> f64 {
+    s.parse::<f64>()
+        .unwrap_or_else(|e| panic!("{s:?} is not a number: {e}"))
+}
+
+fn pendulums() -> Model {
+    Model::from_path(&model_path("pendulums.toml")).unwrap()
+}
+
+/// ω of the pendulums from models/pendulums.toml: √(g/L) in phase and
+/// √(g/L + 2ka²/(mL²)) in antiphase, from the model's parameters.
+fn pendulum_omegas(model: &Model, k: f64) -> [f64; 2] {
+    let (m, l, g, a) = (
+        param(model, "m"),
+        param(model, "L"),
+        param(model, "g"),
+        param(model, "a"),
+    );
+    [
+        (g / l).sqrt(),
+        (g / l + 2.0 * k * a * a / (m * l * l)).sqrt(),
+    ]
+}
+
+#[test]
+fn sweep_csv_has_one_exact_line_per_value() {
+    let model = pendulums();
+    let range = ParamRange::parse("--param", "k=0:30:4", Spacing::Linear, &model).unwrap();
+    let sweep = Sweep::run(&model, &range).unwrap();
+    let mut out = Vec::new();
+    write_sweep_csv(&mut out, &sweep).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "k,omega1_rad_s,omega2_rad_s,frequency1_hz,frequency2_hz,beat_period_s,degenerate"
+    );
+    assert_eq!(lines.len(), 1 + 4);
+    assert!(text.ends_with('\n'));
+    for (i, (line, point)) in lines[1..].iter().zip(&sweep.points).enumerate() {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 7, "line {i}: {line}");
+        let k = 10.0 * i as f64;
+        assert_eq!(number(f[0]), k);
+        // Shortest round-trip numbers: what is read back is what was written.
+        assert_eq!(number(f[1]), point.modes[0].omega_rad_s);
+        let w = pendulum_omegas(&model, k);
+        for j in 0..2 {
+            assert_rel(number(f[1 + j]), w[j], 1e-12, "ω in the CSV");
+            assert_rel(number(f[3 + j]), w[j] / (2.0 * PI), 1e-12, "f in the CSV");
+        }
+        if k == 0.0 {
+            // Uncoupled identical pendulums: ω1 = ω2, no beat.
+            assert_eq!((f[5], f[6]), ("inf", "true"), "line {i}: {line}");
+        } else {
+            assert_rel(number(f[5]), 2.0 * PI / (w[1] - w[0]), 1e-11, "T_b");
+            assert_eq!(f[6], "false");
+        }
+    }
+    // The spread of ω over the sweep: ω1 does not depend on k, ω2 does.
+    assert!(frequency_spread(&sweep, 0) <= 1e-15);
+    let (lo, hi) = (
+        pendulum_omegas(&model, 0.0)[1],
+        pendulum_omegas(&model, 30.0)[1],
+    );
+    assert_rel(
+        frequency_spread(&sweep, 1),
+        (hi - lo) / hi,
+        1e-12,
+        "ω2 spread",
+    );
+}
+
+/// T_b of the paper's 2-DOF system from its characteristic polynomial
+/// (Eq. 11), computed here from M and K.
+fn beat_period_from_polynomial(s: &System) -> f64 {
+    let (a, c) = (&s.mass_matrix, &s.stiffness_matrix);
+    let big_a = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(0, 1)];
+    let big_b = a[(0, 0)] * c[(1, 1)] + a[(1, 1)] * c[(0, 0)] - 2.0 * a[(0, 1)] * c[(0, 1)];
+    let big_c = c[(0, 0)] * c[(1, 1)] - c[(0, 1)] * c[(0, 1)];
+    let root = (big_b * big_b - 4.0 * big_a * big_c).sqrt();
+    let (l1, l2) = (
+        (big_b - root) / (2.0 * big_a),
+        (big_b + root) / (2.0 * big_a),
+    );
+    2.0 * PI / (l2.sqrt() - l1.sqrt())
+}
+
+#[test]
+fn map_csv_lists_every_cell_row_by_row() {
+    let model = Model::load("paper").unwrap();
+    // (c1, c2) = (500, 750) N/m is the paper system's K ∝ M point: T_b = ∞.
+    let x = ParamRange::parse("--x", "c1=250:750:3", Spacing::Linear, &model).unwrap();
+    let y = ParamRange::parse("--y", "c2=250:1000:4", Spacing::Linear, &model).unwrap();
+    let map = BeatMap::new(&model, x, y, Quantity::BeatPeriod).unwrap();
+    let data = MapData::compute(&map).unwrap();
+    assert_eq!(data.values.len(), 12);
+    let mut whole = Vec::new();
+    write_map_csv(&mut whole, &data.summary, &data.values).unwrap();
+    let text = String::from_utf8(whole.clone()).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "c1,c2,beat_period_s");
+    assert_eq!(lines.len(), 1 + 12);
+    let mut infinite = 0;
+    for (n, line) in lines[1..].iter().enumerate() {
+        let (i, j) = (n / 3, n % 3);
+        let (c1, c2) = (250.0 + 250.0 * j as f64, 250.0 + 250.0 * i as f64);
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!((number(f[0]), number(f[1])), (c1, c2), "line {n}: {line}");
+        assert_eq!(number(f[2]), data.values[n], "line {n}: read back");
+        if (c1, c2) == (500.0, 750.0) {
+            assert_eq!(f[2], "inf", "the K ∝ M cell");
+            infinite += 1;
+        } else {
+            let mut m = model.clone();
+            m.set_parameter("c1", c1).unwrap();
+            m.set_parameter("c2", c2).unwrap();
+            let want = beat_period_from_polynomial(&m.assemble().unwrap());
+            assert_rel(number(f[2]), want, 1e-9, line);
+        }
+    }
+    assert_eq!(infinite, 1);
+    // Written chunk by chunk (as `beatlab map` streams it): the same bytes.
+    let (xr, yr) = map.ranges();
+    let csv = MapCsv::new(
+        &xr.parameter,
+        &yr.parameter,
+        map.quantity(),
+        map.xs(),
+        map.ys(),
+    );
+    let mut streamed = Vec::new();
+    csv.write_header(&mut streamed).unwrap();
+    for rows in [0..1, 1..3, 3..4] {
+        let chunk = MapChunk {
+            values: &data.values[rows.start * 3..rows.end * 3],
+            rows,
+            nx: 3,
+        };
+        csv.write_chunk(&mut streamed, &chunk).unwrap();
+    }
+    assert_eq!(streamed, whole);
+}
+
+#[test]
+fn map_columns_name_quantity_and_unit() {
+    let cases = [
+        (Quantity::BeatPeriod, "beat_period_s"),
+        (Quantity::Omega1, "omega1_rad_s"),
+        (Quantity::Omega2, "omega2_rad_s"),
+        (Quantity::Separation, "separation_rad_s"),
+    ];
+    for (q, name) in cases {
+        assert_eq!(map_column(q), name);
+    }
+}
