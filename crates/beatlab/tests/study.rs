@@ -52,6 +52,42 @@ fn scaled_pair(m: [&str; 2], k: [&str; 3]) -> Model {
         .unwrap()
 }
 
+/// ((ω₂ − ω₁)/ω₂)² of a 2-DOF model at parameters `at`, in closed form from
+/// Eq. (11), A k⁴ − B k² + C = 0, with M and K scaled to unit size first
+/// (the relative gap does not change under M → αM, K → βK, and λ ≈ 1e±160
+/// would overflow B²): (ω₂ − ω₁)/ω₂ = (λ₂ − λ₁)/(ω₂(ω₁ + ω₂)) with
+/// λ₂ − λ₁ = √(B² − 4AC)/A, λ₁ = 2C/(B + √(B² − 4AC)).
+fn squared_gap_closed_form(model: &Model, at: [(&str, f64); 2]) -> f64 {
+    let mut m = model.clone();
+    for (p, v) in at {
+        m.set_parameter(p, v).unwrap();
+    }
+    let s = m.assemble().unwrap();
+    let (ms, ks) = (s.mass_matrix.max_abs(), s.stiffness_matrix.max_abs());
+    let a = |i: usize, j: usize| s.mass_matrix[(i, j)] / ms;
+    let c = |i: usize, j: usize| s.stiffness_matrix[(i, j)] / ks;
+    let big_a = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+    let big_b = a(0, 0) * c(1, 1) + a(1, 1) * c(0, 0) - 2.0 * a(0, 1) * c(0, 1);
+    let big_c = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1);
+    let root = (big_b * big_b - 4.0 * big_a * big_c).max(0.0).sqrt();
+    let (l1, l2) = (2.0 * big_c / (big_b + root), (big_b + root) / (2.0 * big_a));
+    let (w1, w2) = (l1.max(0.0).sqrt(), l2.sqrt());
+    let g = root / big_a / (w2 * (w1 + w2));
+    g * g
+}
+
+/// Asserts a map's squared relative gap against the closed form: to 1e-12
+/// relative, or where the gap is small to the absolute accuracy δ ≈ 64ε of
+/// a gap formed from two eigenvalues, i.e. |g − g_ref| ≤ 2·√g_ref·δ.
+#[track_caller]
+fn assert_squared_gap(got: f64, want: f64, what: &str) {
+    let tol = (1e-12 * want).max(2.0 * want.sqrt() * 64.0 * f64::EPSILON);
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: squared gap {got:e} vs closed form {want:e} (tolerance {tol:e})"
+    );
+}
+
 #[test]
 fn sweep_points_equal_modes_at_the_same_value() {
     let model = Model::load("paper").unwrap();
@@ -215,6 +251,22 @@ fn closed_form_and_general_path_agree() {
             let (mut ga, mut gb) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
             fast.compute_rows(0..ny, &mut a, &mut ga).unwrap();
             general.compute_rows(0..ny, &mut b, &mut gb).unwrap();
+            // The gaps do not depend on the quantity: checked once.
+            if q == Quantity::BeatPeriod {
+                let (xr, yr) = fast.ranges();
+                for i in 0..ny {
+                    for j in 0..nx {
+                        let at = [
+                            (xr.parameter.as_str(), fast.xs()[j]),
+                            (yr.parameter.as_str(), fast.ys()[i]),
+                        ];
+                        let want = squared_gap_closed_form(&model, at);
+                        let cell = format!("{name} {xs} {ys} cell ({i}, {j})");
+                        assert_squared_gap(ga[i * nx + j], want, &format!("fast {cell}"));
+                        assert_squared_gap(gb[i * nx + j], want, &format!("general {cell}"));
+                    }
+                }
+            }
             let mut worst = 0.0f64;
             for (x, y) in a.iter().zip(&b) {
                 if x != y {
@@ -265,8 +317,17 @@ fn closed_form_at_extreme_eigenvalue_scales_agrees_with_the_general_path() {
                 &format!("mass {mass:e}, k {k:e}: cell {cell}"),
             );
         }
-        for (x, y) in ga.iter().zip(&gb) {
-            assert_rel(*x, *y, 1e-12, &format!("mass {mass:e}, k {k:e}: gap"));
+        let (xr, yr) = fast.ranges();
+        for (cell, (x, y)) in ga.iter().zip(&gb).enumerate() {
+            let (i, j) = (cell / 7, cell % 7);
+            let at = [
+                (xr.parameter.as_str(), fast.xs()[j]),
+                (yr.parameter.as_str(), fast.ys()[i]),
+            ];
+            let want = squared_gap_closed_form(&model, at);
+            let what = format!("mass {mass:e}, k {k:e}: cell {cell}");
+            assert_squared_gap(*x, want, &format!("fast {what}"));
+            assert_squared_gap(*y, want, &format!("general {what}"));
         }
     }
 }
@@ -411,11 +472,11 @@ fn three_dof_maps_equal_modes_cell_by_cell() {
             let [ny, nx] = map.shape();
             let (mut v, mut g) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
             map.compute_rows(0..ny, &mut v, &mut g).unwrap();
-            (map, v)
+            (map, v, g)
         };
-        let (map, tb) = cells(Quantity::BeatPeriod);
-        let (_, w1) = cells(Quantity::Omega1);
-        let (_, w2) = cells(Quantity::Omega2);
+        let (map, tb, gaps) = cells(Quantity::BeatPeriod);
+        let (_, w1, _) = cells(Quantity::Omega1);
+        let (_, w2, _) = cells(Quantity::Omega2);
         let [ny, nx] = map.shape();
         let (xr, yr) = map.ranges();
         for i in 0..ny {
@@ -438,6 +499,12 @@ fn three_dof_maps_equal_modes_cell_by_cell() {
                 assert_rel(w2[k], o2, (d2 / o2).max(1e-12), &format!("ω2 {at}"));
                 let tol = ((d1 + d2) / (o2 - o1)).max(1e-12);
                 assert_rel(tb[k], r.beat_period_s.unwrap(), tol, &format!("T_b {at}"));
+                // The squared relative gap of modes 1–2, ((ω2 − ω1)/ω2)²:
+                // its error is 2·gap·δgap with δgap ≤ (d1 + d2)/ω2 + d2·gap/ω2.
+                let gap = (o2 - o1) / o2;
+                let dgap = (d1 + d2) / o2 + d2 * gap / o2;
+                let tol = (2.0 * dgap / gap).max(1e-12);
+                assert_rel(gaps[k], gap * gap, tol, &format!("squared gap {at}"));
             }
         }
     }
