@@ -37,17 +37,27 @@ fn fixed_fixed_chain() {
     }
 }
 
+/// The value of a model parameter, SI.
+fn param(model: &Model, name: &str) -> f64 {
+    model
+        .parameters()
+        .iter()
+        .find(|p| p.name == name)
+        .unwrap_or_else(|| panic!("no parameter {name}"))
+        .value_si
+}
+
 #[test]
 fn coupled_pendulums() {
-    let (_, m) = analyse("pendulums.toml");
-    let (g, l, k, a, mass) = (9.81f64, 1.0f64, 10.0f64, 0.5f64, 1.0f64);
-    assert_rel(m.modes[0].omega_rad_s, (g / l).sqrt(), 1e-12, "in-phase ω");
-    assert_rel(
-        m.modes[1].omega_rad_s,
-        (g / l + 2.0 * k * a * a / (mass * l * l)).sqrt(),
-        1e-12,
-        "antiphase ω",
-    );
+    let (model, m) = analyse("pendulums.toml");
+    // models/pendulums.toml: bobs m on rods L, spring k at a below the pivots;
+    // ω1 = √(g/L) (in phase), ω2 = √(g/L + 2ka²/(mL²)) (antiphase).
+    let [g, l, k, a, mass] = ["g", "L", "k", "a", "m"].map(|p| param(&model, p));
+    assert_eq!((g, l, k, a, mass), (9.81, 1.0, 10.0, 0.5, 1.0));
+    let w1 = (g / l).sqrt();
+    let w2 = (g / l + 2.0 * k * a * a / (mass * l * l)).sqrt();
+    assert_rel(m.modes[0].omega_rad_s, w1, 1e-12, "in-phase ω");
+    assert_rel(m.modes[1].omega_rad_s, w2, 1e-12, "antiphase ω");
     assert_rel(
         m.modes[0].amplitude_ratios[1].unwrap(),
         1.0,
@@ -60,14 +70,12 @@ fn coupled_pendulums() {
         1e-12,
         "antiphase r",
     );
-    // Beat of two weakly coupled pendulums: T_b = 2π/(ω2 − ω1).
-    let w = m.omegas();
-    assert_rel(
-        m.beat_period_s().unwrap(),
-        2.0 * PI / (w[1] - w[0]),
-        1e-12,
-        "T_b",
-    );
+    // Beat of the two pendulums: T_b = 2π/(ω2 − ω1) from the closed-form ω
+    // (√9.81 and √14.81 rad/s): 8.7719150885831376 s by python3
+    // mpmath at 30 digits, `2π/(√14.81 − √9.81)`.
+    let beat = 2.0 * PI / (w2 - w1);
+    assert_rel(m.beat_period_s().unwrap(), beat, 1e-12, "T_b");
+    assert_rel(beat, 8.771_915_088_583_137_6, 1e-12, "T_b value");
 }
 
 #[test]

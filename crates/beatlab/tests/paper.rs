@@ -66,16 +66,34 @@ fn printed_frequencies_shapes_and_ratios() {
     assert_eq!(m1.amplitude_ratios[0], Some(1.0));
 }
 
+/// T_b = 2π/(ω2 − ω1) of the paper's system, computed with python3's mpmath
+/// at 40 digits from the printed coefficients (and equal to 50-digit
+/// `decimal`): `A, B, C = 48, 78500, 21500000; r = sqrt(B² − 4AC);
+/// 2π/(sqrt((B + r)/(2A)) − sqrt((B − r)/(2A)))`.
+const BEAT_PERIOD_S: f64 = 0.364_657_914_005_371_743_201_363_782_456_665_399_313;
+
 #[test]
 fn beat_period_and_checks() {
-    let (_, m) = paper();
-    let w = m.omegas();
-    assert_rel(
-        m.beat_period_s().unwrap(),
-        2.0 * std::f64::consts::PI / (w[1] - w[0]),
-        1e-13,
-        "T_b",
+    let (s, m) = paper();
+    // Eqs. (10–11) from the printed a_ij, c_ij, not from the solver's ω.
+    let (a11, a12, a22) = (14.0f64, 6.0f64, 6.0f64);
+    let (c11, c12, c22) = (5000.0f64, 1500.0f64, 4750.0f64);
+    assert_eq!(
+        s.mass_matrix.to_rows(),
+        vec![vec![a11, a12], vec![a12, a22]]
     );
+    assert_eq!(
+        s.stiffness_matrix.to_rows(),
+        vec![vec![c11, c12], vec![c12, c22]]
+    );
+    let a = a11 * a22 - a12 * a12;
+    let b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12;
+    let c = c11 * c22 - c12 * c12;
+    let r = (b * b - 4.0 * a * c).sqrt();
+    let (k1, k2) = (((b - r) / (2.0 * a)).sqrt(), ((b + r) / (2.0 * a)).sqrt());
+    let closed_form = 2.0 * std::f64::consts::PI / (k2 - k1);
+    assert_rel(closed_form, BEAT_PERIOD_S, 1e-15, "Eq. (11) in f64");
+    assert_rel(m.beat_period_s().unwrap(), BEAT_PERIOD_S, 1e-13, "T_b");
     assert!(!m.degenerate());
     assert!(
         m.checks.residual_max <= 16.0 * f64::EPSILON,
