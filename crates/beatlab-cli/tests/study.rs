@@ -3,7 +3,6 @@
 
 mod common;
 
-use beatlab::study::npy::parse_header;
 use common::{beatlab, json};
 use serde_json::Value;
 use std::path::Path;
@@ -36,6 +35,89 @@ fn files_in(dir: &Path) -> Vec<String> {
                 .collect()
         })
         .unwrap_or_default()
+}
+
+/// T_b = 2π/(ω2 − ω1) of the paper's system from Eq. (11),
+/// A k⁴ − B k² + C = 0, with a11 = 14, a12 = 6, a22 = 6 kg and
+/// c11 = c1 + c3, c12 = c3/2, c22 = c2 + c3/4 N/m.
+fn paper_beat_period(c1: f64, c2: f64, c3: f64) -> f64 {
+    let (a11, a12, a22) = (14.0, 6.0, 6.0);
+    let (c11, c12, c22) = (c1 + c3, c3 / 2.0, c2 + c3 / 4.0);
+    let a = a11 * a22 - a12 * a12;
+    let b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12;
+    let c = c11 * c22 - c12 * c12;
+    let r = (b * b - 4.0f64 * a * c).sqrt();
+    let (w1, w2) = (((b - r) / (2.0 * a)).sqrt(), ((b + r) / (2.0 * a)).sqrt());
+    2.0 * std::f64::consts::PI / (w2 - w1)
+}
+
+/// Reads a version 1.0 `.npy` file of little-endian float64 by the format's
+/// specification (numpy's NEP 1): the magic `\x93NUMPY`, version 1.0, a
+/// little-endian u16 header length, an ASCII dict literal padded with spaces
+/// and ended by `\n` so that the data start at a multiple of 64, with exactly
+/// the keys `descr` = `'<f8'`, `fortran_order` = `False` and `shape`; then
+/// the data, C order, exactly prod(shape) values. Panics on any deviation.
+fn read_npy_f8(bytes: &[u8]) -> (Vec<usize>, Vec<f64>) {
+    assert_eq!(&bytes[..6], b"\x93NUMPY", "magic");
+    assert_eq!((bytes[6], bytes[7]), (1, 0), "version");
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let start = 10 + len;
+    assert_eq!(start % 64, 0, "data offset {start} is not a multiple of 64");
+    let header = std::str::from_utf8(&bytes[10..start]).expect("ASCII header");
+    assert!(header.ends_with('\n'), "header ends with a newline");
+    let dict = header.trim_end_matches('\n').trim_end_matches(' ');
+    let body = dict
+        .strip_prefix('{')
+        .and_then(|d| d.strip_suffix('}'))
+        .unwrap_or_else(|| panic!("not a dict: {dict:?}"));
+    // Entries `'key': value`, split at the commas outside parentheses.
+    let (mut entries, mut depth, mut from) = (Vec::new(), 0, 0);
+    for (k, ch) in body.char_indices() {
+        match ch {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ',' if depth == 0 => {
+                entries.push(&body[from..k]);
+                from = k + 1;
+            }
+            _ => {}
+        }
+    }
+    entries.push(&body[from..]);
+    let mut fields = std::collections::BTreeMap::new();
+    for e in entries.iter().map(|e| e.trim()).filter(|e| !e.is_empty()) {
+        let (key, value) = e.split_once(':').unwrap_or_else(|| panic!("entry {e:?}"));
+        let key = key
+            .trim()
+            .strip_prefix('\'')
+            .and_then(|k| k.strip_suffix('\''));
+        let key = key.unwrap_or_else(|| panic!("unquoted key in {e:?}"));
+        assert!(
+            fields.insert(key, value.trim()).is_none(),
+            "key {key} twice"
+        );
+    }
+    let keys: Vec<&str> = fields.keys().copied().collect();
+    assert_eq!(keys, ["descr", "fortran_order", "shape"], "{dict:?}");
+    assert_eq!(fields["descr"], "'<f8'");
+    assert_eq!(fields["fortran_order"], "False");
+    let shape: Vec<usize> = fields["shape"]
+        .strip_prefix('(')
+        .and_then(|s| s.strip_suffix(')'))
+        .unwrap_or_else(|| panic!("shape {:?}", fields["shape"]))
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().unwrap())
+        .collect();
+    let data = &bytes[start..];
+    let count: usize = shape.iter().product();
+    assert_eq!(data.len(), 8 * count, "data length for shape {shape:?}");
+    let values = data
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
+    (shape, values)
 }
 
 #[test]
@@ -139,18 +221,28 @@ fn map_writes_npy_csv_and_summary() {
     assert!((c["x"].as_f64().unwrap() - 500.0).abs() < 1e-9 * 500.0);
     assert!((c["y"].as_f64().unwrap() - 750.0).abs() < 1e-9 * 750.0);
 
+    // map.npy read by the format's specification, not by beatlab's reader.
     let bytes = std::fs::read(out.join("map.npy")).unwrap();
-    let h = parse_header(&bytes).unwrap();
-    assert_eq!(h.shape, vec![3, 3]);
-    let v: Vec<f64> = bytes[h.data_offset..]
-        .chunks(8)
-        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
-        .collect();
-    assert_eq!(v.len(), 9);
-    assert!(
-        v[4].is_infinite() && v.iter().filter(|x| x.is_finite()).count() == 8,
-        "{v:?}"
-    );
+    let (shape, v) = read_npy_f8(&bytes);
+    assert_eq!(shape, vec![3, 3]);
+    // Row i is c2 = 375 + 375 i, column j is c1 = 250 + 250 j: T_b from the
+    // paper's Eq. (11) with c3 = 3000 N/m, a = (14, 6, 6) kg,
+    // c11 = c1 + c3, c12 = c3/2, c22 = c2 + c3/4; ∞ at (500, 750).
+    for i in 0..3 {
+        for j in 0..3 {
+            let (c1, c2) = (250.0 + 250.0 * j as f64, 375.0 + 375.0 * i as f64);
+            let got = v[i * 3 + j];
+            if (i, j) == (1, 1) {
+                assert_eq!(got, f64::INFINITY, "the coalescence cell");
+                continue;
+            }
+            let want = paper_beat_period(c1, c2, 3000.0);
+            assert!(
+                (got - want).abs() <= 1e-9 * want,
+                "cell ({i}, {j}): {got} vs {want}"
+            );
+        }
+    }
 
     let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
@@ -161,24 +253,10 @@ fn map_writes_npy_csv_and_summary() {
     let first: Vec<f64> = lines[2].split(',').map(|t| t.parse().unwrap()).collect();
     assert_eq!((first[0], first[1]), (500.0, 375.0));
     assert_eq!(first[2], v[1]);
-
-    // If numpy is installed, it reads the file too (optional).
-    let py = std::process::Command::new("python3")
-        .arg("-c")
-        .arg(format!(
-            "import numpy as n; a = n.load({:?}); assert a.shape == (3, 3) and n.isinf(a[1, 1]); print('ok')",
-            out.join("map.npy")
-        ))
-        .output();
-    if let Ok(py) = py {
-        if py.status.success() || !String::from_utf8_lossy(&py.stderr).contains("No module named") {
-            assert_eq!(
-                String::from_utf8_lossy(&py.stdout).trim(),
-                "ok",
-                "{}",
-                String::from_utf8_lossy(&py.stderr)
-            );
-        }
+    // Every CSV value is the .npy value, exactly.
+    for (k, line) in lines[1..].iter().enumerate() {
+        let value: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
+        assert_eq!(value, v[k], "cell {k}: {line}");
     }
 }
 
