@@ -157,3 +157,128 @@ pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BTreeMap;
+
+    /// Every file in `dir` (hidden ones too) with its contents.
+    fn contents(dir: &Path) -> BTreeMap<String, String> {
+        std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                let name = e.file_name().to_string_lossy().into_owned();
+                (name, std::fs::read_to_string(e.path()).unwrap())
+            })
+            .collect()
+    }
+
+    fn staged(dir: &Path, name: &str, text: &str) -> AtomicFile {
+        let mut f = AtomicFile::create(&dir.join(name)).unwrap();
+        f.writer().write_all(text.as_bytes()).unwrap();
+        f
+    }
+
+    fn before(dir: &Path) -> BTreeMap<String, String> {
+        for (name, text) in [("a.csv", "old a"), ("b.csv", "old b"), ("c.csv", "old c")] {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        contents(dir)
+    }
+
+    /// A failure in the middle of a multi-file commit, after earlier files
+    /// were already renamed into place: the temporary of the third of four
+    /// files is removed behind the committer's back, so its rename fails.
+    /// Every earlier file is rolled back (a new one removed, a replaced one
+    /// restored from its backup), the failing one keeps its previous
+    /// version, the last is never committed, and no temporary or backup is
+    /// left.
+    #[test]
+    fn a_failed_commit_rolls_back_every_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let old = before(dir.path());
+        let files = vec![
+            staged(dir.path(), "new.csv", "new file"),
+            staged(dir.path(), "a.csv", "new a"),
+            staged(dir.path(), "b.csv", "new b"),
+            staged(dir.path(), "c.csv", "new c"),
+        ];
+        std::fs::remove_file(hidden_name(&dir.path().join("b.csv"), "tmp")).unwrap();
+        let err = commit_all(files).unwrap_err();
+        assert!(
+            format!("{err:#}").contains(&format!(
+                "cannot write {}",
+                dir.path().join("b.csv").display()
+            )),
+            "{err:#}"
+        );
+        assert_eq!(contents(dir.path()), old);
+    }
+
+    /// The same when the failing target had no previous file.
+    #[test]
+    fn a_failed_commit_of_a_new_file_rolls_back_the_others() {
+        let dir = tempfile::tempdir().unwrap();
+        let old = before(dir.path());
+        let files = vec![
+            staged(dir.path(), "a.csv", "new a"),
+            staged(dir.path(), "b.csv", "new b"),
+            staged(dir.path(), "d.csv", "new d"),
+            staged(dir.path(), "c.csv", "new c"),
+        ];
+        std::fs::remove_file(hidden_name(&dir.path().join("d.csv"), "tmp")).unwrap();
+        assert!(commit_all(files).is_err());
+        assert_eq!(contents(dir.path()), old);
+    }
+
+    /// A folder in the way of a target stops the commit before anything is
+    /// renamed, and the temporaries are removed.
+    #[test]
+    fn a_folder_in_the_way_touches_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("b.csv")).unwrap();
+        std::fs::write(dir.path().join("a.csv"), "old a").unwrap();
+        let files = vec![
+            staged(dir.path(), "a.csv", "new a"),
+            staged(dir.path(), "b.csv", "new b"),
+        ];
+        let err = commit_all(files).unwrap_err();
+        assert!(format!("{err:#}").contains("a folder of that name is in the way"));
+        let names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect();
+        assert_eq!(names, ["a.csv", "b.csv"]);
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("a.csv")).unwrap(),
+            "old a"
+        );
+    }
+
+    /// A successful commit replaces every file and leaves no backup.
+    #[test]
+    fn a_commit_replaces_every_file() {
+        let dir = tempfile::tempdir().unwrap();
+        before(dir.path());
+        let files = vec![
+            staged(dir.path(), "a.csv", "new a"),
+            staged(dir.path(), "b.csv", "new b"),
+            staged(dir.path(), "d.csv", "new d"),
+        ];
+        commit_all(files).unwrap();
+        let want: BTreeMap<String, String> = [
+            ("a.csv", "new a"),
+            ("b.csv", "new b"),
+            ("c.csv", "old c"),
+            ("d.csv", "new d"),
+        ]
+        .map(|(n, t)| (n.to_string(), t.to_string()))
+        .into_iter()
+        .collect();
+        assert_eq!(contents(dir.path()), want);
+    }
+}
