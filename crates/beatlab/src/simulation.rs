@@ -64,6 +64,28 @@ pub fn pure_mode_start(
     Ok((start, vec![0.0; m.shape_unit.len()]))
 }
 
+/// The beat envelope e(t) ≥ 0 of x(t) = a·sin(ω₁t + β₁) + b·sin(ω₂t + β₂),
+/// one coordinate of a free vibration in two modes (a = A₁φ₁ⱼ, b = A₂φ₂ⱼ
+/// with the amplitudes A and phases β of Eq. 13 and the unit shapes φ):
+/// e(t) = √(a² + b² + 2ab·cos((ω₂ − ω₁)t + β₂ − β₁)), so |x(t)| ≤ e(t) and
+/// x touches ±e once per carrier period; e varies with the beat period
+/// 2π/|ω₂ − ω₁|. One value per time in `times`, s.
+pub fn beat_envelope(
+    [a, b]: [f64; 2],
+    [w1, w2]: [f64; 2],
+    [beta1, beta2]: [f64; 2],
+    times: &[f64],
+) -> Vec<f64> {
+    times
+        .iter()
+        .map(|t| {
+            (a * a + b * b + 2.0 * a * b * ((w2 - w1) * t + beta2 - beta1).cos())
+                .max(0.0)
+                .sqrt()
+        })
+        .collect()
+}
+
 /// One spectral peak matched to a natural frequency.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MatchedPeak {

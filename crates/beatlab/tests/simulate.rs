@@ -333,3 +333,42 @@ fn step_tolerances_are_validated_in_one_place() {
     );
     assert!(run(StepControl::Fixed { substeps: 2 }).is_ok());
 }
+
+#[test]
+fn beat_envelope_bounds_and_touches_a_two_mode_response() {
+    use beatlab::simulation::beat_envelope;
+    // Equal amplitudes: e(t) = 2a·|cos(((ω₂ − ω₁)t + β₂ − β₁)/2)|.
+    let (w, beta) = ([3.0, 3.5], [0.2, -0.4]);
+    let ts: Vec<f64> = (0..200).map(|k| 0.1 * k as f64).collect();
+    for (t, e) in ts.iter().zip(beat_envelope([0.7, 0.7], w, beta, &ts)) {
+        let want = 1.4 * (((w[1] - w[0]) * t + beta[1] - beta[0]) / 2.0).cos().abs();
+        assert!((e - want).abs() <= 1e-12, "t = {t}: {e} vs {want}");
+    }
+    // The paper's exact response from x₀ = (0.01, 0): |x_j| ≤ e_j at every
+    // sample, and |x_j| comes within 1e-3 of e_j in every carrier period.
+    let (s, m) = paper();
+    let grid = TimeGrid::new(10.0, 1e-3, 2).unwrap();
+    let (tr, _) = simulate(&s, &m, Method::Exact, &X0, &V0, grid).unwrap();
+    let free = FreeResponse::new(&s, &m, &X0, &V0).unwrap();
+    let terms = free.terms();
+    let ts: Vec<f64> = (0..grid.samples).map(|k| grid.time(k)).collect();
+    let period = (2.0 * std::f64::consts::PI / m.modes[1].omega_rad_s / 1e-3) as usize;
+    for j in 0..2 {
+        let amp = [0, 1].map(|i| terms[i].amplitude_m * m.modes[i].shape_unit[j]);
+        let w = [0, 1].map(|i| m.modes[i].omega_rad_s);
+        let beta = [0, 1].map(|i| terms[i].phase_rad);
+        let e = beat_envelope(amp, w, beta, &ts);
+        for (k, (x, e)) in tr.x(j).iter().zip(&e).enumerate() {
+            assert!(x.abs() <= e + 1e-15, "x{j} at sample {k}: |{x}| > {e}");
+        }
+        for start in (0..grid.samples - 2 * period).step_by(period) {
+            let closest = (start..start + 2 * period)
+                .map(|k| e[k] - tr.x(j)[k].abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                closest <= 1e-3 * 0.01,
+                "x{j} near sample {start}: {closest:e}"
+            );
+        }
+    }
+}

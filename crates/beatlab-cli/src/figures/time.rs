@@ -5,7 +5,7 @@
 //! the whole record), decimated to at most 4000 points per curve.
 
 use beatlab::report::ModesReport;
-use beatlab::simulation::Simulation;
+use beatlab::simulation::{beat_envelope, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;
@@ -58,21 +58,8 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         for (j, q) in modes.coordinates.iter().enumerate() {
             let a = m.amplitudes[0] * modes.modes[0].shape_unit[j];
             let b = m.amplitudes[1] * modes.modes[1].shape_unit[j];
-            let env: Vec<f64> = t
-                .iter()
-                .map(|t| {
-                    (a * a
-                        + b * b
-                        + 2.0
-                            * a
-                            * b
-                            * ((w2 - w1) * t + m.phases_rad[1].unwrap_or(0.0)
-                                - m.phases_rad[0].unwrap_or(0.0))
-                            .cos())
-                    .max(0.0)
-                    .sqrt()
-                })
-                .collect();
+            let phases = [0, 1].map(|i| m.phases_rad[i].unwrap_or(0.0));
+            let env = beat_envelope([a, b], [w1, w2], phases, &t);
             let neg: Vec<f64> = env.iter().map(|v| -v).collect();
             p = p.series(
                 Series::new(format!("envelope of {q}"), t.clone(), env)
