@@ -71,11 +71,11 @@ fn coupled_pendulums() {
         "antiphase r",
     );
     // Beat of the two pendulums: T_b = 2π/(ω2 − ω1) from the closed-form ω
-    // (√9.81 and √14.81 rad/s): 8.7719150885831376 s by python3
+    // (√9.81 and √14.81 rad/s): 8.77191508858313760767 s by python3
     // mpmath at 30 digits, `2π/(√14.81 − √9.81)`.
     let beat = 2.0 * PI / (w2 - w1);
     assert_rel(m.beat_period_s().unwrap(), beat, 1e-12, "T_b");
-    assert_rel(beat, 8.771_915_088_583_137_6, 1e-12, "T_b value");
+    assert_rel(beat, 8.771_915_088_583_137, 1e-12, "T_b value");
 }
 
 #[test]

@@ -69,8 +69,9 @@ fn printed_frequencies_shapes_and_ratios() {
 /// T_b = 2π/(ω2 − ω1) of the paper's system, computed with python3's mpmath
 /// at 40 digits from the printed coefficients (and equal to 50-digit
 /// `decimal`): `A, B, C = 48, 78500, 21500000; r = sqrt(B² − 4AC);
-/// 2π/(sqrt((B + r)/(2A)) − sqrt((B − r)/(2A)))`.
-const BEAT_PERIOD_S: f64 = 0.364_657_914_005_371_743_201_363_782_456_665_399_313;
+/// 2π/(sqrt((B + r)/(2A)) − sqrt((B − r)/(2A)))` =
+/// 0.364657914005371743201363782456665399313 s, here its nearest f64.
+const BEAT_PERIOD_S: f64 = 0.364_657_914_005_371_73;
 
 #[test]
 fn beat_period_and_checks() {
