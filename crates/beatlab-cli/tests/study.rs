@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{beatlab, json};
+use common::{beatlab, json, read_npy_f8};
 use serde_json::Value;
 use std::path::Path;
 
@@ -49,75 +49,6 @@ fn paper_beat_period(c1: f64, c2: f64, c3: f64) -> f64 {
     let r = (b * b - 4.0f64 * a * c).sqrt();
     let (w1, w2) = (((b - r) / (2.0 * a)).sqrt(), ((b + r) / (2.0 * a)).sqrt());
     2.0 * std::f64::consts::PI / (w2 - w1)
-}
-
-/// Reads a version 1.0 `.npy` file of little-endian float64 by the format's
-/// specification (numpy's NEP 1): the magic `\x93NUMPY`, version 1.0, a
-/// little-endian u16 header length, an ASCII dict literal padded with spaces
-/// and ended by `\n` so that the data start at a multiple of 64, with exactly
-/// the keys `descr` = `'<f8'`, `fortran_order` = `False` and `shape`; then
-/// the data, C order, exactly prod(shape) values. Panics on any deviation.
-fn read_npy_f8(bytes: &[u8]) -> (Vec<usize>, Vec<f64>) {
-    assert_eq!(&bytes[..6], b"\x93NUMPY", "magic");
-    assert_eq!((bytes[6], bytes[7]), (1, 0), "version");
-    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    let start = 10 + len;
-    assert_eq!(start % 64, 0, "data offset {start} is not a multiple of 64");
-    let header = std::str::from_utf8(&bytes[10..start]).expect("ASCII header");
-    assert!(header.ends_with('\n'), "header ends with a newline");
-    let dict = header.trim_end_matches('\n').trim_end_matches(' ');
-    let body = dict
-        .strip_prefix('{')
-        .and_then(|d| d.strip_suffix('}'))
-        .unwrap_or_else(|| panic!("not a dict: {dict:?}"));
-    // Entries `'key': value`, split at the commas outside parentheses.
-    let (mut entries, mut depth, mut from) = (Vec::new(), 0, 0);
-    for (k, ch) in body.char_indices() {
-        match ch {
-            '(' => depth += 1,
-            ')' => depth -= 1,
-            ',' if depth == 0 => {
-                entries.push(&body[from..k]);
-                from = k + 1;
-            }
-            _ => {}
-        }
-    }
-    entries.push(&body[from..]);
-    let mut fields = std::collections::BTreeMap::new();
-    for e in entries.iter().map(|e| e.trim()).filter(|e| !e.is_empty()) {
-        let (key, value) = e.split_once(':').unwrap_or_else(|| panic!("entry {e:?}"));
-        let key = key
-            .trim()
-            .strip_prefix('\'')
-            .and_then(|k| k.strip_suffix('\''));
-        let key = key.unwrap_or_else(|| panic!("unquoted key in {e:?}"));
-        assert!(
-            fields.insert(key, value.trim()).is_none(),
-            "key {key} twice"
-        );
-    }
-    let keys: Vec<&str> = fields.keys().copied().collect();
-    assert_eq!(keys, ["descr", "fortran_order", "shape"], "{dict:?}");
-    assert_eq!(fields["descr"], "'<f8'");
-    assert_eq!(fields["fortran_order"], "False");
-    let shape: Vec<usize> = fields["shape"]
-        .strip_prefix('(')
-        .and_then(|s| s.strip_suffix(')'))
-        .unwrap_or_else(|| panic!("shape {:?}", fields["shape"]))
-        .split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(|s| s.parse().unwrap())
-        .collect();
-    let data = &bytes[start..];
-    let count: usize = shape.iter().product();
-    assert_eq!(data.len(), 8 * count, "data length for shape {shape:?}");
-    let values = data
-        .chunks_exact(8)
-        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
-        .collect();
-    (shape, values)
 }
 
 #[test]

@@ -4,7 +4,7 @@
 
 mod common;
 use beatlab::export::{map_column, write_map_csv, write_sweep_csv, MapCsv};
-use beatlab::model::{Model, System};
+use beatlab::model::Model;
 use beatlab::paper::{frequency_spread, MapData};
 use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
 use common::*;
@@ -93,21 +93,6 @@ fn sweep_csv_has_one_exact_line_per_value() {
     );
 }
 
-/// T_b of the paper's 2-DOF system from its characteristic polynomial
-/// (Eq. 11), computed here from M and K.
-fn beat_period_from_polynomial(s: &System) -> f64 {
-    let (a, c) = (&s.mass_matrix, &s.stiffness_matrix);
-    let big_a = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(0, 1)];
-    let big_b = a[(0, 0)] * c[(1, 1)] + a[(1, 1)] * c[(0, 0)] - 2.0 * a[(0, 1)] * c[(0, 1)];
-    let big_c = c[(0, 0)] * c[(1, 1)] - c[(0, 1)] * c[(0, 1)];
-    let root = (big_b * big_b - 4.0 * big_a * big_c).sqrt();
-    let (l1, l2) = (
-        (big_b - root) / (2.0 * big_a),
-        (big_b + root) / (2.0 * big_a),
-    );
-    2.0 * PI / (l2.sqrt() - l1.sqrt())
-}
-
 #[test]
 fn map_csv_lists_every_cell_row_by_row() {
     let model = Model::load("paper").unwrap();
@@ -137,7 +122,8 @@ fn map_csv_lists_every_cell_row_by_row() {
             let mut m = model.clone();
             m.set_parameter("c1", c1).unwrap();
             m.set_parameter("c2", c2).unwrap();
-            let want = beat_period_from_polynomial(&m.assemble().unwrap());
+            let s = m.assemble().unwrap();
+            let want = eq11_beat_period(&s.mass_matrix, &s.stiffness_matrix);
             assert_rel(number(f[2]), want, 1e-9, line);
         }
     }

@@ -238,26 +238,12 @@ fn bad_time_grids_are_rejected() {
         .contains("samples"));
 }
 
-/// The eigenvalues k² of the 2-DOF paper system from Eq. (11),
-/// A k⁴ − B k² + C = 0, computed here from M and K (not from the solver).
-fn characteristic_roots(s: &System) -> [f64; 2] {
-    let (a, c) = (&s.mass_matrix, &s.stiffness_matrix);
-    let big_a = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(0, 1)];
-    let big_b = a[(0, 0)] * c[(1, 1)] + a[(1, 1)] * c[(0, 0)] - 2.0 * a[(0, 1)] * c[(0, 1)];
-    let big_c = c[(0, 0)] * c[(1, 1)] - c[(0, 1)] * c[(0, 1)];
-    let root = (big_b * big_b - 4.0 * big_a * big_c).sqrt();
-    [
-        (big_b - root) / (2.0 * big_a),
-        (big_b + root) / (2.0 * big_a),
-    ]
-}
-
 #[test]
 fn pure_mode_start_is_an_eigenvector_scaled_to_the_largest_displacement() {
     use beatlab::simulation::pure_mode_start;
     let (s, m) = paper();
     let x0 = [0.004, -0.01];
-    for (k, lambda) in (1..=2).zip(characteristic_roots(&s)) {
+    for (k, lambda) in (1..=2).zip(common::eq11(&s.mass_matrix, &s.stiffness_matrix).0) {
         let (x, v) = pure_mode_start(&m, k, &x0).unwrap();
         assert_eq!(v, vec![0.0; 2], "mode {k}: v0 must be 0");
         let top = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));

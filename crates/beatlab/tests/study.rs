@@ -4,6 +4,7 @@
 
 mod common;
 
+use beatlab::linalg::Matrix;
 use beatlab::model::{ElementKind, Model};
 use beatlab::report::ModesReport;
 use beatlab::study::{BeatMap, MapPath, ParamRange, Quantity, Spacing, Sweep};
@@ -53,26 +54,27 @@ fn scaled_pair(m: [&str; 2], k: [&str; 3]) -> Model {
 }
 
 /// ((ω₂ − ω₁)/ω₂)² of a 2-DOF model at parameters `at`, in closed form from
-/// Eq. (11), A k⁴ − B k² + C = 0, with M and K scaled to unit size first
-/// (the relative gap does not change under M → αM, K → βK, and λ ≈ 1e±160
-/// would overflow B²): (ω₂ − ω₁)/ω₂ = (λ₂ − λ₁)/(ω₂(ω₁ + ω₂)) with
-/// λ₂ − λ₁ = √(B² − 4AC)/A, λ₁ = 2C/(B + √(B² − 4AC)).
+/// Eq. (11) ([`common::eq11`]) with M and K scaled to unit size first (the
+/// relative gap does not change under M → αM, K → βK, and λ ≈ 1e±160 would
+/// overflow B²): (ω₂ − ω₁)/ω₂ = (λ₂ − λ₁)/(ω₂(ω₁ + ω₂)).
 fn squared_gap_closed_form(model: &Model, at: [(&str, f64); 2]) -> f64 {
     let mut m = model.clone();
     for (p, v) in at {
         m.set_parameter(p, v).unwrap();
     }
     let s = m.assemble().unwrap();
-    let (ms, ks) = (s.mass_matrix.max_abs(), s.stiffness_matrix.max_abs());
-    let a = |i: usize, j: usize| s.mass_matrix[(i, j)] / ms;
-    let c = |i: usize, j: usize| s.stiffness_matrix[(i, j)] / ks;
-    let big_a = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
-    let big_b = a(0, 0) * c(1, 1) + a(1, 1) * c(0, 0) - 2.0 * a(0, 1) * c(0, 1);
-    let big_c = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1);
-    let root = (big_b * big_b - 4.0 * big_a * big_c).max(0.0).sqrt();
-    let (l1, l2) = (2.0 * big_c / (big_b + root), (big_b + root) / (2.0 * big_a));
+    let scaled = |a: &Matrix| {
+        let top = a.max_abs();
+        Matrix::from_rows(
+            &a.to_rows()
+                .iter()
+                .map(|r| r.iter().map(|v| v / top).collect())
+                .collect::<Vec<_>>(),
+        )
+    };
+    let ([l1, l2], diff) = common::eq11(&scaled(&s.mass_matrix), &scaled(&s.stiffness_matrix));
     let (w1, w2) = (l1.max(0.0).sqrt(), l2.sqrt());
-    let g = root / big_a / (w2 * (w1 + w2));
+    let g = diff / (w2 * (w1 + w2));
     g * g
 }
 

@@ -65,3 +65,25 @@ pub fn random_spd(rng: &mut Rng, n: usize, shift: f64) -> Matrix {
     }
     m
 }
+
+/// The roots k²₁ ≤ k²₂ of a 2-DOF system's characteristic equation (Eqs.
+/// 10–11), A k⁴ − B k² + C = 0 with A = a11 a22 − a12²,
+/// B = a11 c22 + a22 c11 − 2 a12 c12, C = c11 c22 − c12², computed here
+/// from M = (a_ij) and K = (c_ij), not by the solver; and their difference
+/// √(B² − 4AC)/A, formed without cancellation (k²₁ = 2C/(B + √(B² − 4AC))).
+pub fn eq11(mass: &Matrix, stiffness: &Matrix) -> ([f64; 2], f64) {
+    let (a, c) = (mass, stiffness);
+    let big_a = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(0, 1)];
+    let big_b = a[(0, 0)] * c[(1, 1)] + a[(1, 1)] * c[(0, 0)] - 2.0 * a[(0, 1)] * c[(0, 1)];
+    let big_c = c[(0, 0)] * c[(1, 1)] - c[(0, 1)] * c[(0, 1)];
+    let root = (big_b * big_b - 4.0 * big_a * big_c).max(0.0).sqrt();
+    let roots = [2.0 * big_c / (big_b + root), (big_b + root) / (2.0 * big_a)];
+    (roots, root / big_a)
+}
+
+/// T_b = 2π/(ω₂ − ω₁) of a 2-DOF system from [`eq11`]:
+/// ω₂ − ω₁ = (k²₂ − k²₁)/(ω₁ + ω₂).
+pub fn eq11_beat_period(mass: &Matrix, stiffness: &Matrix) -> f64 {
+    let ([l1, l2], diff) = eq11(mass, stiffness);
+    2.0 * std::f64::consts::PI * (l1.sqrt() + l2.sqrt()) / diff
+}
