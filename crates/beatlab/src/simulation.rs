@@ -14,7 +14,7 @@
 //! record) and, on the usual grids, the FFT length is smooth (10 s at
 //! 0.1 ms: 10⁵ = 2⁵·5⁵ rather than the prime-factor-heavy 100 001).
 
-use crate::error::{NumericError, Result};
+use crate::error::{ModelError, NumericError, Result};
 use crate::integrate::{simulate, Method, RunStats};
 use crate::modal::ModalAnalysis;
 use crate::model::System;
@@ -36,6 +36,55 @@ pub struct SimulationSpec {
     pub method: Method,
     /// Window of the spectra.
     pub window: Window,
+}
+
+/// The start of a free vibration in mode `mode` (1-based) alone: x₀ along
+/// its unit shape φ, scaled so that its largest component has the magnitude
+/// of the largest component of `x0` (x₀' = a·φ/max|φᵢ|, a = max|x0ᵢ|), and
+/// v₀ = 0. Returns (x₀', v₀').
+///
+/// # Errors
+/// [`ModelError::OutOfRange`] (field `mode`) if the model has no mode `mode`.
+pub fn pure_mode_start(
+    modal: &ModalAnalysis,
+    mode: usize,
+    x0: &[f64],
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let n = modal.modes.len();
+    let Some(m) = modal.modes.get(mode.wrapping_sub(1)) else {
+        return Err(ModelError::OutOfRange {
+            field: "mode".into(),
+            value: mode.to_string(),
+            allowed: format!("the model has modes 1 to {n}"),
+        }
+        .into());
+    };
+    let amp = x0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let start = m.shape_unit.iter().map(|v| amp * v / top).collect();
+    Ok((start, vec![0.0; m.shape_unit.len()]))
+}
+
+/// The beat envelope e(t) ≥ 0 of x(t) = a·sin(ω₁t + β₁) + b·sin(ω₂t + β₂),
+/// one coordinate of a free vibration in two modes (a = A₁φ₁ⱼ, b = A₂φ₂ⱼ
+/// with the amplitudes A and phases β of Eq. 13 and the unit shapes φ):
+/// e(t) = √(a² + b² + 2ab·cos((ω₂ − ω₁)t + β₂ − β₁)), so |x(t)| ≤ e(t) and
+/// x touches ±e once per carrier period; e varies with the beat period
+/// 2π/|ω₂ − ω₁|. One value per time in `times`, s.
+pub fn beat_envelope(
+    [a, b]: [f64; 2],
+    [w1, w2]: [f64; 2],
+    [beta1, beta2]: [f64; 2],
+    times: &[f64],
+) -> Vec<f64> {
+    times
+        .iter()
+        .map(|t| {
+            (a * a + b * b + 2.0 * a * b * ((w2 - w1) * t + beta2 - beta1).cos())
+                .max(0.0)
+                .sqrt()
+        })
+        .collect()
 }
 
 /// One spectral peak matched to a natural frequency.

@@ -237,3 +237,124 @@ fn bad_time_grids_are_rejected() {
         .to_string()
         .contains("samples"));
 }
+
+#[test]
+fn pure_mode_start_is_an_eigenvector_scaled_to_the_largest_displacement() {
+    use beatlab::simulation::pure_mode_start;
+    let (s, m) = paper();
+    let x0 = [0.004, -0.01];
+    for (k, lambda) in (1..=2).zip(common::eq11(&s.mass_matrix, &s.stiffness_matrix).0) {
+        let (x, v) = pure_mode_start(&m, k, &x0).unwrap();
+        assert_eq!(v, vec![0.0; 2], "mode {k}: v0 must be 0");
+        let top = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!((top - 0.01).abs() <= 1e-17, "mode {k}: max |x0| = {top}");
+        // K x = k² M x with k² from the characteristic polynomial.
+        let (kx, mx) = (s.stiffness_matrix.mul_vec(&x), s.mass_matrix.mul_vec(&x));
+        for j in 0..2 {
+            let r = (kx[j] - lambda * mx[j]).abs();
+            assert!(
+                r <= 1e-10 * s.stiffness_matrix.max_abs() * top,
+                "mode {k}: residual {r:e} in row {j}"
+            );
+        }
+        // The free response from it has no component in the other mode.
+        let free = FreeResponse::new(&s, &m, &x, &v).unwrap();
+        let other = free.terms()[2 - k].amplitude_m.abs();
+        let own = free.terms()[k - 1].amplitude_m.abs();
+        assert!(
+            other <= 1e-12 * own,
+            "mode {k}: other mode's amplitude {other:e}"
+        );
+    }
+    for k in [0, 3] {
+        let e = pure_mode_start(&m, k, &x0).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!("mode = {k} is out of range: the model has modes 1 to 2")
+        );
+    }
+}
+
+#[test]
+fn step_tolerances_are_validated_in_one_place() {
+    assert_eq!(
+        StepControl::adaptive(1e-8, 1e-12).unwrap(),
+        StepControl::Adaptive {
+            rtol: 1e-8,
+            atol: 1e-12
+        }
+    );
+    assert!(StepControl::adaptive(0.5, 0.0).is_ok());
+    let err = |rtol: f64, atol: f64| StepControl::adaptive(rtol, atol).unwrap_err().to_string();
+    for rtol in [0.0, 1.0, -1e-6, f64::NAN] {
+        assert_eq!(
+            err(rtol, 1e-12),
+            format!("rtol = {rtol} is out of range: 0 < rtol < 1")
+        );
+    }
+    for atol in [-1e-300, f64::INFINITY, f64::NAN] {
+        assert_eq!(
+            err(1e-6, atol),
+            format!("atol = {atol} is out of range: a finite atol ≥ 0")
+        );
+    }
+    // The integrator applies the same rule to options built directly.
+    let (s, _) = paper();
+    let d = LinearDynamics::new(&s).unwrap();
+    let grid = TimeGrid::new(0.1, 1e-3, 2).unwrap();
+    let run = |control| {
+        integrate(&d, Method::Rk45(Rk45Options { control }), &X0, &V0, grid)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    };
+    let bad = StepControl::Adaptive {
+        rtol: 2.0,
+        atol: 0.0,
+    };
+    assert_eq!(run(bad), Err(bad.validate().unwrap_err().to_string()));
+    let fixed = StepControl::Fixed { substeps: 0 };
+    assert_eq!(
+        run(fixed),
+        Err("substeps = 0 is out of range: ≥ 1".to_string())
+    );
+    assert!(run(StepControl::Fixed { substeps: 2 }).is_ok());
+}
+
+#[test]
+fn beat_envelope_bounds_and_touches_a_two_mode_response() {
+    use beatlab::simulation::beat_envelope;
+    // Equal amplitudes: e(t) = 2a·|cos(((ω₂ − ω₁)t + β₂ − β₁)/2)|.
+    let (w, beta) = ([3.0, 3.5], [0.2, -0.4]);
+    let ts: Vec<f64> = (0..200).map(|k| 0.1 * k as f64).collect();
+    for (t, e) in ts.iter().zip(beat_envelope([0.7, 0.7], w, beta, &ts)) {
+        let want = 1.4 * (((w[1] - w[0]) * t + beta[1] - beta[0]) / 2.0).cos().abs();
+        assert!((e - want).abs() <= 1e-12, "t = {t}: {e} vs {want}");
+    }
+    // The paper's exact response from x₀ = (0.01, 0): |x_j| ≤ e_j at every
+    // sample, and |x_j| comes within 1e-3 of e_j in every carrier period.
+    let (s, m) = paper();
+    let grid = TimeGrid::new(10.0, 1e-3, 2).unwrap();
+    let (tr, _) = simulate(&s, &m, Method::Exact, &X0, &V0, grid).unwrap();
+    let free = FreeResponse::new(&s, &m, &X0, &V0).unwrap();
+    let terms = free.terms();
+    let ts: Vec<f64> = (0..grid.samples).map(|k| grid.time(k)).collect();
+    let period = (2.0 * std::f64::consts::PI / m.modes[1].omega_rad_s / 1e-3) as usize;
+    for j in 0..2 {
+        let amp = [0, 1].map(|i| terms[i].amplitude_m * m.modes[i].shape_unit[j]);
+        let w = [0, 1].map(|i| m.modes[i].omega_rad_s);
+        let beta = [0, 1].map(|i| terms[i].phase_rad);
+        let e = beat_envelope(amp, w, beta, &ts);
+        for (k, (x, e)) in tr.x(j).iter().zip(&e).enumerate() {
+            assert!(x.abs() <= e + 1e-15, "x{j} at sample {k}: |{x}| > {e}");
+        }
+        for start in (0..grid.samples - 2 * period).step_by(period) {
+            let closest = (start..start + 2 * period)
+                .map(|k| e[k] - tr.x(j)[k].abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                closest <= 1e-3 * 0.01,
+                "x{j} near sample {start}: {closest:e}"
+            );
+        }
+    }
+}

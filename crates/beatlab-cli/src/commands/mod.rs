@@ -9,6 +9,7 @@ mod sweep;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use anyhow::Context;
+use beatlab::error::ModelError;
 use beatlab::model::Model;
 use beatlab::study::{ParamRange, Spacing};
 
@@ -42,4 +43,24 @@ pub fn parse_range(
     model: &Model,
 ) -> anyhow::Result<ParamRange> {
     ParamRange::parse(text, spacing, model).with_context(|| flag.to_string())
+}
+
+/// A library error about a value the user gave as flag `--F`, where `F` is
+/// the field the library names (`rtol`, `atol`, `mode`): the message names
+/// the flag (`--rtol = 2 is out of range: 0 < rtol < 1`). Other errors pass
+/// unchanged.
+pub fn flagged(e: beatlab::Error) -> beatlab::Error {
+    match e {
+        beatlab::Error::Model(ModelError::OutOfRange {
+            field,
+            value,
+            allowed,
+        }) => ModelError::OutOfRange {
+            field: format!("--{field}"),
+            value,
+            allowed,
+        }
+        .into(),
+        e => e,
+    }
 }

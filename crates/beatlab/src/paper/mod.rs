@@ -17,6 +17,7 @@ mod pipeline;
 pub mod study;
 pub mod verdict;
 
+pub use claims::frequency_spread;
 pub use numbers::{paper_numbers, PaperNumber};
 pub use study::{MapData, PaperOptions, PaperResults, PaperStudy};
 pub use verdict::{Claim, Verdict};

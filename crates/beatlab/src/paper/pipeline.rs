@@ -12,7 +12,7 @@ use crate::modal::ModalAnalysis;
 use crate::model::Model;
 use crate::report::ModesReport;
 use crate::response::TimeGrid;
-use crate::simulation::{Simulation, SimulationSpec};
+use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
 use crate::spectrum::Window;
 use crate::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
 use rayon::prelude::*;
@@ -59,13 +59,10 @@ impl PaperStudy {
             },
         );
         let (simulation, integrators) = (simulation?, integrators?);
-        let amp = opts.x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let pure_modes = modal
-            .modes
-            .par_iter()
-            .map(|m| {
-                let top = m.shape_unit.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-                let x0 = m.shape_unit.iter().map(|v| amp * v / top).collect();
+        let pure_modes = (1..=modal.modes.len())
+            .into_par_iter()
+            .map(|k| {
+                let (x0, _) = pure_mode_start(&modal, k, &opts.x0)?;
                 Simulation::run(model.name(), &system, &modal, &spec(Method::Exact, x0))
                     .map(|s| s.summary)
             })
@@ -94,12 +91,7 @@ impl PaperStudy {
             ParamRange::new(&model, name, Spacing::Log, lo, hi, opts.map_points)
         };
         let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
-        let mut values = Vec::with_capacity(opts.map_points * opts.map_points);
-        let summary = beat_map.run(|chunk| {
-            values.extend_from_slice(chunk.values);
-            Ok::<(), crate::Error>(())
-        })?;
-        let map = MapData { summary, values };
+        let map = MapData::compute(&beat_map)?;
         let modes = ModesReport::from_parts(&model, system.clone(), modal);
         let paper_numbers = paper_numbers(&modes);
         let mut study = Self {

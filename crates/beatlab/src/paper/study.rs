@@ -11,10 +11,11 @@
 
 use super::numbers::PaperNumber;
 use super::verdict::Claim;
+use crate::error::Result;
 use crate::model::{Model, System};
 use crate::report::ModesReport;
 use crate::simulation::{Simulation, SimulationSummary};
-use crate::study::{MapSummary, Sweep};
+use crate::study::{BeatMap, MapSummary, Sweep};
 use serde::Serialize;
 
 /// Settings of the study.
@@ -54,6 +55,22 @@ pub struct MapData {
     pub summary: MapSummary,
     /// The values (T_b in s; +inf where ω₁ = ω₂).
     pub values: Vec<f64>,
+}
+
+impl MapData {
+    /// Runs `map` and keeps all its values.
+    ///
+    /// # Errors
+    /// Any error of [`BeatMap::run`].
+    pub fn compute(map: &BeatMap<'_>) -> Result<Self> {
+        let [ny, nx] = map.shape();
+        let mut values = Vec::with_capacity(ny * nx);
+        let summary = map.run(|chunk| {
+            values.extend_from_slice(chunk.values);
+            Ok::<(), crate::Error>(())
+        })?;
+        Ok(Self { summary, values })
+    }
 }
 
 /// Everything the study computed.
