@@ -8,7 +8,9 @@ use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
 use beatlab::export::MapCsv;
-use beatlab::study::{BeatMap, MapChunk, MapSummary, NpyWriter, Quantity, Spacing};
+use beatlab::study::{
+    BeatMap, CoalescenceLine, MapChunk, MapSummary, NpyWriter, Quantity, Spacing,
+};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
@@ -203,28 +205,11 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
         );
         // Many points on one grid line are a curve of coalescence (e.g. an
         // uncoupled parameter value): say so, and show its two ends.
-        let same = |v: &dyn Fn(&beatlab::study::Coalescence) -> f64| {
-            let v0 = v(&s.coalescence[0]);
-            s.coalescence
-                .iter()
-                .all(|c| (v(c) - v0).abs() <= 1e-9 * v0.abs().max(f64::MIN_POSITIVE))
-        };
         let n = s.coalescence.len();
-        let line = if n > 4 && same(&|c| c.x) {
-            Some(format!(
-                "{xn} = {} {}",
-                g(s.coalescence[0].x, 12),
-                s.x.range.unit()
-            ))
-        } else if n > 4 && same(&|c| c.y) {
-            Some(format!(
-                "{yn} = {} {}",
-                g(s.coalescence[0].y, 12),
-                s.y.range.unit()
-            ))
-        } else {
-            None
-        };
+        let line = s.coalescence_line().map(|l| match l {
+            CoalescenceLine::X(x) => format!("{xn} = {} {}", g(x, 12), s.x.range.unit()),
+            CoalescenceLine::Y(y) => format!("{yn} = {} {}", g(y, 12), s.y.range.unit()),
+        });
         let shown: Vec<&beatlab::study::Coalescence> = match &line {
             Some(l) => {
                 let _ = writeln!(

@@ -81,7 +81,7 @@ fn render(s: &Sweep) -> String {
             g(v.min_gap_rad_s, 6),
             g(v.min_gap_relative, 3),
             g(v.min_gap_value, 9),
-            if v.neighbour_mac_min < 0.5 {
+            if v.under_resolved() {
                 " — under-resolved: refine the range"
             } else {
                 ""

@@ -46,13 +46,15 @@ impl BeatPeriod {
     }
 }
 
-/// |ω₂ − ω₁| = |k²₂ − k²₁|/(ω₁ + ω₂) (rad/s), without the cancellation of
-/// the difference of two square roots; 0 when both eigenvalues are 0.
+/// ω₂ − ω₁ = (k²₂ − k²₁)/(ω₁ + ω₂) ≥ 0 (rad/s) of eigenvalues k²₁ ≤ k²₂,
+/// without the cancellation of the difference of two square roots; 0 when
+/// both eigenvalues are 0, and for a pair out of order by rounding (a
+/// closed form at a coincidence), which is coincident.
 #[inline(always)]
 pub fn omega_difference(k2_lo: f64, k2_hi: f64) -> f64 {
     let sum = k2_lo.sqrt() + k2_hi.sqrt();
     if sum > 0.0 {
-        ((k2_hi - k2_lo) / sum).abs()
+        ((k2_hi - k2_lo) / sum).max(0.0)
     } else {
         0.0
     }
@@ -112,6 +114,9 @@ mod tests {
         assert_eq!(relative_gap(0.0, 0.0), 0.0);
         // A rigid-body mode and an elastic one: the gap is the whole ω₂.
         assert_eq!(relative_gap(0.0, 4.0), 1.0);
+        // Out of order by rounding: coincident, not a tiny positive gap.
+        assert_eq!(omega_difference(100.0 + 1e-13, 100.0), 0.0);
+        assert_eq!(relative_gap(4.0 + 1e-15, 4.0), 0.0);
         // The threshold is inclusive and relative to the larger frequency.
         assert!(is_degenerate(1e-9 * 2.0, 1.0, 2.0));
         assert!(!is_degenerate(1.0000001e-9 * 2.0, 1.0, 2.0));

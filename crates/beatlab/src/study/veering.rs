@@ -26,7 +26,7 @@
 
 use crate::error::Result;
 use crate::linalg::dot;
-use crate::modal::{ModalAnalysis, DEGENERATE_RELATIVE_GAP};
+use crate::modal::{is_degenerate, omega_difference, relative_gap, ModalAnalysis};
 use serde::Serialize;
 
 /// An interval where modes i and i+1 veer.
@@ -48,6 +48,18 @@ pub struct Veering {
     pub exchange_mac: f64,
     /// Smallest MAC of mode i between neighbouring points of the interval.
     pub neighbour_mac_min: f64,
+}
+
+/// Below this `neighbour_mac_min`, a veering is under-resolved: the
+/// mode shape changes by more than half between two sweep points.
+pub const UNDER_RESOLVED_MAC: f64 = 0.5;
+
+impl Veering {
+    /// Whether the sweep is too coarse to follow the exchange
+    /// (`neighbour_mac_min` < [`UNDER_RESOLVED_MAC`]): refine the range.
+    pub fn under_resolved(&self) -> bool {
+        self.neighbour_mac_min < UNDER_RESOLVED_MAC
+    }
 }
 
 /// A value where modes i and i+1 have the same frequency.
@@ -76,10 +88,12 @@ pub fn mac(a: &[f64], b: &[f64]) -> f64 {
 
 /// (k²_{i+1} − k²_i, (ω_{i+1} − ω_i)/ω_{i+1}, ω_{i+1} − ω_i) of modes i, i+1.
 fn gaps(m: &ModalAnalysis, i: usize) -> (f64, f64, f64) {
-    let (lo, hi) = (m.modes[i].omega_rad_s, m.modes[i + 1].omega_rad_s);
-    let eig = (m.modes[i + 1].eigenvalue - m.modes[i].eigenvalue).max(0.0);
-    let diff = if lo + hi > 0.0 { eig / (lo + hi) } else { 0.0 };
-    (eig, if hi > 0.0 { diff / hi } else { 0.0 }, diff)
+    let (lo, hi) = (m.modes[i].eigenvalue, m.modes[i + 1].eigenvalue);
+    (
+        (hi - lo).max(0.0),
+        relative_gap(lo, hi),
+        omega_difference(lo, hi),
+    )
 }
 
 /// Finds veerings and crossings; `solve(v)` is the modal analysis at value v.
@@ -101,8 +115,9 @@ pub(crate) fn analyse(
             if !is_min || (g[p] == g[p - 1]) {
                 continue;
             }
-            let (v_min, gap_rel, gap, omega) = refine(values[p - 1], values[p + 1], i, solve)?;
-            if gap_rel <= DEGENERATE_RELATIVE_GAP {
+            let (v_min, gap_rel, gap, omega, degenerate) =
+                refine(values[p - 1], values[p + 1], i, solve)?;
+            if degenerate {
                 crossings.push(Crossing {
                     modes: [i + 1, i + 2],
                     value: v_min,
@@ -157,12 +172,13 @@ fn refine(
     b: f64,
     i: usize,
     solve: &(dyn Fn(f64) -> Result<ModalAnalysis> + Sync),
-) -> Result<(f64, f64, f64, f64)> {
-    let eval = |v: f64| -> Result<(f64, f64, f64, f64, f64)> {
+) -> Result<(f64, f64, f64, f64, bool)> {
+    let eval = |v: f64| -> Result<(f64, f64, f64, f64, f64, bool)> {
         let m = solve(v)?;
         let (eig, rel, gap) = gaps(&m, i);
-        let omega = 0.5 * (m.modes[i].omega_rad_s + m.modes[i + 1].omega_rad_s);
-        Ok((v, eig, rel, gap, omega))
+        let (w_lo, w_hi) = (m.modes[i].omega_rad_s, m.modes[i + 1].omega_rad_s);
+        let omega = 0.5 * (w_lo + w_hi);
+        Ok((v, eig, rel, gap, omega, is_degenerate(gap, w_lo, w_hi)))
     };
     let r = 0.5 * (5f64.sqrt() - 1.0);
     let (mut lo, mut hi) = (a, b);
@@ -188,5 +204,5 @@ fn refine(
             break;
         }
     }
-    Ok((best.0, best.2, best.3, best.4))
+    Ok((best.0, best.2, best.3, best.4, best.5))
 }
