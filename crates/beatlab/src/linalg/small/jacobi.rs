@@ -12,7 +12,7 @@
 use std::fmt;
 
 /// Largest n for which the callers use Jacobi; larger matrices go to faer
-/// (the measured crossover, see the module doc of [`super`]).
+/// (faster from n ≈ 7; why 12, see the module doc of [`super`]).
 pub const JACOBI_MAX_DOF: usize = 12;
 
 /// Sweeps before giving up.

@@ -18,12 +18,23 @@
 //! faer (used by [`crate::modal`] for the modal analysis proper) is built for
 //! large matrices: each call allocates its workspace and pays a fixed set-up
 //! cost. The map engine and the coalescence search solve one tiny pencil per
-//! grid cell, 10⁴–10⁸ times, with buffers they reuse. Measured on this
-//! project's machine (`cargo bench -p beatlab-bench --bench small_linalg`,
-//! eigenvalues of one symmetric n × n matrix; see `bench/README.md`),
-//! [`jacobi_eigenvalues`] is faster than faer's `self_adjoint_eigenvalues` up
-//! to the crossover n ≈ 12–16, which is why [`JACOBI_MAX_DOF`] = 12; beyond
-//! it the callers switch to faer.
+//! grid cell, 10⁴–10⁸ times, with buffers they reuse, from many threads.
+//! Measured (`cargo bench -p beatlab-bench --bench small_linalg`: eigenvalues
+//! of one symmetric positive definite n × n matrix, median per call, on this
+//! project's 2-core machine; table in `bench/README.md`):
+//!
+//! | n | 2 | 3 | 4 | 6 | 8 | 12 | 16 |
+//! |---|---|---|---|---|---|---|---|
+//! | [`jacobi_eigenvalues`] | 0.08 µs | 0.63 µs | 1.4 µs | 4.1 µs | 9.9 µs | 32 µs | 71 µs |
+//! | faer `self_adjoint_eigenvalues` | 1.3 µs | 2.4 µs | 2.9 µs | 5.6 µs | 8.2 µs | 15 µs | 26 µs |
+//!
+//! so for speed alone the crossover is n ≈ 7. [`JACOBI_MAX_DOF`] is 12
+//! nevertheless: n = 3 maps take the closed form first (Jacobi only for the
+//! cells it declines), the per-cell path for n ≥ 4 is the fallback of the
+//! row-wise engine, and two-sided Jacobi on a positive definite matrix keeps
+//! *relative* accuracy of small eigenvalues where the matrix is scaled
+//! diagonally dominant (Demmel & Veselić 1992), which a tridiagonal QR solver
+//! does not; up to n = 12 that costs at most 2× per cell. Past 12, faer.
 //!
 //! # Accuracy
 //! Cholesky and the triangular solves are backward stable (‖ΔA‖ ≲ c·n·ε‖A‖);
