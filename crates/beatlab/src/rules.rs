@@ -15,8 +15,26 @@
 //! M = I) the same rule is used with λ_min(M) = 1. The beat rules (T_b and
 //! the degenerate pair) are [`crate::modal::BeatPeriod`] and [`crate::modal::relative_gap`].
 
+use crate::error::NumericError;
+
 /// Largest accepted condition number of M.
 pub const MASS_CONDITION_LIMIT: f64 = 1e12;
+
+/// The conditioning rule of M from its extreme eigenvalues (kg):
+/// κ(M) = λ_max/λ_min ≤ [`MASS_CONDITION_LIMIT`]; returns κ(M).
+///
+/// # Errors
+/// [`NumericError::IllConditioned`] with κ(M) and the limit.
+pub fn check_mass_condition(mass_min: f64, mass_max: f64) -> Result<f64, NumericError> {
+    let condition = mass_max / mass_min;
+    if condition > MASS_CONDITION_LIMIT {
+        return Err(NumericError::IllConditioned {
+            condition,
+            limit: MASS_CONDITION_LIMIT,
+        });
+    }
+    Ok(condition)
+}
 
 /// τ₀/‖K‖_F = 64·n·ε/λ_min(M) (1/kg): the zero-eigenvalue tolerance per unit
 /// Frobenius norm of K, for kernels that compare squares (τ₀² = s²·‖K‖²_F).
@@ -46,5 +64,15 @@ mod tests {
         assert_eq!(t, 128.0 * f64::EPSILON);
         assert!((zero_eigenvalue_tolerance(4, 3.0, 0.5) / t - 12.0).abs() < 1e-15);
         assert_eq!(zero_tolerance_per_stiffness(3, 2.0), 96.0 * f64::EPSILON);
+    }
+
+    #[test]
+    fn the_condition_limit_is_inclusive() {
+        assert_eq!(check_mass_condition(1.0, 1e12).unwrap(), 1e12);
+        let e = check_mass_condition(1.0, 2e12).unwrap_err();
+        assert!(
+            matches!(e, NumericError::IllConditioned { condition, .. } if condition == 2e12),
+            "{e}"
+        );
     }
 }

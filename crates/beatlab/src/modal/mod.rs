@@ -23,8 +23,8 @@ mod charpoly;
 mod checks;
 mod eigen;
 
-use crate::rules::zero_eigenvalue_tolerance;
 pub use crate::rules::MASS_CONDITION_LIMIT;
+use crate::rules::{check_mass_condition, zero_eigenvalue_tolerance};
 pub use beat::{
     is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
@@ -90,14 +90,7 @@ impl ModalAnalysis {
     pub fn from_matrices(mass: &Matrix, stiffness: &Matrix) -> Result<Self> {
         let n = mass.dim();
         let eig = eigen::solve(mass, stiffness)?;
-        let condition = eig.mass_max_eigenvalue / eig.mass_min_eigenvalue;
-        if condition > MASS_CONDITION_LIMIT {
-            return Err(NumericError::IllConditioned {
-                condition,
-                limit: MASS_CONDITION_LIMIT,
-            }
-            .into());
-        }
+        let condition = check_mass_condition(eig.mass_min_eigenvalue, eig.mass_max_eigenvalue)?;
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
         let mut modes = Vec::with_capacity(n);
         for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {

@@ -50,6 +50,8 @@
 mod cholesky;
 mod jacobi;
 #[cfg(test)]
+pub(crate) mod testing;
+#[cfg(test)]
 mod tests;
 
 pub use cholesky::{cholesky, congruence, inverse_lower, reduce_congruence};

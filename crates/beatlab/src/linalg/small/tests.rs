@@ -1,29 +1,8 @@
 //! The small kernels against faer, in residual form: each identity must hold
 //! to a tolerance c·n·ε·(norms), and eigenvalues must agree with faer's.
 
+use super::testing::spd;
 use super::*;
-
-/// splitmix64 in [-1, 1).
-fn rng(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-}
-
-/// B Bᵀ + shift·I, symmetric (positive definite for shift > 0).
-fn spd(state: &mut u64, n: usize, shift: f64) -> Vec<f64> {
-    let b: Vec<f64> = (0..n * n).map(|_| rng(state)).collect();
-    let mut m = vec![0.0; n * n];
-    for i in 0..n {
-        for j in 0..n {
-            m[i * n + j] = (0..n).map(|p| b[i * n + p] * b[j * n + p]).sum::<f64>();
-        }
-        m[i * n + i] += shift;
-    }
-    m
-}
 
 fn norm(a: &[f64]) -> f64 {
     a.iter().map(|v| v * v).sum::<f64>().sqrt()

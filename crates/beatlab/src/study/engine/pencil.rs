@@ -24,7 +24,7 @@ use crate::linalg::small::{
     NotConverged, JACOBI_MAX_DOF,
 };
 use crate::modal::CharacteristicPolynomial;
-use crate::rules::{zero_eigenvalue_tolerance, MASS_CONDITION_LIMIT};
+use crate::rules::{check_mass_condition, zero_eigenvalue_tolerance};
 use crate::study::kernels::sym3;
 
 /// A reusable solver for pencils of one size.
@@ -62,14 +62,7 @@ impl Pencil {
         if !cholesky(m, n, &mut self.l) || lo <= 0.0 {
             return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
         }
-        let condition = hi / lo;
-        if condition > MASS_CONDITION_LIMIT {
-            return Err(NumericError::IllConditioned {
-                condition,
-                limit: MASS_CONDITION_LIMIT,
-            }
-            .into());
-        }
+        check_mass_condition(lo, hi)?;
         self.mass_min = lo;
         self.mass_known = true;
         Ok(())
@@ -155,14 +148,7 @@ pub(crate) fn check_mass_2x2(m: &[f64]) -> Result<f64> {
     if !(lo > 0.0 && a > 0.0) {
         return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
     }
-    let condition = hi / lo;
-    if condition > MASS_CONDITION_LIMIT {
-        return Err(NumericError::IllConditioned {
-            condition,
-            limit: MASS_CONDITION_LIMIT,
-        }
-        .into());
-    }
+    check_mass_condition(lo, hi)?;
     Ok(lo)
 }
 
@@ -207,29 +193,9 @@ pub(crate) fn clean_eigenvalues(out: &mut [f64], tol: f64) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::small::testing::spd;
     use crate::linalg::Matrix;
     use crate::modal::ModalAnalysis;
-
-    /// splitmix64 in [-1, 1).
-    fn rng(state: &mut u64) -> f64 {
-        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = *state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
-    fn spd(state: &mut u64, n: usize, shift: f64) -> Vec<f64> {
-        let b: Vec<f64> = (0..n * n).map(|_| rng(state)).collect();
-        let mut m = vec![0.0; n * n];
-        for i in 0..n {
-            for j in 0..n {
-                m[i * n + j] = (0..n).map(|p| b[i * n + p] * b[j * n + p]).sum::<f64>();
-            }
-            m[i * n + i] += shift;
-        }
-        m
-    }
 
     #[test]
     fn agrees_with_the_modal_solver() {
