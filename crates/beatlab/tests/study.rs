@@ -398,6 +398,33 @@ fn degenerate_cells_are_infinite_and_counted() {
     assert_eq!(json["x"]["values"].as_array().unwrap().len(), 3);
 }
 
+/// A range is bound to the model it was built for: used with another
+/// model (whose parameter at that index is another one), it is refused.
+#[test]
+fn ranges_are_bound_to_their_model() {
+    let paper = Model::load("paper").unwrap();
+    let chain = Model::load("chain").unwrap();
+    let c1 = ParamRange::parse("c1=100:200:3", Spacing::Linear, &paper).unwrap();
+    let c2 = ParamRange::parse("c2=100:200:3", Spacing::Linear, &paper).unwrap();
+    let e = Sweep::run(&chain, &c1).unwrap_err();
+    assert!(
+        matches!(
+            &e,
+            beatlab::Error::Study(beatlab::error::StudyError::RangeNotOfModel { parameter, .. })
+                if parameter == "c1"
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("model `chain`"), "{e}");
+    let e = BeatMap::new(&chain, c1.clone(), c2.clone(), Quantity::Omega1).unwrap_err();
+    assert!(e.to_string().contains("built for another model"), "{e}");
+    // With its own model it is accepted, and `new` derives the unit as `parse` does.
+    assert!(Sweep::run(&paper, &c1).is_ok());
+    let built = ParamRange::new(&paper, "c1", Spacing::Linear, 100.0, 200.0, 3).unwrap();
+    assert_eq!(built, c1);
+    assert_eq!((built.count(), built.unit()), (3, "N/m"));
+}
+
 #[test]
 fn map_errors() {
     let model = Model::load("paper").unwrap();

@@ -48,7 +48,7 @@ impl Default for PaperOptions {
     }
 }
 
-/// A computed map with its values (row-major, ny × nx, row i = y[i]).
+/// A computed map with its values (row-major, ny × nx, row i = y_i).
 #[derive(Debug, Clone)]
 pub struct MapData {
     /// The summary (axes, extremes, coalescence points).

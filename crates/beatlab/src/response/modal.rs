@@ -172,7 +172,7 @@ impl FreeResponse {
     /// multiplications (error ≲ 33·ε relative, far below 1e-12). The modal
     /// coordinates ηᵢ, η̇ᵢ of a block are then combined into x, v, a with
     /// contiguous multiply-adds (compiled for AVX-512/AVX2 too, see
-    /// [`crate::simd`]).
+    /// `crate::simd`).
     /// Pieces of 4096 samples are computed in parallel (rayon); each sample's
     /// value does not depend on how the grid is cut.
     pub fn sample(&self, grid: TimeGrid) -> Trajectory {

@@ -3,7 +3,7 @@
 //!
 //! Over the grid x_j (j < nx) × y_i (i < ny) of two [`ParamRange`]s, with
 //! every other parameter as in the model, each cell holds one [`Quantity`]
-//! (T_b, ω₁, ω₂ or ω₂ − ω₁; the rules of [`super::cell`]). Row i of the map
+//! (T_b, ω₁, ω₂ or ω₂ − ω₁; the rules of one cell, `study::cell`). Row i of the map
 //! is y_i, so the grid is stored (ny, nx) in C order.
 //!
 //! Engine (`super::engine`): M and K are assembled from the model at every
@@ -192,7 +192,7 @@ impl<'m> BeatMap<'m> {
 
     /// Computes rows `rows` into `values` and `gaps` (row-major, in parallel):
     /// the quantity, and the squared relative gap ((ω₂ − ω₁)/ω₂)², exactly 0
-    /// where ω₁ = ω₂ (degenerate; see [`super::cell`]).
+    /// where ω₁ = ω₂ (degenerate; see `study::cell`).
     ///
     /// # Errors
     /// Any error at a cell, wrapped in [`Error::AtPoint`].

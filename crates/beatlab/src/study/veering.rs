@@ -7,7 +7,7 @@
 //! model at each trial value, and then, with the relative frequency gap
 //! (ω_{i+1} − ω_i)/ω_{i+1} there:
 //!
-//! - **crossing**: the relative gap is ≤ [`DEGENERATE_RELATIVE_GAP`] — the
+//! - **crossing**: the relative gap is ≤ [`crate::modal::DEGENERATE_RELATIVE_GAP`] — the
 //!   frequencies coincide there (sorted modes meet in a V). For a 2-DOF
 //!   symmetric-definite pencil this needs K = λM, which one parameter can
 //!   reach only in special (e.g. decoupled or symmetric) models;
