@@ -23,7 +23,9 @@ fn main() -> ExitCode {
 }
 
 fn run() -> anyhow::Result<()> {
+    use anyhow::Context;
     use clap::Parser;
+    output::install_signal_cleanup().context("cannot install the signal handlers")?;
     let cli = match cli::Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -1,0 +1,163 @@
+//! [`AtomicFile`]: one output being written, under a hidden temporary name in
+//! the folder of the file it will replace, or straight into a FIFO or device.
+
+use super::live;
+use super::target::{folder_of, resolve, Target};
+use anyhow::{Context, Result};
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+/// `.NAME.KIND-PID` next to `path`: the hidden name of a temporary (`tmp`)
+/// or of the hard link to the previous file kept during a commit (`old`).
+pub(super) fn hidden_name(path: &Path, kind: &str) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.{kind}-{}", std::process::id()))
+}
+
+/// A file written under a temporary name and renamed over its target by
+/// [`commit_all`](super::commit_all); dropped uncommitted, the temporary is
+/// removed (and the folders the run created, once empty). For a FIFO or a
+/// device the bytes go straight in and there is no temporary.
+pub struct AtomicFile {
+    /// The path as given (named in messages).
+    pub(super) path: PathBuf,
+    /// The regular file to replace (the end of the symlink chain), or the
+    /// path itself when written directly.
+    pub(super) real: PathBuf,
+    /// The temporary next to `real`; `None` when written directly.
+    pub(super) tmp: Option<PathBuf>,
+    pub(super) writer: Option<BufWriter<std::fs::File>>,
+}
+
+impl AtomicFile {
+    /// Creates the folder of `path` if missing (recorded, so that a failed
+    /// run removes it again), resolves what `path` names and opens the
+    /// temporary (or the FIFO or device).
+    pub fn create(path: &Path) -> Result<Self> {
+        let mut live = live::lock();
+        let result = Self::create_locked(&mut live, path);
+        if result.is_err() {
+            live.prune_folders();
+        }
+        result
+    }
+
+    fn create_locked(live: &mut live::Live, path: &Path) -> Result<Self> {
+        let dir = folder_of(path);
+        live.create_folders(dir).with_context(|| {
+            format!(
+                "cannot write {}: cannot create folder {}",
+                path.display(),
+                dir.display()
+            )
+        })?;
+        let (real, tmp, file) = match resolve(path)? {
+            Target::Direct(file) => (path.to_path_buf(), None, file),
+            Target::Replace(real) => {
+                let tmp = hidden_name(&real, "tmp");
+                let file = std::fs::OpenOptions::new()
+                    .write(true)
+                    .create(true)
+                    .truncate(true)
+                    .open(&tmp)
+                    .with_context(|| {
+                        format!(
+                            "cannot write {}: cannot create a temporary in {}",
+                            path.display(),
+                            folder_of(&real).display()
+                        )
+                    })?;
+                live.add_temp(tmp.clone());
+                (real, Some(tmp), file)
+            }
+        };
+        Ok(Self {
+            path: path.to_path_buf(),
+            real,
+            tmp,
+            writer: Some(BufWriter::with_capacity(1 << 20, file)),
+        })
+    }
+
+    /// The writer.
+    pub fn writer(&mut self) -> &mut BufWriter<std::fs::File> {
+        self.writer.as_mut().expect("writer present until commit")
+    }
+
+    /// The path as given.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if let Some(w) = self.writer.take() {
+            drop(w.into_parts());
+            if let Some(tmp) = &self.tmp {
+                let mut live = live::lock();
+                live.remove_temp(tmp);
+                live.prune_folders();
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    /// Dropped uncommitted, a file removes its temporary and the folders
+    /// its creation made, and keeps the folder that was there.
+    #[test]
+    fn a_dropped_file_removes_its_temporary_and_new_folders() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut f = AtomicFile::create(&dir.path().join("new/deeper/a.csv")).unwrap();
+        f.writer().write_all(b"data").unwrap();
+        assert!(dir
+            .path()
+            .join("new/deeper/.a.csv.tmp-".to_string() + &std::process::id().to_string())
+            .is_file());
+        drop(f);
+        assert!(names(dir.path()).is_empty());
+    }
+
+    /// A folder at the target is refused before anything is created.
+    #[test]
+    fn a_folder_at_the_target_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("a.csv")).unwrap();
+        let err = AtomicFile::create(&dir.path().join("a.csv")).err().unwrap();
+        assert!(format!("{err:#}").contains("a folder of that name is in the way"));
+        assert_eq!(names(dir.path()), ["a.csv"]);
+    }
+
+    /// A symlink's temporary is made next to its target, not next to the link.
+    #[test]
+    fn a_symlink_is_followed_to_its_target_folder() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("real")).unwrap();
+        std::fs::write(dir.path().join("real/a.csv"), "old").unwrap();
+        std::os::unix::fs::symlink("real/a.csv", dir.path().join("link.csv")).unwrap();
+        let f = AtomicFile::create(&dir.path().join("link.csv")).unwrap();
+        assert_eq!(f.real, dir.path().join("real/a.csv"));
+        assert_eq!(
+            f.tmp.as_deref(),
+            Some(hidden_name(&f.real, "tmp").as_path())
+        );
+        assert!(f.tmp.as_ref().unwrap().is_file());
+    }
+}
