@@ -2,6 +2,8 @@
 //!
 //! `main` calls [`run`], and maps every error to one message on stderr and
 //! exit status 2 in one place. Nothing is printed on stdout on failure.
+//! SIGINT and SIGTERM remove the run's temporaries and exit with 130 and 143
+//! ([`output::install_signal_cleanup`]).
 
 mod cli;
 mod commands;
