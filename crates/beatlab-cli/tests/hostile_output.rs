@@ -80,6 +80,16 @@ fn succeeds(cwd: &Path, args: &[&str]) -> Output {
     out
 }
 
+/// Whether /sys is sysfs (which refuses new entries even to root); if not,
+/// the read-only cases that use it are skipped, saying so.
+fn sysfs() -> bool {
+    let ok = Path::new("/sys/kernel").is_dir();
+    if !ok {
+        eprintln!("skipped: /sys is not sysfs here");
+    }
+    ok
+}
+
 fn args<'a>(head: &[&'a str], tail: &[&'a str]) -> Vec<&'a str> {
     head.iter().chain(tail).copied().collect()
 }
@@ -114,6 +124,9 @@ fn sweep_out_into_a_parent_that_cannot_be_created() {
 /// CI, where permission bits do not stop anything).
 #[test]
 fn sweep_out_into_a_read_only_place() {
+    if !sysfs() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     for out in ["/sys/beatlab-hostile.csv", "/sys/beatlab-hostile/s.csv"] {
         fails_touching_nothing(dir.path(), &args(&SWEEP, &["--out", out]), out);
@@ -199,6 +212,65 @@ fn sweep_out_through_a_symlink_into_a_missing_folder() {
     assert!(err.contains("nowhere"), "{err}");
 }
 
+#[test]
+fn sweep_out_onto_a_symlink_loop() {
+    let dir = tempfile::tempdir().unwrap();
+    std::os::unix::fs::symlink("b.csv", dir.path().join("a.csv")).unwrap();
+    std::os::unix::fs::symlink("a.csv", dir.path().join("b.csv")).unwrap();
+    let err = fails_touching_nothing(dir.path(), &args(&SWEEP, &["--out", "a.csv"]), "a.csv");
+    assert!(err.contains("symbolic links"), "{err}");
+}
+
+/// A device where `--out` expects a folder: refused, the node untouched.
+#[test]
+fn simulate_out_onto_a_device() {
+    let dir = tempfile::tempdir().unwrap();
+    let err = fails_touching_nothing(
+        dir.path(),
+        &["simulate", "--duration", "1", "--out", "/dev/full"],
+        "/dev/full",
+    );
+    assert!(err.contains("not a folder"), "{err}");
+    assert!(std::fs::symlink_metadata("/dev/full")
+        .unwrap()
+        .file_type()
+        .is_char_device());
+}
+
+/// `--out` a symlink to a folder: the files go into the folder, the link
+/// stays.
+#[test]
+fn map_out_onto_a_symlink_to_a_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("real")).unwrap();
+    std::os::unix::fs::symlink("real", dir.path().join("m")).unwrap();
+    succeeds(
+        dir.path(),
+        &[
+            "map",
+            "--x",
+            "c1=100:2000:5",
+            "--y",
+            "c2=100:2000:5",
+            "--out",
+            "m",
+        ],
+    );
+    let t = tree(dir.path());
+    assert_eq!(t[Path::new("m")], Entry::Link("real".into()));
+    let names: Vec<_> = t.keys().map(|k| k.display().to_string()).collect();
+    assert_eq!(
+        names,
+        [
+            "m",
+            "real",
+            "real/map.csv",
+            "real/map.npy",
+            "real/summary.json"
+        ]
+    );
+}
+
 /// A FIFO read by another thread gets the bytes and stays a FIFO.
 #[test]
 fn sweep_out_into_a_fifo() {
@@ -276,6 +348,9 @@ fn map_out_onto_a_file_where_a_folder_is_expected() {
 
 #[test]
 fn map_out_into_a_read_only_place() {
+    if !sysfs() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let out = "/sys/beatlab-hostile-map";
     fails_touching_nothing(
@@ -384,6 +459,9 @@ fn plot_out_onto_a_folder() {
 
 #[test]
 fn plot_out_into_a_read_only_place() {
+    if !sysfs() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let out = "/sys/beatlab-hostile/p.svg";
     fails_touching_nothing(dir.path(), &["plot", "1", "--out", out], out);

@@ -53,7 +53,7 @@ impl Live {
                 Ok(_) => {
                     return Err(std::io::Error::new(
                         std::io::ErrorKind::AlreadyExists,
-                        format!("{} is a file, not a folder", d.display()),
+                        format!("{} exists and is not a folder", d.display()),
                     ))
                 }
                 Err(_) => missing.push(d.to_path_buf()),
