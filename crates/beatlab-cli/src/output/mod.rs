@@ -21,6 +21,8 @@
 
 mod atomic;
 mod commit;
+#[cfg(test)]
+mod commit_tests;
 mod live;
 mod target;
 
