@@ -5,9 +5,20 @@
 //! ```text
 //! κ(M) = λ_max(M)/λ_min(M) ≤ MASS_CONDITION_LIMIT = 1e12
 //! τ₀ = 64·n·ε·‖K‖_F / λ_min(M)        (rad²/s²)
-//! |k²| ≤ τ₀  → a rigid-body zero (k² := 0, ω = 0)
+//! |k²| ≤ τ₀ and not certified → a rigid-body zero (k² := 0, ω = 0)
 //! k² < −τ₀   → an error: the model is unstable
+//! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
+//! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
 //! ```
+//!
+//! τ₀ is normwise, and a graded pencil (stiffness or mass ratios of 10⁴…10¹²)
+//! can have a well-determined eigenvalue below it. So the rigid-body rule is
+//! [`is_rigid_body`]: an eigenvalue is zero when it is below τ₀ *and* the
+//! modal analysis could not certify it to relative accuracy
+//! [`RELATIVE_ACCURACY_LIMIT`] (the componentwise bound b_i of
+//! [`crate::modal`]'s accuracy check). Kernels that do not compute b_i (the
+//! map engine, the coalescence search, the static check of K) apply the same
+//! rule with no certificate, i.e. |k²| ≤ τ₀ alone.
 //!
 //! τ₀ bounds the absolute error of a backward-stable symmetric eigensolver on
 //! the reduced matrix L⁻¹KL⁻ᵀ (‖L⁻¹KL⁻ᵀ‖₂ ≤ ‖K‖_F/λ_min(M)) with a safety
@@ -17,6 +28,25 @@
 
 /// Largest accepted condition number of M.
 pub const MASS_CONDITION_LIMIT: f64 = 1e12;
+
+/// Diagonal spread (max/min of the positive diagonal entries of M or K)
+/// above which the modal analysis uses the scaled reduction
+/// ([`crate::modal`], graded pencils); at or below it the unscaled one,
+/// bit-identical to earlier releases.
+pub const GRADING_RATIO: f64 = 1e3;
+
+/// Largest accepted relative error bound b_i of a non-rigid eigenvalue; a
+/// larger one is refused ([`crate::error::NumericError::RelativeAccuracy`]).
+pub const RELATIVE_ACCURACY_LIMIT: f64 = 1e-8;
+
+/// Whether the eigenvalue `k2` (rad²/s²) is a rigid-body zero: |k²| ≤ τ₀
+/// (`zero_tolerance`) and not certified nonzero, i.e. `relative_bound` (the
+/// b_i of the accuracy check, `None` when it could not be computed) is not
+/// ≤ [`RELATIVE_ACCURACY_LIMIT`].
+#[inline]
+pub fn is_rigid_body(k2: f64, zero_tolerance: f64, relative_bound: Option<f64>) -> bool {
+    k2.abs() <= zero_tolerance && !relative_bound.is_some_and(|b| b <= RELATIVE_ACCURACY_LIMIT)
+}
 
 /// τ₀/‖K‖_F = 64·n·ε/λ_min(M) (1/kg): the zero-eigenvalue tolerance per unit
 /// Frobenius norm of K, for kernels that compare squares (τ₀² = s²·‖K‖²_F).
@@ -46,5 +76,13 @@ mod tests {
         assert_eq!(t, 128.0 * f64::EPSILON);
         assert!((zero_eigenvalue_tolerance(4, 3.0, 0.5) / t - 12.0).abs() < 1e-15);
         assert_eq!(zero_tolerance_per_stiffness(3, 2.0), 96.0 * f64::EPSILON);
+    }
+
+    #[test]
+    fn a_certified_eigenvalue_below_tau0_is_not_rigid() {
+        assert!(is_rigid_body(1e-20, 1e-14, None));
+        assert!(is_rigid_body(1e-20, 1e-14, Some(0.5)));
+        assert!(!is_rigid_body(1e-20, 1e-14, Some(1e-12)));
+        assert!(!is_rigid_body(1e-10, 1e-14, None));
     }
 }

@@ -50,6 +50,19 @@ pub enum NumericError {
         /// The tolerance it had to meet.
         tolerance: f64,
     },
+    /// A non-rigid eigenvalue whose relative accuracy cannot be guaranteed:
+    /// its componentwise bound b (|k̂² − k²|/k² ≤ b) exceeds the limit.
+    #[error("mode {index}: relative accuracy of eigenvalue k² = {eigenvalue:.6e} rad²/s² cannot be guaranteed (bound {bound:.3e} exceeds {limit:.0e}): the data do not determine it; results withheld")]
+    RelativeAccuracy {
+        /// 1-based mode index.
+        index: usize,
+        /// The computed eigenvalue, rad²/s².
+        eigenvalue: f64,
+        /// The relative error bound b of mode `index` (∞ when none could be formed).
+        bound: f64,
+        /// [`crate::rules::RELATIVE_ACCURACY_LIMIT`].
+        limit: f64,
+    },
     /// An eigenvalue iteration did not converge.
     #[error("eigen solver failed on {what}")]
     Eigensolver {

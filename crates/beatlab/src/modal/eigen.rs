@@ -9,7 +9,9 @@
 //! C is formed with two triangular solves and symmetrised; its eigenpairs come
 //! from faer's self-adjoint eigensolver (ascending order). The eigenvectors φ
 //! returned are therefore mass-normalised. The eigenvalues of M are computed
-//! too: they give κ(M), on which the rounding tolerances depend.
+//! too: they give κ(M), on which the rounding tolerances depend. Graded
+//! pencils (diagonal spread > [`crate::rules::GRADING_RATIO`]) take the
+//! scaled reduction of [`super::graded`] instead.
 
 use crate::error::{NumericError, Result};
 use crate::linalg::Matrix;
@@ -23,6 +25,8 @@ pub(crate) struct GeneralizedEigen {
     pub vectors: Vec<Vec<f64>>,
     pub mass_min_eigenvalue: f64,
     pub mass_max_eigenvalue: f64,
+    /// κ(M̃) of the scaled mass matrix when the graded reduction was used.
+    pub scaled_mass_condition: Option<f64>,
 }
 
 /// Solves K φ = λ M φ for symmetric K and symmetric positive definite M.
@@ -41,6 +45,9 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
                 source: e.into(),
             })?;
     let (mass_min, mass_max) = (mass_eigs[0], mass_eigs[n - 1]);
+    if super::graded::is_graded(mass, stiffness) {
+        return super::graded::solve(mass, stiffness, mass_min, mass_max);
+    }
     let llt = m
         .llt(Side::Lower)
         .map_err(|_| NumericError::MassNotPositiveDefinite {
@@ -77,5 +84,6 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
         vectors,
         mass_min_eigenvalue: mass_min,
         mass_max_eigenvalue: mass_max,
+        scaled_mass_condition: None,
     })
 }

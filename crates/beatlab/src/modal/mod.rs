@@ -18,13 +18,15 @@
 //! characteristic polynomial (Eqs. 10–11) is solved independently and its
 //! roots must agree with the solver's.
 
+mod accuracy;
 mod beat;
 mod charpoly;
 mod checks;
 mod eigen;
+mod graded;
 
-use crate::rules::zero_eigenvalue_tolerance;
 pub use crate::rules::MASS_CONDITION_LIMIT;
+use crate::rules::{is_rigid_body, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT};
 pub use beat::{
     is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
@@ -71,6 +73,11 @@ pub struct ModalAnalysis {
     pub characteristic_polynomial: Option<CharacteristicPolynomial>,
     /// The self-checks this result passed.
     pub checks: SelfChecks,
+    /// Per mode, the certified bound b_i on |k̂² − k²|/k² (≤
+    /// [`RELATIVE_ACCURACY_LIMIT`]); `None` for rigid-body modes. Not
+    /// serialised (the JSON of `modes` is unchanged).
+    #[serde(skip)]
+    pub relative_accuracy: Vec<Option<f64>>,
 }
 
 impl ModalAnalysis {
@@ -91,16 +98,22 @@ impl ModalAnalysis {
         let n = mass.dim();
         let eig = eigen::solve(mass, stiffness)?;
         let condition = eig.mass_max_eigenvalue / eig.mass_min_eigenvalue;
-        if condition > MASS_CONDITION_LIMIT {
+        // κ(M) ≤ limit, the rule of every path; the graded reduction's
+        // accuracy depends on κ(M̃) of the scaled M, which must meet it too.
+        let limited = eig
+            .scaled_mass_condition
+            .map_or(condition, |c| c.max(condition));
+        if limited > MASS_CONDITION_LIMIT {
             return Err(NumericError::IllConditioned {
-                condition,
+                condition: limited,
                 limit: MASS_CONDITION_LIMIT,
             }
             .into());
         }
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
-        let mut modes = Vec::with_capacity(n);
-        for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
+        let unshifted = accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, 0.0);
+        let mut rigid = Vec::with_capacity(n);
+        for (i, &lambda) in eig.values.iter().enumerate() {
             if lambda < -zero_tol {
                 return Err(NumericError::NegativeEigenvalue {
                     index: i + 1,
@@ -109,10 +122,23 @@ impl ModalAnalysis {
                 }
                 .into());
             }
-            let rigid = lambda.abs() <= zero_tol;
-            let lambda = if rigid { 0.0 } else { lambda };
-            modes.push(make_mode(i + 1, lambda, phi.clone(), rigid));
+            rigid.push(is_rigid_body(
+                lambda,
+                zero_tol,
+                unshifted.as_ref().map(|b| b[i]),
+            ));
         }
+        let modes: Vec<Mode> = eig
+            .values
+            .iter()
+            .zip(&eig.vectors)
+            .zip(&rigid)
+            .enumerate()
+            .map(|(i, ((&lambda, phi), &rigid))| {
+                let lambda = if rigid { 0.0 } else { lambda };
+                make_mode(i + 1, lambda, phi.clone(), rigid)
+            })
+            .collect();
         let characteristic_polynomial = (n == 2).then(|| {
             CharacteristicPolynomial::new(
                 [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]],
@@ -129,12 +155,14 @@ impl ModalAnalysis {
             condition,
             characteristic_polynomial.as_ref(),
         )?;
+        let relative_accuracy = certify(mass, stiffness, &eig, &rigid, unshifted)?;
         let beats = beat::adjacent(&modes);
         Ok(Self {
             modes,
             beats,
             characteristic_polynomial,
             checks,
+            relative_accuracy,
         })
     }
 
@@ -152,6 +180,52 @@ impl ModalAnalysis {
     pub fn omegas(&self) -> Vec<f64> {
         self.modes.iter().map(|m| m.omega_rad_s).collect()
     }
+}
+
+/// The relative-accuracy check of [`accuracy`]: the bound b_i of every
+/// non-rigid mode (σ = 0 when K has a Cholesky factor and no mode is rigid,
+/// else σ = the smallest non-rigid eigenvalue), refused above
+/// [`RELATIVE_ACCURACY_LIMIT`].
+fn certify(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    eig: &eigen::GeneralizedEigen,
+    rigid: &[bool],
+    unshifted: Option<Vec<f64>>,
+) -> Result<Vec<Option<f64>>> {
+    let sigma = eig
+        .values
+        .iter()
+        .zip(rigid)
+        .filter(|(_, &r)| !r)
+        .map(|(&v, _)| v)
+        .fold(f64::INFINITY, f64::min);
+    let bounds = match unshifted {
+        Some(b) if !rigid.contains(&true) => Some(b),
+        _ if sigma.is_finite() => {
+            accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, sigma)
+        }
+        _ => None,
+    };
+    let mut out = Vec::with_capacity(rigid.len());
+    for (i, (&lambda, &r)) in eig.values.iter().zip(rigid).enumerate() {
+        if r {
+            out.push(None);
+            continue;
+        }
+        let b = bounds.as_ref().map_or(f64::INFINITY, |b| b[i]);
+        if !(b <= RELATIVE_ACCURACY_LIMIT) {
+            return Err(NumericError::RelativeAccuracy {
+                index: i + 1,
+                eigenvalue: lambda,
+                bound: b,
+                limit: RELATIVE_ACCURACY_LIMIT,
+            }
+            .into());
+        }
+        out.push(Some(b));
+    }
+    Ok(out)
 }
 
 /// Builds a mode from its eigenvalue and mass-normalised vector.

@@ -71,6 +71,60 @@ pub(super) fn jacobi_sweeps(
     out: &mut [f64],
     max_sweeps: usize,
 ) -> Result<(), NotConverged> {
+    let result = sweeps(a, n, max_sweeps, None);
+    for i in 0..n {
+        out[i] = a[i * n + i];
+    }
+    out[..n].sort_by(f64::total_cmp);
+    result
+}
+
+/// Eigenvalues (ascending, into `values[..n]`) and orthonormal eigenvectors
+/// (column j of the row-major `vectors`, n × n, belongs to `values[j]`) of
+/// the symmetric `a` (destroyed). The rotations are those of
+/// [`jacobi_eigenvalues`] (same eigenvalues, bit for bit), accumulated as
+/// V ← V·J(p, q, θ) from V = I; `work` (length ≥ n²) is scratch.
+///
+/// # Errors
+/// As [`jacobi_eigenvalues`].
+pub fn jacobi_eigen(
+    a: &mut [f64],
+    n: usize,
+    values: &mut [f64],
+    vectors: &mut [f64],
+    work: &mut [f64],
+) -> Result<(), NotConverged> {
+    let v = &mut work[..n * n];
+    v.fill(0.0);
+    for i in 0..n {
+        v[i * n + i] = 1.0;
+    }
+    let result = sweeps(a, n, JACOBI_MAX_SWEEPS, Some(&mut *v));
+    for c in 0..n {
+        values[c] = a[c * n + c];
+    }
+    vectors[..n * n].copy_from_slice(v);
+    // Insertion sort of the pairs by eigenvalue (columns move with values).
+    for c in 1..n {
+        let mut j = c;
+        while j > 0 && values[j - 1].total_cmp(&values[j]).is_gt() {
+            values.swap(j - 1, j);
+            for r in 0..n {
+                vectors.swap(r * n + j - 1, r * n + j);
+            }
+            j -= 1;
+        }
+    }
+    result
+}
+
+/// Cyclic sweeps on `a` until it is diagonal, rotating `v` (V ← V·J) too.
+fn sweeps(
+    a: &mut [f64],
+    n: usize,
+    max_sweeps: usize,
+    mut v: Option<&mut [f64]>,
+) -> Result<(), NotConverged> {
     let mut converged = false;
     for sweep in 0..max_sweeps {
         let off = off_diagonal(a, n);
@@ -85,14 +139,18 @@ pub(super) fn jacobi_sweeps(
         };
         for p in 0..n {
             for q in p + 1..n {
-                rotate(a, n, p, q, sweep, thresh);
+                if let Some((s, tau)) = rotate(a, n, p, q, sweep, thresh) {
+                    if let Some(v) = v.as_deref_mut() {
+                        for r in 0..n {
+                            let (vrp, vrq) = (v[r * n + p], v[r * n + q]);
+                            v[r * n + p] = vrp - s * (vrq + tau * vrp);
+                            v[r * n + q] = vrq + s * (vrp - tau * vrq);
+                        }
+                    }
+                }
             }
         }
     }
-    for i in 0..n {
-        out[i] = a[i * n + i];
-    }
-    out[..n].sort_by(f64::total_cmp);
     let off = off_diagonal(a, n);
     if converged || off == 0.0 {
         Ok(())
@@ -104,19 +162,27 @@ pub(super) fn jacobi_sweeps(
     }
 }
 
-/// One Jacobi rotation annihilating a_pq (or skipping it).
+/// One Jacobi rotation annihilating a_pq (or skipping it); returns the
+/// rotation's (s, τ = s/(1 + c)) when it rotated.
 #[inline(always)]
-fn rotate(a: &mut [f64], n: usize, p: usize, q: usize, sweep: usize, thresh: f64) {
+fn rotate(
+    a: &mut [f64],
+    n: usize,
+    p: usize,
+    q: usize,
+    sweep: usize,
+    thresh: f64,
+) -> Option<(f64, f64)> {
     let apq = a[p * n + q];
     let g = 100.0 * apq.abs();
     let (app, aqq) = (a[p * n + p], a[q * n + q]);
     if sweep > 3 && app.abs() + g == app.abs() && aqq.abs() + g == aqq.abs() {
         a[p * n + q] = 0.0;
         a[q * n + p] = 0.0;
-        return;
+        return None;
     }
     if apq.abs() <= thresh || apq == 0.0 {
-        return;
+        return None;
     }
     let h = aqq - app;
     let t = if h.abs() + g == h.abs() {
@@ -150,6 +216,7 @@ fn rotate(a: &mut [f64], n: usize, p: usize, q: usize, sweep: usize, thresh: f64
         a[r * n + q] = new_rq;
         a[q * n + r] = new_rq;
     }
+    Some((s, tau))
 }
 
 /// Smallest and largest eigenvalue of the symmetric `a` (destroyed), by

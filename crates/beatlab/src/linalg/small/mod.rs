@@ -10,6 +10,7 @@
 //! | y = A x | [`mul_vec`] | n² |
 //! | A += v·g gᵀ (sparse g, exactly symmetric) | [`add_rank_one`] | nnz(g)² |
 //! | eigenvalues of symmetric A (cyclic Jacobi) | [`jacobi_eigenvalues`] | ≈ 6n³ per sweep… 3–6 sweeps |
+//! | eigenvalues and eigenvectors (same rotations, accumulated) | [`jacobi_eigen`] | ≈ 9n³ per sweep |
 //! | smallest and largest eigenvalue | [`extreme_eigenvalues`] | Jacobi, or faer past [`JACOBI_MAX_DOF`] |
 //! | 3 × 3 solve (partial pivoting) | [`solve3`] | 27 |
 //!
@@ -54,7 +55,8 @@ mod tests;
 
 pub use cholesky::{cholesky, congruence, inverse_lower, reduce_congruence};
 pub use jacobi::{
-    extreme_eigenvalues, jacobi_eigenvalues, NotConverged, JACOBI_MAX_DOF, JACOBI_MAX_SWEEPS,
+    extreme_eigenvalues, jacobi_eigen, jacobi_eigenvalues, NotConverged, JACOBI_MAX_DOF,
+    JACOBI_MAX_SWEEPS,
 };
 
 /// y = A x for the n × n row-major `a`.

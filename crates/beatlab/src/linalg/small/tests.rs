@@ -201,3 +201,32 @@ fn rank_one_mul_vec_and_solve3() {
     )
     .is_none());
 }
+
+#[test]
+fn jacobi_eigen_vectors_diagonalise_and_values_match_the_values_only_kernel() {
+    let mut state = 7u64;
+    for n in [1, 2, 3, 5, 8, JACOBI_MAX_DOF] {
+        let a = spd(&mut state, n, 0.1);
+        let (mut w1, mut w2) = (a.clone(), a.clone());
+        let mut ev = vec![0.0; n];
+        jacobi_eigenvalues(&mut w1, n, &mut ev).unwrap();
+        let (mut values, mut vectors, mut work) =
+            (vec![0.0; n], vec![0.0; n * n], vec![0.0; n * n]);
+        super::jacobi_eigen(&mut w2, n, &mut values, &mut vectors, &mut work).unwrap();
+        assert_eq!(values, ev, "same rotations, same bits (n = {n})");
+        // Vᵀ A V = diag(values), Vᵀ V = I.
+        let av = matmul(&a, &vectors, n);
+        let vt = transpose(&vectors, n);
+        let d = matmul(&vt, &av, n);
+        let vtv = matmul(&vt, &vectors, n);
+        let scale = norm(&a);
+        for i in 0..n {
+            for j in 0..n {
+                let want = if i == j { values[i] } else { 0.0 };
+                assert!((d[i * n + j] - want).abs() <= 1e-13 * scale, "n = {n}");
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((vtv[i * n + j] - want).abs() <= 1e-13, "n = {n}");
+            }
+        }
+    }
+}
