@@ -75,6 +75,11 @@ def cases():
         out.append((f"n = 6 chain, stiffness ratio 1e{e}", m, k))
         m, k = chain(geometric(5, r), list(reversed(geometric(6, r))))
         out.append((f"n = 5 chain, mass and stiffness ratios 1e{e}", m, k))
+        lo, hi = 1 / s, s
+        m, k = chain([lo, hi, lo, hi, lo], [1.0] * 6)
+        out.append((f"n = 5 chain, alternating masses, ratio 1e{e}", m, k))
+        m, k = chain([1.0] * 6, [hi, lo, hi, lo, hi, lo, hi])
+        out.append((f"n = 6 chain, alternating springs, ratio 1e{e}", m, k))
     return out
 
 
@@ -88,6 +93,10 @@ def main():
             "mass": [[repr(x) for x in row] for row in m],
             "stiffness": [[repr(x) for x in row] for row in k],
             "eigenvalues": [mp.nstr(v, 30) for v in ev],
+            # Alternating springs: K_ii = hi + lo keeps lo only to ε·hi/lo,
+            # so the entries of K do not determine λ₁ to 1e-12 (the spring
+            # constants would); beatlab must certify or refuse, not 1e-12.
+            "well_determined": "alternating springs" not in name,
         })
     path = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab",
                         "tests", "fixtures", "graded.json")

@@ -1,6 +1,9 @@
 //! Graded pencils (mass or stiffness ratios 1e4 … 1e12, n = 2, 5, 6): every
 //! eigenvalue to 1e-12 relative against 50-digit references, and refusal of
-//! pencils whose small eigenvalue the data do not determine.
+//! pencils whose small eigenvalue the data do not determine. The cases the
+//! fixture marks `well_determined: false` (alternating stiff and soft springs,
+//! whose K entries hi + lo keep lo only to ε·hi/lo) must be certified within
+//! their bound (≤ 1e-8) or refused by the relative-accuracy check.
 //!
 //! The references are `tests/fixtures/graded.json`, written by
 //! `tools/graded_reference.py` (mpmath, 50 digits; Cholesky reduction +
@@ -33,13 +36,22 @@ fn graded_pencils_are_right_to_1e_12_relative() {
     let text = include_str!("fixtures/graded.json");
     let fixture: Value = serde_json::from_str(text).unwrap();
     let cases = fixture["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 20);
+    assert_eq!(cases.len(), 26);
     let mut worst = 0.0f64;
     for case in cases {
         let name = case["name"].as_str().unwrap();
         let (m, k) = (matrix(&case["mass"]), matrix(&case["stiffness"]));
-        let a =
-            ModalAnalysis::from_matrices(&m, &k).unwrap_or_else(|e| panic!("{name}: refused: {e}"));
+        let determined = case["well_determined"].as_bool().unwrap();
+        let a = match ModalAnalysis::from_matrices(&m, &k) {
+            Ok(a) => a,
+            Err(Error::Numeric(NumericError::RelativeAccuracy { index, bound, .. }))
+                if !determined =>
+            {
+                println!("{name}: refused (mode {index}, bound {bound:.2e})");
+                continue;
+            }
+            Err(e) => panic!("{name}: refused: {e}"),
+        };
         let reference: Vec<f64> = case["eigenvalues"]
             .as_array()
             .unwrap()
@@ -57,7 +69,7 @@ fn graded_pencils_are_right_to_1e_12_relative() {
             let err = ((mode.eigenvalue - want) / want).abs();
             case_worst = case_worst.max(err);
             assert!(
-                err <= 1e-12,
+                err <= if determined { 1e-12 } else { 1e-8 },
                 "{name}: mode {}: {} vs {want} (relative error {err:.2e})",
                 mode.index,
                 mode.eigenvalue
@@ -73,9 +85,11 @@ fn graded_pencils_are_right_to_1e_12_relative() {
             );
         }
         println!("{name}: max relative error {case_worst:.2e}");
-        worst = worst.max(case_worst);
+        if determined {
+            worst = worst.max(case_worst);
+        }
     }
-    println!("worst relative error over all cases: {worst:.2e}");
+    println!("worst relative error over the well-determined cases: {worst:.2e}");
 }
 
 #[track_caller]
