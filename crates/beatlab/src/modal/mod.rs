@@ -10,13 +10,33 @@
 //! - `amplitude_ratios`: φ_j/φ_1 for every j (the paper's r_i is the last entry
 //!   when n = 2), `None` when φ_1 is zero.
 //!
-//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M), the rule of [`crate::rules`]) are rigid-body modes:
+//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M) and not certified
+//! nonzero, [`crate::rules::is_rigid_body`]) are rigid-body modes:
 //! ω = 0, `rigid_body = true`, period `None`. A k² < −τ₀ is an error.
 //!
 //! Every result carries [`SelfChecks`]; a result that fails them is returned
 //! as [`NumericError::SelfCheckFailed`], never as numbers. For n = 2 the
 //! characteristic polynomial (Eqs. 10–11) is solved independently and its
 //! roots must agree with the solver's.
+//!
+//! # Graded pencils and relative accuracy
+//!
+//! Those checks are normwise and cannot see a small eigenvalue that has lost
+//! its relative accuracy. Pencils whose diag(M) or diag(K) spans more than
+//! [`crate::rules::GRADING_RATIO`] are reduced after an exact diagonal
+//! scaling, with Jacobi on the scaled reduced matrix (`graded.rs`: relative
+//! error O(n·ε·κ(A)) for C̃ = DAD). Then every non-rigid mode i gets a
+//! certified bound (`accuracy.rs`)
+//!
+//! ```text
+//! r = Kφ − k̂²Mφ (compensated, N/m·m),   ‖x‖_M = √(xᵀMx)
+//! b_K = ‖K⁻¹r‖_M/‖φ‖_M,   b_M = β/(1 − β),   β = ‖M⁻¹r‖_M/(k̂²‖φ‖_M)
+//! |k̂²_i − k²_i| / k²_i ≤ b_i = min(b_K, b_M)                (dimensionless)
+//! ```
+//!
+//! kept in [`ModalAnalysis::relative_accuracy`]; b_i >
+//! [`crate::rules::RELATIVE_ACCURACY_LIMIT`] (1e-8) is refused as
+//! [`NumericError::RelativeAccuracy`], naming the mode, k̂² and b_i.
 
 mod accuracy;
 mod beat;
