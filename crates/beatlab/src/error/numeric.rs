@@ -52,7 +52,7 @@ pub enum NumericError {
     },
     /// A non-rigid eigenvalue whose relative accuracy cannot be guaranteed:
     /// its componentwise bound b (|k̂² − k²|/k² ≤ b) exceeds the limit.
-    #[error("mode {index}: relative accuracy of eigenvalue k² = {eigenvalue:.6e} rad²/s² cannot be guaranteed (bound {bound:.3e} exceeds {limit:.0e}): the data do not determine it; results withheld")]
+    #[error("mode {index}: relative accuracy of eigenvalue k² = {eigenvalue:.6e} rad²/s² cannot be guaranteed (bound {bound:.3e} exceeds {limit:.0e}); results withheld")]
     RelativeAccuracy {
         /// 1-based mode index.
         index: usize,
