@@ -34,10 +34,11 @@ k = "1 N/m"
     let _ = std::fs::remove_file(&path);
     // 50-digit reference (tools/graded_reference.py, first case).
     let want = [
-        1.49999999999962499999999981252e-6,
-        2000000.00000050009050377672323,
+        "1.49999999999962499999999981252e-6",
+        "2000000.00000050009050377672323",
     ];
     for (i, w) in want.iter().enumerate() {
+        let w: f64 = w.parse().unwrap();
         let got = v["modes"][i]["eigenvalue"].as_f64().unwrap();
         assert!(
             ((got - w) / w).abs() <= 1e-12,
