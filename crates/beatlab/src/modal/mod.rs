@@ -10,21 +10,45 @@
 //! - `amplitude_ratios`: φ_j/φ_1 for every j (the paper's r_i is the last entry
 //!   when n = 2), `None` when φ_1 is zero.
 //!
-//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M), the rule of [`crate::rules`]) are rigid-body modes:
+//! Zero eigenvalues (|k²| ≤ τ₀ = 64·n·ε·‖K‖_F/λ_min(M) and not certified
+//! nonzero, [`crate::rules::is_rigid_body`]) are rigid-body modes:
 //! ω = 0, `rigid_body = true`, period `None`. A k² < −τ₀ is an error.
 //!
 //! Every result carries [`SelfChecks`]; a result that fails them is returned
 //! as [`NumericError::SelfCheckFailed`], never as numbers. For n = 2 the
 //! characteristic polynomial (Eqs. 10–11) is solved independently and its
 //! roots must agree with the solver's.
+//!
+//! # Graded pencils and relative accuracy
+//!
+//! Those checks are normwise and cannot see a small eigenvalue that has lost
+//! its relative accuracy. Pencils whose diag(M) or diag(K) spans more than
+//! [`crate::rules::GRADING_RATIO`] are reduced after an exact diagonal
+//! scaling, with Jacobi on the scaled reduced matrix (`graded.rs`: relative
+//! error O(n·ε·κ(A)) for C̃ = DAD). Then every non-rigid mode i gets a
+//! certified bound (`accuracy.rs`)
+//!
+//! ```text
+//! r = Kφ − k̂²Mφ (compensated, N/m·m),   ‖x‖_M = √(xᵀMx)
+//! b_K = ‖K⁻¹r‖_M/‖φ‖_M,   b_M = β/(1 − β),   β = ‖M⁻¹r‖_M/(k̂²‖φ‖_M)
+//! |k̂²_i − k²_i| / k²_i ≤ b_i = min(b_K, b_M)                (dimensionless)
+//! ```
+//!
+//! kept in [`ModalAnalysis::relative_accuracy`]; b_i >
+//! [`crate::rules::RELATIVE_ACCURACY_LIMIT`] (1e-8) is refused as
+//! [`NumericError::RelativeAccuracy`], naming the mode, k̂² and b_i.
 
+mod accuracy;
 mod beat;
 mod charpoly;
 mod checks;
 mod eigen;
+mod graded;
 
 pub use crate::rules::MASS_CONDITION_LIMIT;
-use crate::rules::{check_mass_condition, zero_eigenvalue_tolerance};
+use crate::rules::{
+    check_mass_condition, is_rigid_body, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT,
+};
 pub use beat::{
     is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
@@ -71,6 +95,11 @@ pub struct ModalAnalysis {
     pub characteristic_polynomial: Option<CharacteristicPolynomial>,
     /// The self-checks this result passed.
     pub checks: SelfChecks,
+    /// Per mode, the certified bound b_i on |k̂² − k²|/k² (≤
+    /// [`RELATIVE_ACCURACY_LIMIT`]); `None` for rigid-body modes. Not
+    /// serialised (the JSON of `modes` is unchanged).
+    #[serde(skip)]
+    pub relative_accuracy: Vec<Option<f64>>,
 }
 
 impl ModalAnalysis {
@@ -91,9 +120,15 @@ impl ModalAnalysis {
         let n = mass.dim();
         let eig = eigen::solve(mass, stiffness)?;
         let condition = check_mass_condition(eig.mass_min_eigenvalue, eig.mass_max_eigenvalue)?;
+        // The graded reduction's accuracy depends on κ(M̃) of the scaled M,
+        // which must meet the same limit.
+        if let Some(scaled) = eig.scaled_mass_condition {
+            check_mass_condition(1.0, scaled)?;
+        }
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
-        let mut modes = Vec::with_capacity(n);
-        for (i, (&lambda, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
+        let unshifted = accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, 0.0);
+        let mut rigid = Vec::with_capacity(n);
+        for (i, &lambda) in eig.values.iter().enumerate() {
             if lambda < -zero_tol {
                 return Err(NumericError::NegativeEigenvalue {
                     index: i + 1,
@@ -102,10 +137,23 @@ impl ModalAnalysis {
                 }
                 .into());
             }
-            let rigid = lambda.abs() <= zero_tol;
-            let lambda = if rigid { 0.0 } else { lambda };
-            modes.push(make_mode(i + 1, lambda, phi.clone(), rigid));
+            rigid.push(is_rigid_body(
+                lambda,
+                zero_tol,
+                unshifted.as_ref().map(|b| b[i]),
+            ));
         }
+        let modes: Vec<Mode> = eig
+            .values
+            .iter()
+            .zip(&eig.vectors)
+            .zip(&rigid)
+            .enumerate()
+            .map(|(i, ((&lambda, phi), &rigid))| {
+                let lambda = if rigid { 0.0 } else { lambda };
+                make_mode(i + 1, lambda, phi.clone(), rigid)
+            })
+            .collect();
         let characteristic_polynomial = (n == 2).then(|| {
             CharacteristicPolynomial::new(
                 [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]],
@@ -122,12 +170,14 @@ impl ModalAnalysis {
             condition,
             characteristic_polynomial.as_ref(),
         )?;
+        let relative_accuracy = certify(mass, stiffness, &eig, &rigid, unshifted)?;
         let beats = beat::adjacent(&modes);
         Ok(Self {
             modes,
             beats,
             characteristic_polynomial,
             checks,
+            relative_accuracy,
         })
     }
 
@@ -145,6 +195,52 @@ impl ModalAnalysis {
     pub fn omegas(&self) -> Vec<f64> {
         self.modes.iter().map(|m| m.omega_rad_s).collect()
     }
+}
+
+/// The relative-accuracy check of [`accuracy`]: the bound b_i of every
+/// non-rigid mode (σ = 0 when K has a Cholesky factor and no mode is rigid,
+/// else σ = the smallest non-rigid eigenvalue), refused above
+/// [`RELATIVE_ACCURACY_LIMIT`].
+fn certify(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    eig: &eigen::GeneralizedEigen,
+    rigid: &[bool],
+    unshifted: Option<Vec<f64>>,
+) -> Result<Vec<Option<f64>>> {
+    let sigma = eig
+        .values
+        .iter()
+        .zip(rigid)
+        .filter(|(_, &r)| !r)
+        .map(|(&v, _)| v)
+        .fold(f64::INFINITY, f64::min);
+    let bounds = match unshifted {
+        Some(b) if !rigid.contains(&true) => Some(b),
+        _ if sigma.is_finite() => {
+            accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, sigma)
+        }
+        _ => None,
+    };
+    let mut out = Vec::with_capacity(rigid.len());
+    for (i, (&lambda, &r)) in eig.values.iter().zip(rigid).enumerate() {
+        if r {
+            out.push(None);
+            continue;
+        }
+        let b = bounds.as_ref().map_or(f64::INFINITY, |b| b[i]);
+        if !(b <= RELATIVE_ACCURACY_LIMIT) {
+            return Err(NumericError::RelativeAccuracy {
+                index: i + 1,
+                eigenvalue: lambda,
+                bound: b,
+                limit: RELATIVE_ACCURACY_LIMIT,
+            }
+            .into());
+        }
+        out.push(Some(b));
+    }
+    Ok(out)
 }
 
 /// Builds a mode from its eigenvalue and mass-normalised vector.
