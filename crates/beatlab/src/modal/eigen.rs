@@ -13,21 +13,10 @@
 //! pencils (diagonal spread > [`crate::rules::GRADING_RATIO`]) take the
 //! scaled reduction of [`super::graded`] instead.
 
+use super::GeneralizedEigen;
 use crate::error::{NumericError, Result};
 use crate::linalg::Matrix;
 use faer::{Mat, Side};
-
-/// Eigenvalues (ascending, rad²/s²) and mass-normalised eigenvectors (as
-/// columns `vectors[i]`), with the extreme eigenvalues of M.
-#[derive(Debug, Clone)]
-pub(crate) struct GeneralizedEigen {
-    pub values: Vec<f64>,
-    pub vectors: Vec<Vec<f64>>,
-    pub mass_min_eigenvalue: f64,
-    pub mass_max_eigenvalue: f64,
-    /// κ(M̃) of the scaled mass matrix when the graded reduction was used.
-    pub scaled_mass_condition: Option<f64>,
-}
 
 /// Solves K φ = λ M φ for symmetric K and symmetric positive definite M.
 ///

@@ -29,7 +29,7 @@
 //! relative accuracy actually reached is measured, per mode, by
 //! [`super::accuracy`], not assumed.
 
-use super::eigen::GeneralizedEigen;
+use super::GeneralizedEigen;
 use crate::error::{NumericError, Result};
 use crate::linalg::small::{
     cholesky, extreme_eigenvalues, jacobi_eigen, reduce_congruence, JACOBI_MAX_DOF,

@@ -61,6 +61,19 @@ use crate::model::System;
 use serde::Serialize;
 use std::f64::consts::PI;
 
+/// Eigenvalues (ascending, rad²/s²) and mass-normalised eigenvectors (as
+/// columns `vectors[i]`), with the extreme eigenvalues of M: the result of
+/// either reduction (`eigen`, or `graded` for graded pencils).
+#[derive(Debug, Clone)]
+pub(crate) struct GeneralizedEigen {
+    pub values: Vec<f64>,
+    pub vectors: Vec<Vec<f64>>,
+    pub mass_min_eigenvalue: f64,
+    pub mass_max_eigenvalue: f64,
+    /// κ(M̃) of the scaled mass matrix when the graded reduction was used.
+    pub scaled_mass_condition: Option<f64>,
+}
+
 /// One natural mode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
@@ -204,7 +217,7 @@ impl ModalAnalysis {
 fn certify(
     mass: &Matrix,
     stiffness: &Matrix,
-    eig: &eigen::GeneralizedEigen,
+    eig: &GeneralizedEigen,
     rigid: &[bool],
     unshifted: Option<Vec<f64>>,
 ) -> Result<Vec<Option<f64>>> {
