@@ -45,14 +45,6 @@ impl Dimension {
         Self { kg, m, s }
     }
 
-    fn pow(self, p: i8) -> Self {
-        Self::new(self.kg * p, self.m * p, self.s * p)
-    }
-
-    fn mul(self, o: Self) -> Self {
-        Self::new(self.kg + o.kg, self.m + o.m, self.s + o.s)
-    }
-
     /// A human name, e.g. `a length (m)`.
     pub fn describe(self) -> String {
         let named = [
@@ -188,8 +180,17 @@ pub fn parse_quantity(field: &str, text: &str, expected: Option<Dimension>) -> R
             .into());
         }
     }
+    let si = value * factor;
+    if !si.is_finite() {
+        // e.g. "1e308 km": finite as written, beyond f64 in SI.
+        return Err(ModelError::NonFinite {
+            field: field.to_string(),
+            value: si,
+        }
+        .into());
+    }
     Ok(Quantity {
-        si: value * factor,
+        si,
         dimension: Some(dim),
     })
 }
@@ -228,6 +229,9 @@ fn number_prefix_len(t: &str) -> usize {
     i
 }
 
+/// The largest exponent of kg, m or s a unit expression may reach.
+const MAX_UNIT_POWER: i32 = 24;
+
 /// Parses a unit expression into (SI factor, dimension).
 fn parse_unit(field: &str, text: &str, unit: &str) -> Result<(f64, Dimension)> {
     let normal = unit.replace('²', "^2").replace('³', "^3").replace('·', "*");
@@ -261,9 +265,27 @@ fn parse_unit(field: &str, text: &str, unit: &str) -> Result<(f64, Dimension)> {
                 }
                 .into());
             };
-            let p = pow * sign;
-            *factor *= f.powi(p as i32);
-            *dim = dim.mul(d.pow(p));
+            // In i32, then checked: `^-128` after `/`, or `kg^100 kg^100`,
+            // must be an error, not an overflow.
+            let p = i32::from(pow) * i32::from(sign);
+            let fits = |e: i32| (-MAX_UNIT_POWER..=MAX_UNIT_POWER).contains(&e);
+            let new = [
+                i32::from(dim.kg) + i32::from(d.kg) * p,
+                i32::from(dim.m) + i32::from(d.m) * p,
+                i32::from(dim.s) + i32::from(d.s) * p,
+            ];
+            if !new.iter().all(|&e| fits(e)) {
+                return Err(ModelError::InvalidNumber {
+                    field: field.to_string(),
+                    text: text.to_string(),
+                    hint: format!(
+                        "; unit powers must stay within ±{MAX_UNIT_POWER} (`{token}` goes beyond)"
+                    ),
+                }
+                .into());
+            }
+            *factor *= f.powi(p);
+            *dim = Dimension::new(new[0] as i8, new[1] as i8, new[2] as i8);
             token.clear();
             Ok(())
         };

@@ -4,8 +4,9 @@
 //! - [`NumericError`] (`numeric.rs`): matrices, solvers, self-checks;
 //! - [`StudyError`] (`study.rs`): ranges, sweeps and maps;
 //! - I/O: [`Error::Io`], the file and the operating system's error as its
-//!   source; and [`Error::AtPoint`], any error with the point of a sweep or
-//!   map where it happened, as its source.
+//!   source; [`Error::InFile`], any error in a model file with the file;
+//!   and [`Error::AtPoint`], any error with the point of a sweep or map
+//!   where it happened, as its source.
 //!
 //! Every variant carries the offending name and value and, where the input
 //! came from a closed set (keys, parameters, coordinates, units, presets), the
@@ -87,6 +88,16 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// An error in a model file: the file, and what is wrong in it as the
+    /// cause (so that every message about a file names it, once).
+    #[error("{path}")]
+    InFile {
+        /// The file, as given.
+        path: String,
+        /// What is wrong in it.
+        #[source]
+        cause: Box<Error>,
+    },
     /// An error at one point of a sweep or map.
     #[error("at {point}")]
     AtPoint {
@@ -113,10 +124,10 @@ impl Error {
     }
 
     /// The innermost error of the library's own layers (through
-    /// [`Error::AtPoint`]).
+    /// [`Error::AtPoint`] and [`Error::InFile`]).
     pub fn root(&self) -> &Error {
         match self {
-            Error::AtPoint { cause, .. } => cause.root(),
+            Error::AtPoint { cause, .. } | Error::InFile { cause, .. } => cause.root(),
             other => other,
         }
     }

@@ -5,14 +5,21 @@
 
 use super::Suggestion;
 
+/// `line L, column C: ` (or nothing).
+fn at_line_column(position: Option<(usize, usize)>) -> String {
+    position.map_or_else(String::new, |(l, c)| format!("line {l}, column {c}: "))
+}
+
 /// A model, or a value given with it, that cannot be used.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ModelError {
     /// The model text is not valid TOML.
-    #[error("model is not valid TOML: {message}")]
+    #[error("model is not valid TOML: {}{message}", at_line_column(*.position))]
     Syntax {
-        /// The TOML parser's message (with line and column).
+        /// 1-based line and column (in characters) of the problem, if known.
+        position: Option<(usize, usize)>,
+        /// What is wrong (the TOML parser's message, without its snippet).
         message: String,
     },
     /// A key that the schema does not know.

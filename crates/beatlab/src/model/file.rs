@@ -1,7 +1,7 @@
 //! The TOML model format.
 //!
 //! ```toml
-//! name = "paper"                       # required
+//! name = "paper"                       # optional: the file stem, else "model"
 //! description = "..."                  # optional
 //! coordinates = ["x1", "x2"]           # required, generalised coordinates
 //! [parameters]                         # numbers are SI; strings may carry units
@@ -19,7 +19,9 @@
 //! ```
 //!
 //! Every key is checked: an unknown one is an error that names it, lists the
-//! allowed keys and suggests the closest.
+//! allowed keys and suggests the closest. A syntax error says the line and
+//! column once. Text nested deeper than [`MAX_TOML_DEPTH`] brackets is refused
+//! before the TOML parser sees it, so no input can overflow its stack.
 
 use super::{kind_section, map_key, matrix_key, ElementKind, Model};
 use crate::error::{Error, ModelError, Result, Suggestion};
@@ -37,17 +39,21 @@ const TOP_KEYS: &[&str] = &[
     "stiffness_matrix",
 ];
 
-/// Parses a model from TOML text.
-pub(super) fn parse(text: &str) -> Result<Model> {
+/// The deepest nesting of `[` and `{` a model text may have (a model needs
+/// three: a matrix row inside the matrix, or an inline table in an element).
+pub const MAX_TOML_DEPTH: usize = 64;
+
+/// Parses a model from TOML text; `default_name` is its name when the text
+/// has no `name` key.
+pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
+    check_nesting(text)?;
     let table: Table = text
         .parse()
-        .map_err(|e: toml::de::Error| ModelError::Syntax {
-            message: e.to_string().trim_end().replace('\n', " "),
-        })?;
+        .map_err(|e: toml::de::Error| syntax_error(text, &e))?;
     check_keys("the model", &table, TOP_KEYS)?;
     let name = match table.get("name") {
         Some(v) => str_of("name", v)?.to_string(),
-        None => return Err(missing("the model", "name")),
+        None => default_name.to_string(),
     };
     let coords_v = table
         .get("coordinates")
@@ -159,6 +165,84 @@ pub(super) fn parse(text: &str) -> Result<Model> {
         .into());
     }
     Ok(model)
+}
+
+/// The toml crate's error as line, column and what, each once.
+fn syntax_error(text: &str, e: &toml::de::Error) -> Error {
+    let position = e.span().map(|span| line_column(text, span.start));
+    ModelError::Syntax {
+        position,
+        message: e.message().trim().replace('\n', " "),
+    }
+    .into()
+}
+
+/// 1-based line and column (in characters) of byte `offset` of `text`.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text.as_bytes()[..offset.min(text.len())];
+    let line_start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+    let column = String::from_utf8_lossy(&before[line_start..])
+        .chars()
+        .count()
+        + 1;
+    (line, column)
+}
+
+/// Refuses text whose `[`/`{` nesting (outside strings and comments) is
+/// deeper than [`MAX_TOML_DEPTH`], naming the line and column.
+fn check_nesting(text: &str) -> Result<()> {
+    let bytes = text.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'#' => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            quote @ (b'"' | b'\'') => {
+                let triple = bytes[i..].starts_with(&[quote; 3]);
+                i += if triple { 3 } else { 1 };
+                while i < bytes.len() {
+                    if quote == b'"' && bytes[i] == b'\\' {
+                        i += 2;
+                        continue;
+                    }
+                    if triple {
+                        if bytes[i..].starts_with(&[quote; 3]) {
+                            i += 2;
+                            break;
+                        }
+                    } else if bytes[i] == quote || bytes[i] == b'\n' {
+                        break;
+                    }
+                    i += 1;
+                }
+            }
+            b'[' | b'{' => {
+                depth += 1;
+                if depth > MAX_TOML_DEPTH {
+                    let (line, column) = line_column(text, i);
+                    return Err(ModelError::Syntax {
+                        position: Some((line, column)),
+                        message: format!(
+                            "arrays and tables are nested more than {MAX_TOML_DEPTH} levels deep"
+                        ),
+                    }
+                    .into());
+                }
+            }
+            b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        i += 1;
+    }
+    Ok(())
 }
 
 fn check_keys(section: &str, t: &Table, allowed: &[&str]) -> Result<()> {

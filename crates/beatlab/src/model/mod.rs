@@ -18,7 +18,9 @@
 //! parameters, which are stored in SI units, so any parameter can be changed
 //! ([`Model::set_parameter`]) and the model re-assembled.
 
+mod assembly;
 mod file;
+mod names;
 mod presets;
 mod system;
 
@@ -26,8 +28,16 @@ pub use presets::{preset, PRESETS};
 pub use system::System;
 
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
-use crate::expr::{Expr, RESERVED};
+use crate::expr::Expr;
 use crate::units::parse_quantity;
+use names::check_name;
+pub(crate) use names::{kind_section, map_key, matrix_key};
+
+/// The name of a model read from text without `name` and without a file.
+pub const DEFAULT_NAME: &str = "model";
+
+/// The most coordinates a model may have (its M and K are dense n × n).
+pub const MAX_COORDINATES: usize = 1000;
 
 /// A named parameter with its value in SI units.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -75,25 +85,40 @@ pub struct Model {
 }
 
 impl Model {
-    /// Reads a model from TOML text (see the README for the format).
+    /// Reads a model from TOML text (see the README for the format). A
+    /// text without `name` is named [`DEFAULT_NAME`] (`model`), as there
+    /// is no file to name it after.
     ///
     /// # Errors
-    /// Syntax errors, unknown keys, parameters, coordinates or units, bad
-    /// expressions and malformed values, each naming the field.
+    /// Syntax errors (with line and column), unknown keys, parameters,
+    /// coordinates or units, bad expressions and malformed values, each
+    /// naming the field.
     pub fn from_toml(text: &str) -> Result<Self> {
-        file::parse(text)
+        file::parse(text, DEFAULT_NAME)
     }
 
-    /// Reads a model from a TOML file.
+    /// Reads a model from a TOML file. A file without `name` is named
+    /// after its stem (`models/foo.toml` is `foo`).
     ///
     /// # Errors
-    /// As [`Model::from_toml`], plus [`Error::Io`].
+    /// [`Error::Io`] if the file cannot be read (or is not UTF-8); the
+    /// errors of [`Model::from_toml`] wrapped in [`Error::InFile`], so that
+    /// every message names the file.
     pub fn from_path(path: &std::path::Path) -> Result<Self> {
+        let shown = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.display().to_string(),
+            path: shown.clone(),
             source,
         })?;
-        Self::from_toml(&text)
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .filter(|s| !s.is_empty())
+            .unwrap_or_else(|| DEFAULT_NAME.to_string());
+        file::parse(&text, &stem).map_err(|cause| Error::InFile {
+            path: shown,
+            cause: Box::new(cause),
+        })
     }
 
     /// A preset name (`paper`, …) or a path to a TOML file.
@@ -111,11 +136,20 @@ impl Model {
     /// Starts a model with the given coordinate names and no parameters.
     ///
     /// # Errors
-    /// [`ModelError::InvalidName`], [`ModelError::Duplicate`] or [`ModelError::EmptyModel`].
+    /// [`ModelError::InvalidName`], [`ModelError::Duplicate`], [`ModelError::EmptyModel`]
+    /// or [`ModelError::OutOfRange`] past [`MAX_COORDINATES`].
     pub fn new(name: &str, coordinates: &[&str]) -> Result<Self> {
         if coordinates.is_empty() {
             return Err(ModelError::EmptyModel {
                 what: "`coordinates` is empty: a model needs at least one coordinate".into(),
+            }
+            .into());
+        }
+        if coordinates.len() > MAX_COORDINATES {
+            return Err(ModelError::OutOfRange {
+                field: "coordinates".into(),
+                value: format!("{} names", coordinates.len()),
+                allowed: format!("a model has at most {MAX_COORDINATES} coordinates"),
             }
             .into());
         }
@@ -341,141 +375,4 @@ impl Model {
         self.parameters[i].written = value.trim().to_string();
         Ok(())
     }
-
-    /// Assembles and validates M and K at the current parameter values.
-    ///
-    /// # Errors
-    /// See [`System::new`], plus non-positive inertia, negative springs and
-    /// non-finite values, each naming the element.
-    pub fn assemble(&self) -> Result<System> {
-        let (m, k) = self.assemble_with(&self.parameter_values())?;
-        System::new(self.coordinates.clone(), m, k)
-    }
-
-    /// Assembles M and K for the given parameter values (indexed as
-    /// [`Model::parameters`]) without the definiteness checks of [`System::new`]:
-    /// the fast path of sweeps, whose modal solve checks the eigenvalues itself.
-    ///
-    /// # Errors
-    /// Non-finite values, non-positive inertia, negative springs.
-    pub fn assemble_with(
-        &self,
-        params: &[f64],
-    ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
-        let n = self.dof();
-        let mut m = crate::linalg::Matrix::zeros(n);
-        let mut k = crate::linalg::Matrix::zeros(n);
-        for (kind, rows) in [
-            (ElementKind::Inertia, &self.mass_matrix),
-            (ElementKind::Spring, &self.stiffness_matrix),
-        ] {
-            let Some(rows) = rows else { continue };
-            let target = if kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    let v = finite(
-                        &format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1),
-                        e.eval(params),
-                    )?;
-                    target[(i, j)] += v;
-                }
-            }
-        }
-        let mut g = Vec::with_capacity(n);
-        for el in &self.elements {
-            let section = format!("{} {}", kind_section(el.kind), el.label);
-            let value = finite(&format!("{section}: value"), el.value.eval(params))?;
-            match el.kind {
-                ElementKind::Inertia if value <= 0.0 => {
-                    return Err(ModelError::NonPositiveInertia {
-                        element: section,
-                        value,
-                    }
-                    .into())
-                }
-                ElementKind::Spring if value < 0.0 => {
-                    return Err(ModelError::NegativeStiffness {
-                        element: section,
-                        value,
-                    }
-                    .into())
-                }
-                _ => {}
-            }
-            g.clear();
-            for (idx, coef) in &el.map {
-                let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
-                g.push((*idx, finite(&field, coef.eval(params))?));
-            }
-            let target = if el.kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            target.add_rank_one(value, &g);
-        }
-        Ok((m, k))
-    }
-}
-
-fn finite(field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::NonFinite {
-            field: field.to_string(),
-            value: v,
-        }
-        .into())
-    }
-}
-
-pub(crate) fn kind_section(kind: ElementKind) -> &'static str {
-    match kind {
-        ElementKind::Inertia => "[[inertia]]",
-        ElementKind::Spring => "[[spring]]",
-    }
-}
-
-pub(crate) fn map_key(kind: ElementKind) -> &'static str {
-    match kind {
-        ElementKind::Inertia => "velocity",
-        ElementKind::Spring => "stretch",
-    }
-}
-
-pub(crate) fn matrix_key(kind: ElementKind) -> &'static str {
-    match kind {
-        ElementKind::Inertia => "mass_matrix",
-        ElementKind::Spring => "stiffness_matrix",
-    }
-}
-
-/// Names are identifiers (letter or `_` first, then letters, digits, `_`),
-/// and not one of the expression language's reserved words.
-fn check_name(kind: &'static str, name: &str) -> Result<()> {
-    let mut chars = name.chars();
-    let ok_first = chars.next().is_some_and(|c| c.is_alphabetic() || c == '_');
-    if !ok_first || !chars.all(|c| c.is_alphanumeric() || c == '_') {
-        return Err(ModelError::InvalidName {
-            kind,
-            name: name.to_string(),
-            reason: "names start with a letter or '_' and contain only letters, digits and '_'"
-                .into(),
-        }
-        .into());
-    }
-    if RESERVED.contains(&name) {
-        return Err(ModelError::InvalidName {
-            kind,
-            name: name.to_string(),
-            reason: format!("it is reserved ({})", RESERVED.join(", ")),
-        }
-        .into());
-    }
-    Ok(())
 }

@@ -6,6 +6,7 @@
 //! time; each has a closed-form answer (see the file headers).
 
 use super::{ElementKind::Inertia, ElementKind::Spring, Model};
+
 use crate::error::{ModelError, Result, Suggestion};
 
 /// Preset names.
@@ -18,9 +19,9 @@ pub const PRESETS: &[&str] = &["paper", "chain", "pendulums", "free-pair"];
 pub fn preset(name: &str) -> Result<Model> {
     match name {
         "paper" => paper(),
-        "chain" => Model::from_toml(include_str!("../../../../models/chain.toml")),
-        "pendulums" => Model::from_toml(include_str!("../../../../models/pendulums.toml")),
-        "free-pair" => Model::from_toml(include_str!("../../../../models/free-pair.toml")),
+        "chain" => super::file::parse(include_str!("../../../../models/chain.toml"), name),
+        "pendulums" => super::file::parse(include_str!("../../../../models/pendulums.toml"), name),
+        "free-pair" => super::file::parse(include_str!("../../../../models/free-pair.toml"), name),
         _ => Err(ModelError::UnknownPreset {
             name: name.to_string(),
             suggestion: Suggestion::closest(name, PRESETS.iter().copied()),

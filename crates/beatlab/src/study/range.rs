@@ -193,6 +193,15 @@ impl ParamRange {
             }
             .into());
         }
+        if !(stop - start).is_finite() {
+            // e.g. -1e308:1e308: each end finite, the step between them not.
+            return Err(ModelError::OutOfRange {
+                field: format!("{parameter} STOP − START"),
+                value: format!("{stop:e} − {start:e}"),
+                allowed: "the span of a range must be finite (below 1.8e308)".into(),
+            }
+            .into());
+        }
         if spacing == Spacing::Log && (start <= 0.0 || stop <= 0.0) {
             return Err(StudyError::LogRangeNotPositive {
                 name: parameter.to_string(),

@@ -15,6 +15,12 @@
 //! hand-written). Functions: `sqrt`, `abs`, `exp`, `ln`, `log10`, `sin`, `cos`,
 //! `tan`; constant: `pi`. Names are bound to parameter indices when parsed, so
 //! evaluation is a tree walk over a slice of SI values with no lookups.
+//!
+//! Nesting is limited to [`MAX_DEPTH`] levels (parentheses, function calls,
+//! unary signs, `^` chains, and the depth of the tree that sums and products
+//! build), so that no input can overflow the stack of the parser, of the
+//! evaluation or of dropping the tree; deeper input is a
+//! [`ModelError::Expression`] naming the column.
 
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 
@@ -22,6 +28,9 @@ use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 pub const RESERVED: &[&str] = &[
     "pi", "sqrt", "abs", "exp", "ln", "log10", "sin", "cos", "tan",
 ];
+
+/// The deepest nesting an expression may have (see the module documentation).
+pub const MAX_DEPTH: usize = 256;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Func {
@@ -110,8 +119,9 @@ impl Expr {
             chars: text.char_indices().collect(),
             pos: 0,
             names,
+            depth: 0,
         };
-        let root = p.sum()?;
+        let (root, _) = p.sum()?;
         p.skip_ws();
         if p.pos < p.chars.len() {
             return Err(p.error("unexpected character after the end of the expression"));
@@ -174,19 +184,68 @@ fn eval(n: &Node, p: &[f64]) -> f64 {
     }
 }
 
+/// The text for a message: whole up to 80 characters, else its first 60
+/// and `…` (the column still counts in the whole text).
+fn abbreviate(text: &str) -> String {
+    if text.chars().count() <= 80 {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(60).collect();
+        format!("{head}…")
+    }
+}
+
 struct Parser<'a> {
     field: &'a str,
     text: &'a str,
     chars: Vec<(usize, char)>,
     pos: usize,
     names: &'a [&'a str],
+    /// Current recursion depth of the parser.
+    depth: usize,
 }
 
+/// A parsed node with the depth of its tree.
+type Parsed = (Node, usize);
+
 impl Parser<'_> {
+    fn too_deep(&self) -> Error {
+        self.error(&format!(
+            "the expression is nested more than {MAX_DEPTH} levels deep"
+        ))
+    }
+
+    /// Enters one level of recursion, refusing past [`MAX_DEPTH`] levels of
+    /// nesting (a parenthesis or a call costs two: a sum and a unary).
+    fn enter(&mut self) -> Result<()> {
+        if self.depth >= 2 * MAX_DEPTH + 2 {
+            return Err(self.too_deep());
+        }
+        self.depth += 1;
+        Ok(())
+    }
+
+    /// Joins two operands, refusing a tree deeper than [`MAX_DEPTH`].
+    fn bin(&self, op: Op, (a, da): Parsed, (b, db): Parsed) -> Result<Parsed> {
+        let d = da.max(db) + 1;
+        if d > MAX_DEPTH {
+            return Err(self.too_deep());
+        }
+        Ok((Node::Bin(op, Box::new(a), Box::new(b)), d))
+    }
+
+    /// Wraps an operand (negation, function call), refusing past [`MAX_DEPTH`].
+    fn wrap(&self, f: impl FnOnce(Box<Node>) -> Node, (a, d): Parsed) -> Result<Parsed> {
+        if d + 1 > MAX_DEPTH {
+            return Err(self.too_deep());
+        }
+        Ok((f(Box::new(a)), d + 1))
+    }
+
     fn error(&self, message: &str) -> Error {
         Error::from(ModelError::Expression {
             field: self.field.to_string(),
-            expr: self.text.to_string(),
+            expr: abbreviate(self.text),
             column: self.pos + 1,
             message: message.to_string(),
         })
@@ -203,53 +262,59 @@ impl Parser<'_> {
         self.chars.get(self.pos).map(|c| c.1)
     }
 
-    fn sum(&mut self) -> Result<Node> {
+    fn sum(&mut self) -> Result<Parsed> {
+        self.enter()?;
         let mut lhs = self.term()?;
         while let Some(c @ ('+' | '-')) = self.peek() {
             self.pos += 1;
             let rhs = self.term()?;
             let op = if c == '+' { Op::Add } else { Op::Sub };
-            lhs = Node::Bin(op, Box::new(lhs), Box::new(rhs));
+            lhs = self.bin(op, lhs, rhs)?;
         }
+        self.depth -= 1;
         Ok(lhs)
     }
 
-    fn term(&mut self) -> Result<Node> {
+    fn term(&mut self) -> Result<Parsed> {
         let mut lhs = self.unary()?;
         while let Some(c @ ('*' | '/')) = self.peek() {
             self.pos += 1;
             let rhs = self.unary()?;
             let op = if c == '*' { Op::Mul } else { Op::Div };
-            lhs = Node::Bin(op, Box::new(lhs), Box::new(rhs));
+            lhs = self.bin(op, lhs, rhs)?;
         }
         Ok(lhs)
     }
 
-    fn unary(&mut self) -> Result<Node> {
-        match self.peek() {
+    fn unary(&mut self) -> Result<Parsed> {
+        self.enter()?;
+        let out = match self.peek() {
             Some('-') => {
                 self.pos += 1;
-                Ok(Node::Neg(Box::new(self.unary()?)))
+                let inner = self.unary()?;
+                self.wrap(Node::Neg, inner)?
             }
             Some('+') => {
                 self.pos += 1;
-                self.unary()
+                self.unary()?
             }
-            _ => self.power(),
-        }
+            _ => self.power()?,
+        };
+        self.depth -= 1;
+        Ok(out)
     }
 
-    fn power(&mut self) -> Result<Node> {
+    fn power(&mut self) -> Result<Parsed> {
         let base = self.atom()?;
         if self.peek() == Some('^') {
             self.pos += 1;
             let exp = self.unary()?;
-            return Ok(Node::Bin(Op::Pow, Box::new(base), Box::new(exp)));
+            return self.bin(Op::Pow, base, exp);
         }
         Ok(base)
     }
 
-    fn atom(&mut self) -> Result<Node> {
+    fn atom(&mut self) -> Result<Parsed> {
         match self.peek() {
             None => Err(self.error("expected a number, a name or '('")),
             Some('(') => {
@@ -267,7 +332,7 @@ impl Parser<'_> {
         }
     }
 
-    fn number(&mut self) -> Result<Node> {
+    fn number(&mut self) -> Result<Parsed> {
         let start = self.pos;
         let c = |p: &Self, i: usize| p.chars.get(i).map(|c| c.1);
         while matches!(c(self, self.pos), Some(ch) if ch.is_ascii_digit() || ch == '.') {
@@ -286,13 +351,13 @@ impl Parser<'_> {
             }
         }
         let s: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
-        s.parse::<f64>().map(Node::Const).map_err(|_| {
+        s.parse::<f64>().map(|v| (Node::Const(v), 1)).map_err(|_| {
             self.pos = start;
             self.error(&format!("`{s}` is not a number"))
         })
     }
 
-    fn name(&mut self) -> Result<Node> {
+    fn name(&mut self) -> Result<Parsed> {
         let start = self.pos;
         while matches!(self.chars.get(self.pos), Some(&(_, ch)) if ch.is_alphanumeric() || ch == '_')
         {
@@ -309,17 +374,17 @@ impl Parser<'_> {
                 return Err(self.error("expected ')'"));
             }
             self.pos += 1;
-            return Ok(Node::Call(f, Box::new(arg)));
+            return self.wrap(|a| Node::Call(f, a), arg);
         }
         if name == "pi" {
-            return Ok(Node::Const(std::f64::consts::PI));
+            return Ok((Node::Const(std::f64::consts::PI), 1));
         }
         match self.names.iter().position(|n| *n == name) {
-            Some(i) => Ok(Node::Var(i)),
+            Some(i) => Ok((Node::Var(i), 1)),
             None => Err(ModelError::UnknownParameter {
                 suggestion: Suggestion::closest(&name, self.names.iter().copied()),
                 name,
-                field: format!("{} = \"{}\"", self.field, self.text),
+                field: format!("{} = \"{}\"", self.field, abbreviate(self.text)),
                 allowed: join_names(self.names.iter().copied()),
             }
             .into()),
@@ -328,54 +393,4 @@ impl Parser<'_> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn ev(s: &str) -> f64 {
-        Expr::parse("t", s, &["x", "R", "m3"])
-            .unwrap()
-            .eval(&[3.0, 0.4, 8.0])
-    }
-
-    #[test]
-    fn precedence_is_mathematical() {
-        assert_eq!(ev("-x^2"), -9.0);
-        assert_eq!(ev("2^3^2"), 512.0);
-        assert_eq!(ev("2^-1"), 0.5);
-        assert_eq!(ev("-2^2"), -4.0);
-        assert_eq!(ev("(-2)^2"), 4.0);
-        assert_eq!(ev("1 - 2 - 3"), -4.0);
-        assert_eq!(ev("8/4/2"), 1.0);
-        assert_eq!(ev("2*-x"), -6.0);
-        assert_eq!(ev("1e-3*1E3"), 1.0);
-        assert_eq!(ev(".5 + 0.5"), 1.0);
-    }
-
-    #[test]
-    fn paper_coefficients() {
-        assert!((ev("m3*R^2/2") - 0.64).abs() < 1e-15);
-        assert_eq!(ev("1/R"), 2.5);
-        assert_eq!(ev("sqrt(16) + abs(-1)"), 5.0);
-        assert!((ev("cos(pi)") + 1.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn errors_name_the_problem() {
-        let e = Expr::parse("value", "m4*R", &["m3", "R"]).unwrap_err();
-        let s = e.to_string();
-        assert!(s.contains("`m4`") && s.contains("did you mean `m3`"), "{s}");
-        let e = Expr::parse("value", "2*(x+1", &["x"]).unwrap_err();
-        assert!(e.to_string().contains("expected ')'"), "{e}");
-        let e = Expr::parse("value", "2 $ 3", &[]).unwrap_err();
-        assert!(e.to_string().contains("column 3"), "{e}");
-        assert!(Expr::parse("value", "", &[]).is_err());
-        assert!(Expr::parse("value", "sqrt 2", &[]).is_err());
-        assert!(Expr::parse("value", "1..2", &[]).is_err());
-    }
-
-    #[test]
-    fn dependency_tracking() {
-        let e = Expr::parse("v", "m3*R^2/2", &["x", "R", "m3"]).unwrap();
-        assert!(e.depends_on(1) && e.depends_on(2) && !e.depends_on(0));
-    }
-}
+mod tests;

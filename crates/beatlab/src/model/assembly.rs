@@ -1,0 +1,99 @@
+//! Assembly of M and K from a model's elements and direct matrices at
+//! given parameter values, with the checks that each value is finite and
+//! each inertia positive and spring non-negative.
+
+use super::{kind_section, map_key, matrix_key, ElementKind, Model, System};
+use crate::error::{ModelError, Result};
+
+impl Model {
+    /// Assembles and validates M and K at the current parameter values.
+    ///
+    /// # Errors
+    /// See [`System::new`], plus non-positive inertia, negative springs and
+    /// non-finite values, each naming the element.
+    pub fn assemble(&self) -> Result<System> {
+        let (m, k) = self.assemble_with(&self.parameter_values())?;
+        System::new(self.coordinates.clone(), m, k)
+    }
+
+    /// Assembles M and K for the given parameter values (indexed as
+    /// [`Model::parameters`]) without the definiteness checks of [`System::new`]:
+    /// the fast path of sweeps, whose modal solve checks the eigenvalues itself.
+    ///
+    /// # Errors
+    /// Non-finite values, non-positive inertia, negative springs.
+    pub fn assemble_with(
+        &self,
+        params: &[f64],
+    ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
+        let n = self.dof();
+        let mut m = crate::linalg::Matrix::zeros(n);
+        let mut k = crate::linalg::Matrix::zeros(n);
+        for (kind, rows) in [
+            (ElementKind::Inertia, &self.mass_matrix),
+            (ElementKind::Spring, &self.stiffness_matrix),
+        ] {
+            let Some(rows) = rows else { continue };
+            let target = if kind == ElementKind::Inertia {
+                &mut m
+            } else {
+                &mut k
+            };
+            for (i, row) in rows.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    let v = finite(
+                        &format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1),
+                        e.eval(params),
+                    )?;
+                    target[(i, j)] += v;
+                }
+            }
+        }
+        let mut g = Vec::with_capacity(n);
+        for el in &self.elements {
+            let section = format!("{} {}", kind_section(el.kind), el.label);
+            let value = finite(&format!("{section}: value"), el.value.eval(params))?;
+            match el.kind {
+                ElementKind::Inertia if value <= 0.0 => {
+                    return Err(ModelError::NonPositiveInertia {
+                        element: section,
+                        value,
+                    }
+                    .into())
+                }
+                ElementKind::Spring if value < 0.0 => {
+                    return Err(ModelError::NegativeStiffness {
+                        element: section,
+                        value,
+                    }
+                    .into())
+                }
+                _ => {}
+            }
+            g.clear();
+            for (idx, coef) in &el.map {
+                let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
+                g.push((*idx, finite(&field, coef.eval(params))?));
+            }
+            let target = if el.kind == ElementKind::Inertia {
+                &mut m
+            } else {
+                &mut k
+            };
+            target.add_rank_one(value, &g);
+        }
+        Ok((m, k))
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ModelError::NonFinite {
+            field: field.to_string(),
+            value: v,
+        }
+        .into())
+    }
+}
