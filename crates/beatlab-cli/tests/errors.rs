@@ -316,8 +316,32 @@ fn asymmetric_matrix_and_wrong_shape() {
 }
 
 #[test]
-fn missing_name() {
-    file_fails("name = \"t\"", "", &["missing key `name` in the model"]);
+fn missing_name_is_the_file_stem() {
+    let f = file_with("name = \"t\"", "");
+    let stem = f.path().file_stem().unwrap().to_str().unwrap().to_string();
+    let out = beatlab()
+        .args(["modes", f.path().to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.starts_with(&format!("model {stem} — ")), "{stdout}");
+}
+
+#[test]
+fn model_errors_name_the_file_once() {
+    let f = file_with("name = \"t\"", "name = \"t\"\ncolour = 1");
+    let path = f.path().to_str().unwrap();
+    fails(&[path], &[&format!("{path}: unknown key `colour`")]);
+    let out = beatlab().args(["modes", path]).output().unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).matches(path).count(),
+        1
+    );
 }
 
 #[test]
