@@ -59,7 +59,7 @@ where
             failure_persistence: None,
             ..Config::default()
         };
-        report(name, TestRunner::new(config).run(&strategy, &timed));
+        report(name, TestRunner::new(config).run(&strategy, timed));
         rounds += 1;
         cases += 2000;
     }

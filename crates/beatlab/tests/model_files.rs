@@ -95,7 +95,7 @@ fn deep_toml_nesting_is_refused() {
     for text in [
         format!("x = {}{}", "[".repeat(100_000), "]".repeat(100_000)),
         format!("x = {}1{}", "{a=".repeat(100_000), "}".repeat(100_000)),
-        format!("{}", "[".repeat(100_000)),
+        "[".repeat(100_000),
     ] {
         let r = Model::from_toml(&text).unwrap_err().report();
         assert!(
