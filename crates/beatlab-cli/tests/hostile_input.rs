@@ -445,7 +445,10 @@ fn range_with_an_astronomical_count() {
             "--y",
             "c2=1:2:3",
         ],
-        &["--x", "c1"],
+        &[
+            "--x: range \"c1=1:2:99999999999999999999999\"",
+            "COUNT = 99999999999999999999999 is more than the limit of 1000000 points",
+        ],
     );
 }
 

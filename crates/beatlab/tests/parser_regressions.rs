@@ -61,6 +61,20 @@ fn ranges_whose_span_overflows_are_refused() {
     assert!(r.values().iter().all(|v| v.is_finite()));
 }
 
+/// A COUNT beyond usize was reported as 18446744073709551615 points.
+#[test]
+fn counts_beyond_usize_are_quoted() {
+    let paper = Model::load("paper").unwrap();
+    let e =
+        ParamRange::parse("c1=1:2:99999999999999999999999", Spacing::Linear, &paper).unwrap_err();
+    assert!(
+        e.report()
+            .contains("COUNT = 99999999999999999999999 is more than the limit of 1000000 points"),
+        "{}",
+        e.report()
+    );
+}
+
 /// 10⁵ nested parentheses, unary signs or `^` overflowed the parser's
 /// stack, and 10⁵ terms of a sum the evaluation's and the drop's.
 #[test]

@@ -106,7 +106,11 @@ impl ParamRange {
             ))
             .into());
         }
-        let count = count_text.parse::<usize>().unwrap_or(usize::MAX);
+        let count = count_text.parse::<usize>().map_err(|_| {
+            bad(&format!(
+                "COUNT = {count_text} is more than the limit of {MAX_AXIS_POINTS} points"
+            ))
+        })?;
         let unit = dimension
             .or(start.dimension)
             .map_or_else(|| "SI".to_string(), si_unit);
