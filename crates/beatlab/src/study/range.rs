@@ -106,7 +106,11 @@ impl ParamRange {
             ))
             .into());
         }
-        let count = count_text.parse::<usize>().unwrap_or(usize::MAX);
+        let count = count_text.parse::<usize>().map_err(|_| {
+            bad(&format!(
+                "COUNT = {count_text} is more than the limit of {MAX_AXIS_POINTS} points"
+            ))
+        })?;
         let unit = dimension
             .or(start.dimension)
             .map_or_else(|| "SI".to_string(), si_unit);
@@ -190,6 +194,15 @@ impl ParamRange {
             return Err(StudyError::EmptyRange {
                 name: parameter.to_string(),
                 value: start,
+            }
+            .into());
+        }
+        if !(stop - start).is_finite() {
+            // e.g. -1e308:1e308: each end finite, the step between them not.
+            return Err(ModelError::OutOfRange {
+                field: format!("{parameter} STOP − START"),
+                value: format!("{stop:e} − {start:e}"),
+                allowed: "the span of a range must be finite (below 1.8e308)".into(),
             }
             .into());
         }
