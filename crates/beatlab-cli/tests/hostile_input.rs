@@ -554,7 +554,7 @@ fn negative_duration() {
     hostile(
         &[],
         &["simulate", "--duration", "-1"],
-        &["duration = -1 is out of range"],
+        &["--duration = -1 is out of range"],
     );
 }
 
@@ -567,9 +567,24 @@ fn duration_that_overflows() {
     );
 }
 
+/// Finite initial displacements whose energy overflows are refused as
+/// `--x0`, before any response is computed.
+#[test]
+fn initial_displacement_whose_energy_overflows() {
+    hostile(
+        &[],
+        &["simulate", "--x0", "1e308,1e308"],
+        &["--x0 = ", "is out of range", "energy"],
+    );
+}
+
 #[test]
 fn zero_step() {
-    hostile(&[], &["simulate", "--dt", "0"], &["dt = 0 is out of range"]);
+    hostile(
+        &[],
+        &["simulate", "--dt", "0"],
+        &["--dt = 0 is out of range"],
+    );
 }
 
 #[test]
@@ -586,7 +601,7 @@ fn too_many_steps() {
     hostile(
         &[],
         &["simulate", "--duration", "1e9", "--dt", "1e-9"],
-        &["duration/dt = 1000000000000000000 samples is out of range"],
+        &["--duration/--dt = 1000000000000000000 samples is out of range"],
     );
 }
 

@@ -46,7 +46,8 @@ pub fn parse_range(
 }
 
 /// A library error about a value the user gave as flag `--F`, where `F` is
-/// the field the library names (`rtol`, `atol`, `mode`): the message names
+/// the field the library names (`rtol`, `atol`, `mode`, `duration`, `dt`,
+/// `x0`, `v0`; `duration/dt` names both): the message names
 /// the flag (`--rtol = 2 is out of range: 0 < rtol < 1`). Other errors pass
 /// unchanged.
 pub fn flagged(e: beatlab::Error) -> beatlab::Error {
@@ -56,7 +57,12 @@ pub fn flagged(e: beatlab::Error) -> beatlab::Error {
             value,
             allowed,
         }) => ModelError::OutOfRange {
-            field: format!("--{field}"),
+            // `duration/dt` names two options.
+            field: field
+                .split('/')
+                .map(|f| format!("--{f}"))
+                .collect::<Vec<_>>()
+                .join("/"),
             value,
             allowed,
         }

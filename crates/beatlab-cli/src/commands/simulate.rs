@@ -19,7 +19,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let modal = ModalAnalysis::new(&system)?;
     let n = system.dof();
     let spec = spec_from_args(args, n, &modal)?;
-    let sim = Simulation::run(model.name(), &system, &modal, &spec)?;
+    let sim = Simulation::run(model.name(), &system, &modal, &spec).map_err(flagged)?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &system.coordinates;
     // Everything is computed before the first file is written, and the
@@ -65,7 +65,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
 fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Result<SimulationSpec> {
     let duration = parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
     let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
-    let grid = TimeGrid::new(duration, dt, n)?;
+    let grid = TimeGrid::new(duration, dt, n).map_err(flagged)?;
     let mut x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
     let mut v0 = match &args.v0 {
         Some(text) => components(

@@ -58,7 +58,8 @@ impl FreeResponse {
     ///
     /// # Errors
     /// [`ModelError::WrongLength`] if x₀ or v₀ does not have one entry per
-    /// coordinate; [`ModelError::NonFinite`] for a non-finite entry.
+    /// coordinate; [`ModelError::NonFinite`] for a non-finite entry;
+    /// [`ModelError::OutOfRange`] when their energy overflows.
     pub fn new(system: &System, modal: &ModalAnalysis, x0: &[f64], v0: &[f64]) -> Result<Self> {
         let n = system.dof();
         for (field, v) in [("x0", x0), ("v0", v0)] {
@@ -81,6 +82,20 @@ impl FreeResponse {
         }
         let mx0 = system.mass_matrix.mul_vec(x0);
         let mv0 = system.mass_matrix.mul_vec(v0);
+        // Finite entries whose energy overflows (|x| ~ 1e308) would give a
+        // non-finite response: refuse them here, naming the culprit.
+        let kx0 = system.stiffness_matrix.mul_vec(x0);
+        for (field, v, w) in [("x0", x0, &kx0), ("x0", x0, &mx0), ("v0", v0, &mv0)] {
+            let e = 0.5 * dot(v, w);
+            if !e.is_finite() || w.iter().any(|c| !c.is_finite()) {
+                return Err(ModelError::OutOfRange {
+                    field: field.into(),
+                    value: format!("{v:?}"),
+                    allowed: "initial conditions whose energy ½x₀ᵀKx₀ + ½v₀ᵀMv₀ and products Mx₀, Kx₀, Mv₀ are finite".into(),
+                }
+                .into());
+            }
+        }
         let mut terms = Vec::with_capacity(n);
         let mut shapes = Vec::with_capacity(n);
         for m in &modal.modes {
