@@ -1,33 +1,13 @@
 //! Bad inputs: each gives a message naming the field, the value and what is
 //! allowed, exit status 2, and nothing on stdout.
 
-use assert_cmd::Command;
+mod common;
+
+use common::beatlab;
 use std::io::Write;
 
-const GOOD: &str = r#"
-name = "t"
-coordinates = ["x1", "x2"]
-[parameters]
-m1 = "2 kg"
-m2 = 3
-k = "1 kN/m"
-[[inertia]]
-value = "m1"
-velocity = { x1 = 1 }
-[[inertia]]
-value = "m2"
-velocity = { x2 = 1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1, x2 = -1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1 }
-"#;
-
-fn beatlab() -> Command {
-    Command::cargo_bin("beatlab").unwrap()
-}
+/// A good two-mass model: parameters m1, m2 and k (shared with hostile_input.rs).
+const GOOD: &str = include_str!("fixtures/two-mass.toml");
 
 /// Runs `beatlab modes <args>` and checks exit 2, empty stdout and that
 /// stderr contains every `needles`.

@@ -14,25 +14,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// A good two-mass model: parameters m1, m2 and k.
-const GOOD: &str = r#"name = "t"
-coordinates = ["x1", "x2"]
-[parameters]
-m1 = "2 kg"
-m2 = 3
-k = "1 kN/m"
-[[inertia]]
-value = "m1"
-velocity = { x1 = 1 }
-[[inertia]]
-value = "m2"
-velocity = { x2 = 1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1, x2 = -1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1 }
-"#;
+const GOOD: &str = include_str!("fixtures/two-mass.toml");
 
 /// GOOD with `from` replaced by `to` (once).
 fn good_with(from: &str, to: &str) -> Vec<u8> {
