@@ -37,16 +37,6 @@ fn fixed_fixed_chain() {
     }
 }
 
-/// The value of a model parameter, SI.
-fn param(model: &Model, name: &str) -> f64 {
-    model
-        .parameters()
-        .iter()
-        .find(|p| p.name == name)
-        .unwrap_or_else(|| panic!("no parameter {name}"))
-        .value_si
-}
-
 #[test]
 fn coupled_pendulums() {
     let (model, m) = analyse("pendulums.toml");

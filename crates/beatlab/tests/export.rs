@@ -10,15 +10,6 @@ use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
 use common::*;
 use std::f64::consts::PI;
 
-fn param(model: &Model, name: &str) -> f64 {
-    model
-        .parameters()
-        .iter()
-        .find(|p| p.name == name)
-        .unwrap_or_else(|| panic!("no parameter {name}"))
-        .value_si
-}
-
 /// Reads a CSV number as written (`inf` for +∞).
 fn number(s: &str) -> f64 {
     s.parse::<f64>()

@@ -87,3 +87,11 @@ pub fn eq11_beat_period(mass: &Matrix, stiffness: &Matrix) -> f64 {
     let ([l1, l2], diff) = eq11(mass, stiffness);
     2.0 * std::f64::consts::PI * (l1.sqrt() + l2.sqrt()) / diff
 }
+
+/// The SI value of `model`'s parameter `name` (panics if there is none).
+pub fn param(model: &beatlab::model::Model, name: &str) -> f64 {
+    let i = model
+        .parameter_index(name)
+        .unwrap_or_else(|e| panic!("{}", e.report()));
+    model.parameters()[i].value_si
+}
