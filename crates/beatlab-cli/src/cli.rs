@@ -107,6 +107,11 @@ pub struct ModesArgs {
     #[command(flatten)]
     pub model: ModelArgs,
 
+    /// Also print the linearised equations of motion M x'' + K x = 0 row by
+    /// row, symbolically and with the numbers (the paper's Eq. 6).
+    #[arg(long)]
+    pub equations: bool,
+
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -123,6 +128,18 @@ pub enum MethodArg {
     Newmark,
     /// Dormand–Prince 5(4), adaptive (--rtol, --atol), dense output at --dt.
     Rk45,
+}
+
+impl MethodArg {
+    /// The name as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Verlet => "verlet",
+            Self::Newmark => "newmark",
+            Self::Rk45 => "rk45",
+        }
+    }
 }
 
 /// Spectral windows.
@@ -167,9 +184,15 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub record: RecordArgs,
 
-    /// Integration method.
-    #[arg(long, value_enum, default_value_t = MethodArg::Exact)]
-    pub method: MethodArg,
+    /// Integration method [default: exact; rk45 with --nonlinear].
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
+
+    /// Integrate the full nonlinear Lagrange equations of a model written as
+    /// energies (kinetic, potential) with rk45, instead of the linearised
+    /// ones; x is the displacement from the equilibrium and may be large.
+    #[arg(long)]
+    pub nonlinear: bool,
 
     /// Relative tolerance of rk45 (0 < R < 1); default 1e-10.
     #[arg(long, value_name = "R", allow_hyphen_values = true)]

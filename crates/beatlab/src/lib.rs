@@ -20,6 +20,7 @@ pub mod error;
 pub mod export;
 pub mod expr;
 pub mod integrate;
+pub mod lagrange;
 pub mod linalg;
 pub mod modal;
 pub mod model;
@@ -31,6 +32,7 @@ mod simd;
 pub mod simulation;
 pub mod spectrum;
 pub mod study;
+pub mod symbolic;
 pub mod units;
 
 pub use error::{Error, Result};

@@ -4,6 +4,7 @@
 //! prints them as JSON, and text output and files are rendered from them.
 
 use crate::error::Result;
+use crate::lagrange::NamedPoint;
 use crate::linalg::Matrix;
 use crate::modal::{BeatPeriod, CharacteristicPolynomial, ModalAnalysis, Mode, SelfChecks};
 use crate::model::{Model, Parameter, System};
@@ -35,6 +36,10 @@ pub struct ModesReport {
     pub beat_periods: Vec<BeatPeriod>,
     /// Self-checks.
     pub checks: SelfChecks,
+    /// The equilibrium q* a model written as energies is linearised about
+    /// (absent for a model of elements and matrices alone, linear about q = 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub equilibrium: Option<NamedPoint>,
 }
 
 impl ModesReport {
@@ -50,7 +55,15 @@ impl ModesReport {
 
     /// From an already assembled and analysed model.
     pub fn from_parts(model: &Model, system: System, modal: ModalAnalysis) -> Self {
+        // The assembly of `system` found this equilibrium already, with the
+        // same parameters; it cannot fail now.
+        let equilibrium = model
+            .equilibrium()
+            .ok()
+            .flatten()
+            .map(|q| NamedPoint::new(&system.coordinates, &q));
         Self {
+            equilibrium,
             model: model.name().to_string(),
             coordinates: system.coordinates,
             parameters: model.parameters().to_vec(),

@@ -9,6 +9,7 @@
 //! k² < −τ₀   → an error: the model is unstable
 //! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
 //! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
+//! |∂U/∂qᵢ| ≤ 1e-10 · (magnitude of its terms) → q is an equilibrium
 //! ```
 //!
 //! τ₀ is normwise, and a graded pencil (stiffness or mass ratios of 10⁴…10¹²)
@@ -113,4 +114,16 @@ mod tests {
         assert!(!is_rigid_body(1e-20, 1e-14, Some(1e-12)));
         assert!(!is_rigid_body(1e-10, 1e-14, None));
     }
+}
+
+/// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
+/// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).
+pub const EQUILIBRIUM_RELATIVE_TOLERANCE: f64 = 1e-10;
+
+/// The largest |∂U/∂qᵢ| (N or N·m) at which q is an equilibrium, given the
+/// magnitude of the terms of ∂U/∂qᵢ there: [`EQUILIBRIUM_RELATIVE_TOLERANCE`]
+/// times it. A residual that is exactly zero always passes (so q = 0 of a
+/// quadratic U, whose terms all vanish there, is an equilibrium).
+pub fn equilibrium_tolerance(magnitude: f64) -> f64 {
+    EQUILIBRIUM_RELATIVE_TOLERANCE * magnitude
 }

@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+mod equations;
 mod map;
 mod modes;
 mod paper;

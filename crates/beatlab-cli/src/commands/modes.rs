@@ -14,6 +14,9 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print!("{}", render(&model, &report));
+        if args.equations {
+            print!("{}", super::equations::render(&report));
+        }
     }
     Ok(())
 }
@@ -24,9 +27,14 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
     let n = r.coordinates.len();
     let _ = writeln!(
         s,
-        "model {} — {} degrees of freedom: {}",
+        "model {} — {} {}: {}",
         r.model,
         n,
+        if n == 1 {
+            "degree of freedom"
+        } else {
+            "degrees of freedom"
+        },
         r.coordinates.join(", ")
     );
     if !model.description().is_empty() {
@@ -40,6 +48,22 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
             format!("   ({})", p.written.trim())
         };
         let _ = writeln!(s, "  {:<8} = {}{}", p.name, g(p.value_si, 12), written);
+    }
+    if let Some(e) = model.energies() {
+        let _ = writeln!(s, "\nenergies (Lagrange's equations, exact derivatives)");
+        if let Some(t) = e.kinetic() {
+            let _ = writeln!(s, "  T = {}", t.text());
+        }
+        if let Some(u) = e.potential() {
+            let _ = writeln!(s, "  U = {}", u.text());
+        }
+        if let Some(q) = &r.equilibrium {
+            let _ = writeln!(s, "  linearised about the equilibrium q*: {q}");
+        }
+        let _ = writeln!(
+            s,
+            "  M = ∂²T/∂q'∂q' at (q*, 0), K = ∂²U/∂q∂q at q* (plus any elements and matrices)"
+        );
     }
     let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
     coefficients(&mut s, "a", &r.mass_matrix);

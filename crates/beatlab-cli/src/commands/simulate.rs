@@ -19,7 +19,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let modal = ModalAnalysis::new(&system)?;
     let n = system.dof();
     let spec = spec_from_args(args, n, &modal)?;
-    let sim = Simulation::run(model.name(), &system, &modal, &spec).map_err(flagged)?;
+    let sim = if args.nonlinear {
+        Simulation::run_nonlinear(&model, &system, &modal, &spec)
+    } else {
+        Simulation::run(model.name(), &system, &modal, &spec)
+    }
+    .map_err(flagged)?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &system.coordinates;
     // Everything is computed before the first file is written, and the
@@ -43,7 +48,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             "energy E0 = {:.6e} J, max relative drift {:.3e}",
             s.energy.initial_j, s.energy.max_relative_drift
         );
-        println!("max error vs exact {:.3e}", s.max_error_vs_exact);
+        if let Some(e) = s.max_error_vs_exact {
+            println!("max error vs exact {e:.3e}");
+        }
+        if let Some(nl) = &s.nonlinear {
+            println!(
+                "nonlinear equations about the equilibrium {}; max deviation from the linearised motion {:.3e}",
+                nl.equilibrium, nl.max_deviation_from_linear
+            );
+        }
         for p in &s.spectrum_peaks {
             println!(
                 "peak {:>4}: {:.6} Hz (FFT bin {:.4} Hz), amplitude {:.4e}; analytic f{} = {:.6} Hz, relative error {:.2e}",
@@ -79,7 +92,18 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
     if let Some(k) = args.mode {
         (x0, v0) = pure_mode_start(modal, k, &x0).map_err(flagged)?;
     }
-    let method = match args.method {
+    let chosen = args.method.unwrap_or(if args.nonlinear {
+        MethodArg::Rk45
+    } else {
+        MethodArg::Exact
+    });
+    if args.nonlinear && chosen != MethodArg::Rk45 {
+        bail!(
+            "--method {} cannot integrate --nonlinear: exact is the modal solution of the linearised equations, and verlet and newmark here assume a constant mass matrix; use --method rk45 (the default with --nonlinear)",
+            chosen.name()
+        );
+    }
+    let method = match chosen {
         MethodArg::Exact => Method::Exact,
         MethodArg::Verlet => Method::Verlet,
         MethodArg::Newmark => Method::Newmark,
@@ -93,10 +117,10 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
             Method::Rk45(Rk45Options { control })
         }
     };
-    if args.method != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {
+    if chosen != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {
         bail!(
-            "--rtol and --atol apply only to --method rk45 (got --method {:?})",
-            args.method
+            "--rtol and --atol apply only to --method rk45 (got --method {})",
+            chosen.name()
         );
     }
     let window = match args.window {

@@ -187,7 +187,8 @@ fn coalescence_sentence(s: &PaperStudy) -> String {
 fn row_of(r: &beatlab::simulation::SimulationSummary) -> Vec<String> {
     vec![
         r.method.clone(),
-        format!("{:.2e}", r.max_error_vs_exact),
+        r.max_error_vs_exact
+            .map_or_else(|| "—".into(), |e| format!("{e:.2e}")),
         format!("{:.2e}", r.energy.max_relative_drift),
         format!("{} ({})", r.stats.steps, r.stats.rejected_steps),
         r.stats.evaluations.to_string(),

@@ -64,6 +64,19 @@ pub enum ModelError {
         /// All parameters, comma separated (or `(none)`).
         allowed: String,
     },
+    /// An energy expression names something that is neither a parameter,
+    /// a coordinate nor a velocity.
+    #[error("unknown name `{name}` in {field}{suggestion}; names: {allowed}")]
+    UnknownName {
+        /// The name as written.
+        name: String,
+        /// Where it was used.
+        field: String,
+        /// The closest name.
+        suggestion: Suggestion,
+        /// Parameters, coordinates and velocities (`x1'`), comma separated.
+        allowed: String,
+    },
     /// A map names a coordinate that does not exist.
     #[error("unknown coordinate `{name}` in {field}{suggestion}; coordinates: {allowed}")]
     UnknownCoordinate {
@@ -227,5 +240,38 @@ pub enum ModelError {
         value: String,
         /// The allowed range.
         allowed: String,
+    },
+    /// A kinetic energy that is not a quadratic form ½ q̇ᵀ M(q) q̇ in the
+    /// velocities.
+    #[error("kinetic = \"{kinetic}\": {problem}; T must be ½ q̇ᵀ M(q) q̇, a quadratic form in the velocities whose coefficients may depend on the coordinates")]
+    KineticNotQuadratic {
+        /// The expression (abbreviated).
+        kinetic: String,
+        /// What is wrong, naming the coordinate.
+        problem: String,
+    },
+    /// A given equilibrium where ∂U/∂q does not vanish.
+    #[error("equilibrium: ∂U/∂{coordinate} = {derivative:e} at {at}, not 0 (allowed: |∂U/∂{coordinate}| ≤ {tolerance:.3e}, {relative:e} of the size of its terms); correct the value or write equilibrium = \"solve\"")]
+    NotAnEquilibrium {
+        /// The coordinate whose derivative does not vanish.
+        coordinate: String,
+        /// ∂U/∂q there (N or N·m).
+        derivative: f64,
+        /// The point, `x1 = 0.1, x2 = 0`.
+        at: String,
+        /// The largest |∂U/∂q| accepted.
+        tolerance: f64,
+        /// The relative tolerance behind it.
+        relative: f64,
+    },
+    /// An equilibrium at which K = ∂²U/∂q² is not positive semidefinite.
+    #[error("the equilibrium {at} is unstable: K = ∂²U/∂q∂q there has the negative eigenvalue {min_eigenvalue:.6e} (tolerance {tolerance:.3e}); small motions about it grow instead of oscillating")]
+    UnstableEquilibrium {
+        /// The point, `theta = 3.14159`.
+        at: String,
+        /// The smallest eigenvalue of K.
+        min_eigenvalue: f64,
+        /// The rigid-body tolerance it was compared with.
+        tolerance: f64,
     },
 }

@@ -80,6 +80,18 @@ pub enum NumericError {
         /// What went wrong, with the values involved.
         reason: String,
     },
+    /// Newton's method on ∇U(q) = 0 found no equilibrium.
+    #[error("equilibrium = \"solve\": no equilibrium found from {start} after {iterations} iterations (largest |∂U/∂q| = {residual:e} at {at}); give equilibrium_guess nearer to one, or the equilibrium itself")]
+    EquilibriumNotFound {
+        /// The start, `x1 = 0, x2 = 0`.
+        start: String,
+        /// Iterations made.
+        iterations: usize,
+        /// The last point.
+        at: String,
+        /// The largest |∂U/∂qᵢ| there.
+        residual: f64,
+    },
 }
 
 /// How an eigenvalue iteration failed.

@@ -13,8 +13,12 @@
 //! so `-x^2` is −(x²), `2^3^2` is 2⁹ = 512 and `2^-1` is 0.5, as in
 //! mathematics (and unlike some expression crates, which is why this parser is
 //! hand-written). Functions: `sqrt`, `abs`, `exp`, `ln`, `log10`, `sin`, `cos`,
-//! `tan`; constant: `pi`. Names are bound to parameter indices when parsed, so
-//! evaluation is a tree walk over a slice of SI values with no lookups.
+//! `tan`, `asin`, `acos`, `atan`, `sinh`, `cosh`, `tanh`; constant: `pi`.
+//! Names are bound to parameter indices when parsed, so evaluation is a tree
+//! walk over a slice of SI values with no lookups. A name may end in `'`
+//! (`x1'`, the velocity of coordinate `x1` in an energy expression: see
+//! [`Expr::parse_energy`]). [`Expr::lower`] turns the tree into a node of a
+//! [`Graph`] for exact differentiation.
 //!
 //! Nesting is limited to [`MAX_DEPTH`] levels (parentheses, function calls,
 //! unary signs, `^` chains, and the depth of the tree that sums and products
@@ -23,55 +27,17 @@
 //! [`ModelError::Expression`] naming the column.
 
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
+use crate::symbolic::{Func, Graph, Id};
 
-/// Reserved names that cannot be parameters.
+/// Reserved names that cannot be parameters or coordinates: `pi` and the
+/// functions ([`Func::NAMED`]).
 pub const RESERVED: &[&str] = &[
-    "pi", "sqrt", "abs", "exp", "ln", "log10", "sin", "cos", "tan",
+    "pi", "sqrt", "abs", "exp", "ln", "log10", "sin", "cos", "tan", "asin", "acos", "atan", "sinh",
+    "cosh", "tanh",
 ];
 
 /// The deepest nesting an expression may have (see the module documentation).
 pub const MAX_DEPTH: usize = 256;
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Func {
-    Sqrt,
-    Abs,
-    Exp,
-    Ln,
-    Log10,
-    Sin,
-    Cos,
-    Tan,
-}
-
-impl Func {
-    fn from_name(s: &str) -> Option<Self> {
-        Some(match s {
-            "sqrt" => Self::Sqrt,
-            "abs" => Self::Abs,
-            "exp" => Self::Exp,
-            "ln" => Self::Ln,
-            "log10" => Self::Log10,
-            "sin" => Self::Sin,
-            "cos" => Self::Cos,
-            "tan" => Self::Tan,
-            _ => return None,
-        })
-    }
-
-    fn apply(self, x: f64) -> f64 {
-        match self {
-            Self::Sqrt => x.sqrt(),
-            Self::Abs => x.abs(),
-            Self::Exp => x.exp(),
-            Self::Ln => x.ln(),
-            Self::Log10 => x.log10(),
-            Self::Sin => x.sin(),
-            Self::Cos => x.cos(),
-            Self::Tan => x.tan(),
-        }
-    }
-}
 
 #[derive(Debug, Clone, PartialEq)]
 enum Node {
@@ -113,6 +79,21 @@ impl Expr {
     /// [`ModelError::Expression`] for a syntax error (with its column),
     /// [`ModelError::UnknownParameter`] for a name not in `names`.
     pub fn parse(field: &str, text: &str, names: &[&str]) -> Result<Self> {
+        Self::parse_in(field, text, names, Vocabulary::Parameters)
+    }
+
+    /// Parses an energy expression (`kinetic`, `potential`): `names` are the
+    /// parameters, the coordinates and their velocities (`x1'`), in the order
+    /// of the variables of [`Expr::lower`].
+    ///
+    /// # Errors
+    /// [`ModelError::Expression`] for a syntax error, [`ModelError::UnknownName`]
+    /// for a name that is none of these.
+    pub fn parse_energy(field: &str, text: &str, names: &[&str]) -> Result<Self> {
+        Self::parse_in(field, text, names, Vocabulary::Energy)
+    }
+
+    fn parse_in(field: &str, text: &str, names: &[&str], vocabulary: Vocabulary) -> Result<Self> {
         let mut p = Parser {
             field,
             text,
@@ -120,6 +101,7 @@ impl Expr {
             pos: 0,
             names,
             depth: 0,
+            vocabulary,
         };
         let (root, _) = p.sum()?;
         p.skip_ws();
@@ -157,6 +139,45 @@ impl Expr {
         }
         walk(&self.root, index)
     }
+
+    /// The expression as a node of `graph`, name `i` (as bound at parse
+    /// time) becoming variable `i`.
+    pub fn lower(&self, graph: &mut Graph) -> Id {
+        fn walk(n: &Node, g: &mut Graph) -> Id {
+            match n {
+                Node::Const(v) => g.constant(*v),
+                Node::Var(i) => g.var(*i),
+                Node::Neg(a) => {
+                    let a = walk(a, g);
+                    g.neg(a)
+                }
+                Node::Call(f, a) => {
+                    let a = walk(a, g);
+                    g.call(*f, a)
+                }
+                Node::Bin(op, a, b) => {
+                    let (a, b) = (walk(a, g), walk(b, g));
+                    match op {
+                        Op::Add => g.add(a, b),
+                        Op::Sub => g.sub(a, b),
+                        Op::Mul => g.mul(a, b),
+                        Op::Div => g.div(a, b),
+                        Op::Pow => g.pow(a, b),
+                    }
+                }
+            }
+        }
+        walk(&self.root, graph)
+    }
+}
+
+/// What the names of an expression may be, for the message about an unknown one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Vocabulary {
+    /// Parameters only.
+    Parameters,
+    /// Parameters, coordinates and velocities.
+    Energy,
 }
 
 fn eval(n: &Node, p: &[f64]) -> f64 {
@@ -186,7 +207,7 @@ fn eval(n: &Node, p: &[f64]) -> f64 {
 
 /// The text for a message: whole up to 80 characters, else its first 60
 /// and `…` (the column still counts in the whole text).
-fn abbreviate(text: &str) -> String {
+pub(crate) fn abbreviate(text: &str) -> String {
     if text.chars().count() <= 80 {
         text.to_string()
     } else {
@@ -203,6 +224,7 @@ struct Parser<'a> {
     names: &'a [&'a str],
     /// Current recursion depth of the parser.
     depth: usize,
+    vocabulary: Vocabulary,
 }
 
 /// A parsed node with the depth of its tree.
@@ -363,6 +385,9 @@ impl Parser<'_> {
         {
             self.pos += 1;
         }
+        if matches!(self.chars.get(self.pos), Some(&(_, '\''))) {
+            self.pos += 1;
+        }
         let name: String = self.chars[start..self.pos].iter().map(|c| c.1).collect();
         if let Some(f) = Func::from_name(&name) {
             if self.peek() != Some('(') {
@@ -379,16 +404,27 @@ impl Parser<'_> {
         if name == "pi" {
             return Ok((Node::Const(std::f64::consts::PI), 1));
         }
-        match self.names.iter().position(|n| *n == name) {
-            Some(i) => Ok((Node::Var(i), 1)),
-            None => Err(ModelError::UnknownParameter {
-                suggestion: Suggestion::closest(&name, self.names.iter().copied()),
-                name,
-                field: format!("{} = \"{}\"", self.field, abbreviate(self.text)),
-                allowed: join_names(self.names.iter().copied()),
+        let Some(i) = self.names.iter().position(|n| *n == name) else {
+            let suggestion = Suggestion::closest(&name, self.names.iter().copied());
+            let field = format!("{} = \"{}\"", self.field, abbreviate(self.text));
+            let allowed = join_names(self.names.iter().copied());
+            return Err(match self.vocabulary {
+                Vocabulary::Parameters => ModelError::UnknownParameter {
+                    name,
+                    field,
+                    suggestion,
+                    allowed,
+                },
+                Vocabulary::Energy => ModelError::UnknownName {
+                    name,
+                    field,
+                    suggestion,
+                    allowed,
+                },
             }
-            .into()),
-        }
+            .into());
+        };
+        Ok((Node::Var(i), 1))
     }
 }
 

@@ -4,6 +4,7 @@
 //! Cholesky factor of M, so one evaluation costs O(n²) multiply-adds.
 //! Units: M kg, C N·s/m, K N/m, f N (or the rotational equivalents).
 
+use super::SecondOrder;
 use crate::error::{ModelError, NumericError, Result};
 use crate::linalg::{dot, Cholesky, Matrix};
 use crate::model::System;
@@ -97,6 +98,14 @@ impl<'a> LinearDynamics<'a> {
         self.forcing.is_some()
     }
 
+    /// The right-hand side for the integrators, with its scratch space.
+    pub(crate) fn rhs(&self) -> LinearRhs<'_, 'a> {
+        LinearRhs {
+            d: self,
+            scratch: vec![0.0; self.dof()],
+        }
+    }
+
     /// ẍ = M⁻¹(f − Cv − Kx) into `out`; `scratch` has length n.
     pub(crate) fn acceleration(
         &self,
@@ -120,5 +129,32 @@ impl<'a> LinearDynamics<'a> {
             }
             out[i] = ai;
         }
+    }
+}
+
+/// [`LinearDynamics`] as a [`SecondOrder`] system.
+pub(crate) struct LinearRhs<'d, 'a> {
+    d: &'d LinearDynamics<'a>,
+    scratch: Vec<f64>,
+}
+
+impl SecondOrder for LinearRhs<'_, '_> {
+    fn dof(&self) -> usize {
+        self.d.dof()
+    }
+
+    fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()> {
+        self.d.acceleration(t, x, v, out, &mut self.scratch);
+        Ok(())
+    }
+}
+
+impl SecondOrder for crate::lagrange::NonlinearDynamics {
+    fn dof(&self) -> usize {
+        crate::lagrange::NonlinearDynamics::dof(self)
+    }
+
+    fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()> {
+        crate::lagrange::NonlinearDynamics::acceleration(self, t, x, v, out)
     }
 }

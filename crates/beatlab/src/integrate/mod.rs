@@ -12,6 +12,9 @@
 //! | [`Method::Verlet`] | 2 | velocity Verlet, symplectic: energy error bounded, O(Δt²) |
 //! | [`Method::Newmark`] | 2 | Newmark average acceleration (β = ¼, γ = ½), unconditionally stable, conserves E of undamped systems |
 //! | [`Method::Rk45`] | 5 (4) | Dormand–Prince 5(4) with adaptive steps (as scipy's RK45) or fixed steps |
+//!
+//! [`integrate_nonlinear`] runs RK45 on the full Lagrange equations of a
+//! model written as energies (M(q) q̈ = f(q, q̇)).
 
 mod dynamics;
 mod newmark;
@@ -49,6 +52,14 @@ impl Method {
             Self::Rk45(_) => "rk45",
         }
     }
+}
+
+/// A second-order system q̈ = a(t, x, v), as the integrators see it.
+pub(crate) trait SecondOrder {
+    /// Number of coordinates.
+    fn dof(&self) -> usize;
+    /// a(t, x, v) into `out`.
+    fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()>;
 }
 
 /// What an integration run reports besides the trajectory.
@@ -98,6 +109,34 @@ pub fn simulate(
             let dyn_ = LinearDynamics::new(system)?;
             integrate(&dyn_, method, x0, v0, grid)
         }
+    }
+}
+
+/// Integrates the full nonlinear equations of a model written as energies
+/// ([`crate::lagrange::NonlinearDynamics`]) with adaptive or fixed-step RK45;
+/// x₀ and the trajectory are displacements from the equilibrium.
+///
+/// # Errors
+/// [`ModelError::OutOfRange`] for any method but [`Method::Rk45`] (exact
+/// modal superposition solves only the linearised equations; verlet and
+/// newmark here assume a constant M) or bad RK options;
+/// [`crate::error::NumericError::Integration`] if M(q) stops being positive
+/// definite or a force is not finite.
+pub fn integrate_nonlinear(
+    dynamics: &mut crate::lagrange::NonlinearDynamics,
+    method: Method,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+) -> Result<(Trajectory, RunStats)> {
+    match method {
+        Method::Rk45(opts) => rk45::run_system(dynamics, x0, v0, grid, opts),
+        other => Err(ModelError::OutOfRange {
+            field: "method".into(),
+            value: other.name().into(),
+            allowed: "rk45 for the nonlinear equations (exact solves only the linearised ones; verlet and newmark assume a constant mass matrix)".into(),
+        }
+        .into()),
     }
 }
 

@@ -18,7 +18,7 @@
 //! convergence studies: the global error is then O(h⁵)).
 
 use super::verlet::store;
-use super::{LinearDynamics, RunStats};
+use super::{LinearDynamics, RunStats, SecondOrder};
 use crate::error::{ModelError, NumericError, Result};
 use crate::response::{TimeGrid, Trajectory};
 
@@ -193,26 +193,35 @@ const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 10.0;
 
-/// The first-order right-hand side with its scratch space.
-struct Rhs<'d, 'a> {
-    d: &'d LinearDynamics<'a>,
-    scratch: Vec<f64>,
+/// The first-order right-hand side y' = (v, a(t, x, v)), counting calls.
+struct Rhs<'d, S: SecondOrder> {
+    d: &'d mut S,
     evaluations: usize,
 }
 
-impl Rhs<'_, '_> {
-    fn eval(&mut self, t: f64, y: &[f64], out: &mut [f64]) {
+impl<S: SecondOrder> Rhs<'_, S> {
+    fn eval(&mut self, t: f64, y: &[f64], out: &mut [f64]) -> Result<()> {
         let n = self.d.dof();
         out[..n].copy_from_slice(&y[n..]);
         let (x, v) = y.split_at(n);
-        self.d
-            .acceleration(t, x, v, &mut out[n..], &mut self.scratch);
         self.evaluations += 1;
+        self.d.acceleration(t, x, v, &mut out[n..])
     }
 }
 
 pub(super) fn run(
     d: &LinearDynamics,
+    x0: &[f64],
+    v0: &[f64],
+    grid: TimeGrid,
+    opts: Rk45Options,
+) -> Result<(Trajectory, RunStats)> {
+    run_system(&mut d.rhs(), x0, v0, grid, opts)
+}
+
+/// [`run`] for any second-order system.
+pub(super) fn run_system<S: SecondOrder>(
+    d: &mut S,
     x0: &[f64],
     v0: &[f64],
     grid: TimeGrid,
@@ -225,18 +234,17 @@ pub(super) fn run(
         StepControl::Adaptive { rtol, atol } => (rtol, atol, None),
         StepControl::Fixed { substeps } => (0.0, 0.0, Some(grid.dt_s / substeps as f64)),
     };
-    let mut rhs = Rhs {
-        d,
-        scratch: vec![0.0; n],
-        evaluations: 0,
-    };
+    let mut rhs = Rhs { d, evaluations: 0 };
     let mut tr = Trajectory::zeros(grid, n);
     let mut y: Vec<f64> = x0.iter().chain(v0).copied().collect();
     let mut k = vec![vec![0.0; m]; 7];
-    rhs.eval(0.0, &y, &mut k[0]);
+    rhs.eval(0.0, &y, &mut k[0])?;
     store(&mut tr, 0, &y[..n], &y[n..], &k[0][n..]);
     let t_end = grid.time(grid.samples - 1);
-    let mut h = fixed.unwrap_or_else(|| initial_step(&mut rhs, &y, &k[0], t_end, rtol, atol));
+    let mut h = match fixed {
+        Some(h) => h,
+        None => initial_step(&mut rhs, &y, &k[0], t_end, rtol, atol)?,
+    };
     let (mut t, mut next_sample) = (0.0f64, 1usize);
     let (mut steps, mut rejected, mut prev_rejected) = (0usize, 0usize, false);
     let (mut y_new, mut ystage, mut err) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
@@ -267,12 +275,12 @@ pub(super) fn run(
                 }
                 ystage[i] = acc_i;
             }
-            rhs.eval(t + C[s] * h, &ystage, &mut k[s]);
+            rhs.eval(t + C[s] * h, &ystage, &mut k[s])?;
         }
         for i in 0..m {
             y_new[i] = y[i] + h * (0..6).map(|j| B[j] * k[j][i]).sum::<f64>();
         }
-        rhs.eval(t + h, &y_new, &mut k[6]);
+        rhs.eval(t + h, &y_new, &mut k[6])?;
         let err_norm = if fixed.is_some() {
             0.0
         } else {
@@ -303,7 +311,7 @@ pub(super) fn run(
                     }
                     sample[i] = y[i] + h * q;
                 }
-                rhs.eval(grid.time(next_sample), &sample, &mut acc);
+                rhs.eval(grid.time(next_sample), &sample, &mut acc)?;
                 rhs.evaluations -= 1; // an output, not part of the integration
                 store(&mut tr, next_sample, &sample[..n], &sample[n..], &acc[n..]);
                 next_sample += 1;
@@ -342,7 +350,14 @@ pub(super) fn run(
 }
 
 /// Hairer, Nørsett & Wanner's initial step for an order-4 error estimator.
-fn initial_step(rhs: &mut Rhs, y0: &[f64], f0: &[f64], t_end: f64, rtol: f64, atol: f64) -> f64 {
+fn initial_step<S: SecondOrder>(
+    rhs: &mut Rhs<'_, S>,
+    y0: &[f64],
+    f0: &[f64],
+    t_end: f64,
+    rtol: f64,
+    atol: f64,
+) -> Result<f64> {
     let m = y0.len();
     let rms =
         |v: &dyn Fn(usize) -> f64| ((0..m).map(|i| v(i).powi(2)).sum::<f64>() / m as f64).sqrt();
@@ -357,12 +372,12 @@ fn initial_step(rhs: &mut Rhs, y0: &[f64], f0: &[f64], t_end: f64, rtol: f64, at
     .min(t_end);
     let y1: Vec<f64> = (0..m).map(|i| y0[i] + h0 * f0[i]).collect();
     let mut f1 = vec![0.0; m];
-    rhs.eval(h0, &y1, &mut f1);
+    rhs.eval(h0, &y1, &mut f1)?;
     let d2 = rms(&|i| (f1[i] - f0[i]) / scale[i]) / h0;
     let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
         (0.01 / d1.max(d2)).powf(1.0 / 5.0)
     };
-    (100.0 * h0).min(h1).min(t_end)
+    Ok((100.0 * h0).min(h1).min(t_end))
 }

@@ -78,6 +78,11 @@ impl Matrix {
         &self.data
     }
 
+    /// The entries, row-major, to change in place.
+    pub fn as_mut_slice(&mut self) -> &mut [f64] {
+        &mut self.data
+    }
+
     /// Row `i` as a slice.
     pub fn row(&self, i: usize) -> &[f64] {
         &self.data[i * self.n..(i + 1) * self.n]

@@ -12,17 +12,46 @@ impl Model {
     /// See [`System::new`], plus non-positive inertia, negative springs and
     /// non-finite values, each naming the element.
     pub fn assemble(&self) -> Result<System> {
-        let (m, k) = self.assemble_with(&self.parameter_values())?;
+        let params = self.parameter_values();
+        let (mut m, mut k) = self.assemble_elements(&params)?;
+        let q = match &self.energies {
+            Some(e) => {
+                let q = e.equilibrium(&params, k.as_slice())?;
+                e.add_linearised(&params, &q, m.as_mut_slice(), k.as_mut_slice());
+                Some(q)
+            }
+            None => None,
+        };
         System::new(self.coordinates.clone(), m, k)
+            .map_err(|e| self.explain_unstable(e, q.as_deref()))
     }
 
     /// Assembles M and K for the given parameter values (indexed as
     /// [`Model::parameters`]) without the definiteness checks of [`System::new`]:
     /// the fast path of sweeps, whose modal solve checks the eigenvalues itself.
+    /// Energy expressions are linearised about their equilibrium at `params`
+    /// (re-solved when it is solved).
     ///
     /// # Errors
-    /// Non-finite values, non-positive inertia, negative springs.
+    /// Non-finite values, non-positive inertia, negative springs; the
+    /// equilibrium's errors.
     pub fn assemble_with(
+        &self,
+        params: &[f64],
+    ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
+        let (mut m, mut k) = self.assemble_elements(params)?;
+        if let Some(e) = &self.energies {
+            let q = e.equilibrium(params, k.as_slice())?;
+            e.add_linearised(params, &q, m.as_mut_slice(), k.as_mut_slice());
+        }
+        Ok((m, k))
+    }
+
+    /// M_el and K_el of the elements and direct matrices alone.
+    ///
+    /// # Errors
+    /// As [`Model::assemble_with`], without the equilibrium's.
+    pub(crate) fn assemble_elements(
         &self,
         params: &[f64],
     ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {

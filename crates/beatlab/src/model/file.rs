@@ -16,6 +16,11 @@
 //! stretch = { x1 = 1, x2 = 0.5 }
 //! # mass_matrix = [[...], ...] and stiffness_matrix = [[...], ...] may be
 //! # given directly (numbers or expressions); they add to the element sums.
+//! # Energies, as the paper writes them (x1' is the velocity of x1); they add too:
+//! kinetic = "1/2*m1*x1'^2 + 1/2*m2*x2'^2"
+//! potential = "1/2*c1*x1^2 + 1/2*c2*(x2 - x1)^2"
+//! equilibrium = { x1 = 0 }             # default q = 0; or "solve" (Newton on ∇U = 0)
+//! # equilibrium_guess = { x1 = 0.1 }   # the start of "solve"
 //! ```
 //!
 //! Every key is checked: an unknown one is an error that names it, lists the
@@ -23,7 +28,7 @@
 //! column once. Text nested deeper than [`MAX_TOML_DEPTH`] brackets is refused
 //! before the TOML parser sees it, so no input can overflow its stack.
 
-use super::{kind_section, map_key, matrix_key, ElementKind, Model};
+use super::{kind_section, map_key, matrix_key, ElementKind, EquilibriumText, Model};
 use crate::error::{Error, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use toml::{Table, Value};
@@ -37,6 +42,10 @@ const TOP_KEYS: &[&str] = &[
     "spring",
     "mass_matrix",
     "stiffness_matrix",
+    "kinetic",
+    "potential",
+    "equilibrium",
+    "equilibrium_guess",
 ];
 
 /// The deepest nesting of `[` and `{` a model text may have (a model needs
@@ -153,18 +162,87 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
         model.set_matrix(kind, out);
     }
 
-    if !model
-        .elements
-        .iter()
-        .any(|e| e.kind == ElementKind::Inertia)
-        && model.mass_matrix.is_none()
-    {
+    model = energies(model, &table)?;
+    if !model.has_inertia() {
         return Err(ModelError::EmptyModel {
-            what: "the model has no inertia: give [[inertia]] elements or mass_matrix".into(),
+            what: "the model has no inertia: give [[inertia]] elements, mass_matrix or kinetic"
+                .into(),
         }
         .into());
     }
     Ok(model)
+}
+
+/// `kinetic`, `potential`, `equilibrium` and `equilibrium_guess`.
+fn energies(model: Model, table: &Table) -> Result<Model> {
+    let text = |key: &str| table.get(key).map(|v| expr_text(key, v)).transpose();
+    let (kinetic, potential) = (text("kinetic")?, text("potential")?);
+    let pairs = |key: &str| -> Result<Vec<(String, String)>> {
+        let Some(v) = table.get(key) else {
+            return Ok(Vec::new());
+        };
+        table_of(key, v)?
+            .iter()
+            .map(|(c, x)| Ok((c.clone(), expr_text(&format!("{key}.{c}"), x)?)))
+            .collect()
+    };
+    let solve = match table.get("equilibrium") {
+        None => None,
+        Some(Value::String(s)) if s == "solve" => Some(true),
+        Some(Value::String(s)) => {
+            return Err(ModelError::OutOfRange {
+                field: "equilibrium".into(),
+                value: format!("\"{s}\""),
+                allowed: "\"solve\" or a table of coordinate values, e.g. { theta = 0 }".into(),
+            }
+            .into())
+        }
+        Some(Value::Table(_)) => Some(false),
+        Some(other) => {
+            return Err(wrong(
+                "equilibrium",
+                "\"solve\" or a table of coordinate values",
+                other,
+            ))
+        }
+    };
+    if table.contains_key("equilibrium_guess") && solve != Some(true) {
+        return Err(ModelError::OutOfRange {
+            field: "equilibrium_guess".into(),
+            value: "given".into(),
+            allowed: "only with equilibrium = \"solve\" (the start of the search)".into(),
+        }
+        .into());
+    }
+    let has = kinetic.is_some() || potential.is_some();
+    if !has {
+        if solve.is_some() {
+            return Err(ModelError::OutOfRange {
+                field: "equilibrium".into(),
+                value: "given".into(),
+                allowed: "only with kinetic or potential energy expressions (a model of elements alone is linear about q = 0)".into(),
+            }
+            .into());
+        }
+        return Ok(model);
+    }
+    let given = if solve == Some(false) {
+        pairs("equilibrium")?
+    } else {
+        Vec::new()
+    };
+    let guess = pairs("equilibrium_guess")?;
+    let (given, guess) = (pair_refs(&given), pair_refs(&guess));
+    let spec = match solve {
+        None => EquilibriumText::Origin,
+        Some(false) => EquilibriumText::Given(&given),
+        Some(true) => EquilibriumText::Solve(&guess),
+    };
+    model.with_energies(kinetic.as_deref(), potential.as_deref(), spec)
+}
+
+fn pair_refs(v: &[(String, String)]) -> Vec<(&str, &str)> {
+    v.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect()
 }
 
 /// The toml crate's error as line, column and what, each once.

@@ -14,16 +14,23 @@
 //! a `spring` element is a stiffness with its stretch (elongation or twist).
 //! Matrices may also be given directly; they are added to the element sums.
 //!
+//! A model may also be written as the paper writes it: `kinetic` and
+//! `potential` energy expressions of the coordinates and velocities, which
+//! [`crate::lagrange`] differentiates exactly and linearises about an
+//! equilibrium; they add to the elements and matrices.
+//!
 //! Element values and map coefficients are [`Expr`]essions over the
 //! parameters, which are stored in SI units, so any parameter can be changed
 //! ([`Model::set_parameter`]) and the model re-assembled.
 
 mod assembly;
+mod energy;
 mod file;
 mod names;
 mod presets;
 mod system;
 
+pub use energy::EquilibriumText;
 pub use presets::{preset, PRESETS};
 pub use system::System;
 
@@ -82,6 +89,7 @@ pub struct Model {
     elements: Vec<Element>,
     mass_matrix: Option<Vec<Vec<Expr>>>,
     stiffness_matrix: Option<Vec<Vec<Expr>>>,
+    energies: Option<crate::lagrange::Energies>,
 }
 
 impl Model {
@@ -173,6 +181,7 @@ impl Model {
             elements: Vec::new(),
             mass_matrix: None,
             stiffness_matrix: None,
+            energies: None,
         })
     }
 
@@ -195,6 +204,7 @@ impl Model {
             value_si: q.si,
             written: value.to_string(),
         });
+        self.rebind_energies()?;
         Ok(self)
     }
 

@@ -219,6 +219,11 @@ impl EnergyHistory {
     pub fn new(traj: &Trajectory, m: &Matrix, k: &Matrix) -> Self {
         let kinetic = quadratic_history(m, |j| traj.v(j), traj.grid.samples);
         let potential = quadratic_history(k, |j| traj.x(j), traj.grid.samples);
+        Self::from_parts(kinetic, potential)
+    }
+
+    /// From T and U per sample (J), e.g. of the nonlinear equations.
+    pub fn from_parts(kinetic: Vec<f64>, potential: Vec<f64>) -> Self {
         let e0 =
             kinetic.first().copied().unwrap_or(0.0) + potential.first().copied().unwrap_or(0.0);
         let drift = kinetic

@@ -32,6 +32,25 @@ pub fn cholesky(a: &[f64], n: usize, l: &mut [f64]) -> bool {
     true
 }
 
+/// Overwrites `b` with A⁻¹b, given the lower Cholesky factor `l` of A
+/// (from [`cholesky`]): forward then backward substitution.
+pub fn cholesky_solve(l: &[f64], n: usize, b: &mut [f64]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for p in 0..i {
+            s -= l[i * n + p] * b[p];
+        }
+        b[i] = s / l[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for p in i + 1..n {
+            s -= l[p * n + i] * b[p];
+        }
+        b[i] = s / l[i * n + i];
+    }
+}
+
 /// L⁻¹ of the lower-triangular `l` into `inv` (lower triangular), column by
 /// column by forward substitution.
 pub fn inverse_lower(l: &[f64], n: usize, inv: &mut [f64]) {

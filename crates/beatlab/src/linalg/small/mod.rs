@@ -55,7 +55,7 @@ pub(crate) mod testing;
 #[cfg(test)]
 mod tests;
 
-pub use cholesky::{cholesky, congruence, inverse_lower, reduce_congruence};
+pub use cholesky::{cholesky, cholesky_solve, congruence, inverse_lower, reduce_congruence};
 pub use jacobi::{
     extreme_eigenvalues, jacobi_eigen, jacobi_eigenvalues, NotConverged, JACOBI_MAX_DOF,
     JACOBI_MAX_SWEEPS,

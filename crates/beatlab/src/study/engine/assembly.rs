@@ -12,7 +12,10 @@
 //! whose expressions do not depend on a swept parameter are summed once into
 //! a static part; at each point only the dependent ones are evaluated and
 //! added (same rank-one update, upper triangle mirrored, so M and K stay
-//! exactly symmetric). The checks of [`Model::assemble_with`] are kept: every
+//! exactly symmetric). Energy expressions ([`crate::lagrange`]) are
+//! linearised once into the static part when no swept parameter moves them,
+//! else at every point (their equilibrium re-checked or re-solved there).
+//! The checks of [`Model::assemble_with`] are kept: every
 //! value finite, inertia > 0, springs ≥ 0; their messages are only formatted
 //! when a check fails.
 
@@ -33,6 +36,9 @@ pub(crate) struct Parametric<'m> {
     pub(super) elements: Vec<&'m Element>,
     pub(super) entries: Vec<(ElementKind, usize, usize, &'m Expr)>,
     mass_constant: bool,
+    /// Whether the energies' linearisation is redone at every point
+    /// ([`Model::energies_depend_on`]); otherwise it is in the static part.
+    pub(super) energies_vary: bool,
 }
 
 impl<'m> Parametric<'m> {
@@ -78,8 +84,18 @@ impl<'m> Parametric<'m> {
             };
             add_rank_one(target, n, value, &g);
         }
+        let energies_vary = model.energies_depend_on(swept);
+        if let (Some(e), false) = (model.energies(), energies_vary) {
+            // No swept parameter moves q* or the energies' M and K: their
+            // linearisation at the base values is part of the static sum.
+            let q = e.equilibrium(&base, &k_static)?;
+            e.add_linearised(&base, &q, &mut m_static, &mut k_static);
+        }
+        let kinetic_varies =
+            energies_vary && model.energies().is_some_and(|e| e.kinetic().is_some());
         let mass_constant = !elements.iter().any(|e| e.kind == ElementKind::Inertia)
-            && !entries.iter().any(|e| e.0 == ElementKind::Inertia);
+            && !entries.iter().any(|e| e.0 == ElementKind::Inertia)
+            && !kinetic_varies;
         Ok(Self {
             model,
             n,
@@ -90,6 +106,7 @@ impl<'m> Parametric<'m> {
             elements,
             entries,
             mass_constant,
+            energies_vary,
         })
     }
 
@@ -148,6 +165,10 @@ impl<'m> Parametric<'m> {
                 ElementKind::Spring => &mut *k,
             };
             add_rank_one(target, n, value, &s.g);
+        }
+        if let (Some(e), true) = (self.model.energies(), self.energies_vary) {
+            let q = e.equilibrium(&s.params, k)?;
+            e.add_linearised(&s.params, &q, m, k);
         }
         Ok(())
     }

@@ -92,6 +92,7 @@ impl<'m> RowPlan<'m> {
         let swept = [sys.swept[0], sys.swept[1]];
         let depends = |e: &crate::expr::Expr| swept.iter().any(|&i| e.depends_on(i));
         if !sys.entries.is_empty()
+            || sys.energies_vary
             || sys
                 .elements
                 .iter()

@@ -16,12 +16,15 @@
 
 use crate::error::{ModelError, NumericError, Result};
 use crate::integrate::{simulate, Method, RunStats};
+use crate::lagrange::NamedPoint;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
 use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Window};
 use rayon::prelude::*;
 use serde::Serialize;
+
+mod nonlinear;
 
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
@@ -150,8 +153,13 @@ pub struct SimulationSummary {
     pub v0_m_s: Vec<f64>,
     /// Energy balance.
     pub energy: EnergySummary,
-    /// max|x − x_exact| / max|x_exact| (0 for the exact method).
-    pub max_error_vs_exact: f64,
+    /// max|x − x_exact| / max|x_exact| (0 for the exact method; null for
+    /// `--nonlinear`, which has no exact solution to compare with).
+    pub max_error_vs_exact: Option<f64>,
+    /// The nonlinear run's equilibrium and its deviation from the
+    /// linearised motion (absent for linear runs).
+    #[serde(skip_serializing_if = "Option::is_none", flatten)]
+    pub nonlinear: Option<NonlinearSummary>,
     /// Integrator counters.
     pub stats: RunStats,
     /// Eq. (13) amplitudes and phases.
@@ -164,6 +172,27 @@ pub struct SimulationSummary {
     pub spectrum_peaks: Vec<MatchedPeak>,
     /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0).
     pub phase_lead_acc_vs_vel_deg: Vec<Option<f64>>,
+}
+
+/// What a run of the full nonlinear equations adds to the summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NonlinearSummary {
+    /// `"nonlinear"`: the full Lagrange equations were integrated.
+    pub equations: &'static str,
+    /// The equilibrium q* that x is measured from.
+    pub equilibrium: NamedPoint,
+    /// max|x − x_linear| / max|x_linear|: how far the motion departs from
+    /// the exact solution of the linearised equations (≈ 0 for small motions).
+    pub max_deviation_from_linear: f64,
+}
+
+/// An integration's results before the spectral analysis.
+struct Run {
+    trajectory: Trajectory,
+    energy: EnergyHistory,
+    stats: RunStats,
+    max_error_vs_exact: Option<f64>,
+    nonlinear: Option<NonlinearSummary>,
 }
 
 /// A finished run.
@@ -190,15 +219,8 @@ impl Simulation {
         modal: &ModalAnalysis,
         spec: &SimulationSpec,
     ) -> Result<Self> {
-        let n = system.dof();
         let (traj, stats) = simulate(system, modal, spec.method, &spec.x0, &spec.v0, spec.grid)?;
-        if !traj.is_finite() {
-            return Err(NumericError::Integration {
-                method: spec.method.name(),
-                reason: "non-finite values (unstable step?)".into(),
-            }
-            .into());
-        }
+        check_finite(&traj, spec.method.name())?;
         let max_error_vs_exact = if spec.method == Method::Exact {
             0.0
         } else {
@@ -206,6 +228,32 @@ impl Simulation {
             traj.max_relative_error(&exact)
         };
         let energy = EnergyHistory::new(&traj, &system.mass_matrix, &system.stiffness_matrix);
+        let run = Run {
+            trajectory: traj,
+            energy,
+            stats,
+            max_error_vs_exact: Some(max_error_vs_exact),
+            nonlinear: None,
+        };
+        Self::finish(model_name, system, modal, spec, run)
+    }
+
+    /// Spectra, peaks, phases and the summary of a finished integration.
+    fn finish(
+        model_name: &str,
+        system: &System,
+        modal: &ModalAnalysis,
+        spec: &SimulationSpec,
+        run: Run,
+    ) -> Result<Self> {
+        let Run {
+            trajectory: traj,
+            energy,
+            stats,
+            max_error_vs_exact,
+            nonlinear,
+        } = run;
+        let n = system.dof();
         let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
         let dt = spec.grid.dt_s;
         // The half-open record [0, T) (module docs).
@@ -254,6 +302,7 @@ impl Simulation {
                 max_relative_drift: energy.max_relative_drift,
             },
             max_error_vs_exact,
+            nonlinear,
             stats,
             modal: ModalSummary {
                 amplitudes: free.terms().iter().map(|t| t.amplitude_m).collect(),
@@ -281,6 +330,18 @@ impl Simulation {
             summary,
         })
     }
+}
+
+/// Refuses a trajectory with non-finite values.
+fn check_finite(traj: &Trajectory, method: &'static str) -> Result<()> {
+    if traj.is_finite() {
+        return Ok(());
+    }
+    Err(NumericError::Integration {
+        method,
+        reason: "non-finite values (unstable step?)".into(),
+    }
+    .into())
 }
 
 /// Samples of the half-open record [0, T): all but the last (which closes

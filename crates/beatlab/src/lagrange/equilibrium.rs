@@ -1,0 +1,207 @@
+//! The equilibrium q* about which a model is linearised: ∇U(q*) = 0.
+//!
+//! U is the whole potential: the `potential` expression plus ½ qᵀ K_el q of
+//! the spring elements and the stiffness matrix, so
+//!
+//! ```text
+//! g(q) = ∇U_expr(q) + K_el q          H(q) = ∇²U_expr(q) + K_el
+//! ```
+//!
+//! A given point (the default q = 0, or `equilibrium = { q = value }`) is
+//! checked: every |gᵢ| must be at most [`equilibrium_tolerance`] of the
+//! magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]), else
+//! [`ModelError::NotAnEquilibrium`] names the coordinate and gᵢ.
+//!
+//! `"solve"` minimises U from the guess (default 0) by Newton's method with
+//! Levenberg–Marquardt damping: the step solves (H + λI) δ = −g, with λ = 0
+//! while H is positive definite and the step lowers U or ‖g‖, and λ raised
+//! tenfold (from 10⁻¹²·max|Hᵢᵢ|) when it is not. Near a minimum with
+//! positive definite H the iteration is Newton's and converges
+//! quadratically; it stops when the point passes the same check as a given
+//! one, and fails after [`MAX_ITERATIONS`] iterations with
+//! [`NumericError::EquilibriumNotFound`]. Minimising finds stable
+//! equilibria; an unstable one is found only when it is the start itself
+//! (an inverted pendulum started upright), and the model's assembly then
+//! refuses it ([`ModelError::UnstableEquilibrium`]).
+
+use super::derive::{upper_index, upper_len, Derived};
+use crate::error::{ModelError, NumericError, Result};
+use crate::linalg::small::{cholesky, cholesky_solve};
+use crate::rules::{equilibrium_tolerance, EQUILIBRIUM_RELATIVE_TOLERANCE};
+use crate::symbolic::Work;
+
+/// Newton iterations before `"solve"` gives up.
+pub const MAX_ITERATIONS: usize = 200;
+
+/// ∇U, its magnitudes, ∇²U (full, row-major), M (full) and U at one point.
+#[derive(Debug, Clone)]
+pub(super) struct Statics {
+    pub gradient: Vec<f64>,
+    pub magnitude: Vec<f64>,
+    pub hessian: Vec<f64>,
+    pub mass: Vec<f64>,
+    pub potential: f64,
+}
+
+/// Evaluates the statics of `d` at (params, q), with the elements' K_el
+/// (row-major) added.
+pub(super) fn statics(d: &Derived, params: &[f64], q: &[f64], k_el: &[f64]) -> Statics {
+    let (n, p) = (d.n, d.p);
+    let mut inputs = vec![0.0; p + 2 * n];
+    inputs[..p].copy_from_slice(&params[..p]);
+    inputs[p..p + n].copy_from_slice(q);
+    let outs = d.statics.outputs();
+    let (mut values, mut mags) = (vec![0.0; outs], vec![0.0; outs]);
+    let mut work: Work = d.statics.work();
+    d.statics
+        .magnitudes(&inputs, &mut work, &mut values, &mut mags);
+    let u = upper_len(n);
+    let mut s = Statics {
+        gradient: values[..n].to_vec(),
+        magnitude: mags[..n].to_vec(),
+        hessian: vec![0.0; n * n],
+        mass: vec![0.0; n * n],
+        potential: values[n + 2 * u],
+    };
+    for i in 0..n {
+        for j in 0..n {
+            s.hessian[i * n + j] = values[n + upper_index(n, i, j)] + k_el[i * n + j];
+            s.mass[i * n + j] = values[n + u + upper_index(n, i, j)];
+        }
+        for j in 0..n {
+            let kq = k_el[i * n + j] * q[j];
+            s.gradient[i] += kq;
+            s.magnitude[i] += kq.abs();
+            s.potential += 0.5 * q[i] * kq;
+        }
+    }
+    s
+}
+
+/// `x1 = 0.1, x2 = 0` for messages.
+pub(crate) fn point(coordinates: &[String], q: &[f64]) -> String {
+    coordinates
+        .iter()
+        .zip(q)
+        .map(|(c, v)| format!("{c} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The first coordinate whose generalised force is not zero (index and
+/// tolerance), or `None` at an equilibrium.
+fn unbalanced(s: &Statics) -> Option<(usize, f64)> {
+    s.gradient
+        .iter()
+        .zip(&s.magnitude)
+        .enumerate()
+        .map(|(i, (g, m))| (i, g.abs(), equilibrium_tolerance(*m)))
+        .find(|&(_, g, tol)| !(g <= tol))
+        .map(|(i, _, tol)| (i, tol))
+}
+
+/// Checks that `q` is an equilibrium.
+///
+/// # Errors
+/// [`ModelError::NotAnEquilibrium`] naming the first unbalanced coordinate.
+pub(super) fn check(
+    d: &Derived,
+    coordinates: &[String],
+    params: &[f64],
+    q: &[f64],
+    k_el: &[f64],
+) -> Result<()> {
+    let s = statics(d, params, q, k_el);
+    match unbalanced(&s) {
+        None => Ok(()),
+        Some((i, tolerance)) => Err(ModelError::NotAnEquilibrium {
+            coordinate: coordinates[i].clone(),
+            derivative: s.gradient[i],
+            at: point(coordinates, q),
+            tolerance,
+            relative: EQUILIBRIUM_RELATIVE_TOLERANCE,
+        }
+        .into()),
+    }
+}
+
+/// Minimises U from `start` (module documentation).
+///
+/// # Errors
+/// [`NumericError::EquilibriumNotFound`]; [`ModelError::NonFinite`] if ∇U
+/// is not finite at the start.
+pub(super) fn solve(
+    d: &Derived,
+    coordinates: &[String],
+    params: &[f64],
+    start: &[f64],
+    k_el: &[f64],
+) -> Result<Vec<f64>> {
+    let n = d.n;
+    let mut q = start.to_vec();
+    let mut s = statics(d, params, &q, k_el);
+    if let Some(i) = s.gradient.iter().position(|g| !g.is_finite()) {
+        return Err(ModelError::NonFinite {
+            field: format!(
+                "∂U/∂{} at the start of equilibrium = \"solve\" ({})",
+                coordinates[i],
+                point(coordinates, &q)
+            ),
+            value: s.gradient[i],
+        }
+        .into());
+    }
+    let (mut a, mut l, mut step) = (vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n]);
+    let mut lambda = 0.0f64;
+    let mut iterations = 0;
+    while iterations < MAX_ITERATIONS {
+        iterations += 1;
+        if unbalanced(&s).is_none() {
+            return Ok(q);
+        }
+        let scale = (0..n)
+            .map(|i| s.hessian[i * n + i].abs())
+            .fold(0.0f64, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let floor = 1e-12 * scale;
+        let norm = |g: &[f64]| g.iter().map(|x| x * x).sum::<f64>();
+        let mut accepted = false;
+        for _ in 0..64 {
+            a.copy_from_slice(&s.hessian);
+            for i in 0..n {
+                a[i * n + i] += lambda;
+            }
+            if cholesky(&a, n, &mut l) {
+                for i in 0..n {
+                    step[i] = -s.gradient[i];
+                }
+                cholesky_solve(&l, n, &mut step);
+                let trial: Vec<f64> = q.iter().zip(&step).map(|(x, dx)| x + dx).collect();
+                let t = statics(d, params, &trial, k_el);
+                let finite = t.potential.is_finite() && t.gradient.iter().all(|g| g.is_finite());
+                if finite && (t.potential < s.potential || norm(&t.gradient) < norm(&s.gradient)) {
+                    q = trial;
+                    s = t;
+                    lambda = if lambda <= floor { 0.0 } else { lambda / 10.0 };
+                    accepted = true;
+                    break;
+                }
+            }
+            lambda = (10.0 * lambda).max(floor);
+        }
+        if !accepted {
+            break;
+        }
+    }
+    if unbalanced(&s).is_none() {
+        return Ok(q);
+    }
+    let residual = s.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+    Err(NumericError::EquilibriumNotFound {
+        start: point(coordinates, start),
+        iterations,
+        at: point(coordinates, &q),
+        residual,
+    }
+    .into())
+}

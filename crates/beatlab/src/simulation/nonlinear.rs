@@ -1,0 +1,75 @@
+//! A run of the full nonlinear Lagrange equations of a model written as
+//! energies ([`crate::lagrange`]): x is the displacement from the
+//! equilibrium q*, E = T(q, q̇) + U(q) − U(q*), and the summary reports how
+//! far the motion departs from the exact solution of the linearised
+//! equations instead of an error against it.
+
+use super::{check_finite, NonlinearSummary, Run, Simulation, SimulationSpec};
+use crate::error::{ModelError, Result};
+use crate::integrate::{integrate_nonlinear, simulate, Method};
+use crate::lagrange::NamedPoint;
+use crate::modal::ModalAnalysis;
+use crate::model::{Model, System};
+use crate::response::EnergyHistory;
+
+impl Simulation {
+    /// Integrates the nonlinear equations of `model` (whose linearisation
+    /// is `system`, with modal analysis `modal`) as `spec` says; only
+    /// [`Method::Rk45`] applies.
+    ///
+    /// # Errors
+    /// [`ModelError::OutOfRange`] (field `nonlinear`) for a model without
+    /// energy expressions, or (field `method`) for a method other than rk45;
+    /// the equilibrium's and the integrator's errors.
+    pub fn run_nonlinear(
+        model: &Model,
+        system: &System,
+        modal: &ModalAnalysis,
+        spec: &SimulationSpec,
+    ) -> Result<Self> {
+        let Some(energies) = model.energies() else {
+            return Err(ModelError::OutOfRange {
+                field: "nonlinear".into(),
+                value: format!("model {}", model.name()),
+                allowed: "a model with kinetic or potential energy expressions; a model of elements and matrices alone is linear, and its linear run is exact".into(),
+            }
+            .into());
+        };
+        let params = model.parameter_values();
+        let (m_el, k_el) = model.assemble_elements(&params)?;
+        let q_star = energies.equilibrium(&params, k_el.as_slice())?;
+        let mut d = energies.dynamics(&params, &q_star, m_el.as_slice(), k_el.as_slice());
+        let (traj, stats) =
+            integrate_nonlinear(&mut d, spec.method, &spec.x0, &spec.v0, spec.grid)?;
+        check_finite(&traj, spec.method.name())?;
+        let n = system.dof();
+        let samples = spec.grid.samples;
+        let (mut kinetic, mut potential) =
+            (Vec::with_capacity(samples), Vec::with_capacity(samples));
+        let (mut x, mut v) = (vec![0.0; n], vec![0.0; n]);
+        for k in 0..samples {
+            for j in 0..n {
+                x[j] = traj.x(j)[k];
+                v[j] = traj.v(j)[k];
+            }
+            let (t, u) = d.energies(&x, &v);
+            kinetic.push(t);
+            potential.push(u);
+        }
+        let energy = EnergyHistory::from_parts(kinetic, potential);
+        let (linear, _) = simulate(system, modal, Method::Exact, &spec.x0, &spec.v0, spec.grid)?;
+        let deviation = traj.max_relative_error(&linear);
+        let run = Run {
+            trajectory: traj,
+            energy,
+            stats,
+            max_error_vs_exact: None,
+            nonlinear: Some(NonlinearSummary {
+                equations: "nonlinear",
+                equilibrium: NamedPoint::new(system.coordinates.as_slice(), &q_star),
+                max_deviation_from_linear: deviation,
+            }),
+        };
+        Self::finish(model.name(), system, modal, spec, run)
+    }
+}
