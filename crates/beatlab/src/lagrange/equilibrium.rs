@@ -18,7 +18,8 @@
 //! tenfold (from 10⁻¹²·max|Hᵢᵢ|) when it is not. Near a minimum with
 //! positive definite H the iteration is Newton's and converges
 //! quadratically; it stops when the point passes the same check as a given
-//! one, and fails after [`MAX_ITERATIONS`] iterations with
+//! one (then up to three more Newton steps polish q* while they lower
+//! ‖∇U‖, to rounding level), and fails after [`MAX_ITERATIONS`] iterations with
 //! [`NumericError::EquilibriumNotFound`]. Minimising finds stable
 //! equilibria; an unstable one is found only when it is the start itself
 //! (an inverted pendulum started upright), and the model's assembly then
@@ -125,6 +126,36 @@ pub(super) fn check(
     }
 }
 
+/// Up to [`POLISH_STEPS`] more Newton steps from an accepted point, each
+/// kept only if it lowers ‖∇U‖: the acceptance test stops at 10⁻¹⁰ of the
+/// terms, the polish takes q* to rounding level (one step of a linear
+/// gradient from far away leaves an error of ε·|start|).
+fn polish(d: &Derived, params: &[f64], mut q: Vec<f64>, mut s: Statics, k_el: &[f64]) -> Vec<f64> {
+    let n = d.n;
+    let norm = |g: &[f64]| g.iter().map(|x| x * x).sum::<f64>();
+    let (mut l, mut step) = (vec![0.0; n * n], vec![0.0; n]);
+    for _ in 0..POLISH_STEPS {
+        if norm(&s.gradient) == 0.0 || !cholesky(&s.hessian, n, &mut l) {
+            break;
+        }
+        for i in 0..n {
+            step[i] = -s.gradient[i];
+        }
+        cholesky_solve(&l, n, &mut step);
+        let trial: Vec<f64> = q.iter().zip(&step).map(|(x, dx)| x + dx).collect();
+        let t = statics(d, params, &trial, k_el);
+        if !(norm(&t.gradient) < norm(&s.gradient)) || unbalanced(&t).is_some() {
+            break;
+        }
+        q = trial;
+        s = t;
+    }
+    q
+}
+
+/// Newton steps after acceptance ([`polish`]).
+const POLISH_STEPS: usize = 3;
+
 /// Minimises U from `start` (module documentation).
 ///
 /// # Errors
@@ -157,7 +188,7 @@ pub(super) fn solve(
     while iterations < MAX_ITERATIONS {
         iterations += 1;
         if unbalanced(&s).is_none() {
-            return Ok(q);
+            return Ok(polish(d, params, q, s, k_el));
         }
         let scale = (0..n)
             .map(|i| s.hessian[i * n + i].abs())
@@ -194,7 +225,7 @@ pub(super) fn solve(
         }
     }
     if unbalanced(&s).is_none() {
-        return Ok(q);
+        return Ok(polish(d, params, q, s, k_el));
     }
     let residual = s.gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
     Err(NumericError::EquilibriumNotFound {

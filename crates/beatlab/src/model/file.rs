@@ -238,7 +238,10 @@ fn energies(model: Model, table: &Table) -> Result<Model> {
         Some(false) => EquilibriumText::Given(&given),
         Some(true) => EquilibriumText::Solve(&guess),
     };
-    model.with_energies(kinetic.as_deref(), potential.as_deref(), spec)
+    let model = model.with_energies(kinetic.as_deref(), potential.as_deref(), spec)?;
+    // Find (or check) the equilibrium now, so that its errors name the file.
+    model.equilibrium()?;
+    Ok(model)
 }
 
 fn pair_refs(v: &[(String, String)]) -> Vec<(&str, &str)> {
