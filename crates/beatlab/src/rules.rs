@@ -85,6 +85,18 @@ pub fn zero_eigenvalue_tolerance(
     zero_tolerance_per_stiffness(n, mass_min_eigenvalue) * stiffness_norm_fro
 }
 
+/// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
+/// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).
+pub const EQUILIBRIUM_RELATIVE_TOLERANCE: f64 = 1e-10;
+
+/// The largest |∂U/∂qᵢ| (N or N·m) at which q is an equilibrium, given the
+/// magnitude of the terms of ∂U/∂qᵢ there: [`EQUILIBRIUM_RELATIVE_TOLERANCE`]
+/// times it. A residual that is exactly zero always passes (so q = 0 of a
+/// quadratic U, whose terms all vanish there, is an equilibrium).
+pub fn equilibrium_tolerance(magnitude: f64) -> f64 {
+    EQUILIBRIUM_RELATIVE_TOLERANCE * magnitude
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -114,16 +126,4 @@ mod tests {
         assert!(!is_rigid_body(1e-20, 1e-14, Some(1e-12)));
         assert!(!is_rigid_body(1e-10, 1e-14, None));
     }
-}
-
-/// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
-/// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).
-pub const EQUILIBRIUM_RELATIVE_TOLERANCE: f64 = 1e-10;
-
-/// The largest |∂U/∂qᵢ| (N or N·m) at which q is an equilibrium, given the
-/// magnitude of the terms of ∂U/∂qᵢ there: [`EQUILIBRIUM_RELATIVE_TOLERANCE`]
-/// times it. A residual that is exactly zero always passes (so q = 0 of a
-/// quadratic U, whose terms all vanish there, is an equilibrium).
-pub fn equilibrium_tolerance(magnitude: f64) -> f64 {
-    EQUILIBRIUM_RELATIVE_TOLERANCE * magnitude
 }

@@ -190,8 +190,8 @@ fn a_given_equilibrium_is_checked() {
         vec![0.0, 2.0 * 9.81 / 300.0]
     );
     right.assemble().unwrap();
-    let wrong = Model::from_toml(&hanging_spring("{ y = 0.05 }")).unwrap();
-    let e = wrong.assemble().unwrap_err();
+    // Checked when the model is read, so a file's error names the file.
+    let e = Model::from_toml(&hanging_spring("{ y = 0.05 }")).unwrap_err();
     match e.root() {
         Error::Model(ModelError::NotAnEquilibrium {
             coordinate,
@@ -206,8 +206,6 @@ fn a_given_equilibrium_is_checked() {
     assert!(e.to_string().contains("equilibrium = \"solve\""), "{e}");
     // The default, q = 0, is checked too: gravity pulls y away from it.
     let e = Model::from_toml(&hanging_spring("{ x = 0 }").replace("equilibrium = { x = 0 }\n", ""))
-        .unwrap()
-        .assemble()
         .unwrap_err();
     assert!(e.to_string().contains("∂U/∂y = -1.962e1"), "{e}");
 }
@@ -229,7 +227,7 @@ fn an_unstable_equilibrium_is_refused_with_its_negative_eigenvalue() {
 fn no_equilibrium_is_an_error_that_says_so() {
     // U = e⁻ˣ falls for ever: there is no equilibrium to find.
     let text = "coordinates = [\"x\"]\nkinetic = \"1/2*x'^2\"\npotential = \"exp(-x)\"\nequilibrium = \"solve\"\n";
-    let e = Model::from_toml(text).unwrap().assemble().unwrap_err();
+    let e = Model::from_toml(text).unwrap_err();
     assert!(
         matches!(
             e.root(),

@@ -430,3 +430,6 @@ impl Parser<'_> {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod lower_tests;

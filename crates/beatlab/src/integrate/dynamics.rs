@@ -157,4 +157,7 @@ impl SecondOrder for crate::lagrange::NonlinearDynamics {
     fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()> {
         crate::lagrange::NonlinearDynamics::acceleration(self, t, x, v, out)
     }
+
+    // `integrate_nonlinear` evaluates them afterwards, in parallel.
+    const ACCELERATION_AT_SAMPLES: bool = false;
 }

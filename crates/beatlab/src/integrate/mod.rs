@@ -60,6 +60,9 @@ pub(crate) trait SecondOrder {
     fn dof(&self) -> usize;
     /// a(t, x, v) into `out`.
     fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()>;
+    /// Whether the integrator evaluates a at every output sample (else it
+    /// leaves them 0 and the caller fills them, e.g. in parallel).
+    const ACCELERATION_AT_SAMPLES: bool = true;
 }
 
 /// What an integration run reports besides the trajectory.
@@ -130,7 +133,11 @@ pub fn integrate_nonlinear(
     grid: TimeGrid,
 ) -> Result<(Trajectory, RunStats)> {
     match method {
-        Method::Rk45(opts) => rk45::run_system(dynamics, x0, v0, grid, opts),
+        Method::Rk45(opts) => {
+            let (mut tr, stats) = rk45::run_system(dynamics, x0, v0, grid, opts)?;
+            sample_accelerations(dynamics, &mut tr)?;
+            Ok((tr, stats))
+        }
         other => Err(ModelError::OutOfRange {
             field: "method".into(),
             value: other.name().into(),
@@ -139,6 +146,39 @@ pub fn integrate_nonlinear(
         .into()),
     }
 }
+
+/// Fills the accelerations of every sample from its x and v, in parallel
+/// pieces of [`SAMPLE_PIECE`] samples (one copy of the dynamics each).
+fn sample_accelerations(
+    dynamics: &crate::lagrange::NonlinearDynamics,
+    tr: &mut Trajectory,
+) -> Result<()> {
+    use rayon::prelude::*;
+    let n = dynamics.dof();
+    let dt = tr.grid.dt_s;
+    tr.pieces_mut(SAMPLE_PIECE)
+        .into_par_iter()
+        .enumerate()
+        .try_for_each(|(c, mut piece)| {
+            let mut d = dynamics.clone();
+            let (mut x, mut v, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            for k in 0..piece[0].len() {
+                for j in 0..n {
+                    x[j] = piece[j][k];
+                    v[j] = piece[n + j][k];
+                }
+                let t = (c * SAMPLE_PIECE + k) as f64 * dt;
+                d.acceleration(t, &x, &v, &mut a)?;
+                for j in 0..n {
+                    piece[2 * n + j][k] = a[j];
+                }
+            }
+            Ok(())
+        })
+}
+
+/// Samples per parallel piece of [`sample_accelerations`].
+const SAMPLE_PIECE: usize = 2048;
 
 /// Integrates `dynamics` numerically (any method but [`Method::Exact`]).
 ///

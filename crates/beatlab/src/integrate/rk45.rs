@@ -240,6 +240,8 @@ pub(super) fn run_system<S: SecondOrder>(
     let mut k = vec![vec![0.0; m]; 7];
     rhs.eval(0.0, &y, &mut k[0])?;
     store(&mut tr, 0, &y[..n], &y[n..], &k[0][n..]);
+    // Without ACCELERATION_AT_SAMPLES, the samples' accelerations stay 0
+    // here and the caller evaluates them (in parallel).
     let t_end = grid.time(grid.samples - 1);
     let mut h = match fixed {
         Some(h) => h,
@@ -311,8 +313,10 @@ pub(super) fn run_system<S: SecondOrder>(
                     }
                     sample[i] = y[i] + h * q;
                 }
-                rhs.eval(grid.time(next_sample), &sample, &mut acc)?;
-                rhs.evaluations -= 1; // an output, not part of the integration
+                if S::ACCELERATION_AT_SAMPLES {
+                    rhs.eval(grid.time(next_sample), &sample, &mut acc)?;
+                    rhs.evaluations -= 1; // an output, not part of the integration
+                }
                 store(&mut tr, next_sample, &sample[..n], &sample[n..], &acc[n..]);
                 next_sample += 1;
             }

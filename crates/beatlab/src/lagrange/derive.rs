@@ -18,12 +18,16 @@
 //!
 //! ```text
 //! statics = [∂U/∂q (n) | ∂²U/∂q∂q (n(n+1)/2) | M(q) (n(n+1)/2) | U]
-//! motion  = [M(q) (n(n+1)/2) | f (n) | T | U]
+//! motion  = [M(q) (n(n+1)/2) | f (n)]
+//! energy  = [T | U]
 //! fᵢ      = −∂U/∂qᵢ + ∂T/∂qᵢ − Σₖ ∂²T/∂q̇ᵢ∂qₖ · q̇ₖ
 //! ```
 //!
 //! so that Lagrange's equations d/dt(∂T/∂q̇) − ∂T/∂q + ∂U/∂q = 0 read
-//! M(q) q̈ = f(q, q̇).
+//! M(q) q̈ = f(q, q̇). For a run, [`Derived::specialize`] folds the
+//! parameters' values into the motion and energy tapes (products such as
+//! m2·L1·L2 become constants), which leaves only the work that depends on
+//! q and q̇.
 
 use crate::error::{ModelError, Result};
 use crate::expr::{abbreviate, Expr};
@@ -38,8 +42,15 @@ pub(super) struct Derived {
     pub p: usize,
     /// [∇U | ∇²U (upper) | M (upper) | U] at (params, q), velocities unused.
     pub statics: Tape,
-    /// [M (upper) | f | T | U] at (params, q, q̇).
+    /// [M (upper) | f] at (params, q, q̇).
     pub motion: Tape,
+    /// [T | U] at (params, q, q̇).
+    pub energy: Tape,
+    /// The graph behind the tapes, and the outputs of `motion` and `energy`,
+    /// for [`Derived::specialize`].
+    graph: Graph,
+    motion_outputs: Vec<Id>,
+    energy_outputs: Vec<Id>,
     /// The parameters T and U depend on, ascending.
     pub parameters: Vec<usize>,
     /// Whether M depends on q (then M is evaluated at the equilibrium).
@@ -106,8 +117,7 @@ impl Derived {
         statics_out.push(u);
         let mut motion_out = mass.clone();
         motion_out.extend(&force);
-        motion_out.push(t);
-        motion_out.push(u);
+        let energy_out = vec![t, u];
         let mut used = g.variables(t);
         used.extend(g.variables(u));
         let parameters: Vec<usize> = {
@@ -122,9 +132,25 @@ impl Derived {
             p,
             statics: Tape::compile(&g, &statics_out),
             motion: Tape::compile(&g, &motion_out),
+            energy: Tape::compile(&g, &energy_out),
+            graph: g,
+            motion_outputs: motion_out,
+            energy_outputs: energy_out,
             parameters,
             mass_depends_on_q,
         })
+    }
+
+    /// The motion and energy tapes with the parameters fixed at `params`
+    /// (their variables replaced by constants and folded). They still read
+    /// inputs laid out as [parameters | q | q̇]; the parameter slots are unused.
+    pub fn specialize(&self, params: &[f64]) -> (Tape, Tape) {
+        let mut g = self.graph.clone();
+        let constants: Vec<Id> = params[..self.p].iter().map(|&v| g.constant(v)).collect();
+        let by = |v: usize| constants.get(v).copied();
+        let motion = g.substitute_all(&self.motion_outputs, &by);
+        let energy = g.substitute_all(&self.energy_outputs, &by);
+        (Tape::compile(&g, &motion), Tape::compile(&g, &energy))
     }
 }
 

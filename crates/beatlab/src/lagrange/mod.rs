@@ -33,7 +33,7 @@ pub use motion::NonlinearDynamics;
 
 use crate::error::Result;
 use crate::expr::Expr;
-use derive::{upper_len, Derived};
+use derive::Derived;
 
 /// Where the model is linearised.
 #[derive(Debug, Clone, PartialEq)]
@@ -184,15 +184,14 @@ impl Energies {
 
     /// T(q, q̇) and U(q) of the expressions alone at a point, J.
     pub fn energies_at(&self, params: &[f64], q: &[f64], v: &[f64]) -> (f64, f64) {
-        let (n, p) = (self.derived.n, self.derived.p);
+        let p = self.derived.p;
         let mut inputs = params[..p].to_vec();
         inputs.extend_from_slice(q);
         inputs.extend_from_slice(v);
-        let mut out = vec![0.0; self.derived.motion.outputs()];
-        let mut work = self.derived.motion.work();
-        self.derived.motion.eval(&inputs, &mut work, &mut out);
-        let u = upper_len(n);
-        (out[u + n], out[u + n + 1])
+        let mut out = [0.0; 2];
+        let mut work = self.derived.energy.work();
+        self.derived.energy.eval(&inputs, &mut work, &mut out);
+        (out[0], out[1])
     }
 
     /// The nonlinear equations at `params` about `q_star`, with the
@@ -209,8 +208,17 @@ impl Energies {
 
     /// Instructions of the statics and motion tapes (for the documentation
     /// of costs and for tests).
-    pub fn tape_lengths(&self) -> (usize, usize) {
-        (self.derived.statics.len(), self.derived.motion.len())
+    /// Instructions of the statics, motion and energy tapes, and of the
+    /// motion and energy tapes specialised to the current `params`.
+    pub fn tape_lengths(&self, params: &[f64]) -> [usize; 5] {
+        let (m, e) = self.derived.specialize(params);
+        [
+            self.derived.statics.len(),
+            self.derived.motion.len(),
+            self.derived.energy.len(),
+            m.len(),
+            e.len(),
+        ]
     }
 }
 
@@ -243,6 +251,3 @@ impl std::fmt::Display for NamedPoint {
         f.write_str(&point(&names, &self.values()))
     }
 }
-
-#[cfg(test)]
-mod tests;

@@ -11,16 +11,25 @@
 use super::derive::{upper_index, upper_len, Derived};
 use crate::error::{NumericError, Result};
 use crate::linalg::small::{cholesky, cholesky_solve};
-use crate::symbolic::Work;
+use crate::symbolic::{Tape, Work};
 
 /// The right-hand side of the nonlinear equations, with its buffers.
 #[derive(Debug, Clone)]
 pub struct NonlinearDynamics {
-    derived: Derived,
-    work: Work,
+    n: usize,
+    p: usize,
+    /// [M (upper) | f] with the parameters folded in.
+    motion: Tape,
+    /// [T | U] with the parameters folded in.
+    energy: Tape,
+    motion_work: Work,
+    energy_work: Work,
     /// [params | q | q̇].
     inputs: Vec<f64>,
     outputs: Vec<f64>,
+    /// Index into `outputs` of M's upper-triangle entry (i, j), row-major n × n.
+    mass_index: Vec<usize>,
+    has_elements: bool,
     q_star: Vec<f64>,
     m_el: Vec<f64>,
     k_el: Vec<f64>,
@@ -40,11 +49,19 @@ impl NonlinearDynamics {
         let (n, p) = (derived.n, derived.p);
         let mut inputs = vec![0.0; p + 2 * n];
         inputs[..p].copy_from_slice(&params[..p]);
+        let (motion, energy) = derived.specialize(params);
+        let mass_index = (0..n * n).map(|k| upper_index(n, k / n, k % n)).collect();
         let mut d = Self {
-            work: derived.motion.work(),
-            outputs: vec![0.0; derived.motion.outputs()],
-            derived: derived.clone(),
+            n,
+            p,
+            motion_work: motion.work(),
+            energy_work: energy.work(),
+            outputs: vec![0.0; motion.outputs()],
+            motion,
+            energy,
             inputs,
+            mass_index,
+            has_elements: m_el.iter().chain(k_el).any(|&v| v != 0.0),
             q_star: q_star.to_vec(),
             m_el: m_el.to_vec(),
             k_el: k_el.to_vec(),
@@ -59,7 +76,7 @@ impl NonlinearDynamics {
 
     /// Degrees of freedom.
     pub fn dof(&self) -> usize {
-        self.derived.n
+        self.n
     }
 
     /// The equilibrium q* the displacements are measured from.
@@ -68,14 +85,11 @@ impl NonlinearDynamics {
     }
 
     fn load(&mut self, x: &[f64], v: &[f64]) {
-        let (n, p) = (self.derived.n, self.derived.p);
+        let (n, p) = (self.n, self.p);
         for i in 0..n {
             self.inputs[p + i] = self.q_star[i] + x[i];
             self.inputs[p + n + i] = v[i];
         }
-        self.derived
-            .motion
-            .eval(&self.inputs, &mut self.work, &mut self.outputs);
     }
 
     /// q̈ at displacement `x` (from q*) and velocity `v` into `out`.
@@ -84,18 +98,21 @@ impl NonlinearDynamics {
     /// [`NumericError::Integration`] if M(q) is not positive definite there
     /// or a value is not finite.
     pub fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<()> {
-        let (n, p) = (self.derived.n, self.derived.p);
+        let (n, p) = (self.n, self.p);
         self.load(x, v);
-        let u = upper_len(n);
-        for i in 0..n {
-            for j in 0..n {
-                self.mass[i * n + j] = self.outputs[upper_index(n, i, j)] + self.m_el[i * n + j];
+        self.motion
+            .eval(&self.inputs, &mut self.motion_work, &mut self.outputs);
+        for (m, &k) in self.mass.iter_mut().zip(&self.mass_index) {
+            *m = self.outputs[k];
+        }
+        out.copy_from_slice(&self.outputs[upper_len(n)..]);
+        if self.has_elements {
+            for i in 0..n {
+                for j in 0..n {
+                    self.mass[i * n + j] += self.m_el[i * n + j];
+                    out[i] -= self.k_el[i * n + j] * self.inputs[p + j];
+                }
             }
-            let mut f = self.outputs[u + i];
-            for j in 0..n {
-                f -= self.k_el[i * n + j] * self.inputs[p + j];
-            }
-            out[i] = f;
         }
         if !cholesky(&self.mass, n, &mut self.factor) || !out.iter().all(|f| f.is_finite()) {
             let q: Vec<f64> = self.inputs[p..p + n].to_vec();
@@ -113,10 +130,12 @@ impl NonlinearDynamics {
 
     /// (T, U − U(q*)) at displacement `x` and velocity `v`, J.
     pub fn energies(&mut self, x: &[f64], v: &[f64]) -> (f64, f64) {
-        let (n, p) = (self.derived.n, self.derived.p);
+        let (n, p) = (self.n, self.p);
         self.load(x, v);
-        let u = upper_len(n);
-        let (mut t, mut pot) = (self.outputs[u + n], self.outputs[u + n + 1]);
+        let mut tu = [0.0; 2];
+        self.energy
+            .eval(&self.inputs, &mut self.energy_work, &mut tu);
+        let (mut t, mut pot) = (tu[0], tu[1]);
         for i in 0..n {
             for j in 0..n {
                 t += 0.5 * v[i] * self.m_el[i * n + j] * v[j];

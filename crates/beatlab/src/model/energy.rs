@@ -189,3 +189,7 @@ impl Model {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "energy_tests.rs"]
+mod tests;

@@ -8,9 +8,11 @@ use super::{check_finite, NonlinearSummary, Run, Simulation, SimulationSpec};
 use crate::error::{ModelError, Result};
 use crate::integrate::{integrate_nonlinear, simulate, Method};
 use crate::lagrange::NamedPoint;
+use crate::lagrange::NonlinearDynamics;
 use crate::modal::ModalAnalysis;
 use crate::model::{Model, System};
-use crate::response::EnergyHistory;
+use crate::response::{EnergyHistory, Trajectory};
+use rayon::prelude::*;
 
 impl Simulation {
     /// Integrates the nonlinear equations of `model` (whose linearisation
@@ -42,20 +44,7 @@ impl Simulation {
         let (traj, stats) =
             integrate_nonlinear(&mut d, spec.method, &spec.x0, &spec.v0, spec.grid)?;
         check_finite(&traj, spec.method.name())?;
-        let n = system.dof();
-        let samples = spec.grid.samples;
-        let (mut kinetic, mut potential) =
-            (Vec::with_capacity(samples), Vec::with_capacity(samples));
-        let (mut x, mut v) = (vec![0.0; n], vec![0.0; n]);
-        for k in 0..samples {
-            for j in 0..n {
-                x[j] = traj.x(j)[k];
-                v[j] = traj.v(j)[k];
-            }
-            let (t, u) = d.energies(&x, &v);
-            kinetic.push(t);
-            potential.push(u);
-        }
+        let (kinetic, potential) = sample_energies(&d, &traj);
         let energy = EnergyHistory::from_parts(kinetic, potential);
         let (linear, _) = simulate(system, modal, Method::Exact, &spec.x0, &spec.v0, spec.grid)?;
         let deviation = traj.max_relative_error(&linear);
@@ -72,4 +61,40 @@ impl Simulation {
         };
         Self::finish(model.name(), system, modal, spec, run)
     }
+}
+
+/// T and U − U(q*) of every sample, in parallel pieces (one copy of the
+/// dynamics each).
+fn sample_energies(d: &NonlinearDynamics, traj: &Trajectory) -> (Vec<f64>, Vec<f64>) {
+    const PIECE: usize = 2048;
+    let n = d.dof();
+    let samples = traj.grid.samples;
+    let pieces: Vec<(Vec<f64>, Vec<f64>)> = (0..samples.div_ceil(PIECE))
+        .into_par_iter()
+        .map(|c| {
+            let mut d = d.clone();
+            let (mut x, mut v) = (vec![0.0; n], vec![0.0; n]);
+            let range = c * PIECE..((c + 1) * PIECE).min(samples);
+            let (mut t, mut u) = (
+                Vec::with_capacity(range.len()),
+                Vec::with_capacity(range.len()),
+            );
+            for k in range {
+                for j in 0..n {
+                    x[j] = traj.x(j)[k];
+                    v[j] = traj.v(j)[k];
+                }
+                let (tk, uk) = d.energies(&x, &v);
+                t.push(tk);
+                u.push(uk);
+            }
+            (t, u)
+        })
+        .collect();
+    let (mut kinetic, mut potential) = (Vec::with_capacity(samples), Vec::with_capacity(samples));
+    for (t, u) in pieces {
+        kinetic.extend(t);
+        potential.extend(u);
+    }
+    (kinetic, potential)
 }

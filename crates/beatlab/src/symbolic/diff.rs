@@ -134,24 +134,32 @@ impl Graph {
 
     /// `id` with variable `var` replaced by the node `by`, simplified.
     pub fn substitute(&mut self, id: Id, var: usize, by: Id) -> Id {
-        let mut memo = HashMap::new();
-        self.substitute_memo(id, var, by, &mut memo)
+        let map = |v: usize| (v == var).then_some(by);
+        self.substitute_all(&[id], &map)[0]
     }
 
-    fn substitute_memo(&mut self, id: Id, var: usize, by: Id, memo: &mut HashMap<Id, Id>) -> Id {
+    /// `ids` with every variable v for which `by(v)` is `Some(node)`
+    /// replaced by that node, simplified (one pass shared by all of them).
+    pub fn substitute_all(&mut self, ids: &[Id], by: &dyn Fn(usize) -> Option<Id>) -> Vec<Id> {
+        let mut memo = HashMap::new();
+        ids.iter()
+            .map(|&id| self.substitute_memo(id, by, &mut memo))
+            .collect()
+    }
+
+    fn substitute_memo(
+        &mut self,
+        id: Id,
+        by: &dyn Fn(usize) -> Option<Id>,
+        memo: &mut HashMap<Id, Id>,
+    ) -> Id {
         if let Some(&r) = memo.get(&id) {
             return r;
         }
-        let mut s = |g: &mut Self, x: Id| g.substitute_memo(x, var, by, memo);
+        let mut s = |g: &mut Self, x: Id| g.substitute_memo(x, by, memo);
         let r = match self.node(id) {
             Node::Const(_) => id,
-            Node::Var(i) => {
-                if i == var {
-                    by
-                } else {
-                    id
-                }
-            }
+            Node::Var(i) => by(i).unwrap_or(id),
             Node::Add(a, b) => {
                 let (a, b) = (s(self, a), s(self, b));
                 self.add(a, b)

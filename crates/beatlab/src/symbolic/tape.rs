@@ -3,7 +3,8 @@
 //!
 //! Instruction k writes register k; its operands are earlier registers, so
 //! evaluation is a single forward loop with no recursion, no lookups and no
-//! allocation (the [`Work`] array is made once by [`Tape::work`]).
+//! allocation (the [`Work`] array is made once by [`Tape::work`], which
+//! also stores the constants: they come first and are not re-evaluated).
 //!
 //! [`Tape::magnitudes`] evaluates, beside each value, the *magnitude of its
 //! terms*: |c| for a constant, |vᵢ| for a variable, m(a) + m(b) for a ± b,
@@ -33,7 +34,11 @@ enum Instr {
 /// Outputs of a [`Graph`] compiled for repeated evaluation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tape {
+    /// The constants first (registers `0..constants`), then the operations.
     code: Vec<Instr>,
+    /// How many leading instructions are constants: [`Tape::work`] stores
+    /// them once, and [`Tape::eval`] starts after them.
+    constants: usize,
     outputs: Vec<usize>,
     inputs: usize,
 }
@@ -67,7 +72,16 @@ impl Tape {
         let mut register = vec![usize::MAX; top];
         let mut code = Vec::new();
         let mut inputs = 0;
-        for (i, _) in needed.iter().enumerate().filter(|p| *p.1) {
+        let used: Vec<usize> = (0..top).filter(|&i| needed[i]).collect();
+        let is_const = |i: usize| matches!(graph.node(Id(i as u32)), Node::Const(_));
+        for &i in used.iter().filter(|&&i| is_const(i)) {
+            if let Node::Const(v) = graph.node(Id(i as u32)) {
+                register[i] = code.len();
+                code.push(Instr::Const(v));
+            }
+        }
+        let constants = code.len();
+        for &i in used.iter().filter(|&&i| !is_const(i)) {
             let r = |id: Id| register[id.index()];
             let ins = match graph.node(Id(i as u32)) {
                 Node::Const(v) => Instr::Const(v),
@@ -89,6 +103,7 @@ impl Tape {
         let outputs = outputs.iter().map(|o| register[o.index()]).collect();
         Self {
             code,
+            constants,
             outputs,
             inputs,
         }
@@ -116,20 +131,26 @@ impl Tape {
 
     /// Registers for [`Tape::eval`] and [`Tape::magnitudes`].
     pub fn work(&self) -> Work {
-        Work {
-            values: vec![0.0; self.code.len()],
-            magnitudes: vec![0.0; self.code.len()],
+        let mut values = vec![0.0; self.code.len()];
+        let mut magnitudes = vec![0.0; self.code.len()];
+        for (k, ins) in self.code[..self.constants].iter().enumerate() {
+            if let Instr::Const(c) = *ins {
+                values[k] = c;
+                magnitudes[k] = c.abs();
+            }
         }
+        Work { values, magnitudes }
     }
 
     /// Evaluates every output at `inputs` into `out`.
     ///
     /// # Panics
     /// If `inputs` is shorter than [`Tape::inputs`], `out` shorter than
-    /// [`Tape::outputs`] or `work` not made by this tape.
+    /// [`Tape::outputs`] or `work` shorter than the tape; `work` must come
+    /// from this tape's [`Tape::work`] (it holds the constants).
     pub fn eval(&self, inputs: &[f64], work: &mut Work, out: &mut [f64]) {
         let v = &mut work.values;
-        for (k, ins) in self.code.iter().enumerate() {
+        for (k, ins) in self.code.iter().enumerate().skip(self.constants) {
             v[k] = match *ins {
                 Instr::Const(c) => c,
                 Instr::Var(i) => inputs[i],
@@ -137,6 +158,8 @@ impl Tape {
                 Instr::Mul(a, b) => v[a] * v[b],
                 Instr::Neg(a) => -v[a],
                 Instr::Div(a, b) => v[a] / v[b],
+                // x·x and x·x·x round as powi does (the same products).
+                Instr::PowI(a, 2) => v[a] * v[a],
                 Instr::PowI(a, p) => v[a].powi(p),
                 Instr::Pow(a, b) => v[a].powf(v[b]),
                 Instr::Call(f, a) => f.apply(v[a]),
@@ -161,7 +184,7 @@ impl Tape {
     ) {
         self.eval(inputs, work, values);
         let (v, m) = (&work.values, &mut work.magnitudes);
-        for (k, ins) in self.code.iter().enumerate() {
+        for (k, ins) in self.code.iter().enumerate().skip(self.constants) {
             m[k] = match *ins {
                 Instr::Const(_) | Instr::Var(_) => v[k].abs(),
                 Instr::Add(a, b) => m[a] + m[b],

@@ -1,11 +1,11 @@
-//! Identities of the symbolic layer: derivatives against closed forms,
-//! simplifications that must be exact, and the tape against the graph.
+//! Expressions lowered into the symbolic layer: derivatives against closed
+//! forms, simplifications that must be exact, and the tape against the graph.
 
-use super::*;
+use crate::symbolic::{Graph, Id, Node, Tape};
 
 /// A graph and the node of `text` over names `x`, `y`.
 fn parse(g: &mut Graph, text: &str) -> Id {
-    crate::expr::Expr::parse_energy("t", text, &["x", "y", "x'"])
+    super::Expr::parse_energy("t", text, &["x", "y", "x'"])
         .unwrap()
         .lower(g)
 }
@@ -28,7 +28,8 @@ fn simplification_is_exact_where_it_applies() {
 
 #[test]
 fn derivatives_match_closed_forms() {
-    let cases: &[(&str, fn(f64, f64) -> f64)] = &[
+    type ClosedForm = fn(f64, f64) -> f64;
+    let cases: &[(&str, ClosedForm)] = &[
         ("x^3*y", |x, y| 3.0 * x * x * y),
         ("sin(x)*cos(y)", |x, y| x.cos() * y.cos()),
         ("x/(1 + x^2)", |x, _| (1.0 - x * x) / (1.0 + x * x).powi(2)),

@@ -1,4 +1,5 @@
-//! Unit tests of the derivation: the quadratic-form proof and its errors.
+//! Unit tests of energies in a model: the quadratic-form proof and its
+//! errors, and the names an energy may use.
 
 use crate::model::{EquilibriumText, Model};
 
