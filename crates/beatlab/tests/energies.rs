@@ -57,13 +57,13 @@ fn the_papers_energies_give_the_presets_matrices() {
         p.set_parameter(name, v).unwrap();
     }
     let (a, b) = (e.assemble().unwrap(), p.assemble().unwrap());
-    for (x, y) in a
-        .mass_matrix
-        .as_slice()
-        .iter()
-        .zip(b.mass_matrix.as_slice())
-    {
-        assert!((x - y).abs() <= 1e-14 * b.mass_matrix.max_abs());
+    for (x, y) in [
+        (&a.mass_matrix, &b.mass_matrix),
+        (&a.stiffness_matrix, &b.stiffness_matrix),
+    ] {
+        for (u, w) in x.as_slice().iter().zip(y.as_slice()) {
+            assert!((u - w).abs() <= 1e-14 * y.max_abs(), "{u} vs {w}");
+        }
     }
 }
 
@@ -91,13 +91,13 @@ stretch = { x2 = 1 }
 "#;
     let mixed = Model::from_toml(text).unwrap().assemble().unwrap();
     let preset = Model::load("paper").unwrap().assemble().unwrap();
-    for (x, y) in mixed
-        .stiffness_matrix
-        .as_slice()
-        .iter()
-        .zip(preset.stiffness_matrix.as_slice())
-    {
-        assert!((x - y).abs() <= 1e-14 * 5000.0, "{x} vs {y}");
+    for (x, y) in [
+        (&mixed.mass_matrix, &preset.mass_matrix),
+        (&mixed.stiffness_matrix, &preset.stiffness_matrix),
+    ] {
+        for (u, w) in x.as_slice().iter().zip(y.as_slice()) {
+            assert!((u - w).abs() <= 1e-14 * y.max_abs(), "{u} vs {w}");
+        }
     }
 }
 

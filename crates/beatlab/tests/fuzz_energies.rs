@@ -55,8 +55,17 @@ proptest! {
             let mut work = tape.work();
             let (mut val, mut mag) = ([0.0; 2], [0.0; 2]);
             tape.magnitudes(&inputs, &mut work, &mut val, &mut mag);
-            // The tape evaluates exactly what the graph describes.
+            // The tape evaluates exactly what the graph describes…
             prop_assert_eq!(val[0].to_bits(), g.eval(f, &inputs).to_bits());
+            // …and the simplified graph what was written (the tree walk of
+            // the unsimplified expression), to the rounding of reordering.
+            let written = e.eval(&inputs);
+            if written.is_finite() && mag[0] < 1e12 {
+                prop_assert!(
+                    (val[0] - written).abs() <= 1e-12 * (mag[0] + written.abs()) + 1e-300,
+                    "{text} at {inputs:?}: simplified {} vs written {written}", val[0]
+                );
+            }
             let dual = dual_eval(&g, f, &inputs, var);
             if !(dual.0.is_finite() && dual.1.is_finite() && val[1].is_finite()) || mag[1] > 1e12 {
                 continue; // outside the domain, or too large to judge

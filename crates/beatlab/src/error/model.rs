@@ -241,12 +241,14 @@ pub enum ModelError {
         /// The allowed range.
         allowed: String,
     },
-    /// A kinetic energy that is not a quadratic form ½ q̇ᵀ M(q) q̇ in the
-    /// velocities.
-    #[error("kinetic = \"{kinetic}\": {problem}; T must be ½ q̇ᵀ M(q) q̇, a quadratic form in the velocities whose coefficients may depend on the coordinates")]
-    KineticNotQuadratic {
+    /// A kinetic energy (or dissipation function) that is not a quadratic
+    /// form ½ q̇ᵀ A(q) q̇ in the velocities.
+    #[error("{field} = \"{expression}\": {problem}; it must be ½ q̇ᵀ A(q) q̇, a quadratic form in the velocities whose coefficients may depend on the coordinates")]
+    NotQuadratic {
+        /// `kinetic` or `dissipation`.
+        field: &'static str,
         /// The expression (abbreviated).
-        kinetic: String,
+        expression: String,
         /// What is wrong, naming the coordinate.
         problem: String,
     },

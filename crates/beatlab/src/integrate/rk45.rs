@@ -269,33 +269,40 @@ pub(super) fn run_system<S: SecondOrder>(
             }
             .into());
         }
-        for s in 1..6 {
-            for i in 0..m {
-                let mut acc_i = y[i];
-                for j in 0..s {
-                    acc_i += h * A[s][j] * k[j][i];
+        let stages = (|| -> Result<()> {
+            for s in 1..6 {
+                for i in 0..m {
+                    let mut acc_i = y[i];
+                    for j in 0..s {
+                        acc_i += h * A[s][j] * k[j][i];
+                    }
+                    ystage[i] = acc_i;
                 }
-                ystage[i] = acc_i;
+                rhs.eval(t + C[s] * h, &ystage, &mut k[s])?;
             }
-            rhs.eval(t + C[s] * h, &ystage, &mut k[s])?;
-        }
-        for i in 0..m {
-            y_new[i] = y[i] + h * (0..6).map(|j| B[j] * k[j][i]).sum::<f64>();
-        }
-        rhs.eval(t + h, &y_new, &mut k[6])?;
-        let err_norm = if fixed.is_some() {
-            0.0
-        } else {
             for i in 0..m {
-                err[i] = h * (0..7).map(|j| E[j] * k[j][i]).sum::<f64>();
+                y_new[i] = y[i] + h * (0..6).map(|j| B[j] * k[j][i]).sum::<f64>();
             }
-            let sum: f64 = (0..m)
-                .map(|i| {
-                    let scale = atol + rtol * y[i].abs().max(y_new[i].abs());
-                    (err[i] / scale).powi(2)
-                })
-                .sum();
-            (sum / m as f64).sqrt()
+            rhs.eval(t + h, &y_new, &mut k[6])
+        })();
+        let err_norm = match stages {
+            Err(e) if fixed.is_some() => return Err(e),
+            // A trial state outside the equations' domain (M(q) not positive
+            // definite, a force not finite): the step is rejected and shrinks.
+            Err(_) => f64::INFINITY,
+            Ok(()) if fixed.is_some() => 0.0,
+            Ok(()) => {
+                for i in 0..m {
+                    err[i] = h * (0..7).map(|j| E[j] * k[j][i]).sum::<f64>();
+                }
+                let sum: f64 = (0..m)
+                    .map(|i| {
+                        let scale = atol + rtol * y[i].abs().max(y_new[i].abs());
+                        (err[i] / scale).powi(2)
+                    })
+                    .sum();
+                (sum / m as f64).sqrt()
+            }
         };
         if err_norm <= 1.0 {
             let t_new = t + h;
@@ -376,7 +383,10 @@ fn initial_step<S: SecondOrder>(
     .min(t_end);
     let y1: Vec<f64> = (0..m).map(|i| y0[i] + h0 * f0[i]).collect();
     let mut f1 = vec![0.0; m];
-    rhs.eval(h0, &y1, &mut f1)?;
+    if rhs.eval(h0, &y1, &mut f1).is_err() {
+        // The probe left the equations' domain: start with the first guess.
+        return Ok(h0);
+    }
     let d2 = rms(&|i| (f1[i] - f0[i]) / scale[i]) / h0;
     let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
         (h0 * 1e-3).max(1e-6)

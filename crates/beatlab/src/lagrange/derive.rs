@@ -20,8 +20,12 @@
 //! statics = [∂U/∂q (n) | ∂²U/∂q∂q (n(n+1)/2) | M(q) (n(n+1)/2) | U]
 //! motion  = [M(q) (n(n+1)/2) | f (n)]
 //! energy  = [T | U]
-//! fᵢ      = −∂U/∂qᵢ + ∂T/∂qᵢ − Σₖ ∂²T/∂q̇ᵢ∂qₖ · q̇ₖ
+//! damping = [∂²D/∂q̇∂q̇ (n(n+1)/2)]
+//! fᵢ      = −∂U/∂qᵢ + ∂T/∂qᵢ − Σₖ ∂²T/∂q̇ᵢ∂qₖ · q̇ₖ − ∂D/∂q̇ᵢ
 //! ```
+//!
+//! where D(q, q̇) is Rayleigh's dissipation function (`dissipation`), which
+//! must be a quadratic form in the velocities too.
 //!
 //! so that Lagrange's equations d/dt(∂T/∂q̇) − ∂T/∂q + ∂U/∂q = 0 read
 //! M(q) q̈ = f(q, q̇). For a run, [`Derived::specialize`] folds the
@@ -46,6 +50,8 @@ pub(super) struct Derived {
     pub motion: Tape,
     /// [T | U] at (params, q, q̇).
     pub energy: Tape,
+    /// [C (upper)] = ∂²D/∂q̇∂q̇ at (params, q).
+    pub damping: Tape,
     /// The graph behind the tapes, and the outputs of `motion` and `energy`,
     /// for [`Derived::specialize`].
     graph: Graph,
@@ -72,10 +78,11 @@ impl Derived {
     /// Derives and compiles; `coordinates` names the coordinates for messages.
     ///
     /// # Errors
-    /// [`ModelError::KineticNotQuadratic`] when T is not ½ q̇ᵀ M(q) q̇.
+    /// [`ModelError::NotQuadratic`] when T or D is not a quadratic form in q̇.
     pub fn new(
         kinetic: Option<&Expr>,
         potential: Option<&Expr>,
+        dissipation: Option<&Expr>,
         p: usize,
         coordinates: &[String],
     ) -> Result<Self> {
@@ -86,8 +93,19 @@ impl Derived {
         let zero = g.constant(0.0);
         let t = kinetic.map_or(zero, |e| e.lower(&mut g));
         let u = potential.map_or(zero, |e| e.lower(&mut g));
+        let d = dissipation.map_or(zero, |e| e.lower(&mut g));
         if let Some(e) = kinetic {
-            check_quadratic(&mut g, t, e.text(), p, coordinates)?;
+            check_quadratic(&mut g, t, "kinetic", e.text(), p, coordinates)?;
+        }
+        if let Some(e) = dissipation {
+            check_quadratic(&mut g, d, "dissipation", e.text(), p, coordinates)?;
+        }
+        let rates: Vec<Id> = (0..n).map(|i| g.derivative(d, v(i))).collect();
+        let mut damping = Vec::with_capacity(upper_len(n));
+        for i in 0..n {
+            for j in i..n {
+                damping.push(g.derivative(rates[i], v(j)));
+            }
         }
         let grad: Vec<Id> = (0..n).map(|i| g.derivative(u, q(i))).collect();
         let mut hessian = Vec::with_capacity(upper_len(n));
@@ -109,6 +127,7 @@ impl Derived {
                 let term = g.mul(dp, vk);
                 fi = g.sub(fi, term);
             }
+            fi = g.sub(fi, rates[i]);
             force.push(fi);
         }
         let mut statics_out = grad.clone();
@@ -120,6 +139,7 @@ impl Derived {
         let energy_out = vec![t, u];
         let mut used = g.variables(t);
         used.extend(g.variables(u));
+        used.extend(g.variables(d));
         let parameters: Vec<usize> = {
             let mut ps: Vec<usize> = used.iter().copied().filter(|&x| x < p).collect();
             ps.sort_unstable();
@@ -133,6 +153,7 @@ impl Derived {
             statics: Tape::compile(&g, &statics_out),
             motion: Tape::compile(&g, &motion_out),
             energy: Tape::compile(&g, &energy_out),
+            damping: Tape::compile(&g, &damping),
             graph: g,
             motion_outputs: motion_out,
             energy_outputs: energy_out,
@@ -159,14 +180,16 @@ impl Derived {
 fn check_quadratic(
     g: &mut Graph,
     t: Id,
+    field: &'static str,
     text: &str,
     p: usize,
     coordinates: &[String],
 ) -> Result<()> {
     let n = coordinates.len();
     let refuse = |problem: String| -> crate::Error {
-        ModelError::KineticNotQuadratic {
-            kinetic: abbreviate(text),
+        ModelError::NotQuadratic {
+            field,
+            expression: abbreviate(text),
             problem,
         }
         .into()
@@ -178,14 +201,19 @@ fn check_quadratic(
         }
         e
     };
-    if at_rest(g, t) != zero {
-        return Err(refuse(
-            "it has a term without any velocity (such a term belongs in the potential, with the opposite sign)".into(),
-        ));
+    let t0 = at_rest(g, t);
+    // As a constant, so that −0 (from −(+0)) counts as zero too.
+    if g.as_const(t0) != Some(0.0) {
+        return Err(refuse(if field == "kinetic" {
+            "it has a term without any velocity (such a term belongs in the potential, with the opposite sign)".into()
+        } else {
+            "it has a term without any velocity".into()
+        }));
     }
     for (i, name) in coordinates.iter().enumerate() {
         let pi = g.derivative(t, p + n + i);
-        if at_rest(g, pi) != zero {
+        let p0 = at_rest(g, pi);
+        if g.as_const(p0) != Some(0.0) {
             return Err(refuse(format!(
                 "it has a term linear in {name}' (a gyroscopic term, which beatlab does not handle yet)"
             )));
@@ -194,7 +222,7 @@ fn check_quadratic(
             let mij = g.derivative(pi, p + n + j);
             if let Some(k) = g.variables(mij).into_iter().find(|&x| x >= p + n) {
                 return Err(refuse(format!(
-                    "∂²T/∂{name}'∂{other}' depends on {}', so T has a term of order higher than 2 in the velocities",
+                    "its second derivative in {name}' and {other}' depends on {}', so it has a term of order higher than 2 in the velocities",
                     coordinates[k - p - n]
                 )));
             }

@@ -97,7 +97,7 @@ fn unbalanced(s: &Statics) -> Option<(usize, f64)> {
         .zip(&s.magnitude)
         .enumerate()
         .map(|(i, (g, m))| (i, g.abs(), equilibrium_tolerance(*m)))
-        .find(|&(_, g, tol)| !(g <= tol))
+        .find(|&(_, g, tol)| !(g <= tol && g.is_finite()))
         .map(|(i, _, tol)| (i, tol))
 }
 

@@ -64,6 +64,7 @@ impl Equilibrium {
 pub struct Energies {
     kinetic: Option<Expr>,
     potential: Option<Expr>,
+    dissipation: Option<Expr>,
     equilibrium: Equilibrium,
     coordinates: Vec<String>,
     derived: Derived,
@@ -73,6 +74,7 @@ impl PartialEq for Energies {
     fn eq(&self, other: &Self) -> bool {
         self.kinetic == other.kinetic
             && self.potential == other.potential
+            && self.dissipation == other.dissipation
             && self.equilibrium == other.equilibrium
             && self.coordinates == other.coordinates
     }
@@ -84,23 +86,24 @@ impl Energies {
     /// [`Expr::parse_energy`] over [parameters | coordinates | velocities].
     ///
     /// # Errors
-    /// [`crate::error::ModelError::KineticNotQuadratic`].
+    /// [`crate::error::ModelError::NotQuadratic`].
     pub fn new(
         coordinates: &[String],
         parameters: usize,
-        kinetic: Option<Expr>,
-        potential: Option<Expr>,
+        [kinetic, potential, dissipation]: [Option<Expr>; 3],
         equilibrium: Equilibrium,
     ) -> Result<Self> {
         let derived = Derived::new(
             kinetic.as_ref(),
             potential.as_ref(),
+            dissipation.as_ref(),
             parameters,
             coordinates,
         )?;
         Ok(Self {
             kinetic,
             potential,
+            dissipation,
             equilibrium,
             coordinates: coordinates.to_vec(),
             derived,
@@ -115,6 +118,27 @@ impl Energies {
     /// The potential energy expression, if any.
     pub fn potential(&self) -> Option<&Expr> {
         self.potential.as_ref()
+    }
+
+    /// Rayleigh's dissipation function D(q, q̇), if any.
+    pub fn dissipation(&self) -> Option<&Expr> {
+        self.dissipation.as_ref()
+    }
+
+    /// Adds C(q*) = ∂²D/∂q̇∂q̇ to `c` (row-major n × n).
+    pub fn add_linearised_damping(&self, params: &[f64], q: &[f64], c: &mut [f64]) {
+        let (n, p) = (self.derived.n, self.derived.p);
+        let mut inputs = vec![0.0; p + 2 * n];
+        inputs[..p].copy_from_slice(&params[..p]);
+        inputs[p..p + n].copy_from_slice(q);
+        let mut upper = vec![0.0; self.derived.damping.outputs()];
+        let mut work = self.derived.damping.work();
+        self.derived.damping.eval(&inputs, &mut work, &mut upper);
+        for i in 0..n {
+            for j in 0..n {
+                c[i * n + j] += upper[derive::upper_index(n, i, j)];
+            }
+        }
     }
 
     /// How the equilibrium is chosen.

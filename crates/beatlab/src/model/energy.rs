@@ -32,14 +32,14 @@ impl Model {
     /// # Errors
     /// Expression errors ([`ModelError::UnknownName`] lists the names allowed),
     /// unknown coordinates in the equilibrium, and
-    /// [`ModelError::KineticNotQuadratic`].
+    /// [`ModelError::NotQuadratic`].
     pub fn with_energies(
         mut self,
         kinetic: Option<&str>,
         potential: Option<&str>,
         equilibrium: EquilibriumText<'_>,
     ) -> Result<Self> {
-        let owned = self.energy_names();
+        let owned = self.energy_names()?;
         let names: Vec<&str> = owned.iter().map(String::as_str).collect();
         let static_names = &names[..self.parameters.len() + self.dof()];
         let kinetic = kinetic
@@ -61,11 +61,41 @@ impl Model {
             EquilibriumText::Given(p) => Equilibrium::Given(point("equilibrium", p)?),
             EquilibriumText::Solve(p) => Equilibrium::Solve(point("equilibrium_guess", p)?),
         };
+        let dissipation = self
+            .energies
+            .as_ref()
+            .and_then(|e| e.dissipation().cloned());
         self.energies = Some(Energies::new(
             &self.coordinates,
             self.parameters.len(),
-            kinetic,
-            potential,
+            [kinetic, potential, dissipation],
+            equilibrium,
+        )?);
+        Ok(self)
+    }
+
+    /// Adds Rayleigh's dissipation function D(q, q̇) (`dissipation = "…"`):
+    /// C = ∂²D/∂q̇∂q̇ at the equilibrium, and −∂D/∂q̇ in the nonlinear
+    /// equations. D must be a quadratic form in the velocities.
+    ///
+    /// # Errors
+    /// Expression errors and [`ModelError::NotQuadratic`].
+    pub fn with_dissipation(mut self, dissipation: &str) -> Result<Self> {
+        let owned = self.energy_names()?;
+        let names: Vec<&str> = owned.iter().map(String::as_str).collect();
+        let d = Expr::parse_energy("dissipation", dissipation, &names)?;
+        let (kinetic, potential, equilibrium) = match self.energies.take() {
+            Some(e) => (
+                e.kinetic().cloned(),
+                e.potential().cloned(),
+                e.equilibrium_spec().clone(),
+            ),
+            None => (None, None, Equilibrium::Origin),
+        };
+        self.energies = Some(Energies::new(
+            &self.coordinates,
+            self.parameters.len(),
+            [kinetic, potential, Some(d)],
             equilibrium,
         )?);
         Ok(self)
@@ -77,7 +107,7 @@ impl Model {
         let Some(e) = self.energies.take() else {
             return Ok(());
         };
-        let owned = self.energy_names();
+        let owned = self.energy_names()?;
         let names: Vec<&str> = owned.iter().map(String::as_str).collect();
         let static_names = &names[..self.parameters.len() + self.dof()];
         let kinetic = e
@@ -88,22 +118,38 @@ impl Model {
             .potential()
             .map(|x| Expr::parse_energy("potential", x.text(), static_names))
             .transpose()?;
+        let dissipation = e
+            .dissipation()
+            .map(|x| Expr::parse_energy("dissipation", x.text(), &names))
+            .transpose()?;
         self.energies = Some(Energies::new(
             &self.coordinates,
             self.parameters.len(),
-            kinetic,
-            potential,
+            [kinetic, potential, dissipation],
             e.equilibrium_spec().clone(),
         )?);
         Ok(())
     }
 
-    /// The names of the energies' variables: parameters, coordinates, velocities.
-    fn energy_names(&self) -> Vec<String> {
+    /// The names of the energies' variables: parameters, coordinates,
+    /// velocities. A parameter named like a coordinate would make the name
+    /// ambiguous in an energy, so it is refused.
+    fn energy_names(&self) -> Result<Vec<String>> {
+        if let Some(p) = self
+            .parameters
+            .iter()
+            .find(|p| self.coordinates.contains(&p.name))
+        {
+            return Err(ModelError::Duplicate {
+                kind: "name (a parameter and a coordinate of a model with energies)",
+                name: p.name.clone(),
+            }
+            .into());
+        }
         let mut names: Vec<String> = self.parameters.iter().map(|p| p.name.clone()).collect();
         names.extend(self.coordinates.iter().cloned());
         names.extend(self.coordinates.iter().map(|c| format!("{c}'")));
-        names
+        Ok(names)
     }
 
     /// The energy expressions, if the model has any.

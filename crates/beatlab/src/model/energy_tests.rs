@@ -57,3 +57,45 @@ fn names_in_energies() {
         "{e}"
     );
 }
+
+#[test]
+fn negative_cross_terms_are_quadratic_forms() {
+    // ∂T/∂x1' at rest simplifies to −(+0) = −0, which is zero too.
+    let m = two_dof()
+        .with_energies(
+            Some("1/2*m*x1'^2 - k/100*x1'*x2' + 1/2*m*x2'^2"),
+            Some("1/2*k*(x1^2 + x2^2)"),
+            EquilibriumText::Origin,
+        )
+        .unwrap();
+    let s = m.assemble().unwrap();
+    assert_eq!(s.mass_matrix[(0, 1)], -0.5);
+    assert_eq!(s.mass_matrix[(0, 0)], 2.0);
+}
+
+#[test]
+fn a_parameter_may_not_share_a_coordinates_name_in_energies() {
+    let e = Model::new("t", &["x"])
+        .unwrap()
+        .with_parameter("x", "2")
+        .unwrap()
+        .with_energies(Some("1/2*x'^2"), Some("1/2*x^2"), EquilibriumText::Origin)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`x`") && e.contains("parameter and a coordinate"),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_infinite_force_is_not_an_equilibrium() {
+    let e = Model::new("t", &["x"])
+        .unwrap()
+        .with_energies(Some("1/2*x'^2"), Some("1/x"), EquilibriumText::Origin)
+        .unwrap()
+        .equilibrium()
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("∂U/∂x"), "{e}");
+}

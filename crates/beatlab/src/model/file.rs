@@ -28,9 +28,11 @@
 //! column once. Text nested deeper than [`MAX_TOML_DEPTH`] brackets is refused
 //! before the TOML parser sees it, so no input can overflow its stack.
 
+use super::toml_values::{
+    array_of, check_keys, expr_matrix, expr_text, missing, str_of, table_of, wrong,
+};
 use super::{kind_section, map_key, matrix_key, ElementKind, EquilibriumText, Model};
-use crate::error::{Error, ModelError, Result, Suggestion};
-use crate::expr::Expr;
+use crate::error::{Error, ModelError, Result};
 use toml::{Table, Value};
 
 const TOP_KEYS: &[&str] = &[
@@ -46,6 +48,13 @@ const TOP_KEYS: &[&str] = &[
     "potential",
     "equilibrium",
     "equilibrium_guess",
+    "inputs",
+    "damper",
+    "damping_matrix",
+    "rayleigh",
+    "modal_damping",
+    "loss_factor",
+    "dissipation",
 ];
 
 /// The deepest nesting of `[` and `{` a model text may have (a model needs
@@ -75,6 +84,14 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
     let mut model = Model::new(&name, &coords)?;
     if let Some(d) = table.get("description") {
         model = model.with_description(str_of("description", d)?);
+    }
+    if let Some(v) = table.get("inputs") {
+        let names: Vec<&str> = array_of("inputs", v)?
+            .iter()
+            .enumerate()
+            .map(|(i, v)| str_of(&format!("inputs[{}]", i + 1), v))
+            .collect::<Result<_>>()?;
+        model = model.with_inputs(&names)?;
     }
 
     if let Some(p) = table.get("parameters") {
@@ -128,40 +145,11 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
     for kind in [ElementKind::Inertia, ElementKind::Spring] {
         let key = matrix_key(kind);
         let Some(v) = table.get(key) else { continue };
-        let rows = array_of(key, v)?;
-        let n = model.dof();
-        if rows.len() != n {
-            return Err(ModelError::WrongLength {
-                field: key.into(),
-                what: "rows",
-                found: rows.len(),
-                expected: n,
-            }
-            .into());
-        }
-        let mut out: Vec<Vec<Expr>> = Vec::with_capacity(n);
-        for (i, row) in rows.iter().enumerate() {
-            let field = format!("{key}[{}]", i + 1);
-            let row = array_of(&field, row)?;
-            if row.len() != n {
-                return Err(ModelError::WrongLength {
-                    field,
-                    what: "entries",
-                    found: row.len(),
-                    expected: n,
-                }
-                .into());
-            }
-            let mut r = Vec::with_capacity(n);
-            for (j, e) in row.iter().enumerate() {
-                let f = format!("{key}[{}][{}]", i + 1, j + 1);
-                r.push(model.expr(&f, &expr_text(&f, e)?)?);
-            }
-            out.push(r);
-        }
+        let out = expr_matrix(&model, key, v)?;
         model.set_matrix(kind, out);
     }
 
+    model = super::damping_file::damping(model, &table)?;
     model = energies(model, &table)?;
     if !model.has_inertia() {
         return Err(ModelError::EmptyModel {
@@ -324,63 +312,4 @@ fn check_nesting(text: &str) -> Result<()> {
         i += 1;
     }
     Ok(())
-}
-
-fn check_keys(section: &str, t: &Table, allowed: &[&str]) -> Result<()> {
-    for key in t.keys() {
-        if !allowed.contains(&key.as_str()) {
-            return Err(ModelError::UnknownKey {
-                section: section.to_string(),
-                key: key.clone(),
-                suggestion: Suggestion::closest(key, allowed.iter().copied()),
-                allowed: allowed.join(", "),
-            }
-            .into());
-        }
-    }
-    Ok(())
-}
-
-fn missing(section: &str, key: &str) -> Error {
-    ModelError::MissingKey {
-        section: section.to_string(),
-        key: key.to_string(),
-    }
-    .into()
-}
-
-fn wrong(field: &str, expected: &str, found: &Value) -> Error {
-    ModelError::WrongType {
-        field: field.to_string(),
-        expected: expected.to_string(),
-        found: format!("{} {}", found.type_str(), found),
-    }
-    .into()
-}
-
-fn str_of<'a>(field: &str, v: &'a Value) -> Result<&'a str> {
-    v.as_str().ok_or_else(|| wrong(field, "a string", v))
-}
-
-fn array_of<'a>(field: &str, v: &'a Value) -> Result<&'a Vec<Value>> {
-    v.as_array().ok_or_else(|| wrong(field, "an array", v))
-}
-
-fn table_of<'a>(field: &str, v: &'a Value) -> Result<&'a Table> {
-    v.as_table().ok_or_else(|| wrong(field, "a table", v))
-}
-
-/// A number or an expression string, as expression text.
-fn expr_text(field: &str, v: &Value) -> Result<String> {
-    match v {
-        Value::String(s) => Ok(s.clone()),
-        Value::Integer(i) => Ok(i.to_string()),
-        Value::Float(f) if f.is_finite() => Ok(format!("{f:e}")),
-        Value::Float(f) => Err(ModelError::NonFinite {
-            field: field.to_string(),
-            value: *f,
-        }
-        .into()),
-        other => Err(wrong(field, "a number or an expression string", other)),
-    }
 }

@@ -24,12 +24,16 @@
 //! ([`Model::set_parameter`]) and the model re-assembled.
 
 mod assembly;
+mod damping;
+mod damping_file;
 mod energy;
 mod file;
 mod names;
 mod presets;
 mod system;
+mod toml_values;
 
+pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use presets::{preset, PRESETS};
 pub use system::System;
@@ -77,6 +81,9 @@ pub struct Element {
     pub value: Expr,
     /// (coordinate index, coefficient) pairs: g for inertia, h for springs.
     pub map: Vec<(usize, Expr)>,
+    /// (input index, coefficient) pairs: the prescribed motions the map
+    /// also reads (a tyre's `road = -1`); empty without inputs.
+    pub input_map: Vec<(usize, Expr)>,
 }
 
 /// A model: coordinates, parameters, elements and optional direct matrices.
@@ -90,6 +97,9 @@ pub struct Model {
     mass_matrix: Option<Vec<Vec<Expr>>>,
     stiffness_matrix: Option<Vec<Vec<Expr>>>,
     energies: Option<crate::lagrange::Energies>,
+    inputs: Vec<String>,
+    dampers: Vec<Damper>,
+    damping: DampingSpec,
 }
 
 impl Model {
@@ -182,6 +192,9 @@ impl Model {
             mass_matrix: None,
             stiffness_matrix: None,
             energies: None,
+            inputs: Vec::new(),
+            dampers: Vec::new(),
+            damping: DampingSpec::default(),
         })
     }
 
@@ -221,17 +234,13 @@ impl Model {
     ) -> Result<Self> {
         let field = format!("{} {label}", kind_section(kind));
         let value = self.expr(&format!("{field}: value"), value)?;
-        let mut m = Vec::new();
-        for (coord, coef) in map {
-            let idx = self.coordinate_index(coord, &format!("{field}: {}", map_key(kind)))?;
-            let e = self.expr(&format!("{field}: {}.{coord}", map_key(kind)), coef)?;
-            m.push((idx, e));
-        }
+        let (m, input_map) = self.split_map(&field, map_key(kind), map)?;
         self.elements.push(Element {
             kind,
             label: label.to_string(),
             value,
             map: m,
+            input_map,
         });
         Ok(self)
     }

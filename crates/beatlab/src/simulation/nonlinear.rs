@@ -37,6 +37,8 @@ impl Simulation {
             }
             .into());
         };
+        // The initial conditions' checks (lengths, finite values), as for linear runs.
+        crate::response::FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
         let params = model.parameter_values();
         let (m_el, k_el) = model.assemble_elements(&params)?;
         let q_star = energies.equilibrium(&params, k_el.as_slice())?;
