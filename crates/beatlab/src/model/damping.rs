@@ -21,6 +21,9 @@ use crate::error::{join_names, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use crate::linalg::Matrix;
 
+/// (index, coefficient) pairs of a linear map over coordinates or inputs.
+pub(super) type LinearMap = Vec<(usize, Expr)>;
+
 /// A viscous damper: D = ½·value·(h·q̇ + h_u·u̇)².
 #[derive(Debug, Clone, PartialEq)]
 pub struct Damper {
@@ -147,7 +150,7 @@ impl Model {
         field: &str,
         key: &str,
         map: &[(&str, &str)],
-    ) -> Result<(Vec<(usize, Expr)>, Vec<(usize, Expr)>)> {
+    ) -> Result<(LinearMap, LinearMap)> {
         let (mut q, mut u) = (Vec::new(), Vec::new());
         for (name, coef) in map {
             if let Some(r) = self.inputs.iter().position(|s| s == name) {
