@@ -33,6 +33,17 @@ pub enum Command {
     /// renamed, so a failed run leaves no partial file.
     Simulate(SimulateArgs),
 
+    /// Frequency response functions: receptance, mobility, accelerance or
+    /// transmissibility over a frequency grid.
+    ///
+    /// --input is a coordinate (a unit harmonic force or moment on it) or
+    /// one of the model's inputs (a unit harmonic base motion). Writes
+    /// DIR/frf.csv (f_hz, then <output>_re,_im,_abs,_phase_deg per output)
+    /// and DIR/summary.json (peaks with half-power bandwidth and damping
+    /// estimate, antiresonances, all refined off the grid); --json also
+    /// prints the summary. Exact at every frequency (no modal truncation).
+    Frf(FrfArgs),
+
     /// Sweep one parameter: the modal result at every value of a range.
     ///
     /// For each value: ω (rad/s), f (Hz), shapes and T_b (s), modes in
@@ -208,6 +219,52 @@ pub struct SimulateArgs {
 
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out/simulate")]
+    pub out: std::path::PathBuf,
+
+    /// Also print summary.json on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The kind of frequency response.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FrfKindArg {
+    /// Displacement per force, m/N (per base displacement: m/m).
+    Receptance,
+    /// Velocity per force, m/(N·s).
+    Mobility,
+    /// Acceleration per force, m/(N·s²).
+    Accelerance,
+}
+
+/// `beatlab frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The excitation: a coordinate (unit force) or an input name (unit base motion).
+    #[arg(long, value_name = "NAME")]
+    pub input: String,
+
+    /// Output coordinates (repeatable, or several after one --output).
+    #[arg(long = "output", value_name = "NAME", required = true, num_args = 1..)]
+    pub outputs: Vec<String>,
+
+    /// Frequencies START:STOP:COUNT, Hz unless a unit is given (e.g. "0.1:50:2000").
+    #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+    pub freq: String,
+
+    /// Logarithmic spacing (START > 0).
+    #[arg(long)]
+    pub log: bool,
+
+    /// What H is.
+    #[arg(long, value_enum, default_value_t = FrfKindArg::Receptance)]
+    pub kind: FrfKindArg,
+
+    /// Output folder (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out/frf")]
     pub out: std::path::PathBuf,
 
     /// Also print summary.json on stdout.

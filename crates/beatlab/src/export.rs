@@ -1,6 +1,7 @@
 //! CSV writers for bulk data: time histories and spectra
 //! ([`write_response_csv`], [`write_spectrum_csv`]), sweeps
-//! ([`write_sweep_csv`]) and maps ([`MapCsv`], [`write_map_csv`]).
+//! ([`write_sweep_csv`]), maps ([`MapCsv`], [`write_map_csv`]) and
+//! frequency responses ([`write_frf_csv`]).
 //!
 //! Numbers are written in the shortest form that reads back to the same f64
 //! (`zmij`, a Schubfach-based shortest round-trip formatter), so files round-trip exactly; non-finite values are written as
@@ -157,6 +158,31 @@ pub fn write_response_csv(
         for v in [t, u, t + u] {
             out.push(b',');
             push_f64(out, v, buf);
+        }
+    })
+}
+
+/// `f_hz,<out>_re,<out>_im,<out>_abs,<out>_phase_deg,…`: H of each output
+/// at each frequency (Hz); the phase is atan2(Im, Re) in degrees.
+pub fn write_frf_csv(
+    w: &mut dyn Write,
+    outputs: &[String],
+    freqs_hz: &[f64],
+    values: &[Vec<faer::c64>],
+) -> io::Result<()> {
+    let mut header = vec!["f_hz".to_string()];
+    for o in outputs {
+        header.extend(["re", "im", "abs", "phase_deg"].map(|s| format!("{o}_{s}")));
+    }
+    writeln!(w, "{}", header.join(","))?;
+    write_rows(w, freqs_hz.len(), |k, out, buf| {
+        push_f64(out, freqs_hz[k], buf);
+        for h in values {
+            let z = h[k];
+            for v in [z.re, z.im, z.norm(), z.im.atan2(z.re).to_degrees()] {
+                out.push(b',');
+                push_f64(out, v, buf);
+            }
         }
     })
 }

@@ -16,9 +16,11 @@
 //! # Ok::<(), beatlab::Error>(())
 //! ```
 
+pub mod damping;
 pub mod error;
 pub mod export;
 pub mod expr;
+pub mod frf;
 pub mod integrate;
 pub mod lagrange;
 pub mod linalg;

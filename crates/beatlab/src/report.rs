@@ -3,6 +3,7 @@
 //! These structs are the single source of every exported number: the CLI
 //! prints them as JSON, and text output and files are rendered from them.
 
+use crate::damping::{DampedAnalysis, Damping, DampingClass};
 use crate::error::Result;
 use crate::lagrange::NamedPoint;
 use crate::linalg::Matrix;
@@ -36,6 +37,11 @@ pub struct ModesReport {
     pub beat_periods: Vec<BeatPeriod>,
     /// Self-checks.
     pub checks: SelfChecks,
+    /// `none`, `classical` or `non-classical`.
+    pub damping: DampingClass,
+    /// The damped modes (absent for an undamped model).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damped: Option<DampedAnalysis>,
     /// The equilibrium q* a model written as energies is linearised about
     /// (absent for a model of elements and matrices alone, linear about q = 0).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -50,11 +56,22 @@ impl ModesReport {
     pub fn new(model: &Model) -> Result<Self> {
         let system = model.assemble()?;
         let modal = ModalAnalysis::new(&system)?;
-        Ok(Self::from_parts(model, system, modal))
+        Self::from_parts(model, system, modal)
     }
 
-    /// From an already assembled and analysed model.
-    pub fn from_parts(model: &Model, system: System, modal: ModalAnalysis) -> Self {
+    /// From an already assembled and analysed model (its damping is
+    /// analysed here). For a damped model `beat_period_s` is that of the
+    /// damped frequencies.
+    ///
+    /// # Errors
+    /// The errors of [`Damping::new`] and [`DampedAnalysis::new`].
+    pub fn from_parts(model: &Model, system: System, modal: ModalAnalysis) -> Result<Self> {
+        let damped = if model.is_damped() {
+            let damping = Damping::new(model, &system, &modal)?;
+            Some(DampedAnalysis::new(&system, &modal, &damping)?)
+        } else {
+            None
+        };
         // The assembly of `system` found this equilibrium already, with the
         // same parameters; it cannot fail now.
         let equilibrium = model
@@ -62,7 +79,14 @@ impl ModesReport {
             .ok()
             .flatten()
             .map(|q| NamedPoint::new(&system.coordinates, &q));
-        Self {
+        let undamped_beat = modal.beat_period_s();
+        Ok(Self {
+            damping: damped.as_ref().map_or(DampingClass::None, |d| d.class),
+            beat_period_s: match &damped {
+                Some(d) if d.class != DampingClass::None => d.beat_period_s,
+                _ => undamped_beat,
+            },
+            damped,
             equilibrium,
             model: model.name().to_string(),
             coordinates: system.coordinates,
@@ -70,12 +94,11 @@ impl ModesReport {
             mass_matrix: system.mass_matrix,
             stiffness_matrix: system.stiffness_matrix,
             characteristic_polynomial: modal.characteristic_polynomial,
-            beat_period_s: modal.beat_period_s(),
             degenerate: modal.degenerate(),
             modes: modal.modes,
             beat_periods: modal.beats,
             checks: modal.checks,
-        }
+        })
     }
 }
 

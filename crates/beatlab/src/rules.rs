@@ -10,6 +10,7 @@
 //! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
 //! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
 //! |∂U/∂qᵢ| ≤ 1e-10 · (magnitude of its terms) → q is an equilibrium
+//! ‖CM⁻¹K − KM⁻¹C‖ ≤ 1e-9 · ‖CM⁻¹K‖ → classical damping (real modes)
 //! ```
 //!
 //! τ₀ is normwise, and a graded pencil (stiffness or mass ratios of 10⁴…10¹²)
@@ -84,6 +85,20 @@ pub fn zero_eigenvalue_tolerance(
 ) -> f64 {
     zero_tolerance_per_stiffness(n, mass_min_eigenvalue) * stiffness_norm_fro
 }
+
+/// The tolerance of the residual and orthogonality self-checks of an
+/// eigenproblem of size n with κ(M) = `mass_condition`:
+/// 256·n·ε·max(1, κ(M)) (used for K φ = k²Mφ and for the damped
+/// (λ²M + λC + K)φ = 0).
+pub fn residual_tolerance(n: usize, mass_condition: f64) -> f64 {
+    let scale = mass_condition.max(1.0);
+    256.0 * n as f64 * f64::EPSILON * scale
+}
+
+/// Relative size of the commutator ‖CM⁻¹K − KM⁻¹C‖_F / ‖CM⁻¹K‖_F at or
+/// below which damping is classical (Caughey & O'Kelly: the undamped modes
+/// diagonalise C).
+pub const CLASSICAL_DAMPING_TOLERANCE: f64 = 1e-9;
 
 /// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
 /// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).

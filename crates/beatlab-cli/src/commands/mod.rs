@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 mod equations;
+mod frf;
 mod map;
 mod modes;
 mod paper;
@@ -19,6 +20,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Frf(a) => frf::run(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::Map(a) => map::run(&a),
         Command::Paper(a) => paper::run(&a),

@@ -106,7 +106,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             }
         }
     }
-    let modes = ModesReport::from_parts(&model, system, modal);
+    let modes = ModesReport::from_parts(&model, system, modal)?;
     let sweeps: Vec<&Sweep> = parameter_sweeps.iter().collect();
     let data = FigureData {
         modes: &modes,

@@ -80,6 +80,14 @@ pub enum NumericError {
         /// What went wrong, with the values involved.
         reason: String,
     },
+    /// A damping matrix with a negative eigenvalue (a damper that feeds energy in).
+    #[error("damping matrix C is not positive semidefinite (smallest eigenvalue {min_eigenvalue:.6e} N·s/m, tolerance {tolerance:.3e}): some motion would gain energy")]
+    DampingIndefinite {
+        /// The smallest eigenvalue of C.
+        min_eigenvalue: f64,
+        /// The rigid-body rule's tolerance for C.
+        tolerance: f64,
+    },
     /// Newton's method on ∇U(q) = 0 found no equilibrium.
     #[error("equilibrium = \"solve\": no equilibrium found from {start} after {iterations} iterations (largest |∂U/∂q| = {residual:e} at {at}); give equilibrium_guess nearer to one, or the equilibrium itself")]
     EquilibriumNotFound {

@@ -88,7 +88,7 @@ impl SelfChecks {
             })
             .fold(0.0, f64::max);
         let scale = condition.max(1.0);
-        let tolerance = 256.0 * n as f64 * f64::EPSILON * scale;
+        let tolerance = crate::rules::residual_tolerance(n, condition);
         let poly_diff = poly.map(|p| {
             let top = modes
                 .last()

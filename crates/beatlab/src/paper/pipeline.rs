@@ -92,7 +92,7 @@ impl PaperStudy {
         };
         let beat_map = BeatMap::new(&model, axis("c1")?, axis("c2")?, Quantity::BeatPeriod)?;
         let map = MapData::compute(&beat_map)?;
-        let modes = ModesReport::from_parts(&model, system.clone(), modal);
+        let modes = ModesReport::from_parts(&model, system.clone(), modal)?;
         let paper_numbers = paper_numbers(&modes);
         let mut study = Self {
             model,

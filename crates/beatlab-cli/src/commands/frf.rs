@@ -1,0 +1,161 @@
+//! `beatlab frf`: frequency response functions of a damped, excited model.
+
+use super::{flagged, load_model};
+use crate::cli::{FrfArgs, FrfKindArg};
+use crate::format::g;
+use crate::output::{commit_all, AtomicFile};
+use anyhow::{bail, Context, Result};
+use beatlab::damping::Damping;
+use beatlab::export::write_frf_csv;
+use beatlab::frf::{frequency_grid, Excitation, Frf, FrfKind, FrfNames, FrfSummary};
+use beatlab::modal::ModalAnalysis;
+use beatlab::study::Spacing;
+use beatlab::units::{parse_quantity, Dimension};
+use std::io::Write;
+
+pub fn run(args: &FrfArgs) -> Result<()> {
+    let model = load_model(&args.model)?;
+    let system = model.assemble()?;
+    let modal = ModalAnalysis::new(&system)?;
+    let damping = Damping::new(&model, &system, &modal)?;
+    let coords = &system.coordinates;
+    let excitation = if let Some(i) = coords.iter().position(|c| *c == args.input) {
+        Excitation::Force(i)
+    } else if let Some(r) = model.inputs().iter().position(|c| *c == args.input) {
+        Excitation::Base(r)
+    } else {
+        bail!(
+            "--input {}: not a coordinate ({}) nor an input ({}) of model {}",
+            args.input,
+            coords.join(", "),
+            if model.inputs().is_empty() {
+                "none".to_string()
+            } else {
+                model.inputs().join(", ")
+            },
+            model.name()
+        );
+    };
+    let mut outputs = Vec::new();
+    for o in &args.outputs {
+        match coords.iter().position(|c| c == o) {
+            Some(j) => outputs.push(j),
+            None => bail!(
+                "--output {o}: not a coordinate of model {} (coordinates: {})",
+                model.name(),
+                coords.join(", ")
+            ),
+        }
+    }
+    let spacing = if args.log {
+        Spacing::Log
+    } else {
+        Spacing::Linear
+    };
+    let freqs = parse_grid(&args.freq, spacing)?;
+    let kind = match args.kind {
+        FrfKindArg::Receptance => FrfKind::Receptance,
+        FrfKindArg::Mobility => FrfKind::Mobility,
+        FrfKindArg::Accelerance => FrfKind::Accelerance,
+    };
+    let frf = Frf::new(&system, &modal, &damping, excitation, &outputs, kind)?;
+    let values = frf.compute(&freqs);
+    let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
+    let summary = FrfSummary::new(
+        &frf,
+        &FrfNames {
+            model: model.name(),
+            input: &args.input,
+            outputs: &names,
+            excitation,
+            spacing,
+        },
+        damping.class,
+        &freqs,
+        &values,
+    );
+    let json = serde_json::to_string_pretty(&summary)?;
+    let mut csv = AtomicFile::create(&args.out.join("frf.csv"))?;
+    let mut sum = AtomicFile::create(&args.out.join("summary.json"))?;
+    write_frf_csv(csv.writer(), &names, &freqs, &values)?;
+    writeln!(sum.writer(), "{json}")?;
+    commit_all(vec![csv, sum])?;
+    if args.json {
+        println!("{json}");
+        return Ok(());
+    }
+    println!(
+        "{} {} of {} to {} on {}: {} frequencies {}–{} Hz ({} damping, {} path, {})",
+        summary.input_kind,
+        kind.name(),
+        names.join(", "),
+        args.input,
+        model.name(),
+        freqs.len(),
+        g(freqs[0], 6),
+        g(freqs[freqs.len() - 1], 6),
+        damping.class.name(),
+        match frf.path() {
+            beatlab::frf::FrfPath::Modal => "modal",
+            beatlab::frf::FrfPath::Direct => "direct",
+        },
+        summary.unit
+    );
+    for p in &summary.peaks {
+        println!(
+            "peak {:>6}: {} Hz, |H| = {}, half-power bandwidth {}, ζ ≈ {}",
+            p.output,
+            g(p.frequency_hz, 9),
+            g(p.magnitude, 6),
+            p.half_power_bandwidth_hz
+                .map_or("—".into(), |b| format!("{} Hz", g(b, 6))),
+            p.damping_ratio_estimate.map_or("—".into(), |z| g(z, 4))
+        );
+    }
+    for a in &summary.antiresonances {
+        println!(
+            "antiresonance {:>6}: {} Hz, |H| = {}",
+            a.output,
+            g(a.frequency_hz, 9),
+            g(a.magnitude, 6)
+        );
+    }
+    println!("wrote {}", args.out.display());
+    Ok(())
+}
+
+/// START:STOP:COUNT, frequencies in Hz unless a unit is given.
+fn parse_grid(text: &str, spacing: Spacing) -> Result<Vec<f64>> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [a, b, c] = parts.as_slice() else {
+        bail!("--freq = \"{text}\": expected START:STOP:COUNT, e.g. 0.1:50:2000 (Hz)");
+    };
+    let q = |field: &str, v: &str| -> Result<f64> {
+        if v.contains("rad") {
+            bail!(
+                "{field} = \"{}\": give frequencies in Hz (or kHz), not rad/s",
+                v.trim()
+            );
+        }
+        let q = parse_quantity(field, v, None)?;
+        if let Some(d) = q.dimension {
+            if d != Dimension::FREQUENCY {
+                bail!(
+                    "{field} = \"{}\" is {}, but must be a frequency",
+                    v.trim(),
+                    d.describe()
+                );
+            }
+        }
+        Ok(q.si)
+    };
+    let start = q("--freq START", a)?;
+    let stop = q("--freq STOP", b)?;
+    let count: usize = c
+        .trim()
+        .parse()
+        .with_context(|| format!("--freq COUNT = \"{}\" is not a whole number", c.trim()))?;
+    frequency_grid(start, stop, count, spacing)
+        .map_err(flagged)
+        .map_err(Into::into)
+}

@@ -1,0 +1,249 @@
+//! Damping: the matrix C of a model (dampers, damping matrix, dissipation
+//! function, Rayleigh and modal damping), its class, and the damped modes.
+//!
+//! ```text
+//! C = C_dampers + C_matrix + ∂²D/∂q̇∂q̇ + α·M + β·K + M Φ diag(2ζᵢωᵢ) Φᵀ M
+//! classical  ⇔  C M⁻¹ K = K M⁻¹ C   (then the undamped modes diagonalise C)
+//! ```
+//!
+//! Classical is decided by the relative commutator
+//! ‖X − Xᵀ‖_F / ‖X‖_F ≤ [`CLASSICAL_DAMPING_TOLERANCE`] with X = C M⁻¹ K
+//! (K M⁻¹ C = Xᵀ for symmetric M, K, C). C must be symmetric and positive
+//! semidefinite (the rigid-body rule of K applied to C). A loss factor η
+//! (hysteretic damping, K(1 + iη)) acts in the frequency domain only.
+//! Units: C in N·s/m (or N·m·s/rad), η dimensionless.
+//!
+//! [`modes`] solves the damped eigenproblem (λ²M + λC + K)φ = 0.
+
+mod modes;
+pub mod rayleigh;
+
+pub use modes::{DampedAnalysis, DampedChecks, DampedMode};
+
+use crate::error::{ModelError, NumericError, Result};
+use crate::linalg::{Cholesky, Matrix};
+use crate::modal::ModalAnalysis;
+use crate::model::{InputCoupling, ModalDamping, Model, Rayleigh, System};
+use crate::rules::{zero_eigenvalue_tolerance, CLASSICAL_DAMPING_TOLERANCE};
+
+/// Whether and how a system is damped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DampingClass {
+    /// No damping at all.
+    None,
+    /// C diagonalised by the undamped modes (real modes), or hysteretic only.
+    Classical,
+    /// C couples the undamped modes: complex modes from the state space.
+    NonClassical,
+}
+
+impl DampingClass {
+    /// `none`, `classical` or `non-classical`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Classical => "classical",
+            Self::NonClassical => "non-classical",
+        }
+    }
+}
+
+/// The damping of an assembled model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Damping {
+    /// C, N·s/m; `None` when no viscous damping is given.
+    pub matrix: Option<Matrix>,
+    /// η of K(1 + iη); 0 without hysteretic damping.
+    pub loss_factor: f64,
+    /// The class of the damping.
+    pub class: DampingClass,
+    /// ‖CM⁻¹K − KM⁻¹C‖_F / ‖CM⁻¹K‖_F (0 without C).
+    pub commutator: f64,
+    /// M_u, C_u, K_u of the model's inputs, if any.
+    pub coupling: Option<InputCoupling>,
+}
+
+impl Damping {
+    /// The undamped case (C = 0, η = 0).
+    pub fn none() -> Self {
+        Self {
+            matrix: None,
+            loss_factor: 0.0,
+            class: DampingClass::None,
+            commutator: 0.0,
+            coupling: None,
+        }
+    }
+
+    /// The damping of `model` (assembled as `system`, with modes `modal`) at
+    /// its current parameters.
+    ///
+    /// # Errors
+    /// Bad values (negative dampers, non-finite entries, Rayleigh targets,
+    /// ratios out of range), an asymmetric or indefinite C
+    /// ([`NumericError::DampingIndefinite`]).
+    pub fn new(model: &Model, system: &System, modal: &ModalAnalysis) -> Result<Self> {
+        let params = model.parameter_values();
+        let n = system.dof();
+        let q_star = model.equilibrium()?;
+        let mut c = model.assemble_viscous(&params, q_star.as_deref())?;
+        let spec = model.damping_spec();
+        let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
+        if let Some(r) = &spec.rayleigh {
+            let (alpha, beta) = match r {
+                Rayleigh::Coefficients { alpha, beta } => {
+                    let (a, b) = (alpha.eval(&params), beta.eval(&params));
+                    if !(a >= 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
+                        return Err(ModelError::OutOfRange {
+                            field: "rayleigh".into(),
+                            value: format!("alpha = {a}, beta = {b}"),
+                            allowed: "finite alpha ≥ 0 (1/s) and beta ≥ 0 (s)".into(),
+                        }
+                        .into());
+                    }
+                    (a, b)
+                }
+                Rayleigh::Targets { zeta, at_hz } => rayleigh::from_targets(
+                    [zeta[0].eval(&params), zeta[1].eval(&params)],
+                    [at_hz[0].eval(&params), at_hz[1].eval(&params)],
+                )?,
+            };
+            let target = c.get_or_insert_with(|| Matrix::zeros(n));
+            for i in 0..n * n {
+                target.as_mut_slice()[i] += alpha * m.as_slice()[i] + beta * k.as_slice()[i];
+            }
+        }
+        if let Some(md) = &spec.modal {
+            let zetas: Vec<f64> = match md {
+                ModalDamping::Uniform(z) => vec![z.eval(&params); n],
+                ModalDamping::PerMode(zs) => zs.iter().map(|z| z.eval(&params)).collect(),
+            };
+            if let Some((i, z)) = zetas
+                .iter()
+                .enumerate()
+                .find(|(_, z)| !(z.is_finite() && **z >= 0.0))
+            {
+                return Err(ModelError::OutOfRange {
+                    field: format!("modal_damping[{}]", i + 1),
+                    value: format!("{z}"),
+                    allowed: "finite damping ratios ≥ 0".into(),
+                }
+                .into());
+            }
+            let target = c.get_or_insert_with(|| Matrix::zeros(n));
+            // C += Σᵢ 2ζᵢωᵢ (Mφᵢ)(Mφᵢ)ᵀ with φᵢ mass-normalised.
+            for (mode, z) in modal.modes.iter().zip(&zetas) {
+                let mphi = m.mul_vec(&mode.shape_mass_normalized);
+                let w = 2.0 * z * mode.omega_rad_s;
+                let g: Vec<(usize, f64)> = mphi.into_iter().enumerate().collect();
+                target.add_rank_one(w, &g);
+            }
+        }
+        let loss_factor = match &spec.loss_factor {
+            None => 0.0,
+            Some(e) => {
+                let eta = e.eval(&params);
+                if !(eta.is_finite() && eta >= 0.0) {
+                    return Err(ModelError::OutOfRange {
+                        field: "loss_factor".into(),
+                        value: format!("{eta}"),
+                        allowed: "a finite loss factor η ≥ 0".into(),
+                    }
+                    .into());
+                }
+                eta
+            }
+        };
+        let c = match c {
+            Some(c) => Some(check_damping(c)?),
+            None => None,
+        };
+        let commutator = match &c {
+            Some(c) => commutator(m, c, k)?,
+            None => 0.0,
+        };
+        let viscous = c.as_ref().is_some_and(|c| c.max_abs() > 0.0);
+        let class = if viscous && commutator > CLASSICAL_DAMPING_TOLERANCE {
+            DampingClass::NonClassical
+        } else if viscous || loss_factor > 0.0 {
+            DampingClass::Classical
+        } else {
+            DampingClass::None
+        };
+        Ok(Self {
+            matrix: c,
+            loss_factor,
+            class,
+            commutator,
+            coupling: model.input_coupling(&params)?,
+        })
+    }
+}
+
+/// Symmetrises C (refusing a real asymmetry) and checks C ⪰ 0.
+fn check_damping(c: Matrix) -> Result<Matrix> {
+    let n = c.dim();
+    let tol = 16.0 * f64::EPSILON * c.max_abs();
+    if let Some((i, j)) = c.asymmetry(tol) {
+        return Err(ModelError::NotSymmetric {
+            matrix: "damping",
+            row: i + 1,
+            col: j + 1,
+            a_ij: c[(i, j)],
+            a_ji: c[(j, i)],
+        }
+        .into());
+    }
+    let mut c = c;
+    for i in 0..n {
+        for j in i + 1..n {
+            let v = 0.5 * (c[(i, j)] + c[(j, i)]);
+            c[(i, j)] = v;
+            c[(j, i)] = v;
+        }
+    }
+    let tolerance = zero_eigenvalue_tolerance(n, c.norm_fro(), 1.0);
+    let ev = c
+        .to_faer()
+        .self_adjoint_eigenvalues(faer::Side::Lower)
+        .map_err(|e| NumericError::Eigensolver {
+            what: "the damping matrix",
+            source: e.into(),
+        })?;
+    let min = ev.first().copied().unwrap_or(0.0);
+    if min < -tolerance {
+        return Err(NumericError::DampingIndefinite {
+            min_eigenvalue: min,
+            tolerance,
+        }
+        .into());
+    }
+    Ok(c)
+}
+
+/// ‖X − Xᵀ‖_F / ‖X‖_F with X = C M⁻¹ K (0 when X = 0).
+fn commutator(m: &Matrix, c: &Matrix, k: &Matrix) -> Result<f64> {
+    let n = m.dim();
+    let chol = Cholesky::new(m).ok_or(NumericError::MassNotPositiveDefinite {
+        min_eigenvalue: f64::NAN,
+    })?;
+    let minv_k = chol.solve_matrix(k);
+    let mut x = Matrix::zeros(n);
+    for i in 0..n {
+        for j in 0..n {
+            x[(i, j)] = (0..n).map(|p| c[(i, p)] * minv_k[(p, j)]).sum();
+        }
+    }
+    let norm = x.norm_fro();
+    if norm == 0.0 {
+        return Ok(0.0);
+    }
+    let mut d = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            d += (x[(i, j)] - x[(j, i)]).powi(2);
+        }
+    }
+    Ok(d.sqrt() / norm)
+}

@@ -1,0 +1,334 @@
+//! The damped modes: roots λ of det(λ²M + λC + K(1 + iη)) = 0 and their shapes.
+//!
+//! - **Classical** damping (or none): the undamped modes φᵢ (φᵀMφ = 1)
+//!   diagonalise C, cᵢ = φᵢᵀCφᵢ, and each mode is the scalar quadratic
+//!   λ² + cᵢλ + ωᵢ²(1 + iη) = 0: λ = (−cᵢ + √(cᵢ² − 4ωᵢ²(1 + iη)))/2 (the
+//!   root with Im λ ≥ 0). With η = 0 and cᵢ ≥ 2ωᵢ (ζᵢ ≥ 1) the mode is
+//!   overdamped: two real poles −ωᵢ(ζᵢ ∓ √(ζᵢ² − 1)).
+//! - **Non-classical**: the state-space eigenproblem of size 2n,
+//!   A = [[0, I], [−K̃(1 + iη), −C̃]] with K̃ = L⁻¹KL⁻ᵀ, C̃ = L⁻¹CL⁻ᵀ, M = LLᵀ
+//!   (faer's general eigensolver); the roots with Im λ > 0 are oscillatory
+//!   modes, real roots (η = 0) are real poles; φ = L⁻ᵀp from z = [p; λp],
+//!   scaled so that its largest component is 1.
+//!
+//! Per mode: ωₙ = |λ|, ζ = −Re λ/|λ|, ω_d = Im λ, f_d = ω_d/2π,
+//! δ = 2π·ζ/√(1 − ζ²) = −2π·Re λ/Im λ (logarithmic decrement), Q = 1/(2ζ).
+//! Self-check: the backward error of every pair,
+//! ‖(λ²M + λC + K(1+iη))φ‖ / ((|λ|²‖M‖ + |λ|‖C‖ + (1+η)‖K‖)‖φ‖)
+//! ≤ [`residual_tolerance`](crate::rules::residual_tolerance)(2n, κ(M)),
+//! else the result is refused. Units: rad/s, Hz, s.
+
+use super::{Damping, DampingClass};
+use crate::error::{NumericError, Result};
+use crate::linalg::Matrix;
+use crate::modal::ModalAnalysis;
+use crate::model::System;
+use crate::rules::residual_tolerance;
+use faer::c64;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// One damped mode (or real pole).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DampedMode {
+    /// 1-based, in ascending order of |λ|.
+    pub index: usize,
+    /// λ = [Re, Im], rad/s (Im ≥ 0; for an overdamped mode the slower pole).
+    pub eigenvalue_complex: [f64; 2],
+    /// ωₙ = |λ| (the undamped ω for classical modes), rad/s.
+    pub natural_omega_rad_s: f64,
+    /// ζ = −Re λ/|λ| (cᵢ/(2ωᵢ) for classical modes); null for a rigid-body
+    /// mode and for a real pole of non-classical damping.
+    pub damping_ratio: Option<f64>,
+    /// ω_d = Im λ, rad/s (0 for real poles).
+    pub damped_omega_rad_s: f64,
+    /// f_d = ω_d/2π, Hz.
+    pub damped_frequency_hz: f64,
+    /// 2π/ω_d, s; null for real poles.
+    pub damped_period_s: Option<f64>,
+    /// δ = ln(x(t)/x(t + T_d)) = 2πζ/√(1 − ζ²); null for real poles.
+    pub log_decrement: Option<f64>,
+    /// Q = 1/(2ζ); null when ζ is 0 or undefined.
+    pub quality_factor: Option<f64>,
+    /// Whether the mode is a real pole (ζ ≥ 1).
+    pub overdamped: bool,
+    /// Both real poles of an overdamped classical mode, 1/s.
+    pub real_poles: Option<[f64; 2]>,
+    /// The undamped mode this one is (classical damping).
+    pub undamped_mode: Option<usize>,
+    /// Complex shape [Re, Im] per coordinate, largest component 1
+    /// (non-classical damping only; classical modes have the real undamped shapes).
+    pub shape_complex: Option<Vec<[f64; 2]>>,
+}
+
+/// The self-checks of a damped modal analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DampedChecks {
+    /// Largest backward error of a pair (module documentation).
+    pub residual_max: f64,
+    /// Its tolerance.
+    pub tolerance: f64,
+    /// ‖CM⁻¹K − KM⁻¹C‖_F / ‖CM⁻¹K‖_F.
+    pub commutator: f64,
+}
+
+/// The damped modes of a system.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DampedAnalysis {
+    /// `none`, `classical` or `non-classical`.
+    pub class: DampingClass,
+    /// The modes and real poles, ascending |λ|.
+    pub modes: Vec<DampedMode>,
+    /// 2π/|ω_d2 − ω_d1| of the two lowest oscillatory modes; null if there
+    /// are fewer than two or their damped frequencies coincide.
+    pub beat_period_s: Option<f64>,
+    /// Self-checks.
+    pub checks: DampedChecks,
+}
+
+impl DampedAnalysis {
+    /// The damped modes of `system` (undamped modes `modal`) with `damping`.
+    ///
+    /// # Errors
+    /// [`NumericError::Eigensolver`]; [`NumericError::SelfCheckFailed`] when
+    /// a pair's backward error exceeds its tolerance.
+    pub fn new(system: &System, modal: &ModalAnalysis, damping: &Damping) -> Result<Self> {
+        let eta = damping.loss_factor;
+        let mut modes = match damping.class {
+            DampingClass::NonClassical => state_space(system, damping)?,
+            _ => classical(modal, damping),
+        };
+        modes.sort_by(|a, b| a.natural_omega_rad_s.total_cmp(&b.natural_omega_rad_s));
+        for (i, m) in modes.iter_mut().enumerate() {
+            m.index = i + 1;
+        }
+        let n = system.dof();
+        let zero = Matrix::zeros(n);
+        let c = damping.matrix.as_ref().unwrap_or(&zero);
+        let mut residual_max = 0.0f64;
+        for m in &modes {
+            let shape: Vec<c64> = match (&m.shape_complex, m.undamped_mode) {
+                (Some(s), _) => s.iter().map(|v| c64::new(v[0], v[1])).collect(),
+                (None, Some(u)) => modal.modes[u - 1]
+                    .shape_unit
+                    .iter()
+                    .map(|&v| c64::new(v, 0.0))
+                    .collect(),
+                (None, None) => continue,
+            };
+            let poles = match m.real_poles {
+                Some([a, b]) => vec![c64::new(a, 0.0), c64::new(b, 0.0)],
+                None => vec![c64::new(m.eigenvalue_complex[0], m.eigenvalue_complex[1])],
+            };
+            for lambda in poles {
+                residual_max = residual_max.max(backward_error(system, c, eta, lambda, &shape));
+            }
+        }
+        let tolerance = residual_tolerance(2 * n, modal.checks.mass_condition_number);
+        if !(residual_max <= tolerance) {
+            return Err(NumericError::SelfCheckFailed {
+                check: "damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖)",
+                value: residual_max,
+                tolerance,
+            }
+            .into());
+        }
+        let oscillatory: Vec<f64> = modes
+            .iter()
+            .filter(|m| m.damped_omega_rad_s > 0.0)
+            .map(|m| m.damped_omega_rad_s)
+            .collect();
+        let beat_period_s = match oscillatory.as_slice() {
+            [a, b, ..] if (b - a).abs() > 0.0 => Some(2.0 * PI / (b - a).abs()),
+            _ => None,
+        };
+        Ok(Self {
+            class: damping.class,
+            modes,
+            beat_period_s,
+            checks: DampedChecks {
+                residual_max,
+                tolerance,
+                commutator: damping.commutator,
+            },
+        })
+    }
+}
+
+/// A mode from its root λ (Im ≥ 0); `zeta` overrides −Re λ/|λ|.
+fn from_root(lambda: c64, zeta: Option<f64>) -> DampedMode {
+    let wn = lambda.norm();
+    let zeta = zeta.or_else(|| (wn > 0.0).then(|| -lambda.re / wn));
+    let wd = lambda.im.max(0.0);
+    DampedMode {
+        index: 0,
+        eigenvalue_complex: [lambda.re, wd],
+        natural_omega_rad_s: wn,
+        damping_ratio: zeta,
+        damped_omega_rad_s: wd,
+        damped_frequency_hz: wd / (2.0 * PI),
+        damped_period_s: (wd > 0.0).then(|| 2.0 * PI / wd),
+        log_decrement: (wd > 0.0).then(|| -2.0 * PI * lambda.re / wd),
+        quality_factor: zeta.filter(|z| *z > 0.0).map(|z| 1.0 / (2.0 * z)),
+        overdamped: false,
+        real_poles: None,
+        undamped_mode: None,
+        shape_complex: None,
+    }
+}
+
+fn classical(modal: &ModalAnalysis, damping: &Damping) -> Vec<DampedMode> {
+    let eta = damping.loss_factor;
+    modal
+        .modes
+        .iter()
+        .map(|mode| {
+            let phi = &mode.shape_mass_normalized;
+            let ci = damping.matrix.as_ref().map_or(0.0, |c| {
+                let cphi = c.mul_vec(phi);
+                crate::linalg::dot(phi, &cphi)
+            });
+            let w = mode.omega_rad_s;
+            let k = c64::new(w * w, w * w * eta);
+            let disc = c64::new(ci * ci, 0.0) - k * 4.0;
+            let mut m = if eta == 0.0 && disc.re >= 0.0 && w > 0.0 {
+                // Overdamped (or critically damped): two real poles.
+                let s = disc.re.sqrt();
+                let (slow, fast) = ((-ci + s) / 2.0, (-ci - s) / 2.0);
+                let mut m = from_root(c64::new(slow, 0.0), Some(ci / (2.0 * w)));
+                m.natural_omega_rad_s = w;
+                m.overdamped = true;
+                m.real_poles = Some([slow, fast]);
+                m.quality_factor = Some(w / ci);
+                m
+            } else if w == 0.0 {
+                // A rigid-body mode: poles 0 and −cᵢ.
+                let mut m = from_root(c64::new(0.0, 0.0), None);
+                m.real_poles = (ci > 0.0).then_some([0.0, -ci]);
+                m.overdamped = ci > 0.0;
+                m
+            } else {
+                let mut root = (c64::new(-ci, 0.0) + disc.sqrt()) / 2.0;
+                if root.im < 0.0 {
+                    root = (c64::new(-ci, 0.0) - disc.sqrt()) / 2.0;
+                }
+                let zeta = (eta == 0.0).then(|| ci / (2.0 * w));
+                let mut m = from_root(root, zeta);
+                if eta == 0.0 {
+                    m.natural_omega_rad_s = w;
+                }
+                m
+            };
+            m.undamped_mode = Some(mode.index);
+            m
+        })
+        .collect()
+}
+
+/// The non-classical modes from the 2n state-space eigenproblem.
+fn state_space(system: &System, damping: &Damping) -> Result<Vec<DampedMode>> {
+    let n = system.dof();
+    let m = &system.mass_matrix;
+    let zero = Matrix::zeros(n);
+    let c = damping.matrix.as_ref().unwrap_or(&zero);
+    let eta = damping.loss_factor;
+    let llt =
+        m.to_faer()
+            .llt(faer::Side::Lower)
+            .map_err(|_| NumericError::MassNotPositiveDefinite {
+                min_eigenvalue: f64::NAN,
+            })?;
+    let l = llt.L().to_owned();
+    // K̃ = L⁻¹ K L⁻ᵀ and C̃ = L⁻¹ C L⁻ᵀ by two triangular solves each.
+    let reduce = |a: &Matrix| {
+        let x = faer::linalg::triangular_solve::solve_lower_triangular_in_place;
+        let mut t = a.to_faer();
+        x(l.as_ref(), t.as_mut(), faer::Par::Seq);
+        let mut tt = t.transpose().to_owned();
+        x(l.as_ref(), tt.as_mut(), faer::Par::Seq);
+        tt
+    };
+    let (kt, ct) = (reduce(&system.stiffness_matrix), reduce(c));
+    let big = 2 * n;
+    let mut a = faer::Mat::<c64>::zeros(big, big);
+    for i in 0..n {
+        a[(i, n + i)] = c64::new(1.0, 0.0);
+        for j in 0..n {
+            a[(n + i, j)] = c64::new(-kt[(i, j)], -kt[(i, j)] * eta);
+            a[(n + i, n + j)] = c64::new(-ct[(i, j)], 0.0);
+        }
+    }
+    let eig = if eta == 0.0 {
+        let re = faer::Mat::<f64>::from_fn(big, big, |i, j| a[(i, j)].re);
+        faer::linalg::solvers::Eigen::new_from_real(re.as_ref())
+    } else {
+        faer::linalg::solvers::Eigen::new(a.as_ref())
+    }
+    .map_err(|e| NumericError::Eigensolver {
+        what: "the damped state-space matrix",
+        source: e.into(),
+    })?;
+    let (u, s) = (eig.U(), eig.S());
+    let mut modes = Vec::new();
+    for k in 0..big {
+        let lambda = s[k];
+        let real = eta == 0.0 && lambda.im == 0.0;
+        if !(lambda.im > 0.0 || real) {
+            continue;
+        }
+        // φ = L⁻ᵀ p, p the first n components of the eigenvector.
+        let mut p = faer::Mat::<c64>::from_fn(n, 1, |i, _| u[(i, k)]);
+        let lt = l.transpose().to_owned();
+        let lt_c = faer::Mat::<c64>::from_fn(n, n, |i, j| c64::new(lt[(i, j)], 0.0));
+        faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+            lt_c.as_ref(),
+            p.as_mut(),
+            faer::Par::Seq,
+        );
+        let top = (0..n)
+            .max_by(|&i, &j| p[(i, 0)].norm().total_cmp(&p[(j, 0)].norm()))
+            .unwrap_or(0);
+        let scale = p[(top, 0)];
+        let shape: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let v = p[(i, 0)] / scale;
+                [v.re, v.im]
+            })
+            .collect();
+        let mut mode = from_root(lambda, None);
+        if real {
+            mode.damping_ratio = None;
+            mode.overdamped = true;
+            mode.quality_factor = None;
+        }
+        mode.shape_complex = Some(shape);
+        modes.push(mode);
+    }
+    Ok(modes)
+}
+
+/// ‖(λ²M + λC + K(1 + iη))φ‖ / ((|λ|²‖M‖ + |λ|‖C‖ + (1 + η)‖K‖)‖φ‖), Frobenius norms.
+fn backward_error(system: &System, c: &Matrix, eta: f64, lambda: c64, phi: &[c64]) -> f64 {
+    let n = system.dof();
+    let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
+    let l2 = lambda * lambda;
+    let kf = c64::new(1.0, eta);
+    let mut r2 = 0.0;
+    for i in 0..n {
+        let mut ri = c64::new(0.0, 0.0);
+        for j in 0..n {
+            ri += (l2 * m[(i, j)] + lambda * c[(i, j)] + kf * k[(i, j)]) * phi[j];
+        }
+        r2 += ri.norm_sqr();
+    }
+    let phin = phi.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+    let scale = (lambda.norm_sqr() * m.norm_fro()
+        + lambda.norm() * c.norm_fro()
+        + (1.0 + eta) * k.norm_fro())
+        * phin;
+    if scale == 0.0 {
+        0.0
+    } else {
+        r2.sqrt() / scale
+    }
+}

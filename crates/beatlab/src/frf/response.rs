@@ -1,0 +1,215 @@
+//! H(Ω) at one frequency: the modal sum (classical or no damping) or the
+//! direct complex solve (non-classical damping).
+//!
+//! ```text
+//! (K(1 + iη) − Ω²M + iΩC) X = F(Ω)
+//! force at coordinate k:  F = e_k                              (X/F: m/N)
+//! base input u:           F = −(K_u(1 + iη) + iΩC_u − Ω²M_u)   (X/U: m/m)
+//! modal:  X_j = Σ_r φ_jr (φ_rᵀF) / (ω_r²(1 + iη) − Ω² + iΩc_r),  c_r = φ_rᵀCφ_r
+//! ```
+//!
+//! The modal sum is exact for classical damping (all n modes, no
+//! truncation): the undamped modes diagonalise M, K and C. A term whose
+//! denominator vanishes (an undamped resonance hit exactly, a rigid-body
+//! mode at 0 Hz) is infinite, never NaN; for rigid-body modes the factor Ω
+//! of the denominator is cancelled against the kind's iΩ or −Ω² first, so
+//! mobility and accelerance at 0 Hz take their limits.
+
+use crate::linalg::Matrix;
+use faer::c64;
+
+/// Receptance X/F, mobility iΩ·X/F or accelerance −Ω²·X/F.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FrfKind {
+    /// Displacement per force (m/N).
+    Receptance,
+    /// Velocity per force (m/(N·s)).
+    Mobility,
+    /// Acceleration per force (m/(N·s²)).
+    Accelerance,
+}
+
+impl FrfKind {
+    /// The name as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Receptance => "receptance",
+            Self::Mobility => "mobility",
+            Self::Accelerance => "accelerance",
+        }
+    }
+
+    /// (iΩ)^p with p = 0, 1, 2.
+    fn factor(self, w: f64) -> c64 {
+        match self {
+            Self::Receptance => c64::new(1.0, 0.0),
+            Self::Mobility => c64::new(0.0, w),
+            Self::Accelerance => c64::new(-w * w, 0.0),
+        }
+    }
+}
+
+/// a/b, infinite (by the signs of a) rather than NaN when b = 0; 0/0 = 0
+/// (a mode that the input or output does not see).
+pub(super) fn divide(a: c64, b: c64) -> c64 {
+    if b.re == 0.0 && b.im == 0.0 {
+        let inf = |x: f64| {
+            if x == 0.0 {
+                0.0
+            } else {
+                f64::INFINITY.copysign(x)
+            }
+        };
+        return c64::new(inf(a.re), inf(a.im));
+    }
+    a / b
+}
+
+/// Replaces NaN parts (∞ − ∞ of two infinite terms) by +∞.
+pub(super) fn no_nan(z: c64) -> c64 {
+    let f = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
+    c64::new(f(z.re), f(z.im))
+}
+
+/// The modal data of a classically damped system for one excitation.
+#[derive(Debug, Clone)]
+pub(super) struct Modal {
+    /// ω_r², c_r per mode.
+    pub omega2: Vec<f64>,
+    pub c: Vec<f64>,
+    pub eta: f64,
+    /// φ_jr per output j (rows) and mode r.
+    pub outputs: Vec<Vec<f64>>,
+    /// Modal force φ_rᵀF(Ω) = f0 + iΩ·f1 − Ω²·f2 (real parts of each power).
+    pub f0: Vec<c64>,
+    pub f1: Vec<f64>,
+    pub f2: Vec<f64>,
+}
+
+impl Modal {
+    /// H_j(Ω) of every output into `out`.
+    pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
+        out.iter_mut().for_each(|o| *o = c64::new(0.0, 0.0));
+        for r in 0..self.omega2.len() {
+            let force = self.f0[r] + c64::new(-w * w * self.f2[r], w * self.f1[r]);
+            let (num, den) = if self.omega2[r] == 0.0 {
+                // A rigid-body mode: den = −Ω² + iΩc_r = Ω(ic_r − Ω), and
+                // the kind's factor (1, iΩ, −Ω²) cancels powers of Ω first.
+                let one = c64::new(1.0, 0.0);
+                let i = c64::new(0.0, 1.0);
+                if self.c[r] == 0.0 {
+                    match kind {
+                        FrfKind::Receptance => (force, c64::new(-w * w, 0.0)),
+                        FrfKind::Mobility => (force * i, c64::new(-w, 0.0)),
+                        FrfKind::Accelerance => (force, one),
+                    }
+                } else {
+                    let d = c64::new(-w, self.c[r]);
+                    match kind {
+                        FrfKind::Receptance => (force, d * w),
+                        FrfKind::Mobility => (force * i, d),
+                        FrfKind::Accelerance => (force * (-w), d),
+                    }
+                }
+            } else {
+                let den = c64::new(
+                    self.omega2[r] - w * w,
+                    self.omega2[r] * self.eta + w * self.c[r],
+                );
+                (force * kind.factor(w), den)
+            };
+            for (o, phi) in out.iter_mut().zip(&self.outputs) {
+                *o += divide(num * phi[r], den);
+            }
+        }
+        out.iter_mut().for_each(|o| *o = no_nan(*o));
+    }
+}
+
+/// The matrices of a non-classically damped system for one excitation.
+#[derive(Debug, Clone)]
+pub(super) struct Direct {
+    pub m: Matrix,
+    pub c: Matrix,
+    pub k: Matrix,
+    pub eta: f64,
+    pub outputs: Vec<usize>,
+    /// F(Ω) = f0 + iΩ·f1 − Ω²·f2.
+    pub f0: Vec<c64>,
+    pub f1: Vec<f64>,
+    pub f2: Vec<f64>,
+}
+
+impl Direct {
+    /// H_j(Ω) of every output into `out` (∞ where the matrix is singular).
+    pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
+        let n = self.m.dim();
+        let mut a = vec![c64::new(0.0, 0.0); n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let kij = self.k[(i, j)];
+                a[i * n + j] = c64::new(
+                    kij - w * w * self.m[(i, j)],
+                    kij * self.eta + w * self.c[(i, j)],
+                );
+            }
+        }
+        let mut x: Vec<c64> = (0..n)
+            .map(|i| self.f0[i] + c64::new(-w * w * self.f2[i], w * self.f1[i]))
+            .collect();
+        let solved = solve(&mut a, n, &mut x);
+        let factor = kind.factor(w);
+        for (o, &j) in out.iter_mut().zip(&self.outputs) {
+            *o = if solved {
+                no_nan(x[j] * factor)
+            } else {
+                c64::new(f64::INFINITY, 0.0)
+            };
+        }
+    }
+}
+
+/// Gaussian elimination with partial pivoting on the complex n × n `a`
+/// (row-major), overwriting `b` with a⁻¹b; false if a pivot is exactly 0.
+fn solve(a: &mut [c64], n: usize, b: &mut [c64]) -> bool {
+    for col in 0..n {
+        let p = (col..n)
+            .max_by(|&i, &j| {
+                a[i * n + col]
+                    .norm_sqr()
+                    .total_cmp(&a[j * n + col].norm_sqr())
+            })
+            .unwrap_or(col);
+        if a[p * n + col].norm_sqr() == 0.0 {
+            return false;
+        }
+        if p != col {
+            for j in 0..n {
+                a.swap(p * n + j, col * n + j);
+            }
+            b.swap(p, col);
+        }
+        let inv = c64::new(1.0, 0.0) / a[col * n + col];
+        for i in col + 1..n {
+            let f = a[i * n + col] * inv;
+            if f.re == 0.0 && f.im == 0.0 {
+                continue;
+            }
+            for j in col..n {
+                let v = a[col * n + j];
+                a[i * n + j] -= f * v;
+            }
+            let v = b[col];
+            b[i] -= f * v;
+        }
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for j in i + 1..n {
+            s -= a[i * n + j] * b[j];
+        }
+        b[i] = s / a[i * n + i];
+    }
+    true
+}
