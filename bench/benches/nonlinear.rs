@@ -53,7 +53,7 @@ fn double_pendulum_acceleration(bencher: divan::Bencher) {
     let e = m.energies().unwrap();
     let params = m.parameter_values();
     let zero = vec![0.0; 4];
-    let mut d = e.dynamics(&params, &[0.0, 0.0], &zero, &zero);
+    let mut d = e.dynamics(&params, &[0.0, 0.0], [&zero, &zero, &zero]);
     let mut out = [0.0; 2];
     bencher.bench_local(|| {
         d.acceleration(0.0, divan::black_box(&[2.0, 2.5]), &[0.3, -0.1], &mut out)
@@ -70,7 +70,7 @@ fn double_pendulum_20s_integration_only(bencher: divan::Bencher) {
     let zero = vec![0.0; 4];
     let spec = spec();
     bencher.bench(|| {
-        let mut d = e.dynamics(&params, &[0.0, 0.0], &zero, &zero);
+        let mut d = e.dynamics(&params, &[0.0, 0.0], [&zero, &zero, &zero]);
         beatlab::integrate::integrate_nonlinear(&mut d, spec.method, &spec.x0, &spec.v0, spec.grid)
             .unwrap()
     });

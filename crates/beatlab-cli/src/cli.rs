@@ -195,7 +195,7 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub record: RecordArgs,
 
-    /// Integration method [default: exact; rk45 with --nonlinear].
+    /// Integration method [default: exact; rk45 with --nonlinear, --force or --base].
     #[arg(long, value_enum)]
     pub method: Option<MethodArg>,
 
@@ -204,6 +204,18 @@ pub struct SimulateArgs {
     /// ones; x is the displacement from the equilibrium and may be large.
     #[arg(long)]
     pub nonlinear: bool,
+
+    /// A force on a coordinate, COORD=EXPR with EXPR an expression of t (s)
+    /// and the parameters, in N (or N·m), e.g. "x1=10*sin(2*pi*3*t)".
+    /// Repeatable; forced runs default to rk45.
+    #[arg(long = "force", value_name = "COORD=EXPR", allow_hyphen_values = true)]
+    pub forces: Vec<String>,
+
+    /// A prescribed motion of one of the model's inputs, INPUT=EXPR in m (or
+    /// rad), e.g. "road=0.01*sin(2*pi*t)"; its velocity and acceleration are
+    /// the exact derivatives. Repeatable.
+    #[arg(long = "base", value_name = "INPUT=EXPR", allow_hyphen_values = true)]
+    pub bases: Vec<String>,
 
     /// Relative tolerance of rk45 (0 < R < 1); default 1e-10.
     #[arg(long, value_name = "R", allow_hyphen_values = true)]

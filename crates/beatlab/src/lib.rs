@@ -24,6 +24,7 @@ pub mod frf;
 pub mod integrate;
 pub mod lagrange;
 pub mod linalg;
+pub mod loads;
 pub mod modal;
 pub mod model;
 pub mod paper;

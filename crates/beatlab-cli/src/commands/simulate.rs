@@ -4,8 +4,10 @@ use super::{flagged, load_model};
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
+use beatlab::damping::Damping;
 use beatlab::export::{write_response_csv, write_spectrum_csv};
 use beatlab::integrate::{Method, Rk45Options, StepControl};
+use beatlab::loads::Loads;
 use beatlab::modal::ModalAnalysis;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
@@ -19,8 +21,16 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let modal = ModalAnalysis::new(&system)?;
     let n = system.dof();
     let spec = spec_from_args(args, n, &modal)?;
+    let loaded = !args.forces.is_empty() || !args.bases.is_empty();
+    if args.nonlinear && loaded {
+        bail!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)");
+    }
     let sim = if args.nonlinear {
         Simulation::run_nonlinear(&model, &system, &modal, &spec)
+    } else if model.is_damped() || loaded {
+        let damping = Damping::new(&model, &system, &modal)?;
+        let loads = Loads::new(&model, &damping, &args.forces, &args.bases)?;
+        Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
     } else {
         Simulation::run(model.name(), &system, &modal, &spec)
     }
@@ -50,6 +60,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         );
         if let Some(e) = s.max_error_vs_exact {
             println!("max error vs exact {e:.3e}");
+        }
+        if let Some(w) = &s.work {
+            println!(
+                "work: dissipated {:.6e} J, input {:.6e} J; E(T) − E(0) = {:.6e} J (balance error {:.2e})",
+                w.dissipated_j, w.input_j, w.energy_change_j, w.balance_relative_error
+            );
         }
         if let Some(nl) = &s.nonlinear {
             println!(
@@ -92,11 +108,15 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
     if let Some(k) = args.mode {
         (x0, v0) = pure_mode_start(modal, k, &x0).map_err(flagged)?;
     }
-    let chosen = args.method.unwrap_or(if args.nonlinear {
+    let loaded = !args.forces.is_empty() || !args.bases.is_empty();
+    let chosen = args.method.unwrap_or(if args.nonlinear || loaded {
         MethodArg::Rk45
     } else {
         MethodArg::Exact
     });
+    if loaded && chosen == MethodArg::Exact {
+        bail!("--method exact is the free response; with --force or --base use rk45 (the default), verlet or newmark");
+    }
     if args.nonlinear && chosen != MethodArg::Rk45 {
         bail!(
             "--method {} cannot integrate --nonlinear: exact is the modal solution of the linearised equations, and verlet and newmark here assume a constant mass matrix; use --method rk45 (the default with --nonlinear)",

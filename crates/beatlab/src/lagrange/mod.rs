@@ -219,15 +219,15 @@ impl Energies {
     }
 
     /// The nonlinear equations at `params` about `q_star`, with the
-    /// elements' constant M_el and K_el (row-major) added.
+    /// elements' constant M_el, K_el and C_el (dampers and damping matrix;
+    /// row-major) added.
     pub fn dynamics(
         &self,
         params: &[f64],
         q_star: &[f64],
-        m_el: &[f64],
-        k_el: &[f64],
+        [m_el, k_el, c_el]: [&[f64]; 3],
     ) -> NonlinearDynamics {
-        NonlinearDynamics::new(&self.derived, params, q_star, m_el, k_el)
+        NonlinearDynamics::new(&self.derived, params, q_star, m_el, k_el, c_el)
     }
 
     /// Instructions of the statics and motion tapes (for the documentation

@@ -1,4 +1,4 @@
-//! The full nonlinear equations of motion M(q) q̈ = f(q, q̇) − K_el q.
+//! The full nonlinear equations of motion M(q) q̈ = f(q, q̇) − K_el q − C_el q̇.
 //!
 //! q = q* + x: the integrator's x is the displacement from the equilibrium
 //! q* about which the model is linearised, as in linear runs, so small
@@ -33,6 +33,7 @@ pub struct NonlinearDynamics {
     q_star: Vec<f64>,
     m_el: Vec<f64>,
     k_el: Vec<f64>,
+    c_el: Vec<f64>,
     u_star: f64,
     mass: Vec<f64>,
     factor: Vec<f64>,
@@ -45,6 +46,7 @@ impl NonlinearDynamics {
         q_star: &[f64],
         m_el: &[f64],
         k_el: &[f64],
+        c_el: &[f64],
     ) -> Self {
         let (n, p) = (derived.n, derived.p);
         let mut inputs = vec![0.0; p + 2 * n];
@@ -61,10 +63,11 @@ impl NonlinearDynamics {
             energy,
             inputs,
             mass_index,
-            has_elements: m_el.iter().chain(k_el).any(|&v| v != 0.0),
+            has_elements: m_el.iter().chain(k_el).chain(c_el).any(|&v| v != 0.0),
             q_star: q_star.to_vec(),
             m_el: m_el.to_vec(),
             k_el: k_el.to_vec(),
+            c_el: c_el.to_vec(),
             u_star: 0.0,
             mass: vec![0.0; n * n],
             factor: vec![0.0; n * n],
@@ -110,7 +113,8 @@ impl NonlinearDynamics {
             for i in 0..n {
                 for j in 0..n {
                     self.mass[i * n + j] += self.m_el[i * n + j];
-                    out[i] -= self.k_el[i * n + j] * self.inputs[p + j];
+                    out[i] -= self.k_el[i * n + j] * self.inputs[p + j]
+                        + self.c_el[i * n + j] * self.inputs[p + n + j];
                 }
             }
         }

@@ -268,6 +268,38 @@ impl Model {
         Ok(Some(c))
     }
 
+    /// C of the dampers and the damping matrix alone (no dissipation
+    /// function), zero when there are none: the constant damping of the
+    /// nonlinear equations.
+    ///
+    /// # Errors
+    /// As [`Model::assemble_viscous`].
+    pub fn assemble_viscous_elements(&self, params: &[f64]) -> Result<Matrix> {
+        let n = self.dof();
+        let mut c = Matrix::zeros(n);
+        if let Some(rows) = &self.damping.matrix {
+            for (i, row) in rows.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    c[(i, j)] += finite(
+                        &format!("damping_matrix[{}][{}]", i + 1, j + 1),
+                        e.eval(params),
+                    )?;
+                }
+            }
+        }
+        let mut h = Vec::with_capacity(n);
+        for d in &self.dampers {
+            let value = damper_value(d, params)?;
+            h.clear();
+            for (i, coef) in &d.map {
+                let field = format!("[[damper]] {}: rate.{}", d.label, self.coordinates[*i]);
+                h.push((*i, finite(&field, coef.eval(params))?));
+            }
+            c.add_rank_one(value, &h);
+        }
+        Ok(c)
+    }
+
     /// M_u, C_u and K_u of the inputs at `params` (`None` without inputs).
     ///
     /// # Errors

@@ -24,6 +24,7 @@ use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Windo
 use rayon::prelude::*;
 use serde::Serialize;
 
+mod damped;
 mod nonlinear;
 
 /// What to simulate.
@@ -160,6 +161,9 @@ pub struct SimulationSummary {
     /// linearised motion (absent for linear runs).
     #[serde(skip_serializing_if = "Option::is_none", flatten)]
     pub nonlinear: Option<NonlinearSummary>,
+    /// Work done by damping and loads (absent for undamped, unforced runs).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub work: Option<WorkSummary>,
     /// Integrator counters.
     pub stats: RunStats,
     /// Eq. (13) amplitudes and phases.
@@ -186,6 +190,21 @@ pub struct NonlinearSummary {
     pub max_deviation_from_linear: f64,
 }
 
+/// The energy balance of a damped or forced run:
+/// E(T) − E(0) = W_in − W_d, both works by the trapezoidal rule on the samples.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WorkSummary {
+    /// W_d = ∫ q̇ᵀC q̇ dt ≥ 0, J.
+    pub dissipated_j: f64,
+    /// W_in = ∫ f(t)ᵀq̇ dt, J (forces and base motions).
+    pub input_j: f64,
+    /// E(T) − E(0), J.
+    pub energy_change_j: f64,
+    /// |E(T) − E(0) − W_in + W_d| / max(E, |W_in|, W_d): the quadrature and
+    /// integration error of the balance.
+    pub balance_relative_error: f64,
+}
+
 /// An integration's results before the spectral analysis.
 struct Run {
     trajectory: Trajectory,
@@ -193,6 +212,7 @@ struct Run {
     stats: RunStats,
     max_error_vs_exact: Option<f64>,
     nonlinear: Option<NonlinearSummary>,
+    work: Option<WorkSummary>,
 }
 
 /// A finished run.
@@ -234,6 +254,7 @@ impl Simulation {
             stats,
             max_error_vs_exact: Some(max_error_vs_exact),
             nonlinear: None,
+            work: None,
         };
         Self::finish(model_name, system, modal, spec, run)
     }
@@ -252,6 +273,7 @@ impl Simulation {
             stats,
             max_error_vs_exact,
             nonlinear,
+            work,
         } = run;
         let n = system.dof();
         let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
@@ -303,6 +325,7 @@ impl Simulation {
             },
             max_error_vs_exact,
             nonlinear,
+            work,
             stats,
             modal: ModalSummary {
                 amplitudes: free.terms().iter().map(|t| t.amplitude_m).collect(),

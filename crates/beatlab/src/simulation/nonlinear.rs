@@ -42,7 +42,21 @@ impl Simulation {
         let params = model.parameter_values();
         let (m_el, k_el) = model.assemble_elements(&params)?;
         let q_star = energies.equilibrium(&params, k_el.as_slice())?;
-        let mut d = energies.dynamics(&params, &q_star, m_el.as_slice(), k_el.as_slice());
+        let spec_d = model.damping_spec();
+        if spec_d.rayleigh.is_some() || spec_d.modal.is_some() || spec_d.loss_factor.is_some() {
+            return Err(ModelError::OutOfRange {
+                field: "nonlinear".into(),
+                value: format!("model {}", model.name()),
+                allowed: "rayleigh, modal_damping and loss_factor are defined by the linearised modes; for --nonlinear give [[damper]]s, a damping_matrix or a dissipation function".into(),
+            }
+            .into());
+        }
+        let c_el = model.assemble_viscous_elements(&params)?;
+        let mut d = energies.dynamics(
+            &params,
+            &q_star,
+            [m_el.as_slice(), k_el.as_slice(), c_el.as_slice()],
+        );
         let (traj, stats) =
             integrate_nonlinear(&mut d, spec.method, &spec.x0, &spec.v0, spec.grid)?;
         check_finite(&traj, spec.method.name())?;
@@ -60,6 +74,7 @@ impl Simulation {
                 equilibrium: NamedPoint::new(system.coordinates.as_slice(), &q_star),
                 max_deviation_from_linear: deviation,
             }),
+            work: None,
         };
         Self::finish(model.name(), system, modal, spec, run)
     }
