@@ -410,9 +410,31 @@ pub struct PaperArgs {
 pub struct PlotArgs {
     /// The panel: 1–10 (as in the paper's Fig. 2) or displacement, frequencies,
     /// ratios, phase-portrait, orbit, energy, spectrum, frequency-errors,
-    /// mode-shapes, velocity-acceleration, beat-period-map, parameter-sweeps.
+    /// mode-shapes, velocity-acceleration, beat-period-map, parameter-sweeps;
+    /// or frf (Bode magnitude and phase) and nyquist, which take --input,
+    /// --output, --freq, --log and --kind as `beatlab frf` does.
     #[arg(value_name = "PANEL")]
     pub panel: String,
+
+    /// For frf and nyquist: the excitation (a coordinate or an input).
+    #[arg(long, value_name = "NAME")]
+    pub input: Option<String>,
+
+    /// For frf and nyquist: output coordinates (default: the input's, for a force).
+    #[arg(long = "output", value_name = "NAME", num_args = 1..)]
+    pub outputs: Vec<String>,
+
+    /// For frf and nyquist: START:STOP:COUNT in Hz.
+    #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+    pub freq: Option<String>,
+
+    /// For frf and nyquist: logarithmic frequency spacing.
+    #[arg(long)]
+    pub log: bool,
+
+    /// For frf and nyquist: receptance, mobility or accelerance.
+    #[arg(long, value_enum, default_value_t = FrfKindArg::Receptance)]
+    pub kind: FrfKindArg,
 
     #[command(flatten)]
     pub model: ModelArgs,

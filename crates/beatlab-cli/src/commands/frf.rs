@@ -13,20 +13,42 @@ use beatlab::study::Spacing;
 use beatlab::units::{parse_quantity, Dimension};
 use std::io::Write;
 
-pub fn run(args: &FrfArgs) -> Result<()> {
-    let model = load_model(&args.model)?;
+/// An FRF computed for the command line: the outputs' names, the grid, H
+/// per output and the summary.
+pub struct Computed {
+    pub names: Vec<String>,
+    pub freqs: Vec<f64>,
+    pub values: Vec<Vec<beatlab::frf::c64>>,
+    pub summary: FrfSummary,
+    pub path: beatlab::frf::FrfPath,
+    pub class: beatlab::damping::DampingClass,
+}
+
+/// What `frf` and `plot frf`/`plot nyquist` share.
+pub struct Request<'a> {
+    pub model: &'a crate::cli::ModelArgs,
+    pub input: &'a str,
+    pub outputs: &'a [String],
+    pub freq: &'a str,
+    pub log: bool,
+    pub kind: FrfKindArg,
+}
+
+/// Loads the model and computes H (arguments checked first).
+pub fn compute(r: &Request<'_>) -> Result<Computed> {
+    let model = load_model(r.model)?;
     let system = model.assemble()?;
     let modal = ModalAnalysis::new(&system)?;
     let damping = Damping::new(&model, &system, &modal)?;
     let coords = &system.coordinates;
-    let excitation = if let Some(i) = coords.iter().position(|c| *c == args.input) {
+    let excitation = if let Some(i) = coords.iter().position(|c| c == r.input) {
         Excitation::Force(i)
-    } else if let Some(r) = model.inputs().iter().position(|c| *c == args.input) {
-        Excitation::Base(r)
+    } else if let Some(k) = model.inputs().iter().position(|c| c == r.input) {
+        Excitation::Base(k)
     } else {
         bail!(
             "--input {}: not a coordinate ({}) nor an input ({}) of model {}",
-            args.input,
+            r.input,
             coords.join(", "),
             if model.inputs().is_empty() {
                 "none".to_string()
@@ -37,7 +59,7 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         );
     };
     let mut outputs = Vec::new();
-    for o in &args.outputs {
+    for o in r.outputs {
         match coords.iter().position(|c| c == o) {
             Some(j) => outputs.push(j),
             None => bail!(
@@ -47,13 +69,9 @@ pub fn run(args: &FrfArgs) -> Result<()> {
             ),
         }
     }
-    let spacing = if args.log {
-        Spacing::Log
-    } else {
-        Spacing::Linear
-    };
-    let freqs = parse_grid(&args.freq, spacing)?;
-    let kind = match args.kind {
+    let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
+    let freqs = parse_grid(r.freq, spacing)?;
+    let kind = match r.kind {
         FrfKindArg::Receptance => FrfKind::Receptance,
         FrfKindArg::Mobility => FrfKind::Mobility,
         FrfKindArg::Accelerance => FrfKind::Accelerance,
@@ -65,7 +83,7 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         &frf,
         &FrfNames {
             model: model.name(),
-            input: &args.input,
+            input: r.input,
             outputs: &names,
             excitation,
             spacing,
@@ -74,10 +92,30 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         &freqs,
         &values,
     );
+    Ok(Computed {
+        names,
+        freqs,
+        values,
+        summary,
+        path: frf.path(),
+        class: damping.class,
+    })
+}
+
+pub fn run(args: &FrfArgs) -> Result<()> {
+    let c = compute(&Request {
+        model: &args.model,
+        input: &args.input,
+        outputs: &args.outputs,
+        freq: &args.freq,
+        log: args.log,
+        kind: args.kind,
+    })?;
+    let (names, freqs, values, summary) = (&c.names, &c.freqs, &c.values, &c.summary);
     let json = serde_json::to_string_pretty(&summary)?;
     let mut csv = AtomicFile::create(&args.out.join("frf.csv"))?;
     let mut sum = AtomicFile::create(&args.out.join("summary.json"))?;
-    write_frf_csv(csv.writer(), &names, &freqs, &values)?;
+    write_frf_csv(csv.writer(), names, freqs, values)?;
     writeln!(sum.writer(), "{json}")?;
     commit_all(vec![csv, sum])?;
     if args.json {
@@ -87,15 +125,15 @@ pub fn run(args: &FrfArgs) -> Result<()> {
     println!(
         "{} {} of {} to {} on {}: {} frequencies {}–{} Hz ({} damping, {} path, {})",
         summary.input_kind,
-        kind.name(),
+        summary.kind.name(),
         names.join(", "),
         args.input,
-        model.name(),
+        summary.model,
         freqs.len(),
         g(freqs[0], 6),
         g(freqs[freqs.len() - 1], 6),
-        damping.class.name(),
-        match frf.path() {
+        c.class.name(),
+        match c.path {
             beatlab::frf::FrfPath::Modal => "modal",
             beatlab::frf::FrfPath::Direct => "direct",
         },

@@ -1,7 +1,7 @@
 //! One module per subcommand.
 
 mod equations;
-mod frf;
+pub mod frf;
 mod map;
 mod modes;
 mod paper;

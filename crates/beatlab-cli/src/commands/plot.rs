@@ -26,22 +26,12 @@ enum Format {
 }
 
 pub fn run(args: &PlotArgs) -> Result<()> {
-    let id = PanelId::parse(args.panel.trim()).map_err(|e| anyhow::anyhow!("PANEL: {e}"))?;
-    let format = match args
-        .out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("png") => Format::Png,
-        Some("svg") => Format::Svg,
-        other => bail!(
-            "--out: unsupported extension `{}` in {}; allowed: .png or .svg",
-            other.unwrap_or(""),
-            args.out.display()
-        ),
-    };
+    let panel = args.panel.trim();
+    if panel == "frf" || panel == "nyquist" {
+        return frf_plot(args, panel);
+    }
+    let id = PanelId::parse(panel).map_err(|e| anyhow::anyhow!("PANEL: {e} (or frf, nyquist)"))?;
+    let format = format_of(&args.out)?;
     let model = load_model(&args.model)?;
     let system = model.assemble()?;
     let modal = ModalAnalysis::new(&system)?;
@@ -126,6 +116,66 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     write_atomic(&args.out, &bytes).with_context(|| format!("--out {}", args.out.display()))?;
     println!("wrote {} ({})", args.out.display(), id.name());
     Ok(())
+}
+
+/// `plot frf` and `plot nyquist`.
+fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
+    let format = format_of(&args.out)?;
+    let Some(input) = &args.input else {
+        bail!("plot {panel}: give --input NAME (a coordinate or an input of the model)");
+    };
+    let Some(freq) = &args.freq else {
+        bail!("plot {panel}: give --freq START:STOP:COUNT (Hz)");
+    };
+    let outputs = if args.outputs.is_empty() {
+        vec![input.clone()]
+    } else {
+        args.outputs.clone()
+    };
+    let c = super::frf::compute(&super::frf::Request {
+        model: &args.model,
+        input,
+        outputs: &outputs,
+        freq,
+        log: args.log,
+        kind: args.kind,
+    })?;
+    let data = figures::frf::FrfData {
+        names: &c.names,
+        freqs: &c.freqs,
+        values: &c.values,
+        summary: &c.summary,
+    };
+    let figure = if panel == "frf" {
+        figures::frf::bode(&data)
+    } else {
+        figures::frf::nyquist(&data)
+    };
+    let bytes = match format {
+        Format::Png => beatlab_plot::render_png(&figure)?,
+        Format::Svg => beatlab_plot::render_svg(&figure)?.into_bytes(),
+    };
+    write_atomic(&args.out, &bytes).with_context(|| format!("--out {}", args.out.display()))?;
+    println!("wrote {} ({panel})", args.out.display());
+    Ok(())
+}
+
+/// PNG or SVG by the file's extension.
+fn format_of(out: &std::path::Path) -> Result<Format> {
+    match out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("png") => Ok(Format::Png),
+        Some("svg") => Ok(Format::Svg),
+        other => bail!(
+            "--out: unsupported extension `{}` in {}; allowed: .png or .svg",
+            other.unwrap_or(""),
+            out.display()
+        ),
+    }
 }
 
 /// The given range, or `default` when the model has all of `needs`.

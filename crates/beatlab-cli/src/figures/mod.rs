@@ -8,6 +8,7 @@
 //! and R. Every panel shows all coordinates or modes of any model (colours
 //! and markers cycle through ten).
 
+pub mod frf;
 mod modal;
 mod spectra;
 mod time;

@@ -25,6 +25,7 @@ mod response;
 mod summary;
 
 pub use extrema::{FrfExtremum, FrfPeak};
+pub use faer::c64;
 pub use response::FrfKind;
 pub use summary::{unit, FrequencyGrid, FrfNames, FrfSummary};
 
@@ -33,7 +34,6 @@ use crate::error::{ModelError, Result};
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
-use faer::c64;
 use rayon::prelude::*;
 use response::{Direct, Modal};
 

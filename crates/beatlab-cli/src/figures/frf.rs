@@ -1,0 +1,82 @@
+//! FRF figures: the Bode plot (|H| and phase against f, log axes) and the
+//! Nyquist plot (Im H against Re H), one curve per output.
+
+use beatlab::frf::{c64, FrfSummary};
+use beatlab_plot::{Annotation, Figure, LinePanel, Series};
+
+/// What the FRF figures draw: output names, the grid (Hz), H per output
+/// and the run's summary.
+pub struct FrfData<'a> {
+    pub names: &'a [String],
+    pub freqs: &'a [f64],
+    pub values: &'a [Vec<c64>],
+    pub summary: &'a FrfSummary,
+}
+
+/// Points with f > 0 (for the log axis) and finite values.
+fn finite_log(freqs: &[f64], y: impl Iterator<Item = f64>) -> (Vec<f64>, Vec<f64>) {
+    freqs
+        .iter()
+        .zip(y)
+        .filter(|(f, v)| **f > 0.0 && v.is_finite())
+        .map(|(f, v)| (*f, v))
+        .unzip()
+}
+
+/// |H| (log–log) above the phase (degrees, log f), peaks marked.
+pub fn bode(c: &FrfData<'_>) -> Figure {
+    let s = c.summary;
+    let title = format!(
+        "{} {} to {} ({}), model {}",
+        s.input_kind,
+        s.kind.name(),
+        s.input,
+        s.unit,
+        s.model
+    );
+    let mut mag = LinePanel::new(title, "f (Hz)", format!("|H| ({})", s.unit))
+        .log_x()
+        .log_y();
+    let mut phase = LinePanel::new("Phase of H", "f (Hz)", "phase (°)").log_x();
+    for (i, (name, h)) in c.names.iter().zip(c.values).enumerate() {
+        let (f, m) = finite_log(c.freqs, h.iter().map(|z| z.norm()));
+        let (f, m): (Vec<f64>, Vec<f64>) = f.into_iter().zip(m).filter(|(_, m)| *m > 0.0).unzip();
+        mag = mag.series(Series::new(name.clone(), f, m).color(i).width(2));
+        let (f, p) = finite_log(c.freqs, h.iter().map(|z| z.im.atan2(z.re).to_degrees()));
+        phase = phase.series(Series::new(name.clone(), f, p).color(i).width(2));
+    }
+    for p in &s.peaks {
+        mag = mag.annotation(Annotation::vline(
+            p.frequency_hz,
+            format!("{} {} Hz", p.output, crate::format::g(p.frequency_hz, 4)),
+        ));
+    }
+    Figure::new(vec![mag.into(), phase.into()])
+        .columns(1)
+        .panel_size(760, 420)
+}
+
+/// Im H against Re H, equal axes.
+pub fn nyquist(c: &FrfData<'_>) -> Figure {
+    let s = c.summary;
+    let mut p = LinePanel::new(
+        format!(
+            "Nyquist plot of the {} to {}, model {}",
+            s.kind.name(),
+            s.input,
+            s.model
+        ),
+        format!("Re H ({})", s.unit),
+        format!("Im H ({})", s.unit),
+    )
+    .equal_aspect();
+    for (i, (name, h)) in c.names.iter().zip(c.values).enumerate() {
+        let (re, im): (Vec<f64>, Vec<f64>) = h
+            .iter()
+            .filter(|z| z.re.is_finite() && z.im.is_finite())
+            .map(|z| (z.re, z.im))
+            .unzip();
+        p = p.series(Series::new(name.clone(), re, im).color(i).width(2));
+    }
+    Figure::new(vec![p.into()]).columns(1).panel_size(760, 620)
+}
