@@ -1,0 +1,251 @@
+//! `beatlab frf`, `plot frf`/`nyquist`, damped `modes` and forced `simulate`
+//! on the command line: files, JSON, closed forms and refusals (exit 2,
+//! nothing written).
+
+mod common;
+
+use common::{beatlab, json};
+
+fn model(name: &str) -> String {
+    format!("{}/../../models/{name}.toml", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[track_caller]
+fn fails(args: &[&str], needles: &[&str]) {
+    let out = beatlab().args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}:\n{err}");
+    }
+}
+
+#[test]
+fn frf_writes_csv_and_summary_with_refined_peaks() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f");
+    let v = json(&[
+        "frf",
+        &model("paper-damped"),
+        "--input",
+        "x1",
+        "--output",
+        "x1",
+        "x2",
+        "--freq",
+        "0:10:2001",
+        "--kind",
+        "mobility",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(v["kind"], "mobility");
+    assert_eq!(v["unit"], "m/(N·s)");
+    assert_eq!(v["damping"], "classical");
+    assert_eq!(v["path"], "modal");
+    // Rayleigh targets put ζ = 2 % on both modes: each peak's half-power
+    // estimate finds it (mobility peaks of light, separated modes).
+    let peaks = v["peaks"].as_array().unwrap();
+    let x1: Vec<_> = peaks.iter().filter(|p| p["output"] == "x1").collect();
+    assert_eq!(x1.len(), 2, "{peaks:?}");
+    for (p, f) in x1.iter().zip([2.96852322, 5.71081938]) {
+        let fp = p["frequency_hz"].as_f64().unwrap();
+        assert!((fp - f).abs() < 2e-3 * f, "{fp} vs {f}");
+        let z = p["damping_ratio_estimate"].as_f64().unwrap();
+        assert!((z - 0.02).abs() < 2e-3, "ζ ≈ {z}");
+    }
+    let csv = std::fs::read_to_string(out.join("frf.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "f_hz,x1_re,x1_im,x1_abs,x1_phase_deg,x2_re,x2_im,x2_abs,x2_phase_deg"
+    );
+    assert_eq!(lines.count(), 2001);
+}
+
+#[test]
+fn frf_of_an_undamped_model_has_infinite_peaks_at_the_natural_frequencies() {
+    let dir = tempfile::tempdir().unwrap();
+    let v = json(&[
+        "frf",
+        "paper",
+        "--input",
+        "x1",
+        "--output",
+        "x1",
+        "--freq",
+        "0:10:101",
+        "--out",
+        dir.path().join("u").to_str().unwrap(),
+        "--json",
+    ]);
+    let peaks = v["peaks"].as_array().unwrap();
+    assert_eq!(peaks.len(), 2);
+    assert!(peaks[0]["magnitude"].is_null(), "∞ is null in JSON");
+    // Exactly the natural frequencies of `modes`.
+    let modes = json(&["modes", "paper", "--json"]);
+    assert_eq!(peaks[0]["frequency_hz"], modes["modes"][0]["frequency_hz"]);
+    assert_eq!(peaks[1]["frequency_hz"], modes["modes"][1]["frequency_hz"]);
+    assert_eq!(v["damping"], "none");
+}
+
+#[test]
+fn frf_refusals() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let o = out.to_str().unwrap();
+    fails(
+        &[
+            "frf", "paper", "--input", "x9", "--output", "x1", "--freq", "0:10:11", "--out", o,
+        ],
+        &["--input x9", "x1, x2"],
+    );
+    fails(
+        &[
+            "frf", "paper", "--input", "x1", "--output", "y", "--freq", "0:10:11", "--out", o,
+        ],
+        &["--output y"],
+    );
+    fails(
+        &[
+            "frf", "paper", "--input", "x1", "--output", "x1", "--freq", "10:1:11", "--out", o,
+        ],
+        &["--freq", "START < STOP"],
+    );
+    fails(
+        &[
+            "frf", "paper", "--input", "x1", "--output", "x1", "--freq", "0:10:11", "--log",
+            "--out", o,
+        ],
+        &["START > 0"],
+    );
+    fails(
+        &[
+            "frf",
+            "paper",
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "--freq",
+            "0:10 rad/s:11",
+            "--out",
+            o,
+        ],
+        &["not rad/s"],
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn damped_modes_in_text_and_json() {
+    let v = json(&["modes", &model("quarter-car"), "--json"]);
+    assert_eq!(v["damping"], "non-classical");
+    let m = &v["damped"]["modes"][0];
+    assert!(m["damping_ratio"].as_f64().unwrap() > 0.1);
+    assert!(m["shape_complex"].is_array());
+    let undamped = json(&["modes", "paper", "--json"]);
+    assert_eq!(undamped["damping"], "none");
+    assert!(undamped.get("damped").is_none());
+    let out = beatlab()
+        .args(["modes", &model("quarter-car")])
+        .output()
+        .unwrap();
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.contains("damping: non-classical"), "{s}");
+    assert!(s.contains("damped beat period"), "{s}");
+}
+
+#[test]
+fn forced_simulation_reports_work_and_refuses_exact() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().join("s");
+    let v = json(&[
+        "simulate",
+        &model("quarter-car"),
+        "--x0",
+        "0,0",
+        "--base",
+        "road=0.01*sin(2*pi*1.2*t)",
+        "--duration",
+        "5",
+        "--out",
+        o.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(v["method"], "rk45");
+    let w = &v["work"];
+    assert!(w["input_j"].as_f64().unwrap() > 0.0);
+    assert!(w["balance_relative_error"].as_f64().unwrap() < 1e-5);
+    let never = dir.path().join("never");
+    fails(
+        &[
+            "simulate",
+            &model("quarter-car"),
+            "--force",
+            "body=10",
+            "--method",
+            "exact",
+            "--out",
+            never.to_str().unwrap(),
+        ],
+        &["--method exact is the free response"],
+    );
+    fails(
+        &[
+            "simulate",
+            &model("quarter-car"),
+            "--force",
+            "roof=10",
+            "--out",
+            never.to_str().unwrap(),
+        ],
+        &["roof", "body, wheel"],
+    );
+    fails(
+        &[
+            "simulate",
+            &model("quarter-car"),
+            "--base",
+            "sky=1",
+            "--out",
+            never.to_str().unwrap(),
+        ],
+        &["sky", "road"],
+    );
+    assert!(!never.exists());
+}
+
+#[test]
+fn plots_of_the_frf() {
+    let dir = tempfile::tempdir().unwrap();
+    for panel in ["frf", "nyquist"] {
+        let out = dir.path().join(format!("{panel}.svg"));
+        let status = beatlab()
+            .args([
+                "plot",
+                panel,
+                &model("quarter-car"),
+                "--input",
+                "road",
+                "--output",
+                "body",
+                "--freq",
+                "0.1:30:500",
+                "--log",
+                "--out",
+                out.to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            status.status.success(),
+            "{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(svg.contains("quarter-car"), "the title is drawn");
+    }
+}
