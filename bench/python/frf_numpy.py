@@ -22,7 +22,7 @@ import numpy as np
 def paper():
     M = np.array([[14.0, 6.0], [6.0, 6.0]])
     K = np.array([[5000.0, 1500.0], [1500.0, 4750.0]])
-    lam = np.linalg.eigvalsh(np.linalg.solve(M, K))
+    lam = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
     wa, wb = np.sqrt(lam)
     za = zb = 0.02
     beta = 2 * (zb * wb - za * wa) / (wb**2 - wa**2)

@@ -355,3 +355,115 @@ fn rigid_body_modes_at_zero_hz_are_infinite_not_nan() {
         }
     }
 }
+
+#[test]
+fn hysteretic_loss_factor_in_the_frequency_domain() {
+    // H = 1/(k(1 + iη) − mΩ²): the peak |H| = 1/(kη) at fₙ exactly.
+    let text = SDOF
+        .replace("[parameters]", "loss_factor = 0.04\n[parameters]")
+        .replace(
+            "[[damper]]\nvalue = \"c\"\nrate = { x = 1, base = -1 }\n",
+            "",
+        );
+    let r = toml(&text);
+    assert_eq!(r.damping.class, DampingClass::Classical);
+    let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
+    for hz in [0.0, 2.0, 3.183, 9.0] {
+        let w = 2.0 * PI * hz;
+        let want = c64::new(1.0, 0.0) / c64::new(K - M * w * w, K * 0.04);
+        assert_complex(h(&f, hz), want, 1e-13, &format!("η at {hz} Hz"));
+    }
+    // Its modes: λ² = −ωₙ²(1 + iη).
+    let d = DampedAnalysis::new(&r.system, &r.modal, &r.damping).unwrap();
+    let l = c64::new(
+        d.modes[0].eigenvalue_complex[0],
+        d.modes[0].eigenvalue_complex[1],
+    );
+    assert_complex(l * l, c64::new(-K / M, -K / M * 0.04), 1e-13, "λ²");
+}
+
+#[test]
+fn a_dissipation_function_gives_its_damping_matrix() {
+    // D = ½c(x1' − x2')² is the suspension damper of the quarter car.
+    let qc = std::fs::read_to_string(model_path("quarter-car.toml")).unwrap();
+    let i = qc.find("[[damper]]").unwrap();
+    let text = qc[..i].replacen(
+        "inputs = [\"road\"]",
+        "inputs = [\"road\"]\ndissipation = \"1/2*cs*(body' - wheel')^2\"",
+        1,
+    );
+    let a = toml(&text);
+    let b = run(Model::from_path(&model_path("quarter-car.toml")).unwrap());
+    assert_eq!(a.damping.matrix, b.damping.matrix);
+    assert_eq!(a.damping.class, DampingClass::NonClassical);
+}
+
+#[test]
+fn non_classical_frf_equals_a_direct_two_by_two_solve() {
+    let r = run(Model::from_path(&model_path("quarter-car.toml")).unwrap());
+    let f = Frf::new(
+        &r.system,
+        &r.modal,
+        &r.damping,
+        Excitation::Force(0),
+        &[0, 1],
+        FrfKind::Accelerance,
+    )
+    .unwrap();
+    let p = |n: &str| r.model.parameter_values()[r.model.parameter_index(n).unwrap()];
+    let (ms, mu, ks, cs, kt) = (p("ms"), p("mu"), p("ks"), p("cs"), p("kt"));
+    for hz in [0.3, 1.2, 5.0, 10.9, 25.0] {
+        let w = 2.0 * PI * hz;
+        let a = c64::new(ks - ms * w * w, cs * w);
+        let d = c64::new(ks + kt - mu * w * w, cs * w);
+        let o = c64::new(-ks, -cs * w);
+        let det = a * d - o * o;
+        let (x1, x2) = (d / det, -o / det);
+        let mut out = [c64::new(0.0, 0.0); 2];
+        f.eval(hz, &mut out);
+        let acc = -w * w;
+        assert_complex(out[0], x1 * acc, 1e-12, &format!("body at {hz} Hz"));
+        assert_complex(out[1], x2 * acc, 1e-12, &format!("wheel at {hz} Hz"));
+    }
+}
+
+#[test]
+fn damping_errors_name_the_field() {
+    let bad = |from: &str, to: &str, want: &str| {
+        let e = match Model::from_toml(&SDOF.replacen(from, to, 1)) {
+            Err(e) => e.to_string(),
+            Ok(m) => {
+                let s = m.assemble().unwrap();
+                let modal = ModalAnalysis::new(&s).unwrap();
+                Damping::new(&m, &s, &modal).unwrap_err().to_string()
+            }
+        };
+        assert!(e.contains(want), "{to}: {e}");
+    };
+    bad("c = \"8 N*s/m\"", "c = -3", "a damper's value must be ≥ 0");
+    bad(
+        "rate = { x = 1, base = -1 }",
+        "rate = { y = 1 }",
+        "unknown coordinate `y`",
+    );
+    bad(
+        "[parameters]",
+        "rayleigh = { zeta = [0.1, 0.2], at_hz = [3, 3] }\n[parameters]",
+        "two distinct positive frequencies",
+    );
+    bad(
+        "[parameters]",
+        "modal_damping = -0.1\n[parameters]",
+        "modal_damping[1]",
+    );
+    bad(
+        "[parameters]",
+        "rayleigh = { alpha = 1 }\n[parameters]",
+        "missing key `beta`",
+    );
+    bad(
+        "[parameters]",
+        "loss_factor = -1\n[parameters]",
+        "loss_factor",
+    );
+}

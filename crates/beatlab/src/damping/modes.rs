@@ -308,19 +308,21 @@ fn state_space(system: &System, damping: &Damping) -> Result<Vec<DampedMode>> {
 }
 
 /// ‖(λ²M + λC + K(1 + iη))φ‖ / ((|λ|²‖M‖ + |λ|‖C‖ + (1 + η)‖K‖)‖φ‖), Frobenius norms.
+/// M, C and K are real, so the residual is λ²(Mφ) + λ(Cφ) + (1 + iη)(Kφ)
+/// from six real matrix–vector products (of Re φ and Im φ).
 fn backward_error(system: &System, c: &Matrix, eta: f64, lambda: c64, phi: &[c64]) -> f64 {
-    let n = system.dof();
     let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
-    let l2 = lambda * lambda;
-    let kf = c64::new(1.0, eta);
-    let mut r2 = 0.0;
-    for i in 0..n {
-        let mut ri = c64::new(0.0, 0.0);
-        for j in 0..n {
-            ri += (l2 * m[(i, j)] + lambda * c[(i, j)] + kf * k[(i, j)]) * phi[j];
-        }
-        r2 += ri.norm_sqr();
-    }
+    let re: Vec<f64> = phi.iter().map(|v| v.re).collect();
+    let im: Vec<f64> = phi.iter().map(|v| v.im).collect();
+    let product = |a: &Matrix| -> Vec<c64> {
+        let (x, y) = (a.mul_vec(&re), a.mul_vec(&im));
+        x.into_iter().zip(y).map(|(p, q)| c64::new(p, q)).collect()
+    };
+    let (mp, cp, kp) = (product(m), product(c), product(k));
+    let (l2, kf) = (lambda * lambda, c64::new(1.0, eta));
+    let r2: f64 = (0..phi.len())
+        .map(|i| (l2 * mp[i] + lambda * cp[i] + kf * kp[i]).norm_sqr())
+        .sum();
     let phin = phi.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
     let scale = (lambda.norm_sqr() * m.norm_fro()
         + lambda.norm() * c.norm_fro()

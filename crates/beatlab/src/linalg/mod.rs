@@ -154,6 +154,9 @@ impl Serialize for Matrix {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cholesky {
     l: Matrix,
+    /// Lᵀ, so that the backward sweep reads rows (contiguous), in the same
+    /// order of operations as a sweep over the columns of L.
+    lt: Matrix,
 }
 
 impl Cholesky {
@@ -163,12 +166,14 @@ impl Cholesky {
         let f = llt.L();
         let n = a.dim();
         let mut l = Matrix::zeros(n);
+        let mut lt = Matrix::zeros(n);
         for i in 0..n {
             for j in 0..=i {
                 l[(i, j)] = f[(i, j)];
+                lt[(j, i)] = f[(i, j)];
             }
         }
-        Some(Self { l })
+        Some(Self { l, lt })
     }
 
     /// Overwrites `b` with A⁻¹ b.
@@ -180,11 +185,12 @@ impl Cholesky {
             b[i] = (b[i] - s) / row[i];
         }
         for i in (0..n).rev() {
+            let row = self.lt.row(i);
             let mut s = 0.0;
             for k in i + 1..n {
-                s += self.l[(k, i)] * b[k];
+                s += row[k] * b[k];
             }
-            b[i] = (b[i] - s) / self.l[(i, i)];
+            b[i] = (b[i] - s) / row[i];
         }
     }
 

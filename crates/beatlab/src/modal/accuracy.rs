@@ -123,9 +123,14 @@ pub(super) fn relative_bounds(
             f64::INFINITY
         }
     };
+    // O(n²) per mode, independent: in parallel for large models (the
+    // result is the same, mode by mode, as a sequential loop).
+    use rayon::prelude::*;
+    let min_len = if n >= 64 { 1 } else { usize::MAX };
     let bounds = values
-        .iter()
+        .par_iter()
         .zip(vectors)
+        .with_min_len(min_len)
         .map(|(&lambda, phi)| {
             let b = bound_of(lambda, phi);
             if b <= RELATIVE_ACCURACY_LIMIT {
