@@ -219,6 +219,26 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
         let _ = write!(head, ",frequency{i}_hz");
     }
     head.push_str(",beat_period_s,degenerate");
+    // Damped models: ζ and f_d of each damped mode, and the damped T_b. A
+    // mode that turns into two real poles adds an entry, so the columns are
+    // as many as the most entries of any point, padded with nan.
+    let nd = s
+        .points
+        .iter()
+        .filter_map(|p| p.damped.as_ref())
+        .map(|d| d.damping_ratios.len())
+        .max()
+        .unwrap_or(0);
+    let damped = s.points.iter().all(|p| p.damped.is_some());
+    if nd > 0 && damped {
+        for i in 1..=nd {
+            let _ = write!(head, ",zeta{i}");
+        }
+        for i in 1..=nd {
+            let _ = write!(head, ",damped_frequency{i}_hz");
+        }
+        head.push_str(",damped_beat_period_s");
+    }
     writeln!(w, "{head}")?;
     let mut buf = zmij::Buffer::new();
     for p in &s.points {
@@ -234,6 +254,20 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
         line.push(',');
         line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
         let _ = write!(line, ",{}", p.degenerate);
+        if let (Some(d), true) = (&p.damped, nd > 0 && damped) {
+            for i in 0..nd {
+                line.push(',');
+                let z = d.damping_ratios.get(i).copied().flatten();
+                line.push_str(buf.format(z.unwrap_or(f64::NAN)));
+            }
+            for i in 0..nd {
+                line.push(',');
+                let f = d.damped_frequencies_hz.get(i).copied();
+                line.push_str(buf.format(f.unwrap_or(f64::NAN)));
+            }
+            line.push(',');
+            line.push_str(buf.format(d.damped_beat_period_s.unwrap_or(f64::INFINITY)));
+        }
         writeln!(w, "{line}")?;
     }
     Ok(())

@@ -59,6 +59,7 @@ impl Dimension {
             (Self::new(1, 1, -2), "a force (N)"),
             (Self::new(0, 1, -2), "an acceleration (m/s²)"),
             (Self::new(1, 2, -2), "an energy or torque (J, N·m)"),
+            (Self::new(1, 0, -1), "a damping coefficient (N·s/m)"),
         ];
         for (d, name) in named {
             if d == self {

@@ -51,6 +51,20 @@ fn render(s: &Sweep) -> String {
         let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
     }
     let _ = write!(head, "  {:>13}", "T_b (s)");
+    // Damped models: ζ of the damped modes and the damped beat period.
+    let nd = s
+        .points
+        .iter()
+        .filter_map(|p| p.damped.as_ref())
+        .map(|d| d.damping_ratios.len())
+        .max()
+        .unwrap_or(0);
+    for i in 1..=nd {
+        let _ = write!(head, "  {:>9}", format!("ζ{i}"));
+    }
+    if nd > 0 {
+        let _ = write!(head, "  {:>13}", "damped T_b (s)");
+    }
     let _ = writeln!(out, "{head}");
     for p in &s.points {
         let mut line = format!("  {:>14}", g(p.value, 9));
@@ -58,6 +72,13 @@ fn render(s: &Sweep) -> String {
             let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
         }
         let _ = write!(line, "  {:>13}", opt(p.beat_period_s, 9, "∞"));
+        if let Some(d) = &p.damped {
+            for i in 0..nd {
+                let z = d.damping_ratios.get(i).copied().flatten();
+                let _ = write!(line, "  {:>9}", opt(z, 5, "—"));
+            }
+            let _ = write!(line, "  {:>13}", opt(d.damped_beat_period_s, 9, "∞"));
+        }
         let _ = writeln!(out, "{line}");
     }
     if s.veering.is_empty() && s.crossings.is_empty() {

@@ -84,9 +84,24 @@ impl Damping {
     /// ratios out of range), an asymmetric or indefinite C
     /// ([`NumericError::DampingIndefinite`]).
     pub fn new(model: &Model, system: &System, modal: &ModalAnalysis) -> Result<Self> {
-        let params = model.parameter_values();
+        Self::at(model, &model.parameter_values(), system, modal)
+    }
+
+    /// [`Damping::new`] at the parameter values `params` (those `system`
+    /// and `modal` were assembled and analysed with): the damping of one
+    /// point of a sweep.
+    ///
+    /// # Errors
+    /// As [`Damping::new`].
+    pub fn at(
+        model: &Model,
+        params: &[f64],
+        system: &System,
+        modal: &ModalAnalysis,
+    ) -> Result<Self> {
+        let params = params.to_vec();
         let n = system.dof();
-        let q_star = model.equilibrium()?;
+        let q_star = model.equilibrium_with(&params)?;
         let mut c = model.assemble_viscous(&params, q_star.as_deref())?;
         let spec = model.damping_spec();
         let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);

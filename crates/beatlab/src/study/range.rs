@@ -331,6 +331,8 @@ pub fn si_unit(d: Dimension) -> String {
         (Dimension::new(1, 1, -2), "N"),
         (Dimension::new(0, 1, -2), "m/s²"),
         (Dimension::new(1, 2, -2), "N·m"),
+        (Dimension::new(1, 0, -1), "N·s/m"),
+        (Dimension::new(1, 2, -1), "N·m·s"),
     ];
     named
         .iter()

@@ -13,10 +13,14 @@
 //! open but the shapes exchange character, measured by the modal assurance
 //! criterion MAC(a, b) = (aᵀb)²/((aᵀa)(bᵀb)).
 //!
+//! For a damped model every point also carries the damped modes' ratios ζ,
+//! damped frequencies and the damped beat period ([`DampedPoint`]).
+//!
 //! Points are computed in parallel (rayon); at most [`MAX_SWEEP_POINTS`].
 
 use super::range::{ParamRange, Spacing};
 use super::veering::{self, Crossing, Veering};
+use crate::damping::{DampedAnalysis, Damping, DampingClass};
 use crate::error::{Error, Result, StudyError};
 use crate::modal::{ModalAnalysis, Mode};
 use crate::model::{Model, System};
@@ -37,6 +41,23 @@ pub struct SweepPoint {
     pub beat_period_s: Option<f64>,
     /// Whether ω₁ = ω₂ (within the degenerate threshold).
     pub degenerate: bool,
+    /// The damped modes' ratios and frequencies (damped models only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub damped: Option<DampedPoint>,
+}
+
+/// What a sweep point of a damped model adds (see [`crate::damping`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DampedPoint {
+    /// `none`, `classical` or `non-classical` at this point.
+    pub damping: DampingClass,
+    /// ζ of each damped mode (ascending |λ|); null for rigid-body modes and
+    /// real poles of non-classical damping.
+    pub damping_ratios: Vec<Option<f64>>,
+    /// f_d of each damped mode, Hz (0 for real poles).
+    pub damped_frequencies_hz: Vec<f64>,
+    /// 2π/|ω_d2 − ω_d1|, s.
+    pub damped_beat_period_s: Option<f64>,
 }
 
 /// A sweep's result (`beatlab sweep --json`).
@@ -84,14 +105,25 @@ impl Sweep {
             .map(|&v| analyse(v))
             .collect::<Result<_>>()?;
         let (veering, crossings) = veering::analyse(&values, &modal, &analyse)?;
+        let damped: Vec<Option<DampedPoint>> = if model.is_damped() {
+            values
+                .par_iter()
+                .zip(&modal)
+                .map(|(&v, m)| damped_at(model, range, v, m).map(Some))
+                .collect::<Result<_>>()?
+        } else {
+            vec![None; values.len()]
+        };
         let points = values
             .iter()
             .zip(modal)
-            .map(|(&value, m)| SweepPoint {
+            .zip(damped)
+            .map(|((&value, m), damped)| SweepPoint {
                 value,
                 beat_period_s: m.beat_period_s(),
                 degenerate: m.degenerate(),
                 modes: m.modes,
+                damped,
             })
             .collect();
         Ok(Self {
@@ -118,6 +150,33 @@ pub fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAn
         let (m, k) = model.assemble_with(&params)?;
         let system = System::new(model.coordinates().to_vec(), m, k)?;
         ModalAnalysis::new(&system)
+    };
+    solve().map_err(|e| Error::AtPoint {
+        point: format!("{} = {value} {}", range.parameter(), range.unit()),
+        cause: Box::new(e),
+    })
+}
+
+/// The damped modes at `value` (the modal analysis `modal` made there).
+fn damped_at(
+    model: &Model,
+    range: &ParamRange,
+    value: f64,
+    modal: &ModalAnalysis,
+) -> Result<DampedPoint> {
+    let mut params = model.parameter_values();
+    params[range.index()] = value;
+    let solve = || -> Result<DampedPoint> {
+        let (m, k) = model.assemble_with(&params)?;
+        let system = System::new(model.coordinates().to_vec(), m, k)?;
+        let damping = Damping::at(model, &params, &system, modal)?;
+        let d = DampedAnalysis::new(&system, modal, &damping)?;
+        Ok(DampedPoint {
+            damping: d.class,
+            damping_ratios: d.modes.iter().map(|m| m.damping_ratio).collect(),
+            damped_frequencies_hz: d.modes.iter().map(|m| m.damped_frequency_hz).collect(),
+            damped_beat_period_s: d.beat_period_s,
+        })
     };
     solve().map_err(|e| Error::AtPoint {
         point: format!("{} = {value} {}", range.parameter(), range.unit()),
