@@ -4,12 +4,8 @@
 
 mod common;
 
-use common::{beatlab, json};
+use common::{beatlab, fails, json, model};
 use std::io::Write;
-
-fn model(name: &str) -> String {
-    format!("{}/../../models/{name}.toml", env!("CARGO_MANIFEST_DIR"))
-}
 
 fn text(args: &[&str]) -> String {
     let out = beatlab().args(args).output().unwrap();
@@ -19,18 +15,6 @@ fn text(args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).unwrap()
-}
-
-/// Runs `args`, expecting exit 2, empty stdout and every needle in stderr.
-#[track_caller]
-fn fails(args: &[&str], needles: &[&str]) {
-    let out = beatlab().args(args).output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(out.stdout.is_empty(), "{args:?}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}:\n{err}");
-    }
 }
 
 #[test]

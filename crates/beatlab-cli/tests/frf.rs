@@ -4,22 +4,7 @@
 
 mod common;
 
-use common::{beatlab, json};
-
-fn model(name: &str) -> String {
-    format!("{}/../../models/{name}.toml", env!("CARGO_MANIFEST_DIR"))
-}
-
-#[track_caller]
-fn fails(args: &[&str], needles: &[&str]) {
-    let out = beatlab().args(args).output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(out.stdout.is_empty(), "{args:?}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}:\n{err}");
-    }
-}
+use common::{beatlab, fails, json, model};
 
 #[test]
 fn frf_writes_csv_and_summary_with_refined_peaks() {

@@ -45,7 +45,8 @@ impl Loads {
         bases: &[String],
     ) -> Result<Self> {
         let p = model.parameters().len();
-        if model.parameters().iter().any(|q| q.name == "t") {
+        let loaded = !forces.is_empty() || !bases.is_empty();
+        if loaded && model.parameters().iter().any(|q| q.name == "t") {
             return Err(ModelError::Duplicate {
                 kind: "name (a parameter and the time t of --force/--base)",
                 name: "t".into(),

@@ -10,7 +10,7 @@
 //! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
 //! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
 //! |∂U/∂qᵢ| ≤ 1e-10 · (magnitude of its terms) → q is an equilibrium
-//! ‖CM⁻¹K − KM⁻¹C‖ ≤ 1e-9 · ‖CM⁻¹K‖ → classical damping (real modes)
+//! max|φᵢᵀCφⱼ| (i ≠ j) ≤ 256·2n·ε·max(1, κ(M)) · max|φᵢᵀCφᵢ| → classical damping
 //! ```
 //!
 //! τ₀ is normwise, and a graded pencil (stiffness or mass ratios of 10⁴…10¹²)
@@ -95,10 +95,15 @@ pub fn residual_tolerance(n: usize, mass_condition: f64) -> f64 {
     256.0 * n as f64 * f64::EPSILON * scale
 }
 
-/// Relative size of the commutator ‖CM⁻¹K − KM⁻¹C‖_F / ‖CM⁻¹K‖_F at or
-/// below which damping is classical (Caughey & O'Kelly: the undamped modes
-/// diagonalise C).
-pub const CLASSICAL_DAMPING_TOLERANCE: f64 = 1e-9;
+/// The largest off-diagonal |φᵢᵀCφⱼ| (φ mass-normalised undamped modes),
+/// relative to the largest diagonal one, at which damping is classical: the
+/// residual tolerance of the damped eigenproblem, so that a classical result
+/// always passes its own check. (The commutator ‖CM⁻¹K − KM⁻¹C‖ is reported
+/// too, but with repeated frequencies it vanishes for any C, while the modes
+/// a solver returns need not diagonalise C: the modal test decides.)
+pub fn classical_damping_tolerance(n: usize, mass_condition: f64) -> f64 {
+    residual_tolerance(2 * n, mass_condition)
+}
 
 /// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
 /// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).

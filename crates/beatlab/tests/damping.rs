@@ -38,23 +38,7 @@ fn toml(text: &str) -> Run {
     run(Model::from_toml(text).unwrap())
 }
 
-const SDOF: &str = r#"
-coordinates = ["x"]
-inputs = ["base"]
-[parameters]
-m = "2 kg"
-k = "800 N/m"
-c = "8 N*s/m"
-[[inertia]]
-value = "m"
-velocity = { x = 1 }
-[[spring]]
-value = "k"
-stretch = { x = 1, base = -1 }
-[[damper]]
-value = "c"
-rate = { x = 1, base = -1 }
-"#;
+const SDOF: &str = include_str!("fixtures/sdof.toml");
 
 /// (m, k, c) of SDOF: ωₙ = 20 rad/s, ζ = c/(2√(km)) = 0.1.
 const M: f64 = 2.0;
@@ -350,8 +334,9 @@ fn rigid_body_modes_at_zero_hz_are_infinite_not_nan() {
         if kind != FrfKind::Accelerance {
             assert!(v.norm().is_infinite(), "{kind:?}: {v}");
         } else {
-            // −Ω²·(−1/(M_total Ω²)) → 1/M_total from the rigid mode, plus 0.
-            assert!(v.norm().is_finite(), "{v}");
+            // −Ω²·(−1/(M_total Ω²)) → 1/M_total = 1/4 kg from the rigid
+            // mode; the elastic mode's term is 0 at 0 Hz.
+            assert_complex(v, c64::new(0.25, 0.0), 1e-14, "accelerance at 0 Hz");
         }
     }
 }
@@ -454,7 +439,7 @@ fn damping_errors_name_the_field() {
     bad(
         "[parameters]",
         "modal_damping = -0.1\n[parameters]",
-        "modal_damping[1]",
+        "modal_damping = -0.1",
     );
     bad(
         "[parameters]",
@@ -507,5 +492,70 @@ fn sweeps_carry_the_damping_ratios() {
             assert_eq!(*a, b.damping_ratio);
         }
         assert_eq!(got.damped_beat_period_s, d.beat_period_s);
+    }
+}
+
+#[test]
+fn repeated_frequencies_with_a_coupling_damper_are_non_classical() {
+    // M = K = I: every C commutes (C M⁻¹K = K M⁻¹C), but the damper between
+    // the masses leaves the in-phase mode undamped: the returned modes need
+    // not diagonalise C, so the modal test must call it non-classical.
+    let text = r#"
+coordinates = ["x1", "x2"]
+[parameters]
+c = 0.3
+[[inertia]]
+value = 1
+velocity = { x1 = 1 }
+[[inertia]]
+value = 1
+velocity = { x2 = 1 }
+[[spring]]
+value = 1
+stretch = { x1 = 1 }
+[[spring]]
+value = 1
+stretch = { x2 = 1 }
+[[damper]]
+value = "c"
+rate = { x1 = 1, x2 = -1 }
+"#;
+    let r = toml(text);
+    assert!(r.damping.commutator < 1e-15, "the commutator cannot see it");
+    assert_eq!(r.damping.class, DampingClass::NonClassical);
+    let d = DampedAnalysis::new(&r.system, &r.modal, &r.damping).unwrap();
+    // In phase: λ = ±i (undamped); antiphase: λ² + 2cλ + 1 = 0.
+    let zetas: Vec<f64> = d.modes.iter().map(|m| m.damping_ratio.unwrap()).collect();
+    assert!(zetas.iter().any(|z| z.abs() < 1e-12), "{zetas:?}");
+    assert!(zetas.iter().any(|z| (z - 0.3).abs() < 1e-12), "{zetas:?}");
+    // The FRF is infinite at the undamped in-phase resonance, f = 1/(2π).
+    let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
+    let near = h(&f, (1.0 - 1e-9) / (2.0 * PI)).norm();
+    assert!(near > 1e7, "|H| = {near} next to the undamped resonance");
+}
+
+#[test]
+fn base_motion_of_a_free_body_through_a_damper() {
+    // A mass tied to the base by a damper only: a rigid-body mode. At 0 Hz
+    // it follows the base exactly (H → 1); at Ω, H = c/(c + iΩm)·… = ic/(ic − mΩ).
+    let text = r#"
+coordinates = ["x"]
+inputs = ["base"]
+[parameters]
+m = 2
+c = 5
+[[inertia]]
+value = "m"
+velocity = { x = 1 }
+[[damper]]
+value = "c"
+rate = { x = 1, base = -1 }
+"#;
+    let r = toml(text);
+    let f = frf(&r, Excitation::Base(0), FrfKind::Receptance);
+    for hz in [0.0, 0.1, 1.0, 10.0] {
+        let w = 2.0 * PI * hz;
+        let want = c64::new(0.0, 5.0) / c64::new(-2.0 * w, 5.0);
+        assert_complex(h(&f, hz), want, 1e-14, &format!("H at {hz} Hz"));
     }
 }

@@ -17,23 +17,7 @@ use beatlab::spectrum::Window;
 use common::{assert_rel, model_path};
 use faer::c64;
 
-const SDOF: &str = r#"
-coordinates = ["x"]
-inputs = ["base"]
-[parameters]
-m = "2 kg"
-k = "800 N/m"
-c = "8 N*s/m"
-[[inertia]]
-value = "m"
-velocity = { x = 1 }
-[[spring]]
-value = "k"
-stretch = { x = 1, base = -1 }
-[[damper]]
-value = "c"
-rate = { x = 1, base = -1 }
-"#;
+const SDOF: &str = include_str!("fixtures/sdof.toml");
 
 fn rk45(rtol: f64) -> Method {
     Method::Rk45(Rk45Options {
@@ -185,10 +169,12 @@ fn exact_damped_free_response_equals_rk45() {
 #[test]
 fn overdamped_and_critically_damped_modes_have_closed_forms() {
     // ζ = 1 and ζ = 2: x(t) = x₀(1 + ωt)e^{−ωt}, and the two-exponential form.
-    for c in [80.0f64, 160.0] {
+    // ζ = 10 over 20 s: e^{(d−a)t} decays slowly while e^{2dt} would
+    // overflow; the response must stay finite and exact.
+    for (c, duration) in [(80.0f64, 1.0), (160.0, 1.0), (800.0, 20.0)] {
         let text = SDOF.replace("c = \"8 N*s/m\"", &format!("c = {c}"));
         let model = Model::from_toml(&text).unwrap();
-        let sim = run(&model, &[0.01], &[], &[], Method::Exact, 1.0);
+        let sim = run(&model, &[0.01], &[], &[], Method::Exact, duration);
         let (w, zeta) = (20.0f64, c / 80.0);
         let tr = &sim.trajectory;
         for k in (0..tr.grid.samples).step_by(97) {

@@ -21,6 +21,24 @@ pub fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("stdout is exactly one JSON object")
 }
 
+/// Runs `beatlab <args>` and checks exit status 2, empty stdout and that
+/// stderr contains every one of `needles`.
+#[track_caller]
+pub fn fails(args: &[&str], needles: &[&str]) {
+    let out = beatlab().args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}:\n{err}");
+    }
+}
+
+/// The path of a shipped model file, `models/<name>.toml`.
+pub fn model(name: &str) -> String {
+    format!("{}/../../models/{name}.toml", env!("CARGO_MANIFEST_DIR"))
+}
+
 /// Reads a version 1.0 `.npy` file of little-endian float64 by the format's
 /// specification (numpy's NEP 1): the magic `\x93NUMPY`, version 1.0, a
 /// little-endian u16 header length, an ASCII dict literal padded with spaces

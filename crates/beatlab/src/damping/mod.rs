@@ -6,9 +6,12 @@
 //! classical  ⇔  C M⁻¹ K = K M⁻¹ C   (then the undamped modes diagonalise C)
 //! ```
 //!
-//! Classical is decided by the relative commutator
-//! ‖X − Xᵀ‖_F / ‖X‖_F ≤ [`CLASSICAL_DAMPING_TOLERANCE`] with X = C M⁻¹ K
-//! (K M⁻¹ C = Xᵀ for symmetric M, K, C). C must be symmetric and positive
+//! Classical is decided on the modes the solver returned: P = ΦᵀCΦ (Φ
+//! mass-normalised) must be diagonal to [`classical_damping_tolerance`]
+//! relative to its largest diagonal entry. This is what the classical paths
+//! use (cᵣ = Pᵣᵣ); it also catches repeated frequencies, where the
+//! commutator ‖X − Xᵀ‖_F/‖X‖_F (X = C M⁻¹ K, reported as `commutator`)
+//! vanishes for any C although the returned modes need not diagonalise it. C must be symmetric and positive
 //! semidefinite (the rigid-body rule of K applied to C). A loss factor η
 //! (hysteretic damping, K(1 + iη)) acts in the frequency domain only.
 //! Units: C in N·s/m (or N·m·s/rad), η dimensionless.
@@ -24,7 +27,7 @@ use crate::error::{ModelError, NumericError, Result};
 use crate::linalg::{Cholesky, Matrix};
 use crate::modal::ModalAnalysis;
 use crate::model::{InputCoupling, ModalDamping, Model, Rayleigh, System};
-use crate::rules::{zero_eigenvalue_tolerance, CLASSICAL_DAMPING_TOLERANCE};
+use crate::rules::{classical_damping_tolerance, zero_eigenvalue_tolerance};
 
 /// Whether and how a system is damped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -102,6 +105,8 @@ impl Damping {
         let params = params.to_vec();
         let n = system.dof();
         let q_star = model.equilibrium_with(&params)?;
+        // α, β solved from targets, to explain an indefinite C they cause.
+        let mut rayleigh_coefficients = None;
         let mut c = model.assemble_viscous(&params, q_star.as_deref())?;
         let spec = model.damping_spec();
         let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
@@ -119,10 +124,14 @@ impl Damping {
                     }
                     (a, b)
                 }
-                Rayleigh::Targets { zeta, at_hz } => rayleigh::from_targets(
-                    [zeta[0].eval(&params), zeta[1].eval(&params)],
-                    [at_hz[0].eval(&params), at_hz[1].eval(&params)],
-                )?,
+                Rayleigh::Targets { zeta, at_hz } => {
+                    let (a, b) = rayleigh::from_targets(
+                        [zeta[0].eval(&params), zeta[1].eval(&params)],
+                        [at_hz[0].eval(&params), at_hz[1].eval(&params)],
+                    )?;
+                    rayleigh_coefficients = Some((a, b));
+                    (a, b)
+                }
             };
             let target = c.get_or_insert_with(|| Matrix::zeros(n));
             for i in 0..n * n {
@@ -140,7 +149,10 @@ impl Damping {
                 .find(|(_, z)| !(z.is_finite() && **z >= 0.0))
             {
                 return Err(ModelError::OutOfRange {
-                    field: format!("modal_damping[{}]", i + 1),
+                    field: match md {
+                        ModalDamping::Uniform(_) => "modal_damping".to_string(),
+                        ModalDamping::PerMode(_) => format!("modal_damping[{}]", i + 1),
+                    },
                     value: format!("{z}"),
                     allowed: "finite damping ratios ≥ 0".into(),
                 }
@@ -171,7 +183,16 @@ impl Damping {
             }
         };
         let c = match c {
-            Some(c) => Some(check_damping(c)?),
+            Some(c) => Some(check_damping(c).map_err(|e| match rayleigh_coefficients {
+                // A negative α or β from the targets can make C indefinite.
+                Some((a, b)) if a < 0.0 || b < 0.0 => ModelError::OutOfRange {
+                    field: "rayleigh".into(),
+                    value: format!("targets giving alpha = {a:e} 1/s, beta = {b:e} s"),
+                    allowed: format!("targets for which C = αM + βK stays positive semidefinite, i.e. ζ(ω) = α/(2ω) + βω/2 ≥ 0 for every mode ({})", e),
+                }
+                .into(),
+                _ => e,
+            })?),
             None => None,
         };
         let commutator = match &c {
@@ -179,7 +200,11 @@ impl Damping {
             None => 0.0,
         };
         let viscous = c.as_ref().is_some_and(|c| c.max_abs() > 0.0);
-        let class = if viscous && commutator > CLASSICAL_DAMPING_TOLERANCE {
+        let coupled = c.as_ref().is_some_and(|c| {
+            modal_coupling(modal, c)
+                > classical_damping_tolerance(n, modal.checks.mass_condition_number)
+        });
+        let class = if viscous && coupled {
             DampingClass::NonClassical
         } else if viscous || loss_factor > 0.0 {
             DampingClass::Classical
@@ -235,6 +260,37 @@ fn check_damping(c: Matrix) -> Result<Matrix> {
         .into());
     }
     Ok(c)
+}
+
+/// max_{i≠j} |φᵢᵀCφⱼ| / max_i |φᵢᵀCφᵢ| over the mass-normalised modes (0
+/// when C vanishes on them).
+fn modal_coupling(modal: &ModalAnalysis, c: &Matrix) -> f64 {
+    let phis: Vec<&[f64]> = modal
+        .modes
+        .iter()
+        .map(|m| m.shape_mass_normalized.as_slice())
+        .collect();
+    let cphi: Vec<Vec<f64>> = phis.iter().map(|p| c.mul_vec(p)).collect();
+    let (mut diag, mut off) = (0.0f64, 0.0f64);
+    for (i, pi) in phis.iter().enumerate() {
+        for (j, cj) in cphi.iter().enumerate() {
+            let v = crate::linalg::dot(pi, cj).abs();
+            if i == j {
+                diag = diag.max(v);
+            } else {
+                off = off.max(v);
+            }
+        }
+    }
+    if diag == 0.0 {
+        if off == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        off / diag
+    }
 }
 
 /// ‖X − Xᵀ‖_F / ‖X‖_F with X = C M⁻¹ K (0 when X = 0).

@@ -179,15 +179,27 @@ fn from_root(lambda: c64, zeta: Option<f64>) -> DampedMode {
 
 fn classical(modal: &ModalAnalysis, damping: &Damping) -> Vec<DampedMode> {
     let eta = damping.loss_factor;
-    modal
+    let cs: Vec<f64> = modal
         .modes
         .iter()
         .map(|mode| {
             let phi = &mode.shape_mass_normalized;
-            let ci = damping.matrix.as_ref().map_or(0.0, |c| {
+            damping.matrix.as_ref().map_or(0.0, |c| {
                 let cphi = c.mul_vec(phi);
                 crate::linalg::dot(phi, &cphi)
-            });
+            })
+        })
+        .collect();
+    // cᵣ at rounding level (a rigid-body mode's 1e-16 from a damper it does
+    // not stretch) is zero.
+    let top = cs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let floor = 64.0 * cs.len() as f64 * f64::EPSILON * top;
+    modal
+        .modes
+        .iter()
+        .zip(cs)
+        .map(|(mode, ci)| {
+            let ci = if ci.abs() <= floor { 0.0 } else { ci };
             let w = mode.omega_rad_s;
             let k = c64::new(w * w, w * w * eta);
             let disc = c64::new(ci * ci, 0.0) - k * 4.0;

@@ -210,20 +210,38 @@ impl Frf {
         } else {
             let re: Vec<f64> = f0.iter().map(|z| z.re).collect();
             let im: Vec<f64> = f0.iter().map(|z| z.im).collect();
+            let mut cr: Vec<f64> = phis
+                .iter()
+                .map(|phi| project(&c.mul_vec(phi), phi))
+                .collect();
+            // Modal damping at rounding level (a rigid-body mode's c_r of
+            // 1e-16 from a damper it does not stretch) is zero.
+            let top = cr.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let floor = 64.0 * n as f64 * f64::EPSILON * top;
+            cr.iter_mut()
+                .filter(|v| v.abs() <= floor)
+                .for_each(|v| *v = 0.0);
+            let base = matches!(excitation, Excitation::Base(_));
             Engine::Modal(Modal {
                 omega2: modal.modes.iter().map(|m| m.eigenvalue).collect(),
-                c: phis
-                    .iter()
-                    .map(|phi| project(&c.mul_vec(phi), phi))
-                    .collect(),
+                c: cr,
+                base,
                 eta,
                 outputs: outputs
                     .iter()
                     .map(|&j| phis.iter().map(|phi| phi[j]).collect())
                     .collect(),
-                f0: phis
+                f0: modal
+                    .modes
                     .iter()
-                    .map(|phi| c64::new(project(&re, phi), project(&im, phi)))
+                    .zip(&phis)
+                    .map(|(m, phi)| {
+                        if base && m.eigenvalue == 0.0 {
+                            c64::new(0.0, 0.0)
+                        } else {
+                            c64::new(project(&re, phi), project(&im, phi))
+                        }
+                    })
                     .collect(),
                 f1: phis.iter().map(|phi| project(&f1, phi)).collect(),
                 f2: phis.iter().map(|phi| project(&f2, phi)).collect(),

@@ -50,18 +50,19 @@ impl FrfKind {
     }
 }
 
-/// a/b, infinite (by the signs of a) rather than NaN when b = 0; 0/0 = 0
-/// (a mode that the input or output does not see).
+/// a/b, infinite rather than NaN when b = 0 — with the signs of a and of
+/// the signed zero b (−Ω² at Ω = 0 is −0, so the limit from Ω > 0 is kept);
+/// 0/0 = 0 (a mode that the input or output does not see).
 pub(super) fn divide(a: c64, b: c64) -> c64 {
     if b.re == 0.0 && b.im == 0.0 {
-        let inf = |x: f64| {
-            if x == 0.0 {
-                0.0
-            } else {
-                f64::INFINITY.copysign(x)
-            }
+        // IEEE division by a signed zero: x/±0 = ±∞·sign(x); 0/0 → 0.
+        let part = |x: f64, d: f64| if x == 0.0 { 0.0 } else { x / d };
+        return if b.im.is_sign_negative() && !b.re.is_sign_negative() {
+            // b = 0 − 0i (an imaginary zero): a/(i·(−0)) = i·a/0.
+            c64::new(part(-a.im, b.im), part(a.re, b.im))
+        } else {
+            c64::new(part(a.re, b.re), part(a.im, b.re))
         };
-        return c64::new(inf(a.re), inf(a.im));
     }
     a / b
 }
@@ -82,7 +83,11 @@ pub(super) struct Modal {
     /// φ_jr per output j (rows) and mode r.
     pub outputs: Vec<Vec<f64>>,
     /// Modal force φ_rᵀF(Ω) = f0 + iΩ·f1 − Ω²·f2 (real parts of each power).
+    /// For a base input f0 of a rigid-body mode is exactly 0 (a rigid motion
+    /// does not stretch the springs to the base), so its force is Ω·(i·f1 − Ω·f2)
+    /// and that Ω cancels too (`base`).
     pub f0: Vec<c64>,
+    pub base: bool,
     pub f1: Vec<f64>,
     pub f2: Vec<f64>,
 }
@@ -93,7 +98,26 @@ impl Modal {
         out.iter_mut().for_each(|o| *o = c64::new(0.0, 0.0));
         for r in 0..self.omega2.len() {
             let force = self.f0[r] + c64::new(-w * w * self.f2[r], w * self.f1[r]);
-            let (num, den) = if self.omega2[r] == 0.0 {
+            let (num, den) = if self.omega2[r] == 0.0 && self.base {
+                // F = Ω·G with G = i·f1 − Ω·f2; den = Ω(ic_r − Ω) (or −Ω²).
+                let g = c64::new(-w * self.f2[r], self.f1[r]);
+                let i = c64::new(0.0, 1.0);
+                let kind_g = match kind {
+                    FrfKind::Receptance => g,
+                    FrfKind::Mobility => g * c64::new(0.0, w),
+                    FrfKind::Accelerance => g * (-w * w),
+                };
+                if self.c[r] == 0.0 {
+                    // den = −Ω²: one more Ω to cancel.
+                    match kind {
+                        FrfKind::Receptance => (g, c64::new(-w, 0.0)),
+                        FrfKind::Mobility => (g * (-i), c64::new(1.0, 0.0)),
+                        FrfKind::Accelerance => (g * w, c64::new(1.0, 0.0)),
+                    }
+                } else {
+                    (kind_g, c64::new(-w, self.c[r]))
+                }
+            } else if self.omega2[r] == 0.0 {
                 // A rigid-body mode: den = −Ω² + iΩc_r = Ω(ic_r − Ω), and
                 // the kind's factor (1, iΩ, −Ω²) cancels powers of Ω first.
                 let one = c64::new(1.0, 0.0);

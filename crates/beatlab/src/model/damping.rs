@@ -240,27 +240,7 @@ impl Model {
             return Ok(None);
         }
         let n = self.dof();
-        let mut c = Matrix::zeros(n);
-        if let Some(rows) = &self.damping.matrix {
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    c[(i, j)] += finite(
-                        &format!("damping_matrix[{}][{}]", i + 1, j + 1),
-                        e.eval(params),
-                    )?;
-                }
-            }
-        }
-        let mut h = Vec::with_capacity(n);
-        for d in &self.dampers {
-            let value = damper_value(d, params)?;
-            h.clear();
-            for (i, coef) in &d.map {
-                let field = format!("[[damper]] {}: rate.{}", d.label, self.coordinates[*i]);
-                h.push((*i, finite(&field, coef.eval(params))?));
-            }
-            c.add_rank_one(value, &h);
-        }
+        let mut c = self.assemble_viscous_elements(params)?;
         if let Some(e) = dissipation {
             let zero = vec![0.0; n];
             e.add_linearised_damping(params, q_star.unwrap_or(&zero), c.as_mut_slice());
@@ -338,7 +318,7 @@ impl Model {
                 super::ElementKind::Inertia => &mut out.mass,
                 super::ElementKind::Spring => &mut out.stiffness,
             };
-            let label = format!("{} {}", super::kind_section(el.kind), el.label);
+            let label = format!("{} {}: value", super::kind_section(el.kind), el.label);
             add(target, &label, value, &el.map, &el.input_map)?;
         }
         for d in &self.dampers {

@@ -12,7 +12,7 @@
 //!
 //! one formula for under-, critically and over-damped modes and rigid-body
 //! modes (ω = 0), with the exponentials combined (e^{−at}cosh(dt) =
-//! ½(e^{(d−a)t} + e^{−(d+a)t}), e^{−at}sinh(dt)/d = e^{−(d+a)t}·expm1(2dt)/(2d))
+//! ½(e^{(d−a)t} + e^{−(d+a)t}), e^{−at}sinh(dt)/d = −e^{(d−a)t}·expm1(−2dt)/(2d))
 //! so that no factor overflows and S stays accurate as d → 0.
 //!
 //! **Non-classical damping**: the state y = (q, q̇), ẏ = Ay with
@@ -152,9 +152,11 @@ fn c_s(a: f64, d2: f64, t: f64) -> (f64, f64) {
         let d = d2.sqrt();
         let slow = ((d - a) * t).exp();
         let fast = (-(d + a) * t).exp();
+        // e^{−at}sinh(dt)/d = e^{(d−a)t}(1 − e^{−2dt})/(2d): no factor
+        // overflows at large t, and it stays accurate as d → 0.
         (
             0.5 * (slow + fast),
-            fast * (2.0 * d * t).exp_m1() / (2.0 * d),
+            slow * -(-2.0 * d * t).exp_m1() / (2.0 * d),
         )
     } else if d2 < 0.0 {
         let wd = (-d2).sqrt();
