@@ -17,7 +17,7 @@ use beatlab::spectrum::Window;
 use common::{assert_rel, model_path};
 use faer::c64;
 
-const SDOF: &str = include_str!("fixtures/sdof.toml");
+use common::damped::SDOF;
 
 fn rk45(rtol: f64) -> Method {
     Method::Rk45(Rk45Options {

@@ -1,6 +1,8 @@
 //! Shared test models with closed-form answers, and a seeded generator.
 #![allow(dead_code)]
 
+pub mod damped;
+
 use beatlab::linalg::Matrix;
 use std::path::PathBuf;
 

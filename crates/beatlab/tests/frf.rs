@@ -1,0 +1,249 @@
+//! Frequency response against closed forms: SDOF receptance, mobility and
+//! accelerance, the half-power bandwidth, base transmissibility, the tuned
+//! mass absorber, rigid-body limits at 0 Hz, the direct (non-classical)
+//! path against a 2 × 2 solve.
+
+mod common;
+
+use beatlab::damping::DampingClass;
+use beatlab::frf::{Excitation, Frf, FrfKind, FrfNames, FrfSummary};
+use beatlab::model::Model;
+use beatlab::study::Spacing;
+use common::assert_rel;
+use common::damped::*;
+use common::model_path;
+use faer::c64;
+use std::f64::consts::PI;
+
+#[test]
+fn sdof_receptance_mobility_accelerance() {
+    let r = toml(SDOF);
+    assert_eq!(r.damping.class, DampingClass::Classical);
+    for (kind, p) in [
+        (FrfKind::Receptance, 0),
+        (FrfKind::Mobility, 1),
+        (FrfKind::Accelerance, 2),
+    ] {
+        let f = frf(&r, Excitation::Force(0), kind);
+        for hz in [0.0, 0.5, 3.1831, 7.0, 40.0] {
+            let w = 2.0 * PI * hz;
+            let recept = c64::new(1.0, 0.0) / c64::new(K - M * w * w, C * w);
+            let want = recept * c64::new(0.0, w).powi(p);
+            if want.norm() == 0.0 {
+                assert_eq!(h(&f, hz).norm(), 0.0);
+            } else {
+                assert_complex(h(&f, hz), want, 1e-13, &format!("{kind:?} at {hz} Hz"));
+            }
+        }
+    }
+}
+
+#[test]
+fn half_power_bandwidth_of_the_mobility_is_exactly_two_zeta_fn() {
+    // Velocity response: peak exactly at fₙ, half-power points exactly
+    // fₙ(√(1 + ζ²) ∓ ζ), so f₂ − f₁ = 2ζfₙ.
+    let r = toml(SDOF);
+    let f = frf(&r, Excitation::Force(0), FrfKind::Mobility);
+    let freqs = beatlab::frf::frequency_grid(0.5, 8.0, 301, Spacing::Linear).unwrap();
+    let values = f.compute(&freqs);
+    let names = ["x".to_string()];
+    let s = FrfSummary::new(
+        &f,
+        &FrfNames {
+            model: "sdof",
+            input: "x",
+            outputs: &names,
+            excitation: Excitation::Force(0),
+            spacing: Spacing::Linear,
+        },
+        r.damping.class,
+        &freqs,
+        &values,
+    );
+    assert_eq!(s.peaks.len(), 1);
+    let (fnat, zeta) = ((K / M).sqrt() / (2.0 * PI), 0.1);
+    let p = &s.peaks[0];
+    assert_rel(p.frequency_hz, fnat, 1e-7, "mobility peak at fₙ");
+    assert_rel(p.magnitude, 1.0 / C, 1e-13, "|H| = 1/c at fₙ");
+    assert_rel(
+        p.half_power_bandwidth_hz.unwrap(),
+        2.0 * zeta * fnat,
+        1e-10,
+        "bandwidth",
+    );
+    assert_rel(p.damping_ratio_estimate.unwrap(), zeta, 1e-7, "ζ estimate");
+    // The receptance peak is at fₙ√(1 − 2ζ²).
+    let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
+    let values = f.compute(&freqs);
+    let s = FrfSummary::new(
+        &f,
+        &FrfNames {
+            model: "sdof",
+            input: "x",
+            outputs: &names,
+            excitation: Excitation::Force(0),
+            spacing: Spacing::Linear,
+        },
+        r.damping.class,
+        &freqs,
+        &values,
+    );
+    assert_rel(
+        s.peaks[0].frequency_hz,
+        fnat * (1.0 - 2.0 * zeta * zeta).sqrt(),
+        1e-7,
+        "receptance peak",
+    );
+}
+
+#[test]
+fn base_excitation_transmissibility() {
+    let r = toml(SDOF);
+    let f = frf(&r, Excitation::Base(0), FrfKind::Receptance);
+    for hz in [0.0, 1.0, 3.183, 4.5, 20.0] {
+        let w = 2.0 * PI * hz;
+        let want = c64::new(K, C * w) / c64::new(K - M * w * w, C * w);
+        assert_complex(h(&f, hz), want, 1e-13, &format!("T at {hz} Hz"));
+    }
+    // Above √2·fₙ the base motion is attenuated.
+    let fnat = (K / M).sqrt() / (2.0 * PI);
+    assert!(h(&f, 1.5 * fnat).norm() < 1.0 && h(&f, 1.3 * fnat).norm() > 1.0);
+}
+
+#[test]
+fn tuned_mass_absorber() {
+    // Primary m1, k1 with an undamped absorber m2, k2 tuned to √(k1/m1):
+    // the primary stands still at ωa = √(k2/m2), and the two resonances are
+    // the roots of (k1 + k2 − m1ω²)(k2 − m2ω²) − k2² = 0.
+    let text = r#"
+coordinates = ["x1", "x2"]
+[parameters]
+m1 = 10
+k1 = 4000
+m2 = 0.5
+k2 = 200
+[[inertia]]
+value = "m1"
+velocity = { x1 = 1 }
+[[inertia]]
+value = "m2"
+velocity = { x2 = 1 }
+[[spring]]
+value = "k1"
+stretch = { x1 = 1 }
+[[spring]]
+value = "k2"
+stretch = { x1 = 1, x2 = -1 }
+"#;
+    let r = toml(text);
+    let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
+    let fa = (200.0f64 / 0.5).sqrt() / (2.0 * PI);
+    let freqs = beatlab::frf::frequency_grid(0.5, 6.0, 500, Spacing::Linear).unwrap();
+    let values = f.compute(&freqs);
+    let names = ["x1".to_string()];
+    let s = FrfSummary::new(
+        &f,
+        &FrfNames {
+            model: "absorber",
+            input: "x1",
+            outputs: &names,
+            excitation: Excitation::Force(0),
+            spacing: Spacing::Linear,
+        },
+        r.damping.class,
+        &freqs,
+        &values,
+    );
+    assert_eq!(s.antiresonances.len(), 1);
+    assert_rel(
+        s.antiresonances[0].frequency_hz,
+        fa,
+        1e-9,
+        "antiresonance at √(k2/m2)",
+    );
+    // Resonances: m1·m2·ω⁴ − (m1·k2 + m2·(k1 + k2))·ω² + k1·k2 = 0.
+    let (a, b, c): (f64, f64, f64) = (10.0 * 0.5, 10.0 * 200.0 + 0.5 * 4200.0, 4000.0 * 200.0);
+    let d = (b * b - 4.0 * a * c).sqrt();
+    let want = [((b - d) / (2.0 * a)).sqrt(), ((b + d) / (2.0 * a)).sqrt()];
+    assert_eq!(s.peaks.len(), 2);
+    for (p, w) in s.peaks.iter().zip(want) {
+        assert_rel(p.frequency_hz, w / (2.0 * PI), 1e-12, "absorber resonance");
+        assert!(p.magnitude.is_infinite());
+    }
+    // Exactly at an undamped resonance H is infinite, never NaN.
+    let hz = r.modal.modes[0].frequency_hz;
+    let v = h(&f, hz);
+    assert!(!v.re.is_nan() && !v.im.is_nan());
+}
+
+#[test]
+fn rigid_body_modes_at_zero_hz_are_infinite_not_nan() {
+    let r = run(Model::load("free-pair").unwrap());
+    for kind in [FrfKind::Receptance, FrfKind::Mobility, FrfKind::Accelerance] {
+        let f = frf(&r, Excitation::Force(0), kind);
+        let v = h(&f, 0.0);
+        assert!(!v.re.is_nan() && !v.im.is_nan(), "{kind:?}: {v}");
+        if kind != FrfKind::Accelerance {
+            assert!(v.norm().is_infinite(), "{kind:?}: {v}");
+        } else {
+            // −Ω²·(−1/(M_total Ω²)) → 1/M_total = 1/4 kg from the rigid
+            // mode; the elastic mode's term is 0 at 0 Hz.
+            assert_complex(v, c64::new(0.25, 0.0), 1e-14, "accelerance at 0 Hz");
+        }
+    }
+}
+
+#[test]
+fn non_classical_frf_equals_a_direct_two_by_two_solve() {
+    let r = run(Model::from_path(&model_path("quarter-car.toml")).unwrap());
+    let f = Frf::new(
+        &r.system,
+        &r.modal,
+        &r.damping,
+        Excitation::Force(0),
+        &[0, 1],
+        FrfKind::Accelerance,
+    )
+    .unwrap();
+    let p = |n: &str| r.model.parameter_values()[r.model.parameter_index(n).unwrap()];
+    let (ms, mu, ks, cs, kt) = (p("ms"), p("mu"), p("ks"), p("cs"), p("kt"));
+    for hz in [0.3, 1.2, 5.0, 10.9, 25.0] {
+        let w = 2.0 * PI * hz;
+        let a = c64::new(ks - ms * w * w, cs * w);
+        let d = c64::new(ks + kt - mu * w * w, cs * w);
+        let o = c64::new(-ks, -cs * w);
+        let det = a * d - o * o;
+        let (x1, x2) = (d / det, -o / det);
+        let mut out = [c64::new(0.0, 0.0); 2];
+        f.eval(hz, &mut out);
+        let acc = -w * w;
+        assert_complex(out[0], x1 * acc, 1e-12, &format!("body at {hz} Hz"));
+        assert_complex(out[1], x2 * acc, 1e-12, &format!("wheel at {hz} Hz"));
+    }
+}
+
+#[test]
+fn base_motion_of_a_free_body_through_a_damper() {
+    // A mass tied to the base by a damper only: a rigid-body mode. At 0 Hz
+    // it follows the base exactly (H → 1); at Ω, H = c/(c + iΩm)·… = ic/(ic − mΩ).
+    let text = r#"
+coordinates = ["x"]
+inputs = ["base"]
+[parameters]
+m = 2
+c = 5
+[[inertia]]
+value = "m"
+velocity = { x = 1 }
+[[damper]]
+value = "c"
+rate = { x = 1, base = -1 }
+"#;
+    let r = toml(text);
+    let f = frf(&r, Excitation::Base(0), FrfKind::Receptance);
+    for hz in [0.0, 0.1, 1.0, 10.0] {
+        let w = 2.0 * PI * hz;
+        let want = c64::new(0.0, 5.0) / c64::new(-2.0 * w, 5.0);
+        assert_complex(h(&f, hz), want, 1e-14, &format!("H at {hz} Hz"));
+    }
+}
