@@ -22,9 +22,9 @@ use std::sync::Mutex;
 pub struct Loads {
     n: usize,
     tape: Tape,
-    work: Mutex<Work>,
-    /// Parameter values and, last, t.
-    inputs: Vec<f64>,
+    /// The tape's registers, its inputs (parameter values and, last, t) and
+    /// its outputs: one set of buffers, so an evaluation allocates nothing.
+    buffers: Mutex<(Work, Vec<f64>, Vec<f64>)>,
     /// Coordinate of each force (tape outputs 0..forces.len()).
     forces: Vec<usize>,
     /// Per base motion, the columns M_u, C_u, K_u of its input (tape
@@ -109,11 +109,11 @@ impl Loads {
         let tape = Tape::compile(&g, &outputs);
         let mut inputs = model.parameter_values();
         inputs.push(0.0);
+        let values = vec![0.0; tape.outputs()];
         Ok(Self {
             n: model.dof(),
-            work: Mutex::new(tape.work()),
+            buffers: Mutex::new((tape.work(), inputs, values)),
             tape,
-            inputs,
             forces: force_coords,
             bases: base_cols,
         })
@@ -130,13 +130,10 @@ impl Loads {
         if self.is_empty() {
             return;
         }
-        let mut values = vec![0.0; self.tape.outputs()];
-        let mut inputs = self.inputs.clone();
+        let mut guard = self.buffers.lock().unwrap_or_else(|e| e.into_inner());
+        let (work, inputs, values) = &mut *guard;
         *inputs.last_mut().expect("t") = t;
-        {
-            let mut work = self.work.lock().unwrap_or_else(|e| e.into_inner());
-            self.tape.eval(&inputs, &mut work, &mut values);
-        }
+        self.tape.eval(inputs, work, values);
         for (k, &i) in self.forces.iter().enumerate() {
             out[i] += values[k];
         }

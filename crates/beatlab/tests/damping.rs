@@ -217,6 +217,7 @@ fn sweeps_carry_the_damping_ratios() {
     for p in &sweep.points {
         let d = p.damped.as_ref().unwrap();
         assert_eq!(d.damping, DampingClass::Classical);
+        assert_eq!(d.damping_ratios.len(), p.modes.len());
         for (z, m) in d.damping_ratios.iter().zip(&p.modes) {
             let w = m.omega_rad_s;
             assert_rel(
@@ -237,6 +238,7 @@ fn sweeps_carry_the_damping_ratios() {
         let r = run(m);
         let d = DampedAnalysis::new(&r.system, &r.modal, &r.damping).unwrap();
         let got = p.damped.as_ref().unwrap();
+        assert_eq!(got.damping_ratios.len(), d.modes.len());
         for (a, b) in got.damping_ratios.iter().zip(&d.modes) {
             assert_eq!(*a, b.damping_ratio);
         }

@@ -368,7 +368,7 @@ fn chaotic_double_pendulum_conserves_energy() {
     let e0 = -2.0 * g * 2f64.cos() - g * 2.5f64.cos() + 3.0 * g;
     assert_rel(sim.energy.initial_j, e0, 1e-14, "E₀");
     assert!(
-        sim.energy.max_relative_drift < 1e-8,
+        sim.energy.max_relative_drift < 1e-9,
         "drift {:e}",
         sim.energy.max_relative_drift
     );
@@ -415,4 +415,16 @@ fn nonlinear_runs_need_energies_and_rk45() {
     spec.method = Method::Exact;
     let e = Simulation::run_nonlinear(&energies, &system, &modal, &spec).unwrap_err();
     assert!(e.to_string().contains("rk45"), "{e}");
+}
+
+#[test]
+fn folding_the_parameters_shortens_the_double_pendulums_tapes() {
+    // The counts bench/README.md quotes: statics, motion, energy; then the
+    // motion and energy tapes with m1, m2, L1, L2, g folded in.
+    let model = shipped("double-pendulum");
+    let e = model.energies().unwrap();
+    assert_eq!(
+        e.tape_lengths(&model.parameter_values()),
+        [39, 55, 41, 34, 23]
+    );
 }

@@ -15,6 +15,20 @@ use common::model_path;
 use faer::c64;
 use std::f64::consts::PI;
 
+/// The summary of `f` (a force on coordinate 0, output `name`) on `freqs`.
+fn summary(f: &Frf, r: &Run, name: &str, freqs: &[f64]) -> FrfSummary {
+    let values = f.compute(freqs);
+    let names = [name.to_string()];
+    let grid = FrfNames {
+        model: "test",
+        input: name,
+        outputs: &names,
+        excitation: Excitation::Force(0),
+        spacing: Spacing::Linear,
+    };
+    FrfSummary::new(f, &grid, r.damping.class, freqs, &values)
+}
+
 #[test]
 fn sdof_receptance_mobility_accelerance() {
     let r = toml(SDOF);
@@ -45,21 +59,7 @@ fn half_power_bandwidth_of_the_mobility_is_exactly_two_zeta_fn() {
     let r = toml(SDOF);
     let f = frf(&r, Excitation::Force(0), FrfKind::Mobility);
     let freqs = beatlab::frf::frequency_grid(0.5, 8.0, 301, Spacing::Linear).unwrap();
-    let values = f.compute(&freqs);
-    let names = ["x".to_string()];
-    let s = FrfSummary::new(
-        &f,
-        &FrfNames {
-            model: "sdof",
-            input: "x",
-            outputs: &names,
-            excitation: Excitation::Force(0),
-            spacing: Spacing::Linear,
-        },
-        r.damping.class,
-        &freqs,
-        &values,
-    );
+    let s = summary(&f, &r, "x", &freqs);
     assert_eq!(s.peaks.len(), 1);
     let (fnat, zeta) = ((K / M).sqrt() / (2.0 * PI), 0.1);
     let p = &s.peaks[0];
@@ -74,20 +74,7 @@ fn half_power_bandwidth_of_the_mobility_is_exactly_two_zeta_fn() {
     assert_rel(p.damping_ratio_estimate.unwrap(), zeta, 1e-7, "ζ estimate");
     // The receptance peak is at fₙ√(1 − 2ζ²).
     let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
-    let values = f.compute(&freqs);
-    let s = FrfSummary::new(
-        &f,
-        &FrfNames {
-            model: "sdof",
-            input: "x",
-            outputs: &names,
-            excitation: Excitation::Force(0),
-            spacing: Spacing::Linear,
-        },
-        r.damping.class,
-        &freqs,
-        &values,
-    );
+    let s = summary(&f, &r, "x", &freqs);
     assert_rel(
         s.peaks[0].frequency_hz,
         fnat * (1.0 - 2.0 * zeta * zeta).sqrt(),
@@ -139,21 +126,7 @@ stretch = { x1 = 1, x2 = -1 }
     let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
     let fa = (200.0f64 / 0.5).sqrt() / (2.0 * PI);
     let freqs = beatlab::frf::frequency_grid(0.5, 6.0, 500, Spacing::Linear).unwrap();
-    let values = f.compute(&freqs);
-    let names = ["x1".to_string()];
-    let s = FrfSummary::new(
-        &f,
-        &FrfNames {
-            model: "absorber",
-            input: "x1",
-            outputs: &names,
-            excitation: Excitation::Force(0),
-            spacing: Spacing::Linear,
-        },
-        r.damping.class,
-        &freqs,
-        &values,
-    );
+    let s = summary(&f, &r, "x1", &freqs);
     assert_eq!(s.antiresonances.len(), 1);
     assert_rel(
         s.antiresonances[0].frequency_hz,

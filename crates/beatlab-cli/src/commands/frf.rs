@@ -20,8 +20,6 @@ pub struct Computed {
     pub freqs: Vec<f64>,
     pub values: Vec<Vec<beatlab::frf::c64>>,
     pub summary: FrfSummary,
-    pub path: beatlab::frf::FrfPath,
-    pub class: beatlab::damping::DampingClass,
 }
 
 /// What `frf` and `plot frf`/`plot nyquist` share.
@@ -97,8 +95,6 @@ pub fn compute(r: &Request<'_>) -> Result<Computed> {
         freqs,
         values,
         summary,
-        path: frf.path(),
-        class: damping.class,
     })
 }
 
@@ -132,8 +128,8 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         freqs.len(),
         g(freqs[0], 6),
         g(freqs[freqs.len() - 1], 6),
-        c.class.name(),
-        match c.path {
+        summary.damping.name(),
+        match summary.path {
             beatlab::frf::FrfPath::Modal => "modal",
             beatlab::frf::FrfPath::Direct => "direct",
         },

@@ -148,20 +148,23 @@ impl Frf {
             .into());
         }
         let eta = damping.loss_factor;
-        let zero_col = vec![0.0; n];
-        let [mu, cu, ku] = match excitation {
-            Excitation::Force(i) if i < n => [zero_col.clone(), zero_col.clone(), zero_col.clone()],
-            Excitation::Base(r)
-                if damping
-                    .coupling
-                    .as_ref()
-                    .is_some_and(|c| r < c.inputs.len()) =>
-            {
-                damping
-                    .coupling
-                    .as_ref()
-                    .map(|c| c.column(r))
-                    .unwrap_or_default()
+        // F(Ω) = f0 + iΩ f1 − Ω² f2 in coordinates.
+        let coupling = damping.coupling.as_ref();
+        let (f0, f1, f2): (Vec<c64>, Vec<f64>, Vec<f64>) = match excitation {
+            Excitation::Force(i) if i < n => (
+                (0..n)
+                    .map(|j| c64::new(if j == i { 1.0 } else { 0.0 }, 0.0))
+                    .collect(),
+                vec![0.0; n],
+                vec![0.0; n],
+            ),
+            Excitation::Base(r) if coupling.is_some_and(|c| r < c.inputs.len()) => {
+                let [mu, cu, ku] = coupling.map(|c| c.column(r)).unwrap_or_default();
+                (
+                    ku.iter().map(|&k| c64::new(-k, -k * eta)).collect(),
+                    cu.iter().map(|c| -c).collect(),
+                    mu.iter().map(|m| -m).collect(),
+                )
             }
             _ => {
                 return Err(ModelError::OutOfRange {
@@ -172,21 +175,6 @@ impl Frf {
                 }
                 .into())
             }
-        };
-        // F(Ω) = f0 + iΩ f1 − Ω² f2 in coordinates.
-        let (f0, f1, f2): (Vec<c64>, Vec<f64>, Vec<f64>) = match excitation {
-            Excitation::Force(i) => (
-                (0..n)
-                    .map(|j| c64::new(if j == i { 1.0 } else { 0.0 }, 0.0))
-                    .collect(),
-                vec![0.0; n],
-                vec![0.0; n],
-            ),
-            Excitation::Base(_) => (
-                ku.iter().map(|&k| c64::new(-k, -k * eta)).collect(),
-                cu.iter().map(|c| -c).collect(),
-                mu.iter().map(|m| -m).collect(),
-            ),
         };
         let zero = Matrix::zeros(n);
         let c = damping.matrix.as_ref().unwrap_or(&zero);

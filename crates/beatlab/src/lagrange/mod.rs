@@ -206,18 +206,6 @@ impl Energies {
         }
     }
 
-    /// T(q, q̇) and U(q) of the expressions alone at a point, J.
-    pub fn energies_at(&self, params: &[f64], q: &[f64], v: &[f64]) -> (f64, f64) {
-        let p = self.derived.p;
-        let mut inputs = params[..p].to_vec();
-        inputs.extend_from_slice(q);
-        inputs.extend_from_slice(v);
-        let mut out = [0.0; 2];
-        let mut work = self.derived.energy.work();
-        self.derived.energy.eval(&inputs, &mut work, &mut out);
-        (out[0], out[1])
-    }
-
     /// The nonlinear equations at `params` about `q_star`, with the
     /// elements' constant M_el, K_el and C_el (dampers and damping matrix;
     /// row-major) added.
@@ -233,7 +221,8 @@ impl Energies {
     /// Instructions of the statics and motion tapes (for the documentation
     /// of costs and for tests).
     /// Instructions of the statics, motion and energy tapes, and of the
-    /// motion and energy tapes specialised to the current `params`.
+    /// motion and energy tapes specialised to `params` (the counts quoted
+    /// in bench/README.md; tests/energies.rs asserts them).
     pub fn tape_lengths(&self, params: &[f64]) -> [usize; 5] {
         let (m, e) = self.derived.specialize(params);
         [

@@ -65,12 +65,7 @@ impl DampedFreeResponse {
         let n = system.dof();
         super::modal::FreeResponse::new(system, modal, x0, v0)?;
         if damping.loss_factor > 0.0 {
-            return Err(ModelError::OutOfRange {
-                field: "loss_factor".into(),
-                value: format!("{}", damping.loss_factor),
-                allowed: "hysteretic damping K(1 + iη) is defined for harmonic motion only (it is not causal in time); use frf, or viscous damping for time responses".into(),
-            }
-            .into());
+            return Err(loss_factor_refused(damping.loss_factor));
         }
         let zero = Matrix::zeros(n);
         let c = damping.matrix.as_ref().unwrap_or(&zero);
@@ -144,6 +139,16 @@ impl DampedFreeResponse {
         }
         tr
     }
+}
+
+/// The refusal of a loss factor η in a time response.
+pub(crate) fn loss_factor_refused(eta: f64) -> crate::Error {
+    ModelError::OutOfRange {
+        field: "loss_factor".into(),
+        value: format!("{eta}"),
+        allowed: "hysteretic damping K(1 + iη) is defined for harmonic motion only (it is not causal in time); use frf, or viscous damping for time responses".into(),
+    }
+    .into()
 }
 
 /// e^{−at}·C(t) and e^{−at}·S(t) (module documentation).
