@@ -322,6 +322,12 @@ pub enum QuantityArg {
     Omega2,
     /// ω2 − ω1 in rad/s (0 where ω1 = ω2).
     Separation,
+    /// ζ1, the damping ratio of damped mode 1 (damped models).
+    Zeta1,
+    /// ζ2, the damping ratio of damped mode 2 (damped models).
+    Zeta2,
+    /// 2π/|ωd2 − ωd1| of the damped modes in s (damped models; inf where they coincide).
+    DampedBeatPeriod,
 }
 
 /// The data files of `beatlab map`.

@@ -3,8 +3,9 @@
 
 mod common;
 
-use common::{beatlab, json, read_npy_f8};
+use common::{beatlab, json, model, read_npy_f8};
 use serde_json::Value;
+use std::f64::consts::PI;
 use std::path::Path;
 
 /// Two unit masses on springs ka, kb to the ground, not coupled.
@@ -372,4 +373,63 @@ fn map_reports_a_line_of_coalescence_as_a_line() {
         let (l, w) = (p["y"].as_f64().unwrap(), p["omega_rad_s"].as_f64().unwrap());
         assert!((w - (9.81 / l).sqrt()).abs() <= 1e-12 * w, "{p}");
     }
+}
+
+#[test]
+fn map_of_the_damping_ratio_is_the_rayleigh_closed_form() {
+    // models/paper-damped.toml: ζ = 2 % at fa, fb, so α = 2ζωaωb/(ωa + ωb),
+    // β = 2ζ/(ωa + ωb) and ζ1 = α/(2ω1) + βω1/2 in every cell.
+    let dir = tempfile::tempdir().unwrap();
+    let grid = |q: &str| {
+        let out = dir.path().join(q);
+        let o = beatlab()
+            .args([
+                "map",
+                &model("paper-damped"),
+                "--x",
+                "c1=500:6000:7",
+                "--y",
+                "c2=800:9000:5",
+                "--quantity",
+                q,
+                "--files",
+                "npy",
+                "--quiet",
+                "--json",
+                "--out",
+            ])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let summary: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let (shape, v) = read_npy_f8(&std::fs::read(out.join("map.npy")).unwrap());
+        assert_eq!(shape, vec![5, 7]);
+        (summary, v)
+    };
+    let (s, zeta) = grid("zeta1");
+    assert_eq!(
+        (s["quantity"].as_str(), s["unit"].as_str()),
+        (Some("zeta1"), Some("1"))
+    );
+    let (_, omega) = grid("omega1");
+    let (wa, wb) = (2.0 * PI * 2.96852322, 2.0 * PI * 5.71081938);
+    let (alpha, beta) = (0.04 * wa * wb / (wa + wb), 0.04 / (wa + wb));
+    for (z, w) in zeta.iter().zip(&omega) {
+        let want = alpha / (2.0 * w) + beta * w / 2.0;
+        assert!((z - want).abs() <= 1e-12 * want, "ζ1 {z} vs {want}");
+    }
+    // An undamped model is refused, naming the quantity; nothing is written.
+    fails(
+        &[
+            "map",
+            "--x",
+            "c1=500:600:2",
+            "--y",
+            "c2=500:600:2",
+            "--quantity",
+            "zeta2",
+        ],
+        &["zeta2 needs a damped model", "paper"],
+    );
 }

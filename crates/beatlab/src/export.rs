@@ -219,16 +219,10 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
         let _ = write!(head, ",frequency{i}_hz");
     }
     head.push_str(",beat_period_s,degenerate");
-    // Damped models: ζ and f_d of each damped mode, and the damped T_b. A
-    // mode that turns into two real poles adds an entry, so the columns are
-    // as many as the most entries of any point, padded with nan.
-    let nd = s
-        .points
-        .iter()
-        .filter_map(|p| p.damped.as_ref())
-        .map(|d| d.damping_ratios.len())
-        .max()
-        .unwrap_or(0);
+    // Damped models: ζ and f_d of the n numbered damped modes (nan where a
+    // non-classical pair has split into real poles, which `real_poles`
+    // counts), and the damped T_b.
+    let nd = n;
     let damped = s.points.iter().all(|p| p.damped.is_some());
     if nd > 0 && damped {
         for i in 1..=nd {
@@ -237,7 +231,7 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
         for i in 1..=nd {
             let _ = write!(head, ",damped_frequency{i}_hz");
         }
-        head.push_str(",damped_beat_period_s");
+        head.push_str(",damped_beat_period_s,real_poles");
     }
     writeln!(w, "{head}")?;
     let mut buf = zmij::Buffer::new();
@@ -267,6 +261,7 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
             }
             line.push(',');
             line.push_str(buf.format(d.damped_beat_period_s.unwrap_or(f64::INFINITY)));
+            let _ = write!(line, ",{}", d.real_poles_per_s.len());
         }
         writeln!(w, "{line}")?;
     }
@@ -280,6 +275,9 @@ pub fn map_column(q: Quantity) -> &'static str {
         Quantity::Omega1 => "omega1_rad_s",
         Quantity::Omega2 => "omega2_rad_s",
         Quantity::Separation => "separation_rad_s",
+        Quantity::Zeta1 => "zeta1",
+        Quantity::Zeta2 => "zeta2",
+        Quantity::DampedBeatPeriod => "damped_beat_period_s",
     }
 }
 

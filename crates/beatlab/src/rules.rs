@@ -105,6 +105,14 @@ pub fn classical_damping_tolerance(n: usize, mass_condition: f64) -> f64 {
     residual_tolerance(2 * n, mass_condition)
 }
 
+/// The size at or below which one of n computed quantities whose largest
+/// magnitude is `top` is rounding noise and counts as exactly zero:
+/// 64·n·ε·top (a rigid-body mode's modal damping φᵀCφ ≈ 1e-16 from a damper
+/// it does not stretch; a rigid mode's component that should vanish).
+pub fn rounding_floor(n: usize, top: f64) -> f64 {
+    64.0 * n as f64 * f64::EPSILON * top
+}
+
 /// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
 /// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).
 pub const EQUILIBRIUM_RELATIVE_TOLERANCE: f64 = 1e-10;

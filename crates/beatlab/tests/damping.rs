@@ -1,8 +1,9 @@
 //! Damping against closed forms: damping ratio, damped frequency,
 //! logarithmic decrement; Rayleigh and modal ratios; classical versus
 //! non-classical (also with repeated frequencies); complex eigenvalues as
-//! roots of det(λ²M + λC + K); the dissipation function; damped sweeps;
-//! errors. Frequency responses are in tests/frf.rs.
+//! roots of det(λ²M + λC + K); the dissipation function;
+//! errors. Frequency responses are in tests/frf.rs, damped sweeps and maps
+//! in tests/damped_studies.rs.
 
 mod common;
 
@@ -10,7 +11,6 @@ use beatlab::damping::{DampedAnalysis, Damping, DampingClass};
 use beatlab::frf::{Excitation, Frf, FrfKind};
 use beatlab::modal::ModalAnalysis;
 use beatlab::model::Model;
-use beatlab::study::Spacing;
 use common::damped::*;
 use common::{assert_rel, model_path};
 use faer::c64;
@@ -200,50 +200,6 @@ fn damping_errors_name_the_field() {
         "loss_factor = -1\n[parameters]",
         "loss_factor",
     );
-}
-
-#[test]
-fn sweeps_carry_the_damping_ratios() {
-    // Rayleigh with fixed α, β: along a c3 sweep ζᵢ = α/(2ωᵢ) + βωᵢ/2 at every point.
-    let paper = std::fs::read_to_string(model_path("paper.toml")).unwrap();
-    let text = paper.replacen(
-        "[parameters]",
-        "rayleigh = { alpha = 0.8, beta = 2e-4 }\n[parameters]",
-        1,
-    );
-    let model = Model::from_toml(&text).unwrap();
-    let range = beatlab::study::ParamRange::parse("c3=100:20000:9", Spacing::Log, &model).unwrap();
-    let sweep = beatlab::study::Sweep::run(&model, &range).unwrap();
-    for p in &sweep.points {
-        let d = p.damped.as_ref().unwrap();
-        assert_eq!(d.damping, DampingClass::Classical);
-        assert_eq!(d.damping_ratios.len(), p.modes.len());
-        for (z, m) in d.damping_ratios.iter().zip(&p.modes) {
-            let w = m.omega_rad_s;
-            assert_rel(
-                z.unwrap(),
-                0.8 / (2.0 * w) + 2e-4 * w / 2.0,
-                1e-12,
-                "ζ along the sweep",
-            );
-        }
-    }
-    // Non-classical: each point equals the damped analysis of the model set there.
-    let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
-    let range = beatlab::study::ParamRange::parse("cs=200:3000:4", Spacing::Linear, &qc).unwrap();
-    let sweep = beatlab::study::Sweep::run(&qc, &range).unwrap();
-    for p in &sweep.points {
-        let mut m = qc.clone();
-        m.set_parameter("cs", p.value).unwrap();
-        let r = run(m);
-        let d = DampedAnalysis::new(&r.system, &r.modal, &r.damping).unwrap();
-        let got = p.damped.as_ref().unwrap();
-        assert_eq!(got.damping_ratios.len(), d.modes.len());
-        for (a, b) in got.damping_ratios.iter().zip(&d.modes) {
-            assert_eq!(*a, b.damping_ratio);
-        }
-        assert_eq!(got.damped_beat_period_s, d.beat_period_s);
-    }
 }
 
 #[test]

@@ -220,3 +220,139 @@ rate = { x = 1, base = -1 }
         assert_complex(h(&f, hz), want, 1e-14, &format!("H at {hz} Hz"));
     }
 }
+
+/// H of outputs `outputs` of `r` at `hz`.
+fn at(r: &Run, e: Excitation, kind: FrfKind, outputs: &[usize], hz: f64) -> Vec<c64> {
+    let f = Frf::new(&r.system, &r.modal, &r.damping, e, outputs, kind).unwrap();
+    assert_eq!(r.damping.class, DampingClass::NonClassical);
+    let mut out = vec![c64::new(0.0, 0.0); outputs.len()];
+    f.eval(hz, &mut out);
+    out
+}
+
+#[test]
+fn non_classical_rigid_body_limits_at_zero_hz() {
+    // A free chain 1 – 2 – 3 (1, 2, 3 kg) with one damper across 1 – 2: the
+    // rigid mode is undamped (Cψ = 0), the damping non-classical. At 0 Hz a
+    // force on mass 1 accelerates the whole chain at F/6 kg.
+    let chain = r#"
+coordinates = ["x1", "x2", "x3"]
+[parameters]
+k = 100
+c = 3
+[[inertia]]
+value = 1
+velocity = { x1 = 1 }
+[[inertia]]
+value = 2
+velocity = { x2 = 1 }
+[[inertia]]
+value = 3
+velocity = { x3 = 1 }
+[[spring]]
+value = "k"
+stretch = { x1 = 1, x2 = -1 }
+[[spring]]
+value = "2*k"
+stretch = { x2 = 1, x3 = -1 }
+[[damper]]
+value = "c"
+rate = { x1 = 1, x2 = -1 }
+"#;
+    let r = toml(chain);
+    let force = Excitation::Force(0);
+    for v in at(&r, force, FrfKind::Accelerance, &[0, 1, 2], 0.0) {
+        assert_complex(v, c64::new(1.0 / 6.0, 0.0), 1e-13, "accelerance at 0 Hz");
+    }
+    // The limit is that of the direct solve as f → 0.
+    for v in at(&r, force, FrfKind::Accelerance, &[0, 1, 2], 1e-5) {
+        assert_complex(v, c64::new(1.0 / 6.0, 0.0), 1e-7, "accelerance at 1e-5 Hz");
+    }
+    for kind in [FrfKind::Receptance, FrfKind::Mobility] {
+        for v in at(&r, force, kind, &[0, 1, 2], 0.0) {
+            assert_eq!(v, c64::new(f64::INFINITY, 0.0), "{kind:?} at 0 Hz");
+        }
+    }
+    // Mass 1 (2 kg) on a damper to ground (4 N·s/m), mass 2 (3 kg) on a
+    // spring to mass 1: a damped rigid-body mode. At 0 Hz both creep at
+    // v = F/c: mobility 1/c, accelerance 0, receptance ∞.
+    let creep = r#"
+coordinates = ["x1", "x2"]
+[parameters]
+[[inertia]]
+value = 2
+velocity = { x1 = 1 }
+[[inertia]]
+value = 3
+velocity = { x2 = 1 }
+[[spring]]
+value = 500
+stretch = { x1 = 1, x2 = -1 }
+[[damper]]
+value = 4
+rate = { x1 = 1 }
+"#;
+    let r = toml(creep);
+    for v in at(&r, force, FrfKind::Mobility, &[0, 1], 0.0) {
+        assert_complex(v, c64::new(0.25, 0.0), 1e-13, "mobility at 0 Hz");
+    }
+    for v in at(&r, force, FrfKind::Mobility, &[0, 1], 1e-8) {
+        assert_complex(v, c64::new(0.25, 0.0), 1e-6, "mobility at 1e-8 Hz");
+    }
+    assert_eq!(
+        at(&r, force, FrfKind::Accelerance, &[0, 1], 0.0),
+        [c64::new(0.0, 0.0); 2]
+    );
+    for v in at(&r, force, FrfKind::Receptance, &[0, 1], 0.0) {
+        assert!(v.re.is_infinite(), "receptance at 0 Hz: {v}");
+    }
+    // The same on a moving base (the damper to the base): both masses follow
+    // a slow base motion exactly, X/U → 1, and their velocity and
+    // acceleration per unit base displacement → 0.
+    let based = creep
+        .replace(
+            "coordinates = [\"x1\", \"x2\"]",
+            "coordinates = [\"x1\", \"x2\"]\ninputs = [\"u\"]",
+        )
+        .replace("rate = { x1 = 1 }", "rate = { x1 = 1, u = -1 }");
+    let r = toml(&based);
+    let base = Excitation::Base(0);
+    for v in at(&r, base, FrfKind::Receptance, &[0, 1], 0.0) {
+        assert_complex(v, c64::new(1.0, 0.0), 1e-13, "transmissibility at 0 Hz");
+    }
+    for v in at(&r, base, FrfKind::Receptance, &[0, 1], 1e-8) {
+        assert_complex(v, c64::new(1.0, 0.0), 1e-6, "transmissibility at 1e-8 Hz");
+    }
+    for kind in [FrfKind::Mobility, FrfKind::Accelerance] {
+        for v in at(&r, base, kind, &[0, 1], 0.0) {
+            assert!(v.norm() <= 1e-15, "{kind:?} at 0 Hz: {v}");
+        }
+    }
+}
+
+#[test]
+fn rayleigh_damping_acts_on_the_stretch_to_the_base() {
+    // m on a spring k to the base with C = βK: the dashpot βk is parallel to
+    // the spring, so T = (k + iΩβk)/(k − mΩ² + iΩβk) (C_u = βK_u), and a
+    // slow base motion is followed exactly.
+    let text = r#"
+coordinates = ["x"]
+inputs = ["base"]
+rayleigh = { alpha = 0, beta = 0.01 }
+[parameters]
+[[inertia]]
+value = 2
+velocity = { x = 1 }
+[[spring]]
+value = 800
+stretch = { x = 1, base = -1 }
+"#;
+    let r = toml(text);
+    let f = frf(&r, Excitation::Base(0), FrfKind::Receptance);
+    for hz in [0.0, 1.0, 20.0 / (2.0 * PI), 10.0] {
+        let w = 2.0 * PI * hz;
+        let num = c64::new(800.0, w * 8.0);
+        let want = num / (num - 2.0 * w * w);
+        assert_complex(h(&f, hz), want, 1e-13, &format!("T at {hz} Hz"));
+    }
+}

@@ -33,6 +33,9 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         QuantityArg::Omega1 => Quantity::Omega1,
         QuantityArg::Omega2 => Quantity::Omega2,
         QuantityArg::Separation => Quantity::Separation,
+        QuantityArg::Zeta1 => Quantity::Zeta1,
+        QuantityArg::Zeta2 => Quantity::Zeta2,
+        QuantityArg::DampedBeatPeriod => Quantity::DampedBeatPeriod,
     };
     let map = BeatMap::new(&model, x, y, quantity)?;
     let [ny, nx] = map.shape();

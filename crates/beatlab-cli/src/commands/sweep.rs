@@ -52,13 +52,11 @@ fn render(s: &Sweep) -> String {
     }
     let _ = write!(head, "  {:>13}", "T_b (s)");
     // Damped models: ζ of the damped modes and the damped beat period.
-    let nd = s
-        .points
-        .iter()
-        .filter_map(|p| p.damped.as_ref())
-        .map(|d| d.damping_ratios.len())
-        .max()
-        .unwrap_or(0);
+    let nd = if s.points.iter().any(|p| p.damped.is_some()) {
+        n
+    } else {
+        0
+    };
     for i in 1..=nd {
         let _ = write!(head, "  {:>9}", format!("ζ{i}"));
     }

@@ -107,6 +107,8 @@ impl Damping {
         let q_star = model.equilibrium_with(&params)?;
         // α, β solved from targets, to explain an indefinite C they cause.
         let mut rayleigh_coefficients = None;
+        // α, β in use (given or solved): they also damp the inputs' coupling.
+        let mut rayleigh_in_use = None;
         let mut c = model.assemble_viscous(&params, q_star.as_deref())?;
         let spec = model.damping_spec();
         let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
@@ -137,6 +139,7 @@ impl Damping {
             for i in 0..n * n {
                 target.as_mut_slice()[i] += alpha * m.as_slice()[i] + beta * k.as_slice()[i];
             }
+            rayleigh_in_use = Some((alpha, beta));
         }
         if let Some(md) = &spec.modal {
             let zetas: Vec<f64> = match md {
@@ -216,7 +219,17 @@ impl Damping {
             loss_factor,
             class,
             commutator,
-            coupling: model.input_coupling(&params)?,
+            coupling: model.input_coupling(&params)?.map(|mut u| {
+                // Rayleigh damping of the whole (q, u) system: C_u += αM_u + βK_u
+                // (a stiffness-proportional dashpot acts on the spring's
+                // stretch, relative to the base). Modal damping adds nothing.
+                if let Some((alpha, beta)) = rayleigh_in_use {
+                    for ((cu, mu), ku) in u.damping.iter_mut().zip(&u.mass).zip(&u.stiffness) {
+                        *cu += alpha * mu + beta * ku;
+                    }
+                }
+                u
+            }),
         })
     }
 }

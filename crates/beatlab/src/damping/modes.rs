@@ -61,6 +61,15 @@ pub struct DampedMode {
     pub shape_complex: Option<Vec<[f64; 2]>>,
 }
 
+impl DampedMode {
+    /// Whether this entry is a lone real pole of non-classical damping
+    /// (a pair that split on the real axis, or a rigid-body root): it is
+    /// not one of the numbered damped modes ([`DampedAnalysis::numbered`]).
+    pub fn is_real_pole(&self) -> bool {
+        self.overdamped && self.undamped_mode.is_none()
+    }
+}
+
 /// The self-checks of a damped modal analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DampedChecks {
@@ -155,6 +164,27 @@ impl DampedAnalysis {
     }
 }
 
+impl DampedAnalysis {
+    /// The numbered damped modes, ascending |λ|: every entry but the lone
+    /// real poles of non-classical damping ([`DampedMode::is_real_pole`]).
+    /// With classical damping (or none) the i-th is undamped mode i (an
+    /// overdamped one included, ζ ≥ 1); with non-classical damping the i-th
+    /// oscillatory pair. At most n entries: "damped mode i" (ζᵢ) of sweeps
+    /// and maps.
+    pub fn numbered(&self) -> impl Iterator<Item = &DampedMode> {
+        self.modes.iter().filter(|m| !m.is_real_pole())
+    }
+
+    /// The lone real poles of non-classical damping, 1/s (≤ 0), ascending |λ|.
+    pub fn real_poles_per_s(&self) -> Vec<f64> {
+        self.modes
+            .iter()
+            .filter(|m| m.is_real_pole())
+            .map(|m| m.eigenvalue_complex[0])
+            .collect()
+    }
+}
+
 /// A mode from its root λ (Im ≥ 0); `zeta` overrides −Re λ/|λ|.
 fn from_root(lambda: c64, zeta: Option<f64>) -> DampedMode {
     let wn = lambda.norm();
@@ -193,7 +223,7 @@ fn classical(modal: &ModalAnalysis, damping: &Damping) -> Vec<DampedMode> {
     // cᵣ at rounding level (a rigid-body mode's 1e-16 from a damper it does
     // not stretch) is zero.
     let top = cs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let floor = 64.0 * cs.len() as f64 * f64::EPSILON * top;
+    let floor = crate::rules::rounding_floor(cs.len(), top);
     modal
         .modes
         .iter()

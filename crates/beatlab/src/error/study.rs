@@ -61,6 +61,22 @@ pub enum StudyError {
         /// How many the model has.
         found: usize,
     },
+    /// A damped quantity asked of a model without damping.
+    #[error("{quantity} needs a damped model; model `{model}` has no dampers, damping matrix, Rayleigh, modal or hysteretic damping")]
+    NotDamped {
+        /// The quantity (`zeta1`, …).
+        quantity: &'static str,
+        /// The model.
+        model: String,
+    },
+    /// ζᵢ of a damped mode that does not have one at a point.
+    #[error("damped mode {mode} has no damping ratio here: {why}")]
+    NoDampingRatio {
+        /// The damped mode (1-based).
+        mode: usize,
+        /// Why (a rigid-body mode, or the pair split into real poles).
+        why: &'static str,
+    },
     /// A map whose two axes are the same parameter.
     #[error("both axes are `{name}`; a map needs two different parameters")]
     SameAxis {

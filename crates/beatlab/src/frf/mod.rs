@@ -15,7 +15,9 @@
 //!   (K(1 + iη) − Ω²M + iΩC)X = F otherwise ([`FrfPath::Direct`], O(n³));
 //!   no modal truncation;
 //! - undamped resonances hit exactly and rigid-body modes at 0 Hz give ∞,
-//!   never NaN (see [`response`]);
+//!   never NaN, and the kinds whose limit at 0 Hz is finite (the
+//!   accelerance of a free body, the mobility of a body on a damper) take
+//!   that limit, on both paths (see `response` and `zero_limit`);
 //! - peaks and antiresonances are located off the grid
 //!   ([`extrema`]): golden-section search on the exact |H| between a grid
 //!   extremum's neighbours, to rounding.
@@ -23,6 +25,7 @@
 pub mod extrema;
 mod response;
 mod summary;
+mod zero_limit;
 
 pub use extrema::{FrfExtremum, FrfPeak};
 pub use faer::c64;
@@ -36,6 +39,7 @@ use crate::modal::ModalAnalysis;
 use crate::model::System;
 use rayon::prelude::*;
 use response::{Direct, Modal};
+use zero_limit::ZeroLimit;
 
 /// The most frequencies one run may have.
 pub const MAX_FREQUENCIES: usize = 10_000_000;
@@ -184,7 +188,9 @@ impl Frf {
             .map(|m| m.shape_mass_normalized.as_slice())
             .collect();
         let project = |v: &[f64], phi: &[f64]| crate::linalg::dot(v, phi);
+        let base = matches!(excitation, Excitation::Base(_));
         let engine = if damping.class == DampingClass::NonClassical {
+            let zero = ZeroLimit::new(modal, c, eta, (&f0, &f1, &f2), base, outputs);
             Engine::Direct(Direct {
                 m: system.mass_matrix.clone(),
                 c: c.clone(),
@@ -194,6 +200,7 @@ impl Frf {
                 f0,
                 f1,
                 f2,
+                zero,
             })
         } else {
             let re: Vec<f64> = f0.iter().map(|z| z.re).collect();
@@ -205,11 +212,10 @@ impl Frf {
             // Modal damping at rounding level (a rigid-body mode's c_r of
             // 1e-16 from a damper it does not stretch) is zero.
             let top = cr.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let floor = 64.0 * n as f64 * f64::EPSILON * top;
+            let floor = crate::rules::rounding_floor(n, top);
             cr.iter_mut()
                 .filter(|v| v.abs() <= floor)
                 .for_each(|v| *v = 0.0);
-            let base = matches!(excitation, Excitation::Base(_));
             Engine::Modal(Modal {
                 omega2: modal.modes.iter().map(|m| m.eigenvalue).collect(),
                 c: cr,

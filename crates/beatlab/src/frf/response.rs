@@ -15,6 +15,7 @@
 //! of the denominator is cancelled against the kind's iΩ or −Ω² first, so
 //! mobility and accelerance at 0 Hz take their limits.
 
+use super::zero_limit::ZeroLimit;
 use crate::linalg::Matrix;
 use faer::c64;
 
@@ -163,11 +164,17 @@ pub(super) struct Direct {
     pub f0: Vec<c64>,
     pub f1: Vec<f64>,
     pub f2: Vec<f64>,
+    /// The exact values at 0 Hz when there are rigid-body modes (K singular).
+    pub zero: Option<ZeroLimit>,
 }
 
 impl Direct {
-    /// H_j(Ω) of every output into `out` (∞ where the matrix is singular).
+    /// H_j(Ω) of every output into `out` (∞ where the matrix is singular;
+    /// at 0 Hz with rigid-body modes the limits of [`ZeroLimit`]).
     pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
+        if let (0.0, Some(z)) = (w, &self.zero) {
+            return z.eval(kind, out);
+        }
         let n = self.m.dim();
         let mut a = vec![c64::new(0.0, 0.0); n * n];
         for i in 0..n {

@@ -3,9 +3,9 @@
 //! ```text
 //! [[damper]]  D += ½·value·(h·q̇ + h_u·u̇)²    ⇒  C += value·h hᵀ,  C_u += value·h h_uᵀ   (N·s/m, N·m·s/rad)
 //! damping_matrix = [[…]]                      ⇒  C += the matrix
-//! rayleigh = { alpha, beta }                  ⇒  C += α·M + β·K
+//! rayleigh = { alpha, beta }                  ⇒  C += α·M + β·K,  C_u += α·M_u + β·K_u
 //! rayleigh = { zeta = [ζa, ζb], at_hz = [fa, fb] }   α, β solved from ζ(ω) = α/(2ω) + β·ω/2
-//! modal_damping = ζ or [ζ1, …, ζn]            ⇒  C += M Φ diag(2ζᵢωᵢ) Φᵀ M   (Φ mass-normalised)
+//! modal_damping = ζ or [ζ1, …, ζn]            ⇒  C += M Φ diag(2ζᵢωᵢ) Φᵀ M   (Φ mass-normalised; C_u unchanged)
 //! loss_factor = η                             ⇒  K(1 + iη) in the frequency domain only
 //! inputs = ["road", …]                        prescribed motions u that maps may use like coordinates
 //! ```

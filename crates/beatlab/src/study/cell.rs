@@ -11,6 +11,12 @@
 //! separation    ω₂ − ω₁              (rad/s; 0 when degenerate)
 //! ```
 //!
+//! Damped models also map ζ₁, ζ₂ (the damping ratios of damped modes 1
+//! and 2, dimensionless) and the damped beat period 2π/|ω_d2 − ω_d1| (s):
+//! those cells need the damped modal analysis (`engine::damped`), and keep
+//! the undamped gap below (so `degenerate_cells` and the coalescence points
+//! are those of the undamped ω₁ = ω₂).
+//!
 //! with ω₂ − ω₁ = (k²₂ − k²₁)/(ω₁ + ω₂) and the degenerate rule of
 //! [`crate::modal::is_degenerate`] (ω₂ − ω₁ ≤ 1e-9·ω₂), exactly as `modes`
 //! applies them ([`BeatPeriod::from_eigenvalues`]). Each cell also carries its
@@ -35,16 +41,41 @@ pub enum Quantity {
     Omega2,
     /// ω₂ − ω₁, rad/s.
     Separation,
+    /// ζ₁ of damped mode 1 (damped models), dimensionless.
+    Zeta1,
+    /// ζ₂ of damped mode 2 (damped models), dimensionless.
+    Zeta2,
+    /// 2π/|ω_d2 − ω_d1| of the two lowest oscillatory damped modes (damped
+    /// models), s; +∞ when they coincide or fewer than two oscillate.
+    DampedBeatPeriod,
 }
 
 impl Quantity {
     /// Every quantity.
-    pub const ALL: [Self; 4] = [
+    pub const ALL: [Self; 7] = [
         Self::BeatPeriod,
         Self::Omega1,
         Self::Omega2,
         Self::Separation,
+        Self::Zeta1,
+        Self::Zeta2,
+        Self::DampedBeatPeriod,
     ];
+
+    /// Whether the quantity needs the damped modal analysis of each cell.
+    pub fn is_damped(self) -> bool {
+        matches!(self, Self::Zeta1 | Self::Zeta2 | Self::DampedBeatPeriod)
+    }
+
+    /// What the undamped kernels compute for it: itself, or T_b for a damped
+    /// quantity (whose cells keep only the undamped gap).
+    pub(crate) fn kernel(self) -> Self {
+        if self.is_damped() {
+            Self::BeatPeriod
+        } else {
+            self
+        }
+    }
 
     /// Its name on the command line.
     pub fn name(self) -> &'static str {
@@ -53,14 +84,18 @@ impl Quantity {
             Self::Omega1 => "omega1",
             Self::Omega2 => "omega2",
             Self::Separation => "separation",
+            Self::Zeta1 => "zeta1",
+            Self::Zeta2 => "zeta2",
+            Self::DampedBeatPeriod => "damped-beat-period",
         }
     }
 
-    /// Its SI unit.
+    /// Its SI unit (`1` for a ratio).
     pub fn unit(self) -> &'static str {
         match self {
-            Self::BeatPeriod => "s",
-            _ => "rad/s",
+            Self::BeatPeriod | Self::DampedBeatPeriod => "s",
+            Self::Zeta1 | Self::Zeta2 => "1",
+            Self::Omega1 | Self::Omega2 | Self::Separation => "rad/s",
         }
     }
 }
@@ -77,12 +112,13 @@ pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
         relative_gap(ev[0], ev[1])
     };
     let gap = gap * gap;
-    let value = match q {
+    let value = match q.kernel() {
         Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
         Quantity::Omega1 => ev[0].sqrt(),
         Quantity::Omega2 => ev[1].sqrt(),
         Quantity::Separation if b.degenerate => 0.0,
         Quantity::Separation => b.omega_difference_rad_s,
+        Quantity::Zeta1 | Quantity::Zeta2 | Quantity::DampedBeatPeriod => f64::NAN,
     };
     (value, gap)
 }
@@ -98,6 +134,7 @@ mod tests {
         let ev = [100.0, 121.0];
         let want = [2.0 * PI, 10.0, 11.0, 1.0];
         for (q, w) in Quantity::ALL.into_iter().zip(want) {
+            assert!(!q.is_damped());
             let (v, g) = cell_value(q, ev);
             assert!((v - w).abs() <= 4.0 * f64::EPSILON * w, "{q:?}: {v} vs {w}");
             assert!((g - 1.0 / 121.0).abs() <= 4.0 * f64::EPSILON / 121.0);

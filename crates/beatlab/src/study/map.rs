@@ -139,6 +139,13 @@ impl<'m> BeatMap<'m> {
             }
             .into());
         }
+        if quantity.is_damped() && !model.is_damped() {
+            return Err(StudyError::NotDamped {
+                quantity: quantity.name(),
+                model: model.name().into(),
+            }
+            .into());
+        }
         let points = x.count() as u64 * y.count() as u64;
         if points > MAX_MAP_POINTS as u64 {
             return Err(StudyError::TooManyPoints {

@@ -51,11 +51,14 @@ pub struct SweepPoint {
 pub struct DampedPoint {
     /// `none`, `classical` or `non-classical` at this point.
     pub damping: DampingClass,
-    /// ζ of each damped mode (ascending |λ|); null for rigid-body modes and
-    /// real poles of non-classical damping.
+    /// ζᵢ of the numbered damped modes ([`DampedAnalysis::numbered`]: undamped
+    /// mode i with classical damping, the i-th oscillatory pair otherwise;
+    /// at most n); null for a rigid-body mode.
     pub damping_ratios: Vec<Option<f64>>,
-    /// f_d of each damped mode, Hz (0 for real poles).
+    /// f_d of the same modes, Hz (0 for an overdamped or rigid-body mode).
     pub damped_frequencies_hz: Vec<f64>,
+    /// The lone real poles of non-classical damping, 1/s (≤ 0).
+    pub real_poles_per_s: Vec<f64>,
     /// 2π/|ω_d2 − ω_d1|, s.
     pub damped_beat_period_s: Option<f64>,
 }
@@ -173,8 +176,9 @@ fn damped_at(
         let d = DampedAnalysis::new(&system, modal, &damping)?;
         Ok(DampedPoint {
             damping: d.class,
-            damping_ratios: d.modes.iter().map(|m| m.damping_ratio).collect(),
-            damped_frequencies_hz: d.modes.iter().map(|m| m.damped_frequency_hz).collect(),
+            damping_ratios: d.numbered().map(|m| m.damping_ratio).collect(),
+            damped_frequencies_hz: d.numbered().map(|m| m.damped_frequency_hz).collect(),
+            real_poles_per_s: d.real_poles_per_s(),
             damped_beat_period_s: d.beat_period_s,
         })
     };

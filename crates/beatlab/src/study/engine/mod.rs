@@ -15,12 +15,16 @@
 //!   row, the upper entries of M, K (and C when M is constant) built for a
 //!   whole row as arrays, then solved by the row kernels of
 //!   `super::kernels`. Any cell that fails a check sends the row back to the
-//!   per-cell path, which reports the error exactly.
+//!   per-cell path, which reports the error exactly;
+//! - [`damped`]: the cells of damped quantities (ζ₁, ζ₂, damped T_b), which
+//!   take the full damped modal analysis per cell on top of the undamped
+//!   row (whose gap they keep).
 //!
 //! Every cell applies the rules of [`super::cell`] and `crate::rules`.
 //! Units: parameters SI, eigenvalues λ = k² = ω² in rad²/s².
 
 pub(crate) mod assembly;
+mod damped;
 pub(crate) mod pencil;
 mod row_solve;
 pub(crate) mod rows;
@@ -203,17 +207,45 @@ impl<'m> Engine<'m> {
         rb: &mut Option<RowBuf>,
     ) -> Result<()> {
         let y = self.ys[i];
+        self.undamped_row(i, vrow, grow, ws, rb)?;
+        if self.quantity.is_damped() {
+            let mut params = self.sys.base.clone();
+            params[self.sys.swept[1]] = y;
+            for (j, &x) in self.xs.iter().enumerate() {
+                params[self.sys.swept[0]] = x;
+                vrow[j] = damped::damped_value(self.sys.model(), &params, self.quantity).map_err(
+                    |e| Error::AtPoint {
+                        point: self.point_name(Some(x), Some(y)),
+                        cause: Box::new(e),
+                    },
+                )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Engine::row`] of the undamped kernels (`Quantity::kernel`).
+    fn undamped_row(
+        &self,
+        i: usize,
+        vrow: &mut [f64],
+        grow: &mut [f64],
+        ws: &mut Workspace,
+        rb: &mut Option<RowBuf>,
+    ) -> Result<()> {
+        let y = self.ys[i];
+        let kernel = self.quantity.kernel();
         if let (Some(plan), Some(rb)) = (&self.plan, rb.as_mut()) {
             let reduced = self.path == MapPath::General;
             let point = |x, y| self.point_name(x, y);
             plan.fill(i, y, &self.xs, rb, reduced, &point)?;
             let bad = match self.path {
                 MapPath::ClosedForm2Dof => {
-                    plan.closed_form_row(self.quantity, self.mass_min, rb, vrow, grow)
+                    plan.closed_form_row(kernel, self.mass_min, rb, vrow, grow)
                 }
                 MapPath::General => {
                     let mass_min = self.pencil.as_ref().map(Pencil::mass_min);
-                    plan.general_row(self.quantity, &mut ws.pencil, mass_min, rb, vrow, grow)
+                    plan.general_row(kernel, &mut ws.pencil, mass_min, rb, vrow, grow)
                 }
             };
             if !bad {
@@ -221,7 +253,7 @@ impl<'m> Engine<'m> {
             }
         }
         for (j, &x) in self.xs.iter().enumerate() {
-            (vrow[j], grow[j]) = cell_value(self.quantity, self.eigenvalues_at(x, y, ws)?);
+            (vrow[j], grow[j]) = cell_value(kernel, self.eigenvalues_at(x, y, ws)?);
         }
         Ok(())
     }

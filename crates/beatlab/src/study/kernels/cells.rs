@@ -84,7 +84,11 @@ pub(crate) fn three_dof_row(
 macro_rules! by_quantity {
     ($q:expr, $f:ident::<_ $(, $c:tt)*>($($arg:expr),*)) => {
         match $q {
-            Quantity::BeatPeriod => $f::<0 $(, $c)*>($($arg),*),
+            // A damped quantity's cells keep the undamped T_b's gap (`Quantity::kernel`).
+            Quantity::BeatPeriod
+            | Quantity::Zeta1
+            | Quantity::Zeta2
+            | Quantity::DampedBeatPeriod => $f::<0 $(, $c)*>($($arg),*),
             Quantity::Omega1 => $f::<1 $(, $c)*>($($arg),*),
             Quantity::Omega2 => $f::<2 $(, $c)*>($($arg),*),
             Quantity::Separation => $f::<3 $(, $c)*>($($arg),*),
