@@ -123,6 +123,29 @@ pub struct ModesArgs {
     #[arg(long)]
     pub equations: bool,
 
+    /// Report only the N lowest modes (all by default; required with --sparse).
+    #[arg(long, value_name = "N")]
+    pub count: Option<usize>,
+
+    /// Sparse path: the N modes at or above this frequency (e.g. "50 Hz").
+    #[arg(long, value_name = "HZ", requires = "count")]
+    pub above: Option<String>,
+
+    /// Leave the shape vectors out of the JSON and the text.
+    #[arg(long)]
+    pub no_shapes: bool,
+
+    /// Write the mass-normalised shapes to FILE.npy (float64, n × count,
+    /// column j = mode j).
+    #[arg(long, value_name = "FILE.npy")]
+    pub shapes_out: Option<std::path::PathBuf>,
+
+    /// Use the sparse path (shift-invert Lanczos on a sparse Cholesky
+    /// factor) for the --count lowest modes; chosen automatically for models
+    /// with more than 5000 coordinates.
+    #[arg(long)]
+    pub sparse: bool,
+
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,

@@ -331,12 +331,19 @@ fn a_directory_as_model() {
 
 #[test]
 fn too_many_coordinates() {
-    let names: Vec<String> = (0..5000).map(|i| format!("\"q{i}\"")).collect();
-    let text = format!("coordinates = [{}]\n", names.join(","));
+    // Past the dense limit a matrix written out as rows is refused before
+    // its 6000 × 6000 entries are read; past 10⁷ names, any model.
+    let names: Vec<String> = (0..6000).map(|i| format!("\"q{i}\"")).collect();
+    let text = format!("coordinates = [{}]\nmass_matrix = [[1]]\n", names.join(","));
     model_case(
         text.as_bytes(),
         &["modes", "m.toml"],
-        &["m.toml: coordinates = 5000 names is out of range"],
+        &["m.toml: coordinates = 6000 degrees of freedom is out of range: mass_matrix forms dense n × n matrices and needs n ≤ 5000"],
+    );
+    model_case(
+        b"coordinates = { count = 10000001 }\n",
+        &["modes", "m.toml"],
+        &["m.toml: coordinates.count = 10000001 is out of range: an integer from 1 to 10000000"],
     );
 }
 

@@ -102,6 +102,37 @@ impl ModesReport {
     }
 }
 
+/// Whether a result carries the mode shape vectors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shapes {
+    /// Every shape (the default).
+    Include,
+    /// No shape vectors (`--no-shapes`): the JSON of a mode then has no
+    /// `shape_unit`, `shape_mass_normalized` or `amplitude_ratios`.
+    Omit,
+}
+
+impl ModesReport {
+    /// Keeps the lowest `count` modes (all of them when `None` or ≥ n) and
+    /// the beat periods among them; with [`Shapes::Omit`] drops their shape
+    /// vectors. The self-checks are those of the whole analysis, which
+    /// every mode passed.
+    pub fn select(mut self, count: Option<usize>, shapes: Shapes) -> Self {
+        if let Some(c) = count {
+            self.modes.truncate(c);
+            self.beat_periods.retain(|b| b.modes[1] <= c);
+        }
+        if shapes == Shapes::Omit {
+            for m in &mut self.modes {
+                m.shape_unit = Vec::new();
+                m.shape_mass_normalized = Vec::new();
+                m.amplitude_ratios = Vec::new();
+            }
+        }
+        self
+    }
+}
+
 /// Serialises parameters as an ordered `{name: value_si}` map.
 pub fn parameters_as_map<S: Serializer>(
     p: &[Parameter],

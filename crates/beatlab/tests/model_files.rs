@@ -133,11 +133,25 @@ fn deep_expressions_in_a_file_are_refused() {
 
 #[test]
 fn too_many_coordinates_are_refused() {
-    let names: Vec<String> = (0..1001).map(|i| format!("\"x{i}\"")).collect();
-    let text = format!("coordinates = [{}]\n", names.join(","));
-    let r = Model::from_toml(&text).unwrap_err().report();
+    // Past the dense limit a model reads, but its dense assembly refuses
+    // (without allocating the n × n matrices); past 10⁷ nothing is read.
+    let n = beatlab::model::MAX_DENSE_DOF + 1;
+    let names: Vec<String> = (0..n).map(|i| format!("\"x{i}\"")).collect();
+    let text = format!(
+        "coordinates = [{}]\n[[inertia]]\nvalue = 1\nvelocity = {{ x0 = 1 }}\n",
+        names.join(",")
+    );
+    let model = Model::from_toml(&text).unwrap();
+    let r = model.assemble().unwrap_err().report();
     assert!(
-        r.contains("coordinates") && r.contains("at most 1000"),
+        r.contains(&format!("{n} degrees of freedom")) && r.contains("n ≤ 5000"),
+        "{r}"
+    );
+    let r = Model::from_toml("coordinates = { count = 10000001 }")
+        .unwrap_err()
+        .report();
+    assert!(
+        r.contains("coordinates.count = 10000001") && r.contains("1 to 10000000"),
         "{r}"
     );
 }

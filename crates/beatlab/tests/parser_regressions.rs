@@ -104,11 +104,19 @@ fn deep_expressions_are_refused_with_the_column() {
 }
 
 /// A model of 10⁵ coordinates asked for dense 10⁵ × 10⁵ matrices (80 GB):
-/// an abort, not an error.
+/// an abort, not an error. Now it reads (the sparse path can take it) and
+/// the dense assembly refuses it before allocating.
 #[test]
 fn models_with_too_many_coordinates_are_refused() {
     let names: Vec<String> = (0..100_000).map(|i| format!("\"q{i}\"")).collect();
-    let text = format!("coordinates = [{}]\n", names.join(","));
-    let e = Model::from_toml(&text).unwrap_err();
-    assert!(e.report().contains("100000 names"), "{}", e.report());
+    let text = format!(
+        "coordinates = [{}]\n[[inertia]]\nvalue = 1\nvelocity = {{ q0 = 1 }}\n",
+        names.join(",")
+    );
+    let e = Model::from_toml(&text).unwrap().assemble().unwrap_err();
+    assert!(
+        e.report().contains("100000 degrees of freedom"),
+        "{}",
+        e.report()
+    );
 }

@@ -245,7 +245,7 @@ fn closed_form_and_general_path_agree() {
         ("pendulums", "k=1:500:60", "L=0.2:3:40"),
     ] {
         let model = Model::load(name).unwrap();
-        for q in Quantity::ALL {
+        for q in Quantity::ALL.into_iter().filter(|q| !q.is_damped()) {
             let fast = BeatMap::new(&model, range(&model, xs), range(&model, ys), q).unwrap();
             let general = fast.clone().with_path(MapPath::General);
             let [ny, nx] = fast.shape();

@@ -158,31 +158,35 @@ pub fn run(args: &FrfArgs) -> Result<()> {
     Ok(())
 }
 
+/// A frequency in Hz (a bare number, or with a unit of frequency; rad/s is
+/// refused so that ω is never taken for f).
+pub(super) fn parse_hz(field: &str, v: &str) -> Result<f64> {
+    if v.contains("rad") {
+        bail!(
+            "{field} = \"{}\": give frequencies in Hz (or kHz), not rad/s",
+            v.trim()
+        );
+    }
+    let q = parse_quantity(field, v, None)?;
+    if let Some(d) = q.dimension {
+        if d != Dimension::FREQUENCY {
+            bail!(
+                "{field} = \"{}\" is {}, but must be a frequency",
+                v.trim(),
+                d.describe()
+            );
+        }
+    }
+    Ok(q.si)
+}
+
 /// START:STOP:COUNT, frequencies in Hz unless a unit is given.
 fn parse_grid(text: &str, spacing: Spacing) -> Result<Vec<f64>> {
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, c] = parts.as_slice() else {
         bail!("--freq = \"{text}\": expected START:STOP:COUNT, e.g. 0.1:50:2000 (Hz)");
     };
-    let q = |field: &str, v: &str| -> Result<f64> {
-        if v.contains("rad") {
-            bail!(
-                "{field} = \"{}\": give frequencies in Hz (or kHz), not rad/s",
-                v.trim()
-            );
-        }
-        let q = parse_quantity(field, v, None)?;
-        if let Some(d) = q.dimension {
-            if d != Dimension::FREQUENCY {
-                bail!(
-                    "{field} = \"{}\" is {}, but must be a frequency",
-                    v.trim(),
-                    d.describe()
-                );
-            }
-        }
-        Ok(q.si)
-    };
+    let q = parse_hz;
     let start = q("--freq START", a)?;
     let stop = q("--freq STOP", b)?;
     let count: usize = c

@@ -4,6 +4,7 @@ mod equations;
 pub mod frf;
 mod map;
 mod modes;
+mod modes_sparse;
 mod paper;
 mod plot;
 mod simulate;

@@ -3,15 +3,43 @@
 use super::load_model;
 use crate::cli::ModesArgs;
 use crate::format::{g, opt, vec};
+use anyhow::Context;
 use beatlab::linalg::Matrix;
-use beatlab::report::ModesReport;
+use beatlab::report::{ModesReport, Shapes};
 use std::fmt::Write;
+use std::io::Write as _;
 
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     let model = load_model(&args.model)?;
-    let report = ModesReport::new(&model)?;
+    check_count(args.count, model.dof())?;
+    if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
+        return super::modes_sparse::run(args, &model);
+    }
+    if args.above.is_some() {
+        anyhow::bail!("--above selects modes on the sparse path: add --sparse");
+    }
+    let report = ModesReport::new(&model)?.select(args.count, Shapes::Include);
+    if let Some(path) = &args.shapes_out {
+        let columns: Vec<&[f64]> = report
+            .modes
+            .iter()
+            .map(|m| m.shape_mass_normalized.as_slice())
+            .collect();
+        write_shapes(path, &columns)?;
+    }
+    let shapes = if args.no_shapes {
+        Shapes::Omit
+    } else {
+        Shapes::Include
+    };
+    let report = report.select(None, shapes);
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        // Streamed through a buffer: the JSON of a large model (n = 1000
+        // holds 4·10⁶ numbers) is never held whole in memory.
+        let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
+        serde_json::to_writer_pretty(&mut out, &report)?;
+        writeln!(out)?;
+        out.flush()?;
     } else {
         print!("{}", render(&model, &report));
         if args.equations {
@@ -20,6 +48,39 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// Refuses `--count 0` and a count above the number of modes.
+pub(super) fn check_count(count: Option<usize>, n: usize) -> anyhow::Result<()> {
+    match count {
+        Some(0) => anyhow::bail!("--count = 0 is out of range: ask for at least 1 mode"),
+        Some(c) if c > n => {
+            anyhow::bail!("--count = {c} is out of range: the model has {n} modes")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// `FILE.npy`: float64, shape (n, count), column j the mass-normalised
+/// shape of mode j + 1; written atomically.
+pub(super) fn write_shapes(path: &std::path::Path, columns: &[&[f64]]) -> anyhow::Result<()> {
+    let n = columns.first().map_or(0, |c| c.len());
+    crate::output::write_atomic_with(path, |w| {
+        let mut npy = beatlab::study::NpyWriter::new(w, &[n, columns.len()])?;
+        let mut row = vec![0.0; columns.len()];
+        for i in 0..n {
+            for (r, c) in row.iter_mut().zip(columns) {
+                *r = c[i];
+            }
+            npy.write(&row)?;
+        }
+        npy.finish()?;
+        Ok(())
+    })
+    .with_context(|| format!("--shapes-out {}", path.display()))
+}
+
+/// The most coordinates whose M and K the text prints.
+const TEXT_MATRIX_MAX_DOF: usize = 12;
 
 /// The text report.
 pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
@@ -35,7 +96,16 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
         } else {
             "degrees of freedom"
         },
-        r.coordinates.join(", ")
+        if n <= TEXT_MATRIX_MAX_DOF {
+            r.coordinates.join(", ")
+        } else {
+            format!(
+                "{}, {}, …, {}",
+                r.coordinates[0],
+                r.coordinates[1],
+                r.coordinates[n - 1]
+            )
+        }
     );
     if !model.description().is_empty() {
         let _ = writeln!(s, "  {}", model.description());
@@ -65,14 +135,21 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
             "  M = ∂²T/∂q'∂q' at (q*, 0), K = ∂²U/∂q∂q at q* (plus any elements and matrices)"
         );
     }
-    let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
-    coefficients(&mut s, "a", &r.mass_matrix);
-    let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
-    coefficients(&mut s, "c", &r.stiffness_matrix);
-    let _ = writeln!(s, "\nM =");
-    matrix(&mut s, &r.mass_matrix);
-    let _ = writeln!(s, "K =");
-    matrix(&mut s, &r.stiffness_matrix);
+    if n <= TEXT_MATRIX_MAX_DOF {
+        let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
+        coefficients(&mut s, "a", &r.mass_matrix);
+        let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
+        coefficients(&mut s, "c", &r.stiffness_matrix);
+        let _ = writeln!(s, "\nM =");
+        matrix(&mut s, &r.mass_matrix);
+        let _ = writeln!(s, "K =");
+        matrix(&mut s, &r.stiffness_matrix);
+    } else {
+        let _ = writeln!(
+            s,
+            "\nM and K: {n} × {n}, not printed above {TEXT_MATRIX_MAX_DOF} coordinates (--json has them)"
+        );
+    }
     if let Some(p) = &r.characteristic_polynomial {
         let _ = writeln!(
             s,
@@ -89,21 +166,31 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
         );
     }
     let _ = writeln!(s, "\nmodes (K − k² M) φ = 0");
+    let shapes = r.modes.first().is_some_and(|m| !m.shape_unit.is_empty());
     let _ = writeln!(
         s,
-        "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}  shape (unit length)",
-        "mode", "k² (rad²/s²)", "ω (rad/s)", "f (Hz)", "period (s)"
+        "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}",
+        "mode",
+        "k² (rad²/s²)",
+        "ω (rad/s)",
+        "f (Hz)",
+        "period (s)",
+        if shapes { "  shape (unit length)" } else { "" }
     );
     for m in &r.modes {
         let _ = writeln!(
             s,
-            "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}  {}{}",
+            "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}{}",
             m.index,
             g(m.eigenvalue, 12),
             g(m.omega_rad_s, 10),
             g(m.frequency_hz, 9),
             opt(m.period_s, 9, "∞"),
-            vec(&clean(&m.shape_unit), 7),
+            if shapes {
+                format!("  {}", vec(&clean(&m.shape_unit), 7))
+            } else {
+                String::new()
+            },
             if m.rigid_body {
                 "  (rigid-body mode)"
             } else {
@@ -111,6 +198,18 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
             }
         );
     }
+    if shapes {
+        mass_normalised_and_ratios(&mut s, r);
+    }
+    beats(&mut s, r);
+    if let Some(d) = &r.damped {
+        damped(&mut s, d);
+    }
+    checks(&mut s, r);
+    s
+}
+
+fn mass_normalised_and_ratios(s: &mut String, r: &ModesReport) {
     let _ = writeln!(s, "\nmass-normalised shapes (φᵀ M φ = 1)");
     for m in &r.modes {
         let _ = writeln!(
@@ -139,6 +238,9 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
             .collect();
         let _ = writeln!(s, "  r{} = [{}]", m.index, ratios.join(", "));
     }
+}
+
+fn beats(s: &mut String, r: &ModesReport) {
     let _ = writeln!(s, "\nbeat period T_b = 2π/|ω_{{i+1}} − ω_i|");
     if r.beat_periods.is_empty() {
         let _ = writeln!(s, "  (one mode: no beat)");
@@ -158,9 +260,9 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
             tb
         );
     }
-    if let Some(d) = &r.damped {
-        damped(&mut s, d);
-    }
+}
+
+fn checks(s: &mut String, r: &ModesReport) {
     let c = &r.checks;
     let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
     let _ = writeln!(
@@ -191,7 +293,6 @@ pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
         );
     }
     let _ = writeln!(s, "  all passed");
-    s
 }
 
 /// The damped modes of a damped model.

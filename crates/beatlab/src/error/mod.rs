@@ -15,10 +15,12 @@
 //! message. No variant carries command-line words: the CLI adds the option
 //! as context. The CLI maps every error to exit status 2.
 
+mod matrix_file;
 mod model;
 mod numeric;
 mod study;
 
+pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
 pub use numeric::{EigenFailure, NumericError};
 pub use study::StudyError;
@@ -79,6 +81,9 @@ pub enum Error {
     /// The set-up of a sweep or map.
     #[error(transparent)]
     Study(#[from] StudyError),
+    /// A matrix file (Matrix Market or `.npy`) that cannot be read.
+    #[error(transparent)]
+    MatrixFile(#[from] MatrixFileError),
     /// A file could not be read or written.
     #[error("{path}")]
     Io {

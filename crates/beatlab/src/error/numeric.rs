@@ -100,6 +100,132 @@ pub enum NumericError {
         /// The largest |∂U/∂qᵢ| there.
         residual: f64,
     },
+    /// A coordinate triplet of a sparse matrix outside the matrix, or with a
+    /// non-finite value.
+    #[error("sparse matrix entry ({row}, {col}) = {value:e} of a {dim} × {dim} matrix: {reason}")]
+    SparseEntry {
+        /// Row index (0-based).
+        row: usize,
+        /// Column index (0-based).
+        col: usize,
+        /// The value given.
+        value: f64,
+        /// The dimension n.
+        dim: usize,
+        /// What is wrong (`index out of range`, `value is not finite`).
+        reason: &'static str,
+    },
+    /// A sparse matrix that must be symmetric is not: a_ij and a_ji differ by
+    /// more than 16·ε·max|a|.
+    #[error("sparse matrix is not symmetric: entry ({row}, {col}) = {value:e} but ({col}, {row}) = {transposed:e} (tolerance {tolerance:.3e} = 16ε·max|a|)")]
+    SparseAsymmetric {
+        /// Row index i (0-based).
+        row: usize,
+        /// Column index j (0-based).
+        col: usize,
+        /// a_ij (duplicates summed).
+        value: f64,
+        /// a_ji (0 if not given).
+        transposed: f64,
+        /// The tolerance 16·ε·max|a|.
+        tolerance: f64,
+    },
+    /// The matrices of a pencil have different dimensions.
+    #[error("{what}: dimensions differ ({left} and {right})")]
+    DimensionMismatch {
+        /// Which matrices (`mass and stiffness`).
+        what: &'static str,
+        /// The first dimension.
+        left: usize,
+        /// The second dimension.
+        right: usize,
+    },
+    /// A sparse LLᵀ factorisation met a non-positive pivot.
+    #[error("{matrix}{} is not positive definite (sparse Cholesky: non-positive pivot at coordinate {coordinate}){}", shift_at(.shift), shift_advice(.shift))]
+    SparseNotPositiveDefinite {
+        /// The matrix (`K − σM`, `the mass matrix M`, `the matrix`).
+        matrix: &'static str,
+        /// σ (rad²/s²) when the matrix is K − σM.
+        shift: Option<f64>,
+        /// The coordinate (0-based, original order) of the failing pivot.
+        coordinate: usize,
+    },
+    /// An unpivoted sparse LDLᵀ factorisation met an exactly zero pivot.
+    #[error("K − σM{} has a zero pivot at coordinate {coordinate} (unpivoted LDLᵀ): σ is numerically an eigenvalue; move σ", shift_at(.shift))]
+    SparseZeroPivot {
+        /// σ (rad²/s²), when known.
+        shift: Option<f64>,
+        /// The coordinate (0-based, original order) of the zero pivot.
+        coordinate: usize,
+    },
+    /// faer could not factorise (out of memory, index overflow).
+    #[error("sparse factorisation failed: {reason}")]
+    SparseFactorization {
+        /// faer's error.
+        reason: String,
+    },
+    /// A numeric refactorisation was given a matrix of another pattern.
+    #[error("sparse refactorisation: the matrix has another pattern ({nnz} entries; the symbolic factorisation has {expected})")]
+    SparsePatternMismatch {
+        /// Entries of the matrix given.
+        nnz: usize,
+        /// Entries of the symbolic factorisation's pattern.
+        expected: usize,
+    },
+    /// An impossible number of modes, or a shift that cannot be used.
+    #[error("{count} modes of a pencil of dimension {dim} with σ = {shift:e} rad²/s²: {reason}")]
+    SparseModeRequest {
+        /// Modes requested.
+        count: usize,
+        /// The dimension n.
+        dim: usize,
+        /// The shift σ.
+        shift: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// The shift-invert Lanczos iteration did not converge.
+    #[error("shift-invert Lanczos: {converged} of {wanted} modes converged after {iterations} steps and {restarts} restarts (largest relative Ritz residual {residual:.3e}, tolerance {tolerance:.3e})")]
+    LanczosNotConverged {
+        /// Converged modes.
+        converged: usize,
+        /// Modes wanted.
+        wanted: usize,
+        /// Operator applications.
+        iterations: usize,
+        /// Thick restarts.
+        restarts: usize,
+        /// The largest ρ/|θ| among the wanted Ritz pairs.
+        residual: f64,
+        /// The tolerance on ρ/|θ|.
+        tolerance: f64,
+    },
+    /// The Sturm count (inertia of K − τM) disagrees with the modes found.
+    #[error("Sturm check: K − τM at τ = {tau:e} rad²/s² has {count} eigenvalues in (σ, τ] (σ = {shift:e}) but {found} were found; results withheld")]
+    SturmMismatch {
+        /// σ, rad²/s².
+        shift: f64,
+        /// τ, rad²/s² (just above the highest mode returned).
+        tau: f64,
+        /// Eigenvalues in (σ, τ] by the inertia of K − σM and K − τM.
+        count: usize,
+        /// Eigenvalues in (σ, τ] found.
+        found: usize,
+    },
+}
+
+/// ` at σ = …` for messages about K − σM.
+fn shift_at(shift: &Option<f64>) -> String {
+    shift.map_or(String::new(), |s| format!(" at σ = {s:e} rad²/s²"))
+}
+
+/// What to do when K − σM has no Cholesky factor.
+fn shift_advice(shift: &Option<f64>) -> &'static str {
+    if shift.is_some() {
+        ": σ lies above an eigenvalue, or K is indefinite; take σ below the lowest eigenvalue (σ < 0 when K has rigid-body modes), or a shift inside the spectrum"
+    } else {
+        ""
+    }
 }
 
 /// How an eigenvalue iteration failed.

@@ -14,9 +14,10 @@
 //! characteristic polynomial must agree with the solver's eigenvalues to
 //! τ_poly = 64·ε·max(1, κ(M)) relative to the largest eigenvalue.
 
+use super::products::ModeProducts;
 use super::{CharacteristicPolynomial, Mode};
 use crate::error::{NumericError, Result};
-use crate::linalg::{dot, norm2, Matrix};
+use crate::linalg::Matrix;
 use serde::Serialize;
 
 /// The values of the self-checks and the tolerances they met.
@@ -41,33 +42,33 @@ impl SelfChecks {
         mass: &Matrix,
         stiffness: &Matrix,
         modes: &[Mode],
+        products: &ModeProducts,
         condition: f64,
         poly: Option<&CharacteristicPolynomial>,
     ) -> Result<Self> {
         let n = mass.dim();
         let (mn, kn) = (mass.norm_fro(), stiffness.norm_fro());
+        // From KΦ and MΦ of the solver's vectors (the modes' shapes are the
+        // same up to sign, which neither check sees).
+        let p = products;
         let mut residual_max = 0.0f64;
-        for m in modes {
-            let phi = &m.shape_mass_normalized;
-            let kphi = stiffness.mul_vec(phi);
-            let mphi = mass.mul_vec(phi);
-            let r: Vec<f64> = kphi
-                .iter()
-                .zip(&mphi)
-                .map(|(a, b)| a - m.eigenvalue * b)
-                .collect();
-            let scale = (kn + m.eigenvalue.abs() * mn) * norm2(phi);
+        for (j, m) in modes.iter().enumerate() {
+            let lambda = m.eigenvalue;
+            let r2: f64 = (0..n)
+                .map(|i| (p.kphi[(i, j)] - lambda * p.mphi[(i, j)]).powi(2))
+                .sum();
+            let scale = (kn + lambda.abs() * mn) * p.phi.col(j).norm_l2();
             if scale > 0.0 {
-                residual_max = residual_max.max(norm2(&r) / scale);
+                residual_max = residual_max.max(r2.sqrt() / scale);
             }
         }
+        // ΦᵀMΦ − I as one product.
+        let gram = p.phi.transpose() * &p.mphi;
         let mut orthogonality_max = 0.0f64;
-        for (i, a) in modes.iter().enumerate() {
-            let ma = mass.mul_vec(&a.shape_mass_normalized);
-            for b in &modes[i..] {
-                let target = if a.index == b.index { 1.0 } else { 0.0 };
-                orthogonality_max =
-                    orthogonality_max.max((dot(&ma, &b.shape_mass_normalized) - target).abs());
+        for i in 0..gram.nrows() {
+            for j in i..gram.ncols() {
+                let target = if i == j { 1.0 } else { 0.0 };
+                orthogonality_max = orthogonality_max.max((gram[(i, j)] - target).abs());
             }
         }
         let symmetry_max = [mass, stiffness]

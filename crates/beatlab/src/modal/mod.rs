@@ -44,6 +44,7 @@ mod charpoly;
 mod checks;
 mod eigen;
 mod graded;
+mod products;
 
 pub use crate::rules::MASS_CONDITION_LIMIT;
 use crate::rules::{
@@ -87,11 +88,15 @@ pub struct Mode {
     pub frequency_hz: f64,
     /// 2π/ω, s; `None` for a rigid-body mode.
     pub period_s: Option<f64>,
-    /// Unit-length shape, first non-zero component positive.
+    /// Unit-length shape, first non-zero component positive (empty, and
+    /// not serialised, when shapes are left out: `ModesReport::select`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub shape_unit: Vec<f64>,
     /// Shape with φᵀMφ = 1 (units 1/√kg for translational coordinates).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub shape_mass_normalized: Vec<f64>,
     /// φ_j/φ_1 for every j; `None` where φ_1 = 0.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub amplitude_ratios: Vec<Option<f64>>,
     /// Whether ω = 0 (a rigid-body mode).
     pub rigid_body: bool,
@@ -139,7 +144,8 @@ impl ModalAnalysis {
             check_mass_condition(1.0, scaled)?;
         }
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
-        let unshifted = accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, 0.0);
+        let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
+        let unshifted = accuracy::relative_bounds(mass, stiffness, &eig.values, &products, 0.0);
         let mut rigid = Vec::with_capacity(n);
         for (i, &lambda) in eig.values.iter().enumerate() {
             if lambda < -zero_tol {
@@ -180,10 +186,11 @@ impl ModalAnalysis {
             mass,
             stiffness,
             &modes,
+            &products,
             condition,
             characteristic_polynomial.as_ref(),
         )?;
-        let relative_accuracy = certify(mass, stiffness, &eig, &rigid, unshifted)?;
+        let relative_accuracy = certify(mass, stiffness, &eig, &products, &rigid, unshifted)?;
         let beats = beat::adjacent(&modes);
         Ok(Self {
             modes,
@@ -218,6 +225,7 @@ fn certify(
     mass: &Matrix,
     stiffness: &Matrix,
     eig: &GeneralizedEigen,
+    products: &products::ModeProducts,
     rigid: &[bool],
     unshifted: Option<Vec<f64>>,
 ) -> Result<Vec<Option<f64>>> {
@@ -231,7 +239,7 @@ fn certify(
     let bounds = match unshifted {
         Some(b) if !rigid.contains(&true) => Some(b),
         _ if sigma.is_finite() => {
-            accuracy::relative_bounds(mass, stiffness, &eig.values, &eig.vectors, sigma)
+            accuracy::relative_bounds(mass, stiffness, &eig.values, products, sigma)
         }
         _ => None,
     };

@@ -2,7 +2,7 @@
 //! given parameter values, with the checks that each value is finite and
 //! each inertia positive and spring non-negative.
 
-use super::{kind_section, map_key, matrix_key, ElementKind, Model, System};
+use super::{kind_section, map_key, matrix_key, ElementKind, MatrixRole, Model, System};
 use crate::error::{ModelError, Result};
 
 impl Model {
@@ -55,9 +55,12 @@ impl Model {
         &self,
         params: &[f64],
     ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
+        self.check_dense("assembling M and K")?;
         let n = self.dof();
         let mut m = crate::linalg::Matrix::zeros(n);
         let mut k = crate::linalg::Matrix::zeros(n);
+        self.add_file_matrix(MatrixRole::Mass, &mut m);
+        self.add_file_matrix(MatrixRole::Stiffness, &mut k);
         for (kind, rows) in [
             (ElementKind::Inertia, &self.mass_matrix),
             (ElementKind::Spring, &self.stiffness_matrix),
@@ -81,24 +84,7 @@ impl Model {
         let mut g = Vec::with_capacity(n);
         for el in &self.elements {
             let section = format!("{} {}", kind_section(el.kind), el.label);
-            let value = finite(&format!("{section}: value"), el.value.eval(params))?;
-            match el.kind {
-                ElementKind::Inertia if value <= 0.0 => {
-                    return Err(ModelError::NonPositiveInertia {
-                        element: section,
-                        value,
-                    }
-                    .into())
-                }
-                ElementKind::Spring if value < 0.0 => {
-                    return Err(ModelError::NegativeStiffness {
-                        element: section,
-                        value,
-                    }
-                    .into())
-                }
-                _ => {}
-            }
+            let value = element_value(el, &section, params)?;
             g.clear();
             for (idx, coef) in &el.map {
                 let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
@@ -115,7 +101,25 @@ impl Model {
     }
 }
 
-fn finite(field: &str, v: f64) -> Result<f64> {
+/// An element's value at `params`, checked: finite, inertia > 0, spring ≥ 0.
+pub(super) fn element_value(el: &super::Element, section: &str, params: &[f64]) -> Result<f64> {
+    let value = finite(&format!("{section}: value"), el.value.eval(params))?;
+    match el.kind {
+        ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
+            element: section.to_string(),
+            value,
+        }
+        .into()),
+        ElementKind::Spring if value < 0.0 => Err(ModelError::NegativeStiffness {
+            element: section.to_string(),
+            value,
+        }
+        .into()),
+        _ => Ok(value),
+    }
+}
+
+pub(super) fn finite(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {

@@ -214,6 +214,7 @@ impl Model {
         let d = &self.damping;
         !self.dampers.is_empty()
             || d.matrix.is_some()
+            || self.file_matrices.damping.is_some()
             || d.rayleigh.is_some()
             || d.modal.is_some()
             || d.loss_factor.is_some()
@@ -255,8 +256,10 @@ impl Model {
     /// # Errors
     /// As [`Model::assemble_viscous`].
     pub fn assemble_viscous_elements(&self, params: &[f64]) -> Result<Matrix> {
+        self.check_dense("assembling C")?;
         let n = self.dof();
         let mut c = Matrix::zeros(n);
+        self.add_file_matrix(super::MatrixRole::Damping, &mut c);
         if let Some(rows) = &self.damping.matrix {
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {

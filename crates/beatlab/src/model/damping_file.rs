@@ -46,7 +46,8 @@ pub(super) fn damping(mut model: Model, table: &Table) -> Result<Model> {
         }
     }
     let mut spec = DampingSpec::default();
-    if let Some(v) = table.get("damping_matrix") {
+    if let Some(v) = table.get("damping_matrix").filter(|v| !v.is_table()) {
+        model.check_dense("damping_matrix")?;
         spec.matrix = Some(expr_matrix(&model, "damping_matrix", v)?);
     }
     let expr = |model: &Model, field: &str, v: &Value| model.expr(field, &expr_text(field, v)?);

@@ -209,6 +209,7 @@ impl Model {
     pub(super) fn has_inertia(&self) -> bool {
         self.elements.iter().any(|e| e.kind == ElementKind::Inertia)
             || self.mass_matrix.is_some()
+            || self.file_matrices.mass.is_some()
             || self
                 .energies
                 .as_ref()

@@ -16,6 +16,9 @@
 //! stretch = { x1 = 1, x2 = 0.5 }
 //! # mass_matrix = [[...], ...] and stiffness_matrix = [[...], ...] may be
 //! # given directly (numbers or expressions); they add to the element sums.
+//! # Or read from files (Matrix Market, .npy), with generated names:
+//! # coordinates = { count = 1000, prefix = "q" }
+//! # stiffness_matrix = { file = "K.mtx" }
 //! # Energies, as the paper writes them (x1' is the velocity of x1); they add too:
 //! kinetic = "1/2*m1*x1'^2 + 1/2*m2*x2'^2"
 //! potential = "1/2*c1*x1^2 + 1/2*c2*(x2 - x1)^2"
@@ -31,7 +34,7 @@
 use super::toml_values::{
     array_of, check_keys, expr_matrix, expr_text, missing, str_of, table_of, wrong,
 };
-use super::{kind_section, map_key, matrix_key, ElementKind, EquilibriumText, Model};
+use super::{kind_section, map_key, matrix_key, ElementKind, EquilibriumText, MatrixRole, Model};
 use crate::error::{Error, ModelError, Result};
 use toml::{Table, Value};
 
@@ -63,7 +66,11 @@ pub const MAX_TOML_DEPTH: usize = 64;
 
 /// Parses a model from TOML text; `default_name` is its name when the text
 /// has no `name` key.
-pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
+pub(super) fn parse(
+    text: &str,
+    default_name: &str,
+    base: Option<&std::path::Path>,
+) -> Result<Model> {
     check_nesting(text)?;
     let table: Table = text
         .parse()
@@ -76,12 +83,17 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
     let coords_v = table
         .get("coordinates")
         .ok_or_else(|| missing("the model", "coordinates"))?;
-    let coords: Vec<&str> = array_of("coordinates", coords_v)?
-        .iter()
-        .enumerate()
-        .map(|(i, v)| str_of(&format!("coordinates[{}]", i + 1), v))
-        .collect::<Result<_>>()?;
-    let mut model = Model::new(&name, &coords)?;
+    let mut model = match generated_coordinates(coords_v)? {
+        Some((prefix, count)) => Model::with_generated_coordinates(&name, prefix, count)?,
+        None => {
+            let coords: Vec<&str> = array_of("coordinates", coords_v)?
+                .iter()
+                .enumerate()
+                .map(|(i, v)| str_of(&format!("coordinates[{}]", i + 1), v))
+                .collect::<Result<_>>()?;
+            Model::new(&name, &coords)?
+        }
+    };
     if let Some(d) = table.get("description") {
         model = model.with_description(str_of("description", d)?);
     }
@@ -145,11 +157,34 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
     for kind in [ElementKind::Inertia, ElementKind::Spring] {
         let key = matrix_key(kind);
         let Some(v) = table.get(key) else { continue };
+        if let Some(path) = matrix_file(key, v)? {
+            let role = match kind {
+                ElementKind::Inertia => MatrixRole::Mass,
+                ElementKind::Spring => MatrixRole::Stiffness,
+            };
+            model = model.with_matrix_file(role, path, base)?;
+            continue;
+        }
+        model.check_dense(key)?;
         let out = expr_matrix(&model, key, v)?;
         model.set_matrix(kind, out);
     }
+    if let Some(path) = table
+        .get("damping_matrix")
+        .map(|v| matrix_file("damping_matrix", v))
+    {
+        if let Some(path) = path? {
+            model = model.with_matrix_file(MatrixRole::Damping, path, base)?;
+        }
+    }
 
     model = super::damping_file::damping(model, &table)?;
+    if ["kinetic", "potential", "dissipation"]
+        .iter()
+        .any(|k| table.contains_key(*k))
+    {
+        model.check_dense("energy expressions")?;
+    }
     model = energies(model, &table)?;
     if !model.has_inertia() {
         return Err(ModelError::EmptyModel {
@@ -159,6 +194,46 @@ pub(super) fn parse(text: &str, default_name: &str) -> Result<Model> {
         .into());
     }
     Ok(model)
+}
+
+/// `coordinates = { count = N, prefix = "q" }`: (prefix, N) of the names
+/// q1 … qN (`None` for a list of names).
+fn generated_coordinates(v: &Value) -> Result<Option<(&str, usize)>> {
+    let Value::Table(t) = v else {
+        return Ok(None);
+    };
+    check_keys("coordinates", t, &["count", "prefix"])?;
+    let count = match t.get("count") {
+        Some(Value::Integer(c)) if *c >= 1 && (*c as u64) <= super::MAX_COORDINATES as u64 => {
+            *c as usize
+        }
+        Some(Value::Integer(c)) => {
+            return Err(ModelError::OutOfRange {
+                field: "coordinates.count".into(),
+                value: c.to_string(),
+                allowed: format!("an integer from 1 to {}", super::MAX_COORDINATES),
+            }
+            .into())
+        }
+        Some(other) => return Err(wrong("coordinates.count", "an integer", other)),
+        None => return Err(missing("coordinates", "count")),
+    };
+    let prefix = match t.get("prefix") {
+        Some(p) => str_of("coordinates.prefix", p)?,
+        None => "q",
+    };
+    Ok(Some((prefix, count)))
+}
+
+/// `{ file = "M.mtx" }` as the value of a matrix key: the path (`None` for
+/// a matrix written out as rows).
+fn matrix_file<'v>(key: &str, v: &'v Value) -> Result<Option<&'v str>> {
+    let Value::Table(t) = v else {
+        return Ok(None);
+    };
+    check_keys(key, t, &["file"])?;
+    let file = t.get("file").ok_or_else(|| missing(key, "file"))?;
+    Ok(Some(str_of(&format!("{key}.file"), file)?))
 }
 
 /// `kinetic`, `potential`, `equilibrium` and `equilibrium_guess`.

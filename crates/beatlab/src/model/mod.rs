@@ -28,13 +28,17 @@ mod damping;
 mod damping_file;
 mod energy;
 mod file;
+mod file_matrices;
+pub mod matrix_file;
 mod names;
 mod presets;
+mod sparse_assembly;
 mod system;
 mod toml_values;
 
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
+pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
 pub use presets::{preset, PRESETS};
 pub use system::System;
 
@@ -47,8 +51,9 @@ pub(crate) use names::{kind_section, map_key, matrix_key};
 /// The name of a model read from text without `name` and without a file.
 pub const DEFAULT_NAME: &str = "model";
 
-/// The most coordinates a model may have (its M and K are dense n × n).
-pub const MAX_COORDINATES: usize = 1000;
+/// The most coordinates a model may have. Dense commands accept at most
+/// [`MAX_DENSE_DOF`] of them; larger models take the sparse path.
+pub const MAX_COORDINATES: usize = 10_000_000;
 
 /// A named parameter with its value in SI units.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -100,6 +105,7 @@ pub struct Model {
     inputs: Vec<String>,
     dampers: Vec<Damper>,
     damping: DampingSpec,
+    file_matrices: FileMatrices,
 }
 
 impl Model {
@@ -112,7 +118,7 @@ impl Model {
     /// coordinates or units, bad expressions and malformed values, each
     /// naming the field.
     pub fn from_toml(text: &str) -> Result<Self> {
-        file::parse(text, DEFAULT_NAME)
+        file::parse(text, DEFAULT_NAME, None)
     }
 
     /// Reads a model from a TOML file. A file without `name` is named
@@ -133,7 +139,7 @@ impl Model {
             .map(|s| s.to_string_lossy().into_owned())
             .filter(|s| !s.is_empty())
             .unwrap_or_else(|| DEFAULT_NAME.to_string());
-        file::parse(&text, &stem).map_err(|cause| Error::InFile {
+        file::parse(&text, &stem, path.parent()).map_err(|cause| Error::InFile {
             path: shown,
             cause: Box::new(cause),
         })
@@ -149,6 +155,27 @@ impl Model {
             return Self::from_path(path);
         }
         preset(spec)
+    }
+
+    /// A model with the generated coordinates `prefix`1 … `prefix`N
+    /// (`coordinates = { count = N, prefix = "q" }`): distinct by
+    /// construction, so only the prefix is checked.
+    ///
+    /// # Errors
+    /// As [`Model::new`].
+    pub fn with_generated_coordinates(name: &str, prefix: &str, count: usize) -> Result<Self> {
+        if count == 0 || count > MAX_COORDINATES {
+            return Err(ModelError::OutOfRange {
+                field: "coordinates.count".into(),
+                value: count.to_string(),
+                allowed: format!("an integer from 1 to {MAX_COORDINATES}"),
+            }
+            .into());
+        }
+        check_name("coordinate", &format!("{prefix}1"))?;
+        let mut m = Self::new(name, &["q"])?;
+        m.coordinates = (1..=count).map(|i| format!("{prefix}{i}")).collect();
+        Ok(m)
     }
 
     /// Starts a model with the given coordinate names and no parameters.
@@ -171,10 +198,11 @@ impl Model {
             }
             .into());
         }
-        let mut seen: Vec<String> = Vec::new();
+        let mut seen: Vec<String> = Vec::with_capacity(coordinates.len());
+        let mut set = std::collections::HashSet::with_capacity(coordinates.len());
         for c in coordinates {
             check_name("coordinate", c)?;
-            if seen.iter().any(|s| s == c) {
+            if !set.insert(*c) {
                 return Err(ModelError::Duplicate {
                     kind: "coordinate",
                     name: c.to_string(),
@@ -195,6 +223,7 @@ impl Model {
             inputs: Vec::new(),
             dampers: Vec::new(),
             damping: DampingSpec::default(),
+            file_matrices: FileMatrices::default(),
         })
     }
 

@@ -19,9 +19,17 @@ pub const PRESETS: &[&str] = &["paper", "chain", "pendulums", "free-pair"];
 pub fn preset(name: &str) -> Result<Model> {
     match name {
         "paper" => paper(),
-        "chain" => super::file::parse(include_str!("../../../../models/chain.toml"), name),
-        "pendulums" => super::file::parse(include_str!("../../../../models/pendulums.toml"), name),
-        "free-pair" => super::file::parse(include_str!("../../../../models/free-pair.toml"), name),
+        "chain" => super::file::parse(include_str!("../../../../models/chain.toml"), name, None),
+        "pendulums" => super::file::parse(
+            include_str!("../../../../models/pendulums.toml"),
+            name,
+            None,
+        ),
+        "free-pair" => super::file::parse(
+            include_str!("../../../../models/free-pair.toml"),
+            name,
+            None,
+        ),
         _ => Err(ModelError::UnknownPreset {
             name: name.to_string(),
             suggestion: Suggestion::closest(name, PRESETS.iter().copied()),

@@ -47,11 +47,16 @@ impl<'m> Parametric<'m> {
     /// # Errors
     /// The errors of [`Model::assemble_with`] for the static part.
     pub(crate) fn new(model: &'m Model, swept: &[usize]) -> Result<Self> {
+        model.check_dense("a map")?;
         let n = model.dof();
         let base = model.parameter_values();
         let depends = |e: &Expr| swept.iter().any(|&i| e.depends_on(i));
-        let mut m_static = vec![0.0; n * n];
-        let mut k_static = vec![0.0; n * n];
+        let mut m_static = crate::linalg::Matrix::zeros(n);
+        let mut k_static = crate::linalg::Matrix::zeros(n);
+        model.add_file_matrix(crate::model::MatrixRole::Mass, &mut m_static);
+        model.add_file_matrix(crate::model::MatrixRole::Stiffness, &mut k_static);
+        let mut m_static = m_static.as_slice().to_vec();
+        let mut k_static = k_static.as_slice().to_vec();
         let mut entries = Vec::new();
         for (kind, rows) in model.direct_matrices() {
             let Some(rows) = rows else { continue };

@@ -1,0 +1,258 @@
+//! Large models: matrices read from files, generated coordinate names, and
+//! the limit of the dense commands.
+//!
+//! ```toml
+//! coordinates = { count = 1000000, prefix = "q" }   # q1 … qN
+//! mass_matrix = { file = "M.mtx" }                   # Matrix Market or .npy
+//! stiffness_matrix = { file = "K.mtx" }              # paths relative to the model file
+//! damping_matrix = { file = "C.npy" }
+//! ```
+//!
+//! A file matrix holds numbers in SI units (kg, N/m, N·s/m for translational
+//! coordinates); it adds to the elements, expression matrices and energies
+//! like a `mass_matrix = [[…]]` would. It must be n × n for the model's n
+//! coordinates and symmetric to 16ε·max|a| (the rule of [`super::System`]);
+//! formats and their errors are those of [`super::matrix_file`].
+//!
+//! Dense commands (everything but the sparse path of `modes`) form n × n
+//! matrices and refuse models with n > [`MAX_DENSE_DOF`]
+//! ([`Model::check_dense`]) with an error that says so, instead of running
+//! out of memory.
+//!
+//! # Errors
+//! [`ModelError::WrongLength`] for a matrix of the wrong size,
+//! [`ModelError::NotSymmetric`] naming the first asymmetric entry,
+//! [`ModelError::OutOfRange`] for n beyond the dense limit, and the readers'
+//! [`crate::error::MatrixFileError`]s.
+
+use super::matrix_file::{read_matrix, MatrixData};
+use super::Model;
+use crate::error::{ModelError, Result};
+use crate::linalg::Matrix;
+
+/// The most coordinates a dense command accepts (M and K as n × n dense
+/// matrices: 200 MB each at the limit).
+pub const MAX_DENSE_DOF: usize = 5000;
+
+/// Which matrix a file gives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MatrixRole {
+    /// M (`mass_matrix`).
+    Mass,
+    /// K (`stiffness_matrix`).
+    Stiffness,
+    /// C (`damping_matrix`).
+    Damping,
+}
+
+impl MatrixRole {
+    /// Its key in a model file.
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Mass => "mass_matrix",
+            Self::Stiffness => "stiffness_matrix",
+            Self::Damping => "damping_matrix",
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Mass => "mass",
+            Self::Stiffness => "stiffness",
+            Self::Damping => "damping",
+        }
+    }
+}
+
+/// A matrix read from a file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileMatrix {
+    /// The file, as written in the model (resolved against its folder).
+    pub path: String,
+    /// The values.
+    pub data: MatrixData,
+}
+
+/// The file matrices of a model.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FileMatrices {
+    /// M from a file.
+    pub mass: Option<FileMatrix>,
+    /// K from a file.
+    pub stiffness: Option<FileMatrix>,
+    /// C from a file.
+    pub damping: Option<FileMatrix>,
+}
+
+impl FileMatrices {
+    /// The matrix of `role`.
+    pub fn get(&self, role: MatrixRole) -> Option<&FileMatrix> {
+        match role {
+            MatrixRole::Mass => self.mass.as_ref(),
+            MatrixRole::Stiffness => self.stiffness.as_ref(),
+            MatrixRole::Damping => self.damping.as_ref(),
+        }
+    }
+}
+
+impl Model {
+    /// Reads the matrix of `role` from `path` (relative paths against
+    /// `base`, the model file's folder) and adds it to the model.
+    ///
+    /// # Errors
+    /// The reader's errors; a matrix that is not n × n or not symmetric.
+    pub fn with_matrix_file(
+        mut self,
+        role: MatrixRole,
+        path: &str,
+        base: Option<&std::path::Path>,
+    ) -> Result<Self> {
+        let full = match base {
+            Some(b) if std::path::Path::new(path).is_relative() => b.join(path),
+            _ => std::path::PathBuf::from(path),
+        };
+        let data = read_matrix(&full)?;
+        let n = self.dof();
+        if data.dim() != n {
+            return Err(ModelError::WrongLength {
+                field: format!("{} = {{ file = \"{path}\" }}", role.key()),
+                what: "rows and columns",
+                found: data.dim(),
+                expected: n,
+            }
+            .into());
+        }
+        check_symmetric(role, &data)?;
+        let m = FileMatrix {
+            path: full.display().to_string(),
+            data,
+        };
+        match role {
+            MatrixRole::Mass => self.file_matrices.mass = Some(m),
+            MatrixRole::Stiffness => self.file_matrices.stiffness = Some(m),
+            MatrixRole::Damping => self.file_matrices.damping = Some(m),
+        }
+        Ok(self)
+    }
+
+    /// The matrices read from files.
+    pub fn file_matrices(&self) -> &FileMatrices {
+        &self.file_matrices
+    }
+
+    /// Refuses `what` (a dense computation) when n > [`MAX_DENSE_DOF`].
+    ///
+    /// # Errors
+    /// [`ModelError::OutOfRange`] naming n and the limit.
+    pub fn check_dense(&self, what: &str) -> Result<()> {
+        let n = self.dof();
+        if n > MAX_DENSE_DOF {
+            return Err(ModelError::OutOfRange {
+                field: "coordinates".into(),
+                value: format!("{n} degrees of freedom"),
+                allowed: format!(
+                    "{what} forms dense n × n matrices and needs n ≤ {MAX_DENSE_DOF}; \
+                     for the lowest modes of a large model use `beatlab modes --sparse --count N`"
+                ),
+            }
+            .into());
+        }
+        Ok(())
+    }
+
+    /// Adds the file matrix of `role` to the dense `target`.
+    pub(crate) fn add_file_matrix(&self, role: MatrixRole, target: &mut Matrix) {
+        let Some(f) = self.file_matrices.get(role) else {
+            return;
+        };
+        let n = target.dim();
+        let t = target.as_mut_slice();
+        match &f.data {
+            MatrixData::Dense { values, .. } => {
+                t.iter_mut().zip(values).for_each(|(a, b)| *a += b);
+            }
+            MatrixData::Sparse {
+                rows, cols, values, ..
+            } => {
+                for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+                    t[i * n + j] += v;
+                }
+            }
+        }
+    }
+}
+
+/// Refuses an asymmetric matrix, naming its first asymmetric entry (1-based).
+fn check_symmetric(role: MatrixRole, data: &MatrixData) -> Result<()> {
+    let fail = |i: usize, j: usize, a: f64, b: f64| {
+        Err(ModelError::NotSymmetric {
+            matrix: role.name(),
+            row: i + 1,
+            col: j + 1,
+            a_ij: a,
+            a_ji: b,
+        }
+        .into())
+    };
+    match data {
+        MatrixData::Dense { n, values } => {
+            let n = *n;
+            let tol = 16.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..n {
+                for j in 0..i {
+                    let (a, b) = (values[i * n + j], values[j * n + i]);
+                    if (a - b).abs() > tol {
+                        return fail(i, j, a, b);
+                    }
+                }
+            }
+        }
+        MatrixData::Sparse {
+            rows, cols, values, ..
+        } => {
+            let tol = 16.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            // (min, max, value at (i, j) with i < j or i > j) sorted, then
+            // each off-diagonal pair compared with its mirror.
+            let mut lower: Vec<(usize, usize, f64)> = Vec::new();
+            let mut upper: Vec<(usize, usize, f64)> = Vec::new();
+            for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+                match i.cmp(&j) {
+                    std::cmp::Ordering::Greater => lower.push((i, j, v)),
+                    std::cmp::Ordering::Less => upper.push((j, i, v)),
+                    std::cmp::Ordering::Equal => {}
+                }
+            }
+            lower.sort_unstable_by_key(|t| (t.0, t.1));
+            upper.sort_unstable_by_key(|t| (t.0, t.1));
+            let (mut a, mut b) = (0, 0);
+            while a < lower.len() || b < upper.len() {
+                let l = lower.get(a).copied();
+                let u = upper.get(b).copied();
+                let (i, j, x, y) = match (l, u) {
+                    (Some(l), Some(u)) if (l.0, l.1) == (u.0, u.1) => {
+                        a += 1;
+                        b += 1;
+                        (l.0, l.1, l.2, u.2)
+                    }
+                    (Some(l), Some(u)) if (l.0, l.1) < (u.0, u.1) => {
+                        a += 1;
+                        (l.0, l.1, l.2, 0.0)
+                    }
+                    (Some(l), None) => {
+                        a += 1;
+                        (l.0, l.1, l.2, 0.0)
+                    }
+                    (_, Some(u)) => {
+                        b += 1;
+                        (u.0, u.1, 0.0, u.2)
+                    }
+                    (None, None) => break,
+                };
+                if (x - y).abs() > tol {
+                    return fail(i, j, x, y);
+                }
+            }
+        }
+    }
+    Ok(())
+}

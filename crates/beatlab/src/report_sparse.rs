@@ -1,0 +1,159 @@
+//! The result of `beatlab modes --sparse`: the lowest modes of a large model
+//! ([`crate::sparse::lowest_modes`]) as one serialisable report.
+//!
+//! Units: eigenvalues λ = ω² in rad²/s², ω in rad/s, f in Hz, periods in s,
+//! shapes mass-normalised (φᵀMφ = 1, 1/√kg for translational coordinates).
+//! The beat period is that of the two lowest reported modes, with the rules
+//! of [`BeatPeriod`] (T_b = 2π/|ω₂ − ω₁|, null when degenerate).
+//!
+//! The shift σ: 0 when K is positive definite; when K − 0·M has no Cholesky
+//! factor (rigid-body modes) σ = −s with s = 10⁻⁶·min_i(K_ii/M_ii) over the
+//! coordinates with K_ii > 0 (a scale below the lowest elastic eigenvalue of
+//! typical chains and grids), or, with `above_hz`, σ = (2πf)² and the modes
+//! above it.
+//!
+//! # Errors
+//! Those of [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
+
+use crate::error::{NumericError, Result};
+use crate::modal::BeatPeriod;
+use crate::model::Model;
+use crate::report::Shapes;
+use crate::sparse::{lowest_modes, Shift, SparseChecks, SparseSym};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// One mode of the sparse path.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SparseMode {
+    /// 1-based number in the whole spectrum (ν(σ) + i with `above_hz`).
+    pub index: usize,
+    /// λ = ω², rad²/s².
+    pub eigenvalue: f64,
+    /// ω, rad/s.
+    pub omega_rad_s: f64,
+    /// f, Hz.
+    pub frequency_hz: f64,
+    /// 2π/ω, s; null for a rigid-body mode.
+    pub period_s: Option<f64>,
+    /// Whether ω = 0.
+    pub rigid_body: bool,
+    /// The certified bound on |λ̂ − λ|/λ; null for a rigid-body mode.
+    pub relative_accuracy_bound: Option<f64>,
+    /// φ with φᵀMφ = 1 (absent with [`Shapes::Omit`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub shape_mass_normalized: Vec<f64>,
+}
+
+/// `beatlab modes --sparse --json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SparseModesReport {
+    /// Model name.
+    pub model: String,
+    /// n.
+    pub degrees_of_freedom: usize,
+    /// Always `sparse-shift-invert-lanczos`.
+    pub path: &'static str,
+    /// σ, rad²/s².
+    pub shift_rad2_s2: f64,
+    /// Stored entries of M, K and the factor of K − σM.
+    pub mass_nnz: usize,
+    /// Stored entries of K.
+    pub stiffness_nnz: usize,
+    /// Stored entries of the Cholesky factor.
+    pub factor_nnz: usize,
+    /// Solves with K − σM.
+    pub iterations: usize,
+    /// Thick restarts.
+    pub restarts: usize,
+    /// The modes, ascending.
+    pub modes: Vec<SparseMode>,
+    /// T_b of the two lowest reported modes, s.
+    pub beat_period_s: Option<f64>,
+    /// Whether their frequencies coincide.
+    pub degenerate: bool,
+    /// The checks every mode passed.
+    pub checks: SparseChecks,
+}
+
+impl SparseModesReport {
+    /// The `count` lowest modes of `model` (those above `above_hz` when given).
+    ///
+    /// # Errors
+    /// See the module documentation.
+    pub fn new(model: &Model, count: usize, above_hz: Option<f64>, shapes: Shapes) -> Result<Self> {
+        let (m, k) = model.assemble_sparse()?;
+        let (shift, r) = match above_hz {
+            Some(f) => (
+                Shift::above_hz(f),
+                lowest_modes(&m, &k, count, Shift::above_hz(f))?,
+            ),
+            None => match lowest_modes(&m, &k, count, Shift::Zero) {
+                Ok(r) => (Shift::Zero, r),
+                Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
+                    let s = Shift::Below(-rigid_shift(&m, &k));
+                    (s, lowest_modes(&m, &k, count, s)?)
+                }
+                Err(e) => return Err(e),
+            },
+        };
+        let modes: Vec<SparseMode> = (0..r.eigenvalues.len())
+            .map(|i| {
+                let lambda = r.eigenvalues[i];
+                let w = lambda.max(0.0).sqrt();
+                SparseMode {
+                    index: r.modes_below_shift + i + 1,
+                    eigenvalue: lambda,
+                    omega_rad_s: w,
+                    frequency_hz: w / (2.0 * PI),
+                    period_s: (!r.rigid_body[i]).then(|| 2.0 * PI / w),
+                    rigid_body: r.rigid_body[i],
+                    relative_accuracy_bound: r.checks.relative_bounds[i],
+                    shape_mass_normalized: match shapes {
+                        Shapes::Include => r.vector(i).to_vec(),
+                        Shapes::Omit => Vec::new(),
+                    },
+                }
+            })
+            .collect();
+        let beat = (modes.len() >= 2).then(|| {
+            BeatPeriod::from_eigenvalues(
+                [modes[0].index, modes[1].index],
+                modes[0].eigenvalue,
+                modes[1].eigenvalue,
+            )
+        });
+        Ok(Self {
+            model: model.name().to_string(),
+            degrees_of_freedom: model.dof(),
+            path: "sparse-shift-invert-lanczos",
+            shift_rad2_s2: shift.value(),
+            mass_nnz: m.nnz(),
+            stiffness_nnz: k.nnz(),
+            factor_nnz: r.factor_nnz,
+            iterations: r.iterations,
+            restarts: r.restarts,
+            beat_period_s: beat.as_ref().and_then(|b| b.beat_period_s),
+            degenerate: beat.is_some_and(|b| b.degenerate),
+            modes,
+            checks: r.checks,
+        })
+    }
+}
+
+/// s = 10⁻⁶·min(K_ii/M_ii) over the coordinates with K_ii > 0 (module doc);
+/// 1 when K has no positive diagonal entry.
+fn rigid_shift(m: &SparseSym, k: &SparseSym) -> f64 {
+    let (dm, dk) = (m.diagonal(), k.diagonal());
+    let s = dk
+        .iter()
+        .zip(&dm)
+        .filter(|(k, m)| **k > 0.0 && **m > 0.0)
+        .map(|(k, m)| k / m)
+        .fold(f64::INFINITY, f64::min);
+    if s.is_finite() {
+        1e-6 * s
+    } else {
+        1.0
+    }
+}

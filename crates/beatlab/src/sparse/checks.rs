@@ -1,0 +1,362 @@
+//! Self-checks of the modes returned (ascending, M-normalised), all with
+//! sparse products, O(nnz) per mode; the compensated residual r̂ and its
+//! rounding bound e (|r̂ − r| ≤ e) are `refine.rs`'s. η, ω and b are
+//! dimensionless, τ₀ is in rad²/s².
+//!
+//! ```text
+//! r_i = Kφ_i − λ_iMφ_i   per row in Dot2 (compensated), |r̂ − r| ≤ e
+//! η_i = ‖r_i‖₂ / ((‖K‖_F + |λ_i|·‖M‖_F)·‖φ_i‖₂)         backward error ≤ τ
+//! ω   = max_ij |(ΦᵀMΦ − I)_ij|                          ≤ τ
+//! τ   = 256·n·ε·max(1, κ(M))                            (rules::residual_tolerance)
+//! b_K = (‖A⁻¹r̂‖_M + ‖A⁻¹e‖_M)/‖φ‖_M · |λ − σ|/|λ|,  A = K − σM (its factor)
+//!       (A > 0: ‖A⁻¹e‖_M ≤ ‖M⁻¹e‖_M/(λ_1 − σ), no solve for e)
+//! b_M = β/(1 − β),  β = (‖M⁻¹r̂‖_M + ‖M⁻¹e‖_M)/(|λ|‖φ‖_M)
+//! |λ̂_i − λ_i|/λ_i ≤ b_i = min(b_K, b_M) ≤ RELATIVE_ACCURACY_LIMIT = 1e-8
+//! ```
+//!
+//! b_K is the bound of [`crate::modal`]'s `accuracy.rs` (see its doc for the
+//! proof), with the sparse factor of K − σM that the Lanczos already has:
+//! for σ = 0 it is ‖K⁻¹r‖_M/‖φ‖_M exactly; for σ ≠ 0 the shifted pencil's
+//! bound times |λ̂ − σ|/|λ̂| (first order); for an indefinite A (σ inside the
+//! spectrum) ‖A⁻¹e‖_M estimates ‖|A⁻¹|e‖_M. The factor |λ̂ − σ|/|λ̂| makes
+//! the bound weak for a mode far above σ (σ ≪ −λ̂, a poor guess for a free
+//! structure): a mode that then misses the limit is bounded again with the
+//! factor of K + λ̂_sM, λ̂_s the lowest mode already separated from zero
+//! (b < 1), where the factor is ≤ 2 (the dense path's choice).
+//!
+//! Rigid-body modes are [`crate::rules::is_rigid_body`] with τ₀ =
+//! 64·n·ε·‖K‖_F/λ_min(M) *and* b ≥ 1 (the bound does not separate λ̂ from
+//! 0): τ₀ grows like n^{3/2} while the elastic λ of long chains fall like
+//! n⁻², so a mode the bound separates from zero is certified or refused,
+//! never zeroed. Rigid modes are reported with λ = 0 and no bound.
+//!
+//! The Sturm count ([`Sturm`]) is taken by the entry point (`mod.rs`), which
+//! acts on a mismatch before these checks run; it is reported with them.
+//!
+//! κ(M) and λ_min(M): exact for a diagonal M; otherwise λ_max ≤ the
+//! Gershgorin bound and λ_min the Gershgorin bound when positive, else an
+//! estimate by 30 steps of inverse iteration with M's sparse Cholesky factor
+//! (which also proves M positive definite).
+//!
+//! # Errors
+//! [`NumericError::SparseNotPositiveDefinite`] (M), [`NumericError::SelfCheckFailed`]
+//! (η or ω above τ), [`NumericError::NegativeEigenvalue`] (λ̂ < −τ₀),
+//! [`NumericError::RelativeAccuracy`] (b_i above the limit).
+
+use super::factor::{Factor, FactorKind, SymbolicFactor};
+use super::kernels::{mass_gram, weighted_dot, Mass};
+use super::matrix::SparseSym;
+use super::refine::residuals;
+use crate::error::NumericError;
+use crate::rules::{
+    is_rigid_body, residual_tolerance, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT,
+};
+use serde::Serialize;
+
+/// The values of the checks the modes passed, and their tolerances.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SparseChecks {
+    /// Per mode, the normwise backward error η_i.
+    pub residuals: Vec<f64>,
+    /// max η_i.
+    pub residual_max: f64,
+    /// max |ΦᵀMΦ − I|.
+    pub orthogonality_max: f64,
+    /// τ of the residual and orthogonality checks.
+    pub tolerance: f64,
+    /// Per mode, b_i (`None` for a rigid-body mode).
+    pub relative_bounds: Vec<Option<f64>>,
+    /// [`RELATIVE_ACCURACY_LIMIT`].
+    pub relative_limit: f64,
+    /// κ₂(M) (exact for diagonal M, else an estimate).
+    pub mass_condition: f64,
+    /// τ₀, rad²/s²: |λ| at or below it (and not certified) is a rigid-body zero.
+    pub zero_tolerance: f64,
+    /// The Sturm count.
+    pub sturm: Sturm,
+}
+
+/// The inertia check: ν(τ) − ν(σ) eigenvalues lie in (σ, τ], all found.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sturm {
+    /// σ, rad²/s².
+    pub shift: f64,
+    /// τ, rad²/s², just above the highest mode.
+    pub tau: f64,
+    /// ν(σ): eigenvalues below σ.
+    pub below_shift: usize,
+    /// ν(τ): eigenvalues below τ.
+    pub below_tau: usize,
+}
+
+/// What the checks need of M: λ_min, κ, and M⁻¹ (1/d, or a factor).
+pub(super) struct MassInfo {
+    pub min_eigenvalue: f64,
+    pub condition: f64,
+    inverse: Result<Vec<f64>, Factor>,
+}
+
+impl MassInfo {
+    pub fn new(mass: &SparseSym, op: &Mass<'_>) -> Result<Self, NumericError> {
+        let not_pd = |coordinate| NumericError::SparseNotPositiveDefinite {
+            matrix: "the mass matrix M",
+            shift: None,
+            coordinate,
+        };
+        if let Mass::Diagonal(d) = op {
+            if let Some(i) = d.iter().position(|&x| !(x > 0.0)) {
+                return Err(not_pd(i));
+            }
+            let (lo, hi) = d
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+            let inverse = d.iter().map(|x| 1.0 / x).collect();
+            return Ok(Self {
+                min_eigenvalue: lo,
+                condition: hi / lo,
+                inverse: Ok(inverse),
+            });
+        }
+        let factor = SymbolicFactor::new(mass)?
+            .factor(mass, FactorKind::Llt)
+            .map_err(|e| match e {
+                NumericError::SparseNotPositiveDefinite { coordinate, .. } => not_pd(coordinate),
+                other => other,
+            })?;
+        let (g_lo, g_hi) = mass.gershgorin();
+        let lo = if g_lo > 0.0 {
+            g_lo
+        } else {
+            // 30 steps of inverse iteration: 1/‖M⁻¹x‖ → λ_min(M) from above.
+            let mut x: Vec<f64> = (0..mass.dim())
+                .map(|i| 1.0 + (i % 7) as f64 / 7.0)
+                .collect();
+            let mut mu = 0.0;
+            for _ in 0..30 {
+                let norm = weighted_dot(&x, &x, None).sqrt();
+                x.iter_mut().for_each(|v| *v /= norm);
+                factor.solve_in_place(&mut x);
+                mu = weighted_dot(&x, &x, None).sqrt();
+            }
+            1.0 / mu
+        };
+        Ok(Self {
+            min_eigenvalue: lo,
+            condition: g_hi / lo,
+            inverse: Err(factor),
+        })
+    }
+
+    /// ‖M⁻¹r‖_M = √(rᵀM⁻¹r) for each of the `ncols` columns of `r`.
+    fn inverse_norms(&self, r: &[f64], ncols: usize) -> Vec<f64> {
+        let n = r.len() / ncols;
+        match &self.inverse {
+            Ok(dinv) => r
+                .chunks(n)
+                .map(|c| weighted_dot(c, c, Some(dinv)).max(0.0).sqrt())
+                .collect(),
+            Err(f) => {
+                let mut x = r.to_vec();
+                f.solve_columns_in_place(&mut x, ncols);
+                x.chunks(n)
+                    .zip(r.chunks(n))
+                    .map(|(a, b)| weighted_dot(a, b, None).max(0.0).sqrt())
+                    .collect()
+            }
+        }
+    }
+}
+
+fn norm2(x: &[f64]) -> f64 {
+    let top = x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    if top == 0.0 {
+        return 0.0;
+    }
+    top * x.iter().map(|v| (v / top).powi(2)).sum::<f64>().sqrt()
+}
+
+/// Modes per batch of residual solves (bounds the workspace to 2·n·BATCH).
+const BATCH: usize = 8;
+
+/// The bound b_i of each mode in `modes` with the factor of K − σM
+/// (module doc; ∞ for λ̂ ≤ 0), and their backward errors η_i.
+#[allow(clippy::too_many_arguments)]
+fn bounds(
+    stiffness: &SparseSym,
+    mass: &SparseSym,
+    op: &Mass<'_>,
+    info: &MassInfo,
+    factor: &Factor,
+    shift: f64,
+    lambdas: &[f64],
+    vectors: &[f64],
+    gram: &[f64],
+    modes: &[usize],
+) -> (Vec<f64>, Vec<f64>) {
+    let (n, c) = (mass.dim(), lambdas.len());
+    let (kn, mn) = (stiffness.norm_fro(), mass.norm_fro());
+    // With A positive definite (LLᵀ), ‖A⁻¹e‖_M ≤ ‖M⁻¹e‖_M/(λ_1 − σ): no
+    // eigenvalue lies in (σ, λ̂_1) (Sturm check), and 10⁻³ covers λ̂_1's
+    // error. Otherwise e is solved for too.
+    let gap = (lambdas[0] - shift) * (1.0 - 1e-3);
+    let definite = factor.kind() == FactorKind::Llt && gap > 0.0;
+    let (mut out, mut eta, mut z) = (Vec::new(), Vec::new(), vec![0.0; n]);
+    for batch in modes.chunks(BATCH) {
+        let b = batch.len();
+        let phi: Vec<f64> = batch
+            .iter()
+            .flat_map(|&j| vectors[j * n..(j + 1) * n].iter().copied())
+            .collect();
+        let lam: Vec<f64> = batch.iter().map(|&j| lambdas[j]).collect();
+        let mut re = vec![0.0; 2 * n * b];
+        let (r, e) = re.split_at_mut(n * b);
+        residuals(stiffness, mass, &lam, &phi, r, Some(e));
+        for q in 0..b {
+            let scale = (kn + lam[q].abs() * mn) * norm2(&phi[q * n..(q + 1) * n]);
+            eta.push(if scale > 0.0 {
+                norm2(&r[q * n..(q + 1) * n]) / scale
+            } else {
+                0.0
+            });
+        }
+        let m_inv = info.inverse_norms(&re, 2 * b);
+        let solved = if definite { b } else { 2 * b };
+        factor.solve_columns_in_place(&mut re[..solved * n], solved);
+        for (q, &j) in batch.iter().enumerate() {
+            let lambda = lam[q];
+            let pn = gram[j * c + j].max(0.0).sqrt();
+            let e_part = if definite {
+                m_inv[b + q] / gap
+            } else {
+                op.norm(&re[(b + q) * n..(b + q + 1) * n], &mut z)
+            };
+            let a_inv = op.norm(&re[q * n..(q + 1) * n], &mut z) + e_part;
+            let amplification = if shift != 0.0 {
+                (lambda - shift).abs() / lambda.abs()
+            } else {
+                1.0
+            };
+            let bk = a_inv / pn * amplification;
+            let beta = (m_inv[q] + m_inv[b + q]) / (lambda.abs() * pn);
+            let bm = beta / (1.0 - beta);
+            let bound = if bm > 0.0 && bm < bk { bm } else { bk };
+            out.push(if lambda > 0.0 && bound.is_finite() {
+                bound
+            } else {
+                f64::INFINITY
+            });
+        }
+    }
+    (out, eta)
+}
+
+/// The checks of the modes (λ ascending, n × c vectors), `factor` the
+/// factor of K − σM. Sets rigid-body eigenvalues to 0 and returns which
+/// they are; fails if a check fails.
+///
+/// A bound from a shift far below the mode (|λ̂ − σ|/λ̂ > 2, e.g. a σ < 0
+/// much larger than the lowest elastic eigenvalue) is weak; such a mode
+/// that misses the limit is bounded again with K + λ̂_s M, λ̂_s the lowest
+/// mode that b already separates from zero (b < 1), where the factor is at
+/// most 2 (as the dense path does). A mode is rigid only if b ≥ 1 as well
+/// as [`is_rigid_body`]: one the bound separates from 0 is certified or
+/// refused, never zeroed.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn compute(
+    stiffness: &SparseSym,
+    mass: &SparseSym,
+    op: &Mass<'_>,
+    info: &MassInfo,
+    factor: &Factor,
+    shift: f64,
+    lambdas: &mut [f64],
+    vectors: &[f64],
+    sturm: Sturm,
+) -> Result<(SparseChecks, Vec<bool>), NumericError> {
+    let n = mass.dim();
+    let c = lambdas.len();
+    let tolerance = residual_tolerance(n, info.condition);
+    let zero_tolerance = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), info.min_eigenvalue);
+    let g = mass_gram(op, vectors, n, c);
+    let orthogonality_max = (0..c * c)
+        .map(|p| (g[p] - if p / c == p % c { 1.0 } else { 0.0 }).abs())
+        .fold(0.0, f64::max);
+    let all: Vec<usize> = (0..c).collect();
+    let (mut b, residuals_out) = bounds(
+        stiffness, mass, op, info, factor, shift, lambdas, vectors, &g, &all,
+    );
+    let weak: Vec<usize> = (0..c)
+        .filter(|&j| {
+            b[j] > RELATIVE_ACCURACY_LIMIT
+                && b[j] < 1.0
+                && (lambdas[j] - shift).abs() > 2.0 * lambdas[j].abs()
+        })
+        .collect();
+    let separated = (0..c)
+        .filter(|&j| b[j] < 1.0)
+        .map(|j| lambdas[j])
+        .fold(f64::INFINITY, f64::min);
+    if !weak.is_empty() && separated.is_finite() {
+        let nearer =
+            factor
+                .symbolic()
+                .factor_shifted(stiffness, mass, -separated, FactorKind::Llt)?;
+        let (again, _) = bounds(
+            stiffness, mass, op, info, &nearer, -separated, lambdas, vectors, &g, &weak,
+        );
+        for (&j, a) in weak.iter().zip(again) {
+            b[j] = b[j].min(a);
+        }
+    }
+    let mut rigid = Vec::with_capacity(c);
+    let mut relative_bounds = Vec::with_capacity(c);
+    for j in 0..c {
+        let lambda = lambdas[j];
+        if lambda < -zero_tolerance {
+            return Err(NumericError::NegativeEigenvalue {
+                index: j + 1,
+                eigenvalue: lambda,
+                tolerance: zero_tolerance,
+            });
+        }
+        let is_rigid = is_rigid_body(lambda, zero_tolerance, Some(b[j])) && !(b[j] < 1.0);
+        if is_rigid {
+            lambdas[j] = 0.0;
+        } else if !(b[j] <= RELATIVE_ACCURACY_LIMIT) {
+            return Err(NumericError::RelativeAccuracy {
+                index: j + 1,
+                eigenvalue: lambda,
+                bound: b[j],
+                limit: RELATIVE_ACCURACY_LIMIT,
+            });
+        }
+        rigid.push(is_rigid);
+        relative_bounds.push((!is_rigid).then_some(b[j]));
+    }
+    let residual_max = residuals_out.iter().fold(0.0f64, |a, &b| a.max(b));
+    let checks = SparseChecks {
+        residuals: residuals_out,
+        residual_max,
+        orthogonality_max,
+        tolerance,
+        relative_bounds,
+        relative_limit: RELATIVE_ACCURACY_LIMIT,
+        mass_condition: info.condition,
+        zero_tolerance,
+        sturm,
+    };
+    let fail = |check, value| {
+        Err(NumericError::SelfCheckFailed {
+            check,
+            value,
+            tolerance,
+        })
+    };
+    if !(checks.residual_max <= tolerance) {
+        return fail("residual ‖Kφ − λMφ‖ (relative)", checks.residual_max);
+    }
+    if !(checks.orthogonality_max <= tolerance) {
+        return fail("orthogonality max|ΦᵀMΦ − I|", checks.orthogonality_max);
+    }
+    Ok((checks, rigid))
+}

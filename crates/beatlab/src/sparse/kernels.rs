@@ -1,0 +1,296 @@
+//! Blocked vector kernels of the Lanczos basis and the checks: y = Mx,
+//! dot products against many columns, Gram–Schmidt updates, Gram matrices
+//! and in-place basis rotations, on column-major n × k arrays.
+//!
+//! ```text
+//! dots:      h_c = v_cᵀ z                          (one read of V)
+//! subtract:  w ← w − Σ_c h_c v_c                   (one read of V)
+//! project:   w ← w − Σ_c a_c v_c;  h = Vᵀ(Mw);  ‖w‖²_M     (diagonal M: one read)
+//! update:    w ← w − V h;  ‖w‖²_M                   (diagonal M: one read)
+//! gram:      G_ij = x_iᵀ D y_j                      (one read of X and Y)
+//! transform: V[:, 0..k] ← V[:, 0..m]·Y              (in place, row block by row block)
+//! eigen_desc: T = Y Θ Yᵀ, θ descending               (faer; T of the Lanczos, XᵀKX of the refinement)
+//! ```
+//!
+//! The Lanczos with full reorthogonalisation is bound by memory bandwidth:
+//! a step reads its whole basis twice (dots and update), so everything else
+//! a step does is fused into those two passes when M is diagonal (a lumped
+//! mass matrix, [`Mass::Diagonal`]); a general sparse M costs one more pass
+//! for z = Mw. Rows are processed in blocks of [`ROWS`] (in parallel for
+//! n ≥ [`PARALLEL_MIN_DIM`]) and partial sums are added in block order, so
+//! every result is the same whatever the number of threads.
+
+use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
+use crate::error::{EigenFailure, NumericError};
+use rayon::prelude::*;
+
+/// Rows per block.
+pub(super) const ROWS: usize = 4096;
+
+/// The mass matrix as the kernels apply it.
+pub(super) enum Mass<'a> {
+    /// M = diag(d).
+    Diagonal(Vec<f64>),
+    /// Any sparse symmetric M.
+    General(&'a SparseSym),
+}
+
+impl<'a> Mass<'a> {
+    pub fn new(m: &'a SparseSym) -> Self {
+        if m.is_diagonal() {
+            Mass::Diagonal(m.diagonal())
+        } else {
+            Mass::General(m)
+        }
+    }
+
+    /// ‖x‖_M = √(xᵀMx), with z = Mx as workspace.
+    pub fn norm(&self, x: &[f64], z: &mut [f64]) -> f64 {
+        match self {
+            Mass::Diagonal(d) => weighted_dot(x, x, Some(d)).max(0.0).sqrt(),
+            Mass::General(m) => {
+                m.mul_vec(x, z);
+                weighted_dot(x, z, None).max(0.0).sqrt()
+            }
+        }
+    }
+}
+
+fn blocks(n: usize) -> Vec<std::ops::Range<usize>> {
+    (0..n.div_ceil(ROWS))
+        .map(|b| b * ROWS..((b + 1) * ROWS).min(n))
+        .collect()
+}
+
+/// f over the row blocks, in parallel for large n, results in block order.
+fn per_block<T: Send>(n: usize, f: impl Fn(std::ops::Range<usize>) -> T + Sync + Send) -> Vec<T> {
+    if n >= PARALLEL_MIN_DIM {
+        blocks(n).into_par_iter().map(f).collect()
+    } else {
+        blocks(n).into_iter().map(f).collect()
+    }
+}
+
+/// f over (block index, mutable block of w), in parallel for large n.
+fn per_block_mut<T: Send>(
+    w: &mut [f64],
+    f: impl Fn(usize, &mut [f64]) -> T + Sync + Send,
+) -> Vec<T> {
+    if w.len() >= PARALLEL_MIN_DIM {
+        w.par_chunks_mut(ROWS)
+            .enumerate()
+            .map(|(b, wb)| f(b * ROWS, wb))
+            .collect()
+    } else {
+        w.chunks_mut(ROWS)
+            .enumerate()
+            .map(|(b, wb)| f(b * ROWS, wb))
+            .collect()
+    }
+}
+
+/// y_i = f(a_i, b_i).
+pub(super) fn map2(y: &mut [f64], a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> f64 + Sync + Send) {
+    per_block_mut(y, |s, yb| {
+        for (i, yi) in yb.iter_mut().enumerate() {
+            *yi = f(a[s + i], b[s + i]);
+        }
+    });
+}
+
+/// Σ a_i b_i with four lanes (vectorisable, fixed order).
+fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
+    let mut s = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            s[l] += x[l] * y[l];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + tail
+}
+
+/// Σ a_i d_i b_i (d = 1 when `None`).
+pub(super) fn weighted_dot(a: &[f64], b: &[f64], d: Option<&[f64]>) -> f64 {
+    per_block(a.len(), |r| match d {
+        None => dot_lanes(&a[r.clone()], &b[r]),
+        Some(d) => (r.start..r.end).map(|i| a[i] * d[i] * b[i]).sum(),
+    })
+    .into_iter()
+    .sum()
+}
+
+/// h_c = v_cᵀz for c < h.len() (columns of length n).
+pub(super) fn dots(v: &[f64], n: usize, z: &[f64], h: &mut [f64]) {
+    let parts = per_block(n, |r| {
+        (0..h.len())
+            .map(|c| dot_lanes(&v[c * n + r.start..c * n + r.end], &z[r.clone()]))
+            .collect::<Vec<_>>()
+    });
+    h.fill(0.0);
+    for p in parts {
+        h.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+    }
+}
+
+fn axpys(v: &[f64], n: usize, coefs: &[(usize, f64)], start: usize, wb: &mut [f64]) {
+    for &(c, h) in coefs {
+        let col = &v[c * n + start..c * n + start + wb.len()];
+        wb.iter_mut().zip(col).for_each(|(wi, vi)| *wi -= h * vi);
+    }
+}
+
+/// w ← w − Σ coef_c v_c.
+pub(super) fn subtract(v: &[f64], n: usize, coefs: &[(usize, f64)], w: &mut [f64]) {
+    per_block_mut(w, |s, wb| axpys(v, n, coefs, s, wb));
+}
+
+/// Diagonal M = diag(d): w ← w − Σ coef_c v_c, then h_c = v_cᵀDw for
+/// c < h.len(); returns wᵀDw. One pass.
+pub(super) fn project(
+    v: &[f64],
+    n: usize,
+    d: &[f64],
+    coefs: &[(usize, f64)],
+    w: &mut [f64],
+    h: &mut [f64],
+) -> f64 {
+    let cols = h.len();
+    let parts = per_block_mut(w, |s, wb| {
+        axpys(v, n, coefs, s, wb);
+        let mut buf = [0.0f64; ROWS];
+        let z = &mut buf[..wb.len()];
+        z.iter_mut()
+            .zip(wb.iter().zip(&d[s..]))
+            .for_each(|(zi, (a, b))| *zi = a * b);
+        let z = &*z;
+        let mut out: Vec<f64> = (0..cols)
+            .map(|c| dot_lanes(&v[c * n + s..c * n + s + wb.len()], z))
+            .collect();
+        out.push(dot_lanes(wb, z));
+        out
+    });
+    h.fill(0.0);
+    let mut norm2 = 0.0;
+    for p in parts {
+        h.iter_mut().zip(&p).for_each(|(a, b)| *a += b);
+        norm2 += p[cols];
+    }
+    norm2
+}
+
+/// Diagonal M = diag(d): w ← w − Σ coef_c v_c; returns wᵀDw. One pass.
+pub(super) fn update(v: &[f64], n: usize, d: &[f64], coefs: &[(usize, f64)], w: &mut [f64]) -> f64 {
+    per_block_mut(w, |s, wb| {
+        axpys(v, n, coefs, s, wb);
+        wb.iter().zip(&d[s..]).map(|(a, b)| a * a * b).sum::<f64>()
+    })
+    .into_iter()
+    .sum()
+}
+
+/// G (c × c, column-major): G_ij = x_iᵀ D y_j for X, Y n × c (D = I for
+/// `None`); one pass over X and Y.
+pub(super) fn gram(x: &[f64], y: &[f64], n: usize, c: usize, d: Option<&[f64]>) -> Vec<f64> {
+    let parts = per_block(n, |r| {
+        let len = r.end - r.start;
+        let mut ys = vec![0.0; c * len];
+        for (j, yb) in ys.chunks_mut(len).enumerate() {
+            yb.copy_from_slice(&y[j * n + r.start..j * n + r.end]);
+            if let Some(d) = d {
+                yb.iter_mut().zip(&d[r.clone()]).for_each(|(a, b)| *a *= b);
+            }
+        }
+        let mut g = vec![0.0; c * c];
+        for j in 0..c {
+            for i in 0..c {
+                g[j * c + i] = dot_lanes(
+                    &x[i * n + r.start..i * n + r.end],
+                    &ys[j * len..(j + 1) * len],
+                );
+            }
+        }
+        g
+    });
+    let mut g = vec![0.0; c * c];
+    for p in parts {
+        g.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+    }
+    g
+}
+
+/// In place, V[:, 0..k] ← V[:, 0..m]·Y (Y m × k column-major), row block by
+/// row block (the rows of a block of every column are independent of the
+/// other blocks).
+pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) {
+    let mut pieces: Vec<Vec<&mut [f64]>> =
+        blocks(n).iter().map(|_| Vec::with_capacity(m)).collect();
+    for col in v.chunks_mut(n).take(m) {
+        for (b, piece) in col.chunks_mut(ROWS).enumerate() {
+            pieces[b].push(piece);
+        }
+    }
+    let kernel = |cols: &mut Vec<&mut [f64]>| {
+        let rows = cols[0].len();
+        let mut out = vec![0.0; rows * k];
+        for (q, o) in out.chunks_mut(rows).enumerate() {
+            for c in 0..m {
+                let yq = y[q * m + c];
+                if yq != 0.0 {
+                    o.iter_mut()
+                        .zip(cols[c].iter())
+                        .for_each(|(oi, vi)| *oi += yq * vi);
+                }
+            }
+        }
+        for (q, o) in out.chunks(rows).enumerate() {
+            cols[q].copy_from_slice(o);
+        }
+    };
+    if n >= PARALLEL_MIN_DIM {
+        pieces.par_iter_mut().for_each(kernel);
+    } else {
+        pieces.iter_mut().for_each(kernel);
+    }
+}
+
+/// G = XᵀMX (c × c, column-major) for X n × c.
+pub(super) fn mass_gram(op: &Mass<'_>, x: &[f64], n: usize, c: usize) -> Vec<f64> {
+    match op {
+        Mass::Diagonal(d) => gram(x, x, n, c, Some(d)),
+        Mass::General(m) => {
+            let (mut z, mut g, mut h) = (vec![0.0; n], vec![0.0; c * c], vec![0.0; c]);
+            for j in 0..c {
+                m.mul_vec(&x[j * n..(j + 1) * n], &mut z);
+                dots(x, n, &z, &mut h);
+                g[j * c..(j + 1) * c].copy_from_slice(&h);
+            }
+            g
+        }
+    }
+}
+
+/// Eigenvalues of the symmetric m × m `t` (row-major), descending, with
+/// eigenvectors (column-major m × m, column i for θ_i).
+pub(super) fn eigen_desc(t: &[f64], m: usize) -> Result<(Vec<f64>, Vec<f64>), NumericError> {
+    let a = faer::Mat::<f64>::from_fn(m, m, |i, j| t[i * m + j]);
+    let e = a
+        .self_adjoint_eigen(faer::Side::Lower)
+        .map_err(|e| NumericError::Eigensolver {
+            what: "the Lanczos matrix T",
+            source: EigenFailure::from(e),
+        })?;
+    let (s, u) = (e.S().column_vector(), e.U());
+    let theta = (0..m).rev().map(|i| s[i]).collect();
+    let mut y = Vec::with_capacity(m * m);
+    for i in (0..m).rev() {
+        y.extend((0..m).map(|r| u[(r, i)]));
+    }
+    Ok((theta, y))
+}

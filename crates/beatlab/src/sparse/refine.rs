@@ -1,0 +1,259 @@
+//! The compensated residual R = KΦ − MΦΛ and the Rayleigh–Ritz refinement
+//! of the Lanczos vectors in the original pencil.
+//!
+//! ```text
+//! r_p = Σ_q k_pq φ_q − λ Σ_q m_pq φ_q     Dot2 (Ogita, Rump & Oishi 2005):
+//!       TwoProduct for every product (λ·m·φ as λ·(h + l), m·φ = h + l exactly),
+//!       TwoSum for every addition, the errors summed and added at the end:
+//!       |r̂_p − r_p| ≤ e_p = ε|r̂_p| + γ_t²·Σ_q (|k_pq| + |λ||m_pq|)|φ_q|,
+//!       γ_t = tε/(1 − tε), t = nnz_K(row p) + 2·nnz_M(row p)   (N for φ in m)
+//! XᵀKX = XᵀR + (XᵀMX)Λ̂,  (XᵀKX) q = μ (XᵀMX) q,  X ← X·Z,  λ_i = z_iᵀ(XᵀKX)z_i / z_iᵀ(XᵀMX)z_i
+//! ```
+//!
+//! Why: the Lanczos works with the factor of K − σM, i.e. with K + E,
+//! |E| ≲ c·ε|L||Lᵀ| (absolute errors of about ε·‖K‖ per entry). Its small
+//! eigenvalues then carry an absolute error ~ φᵀEφ, which relative to λ₁ of
+//! a long chain is 10⁻¹⁰…10⁻⁸, and its vectors mix nearby modes by
+//! φ_kᵀEφ_i/(λ_k − λ_i). With the residual in twice the working precision,
+//! XᵀKX is formed as if from K exactly; its eigenvalues (Rayleigh quotients,
+//! second order in the vector error) are accurate to a few ε relative, and
+//! the rotation Z removes the mixing among the modes found (what remains is
+//! the mixing with modes not found, O(‖E‖/(λ_{c+1} − λ_i))). The same
+//! residual, with its bound e, feeds the relative-accuracy check.
+//!
+//! Products run by blocks of rows (in parallel for large n), all modes of a
+//! row together (independent compensated sums side by side), with hardware
+//! FMA when the CPU has it; the results do not depend on either.
+//!
+//! # Errors
+//! [`NumericError::SelfCheckFailed`] if XᵀMX is not positive definite (the
+//! Ritz vectors are not independent), [`NumericError::Eigensolver`].
+
+use super::kernels::{eigen_desc, gram, mass_gram, transform, Mass, ROWS};
+use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
+use crate::error::NumericError;
+use crate::linalg::small::{cholesky, reduce_congruence};
+use rayon::prelude::*;
+
+/// a·b = p + e exactly (an FMA instruction where [`residuals`] runs with
+/// the `fma` target feature, else the library's `fma`).
+#[inline(always)]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// Rows start..start + len of R and E (block-major: mode j at j·len).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn residual_rows(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    start: usize,
+    len: usize,
+    rb: &mut [f64],
+    mut eb: Option<&mut [f64]>,
+) {
+    let (n, c) = (k.dim(), lambdas.len());
+    let (mut sum, mut err, mut abs) = (vec![0.0; c], vec![0.0; c], vec![0.0; c]);
+    for p in start..start + len {
+        sum.fill(0.0);
+        err.fill(0.0);
+        abs.fill(0.0);
+        let mut add = |j: usize, a: f64, b: f64| {
+            let (x, xe) = two_prod(a, b);
+            let s = sum[j] + x;
+            let z = s - sum[j];
+            err[j] += (sum[j] - (s - z)) + (x - z) + xe;
+            sum[j] = s;
+        };
+        let (kr, kv) = k.col(p);
+        for (&q, &kq) in kr.iter().zip(kv) {
+            for j in 0..c {
+                let x = phi[j * n + q];
+                add(j, kq, x);
+                abs[j] += kq.abs() * x.abs();
+            }
+        }
+        let (mr, mv) = m.col(p);
+        for (&q, &mq) in mr.iter().zip(mv) {
+            for j in 0..c {
+                let x = phi[j * n + q];
+                let (h, l) = two_prod(mq, x);
+                add(j, -lambdas[j], h);
+                add(j, -lambdas[j], l);
+                abs[j] += lambdas[j].abs() * mq.abs() * x.abs();
+            }
+        }
+        let t = (kr.len() + 2 * mr.len()) as f64 * f64::EPSILON;
+        let gamma = t / (1.0 - t);
+        for j in 0..c {
+            let value = sum[j] + err[j];
+            rb[j * len + p - start] = value;
+            if let Some(eb) = eb.as_deref_mut() {
+                eb[j * len + p - start] = f64::EPSILON * value.abs() + gamma * gamma * abs[j];
+            }
+        }
+    }
+}
+
+/// [`residual_rows`], with hardware FMA when the CPU has it (the results
+/// are the same: TwoProduct is exact either way).
+#[allow(clippy::too_many_arguments)]
+fn residual_block(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    start: usize,
+    len: usize,
+    rb: &mut [f64],
+    eb: Option<&mut [f64]>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("fma") {
+        #[target_feature(enable = "fma")]
+        #[allow(clippy::too_many_arguments)]
+        fn with_fma(
+            k: &SparseSym,
+            m: &SparseSym,
+            lambdas: &[f64],
+            phi: &[f64],
+            start: usize,
+            len: usize,
+            rb: &mut [f64],
+            eb: Option<&mut [f64]>,
+        ) {
+            residual_rows(k, m, lambdas, phi, start, len, rb, eb)
+        }
+        // SAFETY: the CPU supports FMA (checked just above).
+        return unsafe { with_fma(k, m, lambdas, phi, start, len, rb, eb) };
+    }
+    residual_rows(k, m, lambdas, phi, start, len, rb, eb)
+}
+
+/// R = KΦ − MΦΛ (Dot2 per row, every mode of a row together so that the
+/// compensated sums run side by side) and, if asked, the rounding bounds E
+/// (module doc); Φ, R, E n × c column-major, c = λ.len().
+pub(super) fn residuals(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    r: &mut [f64],
+    e: Option<&mut [f64]>,
+) {
+    let (n, c) = (k.dim(), lambdas.len());
+    // Blocks of rows into block-major buffers, then copied to column-major.
+    let starts: Vec<usize> = (0..n).step_by(ROWS).collect();
+    let want_e = e.is_some();
+    let run = |&s: &usize| {
+        let len = ROWS.min(n - s);
+        let mut rb = vec![0.0; len * c];
+        let mut eb = want_e.then(|| vec![0.0; len * c]);
+        residual_block(k, m, lambdas, phi, s, len, &mut rb, eb.as_deref_mut());
+        (rb, eb)
+    };
+    let parts: Vec<_> = if n >= PARALLEL_MIN_DIM {
+        starts.par_iter().map(run).collect()
+    } else {
+        starts.iter().map(run).collect()
+    };
+    let mut e = e;
+    for (&s, (rb, eb)) in starts.iter().zip(parts) {
+        let len = ROWS.min(n - s);
+        for j in 0..c {
+            r[j * n + s..j * n + s + len].copy_from_slice(&rb[j * len..(j + 1) * len]);
+            if let (Some(e), Some(eb)) = (e.as_deref_mut(), eb.as_ref()) {
+                e[j * n + s..j * n + s + len].copy_from_slice(&eb[j * len..(j + 1) * len]);
+            }
+        }
+    }
+}
+
+/// Rayleigh–Ritz of (K, M) on span(X) (X n × c, from the Lanczos): with
+/// R = KX − MXΛ̂ in compensated arithmetic, XᵀKX = XᵀR + (XᵀMX)Λ̂ keeps the
+/// relative accuracy of small eigenvalues that the factor's rounding (an
+/// error E in K) costs the Lanczos values, and the rotation removes the
+/// O(‖E‖/gap) mixing of nearby modes. Returns λ ascending, each the Rayleigh
+/// quotient of its new vector; X rotated, M-normalised and signed.
+pub(super) fn refine(
+    stiffness: &SparseSym,
+    mass: &SparseSym,
+    op: &Mass<'_>,
+    lambdas: &[f64],
+    x: &mut [f64],
+) -> Result<Vec<f64>, NumericError> {
+    let (n, c) = (mass.dim(), lambdas.len());
+    let mut r = vec![0.0; n * c];
+    residuals(stiffness, mass, lambdas, x, &mut r, None);
+    let a = gram(x, &r, n, c, None);
+    drop(r);
+    let g = mass_gram(op, x, n, c);
+    let mut sk = vec![0.0; c * c];
+    let mut sm = vec![0.0; c * c];
+    for i in 0..c {
+        for j in 0..c {
+            let (ij, ji) = (j * c + i, i * c + j);
+            sk[i * c + j] = 0.5 * (a[ij] + a[ji]) + 0.5 * (g[ij] * lambdas[j] + g[ji] * lambdas[i]);
+            sm[i * c + j] = 0.5 * (g[ij] + g[ji]);
+        }
+    }
+    let mut l = vec![0.0; c * c];
+    if !cholesky(&sm, c, &mut l) {
+        return Err(NumericError::SelfCheckFailed {
+            check: "Ritz vectors M-positive (XᵀMX = LLᵀ)",
+            value: f64::NAN,
+            tolerance: 0.0,
+        });
+    }
+    let (mut tmp, mut reduced) = (vec![0.0; c * c], vec![0.0; c * c]);
+    reduce_congruence(&l, &sk, c, &mut tmp, &mut reduced);
+    let (_, q) = eigen_desc(&reduced, c)?;
+    // Z = L⁻ᵀQ (column-major c × c), columns of ascending eigenvalues.
+    let mut zmat = vec![0.0; c * c];
+    for col in 0..c {
+        let qc = &q[(c - 1 - col) * c..(c - col) * c];
+        for i in (0..c).rev() {
+            let s = qc[i]
+                - (i + 1..c)
+                    .map(|p| l[p * c + i] * zmat[col * c + p])
+                    .sum::<f64>();
+            zmat[col * c + i] = s / l[i * c + i];
+        }
+    }
+    let quad = |s: &[f64], zc: &[f64]| {
+        (0..c)
+            .map(|i| zc[i] * (0..c).map(|j| s[i * c + j] * zc[j]).sum::<f64>())
+            .sum::<f64>()
+    };
+    let mut out: Vec<(f64, usize)> = (0..c)
+        .map(|k| {
+            (
+                quad(&sk, &zmat[k * c..(k + 1) * c]) / quad(&sm, &zmat[k * c..(k + 1) * c]),
+                k,
+            )
+        })
+        .collect();
+    out.sort_by(|p, q| p.0.total_cmp(&q.0));
+    let order: Vec<f64> = out
+        .iter()
+        .flat_map(|&(_, k)| zmat[k * c..(k + 1) * c].to_vec())
+        .collect();
+    transform(x, n, c, &order, c);
+    let mut z = vec![0.0; n];
+    for col in x.chunks_mut(n) {
+        let norm = op.norm(col, &mut z);
+        let top = col.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let first = col
+            .iter()
+            .copied()
+            .find(|v| v.abs() > f64::EPSILON.sqrt() * top)
+            .unwrap_or(1.0);
+        let scale = first.signum() / norm;
+        col.iter_mut().for_each(|v| *v *= scale);
+    }
+    Ok(out.into_iter().map(|p| p.0).collect())
+}

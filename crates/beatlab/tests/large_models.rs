@@ -1,0 +1,118 @@
+//! Models from matrix files with generated coordinate names: the fixed–fixed
+//! chain of n equal masses, λ_j = (4k/m)·sin²(jπ/(2(n + 1))), at n = 1000
+//! (dense, every mode) against the closed form; errors of sizes, symmetry
+//! and the dense limit.
+
+use beatlab::modal::ModalAnalysis;
+use beatlab::model::{Model, MAX_DENSE_DOF};
+use std::f64::consts::PI;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Writes the chain's M = mI and K = tridiag(−k, 2k, −k) as Matrix Market
+/// (symmetric, lower triangle) and a model reading them; returns its path.
+fn chain_files(dir: &Path, n: usize, m: f64, k: f64) -> std::path::PathBuf {
+    let mut mm = format!("%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {n}\n");
+    let mut kk = format!(
+        "%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {}\n",
+        2 * n - 1
+    );
+    for i in 1..=n {
+        let _ = writeln!(mm, "{i} {i} {m:e}");
+        let _ = writeln!(kk, "{i} {i} {:e}", 2.0 * k);
+        if i < n {
+            let _ = writeln!(kk, "{} {i} {:e}", i + 1, -k);
+        }
+    }
+    std::fs::write(dir.join("M.mtx"), mm).unwrap();
+    std::fs::write(dir.join("K.mtx"), kk).unwrap();
+    let model = dir.join("chain.toml");
+    std::fs::write(
+        &model,
+        format!(
+            "coordinates = {{ count = {n}, prefix = \"q\" }}\n\
+             mass_matrix = {{ file = \"M.mtx\" }}\n\
+             stiffness_matrix = {{ file = \"K.mtx\" }}\n"
+        ),
+    )
+    .unwrap();
+    model
+}
+
+fn chain_eigenvalue(n: usize, m: f64, k: f64, j: usize) -> f64 {
+    let s = (j as f64 * PI / (2.0 * (n + 1) as f64)).sin();
+    4.0 * k / m * s * s
+}
+
+#[test]
+fn thousand_mass_chain_from_files_is_the_closed_form() {
+    let dir = tempfile::tempdir().unwrap();
+    let (n, m, k) = (1000, 2.5, 4000.0);
+    let model = Model::from_path(&chain_files(dir.path(), n, m, k)).unwrap();
+    assert_eq!(model.dof(), n);
+    assert_eq!(model.coordinates()[0], "q1");
+    assert_eq!(model.coordinates()[n - 1], "q1000");
+    let system = model.assemble().unwrap();
+    let a = ModalAnalysis::new(&system).unwrap();
+    let mut worst = 0.0f64;
+    for (j, mode) in a.modes.iter().enumerate() {
+        let want = chain_eigenvalue(n, m, k, j + 1);
+        let err = ((mode.eigenvalue - want) / want).abs();
+        worst = worst.max(err);
+        // The certified bound holds, and the error is far below the limit.
+        let b = a.relative_accuracy[j].unwrap();
+        assert!(
+            err <= b + f64::EPSILON,
+            "mode {}: error {err:e} > bound {b:e}",
+            j + 1
+        );
+    }
+    println!("n = {n}: worst relative eigenvalue error {worst:.2e}");
+    assert!(worst <= 1e-10, "worst relative error {worst:e}");
+    assert!(a.checks.residual_max <= a.checks.tolerance);
+}
+
+#[test]
+fn matrix_files_of_the_wrong_size_or_asymmetric_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    chain_files(dir.path(), 4, 1.0, 1.0);
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let p = write(
+        "five.toml",
+        "coordinates = { count = 5 }\nmass_matrix = { file = \"M.mtx\" }\n",
+    );
+    let e = Model::from_path(&p).unwrap_err().report();
+    assert!(
+        e.contains("mass_matrix") && e.contains("4") && e.contains("5"),
+        "{e}"
+    );
+    write(
+        "A.mtx",
+        "%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 1\n2 1 0.5\n2 2 1\n",
+    );
+    let p = write(
+        "asym.toml",
+        "coordinates = [\"a\", \"b\"]\nmass_matrix = { file = \"A.mtx\" }\n",
+    );
+    let e = Model::from_path(&p).unwrap_err().report();
+    assert!(
+        e.contains("not symmetric") || e.contains("symmetric"),
+        "{e}"
+    );
+    assert!(e.contains("asym.toml"), "{e}");
+}
+
+#[test]
+fn dense_commands_refuse_models_past_the_dense_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let n = MAX_DENSE_DOF + 1;
+    let model = Model::from_path(&chain_files(dir.path(), n, 1.0, 1.0)).unwrap();
+    let e = model.assemble().unwrap_err().to_string();
+    assert!(e.contains(&format!("{n} degrees of freedom")), "{e}");
+    assert!(e.contains(&format!("n ≤ {MAX_DENSE_DOF}")), "{e}");
+    assert!(e.contains("--sparse"), "{e}");
+}
