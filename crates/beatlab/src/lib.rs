@@ -27,6 +27,7 @@ pub mod linalg;
 pub mod loads;
 pub mod modal;
 pub mod model;
+pub mod npy;
 pub mod paper;
 pub mod report;
 pub mod report_sparse;

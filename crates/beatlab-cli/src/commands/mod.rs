@@ -7,6 +7,7 @@ mod modes;
 mod modes_sparse;
 mod paper;
 mod plot;
+mod shapes_out;
 mod simulate;
 mod sweep;
 

@@ -3,7 +3,6 @@
 use super::load_model;
 use crate::cli::ModesArgs;
 use crate::format::{g, opt, vec};
-use anyhow::Context;
 use beatlab::linalg::Matrix;
 use beatlab::report::{ModesReport, Shapes};
 use std::fmt::Write;
@@ -25,7 +24,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
             .iter()
             .map(|m| m.shape_mass_normalized.as_slice())
             .collect();
-        write_shapes(path, &columns)?;
+        super::shapes_out::write_shapes(path, &columns)?;
     }
     let shapes = if args.no_shapes {
         Shapes::Omit
@@ -58,25 +57,6 @@ pub(super) fn check_count(count: Option<usize>, n: usize) -> anyhow::Result<()> 
         }
         _ => Ok(()),
     }
-}
-
-/// `FILE.npy`: float64, shape (n, count), column j the mass-normalised
-/// shape of mode j + 1; written atomically.
-pub(super) fn write_shapes(path: &std::path::Path, columns: &[&[f64]]) -> anyhow::Result<()> {
-    let n = columns.first().map_or(0, |c| c.len());
-    crate::output::write_atomic_with(path, |w| {
-        let mut npy = beatlab::study::NpyWriter::new(w, &[n, columns.len()])?;
-        let mut row = vec![0.0; columns.len()];
-        for i in 0..n {
-            for (r, c) in row.iter_mut().zip(columns) {
-                *r = c[i];
-            }
-            npy.write(&row)?;
-        }
-        npy.finish()?;
-        Ok(())
-    })
-    .with_context(|| format!("--shapes-out {}", path.display()))
 }
 
 /// The most coordinates whose M and K the text prints.

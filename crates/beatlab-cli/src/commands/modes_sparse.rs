@@ -2,7 +2,7 @@
 //! lowest modes of a large model by shift-invert Lanczos on a sparse
 //! Cholesky factor, as text or JSON, shapes optionally to `--shapes-out`.
 
-use super::modes::write_shapes;
+use super::shapes_out::write_shapes;
 use crate::cli::ModesArgs;
 use crate::format::{g, opt};
 use beatlab::model::Model;

@@ -41,6 +41,15 @@ impl FrfKind {
         }
     }
 
+    /// p of the factor (iΩ)^p: 0, 1, 2.
+    pub(super) fn power(self) -> usize {
+        match self {
+            Self::Receptance => 0,
+            Self::Mobility => 1,
+            Self::Accelerance => 2,
+        }
+    }
+
     /// (iΩ)^p with p = 0, 1, 2.
     fn factor(self, w: f64) -> c64 {
         match self {
@@ -173,7 +182,7 @@ impl Direct {
     /// at 0 Hz with rigid-body modes the limits of [`ZeroLimit`]).
     pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
         if let (0.0, Some(z)) = (w, &self.zero) {
-            return z.eval(kind, out);
+            return z.eval(kind.power(), out);
         }
         let n = self.m.dim();
         let mut a = vec![c64::new(0.0, 0.0); n * n];

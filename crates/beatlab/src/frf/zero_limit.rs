@@ -33,7 +33,6 @@
 //! theory (a rigid motion stretches no spring or damper to the base), as
 //! in the modal path.
 
-use super::response::FrfKind;
 use crate::linalg::{dot, Matrix};
 use crate::modal::ModalAnalysis;
 use crate::rules::rounding_floor;
@@ -198,13 +197,9 @@ impl ZeroLimit {
         Some(Self { values })
     }
 
-    /// The 0 Hz value of every output for `kind` into `out`.
-    pub(super) fn eval(&self, kind: FrfKind, out: &mut [c64]) {
-        let p = match kind {
-            FrfKind::Receptance => 0,
-            FrfKind::Mobility => 1,
-            FrfKind::Accelerance => 2,
-        };
-        out.copy_from_slice(&self.values[p]);
+    /// The 0 Hz value of every output for the kind with factor (iΩ)^p
+    /// (p = 0 receptance, 1 mobility, 2 accelerance) into `out`.
+    pub(super) fn eval(&self, p: usize, out: &mut [c64]) {
+        out.copy_from_slice(&self.values[p.min(2)]);
     }
 }

@@ -75,7 +75,8 @@ impl SparseSym {
         for j in 0..n {
             for p in a.col_ptr[j]..a.col_ptr[j + 1] {
                 let (i, value) = (a.row_idx[p], a.values[p]);
-                let transposed = a.get(j, i);
+                let mirror = a.find(j, i);
+                let transposed = mirror.map_or(0.0, |q| a.values[q]);
                 if (value - transposed).abs() > tolerance {
                     return Err(NumericError::SparseAsymmetric {
                         row: i,
@@ -85,7 +86,7 @@ impl SparseSym {
                         tolerance,
                     });
                 }
-                exact &= value == transposed && (i == j || a.find(j, i).is_some());
+                exact &= value == transposed && mirror.is_some();
             }
         }
         if exact {
@@ -232,7 +233,7 @@ impl SparseSym {
         self.n == other.n && self.col_ptr == other.col_ptr && self.row_idx == other.row_idx
     }
 
-    /// y = A x, without allocating; in parallel for n ≥ [`PARALLEL_MIN_DIM`].
+    /// y = A x, without allocating; in parallel for n ≥ 2¹⁵.
     ///
     /// # Panics
     /// If x or y is not of length n.

@@ -36,7 +36,7 @@ mod engine;
 mod grid;
 mod kernels;
 pub mod map;
-pub mod npy;
+pub use crate::npy;
 pub mod range;
 pub mod sweep;
 pub mod veering;

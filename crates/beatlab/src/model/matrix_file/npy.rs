@@ -13,7 +13,7 @@
 //!
 //! - Versions 1.0, 2.0 and 3.0 (the header is read as ASCII/UTF-8; its
 //!   padding and alignment are not checked, so files from any numpy and from
-//!   [`crate::study::NpyWriter`] are read).
+//!   [`crate::npy::NpyWriter`] are read).
 //! - The dict must hold exactly `descr`, `fortran_order` and `shape`, keys in
 //!   any order, quoted with `'` or `"`.
 //! - dtype `<f8` (float64) as is; `<f4`, `<i8` and `<i4` are converted to

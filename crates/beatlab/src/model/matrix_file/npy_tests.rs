@@ -67,7 +67,7 @@ fn converts_f4_i8_and_i4() {
 
 #[test]
 fn reads_what_the_study_writer_writes() {
-    let mut w = crate::study::NpyWriter::new(Vec::new(), &[3, 3]).unwrap();
+    let mut w = crate::npy::NpyWriter::new(Vec::new(), &[3, 3]).unwrap();
     let values: Vec<f64> = (0..9).map(|k| k as f64 / 7.0).collect();
     w.write(&values).unwrap();
     let m = parse_npy(&w.finish().unwrap(), "k").unwrap();
