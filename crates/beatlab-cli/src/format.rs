@@ -46,6 +46,22 @@ pub fn opt(v: Option<f64>, sig: usize, none: &str) -> String {
     v.map_or_else(|| none.to_string(), |x| g(x, sig))
 }
 
+/// The two self-check lines every modal report prints: the largest
+/// backward error and the M-orthogonality, each to 3 digits.
+pub fn residual_and_orthogonality(s: &mut String, residual_max: f64, orthogonality_max: f64) {
+    use std::fmt::Write;
+    let _ = writeln!(
+        s,
+        "  residual max ‖Kφ − k²Mφ‖/((‖K‖ + k²‖M‖)‖φ‖) = {}",
+        g(residual_max, 3)
+    );
+    let _ = writeln!(
+        s,
+        "  orthogonality max |ΦᵀMΦ − I|              = {}",
+        g(orthogonality_max, 3)
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::g;

@@ -245,16 +245,7 @@ fn beats(s: &mut String, r: &ModesReport) {
 fn checks(s: &mut String, r: &ModesReport) {
     let c = &r.checks;
     let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
-    let _ = writeln!(
-        s,
-        "  residual max ‖Kφ − k²Mφ‖/((‖K‖ + k²‖M‖)‖φ‖) = {}",
-        g(c.residual_max, 3)
-    );
-    let _ = writeln!(
-        s,
-        "  orthogonality max |ΦᵀMΦ − I|              = {}",
-        g(c.orthogonality_max, 3)
-    );
+    crate::format::residual_and_orthogonality(s, c.residual_max, c.orthogonality_max);
     let _ = writeln!(
         s,
         "  symmetry max |a_ij − a_ji|/max|a|          = {}",

@@ -116,16 +116,7 @@ fn render(r: &SparseModesReport) -> String {
     }
     let c = &r.checks;
     let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
-    let _ = writeln!(
-        s,
-        "  residual max ‖Kφ − k²Mφ‖/((‖K‖ + k²‖M‖)‖φ‖) = {}",
-        g(c.residual_max, 3)
-    );
-    let _ = writeln!(
-        s,
-        "  orthogonality max |ΦᵀMΦ − I|              = {}",
-        g(c.orthogonality_max, 3)
-    );
+    crate::format::residual_and_orthogonality(&mut s, c.residual_max, c.orthogonality_max);
     let worst = c
         .relative_bounds
         .iter()

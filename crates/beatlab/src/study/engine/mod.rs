@@ -186,10 +186,15 @@ impl<'m> Engine<'m> {
                 }
             }
         };
-        run(ws).map_err(|e| Error::AtPoint {
+        run(ws).map_err(|e| self.at_point(x, y, e))
+    }
+
+    /// `e` as the error at cell (x, y).
+    fn at_point(&self, x: f64, y: f64, e: Error) -> Error {
+        Error::AtPoint {
             point: self.point_name(Some(x), Some(y)),
             cause: Box::new(e),
-        })
+        }
     }
 
     /// Computes row `i` into `vrow` (values) and `grow` (squared relative
@@ -213,12 +218,8 @@ impl<'m> Engine<'m> {
             params[self.sys.swept[1]] = y;
             for (j, &x) in self.xs.iter().enumerate() {
                 params[self.sys.swept[0]] = x;
-                vrow[j] = damped::damped_value(self.sys.model(), &params, self.quantity).map_err(
-                    |e| Error::AtPoint {
-                        point: self.point_name(Some(x), Some(y)),
-                        cause: Box::new(e),
-                    },
-                )?;
+                vrow[j] = damped::damped_value(self.sys.model(), &params, self.quantity)
+                    .map_err(|e| self.at_point(x, y, e))?;
             }
         }
         Ok(())
