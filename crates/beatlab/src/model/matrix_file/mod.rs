@@ -54,8 +54,9 @@ pub const MAX_DIM: usize = 100_000_000;
 /// The most entries a coordinate file may announce (10⁹).
 pub const MAX_ENTRIES: usize = 1_000_000_000;
 
-/// The largest n that [`MatrixData::to_dense`] expands (n² f64 = 800 MB).
-pub const MAX_DENSE_DIM: usize = 10_000;
+/// The largest n that [`MatrixData::to_dense`] expands: the dense limit of
+/// the whole crate ([`super::MAX_DENSE_DOF`], one rule).
+pub const MAX_DENSE_DIM: usize = super::MAX_DENSE_DOF;
 
 /// The extensions [`read_matrix`] reads, for messages.
 pub const ALLOWED_EXTENSIONS: &str = ".mtx, .mm (Matrix Market), .npy (NumPy)";
