@@ -332,6 +332,16 @@ pub struct SweepArgs {
     /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}.
     #[arg(long)]
     pub json: bool,
+
+    /// Use the sparse path of `modes --sparse` at every point (the --count
+    /// lowest modes, one symbolic factorisation for the whole sweep); chosen
+    /// automatically for models with more than 5000 coordinates.
+    #[arg(long)]
+    pub sparse: bool,
+
+    /// The number of lowest modes per point on the sparse path (required there).
+    #[arg(long, value_name = "N")]
+    pub count: Option<usize>,
 }
 
 /// What `beatlab map` computes in each cell.

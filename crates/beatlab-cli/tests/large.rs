@@ -152,3 +152,133 @@ fn large_models_are_refused_clearly_where_they_cannot_work() {
         &["--above", "--sparse"],
     );
 }
+
+/// The chain on an elastic foundation: a ground spring kg at every mass adds
+/// kg to every eigenvalue, λ_j = (4k/m)·sin²(jπ/(2(n + 1))) + kg/m. Past the
+/// dense limit `sweep` takes the sparse path by itself, with one symbolic
+/// factorisation for all points. (kg stays of the order of λ₁ ≈ 3.9e-4:
+/// with kg ≫ λ₂ − λ₁ the lowest eigenvalues cluster far from σ = 0 and the
+/// Lanczos does not converge — refused with an error, see docs/METHODS.md.)
+#[test]
+fn sweep_on_the_sparse_path_follows_the_closed_form() {
+    let dir = tempfile::tempdir().unwrap();
+    let n = 5001;
+    let model = chain(dir.path(), n);
+    let mut text = std::fs::read_to_string(&model).unwrap();
+    text.push_str("\n[parameters]\nkg = \"10 N/m\"\n");
+    for i in 1..=n {
+        let _ = write!(
+            text,
+            "\n[[spring]]\nvalue = \"kg\"\nstretch = {{ q{i} = 1 }}\n"
+        );
+    }
+    std::fs::write(&model, text).unwrap();
+    let model = model.to_str().unwrap();
+    let csv = dir.path().join("sweep.csv");
+    let v = json(&[
+        "sweep",
+        model,
+        "--param",
+        "kg=0:0.002:3",
+        "--count",
+        "3",
+        "--out",
+        csv.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(v["path"], "sparse-shift-invert-lanczos");
+    assert_eq!(v["symbolic_factorizations"], 1);
+    assert_eq!(v["degrees_of_freedom"], n);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3);
+    for p in points {
+        let kg = p["value"].as_f64().unwrap();
+        for j in 0..3 {
+            let got = p["modes"][j]["eigenvalue"].as_f64().unwrap();
+            let want = closed_form(n, j + 1) + kg;
+            assert!(
+                (got - want).abs() <= 1e-10 * want,
+                "kg = {kg}, mode {}: {got} vs {want}",
+                j + 1
+            );
+            assert!(p["modes"][j].get("shape_mass_normalized").is_none());
+        }
+        let (w1, w2) = (closed_form(n, 1) + kg, closed_form(n, 2) + kg);
+        let tb = 2.0 * PI / (w2.sqrt() - w1.sqrt());
+        let got = p["beat_period_s"].as_f64().unwrap();
+        assert!((got - tb).abs() <= 1e-8 * tb, "T_b {got} vs {tb}");
+    }
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "kg,omega1_rad_s,omega2_rad_s,omega3_rad_s,frequency1_hz,frequency2_hz,\
+         frequency3_hz,beat_period_s,degenerate"
+    );
+    let last: Vec<f64> = lines
+        .nth(2)
+        .unwrap()
+        .split(',')
+        .take(4)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(last[0], 0.002);
+    assert!((last[1] - (closed_form(n, 1) + 0.002).sqrt()).abs() <= 1e-10 * last[1]);
+    // The text table names the path and the one factorisation.
+    let out = beatlab()
+        .args(["sweep", model, "--param", "kg=0:0.002:2", "--count", "2"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("sparse path (2 lowest modes, 1 symbolic factorisation)"),
+        "{text}"
+    );
+    fails(
+        &["sweep", model, "--param", "kg=0:0.002:2"],
+        &["--count is required on the sparse path"],
+    );
+    let small = chain(dir.path(), 10);
+    let mut text = std::fs::read_to_string(&small).unwrap();
+    text.push_str(
+        "\n[parameters]\nkg = \"10 N/m\"\n[[spring]]\nvalue = \"kg\"\nstretch = { q1 = 1 }\n",
+    );
+    std::fs::write(&small, text).unwrap();
+    fails(
+        &[
+            "sweep",
+            small.to_str().unwrap(),
+            "--param",
+            "kg=0:1:2",
+            "--count",
+            "2",
+        ],
+        &["--count", "--sparse"],
+    );
+    // The sparse path on a small model equals the dense sweep.
+    let s = json(&[
+        "sweep",
+        small.to_str().unwrap(),
+        "--param",
+        "kg=0:1:2",
+        "--count",
+        "2",
+        "--sparse",
+        "--json",
+    ]);
+    let d = json(&[
+        "sweep",
+        small.to_str().unwrap(),
+        "--param",
+        "kg=0:1:2",
+        "--json",
+    ]);
+    for i in 0..2 {
+        for j in 0..2 {
+            let a = s["points"][i]["modes"][j]["omega_rad_s"].as_f64().unwrap();
+            let b = d["points"][i]["modes"][j]["omega_rad_s"].as_f64().unwrap();
+            assert!((a - b).abs() <= 1e-12 * b, "point {i} mode {j}: {a} vs {b}");
+        }
+    }
+}

@@ -1,6 +1,6 @@
 //! CSV writers for bulk data: time histories and spectra
 //! ([`write_response_csv`], [`write_spectrum_csv`]), sweeps
-//! ([`write_sweep_csv`]), maps ([`MapCsv`], [`write_map_csv`]) and
+//! ([`write_sweep_csv`], [`write_sparse_sweep_csv`]), maps ([`MapCsv`], [`write_map_csv`]) and
 //! frequency responses ([`write_frf_csv`]).
 //!
 //! Numbers are written in the shortest form that reads back to the same f64
@@ -16,7 +16,7 @@
 
 use crate::response::{EnergyHistory, Trajectory};
 use crate::spectrum::AmplitudeSpectrum;
-use crate::study::{MapChunk, MapSummary, Quantity, Sweep};
+use crate::study::{MapChunk, MapSummary, Quantity, SparseSweep, Sweep};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -263,6 +263,38 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
             line.push_str(buf.format(d.damped_beat_period_s.unwrap_or(f64::INFINITY)));
             let _ = write!(line, ",{}", d.real_poles_per_s.len());
         }
+        writeln!(w, "{line}")?;
+    }
+    Ok(())
+}
+
+/// The columns of [`write_sweep_csv`] for a sweep of the sparse path:
+/// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` with
+/// the `count` lowest modes.
+pub fn write_sparse_sweep_csv(w: &mut dyn Write, s: &SparseSweep) -> io::Result<()> {
+    let mut head = s.parameter.clone();
+    for i in 1..=s.count {
+        let _ = write!(head, ",omega{i}_rad_s");
+    }
+    for i in 1..=s.count {
+        let _ = write!(head, ",frequency{i}_hz");
+    }
+    head.push_str(",beat_period_s,degenerate");
+    writeln!(w, "{head}")?;
+    let mut buf = zmij::Buffer::new();
+    for p in &s.points {
+        let mut line = buf.format(p.value).to_string();
+        for m in &p.modes {
+            line.push(',');
+            line.push_str(buf.format(m.omega_rad_s));
+        }
+        for m in &p.modes {
+            line.push(',');
+            line.push_str(buf.format(m.frequency_hz));
+        }
+        line.push(',');
+        line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
+        let _ = write!(line, ",{}", p.degenerate);
         writeln!(w, "{line}")?;
     }
     Ok(())

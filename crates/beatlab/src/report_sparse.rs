@@ -19,7 +19,7 @@ use crate::error::{NumericError, Result};
 use crate::modal::BeatPeriod;
 use crate::model::Model;
 use crate::report::Shapes;
-use crate::sparse::{lowest_modes, Shift, SparseChecks, SparseSym};
+use crate::sparse::{lowest_modes_reusing, Shift, SparseChecks, SparseSym, SymbolicFactor};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -83,16 +83,42 @@ impl SparseModesReport {
     /// See the module documentation.
     pub fn new(model: &Model, count: usize, above_hz: Option<f64>, shapes: Shapes) -> Result<Self> {
         let (m, k) = model.assemble_sparse()?;
+        Self::from_pencil(
+            model,
+            &m,
+            &k,
+            count,
+            above_hz,
+            shapes,
+            &mut SymbolicCache::default(),
+        )
+    }
+
+    /// As [`SparseModesReport::new`], for M and K already assembled (from
+    /// `model` at some parameter values), reusing `cache`'s ordering and
+    /// symbolic factorisation when the pattern is the same (a sweep).
+    ///
+    /// # Errors
+    /// Those of [`crate::sparse::lowest_modes`].
+    pub fn from_pencil(
+        model: &Model,
+        m: &SparseSym,
+        k: &SparseSym,
+        count: usize,
+        above_hz: Option<f64>,
+        shapes: Shapes,
+        cache: &mut SymbolicCache,
+    ) -> Result<Self> {
         let (shift, r) = match above_hz {
             Some(f) => (
                 Shift::above_hz(f),
-                lowest_modes(&m, &k, count, Shift::above_hz(f))?,
+                cache.lowest_modes(m, k, count, Shift::above_hz(f))?,
             ),
-            None => match lowest_modes(&m, &k, count, Shift::Zero) {
+            None => match cache.lowest_modes(m, k, count, Shift::Zero) {
                 Ok(r) => (Shift::Zero, r),
                 Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
-                    let s = Shift::Below(-rigid_shift(&m, &k));
-                    (s, lowest_modes(&m, &k, count, s)?)
+                    let s = Shift::Below(-rigid_shift(m, k));
+                    (s, cache.lowest_modes(m, k, count, s)?)
                 }
                 Err(e) => return Err(e),
             },
@@ -138,6 +164,56 @@ impl SparseModesReport {
             modes,
             checks: r.checks,
         })
+    }
+}
+
+/// The ordering and symbolic factorisation of the last pencil's pattern,
+/// kept for the next one: the points of a sweep share the pattern of M and
+/// K (elements and file matrices store their entries whatever the values),
+/// so the AMD ordering and the elimination tree are made once. A pencil of
+/// another pattern (an expression matrix whose entry became 0) gets a new
+/// one; [`SymbolicCache::made`] counts them.
+#[derive(Debug, Default)]
+pub struct SymbolicCache {
+    symbolic: Option<SymbolicFactor>,
+    made: usize,
+}
+
+impl SymbolicCache {
+    /// Symbolic factorisations made so far.
+    pub fn made(&self) -> usize {
+        self.made
+    }
+
+    /// [`lowest_modes_reusing`] with the kept factorisation, or a new one
+    /// when the pattern differs.
+    fn lowest_modes(
+        &mut self,
+        m: &SparseSym,
+        k: &SparseSym,
+        count: usize,
+        shift: Shift,
+    ) -> Result<crate::sparse::LowestModes> {
+        if let Some(s) = &self.symbolic {
+            match lowest_modes_reusing(s, m, k, count, shift) {
+                Err(crate::Error::Numeric(NumericError::SparsePatternMismatch { .. })) => {}
+                other => return other,
+            }
+        }
+        if k.dim() != m.dim() {
+            return Err(NumericError::DimensionMismatch {
+                what: "mass and stiffness",
+                left: m.dim(),
+                right: k.dim(),
+            }
+            .into());
+        }
+        // The union pattern of K and M (the values are not read).
+        let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, k, 1.0, m))?;
+        self.made += 1;
+        let r = lowest_modes_reusing(&symbolic, m, k, count, shift);
+        self.symbolic = Some(symbolic);
+        r
     }
 }
 

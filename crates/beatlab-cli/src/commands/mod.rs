@@ -10,6 +10,7 @@ mod plot;
 mod shapes_out;
 mod simulate;
 mod sweep;
+mod sweep_sparse;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use anyhow::Context;

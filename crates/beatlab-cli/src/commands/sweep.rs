@@ -16,6 +16,16 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         Spacing::Linear
     };
     let range = parse_range("--param", &args.param, spacing, &model)?;
+    if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
+        return super::sweep_sparse::run(args, &model, &range);
+    }
+    if args.count.is_some() {
+        anyhow::bail!(
+            "--count chooses how many modes the sparse path computes: add --sparse \
+             (the dense sweep reports all {} modes)",
+            model.dof()
+        );
+    }
     let sweep = Sweep::run(&model, &range)?;
     if let Some(path) = &args.out {
         write_atomic_with(path, |w| Ok(write_sweep_csv(w, &sweep)?))?;

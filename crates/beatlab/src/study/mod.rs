@@ -38,6 +38,7 @@ mod kernels;
 pub mod map;
 pub use crate::npy;
 pub mod range;
+pub mod sparse_sweep;
 pub mod sweep;
 pub mod veering;
 
@@ -45,5 +46,6 @@ pub use coalescence::{Coalescence, CoalescenceLine};
 pub use map::{Axis, BeatMap, Location, MapChunk, MapPath, MapSummary, Quantity};
 pub use npy::NpyWriter;
 pub use range::{ParamRange, Spacing};
+pub use sparse_sweep::{SparseSweep, SparseSweepPoint};
 pub use sweep::{Sweep, SweepPoint};
 pub use veering::{Crossing, Veering};
