@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::beatlab;
+use common::{beatlab, json};
 use std::io::Write;
 
 /// A good two-mass model: parameters m1, m2 and k (shared with hostile_input.rs).
@@ -327,4 +327,28 @@ fn model_errors_name_the_file_once() {
 #[test]
 fn unknown_option_is_a_usage_error() {
     fails(&["--frequency", "3"], &["--frequency"]);
+}
+
+/// An override keeps the dimension the model wrote the parameter with: a
+/// bare number is SI, a unit of another dimension is refused (it was once
+/// taken silently, `c1=3 kg` setting a stiffness to 3 N/m).
+#[test]
+fn overrides_keep_the_parameters_dimension() {
+    fails(
+        &["paper", "--set", "c1=3 kg"],
+        &["override c1", "is a mass (kg)", "must be a stiffness (N/m)"],
+    );
+    let v = json(&["modes", "paper", "--set", "c1=25 N/cm", "--json"]);
+    assert_eq!(v["parameters"]["c1"], 2500.0);
+    // After a bare-number override the range still knows the unit.
+    let s = json(&[
+        "sweep",
+        "paper",
+        "--set",
+        "c3=5000",
+        "--param",
+        "c3=1 N/cm:2 N/cm:2",
+        "--json",
+    ]);
+    assert_eq!(s["unit"], "N/m");
 }

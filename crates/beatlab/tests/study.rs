@@ -550,3 +550,35 @@ fn three_dof_maps_equal_modes_cell_by_cell() {
         }
     }
 }
+
+/// Explicit axis values (NumPy arrays from Python): a map through them
+/// equals the map of the range that made them, and `values(rows)` equals
+/// the same rows of `compute_rows`, bit for bit, in any blocks.
+#[test]
+fn explicit_values_and_row_blocks_reproduce_the_map() {
+    let model = Model::load("paper").unwrap();
+    let x = ParamRange::parse("c1=100:2000:300", Spacing::Linear, &model).unwrap();
+    let y = ParamRange::parse("c2=150:3000:1000", Spacing::Log, &model).unwrap();
+    let xe = ParamRange::from_values(&model, "c1", &x.values()).unwrap();
+    let ye = ParamRange::from_values(&model, "c2", &y.values()).unwrap();
+    assert_eq!(xe.spacing(), Spacing::Explicit);
+    assert_eq!((xe.unit(), xe.count()), ("N/m", 300));
+    let a = BeatMap::new(&model, x, y, Quantity::BeatPeriod).unwrap();
+    let b = BeatMap::new(&model, xe, ye, Quantity::BeatPeriod).unwrap();
+    let cells = 300 * 1000;
+    let (mut va, mut ga) = (vec![0.0; cells], vec![0.0; cells]);
+    a.compute_rows(0..1000, &mut va, &mut ga).unwrap();
+    let vb = b.values(0..1000).unwrap();
+    assert_eq!(va, vb);
+    let mut joined = b.values(0..437).unwrap();
+    joined.extend(b.values(437..438).unwrap());
+    joined.extend(b.values(438..1000).unwrap());
+    assert_eq!(joined, va);
+    assert!(b.values(5..5).is_err() && b.values(999..1001).is_err());
+    // Values that are not strictly monotone, or not finite, are refused.
+    for bad in [&[1.0, 2.0, 2.0][..], &[3.0, 1.0, 2.0], &[1.0, f64::NAN], &[1.0]] {
+        assert!(ParamRange::from_values(&model, "c1", bad).is_err(), "{bad:?}");
+    }
+    let down = ParamRange::from_values(&model, "c1", &[3.0, 2.0, 1.0]).unwrap();
+    assert_eq!(down.values(), vec![3.0, 2.0, 1.0]);
+}

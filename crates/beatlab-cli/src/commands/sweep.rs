@@ -46,6 +46,7 @@ fn render(s: &Sweep) -> String {
     let spacing = match s.spacing {
         Spacing::Linear => "linear",
         Spacing::Log => "log",
+        Spacing::Explicit => "explicit",
     };
     let _ = writeln!(
         out,

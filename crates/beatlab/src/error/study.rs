@@ -49,6 +49,16 @@ pub enum StudyError {
         /// The limit.
         limit: usize,
     },
+    /// A block of map rows that is empty or past the last row.
+    #[error("rows {start}..{stop} of a map with {rows} rows: expected 0 ≤ start < stop ≤ {rows}")]
+    BadRows {
+        /// First row asked for.
+        start: usize,
+        /// One past the last row asked for.
+        stop: usize,
+        /// Rows of the map.
+        rows: usize,
+    },
     /// A study that needs more degrees of freedom than the model has.
     #[error("{what} needs at least {needed} degrees of freedom; model `{model}` has {found}")]
     TooFewDof {

@@ -39,6 +39,7 @@ mod toml_values;
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
+pub use matrix_file::MatrixData;
 pub use presets::{preset, PRESETS};
 pub use system::System;
 
@@ -64,6 +65,10 @@ pub struct Parameter {
     pub value_si: f64,
     /// The value as written (`"20 N/cm"`), or the SI number.
     pub written: String,
+    /// The dimension of the unit it was first written with (`None` for a
+    /// bare number): overrides must keep it (a bare number is taken as SI).
+    #[serde(skip)]
+    pub dimension: Option<crate::units::Dimension>,
 }
 
 /// Which energy an element contributes to.
@@ -119,6 +124,17 @@ impl Model {
     /// naming the field.
     pub fn from_toml(text: &str) -> Result<Self> {
         file::parse(text, DEFAULT_NAME, None)
+    }
+
+    /// Reads a model from TOML text named `name` when the text has no `name`,
+    /// with matrix files resolved against `base` (the folder the text came
+    /// from; the working directory when `None`). [`Model::from_path`] is this
+    /// with the file's text, stem and folder.
+    ///
+    /// # Errors
+    /// As [`Model::from_toml`].
+    pub fn from_toml_in(text: &str, name: &str, base: Option<&std::path::Path>) -> Result<Self> {
+        file::parse(text, name, base)
     }
 
     /// Reads a model from a TOML file. A file without `name` is named
@@ -245,6 +261,7 @@ impl Model {
             name: name.to_string(),
             value_si: q.si,
             written: value.to_string(),
+            dimension: q.dimension,
         });
         self.rebind_energies()?;
         Ok(self)
@@ -403,11 +420,14 @@ impl Model {
         Ok(())
     }
 
-    /// Applies a `NAME=VALUE` override, VALUE a number (SI) or a quantity with unit.
+    /// Applies a `NAME=VALUE` override, VALUE a number (SI) or a quantity
+    /// with a unit of the parameter's dimension (`c1=25 N/cm` for a
+    /// stiffness written in N/cm; `c1=3 kg` is refused).
     ///
     /// # Errors
     /// [`ModelError::BadOverride`] for a malformed text, or the errors of
-    /// [`Model::parameter_index`] and [`parse_quantity`].
+    /// [`Model::parameter_index`] and [`parse_quantity`] (among them
+    /// [`ModelError::WrongDimension`]).
     pub fn apply_override(&mut self, text: &str) -> Result<()> {
         let Some((name, value)) = text.split_once('=') else {
             return Err(ModelError::BadOverride {
@@ -418,7 +438,11 @@ impl Model {
         };
         let name = name.trim();
         let i = self.parameter_index(name)?;
-        let q = parse_quantity(&format!("override {name}"), value, None)?;
+        let q = parse_quantity(
+            &format!("override {name}"),
+            value,
+            self.parameters[i].dimension,
+        )?;
         self.parameters[i].value_si = q.si;
         self.parameters[i].written = value.trim().to_string();
         Ok(())

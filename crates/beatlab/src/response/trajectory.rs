@@ -120,6 +120,12 @@ impl Trajectory {
         &self.a[j * n..(j + 1) * n]
     }
 
+    /// The histories (x, v, a), each n × N row-major (row j = coordinate j,
+    /// [`Trajectory::x`]), handed over without a copy.
+    pub fn into_histories(self) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        (self.x, self.v, self.a)
+    }
+
     /// Mutable histories (x, v, a) of coordinate j.
     pub fn columns_mut(&mut self, j: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
         let n = self.grid.samples;

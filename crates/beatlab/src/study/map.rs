@@ -213,6 +213,35 @@ impl<'m> BeatMap<'m> {
         super::grid::compute_chunk(&self.engine, rows, values, gaps, &mut stats)
     }
 
+    /// The quantity in rows `rows` (row-major, `rows.len()` × nx), without
+    /// the gaps: [`BeatMap::compute_rows`] in blocks of about
+    /// [`CHUNK_CELLS`] cells, so that only the values are fresh
+    /// memory. Equal, bit for bit, to the same rows of any other call.
+    ///
+    /// # Errors
+    /// As [`BeatMap::compute_rows`]; [`StudyError::BadRows`] when `rows`
+    /// is empty or past the last row.
+    pub fn values(&self, rows: Range<usize>) -> Result<Vec<f64>> {
+        let [ny, nx] = self.shape();
+        if rows.start >= rows.end || rows.end > ny {
+            return Err(StudyError::BadRows {
+                start: rows.start,
+                stop: rows.end,
+                rows: ny,
+            }
+            .into());
+        }
+        let block = (CHUNK_CELLS / nx).max(1);
+        let mut values = vec![0.0; rows.len() * nx];
+        let mut gaps = vec![0.0; block.min(rows.len()) * nx];
+        for (b, out) in values.chunks_mut(block * nx).enumerate() {
+            let start = rows.start + b * block;
+            let cells = out.len();
+            self.compute_rows(start..start + cells / nx, out, &mut gaps[..cells])?;
+        }
+        Ok(values)
+    }
+
     /// Computes the whole map chunk by chunk, handing each chunk to `sink`
     /// in row order (while the next chunk is computed), then locates the
     /// coalescence points.

@@ -32,6 +32,8 @@ pub enum Spacing {
     Linear,
     /// Equal ratios (both ends > 0).
     Log,
+    /// Values given one by one ([`ParamRange::from_values`]), strictly monotone.
+    Explicit,
 }
 
 /// A checked range of one model parameter, in SI units.
@@ -52,6 +54,9 @@ pub struct ParamRange {
     stop: f64,
     /// Number of points (≥ 2).
     count: usize,
+    /// The values of an [`Spacing::Explicit`] range.
+    #[serde(skip)]
+    explicit: Option<std::sync::Arc<[f64]>>,
 }
 
 impl ParamRange {
@@ -222,7 +227,59 @@ impl ParamRange {
             start,
             stop,
             count,
+            explicit: None,
         })
+    }
+
+    /// A range of `model`'s parameter `parameter` through the given SI
+    /// values (at least 2, finite, strictly increasing or strictly
+    /// decreasing; e.g. a NumPy array from Python). Its spacing is
+    /// [`Spacing::Explicit`]; its unit as in [`ParamRange::new`].
+    ///
+    /// # Errors
+    /// [`ModelError::UnknownParameter`], [`ModelError::NonFinite`] naming the
+    /// value, [`StudyError::RangeCount`], [`StudyError::TooManyPoints`] and
+    /// [`ModelError::OutOfRange`] for values that are not strictly monotone.
+    pub fn from_values(model: &Model, parameter: &str, values: &[f64]) -> Result<Self> {
+        let index = lookup(model, parameter)?;
+        let unit = dimension_of(model, index).map_or_else(|| "SI".to_string(), si_unit);
+        if let Some((i, &v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(ModelError::NonFinite {
+                field: format!("{parameter} value [{i}]"),
+                value: v,
+            }
+            .into());
+        }
+        let (Some(&start), Some(&stop)) = (values.first(), values.last()) else {
+            return Err(StudyError::RangeCount {
+                name: parameter.to_string(),
+                count: 0,
+            }
+            .into());
+        };
+        let mut range = Self::checked(
+            parameter,
+            index,
+            unit,
+            Spacing::Linear,
+            start,
+            stop,
+            values.len(),
+        )?;
+        let rising = stop > start;
+        if let Some(i) = (1..values.len())
+            .find(|&i| (values[i] > values[i - 1]) != rising || values[i] == values[i - 1])
+        {
+            return Err(ModelError::OutOfRange {
+                field: format!("{parameter} values [{}], [{i}]", i - 1),
+                value: format!("{:e}, {:e}", values[i - 1], values[i]),
+                allowed: "strictly increasing or strictly decreasing values".into(),
+            }
+            .into());
+        }
+        range.spacing = Spacing::Explicit;
+        range.explicit = Some(values.into());
+        Ok(range)
     }
 
     /// The parameter's name.
@@ -263,6 +320,9 @@ impl ParamRange {
 
     /// The i-th value, SI (i < count).
     pub fn value(&self, i: usize) -> f64 {
+        if let Some(v) = &self.explicit {
+            return v[i.min(self.count - 1)];
+        }
         let last = self.count - 1;
         if i == 0 {
             return self.start;
@@ -272,6 +332,7 @@ impl ParamRange {
         }
         match self.spacing {
             Spacing::Linear => i as f64 * ((self.stop - self.start) / last as f64) + self.start,
+            Spacing::Explicit => unreachable!("explicit values are returned above"),
             Spacing::Log => {
                 let (a, b) = (self.start.ln(), self.stop.ln());
                 (i as f64 * ((b - a) / last as f64) + a).exp()
@@ -311,10 +372,7 @@ fn lookup(model: &Model, name: &str) -> Result<usize> {
 
 /// The dimension `model` wrote parameter `index` with (`None` for a bare number).
 fn dimension_of(model: &Model, index: usize) -> Option<Dimension> {
-    let p = &model.parameters()[index];
-    parse_quantity(&p.name, &p.written, None)
-        .ok()
-        .and_then(|q| q.dimension)
+    model.parameters()[index].dimension
 }
 
 /// The SI unit symbol of a dimension (`N/m` for a stiffness).
