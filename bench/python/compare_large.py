@@ -9,6 +9,8 @@ peak resident memory of each process (/usr/bin/time).
 
 Both results are checked against the closed form
 λ_j = (4k/m)·sin²(jπ/(2(n + 1))) before timing.
+
+usage: compare_large.py [dense|sparse]   (both by default)
 """
 import json
 import math
@@ -76,6 +78,8 @@ def main():
             ("sparse: chain n = 10⁶, lowest 10 modes", 10**6, 10,
              ["--sparse", "--count", "10", "--no-shapes", "--json"], "modes_sparse_scipy.py", ["10"], 1e-8),
         ]:
+            if len(sys.argv) > 1 and not name.startswith(sys.argv[1]):
+                continue
             mp, kp, model = chain(d, n)
             b_out, p_out = os.path.join(d, f"b{n}.json"), os.path.join(d, f"p{n}.json")
             b_cmd = to_file([exe, "modes", model, *b_args], b_out)

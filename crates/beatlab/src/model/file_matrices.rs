@@ -102,7 +102,7 @@ impl Model {
     /// # Errors
     /// The reader's errors; a matrix that is not n × n or not symmetric.
     pub fn with_matrix_file(
-        mut self,
+        self,
         role: MatrixRole,
         path: &str,
         base: Option<&std::path::Path>,
@@ -112,10 +112,34 @@ impl Model {
             _ => std::path::PathBuf::from(path),
         };
         let data = read_matrix(&full)?;
+        let field = format!("{} = {{ file = \"{path}\" }}", role.key());
+        self.with_checked_matrix(role, field, full.display().to_string(), data)
+    }
+
+    /// Adds the matrix of `role` from values in memory (e.g. NumPy arrays
+    /// from Python), checked as a file's are; `label` names it in errors
+    /// and in [`FileMatrix::path`].
+    ///
+    /// # Errors
+    /// A matrix that is not n × n or not symmetric.
+    pub fn with_matrix_data(self, role: MatrixRole, label: &str, data: MatrixData) -> Result<Self> {
+        let field = format!("{} ({label})", role.key());
+        self.with_checked_matrix(role, field, label.to_string(), data)
+    }
+
+    /// The checks of a matrix of `role` (n × n, symmetric; errors name
+    /// `field`), then stores it as coming from `path`.
+    fn with_checked_matrix(
+        mut self,
+        role: MatrixRole,
+        field: String,
+        path: String,
+        data: MatrixData,
+    ) -> Result<Self> {
         let n = self.dof();
         if data.dim() != n {
             return Err(ModelError::WrongLength {
-                field: format!("{} = {{ file = \"{path}\" }}", role.key()),
+                field,
                 what: "rows and columns",
                 found: data.dim(),
                 expected: n,
@@ -123,10 +147,7 @@ impl Model {
             .into());
         }
         check_symmetric(role, &data)?;
-        let m = FileMatrix {
-            path: full.display().to_string(),
-            data,
-        };
+        let m = FileMatrix { path, data };
         match role {
             MatrixRole::Mass => self.file_matrices.mass = Some(m),
             MatrixRole::Stiffness => self.file_matrices.stiffness = Some(m),
@@ -208,9 +229,15 @@ fn check_symmetric(role: MatrixRole, data: &MatrixData) -> Result<()> {
             }
         }
         MatrixData::Sparse {
-            rows, cols, values, ..
+            n,
+            rows,
+            cols,
+            values,
         } => {
             let tol = 16.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if symmetric_sorted(*n, rows, cols, values, tol) {
+                return Ok(());
+            }
             // (min, max, value at (i, j) with i < j or i > j) sorted, then
             // each off-diagonal pair compared with its mirror.
             let mut lower: Vec<(usize, usize, f64)> = Vec::new();
@@ -255,4 +282,32 @@ fn check_symmetric(role: MatrixRole, data: &MatrixData) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Whether every |a_ij − a_ji| ≤ tol, for triplets in the readers' form
+/// (sorted by row, then column, each position once), in one pass with a
+/// binary search in row j for each (i, j): the common case of
+/// [`check_symmetric`] without its sorted copies. `false` also when the
+/// triplets are not in that form; the caller then runs the full check,
+/// which names the first asymmetric entry.
+fn symmetric_sorted(n: usize, rows: &[usize], cols: &[usize], values: &[f64], tol: f64) -> bool {
+    let len = values.len();
+    let sorted = rows.len() == len
+        && cols.len() == len
+        && (1..len).all(|k| (rows[k - 1], cols[k - 1]) < (rows[k], cols[k]));
+    if !sorted || rows.iter().chain(cols).any(|&i| i >= n) {
+        return false;
+    }
+    let mut start = vec![0usize; n + 1];
+    rows.iter().for_each(|&i| start[i + 1] += 1);
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    rows.iter().zip(cols).zip(values).all(|((&i, &j), &v)| {
+        let row = start[j]..start[j + 1];
+        let mirror = cols[row.clone()]
+            .binary_search(&i)
+            .map_or(0.0, |p| values[row.start + p]);
+        i == j || (v - mirror).abs() <= tol
+    })
 }

@@ -5,7 +5,9 @@
 //! ```
 //!
 //! as coordinate triplets summed into a [`SparseSym`] (both triangles, no
-//! n × n array): element maps are short, so an element adds |g|² entries;
+//! n × n array; a sparse file matrix that is all of M or K is taken as it
+//! is read, sorted, by [`SparseSym::from_sorted_rows`]: no triplet copy, no
+//! sort): element maps are short, so an element adds |g|² entries;
 //! a file matrix adds its stored entries (a dense file its non-zeros);
 //! expression matrices (`mass_matrix = [[…]]`, at most [`super::MAX_DENSE_DOF`]
 //! coordinates by construction) their non-zeros. The values are checked as
@@ -42,9 +44,27 @@ impl Model {
         let n = self.dof();
         let mut m = Vec::new();
         let mut k = Vec::new();
+        let direct = self.direct_matrices();
+        // A sparse file matrix that is all of M (or K) is taken as it is.
+        let alone = |role, kind| match self.file_matrices.get(role).map(|f| &f.data) {
+            Some(data @ MatrixData::Sparse { .. })
+                if direct.iter().all(|(d, rows)| *d != kind || rows.is_none())
+                    && self.elements.iter().all(|el| el.kind != kind) =>
+            {
+                Some(data)
+            }
+            _ => None,
+        };
+        let alone = [
+            alone(MatrixRole::Mass, ElementKind::Inertia),
+            alone(MatrixRole::Stiffness, ElementKind::Spring),
+        ];
         for (role, target) in [(MatrixRole::Mass, &mut m), (MatrixRole::Stiffness, &mut k)] {
-            if let Some(f) = self.file_matrices.get(role) {
-                push_data(&f.data, target);
+            match self.file_matrices.get(role) {
+                Some(f) if alone[usize::from(role == MatrixRole::Stiffness)].is_none() => {
+                    push_data(&f.data, target)
+                }
+                _ => {}
             }
         }
         for (kind, rows) in self.direct_matrices() {
@@ -84,10 +104,13 @@ impl Model {
                 }
             }
         }
-        Ok((
-            SparseSym::from_triplets(n, &m)?,
-            SparseSym::from_triplets(n, &k)?,
-        ))
+        let build = |data: Option<&MatrixData>, triplets: &[(usize, usize, f64)]| match data {
+            Some(MatrixData::Sparse {
+                rows, cols, values, ..
+            }) => SparseSym::from_sorted_rows(n, rows, cols, values),
+            _ => SparseSym::from_triplets(n, triplets),
+        };
+        Ok((build(alone[0], &m)?, build(alone[1], &k)?))
     }
 }
 

@@ -203,10 +203,16 @@ fn bounds(
     let (mut out, mut eta, mut z) = (Vec::new(), Vec::new(), vec![0.0; n]);
     for batch in modes.chunks(BATCH) {
         let b = batch.len();
-        let phi: Vec<f64> = batch
-            .iter()
-            .flat_map(|&j| vectors[j * n..(j + 1) * n].iter().copied())
-            .collect();
+        // Consecutive modes are a slice of `vectors` already.
+        let contiguous = batch.windows(2).all(|w| w[1] == w[0] + 1);
+        let phi: std::borrow::Cow<[f64]> = if contiguous {
+            std::borrow::Cow::Borrowed(&vectors[batch[0] * n..(batch[0] + b) * n])
+        } else {
+            batch
+                .iter()
+                .flat_map(|&j| vectors[j * n..(j + 1) * n].iter().copied())
+                .collect()
+        };
         let lam: Vec<f64> = batch.iter().map(|&j| lambdas[j]).collect();
         let mut re = vec![0.0; 2 * n * b];
         let (r, e) = re.split_at_mut(n * b);

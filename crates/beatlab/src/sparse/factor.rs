@@ -54,6 +54,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, supernodal::SupernodalLdltRef, SymbolicCholesky,
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
+use faer::sparse::SymbolicSparseColMatRef;
 use faer::{Par, Side};
 use std::sync::{Arc, Mutex};
 
@@ -81,6 +82,8 @@ pub struct Factor {
     negative_pivots: usize,
     /// 1/l_jj or 1/d_j of a simplicial factor (empty for supernodal).
     pub(super) inverse_pivots: Vec<f64>,
+    /// Whether L is simplicial and bidiagonal (`solve.rs`).
+    pub(super) bidiagonal: bool,
     pub(super) scratch: Mutex<Scratch>,
 }
 
@@ -116,14 +119,14 @@ impl SymbolicFactor {
         } else {
             SymmetricOrdering::Amd
         };
+        let (col_ptr, row_idx, _) = a.parts();
         let inner = factorize_symbolic_cholesky(
-            a.to_faer().symbolic(),
+            SymbolicSparseColMatRef::new_checked(a.dim(), a.dim(), col_ptr, None, row_idx),
             Side::Lower,
             ordering,
             Default::default(),
         )
         .map_err(faer_failure)?;
-        let (col_ptr, row_idx, _) = a.parts();
         Ok(Self {
             inner: Arc::new(inner),
             pattern: Arc::new((col_ptr.to_vec(), row_idx.to_vec())),
@@ -226,12 +229,17 @@ impl SymbolicFactor {
                 .collect(),
             SymbolicCholeskyRaw::Supernodal(_) => Vec::new(),
         };
+        let bidiagonal = match sym.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => is_bidiagonal(s.col_ptr(), s.row_idx()),
+            SymbolicCholeskyRaw::Supernodal(_) => false,
+        };
         Ok(Factor {
             symbolic: self.clone(),
             values,
             kind,
             negative_pivots,
             inverse_pivots,
+            bidiagonal,
             scratch,
         })
     }
@@ -288,6 +296,19 @@ pub(super) fn fill_free(a: &SparseSym) -> bool {
             }
             q < np.len() && np[q] == *r
         })
+    })
+}
+
+/// Whether a simplicial pattern of L is bidiagonal: column j holds rows j
+/// and j + 1 only, at 2j and 2j + 1 (`solve.rs` then sweeps without it).
+pub(super) fn is_bidiagonal(col_ptr: &[usize], row_idx: &[usize]) -> bool {
+    let n = col_ptr.len().saturating_sub(1);
+    (0..n).all(|j| {
+        let want = if j + 1 < n { 2 } else { 1 };
+        col_ptr[j] == 2 * j
+            && col_ptr[j + 1] - col_ptr[j] == want
+            && row_idx[col_ptr[j]] == j
+            && (want == 1 || row_idx[col_ptr[j] + 1] == j + 1)
     })
 }
 

@@ -8,7 +8,8 @@
 //! project:   w ← w − Σ_c a_c v_c;  h = Vᵀ(Mw);  ‖w‖²_M     (diagonal M: one read)
 //! update:    w ← w − V h;  ‖w‖²_M                   (diagonal M: one read)
 //! gram:      G_ij = x_iᵀ D y_j                      (one read of X and Y)
-//! transform: V[:, 0..k] ← V[:, 0..m]·Y              (in place, row block by row block)
+//! transform: V[:, 0..k] ← V[:, 0..m]·Y              (in place, row block by row block,
+//!            four output columns per read of an input block)
 //! eigen_desc: T = Y Θ Yᵀ, θ descending               (faer; T of the Lanczos, XᵀKX of the refinement)
 //! ```
 //!
@@ -116,11 +117,30 @@ fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
     (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
+/// Σ a_i d_i b_i with four lanes, as [`dot_lanes`].
+fn weighted_lanes(a: &[f64], b: &[f64], d: &[f64]) -> f64 {
+    let mut s = [0.0; 4];
+    let (ca, cb, cd) = (a.chunks_exact(4), b.chunks_exact(4), d.chunks_exact(4));
+    let tail: f64 = (ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .zip(cd.remainder()))
+    .map(|((x, y), w)| x * w * y)
+    .sum();
+    for ((x, y), w) in ca.zip(cb).zip(cd) {
+        for l in 0..4 {
+            s[l] += x[l] * w[l] * y[l];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + tail
+}
+
 /// Σ a_i d_i b_i (d = 1 when `None`).
 pub(super) fn weighted_dot(a: &[f64], b: &[f64], d: Option<&[f64]>) -> f64 {
     per_block(a.len(), |r| match d {
         None => dot_lanes(&a[r.clone()], &b[r]),
-        Some(d) => (r.start..r.end).map(|i| a[i] * d[i] * b[i]).sum(),
+        Some(d) => weighted_lanes(&a[r.clone()], &b[r.clone()], &d[r]),
     })
     .into_iter()
     .sum()
@@ -236,16 +256,40 @@ pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) 
             pieces[b].push(piece);
         }
     }
+    // Four output columns per read of an input block; each output sums its
+    // terms in the order c = 0, 1, … (y_qc·v_c with y_qc = 0 adds ±0 to a
+    // sum that is never −0: the same result as skipping it, V finite).
     let kernel = |cols: &mut Vec<&mut [f64]>| {
         let rows = cols[0].len();
         let mut out = vec![0.0; rows * k];
-        for (q, o) in out.chunks_mut(rows).enumerate() {
+        for (g, og) in out.chunks_mut(4 * rows).enumerate() {
+            let mut o: Vec<&mut [f64]> = og.chunks_mut(rows).collect();
             for c in 0..m {
-                let yq = y[q * m + c];
-                if yq != 0.0 {
-                    o.iter_mut()
-                        .zip(cols[c].iter())
-                        .for_each(|(oi, vi)| *oi += yq * vi);
+                let yq: Vec<f64> = (0..o.len()).map(|l| y[(4 * g + l) * m + c]).collect();
+                let vc = &*cols[c];
+                match o.as_mut_slice() {
+                    [o0, o1, o2, o3] => {
+                        let (y0, y1, y2, y3) = (yq[0], yq[1], yq[2], yq[3]);
+                        for ((((a, b), d), e), v) in o0
+                            .iter_mut()
+                            .zip(o1.iter_mut())
+                            .zip(o2.iter_mut())
+                            .zip(o3.iter_mut())
+                            .zip(vc)
+                        {
+                            *a += y0 * v;
+                            *b += y1 * v;
+                            *d += y2 * v;
+                            *e += y3 * v;
+                        }
+                    }
+                    rest => {
+                        for (ol, &yl) in rest.iter_mut().zip(&yq) {
+                            if yl != 0.0 {
+                                ol.iter_mut().zip(vc).for_each(|(a, v)| *a += yl * v);
+                            }
+                        }
+                    }
                 }
             }
         }

@@ -183,9 +183,7 @@ pub fn lowest_modes(
         }
         .into());
     }
-    tick("lowest_modes");
     let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, stiffness, -shift.value(), mass))?;
-    tick("symbolic");
     lowest_modes_reusing(&symbolic, mass, stiffness, count, shift)
 }
 
@@ -226,13 +224,10 @@ pub fn lowest_modes_reusing(
     if !sigma.is_finite() {
         return Err(request("σ is not finite").into());
     }
-    tick("reusing start");
     let op = Mass::new(mass);
     let info = MassInfo::new(mass, &op)?;
-    tick("mass info");
     let factor = symbolic.factor_shifted(stiffness, mass, sigma, shift.kind())?;
     let below_shift = factor.negative_pivots();
-    tick("numeric factor");
     let mut rng = Rng::new();
     let (mut want, mut locked) = (count, None::<(Vec<f64>, Vec<f64>)>);
     let (mut iterations, mut restarts) = (0, 0);
@@ -243,7 +238,6 @@ pub fn lowest_modes_reusing(
             locked.as_ref().map(|(t, v)| (&t[..], &v[..])),
             &mut rng,
         )?;
-        tick("lanczos");
         iterations += ritz.iterations;
         restarts += ritz.restarts;
         if ritz.theta.iter().any(|t| !(*t > 0.0)) {
@@ -252,13 +246,11 @@ pub fn lowest_modes_reusing(
         let mut vectors = ritz.vectors;
         let lambdas: Vec<f64> = ritz.theta.iter().map(|t| sigma + 1.0 / t).collect();
         let mut lambdas = refine(stiffness, mass, &op, &lambdas, &mut vectors)?;
-        tick("refine");
         let top = lambdas[count - 1];
         let tau = top + STURM_MARGIN * (top - sigma).abs();
         let below_tau = symbolic
             .factor_shifted(stiffness, mass, tau, FactorKind::Ldlt)?
             .negative_pivots();
-        tick("sturm factor");
         let inside = below_tau.saturating_sub(below_shift);
         let found = lambdas.iter().filter(|&&l| l <= tau).count();
         let sturm = Sturm {
@@ -282,7 +274,6 @@ pub fn lowest_modes_reusing(
                 &vectors,
                 sturm,
             )?;
-            tick("checks");
             return Ok(LowestModes {
                 eigenvalues: lambdas,
                 vectors,
@@ -318,20 +309,4 @@ pub fn lowest_modes_reusing(
         want = inside;
     }
     unreachable!("the loop returns")
-}
-
-// TEMP-TIMING
-#[doc(hidden)]
-pub fn tick(label: &str) {
-    static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-    static LAST: std::sync::Mutex<Option<std::time::Instant>> = std::sync::Mutex::new(None);
-    if std::env::var_os("BEATLAB_TIMING").is_none() {
-        return;
-    }
-    let now = std::time::Instant::now();
-    let s = *START.get_or_init(|| now);
-    let mut last = LAST.lock().unwrap();
-    let d = last.map_or(0.0, |l| (now - l).as_secs_f64());
-    *last = Some(now);
-    eprintln!("[t] {:8.3} +{:.3} {label}", (now - s).as_secs_f64(), d);
 }

@@ -21,8 +21,9 @@
 //! the mixing with modes not found, O(‖E‖/(λ_{c+1} − λ_i))). The same
 //! residual, with its bound e, feeds the relative-accuracy check.
 //!
-//! Products run by blocks of rows (in parallel for large n), all modes of a
-//! row together (independent compensated sums side by side), with hardware
+//! Products run by blocks of rows (in parallel for large n), the modes of a
+//! row four at a time (independent compensated sums side by side in fixed
+//! arrays, which the compiler vectorises), with hardware
 //! FMA when the CPU has it; the results do not depend on either.
 //!
 //! # Errors
@@ -43,7 +44,13 @@ fn two_prod(a: f64, b: f64) -> (f64, f64) {
     (p, a.mul_add(b, -p))
 }
 
-/// Rows start..start + len of R and E (block-major: mode j at j·len).
+/// Modes of a row computed side by side in [`residual_rows`]: fixed-size
+/// arrays that the compiler keeps in (vector) registers.
+const LANES: usize = 4;
+
+/// Rows start..start + len of R and E (block-major: mode j at j·len), the
+/// modes in groups of [`LANES`] (each mode's sums in the order of the module
+/// doc; a short last group is padded with φ = 0, λ = 0 and discarded).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn residual_rows(
@@ -57,43 +64,52 @@ fn residual_rows(
     mut eb: Option<&mut [f64]>,
 ) {
     let (n, c) = (k.dim(), lambdas.len());
-    let (mut sum, mut err, mut abs) = (vec![0.0; c], vec![0.0; c], vec![0.0; c]);
     for p in start..start + len {
-        sum.fill(0.0);
-        err.fill(0.0);
-        abs.fill(0.0);
-        let mut add = |j: usize, a: f64, b: f64| {
-            let (x, xe) = two_prod(a, b);
-            let s = sum[j] + x;
-            let z = s - sum[j];
-            err[j] += (sum[j] - (s - z)) + (x - z) + xe;
-            sum[j] = s;
-        };
         let (kr, kv) = k.col(p);
-        for (&q, &kq) in kr.iter().zip(kv) {
-            for j in 0..c {
-                let x = phi[j * n + q];
-                add(j, kq, x);
-                abs[j] += kq.abs() * x.abs();
-            }
-        }
         let (mr, mv) = m.col(p);
-        for (&q, &mq) in mr.iter().zip(mv) {
-            for j in 0..c {
-                let x = phi[j * n + q];
-                let (h, l) = two_prod(mq, x);
-                add(j, -lambdas[j], h);
-                add(j, -lambdas[j], l);
-                abs[j] += lambdas[j].abs() * mq.abs() * x.abs();
-            }
-        }
         let t = (kr.len() + 2 * mr.len()) as f64 * f64::EPSILON;
         let gamma = t / (1.0 - t);
-        for j in 0..c {
-            let value = sum[j] + err[j];
-            rb[j * len + p - start] = value;
-            if let Some(eb) = eb.as_deref_mut() {
-                eb[j * len + p - start] = f64::EPSILON * value.abs() + gamma * gamma * abs[j];
+        for g in (0..c).step_by(LANES) {
+            let w = LANES.min(c - g);
+            let (mut sum, mut err, mut abs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let mut lam = [0.0; LANES];
+            lam[..w].copy_from_slice(&lambdas[g..g + w]);
+            let mut add = |j: usize, a: f64, b: f64| {
+                let (x, xe) = two_prod(a, b);
+                let s = sum[j] + x;
+                let z = s - sum[j];
+                err[j] += (sum[j] - (s - z)) + (x - z) + xe;
+                sum[j] = s;
+            };
+            let gather = |q: usize| {
+                let mut x = [0.0; LANES];
+                for (l, xl) in x.iter_mut().enumerate().take(w) {
+                    *xl = phi[(g + l) * n + q];
+                }
+                x
+            };
+            for (&q, &kq) in kr.iter().zip(kv) {
+                let x = gather(q);
+                for l in 0..LANES {
+                    add(l, kq, x[l]);
+                    abs[l] += kq.abs() * x[l].abs();
+                }
+            }
+            for (&q, &mq) in mr.iter().zip(mv) {
+                let x = gather(q);
+                for l in 0..LANES {
+                    let (h, lo) = two_prod(mq, x[l]);
+                    add(l, -lam[l], h);
+                    add(l, -lam[l], lo);
+                    abs[l] += lam[l].abs() * mq.abs() * x[l].abs();
+                }
+            }
+            for l in 0..w {
+                let (j, value) = (g + l, sum[l] + err[l]);
+                rb[j * len + p - start] = value;
+                if let Some(eb) = eb.as_deref_mut() {
+                    eb[j * len + p - start] = f64::EPSILON * value.abs() + gamma * gamma * abs[l];
+                }
             }
         }
     }

@@ -40,6 +40,7 @@
 //! No input makes the readers panic.
 
 mod mtx;
+mod mtx_parallel;
 mod npy;
 
 pub use mtx::parse_matrix_market;
@@ -236,29 +237,21 @@ pub(crate) fn canonical_sparse(
             values,
         };
     }
-    // Every entry, then its mirror image if wanted, in input order.
-    let each = |f: &mut dyn FnMut(usize, usize, f64)| {
-        for k in 0..values.len() {
-            let (i, j, v) = (rows[k], cols[k], values[k]);
-            f(i, j, v);
-            if mirror && i != j {
-                f(j, i, v);
-            }
-        }
-    };
-    let mut len = 0;
-    each(&mut |_, _, _| len += 1);
+    let mut len = values.len();
+    if mirror {
+        len += rows.iter().zip(&cols).filter(|(i, j)| i != j).count();
+    }
     let mut out = Triplets::with_capacity(len);
     if n <= 2 * len + 1024 {
         // Counting sort by row (O(n + len)), then each row by column (stable).
         let mut start = vec![0usize; n + 1];
-        each(&mut |i, _, _| start[i + 1] += 1);
+        each_entry(&rows, &cols, &values, mirror, |i, _, _| start[i + 1] += 1);
         for i in 0..n {
             start[i + 1] += start[i];
         }
         let mut next = start[..n].to_vec();
         let mut placed = vec![(0usize, 0.0f64); len];
-        each(&mut |i, j, v| {
+        each_entry(&rows, &cols, &values, mirror, |i, j, v| {
             placed[next[i]] = (j, v);
             next[i] += 1;
         });
@@ -273,7 +266,9 @@ pub(crate) fn canonical_sparse(
         }
     } else {
         let mut sorted = Vec::with_capacity(len);
-        each(&mut |i, j, v| sorted.push((i, j, v)));
+        each_entry(&rows, &cols, &values, mirror, |i, j, v| {
+            sorted.push((i, j, v))
+        });
         sorted.sort_by_key(|t| (t.0, t.1));
         for (i, j, v) in sorted {
             out.push(i, j, v);
@@ -285,6 +280,41 @@ pub(crate) fn canonical_sparse(
         cols: out.cols,
         values: out.values,
     }
+}
+
+/// f(i, j, v) for every entry, then for its mirror image (j, i, v) if
+/// `mirror` and i ≠ j, in input order.
+#[inline(always)]
+fn each_entry(
+    rows: &[usize],
+    cols: &[usize],
+    values: &[f64],
+    mirror: bool,
+    mut f: impl FnMut(usize, usize, f64),
+) {
+    for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+        f(i, j, v);
+        if mirror && i != j {
+            f(j, i, v);
+        }
+    }
+}
+
+/// The row-major n × n matrix from Matrix Market array-format values: column-major n²
+/// values, or the lower triangle column by column if symmetric.
+pub(crate) fn dense_from_columns(n: usize, symmetric: bool, values: &[f64]) -> Vec<f64> {
+    let mut dense = vec![0.0; n * n];
+    let mut k = 0;
+    for j in 0..n {
+        for i in if symmetric { j } else { 0 }..n {
+            dense[i * n + j] = values[k];
+            if symmetric {
+                dense[j * n + i] = values[k];
+            }
+            k += 1;
+        }
+    }
+    dense
 }
 
 /// Triplets being built in sorted order, summing repeated positions.

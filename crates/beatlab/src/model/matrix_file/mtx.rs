@@ -29,7 +29,8 @@
 //!   form of the parent module) or [`MatrixData::Dense`] (array, row-major).
 //!
 //! The file is parsed in memory with a hand-written field splitter and
-//! `str::parse`, allocating nothing per line; no more storage is reserved
+//! `str::parse`, allocating nothing per line (a large coordinate body in
+//! parallel chunks first, `mtx_parallel.rs`); no more storage is reserved
 //! than [`MAX_ENTRIES`] and the bytes left in the file allow.
 //!
 //! # Errors
@@ -40,7 +41,8 @@
 //! out of range (0 or > n), upper-triangle entry in a symmetric file, too
 //! few or too many entries.
 
-use super::{abbreviate, canonical_sparse, MatrixData, MAX_DIM, MAX_ENTRIES};
+use super::mtx_parallel::{coordinates, PARALLEL_MIN_BYTES};
+use super::{abbreviate, canonical_sparse, dense_from_columns, MatrixData, MAX_DIM, MAX_ENTRIES};
 use crate::error::MatrixFileError;
 
 const FIELDS: &str = "real, double, integer (pattern and complex matrices are not read)";
@@ -222,6 +224,23 @@ pub fn parse_matrix_market(bytes: &[u8], path: &str) -> Result<MatrixData, Matri
     let room = (text.len().saturating_sub(lines.offset) + 1) / min_bytes;
     let capacity = announced.min(room as u64) as usize;
 
+    let body = text.get(lines.offset..).unwrap_or_default();
+    if !array && body.len() >= PARALLEL_MIN_BYTES {
+        // An entry line the loop below accepts, 0-based; `None` otherwise.
+        let entry = |l: &str| {
+            let ([i, j, v], 3) = fields::<3>(l) else {
+                return None;
+            };
+            let (i, j) = (parse_index(i)?, parse_index(j)?);
+            if i == 0 || j == 0 || i > rows || j > rows || (symmetric && i < j) {
+                return None;
+            }
+            Some((i as usize - 1, j as usize - 1, value(v, integer).ok()?))
+        };
+        if let Some((is, js, vs)) = coordinates(body, announced, entry) {
+            return Ok(canonical_sparse(n, is, js, vs, symmetric));
+        }
+    }
     let mut values: Vec<f64> = Vec::with_capacity(capacity);
     let index_capacity = if array { 0 } else { capacity };
     let mut is = Vec::with_capacity(index_capacity);
@@ -374,23 +393,6 @@ fn header(first: &str, path: &str) -> Result<(bool, bool, bool), MatrixFileError
         w => return Err(unsupported("symmetry", w, SYMMETRIES)),
     };
     Ok((array, integer, symmetric))
-}
-
-/// The row-major n × n matrix from array-format values: column-major n²
-/// values, or the lower triangle column by column if symmetric.
-fn dense_from_columns(n: usize, symmetric: bool, values: &[f64]) -> Vec<f64> {
-    let mut dense = vec![0.0; n * n];
-    let mut k = 0;
-    for j in 0..n {
-        for i in if symmetric { j } else { 0 }..n {
-            dense[i * n + j] = values[k];
-            if symmetric {
-                dense[j * n + i] = values[k];
-            }
-            k += 1;
-        }
-    }
-    dense
 }
 
 #[cfg(test)]
