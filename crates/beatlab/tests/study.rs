@@ -576,8 +576,16 @@ fn explicit_values_and_row_blocks_reproduce_the_map() {
     assert_eq!(joined, va);
     assert!(b.values(5..5).is_err() && b.values(999..1001).is_err());
     // Values that are not strictly monotone, or not finite, are refused.
-    for bad in [&[1.0, 2.0, 2.0][..], &[3.0, 1.0, 2.0], &[1.0, f64::NAN], &[1.0]] {
-        assert!(ParamRange::from_values(&model, "c1", bad).is_err(), "{bad:?}");
+    for bad in [
+        &[1.0, 2.0, 2.0][..],
+        &[3.0, 1.0, 2.0],
+        &[1.0, f64::NAN],
+        &[1.0],
+    ] {
+        assert!(
+            ParamRange::from_values(&model, "c1", bad).is_err(),
+            "{bad:?}"
+        );
     }
     let down = ParamRange::from_values(&model, "c1", &[3.0, 2.0, 1.0]).unwrap();
     assert_eq!(down.values(), vec![3.0, 2.0, 1.0]);

@@ -1,0 +1,153 @@
+"""Type stubs of the compiled module ``beatlab._beatlab`` (units in the docstrings)."""
+
+from typing import Any, Mapping, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+PRESETS: list[str]
+
+ArrayLike = npt.ArrayLike
+Quantity = Union[float, int, str]
+F64 = npt.NDArray[np.float64]
+
+class BeatlabError(ValueError):
+    """Bad input (the message names the field, value and what is allowed) or
+    a result refused by its own self-checks."""
+
+class Model:
+    """A vibration model (coordinates, SI parameters, elements, matrices or
+    energies). Immutable; pickles (by its recipe)."""
+
+    @staticmethod
+    def preset(name: str) -> "Model":
+        """A built-in model: one of ``PRESETS`` ("paper" is the study's system)."""
+    @staticmethod
+    def load(path: Union[str, "os.PathLike[str]"]) -> "Model":
+        """A TOML model file; matrix files are read relative to its folder."""
+    @staticmethod
+    def from_toml(text: str) -> "Model":
+        """A model from TOML text (the model-file format)."""
+    @staticmethod
+    def from_matrices(M: ArrayLike, K: ArrayLike, C: Optional[ArrayLike] = None,
+                      coordinates: Optional[Sequence[str]] = None,
+                      name: str = "matrices") -> "Model":
+        """M (kg), K (N/m), optional C (N·s/m): n × n, symmetric, SI;
+        coordinates default to q1 … qn."""
+    def with_parameters(self, **values: Quantity) -> "Model":
+        """A new model with parameters set: numbers SI, strings with units."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def description(self) -> str: ...
+    @property
+    def coordinates(self) -> list[str]: ...
+    @property
+    def dof(self) -> int:
+        """Degrees of freedom n."""
+    @property
+    def parameters(self) -> dict[str, float]:
+        """name → value in SI units."""
+    @property
+    def is_damped(self) -> bool: ...
+    @property
+    def inputs(self) -> list[str]:
+        """Names of the base-motion inputs."""
+    def modes(self, count: Optional[int] = None, shapes: bool = True,
+              sparse: Optional[bool] = None,
+              above_hz: Optional[float] = None) -> "Modes":
+        """Natural frequencies and mass-normalised shapes (``beatlab modes``);
+        the sparse path (automatic past 5000 coordinates) needs ``count``."""
+    def simulate(self, x0: ArrayLike, v0: Optional[ArrayLike] = None,
+                 duration: Optional[Quantity] = None, dt: Optional[Quantity] = None,
+                 method: Optional[str] = None, nonlinear: bool = False,
+                 forces: Optional[Sequence[str]] = None,
+                 bases: Optional[Sequence[str]] = None, window: str = "hann",
+                 mode: Optional[int] = None, rtol: Optional[float] = None,
+                 atol: Optional[float] = None) -> "Simulation":
+        """Time response (``beatlab simulate``): x0 in m or rad, duration and
+        dt in s (defaults 10 s and 1 ms); method "exact" | "rk45" | "verlet" |
+        "newmark"."""
+    def sweep(self, name: str, values: ArrayLike, count: Optional[int] = None,
+              sparse: Optional[bool] = None) -> "Sweep":
+        """The modes at each value (SI, strictly monotone) of one parameter."""
+    def map(self, x: str, xs: ArrayLike, y: str, ys: ArrayLike,
+            quantity: str = "beat-period",
+            rows: Optional[tuple[int, int]] = None) -> F64:
+        """``quantity`` over xs × ys, shape (len(ys), len(xs)) (or the rows
+        ``rows``); "beat-period" in s (inf where ω1 = ω2), "omega1",
+        "omega2", "separation" in rad/s, "zeta1", "zeta2",
+        "damped-beat-period"."""
+    def frf(self, input: str, outputs: Sequence[str], freq_hz: ArrayLike,
+            kind: str = "receptance") -> "Frf":
+        """H(f) from ``input`` (coordinate: force; base input: motion) to each
+        output; kind "receptance" | "mobility" | "accelerance"."""
+
+class Modes:
+    eigenvalues: F64
+    """λ = ω², rad²/s², ascending."""
+    omega: F64
+    """ω, rad/s."""
+    frequency_hz: F64
+    """f, Hz."""
+    shapes: Optional[F64]
+    """n × count, columns mass-normalised (φᵀMφ = 1)."""
+    beat_period: float
+    """T_b = 2π/|ω₂ − ω₁|, s; inf when degenerate."""
+    damping_ratio: Optional[F64]
+    """ζ of the damped modes (damped models)."""
+    path: str
+    """"dense" or "sparse"."""
+    def to_dict(self) -> dict[str, Any]:
+        """Exactly ``beatlab modes --json``."""
+    def _repr_html_(self) -> str: ...
+
+class Simulation:
+    t: F64
+    """Sample times, s, (N,)."""
+    x: F64
+    """Displacements, m or rad, (n, N)."""
+    v: F64
+    """Velocities, (n, N)."""
+    a: F64
+    """Accelerations, (n, N)."""
+    T: F64
+    """Kinetic energy, J, (N,)."""
+    U: F64
+    """Potential energy, J, (N,)."""
+    E: F64
+    """T + U, J, (N,)."""
+    spectrum_hz: F64
+    """Spectrum bins, Hz."""
+    spectrum: F64
+    """Amplitude spectra of x, (n, bins)."""
+    summary: dict[str, Any]
+    """Exactly ``summary.json`` of ``beatlab simulate``."""
+    def _repr_html_(self) -> str: ...
+
+class Sweep:
+    values: F64
+    """The parameter's values, SI."""
+    omega: F64
+    """ω, rad/s, (len, modes)."""
+    frequency_hz: F64
+    """f, Hz, (len, modes)."""
+    beat_period: F64
+    """T_b, s, (len,); inf where degenerate."""
+    damping_ratio: Optional[F64]
+    """ζ, (len, n), damped models."""
+    parameter: str
+    def to_dict(self) -> dict[str, Any]:
+        """Exactly ``beatlab sweep --json``."""
+    def _repr_html_(self) -> str: ...
+
+class Frf:
+    freq_hz: F64
+    """Frequencies, Hz, (N,)."""
+    H: npt.NDArray[np.complex128]
+    """H, (len(outputs), N)."""
+    summary: dict[str, Any]
+    """Exactly ``summary.json`` of ``beatlab frf``."""
+
+import os

@@ -1,0 +1,62 @@
+"""Maps spread over a Dask cluster, in blocks of rows.
+
+``Model.map(..., rows=(start, stop))`` computes rows ``start:stop`` of a map
+exactly as the whole map computes them, so blocks computed on different
+workers and stacked are bit-for-bit the single-process result.
+
+>>> from dask.distributed import Client, LocalCluster          # doctest: +SKIP
+>>> import numpy as np, beatlab
+>>> from beatlab.distributed import map_blocks
+>>> with LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster, \\
+...         Client(cluster) as client:                           # doctest: +SKIP
+...     m = beatlab.Model.preset("paper")
+...     xs = ys = np.linspace(100.0, 2000.0, 400)
+...     tb = map_blocks(client, m, "c1", xs, "c2", ys, blocks=8)
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from ._beatlab import Model
+
+__all__ = ["map_blocks", "row_blocks"]
+
+
+def row_blocks(rows: int, blocks: int) -> list[tuple[int, int]]:
+    """``blocks`` contiguous (start, stop) row ranges covering ``range(rows)``,
+    as equal as possible (fewer when ``rows < blocks``)."""
+    if rows < 1 or blocks < 1:
+        raise ValueError(f"rows = {rows}, blocks = {blocks}: both must be ≥ 1")
+    edges = np.linspace(0, rows, min(blocks, rows) + 1).round().astype(int)
+    return [(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:]) if b > a]
+
+
+def _rows(model: Model, x: str, xs: np.ndarray, y: str, ys: np.ndarray,
+          quantity: str, rows: tuple[int, int]) -> np.ndarray:
+    return model.map(x, xs, y, ys, quantity=quantity, rows=rows)
+
+
+def map_blocks(client: Any, model: Model, x: str, xs: Sequence[float], y: str,
+               ys: Sequence[float], quantity: str = "beat-period",
+               blocks: Optional[int] = None) -> np.ndarray:
+    """The map of ``quantity`` over ``xs`` × ``ys`` (shape (len(ys), len(xs)))
+    computed on the workers of the ``dask.distributed`` ``client`` in
+    ``blocks`` row blocks (default: two per worker thread), gathered in order.
+
+    The model travels to the workers by pickling; matrix files a model reads
+    must be visible to them at the same paths.
+    """
+    xs = np.ascontiguousarray(xs, dtype=np.float64)
+    ys = np.ascontiguousarray(ys, dtype=np.float64)
+    if blocks is None:
+        blocks = max(1, 2 * sum(client.nthreads().values()))
+    parts = row_blocks(len(ys), blocks)
+    # hash=False: fresh keys, so that a later call with the same arrays does
+    # not race the release of this call's.
+    mx, px, py = client.scatter([model, xs, ys], broadcast=True, hash=False)
+    futures = [client.submit(_rows, mx, x, px, y, py, quantity, r, pure=False)
+               for r in parts]
+    return np.vstack(client.gather(futures))

@@ -1,0 +1,62 @@
+//! `beatlab._beatlab`: the Python face of the beatlab library (PyO3).
+//!
+//! The Python package `beatlab` re-exports [`model::PyModel`] as
+//! `beatlab.Model`, the result classes of [`results`] and
+//! [`BeatlabError`]. Contract, the same as the library's:
+//! - numbers are SI (kg, m, N/m, s, rad/s, Hz); strings may carry units
+//!   (`"25 N/cm"`), parsed by the library's unit parser;
+//! - arrays are NumPy `float64` (complex128 for FRFs), never lists; results
+//!   are moved into NumPy without a copy where the library's layout allows
+//!   (trajectories, maps), copied once otherwise (mode shapes);
+//! - the GIL is released while Rust computes ([`Python::detach`]);
+//! - every error is a [`BeatlabError`] (a `ValueError`) whose message is
+//!   the library's [`beatlab::Error::report`] — the same text the CLI prints.
+//!
+//! Layout: `convert` (arguments in, arrays out), `model` (the `Model`
+//! class and its pickling recipe), `results` (the result classes and their
+//! `repr`/HTML tables).
+
+mod convert;
+mod model;
+mod recipe;
+mod results;
+
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+create_exception!(
+    beatlab,
+    BeatlabError,
+    PyValueError,
+    "An error of beatlab: bad input (the message names the field, the value and what is allowed) or a result refused by its own self-checks."
+);
+
+/// The library's error as a [`BeatlabError`] with its whole cause chain.
+pub(crate) fn error(e: beatlab::Error) -> PyErr {
+    BeatlabError::new_err(e.report())
+}
+
+/// A [`BeatlabError`] with a message of the binding itself (argument checks).
+pub(crate) fn bad(message: impl Into<String>) -> PyErr {
+    BeatlabError::new_err(message.into())
+}
+
+#[pymodule]
+fn _beatlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("BeatlabError", m.py().get_type::<BeatlabError>())?;
+    m.add_class::<model::PyModel>()?;
+    m.add_class::<results::Modes>()?;
+    m.add_class::<results::Simulation>()?;
+    m.add_class::<results::Sweep>()?;
+    m.add_class::<results::Frf>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add(
+        "PRESETS",
+        beatlab::model::PRESETS
+            .iter()
+            .map(|p| p.to_string())
+            .collect::<Vec<_>>(),
+    )?;
+    Ok(())
+}

@@ -1,0 +1,462 @@
+//! `beatlab.Model`: a model, its constructors and its analyses.
+//!
+//! A model is immutable from Python: `with_parameters` returns a new one.
+//! It pickles as the recipe that made it (`recipe.rs`). Each analysis
+//! checks its arguments, releases the GIL and runs the library's command
+//! code path, so its numbers are those of the CLI.
+
+use crate::convert::{quantity, square, vector};
+use crate::recipe::Source;
+use crate::results::{Frf, Modes, Simulation, Sweep};
+use crate::{bad, error};
+use beatlab::model::{Model, MAX_DENSE_DOF};
+use beatlab::study::{BeatMap, ParamRange, Quantity};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use std::sync::Arc;
+
+/// A vibration model: coordinates, parameters (SI), elements, matrices or
+/// energies — as `beatlab` reads them from a TOML file.
+#[pyclass(name = "Model", module = "beatlab", frozen)]
+#[derive(Debug, Clone)]
+pub struct PyModel {
+    pub(crate) model: Arc<Model>,
+    source: Arc<Source>,
+    overrides: Vec<String>,
+}
+
+impl PyModel {
+    fn new(model: Model, source: Source) -> Self {
+        Self {
+            model: Arc::new(model),
+            source: Arc::new(source),
+            overrides: Vec::new(),
+        }
+    }
+
+    /// A copy with one more override applied.
+    fn overridden(&self, text: String) -> PyResult<Self> {
+        let mut model = (*self.model).clone();
+        model.apply_override(&text).map_err(error)?;
+        let mut overrides = self.overrides.clone();
+        overrides.push(text);
+        Ok(Self {
+            model: Arc::new(model),
+            source: self.source.clone(),
+            overrides,
+        })
+    }
+
+    fn range(&self, name: &str, values: &Bound<'_, PyAny>) -> PyResult<ParamRange> {
+        let v = vector(values, &format!("values of {name}"))?;
+        ParamRange::from_values(&self.model, name, &v).map_err(error)
+    }
+
+    fn sparse_path(&self, sparse: Option<bool>) -> bool {
+        sparse.unwrap_or(self.model.dof() > MAX_DENSE_DOF)
+    }
+}
+
+#[pymethods]
+impl PyModel {
+    /// A built-in model: "paper" (the study's system), "chain", "pendulums",
+    /// "free-pair" (see ``beatlab.PRESETS``).
+    #[staticmethod]
+    fn preset(name: &str) -> PyResult<Self> {
+        let model = beatlab::model::preset(name).map_err(error)?;
+        Ok(Self::new(model, Source::Preset(name.to_string())))
+    }
+
+    /// A model file (TOML, the format of ``beatlab modes FILE``); matrix
+    /// files it names are read relative to its folder.
+    #[staticmethod]
+    fn load(path: std::path::PathBuf) -> PyResult<Self> {
+        let model = Model::from_path(&path).map_err(error)?;
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| bad(format!("{}: {e}", path.display())))?;
+        let base = path
+            .parent()
+            .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
+        let source = Source::Toml {
+            text,
+            name: model.name().to_string(),
+            base: base.map(|b| b.display().to_string()),
+        };
+        Ok(Self::new(model, source))
+    }
+
+    /// A model from TOML text (the model-file format).
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Self> {
+        let model = Model::from_toml(text).map_err(error)?;
+        let source = Source::Toml {
+            text: text.to_string(),
+            name: model.name().to_string(),
+            base: None,
+        };
+        Ok(Self::new(model, source))
+    }
+
+    /// A model from its matrices: M (kg), K (N/m) and optionally C (N·s/m),
+    /// each n × n, symmetric, SI; coordinates default to q1 … qn.
+    #[staticmethod]
+    #[pyo3(signature = (M, K, C=None, coordinates=None, name="matrices"))]
+    #[allow(non_snake_case)]
+    fn from_matrices(
+        M: &Bound<'_, PyAny>,
+        K: &Bound<'_, PyAny>,
+        C: Option<&Bound<'_, PyAny>>,
+        coordinates: Option<Vec<String>>,
+        name: &str,
+    ) -> PyResult<Self> {
+        let (m, n) = square(M, "M")?;
+        let (k, nk) = square(K, "K")?;
+        if nk != n {
+            return Err(bad(format!("K is {nk} × {nk}, but M is {n} × {n}")));
+        }
+        let c = match C {
+            Some(c) => {
+                let (c, nc) = square(c, "C")?;
+                if nc != n {
+                    return Err(bad(format!("C is {nc} × {nc}, but M is {n} × {n}")));
+                }
+                Some(c)
+            }
+            None => None,
+        };
+        let coordinates = coordinates.unwrap_or_else(|| (1..=n).map(|i| format!("q{i}")).collect());
+        if coordinates.len() != n {
+            return Err(bad(format!(
+                "coordinates: {} names for {n} coordinates",
+                coordinates.len()
+            )));
+        }
+        let source = Source::Matrices {
+            n,
+            m,
+            k,
+            c,
+            coordinates,
+            name: name.to_string(),
+        };
+        let model = source.build()?;
+        Ok(Self::new(model, source))
+    }
+
+    /// A new model with parameters changed: numbers are SI, strings may
+    /// carry a unit (``m.with_parameters(c1="25 N/cm", c3=6000)``).
+    #[pyo3(signature = (**values))]
+    fn with_parameters(&self, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut out = self.clone();
+        for (name, value) in values.into_iter().flatten() {
+            let name: String = name.extract()?;
+            let text = if let Ok(s) = value.extract::<String>() {
+                format!("{name}={s}")
+            } else {
+                let v = quantity(&value, &format!("parameter {name}"), None)?;
+                format!("{name}={v:?}")
+            };
+            out = out.overridden(text)?;
+        }
+        Ok(out)
+    }
+
+    /// The model's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.model.name().to_string()
+    }
+
+    /// Its one-line description.
+    #[getter]
+    fn description(&self) -> String {
+        self.model.description().to_string()
+    }
+
+    /// Coordinate names, in order.
+    #[getter]
+    fn coordinates(&self) -> Vec<String> {
+        self.model.coordinates().to_vec()
+    }
+
+    /// Number of degrees of freedom n.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    /// Parameters: name → value in SI units (a new dict each time).
+    #[getter]
+    fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for p in self.model.parameters() {
+            d.set_item(&p.name, p.value_si)?;
+        }
+        Ok(d)
+    }
+
+    /// Whether the model has damping (dampers, Rayleigh, modal or C).
+    #[getter]
+    fn is_damped(&self) -> bool {
+        self.model.is_damped()
+    }
+
+    /// Names of the base-motion inputs.
+    #[getter]
+    fn inputs(&self) -> Vec<String> {
+        self.model.inputs().to_vec()
+    }
+
+    /// Natural frequencies, mode shapes and beat period (``beatlab modes``).
+    /// ``count``: the lowest modes only (required on the sparse path);
+    /// ``shapes=False`` drops the shapes; ``sparse``: None chooses the
+    /// sparse path past 5000 coordinates; ``above_hz``: sparse path, modes
+    /// above this frequency.
+    #[pyo3(signature = (count=None, shapes=true, sparse=None, above_hz=None))]
+    fn modes(
+        &self,
+        py: Python<'_>,
+        count: Option<usize>,
+        shapes: bool,
+        sparse: Option<bool>,
+        above_hz: Option<f64>,
+    ) -> PyResult<Modes> {
+        let keep = if shapes {
+            beatlab::report::Shapes::Include
+        } else {
+            beatlab::report::Shapes::Omit
+        };
+        let n = self.model.dof();
+        if let Some(c) = count {
+            if c == 0 || c > n {
+                return Err(bad(format!(
+                    "count = {c} is out of range: the model has {n} modes (ask for 1 to {n})"
+                )));
+            }
+        }
+        let model = self.model.clone();
+        if self.sparse_path(sparse) {
+            let Some(count) = count else {
+                return Err(bad(format!(
+                    "count is required on the sparse path (model {} has {n} coordinates)",
+                    model.name()
+                )));
+            };
+            if let Some(f) = above_hz {
+                if !(f.is_finite() && f >= 0.0) {
+                    return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
+                }
+            }
+            let r = py
+                .detach(move || {
+                    beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
+                })
+                .map_err(error)?;
+            return Modes::sparse(py, r);
+        }
+        if above_hz.is_some() {
+            return Err(bad(
+                "above_hz selects modes on the sparse path: add sparse=True",
+            ));
+        }
+        let r = py
+            .detach(move || {
+                beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep))
+            })
+            .map_err(error)?;
+        Modes::dense(py, r)
+    }
+
+    /// The free (or forced) response (``beatlab simulate``): ``x0`` (m or
+    /// rad, one per coordinate), ``v0`` (default 0), ``duration`` and
+    /// ``dt`` (s, or strings with units); ``method``: "exact" (default for
+    /// free linear motion), "rk45" (default with loads or ``nonlinear``),
+    /// "verlet", "newmark"; ``forces``/``bases``: the CLI's ``--force`` and
+    /// ``--base`` texts; ``mode``: start in pure mode k (1-based).
+    #[pyo3(signature = (x0, v0=None, duration=None, dt=None, method=None, nonlinear=false,
+        forces=None, bases=None, window="hann", mode=None, rtol=None, atol=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate(
+        &self,
+        py: Python<'_>,
+        x0: &Bound<'_, PyAny>,
+        v0: Option<&Bound<'_, PyAny>>,
+        duration: Option<&Bound<'_, PyAny>>,
+        dt: Option<&Bound<'_, PyAny>>,
+        method: Option<&str>,
+        nonlinear: bool,
+        forces: Option<Vec<String>>,
+        bases: Option<Vec<String>>,
+        window: &str,
+        mode: Option<usize>,
+        rtol: Option<f64>,
+        atol: Option<f64>,
+    ) -> PyResult<Simulation> {
+        use beatlab::units::Dimension;
+        let time = |x: Option<&Bound<'_, PyAny>>, field: &str, default: f64| match x {
+            Some(x) => quantity(x, field, Some(Dimension::TIME)),
+            None => Ok(default),
+        };
+        let request = crate::results::SimulationRequest {
+            x0: vector(x0, "x0")?,
+            v0: v0.map(|v| vector(v, "v0")).transpose()?,
+            duration_s: time(duration, "duration", 10.0)?,
+            dt_s: time(dt, "dt", 1e-3)?,
+            method: method.map(str::to_string),
+            nonlinear,
+            forces: forces.unwrap_or_default(),
+            bases: bases.unwrap_or_default(),
+            window: window.to_string(),
+            mode,
+            rtol,
+            atol,
+        };
+        let model = self.model.clone();
+        let run = py.detach(move || request.run(&model))?;
+        Simulation::new(py, run)
+    }
+
+    /// The modal result at each value of parameter ``name`` (``beatlab
+    /// sweep``): ``values`` SI, strictly monotone. ``count`` and ``sparse``
+    /// as in ``modes`` (the sparse path keeps the ``count`` lowest modes).
+    #[pyo3(signature = (name, values, count=None, sparse=None))]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        name: &str,
+        values: &Bound<'_, PyAny>,
+        count: Option<usize>,
+        sparse: Option<bool>,
+    ) -> PyResult<Sweep> {
+        let range = self.range(name, values)?;
+        let model = self.model.clone();
+        if self.sparse_path(sparse) {
+            let Some(count) = count else {
+                return Err(bad("count is required on the sparse path"));
+            };
+            let s = py
+                .detach(move || beatlab::study::SparseSweep::run(&model, &range, count))
+                .map_err(error)?;
+            return Sweep::sparse(py, s);
+        }
+        if count.is_some() {
+            return Err(bad(
+                "count chooses how many modes the sparse path follows: add sparse=True",
+            ));
+        }
+        let s = py
+            .detach(move || beatlab::study::Sweep::run(&model, &range))
+            .map_err(error)?;
+        Sweep::dense(py, s)
+    }
+
+    /// A quantity over two parameters (``beatlab map``), as an array of
+    /// shape (len(ys), len(xs)): row i is y = ys[i]. ``quantity``:
+    /// "beat-period" (s, inf where ω1 = ω2), "omega1", "omega2",
+    /// "separation" (rad/s), "zeta1", "zeta2", "damped-beat-period".
+    /// ``rows=(start, stop)`` computes only those rows of the same map
+    /// (bit-identical to the same rows of the whole map: for row blocks on
+    /// a cluster).
+    #[pyo3(signature = (x, xs, y, ys, quantity="beat-period", rows=None))]
+    #[allow(clippy::too_many_arguments)] // the Python signature
+    fn map<'py>(
+        &self,
+        py: Python<'py>,
+        x: &str,
+        xs: &Bound<'py, PyAny>,
+        y: &str,
+        ys: &Bound<'py, PyAny>,
+        quantity: &str,
+        rows: Option<(usize, usize)>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let Some(q) = Quantity::ALL.into_iter().find(|q| q.name() == quantity) else {
+            let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
+            return Err(bad(format!(
+                "quantity = {quantity:?}: expected one of {}",
+                names.join(", ")
+            )));
+        };
+        let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
+        let (nx, ny) = (xr.count(), yr.count());
+        let (r0, r1) = rows.unwrap_or((0, ny));
+        let model = self.model.clone();
+        let values = py
+            .detach(move || BeatMap::new(&model, xr, yr, q)?.values(r0..r1))
+            .map_err(error)?;
+        crate::convert::out2(py, values, r1.saturating_sub(r0), nx)
+    }
+
+    /// Frequency response functions (``beatlab frf``) from ``input`` (a
+    /// coordinate: force; or a base input: motion) to each of ``outputs``
+    /// at ``freq_hz`` (Hz, ≥ 0); ``kind``: "receptance", "mobility",
+    /// "accelerance".
+    #[pyo3(signature = (input, outputs, freq_hz, kind="receptance"))]
+    fn frf(
+        &self,
+        py: Python<'_>,
+        input: &str,
+        outputs: Vec<String>,
+        freq_hz: &Bound<'_, PyAny>,
+        kind: &str,
+    ) -> PyResult<Frf> {
+        let freqs = vector(freq_hz, "freq_hz")?;
+        let request = crate::results::FrfRequest {
+            input: input.to_string(),
+            outputs,
+            freqs_hz: freqs,
+            kind: kind.to_string(),
+        };
+        let model = self.model.clone();
+        let run = py.detach(move || request.run(&model))?;
+        Frf::new(py, run)
+    }
+
+    fn __repr__(&self) -> String {
+        let m = &self.model;
+        let coords = m.coordinates();
+        let shown = if coords.len() <= 6 {
+            coords.join(", ")
+        } else {
+            format!(
+                "{}, …, {}",
+                coords[..3].join(", "),
+                coords[coords.len() - 1]
+            )
+        };
+        let params: Vec<String> = m
+            .parameters()
+            .iter()
+            .take(8)
+            .map(|p| format!("{}={}", p.name, p.value_si))
+            .collect();
+        let more = if m.parameters().len() > 8 {
+            ", …"
+        } else {
+            ""
+        };
+        format!(
+            "<beatlab.Model {:?}: {} coordinates ({shown}); parameters {{{}{more}}}>",
+            m.name(),
+            coords.len(),
+            params.join(", ")
+        )
+    }
+
+    /// Pickling: the recipe (see `recipe.rs`).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let state = self.source.to_state(py, &self.overrides)?;
+        let restore = py.get_type::<Self>().getattr("_restore")?;
+        PyTuple::new(py, [restore, PyTuple::new(py, [state])?.into_any()])
+    }
+
+    /// Rebuilds a pickled model (see ``__reduce__``).
+    #[staticmethod]
+    fn _restore(state: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let (source, overrides) = Source::from_state(state)?;
+        let mut out = Self::new(source.build()?, source);
+        for o in overrides {
+            out = out.overridden(o)?;
+        }
+        Ok(out)
+    }
+}

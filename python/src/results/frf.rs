@@ -1,0 +1,166 @@
+//! `Frf`: the result of `Model.frf`, and the checks of its arguments.
+
+use super::frozen;
+use crate::convert::{from_json, json, out1};
+use crate::{bad, error};
+use beatlab::damping::Damping;
+use beatlab::frf::{Excitation, FrfKind, FrfNames, FrfSummary};
+use beatlab::modal::ModalAnalysis;
+use beatlab::model::Model;
+use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+
+/// What `Model.frf` asks for.
+pub struct FrfRequest {
+    pub input: String,
+    pub outputs: Vec<String>,
+    pub freqs_hz: Vec<f64>,
+    pub kind: String,
+}
+
+/// A computed FRF.
+pub struct FrfRun {
+    freqs: Vec<f64>,
+    values: Vec<Vec<beatlab::frf::c64>>,
+    summary: FrfSummary,
+}
+
+impl FrfRequest {
+    pub fn run(self, model: &Model) -> PyResult<FrfRun> {
+        let system = model.assemble().map_err(error)?;
+        let modal = ModalAnalysis::new(&system).map_err(error)?;
+        let damping = Damping::new(model, &system, &modal).map_err(error)?;
+        let coords = &system.coordinates;
+        let excitation = if let Some(i) = coords.iter().position(|c| *c == self.input) {
+            Excitation::Force(i)
+        } else if let Some(k) = model.inputs().iter().position(|c| *c == self.input) {
+            Excitation::Base(k)
+        } else {
+            return Err(bad(format!(
+                "input = {:?}: not a coordinate ({}) nor a base input ({}) of model {}",
+                self.input,
+                coords.join(", "),
+                if model.inputs().is_empty() {
+                    "none".to_string()
+                } else {
+                    model.inputs().join(", ")
+                },
+                model.name()
+            )));
+        };
+        let mut outputs = Vec::new();
+        for o in &self.outputs {
+            match coords.iter().position(|c| c == o) {
+                Some(j) => outputs.push(j),
+                None => {
+                    return Err(bad(format!(
+                        "output {o:?}: not a coordinate of model {} ({})",
+                        model.name(),
+                        coords.join(", ")
+                    )))
+                }
+            }
+        }
+        if outputs.is_empty() {
+            return Err(bad("outputs: name at least one coordinate"));
+        }
+        if let Some((i, f)) = self
+            .freqs_hz
+            .iter()
+            .enumerate()
+            .find(|(_, f)| !(f.is_finite() && **f >= 0.0))
+        {
+            return Err(bad(format!(
+                "freq_hz[{i}] = {f}: frequencies must be finite and ≥ 0 Hz"
+            )));
+        }
+        if self.freqs_hz.is_empty() {
+            return Err(bad("freq_hz: give at least one frequency"));
+        }
+        let kind = match self.kind.as_str() {
+            "receptance" => FrfKind::Receptance,
+            "mobility" => FrfKind::Mobility,
+            "accelerance" => FrfKind::Accelerance,
+            other => {
+                return Err(bad(format!(
+                    "kind = {other:?}: expected \"receptance\", \"mobility\" or \"accelerance\""
+                )))
+            }
+        };
+        let frf = beatlab::frf::Frf::new(&system, &modal, &damping, excitation, &outputs, kind)
+            .map_err(error)?;
+        let values = frf.compute(&self.freqs_hz);
+        let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
+        let summary = FrfSummary::new(
+            &frf,
+            &FrfNames {
+                model: model.name(),
+                input: &self.input,
+                outputs: &names,
+                excitation,
+                spacing: beatlab::study::Spacing::Explicit,
+            },
+            damping.class,
+            &self.freqs_hz,
+            &values,
+        );
+        Ok(FrfRun {
+            freqs: self.freqs_hz,
+            values,
+            summary,
+        })
+    }
+}
+
+/// `beatlab frf`: H(f) from one input to each output.
+#[allow(non_snake_case)]
+#[pyclass(module = "beatlab", frozen)]
+pub struct Frf {
+    /// The frequencies, Hz, (N,).
+    #[pyo3(get)]
+    freq_hz: Py<PyAny>,
+    /// H, complex, (len(outputs), N); receptance in m/N (or m/m for base
+    /// motion), mobility in m/(N·s), accelerance in m/(N·s²).
+    #[pyo3(get)]
+    H: Py<PyAny>,
+    summary: String,
+    text: String,
+}
+
+impl Frf {
+    pub fn new(py: Python<'_>, run: FrfRun) -> PyResult<Self> {
+        let k = run.values.len();
+        let n = run.freqs.len();
+        let h: Vec<Complex64> = run
+            .values
+            .iter()
+            .flatten()
+            .map(|c| Complex64::new(c.re, c.im))
+            .collect();
+        let h = PyArray1::from_vec(py, h).reshape([k, n])?.into_any();
+        let text = format!(
+            "<beatlab.Frf: {} outputs × {n} frequencies>",
+            run.values.len()
+        );
+        Ok(Self {
+            freq_hz: frozen(out1(py, run.freqs))?,
+            H: frozen(h)?,
+            summary: json(&run.summary)?,
+            text,
+        })
+    }
+}
+
+#[pymethods]
+impl Frf {
+    /// The summary (a new dict on each access): exactly ``summary.json`` of
+    /// ``beatlab frf``.
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        from_json(py, &self.summary)
+    }
+
+    fn __repr__(&self) -> String {
+        self.text.clone()
+    }
+}

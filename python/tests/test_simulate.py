@@ -1,0 +1,87 @@
+"""Model.simulate against the SDOF closed form, energy balance and the CLI."""
+
+import json
+
+import numpy as np
+import pytest
+
+import beatlab
+
+SDOF = beatlab.Model.from_matrices([[2.0]], [[800.0]], coordinates=["x"])  # ω = 20 rad/s
+
+
+def test_exact_sdof_is_the_closed_form():
+    s = SDOF.simulate([0.01], duration=2.0, dt="1 ms", method="exact")
+    w = 20.0
+    assert s.t.shape == (2001,) and s.x.shape == (1, 2001)
+    np.testing.assert_allclose(s.t, np.arange(2001) * 1e-3, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(s.x[0], 0.01 * np.cos(w * s.t), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(s.v[0], -0.01 * w * np.sin(w * s.t), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(s.a[0], -(w ** 2) * s.x[0], rtol=0, atol=1e-11)
+    e0 = 0.5 * 800.0 * 0.01 ** 2
+    np.testing.assert_allclose(s.E, e0, rtol=1e-13)
+    np.testing.assert_allclose(s.T + s.U, s.E, rtol=1e-15)
+
+
+def test_rk45_conserves_energy_and_follows_the_exact_motion():
+    m = beatlab.Model.preset("paper")
+    exact = m.simulate([0.01, 0.0], duration=2.0, dt=1e-3)
+    rk = m.simulate([0.01, 0.0], duration=2.0, dt=1e-3, method="rk45", rtol=1e-11, atol=1e-14)
+    assert np.abs(rk.x - exact.x).max() <= 1e-8
+    assert rk.summary["energy"]["max_relative_drift"] <= 1e-8
+    assert exact.summary["max_error_vs_exact"] is None or exact.summary["max_error_vs_exact"] <= 1e-12
+
+
+def test_pure_mode_start_stays_in_its_mode():
+    m = beatlab.Model.preset("paper")
+    s = m.simulate([0.01, 0.0], mode=2, duration=1.0)
+    phi = m.modes().shapes[:, 1]
+    ratio = phi[1] / phi[0]
+    big = np.abs(s.x[0]) > 1e-4
+    np.testing.assert_allclose(s.x[1][big] / s.x[0][big], ratio, rtol=1e-9)
+
+
+def test_summary_is_the_cli_summary(cli, tmp_path):
+    cli("simulate", "paper", "--x0", "0.01,0", "--duration", "1", "--dt", "1ms",
+        "--out", tmp_path)
+    want = json.loads((tmp_path / "summary.json").read_text())
+    s = beatlab.Model.preset("paper").simulate([0.01, 0.0], duration=1.0, dt="1 ms")
+    assert s.summary == want
+    # The spectra are those of the CLI's spectrum.csv.
+    spec = np.loadtxt(tmp_path / "spectrum.csv", delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(spec[:, 0], s.spectrum_hz)
+    np.testing.assert_array_equal(spec[:, 1:].T, s.spectrum)
+    resp = np.loadtxt(tmp_path / "response.csv", delimiter=",", skiprows=1)
+    np.testing.assert_array_equal(resp[:, 0], s.t)
+    np.testing.assert_array_equal(resp[:, 1:3].T, s.x)
+
+
+def test_forced_damped_run_balances_work(models):
+    m = beatlab.Model.load(models / "paper-damped.toml")
+    s = m.simulate([0.0, 0.0], duration=2.0, dt=1e-3, forces=["x1=10*sin(2*pi*3*t)"])
+    w = s.summary["work"]
+    assert w["balance_relative_error"] <= 1e-6
+    assert w["input_j"] > 0 and w["dissipated_j"] > 0
+
+
+@pytest.mark.parametrize("method", ["verlet", "newmark"])
+def test_fixed_step_methods_converge_to_the_closed_form(method):
+    w = 20.0
+    errs = []
+    for dt in (1e-3, 5e-4):
+        s = SDOF.simulate([0.01], duration=1.0, dt=dt, method=method)
+        errs.append(np.abs(s.x[0] - 0.01 * np.cos(w * s.t)).max())
+    order = np.log2(errs[0] / errs[1])
+    assert 1.9 < order < 2.1, errs
+
+
+def test_nonlinear_motion_is_the_cli_run_and_conserves_energy(cli, tmp_path, models):
+    path = models / "double-pendulum.toml"
+    cli("simulate", path, "--x0", "0.5,0.2", "--duration", "2", "--dt", "1ms", "--nonlinear",
+        "--out", tmp_path)
+    want = json.loads((tmp_path / "summary.json").read_text())
+    s = beatlab.Model.load(path).simulate([0.5, 0.2], duration=2.0, dt="1 ms", nonlinear=True)
+    assert s.summary == want
+    assert s.summary["equations"] == "nonlinear"
+    assert s.summary["max_deviation_from_linear"] > 1e-2  # truly nonlinear
+    assert s.summary["energy"]["max_relative_drift"] <= 1e-7
