@@ -29,8 +29,14 @@ pub struct Modes {
     /// "dense" or "sparse".
     #[pyo3(get)]
     path: &'static str,
-    json: String,
+    report: Report,
     model: String,
+}
+
+/// The library's report, serialised only when `to_dict` asks.
+enum Report {
+    Dense(Box<beatlab::report::ModesReport>),
+    Sparse(Box<beatlab::report_sparse::SparseModesReport>),
 }
 
 impl Modes {
@@ -61,7 +67,6 @@ impl Modes {
             }
             None => py.None(),
         };
-        let json = json(&r)?;
         Ok(Self {
             eigenvalues: frozen(out1(py, eig))?,
             omega: frozen(out1(py, omega))?,
@@ -70,8 +75,8 @@ impl Modes {
             beat_period: r.beat_period_s.unwrap_or(f64::INFINITY),
             damping_ratio: zeta,
             path: "dense",
-            json,
-            model: r.model,
+            model: r.model.clone(),
+            report: Report::Dense(Box::new(r)),
         })
     }
 
@@ -97,7 +102,6 @@ impl Modes {
             col(|m| m.omega_rad_s),
             col(|m| m.frequency_hz),
         );
-        let json = json(&r)?;
         Ok(Self {
             eigenvalues: frozen(out1(py, eig))?,
             omega: frozen(out1(py, omega))?,
@@ -106,8 +110,8 @@ impl Modes {
             beat_period: r.beat_period_s.unwrap_or(f64::INFINITY),
             damping_ratio: py.None(),
             path: "sparse",
-            json,
-            model: r.model,
+            model: r.model.clone(),
+            report: Report::Sparse(Box::new(r)),
         })
     }
 
@@ -131,7 +135,11 @@ impl Modes {
 impl Modes {
     /// The report as a dict: exactly ``beatlab modes --json``.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        from_json(py, &self.json)
+        let text = match &self.report {
+            Report::Dense(r) => json(r)?,
+            Report::Sparse(r) => json(r)?,
+        };
+        from_json(py, &text)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
