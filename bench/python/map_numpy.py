@@ -12,17 +12,15 @@ import sys
 import numpy as np
 
 
-def main():
-    nx, ny, out = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
-    x0, x1, y0, y1 = (float(v) for v in (sys.argv[4:8] or (100, 8000, 100, 8000)))
-    m1, m2, m3, r, c3 = 2.0, 3.0, 8.0, 0.4, 3000.0
+def closed_form(c1s, c2s, m1=2.0, m2=3.0, m3=8.0, r=0.4, c3=3000.0):
+    """T_b (s) over c1s (columns) × c2s (rows), the paper's other parameters."""
     # Inertia coefficients (kg) from T, Eq. (1)-(2): translation + rolling of m3.
     j3 = m3 * r * r / 2.0
     a11 = m1 + m3 + j3 / r**2
     a12 = 0.5 * m3 + j3 / (2.0 * r**2)
     a22 = m2 + 0.25 * m3 + j3 / (4.0 * r**2)
-    c1 = np.linspace(x0, x1, nx)[np.newaxis, :]
-    c2 = np.linspace(y0, y1, ny)[:, np.newaxis]
+    c1 = np.asarray(c1s)[np.newaxis, :]
+    c2 = np.asarray(c2s)[:, np.newaxis]
     c11 = c1 + c3
     c12 = 0.5 * c3
     c22 = c2 + 0.25 * c3
@@ -36,9 +34,13 @@ def main():
     w1, w2 = np.sqrt(k2_lo), np.sqrt(k2_hi)
     diff = (k2_hi - k2_lo) / (w1 + w2)
     with np.errstate(divide="ignore"):
-        tb = np.where(diff <= 1e-9 * w2, np.inf, 2.0 * np.pi / diff)
-    np.save(out, tb)
+        return np.where(diff <= 1e-9 * w2, np.inf, 2.0 * np.pi / diff)
 
+
+def main():
+    nx, ny, out = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
+    x0, x1, y0, y1 = (float(v) for v in (sys.argv[4:8] or (100, 8000, 100, 8000)))
+    np.save(out, closed_form(np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)))
 
 if __name__ == "__main__":
     main()

@@ -18,33 +18,10 @@ import numpy as np
 import scipy.linalg
 
 import beatlab
+from map_numpy import closed_form as numpy_map  # the same script as bench/map.sh's
 
 N = 2000
 X0, X1 = 100.0, 8000.0
-
-
-def numpy_map(c1s, c2s):
-    m1, m2, m3, r, c3 = 2.0, 3.0, 8.0, 0.4, 3000.0
-    j3 = m3 * r * r / 2.0
-    a11 = m1 + m3 + j3 / r**2
-    a12 = 0.5 * m3 + j3 / (2.0 * r**2)
-    a22 = m2 + 0.25 * m3 + j3 / (4.0 * r**2)
-    c1 = c1s[np.newaxis, :]
-    c2 = c2s[:, np.newaxis]
-    c11 = c1 + c3
-    c12 = 0.5 * c3
-    c22 = c2 + 0.25 * c3
-    a = a11 * a22 - a12 * a12
-    b = a11 * c22 + a22 * c11 - 2.0 * a12 * c12
-    c = c11 * c22 - c12 * c12
-    d1 = a11 * c22 - a22 * c11
-    disc = np.maximum(d1 * d1 + 4.0 * (a11 * c12 - a12 * c11) * (a22 * c12 - a12 * c22), 0.0)
-    q = 0.5 * (b + np.sqrt(disc))
-    k2_lo, k2_hi = c / q, q / a
-    w1, w2 = np.sqrt(k2_lo), np.sqrt(k2_hi)
-    diff = (k2_hi - k2_lo) / (w1 + w2)
-    with np.errstate(divide="ignore"):
-        return np.where(diff <= 1e-9 * w2, np.inf, 2.0 * np.pi / diff)
 
 
 def best(f, repeat=5):

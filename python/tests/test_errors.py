@@ -60,7 +60,7 @@ def test_simulation_and_frf_errors():
         m.simulate([0.01, 0.0], method="euler")
     with raises("duration"):
         m.simulate([0.01, 0.0], duration="3 kg")
-    with raises("output \"x9\""):
+    with raises("unknown coordinate `x9` in the outputs"):
         m.frf("x1", ["x9"], [1.0])
     with raises(r"freq_hz\[1\] = -1"):
         m.frf("x1", ["x1"], [1.0, -1.0])

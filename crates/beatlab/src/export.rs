@@ -211,14 +211,7 @@ pub fn write_spectrum_csv(
 /// or undefined).
 pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
     let n = s.points.first().map_or(0, |p| p.modes.len());
-    let mut head = s.parameter.clone();
-    for i in 1..=n {
-        let _ = write!(head, ",omega{i}_rad_s");
-    }
-    for i in 1..=n {
-        let _ = write!(head, ",frequency{i}_hz");
-    }
-    head.push_str(",beat_period_s,degenerate");
+    let mut head = sweep_head(&s.parameter, n);
     // Damped models: ζ and f_d of the n numbered damped modes (nan where a
     // non-classical pair has split into real poles, which `real_poles`
     // counts), and the damped T_b.
@@ -236,18 +229,8 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
     writeln!(w, "{head}")?;
     let mut buf = zmij::Buffer::new();
     for p in &s.points {
-        let mut line = buf.format(p.value).to_string();
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.omega_rad_s));
-        }
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.frequency_hz));
-        }
-        line.push(',');
-        line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
-        let _ = write!(line, ",{}", p.degenerate);
+        let modes = p.modes.iter().map(|m| (m.omega_rad_s, m.frequency_hz));
+        let mut line = sweep_row(&mut buf, p.value, modes, p.beat_period_s, p.degenerate);
         if let (Some(d), true) = (&p.damped, nd > 0 && damped) {
             for i in 0..nd {
                 line.push(',');
@@ -272,32 +255,50 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
 /// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` with
 /// the `count` lowest modes.
 pub fn write_sparse_sweep_csv(w: &mut dyn Write, s: &SparseSweep) -> io::Result<()> {
-    let mut head = s.parameter.clone();
-    for i in 1..=s.count {
-        let _ = write!(head, ",omega{i}_rad_s");
-    }
-    for i in 1..=s.count {
-        let _ = write!(head, ",frequency{i}_hz");
-    }
-    head.push_str(",beat_period_s,degenerate");
-    writeln!(w, "{head}")?;
+    writeln!(w, "{}", sweep_head(&s.parameter, s.count))?;
     let mut buf = zmij::Buffer::new();
     for p in &s.points {
-        let mut line = buf.format(p.value).to_string();
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.omega_rad_s));
-        }
-        for m in &p.modes {
-            line.push(',');
-            line.push_str(buf.format(m.frequency_hz));
-        }
-        line.push(',');
-        line.push_str(buf.format(p.beat_period_s.unwrap_or(f64::INFINITY)));
-        let _ = write!(line, ",{}", p.degenerate);
+        let modes = p.modes.iter().map(|m| (m.omega_rad_s, m.frequency_hz));
+        let line = sweep_row(&mut buf, p.value, modes, p.beat_period_s, p.degenerate);
         writeln!(w, "{line}")?;
     }
     Ok(())
+}
+
+/// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` for n modes.
+fn sweep_head(parameter: &str, n: usize) -> String {
+    let mut head = parameter.to_string();
+    for i in 1..=n {
+        let _ = write!(head, ",omega{i}_rad_s");
+    }
+    for i in 1..=n {
+        let _ = write!(head, ",frequency{i}_hz");
+    }
+    head.push_str(",beat_period_s,degenerate");
+    head
+}
+
+/// One row of [`sweep_head`]'s columns: the value, each mode's (ω, f), T_b.
+fn sweep_row(
+    buf: &mut zmij::Buffer,
+    value: f64,
+    modes: impl Iterator<Item = (f64, f64)> + Clone,
+    beat_period_s: Option<f64>,
+    degenerate: bool,
+) -> String {
+    let mut line = buf.format(value).to_string();
+    for (w, _) in modes.clone() {
+        line.push(',');
+        line.push_str(buf.format(w));
+    }
+    for (_, f) in modes {
+        line.push(',');
+        line.push_str(buf.format(f));
+    }
+    line.push(',');
+    line.push_str(buf.format(beat_period_s.unwrap_or(f64::INFINITY)));
+    let _ = write!(line, ",{degenerate}");
+    line
 }
 
 /// The CSV column of a map quantity, with its unit.

@@ -200,14 +200,7 @@ impl SymbolicCache {
                 other => return other,
             }
         }
-        if k.dim() != m.dim() {
-            return Err(NumericError::DimensionMismatch {
-                what: "mass and stiffness",
-                left: m.dim(),
-                right: k.dim(),
-            }
-            .into());
-        }
+        crate::sparse::check_dimensions(m, k)?;
         // The union pattern of K and M (the values are not read).
         let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, k, 1.0, m))?;
         self.made += 1;

@@ -31,39 +31,8 @@ impl FrfRequest {
         let modal = ModalAnalysis::new(&system).map_err(error)?;
         let damping = Damping::new(model, &system, &modal).map_err(error)?;
         let coords = &system.coordinates;
-        let excitation = if let Some(i) = coords.iter().position(|c| *c == self.input) {
-            Excitation::Force(i)
-        } else if let Some(k) = model.inputs().iter().position(|c| *c == self.input) {
-            Excitation::Base(k)
-        } else {
-            return Err(bad(format!(
-                "input = {:?}: not a coordinate ({}) nor a base input ({}) of model {}",
-                self.input,
-                coords.join(", "),
-                if model.inputs().is_empty() {
-                    "none".to_string()
-                } else {
-                    model.inputs().join(", ")
-                },
-                model.name()
-            )));
-        };
-        let mut outputs = Vec::new();
-        for o in &self.outputs {
-            match coords.iter().position(|c| c == o) {
-                Some(j) => outputs.push(j),
-                None => {
-                    return Err(bad(format!(
-                        "output {o:?}: not a coordinate of model {} ({})",
-                        model.name(),
-                        coords.join(", ")
-                    )))
-                }
-            }
-        }
-        if outputs.is_empty() {
-            return Err(bad("outputs: name at least one coordinate"));
-        }
+        let excitation = Excitation::named(model, &self.input).map_err(error)?;
+        let outputs = beatlab::frf::output_indices(model, &self.outputs).map_err(error)?;
         if let Some((i, f)) = self
             .freqs_hz
             .iter()

@@ -39,6 +39,26 @@ enum Report {
     Sparse(Box<beatlab::report_sparse::SparseModesReport>),
 }
 
+/// The shapes as one n × count array (column j = mode j), or None when
+/// they were not kept.
+fn shape_matrix<'a>(
+    py: Python<'_>,
+    n: usize,
+    columns: impl ExactSizeIterator<Item = &'a [f64]> + Clone,
+) -> PyResult<Py<PyAny>> {
+    let count = columns.len();
+    if count == 0 || columns.clone().any(|c| c.len() != n) {
+        return Ok(py.None());
+    }
+    let mut s = vec![0.0; n * count];
+    for (j, c) in columns.enumerate() {
+        for (i, &v) in c.iter().enumerate() {
+            s[i * count + j] = v;
+        }
+    }
+    frozen(out2(py, s, n, count)?)
+}
+
 impl Modes {
     pub fn dense(py: Python<'_>, r: beatlab::report::ModesReport) -> PyResult<Self> {
         let n = r.coordinates.len();
@@ -81,19 +101,8 @@ impl Modes {
     }
 
     pub fn sparse(py: Python<'_>, r: beatlab::report_sparse::SparseModesReport) -> PyResult<Self> {
-        let n = r.degrees_of_freedom;
-        let count = r.modes.len();
-        let shapes = if r.modes.iter().all(|m| m.shape_mass_normalized.len() == n) {
-            let mut s = vec![0.0; n * count];
-            for (j, m) in r.modes.iter().enumerate() {
-                for i in 0..n {
-                    s[i * count + j] = m.shape_mass_normalized[i];
-                }
-            }
-            frozen(out2(py, s, n, count)?)?
-        } else {
-            py.None()
-        };
+        let columns = r.modes.iter().map(|m| m.shape_mass_normalized.as_slice());
+        let shapes = shape_matrix(py, r.degrees_of_freedom, columns)?;
         let col = |f: fn(&beatlab::report_sparse::SparseMode) -> f64| -> Vec<f64> {
             r.modes.iter().map(f).collect()
         };

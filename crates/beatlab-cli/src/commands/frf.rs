@@ -39,34 +39,10 @@ pub fn compute(r: &Request<'_>) -> Result<Computed> {
     let modal = ModalAnalysis::new(&system)?;
     let damping = Damping::new(&model, &system, &modal)?;
     let coords = &system.coordinates;
-    let excitation = if let Some(i) = coords.iter().position(|c| c == r.input) {
-        Excitation::Force(i)
-    } else if let Some(k) = model.inputs().iter().position(|c| c == r.input) {
-        Excitation::Base(k)
-    } else {
-        bail!(
-            "--input {}: not a coordinate ({}) nor an input ({}) of model {}",
-            r.input,
-            coords.join(", "),
-            if model.inputs().is_empty() {
-                "none".to_string()
-            } else {
-                model.inputs().join(", ")
-            },
-            model.name()
-        );
-    };
-    let mut outputs = Vec::new();
-    for o in r.outputs {
-        match coords.iter().position(|c| c == o) {
-            Some(j) => outputs.push(j),
-            None => bail!(
-                "--output {o}: not a coordinate of model {} (coordinates: {})",
-                model.name(),
-                coords.join(", ")
-            ),
-        }
-    }
+    let excitation =
+        Excitation::named(&model, r.input).with_context(|| format!("--input {}", r.input))?;
+    let outputs = beatlab::frf::output_indices(&model, r.outputs)
+        .with_context(|| format!("--output {}", r.outputs.join(" ")))?;
     let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
     let freqs = parse_grid(r.freq, spacing)?;
     let kind = match r.kind {

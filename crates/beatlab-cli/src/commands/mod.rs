@@ -76,3 +76,25 @@ pub fn flagged(e: beatlab::Error) -> beatlab::Error {
         e => e,
     }
 }
+
+/// Writes `--out` (atomically) with `csv`, then prints the JSON of `value`
+/// or the text of `render` (`sweep` on the dense and the sparse path).
+pub(super) fn emit_sweep<T: serde::Serialize>(
+    args: &crate::cli::SweepArgs,
+    value: &T,
+    csv: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+    render: impl FnOnce() -> String,
+) -> anyhow::Result<()> {
+    if let Some(path) = &args.out {
+        crate::output::write_atomic_with(path, |w| Ok(csv(w)?))?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(value)?);
+    } else {
+        print!("{}", render());
+        if let Some(path) = &args.out {
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}

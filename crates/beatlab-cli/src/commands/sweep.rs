@@ -3,7 +3,6 @@
 use super::{load_model, parse_range};
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
-use crate::output::write_atomic_with;
 use beatlab::export::write_sweep_csv;
 use beatlab::study::{Spacing, Sweep};
 use std::fmt::Write as _;
@@ -27,18 +26,12 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         );
     }
     let sweep = Sweep::run(&model, &range)?;
-    if let Some(path) = &args.out {
-        write_atomic_with(path, |w| Ok(write_sweep_csv(w, &sweep)?))?;
-    }
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&sweep)?);
-    } else {
-        print!("{}", render(&sweep));
-        if let Some(path) = &args.out {
-            println!("wrote {}", path.display());
-        }
-    }
-    Ok(())
+    super::emit_sweep(
+        args,
+        &sweep,
+        |w| write_sweep_csv(w, &sweep),
+        || render(&sweep),
+    )
 }
 
 fn render(s: &Sweep) -> String {

@@ -3,7 +3,6 @@
 
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
-use crate::output::write_atomic_with;
 use beatlab::export::write_sparse_sweep_csv;
 use beatlab::model::Model;
 use beatlab::study::{ParamRange, SparseSweep};
@@ -19,18 +18,12 @@ pub fn run(args: &SweepArgs, model: &Model, range: &ParamRange) -> anyhow::Resul
         );
     };
     let sweep = SparseSweep::run(model, range, count)?;
-    if let Some(path) = &args.out {
-        write_atomic_with(path, |w| Ok(write_sparse_sweep_csv(w, &sweep)?))?;
-    }
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&sweep)?);
-    } else {
-        print!("{}", render(&sweep));
-        if let Some(path) = &args.out {
-            println!("wrote {}", path.display());
-        }
-    }
-    Ok(())
+    super::emit_sweep(
+        args,
+        &sweep,
+        |w| write_sparse_sweep_csv(w, &sweep),
+        || render(&sweep),
+    )
 }
 
 fn render(s: &SparseSweep) -> String {

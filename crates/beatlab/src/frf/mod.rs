@@ -23,12 +23,14 @@
 //!   extremum's neighbours, to rounding.
 
 pub mod extrema;
+mod names;
 mod response;
 mod summary;
 mod zero_limit;
 
 pub use extrema::{FrfExtremum, FrfPeak};
 pub use faer::c64;
+pub use names::output_indices;
 pub use response::FrfKind;
 pub use summary::{unit, FrequencyGrid, FrfNames, FrfSummary};
 

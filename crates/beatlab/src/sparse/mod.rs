@@ -175,16 +175,24 @@ pub fn lowest_modes(
     count: usize,
     shift: Shift,
 ) -> crate::Result<LowestModes> {
+    check_dimensions(mass, stiffness)?;
+    let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, stiffness, -shift.value(), mass))?;
+    lowest_modes_reusing(&symbolic, mass, stiffness, count, shift)
+}
+
+/// M and K of one dimension.
+///
+/// # Errors
+/// [`NumericError::DimensionMismatch`].
+pub fn check_dimensions(mass: &SparseSym, stiffness: &SparseSym) -> Result<(), NumericError> {
     if stiffness.dim() != mass.dim() {
         return Err(NumericError::DimensionMismatch {
             what: "mass and stiffness",
             left: mass.dim(),
             right: stiffness.dim(),
-        }
-        .into());
+        });
     }
-    let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, stiffness, -shift.value(), mass))?;
-    lowest_modes_reusing(&symbolic, mass, stiffness, count, shift)
+    Ok(())
 }
 
 /// As [`lowest_modes`], with the ordering and symbolic factorisation made
@@ -204,14 +212,7 @@ pub fn lowest_modes_reusing(
 ) -> crate::Result<LowestModes> {
     let n = mass.dim();
     let sigma = shift.value();
-    if stiffness.dim() != n {
-        return Err(NumericError::DimensionMismatch {
-            what: "mass and stiffness",
-            left: n,
-            right: stiffness.dim(),
-        }
-        .into());
-    }
+    check_dimensions(mass, stiffness)?;
     let request = |reason| NumericError::SparseModeRequest {
         count,
         dim: n,

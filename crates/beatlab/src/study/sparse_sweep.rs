@@ -25,8 +25,8 @@
 //! in [`Error::AtPoint`] naming the value.
 
 use super::range::{ParamRange, Spacing};
-use super::sweep::MAX_SWEEP_POINTS;
-use crate::error::{Error, Result, StudyError};
+use super::sweep::{at_point, check_range};
+use crate::error::Result;
 use crate::model::Model;
 use crate::report::Shapes;
 use crate::report_sparse::{SparseMode, SparseModesReport, SymbolicCache};
@@ -84,15 +84,7 @@ impl SparseSweep {
     /// # Errors
     /// See the module documentation.
     pub fn run(model: &Model, range: &ParamRange, count: usize) -> Result<Self> {
-        range.check_model(model)?;
-        if range.count() > MAX_SWEEP_POINTS {
-            return Err(StudyError::TooManyPoints {
-                what: format!("sweep of {}", range.parameter()),
-                points: range.count() as u64,
-                limit: MAX_SWEEP_POINTS,
-            }
-            .into());
-        }
+        check_range(model, range)?;
         let values = range.values();
         let mut cache = SymbolicCache::default();
         let mut at = model.clone();
@@ -120,10 +112,7 @@ impl SparseSweep {
                     checks: r.checks,
                 })
             };
-            points.push(solve().map_err(|e| Error::AtPoint {
-                point: format!("{} = {value} {}", range.parameter(), range.unit()),
-                cause: Box::new(e),
-            })?);
+            points.push(solve().map_err(|e| at_point(range, value, e))?);
         }
         Ok(Self {
             model: model.name().to_string(),

@@ -92,15 +92,7 @@ impl Sweep {
     /// [`MAX_SWEEP_POINTS`]; any assembly,
     /// validation or self-check error, wrapped in [`Error::AtPoint`].
     pub fn run(model: &Model, range: &ParamRange) -> Result<Self> {
-        range.check_model(model)?;
-        if range.count() > MAX_SWEEP_POINTS {
-            return Err(StudyError::TooManyPoints {
-                what: format!("sweep of {}", range.parameter()),
-                points: range.count() as u64,
-                limit: MAX_SWEEP_POINTS,
-            }
-            .into());
-        }
+        check_range(model, range)?;
         let values = range.values();
         let analyse = |v: f64| modal_at(model, range, v);
         let modal: Vec<ModalAnalysis> = values
@@ -142,6 +134,31 @@ impl Sweep {
     }
 }
 
+/// A sweep's range: of `model`, at most [`MAX_SWEEP_POINTS`] values.
+///
+/// # Errors
+/// [`StudyError::RangeNotOfModel`], [`StudyError::TooManyPoints`].
+pub(super) fn check_range(model: &Model, range: &ParamRange) -> Result<()> {
+    range.check_model(model)?;
+    if range.count() > MAX_SWEEP_POINTS {
+        return Err(StudyError::TooManyPoints {
+            what: format!("sweep of {}", range.parameter()),
+            points: range.count() as u64,
+            limit: MAX_SWEEP_POINTS,
+        }
+        .into());
+    }
+    Ok(())
+}
+
+/// The point of a sweep where `e` happened.
+pub(super) fn at_point(range: &ParamRange, value: f64, e: Error) -> Error {
+    Error::AtPoint {
+        point: format!("{} = {value} {}", range.parameter(), range.unit()),
+        cause: Box::new(e),
+    }
+}
+
 /// The modal analysis of `model` with `range.parameter()` = `value`, as `modes` computes it.
 ///
 /// # Errors
@@ -154,10 +171,7 @@ pub fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAn
         let system = System::new(model.coordinates().to_vec(), m, k)?;
         ModalAnalysis::new(&system)
     };
-    solve().map_err(|e| Error::AtPoint {
-        point: format!("{} = {value} {}", range.parameter(), range.unit()),
-        cause: Box::new(e),
-    })
+    solve().map_err(|e| at_point(range, value, e))
 }
 
 /// The damped modes at `value` (the modal analysis `modal` made there).
@@ -182,10 +196,7 @@ fn damped_at(
             damped_beat_period_s: d.beat_period_s,
         })
     };
-    solve().map_err(|e| Error::AtPoint {
-        point: format!("{} = {value} {}", range.parameter(), range.unit()),
-        cause: Box::new(e),
-    })
+    solve().map_err(|e| at_point(range, value, e))
 }
 
 #[cfg(test)]
