@@ -11,6 +11,7 @@ use crate::results::{Frf, Modes, Simulation, Sweep};
 use crate::{bad, error};
 use beatlab::model::{Model, MAX_DENSE_DOF};
 use beatlab::study::{BeatMap, ParamRange, Quantity};
+use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use std::sync::Arc;
@@ -379,11 +380,21 @@ impl PyModel {
         let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
         let (nx, ny) = (xr.count(), yr.count());
         let (r0, r1) = rows.unwrap_or((0, ny));
-        let model = self.model.clone();
-        let values = py
-            .detach(move || BeatMap::new(&model, xr, yr, q)?.values(r0..r1))
-            .map_err(error)?;
-        crate::convert::out2(py, values, r1.saturating_sub(r0), nx)
+        // NumPy allocates the result (uninitialised, no zeroing) and Rust
+        // writes every cell of it with the GIL released.
+        let shape = (r1.saturating_sub(r0), nx);
+        let out = py
+            .import("numpy")?
+            .call_method1("empty", (shape,))?
+            .cast_into::<numpy::PyArray2<f64>>()?;
+        {
+            let mut rw = out.readwrite();
+            let cells = rw.as_slice_mut()?;
+            let model = self.model.clone();
+            py.detach(move || BeatMap::new(&model, xr, yr, q)?.values_into(r0..r1, cells))
+                .map_err(error)?;
+        }
+        Ok(out.into_any())
     }
 
     /// Frequency response functions (``beatlab frf``) from ``input`` (a

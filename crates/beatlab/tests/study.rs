@@ -575,6 +575,11 @@ fn explicit_values_and_row_blocks_reproduce_the_map() {
     joined.extend(b.values(438..1000).unwrap());
     assert_eq!(joined, va);
     assert!(b.values(5..5).is_err() && b.values(999..1001).is_err());
+    let mut short = vec![f64::NAN; 2 * 300 - 1];
+    assert!(b.values_into(0..2, &mut short).is_err());
+    let mut out = vec![f64::NAN; 2 * 300];
+    b.values_into(998..1000, &mut out).unwrap();
+    assert_eq!(out, va[998 * 300..]);
     // Values that are not strictly monotone, or not finite, are refused.
     for bad in [
         &[1.0, 2.0, 2.0][..],

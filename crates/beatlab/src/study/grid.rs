@@ -91,7 +91,7 @@ impl ChunkBuf {
             rows,
             &mut self.values[..cells],
             &mut self.gaps[..cells],
-            &mut self.stats[..nrows],
+            Some(&mut self.stats[..nrows]),
         )
     }
 
@@ -110,8 +110,8 @@ impl ChunkBuf {
     }
 }
 
-/// Computes rows `rows` of `engine` into `values`, `gaps` and `stats`
-/// (row-major, `rows.len() * nx`), one rayon task per row.
+/// Computes rows `rows` of `engine` into `values`, `gaps` and, when given,
+/// `stats` (row-major, `rows.len() * nx`), one rayon task per row.
 ///
 /// # Errors
 /// Any error at a cell, wrapped in [`crate::Error::AtPoint`].
@@ -120,21 +120,26 @@ pub(crate) fn compute_chunk(
     rows: Range<usize>,
     values: &mut [f64],
     gaps: &mut [f64],
-    stats: &mut [RowStats],
+    stats: Option<&mut [RowStats]>,
 ) -> Result<()> {
     let nx = engine.xs.len();
     let r0 = rows.start;
-    values
+    let cells = values
         .par_chunks_mut(nx)
         .zip(gaps.par_chunks_mut(nx))
-        .zip(stats.par_iter_mut())
-        .enumerate()
-        .try_for_each_init(
-            || (engine.workspace(), engine.row_buffer()),
-            |(ws, rb), (k, ((vrow, grow), st))| {
+        .enumerate();
+    let init = || (engine.workspace(), engine.row_buffer());
+    match stats {
+        Some(stats) => cells.zip(stats.par_iter_mut()).try_for_each_init(
+            init,
+            |(ws, rb), ((k, (vrow, grow)), st)| {
                 engine.row(r0 + k, vrow, grow, ws, rb)?;
                 st.record(vrow, grow);
                 Ok(())
             },
-        )
+        ),
+        None => cells.try_for_each_init(init, |(ws, rb), (k, (vrow, grow))| {
+            engine.row(r0 + k, vrow, grow, ws, rb)
+        }),
+    }
 }

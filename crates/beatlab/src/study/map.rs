@@ -25,7 +25,6 @@ use super::engine::Engine;
 pub use super::engine::MapPath;
 pub use super::grid::MapChunk;
 use super::grid::{ChunkBuf, Stats};
-use super::kernels::scan::RowStats;
 use super::range::ParamRange;
 use crate::error::{Error, Result, StudyError};
 use crate::model::{Model, Parameter};
@@ -209,21 +208,32 @@ impl<'m> BeatMap<'m> {
         values: &mut [f64],
         gaps: &mut [f64],
     ) -> Result<()> {
-        let mut stats = vec![RowStats::default(); rows.len()];
-        super::grid::compute_chunk(&self.engine, rows, values, gaps, &mut stats)
+        super::grid::compute_chunk(&self.engine, rows, values, gaps, None)
     }
 
     /// The quantity in rows `rows` (row-major, `rows.len()` × nx), without
-    /// the gaps: [`BeatMap::compute_rows`] in blocks of about
-    /// [`CHUNK_CELLS`] cells, so that only the values are fresh
-    /// memory. Equal, bit for bit, to the same rows of any other call.
+    /// the gaps: [`BeatMap::values_into`] a new vector.
+    ///
+    /// # Errors
+    /// As [`BeatMap::values_into`].
+    pub fn values(&self, rows: Range<usize>) -> Result<Vec<f64>> {
+        let mut values = vec![0.0; rows.len() * self.shape()[1]];
+        self.values_into(rows, &mut values)?;
+        Ok(values)
+    }
+
+    /// Writes the quantity in rows `rows` into `out` (row-major,
+    /// `rows.len()` × nx; every element is written, so it may come
+    /// uninitialised from its owner, e.g. `numpy.empty`): [`BeatMap::compute_rows`]
+    /// in blocks of about [`CHUNK_CELLS`] cells, the gaps in one small
+    /// buffer. Equal, bit for bit, to the same rows of any other call.
     ///
     /// # Errors
     /// As [`BeatMap::compute_rows`]; [`StudyError::BadRows`] when `rows`
-    /// is empty or past the last row.
-    pub fn values(&self, rows: Range<usize>) -> Result<Vec<f64>> {
+    /// is empty or past the last row, or `out` has another length.
+    pub fn values_into(&self, rows: Range<usize>, out: &mut [f64]) -> Result<()> {
         let [ny, nx] = self.shape();
-        if rows.start >= rows.end || rows.end > ny {
+        if rows.start >= rows.end || rows.end > ny || out.len() != rows.len() * nx {
             return Err(StudyError::BadRows {
                 start: rows.start,
                 stop: rows.end,
@@ -232,14 +242,13 @@ impl<'m> BeatMap<'m> {
             .into());
         }
         let block = (CHUNK_CELLS / nx).max(1);
-        let mut values = vec![0.0; rows.len() * nx];
         let mut gaps = vec![0.0; block.min(rows.len()) * nx];
-        for (b, out) in values.chunks_mut(block * nx).enumerate() {
+        for (b, part) in out.chunks_mut(block * nx).enumerate() {
             let start = rows.start + b * block;
-            let cells = out.len();
-            self.compute_rows(start..start + cells / nx, out, &mut gaps[..cells])?;
+            let cells = part.len();
+            self.compute_rows(start..start + cells / nx, part, &mut gaps[..cells])?;
         }
-        Ok(values)
+        Ok(())
     }
 
     /// Computes the whole map chunk by chunk, handing each chunk to `sink`
