@@ -149,5 +149,6 @@ class Frf:
     """H, (len(outputs), N)."""
     summary: dict[str, Any]
     """Exactly ``summary.json`` of ``beatlab frf``."""
+    def _repr_html_(self) -> str: ...
 
 import os

@@ -54,3 +54,12 @@ def test_frf_summary_is_the_cli_summary(cli, tmp_path, models):
     np.testing.assert_array_equal(got.H[0].imag, table[:, 2])
     np.testing.assert_array_equal(got.H[1].real, table[:, 5])
     np.testing.assert_array_equal(got.H[1].imag, table[:, 6])
+
+
+def test_repr_and_html_list_the_peaks(models):
+    h = beatlab.Model.load(models / "paper-damped.toml").frf("x1", ["x1", "x2"],
+                                                            np.linspace(0, 10, 201))
+    assert repr(h) == "<beatlab.Frf: 2 outputs × 201 frequencies>"
+    html = h._repr_html_()
+    assert html.startswith("<table>") and "<th>ζ (half power)</th>" in html
+    assert html.count("<tr>") == 1 + len(h.summary["peaks"])

@@ -1,6 +1,6 @@
 //! `Frf`: the result of `Model.frf`, and the checks of its arguments.
 
-use super::frozen;
+use super::{frozen, html_table, num};
 use crate::convert::{from_json, json, out1};
 use crate::{bad, error};
 use beatlab::damping::Damping;
@@ -94,6 +94,8 @@ pub struct Frf {
     H: Py<PyAny>,
     summary: String,
     text: String,
+    /// The peaks' table rows (output, f, |H|, ζ estimate).
+    peaks: Vec<Vec<String>>,
 }
 
 impl Frf {
@@ -107,6 +109,20 @@ impl Frf {
             .map(|c| Complex64::new(c.re, c.im))
             .collect();
         let h = PyArray1::from_vec(py, h).reshape([k, n])?.into_any();
+        let peaks = run
+            .summary
+            .peaks
+            .iter()
+            .map(|p| {
+                vec![
+                    p.output.clone(),
+                    num(p.frequency_hz),
+                    format!("{:.6e}", p.magnitude),
+                    p.damping_ratio_estimate
+                        .map_or("—".into(), |z| format!("{z:.4}")),
+                ]
+            })
+            .collect();
         let text = format!(
             "<beatlab.Frf: {} outputs × {n} frequencies>",
             run.values.len()
@@ -116,6 +132,7 @@ impl Frf {
             H: frozen(h)?,
             summary: json(&run.summary)?,
             text,
+            peaks,
         })
     }
 }
@@ -131,5 +148,14 @@ impl Frf {
 
     fn __repr__(&self) -> String {
         self.text.clone()
+    }
+
+    fn _repr_html_(&self) -> String {
+        let title = format!("{} — resonance peaks", self.text.replace('<', "&lt;"));
+        html_table(
+            &title,
+            &["output", "f (Hz)", "|H|", "ζ (half power)"],
+            &self.peaks,
+        )
     }
 }
