@@ -380,9 +380,19 @@ impl PyModel {
         let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
         let (nx, ny) = (xr.count(), yr.count());
         let (r0, r1) = rows.unwrap_or((0, ny));
+        if r0 >= r1 || r1 > ny {
+            let e = beatlab::error::StudyError::BadRows {
+                start: r0,
+                stop: r1,
+                rows: ny,
+            };
+            return Err(error(e.into()));
+        }
+        // Checked (sizes included) before anything is allocated.
+        let map = BeatMap::new(&self.model, xr, yr, q).map_err(error)?;
         // NumPy allocates the result (uninitialised, no zeroing) and Rust
         // writes every cell of it with the GIL released.
-        let shape = (r1.saturating_sub(r0), nx);
+        let shape = (r1 - r0, nx);
         let out = py
             .import("numpy")?
             .call_method1("empty", (shape,))?
@@ -390,8 +400,7 @@ impl PyModel {
         {
             let mut rw = out.readwrite();
             let cells = rw.as_slice_mut()?;
-            let model = self.model.clone();
-            py.detach(move || BeatMap::new(&model, xr, yr, q)?.values_into(r0..r1, cells))
+            py.detach(|| map.values_into(r0..r1, cells))
                 .map_err(error)?;
         }
         Ok(out.into_any())

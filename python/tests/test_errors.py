@@ -46,6 +46,8 @@ def test_study_errors():
         m.map("c1", [1e3, 2e3], "c2", [1e3, 2e3], quantity="beat")
     with raises(r"rows 1\.\.5 of a map with 2 rows"):
         m.map("c1", [1e3, 2e3], "c2", [1e3, 2e3], rows=(1, 5))
+    with raises(r"rows 0\.\.1000000000000 of a map with 2 rows"):
+        m.map("c1", [1e3, 2e3], "c2", [1e3, 2e3], rows=(0, 10**12))
     with raises("not damped|damping"):
         m.map("c1", [1e3, 2e3], "c2", [1e3, 2e3], quantity="zeta1")
     with raises("count = 3 is out of range"):
