@@ -156,9 +156,10 @@ fn large_models_are_refused_clearly_where_they_cannot_work() {
 /// The chain on an elastic foundation: a ground spring kg at every mass adds
 /// kg to every eigenvalue, λ_j = (4k/m)·sin²(jπ/(2(n + 1))) + kg/m. Past the
 /// dense limit `sweep` takes the sparse path by itself, with one symbolic
-/// factorisation for all points. (kg stays of the order of λ₁ ≈ 3.9e-4:
-/// with kg ≫ λ₂ − λ₁ the lowest eigenvalues cluster far from σ = 0 and the
-/// Lanczos does not converge — refused with an error, see docs/METHODS.md.)
+/// factorisation for all points. With kg ≫ λ₂ − λ₁ ≈ 1.2e-3 the lowest
+/// eigenvalues cluster far above 0: σ = 0 would not converge (their θ differ
+/// by parts in 10⁶); the Gershgorin shift σ = (1 − 10⁻³)·kg makes them
+/// well separated (docs/METHODS.md).
 #[test]
 fn sweep_on_the_sparse_path_follows_the_closed_form() {
     let dir = tempfile::tempdir().unwrap();
@@ -179,7 +180,7 @@ fn sweep_on_the_sparse_path_follows_the_closed_form() {
         "sweep",
         model,
         "--param",
-        "kg=0:0.002:3",
+        "kg=0:500:3",
         "--count",
         "3",
         "--out",
@@ -193,6 +194,8 @@ fn sweep_on_the_sparse_path_follows_the_closed_form() {
     assert_eq!(points.len(), 3);
     for p in points {
         let kg = p["value"].as_f64().unwrap();
+        // The Gershgorin bound of this pencil is kg itself.
+        assert_eq!(p["shift_rad2_s2"].as_f64().unwrap(), (1.0 - 1e-3) * kg);
         for j in 0..3 {
             let got = p["modes"][j]["eigenvalue"].as_f64().unwrap();
             let want = closed_form(n, j + 1) + kg;
@@ -222,11 +225,11 @@ fn sweep_on_the_sparse_path_follows_the_closed_form() {
         .take(4)
         .map(|x| x.parse().unwrap())
         .collect();
-    assert_eq!(last[0], 0.002);
-    assert!((last[1] - (closed_form(n, 1) + 0.002).sqrt()).abs() <= 1e-10 * last[1]);
+    assert_eq!(last[0], 500.0);
+    assert!((last[1] - (closed_form(n, 1) + 500.0).sqrt()).abs() <= 1e-10 * last[1]);
     // The text table names the path and the one factorisation.
     let out = beatlab()
-        .args(["sweep", model, "--param", "kg=0:0.002:2", "--count", "2"])
+        .args(["sweep", model, "--param", "kg=0:500:2", "--count", "2"])
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -236,7 +239,7 @@ fn sweep_on_the_sparse_path_follows_the_closed_form() {
         "{text}"
     );
     fails(
-        &["sweep", model, "--param", "kg=0:0.002:2"],
+        &["sweep", model, "--param", "kg=0:500:2"],
         &["--count is required on the sparse path"],
     );
     let small = chain(dir.path(), 10);

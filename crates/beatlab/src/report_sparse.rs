@@ -6,7 +6,14 @@
 //! The beat period is that of the two lowest reported modes, with the rules
 //! of [`BeatPeriod`] (T_b = 2π/|ω₂ − ω₁|, null when degenerate).
 //!
-//! The shift σ: 0 when K is positive definite; when K − 0·M has no Cholesky
+//! The shift σ: 0 when K is positive definite, or, with a diagonal M whose
+//! Gershgorin bound λ₁ ≥ g = min_j (K_jj − Σ_{i≠j}|K_ij|)/M_jj is positive
+//! (every coordinate grounded more strongly than it is coupled, e.g. a chain
+//! on an elastic foundation), σ = (1 − 10⁻³)·g: K − σM stays strictly
+//! diagonally dominant, hence positive definite, and the lowest eigenvalues,
+//! clustered far above 0, are well separated relative to λ − σ (with σ = 0
+//! their θ = 1/λ can differ by parts in 10⁶ and the Lanczos would not
+//! converge). When K − 0·M has no Cholesky
 //! factor (rigid-body modes) σ = −s with s = 10⁻⁶·min_i(K_ii/M_ii) over the
 //! coordinates with K_ii > 0 (a scale below the lowest elastic eigenvalue of
 //! typical chains and grids), or, with `above_hz`, σ = (2πf)² and the modes
@@ -114,8 +121,8 @@ impl SparseModesReport {
                 Shift::above_hz(f),
                 cache.lowest_modes(m, k, count, Shift::above_hz(f))?,
             ),
-            None => match cache.lowest_modes(m, k, count, Shift::Zero) {
-                Ok(r) => (Shift::Zero, r),
+            None => match cache.lowest_modes(m, k, count, lowest_shift(m, k)) {
+                Ok(r) => (lowest_shift(m, k), r),
                 Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
                     let s = Shift::Below(-rigid_shift(m, k));
                     (s, cache.lowest_modes(m, k, count, s)?)
@@ -207,6 +214,34 @@ impl SymbolicCache {
         let r = lowest_modes_reusing(&symbolic, m, k, count, shift);
         self.symbolic = Some(symbolic);
         r
+    }
+}
+
+/// The shift for the lowest modes (module doc): Below((1 − 10⁻³)·g) for a
+/// positive Gershgorin bound g of a diagonal-M pencil, else Zero.
+fn lowest_shift(m: &SparseSym, k: &SparseSym) -> Shift {
+    if !m.is_diagonal() {
+        return Shift::Zero;
+    }
+    let mass = m.diagonal();
+    let g = (0..k.dim())
+        .map(|j| {
+            let (rows, vals) = k.col(j);
+            let (mut d, mut off) = (0.0, 0.0);
+            for (&i, &v) in rows.iter().zip(vals) {
+                if i == j {
+                    d += v;
+                } else {
+                    off += v.abs();
+                }
+            }
+            (d - off) / mass[j]
+        })
+        .fold(f64::INFINITY, f64::min);
+    if g.is_finite() && g > 0.0 {
+        Shift::Below((1.0 - 1e-3) * g)
+    } else {
+        Shift::Zero
     }
 }
 
