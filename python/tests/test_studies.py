@@ -78,19 +78,18 @@ def test_damped_map_quantities(models):
 
 def test_sparse_sweep_follows_the_lowest_modes():
     n, k = 30, 1000.0
-    M = np.eye(n)
-    K = 2 * k * np.eye(n) - k * (np.eye(n, k=1) + np.eye(n, k=-1))
     toml = (f'coordinates = {{ count = {n} }}\n[parameters]\nkg = "1 N/m"\n'
             + "".join(f'[[spring]]\nvalue = "kg"\nstretch = {{ q{i} = 1 }}\n' for i in range(1, n + 1))
             + "".join(f'[[inertia]]\nvalue = "1"\nvelocity = {{ q{i} = 1 }}\n' for i in range(1, n + 1))
             + "".join(f'[[spring]]\nvalue = "{k}"\nstretch = {{ q{i} = 1{", q%d = -1" % (i + 1) if i < n else ""} }}\n'
                       for i in range(1, n + 1)))
-    # Springs q_i − q_{i+1} and a wall spring at q_n, q_1's wall from the kg term
-    # would differ from K above; compare against the dense sweep instead.
+    # Unit masses, springs q_i − q_{i+1}, a wall spring at q_n and a ground
+    # spring kg at every mass: M = I, so kg adds kg to every eigenvalue.
     m = beatlab.Model.from_toml(toml)
     kg = np.array([0.0, 0.5, 1.0])
     s = m.sweep("kg", kg, count=3, sparse=True)
     d = m.sweep("kg", kg)
     np.testing.assert_allclose(s.omega, d.omega[:, :3], rtol=1e-12)
     assert s.to_dict()["symbolic_factorizations"] == 1
-    assert M.shape == K.shape
+    np.testing.assert_allclose(s.omega ** 2 - s.omega[0] ** 2, kg[:, None] * np.ones((1, 3)),
+                               rtol=0, atol=1e-10 * (s.omega ** 2).max())

@@ -116,13 +116,14 @@ impl SparseModesReport {
         shapes: Shapes,
         cache: &mut SymbolicCache,
     ) -> Result<Self> {
+        let lowest = lowest_shift(m, k);
         let (shift, r) = match above_hz {
             Some(f) => (
                 Shift::above_hz(f),
                 cache.lowest_modes(m, k, count, Shift::above_hz(f))?,
             ),
-            None => match cache.lowest_modes(m, k, count, lowest_shift(m, k)) {
-                Ok(r) => (lowest_shift(m, k), r),
+            None => match cache.lowest_modes(m, k, count, lowest) {
+                Ok(r) => (lowest, r),
                 Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
                     let s = Shift::Below(-rigid_shift(m, k));
                     (s, cache.lowest_modes(m, k, count, s)?)
