@@ -43,10 +43,11 @@
 //! (η or ω above τ), [`NumericError::NegativeEigenvalue`] (λ̂ < −τ₀),
 //! [`NumericError::RelativeAccuracy`] (b_i above the limit).
 
-use super::factor::{Factor, FactorKind, SymbolicFactor};
+use super::factor::{Factor, SymbolicFactor};
 use super::kernels::{mass_gram, weighted_dot, Mass};
 use super::matrix::SparseSym;
 use super::refine::residuals;
+use super::FactorKind;
 use crate::error::NumericError;
 use crate::rules::{
     is_rigid_body, residual_tolerance, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT,

@@ -1,11 +1,17 @@
-//! Sparse symmetric factorisations of A = K − σM (rad²/s²·kg = N/m), with
-//! faer's sparse Cholesky module and a fill-reducing ordering computed once.
+//! Sparse symmetric factorisations of A = K − σM (rad²/s²·kg = N/m): a band
+//! LDLᵀ for narrow bands (`band.rs`), otherwise faer's sparse Cholesky
+//! module with a fill-reducing ordering computed once.
 //!
 //! ```text
 //! P A Pᵀ = L Lᵀ    (FactorKind::Llt:  A positive definite, σ below the spectrum)
 //! P A Pᵀ = L D Lᵀ  (FactorKind::Ldlt: A indefinite, σ inside the spectrum)
 //! ν(σ) = #{d_i < 0} = #{eigenvalues of (K, M) below σ}   (Sylvester, M > 0)
 //! ```
+//!
+//! **Plan** ([`SymbolicFactor::new`]): when every entry lies within a band
+//! |i − j| ≤ b that is at least half full (n·(b + 1) ≤ 2·nnz(tril A)), A is
+//! factored as a band in the natural order (P = I, no symbolic analysis,
+//! `band.rs`: always LDLᵀ, the LLᵀ kind then refusing d_j ≤ 0). Otherwise:
 //!
 //! P is faer's approximate minimum degree ordering (AMD), or the identity
 //! when the natural order already eliminates A without any fill (a perfect
@@ -45,75 +51,70 @@
 //! [`NumericError::SparsePatternMismatch`] (values of another pattern),
 //! [`NumericError::SparseFactorization`] (faer: out of memory, index overflow).
 
-use super::SparseSym;
+use super::band::{band_worth_it, Band};
+use super::faer_factor::{factor_faer, faer_failure, fill_free, FaerNumeric};
+use super::{FactorKind, SparseSym};
 use crate::error::NumericError;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
-use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, supernodal::SupernodalLdltRef, SymbolicCholesky,
-    SymbolicCholeskyRaw, SymmetricOrdering,
+    factorize_symbolic_cholesky, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::SymbolicSparseColMatRef;
-use faer::{Par, Side};
-use std::sync::{Arc, Mutex};
-
-/// Which factorisation of A.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FactorKind {
-    /// P A Pᵀ = LLᵀ; A must be positive definite.
-    Llt,
-    /// P A Pᵀ = LDLᵀ without pivoting; A symmetric, possibly indefinite.
-    Ldlt,
-}
+use faer::Side;
+use std::sync::Arc;
 
 /// The ordering and symbolic Cholesky factorisation of one pattern.
 #[derive(Debug, Clone)]
 pub struct SymbolicFactor {
-    pub(super) inner: Arc<SymbolicCholesky<usize>>,
-    pattern: Arc<(Vec<usize>, Vec<usize>)>,
+    pub(super) plan: Plan,
+}
+
+/// How a pattern is factored: faer's sparse Cholesky (AMD or natural
+/// order), or a band LDLᵀ in the natural order (`band.rs`).
+#[derive(Debug, Clone)]
+pub(super) enum Plan {
+    Faer {
+        inner: Arc<SymbolicCholesky<usize>>,
+        pattern: Arc<(Vec<usize>, Vec<usize>)>,
+    },
+    Band {
+        n: usize,
+        bandwidth: usize,
+    },
 }
 
 /// A numeric factorisation of one matrix of a [`SymbolicFactor`]'s pattern.
 pub struct Factor {
     pub(super) symbolic: SymbolicFactor,
-    pub(super) values: Vec<f64>,
     pub(super) kind: FactorKind,
     negative_pivots: usize,
-    /// 1/l_jj or 1/d_j of a simplicial factor (empty for supernodal).
-    pub(super) inverse_pivots: Vec<f64>,
-    /// Whether L is simplicial and bidiagonal (`solve.rs`).
-    pub(super) bidiagonal: bool,
-    pub(super) scratch: Mutex<Scratch>,
+    pub(super) numeric: Numeric,
 }
 
-/// Solve workspace: faer's (supernodal) and a permuted copy (simplicial).
-pub(super) struct Scratch {
-    pub mem: MemBuffer,
-    pub perm: Vec<f64>,
-}
-
-/// faer is built without its `rayon` feature here: its kernels run
-/// sequentially (the Lanczos kernels are parallel themselves).
-pub(super) fn par() -> Par {
-    Par::Seq
-}
-
-fn faer_failure(e: impl std::fmt::Debug) -> NumericError {
-    NumericError::SparseFactorization {
-        reason: format!("{e:?}"),
-    }
+/// The factor's values, by plan.
+pub(super) enum Numeric {
+    Faer(FaerNumeric),
+    Band(Band),
 }
 
 impl SymbolicFactor {
     /// The ordering and symbolic factorisation of the pattern of `a` (its
-    /// values are not read). faer analyses the full pattern here and the
-    /// lower triangle in the numeric factorisations (with no ordering it
-    /// reads the upper part of what it is given, so it is given both).
+    /// values are not read): a band LDLᵀ when the band is at least half
+    /// full (`band.rs`), else faer's. faer analyses the full pattern here
+    /// and the lower triangle in the numeric factorisations (with no
+    /// ordering it reads the upper part of what it is given, so it is given
+    /// both).
     ///
     /// # Errors
     /// [`NumericError::SparseFactorization`] if faer runs out of memory.
     pub fn new(a: &SparseSym) -> Result<Self, NumericError> {
+        if let Some(bandwidth) = band_worth_it(a) {
+            return Ok(Self {
+                plan: Plan::Band {
+                    n: a.dim(),
+                    bandwidth,
+                },
+            });
+        }
         let ordering = if fill_free(a) {
             SymmetricOrdering::Identity
         } else {
@@ -128,119 +129,91 @@ impl SymbolicFactor {
         )
         .map_err(faer_failure)?;
         Ok(Self {
-            inner: Arc::new(inner),
-            pattern: Arc::new((col_ptr.to_vec(), row_idx.to_vec())),
+            plan: Plan::Faer {
+                inner: Arc::new(inner),
+                pattern: Arc::new((col_ptr.to_vec(), row_idx.to_vec())),
+            },
         })
     }
 
     /// The dimension n.
     pub fn dim(&self) -> usize {
-        self.inner.nrows()
+        match &self.plan {
+            Plan::Faer { inner, .. } => inner.nrows(),
+            Plan::Band { n, .. } => *n,
+        }
     }
 
-    /// Stored entries of the factor L (supernodal storage included).
+    /// Stored entries of the factor L (supernodal storage included; for a
+    /// band, D and the band of L).
     pub fn factor_nnz(&self) -> usize {
-        self.inner.len_val()
+        match &self.plan {
+            Plan::Faer { inner, .. } => inner.len_val(),
+            Plan::Band { n, bandwidth } => n * (bandwidth + 1) - bandwidth * (bandwidth + 1) / 2,
+        }
     }
 
-    /// The numeric factorisation of `a`, which must have this pattern.
+    /// Whether faer chose its supernodal (dense-block) factorisation.
+    pub fn is_supernodal(&self) -> bool {
+        matches!(&self.plan, Plan::Faer { inner, .. }
+            if matches!(inner.raw(), SymbolicCholeskyRaw::Supernodal(_)))
+    }
+
+    /// The numeric factorisation of `a`, which must have this pattern (for
+    /// a band: entries within the band).
     ///
     /// # Errors
     /// See the module doc; the errors name no shift (see
     /// [`SymbolicFactor::factor_shifted`]).
     pub fn factor(&self, a: &SparseSym, kind: FactorKind) -> Result<Factor, NumericError> {
-        let (col_ptr, row_idx, _) = a.parts();
-        if col_ptr != self.pattern.0.as_slice() || row_idx != self.pattern.1.as_slice() {
-            return Err(NumericError::SparsePatternMismatch {
-                nnz: a.nnz(),
-                expected: self.pattern.1.len(),
-            });
-        }
-        let sym = &*self.inner;
-        let lower = a.to_faer_lower();
-        let mut values = vec![0.0; sym.len_val()];
-        // faer's simplicial kernels report the failing pivot 1-based, its
-        // supernodal ones 0-based.
-        let coordinate = |index: usize| {
-            let index = match sym.raw() {
-                SymbolicCholeskyRaw::Simplicial(_) => index.saturating_sub(1),
-                SymbolicCholeskyRaw::Supernodal(_) => index,
-            }
-            .min(sym.nrows().saturating_sub(1));
-            sym.perm().map_or(index, |p| p.arrays().0[index])
-        };
-        let mut negative_pivots = 0;
-        match kind {
-            FactorKind::Llt => {
-                let req = sym.factorize_numeric_llt_scratch::<f64>(par(), Default::default());
-                let mut mem = MemBuffer::try_new(req).map_err(faer_failure)?;
-                sym.factorize_numeric_llt(
-                    &mut values,
-                    lower.as_ref(),
-                    Side::Lower,
-                    LltRegularization::default(),
-                    par(),
-                    MemStack::new(&mut mem),
-                    Default::default(),
-                )
-                .map_err(|e| match e {
-                    faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } => {
-                        NumericError::SparseNotPositiveDefinite {
-                            matrix: "the matrix",
-                            shift: None,
-                            coordinate: coordinate(index),
-                        }
-                    }
-                })?;
-            }
-            FactorKind::Ldlt => {
-                let req = sym.factorize_numeric_ldlt_scratch::<f64>(par(), Default::default());
-                let mut mem = MemBuffer::try_new(req).map_err(faer_failure)?;
-                sym.factorize_numeric_ldlt(
-                    &mut values,
-                    lower.as_ref(),
-                    Side::Lower,
-                    LdltRegularization::default(),
-                    par(),
-                    MemStack::new(&mut mem),
-                    Default::default(),
-                )
-                .map_err(|e| match e {
-                    faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } => {
-                        NumericError::SparseZeroPivot {
-                            shift: None,
-                            coordinate: coordinate(index),
-                        }
-                    }
-                })?;
-                negative_pivots = pivots(sym, &values).filter(|d| !(*d > 0.0)).count();
+        match &self.plan {
+            Plan::Band { .. } => self.factor_band(1.0, a, 0.0, a, kind),
+            Plan::Faer { inner, pattern } => {
+                let (col_ptr, row_idx, _) = a.parts();
+                if col_ptr != pattern.0.as_slice() || row_idx != pattern.1.as_slice() {
+                    return Err(NumericError::SparsePatternMismatch {
+                        nnz: a.nnz(),
+                        expected: pattern.1.len(),
+                    });
+                }
+                let (numeric, negative_pivots) = factor_faer(inner, a, kind)?;
+                let numeric = Numeric::Faer(numeric);
+                Ok(Factor {
+                    symbolic: self.clone(),
+                    kind,
+                    negative_pivots,
+                    numeric,
+                })
             }
         }
-        let req = sym.solve_in_place_scratch::<f64>(1, par());
-        let mem = MemBuffer::try_new(req).map_err(faer_failure)?;
-        let scratch = Mutex::new(Scratch {
-            mem,
-            perm: vec![0.0; sym.nrows()],
-        });
-        let inverse_pivots = match sym.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => s.col_ptr()[..s.nrows()]
-                .iter()
-                .map(|&p| 1.0 / values[p])
-                .collect(),
-            SymbolicCholeskyRaw::Supernodal(_) => Vec::new(),
+    }
+
+    /// The band factor of α·K + β·M, built without an intermediate matrix.
+    fn factor_band(
+        &self,
+        alpha: f64,
+        k: &SparseSym,
+        beta: f64,
+        m: &SparseSym,
+        kind: FactorKind,
+    ) -> Result<Factor, NumericError> {
+        let Plan::Band { n, bandwidth } = self.plan else {
+            unreachable!("a band plan")
         };
-        let bidiagonal = match sym.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => is_bidiagonal(s.col_ptr(), s.row_idx()),
-            SymbolicCholeskyRaw::Supernodal(_) => false,
+        let mismatch = || NumericError::SparsePatternMismatch {
+            nnz: k.nnz().max(m.nnz()),
+            expected: n * (2 * bandwidth + 1),
         };
+        if k.dim() != n || m.dim() != n {
+            return Err(mismatch());
+        }
+        let values = Band::values(alpha, k, beta, m, bandwidth).ok_or_else(mismatch)?;
+        let band = Band::factor(n, bandwidth, values, kind == FactorKind::Llt)?;
         Ok(Factor {
             symbolic: self.clone(),
-            values,
             kind,
-            negative_pivots,
-            inverse_pivots,
-            bidiagonal,
-            scratch,
+            negative_pivots: band.negative_pivots(),
+            numeric: Numeric::Band(band),
         })
     }
 
@@ -256,8 +229,13 @@ impl SymbolicFactor {
         shift: f64,
         kind: FactorKind,
     ) -> Result<Factor, NumericError> {
-        let a = SparseSym::combine(1.0, stiffness, -shift, mass);
-        self.factor(&a, kind).map_err(|e| match e {
+        let factored = match &self.plan {
+            Plan::Band { .. } => self.factor_band(1.0, stiffness, -shift, mass, kind),
+            Plan::Faer { .. } => {
+                self.factor(&SparseSym::combine(1.0, stiffness, -shift, mass), kind)
+            }
+        };
+        factored.map_err(|e| match e {
             NumericError::SparseNotPositiveDefinite { coordinate, .. } => {
                 NumericError::SparseNotPositiveDefinite {
                     matrix: "K − σM",
@@ -274,71 +252,12 @@ impl SymbolicFactor {
     }
 }
 
-/// Whether the natural order eliminates `a` without fill (a perfect
-/// elimination ordering: banded-by-one chains, trees numbered leaves first):
-/// for every j with later neighbours N⁺(j) and p = min N⁺(j),
-/// N⁺(j) \ {p} ⊆ N⁺(p) (Tarjan & Yannakakis 1984). O(nnz).
-pub(super) fn fill_free(a: &SparseSym) -> bool {
-    let later = |j: usize| {
-        let (rows, _) = a.col(j);
-        &rows[rows.partition_point(|&i| i <= j)..]
-    };
-    (0..a.dim()).all(|j| {
-        let nj = later(j);
-        let Some((&p, rest)) = nj.split_first() else {
-            return true;
-        };
-        let np = later(p);
-        let mut q = 0;
-        rest.iter().all(|r| {
-            while q < np.len() && np[q] < *r {
-                q += 1;
-            }
-            q < np.len() && np[q] == *r
-        })
-    })
-}
-
-/// Whether a simplicial pattern of L is bidiagonal: column j holds rows j
-/// and j + 1 only, at 2j and 2j + 1 (`solve.rs` then sweeps without it).
-pub(super) fn is_bidiagonal(col_ptr: &[usize], row_idx: &[usize]) -> bool {
-    let n = col_ptr.len().saturating_sub(1);
-    (0..n).all(|j| {
-        let want = if j + 1 < n { 2 } else { 1 };
-        col_ptr[j] == 2 * j
-            && col_ptr[j + 1] - col_ptr[j] == want
-            && row_idx[col_ptr[j]] == j
-            && (want == 1 || row_idx[col_ptr[j] + 1] == j + 1)
-    })
-}
-
-/// The pivots d_i of an LDLᵀ factor (the diagonal of D), in factor order.
-fn pivots<'a>(
-    sym: &'a SymbolicCholesky<usize>,
-    values: &'a [f64],
-) -> Box<dyn Iterator<Item = f64> + 'a> {
-    match sym.raw() {
-        SymbolicCholeskyRaw::Simplicial(s) => {
-            // Columns of L are stored with their diagonal entry first.
-            let col_ptr = s.col_ptr();
-            Box::new((0..s.nrows()).map(move |j| values[col_ptr[j]]))
-        }
-        SymbolicCholeskyRaw::Supernodal(s) => {
-            let ld = SupernodalLdltRef::new(s, values);
-            Box::new((0..s.n_supernodes()).flat_map(move |k| {
-                let m = ld.supernode(k).val();
-                (0..m.ncols()).map(move |i| m[(i, i)])
-            }))
-        }
-    }
-}
-
 impl std::fmt::Debug for Factor {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Factor")
             .field("kind", &self.kind)
             .field("dim", &self.dim())
-            .field("nnz", &self.values.len())
+            .field("nnz", &self.nnz())
             .field("negative_pivots", &self.negative_pivots)
             .finish_non_exhaustive()
     }
@@ -360,9 +279,12 @@ impl Factor {
         &self.symbolic
     }
 
-    /// Stored entries of L.
+    /// Stored entries of L (for a band, D and the band of L).
     pub fn nnz(&self) -> usize {
-        self.values.len()
+        match &self.numeric {
+            Numeric::Faer(f) => f.values.len(),
+            Numeric::Band(band) => band.nnz(),
+        }
     }
 
     /// For LDLᵀ the number of pivots d_i ≤ 0 (the Sturm count ν(σ) of

@@ -2,7 +2,7 @@
 //! K in N/m, M in kg, φ mass-normalised in 1/√kg) by shift-invert Lanczos.
 //!
 //! ```text
-//! P(K − σM)Pᵀ = LLᵀ (or LDLᵀ)   sparse Cholesky, AMD or natural order  factor.rs, solve.rs
+//! P(K − σM)Pᵀ = LLᵀ (or LDLᵀ)   band LDLᵀ, or sparse Cholesky (AMD or natural order)  band.rs, factor.rs, solve.rs
 //! OP = (K − σM)⁻¹M, θ = 1/(λ − σ)   thick-restart Lanczos, M-inner product  lanczos.rs, kernels.rs
 //! λ_i = σ + 1/θ_i, then Rayleigh–Ritz of (K, M) on the Ritz vectors with
 //!       compensated residuals (relative accuracy of small λ)        refine.rs
@@ -64,8 +64,10 @@
 //! (σ not below the spectrum, zero pivot), [`NumericError::LanczosNotConverged`],
 //! [`NumericError::SturmMismatch`], and the self-check errors of `checks.rs`.
 
+mod band;
 mod checks;
 mod factor;
+mod faer_factor;
 mod kernels;
 mod lanczos;
 mod matrix;
@@ -75,7 +77,7 @@ mod solve;
 mod tests;
 
 pub use checks::{SparseChecks, Sturm};
-pub use factor::{Factor, FactorKind, SymbolicFactor};
+pub use factor::{Factor, SymbolicFactor};
 pub use lanczos::{lanczos_tolerance, LANCZOS_RELATIVE_TOLERANCE};
 pub use matrix::SparseSym;
 
@@ -90,6 +92,15 @@ use refine::refine;
 /// (far above its certified error ≤ [`crate::rules::RELATIVE_ACCURACY_LIMIT`],
 /// close enough that few other eigenvalues lie between).
 pub const STURM_MARGIN: f64 = 1e-4;
+
+/// Which factorisation of A.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FactorKind {
+    /// P A Pᵀ = LLᵀ; A must be positive definite.
+    Llt,
+    /// P A Pᵀ = LDLᵀ without pivoting; A symmetric, possibly indefinite.
+    Ldlt,
+}
 
 /// The shift σ (rad²/s²) of the spectral transformation.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,7 +5,7 @@
 //! the Lanczos (restarts, locking) and the entry point's refusals. Numeric
 //! assertions are in residual form with c·n·ε tolerances.
 
-use super::factor::fill_free;
+use super::faer_factor::fill_free;
 use super::kernels::{dots, gram, project, subtract, transform, update, ROWS};
 use super::lanczos::{Lanczos, Rng};
 use super::refine::residuals;
@@ -175,10 +175,7 @@ fn factorisations_solve_and_count_negative_pivots() {
         let m = SparseSym::from_diagonal(&vec![1.0; n]).unwrap();
         let s = SymbolicFactor::new(&SparseSym::combine(1.0, &k, 0.0, &m)).unwrap();
         let llt = s.factor_shifted(&k, &m, -0.1, FactorKind::Llt).unwrap();
-        supernodal |= matches!(
-            s.inner.raw(),
-            faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Supernodal(_)
-        );
+        supernodal |= s.is_supernodal();
         assert!(solve_residual(&SparseSym::combine(1.0, &k, 0.1, &m), &llt) < 1e-15 * n as f64);
         // Inside the spectrum: LDLᵀ, its inertia against the closed form.
         let sigma = 0.5 * (eig[6] + eig[7]);
@@ -206,15 +203,23 @@ fn factorisations_solve_and_count_negative_pivots() {
         supernodal,
         "the 16³ cube exercises faer's supernodal factor"
     );
-    let k = grid(3, 3, 0.0);
-    let e = SymbolicFactor::new(&k)
-        .unwrap()
-        .factor(&grid(1, 9, 0.0), FactorKind::Llt)
-        .unwrap_err();
-    assert!(
-        matches!(e, NumericError::SparsePatternMismatch { .. }),
-        "{e}"
-    );
+    // faer's plan wants its exact pattern, the band plan entries within
+    // its band: a chain fits the band of a 3 × 3 grid, not the reverse.
+    for (plan, values) in [
+        (grid(6, 6, 0.0), grid(1, 36, 0.0)),
+        (grid(1, 9, 0.0), grid(3, 3, 0.0)),
+    ] {
+        let e = SymbolicFactor::new(&plan)
+            .unwrap()
+            .factor(&values, FactorKind::Llt)
+            .unwrap_err();
+        assert!(
+            matches!(e, NumericError::SparsePatternMismatch { .. }),
+            "{e}"
+        );
+    }
+    let band = SymbolicFactor::new(&grid(3, 3, 0.0)).unwrap();
+    assert!(band.factor(&grid(1, 9, 0.0), FactorKind::Llt).is_ok());
 }
 
 #[test]
