@@ -73,6 +73,8 @@ pub struct SparseModesReport {
     pub iterations: usize,
     /// Thick restarts.
     pub restarts: usize,
+    /// Lanczos steps that reorthogonalised against the whole basis.
+    pub reorthogonalized_steps: usize,
     /// The modes, ascending.
     pub modes: Vec<SparseMode>,
     /// T_b of the two lowest reported modes, s.
@@ -167,6 +169,7 @@ impl SparseModesReport {
             factor_nnz: r.factor_nnz,
             iterations: r.iterations,
             restarts: r.restarts,
+            reorthogonalized_steps: r.reorthogonalized_steps,
             beat_period_s: beat.as_ref().and_then(|b| b.beat_period_s),
             degenerate: beat.is_some_and(|b| b.degenerate),
             modes,

@@ -75,8 +75,13 @@ fn render(r: &SparseModesReport) -> String {
     );
     let _ = writeln!(
         s,
-        "  nnz: M {}, K {}, Cholesky factor {}; {} solves, {} restarts",
-        r.mass_nnz, r.stiffness_nnz, r.factor_nnz, r.iterations, r.restarts
+        "  nnz: M {}, K {}, factor {}; {} solves ({} reorthogonalised), {} restarts",
+        r.mass_nnz,
+        r.stiffness_nnz,
+        r.factor_nnz,
+        r.iterations,
+        r.reorthogonalized_steps,
+        r.restarts
     );
     let _ = writeln!(s, "\nlowest modes (K − k² M) φ = 0");
     let _ = writeln!(

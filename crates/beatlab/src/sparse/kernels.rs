@@ -320,6 +320,15 @@ pub(super) fn mass_gram(op: &Mass<'_>, x: &[f64], n: usize, c: usize) -> Vec<f64
     }
 }
 
+/// max |XᵀMX − I| for X n × c (tests: the orthogonality of a basis).
+#[cfg(test)]
+pub(super) fn orthogonality_loss(op: &Mass<'_>, x: &[f64], n: usize, c: usize) -> f64 {
+    let g = mass_gram(op, x, n, c);
+    (0..c * c)
+        .map(|p| (g[p] - f64::from(u8::from(p % c == p / c))).abs())
+        .fold(0.0, f64::max)
+}
+
 /// Eigenvalues of the symmetric m × m `t` (row-major), descending, with
 /// eigenvectors (column-major m × m, column i for θ_i).
 pub(super) fn eigen_desc(t: &[f64], m: usize) -> Result<(Vec<f64>, Vec<f64>), NumericError> {

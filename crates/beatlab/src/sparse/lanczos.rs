@@ -1,5 +1,6 @@
-//! Generalised shift-invert Lanczos with full reorthogonalisation and thick
-//! restart (Wu & Simon 2000), for the eigenvalues of (K, M) nearest above σ.
+//! Generalised shift-invert Lanczos with partial (or full)
+//! reorthogonalisation and thick restart (Wu & Simon 2000), for the
+//! eigenvalues of (K, M) nearest above σ.
 //!
 //! ```text
 //! OP = (K − σM)⁻¹M,  ⟨x, y⟩_M = xᵀMy      (OP is M-self-adjoint)
@@ -16,9 +17,13 @@
 //!   residual vector, n·(m + 1) numbers, column-major.
 //! - **Step j**: w = OP v_j; α_j = ⟨w, v_j⟩_M; the local recurrence
 //!   w −= α_j v_j + Σ_{i<j} T_ij v_i (β_j v_{j−1}, or the restart couplings s_i);
-//!   then *full* reorthogonalisation against v_0 … v_j by classical
-//!   Gram–Schmidt, with Kahan–Parlett's "twice is enough" (Parlett, *The
-//!   Symmetric Eigenvalue Problem*, §6.9): a pass that shrinks ‖w‖_M below
+//!   then, when the orthogonality estimates of `omega.rs` (partial
+//!   reorthogonalisation, while T is tridiagonal) say semi-orthogonality
+//!   may be lost, a measurement h = VᵀMw and, if |h|/‖w‖_M > √ε, the full
+//!   reorthogonalisation against v_0 … v_j (every step after a restart or
+//!   with locked vectors) by classical Gram–Schmidt
+//!   (`orthogonalise.rs`), with Kahan–Parlett's "twice is enough" (Parlett,
+//!   *The Symmetric Eigenvalue Problem*, §6.9): a pass that shrinks ‖w‖_M below
 //!   ‖w‖_M/√2 is repeated once; if the second shrinks it again, w lies in the
 //!   span (an invariant subspace): β_{j+1} = 0 and v_{j+1} is a fresh
 //!   pseudo-random vector orthogonalised against the basis. That random
@@ -37,10 +42,14 @@
 //!   about two steps of the basis), so a run is reproducible; products and
 //!   dot products are summed in fixed row blocks, so the result does not
 //!   depend on the number of threads.
-//! - **Cost**: per step one solve with the factor of K − σM and two reads
-//!   of the basis (`kernels.rs`: the local recurrence, M-products and norms
-//!   are fused into them for a diagonal M), i.e. ≈ 2·Σ_j j·n·8 bytes of
-//!   memory traffic for a run of j steps — the bound on large problems. The
+//! - **Cost**: per step one solve with the factor of K − σM, a pass over
+//!   v_j, v_{j−1} and w, and — when reorthogonalising — two reads of the
+//!   basis (`kernels.rs`: the local recurrence, M-products and norms are
+//!   fused into them for a diagonal M); full reorthogonalisation at every
+//!   step would be ≈ 2·Σ_j j·n·8 bytes of memory traffic for a run of j
+//!   steps, the bound on large problems; partial reorthogonalisation does it
+//!   at 13 of the 30 steps of the 10⁶-mass chain (one read to measure at
+//!   some of the others). The
 //!   convergence test runs every 1 + m/80 steps, so a run stops soon after
 //!   the last wanted pair converges rather than at the end of a cycle.
 //!
@@ -49,9 +58,8 @@
 //! applications; [`NumericError::Eigensolver`] if faer fails on T_m.
 
 use super::factor::Factor;
-use super::kernels::{
-    dots, eigen_desc, map2, project, subtract, transform, update, weighted_dot, Mass,
-};
+use super::kernels::{eigen_desc, transform, Mass};
+use super::omega::Omega;
 use crate::error::NumericError;
 
 /// Relative residual ρ/|θ| at which a Ritz pair (θ, x) of OP counts as
@@ -66,8 +74,6 @@ pub fn lanczos_tolerance(theta: f64, theta_max: f64) -> f64 {
     LANCZOS_RELATIVE_TOLERANCE * theta.abs() + 4.0 * f64::EPSILON * theta_max.abs()
 }
 
-/// A pass of Gram–Schmidt that leaves less than this fraction of ‖w‖_M is repeated.
-const TWICE: f64 = std::f64::consts::FRAC_1_SQRT_2;
 /// Operator applications to the random start vector before the first step.
 const PREFILTER: usize = 2;
 
@@ -82,6 +88,11 @@ pub(super) struct Ritz {
     pub vectors: Vec<f64>,
     pub iterations: usize,
     pub restarts: usize,
+    /// Steps that reorthogonalised against the whole basis.
+    pub full_steps: usize,
+    /// max |VᵀMV − I| of the final basis (tests only).
+    #[cfg(test)]
+    pub basis_loss: f64,
 }
 
 /// SplitMix64: the deterministic pseudo-random start and restart vectors.
@@ -92,7 +103,7 @@ impl Rng {
         Rng(0x5eed_bea7_1ab0_2024)
     }
 
-    fn vector(&mut self, x: &mut [f64]) {
+    pub(super) fn vector(&mut self, x: &mut [f64]) {
         for xi in x {
             self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
             let mut z = self.0;
@@ -104,27 +115,44 @@ impl Rng {
     }
 }
 
+/// How the Lanczos keeps its basis M-orthonormal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Reorthogonalisation {
+    /// Against the whole basis at every step (the tests' reference run).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Full,
+    /// When the estimates of `omega.rs` ask for it, while T is tridiagonal
+    /// (full after a restart or with locked vectors). The default.
+    Partial,
+}
+
 /// Ritz values (descending), vectors (size × size column-major), residual
 /// estimates, and whether the `want` largest have converged.
 type RitzSet = (Vec<f64>, Vec<f64>, Vec<f64>, bool);
 
 /// The Lanczos process on OP = (K − σM)⁻¹M.
 pub(super) struct Lanczos<'a> {
-    factor: &'a Factor,
-    mass: &'a Mass<'a>,
-    n: usize,
-    m: usize,
+    pub(super) factor: &'a Factor,
+    pub(super) mass: &'a Mass<'a>,
+    pub(super) n: usize,
+    pub(super) m: usize,
     /// The basis, n × (m + 1): v_0 … v_{m−1} and the residual vector.
-    v: Vec<f64>,
+    pub(super) v: Vec<f64>,
     /// T, m × m row-major.
-    t: Vec<f64>,
-    beta_m: f64,
-    iterations: usize,
-    restarts: usize,
+    pub(super) t: Vec<f64>,
+    pub(super) beta_m: f64,
+    pub(super) iterations: usize,
+    pub(super) restarts: usize,
+    /// Orthogonality estimates while T is tridiagonal (`omega.rs`); `None`:
+    /// full reorthogonalisation at every step.
+    pub(super) omega: Option<Omega>,
+    /// Steps that reorthogonalised against the whole basis.
+    pub(super) full_steps: usize,
+    pub(super) reorthogonalisation: Reorthogonalisation,
     /// Workspace: w, z (= Mw for a general M) and M v_j.
-    w: Vec<f64>,
-    z: Vec<f64>,
-    mv: Vec<f64>,
+    pub(super) w: Vec<f64>,
+    pub(super) z: Vec<f64>,
+    pub(super) mv: Vec<f64>,
 }
 
 impl<'a> Lanczos<'a> {
@@ -140,114 +168,20 @@ impl<'a> Lanczos<'a> {
             beta_m: 0.0,
             iterations: 0,
             restarts: 0,
+            omega: None,
+            full_steps: 0,
+            reorthogonalisation: Reorthogonalisation::Partial,
             w: vec![0.0; n],
             z: vec![0.0; n],
             mv: vec![0.0; n],
         }
     }
 
-    /// w ← w − Σ coefs·v_c, then h = V[:, ..h.len()]ᵀ M w; returns ‖w‖_M.
-    fn project(&mut self, coefs: &[(usize, f64)], h: &mut [f64]) -> f64 {
-        let n = self.n;
-        match self.mass {
-            Mass::Diagonal(d) => project(&self.v, n, d, coefs, &mut self.w, h)
-                .max(0.0)
-                .sqrt(),
-            Mass::General(m) => {
-                subtract(&self.v, n, coefs, &mut self.w);
-                m.mul_vec(&self.w, &mut self.z);
-                dots(&self.v, n, &self.z, h);
-                weighted_dot(&self.w, &self.z, None).max(0.0).sqrt()
-            }
-        }
-    }
-
-    /// w ← w − V h; returns ‖w‖_M (z = Mw for a general M).
-    fn update(&mut self, h: &[f64]) -> f64 {
-        let coefs: Vec<(usize, f64)> = h.iter().copied().enumerate().collect();
-        match self.mass {
-            Mass::Diagonal(d) => update(&self.v, self.n, d, &coefs, &mut self.w)
-                .max(0.0)
-                .sqrt(),
-            Mass::General(m) => {
-                subtract(&self.v, self.n, &coefs, &mut self.w);
-                m.mul_vec(&self.w, &mut self.z);
-                weighted_dot(&self.w, &self.z, None).max(0.0).sqrt()
-            }
-        }
-    }
-
-    /// The local recurrence `coefs` and the full reorthogonalisation of w
-    /// against columns 0..cols, twice if needed (Kahan–Parlett); returns
-    /// ‖w‖_M, or 0 when w lies in their span.
-    fn orthogonalise(&mut self, coefs: &[(usize, f64)], cols: usize) -> f64 {
-        let mut h = vec![0.0; cols];
-        let before = self.project(coefs, &mut h);
-        let once = self.update(&h);
-        if once >= TWICE * before {
-            return once;
-        }
-        self.project(&[], &mut h);
-        let twice = self.update(&h);
-        if twice >= TWICE * once {
-            twice
-        } else {
-            0.0
-        }
-    }
-
-    /// Writes w/β into column `dest` (and M v_dest into mv for a general M).
-    fn store(&mut self, dest: usize, beta: f64) {
-        let n = self.n;
-        let col = &mut self.v[dest * n..(dest + 1) * n];
-        map2(col, &self.w, &self.w, |a, _| a / beta);
-        if let Mass::General(_) = self.mass {
-            map2(&mut self.mv, &self.z, &self.z, |a, _| a / beta);
-        }
-    }
-
-    /// Column `dest` ← a pseudo-random vector M-orthonormal to columns 0..cols.
-    fn random_column(&mut self, rng: &mut Rng, cols: usize, dest: usize) {
-        for _ in 0..8 {
-            rng.vector(&mut self.w);
-            let mut beta = self.orthogonalise(&[], cols);
-            if beta > 0.0 && cols > 0 {
-                beta = self.orthogonalise(&[], cols);
-            }
-            if beta > 0.0 {
-                self.store(dest, beta);
-                return;
-            }
-        }
-        self.w.fill(0.0);
-        self.store(dest, 1.0);
-    }
-
-    /// M v_j into mv (general M; a diagonal M is applied on the fly).
-    fn refresh_mv(&mut self, j: usize) {
-        if let Mass::General(m) = self.mass {
-            m.mul_vec(&self.v[j * self.n..(j + 1) * self.n], &mut self.mv);
-        }
-    }
-
-    /// Lanczos step j: T's column j and v_{j+1} (column j + 1, or m).
-    /// w = OP v_j; returns α = ⟨w, v_j⟩_M (mv = M v_j for a general M).
-    fn apply(&mut self, j: usize) -> f64 {
-        let n = self.n;
-        let vj = &self.v[j * n..(j + 1) * n];
-        self.iterations += 1;
-        match self.mass {
-            Mass::Diagonal(d) => {
-                map2(&mut self.w, vj, d, |a, b| a * b);
-                self.factor.solve_in_place(&mut self.w);
-                weighted_dot(&self.w, vj, Some(d))
-            }
-            Mass::General(_) => {
-                self.w.copy_from_slice(&self.mv);
-                self.factor.solve_in_place(&mut self.w);
-                weighted_dot(&self.w, &self.mv, None)
-            }
-        }
+    /// The same process reorthogonalising as `r` says.
+    #[cfg(test)]
+    pub fn with(mut self, r: Reorthogonalisation) -> Self {
+        self.reorthogonalisation = r;
+        self
     }
 
     /// Lanczos step j: T's column j and v_{j+1} (column j + 1, or m).
@@ -263,7 +197,7 @@ impl<'a> Lanczos<'a> {
         let beta = if j + 1 == n {
             0.0
         } else {
-            self.orthogonalise(&coefs, j + 1)
+            self.next_vector(&coefs, j, alpha)
         };
         let dest = if j + 1 < m { j + 1 } else { m };
         if beta > 0.0 {
@@ -329,6 +263,10 @@ impl<'a> Lanczos<'a> {
                 self.refresh_mv(k);
             }
         }
+        // Partial reorthogonalisation while T is tridiagonal: a run from
+        // one start vector, until its first restart.
+        self.omega = (locked.is_none() && self.reorthogonalisation == Reorthogonalisation::Partial)
+            .then(Omega::new);
         let budget = max_steps(want, m);
         let cadence = 1 + m / 80;
         loop {
@@ -358,6 +296,8 @@ impl<'a> Lanczos<'a> {
                         tolerance: lanczos_tolerance(1.0, top / theta[want - 1].abs()),
                     });
                 }
+                #[cfg(test)]
+                let basis_loss = super::kernels::orthogonality_loss(self.mass, &self.v, n, size);
                 transform(&mut self.v, n, size, &y, want);
                 self.v.truncate(n * want);
                 self.v.shrink_to_fit();
@@ -366,6 +306,9 @@ impl<'a> Lanczos<'a> {
                     vectors: self.v,
                     iterations: self.iterations,
                     restarts: self.restarts,
+                    full_steps: self.full_steps,
+                    #[cfg(test)]
+                    basis_loss,
                 });
             }
             // Thick restart: keep the k largest Ritz pairs, lock the converged.
@@ -385,6 +328,7 @@ impl<'a> Lanczos<'a> {
             }
             self.refresh_mv(k);
             self.restarts += 1;
+            self.omega = None;
         }
     }
 }

@@ -71,6 +71,8 @@ mod faer_factor;
 mod kernels;
 mod lanczos;
 mod matrix;
+mod omega;
+mod orthogonalise;
 mod refine;
 mod solve;
 #[cfg(test)]
@@ -154,6 +156,10 @@ pub struct LowestModes {
     pub iterations: usize,
     /// Thick restarts.
     pub restarts: usize,
+    /// Lanczos steps that reorthogonalised against the whole basis (the
+    /// others kept semi-orthogonality by the estimates of partial
+    /// reorthogonalisation).
+    pub reorthogonalized_steps: usize,
     /// Lanczos runs: 1, plus one per Sturm mismatch (missed copies of
     /// repeated eigenvalues searched for again).
     pub searches: usize,
@@ -242,7 +248,7 @@ pub fn lowest_modes_reusing(
     let below_shift = factor.negative_pivots();
     let mut rng = Rng::new();
     let (mut want, mut locked) = (count, None::<(Vec<f64>, Vec<f64>)>);
-    let (mut iterations, mut restarts) = (0, 0);
+    let (mut iterations, mut restarts, mut reorthogonalized_steps) = (0, 0, 0);
     for round in 0.. {
         let m = (2 * want + 20).min(n);
         let ritz = Lanczos::new(&factor, &op, n, m).run(
@@ -252,6 +258,7 @@ pub fn lowest_modes_reusing(
         )?;
         iterations += ritz.iterations;
         restarts += ritz.restarts;
+        reorthogonalized_steps += ritz.full_steps;
         if ritz.theta.iter().any(|t| !(*t > 0.0)) {
             return Err(request("fewer than count eigenvalues above σ").into());
         }
@@ -295,6 +302,7 @@ pub fn lowest_modes_reusing(
                 checks,
                 iterations,
                 restarts,
+                reorthogonalized_steps,
                 searches: round + 1,
                 factor_nnz: symbolic.factor_nnz(),
             });
