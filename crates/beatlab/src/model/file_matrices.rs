@@ -11,8 +11,10 @@
 //! A file matrix holds numbers in SI units (kg, N/m, N·s/m for translational
 //! coordinates); it adds to the elements, expression matrices and energies
 //! like a `mass_matrix = [[…]]` would. It must be n × n for the model's n
-//! coordinates and symmetric to 16ε·max|a| (the rule of [`super::System`]);
-//! formats and their errors are those of [`super::matrix_file`].
+//! coordinates and symmetric to 16ε·max|a| (the rule of [`super::System`];
+//! a Matrix Market file declared `symmetric` is exactly symmetric as read,
+//! and is not checked again); formats and their errors are those of
+//! [`super::matrix_file`].
 //!
 //! Dense commands (everything but the sparse path of `modes`) form n × n
 //! matrices and refuse models with n > [`MAX_DENSE_DOF`]
@@ -25,7 +27,7 @@
 //! [`ModelError::OutOfRange`] for n beyond the dense limit, and the readers'
 //! [`crate::error::MatrixFileError`]s.
 
-use super::matrix_file::{read_matrix, MatrixData};
+use super::matrix_file::{read_matrix_declared, MatrixData};
 use super::Model;
 use crate::error::{ModelError, Result};
 use crate::linalg::Matrix;
@@ -111,9 +113,10 @@ impl Model {
             Some(b) if std::path::Path::new(path).is_relative() => b.join(path),
             _ => std::path::PathBuf::from(path),
         };
-        let data = read_matrix(&full)?;
+        let (data, symmetric) = read_matrix_declared(&full)?;
         let field = format!("{} = {{ file = \"{path}\" }}", role.key());
-        self.with_checked_matrix(role, field, full.display().to_string(), data)
+        let path = full.display().to_string();
+        self.with_checked_matrix(role, field, path, data, symmetric)
     }
 
     /// Adds the matrix of `role` from values in memory (e.g. NumPy arrays
@@ -124,10 +127,11 @@ impl Model {
     /// A matrix that is not n × n or not symmetric.
     pub fn with_matrix_data(self, role: MatrixRole, label: &str, data: MatrixData) -> Result<Self> {
         let field = format!("{} ({label})", role.key());
-        self.with_checked_matrix(role, field, label.to_string(), data)
+        self.with_checked_matrix(role, field, label.to_string(), data, false)
     }
 
-    /// The checks of a matrix of `role` (n × n, symmetric; errors name
+    /// The checks of a matrix of `role` (n × n, symmetric unless the file
+    /// declared it so, which makes it exactly symmetric; errors name
     /// `field`), then stores it as coming from `path`.
     fn with_checked_matrix(
         mut self,
@@ -135,6 +139,7 @@ impl Model {
         field: String,
         path: String,
         data: MatrixData,
+        declared_symmetric: bool,
     ) -> Result<Self> {
         let n = self.dof();
         if data.dim() != n {
@@ -146,7 +151,9 @@ impl Model {
             }
             .into());
         }
-        check_symmetric(role, &data)?;
+        if !declared_symmetric {
+            check_symmetric(role, &data)?;
+        }
         let m = FileMatrix { path, data };
         match role {
             MatrixRole::Mass => self.file_matrices.mass = Some(m),

@@ -16,9 +16,11 @@
 //!   the limits and against the file's length before anything is allocated,
 //!   so a header claiming 10¹² entries is an error, not an abort.
 //! - **Symmetry.** A file declared symmetric stores the lower triangle; it is
-//!   expanded to both triangles (the diagonal once). Nothing is checked or
-//!   assumed about the symmetry of a `general` file or of a `.npy` array: a
-//!   caller that needs a symmetric M or K checks it.
+//!   expanded to both triangles (the diagonal once), so the matrix is exactly
+//!   symmetric (`read_matrix_declared` says so, and the model does not check
+//!   it again). Nothing is checked or assumed about the symmetry of a
+//!   `general` file or of a `.npy` array: a caller that needs a symmetric M
+//!   or K checks it.
 //! - **Values.** Every value must be finite (NaN and ±∞ are refused, with
 //!   their place). Integers are converted to the nearest f64 (exact up to
 //!   2⁵³). There are no units in these formats: the values are whatever the
@@ -181,14 +183,25 @@ impl MatrixData {
 /// [`MatrixFileError::Io`] if the file cannot be read, and the readers'
 /// errors (see the module documentation).
 pub fn read_matrix(path: &Path) -> Result<MatrixData, MatrixFileError> {
+    read_matrix_declared(path).map(|(data, _)| data)
+}
+
+/// [`read_matrix`], and whether the file declares the matrix symmetric
+/// (Matrix Market `symmetric`: then it is exactly symmetric, by
+/// construction), so that a caller need not check it again.
+///
+/// # Errors
+/// As [`read_matrix`].
+pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, bool), MatrixFileError> {
     let shown = path.display().to_string();
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    let parse: fn(&[u8], &str) -> Result<MatrixData, MatrixFileError> = match ext.as_str() {
-        "mtx" | "mm" => parse_matrix_market,
-        "npy" => parse_npy,
+    type Parse = fn(&[u8], &str) -> Result<(MatrixData, bool), MatrixFileError>;
+    let parse: Parse = match ext.as_str() {
+        "mtx" | "mm" => mtx::parse_declared,
+        "npy" => |bytes, shown| parse_npy(bytes, shown).map(|data| (data, false)),
         _ => {
             return Err(MatrixFileError::Extension {
                 path: shown,

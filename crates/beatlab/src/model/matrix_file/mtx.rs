@@ -30,8 +30,8 @@
 //!
 //! The file is parsed in memory with a hand-written field splitter and
 //! `str::parse`, allocating nothing per line (a large coordinate body in
-//! parallel chunks first, `mtx_parallel.rs`); no more storage is reserved
-//! than [`MAX_ENTRIES`] and the bytes left in the file allow.
+//! parallel chunks first, straight into the result, `mtx_parallel.rs`);
+//! no more storage is reserved than [`MAX_ENTRIES`] and the file allow.
 //!
 //! # Errors
 //!
@@ -135,6 +135,15 @@ fn value(tok: &str, integer: bool) -> Result<f64, Bad> {
 /// # Errors
 /// See the module documentation.
 pub fn parse_matrix_market(bytes: &[u8], path: &str) -> Result<MatrixData, MatrixFileError> {
+    parse_declared(bytes, path).map(|(data, _)| data)
+}
+
+/// [`parse_matrix_market`], and whether the file is declared `symmetric`
+/// (then its matrix is exactly symmetric, every entry being mirrored).
+pub(super) fn parse_declared(
+    bytes: &[u8],
+    path: &str,
+) -> Result<(MatrixData, bool), MatrixFileError> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
         let offset = e.valid_up_to();
         MatrixFileError::NotText {
@@ -223,22 +232,11 @@ pub fn parse_matrix_market(bytes: &[u8], path: &str) -> Result<MatrixData, Matri
     let min_bytes = if array { 2 } else { 6 };
     let room = (text.len().saturating_sub(lines.offset) + 1) / min_bytes;
     let capacity = announced.min(room as u64) as usize;
-
     let body = text.get(lines.offset..).unwrap_or_default();
     if !array && body.len() >= PARALLEL_MIN_BYTES {
-        // An entry line the loop below accepts, 0-based; `None` otherwise.
-        let entry = |l: &str| {
-            let ([i, j, v], 3) = fields::<3>(l) else {
-                return None;
-            };
-            let (i, j) = (parse_index(i)?, parse_index(j)?);
-            if i == 0 || j == 0 || i > rows || j > rows || (symmetric && i < j) {
-                return None;
-            }
-            Some((i as usize - 1, j as usize - 1, value(v, integer).ok()?))
-        };
-        if let Some((is, js, vs)) = coordinates(body, announced, entry) {
-            return Ok(canonical_sparse(n, is, js, vs, symmetric));
+        let parse = |v: &str| value(v, integer).ok();
+        if let Some(data) = coordinates(body, n, symmetric, announced, parse) {
+            return Ok((data, symmetric));
         }
     }
     let mut values: Vec<f64> = Vec::with_capacity(capacity);
@@ -337,13 +335,15 @@ pub fn parse_matrix_market(bytes: &[u8], path: &str) -> Result<MatrixData, Matri
         });
     }
 
-    if array {
-        return Ok(MatrixData::Dense {
+    let data = if array {
+        MatrixData::Dense {
             n,
             values: dense_from_columns(n, symmetric, &values),
-        });
-    }
-    Ok(canonical_sparse(n, is, js, values, symmetric))
+        }
+    } else {
+        canonical_sparse(n, is, js, values, symmetric)
+    };
+    Ok((data, symmetric))
 }
 
 /// Checks line 1; returns (array, integer, symmetric).

@@ -1,24 +1,39 @@
-//! The coordinate body of a large Matrix Market file, parsed in parallel.
+//! The coordinate body of a large Matrix Market file, parsed in parallel
+//! straight into the canonical form of [`MatrixData::Sparse`].
 //!
 //! ```text
 //! body = the bytes after the size line = chunk_0 ‖ chunk_1 ‖ …   (cut just after a '\n')
-//! each chunk → (rows, columns, values) in file order; concatenated in chunk order
+//! each chunk → its entries (i, j, value), 0-based, in file order     (rayon, one task each)
+//! sorted file (by row or by column, each position once) → rows placed directly
+//! any other order → the parent's canonical_sparse (sort, sum duplicates)
 //! ```
 //!
 //! The fast path of [`super::mtx`] for bodies of at least
-//! [`PARALLEL_MIN_BYTES`] bytes: chunks of about [`CHUNK_BYTES`] are parsed
-//! on rayon's threads, every line that is neither blank nor a `%` comment
-//! by the reader's own entry parser (passed in: `entry`, the field splitter
-//! and number parsers of `mtx.rs`), so the entries (in file order) and their
-//! values are exactly those of the sequential loop. It only *accepts*: a
-//! line `entry` refuses (a wrong field count, a bad number, an index out of
-//! range, an upper-triangle entry of a symmetric file) or an entry count
-//! other than the announced one gives `None`, and the caller then reads
-//! the file sequentially, which names the line, its number and text.
+//! [`PARALLEL_MIN_BYTES`] bytes. Each line that is neither blank nor a `%`
+//! comment (after leading ASCII whitespace) must be exactly
+//! `ROW COLUMN VALUE`: fields separated by ASCII whitespace as the reader's
+//! `fields` splits them, indices of 1 to 18 decimal digits in 1 ..= n (row
+//! ≥ column for a symmetric file), the value parsed by the reader's own
+//! number parser (passed in: `value`), so every accepted entry and value is
+//! the sequential loop's. It only *accepts*: any other line, or an entry
+//! count other than the announced one, gives `None`, and the caller then
+//! reads the file sequentially, which names the line, its number and text.
 //!
-//! Why: reading is a third of `modes --sparse` on a 10⁶-coordinate chain,
-//! and its lines are independent once the file is cut at line ends.
+//! A symmetric file whose entries are strictly increasing by (row, column)
+//! or by (column, row) — what writers produce — holds each position once,
+//! so row i of the full matrix is its entries (i, j ≤ i) in file order
+//! followed by the mirror images of its entries (j > i, i), also in file
+//! order: both are sorted, and the rows are written in place after one
+//! counting pass, without the sort and the copies of `canonical_sparse`.
+//! The result is the same matrix bit for bit (the canonical form is unique
+//! when no position repeats); a general file sorted by row is already in
+//! that form.
+//!
+//! Why: reading the files was most of the time of `modes --sparse` on a
+//! 10⁶-coordinate chain before the eigensolver starts, and its lines are
+//! independent once the file is cut at line ends.
 
+use super::{canonical_sparse, MatrixData};
 use rayon::prelude::*;
 
 /// Bodies from this size on are parsed in parallel.
@@ -26,8 +41,16 @@ pub(super) const PARALLEL_MIN_BYTES: usize = 1 << 20;
 /// Bytes per chunk (each a rayon task).
 const CHUNK_BYTES: usize = 1 << 19;
 
-/// Rows, columns (0-based) and values, in file order.
-pub(super) type Entries = (Vec<usize>, Vec<usize>, Vec<f64>);
+/// A 0-based entry: row, column (both < n ≤ `MAX_DIM` < 2³²) and value.
+type Entry = (u32, u32, f64);
+
+/// The entries of one chunk, and whether they are strictly increasing by
+/// (row, column) and by (column, row).
+struct Chunk {
+    entries: Vec<Entry>,
+    by_row: bool,
+    by_col: bool,
+}
 
 /// `body` cut into chunks of about `size` bytes, each ending just after a
 /// '\n' (the last one at the end of `body`).
@@ -46,159 +69,230 @@ fn chunks(body: &str, size: usize) -> Vec<&str> {
     out
 }
 
-/// The entries of one chunk; `None` at the first line `entry` refuses.
-fn chunk_entries(
-    chunk: &str,
-    entry: &(impl Fn(&str) -> Option<(usize, usize, f64)> + Sync),
-) -> Option<Entries> {
-    // An entry line takes at least 6 bytes ("1 1 1\n").
-    let cap = chunk.len() / 6 + 1;
-    let (mut is, mut js, mut vs) = (
-        Vec::with_capacity(cap),
-        Vec::with_capacity(cap),
-        Vec::with_capacity(cap),
-    );
-    for line in chunk.split('\n') {
-        let t = line.trim_ascii_start();
-        if t.is_empty() || t.starts_with('%') {
-            continue;
-        }
-        let (i, j, v) = entry(line)?;
-        is.push(i);
-        js.push(j);
-        vs.push(v);
-    }
-    Some((is, js, vs))
+/// ASCII whitespace that does not end the line.
+#[inline(always)]
+fn blank(c: u8) -> bool {
+    c != b'\n' && c.is_ascii_whitespace()
 }
 
-/// The `announced` entries of a coordinate body, each line that is not
-/// blank or a comment parsed by `entry` (0-based (i, j, value), `None` for
-/// a line the sequential reader refuses), in file order; `None` if a line
-/// is refused or the count differs (module doc: the caller then reads
-/// sequentially).
+/// The 1-based index at `b[*p..]` (1 to 18 digits, then whitespace and a
+/// further field on the same line), 0-based; `*p` moves to that field.
+#[inline(always)]
+fn index(b: &[u8], p: &mut usize, n: u64) -> Option<u32> {
+    let start = *p;
+    let mut acc = 0u64;
+    while let Some(d) = b.get(*p).map(|c| c.wrapping_sub(b'0')).filter(|d| *d < 10) {
+        acc = acc * 10 + u64::from(d);
+        *p += 1;
+        if *p - start > 18 {
+            return None;
+        }
+    }
+    if *p == start || !b.get(*p).is_some_and(|&c| blank(c)) {
+        return None;
+    }
+    while b.get(*p).is_some_and(|&c| blank(c)) {
+        *p += 1;
+    }
+    if b.get(*p).is_none_or(|&c| c == b'\n') || acc == 0 || acc > n {
+        return None;
+    }
+    Some((acc - 1) as u32)
+}
+
+/// The entries of one chunk; `None` at the first line not accepted (module
+/// doc).
+fn chunk_entries(
+    chunk: &str,
+    n: u64,
+    symmetric: bool,
+    value: &(impl Fn(&str) -> Option<f64> + Sync),
+) -> Option<Chunk> {
+    let b = chunk.as_bytes();
+    // An entry line takes at least 6 bytes ("1 1 1\n").
+    let mut entries = Vec::with_capacity(b.len() / 6 + 1);
+    let (mut by_row, mut by_col) = (true, true);
+    let mut p = 0;
+    while p < b.len() {
+        while b.get(p).is_some_and(|&c| blank(c)) {
+            p += 1;
+        }
+        match b.get(p) {
+            None => break,
+            Some(b'\n') => {
+                p += 1;
+                continue;
+            }
+            Some(b'%') => {
+                p = b[p..]
+                    .iter()
+                    .position(|&c| c == b'\n')
+                    .map_or(b.len(), |q| p + q + 1);
+                continue;
+            }
+            Some(_) => {}
+        }
+        let i = index(b, &mut p, n)?;
+        let j = index(b, &mut p, n)?;
+        if symmetric && i < j {
+            return None;
+        }
+        let start = p;
+        while b.get(p).is_some_and(|c| !c.is_ascii_whitespace()) {
+            p += 1;
+        }
+        let v = value(chunk.get(start..p)?)?;
+        while let Some(&c) = b.get(p) {
+            p += 1;
+            match c {
+                b'\n' => break,
+                c if c.is_ascii_whitespace() => {}
+                _ => return None,
+            }
+        }
+        if let Some(&(pi, pj, _)) = entries.last() {
+            by_row &= (pi, pj) < (i, j);
+            by_col &= (pj, pi) < (j, i);
+        }
+        entries.push((i, j, v));
+    }
+    Some(Chunk {
+        entries,
+        by_row,
+        by_col,
+    })
+}
+
+/// The n × n matrix of the `announced` entries of a coordinate body, in
+/// the canonical form of [`MatrixData::Sparse`] (module doc); `None` if a
+/// line is not accepted or the count differs (the caller then reads
+/// sequentially). `value` parses a value field (`None` if refused).
 pub(super) fn coordinates(
     body: &str,
+    n: usize,
+    symmetric: bool,
     announced: u64,
-    entry: impl Fn(&str) -> Option<(usize, usize, f64)> + Sync,
-) -> Option<Entries> {
-    in_chunks(body, CHUNK_BYTES, announced, &entry)
+    value: impl Fn(&str) -> Option<f64> + Sync,
+) -> Option<MatrixData> {
+    in_chunks(body, CHUNK_BYTES, n, symmetric, announced, &value)
 }
 
 /// [`coordinates`] with chunks of about `size` bytes.
 fn in_chunks(
     body: &str,
     size: usize,
+    n: usize,
+    symmetric: bool,
     announced: u64,
-    entry: &(impl Fn(&str) -> Option<(usize, usize, f64)> + Sync),
-) -> Option<Entries> {
-    let parts: Vec<Entries> = chunks(body, size)
+    value: &(impl Fn(&str) -> Option<f64> + Sync),
+) -> Option<MatrixData> {
+    let parts: Vec<Chunk> = chunks(body, size)
         .into_par_iter()
-        .map(|c| chunk_entries(c, entry))
+        .map(|c| chunk_entries(c, n as u64, symmetric, value))
         .collect::<Option<_>>()?;
-    let total: usize = parts.iter().map(|p| p.2.len()).sum();
+    let total: usize = parts.iter().map(|p| p.entries.len()).sum();
     if total as u64 != announced {
         return None;
     }
-    let (mut is, mut js, mut vs) = (
-        Vec::with_capacity(total),
-        Vec::with_capacity(total),
-        Vec::with_capacity(total),
-    );
-    for (i, j, v) in parts {
-        is.extend_from_slice(&i);
-        js.extend_from_slice(&j);
-        vs.extend_from_slice(&v);
+    // Sorted across chunk boundaries too (empty chunks skipped).
+    let (mut by_row, mut by_col) = (true, true);
+    let mut last: Option<(u32, u32)> = None;
+    for part in parts.iter().filter(|p| !p.entries.is_empty()) {
+        let (i, j, _) = part.entries[0];
+        if let Some((pi, pj)) = last {
+            by_row &= (pi, pj) < (i, j);
+            by_col &= (pj, pi) < (j, i);
+        }
+        by_row &= part.by_row;
+        by_col &= part.by_col;
+        last = part.entries.last().map(|e| (e.0, e.1));
     }
-    Some((is, js, vs))
+    let parts: Vec<Vec<Entry>> = parts.into_iter().map(|p| p.entries).collect();
+    // Counting arrays of n are only worth it for n of the order of the
+    // entries (the rule of `canonical_sparse`, which sorts otherwise).
+    Some(
+        if symmetric && (by_row || by_col) && n <= 2 * total + 1024 {
+            mirrored(n, &parts, total)
+        } else {
+            let each = || parts.iter().flatten();
+            let rows = each().map(|e| e.0 as usize).collect();
+            let cols = each().map(|e| e.1 as usize).collect();
+            let values = each().map(|e| e.2).collect();
+            // Already canonical when sorted by row (returned as it is).
+            canonical_sparse(n, rows, cols, values, symmetric)
+        },
+    )
+}
+
+/// The full matrix of a symmetric file's lower-triangle entries, each
+/// position once and in an order that keeps each row's entries and each
+/// column's entries increasing (module doc): row i = its own entries, then
+/// the mirrors of column i's entries below the diagonal.
+fn mirrored(n: usize, parts: &[Vec<Entry>], total: usize) -> MatrixData {
+    let each = || parts.iter().flatten();
+    // own[i], then the next place of row i's own entries; mirror[i] likewise.
+    // The arrays are touched first on both threads: faulting fresh pages in
+    // is much of the cost of these passes.
+    let (mut own, mut mirror) = rayon::join(|| touched(n, 0usize), || touched(n, 0usize));
+    for &(i, j, _) in each() {
+        own[i as usize] += 1;
+        if i != j {
+            mirror[j as usize] += 1;
+        }
+    }
+    let mut start = 0;
+    for (o, m) in own.iter_mut().zip(mirror.iter_mut()) {
+        let (own_len, mirror_len) = (*o, *m);
+        *o = start;
+        *m = start + own_len;
+        start += own_len + mirror_len;
+    }
+    let len = start;
+    debug_assert!(len <= 2 * total);
+    let (mut cols, mut values) = rayon::join(|| touched(len, 0usize), || touched(len, 0.0f64));
+    for &(i, j, v) in each() {
+        let (i, j) = (i as usize, j as usize);
+        cols[own[i]] = j;
+        values[own[i]] = v;
+        own[i] += 1;
+        if i != j {
+            cols[mirror[j]] = i;
+            values[mirror[j]] = v;
+            mirror[j] += 1;
+        }
+    }
+    // mirror[i] is now the end of row i: rows filled block by block.
+    let mut rows = vec![0usize; len];
+    rows.par_chunks_mut(FILL)
+        .enumerate()
+        .for_each(|(c, block)| {
+            let first = c * FILL;
+            let mut i = mirror.partition_point(|&end| end <= first);
+            for (p, r) in (first..).zip(block.iter_mut()) {
+                while mirror[i] <= p {
+                    i += 1;
+                }
+                *r = i;
+            }
+        });
+    MatrixData::Sparse {
+        n,
+        rows,
+        cols,
+        values,
+    }
+}
+
+/// Elements per block of the parallel fills.
+const FILL: usize = 1 << 16;
+
+/// `len` copies of `zero`, written in parallel blocks.
+fn touched<T: Copy + Send + Sync>(len: usize, zero: T) -> Vec<T> {
+    let mut v = vec![zero; len];
+    v.par_chunks_mut(FILL).for_each(|block| block.fill(zero));
+    v
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::{canonical_sparse, parse_matrix_market};
-    use super::*;
-
-    /// A body of `lines` entries "i j v" of a symmetric 1000 × 1000 matrix,
-    /// with blank and comment lines and CRLF ends here and there.
-    fn body(lines: usize) -> String {
-        let mut s = String::new();
-        for k in 0..lines {
-            let (i, j) = (k % 1000 + 1, (k * 7) % (k % 1000 + 1) + 1);
-            let end = if k % 5 == 0 { "\r\n" } else { "\n" };
-            s.push_str(&format!("{i} {j} {k}.5e-3{end}"));
-            if k % 97 == 0 {
-                s.push_str("\n% comment\n");
-            }
-        }
-        s
-    }
-
-    /// A test entry parser: three fields, 1-based indices ≤ 1000, i ≥ j.
-    fn entry(line: &str) -> Option<(usize, usize, f64)> {
-        let f: Vec<&str> = line.split_ascii_whitespace().collect();
-        let [i, j, v] = f[..] else { return None };
-        let (i, j): (usize, usize) = (i.parse().ok()?, j.parse().ok()?);
-        if !(1..=1000).contains(&i) || !(1..=i).contains(&j) {
-            return None;
-        }
-        let v: f64 = v.parse().ok()?;
-        v.is_finite().then_some((i - 1, j - 1, v))
-    }
-
-    #[test]
-    fn chunks_cut_after_line_ends_and_cover_the_body() {
-        let b = body(5000);
-        let parts = chunks(&b, 1000);
-        assert!(parts.len() > 10);
-        assert_eq!(parts.concat(), b);
-        assert!(parts[..parts.len() - 1].iter().all(|p| p.ends_with('\n')));
-    }
-
-    #[test]
-    fn parallel_entries_are_the_sequential_ones() {
-        let b = body(20_000);
-        let seq = chunk_entries(&b, &entry).unwrap();
-        assert_eq!(seq.0.len(), 20_000);
-        assert_eq!(in_chunks(&b, 4096, 20_000, &entry).unwrap(), seq);
-        assert_eq!(in_chunks(&b, 64, 20_000, &entry).unwrap(), seq);
-    }
-
-    #[test]
-    fn a_refused_line_or_a_wrong_count_gives_none() {
-        let good = body(3000);
-        assert!(in_chunks(&good, 512, 2999, &entry).is_none());
-        assert!(in_chunks(&good, 512, 3001, &entry).is_none());
-        for bad in [
-            "1 2 3\n",
-            "1 1\n",
-            "1 1 x\n",
-            "0 1 1\n",
-            "1 1 inf\n",
-            "1 1 1 1\n",
-        ] {
-            let text = format!("{good}{bad}");
-            assert!(in_chunks(&text, 512, 3001, &entry).is_none(), "{bad}");
-        }
-    }
-
-    #[test]
-    fn a_large_file_reads_as_the_sequential_reader_reads_it() {
-        let head = "%%MatrixMarket matrix coordinate real symmetric\n1000 1000 ";
-        let b = body(80_000);
-        assert!(b.len() >= PARALLEL_MIN_BYTES);
-        let read = |text: String| parse_matrix_market(text.as_bytes(), "k.mtx");
-        let fast = read(format!("{head}80000\n{b}")).unwrap();
-        let (is, js, vs) = chunk_entries(&b, &entry).unwrap();
-        assert_eq!(fast, canonical_sparse(1000, is, js, vs, true));
-        // Errors far into the file: the sequential reader names them.
-        let lines = b.lines().count() + 3;
-        for (count, bad) in [(80_001, "1 2 3"), (80_001, "1 1 1e999"), (80_000, "5 5 5")] {
-            let err = read(format!("{head}{count}\n{b}{bad}\n"))
-                .unwrap_err()
-                .to_string();
-            assert!(
-                err.contains(&format!("line {lines}")) && err.contains(bad),
-                "{err}"
-            );
-        }
-    }
-}
+#[path = "mtx_parallel_tests.rs"]
+mod tests;

@@ -95,3 +95,37 @@ fn other_extensions_are_refused_naming_the_allowed_ones() {
     let e = read_matrix(Path::new("/nonexistent/k.mtx")).unwrap_err();
     assert!(matches!(e, MatrixFileError::Io { .. }));
 }
+
+#[test]
+fn a_file_declared_symmetric_reads_as_exactly_symmetric() {
+    // Random lower-triangle entries with repeats, read by the sequential
+    // loop: what lets the model skip its symmetry check.
+    let mut s = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move |m: u64| {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        s % m
+    };
+    for _ in 0..50 {
+        let n = 1 + next(12) as usize;
+        let lines: Vec<String> = (0..next(40))
+            .map(|_| {
+                let i = 1 + next(n as u64);
+                let j = 1 + next(i);
+                format!("{i} {j} {}e-{}", next(2000) as f64 - 1000.0, next(20))
+            })
+            .collect();
+        let text = format!(
+            "%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {}\n{}\n",
+            lines.len(),
+            lines.join("\n")
+        );
+        let (m, declared) = mtx::parse_declared(text.as_bytes(), "k.mtx").unwrap();
+        assert!(declared && m.is_symmetric(), "{text}");
+        let dense = m.to_dense().unwrap();
+        assert!((0..n * n).all(|p| dense[p].to_bits() == dense[(p % n) * n + p / n].to_bits()));
+    }
+    let general = "%%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 1\n";
+    assert!(!mtx::parse_declared(general.as_bytes(), "k.mtx").unwrap().1);
+}
