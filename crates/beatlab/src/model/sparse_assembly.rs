@@ -6,9 +6,10 @@
 //!
 //! as coordinate triplets summed into a [`SparseSym`] (both triangles, no
 //! n × n array; a sparse file matrix that is all of M or K is taken as it
-//! is read, sorted, by [`SparseSym::from_sorted_rows`]: no triplet copy, no
-//! sort): element maps are short, so an element adds |g|² entries;
-//! a file matrix adds its stored entries (a dense file its non-zeros);
+//! is read, sorted, by [`SparseSym::from_sorted_rows_par`]: no triplet copy,
+//! no sort, its checks in parallel): element maps are short, so an element
+//! adds |g|² entries; a file matrix adds its stored entries (a dense file its
+//! non-zeros);
 //! expression matrices (`mass_matrix = [[…]]`, at most [`super::MAX_DENSE_DOF`]
 //! coordinates by construction) their non-zeros. The values are checked as
 //! the dense assembly checks them (finite, inertia > 0, springs ≥ 0).
@@ -107,7 +108,7 @@ impl Model {
         let build = |data: Option<&MatrixData>, triplets: &[(usize, usize, f64)]| match data {
             Some(MatrixData::Sparse {
                 rows, cols, values, ..
-            }) => SparseSym::from_sorted_rows(n, rows, cols, values),
+            }) => SparseSym::from_sorted_rows_par(n, rows, cols, values),
             _ => SparseSym::from_triplets(n, triplets),
         };
         Ok((build(alone[0], &m)?, build(alone[1], &k)?))

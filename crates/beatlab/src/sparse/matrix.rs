@@ -32,6 +32,8 @@ use crate::error::NumericError;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
 
+mod sorted_rows;
+
 /// Dimension from which products run in parallel.
 pub const PARALLEL_MIN_DIM: usize = 1 << 15;
 /// Rows per parallel task.
