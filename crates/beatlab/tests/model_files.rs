@@ -155,3 +155,14 @@ fn too_many_coordinates_are_refused() {
         "{r}"
     );
 }
+
+#[test]
+fn generated_coordinates_are_the_prefix_and_the_decimal_index() {
+    // Past 2¹⁵ the names are made in parallel: the same names in order.
+    for (prefix, count) in [("q", 1), ("x_", 12), ("node", 40_000)] {
+        let m = Model::with_generated_coordinates("m", prefix, count).unwrap();
+        let want: Vec<String> = (1..=count).map(|i| format!("{prefix}{i}")).collect();
+        assert_eq!(m.coordinates(), want.as_slice());
+        assert!(m.coordinates().iter().all(|c| c.capacity() == c.len()));
+    }
+}

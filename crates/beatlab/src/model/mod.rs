@@ -190,7 +190,7 @@ impl Model {
         }
         check_name("coordinate", &format!("{prefix}1"))?;
         let mut m = Self::new(name, &["q"])?;
-        m.coordinates = (1..=count).map(|i| format!("{prefix}{i}")).collect();
+        m.coordinates = generated_names(prefix, count);
         Ok(m)
     }
 
@@ -446,5 +446,32 @@ impl Model {
         self.parameters[i].value_si = q.si;
         self.parameters[i].written = value.trim().to_string();
         Ok(())
+    }
+}
+
+/// prefix1 … prefixN, each allocated at its exact length, in parallel for
+/// large N (10⁶ `format!` calls took 0.1–0.2 s of a sparse run).
+fn generated_names(prefix: &str, count: usize) -> Vec<String> {
+    use rayon::prelude::*;
+    let name = |i: usize| {
+        let mut digits = [0u8; 20];
+        let (mut k, mut v) = (digits.len(), i);
+        loop {
+            k -= 1;
+            digits[k] = b'0' + (v % 10) as u8;
+            v /= 10;
+            if v == 0 {
+                break;
+            }
+        }
+        let mut s = String::with_capacity(prefix.len() + digits.len() - k);
+        s.push_str(prefix);
+        s.extend(digits[k..].iter().map(|&d| char::from(d)));
+        s
+    };
+    if count >= 1 << 15 {
+        (1..=count).into_par_iter().map(name).collect()
+    } else {
+        (1..=count).map(name).collect()
     }
 }

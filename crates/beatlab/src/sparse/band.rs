@@ -212,20 +212,35 @@ impl Band {
     }
 
     /// [`Band::solve`] for b = 1, the previous unknown carried in a register
-    /// (no store-to-load wait between consecutive rows).
+    /// (no store-to-load wait between consecutive rows), with the hardware
+    /// FMA when the CPU has one (`mul_add` is exact either way: the same bits).
     fn solve_tridiagonal(&self, x: &mut [f64]) {
-        let a = &self.a;
-        let mut prev = 0.0;
-        for (i, xi) in x.iter_mut().enumerate() {
-            let l = if i > 0 { a[2 * i - 1] } else { 0.0 };
-            prev = (-l).mul_add(prev, *xi);
-            *xi = prev;
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("fma") {
+            #[target_feature(enable = "fma")]
+            fn with_fma(a: &[f64], inv_d: &[f64], x: &mut [f64]) {
+                tridiagonal_sweeps(a, inv_d, x)
+            }
+            // SAFETY: the CPU supports FMA (checked just above).
+            return unsafe { with_fma(&self.a, &self.inv_d, x) };
         }
-        let mut next = 0.0;
-        for (j, (xj, &inv)) in x.iter_mut().zip(&self.inv_d).enumerate().rev() {
-            next = (-a[2 * j + 1]).mul_add(next, *xj * inv);
-            *xj = next;
-        }
+        tridiagonal_sweeps(&self.a, &self.inv_d, x)
+    }
+}
+
+/// The two sweeps of a b = 1 band factor (storage of [`Band`]).
+#[inline(always)]
+fn tridiagonal_sweeps(a: &[f64], inv_d: &[f64], x: &mut [f64]) {
+    let mut prev = 0.0;
+    for (i, xi) in x.iter_mut().enumerate() {
+        let l = if i > 0 { a[2 * i - 1] } else { 0.0 };
+        prev = (-l).mul_add(prev, *xi);
+        *xi = prev;
+    }
+    let mut next = 0.0;
+    for (j, (xj, &inv)) in x.iter_mut().zip(inv_d).enumerate().rev() {
+        next = (-a[2 * j + 1]).mul_add(next, *xj * inv);
+        *xj = next;
     }
 }
 
