@@ -211,9 +211,8 @@ impl SymbolicCache {
                 other => return other,
             }
         }
-        crate::sparse::check_dimensions(m, k)?;
-        // The union pattern of K and M (the values are not read).
-        let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, k, 1.0, m))?;
+        // The plan of the union pattern of K and M (the values are not read).
+        let symbolic = SymbolicFactor::for_pencil(k, m)?;
         self.made += 1;
         let r = lowest_modes_reusing(&symbolic, m, k, count, shift);
         self.symbolic = Some(symbolic);

@@ -51,7 +51,7 @@
 //! [`NumericError::SparsePatternMismatch`] (values of another pattern),
 //! [`NumericError::SparseFactorization`] (faer: out of memory, index overflow).
 
-use super::band::{band_worth_it, Band};
+use super::band::{band_worth_it, bandwidth, Band};
 use super::faer_factor::{factor_faer, faer_failure, fill_free, FaerNumeric};
 use super::{FactorKind, SparseSym};
 use crate::error::NumericError;
@@ -134,6 +134,26 @@ impl SymbolicFactor {
                 pattern: Arc::new((col_ptr.to_vec(), row_idx.to_vec())),
             },
         })
+    }
+
+    /// The symbolic factorisation for the pencils K − σM (every σ): that of
+    /// the union pattern of K and M, without forming it when K and M lie in
+    /// a band that is at least half full whatever their union (b the larger
+    /// bandwidth, the union at least as full as the fuller of the two).
+    ///
+    /// # Errors
+    /// As [`SymbolicFactor::new`]; [`NumericError::DimensionMismatch`].
+    pub fn for_pencil(stiffness: &SparseSym, mass: &SparseSym) -> Result<Self, NumericError> {
+        super::check_dimensions(mass, stiffness)?;
+        let n = stiffness.dim();
+        let bandwidth = bandwidth(stiffness).max(bandwidth(mass));
+        let lower = (stiffness.nnz().max(mass.nnz()) + n) / 2;
+        if n.saturating_mul(bandwidth + 1) <= 2 * lower {
+            return Ok(Self {
+                plan: Plan::Band { n, bandwidth },
+            });
+        }
+        Self::new(&SparseSym::combine(1.0, stiffness, 1.0, mass))
     }
 
     /// The dimension n.

@@ -193,7 +193,7 @@ pub fn lowest_modes(
     shift: Shift,
 ) -> crate::Result<LowestModes> {
     check_dimensions(mass, stiffness)?;
-    let symbolic = SymbolicFactor::new(&SparseSym::combine(1.0, stiffness, -shift.value(), mass))?;
+    let symbolic = SymbolicFactor::for_pencil(stiffness, mass)?;
     lowest_modes_reusing(&symbolic, mass, stiffness, count, shift)
 }
 
@@ -214,8 +214,9 @@ pub fn check_dimensions(mass: &SparseSym, stiffness: &SparseSym) -> Result<(), N
 
 /// As [`lowest_modes`], with the ordering and symbolic factorisation made
 /// once for a family of pencils of one pattern (a sweep): `symbolic` must be
-/// [`SymbolicFactor::new`] of the union pattern of K and M (the pattern of
-/// `SparseSym::combine(1.0, K, -σ, M)`, whatever the values).
+/// [`SymbolicFactor::for_pencil`] of K and M (or [`SymbolicFactor::new`] of
+/// their union pattern, the pattern of `SparseSym::combine(1.0, K, -σ, M)`
+/// whatever the values).
 ///
 /// # Errors
 /// As [`lowest_modes`], and [`NumericError::SparsePatternMismatch`] when the

@@ -396,6 +396,25 @@ fn partial_reorthogonalisation_keeps_the_basis_semi_orthogonal_and_the_eigenvalu
 }
 
 #[test]
+fn the_pencil_plan_is_the_plan_of_the_union_pattern() {
+    let diag = |n: usize| SparseSym::from_diagonal(&vec![1.0; n]).unwrap();
+    for k in [
+        grid(1, 50, 0.0),
+        grid(3, 3, 0.0),
+        grid(6, 6, 0.0),
+        cube(4, 4, 4),
+    ] {
+        let n = k.dim();
+        for m in [diag(n), grid(1, n, 0.0)] {
+            let pencil = SymbolicFactor::for_pencil(&k, &m).unwrap();
+            let union = SymbolicFactor::new(&SparseSym::combine(1.0, &k, 1.0, &m)).unwrap();
+            assert_eq!(pencil.factor_nnz(), union.factor_nnz(), "n = {n}");
+            assert_eq!(pencil.is_supernodal(), union.is_supernodal());
+        }
+    }
+}
+
+#[test]
 fn the_entry_point_refuses_what_it_cannot_do() {
     let k = grid(1, 6, -2.0);
     let m = SparseSym::from_diagonal(&[1.0; 6]).unwrap();
