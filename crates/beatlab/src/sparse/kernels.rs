@@ -100,7 +100,7 @@ pub(super) fn map2(y: &mut [f64], a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> 
 }
 
 /// Σ a_i b_i with four lanes (vectorisable, fixed order).
-fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
+pub(super) fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
     let mut s = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
     let tail: f64 = ca

@@ -30,7 +30,7 @@
 //! [`NumericError::SelfCheckFailed`] if XᵀMX is not positive definite (the
 //! Ritz vectors are not independent), [`NumericError::Eigensolver`].
 
-use super::kernels::{eigen_desc, gram, mass_gram, transform, Mass, ROWS};
+use super::kernels::{dot_lanes, eigen_desc, mass_gram, transform, Mass, ROWS};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use crate::error::NumericError;
 use crate::linalg::small::{cholesky, reduce_congruence};
@@ -189,6 +189,37 @@ pub(super) fn residuals(
     }
 }
 
+/// XᵀR (c × c column-major, (XᵀR)_ij = x_iᵀr_j) for R = KX − MXΛ̂ as
+/// [`residuals`] computes it, block by block without storing R: the same
+/// blocks and sums as `gram(x, r)`, so the same bits.
+fn residual_gram(k: &SparseSym, m: &SparseSym, lambdas: &[f64], x: &[f64]) -> Vec<f64> {
+    let (n, c) = (k.dim(), lambdas.len());
+    let starts: Vec<usize> = (0..n).step_by(ROWS).collect();
+    let run = |&s: &usize| {
+        let len = ROWS.min(n - s);
+        let mut rb = vec![0.0; len * c];
+        residual_block(k, m, lambdas, x, s, len, &mut rb, None);
+        let mut g = vec![0.0; c * c];
+        for j in 0..c {
+            for i in 0..c {
+                g[j * c + i] =
+                    dot_lanes(&x[i * n + s..i * n + s + len], &rb[j * len..(j + 1) * len]);
+            }
+        }
+        g
+    };
+    let parts: Vec<Vec<f64>> = if n >= PARALLEL_MIN_DIM {
+        starts.par_iter().map(run).collect()
+    } else {
+        starts.iter().map(run).collect()
+    };
+    let mut g = vec![0.0; c * c];
+    for p in parts {
+        g.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+    }
+    g
+}
+
 /// Rayleigh–Ritz of (K, M) on span(X) (X n × c, from the Lanczos): with
 /// R = KX − MXΛ̂ in compensated arithmetic, XᵀKX = XᵀR + (XᵀMX)Λ̂ keeps the
 /// relative accuracy of small eigenvalues that the factor's rounding (an
@@ -203,10 +234,7 @@ pub(super) fn refine(
     x: &mut [f64],
 ) -> Result<Vec<f64>, NumericError> {
     let (n, c) = (mass.dim(), lambdas.len());
-    let mut r = vec![0.0; n * c];
-    residuals(stiffness, mass, lambdas, x, &mut r, None);
-    let a = gram(x, &r, n, c, None);
-    drop(r);
+    let a = residual_gram(stiffness, mass, lambdas, x);
     let g = mass_gram(op, x, n, c);
     let mut sk = vec![0.0; c * c];
     let mut sm = vec![0.0; c * c];
