@@ -53,19 +53,15 @@ impl Factor {
         let mut scratch = scratch.lock().unwrap_or_else(|e| e.into_inner());
         let Scratch { mem, perm } = &mut *scratch;
         match inner.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => {
-                let sweeps = |y: &mut [f64]| {
-                    simplicial_solve(
-                        s.col_ptr(),
-                        s.row_idx(),
-                        values,
-                        inverse_pivots,
-                        self.kind,
-                        y,
-                    )
-                };
-                permuted(inner, x, perm, sweeps);
+            SymbolicCholeskyRaw::Simplicial(s) => Simplicial {
+                sym: inner,
+                col_ptr: s.col_ptr(),
+                row_idx: s.row_idx(),
+                values,
+                inverse_pivots,
+                kind: self.kind,
             }
+            .solve(x, perm),
             SymbolicCholeskyRaw::Supernodal(_) => self.solve_faer(
                 inner,
                 values,
@@ -97,20 +93,19 @@ impl Factor {
             _ => unreachable!("a faer factor has a faer plan"),
         };
         if let SymbolicCholeskyRaw::Simplicial(s) = inner.raw() {
+            let simplicial = Simplicial {
+                sym: inner,
+                col_ptr: s.col_ptr(),
+                row_idx: s.row_idx(),
+                values,
+                inverse_pivots,
+                kind: self.kind,
+            };
             // The columns are independent: one per rayon task, each with
             // its own permutation workspace.
             x.par_chunks_mut(n).take(ncols).for_each(|c| {
                 let mut perm = vec![0.0; if inner.perm().is_some() { n } else { 0 }];
-                permuted(inner, c, &mut perm, |y| {
-                    simplicial_solve(
-                        s.col_ptr(),
-                        s.row_idx(),
-                        values,
-                        inverse_pivots,
-                        self.kind,
-                        y,
-                    )
-                });
+                simplicial.solve(c, &mut perm);
             });
             return;
         }
@@ -141,22 +136,39 @@ impl Factor {
     }
 }
 
-/// x ← Pᵀ·sweeps(P·x) through the workspace `perm` (length n when faer
-/// ordered the matrix, unused otherwise).
-fn permuted(
-    sym: &SymbolicCholesky<usize>,
-    x: &mut [f64],
-    perm: &mut [f64],
-    sweeps: impl Fn(&mut [f64]),
-) {
-    match sym.perm() {
-        Some(p) => {
-            let (fwd, inv) = p.arrays();
-            perm.iter_mut().zip(fwd).for_each(|(y, &f)| *y = x[f]);
-            sweeps(perm);
-            x.iter_mut().zip(inv).for_each(|(xi, &i)| *xi = perm[i]);
+/// A simplicial faer factor as [`simplicial_solve`] reads it.
+struct Simplicial<'a> {
+    sym: &'a SymbolicCholesky<usize>,
+    col_ptr: &'a [usize],
+    row_idx: &'a [usize],
+    values: &'a [f64],
+    inverse_pivots: &'a [f64],
+    kind: FactorKind,
+}
+
+impl Simplicial<'_> {
+    /// x ← Pᵀ·(LLᵀ or LDLᵀ)⁻¹·P·x through the workspace `perm` (length n
+    /// when faer ordered the matrix, unused otherwise).
+    fn solve(&self, x: &mut [f64], perm: &mut [f64]) {
+        let sweeps = |y: &mut [f64]| {
+            simplicial_solve(
+                self.col_ptr,
+                self.row_idx,
+                self.values,
+                self.inverse_pivots,
+                self.kind,
+                y,
+            )
+        };
+        match self.sym.perm() {
+            Some(p) => {
+                let (fwd, inv) = p.arrays();
+                perm.iter_mut().zip(fwd).for_each(|(y, &f)| *y = x[f]);
+                sweeps(perm);
+                x.iter_mut().zip(inv).for_each(|(xi, &i)| *xi = perm[i]);
+            }
+            None => sweeps(x),
         }
-        None => sweeps(x),
     }
 }
 
