@@ -16,7 +16,7 @@
 //! (hysteretic damping, K(1 + iη)) acts in the frequency domain only.
 //! Units: C in N·s/m (or N·m·s/rad), η dimensionless.
 //!
-//! [`modes`] solves the damped eigenproblem (λ²M + λC + K)φ = 0.
+//! `modes` solves the damped eigenproblem (λ²M + λC + K)φ = 0.
 
 mod modes;
 pub mod rayleigh;

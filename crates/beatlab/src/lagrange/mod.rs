@@ -16,7 +16,7 @@
 //! symbolically ([`crate::symbolic`]) and compiled to tapes once, when the
 //! model is read. T must be a quadratic form ½ q̇ᵀ M(q) q̇ ([`derive`]
 //! proves it or names the coordinate of the offending term). The
-//! equilibrium q* is q = 0, a given point, or solved ([`equilibrium`]);
+//! equilibrium q* is q = 0, a given point, or solved (`equilibrium.rs`);
 //! either way it is checked, so a linearisation is never made about a point
 //! that is not an equilibrium.
 //!

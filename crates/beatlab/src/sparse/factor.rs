@@ -8,7 +8,8 @@
 //! ν(σ) = #{d_i < 0} = #{eigenvalues of (K, M) below σ}   (Sylvester, M > 0)
 //! ```
 //!
-//! **Plan** ([`SymbolicFactor::new`]): when every entry lies within a band
+//! **Plan** ([`SymbolicFactor::new`], or [`SymbolicFactor::for_pencil`] from
+//! K and M without forming their union): when every entry lies within a band
 //! |i − j| ≤ b that is at least half full (n·(b + 1) ≤ 2·nnz(tril A)), A is
 //! factored as a band in the natural order (P = I, no symbolic analysis,
 //! `band.rs`: always LDLᵀ, the LLᵀ kind then refusing d_j ≤ 0). Otherwise:
@@ -30,7 +31,7 @@
 //! definite, i.e. σ lies above an eigenvalue of (K, M) or K itself is
 //! indefinite: that is an error, never a fallback.
 //!
-//! **LDLᵀ** is faer's sparse LDLᵀ *without pivoting* (faer's sparse module
+//! **LDLᵀ** is the band's or faer's sparse LDLᵀ *without pivoting* (faer's sparse module
 //! offers LLᵀ, unpivoted LDLᵀ, an LBLᵀ that pivots only inside supernodes,
 //! LU and QR). It keeps the symmetric pattern and the symbolic factorisation
 //! of LLᵀ, and its inertia is the Sturm count ν(σ) above. Without pivoting it
@@ -48,7 +49,8 @@
 //! # Errors
 //! [`NumericError::SparseNotPositiveDefinite`] (LLᵀ: a non-positive pivot,
 //! with its coordinate), [`NumericError::SparseZeroPivot`] (LDLᵀ),
-//! [`NumericError::SparsePatternMismatch`] (values of another pattern),
+//! [`NumericError::SparsePatternMismatch`] (values of another pattern, or
+//! entries outside the band),
 //! [`NumericError::SparseFactorization`] (faer: out of memory, index overflow).
 
 use super::band::{band_worth_it, bandwidth, Band};

@@ -20,9 +20,9 @@
 //! mode's shape at every point and are left to the dense [`super::Sweep`].
 //!
 //! # Errors
-//! [`StudyError::RangeNotOfModel`], [`StudyError::TooManyPoints`] past
+//! [`crate::error::StudyError::RangeNotOfModel`], [`crate::error::StudyError::TooManyPoints`] past
 //! [`super::sweep::MAX_SWEEP_POINTS`]; any assembly or solver error, wrapped
-//! in [`Error::AtPoint`] naming the value.
+//! in [`crate::Error::AtPoint`] naming the value.
 
 use super::range::{ParamRange, Spacing};
 use super::sweep::{at_point, check_range};
