@@ -89,6 +89,13 @@ fn sparse_path_matches_the_closed_form_and_the_dense_path() {
     let model = model.to_str().unwrap();
     let sparse = json(&["modes", model, "--sparse", "--count", "6", "--json"]);
     assert_eq!(sparse["path"], "sparse-shift-invert-lanczos");
+    // Partial reorthogonalisation: a chain's Lanczos run reorthogonalises
+    // at some of its steps, not at all (the prefilter solves are not steps).
+    let (solves, full) = (
+        sparse["iterations"].as_u64().unwrap(),
+        sparse["reorthogonalized_steps"].as_u64().unwrap(),
+    );
+    assert!(full > 0 && full + 2 < solves, "{full} of {solves}");
     let dense = json(&["modes", model, "--count", "6", "--no-shapes", "--json"]);
     for j in 0..6 {
         let s = sparse["modes"][j]["eigenvalue"].as_f64().unwrap();
