@@ -51,12 +51,17 @@ pub(super) fn bandwidth(a: &SparseSym) -> usize {
         .unwrap_or(0)
 }
 
-/// The half-bandwidth b of `a` when its band is at least half full:
-/// n·(b + 1) ≤ 2·nnz(tril A) (module doc).
+/// Whether a band of half-width b in dimension n is at least half full
+/// with `nnz` stored entries (both triangles): n·(b + 1) ≤ 2·nnz(tril A)
+/// (module doc). The one rule of the band plan.
+pub(super) fn half_full(n: usize, b: usize, nnz: usize) -> bool {
+    n.saturating_mul(b + 1) <= 2 * ((nnz + n) / 2)
+}
+
+/// The half-bandwidth b of `a` when its band is at least half full.
 pub(super) fn band_worth_it(a: &SparseSym) -> Option<usize> {
     let b = bandwidth(a);
-    let lower = (a.nnz() + a.dim()) / 2;
-    (a.dim().saturating_mul(b + 1) <= 2 * lower).then_some(b)
+    half_full(a.dim(), b, a.nnz()).then_some(b)
 }
 
 /// Why a band factorisation stopped: the 0-based coordinate of the pivot.

@@ -53,7 +53,7 @@
 //! entries outside the band),
 //! [`NumericError::SparseFactorization`] (faer: out of memory, index overflow).
 
-use super::band::{band_worth_it, bandwidth, Band};
+use super::band::{band_worth_it, bandwidth, half_full, Band};
 use super::faer_factor::{factor_faer, faer_failure, fill_free, FaerNumeric};
 use super::{FactorKind, SparseSym};
 use crate::error::NumericError;
@@ -149,8 +149,7 @@ impl SymbolicFactor {
         super::check_dimensions(mass, stiffness)?;
         let n = stiffness.dim();
         let bandwidth = bandwidth(stiffness).max(bandwidth(mass));
-        let lower = (stiffness.nnz().max(mass.nnz()) + n) / 2;
-        if n.saturating_mul(bandwidth + 1) <= 2 * lower {
+        if half_full(n, bandwidth, stiffness.nnz().max(mass.nnz())) {
             return Ok(Self {
                 plan: Plan::Band { n, bandwidth },
             });

@@ -192,7 +192,6 @@ pub fn lowest_modes(
     count: usize,
     shift: Shift,
 ) -> crate::Result<LowestModes> {
-    check_dimensions(mass, stiffness)?;
     let symbolic = SymbolicFactor::for_pencil(stiffness, mass)?;
     lowest_modes_reusing(&symbolic, mass, stiffness, count, shift)
 }

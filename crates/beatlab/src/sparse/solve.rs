@@ -24,6 +24,7 @@
 //! # Panics
 //! A right-hand side of the wrong length.
 
+use super::band::Band;
 use super::factor::{Factor, Numeric, Plan};
 use super::faer_factor::{par, FaerNumeric, Scratch};
 use super::FactorKind;
@@ -38,33 +39,17 @@ impl Factor {
     /// # Panics
     /// If x is not of length n.
     pub fn solve_in_place(&self, x: &mut [f64]) {
-        let (inner, values, inverse_pivots, scratch) = match (&self.symbolic.plan, &self.numeric) {
-            (_, Numeric::Band(band)) => return band.solve(x),
-            (
-                Plan::Faer { inner, .. },
-                Numeric::Faer(FaerNumeric {
-                    values,
-                    inverse_pivots,
-                    scratch,
-                }),
-            ) => (inner, values, inverse_pivots, scratch),
-            _ => unreachable!("a faer factor has a faer plan"),
+        let (sym, f) = match self.faer() {
+            Ok(parts) => parts,
+            Err(band) => return band.solve(x),
         };
-        let mut scratch = scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let mut scratch = f.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let Scratch { mem, perm } = &mut *scratch;
-        match inner.raw() {
-            SymbolicCholeskyRaw::Simplicial(s) => Simplicial {
-                sym: inner,
-                col_ptr: s.col_ptr(),
-                row_idx: s.row_idx(),
-                values,
-                inverse_pivots,
-                kind: self.kind,
-            }
-            .solve(x, perm),
-            SymbolicCholeskyRaw::Supernodal(_) => self.solve_faer(
-                inner,
-                values,
+        match self.simplicial(sym, f) {
+            Some(simplicial) => simplicial.solve(x, perm),
+            None => self.solve_faer(
+                sym,
+                &f.values,
                 MatMut::from_column_major_slice_mut(x, self.dim(), 1),
                 MemStack::new(mem),
             ),
@@ -77,45 +62,57 @@ impl Factor {
     /// If x is not of length n·ncols.
     pub fn solve_columns_in_place(&self, x: &mut [f64], ncols: usize) {
         let n = self.dim().max(1);
-        let (inner, values, inverse_pivots) = match (&self.symbolic.plan, &self.numeric) {
-            (_, Numeric::Band(band)) => {
+        let (sym, f) = match self.faer() {
+            Ok(parts) => parts,
+            Err(band) => {
                 x.par_chunks_mut(n).take(ncols).for_each(|c| band.solve(c));
                 return;
             }
-            (
-                Plan::Faer { inner, .. },
-                Numeric::Faer(FaerNumeric {
-                    values,
-                    inverse_pivots,
-                    ..
-                }),
-            ) => (inner, values, inverse_pivots),
-            _ => unreachable!("a faer factor has a faer plan"),
         };
-        if let SymbolicCholeskyRaw::Simplicial(s) = inner.raw() {
-            let simplicial = Simplicial {
-                sym: inner,
-                col_ptr: s.col_ptr(),
-                row_idx: s.row_idx(),
-                values,
-                inverse_pivots,
-                kind: self.kind,
-            };
+        if let Some(simplicial) = self.simplicial(sym, f) {
             // The columns are independent: one per rayon task, each with
             // its own permutation workspace.
             x.par_chunks_mut(n).take(ncols).for_each(|c| {
-                let mut perm = vec![0.0; if inner.perm().is_some() { n } else { 0 }];
+                let mut perm = vec![0.0; if sym.perm().is_some() { n } else { 0 }];
                 simplicial.solve(c, &mut perm);
             });
             return;
         }
-        let mut mem = MemBuffer::new(inner.solve_in_place_scratch::<f64>(ncols, par()));
+        let mut mem = MemBuffer::new(sym.solve_in_place_scratch::<f64>(ncols, par()));
         self.solve_faer(
-            inner,
-            values,
+            sym,
+            &f.values,
             MatMut::from_column_major_slice_mut(x, self.dim(), ncols),
             MemStack::new(&mut mem),
         );
+    }
+
+    /// faer's symbolic factorisation and values, or the band factor.
+    fn faer(&self) -> Result<(&SymbolicCholesky<usize>, &FaerNumeric), &Band> {
+        match (&self.symbolic.plan, &self.numeric) {
+            (_, Numeric::Band(band)) => Err(band),
+            (Plan::Faer { inner, .. }, Numeric::Faer(f)) => Ok((inner, f)),
+            _ => unreachable!("a faer factor has a faer plan"),
+        }
+    }
+
+    /// The simplicial view of a faer factor (`None` for a supernodal one).
+    fn simplicial<'a>(
+        &self,
+        sym: &'a SymbolicCholesky<usize>,
+        f: &'a FaerNumeric,
+    ) -> Option<Simplicial<'a>> {
+        match sym.raw() {
+            SymbolicCholeskyRaw::Simplicial(s) => Some(Simplicial {
+                sym,
+                col_ptr: s.col_ptr(),
+                row_idx: s.row_idx(),
+                values: &f.values,
+                inverse_pivots: &f.inverse_pivots,
+                kind: self.kind,
+            }),
+            SymbolicCholeskyRaw::Supernodal(_) => None,
+        }
     }
 
     fn solve_faer(
