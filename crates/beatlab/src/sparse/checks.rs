@@ -46,7 +46,7 @@
 use super::factor::{Factor, SymbolicFactor};
 use super::kernels::{mass_gram, weighted_dot, Mass};
 use super::matrix::SparseSym;
-use super::refine::residuals;
+use super::refine::{residuals, Bounds};
 use super::FactorKind;
 use crate::error::NumericError;
 use crate::rules::{
@@ -148,6 +148,11 @@ impl MassInfo {
         })
     }
 
+    /// 1/d for a diagonal M = diag(d).
+    fn inverse_diagonal(&self) -> Option<&[f64]> {
+        self.inverse.as_ref().ok().map(|d| &d[..])
+    }
+
     /// ‖M⁻¹r‖_M = √(rᵀM⁻¹r) for each of the `ncols` columns of `r`.
     fn inverse_norms(&self, r: &[f64], ncols: usize) -> Vec<f64> {
         let n = r.len() / ncols;
@@ -186,8 +191,29 @@ fn norm2(x: &[f64]) -> f64 {
 /// Modes per batch of residual solves (bounds the workspace to 2·n·BATCH).
 const BATCH: usize = 8;
 
+/// λ̂_1 − σ less 10⁻³ of it when A = K − σM is positive definite (its
+/// factor LLᵀ): no eigenvalue lies in (σ, λ̂_1) (Sturm check) and 10⁻³ covers
+/// λ̂_1's error, so ‖A⁻¹e‖_M ≤ ‖M⁻¹e‖_M/gap and e needs no solve.
+fn definite_gap(factor: &Factor, lambdas: &[f64], shift: f64) -> Option<f64> {
+    let gap = (lambdas[0] - shift) * (1.0 - 1e-3);
+    (factor.kind() == FactorKind::Llt && gap > 0.0).then_some(gap)
+}
+
+/// Columns of n numbers that [`bounds`] needs per mode of a batch: R, and
+/// E unless the factor is definite and M diagonal (then only ‖M⁻¹e‖_M is
+/// needed, summed row block by row block).
+fn columns_per_mode(info: &MassInfo, factor: &Factor, lambdas: &[f64], shift: f64) -> usize {
+    if definite_gap(factor, lambdas, shift).is_some() && info.inverse_diagonal().is_some() {
+        1
+    } else {
+        2
+    }
+}
+
 /// The bound b_i of each mode in `modes` with the factor of K − σM
-/// (module doc; ∞ for λ̂ ≤ 0), and their backward errors η_i.
+/// (module doc; ∞ for λ̂ ≤ 0), and their backward errors η_i. `work` holds
+/// the residuals of a batch when it is long enough
+/// ([`columns_per_mode`]·n·min(BATCH, modes)); otherwise they get their own.
 #[allow(clippy::too_many_arguments)]
 fn bounds(
     stiffness: &SparseSym,
@@ -200,14 +226,20 @@ fn bounds(
     vectors: &[f64],
     gram: &[f64],
     modes: &[usize],
+    work: &mut [f64],
 ) -> (Vec<f64>, Vec<f64>) {
     let (n, c) = (mass.dim(), lambdas.len());
     let (kn, mn) = (stiffness.norm_fro(), mass.norm_fro());
-    // With A positive definite (LLᵀ), ‖A⁻¹e‖_M ≤ ‖M⁻¹e‖_M/(λ_1 − σ): no
-    // eigenvalue lies in (σ, λ̂_1) (Sturm check), and 10⁻³ covers λ̂_1's
-    // error. Otherwise e is solved for too.
-    let gap = (lambdas[0] - shift) * (1.0 - 1e-3);
-    let definite = factor.kind() == FactorKind::Llt && gap > 0.0;
+    let gap = definite_gap(factor, lambdas, shift);
+    let per_mode = columns_per_mode(info, factor, lambdas, shift);
+    let need = per_mode * n * modes.len().min(BATCH);
+    let mut own = Vec::new();
+    let work = if work.len() >= need {
+        &mut work[..need]
+    } else {
+        own.resize(need, 0.0);
+        &mut own[..]
+    };
     let (mut out, mut eta, mut z) = (Vec::new(), Vec::new(), vec![0.0; n]);
     for batch in modes.chunks(BATCH) {
         let b = batch.len();
@@ -222,9 +254,22 @@ fn bounds(
                 .collect()
         };
         let lam: Vec<f64> = batch.iter().map(|&j| lambdas[j]).collect();
-        let mut re = vec![0.0; 2 * n * b];
+        let re = &mut work[..per_mode * n * b];
         let (r, e) = re.split_at_mut(n * b);
-        residuals(stiffness, mass, &lam, &phi, r, Some(e));
+        let e_norms = match info.inverse_diagonal().filter(|_| per_mode == 1) {
+            Some(inv_d) => residuals(
+                stiffness,
+                mass,
+                &lam,
+                &phi,
+                r,
+                Bounds::InverseDiagonalNorms(inv_d),
+            ),
+            None => {
+                residuals(stiffness, mass, &lam, &phi, r, Bounds::Store(e));
+                Vec::new()
+            }
+        };
         for q in 0..b {
             let scale = (kn + lam[q].abs() * mn) * norm2(&phi[q * n..(q + 1) * n]);
             eta.push(if scale > 0.0 {
@@ -233,16 +278,17 @@ fn bounds(
                 0.0
             });
         }
-        let m_inv = info.inverse_norms(&re, 2 * b);
-        let solved = if definite { b } else { 2 * b };
+        // ‖M⁻¹r‖_M, then ‖M⁻¹e‖_M (stored E, or its norms summed by rows).
+        let mut m_inv = info.inverse_norms(re, per_mode * b);
+        m_inv.extend(e_norms);
+        let solved = if gap.is_some() { b } else { 2 * b };
         factor.solve_columns_in_place(&mut re[..solved * n], solved);
         for (q, &j) in batch.iter().enumerate() {
             let lambda = lam[q];
             let pn = gram[j * c + j].max(0.0).sqrt();
-            let e_part = if definite {
-                m_inv[b + q] / gap
-            } else {
-                op.norm(&re[(b + q) * n..(b + q + 1) * n], &mut z)
+            let e_part = match gap {
+                Some(gap) => m_inv[b + q] / gap,
+                None => op.norm(&re[(b + q) * n..(b + q + 1) * n], &mut z),
             };
             let a_inv = op.norm(&re[q * n..(q + 1) * n], &mut z) + e_part;
             let amplification = if shift != 0.0 {
@@ -268,6 +314,11 @@ fn bounds(
 /// factor of K − σM. Sets rigid-body eigenvalues to 0 and returns which
 /// they are; fails if a check fails.
 ///
+/// The residuals' workspace is the spare capacity of `vectors` when it has
+/// room (the rest of the Lanczos basis, memory the process has touched
+/// already: fresh pages cost about 0.5 ms/MB on the machines of
+/// `bench/README.md`); `vectors` is left as it came.
+///
 /// A bound from a shift far below the mode (|λ̂ − σ|/λ̂ > 2, e.g. a σ < 0
 /// much larger than the lowest elastic eigenvalue) is weak; such a mode
 /// that misses the limit is bounded again with K + λ̂_s M, λ̂_s the lowest
@@ -284,11 +335,37 @@ pub(super) fn compute(
     factor: &Factor,
     shift: f64,
     lambdas: &mut [f64],
-    vectors: &[f64],
+    vectors: &mut Vec<f64>,
     sturm: Sturm,
 ) -> Result<(SparseChecks, Vec<bool>), NumericError> {
-    let n = mass.dim();
-    let c = lambdas.len();
+    let (n, c, used) = (mass.dim(), lambdas.len(), vectors.len());
+    let need = columns_per_mode(info, factor, lambdas, shift) * n * c.min(BATCH);
+    if vectors.capacity() - used >= need {
+        vectors.resize(used + need, 0.0);
+    }
+    let (modes, work) = vectors.split_at_mut(used);
+    let out = checked(
+        stiffness, mass, op, info, factor, shift, lambdas, modes, work, sturm,
+    );
+    vectors.truncate(used);
+    out
+}
+
+/// [`compute`] with the workspace apart.
+#[allow(clippy::too_many_arguments)]
+fn checked(
+    stiffness: &SparseSym,
+    mass: &SparseSym,
+    op: &Mass<'_>,
+    info: &MassInfo,
+    factor: &Factor,
+    shift: f64,
+    lambdas: &mut [f64],
+    vectors: &[f64],
+    work: &mut [f64],
+    sturm: Sturm,
+) -> Result<(SparseChecks, Vec<bool>), NumericError> {
+    let (n, c) = (mass.dim(), lambdas.len());
     let tolerance = residual_tolerance(n, info.condition);
     let zero_tolerance = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), info.min_eigenvalue);
     let g = mass_gram(op, vectors, n, c);
@@ -297,7 +374,7 @@ pub(super) fn compute(
         .fold(0.0, f64::max);
     let all: Vec<usize> = (0..c).collect();
     let (mut b, residuals_out) = bounds(
-        stiffness, mass, op, info, factor, shift, lambdas, vectors, &g, &all,
+        stiffness, mass, op, info, factor, shift, lambdas, vectors, &g, &all, work,
     );
     let weak: Vec<usize> = (0..c)
         .filter(|&j| {
@@ -316,7 +393,7 @@ pub(super) fn compute(
                 .symbolic()
                 .factor_shifted(stiffness, mass, -separated, FactorKind::Llt)?;
         let (again, _) = bounds(
-            stiffness, mass, op, info, &nearer, -separated, lambdas, vectors, &g, &weak,
+            stiffness, mass, op, info, &nearer, -separated, lambdas, vectors, &g, &weak, work,
         );
         for (&j, a) in weak.iter().zip(again) {
             b[j] = b[j].min(a);

@@ -299,8 +299,8 @@ impl<'a> Lanczos<'a> {
                 #[cfg(test)]
                 let basis_loss = super::kernels::orthogonality_loss(self.mass, &self.v, n, size);
                 transform(&mut self.v, n, size, &y, want);
+                // The capacity stays: the entry point's workspace (`checks.rs`).
                 self.v.truncate(n * want);
-                self.v.shrink_to_fit();
                 return Ok(Ritz {
                     theta: theta[..want].to_vec(),
                     vectors: self.v,

@@ -280,8 +280,8 @@ pub fn lowest_modes_reusing(
         };
         if inside == found {
             lambdas.truncate(count);
+            // The rest of the basis stays allocated: the checks' workspace.
             vectors.truncate(n * count);
-            vectors.shrink_to_fit();
             let (checks, rigid_body) = checks::compute(
                 stiffness,
                 mass,
@@ -290,9 +290,10 @@ pub fn lowest_modes_reusing(
                 &factor,
                 sigma,
                 &mut lambdas,
-                &vectors,
+                &mut vectors,
                 sturm,
             )?;
+            vectors.shrink_to_fit();
             return Ok(LowestModes {
                 eigenvalues: lambdas,
                 vectors,
@@ -324,6 +325,7 @@ pub fn lowest_modes_reusing(
         // Eigenvalues in (σ, τ] were missed: search again, the found ones locked.
         lambdas.truncate(found);
         vectors.truncate(n * found);
+        vectors.shrink_to_fit();
         let theta = lambdas.iter().map(|l| 1.0 / (l - sigma)).collect();
         locked = Some((theta, vectors));
         want = inside;

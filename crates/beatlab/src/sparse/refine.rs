@@ -48,9 +48,22 @@ fn two_prod(a: f64, b: f64) -> (f64, f64) {
 /// arrays that the compiler keeps in (vector) registers.
 const LANES: usize = 4;
 
-/// Rows start..start + len of R and E (block-major: mode j at j·len), the
-/// modes in groups of [`LANES`] (each mode's sums in the order of the module
-/// doc; a short last group is padded with φ = 0, λ = 0 and discarded).
+/// What the residual kernels do with the rounding bound e_p of each row
+/// of a block (module doc).
+enum RowBounds<'a, 'b> {
+    /// Not computed.
+    Skip,
+    /// Written beside R: piece j holds mode j's rows of the block.
+    Store(&'a mut [&'b mut [f64]]),
+    /// Only Σ_p e_pj²/d_p per mode j, added into `sums` (M = diag(d), `inv_d` = 1/d
+    /// of the whole matrix).
+    InverseDiagonal { inv_d: &'a [f64], sums: &'a mut [f64] },
+}
+
+/// Rows start..start + len of R (piece j of `rb`: mode j's rows) and their
+/// bounds as `eb` says, the modes in groups of [`LANES`] (each mode's sums
+/// in the order of the module doc; a short last group is padded with φ = 0,
+/// λ = 0 and discarded).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn residual_rows(
@@ -60,8 +73,8 @@ fn residual_rows(
     phi: &[f64],
     start: usize,
     len: usize,
-    rb: &mut [f64],
-    mut eb: Option<&mut [f64]>,
+    rb: &mut [&mut [f64]],
+    eb: &mut RowBounds<'_, '_>,
 ) {
     let (n, c) = (k.dim(), lambdas.len());
     for p in start..start + len {
@@ -106,9 +119,15 @@ fn residual_rows(
             }
             for l in 0..w {
                 let (j, value) = (g + l, sum[l] + err[l]);
-                rb[j * len + p - start] = value;
-                if let Some(eb) = eb.as_deref_mut() {
-                    eb[j * len + p - start] = f64::EPSILON * value.abs() + gamma * gamma * abs[l];
+                rb[j][p - start] = value;
+                let bound = || f64::EPSILON * value.abs() + gamma * gamma * abs[l];
+                match eb {
+                    RowBounds::Skip => {}
+                    RowBounds::Store(eb) => eb[j][p - start] = bound(),
+                    RowBounds::InverseDiagonal { inv_d, sums } => {
+                        let e = bound();
+                        sums[j] += e * e * inv_d[p];
+                    }
                 }
             }
         }
@@ -125,8 +144,8 @@ fn residual_block(
     phi: &[f64],
     start: usize,
     len: usize,
-    rb: &mut [f64],
-    eb: Option<&mut [f64]>,
+    rb: &mut [&mut [f64]],
+    eb: &mut RowBounds<'_, '_>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("fma") {
@@ -139,8 +158,8 @@ fn residual_block(
             phi: &[f64],
             start: usize,
             len: usize,
-            rb: &mut [f64],
-            eb: Option<&mut [f64]>,
+            rb: &mut [&mut [f64]],
+            eb: &mut RowBounds<'_, '_>,
         ) {
             residual_rows(k, m, lambdas, phi, start, len, rb, eb)
         }
@@ -150,42 +169,87 @@ fn residual_block(
     residual_rows(k, m, lambdas, phi, start, len, rb, eb)
 }
 
+/// The bounds E of [`residuals`]: stored, or only the norms the checks need.
+pub(super) enum Bounds<'a> {
+    /// E, n × c column-major.
+    Store(&'a mut [f64]),
+    /// ‖M⁻¹e_j‖_M = √(Σ_p e_pj²/d_p) of each mode, for M = diag(d) with
+    /// `inv_d` = 1/d, without an n × c array.
+    InverseDiagonalNorms(&'a [f64]),
+}
+
+/// The row blocks of the first c columns (length n) of `x`: piece b holds
+/// rows b·ROWS.. of every column, for writing block by block in parallel.
+fn row_blocks(x: &mut [f64], n: usize, c: usize) -> Vec<Vec<&mut [f64]>> {
+    let mut pieces: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(ROWS))
+        .map(|_| Vec::with_capacity(c))
+        .collect();
+    for col in x.chunks_mut(n).take(c) {
+        for (b, piece) in col.chunks_mut(ROWS).enumerate() {
+            pieces[b].push(piece);
+        }
+    }
+    pieces
+}
+
 /// R = KΦ − MΦΛ (Dot2 per row, every mode of a row together so that the
-/// compensated sums run side by side) and, if asked, the rounding bounds E
-/// (module doc); Φ, R, E n × c column-major, c = λ.len().
+/// compensated sums run side by side) and the rounding bounds E as
+/// `bounds` says (module doc); Φ and R n × c column-major, c = λ.len().
+/// Returns ‖M⁻¹e_j‖_M for [`Bounds::InverseDiagonalNorms`], else nothing.
+/// Written block by block in place: no workspace of the size of R.
 pub(super) fn residuals(
     k: &SparseSym,
     m: &SparseSym,
     lambdas: &[f64],
     phi: &[f64],
     r: &mut [f64],
-    e: Option<&mut [f64]>,
-) {
+    bounds: Bounds<'_>,
+) -> Vec<f64> {
     let (n, c) = (k.dim(), lambdas.len());
-    // Blocks of rows into block-major buffers, then copied to column-major.
-    let starts: Vec<usize> = (0..n).step_by(ROWS).collect();
-    let want_e = e.is_some();
-    let run = |&s: &usize| {
-        let len = ROWS.min(n - s);
-        let mut rb = vec![0.0; len * c];
-        let mut eb = want_e.then(|| vec![0.0; len * c]);
-        residual_block(k, m, lambdas, phi, s, len, &mut rb, eb.as_deref_mut());
-        (rb, eb)
+    let r_blocks = row_blocks(r, n, c);
+    let (e_blocks, inv_d) = match bounds {
+        Bounds::Store(e) => (Some(row_blocks(e, n, c)), None),
+        Bounds::InverseDiagonalNorms(inv_d) => (None, Some(inv_d)),
     };
-    let parts: Vec<_> = if n >= PARALLEL_MIN_DIM {
-        starts.par_iter().map(run).collect()
+    let mut e_blocks: Vec<Option<Vec<&mut [f64]>>> = match e_blocks {
+        Some(e) => e.into_iter().map(Some).collect(),
+        None => (0..r_blocks.len()).map(|_| None).collect(),
+    };
+    let run = |(b, (rb, eb)): (usize, (Vec<&mut [f64]>, &mut Option<Vec<&mut [f64]>>))| {
+        let mut rb = rb;
+        let (start, len) = (b * ROWS, rb.first().map_or(0, |p| p.len()));
+        let mut sums = vec![0.0; c];
+        let mut bounds = match (eb.as_mut(), inv_d) {
+            (Some(eb), _) => RowBounds::Store(eb),
+            (None, Some(inv_d)) => RowBounds::InverseDiagonal {
+                inv_d,
+                sums: &mut sums,
+            },
+            (None, None) => RowBounds::Skip,
+        };
+        residual_block(k, m, lambdas, phi, start, len, &mut rb, &mut bounds);
+        sums
+    };
+    let parts: Vec<Vec<f64>> = if n >= PARALLEL_MIN_DIM {
+        r_blocks
+            .into_par_iter()
+            .zip(e_blocks.par_iter_mut())
+            .enumerate()
+            .map(run)
+            .collect()
     } else {
-        starts.iter().map(run).collect()
+        r_blocks
+            .into_iter()
+            .zip(e_blocks.iter_mut())
+            .enumerate()
+            .map(run)
+            .collect()
     };
-    let mut e = e;
-    for (&s, (rb, eb)) in starts.iter().zip(parts) {
-        let len = ROWS.min(n - s);
-        for j in 0..c {
-            r[j * n + s..j * n + s + len].copy_from_slice(&rb[j * len..(j + 1) * len]);
-            if let (Some(e), Some(eb)) = (e.as_deref_mut(), eb.as_ref()) {
-                e[j * n + s..j * n + s + len].copy_from_slice(&eb[j * len..(j + 1) * len]);
-            }
-        }
+    match inv_d {
+        Some(_) => (0..c)
+            .map(|j| parts.iter().map(|p| p[j]).sum::<f64>().max(0.0).sqrt())
+            .collect(),
+        None => Vec::new(),
     }
 }
 
@@ -198,7 +262,8 @@ fn residual_gram(k: &SparseSym, m: &SparseSym, lambdas: &[f64], x: &[f64]) -> Ve
     let run = |&s: &usize| {
         let len = ROWS.min(n - s);
         let mut rb = vec![0.0; len * c];
-        residual_block(k, m, lambdas, x, s, len, &mut rb, None);
+        let mut pieces: Vec<&mut [f64]> = rb.chunks_mut(len).collect();
+        residual_block(k, m, lambdas, x, s, len, &mut pieces, &mut RowBounds::Skip);
         let mut g = vec![0.0; c * c];
         for j in 0..c {
             for i in 0..c {

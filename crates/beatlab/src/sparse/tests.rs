@@ -8,7 +8,7 @@
 use super::faer_factor::fill_free;
 use super::kernels::{dots, gram, project, subtract, transform, update, ROWS};
 use super::lanczos::{Lanczos, Reorthogonalisation, Rng};
-use super::refine::residuals;
+use super::refine::{residuals, Bounds};
 use super::*;
 use crate::error::NumericError;
 
@@ -283,7 +283,7 @@ fn compensated_residual_is_exact_where_plain_arithmetic_cancels() {
     let phi: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 2f64.powi(-40)).collect();
     let lambda = 2f64.powi(-45);
     let (mut r, mut e) = (vec![0.0; n], vec![0.0; n]);
-    residuals(&k, &m, &[lambda], &phi, &mut r, Some(&mut e));
+    residuals(&k, &m, &[lambda], &phi, &mut r, Bounds::Store(&mut e));
     for p in 0..n {
         let scaled = |i: usize| (1i128 << 40) + i as i128; // φ_i·2⁴⁰
         let mut exact = (2 * scaled(p)) << 45;
@@ -294,6 +294,40 @@ fn compensated_residual_is_exact_where_plain_arithmetic_cancels() {
         let exact = exact as f64 * 2f64.powi(-85);
         assert!((r[p] - exact).abs() <= e[p], "row {p}: {} vs {exact}", r[p]);
         assert!(e[p] <= 4.0 * f64::EPSILON * exact.abs() + 1e-40);
+    }
+}
+
+/// The norms ‖M⁻¹e_j‖_M summed row block by row block equal those of the
+/// stored bounds E (to the rounding of the two summation orders), and R is
+/// the same either way, over several row blocks, in parallel.
+#[test]
+fn rounding_bound_norms_match_the_stored_bounds() {
+    let n = super::matrix::PARALLEL_MIN_DIM + 3 * ROWS + 17;
+    let k = grid(1, n, -2.0);
+    let d: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64 / 4.0).collect();
+    let m = SparseSym::from_diagonal(&d).unwrap();
+    let c = 5;
+    let phi: Vec<f64> = (0..n * c)
+        .map(|p| ((p * 37 % 101) as f64 - 50.0) / 17.0)
+        .collect();
+    let lambdas: Vec<f64> = (0..c).map(|j| 0.5 + j as f64).collect();
+    let (mut r, mut e, mut r2) = (vec![0.0; n * c], vec![0.0; n * c], vec![0.0; n * c]);
+    assert!(residuals(&k, &m, &lambdas, &phi, &mut r, Bounds::Store(&mut e)).is_empty());
+    let inv_d: Vec<f64> = d.iter().map(|x| 1.0 / x).collect();
+    let norms = residuals(
+        &k,
+        &m,
+        &lambdas,
+        &phi,
+        &mut r2,
+        Bounds::InverseDiagonalNorms(&inv_d),
+    );
+    assert!(r == r2, "R does not depend on what is done with E");
+    for (j, got) in norms.iter().enumerate() {
+        let col = &e[j * n..(j + 1) * n];
+        let want: f64 = col.iter().zip(&inv_d).map(|(x, w)| x * x * w).sum::<f64>().sqrt();
+        assert!(want > 0.0);
+        assert!((got - want).abs() <= 1e-12 * want, "mode {j}: {got:e} vs {want:e}");
     }
 }
 
