@@ -20,7 +20,9 @@
 //! is at least half full ([`band_worth_it`]: n·(b + 1) ≤ 2·nnz(tril A)) no
 //! ordering can give a factor with less than half its entries, so the band
 //! is within a factor 2 of the least storage and work; otherwise `factor.rs`
-//! orders with AMD and factors with faer.
+//! orders with AMD and factors with faer. For b = 1 (chains) the factor is
+//! the twisted factorisation of `twisted.rs` in the same storage: two
+//! independent half-length chains, factored and solved one per core.
 //!
 //! **Stability.** Without pivoting, as faer's LDLᵀ in `factor.rs`: for a
 //! positive definite A (the LLᵀ kind) LDLᵀ is backward stable
@@ -37,6 +39,7 @@
 //! # Panics
 //! [`Band::solve`] with a right-hand side of the wrong length.
 
+use super::twisted::Twisted;
 use super::SparseSym;
 use crate::error::NumericError;
 
@@ -90,15 +93,21 @@ impl From<PivotFailure> for NumericError {
     }
 }
 
-/// A = LDLᵀ of a band matrix (module doc).
+/// A = LDLᵀ of a band matrix (module doc); for b = 1 the twisted
+/// factorisation of `twisted.rs`, solved from both ends at once.
 #[derive(Debug, Clone)]
-pub(super) struct Band {
-    n: usize,
-    b: usize,
-    /// d_j, then L_{j+1..=j+b, j}, column by column.
-    a: Vec<f64>,
-    inv_d: Vec<f64>,
-    negative: usize,
+pub(super) enum Band {
+    /// b = 1.
+    Tridiagonal(Twisted),
+    /// Any b.
+    General {
+        n: usize,
+        b: usize,
+        /// d_j, then L_{j+1..=j+b, j}, column by column.
+        a: Vec<f64>,
+        inv_d: Vec<f64>,
+        negative: usize,
+    },
 }
 
 impl Band {
@@ -142,6 +151,9 @@ impl Band {
     ) -> Result<Self, PivotFailure> {
         let s = b + 1;
         assert_eq!(a.len(), n * s, "band storage");
+        if b == 1 {
+            return Twisted::factor(n, a, definite).map(Band::Tridiagonal);
+        }
         let mut inv_d = vec![0.0; n];
         let mut negative = 0;
         for j in 0..n {
@@ -170,7 +182,7 @@ impl Band {
             inv_d[j] = inv;
             a[j * s + 1..(j + 1) * s].iter_mut().for_each(|l| *l *= inv);
         }
-        Ok(Self {
+        Ok(Band::General {
             n,
             b,
             a,
@@ -181,25 +193,32 @@ impl Band {
 
     /// The number of pivots d_j < 0: ν(σ).
     pub fn negative_pivots(&self) -> usize {
-        self.negative
+        match self {
+            Band::Tridiagonal(t) => t.negative_pivots(),
+            Band::General { negative, .. } => *negative,
+        }
     }
 
     /// Stored entries (d and L, the band).
     pub fn nnz(&self) -> usize {
-        self.a.len()
+        match self {
+            Band::Tridiagonal(t) => t.len(),
+            Band::General { a, .. } => a.len(),
+        }
     }
 
     /// x ← A⁻¹x: a forward sweep with unit L, then a backward sweep that
-    /// applies D⁻¹ off its critical path.
+    /// applies D⁻¹ off its critical path (b = 1: `twisted.rs`).
     ///
     /// # Panics
     /// If x is not of length n.
     pub fn solve(&self, x: &mut [f64]) {
-        assert_eq!(x.len(), self.n, "band solve: length");
-        if self.b == 1 {
-            return self.solve_tridiagonal(x);
-        }
-        let (n, b, s, a) = (self.n, self.b, self.b + 1, &self.a);
+        let (n, b, a, inv_d) = match self {
+            Band::Tridiagonal(t) => return t.solve(x),
+            Band::General { n, b, a, inv_d, .. } => (*n, *b, a, inv_d),
+        };
+        assert_eq!(x.len(), n, "band solve: length");
+        let s = b + 1;
         for i in 0..n {
             let mut v = x[i];
             for d in 1..=b.min(i) {
@@ -208,44 +227,12 @@ impl Band {
             x[i] = v;
         }
         for j in (0..n).rev() {
-            let mut v = x[j] * self.inv_d[j];
+            let mut v = x[j] * inv_d[j];
             for d in 1..=b.min(n - 1 - j) {
                 v -= a[j * s + d] * x[j + d];
             }
             x[j] = v;
         }
-    }
-
-    /// [`Band::solve`] for b = 1, the previous unknown carried in a register
-    /// (no store-to-load wait between consecutive rows), with the hardware
-    /// FMA when the CPU has one (`mul_add` is exact either way: the same bits).
-    fn solve_tridiagonal(&self, x: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("fma") {
-            #[target_feature(enable = "fma")]
-            fn with_fma(a: &[f64], inv_d: &[f64], x: &mut [f64]) {
-                tridiagonal_sweeps(a, inv_d, x)
-            }
-            // SAFETY: the CPU supports FMA (checked just above).
-            return unsafe { with_fma(&self.a, &self.inv_d, x) };
-        }
-        tridiagonal_sweeps(&self.a, &self.inv_d, x)
-    }
-}
-
-/// The two sweeps of a b = 1 band factor (storage of [`Band`]).
-#[inline(always)]
-fn tridiagonal_sweeps(a: &[f64], inv_d: &[f64], x: &mut [f64]) {
-    let mut prev = 0.0;
-    for (i, xi) in x.iter_mut().enumerate() {
-        let l = if i > 0 { a[2 * i - 1] } else { 0.0 };
-        prev = (-l).mul_add(prev, *xi);
-        *xi = prev;
-    }
-    let mut next = 0.0;
-    for (j, (xj, &inv)) in x.iter_mut().zip(inv_d).enumerate().rev() {
-        next = (-a[2 * j + 1]).mul_add(next, *xj * inv);
-        *xj = next;
     }
 }
 
@@ -324,20 +311,25 @@ mod tests {
             let f = Band::factor(n, 1, vals, false).unwrap();
             assert_eq!(f.negative_pivots(), below, "σ = {sigma}");
             let vals = Band::values(1.0, &k, -sigma, &m, 1).unwrap();
+            // The first non-positive pivot of the twisted factorisation
+            // (`twisted.rs`): the top half from row 0, then the bottom half
+            // from row n − 1 (the chain is symmetric end to end: r_{n−1−j} =
+            // d_j), then the twist k.
+            let pivot = |j: usize| {
+                let mut d = 2.0 - sigma;
+                for _ in 0..j {
+                    d = 2.0 - sigma - 1.0 / d;
+                }
+                d
+            };
+            let k = n / 2;
+            let first = (0..k)
+                .find(|&j| !(pivot(j) > 0.0))
+                .or((k + 1..n).rev().find(|&i| !(pivot(n - 1 - i) > 0.0)))
+                .unwrap_or(k);
             assert_eq!(
                 Band::factor(n, 1, vals, true).err(),
-                Some(PivotFailure::NotPositive(
-                    // The first non-positive pivot of the chain shifted by σ.
-                    (0..n)
-                        .find(|&j| {
-                            let mut d = 2.0 - sigma;
-                            for _ in 0..j {
-                                d = 2.0 - sigma - 1.0 / d;
-                            }
-                            !(d > 0.0)
-                        })
-                        .unwrap()
-                ))
+                Some(PivotFailure::NotPositive(first))
             );
         }
     }

@@ -33,18 +33,23 @@
 //! The Sturm count ([`Sturm`]) is taken by the entry point (`mod.rs`), which
 //! acts on a mismatch before these checks run; it is reported with them.
 //!
-//! κ(M) and λ_min(M): exact for a diagonal M; otherwise λ_max ≤ the
-//! Gershgorin bound and λ_min the Gershgorin bound when positive, else an
-//! estimate by 30 steps of inverse iteration with M's sparse Cholesky factor
-//! (which also proves M positive definite).
+//! κ(M), λ_min(M) and M⁻¹ come from `mass_info.rs` (exact for a diagonal
+//! M; otherwise Gershgorin bounds, or an inverse-iteration estimate, and
+//! M's sparse Cholesky factor).
+//!
+//! With a definite factor and a diagonal M, E is never stored: only
+//! ‖M⁻¹e‖_M is needed, summed row block by row block (`refine.rs`). R lives
+//! in the spare capacity of the modes' vector (the rest of the Lanczos
+//! basis) when it has room ([`compute`]).
 //!
 //! # Errors
 //! [`NumericError::SparseNotPositiveDefinite`] (M), [`NumericError::SelfCheckFailed`]
 //! (η or ω above τ), [`NumericError::NegativeEigenvalue`] (λ̂ < −τ₀),
 //! [`NumericError::RelativeAccuracy`] (b_i above the limit).
 
-use super::factor::{Factor, SymbolicFactor};
+use super::factor::Factor;
 use super::kernels::{mass_gram, weighted_dot, Mass};
+use super::mass_info::MassInfo;
 use super::matrix::SparseSym;
 use super::refine::{residuals, Bounds};
 use super::FactorKind;
@@ -88,89 +93,6 @@ pub struct Sturm {
     pub below_shift: usize,
     /// ν(τ): eigenvalues below τ.
     pub below_tau: usize,
-}
-
-/// What the checks need of M: λ_min, κ, and M⁻¹ (1/d, or a factor).
-pub(super) struct MassInfo {
-    pub min_eigenvalue: f64,
-    pub condition: f64,
-    inverse: Result<Vec<f64>, Factor>,
-}
-
-impl MassInfo {
-    pub fn new(mass: &SparseSym, op: &Mass<'_>) -> Result<Self, NumericError> {
-        let not_pd = |coordinate| NumericError::SparseNotPositiveDefinite {
-            matrix: "the mass matrix M",
-            shift: None,
-            coordinate,
-        };
-        if let Mass::Diagonal(d) = op {
-            if let Some(i) = d.iter().position(|&x| !(x > 0.0)) {
-                return Err(not_pd(i));
-            }
-            let (lo, hi) = d
-                .iter()
-                .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
-            let inverse = d.iter().map(|x| 1.0 / x).collect();
-            return Ok(Self {
-                min_eigenvalue: lo,
-                condition: hi / lo,
-                inverse: Ok(inverse),
-            });
-        }
-        let factor = SymbolicFactor::new(mass)?
-            .factor(mass, FactorKind::Llt)
-            .map_err(|e| match e {
-                NumericError::SparseNotPositiveDefinite { coordinate, .. } => not_pd(coordinate),
-                other => other,
-            })?;
-        let (g_lo, g_hi) = mass.gershgorin();
-        let lo = if g_lo > 0.0 {
-            g_lo
-        } else {
-            // 30 steps of inverse iteration: 1/‖M⁻¹x‖ → λ_min(M) from above.
-            let mut x: Vec<f64> = (0..mass.dim())
-                .map(|i| 1.0 + (i % 7) as f64 / 7.0)
-                .collect();
-            let mut mu = 0.0;
-            for _ in 0..30 {
-                let norm = weighted_dot(&x, &x, None).sqrt();
-                x.iter_mut().for_each(|v| *v /= norm);
-                factor.solve_in_place(&mut x);
-                mu = weighted_dot(&x, &x, None).sqrt();
-            }
-            1.0 / mu
-        };
-        Ok(Self {
-            min_eigenvalue: lo,
-            condition: g_hi / lo,
-            inverse: Err(factor),
-        })
-    }
-
-    /// 1/d for a diagonal M = diag(d).
-    fn inverse_diagonal(&self) -> Option<&[f64]> {
-        self.inverse.as_ref().ok().map(|d| &d[..])
-    }
-
-    /// ‖M⁻¹r‖_M = √(rᵀM⁻¹r) for each of the `ncols` columns of `r`.
-    fn inverse_norms(&self, r: &[f64], ncols: usize) -> Vec<f64> {
-        let n = r.len() / ncols;
-        match &self.inverse {
-            Ok(dinv) => r
-                .chunks(n)
-                .map(|c| weighted_dot(c, c, Some(dinv)).max(0.0).sqrt())
-                .collect(),
-            Err(f) => {
-                let mut x = r.to_vec();
-                f.solve_columns_in_place(&mut x, ncols);
-                x.chunks(n)
-                    .zip(r.chunks(n))
-                    .map(|(a, b)| weighted_dot(a, b, None).max(0.0).sqrt())
-                    .collect()
-            }
-        }
-    }
 }
 
 /// ‖x‖₂: the plain sum of squares (vectorised, no division per entry),

@@ -7,7 +7,7 @@
 //! subtract:  w ← w − Σ_c h_c v_c                   (one read of V)
 //! project:   w ← w − Σ_c a_c v_c;  h = Vᵀ(Mw);  ‖w‖²_M     (diagonal M: one read)
 //! update:    w ← w − V h;  ‖w‖²_M                   (diagonal M: one read)
-//! gram:      G_ij = x_iᵀ D y_j                      (one read of X and Y)
+//! gram:      G = XᵀDX (symmetric: i ≤ j computed)    (one read of X)
 //! transform: V[:, 0..k] ← V[:, 0..m]·Y              (in place, row block by row block,
 //!            four output columns per read of an input block)
 //! eigen_desc: T = Y Θ Yᵀ, θ descending               (faer; T of the Lanczos, XᵀKX of the refinement)
@@ -215,21 +215,22 @@ pub(super) fn update(v: &[f64], n: usize, d: &[f64], coefs: &[(usize, f64)], w: 
     .sum()
 }
 
-/// G (c × c, column-major): G_ij = x_iᵀ D y_j for X, Y n × c (D = I for
-/// `None`); one pass over X and Y.
-pub(super) fn gram(x: &[f64], y: &[f64], n: usize, c: usize, d: Option<&[f64]>) -> Vec<f64> {
+/// G = XᵀDX (c × c, column-major, D = I for `None`) for X n × c; one pass
+/// over X. Each G_ij with i ≤ j is x_iᵀ(Dx_j), and G_ji is the same number:
+/// G is symmetric exactly, for half the products.
+pub(super) fn gram(x: &[f64], n: usize, c: usize, d: Option<&[f64]>) -> Vec<f64> {
     let parts = per_block(n, |r| {
         let len = r.end - r.start;
         let mut ys = vec![0.0; c * len];
         for (j, yb) in ys.chunks_mut(len).enumerate() {
-            yb.copy_from_slice(&y[j * n + r.start..j * n + r.end]);
+            yb.copy_from_slice(&x[j * n + r.start..j * n + r.end]);
             if let Some(d) = d {
                 yb.iter_mut().zip(&d[r.clone()]).for_each(|(a, b)| *a *= b);
             }
         }
         let mut g = vec![0.0; c * c];
         for j in 0..c {
-            for i in 0..c {
+            for i in 0..=j {
                 g[j * c + i] = dot_lanes(
                     &x[i * n + r.start..i * n + r.end],
                     &ys[j * len..(j + 1) * len],
@@ -241,6 +242,11 @@ pub(super) fn gram(x: &[f64], y: &[f64], n: usize, c: usize, d: Option<&[f64]>) 
     let mut g = vec![0.0; c * c];
     for p in parts {
         g.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+    }
+    for j in 0..c {
+        for i in 0..j {
+            g[i * c + j] = g[j * c + i];
+        }
     }
     g
 }
@@ -307,7 +313,7 @@ pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) 
 /// G = XᵀMX (c × c, column-major) for X n × c.
 pub(super) fn mass_gram(op: &Mass<'_>, x: &[f64], n: usize, c: usize) -> Vec<f64> {
     match op {
-        Mass::Diagonal(d) => gram(x, x, n, c, Some(d)),
+        Mass::Diagonal(d) => gram(x, n, c, Some(d)),
         Mass::General(m) => {
             let (mut z, mut g, mut h) = (vec![0.0; n], vec![0.0; c * c], vec![0.0; c]);
             for j in 0..c {

@@ -2,7 +2,7 @@
 //! K in N/m, M in kg, φ mass-normalised in 1/√kg) by shift-invert Lanczos.
 //!
 //! ```text
-//! P(K − σM)Pᵀ = LLᵀ (or LDLᵀ)   band LDLᵀ, or sparse Cholesky (AMD or natural order)  band.rs, factor.rs, solve.rs
+//! P(K − σM)Pᵀ = LLᵀ (or LDLᵀ)   band LDLᵀ (twisted for b = 1), or sparse Cholesky (AMD)  band.rs, twisted.rs, factor.rs, solve.rs
 //! OP = (K − σM)⁻¹M, θ = 1/(λ − σ)   thick-restart Lanczos, M-inner product  lanczos.rs, kernels.rs
 //! λ_i = σ + 1/θ_i, then Rayleigh–Ritz of (K, M) on the Ritz vectors with
 //!       compensated residuals (relative accuracy of small λ)        refine.rs
@@ -70,6 +70,7 @@ mod factor;
 mod faer_factor;
 mod kernels;
 mod lanczos;
+mod mass_info;
 mod matrix;
 mod omega;
 mod orthogonalise;
@@ -77,6 +78,7 @@ mod refine;
 mod solve;
 #[cfg(test)]
 mod tests;
+mod twisted;
 
 pub use checks::{SparseChecks, Sturm};
 pub use factor::{Factor, SymbolicFactor};
@@ -84,9 +86,9 @@ pub use lanczos::{lanczos_tolerance, LANCZOS_RELATIVE_TOLERANCE};
 pub use matrix::SparseSym;
 
 use crate::error::NumericError;
-use checks::MassInfo;
 use kernels::Mass;
 use lanczos::{Lanczos, Rng};
+use mass_info::MassInfo;
 use refine::refine;
 
 /// Relative margin of the Sturm check: the inertia of K − τM is taken at

@@ -57,7 +57,10 @@ enum RowBounds<'a, 'b> {
     Store(&'a mut [&'b mut [f64]]),
     /// Only Σ_p e_pj²/d_p per mode j, added into `sums` (M = diag(d), `inv_d` = 1/d
     /// of the whole matrix).
-    InverseDiagonal { inv_d: &'a [f64], sums: &'a mut [f64] },
+    InverseDiagonal {
+        inv_d: &'a [f64],
+        sums: &'a mut [f64],
+    },
 }
 
 /// Rows start..start + len of R (piece j of `rb`: mode j's rows) and their
@@ -134,8 +137,9 @@ fn residual_rows(
     }
 }
 
-/// [`residual_rows`], with hardware FMA when the CPU has it (the results
-/// are the same: TwoProduct is exact either way).
+/// [`residual_rows`] compiled for the widest vector unit the CPU has, with
+/// its FMA ([`crate::simd::dispatch!`]; the results are the same on every
+/// path: TwoProduct is exact either way).
 #[allow(clippy::too_many_arguments)]
 fn residual_block(
     k: &SparseSym,
@@ -147,26 +151,7 @@ fn residual_block(
     rb: &mut [&mut [f64]],
     eb: &mut RowBounds<'_, '_>,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("fma") {
-        #[target_feature(enable = "fma")]
-        #[allow(clippy::too_many_arguments)]
-        fn with_fma(
-            k: &SparseSym,
-            m: &SparseSym,
-            lambdas: &[f64],
-            phi: &[f64],
-            start: usize,
-            len: usize,
-            rb: &mut [&mut [f64]],
-            eb: &mut RowBounds<'_, '_>,
-        ) {
-            residual_rows(k, m, lambdas, phi, start, len, rb, eb)
-        }
-        // SAFETY: the CPU supports FMA (checked just above).
-        return unsafe { with_fma(k, m, lambdas, phi, start, len, rb, eb) };
-    }
-    residual_rows(k, m, lambdas, phi, start, len, rb, eb)
+    crate::simd::dispatch!(residual_rows(k, m, lambdas, phi, start, len, rb, eb))
 }
 
 /// The bounds E of [`residuals`]: stored, or only the norms the checks need.
@@ -365,4 +350,64 @@ pub(super) fn refine(
         col.iter_mut().for_each(|v| *v *= scale);
     }
     Ok(out.into_iter().map(|p| p.0).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// tridiag(−1, 2, −1).
+    fn chain(n: usize) -> SparseSym {
+        let mut t = Vec::new();
+        for j in 0..n {
+            t.push((j, j, 2.0));
+            if j + 1 < n {
+                t.push((j + 1, j, -1.0));
+                t.push((j, j + 1, -1.0));
+            }
+        }
+        SparseSym::from_triplets(n, &t).unwrap()
+    }
+
+    /// The norms ‖M⁻¹e_j‖_M summed row block by row block equal those of the
+    /// stored bounds E (to the rounding of the two summation orders), and R is
+    /// the same either way, over several row blocks, in parallel.
+    #[test]
+    fn rounding_bound_norms_match_the_stored_bounds() {
+        let n = PARALLEL_MIN_DIM + 3 * ROWS + 17;
+        let k = chain(n);
+        let d: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64 / 4.0).collect();
+        let m = SparseSym::from_diagonal(&d).unwrap();
+        let c = 5;
+        let phi: Vec<f64> = (0..n * c)
+            .map(|p| ((p * 37 % 101) as f64 - 50.0) / 17.0)
+            .collect();
+        let lambdas: Vec<f64> = (0..c).map(|j| 0.5 + j as f64).collect();
+        let (mut r, mut e, mut r2) = (vec![0.0; n * c], vec![0.0; n * c], vec![0.0; n * c]);
+        assert!(residuals(&k, &m, &lambdas, &phi, &mut r, Bounds::Store(&mut e)).is_empty());
+        let inv_d: Vec<f64> = d.iter().map(|x| 1.0 / x).collect();
+        let norms = residuals(
+            &k,
+            &m,
+            &lambdas,
+            &phi,
+            &mut r2,
+            Bounds::InverseDiagonalNorms(&inv_d),
+        );
+        assert!(r == r2, "R does not depend on what is done with E");
+        for (j, got) in norms.iter().enumerate() {
+            let col = &e[j * n..(j + 1) * n];
+            let want: f64 = col
+                .iter()
+                .zip(&inv_d)
+                .map(|(x, w)| x * x * w)
+                .sum::<f64>()
+                .sqrt();
+            assert!(want > 0.0);
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "mode {j}: {got:e} vs {want:e}"
+            );
+        }
+    }
 }

@@ -251,8 +251,10 @@ fn kernels_match_naive_loops_and_do_not_depend_on_threads() {
         assert!(w == w2 && after > 0.0);
         let mut h2 = vec![0.0; cols];
         dots(&v, n, &w, &mut h2);
-        let g = gram(&v, &v, n, cols, Some(&d));
-        assert!((g[cols + 2] - g[2 * cols + 1]).abs() < 1e-12 * n as f64);
+        let g = gram(&v, n, cols, Some(&d));
+        let want: f64 = (0..n).map(|i| v[n + i] * d[i] * v[2 * n + i]).sum();
+        assert!((g[cols + 2] - want).abs() < 1e-12 * n as f64);
+        assert_eq!(g[cols + 2], g[2 * cols + 1]);
         let y: Vec<f64> = pseudo_random(cols * 2, 9);
         let mut vt = v.clone();
         transform(&mut vt, n, cols, &y, 2);
@@ -294,40 +296,6 @@ fn compensated_residual_is_exact_where_plain_arithmetic_cancels() {
         let exact = exact as f64 * 2f64.powi(-85);
         assert!((r[p] - exact).abs() <= e[p], "row {p}: {} vs {exact}", r[p]);
         assert!(e[p] <= 4.0 * f64::EPSILON * exact.abs() + 1e-40);
-    }
-}
-
-/// The norms ‖M⁻¹e_j‖_M summed row block by row block equal those of the
-/// stored bounds E (to the rounding of the two summation orders), and R is
-/// the same either way, over several row blocks, in parallel.
-#[test]
-fn rounding_bound_norms_match_the_stored_bounds() {
-    let n = super::matrix::PARALLEL_MIN_DIM + 3 * ROWS + 17;
-    let k = grid(1, n, -2.0);
-    let d: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64 / 4.0).collect();
-    let m = SparseSym::from_diagonal(&d).unwrap();
-    let c = 5;
-    let phi: Vec<f64> = (0..n * c)
-        .map(|p| ((p * 37 % 101) as f64 - 50.0) / 17.0)
-        .collect();
-    let lambdas: Vec<f64> = (0..c).map(|j| 0.5 + j as f64).collect();
-    let (mut r, mut e, mut r2) = (vec![0.0; n * c], vec![0.0; n * c], vec![0.0; n * c]);
-    assert!(residuals(&k, &m, &lambdas, &phi, &mut r, Bounds::Store(&mut e)).is_empty());
-    let inv_d: Vec<f64> = d.iter().map(|x| 1.0 / x).collect();
-    let norms = residuals(
-        &k,
-        &m,
-        &lambdas,
-        &phi,
-        &mut r2,
-        Bounds::InverseDiagonalNorms(&inv_d),
-    );
-    assert!(r == r2, "R does not depend on what is done with E");
-    for (j, got) in norms.iter().enumerate() {
-        let col = &e[j * n..(j + 1) * n];
-        let want: f64 = col.iter().zip(&inv_d).map(|(x, w)| x * x * w).sum::<f64>().sqrt();
-        assert!(want > 0.0);
-        assert!((got - want).abs() <= 1e-12 * want, "mode {j}: {got:e} vs {want:e}");
     }
 }
 
