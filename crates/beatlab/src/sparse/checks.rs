@@ -1,6 +1,6 @@
 //! Self-checks of the modes returned (ascending, M-normalised), all with
 //! sparse products, O(nnz) per mode; the compensated residual r̂ and its
-//! rounding bound e (|r̂ − r| ≤ e) are `refine.rs`'s. η, ω and b are
+//! rounding bound e (|r̂ − r| ≤ e) are `residual.rs`'s. η, ω and b are
 //! dimensionless, τ₀ is in rad²/s².
 //!
 //! ```text
@@ -38,7 +38,7 @@
 //! M's sparse Cholesky factor).
 //!
 //! With a definite factor and a diagonal M, E is never stored: only
-//! ‖M⁻¹e‖_M is needed, summed row block by row block (`refine.rs`). R lives
+//! ‖M⁻¹e‖_M is needed, summed row block by row block (`residual.rs`). R lives
 //! in the spare capacity of the modes' vector (the rest of the Lanczos
 //! basis) when it has room ([`compute`]).
 //!
@@ -51,7 +51,7 @@ use super::factor::Factor;
 use super::kernels::{mass_gram, weighted_dot, Mass};
 use super::mass_info::MassInfo;
 use super::matrix::SparseSym;
-use super::refine::{residuals, Bounds};
+use super::residual::{residuals, Bounds};
 use super::FactorKind;
 use crate::error::NumericError;
 use crate::rules::{

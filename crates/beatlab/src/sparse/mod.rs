@@ -5,7 +5,7 @@
 //! P(K − σM)Pᵀ = LLᵀ (or LDLᵀ)   band LDLᵀ (twisted for b = 1), or sparse Cholesky (AMD)  band.rs, twisted.rs, factor.rs, solve.rs
 //! OP = (K − σM)⁻¹M, θ = 1/(λ − σ)   thick-restart Lanczos, M-inner product  lanczos.rs, kernels.rs
 //! λ_i = σ + 1/θ_i, then Rayleigh–Ritz of (K, M) on the Ritz vectors with
-//!       compensated residuals (relative accuracy of small λ)        refine.rs
+//!       compensated residuals (relative accuracy of small λ)        refine.rs, residual.rs
 //! Sturm count ν(τ) − ν(σ) = modes found in (σ, τ]                    here
 //! backward error, M-orthogonality, relative bound b_i               checks.rs
 //! ```
@@ -75,6 +75,7 @@ mod matrix;
 mod omega;
 mod orthogonalise;
 mod refine;
+mod residual;
 mod solve;
 #[cfg(test)]
 mod tests;

@@ -8,7 +8,7 @@
 use super::faer_factor::fill_free;
 use super::kernels::{dots, gram, project, subtract, transform, update, ROWS};
 use super::lanczos::{Lanczos, Reorthogonalisation, Rng};
-use super::refine::{residuals, Bounds};
+use super::residual::{residuals, Bounds};
 use super::*;
 use crate::error::NumericError;
 

@@ -1,0 +1,321 @@
+//! The compensated residual R = KΦ − MΦΛ of modes of the pencil (K, M),
+//! with a bound on its rounding, for the refinement (`refine.rs`) and the
+//! checks (`checks.rs`).
+//!
+//! ```text
+//! r_p = Σ_q k_pq φ_q − λ Σ_q m_pq φ_q     Dot2 (Ogita, Rump & Oishi 2005):
+//!       TwoProduct for every product (λ·m·φ as λ·(h + l), m·φ = h + l exactly),
+//!       TwoSum for every addition, the errors summed and added at the end:
+//!       |r̂_p − r_p| ≤ e_p = ε|r̂_p| + γ_t²·Σ_q (|k_pq| + |λ||m_pq|)|φ_q|,
+//!       γ_t = tε/(1 − tε), t = nnz_K(row p) + 2·nnz_M(row p)   (N for φ in m)
+//! ‖M⁻¹e_j‖_M = √(Σ_p e_pj²/d_p)   for M = diag(d), summed without storing E
+//! XᵀR                              block by block, without storing R
+//! ```
+//!
+//! Products run by blocks of rows (in parallel for large n), the modes of a
+//! row four at a time (independent compensated sums side by side in fixed
+//! arrays, which the compiler vectorises), compiled for the widest vector
+//! unit the CPU has with its FMA; the results depend on neither the threads
+//! nor the instruction set. R and E are written in place, row block by row
+//! block: no workspace of their size.
+
+use super::kernels::{dot_lanes, ROWS};
+use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
+use rayon::prelude::*;
+
+/// a·b = p + e exactly (an FMA instruction where [`residuals`] runs with
+/// the `fma` target feature, else the library's `fma`).
+#[inline(always)]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// Modes of a row computed side by side in [`residual_rows`]: fixed-size
+/// arrays that the compiler keeps in (vector) registers.
+const LANES: usize = 4;
+
+/// What the residual kernels do with the rounding bound e_p of each row
+/// of a block (module doc).
+enum RowBounds<'a, 'b> {
+    /// Not computed.
+    Skip,
+    /// Written beside R: piece j holds mode j's rows of the block.
+    Store(&'a mut [&'b mut [f64]]),
+    /// Only Σ_p e_pj²/d_p per mode j, added into `sums` (M = diag(d), `inv_d` = 1/d
+    /// of the whole matrix).
+    InverseDiagonal {
+        inv_d: &'a [f64],
+        sums: &'a mut [f64],
+    },
+}
+
+/// Rows start..start + len of R (piece j of `rb`: mode j's rows) and their
+/// bounds as `eb` says, the modes in groups of [`LANES`] (each mode's sums
+/// in the order of the module doc; a short last group is padded with φ = 0,
+/// λ = 0 and discarded).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn residual_rows(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    start: usize,
+    len: usize,
+    rb: &mut [&mut [f64]],
+    eb: &mut RowBounds<'_, '_>,
+) {
+    let (n, c) = (k.dim(), lambdas.len());
+    for p in start..start + len {
+        let (kr, kv) = k.col(p);
+        let (mr, mv) = m.col(p);
+        let t = (kr.len() + 2 * mr.len()) as f64 * f64::EPSILON;
+        let gamma = t / (1.0 - t);
+        for g in (0..c).step_by(LANES) {
+            let w = LANES.min(c - g);
+            let (mut sum, mut err, mut abs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let mut lam = [0.0; LANES];
+            lam[..w].copy_from_slice(&lambdas[g..g + w]);
+            let mut add = |j: usize, a: f64, b: f64| {
+                let (x, xe) = two_prod(a, b);
+                let s = sum[j] + x;
+                let z = s - sum[j];
+                err[j] += (sum[j] - (s - z)) + (x - z) + xe;
+                sum[j] = s;
+            };
+            let gather = |q: usize| {
+                let mut x = [0.0; LANES];
+                for (l, xl) in x.iter_mut().enumerate().take(w) {
+                    *xl = phi[(g + l) * n + q];
+                }
+                x
+            };
+            for (&q, &kq) in kr.iter().zip(kv) {
+                let x = gather(q);
+                for l in 0..LANES {
+                    add(l, kq, x[l]);
+                    abs[l] += kq.abs() * x[l].abs();
+                }
+            }
+            for (&q, &mq) in mr.iter().zip(mv) {
+                let x = gather(q);
+                for l in 0..LANES {
+                    let (h, lo) = two_prod(mq, x[l]);
+                    add(l, -lam[l], h);
+                    add(l, -lam[l], lo);
+                    abs[l] += lam[l].abs() * mq.abs() * x[l].abs();
+                }
+            }
+            for l in 0..w {
+                let (j, value) = (g + l, sum[l] + err[l]);
+                rb[j][p - start] = value;
+                let bound = || f64::EPSILON * value.abs() + gamma * gamma * abs[l];
+                match eb {
+                    RowBounds::Skip => {}
+                    RowBounds::Store(eb) => eb[j][p - start] = bound(),
+                    RowBounds::InverseDiagonal { inv_d, sums } => {
+                        let e = bound();
+                        sums[j] += e * e * inv_d[p];
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// [`residual_rows`] compiled for the widest vector unit the CPU has, with
+/// its FMA ([`crate::simd::dispatch!`]; the results are the same on every
+/// path: TwoProduct is exact either way).
+#[allow(clippy::too_many_arguments)]
+fn residual_block(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    start: usize,
+    len: usize,
+    rb: &mut [&mut [f64]],
+    eb: &mut RowBounds<'_, '_>,
+) {
+    crate::simd::dispatch!(residual_rows(k, m, lambdas, phi, start, len, rb, eb))
+}
+
+/// The bounds E of [`residuals`]: stored, or only the norms the checks need.
+pub(super) enum Bounds<'a> {
+    /// E, n × c column-major.
+    Store(&'a mut [f64]),
+    /// ‖M⁻¹e_j‖_M = √(Σ_p e_pj²/d_p) of each mode, for M = diag(d) with
+    /// `inv_d` = 1/d, without an n × c array.
+    InverseDiagonalNorms(&'a [f64]),
+}
+
+/// The rows of one block in each of several columns.
+type Pieces<'a> = Vec<&'a mut [f64]>;
+
+/// The row blocks of the first c columns (length n) of `x`: piece b holds
+/// rows b·ROWS.. of every column, for writing block by block in parallel.
+fn row_blocks(x: &mut [f64], n: usize, c: usize) -> Vec<Pieces<'_>> {
+    let mut pieces: Vec<Pieces<'_>> = (0..n.div_ceil(ROWS))
+        .map(|_| Vec::with_capacity(c))
+        .collect();
+    for col in x.chunks_mut(n).take(c) {
+        for (b, piece) in col.chunks_mut(ROWS).enumerate() {
+            pieces[b].push(piece);
+        }
+    }
+    pieces
+}
+
+/// R = KΦ − MΦΛ (Dot2 per row, every mode of a row together so that the
+/// compensated sums run side by side) and the rounding bounds E as
+/// `bounds` says (module doc); Φ and R n × c column-major, c = λ.len().
+/// Returns ‖M⁻¹e_j‖_M for [`Bounds::InverseDiagonalNorms`], else nothing.
+/// Written block by block in place: no workspace of the size of R.
+pub(super) fn residuals(
+    k: &SparseSym,
+    m: &SparseSym,
+    lambdas: &[f64],
+    phi: &[f64],
+    r: &mut [f64],
+    bounds: Bounds<'_>,
+) -> Vec<f64> {
+    let (n, c) = (k.dim(), lambdas.len());
+    let r_blocks = row_blocks(r, n, c);
+    let (e_blocks, inv_d) = match bounds {
+        Bounds::Store(e) => (Some(row_blocks(e, n, c)), None),
+        Bounds::InverseDiagonalNorms(inv_d) => (None, Some(inv_d)),
+    };
+    let mut e_blocks: Vec<Option<Pieces<'_>>> = match e_blocks {
+        Some(e) => e.into_iter().map(Some).collect(),
+        None => (0..r_blocks.len()).map(|_| None).collect(),
+    };
+    let run = |(b, (rb, eb)): (usize, (Pieces<'_>, &mut Option<Pieces<'_>>))| {
+        let mut rb = rb;
+        let (start, len) = (b * ROWS, rb.first().map_or(0, |p| p.len()));
+        let mut sums = vec![0.0; c];
+        let mut bounds = match (eb.as_mut(), inv_d) {
+            (Some(eb), _) => RowBounds::Store(eb),
+            (None, Some(inv_d)) => RowBounds::InverseDiagonal {
+                inv_d,
+                sums: &mut sums,
+            },
+            (None, None) => RowBounds::Skip,
+        };
+        residual_block(k, m, lambdas, phi, start, len, &mut rb, &mut bounds);
+        sums
+    };
+    let parts: Vec<Vec<f64>> = if n >= PARALLEL_MIN_DIM {
+        r_blocks
+            .into_par_iter()
+            .zip(e_blocks.par_iter_mut())
+            .enumerate()
+            .map(run)
+            .collect()
+    } else {
+        r_blocks
+            .into_iter()
+            .zip(e_blocks.iter_mut())
+            .enumerate()
+            .map(run)
+            .collect()
+    };
+    match inv_d {
+        Some(_) => (0..c)
+            .map(|j| parts.iter().map(|p| p[j]).sum::<f64>().max(0.0).sqrt())
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+/// XᵀR (c × c column-major, (XᵀR)_ij = x_iᵀr_j) for R = KX − MXΛ̂ as
+/// [`residuals`] computes it, block by block without storing R: the same
+/// blocks and sums as `gram(x, r)`, so the same bits.
+pub(super) fn residual_gram(k: &SparseSym, m: &SparseSym, lambdas: &[f64], x: &[f64]) -> Vec<f64> {
+    let (n, c) = (k.dim(), lambdas.len());
+    let starts: Vec<usize> = (0..n).step_by(ROWS).collect();
+    let run = |&s: &usize| {
+        let len = ROWS.min(n - s);
+        let mut rb = vec![0.0; len * c];
+        let mut pieces: Vec<&mut [f64]> = rb.chunks_mut(len).collect();
+        residual_block(k, m, lambdas, x, s, len, &mut pieces, &mut RowBounds::Skip);
+        let mut g = vec![0.0; c * c];
+        for j in 0..c {
+            for i in 0..c {
+                g[j * c + i] =
+                    dot_lanes(&x[i * n + s..i * n + s + len], &rb[j * len..(j + 1) * len]);
+            }
+        }
+        g
+    };
+    let parts: Vec<Vec<f64>> = if n >= PARALLEL_MIN_DIM {
+        starts.par_iter().map(run).collect()
+    } else {
+        starts.iter().map(run).collect()
+    };
+    let mut g = vec![0.0; c * c];
+    for p in parts {
+        g.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+    }
+    g
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// tridiag(−1, 2, −1).
+    fn chain(n: usize) -> SparseSym {
+        let mut t = Vec::new();
+        for j in 0..n {
+            t.push((j, j, 2.0));
+            if j + 1 < n {
+                t.push((j + 1, j, -1.0));
+                t.push((j, j + 1, -1.0));
+            }
+        }
+        SparseSym::from_triplets(n, &t).unwrap()
+    }
+
+    /// The norms ‖M⁻¹e_j‖_M summed row block by row block equal those of the
+    /// stored bounds E (to the rounding of the two summation orders), and R is
+    /// the same either way, over several row blocks, in parallel.
+    #[test]
+    fn rounding_bound_norms_match_the_stored_bounds() {
+        let n = PARALLEL_MIN_DIM + 3 * ROWS + 17;
+        let k = chain(n);
+        let d: Vec<f64> = (0..n).map(|i| 1.0 + (i % 5) as f64 / 4.0).collect();
+        let m = SparseSym::from_diagonal(&d).unwrap();
+        let c = 5;
+        let phi: Vec<f64> = (0..n * c)
+            .map(|p| ((p * 37 % 101) as f64 - 50.0) / 17.0)
+            .collect();
+        let lambdas: Vec<f64> = (0..c).map(|j| 0.5 + j as f64).collect();
+        let (mut r, mut e, mut r2) = (vec![0.0; n * c], vec![0.0; n * c], vec![0.0; n * c]);
+        assert!(residuals(&k, &m, &lambdas, &phi, &mut r, Bounds::Store(&mut e)).is_empty());
+        let inv_d: Vec<f64> = d.iter().map(|x| 1.0 / x).collect();
+        let norms = residuals(
+            &k,
+            &m,
+            &lambdas,
+            &phi,
+            &mut r2,
+            Bounds::InverseDiagonalNorms(&inv_d),
+        );
+        assert!(r == r2, "R does not depend on what is done with E");
+        for (j, got) in norms.iter().enumerate() {
+            let col = &e[j * n..(j + 1) * n];
+            let want: f64 = col
+                .iter()
+                .zip(&inv_d)
+                .map(|(x, w)| x * x * w)
+                .sum::<f64>()
+                .sqrt();
+            assert!(want > 0.0);
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "mode {j}: {got:e} vs {want:e}"
+            );
+        }
+    }
+}
