@@ -39,9 +39,9 @@
 //! # Panics
 //! [`Band::solve`] with a right-hand side of the wrong length.
 
+use super::pivot::PivotFailure;
 use super::twisted::Twisted;
 use super::SparseSym;
-use crate::error::NumericError;
 
 /// The half-bandwidth b = max |i − j| over the stored entries of `a`.
 pub(super) fn bandwidth(a: &SparseSym) -> usize {
@@ -65,32 +65,6 @@ pub(super) fn half_full(n: usize, b: usize, nnz: usize) -> bool {
 pub(super) fn band_worth_it(a: &SparseSym) -> Option<usize> {
     let b = bandwidth(a);
     half_full(a.dim(), b, a.nnz()).then_some(b)
-}
-
-/// Why a band factorisation stopped: the 0-based coordinate of the pivot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum PivotFailure {
-    /// d_j ≤ 0 (or not finite) where A must be positive definite.
-    NotPositive(usize),
-    /// d_j = 0 (or not finite).
-    Zero(usize),
-}
-
-impl From<PivotFailure> for NumericError {
-    /// The error of a failed pivot, naming no matrix or shift (callers add them).
-    fn from(failure: PivotFailure) -> Self {
-        match failure {
-            PivotFailure::NotPositive(coordinate) => NumericError::SparseNotPositiveDefinite {
-                matrix: "the matrix",
-                shift: None,
-                coordinate,
-            },
-            PivotFailure::Zero(coordinate) => NumericError::SparseZeroPivot {
-                shift: None,
-                coordinate,
-            },
-        }
-    }
 }
 
 /// A = LDLᵀ of a band matrix (module doc); for b = 1 the twisted
@@ -165,18 +139,7 @@ impl Band {
                 }
             }
             let d = a[j * s];
-            let failed = if definite {
-                !(d > 0.0) || !d.is_finite()
-            } else {
-                d == 0.0 || !d.is_finite()
-            };
-            if failed {
-                return Err(if definite {
-                    PivotFailure::NotPositive(j)
-                } else {
-                    PivotFailure::Zero(j)
-                });
-            }
+            PivotFailure::check(d, definite, j)?;
             negative += usize::from(d < 0.0);
             let inv = 1.0 / d;
             inv_d[j] = inv;

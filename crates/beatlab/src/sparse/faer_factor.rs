@@ -4,7 +4,7 @@
 //! values and solve workspace, and the fill-free test that chooses the
 //! natural order. The contract (stability, inertia, errors) is `factor.rs`'s.
 
-use super::band::PivotFailure;
+use super::pivot::PivotFailure;
 use super::{FactorKind, SparseSym};
 use crate::error::NumericError;
 use faer::dyn_stack::{MemBuffer, MemStack};

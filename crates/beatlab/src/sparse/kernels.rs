@@ -99,7 +99,9 @@ pub(super) fn map2(y: &mut [f64], a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> 
     });
 }
 
-/// Σ a_i b_i with four lanes (vectorisable, fixed order).
+/// Σ a_i b_i with four lanes (vectorisable, fixed order; inlined into the
+/// kernels compiled per instruction set, `crate::simd::dispatch!`).
+#[inline(always)]
 pub(super) fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
     let mut s = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
@@ -118,6 +120,7 @@ pub(super) fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Σ a_i d_i b_i with four lanes, as [`dot_lanes`].
+#[inline(always)]
 fn weighted_lanes(a: &[f64], b: &[f64], d: &[f64]) -> f64 {
     let mut s = [0.0; 4];
     let (ca, cb, cd) = (a.chunks_exact(4), b.chunks_exact(4), d.chunks_exact(4));
@@ -159,6 +162,7 @@ pub(super) fn dots(v: &[f64], n: usize, z: &[f64], h: &mut [f64]) {
     }
 }
 
+#[inline(always)]
 fn axpys(v: &[f64], n: usize, coefs: &[(usize, f64)], start: usize, wb: &mut [f64]) {
     for &(c, h) in coefs {
         let col = &v[c * n + start..c * n + start + wb.len()];
@@ -183,18 +187,7 @@ pub(super) fn project(
 ) -> f64 {
     let cols = h.len();
     let parts = per_block_mut(w, |s, wb| {
-        axpys(v, n, coefs, s, wb);
-        let mut buf = [0.0f64; ROWS];
-        let z = &mut buf[..wb.len()];
-        z.iter_mut()
-            .zip(wb.iter().zip(&d[s..]))
-            .for_each(|(zi, (a, b))| *zi = a * b);
-        let z = &*z;
-        let mut out: Vec<f64> = (0..cols)
-            .map(|c| dot_lanes(&v[c * n + s..c * n + s + wb.len()], z))
-            .collect();
-        out.push(dot_lanes(wb, z));
-        out
+        crate::simd::dispatch!(project_block, v, n, d, coefs, cols, s, wb)
     });
     h.fill(0.0);
     let mut norm2 = 0.0;
@@ -205,11 +198,49 @@ pub(super) fn project(
     norm2
 }
 
+/// One row block (rows s..) of [`project`]: h_c for c < cols, then wᵀDw.
+#[inline(always)]
+fn project_block(
+    v: &[f64],
+    n: usize,
+    d: &[f64],
+    coefs: &[(usize, f64)],
+    cols: usize,
+    s: usize,
+    wb: &mut [f64],
+) -> Vec<f64> {
+    axpys(v, n, coefs, s, wb);
+    let mut buf = [0.0f64; ROWS];
+    let z = &mut buf[..wb.len()];
+    z.iter_mut()
+        .zip(wb.iter().zip(&d[s..]))
+        .for_each(|(zi, (a, b))| *zi = a * b);
+    let z = &*z;
+    let mut out: Vec<f64> = (0..cols)
+        .map(|c| dot_lanes(&v[c * n + s..c * n + s + wb.len()], z))
+        .collect();
+    out.push(dot_lanes(wb, z));
+    out
+}
+
+/// One row block (rows s..) of [`update`]: returns its part of wᵀDw.
+#[inline(always)]
+fn update_block(
+    v: &[f64],
+    n: usize,
+    d: &[f64],
+    coefs: &[(usize, f64)],
+    s: usize,
+    wb: &mut [f64],
+) -> f64 {
+    axpys(v, n, coefs, s, wb);
+    wb.iter().zip(&d[s..]).map(|(a, b)| a * a * b).sum::<f64>()
+}
+
 /// Diagonal M = diag(d): w ← w − Σ coef_c v_c; returns wᵀDw. One pass.
 pub(super) fn update(v: &[f64], n: usize, d: &[f64], coefs: &[(usize, f64)], w: &mut [f64]) -> f64 {
     per_block_mut(w, |s, wb| {
-        axpys(v, n, coefs, s, wb);
-        wb.iter().zip(&d[s..]).map(|(a, b)| a * a * b).sum::<f64>()
+        crate::simd::dispatch!(update_block, v, n, d, coefs, s, wb)
     })
     .into_iter()
     .sum()
@@ -262,51 +293,57 @@ pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) 
             pieces[b].push(piece);
         }
     }
+    let kernel =
+        |cols: &mut Vec<&mut [f64]>| crate::simd::dispatch!(transform_block, cols, y, m, k);
+    if n >= PARALLEL_MIN_DIM {
+        pieces.par_iter_mut().for_each(kernel);
+    } else {
+        pieces.iter_mut().for_each(kernel);
+    }
+}
+
+/// One row block of [`transform`]: `cols` holds the block's rows of
+/// V[:, 0..m], overwritten by those of V·Y[:, 0..k].
+#[inline(always)]
+fn transform_block(cols: &mut [&mut [f64]], y: &[f64], m: usize, k: usize) {
     // Four output columns per read of an input block; each output sums its
     // terms in the order c = 0, 1, … (y_qc·v_c with y_qc = 0 adds ±0 to a
     // sum that is never −0: the same result as skipping it, V finite).
-    let kernel = |cols: &mut Vec<&mut [f64]>| {
-        let rows = cols[0].len();
-        let mut out = vec![0.0; rows * k];
-        for (g, og) in out.chunks_mut(4 * rows).enumerate() {
-            let mut o: Vec<&mut [f64]> = og.chunks_mut(rows).collect();
-            for c in 0..m {
-                let yq: Vec<f64> = (0..o.len()).map(|l| y[(4 * g + l) * m + c]).collect();
-                let vc = &*cols[c];
-                match o.as_mut_slice() {
-                    [o0, o1, o2, o3] => {
-                        let (y0, y1, y2, y3) = (yq[0], yq[1], yq[2], yq[3]);
-                        for ((((a, b), d), e), v) in o0
-                            .iter_mut()
-                            .zip(o1.iter_mut())
-                            .zip(o2.iter_mut())
-                            .zip(o3.iter_mut())
-                            .zip(vc)
-                        {
-                            *a += y0 * v;
-                            *b += y1 * v;
-                            *d += y2 * v;
-                            *e += y3 * v;
-                        }
+    let rows = cols[0].len();
+    let mut out = vec![0.0; rows * k];
+    for (g, og) in out.chunks_mut(4 * rows).enumerate() {
+        let mut o: Vec<&mut [f64]> = og.chunks_mut(rows).collect();
+        for c in 0..m {
+            let yq: Vec<f64> = (0..o.len()).map(|l| y[(4 * g + l) * m + c]).collect();
+            let vc = &*cols[c];
+            match o.as_mut_slice() {
+                [o0, o1, o2, o3] => {
+                    let (y0, y1, y2, y3) = (yq[0], yq[1], yq[2], yq[3]);
+                    for ((((a, b), d), e), v) in o0
+                        .iter_mut()
+                        .zip(o1.iter_mut())
+                        .zip(o2.iter_mut())
+                        .zip(o3.iter_mut())
+                        .zip(vc)
+                    {
+                        *a += y0 * v;
+                        *b += y1 * v;
+                        *d += y2 * v;
+                        *e += y3 * v;
                     }
-                    rest => {
-                        for (ol, &yl) in rest.iter_mut().zip(&yq) {
-                            if yl != 0.0 {
-                                ol.iter_mut().zip(vc).for_each(|(a, v)| *a += yl * v);
-                            }
+                }
+                rest => {
+                    for (ol, &yl) in rest.iter_mut().zip(&yq) {
+                        if yl != 0.0 {
+                            ol.iter_mut().zip(vc).for_each(|(a, v)| *a += yl * v);
                         }
                     }
                 }
             }
         }
-        for (q, o) in out.chunks(rows).enumerate() {
-            cols[q].copy_from_slice(o);
-        }
-    };
-    if n >= PARALLEL_MIN_DIM {
-        pieces.par_iter_mut().for_each(kernel);
-    } else {
-        pieces.iter_mut().for_each(kernel);
+    }
+    for (q, o) in out.chunks(rows).enumerate() {
+        cols[q].copy_from_slice(o);
     }
 }
 

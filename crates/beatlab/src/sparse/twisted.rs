@@ -35,8 +35,8 @@
 //! # Panics
 //! [`Twisted::solve`] with a right-hand side of the wrong length.
 
-use super::band::PivotFailure;
 use super::matrix::PARALLEL_MIN_DIM;
+use super::pivot::PivotFailure;
 
 /// A = NΔNᵀ of a tridiagonal A (module doc).
 #[derive(Debug, Clone)]
@@ -57,20 +57,6 @@ fn both<A: Send, B: Send>(
         rayon::join(f, g)
     } else {
         (f(), g())
-    }
-}
-
-/// Whether pivot `d` fails (module doc of `band.rs`): ≤ 0 where A must be
-/// positive definite, else exactly 0; never a non-finite one.
-fn fails(d: f64, definite: bool) -> bool {
-    !d.is_finite() || if definite { !(d > 0.0) } else { d == 0.0 }
-}
-
-fn failure(j: usize, definite: bool) -> PivotFailure {
-    if definite {
-        PivotFailure::NotPositive(j)
-    } else {
-        PivotFailure::Zero(j)
     }
 }
 
@@ -101,9 +87,7 @@ impl Twisted {
         let m_k = if k > 0 { a[2 * k - 1] } else { 0.0 };
         let p_k = if k + 1 < n { a[2 * k + 1] } else { 0.0 };
         let gamma = (-p_k).mul_add(sup, (-m_k).mul_add(sub, a[2 * k]));
-        if fails(gamma, definite) {
-            return Err(failure(k, definite));
-        }
+        PivotFailure::check(gamma, definite, k)?;
         a[2 * k] = 1.0 / gamma;
         let negative = up_negative + down_negative + usize::from(gamma < 0.0);
         Ok(Self { n, k, a, negative })
@@ -159,9 +143,7 @@ fn factor_top(top: &mut [f64], k: usize, definite: bool) -> Result<(usize, f64),
         let coupling = if i > 0 { top[2 * i - 1] } else { 0.0 };
         let m = if i > 0 { coupling / d } else { 0.0 };
         d = (-m).mul_add(coupling, top[2 * i]);
-        if fails(d, definite) {
-            return Err(failure(i, definite));
-        }
+        PivotFailure::check(d, definite, i)?;
         negative += usize::from(d < 0.0);
         if i > 0 {
             top[2 * i - 1] = m;
@@ -192,9 +174,7 @@ fn factor_bottom(
         let coupling = if i + 1 < n { bottom[q] } else { 0.0 };
         let p = if i + 1 < n { coupling / r } else { 0.0 };
         r = (-p).mul_add(coupling, bottom[q - 1]);
-        if fails(r, definite) {
-            return Err(failure(i, definite));
-        }
+        PivotFailure::check(r, definite, i)?;
         negative += usize::from(r < 0.0);
         if i + 1 < n {
             bottom[q] = p;

@@ -1,0 +1,51 @@
+//! Why a factorisation without pivoting stopped (`band.rs`, `twisted.rs`,
+//! `faer_factor.rs`): the rule that refuses a pivot, defined once.
+//!
+//! ```text
+//! positive definite A (LLᵀ kind):  refuse d_j ≤ 0 or not finite   → NotPositive(j)
+//! symmetric A (LDLᵀ kind):         refuse d_j = 0 or not finite   → Zero(j)
+//! ```
+//!
+//! j is the 0-based coordinate (original order) of the pivot.
+
+use crate::error::NumericError;
+
+/// Why a band factorisation stopped: the 0-based coordinate of the pivot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum PivotFailure {
+    /// d_j ≤ 0 (or not finite) where A must be positive definite.
+    NotPositive(usize),
+    /// d_j = 0 (or not finite).
+    Zero(usize),
+}
+
+impl From<PivotFailure> for NumericError {
+    /// The error of a failed pivot, naming no matrix or shift (callers add them).
+    fn from(failure: PivotFailure) -> Self {
+        match failure {
+            PivotFailure::NotPositive(coordinate) => NumericError::SparseNotPositiveDefinite {
+                matrix: "the matrix",
+                shift: None,
+                coordinate,
+            },
+            PivotFailure::Zero(coordinate) => NumericError::SparseZeroPivot {
+                shift: None,
+                coordinate,
+            },
+        }
+    }
+}
+
+impl PivotFailure {
+    /// The failure of pivot `d` at coordinate j, if it fails the rule of the
+    /// module doc (`definite`: A must be positive definite).
+    pub(super) fn check(d: f64, definite: bool, j: usize) -> Result<(), Self> {
+        if definite && !(d > 0.0 && d.is_finite()) {
+            Err(PivotFailure::NotPositive(j))
+        } else if !definite && (d == 0.0 || !d.is_finite()) {
+            Err(PivotFailure::Zero(j))
+        } else {
+            Ok(())
+        }
+    }
+}
