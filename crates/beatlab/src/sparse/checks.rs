@@ -95,6 +95,18 @@ pub struct Sturm {
     pub below_tau: usize,
 }
 
+/// What the checks read: the pencil (K, M), what they need of M, the
+/// factor of A = K − σM and σ (rad²/s²).
+#[derive(Clone, Copy)]
+pub(super) struct Problem<'a> {
+    pub stiffness: &'a SparseSym,
+    pub mass: &'a SparseSym,
+    pub op: &'a Mass<'a>,
+    pub info: &'a MassInfo,
+    pub factor: &'a Factor,
+    pub shift: f64,
+}
+
 /// ‖x‖₂: the plain sum of squares (vectorised, no division per entry),
 /// rescaled by the largest |x_i| only when that sum over- or underflows.
 fn norm2(x: &[f64]) -> f64 {
@@ -116,16 +128,16 @@ const BATCH: usize = 8;
 /// λ̂_1 − σ less 10⁻³ of it when A = K − σM is positive definite (its
 /// factor LLᵀ): no eigenvalue lies in (σ, λ̂_1) (Sturm check) and 10⁻³ covers
 /// λ̂_1's error, so ‖A⁻¹e‖_M ≤ ‖M⁻¹e‖_M/gap and e needs no solve.
-fn definite_gap(factor: &Factor, lambdas: &[f64], shift: f64) -> Option<f64> {
-    let gap = (lambdas[0] - shift) * (1.0 - 1e-3);
-    (factor.kind() == FactorKind::Llt && gap > 0.0).then_some(gap)
+fn definite_gap(p: &Problem<'_>, lambdas: &[f64]) -> Option<f64> {
+    let gap = (lambdas[0] - p.shift) * (1.0 - 1e-3);
+    (p.factor.kind() == FactorKind::Llt && gap > 0.0).then_some(gap)
 }
 
 /// Columns of n numbers that [`bounds`] needs per mode of a batch: R, and
 /// E unless the factor is definite and M diagonal (then only ‖M⁻¹e‖_M is
 /// needed, summed row block by row block).
-fn columns_per_mode(info: &MassInfo, factor: &Factor, lambdas: &[f64], shift: f64) -> usize {
-    if definite_gap(factor, lambdas, shift).is_some() && info.inverse_diagonal().is_some() {
+fn columns_per_mode(p: &Problem<'_>, lambdas: &[f64]) -> usize {
+    if definite_gap(p, lambdas).is_some() && p.info.inverse_diagonal().is_some() {
         1
     } else {
         2
@@ -136,24 +148,26 @@ fn columns_per_mode(info: &MassInfo, factor: &Factor, lambdas: &[f64], shift: f6
 /// (module doc; ∞ for λ̂ ≤ 0), and their backward errors η_i. `work` holds
 /// the residuals of a batch when it is long enough
 /// ([`columns_per_mode`]·n·min(BATCH, modes)); otherwise they get their own.
-#[allow(clippy::too_many_arguments)]
 fn bounds(
-    stiffness: &SparseSym,
-    mass: &SparseSym,
-    op: &Mass<'_>,
-    info: &MassInfo,
-    factor: &Factor,
-    shift: f64,
+    p: &Problem<'_>,
     lambdas: &[f64],
     vectors: &[f64],
     gram: &[f64],
     modes: &[usize],
     work: &mut [f64],
 ) -> (Vec<f64>, Vec<f64>) {
+    let Problem {
+        stiffness,
+        mass,
+        op,
+        info,
+        factor,
+        shift,
+    } = *p;
     let (n, c) = (mass.dim(), lambdas.len());
     let (kn, mn) = (stiffness.norm_fro(), mass.norm_fro());
-    let gap = definite_gap(factor, lambdas, shift);
-    let per_mode = columns_per_mode(info, factor, lambdas, shift);
+    let gap = definite_gap(p, lambdas);
+    let per_mode = columns_per_mode(p, lambdas);
     let need = per_mode * n * modes.len().min(BATCH);
     let mut own = Vec::new();
     let work = if work.len() >= need {
@@ -248,45 +262,39 @@ fn bounds(
 /// most 2 (as the dense path does). A mode is rigid only if b ≥ 1 as well
 /// as [`is_rigid_body`]: one the bound separates from 0 is certified or
 /// refused, never zeroed.
-#[allow(clippy::too_many_arguments)]
 pub(super) fn compute(
-    stiffness: &SparseSym,
-    mass: &SparseSym,
-    op: &Mass<'_>,
-    info: &MassInfo,
-    factor: &Factor,
-    shift: f64,
+    p: &Problem<'_>,
     lambdas: &mut [f64],
     vectors: &mut Vec<f64>,
     sturm: Sturm,
 ) -> Result<(SparseChecks, Vec<bool>), NumericError> {
-    let (n, c, used) = (mass.dim(), lambdas.len(), vectors.len());
-    let need = columns_per_mode(info, factor, lambdas, shift) * n * c.min(BATCH);
+    let (n, c, used) = (p.mass.dim(), lambdas.len(), vectors.len());
+    let need = columns_per_mode(p, lambdas) * n * c.min(BATCH);
     if vectors.capacity() - used >= need {
         vectors.resize(used + need, 0.0);
     }
     let (modes, work) = vectors.split_at_mut(used);
-    let out = checked(
-        stiffness, mass, op, info, factor, shift, lambdas, modes, work, sturm,
-    );
+    let out = checked(p, lambdas, modes, work, sturm);
     vectors.truncate(used);
     out
 }
 
 /// [`compute`] with the workspace apart.
-#[allow(clippy::too_many_arguments)]
 fn checked(
-    stiffness: &SparseSym,
-    mass: &SparseSym,
-    op: &Mass<'_>,
-    info: &MassInfo,
-    factor: &Factor,
-    shift: f64,
+    p: &Problem<'_>,
     lambdas: &mut [f64],
     vectors: &[f64],
     work: &mut [f64],
     sturm: Sturm,
 ) -> Result<(SparseChecks, Vec<bool>), NumericError> {
+    let Problem {
+        stiffness,
+        mass,
+        op,
+        info,
+        factor,
+        shift,
+    } = *p;
     let (n, c) = (mass.dim(), lambdas.len());
     let tolerance = residual_tolerance(n, info.condition);
     let zero_tolerance = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), info.min_eigenvalue);
@@ -295,9 +303,7 @@ fn checked(
         .map(|p| (g[p] - if p / c == p % c { 1.0 } else { 0.0 }).abs())
         .fold(0.0, f64::max);
     let all: Vec<usize> = (0..c).collect();
-    let (mut b, residuals_out) = bounds(
-        stiffness, mass, op, info, factor, shift, lambdas, vectors, &g, &all, work,
-    );
+    let (mut b, residuals_out) = bounds(p, lambdas, vectors, &g, &all, work);
     let weak: Vec<usize> = (0..c)
         .filter(|&j| {
             b[j] > RELATIVE_ACCURACY_LIMIT
@@ -314,9 +320,12 @@ fn checked(
             factor
                 .symbolic()
                 .factor_shifted(stiffness, mass, -separated, FactorKind::Llt)?;
-        let (again, _) = bounds(
-            stiffness, mass, op, info, &nearer, -separated, lambdas, vectors, &g, &weak, work,
-        );
+        let nearer = Problem {
+            factor: &nearer,
+            shift: -separated,
+            ..*p
+        };
+        let (again, _) = bounds(&nearer, lambdas, vectors, &g, &weak, work);
         for (&j, a) in weak.iter().zip(again) {
             b[j] = b[j].min(a);
         }

@@ -287,17 +287,16 @@ pub fn lowest_modes_reusing(
             lambdas.truncate(count);
             // The rest of the basis stays allocated: the checks' workspace.
             vectors.truncate(n * count);
-            let (checks, rigid_body) = checks::compute(
+            let problem = checks::Problem {
                 stiffness,
                 mass,
-                &op,
-                &info,
-                &factor,
-                sigma,
-                &mut lambdas,
-                &mut vectors,
-                sturm,
-            )?;
+                op: &op,
+                info: &info,
+                factor: &factor,
+                shift: sigma,
+            };
+            let (checks, rigid_body) =
+                checks::compute(&problem, &mut lambdas, &mut vectors, sturm)?;
             vectors.shrink_to_fit();
             return Ok(LowestModes {
                 eigenvalues: lambdas,
