@@ -156,14 +156,8 @@ fn bounds(
     modes: &[usize],
     work: &mut [f64],
 ) -> (Vec<f64>, Vec<f64>) {
-    let Problem {
-        stiffness,
-        mass,
-        op,
-        info,
-        factor,
-        shift,
-    } = *p;
+    let (stiffness, mass, op, info, factor, shift) =
+        (p.stiffness, p.mass, p.op, p.info, p.factor, p.shift);
     let (n, c) = (mass.dim(), lambdas.len());
     let (kn, mn) = (stiffness.norm_fro(), mass.norm_fro());
     let gap = definite_gap(p, lambdas);
@@ -287,14 +281,8 @@ fn checked(
     work: &mut [f64],
     sturm: Sturm,
 ) -> Result<(SparseChecks, Vec<bool>), NumericError> {
-    let Problem {
-        stiffness,
-        mass,
-        op,
-        info,
-        factor,
-        shift,
-    } = *p;
+    let (stiffness, mass, op, info, factor, shift) =
+        (p.stiffness, p.mass, p.op, p.info, p.factor, p.shift);
     let (n, c) = (mass.dim(), lambdas.len());
     let tolerance = residual_tolerance(n, info.condition);
     let zero_tolerance = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), info.min_eigenvalue);

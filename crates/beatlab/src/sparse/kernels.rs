@@ -19,7 +19,11 @@
 //! mass matrix, [`Mass::Diagonal`]); a general sparse M costs one more pass
 //! for z = Mw. Rows are processed in blocks of [`ROWS`] (in parallel for
 //! n ≥ [`PARALLEL_MIN_DIM`]) and partial sums are added in block order, so
-//! every result is the same whatever the number of threads.
+//! every result is the same whatever the number of threads. The per-block
+//! kernels of the basis (project, update, transform) are compiled for
+//! AVX-512 and AVX2 too and picked at run time (`crate::simd::dispatch!`);
+//! they hold no `mul_add` and Rust contracts nothing, so every path gives
+//! the same bits.
 
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use crate::error::{EigenFailure, NumericError};
