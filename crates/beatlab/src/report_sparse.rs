@@ -73,8 +73,7 @@ pub struct SparseModesReport {
     pub iterations: usize,
     /// Thick restarts.
     pub restarts: usize,
-    /// Lanczos steps that reorthogonalised (against the columns of the
-    /// basis with a measured component above ε^{3/4}, or all of it).
+    /// Lanczos steps that reorthogonalised against the whole basis.
     pub reorthogonalized_steps: usize,
     /// The modes, ascending.
     pub modes: Vec<SparseMode>,

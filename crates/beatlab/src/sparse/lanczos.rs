@@ -88,8 +88,7 @@ pub(super) struct Ritz {
     pub vectors: Vec<f64>,
     pub iterations: usize,
     pub restarts: usize,
-    /// Steps that reorthogonalised (against the columns of the basis with
-    /// a measured component above ε^{3/4}, or all of it).
+    /// Steps that reorthogonalised against the whole basis.
     pub full_steps: usize,
     /// max |VᵀMV − I| of the final basis (tests only).
     #[cfg(test)]
@@ -147,8 +146,7 @@ pub(super) struct Lanczos<'a> {
     /// Orthogonality estimates while T is tridiagonal (`omega.rs`); `None`:
     /// full reorthogonalisation at every step.
     pub(super) omega: Option<Omega>,
-    /// Steps that reorthogonalised (against the columns of the basis with
-    /// a measured component above ε^{3/4}, or all of it).
+    /// Steps that reorthogonalised against the whole basis.
     pub(super) full_steps: usize,
     pub(super) reorthogonalisation: Reorthogonalisation,
     /// Workspace: w, z (= Mw for a general M) and M v_j.

@@ -160,9 +160,8 @@ pub struct LowestModes {
     pub iterations: usize,
     /// Thick restarts.
     pub restarts: usize,
-    /// Lanczos steps that reorthogonalised (against the columns of the basis
-    /// with a measured component above ε^{3/4}, or all of it; the others
-    /// kept semi-orthogonality by the estimates of partial
+    /// Lanczos steps that reorthogonalised against the whole basis (the
+    /// others kept semi-orthogonality by the estimates of partial
     /// reorthogonalisation).
     pub reorthogonalized_steps: usize,
     /// Lanczos runs: 1, plus one per Sturm mismatch (missed copies of

@@ -1,6 +1,6 @@
 //! Partial reorthogonalisation (Simon 1984): estimates of the loss of
 //! M-orthogonality of the Lanczos vectors, so that a step measures and
-//! reorthogonalises against the basis only when semi-orthogonality is
+//! reorthogonalises against the whole basis only when semi-orthogonality is
 //! about to be lost.
 //!
 //! ```text
@@ -10,10 +10,7 @@
 //! ω_{j+1,j} = ψ_{j+1} = c·ε·‖T‖/β_{j+1}      (local orthogonality after w −= α_j v_j + β_j v_{j−1})
 //! max_k |ω_{j+1,k}| > √ε  ⇒  measure h = VᵀMw (one pass over the basis):
 //!     max_k |h_k|/β ≤ √ε:  keep w, ω_{j+1,k} = h_k/β ± ψ_{j+1}
-//!     otherwise:           w −= Σ_{|h_k| > ηβ} h_k v_k  (η = ε^{3/4}), ω_{j+1,k} = h'_k/β ± ψ_{j+1}
-//!                          (h'_k = h_k where not removed, else 0; if ‖w‖_M fell
-//!                          below 1/√2 of itself: a second pass against every column,
-//!                          ω_{j+1,k} = ψ_{j+1})
+//!     otherwise:           w −= V h (twice if needed), ω_{j+1,k} = ψ_{j+1}
 //! ```
 //!
 //! **Why.** Full reorthogonalisation reads the whole basis twice per step:
@@ -60,14 +57,6 @@ pub(super) const ROUNDING: f64 = 16.0;
 /// Semi-orthogonality: the largest |ω| allowed before reorthogonalising.
 pub(super) fn semi_orthogonality() -> f64 {
     f64::EPSILON.sqrt()
-}
-
-/// η = ε^{3/4}: a reorthogonalisation removes the measured components
-/// |h_k| > η·‖w‖_M and keeps the others (Simon 1984; on the 10⁶-mass
-/// chain 4–10 of up to 29 columns are above it, the loss sitting in the
-/// first Lanczos vectors, along the converged Ritz vectors).
-pub(super) fn selection() -> f64 {
-    f64::EPSILON.powf(0.75)
 }
 
 impl Omega {
@@ -120,8 +109,7 @@ impl Omega {
         self.shift(beta);
     }
 
-    /// Step j measured h_k = v_kᵀMw (k ≤ j) and kept w (or what a selective
-    /// reorthogonalisation left of it, h_k then the part not removed), of norm β_{j+1}:
+    /// Step j measured h_k = v_kᵀMw (k ≤ j) and kept w, of norm β_{j+1}:
     /// the estimates become the measured ω_{j+1,k} = h_k/β_{j+1}, each
     /// widened by ψ_{j+1} (the rounding of the measurement).
     pub fn measured(&mut self, h: &[f64], beta: f64) {

@@ -17,7 +17,7 @@
 
 use super::kernels::{dots, map2, project, subtract, update, weighted_dot, Mass};
 use super::lanczos::{Lanczos, Rng};
-use super::omega::{selection, semi_orthogonality};
+use super::omega::semi_orthogonality;
 
 /// A pass of Gram–Schmidt that leaves less than this fraction of ‖w‖_M is repeated.
 const TWICE: f64 = std::f64::consts::FRAC_1_SQRT_2;
@@ -75,12 +75,6 @@ impl Lanczos<'_> {
         if once >= TWICE * before {
             return once;
         }
-        self.again(h, once)
-    }
-
-    /// The second pass of "twice is enough", against every column of h,
-    /// after a first that left ‖w‖_M = `once`; 0 when w lies in the span.
-    fn again(&mut self, h: &mut [f64], once: f64) -> f64 {
         self.project(&[], h);
         let twice = self.update(h);
         if twice >= TWICE * once {
@@ -145,13 +139,9 @@ impl Lanczos<'_> {
     }
 
     /// w after the local recurrence `coefs` of step j and, when the
-    /// estimates of `omega.rs` ask for it, a measurement h = VᵀMw of its
-    /// orthogonality and, if it is lost, its reorthogonalisation against
-    /// the columns whose measured component exceeds [`selection`]·‖w‖_M
-    /// (Simon's selective variant: the others stay, each measured below
-    /// ε^{3/4}, and become the estimates; a second pass, if needed, takes
-    /// every column). Without estimates every step reorthogonalises fully.
-    /// Returns ‖w‖_M (0: w in the span).
+    /// estimates of `omega.rs` ask for it, a measurement of its
+    /// orthogonality and, if it is lost, the full reorthogonalisation (at
+    /// every step without estimates); returns ‖w‖_M (0: w in the span).
     pub(super) fn next_vector(&mut self, coefs: &[(usize, f64)], j: usize, alpha: f64) -> f64 {
         if self.omega.is_none() {
             self.full_steps += 1;
@@ -172,23 +162,10 @@ impl Lanczos<'_> {
             return norm;
         }
         self.full_steps += 1;
-        let eta = selection() * norm;
-        let mut kept = vec![0.0; h.len()];
-        for (hk, kk) in h.iter_mut().zip(kept.iter_mut()) {
-            if hk.abs() <= eta {
-                (*kk, *hk) = (*hk, 0.0);
-            }
+        let beta = self.reorthogonalise(&mut h, norm);
+        if let Some(omega) = self.omega.as_mut() {
+            omega.reset(beta);
         }
-        let once = self.update(&h);
-        if once >= TWICE * norm {
-            self.omega
-                .as_mut()
-                .expect("estimates")
-                .measured(&kept, once);
-            return once;
-        }
-        let beta = self.again(&mut h, once);
-        self.omega.as_mut().expect("estimates").reset(beta);
         beta
     }
 }
