@@ -19,11 +19,9 @@
 //! mass matrix, [`Mass::Diagonal`]); a general sparse M costs one more pass
 //! for z = Mw. Rows are processed in blocks of [`ROWS`] (in parallel for
 //! n ≥ [`PARALLEL_MIN_DIM`]) and partial sums are added in block order, so
-//! every result is the same whatever the number of threads. The per-block
-//! kernels of the basis (project, update, transform) are compiled for
-//! AVX-512 and AVX2 too and picked at run time (`crate::simd::dispatch!`);
-//! they hold no `mul_add` and Rust contracts nothing, so every path gives
-//! the same bits.
+//! every result is the same whatever the number of threads. project, update
+//! and transform run through `crate::simd::dispatch!` (AVX-512/AVX2; no
+//! `mul_add`, nothing contracted: the same bits on every path).
 
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use crate::error::{EigenFailure, NumericError};
@@ -286,17 +284,22 @@ pub(super) fn gram(x: &[f64], n: usize, c: usize, d: Option<&[f64]>) -> Vec<f64>
     g
 }
 
-/// In place, V[:, 0..k] ← V[:, 0..m]·Y (Y m × k column-major), row block by
-/// row block (the rows of a block of every column are independent of the
-/// other blocks).
-pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) {
-    let mut pieces: Vec<Vec<&mut [f64]>> =
-        blocks(n).iter().map(|_| Vec::with_capacity(m)).collect();
-    for col in v.chunks_mut(n).take(m) {
+/// Piece b of the first c columns (length n) of `x`: rows b·ROWS.. of each.
+pub(super) fn row_blocks(x: &mut [f64], n: usize, c: usize) -> Vec<Vec<&mut [f64]>> {
+    let mut pieces: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(ROWS)).map(|_| Vec::new()).collect();
+    for col in x.chunks_mut(n).take(c) {
         for (b, piece) in col.chunks_mut(ROWS).enumerate() {
             pieces[b].push(piece);
         }
     }
+    pieces
+}
+
+/// In place, V[:, 0..k] ← V[:, 0..m]·Y (Y m × k column-major), row block by
+/// row block (the rows of a block of every column are independent of the
+/// other blocks).
+pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) {
+    let mut pieces = row_blocks(v, n, m);
     let kernel =
         |cols: &mut Vec<&mut [f64]>| crate::simd::dispatch!(transform_block, cols, y, m, k);
     if n >= PARALLEL_MIN_DIM {

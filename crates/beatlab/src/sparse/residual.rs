@@ -19,7 +19,7 @@
 //! nor the instruction set. R and E are written in place, row block by row
 //! block: no workspace of their size.
 
-use super::kernels::{dot_lanes, ROWS};
+use super::kernels::{dot_lanes, row_blocks, ROWS};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use rayon::prelude::*;
 
@@ -153,20 +153,6 @@ pub(super) enum Bounds<'a> {
 /// The rows of one block in each of several columns.
 type Pieces<'a> = Vec<&'a mut [f64]>;
 
-/// The row blocks of the first c columns (length n) of `x`: piece b holds
-/// rows b·ROWS.. of every column, for writing block by block in parallel.
-fn row_blocks(x: &mut [f64], n: usize, c: usize) -> Vec<Pieces<'_>> {
-    let mut pieces: Vec<Pieces<'_>> = (0..n.div_ceil(ROWS))
-        .map(|_| Vec::with_capacity(c))
-        .collect();
-    for col in x.chunks_mut(n).take(c) {
-        for (b, piece) in col.chunks_mut(ROWS).enumerate() {
-            pieces[b].push(piece);
-        }
-    }
-    pieces
-}
-
 /// R = KΦ − MΦΛ (Dot2 per row, every mode of a row together so that the
 /// compensated sums run side by side) and the rounding bounds E as
 /// `bounds` says (module doc); Φ and R n × c column-major, c = λ.len().
@@ -182,13 +168,11 @@ pub(super) fn residuals(
 ) -> Vec<f64> {
     let (n, c) = (k.dim(), lambdas.len());
     let r_blocks = row_blocks(r, n, c);
-    let (e_blocks, inv_d) = match bounds {
-        Bounds::Store(e) => (Some(row_blocks(e, n, c)), None),
-        Bounds::InverseDiagonalNorms(inv_d) => (None, Some(inv_d)),
-    };
-    let mut e_blocks: Vec<Option<Pieces<'_>>> = match e_blocks {
-        Some(e) => e.into_iter().map(Some).collect(),
-        None => (0..r_blocks.len()).map(|_| None).collect(),
+    let (mut e_blocks, inv_d): (Vec<Option<Pieces<'_>>>, _) = match bounds {
+        Bounds::Store(e) => (row_blocks(e, n, c).into_iter().map(Some).collect(), None),
+        Bounds::InverseDiagonalNorms(inv_d) => {
+            (r_blocks.iter().map(|_| None).collect(), Some(inv_d))
+        }
     };
     let run = |(b, (rb, eb)): (usize, (Pieces<'_>, &mut Option<Pieces<'_>>))| {
         let mut rb = rb;
