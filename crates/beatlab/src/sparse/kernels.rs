@@ -19,10 +19,13 @@
 //! mass matrix, [`Mass::Diagonal`]); a general sparse M costs one more pass
 //! for z = Mw. Rows are processed in blocks of [`ROWS`] (in parallel for
 //! n ≥ [`PARALLEL_MIN_DIM`]) and partial sums are added in block order, so
-//! every result is the same whatever the number of threads. project, update
-//! and transform run through `crate::simd::dispatch!` (AVX-512/AVX2; no
+//! every result is the same whatever the number of threads. Dot products
+//! against columns and updates by columns take four columns per pass
+//! (`columns.rs`: the same bits as one at a time). project, update and
+//! transform run through `crate::simd::dispatch!` (AVX-512/AVX2; no
 //! `mul_add`, nothing contracted: the same bits on every path).
 
+use super::columns::{axpys, column_dots};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use crate::error::{EigenFailure, NumericError};
 use rayon::prelude::*;
@@ -154,21 +157,13 @@ pub(super) fn weighted_dot(a: &[f64], b: &[f64], d: Option<&[f64]>) -> f64 {
 /// h_c = v_cᵀz for c < h.len() (columns of length n).
 pub(super) fn dots(v: &[f64], n: usize, z: &[f64], h: &mut [f64]) {
     let parts = per_block(n, |r| {
-        (0..h.len())
-            .map(|c| dot_lanes(&v[c * n + r.start..c * n + r.end], &z[r.clone()]))
-            .collect::<Vec<_>>()
+        let mut out = vec![0.0; h.len()];
+        column_dots(v, n, r.start, &z[r], &mut out);
+        out
     });
     h.fill(0.0);
     for p in parts {
         h.iter_mut().zip(p).for_each(|(a, b)| *a += b);
-    }
-}
-
-#[inline(always)]
-fn axpys(v: &[f64], n: usize, coefs: &[(usize, f64)], start: usize, wb: &mut [f64]) {
-    for &(c, h) in coefs {
-        let col = &v[c * n + start..c * n + start + wb.len()];
-        wb.iter_mut().zip(col).for_each(|(wi, vi)| *wi -= h * vi);
     }
 }
 
@@ -218,10 +213,9 @@ fn project_block(
         .zip(wb.iter().zip(&d[s..]))
         .for_each(|(zi, (a, b))| *zi = a * b);
     let z = &*z;
-    let mut out: Vec<f64> = (0..cols)
-        .map(|c| dot_lanes(&v[c * n + s..c * n + s + wb.len()], z))
-        .collect();
-    out.push(dot_lanes(wb, z));
+    let mut out = vec![0.0; cols + 1];
+    column_dots(v, n, s, z, &mut out[..cols]);
+    out[cols] = dot_lanes(wb, z);
     out
 }
 

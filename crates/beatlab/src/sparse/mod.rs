@@ -66,6 +66,7 @@
 
 mod band;
 mod checks;
+mod columns;
 mod factor;
 mod faer_factor;
 mod kernels;

@@ -19,7 +19,8 @@
 //! nor the instruction set. R and E are written in place, row block by row
 //! block: no workspace of their size.
 
-use super::kernels::{dot_lanes, row_blocks, ROWS};
+use super::columns::column_dots;
+use super::kernels::{row_blocks, ROWS};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use rayon::prelude::*;
 
@@ -224,11 +225,8 @@ pub(super) fn residual_gram(k: &SparseSym, m: &SparseSym, lambdas: &[f64], x: &[
         let mut pieces: Vec<&mut [f64]> = rb.chunks_mut(len).collect();
         residual_block(k, m, lambdas, x, s, len, &mut pieces, &mut RowBounds::Skip);
         let mut g = vec![0.0; c * c];
-        for j in 0..c {
-            for i in 0..c {
-                g[j * c + i] =
-                    dot_lanes(&x[i * n + s..i * n + s + len], &rb[j * len..(j + 1) * len]);
-            }
+        for (j, gj) in g.chunks_mut(c).enumerate() {
+            column_dots(x, n, s, &rb[j * len..(j + 1) * len], gj);
         }
         g
     };
