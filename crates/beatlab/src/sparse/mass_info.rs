@@ -19,6 +19,7 @@ use super::kernels::{weighted_dot, Mass};
 use super::matrix::SparseSym;
 use super::FactorKind;
 use crate::error::NumericError;
+use rayon::prelude::*;
 
 /// What the checks need of M: λ_min, κ, and M⁻¹ (1/d, or a factor).
 pub(super) struct MassInfo {
@@ -35,13 +36,21 @@ impl MassInfo {
             coordinate,
         };
         if let Mass::Diagonal(d) = op {
-            if let Some(i) = d.iter().position(|&x| !(x > 0.0)) {
+            if let Some(i) = d.par_iter().position_first(|&x| !(x > 0.0)) {
                 return Err(not_pd(i));
             }
+            // min and max do not depend on the order: the same on any threads.
             let (lo, hi) = d
-                .iter()
-                .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
-            let inverse = d.iter().map(|x| 1.0 / x).collect();
+                .par_iter()
+                .fold(
+                    || (f64::INFINITY, 0.0f64),
+                    |(l, h), &x| (l.min(x), h.max(x)),
+                )
+                .reduce(
+                    || (f64::INFINITY, 0.0f64),
+                    |(l, h), (a, b)| (l.min(a), h.max(b)),
+                );
+            let inverse = d.par_iter().map(|x| 1.0 / x).collect();
             return Ok(Self {
                 min_eigenvalue: lo,
                 condition: hi / lo,

@@ -319,20 +319,32 @@ impl SparseSym {
 
     /// The diagonal a_ii.
     pub fn diagonal(&self) -> Vec<f64> {
-        (0..self.n)
-            .map(|j| {
-                let (rows, vals) = self.col(j);
-                rows.binary_search(&j).map_or(0.0, |p| vals[p])
-            })
-            .collect()
+        let entry = |j: usize| {
+            let (rows, vals) = self.col(j);
+            rows.binary_search(&j).map_or(0.0, |p| vals[p])
+        };
+        if self.n >= PARALLEL_MIN_DIM {
+            (0..self.n)
+                .into_par_iter()
+                .with_min_len(CHUNK)
+                .map(entry)
+                .collect()
+        } else {
+            (0..self.n).map(entry).collect()
+        }
     }
 
     /// Whether every stored off-diagonal entry is zero.
     pub fn is_diagonal(&self) -> bool {
-        (0..self.n).all(|j| {
+        let plain = |j: usize| {
             let (rows, vals) = self.col(j);
             rows.iter().zip(vals).all(|(&i, &v)| i == j || v == 0.0)
-        })
+        };
+        if self.n >= PARALLEL_MIN_DIM {
+            (0..self.n).into_par_iter().with_min_len(CHUNK).all(plain)
+        } else {
+            (0..self.n).all(plain)
+        }
     }
 
     /// The Frobenius norm ‖A‖_F = √(Σ a_ij²) (≥ ‖A‖₂).
