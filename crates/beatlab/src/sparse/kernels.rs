@@ -257,12 +257,13 @@ pub(super) fn gram(x: &[f64], n: usize, c: usize, d: Option<&[f64]>) -> Vec<f64>
         }
         let mut g = vec![0.0; c * c];
         for j in 0..c {
-            for i in 0..=j {
-                g[j * c + i] = dot_lanes(
-                    &x[i * n + r.start..i * n + r.end],
-                    &ys[j * len..(j + 1) * len],
-                );
-            }
+            column_dots(
+                x,
+                n,
+                r.start,
+                &ys[j * len..(j + 1) * len],
+                &mut g[j * c..=j * c + j],
+            );
         }
         g
     });
