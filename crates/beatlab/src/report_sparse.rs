@@ -27,7 +27,6 @@ use crate::modal::BeatPeriod;
 use crate::model::Model;
 use crate::report::Shapes;
 use crate::sparse::{lowest_modes_reusing, Shift, SparseChecks, SparseSym, SymbolicFactor};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -228,10 +227,7 @@ fn lowest_shift(m: &SparseSym, k: &SparseSym) -> Shift {
         return Shift::Zero;
     }
     let mass = m.diagonal();
-    // A minimum does not depend on the order: the same on any threads.
     let g = (0..k.dim())
-        .into_par_iter()
-        .with_min_len(1 << 13)
         .map(|j| {
             let (rows, vals) = k.col(j);
             let (mut d, mut off) = (0.0, 0.0);
@@ -244,7 +240,7 @@ fn lowest_shift(m: &SparseSym, k: &SparseSym) -> Shift {
             }
             (d - off) / mass[j]
         })
-        .reduce(|| f64::INFINITY, f64::min);
+        .fold(f64::INFINITY, f64::min);
     if g.is_finite() && g > 0.0 {
         Shift::Below((1.0 - 1e-3) * g)
     } else {

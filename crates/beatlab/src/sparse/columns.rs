@@ -1,6 +1,7 @@
 //! The two basis kernels of Gram–Schmidt on one row block, four columns of
 //! the basis at a time: dot products h_c = v_cᵀz and the update
-//! w ← w − Σ_c a_c v_c, for `kernels.rs` (project, update, subtract, dots).
+//! w ← w − Σ_c a_c v_c, for `kernels.rs` (project, update, subtract, dots,
+//! gram) and `residual.rs` (XᵀR).
 //!
 //! ```text
 //! v: column-major, column c = v[c·n .. (c+1)·n]; a block is rows s .. s + len

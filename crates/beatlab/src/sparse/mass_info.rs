@@ -16,7 +16,7 @@
 
 use super::factor::{Factor, SymbolicFactor};
 use super::kernels::{weighted_dot, Mass};
-use super::matrix::SparseSym;
+use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use super::FactorKind;
 use crate::error::NumericError;
 use rayon::prelude::*;
@@ -36,12 +36,13 @@ impl MassInfo {
             coordinate,
         };
         if let Mass::Diagonal(d) = op {
-            if let Some(i) = d.par_iter().position_first(|&x| !(x > 0.0)) {
+            // In parallel for large n only (pieces of at least
+            // PARALLEL_MIN_DIM); min and max do not depend on the order.
+            let par = || d.par_iter().with_min_len(PARALLEL_MIN_DIM);
+            if let Some(i) = par().position_first(|&x| !(x > 0.0)) {
                 return Err(not_pd(i));
             }
-            // min and max do not depend on the order: the same on any threads.
-            let (lo, hi) = d
-                .par_iter()
+            let (lo, hi) = par()
                 .fold(
                     || (f64::INFINITY, 0.0f64),
                     |(l, h), &x| (l.min(x), h.max(x)),
@@ -50,7 +51,7 @@ impl MassInfo {
                     || (f64::INFINITY, 0.0f64),
                     |(l, h), (a, b)| (l.min(a), h.max(b)),
                 );
-            let inverse = d.par_iter().map(|x| 1.0 / x).collect();
+            let inverse = par().map(|x| 1.0 / x).collect();
             return Ok(Self {
                 min_eigenvalue: lo,
                 condition: hi / lo,
