@@ -47,15 +47,16 @@ use rayon::prelude::*;
 
 /// The half-bandwidth b = max |i − j| over the stored entries of `a`.
 pub(super) fn bandwidth(a: &SparseSym) -> usize {
-    let below = |j: usize| {
-        let (rows, _) = a.col(j);
-        rows.last().map_or(0, |&i| i.saturating_sub(j))
-    };
-    if a.dim() >= PARALLEL_MIN_DIM {
-        (0..a.dim()).into_par_iter().map(below).max().unwrap_or(0)
-    } else {
-        (0..a.dim()).map(below).max().unwrap_or(0)
-    }
+    // In parallel for large n only (pieces of at least PARALLEL_MIN_DIM).
+    (0..a.dim())
+        .into_par_iter()
+        .with_min_len(PARALLEL_MIN_DIM)
+        .map(|j| {
+            let (rows, _) = a.col(j);
+            rows.last().map_or(0, |&i| i.saturating_sub(j))
+        })
+        .max()
+        .unwrap_or(0)
 }
 
 /// Whether a band of half-width b in dimension n is at least half full

@@ -319,32 +319,26 @@ impl SparseSym {
 
     /// The diagonal a_ii.
     pub fn diagonal(&self) -> Vec<f64> {
-        let entry = |j: usize| {
-            let (rows, vals) = self.col(j);
-            rows.binary_search(&j).map_or(0.0, |p| vals[p])
-        };
-        if self.n >= PARALLEL_MIN_DIM {
-            (0..self.n)
-                .into_par_iter()
-                .with_min_len(CHUNK)
-                .map(entry)
-                .collect()
-        } else {
-            (0..self.n).map(entry).collect()
-        }
+        // In parallel for large n only (pieces of at least PARALLEL_MIN_DIM).
+        (0..self.n)
+            .into_par_iter()
+            .with_min_len(PARALLEL_MIN_DIM)
+            .map(|j| {
+                let (rows, vals) = self.col(j);
+                rows.binary_search(&j).map_or(0.0, |p| vals[p])
+            })
+            .collect()
     }
 
     /// Whether every stored off-diagonal entry is zero.
     pub fn is_diagonal(&self) -> bool {
-        let plain = |j: usize| {
-            let (rows, vals) = self.col(j);
-            rows.iter().zip(vals).all(|(&i, &v)| i == j || v == 0.0)
-        };
-        if self.n >= PARALLEL_MIN_DIM {
-            (0..self.n).into_par_iter().with_min_len(CHUNK).all(plain)
-        } else {
-            (0..self.n).all(plain)
-        }
+        (0..self.n)
+            .into_par_iter()
+            .with_min_len(PARALLEL_MIN_DIM)
+            .all(|j| {
+                let (rows, vals) = self.col(j);
+                rows.iter().zip(vals).all(|(&i, &v)| i == j || v == 0.0)
+            })
     }
 
     /// The Frobenius norm ‖A‖_F = √(Σ a_ij²) (≥ ‖A‖₂).
