@@ -156,10 +156,8 @@ fn bounds(
     modes: &[usize],
     work: &mut [f64],
 ) -> (Vec<f64>, Vec<f64>) {
-    let (stiffness, mass, op, info, factor, shift) =
-        (p.stiffness, p.mass, p.op, p.info, p.factor, p.shift);
-    let (n, c) = (mass.dim(), lambdas.len());
-    let (kn, mn) = (stiffness.norm_fro(), mass.norm_fro());
+    let (n, c) = (p.mass.dim(), lambdas.len());
+    let (kn, mn) = (p.stiffness.norm_fro(), p.mass.norm_fro());
     let gap = definite_gap(p, lambdas);
     let per_mode = columns_per_mode(p, lambdas);
     let need = per_mode * n * modes.len().min(BATCH);
@@ -186,17 +184,17 @@ fn bounds(
         let lam: Vec<f64> = batch.iter().map(|&j| lambdas[j]).collect();
         let re = &mut work[..per_mode * n * b];
         let (r, e) = re.split_at_mut(n * b);
-        let e_norms = match info.inverse_diagonal().filter(|_| per_mode == 1) {
+        let e_norms = match p.info.inverse_diagonal().filter(|_| per_mode == 1) {
             Some(inv_d) => residuals(
-                stiffness,
-                mass,
+                p.stiffness,
+                p.mass,
                 &lam,
                 &phi,
                 r,
                 Bounds::InverseDiagonalNorms(inv_d),
             ),
             None => {
-                residuals(stiffness, mass, &lam, &phi, r, Bounds::Store(e));
+                residuals(p.stiffness, p.mass, &lam, &phi, r, Bounds::Store(e));
                 Vec::new()
             }
         };
@@ -209,20 +207,21 @@ fn bounds(
             });
         }
         // ‖M⁻¹r‖_M, then ‖M⁻¹e‖_M (stored E, or its norms summed by rows).
-        let mut m_inv = info.inverse_norms(re, per_mode * b);
+        let mut m_inv = p.info.inverse_norms(re, per_mode * b);
         m_inv.extend(e_norms);
         let solved = if gap.is_some() { b } else { 2 * b };
-        factor.solve_columns_in_place(&mut re[..solved * n], solved);
+        p.factor
+            .solve_columns_in_place(&mut re[..solved * n], solved);
         for (q, &j) in batch.iter().enumerate() {
             let lambda = lam[q];
             let pn = gram[j * c + j].max(0.0).sqrt();
             let e_part = match gap {
                 Some(gap) => m_inv[b + q] / gap,
-                None => op.norm(&re[(b + q) * n..(b + q + 1) * n], &mut z),
+                None => p.op.norm(&re[(b + q) * n..(b + q + 1) * n], &mut z),
             };
-            let a_inv = op.norm(&re[q * n..(q + 1) * n], &mut z) + e_part;
-            let amplification = if shift != 0.0 {
-                (lambda - shift).abs() / lambda.abs()
+            let a_inv = p.op.norm(&re[q * n..(q + 1) * n], &mut z) + e_part;
+            let amplification = if p.shift != 0.0 {
+                (lambda - p.shift).abs() / lambda.abs()
             } else {
                 1.0
             };
@@ -281,14 +280,13 @@ fn checked(
     work: &mut [f64],
     sturm: Sturm,
 ) -> Result<(SparseChecks, Vec<bool>), NumericError> {
-    let (stiffness, mass, op, info, factor, shift) =
-        (p.stiffness, p.mass, p.op, p.info, p.factor, p.shift);
-    let (n, c) = (mass.dim(), lambdas.len());
-    let tolerance = residual_tolerance(n, info.condition);
-    let zero_tolerance = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), info.min_eigenvalue);
-    let g = mass_gram(op, vectors, n, c);
+    let (n, c) = (p.mass.dim(), lambdas.len());
+    let tolerance = residual_tolerance(n, p.info.condition);
+    let zero_tolerance =
+        zero_eigenvalue_tolerance(n, p.stiffness.norm_fro(), p.info.min_eigenvalue);
+    let g = mass_gram(p.op, vectors, n, c);
     let orthogonality_max = (0..c * c)
-        .map(|p| (g[p] - if p / c == p % c { 1.0 } else { 0.0 }).abs())
+        .map(|q| (g[q] - if q / c == q % c { 1.0 } else { 0.0 }).abs())
         .fold(0.0, f64::max);
     let all: Vec<usize> = (0..c).collect();
     let (mut b, residuals_out) = bounds(p, lambdas, vectors, &g, &all, work);
@@ -296,7 +294,7 @@ fn checked(
         .filter(|&j| {
             b[j] > RELATIVE_ACCURACY_LIMIT
                 && b[j] < 1.0
-                && (lambdas[j] - shift).abs() > 2.0 * lambdas[j].abs()
+                && (lambdas[j] - p.shift).abs() > 2.0 * lambdas[j].abs()
         })
         .collect();
     let separated = (0..c)
@@ -305,9 +303,9 @@ fn checked(
         .fold(f64::INFINITY, f64::min);
     if !weak.is_empty() && separated.is_finite() {
         let nearer =
-            factor
+            p.factor
                 .symbolic()
-                .factor_shifted(stiffness, mass, -separated, FactorKind::Llt)?;
+                .factor_shifted(p.stiffness, p.mass, -separated, FactorKind::Llt)?;
         let nearer = Problem {
             factor: &nearer,
             shift: -separated,
@@ -351,7 +349,7 @@ fn checked(
         tolerance,
         relative_bounds,
         relative_limit: RELATIVE_ACCURACY_LIMIT,
-        mass_condition: info.condition,
+        mass_condition: p.info.condition,
         zero_tolerance,
         sturm,
     };

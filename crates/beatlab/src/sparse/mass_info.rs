@@ -42,15 +42,8 @@ impl MassInfo {
             if let Some(i) = par().position_first(|&x| !(x > 0.0)) {
                 return Err(not_pd(i));
             }
-            let (lo, hi) = par()
-                .fold(
-                    || (f64::INFINITY, 0.0f64),
-                    |(l, h), &x| (l.min(x), h.max(x)),
-                )
-                .reduce(
-                    || (f64::INFINITY, 0.0f64),
-                    |(l, h), (a, b)| (l.min(a), h.max(b)),
-                );
+            let lo = par().copied().reduce(|| f64::INFINITY, f64::min);
+            let hi = par().copied().reduce(|| 0.0, f64::max);
             let inverse = par().map(|x| 1.0 / x).collect();
             return Ok(Self {
                 min_eigenvalue: lo,
