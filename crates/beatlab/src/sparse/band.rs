@@ -42,7 +42,7 @@
 use super::matrix::PARALLEL_MIN_DIM;
 use super::pivot::PivotFailure;
 use super::twisted::Twisted;
-use super::SparseSym;
+use super::{FactorKind, SparseSym};
 use rayon::prelude::*;
 
 /// The half-bandwidth b = max |i − j| over the stored entries of `a`.
@@ -121,17 +121,17 @@ impl Band {
     }
 
     /// LDLᵀ of the band `a` (n·(b + 1) values, [`Band`]'s storage), in
-    /// place; `definite` refuses d_j ≤ 0.
+    /// place; the LLᵀ `kind` refuses d_j ≤ 0.
     pub fn factor(
         n: usize,
         b: usize,
         mut a: Vec<f64>,
-        definite: bool,
+        kind: FactorKind,
     ) -> Result<Self, PivotFailure> {
         let s = b + 1;
         assert_eq!(a.len(), n * s, "band storage");
         if b == 1 {
-            return Twisted::factor(n, a, definite).map(Band::Tridiagonal);
+            return Twisted::factor(n, a, kind).map(Band::Tridiagonal);
         }
         let mut inv_d = vec![0.0; n];
         let mut negative = 0;
@@ -144,7 +144,7 @@ impl Band {
                 }
             }
             let d = a[j * s];
-            PivotFailure::check(d, definite, j)?;
+            PivotFailure::check(d, kind, j)?;
             negative += usize::from(d < 0.0);
             let inv = 1.0 / d;
             inv_d[j] = inv;
@@ -244,11 +244,14 @@ mod tests {
     fn solves_are_backward_stable_for_every_bandwidth() {
         let n = 300;
         for b in [0, 1, 2, 5] {
-            for (shift, definite) in [(0.0, true), (2.0 * b as f64 + 2.5, false)] {
+            for (shift, kind) in [
+                (0.0, FactorKind::Llt),
+                (2.0 * b as f64 + 2.5, FactorKind::Ldlt),
+            ] {
                 let a = band_matrix(n, b, shift);
                 assert_eq!(bandwidth(&a), b);
                 let vals = Band::values(1.0, &a, 0.0, &a, b).unwrap();
-                let f = Band::factor(n, b, vals, definite).unwrap();
+                let f = Band::factor(n, b, vals, kind).unwrap();
                 let r = residual(&a, &f);
                 assert!(r <= 64.0 * (b + 1) as f64 * f64::EPSILON, "b {b}: {r:e}");
             }
@@ -276,7 +279,7 @@ mod tests {
                 })
                 .count();
             let vals = Band::values(1.0, &k, -sigma, &m, 1).unwrap();
-            let f = Band::factor(n, 1, vals, false).unwrap();
+            let f = Band::factor(n, 1, vals, FactorKind::Ldlt).unwrap();
             assert_eq!(f.negative_pivots(), below, "σ = {sigma}");
             let vals = Band::values(1.0, &k, -sigma, &m, 1).unwrap();
             // The first non-positive pivot of the twisted factorisation
@@ -296,7 +299,7 @@ mod tests {
                 .or((k + 1..n).rev().find(|&i| !(pivot(n - 1 - i) > 0.0)))
                 .unwrap_or(k);
             assert_eq!(
-                Band::factor(n, 1, vals, true).err(),
+                Band::factor(n, 1, vals, FactorKind::Llt).err(),
                 Some(PivotFailure::NotPositive(first))
             );
         }
@@ -309,7 +312,7 @@ mod tests {
         let mut vals = Band::values(1.0, &a, 0.0, &a, 1).unwrap();
         vals[0] = 0.0;
         assert_eq!(
-            Band::factor(10, 1, vals, false).err(),
+            Band::factor(10, 1, vals, FactorKind::Ldlt).err(),
             Some(PivotFailure::Zero(0))
         );
     }

@@ -229,7 +229,7 @@ impl SymbolicFactor {
             return Err(mismatch());
         }
         let values = Band::values(alpha, k, beta, m, bandwidth).ok_or_else(mismatch)?;
-        let band = Band::factor(n, bandwidth, values, kind == FactorKind::Llt)?;
+        let band = Band::factor(n, bandwidth, values, kind)?;
         Ok(Factor {
             symbolic: self.clone(),
             kind,

@@ -8,6 +8,7 @@
 //!
 //! j is the 0-based coordinate (original order) of the pivot.
 
+use super::FactorKind;
 use crate::error::NumericError;
 
 /// Why a band factorisation stopped: the 0-based coordinate of the pivot.
@@ -38,14 +39,12 @@ impl From<PivotFailure> for NumericError {
 
 impl PivotFailure {
     /// The failure of pivot `d` at coordinate j, if it fails the rule of the
-    /// module doc (`definite`: A must be positive definite).
-    pub(super) fn check(d: f64, definite: bool, j: usize) -> Result<(), Self> {
-        if definite && !(d > 0.0 && d.is_finite()) {
-            Err(PivotFailure::NotPositive(j))
-        } else if !definite && (d == 0.0 || !d.is_finite()) {
-            Err(PivotFailure::Zero(j))
-        } else {
-            Ok(())
+    /// module doc for a factorisation of `kind`.
+    pub(super) fn check(d: f64, kind: FactorKind, j: usize) -> Result<(), Self> {
+        match kind {
+            FactorKind::Llt if !(d > 0.0 && d.is_finite()) => Err(PivotFailure::NotPositive(j)),
+            FactorKind::Ldlt if d == 0.0 || !d.is_finite() => Err(PivotFailure::Zero(j)),
+            _ => Ok(()),
         }
     }
 }

@@ -37,6 +37,7 @@
 
 use super::matrix::PARALLEL_MIN_DIM;
 use super::pivot::PivotFailure;
+use super::FactorKind;
 
 /// A = NΔNᵀ of a tridiagonal A (module doc).
 #[derive(Debug, Clone)]
@@ -62,10 +63,10 @@ fn both<A: Send, B: Send>(
 
 impl Twisted {
     /// NΔNᵀ of the tridiagonal in band storage `a` (a[2i] = a_ii, a[2i + 1]
-    /// = a_{i+1,i}, length 2n), in place; `definite` refuses Δ_i ≤ 0. A
+    /// = a_{i+1,i}, length 2n), in place; the LLᵀ `kind` refuses Δ_i ≤ 0. A
     /// failing pivot is reported from the top half first (the lowest
     /// coordinate), then the bottom half (the highest), then the twist.
-    pub fn factor(n: usize, mut a: Vec<f64>, definite: bool) -> Result<Self, PivotFailure> {
+    pub fn factor(n: usize, mut a: Vec<f64>, kind: FactorKind) -> Result<Self, PivotFailure> {
         assert_eq!(a.len(), 2 * n, "tridiagonal storage");
         if n == 0 {
             return Ok(Self {
@@ -79,15 +80,15 @@ impl Twisted {
         let (top, bottom) = a.split_at_mut(2 * k + 1);
         let (up, down) = both(
             n,
-            || crate::simd::dispatch!(factor_top, top, k, definite),
-            || crate::simd::dispatch!(factor_bottom, bottom, n, k, definite),
+            || crate::simd::dispatch!(factor_top, top, k, kind),
+            || crate::simd::dispatch!(factor_bottom, bottom, n, k, kind),
         );
         let (up_negative, sub) = up?;
         let (down_negative, sup) = down?;
         let m_k = if k > 0 { a[2 * k - 1] } else { 0.0 };
         let p_k = if k + 1 < n { a[2 * k + 1] } else { 0.0 };
         let gamma = (-p_k).mul_add(sup, (-m_k).mul_add(sub, a[2 * k]));
-        PivotFailure::check(gamma, definite, k)?;
+        PivotFailure::check(gamma, kind, k)?;
         a[2 * k] = 1.0 / gamma;
         let negative = up_negative + down_negative + usize::from(gamma < 0.0);
         Ok(Self { n, k, a, negative })
@@ -137,13 +138,13 @@ impl Twisted {
 /// The top half of [`Twisted::factor`] on a[0..=2k]: LDLᵀ of rows 0..k, then
 /// m_k; returns the negative pivots and a_{k,k−1}, or the first failure.
 #[inline(always)]
-fn factor_top(top: &mut [f64], k: usize, definite: bool) -> Result<(usize, f64), PivotFailure> {
+fn factor_top(top: &mut [f64], k: usize, kind: FactorKind) -> Result<(usize, f64), PivotFailure> {
     let (mut negative, mut d, mut sub) = (0, 0.0, 0.0);
     for i in 0..k {
         let coupling = if i > 0 { top[2 * i - 1] } else { 0.0 };
         let m = if i > 0 { coupling / d } else { 0.0 };
         d = (-m).mul_add(coupling, top[2 * i]);
-        PivotFailure::check(d, definite, i)?;
+        PivotFailure::check(d, kind, i)?;
         negative += usize::from(d < 0.0);
         if i > 0 {
             top[2 * i - 1] = m;
@@ -165,7 +166,7 @@ fn factor_bottom(
     bottom: &mut [f64],
     n: usize,
     k: usize,
-    definite: bool,
+    kind: FactorKind,
 ) -> Result<(usize, f64), PivotFailure> {
     // bottom[q] is a[2k + 1 + q]: a_ii at q = 2(i − k) − 1, a_{i+1,i} at 2(i − k).
     let (mut negative, mut r, mut sup) = (0, 0.0, 0.0);
@@ -174,7 +175,7 @@ fn factor_bottom(
         let coupling = if i + 1 < n { bottom[q] } else { 0.0 };
         let p = if i + 1 < n { coupling / r } else { 0.0 };
         r = (-p).mul_add(coupling, bottom[q - 1]);
-        PivotFailure::check(r, definite, i)?;
+        PivotFailure::check(r, kind, i)?;
         negative += usize::from(r < 0.0);
         if i + 1 < n {
             bottom[q] = p;
@@ -275,10 +276,10 @@ mod tests {
     #[test]
     fn solves_are_backward_stable_at_every_size_and_on_one_core_or_two() {
         for n in [1, 2, 3, 4, 7, 100, PARALLEL_MIN_DIM + 5] {
-            for shift in [0.0, 2.7] {
+            for (shift, kind) in [(0.0, FactorKind::Llt), (2.7, FactorKind::Ldlt)] {
                 let d: Vec<f64> = (0..n).map(|i| 3.0 + (i % 3) as f64 - shift).collect();
                 let e: Vec<f64> = (0..n - 1).map(|i| -1.0 + 0.2 * (i % 5) as f64).collect();
-                let f = Twisted::factor(n, storage(&d, &e), shift == 0.0).unwrap();
+                let f = Twisted::factor(n, storage(&d, &e), kind).unwrap();
                 let r = residual(&d, &e, &f);
                 assert!(r <= 32.0 * f64::EPSILON, "n {n}, shift {shift}: {r:e}");
                 // One thread: the same bits.
@@ -306,7 +307,7 @@ mod tests {
                     })
                     .count();
                 let a = storage(&vec![2.0 - sigma; n], &vec![-1.0; n - 1]);
-                let f = Twisted::factor(n, a, false).unwrap();
+                let f = Twisted::factor(n, a, FactorKind::Ldlt).unwrap();
                 assert_eq!(f.negative_pivots(), below, "n {n}, σ = {sigma}");
             }
         }
@@ -319,17 +320,26 @@ mod tests {
         let mut top = d.clone();
         top[2] = -1.0;
         top[8] = -1.0;
-        let fail = |d: &[f64], definite| Twisted::factor(n, storage(d, &e), definite).err();
-        assert_eq!(fail(&top, true), Some(PivotFailure::NotPositive(2)));
+        let fail = |d: &[f64], kind| Twisted::factor(n, storage(d, &e), kind).err();
+        assert_eq!(
+            fail(&top, FactorKind::Llt),
+            Some(PivotFailure::NotPositive(2))
+        );
         let mut bottom = d.clone();
         bottom[8] = -1.0;
-        assert_eq!(fail(&bottom, true), Some(PivotFailure::NotPositive(8)));
+        assert_eq!(
+            fail(&bottom, FactorKind::Llt),
+            Some(PivotFailure::NotPositive(8))
+        );
         // Only the twist: γ_5 = a_55 − 1/d_4 − 1/r_6, d_4 = 6/5 and r_6 = 5/4.
         let mut twist = d.clone();
         twist[5] = 5.0 / 6.0 + 4.0 / 5.0 - 1e-3;
-        assert_eq!(fail(&twist, true), Some(PivotFailure::NotPositive(5)));
+        assert_eq!(
+            fail(&twist, FactorKind::Llt),
+            Some(PivotFailure::NotPositive(5))
+        );
         let mut zero = d;
         zero[0] = 0.0;
-        assert_eq!(fail(&zero, false), Some(PivotFailure::Zero(0)));
+        assert_eq!(fail(&zero, FactorKind::Ldlt), Some(PivotFailure::Zero(0)));
     }
 }
