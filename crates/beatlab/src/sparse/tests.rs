@@ -2,8 +2,9 @@
 //! products), the factorisations (orderings, solves, inertia, errors), the
 //! kernels (against naive loops, and the same bits whatever the number of
 //! threads), the compensated residual (against exact integer arithmetic),
-//! the Lanczos (restarts, locking) and the entry point's refusals. Numeric
-//! assertions are in residual form with c·n·ε tolerances.
+//! the Lanczos (restarts, locking, partial reorthogonalisation:
+//! `tests_lanczos.rs`) and the entry point's refusals. Numeric assertions are
+//! in residual form with c·n·ε tolerances.
 
 use super::faer_factor::fill_free;
 use super::kernels::{dots, gram, project, subtract, transform, update, ROWS};
@@ -11,6 +12,9 @@ use super::lanczos::{Lanczos, Reorthogonalisation, Rng};
 use super::residual::{residuals, Bounds};
 use super::*;
 use crate::error::NumericError;
+
+#[path = "tests_lanczos.rs"]
+mod lanczos;
 
 /// The 5-point Laplacian of an a × b grid plus `shift`·I (rows y fastest).
 fn grid(a: usize, b: usize, shift: f64) -> SparseSym {
@@ -296,104 +300,6 @@ fn compensated_residual_is_exact_where_plain_arithmetic_cancels() {
         let exact = exact as f64 * 2f64.powi(-85);
         assert!((r[p] - exact).abs() <= e[p], "row {p}: {} vs {exact}", r[p]);
         assert!(e[p] <= 4.0 * f64::EPSILON * exact.abs() + 1e-40);
-    }
-}
-
-#[test]
-fn lanczos_restarts_lock_and_extend_a_locked_set() {
-    // K = diag(1…n), M = I: θ_i = 1/i; a small basis forces restarts.
-    let n = 400;
-    let k = SparseSym::from_diagonal(&(1..=n).map(|i| i as f64).collect::<Vec<_>>()).unwrap();
-    let m = SparseSym::from_diagonal(&vec![1.0; n]).unwrap();
-    let s = SymbolicFactor::new(&SparseSym::combine(1.0, &k, 0.0, &m)).unwrap();
-    let f = s.factor_shifted(&k, &m, 0.0, FactorKind::Llt).unwrap();
-    let op = kernels::Mass::new(&m);
-    let mut rng = Rng::new();
-    let ritz = Lanczos::new(&f, &op, n, 9).run(4, None, &mut rng).unwrap();
-    assert!(ritz.restarts > 0);
-    for (i, t) in ritz.theta.iter().enumerate() {
-        assert!((t - 1.0 / (i + 1) as f64).abs() < 1e-13, "θ_{i} = {t}");
-    }
-    // Locked: the first two; the run must find the next two.
-    let locked = (ritz.theta[..2].to_vec(), ritz.vectors[..2 * n].to_vec());
-    let more = Lanczos::new(&f, &op, n, 12)
-        .run(4, Some((&locked.0, &locked.1)), &mut rng)
-        .unwrap();
-    assert!((more.theta[2] - 1.0 / 3.0).abs() < 1e-13 && (more.theta[3] - 0.25).abs() < 1e-13);
-    // The same input gives the same bits.
-    let again = Lanczos::new(&f, &op, n, 9)
-        .run(4, None, &mut Rng::new())
-        .unwrap();
-    assert_eq!(again.theta, ritz.theta);
-}
-
-#[test]
-fn partial_reorthogonalisation_keeps_the_basis_semi_orthogonal_and_the_eigenvalues() {
-    // A fixed–fixed chain (λ_j = 4sin²(jπ/(2(n+1))), band factor), a graded
-    // chain with a consistent (non-diagonal) M, and a 2-D grid (faer's factor):
-    // the wanted θ converge fast, so orthogonality is lost within a few steps.
-    let n = 3000;
-    let chain = grid(1, n, -2.0);
-    let graded: Vec<(usize, usize, f64)> = (0..n)
-        .flat_map(|j| {
-            let m = 1.0 + (j % 7) as f64;
-            let mut t = vec![(j, j, 4.0 * m)];
-            if j + 1 < n {
-                t.extend([(j, j + 1, m), (j + 1, j, m)]);
-            }
-            t
-        })
-        .collect();
-    let graded = SparseSym::from_triplets(n, &graded).unwrap();
-    let identity = SparseSym::from_diagonal(&vec![1.0; n]).unwrap();
-    let plane = grid(40, 60, 0.0);
-    let plane_mass = SparseSym::from_diagonal(&vec![1.0; 2400]).unwrap();
-    for (k, m) in [
-        (&chain, &identity),
-        (&chain, &graded),
-        (&plane, &plane_mass),
-    ] {
-        let dim = k.dim();
-        let s = SymbolicFactor::new(&SparseSym::combine(1.0, k, 1.0, m)).unwrap();
-        let f = s.factor_shifted(k, m, 0.0, FactorKind::Llt).unwrap();
-        let op = kernels::Mass::new(m);
-        let run = |r| {
-            Lanczos::new(&f, &op, dim, 40)
-                .with(r)
-                .run(10, None, &mut Rng::new())
-                .unwrap()
-        };
-        let (full, partial) = (
-            run(Reorthogonalisation::Full),
-            run(Reorthogonalisation::Partial),
-        );
-        assert!(
-            partial.basis_loss <= 2.0 * f64::EPSILON.sqrt(),
-            "{:e}",
-            partial.basis_loss
-        );
-        assert!(full.basis_loss <= 1e-13, "{:e}", full.basis_loss);
-        assert!(
-            partial.full_steps < partial.iterations - 2,
-            "{} of {}",
-            partial.full_steps,
-            partial.iterations
-        );
-        assert_eq!(full.full_steps, full.iterations - 2);
-        for (a, b) in full.theta.iter().zip(&partial.theta) {
-            assert!((a - b).abs() <= 1e-12 * a.abs(), "θ {a} vs {b}");
-        }
-    }
-    // The chain against its closed form, through the entry point.
-    let r = lowest_modes(&identity, &chain, 10, Shift::Zero).unwrap();
-    for (j, l) in r.eigenvalues.iter().enumerate() {
-        let half = (j + 1) as f64 * std::f64::consts::PI / (2 * (n + 1)) as f64;
-        let exact = 4.0 * half.sin().powi(2);
-        assert!(
-            (l - exact).abs() <= 1e-12 * exact,
-            "λ_{} = {l} vs {exact}",
-            j + 1
-        );
     }
 }
 
