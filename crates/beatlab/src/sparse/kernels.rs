@@ -95,6 +95,18 @@ fn per_block_mut<T: Send>(
     }
 }
 
+/// max_i |x_i| (exact: the same on any threads).
+pub(super) fn max_abs(x: &[f64]) -> f64 {
+    per_block(x.len(), |r| x[r].iter().fold(0.0f64, |m, v| m.max(v.abs())))
+        .into_iter()
+        .fold(0.0, f64::max)
+}
+
+/// x ← s·x.
+pub(super) fn scale(x: &mut [f64], s: f64) {
+    per_block_mut(x, |_, xb| xb.iter_mut().for_each(|v| *v *= s));
+}
+
 /// y_i = f(a_i, b_i).
 pub(super) fn map2(y: &mut [f64], a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> f64 + Sync + Send) {
     per_block_mut(y, |s, yb| {

@@ -21,7 +21,7 @@
 //! [`NumericError::SelfCheckFailed`] if XᵀMX is not positive definite (the
 //! Ritz vectors are not independent), [`NumericError::Eigensolver`].
 
-use super::kernels::{eigen_desc, mass_gram, transform, Mass};
+use super::kernels::{eigen_desc, mass_gram, max_abs, scale, transform, Mass};
 use super::matrix::SparseSym;
 use super::residual::residual_gram;
 use crate::error::NumericError;
@@ -97,14 +97,13 @@ pub(super) fn refine(
     let mut z = vec![0.0; n];
     for col in x.chunks_mut(n) {
         let norm = op.norm(col, &mut z);
-        let top = col.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let top = max_abs(col);
         let first = col
             .iter()
             .copied()
             .find(|v| v.abs() > f64::EPSILON.sqrt() * top)
             .unwrap_or(1.0);
-        let scale = first.signum() / norm;
-        col.iter_mut().for_each(|v| *v *= scale);
+        scale(col, first.signum() / norm);
     }
     Ok(out.into_iter().map(|p| p.0).collect())
 }
