@@ -22,7 +22,7 @@ impl Model {
             }
             None => None,
         };
-        System::new(self.coordinates.clone(), m, k)
+        System::new(self.coordinates.to_vec(), m, k)
             .map_err(|e| self.explain_unstable(e, q.as_deref()))
     }
 

@@ -24,6 +24,7 @@
 //! ([`Model::set_parameter`]) and the model re-assembled.
 
 mod assembly;
+mod coordinates;
 mod damping;
 mod damping_file;
 mod energy;
@@ -46,6 +47,7 @@ pub use system::System;
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use crate::units::parse_quantity;
+use coordinates::Coordinates;
 use names::check_name;
 pub(crate) use names::{kind_section, map_key, matrix_key};
 
@@ -101,7 +103,7 @@ pub struct Element {
 pub struct Model {
     name: String,
     description: String,
-    coordinates: Vec<String>,
+    coordinates: Coordinates,
     parameters: Vec<Parameter>,
     elements: Vec<Element>,
     mass_matrix: Option<Vec<Vec<Expr>>>,
@@ -190,7 +192,7 @@ impl Model {
         }
         check_name("coordinate", &format!("{prefix}1"))?;
         let mut m = Self::new(name, &["q"])?;
-        m.coordinates = generated_names(prefix, count);
+        m.coordinates = Coordinates::generated(prefix, count);
         Ok(m)
     }
 
@@ -230,7 +232,7 @@ impl Model {
         Ok(Self {
             name: name.to_string(),
             description: String::new(),
-            coordinates: seen,
+            coordinates: Coordinates::written(seen),
             parameters: Vec::new(),
             elements: Vec::new(),
             mass_matrix: None,
@@ -313,21 +315,15 @@ impl Model {
 
     /// The index of coordinate `name`, or an error naming `field`.
     pub(crate) fn coordinate_index(&self, name: &str, field: &str) -> Result<usize> {
-        self.coordinates
-            .iter()
-            .position(|c| c == name)
-            .ok_or_else(|| {
-                ModelError::UnknownCoordinate {
-                    name: name.to_string(),
-                    field: field.to_string(),
-                    suggestion: Suggestion::closest(
-                        name,
-                        self.coordinates.iter().map(String::as_str),
-                    ),
-                    allowed: join_names(self.coordinates.iter().map(String::as_str)),
-                }
-                .into()
-            })
+        self.coordinates.position(name).ok_or_else(|| {
+            ModelError::UnknownCoordinate {
+                name: name.to_string(),
+                field: field.to_string(),
+                suggestion: Suggestion::closest(name, self.coordinates.iter().map(String::as_str)),
+                allowed: join_names(self.coordinates.iter().map(String::as_str)),
+            }
+            .into()
+        })
     }
 
     /// The model's name.
@@ -348,7 +344,7 @@ impl Model {
 
     /// Coordinate names, in order.
     pub fn coordinates(&self) -> &[String] {
-        &self.coordinates
+        self.coordinates.names()
     }
 
     /// Number of degrees of freedom.
@@ -446,32 +442,5 @@ impl Model {
         self.parameters[i].value_si = q.si;
         self.parameters[i].written = value.trim().to_string();
         Ok(())
-    }
-}
-
-/// prefix1 … prefixN, each allocated at its exact length, in parallel for
-/// large N (10⁶ `format!` calls took 0.1–0.2 s of a sparse run).
-fn generated_names(prefix: &str, count: usize) -> Vec<String> {
-    use rayon::prelude::*;
-    let name = |i: usize| {
-        let mut digits = [0u8; 20];
-        let (mut k, mut v) = (digits.len(), i);
-        loop {
-            k -= 1;
-            digits[k] = b'0' + (v % 10) as u8;
-            v /= 10;
-            if v == 0 {
-                break;
-            }
-        }
-        let mut s = String::with_capacity(prefix.len() + digits.len() - k);
-        s.push_str(prefix);
-        s.extend(digits[k..].iter().map(|&d| char::from(d)));
-        s
-    };
-    if count >= 1 << 15 {
-        (1..=count).into_par_iter().map(name).collect()
-    } else {
-        (1..=count).map(name).collect()
     }
 }

@@ -1,0 +1,202 @@
+//! The coordinate names of a model: written out (`coordinates = ["x1",
+//! "x2"]`), or generated (`coordinates = { count = N, prefix = "q" }` →
+//! q1 … qN) and then made only when something asks for them.
+//!
+//! ```text
+//! generated: name(i) = prefix ‖ decimal(i + 1),  i = 0 … N − 1   (no leading zeros)
+//! position(prefix ‖ d) = d − 1  for 1 ≤ d ≤ N written without leading zeros
+//! ```
+//!
+//! Why lazy: the sparse path of a 10⁶-coordinate model needs only N (and the
+//! name of a coordinate an element or an error names); making 10⁶ `String`s
+//! took 46–62 ms and 54 MB of fresh memory of a ≈ 1 s run. The names are made
+//! once, on the first call that needs them as a slice ([`Coordinates::names`],
+//! or the `Deref` to `[String]`), and kept.
+//!
+//! Two lists are equal when their names are, however they were made.
+
+use std::sync::OnceLock;
+
+/// The coordinates of a model (module doc).
+#[derive(Debug, Clone)]
+pub(crate) struct Coordinates {
+    /// `Some((prefix, N))` for generated names.
+    generated: Option<(String, usize)>,
+    /// The names, once made (at once for written ones).
+    names: OnceLock<Vec<String>>,
+}
+
+impl Coordinates {
+    /// Names given one by one (already checked by the caller).
+    pub fn written(names: Vec<String>) -> Self {
+        Self {
+            generated: None,
+            names: OnceLock::from(names),
+        }
+    }
+
+    /// `prefix`1 … `prefix``count` (the prefix checked by the caller).
+    pub fn generated(prefix: &str, count: usize) -> Self {
+        Self {
+            generated: Some((prefix.to_string(), count)),
+            names: OnceLock::new(),
+        }
+    }
+
+    /// The number of coordinates, without making the names.
+    pub fn len(&self) -> usize {
+        match &self.generated {
+            Some((_, count)) => *count,
+            None => self.names().len(),
+        }
+    }
+
+    /// Every name, in order (made now if generated and not made yet).
+    pub fn names(&self) -> &[String] {
+        self.names.get_or_init(|| {
+            let (prefix, count) = self
+                .generated
+                .as_ref()
+                .expect("written names are set at construction");
+            generated_names(prefix, *count)
+        })
+    }
+
+    /// Whether the names exist as strings (tests of what stays lazy).
+    #[cfg(test)]
+    pub fn made(&self) -> bool {
+        self.names.get().is_some()
+    }
+
+    /// The index of `name`; for generated names, read off the name without
+    /// making the list.
+    pub fn position(&self, name: &str) -> Option<usize> {
+        match &self.generated {
+            Some((prefix, count)) => {
+                let digits = name.strip_prefix(prefix.as_str())?;
+                let well_formed = !digits.is_empty()
+                    && !digits.starts_with('0')
+                    && digits.len() <= 20
+                    && digits.bytes().all(|b| b.is_ascii_digit());
+                let d: usize = digits.parse().ok().filter(|_| well_formed)?;
+                (1..=*count).contains(&d).then(|| d - 1)
+            }
+            None => self.names().iter().position(|c| c == name),
+        }
+    }
+}
+
+impl std::ops::Deref for Coordinates {
+    type Target = [String];
+
+    fn deref(&self) -> &[String] {
+        self.names()
+    }
+}
+
+impl PartialEq for Coordinates {
+    fn eq(&self, other: &Self) -> bool {
+        match (&self.generated, &other.generated) {
+            (Some(a), Some(b)) => a == b,
+            _ => self.len() == other.len() && self.names() == other.names(),
+        }
+    }
+}
+
+/// prefix1 … prefixN, each allocated at its exact length, in parallel for
+/// large N (10⁶ `format!` calls took 0.1–0.2 s of a sparse run).
+fn generated_names(prefix: &str, count: usize) -> Vec<String> {
+    use rayon::prelude::*;
+    let name = |i: usize| {
+        let mut digits = [0u8; 20];
+        let (mut k, mut v) = (digits.len(), i);
+        loop {
+            k -= 1;
+            digits[k] = b'0' + (v % 10) as u8;
+            v /= 10;
+            if v == 0 {
+                break;
+            }
+        }
+        let mut s = String::with_capacity(prefix.len() + digits.len() - k);
+        s.push_str(prefix);
+        s.extend(digits[k..].iter().map(|&d| char::from(d)));
+        s
+    };
+    if count >= 1 << 15 {
+        (1..=count).into_par_iter().map(name).collect()
+    } else {
+        (1..=count).map(name).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn generated_names_are_made_only_when_asked_for_and_match_their_rule() {
+        let c = Coordinates::generated("q", 12);
+        assert_eq!(c.len(), 12);
+        assert!(!c.made(), "len made the names");
+        assert_eq!(c.position("q12"), Some(11));
+        assert!(!c.made(), "position made the names");
+        let want: Vec<String> = (1..=12).map(|i| format!("q{i}")).collect();
+        assert_eq!(c.names(), &want[..]);
+        for (i, name) in want.iter().enumerate() {
+            assert_eq!(c.position(name), Some(i));
+        }
+    }
+
+    #[test]
+    fn a_generated_position_refuses_what_the_list_does_not_hold() {
+        let c = Coordinates::generated("x_", 100);
+        for bad in [
+            "x_0",
+            "x_101",
+            "x_007",
+            "x_",
+            "x_1a",
+            "x_+1",
+            "y_1",
+            "x_-1",
+            "X_1",
+            "x_ 1",
+            "x_99999999999999999999999",
+        ] {
+            assert_eq!(c.position(bad), None, "{bad}");
+            assert!(!c.names().iter().any(|n| n == bad), "{bad}");
+        }
+        assert_eq!(c.position("x_100"), Some(99));
+    }
+
+    #[test]
+    fn lists_are_equal_by_their_names_however_made() {
+        let written = Coordinates::written(vec!["q1".into(), "q2".into(), "q3".into()]);
+        assert_eq!(Coordinates::generated("q", 3), written);
+        assert_eq!(written, Coordinates::generated("q", 3));
+        assert_ne!(Coordinates::generated("q", 4), written);
+        assert_ne!(Coordinates::generated("p", 3), written);
+        assert_ne!(
+            Coordinates::generated("q", 3),
+            Coordinates::generated("q", 2)
+        );
+        let clone = Coordinates::generated("q", 3).clone();
+        assert_eq!(clone.len(), 3);
+        assert_eq!(clone, written);
+    }
+
+    #[test]
+    fn generated_names_in_parallel_are_the_sequential_ones() {
+        let n = (1 << 15) + 3;
+        let c = Coordinates::generated("m", n);
+        assert_eq!(c.len(), n);
+        assert_eq!(c.names()[0], "m1");
+        assert_eq!(c.names()[n - 1], format!("m{n}"));
+        assert!(c
+            .names()
+            .iter()
+            .enumerate()
+            .all(|(i, s)| *s == format!("m{}", i + 1)));
+    }
+}
