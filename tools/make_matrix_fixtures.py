@@ -119,7 +119,7 @@ BAD_MTX = [
     ("non_square.mtx", HEADER + "3 4 1\n1 1 1\n", 2,
      "the matrix is 3 × 4; only square matrices are read"),
     ("huge_dimension.mtx", HEADER + "1000000000000 1000000000000 1000000000000\n1 1 1\n", 2,
-     "rows = 1000000000000 is too large; at most 100000000 are read"),
+     "rows = 1000000000000 is too large; at most 10000000 are read"),
     ("huge_entries.mtx", HEADER + "5 5 999999999\n1 1 1\n2 2 1\n", 4,
      "the file ends after 2 entries, but the size line (line 2) announces 999999999"),
     ("too_few.mtx", HEADER + "3 3 4\n1 1 1\n2 2 1\n% gap\n\n3 3 1\n", 7,

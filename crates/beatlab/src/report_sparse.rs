@@ -92,15 +92,25 @@ impl SparseModesReport {
     /// See the module documentation.
     pub fn new(model: &Model, count: usize, above_hz: Option<f64>, shapes: Shapes) -> Result<Self> {
         let (m, k) = model.assemble_sparse()?;
-        Self::from_pencil(
-            model,
-            &m,
-            &k,
-            count,
-            above_hz,
-            shapes,
-            &mut SymbolicCache::default(),
-        )
+        let mut cache = SymbolicCache::default();
+        Self::from_pencil(model, &m, &k, count, above_hz, shapes, &mut cache)
+    }
+
+    /// [`SparseModesReport::new`], spending the model: its file matrices
+    /// become M and K without a copy ([`Model::into_sparse`]); the same
+    /// report.
+    ///
+    /// # Errors
+    /// As [`SparseModesReport::new`].
+    pub fn from_model(
+        mut model: Model,
+        count: usize,
+        above_hz: Option<f64>,
+        shapes: Shapes,
+    ) -> Result<Self> {
+        let (m, k) = model.take_sparse()?;
+        let mut cache = SymbolicCache::default();
+        Self::from_pencil(&model, &m, &k, count, above_hz, shapes, &mut cache)
     }
 
     /// As [`SparseModesReport::new`], for M and K already assembled (from

@@ -118,13 +118,19 @@ fn every_form_of_one_matrix_reads_the_same() {
     let general = read("spd_coordinate_general.mtx");
     assert_eq!(read("spd_coordinate_symmetric.mtx"), general);
     assert!(general.is_symmetric());
-    let MatrixData::Sparse { rows, cols, .. } = &general else {
+    let MatrixData::Sparse {
+        n, row_ptr, cols, ..
+    } = &general
+    else {
         panic!("coordinate files are sparse");
     };
-    let order: Vec<(usize, usize)> = rows.iter().copied().zip(cols.iter().copied()).collect();
+    assert!(general.check_structure().is_ok());
+    assert_eq!((*n, row_ptr.len(), row_ptr[*n]), (5, 6, cols.len()));
     assert!(
-        order.windows(2).all(|w| w[0] < w[1]),
-        "sorted by row, then column, once each"
+        (0..*n).all(|i| cols[row_ptr[i]..row_ptr[i + 1]]
+            .windows(2)
+            .all(|w| w[0] < w[1])),
+        "the columns of each row increasing, each position once"
     );
     let dense = MatrixData::Dense {
         n: 5,

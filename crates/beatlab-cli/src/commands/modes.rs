@@ -12,7 +12,7 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     let model = load_model(&args.model)?;
     check_count(args.count, model.dof())?;
     if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
-        return super::modes_sparse::run(args, &model);
+        return super::modes_sparse::run(args, model);
     }
     if args.above.is_some() {
         anyhow::bail!("--above selects modes on the sparse path: add --sparse");

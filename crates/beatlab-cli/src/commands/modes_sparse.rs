@@ -11,7 +11,7 @@ use beatlab::report_sparse::SparseModesReport;
 use std::fmt::Write;
 use std::io::Write as _;
 
-pub fn run(args: &ModesArgs, model: &Model) -> anyhow::Result<()> {
+pub fn run(args: &ModesArgs, model: Model) -> anyhow::Result<()> {
     let Some(count) = args.count else {
         anyhow::bail!(
             "--count is required on the sparse path (model {} has {} coordinates): \
@@ -38,7 +38,8 @@ pub fn run(args: &ModesArgs, model: &Model) -> anyhow::Result<()> {
     } else {
         Shapes::Omit
     };
-    let mut report = SparseModesReport::new(model, count, above, keep)?;
+    // The model is spent: its file matrices become M and K without a copy.
+    let mut report = SparseModesReport::from_model(model, count, above, keep)?;
     if let Some(path) = &args.shapes_out {
         let columns: Vec<&[f64]> = report
             .modes

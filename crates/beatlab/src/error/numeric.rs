@@ -115,6 +115,15 @@ pub enum NumericError {
         /// What is wrong (`index out of range`, `value is not finite`).
         reason: &'static str,
     },
+    /// Compressed sparse rows whose offsets, columns and values do not make
+    /// an n × n matrix.
+    #[error("compressed sparse rows of a {dim} × {dim} matrix: {reason}")]
+    SparseRows {
+        /// The dimension n.
+        dim: usize,
+        /// What does not hold, with the offending numbers.
+        reason: String,
+    },
     /// A sparse matrix that must be symmetric is not: a_ij and a_ji differ by
     /// more than 16·ε·max|a|.
     #[error("sparse matrix is not symmetric: entry ({row}, {col}) = {value:e} but ({col}, {row}) = {transposed:e} (tolerance {tolerance:.3e} = 16ε·max|a|)")]

@@ -27,10 +27,11 @@
 //! [`ModelError::OutOfRange`] for n beyond the dense limit, and the readers'
 //! [`crate::error::MatrixFileError`]s.
 
-use super::matrix_file::{read_matrix_declared, MatrixData};
+use super::matrix_file::{read_matrix_declared, MatrixData, Symmetry};
 use super::Model;
 use crate::error::{ModelError, Result};
 use crate::linalg::Matrix;
+use crate::sparse::csr_entries;
 
 /// The most coordinates a dense command accepts (M and K as n × n dense
 /// matrices: 200 MB each at the limit).
@@ -73,6 +74,10 @@ pub struct FileMatrix {
     pub path: String,
     /// The values.
     pub data: MatrixData,
+    /// [`Symmetry::Declared`] for a Matrix Market file declared
+    /// `symmetric` (exactly symmetric as read); otherwise checked to
+    /// 16ε·max|a| when the model took it.
+    pub symmetry: Symmetry,
 }
 
 /// The file matrices of a model.
@@ -95,6 +100,15 @@ impl FileMatrices {
             MatrixRole::Damping => self.damping.as_ref(),
         }
     }
+
+    /// Takes the matrix of `role` out (for [`Model::into_sparse`]).
+    pub(crate) fn take(&mut self, role: MatrixRole) -> Option<FileMatrix> {
+        match role {
+            MatrixRole::Mass => self.mass.take(),
+            MatrixRole::Stiffness => self.stiffness.take(),
+            MatrixRole::Damping => self.damping.take(),
+        }
+    }
 }
 
 impl Model {
@@ -113,10 +127,10 @@ impl Model {
             Some(b) if std::path::Path::new(path).is_relative() => b.join(path),
             _ => std::path::PathBuf::from(path),
         };
-        let (data, symmetric) = read_matrix_declared(&full)?;
+        let (data, symmetry) = read_matrix_declared(&full)?;
         let field = format!("{} = {{ file = \"{path}\" }}", role.key());
         let path = full.display().to_string();
-        self.with_checked_matrix(role, field, path, data, symmetric)
+        self.with_checked_matrix(role, field, path, data, symmetry)
     }
 
     /// Adds the matrix of `role` from values in memory (e.g. NumPy arrays
@@ -124,10 +138,11 @@ impl Model {
     /// and in [`FileMatrix::path`].
     ///
     /// # Errors
-    /// A matrix that is not n × n or not symmetric.
+    /// A matrix that is not n × n, not consistent
+    /// ([`MatrixData::check_structure`]) or not symmetric.
     pub fn with_matrix_data(self, role: MatrixRole, label: &str, data: MatrixData) -> Result<Self> {
         let field = format!("{} ({label})", role.key());
-        self.with_checked_matrix(role, field, label.to_string(), data, false)
+        self.with_checked_matrix(role, field, label.to_string(), data, Symmetry::Undeclared)
     }
 
     /// The checks of a matrix of `role` (n × n, symmetric unless the file
@@ -139,9 +154,19 @@ impl Model {
         field: String,
         path: String,
         data: MatrixData,
-        declared_symmetric: bool,
+        symmetry: Symmetry,
     ) -> Result<Self> {
         let n = self.dof();
+        if let Err(reason) = data.check_structure() {
+            return Err(ModelError::OutOfRange {
+                field,
+                value: reason,
+                allowed: "an n × n matrix: n² dense values, or compressed rows with n + 1 \
+                          non-decreasing offsets from 0 to nnz and nnz columns < n"
+                    .into(),
+            }
+            .into());
+        }
         if data.dim() != n {
             return Err(ModelError::WrongLength {
                 field,
@@ -151,10 +176,14 @@ impl Model {
             }
             .into());
         }
-        if !declared_symmetric {
+        if symmetry == Symmetry::Undeclared {
             check_symmetric(role, &data)?;
         }
-        let m = FileMatrix { path, data };
+        let m = FileMatrix {
+            path,
+            data,
+            symmetry,
+        };
         match role {
             MatrixRole::Mass => self.file_matrices.mass = Some(m),
             MatrixRole::Stiffness => self.file_matrices.stiffness = Some(m),
@@ -200,9 +229,12 @@ impl Model {
                 t.iter_mut().zip(values).for_each(|(a, b)| *a += b);
             }
             MatrixData::Sparse {
-                rows, cols, values, ..
+                row_ptr,
+                cols,
+                values,
+                ..
             } => {
-                for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+                for (i, j, v) in csr_entries(row_ptr, cols, values) {
                     t[i * n + j] += v;
                 }
             }
@@ -236,20 +268,20 @@ fn check_symmetric(role: MatrixRole, data: &MatrixData) -> Result<()> {
             }
         }
         MatrixData::Sparse {
-            n,
-            rows,
+            row_ptr,
             cols,
             values,
+            ..
         } => {
             let tol = 16.0 * f64::EPSILON * values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if symmetric_sorted(*n, rows, cols, values, tol) {
+            if symmetric_sorted(row_ptr, cols, values, tol) {
                 return Ok(());
             }
             // (min, max, value at (i, j) with i < j or i > j) sorted, then
             // each off-diagonal pair compared with its mirror.
             let mut lower: Vec<(usize, usize, f64)> = Vec::new();
             let mut upper: Vec<(usize, usize, f64)> = Vec::new();
-            for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+            for (i, j, v) in csr_entries(row_ptr, cols, values) {
                 match i.cmp(&j) {
                     std::cmp::Ordering::Greater => lower.push((i, j, v)),
                     std::cmp::Ordering::Less => upper.push((j, i, v)),
@@ -291,30 +323,21 @@ fn check_symmetric(role: MatrixRole, data: &MatrixData) -> Result<()> {
     Ok(())
 }
 
-/// Whether every |a_ij − a_ji| ≤ tol, for triplets in the readers' form
-/// (sorted by row, then column, each position once), in one pass with a
+/// Whether every |a_ij − a_ji| ≤ tol, for compressed rows in the readers'
+/// form (the columns of each row strictly increasing), in one pass with a
 /// binary search in row j for each (i, j): the common case of
-/// [`check_symmetric`] without its sorted copies. `false` also when the
-/// triplets are not in that form; the caller then runs the full check,
-/// which names the first asymmetric entry.
-fn symmetric_sorted(n: usize, rows: &[usize], cols: &[usize], values: &[f64], tol: f64) -> bool {
-    let len = values.len();
-    let sorted = rows.len() == len
-        && cols.len() == len
-        && (1..len).all(|k| (rows[k - 1], cols[k - 1]) < (rows[k], cols[k]));
-    if !sorted || rows.iter().chain(cols).any(|&i| i >= n) {
-        return false;
-    }
-    let mut start = vec![0usize; n + 1];
-    rows.iter().for_each(|&i| start[i + 1] += 1);
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    rows.iter().zip(cols).zip(values).all(|((&i, &j), &v)| {
-        let row = start[j]..start[j + 1];
-        let mirror = cols[row.clone()]
-            .binary_search(&i)
-            .map_or(0.0, |p| values[row.start + p]);
-        i == j || (v - mirror).abs() <= tol
-    })
+/// [`check_symmetric`] without its sorted copies. `false` also when a row
+/// is not in that form; the caller then runs the full check, which names
+/// the first asymmetric entry. The structure is the caller's, checked.
+fn symmetric_sorted(row_ptr: &[usize], cols: &[usize], values: &[f64], tol: f64) -> bool {
+    let row = |i: usize| row_ptr[i]..row_ptr[i + 1];
+    let sorted = (0..row_ptr.len() - 1).all(|i| cols[row(i)].windows(2).all(|w| w[0] < w[1]));
+    sorted
+        && csr_entries(row_ptr, cols, values).all(|(i, j, v)| {
+            let r = row(j);
+            let mirror = cols[r.clone()]
+                .binary_search(&i)
+                .map_or(0.0, |p| values[r.start + p]);
+            i == j || (v - mirror).abs() <= tol
+        })
 }

@@ -40,7 +40,7 @@ mod toml_values;
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
-pub use matrix_file::MatrixData;
+pub use matrix_file::{MatrixData, Symmetry};
 pub use presets::{preset, PRESETS};
 pub use system::System;
 

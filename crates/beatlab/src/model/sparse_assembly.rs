@@ -5,9 +5,11 @@
 //! ```
 //!
 //! as coordinate triplets summed into a [`SparseSym`] (both triangles, no
-//! n × n array; a sparse file matrix that is all of M or K is taken as it
-//! is read, sorted, by [`SparseSym::from_sorted_rows_par`]: no triplet copy,
-//! no sort, its checks in parallel): element maps are short, so an element
+//! n × n array; a sparse file matrix that is all of M or K is taken as its
+//! compressed rows are read, by [`SparseSym::from_csr_vecs`]: no triplet
+//! copy, no sort, its checks in parallel, and no search for a_ji when the
+//! file was declared symmetric; [`Model::into_sparse`] also spares the
+//! copy of the rows, handing them over): element maps are short, so an element
 //! adds |g|² entries; a file matrix adds its stored entries (a dense file its
 //! non-zeros);
 //! expression matrices (`mass_matrix = [[…]]`, at most [`super::MAX_DENSE_DOF`]
@@ -18,12 +20,13 @@
 //! # Errors
 //! [`ModelError::OutOfRange`] for a model with energy expressions; the
 //! element checks of [`Model::assemble_with`]; those of
-//! [`SparseSym::from_triplets`].
+//! [`SparseSym::from_triplets`] and [`SparseSym::from_csr`].
 
-use super::matrix_file::MatrixData;
+use super::matrix_file::{MatrixData, Symmetry};
+use super::FileMatrix;
 use super::{kind_section, map_key, matrix_key, ElementKind, MatrixRole, Model};
 use crate::error::{ModelError, Result};
-use crate::sparse::SparseSym;
+use crate::sparse::{csr_entries, SparseSym};
 
 impl Model {
     /// M and K as sparse symmetric matrices at the current parameter values.
@@ -31,6 +34,55 @@ impl Model {
     /// # Errors
     /// See the module documentation.
     pub fn assemble_sparse(&self) -> Result<(SparseSym, SparseSym)> {
+        let alone = self.files_alone()?;
+        let files = ROLES.map(|role| {
+            alone[slot(role)]
+                .then(|| self.file_matrices.get(role).cloned())
+                .flatten()
+        });
+        self.pencil(alone, files)
+    }
+
+    /// [`Model::assemble_sparse`], spending the model: a sparse file matrix
+    /// that is all of M (or K) becomes it without a copy (80 MB and ≈ 40 ms
+    /// for the K and M of a 10⁶-mass chain). The same matrices, bit for bit.
+    ///
+    /// # Errors
+    /// As [`Model::assemble_sparse`].
+    pub fn into_sparse(mut self) -> Result<(SparseSym, SparseSym)> {
+        self.take_sparse()
+    }
+
+    /// [`Model::into_sparse`] for a caller that still needs the rest of the
+    /// model (its name, its n): the file matrices that became M or K are
+    /// taken out of it.
+    pub(crate) fn take_sparse(&mut self) -> Result<(SparseSym, SparseSym)> {
+        let alone = self.files_alone()?;
+        let files = ROLES.map(|role| {
+            alone[slot(role)]
+                .then(|| self.file_matrices.take(role))
+                .flatten()
+        });
+        self.pencil(alone, files)
+    }
+
+    /// M and K from the file matrices that are `alone` (taken as read) and
+    /// the triplets of everything else.
+    fn pencil(
+        &self,
+        alone: [bool; 2],
+        files: [Option<FileMatrix>; 2],
+    ) -> Result<(SparseSym, SparseSym)> {
+        let [m, k] = self.sparse_triplets(alone)?;
+        let [fm, fk] = files;
+        let n = self.dof();
+        Ok((part(n, fm, &m)?, part(n, fk, &k)?))
+    }
+
+    /// Whether M and K are each a sparse file matrix and nothing else (no
+    /// elements, no expression matrix of their kind): such a matrix is
+    /// taken as read. Refuses energy expressions (module doc).
+    fn files_alone(&self) -> Result<[bool; 2]> {
         if self.energies.is_some() {
             return Err(ModelError::OutOfRange {
                 field: "kinetic/potential".into(),
@@ -41,30 +93,29 @@ impl Model {
             }
             .into());
         }
-        let params = self.parameter_values();
-        let n = self.dof();
-        let mut m = Vec::new();
-        let mut k = Vec::new();
         let direct = self.direct_matrices();
-        // A sparse file matrix that is all of M (or K) is taken as it is.
-        let alone = |role, kind| match self.file_matrices.get(role).map(|f| &f.data) {
-            Some(data @ MatrixData::Sparse { .. })
-                if direct.iter().all(|(d, rows)| *d != kind || rows.is_none())
-                    && self.elements.iter().all(|el| el.kind != kind) =>
-            {
-                Some(data)
-            }
-            _ => None,
+        let alone = |role, kind| {
+            self.file_matrices
+                .get(role)
+                .is_some_and(|f| f.data.is_sparse())
+                && direct.iter().all(|(d, rows)| *d != kind || rows.is_none())
+                && self.elements.iter().all(|el| el.kind != kind)
         };
-        let alone = [
+        Ok([
             alone(MatrixRole::Mass, ElementKind::Inertia),
             alone(MatrixRole::Stiffness, ElementKind::Spring),
-        ];
+        ])
+    }
+
+    /// The triplets of M and K from everything but the file matrices that
+    /// are `alone`.
+    fn sparse_triplets(&self, alone: [bool; 2]) -> Result<[Vec<(usize, usize, f64)>; 2]> {
+        let params = self.parameter_values();
+        let mut m = Vec::new();
+        let mut k = Vec::new();
         for (role, target) in [(MatrixRole::Mass, &mut m), (MatrixRole::Stiffness, &mut k)] {
             match self.file_matrices.get(role) {
-                Some(f) if alone[usize::from(role == MatrixRole::Stiffness)].is_none() => {
-                    push_data(&f.data, target)
-                }
+                Some(f) if !alone[slot(role)] => push_data(&f.data, target),
                 _ => {}
             }
         }
@@ -105,29 +156,52 @@ impl Model {
                 }
             }
         }
-        let build = |data: Option<&MatrixData>, triplets: &[(usize, usize, f64)]| match data {
-            Some(MatrixData::Sparse {
-                rows, cols, values, ..
-            }) => SparseSym::from_sorted_rows_par(n, rows, cols, values),
-            _ => SparseSym::from_triplets(n, triplets),
-        };
-        Ok((build(alone[0], &m)?, build(alone[1], &k)?))
+        Ok([m, k])
     }
+}
+
+/// M or K: the sparse file matrix that is all of it (taken as read: its
+/// rows become the matrix's columns; a file declared `symmetric` is not
+/// searched for a_ji again), or the sum of the triplets.
+fn part(n: usize, file: Option<FileMatrix>, triplets: &[(usize, usize, f64)]) -> Result<SparseSym> {
+    Ok(match file {
+        Some(FileMatrix {
+            data:
+                MatrixData::Sparse {
+                    row_ptr,
+                    cols,
+                    values,
+                    ..
+                },
+            symmetry,
+            ..
+        }) => match symmetry {
+            Symmetry::Declared => SparseSym::from_csr_declared_vecs(n, row_ptr, cols, values)?,
+            Symmetry::Undeclared => SparseSym::from_csr_vecs(n, row_ptr, cols, values)?,
+        },
+        _ => SparseSym::from_triplets(n, triplets)?,
+    })
+}
+
+/// M and K, in the order of [`slot`].
+const ROLES: [MatrixRole; 2] = [MatrixRole::Mass, MatrixRole::Stiffness];
+
+/// The place of M (0) and K (1) in [`Model::files_alone`]'s answer.
+fn slot(role: MatrixRole) -> usize {
+    usize::from(role == MatrixRole::Stiffness)
 }
 
 /// The entries of a file matrix as triplets (a dense one's non-zeros).
 fn push_data(data: &MatrixData, out: &mut Vec<(usize, usize, f64)>) {
     match data {
         MatrixData::Sparse {
-            rows, cols, values, ..
+            row_ptr,
+            cols,
+            values,
+            ..
         } => {
             out.reserve(values.len());
-            out.extend(
-                rows.iter()
-                    .zip(cols)
-                    .zip(values)
-                    .map(|((&i, &j), &v)| (i, j, v)),
-            );
+            out.extend(csr_entries(row_ptr, cols, values));
         }
         MatrixData::Dense { n, values } => {
             for (p, &v) in values.iter().enumerate() {
@@ -136,5 +210,110 @@ fn push_data(data: &MatrixData, out: &mut Vec<(usize, usize, f64)>) {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::MatrixRole;
+
+    /// K of a fixed–fixed chain of n unit springs, as compressed rows.
+    fn chain(n: usize) -> MatrixData {
+        let mut t = Vec::new();
+        for i in 0..n {
+            if i > 0 {
+                t.push((i, i - 1, -1.0));
+            }
+            t.push((i, i, 2.0));
+            if i + 1 < n {
+                t.push((i, i + 1, -1.0));
+            }
+        }
+        let rows: Vec<usize> = t.iter().map(|e| e.0).collect();
+        MatrixData::Sparse {
+            n,
+            row_ptr: crate::sparse::row_offsets(n, &rows),
+            cols: t.iter().map(|e| e.1).collect(),
+            values: t.iter().map(|e| e.2).collect(),
+        }
+    }
+
+    #[test]
+    fn file_matrices_alone_are_taken_as_read_and_names_stay_unmade() {
+        let n = 6;
+        let mass = MatrixData::Dense {
+            n,
+            values: (0..n * n)
+                .map(|p| if p % (n + 1) == 0 { 2.0 } else { 0.0 })
+                .collect(),
+        };
+        let model = Model::with_generated_coordinates("chain", "q", n)
+            .unwrap()
+            .with_matrix_data(MatrixRole::Mass, "M", mass)
+            .unwrap()
+            .with_matrix_data(MatrixRole::Stiffness, "K", chain(n))
+            .unwrap();
+        let (m, k) = model.assemble_sparse().unwrap();
+        assert!(
+            !model.coordinates.made(),
+            "the sparse assembly made the names"
+        );
+        let MatrixData::Sparse {
+            row_ptr,
+            cols,
+            values,
+            ..
+        } = chain(n)
+        else {
+            unreachable!()
+        };
+        assert_eq!(k, SparseSym::from_csr(n, &row_ptr, &cols, &values).unwrap());
+        assert_eq!(m, SparseSym::from_diagonal(&[2.0; 6]).unwrap());
+        assert_eq!(k.dim(), n);
+        assert_eq!(model.coordinates()[n - 1], "q6");
+        assert!(model.coordinates.made());
+    }
+
+    #[test]
+    fn an_undeclared_asymmetric_file_matrix_is_refused_before_assembly() {
+        let MatrixData::Sparse {
+            n,
+            row_ptr,
+            cols,
+            mut values,
+        } = chain(4)
+        else {
+            unreachable!()
+        };
+        values[1] = -1.5; // (0, 1) ≠ (1, 0)
+        let data = MatrixData::Sparse {
+            n,
+            row_ptr,
+            cols,
+            values,
+        };
+        let e = Model::with_generated_coordinates("c", "q", 4)
+            .unwrap()
+            .with_matrix_data(MatrixRole::Stiffness, "K", data)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("symmetric"), "{e}");
+        let broken = MatrixData::Sparse {
+            n: 4,
+            row_ptr: vec![0, 2, 1, 3, 4],
+            cols: vec![0, 1, 1, 2],
+            values: vec![1.0; 4],
+        };
+        let e = Model::with_generated_coordinates("c", "q", 4)
+            .unwrap()
+            .with_matrix_data(MatrixRole::Stiffness, "K", broken)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("stiffness_matrix (K)")
+                && e.contains("row 1 (0-based) starts at offset 2 but ends at 1"),
+            "{e}"
+        );
     }
 }

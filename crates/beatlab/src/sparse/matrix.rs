@@ -19,8 +19,9 @@
 //! matrix must be symmetric to |a_ij − a_ji| ≤ 16·ε·max|a| (the tolerance of
 //! [`crate::modal::SelfChecks`]). Both triangles must be given (a missing
 //! (j, i) counts as 0). What is stored is the exact symmetric part
-//! (A + Aᵀ)/2 on the union of the two patterns ([`SparseSym::from_sorted_rows`]:
-//! the same from triplets already sorted by row, with no sort). Units are
+//! (A + Aᵀ)/2 on the union of the two patterns ([`SparseSym::from_csr`]:
+//! the same from compressed rows, taken as they are when exactly symmetric;
+//! `csr.rs`). Units are
 //! the caller's (kg for M, N/m for K); nothing here depends on them.
 //!
 //! # Errors
@@ -32,7 +33,9 @@ use crate::error::NumericError;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
 
-mod sorted_rows;
+mod csr;
+
+pub use csr::{check_csr, csr_entries, row_offsets};
 
 /// Dimension from which products run in parallel.
 pub const PARALLEL_MIN_DIM: usize = 1 << 15;
@@ -72,56 +75,6 @@ impl SparseSym {
             });
         }
         Self::symmetric_part(Self::assemble(n, triplets.iter().copied()))
-    }
-
-    /// [`SparseSym::from_triplets`] of triplets sorted by row, then column,
-    /// each position once (as the matrix-file readers return them), without
-    /// its sort: sorted rows are the columns of Aᵀ, i.e. of A when A is
-    /// exactly symmetric; anything else goes through `from_triplets`.
-    /// # Errors
-    /// As [`SparseSym::from_triplets`].
-    pub fn from_sorted_rows(
-        n: usize,
-        rows: &[usize],
-        cols: &[usize],
-        values: &[f64],
-    ) -> Result<Self, NumericError> {
-        let triplets = rows
-            .iter()
-            .zip(cols)
-            .zip(values)
-            .map(|((&i, &j), &v)| (i, j, v));
-        let general = || Self::from_triplets(n, &triplets.clone().collect::<Vec<_>>());
-        let len = values.len();
-        let plain = rows.len() == len
-            && cols.len() == len
-            && (1..len).all(|k| (rows[k - 1], cols[k - 1]) < (rows[k], cols[k]))
-            && rows.iter().chain(cols).all(|&i| i < n)
-            && values.iter().all(|v| v.is_finite());
-        if !plain {
-            return general();
-        }
-        let mut col_ptr = vec![0usize; n + 1];
-        rows.iter().for_each(|&i| col_ptr[i + 1] += 1);
-        (0..n).for_each(|j| col_ptr[j + 1] += col_ptr[j]);
-        let a = Self {
-            n,
-            col_ptr,
-            row_idx: cols.to_vec(),
-            values: values.to_vec(),
-        };
-        // Exactly symmetric: every a_ij has a stored a_ji equal to it.
-        let exact = (0..n).all(|j| {
-            (a.col_ptr[j]..a.col_ptr[j + 1]).all(|p| {
-                a.find(j, a.row_idx[p])
-                    .is_some_and(|q| a.values[q] == a.values[p])
-            })
-        });
-        if exact {
-            Ok(a)
-        } else {
-            general()
-        }
     }
 
     /// (A + Aᵀ)/2 of an assembled A, after the symmetry check (module doc).

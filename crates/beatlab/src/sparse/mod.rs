@@ -86,7 +86,7 @@ mod twisted;
 pub use checks::{SparseChecks, Sturm};
 pub use factor::{Factor, SymbolicFactor};
 pub use lanczos::{lanczos_tolerance, LANCZOS_RELATIVE_TOLERANCE};
-pub use matrix::SparseSym;
+pub use matrix::{check_csr, csr_entries, row_offsets, SparseSym};
 
 use crate::error::NumericError;
 use kernels::Mass;

@@ -17,17 +17,18 @@
 //!   so a header claiming 10¹² entries is an error, not an abort.
 //! - **Symmetry.** A file declared symmetric stores the lower triangle; it is
 //!   expanded to both triangles (the diagonal once), so the matrix is exactly
-//!   symmetric (`read_matrix_declared` says so, and the model does not check
-//!   it again). Nothing is checked or assumed about the symmetry of a
+//!   symmetric (`read_matrix_declared` says so with [`Symmetry::Declared`],
+//!   and the model does not check it again). Nothing is checked or assumed about the symmetry of a
 //!   `general` file or of a `.npy` array: a caller that needs a symmetric M
 //!   or K checks it.
 //! - **Values.** Every value must be finite (NaN and ±∞ are refused, with
 //!   their place). Integers are converted to the nearest f64 (exact up to
 //!   2⁵³). There are no units in these formats: the values are whatever the
 //!   file holds, which beatlab takes to be SI (kg, N/m, …).
-//! - **Result.** Coordinate files give [`MatrixData::Sparse`]: 0-based
-//!   triplets sorted by row, then column, each position once (duplicates in
-//!   the file are summed, in file order, as scipy does; explicit zeros are
+//! - **Result.** Coordinate files give [`MatrixData::Sparse`]: compressed
+//!   sparse rows (CSR, 0-based, scipy's `indptr`/`indices`/`data`), the
+//!   columns of each row strictly increasing, each position once (duplicates
+//!   in the file are summed, in file order, as scipy does; explicit zeros are
 //!   kept). Array files and `.npy` give [`MatrixData::Dense`], row-major
 //!   whatever the order in the file.
 //!
@@ -41,6 +42,7 @@
 //! triangle of a symmetric file, unsupported dtypes, wrong data length.
 //! No input makes the readers panic.
 
+mod canonical;
 mod mtx;
 mod mtx_parallel;
 mod npy;
@@ -49,10 +51,14 @@ pub use mtx::parse_matrix_market;
 pub use npy::parse_npy;
 
 use crate::error::MatrixFileError;
+use crate::sparse::{check_csr, csr_entries};
+pub(crate) use canonical::{canonical_sparse, dense_from_columns};
 use std::path::Path;
 
-/// The largest dimension n read (10⁸).
-pub const MAX_DIM: usize = 100_000_000;
+/// The largest dimension n read: the most coordinates a model may have
+/// ([`super::MAX_COORDINATES`], 10⁷, one rule; a sparse result holds n + 1
+/// row offsets, 80 MB at the limit, whatever its entries).
+pub const MAX_DIM: usize = super::MAX_COORDINATES;
 
 /// The most entries a coordinate file may announce (10⁹).
 pub const MAX_ENTRIES: usize = 1_000_000_000;
@@ -64,8 +70,8 @@ pub const MAX_DENSE_DIM: usize = super::MAX_DENSE_DOF;
 /// The extensions [`read_matrix`] reads, for messages.
 pub const ALLOWED_EXTENSIONS: &str = ".mtx, .mm (Matrix Market), .npy (NumPy)";
 
-/// A square matrix read from a file: dense row-major, or sparse coordinate
-/// triplets.
+/// A square matrix read from a file: dense row-major, or sparse in
+/// compressed rows.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MatrixData {
     /// Every value, row-major: entry (i, j) is `values[i * n + j]`.
@@ -75,18 +81,32 @@ pub enum MatrixData {
         /// n² values, row-major.
         values: Vec<f64>,
     },
-    /// Entry (rows\[k\], cols\[k\]) is values\[k\] (0-based); all others are 0.
-    /// As read, sorted by row then column, each position at most once.
+    /// Compressed sparse rows: row i holds the entries (i, cols\[p\]) =
+    /// values\[p\] for p in row_ptr\[i\] .. row_ptr\[i + 1\] (0-based); all
+    /// others are 0. As read, the columns of each row strictly increase (each
+    /// position at most once). [`MatrixData::check_structure`] states what
+    /// any value of this variant must satisfy.
     Sparse {
         /// The dimension.
         n: usize,
-        /// 0-based row of each entry.
-        rows: Vec<usize>,
-        /// 0-based column of each entry.
+        /// n + 1 offsets, non-decreasing, row_ptr\[0\] = 0, row_ptr\[n\] = nnz.
+        row_ptr: Vec<usize>,
+        /// 0-based column of each entry, row by row.
         cols: Vec<usize>,
-        /// The values.
+        /// The values, row by row.
         values: Vec<f64>,
     },
+}
+
+/// What a reader knows of a matrix's symmetry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Symmetry {
+    /// A Matrix Market file declared `symmetric`: its lower triangle was
+    /// mirrored, so the matrix is exactly symmetric.
+    Declared,
+    /// Anything else (`general` files, arrays, `.npy`): a caller that needs
+    /// symmetry checks it.
+    Undeclared,
 }
 
 impl MatrixData {
@@ -107,6 +127,52 @@ impl MatrixData {
         }
     }
 
+    /// Why this value is not a consistent n × n matrix, or `Ok`: a dense
+    /// matrix has n² values; compressed rows follow [`crate::sparse::check_csr`]
+    /// (n + 1 non-decreasing offsets from 0 to nnz, nnz columns < n, nnz
+    /// values). The readers' results always pass; data built by hand (e.g.
+    /// from Python) is checked with this when a model takes it.
+    ///
+    /// # Errors
+    /// A sentence saying what is wrong, with the offending numbers.
+    pub fn check_structure(&self) -> std::result::Result<(), String> {
+        match self {
+            MatrixData::Dense { n, values } => {
+                if Some(values.len()) != n.checked_mul(*n) {
+                    return Err(format!("{} values for a {n} × {n} matrix", values.len()));
+                }
+                Ok(())
+            }
+            MatrixData::Sparse {
+                n,
+                row_ptr,
+                cols,
+                values,
+            } => check_csr(*n, row_ptr, cols, values),
+        }
+    }
+
+    /// The entries of a sparse matrix as (rows, columns, values), row by
+    /// row (tests compare them with what they wrote).
+    #[cfg(test)]
+    pub(crate) fn coo(&self) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+        let MatrixData::Sparse {
+            row_ptr,
+            cols,
+            values,
+            ..
+        } = self
+        else {
+            panic!("sparse expected");
+        };
+        let e: Vec<_> = csr_entries(row_ptr, cols, values).collect();
+        (
+            e.iter().map(|t| t.0).collect(),
+            e.iter().map(|t| t.1).collect(),
+            e.iter().map(|t| t.2).collect(),
+        )
+    }
+
     /// Whether the matrix is stored sparse.
     pub fn is_sparse(&self) -> bool {
         matches!(self, MatrixData::Sparse { .. })
@@ -124,16 +190,14 @@ impl MatrixData {
         match self {
             MatrixData::Dense { values, .. } => (values.len() == n * n).then(|| values.clone()),
             MatrixData::Sparse {
-                rows, cols, values, ..
+                row_ptr,
+                cols,
+                values,
+                ..
             } => {
-                if rows.len() != values.len() || cols.len() != values.len() {
-                    return None;
-                }
+                self.check_structure().ok()?;
                 let mut dense = vec![0.0; n * n];
-                for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
-                    if i >= n || j >= n {
-                        return None;
-                    }
+                for (i, j, v) in csr_entries(row_ptr, cols, values) {
                     dense[i * n + j] += v;
                 }
                 Some(dense)
@@ -141,8 +205,8 @@ impl MatrixData {
         }
     }
 
-    /// Whether A = Aᵀ exactly (no tolerance; `false` for a dense matrix of
-    /// the wrong length). Sparse matrices are compared entry by entry
+    /// Whether A = Aᵀ exactly (no tolerance; `false` for data that fails
+    /// [`MatrixData::check_structure`]). Sparse matrices are compared entry by entry
     /// without expanding them, in the form the readers return (each
     /// position once); explicit zeros match absent entries.
     pub fn is_symmetric(&self) -> bool {
@@ -153,11 +217,17 @@ impl MatrixData {
                     && (0..n).all(|i| (0..i).all(|j| values[i * n + j] == values[j * n + i]))
             }
             MatrixData::Sparse {
-                rows, cols, values, ..
+                row_ptr,
+                cols,
+                values,
+                ..
             } => {
+                if self.check_structure().is_err() {
+                    return false;
+                }
                 let mut upper: Vec<(usize, usize, f64)> = Vec::new();
                 let mut lower: Vec<(usize, usize, f64)> = Vec::new();
-                for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
+                for (i, j, v) in csr_entries(row_ptr, cols, values) {
                     match i.cmp(&j) {
                         std::cmp::Ordering::Less => upper.push((j, i, v)),
                         std::cmp::Ordering::Greater => lower.push((i, j, v)),
@@ -192,16 +262,16 @@ pub fn read_matrix(path: &Path) -> Result<MatrixData, MatrixFileError> {
 ///
 /// # Errors
 /// As [`read_matrix`].
-pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, bool), MatrixFileError> {
+pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, Symmetry), MatrixFileError> {
     let shown = path.display().to_string();
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase())
         .unwrap_or_default();
-    type Parse = fn(&[u8], &str) -> Result<(MatrixData, bool), MatrixFileError>;
+    type Parse = fn(&[u8], &str) -> Result<(MatrixData, Symmetry), MatrixFileError>;
     let parse: Parse = match ext.as_str() {
         "mtx" | "mm" => mtx::parse_declared,
-        "npy" => |bytes, shown| parse_npy(bytes, shown).map(|data| (data, false)),
+        "npy" => |bytes, shown| parse_npy(bytes, shown).map(|data| (data, Symmetry::Undeclared)),
         _ => {
             return Err(MatrixFileError::Extension {
                 path: shown,
@@ -227,137 +297,6 @@ pub(crate) fn abbreviate(text: &str) -> String {
     match text.char_indices().nth(MAX) {
         Some((cut, _)) => format!("{}…", &text[..cut]),
         None => text.to_string(),
-    }
-}
-
-/// Sorts 0-based triplets (every index < n), with the mirror image of each
-/// off-diagonal one if `mirror`, by row, then column, and sums entries at
-/// the same position in their input order: the form of [`MatrixData::Sparse`].
-/// Triplets already in that form are returned as they are.
-pub(crate) fn canonical_sparse(
-    n: usize,
-    rows: Vec<usize>,
-    cols: Vec<usize>,
-    values: Vec<f64>,
-    mirror: bool,
-) -> MatrixData {
-    let key = |k: usize| (rows[k], cols[k]);
-    if !mirror && (1..values.len()).all(|k| key(k - 1) < key(k)) {
-        return MatrixData::Sparse {
-            n,
-            rows,
-            cols,
-            values,
-        };
-    }
-    let mut len = values.len();
-    if mirror {
-        len += rows.iter().zip(&cols).filter(|(i, j)| i != j).count();
-    }
-    let mut out = Triplets::with_capacity(len);
-    if n <= 2 * len + 1024 {
-        // Counting sort by row (O(n + len)), then each row by column (stable).
-        let mut start = vec![0usize; n + 1];
-        each_entry(&rows, &cols, &values, mirror, |i, _, _| start[i + 1] += 1);
-        for i in 0..n {
-            start[i + 1] += start[i];
-        }
-        let mut next = start[..n].to_vec();
-        let mut placed = vec![(0usize, 0.0f64); len];
-        each_entry(&rows, &cols, &values, mirror, |i, j, v| {
-            placed[next[i]] = (j, v);
-            next[i] += 1;
-        });
-        for i in 0..n {
-            let row = &mut placed[start[i]..start[i + 1]];
-            if !row.is_sorted_by_key(|t| t.0) {
-                row.sort_by_key(|t| t.0);
-            }
-            for &(j, v) in row.iter() {
-                out.push(i, j, v);
-            }
-        }
-    } else {
-        let mut sorted = Vec::with_capacity(len);
-        each_entry(&rows, &cols, &values, mirror, |i, j, v| {
-            sorted.push((i, j, v))
-        });
-        sorted.sort_by_key(|t| (t.0, t.1));
-        for (i, j, v) in sorted {
-            out.push(i, j, v);
-        }
-    }
-    MatrixData::Sparse {
-        n,
-        rows: out.rows,
-        cols: out.cols,
-        values: out.values,
-    }
-}
-
-/// f(i, j, v) for every entry, then for its mirror image (j, i, v) if
-/// `mirror` and i ≠ j, in input order.
-#[inline(always)]
-fn each_entry(
-    rows: &[usize],
-    cols: &[usize],
-    values: &[f64],
-    mirror: bool,
-    mut f: impl FnMut(usize, usize, f64),
-) {
-    for ((&i, &j), &v) in rows.iter().zip(cols).zip(values) {
-        f(i, j, v);
-        if mirror && i != j {
-            f(j, i, v);
-        }
-    }
-}
-
-/// The row-major n × n matrix from Matrix Market array-format values: column-major n²
-/// values, or the lower triangle column by column if symmetric.
-pub(crate) fn dense_from_columns(n: usize, symmetric: bool, values: &[f64]) -> Vec<f64> {
-    let mut dense = vec![0.0; n * n];
-    let mut k = 0;
-    for j in 0..n {
-        for i in if symmetric { j } else { 0 }..n {
-            dense[i * n + j] = values[k];
-            if symmetric {
-                dense[j * n + i] = values[k];
-            }
-            k += 1;
-        }
-    }
-    dense
-}
-
-/// Triplets being built in sorted order, summing repeated positions.
-struct Triplets {
-    rows: Vec<usize>,
-    cols: Vec<usize>,
-    values: Vec<f64>,
-}
-
-impl Triplets {
-    fn with_capacity(len: usize) -> Self {
-        Self {
-            rows: Vec::with_capacity(len),
-            cols: Vec::with_capacity(len),
-            values: Vec::with_capacity(len),
-        }
-    }
-
-    /// Appends (i, j, v), or adds v to the last entry if it is at (i, j).
-    fn push(&mut self, i: usize, j: usize, v: f64) {
-        match self.values.last_mut() {
-            Some(last) if self.rows.last() == Some(&i) && self.cols.last() == Some(&j) => {
-                *last += v
-            }
-            _ => {
-                self.rows.push(i);
-                self.cols.push(j);
-                self.values.push(v);
-            }
-        }
     }
 }
 

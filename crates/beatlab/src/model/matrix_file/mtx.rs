@@ -25,8 +25,8 @@
 //! - Blank lines and `%` comment lines are skipped anywhere after line 1;
 //!   lines may end in `\r\n`; a UTF-8 byte-order mark is ignored.
 //! - Values are the file's numbers, taken as SI; they must be finite.
-//! - The result is [`MatrixData::Sparse`] (coordinate, in the canonical
-//!   form of the parent module) or [`MatrixData::Dense`] (array, row-major).
+//! - The result is [`MatrixData::Sparse`] (coordinate, as compressed rows
+//!   in the canonical form of the parent module) or [`MatrixData::Dense`] (array, row-major).
 //!
 //! The file is parsed in memory with a hand-written field splitter and
 //! `str::parse`, allocating nothing per line (a large coordinate body in
@@ -42,7 +42,9 @@
 //! few or too many entries.
 
 use super::mtx_parallel::{coordinates, PARALLEL_MIN_BYTES};
-use super::{abbreviate, canonical_sparse, dense_from_columns, MatrixData, MAX_DIM, MAX_ENTRIES};
+use super::{
+    abbreviate, canonical_sparse, dense_from_columns, MatrixData, Symmetry, MAX_DIM, MAX_ENTRIES,
+};
 use crate::error::MatrixFileError;
 
 const FIELDS: &str = "real, double, integer (pattern and complex matrices are not read)";
@@ -143,7 +145,7 @@ pub fn parse_matrix_market(bytes: &[u8], path: &str) -> Result<MatrixData, Matri
 pub(super) fn parse_declared(
     bytes: &[u8],
     path: &str,
-) -> Result<(MatrixData, bool), MatrixFileError> {
+) -> Result<(MatrixData, Symmetry), MatrixFileError> {
     let text = std::str::from_utf8(bytes).map_err(|e| {
         let offset = e.valid_up_to();
         MatrixFileError::NotText {
@@ -218,7 +220,7 @@ pub(super) fn parse_declared(
         return Err(too_large("rows", rows, MAX_DIM));
     }
     let n = rows as usize;
-    // Entries announced: n ≤ 10⁸, so n² fits in u64.
+    // Entries announced: n ≤ 10⁷, so n² fits in u64.
     let announced = match (array, symmetric) {
         (false, _) => nnz,
         (true, false) => rows * rows,
@@ -236,7 +238,7 @@ pub(super) fn parse_declared(
     if !array && body.len() >= PARALLEL_MIN_BYTES {
         let parse = |v: &str| value(v, integer).ok();
         if let Some(data) = coordinates(body, n, symmetric, announced, parse) {
-            return Ok((data, symmetric));
+            return Ok((data, declared(symmetric)));
         }
     }
     let mut values: Vec<f64> = Vec::with_capacity(capacity);
@@ -343,7 +345,15 @@ pub(super) fn parse_declared(
     } else {
         canonical_sparse(n, is, js, values, symmetric)
     };
-    Ok((data, symmetric))
+    Ok((data, declared(symmetric)))
+}
+
+fn declared(symmetric: bool) -> Symmetry {
+    if symmetric {
+        Symmetry::Declared
+    } else {
+        Symmetry::Undeclared
+    }
 }
 
 /// Checks line 1; returns (array, integer, symmetric).

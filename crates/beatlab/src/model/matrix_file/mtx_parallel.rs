@@ -230,18 +230,20 @@ fn in_chunks(
 /// the mirrors of column i's entries below the diagonal.
 fn mirrored(n: usize, parts: &[Vec<Entry>], total: usize) -> MatrixData {
     let each = || parts.iter().flatten();
-    // own[i], then the next place of row i's own entries; mirror[i] likewise.
-    // The arrays are touched first on both threads: faulting fresh pages in
-    // is much of the cost of these passes.
-    let (mut own, mut mirror) = rayon::join(|| touched(n, 0usize), || touched(n, 0usize));
+    // own[i], then the next place of row i's own entries; mirror[i + 1]
+    // likewise for its mirrored ones, which end the row: once they are
+    // placed, mirror is the row offsets. The arrays are touched first on
+    // both threads: faulting fresh pages in is much of the cost of these
+    // passes.
+    let (mut own, mut mirror) = rayon::join(|| touched(n, 0usize), || touched(n + 1, 0usize));
     for &(i, j, _) in each() {
         own[i as usize] += 1;
         if i != j {
-            mirror[j as usize] += 1;
+            mirror[j as usize + 1] += 1;
         }
     }
     let mut start = 0;
-    for (o, m) in own.iter_mut().zip(mirror.iter_mut()) {
+    for (o, m) in own.iter_mut().zip(mirror[1..].iter_mut()) {
         let (own_len, mirror_len) = (*o, *m);
         *o = start;
         *m = start + own_len;
@@ -256,28 +258,14 @@ fn mirrored(n: usize, parts: &[Vec<Entry>], total: usize) -> MatrixData {
         values[own[i]] = v;
         own[i] += 1;
         if i != j {
-            cols[mirror[j]] = i;
-            values[mirror[j]] = v;
-            mirror[j] += 1;
+            cols[mirror[j + 1]] = i;
+            values[mirror[j + 1]] = v;
+            mirror[j + 1] += 1;
         }
     }
-    // mirror[i] is now the end of row i: rows filled block by block.
-    let mut rows = vec![0usize; len];
-    rows.par_chunks_mut(FILL)
-        .enumerate()
-        .for_each(|(c, block)| {
-            let first = c * FILL;
-            let mut i = mirror.partition_point(|&end| end <= first);
-            for (p, r) in (first..).zip(block.iter_mut()) {
-                while mirror[i] <= p {
-                    i += 1;
-                }
-                *r = i;
-            }
-        });
     MatrixData::Sparse {
         n,
-        rows,
+        row_ptr: mirror,
         cols,
         values,
     }

@@ -1,7 +1,7 @@
 //! Tests of the parallel coordinate reader: the same matrices as the
 //! sequential loop, the fallback on every line it does not accept.
 
-use super::super::{canonical_sparse, mtx::parse_declared, parse_matrix_market};
+use super::super::{canonical_sparse, mtx::parse_declared, parse_matrix_market, Symmetry};
 use super::*;
 
 /// A body of `lines` entries "i j v" of a symmetric 1000 × 1000 matrix,
@@ -175,7 +175,10 @@ fn odd_but_valid_lines_are_read_as_the_sequential_reader_reads_them() {
     assert!(b.len() >= PARALLEL_MIN_BYTES);
     let fast = parse_declared(text.as_bytes(), "k.mtx").unwrap();
     let (is, js, vs) = entries(&b);
-    assert_eq!(fast, (canonical_sparse(1000, is, js, vs, true), true));
+    assert_eq!(
+        fast,
+        (canonical_sparse(1000, is, js, vs, true), Symmetry::Declared)
+    );
     let general = text.replacen("symmetric", "general", 1);
     let (is, js, vs) = entries(&b);
     let want = canonical_sparse(1000, is, js, vs, false);

@@ -11,12 +11,7 @@ fn message(text: &str) -> String {
 }
 
 fn sparse(m: &MatrixData) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
-    match m {
-        MatrixData::Sparse {
-            rows, cols, values, ..
-        } => (rows.clone(), cols.clone(), values.clone()),
-        MatrixData::Dense { .. } => panic!("sparse expected"),
-    }
+    m.coo()
 }
 
 #[test]
@@ -148,13 +143,13 @@ fn size_errors_name_the_line() {
         ),
         "{e}"
     );
-    let e = read(&format!("{h}99999999 99999999 999999999\n1 1 1\n")).unwrap_err();
+    let e = read(&format!("{h}9999999 9999999 999999999\n1 1 1\n")).unwrap_err();
     assert!(
         matches!(e, MatrixFileError::TooFewEntries { found: 1, .. }),
         "{e}"
     );
     let a = "%%MatrixMarket matrix array real general\n";
-    let e = read(&format!("{a}100000000 100000000\n1\n")).unwrap_err();
+    let e = read(&format!("{a}10000000 10000000\n1\n")).unwrap_err();
     assert!(
         matches!(e, MatrixFileError::TooFewEntries { found: 1, .. }),
         "{e}"

@@ -154,7 +154,7 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<MatrixData, MatrixFileError
     };
 
     let found = (bytes.len() - end) as u64;
-    let expected = (n as u64) * (n as u64) * size as u64; // n ≤ 10⁸: no overflow
+    let expected = (n as u64) * (n as u64) * size as u64; // n ≤ 10⁷: no overflow
     if found != expected {
         return Err(MatrixFileError::NpyDataLength {
             path: path.to_string(),

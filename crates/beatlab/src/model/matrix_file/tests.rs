@@ -11,15 +11,14 @@ fn canonical_form_sorts_and_sums_duplicates() {
         vec![1.0, 2.0, 3.0, 4.0, 5.0],
         false,
     );
-    let MatrixData::Sparse {
-        rows, cols, values, ..
-    } = &m
-    else {
+    let (rows, cols, values) = m.coo();
+    assert_eq!(rows, [0, 0, 1, 2]);
+    assert_eq!(cols, [0, 1, 2, 0]);
+    assert_eq!(values, [4.0, 2.0, 5.0, 4.0]);
+    let MatrixData::Sparse { row_ptr, .. } = &m else {
         panic!("sparse expected");
     };
-    assert_eq!(rows, &[0, 0, 1, 2]);
-    assert_eq!(cols, &[0, 1, 2, 0]);
-    assert_eq!(values, &[4.0, 2.0, 5.0, 4.0]);
+    assert_eq!(row_ptr, &[0, 2, 3, 4]);
     assert_eq!(m.nnz(), 4);
     assert_eq!(
         m.to_dense().unwrap(),
@@ -33,13 +32,8 @@ fn canonical_form_sorts_and_sums_duplicates() {
         vec![1.0, 2.0, 0.5],
         false,
     );
-    let MatrixData::Sparse { rows, values, .. } = &big else {
-        panic!("sparse expected");
-    };
-    assert_eq!(
-        (rows.as_slice(), values.as_slice()),
-        (&[3, 7][..], &[2.0, 1.5][..])
-    );
+    let (rows, _, values) = big.coo();
+    assert_eq!((&rows[..], &values[..]), (&[3, 7][..], &[2.0, 1.5][..]));
     assert!(big.to_dense().is_none());
 }
 
@@ -55,24 +49,37 @@ fn symmetry_and_consistency_checks() {
     // Mirrored, on both sort paths: the diagonal once.
     for n in [3, 1 << 20] {
         let m = canonical_sparse(n, vec![2, 0, 1], vec![0, 0, 0], vec![1.0, 2.0, 3.0], true);
-        let MatrixData::Sparse {
-            rows, cols, values, ..
-        } = &m
-        else {
-            panic!("sparse expected");
-        };
-        assert_eq!(rows, &[0, 0, 0, 1, 2]);
-        assert_eq!(cols, &[0, 1, 2, 0, 0]);
-        assert_eq!(values, &[2.0, 3.0, 1.0, 3.0, 1.0]);
+        let (rows, cols, values) = m.coo();
+        assert_eq!(rows, [0, 0, 0, 1, 2]);
+        assert_eq!(cols, [0, 1, 2, 0, 0]);
+        assert_eq!(values, [2.0, 3.0, 1.0, 3.0, 1.0]);
         assert!(m.is_symmetric());
     }
-    let bad = MatrixData::Sparse {
+    // Compressed rows that do not hold together: refused by the structure
+    // check, so neither expanded nor called symmetric.
+    for (row_ptr, cols) in [
+        (vec![0, 1], vec![0]),
+        (vec![0, 1, 2], vec![0]),
+        (vec![0, 1, 0], vec![0]),
+        (vec![0, 0, 1], vec![5]),
+    ] {
+        let bad = MatrixData::Sparse {
+            n: 2,
+            row_ptr,
+            cols,
+            values: vec![1.0],
+        };
+        assert!(bad.check_structure().is_err());
+        assert!(bad.to_dense().is_none() && !bad.is_symmetric());
+    }
+    let short = MatrixData::Dense {
         n: 2,
-        rows: vec![5],
-        cols: vec![0],
-        values: vec![1.0],
+        values: vec![1.0; 3],
     };
-    assert!(bad.to_dense().is_none());
+    assert!(short
+        .check_structure()
+        .unwrap_err()
+        .contains("3 values for a 2 × 2"));
 }
 
 #[test]
@@ -122,10 +129,11 @@ fn a_file_declared_symmetric_reads_as_exactly_symmetric() {
             lines.join("\n")
         );
         let (m, declared) = mtx::parse_declared(text.as_bytes(), "k.mtx").unwrap();
-        assert!(declared && m.is_symmetric(), "{text}");
+        assert!(declared == Symmetry::Declared && m.is_symmetric(), "{text}");
         let dense = m.to_dense().unwrap();
         assert!((0..n * n).all(|p| dense[p].to_bits() == dense[(p % n) * n + p / n].to_bits()));
     }
     let general = "%%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 1\n";
-    assert!(!mtx::parse_declared(general.as_bytes(), "k.mtx").unwrap().1);
+    let (_, symmetry) = mtx::parse_declared(general.as_bytes(), "k.mtx").unwrap();
+    assert_eq!(symmetry, Symmetry::Undeclared);
 }
