@@ -46,6 +46,7 @@ mod canonical;
 mod mtx;
 mod mtx_parallel;
 mod npy;
+mod read;
 
 pub use mtx::parse_matrix_market;
 pub use npy::parse_npy;
@@ -283,7 +284,7 @@ pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, Symmetry)
             })
         }
     };
-    let bytes = std::fs::read(path).map_err(|source| MatrixFileError::Io {
+    let bytes = read::read_bytes(path).map_err(|source| MatrixFileError::Io {
         path: shown.clone(),
         source,
     })?;

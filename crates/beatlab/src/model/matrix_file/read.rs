@@ -1,0 +1,121 @@
+//! A file's bytes, a large file read by two threads at once.
+//!
+//! ```text
+//! len = the file's length (metadata);  len < SPLIT_MIN_BYTES → std::fs::read
+//! otherwise: buffer of len bytes = part_0 ‖ part_1,  each filled by read_exact_at (rayon::join)
+//!            then one more read at offset len must return 0 bytes
+//! ```
+//!
+//! The result is exactly what [`std::fs::read`] returns (which is all that
+//! is used off Unix, where positioned reads are not `FileExt::read_at`). A file whose length
+//! changes while it is read (a short part, or bytes past the end) is read
+//! again with [`std::fs::read`], so the fast path never returns a torn or
+//! truncated buffer that the slow one would not.
+//!
+//! Why: copying a 36 MB Matrix Market file out of the page cache into fresh
+//! memory took 35–47 ms on one core of the 2-core VM of `bench/README.md`
+//! (most of it the kernel's work on fresh pages), the largest single step of
+//! reading a 10⁶-coordinate model.
+//!
+//! # Errors
+//! The [`std::io::Error`] of opening or reading the file.
+
+use std::io;
+use std::path::Path;
+#[cfg(unix)]
+use {std::fs::File, std::os::unix::fs::FileExt};
+
+/// Files from this length on are read in two parts at once.
+pub(super) const SPLIT_MIN_BYTES: u64 = 4 << 20;
+
+/// The bytes of the file at `path` (module doc).
+///
+/// # Errors
+/// As [`std::fs::read`].
+#[cfg(not(unix))]
+pub(super) fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
+    std::fs::read(path)
+}
+
+/// The bytes of the file at `path` (module doc).
+///
+/// # Errors
+/// As [`std::fs::read`].
+#[cfg(unix)]
+pub(super) fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
+    let file = File::open(path)?;
+    let len = file.metadata()?.len();
+    if len < SPLIT_MIN_BYTES || usize::try_from(len).is_err() {
+        return std::fs::read(path);
+    }
+    match in_parts(&file, len as usize)? {
+        Some(bytes) => Ok(bytes),
+        None => std::fs::read(path),
+    }
+}
+
+#[cfg(unix)]
+/// The first `len` bytes of `file` in two parts read at once; `None` if the
+/// file is not `len` bytes long now.
+fn in_parts(file: &File, len: usize) -> io::Result<Option<Vec<u8>>> {
+    let mut bytes = vec![0u8; len];
+    let (a, b) = bytes.split_at_mut(len / 2);
+    let (ra, rb) = rayon::join(|| part(file, a, 0), || part(file, b, (len / 2) as u64));
+    let whole = ra? && rb? && file.read_at(&mut [0u8; 1], len as u64)? == 0;
+    Ok(whole.then_some(bytes))
+}
+
+#[cfg(unix)]
+/// Fills `buf` from `offset`; `false` if the file ends first.
+fn part(file: &File, buf: &mut [u8], offset: u64) -> io::Result<bool> {
+    match file.read_exact_at(buf, offset) {
+        Ok(()) => Ok(true),
+        Err(e) if e.kind() == io::ErrorKind::UnexpectedEof => Ok(false),
+        Err(e) => Err(e),
+    }
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_large_file_reads_as_std_reads_it() {
+        let dir = std::env::temp_dir().join(format!("beatlab-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for len in [
+            0,
+            1,
+            4095,
+            SPLIT_MIN_BYTES as usize - 1,
+            SPLIT_MIN_BYTES as usize,
+            9_000_001,
+        ] {
+            let path = dir.join(format!("f{len}"));
+            let data: Vec<u8> = (0..len).map(|i| (i * 7 + i / 251) as u8).collect();
+            std::fs::write(&path, &data).unwrap();
+            assert_eq!(read_bytes(&path).unwrap(), data, "len {len}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_file_of_another_length_than_announced_is_not_returned_torn() {
+        let dir = std::env::temp_dir().join(format!("beatlab-read2-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("f");
+        std::fs::write(&path, vec![3u8; 1000]).unwrap();
+        let file = File::open(&path).unwrap();
+        // Shorter than said: a part ends early. Longer: bytes past the end.
+        assert_eq!(in_parts(&file, 1200).unwrap(), None);
+        assert_eq!(in_parts(&file, 800).unwrap(), None);
+        assert_eq!(in_parts(&file, 1000).unwrap(), Some(vec![3u8; 1000]));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_missing_file_is_the_error_std_gives() {
+        let e = read_bytes(Path::new("/nonexistent/beatlab/k.mtx")).unwrap_err();
+        assert_eq!(e.kind(), io::ErrorKind::NotFound);
+    }
+}
