@@ -32,6 +32,7 @@ mod file;
 mod file_matrices;
 pub mod matrix_file;
 mod names;
+mod parameters;
 mod presets;
 mod sparse_assembly;
 mod system;
@@ -41,6 +42,7 @@ pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
 pub use matrix_file::{MatrixData, Symmetry};
+pub use parameters::Parameter;
 pub use presets::{preset, PRESETS};
 pub use system::System;
 
@@ -57,21 +59,6 @@ pub const DEFAULT_NAME: &str = "model";
 /// The most coordinates a model may have. Dense commands accept at most
 /// [`MAX_DENSE_DOF`] of them; larger models take the sparse path.
 pub const MAX_COORDINATES: usize = 10_000_000;
-
-/// A named parameter with its value in SI units.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Parameter {
-    /// The name, usable in expressions.
-    pub name: String,
-    /// The value in SI units (kg, m, N/m, …).
-    pub value_si: f64,
-    /// The value as written (`"20 N/cm"`), or the SI number.
-    pub written: String,
-    /// The dimension of the unit it was first written with (`None` for a
-    /// bare number): overrides must keep it (a bare number is taken as SI).
-    #[serde(skip)]
-    pub dimension: Option<crate::units::Dimension>,
-}
 
 /// Which energy an element contributes to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -245,30 +232,6 @@ impl Model {
         })
     }
 
-    /// Adds a parameter; `value` is a number (SI) or a quantity with unit.
-    ///
-    /// # Errors
-    /// Bad name, duplicate, or a value that does not parse.
-    pub fn with_parameter(mut self, name: &str, value: &str) -> Result<Self> {
-        check_name("parameter", name)?;
-        if self.parameters.iter().any(|p| p.name == name) {
-            return Err(ModelError::Duplicate {
-                kind: "parameter",
-                name: name.to_string(),
-            }
-            .into());
-        }
-        let q = parse_quantity(&format!("parameters.{name}"), value, None)?;
-        self.parameters.push(Parameter {
-            name: name.to_string(),
-            value_si: q.si,
-            written: value.to_string(),
-            dimension: q.dimension,
-        });
-        self.rebind_energies()?;
-        Ok(self)
-    }
-
     /// Adds an element; `value` and the map coefficients are expressions.
     ///
     /// # Errors
@@ -369,78 +332,5 @@ impl Model {
             (ElementKind::Inertia, self.mass_matrix.as_deref()),
             (ElementKind::Spring, self.stiffness_matrix.as_deref()),
         ]
-    }
-
-    /// The index of parameter `name`.
-    ///
-    /// # Errors
-    /// [`ModelError::UnknownParameter`] with the closest name.
-    pub fn parameter_index(&self, name: &str) -> Result<usize> {
-        self.parameters
-            .iter()
-            .position(|p| p.name == name)
-            .ok_or_else(|| {
-                ModelError::UnknownParameter {
-                    name: name.to_string(),
-                    field: "the model".to_string(),
-                    suggestion: Suggestion::closest(
-                        name,
-                        self.parameters.iter().map(|p| p.name.as_str()),
-                    ),
-                    allowed: join_names(self.parameters.iter().map(|p| p.name.as_str())),
-                }
-                .into()
-            })
-    }
-
-    /// The SI value of every parameter, in order (the slice expressions index).
-    pub fn parameter_values(&self) -> Vec<f64> {
-        self.parameters.iter().map(|p| p.value_si).collect()
-    }
-
-    /// Sets parameter `name` to `value_si` (SI units).
-    ///
-    /// # Errors
-    /// Unknown parameter or non-finite value.
-    pub fn set_parameter(&mut self, name: &str, value_si: f64) -> Result<()> {
-        let i = self.parameter_index(name)?;
-        if !value_si.is_finite() {
-            return Err(ModelError::NonFinite {
-                field: format!("parameter {name}"),
-                value: value_si,
-            }
-            .into());
-        }
-        self.parameters[i].value_si = value_si;
-        self.parameters[i].written = format!("{value_si}");
-        Ok(())
-    }
-
-    /// Applies a `NAME=VALUE` override, VALUE a number (SI) or a quantity
-    /// with a unit of the parameter's dimension (`c1=25 N/cm` for a
-    /// stiffness written in N/cm; `c1=3 kg` is refused).
-    ///
-    /// # Errors
-    /// [`ModelError::BadOverride`] for a malformed text, or the errors of
-    /// [`Model::parameter_index`] and [`parse_quantity`] (among them
-    /// [`ModelError::WrongDimension`]).
-    pub fn apply_override(&mut self, text: &str) -> Result<()> {
-        let Some((name, value)) = text.split_once('=') else {
-            return Err(ModelError::BadOverride {
-                text: text.to_string(),
-                reason: "expected NAME=VALUE, e.g. c1=2500 or \"c1=25 N/cm\"".into(),
-            }
-            .into());
-        };
-        let name = name.trim();
-        let i = self.parameter_index(name)?;
-        let q = parse_quantity(
-            &format!("override {name}"),
-            value,
-            self.parameters[i].dimension,
-        )?;
-        self.parameters[i].value_si = q.si;
-        self.parameters[i].written = value.trim().to_string();
-        Ok(())
     }
 }
