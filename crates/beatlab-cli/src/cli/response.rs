@@ -1,0 +1,162 @@
+//! The options of the commands on a response in time or frequency:
+//! `beatlab simulate` (integration method, spectrum window) and `beatlab frf`.
+//! Every option states its unit.
+
+use super::{ModelArgs, RecordArgs};
+use clap::Args;
+
+/// Time-integration methods.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// Modal superposition, exact (the reference).
+    Exact,
+    /// Velocity Verlet, symplectic, 2nd order, step = --dt.
+    Verlet,
+    /// Newmark average acceleration, unconditionally stable, 2nd order, step = --dt.
+    Newmark,
+    /// Dormand–Prince 5(4), adaptive (--rtol, --atol), dense output at --dt.
+    Rk45,
+}
+
+impl MethodArg {
+    /// The name as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Verlet => "verlet",
+            Self::Newmark => "newmark",
+            Self::Rk45 => "rk45",
+        }
+    }
+}
+
+/// Spectral windows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum WindowArg {
+    /// Periodic Hann window.
+    Hann,
+    /// Rectangular (no window).
+    Rect,
+}
+
+/// `beatlab simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// Initial displacement, one component per coordinate, comma separated;
+    /// m (or rad) unless a unit is given, e.g. "1 cm,0".
+    #[arg(
+        long,
+        value_name = "X1,X2,...",
+        default_value = "0.01,0",
+        allow_hyphen_values = true
+    )]
+    pub x0: String,
+
+    /// Initial velocity, m/s (or rad/s) unless a unit is given; default zero.
+    #[arg(
+        long,
+        value_name = "V1,V2,...",
+        allow_hyphen_values = true,
+        conflicts_with = "mode"
+    )]
+    pub v0: Option<String>,
+
+    /// Start from mode N's shape (1-based) scaled so that its largest
+    /// component equals the largest |x0| component: pure single-frequency motion.
+    #[arg(long, value_name = "N")]
+    pub mode: Option<usize>,
+
+    #[command(flatten)]
+    pub record: RecordArgs,
+
+    /// Integration method [default: exact; rk45 with --nonlinear, --force or --base].
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
+
+    /// Integrate the full nonlinear Lagrange equations of a model written as
+    /// energies (kinetic, potential) with rk45, instead of the linearised
+    /// ones; x is the displacement from the equilibrium and may be large.
+    #[arg(long)]
+    pub nonlinear: bool,
+
+    /// A force on a coordinate, COORD=EXPR with EXPR an expression of t (s)
+    /// and the parameters, in N (or N·m), e.g. "x1=10*sin(2*pi*3*t)".
+    /// Repeatable; forced runs default to rk45.
+    #[arg(long = "force", value_name = "COORD=EXPR", allow_hyphen_values = true)]
+    pub forces: Vec<String>,
+
+    /// A prescribed motion of one of the model's inputs, INPUT=EXPR in m (or
+    /// rad), e.g. "road=0.01*sin(2*pi*t)"; its velocity and acceleration are
+    /// the exact derivatives. Repeatable.
+    #[arg(long = "base", value_name = "INPUT=EXPR", allow_hyphen_values = true)]
+    pub bases: Vec<String>,
+
+    /// Relative tolerance of rk45 (0 < R < 1); default 1e-10.
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+
+    /// Absolute tolerance of rk45, m and m/s (≥ 0); default 1e-13.
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
+    pub atol: Option<f64>,
+
+    /// Window applied before the FFT.
+    #[arg(long, value_enum, default_value_t = WindowArg::Hann)]
+    pub window: WindowArg,
+
+    /// Output folder (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out/simulate")]
+    pub out: std::path::PathBuf,
+
+    /// Also print summary.json on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The kind of frequency response.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FrfKindArg {
+    /// Displacement per force, m/N (per base displacement: m/m).
+    Receptance,
+    /// Velocity per force, m/(N·s).
+    Mobility,
+    /// Acceleration per force, m/(N·s²).
+    Accelerance,
+}
+
+/// `beatlab frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The excitation: a coordinate (unit force) or an input name (unit base motion).
+    #[arg(long, value_name = "NAME")]
+    pub input: String,
+
+    /// Output coordinates (repeatable, or several after one --output).
+    #[arg(long = "output", value_name = "NAME", required = true, num_args = 1..)]
+    pub outputs: Vec<String>,
+
+    /// Frequencies START:STOP:COUNT, Hz unless a unit is given (e.g. "0.1:50:2000").
+    #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
+    pub freq: String,
+
+    /// Logarithmic spacing (START > 0).
+    #[arg(long)]
+    pub log: bool,
+
+    /// What H is.
+    #[arg(long, value_enum, default_value_t = FrfKindArg::Receptance)]
+    pub kind: FrfKindArg,
+
+    /// Output folder (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out/frf")]
+    pub out: std::path::PathBuf,
+
+    /// Also print summary.json on stdout.
+    #[arg(long)]
+    pub json: bool,
+}

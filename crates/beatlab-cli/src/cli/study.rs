@@ -1,0 +1,135 @@
+//! The options of the parameter studies: `beatlab sweep` (one parameter)
+//! and `beatlab map` (two parameters, a quantity per cell). Every option
+//! states its unit.
+
+use super::ModelArgs;
+use clap::Args;
+
+/// `beatlab sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The parameter and its range, NAME=START:STOP:COUNT: COUNT ≥ 2 values
+    /// from START to STOP, each in SI or with a unit (e.g. --param
+    /// c1=500:8000:100 or --param "c3=1 N/cm:1000 N/cm:200"). At most 100000 points.
+    #[arg(long, value_name = "NAME=START:STOP:COUNT")]
+    pub param: String,
+
+    /// Space the values logarithmically (START and STOP must be > 0).
+    #[arg(long)]
+    pub log: bool,
+
+    /// Also write the table to this CSV file: the value (SI), ω_i (rad/s),
+    /// f_i (Hz), T_b (s, "inf" when degenerate) and the degenerate flag.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<std::path::PathBuf>,
+
+    /// Print one JSON object instead of text:
+    /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}.
+    #[arg(long)]
+    pub json: bool,
+
+    /// Use the sparse path of `modes --sparse` at every point (the --count
+    /// lowest modes, one symbolic factorisation for the whole sweep); chosen
+    /// automatically for models with more than 5000 coordinates.
+    #[arg(long)]
+    pub sparse: bool,
+
+    /// The number of lowest modes per point on the sparse path (required there).
+    #[arg(long, value_name = "N")]
+    pub count: Option<usize>,
+}
+
+/// What `beatlab map` computes in each cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum QuantityArg {
+    /// T_b = 2π/|ω2 − ω1| in s (inf where ω1 = ω2).
+    BeatPeriod,
+    /// ω1, the lowest angular frequency, in rad/s.
+    Omega1,
+    /// ω2, the second angular frequency, in rad/s.
+    Omega2,
+    /// ω2 − ω1 in rad/s (0 where ω1 = ω2).
+    Separation,
+    /// ζ1, the damping ratio of damped mode 1 (damped models).
+    Zeta1,
+    /// ζ2, the damping ratio of damped mode 2 (damped models).
+    Zeta2,
+    /// 2π/|ωd2 − ωd1| of the damped modes in s (damped models; inf where they coincide).
+    DampedBeatPeriod,
+}
+
+/// The data files of `beatlab map`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MapFile {
+    /// map.npy: float64, shape (ny, nx).
+    Npy,
+    /// map.csv: long format x,y,value.
+    Csv,
+}
+
+/// Which map axes are log-spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogAxes {
+    /// Only x.
+    X,
+    /// Only y.
+    Y,
+    /// Both axes.
+    Both,
+}
+
+/// `beatlab map`.
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    /// The parameter along x (columns of the map), NAME=START:STOP:COUNT,
+    /// START and STOP in SI or with a unit (e.g. --x c1=100:8000:400 or
+    /// --x "c1=1 N/cm:80 N/cm:400"). nx·ny is at most 1e8.
+    #[arg(long = "x", value_name = "NAME=START:STOP:COUNT")]
+    pub x: String,
+
+    /// The parameter along y (rows of the map: row i is y[i]), like --x.
+    #[arg(long = "y", value_name = "NAME=START:STOP:COUNT")]
+    pub y: String,
+
+    /// The quantity in each cell.
+    #[arg(long, value_enum, default_value = "beat-period")]
+    pub quantity: QuantityArg,
+
+    /// The data files to write besides summary.json, comma separated
+    /// (map.csv has one line per cell, about 55 bytes each: skip it for
+    /// huge maps). A data file of an earlier run that is not written again
+    /// is removed, so that DIR never mixes two runs.
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        value_name = "FILES",
+        default_value = "npy,csv"
+    )]
+    pub files: Vec<MapFile>,
+
+    /// Space the values of these axes logarithmically (their START and STOP
+    /// must be > 0); the others are linear.
+    #[arg(long, value_enum, value_name = "AXES")]
+    pub log: Option<LogAxes>,
+
+    /// The folder for map.npy, map.csv and summary.json (created if needed;
+    /// files are replaced only when the whole run succeeds).
+    #[arg(long, value_name = "DIR", default_value = "out/map")]
+    pub out: std::path::PathBuf,
+
+    /// No progress bar (it is shown on stderr only when stderr is a terminal
+    /// and the run takes more than about a second).
+    #[arg(long)]
+    pub quiet: bool,
+
+    /// Print summary.json on stdout instead of the text summary.
+    #[arg(long)]
+    pub json: bool,
+}
