@@ -15,6 +15,7 @@
 //!
 //! Two lists are equal when their names are, however they were made.
 
+use crate::sparse::PARALLEL_MIN_DIM;
 use std::sync::OnceLock;
 
 /// The coordinates of a model (module doc).
@@ -103,8 +104,9 @@ impl PartialEq for Coordinates {
     }
 }
 
-/// prefix1 … prefixN, each allocated at its exact length, in parallel for
-/// large N (10⁶ `format!` calls took 0.1–0.2 s of a sparse run).
+/// prefix1 … prefixN, each allocated at its exact length, in parallel from
+/// N = [`PARALLEL_MIN_DIM`] on (the crate's one threshold for splitting
+/// per-coordinate work; 10⁶ `format!` calls took 0.1–0.2 s of a sparse run).
 fn generated_names(prefix: &str, count: usize) -> Vec<String> {
     use rayon::prelude::*;
     let name = |i: usize| {
@@ -123,7 +125,7 @@ fn generated_names(prefix: &str, count: usize) -> Vec<String> {
         s.extend(digits[k..].iter().map(|&d| char::from(d)));
         s
     };
-    if count >= 1 << 15 {
+    if count >= PARALLEL_MIN_DIM {
         (1..=count).into_par_iter().map(name).collect()
     } else {
         (1..=count).map(name).collect()
@@ -188,7 +190,7 @@ mod tests {
 
     #[test]
     fn generated_names_in_parallel_are_the_sequential_ones() {
-        let n = (1 << 15) + 3;
+        let n = PARALLEL_MIN_DIM + 3;
         let c = Coordinates::generated("m", n);
         assert_eq!(c.len(), n);
         assert_eq!(c.names()[0], "m1");

@@ -86,6 +86,7 @@ mod twisted;
 pub use checks::{SparseChecks, Sturm};
 pub use factor::{Factor, SymbolicFactor};
 pub use lanczos::{lanczos_tolerance, LANCZOS_RELATIVE_TOLERANCE};
+pub(crate) use matrix::PARALLEL_MIN_DIM;
 pub use matrix::{check_csr, csr_entries, row_offsets, SparseSym};
 
 use crate::error::NumericError;
