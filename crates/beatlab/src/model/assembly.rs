@@ -73,22 +73,19 @@ impl Model {
             };
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let v = finite(
-                        &format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1),
-                        e.eval(params),
-                    )?;
+                    let v = finite_or(e.eval(params), || {
+                        format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
+                    })?;
                     target[(i, j)] += v;
                 }
             }
         }
         let mut g = Vec::with_capacity(n);
         for el in &self.elements {
-            let section = format!("{} {}", kind_section(el.kind), el.label);
-            let value = element_value(el, &section, params)?;
+            let value = element_value(el, params)?;
             g.clear();
             for (idx, coef) in &el.map {
-                let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
-                g.push((*idx, finite(&field, coef.eval(params))?));
+                g.push((*idx, self.coefficient(el, *idx, coef.eval(params))?));
             }
             let target = if el.kind == ElementKind::Inertia {
                 &mut m
@@ -101,17 +98,38 @@ impl Model {
     }
 }
 
-/// An element's value at `params`, checked: finite, inertia > 0, spring ≥ 0.
-pub(super) fn element_value(el: &super::Element, section: &str, params: &[f64]) -> Result<f64> {
-    let value = finite(&format!("{section}: value"), el.value.eval(params))?;
+impl Model {
+    /// Coefficient `v` of coordinate `idx` in `el`'s map, checked finite
+    /// (the message names `[[spring]] label: stretch.x2`).
+    pub(super) fn coefficient(&self, el: &super::Element, idx: usize, v: f64) -> Result<f64> {
+        finite_or(v, || {
+            format!(
+                "{}: {}.{}",
+                section(el),
+                map_key(el.kind),
+                self.coordinates[idx]
+            )
+        })
+    }
+}
+
+/// How messages name an element: `[[inertia]] label`, `[[spring]] label`.
+pub(super) fn section(el: &super::Element) -> String {
+    format!("{} {}", kind_section(el.kind), el.label)
+}
+
+/// An element's value at `params`, checked: finite, inertia > 0, spring ≥ 0
+/// (its name is formatted only for a message).
+pub(super) fn element_value(el: &super::Element, params: &[f64]) -> Result<f64> {
+    let value = finite_or(el.value.eval(params), || format!("{}: value", section(el)))?;
     match el.kind {
         ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
-            element: section.to_string(),
+            element: section(el),
             value,
         }
         .into()),
         ElementKind::Spring if value < 0.0 => Err(ModelError::NegativeStiffness {
-            element: section.to_string(),
+            element: section(el),
             value,
         }
         .into()),
@@ -119,12 +137,19 @@ pub(super) fn element_value(el: &super::Element, section: &str, params: &[f64]) 
     }
 }
 
+/// v, or [`ModelError::NonFinite`] naming `field`.
 pub(super) fn finite(field: &str, v: f64) -> Result<f64> {
+    finite_or(v, || field.to_string())
+}
+
+/// [`finite`] with the field's name made only when v is not finite: the
+/// loops over every element of a large model format nothing.
+pub(super) fn finite_or(v: f64, field: impl FnOnce() -> String) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
         Err(ModelError::NonFinite {
-            field: field.to_string(),
+            field: field(),
             value: v,
         }
         .into())

@@ -25,6 +25,10 @@ pub(crate) struct Coordinates {
     generated: Option<(String, usize)>,
     /// The names, once made (at once for written ones).
     names: OnceLock<Vec<String>>,
+    /// Written names only: their indices sorted by name, made on the first
+    /// [`Coordinates::position`], so that a model of N elements finds its
+    /// coordinates in O(N log N), not O(N²).
+    by_name: OnceLock<Vec<usize>>,
 }
 
 impl Coordinates {
@@ -33,6 +37,7 @@ impl Coordinates {
         Self {
             generated: None,
             names: OnceLock::from(names),
+            by_name: OnceLock::new(),
         }
     }
 
@@ -41,6 +46,7 @@ impl Coordinates {
         Self {
             generated: Some((prefix.to_string(), count)),
             names: OnceLock::new(),
+            by_name: OnceLock::new(),
         }
     }
 
@@ -69,8 +75,9 @@ impl Coordinates {
         self.names.get().is_some()
     }
 
-    /// The index of `name`; for generated names, read off the name without
-    /// making the list.
+    /// The index of `name`: for generated names read off the name, without
+    /// making the list; for written ones (unique, as the caller checked) a
+    /// binary search in their sorted order.
     pub fn position(&self, name: &str) -> Option<usize> {
         match &self.generated {
             Some((prefix, count)) => {
@@ -82,7 +89,18 @@ impl Coordinates {
                 let d: usize = digits.parse().ok().filter(|_| well_formed)?;
                 (1..=*count).contains(&d).then(|| d - 1)
             }
-            None => self.names().iter().position(|c| c == name),
+            None => {
+                let names = self.names();
+                let order = self.by_name.get_or_init(|| {
+                    let mut order: Vec<usize> = (0..names.len()).collect();
+                    order.sort_unstable_by(|&a, &b| names[a].cmp(&names[b]));
+                    order
+                });
+                let k = order
+                    .binary_search_by(|&i| names[i].as_str().cmp(name))
+                    .ok()?;
+                Some(order[k])
+            }
         }
     }
 }
@@ -170,6 +188,22 @@ mod tests {
             assert!(!c.names().iter().any(|n| n == bad), "{bad}");
         }
         assert_eq!(c.position("x_100"), Some(99));
+    }
+
+    #[test]
+    fn a_written_position_is_the_index_of_the_name_in_the_list() {
+        let names: Vec<String> = ["x2", "theta", "x10", "x1", "b", "a_1", "x"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let c = Coordinates::written(names.clone());
+        for (i, name) in names.iter().enumerate() {
+            assert_eq!(c.position(name), Some(i), "{name}");
+        }
+        for absent in ["", "x3", "X1", "a", "theta'", "zz", "x1 "] {
+            assert_eq!(c.position(absent), None, "{absent}");
+        }
+        assert_eq!(Coordinates::written(Vec::new()).position("x"), None);
     }
 
     #[test]

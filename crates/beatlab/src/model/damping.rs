@@ -16,6 +16,7 @@
 //! the modes. With inputs the equations of motion read
 //! M q̈ + C q̇ + K q = f − M_u ü − C_u u̇ − K_u u.
 
+use super::assembly::finite;
 use super::Model;
 use crate::error::{join_names, ModelError, Result, Suggestion};
 use crate::expr::Expr;
@@ -157,19 +158,15 @@ impl Model {
                 u.push((r, self.expr(&format!("{field}: {key}.{name}"), coef)?));
                 continue;
             }
-            let names = self.coordinates.iter().chain(&self.inputs);
-            let i = self
-                .coordinates
-                .iter()
-                .position(|c| c == name)
-                .ok_or_else(|| {
-                    crate::Error::from(ModelError::UnknownCoordinate {
-                        name: name.to_string(),
-                        field: format!("{field}: {key}"),
-                        suggestion: Suggestion::closest(name, names.clone().map(String::as_str)),
-                        allowed: join_names(names.map(String::as_str)),
-                    })
-                })?;
+            let i = self.coordinates.position(name).ok_or_else(|| {
+                let names = self.coordinates.iter().chain(&self.inputs);
+                crate::Error::from(ModelError::UnknownCoordinate {
+                    name: name.to_string(),
+                    field: format!("{field}: {key}"),
+                    suggestion: Suggestion::closest(name, names.clone().map(String::as_str)),
+                    allowed: join_names(names.map(String::as_str)),
+                })
+            })?;
             q.push((i, self.expr(&format!("{field}: {key}.{name}"), coef)?));
         }
         Ok((q, u))
@@ -353,16 +350,4 @@ fn damper_value(d: &Damper, params: &[f64]) -> Result<f64> {
         .into());
     }
     Ok(value)
-}
-
-fn finite(field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::NonFinite {
-            field: field.to_string(),
-            value: v,
-        }
-        .into())
-    }
 }

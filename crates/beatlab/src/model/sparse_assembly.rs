@@ -22,9 +22,10 @@
 //! element checks of [`Model::assemble_with`]; those of
 //! [`SparseSym::from_triplets`] and [`SparseSym::from_csr`].
 
+use super::assembly::{element_value, finite_or};
 use super::matrix_file::{MatrixData, Symmetry};
 use super::FileMatrix;
-use super::{kind_section, map_key, matrix_key, ElementKind, MatrixRole, Model};
+use super::{matrix_key, ElementKind, MatrixRole, Model};
 use crate::error::{ModelError, Result};
 use crate::sparse::{csr_entries, SparseSym};
 
@@ -128,8 +129,9 @@ impl Model {
             };
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let field = format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1);
-                    let v = super::assembly::finite(&field, e.eval(&params))?;
+                    let v = finite_or(e.eval(&params), || {
+                        format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
+                    })?;
                     if v != 0.0 {
                         target.push((i, j, v));
                     }
@@ -138,12 +140,10 @@ impl Model {
         }
         let mut g = Vec::new();
         for el in &self.elements {
-            let section = format!("{} {}", kind_section(el.kind), el.label);
-            let value = super::assembly::element_value(el, &section, &params)?;
+            let value = element_value(el, &params)?;
             g.clear();
             for (idx, coef) in &el.map {
-                let field = format!("{section}: {}.{}", map_key(el.kind), self.coordinates[*idx]);
-                g.push((*idx, super::assembly::finite(&field, coef.eval(&params))?));
+                g.push((*idx, self.coefficient(el, *idx, coef.eval(&params))?));
             }
             let target = if el.kind == ElementKind::Inertia {
                 &mut m
@@ -273,6 +273,80 @@ mod tests {
         assert_eq!(k.dim(), n);
         assert_eq!(model.coordinates()[n - 1], "q6");
         assert!(model.coordinates.made());
+    }
+
+    /// A fixed–fixed chain of n masses m = 2 kg and n + 1 springs of value
+    /// `spring` (an expression of k = 3 N/m) written as elements on
+    /// generated coordinates q1 … qn.
+    fn element_chain(n: usize, spring: &str) -> Model {
+        let mut model = Model::with_generated_coordinates("chain", "q", n)
+            .unwrap()
+            .with_parameter("m", "2")
+            .unwrap()
+            .with_parameter("k", "3")
+            .unwrap();
+        for i in 1..=n {
+            let q = format!("q{i}");
+            model = model
+                .with_element(ElementKind::Inertia, &format!("m{i}"), "m", &[(&q, "1")])
+                .unwrap();
+        }
+        for i in 0..=n {
+            let (a, b) = (format!("q{i}"), format!("q{}", i + 1));
+            let map: Vec<(&str, &str)> = match i {
+                0 => vec![(&b, "1")],
+                _ if i == n => vec![(&a, "-1")],
+                _ => vec![(&a, "-1"), (&b, "1")],
+            };
+            model = model
+                .with_element(ElementKind::Spring, &format!("s{i}"), spring, &map)
+                .unwrap();
+        }
+        model
+    }
+
+    #[test]
+    fn elements_on_generated_coordinates_assemble_without_making_the_names() {
+        let n = 7;
+        let model = element_chain(n, "k");
+        let (m, k) = model.assemble_sparse().unwrap();
+        assert!(!model.coordinates.made(), "the elements made the names");
+        assert_eq!(m, SparseSym::from_diagonal(&[2.0; 7]).unwrap());
+        let MatrixData::Sparse {
+            row_ptr,
+            cols,
+            values,
+            ..
+        } = chain(n)
+        else {
+            unreachable!()
+        };
+        let tripled: Vec<f64> = values.iter().map(|v| 3.0 * v).collect();
+        assert_eq!(
+            k,
+            SparseSym::from_csr(n, &row_ptr, &cols, &tripled).unwrap()
+        );
+    }
+
+    #[test]
+    fn a_non_finite_element_value_or_coefficient_is_named_in_the_error() {
+        let e = element_chain(3, "k/0")
+            .assemble_sparse()
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("[[spring]] s0: value"), "{e}");
+        let model = Model::with_generated_coordinates("c", "q", 2)
+            .unwrap()
+            .with_parameter("z", "0")
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m1", "1", &[("q1", "1")])
+            .unwrap()
+            .with_element(ElementKind::Inertia, "m2", "1", &[("q2", "1")])
+            .unwrap()
+            .with_element(ElementKind::Spring, "s", "1", &[("q1", "1"), ("q2", "0/z")])
+            .unwrap();
+        let e = model.assemble_sparse().unwrap_err().to_string();
+        assert!(e.contains("[[spring]] s: stretch.q2"), "{e}");
     }
 
     #[test]
