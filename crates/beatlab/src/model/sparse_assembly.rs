@@ -218,18 +218,24 @@ mod tests {
     use super::*;
     use crate::model::MatrixRole;
 
-    /// K of a fixed–fixed chain of n unit springs, as compressed rows.
-    fn chain(n: usize) -> MatrixData {
+    /// The entries of K of a fixed–fixed chain of n springs k, row by row.
+    fn chain_entries(n: usize, k: f64) -> Vec<(usize, usize, f64)> {
         let mut t = Vec::new();
         for i in 0..n {
             if i > 0 {
-                t.push((i, i - 1, -1.0));
+                t.push((i, i - 1, -k));
             }
-            t.push((i, i, 2.0));
+            t.push((i, i, 2.0 * k));
             if i + 1 < n {
-                t.push((i, i + 1, -1.0));
+                t.push((i, i + 1, -k));
             }
         }
+        t
+    }
+
+    /// K of a fixed–fixed chain of n unit springs, as compressed rows.
+    fn chain(n: usize) -> MatrixData {
+        let t = chain_entries(n, 1.0);
         let rows: Vec<usize> = t.iter().map(|e| e.0).collect();
         MatrixData::Sparse {
             n,
@@ -259,16 +265,8 @@ mod tests {
             !model.coordinates.made(),
             "the sparse assembly made the names"
         );
-        let MatrixData::Sparse {
-            row_ptr,
-            cols,
-            values,
-            ..
-        } = chain(n)
-        else {
-            unreachable!()
-        };
-        assert_eq!(k, SparseSym::from_csr(n, &row_ptr, &cols, &values).unwrap());
+        let want = SparseSym::from_triplets(n, &chain_entries(n, 1.0)).unwrap();
+        assert_eq!(k, want);
         assert_eq!(m, SparseSym::from_diagonal(&[2.0; 6]).unwrap());
         assert_eq!(k.dim(), n);
         assert_eq!(model.coordinates()[n - 1], "q6");
@@ -312,20 +310,8 @@ mod tests {
         let (m, k) = model.assemble_sparse().unwrap();
         assert!(!model.coordinates.made(), "the elements made the names");
         assert_eq!(m, SparseSym::from_diagonal(&[2.0; 7]).unwrap());
-        let MatrixData::Sparse {
-            row_ptr,
-            cols,
-            values,
-            ..
-        } = chain(n)
-        else {
-            unreachable!()
-        };
-        let tripled: Vec<f64> = values.iter().map(|v| 3.0 * v).collect();
-        assert_eq!(
-            k,
-            SparseSym::from_csr(n, &row_ptr, &cols, &tripled).unwrap()
-        );
+        let want = SparseSym::from_triplets(n, &chain_entries(n, 3.0)).unwrap();
+        assert_eq!(k, want);
     }
 
     #[test]
