@@ -1,6 +1,13 @@
 //! Assembly of M and K from a model's elements and direct matrices at
 //! given parameter values, with the checks that each value is finite and
 //! each inertia positive and spring non-negative.
+//!
+//! The checks and the names their messages give (`[[spring]] s2: value`,
+//! `[[spring]] s2: stretch.x1`, `stiffness_matrix[1][2]`) are defined here
+//! once, for the dense and sparse assemblies and for the sweeps' parametric
+//! one ([`element_value`], [`Model::coefficient`], [`finite_or`]); a name is
+//! formatted only when a check fails, so the loops over the elements of a
+//! large model format nothing.
 
 use super::{kind_section, map_key, matrix_key, ElementKind, MatrixRole, Model, System};
 use crate::error::{ModelError, Result};
@@ -73,9 +80,7 @@ impl Model {
             };
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let v = finite_or(e.eval(params), || {
-                        format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
-                    })?;
+                    let v = finite_or(e.eval(params), || entry_field(kind, i, j))?;
                     target[(i, j)] += v;
                 }
             }
@@ -101,7 +106,7 @@ impl Model {
 impl Model {
     /// Coefficient `v` of coordinate `idx` in `el`'s map, checked finite
     /// (the message names `[[spring]] label: stretch.x2`).
-    pub(super) fn coefficient(&self, el: &super::Element, idx: usize, v: f64) -> Result<f64> {
+    pub(crate) fn coefficient(&self, el: &super::Element, idx: usize, v: f64) -> Result<f64> {
         finite_or(v, || {
             format!(
                 "{}: {}.{}",
@@ -114,13 +119,13 @@ impl Model {
 }
 
 /// How messages name an element: `[[inertia]] label`, `[[spring]] label`.
-pub(super) fn section(el: &super::Element) -> String {
+pub(crate) fn section(el: &super::Element) -> String {
     format!("{} {}", kind_section(el.kind), el.label)
 }
 
 /// An element's value at `params`, checked: finite, inertia > 0, spring ≥ 0
 /// (its name is formatted only for a message).
-pub(super) fn element_value(el: &super::Element, params: &[f64]) -> Result<f64> {
+pub(crate) fn element_value(el: &super::Element, params: &[f64]) -> Result<f64> {
     let value = finite_or(el.value.eval(params), || format!("{}: value", section(el)))?;
     match el.kind {
         ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
@@ -137,6 +142,12 @@ pub(super) fn element_value(el: &super::Element, params: &[f64]) -> Result<f64> 
     }
 }
 
+/// How messages name entry (i, j) of a direct matrix: `stiffness_matrix[2][3]`
+/// (1-based).
+pub(crate) fn entry_field(kind: ElementKind, i: usize, j: usize) -> String {
+    format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
+}
+
 /// v, or [`ModelError::NonFinite`] naming `field`.
 pub(super) fn finite(field: &str, v: f64) -> Result<f64> {
     finite_or(v, || field.to_string())
@@ -144,7 +155,7 @@ pub(super) fn finite(field: &str, v: f64) -> Result<f64> {
 
 /// [`finite`] with the field's name made only when v is not finite: the
 /// loops over every element of a large model format nothing.
-pub(super) fn finite_or(v: f64, field: impl FnOnce() -> String) -> Result<f64> {
+pub(crate) fn finite_or(v: f64, field: impl FnOnce() -> String) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {

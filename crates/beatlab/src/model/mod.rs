@@ -49,6 +49,7 @@ pub use system::System;
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use crate::units::parse_quantity;
+pub(crate) use assembly::{element_value, entry_field, finite_or};
 use coordinates::Coordinates;
 use names::check_name;
 pub(crate) use names::{kind_section, map_key, matrix_key};

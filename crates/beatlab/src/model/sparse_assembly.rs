@@ -6,10 +6,11 @@
 //!
 //! as coordinate triplets summed into a [`SparseSym`] (both triangles, no
 //! n × n array; a sparse file matrix that is all of M or K is taken as its
-//! compressed rows are read, by [`SparseSym::from_csr_vecs`]: no triplet
-//! copy, no sort, its checks in parallel, and no search for a_ji when the
-//! file was declared symmetric; [`Model::into_sparse`] also spares the
-//! copy of the rows, handing them over): element maps are short, so an element
+//! compressed rows are read, by [`SparseSym::from_csr_vecs`] (or, for a file
+//! declared `symmetric`, the crate's `from_csr_declared_vecs`, which from
+//! n = `PARALLEL_MIN_DIM` on does not search for a_ji again): no triplet
+//! copy, no sort, its checks in parallel; [`Model::into_sparse`] also spares
+//! the copy of the rows, handing them over): element maps are short, so an element
 //! adds |g|² entries; a file matrix adds its stored entries (a dense file its
 //! non-zeros);
 //! expression matrices (`mass_matrix = [[…]]`, at most [`super::MAX_DENSE_DOF`]
@@ -22,10 +23,10 @@
 //! element checks of [`Model::assemble_with`]; those of
 //! [`SparseSym::from_triplets`] and [`SparseSym::from_csr`].
 
-use super::assembly::{element_value, finite_or};
+use super::assembly::{element_value, entry_field, finite_or};
 use super::matrix_file::{MatrixData, Symmetry};
 use super::FileMatrix;
-use super::{matrix_key, ElementKind, MatrixRole, Model};
+use super::{ElementKind, MatrixRole, Model};
 use crate::error::{ModelError, Result};
 use crate::sparse::{csr_entries, SparseSym};
 
@@ -129,9 +130,7 @@ impl Model {
             };
             for (i, row) in rows.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let v = finite_or(e.eval(&params), || {
-                        format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
-                    })?;
+                    let v = finite_or(e.eval(&params), || entry_field(kind, i, j))?;
                     if v != 0.0 {
                         target.push((i, j, v));
                     }

@@ -19,10 +19,10 @@
 //! value finite, inertia > 0, springs ≥ 0; their messages are only formatted
 //! when a check fails.
 
-use crate::error::{ModelError, Result};
+use crate::error::Result;
 use crate::expr::Expr;
 use crate::linalg::small::add_rank_one;
-use crate::model::{kind_section, map_key, matrix_key, Element, ElementKind, Model};
+use crate::model::{element_value, entry_field, finite_or, Element, ElementKind, Model};
 
 /// The assembly of one model with some parameters free.
 #[derive(Debug, Clone)]
@@ -69,7 +69,7 @@ impl<'m> Parametric<'m> {
                             ElementKind::Inertia => &mut m_static,
                             ElementKind::Spring => &mut k_static,
                         };
-                        target[i * n + j] += finite(|| entry_field(kind, i, j), e.eval(&base))?;
+                        target[i * n + j] += finite_or(e.eval(&base), || entry_field(kind, i, j))?;
                     }
                 }
             }
@@ -156,7 +156,7 @@ impl<'m> Parametric<'m> {
         k.copy_from_slice(&self.k_static);
         let n = self.n;
         for &(kind, i, j, e) in &self.entries {
-            let v = finite(|| entry_field(kind, i, j), e.eval(&s.params))?;
+            let v = finite_or(e.eval(&s.params), || entry_field(kind, i, j))?;
             match kind {
                 ElementKind::Inertia => m[i * n + j] += v,
                 ElementKind::Spring => k[i * n + j] += v,
@@ -186,26 +186,7 @@ pub(crate) struct Scratch {
     g: Vec<(usize, f64)>,
 }
 
-pub(super) fn element_value(el: &Element, params: &[f64]) -> Result<f64> {
-    let value = finite(
-        || format!("{} {}: value", kind_section(el.kind), el.label),
-        el.value.eval(params),
-    )?;
-    match el.kind {
-        ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
-            element: format!("{} {}", kind_section(el.kind), el.label),
-            value,
-        }
-        .into()),
-        ElementKind::Spring if value < 0.0 => Err(ModelError::NegativeStiffness {
-            element: format!("{} {}", kind_section(el.kind), el.label),
-            value,
-        }
-        .into()),
-        _ => Ok(value),
-    }
-}
-
+/// g of `el` at `params` into `g` (each coefficient checked finite).
 fn element_map(
     el: &Element,
     model: &Model,
@@ -214,34 +195,9 @@ fn element_map(
 ) -> Result<()> {
     g.clear();
     for (idx, coef) in &el.map {
-        let field = || {
-            format!(
-                "{} {}: {}.{}",
-                kind_section(el.kind),
-                el.label,
-                map_key(el.kind),
-                model.coordinates()[*idx]
-            )
-        };
-        g.push((*idx, finite(field, coef.eval(params))?));
+        g.push((*idx, model.coefficient(el, *idx, coef.eval(params))?));
     }
     Ok(())
-}
-
-fn entry_field(kind: ElementKind, i: usize, j: usize) -> String {
-    format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
-}
-
-fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::NonFinite {
-            field: field(),
-            value: v,
-        }
-        .into())
-    }
 }
 
 #[cfg(test)]

@@ -21,10 +21,10 @@
 //! run time; any cell that fails a check makes the caller recompute the row
 //! cell by cell, which reports the error exactly.
 
-use super::assembly::{element_value, Parametric};
+use super::assembly::Parametric;
 use crate::error::{Error, Result};
 use crate::linalg::small::{congruence, mul_vec};
-use crate::model::{Element, ElementKind};
+use crate::model::{element_value, Element, ElementKind};
 use crate::study::kernels::fill::{add_scaled, add_squares, add_to_all, set_all};
 
 #[derive(Debug, Clone)]
