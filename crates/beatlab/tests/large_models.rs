@@ -116,3 +116,42 @@ fn dense_commands_refuse_models_past_the_dense_limit() {
     assert!(e.contains(&format!("n ≤ {MAX_DENSE_DOF}")), "{e}");
     assert!(e.contains("--sparse"), "{e}");
 }
+
+#[test]
+fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
+    // Files declared `symmetric`, past the size from which their symmetry is
+    // taken on the reader's word (sparse::PARALLEL_MIN_DIM = 2¹⁵).
+    use beatlab::report::Shapes;
+    use beatlab::report_sparse::SparseModesReport;
+    use beatlab::sparse::SparseSym;
+    let dir = tempfile::tempdir().unwrap();
+    let (n, m, k) = ((1 << 15) + 9, 2.5, 4000.0);
+    let model = Model::from_path(&chain_files(dir.path(), n, m, k)).unwrap();
+    let (mb, kb) = model.assemble_sparse().unwrap();
+    let mut want = Vec::new();
+    for i in 0..n {
+        want.push((i, i, 2.0 * k));
+        if i + 1 < n {
+            want.push((i, i + 1, -k));
+            want.push((i + 1, i, -k));
+        }
+    }
+    assert_eq!(kb, SparseSym::from_triplets(n, &want).unwrap());
+    assert_eq!(mb, SparseSym::from_diagonal(&vec![m; n]).unwrap());
+    assert_eq!(model.clone().into_sparse().unwrap(), (mb, kb));
+
+    let borrowed = SparseModesReport::new(&model, 4, None, Shapes::Omit).unwrap();
+    let spent = SparseModesReport::from_model(model, 4, None, Shapes::Omit).unwrap();
+    assert_eq!(
+        serde_json::to_string(&borrowed).unwrap(),
+        serde_json::to_string(&spent).unwrap()
+    );
+    for (j, mode) in spent.modes.iter().enumerate() {
+        let want = chain_eigenvalue(n, m, k, j + 1);
+        assert!(
+            ((mode.eigenvalue - want) / want).abs() < 1e-8,
+            "mode {}",
+            j + 1
+        );
+    }
+}

@@ -114,7 +114,7 @@ fn every_valid_fixture_reads_as_its_reference() {
 #[test]
 fn every_form_of_one_matrix_reads_the_same() {
     let read = |name: &str| read_matrix(&dir().join(name)).unwrap();
-    // Coordinate symmetric is expanded to exactly the general file's triplets.
+    // Coordinate symmetric is expanded to exactly the general file's entries.
     let general = read("spd_coordinate_general.mtx");
     assert_eq!(read("spd_coordinate_symmetric.mtx"), general);
     assert!(general.is_symmetric());

@@ -112,7 +112,7 @@ impl Model {
     pub fn with_inputs(mut self, names: &[&str]) -> Result<Self> {
         for name in names {
             super::names::check_name("input", name)?;
-            if self.inputs.iter().any(|s| s == name) || self.coordinates.iter().any(|s| s == name) {
+            if self.inputs.iter().any(|s| s == name) || self.coordinates.position(name).is_some() {
                 return Err(ModelError::Duplicate {
                     kind: "input or coordinate",
                     name: name.to_string(),

@@ -7,7 +7,7 @@
 //! in residual form with c·n·ε tolerances.
 
 use super::faer_factor::fill_free;
-use super::kernels::{dots, gram, project, subtract, transform, update, ROWS};
+use super::kernels::{dots, gram, max_abs, project, scale, subtract, transform, update, ROWS};
 use super::lanczos::{Lanczos, Reorthogonalisation, Rng};
 use super::residual::{residuals, Bounds};
 use super::*;
@@ -229,7 +229,7 @@ fn factorisations_solve_and_count_negative_pivots() {
 #[test]
 fn kernels_match_naive_loops_and_do_not_depend_on_threads() {
     let n = 3 * ROWS + 17;
-    let (cols, big) = (5, (1 << 15) + 3);
+    let (cols, big) = (5, PARALLEL_MIN_DIM + 3);
     let check = |n: usize| {
         let v = pseudo_random(n * cols, 1);
         let d: Vec<f64> = pseudo_random(n, 2).iter().map(|x| 1.5 + x).collect();
@@ -264,7 +264,13 @@ fn kernels_match_naive_loops_and_do_not_depend_on_threads() {
         transform(&mut vt, n, cols, &y, 2);
         let want: f64 = (0..cols).map(|c| v[c * n + 7] * y[cols + c]).sum();
         assert!((vt[n + 7] - want).abs() < 1e-14);
-        (h, h2, g, vt)
+        let top = max_abs(&w);
+        assert_eq!(top, w.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+        assert!(top > 0.0);
+        let mut ws = w.clone();
+        scale(&mut ws, -0.75);
+        assert!(ws.iter().zip(&w).all(|(a, b)| *a == -0.75 * b));
+        (h, h2, g, vt, top, ws)
     };
     check(n);
     let parallel = check(big);

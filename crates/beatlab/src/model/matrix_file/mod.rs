@@ -14,7 +14,10 @@
 //! - **Shape.** The matrix must be square, 1 ≤ n ≤ [`MAX_DIM`]; a coordinate
 //!   file holds at most [`MAX_ENTRIES`] entries. Sizes are checked against
 //!   the limits and against the file's length before anything is allocated,
-//!   so a header claiming 10¹² entries is an error, not an abort.
+//!   so a header claiming 10¹² entries is an error, not an abort. What is
+//!   then allocated is bounded by the file's length, except the n + 1 row
+//!   offsets of a coordinate file's result (80 MB at n = [`MAX_DIM`], even
+//!   for a file of three entries).
 //! - **Symmetry.** A file declared symmetric stores the lower triangle; it is
 //!   expanded to both triangles (the diagonal once), so the matrix is exactly
 //!   symmetric (`read_matrix_declared` says so with [`Symmetry::Declared`],

@@ -6,11 +6,13 @@
 //!            then one more read at offset len must return 0 bytes
 //! ```
 //!
-//! The result is exactly what [`std::fs::read`] returns (which is all that
-//! is used off Unix, where positioned reads are not `FileExt::read_at`). A file whose length
-//! changes while it is read (a short part, or bytes past the end) is read
-//! again with [`std::fs::read`], so the fast path never returns a torn or
-//! truncated buffer that the slow one would not.
+//! The result is what [`std::fs::read`] returns (which is all that is used
+//! off Unix, where positioned reads are not `FileExt::read_at`). A file whose
+//! length changes while it is read (a short part, or bytes past the end) is
+//! read again with [`std::fs::read`], so the fast path never returns a
+//! truncated or overlong buffer. A file rewritten in place, at the same
+//! length, while it is read can give a mix of old and new bytes, as with
+//! [`std::fs::read`]: neither takes a lock.
 //!
 //! Why: copying a 36 MB Matrix Market file out of the page cache into fresh
 //! memory took 35–47 ms on one core of the 2-core VM of `bench/README.md`
@@ -26,6 +28,7 @@ use std::path::Path;
 use {std::fs::File, std::os::unix::fs::FileExt};
 
 /// Files from this length on are read in two parts at once.
+#[cfg(unix)]
 pub(super) const SPLIT_MIN_BYTES: u64 = 4 << 20;
 
 /// The bytes of the file at `path` (module doc).

@@ -49,7 +49,7 @@ pub fn check_csr(
     values: &[f64],
 ) -> Result<(), String> {
     let nnz = values.len();
-    if row_ptr.len() != n + 1 {
+    if n.checked_add(1) != Some(row_ptr.len()) {
         return Err(format!(
             "{} row offsets for {n} rows (n + 1 wanted)",
             row_ptr.len()

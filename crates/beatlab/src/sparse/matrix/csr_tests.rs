@@ -65,10 +65,12 @@ fn same(a: &Result<SparseSym, NumericError>, b: &Result<SparseSym, NumericError>
 
 #[test]
 fn every_csr_constructor_is_from_triplets_bit_for_bit() {
+    // Every (symmetric, bad) pair twice: clean symmetric input takes the
+    // rows as they are (and the declared constructor trusts them).
     for seed in 0..12 {
         for n in [10, PARALLEL_MIN_DIM / 3, PARALLEL_MIN_DIM + 7] {
-            let symmetric = seed % 3 != 0;
-            let t = random(seed, n, symmetric, seed % 3);
+            let (symmetric, bad) = (seed % 2 == 0, (seed / 2) % 3);
+            let t = random(seed, n, symmetric, bad);
             let (row_ptr, cols, values) = csr(n, &t);
             let what = format!("seed {seed} n {n}");
             let want = SparseSym::from_triplets(n, &t);
