@@ -11,11 +11,11 @@
 //! comparison sort otherwise, so a 10⁷ × 10⁷ file with three entries
 //! allocates nothing of size n but the n + 1 row offsets.
 
-use super::MatrixData;
+use super::{MatrixData, Symmetry};
 use crate::sparse::row_offsets;
 
 /// Sorts 0-based triplets (every index < n), with the mirror image of each
-/// off-diagonal one if `mirror`, by row, then column, and sums entries at
+/// off-diagonal one for [`Symmetry::Declared`] (a file's lower triangle), by row, then column, and sums entries at
 /// the same position in their input order, as the compressed rows of
 /// [`MatrixData::Sparse`]. Triplets already sorted that way (each position
 /// once) are compressed without a sort.
@@ -24,8 +24,9 @@ pub(crate) fn canonical_sparse(
     rows: Vec<usize>,
     cols: Vec<usize>,
     values: Vec<f64>,
-    mirror: bool,
+    symmetry: Symmetry,
 ) -> MatrixData {
+    let mirror = symmetry == Symmetry::Declared;
     let key = |k: usize| (rows[k], cols[k]);
     if !mirror && (1..values.len()).all(|k| key(k - 1) < key(k)) {
         return MatrixData::Sparse {
@@ -99,8 +100,9 @@ fn each_entry(
 }
 
 /// The row-major n × n matrix from Matrix Market array-format values: column-major n²
-/// values, or the lower triangle column by column if symmetric.
-pub(crate) fn dense_from_columns(n: usize, symmetric: bool, values: &[f64]) -> Vec<f64> {
+/// values, or the lower triangle column by column for [`Symmetry::Declared`].
+pub(crate) fn dense_from_columns(n: usize, symmetry: Symmetry, values: &[f64]) -> Vec<f64> {
+    let symmetric = symmetry == Symmetry::Declared;
     let mut dense = vec![0.0; n * n];
     let mut k = 0;
     for j in 0..n {

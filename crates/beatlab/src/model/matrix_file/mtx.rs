@@ -163,7 +163,8 @@ pub(super) fn parse_declared(
         line: 1,
         offset,
     };
-    let (array, integer, symmetric) = header(first, path)?;
+    let (array, integer, symmetry) = header(first, path)?;
+    let mirrored = symmetry == Symmetry::Declared;
 
     let expected = ["rows columns entries", "rows columns"][usize::from(array)];
     let Some(size) = lines.next_content() else {
@@ -221,7 +222,7 @@ pub(super) fn parse_declared(
     }
     let n = rows as usize;
     // Entries announced: n ≤ 10⁷, so n² fits in u64.
-    let announced = match (array, symmetric) {
+    let announced = match (array, mirrored) {
         (false, _) => nnz,
         (true, false) => rows * rows,
         (true, true) => rows * (rows + 1) / 2,
@@ -237,8 +238,8 @@ pub(super) fn parse_declared(
     let body = text.get(lines.offset..).unwrap_or_default();
     if !array && body.len() >= PARALLEL_MIN_BYTES {
         let parse = |v: &str| value(v, integer).ok();
-        if let Some(data) = coordinates(body, n, symmetric, announced, parse) {
-            return Ok((data, declared(symmetric)));
+        if let Some(data) = coordinates(body, n, symmetry, announced, parse) {
+            return Ok((data, symmetry));
         }
     }
     let mut values: Vec<f64> = Vec::with_capacity(capacity);
@@ -298,7 +299,7 @@ pub(super) fn parse_declared(
                 }
                 ij[k] = index as usize - 1;
             }
-            if symmetric && ij[0] < ij[1] {
+            if mirrored && ij[0] < ij[1] {
                 return Err(MatrixFileError::UpperTriangle {
                     path: path.to_string(),
                     line,
@@ -340,24 +341,16 @@ pub(super) fn parse_declared(
     let data = if array {
         MatrixData::Dense {
             n,
-            values: dense_from_columns(n, symmetric, &values),
+            values: dense_from_columns(n, symmetry, &values),
         }
     } else {
-        canonical_sparse(n, is, js, values, symmetric)
+        canonical_sparse(n, is, js, values, symmetry)
     };
-    Ok((data, declared(symmetric)))
-}
-
-fn declared(symmetric: bool) -> Symmetry {
-    if symmetric {
-        Symmetry::Declared
-    } else {
-        Symmetry::Undeclared
-    }
+    Ok((data, symmetry))
 }
 
 /// Checks line 1; returns (array, integer, symmetric).
-fn header(first: &str, path: &str) -> Result<(bool, bool, bool), MatrixFileError> {
+fn header(first: &str, path: &str) -> Result<(bool, bool, Symmetry), MatrixFileError> {
     let bad = |reason: String| MatrixFileError::BadHeader {
         path: path.to_string(),
         line: 1,
@@ -397,12 +390,12 @@ fn header(first: &str, path: &str) -> Result<(bool, bool, bool), MatrixFileError
         w if is(w, "integer") => true,
         w => return Err(unsupported("field", w, FIELDS)),
     };
-    let symmetric = match words[4] {
-        w if is(w, "general") => false,
-        w if is(w, "symmetric") => true,
+    let symmetry = match words[4] {
+        w if is(w, "general") => Symmetry::Undeclared,
+        w if is(w, "symmetric") => Symmetry::Declared,
         w => return Err(unsupported("symmetry", w, SYMMETRIES)),
     };
-    Ok((array, integer, symmetric))
+    Ok((array, integer, symmetry))
 }
 
 #[cfg(test)]

@@ -33,7 +33,7 @@
 //! 10⁶-coordinate chain before the eigensolver starts, and its lines are
 //! independent once the file is cut at line ends.
 
-use super::{canonical_sparse, MatrixData};
+use super::{canonical_sparse, MatrixData, Symmetry};
 use rayon::prelude::*;
 
 /// Bodies from this size on are parsed in parallel.
@@ -105,9 +105,10 @@ fn index(b: &[u8], p: &mut usize, n: u64) -> Option<u32> {
 fn chunk_entries(
     chunk: &str,
     n: u64,
-    symmetric: bool,
+    symmetry: Symmetry,
     value: &(impl Fn(&str) -> Option<f64> + Sync),
 ) -> Option<Chunk> {
+    let mirrored = symmetry == Symmetry::Declared;
     let b = chunk.as_bytes();
     // An entry line takes at least 6 bytes ("1 1 1\n").
     let mut entries = Vec::with_capacity(b.len() / 6 + 1);
@@ -134,7 +135,7 @@ fn chunk_entries(
         }
         let i = index(b, &mut p, n)?;
         let j = index(b, &mut p, n)?;
-        if symmetric && i < j {
+        if mirrored && i < j {
             return None;
         }
         let start = p;
@@ -170,11 +171,11 @@ fn chunk_entries(
 pub(super) fn coordinates(
     body: &str,
     n: usize,
-    symmetric: bool,
+    symmetry: Symmetry,
     announced: u64,
     value: impl Fn(&str) -> Option<f64> + Sync,
 ) -> Option<MatrixData> {
-    in_chunks(body, CHUNK_BYTES, n, symmetric, announced, &value)
+    in_chunks(body, CHUNK_BYTES, n, symmetry, announced, &value)
 }
 
 /// [`coordinates`] with chunks of about `size` bytes.
@@ -182,13 +183,13 @@ fn in_chunks(
     body: &str,
     size: usize,
     n: usize,
-    symmetric: bool,
+    symmetry: Symmetry,
     announced: u64,
     value: &(impl Fn(&str) -> Option<f64> + Sync),
 ) -> Option<MatrixData> {
     let parts: Vec<Chunk> = chunks(body, size)
         .into_par_iter()
-        .map(|c| chunk_entries(c, n as u64, symmetric, value))
+        .map(|c| chunk_entries(c, n as u64, symmetry, value))
         .collect::<Option<_>>()?;
     let total: usize = parts.iter().map(|p| p.entries.len()).sum();
     if total as u64 != announced {
@@ -211,7 +212,7 @@ fn in_chunks(
     // Counting arrays of n are only worth it for n of the order of the
     // entries (the rule of `canonical_sparse`, which sorts otherwise).
     Some(
-        if symmetric && (by_row || by_col) && n <= 2 * total + 1024 {
+        if symmetry == Symmetry::Declared && (by_row || by_col) && n <= 2 * total + 1024 {
             mirrored(n, &parts, total)
         } else {
             let each = || parts.iter().flatten();
@@ -219,7 +220,7 @@ fn in_chunks(
             let cols = each().map(|e| e.1 as usize).collect();
             let values = each().map(|e| e.2).collect();
             // Already canonical when sorted by row (returned as it is).
-            canonical_sparse(n, rows, cols, values, symmetric)
+            canonical_sparse(n, rows, cols, values, symmetry)
         },
     )
 }

@@ -77,11 +77,11 @@ fn chunks_cut_after_line_ends_and_cover_the_body() {
 fn unsorted_entries_give_the_canonical_form_of_the_file_order() {
     let b = body(20_000);
     let (is, js, vs) = entries(&b);
-    for symmetric in [true, false] {
-        let want = canonical_sparse(1000, is.clone(), js.clone(), vs.clone(), symmetric);
+    for symmetry in [Symmetry::Declared, Symmetry::Undeclared] {
+        let want = canonical_sparse(1000, is.clone(), js.clone(), vs.clone(), symmetry);
         for size in [64, 4096, 1 << 20] {
-            let got = in_chunks(&b, size, 1000, symmetric, 20_000, &real).unwrap();
-            assert_eq!(got, want, "symmetric {symmetric} size {size}");
+            let got = in_chunks(&b, size, 1000, symmetry, 20_000, &real).unwrap();
+            assert_eq!(got, want, "{symmetry:?} size {size}");
         }
     }
 }
@@ -93,14 +93,15 @@ fn sorted_symmetric_files_are_placed_directly_as_canonical_sparse_sorts_them() {
             let b = sorted_body(3000, by_row, lower);
             let (is, js, vs) = entries(&b);
             let count = vs.len() as u64;
-            for symmetric in [true, false] {
+            for symmetry in [Symmetry::Declared, Symmetry::Undeclared] {
+                let symmetric = symmetry == Symmetry::Declared;
                 if symmetric && !lower {
-                    assert!(in_chunks(&b, 4096, 3000, true, count, &real).is_none());
+                    assert!(in_chunks(&b, 4096, 3000, Symmetry::Declared, count, &real).is_none());
                     continue;
                 }
-                let want = canonical_sparse(3000, is.clone(), js.clone(), vs.clone(), symmetric);
+                let want = canonical_sparse(3000, is.clone(), js.clone(), vs.clone(), symmetry);
                 for size in [50, 4096, 1 << 20] {
-                    let got = in_chunks(&b, size, 3000, symmetric, count, &real).unwrap();
+                    let got = in_chunks(&b, size, 3000, symmetry, count, &real).unwrap();
                     let bits = |m: &MatrixData| match m {
                         MatrixData::Sparse { values, .. } => {
                             values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
@@ -123,16 +124,16 @@ fn a_repeated_position_in_a_sorted_looking_file_is_summed_in_file_order() {
     let mut b = sorted_body(2000, true, true);
     b.push_str("2000 1999 0.1\n2000 1999 0.2\n");
     let (is, js, vs) = entries(&b);
-    let want = canonical_sparse(2000, is, js, vs.clone(), true);
-    let got = in_chunks(&b, 4096, 2000, true, vs.len() as u64, &real).unwrap();
+    let want = canonical_sparse(2000, is, js, vs.clone(), Symmetry::Declared);
+    let got = in_chunks(&b, 4096, 2000, Symmetry::Declared, vs.len() as u64, &real).unwrap();
     assert_eq!(got, want);
 }
 
 #[test]
 fn a_line_not_accepted_or_a_wrong_count_gives_none() {
     let good = body(3000);
-    assert!(in_chunks(&good, 512, 1000, true, 2999, &real).is_none());
-    assert!(in_chunks(&good, 512, 1000, true, 3001, &real).is_none());
+    assert!(in_chunks(&good, 512, 1000, Symmetry::Declared, 2999, &real).is_none());
+    assert!(in_chunks(&good, 512, 1000, Symmetry::Declared, 3001, &real).is_none());
     for bad in [
         "1 2 3\n",
         "1 1\n",
@@ -151,7 +152,7 @@ fn a_line_not_accepted_or_a_wrong_count_gives_none() {
         let text = format!("{good}{bad}");
         let count = 3000 + bad.lines().count() as u64;
         assert!(
-            in_chunks(&text, 512, 1000, true, count, &real).is_none(),
+            in_chunks(&text, 512, 1000, Symmetry::Declared, count, &real).is_none(),
             "{bad:?}"
         );
     }
@@ -177,11 +178,14 @@ fn odd_but_valid_lines_are_read_as_the_sequential_reader_reads_them() {
     let (is, js, vs) = entries(&b);
     assert_eq!(
         fast,
-        (canonical_sparse(1000, is, js, vs, true), Symmetry::Declared)
+        (
+            canonical_sparse(1000, is, js, vs, Symmetry::Declared),
+            Symmetry::Declared
+        )
     );
     let general = text.replacen("symmetric", "general", 1);
     let (is, js, vs) = entries(&b);
-    let want = canonical_sparse(1000, is, js, vs, false);
+    let want = canonical_sparse(1000, is, js, vs, Symmetry::Undeclared);
     assert_eq!(
         parse_matrix_market(general.as_bytes(), "k.mtx").unwrap(),
         want
@@ -196,7 +200,7 @@ fn a_large_file_reads_as_the_sequential_reader_reads_it() {
     let read = |text: String| parse_matrix_market(text.as_bytes(), "k.mtx");
     let fast = read(format!("{head}80000\n{b}")).unwrap();
     let (is, js, vs) = entries(&b);
-    assert_eq!(fast, canonical_sparse(1000, is, js, vs, true));
+    assert_eq!(fast, canonical_sparse(1000, is, js, vs, Symmetry::Declared));
     // Errors far into the file: the sequential reader names them.
     let lines = b.lines().count() + 3;
     for (count, bad) in [(80_001, "1 2 3"), (80_001, "1 1 1e999"), (80_000, "5 5 5")] {

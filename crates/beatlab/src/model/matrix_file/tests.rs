@@ -9,7 +9,7 @@ fn canonical_form_sorts_and_sums_duplicates() {
         vec![2, 0, 2, 0, 1],
         vec![0, 1, 0, 0, 2],
         vec![1.0, 2.0, 3.0, 4.0, 5.0],
-        false,
+        Symmetry::Undeclared,
     );
     let (rows, cols, values) = m.coo();
     assert_eq!(rows, [0, 0, 1, 2]);
@@ -30,7 +30,7 @@ fn canonical_form_sorts_and_sums_duplicates() {
         vec![7, 3, 7],
         vec![1, 2, 1],
         vec![1.0, 2.0, 0.5],
-        false,
+        Symmetry::Undeclared,
     );
     let (rows, _, values) = big.coo();
     assert_eq!((&rows[..], &values[..]), (&[3, 7][..], &[2.0, 1.5][..]));
@@ -44,11 +44,23 @@ fn symmetry_and_consistency_checks() {
         values: vec![1.0, 2.0, 2.0, 3.0],
     };
     assert!(d.is_symmetric() && !d.is_sparse() && d.nnz() == 4);
-    let s = canonical_sparse(2, vec![0, 1], vec![1, 0], vec![2.0, 2.5], false);
+    let s = canonical_sparse(
+        2,
+        vec![0, 1],
+        vec![1, 0],
+        vec![2.0, 2.5],
+        Symmetry::Undeclared,
+    );
     assert!(!s.is_symmetric());
     // Mirrored, on both sort paths: the diagonal once.
     for n in [3, 1 << 20] {
-        let m = canonical_sparse(n, vec![2, 0, 1], vec![0, 0, 0], vec![1.0, 2.0, 3.0], true);
+        let m = canonical_sparse(
+            n,
+            vec![2, 0, 1],
+            vec![0, 0, 0],
+            vec![1.0, 2.0, 3.0],
+            Symmetry::Declared,
+        );
         let (rows, cols, values) = m.coo();
         assert_eq!(rows, [0, 0, 0, 1, 2]);
         assert_eq!(cols, [0, 1, 2, 0, 0]);
