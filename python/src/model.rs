@@ -3,18 +3,20 @@
 //! A model is immutable from Python: `with_parameters` returns a new one.
 //! It pickles as the recipe that made it (`recipe.rs`). Each analysis
 //! checks its arguments, releases the GIL and runs the library's command
-//! code path, so its numbers are those of the CLI.
+//! code path, so its numbers are those of the CLI; those that choose a path
+//! or write into NumPy (`modes`, `sweep`, `map`) are in `model/analyses.rs`.
 
 use crate::convert::{quantity, square, vector};
 use crate::recipe::Source;
 use crate::results::{Frf, Modes, Simulation, Sweep};
 use crate::{bad, error};
 use beatlab::model::{Model, MAX_DENSE_DOF};
-use beatlab::study::{BeatMap, ParamRange, Quantity};
-use numpy::PyArrayMethods;
+use beatlab::study::ParamRange;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use std::sync::Arc;
+
+mod analyses;
 
 /// A vibration model: coordinates, parameters (SI), elements, matrices or
 /// energies — as `beatlab` reads them from a TOML file.
@@ -222,50 +224,7 @@ impl PyModel {
         sparse: Option<bool>,
         above_hz: Option<f64>,
     ) -> PyResult<Modes> {
-        let keep = if shapes {
-            beatlab::report::Shapes::Include
-        } else {
-            beatlab::report::Shapes::Omit
-        };
-        let n = self.model.dof();
-        if let Some(c) = count {
-            if c == 0 || c > n {
-                return Err(bad(format!(
-                    "count = {c} is out of range: the model has {n} modes (ask for 1 to {n})"
-                )));
-            }
-        }
-        let model = self.model.clone();
-        if self.sparse_path(sparse) {
-            let Some(count) = count else {
-                return Err(bad(format!(
-                    "count is required on the sparse path (model {} has {n} coordinates)",
-                    model.name()
-                )));
-            };
-            if let Some(f) = above_hz {
-                if !(f.is_finite() && f >= 0.0) {
-                    return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
-                }
-            }
-            let r = py
-                .detach(move || {
-                    beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
-                })
-                .map_err(error)?;
-            return Modes::sparse(py, r);
-        }
-        if above_hz.is_some() {
-            return Err(bad(
-                "above_hz selects modes on the sparse path: add sparse=True",
-            ));
-        }
-        let r = py
-            .detach(move || {
-                beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep))
-            })
-            .map_err(error)?;
-        Modes::dense(py, r)
+        self.run_modes(py, count, shapes, sparse, above_hz)
     }
 
     /// The free (or forced) response (``beatlab simulate``): ``x0`` (m or
@@ -329,26 +288,7 @@ impl PyModel {
         count: Option<usize>,
         sparse: Option<bool>,
     ) -> PyResult<Sweep> {
-        let range = self.range(name, values)?;
-        let model = self.model.clone();
-        if self.sparse_path(sparse) {
-            let Some(count) = count else {
-                return Err(bad("count is required on the sparse path"));
-            };
-            let s = py
-                .detach(move || beatlab::study::SparseSweep::run(&model, &range, count))
-                .map_err(error)?;
-            return Sweep::sparse(py, s);
-        }
-        if count.is_some() {
-            return Err(bad(
-                "count chooses how many modes the sparse path follows: add sparse=True",
-            ));
-        }
-        let s = py
-            .detach(move || beatlab::study::Sweep::run(&model, &range))
-            .map_err(error)?;
-        Sweep::dense(py, s)
+        self.run_sweep(py, name, values, count, sparse)
     }
 
     /// A quantity over two parameters (``beatlab map``), as an array of
@@ -370,40 +310,7 @@ impl PyModel {
         quantity: &str,
         rows: Option<(usize, usize)>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let Some(q) = Quantity::ALL.into_iter().find(|q| q.name() == quantity) else {
-            let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
-            return Err(bad(format!(
-                "quantity = {quantity:?}: expected one of {}",
-                names.join(", ")
-            )));
-        };
-        let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
-        let (nx, ny) = (xr.count(), yr.count());
-        let (r0, r1) = rows.unwrap_or((0, ny));
-        if r0 >= r1 || r1 > ny {
-            let e = beatlab::error::StudyError::BadRows {
-                start: r0,
-                stop: r1,
-                rows: ny,
-            };
-            return Err(error(e.into()));
-        }
-        // Checked (sizes included) before anything is allocated.
-        let map = BeatMap::new(&self.model, xr, yr, q).map_err(error)?;
-        // NumPy allocates the result (uninitialised, no zeroing) and Rust
-        // writes every cell of it with the GIL released.
-        let shape = (r1 - r0, nx);
-        let out = py
-            .import("numpy")?
-            .call_method1("empty", (shape,))?
-            .cast_into::<numpy::PyArray2<f64>>()?;
-        {
-            let mut rw = out.readwrite();
-            let cells = rw.as_slice_mut()?;
-            py.detach(|| map.values_into(r0..r1, cells))
-                .map_err(error)?;
-        }
-        Ok(out.into_any())
+        self.run_map(py, x, xs, y, ys, quantity, rows)
     }
 
     /// Frequency response functions (``beatlab frf``) from ``input`` (a

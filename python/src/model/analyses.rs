@@ -1,0 +1,151 @@
+//! The analyses of `beatlab.Model` that choose a path: `modes` and `sweep`
+//! (dense, or sparse past 5000 coordinates or with `sparse=True`) and `map`
+//! (a NumPy array written in place, whole or by row blocks). The
+//! `#[pymethods]` in the parent module keep the Python signatures and
+//! docstrings and call these; each checks its arguments, releases the GIL
+//! and runs the library's command code path, so its numbers are the CLI's.
+//!
+//! # Errors
+//! `BeatlabError` with the library's message; argument errors (a count out
+//! of range, a missing `count` on the sparse path, an unknown quantity)
+//! name the argument, its value and what is allowed.
+
+use super::PyModel;
+use crate::results::{Modes, Sweep};
+use crate::{bad, error};
+use beatlab::study::{BeatMap, Quantity};
+use numpy::PyArrayMethods;
+use pyo3::prelude::*;
+
+impl PyModel {
+    pub(super) fn run_modes(
+        &self,
+        py: Python<'_>,
+        count: Option<usize>,
+        shapes: bool,
+        sparse: Option<bool>,
+        above_hz: Option<f64>,
+    ) -> PyResult<Modes> {
+        let keep = if shapes {
+            beatlab::report::Shapes::Include
+        } else {
+            beatlab::report::Shapes::Omit
+        };
+        let n = self.model.dof();
+        if let Some(c) = count {
+            if c == 0 || c > n {
+                return Err(bad(format!(
+                    "count = {c} is out of range: the model has {n} modes (ask for 1 to {n})"
+                )));
+            }
+        }
+        let model = self.model.clone();
+        if self.sparse_path(sparse) {
+            let Some(count) = count else {
+                return Err(bad(format!(
+                    "count is required on the sparse path (model {} has {n} coordinates)",
+                    model.name()
+                )));
+            };
+            if let Some(f) = above_hz {
+                if !(f.is_finite() && f >= 0.0) {
+                    return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
+                }
+            }
+            let r = py
+                .detach(move || {
+                    beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
+                })
+                .map_err(error)?;
+            return Modes::sparse(py, r);
+        }
+        if above_hz.is_some() {
+            return Err(bad(
+                "above_hz selects modes on the sparse path: add sparse=True",
+            ));
+        }
+        let r = py
+            .detach(move || {
+                beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep))
+            })
+            .map_err(error)?;
+        Modes::dense(py, r)
+    }
+
+    pub(super) fn run_sweep(
+        &self,
+        py: Python<'_>,
+        name: &str,
+        values: &Bound<'_, PyAny>,
+        count: Option<usize>,
+        sparse: Option<bool>,
+    ) -> PyResult<Sweep> {
+        let range = self.range(name, values)?;
+        let model = self.model.clone();
+        if self.sparse_path(sparse) {
+            let Some(count) = count else {
+                return Err(bad("count is required on the sparse path"));
+            };
+            let s = py
+                .detach(move || beatlab::study::SparseSweep::run(&model, &range, count))
+                .map_err(error)?;
+            return Sweep::sparse(py, s);
+        }
+        if count.is_some() {
+            return Err(bad(
+                "count chooses how many modes the sparse path follows: add sparse=True",
+            ));
+        }
+        let s = py
+            .detach(move || beatlab::study::Sweep::run(&model, &range))
+            .map_err(error)?;
+        Sweep::dense(py, s)
+    }
+
+    #[allow(clippy::too_many_arguments)] // the Python signature
+    pub(super) fn run_map<'py>(
+        &self,
+        py: Python<'py>,
+        x: &str,
+        xs: &Bound<'py, PyAny>,
+        y: &str,
+        ys: &Bound<'py, PyAny>,
+        quantity: &str,
+        rows: Option<(usize, usize)>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let Some(q) = Quantity::ALL.into_iter().find(|q| q.name() == quantity) else {
+            let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
+            return Err(bad(format!(
+                "quantity = {quantity:?}: expected one of {}",
+                names.join(", ")
+            )));
+        };
+        let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
+        let (nx, ny) = (xr.count(), yr.count());
+        let (r0, r1) = rows.unwrap_or((0, ny));
+        if r0 >= r1 || r1 > ny {
+            let e = beatlab::error::StudyError::BadRows {
+                start: r0,
+                stop: r1,
+                rows: ny,
+            };
+            return Err(error(e.into()));
+        }
+        // Checked (sizes included) before anything is allocated.
+        let map = BeatMap::new(&self.model, xr, yr, q).map_err(error)?;
+        // NumPy allocates the result (uninitialised, no zeroing) and Rust
+        // writes every cell of it with the GIL released.
+        let shape = (r1 - r0, nx);
+        let out = py
+            .import("numpy")?
+            .call_method1("empty", (shape,))?
+            .cast_into::<numpy::PyArray2<f64>>()?;
+        {
+            let mut rw = out.readwrite();
+            let cells = rw.as_slice_mut()?;
+            py.detach(|| map.values_into(r0..r1, cells))
+                .map_err(error)?;
+        }
+        Ok(out.into_any())
+    }
+}
