@@ -14,10 +14,9 @@
 //! clustered far above 0, are well separated relative to λ − σ (with σ = 0
 //! their θ = 1/λ can differ by parts in 10⁶ and the Lanczos would not
 //! converge). When K − 0·M has no Cholesky
-//! factor (rigid-body modes) σ = −s with s = 10⁻⁶·min_i(K_ii/M_ii) over the
-//! coordinates with K_ii > 0 (a scale below the lowest elastic eigenvalue of
-//! typical chains and grids), or, with `above_hz`, σ = (2πf)² and the modes
-//! above it.
+//! factor (rigid-body modes) σ = −|σ| with |σ| within a factor of 10 of the
+//! lowest elastic eigenvalue, found by Sturm counts (`shift.rs`), or, with
+//! `above_hz`, σ = (2πf)² and the modes above it.
 //!
 //! # Errors
 //! Those of [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
@@ -26,9 +25,14 @@ use crate::error::{NumericError, Result};
 use crate::modal::BeatPeriod;
 use crate::model::Model;
 use crate::report::Shapes;
-use crate::sparse::{lowest_modes_reusing, Shift, SparseChecks, SparseSym, SymbolicFactor};
+use crate::sparse::{
+    lowest_modes_reusing, FactorKind, Shift, SparseChecks, SparseSym, SymbolicFactor,
+};
 use serde::Serialize;
+use shift::{lowest_shift, rigid_body_shift};
 use std::f64::consts::PI;
+
+mod shift;
 
 /// One mode of the sparse path.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -137,7 +141,7 @@ impl SparseModesReport {
             None => match cache.lowest_modes(m, k, count, lowest) {
                 Ok(r) => (lowest, r),
                 Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
-                    let s = Shift::Below(-rigid_shift(m, k));
+                    let s = Shift::Below(rigid_body_shift(m, k, |tau| cache.below(m, k, tau)));
                     (s, cache.lowest_modes(m, k, count, s)?)
                 }
                 Err(e) => return Err(e),
@@ -206,6 +210,19 @@ impl SymbolicCache {
         self.made
     }
 
+    /// ν(τ), the number of eigenvalues below τ (the negative pivots of
+    /// K − τM), with the kept symbolic factorisation (made if there is none
+    /// or the pattern differs); `None` if K − τM has no LDLᵀ factor.
+    fn below(&mut self, m: &SparseSym, k: &SparseSym, tau: f64) -> Option<usize> {
+        if self.symbolic.is_none() {
+            self.symbolic = Some(SymbolicFactor::for_pencil(k, m).ok()?);
+            self.made += 1;
+        }
+        let symbolic = self.symbolic.as_ref()?;
+        let factor = symbolic.factor_shifted(k, m, tau, FactorKind::Ldlt).ok()?;
+        Some(factor.negative_pivots())
+    }
+
     /// [`lowest_modes_reusing`] with the kept factorisation, or a new one
     /// when the pattern differs.
     fn lowest_modes(
@@ -227,50 +244,5 @@ impl SymbolicCache {
         let r = lowest_modes_reusing(&symbolic, m, k, count, shift);
         self.symbolic = Some(symbolic);
         r
-    }
-}
-
-/// The shift for the lowest modes (module doc): Below((1 − 10⁻³)·g) for a
-/// positive Gershgorin bound g of a diagonal-M pencil, else Zero.
-fn lowest_shift(m: &SparseSym, k: &SparseSym) -> Shift {
-    if !m.is_diagonal() {
-        return Shift::Zero;
-    }
-    let mass = m.diagonal();
-    let g = (0..k.dim())
-        .map(|j| {
-            let (rows, vals) = k.col(j);
-            let (mut d, mut off) = (0.0, 0.0);
-            for (&i, &v) in rows.iter().zip(vals) {
-                if i == j {
-                    d += v;
-                } else {
-                    off += v.abs();
-                }
-            }
-            (d - off) / mass[j]
-        })
-        .fold(f64::INFINITY, f64::min);
-    if g.is_finite() && g > 0.0 {
-        Shift::Below((1.0 - 1e-3) * g)
-    } else {
-        Shift::Zero
-    }
-}
-
-/// s = 10⁻⁶·min(K_ii/M_ii) over the coordinates with K_ii > 0 (module doc);
-/// 1 when K has no positive diagonal entry.
-fn rigid_shift(m: &SparseSym, k: &SparseSym) -> f64 {
-    let (dm, dk) = (m.diagonal(), k.diagonal());
-    let s = dk
-        .iter()
-        .zip(&dm)
-        .filter(|(k, m)| **k > 0.0 && **m > 0.0)
-        .map(|(k, m)| k / m)
-        .fold(f64::INFINITY, f64::min);
-    if s.is_finite() {
-        1e-6 * s
-    } else {
-        1.0
     }
 }

@@ -9,17 +9,28 @@ use std::f64::consts::PI;
 use std::fmt::Write;
 use std::path::Path;
 
-/// Writes the chain's M = mI and K = tridiag(−k, 2k, −k) as Matrix Market
-/// (symmetric, lower triangle) and a model reading them; returns its path.
-fn chain_files(dir: &Path, n: usize, m: f64, k: f64) -> std::path::PathBuf {
+/// How a chain ends.
+#[derive(Clone, Copy, PartialEq)]
+enum Ends {
+    /// A spring to a wall at each end (n + 1 springs).
+    Fixed,
+    /// No walls (n − 1 springs; one rigid-body mode).
+    Free,
+}
+
+/// Writes the chain's M = mI and K = tridiag(−k, 2k, −k) (k at the two ends
+/// of a free chain) as Matrix Market (symmetric, lower triangle) and a model
+/// reading them; returns its path.
+fn chain_files(dir: &Path, n: usize, m: f64, k: f64, ends: Ends) -> std::path::PathBuf {
     let mut mm = format!("%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {n}\n");
     let mut kk = format!(
         "%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {}\n",
         2 * n - 1
     );
     for i in 1..=n {
+        let end = ends == Ends::Free && (i == 1 || i == n);
         let _ = writeln!(mm, "{i} {i} {m:e}");
-        let _ = writeln!(kk, "{i} {i} {:e}", 2.0 * k);
+        let _ = writeln!(kk, "{i} {i} {:e}", if end { k } else { 2.0 * k });
         if i < n {
             let _ = writeln!(kk, "{} {i} {:e}", i + 1, -k);
         }
@@ -48,7 +59,7 @@ fn chain_eigenvalue(n: usize, m: f64, k: f64, j: usize) -> f64 {
 fn thousand_mass_chain_from_files_is_the_closed_form() {
     let dir = tempfile::tempdir().unwrap();
     let (n, m, k) = (1000, 2.5, 4000.0);
-    let model = Model::from_path(&chain_files(dir.path(), n, m, k)).unwrap();
+    let model = Model::from_path(&chain_files(dir.path(), n, m, k, Ends::Fixed)).unwrap();
     assert_eq!(model.dof(), n);
     assert_eq!(model.coordinates()[0], "q1");
     assert_eq!(model.coordinates()[n - 1], "q1000");
@@ -75,7 +86,7 @@ fn thousand_mass_chain_from_files_is_the_closed_form() {
 #[test]
 fn matrix_files_of_the_wrong_size_or_asymmetric_are_refused() {
     let dir = tempfile::tempdir().unwrap();
-    chain_files(dir.path(), 4, 1.0, 1.0);
+    chain_files(dir.path(), 4, 1.0, 1.0, Ends::Fixed);
     let write = |name: &str, text: &str| {
         let p = dir.path().join(name);
         std::fs::write(&p, text).unwrap();
@@ -110,7 +121,7 @@ fn matrix_files_of_the_wrong_size_or_asymmetric_are_refused() {
 fn dense_commands_refuse_models_past_the_dense_limit() {
     let dir = tempfile::tempdir().unwrap();
     let n = MAX_DENSE_DOF + 1;
-    let model = Model::from_path(&chain_files(dir.path(), n, 1.0, 1.0)).unwrap();
+    let model = Model::from_path(&chain_files(dir.path(), n, 1.0, 1.0, Ends::Fixed)).unwrap();
     let e = model.assemble().unwrap_err().to_string();
     assert!(e.contains(&format!("{n} degrees of freedom")), "{e}");
     assert!(e.contains(&format!("n ≤ {MAX_DENSE_DOF}")), "{e}");
@@ -126,7 +137,7 @@ fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
     use beatlab::sparse::SparseSym;
     let dir = tempfile::tempdir().unwrap();
     let (n, m, k) = ((1 << 15) + 9, 2.5, 4000.0);
-    let model = Model::from_path(&chain_files(dir.path(), n, m, k)).unwrap();
+    let model = Model::from_path(&chain_files(dir.path(), n, m, k, Ends::Fixed)).unwrap();
     let (mb, kb) = model.assemble_sparse().unwrap();
     let mut want = Vec::new();
     for i in 0..n {
@@ -154,4 +165,32 @@ fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
             j + 1
         );
     }
+}
+
+#[test]
+fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
+    // λ₂ = (4k/m)·sin²(π/(2n)) ≈ 9.87e-9 rad²/s² is 10⁻⁵ of the old fixed
+    // shift 10⁻⁶·min K_ii/M_ii: that run took 41 s and failed its bound. The
+    // Sturm-count search puts |σ| within a factor of 10 of λ₂.
+    use beatlab::report::Shapes;
+    use beatlab::report_sparse::SparseModesReport;
+    let dir = tempfile::tempdir().unwrap();
+    let (n, m, k) = (1_000_000, 1.0, 1000.0);
+    let model = Model::from_path(&chain_files(dir.path(), n, m, k, Ends::Free)).unwrap();
+    let r = SparseModesReport::from_model(model, 5, None, Shapes::Omit).unwrap();
+    let lambda = |j: usize| 4.0 * k / m * ((j - 1) as f64 * PI / (2.0 * n as f64)).sin().powi(2);
+    let ratio = -r.shift_rad2_s2 / lambda(2);
+    assert!((0.1..=10.0).contains(&ratio), "|σ|/λ₂ = {ratio:e}");
+    assert!(r.modes[0].rigid_body && r.modes[1..].iter().all(|m| !m.rigid_body));
+    assert!(r.modes[0].eigenvalue.abs() <= 1e-12 * lambda(2));
+    for mode in &r.modes[1..] {
+        let want = lambda(mode.index);
+        let err = ((mode.eigenvalue - want) / want).abs();
+        assert!(err < 1e-10, "mode {}: {err:e}", mode.index);
+    }
+    assert!(
+        r.iterations <= 40 && r.restarts == 0,
+        "{} solves",
+        r.iterations
+    );
 }

@@ -1,0 +1,175 @@
+//! The shift σ of the sparse path: the first try ([`lowest_shift`]: 0, or
+//! just below a positive Gershgorin bound), and σ < 0 for a pencil whose K
+//! has no Cholesky factor (rigid-body modes, λ = 0: [`rigid_body_shift`]).
+//!
+//! Shift-invert needs |σ| of the order of the lowest elastic eigenvalue λₑ
+//! (`crate::sparse`'s doc: much smaller and θ_rigid = 1/|σ| dwarfs the
+//! elastic θ; much larger and the θ crowd together — a free chain of 10⁶
+//! masses with |σ| = 10⁵·λₑ took 41 s and then failed its accuracy bound).
+//! λₑ scales as 1/n² in a chain, so no fixed multiple of K_ii/M_ii fits
+//! every model. It is found by Sturm counts ν(τ) (eigenvalues below τ, the
+//! negative pivots of K − τM):
+//!
+//! ```text
+//! s = 10⁻⁶·min_i(K_ii/M_ii) (K_ii > 0),   τ_j = s·100^j,   floor = 10³·ε·max_i(K_ii/M_ii)
+//! down:  ν(s), ν(s/100), …  to the floor (or ν = 0);  r = the last count (the rigid modes)
+//!        λₑ ∈ [τ, 100τ) for the highest τ with ν(τ) = r,  if that τ < s
+//! up:    else ν(100s), ν(10⁴s), …  to 10·max_i(K_ii/M_ii): λₑ ∈ [τ/100, τ) for the first ν(τ) > r
+//! σ = −10·(the decade's lower end), so |σ|/λₑ ∈ (0.1, 10];   σ = −s if no decade is found
+//! ```
+//!
+//! A count that fails (K − τM has no LDLᵀ factor) ends the search with what
+//! it has found. Eigenvalues below the floor cannot be told from rigid
+//! modes in double precision and count as such. Each count is one
+//! factorisation: about 4 for a free chain of 10⁶ masses (≈ 40 ms each).
+
+use crate::sparse::{Shift, SparseSym};
+
+/// The ratio between successive τ.
+const STEP: f64 = 100.0;
+
+/// The shift for the lowest modes: Below((1 − 10⁻³)·g) for a positive
+/// Gershgorin bound g of a diagonal-M pencil, else Zero (the parent
+/// module's doc says why).
+pub(super) fn lowest_shift(m: &SparseSym, k: &SparseSym) -> Shift {
+    if !m.is_diagonal() {
+        return Shift::Zero;
+    }
+    let mass = m.diagonal();
+    let g = (0..k.dim())
+        .map(|j| {
+            let (rows, vals) = k.col(j);
+            let (mut d, mut off) = (0.0, 0.0);
+            for (&i, &v) in rows.iter().zip(vals) {
+                if i == j {
+                    d += v;
+                } else {
+                    off += v.abs();
+                }
+            }
+            (d - off) / mass[j]
+        })
+        .fold(f64::INFINITY, f64::min);
+    if g.is_finite() && g > 0.0 {
+        Shift::Below((1.0 - 1e-3) * g)
+    } else {
+        Shift::Zero
+    }
+}
+
+/// σ < 0 for a pencil with rigid-body modes (module doc); `below(τ)` is
+/// ν(τ), or `None` if it cannot be counted.
+pub(super) fn rigid_body_shift(
+    m: &SparseSym,
+    k: &SparseSym,
+    below: impl FnMut(f64) -> Option<usize>,
+) -> f64 {
+    let (dm, dk) = (m.diagonal(), k.diagonal());
+    let ratios = || {
+        dk.iter()
+            .zip(&dm)
+            .filter(|(k, m)| **k > 0.0 && **m > 0.0)
+            .map(|(k, m)| k / m)
+    };
+    let low = ratios().fold(f64::INFINITY, f64::min);
+    let high = ratios().fold(0.0, f64::max);
+    if !low.is_finite() {
+        return -1.0;
+    }
+    search(1e-6 * low, 1e3 * f64::EPSILON * high, 10.0 * high, below)
+}
+
+/// The search of the module doc from s, between `floor` and `ceiling`.
+fn search(s: f64, floor: f64, ceiling: f64, mut below: impl FnMut(f64) -> Option<usize>) -> f64 {
+    let mut down: Vec<(f64, usize)> = Vec::new();
+    let mut tau = s;
+    while tau >= floor {
+        let Some(c) = below(tau) else { break };
+        down.push((tau, c));
+        if c == 0 {
+            break;
+        }
+        tau /= STEP;
+    }
+    let Some(&(_, rigid)) = down.last() else {
+        return -s;
+    };
+    let first = down.iter().position(|&(_, c)| c == rigid).unwrap_or(0);
+    if first > 0 {
+        return -STEP.sqrt() * down[first].0;
+    }
+    let mut tau = s * STEP;
+    while tau <= ceiling {
+        match below(tau) {
+            Some(c) if c > rigid => return -STEP.sqrt() * tau / STEP,
+            Some(_) => tau *= STEP,
+            None => break,
+        }
+    }
+    -s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ν(τ) of a list of eigenvalues, and how many counts were asked for.
+    fn counter(
+        eigenvalues: &[f64],
+    ) -> (
+        impl FnMut(f64) -> Option<usize> + '_,
+        std::rc::Rc<std::cell::Cell<usize>>,
+    ) {
+        let asked = std::rc::Rc::new(std::cell::Cell::new(0));
+        let a = asked.clone();
+        let f = move |tau: f64| {
+            a.set(a.get() + 1);
+            Some(eigenvalues.iter().filter(|&&l| l < tau).count())
+        };
+        (f, asked)
+    }
+
+    /// σ is within a factor of 10 of λₑ.
+    fn near(sigma: f64, lambda: f64) -> bool {
+        sigma < 0.0 && (0.1..=10.0).contains(&(-sigma / lambda))
+    }
+
+    #[test]
+    fn the_shift_lands_within_ten_of_the_lowest_elastic_eigenvalue() {
+        let (s, floor, ceiling) = (1e-3, 4.4e-10, 2e4);
+        // A free chain of 10⁶ masses (one rigid mode, λₑ = 9.87e-9 ≪ s) and
+        // of 10⁵ (λₑ = 9.87e-7); two rigid modes; λₑ just above a τ_j and
+        // just below one; λₑ above s (the search goes up); no rigid mode.
+        for (eigenvalues, lambda) in [
+            (vec![0.0, 9.87e-9, 3.95e-8, 8.9e-8], 9.87e-9),
+            (vec![0.0, 9.87e-7, 3.95e-6, 8.9e-6], 9.87e-7),
+            (vec![0.0, 0.0, 2e-5, 3e-5], 2e-5),
+            (vec![0.0, 1.0001e-7, 1.0], 1.0001e-7),
+            (vec![0.0, 0.9999e-7, 1.0], 0.9999e-7),
+            (vec![0.0, 3.0, 7.0], 3.0),
+            (vec![0.0, 1e-3, 7.0], 1e-3),
+            (vec![2e-8, 5e-8], 2e-8),
+        ] {
+            let (f, asked) = counter(&eigenvalues);
+            let sigma = search(s, floor, ceiling, f);
+            assert!(near(sigma, lambda), "{eigenvalues:?}: σ = {sigma:e}");
+            assert!(asked.get() <= 8, "{eigenvalues:?}: {} counts", asked.get());
+        }
+    }
+
+    #[test]
+    fn without_a_decade_the_shift_stays_at_s() {
+        let (s, floor, ceiling) = (1e-3, 4.4e-10, 2e4);
+        // Only rigid modes (and one below the floor, taken for rigid); an
+        // elastic eigenvalue past the ceiling; a count that fails at once.
+        for eigenvalues in [vec![0.0, 0.0], vec![0.0, 1e-11], vec![0.0, 1e6]] {
+            let (f, _) = counter(&eigenvalues);
+            assert_eq!(search(s, floor, ceiling, f), -s, "{eigenvalues:?}");
+        }
+        assert_eq!(search(s, floor, ceiling, |_| None), -s);
+        // A count that fails further down keeps what was found above it:
+        // here λₑ = 2e-5 lies in [1e-5, 1e-3), counted before τ = 1e-7 fails.
+        let counts = |tau: f64| (tau > 5e-6).then(|| usize::from(tau > 2e-5) + 1);
+        assert!(near(search(s, floor, ceiling, counts), 2e-5));
+    }
+}
