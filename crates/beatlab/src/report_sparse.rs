@@ -211,8 +211,9 @@ impl SymbolicCache {
     }
 
     /// ν(τ), the number of eigenvalues below τ (the negative pivots of
-    /// K − τM), with the kept symbolic factorisation (made if there is none
-    /// or the pattern differs); `None` if K − τM has no LDLᵀ factor.
+    /// K − τM), with the kept symbolic factorisation (made if there is
+    /// none); `None` if K − τM has no LDLᵀ factor or another pattern than
+    /// the kept one.
     fn below(&mut self, m: &SparseSym, k: &SparseSym, tau: f64) -> Option<usize> {
         if self.symbolic.is_none() {
             self.symbolic = Some(SymbolicFactor::for_pencil(k, m).ok()?);

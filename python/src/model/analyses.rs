@@ -18,6 +18,7 @@ use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 
 impl PyModel {
+    /// `Model.modes` (its docstring is the parent's).
     pub(super) fn run_modes(
         &self,
         py: Python<'_>,
@@ -72,6 +73,7 @@ impl PyModel {
         Modes::dense(py, r)
     }
 
+    /// `Model.sweep`.
     pub(super) fn run_sweep(
         &self,
         py: Python<'_>,
@@ -102,6 +104,7 @@ impl PyModel {
         Sweep::dense(py, s)
     }
 
+    /// `Model.map`: NumPy allocates the array, Rust fills it.
     #[allow(clippy::too_many_arguments)] // the Python signature
     pub(super) fn run_map<'py>(
         &self,

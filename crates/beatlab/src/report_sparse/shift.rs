@@ -15,13 +15,14 @@
 //! down:  ν(s), ν(s/100), …  to the floor (or ν = 0);  r = the last count (the rigid modes)
 //!        λₑ ∈ [τ, 100τ) for the highest τ with ν(τ) = r,  if that τ < s
 //! up:    else ν(100s), ν(10⁴s), …  to 10·max_i(K_ii/M_ii): λₑ ∈ [τ/100, τ) for the first ν(τ) > r
-//! σ = −10·(the decade's lower end), so |σ|/λₑ ∈ (0.1, 10];   σ = −s if no decade is found
+//! σ = −10·(the interval's lower end), so |σ|/λₑ ∈ (0.1, 10];   σ = −s if no interval is found
 //! ```
 //!
 //! A count that fails (K − τM has no LDLᵀ factor) ends the search with what
 //! it has found. Eigenvalues below the floor cannot be told from rigid
 //! modes in double precision and count as such. Each count is one
-//! factorisation: about 4 for a free chain of 10⁶ masses (≈ 40 ms each).
+//! numeric factorisation: 4 for a free chain of 10⁶ masses (tens of ms
+//! each, against the 41 s the fixed shift cost).
 
 use crate::sparse::{Shift, SparseSym};
 
@@ -158,7 +159,7 @@ mod tests {
     }
 
     #[test]
-    fn without_a_decade_the_shift_stays_at_s() {
+    fn without_an_interval_the_shift_stays_at_s() {
         let (s, floor, ceiling) = (1e-3, 4.4e-10, 2e4);
         // Only rigid modes (and one below the floor, taken for rigid); an
         // elastic eigenvalue past the ceiling; a count that fails at once.
