@@ -22,6 +22,7 @@ mod study;
 
 pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
+pub(crate) use numeric::MASS_MATRIX;
 pub use numeric::{EigenFailure, NumericError};
 pub use study::StudyError;
 

@@ -150,7 +150,7 @@ pub enum NumericError {
         right: usize,
     },
     /// A sparse LLᵀ factorisation met a non-positive pivot.
-    #[error("{matrix}{} is not positive definite (sparse Cholesky: non-positive pivot at coordinate {coordinate}){}", shift_at(.shift), shift_advice(.shift))]
+    #[error("{matrix}{} is not positive definite (sparse Cholesky: non-positive pivot at coordinate {}, 1-based){}", shift_at(.shift), .coordinate + 1, advice(matrix, .shift))]
     SparseNotPositiveDefinite {
         /// The matrix (`K − σM`, `the mass matrix M`, `the matrix`).
         matrix: &'static str,
@@ -160,7 +160,7 @@ pub enum NumericError {
         coordinate: usize,
     },
     /// An unpivoted sparse LDLᵀ factorisation met an exactly zero pivot.
-    #[error("K − σM{} has a zero pivot at coordinate {coordinate} (unpivoted LDLᵀ): σ is numerically an eigenvalue; move σ", shift_at(.shift))]
+    #[error("K − σM{} has a zero pivot at coordinate {} (1-based; unpivoted LDLᵀ): σ is numerically an eigenvalue; move σ", shift_at(.shift), .coordinate + 1)]
     SparseZeroPivot {
         /// σ (rad²/s²), when known.
         shift: Option<f64>,
@@ -228,10 +228,16 @@ fn shift_at(shift: &Option<f64>) -> String {
     shift.map_or(String::new(), |s| format!(" at σ = {s:e} rad²/s²"))
 }
 
-/// What to do when K − σM has no Cholesky factor.
-fn shift_advice(shift: &Option<f64>) -> &'static str {
+/// How [`NumericError::SparseNotPositiveDefinite`] names the mass matrix
+/// (the one name its advice recognises).
+pub(crate) const MASS_MATRIX: &str = "the mass matrix M";
+
+/// What to do when K − σM (or M) has no Cholesky factor.
+fn advice(matrix: &str, shift: &Option<f64>) -> &'static str {
     if shift.is_some() {
         ": σ lies above an eigenvalue, or K is indefinite; take σ below the lowest eigenvalue (σ < 0 when K has rigid-body modes), or a shift inside the spectrum"
+    } else if matrix == MASS_MATRIX {
+        ": every coordinate needs inertia (condense massless coordinates out of K first)"
     } else {
         ""
     }

@@ -18,7 +18,7 @@ use super::factor::{Factor, SymbolicFactor};
 use super::kernels::{weighted_dot, Mass};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use super::FactorKind;
-use crate::error::NumericError;
+use crate::error::{NumericError, MASS_MATRIX};
 use rayon::prelude::*;
 
 /// What the checks need of M: λ_min, κ, and M⁻¹ (1/d, or a factor).
@@ -31,7 +31,7 @@ pub(super) struct MassInfo {
 impl MassInfo {
     pub fn new(mass: &SparseSym, op: &Mass<'_>) -> Result<Self, NumericError> {
         let not_pd = |coordinate| NumericError::SparseNotPositiveDefinite {
-            matrix: "the mass matrix M",
+            matrix: MASS_MATRIX,
             shift: None,
             coordinate,
         };

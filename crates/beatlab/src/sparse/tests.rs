@@ -369,6 +369,19 @@ fn the_entry_point_refuses_what_it_cannot_do() {
         ),
         "{e}"
     );
+    // The message counts from 1, as coordinate names do, and says what M needs.
+    let e = e.to_string();
+    assert!(
+        e.contains("pivot at coordinate 2, 1-based")
+            && e.contains("every coordinate needs inertia"),
+        "{e}"
+    );
+    let massless = SparseSym::from_diagonal(&[1.0, 1.0, 0.0, 1.0, 1.0, 1.0]).unwrap();
+    let e = refused(lowest_modes(&massless, &k, 2, Shift::Zero)).to_string();
+    assert!(
+        e.contains("coordinate 3, 1-based") && e.contains("massless"),
+        "{e}"
+    );
     let one = |v: f64| SparseSym::from_diagonal(&[v]).unwrap();
     let r = lowest_modes(&one(4.0), &one(6.0), 1, Shift::Zero).unwrap();
     assert_eq!((r.eigenvalues.len(), r.vector(0).len()), (1, 1));
