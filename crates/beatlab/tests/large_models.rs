@@ -160,7 +160,7 @@ fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
     for (j, mode) in spent.modes.iter().enumerate() {
         let want = chain_eigenvalue(n, m, k, j + 1);
         assert!(
-            ((mode.eigenvalue - want) / want).abs() < 1e-8,
+            ((mode.eigenvalue - want) / want).abs() < 1e-12,
             "mode {}",
             j + 1
         );
@@ -186,7 +186,7 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
     for mode in &r.modes[1..] {
         let want = lambda(mode.index);
         let err = ((mode.eigenvalue - want) / want).abs();
-        assert!(err < 1e-10, "mode {}: {err:e}", mode.index);
+        assert!(err < 1e-12, "mode {}: {err:e}", mode.index);
     }
     assert!(
         r.iterations <= 40 && r.restarts == 0,

@@ -101,9 +101,7 @@ impl Model {
         }
         Ok((m, k))
     }
-}
 
-impl Model {
     /// Coefficient `v` of coordinate `idx` in `el`'s map, checked finite
     /// (the message names `[[spring]] label: stretch.x2`).
     pub(crate) fn coefficient(&self, el: &super::Element, idx: usize, v: f64) -> Result<f64> {

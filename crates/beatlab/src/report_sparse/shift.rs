@@ -114,20 +114,9 @@ fn search(s: f64, floor: f64, ceiling: f64, mut below: impl FnMut(f64) -> Option
 mod tests {
     use super::*;
 
-    /// ν(τ) of a list of eigenvalues, and how many counts were asked for.
-    fn counter(
-        eigenvalues: &[f64],
-    ) -> (
-        impl FnMut(f64) -> Option<usize> + '_,
-        std::rc::Rc<std::cell::Cell<usize>>,
-    ) {
-        let asked = std::rc::Rc::new(std::cell::Cell::new(0));
-        let a = asked.clone();
-        let f = move |tau: f64| {
-            a.set(a.get() + 1);
-            Some(eigenvalues.iter().filter(|&&l| l < tau).count())
-        };
-        (f, asked)
+    /// ν(τ) of a list of eigenvalues.
+    fn count(eigenvalues: &[f64], tau: f64) -> Option<usize> {
+        Some(eigenvalues.iter().filter(|&&l| l < tau).count())
     }
 
     /// σ is within a factor of 10 of λₑ.
@@ -151,10 +140,15 @@ mod tests {
             (vec![0.0, 1e-3, 7.0], 1e-3),
             (vec![2e-8, 5e-8], 2e-8),
         ] {
-            let (f, asked) = counter(&eigenvalues);
-            let sigma = search(s, floor, ceiling, f);
+            let mut asked = 0;
+            let sigma = search(s, floor, ceiling, |tau| {
+                asked += 1;
+                count(&eigenvalues, tau)
+            });
             assert!(near(sigma, lambda), "{eigenvalues:?}: σ = {sigma:e}");
-            assert!(asked.get() <= 8, "{eigenvalues:?}: {} counts", asked.get());
+            // At most 4 counts down (10⁻³ … 10⁻⁹ ≥ the floor) and 3 up
+            // (10⁻¹ … 10³ ≤ the ceiling).
+            assert!(asked <= 7, "{eigenvalues:?}: {asked} counts");
         }
     }
 
@@ -164,8 +158,8 @@ mod tests {
         // Only rigid modes (and one below the floor, taken for rigid); an
         // elastic eigenvalue past the ceiling; a count that fails at once.
         for eigenvalues in [vec![0.0, 0.0], vec![0.0, 1e-11], vec![0.0, 1e6]] {
-            let (f, _) = counter(&eigenvalues);
-            assert_eq!(search(s, floor, ceiling, f), -s, "{eigenvalues:?}");
+            let sigma = search(s, floor, ceiling, |tau| count(&eigenvalues, tau));
+            assert_eq!(sigma, -s, "{eigenvalues:?}");
         }
         assert_eq!(search(s, floor, ceiling, |_| None), -s);
         // A count that fails further down keeps what was found above it:
