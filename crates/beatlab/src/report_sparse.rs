@@ -16,10 +16,18 @@
 //! converge). When K − 0·M has no Cholesky
 //! factor (rigid-body modes) σ = −|σ| with |σ| within a factor of 10 of the
 //! lowest elastic eigenvalue, found by Sturm counts (`shift.rs`), or, with
-//! `above_hz`, σ = (2πf)² and the modes above it.
+//! `above_hz` = f > 0, σ = (2πf)² and the modes at or above it (moved down
+//! by a relative 10⁻⁶ when σ is numerically an eigenvalue, `shift.rs`).
+//! `above_hz` = 0 asks for the lowest modes (every eigenvalue is ≥ 0).
+//!
+//! The sparse path solves K φ = λ M φ: a damped model is refused
+//! ([`NumericError::SparseDamped`]); `solver.rs` is the rule that sends
+//! such a model, or a count of at least n/3, to the dense solver instead.
 //!
 //! # Errors
-//! Those of [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
+//! [`NumericError::SparseDamped`], [`NumericError::NoModesAbove`] (σ above
+//! the whole spectrum, with the highest eigenvalue), those of
+//! [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
 
 use crate::error::{NumericError, Result};
 use crate::modal::BeatPeriod;
@@ -29,10 +37,13 @@ use crate::sparse::{
     lowest_modes_reusing, FactorKind, Shift, SparseChecks, SparseSym, SymbolicFactor,
 };
 use serde::Serialize;
-use shift::{lowest_shift, rigid_body_shift};
+use shift::{highest_eigenvalue, lowest_shift, rigid_body_shift, ABOVE_SHIFT_NUDGE};
 use std::f64::consts::PI;
 
 mod shift;
+mod solver;
+
+pub use solver::{DenseReason, Solver, DENSE_COUNT_DIVISOR};
 
 /// One mode of the sparse path.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -132,20 +143,22 @@ impl SparseModesReport {
         shapes: Shapes,
         cache: &mut SymbolicCache,
     ) -> Result<Self> {
-        let lowest = lowest_shift(m, k);
+        refuse_damping(model)?;
+        if let Some(f) = above_hz.filter(|f| !(f.is_finite() && *f >= 0.0)) {
+            return Err(NumericError::SparseModeRequest {
+                count,
+                dim: m.dim(),
+                shift: Shift::above_hz(f).value(),
+                reason: "the frequency above which to look must be finite and ≥ 0 Hz",
+            }
+            .into());
+        }
         let (shift, r) = match above_hz {
-            Some(f) => (
-                Shift::above_hz(f),
-                cache.lowest_modes(m, k, count, Shift::above_hz(f))?,
-            ),
-            None => match cache.lowest_modes(m, k, count, lowest) {
-                Ok(r) => (lowest, r),
-                Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
-                    let s = Shift::Below(rigid_body_shift(m, k, |tau| cache.below(m, k, tau)));
-                    (s, cache.lowest_modes(m, k, count, s)?)
-                }
-                Err(e) => return Err(e),
-            },
+            Some(f) if f > 0.0 => cache.modes_above(m, k, count, Shift::above_hz(f).value())?,
+            // Every eigenvalue is ≥ 0: the modes at or above 0 Hz are the
+            // lowest ones, rigid-body modes included (K − 0·M is singular
+            // then, and the lowest path shifts below 0).
+            _ => cache.lowest(m, k, count)?,
         };
         let modes: Vec<SparseMode> = (0..r.eigenvalues.len())
             .map(|i| {
@@ -192,6 +205,22 @@ impl SparseModesReport {
     }
 }
 
+/// [`NumericError::SparseDamped`] for a model with any damping: the sparse
+/// path solves K φ = λ M φ and would silently report undamped modes.
+pub(crate) fn refuse_damping(model: &Model) -> Result<()> {
+    let keys = model.damping_keys();
+    if keys.is_empty() {
+        return Ok(());
+    }
+    Err(NumericError::SparseDamped {
+        model: model.name().to_string(),
+        keys: keys.join(", "),
+        dof: model.dof(),
+        limit: crate::model::MAX_DENSE_DOF,
+    }
+    .into())
+}
+
 /// The ordering and symbolic factorisation of the last pencil's pattern,
 /// kept for the next one: the points of a sweep share the pattern of M and
 /// K (elements and file matrices store their entries whatever the values),
@@ -222,6 +251,65 @@ impl SymbolicCache {
         let symbolic = self.symbolic.as_ref()?;
         let factor = symbolic.factor_shifted(k, m, tau, FactorKind::Ldlt).ok()?;
         Some(factor.negative_pivots())
+    }
+
+    /// The `count` lowest modes: σ = [`lowest_shift`], or, when K − σM has
+    /// no Cholesky factor (rigid-body modes), σ = [`rigid_body_shift`] < 0.
+    fn lowest(
+        &mut self,
+        m: &SparseSym,
+        k: &SparseSym,
+        count: usize,
+    ) -> Result<(Shift, crate::sparse::LowestModes)> {
+        let lowest = lowest_shift(m, k);
+        match self.lowest_modes(m, k, count, lowest) {
+            Ok(r) => Ok((lowest, r)),
+            Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
+                let s = Shift::Below(rigid_body_shift(m, k, |tau| self.below(m, k, tau)));
+                Ok((s, self.lowest_modes(m, k, count, s)?))
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The `count` modes at or above σ > 0 (`shift.rs`'s doc): at σ, and if
+    /// that fails (σ numerically an eigenvalue: a zero or tiny pivot of the
+    /// unpivoted LDLᵀ, an unreliable inertia), once more at
+    /// σ·(1 − [`ABOVE_SHIFT_NUDGE`]); when no eigenvalue lies above σ,
+    /// [`NumericError::NoModesAbove`] with the highest one.
+    fn modes_above(
+        &mut self,
+        m: &SparseSym,
+        k: &SparseSym,
+        count: usize,
+        sigma: f64,
+    ) -> Result<(Shift, crate::sparse::LowestModes)> {
+        let first = Shift::Above(sigma);
+        let error = match self.lowest_modes(m, k, count, first) {
+            Ok(r) => return Ok((first, r)),
+            Err(crate::Error::Numeric(e)) => e,
+            Err(e) => return Err(e),
+        };
+        if matches!(error, NumericError::SparsePatternMismatch { .. }) {
+            return Err(error.into());
+        }
+        let moved = Shift::Above(sigma * (1.0 - ABOVE_SHIFT_NUDGE));
+        match self.lowest_modes(m, k, count, moved) {
+            Ok(r) => Ok((moved, r)),
+            Err(crate::Error::Numeric(NumericError::TooFewModesAbove {
+                available: 0,
+                dim,
+                ..
+            })) => Err(NumericError::NoModesAbove {
+                shift: sigma,
+                dim,
+                highest_rad2_s2: highest_eigenvalue(m, k, moved.value(), |tau| {
+                    self.below(m, k, tau)
+                }),
+            }
+            .into()),
+            Err(e) => Err(e),
+        }
     }
 
     /// [`lowest_modes_reusing`] with the kept factorisation, or a new one

@@ -194,3 +194,56 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
         r.iterations
     );
 }
+
+/// Issue 24 (helper `sparse`): the sparse path solves K φ = λ M φ and must
+/// not report a damped model's undamped modes as its modes. The library
+/// refuses the model, naming its damping, for modes and sweeps; the rule of
+/// `Solver` sends a damped model within the dense limit to the dense solver
+/// and a count of n/3 or more there too, and keeps the rest sparse.
+#[test]
+fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
+    use beatlab::error::{Error, NumericError};
+    use beatlab::report::Shapes;
+    use beatlab::report_sparse::{DenseReason, Solver, SparseModesReport};
+    use beatlab::study::{ParamRange, SparseSweep, Spacing};
+    let car = Model::from_path(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/quarter-car.toml"
+    )))
+    .unwrap();
+    let refused = |e: Error| match e {
+        Error::Numeric(NumericError::SparseDamped { keys, dof, .. }) => {
+            assert_eq!((keys.as_str(), dof), ("damper", 2));
+        }
+        e => panic!("{e}"),
+    };
+    refused(SparseModesReport::new(&car, 2, None, Shapes::Omit).unwrap_err());
+    refused(SparseModesReport::new(&car, 1, Some(1.0), Shapes::Omit).unwrap_err());
+    let range = ParamRange::new(&car, "cs", Spacing::Linear, 500.0, 1500.0, 3).unwrap();
+    refused(SparseSweep::run(&car, &range, 2).unwrap_err());
+    assert_eq!(
+        Solver::choose(&car, 1, None),
+        Solver::Dense(DenseReason::Damped)
+    );
+    // With --above the sparse path runs, and refuses the damping.
+    assert_eq!(Solver::choose(&car, 1, Some(1.0)), Solver::Sparse);
+
+    let dir = tempfile::tempdir().unwrap();
+    let chain = Model::from_path(&chain_files(dir.path(), 400, 1.0, 1000.0, Ends::Fixed)).unwrap();
+    assert_eq!(Solver::choose(&chain, 133, None), Solver::Sparse);
+    assert_eq!(
+        Solver::choose(&chain, 134, None),
+        Solver::Dense(DenseReason::LargeCount)
+    );
+    assert_eq!(Solver::choose(&chain, 400, Some(0.5)), Solver::Sparse);
+    let other = tempfile::tempdir().unwrap();
+    let big = Model::from_path(&chain_files(
+        other.path(),
+        MAX_DENSE_DOF + 1,
+        1.0,
+        1000.0,
+        Ends::Fixed,
+    ))
+    .unwrap();
+    assert_eq!(Solver::choose(&big, MAX_DENSE_DOF, None), Solver::Sparse);
+}

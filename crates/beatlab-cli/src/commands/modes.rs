@@ -5,6 +5,7 @@ use crate::cli::ModesArgs;
 use crate::format::{g, opt, vec};
 use beatlab::linalg::Matrix;
 use beatlab::report::{ModesReport, Shapes};
+use beatlab::report_sparse::DenseReason;
 use std::fmt::Write;
 use std::io::Write as _;
 
@@ -17,7 +18,27 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     if args.above.is_some() {
         anyhow::bail!("--above selects modes on the sparse path: add --sparse");
     }
-    let report = ModesReport::new(&model)?.select(args.count, Shapes::Include);
+    dense(args, &model, None)
+}
+
+/// The JSON of a dense report that `--sparse` asked for: the solver that
+/// ran and why, then the dense report's fields.
+#[derive(serde::Serialize)]
+struct Chosen<'a> {
+    path: &'static str,
+    path_reason: DenseReason,
+    #[serde(flatten)]
+    report: &'a ModesReport,
+}
+
+/// The dense path (`chosen`: the reason when `--sparse` asked and the rule
+/// of [`beatlab::report_sparse::Solver`] chose it).
+pub(super) fn dense(
+    args: &ModesArgs,
+    model: &beatlab::model::Model,
+    chosen: Option<DenseReason>,
+) -> anyhow::Result<()> {
+    let report = ModesReport::new(model)?.select(args.count, Shapes::Include);
     if let Some(path) = &args.shapes_out {
         let columns: Vec<&[f64]> = report
             .modes
@@ -36,11 +57,28 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
         // Streamed through a buffer: the JSON of a large model (n = 1000
         // holds 4·10⁶ numbers) is never held whole in memory.
         let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
-        serde_json::to_writer_pretty(&mut out, &report)?;
+        match chosen {
+            Some(reason) => serde_json::to_writer_pretty(
+                &mut out,
+                &Chosen {
+                    path: "dense",
+                    path_reason: reason,
+                    report: &report,
+                },
+            )?,
+            None => serde_json::to_writer_pretty(&mut out, &report)?,
+        }
         writeln!(out)?;
         out.flush()?;
     } else {
-        print!("{}", render(&model, &report));
+        if let Some(reason) = chosen {
+            let n = report.coordinates.len();
+            println!(
+                "dense solver instead of the sparse path: {}",
+                reason.describe(report.modes.len(), n)
+            );
+        }
+        print!("{}", render(model, &report));
         if args.equations {
             print!("{}", super::equations::render(&report));
         }

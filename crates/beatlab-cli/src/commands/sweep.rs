@@ -4,7 +4,9 @@ use super::{load_model, parse_range};
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use beatlab::export::write_sweep_csv;
-use beatlab::study::{Spacing, Sweep};
+use beatlab::model::Model;
+use beatlab::report_sparse::DenseReason;
+use beatlab::study::{ParamRange, Spacing, Sweep};
 use std::fmt::Write as _;
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
@@ -25,13 +27,48 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             model.dof()
         );
     }
-    let sweep = Sweep::run(&model, &range)?;
-    super::emit_sweep(
-        args,
-        &sweep,
-        |w| write_sweep_csv(w, &sweep),
-        || render(&sweep),
-    )
+    dense(args, &model, &range, None)
+}
+
+/// The JSON of a dense sweep that `--sparse` asked for: the solver that ran
+/// and why, then the dense sweep's fields.
+#[derive(serde::Serialize)]
+struct Chosen<'a> {
+    path: &'static str,
+    path_reason: DenseReason,
+    #[serde(flatten)]
+    sweep: &'a Sweep,
+}
+
+/// The dense sweep (`chosen`: the reason when `--sparse` asked and the rule
+/// of [`beatlab::report_sparse::Solver`] chose it; every mode is reported).
+pub(super) fn dense(
+    args: &SweepArgs,
+    model: &Model,
+    range: &ParamRange,
+    chosen: Option<DenseReason>,
+) -> anyhow::Result<()> {
+    let sweep = Sweep::run(model, range)?;
+    let csv = |w: &mut dyn std::io::Write| write_sweep_csv(w, &sweep);
+    match chosen {
+        None => super::emit_sweep(args, &sweep, csv, || render(&sweep)),
+        Some(reason) => {
+            let value = Chosen {
+                path: "dense",
+                path_reason: reason,
+                sweep: &sweep,
+            };
+            let text = || {
+                format!(
+                    "dense solver instead of the sparse path (all {} modes at every value): {}\n{}",
+                    model.dof(),
+                    reason.describe(model.dof(), model.dof()),
+                    render(&sweep)
+                )
+            };
+            super::emit_sweep(args, &value, csv, text)
+        }
+    }
 }
 
 fn render(s: &Sweep) -> String {

@@ -193,6 +193,41 @@ pub enum NumericError {
         /// What is wrong.
         reason: &'static str,
     },
+    /// Fewer eigenvalues lie above σ (inside the spectrum) than modes were
+    /// requested: the inertia of K − σM counts ν(σ) below it, n − ν(σ) above.
+    #[error("{count} modes at or above σ = {shift:e} rad²/s² (f = {} Hz) requested, but only {available} of the {dim} eigenvalues lie there (Sturm count: {} below σ); ask for at most {available}", sig(hz(*.shift)), .dim - .available)]
+    TooFewModesAbove {
+        /// Modes requested.
+        count: usize,
+        /// n − ν(σ): eigenvalues at or above σ.
+        available: usize,
+        /// The dimension n.
+        dim: usize,
+        /// σ, rad²/s².
+        shift: f64,
+    },
+    /// σ lies above the whole spectrum: every natural frequency is below f.
+    #[error("no modes lie at or above f = {} Hz (σ = {shift:e} rad²/s²): all {dim} natural frequencies are below it; the highest is {} Hz (located by Sturm counts to 7 significant digits)", sig(hz(*.shift)), sig(hz(.highest_rad2_s2.0.sqrt() * .highest_rad2_s2.1.sqrt())))]
+    NoModesAbove {
+        /// σ = (2πf)², rad²/s².
+        shift: f64,
+        /// The dimension n.
+        dim: usize,
+        /// The highest eigenvalue λ_n lies in [lo, hi), rad²/s² (ν(lo) < n = ν(hi)).
+        highest_rad2_s2: (f64, f64),
+    },
+    /// A damped model on the sparse path, which computes undamped modes only.
+    #[error("the sparse path computes undamped modes (K φ = λ M φ) only, and model {model} has damping ({keys}); {}", damped_advice(*.dof, *.limit))]
+    SparseDamped {
+        /// The model's name.
+        model: String,
+        /// Its damping, as the model-file keys (`damper, damping_matrix`).
+        keys: String,
+        /// Its coordinates n.
+        dof: usize,
+        /// The largest n of the dense solver ([`crate::model::MAX_DENSE_DOF`]).
+        limit: usize,
+    },
     /// The shift-invert Lanczos iteration did not converge.
     #[error("shift-invert Lanczos: {converged} of {wanted} modes converged after {iterations} steps and {restarts} restarts (largest relative Ritz residual {residual:.3e}, tolerance {tolerance:.3e})")]
     LanczosNotConverged {
@@ -221,6 +256,40 @@ pub enum NumericError {
         /// Eigenvalues in (σ, τ] found.
         found: usize,
     },
+}
+
+/// f = √σ/2π, Hz (0 for σ ≤ 0).
+fn hz(sigma: f64) -> f64 {
+    sigma.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)
+}
+
+/// x to 7 significant digits, without trailing zeros.
+fn sig(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = (6 - x.abs().log10().floor() as i32).max(0) as usize;
+    let s = format!("{x:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// What to do with a damped model the sparse path cannot solve.
+fn damped_advice(dof: usize, limit: usize) -> String {
+    if dof <= limit {
+        format!(
+            "its damped modes come from the dense solver (n = {dof} ≤ {limit}): use the dense path"
+        )
+    } else {
+        format!(
+            "its damped modes need the dense solver, which takes n ≤ {limit} coordinates \
+             (the model has {dof}): remove the damping to compute its undamped modes on the \
+             sparse path, or reduce the model"
+        )
+    }
 }
 
 /// ` at σ = …` for messages about K − σM.

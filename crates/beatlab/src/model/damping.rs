@@ -208,17 +208,32 @@ impl Model {
     /// Whether the model has any damping (dampers, a damping matrix,
     /// Rayleigh, modal, hysteretic or a dissipation function).
     pub fn is_damped(&self) -> bool {
+        !self.damping_keys().is_empty()
+    }
+
+    /// The model-file keys of the damping the model has, in file order:
+    /// `damper`, `damping_matrix`, `rayleigh`, `modal_damping`,
+    /// `loss_factor`, `dissipation` (empty when undamped).
+    pub fn damping_keys(&self) -> Vec<&'static str> {
         let d = &self.damping;
-        !self.dampers.is_empty()
-            || d.matrix.is_some()
-            || self.file_matrices.damping.is_some()
-            || d.rayleigh.is_some()
-            || d.modal.is_some()
-            || d.loss_factor.is_some()
-            || self
-                .energies
-                .as_ref()
-                .is_some_and(|e| e.dissipation().is_some())
+        let dissipation = self
+            .energies
+            .as_ref()
+            .is_some_and(|e| e.dissipation().is_some());
+        [
+            ("damper", !self.dampers.is_empty()),
+            (
+                "damping_matrix",
+                d.matrix.is_some() || self.file_matrices.damping.is_some(),
+            ),
+            ("rayleigh", d.rayleigh.is_some()),
+            ("modal_damping", d.modal.is_some()),
+            ("loss_factor", d.loss_factor.is_some()),
+            ("dissipation", dissipation),
+        ]
+        .into_iter()
+        .filter_map(|(key, present)| present.then_some(key))
+        .collect()
     }
 
     /// C of the dampers, the damping matrix and the dissipation function

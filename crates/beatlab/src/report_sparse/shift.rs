@@ -18,6 +18,11 @@
 //! σ = −10·(the interval's lower end), so |σ|/λₑ ∈ (0.1, 10];   σ = −s if no interval is found
 //! ```
 //!
+//! With `--above f` (σ = (2πf)² > 0, inside the spectrum) the shift is σ
+//! itself; if the solve fails there, σ is moved down once by
+//! [`ABOVE_SHIFT_NUDGE`]; if no eigenvalue lies above σ,
+//! [`highest_eigenvalue`] brackets the highest one for the message.
+//!
 //! A count that fails (K − τM has no LDLᵀ factor) ends the search with what
 //! it has found. Eigenvalues below the floor cannot be told from rigid
 //! modes in double precision and count as such. Each count is one
@@ -25,6 +30,58 @@
 //! each, against the 41 s the fixed shift cost).
 
 use crate::sparse::{Shift, SparseSym};
+
+/// The relative step by which a shift inside the spectrum (`--above`) moves
+/// down when K − σM cannot be used at σ (σ numerically an eigenvalue: an
+/// exactly zero pivot, or one so small that the Lanczos or its checks fail):
+/// σ' = σ·(1 − 10⁻⁶). An eigenvalue in [σ', σ) has a frequency within
+/// 5·10⁻⁷ of f and is reported as one at f.
+pub(crate) const ABOVE_SHIFT_NUDGE: f64 = 1e-6;
+
+/// The relative width hi/lo − 1 to which [`highest_eigenvalue`] brackets λ_n.
+const HIGHEST_WIDTH: f64 = 1e-7;
+
+/// λ_n, the highest eigenvalue, when ν(σ) = n (σ above the spectrum), as
+/// [lo, hi) with ν(lo) < n = ν(hi) and hi/lo ≤ 1 + 10⁻⁷, by bisection on
+/// Sturm counts ν(τ) = `below(τ)` between the Rayleigh quotient
+/// max_i K_ii/M_ii ≤ λ_n and σ (about 30 counts). A count that fails (τ
+/// numerically an eigenvalue) is taken 10⁻¹⁰ higher; a second failure stops
+/// with the bracket found so far.
+pub(crate) fn highest_eigenvalue(
+    m: &SparseSym,
+    k: &SparseSym,
+    sigma: f64,
+    mut below: impl FnMut(f64) -> Option<usize>,
+) -> (f64, f64) {
+    let n = k.dim();
+    let (dm, dk) = (m.diagonal(), k.diagonal());
+    let rayleigh = dk
+        .iter()
+        .zip(&dm)
+        .filter(|(k, m)| **k > 0.0 && **m > 0.0)
+        .map(|(k, m)| k / m)
+        .fold(0.0, f64::max);
+    let (mut lo, mut hi) = (rayleigh.min(sigma), sigma);
+    if !(lo > 0.0) {
+        // K has no positive diagonal entry (K = 0 for a PSD K): λ_n = 0.
+        lo = sigma * 1e-30;
+    }
+    for _ in 0..200 {
+        if hi <= lo * (1.0 + HIGHEST_WIDTH) {
+            break;
+        }
+        let mid = (lo * hi).sqrt();
+        let Some(c) = below(mid).or_else(|| below(mid * (1.0 + 1e-10))) else {
+            break;
+        };
+        if c >= n {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (lo, hi)
+}
 
 /// The ratio between successive τ.
 const STEP: f64 = 100.0;
@@ -150,6 +207,32 @@ mod tests {
             // (10⁻¹ … 10³ ≤ the ceiling).
             assert!(asked <= 7, "{eigenvalues:?}: {asked} counts");
         }
+    }
+
+    #[test]
+    fn the_highest_eigenvalue_is_bracketed_to_its_width() {
+        // K = diag(1, 5, 9) with M = I: λ_n = 9 = max K_ii/M_ii (the lower
+        // end of the search); and a 2 × 2 K whose λ_n = 3 + √2 lies above
+        // its largest diagonal ratio 4.
+        let m = SparseSym::from_diagonal(&[1.0; 3]).unwrap();
+        let k = SparseSym::from_diagonal(&[1.0, 5.0, 9.0]).unwrap();
+        let (lo, hi) = highest_eigenvalue(&m, &k, 1e4, |tau| count(&[1.0, 5.0, 9.0], tau));
+        assert!(lo <= 9.0 && 9.0 < hi && hi <= lo * (1.0 + HIGHEST_WIDTH), "{lo} {hi}");
+        let m2 = SparseSym::from_diagonal(&[1.0; 2]).unwrap();
+        let k2 = SparseSym::from_triplets(
+            2,
+            &[(0, 0, 2.0), (1, 1, 4.0), (0, 1, 1.0), (1, 0, 1.0)],
+        )
+        .unwrap();
+        let lambda = [3.0 - 2f64.sqrt(), 3.0 + 2f64.sqrt()];
+        let mut asked = 0;
+        let (lo, hi) = highest_eigenvalue(&m2, &k2, 1e6, |tau| {
+            asked += 1;
+            count(&lambda, tau)
+        });
+        assert!(lo <= lambda[1] && lambda[1] < hi, "{lo} {hi}");
+        assert!(hi <= lo * (1.0 + HIGHEST_WIDTH));
+        assert!(asked <= 32, "{asked} counts");
     }
 
     #[test]

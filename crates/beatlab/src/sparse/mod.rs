@@ -59,8 +59,9 @@
 //!
 //! # Errors
 //! As a [`crate::Error::Numeric`]: [`NumericError::DimensionMismatch`],
-//! [`NumericError::SparseModeRequest`] (count 0 or > n, σ not finite, fewer
-//! than count eigenvalues above σ), the factorisation errors of `factor.rs`
+//! [`NumericError::SparseModeRequest`] (count 0 or > n, σ not finite, a
+//! wanted θ ≤ 0), [`NumericError::TooFewModesAbove`] (fewer than count
+//! eigenvalues above σ by the inertia of K − σM), the factorisation errors of `factor.rs`
 //! (σ not below the spectrum, zero pivot), [`NumericError::LanczosNotConverged`],
 //! [`NumericError::SturmMismatch`], and the self-check errors of `checks.rs`.
 
@@ -252,6 +253,15 @@ pub fn lowest_modes_reusing(
     let info = MassInfo::new(mass, &op)?;
     let factor = symbolic.factor_shifted(stiffness, mass, sigma, shift.kind())?;
     let below_shift = factor.negative_pivots();
+    if below_shift + count > n {
+        return Err(NumericError::TooFewModesAbove {
+            count,
+            available: n - below_shift.min(n),
+            dim: n,
+            shift: sigma,
+        }
+        .into());
+    }
     let mut rng = Rng::new();
     let (mut want, mut locked) = (count, None::<(Vec<f64>, Vec<f64>)>);
     let (mut iterations, mut restarts, mut reorthogonalized_steps) = (0, 0, 0);
@@ -266,7 +276,11 @@ pub fn lowest_modes_reusing(
         restarts += ritz.restarts;
         reorthogonalized_steps += ritz.full_steps;
         if ritz.theta.iter().any(|t| !(*t > 0.0)) {
-            return Err(request("fewer than count eigenvalues above σ").into());
+            return Err(request(
+                "a wanted Ritz value θ = 1/(λ − σ) is not positive although the Sturm count \
+                 has enough eigenvalues above σ: K − σM is nearly singular (σ at an eigenvalue)",
+            )
+            .into());
         }
         let mut vectors = ritz.vectors;
         let lambdas: Vec<f64> = ritz.theta.iter().map(|t| sigma + 1.0 / t).collect();

@@ -20,6 +20,8 @@
 //! mode's shape at every point and are left to the dense [`super::Sweep`].
 //!
 //! # Errors
+//! [`crate::error::NumericError::SparseDamped`] for a damped model (the
+//! sparse path computes undamped modes only),
 //! [`crate::error::StudyError::RangeNotOfModel`], [`crate::error::StudyError::TooManyPoints`] past
 //! [`super::sweep::MAX_SWEEP_POINTS`]; any assembly or solver error, wrapped
 //! in [`crate::Error::AtPoint`] naming the value.
@@ -85,6 +87,7 @@ impl SparseSweep {
     /// See the module documentation.
     pub fn run(model: &Model, range: &ParamRange, count: usize) -> Result<Self> {
         check_range(model, range)?;
+        crate::report_sparse::refuse_damping(model)?;
         let values = range.values();
         let mut cache = SymbolicCache::default();
         let mut at = model.clone();
