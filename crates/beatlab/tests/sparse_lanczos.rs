@@ -112,6 +112,13 @@ fn fixed_fixed_chain_of_1000_matches_the_closed_form() {
 fn fixed_fixed_chain_of_100000_matches_the_closed_form() {
     let (r, s) = fixed_fixed(100_000, 10);
     report("fixed-fixed n = 1e5", &r, s);
+    // The zero tolerance τ₀ = 64·n·ε·‖K‖_F/λ_min(M), the normwise floor of
+    // a backward-stable solver's absolute error, is far above λ₁ here
+    // (≈ 1.1e3·λ₁, as on a stiff 3-D mesh): λ₁ is still elastic, and to the
+    // closed form above, because its certified bound separates it from 0
+    // (docs/GUIDE.md, `checks.zero_tolerance`).
+    assert!(r.checks.zero_tolerance > 1e3 * r.eigenvalues[0]);
+    assert!(r.checks.relative_bounds[0].is_some_and(|b| b <= 1e-10));
 }
 
 #[test]

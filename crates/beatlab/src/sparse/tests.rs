@@ -355,7 +355,18 @@ fn the_entry_point_refuses_what_it_cannot_do() {
         3,
         Shift::Above(0.5 * (lam(4.0) + lam(5.0))),
     ));
-    assert!(matches!(e, NumericError::SparseModeRequest { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            NumericError::TooFewModesAbove {
+                count: 3,
+                available: 2,
+                dim: 6,
+                ..
+            }
+        ),
+        "{e}"
+    );
     let neg = SparseSym::from_diagonal(&[1.0, -1.0, 1.0, 1.0, 1.0, 1.0]).unwrap();
     let e = refused(lowest_modes(&neg, &k, 2, Shift::Zero));
     assert!(
