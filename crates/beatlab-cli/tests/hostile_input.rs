@@ -662,3 +662,43 @@ fn plot_unknown_format() {
 fn modes_json_with_a_value() {
     hostile(&[], &["modes", "--json=yes"], &["--json"]);
 }
+
+// ------------------------------ sparse path, --above and damping (issue 24, `sparse`)
+
+/// models/chain.toml: ω_j = 20·sin(jπ/12) rad/s, the highest f₅ = 3.074637 Hz.
+const CHAIN: &[u8] = include_bytes!("../../../models/chain.toml");
+
+#[test]
+fn sparse_above_beyond_the_spectrum_names_the_highest_frequency() {
+    let top = 20.0 * (5.0 * std::f64::consts::PI / 12.0).sin() / (2.0 * std::f64::consts::PI);
+    assert_eq!(format!("{top:.6}"), "3.074637");
+    hostile(
+        &[("m.toml", CHAIN)],
+        &["modes", "m.toml", "--sparse", "--count", "1", "--above", "1e3"],
+        &[
+            "no modes lie at or above f = 1000 Hz",
+            "all 5 natural frequencies are below it",
+            "the highest is 3.074637 Hz",
+        ],
+    );
+}
+
+#[test]
+fn sparse_above_with_fewer_modes_above_than_asked() {
+    // f₄ = 2.757 Hz < 3 Hz < f₅: one mode lies above.
+    hostile(
+        &[("m.toml", CHAIN)],
+        &["modes", "m.toml", "--sparse", "--count", "2", "--above", "3"],
+        &["only 1 of the 5 eigenvalues lie there", "ask for at most 1"],
+    );
+}
+
+#[test]
+fn sparse_above_on_a_damped_model_is_refused() {
+    let car = include_bytes!("../../../models/quarter-car.toml");
+    hostile(
+        &[("m.toml", car)],
+        &["modes", "m.toml", "--sparse", "--count", "1", "--above", "1"],
+        &["undamped modes", "has damping (damper)", "dense path"],
+    );
+}
