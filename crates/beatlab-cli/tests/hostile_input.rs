@@ -674,7 +674,9 @@ fn sparse_above_beyond_the_spectrum_names_the_highest_frequency() {
     assert_eq!(format!("{top:.6}"), "3.074637");
     hostile(
         &[("m.toml", CHAIN)],
-        &["modes", "m.toml", "--sparse", "--count", "1", "--above", "1e3"],
+        &[
+            "modes", "m.toml", "--sparse", "--count", "1", "--above", "1e3",
+        ],
         &[
             "no modes lie at or above f = 1000 Hz",
             "all 5 natural frequencies are below it",
@@ -688,7 +690,9 @@ fn sparse_above_with_fewer_modes_above_than_asked() {
     // f₄ = 2.757 Hz < 3 Hz < f₅: one mode lies above.
     hostile(
         &[("m.toml", CHAIN)],
-        &["modes", "m.toml", "--sparse", "--count", "2", "--above", "3"],
+        &[
+            "modes", "m.toml", "--sparse", "--count", "2", "--above", "3",
+        ],
         &["only 1 of the 5 eigenvalues lie there", "ask for at most 1"],
     );
 }
@@ -698,7 +702,9 @@ fn sparse_above_on_a_damped_model_is_refused() {
     let car = include_bytes!("../../../models/quarter-car.toml");
     hostile(
         &[("m.toml", car)],
-        &["modes", "m.toml", "--sparse", "--count", "1", "--above", "1"],
+        &[
+            "modes", "m.toml", "--sparse", "--count", "1", "--above", "1",
+        ],
         &["undamped modes", "has damping (damper)", "dense path"],
     );
 }

@@ -334,7 +334,11 @@ fn chains(n: usize, copies: usize, fixed: bool) -> Vec<(usize, usize, f64)> {
     for c in 0..copies {
         for i in 1..=n {
             let ends = usize::from(i == 1) + usize::from(i == n);
-            let d = if fixed { 2000.0 } else { 2000.0 - 1000.0 * ends as f64 };
+            let d = if fixed {
+                2000.0
+            } else {
+                2000.0 - 1000.0 * ends as f64
+            };
             k.push((c * n + i, c * n + i, d));
             if i < n {
                 k.push((c * n + i + 1, c * n + i, -1000.0));
@@ -373,10 +377,12 @@ fn quarter_car_damped_beat() -> f64 {
         let d = y.0 * y.0 + y.1 * y.1;
         ((x.0 * y.0 + x.1 * y.1) / d, (x.1 * y.0 - x.0 * y.1) / d)
     };
-    let eval = |z: C| monic.iter().fold((0.0, 0.0), |acc, &c| {
-        let t = mul(acc, z);
-        (t.0 + c, t.1)
-    });
+    let eval = |z: C| {
+        monic.iter().fold((0.0, 0.0), |acc, &c| {
+            let t = mul(acc, z);
+            (t.0 + c, t.1)
+        })
+    };
     let mut roots: Vec<C> = (0..4)
         .map(|i| {
             let w = 0.4 + 0.9 * i as f64;
@@ -425,7 +431,14 @@ fn a_damped_model_on_the_sparse_path_gets_its_damped_modes_or_is_refused() {
     assert!(text.starts_with("dense solver instead of the sparse path: the model is damped"));
     // The sweep too: the dense sweep, with the damped columns.
     let sweep = json(&[
-        "sweep", &car, "--param", "cs=500:1500:3", "--sparse", "--count", "2", "--json",
+        "sweep",
+        &car,
+        "--param",
+        "cs=500:1500:3",
+        "--sparse",
+        "--count",
+        "2",
+        "--json",
     ]);
     assert_eq!(sweep["path"], "dense");
     assert_eq!(sweep["path_reason"], "damped");
@@ -472,7 +485,15 @@ fn a_count_of_a_third_of_n_or_more_runs_the_dense_solver() {
     let model = chain(dir.path(), n);
     let model = model.to_str().unwrap();
     for count in ["134", "400"] {
-        let r = json(&["modes", model, "--sparse", "--count", count, "--no-shapes", "--json"]);
+        let r = json(&[
+            "modes",
+            model,
+            "--sparse",
+            "--count",
+            count,
+            "--no-shapes",
+            "--json",
+        ]);
         assert_eq!(r["path"], "dense", "count {count}");
         assert_eq!(r["path_reason"], "large-count");
         let modes = r["modes"].as_array().unwrap();
@@ -480,10 +501,22 @@ fn a_count_of_a_third_of_n_or_more_runs_the_dense_solver() {
         for (j, m) in modes.iter().enumerate() {
             let want = closed_form(n, j + 1);
             let got = m["eigenvalue"].as_f64().unwrap();
-            assert!((got - want).abs() <= 1e-10 * want, "mode {}: {got} vs {want}", j + 1);
+            assert!(
+                (got - want).abs() <= 1e-10 * want,
+                "mode {}: {got} vs {want}",
+                j + 1
+            );
         }
     }
-    let r = json(&["modes", model, "--sparse", "--count", "133", "--no-shapes", "--json"]);
+    let r = json(&[
+        "modes",
+        model,
+        "--sparse",
+        "--count",
+        "133",
+        "--no-shapes",
+        "--json",
+    ]);
     assert_eq!(r["path"], "sparse-shift-invert-lanczos");
     assert_eq!(r["modes"].as_array().unwrap().len(), 133);
     let text = beatlab()
@@ -514,16 +547,31 @@ fn shifts_at_beyond_and_at_the_bottom_of_the_spectrum() {
         for j in [1, 7, 40] {
             let f = format!("{:.17e}", hz(closed_form(n, j)));
             let r = json(&[
-                "modes", model, "--sparse", "--count", "3", "--above", &f, "--no-shapes", "--json",
+                "modes",
+                model,
+                "--sparse",
+                "--count",
+                "3",
+                "--above",
+                &f,
+                "--no-shapes",
+                "--json",
             ]);
             let modes = r["modes"].as_array().unwrap();
             for (i, m) in modes.iter().enumerate() {
                 // Mode (j − 1)·copies + 1 + i of the whole spectrum.
                 let index = (j - 1) * copies + 1 + i;
-                assert_eq!(m["index"].as_u64().unwrap() as usize, index, "{model} j = {j}");
+                assert_eq!(
+                    m["index"].as_u64().unwrap() as usize,
+                    index,
+                    "{model} j = {j}"
+                );
                 let want = closed_form(n, (index - 1) / copies + 1);
                 let got = m["eigenvalue"].as_f64().unwrap();
-                assert!((got - want).abs() <= 1e-10 * want, "{model} j = {j}: {got} vs {want}");
+                assert!(
+                    (got - want).abs() <= 1e-10 * want,
+                    "{model} j = {j}: {got} vs {want}"
+                );
             }
         }
     }
@@ -553,7 +601,15 @@ fn shifts_at_beyond_and_at_the_bottom_of_the_spectrum() {
     // 0 Hz on a free–free chain: K is singular at σ = 0; the lowest modes.
     let free = pencil(dir.path(), "free", n, &chains(n, 1, false), "");
     let r = json(&[
-        "modes", &free, "--sparse", "--count", "8", "--above", "0", "--no-shapes", "--json",
+        "modes",
+        &free,
+        "--sparse",
+        "--count",
+        "8",
+        "--above",
+        "0",
+        "--no-shapes",
+        "--json",
     ]);
     let modes = r["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 8);
@@ -563,6 +619,10 @@ fn shifts_at_beyond_and_at_the_bottom_of_the_spectrum() {
         let want = free_free(n, j + 1);
         let got = m["eigenvalue"].as_f64().unwrap();
         assert_eq!(m["index"].as_u64().unwrap() as usize, j + 1);
-        assert!((got - want).abs() <= 1e-10 * want, "mode {}: {got} vs {want}", j + 1);
+        assert!(
+            (got - want).abs() <= 1e-10 * want,
+            "mode {}: {got} vs {want}",
+            j + 1
+        );
     }
 }

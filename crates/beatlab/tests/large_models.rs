@@ -205,7 +205,7 @@ fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
     use beatlab::error::{Error, NumericError};
     use beatlab::report::Shapes;
     use beatlab::report_sparse::{DenseReason, Solver, SparseModesReport};
-    use beatlab::study::{ParamRange, SparseSweep, Spacing};
+    use beatlab::study::{ParamRange, Spacing, SparseSweep};
     let car = Model::from_path(Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../models/quarter-car.toml"

@@ -5,7 +5,7 @@ use crate::cli::ModesArgs;
 use crate::format::{g, opt, vec};
 use beatlab::linalg::Matrix;
 use beatlab::report::{ModesReport, Shapes};
-use beatlab::report_sparse::DenseReason;
+use beatlab::report_sparse::{DenseReason, Solver};
 use std::fmt::Write;
 use std::io::Write as _;
 
@@ -13,6 +13,13 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     let model = load_model(&args.model)?;
     check_count(args.count, model.dof())?;
     if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
+        // The rule of `Solver`: the dense solver for a damped model or a
+        // large count within the dense limit (never with --above).
+        if let (Some(count), None) = (args.count, &args.above) {
+            if let Solver::Dense(reason) = Solver::choose(&model, count, None) {
+                return dense(args, &model, Some(reason));
+            }
+        }
         return super::modes_sparse::run(args, model);
     }
     if args.above.is_some() {
@@ -33,7 +40,7 @@ struct Chosen<'a> {
 
 /// The dense path (`chosen`: the reason when `--sparse` asked and the rule
 /// of [`beatlab::report_sparse::Solver`] chose it).
-pub(super) fn dense(
+fn dense(
     args: &ModesArgs,
     model: &beatlab::model::Model,
     chosen: Option<DenseReason>,

@@ -7,7 +7,7 @@ use crate::cli::ModesArgs;
 use crate::format::{g, opt};
 use beatlab::model::Model;
 use beatlab::report::Shapes;
-use beatlab::report_sparse::{Solver, SparseModesReport};
+use beatlab::report_sparse::SparseModesReport;
 use std::fmt::Write;
 use std::io::Write as _;
 
@@ -32,9 +32,6 @@ pub fn run(args: &ModesArgs, model: Model) -> anyhow::Result<()> {
         if !(f.is_finite() && f >= 0.0) {
             anyhow::bail!("--above = {f} Hz is out of range: a frequency ≥ 0");
         }
-    }
-    if let Solver::Dense(reason) = Solver::choose(&model, count, above) {
-        return super::modes::dense(args, &model, Some(reason));
     }
     let keep = if args.shapes_out.is_some() || !args.no_shapes {
         Shapes::Include

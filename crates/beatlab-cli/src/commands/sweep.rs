@@ -5,7 +5,7 @@ use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use beatlab::export::write_sweep_csv;
 use beatlab::model::Model;
-use beatlab::report_sparse::DenseReason;
+use beatlab::report_sparse::{DenseReason, Solver};
 use beatlab::study::{ParamRange, Spacing, Sweep};
 use std::fmt::Write as _;
 
@@ -18,6 +18,14 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     };
     let range = parse_range("--param", &args.param, spacing, &model)?;
     if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
+        // A damped model within the dense limit gets its damped modes from
+        // the dense sweep (the rule of `Solver`; the sparse path refuses it).
+        if let Some(count) = args.count {
+            if let Solver::Dense(reason @ DenseReason::Damped) = Solver::choose(&model, count, None)
+            {
+                return dense(args, &model, &range, Some(reason));
+            }
+        }
         return super::sweep_sparse::run(args, &model, &range);
     }
     if args.count.is_some() {
@@ -42,7 +50,7 @@ struct Chosen<'a> {
 
 /// The dense sweep (`chosen`: the reason when `--sparse` asked and the rule
 /// of [`beatlab::report_sparse::Solver`] chose it; every mode is reported).
-pub(super) fn dense(
+fn dense(
     args: &SweepArgs,
     model: &Model,
     range: &ParamRange,

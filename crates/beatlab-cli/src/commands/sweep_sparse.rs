@@ -5,7 +5,6 @@ use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use beatlab::export::write_sparse_sweep_csv;
 use beatlab::model::Model;
-use beatlab::report_sparse::{DenseReason, Solver};
 use beatlab::study::{ParamRange, SparseSweep};
 use std::fmt::Write as _;
 
@@ -18,11 +17,6 @@ pub fn run(args: &SweepArgs, model: &Model, range: &ParamRange) -> anyhow::Resul
             model.dof()
         );
     };
-    // A damped model small enough for the dense solver gets its damped
-    // modes there (the rule of `Solver`; the sparse path would refuse it).
-    if let Solver::Dense(reason @ DenseReason::Damped) = Solver::choose(model, count, None) {
-        return super::sweep::dense(args, model, range, Some(reason));
-    }
     let sweep = SparseSweep::run(model, range, count)?;
     super::emit_sweep(
         args,

@@ -217,13 +217,13 @@ mod tests {
         let m = SparseSym::from_diagonal(&[1.0; 3]).unwrap();
         let k = SparseSym::from_diagonal(&[1.0, 5.0, 9.0]).unwrap();
         let (lo, hi) = highest_eigenvalue(&m, &k, 1e4, |tau| count(&[1.0, 5.0, 9.0], tau));
-        assert!(lo <= 9.0 && 9.0 < hi && hi <= lo * (1.0 + HIGHEST_WIDTH), "{lo} {hi}");
+        assert!(
+            lo <= 9.0 && 9.0 < hi && hi <= lo * (1.0 + HIGHEST_WIDTH),
+            "{lo} {hi}"
+        );
         let m2 = SparseSym::from_diagonal(&[1.0; 2]).unwrap();
-        let k2 = SparseSym::from_triplets(
-            2,
-            &[(0, 0, 2.0), (1, 1, 4.0), (0, 1, 1.0), (1, 0, 1.0)],
-        )
-        .unwrap();
+        let k2 = SparseSym::from_triplets(2, &[(0, 0, 2.0), (1, 1, 4.0), (0, 1, 1.0), (1, 0, 1.0)])
+            .unwrap();
         let lambda = [3.0 - 2f64.sqrt(), 3.0 + 2f64.sqrt()];
         let mut asked = 0;
         let (lo, hi) = highest_eigenvalue(&m2, &k2, 1e6, |tau| {
