@@ -555,3 +555,153 @@ fn sigint_during_a_map_into_a_new_folder_leaves_nothing() {
     assert_eq!(code, Some(130));
     assert!(tree(dir.path()).is_empty(), "{:?}", tree(dir.path()).keys());
 }
+
+// ---------------------------------------------------------------------------
+// Issue 24 (cliio): concurrent runs into one folder, and the temporaries of
+// killed runs.
+// ---------------------------------------------------------------------------
+
+/// The three files of a map in `dir`.
+fn map_files(dir: &Path) -> [Vec<u8>; 3] {
+    ["map.npy", "map.csv", "summary.json"].map(|f| std::fs::read(dir.join(f)).unwrap())
+}
+
+/// A small map with c3 = `c3` into `out`.
+fn map_args(c3: &str, out: &str) -> Vec<String> {
+    [
+        "map",
+        "--x",
+        "c1=100:2000:40",
+        "--y",
+        "c2=100:2000:40",
+        "--quiet",
+        "--set",
+        &format!("c3={c3}"),
+        "--out",
+        out,
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// Runs into one folder at once leave it holding one run's files, never a
+/// mix: 40 rounds of four concurrent maps (two with c3 = 1000, two with
+/// c3 = 5000) into the same --out; after each round map.npy, map.csv and
+/// summary.json are byte for byte the files of one c3 (as written alone).
+/// Before commits took turns, 3 rounds in 60 mixed them on the 2-core VM
+/// (so this fails there with probability about 0.87; the lock itself is
+/// tested deterministically in `output::commit_tests`).
+#[test]
+fn concurrent_maps_into_one_folder_never_mix_their_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let bin = assert_cmd::cargo::cargo_bin("beatlab");
+    let alone: Vec<[Vec<u8>; 3]> = ["1000", "5000"]
+        .iter()
+        .map(|c3| {
+            succeeds(
+                dir.path(),
+                &map_args(c3, c3)
+                    .iter()
+                    .map(String::as_str)
+                    .collect::<Vec<_>>(),
+            );
+            map_files(&dir.path().join(c3))
+        })
+        .collect();
+    assert_ne!(alone[0][0], alone[1][0], "the two maps must differ");
+    assert_ne!(alone[0][2], alone[1][2], "the two summaries must differ");
+    let mut mixed = 0;
+    for round in 0..40 {
+        let out = format!("shared{round}");
+        let children: Vec<_> = ["1000", "5000", "1000", "5000"]
+            .iter()
+            .map(|c3| {
+                std::process::Command::new(&bin)
+                    .current_dir(dir.path())
+                    .args(map_args(c3, &out))
+                    .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::null())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        for mut c in children {
+            assert!(c.wait().unwrap().success());
+        }
+        let got = map_files(&dir.path().join(&out));
+        if !alone.contains(&got) {
+            mixed += 1;
+        }
+        let names: Vec<String> = std::fs::read_dir(dir.path().join(&out))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names.len(), 3, "round {round}: {names:?}");
+    }
+    assert_eq!(mixed, 0, "{mixed} of 40 rounds mixed two runs' files");
+}
+
+/// The PID of a process that has exited.
+fn dead_pid() -> u32 {
+    let mut c = std::process::Command::new("true").spawn().unwrap();
+    let pid = c.id();
+    c.wait().unwrap();
+    assert_ne!(unsafe { libc::kill(pid as i32, 0) }, 0, "pid {pid} reused");
+    pid
+}
+
+/// A killed run's hidden temporaries (`.NAME.tmp-PID`, `.NAME.old-PID` of a
+/// PID that is gone) are removed by the next run into their folder; those
+/// of a live process (this test's), names that only look alike, and
+/// another folder's are left alone.
+#[test]
+fn a_run_removes_the_temporaries_of_killed_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let m = dir.path().join("m");
+    let other = dir.path().join("other");
+    std::fs::create_dir_all(&m).unwrap();
+    std::fs::create_dir_all(&other).unwrap();
+    let dead = dead_pid();
+    let live = std::process::id();
+    let stale = [
+        format!(".map.csv.tmp-{dead}"),
+        format!(".map.npy.old-{dead}"),
+        format!(".notes.txt.tmp-{dead}"),
+    ];
+    let kept = [
+        format!(".map.csv.tmp-{live}"),
+        format!(".map.csv.tmp-0{dead}"),
+        format!(".map.csv.bak-{dead}"),
+        format!("map.csv.tmp-{dead}"),
+        "notes.txt".to_string(),
+    ];
+    for name in stale.iter().chain(&kept) {
+        std::fs::write(m.join(name), "x").unwrap();
+    }
+    std::fs::write(other.join(&stale[0]), "x").unwrap();
+    succeeds(
+        dir.path(),
+        &[
+            "map",
+            "--x",
+            "c1=100:2000:5",
+            "--y",
+            "c2=100:2000:5",
+            "--out",
+            "m",
+        ],
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&m)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let mut want: Vec<String> = kept
+        .iter()
+        .cloned()
+        .chain(["map.csv", "map.npy", "summary.json"].map(String::from))
+        .collect();
+    want.sort();
+    assert_eq!(names, want);
+    assert!(other.join(&stale[0]).exists());
+}

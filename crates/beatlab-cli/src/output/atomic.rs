@@ -57,6 +57,7 @@ impl AtomicFile {
         let (real, tmp, file) = match resolve(path)? {
             Target::Direct(file) => (path.to_path_buf(), None, file),
             Target::Replace(real) => {
+                live.sweep_once(folder_of(&real));
                 let tmp = hidden_name(&real, "tmp");
                 let file = std::fs::OpenOptions::new()
                     .write(true)

@@ -14,12 +14,16 @@
 //! If step 2, 3 or 4 fails, the targets already replaced are put back by
 //! renaming their hidden links over them (new files are removed), so an
 //! error leaves every previous file as it was. The registry lock is held
-//! throughout: SIGINT and SIGTERM wait for the commit or its rollback. Only
+//! throughout: SIGINT and SIGTERM wait for the commit or its rollback.
+//! Before it, the folders of the targets are locked against other
+//! processes' commits ([`super::lock`]): two runs into one folder commit one
+//! after the other, never interleaved. Only
 //! a SIGKILL or a crash of the machine between steps 3 and 5 can leave a mix
 //! of new and old targets (each one whole) and hidden `.old` links.
 
 use super::atomic::{hidden_name, AtomicFile};
 use super::live;
+use super::lock::lock_folders;
 use super::target::folder_of;
 use anyhow::{Context, Result};
 use std::collections::BTreeSet;
@@ -40,6 +44,14 @@ struct Part {
 /// Flushes and fsyncs every file, then renames each temporary over its
 /// target, all or nothing (see the module documentation).
 pub fn commit_all(files: Vec<AtomicFile>) -> Result<()> {
+    // Taken before the registry, so that a signal while another process
+    // commits still cleans up at once.
+    let _folders = lock_folders(
+        files
+            .iter()
+            .filter(|f| f.tmp.is_some())
+            .map(|f| folder_of(&f.real)),
+    );
     let mut live = live::lock();
     let mut parts = Vec::with_capacity(files.len());
     let mut writers = Vec::with_capacity(files.len());

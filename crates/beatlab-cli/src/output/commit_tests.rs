@@ -218,3 +218,29 @@ mod symlink_tests {
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
     }
 }
+
+mod lock_tests {
+    use super::*;
+    use std::io::Write;
+    use std::os::fd::AsRawFd;
+    use std::time::Duration;
+
+    /// A commit waits while another open description of its folder holds
+    /// an exclusive flock (as another process's commit does), and completes
+    /// once it is released: commits into one folder take turns.
+    #[test]
+    fn a_commit_waits_for_the_folders_lock() {
+        let dir = tempfile::tempdir().unwrap();
+        let holder = std::fs::File::open(dir.path()).unwrap();
+        assert_eq!(unsafe { libc::flock(holder.as_raw_fd(), libc::LOCK_EX) }, 0);
+        let path = dir.path().join("a.csv");
+        let mut f = AtomicFile::create(&path).unwrap();
+        f.writer().write_all(b"new").unwrap();
+        let committer = std::thread::spawn(move || commit_all(vec![f]).unwrap());
+        std::thread::sleep(Duration::from_millis(300));
+        assert!(!path.exists(), "committed while the folder was locked");
+        drop(holder);
+        committer.join().unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new");
+    }
+}

@@ -14,11 +14,14 @@ use std::sync::{Mutex, MutexGuard};
 pub struct Live {
     temps: Vec<PathBuf>,
     folders: Vec<PathBuf>,
+    /// Folders already cleared of dead runs' temporaries.
+    swept: Vec<PathBuf>,
 }
 
 static LIVE: Mutex<Live> = Mutex::new(Live {
     temps: Vec::new(),
     folders: Vec::new(),
+    swept: Vec::new(),
 });
 
 /// The registry, locked (a panic elsewhere does not disable the cleanup).
@@ -36,6 +39,15 @@ impl Live {
     pub fn remove_temp(&mut self, tmp: &Path) {
         let _ = std::fs::remove_file(tmp);
         self.forget_temp(tmp);
+    }
+
+    /// Removes dead runs' temporaries from `dir`, once per run
+    /// ([`super::stale`]).
+    pub fn sweep_once(&mut self, dir: &Path) {
+        if !self.swept.iter().any(|d| d == dir) {
+            super::stale::remove_stale(dir);
+            self.swept.push(dir.to_path_buf());
+        }
     }
 
     /// Forgets `tmp` (renamed into place).

@@ -13,7 +13,10 @@
 //!   (`/dev/stdout`, `/dev/fd/N`) is written straight into: no temporary, no
 //!   rename, no fsync. A failed run may have written part of its output there.
 //! - The files of one run are committed together by [`commit_all`] (see
-//!   [`commit`] for what it guarantees).
+//!   [`commit`] for what it guarantees); commits of different processes into
+//!   one folder take turns ([`lock`]), so a folder never mixes two runs.
+//! - Hidden files left by a killed run (its PID gone) are removed by the
+//!   next run that writes into their folder ([`stale`]).
 //! - Folders are created when the first file in them is created, recorded,
 //!   and removed again (when empty) if the run fails or is interrupted.
 //! - On SIGINT and SIGTERM every temporary and created folder is removed and
@@ -24,6 +27,8 @@ mod commit;
 #[cfg(test)]
 mod commit_tests;
 mod live;
+mod lock;
+mod stale;
 mod target;
 
 pub use atomic::AtomicFile;
