@@ -253,3 +253,70 @@ fn parse_time_of_a_large_file() {
         );
     }
 }
+
+// ---------------------------------------------------------------------------
+// Issue 24: files that are not regular files, and the .npy magic first.
+// ---------------------------------------------------------------------------
+
+/// `read_matrix(path)` on another thread, failing the test (not hanging
+/// it) if it takes more than 20 s.
+fn read_in_time(path: &Path) -> Result<MatrixData, MatrixFileError> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    let p = path.to_path_buf();
+    std::thread::spawn(move || {
+        let _ = tx.send(read_matrix(&p));
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(20))
+        .unwrap_or_else(|_| panic!("reading {} did not return within 20 s", path.display()))
+}
+
+/// A FIFO with no writer (which blocked in open() for ever) and /dev/zero
+/// named `.mtx` or `.npy` (read without end: 2.1 GB, then out of memory)
+/// are refused before they are opened, naming what they are.
+#[test]
+fn fifos_and_devices_are_refused_unread() {
+    let d = tempfile::tempdir().unwrap();
+    let fifo = d.path().join("K.mtx");
+    assert!(std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let mut cases = vec![(fifo.clone(), "a FIFO")];
+    for name in ["Z.mtx", "Z.npy"] {
+        let link = d.path().join(name);
+        std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+        cases.push((link, "a character device"));
+    }
+    for (path, kind) in cases {
+        let e = read_in_time(&path).unwrap_err();
+        assert!(matches!(e, MatrixFileError::Io { .. }), "{e:?}");
+        let r = Error::from(e).report();
+        assert_eq!(
+            r,
+            format!(
+                "{}: not a regular file ({kind}); only regular files are read",
+                path.display()
+            )
+        );
+    }
+}
+
+/// A sparse file of 1 TiB named `.npy` that is not one (all zeros) is
+/// refused by its first six bytes at once (the reader used to read all of
+/// it first: here an allocation of 1 TiB, which aborts).
+#[test]
+fn the_npy_magic_is_checked_first() {
+    let d = tempfile::tempdir().unwrap();
+    let path = d.path().join("big.npy");
+    std::fs::File::create(&path)
+        .unwrap()
+        .set_len(1 << 40)
+        .unwrap();
+    let e = read_in_time(&path).unwrap_err();
+    assert!(
+        matches!(e, MatrixFileError::NpyHeader { offset: 0, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("not a .npy file"), "{e}");
+}

@@ -30,6 +30,7 @@ mod damping_file;
 mod energy;
 mod file;
 mod file_matrices;
+mod input_file;
 pub mod matrix_file;
 mod names;
 mod parameters;
@@ -131,12 +132,13 @@ impl Model {
     /// after its stem (`models/foo.toml` is `foo`).
     ///
     /// # Errors
-    /// [`Error::Io`] if the file cannot be read (or is not UTF-8); the
+    /// [`Error::Io`] if the file cannot be read, is not a regular file (a
+    /// FIFO or a device, refused before it is opened) or is not UTF-8; the
     /// errors of [`Model::from_toml`] wrapped in [`Error::InFile`], so that
     /// every message names the file.
     pub fn from_path(path: &std::path::Path) -> Result<Self> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        let text = input_file::read_regular_to_string(path).map_err(|source| Error::Io {
             path: shown.clone(),
             source,
         })?;

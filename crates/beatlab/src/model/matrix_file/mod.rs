@@ -287,10 +287,19 @@ pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, Symmetry)
             })
         }
     };
-    let bytes = read::read_bytes(path).map_err(|source| MatrixFileError::Io {
+    let io_error = |source| MatrixFileError::Io {
         path: shown.clone(),
         source,
-    })?;
+    };
+    let file = super::input_file::open_regular(path).map_err(io_error)?;
+    #[cfg(unix)]
+    if ext == "npy" {
+        // The magic first: a file that is not .npy is refused unread.
+        let mut head = [0u8; npy::MAGIC.len()];
+        let n = read::read_head(&file, &mut head).map_err(io_error)?;
+        npy::check_magic(&head[..n], &shown)?;
+    }
+    let bytes = read::read_opened(file, path).map_err(io_error)?;
     parse(&bytes, &shown)
 }
 

@@ -37,7 +37,24 @@
 use super::{abbreviate, MatrixData, MAX_DIM};
 use crate::error::MatrixFileError;
 
-const MAGIC: &[u8] = b"\x93NUMPY";
+/// The first bytes of every `.npy` file.
+pub(super) const MAGIC: &[u8] = b"\x93NUMPY";
+
+/// Refuses `head` (the first bytes of a file) unless it starts with
+/// [`MAGIC`]: checked before the rest of the file is read.
+///
+/// # Errors
+/// [`MatrixFileError::NpyHeader`] at byte 0.
+pub(super) fn check_magic(head: &[u8], path: &str) -> Result<(), MatrixFileError> {
+    if head.len() < MAGIC.len() || &head[..MAGIC.len()] != MAGIC {
+        return Err(MatrixFileError::NpyHeader {
+            path: path.to_string(),
+            offset: 0,
+            reason: "not a .npy file: it does not start with \\x93NUMPY".into(),
+        });
+    }
+    Ok(())
+}
 
 /// The dtypes that are read (all little-endian).
 #[derive(Clone, Copy)]
@@ -65,12 +82,7 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<MatrixData, MatrixFileError
         offset,
         reason,
     };
-    if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-        return Err(bad(
-            0,
-            "not a .npy file: it does not start with \\x93NUMPY".into(),
-        ));
-    }
+    check_magic(bytes, path)?;
     let (start, len) = match bytes.get(6..8) {
         Some([1, 0]) => (
             10,

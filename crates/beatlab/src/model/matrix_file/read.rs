@@ -6,7 +6,9 @@
 //!            then one more read at offset len must return 0 bytes
 //! ```
 //!
-//! The result is what [`std::fs::read`] returns (which is all that is used
+//! Only a regular file is read ([`super::super::input_file::open_regular`]:
+//! a FIFO or a device is refused before it is opened, never read without
+//! end). The result is what [`std::fs::read`] returns (which is all that is used
 //! off Unix, where positioned reads are not `FileExt::read_at`). A file whose
 //! length changes while it is read (a short part, or bytes past the end) is
 //! read again with [`std::fs::read`], so the fast path never returns a
@@ -20,9 +22,11 @@
 //! reading a 10⁶-coordinate model.
 //!
 //! # Errors
-//! The [`std::io::Error`] of opening or reading the file.
+//! The [`std::io::Error`] of opening or reading the file, or of a file that
+//! is not regular.
 
-use std::io;
+use super::super::input_file::open_regular;
+use std::io::{self, Read};
 use std::path::Path;
 #[cfg(unix)]
 use {std::fs::File, std::os::unix::fs::FileExt};
@@ -31,30 +35,56 @@ use {std::fs::File, std::os::unix::fs::FileExt};
 #[cfg(unix)]
 pub(super) const SPLIT_MIN_BYTES: u64 = 4 << 20;
 
-/// The bytes of the file at `path` (module doc).
+/// The bytes of `file`, opened (as a regular file) from `path` (module doc).
 ///
 /// # Errors
 /// As [`std::fs::read`].
 #[cfg(not(unix))]
-pub(super) fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
-    std::fs::read(path)
+pub(super) fn read_opened(mut file: std::fs::File, _path: &Path) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    file.read_to_end(&mut bytes)?;
+    Ok(bytes)
 }
 
-/// The bytes of the file at `path` (module doc).
+/// The whole of the regular file `path`, read in one thread.
+fn read_whole(path: &Path) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    open_regular(path)?.read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// The bytes of `file`, opened (as a regular file) from `path` (module doc).
 ///
 /// # Errors
 /// As [`std::fs::read`].
 #[cfg(unix)]
-pub(super) fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
-    let file = File::open(path)?;
+pub(super) fn read_opened(mut file: File, path: &Path) -> io::Result<Vec<u8>> {
     let len = file.metadata()?.len();
     if len < SPLIT_MIN_BYTES || usize::try_from(len).is_err() {
-        return std::fs::read(path);
+        let mut bytes = Vec::new();
+        file.read_to_end(&mut bytes)?;
+        return Ok(bytes);
     }
     match in_parts(&file, len as usize)? {
         Some(bytes) => Ok(bytes),
-        None => std::fs::read(path),
+        None => read_whole(path),
     }
+}
+
+/// Up to `buf.len()` bytes from the start of `file` (fewer only at its
+/// end), without moving its position.
+#[cfg(unix)]
+pub(super) fn read_head(file: &File, buf: &mut [u8]) -> io::Result<usize> {
+    let mut n = 0;
+    while n < buf.len() {
+        match file.read_at(&mut buf[n..], n as u64) {
+            Ok(0) => break,
+            Ok(k) => n += k,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
 }
 
 #[cfg(unix)]
@@ -81,6 +111,10 @@ fn part(file: &File, buf: &mut [u8], offset: u64) -> io::Result<bool> {
 #[cfg(all(test, unix))]
 mod tests {
     use super::*;
+
+    fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
+        read_opened(open_regular(path)?, path)
+    }
 
     #[test]
     fn a_large_file_reads_as_std_reads_it() {
