@@ -21,10 +21,15 @@
 //! [`Graph`] for exact differentiation.
 //!
 //! Nesting is limited to [`MAX_DEPTH`] levels (parentheses, function calls,
-//! unary signs, `^` chains, and the depth of the tree that sums and products
-//! build), so that no input can overflow the stack of the parser, of the
-//! evaluation or of dropping the tree; deeper input is a
+//! unary signs, `^` chains), so that no input can overflow the stack of the
+//! parser, of the evaluation or of dropping the tree; deeper input is a
 //! [`ModelError::Expression`](crate::error::ModelError::Expression) naming the column.
+//! Length is not nesting: a sum or product of any number of terms
+//! (`a + b + … `, 20 000 of them) is one node holding its terms in a list,
+//! one level deep, evaluated and lowered left to right (so `a − b + c` is
+//! (a − b) + c, rounded as written); the graph passes of
+//! [`crate::symbolic`] walk the left-leaning chain it lowers to without
+//! recursion.
 
 use crate::error::Result;
 use crate::symbolic::{Func, Graph, Id};
@@ -46,17 +51,21 @@ enum Node {
     Const(f64),
     Var(usize),
     Neg(Box<Node>),
-    Bin(Op, Box<Node>, Box<Node>),
+    /// `first op₁ t₁ op₂ t₂ …`, folded left to right: a sum (`+`, `−`) or a
+    /// product (`*`, `/`) of any length at one level of nesting.
+    Chain(Box<Node>, Vec<(Op, Node)>),
+    /// `base ^ exponent`.
+    Pow(Box<Node>, Box<Node>),
     Call(Func, Box<Node>),
 }
 
+/// The operator joining a term to the chain before it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Op {
     Add,
     Sub,
     Mul,
     Div,
-    Pow,
 }
 
 /// A parsed expression whose names are bound to parameter indices.
@@ -122,7 +131,8 @@ impl Expr {
                 Node::Const(_) => false,
                 Node::Var(j) => *j == i,
                 Node::Neg(a) | Node::Call(_, a) => walk(a, i),
-                Node::Bin(_, a, b) => walk(a, i) || walk(b, i),
+                Node::Chain(a, rest) => walk(a, i) || rest.iter().any(|(_, b)| walk(b, i)),
+                Node::Pow(a, b) => walk(a, i) || walk(b, i),
             }
         }
         walk(&self.root, index)
@@ -143,15 +153,22 @@ impl Expr {
                     let a = walk(a, g);
                     g.call(*f, a)
                 }
-                Node::Bin(op, a, b) => {
-                    let (a, b) = (walk(a, g), walk(b, g));
-                    match op {
-                        Op::Add => g.add(a, b),
-                        Op::Sub => g.sub(a, b),
-                        Op::Mul => g.mul(a, b),
-                        Op::Div => g.div(a, b),
-                        Op::Pow => g.pow(a, b),
+                Node::Chain(first, rest) => {
+                    let mut acc = walk(first, g);
+                    for (op, b) in rest {
+                        let b = walk(b, g);
+                        acc = match op {
+                            Op::Add => g.add(acc, b),
+                            Op::Sub => g.sub(acc, b),
+                            Op::Mul => g.mul(acc, b),
+                            Op::Div => g.div(acc, b),
+                        };
                     }
+                    acc
+                }
+                Node::Pow(a, b) => {
+                    let (a, b) = (walk(a, g), walk(b, g));
+                    g.pow(a, b)
                 }
             }
         }
@@ -174,20 +191,21 @@ fn eval(n: &Node, p: &[f64]) -> f64 {
         Node::Var(i) => p[*i],
         Node::Neg(a) => -eval(a, p),
         Node::Call(f, a) => f.apply(eval(a, p)),
-        Node::Bin(op, a, b) => {
-            let (x, y) = (eval(a, p), eval(b, p));
+        Node::Chain(first, rest) => rest.iter().fold(eval(first, p), |x, (op, b)| {
+            let y = eval(b, p);
             match op {
                 Op::Add => x + y,
                 Op::Sub => x - y,
                 Op::Mul => x * y,
                 Op::Div => x / y,
-                Op::Pow => {
-                    if y == y.trunc() && y.abs() <= 64.0 {
-                        x.powi(y as i32)
-                    } else {
-                        x.powf(y)
-                    }
-                }
+            }
+        }),
+        Node::Pow(a, b) => {
+            let (x, y) = (eval(a, p), eval(b, p));
+            if y == y.trunc() && y.abs() <= 64.0 {
+                x.powi(y as i32)
+            } else {
+                x.powf(y)
             }
         }
     }

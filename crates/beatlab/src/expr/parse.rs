@@ -75,13 +75,27 @@ impl Parser<'_> {
         Ok(())
     }
 
-    /// Joins two operands, refusing a tree deeper than [`MAX_DEPTH`].
-    fn bin(&self, op: Op, (a, da): Parsed, (b, db): Parsed) -> Result<Parsed> {
+    /// `base ^ exponent`, refusing a tree deeper than [`MAX_DEPTH`].
+    fn pow(&self, (a, da): Parsed, (b, db): Parsed) -> Result<Parsed> {
         let d = da.max(db) + 1;
         if d > MAX_DEPTH {
             return Err(self.too_deep());
         }
-        Ok((Node::Bin(op, Box::new(a), Box::new(b)), d))
+        Ok((Node::Pow(Box::new(a), Box::new(b)), d))
+    }
+
+    /// A sum or product of `first` and the `rest`: one level above its
+    /// deepest term, however many terms (length is not nesting).
+    fn chain(&self, first: Parsed, rest: Vec<(Op, Parsed)>) -> Result<Parsed> {
+        if rest.is_empty() {
+            return Ok(first);
+        }
+        let d = rest.iter().map(|(_, (_, d))| *d).fold(first.1, usize::max) + 1;
+        if d > MAX_DEPTH {
+            return Err(self.too_deep());
+        }
+        let rest = rest.into_iter().map(|(op, (n, _))| (op, n)).collect();
+        Ok((Node::Chain(Box::new(first.0), rest), d))
     }
 
     /// Wraps an operand (negation, function call), refusing past [`MAX_DEPTH`].
@@ -114,26 +128,26 @@ impl Parser<'_> {
 
     fn sum(&mut self) -> Result<Parsed> {
         self.enter()?;
-        let mut lhs = self.term()?;
+        let first = self.term()?;
+        let mut rest = Vec::new();
         while let Some(c @ ('+' | '-')) = self.peek() {
             self.pos += 1;
-            let rhs = self.term()?;
             let op = if c == '+' { Op::Add } else { Op::Sub };
-            lhs = self.bin(op, lhs, rhs)?;
+            rest.push((op, self.term()?));
         }
         self.depth -= 1;
-        Ok(lhs)
+        self.chain(first, rest)
     }
 
     fn term(&mut self) -> Result<Parsed> {
-        let mut lhs = self.unary()?;
+        let first = self.unary()?;
+        let mut rest = Vec::new();
         while let Some(c @ ('*' | '/')) = self.peek() {
             self.pos += 1;
-            let rhs = self.unary()?;
             let op = if c == '*' { Op::Mul } else { Op::Div };
-            lhs = self.bin(op, lhs, rhs)?;
+            rest.push((op, self.unary()?));
         }
-        Ok(lhs)
+        self.chain(first, rest)
     }
 
     fn unary(&mut self) -> Result<Parsed> {
@@ -159,7 +173,7 @@ impl Parser<'_> {
         if self.peek() == Some('^') {
             self.pos += 1;
             let exp = self.unary()?;
-            return self.bin(Op::Pow, base, exp);
+            return self.pow(base, exp);
         }
         Ok(base)
     }

@@ -53,8 +53,8 @@ fn deep_nesting_is_refused_not_overflowed() {
         format!("{}1", "+".repeat(n)),
         vec!["2"; n].join("^"),
         format!("{}1{}", "sqrt(".repeat(n), ")".repeat(n)),
-        vec!["1"; n].join("+"),
-        vec!["1"; n].join("*"),
+        // Deep through the terms of a sum, not its length.
+        format!("{}1{}", "(1+".repeat(n), ")".repeat(n)),
     ];
     for text in &cases {
         let e = Expr::parse("value", text, &[]).unwrap_err().to_string();
@@ -68,6 +68,24 @@ fn deep_nesting_is_refused_not_overflowed() {
     let ok = format!("{}1{}", "(".repeat(200), ")".repeat(200));
     assert_eq!(Expr::parse("v", &ok, &[]).unwrap().eval(&[]), 1.0);
     assert_eq!(ev(&vec!["1"; 200].join("+")), 200.0);
+}
+
+/// Length is not nesting: sums and products of 10⁵ terms parse, evaluate
+/// left to right (exactly here: integers below 2⁵³, powers of two), lower
+/// and drop.
+#[test]
+fn long_sums_and_products_are_one_level() {
+    let n = 100_000;
+    assert_eq!(ev(&vec!["1"; n].join("+")), n as f64);
+    assert_eq!(ev(&vec!["1"; n].join("-")), 2.0 - n as f64);
+    assert_eq!(ev(&format!("1{}", "*2/2".repeat(n))), 1.0);
+    assert_eq!(ev(&format!("2^-1{}", "*2".repeat(1000))), 2f64.powi(999));
+    // Left to right, as written: (1e16 + 1) + 1 rounds each time (to 1e16),
+    // where 1e16 + (1 + 1) would not.
+    assert_eq!(ev("1e16 + 1 + 1"), 1e16);
+    // Nested sums count their nesting only: 255 levels of a long sum parse.
+    let deep = format!("{}1{}", "(1+1+1+".repeat(200), ")".repeat(200));
+    assert_eq!(ev(&deep), 601.0);
 }
 
 #[test]

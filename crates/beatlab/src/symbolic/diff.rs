@@ -22,28 +22,37 @@ use std::collections::HashMap;
 impl Graph {
     /// ∂(id)/∂v_var, exact.
     pub fn derivative(&mut self, id: Id, var: usize) -> Id {
-        if let Some(&d) = self.derivatives.get(&(id, var)) {
-            return d;
+        // Operands first, in a loop (no recursion over long chains).
+        let todo = self.needed(id, |x| self.derivatives.contains_key(&(x, var)));
+        for x in todo {
+            let d = self.derivative_of_node(x, var);
+            self.derivatives.insert((x, var), d);
         }
-        let d = match self.node(id) {
+        self.derivatives[&(id, var)]
+    }
+
+    /// ∂(id)/∂v_var, the derivatives of its operands already memoised.
+    fn derivative_of_node(&mut self, id: Id, var: usize) -> Id {
+        let d = |g: &Self, x: Id| g.derivatives[&(x, var)];
+        match self.node(id) {
             Node::Const(_) => self.constant(0.0),
             Node::Var(i) => self.constant(if i == var { 1.0 } else { 0.0 }),
             Node::Add(a, b) => {
-                let (da, db) = (self.derivative(a, var), self.derivative(b, var));
+                let (da, db) = (d(self, a), d(self, b));
                 self.add(da, db)
             }
             Node::Mul(a, b) => {
-                let (da, db) = (self.derivative(a, var), self.derivative(b, var));
+                let (da, db) = (d(self, a), d(self, b));
                 let l = self.mul(da, b);
                 let r = self.mul(a, db);
                 self.add(l, r)
             }
             Node::Neg(a) => {
-                let da = self.derivative(a, var);
+                let da = d(self, a);
                 self.neg(da)
             }
             Node::Div(a, b) => {
-                let (da, db) = (self.derivative(a, var), self.derivative(b, var));
+                let (da, db) = (d(self, a), d(self, b));
                 let l = self.div(da, b);
                 let ab = self.mul(a, db);
                 let b2 = self.powi(b, 2);
@@ -51,13 +60,13 @@ impl Graph {
                 self.sub(l, r)
             }
             Node::PowI(a, k) => {
-                let da = self.derivative(a, var);
+                let da = d(self, a);
                 let p = self.powi(a, k - 1);
                 let kp = self.scale_by(f64::from(k), p);
                 self.mul(kp, da)
             }
             Node::Pow(a, b) => {
-                let (da, db) = (self.derivative(a, var), self.derivative(b, var));
+                let (da, db) = (d(self, a), d(self, b));
                 let ln_a = self.call(Func::Ln, a);
                 let t1 = self.mul(db, ln_a);
                 let bda = self.mul(b, da);
@@ -66,13 +75,11 @@ impl Graph {
                 self.mul(id, s)
             }
             Node::Call(f, a) => {
-                let da = self.derivative(a, var);
+                let da = d(self, a);
                 let outer = self.outer_derivative(f, a, id);
                 self.mul(outer, da)
             }
-        };
-        self.derivatives.insert((id, var), d);
-        d
+        }
     }
 
     fn scale_by(&mut self, c: f64, x: Id) -> Id {
@@ -139,58 +146,28 @@ impl Graph {
     }
 
     /// `ids` with every variable v for which `by(v)` is `Some(node)`
-    /// replaced by that node, simplified (one pass shared by all of them).
+    /// replaced by that node, simplified (one pass shared by all of them;
+    /// operands first, in a loop).
     pub fn substitute_all(&mut self, ids: &[Id], by: &dyn Fn(usize) -> Option<Id>) -> Vec<Id> {
-        let mut memo = HashMap::new();
-        ids.iter()
-            .map(|&id| self.substitute_memo(id, by, &mut memo))
-            .collect()
-    }
-
-    fn substitute_memo(
-        &mut self,
-        id: Id,
-        by: &dyn Fn(usize) -> Option<Id>,
-        memo: &mut HashMap<Id, Id>,
-    ) -> Id {
-        if let Some(&r) = memo.get(&id) {
-            return r;
+        let mut memo: HashMap<Id, Id> = HashMap::new();
+        for &id in ids {
+            for x in self.needed(id, |x| memo.contains_key(&x)) {
+                let s = |y: Id| memo[&y];
+                let r = match self.node(x) {
+                    Node::Const(_) => x,
+                    Node::Var(i) => by(i).unwrap_or(x),
+                    Node::Add(a, b) => self.add(s(a), s(b)),
+                    Node::Mul(a, b) => self.mul(s(a), s(b)),
+                    Node::Neg(a) => self.neg(s(a)),
+                    Node::Div(a, b) => self.div(s(a), s(b)),
+                    Node::PowI(a, k) => self.powi(s(a), k),
+                    Node::Pow(a, b) => self.pow(s(a), s(b)),
+                    Node::Call(f, a) => self.call(f, s(a)),
+                };
+                memo.insert(x, r);
+            }
         }
-        let mut s = |g: &mut Self, x: Id| g.substitute_memo(x, by, memo);
-        let r = match self.node(id) {
-            Node::Const(_) => id,
-            Node::Var(i) => by(i).unwrap_or(id),
-            Node::Add(a, b) => {
-                let (a, b) = (s(self, a), s(self, b));
-                self.add(a, b)
-            }
-            Node::Mul(a, b) => {
-                let (a, b) = (s(self, a), s(self, b));
-                self.mul(a, b)
-            }
-            Node::Neg(a) => {
-                let a = s(self, a);
-                self.neg(a)
-            }
-            Node::Div(a, b) => {
-                let (a, b) = (s(self, a), s(self, b));
-                self.div(a, b)
-            }
-            Node::PowI(a, k) => {
-                let a = s(self, a);
-                self.powi(a, k)
-            }
-            Node::Pow(a, b) => {
-                let (a, b) = (s(self, a), s(self, b));
-                self.pow(a, b)
-            }
-            Node::Call(f, a) => {
-                let a = s(self, a);
-                self.call(f, a)
-            }
-        };
-        memo.insert(id, r);
-        r
+        ids.iter().map(|id| memo[id]).collect()
     }
 
     /// The variables `id` depends on, ascending.

@@ -38,6 +38,20 @@ pub enum Node {
     Call(Func, Id),
 }
 
+impl Node {
+    /// The operands (none, one or two).
+    pub fn operands(self) -> impl Iterator<Item = Id> {
+        let (a, b) = match self {
+            Node::Const(_) | Node::Var(_) => (None, None),
+            Node::Neg(a) | Node::PowI(a, _) | Node::Call(_, a) => (Some(a), None),
+            Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Pow(a, b) => {
+                (Some(a), Some(b))
+            }
+        };
+        a.into_iter().chain(b)
+    }
+}
+
 /// The hash key of a node (constants by their bits).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 enum Key {
@@ -298,33 +312,48 @@ impl Graph {
         self.intern(Node::Call(f, a))
     }
 
+    /// The nodes `root` needs (itself included) that are not `done`, each
+    /// once, in ascending id order, operands before the nodes that use
+    /// them (the arena is topological). Found with an explicit stack, never
+    /// by recursion, so a chain of any length (a sum of 20 000 terms) is
+    /// walked in constant stack space; the passes over the graph process
+    /// this list in a loop.
+    pub(super) fn needed(&self, root: Id, done: impl Fn(Id) -> bool) -> Vec<Id> {
+        let mut seen = std::collections::HashSet::new();
+        let (mut stack, mut out) = (vec![root], Vec::new());
+        while let Some(x) = stack.pop() {
+            if done(x) || !seen.insert(x) {
+                continue;
+            }
+            out.push(x);
+            stack.extend(self.node(x).operands());
+        }
+        out.sort_unstable();
+        out
+    }
+
     /// The value of `id` at `inputs` by a walk of the graph (for tests and
     /// one-off values; repeated evaluation uses a [`super::Tape`]).
     ///
     /// # Panics
     /// If a variable index is outside `inputs`.
     pub fn eval(&self, id: Id, inputs: &[f64]) -> f64 {
-        let mut values: HashMap<Id, f64> = HashMap::new();
-        self.eval_memo(id, inputs, &mut values)
-    }
-
-    fn eval_memo(&self, id: Id, inputs: &[f64], memo: &mut HashMap<Id, f64>) -> f64 {
-        if let Some(&v) = memo.get(&id) {
-            return v;
+        let mut memo: HashMap<Id, f64> = HashMap::new();
+        for x in self.needed(id, |_| false) {
+            let e = |y: Id| memo[&y];
+            let v = match self.node(x) {
+                Node::Const(v) => v,
+                Node::Var(i) => inputs[i],
+                Node::Add(a, b) => e(a) + e(b),
+                Node::Mul(a, b) => e(a) * e(b),
+                Node::Neg(a) => -e(a),
+                Node::Div(a, b) => e(a) / e(b),
+                Node::PowI(a, k) => e(a).powi(k),
+                Node::Pow(a, b) => e(a).powf(e(b)),
+                Node::Call(f, a) => f.apply(e(a)),
+            };
+            memo.insert(x, v);
         }
-        let mut e = |x: Id| self.eval_memo(x, inputs, memo);
-        let v = match self.node(id) {
-            Node::Const(v) => v,
-            Node::Var(i) => inputs[i],
-            Node::Add(a, b) => e(a) + e(b),
-            Node::Mul(a, b) => e(a) * e(b),
-            Node::Neg(a) => -e(a),
-            Node::Div(a, b) => e(a) / e(b),
-            Node::PowI(a, k) => e(a).powi(k),
-            Node::Pow(a, b) => e(a).powf(e(b)),
-            Node::Call(f, a) => f.apply(e(a)),
-        };
-        memo.insert(id, v);
-        v
+        memo[&id]
     }
 }
