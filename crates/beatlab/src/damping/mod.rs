@@ -119,7 +119,11 @@ impl Damping {
                     if !(a >= 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
                         return Err(ModelError::OutOfRange {
                             field: "rayleigh".into(),
-                            value: format!("alpha = {a}, beta = {b}"),
+                            value: format!(
+                                "alpha = {}, beta = {}",
+                                crate::error::Shown(a),
+                                crate::error::Shown(b)
+                            ),
                             allowed: "finite alpha ≥ 0 (1/s) and beta ≥ 0 (s)".into(),
                         }
                         .into());
@@ -156,7 +160,7 @@ impl Damping {
                         ModalDamping::Uniform(_) => "modal_damping".to_string(),
                         ModalDamping::PerMode(_) => format!("modal_damping[{}]", i + 1),
                     },
-                    value: format!("{z}"),
+                    value: crate::error::fmt_value(*z),
                     allowed: "finite damping ratios ≥ 0".into(),
                 }
                 .into());
@@ -177,7 +181,7 @@ impl Damping {
                 if !(eta.is_finite() && eta >= 0.0) {
                     return Err(ModelError::OutOfRange {
                         field: "loss_factor".into(),
-                        value: format!("{eta}"),
+                        value: crate::error::fmt_value(eta),
                         allowed: "a finite loss factor η ≥ 0".into(),
                     }
                     .into());
@@ -190,7 +194,11 @@ impl Damping {
                 // A negative α or β from the targets can make C indefinite.
                 Some((a, b)) if a < 0.0 || b < 0.0 => ModelError::OutOfRange {
                     field: "rayleigh".into(),
-                    value: format!("targets giving alpha = {a:e} 1/s, beta = {b:e} s"),
+                    value: format!(
+                        "targets giving alpha = {} 1/s, beta = {} s",
+                        crate::error::Shown(a),
+                        crate::error::Shown(b)
+                    ),
                     allowed: format!("targets for which C = αM + βK stays positive semidefinite, i.e. ζ(ω) = α/(2ω) + βω/2 ≥ 0 for every mode ({})", e),
                 }
                 .into(),

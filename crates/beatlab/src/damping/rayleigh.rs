@@ -25,7 +25,7 @@ pub fn from_targets(zeta: [f64; 2], at_hz: [f64; 2]) -> Result<(f64, f64)> {
     if !(fa > 0.0 && fb > 0.0 && fa.is_finite() && fb.is_finite() && fa != fb) {
         return Err(ModelError::OutOfRange {
             field: "rayleigh.at_hz".into(),
-            value: format!("[{fa}, {fb}]"),
+            value: format!("[{}, {}]", crate::error::Shown(fa), crate::error::Shown(fb)),
             allowed: "two distinct positive frequencies, Hz".into(),
         }
         .into());
@@ -33,7 +33,11 @@ pub fn from_targets(zeta: [f64; 2], at_hz: [f64; 2]) -> Result<(f64, f64)> {
     if !zeta.iter().all(|z| z.is_finite() && *z >= 0.0) {
         return Err(ModelError::OutOfRange {
             field: "rayleigh.zeta".into(),
-            value: format!("[{}, {}]", zeta[0], zeta[1]),
+            value: format!(
+                "[{}, {}]",
+                crate::error::Shown(zeta[0]),
+                crate::error::Shown(zeta[1])
+            ),
             allowed: "two finite damping ratios ≥ 0".into(),
         }
         .into());

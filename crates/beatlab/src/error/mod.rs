@@ -17,11 +17,13 @@
 
 mod matrix_file;
 mod model;
+mod number;
 mod numeric;
 mod study;
 
 pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
+pub use number::{fmt_value, Shown};
 pub(crate) use numeric::MASS_MATRIX;
 pub use numeric::{EigenFailure, NumericError};
 pub use study::StudyError;

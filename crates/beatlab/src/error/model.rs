@@ -3,7 +3,7 @@
 //! options), that cannot be used. Every variant names the field and the
 //! offending value and, for a closed set of names, the closest valid one.
 
-use super::Suggestion;
+use super::{Shown, Suggestion};
 
 /// `line L, column C: ` (or nothing).
 fn at_line_column(position: Option<(usize, usize)>) -> String {
@@ -138,7 +138,7 @@ pub enum ModelError {
         message: String,
     },
     /// A value that is NaN or infinite.
-    #[error("{field} = {value} is not finite; every number must be finite")]
+    #[error("{field} = {} is not finite; every number must be finite", Shown(*.value))]
     NonFinite {
         /// The field.
         field: String,
@@ -146,7 +146,7 @@ pub enum ModelError {
         value: f64,
     },
     /// An inertia element (mass or rotary inertia) that is not positive.
-    #[error("{element}: inertia value = {value} must be > 0 (kg or kg·m²)")]
+    #[error("{element}: inertia value = {} must be > 0 (kg or kg·m²)", Shown(*.value))]
     NonPositiveInertia {
         /// The element (`[[inertia]] "m1"`).
         element: String,
@@ -154,7 +154,7 @@ pub enum ModelError {
         value: f64,
     },
     /// A spring with negative stiffness.
-    #[error("{element}: spring value = {value} must be ≥ 0 (N/m or N·m/rad)")]
+    #[error("{element}: spring value = {} must be ≥ 0 (N/m or N·m/rad)", Shown(*.value))]
     NegativeStiffness {
         /// The element.
         element: String,
@@ -199,7 +199,9 @@ pub enum ModelError {
     },
     /// A matrix that should be symmetric and is not.
     #[error(
-        "{matrix} matrix is not symmetric: entry ({row},{col}) = {a_ij} but ({col},{row}) = {a_ji}"
+        "{matrix} matrix is not symmetric: entry ({row},{col}) = {} but ({col},{row}) = {}",
+        Shown(*.a_ij),
+        Shown(*.a_ji)
     )]
     NotSymmetric {
         /// `mass` or `stiffness`.
@@ -253,7 +255,7 @@ pub enum ModelError {
         problem: String,
     },
     /// A given equilibrium where ∂U/∂q does not vanish.
-    #[error("equilibrium: ∂U/∂{coordinate} = {derivative:e} at {at}, not 0 (allowed: |∂U/∂{coordinate}| ≤ {tolerance:.3e}, {relative:e} of the size of its terms); correct the value or write equilibrium = \"solve\"")]
+    #[error("equilibrium: ∂U/∂{coordinate} = {} at {at}, not 0 ({}); correct the value or write equilibrium = \"solve\"", Shown(*.derivative), allowed_gradient(coordinate, *.tolerance, *.relative))]
     NotAnEquilibrium {
         /// The coordinate whose derivative does not vanish.
         coordinate: String,
@@ -276,4 +278,18 @@ pub enum ModelError {
         /// The rigid-body tolerance it was compared with.
         tolerance: f64,
     },
+}
+
+/// What [`ModelError::NotAnEquilibrium`] allows: `allowed: |∂U/∂x| ≤ tol, …`,
+/// or, where the terms of ∂U/∂x overflow (a tolerance of ∞ or NaN), that
+/// they do; never a limit of NaN or ∞.
+fn allowed_gradient(coordinate: &str, tolerance: f64, relative: f64) -> String {
+    if tolerance.is_finite() {
+        format!(
+            "allowed: |∂U/∂{coordinate}| ≤ {tolerance:.3e}, {} of the size of its terms",
+            Shown(relative)
+        )
+    } else {
+        format!("∂U/∂{coordinate} and the size of its terms are not finite there: the arithmetic overflows")
+    }
 }

@@ -2,6 +2,7 @@
 //! that fail, and self-checks that refuse a result. Each carries the values
 //! (eigenvalues, condition numbers, tolerances) that decided it.
 
+use super::Shown;
 use crate::linalg::small::NotConverged;
 
 /// A matrix, solver or self-check that makes a result untrustworthy.
@@ -89,7 +90,7 @@ pub enum NumericError {
         tolerance: f64,
     },
     /// Newton's method on ∇U(q) = 0 found no equilibrium.
-    #[error("equilibrium = \"solve\": no equilibrium found from {start} after {iterations} iterations (largest |∂U/∂q| = {residual:e} at {at}); give equilibrium_guess nearer to one, or the equilibrium itself")]
+    #[error("equilibrium = \"solve\": no equilibrium found from {start} after {iterations} iterations (largest |∂U/∂q| = {} at {at}); give equilibrium_guess nearer to one, or the equilibrium itself", Shown(*.residual))]
     EquilibriumNotFound {
         /// The start, `x1 = 0, x2 = 0`.
         start: String,

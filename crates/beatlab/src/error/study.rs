@@ -1,6 +1,8 @@
 //! Errors of the study layer: ranges, sweeps and maps that cannot be set
 //! up. No command-line words: the CLI adds the option that gave the text.
 
+use super::Shown;
+
 /// A parametric study that cannot be set up.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -22,7 +24,7 @@ pub enum StudyError {
         count: usize,
     },
     /// A range whose ends coincide.
-    #[error("{name}: START = STOP = {value} (SI); a range needs two different ends")]
+    #[error("{name}: START = STOP = {} (SI); a range needs two different ends", Shown(*.value))]
     EmptyRange {
         /// The parameter.
         name: String,
@@ -30,7 +32,7 @@ pub enum StudyError {
         value: f64,
     },
     /// A logarithmic range with an end ≤ 0.
-    #[error("{name}: a log-spaced range needs START > 0 and STOP > 0 (SI), got START = {start}, STOP = {stop}")]
+    #[error("{name}: a log-spaced range needs START > 0 and STOP > 0 (SI), got START = {}, STOP = {}", Shown(*.start), Shown(*.stop))]
     LogRangeNotPositive {
         /// The parameter.
         name: String,

@@ -62,7 +62,11 @@ pub fn frequency_grid(
     let bad = |allowed: String| -> crate::Error {
         ModelError::OutOfRange {
             field: "freq".into(),
-            value: format!("{start_hz}:{stop_hz}:{count}"),
+            value: format!(
+                "{}:{}:{count}",
+                crate::error::Shown(start_hz),
+                crate::error::Shown(stop_hz)
+            ),
             allowed,
         }
         .into()

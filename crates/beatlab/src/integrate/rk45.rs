@@ -62,7 +62,7 @@ impl StepControl {
                 if !(rtol > 0.0 && rtol < 1.0) {
                     return Err(ModelError::OutOfRange {
                         field: "rtol".into(),
-                        value: format!("{rtol}"),
+                        value: crate::error::fmt_value(rtol),
                         allowed: "0 < rtol < 1".into(),
                     }
                     .into());
@@ -70,7 +70,7 @@ impl StepControl {
                 if !(atol >= 0.0 && atol.is_finite()) {
                     return Err(ModelError::OutOfRange {
                         field: "atol".into(),
-                        value: format!("{atol}"),
+                        value: crate::error::fmt_value(atol),
                         allowed: "a finite atol ≥ 0".into(),
                     }
                     .into());
@@ -265,7 +265,11 @@ pub(super) fn run_system<S: SecondOrder>(
         if !(h > 16.0 * f64::EPSILON * t.abs().max(1.0)) {
             return Err(NumericError::Integration {
                 method: "rk45",
-                reason: format!("step size underflow at t = {t} s (h = {h:e} s)"),
+                reason: format!(
+                    "step size underflow at t = {} s (h = {} s)",
+                    crate::error::Shown(t),
+                    crate::error::Shown(h)
+                ),
             }
             .into());
         }

@@ -84,7 +84,7 @@ pub(crate) fn point(coordinates: &[String], q: &[f64]) -> String {
     coordinates
         .iter()
         .zip(q)
-        .map(|(c, v)| format!("{c} = {v}"))
+        .map(|(c, v)| format!("{c} = {}", crate::error::Shown(*v)))
         .collect::<Vec<_>>()
         .join(", ")
 }

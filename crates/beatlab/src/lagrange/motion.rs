@@ -123,7 +123,12 @@ impl NonlinearDynamics {
             return Err(NumericError::Integration {
                 method: "the nonlinear equations of motion",
                 reason: format!(
-                    "at t = {t} s (q = {q:?}) M(q) is not positive definite or a force is not finite"
+                    "at t = {} s (q = [{}]) M(q) is not positive definite or a force is not finite",
+                    crate::error::Shown(t),
+                    q.iter()
+                        .map(|v| crate::error::fmt_value(*v))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             }
             .into());

@@ -344,7 +344,7 @@ fn damper_value(d: &Damper, params: &[f64]) -> Result<f64> {
     if value < 0.0 {
         return Err(ModelError::OutOfRange {
             field,
-            value: format!("{value}"),
+            value: crate::error::fmt_value(value),
             allowed: "a damper's value must be ≥ 0 (N·s/m or N·m·s/rad); a negative one would feed energy in".into(),
         }
         .into());

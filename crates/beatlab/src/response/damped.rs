@@ -145,7 +145,7 @@ impl DampedFreeResponse {
 pub(crate) fn loss_factor_refused(eta: f64) -> crate::Error {
     ModelError::OutOfRange {
         field: "loss_factor".into(),
-        value: format!("{eta}"),
+        value: crate::error::fmt_value(eta),
         allowed: "hysteretic damping K(1 + iη) is defined for harmonic motion only (it is not causal in time); use frf, or viscous damping for time responses".into(),
     }
     .into()

@@ -32,7 +32,7 @@ impl TimeGrid {
         let bad = |field: &str, v: f64, allowed: &str| -> Error {
             ModelError::OutOfRange {
                 field: field.into(),
-                value: format!("{v}"),
+                value: crate::error::fmt_value(v),
                 allowed: allowed.into(),
             }
             .into()
@@ -47,8 +47,11 @@ impl TimeGrid {
         if steps < 1.0 {
             return Err(ModelError::OutOfRange {
                 field: "dt".into(),
-                value: format!("{dt_s}"),
-                allowed: format!("a step no longer than the duration {duration_s} s"),
+                value: crate::error::fmt_value(dt_s),
+                allowed: format!(
+                    "a step no longer than the duration {} s",
+                    crate::error::Shown(duration_s)
+                ),
             }
             .into());
         }

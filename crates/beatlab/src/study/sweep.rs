@@ -154,7 +154,12 @@ pub(super) fn check_range(model: &Model, range: &ParamRange) -> Result<()> {
 /// The point of a sweep where `e` happened.
 pub(super) fn at_point(range: &ParamRange, value: f64, e: Error) -> Error {
     Error::AtPoint {
-        point: format!("{} = {value} {}", range.parameter(), range.unit()),
+        point: format!(
+            "{} = {} {}",
+            range.parameter(),
+            crate::error::Shown(value),
+            range.unit()
+        ),
         cause: Box::new(e),
     }
 }

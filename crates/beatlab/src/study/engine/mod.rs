@@ -140,10 +140,20 @@ impl<'m> Engine<'m> {
     pub(crate) fn point_name(&self, x: Option<f64>, y: Option<f64>) -> String {
         let mut parts = Vec::new();
         if let Some(x) = x {
-            parts.push(format!("{} = {x} {}", self.x.parameter(), self.x.unit()));
+            parts.push(format!(
+                "{} = {} {}",
+                self.x.parameter(),
+                crate::error::Shown(x),
+                self.x.unit()
+            ));
         }
         if let Some(y) = y {
-            parts.push(format!("{} = {y} {}", self.y.parameter(), self.y.unit()));
+            parts.push(format!(
+                "{} = {} {}",
+                self.y.parameter(),
+                crate::error::Shown(y),
+                self.y.unit()
+            ));
         }
         parts.join(", ")
     }
