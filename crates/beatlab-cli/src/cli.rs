@@ -130,11 +130,16 @@ pub struct ModesArgs {
     pub equations: bool,
 
     /// Report only the N lowest modes (all by default; required with --sparse).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub count: Option<usize>,
 
     /// Sparse path: the N modes at or above this frequency (e.g. "50 Hz").
-    #[arg(long, value_name = "HZ", requires = "count")]
+    #[arg(
+        long,
+        value_name = "HZ",
+        requires = "count",
+        allow_hyphen_values = true
+    )]
     pub above: Option<String>,
 
     /// Leave the shape vectors out of the JSON and the text.

@@ -66,7 +66,7 @@ pub struct SimulateArgs {
 
     /// Start from mode N's shape (1-based) scaled so that its largest
     /// component equals the largest |x0| component: pure single-frequency motion.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub mode: Option<usize>,
 
     #[command(flatten)]

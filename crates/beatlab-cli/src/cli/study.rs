@@ -38,7 +38,7 @@ pub struct SweepArgs {
     pub sparse: bool,
 
     /// The number of lowest modes per point on the sparse path (required there).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub count: Option<usize>,
 }
 
