@@ -662,3 +662,253 @@ fn plot_unknown_format() {
 fn modes_json_with_a_value() {
     hostile(&[], &["modes", "--json=yes"], &["--json"]);
 }
+
+// ---------------------------------------------------------------------------
+// Issue 24 (cliio): input files that are not regular files, clap errors on
+// one line, negative option values, numbers in messages, long expressions.
+// ---------------------------------------------------------------------------
+
+/// A two-coordinate model whose stiffness matrix is read from `file`.
+fn model_reading(file: &str) -> String {
+    format!(
+        "coordinates = [\"x1\", \"x2\"]\n\
+         mass_matrix = [[1, 0], [0, 1]]\n\
+         stiffness_matrix = {{ file = \"{file}\" }}\n"
+    )
+}
+
+/// Runs `beatlab args` in `dir` with a 20 s limit and asserts exit 2 within
+/// it, every needle on stderr (one line), nothing on stdout.
+#[track_caller]
+fn fails_in_time(dir: &Path, args: &[&str], needles: &[&str]) {
+    let start = std::time::Instant::now();
+    let out = beatlab()
+        .current_dir(dir)
+        .args(args)
+        .timeout(std::time::Duration::from_secs(20))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{args:?}: {:?} {err}",
+        out.status
+    );
+    assert!(
+        start.elapsed().as_secs() < 20,
+        "{args:?}: took {:?}",
+        start.elapsed()
+    );
+    assert!(out.stdout.is_empty(), "{args:?}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(err.starts_with("beatlab: error: "), "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: stderr lacks {n:?}:\n{err}");
+    }
+}
+
+fn mkfifo(path: &Path) {
+    let status = std::process::Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+/// A FIFO with no writer as a matrix file or as the model file: refused at
+/// once (it used to wait in open() for ever).
+#[test]
+fn a_fifo_without_writer_is_refused_not_waited_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    mkfifo(&d.join("K.mtx"));
+    mkfifo(&d.join("fifo.toml"));
+    std::fs::write(d.join("m.toml"), model_reading("K.mtx")).unwrap();
+    fails_in_time(
+        d,
+        &["modes", "m.toml"],
+        &["K.mtx: not a regular file (a FIFO); only regular files are read"],
+    );
+    fails_in_time(
+        d,
+        &["modes", "fifo.toml"],
+        &["fifo.toml: not a regular file (a FIFO)"],
+    );
+}
+
+/// /dev/zero as a `.mtx` or `.npy` file (through a symlink with that name)
+/// and a FIFO fed by `yes`: refused unread (they used to be read without
+/// limit, 2.1 GB and then out of memory).
+#[test]
+fn endless_matrix_files_are_refused_unread() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for name in ["K.mtx", "K.npy"] {
+        std::os::unix::fs::symlink("/dev/zero", d.join(name)).unwrap();
+        std::fs::write(d.join("m.toml"), model_reading(name)).unwrap();
+        fails_in_time(
+            d,
+            &["modes", "m.toml"],
+            &[
+                &format!("{name}: not a regular file (a character device)"),
+                "only regular files are read",
+            ],
+        );
+    }
+    mkfifo(&d.join("yes.mtx"));
+    let mut yes = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("exec yes > yes.mtx")
+        .current_dir(d)
+        .spawn()
+        .unwrap();
+    std::fs::write(d.join("m.toml"), model_reading("yes.mtx")).unwrap();
+    fails_in_time(
+        d,
+        &["modes", "m.toml"],
+        &["yes.mtx: not a regular file (a FIFO)"],
+    );
+    yes.kill().unwrap();
+    yes.wait().unwrap();
+}
+
+/// A sparse `.npy` file of 1 TiB that does not start with the magic is
+/// refused at once with the magic's message (read first, before the rest,
+/// which used to be read whole: an allocation of 1 TiB, an abort).
+#[test]
+fn a_large_file_without_the_npy_magic_is_refused_by_its_first_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let f = std::fs::File::create(d.join("K.npy")).unwrap();
+    f.set_len(1 << 40).unwrap();
+    std::fs::write(d.join("m.toml"), model_reading("K.npy")).unwrap();
+    fails_in_time(
+        d,
+        &["modes", "m.toml"],
+        &["K.npy, byte 0: bad .npy header: not a .npy file"],
+    );
+}
+
+/// clap's own errors are one line with the prefix, exit 2; --help and
+/// --version still print on stdout and succeed.
+#[test]
+fn usage_errors_are_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cases: [(&[&str], &[&str]); 5] = [
+        (
+            &["simulate", "--window", "bogus"],
+            &[
+                "invalid value 'bogus' for '--window <WINDOW>'",
+                "possible values: hann",
+            ],
+        ),
+        (&["simulate", "--out", ""], &["--out <DIR>"]),
+        (&["map", "--bogus"], &["unexpected argument '--bogus'"]),
+        (
+            &["modes", "--count", "-3"],
+            &["invalid value '-3' for '--count <N>'"],
+        ),
+        (&[], &["give a command: modes, simulate"]),
+    ];
+    for (args, needles) in cases {
+        fails_in_time(d, args, needles);
+    }
+    for flag in ["--help", "--version"] {
+        let out = beatlab().arg(flag).output().unwrap();
+        assert!(out.status.success());
+        assert!(!out.stdout.is_empty() && out.stderr.is_empty());
+    }
+}
+
+/// `--above -5` is a value (a negative frequency, refused as such), not an
+/// unknown flag.
+#[test]
+fn a_negative_value_of_above_is_read_as_a_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = beatlab()
+        .current_dir(dir.path())
+        .args(["modes", "--sparse", "--count", "1", "--above", "-5"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--above"), "{err}");
+    assert!(!err.contains("unexpected argument"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+}
+
+/// Numbers in messages are short: an equilibrium at x = 1e308 prints as
+/// `1e308` (not 309 digits) and its tolerance is never NaN; a huge --set
+/// value prints in scientific form.
+#[test]
+fn numbers_in_messages_are_short_and_limits_never_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(
+        d.join("e.toml"),
+        "coordinates = [\"x\"]\n\
+         kinetic = \"1/2*x'^2\"\n\
+         potential = \"1/2*k*x^2\"\n\
+         equilibrium = { x = 1e308 }\n\
+         [parameters]\n\
+         k = 1\n",
+    )
+    .unwrap();
+    let out = beatlab()
+        .current_dir(d)
+        .args(["modes", "e.toml"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("x = 1e308"), "{err}");
+    assert!(!err.contains("NaN") && !err.contains("00000000"), "{err}");
+    assert!(!err.contains("≤ inf"), "{err}");
+    assert!(err.len() < 400, "{} bytes: {err}", err.len());
+    // 1e300 is finite: the message about it (a negative stiffness here)
+    // shows it as 1e300, not 301 digits.
+    let out = beatlab()
+        .current_dir(d)
+        .args(["modes", "--set", "c3=-1e300"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("-1e300"), "{err}");
+    assert!(!err.contains("00000000"), "{err}");
+}
+
+/// Length is not nesting: a potential of 20 000 terms and a kinetic energy
+/// with a 20 000-factor product are accepted end to end, with the closed
+/// form ω² = k_total/m.
+#[test]
+fn twenty_thousand_terms_and_factors_are_not_too_deep() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // U = Σ 1/2·k·x² over 20 000 terms = 10 000·k·x²: K = 20 000 k.
+    let potential = vec!["1/2*k*x^2"; 20_000].join(" + ");
+    // T = 1/2·m·x'²·1·1·…·1 (20 000 factors of one): M = m.
+    let kinetic = format!("1/2*m*x'^2*{}", vec!["1"; 20_000].join("*"));
+    std::fs::write(
+        d.join("long.toml"),
+        format!(
+            "coordinates = [\"x\"]\nkinetic = \"{kinetic}\"\n\
+             potential = \"{potential}\"\n[parameters]\nk = 2\nm = 5\n"
+        ),
+    )
+    .unwrap();
+    let out = beatlab()
+        .current_dir(d)
+        .args(["modes", "long.toml", "--json"])
+        .timeout(std::time::Duration::from_secs(120))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let w = v["modes"][0]["omega_rad_s"].as_f64().unwrap();
+    let want = (20_000.0 * 2.0 / 5.0_f64).sqrt();
+    assert!((w - want).abs() <= 1e-12 * want, "ω = {w}, want {want}");
+}

@@ -76,7 +76,8 @@ fn counts_beyond_usize_are_quoted() {
 }
 
 /// 10⁵ nested parentheses, unary signs or `^` overflowed the parser's
-/// stack, and 10⁵ terms of a sum the evaluation's and the drop's.
+/// stack (and 10⁵ terms of a sum the evaluation's and the drop's, until a
+/// sum became one level of any length: see the next test).
 #[test]
 fn deep_expressions_are_refused_with_the_column() {
     let n = 100_000;
@@ -84,7 +85,6 @@ fn deep_expressions_are_refused_with_the_column() {
         (format!("{}1{}", "(".repeat(n), ")".repeat(n)), 258),
         (format!("{}1", "-".repeat(n)), 514),
         (vec!["2"; n].join("^"), 1027),
-        (vec!["1"; n].join("+"), 514),
     ] {
         let e = Expr::parse("fld", &text, &[]).unwrap_err();
         let r = e.report();
@@ -118,5 +118,55 @@ fn models_with_too_many_coordinates_are_refused() {
         e.report().contains("100000 degrees of freedom"),
         "{}",
         e.report()
+    );
+}
+
+/// Length is not nesting (issue 24): energies with a 20 000-term sum and a
+/// 20 000-factor product used to be refused as nested more than 256 levels;
+/// now they parse, lower, differentiate (twice, without recursion over the
+/// chain) and give the closed form: U = Σ ½k x² over 20 000 terms is
+/// K = 20 000 k, and T = ½ m x'² · p·p·…·p with p = 1 is M = m.
+#[test]
+fn energies_of_twenty_thousand_terms_are_read_and_differentiated() {
+    let n = 20_000;
+    let potential = vec!["1/2*k*x^2"; n].join(" + ");
+    let kinetic = format!("1/2*m*x'^2*{}", vec!["p"; n].join("*"));
+    let text = format!(
+        "coordinates = [\"x\"]\nkinetic = \"{kinetic}\"\n\
+         potential = \"{potential}\"\n[parameters]\nk = 2\nm = 5\np = 1\n"
+    );
+    // On a thread with a small (256 KiB) stack: nothing recurses per term.
+    let sys = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || Model::from_toml(&text).unwrap().assemble().unwrap())
+        .unwrap()
+        .join()
+        .unwrap();
+    assert_eq!(sys.stiffness_matrix.as_slice(), &[20_000.0 * 2.0]);
+    assert_eq!(sys.mass_matrix.as_slice(), &[5.0]);
+}
+
+/// Numbers in messages are in shortest form (issue 24): an equilibrium
+/// given at x = 1e308 was printed with 309 digits, and its limit as NaN
+/// (the terms of ∂U/∂x overflow there).
+#[test]
+fn an_equilibrium_far_away_is_named_in_short_form_without_nan() {
+    let text = "coordinates = [\"x\"]\n\
+                kinetic = \"1/2*x'^2\"\npotential = \"1/2*k*x^2 + x^4\"\n\
+                equilibrium = { x = 1e308 }\n[parameters]\nk = 1\n";
+    let e = Model::from_toml(text).and_then(|m| m.assemble().map(|_| ()));
+    let r = e.unwrap_err().report();
+    assert!(r.contains("at x = 1e308"), "{r}");
+    assert!(!r.contains("NaN") && !r.contains("00000"), "{r}");
+    assert!(r.len() < 300, "{r}");
+    // A finite tolerance still reads as one.
+    let text = text.replace("1e308", "0.5");
+    let r = Model::from_toml(&text)
+        .and_then(|m| m.assemble().map(|_| ()))
+        .unwrap_err()
+        .report();
+    assert!(
+        r.contains("at x = 0.5") && r.contains("allowed: |∂U/∂x| ≤ "),
+        "{r}"
     );
 }
