@@ -34,10 +34,11 @@ pub(super) fn owner(name: &str) -> Option<u32> {
     let base = head
         .strip_suffix(".tmp")
         .or_else(|| head.strip_suffix(".old"))?;
+    let leading_zero = pid.len() > 1 && pid.starts_with('0');
     let valid = !base.is_empty()
         && !pid.is_empty()
         && pid.bytes().all(|b| b.is_ascii_digit())
-        && !(pid.len() > 1 && pid.starts_with('0'));
+        && !leading_zero;
     valid.then(|| pid.parse().ok()).flatten()
 }
 

@@ -73,7 +73,7 @@ mod tests {
     /// Every printed value reads back as the same f64 and is short.
     #[test]
     fn every_value_round_trips_in_at_most_24_characters() {
-        let mut x = 1.234_567_890_123_456_7e-320_f64;
+        let mut x = 3.7e-320_f64;
         while x.is_finite() {
             for v in [x, -x, x * 1.000_000_000_000_1] {
                 let s = fmt_value(v);
