@@ -11,6 +11,7 @@
 //! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
 //! |∂U/∂qᵢ| ≤ 1e-10 · (magnitude of its terms) → q is an equilibrium
 //! max|φᵢᵀCφⱼ| (i ≠ j) ≤ 256·2n·ε·max(1, κ(M)) · max|φᵢᵀCφᵢ| → classical damping
+//! η(λ, x) ≤ 64·2n·ε → a non-classical damped eigenpair is accepted
 //! ```
 //!
 //! τ₀ is normwise, and a graded pencil (stiffness or mass ratios of 10⁴…10¹²)
@@ -95,6 +96,19 @@ pub fn residual_tolerance(n: usize, mass_condition: f64) -> f64 {
     256.0 * n as f64 * f64::EPSILON * scale
 }
 
+/// The constant c of the damped backward-error tolerance c·2n·ε
+/// ([`damped_backward_error_tolerance`]).
+pub const DAMPED_BACKWARD_ERROR_CONSTANT: f64 = 64.0;
+
+/// The largest accepted backward error η(λ, x) of a non-classical damped
+/// eigenpair of an n-DOF model: 64·2n·ε, independent of κ(M) and of the
+/// units (η is scale-invariant). Why 64 and why no κ(M): the module
+/// documentation of `damping::backward` (QZ on the scaled linearisation of
+/// order 2n, no Cholesky factor of M).
+pub fn damped_backward_error_tolerance(n: usize) -> f64 {
+    DAMPED_BACKWARD_ERROR_CONSTANT * (2 * n) as f64 * f64::EPSILON
+}
+
 /// The largest off-diagonal |φᵢᵀCφⱼ| (φ mass-normalised undamped modes),
 /// relative to the largest diagonal one, at which damping is classical: the
 /// residual tolerance of the damped eigenproblem, so that a classical result
@@ -112,6 +126,14 @@ pub fn classical_damping_tolerance(n: usize, mass_condition: f64) -> f64 {
 pub fn rounding_floor(n: usize, top: f64) -> f64 {
     64.0 * n as f64 * f64::EPSILON * top
 }
+
+/// The largest accepted power-balance error of an exact (modal) damped run,
+/// max|E(t) − E(0) + W_d(t)| relative to the largest energy
+/// ([`crate::simulation`]'s balance): the exact response satisfies the
+/// balance identically and the works are integrated to ~1e-13, so 1e-10
+/// leaves three orders of margin while any error of the response above it
+/// (a wrong eigenpair, a wrong C) is caught.
+pub const POWER_BALANCE_EXACT_TOLERANCE: f64 = 1e-10;
 
 /// Relative size below which a generalised force ∂U/∂qᵢ counts as zero, as
 /// a fraction of the magnitude of its terms ([`crate::symbolic::Tape::magnitudes`]).

@@ -18,7 +18,9 @@
 //!
 //! `modes` solves the damped eigenproblem (λ²M + λC + K)φ = 0.
 
+pub mod backward;
 mod modes;
+mod quadratic;
 pub mod rayleigh;
 
 pub use modes::{DampedAnalysis, DampedChecks, DampedMode};

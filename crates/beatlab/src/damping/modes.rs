@@ -5,25 +5,25 @@
 //!   λ² + cᵢλ + ωᵢ²(1 + iη) = 0: λ = (−cᵢ + √(cᵢ² − 4ωᵢ²(1 + iη)))/2 (the
 //!   root with Im λ ≥ 0). With η = 0 and cᵢ ≥ 2ωᵢ (ζᵢ ≥ 1) the mode is
 //!   overdamped: two real poles −ωᵢ(ζᵢ ∓ √(ζᵢ² − 1)).
-//! - **Non-classical**: the state-space eigenproblem of size 2n,
-//!   A = [[0, I], [−K̃(1 + iη), −C̃]] with K̃ = L⁻¹KL⁻ᵀ, C̃ = L⁻¹CL⁻ᵀ, M = LLᵀ
-//!   (faer's general eigensolver); the roots with Im λ > 0 are oscillatory
-//!   modes, real roots (η = 0) are real poles; φ = L⁻ᵀp from z = [p; λp],
-//!   scaled so that its largest component is 1.
+//! - **Non-classical**: the quadratic eigenproblem itself, through a scaled
+//!   companion linearisation solved by QZ ([`super::quadratic`]); the roots
+//!   with Im λ > 0 are oscillatory modes, real roots (η = 0) are real poles;
+//!   the shape φ is scaled so that its largest component is 1.
 //!
 //! Per mode: ωₙ = |λ|, ζ = −Re λ/|λ|, ω_d = Im λ, f_d = ω_d/2π,
 //! δ = 2π·ζ/√(1 − ζ²) = −2π·Re λ/Im λ (logarithmic decrement), Q = 1/(2ζ).
-//! Self-check: the backward error of every pair,
-//! ‖(λ²M + λC + K(1+iη))φ‖ / ((|λ|²‖M‖ + |λ|‖C‖ + (1+η)‖K‖)‖φ‖)
-//! ≤ [`residual_tolerance`](crate::rules::residual_tolerance)(2n, κ(M)),
-//! else the result is refused. Units: rad/s, Hz, s.
+//! Self-check: the backward error η(λ, φ) of every pair of the quadratic
+//! problem ([`super::backward`]), recomputed from the reported λ and φ,
+//! ≤ [`damped_backward_error_tolerance`] = 64·2n·ε (non-classical) or
+//! [`classical_damping_tolerance`] (classical: the undamped modes' own
+//! tolerance), else the result is refused. Units: rad/s, Hz, s.
 
 use super::{Damping, DampingClass};
 use crate::error::{NumericError, Result};
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
-use crate::rules::residual_tolerance;
+use crate::rules::{classical_damping_tolerance, damped_backward_error_tolerance};
 use faer::c64;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -102,7 +102,6 @@ impl DampedAnalysis {
     /// [`NumericError::Eigensolver`]; [`NumericError::SelfCheckFailed`] when
     /// a pair's backward error exceeds its tolerance.
     pub fn new(system: &System, modal: &ModalAnalysis, damping: &Damping) -> Result<Self> {
-        let eta = damping.loss_factor;
         let mut modes = match damping.class {
             DampingClass::NonClassical => state_space(system, damping)?,
             _ => classical(modal, damping),
@@ -111,37 +110,18 @@ impl DampedAnalysis {
         for (i, m) in modes.iter_mut().enumerate() {
             m.index = i + 1;
         }
-        let n = system.dof();
-        let zero = Matrix::zeros(n);
-        let c = damping.matrix.as_ref().unwrap_or(&zero);
-        let mut residual_max = 0.0f64;
-        for m in &modes {
-            let shape: Vec<c64> = match (&m.shape_complex, m.undamped_mode) {
-                (Some(s), _) => s.iter().map(|v| c64::new(v[0], v[1])).collect(),
-                (None, Some(u)) => modal.modes[u - 1]
-                    .shape_unit
-                    .iter()
-                    .map(|&v| c64::new(v, 0.0))
-                    .collect(),
-                (None, None) => continue,
-            };
-            let poles = match m.real_poles {
-                Some([a, b]) => vec![c64::new(a, 0.0), c64::new(b, 0.0)],
-                None => vec![c64::new(m.eigenvalue_complex[0], m.eigenvalue_complex[1])],
-            };
-            for lambda in poles {
-                residual_max = residual_max.max(backward_error(system, c, eta, lambda, &shape));
-            }
-        }
-        let tolerance = residual_tolerance(2 * n, modal.checks.mass_condition_number);
-        if !(residual_max <= tolerance) {
-            return Err(NumericError::SelfCheckFailed {
-                check: "damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖)",
-                value: residual_max,
-                tolerance,
-            }
-            .into());
-        }
+        let mut analysis = Self {
+            class: damping.class,
+            modes,
+            beat_period_s: None,
+            checks: DampedChecks {
+                residual_max: f64::NAN,
+                tolerance: f64::NAN,
+                commutator: damping.commutator,
+            },
+        };
+        analysis.checks = analysis.verify(system, modal, damping)?;
+        let modes = analysis.modes;
         let oscillatory: Vec<f64> = modes
             .iter()
             .filter(|m| m.damped_omega_rad_s > 0.0)
@@ -152,14 +132,45 @@ impl DampedAnalysis {
             _ => None,
         };
         Ok(Self {
-            class: damping.class,
             modes,
             beat_period_s,
-            checks: DampedChecks {
-                residual_max,
+            ..analysis
+        })
+    }
+
+    /// The self-check (module documentation), recomputed from the reported
+    /// eigenvalues and shapes: the largest backward error and its tolerance.
+    ///
+    /// # Errors
+    /// [`NumericError::SelfCheckFailed`] when it exceeds the tolerance.
+    pub fn verify(
+        &self,
+        system: &System,
+        modal: &ModalAnalysis,
+        damping: &Damping,
+    ) -> Result<DampedChecks> {
+        let n = system.dof();
+        let zero = Matrix::zeros(n);
+        let c = damping.matrix.as_ref().unwrap_or(&zero);
+        let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
+        let residual_max =
+            super::backward::max_backward_error((m, c, k), damping.loss_factor, modal, &self.modes);
+        let tolerance = match self.class {
+            DampingClass::NonClassical => damped_backward_error_tolerance(n),
+            _ => classical_damping_tolerance(n, modal.checks.mass_condition_number),
+        };
+        if !(residual_max <= tolerance) {
+            return Err(NumericError::SelfCheckFailed {
+                check: "damped backward error max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖)",
+                value: residual_max,
                 tolerance,
-                commutator: damping.commutator,
-            },
+            }
+            .into());
+        }
+        Ok(DampedChecks {
+            residual_max,
+            tolerance,
+            commutator: damping.commutator,
         })
     }
 }
@@ -267,73 +278,30 @@ fn classical(modal: &ModalAnalysis, damping: &Damping) -> Vec<DampedMode> {
         .collect()
 }
 
-/// The non-classical modes from the 2n state-space eigenproblem.
+/// The non-classical modes from the quadratic eigenproblem ([`super::quadratic`]).
 fn state_space(system: &System, damping: &Damping) -> Result<Vec<DampedMode>> {
     let n = system.dof();
-    let m = &system.mass_matrix;
     let zero = Matrix::zeros(n);
     let c = damping.matrix.as_ref().unwrap_or(&zero);
     let eta = damping.loss_factor;
-    let llt =
-        m.to_faer()
-            .llt(faer::Side::Lower)
-            .map_err(|_| NumericError::MassNotPositiveDefinite {
-                min_eigenvalue: f64::NAN,
-            })?;
-    let l = llt.L().to_owned();
-    // K̃ = L⁻¹ K L⁻ᵀ and C̃ = L⁻¹ C L⁻ᵀ by two triangular solves each.
-    let reduce = |a: &Matrix| {
-        let x = faer::linalg::triangular_solve::solve_lower_triangular_in_place;
-        let mut t = a.to_faer();
-        x(l.as_ref(), t.as_mut(), faer::Par::Seq);
-        let mut tt = t.transpose().to_owned();
-        x(l.as_ref(), tt.as_mut(), faer::Par::Seq);
-        tt
-    };
-    let (kt, ct) = (reduce(&system.stiffness_matrix), reduce(c));
-    let big = 2 * n;
-    let mut a = faer::Mat::<c64>::zeros(big, big);
-    for i in 0..n {
-        a[(i, n + i)] = c64::new(1.0, 0.0);
-        for j in 0..n {
-            a[(n + i, j)] = c64::new(-kt[(i, j)], -kt[(i, j)] * eta);
-            a[(n + i, n + j)] = c64::new(-ct[(i, j)], 0.0);
-        }
-    }
-    let eig = if eta == 0.0 {
-        let re = faer::Mat::<f64>::from_fn(big, big, |i, j| a[(i, j)].re);
-        faer::linalg::solvers::Eigen::new_from_real(re.as_ref())
-    } else {
-        faer::linalg::solvers::Eigen::new(a.as_ref())
-    }
-    .map_err(|e| NumericError::Eigensolver {
-        what: "the damped state-space matrix",
-        source: e.into(),
-    })?;
-    let (u, s) = (eig.U(), eig.S());
+    let pairs =
+        super::quadratic::eigenpairs(&system.mass_matrix, c, &system.stiffness_matrix, eta)?;
     let mut modes = Vec::new();
-    for k in 0..big {
-        let lambda = s[k];
+    for pair in pairs {
+        let lambda = pair.lambda;
         let real = eta == 0.0 && lambda.im == 0.0;
         if !(lambda.im > 0.0 || real) {
             continue;
         }
-        // φ = L⁻ᵀ p, p the first n components of the eigenvector.
-        let mut p = faer::Mat::<c64>::from_fn(n, 1, |i, _| u[(i, k)]);
-        let lt = l.transpose().to_owned();
-        let lt_c = faer::Mat::<c64>::from_fn(n, n, |i, j| c64::new(lt[(i, j)], 0.0));
-        faer::linalg::triangular_solve::solve_upper_triangular_in_place(
-            lt_c.as_ref(),
-            p.as_mut(),
-            faer::Par::Seq,
-        );
+        let p = &pair.x;
         let top = (0..n)
-            .max_by(|&i, &j| p[(i, 0)].norm().total_cmp(&p[(j, 0)].norm()))
+            .max_by(|&i, &j| p[i].norm().total_cmp(&p[j].norm()))
             .unwrap_or(0);
-        let scale = p[(top, 0)];
-        let shape: Vec<[f64; 2]> = (0..n)
-            .map(|i| {
-                let v = p[(i, 0)] / scale;
+        let scale = p[top];
+        let shape: Vec<[f64; 2]> = p
+            .iter()
+            .map(|&v| {
+                let v = v / scale;
                 [v.re, v.im]
             })
             .collect();
@@ -347,32 +315,4 @@ fn state_space(system: &System, damping: &Damping) -> Result<Vec<DampedMode>> {
         modes.push(mode);
     }
     Ok(modes)
-}
-
-/// ‖(λ²M + λC + K(1 + iη))φ‖ / ((|λ|²‖M‖ + |λ|‖C‖ + (1 + η)‖K‖)‖φ‖), Frobenius norms.
-/// M, C and K are real, so the residual is λ²(Mφ) + λ(Cφ) + (1 + iη)(Kφ)
-/// from six real matrix–vector products (of Re φ and Im φ).
-fn backward_error(system: &System, c: &Matrix, eta: f64, lambda: c64, phi: &[c64]) -> f64 {
-    let (m, k) = (&system.mass_matrix, &system.stiffness_matrix);
-    let re: Vec<f64> = phi.iter().map(|v| v.re).collect();
-    let im: Vec<f64> = phi.iter().map(|v| v.im).collect();
-    let product = |a: &Matrix| -> Vec<c64> {
-        let (x, y) = (a.mul_vec(&re), a.mul_vec(&im));
-        x.into_iter().zip(y).map(|(p, q)| c64::new(p, q)).collect()
-    };
-    let (mp, cp, kp) = (product(m), product(c), product(k));
-    let (l2, kf) = (lambda * lambda, c64::new(1.0, eta));
-    let r2: f64 = (0..phi.len())
-        .map(|i| (l2 * mp[i] + lambda * cp[i] + kf * kp[i]).norm_sqr())
-        .sum();
-    let phin = phi.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
-    let scale = (lambda.norm_sqr() * m.norm_fro()
-        + lambda.norm() * c.norm_fro()
-        + (1.0 + eta) * k.norm_fro())
-        * phin;
-    if scale == 0.0 {
-        0.0
-    } else {
-        r2.sqrt() / scale
-    }
 }

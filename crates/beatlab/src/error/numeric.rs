@@ -250,9 +250,20 @@ pub enum EigenFailure {
     /// faer's symmetric eigensolver reached its iteration limit.
     #[error("faer's symmetric eigensolver did not converge")]
     Faer,
+    /// faer's QZ algorithm (generalised eigenproblem) reached its iteration limit.
+    #[error("faer's QZ algorithm did not converge")]
+    Qz,
     /// The small-matrix Jacobi iteration did not converge.
     #[error(transparent)]
     Jacobi(#[from] NotConverged),
+}
+
+impl From<faer::linalg::gevd::GevdError> for EigenFailure {
+    fn from(e: faer::linalg::gevd::GevdError) -> Self {
+        match e {
+            faer::linalg::gevd::GevdError::NoConvergence => Self::Qz,
+        }
+    }
 }
 
 impl From<faer::linalg::evd::EvdError> for EigenFailure {
