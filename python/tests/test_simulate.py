@@ -60,8 +60,8 @@ def test_forced_damped_run_balances_work(models):
     m = beatlab.Model.load(models / "paper-damped.toml")
     s = m.simulate([0.0, 0.0], duration=2.0, dt=1e-3, forces=["x1=10*sin(2*pi*3*t)"])
     w = s.summary["work"]
-    assert w["balance_relative_error"] <= 1e-6
-    assert w["input_j"] > 0 and w["dissipated_j"] > 0
+    assert w["power_balance_relative_error"] <= 1e-6
+    assert w["input_energy_j"] > 0 and w["dissipated_energy_j"] > 0
 
 
 @pytest.mark.parametrize("method", ["verlet", "newmark"])

@@ -162,8 +162,8 @@ fn forced_simulation_reports_work_and_refuses_exact() {
     ]);
     assert_eq!(v["method"], "rk45");
     let w = &v["work"];
-    assert!(w["input_j"].as_f64().unwrap() > 0.0);
-    assert!(w["balance_relative_error"].as_f64().unwrap() < 1e-5);
+    assert!(w["input_energy_j"].as_f64().unwrap() > 0.0);
+    assert!(w["power_balance_relative_error"].as_f64().unwrap() < 1e-5);
     let never = dir.path().join("never");
     fails(
         &[

@@ -222,3 +222,81 @@ fn files_are_replaced_together_or_not_at_all() {
         .unwrap()
         .starts_with("t,x1,x2,"));
 }
+
+// ---- Issue 24 items 19 and 20 (damped runs; helper `damped`) ----
+
+/// `plot` draws a damped model with the same (damped) response as
+/// `simulate`: panel 6's total energy is labelled with simulate's energy
+/// dissipated, and shows the balance line E + W_d (before: "drift 2.0e-15"
+/// of an undamped run while simulate reported 99.9 % dissipated).
+#[test]
+fn plot_panels_of_a_damped_model_show_simulates_damped_response() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = format!(
+        "{}/../../models/paper-damped.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    // plot's default start is x0 = (0.01, 0) m, v0 = 0: simulate's too.
+    let out = run(dir.path(), &[&model, "--x0", "0.01,0", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let w = &v["work"];
+    let dissipated = w["dissipated_energy_j"].as_f64().unwrap();
+    let fraction = w["dissipated_fraction"].as_f64().unwrap();
+    assert!(fraction > 0.99, "{w}");
+    assert!(
+        w["power_balance_relative_error"].as_f64().unwrap() <= 1e-10,
+        "{w}"
+    );
+    assert_eq!(
+        v["energy"]["max_relative_drift"], w["power_balance_relative_error"],
+        "drift is the energy unaccounted for"
+    );
+    for p in v["spectrum_peaks"].as_array().unwrap() {
+        assert_eq!(p["line"], "damped-mode", "{p}");
+    }
+    let svg = dir.path().join("6.svg");
+    let plot = Command::cargo_bin("beatlab")
+        .unwrap()
+        .args(["plot", "6", &model, "--out"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        plot.status.success(),
+        "{}",
+        String::from_utf8_lossy(&plot.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let label = format!(
+        "total E (dissipated {dissipated:.3e} J, {:.1} % over the record)",
+        100.0 * fraction
+    );
+    assert!(text.contains(&label), "panel 6 lacks {label:?}");
+    assert!(text.contains("E + W_d − W_in (balance error"));
+    assert!(
+        !text.contains("drift"),
+        "a damped run has no energy drift label"
+    );
+    // Panel 7 marks the damped frequencies the peaks were compared with.
+    let svg7 = dir.path().join("7.svg");
+    Command::cargo_bin("beatlab")
+        .unwrap()
+        .args(["plot", "7", &model, "--out"])
+        .arg(&svg7)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg7).unwrap();
+    for l in v["spectral_lines"]["natural"].as_array().unwrap() {
+        let label = format!(
+            "f_d{} = {:.3} Hz",
+            l["mode"].as_u64().unwrap(),
+            l["frequency_hz"].as_f64().unwrap()
+        );
+        assert!(text.contains(&label), "panel 7 lacks {label:?}");
+    }
+}

@@ -98,7 +98,7 @@ fn steady_state_amplitude_is_f0_times_the_receptance() {
             "{hz} Hz: {got} vs {want}"
         );
         let w = sim.summary.work.unwrap();
-        assert!(w.balance_relative_error < 1e-5, "{w:?}");
+        assert!(w.power_balance_relative_error < 1e-5, "{w:?}");
     }
     // Base motion: the transmissibility.
     let sim = run(
@@ -141,7 +141,7 @@ fn damped_free_energy_never_increases() {
         // The dissipated work is what the energy lost.
         let w = sim.summary.work.unwrap();
         assert_rel(
-            w.dissipated_j,
+            w.dissipated_energy_j,
             -w.energy_change_j,
             1e-7,
             "W_d = E(0) − E(T)",

@@ -13,7 +13,7 @@ use beatlab::model::Model;
 use beatlab::paper::MapData;
 use beatlab::report::ModesReport;
 use beatlab::response::TimeGrid;
-use beatlab::simulation::{Simulation, SimulationSpec};
+use beatlab::simulation::SimulationSpec;
 use beatlab::spectrum::Window;
 use beatlab::study::{BeatMap, Quantity, Spacing, Sweep};
 use beatlab::units::{parse_quantity, Dimension};
@@ -67,7 +67,15 @@ pub fn run(args: &PlotArgs) -> Result<()> {
                 method: Method::Exact,
                 window: Window::Hann,
             };
-            simulation = Some(Simulation::run(model.name(), &system, &modal, &spec)?);
+            // The same response as `simulate` (damped when the model is).
+            simulation = Some(super::simulate::linear(
+                &model,
+                &system,
+                &modal,
+                &spec,
+                &[],
+                &[],
+            )?);
         }
         Needs::Sweep => {
             let text = default_or(&args.param, &model, &["c3"], "c3=100:1e6:241", "--param")?;

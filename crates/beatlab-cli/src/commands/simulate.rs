@@ -10,7 +10,7 @@ use beatlab::integrate::{Method, Rk45Options, StepControl};
 use beatlab::loads::Loads;
 use beatlab::modal::ModalAnalysis;
 use beatlab::response::TimeGrid;
-use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
+use beatlab::simulation::{pure_mode_start, LineKind, Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
 use beatlab::units::{parse_quantity, Dimension};
 use std::io::Write;
@@ -26,15 +26,10 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         bail!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)");
     }
     let sim = if args.nonlinear {
-        Simulation::run_nonlinear(&model, &system, &modal, &spec)
-    } else if model.is_damped() || loaded {
-        let damping = Damping::new(&model, &system, &modal)?;
-        let loads = Loads::new(&model, &damping, &args.forces, &args.bases)?;
-        Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
+        Simulation::run_nonlinear(&model, &system, &modal, &spec).map_err(flagged)?
     } else {
-        Simulation::run(model.name(), &system, &modal, &spec)
-    }
-    .map_err(flagged)?;
+        linear(&model, &system, &modal, &spec, &args.forces, &args.bases)?
+    };
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &system.coordinates;
     // Everything is computed before the first file is written, and the
@@ -54,18 +49,33 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             "{} on {}: {} samples, dt = {} s",
             s.method, s.model, s.samples, s.dt_s
         );
-        println!(
-            "energy E0 = {:.6e} J, max relative drift {:.3e}",
-            s.energy.initial_j, s.energy.max_relative_drift
-        );
+        match &s.work {
+            None => println!(
+                "energy E0 = {:.6e} J, max relative drift {:.3e}",
+                s.energy.initial_j, s.energy.max_relative_drift
+            ),
+            Some(w) => {
+                println!(
+                    "energy E0 = {:.6e} J, E(T) = {:.6e} J; dissipated {:.6e} J{}, input {:.6e} J",
+                    s.energy.initial_j,
+                    s.energy.final_j,
+                    w.dissipated_energy_j,
+                    w.dissipated_fraction
+                        .map_or(String::new(), |f| format!(" ({:.1} %)", 100.0 * f)),
+                    w.input_energy_j
+                );
+                println!(
+                    "power balance E(t) − E(0) = W_in − ∫q̇ᵀCq̇ dt: error {:.2e}{}",
+                    w.power_balance_relative_error,
+                    w.power_balance_tolerance
+                        .map_or(" (integrator's energy error)".to_string(), |t| format!(
+                            " (tolerance {t:.0e})"
+                        ))
+                );
+            }
+        }
         if let Some(e) = s.max_error_vs_exact {
             println!("max error vs exact {e:.3e}");
-        }
-        if let Some(w) = &s.work {
-            println!(
-                "work: dissipated {:.6e} J, input {:.6e} J; E(T) − E(0) = {:.6e} J (balance error {:.2e})",
-                w.dissipated_j, w.input_j, w.energy_change_j, w.balance_relative_error
-            );
         }
         if let Some(nl) = &s.nonlinear {
             println!(
@@ -74,9 +84,20 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             );
         }
         for p in &s.spectrum_peaks {
+            let line = match (p.line, p.mode) {
+                (LineKind::Forcing, _) => format!("forcing line {:.6} Hz", p.analytic_hz),
+                (LineKind::DampedMode, Some(i)) => {
+                    format!("damped f_d{i} = {:.6} Hz", p.analytic_hz)
+                }
+                (_, i) => format!(
+                    "analytic f{} = {:.6} Hz",
+                    i.map_or("?".to_string(), |i| i.to_string()),
+                    p.analytic_hz
+                ),
+            };
             println!(
-                "peak {:>4}: {:.6} Hz (FFT bin {:.4} Hz), amplitude {:.4e}; analytic f{} = {:.6} Hz, relative error {:.2e}",
-                p.coordinate, p.frequency_hz, p.bin_frequency_hz, p.amplitude, p.mode, p.analytic_hz, p.relative_error
+                "peak {:>4}: {:.6} Hz (FFT bin {:.4} Hz), amplitude {:.4e}; {line}, relative error {:.2e}",
+                p.coordinate, p.frequency_hz, p.bin_frequency_hz, p.amplitude, p.relative_error
             );
         }
         for (q, lead) in s.coordinates.iter().zip(&s.phase_lead_acc_vs_vel_deg) {
@@ -88,6 +109,28 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         println!("wrote {}", args.out.display());
     }
     Ok(())
+}
+
+/// The run of the linear equations that `simulate` makes, and `plot`'s
+/// time panels show: damped and forced when the model or the loads say so
+/// (the same [`Simulation::run_damped`] for both commands), else undamped.
+pub(crate) fn linear(
+    model: &beatlab::model::Model,
+    system: &beatlab::model::System,
+    modal: &ModalAnalysis,
+    spec: &SimulationSpec,
+    forces: &[String],
+    bases: &[String],
+) -> Result<Simulation> {
+    let loaded = !forces.is_empty() || !bases.is_empty();
+    Ok(if model.is_damped() || loaded {
+        let damping = Damping::new(model, system, modal)?;
+        let loads = Loads::new(model, &damping, forces, bases)?;
+        Simulation::run_damped(model.name(), system, modal, &damping, &loads, spec)
+    } else {
+        Simulation::run(model.name(), system, modal, spec)
+    }
+    .map_err(flagged)?)
 }
 
 /// Validates every option before anything is computed or written.

@@ -2,7 +2,7 @@
 //! frequencies marked (7), and analytic-vs-numerical frequency errors (8).
 
 use beatlab::report::ModesReport;
-use beatlab::simulation::Simulation;
+use beatlab::simulation::{LineKind, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 
 /// Panel 7: one-sided amplitude spectrum of each coordinate up to 2·f_max
@@ -39,11 +39,20 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         let a = keep.iter().map(|&k| s.amplitude[k]).collect();
         p = p.series(Series::new(q.clone(), f, a).color(j).width(1));
     }
-    for m in modes.modes.iter().filter(|m| !m.rigid_body) {
+    // The lines the peaks were matched with: f_i, or f_d,i for a damped run.
+    let lines = &sim.summary.spectral_lines;
+    let name = match lines.natural_kind {
+        LineKind::DampedMode => "f_d",
+        _ => "f",
+    };
+    for m in &lines.natural {
         p = p.annotation(Annotation::vline(
             m.frequency_hz,
-            format!("f{} = {:.3} Hz", m.index, m.frequency_hz),
+            format!("{name}{} = {:.3} Hz", m.mode, m.frequency_hz),
         ));
+    }
+    for f in &lines.forcing_hz {
+        p = p.annotation(Annotation::vline(*f, format!("forcing {f:.3} Hz")));
     }
     p
 }
@@ -60,21 +69,23 @@ pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     .index_x();
     let n = modes.coordinates.len();
     for (j, q) in modes.coordinates.iter().enumerate() {
-        let peaks: Vec<_> = sim
+        // Natural lines only (a forcing line has no mode).
+        let peaks: Vec<(usize, _)> = sim
             .summary
             .spectrum_peaks
             .iter()
             .filter(|pk| &pk.coordinate == q)
+            .filter_map(|pk| pk.mode.map(|m| (m, pk)))
             .collect();
         let offset = (j as f64 - (n as f64 - 1.0) / 2.0) * 0.08;
-        let xs: Vec<f64> = peaks.iter().map(|pk| pk.mode as f64 + offset).collect();
+        let xs: Vec<f64> = peaks.iter().map(|(m, _)| *m as f64 + offset).collect();
         let plain: Vec<f64> = peaks
             .iter()
-            .map(|pk| pk.bin_relative_error.max(1e-17))
+            .map(|(_, pk)| pk.bin_relative_error.max(1e-17))
             .collect();
         let refined: Vec<f64> = peaks
             .iter()
-            .map(|pk| pk.relative_error.max(1e-17))
+            .map(|(_, pk)| pk.relative_error.max(1e-17))
             .collect();
         p = p.series(
             Series::new(format!("{q}: plain FFT bin"), xs.clone(), plain)

@@ -4,6 +4,7 @@
 //! The displayed window is the first max(2 s, 4·T_b) of the record (at most
 //! the whole record), decimated to at most 4000 points per curve.
 
+use beatlab::damping::DampingClass;
 use beatlab::report::ModesReport;
 use beatlab::simulation::{beat_envelope, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
@@ -53,13 +54,38 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     }
     let m = &sim.summary.modal;
     let two_vibrating = modes.modes.len() == 2 && modes.modes.iter().all(|m| !m.rigid_body);
-    if two_vibrating {
-        let (w1, w2) = (modes.modes[0].omega_rad_s, modes.modes[1].omega_rad_s);
+    if let (true, Some(rates)) = (two_vibrating, envelope_rates(modes)) {
         for (j, q) in modes.coordinates.iter().enumerate() {
-            let a = m.amplitudes[0] * modes.modes[0].shape_unit[j];
-            let b = m.amplitudes[1] * modes.modes[1].shape_unit[j];
-            let phases = [0, 1].map(|i| m.phases_rad[i].unwrap_or(0.0));
-            let env = beat_envelope([a, b], [w1, w2], phases, &t);
+            // Undamped: x_j = Σ Aᵢψᵢⱼ sin(ωᵢt + βᵢ), i.e. aᵢ cos + bᵢ sin with
+            // aᵢ = Aᵢ sin βᵢ, bᵢ = Aᵢ cos βᵢ. Classical damping:
+            // e^{−σt}[aᵢ cos ω_d t + (bᵢωᵢ + σaᵢ)/ω_d sin ω_d t].
+            let terms = [0, 1].map(|i| {
+                let amp = m.amplitudes[i] * modes.modes[i].shape_unit[j];
+                let beta = m.phases_rad[i].unwrap_or(0.0);
+                let (a, b) = (amp * beta.sin(), amp * beta.cos());
+                let (sigma, wd) = rates[i];
+                let w = modes.modes[i].omega_rad_s;
+                let s = (b * w + sigma * a) / wd;
+                (a.hypot(s), a.atan2(s), sigma, wd)
+            });
+            let [(r1, b1, s1, w1), (r2, b2, s2, w2)] = terms;
+            let env: Vec<f64> = if s1 == 0.0 && s2 == 0.0 {
+                // Undamped: Eq. (13)'s envelope as the paper draws it.
+                let a = m.amplitudes[0] * modes.modes[0].shape_unit[j];
+                let b = m.amplitudes[1] * modes.modes[1].shape_unit[j];
+                let phases = [0, 1].map(|i| m.phases_rad[i].unwrap_or(0.0));
+                let w = [modes.modes[0].omega_rad_s, modes.modes[1].omega_rad_s];
+                beat_envelope([a, b], w, phases, &t)
+            } else {
+                t.iter()
+                    .map(|&t| {
+                        let (p, q) = (r1 * (-s1 * t).exp(), r2 * (-s2 * t).exp());
+                        (p * p + q * q + 2.0 * p * q * ((w2 - w1) * t + b2 - b1).cos())
+                            .max(0.0)
+                            .sqrt()
+                    })
+                    .collect()
+            };
             let neg: Vec<f64> = env.iter().map(|v| -v).collect();
             p = p.series(
                 Series::new(format!("envelope of {q}"), t.clone(), env)
@@ -79,6 +105,23 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         }
     }
     p
+}
+
+/// (σᵢ, ω_d,i) of the two modes for the envelope: (0, ωᵢ) undamped; the
+/// damped decay rate and frequency for classical damping with both modes
+/// underdamped; `None` otherwise (complex modes: no two-term envelope).
+fn envelope_rates(modes: &ModesReport) -> Option<[(f64, f64); 2]> {
+    match &modes.damped {
+        Some(d) if d.class == DampingClass::NonClassical => None,
+        Some(d) if d.class == DampingClass::Classical => {
+            let dm: Vec<_> = d.numbered().take(2).collect();
+            if dm.len() < 2 || dm.iter().any(|m| !(m.damped_omega_rad_s > 0.0)) {
+                return None;
+            }
+            Some([0, 1].map(|i| (-dm[i].eigenvalue_complex[0], dm[i].damped_omega_rad_s)))
+        }
+        _ => Some([0, 1].map(|i| (0.0, modes.modes[i].omega_rad_s))),
+    }
 }
 
 /// Panel 4: v_j against x_j.
@@ -132,7 +175,9 @@ pub fn orbit(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     p
 }
 
-/// Panel 6: T, U and E = T + U.
+/// Panel 6: T, U and E = T + U; for a damped or forced run also
+/// E + W_d − W_in, constant by the power balance, with the energy dissipated
+/// and the balance error of `simulate`'s summary (not a "drift").
 pub fn energy(sim: &Simulation) -> LinePanel {
     let grid = sim.trajectory.grid;
     let total = grid.time(grid.samples - 1);
@@ -144,7 +189,16 @@ pub fn energy(sim: &Simulation) -> LinePanel {
         .iter()
         .map(|&k| e.kinetic_j[k] + e.potential_j[k])
         .collect();
-    LinePanel::new(
+    let label = match &sim.summary.work {
+        None => format!("total E (drift {:.1e})", e.max_relative_drift),
+        Some(w) => format!(
+            "total E (dissipated {:.3e} J{} over the record)",
+            w.dissipated_energy_j,
+            w.dissipated_fraction
+                .map_or(String::new(), |f| format!(", {:.1} %", 100.0 * f))
+        ),
+    };
+    let mut p = LinePanel::new(
         "(6) Kinetic, potential and total energy",
         "time t (s)",
         "energy (J)",
@@ -160,14 +214,31 @@ pub fn energy(sim: &Simulation) -> LinePanel {
             .width(1),
     )
     .series(
-        Series::new(
-            format!("total E (drift {:.1e})", e.max_relative_drift),
-            t,
-            total_e,
-        )
-        .color(3)
-        .width(2),
-    )
+        Series::new(label, t.clone(), total_e.clone())
+            .color(3)
+            .width(2),
+    );
+    if let (Some(h), Some(w)) = (&sim.work_history, &sim.summary.work) {
+        let balance: Vec<f64> = idx
+            .iter()
+            .zip(&total_e)
+            .map(|(&k, e)| e + h.dissipated_j[k] - h.input_j[k])
+            .collect();
+        p = p.series(
+            Series::new(
+                format!(
+                    "E + W_d − W_in (balance error {:.1e})",
+                    w.power_balance_relative_error
+                ),
+                t,
+                balance,
+            )
+            .style(Style::Dashed)
+            .color(4)
+            .width(1),
+        );
+    }
+    p
 }
 
 /// Panel 10: a_j against v_j.

@@ -2,11 +2,15 @@
 //! M q̈ + C q̇ + K q = f(t): `exact` is the damped free response (complex
 //! modal superposition, [`DampedFreeResponse`]); loads need a numerical
 //! method (rk45 by default in the CLI). The summary adds the work of the
-//! damping and of the loads, and how well E(T) − E(0) = W_in − W_d holds.
+//! damping and of the loads and the power balance E(t) − E(0) = W_in − W_d
+//! ([`super::balance`], an identity checked to 1e-10 for `exact`); spectral
+//! peaks are matched to the damped frequencies and to the forcing lines
+//! ([`super::lines`]).
 
-use super::{check_finite, Run, Simulation, SimulationSpec, WorkSummary};
-use crate::damping::Damping;
-use crate::error::{ModelError, Result};
+use super::balance::{self, Between, POWER_BALANCE_EXACT_TOLERANCE};
+use super::{check_finite, Run, Simulation, SimulationSpec, SpectralLines, WorkSummary};
+use crate::damping::{DampedAnalysis, Damping, DampingClass};
+use crate::error::{ModelError, NumericError, Result};
 use crate::integrate::{integrate, LinearDynamics, Method, RunStats};
 use crate::loads::Loads;
 use crate::modal::ModalAnalysis;
@@ -84,62 +88,96 @@ impl Simulation {
             _ => None,
         };
         let energy = EnergyHistory::new(&traj, &system.mass_matrix, &system.stiffness_matrix);
-        let work = Some(work(system, damping, loads, &traj, &energy));
+        let damped = match damping.class {
+            DampingClass::None => None,
+            _ => Some(DampedAnalysis::new(system, modal, damping)?),
+        };
+        let between = match (&free, spec.method) {
+            (Some(f), Method::Exact) => {
+                // The fastest rate of the response: max |λ| (both poles of
+                // an overdamped mode), or the undamped ω_max.
+                let rate = damped.as_ref().map_or(0.0, |d| {
+                    d.modes.iter().fold(0.0f64, |r, m| {
+                        let poles = m.real_poles.map_or(0.0, |[a, b]| a.abs().max(b.abs()));
+                        r.max(m.natural_omega_rad_s).max(poles)
+                    })
+                });
+                let rate = modal.modes.iter().fold(rate, |r, m| r.max(m.omega_rad_s));
+                Between::Exact(f, rate)
+            }
+            _ => Between::Hermite,
+        };
+        let (wd, win) = balance::cumulative_work(damping, loads, &traj, &between);
+        let total = energy.total_j();
+        let balance_error = balance::balance_error(&total, &wd, &win);
+        let exact = matches!(between, Between::Exact(..));
+        if exact && !(balance_error <= POWER_BALANCE_EXACT_TOLERANCE) {
+            return Err(NumericError::SelfCheckFailed {
+                check: "power balance max|E(t) − E(0) + ∫q̇ᵀCq̇ dt| (relative) of the exact damped response",
+                value: balance_error,
+                tolerance: POWER_BALANCE_EXACT_TOLERANCE,
+            }
+            .into());
+        }
+        let (d_end, i_end) = (wd[wd.len() - 1], win[win.len() - 1]);
+        let supplied = total[0] + i_end;
+        let work = WorkSummary {
+            dissipated_energy_j: d_end,
+            input_energy_j: i_end,
+            energy_change_j: total[total.len() - 1] - total[0],
+            dissipated_fraction: (supplied > 0.0).then(|| d_end / supplied),
+            power_balance_relative_error: balance_error,
+            power_balance_tolerance: exact.then_some(POWER_BALANCE_EXACT_TOLERANCE),
+        };
+        let forcing = if forced {
+            forcing_lines(loads, &traj, spec)
+        } else {
+            Vec::new()
+        };
+        let lines = match &damped {
+            Some(d) => SpectralLines::damped(d, forcing),
+            None => SpectralLines {
+                forcing_hz: forcing,
+                ..SpectralLines::undamped(modal)
+            },
+        };
         let run = Run {
             trajectory: traj,
             energy,
             stats,
             max_error_vs_exact,
             nonlinear: None,
-            work,
+            work: Some(work),
+            lines,
+            work_history: Some(super::WorkHistory {
+                dissipated_j: wd,
+                input_j: win,
+            }),
         };
         Self::finish(model_name, system, modal, spec, run)
     }
 }
 
-/// W_d, W_in by the trapezoidal rule and the balance.
-fn work(
-    system: &System,
-    damping: &Damping,
-    loads: &Loads,
-    tr: &Trajectory,
-    e: &EnergyHistory,
-) -> WorkSummary {
-    let n = system.dof();
-    let samples = tr.grid.samples;
-    let (mut v, mut f) = (vec![0.0; n], vec![0.0; n]);
-    let mut power = |k: usize| -> (f64, f64) {
-        for j in 0..n {
-            v[j] = tr.v(j)[k];
+/// The forcing lines: the peaks of the spectra of the load components
+/// f_j(t) on the record's grid and window ([`super::lines`]).
+fn forcing_lines(loads: &Loads, tr: &Trajectory, spec: &SimulationSpec) -> Vec<f64> {
+    let n = tr.dof();
+    let len = super::spectral_length(spec.grid.samples);
+    let mut f = vec![0.0; n];
+    let mut columns = vec![Vec::with_capacity(len); n];
+    for k in 0..len {
+        loads.eval(spec.grid.time(k), &mut f);
+        for (c, v) in columns.iter_mut().zip(&f) {
+            c.push(*v);
         }
-        let pd = damping
-            .matrix
-            .as_ref()
-            .map_or(0.0, |c| crate::linalg::dot(&v, &c.mul_vec(&v)));
-        loads.eval(tr.grid.time(k), &mut f);
-        (pd, crate::linalg::dot(&f, &v))
-    };
-    let (mut wd, mut win) = (0.0, 0.0);
-    let mut prev = power(0);
-    for k in 1..samples {
-        let now = power(k);
-        let h = tr.grid.time(k) - tr.grid.time(k - 1);
-        wd += 0.5 * h * (prev.0 + now.0);
-        win += 0.5 * h * (prev.1 + now.1);
-        prev = now;
     }
-    let total = e.total_j();
-    let change = total[samples - 1] - total[0];
-    let scale = total
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()))
-        .max(win.abs())
-        .max(wd)
-        .max(f64::MIN_POSITIVE);
-    WorkSummary {
-        dissipated_j: wd,
-        input_j: win,
-        energy_change_j: change,
-        balance_relative_error: (change - win + wd).abs() / scale,
+    let an = crate::spectrum::Analyzer::new(len, spec.grid.dt_s, spec.window);
+    let mut peaks = Vec::new();
+    let mut resolution = f64::INFINITY;
+    for c in &columns {
+        let s = an.spectrum(c);
+        resolution = resolution.min(s.resolution_hz);
+        peaks.extend(crate::spectrum::peaks::peaks_in(&an, c, &s, usize::MAX));
     }
+    super::lines::forcing_lines(peaks, resolution)
 }

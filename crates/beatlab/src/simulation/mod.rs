@@ -5,8 +5,11 @@
 //! The reference for `max_error_vs_exact` is modal superposition on the same
 //! grid: max_k,j |x_kj − x_kj^exact| / max_k,j |x_kj^exact|. Energies are
 //! T = ½vᵀMv, U = ½xᵀKx (J). Spectra follow the contract of
-//! [`crate::spectrum`]; each peak is matched to the nearest natural frequency
-//! f_i and reported with |f − f_i|/f_i.
+//! [`crate::spectrum`]; each peak is matched to the nearest spectral line —
+//! the undamped f_i, the damped f_d,i of a damped run, or a forcing
+//! frequency ([`lines`]) — and reported with |f − f_line|/f_line. Damped and
+//! forced runs add the power balance E(t) − E(0) = W_in(t) − W_d(t)
+//! ([`balance`]).
 //!
 //! Spectra, peaks and phases are taken over the half-open record
 //! [0, T), T = (N − 1)·Δt: the first N − 1 of the N samples, the last one
@@ -24,8 +27,13 @@ use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Windo
 use rayon::prelude::*;
 use serde::Serialize;
 
+mod balance;
 mod damped;
+pub mod lines;
 mod nonlinear;
+
+pub use balance::WorkHistory;
+pub use lines::{LineKind, MatchedPeak, ModeLine, SpectralLines};
 
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
@@ -91,27 +99,6 @@ pub fn beat_envelope(
         .collect()
 }
 
-/// One spectral peak matched to a natural frequency.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MatchedPeak {
-    /// Coordinate name.
-    pub coordinate: String,
-    /// Refined frequency, Hz.
-    pub frequency_hz: f64,
-    /// Amplitude, units of the coordinate (m).
-    pub amplitude: f64,
-    /// Centre of the FFT bin (the plain-FFT estimate), Hz.
-    pub bin_frequency_hz: f64,
-    /// The nearest natural frequency f_i, Hz.
-    pub analytic_hz: f64,
-    /// Mode index of `analytic_hz`.
-    pub mode: usize,
-    /// |f − f_i| / f_i.
-    pub relative_error: f64,
-    /// |f_bin − f_i| / f_i (what an unrefined FFT would give).
-    pub bin_relative_error: f64,
-}
-
 /// Amplitudes and phases of Eq. (13).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModalSummary {
@@ -129,7 +116,13 @@ pub struct ModalSummary {
 pub struct EnergySummary {
     /// E(0), J.
     pub initial_j: f64,
-    /// max |E − E₀|/E₀.
+    /// E(T) at the last sample, J.
+    pub final_j: f64,
+    /// The numerical energy drift: the energy not accounted for, relative.
+    /// max |E − E₀|/E₀ for an undamped, unforced run; for a damped or
+    /// forced run the power-balance error max|E − E₀ − W_in + W_d|/max(E,
+    /// |W_in|, W_d) (`work.power_balance_relative_error`): energy lost to
+    /// damping is dissipation (`work.dissipated_energy_j`), not drift.
     pub max_relative_drift: f64,
 }
 
@@ -172,7 +165,9 @@ pub struct SimulationSummary {
     pub window: String,
     /// Spectral resolution Δf = 1/T = 1/((N − 1)Δt), Hz (module docs).
     pub spectrum_resolution_hz: f64,
-    /// Peaks of every coordinate, matched to natural frequencies.
+    /// The natural and forcing lines the peaks are matched with.
+    pub spectral_lines: SpectralLines,
+    /// Peaks of every coordinate, each matched to its line.
     pub spectrum_peaks: Vec<MatchedPeak>,
     /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0).
     pub phase_lead_acc_vs_vel_deg: Vec<Option<f64>>,
@@ -190,19 +185,25 @@ pub struct NonlinearSummary {
     pub max_deviation_from_linear: f64,
 }
 
-/// The energy balance of a damped or forced run:
-/// E(T) − E(0) = W_in − W_d, both works by the trapezoidal rule on the samples.
+/// The energy balance of a damped or forced run ([`balance`]):
+/// E(T) − E(0) = W_in − W_d, the works integrated independently of E.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WorkSummary {
-    /// W_d = ∫ q̇ᵀC q̇ dt ≥ 0, J.
-    pub dissipated_j: f64,
-    /// W_in = ∫ f(t)ᵀq̇ dt, J (forces and base motions).
-    pub input_j: f64,
+    /// W_d = ∫ q̇ᵀC q̇ dt ≥ 0 over the record: the energy dissipated, J.
+    pub dissipated_energy_j: f64,
+    /// W_in = ∫ f(t)ᵀq̇ dt: the energy put in by forces and base motions, J.
+    pub input_energy_j: f64,
     /// E(T) − E(0), J.
     pub energy_change_j: f64,
-    /// |E(T) − E(0) − W_in + W_d| / max(E, |W_in|, W_d): the quadrature and
-    /// integration error of the balance.
-    pub balance_relative_error: f64,
+    /// W_d / (E(0) + W_in): the fraction of the energy dissipated (null
+    /// when no energy was present or put in).
+    pub dissipated_fraction: Option<f64>,
+    /// max_t |E(t) − E(0) − W_in(t) + W_d(t)| / max(E, |W_in|, W_d).
+    pub power_balance_relative_error: f64,
+    /// The check it passed: [`balance::POWER_BALANCE_EXACT_TOLERANCE`] for
+    /// the exact method; null for integrated runs, whose balance error
+    /// measures their energy error and is reported, not checked.
+    pub power_balance_tolerance: Option<f64>,
 }
 
 /// An integration's results before the spectral analysis.
@@ -213,6 +214,9 @@ struct Run {
     max_error_vs_exact: Option<f64>,
     nonlinear: Option<NonlinearSummary>,
     work: Option<WorkSummary>,
+    /// The lines peaks are matched with.
+    lines: SpectralLines,
+    work_history: Option<WorkHistory>,
 }
 
 /// A finished run.
@@ -224,6 +228,8 @@ pub struct Simulation {
     pub energy: EnergyHistory,
     /// One spectrum per coordinate (of x).
     pub spectra: Vec<AmplitudeSpectrum>,
+    /// W_d(t), W_in(t) of a damped or forced run (None otherwise).
+    pub work_history: Option<WorkHistory>,
     /// The summary.
     pub summary: SimulationSummary,
 }
@@ -255,6 +261,8 @@ impl Simulation {
             max_error_vs_exact: Some(max_error_vs_exact),
             nonlinear: None,
             work: None,
+            lines: SpectralLines::undamped(modal),
+            work_history: None,
         };
         Self::finish(model_name, system, modal, spec, run)
     }
@@ -274,6 +282,8 @@ impl Simulation {
             max_error_vs_exact,
             nonlinear,
             work,
+            lines,
+            work_history,
         } = run;
         let n = system.dof();
         let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
@@ -297,7 +307,7 @@ impl Simulation {
                 );
                 let matched: Vec<_> = found
                     .into_iter()
-                    .map(|p| match_peak(&system.coordinates[j], p, modal))
+                    .map(|p| lines.classify(&system.coordinates[j], p))
                     .collect();
                 (spectrum, matched, lead)
             })
@@ -321,7 +331,10 @@ impl Simulation {
             v0_m_s: spec.v0.clone(),
             energy: EnergySummary {
                 initial_j: energy.initial_j,
-                max_relative_drift: energy.max_relative_drift,
+                final_j: energy.total_j().last().copied().unwrap_or(0.0),
+                max_relative_drift: work.map_or(energy.max_relative_drift, |w| {
+                    w.power_balance_relative_error
+                }),
             },
             max_error_vs_exact,
             nonlinear,
@@ -343,6 +356,7 @@ impl Simulation {
             },
             window: spec.window.name().to_string(),
             spectrum_resolution_hz: spectra.first().map_or(f64::NAN, |s| s.resolution_hz),
+            spectral_lines: lines,
             spectrum_peaks: peaks,
             phase_lead_acc_vs_vel_deg: leads,
         };
@@ -350,6 +364,7 @@ impl Simulation {
             trajectory: traj,
             energy,
             spectra,
+            work_history,
             summary,
         })
     }
@@ -374,28 +389,5 @@ fn spectral_length(samples: usize) -> usize {
         samples - 1
     } else {
         samples
-    }
-}
-
-fn match_peak(
-    coordinate: &str,
-    p: crate::spectrum::peaks::Peak,
-    modal: &ModalAnalysis,
-) -> MatchedPeak {
-    let nearest = modal.modes.iter().filter(|m| !m.rigid_body).min_by(|a, b| {
-        (a.frequency_hz - p.frequency_hz)
-            .abs()
-            .total_cmp(&(b.frequency_hz - p.frequency_hz).abs())
-    });
-    let (f, mode) = nearest.map_or((f64::NAN, 0), |m| (m.frequency_hz, m.index));
-    MatchedPeak {
-        coordinate: coordinate.to_string(),
-        frequency_hz: p.frequency_hz,
-        amplitude: p.amplitude,
-        bin_frequency_hz: p.bin_frequency_hz,
-        analytic_hz: f,
-        mode,
-        relative_error: ((p.frequency_hz - f) / f).abs(),
-        bin_relative_error: ((p.bin_frequency_hz - f) / f).abs(),
     }
 }

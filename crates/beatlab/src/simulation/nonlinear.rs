@@ -75,6 +75,8 @@ impl Simulation {
                 max_deviation_from_linear: deviation,
             }),
             work: None,
+            lines: super::SpectralLines::undamped(modal),
+            work_history: None,
         };
         Self::finish(model.name(), system, modal, spec, run)
     }

@@ -37,7 +37,7 @@ pub(super) fn spectral_peaks(s: &PaperStudy) -> Claim {
             let p = sm
                 .spectrum_peaks
                 .iter()
-                .find(|p| &p.coordinate == q && p.mode == m.index);
+                .find(|p| &p.coordinate == q && p.mode == Some(m.index));
             match p {
                 Some(p) if p.relative_error < 0.01 => found.push(format!(
                     "{:.6} Hz (f{} = {:.6} Hz, error {:.1e})",
@@ -59,7 +59,7 @@ fn peak_amplitude(s: &PaperStudy, coordinate: usize, mode: usize) -> f64 {
     let sm = &s.simulation.summary;
     sm.spectrum_peaks
         .iter()
-        .find(|p| p.coordinate == sm.coordinates[coordinate] && p.mode == mode)
+        .find(|p| p.coordinate == sm.coordinates[coordinate] && p.mode == Some(mode))
         .map_or(0.0, |p| p.amplitude)
 }
 
@@ -131,13 +131,12 @@ pub(super) fn phase_lead(s: &PaperStudy) -> Claim {
         })
         .collect();
     let worst = leads.iter().fold(0.0f64, |m, l| m.max((l - 90.0).abs()));
-    let two_peaks = s.modes.modes.iter().all(|m| {
-        s.simulation
-            .summary
-            .spectrum_peaks
-            .iter()
-            .any(|p| p.mode == m.index && p.coordinate == s.simulation.summary.coordinates[0])
-    });
+    let two_peaks =
+        s.modes.modes.iter().all(|m| {
+            s.simulation.summary.spectrum_peaks.iter().any(|p| {
+                p.mode == Some(m.index) && p.coordinate == s.simulation.summary.coordinates[0]
+            })
+        });
     let evidence = format!(
         "Measured phase of a(t) relative to v(t) at the dominant spectral peak — {} (largest deviation from 90°: {worst:.4}°). \
          The 90° lead holds for every harmonic component, so it does not confirm purely harmonic motion: the default response has {} spectral components. Verdict rule: within 1° of 90°, and a single component for \"purely harmonic\".",
