@@ -191,7 +191,7 @@ fn energy_model_errors_name_the_file_and_the_problem() {
     let p = f.path().to_str().unwrap();
     fails(
         &["modes", p],
-        &[p, "∂U/∂x = -5e-1 at x = 0.5", "equilibrium = \"solve\""],
+        &[p, "∂U/∂x = -0.5 at x = 0.5", "equilibrium = \"solve\""],
     );
     let f = bad(&format!(
         "{head}kinetic = \"1/2*x'^2\"\npotential = \"cos(x)\"\nequilibrium = {{ x = 0 }}\n"

@@ -207,7 +207,7 @@ fn a_given_equilibrium_is_checked() {
     // The default, q = 0, is checked too: gravity pulls y away from it.
     let e = Model::from_toml(&hanging_spring("{ x = 0 }").replace("equilibrium = { x = 0 }\n", ""))
         .unwrap_err();
-    assert!(e.to_string().contains("∂U/∂y = -1.962e1"), "{e}");
+    assert!(e.to_string().contains("∂U/∂y = -19.62 at"), "{e}");
 }
 
 #[test]

@@ -286,16 +286,20 @@ fn step_tolerances_are_validated_in_one_place() {
     );
     assert!(StepControl::adaptive(0.5, 0.0).is_ok());
     let err = |rtol: f64, atol: f64| StepControl::adaptive(rtol, atol).unwrap_err().to_string();
-    for rtol in [0.0, 1.0, -1e-6, f64::NAN] {
+    for (rtol, shown) in [(0.0, "0"), (1.0, "1"), (-1e-6, "-1e-6"), (f64::NAN, "NaN")] {
         assert_eq!(
             err(rtol, 1e-12),
-            format!("rtol = {rtol} is out of range: 0 < rtol < 1")
+            format!("rtol = {shown} is out of range: 0 < rtol < 1")
         );
     }
-    for atol in [-1e-300, f64::INFINITY, f64::NAN] {
+    for (atol, shown) in [
+        (-1e-300, "-1e-300"),
+        (f64::INFINITY, "inf"),
+        (f64::NAN, "NaN"),
+    ] {
         assert_eq!(
             err(1e-6, atol),
-            format!("atol = {atol} is out of range: a finite atol ≥ 0")
+            format!("atol = {shown} is out of range: a finite atol ≥ 0")
         );
     }
     // The integrator applies the same rule to options built directly.
