@@ -234,3 +234,91 @@ fn plots_of_the_frf() {
         assert!(svg.contains("quarter-car"), "the title is drawn");
     }
 }
+
+// ---- issue 24 (item 5): H where Ω² or |Z|² overflows ----
+
+/// The first output's (re, im) per row of frf.csv.
+fn csv_first_output(path: &std::path::Path) -> Vec<(f64, f64)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let c: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (c[1], c[2])
+        })
+        .collect()
+}
+
+#[test]
+fn frf_at_extreme_frequencies_takes_its_high_frequency_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    // paper: accelerance → (M⁻¹)₁₁ = 6/48 = 0.125 (was inf at 1e77 Hz).
+    // quarter-car (direct path): → 1/ms = 0.004 (was 0.0 at 1e80 Hz).
+    for (m, input, output, freq, want) in [
+        ("paper", "x1", "x1", "1e77:2e77:2", 0.125),
+        ("paper", "x1", "x1", "1e200:1e300:3", 0.125),
+        ("quarter-car", "body", "body", "1e80:2e80:2", 0.004),
+    ] {
+        let out = dir.path().join(m);
+        json(&[
+            "frf",
+            &model(m),
+            "--input",
+            input,
+            "--output",
+            output,
+            "--kind",
+            "accelerance",
+            "--freq",
+            freq,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        for (re, im) in csv_first_output(&out.join("frf.csv")) {
+            assert!((re - want).abs() <= 1e-12 * want, "{m} {freq}: {re}");
+            assert!(im.abs() <= 1e-12 * want, "{m} {freq}: {im}");
+        }
+    }
+    // Receptance → −(M⁻¹)₁₁/Ω² (was inf from 1e154 Hz; 0 from 1e77 Hz).
+    let out = dir.path().join("rec");
+    json(&[
+        "frf",
+        &model("paper"),
+        "--input",
+        "x1",
+        "--output",
+        "x1",
+        "--kind",
+        "receptance",
+        "--freq",
+        "1e100:2e100:2",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    for ((re, _), f) in csv_first_output(&out.join("frf.csv"))
+        .into_iter()
+        .zip([1e100, 2e100])
+    {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let want = -0.125 / w / w;
+        assert!((re - want).abs() <= 1e-12 * want.abs(), "{re} vs {want}");
+    }
+    // Ω = 2πf itself must be finite.
+    fails(
+        &[
+            "frf",
+            &model("paper"),
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "--freq",
+            "1:1e308:2",
+            "--out",
+            dir.path().join("x").to_str().unwrap(),
+        ],
+        &["--freq", "Ω = 2πf"],
+    );
+}

@@ -356,3 +356,140 @@ stretch = { x = 1, base = -1 }
         assert_complex(h(&f, hz), want, 1e-13, &format!("T at {hz} Hz"));
     }
 }
+
+// ---- issue 24 (item 5): H at frequencies where Ω² or |Z|² overflows ----
+
+/// H of outputs `outputs` for a force on coordinate 0 at `hz` (any damping).
+fn force_h(r: &Run, kind: FrfKind, outputs: &[usize], hz: f64) -> Vec<c64> {
+    let f = Frf::new(
+        &r.system,
+        &r.modal,
+        &r.damping,
+        Excitation::Force(0),
+        outputs,
+        kind,
+    )
+    .unwrap();
+    let mut out = vec![c64::new(0.0, 0.0); outputs.len()];
+    f.eval(hz, &mut out);
+    out
+}
+
+#[test]
+fn high_frequency_limits_of_the_modal_path_are_the_inverse_mass() {
+    // paper: M = [[14, 6], [6, 6]] kg, M⁻¹ = [[6, −6], [−6, 14]]/48. As
+    // Ω → ∞: accelerance → M⁻¹, mobility → −iM⁻¹/Ω, receptance → −M⁻¹/Ω²
+    // (corrections O(|K|/(|M|Ω²)), below 1e-150 here). Before the scaled
+    // evaluation: accelerance inf from 1e77 Hz, receptance 0 from 1e77 Hz
+    // and inf from 1e154 Hz.
+    let r = run(Model::load("paper").unwrap());
+    let minv = [6.0 / 48.0, -6.0 / 48.0];
+    for hz in [1e77, 1e100, 1e154, 1e200, 1e300, 2.8e307] {
+        let w = 2.0 * PI * hz;
+        let acc = force_h(&r, FrfKind::Accelerance, &[0, 1], hz);
+        for (j, a) in acc.iter().enumerate() {
+            assert_complex(
+                *a,
+                c64::new(minv[j], 0.0),
+                1e-12,
+                &format!("accelerance {j} at {hz:e} Hz"),
+            );
+        }
+        // −iM⁻¹/Ω is a normal double up to ~1e306 Hz.
+        if hz < 1e305 {
+            let mob = force_h(&r, FrfKind::Mobility, &[0, 1], hz);
+            for (j, v) in mob.iter().enumerate() {
+                assert_complex(
+                    *v,
+                    c64::new(0.0, -minv[j] / w),
+                    1e-12,
+                    &format!("mobility {j} at {hz:e} Hz"),
+                );
+            }
+        }
+        // −M⁻¹/Ω² is a normal double up to ~1e153 Hz; above it underflows.
+        if hz < 1e150 {
+            let rec = force_h(&r, FrfKind::Receptance, &[0, 1], hz);
+            for (j, x) in rec.iter().enumerate() {
+                let want = -minv[j] / w / w;
+                assert_complex(
+                    *x,
+                    c64::new(want, 0.0),
+                    1e-12,
+                    &format!("receptance {j} at {hz:e} Hz"),
+                );
+            }
+        } else {
+            let rec = force_h(&r, FrfKind::Receptance, &[0, 1], hz);
+            assert!(
+                rec.iter().all(|x| x.norm() < 1e-300),
+                "receptance at {hz:e} Hz: {rec:?}"
+            );
+        }
+    }
+    // A rigid-body mode (free-pair, M = diag(1, 3)): the same limits.
+    let r = run(Model::load("free-pair").unwrap());
+    for hz in [1e80, 1e200] {
+        let acc = force_h(&r, FrfKind::Accelerance, &[0, 1], hz);
+        assert_complex(
+            acc[0],
+            c64::new(1.0, 0.0),
+            1e-12,
+            &format!("free-pair at {hz:e} Hz"),
+        );
+        // M⁻¹₂₁ = 0, as a modal sum of two O(1) terms: rounding only.
+        assert!(acc[1].norm() <= 8.0 * f64::EPSILON, "{acc:?}");
+        let w = 2.0 * PI * hz;
+        let rec = force_h(&r, FrfKind::Receptance, &[0], 1e100);
+        let w100 = 2.0 * PI * 1e100;
+        assert_complex(
+            rec[0],
+            c64::new(-1.0 / w100 / w100, 0.0),
+            1e-12,
+            "free-pair receptance",
+        );
+        let mob = force_h(&r, FrfKind::Mobility, &[0], hz);
+        assert_complex(mob[0], c64::new(0.0, -1.0 / w), 1e-12, "free-pair mobility");
+    }
+}
+
+#[test]
+fn high_frequency_limits_of_the_direct_path() {
+    // quarter-car (non-classical): accelerance → M⁻¹ + iM⁻¹CM⁻¹/Ω + O(Ω⁻²);
+    // body: 1/ms = 0.004 (was 0.0 at 1e80 Hz), wheel: −i·cs/(ms·mu·Ω).
+    let r = run(Model::from_path(&model_path("quarter-car.toml")).unwrap());
+    assert_eq!(r.damping.class, DampingClass::NonClassical);
+    let p = |n: &str| r.model.parameter_values()[r.model.parameter_index(n).unwrap()];
+    let (ms, mu, cs) = (p("ms"), p("mu"), p("cs"));
+    for hz in [1e80, 1e160, 1e250] {
+        let w = 2.0 * PI * hz;
+        let acc = force_h(&r, FrfKind::Accelerance, &[0, 1], hz);
+        assert_complex(
+            acc[0],
+            c64::new(1.0 / ms, 0.0),
+            1e-12,
+            &format!("body at {hz:e} Hz"),
+        );
+        assert_complex(
+            acc[1],
+            c64::new(0.0, -cs / (ms * mu * w)),
+            1e-12,
+            &format!("wheel at {hz:e} Hz"),
+        );
+    }
+    let w = 2.0 * PI * 1e100;
+    let rec = force_h(&r, FrfKind::Receptance, &[0], 1e100);
+    assert_complex(
+        rec[0],
+        c64::new(-1.0 / (ms * w * w), 0.0),
+        1e-12,
+        "body receptance at 1e100 Hz",
+    );
+}
+
+#[test]
+fn a_frequency_whose_omega_overflows_is_refused() {
+    let e = beatlab::frf::frequency_grid(1.0, 1e308, 3, Spacing::Linear).unwrap_err();
+    assert!(e.to_string().contains("freq"), "{e}");
+    assert!(beatlab::frf::frequency_grid(1.0, 2.8e307, 3, Spacing::Linear).is_ok());
+}

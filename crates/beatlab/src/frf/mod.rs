@@ -3,7 +3,11 @@
 //! transmissibility of a prescribed base motion.
 //!
 //! Contract:
-//! - frequencies are in Hz (Ω = 2πf rad/s), ≥ 0 and finite;
+//! - frequencies are in Hz (Ω = 2πf rad/s), ≥ 0 and finite, Ω finite too;
+//!   H is evaluated with the dynamic stiffness scaled by a power of two
+//!   near 1/Ω² (`scaled`), so it does not overflow where it is finite (the
+//!   accelerance tends to M⁻¹ as f → ∞) and is unchanged, bit for bit,
+//!   where the unscaled evaluation did not overflow;
 //! - a force input is a unit harmonic generalised force (N, or N·m for an
 //!   angle) on one coordinate, a base input a unit harmonic motion of one
 //!   of the model's `inputs` (m or rad); H is the complex amplitude of each
@@ -25,6 +29,7 @@
 pub mod extrema;
 mod names;
 mod response;
+mod scaled;
 mod summary;
 mod zero_limit;
 
@@ -51,7 +56,8 @@ pub const MAX_FREQUENCIES: usize = 10_000_000;
 ///
 /// # Errors
 /// [`ModelError::OutOfRange`] (field `freq`) unless 0 ≤ start < stop, both
-/// finite (start > 0 for log spacing) and 2 ≤ count ≤ [`MAX_FREQUENCIES`].
+/// finite with a finite Ω = 2π·stop (start > 0 for log spacing) and
+/// 2 ≤ count ≤ [`MAX_FREQUENCIES`].
 pub fn frequency_grid(
     start_hz: f64,
     stop_hz: f64,
@@ -71,6 +77,14 @@ pub fn frequency_grid(
         return Err(bad(
             "START:STOP:COUNT with 0 ≤ START < STOP, finite, in Hz".into()
         ));
+    }
+    // Ω = 2πf must be finite (H itself is then evaluated without overflow:
+    // `scaled`).
+    if !(2.0 * std::f64::consts::PI * stop_hz).is_finite() {
+        return Err(bad(format!(
+            "frequencies up to {:e} Hz (Ω = 2πf must be a finite double)",
+            f64::MAX / (2.0 * std::f64::consts::PI)
+        )));
     }
     if log && start_hz <= 0.0 {
         return Err(bad("a log-spaced grid needs START > 0".into()));
@@ -294,10 +308,10 @@ impl Frf {
 
     /// H of every output at `f_hz` into `out`.
     pub fn eval(&self, f_hz: f64, out: &mut [c64]) {
-        let w = 2.0 * std::f64::consts::PI * f_hz;
+        let om = scaled::Omega::new(f_hz);
         match &self.engine {
-            Engine::Modal(m) => m.eval(w, self.kind, out),
-            Engine::Direct(d) => d.eval(w, self.kind, out),
+            Engine::Modal(m) => m.eval(om, self.kind, out),
+            Engine::Direct(d) => d.eval(om, self.kind, out),
         }
     }
 

@@ -15,6 +15,7 @@
 //! of the denominator is cancelled against the kind's iΩ or −Ω² first, so
 //! mobility and accelerance at 0 Hz take their limits.
 
+use super::scaled::Omega;
 use super::zero_limit::ZeroLimit;
 use crate::linalg::Matrix;
 use faer::c64;
@@ -50,12 +51,12 @@ impl FrfKind {
         }
     }
 
-    /// (iΩ)^p with p = 0, 1, 2.
-    fn factor(self, w: f64) -> c64 {
+    /// (iΩₛ)^p = (iΩ)^p·2^(−p·b) with p = 0, 1, 2 ([`Omega`]).
+    fn scaled_factor(self, om: Omega) -> c64 {
         match self {
             Self::Receptance => c64::new(1.0, 0.0),
-            Self::Mobility => c64::new(0.0, w),
-            Self::Accelerance => c64::new(-w * w, 0.0),
+            Self::Mobility => c64::new(0.0, om.ws),
+            Self::Accelerance => c64::new(-om.ws * om.ws, 0.0),
         }
     }
 }
@@ -75,6 +76,17 @@ pub(super) fn divide(a: c64, b: c64) -> c64 {
         };
     }
     a / b
+}
+
+/// a·b, where a zero coefficient b gives (a signed) zero even when the power
+/// of Ω in a has overflowed: the term is absent, not ∞·0 (the force input's
+/// −Ω²·f2 with f2 = 0 beyond 1.3e154 Hz).
+fn times(a: f64, b: f64) -> f64 {
+    if b == 0.0 {
+        a.signum() * b
+    } else {
+        a * b
+    }
 }
 
 /// Replaces NaN parts (∞ − ∞ of two infinite terms) by +∞.
@@ -103,55 +115,67 @@ pub(super) struct Modal {
 }
 
 impl Modal {
-    /// H_j(Ω) of every output into `out`.
-    pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
+    /// H_j(Ω) of every output into `out`, each term scaled as [`Omega`]
+    /// says (numerator and denominator by the same power of two).
+    pub fn eval(&self, om: Omega, kind: FrfKind, out: &mut [c64]) {
         out.iter_mut().for_each(|o| *o = c64::new(0.0, 0.0));
+        let w = om.w;
+        let p = kind.power() as i32;
+        let i = c64::new(0.0, 1.0);
         for r in 0..self.omega2.len() {
-            let force = self.f0[r] + c64::new(-w * w * self.f2[r], w * self.f1[r]);
+            // φ_rᵀF·2^(−e·b).
+            let force = |e: i32| {
+                c64::new(om.scale(self.f0[r].re, e), om.scale(self.f0[r].im, e))
+                    + c64::new(
+                        times(-om.pow(2, e), self.f2[r]),
+                        times(om.pow(1, e), self.f1[r]),
+                    )
+            };
+            // (−Ω + i·c_r)·2^(−b).
+            let lag = c64::new(-om.ws, om.scale(self.c[r], 1));
             let (num, den) = if self.omega2[r] == 0.0 && self.base {
                 // F = Ω·G with G = i·f1 − Ω·f2; den = Ω(ic_r − Ω) (or −Ω²).
-                let g = c64::new(-w * self.f2[r], self.f1[r]);
-                let i = c64::new(0.0, 1.0);
-                let kind_g = match kind {
-                    FrfKind::Receptance => g,
-                    FrfKind::Mobility => g * c64::new(0.0, w),
-                    FrfKind::Accelerance => g * (-w * w),
-                };
+                let g =
+                    |e: i32| c64::new(times(-om.pow(1, e), self.f2[r]), om.scale(self.f1[r], e));
                 if self.c[r] == 0.0 {
                     // den = −Ω²: one more Ω to cancel.
                     match kind {
-                        FrfKind::Receptance => (g, c64::new(-w, 0.0)),
-                        FrfKind::Mobility => (g * (-i), c64::new(1.0, 0.0)),
-                        FrfKind::Accelerance => (g * w, c64::new(1.0, 0.0)),
+                        FrfKind::Receptance => (g(1), c64::new(-om.ws, 0.0)),
+                        FrfKind::Mobility => (g(0) * (-i), c64::new(1.0, 0.0)),
+                        FrfKind::Accelerance => (g(0) * w, c64::new(1.0, 0.0)),
                     }
                 } else {
-                    (kind_g, c64::new(-w, self.c[r]))
+                    let kind_g = match kind {
+                        FrfKind::Receptance => g(1),
+                        FrfKind::Mobility => g(0) * c64::new(0.0, om.ws),
+                        FrfKind::Accelerance => g(0) * (-om.pow(2, 1)),
+                    };
+                    (kind_g, lag)
                 }
             } else if self.omega2[r] == 0.0 {
                 // A rigid-body mode: den = −Ω² + iΩc_r = Ω(ic_r − Ω), and
                 // the kind's factor (1, iΩ, −Ω²) cancels powers of Ω first.
                 let one = c64::new(1.0, 0.0);
-                let i = c64::new(0.0, 1.0);
                 if self.c[r] == 0.0 {
                     match kind {
-                        FrfKind::Receptance => (force, c64::new(-w * w, 0.0)),
-                        FrfKind::Mobility => (force * i, c64::new(-w, 0.0)),
-                        FrfKind::Accelerance => (force, one),
+                        FrfKind::Receptance => (force(2), c64::new(-om.ws * om.ws, 0.0)),
+                        FrfKind::Mobility => (force(1) * i, c64::new(-om.ws, 0.0)),
+                        FrfKind::Accelerance => (force(0), one),
                     }
                 } else {
-                    let d = c64::new(-w, self.c[r]);
                     match kind {
-                        FrfKind::Receptance => (force, d * w),
-                        FrfKind::Mobility => (force * i, d),
-                        FrfKind::Accelerance => (force * (-w), d),
+                        FrfKind::Receptance => (force(2), lag * om.ws),
+                        FrfKind::Mobility => (force(1) * i, lag),
+                        FrfKind::Accelerance => (force(0) * (-om.ws), lag),
                     }
                 }
             } else {
+                // Scaled by 2^(−2b): ω_r²(1 + iη)σ − Ωₛ² + iΩc_rσ.
                 let den = c64::new(
-                    self.omega2[r] - w * w,
-                    self.omega2[r] * self.eta + w * self.c[r],
+                    om.scale(self.omega2[r], 2) - om.ws * om.ws,
+                    om.scale(self.omega2[r] * self.eta, 2) + om.pow(1, 2) * self.c[r],
                 );
-                (force * kind.factor(w), den)
+                (force(2 - p) * kind.scaled_factor(om), den)
             };
             for (o, phi) in out.iter_mut().zip(&self.outputs) {
                 *o += divide(num * phi[r], den);
@@ -180,26 +204,37 @@ pub(super) struct Direct {
 impl Direct {
     /// H_j(Ω) of every output into `out` (∞ where the matrix is singular;
     /// at 0 Hz with rigid-body modes the limits of [`ZeroLimit`]).
-    pub fn eval(&self, w: f64, kind: FrfKind, out: &mut [c64]) {
-        if let (0.0, Some(z)) = (w, &self.zero) {
+    ///
+    /// Solves (σZ)·Y = 2^(−(2−p)b)·F with the scaled dynamic stiffness σZ
+    /// ([`Omega`]); then H = Y·(iΩₛ)ᵖ.
+    pub fn eval(&self, om: Omega, kind: FrfKind, out: &mut [c64]) {
+        if let (0.0, Some(z)) = (om.w, &self.zero) {
             return z.eval(kind.power(), out);
         }
         let n = self.m.dim();
+        let w2 = om.ws * om.ws;
         let mut a = vec![c64::new(0.0, 0.0); n * n];
         for i in 0..n {
             for j in 0..n {
                 let kij = self.k[(i, j)];
                 a[i * n + j] = c64::new(
-                    kij - w * w * self.m[(i, j)],
-                    kij * self.eta + w * self.c[(i, j)],
+                    om.scale(kij, 2) - w2 * self.m[(i, j)],
+                    om.scale(kij * self.eta, 2) + om.pow(1, 2) * self.c[(i, j)],
                 );
             }
         }
+        let e = 2 - kind.power() as i32;
         let mut x: Vec<c64> = (0..n)
-            .map(|i| self.f0[i] + c64::new(-w * w * self.f2[i], w * self.f1[i]))
+            .map(|i| {
+                c64::new(om.scale(self.f0[i].re, e), om.scale(self.f0[i].im, e))
+                    + c64::new(
+                        times(-om.pow(2, e), self.f2[i]),
+                        times(om.pow(1, e), self.f1[i]),
+                    )
+            })
             .collect();
         let solved = solve(&mut a, n, &mut x);
-        let factor = kind.factor(w);
+        let factor = kind.scaled_factor(om);
         for (o, &j) in out.iter_mut().zip(&self.outputs) {
             *o = if solved {
                 no_nan(x[j] * factor)
