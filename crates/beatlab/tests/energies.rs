@@ -301,6 +301,7 @@ fn nonlinear(model: &Model, x0: &[f64], duration: f64, dt: f64, rtol: f64) -> Si
         grid: TimeGrid::new(duration, dt, x0.len()).unwrap(),
         method: Method::Rk45(Rk45Options {
             control: StepControl::adaptive(rtol, 1e-14).unwrap(),
+            ..Default::default()
         }),
         window: Window::Hann,
     };
@@ -427,4 +428,49 @@ fn folding_the_parameters_shortens_the_double_pendulums_tapes() {
         e.tape_lengths(&model.parameter_values()),
         [39, 55, 41, 34, 23]
     );
+}
+
+// ---- issue 24 (item 17): a globalised equilibrium solve; sqrt(x'^4) ----
+
+#[test]
+fn a_flat_potential_is_solved_from_far_away() {
+    // U = k·ln(cosh x): ∂U = k·tanh x, ∂²U = k/cosh²x, which is exactly 0
+    // in doubles at x = 30 (1 − tanh²30 rounds to 0). The minimum is x* = 0
+    // with ω² = k/m. It used to give up "after 1 iterations".
+    for guess in ["30", "-30", "200", "3"] {
+        let text = format!(
+            "coordinates = [\"x\"]\nkinetic = \"1/2*m*x'^2\"\npotential = \"k*ln(cosh(x))\"\nequilibrium = \"solve\"\nequilibrium_guess = {{ x = {guess} }}\n[parameters]\nm = 2\nk = 300\n"
+        );
+        let model = Model::from_toml(&text).unwrap_or_else(|e| panic!("guess {guess}: {e}"));
+        let x = model.equilibrium().unwrap().unwrap()[0];
+        assert!(x.abs() < 1e-12, "guess {guess}: x* = {x:e}");
+        assert_rel(
+            omegas(&model)[0],
+            (300.0f64 / 2.0).sqrt(),
+            1e-12,
+            "ω = √(k/m)",
+        );
+    }
+}
+
+#[test]
+fn sqrt_of_a_fourth_power_of_a_velocity_is_quadratic() {
+    // sqrt(x'^4) = x'^2 for real x': T = m·sqrt(x'^4)/2 is ½·m·x'², so
+    // ω = √(k/m). It used to be refused as "a gyroscopic term".
+    for kinetic in ["1/2*m*sqrt(x'^4)", "1/2*m*(x'^4)^0.5"] {
+        let text = format!(
+            "coordinates = [\"x\"]\nkinetic = \"{kinetic}\"\npotential = \"1/2*k*x^2\"\n[parameters]\nm = 2\nk = 300\n"
+        );
+        let model = Model::from_toml(&text).unwrap_or_else(|e| panic!("{kinetic}: {e}"));
+        assert_rel(omegas(&model)[0], (300.0f64 / 2.0).sqrt(), 1e-14, kinetic);
+    }
+    // sqrt(x'^2) = |x'| is not quadratic: refused, and not as gyroscopic.
+    let text = "coordinates = [\"x\"]\nkinetic = \"1/2*m*sqrt(x'^2)\"\npotential = \"1/2*k*x^2\"\n[parameters]\nm = 2\nk = 300\n";
+    let e = Model::from_toml(text).unwrap_err().to_string();
+    assert!(!e.contains("gyroscopic"), "{e}");
+    assert!(e.contains("kinetic"), "{e}");
+    // A real linear term is still named gyroscopic.
+    let text = "coordinates = [\"x\"]\nkinetic = \"1/2*m*x'^2 + m*x*x'\"\npotential = \"1/2*k*x^2\"\n[parameters]\nm = 2\nk = 300\n";
+    let e = Model::from_toml(text).unwrap_err().to_string();
+    assert!(e.contains("gyroscopic"), "{e}");
 }

@@ -5,7 +5,9 @@
 //! graph, exactly, by three facts:
 //!
 //! 1. T(q, 0) = 0 — no term without a velocity;
-//! 2. ∂T/∂q̇ᵢ (q, 0) = 0 for every i — no term linear in a velocity (gyroscopic);
+//! 2. ∂T/∂q̇ᵢ (q, 0) = 0 for every i — no term linear in a velocity
+//!    (gyroscopic; a derivative that is 0/0 at rest, as of √(q̇²) = |q̇|, is
+//!    refused as not differentiable there, not as gyroscopic);
 //! 3. Mᵢⱼ = ∂²T/∂q̇ᵢ∂q̇ⱼ does not depend on any velocity — no term of
 //!    order three or more.
 //!
@@ -213,10 +215,20 @@ fn check_quadratic(
     for (i, name) in coordinates.iter().enumerate() {
         let pi = g.derivative(t, p + n + i);
         let p0 = at_rest(g, pi);
-        if g.as_const(p0) != Some(0.0) {
-            return Err(refuse(format!(
-                "it has a term linear in {name}' (a gyroscopic term, which beatlab does not handle yet)"
-            )));
+        match g.as_const(p0) {
+            Some(0.0) => {}
+            // 0/0 at rest, as for sqrt(x'^2) = |x'|: not a gyroscopic term,
+            // but a function of the velocities with no derivative at rest.
+            _ if g.has_undefined(p0) => {
+                return Err(refuse(format!(
+                    "its derivative in {name}' is 0/0 at rest ({name}' = 0), so it is not a polynomial of degree 2 in the velocities there (sqrt({name}'^2) = |{name}'| is not quadratic; write {name}'^2 for sqrt({name}'^4))"
+                )))
+            }
+            _ => {
+                return Err(refuse(format!(
+                    "it has a term linear in {name}' (a gyroscopic term, which beatlab does not handle yet)"
+                )))
+            }
         }
         for (j, other) in coordinates.iter().enumerate().skip(i) {
             let mij = g.derivative(pi, p + n + j);

@@ -15,7 +15,13 @@
 //! `"solve"` minimises U from the guess (default 0) by Newton's method with
 //! Levenberg–Marquardt damping: the step solves (H + λI) δ = −g, with λ = 0
 //! while H is positive definite and the step lowers U or ‖g‖, and λ raised
-//! tenfold (from 10⁻¹²·max|Hᵢᵢ|) when it is not. Near a minimum with
+//! tenfold (from 10⁻¹²·max|Hᵢᵢ|) when it is not, until a step is accepted
+//! or no longer changes q — not a fixed number of times, since far out on a
+//! flat potential H can round to 0 (k·ln cosh x at x = 30: ∂²U =
+//! k(1 − tanh²x) = 0 in doubles) and λ must then rise from 10⁻³²⁰ to the
+//! size of ‖∇U‖/|q| before a step of the size of q is taken (the steps are
+//! then those of steepest descent, λ⁻¹∇U, until H is positive definite
+//! and trustworthy again). Near a minimum with
 //! positive definite H the iteration is Newton's and converges
 //! quadratically; it stops when the point passes the same check as a given
 //! one (then up to three more Newton steps polish q* while they lower
@@ -33,6 +39,10 @@ use crate::symbolic::Work;
 
 /// Newton iterations before `"solve"` gives up.
 pub const MAX_ITERATIONS: usize = 200;
+
+/// Tenfold raises of λ within one iteration at most (10⁻³²⁴ to 10³⁰⁸ is
+/// 632 of them; λ stops rising earlier when the step no longer moves q).
+const MAX_DAMPING_RAISES: usize = 700;
 
 /// ∇U, its magnitudes, ∇²U (full, row-major), M (full) and U at one point.
 #[derive(Debug, Clone)]
@@ -132,7 +142,7 @@ pub(super) fn check(
 /// gradient from far away leaves an error of ε·|start|).
 fn polish(d: &Derived, params: &[f64], mut q: Vec<f64>, mut s: Statics, k_el: &[f64]) -> Vec<f64> {
     let n = d.n;
-    let norm = |g: &[f64]| g.iter().map(|x| x * x).sum::<f64>();
+    let norm = gradient_norm;
     let (mut l, mut step) = (vec![0.0; n * n], vec![0.0; n]);
     for _ in 0..POLISH_STEPS {
         if norm(&s.gradient) == 0.0 || !cholesky(&s.hessian, n, &mut l) {
@@ -151,6 +161,17 @@ fn polish(d: &Derived, params: &[f64], mut q: Vec<f64>, mut s: Statics, k_el: &[
         s = t;
     }
     q
+}
+
+/// ‖g‖₂ without underflow (scaled by max|gᵢ|): near q* a gradient of
+/// 1e-173 squares to 0, and a step from it to 0 must still count as lowering
+/// ‖g‖.
+fn gradient_norm(g: &[f64]) -> f64 {
+    let top = g.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if top == 0.0 || !top.is_finite() {
+        return top;
+    }
+    top * g.iter().map(|x| (x / top).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Newton steps after acceptance ([`polish`]).
@@ -195,9 +216,15 @@ pub(super) fn solve(
             .fold(0.0f64, f64::max)
             .max(f64::MIN_POSITIVE);
         let floor = 1e-12 * scale;
-        let norm = |g: &[f64]| g.iter().map(|x| x * x).sum::<f64>();
+        let norm = gradient_norm;
         let mut accepted = false;
-        for _ in 0..64 {
+        // λ rises tenfold until a step is accepted or no longer moves q
+        // (module docs): from the floor that can take hundreds of raises
+        // when H rounds to 0, so the count only guards against a loop.
+        for _ in 0..MAX_DAMPING_RAISES {
+            if !lambda.is_finite() {
+                break;
+            }
             a.copy_from_slice(&s.hessian);
             for i in 0..n {
                 a[i * n + i] += lambda;
@@ -208,6 +235,9 @@ pub(super) fn solve(
                 }
                 cholesky_solve(&l, n, &mut step);
                 let trial: Vec<f64> = q.iter().zip(&step).map(|(x, dx)| x + dx).collect();
+                if trial == q {
+                    break; // the step no longer changes q: no progress possible
+                }
                 let t = statics(d, params, &trial, k_el);
                 let finite = t.potential.is_finite() && t.gradient.iter().all(|g| g.is_finite());
                 if finite && (t.potential < s.potential || norm(&t.gradient) < norm(&s.gradient)) {

@@ -217,6 +217,28 @@ impl Graph {
         vars
     }
 
+    /// Whether a constant that is not finite (a 0/0 or x/0 folded while
+    /// substituting, e.g. √(q̇²)'s derivative at q̇ = 0) is part of `id`.
+    pub fn has_undefined(&self, id: Id) -> bool {
+        let mut seen = vec![false; id.index() + 1];
+        let mut stack = vec![id];
+        while let Some(x) = stack.pop() {
+            if std::mem::replace(&mut seen[x.index()], true) {
+                continue;
+            }
+            match self.node(x) {
+                Node::Const(v) if !v.is_finite() => return true,
+                Node::Const(_) | Node::Var(_) => {}
+                Node::Neg(a) | Node::PowI(a, _) | Node::Call(_, a) => stack.push(a),
+                Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) | Node::Pow(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+            }
+        }
+        false
+    }
+
     /// Whether `id` depends on any variable in `vars`.
     pub fn depends_on_any(&self, id: Id, vars: impl IntoIterator<Item = usize>) -> bool {
         let used = self.variables(id);

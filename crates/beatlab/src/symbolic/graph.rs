@@ -275,10 +275,18 @@ impl Graph {
     }
 
     /// aᵇ: an integer constant b (|b| ≤ 64) gives [`Graph::powi`].
+    /// (x^k)^y with k even and k·y an even integer is x^(k·y) (both sides
+    /// are |x|^(k·y)), so `(x'^4)^0.5` is x'^2.
     pub fn pow(&mut self, a: Id, b: Id) -> Id {
         if let Some(y) = self.as_const(b) {
             if y == y.trunc() && y.abs() <= MAX_INTEGER_POWER {
                 return self.powi(a, y as i32);
+            }
+            if let Node::PowI(x, k) = self.node(a) {
+                let p = f64::from(k) * y;
+                if k % 2 == 0 && p == p.trunc() && p % 2.0 == 0.0 && p.abs() <= MAX_INTEGER_POWER {
+                    return self.powi(x, p as i32);
+                }
             }
             if let Some(x) = self.as_const(a) {
                 return self.constant(x.powf(y));
@@ -291,9 +299,17 @@ impl Graph {
     }
 
     /// f(a).
+    ///
+    /// √(x^k) with k a multiple of 4 is x^(k/2) (x^(k/2) ≥ 0), so
+    /// `sqrt(x'^4)` is the quadratic x'^2.
     pub fn call(&mut self, f: Func, a: Id) -> Id {
         if let Some(x) = self.as_const(a) {
             return self.constant(f.apply(x));
+        }
+        if let (Func::Sqrt, Node::PowI(x, k)) = (f, self.node(a)) {
+            if k > 0 && k % 4 == 0 {
+                return self.powi(x, k / 2);
+            }
         }
         self.intern(Node::Call(f, a))
     }

@@ -6,7 +6,8 @@
 //! [`Graph`]: an arena of nodes in which every node is built once (hash
 //! consing), so common subexpressions are shared, and every constructor
 //! simplifies what it can prove exactly (constant folding, x + 0, x·1, x·0,
-//! −(−x), x − x, (xᵃ)ᵇ for integer a, b). Node ids grow with construction,
+//! −(−x), x − x, (xᵃ)ᵇ for integer a, b, and √(x⁴ᵏ) = x²ᵏ, (xᵃ)ᵇ = xᵃᵇ
+//! for even a and even integer ab). Node ids grow with construction,
 //! so the arena is always in topological order.
 //!
 //! [`Graph::derivative`] applies the rules of calculus to the graph (chain,
