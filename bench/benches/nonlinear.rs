@@ -33,6 +33,7 @@ fn spec() -> SimulationSpec {
                 rtol: 1e-11,
                 atol: 1e-13,
             },
+            ..Default::default()
         }),
         window: Window::Hann,
     }

@@ -43,6 +43,7 @@ fn rk45_rtol_1e10_1e5(bencher: divan::Bencher) {
             rtol: 1e-10,
             atol: 1e-13,
         },
+        ..Default::default()
     };
     bencher.bench(|| {
         simulate(

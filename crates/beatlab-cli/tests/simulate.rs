@@ -222,3 +222,180 @@ fn files_are_replaced_together_or_not_at_all() {
         .unwrap()
         .starts_with("t,x1,x2,"));
 }
+
+// ---- issue 24: aliasing (item 4) and the rk45 work bound (item 8) ----
+
+#[test]
+fn a_natural_frequency_above_nyquist_withholds_the_peak_comparison() {
+    // Δt = 0.1 s: f_N = 5 Hz < f2 = 5.7108 Hz, which appears at
+    // 10 − 5.7108 = 4.2892 Hz. That alias used to be matched to f1 (45 %
+    // "error") and its a-over-v phase reported as −90°.
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(dir.path(), &["--duration", "100", "--dt", "0.1", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning") && err.contains("Nyquist") && err.contains("f2"),
+        "{err}"
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let ny = &v["nyquist"];
+    assert_eq!(ny["nyquist_hz"], 5.0);
+    assert_eq!(ny["peaks_and_phases"], "withheld");
+    let above = ny["at_or_above_nyquist"].as_array().unwrap();
+    assert_eq!(above.len(), 1, "{above:?}");
+    assert_eq!(above[0]["mode"], 2);
+    let f2 = above[0]["frequency_hz"].as_f64().unwrap();
+    let alias = above[0]["alias_hz"].as_f64().unwrap();
+    assert!(
+        (alias - (10.0 - f2)).abs() < 1e-12,
+        "{alias} vs {}",
+        10.0 - f2
+    );
+    assert!(v["spectrum_peaks"].as_array().unwrap().is_empty());
+    assert!(v["phase_lead_acc_vs_vel_deg"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(Value::is_null));
+    // The text says so too, and prints no comparison.
+    let text = run(dir.path(), &["--duration", "100", "--dt", "0.1"]);
+    let stdout = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        stdout.contains("Nyquist") && !stdout.contains("relative error"),
+        "{stdout}"
+    );
+    // Resolved (Δt = 0.05 s, f_N = 10 Hz): compared as before.
+    let ok = run(dir.path(), &["--duration", "100", "--dt", "0.05", "--json"]);
+    assert!(String::from_utf8_lossy(&ok.stderr).is_empty());
+    let v: Value = serde_json::from_slice(&ok.stdout).unwrap();
+    assert_eq!(v["nyquist"]["peaks_and_phases"], "made");
+    assert!(!v["spectrum_peaks"].as_array().unwrap().is_empty());
+}
+
+/// `simulate` with a time limit, so that a run without a work bound fails
+/// instead of hanging.
+fn run_within(dir: &std::path::Path, args: &[&str], secs: u64) -> std::process::Output {
+    Command::cargo_bin("beatlab")
+        .unwrap()
+        .arg("simulate")
+        .arg("--out")
+        .arg(dir)
+        .args(args)
+        .timeout(std::time::Duration::from_secs(secs))
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn an_rk45_run_beyond_the_step_limit_is_refused_before_it_starts() {
+    // ω₁ = 2.40 rad/s over 10¹² s: at least ~10¹² steps. It used to run
+    // forever (1001 samples pass the sample cap).
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("o");
+    let started = std::time::Instant::now();
+    let pendulum = format!(
+        "{}/../../models/double-pendulum.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = run_within(
+        &out_dir,
+        &[
+            &pendulum,
+            "--nonlinear",
+            "--x0",
+            "0.1,0",
+            "--duration",
+            "1e12",
+            "--dt",
+            "1e9",
+        ],
+        60,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("max_steps = 10000000") && err.contains("--max-steps"),
+        "{err}"
+    );
+    assert!(started.elapsed().as_secs() < 20, "not refused up front");
+    assert!(!out_dir.exists(), "nothing written");
+    // The linear free run too (exact is unaffected: it takes no steps).
+    let out = run_within(
+        &out_dir,
+        &["--method", "rk45", "--duration", "1e12", "--dt", "1e9"],
+        60,
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = run_within(&out_dir, &["--duration", "1e12", "--dt", "1e9"], 60);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_forced_rk45_run_stops_at_the_step_limit() {
+    // A forced run has no estimate up front (a slow load need not excite
+    // the natural frequencies): it is stopped by the count.
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("o");
+    let out = run_within(
+        &out_dir,
+        &[
+            "--force",
+            "x1=10*sin(2*pi*3*t)",
+            "--duration",
+            "1e9",
+            "--dt",
+            "1e6",
+            "--max-steps",
+            "20000",
+        ],
+        60,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("max_steps = 20000") && err.contains("reached t ="),
+        "{err}"
+    );
+    assert!(!out_dir.exists());
+    // Within the limit it runs (10 s need some 10⁴ steps).
+    let out = run_within(
+        &out_dir,
+        &[
+            "--force",
+            "x1=10*sin(2*pi*3*t)",
+            "--duration",
+            "10",
+            "--max-steps",
+            "1000000",
+            "--json",
+        ],
+        60,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let attempts =
+        v["stats"]["steps"].as_u64().unwrap() + v["stats"]["rejected_steps"].as_u64().unwrap();
+    assert!(attempts < 1_000_000, "{attempts}");
+    // --max-steps belongs to rk45.
+    let out = run_within(&out_dir, &["--method", "verlet", "--max-steps", "10"], 60);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--max-steps"));
+}

@@ -22,6 +22,7 @@ use common::damped::SDOF;
 fn rk45(rtol: f64) -> Method {
     Method::Rk45(Rk45Options {
         control: StepControl::adaptive(rtol, 1e-14).unwrap(),
+        ..Default::default()
     })
 }
 

@@ -55,6 +55,7 @@ fn dormand_prince_is_fifth_order() {
         .map(|&substeps| {
             let opts = Rk45Options {
                 control: StepControl::Fixed { substeps },
+                ..Default::default()
             };
             let (tr, _) = simulate(&s, &m, Method::Rk45(opts), &X0, &V0, grid).unwrap();
             tr.max_relative_error(&exact)
@@ -78,6 +79,7 @@ fn adaptive_rk45_meets_its_tolerance() {
                 rtol,
                 atol: rtol * 1e-3,
             },
+            ..Default::default()
         };
         let (tr, stats) = simulate(&s, &m, Method::Rk45(opts), &X0, &V0, grid).unwrap();
         let err = tr.max_relative_error(&exact);
@@ -303,9 +305,18 @@ fn step_tolerances_are_validated_in_one_place() {
     let d = LinearDynamics::new(&s).unwrap();
     let grid = TimeGrid::new(0.1, 1e-3, 2).unwrap();
     let run = |control| {
-        integrate(&d, Method::Rk45(Rk45Options { control }), &X0, &V0, grid)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        integrate(
+            &d,
+            Method::Rk45(Rk45Options {
+                control,
+                ..Default::default()
+            }),
+            &X0,
+            &V0,
+            grid,
+        )
+        .map(|_| ())
+        .map_err(|e| e.to_string())
     };
     let bad = StepControl::Adaptive {
         rtol: 2.0,
@@ -357,4 +368,86 @@ fn beat_envelope_bounds_and_touches_a_two_mode_response() {
             );
         }
     }
+}
+
+// ---- issue 24 (item 8): the rk45 work bound ----
+
+/// A paper run of `duration` s with `control` and at most `max_steps`
+/// steps: the steps attempted, or the error.
+fn paper_run(
+    control: StepControl,
+    max_steps: usize,
+    duration: f64,
+    x0: [f64; 2],
+) -> Result<usize, beatlab::Error> {
+    use beatlab::simulation::{Simulation, SimulationSpec};
+    let (s, m) = paper();
+    let spec = SimulationSpec {
+        x0: x0.to_vec(),
+        v0: V0.to_vec(),
+        grid: TimeGrid::new(duration, 1e-2, 2).unwrap(),
+        method: Method::Rk45(Rk45Options {
+            control,
+            max_steps,
+            progress: None,
+        }),
+        window: Window::Hann,
+    };
+    Simulation::run("paper", &s, &m, &spec)
+        .map(|r| r.summary.stats.steps + r.summary.stats.rejected_steps)
+}
+
+#[test]
+fn the_step_estimate_never_refuses_a_run_that_fits() {
+    // Run once without a limit, then with the limit set to exactly the
+    // steps it took: the estimate made before the run must not exceed them
+    // (it is a lower bound), and one step less is refused by the count.
+    for rtol in [1e-6, 1e-8, 1e-10, 1e-12] {
+        for x0 in [[0.01, 0.0], [0.0, 0.01], [1.0, -2.0], [1e-6, 0.0]] {
+            let control = StepControl::adaptive(rtol, 1e-13).unwrap();
+            let taken = paper_run(control, usize::MAX, 20.0, x0).unwrap();
+            assert_eq!(paper_run(control, taken, 20.0, x0).unwrap(), taken);
+            let e = paper_run(control, taken - 1, 20.0, x0)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("reached t ="), "rtol {rtol}, x0 {x0:?}: {e}");
+        }
+    }
+}
+
+#[test]
+fn an_impossible_run_is_refused_before_it_starts() {
+    // 10¹² s of the paper's 2.97 Hz mode is ~2·10¹³ radians: at least
+    // 10¹⁴ steps at rtol 1e-10 (1001 samples pass the sample cap).
+    use beatlab::simulation::{Simulation, SimulationSpec};
+    let (s, m) = paper();
+    let started = std::time::Instant::now();
+    let spec = SimulationSpec {
+        x0: X0.to_vec(),
+        v0: V0.to_vec(),
+        grid: TimeGrid::new(1e12, 1e9, 2).unwrap(),
+        method: Method::Rk45(Rk45Options::default()),
+        window: Window::Hann,
+    };
+    let e = Simulation::run("paper", &s, &m, &spec)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("max_steps = 10000000") && e.contains("needs at least"),
+        "{e}"
+    );
+    assert!(started.elapsed().as_secs_f64() < 5.0);
+    // Fixed steps are counted exactly before the run: 1000 intervals of 10⁵.
+    let spec = SimulationSpec {
+        method: Method::Rk45(Rk45Options {
+            control: StepControl::Fixed { substeps: 100_000 },
+            max_steps: 1000 * 100_000 - 1,
+            progress: None,
+        }),
+        ..spec
+    };
+    let e = Simulation::run("paper", &s, &m, &spec)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("1e8 steps"), "{e}");
 }

@@ -91,7 +91,10 @@ impl SimulationRequest {
                 let control =
                     StepControl::adaptive(self.rtol.unwrap_or(rtol), self.atol.unwrap_or(atol))
                         .map_err(error)?;
-                Method::Rk45(Rk45Options { control })
+                Method::Rk45(Rk45Options {
+                    control,
+                    ..Default::default()
+                })
             }
             other => {
                 return Err(bad(format!(

@@ -102,6 +102,17 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "A", allow_hyphen_values = true)]
     pub atol: Option<f64>,
 
+    /// The most steps rk45 may attempt (accepted and rejected); default
+    /// 10000000. A run that cannot finish within it is refused, before it
+    /// starts when its frequencies show that.
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<usize>,
+
+    /// No progress bar (otherwise drawn on stderr, when it is a terminal,
+    /// for rk45 runs lasting over a second).
+    #[arg(long)]
+    pub quiet: bool,
+
     /// Window applied before the FFT.
     #[arg(long, value_enum, default_value_t = WindowArg::Hann)]
     pub window: WindowArg,

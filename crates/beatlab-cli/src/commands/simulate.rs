@@ -2,18 +2,23 @@
 
 use super::{flagged, load_model};
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
+use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
 use beatlab::damping::Damping;
 use beatlab::export::{write_response_csv, write_spectrum_csv};
-use beatlab::integrate::{Method, Rk45Options, StepControl};
+use beatlab::integrate::{Method, Progress, Rk45Options, StepControl, DEFAULT_MAX_STEPS};
 use beatlab::loads::Loads;
 use beatlab::modal::ModalAnalysis;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
+use beatlab::spectrum::nyquist::NyquistCheck;
 use beatlab::spectrum::Window;
 use beatlab::units::{parse_quantity, Dimension};
-use std::io::Write;
+use std::io::{IsTerminal, Write};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let model = load_model(&args.model)?;
@@ -25,16 +30,23 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     if args.nonlinear && loaded {
         bail!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)");
     }
-    let sim = if args.nonlinear {
-        Simulation::run_nonlinear(&model, &system, &modal, &spec)
-    } else if model.is_damped() || loaded {
+    let damped = if !args.nonlinear && (model.is_damped() || loaded) {
         let damping = Damping::new(&model, &system, &modal)?;
         let loads = Loads::new(&model, &damping, &args.forces, &args.bases)?;
-        Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
+        Some((damping, loads))
+    } else {
+        None
+    };
+    let bar = ProgressBar::start(matches!(spec.method, Method::Rk45(_)) && !args.quiet);
+    let sim = if args.nonlinear {
+        Simulation::run_nonlinear(&model, &system, &modal, &spec)
+    } else if let Some((damping, loads)) = &damped {
+        Simulation::run_damped(model.name(), &system, &modal, damping, loads, &spec)
     } else {
         Simulation::run(model.name(), &system, &modal, &spec)
-    }
-    .map_err(flagged)?;
+    };
+    bar.finish();
+    let sim = sim.map_err(flagged)?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &system.coordinates;
     // Everything is computed before the first file is written, and the
@@ -46,6 +58,10 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     write_spectrum_csv(spectrum.writer(), coords, &sim.spectra)?;
     writeln!(summary.writer(), "{json}")?;
     commit_all(vec![response, spectrum, summary])?;
+    let aliasing = aliasing_note(&sim.summary.nyquist, &args.record.dt);
+    if let Some(note) = &aliasing {
+        eprintln!("warning: {note}");
+    }
     if args.json {
         println!("{json}");
     } else {
@@ -79,6 +95,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 p.coordinate, p.frequency_hz, p.bin_frequency_hz, p.amplitude, p.mode, p.analytic_hz, p.relative_error
             );
         }
+        if let Some(note) = &aliasing {
+            println!("spectrum: {note}");
+        }
         for (q, lead) in s.coordinates.iter().zip(&s.phase_lead_acc_vs_vel_deg) {
             println!(
                 "phase lead of a over v, {q}: {}",
@@ -88,6 +107,90 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         println!("wrote {}", args.out.display());
     }
     Ok(())
+}
+
+/// Where rk45 reports the fraction of the duration done.
+static PROGRESS: AtomicU64 = AtomicU64::new(0);
+
+/// A progress bar of rk45 runs on stderr, drawn by a thread that polls
+/// [`PROGRESS`] when stderr is a terminal and the run has lasted over a
+/// second.
+struct ProgressBar {
+    stop: Option<(Arc<AtomicBool>, std::thread::JoinHandle<()>)>,
+}
+
+impl ProgressBar {
+    fn start(wanted: bool) -> Self {
+        PROGRESS.store(0f64.to_bits(), Ordering::Relaxed);
+        if !(wanted && std::io::stderr().is_terminal()) {
+            return Self { stop: None };
+        }
+        let stop = Arc::new(AtomicBool::new(false));
+        let flag = stop.clone();
+        let handle = std::thread::spawn(move || {
+            const UNITS: u64 = 1000;
+            let bar = indicatif::ProgressBar::with_draw_target(
+                Some(UNITS),
+                indicatif::ProgressDrawTarget::hidden(),
+            );
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{bar:40} {percent}% of the duration  {elapsed} (eta {eta})",
+            ) {
+                bar.set_style(style);
+            }
+            let begun = Instant::now();
+            let mut shown = false;
+            while !flag.load(Ordering::Relaxed) {
+                std::thread::sleep(Duration::from_millis(100));
+                if !shown && begun.elapsed() > Duration::from_secs(1) {
+                    bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+                    shown = true;
+                }
+                let f = Progress(&PROGRESS).fraction().clamp(0.0, 1.0);
+                bar.set_position((f * UNITS as f64) as u64);
+            }
+            bar.finish_and_clear();
+        });
+        Self {
+            stop: Some((stop, handle)),
+        }
+    }
+
+    fn finish(self) {
+        if let Some((stop, handle)) = self.stop {
+            stop.store(true, Ordering::Relaxed);
+            let _ = handle.join();
+        }
+    }
+}
+
+/// The sentence saying which natural frequencies are at or above the
+/// Nyquist frequency (so the peaks and phases were not compared), or `None`.
+fn aliasing_note(n: &NyquistCheck, dt_text: &str) -> Option<String> {
+    let largest = n.largest_dt_s()?;
+    // Rounded down to 4 digits, so that the advice itself resolves f_max.
+    let unit = 10f64.powf(largest.log10().floor() - 3.0);
+    let largest = (largest / unit).floor() * unit;
+    let modes: Vec<String> = n
+        .at_or_above_nyquist
+        .iter()
+        .map(|m| {
+            format!(
+                "f{} = {} Hz (it appears at {} Hz)",
+                m.mode,
+                g(m.frequency_hz, 6),
+                g(m.alias_hz, 6)
+            )
+        })
+        .collect();
+    Some(format!(
+        "{} {} at or above the Nyquist frequency {} Hz of --dt {}: the spectral peaks may be aliases, so they are not compared with the natural frequencies and the phases are not measured; use --dt below {} s",
+        modes.join(", "),
+        if modes.len() == 1 { "is" } else { "are" },
+        g(n.nyquist_hz, 6),
+        dt_text.trim(),
+        g(largest, 4)
+    ))
 }
 
 /// Validates every option before anything is computed or written.
@@ -134,12 +237,27 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
             let rtol = args.rtol.unwrap_or(rtol);
             let atol = args.atol.unwrap_or(atol);
             let control = StepControl::adaptive(rtol, atol).map_err(flagged)?;
-            Method::Rk45(Rk45Options { control })
+            let max_steps = match args.max_steps {
+                Some(0) => bail!("--max-steps = 0: give at least 1 step"),
+                Some(n) => n,
+                None => DEFAULT_MAX_STEPS,
+            };
+            Method::Rk45(Rk45Options {
+                control,
+                max_steps,
+                progress: Some(Progress(&PROGRESS)),
+            })
         }
     };
     if chosen != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {
         bail!(
             "--rtol and --atol apply only to --method rk45 (got --method {})",
+            chosen.name()
+        );
+    }
+    if chosen != MethodArg::Rk45 && args.max_steps.is_some() {
+        bail!(
+            "--max-steps applies only to --method rk45 (got --method {}, which takes one step per sample)",
             chosen.name()
         );
     }

@@ -72,6 +72,14 @@ pub enum NumericError {
         #[source]
         source: EigenFailure,
     },
+    /// RK45 would attempt more steps than allowed.
+    #[error("rk45 would need more than max_steps = {limit} steps: {reason}; raise max_steps (--max-steps on the command line), loosen rtol/atol, or shorten the duration")]
+    StepLimit {
+        /// The limit.
+        limit: usize,
+        /// The count or estimate that exceeded it.
+        reason: String,
+    },
     /// A time integrator could not produce a trustworthy response.
     #[error("{method} failed: {reason}")]
     Integration {

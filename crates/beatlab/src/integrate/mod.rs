@@ -15,12 +15,20 @@
 //!
 //! [`integrate_nonlinear`] runs RK45 on the full Lagrange equations of a
 //! model written as energies (M(q) q̈ = f(q, q̇)).
+//!
+//! Work: verlet and newmark take exactly N − 1 steps (bounded by the
+//! trajectory's sample cap); RK45 attempts at most `max_steps` steps
+//! ([`budget`]: refused up front from an estimate where the frequencies are
+//! known, else when the count is reached).
 
+pub mod budget;
 mod dynamics;
 mod newmark;
 mod rk45;
+mod tableau;
 mod verlet;
 
+pub use budget::{Progress, DEFAULT_MAX_STEPS};
 pub use dynamics::LinearDynamics;
 pub use rk45::{Rk45Options, Rk45Stats, StepControl};
 

@@ -17,6 +17,8 @@
 //! output scipy uses. [`StepControl::Fixed`] takes equal steps instead (for
 //! convergence studies: the global error is then O(h⁵)).
 
+use super::budget::{too_many, Progress, DEFAULT_MAX_STEPS};
+use super::tableau::{A, B, C, E, P};
 use super::verlet::store;
 use super::{LinearDynamics, RunStats, SecondOrder};
 use crate::error::{ModelError, NumericError, Result};
@@ -96,6 +98,11 @@ impl StepControl {
 pub struct Rk45Options {
     /// Step control; default adaptive with rtol = 1e-10, atol = 1e-13.
     pub control: StepControl,
+    /// The most steps (accepted and rejected) a run may attempt; default
+    /// [`DEFAULT_MAX_STEPS`] ([`super::budget`]).
+    pub max_steps: usize,
+    /// Where to report the fraction of the duration done (none by default).
+    pub progress: Option<Progress>,
 }
 
 impl Default for Rk45Options {
@@ -105,6 +112,8 @@ impl Default for Rk45Options {
                 rtol: 1e-10,
                 atol: 1e-13,
             },
+            max_steps: DEFAULT_MAX_STEPS,
+            progress: None,
         }
     }
 }
@@ -112,83 +121,6 @@ impl Default for Rk45Options {
 /// Counters of an RK45 run (see [`super::RunStats`]).
 pub type Rk45Stats = RunStats;
 
-const C: [f64; 6] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
-const A: [[f64; 5]; 6] = [
-    [0.0, 0.0, 0.0, 0.0, 0.0],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0],
-    [
-        19372.0 / 6561.0,
-        -25360.0 / 2187.0,
-        64448.0 / 6561.0,
-        -212.0 / 729.0,
-        0.0,
-    ],
-    [
-        9017.0 / 3168.0,
-        -355.0 / 33.0,
-        46732.0 / 5247.0,
-        49.0 / 176.0,
-        -5103.0 / 18656.0,
-    ],
-];
-const B: [f64; 6] = [
-    35.0 / 384.0,
-    0.0,
-    500.0 / 1113.0,
-    125.0 / 192.0,
-    -2187.0 / 6784.0,
-    11.0 / 84.0,
-];
-const E: [f64; 7] = [
-    -71.0 / 57600.0,
-    0.0,
-    71.0 / 16695.0,
-    -71.0 / 1920.0,
-    17253.0 / 339200.0,
-    -22.0 / 525.0,
-    1.0 / 40.0,
-];
-const P: [[f64; 4]; 7] = [
-    [
-        1.0,
-        -8048581381.0 / 2820520608.0,
-        8663915743.0 / 2820520608.0,
-        -12715105075.0 / 11282082432.0,
-    ],
-    [0.0, 0.0, 0.0, 0.0],
-    [
-        0.0,
-        131558114200.0 / 32700410799.0,
-        -68118460800.0 / 10900136933.0,
-        87487479700.0 / 32700410799.0,
-    ],
-    [
-        0.0,
-        -1754552775.0 / 470086768.0,
-        14199869525.0 / 1410260304.0,
-        -10690763975.0 / 1880347072.0,
-    ],
-    [
-        0.0,
-        127303824393.0 / 49829197408.0,
-        -318862633887.0 / 49829197408.0,
-        701980252875.0 / 199316789632.0,
-    ],
-    [
-        0.0,
-        -282668133.0 / 205662961.0,
-        2019193451.0 / 616988883.0,
-        -1453857185.0 / 822651844.0,
-    ],
-    [
-        0.0,
-        40617522.0 / 29380423.0,
-        -110615467.0 / 29380423.0,
-        69997945.0 / 29380423.0,
-    ],
-];
 const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 10.0;
@@ -234,6 +166,21 @@ pub(super) fn run_system<S: SecondOrder>(
         StepControl::Adaptive { rtol, atol } => (rtol, atol, None),
         StepControl::Fixed { substeps } => (0.0, 0.0, Some(grid.dt_s / substeps as f64)),
     };
+    let t_end = grid.time(grid.samples - 1);
+    if let StepControl::Fixed { substeps } = opts.control {
+        // Exactly (samples − 1)·substeps steps: known before the run.
+        let steps = (grid.samples - 1) as f64 * substeps as f64;
+        if steps > opts.max_steps as f64 {
+            return Err(too_many(
+                opts.max_steps,
+                format!(
+                    "{} intervals of {} fixed steps each are {steps:e} steps",
+                    grid.samples - 1,
+                    substeps
+                ),
+            ));
+        }
+    }
     let mut rhs = Rhs { d, evaluations: 0 };
     let mut tr = Trajectory::zeros(grid, n);
     let mut y: Vec<f64> = x0.iter().chain(v0).copied().collect();
@@ -242,7 +189,6 @@ pub(super) fn run_system<S: SecondOrder>(
     store(&mut tr, 0, &y[..n], &y[n..], &k[0][n..]);
     // Without ACCELERATION_AT_SAMPLES, the samples' accelerations stay 0
     // here and the caller evaluates them (in parallel).
-    let t_end = grid.time(grid.samples - 1);
     let mut h = match fixed {
         Some(h) => h,
         None => initial_step(&mut rhs, &y, &k[0], t_end, rtol, atol)?,
@@ -253,6 +199,16 @@ pub(super) fn run_system<S: SecondOrder>(
     let mut sample = vec![0.0; m];
     let mut acc = vec![0.0; m];
     while next_sample < grid.samples {
+        let attempts = steps + rejected;
+        if attempts >= opts.max_steps {
+            return Err(too_many(
+                opts.max_steps,
+                format!("after {steps} accepted and {rejected} rejected steps it had reached t = {t:.6e} s of {t_end:.6e} s"),
+            ));
+        }
+        if let Some(p) = opts.progress.filter(|_| attempts % 256 == 0) {
+            p.set(t / t_end);
+        }
         if let Some(hf) = fixed {
             // Land exactly on the sample times.
             h = (grid.time(next_sample) - t).min(hf);
@@ -348,6 +304,9 @@ pub(super) fn run_system<S: SecondOrder>(
             rejected += 1;
             prev_rejected = true;
         }
+    }
+    if let Some(p) = opts.progress {
+        p.set(1.0);
     }
     Ok((
         tr,

@@ -13,6 +13,11 @@
 //! closing the period. So the bins are exactly fₖ = k/T (0.1 Hz for a 10 s
 //! record) and, on the usual grids, the FFT length is smooth (10 s at
 //! 0.1 ms: 10⁵ = 2⁵·5⁵ rather than the prime-factor-heavy 100 001).
+//!
+//! When a natural frequency is at or above the Nyquist frequency 1/(2Δt),
+//! a peak may be its alias ([`crate::spectrum::nyquist`]): the peaks and
+//! phases are then withheld (empty, null) and `nyquist` names the
+//! frequencies.
 
 use crate::error::{ModelError, NumericError, Result};
 use crate::integrate::{simulate, Method, RunStats};
@@ -20,12 +25,14 @@ use crate::lagrange::NamedPoint;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
+use crate::spectrum::nyquist::{Comparison, NyquistCheck};
 use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Window};
 use rayon::prelude::*;
 use serde::Serialize;
 
 mod damped;
 mod nonlinear;
+mod work;
 
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
@@ -174,8 +181,12 @@ pub struct SimulationSummary {
     pub spectrum_resolution_hz: f64,
     /// Peaks of every coordinate, matched to natural frequencies.
     pub spectrum_peaks: Vec<MatchedPeak>,
-    /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0).
+    /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0,
+    /// or if the comparison is withheld for aliasing).
     pub phase_lead_acc_vs_vel_deg: Vec<Option<f64>>,
+    /// The Nyquist frequency and the natural frequencies at or above it
+    /// (then `spectrum_peaks` is empty and the phases null: module docs).
+    pub nyquist: NyquistCheck,
 }
 
 /// What a run of the full nonlinear equations adds to the summary.
@@ -239,6 +250,13 @@ impl Simulation {
         modal: &ModalAnalysis,
         spec: &SimulationSpec,
     ) -> Result<Self> {
+        let free = FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
+        work::check_free(
+            spec,
+            modal,
+            &free,
+            crate::integrate::budget::Equations::Linear,
+        )?;
         let (traj, stats) = simulate(system, modal, spec.method, &spec.x0, &spec.v0, spec.grid)?;
         check_finite(&traj, spec.method.name())?;
         let max_error_vs_exact = if spec.method == Method::Exact {
@@ -310,6 +328,20 @@ impl Simulation {
             peaks.extend(matched);
             leads.push(lead);
         }
+        let nyquist = NyquistCheck::new(
+            modal
+                .modes
+                .iter()
+                .filter(|m| !m.rigid_body)
+                .map(|m| (m.index, m.frequency_hz)),
+            dt,
+        );
+        if nyquist.peaks_and_phases == Comparison::Withheld {
+            // A peak may be an alias: no comparison with the natural
+            // frequencies, no phase check (module docs).
+            peaks.clear();
+            leads.iter_mut().for_each(|l| *l = None);
+        }
         let summary = SimulationSummary {
             model: model_name.to_string(),
             coordinates: system.coordinates.clone(),
@@ -345,6 +377,7 @@ impl Simulation {
             spectrum_resolution_hz: spectra.first().map_or(f64::NAN, |s| s.resolution_hz),
             spectrum_peaks: peaks,
             phase_lead_acc_vs_vel_deg: leads,
+            nyquist,
         };
         Ok(Self {
             trajectory: traj,

@@ -6,6 +6,7 @@
 
 use super::{check_finite, NonlinearSummary, Run, Simulation, SimulationSpec};
 use crate::error::{ModelError, Result};
+use crate::integrate::budget::Equations;
 use crate::integrate::{integrate_nonlinear, simulate, Method};
 use crate::lagrange::NamedPoint;
 use crate::lagrange::NonlinearDynamics;
@@ -38,7 +39,7 @@ impl Simulation {
             .into());
         };
         // The initial conditions' checks (lengths, finite values), as for linear runs.
-        crate::response::FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
+        let free = crate::response::FreeResponse::new(system, modal, &spec.x0, &spec.v0)?;
         let params = model.parameter_values();
         let (m_el, k_el) = model.assemble_elements(&params)?;
         let q_star = energies.equilibrium(&params, k_el.as_slice())?;
@@ -52,6 +53,9 @@ impl Simulation {
             .into());
         }
         let c_el = model.assemble_viscous_elements(&params)?;
+        if c_el.as_slice().iter().all(|c| *c == 0.0) && energies.dissipation().is_none() {
+            super::work::check_free(spec, modal, &free, Equations::Nonlinear)?;
+        }
         let mut d = energies.dynamics(
             &params,
             &q_star,

@@ -20,11 +20,13 @@
 //! refined below the bin width by maximising the windowed discrete-time
 //! Fourier transform |Σ wₙxₙe^{−2πifnΔt}| over f ∈ [f_{k−1}, f_{k+1}]
 //! (golden-section search to 1e-9 bins). The phase of that transform at a
-//! given f gives [`phase::phase_lead_deg`].
+//! given f gives [`phase::phase_lead_deg`]. [`nyquist`] names the natural
+//! frequencies at or above 1/(2Δt), whose peaks in the record are aliases.
 //!
 //! # Panics
 //! Never on finite input; empty signals give empty spectra.
 
+pub mod nyquist;
 pub mod peaks;
 pub mod phase;
 
