@@ -8,6 +8,7 @@
 //! |k²| ≤ τ₀ and not certified → a rigid-body zero (k² := 0, ω = 0)
 //! k² < −τ₀   → an error: the model is unstable
 //! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
+//! compensated bounds ≤ max(16, n³/(32·nnz)), inverse iterations ≤ 8 per analysis
 //! diag(M) or diag(K) spread > GRADING_RATIO = 1e3 → the graded reduction
 //! |∂U/∂qᵢ| ≤ 1e-10 · (magnitude of its terms) → q is an equilibrium
 //! max|φᵢᵀCφⱼ| (i ≠ j) ≤ 256·2n·ε·max(1, κ(M)) · max|φᵢᵀCφᵢ| → classical damping
@@ -58,6 +59,22 @@ pub const GRADING_RATIO: f64 = 1e3;
 /// Largest accepted relative error bound b_i of a non-rigid eigenvalue; a
 /// larger one is refused ([`crate::error::NumericError::RelativeAccuracy`]).
 pub const RELATIVE_ACCURACY_LIMIT: f64 = 1e-8;
+
+/// The most modes per modal analysis that take a step of inverse iteration
+/// (a dense LU of K − k̂²M, O(n³)) in the relative-accuracy check of a graded
+/// pencil: all of them cost at most about the solve itself.
+pub const INVERSE_ITERATION_LIMIT: usize = 8;
+
+/// The most modes per modal analysis that take the compensated residual
+/// bound (O(`terms`) each, `terms` = nnz of K and M together, plus 4n² at
+/// BLAS-3 speed): max(16, n³/(32·terms)) — every mode of a sparse
+/// finite-element matrix (terms ≈ 20n), n/32 of a dense one, so that the
+/// step costs at most about the solve.
+pub fn compensated_mode_budget(n: usize, terms: usize) -> usize {
+    let n = n as f64;
+    let by_cost = n * n * n / (32.0 * terms.max(1) as f64);
+    (by_cost.min(usize::MAX as f64) as usize).max(16)
+}
 
 /// Whether the eigenvalue `k2` (rad²/s²) is a rigid-body zero: |k²| ≤ τ₀
 /// (`zero_tolerance`) and not certified nonzero, i.e. `relative_bound` (the

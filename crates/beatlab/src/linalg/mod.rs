@@ -6,7 +6,8 @@
 //! the work:
 //!
 //! - `faer`, for the modal analysis proper ([`crate::modal`]: the symmetric
-//!   generalised eigenproblem with vectors) and for the factor of
+//!   generalised eigenproblem with vectors, through `eigh`, which scales the
+//!   matrix to unit size by a power of two first) and for the factor of
 //!   [`Cholesky`];
 //! - [`small`], allocation-free kernels on row-major slices for the tiny
 //!   pencils solved once per grid cell by the map engine and the coalescence
@@ -17,7 +18,10 @@
 //! Norms: [`Matrix::norm_fro`] is the Frobenius norm ‖A‖_F = √(Σ a_ij²), which
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
 
+mod eigh;
 pub mod small;
+
+pub(crate) use eigh::symmetric_eigen;
 
 use serde::{Serialize, Serializer};
 

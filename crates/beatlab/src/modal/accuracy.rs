@@ -14,26 +14,14 @@
 //! with |1/λ_j − 1/λ̂| ≤ b/λ̂. With the M-orthogonality check passed and
 //! separated intervals λ̂_i/(1 ± b_i), λ_j is the i-th eigenvalue.
 //!
-//! The bound is relative however small λ̂ is, and gap-free. Rounding: r̂ is
-//! computed in compensated arithmetic (Dot2, as if in twice the working
-//! precision), with |r̂ − r| ≤ e = ε|r̂| + γ²(|K||φ| + |λ̂||M||φ|),
-//! γ = 3nε/(1 − 3nε) — in plain arithmetic e ≈ nε(|K||φ| + |λ̂||M||φ|)
-//! would swamp b where Kφ and λ̂Mφ cancel. b is evaluated as
-//! (‖K⁻¹r̂‖_M + ‖K⁻¹e‖_M)/‖φ‖_M
-//! (exact for the Stieltjes K of spring networks, whose inverse is ≥ 0;
-//! an estimate of ‖|K⁻¹|e‖_M otherwise). The solves use a Cholesky factor of
-//! K, which is accurate on graded K (its error depends on the scaled
+//! The bound is relative however small λ̂ is, and gap-free; r must then be
+//! computed in compensated arithmetic ([`super::compensated`]), since in
+//! plain arithmetic its rounding error nε(|K||φ| + |λ̂||M||φ|) would swamp b
+//! where Kφ and λ̂Mφ cancel. The solves use a Cholesky factor of K, which is
+//! accurate on graded K (its error depends on the scaled
 //! κ(D⁻¹ᐟ²KD⁻¹ᐟ²), not on κ(K)). A small but well-determined eigenvalue
 //! gets b ≈ ε·κ(scaled); an eigenvalue the data determine only normwise
 //! (cancellation, K nearly singular in every scaling) gets b ≈ ε‖K‖/λ̂.
-//!
-//! b is first order in the error of φ, while the eigenvalue's error is
-//! second order: a vector that is accurate enough for k̂² can still give a
-//! large b (a stiff mode of a coupled, graded M). So when b exceeds
-//! [`RELATIVE_ACCURACY_LIMIT`], one step of inverse iteration in the original
-//! coordinates, x = (K − λ̂M)⁻¹Mφ, refines the vector and b is evaluated
-//! again for (λ̂, x) — the bound holds for any vector, so the smaller counts.
-//! The reported shape stays φ.
 //!
 //! b is sharp for the small eigenvalues and weak for the large ones (first
 //! order, b ≈ (λ̂/λ_min)·‖δφ‖_M), where the normwise residual bound is sharp
@@ -50,106 +38,125 @@
 //! gives, to first order, |λ̂ − λ|/λ ≤ b_σ·(λ̂ + σ)/λ̂ ≤ 2b_σ for each
 //! non-rigid mode.
 //!
-//! # Evaluation (BLAS-3 first, compensated where it matters)
+//! # Evaluation, and what it costs
 //!
-//! All modes at once: R = KΦ − MΦΛ from the products of [`super::products`]
-//! with the rigorous rounding bound E = γ(|K||Φ| + |Λ||M||Φ|) + ε|R|,
-//! γ = 1.01·γ_{n+2} (any summation order; the 1.01 covers the rounding of
-//! the bound's own products), and b_M of every mode from one triangular
-//! solve L_M⁻¹[R E] with many right-hand sides. Only the modes whose b_M
-//! exceeds [`RELATIVE_ACCURACY_LIMIT`] — the small eigenvalues, typically a
-//! handful — take the compensated residual and the K-solves above, one mode
-//! at a time (O(n²) each). A mode's b_i is b_M when that certifies it, else
-//! min(b, b_M).
+//! 1. All modes at once ([`Certifier::normwise`]): R = KΦ − MΦΛ from the
+//!    products of [`super::products`] with the rigorous rounding bound
+//!    E = γ(|K||Φ| + |Λ||M||Φ|) + ε|R|, γ = 1.01·γ_{k+2}, k = the most
+//!    nonzeros in a row of K or M (an exact zero adds no rounding, in any
+//!    summation order; the 1.01 covers the rounding of the bound's own
+//!    products), and b_M of every mode from one triangular solve
+//!    L_M⁻¹[R E] with many right-hand sides: BLAS-3, a fraction of the
+//!    solve.
+//! 2. Only the modes whose b_M exceeds [`RELATIVE_ACCURACY_LIMIT`] — the
+//!    small eigenvalues, a handful on a finite-element model — take the
+//!    compensated bound: O(nnz(K) + nnz(M)) each for the residual, and the
+//!    solves of all of them as one matrix solve. At most
+//!    [`compensated_mode_budget`] modes do (≥ n on sparse matrices, n/32 on
+//!    dense ones, so that this step stays within about the cost of the
+//!    solve); any beyond keep b_M.
+//! 3. On graded pencils only (the scaled reduction of [`super::graded`],
+//!    whose vectors are componentwise accurate), a mode that is still not
+//!    certified takes one step of inverse iteration in the original
+//!    coordinates, x = (K − λ̂M)⁻¹Mφ (a dense LU, O(n³)), and b is
+//!    evaluated again for (λ̂, x) — the bound holds for any vector, so the
+//!    smaller counts; the reported shape stays φ. b is first order in the
+//!    error of φ while the eigenvalue's error is second order, so a stiff
+//!    mode of a coupled, graded M can need it. At most
+//!    [`INVERSE_ITERATION_LIMIT`] modes per analysis take it.
+//!
+//! [`CertificateWork`] counts the modes of each step. The self-checks run
+//! before steps 2–3, so a wrong solve is refused before it costs anything.
 
+use super::compensated::{self, gamma, Pair, Pattern};
 use super::products::ModeProducts;
-use crate::linalg::{Cholesky, Matrix};
-use crate::rules::RELATIVE_ACCURACY_LIMIT;
-use faer::linalg::solvers::Solve;
+use crate::linalg::Matrix;
+use crate::rules::{compensated_mode_budget, INVERSE_ITERATION_LIMIT, RELATIVE_ACCURACY_LIMIT};
+use faer::linalg::solvers::{Llt, Solve};
 use rayon::prelude::*;
+use serde::Serialize;
 
-/// b_i of every eigenpair (`values[i]`, column i of `p.phi`) for the pencil
-/// (K + σM, M), as a bound on the relative error of values[i] itself (the
-/// factor (λ̂ + σ)/λ̂ included); `None` when M, or K + σM where it is
-/// needed, has no Cholesky factor. A pair with λ̂ ≤ 0 (σ = 0) or a
-/// non-finite bound gets ∞.
-pub(super) fn relative_bounds(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    values: &[f64],
-    p: &ModeProducts,
-    sigma: f64,
-) -> Option<Vec<f64>> {
-    let n = mass.dim();
-    let count = values.len();
-    let normwise = normwise_bounds(mass, stiffness, values, p)?;
-    let pending: Vec<usize> = (0..count)
-        .filter(|&j| !(normwise[j] <= RELATIVE_ACCURACY_LIMIT))
-        .collect();
-    if pending.is_empty() {
-        return Some(normwise);
-    }
-    let mut shifted = stiffness.clone();
-    if sigma != 0.0 {
-        for i in 0..n {
-            for j in 0..n {
-                shifted[(i, j)] += sigma * mass[(i, j)];
-            }
-        }
-    }
-    let chol = Cholesky::new(&shifted)?;
-    let mass_chol = Cholesky::new(mass)?;
-    let refined: Vec<(usize, f64)> = pending
-        .par_iter()
-        .map(|&j| {
-            let phi: Vec<f64> = p.phi.col(j).iter().copied().collect();
-            let lambda = values[j];
-            let bound =
-                |x: &[f64]| compensated_bound(mass, stiffness, &chol, &mass_chol, lambda, x, sigma);
-            let b = normwise[j].min(bound(&phi));
-            if b <= RELATIVE_ACCURACY_LIMIT {
-                return (j, b);
-            }
-            let b =
-                inverse_iteration(mass, stiffness, lambda, &phi).map_or(b, |x| b.min(bound(&x)));
-            (j, b)
-        })
-        .collect();
-    let mut out = normwise;
-    for (j, b) in refined {
-        out[j] = b;
-    }
-    Some(out)
+/// Whether modes the compensated bound leaves uncertified are refined.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Refinement {
+    /// Graded pencils: one step of inverse iteration, for at most
+    /// [`INVERSE_ITERATION_LIMIT`] modes.
+    InverseIteration,
+    /// Other pencils: none; the normwise and compensated bounds are final.
+    None,
 }
 
-/// b_M of every mode with plain (BLAS-3) residuals and their rigorous
-/// rounding bound (module documentation); ∞ where λ̂ ≤ 0.
-fn normwise_bounds(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    values: &[f64],
-    p: &ModeProducts,
-) -> Option<Vec<f64>> {
-    let n = mass.dim();
-    let count = values.len();
-    let k = 1.01 * gamma(n + 2);
-    let abs_k = p.abs_product(stiffness);
-    let abs_m = p.abs_product(mass);
-    // [R E], n × 2·count.
-    let mut re = faer::Mat::<f64>::zeros(n, 2 * count);
-    for j in 0..count {
-        let l = values[j];
-        for i in 0..n {
-            let r = p.kphi[(i, j)] - l * p.mphi[(i, j)];
-            re[(i, j)] = r;
-            re[(i, count + j)] =
-                k * (abs_k[(i, j)] + l.abs() * abs_m[(i, j)]) + f64::EPSILON * r.abs();
-        }
+/// How many modes took each step of the relative-accuracy certificate.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct CertificateWork {
+    /// Modes bounded (all of them) by the BLAS-3 normwise bound b_M.
+    pub normwise_modes: usize,
+    /// Compensated bounds evaluated (O(nnz) each, plus their share of
+    /// the matrix solves).
+    pub compensated_modes: usize,
+    /// Modes left with b_M because the compensated budget was spent.
+    pub over_budget_modes: usize,
+    /// Steps of inverse iteration (a dense LU of K − k̂²M, O(n³), each).
+    pub inverse_iterations: usize,
+}
+
+/// The state of one certificate: M's Cholesky factor, the nonzero pattern,
+/// the refinement allowed and the work done so far.
+pub(super) struct Certifier<'a> {
+    mass: &'a Matrix,
+    stiffness: &'a Matrix,
+    mass_llt: Llt<f64>,
+    pattern: Pattern,
+    refinement: Refinement,
+    budget: usize,
+    pub work: CertificateWork,
+}
+
+impl<'a> Certifier<'a> {
+    /// `None` when M has no Cholesky factor (then no mode is certified).
+    pub(super) fn new(
+        mass: &'a Matrix,
+        stiffness: &'a Matrix,
+        refinement: Refinement,
+    ) -> Option<Self> {
+        let mass_llt = mass.to_faer().llt(faer::Side::Lower).ok()?;
+        let pattern = Pattern::new(mass, stiffness);
+        let budget = compensated_mode_budget(mass.dim(), pattern.terms);
+        Some(Self {
+            mass,
+            stiffness,
+            mass_llt,
+            pattern,
+            refinement,
+            budget,
+            work: CertificateWork::default(),
+        })
     }
-    // ‖M⁻¹x‖_M = ‖L⁻¹x‖₂ with M = LLᵀ.
-    let llt = mass.to_faer().llt(faer::Side::Lower).ok()?;
-    llt.L().solve_lower_triangular_in_place(re.as_mut());
-    Some(
+
+    /// b_M of every mode (step 1): plain residuals and their rigorous
+    /// rounding bound; ∞ where λ̂ ≤ 0.
+    pub(super) fn normwise(&mut self, values: &[f64], p: &ModeProducts) -> Vec<f64> {
+        let n = self.mass.dim();
+        let count = values.len();
+        let k = 1.01 * gamma(self.pattern.max_row_terms + 2);
+        let abs_k = p.abs_product(self.stiffness);
+        let abs_m = p.abs_product(self.mass);
+        // [R E], n × 2·count.
+        let mut re = faer::Mat::<f64>::zeros(n, 2 * count);
+        for j in 0..count {
+            let l = values[j];
+            for i in 0..n {
+                let r = p.kphi[(i, j)] - l * p.mphi[(i, j)];
+                re[(i, j)] = r;
+                re[(i, count + j)] =
+                    k * (abs_k[(i, j)] + l.abs() * abs_m[(i, j)]) + f64::EPSILON * r.abs();
+            }
+        }
+        // ‖M⁻¹x‖_M = ‖L⁻¹x‖₂ with M = LLᵀ.
+        self.mass_llt
+            .L()
+            .solve_lower_triangular_in_place(re.as_mut());
+        self.work.normwise_modes += count;
         (0..count)
             .map(|j| {
                 let l = values[j];
@@ -162,82 +169,121 @@ fn normwise_bounds(
                     f64::INFINITY
                 }
             })
-            .collect(),
-    )
-}
-
-/// γ_m = mε/(1 − mε).
-fn gamma(m: usize) -> f64 {
-    let g = m as f64 * f64::EPSILON;
-    g / (1.0 - g)
-}
-
-/// min(b, b_M) of one pair with the residual in compensated arithmetic.
-fn compensated_bound(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    chol: &Cholesky,
-    mass_chol: &Cholesky,
-    lambda: f64,
-    phi: &[f64],
-    sigma: f64,
-) -> f64 {
-    let n = mass.dim();
-    // Dot2 (Ogita, Rump & Oishi 2005) over the 3n terms of each row:
-    // |r̂ − r| ≤ ε|r̂| + γ²·(|K||φ| + |λ̂||M||φ|), γ = 3nε/(1 − 3nε).
-    let gamma2 = gamma(3 * n).powi(2);
-    let m_norm = |x: &[f64]| {
-        let mx = mass.mul_vec(x);
-        x.iter().zip(&mx).map(|(a, b)| a * b).sum::<f64>().sqrt()
-    };
-    let mut r = vec![0.0; n];
-    let mut e = vec![0.0; n];
-    for p in 0..n {
-        let mut acc = Dot2::default();
-        let mut abs = 0.0;
-        let (krow, mrow) = (stiffness.row(p), mass.row(p));
-        for q in 0..n {
-            let (k, m) = (krow[q], mrow[q]);
-            acc.add_product(k, phi[q]);
-            let (h, l) = two_prod(m, phi[q]);
-            acc.add_product(-lambda, h);
-            acc.add_product(-lambda, l);
-            abs += (k.abs() + lambda.abs() * m.abs()) * phi[q].abs();
-        }
-        r[p] = acc.value();
-        e[p] = f64::EPSILON * r[p].abs() + gamma2 * abs;
+            .collect()
     }
-    let phi_norm = m_norm(phi);
-    // The normwise bound |λ̂ − λ_j| ≤ ‖M⁻¹r‖_M/‖φ‖_M, made relative.
-    let (mut rm, mut em) = (r.clone(), e.clone());
-    mass_chol.solve_in_place(&mut rm);
-    mass_chol.solve_in_place(&mut em);
-    let bm = (m_norm(&rm) + m_norm(&em)) / (phi_norm * lambda);
-    let bm = bm / (1.0 - bm);
-    chol.solve_in_place(&mut r);
-    chol.solve_in_place(&mut e);
-    let b = (m_norm(&r) + m_norm(&e)) / phi_norm;
-    let b = if sigma != 0.0 {
-        b * (lambda + sigma) / lambda
-    } else {
-        b
-    };
-    let b = if bm > 0.0 && bm < b { bm } else { b };
-    if lambda > 0.0 && b.is_finite() {
-        b
-    } else {
-        f64::INFINITY
+
+    /// Steps 2–3 for the modes `modes` (ascending), for the pencil
+    /// (K + σM, M): each one's bound on the relative error of values[j]
+    /// itself (the factor (λ̂ + σ)/λ̂ included), starting from `normwise`.
+    /// `None` when K + σM has no Cholesky factor.
+    pub(super) fn refine(
+        &mut self,
+        values: &[f64],
+        p: &ModeProducts,
+        normwise: &[f64],
+        modes: &[usize],
+        sigma: f64,
+    ) -> Option<Vec<(usize, f64)>> {
+        if modes.is_empty() {
+            return Some(Vec::new());
+        }
+        let (mass, stiffness) = (self.mass, self.stiffness);
+        let mut shifted = stiffness.to_faer();
+        if sigma != 0.0 {
+            shifted += faer::Scale(sigma) * mass.to_faer();
+        }
+        let pencil = shifted.llt(faer::Side::Lower).ok()?;
+        let take = modes.len().min(self.budget);
+        self.budget -= take;
+        self.work.compensated_modes += take;
+        self.work.over_budget_modes += modes.len() - take;
+        let (now, later) = modes.split_at(take);
+        let columns: Vec<Vec<f64>> = now
+            .iter()
+            .map(|&j| p.phi.col(j).iter().copied().collect())
+            .collect();
+        let pairs: Vec<Pair<'_>> = now
+            .iter()
+            .zip(&columns)
+            .map(|(&j, phi)| Pair {
+                lambda: values[j],
+                phi,
+                phi_m_norm: p.phi_m_norm[j],
+            })
+            .collect();
+        let b = compensated::bounds(
+            mass,
+            stiffness,
+            &self.pattern,
+            &self.mass_llt,
+            &pencil,
+            sigma,
+            &pairs,
+        );
+        let mut out: Vec<(usize, f64)> = now
+            .iter()
+            .zip(b)
+            .map(|(&j, b)| (j, normwise[j].min(b)))
+            .collect();
+        out.extend(later.iter().map(|&j| (j, normwise[j])));
+        if self.refinement == Refinement::InverseIteration {
+            self.inverse_iteration(values, &columns, &pencil, sigma, &mut out);
+        }
+        Some(out)
+    }
+
+    /// Step 3 on the first [`INVERSE_ITERATION_LIMIT`] (in all) of the
+    /// compensated modes still above the limit.
+    fn inverse_iteration(
+        &mut self,
+        values: &[f64],
+        columns: &[Vec<f64>],
+        pencil: &Llt<f64>,
+        sigma: f64,
+        out: &mut [(usize, f64)],
+    ) {
+        let left = INVERSE_ITERATION_LIMIT - self.work.inverse_iterations;
+        let todo: Vec<usize> = (0..columns.len())
+            .filter(|&t| !(out[t].1 <= RELATIVE_ACCURACY_LIMIT))
+            .take(left)
+            .collect();
+        self.work.inverse_iterations += todo.len();
+        let (mass, stiffness) = (self.mass, self.stiffness);
+        let refined: Vec<(usize, Option<Vec<f64>>)> = todo
+            .par_iter()
+            .map(|&t| {
+                (
+                    t,
+                    inverse_step(mass, stiffness, values[out[t].0], &columns[t]),
+                )
+            })
+            .collect();
+        for (t, x) in refined {
+            let Some(x) = x else { continue };
+            let mx = mass.mul_vec(&x);
+            let norm = x.iter().zip(&mx).map(|(a, b)| a * b).sum::<f64>().sqrt();
+            let pair = Pair {
+                lambda: values[out[t].0],
+                phi: &x,
+                phi_m_norm: norm,
+            };
+            let b = compensated::bounds(
+                mass,
+                stiffness,
+                &self.pattern,
+                &self.mass_llt,
+                pencil,
+                sigma,
+                std::slice::from_ref(&pair),
+            );
+            out[t].1 = out[t].1.min(b[0]);
+        }
     }
 }
 
 /// One step of inverse iteration in the original coordinates,
 /// x = (K − λ̂M)⁻¹ M φ (LU with partial pivoting); `None` if not finite.
-fn inverse_iteration(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    lambda: f64,
-    phi: &[f64],
-) -> Option<Vec<f64>> {
+fn inverse_step(mass: &Matrix, stiffness: &Matrix, lambda: f64, phi: &[f64]) -> Option<Vec<f64>> {
     let n = mass.dim();
     let a = faer::Mat::from_fn(n, n, |i, j| stiffness[(i, j)] - lambda * mass[(i, j)]);
     let mphi = mass.mul_vec(phi);
@@ -245,31 +291,4 @@ fn inverse_iteration(
     let x = a.partial_piv_lu().solve(&rhs);
     let x: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
     x.iter().all(|v| v.is_finite()).then_some(x)
-}
-
-/// a·b = p + e exactly (fused multiply–add).
-fn two_prod(a: f64, b: f64) -> (f64, f64) {
-    let p = a * b;
-    (p, a.mul_add(b, -p))
-}
-
-/// A compensated sum of products (Dot2): the sum plus its rounding errors.
-#[derive(Default)]
-struct Dot2 {
-    sum: f64,
-    err: f64,
-}
-
-impl Dot2 {
-    fn add_product(&mut self, a: f64, b: f64) {
-        let (p, pe) = two_prod(a, b);
-        let s = self.sum + p;
-        let z = s - self.sum;
-        self.err += (self.sum - (s - z)) + (p - z) + pe;
-        self.sum = s;
-    }
-
-    fn value(&self) -> f64 {
-        self.sum + self.err
-    }
 }

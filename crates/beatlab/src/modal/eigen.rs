@@ -7,7 +7,11 @@
 //! ```
 //!
 //! C is formed with two triangular solves and symmetrised; its eigenpairs come
-//! from faer's self-adjoint eigensolver (ascending order). The eigenvectors φ
+//! from faer's self-adjoint eigensolver (ascending order), applied to C
+//! scaled to unit size by a power of two ([`crate::linalg::symmetric_eigen`]:
+//! faer's divide and conquer has an absolute tolerance, and on the unscaled
+//! C of a steel finite-element model, ‖C‖ ≈ 1e11 rad²/s², it returned
+//! vectors with backward errors of 1e-5). The eigenvectors φ
 //! returned are therefore mass-normalised. The eigenvalues of M are computed
 //! too: they give κ(M), on which the rounding tolerances depend. Graded
 //! pencils (diagonal spread > [`crate::rules::GRADING_RATIO`]) take the
@@ -55,16 +59,12 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
             c[(j, i)] = v;
         }
     }
-    let evd = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| NumericError::Eigensolver {
+    let (values, mut y) =
+        crate::linalg::symmetric_eigen(&c).map_err(|e| NumericError::Eigensolver {
             what: "the reduced stiffness matrix L⁻¹KL⁻ᵀ",
             source: e.into(),
         })?;
-    let mut y = evd.U().to_owned();
     l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    let s = evd.S();
-    let values: Vec<f64> = (0..n).map(|i| s[i]).collect();
     let vectors = (0..n)
         .map(|j| (0..n).map(|i| y[(i, j)]).collect())
         .collect();

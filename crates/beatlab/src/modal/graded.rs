@@ -36,7 +36,6 @@ use crate::linalg::small::{
 };
 use crate::linalg::Matrix;
 use crate::rules::GRADING_RATIO;
-use faer::Side;
 
 /// Whether the diagonal of M or of K spans more than [`GRADING_RATIO`].
 pub(crate) fn is_graded(mass: &Matrix, stiffness: &Matrix) -> bool {
@@ -121,13 +120,12 @@ pub(crate) fn solve(
             .map_err(|e| eigensolver(WHAT, e.into()))?;
     } else {
         let cm = faer::Mat::from_fn(n, n, |i, j| c[i * n + j]);
-        let evd = cm
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|e| eigensolver(WHAT, e.into()))?;
+        let (s, u) =
+            crate::linalg::symmetric_eigen(&cm).map_err(|e| eigensolver(WHAT, e.into()))?;
+        values.copy_from_slice(&s);
         for j in 0..n {
-            values[j] = evd.S()[j];
             for i in 0..n {
-                v[i * n + j] = evd.U()[(i, j)];
+                v[i * n + j] = u[(i, j)];
             }
         }
     }

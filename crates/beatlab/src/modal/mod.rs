@@ -42,6 +42,7 @@ mod accuracy;
 mod beat;
 mod charpoly;
 mod checks;
+mod compensated;
 mod eigen;
 mod graded;
 mod products;
@@ -50,6 +51,7 @@ pub use crate::rules::MASS_CONDITION_LIMIT;
 use crate::rules::{
     check_mass_condition, is_rigid_body, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT,
 };
+pub use accuracy::CertificateWork;
 pub use beat::{
     is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
@@ -118,6 +120,10 @@ pub struct ModalAnalysis {
     /// serialised (the JSON of `modes` is unchanged).
     #[serde(skip)]
     pub relative_accuracy: Vec<Option<f64>>,
+    /// How many modes took each step of the relative-accuracy check (not
+    /// serialised).
+    #[serde(skip)]
+    pub certificate_work: CertificateWork,
 }
 
 impl ModalAnalysis {
@@ -144,9 +150,6 @@ impl ModalAnalysis {
             check_mass_condition(1.0, scaled)?;
         }
         let zero_tol = zero_eigenvalue_tolerance(n, stiffness.norm_fro(), eig.mass_min_eigenvalue);
-        let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
-        let unshifted = accuracy::relative_bounds(mass, stiffness, &eig.values, &products, 0.0);
-        let mut rigid = Vec::with_capacity(n);
         for (i, &lambda) in eig.values.iter().enumerate() {
             if lambda < -zero_tol {
                 return Err(NumericError::NegativeEigenvalue {
@@ -156,22 +159,21 @@ impl ModalAnalysis {
                 }
                 .into());
             }
-            rigid.push(is_rigid_body(
-                lambda,
-                zero_tol,
-                unshifted.as_ref().map(|b| b[i]),
-            ));
         }
-        let modes: Vec<Mode> = eig
-            .values
-            .iter()
-            .zip(&eig.vectors)
-            .zip(&rigid)
-            .enumerate()
-            .map(|(i, ((&lambda, phi), &rigid))| {
-                let lambda = if rigid { 0.0 } else { lambda };
-                make_mode(i + 1, lambda, phi.clone(), rigid)
-            })
+        let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
+        let refinement = match eig.scaled_mass_condition {
+            Some(_) => accuracy::Refinement::InverseIteration,
+            None => accuracy::Refinement::None,
+        };
+        let mut certifier = accuracy::Certifier::new(mass, stiffness, refinement);
+        let normwise = match certifier.as_mut() {
+            Some(c) => c.normwise(&eig.values, &products),
+            None => vec![f64::INFINITY; n],
+        };
+        // Rigid-body modes as the cheap bound sees them; the self-checks
+        // run on these before any costly step of the certificate.
+        let rigid: Vec<bool> = (0..n)
+            .map(|i| is_rigid_body(eig.values[i], zero_tol, Some(normwise[i])))
             .collect();
         let characteristic_polynomial = (n == 2).then(|| {
             CharacteristicPolynomial::new(
@@ -182,15 +184,33 @@ impl ModalAnalysis {
                 ],
             )
         });
-        let checks = SelfChecks::compute(
-            mass,
-            stiffness,
-            &modes,
-            &products,
-            condition,
-            characteristic_polynomial.as_ref(),
-        )?;
-        let relative_accuracy = certify(mass, stiffness, &eig, &products, &rigid, unshifted)?;
+        let check = |rigid: &[bool]| -> Result<(Vec<Mode>, SelfChecks)> {
+            let modes = make_modes(&eig, rigid);
+            let checks = SelfChecks::compute(
+                mass,
+                stiffness,
+                &modes,
+                &products,
+                condition,
+                characteristic_polynomial.as_ref(),
+            )?;
+            Ok((modes, checks))
+        };
+        let (mut modes, mut checks) = check(&rigid)?;
+        let (final_rigid, relative_accuracy, certificate_work) = match certifier {
+            Some(mut c) => {
+                let (r, b) = certify(&mut c, &eig.values, &products, &normwise, zero_tol)?;
+                (r, b, c.work)
+            }
+            None => (
+                rigid.clone(),
+                refuse_uncertified(&eig.values, &rigid)?,
+                Default::default(),
+            ),
+        };
+        if final_rigid != rigid {
+            (modes, checks) = check(&final_rigid)?;
+        }
         let beats = beat::adjacent(&modes);
         Ok(Self {
             modes,
@@ -198,6 +218,7 @@ impl ModalAnalysis {
             characteristic_polynomial,
             checks,
             relative_accuracy,
+            certificate_work,
         })
     }
 
@@ -217,39 +238,57 @@ impl ModalAnalysis {
     }
 }
 
-/// The relative-accuracy check of [`accuracy`]: the bound b_i of every
-/// non-rigid mode (σ = 0 when K has a Cholesky factor and no mode is rigid,
-/// else σ = the smallest non-rigid eigenvalue), refused above
-/// [`RELATIVE_ACCURACY_LIMIT`].
+/// The relative-accuracy check of [`accuracy`] after its normwise step:
+/// the compensated bound (and on graded pencils inverse iteration) for the
+/// modes b_M leaves uncertified. Eigenvalues below τ₀ are bounded first with
+/// σ = 0, which decides whether they are rigid-body zeros; the others with
+/// σ = 0 when no mode is rigid and K has a Cholesky factor, else σ = the
+/// smallest non-rigid eigenvalue. Returns the rigid-body flags and b_i of
+/// every non-rigid mode, refused above [`RELATIVE_ACCURACY_LIMIT`].
 fn certify(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    eig: &GeneralizedEigen,
+    c: &mut accuracy::Certifier<'_>,
+    values: &[f64],
     products: &products::ModeProducts,
-    rigid: &[bool],
-    unshifted: Option<Vec<f64>>,
-) -> Result<Vec<Option<f64>>> {
-    let sigma = eig
-        .values
-        .iter()
-        .zip(rigid)
-        .filter(|(_, &r)| !r)
-        .map(|(&v, _)| v)
+    normwise: &[f64],
+    zero_tol: f64,
+) -> Result<(Vec<bool>, Vec<Option<f64>>)> {
+    let n = values.len();
+    let pending: Vec<usize> = (0..n)
+        .filter(|&j| !(normwise[j] <= RELATIVE_ACCURACY_LIMIT))
+        .collect();
+    let (small, rest): (Vec<usize>, Vec<usize>) =
+        pending.iter().partition(|&&j| values[j].abs() <= zero_tol);
+    let mut bounds = normwise.to_vec();
+    let unshifted = c.refine(values, products, normwise, &small, 0.0);
+    let k_has_factor = unshifted.is_some();
+    for (j, b) in unshifted.into_iter().flatten() {
+        bounds[j] = b;
+    }
+    let rigid: Vec<bool> = (0..n)
+        .map(|i| is_rigid_body(values[i], zero_tol, Some(bounds[i])))
+        .collect();
+    let smallest = (0..n)
+        .filter(|&i| !rigid[i])
+        .map(|i| values[i])
         .fold(f64::INFINITY, f64::min);
-    let bounds = match unshifted {
-        Some(b) if !rigid.contains(&true) => Some(b),
-        _ if sigma.is_finite() => {
-            accuracy::relative_bounds(mass, stiffness, &eig.values, products, sigma)
-        }
-        _ => None,
-    };
-    let mut out = Vec::with_capacity(rigid.len());
-    for (i, (&lambda, &r)) in eig.values.iter().zip(rigid).enumerate() {
+    let mut refined = None;
+    if k_has_factor && !rigid.contains(&true) {
+        refined = c.refine(values, products, normwise, &rest, 0.0);
+    }
+    if refined.is_none() && smallest.is_finite() {
+        refined = c.refine(values, products, normwise, &rest, smallest);
+    }
+    match refined {
+        Some(r) => r.into_iter().for_each(|(j, b)| bounds[j] = b),
+        None => rest.iter().for_each(|&j| bounds[j] = f64::INFINITY),
+    }
+    let mut out = Vec::with_capacity(n);
+    for (i, (&lambda, &r)) in values.iter().zip(&rigid).enumerate() {
         if r {
             out.push(None);
             continue;
         }
-        let b = bounds.as_ref().map_or(f64::INFINITY, |b| b[i]);
+        let b = bounds[i];
         if !(b <= RELATIVE_ACCURACY_LIMIT) {
             return Err(NumericError::RelativeAccuracy {
                 index: i + 1,
@@ -261,7 +300,36 @@ fn certify(
         }
         out.push(Some(b));
     }
-    Ok(out)
+    Ok((rigid, out))
+}
+
+/// Without a Cholesky factor of M nothing is certified: the first
+/// non-rigid mode is refused.
+fn refuse_uncertified(values: &[f64], rigid: &[bool]) -> Result<Vec<Option<f64>>> {
+    if let Some(i) = rigid.iter().position(|&r| !r) {
+        return Err(NumericError::RelativeAccuracy {
+            index: i + 1,
+            eigenvalue: values[i],
+            bound: f64::INFINITY,
+            limit: RELATIVE_ACCURACY_LIMIT,
+        }
+        .into());
+    }
+    Ok(vec![None; values.len()])
+}
+
+/// The modes of `eig`, with k² := 0 for the rigid-body ones.
+fn make_modes(eig: &GeneralizedEigen, rigid: &[bool]) -> Vec<Mode> {
+    eig.values
+        .iter()
+        .zip(&eig.vectors)
+        .zip(rigid)
+        .enumerate()
+        .map(|(i, ((&lambda, phi), &rigid))| {
+            let lambda = if rigid { 0.0 } else { lambda };
+            make_mode(i + 1, lambda, phi.clone(), rigid)
+        })
+        .collect()
 }
 
 /// Builds a mode from its eigenvalue and mass-normalised vector.

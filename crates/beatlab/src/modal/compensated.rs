@@ -1,0 +1,258 @@
+//! The compensated residual bound of [`super::accuracy`], for many modes at
+//! once: Dot2 residuals over the stored nonzeros of K and M, then the
+//! triangular solves of all modes as matrix solves (BLAS-3).
+//!
+//! For the pair (λ̂, φ) of the pencil (K + σM, M), in compensated arithmetic
+//! (Dot2, Ogita, Rump & Oishi 2005, over the 3·k terms of a row, k = the most
+//! nonzeros in a row of K or M; exact zeros add nothing, exactly):
+//!
+//! ```text
+//! r = Kφ − λ̂Mφ,   |r̂ − r| ≤ e = ε|r̂| + γ²_{3k}·(|K||φ| + |λ̂||M||φ|)
+//! b_M = β/(1 − β),  β = (‖L_M⁻¹r̂‖₂ + ‖L_M⁻¹e‖₂)/(λ̂‖φ‖_M)       (M = L_M L_Mᵀ)
+//! b   = (‖A⁻¹r̂‖_M + ‖A⁻¹e‖_M)/‖φ‖_M · (λ̂ + σ)/λ̂               (A = K + σM)
+//! ```
+//!
+//! and the pair gets min(b, b_M) (∞ if λ̂ ≤ 0 or not finite). The residuals
+//! cost O(nnz(K) + nnz(M)) per mode (sparse finite-element matrices: a few
+//! dozen terms a row, not n), the solves 4n² per mode at BLAS-3 speed.
+
+use crate::linalg::Matrix;
+use faer::linalg::solvers::{Llt, Solve};
+use faer::Mat;
+use rayon::prelude::*;
+
+/// The union of the nonzero patterns of K and M, row by row (every column
+/// when more than a quarter of the entries are nonzero).
+pub(super) struct Pattern {
+    /// Column indices of row p: `cols[ptr[p]..ptr[p + 1]]`; `None` = dense.
+    rows: Option<(Vec<usize>, Vec<u32>)>,
+    /// The most nonzeros in a row of K or of M.
+    pub max_row_terms: usize,
+    /// nnz of the union.
+    pub terms: usize,
+}
+
+impl Pattern {
+    pub(super) fn new(mass: &Matrix, stiffness: &Matrix) -> Self {
+        let n = mass.dim();
+        let mut ptr = Vec::with_capacity(n + 1);
+        let mut cols = Vec::new();
+        let mut max_row_terms = 0;
+        ptr.push(0);
+        for p in 0..n {
+            let (k, m) = (stiffness.row(p), mass.row(p));
+            let (mut nk, mut nm) = (0, 0);
+            for q in 0..n {
+                nk += usize::from(k[q] != 0.0);
+                nm += usize::from(m[q] != 0.0);
+                if k[q] != 0.0 || m[q] != 0.0 {
+                    cols.push(q as u32);
+                }
+            }
+            max_row_terms = max_row_terms.max(nk).max(nm);
+            ptr.push(cols.len());
+        }
+        let terms = cols.len();
+        let rows = (4 * terms <= n * n).then_some((ptr, cols));
+        Self {
+            rows,
+            max_row_terms: max_row_terms.max(1),
+            terms,
+        }
+    }
+
+    /// Calls f(q) for every column q of row p's pattern.
+    #[inline]
+    fn each(&self, p: usize, n: usize, mut f: impl FnMut(usize)) {
+        match &self.rows {
+            Some((ptr, cols)) => cols[ptr[p]..ptr[p + 1]].iter().for_each(|&q| f(q as usize)),
+            None => (0..n).for_each(f),
+        }
+    }
+}
+
+/// One pair to bound: its eigenvalue and vector, with ‖φ‖_M.
+pub(super) struct Pair<'v> {
+    pub lambda: f64,
+    pub phi: &'v [f64],
+    pub phi_m_norm: f64,
+}
+
+/// min(b, b_M) of every pair (module documentation), for the pencil
+/// (`pencil` = the Cholesky factor of K + σM, M = `mass_llt`).
+pub(super) fn bounds(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    pattern: &Pattern,
+    mass_llt: &Llt<f64>,
+    pencil: &Llt<f64>,
+    sigma: f64,
+    pairs: &[Pair<'_>],
+) -> Vec<f64> {
+    let n = mass.dim();
+    let c = pairs.len();
+    if c == 0 {
+        return Vec::new();
+    }
+    let gamma2 = gamma(3 * pattern.max_row_terms).powi(2);
+    let columns: Vec<(Vec<f64>, Vec<f64>)> = pairs
+        .par_iter()
+        .map(|pair| residual(mass, stiffness, pattern, pair, gamma2))
+        .collect();
+    // [R E], n × 2c.
+    let re = Mat::from_fn(n, 2 * c, |i, j| {
+        if j < c {
+            columns[j].0[i]
+        } else {
+            columns[j - c].1[i]
+        }
+    });
+    // ‖M⁻¹x‖_M = ‖L_M⁻¹x‖₂.
+    let mut y = re.clone();
+    mass_llt.L().solve_lower_triangular_in_place(y.as_mut());
+    // ‖A⁻¹x‖_M = √(xᵀA⁻¹MA⁻¹x).
+    let x = pencil.solve(&re);
+    let mx = mass.to_faer() * &x;
+    let m_norm = |j: usize| {
+        (0..n)
+            .map(|i| x[(i, j)] * mx[(i, j)])
+            .sum::<f64>()
+            .max(0.0)
+            .sqrt()
+    };
+    (0..c)
+        .map(|j| {
+            let Pair {
+                lambda, phi_m_norm, ..
+            } = pairs[j];
+            let bm = (y.col(j).norm_l2() + y.col(c + j).norm_l2()) / (phi_m_norm * lambda);
+            let bm = bm / (1.0 - bm);
+            let b = (m_norm(j) + m_norm(c + j)) / phi_m_norm;
+            let b = if sigma != 0.0 {
+                b * (lambda + sigma) / lambda
+            } else {
+                b
+            };
+            let b = if bm > 0.0 && bm < b { bm } else { b };
+            if lambda > 0.0 && b.is_finite() {
+                b
+            } else {
+                f64::INFINITY
+            }
+        })
+        .collect()
+}
+
+/// r̂ and its rounding bound e of one pair, in compensated arithmetic over
+/// the pattern's nonzeros.
+fn residual(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    pattern: &Pattern,
+    pair: &Pair<'_>,
+    gamma2: f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let n = mass.dim();
+    let (lambda, phi) = (pair.lambda, pair.phi);
+    let mut r = vec![0.0; n];
+    let mut e = vec![0.0; n];
+    for p in 0..n {
+        let mut acc = Dot2::default();
+        let mut abs = 0.0;
+        let (krow, mrow) = (stiffness.row(p), mass.row(p));
+        pattern.each(p, n, |q| {
+            let (k, m) = (krow[q], mrow[q]);
+            acc.add_product(k, phi[q]);
+            let (h, l) = two_prod(m, phi[q]);
+            acc.add_product(-lambda, h);
+            acc.add_product(-lambda, l);
+            abs += (k.abs() + lambda.abs() * m.abs()) * phi[q].abs();
+        });
+        r[p] = acc.value();
+        e[p] = f64::EPSILON * r[p].abs() + gamma2 * abs;
+    }
+    (r, e)
+}
+
+/// γ_m = mε/(1 − mε).
+pub(super) fn gamma(m: usize) -> f64 {
+    let g = m as f64 * f64::EPSILON;
+    g / (1.0 - g)
+}
+
+/// a·b = p + e exactly (fused multiply–add).
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// A compensated sum of products (Dot2): the sum plus its rounding errors.
+#[derive(Default)]
+struct Dot2 {
+    sum: f64,
+    err: f64,
+}
+
+impl Dot2 {
+    fn add_product(&mut self, a: f64, b: f64) {
+        let (p, pe) = two_prod(a, b);
+        let s = self.sum + p;
+        let z = s - self.sum;
+        self.err += (self.sum - (s - z)) + (p - z) + pe;
+        self.sum = s;
+    }
+
+    fn value(&self) -> f64 {
+        self.sum + self.err
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pattern_counts_the_nonzeros_of_either_matrix() {
+        let m = Matrix::from_rows(&[
+            vec![2.0, 0.0, 0.0],
+            vec![0.0, 3.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ]);
+        let k = Matrix::from_rows(&[
+            vec![2.0, -1.0, 0.0],
+            vec![-1.0, 2.0, -1.0],
+            vec![0.0, -1.0, 1.0],
+        ]);
+        let p = Pattern::new(&m, &k);
+        assert_eq!(p.max_row_terms, 3);
+        assert_eq!(p.terms, 7);
+        let mut row = Vec::new();
+        p.each(1, 3, |q| row.push(q));
+        assert_eq!(row, vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn the_compensated_residual_is_exact_where_plain_arithmetic_cancels() {
+        // Row 0 of Kφ for K = [[1e17, 1, −1e17], …], φ = (1, 1, 1), λ = 0:
+        // 1e17 + 1 − 1e17 = 1, which plain arithmetic rounds to 0.
+        let k = Matrix::from_rows(&[
+            vec![1e17, 1.0, -1e17],
+            vec![1.0, 2.0, 0.0],
+            vec![-1e17, 0.0, 1e17],
+        ]);
+        let m = Matrix::identity(3);
+        let p = Pattern::new(&m, &k);
+        let phi = [1.0, 1.0, 1.0];
+        let plain: f64 = k.row(0).iter().sum();
+        assert_eq!(plain, 0.0);
+        let pair = Pair {
+            lambda: 0.0,
+            phi: &phi,
+            phi_m_norm: 3f64.sqrt(),
+        };
+        let (r, e) = residual(&m, &k, &p, &pair, 0.5);
+        assert_eq!(r, vec![1.0, 3.0, 0.0]);
+        // e = ε|r̂| + γ²·Σ|k||φ|: here with the γ² given.
+        assert_eq!(e[1], f64::EPSILON * 3.0 + 0.5 * 3.0);
+    }
+}
