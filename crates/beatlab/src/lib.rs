@@ -22,6 +22,7 @@ pub mod export;
 pub mod expr;
 pub mod frf;
 pub mod integrate;
+pub mod interrupt;
 pub mod lagrange;
 pub mod linalg;
 pub mod loads;

@@ -104,6 +104,10 @@ pub enum Error {
         #[source]
         cause: Box<Error>,
     },
+    /// The computation was stopped by [`crate::interrupt::request`]
+    /// (Ctrl-C in Python) before it finished.
+    #[error("interrupted before the computation finished")]
+    Interrupted,
     /// An error at one point of a sweep or map.
     #[error("at {point}")]
     AtPoint {

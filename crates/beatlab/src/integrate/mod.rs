@@ -199,7 +199,7 @@ pub fn integrate(
             allowed: "verlet, newmark or rk45 for numerical integration".into(),
         }
         .into()),
-        Method::Verlet => Ok(verlet::run(dynamics, x0, v0, grid)),
+        Method::Verlet => verlet::run(dynamics, x0, v0, grid),
         Method::Newmark => newmark::run(dynamics, x0, v0, grid),
         Method::Rk45(opts) => rk45::run(dynamics, x0, v0, grid, opts),
     }

@@ -59,6 +59,7 @@ pub(super) fn run(
         (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let x_prev = &mut vec![0.0; n];
     for k in 1..grid.samples {
+        crate::interrupt::check()?;
         d.force(grid.time(k), &mut f);
         for i in 0..n {
             mterm[i] = c0 * x[i] + c1 * v[i] + c2 * a[i];

@@ -253,6 +253,7 @@ pub(super) fn run_system<S: SecondOrder>(
     let mut sample = vec![0.0; m];
     let mut acc = vec![0.0; m];
     while next_sample < grid.samples {
+        crate::interrupt::check()?;
         if let Some(hf) = fixed {
             // Land exactly on the sample times.
             h = (grid.time(next_sample) - t).min(hf);

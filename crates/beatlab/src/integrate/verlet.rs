@@ -21,7 +21,7 @@ pub(super) fn run(
     x0: &[f64],
     v0: &[f64],
     grid: TimeGrid,
-) -> (Trajectory, RunStats) {
+) -> crate::Result<(Trajectory, RunStats)> {
     let n = d.dof();
     let h = grid.dt_s;
     let mut tr = Trajectory::zeros(grid, n);
@@ -43,6 +43,7 @@ pub(super) fn run(
     let mut evaluations = 1;
     store(&mut tr, 0, &x, &v, &a);
     for k in 1..grid.samples {
+        crate::interrupt::check()?;
         let t = grid.time(k);
         for i in 0..n {
             v[i] += 0.5 * h * a[i];
@@ -66,7 +67,7 @@ pub(super) fn run(
         evaluations += 1;
         store(&mut tr, k, &x, &v, &a);
     }
-    (
+    Ok((
         tr,
         RunStats {
             steps: grid.samples - 1,
@@ -74,7 +75,7 @@ pub(super) fn run(
             evaluations,
             linear_solves: 0,
         },
-    )
+    ))
 }
 
 /// Writes one sample into the trajectory.

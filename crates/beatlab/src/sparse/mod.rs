@@ -256,6 +256,7 @@ pub fn lowest_modes_reusing(
     let (mut want, mut locked) = (count, None::<(Vec<f64>, Vec<f64>)>);
     let (mut iterations, mut restarts, mut reorthogonalized_steps) = (0, 0, 0);
     for round in 0.. {
+        crate::interrupt::check()?;
         let m = (2 * want + 20).min(n);
         let ritz = Lanczos::new(&factor, &op, n, m).run(
             want,
@@ -270,7 +271,9 @@ pub fn lowest_modes_reusing(
         }
         let mut vectors = ritz.vectors;
         let lambdas: Vec<f64> = ritz.theta.iter().map(|t| sigma + 1.0 / t).collect();
+        crate::interrupt::check()?;
         let mut lambdas = refine(stiffness, mass, &op, &lambdas, &mut vectors)?;
+        crate::interrupt::check()?;
         let top = lambdas[count - 1];
         let tau = top + STURM_MARGIN * (top - sigma).abs();
         let below_tau = symbolic

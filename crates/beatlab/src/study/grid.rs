@@ -133,12 +133,14 @@ pub(crate) fn compute_chunk(
         Some(stats) => cells.zip(stats.par_iter_mut()).try_for_each_init(
             init,
             |(ws, rb), ((k, (vrow, grow)), st)| {
+                crate::interrupt::check()?;
                 engine.row(r0 + k, vrow, grow, ws, rb)?;
                 st.record(vrow, grow);
                 Ok(())
             },
         ),
         None => cells.try_for_each_init(init, |(ws, rb), (k, (vrow, grow))| {
+            crate::interrupt::check()?;
             engine.row(r0 + k, vrow, grow, ws, rb)
         }),
     }

@@ -90,6 +90,7 @@ impl SparseSweep {
         let mut at = model.clone();
         let mut points = Vec::with_capacity(values.len());
         for &value in &values {
+            crate::interrupt::check()?;
             let mut solve = || -> Result<SparseSweepPoint> {
                 at.set_parameter(range.parameter(), value)?;
                 let (m, k) = at.assemble_sparse()?;

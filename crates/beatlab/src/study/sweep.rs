@@ -94,7 +94,10 @@ impl Sweep {
     pub fn run(model: &Model, range: &ParamRange) -> Result<Self> {
         check_range(model, range)?;
         let values = range.values();
-        let analyse = |v: f64| modal_at(model, range, v);
+        let analyse = |v: f64| {
+            crate::interrupt::check()?;
+            modal_at(model, range, v)
+        };
         let modal: Vec<ModalAnalysis> = values
             .par_iter()
             .map(|&v| analyse(v))
@@ -104,7 +107,10 @@ impl Sweep {
             values
                 .par_iter()
                 .zip(&modal)
-                .map(|(&v, m)| damped_at(model, range, v, m).map(Some))
+                .map(|(&v, m)| {
+                    crate::interrupt::check()?;
+                    damped_at(model, range, v, m).map(Some)
+                })
                 .collect::<Result<_>>()?
         } else {
             vec![None; values.len()]
