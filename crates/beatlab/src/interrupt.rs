@@ -5,11 +5,12 @@
 //! [`request`] and keeps the returned [`Request`] until the computation has
 //! returned; dropping it withdraws the request. The loops poll [`check`] at
 //! their natural boundaries — a row of a map, a point of a sweep, a time
-//! step of an integrator, an iteration of the sparse eigensolver, a piece of
-//! an FRF — and return [`Error::Interrupted`] while a request stands, so an
-//! interruption is answered within one such unit of work (milliseconds for
-//! the largest maps: one row of 2000 damped cells is ≈ 30 ms). A dense
-//! eigendecomposition (one LAPACK-style call) is one unit.
+//! step of an integrator, a round of the sparse eigensolver, a block of
+//! FRF frequencies (the binding's) — and return [`Error::Interrupted`] while a
+//! request stands, so an interruption is answered within one such unit of
+//! work (a 2000 × 2000 map of ζ₁ stopped 0.09 s after Ctrl-C, against the
+//! 55 s it takes). A dense eigendecomposition is one unit, and so is the
+//! exact free response (bounded by the memory of the trajectory).
 //!
 //! The flag is process-wide, not per call: a request stops every
 //! computation of the process running at that moment (Ctrl-C means stop),
