@@ -11,10 +11,14 @@ PRESETS: list[str]
 ArrayLike = npt.ArrayLike
 Quantity = Union[float, int, str]
 F64 = npt.NDArray[np.float64]
+# One name or a list of names ("x1" is ["x1"]).
+Names = Union[str, Sequence[str]]
 
 class BeatlabError(ValueError):
     """Bad input (the message names the field, value and what is allowed) or
-    a result refused by its own self-checks."""
+    a result refused by its own self-checks. Arrays must be real and finite
+    (complex, bool and object arrays are refused, never truncated); counts,
+    mode numbers and rows must be integers in range."""
 
 class Model:
     """A vibration model (coordinates, SI parameters, elements, matrices or
@@ -31,7 +35,7 @@ class Model:
         """A model from TOML text (the model-file format)."""
     @staticmethod
     def from_matrices(M: ArrayLike, K: ArrayLike, C: Optional[ArrayLike] = None,
-                      coordinates: Optional[Sequence[str]] = None,
+                      coordinates: Optional[Names] = None,
                       name: str = "matrices") -> "Model":
         """M (kg), K (N/m), optional C (N·s/m): n × n, symmetric, SI;
         coordinates default to q1 … qn."""
@@ -62,8 +66,8 @@ class Model:
     def simulate(self, x0: ArrayLike, v0: Optional[ArrayLike] = None,
                  duration: Optional[Quantity] = None, dt: Optional[Quantity] = None,
                  method: Optional[str] = None, nonlinear: bool = False,
-                 forces: Optional[Sequence[str]] = None,
-                 bases: Optional[Sequence[str]] = None, window: str = "hann",
+                 forces: Optional[Names] = None,
+                 bases: Optional[Names] = None, window: str = "hann",
                  mode: Optional[int] = None, rtol: Optional[float] = None,
                  atol: Optional[float] = None) -> "Simulation":
         """Time response (``beatlab simulate``): x0 in m or rad, duration and
@@ -74,12 +78,12 @@ class Model:
         """The modes at each value (SI, strictly monotone) of one parameter."""
     def map(self, x: str, xs: ArrayLike, y: str, ys: ArrayLike,
             quantity: str = "beat-period",
-            rows: Optional[tuple[int, int]] = None) -> F64:
+            rows: Optional[Sequence[int]] = None) -> F64:
         """``quantity`` over xs × ys, shape (len(ys), len(xs)) (or the rows
         ``rows``); "beat-period" in s (inf where ω1 = ω2), "omega1",
         "omega2", "separation" in rad/s, "zeta1", "zeta2",
         "damped-beat-period"."""
-    def frf(self, input: str, outputs: Sequence[str], freq_hz: ArrayLike,
+    def frf(self, input: str, outputs: Names, freq_hz: ArrayLike,
             kind: str = "receptance") -> "Frf":
         """H(f) from ``input`` (coordinate: force; base input: motion) to each
         output; kind "receptance" | "mobility" | "accelerance"."""

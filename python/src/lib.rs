@@ -8,15 +8,18 @@
 //! - arrays are NumPy `float64` (complex128 for FRFs), never lists; results
 //!   are moved into NumPy without a copy where the library's layout allows
 //!   (trajectories, maps), copied once otherwise (mode shapes);
-//! - the GIL is released while Rust computes ([`Python::detach`]);
+//! - the GIL is released while Rust computes ([`Python::detach`]), and a
+//!   long call stops on Ctrl-C with `KeyboardInterrupt` (`interrupt.rs`);
 //! - every error is a [`BeatlabError`] (a `ValueError`) whose message is
 //!   the library's [`beatlab::Error::report`] — the same text the CLI prints.
 //!
-//! Layout: `convert` (arguments in, arrays out), `model` (the `Model`
+//! Layout: `convert` (arguments in, arrays out), `interrupt` (Ctrl-C
+//! during a call), `model` (the `Model`
 //! class and its pickling recipe), `results` (the result classes and their
 //! `repr`/HTML tables).
 
 mod convert;
+mod interrupt;
 mod model;
 mod recipe;
 mod results;
@@ -32,8 +35,12 @@ create_exception!(
     "An error of beatlab: bad input (the message names the field, the value and what is allowed) or a result refused by its own self-checks."
 );
 
-/// The library's error as a [`BeatlabError`] with its whole cause chain.
+/// The library's error as a [`BeatlabError`] with its whole cause chain;
+/// an interrupted computation (see `interrupt.rs`) as `KeyboardInterrupt`.
 pub(crate) fn error(e: beatlab::Error) -> PyErr {
+    if matches!(e.root(), beatlab::Error::Interrupted) {
+        return pyo3::exceptions::PyKeyboardInterrupt::new_err(e.report());
+    }
     BeatlabError::new_err(e.report())
 }
 

@@ -6,7 +6,7 @@
 //! code path, so its numbers are those of the CLI; those that choose a path
 //! or write into NumPy (`modes`, `sweep`, `map`) are in `model/analyses.rs`.
 
-use crate::convert::{quantity, square, vector};
+use crate::convert::{mode_number, names, natural, number, out_of_range, quantity, square, vector};
 use crate::recipe::Source;
 use crate::results::{Frf, Modes, Simulation, Sweep};
 use crate::{bad, error};
@@ -53,6 +53,13 @@ impl PyModel {
     fn range(&self, name: &str, values: &Bound<'_, PyAny>) -> PyResult<ParamRange> {
         let v = vector(values, &format!("values of {name}"))?;
         ParamRange::from_values(&self.model, name, &v).map_err(error)
+    }
+
+    /// A mode number k ≥ 1 (the library checks k ≤ n).
+    fn mode(&self, k: &Bound<'_, PyAny>) -> PyResult<usize> {
+        let n = self.model.dof();
+        natural(k, "mode")?
+            .ok_or_else(|| out_of_range("mode", k, format!("the model has modes 1 to {n}")))
     }
 
     fn sparse_path(&self, sparse: Option<bool>) -> bool {
@@ -109,7 +116,7 @@ impl PyModel {
         M: &Bound<'_, PyAny>,
         K: &Bound<'_, PyAny>,
         C: Option<&Bound<'_, PyAny>>,
-        coordinates: Option<Vec<String>>,
+        coordinates: Option<&Bound<'_, PyAny>>,
         name: &str,
     ) -> PyResult<Self> {
         let (m, n) = square(M, "M")?;
@@ -127,7 +134,10 @@ impl PyModel {
             }
             None => None,
         };
-        let coordinates = coordinates.unwrap_or_else(|| (1..=n).map(|i| format!("q{i}")).collect());
+        let coordinates = match coordinates {
+            Some(c) => names(c, "coordinates")?,
+            None => (1..=n).map(|i| format!("q{i}")).collect(),
+        };
         if coordinates.len() != n {
             return Err(bad(format!(
                 "coordinates: {} names for {n} coordinates",
@@ -219,11 +229,14 @@ impl PyModel {
     fn modes(
         &self,
         py: Python<'_>,
-        count: Option<usize>,
+        count: Option<&Bound<'_, PyAny>>,
         shapes: bool,
         sparse: Option<bool>,
-        above_hz: Option<f64>,
+        above_hz: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Modes> {
+        let n = self.model.dof();
+        let count = count.map(|c| mode_number(c, "count", n)).transpose()?;
+        let above_hz = above_hz.map(|f| number(f, "above_hz")).transpose()?;
         self.run_modes(py, count, shapes, sparse, above_hz)
     }
 
@@ -245,12 +258,12 @@ impl PyModel {
         dt: Option<&Bound<'_, PyAny>>,
         method: Option<&str>,
         nonlinear: bool,
-        forces: Option<Vec<String>>,
-        bases: Option<Vec<String>>,
+        forces: Option<&Bound<'_, PyAny>>,
+        bases: Option<&Bound<'_, PyAny>>,
         window: &str,
-        mode: Option<usize>,
-        rtol: Option<f64>,
-        atol: Option<f64>,
+        mode: Option<&Bound<'_, PyAny>>,
+        rtol: Option<&Bound<'_, PyAny>>,
+        atol: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Simulation> {
         use beatlab::units::Dimension;
         let time = |x: Option<&Bound<'_, PyAny>>, field: &str, default: f64| match x {
@@ -264,15 +277,21 @@ impl PyModel {
             dt_s: time(dt, "dt", 1e-3)?,
             method: method.map(str::to_string),
             nonlinear,
-            forces: forces.unwrap_or_default(),
-            bases: bases.unwrap_or_default(),
+            forces: forces
+                .map(|f| names(f, "forces"))
+                .transpose()?
+                .unwrap_or_default(),
+            bases: bases
+                .map(|b| names(b, "bases"))
+                .transpose()?
+                .unwrap_or_default(),
             window: window.to_string(),
-            mode,
-            rtol,
-            atol,
+            mode: mode.map(|k| self.mode(k)).transpose()?,
+            rtol: rtol.map(|r| number(r, "rtol")).transpose()?,
+            atol: atol.map(|a| number(a, "atol")).transpose()?,
         };
         let model = self.model.clone();
-        let run = py.detach(move || request.run(&model))?;
+        let run = crate::interrupt::run(py, move || request.run(&model))??;
         Simulation::new(py, run)
     }
 
@@ -285,9 +304,11 @@ impl PyModel {
         py: Python<'_>,
         name: &str,
         values: &Bound<'_, PyAny>,
-        count: Option<usize>,
+        count: Option<&Bound<'_, PyAny>>,
         sparse: Option<bool>,
     ) -> PyResult<Sweep> {
+        let n = self.model.dof();
+        let count = count.map(|c| mode_number(c, "count", n)).transpose()?;
         self.run_sweep(py, name, values, count, sparse)
     }
 
@@ -308,7 +329,7 @@ impl PyModel {
         y: &str,
         ys: &Bound<'py, PyAny>,
         quantity: &str,
-        rows: Option<(usize, usize)>,
+        rows: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         self.run_map(py, x, xs, y, ys, quantity, rows)
     }
@@ -322,19 +343,19 @@ impl PyModel {
         &self,
         py: Python<'_>,
         input: &str,
-        outputs: Vec<String>,
+        outputs: &Bound<'_, PyAny>,
         freq_hz: &Bound<'_, PyAny>,
         kind: &str,
     ) -> PyResult<Frf> {
         let freqs = vector(freq_hz, "freq_hz")?;
         let request = crate::results::FrfRequest {
             input: input.to_string(),
-            outputs,
+            outputs: names(outputs, "outputs")?,
             freqs_hz: freqs,
             kind: kind.to_string(),
         };
         let model = self.model.clone();
-        let run = py.detach(move || request.run(&model))?;
+        let run = crate::interrupt::run(py, move || request.run(&model))??;
         Frf::new(py, run)
     }
 

@@ -8,9 +8,12 @@
 //! # Errors
 //! `BeatlabError` with the library's message; argument errors (a count out
 //! of range, a missing `count` on the sparse path, an unknown quantity)
-//! name the argument, its value and what is allowed.
+//! name the argument, its value and what is allowed; `KeyboardInterrupt` on
+//! Ctrl-C (`interrupt.rs`; dense modes of at most
+//! `interrupt::BRIEF_DENSE_DOF` coordinates are too short to poll).
 
 use super::PyModel;
+use crate::convert::{natural, out_of_range};
 use crate::results::{Modes, Sweep};
 use crate::{bad, error};
 use beatlab::study::{BeatMap, Quantity};
@@ -33,13 +36,6 @@ impl PyModel {
             beatlab::report::Shapes::Omit
         };
         let n = self.model.dof();
-        if let Some(c) = count {
-            if c == 0 || c > n {
-                return Err(bad(format!(
-                    "count = {c} is out of range: the model has {n} modes (ask for 1 to {n})"
-                )));
-            }
-        }
         let model = self.model.clone();
         if self.sparse_path(sparse) {
             let Some(count) = count else {
@@ -53,11 +49,10 @@ impl PyModel {
                     return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
                 }
             }
-            let r = py
-                .detach(move || {
-                    beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
-                })
-                .map_err(error)?;
+            let r = crate::interrupt::run(py, move || {
+                beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
+            })?
+            .map_err(error)?;
             return Modes::sparse(py, r);
         }
         if above_hz.is_some() {
@@ -65,11 +60,13 @@ impl PyModel {
                 "above_hz selects modes on the sparse path: add sparse=True",
             ));
         }
-        let r = py
-            .detach(move || {
-                beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep))
-            })
-            .map_err(error)?;
+        let work = move || beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep));
+        let r = if n <= crate::interrupt::BRIEF_DENSE_DOF {
+            py.detach(work)
+        } else {
+            crate::interrupt::run(py, work)?
+        }
+        .map_err(error)?;
         Modes::dense(py, r)
     }
 
@@ -88,9 +85,10 @@ impl PyModel {
             let Some(count) = count else {
                 return Err(bad("count is required on the sparse path"));
             };
-            let s = py
-                .detach(move || beatlab::study::SparseSweep::run(&model, &range, count))
-                .map_err(error)?;
+            let s = crate::interrupt::run(py, move || {
+                beatlab::study::SparseSweep::run(&model, &range, count)
+            })?
+            .map_err(error)?;
             return Sweep::sparse(py, s);
         }
         if count.is_some() {
@@ -98,8 +96,7 @@ impl PyModel {
                 "count chooses how many modes the sparse path follows: add sparse=True",
             ));
         }
-        let s = py
-            .detach(move || beatlab::study::Sweep::run(&model, &range))
+        let s = crate::interrupt::run(py, move || beatlab::study::Sweep::run(&model, &range))?
             .map_err(error)?;
         Sweep::dense(py, s)
     }
@@ -114,7 +111,7 @@ impl PyModel {
         y: &str,
         ys: &Bound<'py, PyAny>,
         quantity: &str,
-        rows: Option<(usize, usize)>,
+        rows: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let Some(q) = Quantity::ALL.into_iter().find(|q| q.name() == quantity) else {
             let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
@@ -125,7 +122,10 @@ impl PyModel {
         };
         let (xr, yr) = (self.range(x, xs)?, self.range(y, ys)?);
         let (nx, ny) = (xr.count(), yr.count());
-        let (r0, r1) = rows.unwrap_or((0, ny));
+        let (r0, r1) = match rows {
+            Some(r) => row_block(r, ny)?,
+            None => (0, ny),
+        };
         if r0 >= r1 || r1 > ny {
             let e = beatlab::error::StudyError::BadRows {
                 start: r0,
@@ -146,9 +146,27 @@ impl PyModel {
         {
             let mut rw = out.readwrite();
             let cells = rw.as_slice_mut()?;
-            py.detach(|| map.values_into(r0..r1, cells))
-                .map_err(error)?;
+            crate::interrupt::run(py, || map.values_into(r0..r1, cells))?.map_err(error)?;
         }
         Ok(out.into_any())
+    }
+}
+
+/// `rows=(start, stop)`: two integers ≥ 0 (the library checks the block
+/// against the map's `rows`).
+fn row_block(r: &Bound<'_, PyAny>, rows: usize) -> PyResult<(usize, usize)> {
+    let allowed = || format!("expected (start, stop) with 0 ≤ start < stop ≤ {rows}");
+    let parts: Vec<Bound<'_, PyAny>> = match r.try_iter() {
+        Ok(items) if !r.is_instance_of::<pyo3::types::PyString>() => {
+            items.collect::<PyResult<_>>()?
+        }
+        _ => Vec::new(),
+    };
+    let [start, stop] = parts.as_slice() else {
+        return Err(out_of_range("rows", r, allowed()));
+    };
+    match (natural(start, "rows")?, natural(stop, "rows")?) {
+        (Some(a), Some(b)) => Ok((a, b)),
+        _ => Err(out_of_range("rows", r, allowed())),
     }
 }
