@@ -4,7 +4,7 @@
 //! (`KeyboardInterrupt` for SIGINT), the library's interruption is
 //! requested ([`beatlab::interrupt::request`]): the work stops at its next
 //! check (a map row, a sweep point, an integration step, a round of the
-//! sparse eigensolver, a block of FRF frequencies) and the exception is
+//! sparse eigensolver, a frequency of an FRF) and the exception is
 //! raised once it has stopped — within a fraction of a second, not when the
 //! call would have finished.
 //!

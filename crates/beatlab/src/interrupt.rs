@@ -5,12 +5,13 @@
 //! [`request`] and keeps the returned [`Request`] until the computation has
 //! returned; dropping it withdraws the request. The loops poll [`check`] at
 //! their natural boundaries — a row of a map, a point of a sweep, a time
-//! step of an integrator, a round of the sparse eigensolver, a block of
-//! FRF frequencies (the binding's) — and return [`Error::Interrupted`] while a
-//! request stands, so an interruption is answered within one such unit of
-//! work (a 2000 × 2000 map of ζ₁ stopped 0.09 s after Ctrl-C, against the
-//! 55 s it takes). A dense eigendecomposition is one unit, and so is the
-//! exact free response (bounded by the memory of the trajectory).
+//! step of an integrator, a round of the sparse eigensolver — and return
+//! [`Error::Interrupted`] while a request stands (an FRF's pieces stop at
+//! their next frequency, for the caller's [`check`]), so an interruption is
+//! answered within one such unit of work (a 2000 × 2000 map of ζ₁ stopped
+//! 0.09 s after Ctrl-C, against the 55 s it takes). A dense
+//! eigendecomposition is one unit, and so is the exact free response
+//! (bounded by the memory of the trajectory).
 //!
 //! The flag is process-wide, not per call: a request stops every
 //! computation of the process running at that moment (Ctrl-C means stop),

@@ -10,9 +10,6 @@ use beatlab::model::Model;
 use numpy::{Complex64, PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 
-/// Frequencies per block between interruption checks.
-const FRF_BLOCK: usize = 1 << 15;
-
 /// What `Model.frf` asks for.
 pub struct FrfRequest {
     pub input: String,
@@ -61,16 +58,9 @@ impl FrfRequest {
         };
         let frf = beatlab::frf::Frf::new(&system, &modal, &damping, excitation, &outputs, kind)
             .map_err(error)?;
-        // In blocks, each computed in parallel pieces and followed by the
-        // library's interruption check (`interrupt.rs`); H at a frequency
-        // does not depend on the blocks.
-        let mut values = vec![Vec::with_capacity(self.freqs_hz.len()); outputs.len()];
-        for block in self.freqs_hz.chunks(FRF_BLOCK) {
-            for (all, part) in values.iter_mut().zip(frf.compute(block)) {
-                all.extend(part);
-            }
-            beatlab::interrupt::check().map_err(error)?;
-        }
+        let values = frf.compute(&self.freqs_hz);
+        // Interrupted, `compute` stops early: its values are not returned.
+        beatlab::interrupt::check().map_err(error)?;
         let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
         let summary = FrfSummary::new(
             &frf,

@@ -302,6 +302,10 @@ impl Frf {
     }
 
     /// H at every frequency of `freqs_hz`, per output (in parallel pieces).
+    ///
+    /// While an interruption is requested ([`crate::interrupt`]) the pieces
+    /// stop early, leaving the rest 0: the requester (who holds the request
+    /// until this returns) discards the result on its [`crate::interrupt::check`].
     pub fn compute(&self, freqs_hz: &[f64]) -> Vec<Vec<c64>> {
         const PIECE: usize = 4096;
         let k = self.outputs.len();
@@ -311,6 +315,9 @@ impl Frf {
                 let mut out = vec![c64::new(0.0, 0.0); fs.len() * k];
                 let mut h = vec![c64::new(0.0, 0.0); k];
                 for (i, &f) in fs.iter().enumerate() {
+                    if crate::interrupt::requested() {
+                        break;
+                    }
                     self.eval(f, &mut h);
                     out[i * k..(i + 1) * k].copy_from_slice(&h);
                 }
