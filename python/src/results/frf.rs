@@ -59,6 +59,8 @@ impl FrfRequest {
         let frf = beatlab::frf::Frf::new(&system, &modal, &damping, excitation, &outputs, kind)
             .map_err(error)?;
         let values = frf.compute(&self.freqs_hz);
+        // Interrupted, `compute` stops early: its values are not returned.
+        beatlab::interrupt::check().map_err(error)?;
         let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
         let summary = FrfSummary::new(
             &frf,

@@ -199,6 +199,7 @@ pub(super) fn run_system<S: SecondOrder>(
     let mut sample = vec![0.0; m];
     let mut acc = vec![0.0; m];
     while next_sample < grid.samples {
+        crate::interrupt::check()?;
         let attempts = steps + rejected;
         if attempts >= opts.max_steps {
             return Err(too_many(
