@@ -113,6 +113,7 @@ fn the_exact_damped_response_balances_power_to_1e_10_and_calls_the_loss_dissipat
 fn a_forcing_peak_is_named_a_forcing_line() {
     let rk45 = Method::Rk45(Rk45Options {
         control: StepControl::adaptive(1e-10, 1e-14).unwrap(),
+        ..Default::default()
     });
     // f_d = 3.167 Hz; forced at 7 Hz from x₀ = 0.01 m: the transient and
     // the steady state are both in the record.

@@ -32,7 +32,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     let bar = ProgressBar::start(matches!(spec.method, Method::Rk45(_)) && !args.quiet);
     let sim = if args.nonlinear {
-        Simulation::run_nonlinear(&model, &system, &modal, &spec).map_err(flagged)
+        Simulation::run_nonlinear(&model, &system, &modal, &spec)
+            .map_err(flagged)
+            .map_err(anyhow::Error::from)
     } else {
         linear(&model, &system, &modal, &spec, &args.forces, &args.bases)
     };
