@@ -75,3 +75,14 @@ def test_from_matrices_coordinates_and_names():
     m = beatlab.Model.from_matrices([[2.0]], [[8.0]], coordinates=["x"], name="sdof")
     assert m.coordinates == ["x"] and m.name == "sdof"
     assert m.modes().omega[0] == pytest.approx(2.0, rel=1e-15)
+
+
+def test_from_matrices_with_C_is_damped():
+    # C = αM on M = diag(2, 1) kg, K = [[3, −1], [−1, 1]]·10³ N/m: ω² = 500, 2000
+    # and ζᵢ = α/(2ωᵢ). C used to be dropped (ζ = 0 with is_damped True).
+    M = np.diag([2.0, 1.0])
+    K = np.array([[3e3, -1e3], [-1e3, 1e3]])
+    r = beatlab.Model.from_matrices(M, K, 4.0 * M).modes()
+    np.testing.assert_allclose(
+        r.damping_ratio, 4.0 / (2.0 * np.sqrt([500.0, 2000.0])), rtol=1e-12
+    )

@@ -240,3 +240,51 @@ rate = { x1 = 1, x2 = -1 }
     let near = h(&f, (1.0 - 1e-9) / (2.0 * PI)).norm();
     assert!(near > 1e7, "|H| = {near} next to the undamped resonance");
 }
+
+/// A damping matrix read from a file damps the model (issue 24: C from a
+/// `damping_matrix = { file = … }` or Python's `from_matrices(M, K, C)` was
+/// counted by `is_damped` but never assembled, so ζ came out 0): the 2-DOF
+/// chain M = diag(2, 1) kg, K = [[3, −1], [−1, 1]]·10³ N/m with C = αM
+/// gives every mode ζᵢ = α/(2ωᵢ), and the file form equals the inline one.
+#[test]
+fn a_damping_matrix_from_a_file_damps_the_model() {
+    let alpha = 4.0;
+    let tmp = tempfile::tempdir().unwrap();
+    let write = |name: &str, rows: [[f64; 2]; 2]| {
+        let mut s = String::from("%%MatrixMarket matrix array real general\n2 2\n");
+        for j in 0..2 {
+            for row in &rows {
+                s.push_str(&format!("{:e}\n", row[j]));
+            }
+        }
+        std::fs::write(tmp.path().join(name), s).unwrap();
+    };
+    write("M.mtx", [[2.0, 0.0], [0.0, 1.0]]);
+    write("K.mtx", [[3e3, -1e3], [-1e3, 1e3]]);
+    write("C.mtx", [[2.0 * alpha, 0.0], [0.0, alpha]]);
+    let files = "coordinates = [\"x1\", \"x2\"]\n\
+        mass_matrix = { file = \"M.mtx\" }\n\
+        stiffness_matrix = { file = \"K.mtx\" }\n\
+        damping_matrix = { file = \"C.mtx\" }\n";
+    let inline = "coordinates = [\"x1\", \"x2\"]\n\
+        mass_matrix = [[2, 0], [0, 1]]\n\
+        stiffness_matrix = [[3e3, -1e3], [-1e3, 1e3]]\n\
+        damping_matrix = [[8, 0], [0, 4]]\n";
+    let from_file = run(Model::from_toml_in(files, "files", Some(tmp.path())).unwrap());
+    let written = toml(inline);
+    let (a, b) = (
+        DampedAnalysis::new(&from_file.system, &from_file.modal, &from_file.damping).unwrap(),
+        DampedAnalysis::new(&written.system, &written.modal, &written.damping).unwrap(),
+    );
+    // ω² of det(K − ω²M) = 0: 2ω⁴ − 5·10³ω² + 2·10⁶ = 0 ⇒ ω² = 500, 2000.
+    for (i, w2) in [500.0_f64, 2000.0].into_iter().enumerate() {
+        let zeta = alpha / (2.0 * w2.sqrt());
+        assert_rel(
+            a.modes[i].damping_ratio.unwrap(),
+            zeta,
+            1e-12,
+            "ζ from the file",
+        );
+        assert_rel(b.modes[i].damping_ratio.unwrap(), zeta, 1e-12, "ζ inline");
+    }
+}

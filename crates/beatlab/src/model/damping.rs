@@ -249,7 +249,11 @@ impl Model {
         q_star: Option<&[f64]>,
     ) -> Result<Option<Matrix>> {
         let dissipation = self.energies.as_ref().filter(|e| e.dissipation().is_some());
-        if self.dampers.is_empty() && self.damping.matrix.is_none() && dissipation.is_none() {
+        if self.dampers.is_empty()
+            && self.damping.matrix.is_none()
+            && self.file_matrices.damping.is_none()
+            && dissipation.is_none()
+        {
             return Ok(None);
         }
         let n = self.dof();
