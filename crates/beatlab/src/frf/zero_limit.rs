@@ -79,12 +79,8 @@ impl ZeroLimit {
                 &cphi(&rigid[j].shape_mass_normalized),
             )
         });
-        let (vals, vecs) = match crr.self_adjoint_eigen(faer::Side::Lower) {
-            Ok(e) => {
-                let s = e.S().column_vector();
-                ((0..r).map(|i| s[i]).collect::<Vec<f64>>(), e.U().to_owned())
-            }
-            Err(_) => return None,
+        let Ok((vals, vecs)) = crate::linalg::symmetric_eigen(&crr) else {
+            return None;
         };
         let top = vals.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let floor = rounding_floor(n, top.max(c.norm_fro()));

@@ -390,13 +390,12 @@ pub(super) fn orthogonality_loss(op: &Mass<'_>, x: &[f64], n: usize, c: usize) -
 /// eigenvectors (column-major m × m, column i for θ_i).
 pub(super) fn eigen_desc(t: &[f64], m: usize) -> Result<(Vec<f64>, Vec<f64>), NumericError> {
     let a = faer::Mat::<f64>::from_fn(m, m, |i, j| t[i * m + j]);
-    let e = a
-        .self_adjoint_eigen(faer::Side::Lower)
-        .map_err(|e| NumericError::Eigensolver {
-            what: "the Lanczos matrix T",
-            source: EigenFailure::from(e),
-        })?;
-    let (s, u) = (e.S().column_vector(), e.U());
+    // θ = 1/(λ − σ) has the inverse units of the pencil: scaled to unit
+    // size first, as faer's divide and conquer needs (crate::linalg::eigh).
+    let (s, u) = crate::linalg::symmetric_eigen(&a).map_err(|e| NumericError::Eigensolver {
+        what: "the Lanczos matrix T",
+        source: EigenFailure::from(e),
+    })?;
     let theta = (0..m).rev().map(|i| s[i]).collect();
     let mut y = Vec::with_capacity(m * m);
     for i in (0..m).rev() {

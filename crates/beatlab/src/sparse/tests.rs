@@ -401,3 +401,42 @@ fn the_entry_point_refuses_what_it_cannot_do() {
     assert!((r.frequencies_hz()[0] - lam(1.0).sqrt() / (2.0 * std::f64::consts::PI)).abs() < 1e-15);
     assert_eq!((r.modes_below_shift, r.searches), (0, 1));
 }
+
+/// The Lanczos matrix T holds θ = 1/(λ − σ), in the inverse units of the
+/// pencil (≈ 1e-12 s² for steel): its eigendecomposition past 128 rows (a
+/// basis of 2·count + 20 vectors, count ≥ 54) must not depend on that scale
+/// (faer's divide and conquer has absolute tolerances; it reached a backward
+/// error of 2e-10 here unscaled). Descending θ, residual ≤ 4mε‖T‖.
+#[test]
+fn the_lanczos_matrix_is_solved_whatever_its_units() {
+    let m = 300;
+    for scale in [1e-12, 1.0, 1e12] {
+        let t: Vec<f64> = (0..m * m)
+            .map(|p| {
+                let (i, j): (usize, usize) = (p / m, p % m);
+                scale
+                    * match i.abs_diff(j) {
+                        0 => 2.0 + (i as f64 / m as f64).powi(4) * 1e6,
+                        1 => -1.0,
+                        3 => 0.25,
+                        _ => 0.0,
+                    }
+            })
+            .collect();
+        let (theta, y) = super::kernels::eigen_desc(&t, m).unwrap();
+        assert!(theta.windows(2).all(|w| w[0] >= w[1]));
+        let norm = theta[0].abs().max(theta[m - 1].abs());
+        let tol = 4.0 * m as f64 * f64::EPSILON * norm;
+        for (k, th) in theta.iter().enumerate() {
+            let v = &y[k * m..(k + 1) * m];
+            let r = (0..m)
+                .map(|i| {
+                    let tv: f64 = (0..m).map(|j| t[i * m + j] * v[j]).sum();
+                    (tv - th * v[i]).powi(2)
+                })
+                .sum::<f64>()
+                .sqrt();
+            assert!(r <= tol, "scale {scale:e}, θ_{k}: residual {r:e} > {tol:e}");
+        }
+    }
+}
