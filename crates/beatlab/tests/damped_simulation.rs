@@ -7,30 +7,15 @@ mod common;
 
 use beatlab::damping::{DampedAnalysis, Damping};
 use beatlab::integrate::{Method, Rk45Options, StepControl};
-use beatlab::loads::Loads;
 use beatlab::modal::ModalAnalysis;
 use beatlab::model::Model;
-use beatlab::response::TimeGrid;
-use beatlab::simulation::{LineKind, Simulation, SimulationSpec};
-use beatlab::spectrum::Window;
+use beatlab::simulation::{LineKind, Simulation};
 use common::damped::{C, K, M, SDOF};
 
 const CHAIN: &str = include_str!("fixtures/issue24-chain.toml");
 
 fn run(model: &Model, x0: &[f64], forces: &[&str], method: Method, t: f64) -> Simulation {
-    let system = model.assemble().unwrap();
-    let modal = ModalAnalysis::new(&system).unwrap();
-    let damping = Damping::new(model, &system, &modal).unwrap();
-    let forces: Vec<String> = forces.iter().map(|s| s.to_string()).collect();
-    let loads = Loads::new(model, &damping, &forces, &[]).unwrap();
-    let spec = SimulationSpec {
-        x0: x0.to_vec(),
-        v0: vec![0.0; x0.len()],
-        grid: TimeGrid::new(t, 1e-3, x0.len()).unwrap(),
-        method,
-        window: Window::Hann,
-    };
-    Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec).unwrap()
+    common::damped::simulate(model, x0, forces, &[], method, t)
 }
 
 #[test]

@@ -26,28 +26,7 @@ fn rk45(rtol: f64) -> Method {
     })
 }
 
-fn run(
-    model: &Model,
-    x0: &[f64],
-    forces: &[&str],
-    bases: &[&str],
-    method: Method,
-    t: f64,
-) -> Simulation {
-    let system = model.assemble().unwrap();
-    let modal = ModalAnalysis::new(&system).unwrap();
-    let damping = Damping::new(model, &system, &modal).unwrap();
-    let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
-    let loads = Loads::new(model, &damping, &s(forces), &s(bases)).unwrap();
-    let spec = SimulationSpec {
-        x0: x0.to_vec(),
-        v0: vec![0.0; x0.len()],
-        grid: TimeGrid::new(t, 1e-3, x0.len()).unwrap(),
-        method,
-        window: Window::Hann,
-    };
-    Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec).unwrap()
-}
+use common::damped::simulate as run;
 
 fn h_at(model: &Model, excitation: Excitation, hz: f64) -> f64 {
     let system = model.assemble().unwrap();
