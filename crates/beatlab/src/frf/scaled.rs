@@ -16,6 +16,7 @@
 //! stay finite where H is (underflowing to 0 only where H itself is below
 //! the smallest double).
 
+use crate::linalg::{binary_exponent, ldexp};
 use std::f64::consts::PI;
 
 /// Ω = 2πf as Ωₛ·2ᵇ.
@@ -32,9 +33,8 @@ pub(super) struct Omega {
 impl Omega {
     /// Ω of `f_hz` (finite, ≥ 0).
     pub fn new(f_hz: f64) -> Self {
-        let b = if f_hz >= 1.0 && f_hz.is_finite() {
-            // The unbiased binary exponent of a normal f ≥ 1.
-            ((f_hz.to_bits() >> 52) & 0x7ff) as i32 - 1023
+        let b = if f_hz >= 1.0 {
+            binary_exponent(f_hz).unwrap_or(0)
         } else {
             0
         };
@@ -62,22 +62,6 @@ impl Omega {
     }
 }
 
-/// x·2ᵏ for any k (in steps of at most 2¹⁰⁰⁰, so that no factor overflows);
-/// exact unless the result leaves the normal range.
-pub(super) fn ldexp(mut x: f64, mut k: i32) -> f64 {
-    const STEP: i32 = 1000;
-    let two = |e: i32| f64::from_bits(((e + 1023) as u64) << 52);
-    while k > STEP {
-        x *= two(STEP);
-        k -= STEP;
-    }
-    while k < -STEP {
-        x *= two(-STEP);
-        k += STEP;
-    }
-    x * two(k)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,8 +75,5 @@ mod tests {
             assert_eq!(o.pow(2, 2), o.ws * o.ws);
             assert_eq!(o.pow(0, 0), 1.0);
         }
-        assert_eq!(ldexp(1.0, -1074), f64::from_bits(1));
-        assert_eq!(ldexp(3.0, 2000), f64::INFINITY);
-        assert_eq!(ldexp(ldexp(1e-300, 1200), -1200), 1e-300);
     }
 }

@@ -56,13 +56,7 @@ pub(crate) fn symmetric_eigen(
 /// normal number; 0 for zero, subnormal or non-finite `top` (nothing to
 /// scale).
 fn unit_exponent(top: f64) -> i32 {
-    if top.is_normal() {
-        // The biased exponent field of a normal binary64 number.
-        let biased = ((top.to_bits() >> 52) & 0x7ff) as i32;
-        (biased - 1023).clamp(-1000, 1000)
-    } else {
-        0
-    }
+    super::binary_exponent(top).map_or(0, |e| e.clamp(-1000, 1000))
 }
 
 #[cfg(test)]

@@ -19,9 +19,11 @@
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
 
 mod eigh;
+mod pow2;
 pub mod small;
 
 pub(crate) use eigh::symmetric_eigen;
+pub(crate) use pow2::{binary_exponent, ldexp};
 
 use serde::{Serialize, Serializer};
 
