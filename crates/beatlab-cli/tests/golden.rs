@@ -1,0 +1,376 @@
+//! Golden outputs: the bytes of every figure, data file and printed document
+//! of `beatlab paper` and of `modes`, `frf`, `simulate`, `sweep`, `map` and
+//! `plot` on the presets and the shipped models, pinned by a hash in
+//! `tests/golden/manifest.txt`.
+//!
+//! A refactor must change no output: any difference fails this test, names
+//! the case and the file, and leaves the new bytes in
+//! `target/golden-actual/<case>/` to diff against a run of the old binary.
+//! Exit status, stdout and stderr are pinned too (with the repository and
+//! temporary paths replaced by `$REPO` and `$DIR`), so a changed message or
+//! a changed refusal is also caught.
+//!
+//! When an output is meant to change, rerun with `BEATLAB_BLESS=1`, which
+//! rewrites the manifest; the diff of the manifest is then part of the
+//! commit and says which outputs changed.
+//!
+//! The hash is 64-bit FNV-1a, written here (ten lines) rather than taken from
+//! a crate: this is change detection, not security, and a dependency for it
+//! would lengthen every build.
+
+mod common;
+
+use common::{beatlab, model};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// 64-bit FNV-1a.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
+}
+
+/// Replaces the machine-dependent paths in a text output.
+fn normalise(bytes: &[u8], dir: &Path) -> Vec<u8> {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => text
+            .replace(&dir.display().to_string(), "$DIR")
+            .replace(&repo().display().to_string(), "$REPO")
+            .into_bytes(),
+        Err(_) => bytes.to_vec(),
+    }
+}
+
+/// Every regular file under `root`, by relative path.
+fn files(root: &Path, rel: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(root.join(rel)) else {
+        return;
+    };
+    for e in entries {
+        let e = e.unwrap();
+        let p = rel.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            files(root, &p, out);
+        } else {
+            out.push(p);
+        }
+    }
+}
+
+/// Runs one case in a fresh folder and returns file → bytes (`status`,
+/// `stdout`, `stderr` and every file written under the folder).
+fn run(args: &[String]) -> BTreeMap<String, Vec<u8>> {
+    let dir = tempfile::tempdir().unwrap();
+    let dir_path = dir.path().canonicalize().unwrap();
+    let out = beatlab()
+        .current_dir(&dir_path)
+        .args(args)
+        .output()
+        .unwrap();
+    let mut got = BTreeMap::new();
+    got.insert(
+        "status".to_string(),
+        format!("{:?}", out.status.code()).into_bytes(),
+    );
+    got.insert("stdout".to_string(), normalise(&out.stdout, &dir_path));
+    got.insert("stderr".to_string(), normalise(&out.stderr, &dir_path));
+    let mut written = Vec::new();
+    files(&dir_path, Path::new(""), &mut written);
+    for rel in written {
+        let bytes = std::fs::read(dir_path.join(&rel)).unwrap();
+        let key = rel.to_string_lossy().replace('\\', "/");
+        got.insert(key, normalise(&bytes, &dir_path));
+    }
+    got
+}
+
+/// The models every analysis runs on: the presets by name, then the shipped
+/// files (their two-parameter choices for sweeps and maps).
+fn models() -> Vec<(String, String, [&'static str; 2])> {
+    let presets = [
+        ("paper", ["c3=1000:20000", "c1=1000:4000"]),
+        ("chain", ["k=50:200", "m=0.5:2"]),
+        ("pendulums", ["k=5:20", "a=0.25:1"]),
+        ("free-pair", ["k=600:2400", "m2=1.5:6"]),
+    ];
+    let files = [
+        ("double-pendulum", ["L2=0.5:2", "m2=0.5:2"]),
+        ("paper-damped", ["c3=1000:20000", "c1=1000:4000"]),
+        ("paper-energies", ["c3=1000:20000", "c1=1000:4000"]),
+        ("pendulum-cart", ["k=100:400", "L=0.4:1.6"]),
+        ("quarter-car", ["ks=8000:32000", "kt=80000:320000"]),
+        ("three-mass", ["k2=250:1000", "m2=1:4"]),
+    ];
+    let mut all: Vec<_> = presets
+        .iter()
+        .map(|(n, p)| (n.to_string(), n.to_string(), *p))
+        .collect();
+    all.extend(files.iter().map(|(n, p)| (n.to_string(), model(n), *p)));
+    all
+}
+
+/// (case name, arguments).
+fn cases() -> Vec<(String, Vec<String>)> {
+    let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
+    let mut cases = vec![("paper".to_string(), s(&["paper", "--out", "p"]))];
+    for (name, path, [p1, p2]) in models() {
+        let m = path.as_str();
+        let first = if name == "pendulums" || name == "double-pendulum" {
+            "th1"
+        } else if name == "quarter-car" {
+            "body"
+        } else if name == "pendulum-cart" {
+            "x"
+        } else {
+            "x1"
+        };
+        let frf_input = if name == "quarter-car" { "road" } else { first };
+        let sweep = format!("{p1}:21");
+        cases.extend([
+            (format!("{name}/modes"), s(&["modes", m])),
+            (format!("{name}/modes-json"), s(&["modes", m, "--json"])),
+            (
+                format!("{name}/modes-equations"),
+                s(&["modes", m, "--equations"]),
+            ),
+            (
+                format!("{name}/modes-sparse"),
+                s(&["modes", m, "--sparse", "--count", "2", "--json"]),
+            ),
+            (
+                format!("{name}/frf"),
+                s(&[
+                    "frf",
+                    m,
+                    "--input",
+                    frf_input,
+                    "--output",
+                    first,
+                    "--freq",
+                    "0.1:40:300",
+                    "--json",
+                    "--out",
+                    "d",
+                ]),
+            ),
+            (
+                format!("{name}/simulate"),
+                s(&["simulate", m, "--duration", "2", "--json", "--out", "d"]),
+            ),
+            (
+                format!("{name}/simulate-mode2"),
+                s(&[
+                    "simulate",
+                    m,
+                    "--mode",
+                    "2",
+                    "--duration",
+                    "1",
+                    "--method",
+                    "rk45",
+                    "--json",
+                    "--out",
+                    "d",
+                ]),
+            ),
+            (
+                format!("{name}/sweep"),
+                s(&["sweep", m, "--param", &sweep, "--json", "--out", "s.csv"]),
+            ),
+            (
+                format!("{name}/map"),
+                s(&[
+                    "map",
+                    m,
+                    "--x",
+                    &format!("{p1}:12"),
+                    "--y",
+                    &format!("{p2}:9"),
+                    "--json",
+                    "--quiet",
+                    "--out",
+                    "d",
+                ]),
+            ),
+        ]);
+    }
+    for panel in ["displacement", "mode-shapes", "parameter-sweeps"] {
+        cases.push((
+            format!("three-mass/plot-{panel}"),
+            s(&[
+                "plot",
+                panel,
+                &model("three-mass"),
+                "--x0",
+                "0.01,0,0",
+                "--out",
+                "f.svg",
+            ]),
+        ));
+    }
+    cases.push((
+        "three-mass/plot-beat-period-map".to_string(),
+        s(&[
+            "plot",
+            "beat-period-map",
+            &model("three-mass"),
+            "--x",
+            "k2=250:1000:20",
+            "--y",
+            "m2=1:4:15",
+            "--out",
+            "f.png",
+        ]),
+    ));
+    let extra: [(&str, Vec<String>); 4] = [
+        (
+            "three-mass/simulate-x0",
+            s(&[
+                "simulate",
+                &model("three-mass"),
+                "--x0",
+                "0.01,0,-0.005",
+                "--method",
+                "newmark",
+                "--duration",
+                "1",
+                "--json",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "paper-damped/simulate-forced",
+            s(&[
+                "simulate",
+                &model("paper-damped"),
+                "--force",
+                "x1=5*sin(20*t)",
+                "--duration",
+                "1",
+                "--json",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "quarter-car/simulate-base",
+            s(&[
+                "simulate",
+                &model("quarter-car"),
+                "--x0",
+                "0,0",
+                "--base",
+                "road=0.01*sin(2*pi*1.5*t)",
+                "--duration",
+                "2",
+                "--json",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "pendulums/simulate-nonlinear",
+            s(&[
+                "simulate",
+                &model("pendulums-energies"),
+                "--x0",
+                "0.5,0",
+                "--nonlinear",
+                "--method",
+                "rk45",
+                "--duration",
+                "2",
+                "--json",
+                "--out",
+                "d",
+            ]),
+        ),
+    ];
+    cases.extend(extra.into_iter().map(|(n, a)| (n.to_string(), a)));
+    cases.push((
+        "quarter-car/plot-frf".to_string(),
+        s(&[
+            "plot",
+            "frf",
+            &model("quarter-car"),
+            "--input",
+            "road",
+            "--output",
+            "body",
+            "--freq",
+            "0.5:30:200",
+            "--log",
+            "--out",
+            "f.png",
+        ]),
+    ));
+    cases
+}
+
+#[test]
+fn every_output_is_byte_identical_to_the_pinned_one() {
+    let manifest_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/manifest.txt");
+    let actual_root = repo().join("target/golden-actual");
+    let mut manifest = String::new();
+    for (case, args) in cases() {
+        writeln!(
+            manifest,
+            "# {case}: beatlab {}",
+            args.join(" ")
+                .replace(&repo().display().to_string(), "$REPO")
+        )
+        .unwrap();
+        for (file, bytes) in run(&args) {
+            writeln!(
+                manifest,
+                "{:016x} {:>9} {case}/{file}",
+                fnv1a(&bytes),
+                bytes.len()
+            )
+            .unwrap();
+            let dest = actual_root.join(&case).join(&file);
+            std::fs::create_dir_all(dest.parent().unwrap()).unwrap();
+            std::fs::write(dest, &bytes).unwrap();
+        }
+    }
+    if std::env::var_os("BEATLAB_BLESS").is_some() {
+        std::fs::create_dir_all(manifest_path.parent().unwrap()).unwrap();
+        std::fs::write(&manifest_path, &manifest).unwrap();
+        return;
+    }
+    let pinned = std::fs::read_to_string(&manifest_path)
+        .expect("tests/golden/manifest.txt (create it with BEATLAB_BLESS=1)");
+    let diff: Vec<String> = {
+        let want: Vec<&str> = pinned.lines().collect();
+        let got: Vec<&str> = manifest.lines().collect();
+        let only = |a: &[&str], b: &[&str], tag: &str| -> Vec<String> {
+            a.iter()
+                .filter(|l| !b.contains(l))
+                .map(|l| format!("{tag} {l}"))
+                .collect()
+        };
+        let mut d = only(&want, &got, "pinned:");
+        d.extend(only(&got, &want, "now:   "));
+        d
+    };
+    assert!(
+        diff.is_empty(),
+        "{} output lines differ from tests/golden/manifest.txt (new bytes in {}):\n{}",
+        diff.len(),
+        actual_root.display(),
+        diff.join("\n")
+    );
+}
