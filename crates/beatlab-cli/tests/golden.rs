@@ -121,6 +121,42 @@ fn models() -> Vec<(String, String, [&'static str; 2])> {
     all
 }
 
+/// A fixed–fixed chain of n unit masses on springs of 1000 N/m (Matrix
+/// Market files) grounded by springs `kg` = 10 N/m, written once to
+/// `target/golden-models/`; returns the model's path.
+fn sparse_chain(n: usize) -> String {
+    let dir = repo().join(format!("target/golden-models/chain-{n}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut mm = format!("%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {n}\n");
+    let mut kk = format!(
+        "%%MatrixMarket matrix coordinate real symmetric\n{n} {n} {}\n",
+        2 * n - 1
+    );
+    for i in 1..=n {
+        writeln!(mm, "{i} {i} 1").unwrap();
+        writeln!(kk, "{i} {i} 2000").unwrap();
+        if i < n {
+            writeln!(kk, "{} {i} -1000", i + 1).unwrap();
+        }
+    }
+    let mut toml = format!(
+        "coordinates = {{ count = {n} }}\nmass_matrix = {{ file = \"M.mtx\" }}\n\
+         stiffness_matrix = {{ file = \"K.mtx\" }}\n[parameters]\nkg = \"10 N/m\"\n"
+    );
+    for i in 1..=n {
+        write!(
+            toml,
+            "\n[[spring]]\nvalue = \"kg\"\nstretch = {{ q{i} = 1 }}\n"
+        )
+        .unwrap();
+    }
+    std::fs::write(dir.join("M.mtx"), mm).unwrap();
+    std::fs::write(dir.join("K.mtx"), kk).unwrap();
+    let model = dir.join("chain.toml");
+    std::fs::write(&model, toml).unwrap();
+    model.display().to_string()
+}
+
 /// (case name, arguments).
 fn cases() -> Vec<(String, Vec<String>)> {
     let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
@@ -300,6 +336,52 @@ fn cases() -> Vec<(String, Vec<String>)> {
         ),
     ];
     cases.extend(extra.into_iter().map(|(n, a)| (n.to_string(), a)));
+    let big = sparse_chain(6000);
+    let mid = sparse_chain(600);
+    cases.extend([
+        (
+            "sparse-6000/modes".to_string(),
+            s(&[
+                "modes",
+                &big,
+                "--count",
+                "4",
+                "--json",
+                "--shapes-out",
+                "S.npy",
+            ]),
+        ),
+        (
+            "sparse-6000/modes-text".to_string(),
+            s(&["modes", &big, "--count", "3", "--no-shapes"]),
+        ),
+        (
+            "sparse-6000/modes-above".to_string(),
+            s(&["modes", &big, "--count", "3", "--above", "5", "--json"]),
+        ),
+        (
+            "sparse-6000/sweep".to_string(),
+            s(&[
+                "sweep",
+                &big,
+                "--param",
+                "kg=0:500:3",
+                "--count",
+                "3",
+                "--json",
+                "--out",
+                "s.csv",
+            ]),
+        ),
+        (
+            "sparse-600/modes-sparse".to_string(),
+            s(&["modes", &mid, "--sparse", "--count", "3", "--json"]),
+        ),
+        (
+            "sparse-600/modes-dense".to_string(),
+            s(&["modes", &mid, "--json", "--no-shapes"]),
+        ),
+    ]);
     cases.push((
         "quarter-car/plot-frf".to_string(),
         s(&[
