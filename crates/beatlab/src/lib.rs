@@ -19,6 +19,7 @@
 pub mod damping;
 pub mod error;
 pub mod export;
+pub mod facade;
 pub mod expr;
 pub mod frf;
 pub mod integrate;
@@ -43,3 +44,4 @@ pub mod symbolic;
 pub mod units;
 
 pub use error::{Error, Result};
+pub use facade::Study;

@@ -1,0 +1,113 @@
+//! The facade: the one way into beatlab for every front end (the CLI, the
+//! Python package, the explorer) and for library users who want results,
+//! not the numerical layers.
+//!
+//! A [`Study`] is one model — a preset, a TOML file, or a [`Model`] built in
+//! code (elements, energies, dense or sparse matrices) — with its `--set`
+//! overrides applied. Each analysis is one method of `Study`, taking an
+//! options struct whose docs list every default and returning one result
+//! type that serialises to the documented JSON:
+//!
+//! | method | options | result |
+//! |---|---|---|
+//! | [`Study::modes`] | [`ModesOptions`] | [`ModalResult`] (dense or sparse solve, one type) |
+//! | [`Study::sweep`] | [`SweepOptions`] | [`SweepResult`] (dense or sparse, one type) |
+//! | [`Study::frf`] | [`FrfOptions`] | [`FrfResult`] |
+//! | [`Study::simulate`] | [`SimulateOptions`] | [`SimulationResult`] (free, forced, base-excited, nonlinear) |
+//! | [`Study::map`] | [`MapOptions`] | [`MapResult`] |
+//!
+//! The rules that compose the numerical layers live here once: which
+//! eigensolver runs (dense below [`crate::model::MAX_DENSE_DOF`] coordinates
+//! or for a large share of the spectrum, shift-invert Lanczos above; an
+//! override forces either), and that forces and base motions apply to the
+//! linear equations of motion.
+//!
+//! A front end reads its arguments into an options struct, calls one method
+//! and renders the result; it imports this module and the result types it
+//! re-exports, nothing else of the library.
+//!
+//! # Errors
+//! Every method returns [`crate::Error`]: the model's, the numerical
+//! layers' and the self-checks' errors, each naming the offending value.
+//!
+//! ```
+//! use beatlab::facade::{ModesOptions, Study};
+//! let study = Study::load("paper")?;
+//! let modes = study.modes(&ModesOptions::default())?;
+//! assert!((modes.modes()[0].omega_rad_s - 18.6518).abs() < 5e-5);
+//! # Ok::<(), beatlab::Error>(())
+//! ```
+
+use crate::error::Result;
+use crate::model::Model;
+use std::sync::Arc;
+
+mod frf;
+mod map;
+mod modes;
+mod response;
+mod sweep;
+
+pub use frf::*;
+pub use map::*;
+pub use modes::*;
+pub use response::*;
+pub use sweep::*;
+
+/// One model and its overrides; cheap to clone (the model is shared), `Send`
+/// and `Sync`, so a front end may keep one and run analyses from any thread.
+#[derive(Debug, Clone)]
+pub struct Study {
+    model: Arc<Model>,
+}
+
+impl Study {
+    /// A study of `source`: a preset name (`paper`, `chain`, `pendulums`,
+    /// `free-pair`) or the path of a model file (`.toml`).
+    ///
+    /// # Errors
+    /// [`crate::error::ModelError`] for an unknown preset (with the closest
+    /// name), an unreadable or invalid file (naming the file, field and
+    /// value).
+    pub fn load(source: &str) -> Result<Self> {
+        Ok(Self::new(Model::load(source)?))
+    }
+
+    /// A study of a model built in code.
+    pub fn new(model: Model) -> Self {
+        Self {
+            model: Arc::new(model),
+        }
+    }
+
+    /// Applies one override `NAME=VALUE` (a quantity with an optional unit,
+    /// `c1=2.5 kN/m`), in order after any earlier ones.
+    ///
+    /// # Errors
+    /// [`crate::error::ModelError`] naming the parameter and the value: an
+    /// unknown name (with the closest one), a malformed quantity or a unit of
+    /// the wrong dimension.
+    pub fn set(&mut self, text: &str) -> Result<()> {
+        Arc::make_mut(&mut self.model).apply_override(text)
+    }
+
+    /// A copy with the override `NAME=VALUE` applied.
+    ///
+    /// # Errors
+    /// As [`Study::set`].
+    pub fn with(&self, text: &str) -> Result<Self> {
+        let mut s = self.clone();
+        s.set(text)?;
+        Ok(s)
+    }
+
+    /// The model, with the overrides applied.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The shared model (for a front end that keeps it, as Python does).
+    pub fn shared_model(&self) -> Arc<Model> {
+        self.model.clone()
+    }
+}
