@@ -41,6 +41,16 @@ pub fn load_model(args: &ModelArgs) -> anyhow::Result<Model> {
     Ok(model)
 }
 
+/// The study of `--model` with the `--set` overrides applied in order
+/// (errors of an override name the option).
+pub fn load_study(args: &ModelArgs) -> anyhow::Result<beatlab::Study> {
+    let mut study = beatlab::Study::load(&args.model)?;
+    for s in &args.set {
+        study.set(s).context("--set")?;
+    }
+    Ok(study)
+}
+
 /// Parses the range `text` given with the option `flag` (errors name the option).
 pub fn parse_range(
     flag: &str,
