@@ -7,6 +7,7 @@
 
 mod cli;
 mod commands;
+mod export;
 mod figures;
 mod format;
 mod output;

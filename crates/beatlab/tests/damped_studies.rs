@@ -114,29 +114,6 @@ fn a_pair_that_splits_into_real_poles_leaves_the_numbering() {
         split > 0 && split < sweep.points.len(),
         "{split} split points"
     );
-    // The CSV has the same columns whatever the point: ζ1, ζ2, f_d1, f_d2, real_poles.
-    let mut csv = Vec::new();
-    beatlab::export::write_sweep_csv(&mut csv, &sweep).unwrap();
-    let csv = String::from_utf8(csv).unwrap();
-    let mut lines = csv.lines();
-    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(
-        &head[7..],
-        [
-            "zeta1",
-            "zeta2",
-            "damped_frequency1_hz",
-            "damped_frequency2_hz",
-            "damped_beat_period_s",
-            "real_poles"
-        ]
-    );
-    for (line, p) in lines.zip(&sweep.points) {
-        let cells: Vec<&str> = line.split(',').collect();
-        assert_eq!(cells.len(), head.len());
-        let reals = p.damped.as_ref().unwrap().real_poles_per_s.len();
-        assert_eq!(cells[12], reals.to_string());
-    }
 }
 
 #[test]

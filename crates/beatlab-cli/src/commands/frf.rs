@@ -2,11 +2,11 @@
 
 use super::{flagged, load_model};
 use crate::cli::{FrfArgs, FrfKindArg};
+use crate::export::write_frf_csv;
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
 use beatlab::damping::Damping;
-use beatlab::export::write_frf_csv;
 use beatlab::frf::{frequency_grid, Excitation, Frf, FrfKind, FrfNames, FrfSummary};
 use beatlab::modal::ModalAnalysis;
 use beatlab::study::Spacing;

@@ -4,10 +4,10 @@
 
 use super::{load_model, parse_range};
 use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
+use crate::export::MapCsv;
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
-use beatlab::export::MapCsv;
 use beatlab::study::{
     BeatMap, CoalescenceLine, MapChunk, MapSummary, NpyWriter, Quantity, Spacing,
 };

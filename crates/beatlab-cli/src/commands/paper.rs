@@ -11,11 +11,11 @@
 //! `map.csv`.
 
 use crate::cli::PaperArgs;
+use crate::export::{write_map_csv, write_response_csv, write_spectrum_csv, write_sweep_csv};
 use crate::figures::{self, FigureData, PanelId};
 use crate::output::{commit_all, AtomicFile};
 use crate::report;
 use anyhow::{Context, Result};
-use beatlab::export::{write_map_csv, write_response_csv, write_spectrum_csv, write_sweep_csv};
 use beatlab::paper::{PaperOptions, PaperStudy};
 use beatlab::study::{NpyWriter, Sweep};
 use beatlab_plot::{render_png, render_svg, Figure};

@@ -2,11 +2,11 @@
 
 use super::{flagged, load_model};
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
+use crate::export::{write_response_csv, write_spectrum_csv};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
 use beatlab::damping::Damping;
-use beatlab::export::{write_response_csv, write_spectrum_csv};
 use beatlab::integrate::{Method, Progress, Rk45Options, StepControl, DEFAULT_MAX_STEPS};
 use beatlab::loads::Loads;
 use beatlab::modal::ModalAnalysis;

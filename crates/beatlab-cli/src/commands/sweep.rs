@@ -2,8 +2,8 @@
 
 use super::{load_model, parse_range};
 use crate::cli::SweepArgs;
+use crate::export::write_sweep_csv;
 use crate::format::{g, opt};
-use beatlab::export::write_sweep_csv;
 use beatlab::model::Model;
 use beatlab::report_sparse::{DenseReason, Solver};
 use beatlab::study::{ParamRange, Spacing, Sweep};

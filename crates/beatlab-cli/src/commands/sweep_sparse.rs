@@ -2,8 +2,8 @@
 //! lowest modes at every value, one symbolic factorisation for the sweep.
 
 use crate::cli::SweepArgs;
+use crate::export::write_sparse_sweep_csv;
 use crate::format::{g, opt};
-use beatlab::export::write_sparse_sweep_csv;
 use beatlab::model::Model;
 use beatlab::study::{ParamRange, SparseSweep};
 use std::fmt::Write as _;

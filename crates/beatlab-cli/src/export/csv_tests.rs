@@ -2,8 +2,9 @@
 //! cell in order, numbers that read back to the written f64, and values
 //! checked against closed forms.
 
+#[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
-use beatlab::export::{map_column, write_map_csv, write_sweep_csv, MapCsv};
+use super::{map_column, write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
 use beatlab::paper::{frequency_spread, MapData};
 use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
@@ -151,5 +152,38 @@ fn map_columns_name_quantity_and_unit() {
     ];
     for (q, name) in cases {
         assert_eq!(map_column(q), name);
+    }
+}
+
+#[test]
+fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
+    // The quarter car's body mode becomes overdamped as cs grows (see
+    // crates/beatlab/tests/damped_studies.rs): some points have two damped
+    // pairs, some one pair and two real poles.
+    let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
+    let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
+    let sweep = Sweep::run(&qc, &range).unwrap();
+    // The CSV has the same columns whatever the point: ζ1, ζ2, f_d1, f_d2, real_poles.
+    let mut csv = Vec::new();
+    write_sweep_csv(&mut csv, &sweep).unwrap();
+    let csv = String::from_utf8(csv).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        &head[7..],
+        [
+            "zeta1",
+            "zeta2",
+            "damped_frequency1_hz",
+            "damped_frequency2_hz",
+            "damped_beat_period_s",
+            "real_poles"
+        ]
+    );
+    for (line, p) in lines.zip(&sweep.points) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), head.len());
+        let reals = p.damped.as_ref().unwrap().real_poles_per_s.len();
+        assert_eq!(cells[12], reals.to_string());
     }
 }

@@ -18,7 +18,7 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use crate::study::{MapChunk, MapSummary, Quantity};
+use beatlab::study::{MapChunk, MapSummary, Quantity};
 use rayon::prelude::*;
 use std::io::{self, Write};
 

@@ -14,9 +14,9 @@
 //! a bounded batch of blocks at a time, and written in order: the bytes are
 //! identical to a sequential writer's, and memory stays bounded.
 
-use crate::response::{EnergyHistory, Trajectory};
-use crate::spectrum::AmplitudeSpectrum;
-use crate::study::{SparseSweep, Sweep};
+use beatlab::response::{EnergyHistory, Trajectory};
+use beatlab::spectrum::AmplitudeSpectrum;
+use beatlab::study::{SparseSweep, Sweep};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -172,7 +172,7 @@ pub fn write_frf_csv(
     w: &mut dyn Write,
     outputs: &[String],
     freqs_hz: &[f64],
-    values: &[Vec<faer::c64>],
+    values: &[Vec<beatlab::frf::c64>],
 ) -> io::Result<()> {
     let mut header = vec!["f_hz".to_string()];
     for o in outputs {
@@ -304,6 +304,9 @@ fn sweep_row(
     let _ = write!(line, ",{degenerate}");
     line
 }
+
+#[cfg(test)]
+mod csv_tests;
 
 #[cfg(test)]
 mod tests {
