@@ -13,6 +13,9 @@
 //! Rows are formatted in parallel (rayon) in blocks of [`BLOCK_ROWS`] rows,
 //! a bounded batch of blocks at a time, and written in order: the bytes are
 //! identical to a sequential writer's, and memory stays bounded.
+//!
+//! # Errors
+//! The writer's [`std::io::Error`]s.
 
 use beatlab::response::{EnergyHistory, Trajectory};
 use beatlab::spectrum::AmplitudeSpectrum;
@@ -23,7 +26,7 @@ use std::io::{self, Write};
 
 mod map;
 
-pub use map::{map_column, write_map_csv, MapCsv};
+pub use map::{write_map_csv, MapCsv};
 
 /// Rows formatted by one parallel task.
 pub const BLOCK_ROWS: usize = 2048;
@@ -64,40 +67,42 @@ fn write_rows(
 
 /// Appends a short byte string with two overlapping fixed-size copies
 /// instead of a variable-length `memcpy` call (numbers are ≤ 24 bytes; the
-/// call was 12 % of `beatlab simulate`'s time).
+/// call was 12 % of `beatlab simulate`'s time). Safe code: the room is made
+/// by a fixed-size fill of [`SHORT_MAX`] bytes, the copies are `bytemuck`'s
+/// unaligned reads and writes of one integer each, and the length is then cut
+/// to n.
 #[inline(always)]
 fn push_short(out: &mut Vec<u8>, s: &[u8]) {
     let n = s.len();
-    if !(4..=32).contains(&n) {
+    if !(4..=SHORT_MAX).contains(&n) {
         out.extend_from_slice(s);
         return;
     }
-    out.reserve(n);
     let len = out.len();
-    // SAFETY: `reserve` made room for n more bytes after `len`; each copy
-    // reads W ≤ n bytes inside `s` and writes W bytes inside [len, len + n),
-    // so after it all n bytes are initialised and `set_len` is sound.
-    unsafe {
-        let (src, dst) = (s.as_ptr(), out.as_mut_ptr().add(len));
-        macro_rules! two {
-            ($t:ty) => {{
-                let w = std::mem::size_of::<$t>();
-                let head = src.cast::<$t>().read_unaligned();
-                let tail = src.add(n - w).cast::<$t>().read_unaligned();
-                dst.cast::<$t>().write_unaligned(head);
-                dst.add(n - w).cast::<$t>().write_unaligned(tail);
-            }};
-        }
-        match n {
-            16.. => two!(u128),
-            8.. => two!(u64),
-            _ => two!(u32),
-        }
-        out.set_len(len + n);
+    out.extend_from_slice(&[0u8; SHORT_MAX]);
+    let dst = &mut out[len..len + n];
+    macro_rules! two {
+        ($t:ty) => {{
+            const W: usize = std::mem::size_of::<$t>();
+            let head: $t = bytemuck::pod_read_unaligned(&s[..W]);
+            let tail: $t = bytemuck::pod_read_unaligned(&s[n - W..]);
+            dst[..W].copy_from_slice(bytemuck::bytes_of(&head));
+            dst[n - W..].copy_from_slice(bytemuck::bytes_of(&tail));
+        }};
     }
+    match n {
+        16.. => two!(u128),
+        8.. => two!(u64),
+        _ => two!(u32),
+    }
+    out.truncate(len + n);
 }
 
-/// Appends one number to `out` (see [`write_f64`]).
+/// The longest byte string [`push_short`] copies in two pieces.
+const SHORT_MAX: usize = 32;
+
+/// Appends one number to `out`: the shortest round-trip form, or `nan`,
+/// `inf`, `-inf`.
 fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
     if v.is_finite() {
         push_short(out, buf.format_finite(v).as_bytes());
@@ -115,19 +120,6 @@ pub fn derivative_names(q: &str) -> (String, String) {
     match q.strip_prefix('x') {
         Some(rest) if !rest.is_empty() => (format!("v{rest}"), format!("a{rest}")),
         _ => (format!("v_{q}"), format!("a_{q}")),
-    }
-}
-
-/// Writes one number.
-pub fn write_f64(w: &mut dyn Write, v: f64, buf: &mut zmij::Buffer) -> io::Result<()> {
-    if v.is_finite() {
-        w.write_all(buf.format_finite(v).as_bytes())
-    } else if v.is_nan() {
-        w.write_all(b"nan")
-    } else if v > 0.0 {
-        w.write_all(b"inf")
-    } else {
-        w.write_all(b"-inf")
     }
 }
 

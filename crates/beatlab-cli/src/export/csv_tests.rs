@@ -4,7 +4,8 @@
 
 #[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
-use super::{map_column, write_map_csv, write_sweep_csv, MapCsv};
+use super::map::map_column;
+use super::{write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
 use beatlab::paper::{frequency_spread, MapData};
 use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
@@ -180,10 +181,20 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
             "real_poles"
         ]
     );
+    let mut rows = 0;
+    let mut with_real_poles = 0;
     for (line, p) in lines.zip(&sweep.points) {
         let cells: Vec<&str> = line.split(',').collect();
         assert_eq!(cells.len(), head.len());
         let reals = p.damped.as_ref().unwrap().real_poles_per_s.len();
         assert_eq!(cells[12], reals.to_string());
+        rows += 1;
+        with_real_poles += usize::from(reals > 0);
     }
+    // One line per point, and both kinds of point among them.
+    assert_eq!(rows, sweep.points.len());
+    assert!(
+        with_real_poles > 0 && with_real_poles < rows,
+        "{with_real_poles} of {rows}"
+    );
 }
