@@ -7,7 +7,7 @@ mod common;
 
 use beatlab::damping::{DampedAnalysis, DampingClass};
 use beatlab::model::Model;
-use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapData, ParamRange, Quantity, Spacing, Sweep};
 use common::damped::*;
 use common::{assert_rel, model_path};
 use std::f64::consts::PI;
@@ -43,14 +43,8 @@ fn map(model: &Model, q: Quantity) -> (Vec<f64>, beatlab::study::MapSummary) {
         q,
     )
     .unwrap();
-    let mut values = Vec::new();
-    let s = m
-        .run(|c| {
-            values.extend_from_slice(c.values);
-            Ok::<(), beatlab::Error>(())
-        })
-        .unwrap();
-    (values, s)
+    let MapData { summary, values } = MapData::compute(&m).unwrap();
+    (values, summary)
 }
 
 #[test]

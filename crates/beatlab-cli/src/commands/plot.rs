@@ -10,11 +10,11 @@ use anyhow::{bail, Context, Result};
 use beatlab::integrate::Method;
 use beatlab::modal::ModalAnalysis;
 use beatlab::model::Model;
-use beatlab::paper::MapData;
 use beatlab::report::ModesReport;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::SimulationSpec;
 use beatlab::spectrum::Window;
+use beatlab::study::MapData;
 use beatlab::study::{BeatMap, Quantity, Spacing, Sweep};
 use beatlab::units::{parse_quantity, Dimension};
 

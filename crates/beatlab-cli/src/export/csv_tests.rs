@@ -7,8 +7,8 @@ mod common;
 use super::map::map_column;
 use super::{write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
-use beatlab::paper::{frequency_spread, MapData};
-use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::paper::frequency_spread;
+use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing, Sweep};
 use common::*;
 use std::f64::consts::PI;
 

@@ -13,9 +13,9 @@ mod modal;
 mod spectra;
 mod time;
 
-use beatlab::paper::MapData;
 use beatlab::report::ModesReport;
 use beatlab::simulation::Simulation;
+use beatlab::study::MapData;
 use beatlab::study::Sweep;
 use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
 

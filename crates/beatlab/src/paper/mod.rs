@@ -19,5 +19,5 @@ pub mod verdict;
 
 pub use claims::frequency_spread;
 pub use numbers::{paper_numbers, PaperNumber};
-pub use study::{MapData, PaperOptions, PaperResults, PaperStudy};
+pub use study::{PaperOptions, PaperResults, PaperStudy};
 pub use verdict::{Claim, Verdict};

@@ -5,7 +5,7 @@
 
 use super::claims::evaluate;
 use super::numbers::paper_numbers;
-use super::study::{MapData, PaperOptions, PaperStudy};
+use super::study::{PaperOptions, PaperStudy};
 use crate::error::Result;
 use crate::integrate::{Method, Rk45Options};
 use crate::modal::ModalAnalysis;
@@ -14,7 +14,7 @@ use crate::report::ModesReport;
 use crate::response::TimeGrid;
 use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
 use crate::spectrum::Window;
-use crate::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use crate::study::{BeatMap, MapData, ParamRange, Quantity, Spacing, Sweep};
 use rayon::prelude::*;
 impl PaperStudy {
     /// Runs the study on the paper's preset with `opts`.

@@ -11,11 +11,10 @@
 
 use super::numbers::PaperNumber;
 use super::verdict::Claim;
-use crate::error::Result;
 use crate::model::{Model, System};
 use crate::report::ModesReport;
 use crate::simulation::{Simulation, SimulationSummary};
-use crate::study::{BeatMap, MapSummary, Sweep};
+use crate::study::{MapData, MapSummary, Sweep};
 use serde::Serialize;
 
 /// Settings of the study.
@@ -45,31 +44,6 @@ impl Default for PaperOptions {
             map_points: 400,
             map_range_n_m: (100.0, 10_000.0),
         }
-    }
-}
-
-/// A computed map with its values (row-major, ny × nx, row i = y_i).
-#[derive(Debug, Clone)]
-pub struct MapData {
-    /// The summary (axes, extremes, coalescence points).
-    pub summary: MapSummary,
-    /// The values (T_b in s; +inf where ω₁ = ω₂).
-    pub values: Vec<f64>,
-}
-
-impl MapData {
-    /// Runs `map` and keeps all its values.
-    ///
-    /// # Errors
-    /// Any error of [`BeatMap::run`].
-    pub fn compute(map: &BeatMap<'_>) -> Result<Self> {
-        let [ny, nx] = map.shape();
-        let mut values = Vec::with_capacity(ny * nx);
-        let summary = map.run(|chunk| {
-            values.extend_from_slice(chunk.values);
-            Ok::<(), crate::Error>(())
-        })?;
-        Ok(Self { summary, values })
     }
 }
 

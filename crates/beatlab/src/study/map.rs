@@ -14,7 +14,8 @@
 //! chunks of about [`CHUNK_CELLS`] cells (`super::grid`) that are handed to a
 //! sink one after the other, so memory stays bounded whatever the grid size.
 //! The summary (extremes, and the coalescence points ω₁ = ω₂ located by
-//! [`super::coalescence`]) is gathered on the way.
+//! [`super::coalescence`]) is gathered on the way. [`MapData`] keeps a whole
+//! map (summary and values) for plots and files.
 //!
 //! Imports run one way: cell rules ← kernels ← engine ← grid ← coalescence ←
 //! map.
@@ -104,6 +105,34 @@ impl MapSummary {
     /// [`coalescence::common_line`].
     pub fn coalescence_line(&self) -> Option<CoalescenceLine> {
         coalescence::common_line(&self.coalescence)
+    }
+}
+
+/// A computed map with all its values: the summary and the values
+/// row-major, ny × nx (row i = y_i), each in the quantity's unit (T_b in s,
+/// +inf where ω₁ = ω₂; ω in rad/s). For plots and files of a whole map; a
+/// large map can be streamed instead ([`BeatMap::run`]).
+#[derive(Debug, Clone)]
+pub struct MapData {
+    /// The summary (axes, extremes, coalescence points).
+    pub summary: MapSummary,
+    /// The values, row-major (ny × nx).
+    pub values: Vec<f64>,
+}
+
+impl MapData {
+    /// Runs `map` and keeps all its values.
+    ///
+    /// # Errors
+    /// Any error of [`BeatMap::run`].
+    pub fn compute(map: &BeatMap<'_>) -> Result<Self> {
+        let [ny, nx] = map.shape();
+        let mut values = Vec::with_capacity(ny * nx);
+        let summary = map.run(|chunk| {
+            values.extend_from_slice(chunk.values);
+            Ok::<(), Error>(())
+        })?;
+        Ok(Self { summary, values })
     }
 }
 

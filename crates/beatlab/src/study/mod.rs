@@ -43,7 +43,7 @@ pub mod sweep;
 pub mod veering;
 
 pub use coalescence::{Coalescence, CoalescenceLine};
-pub use map::{Axis, BeatMap, Location, MapChunk, MapPath, MapSummary, Quantity};
+pub use map::{Axis, BeatMap, Location, MapChunk, MapData, MapPath, MapSummary, Quantity};
 pub use npy::NpyWriter;
 pub use range::{ParamRange, Spacing};
 pub use sparse_sweep::{SparseSweep, SparseSweepPoint};
