@@ -11,7 +11,6 @@ mod export;
 mod figures;
 mod format;
 mod output;
-mod report;
 
 use std::process::ExitCode;
 

@@ -29,7 +29,6 @@ pub mod loads;
 pub mod modal;
 pub mod model;
 pub mod npy;
-pub mod paper;
 pub mod report;
 pub mod report_sparse;
 pub mod response;
@@ -40,6 +39,7 @@ pub mod sparse;
 pub mod spectrum;
 pub mod study;
 pub mod symbolic;
+pub mod text;
 pub mod units;
 
 pub use error::{Error, Result};

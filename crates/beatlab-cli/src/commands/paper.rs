@@ -1,6 +1,7 @@
 //! `beatlab paper`: the paper's whole study in one command.
 //!
-//! Computes everything first ([`PaperStudy::run`]), renders every figure in
+//! Computes everything first ([`PaperStudy::run`], the `beatlab-paper`
+//! crate, which also says what the report says), renders every figure in
 //! parallel, then writes the files under temporary names and renames them all
 //! at the end ([`commit_all`]): a failed run leaves the previous report intact.
 //!
@@ -14,10 +15,10 @@ use crate::cli::PaperArgs;
 use crate::export::{write_map_csv, write_response_csv, write_spectrum_csv, write_sweep_csv};
 use crate::figures::{self, FigureData, PanelId};
 use crate::output::{commit_all, AtomicFile};
-use crate::report;
 use anyhow::{Context, Result};
-use beatlab::paper::{PaperOptions, PaperStudy};
 use beatlab::study::{NpyWriter, Sweep};
+use beatlab_paper::report::{self, Panel};
+use beatlab_paper::{PaperOptions, PaperStudy};
 use beatlab_plot::{render_png, render_svg, Figure};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -150,7 +151,14 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
 
     let json = serde_json::to_string_pretty(&study.results())?;
     put("results.json", format!("{json}\n").as_bytes())?;
-    let blocks = report::build(study);
+    let panels: Vec<Panel> = PanelId::FIG2
+        .iter()
+        .map(|id| Panel {
+            stem: id.file_stem(),
+            caption: id.caption().to_string(),
+        })
+        .collect();
+    let blocks = report::build(study, &panels);
     put("report.md", report::markdown::render(&blocks).as_bytes())?;
     let html = report::html::render(
         "beatlab: the beat-period study, reproduced and checked",

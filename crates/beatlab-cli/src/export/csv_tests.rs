@@ -7,7 +7,6 @@ mod common;
 use super::map::map_column;
 use super::{write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
-use beatlab::paper::frequency_spread;
 use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing, Sweep};
 use common::*;
 use std::f64::consts::PI;
@@ -20,21 +19,6 @@ fn number(s: &str) -> f64 {
 
 fn pendulums() -> Model {
     Model::from_path(&model_path("pendulums.toml")).unwrap()
-}
-
-/// ω of the pendulums from models/pendulums.toml: √(g/L) in phase and
-/// √(g/L + 2ka²/(mL²)) in antiphase, from the model's parameters.
-fn pendulum_omegas(model: &Model, k: f64) -> [f64; 2] {
-    let (m, l, g, a) = (
-        param(model, "m"),
-        param(model, "L"),
-        param(model, "g"),
-        param(model, "a"),
-    );
-    [
-        (g / l).sqrt(),
-        (g / l + 2.0 * k * a * a / (m * l * l)).sqrt(),
-    ]
 }
 
 #[test]
@@ -72,18 +56,6 @@ fn sweep_csv_has_one_exact_line_per_value() {
             assert_eq!(f[6], "false");
         }
     }
-    // The spread of ω over the sweep: ω1 does not depend on k, ω2 does.
-    assert!(frequency_spread(&sweep, 0) <= 1e-15);
-    let (lo, hi) = (
-        pendulum_omegas(&model, 0.0)[1],
-        pendulum_omegas(&model, 30.0)[1],
-    );
-    assert_rel(
-        frequency_spread(&sweep, 1),
-        (hi - lo) / hi,
-        1e-12,
-        "ω2 spread",
-    );
 }
 
 #[test]

@@ -97,3 +97,18 @@ pub fn param(model: &beatlab::model::Model, name: &str) -> f64 {
         .unwrap_or_else(|e| panic!("{}", e.report()));
     model.parameters()[i].value_si
 }
+
+/// ω of the pendulums from models/pendulums.toml: √(g/L) in phase and
+/// √(g/L + 2ka²/(mL²)) in antiphase, from the model's parameters.
+pub fn pendulum_omegas(model: &beatlab::model::Model, k: f64) -> [f64; 2] {
+    let (m, l, g, a) = (
+        param(model, "m"),
+        param(model, "L"),
+        param(model, "g"),
+        param(model, "a"),
+    );
+    [
+        (g / l).sqrt(),
+        (g / l + 2.0 * k * a * a / (m * l * l)).sqrt(),
+    ]
+}

@@ -1,11 +1,12 @@
 //! What the report says: every number and verdict comes from the study.
 
-use super::Block;
-use crate::format::g;
-use beatlab::paper::{frequency_spread, PaperStudy};
+use super::{Block, Panel};
+use crate::{frequency_spread, PaperStudy};
+use beatlab::text::g;
 
-/// The report's blocks.
-pub fn build(s: &PaperStudy) -> Vec<Block> {
+/// The report's blocks; `panels` are the ten panels of Fig. 2 in the
+/// paper's order, as the caller drew them.
+pub fn build(s: &PaperStudy, panels: &[Panel]) -> Vec<Block> {
     let mut b = Vec::new();
     let modes = &s.modes;
     let (m1, m2) = (&modes.modes[0], &modes.modes[1]);
@@ -149,10 +150,10 @@ pub fn build(s: &PaperStudy) -> Vec<Block> {
     });
 
     b.push(Block::Heading(2, "The ten panels, one by one".into()));
-    for (k, id) in crate::figures::PanelId::FIG2.iter().enumerate() {
+    for (k, p) in panels.iter().enumerate() {
         b.push(Block::Image {
-            file: format!("panels/{}.png", id.file_stem()),
-            caption: format!("Fig. 2({}): {}", k + 1, id.caption()),
+            file: format!("panels/{}.png", p.stem),
+            caption: format!("Fig. 2({}): {}", k + 1, p.caption),
         });
     }
 

@@ -7,7 +7,7 @@
 //! beatlab normalises the first component to be positive, so Φ₁ is compared
 //! after flipping the sign (stated in the note).
 
-use crate::report::ModesReport;
+use beatlab::report::ModesReport;
 use serde::Serialize;
 
 /// One printed number and beatlab's value.
@@ -55,7 +55,7 @@ pub fn paper_numbers(r: &ModesReport) -> Vec<PaperNumber> {
         .characteristic_polynomial
         .expect("n = 2 has a characteristic polynomial");
     let (m1, m2) = (&r.modes[0], &r.modes[1]);
-    let ratio = |m: &crate::modal::Mode| m.amplitude_ratios[1].unwrap_or(f64::NAN);
+    let ratio = |m: &beatlab::modal::Mode| m.amplitude_ratios[1].unwrap_or(f64::NAN);
     let flip = "the paper prints Φ₁ = (−0.9765, −0.2154); a shape's sign is arbitrary and beatlab's first component is positive, so −Φ₁ is compared";
     vec![
         entry("a11 = m1 + 3/2·m3 (kg)", 14.0, m[(0, 0)], 0, ""),
@@ -85,7 +85,7 @@ pub fn paper_numbers(r: &ModesReport) -> Vec<PaperNumber> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Model;
+    use beatlab::model::Model;
 
     #[test]
     fn every_printed_number_matches_and_a_wrong_one_would_not() {

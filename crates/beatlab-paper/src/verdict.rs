@@ -1,5 +1,5 @@
-//! Verdicts on the paper's claims: the types that [`super::claims`] fills
-//! and [`super::study`] carries.
+//! Verdicts on the paper's claims: the types that [`crate::claims`] fills
+//! and [`crate::study`] carries.
 
 use serde::Serialize;
 
@@ -27,7 +27,7 @@ impl Verdict {
         }
     }
 
-    pub(super) fn from_parts(parts: &[bool]) -> Self {
+    pub(crate) fn from_parts(parts: &[bool]) -> Self {
         if parts.iter().all(|p| *p) {
             Self::Holds
         } else if parts.iter().any(|p| *p) {
@@ -53,7 +53,7 @@ pub struct Claim {
     pub evidence: String,
 }
 
-pub(super) fn claim(
+pub(crate) fn claim(
     id: &'static str,
     source: &'static str,
     text: &'static str,

@@ -4,8 +4,8 @@
 //! The verdict rule of each is stated in its evidence; the sweep-based
 //! claims are in the parent module.
 
-use crate::paper::study::PaperStudy;
-use crate::paper::verdict::{claim, Claim, Verdict};
+use crate::study::PaperStudy;
+use crate::verdict::{claim, Claim, Verdict};
 
 pub(super) fn energy(s: &PaperStudy) -> Claim {
     let exact = s.simulation.summary.energy.max_relative_drift;
@@ -105,7 +105,7 @@ pub(super) fn frequency_errors(s: &PaperStudy) -> Claim {
 }
 
 pub(super) fn phase_lead(s: &PaperStudy) -> Claim {
-    let runs: Vec<(String, &crate::simulation::SimulationSummary)> =
+    let runs: Vec<(String, &beatlab::simulation::SimulationSummary)> =
         std::iter::once(("default run".to_string(), &s.simulation.summary))
             .chain(
                 s.pure_modes

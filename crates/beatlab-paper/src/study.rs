@@ -9,12 +9,12 @@
 //! - the map T_b(c1, c2) on 400 × 400 log-spaced points, c1, c2 ∈ [10², 10⁴] N/m,
 //!   with its coalescence points located by solving.
 
-use super::numbers::PaperNumber;
-use super::verdict::Claim;
-use crate::model::{Model, System};
-use crate::report::ModesReport;
-use crate::simulation::{Simulation, SimulationSummary};
-use crate::study::{MapData, MapSummary, Sweep};
+use crate::numbers::PaperNumber;
+use crate::verdict::Claim;
+use beatlab::model::{Model, System};
+use beatlab::report::ModesReport;
+use beatlab::simulation::{Simulation, SimulationSummary};
+use beatlab::study::{MapData, MapSummary, Sweep};
 use serde::Serialize;
 
 /// Settings of the study.

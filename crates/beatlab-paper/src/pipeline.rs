@@ -1,20 +1,20 @@
 //! [`PaperStudy::run`]: the study's pipeline — computes every part of
-//! [`PaperStudy`] (see [`super::study`] for the defaults), then the printed
-//! numbers ([`super::numbers`]) and the verdicts on the claims
-//! ([`super::claims`]) from them.
+//! [`PaperStudy`] (see [`crate::study`] for the defaults), then the printed
+//! numbers ([`crate::numbers`]) and the verdicts on the claims
+//! ([`crate::claims`]) from them.
 
-use super::claims::evaluate;
-use super::numbers::paper_numbers;
-use super::study::{PaperOptions, PaperStudy};
-use crate::error::Result;
-use crate::integrate::{Method, Rk45Options};
-use crate::modal::ModalAnalysis;
-use crate::model::Model;
-use crate::report::ModesReport;
-use crate::response::TimeGrid;
-use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
-use crate::spectrum::Window;
-use crate::study::{BeatMap, MapData, ParamRange, Quantity, Spacing, Sweep};
+use crate::claims::evaluate;
+use crate::numbers::paper_numbers;
+use crate::study::{PaperOptions, PaperStudy};
+use beatlab::integrate::{Method, Rk45Options};
+use beatlab::modal::ModalAnalysis;
+use beatlab::model::Model;
+use beatlab::report::ModesReport;
+use beatlab::response::TimeGrid;
+use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
+use beatlab::spectrum::Window;
+use beatlab::study::{BeatMap, MapData, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::Result;
 use rayon::prelude::*;
 impl PaperStudy {
     /// Runs the study on the paper's preset with `opts`.

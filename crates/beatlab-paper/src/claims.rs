@@ -5,11 +5,11 @@
 //! evidence. Verdicts: [`Verdict::Holds`], [`Verdict::PartlyHolds`],
 //! [`Verdict::DoesNotHold`].
 
-use super::study::PaperStudy;
-use super::verdict::{claim, Claim, Verdict};
-use crate::error::Result;
-use crate::modal::ModalAnalysis;
-use crate::study::Sweep;
+use crate::study::PaperStudy;
+use crate::verdict::{claim, Claim, Verdict};
+use beatlab::modal::ModalAnalysis;
+use beatlab::study::Sweep;
+use beatlab::Result;
 
 mod response;
 
