@@ -1,4 +1,6 @@
 //! Shared test models with closed-form answers, and a seeded generator.
+//! Also included by path (`#[path]`) by the tests of the CLI's CSV writers
+//! and of `beatlab-paper`, so each closed form is written once.
 #![allow(dead_code)]
 
 pub mod damped;
