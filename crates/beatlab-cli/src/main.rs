@@ -7,10 +7,10 @@
 
 mod cli;
 mod commands;
+mod export;
 mod figures;
 mod format;
 mod output;
-mod report;
 
 use std::process::ExitCode;
 

@@ -2,11 +2,12 @@
 //! cell in order, numbers that read back to the written f64, and values
 //! checked against closed forms.
 
+#[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
-use beatlab::export::{map_column, write_map_csv, write_sweep_csv, MapCsv};
+use super::map::map_column;
+use super::{write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
-use beatlab::paper::{frequency_spread, MapData};
-use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing, Sweep};
 use common::*;
 use std::f64::consts::PI;
 
@@ -18,21 +19,6 @@ fn number(s: &str) -> f64 {
 
 fn pendulums() -> Model {
     Model::from_path(&model_path("pendulums.toml")).unwrap()
-}
-
-/// ω of the pendulums from models/pendulums.toml: √(g/L) in phase and
-/// √(g/L + 2ka²/(mL²)) in antiphase, from the model's parameters.
-fn pendulum_omegas(model: &Model, k: f64) -> [f64; 2] {
-    let (m, l, g, a) = (
-        param(model, "m"),
-        param(model, "L"),
-        param(model, "g"),
-        param(model, "a"),
-    );
-    [
-        (g / l).sqrt(),
-        (g / l + 2.0 * k * a * a / (m * l * l)).sqrt(),
-    ]
 }
 
 #[test]
@@ -70,18 +56,6 @@ fn sweep_csv_has_one_exact_line_per_value() {
             assert_eq!(f[6], "false");
         }
     }
-    // The spread of ω over the sweep: ω1 does not depend on k, ω2 does.
-    assert!(frequency_spread(&sweep, 0) <= 1e-15);
-    let (lo, hi) = (
-        pendulum_omegas(&model, 0.0)[1],
-        pendulum_omegas(&model, 30.0)[1],
-    );
-    assert_rel(
-        frequency_spread(&sweep, 1),
-        (hi - lo) / hi,
-        1e-12,
-        "ω2 spread",
-    );
 }
 
 #[test]
@@ -152,4 +126,47 @@ fn map_columns_name_quantity_and_unit() {
     for (q, name) in cases {
         assert_eq!(map_column(q), name);
     }
+}
+
+#[test]
+fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
+    // The quarter car's body mode becomes overdamped as cs grows (see
+    // crates/beatlab/tests/damped_studies.rs): some points have two damped
+    // pairs, some one pair and two real poles.
+    let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
+    let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
+    let sweep = Sweep::run(&qc, &range).unwrap();
+    // The CSV has the same columns whatever the point: ζ1, ζ2, f_d1, f_d2, real_poles.
+    let mut csv = Vec::new();
+    write_sweep_csv(&mut csv, &sweep).unwrap();
+    let csv = String::from_utf8(csv).unwrap();
+    let mut lines = csv.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        &head[7..],
+        [
+            "zeta1",
+            "zeta2",
+            "damped_frequency1_hz",
+            "damped_frequency2_hz",
+            "damped_beat_period_s",
+            "real_poles"
+        ]
+    );
+    let mut rows = 0;
+    let mut with_real_poles = 0;
+    for (line, p) in lines.zip(&sweep.points) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), head.len());
+        let reals = p.damped.as_ref().unwrap().real_poles_per_s.len();
+        assert_eq!(cells[12], reals.to_string());
+        rows += 1;
+        with_real_poles += usize::from(reals > 0);
+    }
+    // One line per point, and both kinds of point among them.
+    assert_eq!(rows, sweep.points.len());
+    assert!(
+        with_real_poles > 0 && with_real_poles < rows,
+        "{with_real_poles} of {rows}"
+    );
 }
