@@ -19,9 +19,10 @@
 pub mod damping;
 pub mod error;
 pub mod export;
-pub mod facade;
 pub mod expr;
+pub mod facade;
 pub mod frf;
+pub mod grid;
 pub mod integrate;
 pub mod interrupt;
 pub mod lagrange;

@@ -158,17 +158,19 @@ pub(super) fn parse_hz(field: &str, v: &str) -> Result<f64> {
 
 /// START:STOP:COUNT, frequencies in Hz unless a unit is given.
 fn parse_grid(text: &str, spacing: Spacing) -> Result<Vec<f64>> {
-    let parts: Vec<&str> = text.split(':').collect();
-    let [a, b, c] = parts.as_slice() else {
+    let Ok([a, b, c]) = beatlab::grid::split(text) else {
         bail!("--freq = \"{text}\": expected START:STOP:COUNT, e.g. 0.1:50:2000 (Hz)");
     };
     let q = parse_hz;
     let start = q("--freq START", a)?;
     let stop = q("--freq STOP", b)?;
-    let count: usize = c
-        .trim()
-        .parse()
-        .with_context(|| format!("--freq COUNT = \"{}\" is not a whole number", c.trim()))?;
+    let count = beatlab::grid::parse_count(c).map_err(|e| {
+        let what = format!("--freq COUNT = \"{}\" is not a whole number", c.trim());
+        match e.source() {
+            Some(source) => anyhow::Error::new(source.clone()).context(what),
+            None => anyhow::anyhow!(what),
+        }
+    })?;
     frequency_grid(start, stop, count, spacing)
         .map_err(flagged)
         .map_err(Into::into)

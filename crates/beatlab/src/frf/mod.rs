@@ -41,6 +41,7 @@ pub use summary::{unit, FrequencyGrid, FrfNames, FrfSummary};
 
 use crate::damping::{Damping, DampingClass};
 use crate::error::{ModelError, Result};
+use crate::grid::{Rounding, Spacing};
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
@@ -52,7 +53,8 @@ use zero_limit::ZeroLimit;
 pub const MAX_FREQUENCIES: usize = 10_000_000;
 
 /// `count` frequencies from `start_hz` to `stop_hz`, equally or
-/// logarithmically spaced (ends exact).
+/// logarithmically spaced (ends exact): the points of [`crate::grid`],
+/// rounded in its [`Rounding::Fraction`] order.
 ///
 /// # Errors
 /// [`ModelError::OutOfRange`] (field `freq`) unless 0 ≤ start < stop, both
@@ -62,9 +64,9 @@ pub fn frequency_grid(
     start_hz: f64,
     stop_hz: f64,
     count: usize,
-    spacing: crate::study::Spacing,
+    spacing: Spacing,
 ) -> Result<Vec<f64>> {
-    let log = spacing == crate::study::Spacing::Log;
+    let log = spacing == Spacing::Log;
     let bad = |allowed: String| -> crate::Error {
         ModelError::OutOfRange {
             field: "freq".into(),
@@ -96,18 +98,7 @@ pub fn frequency_grid(
     if !(2..=MAX_FREQUENCIES).contains(&count) {
         return Err(bad(format!("COUNT from 2 to {MAX_FREQUENCIES}")));
     }
-    let last = (count - 1) as f64;
-    Ok((0..count)
-        .map(|i| {
-            if i == count - 1 {
-                stop_hz
-            } else if log {
-                start_hz * (stop_hz / start_hz).powf(i as f64 / last)
-            } else {
-                start_hz + (stop_hz - start_hz) * (i as f64 / last)
-            }
-        })
-        .collect())
+    Ok(spacing.points(start_hz, stop_hz, count, Rounding::Fraction))
 }
 
 /// What drives the system.

@@ -4,7 +4,7 @@
 use super::extrema::{antiresonances, peaks};
 use super::{Excitation, Frf, FrfExtremum, FrfKind, FrfPath, FrfPeak};
 use crate::damping::DampingClass;
-use crate::study::Spacing;
+use crate::grid::Spacing;
 use faer::c64;
 use serde::Serialize;
 

@@ -9,7 +9,9 @@
 //! ```
 //!
 //! for i = 0 … COUNT − 1, with v_0 = START and v_{COUNT−1} = STOP exactly, in
-//! the parameter's SI unit. A [`ParamRange`] can only be built valid (its fields are private; it is
+//! the parameter's SI unit: the points of [`crate::grid`] (rounded in its
+//! [`Rounding::Step`] order), whose [`crate::grid::split`] and
+//! [`crate::grid::parse_count`] read the text. A [`ParamRange`] can only be built valid (its fields are private; it is
 //! made by [`ParamRange::parse`] or [`ParamRange::new`], and is bound to the
 //! model it was built for, see [`ParamRange::check_model`]): both ends
 //! finite, START ≠ STOP, both ends > 0 for [`Spacing::Log`], COUNT ≥ 2 and at
@@ -17,24 +19,14 @@
 //! model wrote it with a unit, the ends have the same dimension.
 
 use crate::error::{Error, ModelError, Result, StudyError};
+pub use crate::grid::Spacing;
+use crate::grid::{CountError, Rounding};
 use crate::model::Model;
 use crate::units::{parse_quantity, Dimension};
 use serde::Serialize;
 
 /// Largest COUNT of one range.
 pub const MAX_AXIS_POINTS: usize = 1_000_000;
-
-/// How the points of a range are spaced.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Spacing {
-    /// Equal steps.
-    Linear,
-    /// Equal ratios (both ends > 0).
-    Log,
-    /// Values given one by one ([`ParamRange::from_values`]), strictly monotone.
-    Explicit,
-}
 
 /// A checked range of one model parameter, in SI units.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -81,14 +73,11 @@ impl ParamRange {
             .into());
         };
         let name = name.trim();
-        let parts: Vec<&str> = rest.split(':').collect();
-        if parts.len() != 3 {
-            return Err(bad(&format!(
-                "expected START:STOP:COUNT after `{name}=`, found {} part(s) separated by ':'",
-                parts.len()
+        let parts = crate::grid::split(rest).map_err(|found| {
+            bad(&format!(
+                "expected START:STOP:COUNT after `{name}=`, found {found} part(s) separated by ':'"
             ))
-            .into());
-        }
+        })?;
         let index = lookup(model, name)?;
         let dimension = dimension_of(model, index);
         let start = parse_quantity(&format!("{name} START"), parts[0], dimension)?;
@@ -105,16 +94,13 @@ impl ParamRange {
             }
         }
         let count_text = parts[2].trim();
-        if count_text.is_empty() || !count_text.bytes().all(|b| b.is_ascii_digit()) {
-            return Err(bad(&format!(
+        let count = crate::grid::parse_count(count_text).map_err(|e| match e {
+            CountError::NotWhole { .. } => bad(&format!(
                 "COUNT = \"{count_text}\" must be a whole number of points ≥ 2"
-            ))
-            .into());
-        }
-        let count = count_text.parse::<usize>().map_err(|_| {
-            bad(&format!(
+            )),
+            CountError::TooLarge { .. } => bad(&format!(
                 "COUNT = {count_text} is more than the limit of {MAX_AXIS_POINTS} points"
-            ))
+            )),
         })?;
         let unit = dimension
             .or(start.dimension)
@@ -323,21 +309,8 @@ impl ParamRange {
         if let Some(v) = &self.explicit {
             return v[i.min(self.count - 1)];
         }
-        let last = self.count - 1;
-        if i == 0 {
-            return self.start;
-        }
-        if i >= last {
-            return self.stop;
-        }
-        match self.spacing {
-            Spacing::Linear => i as f64 * ((self.stop - self.start) / last as f64) + self.start,
-            Spacing::Explicit => unreachable!("explicit values are returned above"),
-            Spacing::Log => {
-                let (a, b) = (self.start.ln(), self.stop.ln());
-                (i as f64 * ((b - a) / last as f64) + a).exp()
-            }
-        }
+        self.spacing
+            .point(self.start, self.stop, self.count, i, Rounding::Step)
     }
 
     /// All values, SI.
