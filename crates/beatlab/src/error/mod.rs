@@ -145,6 +145,16 @@ impl Error {
     }
 }
 
+/// `text` trimmed and cut to 80 characters (with `…`), for messages.
+pub(crate) fn abbreviate(text: &str) -> String {
+    const MAX: usize = 80;
+    let text = text.trim();
+    match text.char_indices().nth(MAX) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_string(),
+    }
+}
+
 /// Joins names with `, ` for messages; `(none)` if empty.
 pub(crate) fn join_names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
     let v: Vec<&str> = names.into_iter().collect();

@@ -1,4 +1,6 @@
-//! A streaming writer of NumPy `.npy` files (format version 1.0).
+//! NumPy `.npy` files: the one writer (format version 1.0, streamed) and,
+//! in [`read`], the one header reader (versions 1.0, 2.0, 3.0) that every
+//! `.npy` input of the crate goes through.
 //!
 //! Layout (<https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html>):
 //!
@@ -11,13 +13,15 @@
 //! ```
 //!
 //! The format is simple enough that a hand-written writer (and the header
-//! parser used to check it) is shorter than a dependency. Rows are streamed:
+//! reader) is shorter than a dependency. Rows are streamed:
 //! [`NpyWriter::write`] takes any number of values at a time and
 //! [`NpyWriter::finish`] checks that exactly ny·nx were written.
 
-use std::io::{self, Write};
+pub mod read;
 
-const MAGIC: &[u8] = b"\x93NUMPY";
+pub use read::{check_magic, read_header, Field, Header, HeaderError, MAGIC};
+
+use std::io::{self, Write};
 
 /// Writes one float64 array of a fixed shape, values streamed in C order.
 #[derive(Debug)]
@@ -120,22 +124,21 @@ pub struct NpyHeader {
 }
 
 /// Reads back the header of a little-endian float64 C-order `.npy` file
-/// (version 1.0), as written by [`NpyWriter`]; `None` if it is not one.
+/// (version 1.0, header padded to 64 bytes and ended by `\n`), as written
+/// by [`NpyWriter`]; `None` if it is not one. The dict is read by
+/// [`read_header`].
 pub fn parse_header(bytes: &[u8]) -> Option<NpyHeader> {
-    if bytes.len() < 10 || &bytes[..6] != MAGIC || bytes[6..8] != [1, 0] {
+    let h = read_header(bytes).ok()?;
+    let padded = h.data_offset.is_multiple_of(64) && bytes[..h.data_offset].ends_with(b"\n");
+    let f8 = matches!(h.descr.text, "'<f8'" | "\"<f8\"");
+    if h.version != (1, 0) || !padded || !f8 || h.fortran_order.text != "False" {
         return None;
     }
-    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    let dict = std::str::from_utf8(bytes.get(10..10 + len)?).ok()?;
-    if !(10 + len).is_multiple_of(64) || !dict.ends_with('\n') {
-        return None;
-    }
-    if !dict.contains("'descr': '<f8'") || !dict.contains("'fortran_order': False") {
-        return None;
-    }
-    let start = dict.find("'shape': (")? + "'shape': (".len();
-    let end = start + dict[start..].find(')')?;
-    let shape = dict[start..end]
+    let shape = h
+        .shape
+        .text
+        .strip_prefix('(')?
+        .strip_suffix(')')?
         .split(',')
         .map(str::trim)
         .filter(|s| !s.is_empty())
@@ -143,7 +146,7 @@ pub fn parse_header(bytes: &[u8]) -> Option<NpyHeader> {
         .collect::<Option<Vec<usize>>>()?;
     Some(NpyHeader {
         shape,
-        data_offset: 10 + len,
+        data_offset: h.data_offset,
     })
 }
 

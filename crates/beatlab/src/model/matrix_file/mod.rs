@@ -303,15 +303,7 @@ pub(crate) fn read_matrix_declared(path: &Path) -> Result<(MatrixData, Symmetry)
     parse(&bytes, &shown)
 }
 
-/// `text` trimmed and cut to 80 characters (with `…`), for messages.
-pub(crate) fn abbreviate(text: &str) -> String {
-    const MAX: usize = 80;
-    let text = text.trim();
-    match text.char_indices().nth(MAX) {
-        Some((cut, _)) => format!("{}…", &text[..cut]),
-        None => text.to_string(),
-    }
-}
+pub(crate) use crate::error::abbreviate;
 
 #[cfg(test)]
 mod tests;

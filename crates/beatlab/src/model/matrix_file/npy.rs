@@ -1,5 +1,8 @@
-//! The NumPy `.npy` reader
-//! (<https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html>).
+//! The NumPy `.npy` matrix reader
+//! (<https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html>):
+//! the header is read by [`crate::npy::read_header`] (the crate's one
+//! header reader); this module interprets its dtype, order and shape as a
+//! square matrix and reads the data.
 //!
 //! # Contract
 //!
@@ -36,9 +39,19 @@
 
 use super::{abbreviate, MatrixData, MAX_DIM};
 use crate::error::MatrixFileError;
+use crate::npy::Field;
 
-/// The first bytes of every `.npy` file.
-pub(super) const MAGIC: &[u8] = b"\x93NUMPY";
+use crate::npy::HeaderError;
+pub(super) use crate::npy::MAGIC;
+
+/// A header error of the file `path`.
+fn named(path: &str) -> impl Fn(HeaderError) -> MatrixFileError + '_ {
+    move |HeaderError { offset, reason }| MatrixFileError::NpyHeader {
+        path: path.to_string(),
+        offset,
+        reason,
+    }
+}
 
 /// Refuses `head` (the first bytes of a file) unless it starts with
 /// [`MAGIC`]: checked before the rest of the file is read.
@@ -46,14 +59,7 @@ pub(super) const MAGIC: &[u8] = b"\x93NUMPY";
 /// # Errors
 /// [`MatrixFileError::NpyHeader`] at byte 0.
 pub(super) fn check_magic(head: &[u8], path: &str) -> Result<(), MatrixFileError> {
-    if head.len() < MAGIC.len() || &head[..MAGIC.len()] != MAGIC {
-        return Err(MatrixFileError::NpyHeader {
-            path: path.to_string(),
-            offset: 0,
-            reason: "not a .npy file: it does not start with \\x93NUMPY".into(),
-        });
-    }
-    Ok(())
+    crate::npy::check_magic(head).map_err(named(path))
 }
 
 /// The dtypes that are read (all little-endian).
@@ -63,13 +69,6 @@ enum Dtype {
     F4,
     I8,
     I4,
-}
-
-/// A value of the header dict: its text and its offset in the file.
-#[derive(Clone, Copy)]
-struct Item<'a> {
-    text: &'a str,
-    offset: usize,
 }
 
 /// Reads a `.npy` file's bytes; `path` names it in messages.
@@ -82,42 +81,9 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<MatrixData, MatrixFileError
         offset,
         reason,
     };
-    check_magic(bytes, path)?;
-    let (start, len) = match bytes.get(6..8) {
-        Some([1, 0]) => (
-            10,
-            bytes
-                .get(8..10)
-                .map(|b| u16::from_le_bytes([b[0], b[1]]) as usize),
-        ),
-        Some([2 | 3, 0]) => (
-            12,
-            bytes
-                .get(8..12)
-                .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize),
-        ),
-        Some([major, minor]) => {
-            return Err(bad(
-                6,
-                format!("version {major}.{minor}; allowed: 1.0, 2.0, 3.0"),
-            ))
-        }
-        _ => return Err(bad(6, "the file ends before the version".into())),
-    };
-    let len = len.ok_or_else(|| bad(8, "the file ends in the header length".into()))?;
-    let end = start + len;
-    let header = bytes.get(start..end).ok_or_else(|| {
-        bad(
-            start,
-            format!(
-                "the header of {len} bytes runs past the end of the file ({} bytes)",
-                bytes.len()
-            ),
-        )
-    })?;
-    let header = std::str::from_utf8(header)
-        .map_err(|e| bad(start + e.valid_up_to(), "the header is not text".into()))?;
-    let [descr, fortran, shape] = dict(header, start, path)?;
+    let header = crate::npy::read_header(bytes).map_err(named(path))?;
+    let (descr, fortran, shape) = (header.descr, header.fortran_order, header.shape);
+    let end = header.data_offset;
 
     let descr_text = descr.text.trim_matches(|c| c == '\'' || c == '"');
     let quoted = descr.text.len() >= 2 && descr.text.starts_with(['\'', '"']);
@@ -204,7 +170,7 @@ pub fn parse_npy(bytes: &[u8], path: &str) -> Result<MatrixData, MatrixFileError
 }
 
 /// The dimension of a square 2-D `shape` tuple.
-fn square(shape: Item<'_>, path: &str) -> Result<usize, MatrixFileError> {
+fn square(shape: Field<'_>, path: &str) -> Result<usize, MatrixFileError> {
     let err = |reason: String| MatrixFileError::NpyShape {
         path: path.to_string(),
         offset: shape.offset,
@@ -243,110 +209,6 @@ fn square(shape: Item<'_>, path: &str) -> Result<usize, MatrixFileError> {
         return Err(err(format!("n = {}; allowed: 1 to {MAX_DIM}", dims[0])));
     }
     Ok(dims[0] as usize)
-}
-
-/// The `descr`, `fortran_order` and `shape` values of the header dict
-/// `text`, which starts at byte `base` of the file.
-fn dict<'a>(text: &'a str, base: usize, path: &str) -> Result<[Item<'a>; 3], MatrixFileError> {
-    const KEYS: [&str; 3] = ["descr", "fortran_order", "shape"];
-    let bad = |pos: usize, reason: String| MatrixFileError::NpyHeader {
-        path: path.to_string(),
-        offset: base + pos,
-        reason,
-    };
-    let b = text.as_bytes();
-    let skip = |mut p: usize| {
-        while p < b.len() && b[p].is_ascii_whitespace() {
-            p += 1;
-        }
-        p
-    };
-    let mut p = skip(0);
-    if b.get(p) != Some(&b'{') {
-        return Err(bad(p, "the header must be a dict `{'descr': …}`".into()));
-    }
-    p += 1;
-    let mut found: [Option<Item<'a>>; 3] = [None; 3];
-    loop {
-        p = skip(p);
-        if b.get(p) == Some(&b'}') {
-            break;
-        }
-        let key_at = p;
-        let key_end =
-            literal_end(b, p).ok_or_else(|| bad(p, "expected a quoted key or `}`".into()))?;
-        let key = &text[p + 1..key_end - 1];
-        let slot = KEYS.iter().position(|k| *k == key).ok_or_else(|| {
-            bad(
-                key_at,
-                format!(
-                    "unknown key `{}`; the header holds exactly descr, fortran_order, shape",
-                    abbreviate(key)
-                ),
-            )
-        })?;
-        p = skip(key_end);
-        if b.get(p) != Some(&b':') {
-            return Err(bad(p, format!("expected `:` after the key `{key}`")));
-        }
-        p = skip(p + 1);
-        let value_at = p;
-        p = value_end(b, p)
-            .ok_or_else(|| bad(value_at, format!("unterminated value of `{key}`")))?;
-        found[slot] = Some(Item {
-            text: text[value_at..p].trim_end(),
-            offset: base + value_at,
-        });
-        p = skip(p);
-        match b.get(p) {
-            Some(b',') => p += 1,
-            Some(b'}') => {}
-            _ => return Err(bad(p, "expected `,` or `}` after a value".into())),
-        }
-    }
-    let mut items = [Item {
-        text: "",
-        offset: 0,
-    }; 3];
-    for (k, item) in found.into_iter().enumerate() {
-        items[k] = item.ok_or_else(|| bad(p, format!("the key `{}` is missing", KEYS[k])))?;
-    }
-    Ok(items)
-}
-
-/// The end (exclusive) of the quoted string starting at `p`.
-fn literal_end(b: &[u8], p: usize) -> Option<usize> {
-    let quote = *b.get(p).filter(|q| **q == b'\'' || **q == b'"')?;
-    let close = b[p + 1..].iter().position(|c| *c == quote)?;
-    Some(p + close + 2)
-}
-
-/// The end (exclusive) of the value starting at `p`: a quoted string, a
-/// bracketed `(…)` or `[…]` (nested), or a bare word up to `,` or `}`.
-fn value_end(b: &[u8], p: usize) -> Option<usize> {
-    match b.get(p)? {
-        b'\'' | b'"' => literal_end(b, p),
-        b'(' | b'[' => {
-            let mut depth = 0usize;
-            let mut q = p;
-            while q < b.len() {
-                match b[q] {
-                    b'\'' | b'"' => q = literal_end(b, q)? - 1,
-                    b'(' | b'[' => depth += 1,
-                    b')' | b']' => {
-                        depth -= 1;
-                        if depth == 0 {
-                            return Some(q + 1);
-                        }
-                    }
-                    _ => {}
-                }
-                q += 1;
-            }
-            None
-        }
-        _ => Some(p + b[p..].iter().position(|c| *c == b',' || *c == b'}')?),
-    }
 }
 
 #[cfg(test)]
