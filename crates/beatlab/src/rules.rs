@@ -6,6 +6,7 @@
 //! κ(M) = λ_max(M)/λ_min(M) ≤ MASS_CONDITION_LIMIT = 1e12
 //! τ₀ = 64·n·ε·‖K‖_F / λ_min(M)        (rad²/s²)
 //! |k²| ≤ τ₀ and not certified → a rigid-body zero (k² := 0, ω = 0)
+//!   (kernels: (k²)² ≤ τ₀², the same rule squared)
 //! k² < −τ₀   → an error: the model is unstable
 //! b_i ≤ RELATIVE_ACCURACY_LIMIT = 1e-8 → certified (|k̂² − k²|/k² ≤ b_i)
 //! compensated bounds ≤ max(16, n³/(32·nnz)), inverse iterations ≤ 8 per analysis
@@ -42,13 +43,21 @@ pub const MASS_CONDITION_LIMIT: f64 = 1e12;
 /// [`NumericError::IllConditioned`] with κ(M) and the limit.
 pub fn check_mass_condition(mass_min: f64, mass_max: f64) -> Result<f64, NumericError> {
     let condition = mass_max / mass_min;
-    if condition > MASS_CONDITION_LIMIT {
+    if exceeds_mass_condition(mass_min, mass_max) {
         return Err(NumericError::IllConditioned {
             condition,
             limit: MASS_CONDITION_LIMIT,
         });
     }
     Ok(condition)
+}
+
+/// Whether M with extreme eigenvalues `mass_min`, `mass_max` (kg) breaks
+/// the conditioning rule: κ(M) = λ_max/λ_min > [`MASS_CONDITION_LIMIT`]
+/// (false for NaN); branch-free, for kernels.
+#[inline(always)]
+pub fn exceeds_mass_condition(mass_min: f64, mass_max: f64) -> bool {
+    mass_max / mass_min > MASS_CONDITION_LIMIT
 }
 
 /// Diagonal spread (max/min of the positive diagonal entries of M or K)
@@ -91,6 +100,32 @@ pub fn is_rigid_body(k2: f64, zero_tolerance: f64, relative_bound: Option<f64>) 
 #[inline(always)]
 pub fn zero_tolerance_per_stiffness(n: usize, mass_min_eigenvalue: f64) -> f64 {
     64.0 * n as f64 * f64::EPSILON / mass_min_eigenvalue
+}
+
+/// τ₀² = (64·n·ε/λ_min(M))²·‖K‖²_F ((rad²/s²)²) from ‖K‖²_F (`stiffness_norm2`):
+/// the squared tolerance of kernels that compare squares.
+#[inline(always)]
+pub fn zero_tolerance_squared(n: usize, mass_min_eigenvalue: f64, stiffness_norm2: f64) -> f64 {
+    let s = zero_tolerance_per_stiffness(n, mass_min_eigenvalue);
+    s * s * stiffness_norm2
+}
+
+/// The zero rule |k²| ≤ τ₀ compared squared, (k²)² ≤ τ₀² (`tol_squared`,
+/// [`zero_tolerance_squared`]), for kernels without `abs` or branches:
+/// false for NaN. The map kernels apply it with no certificate
+/// ([`is_rigid_body`] with `relative_bound = None`).
+#[inline(always)]
+pub fn within_zero_tolerance_squared(k2: f64, tol_squared: f64) -> bool {
+    k2 * k2 <= tol_squared
+}
+
+/// The other side of the zero rule, for an eigenvalue k² = `num`/`den`
+/// (den > 0) compared without dividing: (num)² > τ₀²·den², i.e. |k²| > τ₀
+/// (false for NaN, so `!` of it fails a NaN cell). With `den_squared` = 1
+/// it is the complement of [`within_zero_tolerance_squared`] for numbers.
+#[inline(always)]
+pub fn exceeds_zero_tolerance_squared(num: f64, den_squared: f64, tol_squared: f64) -> bool {
+    num * num > tol_squared * den_squared
 }
 
 /// τ₀ = 64·n·ε·‖K‖_F/λ_min(M) (rad²/s²): eigenvalues with |k²| ≤ τ₀ are
@@ -174,11 +209,37 @@ mod tests {
         assert_eq!(t, 128.0 * f64::EPSILON);
         assert!((zero_eigenvalue_tolerance(4, 3.0, 0.5) / t - 12.0).abs() < 1e-15);
         assert_eq!(zero_tolerance_per_stiffness(3, 2.0), 96.0 * f64::EPSILON);
+        let t = zero_eigenvalue_tolerance(3, 5.0, 2.0);
+        assert_eq!(zero_tolerance_squared(3, 2.0, 25.0), t * t);
+    }
+
+    #[test]
+    fn the_squared_zero_rule_is_the_rule() {
+        let t = zero_eigenvalue_tolerance(2, 1.0, 1.0);
+        for k2 in [0.0, 0.5 * t, t, -t, 2.0 * t, -2.0 * t, 1.0] {
+            assert_eq!(
+                within_zero_tolerance_squared(k2, t * t),
+                is_rigid_body(k2, t, None)
+            );
+            assert_eq!(
+                exceeds_zero_tolerance_squared(k2, 1.0, t * t),
+                !is_rigid_body(k2, t, None)
+            );
+            // k² = (4k²)/4: the same answer without dividing.
+            assert_eq!(
+                exceeds_zero_tolerance_squared(4.0 * k2, 16.0, t * t),
+                !is_rigid_body(k2, t, None)
+            );
+        }
+        assert!(!within_zero_tolerance_squared(f64::NAN, 1.0));
+        assert!(!exceeds_zero_tolerance_squared(f64::NAN, 1.0, 1.0));
     }
 
     #[test]
     fn the_condition_limit_is_inclusive() {
         assert_eq!(check_mass_condition(1.0, 1e12).unwrap(), 1e12);
+        assert!(!exceeds_mass_condition(1.0, 1e12) && exceeds_mass_condition(1.0, 2e12));
+        assert!(!exceeds_mass_condition(f64::NAN, 1.0));
         let e = check_mass_condition(1.0, 2e12).unwrap_err();
         assert!(
             matches!(e, NumericError::IllConditioned { condition, .. } if condition == 2e12),

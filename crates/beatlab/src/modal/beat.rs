@@ -66,6 +66,22 @@ pub fn is_degenerate(omega_difference: f64, w_lo: f64, w_hi: f64) -> bool {
     omega_difference <= DEGENERATE_RELATIVE_GAP * w_hi.max(w_lo)
 }
 
+/// [`is_degenerate`] for kernels that form the eigenvalue gap |k²₂ − k²₁|
+/// (`eigen_gap`) instead of Δω: with Δω = |Δk²|/Σω (Σω = `w_sum` = ω₁ + ω₂),
+/// |Δk²| ≤ [`DEGENERATE_RELATIVE_GAP`]·max(ω₁, ω₂)·Σω, without dividing.
+#[inline(always)]
+pub fn is_degenerate_eigen_gap(eigen_gap: f64, w_lo: f64, w_hi: f64, w_sum: f64) -> bool {
+    eigen_gap <= DEGENERATE_RELATIVE_GAP * w_hi.max(w_lo) * w_sum
+}
+
+/// [`is_degenerate`] for kernels that have the squared relative gap as a
+/// fraction (Δω/ω₂)² = `num`/(`den_a`·`den_b`) (den > 0): `num` ≤
+/// [`DEGENERATE_RELATIVE_GAP`]²·`den_a`·`den_b`, without dividing.
+#[inline(always)]
+pub fn is_degenerate_squared(num: f64, den_a: f64, den_b: f64) -> bool {
+    num <= DEGENERATE_RELATIVE_GAP * DEGENERATE_RELATIVE_GAP * den_a * den_b
+}
+
 /// The relative gap (ω₂ − ω₁)/ω₂ of eigenvalues k²₁ ≤ k²₂ (0 when ω₂ = 0):
 /// the measure the degenerate rule bounds, which maps and the coalescence
 /// search minimise.
@@ -120,5 +136,24 @@ mod tests {
         // The threshold is inclusive and relative to the larger frequency.
         assert!(is_degenerate(1e-9 * 2.0, 1.0, 2.0));
         assert!(!is_degenerate(1.0000001e-9 * 2.0, 1.0, 2.0));
+    }
+
+    #[test]
+    fn the_division_free_forms_are_the_degenerate_rule() {
+        // ω = 1 and 2 rad/s: Δk² = 3·Δω with Δω = 3 (not degenerate); and
+        // pairs at, just inside and just outside the threshold.
+        let (w1, w2) = (1.0, 1.0 + 1.5e-9);
+        for (lo, hi) in [(1.0, 2.0), (w1, w2), (1.0, 1.0 + 0.5e-9), (2.0, 2.0)] {
+            let (k1, k2) = (lo * lo, hi * hi);
+            let want = is_degenerate(hi - lo, lo, hi);
+            assert_eq!(
+                is_degenerate_eigen_gap(k2 - k1, lo, hi, lo + hi),
+                want,
+                "{lo} {hi}"
+            );
+            // (Δω/ω₂)² = (Δω)²/(ω₂·ω₂).
+            let d = hi - lo;
+            assert_eq!(is_degenerate_squared(d * d, hi, hi), want, "{lo} {hi}");
+        }
     }
 }

@@ -53,7 +53,8 @@ use crate::rules::{
 };
 pub use accuracy::CertificateWork;
 pub use beat::{
-    is_degenerate, omega_difference, relative_gap, BeatPeriod, DEGENERATE_RELATIVE_GAP,
+    is_degenerate, is_degenerate_eigen_gap, is_degenerate_squared, omega_difference, relative_gap,
+    BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
 pub use charpoly::CharacteristicPolynomial;
 pub use checks::SelfChecks;

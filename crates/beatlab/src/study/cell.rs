@@ -100,6 +100,16 @@ impl Quantity {
     }
 }
 
+/// The squared relative gap of a degenerate cell, on every map path (the
+/// per-cell rule below, the kernels, the row scan).
+pub(crate) const DEGENERATE_GAP: f64 = 0.0;
+
+/// Whether a cell's squared relative gap marks it degenerate ([`DEGENERATE_GAP`]).
+#[inline(always)]
+pub(crate) fn is_degenerate_gap(gap_squared: f64) -> bool {
+    gap_squared == DEGENERATE_GAP
+}
+
 /// (value of `q`, squared relative gap ((ω₂ − ω₁)/ω₂)² — exactly 0 when
 /// degenerate) from the two lowest eigenvalues k²₁ ≤ k²₂ (rad²/s²), with the
 /// rules of [`BeatPeriod::from_eigenvalues`].
@@ -107,11 +117,11 @@ impl Quantity {
 pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
     let b = BeatPeriod::from_eigenvalues([1, 2], ev[0], ev[1]);
     let gap = if b.degenerate {
-        0.0
+        DEGENERATE_GAP
     } else {
-        relative_gap(ev[0], ev[1])
+        let g = relative_gap(ev[0], ev[1]);
+        g * g
     };
-    let gap = gap * gap;
     let value = match q.kernel() {
         Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
         Quantity::Omega1 => ev[0].sqrt(),

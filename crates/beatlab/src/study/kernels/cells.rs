@@ -11,10 +11,14 @@
 //! caller recompute the row cell by cell, which reports the error exactly.
 //!
 //! Each cell also gives the squared relative gap (Δω/ω₂)², exactly 0 where
-//! degenerate (the convention of [`crate::study::cell`]). The degeneracy test
-//! below is the rule of [`crate::modal::is_degenerate`] restated without
-//! square roots or divisions; the tests of the engine hold the kernels to
-//! the per-cell path.
+//! degenerate (the convention of [`crate::study::cell`]). The rules are
+//! called, not restated: τ₀ squared is [`crate::rules::zero_tolerance_squared`]
+//! with [`crate::rules::within_zero_tolerance_squared`] /
+//! [`crate::rules::exceeds_zero_tolerance_squared`], the degeneracy test the
+//! division-free forms of [`crate::modal::is_degenerate`]
+//! ([`crate::modal::is_degenerate_eigen_gap`], [`crate::modal::is_degenerate_squared`]),
+//! the mass rule [`crate::rules::exceeds_mass_condition`]; the tests of the
+//! engine hold the kernels to the per-cell path.
 //!
 //! The loops are bound by the divider (square roots and divisions), so they
 //! trade divisions for multiplications by reciprocals. With A = det M,
@@ -47,10 +51,13 @@
 //! (|λ| beyond about 1e±150) the cell fails and the per-cell path divides
 //! directly.
 
-use crate::modal::DEGENERATE_RELATIVE_GAP;
-use crate::rules::{zero_tolerance_per_stiffness, MASS_CONDITION_LIMIT};
+use crate::modal::{is_degenerate_eigen_gap, is_degenerate_squared};
+use crate::rules::{
+    exceeds_mass_condition, exceeds_zero_tolerance_squared, within_zero_tolerance_squared,
+    zero_tolerance_squared,
+};
 use crate::simd::dispatch;
-use crate::study::cell::Quantity;
+use crate::study::cell::{Quantity, DEGENERATE_GAP};
 
 /// The n = 2 closed form over a row: M and K as upper entries (11, 12, 22)
 /// per cell. `mass_min`: λ_min(M) when M is constant along the row (else it
@@ -127,14 +134,17 @@ fn three_dof_kernel(
 /// lowest eigenvalues (rad²/s²), given τ₀² (see the module docs).
 #[inline(always)]
 fn beat_cell<const Q: u8>(l1: f64, l2: f64, tol2: f64) -> (f64, f64, bool) {
-    let (s1, s2) = (l1 * l1 <= tol2, l2 * l2 <= tol2);
+    let (s1, s2) = (
+        within_zero_tolerance_squared(l1, tol2),
+        within_zero_tolerance_squared(l2, tol2),
+    );
     let bad = (l1 < 0.0 && !s1) | l1.is_nan() | (l2 < 0.0 && !s2) | l2.is_nan();
     let l1 = if s1 { 0.0 } else { l1 };
     let l2 = if s2 { 0.0 } else { l2 };
     let (w1, w2) = (l1.sqrt(), l2.sqrt());
     let sum = w1 + w2;
     let dl = (l2 - l1).abs();
-    let degenerate = dl <= DEGENERATE_RELATIVE_GAP * w2.max(w1) * sum;
+    let degenerate = is_degenerate_eigen_gap(dl, w1, w2, sum);
     let t1 = sum * w2;
     let prod = dl * t1;
     let bad = bad | (!degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod));
@@ -148,7 +158,15 @@ fn beat_cell<const Q: u8>(l1: f64, l2: f64, tol2: f64) -> (f64, f64, bool) {
         _ if degenerate => 0.0,
         _ => w2 * gap,
     };
-    (value, if degenerate { 0.0 } else { gap * gap }, bad)
+    (
+        value,
+        if degenerate {
+            DEGENERATE_GAP
+        } else {
+            gap * gap
+        },
+        bad,
+    )
 }
 
 /// T_b and (Δω/ω₂)² of an n = 2 cell with one division and no eigenvalue
@@ -167,17 +185,20 @@ fn beat_period_cell(
 ) -> (f64, f64, bool) {
     // λ₁ = C/q, λ₂ = q/A: their checks without dividing (q > 0, A > 0).
     let (qq2, l2) = (qq * qq, qq * inv_a);
-    let bad = !(qq > 0.0) | !(c * c > tol2 * qq2) | (c < 0.0) | !(l2 * l2 > tol2);
+    let bad = !(qq > 0.0)
+        | !exceeds_zero_tolerance_squared(c, qq2, tol2)
+        | (c < 0.0)
+        | !exceeds_zero_tolerance_squared(l2, 1.0, tol2);
     // P = B + 2√(AC) = A(ω₁ + ω₂)²; D = A²(λ₂ − λ₁)².
     let p = b + 2.0 * (a * c).max(0.0).sqrt();
     let prod = disc * p * qq;
-    let degenerate = disc <= DEGENERATE_RELATIVE_GAP * DEGENERATE_RELATIVE_GAP * p * qq;
+    let degenerate = is_degenerate_squared(disc, p, qq);
     let bad = bad | (!degenerate & !(f64::MIN_POSITIVE..=f64::MAX).contains(&prod));
     let inv = 1.0 / prod;
     // T_b² = (2π)²·A·P/D and (Δω/ω₂)² = D/(P·q).
     let tb = 2.0 * std::f64::consts::PI * (a * p * p * qq * inv).sqrt();
     if degenerate {
-        (f64::INFINITY, 0.0, bad)
+        (f64::INFINITY, DEGENERATE_GAP, bad)
     } else {
         (tb, disc * disc * inv, bad)
     }
@@ -210,7 +231,7 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
             let r = (0.25 * (a11 - a22) * (a11 - a22) + a12 * a12).sqrt();
             let hi = half_tr + r;
             let lo = if hi > 0.0 { a / hi } else { half_tr - r };
-            bad |= !(lo > 0.0) | !(a11 > 0.0) | (hi / lo > MASS_CONDITION_LIMIT);
+            bad |= !(lo > 0.0) | !(a11 > 0.0) | exceeds_mass_condition(lo, hi);
             (lo, 1.0 / a)
         } else {
             (mm, inv_det_m)
@@ -222,8 +243,7 @@ fn closed_form_loop<const Q: u8, const MASS_VARIES: bool>(
         let qq = 0.5 * (b + disc.sqrt());
         let pos = qq > 0.0;
         let norm2 = c11 * c11 + c12 * c12 + c12 * c12 + c22 * c22;
-        let scale = zero_tolerance_per_stiffness(2, mass_min);
-        let tol2 = scale * scale * norm2;
+        let tol2 = zero_tolerance_squared(2, mass_min, norm2);
         if Q == 0 {
             let (value, gap2, failed) = beat_period_cell(a, b, c, disc, qq, inv_a, tol2);
             bad |= failed;
@@ -253,12 +273,10 @@ fn three_dof_loop<const Q: u8>(
     let knorm2 = &knorm2[..nx];
     let ev = ev.map(|v| &v[..nx]);
     let gaps = &mut gaps[..nx];
-    let scale = zero_tolerance_per_stiffness(3, mass_min);
     for j in 0..nx {
-        let norm2 = knorm2[j];
-        let tol2 = scale * scale * norm2;
+        let tol2 = zero_tolerance_squared(3, mass_min, knorm2[j]);
         let l3 = ev[2][j];
-        bad |= (l3 < 0.0 && !(l3 * l3 <= tol2)) | l3.is_nan();
+        bad |= (l3 < 0.0 && !within_zero_tolerance_squared(l3, tol2)) | l3.is_nan();
         let (value, gap, failed) = beat_cell::<Q>(ev[0][j], ev[1][j], tol2);
         bad |= failed;
         (values[j], gaps[j]) = (value, gap);

@@ -13,7 +13,7 @@
 //! Every kernel has a scalar reference in its tests (the per-cell rules, a
 //! sequential scan, libm, Jacobi) that it must equal or stay within a stated
 //! number of ulps of. Imports run one way: the kernels use only the cell
-//! rules, `crate::rules`, `crate::modal`'s constants and `crate::simd`.
+//! rules, `crate::rules`, `crate::modal`'s beat rules and `crate::simd`.
 
 pub(crate) mod cells;
 pub(crate) mod fill;

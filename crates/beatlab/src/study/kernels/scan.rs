@@ -10,6 +10,8 @@
 //! which the test holds it to. The interior minima are found four columns
 //! per AVX2 comparison where the CPU has AVX2, by a portable loop elsewhere.
 
+use crate::study::cell::is_degenerate_gap;
+
 /// What one row found: (column, value) of its extremes.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct RowStats {
@@ -58,7 +60,7 @@ impl RowStats {
             mx[l] = mx[l].max(v);
             mn[l] = mn[l].min(if finite { v } else { f64::INFINITY });
             mxf[l] = mxf[l].max(if finite { v } else { f64::NEG_INFINITY });
-            deg[l] += u64::from(g == 0.0);
+            deg[l] += u64::from(is_degenerate_gap(g));
         };
         for (v, g) in vc.zip(gc) {
             for l in 0..L {
