@@ -5,6 +5,8 @@
 //! SIGINT and SIGTERM remove the run's temporaries and exit with 130 and 143
 //! ([`output::install_signal_cleanup`]).
 
+#![deny(clippy::undocumented_unsafe_blocks)]
+
 mod cli;
 mod commands;
 mod figures;

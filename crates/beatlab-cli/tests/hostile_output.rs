@@ -146,6 +146,7 @@ fn sweep_out_into_a_folder_without_write_permission() {
     std::fs::write(locked.join("s.csv"), "old").unwrap();
     std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o500)).unwrap();
     let run = args(&SWEEP, &["--out", "locked/s.csv"]);
+    // SAFETY: geteuid only reads the process's user id.
     if unsafe { libc::geteuid() } == 0 {
         succeeds(dir.path(), &run);
         assert_eq!(std::fs::read(locked.join("s.csv")).unwrap(), sweep_csv());
@@ -277,6 +278,7 @@ fn sweep_out_into_a_fifo() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("pipe");
     let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: `c` is a NUL-terminated path that outlives the call.
     assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
     let reader = {
         let fifo = fifo.clone();
@@ -507,6 +509,7 @@ fn interrupted_map(cwd: &Path, out: &str, watch: &Path, signal: i32) -> Option<i
         std::thread::sleep(Duration::from_millis(5));
     };
     let pid = child.id() as i32;
+    // SAFETY: kill only sends `signal` to our own child `pid`; no memory is touched.
     unsafe { libc::kill(pid, signal) };
     let start = Instant::now();
     let status = loop {
@@ -646,6 +649,7 @@ fn dead_pid() -> u32 {
     let mut c = std::process::Command::new("true").spawn().unwrap();
     let pid = c.id();
     c.wait().unwrap();
+    // SAFETY: signal 0 only checks that the process exists; nothing is sent.
     assert_ne!(unsafe { libc::kill(pid as i32, 0) }, 0, "pid {pid} reused");
     pid
 }

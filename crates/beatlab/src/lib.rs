@@ -16,6 +16,8 @@
 //! # Ok::<(), beatlab::Error>(())
 //! ```
 
+#![deny(clippy::undocumented_unsafe_blocks)]
+
 pub mod damping;
 pub mod error;
 pub mod export;

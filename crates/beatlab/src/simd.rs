@@ -1,44 +1,131 @@
-//! Run-time choice of the instruction set for the numeric kernels.
+//! Run-time choice of the instruction set for the numeric kernels, and the
+//! crate's one CPU feature detection.
 //!
 //! The hot loops (map rows, the 3 × 3 closed form, exact sampling, DTFT
-//! moments) are plain Rust written so that LLVM vectorises them; each is an
-//! `#[inline(always)]` function called through [`dispatch!`], which compiles
-//! it a second and third time inside `#[target_feature]` functions for
-//! AVX-512F and AVX2 (with FMA) and picks the widest the CPU has. The
+//! moments, the sparse kernels) are plain Rust written so that LLVM
+//! vectorises them; each is an `#[inline(always)]` function called through
+//! [`run`] as `simd::run(|| kernel(args…))`, which compiles the closure a
+//! second and third time inside `#[target_feature]` functions for AVX-512F
+//! and AVX2 (with FMA) and calls the widest the CPU has ([`level`]). The
 //! operations are the same in every build: nothing is contracted into FMAs
 //! (Rust never does), and an explicit `mul_add` is the exactly rounded
 //! a·b + c on every path (the instruction where the feature is enabled, the
 //! library's `fma` otherwise), so the results are identical whichever is
 //! chosen.
+//!
+//! The CPU is asked once ([`cpu`], cached); kernels with their own
+//! intrinsics (`study::kernels::scan`) ask [`cpu`] too.
 
-/// `dispatch!(f(args…))`: calls `f` compiled for AVX-512F or AVX2 + FMA when the CPU
-/// has it, else as is, and returns its value.
-macro_rules! dispatch {
-    ($f:path, $($arg:expr),* $(,)?) => {{
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            #[target_feature(enable = "avx512f")]
-            fn widest<R>(f: impl FnOnce() -> R) -> R {
-                f()
-            }
-            // SAFETY: the CPU supports AVX-512F (checked just above).
-            return unsafe { widest(|| $f($($arg),*)) };
-        }
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            #[target_feature(enable = "avx2,fma")]
-            fn wide<R>(f: impl FnOnce() -> R) -> R {
-                f()
-            }
-            // SAFETY: the CPU supports AVX2 and FMA (checked just above).
-            return unsafe { wide(|| $f($($arg),*)) };
-        }
-        $f($($arg),*)
-    }};
-    ($f:ident($($arg:expr),* $(,)?)) => {
-        $crate::simd::dispatch!($f, $($arg),*)
-    };
+use std::sync::OnceLock;
+
+/// The features of the running CPU that the kernels use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(crate) struct Cpu {
+    /// AVX-512 Foundation.
+    pub(crate) avx512f: bool,
+    /// AVX2.
+    pub(crate) avx2: bool,
+    /// FMA3.
+    pub(crate) fma: bool,
 }
 
-pub(crate) use dispatch;
+/// The instruction set [`run`] compiles a kernel for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Level {
+    /// AVX-512F.
+    Avx512,
+    /// AVX2 with FMA.
+    Avx2Fma,
+    /// The build's baseline.
+    Baseline,
+}
+
+/// The running CPU's features, detected on the first call.
+pub(crate) fn cpu() -> Cpu {
+    static CPU: OnceLock<Cpu> = OnceLock::new();
+    *CPU.get_or_init(detect)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn detect() -> Cpu {
+    Cpu {
+        avx512f: std::arch::is_x86_feature_detected!("avx512f"),
+        avx2: std::arch::is_x86_feature_detected!("avx2"),
+        fma: std::arch::is_x86_feature_detected!("fma"),
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn detect() -> Cpu {
+    Cpu::default()
+}
+
+/// The widest instruction set of the CPU that [`run`] uses.
+pub(crate) fn level() -> Level {
+    let c = cpu();
+    if c.avx512f {
+        Level::Avx512
+    } else if c.avx2 && c.fma {
+        Level::Avx2Fma
+    } else {
+        Level::Baseline
+    }
+}
+
+/// Calls `kernel` compiled for the widest instruction set of the CPU
+/// ([`level`]) and returns its value. `kernel` is a closure calling an
+/// `#[inline(always)]` kernel, so that the kernel is compiled inside the
+/// `#[target_feature]` function.
+#[inline]
+pub(crate) fn run<R>(kernel: impl FnOnce() -> R) -> R {
+    match level() {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `level` is `Avx512` only when the CPU has AVX-512F.
+        Level::Avx512 => unsafe { avx512(kernel) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `level` is `Avx2Fma` only when the CPU has AVX2 and FMA.
+        Level::Avx2Fma => unsafe { avx2_fma(kernel) },
+        _ => kernel(),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn avx512<R>(kernel: impl FnOnce() -> R) -> R {
+    kernel()
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn avx2_fma<R>(kernel: impl FnOnce() -> R) -> R {
+    kernel()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_level_follows_the_detected_features() {
+        let c = cpu();
+        assert_eq!(c, cpu(), "detected once, the same every time");
+        let want = match (c.avx512f, c.avx2 && c.fma) {
+            (true, _) => Level::Avx512,
+            (false, true) => Level::Avx2Fma,
+            (false, false) => Level::Baseline,
+        };
+        assert_eq!(level(), want);
+        #[cfg(target_arch = "x86_64")]
+        assert_eq!(c.avx2, std::arch::is_x86_feature_detected!("avx2"));
+        // Whichever set is chosen, the kernel runs once and its value is returned.
+        let mut calls = 0;
+        assert_eq!(
+            run(|| {
+                calls += 1;
+                0.1f64.mul_add(3.0, 0.2)
+            }),
+            0.1f64.mul_add(3.0, 0.2)
+        );
+        assert_eq!(calls, 1);
+    }
+}

@@ -232,6 +232,7 @@ mod lock_tests {
     fn a_commit_waits_for_the_folders_lock() {
         let dir = tempfile::tempdir().unwrap();
         let holder = std::fs::File::open(dir.path()).unwrap();
+        // SAFETY: flock only acts on the open descriptor `holder` owns.
         assert_eq!(unsafe { libc::flock(holder.as_raw_fd(), libc::LOCK_EX) }, 0);
         let path = dir.path().join("a.csv");
         let mut f = AtomicFile::create(&path).unwrap();

@@ -111,5 +111,7 @@ fn duplicate(fd: i32) -> Result<Target> {
     if new < 0 {
         return Err(std::io::Error::last_os_error().into());
     }
+    // SAFETY: `new` is a descriptor just returned by fcntl, open and owned by
+    // no one else: the File takes sole ownership of it.
     Ok(Target::Direct(unsafe { File::from_raw_fd(new) }))
 }

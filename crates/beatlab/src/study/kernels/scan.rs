@@ -8,7 +8,8 @@
 //! loop vectorises), then the first column holding each extreme is found by
 //! a scan — the same result as a sequential scan with strict comparisons,
 //! which the test holds it to. The interior minima are found four columns
-//! per AVX2 comparison where the CPU has AVX2, by a portable loop elsewhere.
+//! per AVX2 comparison where the CPU has AVX2 (`crate::simd::cpu`, the
+//! crate's one detection), by a portable loop elsewhere.
 
 use crate::study::cell::is_degenerate_gap;
 
@@ -29,12 +30,12 @@ impl RowStats {
     /// first column holding each extreme is found by a scan — the same
     /// result as a sequential scan with strict comparisons.
     pub(crate) fn record(&mut self, values: &[f64], gaps: &[f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { self.record_avx2(values, gaps) };
+        match crate::simd::cpu() {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU supports AVX2 (`simd::cpu` detected it).
+            crate::simd::Cpu { avx2: true, .. } => unsafe { self.record_avx2(values, gaps) },
+            _ => self.record_kernel::<false>(values, gaps),
         }
-        self.record_kernel::<false>(values, gaps);
     }
 
     #[cfg(target_arch = "x86_64")]
