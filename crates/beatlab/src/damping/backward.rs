@@ -33,9 +33,9 @@
 //! [`crate::rules::classical_damping_tolerance`]).
 
 use super::DampedMode;
+use crate::linalg::Complex64 as c64;
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
-use faer::c64;
 
 /// η(λ, x) of the module documentation (∞ for x = 0). M, C and K are real,
 /// so Q(λ)x = λ²(Mx) + λ(Cx) + (1 + iη)(Kx) from six real matrix–vector

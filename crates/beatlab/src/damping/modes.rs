@@ -20,11 +20,11 @@
 
 use super::{Damping, DampingClass};
 use crate::error::{NumericError, Result};
+use crate::linalg::Complex64 as c64;
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::rules::{classical_damping_tolerance, damped_backward_error_tolerance};
-use faer::c64;
 use serde::Serialize;
 use std::f64::consts::PI;
 

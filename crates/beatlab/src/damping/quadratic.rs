@@ -30,8 +30,8 @@
 
 use super::backward::backward_error;
 use crate::error::{NumericError, Result};
+use crate::linalg::Complex64 as c64;
 use crate::linalg::Matrix;
-use faer::c64;
 
 /// One eigenpair of Q: λ (rad/s), x, and its backward error η(λ, x).
 #[derive(Debug, Clone)]

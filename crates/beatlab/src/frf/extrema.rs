@@ -15,7 +15,7 @@
 //! JSON), with zero bandwidth and ζ = 0.
 
 use super::Frf;
-use faer::c64;
+use crate::linalg::Complex64 as c64;
 use serde::Serialize;
 
 /// A resonance peak of one output.

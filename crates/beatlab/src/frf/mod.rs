@@ -33,8 +33,10 @@ mod scaled;
 mod summary;
 mod zero_limit;
 
+pub use crate::linalg::Complex64;
+/// The former name of [`Complex64`] (no longer faer's re-export).
+pub use crate::linalg::Complex64 as c64;
 pub use extrema::{FrfExtremum, FrfPeak};
-pub use faer::c64;
 pub use names::output_indices;
 pub use response::FrfKind;
 pub use summary::{unit, FrequencyGrid, FrfNames, FrfSummary};

@@ -17,8 +17,8 @@
 
 use super::scaled::Omega;
 use super::zero_limit::ZeroLimit;
+use crate::linalg::Complex64 as c64;
 use crate::linalg::Matrix;
-use faer::c64;
 
 /// Receptance X/F, mobility iΩ·X/F or accelerance −Ω²·X/F.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

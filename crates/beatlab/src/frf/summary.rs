@@ -5,7 +5,7 @@ use super::extrema::{antiresonances, peaks};
 use super::{Excitation, Frf, FrfExtremum, FrfKind, FrfPath, FrfPeak};
 use crate::damping::DampingClass;
 use crate::grid::Spacing;
-use faer::c64;
+use crate::linalg::Complex64 as c64;
 use serde::Serialize;
 
 /// The frequency grid, Hz.

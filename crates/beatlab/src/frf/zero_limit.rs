@@ -33,10 +33,10 @@
 //! theory (a rigid motion stretches no spring or damper to the base), as
 //! in the modal path.
 
+use crate::linalg::Complex64 as c64;
 use crate::linalg::{dot, Matrix};
 use crate::modal::ModalAnalysis;
 use crate::rules::rounding_floor;
-use faer::c64;
 
 /// One mode of the expansion (a rotated rigid-body mode or an elastic one).
 struct Term {

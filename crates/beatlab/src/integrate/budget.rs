@@ -18,7 +18,7 @@
 //! one, a tenth of it is used). The count during the run catches the rest.
 
 use crate::error::{NumericError, Result};
-use faer::c64;
+use crate::linalg::Complex64 as c64;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Attempted RK45 steps allowed by default.

@@ -22,6 +22,13 @@ mod eigh;
 mod pow2;
 pub mod small;
 
+/// The crate's complex number (FRF values, damped eigenvalues and vectors):
+/// `num_complex::Complex64`, from the `num-complex` dependency the crate owns,
+/// so that the public API names no type of the linear-algebra backend
+/// (faer, which uses the same type inside, can be upgraded without
+/// breaking users).
+pub use num_complex::Complex64;
+
 pub(crate) use eigh::symmetric_eigen;
 pub(crate) use pow2::{binary_exponent, ldexp};
 

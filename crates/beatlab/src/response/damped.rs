@@ -26,10 +26,10 @@
 use super::{TimeGrid, Trajectory};
 use crate::damping::{Damping, DampingClass};
 use crate::error::{ModelError, NumericError, Result};
+use crate::linalg::Complex64 as c64;
 use crate::linalg::Matrix;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
-use faer::c64;
 
 /// Accuracy below which the eigenvector expansion is accepted.
 const EXPANSION_LIMIT: f64 = 1e-10;

@@ -11,8 +11,9 @@
 //! be computed row by row (column i *is* row i), so rows are independent and
 //! the product runs in parallel (rayon, n ≥ [`PARALLEL_MIN_DIM`]) with no
 //! atomics and no allocation. faer's factorisations get the lower triangle
-//! ([`SparseSym::to_faer_lower`], a copy of half the entries per
-//! factorisation); [`SparseSym::to_faer`] is the full matrix.
+//! (`SparseSym::to_faer_lower`, a copy of half the entries per
+//! factorisation; crate-private, as every faer type: the public API names
+//! none).
 //!
 //! Construction from coordinate triplets (i, j, a_ij), 0-based: duplicates
 //! are summed; every index must be < n and every value finite; the summed
@@ -332,7 +333,7 @@ impl SparseSym {
 
     /// The lower triangle (i ≥ j) as an owned faer matrix: what faer's
     /// symmetric factorisations read (with `Side::Lower`).
-    pub fn to_faer_lower(&self) -> SparseColMat<usize, f64> {
+    pub(crate) fn to_faer_lower(&self) -> SparseColMat<usize, f64> {
         let mut col_ptr = Vec::with_capacity(self.n + 1);
         let mut row_idx = Vec::with_capacity(self.nnz() / 2 + self.n);
         let mut values = Vec::with_capacity(self.nnz() / 2 + self.n);
@@ -348,8 +349,9 @@ impl SparseSym {
         SparseColMat::new(symbolic, values)
     }
 
-    /// An owned faer copy (full pattern).
-    pub fn to_faer(&self) -> SparseColMat<usize, f64> {
+    /// An owned faer copy (full pattern; the tests compare it).
+    #[cfg(test)]
+    pub(crate) fn to_faer(&self) -> SparseColMat<usize, f64> {
         let symbolic = SymbolicSparseColMat::new_checked(
             self.n,
             self.n,
