@@ -21,15 +21,15 @@
 //! `above_hz` = 0 asks for the lowest modes (every eigenvalue is ≥ 0).
 //!
 //! The sparse path solves K φ = λ M φ: a damped model is refused
-//! ([`NumericError::SparseDamped`]); `solver.rs` is the rule that sends
+//! ([`SparseError::Damped`]); `solver.rs` is the rule that sends
 //! such a model, or a count of at least n/3, to the dense solver instead.
 //!
 //! # Errors
-//! [`NumericError::SparseDamped`], [`NumericError::NoModesAbove`] (σ above
+//! [`SparseError::Damped`], [`SparseError::NoModesAbove`] (σ above
 //! the whole spectrum, with the highest eigenvalue), those of
 //! [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
 
-use crate::error::{NumericError, Result};
+use crate::error::{Result, SparseError};
 use crate::modal::BeatPeriod;
 use crate::model::Model;
 use crate::report::Shapes;
@@ -145,7 +145,7 @@ impl SparseModesReport {
     ) -> Result<Self> {
         refuse_damping(model)?;
         if let Some(f) = above_hz.filter(|f| !(f.is_finite() && *f >= 0.0)) {
-            return Err(NumericError::SparseModeRequest {
+            return Err(SparseError::ModeRequest {
                 count,
                 dim: m.dim(),
                 shift: Shift::above_hz(f).value(),
@@ -205,14 +205,14 @@ impl SparseModesReport {
     }
 }
 
-/// [`NumericError::SparseDamped`] for a model with any damping: the sparse
+/// [`SparseError::Damped`] for a model with any damping: the sparse
 /// path solves K φ = λ M φ and would silently report undamped modes.
 pub(crate) fn refuse_damping(model: &Model) -> Result<()> {
     let keys = model.damping_keys();
     if keys.is_empty() {
         return Ok(());
     }
-    Err(NumericError::SparseDamped {
+    Err(SparseError::Damped {
         model: model.name().to_string(),
         keys: keys.join(", "),
         dof: model.dof(),
@@ -264,7 +264,7 @@ impl SymbolicCache {
         let lowest = lowest_shift(m, k);
         match self.lowest_modes(m, k, count, lowest) {
             Ok(r) => Ok((lowest, r)),
-            Err(crate::Error::Numeric(NumericError::SparseNotPositiveDefinite { .. })) => {
+            Err(crate::Error::Sparse(SparseError::NotPositiveDefinite { .. })) => {
                 let s = Shift::Below(rigid_body_shift(m, k, |tau| self.below(m, k, tau)));
                 Ok((s, self.lowest_modes(m, k, count, s)?))
             }
@@ -276,7 +276,7 @@ impl SymbolicCache {
     /// that fails (σ numerically an eigenvalue: a zero or tiny pivot of the
     /// unpivoted LDLᵀ, an unreliable inertia), once more at
     /// σ·(1 − [`ABOVE_SHIFT_NUDGE`]); when no eigenvalue lies above σ,
-    /// [`NumericError::NoModesAbove`] with the highest one.
+    /// [`SparseError::NoModesAbove`] with the highest one.
     fn modes_above(
         &mut self,
         m: &SparseSym,
@@ -287,20 +287,18 @@ impl SymbolicCache {
         let first = Shift::Above(sigma);
         let error = match self.lowest_modes(m, k, count, first) {
             Ok(r) => return Ok((first, r)),
-            Err(crate::Error::Numeric(e)) => e,
+            Err(crate::Error::Sparse(e)) => e,
             Err(e) => return Err(e),
         };
-        if matches!(error, NumericError::SparsePatternMismatch { .. }) {
+        if matches!(error, SparseError::PatternMismatch { .. }) {
             return Err(error.into());
         }
         let moved = Shift::Above(sigma * (1.0 - ABOVE_SHIFT_NUDGE));
         match self.lowest_modes(m, k, count, moved) {
             Ok(r) => Ok((moved, r)),
-            Err(crate::Error::Numeric(NumericError::TooFewModesAbove {
-                available: 0,
-                dim,
-                ..
-            })) => Err(NumericError::NoModesAbove {
+            Err(crate::Error::Sparse(SparseError::TooFewModesAbove {
+                available: 0, dim, ..
+            })) => Err(SparseError::NoModesAbove {
                 shift: sigma,
                 dim,
                 highest_rad2_s2: highest_eigenvalue(m, k, moved.value(), |tau| {
@@ -323,7 +321,7 @@ impl SymbolicCache {
     ) -> Result<crate::sparse::LowestModes> {
         if let Some(s) = &self.symbolic {
             match lowest_modes_reusing(s, m, k, count, shift) {
-                Err(crate::Error::Numeric(NumericError::SparsePatternMismatch { .. })) => {}
+                Err(crate::Error::Sparse(SparseError::PatternMismatch { .. })) => {}
                 other => return other,
             }
         }

@@ -202,7 +202,7 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
 /// and a count of n/3 or more there too, and keeps the rest sparse.
 #[test]
 fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
-    use beatlab::error::{Error, NumericError};
+    use beatlab::error::{Error, SparseError};
     use beatlab::report::Shapes;
     use beatlab::report_sparse::{DenseReason, Solver, SparseModesReport};
     use beatlab::study::{ParamRange, Spacing, SparseSweep};
@@ -212,7 +212,7 @@ fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
     )))
     .unwrap();
     let refused = |e: Error| match e {
-        Error::Numeric(NumericError::SparseDamped { keys, dof, .. }) => {
+        Error::Sparse(SparseError::Damped { keys, dof, .. }) => {
             assert_eq!((keys.as_str(), dof), ("damper", 2));
         }
         e => panic!("{e}"),

@@ -4,7 +4,7 @@
 //! eigenvalues, a shift inside the spectrum, and its refusals. Run with
 //! `--release` (n = 10⁵; the n = 10⁶ timing is `#[ignore]`d).
 
-use beatlab::error::{Error, NumericError};
+use beatlab::error::{Error, SparseError};
 use beatlab::linalg::Matrix;
 use beatlab::modal::ModalAnalysis;
 use beatlab::sparse::{lowest_modes, LowestModes, Shift, SparseSym};
@@ -148,7 +148,7 @@ fn free_free_chain_has_a_rigid_mode_and_the_closed_form() {
     // σ = 0 is not below the spectrum of a free chain.
     let e = lowest_modes(&mass, &stiffness, 3, Shift::Zero).unwrap_err();
     assert!(
-        matches!(e, Error::Numeric(NumericError::SparseNotPositiveDefinite { shift: Some(s), .. }) if s == 0.0),
+        matches!(e, Error::Sparse(SparseError::NotPositiveDefinite { shift: Some(s), .. }) if s == 0.0),
         "{e}"
     );
 }
@@ -245,7 +245,7 @@ fn asymmetric_input_is_refused_with_the_entry() {
     let t = [(0, 0, 2.0), (1, 1, 2.0), (0, 1, -1.0), (1, 0, -1.5)];
     let e = SparseSym::from_triplets(2, &t).unwrap_err();
     assert!(
-        matches!(e, NumericError::SparseAsymmetric { row: 1, col: 0, value, transposed, .. } if value == -1.5 && transposed == -1.0),
+        matches!(e, SparseError::Asymmetric { row: 1, col: 0, value, transposed, .. } if value == -1.5 && transposed == -1.0),
         "{e}"
     );
     assert!(e.to_string().contains("(1, 0)"), "{e}");
@@ -264,7 +264,7 @@ fn count_up_to_n_is_exact_and_beyond_n_refused() {
     assert!(
         matches!(
             e,
-            Error::Numeric(NumericError::SparseModeRequest {
+            Error::Sparse(SparseError::ModeRequest {
                 count: 8,
                 dim: 7,
                 ..

@@ -2,6 +2,8 @@
 //!
 //! - [`ModelError`] (`model.rs`): model files and the values given with them;
 //! - [`NumericError`] (`numeric.rs`): matrices, solvers, self-checks;
+//! - [`SparseError`] (`sparse.rs`): the sparse path only (sparse matrices,
+//!   their factorisations, shift-invert Lanczos, Sturm checks);
 //! - [`StudyError`] (`study.rs`): ranges, sweeps and maps;
 //! - I/O: [`Error::Io`], the file and the operating system's error as its
 //!   source; [`Error::InFile`], any error in a model file with the file;
@@ -19,13 +21,15 @@ mod matrix_file;
 mod model;
 mod number;
 mod numeric;
+mod sparse;
 mod study;
 
 pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
 pub use number::{fmt_value, Shown};
-pub(crate) use numeric::MASS_MATRIX;
 pub use numeric::{EigenFailure, NumericError};
+pub use sparse::SparseError;
+pub(crate) use sparse::MASS_MATRIX;
 pub use study::StudyError;
 
 use std::fmt;
@@ -81,6 +85,9 @@ pub enum Error {
     /// A matrix, a solver or a self-check.
     #[error(transparent)]
     Numeric(#[from] NumericError),
+    /// A sparse matrix, factorisation or eigensolve (the sparse path only).
+    #[error(transparent)]
+    Sparse(#[from] SparseError),
     /// The set-up of a sweep or map.
     #[error(transparent)]
     Study(#[from] StudyError),

@@ -43,7 +43,7 @@
 //! basis) when it has room ([`compute`]).
 //!
 //! # Errors
-//! [`NumericError::SparseNotPositiveDefinite`] (M), [`NumericError::SelfCheckFailed`]
+//! [`SparseError::NotPositiveDefinite`] (M), [`NumericError::SelfCheckFailed`]
 //! (η or ω above τ), [`NumericError::NegativeEigenvalue`] (λ̂ < −τ₀),
 //! [`NumericError::RelativeAccuracy`] (b_i above the limit).
 
@@ -260,7 +260,7 @@ pub(super) fn compute(
     lambdas: &mut [f64],
     vectors: &mut Vec<f64>,
     sturm: Sturm,
-) -> Result<(SparseChecks, Vec<bool>), NumericError> {
+) -> Result<(SparseChecks, Vec<bool>), crate::Error> {
     let (n, c, used) = (p.mass.dim(), lambdas.len(), vectors.len());
     let need = columns_per_mode(p, lambdas) * n * c.min(BATCH);
     if vectors.capacity() - used >= need {
@@ -279,7 +279,7 @@ fn checked(
     vectors: &[f64],
     work: &mut [f64],
     sturm: Sturm,
-) -> Result<(SparseChecks, Vec<bool>), NumericError> {
+) -> Result<(SparseChecks, Vec<bool>), crate::Error> {
     let (n, c) = (p.mass.dim(), lambdas.len());
     let tolerance = residual_tolerance(n, p.info.condition);
     let zero_tolerance =
@@ -325,7 +325,8 @@ fn checked(
                 index: j + 1,
                 eigenvalue: lambda,
                 tolerance: zero_tolerance,
-            });
+            }
+            .into());
         }
         let is_rigid = is_rigid_body(lambda, zero_tolerance, Some(b[j])) && !(b[j] < 1.0);
         if is_rigid {
@@ -336,7 +337,8 @@ fn checked(
                 eigenvalue: lambda,
                 bound: b[j],
                 limit: RELATIVE_ACCURACY_LIMIT,
-            });
+            }
+            .into());
         }
         rigid.push(is_rigid);
         relative_bounds.push((!is_rigid).then_some(b[j]));
@@ -358,7 +360,8 @@ fn checked(
             check,
             value,
             tolerance,
-        })
+        }
+        .into())
     };
     if !(checks.residual_max <= tolerance) {
         return fail("residual ‖Kφ − λMφ‖ (relative)", checks.residual_max);

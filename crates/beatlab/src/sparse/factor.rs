@@ -47,16 +47,16 @@
 //! columns ([`Factor::solve_columns_in_place`], column-major).
 //!
 //! # Errors
-//! [`NumericError::SparseNotPositiveDefinite`] (LLᵀ: a non-positive pivot,
-//! with its coordinate), [`NumericError::SparseZeroPivot`] (LDLᵀ),
-//! [`NumericError::SparsePatternMismatch`] (values of another pattern, or
+//! [`SparseError::NotPositiveDefinite`] (LLᵀ: a non-positive pivot,
+//! with its coordinate), [`SparseError::ZeroPivot`] (LDLᵀ),
+//! [`SparseError::PatternMismatch`] (values of another pattern, or
 //! entries outside the band),
-//! [`NumericError::SparseFactorization`] (faer: out of memory, index overflow).
+//! [`SparseError::Factorization`] (faer: out of memory, index overflow).
 
 use super::band::{band_worth_it, bandwidth, half_full, Band};
 use super::faer_factor::{factor_faer, faer_failure, fill_free, FaerNumeric};
 use super::{FactorKind, SparseSym};
-use crate::error::NumericError;
+use crate::error::SparseError;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
@@ -107,8 +107,8 @@ impl SymbolicFactor {
     /// both).
     ///
     /// # Errors
-    /// [`NumericError::SparseFactorization`] if faer runs out of memory.
-    pub fn new(a: &SparseSym) -> Result<Self, NumericError> {
+    /// [`SparseError::Factorization`] if faer runs out of memory.
+    pub fn new(a: &SparseSym) -> Result<Self, SparseError> {
         if let Some(bandwidth) = band_worth_it(a) {
             return Ok(Self {
                 plan: Plan::Band {
@@ -144,8 +144,8 @@ impl SymbolicFactor {
     /// bandwidth, the union at least as full as the fuller of the two).
     ///
     /// # Errors
-    /// As [`SymbolicFactor::new`]; [`NumericError::DimensionMismatch`].
-    pub fn for_pencil(stiffness: &SparseSym, mass: &SparseSym) -> Result<Self, NumericError> {
+    /// As [`SymbolicFactor::new`]; [`SparseError::DimensionMismatch`].
+    pub fn for_pencil(stiffness: &SparseSym, mass: &SparseSym) -> Result<Self, SparseError> {
         super::check_dimensions(mass, stiffness)?;
         let n = stiffness.dim();
         let bandwidth = bandwidth(stiffness).max(bandwidth(mass));
@@ -186,13 +186,13 @@ impl SymbolicFactor {
     /// # Errors
     /// See the module doc; the errors name no shift (see
     /// [`SymbolicFactor::factor_shifted`]).
-    pub fn factor(&self, a: &SparseSym, kind: FactorKind) -> Result<Factor, NumericError> {
+    pub fn factor(&self, a: &SparseSym, kind: FactorKind) -> Result<Factor, SparseError> {
         match &self.plan {
             Plan::Band { .. } => self.factor_band(1.0, a, 0.0, a, kind),
             Plan::Faer { inner, pattern } => {
                 let (col_ptr, row_idx, _) = a.parts();
                 if col_ptr != pattern.0.as_slice() || row_idx != pattern.1.as_slice() {
-                    return Err(NumericError::SparsePatternMismatch {
+                    return Err(SparseError::PatternMismatch {
                         nnz: a.nnz(),
                         expected: pattern.1.len(),
                     });
@@ -217,11 +217,11 @@ impl SymbolicFactor {
         beta: f64,
         m: &SparseSym,
         kind: FactorKind,
-    ) -> Result<Factor, NumericError> {
+    ) -> Result<Factor, SparseError> {
         let Plan::Band { n, bandwidth } = self.plan else {
             unreachable!("a band plan")
         };
-        let mismatch = || NumericError::SparsePatternMismatch {
+        let mismatch = || SparseError::PatternMismatch {
             nnz: k.nnz().max(m.nnz()),
             expected: n * (2 * bandwidth + 1),
         };
@@ -249,7 +249,7 @@ impl SymbolicFactor {
         mass: &SparseSym,
         shift: f64,
         kind: FactorKind,
-    ) -> Result<Factor, NumericError> {
+    ) -> Result<Factor, SparseError> {
         let factored = match &self.plan {
             Plan::Band { .. } => self.factor_band(1.0, stiffness, -shift, mass, kind),
             Plan::Faer { .. } => {
@@ -257,14 +257,14 @@ impl SymbolicFactor {
             }
         };
         factored.map_err(|e| match e {
-            NumericError::SparseNotPositiveDefinite { coordinate, .. } => {
-                NumericError::SparseNotPositiveDefinite {
+            SparseError::NotPositiveDefinite { coordinate, .. } => {
+                SparseError::NotPositiveDefinite {
                     matrix: "K − σM",
                     shift: Some(shift),
                     coordinate,
                 }
             }
-            NumericError::SparseZeroPivot { coordinate, .. } => NumericError::SparseZeroPivot {
+            SparseError::ZeroPivot { coordinate, .. } => SparseError::ZeroPivot {
                 shift: Some(shift),
                 coordinate,
             },

@@ -6,7 +6,7 @@
 
 use super::pivot::PivotFailure;
 use super::{FactorKind, SparseSym};
-use crate::error::NumericError;
+use crate::error::SparseError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -36,8 +36,8 @@ pub(super) fn par() -> Par {
     Par::Seq
 }
 
-pub(super) fn faer_failure(e: impl std::fmt::Debug) -> NumericError {
-    NumericError::SparseFactorization {
+pub(super) fn faer_failure(e: impl std::fmt::Debug) -> SparseError {
+    SparseError::Factorization {
         reason: format!("{e:?}"),
     }
 }
@@ -48,7 +48,7 @@ pub(super) fn factor_faer(
     sym: &SymbolicCholesky<usize>,
     a: &SparseSym,
     kind: FactorKind,
-) -> Result<(FaerNumeric, usize), NumericError> {
+) -> Result<(FaerNumeric, usize), SparseError> {
     let lower = a.to_faer_lower();
     let mut values = vec![0.0; sym.len_val()];
     // faer's simplicial kernels report the failing pivot 1-based, its
@@ -77,7 +77,7 @@ pub(super) fn factor_faer(
             )
             .map_err(|e| match e {
                 faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index } => {
-                    NumericError::from(PivotFailure::NotPositive(coordinate(index)))
+                    SparseError::from(PivotFailure::NotPositive(coordinate(index)))
                 }
             })?;
         }
@@ -95,7 +95,7 @@ pub(super) fn factor_faer(
             )
             .map_err(|e| match e {
                 faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } => {
-                    NumericError::from(PivotFailure::Zero(coordinate(index)))
+                    SparseError::from(PivotFailure::Zero(coordinate(index)))
                 }
             })?;
             negative_pivots = pivots(sym, &values).filter(|d| !(*d > 0.0)).count();

@@ -54,13 +54,13 @@
 //!   the last wanted pair converges rather than at the end of a cycle.
 //!
 //! # Errors
-//! [`NumericError::LanczosNotConverged`] after [`max_steps`] operator
+//! [`SparseError::LanczosNotConverged`] after [`max_steps`] operator
 //! applications; [`NumericError::Eigensolver`] if faer fails on T_m.
 
 use super::factor::Factor;
 use super::kernels::{eigen_desc, transform, Mass};
 use super::omega::Omega;
-use crate::error::NumericError;
+use crate::error::SparseError;
 
 /// Relative residual ρ/|θ| at which a Ritz pair (θ, x) of OP counts as
 /// converged ("well below 10⁻¹²").
@@ -214,7 +214,7 @@ impl<'a> Lanczos<'a> {
     }
 
     /// The Ritz set of the leading `size` × `size` block of T.
-    fn ritz(&self, size: usize, want: usize) -> Result<RitzSet, NumericError> {
+    fn ritz(&self, size: usize, want: usize) -> Result<RitzSet, crate::Error> {
         let m = self.m;
         let beta = if size == m {
             self.beta_m
@@ -240,7 +240,7 @@ impl<'a> Lanczos<'a> {
         want: usize,
         locked: Option<(&[f64], &[f64])>,
         rng: &mut Rng,
-    ) -> Result<Ritz, NumericError> {
+    ) -> Result<Ritz, crate::Error> {
         let (n, m) = (self.n, self.m);
         let mut k = 0;
         if let Some((theta, vectors)) = locked {
@@ -287,14 +287,15 @@ impl<'a> Lanczos<'a> {
                     let worst = (0..want)
                         .map(|i| rho[i] / theta[i].abs())
                         .fold(0.0, f64::max);
-                    return Err(NumericError::LanczosNotConverged {
+                    return Err(SparseError::LanczosNotConverged {
                         converged: (0..want).filter(|&i| converged(i)).count(),
                         wanted: want,
                         iterations: self.iterations,
                         restarts: self.restarts,
                         residual: worst,
                         tolerance: lanczos_tolerance(1.0, top / theta[want - 1].abs()),
-                    });
+                    }
+                    .into());
                 }
                 #[cfg(test)]
                 let basis_loss = super::kernels::orthogonality_loss(self.mass, &self.v, n, size);

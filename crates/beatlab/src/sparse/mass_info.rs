@@ -10,7 +10,7 @@
 //! ```
 //!
 //! # Errors
-//! [`NumericError::SparseNotPositiveDefinite`] when M is not positive
+//! [`SparseError::NotPositiveDefinite`] when M is not positive
 //! definite (a diagonal entry ≤ 0, or a failed Cholesky pivot), naming the
 //! coordinate.
 
@@ -18,7 +18,7 @@ use super::factor::{Factor, SymbolicFactor};
 use super::kernels::{weighted_dot, Mass};
 use super::matrix::{SparseSym, PARALLEL_MIN_DIM};
 use super::FactorKind;
-use crate::error::{NumericError, MASS_MATRIX};
+use crate::error::{SparseError, MASS_MATRIX};
 use rayon::prelude::*;
 
 /// What the checks need of M: λ_min, κ, and M⁻¹ (1/d, or a factor).
@@ -29,8 +29,8 @@ pub(super) struct MassInfo {
 }
 
 impl MassInfo {
-    pub fn new(mass: &SparseSym, op: &Mass<'_>) -> Result<Self, NumericError> {
-        let not_pd = |coordinate| NumericError::SparseNotPositiveDefinite {
+    pub fn new(mass: &SparseSym, op: &Mass<'_>) -> Result<Self, SparseError> {
+        let not_pd = |coordinate| SparseError::NotPositiveDefinite {
             matrix: MASS_MATRIX,
             shift: None,
             coordinate,
@@ -54,7 +54,7 @@ impl MassInfo {
         let factor = SymbolicFactor::new(mass)?
             .factor(mass, FactorKind::Llt)
             .map_err(|e| match e {
-                NumericError::SparseNotPositiveDefinite { coordinate, .. } => not_pd(coordinate),
+                SparseError::NotPositiveDefinite { coordinate, .. } => not_pd(coordinate),
                 other => other,
             })?;
         let (g_lo, g_hi) = mass.gershgorin();

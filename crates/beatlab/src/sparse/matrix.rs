@@ -26,11 +26,11 @@
 //! the caller's (kg for M, N/m for K); nothing here depends on them.
 //!
 //! # Errors
-//! [`NumericError::SparseEntry`] for an index ≥ n or a non-finite value,
-//! [`NumericError::SparseAsymmetric`] naming the first asymmetric (i, j)
+//! [`SparseError::Entry`] for an index ≥ n or a non-finite value,
+//! [`SparseError::Asymmetric`] naming the first asymmetric (i, j)
 //! (column-major order) with both values and the tolerance.
 
-use crate::error::NumericError;
+use crate::error::SparseError;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
 
@@ -58,7 +58,7 @@ impl SparseSym {
     ///
     /// # Errors
     /// See the module doc.
-    pub fn from_triplets(n: usize, triplets: &[(usize, usize, f64)]) -> Result<Self, NumericError> {
+    pub fn from_triplets(n: usize, triplets: &[(usize, usize, f64)]) -> Result<Self, SparseError> {
         for &(row, col, value) in triplets {
             let reason = if row >= n || col >= n {
                 "index out of range"
@@ -67,7 +67,7 @@ impl SparseSym {
             } else {
                 continue;
             };
-            return Err(NumericError::SparseEntry {
+            return Err(SparseError::Entry {
                 row,
                 col,
                 value,
@@ -79,7 +79,7 @@ impl SparseSym {
     }
 
     /// (A + Aᵀ)/2 of an assembled A, after the symmetry check (module doc).
-    fn symmetric_part(a: Self) -> Result<Self, NumericError> {
+    fn symmetric_part(a: Self) -> Result<Self, SparseError> {
         let n = a.n;
         let max_abs = a.max_abs();
         let tolerance = 16.0 * f64::EPSILON * max_abs;
@@ -90,7 +90,7 @@ impl SparseSym {
                 let mirror = a.find(j, i);
                 let transposed = mirror.map_or(0.0, |q| a.values[q]);
                 if (value - transposed).abs() > tolerance {
-                    return Err(NumericError::SparseAsymmetric {
+                    return Err(SparseError::Asymmetric {
                         row: i,
                         col: j,
                         value,
@@ -117,8 +117,8 @@ impl SparseSym {
     /// The diagonal matrix diag(d) (e.g. a lumped mass matrix).
     ///
     /// # Errors
-    /// [`NumericError::SparseEntry`] for a non-finite entry.
-    pub fn from_diagonal(d: &[f64]) -> Result<Self, NumericError> {
+    /// [`SparseError::Entry`] for a non-finite entry.
+    pub fn from_diagonal(d: &[f64]) -> Result<Self, SparseError> {
         let t: Vec<_> = d.iter().enumerate().map(|(i, &v)| (i, i, v)).collect();
         Self::from_triplets(d.len(), &t)
     }

@@ -50,7 +50,7 @@
 //! (σ, τ]. If the Lanczos found fewer (a copy of a repeated eigenvalue is
 //! not in a single Krylov sequence), it runs again with the modes found
 //! locked and a fresh pseudo-random start vector, wanting that many; up to
-//! three times, then [`NumericError::SturmMismatch`].
+//! three times, then [`SparseError::SturmMismatch`].
 //!
 //! # Tolerances
 //! Ritz residual ≤ 10⁻¹⁴·|θ| + 4ε·max|θ| ([`lanczos_tolerance`]);
@@ -58,12 +58,13 @@
 //! bound b_i ≤ 10⁻⁸ (see `checks.rs`).
 //!
 //! # Errors
-//! As a [`crate::Error::Numeric`]: [`NumericError::DimensionMismatch`],
-//! [`NumericError::SparseModeRequest`] (count 0 or > n, σ not finite, a
-//! wanted θ ≤ 0), [`NumericError::TooFewModesAbove`] (fewer than count
+//! As a [`crate::Error::Sparse`]: [`SparseError::DimensionMismatch`],
+//! [`SparseError::ModeRequest`] (count 0 or > n, σ not finite, a
+//! wanted θ ≤ 0), [`SparseError::TooFewModesAbove`] (fewer than count
 //! eigenvalues above σ by the inertia of K − σM), the factorisation errors of `factor.rs`
-//! (σ not below the spectrum, zero pivot), [`NumericError::LanczosNotConverged`],
-//! [`NumericError::SturmMismatch`], and the self-check errors of `checks.rs`.
+//! (σ not below the spectrum, zero pivot), [`SparseError::LanczosNotConverged`],
+//! [`SparseError::SturmMismatch`]; as a [`crate::Error::Numeric`], the
+//! self-check errors of `checks.rs`.
 
 mod band;
 mod checks;
@@ -90,7 +91,7 @@ pub use lanczos::{lanczos_tolerance, LANCZOS_RELATIVE_TOLERANCE};
 pub(crate) use matrix::PARALLEL_MIN_DIM;
 pub use matrix::{check_csr, csr_entries, row_offsets, SparseSym};
 
-use crate::error::NumericError;
+use crate::error::SparseError;
 use kernels::Mass;
 use lanczos::{Lanczos, Rng};
 use mass_info::MassInfo;
@@ -206,10 +207,10 @@ pub fn lowest_modes(
 /// M and K of one dimension.
 ///
 /// # Errors
-/// [`NumericError::DimensionMismatch`].
-pub fn check_dimensions(mass: &SparseSym, stiffness: &SparseSym) -> Result<(), NumericError> {
+/// [`SparseError::DimensionMismatch`].
+pub fn check_dimensions(mass: &SparseSym, stiffness: &SparseSym) -> Result<(), SparseError> {
     if stiffness.dim() != mass.dim() {
-        return Err(NumericError::DimensionMismatch {
+        return Err(SparseError::DimensionMismatch {
             what: "mass and stiffness",
             left: mass.dim(),
             right: stiffness.dim(),
@@ -225,7 +226,7 @@ pub fn check_dimensions(mass: &SparseSym, stiffness: &SparseSym) -> Result<(), N
 /// whatever the values).
 ///
 /// # Errors
-/// As [`lowest_modes`], and [`NumericError::SparsePatternMismatch`] when the
+/// As [`lowest_modes`], and [`SparseError::PatternMismatch`] when the
 /// pencil's pattern is not `symbolic`'s.
 pub fn lowest_modes_reusing(
     symbolic: &SymbolicFactor,
@@ -237,7 +238,7 @@ pub fn lowest_modes_reusing(
     let n = mass.dim();
     let sigma = shift.value();
     check_dimensions(mass, stiffness)?;
-    let request = |reason| NumericError::SparseModeRequest {
+    let request = |reason| SparseError::ModeRequest {
         count,
         dim: n,
         shift: sigma,
@@ -254,7 +255,7 @@ pub fn lowest_modes_reusing(
     let factor = symbolic.factor_shifted(stiffness, mass, sigma, shift.kind())?;
     let below_shift = factor.negative_pivots();
     if below_shift + count > n {
-        return Err(NumericError::TooFewModesAbove {
+        return Err(SparseError::TooFewModesAbove {
             count,
             available: n - below_shift.min(n),
             dim: n,
@@ -336,7 +337,7 @@ pub fn lowest_modes_reusing(
             || inside > n
             || round == 3
         {
-            return Err(NumericError::SturmMismatch {
+            return Err(SparseError::SturmMismatch {
                 shift: sigma,
                 tau,
                 count: inside,

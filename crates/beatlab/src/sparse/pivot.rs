@@ -9,7 +9,7 @@
 //! j is the 0-based coordinate (original order) of the pivot.
 
 use super::FactorKind;
-use crate::error::NumericError;
+use crate::error::SparseError;
 
 /// Why a band factorisation stopped: the 0-based coordinate of the pivot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -20,16 +20,16 @@ pub(super) enum PivotFailure {
     Zero(usize),
 }
 
-impl From<PivotFailure> for NumericError {
+impl From<PivotFailure> for SparseError {
     /// The error of a failed pivot, naming no matrix or shift (callers add them).
     fn from(failure: PivotFailure) -> Self {
         match failure {
-            PivotFailure::NotPositive(coordinate) => NumericError::SparseNotPositiveDefinite {
+            PivotFailure::NotPositive(coordinate) => SparseError::NotPositiveDefinite {
                 matrix: "the matrix",
                 shift: None,
                 coordinate,
             },
-            PivotFailure::Zero(coordinate) => NumericError::SparseZeroPivot {
+            PivotFailure::Zero(coordinate) => SparseError::ZeroPivot {
                 shift: None,
                 coordinate,
             },

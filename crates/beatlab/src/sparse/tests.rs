@@ -11,7 +11,7 @@ use super::kernels::{dots, gram, max_abs, project, scale, subtract, transform, u
 use super::lanczos::{Lanczos, Reorthogonalisation, Rng};
 use super::residual::{residuals, Bounds};
 use super::*;
-use crate::error::NumericError;
+use crate::error::SparseError;
 
 #[path = "tests_lanczos.rs"]
 mod lanczos;
@@ -90,7 +90,7 @@ fn triplets_are_summed_checked_and_symmetrised() {
     assert!(
         matches!(
             e,
-            NumericError::SparseEntry {
+            SparseError::Entry {
                 row: 2,
                 col: 0,
                 dim: 2,
@@ -191,7 +191,7 @@ fn factorisations_solve_and_count_negative_pivots() {
             .factor_shifted(&k, &m, sigma, FactorKind::Llt)
             .unwrap_err();
         assert!(
-            matches!(e, NumericError::SparseNotPositiveDefinite { shift: Some(_), coordinate, .. } if coordinate < n)
+            matches!(e, SparseError::NotPositiveDefinite { shift: Some(_), coordinate, .. } if coordinate < n)
         );
         // Several columns at once, as one at a time.
         let mut many: Vec<f64> = pseudo_random(3 * n, 5);
@@ -217,10 +217,7 @@ fn factorisations_solve_and_count_negative_pivots() {
             .unwrap()
             .factor(&values, FactorKind::Llt)
             .unwrap_err();
-        assert!(
-            matches!(e, NumericError::SparsePatternMismatch { .. }),
-            "{e}"
-        );
+        assert!(matches!(e, SparseError::PatternMismatch { .. }), "{e}");
     }
     let band = SymbolicFactor::new(&grid(3, 3, 0.0)).unwrap();
     assert!(band.factor(&grid(1, 9, 0.0), FactorKind::Llt).is_ok());
@@ -333,19 +330,19 @@ fn the_entry_point_refuses_what_it_cannot_do() {
     let k = grid(1, 6, -2.0);
     let m = SparseSym::from_diagonal(&[1.0; 6]).unwrap();
     let refused = |r: crate::Result<LowestModes>| match r {
-        Err(crate::Error::Numeric(e)) => e,
+        Err(crate::Error::Sparse(e)) => e,
         other => panic!("{other:?}"),
     };
     assert!(matches!(
         refused(lowest_modes(&m, &k, 0, Shift::Zero)),
-        NumericError::SparseModeRequest { count: 0, .. }
+        SparseError::ModeRequest { count: 0, .. }
     ));
     let e = refused(lowest_modes(&m, &k, 2, Shift::Below(f64::NAN)));
     assert!(e.to_string().contains("not finite"), "{e}");
     let small = SparseSym::from_diagonal(&[1.0; 5]).unwrap();
     assert!(matches!(
         refused(lowest_modes(&small, &k, 2, Shift::Zero)),
-        NumericError::DimensionMismatch { .. }
+        SparseError::DimensionMismatch { .. }
     ));
     // σ between λ₄ and λ₅ of 6: only two modes lie above it.
     let lam = |j: f64| 4.0 * (j * std::f64::consts::PI / 14.0).sin().powi(2);
@@ -358,7 +355,7 @@ fn the_entry_point_refuses_what_it_cannot_do() {
     assert!(
         matches!(
             e,
-            NumericError::TooFewModesAbove {
+            SparseError::TooFewModesAbove {
                 count: 3,
                 available: 2,
                 dim: 6,
@@ -372,7 +369,7 @@ fn the_entry_point_refuses_what_it_cannot_do() {
     assert!(
         matches!(
             e,
-            NumericError::SparseNotPositiveDefinite {
+            SparseError::NotPositiveDefinite {
                 coordinate: 1,
                 shift: None,
                 ..

@@ -20,7 +20,7 @@
 //! mode's shape at every point and are left to the dense [`super::Sweep`].
 //!
 //! # Errors
-//! [`crate::error::NumericError::SparseDamped`] for a damped model (the
+//! [`crate::error::SparseError::Damped`] for a damped model (the
 //! sparse path computes undamped modes only),
 //! [`crate::error::StudyError::RangeNotOfModel`], [`crate::error::StudyError::TooManyPoints`] past
 //! [`super::sweep::MAX_SWEEP_POINTS`]; any assembly or solver error, wrapped

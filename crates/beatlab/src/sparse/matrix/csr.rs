@@ -29,11 +29,11 @@
 //! hands its file matrices over).
 //!
 //! # Errors
-//! [`NumericError::SparseRows`] for offsets or lengths that do not make an
+//! [`SparseError::Rows`] for offsets or lengths that do not make an
 //! n × n matrix ([`check_csr`]); then those of [`SparseSym::from_triplets`].
 
 use super::{SparseSym, CHUNK, PARALLEL_MIN_DIM};
-use crate::error::NumericError;
+use crate::error::SparseError;
 use rayon::prelude::*;
 
 /// Why compressed rows do not make an n × n matrix (the offending numbers
@@ -129,9 +129,9 @@ impl SparseSym {
         row_ptr: &[usize],
         cols: &[usize],
         values: &[f64],
-    ) -> Result<Self, NumericError> {
+    ) -> Result<Self, SparseError> {
         check_csr(n, row_ptr, cols, values)
-            .map_err(|reason| NumericError::SparseRows { dim: n, reason })?;
+            .map_err(|reason| SparseError::Rows { dim: n, reason })?;
         let plain =
             (0..n).all(|i| row_sorted(n, row_ptr, cols, i)) && values.iter().all(|v| v.is_finite());
         if plain {
@@ -159,7 +159,7 @@ impl SparseSym {
         row_ptr: &[usize],
         cols: &[usize],
         values: &[f64],
-    ) -> Result<Self, NumericError> {
+    ) -> Result<Self, SparseError> {
         // The structure is checked once, by `csr_vecs`, on the copies.
         if n < PARALLEL_MIN_DIM {
             return Self::from_csr(n, row_ptr, cols, values);
@@ -181,7 +181,7 @@ impl SparseSym {
         row_ptr: Vec<usize>,
         cols: Vec<usize>,
         values: Vec<f64>,
-    ) -> Result<Self, NumericError> {
+    ) -> Result<Self, SparseError> {
         Self::csr_vecs(n, row_ptr, cols, values, Trust::Search)
     }
 
@@ -200,7 +200,7 @@ impl SparseSym {
         row_ptr: Vec<usize>,
         cols: Vec<usize>,
         values: Vec<f64>,
-    ) -> Result<Self, NumericError> {
+    ) -> Result<Self, SparseError> {
         Self::csr_vecs(n, row_ptr, cols, values, Trust::Declared)
     }
 
@@ -210,7 +210,7 @@ impl SparseSym {
         cols: Vec<usize>,
         values: Vec<f64>,
         trust: Trust,
-    ) -> Result<Self, NumericError> {
+    ) -> Result<Self, SparseError> {
         let sequential = |row_ptr: &[usize], cols: &[usize], values: &[f64]| {
             Self::from_csr(n, row_ptr, cols, values)
         };

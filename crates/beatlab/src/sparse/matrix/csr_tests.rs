@@ -52,7 +52,7 @@ fn bits(m: &SparseSym) -> Vec<u64> {
     m.values.iter().map(|v| v.to_bits()).collect()
 }
 
-fn same(a: &Result<SparseSym, NumericError>, b: &Result<SparseSym, NumericError>, what: &str) {
+fn same(a: &Result<SparseSym, SparseError>, b: &Result<SparseSym, SparseError>, what: &str) {
     match (a, b) {
         (Ok(a), Ok(b)) => {
             assert!(a.same_pattern(b), "{what}");
@@ -158,10 +158,7 @@ fn rows_that_do_not_make_a_matrix_are_refused_with_what_is_wrong() {
         let reason = check_csr(n, &r, &c, &v).unwrap_err();
         assert!(reason.contains(why), "{reason} (wanted {why})");
         let err = SparseSym::from_csr_par(n, &r, &c, &v).unwrap_err();
-        assert!(
-            matches!(err, NumericError::SparseRows { dim: 3, .. }),
-            "{err}"
-        );
+        assert!(matches!(err, SparseError::Rows { dim: 3, .. }), "{err}");
         // Broken rows are iterated without a panic, within the entries.
         assert!(csr_entries(&r, &c, &v).all(|(i, _, x)| i < n && v.contains(&x)));
     }
