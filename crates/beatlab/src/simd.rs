@@ -80,11 +80,15 @@ pub(crate) fn level() -> Level {
 pub(crate) fn run<R>(kernel: impl FnOnce() -> R) -> R {
     match level() {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: `level` is `Avx512` only when the CPU has AVX-512F.
-        Level::Avx512 => unsafe { avx512(kernel) },
+        Level::Avx512 => {
+            // SAFETY: `level` is `Avx512` only when the CPU has AVX-512F.
+            unsafe { avx512(kernel) }
+        }
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: `level` is `Avx2Fma` only when the CPU has AVX2 and FMA.
-        Level::Avx2Fma => unsafe { avx2_fma(kernel) },
+        Level::Avx2Fma => {
+            // SAFETY: `level` is `Avx2Fma` only when the CPU has AVX2 and FMA.
+            unsafe { avx2_fma(kernel) }
+        }
         _ => kernel(),
     }
 }

@@ -32,8 +32,10 @@ impl RowStats {
     pub(crate) fn record(&mut self, values: &[f64], gaps: &[f64]) {
         match crate::simd::cpu() {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: the CPU supports AVX2 (`simd::cpu` detected it).
-            crate::simd::Cpu { avx2: true, .. } => unsafe { self.record_avx2(values, gaps) },
+            crate::simd::Cpu { avx2: true, .. } => {
+                // SAFETY: the CPU supports AVX2 (`simd::cpu` detected it).
+                unsafe { self.record_avx2(values, gaps) }
+            }
             _ => self.record_kernel::<false>(values, gaps),
         }
     }
