@@ -2,8 +2,11 @@
 
 use clap::{Args, Parser, Subcommand};
 
+mod choice;
 mod response;
 mod study;
+
+pub use choice::choice;
 
 pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs, WindowArg};
 pub use study::{LogAxes, MapArgs, MapFile, QuantityArg, SweepArgs};
@@ -198,7 +201,7 @@ pub struct PlotArgs {
     pub log: bool,
 
     /// For frf and nyquist: receptance, mobility or accelerance.
-    #[arg(long, value_enum, default_value_t = FrfKindArg::Receptance)]
+    #[arg(long, value_parser = choice::<FrfKindArg>(), default_value_t = FrfKindArg::Receptance)]
     pub kind: FrfKindArg,
 
     #[command(flatten)]

@@ -18,6 +18,7 @@
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+pub mod choice;
 pub mod damping;
 pub mod error;
 pub mod export;

@@ -2,7 +2,7 @@
 //! `beatlab simulate` (integration method, spectrum window) and `beatlab frf`.
 //! Every option states its unit.
 
-use super::{ModelArgs, RecordArgs};
+use super::{choice, ModelArgs, RecordArgs};
 use clap::Args;
 
 /// Time-integration methods.
@@ -30,14 +30,8 @@ impl MethodArg {
     }
 }
 
-/// Spectral windows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum WindowArg {
-    /// Periodic Hann window.
-    Hann,
-    /// Rectangular (no window).
-    Rect,
-}
+/// Spectral windows: the library's list ([`beatlab::spectrum::Window`]).
+pub type WindowArg = beatlab::spectrum::Window;
 
 /// `beatlab simulate`.
 #[derive(Debug, Args)]
@@ -114,7 +108,7 @@ pub struct SimulateArgs {
     pub quiet: bool,
 
     /// Window applied before the FFT.
-    #[arg(long, value_enum, default_value_t = WindowArg::Hann)]
+    #[arg(long, value_parser = choice::<WindowArg>(), default_value_t = WindowArg::Hann)]
     pub window: WindowArg,
 
     /// Output folder (created if missing).
@@ -126,16 +120,8 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-/// The kind of frequency response.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum FrfKindArg {
-    /// Displacement per force, m/N (per base displacement: m/m).
-    Receptance,
-    /// Velocity per force, m/(N·s).
-    Mobility,
-    /// Acceleration per force, m/(N·s²).
-    Accelerance,
-}
+/// The kind of frequency response: the library's list ([`beatlab::frf::FrfKind`]).
+pub type FrfKindArg = beatlab::frf::FrfKind;
 
 /// `beatlab frf`.
 #[derive(Debug, Args)]
@@ -160,7 +146,7 @@ pub struct FrfArgs {
     pub log: bool,
 
     /// What H is.
-    #[arg(long, value_enum, default_value_t = FrfKindArg::Receptance)]
+    #[arg(long, value_parser = choice::<FrfKindArg>(), default_value_t = FrfKindArg::Receptance)]
     pub kind: FrfKindArg,
 
     /// Output folder (created if missing).

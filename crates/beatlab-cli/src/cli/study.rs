@@ -2,7 +2,7 @@
 //! and `beatlab map` (two parameters, a quantity per cell). Every option
 //! states its unit.
 
-use super::ModelArgs;
+use super::{choice, ModelArgs};
 use clap::Args;
 
 /// `beatlab sweep`.
@@ -42,24 +42,9 @@ pub struct SweepArgs {
     pub count: Option<usize>,
 }
 
-/// What `beatlab map` computes in each cell.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum QuantityArg {
-    /// T_b = 2π/|ω2 − ω1| in s (inf where ω1 = ω2).
-    BeatPeriod,
-    /// ω1, the lowest angular frequency, in rad/s.
-    Omega1,
-    /// ω2, the second angular frequency, in rad/s.
-    Omega2,
-    /// ω2 − ω1 in rad/s (0 where ω1 = ω2).
-    Separation,
-    /// ζ1, the damping ratio of damped mode 1 (damped models).
-    Zeta1,
-    /// ζ2, the damping ratio of damped mode 2 (damped models).
-    Zeta2,
-    /// 2π/|ωd2 − ωd1| of the damped modes in s (damped models; inf where they coincide).
-    DampedBeatPeriod,
-}
+/// What `beatlab map` computes in each cell: the library's list
+/// ([`beatlab::study::Quantity`]).
+pub type QuantityArg = beatlab::study::Quantity;
 
 /// The data files of `beatlab map`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -98,7 +83,7 @@ pub struct MapArgs {
     pub y: String,
 
     /// The quantity in each cell.
-    #[arg(long, value_enum, default_value = "beat-period")]
+    #[arg(long, value_parser = choice::<QuantityArg>(), default_value_t = QuantityArg::BeatPeriod)]
     pub quantity: QuantityArg,
 
     /// The data files to write besides summary.json, comma separated

@@ -45,11 +45,7 @@ pub fn compute(r: &Request<'_>) -> Result<Computed> {
         .with_context(|| format!("--output {}", r.outputs.join(" ")))?;
     let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
     let freqs = parse_grid(r.freq, spacing)?;
-    let kind = match r.kind {
-        FrfKindArg::Receptance => FrfKind::Receptance,
-        FrfKindArg::Mobility => FrfKind::Mobility,
-        FrfKindArg::Accelerance => FrfKind::Accelerance,
-    };
+    let kind: FrfKind = r.kind;
     let frf = Frf::new(&system, &modal, &damping, excitation, &outputs, kind)?;
     let values = frf.compute(&freqs);
     let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();

@@ -3,7 +3,7 @@
 //! when the whole run succeeded.
 
 use super::{load_model, parse_range};
-use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
+use crate::cli::{LogAxes, MapArgs, MapFile};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
@@ -28,15 +28,7 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     };
     let x = parse_range("--x", &args.x, spacing(log_x), &model)?;
     let y = parse_range("--y", &args.y, spacing(log_y), &model)?;
-    let quantity = match args.quantity {
-        QuantityArg::BeatPeriod => Quantity::BeatPeriod,
-        QuantityArg::Omega1 => Quantity::Omega1,
-        QuantityArg::Omega2 => Quantity::Omega2,
-        QuantityArg::Separation => Quantity::Separation,
-        QuantityArg::Zeta1 => Quantity::Zeta1,
-        QuantityArg::Zeta2 => Quantity::Zeta2,
-        QuantityArg::DampedBeatPeriod => Quantity::DampedBeatPeriod,
-    };
+    let quantity: Quantity = args.quantity;
     let map = BeatMap::new(&model, x, y, quantity)?;
     let [ny, nx] = map.shape();
 

@@ -1,7 +1,7 @@
 //! `beatlab simulate`: time response, energies, spectra.
 
 use super::{flagged, load_model};
-use crate::cli::{MethodArg, SimulateArgs, WindowArg};
+use crate::cli::{MethodArg, SimulateArgs};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
@@ -302,10 +302,7 @@ fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Resul
             chosen.name()
         );
     }
-    let window = match args.window {
-        WindowArg::Hann => Window::Hann,
-        WindowArg::Rect => Window::Rectangular,
-    };
+    let window: Window = args.window;
     Ok(SimulationSpec {
         x0,
         v0,

@@ -42,6 +42,15 @@ impl FrfKind {
         }
     }
 
+    /// What it is, with its unit (as the CLI's `--help` shows it).
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Receptance => "Displacement per force, m/N (per base displacement: m/m)",
+            Self::Mobility => "Velocity per force, m/(N·s)",
+            Self::Accelerance => "Acceleration per force, m/(N·s²)",
+        }
+    }
+
     /// p of the factor (iΩ)^p: 0, 1, 2.
     pub(super) fn power(self) -> usize {
         match self {
@@ -58,6 +67,24 @@ impl FrfKind {
             Self::Mobility => c64::new(0.0, om.ws),
             Self::Accelerance => c64::new(-om.ws * om.ws, 0.0),
         }
+    }
+}
+
+impl crate::choice::Choice for FrfKind {
+    const ALL: &'static [Self] = &[Self::Receptance, Self::Mobility, Self::Accelerance];
+
+    fn name(self) -> &'static str {
+        FrfKind::name(self)
+    }
+
+    fn describe(self) -> &'static str {
+        FrfKind::describe(self)
+    }
+}
+
+impl std::fmt::Display for FrfKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 

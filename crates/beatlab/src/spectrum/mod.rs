@@ -42,7 +42,33 @@ pub enum Window {
     Rectangular,
 }
 
+impl crate::choice::Choice for Window {
+    const ALL: &'static [Self] = &[Self::Hann, Self::Rectangular];
+
+    fn name(self) -> &'static str {
+        Window::name(self)
+    }
+
+    fn describe(self) -> &'static str {
+        Window::describe(self)
+    }
+}
+
+impl std::fmt::Display for Window {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl Window {
+    /// What it is (as the CLI's `--help` shows it).
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Hann => "Periodic Hann window",
+            Self::Rectangular => "Rectangular (no window)",
+        }
+    }
+
     /// The N window weights.
     pub fn weights(self, n: usize) -> Vec<f64> {
         match self {

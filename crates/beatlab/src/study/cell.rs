@@ -90,6 +90,21 @@ impl Quantity {
         }
     }
 
+    /// What it is, with its unit (as the CLI's `--help` shows it).
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::BeatPeriod => "T_b = 2π/|ω2 − ω1| in s (inf where ω1 = ω2)",
+            Self::Omega1 => "ω1, the lowest angular frequency, in rad/s",
+            Self::Omega2 => "ω2, the second angular frequency, in rad/s",
+            Self::Separation => "ω2 − ω1 in rad/s (0 where ω1 = ω2)",
+            Self::Zeta1 => "ζ1, the damping ratio of damped mode 1 (damped models)",
+            Self::Zeta2 => "ζ2, the damping ratio of damped mode 2 (damped models)",
+            Self::DampedBeatPeriod => {
+                "2π/|ωd2 − ωd1| of the damped modes in s (damped models; inf where they coincide)"
+            }
+        }
+    }
+
     /// Its SI unit (`1` for a ratio).
     pub fn unit(self) -> &'static str {
         match self {
@@ -97,6 +112,24 @@ impl Quantity {
             Self::Zeta1 | Self::Zeta2 => "1",
             Self::Omega1 | Self::Omega2 | Self::Separation => "rad/s",
         }
+    }
+}
+
+impl crate::choice::Choice for Quantity {
+    const ALL: &'static [Self] = &Quantity::ALL;
+
+    fn name(self) -> &'static str {
+        Quantity::name(self)
+    }
+
+    fn describe(self) -> &'static str {
+        Quantity::describe(self)
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
