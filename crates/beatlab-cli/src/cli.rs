@@ -8,8 +8,8 @@ mod study;
 
 pub use choice::choice;
 
-pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs, WindowArg};
-pub use study::{LogAxes, MapArgs, MapFile, QuantityArg, SweepArgs};
+pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs};
+pub use study::{LogAxes, MapArgs, MapFile, SweepArgs};
 
 /// Vibration analysis of coupled lumped-parameter oscillators.
 ///
