@@ -16,11 +16,15 @@
 //! # Ok::<(), beatlab::Error>(())
 //! ```
 
+#![deny(clippy::undocumented_unsafe_blocks)]
+
+pub mod choice;
 pub mod damping;
 pub mod error;
 pub mod expr;
 pub mod facade;
 pub mod frf;
+pub mod grid;
 pub mod integrate;
 pub mod interrupt;
 pub mod lagrange;

@@ -11,8 +11,9 @@
 //! be computed row by row (column i *is* row i), so rows are independent and
 //! the product runs in parallel (rayon, n ≥ [`PARALLEL_MIN_DIM`]) with no
 //! atomics and no allocation. faer's factorisations get the lower triangle
-//! ([`SparseSym::to_faer_lower`], a copy of half the entries per
-//! factorisation); [`SparseSym::to_faer`] is the full matrix.
+//! (`SparseSym::to_faer_lower`, a copy of half the entries per
+//! factorisation; crate-private, as every faer type: the public API names
+//! none).
 //!
 //! Construction from coordinate triplets (i, j, a_ij), 0-based: duplicates
 //! are summed; every index must be < n and every value finite; the summed
@@ -25,11 +26,11 @@
 //! the caller's (kg for M, N/m for K); nothing here depends on them.
 //!
 //! # Errors
-//! [`NumericError::SparseEntry`] for an index ≥ n or a non-finite value,
-//! [`NumericError::SparseAsymmetric`] naming the first asymmetric (i, j)
+//! [`SparseError::Entry`] for an index ≥ n or a non-finite value,
+//! [`SparseError::Asymmetric`] naming the first asymmetric (i, j)
 //! (column-major order) with both values and the tolerance.
 
-use crate::error::NumericError;
+use crate::error::SparseError;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
 
@@ -57,7 +58,7 @@ impl SparseSym {
     ///
     /// # Errors
     /// See the module doc.
-    pub fn from_triplets(n: usize, triplets: &[(usize, usize, f64)]) -> Result<Self, NumericError> {
+    pub fn from_triplets(n: usize, triplets: &[(usize, usize, f64)]) -> Result<Self, SparseError> {
         for &(row, col, value) in triplets {
             let reason = if row >= n || col >= n {
                 "index out of range"
@@ -66,7 +67,7 @@ impl SparseSym {
             } else {
                 continue;
             };
-            return Err(NumericError::SparseEntry {
+            return Err(SparseError::Entry {
                 row,
                 col,
                 value,
@@ -78,7 +79,7 @@ impl SparseSym {
     }
 
     /// (A + Aᵀ)/2 of an assembled A, after the symmetry check (module doc).
-    fn symmetric_part(a: Self) -> Result<Self, NumericError> {
+    fn symmetric_part(a: Self) -> Result<Self, SparseError> {
         let n = a.n;
         let max_abs = a.max_abs();
         let tolerance = 16.0 * f64::EPSILON * max_abs;
@@ -89,7 +90,7 @@ impl SparseSym {
                 let mirror = a.find(j, i);
                 let transposed = mirror.map_or(0.0, |q| a.values[q]);
                 if (value - transposed).abs() > tolerance {
-                    return Err(NumericError::SparseAsymmetric {
+                    return Err(SparseError::Asymmetric {
                         row: i,
                         col: j,
                         value,
@@ -116,8 +117,8 @@ impl SparseSym {
     /// The diagonal matrix diag(d) (e.g. a lumped mass matrix).
     ///
     /// # Errors
-    /// [`NumericError::SparseEntry`] for a non-finite entry.
-    pub fn from_diagonal(d: &[f64]) -> Result<Self, NumericError> {
+    /// [`SparseError::Entry`] for a non-finite entry.
+    pub fn from_diagonal(d: &[f64]) -> Result<Self, SparseError> {
         let t: Vec<_> = d.iter().enumerate().map(|(i, &v)| (i, i, v)).collect();
         Self::from_triplets(d.len(), &t)
     }
@@ -332,7 +333,7 @@ impl SparseSym {
 
     /// The lower triangle (i ≥ j) as an owned faer matrix: what faer's
     /// symmetric factorisations read (with `Side::Lower`).
-    pub fn to_faer_lower(&self) -> SparseColMat<usize, f64> {
+    pub(crate) fn to_faer_lower(&self) -> SparseColMat<usize, f64> {
         let mut col_ptr = Vec::with_capacity(self.n + 1);
         let mut row_idx = Vec::with_capacity(self.nnz() / 2 + self.n);
         let mut values = Vec::with_capacity(self.nnz() / 2 + self.n);
@@ -348,8 +349,9 @@ impl SparseSym {
         SparseColMat::new(symbolic, values)
     }
 
-    /// An owned faer copy (full pattern).
-    pub fn to_faer(&self) -> SparseColMat<usize, f64> {
+    /// An owned faer copy (full pattern; the tests compare it).
+    #[cfg(test)]
+    pub(crate) fn to_faer(&self) -> SparseColMat<usize, f64> {
         let symbolic = SymbolicSparseColMat::new_checked(
             self.n,
             self.n,

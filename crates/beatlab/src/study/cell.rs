@@ -90,6 +90,21 @@ impl Quantity {
         }
     }
 
+    /// What it is, with its unit (as the CLI's `--help` shows it).
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::BeatPeriod => "T_b = 2π/|ω2 − ω1| in s (inf where ω1 = ω2)",
+            Self::Omega1 => "ω1, the lowest angular frequency, in rad/s",
+            Self::Omega2 => "ω2, the second angular frequency, in rad/s",
+            Self::Separation => "ω2 − ω1 in rad/s (0 where ω1 = ω2)",
+            Self::Zeta1 => "ζ1, the damping ratio of damped mode 1 (damped models)",
+            Self::Zeta2 => "ζ2, the damping ratio of damped mode 2 (damped models)",
+            Self::DampedBeatPeriod => {
+                "2π/|ωd2 − ωd1| of the damped modes in s (damped models; inf where they coincide)"
+            }
+        }
+    }
+
     /// Its SI unit (`1` for a ratio).
     pub fn unit(self) -> &'static str {
         match self {
@@ -100,6 +115,34 @@ impl Quantity {
     }
 }
 
+impl crate::choice::Choice for Quantity {
+    const ALL: &'static [Self] = &Quantity::ALL;
+
+    fn name(self) -> &'static str {
+        Quantity::name(self)
+    }
+
+    fn describe(self) -> &'static str {
+        Quantity::describe(self)
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The squared relative gap of a degenerate cell, on every map path (the
+/// per-cell rule below, the kernels, the row scan).
+pub(crate) const DEGENERATE_GAP: f64 = 0.0;
+
+/// Whether a cell's squared relative gap marks it degenerate ([`DEGENERATE_GAP`]).
+#[inline(always)]
+pub(crate) fn is_degenerate_gap(gap_squared: f64) -> bool {
+    gap_squared == DEGENERATE_GAP
+}
+
 /// (value of `q`, squared relative gap ((ω₂ − ω₁)/ω₂)² — exactly 0 when
 /// degenerate) from the two lowest eigenvalues k²₁ ≤ k²₂ (rad²/s²), with the
 /// rules of [`BeatPeriod::from_eigenvalues`].
@@ -107,11 +150,11 @@ impl Quantity {
 pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
     let b = BeatPeriod::from_eigenvalues([1, 2], ev[0], ev[1]);
     let gap = if b.degenerate {
-        0.0
+        DEGENERATE_GAP
     } else {
-        relative_gap(ev[0], ev[1])
+        let g = relative_gap(ev[0], ev[1]);
+        g * g
     };
-    let gap = gap * gap;
     let value = match q.kernel() {
         Quantity::BeatPeriod => b.beat_period_s.unwrap_or(f64::INFINITY),
         Quantity::Omega1 => ev[0].sqrt(),

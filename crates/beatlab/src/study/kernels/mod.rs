@@ -1,6 +1,6 @@
 //! The map engine's vectorised kernels: loops over the cells of one row,
 //! branch-free so that they vectorise, compiled for AVX-512 and AVX2 as well
-//! and picked at run time (`crate::simd::dispatch!`).
+//! and picked at run time (`crate::simd::run`).
 //!
 //! - [`fill`]: whole-row array updates of the row-wise assembly;
 //! - [`cells`]: the n = 2 closed form and the n = 3 cell rules over a row
@@ -13,7 +13,7 @@
 //! Every kernel has a scalar reference in its tests (the per-cell rules, a
 //! sequential scan, libm, Jacobi) that it must equal or stay within a stated
 //! number of ulps of. Imports run one way: the kernels use only the cell
-//! rules, `crate::rules`, `crate::modal`'s constants and `crate::simd`.
+//! rules, `crate::rules`, `crate::modal`'s beat rules and `crate::simd`.
 
 pub(crate) mod cells;
 pub(crate) mod fill;
