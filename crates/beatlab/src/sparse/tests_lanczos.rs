@@ -19,17 +19,58 @@ fn lanczos_restarts_lock_and_extend_a_locked_set() {
     for (i, t) in ritz.theta.iter().enumerate() {
         assert!((t - 1.0 / (i + 1) as f64).abs() < 1e-13, "θ_{i} = {t}");
     }
-    // Locked: the first two; the run must find the next two.
+    assert_unit_vectors(&ritz.vectors, n, 0..4);
+    // Locked: the first two; the run must find the next two, and keep the
+    // locked pairs as given.
     let locked = (ritz.theta[..2].to_vec(), ritz.vectors[..2 * n].to_vec());
     let more = Lanczos::new(&f, &op, n, 12)
         .run(4, Some((&locked.0, &locked.1)), &mut rng)
         .unwrap();
+    assert_eq!(more.theta.len(), 4);
     assert!((more.theta[2] - 1.0 / 3.0).abs() < 1e-13 && (more.theta[3] - 0.25).abs() < 1e-13);
-    // The same input gives the same bits.
+    for (a, b) in more.theta[..2].iter().zip(&locked.0) {
+        assert!(
+            (a - b).abs() <= 4.0 * f64::EPSILON * b,
+            "locked θ {a} vs {b}"
+        );
+    }
+    assert_unit_vectors(&more.vectors, n, 0..4);
+    // The same input gives the same bits: values, vectors and the counts.
     let again = Lanczos::new(&f, &op, n, 9)
         .run(4, None, &mut Rng::new())
         .unwrap();
-    assert_eq!(again.theta, ritz.theta);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&again.theta), bits(&ritz.theta));
+    assert_eq!(bits(&again.vectors), bits(&ritz.vectors));
+    assert_eq!(
+        (again.iterations, again.restarts, again.full_steps),
+        (ritz.iterations, ritz.restarts, ritz.full_steps)
+    );
+}
+
+/// Columns `cols` of the n-row column-major `vectors` are ±e_j (j = the
+/// column): the eigenvectors of K = diag(1…n), M = I for θ_j = 1/(j + 1).
+/// The M-norm is 1 to the basis' M-orthonormality (10⁻¹³, the bound of the
+/// full reorthogonalisation in the next test); every other component is
+/// below 10⁻⁹. (Measured: 4·10⁻¹⁶, 10⁻¹³, 7·10⁻¹², 5·10⁻¹⁰ for θ = 1, ½,
+/// ⅓, ¼, so ‖OP x − θx‖ = 4·10⁻¹⁰ for θ = ¼, while the convergence test's
+/// estimate ρ = |β_m y_m| claims 10⁻¹⁴·θ: the estimate is optimistic here;
+/// the eigenvalues, second order in the vector error, are not affected.)
+fn assert_unit_vectors(vectors: &[f64], n: usize, cols: std::ops::Range<usize>) {
+    for j in cols {
+        let v = &vectors[j * n..(j + 1) * n];
+        assert!(
+            (v[j].abs() - 1.0).abs() <= 1e-13,
+            "vector {j}: component {j} = {}",
+            v[j]
+        );
+        let off = v
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != j)
+            .fold(0.0f64, |a, (_, x)| a.max(x.abs()));
+        assert!(off <= 1e-9, "vector {j}: off-diagonal component {off:e}");
+    }
 }
 
 #[test]
