@@ -247,6 +247,189 @@ fn results_json_equals_modes() {
     assert_eq!(r["modes"], json(&["modes", "--json"]));
 }
 
+/// |a − b| ≤ c·ε·|b|.
+#[track_caller]
+fn near(a: f64, b: f64, c: f64, what: &str) {
+    assert!(
+        (a - b).abs() <= c * f64::EPSILON * b.abs(),
+        "{what}: {a} vs {b} ({:.1} ε)",
+        (a - b).abs() / (f64::EPSILON * b.abs())
+    );
+}
+
+fn f64s(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// The modes in `results.json` are the paper's system's: M and K are the
+/// paper's a_ij and c_ij (Eqs. 1, 3), A, B, C its characteristic polynomial
+/// det(K − λM) = Aλ² − Bλ + C, the eigenvalues its roots (closed form, to
+/// a few ε), the printed values to their printed digits, and every derived
+/// field the identity that defines it.
+#[test]
+fn results_json_modes_are_the_papers_closed_form_and_printed_numbers() {
+    let r: Value =
+        serde_json::from_slice(&std::fs::read(out().join("results.json")).unwrap()).unwrap();
+    let m = &r["modes"];
+    let (a, c) = (
+        [[14.0, 6.0], [6.0, 6.0]],
+        [[5000.0, 1500.0], [1500.0, 4750.0]],
+    );
+    for i in 0..2 {
+        assert_eq!(f64s(&m["mass_matrix"][i]), a[i]);
+        assert_eq!(f64s(&m["stiffness_matrix"][i]), c[i]);
+    }
+    let p = &m["characteristic_polynomial"];
+    let (pa, pb, pc): (f64, f64, f64) = (48.0, 78_500.0, 21_500_000.0);
+    assert_eq!(p["A"], pa);
+    assert_eq!(p["B"], pb);
+    assert_eq!(p["C"], pc);
+    assert_eq!(p["discriminant"], pb * pb - 4.0 * pa * pc);
+    // The roots without cancellation: λ₁ = 2C/(B + √D), λ₂ = (B + √D)/(2A).
+    let sd = (pb * pb - 4.0 * pa * pc).sqrt();
+    let closed = [2.0 * pc / (pb + sd), (pb + sd) / (2.0 * pa)];
+    let printed_lambda = [347.88895, 1287.52772];
+    let printed_omega = [18.6518, 35.8821];
+    let printed_f = [2.97, 5.71];
+    // Unit shapes up to sign (the paper prints Φ₁ negative) and A2/A1.
+    let printed_shape = [[0.9765, 0.2154], [0.4312, -0.9023]];
+    let printed_ratio = [(0.2206, 4), (-2.09, 2)];
+    let modes = m["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 2);
+    let mut omega = [0.0; 2];
+    for (j, mode) in modes.iter().enumerate() {
+        let what = |f: &str| format!("mode {}: {f}", j + 1);
+        let l = mode["eigenvalue"].as_f64().unwrap();
+        near(l, closed[j], 8.0, &what("λ (closed form)"));
+        near(
+            p["roots"][j].as_f64().unwrap(),
+            closed[j],
+            8.0,
+            &what("root"),
+        );
+        assert!(
+            (l - printed_lambda[j]).abs() <= 0.5e-5,
+            "{}",
+            what("λ printed")
+        );
+        let w = mode["omega_rad_s"].as_f64().unwrap();
+        omega[j] = w;
+        near(w, l.sqrt(), 2.0, &what("ω = √λ"));
+        assert!(
+            (w - printed_omega[j]).abs() <= 0.5e-4,
+            "{}",
+            what("ω printed")
+        );
+        let f = mode["frequency_hz"].as_f64().unwrap();
+        near(f, w / (2.0 * std::f64::consts::PI), 2.0, &what("f = ω/2π"));
+        assert!((f - printed_f[j]).abs() <= 0.5e-2, "{}", what("f printed"));
+        near(
+            mode["period_s"].as_f64().unwrap(),
+            1.0 / f,
+            2.0,
+            &what("T = 1/f"),
+        );
+        // (K − λM)φ = 0: A2/A1 = −(c11 − λa11)/(c12 − λa12).
+        let ratio = -(c[0][0] - l * a[0][0]) / (c[0][1] - l * a[0][1]);
+        let r = f64s(&mode["amplitude_ratios"]);
+        assert_eq!(r[0], 1.0);
+        near(r[1], ratio, 1e3, &what("A2/A1 from the first row"));
+        let (want, digits) = printed_ratio[j];
+        assert!(
+            (r[1] - want).abs() <= 0.5 * 10f64.powi(-digits),
+            "{}",
+            what("ratio printed")
+        );
+        let u = f64s(&mode["shape_unit"]);
+        near(u[0].hypot(u[1]), 1.0, 4.0, &what("|Φ| = 1"));
+        near(u[1] / u[0], ratio, 1e3, &what("Φ ∝ (1, A2/A1)"));
+        assert!(u[0] > 0.0, "{}", what("first component positive"));
+        for (k, want) in printed_shape[j].iter().enumerate() {
+            assert!((u[k] - want).abs() <= 0.5e-4, "{}", what("Φ printed"));
+        }
+        // Mass-normalised: φᵀMφ = 1, parallel to the unit shape.
+        let v = f64s(&mode["shape_mass_normalized"]);
+        let mass = a[0][0] * v[0] * v[0] + 2.0 * a[0][1] * v[0] * v[1] + a[1][1] * v[1] * v[1];
+        near(mass, 1.0, 16.0, &what("φᵀMφ = 1"));
+        near(v[1] / v[0], u[1] / u[0], 8.0, &what("φ ∥ Φ"));
+    }
+    near(
+        m["beat_period_s"].as_f64().unwrap(),
+        2.0 * std::f64::consts::PI / (omega[1] - omega[0]),
+        4.0,
+        "T_b = 2π/(ω₂ − ω₁)",
+    );
+    // The table of printed numbers quotes these fields.
+    let numbers = r["paper_numbers"].as_array().unwrap();
+    let beatlab: Vec<f64> = numbers
+        .iter()
+        .map(|n| n["beatlab"].as_f64().unwrap())
+        .collect();
+    let paper: Vec<f64> = numbers
+        .iter()
+        .map(|n| n["paper"].as_f64().unwrap())
+        .collect();
+    let field = |j: usize, f: &str| modes[j][f].as_f64().unwrap();
+    let shape = |j: usize, k: usize| modes[j]["shape_unit"][k].as_f64().unwrap();
+    let ratio = |j: usize| modes[j]["amplitude_ratios"][1].as_f64().unwrap();
+    assert_eq!(
+        beatlab,
+        [
+            14.0,
+            6.0,
+            6.0,
+            5000.0,
+            1500.0,
+            4750.0,
+            pa,
+            pb,
+            pc,
+            field(0, "eigenvalue"),
+            field(1, "eigenvalue"),
+            field(0, "omega_rad_s"),
+            field(1, "omega_rad_s"),
+            field(0, "frequency_hz"),
+            field(1, "frequency_hz"),
+            -shape(0, 0),
+            -shape(0, 1),
+            shape(1, 0),
+            shape(1, 1),
+            ratio(0),
+            ratio(1),
+        ]
+    );
+    assert_eq!(
+        paper,
+        [
+            14.0,
+            6.0,
+            6.0,
+            5000.0,
+            1500.0,
+            4750.0,
+            48.0,
+            78500.0,
+            21_500_000.0,
+            347.88895,
+            1287.52772,
+            18.6518,
+            35.8821,
+            2.97,
+            5.71,
+            -0.9765,
+            -0.2154,
+            0.4312,
+            -0.9023,
+            0.2206,
+            -2.09,
+        ]
+    );
+}
+
 #[test]
 fn results_json_equals_simulate() {
     let r: Value =
@@ -346,7 +529,28 @@ fn plot_draws_every_panel_of_the_paper_in_both_formats() {
             if ext == "png" {
                 assert_not_blank(p, &bytes);
             } else {
-                assert!(String::from_utf8(bytes).unwrap().contains("</svg>"));
+                assert!(String::from_utf8(bytes.clone()).unwrap().contains("</svg>"));
+            }
+            // The same picture as `beatlab paper` draws with the same
+            // defaults; the parameter sweeps (paper's figure has four of
+            // them) one 620 × 430 panel for each of the 7 parameters, two
+            // per row, under a 36 px title.
+            let k: Option<usize> = p.parse().ok();
+            let paper = match (k, p.as_str()) {
+                (Some(k), _) => Some(format!("panels/{}.{ext}", FIG2[k - 1])),
+                (None, "beat-period-map") => Some(format!("beat_period_map.{ext}")),
+                _ => None,
+            };
+            match paper {
+                Some(name) => assert!(
+                    bytes == std::fs::read(out().join(&name)).unwrap(),
+                    "plot {p}.{ext} differs from paper's {name}"
+                ),
+                None if ext == "png" => {
+                    let (w, h, _, _) = decode(&bytes);
+                    assert_eq!((w, h), (2 * 620, 36 + 430 * 7_u32.div_ceil(2)), "{p}");
+                }
+                None => {}
             }
         }
     }
@@ -372,12 +576,49 @@ fn plot_handles_a_five_mass_chain() {
             .success();
         assert_not_blank(p, &std::fs::read(&f).unwrap());
     }
-    let f = dir.path().join("chain-2.png");
-    beatlab()
-        .args(["plot", "2", "chain", "--param", "k=10:1000:50", "--out"])
-        .arg(&f)
-        .assert()
-        .success();
+    // Panel 2 over a swept k: a picture of its own size, drawn from the
+    // range (the same range written with units draws the same bytes, a
+    // shorter one other bytes), whose values are the chain's closed form
+    // ω_j = 2·√(k/m)·sin(jπ/12) at every point of the same sweep.
+    let panel2 = |range: &str, name: &str| {
+        let f = dir.path().join(name);
+        beatlab()
+            .args(["plot", "2", "chain", "--param", range, "--out"])
+            .arg(&f)
+            .assert()
+            .success();
+        std::fs::read(&f).unwrap()
+    };
+    let swept = panel2("k=10:1000:50", "chain-2.png");
+    assert_not_blank("chain-2", &swept);
+    assert_eq!(decode(&swept).0, 760);
+    assert_eq!(decode(&swept).1, 520);
+    assert!(swept == panel2("k=10 N/m:1000 N/m:50", "chain-2-units.png"));
+    assert!(swept != panel2("k=10:100:50", "chain-2-shorter.png"));
+    let sweep = json(&[
+        "sweep",
+        "chain",
+        "--param",
+        "k=10:1000:50",
+        "--log",
+        "--json",
+    ]);
+    let points = sweep["points"].as_array().unwrap();
+    assert_eq!(points.len(), 50);
+    for (i, point) in points.iter().enumerate() {
+        let k = point["value"].as_f64().unwrap();
+        let log = 1.0 + 2.0 * i as f64 / 49.0;
+        assert!((k.log10() - log).abs() <= 1e-14, "k[{i}] = {k}");
+        for (j, mode) in point["modes"].as_array().unwrap().iter().enumerate() {
+            let exact = 2.0 * k.sqrt() * ((j + 1) as f64 * std::f64::consts::PI / 12.0).sin();
+            let w = mode["omega_rad_s"].as_f64().unwrap();
+            assert!(
+                (w - exact).abs() <= 64.0 * 5.0 * f64::EPSILON * exact,
+                "k = {k}: ω_{} = {w} vs {exact}",
+                j + 1
+            );
+        }
+    }
     let f = dir.path().join("chain-map.png");
     beatlab()
         .args([
@@ -394,6 +635,33 @@ fn plot_handles_a_five_mass_chain() {
         .assert()
         .success();
     assert_not_blank("chain map", &std::fs::read(&f).unwrap());
+    // The map it draws: T_b = 2π/(ω₂ − ω₁) = π/(√(k/m)·(sin(π/6) − sin(π/12))),
+    // largest at the stiffest-per-mass corner's opposite (k = 10, m = 10).
+    let map = json(&[
+        "map",
+        "chain",
+        "--x",
+        "k=10:1000:40",
+        "--y",
+        "m=0.1:10:40",
+        "--log",
+        "both",
+        "--json",
+        "--out",
+        dir.path().join("map").to_str().unwrap(),
+    ]);
+    let pi = std::f64::consts::PI;
+    let beat = |k: f64, m: f64| pi / ((k / m).sqrt() * ((pi / 6.0).sin() - (pi / 12.0).sin()));
+    for (key, want) in [("max", beat(10.0, 10.0)), ("min", beat(1000.0, 0.1))] {
+        let got = map[key].as_f64().unwrap();
+        assert!(
+            (got - want).abs() <= 1e-12 * want,
+            "{key} T_b = {got} vs {want}"
+        );
+    }
+    assert_eq!(map["argmax"]["x"], 10.0);
+    assert_eq!(map["argmax"]["y"], 10.0);
+    assert_eq!(map["degenerate_cells"], 0);
 }
 
 fn plot_fails(args: &[&str], needle: &str) {
