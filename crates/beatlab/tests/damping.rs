@@ -101,7 +101,30 @@ fn quarter_car_is_non_classical_with_roots_of_the_characteristic_polynomial() {
             "det at {l} = {}",
             det(l).norm()
         );
-        assert!(m.shape_complex.is_some());
+        // The shape solves (λ²M + λC + K)φ = 0, with M = diag(ms, mu),
+        // C = cs·[1 −1; −1 1], K = [ks −ks; −ks ks + kt].
+        let phi: Vec<c64> = m
+            .shape_complex
+            .as_ref()
+            .expect("a damped mode has a complex shape")
+            .iter()
+            .map(|&[re, im]| c64::new(re, im))
+            .collect();
+        assert_eq!(phi.len(), 2);
+        let rows = [
+            (l * l * ms + l * cs + ks) * phi[0] + (l * (-cs) - ks) * phi[1],
+            (l * (-cs) - ks) * phi[0] + (l * l * mu + l * cs + ks + kt) * phi[1],
+        ];
+        let size = (phi[0].norm() + phi[1].norm())
+            * (l.norm().powi(2) * ms.max(mu) + 2.0 * l.norm() * cs + 2.0 * ks + kt);
+        assert!(size > 0.0);
+        for (i, row) in rows.iter().enumerate() {
+            assert!(
+                row.norm() <= 1e-12 * size,
+                "row {i} of (λ²M + λC + K)φ at {l}: {} (size {size})",
+                row.norm()
+            );
+        }
     }
     // At 0 Hz the body follows the road exactly.
     let f = Frf::new(
