@@ -30,19 +30,38 @@ def test_paper_numbers_match_the_cli_and_the_closed_form(cli_json):
     r = beatlab.Model.preset("paper").modes()
     want = [m["eigenvalue"] for m in cli["modes"]]
     np.testing.assert_array_equal(r.eigenvalues, want)
-    np.testing.assert_array_equal(r.omega, np.sqrt(r.eigenvalues))
-    np.testing.assert_allclose(r.frequency_hz, r.omega / (2 * np.pi), rtol=4 * EPS)
-    # 2 × 2 closed form: det(K − λM) = 0.
-    M = np.array(cli["mass_matrix"])
-    K = np.array(cli["stiffness_matrix"])
-    a = np.linalg.det(M)
-    b = -(K[0, 0] * M[1, 1] + K[1, 1] * M[0, 0] - 2 * K[0, 1] * M[0, 1])
-    c = np.linalg.det(K)
-    disc = math.sqrt(b * b - 4 * a * c)
-    closed = np.array([(-b - disc) / (2 * a), (-b + disc) / (2 * a)])
-    np.testing.assert_allclose(r.eigenvalues, closed, rtol=1e-13)
-    tb = 2 * np.pi / (r.omega[1] - r.omega[0])
-    assert r.beat_period == pytest.approx(tb, rel=1e-13)
+    # The paper's system from its parameters (m1 = 2, m2 = 3, m3 = 8 kg,
+    # c1 = 2000, c2 = 4000, c3 = 3000 N/m; Eqs. 1, 3), not from the output:
+    # a11 = m1 + 3/2·m3, a12 = 3/4·m3, a22 = m2 + 3/8·m3; c11 = c1 + c3,
+    # c12 = c3/2, c22 = c2 + c3/4.
+    m1, m2, m3, c1, c2, c3 = 2.0, 3.0, 8.0, 2000.0, 4000.0, 3000.0
+    M = np.array([[m1 + 1.5 * m3, 0.75 * m3], [0.75 * m3, m2 + 0.375 * m3]])
+    K = np.array([[c1 + c3, c3 / 2], [c3 / 2, c2 + c3 / 4]])
+    np.testing.assert_array_equal(cli["mass_matrix"], M)
+    np.testing.assert_array_equal(cli["stiffness_matrix"], K)
+    # det(K − λM) = Aλ² − Bλ + C; roots without cancellation.
+    A = M[0, 0] * M[1, 1] - M[0, 1] ** 2
+    B = K[0, 0] * M[1, 1] + K[1, 1] * M[0, 0] - 2 * K[0, 1] * M[0, 1]
+    C = K[0, 0] * K[1, 1] - K[0, 1] ** 2
+    assert (A, B, C) == (48.0, 78500.0, 21500000.0)
+    sd = math.sqrt(B * B - 4 * A * C)
+    closed = np.array([2 * C / (B + sd), (B + sd) / (2 * A)])
+    np.testing.assert_allclose(r.eigenvalues, closed, rtol=8 * EPS, atol=0)
+    np.testing.assert_allclose(r.omega, np.sqrt(closed), rtol=8 * EPS, atol=0)
+    np.testing.assert_allclose(r.frequency_hz, np.sqrt(closed) / (2 * np.pi),
+                               rtol=8 * EPS, atol=0)
+    # The paper's printed values, to their printed digits.
+    assert np.all(np.abs(r.eigenvalues - [347.88895, 1287.52772]) <= 0.5e-5)
+    assert np.all(np.abs(r.omega - [18.6518, 35.8821]) <= 0.5e-4)
+    assert np.all(np.abs(r.frequency_hz - [2.97, 5.71]) <= 0.5e-2)
+    tb = 2 * np.pi / (np.sqrt(closed[1]) - np.sqrt(closed[0]))
+    assert abs(r.beat_period - tb) <= 16 * EPS * tb
+    # The shapes solve (K − λM)φ = 0 and are mass-normalised.
+    phi = r.shapes
+    np.testing.assert_allclose(phi.T @ M @ phi, np.eye(2), rtol=0, atol=16 * EPS)
+    for j in range(2):
+        ratio = -(K[0, 0] - closed[j] * M[0, 0]) / (K[0, 1] - closed[j] * M[0, 1])
+        assert abs(phi[1, j] / phi[0, j] - ratio) <= 1e3 * EPS * abs(ratio)
     assert r.damping_ratio is None
     assert r.path == "dense"
 
