@@ -865,6 +865,12 @@ fn usage_errors_are_one_line() {
         let out = beatlab().arg(flag).output().unwrap();
         assert!(out.status.success());
         assert!(!out.stdout.is_empty() && out.stderr.is_empty());
+        let text = String::from_utf8(out.stdout).unwrap();
+        if flag == "--version" {
+            assert_eq!(text, format!("beatlab {}\n", env!("CARGO_PKG_VERSION")));
+        } else {
+            assert!(text.contains("Usage: beatlab"), "{text}");
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 
 use assert_cmd::Command;
 use serde_json::Value;
+use std::f64::consts::PI;
 
 fn run(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
     Command::cargo_bin("beatlab")
@@ -352,7 +353,28 @@ fn a_natural_frequency_above_nyquist_withholds_the_peak_comparison() {
     assert!(String::from_utf8_lossy(&ok.stderr).is_empty());
     let v: Value = serde_json::from_slice(&ok.stdout).unwrap();
     assert_eq!(v["nyquist"]["peaks_and_phases"], "made");
-    assert!(!v["spectrum_peaks"].as_array().unwrap().is_empty());
+    // Both modes in both coordinates, at the closed-form frequencies
+    // f_j = √λ_j/2π, λ = roots of 48λ² − 78500λ + 21.5·10⁶ (the paper's).
+    let peaks = v["spectrum_peaks"].as_array().unwrap();
+    assert_eq!(peaks.len(), 4, "{peaks:?}");
+    let (a, b, c): (f64, f64, f64) = (48.0, 78_500.0, 21_500_000.0);
+    let sd = (b * b - 4.0 * a * c).sqrt();
+    let f = [2.0 * c / (b + sd), (b + sd) / (2.0 * a)].map(|l| l.sqrt() / (2.0 * PI));
+    for p in peaks {
+        let j = p["mode"].as_u64().unwrap() as usize;
+        let analytic = p["analytic_hz"].as_f64().unwrap();
+        assert!(
+            (analytic - f[j - 1]).abs() <= 8.0 * f64::EPSILON * f[j - 1],
+            "{p}"
+        );
+        let found = p["frequency_hz"].as_f64().unwrap();
+        let rel = p["relative_error"].as_f64().unwrap();
+        assert!(
+            ((found - analytic).abs() / analytic - rel).abs() <= 1e-6 * rel + 1e-18,
+            "{p}"
+        );
+        assert!(rel <= 1e-8, "{p}");
+    }
 }
 
 /// `simulate` with a time limit, so that a run without a work bound fails
