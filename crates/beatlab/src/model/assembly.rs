@@ -1,16 +1,90 @@
-//! Assembly of M and K from a model's elements and direct matrices at
-//! given parameter values, with the checks that each value is finite and
-//! each inertia positive and spring non-negative.
+//! The dense sink of the assembly walk ([`super::walk`]): M, K (and C) as
+//! row-major n × n arrays, and the model's dense assemblies on it.
 //!
-//! The checks and the names their messages give (`[[spring]] s2: value`,
-//! `[[spring]] s2: stretch.x1`, `stiffness_matrix[1][2]`) are defined here
-//! once, for the dense and sparse assemblies and for the sweeps' parametric
-//! one ([`element_value`], [`Model::coefficient`], [`finite_or`]); a name is
-//! formatted only when a check fails, so the loops over the elements of a
-//! large model format nothing.
+//! ```text
+//! entry(i, j, v)         a_ij += v
+//! rank_one(value, g)     for (i, g_i), (j, g_j) in g × g with i ≤ j:
+//!                        v = value·g_i·g_j;  a_ij += v;  a_ji += v if i ≠ j
+//! energies(T, U)         q* = equilibrium(K_el);  M += M_T(q*),  K += K_U(q*)
+//! ```
+//!
+//! so M, K and C are exactly symmetric whatever the order of g (units:
+//! those of the walk, kg, N/m, N·s/m). The energies are linearised only
+//! when the sink is made [`Dense::new`] with `linearise` (M_el and K_el
+//! alone otherwise: the equilibrium's and the nonlinear equations' input).
+//!
+//! # Errors
+//! The walk's checks ([`super::walk`]); the equilibrium's
+//! ([`crate::lagrange::Energies::equilibrium`]); [`System::new`]'s.
 
-use super::{kind_section, map_key, matrix_key, ElementKind, MatrixRole, Model, System};
-use crate::error::{ModelError, Result};
+use super::walk::AssemblySink;
+use super::{MatrixRole, Model, System};
+use crate::error::Result;
+use crate::lagrange::Energies;
+use crate::linalg::small::add_rank_one;
+use crate::linalg::Matrix;
+
+/// Dense row-major M, K and C written by the walk (module doc).
+pub(crate) struct Dense<'a> {
+    n: usize,
+    /// M, K, C (a slice may be empty when its role is not walked).
+    mats: [&'a mut [f64]; 3],
+    linearise: bool,
+    /// q* of the last linearisation.
+    pub(crate) q: Option<Vec<f64>>,
+}
+
+impl<'a> Dense<'a> {
+    /// A sink adding to M `m` and K `k` (row-major, n × n); `linearise`:
+    /// whether [`AssemblySink::energies`] adds the energies' M and K.
+    pub(crate) fn new(n: usize, m: &'a mut [f64], k: &'a mut [f64], linearise: bool) -> Self {
+        Self {
+            n,
+            mats: [m, k, &mut []],
+            linearise,
+            q: None,
+        }
+    }
+
+    /// A sink adding to C `c` (row-major, n × n) for [`Model::walk_damping`].
+    pub(crate) fn damping(n: usize, c: &'a mut [f64]) -> Self {
+        Self {
+            n,
+            mats: [&mut [], &mut [], c],
+            linearise: false,
+            q: None,
+        }
+    }
+}
+
+/// The place of `role`'s matrix in [`Dense`].
+fn slot(role: MatrixRole) -> usize {
+    match role {
+        MatrixRole::Mass => 0,
+        MatrixRole::Stiffness => 1,
+        MatrixRole::Damping => 2,
+    }
+}
+
+impl<'m> AssemblySink<'m> for Dense<'_> {
+    fn entry(&mut self, role: MatrixRole, i: usize, j: usize, v: f64) {
+        self.mats[slot(role)][i * self.n + j] += v;
+    }
+
+    fn rank_one(&mut self, role: MatrixRole, value: f64, g: &[(usize, f64)]) {
+        add_rank_one(self.mats[slot(role)], self.n, value, g);
+    }
+
+    fn energies(&mut self, energies: &'m Energies, params: &[f64]) -> Result<()> {
+        if self.linearise {
+            let [m, k, _] = &mut self.mats;
+            let q = energies.equilibrium(params, k)?;
+            energies.add_linearised(params, &q, m, k);
+            self.q = Some(q);
+        }
+        Ok(())
+    }
+}
 
 impl Model {
     /// Assembles and validates M and K at the current parameter values.
@@ -20,15 +94,7 @@ impl Model {
     /// non-finite values, each naming the element.
     pub fn assemble(&self) -> Result<System> {
         let params = self.parameter_values();
-        let (mut m, mut k) = self.assemble_elements(&params)?;
-        let q = match &self.energies {
-            Some(e) => {
-                let q = e.equilibrium(&params, k.as_slice())?;
-                e.add_linearised(&params, &q, m.as_mut_slice(), k.as_mut_slice());
-                Some(q)
-            }
-            None => None,
-        };
+        let (m, k, q) = self.assemble_dense(&params, true)?;
         System::new(self.coordinates.to_vec(), m, k)
             .map_err(|e| self.explain_unstable(e, q.as_deref()))
     }
@@ -42,15 +108,8 @@ impl Model {
     /// # Errors
     /// Non-finite values, non-positive inertia, negative springs; the
     /// equilibrium's errors.
-    pub fn assemble_with(
-        &self,
-        params: &[f64],
-    ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
-        let (mut m, mut k) = self.assemble_elements(params)?;
-        if let Some(e) = &self.energies {
-            let q = e.equilibrium(params, k.as_slice())?;
-            e.add_linearised(params, &q, m.as_mut_slice(), k.as_mut_slice());
-        }
+    pub fn assemble_with(&self, params: &[f64]) -> Result<(Matrix, Matrix)> {
+        let (m, k, _) = self.assemble_dense(params, true)?;
         Ok((m, k))
     }
 
@@ -58,109 +117,38 @@ impl Model {
     ///
     /// # Errors
     /// As [`Model::assemble_with`], without the equilibrium's.
-    pub(crate) fn assemble_elements(
-        &self,
-        params: &[f64],
-    ) -> Result<(crate::linalg::Matrix, crate::linalg::Matrix)> {
-        self.check_dense("assembling M and K")?;
-        let n = self.dof();
-        let mut m = crate::linalg::Matrix::zeros(n);
-        let mut k = crate::linalg::Matrix::zeros(n);
-        self.add_file_matrix(MatrixRole::Mass, &mut m);
-        self.add_file_matrix(MatrixRole::Stiffness, &mut k);
-        for (kind, rows) in [
-            (ElementKind::Inertia, &self.mass_matrix),
-            (ElementKind::Spring, &self.stiffness_matrix),
-        ] {
-            let Some(rows) = rows else { continue };
-            let target = if kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    let v = finite_or(e.eval(params), || entry_field(kind, i, j))?;
-                    target[(i, j)] += v;
-                }
-            }
-        }
-        let mut g = Vec::with_capacity(n);
-        for el in &self.elements {
-            let value = element_value(el, params)?;
-            g.clear();
-            for (idx, coef) in &el.map {
-                g.push((*idx, self.coefficient(el, *idx, coef.eval(params))?));
-            }
-            let target = if el.kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            target.add_rank_one(value, &g);
-        }
+    pub(crate) fn assemble_elements(&self, params: &[f64]) -> Result<(Matrix, Matrix)> {
+        let (m, k, _) = self.assemble_dense(params, false)?;
         Ok((m, k))
     }
 
-    /// Coefficient `v` of coordinate `idx` in `el`'s map, checked finite
-    /// (the message names `[[spring]] label: stretch.x2`).
-    pub(crate) fn coefficient(&self, el: &super::Element, idx: usize, v: f64) -> Result<f64> {
-        finite_or(v, || {
-            format!(
-                "{}: {}.{}",
-                section(el),
-                map_key(el.kind),
-                self.coordinates[idx]
-            )
-        })
+    /// M and K walked into a [`Dense`] sink, and q* when the energies were
+    /// linearised.
+    fn assemble_dense(
+        &self,
+        params: &[f64],
+        linearise: bool,
+    ) -> Result<(Matrix, Matrix, Option<Vec<f64>>)> {
+        self.check_dense("assembling M and K")?;
+        let n = self.dof();
+        let (mut m, mut k) = (Matrix::zeros(n), Matrix::zeros(n));
+        let mut sink = Dense::new(n, m.as_mut_slice(), k.as_mut_slice(), linearise);
+        self.walk(params, &mut sink)?;
+        let q = sink.q;
+        Ok((m, k, q))
     }
-}
 
-/// How messages name an element: `[[inertia]] label`, `[[spring]] label`.
-pub(crate) fn section(el: &super::Element) -> String {
-    format!("{} {}", kind_section(el.kind), el.label)
-}
-
-/// An element's value at `params`, checked: finite, inertia > 0, spring ≥ 0
-/// (its name is formatted only for a message).
-pub(crate) fn element_value(el: &super::Element, params: &[f64]) -> Result<f64> {
-    let value = finite_or(el.value.eval(params), || format!("{}: value", section(el)))?;
-    match el.kind {
-        ElementKind::Inertia if value <= 0.0 => Err(ModelError::NonPositiveInertia {
-            element: section(el),
-            value,
-        }
-        .into()),
-        ElementKind::Spring if value < 0.0 => Err(ModelError::NegativeStiffness {
-            element: section(el),
-            value,
-        }
-        .into()),
-        _ => Ok(value),
-    }
-}
-
-/// How messages name entry (i, j) of a direct matrix: `stiffness_matrix[2][3]`
-/// (1-based).
-pub(crate) fn entry_field(kind: ElementKind, i: usize, j: usize) -> String {
-    format!("{}[{}][{}]", matrix_key(kind), i + 1, j + 1)
-}
-
-/// v, or [`ModelError::NonFinite`] naming `field`.
-pub(super) fn finite(field: &str, v: f64) -> Result<f64> {
-    finite_or(v, || field.to_string())
-}
-
-/// [`finite`] with the field's name made only when v is not finite: the
-/// loops over every element of a large model format nothing.
-pub(crate) fn finite_or(v: f64, field: impl FnOnce() -> String) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::NonFinite {
-            field: field(),
-            value: v,
-        }
-        .into())
+    /// C of the dampers and the damping matrix alone (no dissipation
+    /// function), zero when there are none: the constant damping of the
+    /// nonlinear equations.
+    ///
+    /// # Errors
+    /// As [`Model::assemble_viscous`].
+    pub fn assemble_viscous_elements(&self, params: &[f64]) -> Result<Matrix> {
+        self.check_dense("assembling C")?;
+        let n = self.dof();
+        let mut c = Matrix::zeros(n);
+        self.walk_damping(params, &mut Dense::damping(n, c.as_mut_slice()))?;
+        Ok(c)
     }
 }

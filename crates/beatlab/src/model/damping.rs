@@ -16,7 +16,7 @@
 //! the modes. With inputs the equations of motion read
 //! M q̈ + C q̇ + K q = f − M_u ü − C_u u̇ − K_u u.
 
-use super::assembly::finite;
+use super::walk::{damper_value, finite};
 use super::Model;
 use crate::error::{join_names, ModelError, Result, Suggestion};
 use crate::expr::Expr;
@@ -265,40 +265,6 @@ impl Model {
         Ok(Some(c))
     }
 
-    /// C of the dampers and the damping matrix alone (no dissipation
-    /// function), zero when there are none: the constant damping of the
-    /// nonlinear equations.
-    ///
-    /// # Errors
-    /// As [`Model::assemble_viscous`].
-    pub fn assemble_viscous_elements(&self, params: &[f64]) -> Result<Matrix> {
-        self.check_dense("assembling C")?;
-        let n = self.dof();
-        let mut c = Matrix::zeros(n);
-        self.add_file_matrix(super::MatrixRole::Damping, &mut c);
-        if let Some(rows) = &self.damping.matrix {
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    c[(i, j)] += finite(
-                        &format!("damping_matrix[{}][{}]", i + 1, j + 1),
-                        e.eval(params),
-                    )?;
-                }
-            }
-        }
-        let mut h = Vec::with_capacity(n);
-        for d in &self.dampers {
-            let value = damper_value(d, params)?;
-            h.clear();
-            for (i, coef) in &d.map {
-                let field = format!("[[damper]] {}: rate.{}", d.label, self.coordinates[*i]);
-                h.push((*i, finite(&field, coef.eval(params))?));
-            }
-            c.add_rank_one(value, &h);
-        }
-        Ok(c)
-    }
-
     /// M_u, C_u and K_u of the inputs at `params` (`None` without inputs).
     ///
     /// # Errors
@@ -355,18 +321,4 @@ impl Model {
         }
         Ok(Some(out))
     }
-}
-
-fn damper_value(d: &Damper, params: &[f64]) -> Result<f64> {
-    let field = format!("[[damper]] {}: value", d.label);
-    let value = finite(&field, d.value.eval(params))?;
-    if value < 0.0 {
-        return Err(ModelError::OutOfRange {
-            field,
-            value: crate::error::fmt_value(value),
-            allowed: "a damper's value must be ≥ 0 (N·s/m or N·m·s/rad); a negative one would feed energy in".into(),
-        }
-        .into());
-    }
-    Ok(value)
 }

@@ -30,7 +30,6 @@
 use super::matrix_file::{read_matrix_declared, MatrixData, Symmetry};
 use super::Model;
 use crate::error::{ModelError, Result};
-use crate::linalg::Matrix;
 use crate::sparse::csr_entries;
 
 /// The most coordinates a dense command accepts (M and K as n × n dense
@@ -215,30 +214,6 @@ impl Model {
             .into());
         }
         Ok(())
-    }
-
-    /// Adds the file matrix of `role` to the dense `target`.
-    pub(crate) fn add_file_matrix(&self, role: MatrixRole, target: &mut Matrix) {
-        let Some(f) = self.file_matrices.get(role) else {
-            return;
-        };
-        let n = target.dim();
-        let t = target.as_mut_slice();
-        match &f.data {
-            MatrixData::Dense { values, .. } => {
-                t.iter_mut().zip(values).for_each(|(a, b)| *a += b);
-            }
-            MatrixData::Sparse {
-                row_ptr,
-                cols,
-                values,
-                ..
-            } => {
-                for (i, j, v) in csr_entries(row_ptr, cols, values) {
-                    t[i * n + j] += v;
-                }
-            }
-        }
     }
 }
 

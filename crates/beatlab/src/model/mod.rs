@@ -38,6 +38,7 @@ mod presets;
 mod sparse_assembly;
 mod system;
 mod toml_values;
+mod walk;
 
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
@@ -50,10 +51,11 @@ pub use system::System;
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
 use crate::expr::Expr;
 use crate::units::parse_quantity;
-pub(crate) use assembly::{element_value, entry_field, finite_or};
+pub(crate) use assembly::Dense;
 use coordinates::Coordinates;
 use names::check_name;
 pub(crate) use names::{kind_section, map_key, matrix_key};
+pub(crate) use walk::{element_value, emit_entry, AssemblySink};
 
 /// The name of a model read from text without `name` and without a file.
 pub const DEFAULT_NAME: &str = "model";

@@ -1,34 +1,38 @@
-//! Sparse assembly of M and K for the large-model path of `modes`.
+//! Sparse assembly of M and K for the large-model path of `modes`: the
+//! sparse sink of the assembly walk ([`super::walk`]).
 //!
 //! ```text
-//! M = Σ_e value_e·g_e g_eᵀ + M_file + M_rows,   K likewise      (kg, N/m, …)
+//! M = M_file + M_rows + Σ_e value_e·g_e g_eᵀ,   K likewise      (kg, N/m, …)
+//! entry(i, j, v)       push (i, j, v)
+//! rank_one(value, g)   push (p, q, value·g_p·g_q) for every (p, q) in g × g
 //! ```
 //!
-//! as coordinate triplets summed into a [`SparseSym`] (both triangles, no
-//! n × n array; a sparse file matrix that is all of M or K is taken as its
-//! compressed rows are read, by [`SparseSym::from_csr_vecs`] (or, for a file
-//! declared `symmetric`, the crate's `from_csr_declared_vecs`, which from
-//! n = `PARALLEL_MIN_DIM` on does not search for a_ji again): no triplet
-//! copy, no sort, its checks in parallel; [`Model::into_sparse`] also spares
-//! the copy of the rows, handing them over): element maps are short, so an element
-//! adds |g|² entries; a file matrix adds its stored entries (a dense file its
-//! non-zeros);
-//! expression matrices (`mass_matrix = [[…]]`, at most [`super::MAX_DENSE_DOF`]
-//! coordinates by construction) their non-zeros. The values are checked as
-//! the dense assembly checks them (finite, inertia > 0, springs ≥ 0).
-//! Energy expressions are linearised densely and are refused here.
+//! The triplets (both triangles, no n × n array) are summed into a
+//! [`SparseSym`] in the walk's order: a file matrix adds its stored entries
+//! (a dense file its non-zeros), expression matrices (`mass_matrix = [[…]]`,
+//! at most [`super::MAX_DENSE_DOF`] coordinates by construction) their
+//! non-zeros, an element its |g|² products. A sparse file matrix that is all
+//! of M or K is not walked: it is taken as its compressed rows are read, by
+//! [`SparseSym::from_csr_vecs`] (or, for a file declared `symmetric`, the
+//! crate's `from_csr_declared_vecs`, which from n = `PARALLEL_MIN_DIM` on
+//! does not search for a_ji again): no triplet copy, no sort, its checks in
+//! parallel; [`Model::into_sparse`] also spares the copy of the rows,
+//! handing them over. The values are checked by the walk, as for the dense
+//! assembly (finite, inertia > 0, springs ≥ 0). Energy expressions are
+//! linearised densely and are refused here.
 //!
 //! # Errors
 //! [`ModelError::OutOfRange`] for a model with energy expressions; the
 //! element checks of [`Model::assemble_with`]; those of
 //! [`SparseSym::from_triplets`] and [`SparseSym::from_csr`].
 
-use super::assembly::{element_value, entry_field, finite_or};
 use super::matrix_file::{MatrixData, Symmetry};
+use super::walk::AssemblySink;
 use super::FileMatrix;
 use super::{ElementKind, MatrixRole, Model};
 use crate::error::{ModelError, Result};
-use crate::sparse::{csr_entries, SparseSym};
+use crate::lagrange::Energies;
+use crate::sparse::SparseSym;
 
 impl Model {
     /// M and K as sparse symmetric matrices at the current parameter values.
@@ -86,14 +90,7 @@ impl Model {
     /// taken as read. Refuses energy expressions (module doc).
     fn files_alone(&self) -> Result<[bool; 2]> {
         if self.energies.is_some() {
-            return Err(ModelError::OutOfRange {
-                field: "kinetic/potential".into(),
-                value: "energy expressions".into(),
-                allowed: "the sparse path takes elements and matrices (files or rows); \
-                          a model written as energies is linearised densely (drop --sparse)"
-                    .into(),
-            }
-            .into());
+            return Err(energies_refused());
         }
         let direct = self.direct_matrices();
         let alone = |role, kind| {
@@ -110,53 +107,72 @@ impl Model {
     }
 
     /// The triplets of M and K from everything but the file matrices that
-    /// are `alone`.
+    /// are `alone`: the walk into a [`Triplets`] sink.
     fn sparse_triplets(&self, alone: [bool; 2]) -> Result<[Vec<(usize, usize, f64)>; 2]> {
         let params = self.parameter_values();
-        let mut m = Vec::new();
-        let mut k = Vec::new();
-        for (role, target) in [(MatrixRole::Mass, &mut m), (MatrixRole::Stiffness, &mut k)] {
-            match self.file_matrices.get(role) {
-                Some(f) if !alone[slot(role)] => push_data(&f.data, target),
-                _ => {}
-            }
-        }
-        for (kind, rows) in self.direct_matrices() {
-            let Some(rows) = rows else { continue };
-            let target = if kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    let v = finite_or(e.eval(&params), || entry_field(kind, i, j))?;
-                    if v != 0.0 {
-                        target.push((i, j, v));
-                    }
-                }
-            }
-        }
-        let mut g = Vec::new();
-        for el in &self.elements {
-            let value = element_value(el, &params)?;
-            g.clear();
-            for (idx, coef) in &el.map {
-                g.push((*idx, self.coefficient(el, *idx, coef.eval(&params))?));
-            }
-            let target = if el.kind == ElementKind::Inertia {
-                &mut m
-            } else {
-                &mut k
-            };
-            for &(p, a) in &g {
-                for &(q, b) in &g {
-                    target.push((p, q, value * a * b));
-                }
-            }
-        }
-        Ok([m, k])
+        let mut sink = Triplets {
+            alone,
+            parts: [Vec::new(), Vec::new()],
+        };
+        self.walk(&params, &mut sink)?;
+        Ok(sink.parts)
     }
+}
+
+/// The sparse sink of the walk: the triplets of M and K, in the walk's
+/// order (which [`SparseSym::from_triplets`] sums).
+struct Triplets {
+    /// The file matrices taken as read ([`Model::files_alone`]).
+    alone: [bool; 2],
+    /// M's and K's triplets.
+    parts: [Vec<(usize, usize, f64)>; 2],
+}
+
+impl Triplets {
+    fn part(&mut self, role: MatrixRole) -> &mut Vec<(usize, usize, f64)> {
+        &mut self.parts[slot(role)]
+    }
+}
+
+impl<'m> AssemblySink<'m> for Triplets {
+    fn entry(&mut self, role: MatrixRole, i: usize, j: usize, v: f64) {
+        self.part(role).push((i, j, v));
+    }
+
+    /// All |g|² products value·g_p·g_q, both triangles.
+    fn rank_one(&mut self, role: MatrixRole, value: f64, g: &[(usize, f64)]) {
+        let target = self.part(role);
+        for &(p, a) in g {
+            for &(q, b) in g {
+                target.push((p, q, value * a * b));
+            }
+        }
+    }
+
+    /// Unreachable: [`Model::files_alone`] refuses energies first.
+    fn energies(&mut self, _: &'m Energies, _: &[f64]) -> Result<()> {
+        Err(energies_refused())
+    }
+
+    fn takes_file(&self, role: MatrixRole) -> bool {
+        !self.alone[slot(role)]
+    }
+
+    fn reserve(&mut self, role: MatrixRole, additional: usize) {
+        self.part(role).reserve(additional);
+    }
+}
+
+/// The refusal of energy expressions (module doc).
+fn energies_refused() -> crate::Error {
+    ModelError::OutOfRange {
+        field: "kinetic/potential".into(),
+        value: "energy expressions".into(),
+        allowed: "the sparse path takes elements and matrices (files or rows); \
+                  a model written as energies is linearised densely (drop --sparse)"
+            .into(),
+    }
+    .into()
 }
 
 /// M or K: the sparse file matrix that is all of it (taken as read: its
@@ -185,31 +201,10 @@ fn part(n: usize, file: Option<FileMatrix>, triplets: &[(usize, usize, f64)]) ->
 /// M and K, in the order of [`slot`].
 const ROLES: [MatrixRole; 2] = [MatrixRole::Mass, MatrixRole::Stiffness];
 
-/// The place of M (0) and K (1) in [`Model::files_alone`]'s answer.
+/// The place of M (0) and K (1) in [`Model::files_alone`]'s answer (C is
+/// not walked here).
 fn slot(role: MatrixRole) -> usize {
-    usize::from(role == MatrixRole::Stiffness)
-}
-
-/// The entries of a file matrix as triplets (a dense one's non-zeros).
-fn push_data(data: &MatrixData, out: &mut Vec<(usize, usize, f64)>) {
-    match data {
-        MatrixData::Sparse {
-            row_ptr,
-            cols,
-            values,
-            ..
-        } => {
-            out.reserve(values.len());
-            out.extend(csr_entries(row_ptr, cols, values));
-        }
-        MatrixData::Dense { n, values } => {
-            for (p, &v) in values.iter().enumerate() {
-                if v != 0.0 {
-                    out.push((p / n, p % n, v));
-                }
-            }
-        }
-    }
+    usize::from(role != MatrixRole::Mass)
 }
 
 #[cfg(test)]

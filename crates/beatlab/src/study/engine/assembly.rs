@@ -1,28 +1,51 @@
 //! M and K of a model as a function of the swept parameters, assembled at
-//! every grid point without allocating.
-//!
-//! The assembly is the model's own (see [`crate::model`]):
+//! every grid point without allocating: the engine's sink of the assembly
+//! walk ([`crate::model`]'s `walk`).
 //!
 //! ```text
-//! M = M_direct + Σ_inertia value_e · g_e g_eᵀ   (kg, kg·m²)
-//! K = K_direct + Σ_spring  value_s · h_s h_sᵀ   (N/m, N·m/rad)
+//! M(p) = M_static + Σ_kept M-entries(p) + Σ_kept inertia value_e(p)·g_e g_eᵀ   (kg, kg·m²)
+//! K(p) = K_static + Σ_kept K-entries(p) + Σ_kept spring  value_s(p)·h_s h_sᵀ   (N/m, N·m/rad)
 //! ```
 //!
-//! Loop-invariant work is hoisted: the elements and direct-matrix entries
-//! whose expressions do not depend on a swept parameter are summed once into
-//! a static part; at each point only the dependent ones are evaluated and
-//! added (same rank-one update, upper triangle mirrored, so M and K stay
-//! exactly symmetric). Energy expressions ([`crate::lagrange`]) are
-//! linearised once into the static part when no swept parameter moves them,
-//! else at every point (their equilibrium re-checked or re-solved there).
-//! The checks of [`Model::assemble_with`] are kept: every
-//! value finite, inertia > 0, springs ≥ 0; their messages are only formatted
-//! when a check fails.
+//! The walk writes every contribution that no swept parameter enters into a
+//! dense sink once (the static part, in the walk's order); the entries and
+//! elements a swept parameter enters are kept as terms ([`Kept`]: the
+//! element, and its map g at the base values when no swept parameter
+//! enters g, which makes the term linear in value_e and lets
+//! [`super::rows`] tabulate it). At each point the kept terms are
+//! evaluated by the walk's own steps (`emit_entry`, `Model::emit_element`,
+//! same checks, same rank-one update, upper triangle mirrored, so M and K
+//! stay exactly symmetric) and added to a copy of the static part, in the
+//! walk's order. Energy expressions ([`crate::lagrange`]) are linearised
+//! once into the static part when no swept parameter moves them, else at
+//! every point (their equilibrium re-checked or re-solved there).
+//!
+//! Summation order: each entry is static part first, then the kept terms.
+//! That equals the dense assembly ([`Model::assemble_with`]) bit for bit
+//! whenever no static contribution follows a kept one on an entry with
+//! three or more contributions (the tests' cases); otherwise it differs
+//! from it by the reassociation of one sum (≤ a few ulp). Hoisting the
+//! static part is the point of the engine, and the maps' outputs are
+//! pinned in this order, so it is kept.
+//!
+//! # Errors
+//! The walk's checks (every value finite, inertia > 0, springs ≥ 0; their
+//! messages only formatted when a check fails) and the equilibrium's.
 
 use crate::error::Result;
 use crate::expr::Expr;
-use crate::linalg::small::add_rank_one;
-use crate::model::{element_value, entry_field, finite_or, Element, ElementKind, Model};
+use crate::lagrange::Energies;
+use crate::model::{emit_entry, AssemblySink, Dense, Element, ElementKind, MatrixRole, Model};
+
+/// An element a swept parameter enters, kept as a term of M or K.
+#[derive(Debug, Clone)]
+pub(crate) struct Kept<'m> {
+    /// The element.
+    pub(super) el: &'m Element,
+    /// g at the base values (coefficients unchecked) when no swept
+    /// parameter enters the map; `None` when one does.
+    pub(super) map: Option<Vec<(usize, f64)>>,
+}
 
 /// The assembly of one model with some parameters free.
 #[derive(Debug, Clone)]
@@ -33,12 +56,60 @@ pub(crate) struct Parametric<'m> {
     pub(super) base: Vec<f64>,
     pub(super) m_static: Vec<f64>,
     pub(super) k_static: Vec<f64>,
-    pub(super) elements: Vec<&'m Element>,
-    pub(super) entries: Vec<(ElementKind, usize, usize, &'m Expr)>,
+    pub(super) terms: Vec<Kept<'m>>,
+    pub(super) entries: Vec<(MatrixRole, usize, usize, &'m Expr)>,
     mass_constant: bool,
     /// Whether the energies' linearisation is redone at every point
     /// ([`Model::energies_depend_on`]); otherwise it is in the static part.
     pub(super) energies_vary: bool,
+}
+
+/// The engine's sink: the static part into a dense sink, the contributions
+/// of the swept parameters kept (module doc).
+struct EngineSink<'a, 'm> {
+    dense: Dense<'a>,
+    swept: &'a [usize],
+    base: &'a [f64],
+    energies_vary: bool,
+    terms: Vec<Kept<'m>>,
+    entries: Vec<(MatrixRole, usize, usize, &'m Expr)>,
+}
+
+impl<'m> AssemblySink<'m> for EngineSink<'_, 'm> {
+    fn entry(&mut self, role: MatrixRole, i: usize, j: usize, v: f64) {
+        self.dense.entry(role, i, j, v);
+    }
+
+    fn rank_one(&mut self, role: MatrixRole, value: f64, g: &[(usize, f64)]) {
+        self.dense.rank_one(role, value, g);
+    }
+
+    /// No swept parameter moves q* or the energies' M and K: their
+    /// linearisation at the base values is part of the static sum.
+    fn energies(&mut self, energies: &'m Energies, params: &[f64]) -> Result<()> {
+        if self.energies_vary {
+            return Ok(());
+        }
+        AssemblySink::energies(&mut self.dense, energies, params)
+    }
+
+    fn keeps(&self, e: &Expr) -> bool {
+        self.swept.iter().any(|&i| e.depends_on(i))
+    }
+
+    fn keep_entry(&mut self, role: MatrixRole, i: usize, j: usize, e: &'m Expr) {
+        self.entries.push((role, i, j, e));
+    }
+
+    fn keep_element(&mut self, el: &'m Element) {
+        let map = (!el.map.iter().any(|(_, c)| self.keeps(c))).then(|| {
+            el.map
+                .iter()
+                .map(|(i, c)| (*i, c.eval(self.base)))
+                .collect()
+        });
+        self.terms.push(Kept { el, map });
+    }
 }
 
 impl<'m> Parametric<'m> {
@@ -50,56 +121,22 @@ impl<'m> Parametric<'m> {
         model.check_dense("a map")?;
         let n = model.dof();
         let base = model.parameter_values();
-        let depends = |e: &Expr| swept.iter().any(|&i| e.depends_on(i));
-        let mut m_static = crate::linalg::Matrix::zeros(n);
-        let mut k_static = crate::linalg::Matrix::zeros(n);
-        model.add_file_matrix(crate::model::MatrixRole::Mass, &mut m_static);
-        model.add_file_matrix(crate::model::MatrixRole::Stiffness, &mut k_static);
-        let mut m_static = m_static.as_slice().to_vec();
-        let mut k_static = k_static.as_slice().to_vec();
-        let mut entries = Vec::new();
-        for (kind, rows) in model.direct_matrices() {
-            let Some(rows) = rows else { continue };
-            for (i, row) in rows.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    if depends(e) {
-                        entries.push((kind, i, j, e));
-                    } else {
-                        let target = match kind {
-                            ElementKind::Inertia => &mut m_static,
-                            ElementKind::Spring => &mut k_static,
-                        };
-                        target[i * n + j] += finite_or(e.eval(&base), || entry_field(kind, i, j))?;
-                    }
-                }
-            }
-        }
-        let mut elements = Vec::new();
-        let mut g = Vec::with_capacity(n);
-        for el in model.elements() {
-            if depends(&el.value) || el.map.iter().any(|(_, c)| depends(c)) {
-                elements.push(el);
-                continue;
-            }
-            let value = element_value(el, &base)?;
-            element_map(el, model, &base, &mut g)?;
-            let target = match el.kind {
-                ElementKind::Inertia => &mut m_static,
-                ElementKind::Spring => &mut k_static,
-            };
-            add_rank_one(target, n, value, &g);
-        }
+        let (mut m_static, mut k_static) = (vec![0.0; n * n], vec![0.0; n * n]);
         let energies_vary = model.energies_depend_on(swept);
-        if let (Some(e), false) = (model.energies(), energies_vary) {
-            // No swept parameter moves q* or the energies' M and K: their
-            // linearisation at the base values is part of the static sum.
-            let q = e.equilibrium(&base, &k_static)?;
-            e.add_linearised(&base, &q, &mut m_static, &mut k_static);
-        }
+        let mut sink = EngineSink {
+            dense: Dense::new(n, &mut m_static, &mut k_static, true),
+            swept,
+            base: &base,
+            energies_vary,
+            terms: Vec::new(),
+            entries: Vec::new(),
+        };
+        model.walk(&base, &mut sink)?;
+        let EngineSink { terms, entries, .. } = sink;
         let kinetic_varies =
             energies_vary && model.energies().is_some_and(|e| e.kinetic().is_some());
-        let mass_constant = !elements.iter().any(|e| e.kind == ElementKind::Inertia)
-            && !entries.iter().any(|e| e.0 == ElementKind::Inertia)
+        let mass_constant = !terms.iter().any(|t| t.el.kind == ElementKind::Inertia)
+            && !entries.iter().any(|e| e.0 == MatrixRole::Mass)
             && !kinetic_varies;
         Ok(Self {
             model,
@@ -108,7 +145,7 @@ impl<'m> Parametric<'m> {
             base,
             m_static,
             k_static,
-            elements,
+            terms,
             entries,
             mass_constant,
             energies_vary,
@@ -154,26 +191,16 @@ impl<'m> Parametric<'m> {
         }
         m.copy_from_slice(&self.m_static);
         k.copy_from_slice(&self.k_static);
-        let n = self.n;
-        for &(kind, i, j, e) in &self.entries {
-            let v = finite_or(e.eval(&s.params), || entry_field(kind, i, j))?;
-            match kind {
-                ElementKind::Inertia => m[i * n + j] += v,
-                ElementKind::Spring => k[i * n + j] += v,
-            }
+        let mut sink = Dense::new(self.n, m, k, true);
+        for &(role, i, j, e) in &self.entries {
+            emit_entry(role, i, j, e, &s.params, &mut sink)?;
         }
-        for el in &self.elements {
-            let value = element_value(el, &s.params)?;
-            element_map(el, self.model, &s.params, &mut s.g)?;
-            let target = match el.kind {
-                ElementKind::Inertia => &mut *m,
-                ElementKind::Spring => &mut *k,
-            };
-            add_rank_one(target, n, value, &s.g);
+        for t in &self.terms {
+            self.model
+                .emit_element(t.el, &s.params, &mut s.g, &mut sink)?;
         }
         if let (Some(e), true) = (self.model.energies(), self.energies_vary) {
-            let q = e.equilibrium(&s.params, k)?;
-            e.add_linearised(&s.params, &q, m, k);
+            sink.energies(e, &s.params)?;
         }
         Ok(())
     }
@@ -184,20 +211,6 @@ impl<'m> Parametric<'m> {
 pub(crate) struct Scratch {
     params: Vec<f64>,
     g: Vec<(usize, f64)>,
-}
-
-/// g of `el` at `params` into `g` (each coefficient checked finite).
-fn element_map(
-    el: &Element,
-    model: &Model,
-    params: &[f64],
-    g: &mut Vec<(usize, f64)>,
-) -> Result<()> {
-    g.clear();
-    for (idx, coef) in &el.map {
-        g.push((*idx, model.coefficient(el, *idx, coef.eval(params))?));
-    }
-    Ok(())
 }
 
 #[cfg(test)]

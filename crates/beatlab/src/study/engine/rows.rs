@@ -90,13 +90,7 @@ impl<'m> RowPlan<'m> {
     ) -> Result<Option<Self>> {
         let n = sys.n;
         let swept = [sys.swept[0], sys.swept[1]];
-        let depends = |e: &crate::expr::Expr| swept.iter().any(|&i| e.depends_on(i));
-        if !sys.entries.is_empty()
-            || sys.energies_vary
-            || sys
-                .elements
-                .iter()
-                .any(|e| e.map.iter().any(|(_, c)| depends(c)))
+        if !sys.entries.is_empty() || sys.energies_vary || sys.terms.iter().any(|t| t.map.is_none())
         {
             return Ok(None);
         }
@@ -108,10 +102,11 @@ impl<'m> RowPlan<'m> {
                 .map(|&(p, q)| full[p * n + q])
                 .collect::<Vec<_>>()
         };
-        let mass_constant = !sys.elements.iter().any(|e| e.kind == ElementKind::Inertia);
+        let mass_constant = !sys.terms.iter().any(|t| t.el.kind == ElementKind::Inertia);
         let reduce = |u: &[f64]| pairs.iter().map(|&(p, q)| u[p] * u[q]).collect::<Vec<_>>();
         let mut terms = Vec::new();
-        for &el in &sys.elements {
+        for kept in &sys.terms {
+            let el = kept.el;
             let (dx, dy) = (el.value.depends_on(swept[0]), el.value.depends_on(swept[1]));
             let mut params = sys.base.clone();
             let mut table = |axis: usize, values: &[f64]| -> Result<Vec<f64>> {
@@ -135,17 +130,14 @@ impl<'m> RowPlan<'m> {
                 (false, true) => Source::Y(table(1, ys)?),
                 _ => Source::Xy,
             };
-            let mut g = Vec::new();
-            for (idx, coef) in &el.map {
-                let v = coef.eval(&sys.base);
-                if !v.is_finite() {
-                    return Ok(None);
-                }
-                g.push((*idx, v));
+            // The map at the base values, which no swept parameter enters.
+            let g = kept.map.as_deref().unwrap_or_default();
+            if g.iter().any(|(_, v)| !v.is_finite()) {
+                return Ok(None);
             }
             let mut tp = Vec::new();
-            for &(i, gi) in &g {
-                for &(j, gj) in &g {
+            for &(i, gi) in g {
+                for &(j, gj) in g {
                     if i <= j {
                         tp.push((index(i, j), gi, gj));
                     }
@@ -154,7 +146,7 @@ impl<'m> RowPlan<'m> {
             let reduced = match (linv, el.kind) {
                 (Some(l), ElementKind::Spring) => {
                     let mut dense = vec![0.0; n];
-                    for &(i, gi) in &g {
+                    for &(i, gi) in g {
                         dense[i] += gi;
                     }
                     let mut u = vec![0.0; n];
