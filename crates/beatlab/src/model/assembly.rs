@@ -17,7 +17,7 @@
 //! The walk's checks ([`super::walk`]); the equilibrium's
 //! ([`crate::lagrange::Energies::equilibrium`]); [`System::new`]'s.
 
-use super::walk::AssemblySink;
+use super::walk::{slot, AssemblySink};
 use super::{MatrixRole, Model, System};
 use crate::error::Result;
 use crate::lagrange::Energies;
@@ -54,15 +54,6 @@ impl<'a> Dense<'a> {
             linearise: false,
             q: None,
         }
-    }
-}
-
-/// The place of `role`'s matrix in [`Dense`].
-fn slot(role: MatrixRole) -> usize {
-    match role {
-        MatrixRole::Mass => 0,
-        MatrixRole::Stiffness => 1,
-        MatrixRole::Damping => 2,
     }
 }
 

@@ -39,6 +39,8 @@ mod sparse_assembly;
 mod system;
 mod toml_values;
 mod walk;
+#[cfg(test)]
+pub(crate) mod walk_tests;
 
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;

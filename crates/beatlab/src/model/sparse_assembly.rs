@@ -27,7 +27,7 @@
 //! [`SparseSym::from_triplets`] and [`SparseSym::from_csr`].
 
 use super::matrix_file::{MatrixData, Symmetry};
-use super::walk::AssemblySink;
+use super::walk::{slot, AssemblySink};
 use super::FileMatrix;
 use super::{ElementKind, MatrixRole, Model};
 use crate::error::{ModelError, Result};
@@ -110,25 +110,31 @@ impl Model {
     /// are `alone`: the walk into a [`Triplets`] sink.
     fn sparse_triplets(&self, alone: [bool; 2]) -> Result<[Vec<(usize, usize, f64)>; 2]> {
         let params = self.parameter_values();
-        let mut sink = Triplets {
-            alone,
-            parts: [Vec::new(), Vec::new()],
-        };
+        let mut sink = Triplets::new(alone);
         self.walk(&params, &mut sink)?;
-        Ok(sink.parts)
+        let [m, k, _] = sink.parts;
+        Ok([m, k])
     }
 }
 
-/// The sparse sink of the walk: the triplets of M and K, in the walk's
+/// The sparse sink of the walk: the triplets of M, K and C, in the walk's
 /// order (which [`SparseSym::from_triplets`] sums).
-struct Triplets {
-    /// The file matrices taken as read ([`Model::files_alone`]).
+pub(super) struct Triplets {
+    /// The file matrices of M and K taken as read ([`Model::files_alone`]).
     alone: [bool; 2],
-    /// M's and K's triplets.
-    parts: [Vec<(usize, usize, f64)>; 2],
+    /// M's, K's and C's triplets.
+    pub(super) parts: [Vec<(usize, usize, f64)>; 3],
 }
 
 impl Triplets {
+    /// No triplets yet; the file matrices `alone` are not walked.
+    pub(super) fn new(alone: [bool; 2]) -> Self {
+        Self {
+            alone,
+            parts: [Vec::new(), Vec::new(), Vec::new()],
+        }
+    }
+
     fn part(&mut self, role: MatrixRole) -> &mut Vec<(usize, usize, f64)> {
         &mut self.parts[slot(role)]
     }
@@ -155,7 +161,7 @@ impl<'m> AssemblySink<'m> for Triplets {
     }
 
     fn takes_file(&self, role: MatrixRole) -> bool {
-        !self.alone[slot(role)]
+        role == MatrixRole::Damping || !self.alone[slot(role)]
     }
 
     fn reserve(&mut self, role: MatrixRole, additional: usize) {
@@ -200,12 +206,6 @@ fn part(n: usize, file: Option<FileMatrix>, triplets: &[(usize, usize, f64)]) ->
 
 /// M and K, in the order of [`slot`].
 const ROLES: [MatrixRole; 2] = [MatrixRole::Mass, MatrixRole::Stiffness];
-
-/// The place of M (0) and K (1) in [`Model::files_alone`]'s answer (C is
-/// not walked here).
-fn slot(role: MatrixRole) -> usize {
-    usize::from(role != MatrixRole::Mass)
-}
 
 #[cfg(test)]
 mod tests {

@@ -88,6 +88,15 @@ pub(crate) trait AssemblySink<'m> {
     fn keep_element(&mut self, _el: &'m Element) {}
 }
 
+/// The place of M (0), K (1) and C (2) in a sink's three matrices.
+pub(crate) fn slot(role: MatrixRole) -> usize {
+    match role {
+        MatrixRole::Mass => 0,
+        MatrixRole::Stiffness => 1,
+        MatrixRole::Damping => 2,
+    }
+}
+
 /// The matrix an element of `kind` adds to: M for inertia, K for springs.
 pub(crate) fn role_of(kind: ElementKind) -> MatrixRole {
     match kind {
@@ -324,7 +333,3 @@ pub(crate) fn finite_or(v: f64, field: impl FnOnce() -> String) -> Result<f64> {
         .into())
     }
 }
-
-#[cfg(test)]
-#[path = "walk_tests.rs"]
-mod tests;

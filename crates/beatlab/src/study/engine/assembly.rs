@@ -24,7 +24,8 @@
 //! That equals the dense assembly ([`Model::assemble_with`]) bit for bit
 //! whenever no static contribution follows a kept one on an entry with
 //! three or more contributions (the tests' cases); otherwise it differs
-//! from it by the reassociation of one sum (≤ a few ulp). Hoisting the
+//! from it by the reassociation of one sum (a few ulp; `rows_tests.rs`
+//! shows one). Hoisting the
 //! static part is the point of the engine, and the maps' outputs are
 //! pinned in this order, so it is kept.
 //!
