@@ -20,14 +20,14 @@
 //! once into the static part when no swept parameter moves them, else at
 //! every point (their equilibrium re-checked or re-solved there).
 //!
-//! Summation order: each entry is static part first, then the kept terms.
-//! That equals the dense assembly ([`Model::assemble_with`]) bit for bit
-//! whenever no static contribution follows a kept one on an entry with
-//! three or more contributions (the tests' cases); otherwise it differs
-//! from it by the reassociation of one sum (a few ulp; `rows_tests.rs`
-//! shows one). Hoisting the
-//! static part is the point of the engine, and the maps' outputs are
-//! pinned in this order, so it is kept.
+//! Summation order: each entry is the static part first, then the kept
+//! terms. That equals the dense assembly ([`Model::assemble_with`]) bit for
+//! bit whenever no static contribution follows a kept one on an entry of
+//! three or more contributions (the paper model, the chain, the
+//! quarter-car in the tests); otherwise it is the dense sum reassociated (a
+//! few ulp; `rows_tests.rs` shows one). Hoisting the static part is the
+//! point of the engine, and the maps' outputs are pinned in this order, so
+//! it is kept.
 //!
 //! # Errors
 //! The walk's checks (every value finite, inertia > 0, springs ≥ 0; their
