@@ -15,8 +15,11 @@
 //! reduced matrix C = L⁻¹KL⁻ᵀ linearly: C[j] = C_static + Σ_e v_e[j]·u_e u_eᵀ
 //! with u_e = L⁻¹g_e, so the general path assembles C directly.
 //!
-//! Models whose swept parameters enter a map coefficient or a direct matrix
-//! entry are not tabulated (the map falls back to per-cell assembly). The n = 2
+//! The terms are the walk's kept elements ([`super::assembly::Kept`]:
+//! value_e a function of x and y, g_e evaluated once at the base values),
+//! so the rows are linear in the tabulated values. Models whose swept
+//! parameters enter a map coefficient or a direct matrix entry are not
+//! tabulated (the map falls back to per-cell assembly). The n = 2
 //! closed-form kernel is compiled for AVX-512 and AVX2 as well and picked at
 //! run time; any cell that fails a check makes the caller recompute the row
 //! cell by cell, which reports the error exactly.
