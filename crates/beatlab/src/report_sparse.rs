@@ -285,13 +285,18 @@ impl SymbolicCache {
         sigma: f64,
     ) -> Result<(Shift, crate::sparse::LowestModes)> {
         let first = Shift::Above(sigma);
+        // Any numeric failure at σ (a zero pivot, an eigensolver of T that
+        // does not converge) is retried at the nudged shift.
         let error = match self.lowest_modes(m, k, count, first) {
             Ok(r) => return Ok((first, r)),
-            Err(crate::Error::Sparse(e)) => e,
+            Err(e @ (crate::Error::Numeric(_) | crate::Error::Sparse(_))) => e,
             Err(e) => return Err(e),
         };
-        if matches!(error, SparseError::PatternMismatch { .. }) {
-            return Err(error.into());
+        if matches!(
+            error,
+            crate::Error::Sparse(SparseError::PatternMismatch { .. })
+        ) {
+            return Err(error);
         }
         let moved = Shift::Above(sigma * (1.0 - ABOVE_SHIFT_NUDGE));
         match self.lowest_modes(m, k, count, moved) {
