@@ -19,8 +19,8 @@
 pub mod damping;
 pub mod error;
 pub mod export;
-pub mod facade;
 pub mod expr;
+pub mod facade;
 pub mod frf;
 pub mod integrate;
 pub mod interrupt;
@@ -31,8 +31,6 @@ pub mod modal;
 pub mod model;
 pub mod npy;
 pub mod paper;
-pub mod report;
-pub mod report_sparse;
 pub mod response;
 pub mod rules;
 mod simd;

@@ -7,10 +7,18 @@ mod common;
 
 use beatlab::damping::{DampedAnalysis, DampingClass};
 use beatlab::model::Model;
-use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing};
 use common::damped::*;
 use common::{assert_rel, model_path};
 use std::f64::consts::PI;
+
+/// The sweep of `range` over `model` by the facade (the dense solver).
+fn sweep_of(
+    model: &beatlab::model::Model,
+    range: &beatlab::facade::ParamRange,
+) -> beatlab::Result<beatlab::facade::SweepResult> {
+    beatlab::Study::new(model.clone()).sweep(range, &Default::default())
+}
 
 const ALPHA: f64 = 0.8;
 const BETA: f64 = 2e-4;
@@ -58,7 +66,7 @@ fn sweeps_carry_the_damping_ratios() {
     // Rayleigh with fixed α, β: along a c3 sweep ζᵢ = α/(2ωᵢ) + βωᵢ/2 at every point.
     let model = paper_rayleigh();
     let range = ParamRange::parse("c3=100:20000:9", Spacing::Log, &model).unwrap();
-    let sweep = Sweep::run(&model, &range).unwrap();
+    let sweep = sweep_of(&model, &range).unwrap();
     for p in &sweep.points {
         let d = p.damped.as_ref().unwrap();
         assert_eq!(d.damping, DampingClass::Classical);
@@ -72,7 +80,7 @@ fn sweeps_carry_the_damping_ratios() {
     // Non-classical: each point equals the damped analysis of the model set there.
     let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
     let range = ParamRange::parse("cs=200:3000:4", Spacing::Linear, &qc).unwrap();
-    let sweep = Sweep::run(&qc, &range).unwrap();
+    let sweep = sweep_of(&qc, &range).unwrap();
     for p in &sweep.points {
         let mut m = qc.clone();
         m.set_parameter("cs", p.value).unwrap();
@@ -94,7 +102,7 @@ fn a_pair_that_splits_into_real_poles_leaves_the_numbering() {
     // mode stays damped mode 1 — never shifted into another mode's column.
     let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
     let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
-    let sweep = Sweep::run(&qc, &range).unwrap();
+    let sweep = sweep_of(&qc, &range).unwrap();
     let mut split = 0;
     for p in &sweep.points {
         let d = p.damped.as_ref().unwrap();

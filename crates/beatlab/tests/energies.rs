@@ -11,9 +11,17 @@ use beatlab::model::Model;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::{Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
-use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, ParamRange, Quantity, Spacing};
 use beatlab::Error;
 use common::{assert_rel, model_path};
+
+/// The sweep of `range` over `model` by the facade (the dense solver).
+fn sweep_of(
+    model: &beatlab::model::Model,
+    range: &beatlab::facade::ParamRange,
+) -> beatlab::Result<beatlab::facade::SweepResult> {
+    beatlab::Study::new(model.clone()).sweep(range, &Default::default())
+}
 
 fn shipped(name: &str) -> Model {
     Model::from_path(&model_path(&format!("{name}.toml"))).unwrap()
@@ -241,7 +249,7 @@ fn no_equilibrium_is_an_error_that_says_so() {
 fn sweeps_and_maps_re_solve_the_equilibrium() {
     let model = shipped("pendulum-pushed");
     let r = ParamRange::parse("F=0:20:9", Spacing::Linear, &model).unwrap();
-    let sweep = Sweep::run(&model, &r).unwrap();
+    let sweep = sweep_of(&model, &r).unwrap();
     for (f, p) in sweep.values.iter().zip(&sweep.points) {
         let want = ((9.81f64.powi(2) + f * f).sqrt()).sqrt();
         assert_rel(

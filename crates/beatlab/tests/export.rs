@@ -6,9 +6,17 @@ mod common;
 use beatlab::export::{map_column, write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
 use beatlab::paper::{frequency_spread, MapData};
-use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapChunk, ParamRange, Quantity, Spacing};
 use common::*;
 use std::f64::consts::PI;
+
+/// The sweep of `range` over `model` by the facade (the dense solver).
+fn sweep_of(
+    model: &beatlab::model::Model,
+    range: &beatlab::facade::ParamRange,
+) -> beatlab::Result<beatlab::facade::SweepResult> {
+    beatlab::Study::new(model.clone()).sweep(range, &Default::default())
+}
 
 /// Reads a CSV number as written (`inf` for +∞).
 fn number(s: &str) -> f64 {
@@ -39,7 +47,7 @@ fn pendulum_omegas(model: &Model, k: f64) -> [f64; 2] {
 fn sweep_csv_has_one_exact_line_per_value() {
     let model = pendulums();
     let range = ParamRange::parse("k=0:30:4", Spacing::Linear, &model).unwrap();
-    let sweep = Sweep::run(&model, &range).unwrap();
+    let sweep = sweep_of(&model, &range).unwrap();
     let mut out = Vec::new();
     write_sweep_csv(&mut out, &sweep).unwrap();
     let text = String::from_utf8(out).unwrap();

@@ -132,8 +132,7 @@ fn dense_commands_refuse_models_past_the_dense_limit() {
 fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
     // Files declared `symmetric`, past the size from which their symmetry is
     // taken on the reader's word (sparse::PARALLEL_MIN_DIM = 2¹⁵).
-    use beatlab::report::Shapes;
-    use beatlab::report_sparse::SparseModesReport;
+    use beatlab::facade::{ModesOptions, Shapes, SolverChoice, Study};
     use beatlab::sparse::SparseSym;
     let dir = tempfile::tempdir().unwrap();
     let (n, m, k) = ((1 << 15) + 9, 2.5, 4000.0);
@@ -151,8 +150,17 @@ fn a_spent_model_gives_the_matrices_and_report_of_a_borrowed_one() {
     assert_eq!(mb, SparseSym::from_diagonal(&vec![m; n]).unwrap());
     assert_eq!(model.clone().into_sparse().unwrap(), (mb, kb));
 
-    let borrowed = SparseModesReport::new(&model, 4, None, Shapes::Omit).unwrap();
-    let spent = SparseModesReport::from_model(model, 4, None, Shapes::Omit).unwrap();
+    let o = ModesOptions {
+        count: Some(4),
+        shapes: Shapes::Omit,
+        solver: SolverChoice::Sparse,
+        ..ModesOptions::default()
+    };
+    // Borrowed: assembled from the shared model; spent: its matrices taken.
+    let study = Study::new(model);
+    let borrowed = study.modes(&o).unwrap();
+    let spent = study.into_modes(&o).unwrap();
+    assert_eq!(spent.path(), "sparse");
     assert_eq!(
         serde_json::to_string(&borrowed).unwrap(),
         serde_json::to_string(&spent).unwrap()
@@ -172,14 +180,20 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
     // λ₂ = (4k/m)·sin²(π/(2n)) ≈ 9.87e-9 rad²/s² is 10⁻⁵ of the old fixed
     // shift 10⁻⁶·min K_ii/M_ii: that run took 41 s and failed its bound. The
     // Sturm-count search puts |σ| within a factor of 10 of λ₂.
-    use beatlab::report::Shapes;
-    use beatlab::report_sparse::SparseModesReport;
+    use beatlab::facade::{ModesOptions, Shapes, Study};
     let dir = tempfile::tempdir().unwrap();
     let (n, m, k) = (1_000_000, 1.0, 1000.0);
     let model = Model::from_path(&chain_files(dir.path(), n, m, k, Ends::Free)).unwrap();
-    let r = SparseModesReport::from_model(model, 5, None, Shapes::Omit).unwrap();
+    // Past the dense limit `Auto` runs the sparse solver.
+    let o = ModesOptions {
+        count: Some(5),
+        shapes: Shapes::Omit,
+        ..ModesOptions::default()
+    };
+    let r = Study::new(model).into_modes(&o).unwrap();
+    let sparse = r.sparse().expect("the sparse solver ran");
     let lambda = |j: usize| 4.0 * k / m * ((j - 1) as f64 * PI / (2.0 * n as f64)).sin().powi(2);
-    let ratio = -r.shift_rad2_s2 / lambda(2);
+    let ratio = -sparse.shift_rad2_s2 / lambda(2);
     assert!((0.1..=10.0).contains(&ratio), "|σ|/λ₂ = {ratio:e}");
     assert!(r.modes[0].rigid_body && r.modes[1..].iter().all(|m| !m.rigid_body));
     assert!(r.modes[0].eigenvalue.abs() <= 1e-12 * lambda(2));
@@ -189,9 +203,9 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
         assert!(err < 1e-12, "mode {}: {err:e}", mode.index);
     }
     assert!(
-        r.iterations <= 40 && r.restarts == 0,
+        sparse.iterations <= 40 && sparse.restarts == 0,
         "{} solves",
-        r.iterations
+        sparse.iterations
     );
 }
 
@@ -203,9 +217,10 @@ fn a_free_chain_of_a_million_masses_is_shifted_near_its_first_elastic_mode() {
 #[test]
 fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
     use beatlab::error::{Error, NumericError};
-    use beatlab::report::Shapes;
-    use beatlab::report_sparse::{DenseReason, Solver, SparseModesReport};
-    use beatlab::study::{ParamRange, Spacing, SparseSweep};
+    use beatlab::facade::{
+        DenseReason, ModesOptions, ParamRange, Shapes, Solver, SolverChoice, Spacing, Study,
+        SweepOptions,
+    };
     let car = Model::from_path(Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../models/quarter-car.toml"
@@ -217,14 +232,35 @@ fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
         }
         e => panic!("{e}"),
     };
-    refused(SparseModesReport::new(&car, 2, None, Shapes::Omit).unwrap_err());
-    refused(SparseModesReport::new(&car, 1, Some(1.0), Shapes::Omit).unwrap_err());
+    let sparse = |count, above_hz| ModesOptions {
+        count: Some(count),
+        above_hz,
+        shapes: Shapes::Omit,
+        solver: SolverChoice::Sparse,
+    };
+    let study = Study::new(car.clone());
+    refused(study.modes(&sparse(2, None)).unwrap_err());
+    refused(study.modes(&sparse(1, Some(1.0))).unwrap_err());
     let range = ParamRange::new(&car, "cs", Spacing::Linear, 500.0, 1500.0, 3).unwrap();
-    refused(SparseSweep::run(&car, &range, 2).unwrap_err());
+    let o = SweepOptions {
+        count: Some(2),
+        solver: SolverChoice::Sparse,
+    };
+    refused(study.sweep(&range, &o).unwrap_err());
     assert_eq!(
         Solver::choose(&car, 1, None),
-        Solver::Dense(DenseReason::Damped)
+        Solver::Dense(Some(DenseReason::Damped))
     );
+    // Asked to prefer the sparse solver, the damped model gets its damped
+    // modes from the dense one, and says why.
+    let preferred = ModesOptions {
+        solver: SolverChoice::PreferSparse,
+        ..sparse(2, None)
+    };
+    let r = study.modes(&preferred).unwrap();
+    let d = r.dense().expect("the rule chose the dense solver");
+    assert_eq!(d.chosen, Some(DenseReason::Damped));
+    assert!(d.damped.is_some());
     // With --above the sparse path runs, and refuses the damping.
     assert_eq!(Solver::choose(&car, 1, Some(1.0)), Solver::Sparse);
 
@@ -233,7 +269,7 @@ fn the_sparse_path_refuses_damping_and_the_solver_rule_picks_dense() {
     assert_eq!(Solver::choose(&chain, 133, None), Solver::Sparse);
     assert_eq!(
         Solver::choose(&chain, 134, None),
-        Solver::Dense(DenseReason::LargeCount)
+        Solver::Dense(Some(DenseReason::LargeCount))
     );
     assert_eq!(Solver::choose(&chain, 400, Some(0.5)), Solver::Sparse);
     let other = tempfile::tempdir().unwrap();

@@ -6,9 +6,16 @@ mod common;
 
 use beatlab::linalg::Matrix;
 use beatlab::model::{ElementKind, Model};
-use beatlab::report::ModesReport;
-use beatlab::study::{BeatMap, MapPath, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapPath, ParamRange, Quantity, Spacing};
 use common::assert_rel;
+
+/// The sweep of `range` over `model` by the facade (the dense solver).
+fn sweep_of(
+    model: &beatlab::model::Model,
+    range: &beatlab::facade::ParamRange,
+) -> beatlab::Result<beatlab::facade::SweepResult> {
+    beatlab::Study::new(model.clone()).sweep(range, &Default::default())
+}
 
 fn range(model: &Model, text: &str) -> ParamRange {
     ParamRange::parse(text, Spacing::Linear, model).unwrap()
@@ -94,13 +101,15 @@ fn assert_squared_gap(got: f64, want: f64, what: &str) {
 fn sweep_points_equal_modes_at_the_same_value() {
     let model = Model::load("paper").unwrap();
     let r = ParamRange::parse("c3=1 N/cm:1000 N/cm:37", Spacing::Log, &model).unwrap();
-    let sweep = Sweep::run(&model, &r).unwrap();
+    let sweep = sweep_of(&model, &r).unwrap();
     assert_eq!(sweep.points.len(), 37);
     assert_eq!(sweep.unit, "N/m");
     for p in sweep.points.iter().step_by(6) {
         let mut m = model.clone();
         m.set_parameter("c3", p.value).unwrap();
-        let modes = ModesReport::new(&m).unwrap();
+        let modes = beatlab::Study::new(m.clone())
+            .modes(&Default::default())
+            .unwrap();
         for (a, b) in p.modes.iter().zip(&modes.modes) {
             assert_rel(a.omega_rad_s, b.omega_rad_s, 1e-12, "ω");
             assert_rel(a.eigenvalue, b.eigenvalue, 1e-12, "k²");
@@ -138,7 +147,7 @@ fn a_weakly_coupled_pair_veers_where_the_uncoupled_frequencies_cross() {
     // k² is √((ka − kb)² + 4kc²): smallest, 2kc, at ka = kb.
     let model = pair("4");
     let r = range(&model, "ka=200:600:81");
-    let sweep = Sweep::run(&model, &r).unwrap();
+    let sweep = sweep_of(&model, &r).unwrap();
     assert!(sweep.crossings.is_empty(), "{:?}", sweep.crossings);
     assert_eq!(sweep.veering.len(), 1, "{:?}", sweep.veering);
     let v = &sweep.veering[0];
@@ -150,14 +159,14 @@ fn a_weakly_coupled_pair_veers_where_the_uncoupled_frequencies_cross() {
     assert_rel(v.min_gap_rad_s, hi - lo, 1e-9, "smallest gap");
     assert!(v.exchange_mac > 0.9, "{v:?}");
     // Stronger coupling: the shapes do not exchange within the sweep.
-    let strong = Sweep::run(&pair("150"), &range(&pair("150"), "ka=350:450:21")).unwrap();
+    let strong = sweep_of(&pair("150"), &range(&pair("150"), "ka=350:450:21")).unwrap();
     assert!(strong.veering.is_empty(), "{:?}", strong.veering);
 }
 
 #[test]
 fn an_uncoupled_pair_truly_crosses() {
     let model = pair("0");
-    let sweep = Sweep::run(&model, &range(&model, "ka=200:600:80")).unwrap();
+    let sweep = sweep_of(&model, &range(&model, "ka=200:600:80")).unwrap();
     assert!(sweep.veering.is_empty(), "{:?}", sweep.veering);
     assert_eq!(sweep.crossings.len(), 1, "{:?}", sweep.crossings);
     let c = &sweep.crossings[0];
@@ -406,7 +415,7 @@ fn ranges_are_bound_to_their_model() {
     let chain = Model::load("chain").unwrap();
     let c1 = ParamRange::parse("c1=100:200:3", Spacing::Linear, &paper).unwrap();
     let c2 = ParamRange::parse("c2=100:200:3", Spacing::Linear, &paper).unwrap();
-    let e = Sweep::run(&chain, &c1).unwrap_err();
+    let e = sweep_of(&chain, &c1).unwrap_err();
     assert!(
         matches!(
             &e,
@@ -419,7 +428,7 @@ fn ranges_are_bound_to_their_model() {
     let e = BeatMap::new(&chain, c1.clone(), c2.clone(), Quantity::Omega1).unwrap_err();
     assert!(e.to_string().contains("built for another model"), "{e}");
     // With its own model it is accepted, and `new` derives the unit as `parse` does.
-    assert!(Sweep::run(&paper, &c1).is_ok());
+    assert!(sweep_of(&paper, &c1).is_ok());
     let built = ParamRange::new(&paper, "c1", Spacing::Linear, 100.0, 200.0, 3).unwrap();
     assert_eq!(built, c1);
     assert_eq!((built.count(), built.unit()), (3, "N/m"));
@@ -525,7 +534,9 @@ fn three_dof_maps_equal_modes_cell_by_cell() {
                 let mut m = base.clone();
                 m.set_parameter(xr.parameter(), map.xs()[j]).unwrap();
                 m.set_parameter(yr.parameter(), map.ys()[i]).unwrap();
-                let r = ModesReport::new(&m).unwrap();
+                let r = beatlab::Study::new(m.clone())
+                    .modes(&Default::default())
+                    .unwrap();
                 let at = format!("{xs} {ys} cell ({i}, {j})");
                 let (o1, o2, o3) = (
                     r.modes[0].omega_rad_s,

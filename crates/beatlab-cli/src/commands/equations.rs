@@ -2,17 +2,17 @@
 //! M x'' + K x = 0 written out row by row, as the paper's Eq. 6.
 
 use crate::format::g;
-use beatlab::report::ModesReport;
+use beatlab::facade::{DenseSolution, ModalResult};
 use std::fmt::Write;
 
 /// The equations, symbolic (a_ij, c_ij, for up to 9 coordinates) and with
-/// the numbers; x is the displacement from the equilibrium q* when the
+/// the numbers (`d`: the dense solve of `r`); x is the displacement from the equilibrium q* when the
 /// model is written as energies.
-pub fn render(r: &ModesReport) -> String {
+pub fn render(r: &ModalResult, d: &DenseSolution) -> String {
     let mut s = String::new();
     let names = &r.coordinates;
     let n = names.len();
-    let about = match &r.equilibrium {
+    let about = match &d.equilibrium {
         Some(q) => format!(", x = q − q* about the equilibrium q* ({q})"),
         None => String::new(),
     };
@@ -37,8 +37,8 @@ pub fn render(r: &ModesReport) -> String {
     }
     for i in 0..n {
         let mut line = String::new();
-        let mass = (0..n).map(|j| (r.mass_matrix[(i, j)], format!("{}''", names[j])));
-        let stiffness = (0..n).map(|j| (r.stiffness_matrix[(i, j)], names[j].clone()));
+        let mass = (0..n).map(|j| (d.mass_matrix[(i, j)], format!("{}''", names[j])));
+        let stiffness = (0..n).map(|j| (d.stiffness_matrix[(i, j)], names[j].clone()));
         for (v, q) in mass.chain(stiffness).filter(|(v, _)| *v != 0.0) {
             let magnitude = g(v.abs(), 12);
             if line.is_empty() {

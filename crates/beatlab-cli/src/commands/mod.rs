@@ -4,13 +4,11 @@ mod equations;
 pub mod frf;
 mod map;
 mod modes;
-mod modes_sparse;
 mod paper;
 mod plot;
 mod shapes_out;
 mod simulate;
 mod sweep;
-mod sweep_sparse;
 
 use crate::cli::{Cli, Command, ModelArgs};
 use anyhow::Context;

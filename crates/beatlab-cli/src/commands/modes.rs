@@ -1,422 +1,131 @@
-//! `beatlab modes`: the paper's derivation for any model.
+//! `beatlab modes`: args → [`ModesOptions`] → [`Study::into_modes`] → the
+//! text of `render.rs`, the JSON of the one [`ModalResult`], or the shapes
+//! to `--shapes-out`. The solver is the facade's: dense up to 5000
+//! coordinates, sparse above; `--sparse` prefers the sparse one (the rule
+//! may still choose the dense solver, and says why).
 
-use super::load_model;
+use super::load_study;
+use super::shapes_out::write_shapes;
 use crate::cli::ModesArgs;
-use crate::format::{g, opt, vec};
-use beatlab::linalg::Matrix;
-use beatlab::report::{ModesReport, Shapes};
-use beatlab::report_sparse::{DenseReason, Solver};
-use std::fmt::Write;
+use beatlab::facade::{ModalResult, ModesOptions, Shapes, Solver, SolverChoice};
 use std::io::Write as _;
 
+mod render;
+
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
-    let model = load_model(&args.model)?;
-    check_count(args.count, model.dof())?;
-    if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
-        // The rule of `Solver`: the dense solver for a damped model or a
-        // large count within the dense limit (never with --above).
-        if let (Some(count), None) = (args.count, &args.above) {
-            if let Solver::Dense(reason) = Solver::choose(&model, count, None) {
-                return dense(args, &model, Some(reason));
+    let study = load_study(&args.model)?;
+    let n = study.model().dof();
+    check_count(args.count, n)?;
+    let mut options = ModesOptions {
+        count: args.count,
+        // Only whether it is given matters to the choice of solver.
+        above_hz: args.above.as_ref().map(|_| 0.0),
+        shapes: if args.shapes_out.is_some() || !args.no_shapes {
+            Shapes::Include
+        } else {
+            Shapes::Omit
+        },
+        solver: if args.sparse {
+            SolverChoice::PreferSparse
+        } else {
+            SolverChoice::Auto
+        },
+    };
+    let (result, study) = match study.modes_solver(&options) {
+        Solver::Dense(_) => {
+            if args.above.is_some() {
+                anyhow::bail!("--above selects modes on the sparse path: add --sparse");
             }
+            (study.modes(&options)?, Some(study))
         }
-        return super::modes_sparse::run(args, model);
-    }
-    if args.above.is_some() {
-        anyhow::bail!("--above selects modes on the sparse path: add --sparse");
-    }
-    dense(args, &model, None)
-}
-
-/// The JSON of a dense report that `--sparse` asked for: the solver that
-/// ran and why, then the dense report's fields.
-#[derive(serde::Serialize)]
-struct Chosen<'a> {
-    path: &'static str,
-    path_reason: DenseReason,
-    #[serde(flatten)]
-    report: &'a ModesReport,
-}
-
-/// The dense path (`chosen`: the reason when `--sparse` asked and the rule
-/// of [`beatlab::report_sparse::Solver`] chose it).
-fn dense(
-    args: &ModesArgs,
-    model: &beatlab::model::Model,
-    chosen: Option<DenseReason>,
-) -> anyhow::Result<()> {
-    let report = ModesReport::new(model)?.select(args.count, Shapes::Include);
+        Solver::Sparse => {
+            if args.count.is_none() {
+                anyhow::bail!(
+                    "--count is required on the sparse path (model {} has {n} coordinates): \
+                     say how many of the lowest modes to compute, e.g. --count 10",
+                    study.model().name(),
+                );
+            }
+            if args.equations {
+                anyhow::bail!("--equations prints M and K row by row and needs the dense path");
+            }
+            options.above_hz = above_hz(args)?;
+            // The study is spent: the model's file matrices become M and K
+            // without a copy.
+            (study.into_modes(&options)?, None)
+        }
+    };
     if let Some(path) = &args.shapes_out {
-        let columns: Vec<&[f64]> = report
+        let columns: Vec<&[f64]> = result
             .modes
             .iter()
             .map(|m| m.shape_mass_normalized.as_slice())
             .collect();
-        super::shapes_out::write_shapes(path, &columns)?;
+        write_shapes(path, &columns)?;
     }
-    let shapes = if args.no_shapes {
-        Shapes::Omit
+    let result = if args.no_shapes {
+        result.select(None, Shapes::Omit)
     } else {
-        Shapes::Include
+        result
     };
-    let report = report.select(None, shapes);
     if args.json {
         // Streamed through a buffer: the JSON of a large model (n = 1000
         // holds 4·10⁶ numbers) is never held whole in memory.
         let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
-        match chosen {
-            Some(reason) => serde_json::to_writer_pretty(
-                &mut out,
-                &Chosen {
-                    path: "dense",
-                    path_reason: reason,
-                    report: &report,
-                },
-            )?,
-            None => serde_json::to_writer_pretty(&mut out, &report)?,
-        }
+        serde_json::to_writer_pretty(&mut out, &result)?;
         writeln!(out)?;
         out.flush()?;
     } else {
-        if let Some(reason) = chosen {
-            let n = report.coordinates.len();
-            println!(
-                "dense solver instead of the sparse path: {}",
-                reason.describe(report.modes.len(), n)
-            );
-        }
-        print!("{}", render(model, &report));
-        if args.equations {
-            print!("{}", super::equations::render(&report));
-        }
+        print!("{}", text(args, &result, study.as_ref().map(|s| s.model())));
     }
     Ok(())
 }
 
+/// The text output; `model` is there for a dense solve.
+fn text(args: &ModesArgs, r: &ModalResult, model: Option<&beatlab::facade::Model>) -> String {
+    match (r.dense(), r.sparse(), model) {
+        (Some(d), _, Some(model)) => {
+            let mut s = String::new();
+            if let Some(reason) = d.chosen {
+                s += &format!(
+                    "dense solver instead of the sparse path: {}\n",
+                    reason.describe(r.modes.len(), r.degrees_of_freedom())
+                );
+            }
+            s += &render::dense(model, r, d);
+            if args.equations {
+                s += &super::equations::render(r, d);
+            }
+            s
+        }
+        (_, Some(p), _) => render::sparse(r, p),
+        // `into_modes` spends the study only for a sparse solve.
+        _ => unreachable!("a dense solve keeps its model"),
+    }
+}
+
+/// `--above` in Hz, checked ≥ 0.
+fn above_hz(args: &ModesArgs) -> anyhow::Result<Option<f64>> {
+    let above = args
+        .above
+        .as_deref()
+        .map(|t| super::frf::parse_hz("--above", t))
+        .transpose()?;
+    if let Some(f) = above {
+        if !(f.is_finite() && f >= 0.0) {
+            anyhow::bail!("--above = {f} Hz is out of range: a frequency ≥ 0");
+        }
+    }
+    Ok(above)
+}
+
 /// Refuses `--count 0` and a count above the number of modes.
-pub(super) fn check_count(count: Option<usize>, n: usize) -> anyhow::Result<()> {
+fn check_count(count: Option<usize>, n: usize) -> anyhow::Result<()> {
     match count {
         Some(0) => anyhow::bail!("--count = 0 is out of range: ask for at least 1 mode"),
         Some(c) if c > n => {
             anyhow::bail!("--count = {c} is out of range: the model has {n} modes")
         }
         _ => Ok(()),
-    }
-}
-
-/// The most coordinates whose M and K the text prints.
-const TEXT_MATRIX_MAX_DOF: usize = 12;
-
-/// The text report.
-pub fn render(model: &beatlab::model::Model, r: &ModesReport) -> String {
-    let mut s = String::new();
-    let n = r.coordinates.len();
-    let _ = writeln!(
-        s,
-        "model {} — {} {}: {}",
-        r.model,
-        n,
-        if n == 1 {
-            "degree of freedom"
-        } else {
-            "degrees of freedom"
-        },
-        if n <= TEXT_MATRIX_MAX_DOF {
-            r.coordinates.join(", ")
-        } else {
-            format!(
-                "{}, {}, …, {}",
-                r.coordinates[0],
-                r.coordinates[1],
-                r.coordinates[n - 1]
-            )
-        }
-    );
-    if !model.description().is_empty() {
-        let _ = writeln!(s, "  {}", model.description());
-    }
-    let _ = writeln!(s, "\nparameters (SI)");
-    for p in model.parameters() {
-        let written = if p.written.trim() == g(p.value_si, 12) {
-            String::new()
-        } else {
-            format!("   ({})", p.written.trim())
-        };
-        let _ = writeln!(s, "  {:<8} = {}{}", p.name, g(p.value_si, 12), written);
-    }
-    if let Some(e) = model.energies() {
-        let _ = writeln!(s, "\nenergies (Lagrange's equations, exact derivatives)");
-        if let Some(t) = e.kinetic() {
-            let _ = writeln!(s, "  T = {}", t.text());
-        }
-        if let Some(u) = e.potential() {
-            let _ = writeln!(s, "  U = {}", u.text());
-        }
-        if let Some(q) = &r.equilibrium {
-            let _ = writeln!(s, "  linearised about the equilibrium q*: {q}");
-        }
-        let _ = writeln!(
-            s,
-            "  M = ∂²T/∂q'∂q' at (q*, 0), K = ∂²U/∂q∂q at q* (plus any elements and matrices)"
-        );
-    }
-    if n <= TEXT_MATRIX_MAX_DOF {
-        let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
-        coefficients(&mut s, "a", &r.mass_matrix);
-        let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
-        coefficients(&mut s, "c", &r.stiffness_matrix);
-        let _ = writeln!(s, "\nM =");
-        matrix(&mut s, &r.mass_matrix);
-        let _ = writeln!(s, "K =");
-        matrix(&mut s, &r.stiffness_matrix);
-    } else {
-        let _ = writeln!(
-            s,
-            "\nM and K: {n} × {n}, not printed above {TEXT_MATRIX_MAX_DOF} coordinates (--json has them)"
-        );
-    }
-    if let Some(p) = &r.characteristic_polynomial {
-        let _ = writeln!(
-            s,
-            "\ncharacteristic equation A k⁴ − B k² + C = 0 (Eqs. 10–11)"
-        );
-        let _ = writeln!(s, "  A = a11·a22 − a12²                = {}", g(p.a, 12));
-        let _ = writeln!(s, "  B = a11·c22 + a22·c11 − 2·a12·c12 = {}", g(p.b, 12));
-        let _ = writeln!(s, "  C = c11·c22 − c12²                = {}", g(p.c, 12));
-        let _ = writeln!(
-            s,
-            "  k²₁,₂ = (B ∓ √(B² − 4AC))/(2A)    = {}, {} rad²/s²",
-            g(p.roots[0], 12),
-            g(p.roots[1], 12)
-        );
-    }
-    let _ = writeln!(s, "\nmodes (K − k² M) φ = 0");
-    let shapes = r.modes.first().is_some_and(|m| !m.shape_unit.is_empty());
-    let _ = writeln!(
-        s,
-        "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}",
-        "mode",
-        "k² (rad²/s²)",
-        "ω (rad/s)",
-        "f (Hz)",
-        "period (s)",
-        if shapes { "  shape (unit length)" } else { "" }
-    );
-    for m in &r.modes {
-        let _ = writeln!(
-            s,
-            "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}{}",
-            m.index,
-            g(m.eigenvalue, 12),
-            g(m.omega_rad_s, 10),
-            g(m.frequency_hz, 9),
-            opt(m.period_s, 9, "∞"),
-            if shapes {
-                format!("  {}", vec(&clean(&m.shape_unit), 7))
-            } else {
-                String::new()
-            },
-            if m.rigid_body {
-                "  (rigid-body mode)"
-            } else {
-                ""
-            }
-        );
-    }
-    if shapes {
-        mass_normalised_and_ratios(&mut s, r);
-    }
-    beats(&mut s, r);
-    if let Some(d) = &r.damped {
-        damped(&mut s, d);
-    }
-    checks(&mut s, r);
-    s
-}
-
-fn mass_normalised_and_ratios(s: &mut String, r: &ModesReport) {
-    let _ = writeln!(s, "\nmass-normalised shapes (φᵀ M φ = 1)");
-    for m in &r.modes {
-        let _ = writeln!(
-            s,
-            "  φ{} = {}",
-            m.index,
-            vec(&clean(&m.shape_mass_normalized), 9)
-        );
-    }
-    let _ = writeln!(
-        s,
-        "\namplitude ratios φ_j/φ_1 (the paper's r_i = A₂⁽ⁱ⁾/A₁⁽ⁱ⁾ is the last entry for n = 2)"
-    );
-    for m in &r.modes {
-        let ratios: Vec<String> = m
-            .amplitude_ratios
-            .iter()
-            .zip(clean(&m.shape_unit))
-            .map(|(v, c)| {
-                if c == 0.0 && v.is_some() {
-                    "0".to_string()
-                } else {
-                    opt(*v, 9, "— (φ₁ = 0)")
-                }
-            })
-            .collect();
-        let _ = writeln!(s, "  r{} = [{}]", m.index, ratios.join(", "));
-    }
-}
-
-fn beats(s: &mut String, r: &ModesReport) {
-    let _ = writeln!(s, "\nbeat period T_b = 2π/|ω_{{i+1}} − ω_i|");
-    if r.beat_periods.is_empty() {
-        let _ = writeln!(s, "  (one mode: no beat)");
-    }
-    for b in &r.beat_periods {
-        let tb = if b.degenerate {
-            "∞ (coincident frequencies)".to_string()
-        } else {
-            format!("{} s", opt(b.beat_period_s, 9, "∞"))
-        };
-        let _ = writeln!(
-            s,
-            "  modes {}–{}: |Δω| = {} rad/s, T_b = {}",
-            b.modes[0],
-            b.modes[1],
-            g(b.omega_difference_rad_s, 9),
-            tb
-        );
-    }
-}
-
-fn checks(s: &mut String, r: &ModesReport) {
-    let c = &r.checks;
-    let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
-    crate::format::residual_and_orthogonality(s, c.residual_max, c.orthogonality_max);
-    let _ = writeln!(
-        s,
-        "  symmetry max |a_ij − a_ji|/max|a|          = {}",
-        g(c.symmetry_max, 3)
-    );
-    let _ = writeln!(
-        s,
-        "  condition number κ(M)                      = {}",
-        g(c.mass_condition_number, 4)
-    );
-    if let Some(d) = c.characteristic_polynomial_max_relative_difference {
-        let _ = writeln!(
-            s,
-            "  characteristic polynomial vs solver        = {}",
-            g(d, 3)
-        );
-    }
-    let _ = writeln!(s, "  all passed");
-}
-
-/// The damped modes of a damped model.
-fn damped(s: &mut String, d: &beatlab::damping::DampedAnalysis) {
-    let _ = writeln!(
-        s,
-        "\ndamping: {} (commutator ‖CM⁻¹K − KM⁻¹C‖/‖CM⁻¹K‖ = {})",
-        d.class.name(),
-        g(d.checks.commutator, 3)
-    );
-    let _ = writeln!(s, "damped modes (λ²M + λC + K)φ = 0, λ = −ζωₙ ± iω_d");
-    let _ = writeln!(
-        s,
-        "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
-        "mode", "λ (1/s)", "ζ", "f_d (Hz)", "δ", "Q"
-    );
-    for m in &d.modes {
-        let [re, im] = m.eigenvalue_complex;
-        let lambda = match m.real_poles {
-            Some([a, b]) => format!("{}, {} (real)", g(a, 8), g(b, 8)),
-            None if im == 0.0 => format!("{} (real)", g(re, 10)),
-            None => format!("{} ± {}i", g(re, 8), g(im, 9)),
-        };
-        let _ = writeln!(
-            s,
-            "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
-            m.index,
-            lambda,
-            opt(m.damping_ratio, 6, "—"),
-            g(m.damped_frequency_hz, 9),
-            opt(m.log_decrement, 6, "—"),
-            opt(m.quality_factor, 6, "∞")
-        );
-        if let Some(shape) = &m.shape_complex {
-            let parts: Vec<String> = shape
-                .iter()
-                .map(|[a, b]| {
-                    format!(
-                        "{} {} {}i",
-                        g(*a, 6),
-                        if *b < 0.0 { "−" } else { "+" },
-                        g(b.abs(), 6)
-                    )
-                })
-                .collect();
-            let _ = writeln!(s, "        complex shape [{}]", parts.join(", "));
-        }
-    }
-    let _ = writeln!(
-        s,
-        "  damped beat period T_b = 2π/|ω_d2 − ω_d1| = {}",
-        d.beat_period_s
-            .map_or("— (fewer than two oscillating modes)".into(), |t| format!(
-                "{} s",
-                g(t, 9)
-            ))
-    );
-    let _ = writeln!(
-        s,
-        "  damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖) = {} (tolerance {})",
-        g(d.checks.residual_max, 3),
-        g(d.checks.tolerance, 3)
-    );
-}
-
-/// Shape components below 1e-12·max|φ| shown as 0 (rounding noise of
-/// components that vanish exactly, e.g. nodes of symmetric modes).
-fn clean(v: &[f64]) -> Vec<f64> {
-    let top = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    v.iter()
-        .map(|x| if x.abs() <= 1e-12 * top { 0.0 } else { *x })
-        .collect()
-}
-
-/// Upper-triangle coefficients; for n > 3 the zero off-diagonal ones are omitted.
-fn coefficients(s: &mut String, letter: &str, m: &Matrix) {
-    let n = m.dim();
-    let mut parts = Vec::new();
-    for i in 0..n {
-        for j in i..n {
-            if n > 3 && i != j && m[(i, j)] == 0.0 {
-                continue;
-            }
-            parts.push(format!("{letter}{}{} = {}", i + 1, j + 1, g(m[(i, j)], 12)));
-        }
-    }
-    if n > 3 {
-        parts.push("(others 0)".into());
-    }
-    for chunk in parts.chunks(4) {
-        let _ = writeln!(s, "  {}", chunk.join("   "));
-    }
-}
-
-fn matrix(s: &mut String, m: &Matrix) {
-    let cells: Vec<Vec<String>> = m
-        .to_rows()
-        .iter()
-        .map(|r| r.iter().map(|v| g(*v, 10)).collect())
-        .collect();
-    let width = cells
-        .iter()
-        .flatten()
-        .map(|c| c.chars().count())
-        .max()
-        .unwrap_or(1);
-    for row in cells {
-        let row: Vec<String> = row.iter().map(|c| format!("{c:>width$}")).collect();
-        let _ = writeln!(s, "  [ {} ]", row.join("  "));
     }
 }

@@ -7,15 +7,16 @@ use crate::cli::PlotArgs;
 use crate::figures::{self, FigureData, Needs, PanelId};
 use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
+use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::SweepResult as Sweep;
 use beatlab::integrate::Method;
 use beatlab::modal::ModalAnalysis;
 use beatlab::model::Model;
 use beatlab::paper::MapData;
-use beatlab::report::ModesReport;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::SimulationSpec;
 use beatlab::spectrum::Window;
-use beatlab::study::{BeatMap, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, Quantity, Spacing};
 use beatlab::units::{parse_quantity, Dimension};
 
 /// Output formats, chosen by the file's extension.
@@ -80,7 +81,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
         Needs::Sweep => {
             let text = default_or(&args.param, &model, &["c3"], "c3=100:1e6:241", "--param")?;
             let range = parse_range("--param", &text, Spacing::Log, &model)?;
-            sweep = Some(Sweep::run(&model, &range)?);
+            sweep = Some(beatlab::Study::new(model.clone()).sweep(&range, &Default::default())?);
         }
         Needs::Map => {
             let x = default_or(&args.x, &model, &["c1", "c2"], "c1=100:1e4:400", "--x")?;
@@ -100,7 +101,8 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             }
             for t in texts {
                 let range = parse_range("--param", &t, Spacing::Log, &model)?;
-                parameter_sweeps.push(Sweep::run(&model, &range)?);
+                parameter_sweeps
+                    .push(beatlab::Study::new(model.clone()).sweep(&range, &Default::default())?);
             }
         }
     }

@@ -1,85 +1,78 @@
-//! `beatlab sweep`: the modal result along one parameter.
+//! `beatlab sweep`: args → [`SweepOptions`] → [`Study::sweep`] → the text
+//! table, the JSON of the one [`SweepResult`], or the CSV of `--out`. The
+//! solver is the facade's: dense up to 5000 coordinates (every mode, with
+//! veering and crossings), sparse above (the `--count` lowest modes, one
+//! symbolic factorisation for the sweep); `--sparse` prefers the sparse one
+//! (a damped model still gets the dense sweep, which says why).
 
-use super::{load_model, parse_range};
+use super::{load_study, parse_range};
 use crate::cli::SweepArgs;
 use crate::format::{g, opt};
 use beatlab::export::write_sweep_csv;
-use beatlab::model::Model;
-use beatlab::report_sparse::{DenseReason, Solver};
-use beatlab::study::{ParamRange, Spacing, Sweep};
+use beatlab::facade::{Solver, SolverChoice, Spacing, SweepOptions, SweepResult, SweepSolution};
 use std::fmt::Write as _;
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
-    let model = load_model(&args.model)?;
+    let study = load_study(&args.model)?;
+    let model = study.model();
     let spacing = if args.log {
         Spacing::Log
     } else {
         Spacing::Linear
     };
-    let range = parse_range("--param", &args.param, spacing, &model)?;
-    if args.sparse || model.dof() > beatlab::model::MAX_DENSE_DOF {
-        // A damped model within the dense limit gets its damped modes from
-        // the dense sweep (the rule of `Solver`; the sparse path refuses it).
-        if let Some(count) = args.count {
-            if let Solver::Dense(reason @ DenseReason::Damped) = Solver::choose(&model, count, None)
-            {
-                return dense(args, &model, &range, Some(reason));
-            }
-        }
-        return super::sweep_sparse::run(args, &model, &range);
-    }
-    if args.count.is_some() {
-        anyhow::bail!(
+    let range = parse_range("--param", &args.param, spacing, model)?;
+    let options = SweepOptions {
+        count: args.count,
+        solver: if args.sparse {
+            SolverChoice::PreferSparse
+        } else {
+            SolverChoice::Auto
+        },
+    };
+    match (study.sweep_solver(&options), args.count) {
+        (Solver::Dense(None), Some(_)) => anyhow::bail!(
             "--count chooses how many modes the sparse path computes: add --sparse \
              (the dense sweep reports all {} modes)",
             model.dof()
-        );
+        ),
+        (Solver::Sparse, None) => anyhow::bail!(
+            "--count is required on the sparse path (model {} has {} coordinates): \
+             say how many of the lowest modes to follow, e.g. --count 10",
+            model.name(),
+            model.dof()
+        ),
+        _ => {}
     }
-    dense(args, &model, &range, None)
+    let sweep = study.sweep(&range, &options)?;
+    super::emit_sweep(
+        args,
+        &sweep,
+        |w| write_sweep_csv(w, &sweep),
+        || text(&sweep, model.dof()),
+    )
 }
 
-/// The JSON of a dense sweep that `--sparse` asked for: the solver that ran
-/// and why, then the dense sweep's fields.
-#[derive(serde::Serialize)]
-struct Chosen<'a> {
-    path: &'static str,
-    path_reason: DenseReason,
-    #[serde(flatten)]
-    sweep: &'a Sweep,
-}
-
-/// The dense sweep (`chosen`: the reason when `--sparse` asked and the rule
-/// of [`beatlab::report_sparse::Solver`] chose it; every mode is reported).
-fn dense(
-    args: &SweepArgs,
-    model: &Model,
-    range: &ParamRange,
-    chosen: Option<DenseReason>,
-) -> anyhow::Result<()> {
-    let sweep = Sweep::run(model, range)?;
-    let csv = |w: &mut dyn std::io::Write| write_sweep_csv(w, &sweep);
-    match chosen {
-        None => super::emit_sweep(args, &sweep, csv, || render(&sweep)),
-        Some(reason) => {
-            let value = Chosen {
-                path: "dense",
-                path_reason: reason,
-                sweep: &sweep,
-            };
-            let text = || {
-                format!(
-                    "dense solver instead of the sparse path (all {} modes at every value): {}\n{}",
-                    model.dof(),
-                    reason.describe(model.dof(), model.dof()),
-                    render(&sweep)
-                )
-            };
-            super::emit_sweep(args, &value, csv, text)
-        }
+/// The text of either solver's sweep of a model of `n` coordinates.
+fn text(s: &SweepResult, n: usize) -> String {
+    match s.solution {
+        SweepSolution::Dense { chosen: None } => dense(s),
+        SweepSolution::Dense {
+            chosen: Some(reason),
+        } => format!(
+            "dense solver instead of the sparse path (all {n} modes at every value): {}\n{}",
+            reason.describe(n, n),
+            dense(s)
+        ),
+        SweepSolution::Sparse {
+            degrees_of_freedom,
+            count,
+            symbolic_factorizations,
+        } => sparse(s, degrees_of_freedom, count, symbolic_factorizations),
     }
 }
 
-fn render(s: &Sweep) -> String {
+/// The table of a dense sweep, then its veering and crossings.
+fn dense(s: &SweepResult) -> String {
     let mut out = String::new();
     let spacing = match s.spacing {
         Spacing::Linear => "linear",
@@ -171,5 +164,62 @@ fn render(s: &Sweep) -> String {
             g(c.gap_relative, 3)
         );
     }
+    out
+}
+
+/// The table of a sparse sweep (`n` coordinates, `count` modes, `symbolic`
+/// factorisations), then the worst self-checks.
+fn sparse(s: &SweepResult, n: usize, count: usize, symbolic: usize) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "sweep of {} ({}) in model {}: {} values, {} degrees of freedom, \
+         sparse path ({} lowest modes, {} symbolic factorisation{})",
+        s.parameter,
+        s.unit,
+        s.model,
+        s.values.len(),
+        n,
+        count,
+        symbolic,
+        if symbolic == 1 { "" } else { "s" }
+    );
+    let mut head = format!("  {:>14}", format!("{} ({})", s.parameter, s.unit));
+    for i in 1..=count {
+        let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
+    }
+    let _ = write!(head, "  {:>13}  {:>9}", "T_b (s)", "max bound");
+    let _ = writeln!(out, "{head}");
+    let mut residual = 0.0f64;
+    let mut orthogonality = 0.0f64;
+    for p in &s.points {
+        let checks = p.lanczos.as_ref().map(|l| &l.checks);
+        let mut line = format!("  {:>14}", g(p.value, 9));
+        for m in &p.modes {
+            let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
+        }
+        let bound = checks
+            .into_iter()
+            .flat_map(|c| c.relative_bounds.iter().flatten())
+            .fold(0.0f64, |a, b| a.max(*b));
+        let _ = write!(
+            line,
+            "  {:>13}  {:>9}",
+            opt(p.beat_period_s, 9, "∞"),
+            g(bound, 2)
+        );
+        let _ = writeln!(out, "{line}");
+        if let Some(c) = checks {
+            residual = residual.max(c.residual_max);
+            orthogonality = orthogonality.max(c.orthogonality_max);
+        }
+    }
+    let _ = writeln!(out, "\nself-checks at every point (worst over the sweep)");
+    crate::format::residual_and_orthogonality(&mut out, residual, orthogonality);
+    let _ = writeln!(
+        out,
+        "  relative accuracy bounds and Sturm counts: all passed\n\
+         (veering and crossing detection need every shape: use the dense sweep)"
+    );
     out
 }

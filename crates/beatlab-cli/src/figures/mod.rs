@@ -13,10 +13,10 @@ mod modal;
 mod spectra;
 mod time;
 
+use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::SweepResult as Sweep;
 use beatlab::paper::MapData;
-use beatlab::report::ModesReport;
 use beatlab::simulation::Simulation;
-use beatlab::study::Sweep;
 use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
 
 /// A panel that `beatlab plot` can draw.

@@ -2,8 +2,9 @@
 //! normalised mode shapes (9), and ω vs the masses and R.
 
 use super::FigureData;
-use beatlab::report::ModesReport;
-use beatlab::study::{Spacing, Sweep};
+use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::SweepResult as Sweep;
+use beatlab::study::Spacing;
 use beatlab_plot::{Annotation, LinePanel, Panel, Series, Style};
 
 fn omega(sw: &Sweep, i: usize) -> Vec<f64> {

@@ -1,7 +1,7 @@
 //! Frequency-domain panels: FFT amplitude spectra with the analytic
 //! frequencies marked (7), and analytic-vs-numerical frequency errors (8).
 
-use beatlab::report::ModesReport;
+use beatlab::facade::ModalResult as ModesReport;
 use beatlab::simulation::{LineKind, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 

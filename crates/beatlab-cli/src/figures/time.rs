@@ -5,7 +5,7 @@
 //! the whole record), decimated to at most 4000 points per curve.
 
 use beatlab::damping::DampingClass;
-use beatlab::report::ModesReport;
+use beatlab::facade::ModalResult as ModesReport;
 use beatlab::simulation::{beat_envelope, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 
@@ -111,7 +111,7 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
 /// damped decay rate and frequency for classical damping with both modes
 /// underdamped; `None` otherwise (complex modes: no two-term envelope).
 fn envelope_rates(modes: &ModesReport) -> Option<[(f64, f64); 2]> {
-    match &modes.damped {
+    match modes.dense().and_then(|d| d.damped.as_ref()) {
         Some(d) if d.class == DampingClass::NonClassical => None,
         Some(d) if d.class == DampingClass::Classical => {
             let dm: Vec<_> = d.numbered().take(2).collect();

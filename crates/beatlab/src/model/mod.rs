@@ -43,7 +43,7 @@ pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
 pub use matrix_file::{MatrixData, Symmetry};
-pub use parameters::Parameter;
+pub use parameters::{parameters_as_map, Parameter};
 pub use presets::{preset, PRESETS};
 pub use system::System;
 

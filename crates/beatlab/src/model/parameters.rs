@@ -134,3 +134,12 @@ impl Model {
         Ok(())
     }
 }
+
+/// Serialises parameters as an ordered `{name: value_si}` map (the
+/// `parameters` of the `modes` and `map` JSON).
+pub fn parameters_as_map<S: serde::Serializer>(
+    p: &[Parameter],
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.collect_map(p.iter().map(|p| (&p.name, p.value_si)))
+}

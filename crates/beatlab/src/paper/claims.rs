@@ -8,8 +8,8 @@
 use super::study::PaperStudy;
 use super::verdict::{claim, Claim, Verdict};
 use crate::error::Result;
+use crate::facade::SweepResult as Sweep;
 use crate::modal::ModalAnalysis;
-use crate::study::Sweep;
 
 mod response;
 

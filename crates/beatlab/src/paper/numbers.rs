@@ -7,7 +7,7 @@
 //! beatlab normalises the first component to be positive, so Φ₁ is compared
 //! after flipping the sign (stated in the note).
 
-use crate::report::ModesReport;
+use crate::facade::ModalResult as ModesReport;
 use serde::Serialize;
 
 /// One printed number and beatlab's value.
@@ -43,15 +43,16 @@ fn entry(quantity: &str, paper: f64, beatlab: f64, decimals: i32, note: &str) ->
 /// The table for a modal report of the paper's system (n = 2).
 ///
 /// # Panics
-/// If the report is not of a 2-DOF model.
+/// If the report is not of a 2-DOF model solved densely.
 pub fn paper_numbers(r: &ModesReport) -> Vec<PaperNumber> {
     assert_eq!(
         r.coordinates.len(),
         2,
         "the paper's numbers are for its 2-DOF system"
     );
-    let (m, k) = (&r.mass_matrix, &r.stiffness_matrix);
-    let p = r
+    let d = r.dense().expect("the paper's modes are solved densely");
+    let (m, k) = (&d.mass_matrix, &d.stiffness_matrix);
+    let p = d
         .characteristic_polynomial
         .expect("n = 2 has a characteristic polynomial");
     let (m1, m2) = (&r.modes[0], &r.modes[1]);
@@ -89,7 +90,9 @@ mod tests {
 
     #[test]
     fn every_printed_number_matches_and_a_wrong_one_would_not() {
-        let r = ModesReport::new(&Model::load("paper").unwrap()).unwrap();
+        let r = crate::Study::new(Model::load("paper").unwrap())
+            .modes(&Default::default())
+            .unwrap();
         let table = paper_numbers(&r);
         assert_eq!(table.len(), 21);
         for row in &table {

@@ -7,14 +7,15 @@ use super::claims::evaluate;
 use super::numbers::paper_numbers;
 use super::study::{MapData, PaperOptions, PaperStudy};
 use crate::error::Result;
+use crate::facade::ModalResult as ModesReport;
+use crate::facade::SweepResult as Sweep;
 use crate::integrate::{Method, Rk45Options};
 use crate::modal::ModalAnalysis;
 use crate::model::Model;
-use crate::report::ModesReport;
 use crate::response::TimeGrid;
 use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
 use crate::spectrum::Window;
-use crate::study::{BeatMap, ParamRange, Quantity, Spacing, Sweep};
+use crate::study::{BeatMap, ParamRange, Quantity, Spacing};
 use rayon::prelude::*;
 impl PaperStudy {
     /// Runs the study on the paper's preset with `opts`.
@@ -67,9 +68,10 @@ impl PaperStudy {
                     .map(|s| s.summary)
             })
             .collect::<Result<Vec<_>>>()?;
+        let swept = crate::Study::new(model.clone());
         let sweep = |name: &str, lo: f64, hi: f64| -> Result<Sweep> {
             let range = ParamRange::new(&model, name, Spacing::Log, lo, hi, opts.sweep_points)?;
-            Sweep::run(&model, &range)
+            swept.sweep(&range, &Default::default())
         };
         // SI ends: c3 in N/m, masses in kg, R in m (the units the model writes).
         let mut sweeps = [

@@ -12,10 +12,11 @@
 use super::numbers::PaperNumber;
 use super::verdict::Claim;
 use crate::error::Result;
+use crate::facade::ModalResult as ModesReport;
+use crate::facade::SweepResult as Sweep;
 use crate::model::{Model, System};
-use crate::report::ModesReport;
 use crate::simulation::{Simulation, SimulationSummary};
-use crate::study::{BeatMap, MapSummary, Sweep};
+use crate::study::{BeatMap, MapSummary};
 use serde::Serialize;
 
 /// Settings of the study.

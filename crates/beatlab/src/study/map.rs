@@ -79,7 +79,7 @@ pub struct MapSummary {
     /// Rows.
     pub y: Axis,
     /// Every parameter (the swept ones at their model values), SI.
-    #[serde(serialize_with = "crate::report::parameters_as_map")]
+    #[serde(serialize_with = "crate::model::parameters_as_map")]
     pub parameters: Vec<Parameter>,
     /// Smallest finite value.
     pub min: Option<f64>,

@@ -1,8 +1,9 @@
-//! Parametric studies: sweeps of one parameter and maps over two.
+//! Parametric studies: the ranges and veering detection of sweeps (the
+//! sweep itself is [`crate::Study::sweep`]) and maps over two parameters.
 //!
 //! - [`range`]: checked ranges `NAME=START:STOP:COUNT` (units allowed, linear or log).
-//! - [`sweep`]: the full modal result at every value, with veering and
-//!   crossing detection ([`veering`], by the modal assurance criterion).
+//! - [`veering`]: veering and crossing of neighbouring modes along a sweep
+//!   (by the modal assurance criterion).
 //! - [`map`]: T_b, ω₁, ω₂ or ω₂ − ω₁ over a grid of two parameters, computed
 //!   in parallel row chunks (general path for any model, closed form for n = 2).
 //!   The public API of the map engine, whose private parts are layered
@@ -38,14 +39,10 @@ mod kernels;
 pub mod map;
 pub use crate::npy;
 pub mod range;
-pub mod sparse_sweep;
-pub mod sweep;
 pub mod veering;
 
 pub use coalescence::{Coalescence, CoalescenceLine};
 pub use map::{Axis, BeatMap, Location, MapChunk, MapPath, MapSummary, Quantity};
 pub use npy::NpyWriter;
 pub use range::{ParamRange, Spacing};
-pub use sparse_sweep::{SparseSweep, SparseSweepPoint};
-pub use sweep::{Sweep, SweepPoint};
 pub use veering::{Crossing, Veering};

@@ -1,4 +1,5 @@
-//! One-parameter sweeps: the full modal result at every value of a range.
+//! The dense sweep of [`super::SweepResult`]: the full modal result at every
+//! value of a range.
 //!
 //! At each value v of a [`ParamRange`] the model is assembled and validated
 //! exactly as `beatlab modes` does it ([`Model::assemble_with`], then
@@ -8,7 +9,7 @@
 //!
 //! Neighbouring modes i, i+1 are then examined where their relative gap
 //! (ω_{i+1} − ω_i)/ω_{i+1} has an interior local minimum (see
-//! [`super::veering`]): a true crossing when the refined gap falls to
+//! [`crate::study::veering`]): a true crossing when the refined gap falls to
 //! ≤ [`crate::modal::DEGENERATE_RELATIVE_GAP`], a veering when the gap stays
 //! open but the shapes exchange character, measured by the modal assurance
 //! criterion MAC(a, b) = (aᵀb)²/((aᵀa)(bᵀb)).
@@ -18,33 +19,19 @@
 //!
 //! Points are computed in parallel (rayon); at most [`MAX_SWEEP_POINTS`].
 
-use super::range::{ParamRange, Spacing};
-use super::veering::{self, Crossing, Veering};
+use super::{SweepPoint, SweepResult, SweepSolution};
 use crate::damping::{DampedAnalysis, Damping, DampingClass};
 use crate::error::{Error, Result, StudyError};
-use crate::modal::{ModalAnalysis, Mode};
+use crate::facade::modes::DenseReason;
+use crate::modal::ModalAnalysis;
 use crate::model::{Model, System};
+use crate::study::range::ParamRange;
+use crate::study::veering;
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// Largest number of points of one sweep.
 pub const MAX_SWEEP_POINTS: usize = 100_000;
-
-/// The modal result at one value of the swept parameter.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SweepPoint {
-    /// The parameter's value, SI.
-    pub value: f64,
-    /// The modes, ascending (the fields of `modes --json`).
-    pub modes: Vec<Mode>,
-    /// T_b of modes 1 and 2, s; `None` when degenerate or n = 1.
-    pub beat_period_s: Option<f64>,
-    /// Whether ω₁ = ω₂ (within the degenerate threshold).
-    pub degenerate: bool,
-    /// The damped modes' ratios and frequencies (damped models only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub damped: Option<DampedPoint>,
-}
 
 /// What a sweep point of a damped model adds (see [`crate::damping`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -63,81 +50,65 @@ pub struct DampedPoint {
     pub damped_beat_period_s: Option<f64>,
 }
 
-/// A sweep's result (`beatlab sweep --json`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Sweep {
-    /// The model's name.
-    pub model: String,
-    /// The swept parameter.
-    pub parameter: String,
-    /// SI unit of the values.
-    pub unit: String,
-    /// Linear or logarithmic spacing.
-    pub spacing: Spacing,
-    /// The values, SI.
-    pub values: Vec<f64>,
-    /// The modal result at each value.
-    pub points: Vec<SweepPoint>,
-    /// Intervals where neighbouring modes veer (shapes exchange, gap stays open).
-    pub veering: Vec<Veering>,
-    /// Values where neighbouring frequencies truly coincide.
-    pub crossings: Vec<Crossing>,
-}
-
-impl Sweep {
-    /// Sweeps `range.parameter()` of `model` (other parameters as in the model).
-    ///
-    /// # Errors
-    /// [`StudyError::RangeNotOfModel`], [`StudyError::TooManyPoints`] past
-    /// [`MAX_SWEEP_POINTS`]; any assembly,
-    /// validation or self-check error, wrapped in [`Error::AtPoint`].
-    pub fn run(model: &Model, range: &ParamRange) -> Result<Self> {
-        check_range(model, range)?;
-        let values = range.values();
-        let analyse = |v: f64| {
-            crate::interrupt::check()?;
-            modal_at(model, range, v)
-        };
-        let modal: Vec<ModalAnalysis> = values
+/// Sweeps `range.parameter()` of `model` (other parameters as in the model);
+/// `chosen`: why the dense solver ran where the sparse one was asked for.
+///
+/// # Errors
+/// [`StudyError::RangeNotOfModel`], [`StudyError::TooManyPoints`] past
+/// [`MAX_SWEEP_POINTS`]; any assembly, validation or self-check error,
+/// wrapped in [`Error::AtPoint`].
+pub(super) fn run(
+    model: &Model,
+    range: &ParamRange,
+    chosen: Option<DenseReason>,
+) -> Result<SweepResult> {
+    check_range(model, range)?;
+    let values = range.values();
+    let analyse = |v: f64| {
+        crate::interrupt::check()?;
+        modal_at(model, range, v)
+    };
+    let modal: Vec<ModalAnalysis> = values
+        .par_iter()
+        .map(|&v| analyse(v))
+        .collect::<Result<_>>()?;
+    let (veering, crossings) = veering::analyse(&values, &modal, &analyse)?;
+    let damped: Vec<Option<DampedPoint>> = if model.is_damped() {
+        values
             .par_iter()
-            .map(|&v| analyse(v))
-            .collect::<Result<_>>()?;
-        let (veering, crossings) = veering::analyse(&values, &modal, &analyse)?;
-        let damped: Vec<Option<DampedPoint>> = if model.is_damped() {
-            values
-                .par_iter()
-                .zip(&modal)
-                .map(|(&v, m)| {
-                    crate::interrupt::check()?;
-                    damped_at(model, range, v, m).map(Some)
-                })
-                .collect::<Result<_>>()?
-        } else {
-            vec![None; values.len()]
-        };
-        let points = values
-            .iter()
-            .zip(modal)
-            .zip(damped)
-            .map(|((&value, m), damped)| SweepPoint {
-                value,
-                beat_period_s: m.beat_period_s(),
-                degenerate: m.degenerate(),
-                modes: m.modes,
-                damped,
+            .zip(&modal)
+            .map(|(&v, m)| {
+                crate::interrupt::check()?;
+                damped_at(model, range, v, m).map(Some)
             })
-            .collect();
-        Ok(Self {
-            model: model.name().to_string(),
-            parameter: range.parameter().to_string(),
-            unit: range.unit().to_string(),
-            spacing: range.spacing(),
-            values,
-            points,
-            veering,
-            crossings,
+            .collect::<Result<_>>()?
+    } else {
+        vec![None; values.len()]
+    };
+    let points = values
+        .iter()
+        .zip(modal)
+        .zip(damped)
+        .map(|((&value, m), damped)| SweepPoint {
+            value,
+            beat_period_s: m.beat_period_s(),
+            degenerate: m.degenerate(),
+            modes: m.modes,
+            damped,
+            lanczos: None,
         })
-    }
+        .collect();
+    Ok(SweepResult {
+        model: model.name().to_string(),
+        parameter: range.parameter().to_string(),
+        unit: range.unit().to_string(),
+        spacing: range.spacing(),
+        values,
+        points,
+        veering,
+        crossings,
+        solution: SweepSolution::Dense { chosen },
+    })
 }
 
 /// A sweep's range: of `model`, at most [`MAX_SWEEP_POINTS`] values.
@@ -173,8 +144,8 @@ pub(super) fn at_point(range: &ParamRange, value: f64, e: Error) -> Error {
 /// The modal analysis of `model` with `range.parameter()` = `value`, as `modes` computes it.
 ///
 /// # Errors
-/// As [`Sweep::run`].
-pub fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
+/// As [`run`].
+fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
     let mut params = model.parameter_values();
     params[range.index()] = value;
     let solve = || -> Result<ModalAnalysis> {
@@ -213,13 +184,14 @@ fn damped_at(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::Spacing;
 
     #[test]
     fn too_many_points() {
         let model = Model::load("paper").unwrap();
         let r = ParamRange::parse("c1=1:2:100001", Spacing::Linear, &model).unwrap();
         assert!(matches!(
-            Sweep::run(&model, &r),
+            run(&model, &r, None),
             Err(crate::Error::Study(
                 crate::error::StudyError::TooManyPoints { .. }
             ))
@@ -230,7 +202,7 @@ mod tests {
     fn errors_name_the_point() {
         let model = Model::load("paper").unwrap();
         let r = ParamRange::parse("m1=1:0:2", Spacing::Linear, &model).unwrap();
-        let e = Sweep::run(&model, &r).unwrap_err();
+        let e = run(&model, &r, None).unwrap_err();
         // The point is this level's message; the cause is its source, and
         // the report shows each once.
         assert_eq!(e.to_string(), "at m1 = 0 kg");

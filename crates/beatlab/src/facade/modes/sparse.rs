@@ -1,8 +1,9 @@
-//! The result of `beatlab modes --sparse`: the lowest modes of a large model
-//! ([`crate::sparse::lowest_modes`]) as one serialisable report.
+//! The sparse solve of [`super::ModalResult`]: the lowest modes of a large
+//! model ([`crate::sparse::lowest_modes`]), a partial spectrum.
 //!
 //! Units: eigenvalues λ = ω² in rad²/s², ω in rad/s, f in Hz, periods in s,
-//! shapes mass-normalised (φᵀMφ = 1, 1/√kg for translational coordinates).
+//! shapes mass-normalised (φᵀMφ = 1, 1/√kg for translational coordinates;
+//! no `shape_unit` or `amplitude_ratios`).
 //! The beat period is that of the two lowest reported modes, with the rules
 //! of [`BeatPeriod`] (T_b = 2π/|ω₂ − ω₁|, null when degenerate).
 //!
@@ -22,174 +23,131 @@
 //!
 //! The sparse path solves K φ = λ M φ: a damped model is refused
 //! ([`NumericError::SparseDamped`]); `solver.rs` is the rule that sends
-//! such a model, or a count of at least n/3, to the dense solver instead.
+//! such a model, or a count of at least n/3, to the dense solver instead
+//! when [`super::SolverChoice::PreferSparse`] asks.
 //!
 //! # Errors
 //! [`NumericError::SparseDamped`], [`NumericError::NoModesAbove`] (σ above
 //! the whole spectrum, with the highest eigenvalue), those of
 //! [`Model::assemble_sparse`] and [`crate::sparse::lowest_modes`].
 
+use super::shift::{highest_eigenvalue, lowest_shift, rigid_body_shift, ABOVE_SHIFT_NUDGE};
+use super::{ModalResult, ModalSolution, Mode, Shapes, SparseSolution};
 use crate::error::{NumericError, Result};
 use crate::modal::BeatPeriod;
 use crate::model::Model;
-use crate::report::Shapes;
-use crate::sparse::{
-    lowest_modes_reusing, FactorKind, Shift, SparseChecks, SparseSym, SymbolicFactor,
-};
-use serde::Serialize;
-use shift::{highest_eigenvalue, lowest_shift, rigid_body_shift, ABOVE_SHIFT_NUDGE};
+use crate::sparse::{lowest_modes_reusing, FactorKind, Shift, SparseSym, SymbolicFactor};
 use std::f64::consts::PI;
 
-mod shift;
-mod solver;
-
-pub use solver::{DenseReason, Solver, DENSE_COUNT_DIVISOR};
-
-/// One mode of the sparse path.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SparseMode {
-    /// 1-based number in the whole spectrum (ν(σ) + i with `above_hz`).
-    pub index: usize,
-    /// λ = ω², rad²/s².
-    pub eigenvalue: f64,
-    /// ω, rad/s.
-    pub omega_rad_s: f64,
-    /// f, Hz.
-    pub frequency_hz: f64,
-    /// 2π/ω, s; null for a rigid-body mode.
-    pub period_s: Option<f64>,
-    /// Whether ω = 0.
-    pub rigid_body: bool,
-    /// The certified bound on |λ̂ − λ|/λ; null for a rigid-body mode.
-    pub relative_accuracy_bound: Option<f64>,
-    /// φ with φᵀMφ = 1 (absent with [`Shapes::Omit`]).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub shape_mass_normalized: Vec<f64>,
+/// The `count` lowest modes of `model` (those above `above_hz` when given),
+/// spending the model: its file matrices become M and K without a copy
+/// ([`Model::take_sparse`]); the result of [`from_pencil`] for the
+/// assembled pencil.
+///
+/// # Errors
+/// See the module documentation.
+pub(super) fn from_model(
+    mut model: Model,
+    count: usize,
+    above_hz: Option<f64>,
+    shapes: Shapes,
+) -> Result<ModalResult> {
+    let (m, k) = model.take_sparse()?;
+    let mut cache = SymbolicCache::default();
+    Ok(from_pencil(&model, &m, &k, count, above_hz, shapes, &mut cache)?.into_result(&model))
 }
 
-/// `beatlab modes --sparse --json`.
-#[derive(Debug, Clone, Serialize)]
-pub struct SparseModesReport {
-    /// Model name.
-    pub model: String,
-    /// n.
-    pub degrees_of_freedom: usize,
-    /// Always `sparse-shift-invert-lanczos`.
-    pub path: &'static str,
-    /// σ, rad²/s².
-    pub shift_rad2_s2: f64,
-    /// Stored entries of M, K and the factor of K − σM.
-    pub mass_nnz: usize,
-    /// Stored entries of K.
-    pub stiffness_nnz: usize,
-    /// Stored entries of the Cholesky factor.
-    pub factor_nnz: usize,
-    /// Solves with K − σM.
-    pub iterations: usize,
-    /// Thick restarts.
-    pub restarts: usize,
-    /// Lanczos steps that reorthogonalised against the whole basis.
-    pub reorthogonalized_steps: usize,
-    /// The modes, ascending.
-    pub modes: Vec<SparseMode>,
-    /// T_b of the two lowest reported modes, s.
+/// The modes of one sparse solve, before they become a [`ModalResult`].
+pub(crate) struct PartialSpectrum {
+    /// The modes, ascending, numbered in the whole spectrum.
+    pub modes: Vec<Mode>,
+    /// T_b of the two lowest, s.
     pub beat_period_s: Option<f64>,
     /// Whether their frequencies coincide.
     pub degenerate: bool,
-    /// The checks every mode passed.
-    pub checks: SparseChecks,
+    /// How they were found.
+    pub solution: SparseSolution,
 }
 
-impl SparseModesReport {
-    /// The `count` lowest modes of `model` (those above `above_hz` when given).
-    ///
-    /// # Errors
-    /// See the module documentation.
-    pub fn new(model: &Model, count: usize, above_hz: Option<f64>, shapes: Shapes) -> Result<Self> {
-        let (m, k) = model.assemble_sparse()?;
-        let mut cache = SymbolicCache::default();
-        Self::from_pencil(model, &m, &k, count, above_hz, shapes, &mut cache)
-    }
-
-    /// [`SparseModesReport::new`], spending the model: its file matrices
-    /// become M and K without a copy ([`Model::into_sparse`]); the same
-    /// report.
-    ///
-    /// # Errors
-    /// As [`SparseModesReport::new`].
-    pub fn from_model(
-        mut model: Model,
-        count: usize,
-        above_hz: Option<f64>,
-        shapes: Shapes,
-    ) -> Result<Self> {
-        let (m, k) = model.take_sparse()?;
-        let mut cache = SymbolicCache::default();
-        Self::from_pencil(&model, &m, &k, count, above_hz, shapes, &mut cache)
-    }
-
-    /// As [`SparseModesReport::new`], for M and K already assembled (from
-    /// `model` at some parameter values), reusing `cache`'s ordering and
-    /// symbolic factorisation when the pattern is the same (a sweep).
-    ///
-    /// # Errors
-    /// Those of [`crate::sparse::lowest_modes`].
-    pub fn from_pencil(
-        model: &Model,
-        m: &SparseSym,
-        k: &SparseSym,
-        count: usize,
-        above_hz: Option<f64>,
-        shapes: Shapes,
-        cache: &mut SymbolicCache,
-    ) -> Result<Self> {
-        refuse_damping(model)?;
-        if let Some(f) = above_hz.filter(|f| !(f.is_finite() && *f >= 0.0)) {
-            return Err(NumericError::SparseModeRequest {
-                count,
-                dim: m.dim(),
-                shift: Shift::above_hz(f).value(),
-                reason: "the frequency above which to look must be finite and ≥ 0 Hz",
-            }
-            .into());
-        }
-        let (shift, r) = match above_hz {
-            Some(f) if f > 0.0 => cache.modes_above(m, k, count, Shift::above_hz(f).value())?,
-            // Every eigenvalue is ≥ 0: the modes at or above 0 Hz are the
-            // lowest ones, rigid-body modes included (K − 0·M is singular
-            // then, and the lowest path shifts below 0).
-            _ => cache.lowest(m, k, count)?,
-        };
-        let modes: Vec<SparseMode> = (0..r.eigenvalues.len())
-            .map(|i| {
-                let lambda = r.eigenvalues[i];
-                let w = lambda.max(0.0).sqrt();
-                SparseMode {
-                    index: r.modes_below_shift + i + 1,
-                    eigenvalue: lambda,
-                    omega_rad_s: w,
-                    frequency_hz: w / (2.0 * PI),
-                    period_s: (!r.rigid_body[i]).then(|| 2.0 * PI / w),
-                    rigid_body: r.rigid_body[i],
-                    relative_accuracy_bound: r.checks.relative_bounds[i],
-                    shape_mass_normalized: match shapes {
-                        Shapes::Include => r.vector(i).to_vec(),
-                        Shapes::Omit => Vec::new(),
-                    },
-                }
-            })
-            .collect();
-        let beat = (modes.len() >= 2).then(|| {
-            BeatPeriod::from_eigenvalues(
-                [modes[0].index, modes[1].index],
-                modes[0].eigenvalue,
-                modes[1].eigenvalue,
-            )
-        });
-        Ok(Self {
+impl PartialSpectrum {
+    /// The result for `model` (its name, coordinates and parameters).
+    pub(crate) fn into_result(self, model: &Model) -> ModalResult {
+        ModalResult {
             model: model.name().to_string(),
-            degrees_of_freedom: model.dof(),
-            path: "sparse-shift-invert-lanczos",
+            coordinates: model.coordinates().to_vec(),
+            parameters: model.parameters().to_vec(),
+            modes: self.modes,
+            beat_period_s: self.beat_period_s,
+            degenerate: self.degenerate,
+            solution: ModalSolution::Sparse(Box::new(self.solution)),
+        }
+    }
+}
+
+/// The `count` lowest modes of the pencil (M, K), assembled from `model` at
+/// some parameter values, reusing `cache`'s ordering and symbolic
+/// factorisation when the pattern is the same (a sweep).
+///
+/// # Errors
+/// See the module documentation.
+pub(crate) fn from_pencil(
+    model: &Model,
+    m: &SparseSym,
+    k: &SparseSym,
+    count: usize,
+    above_hz: Option<f64>,
+    shapes: Shapes,
+    cache: &mut SymbolicCache,
+) -> Result<PartialSpectrum> {
+    refuse_damping(model)?;
+    if let Some(f) = above_hz.filter(|f| !(f.is_finite() && *f >= 0.0)) {
+        return Err(NumericError::SparseModeRequest {
+            count,
+            dim: m.dim(),
+            shift: Shift::above_hz(f).value(),
+            reason: "the frequency above which to look must be finite and ≥ 0 Hz",
+        }
+        .into());
+    }
+    let (shift, r) = match above_hz {
+        Some(f) if f > 0.0 => cache.modes_above(m, k, count, Shift::above_hz(f).value())?,
+        // Every eigenvalue is ≥ 0: the modes at or above 0 Hz are the
+        // lowest ones, rigid-body modes included (K − 0·M is singular
+        // then, and the lowest path shifts below 0).
+        _ => cache.lowest(m, k, count)?,
+    };
+    let modes: Vec<Mode> = (0..r.eigenvalues.len())
+        .map(|i| {
+            let lambda = r.eigenvalues[i];
+            let w = lambda.max(0.0).sqrt();
+            Mode {
+                index: r.modes_below_shift + i + 1,
+                eigenvalue: lambda,
+                omega_rad_s: w,
+                frequency_hz: w / (2.0 * PI),
+                period_s: (!r.rigid_body[i]).then(|| 2.0 * PI / w),
+                rigid_body: r.rigid_body[i],
+                shape_unit: Vec::new(),
+                shape_mass_normalized: match shapes {
+                    Shapes::Include => r.vector(i).to_vec(),
+                    Shapes::Omit => Vec::new(),
+                },
+                amplitude_ratios: Vec::new(),
+            }
+        })
+        .collect();
+    let beat = (modes.len() >= 2).then(|| {
+        BeatPeriod::from_eigenvalues(
+            [modes[0].index, modes[1].index],
+            modes[0].eigenvalue,
+            modes[1].eigenvalue,
+        )
+    });
+    Ok(PartialSpectrum {
+        beat_period_s: beat.as_ref().and_then(|b| b.beat_period_s),
+        degenerate: beat.is_some_and(|b| b.degenerate),
+        modes,
+        solution: SparseSolution {
             shift_rad2_s2: shift.value(),
             mass_nnz: m.nnz(),
             stiffness_nnz: k.nnz(),
@@ -197,12 +155,9 @@ impl SparseModesReport {
             iterations: r.iterations,
             restarts: r.restarts,
             reorthogonalized_steps: r.reorthogonalized_steps,
-            beat_period_s: beat.as_ref().and_then(|b| b.beat_period_s),
-            degenerate: beat.is_some_and(|b| b.degenerate),
-            modes,
             checks: r.checks,
-        })
-    }
+        },
+    })
 }
 
 /// [`NumericError::SparseDamped`] for a model with any damping: the sparse

@@ -1,7 +1,8 @@
 //! Which eigensolver a request for the lowest modes runs: the sparse
 //! shift-invert Lanczos of [`crate::sparse`] or the dense solver of
-//! [`crate::modal`] (and [`crate::damping`]), one rule for `modes --sparse`,
-//! `sweep --sparse` and their library callers.
+//! [`crate::modal`] (and [`crate::damping`]), one rule for
+//! [`super::SolverChoice::PreferSparse`] (`modes --sparse`, `sweep --sparse`)
+//! and for `Auto` past the dense limit.
 //!
 //! ```text
 //! n > MAX_DENSE_DOF (5000)                          sparse (damping refused, SparseDamped)
@@ -60,8 +61,10 @@ impl DenseReason {
 pub enum Solver {
     /// Shift-invert Lanczos on a sparse factor of K − σM.
     Sparse,
-    /// The dense solver (every mode; damped modes for a damped model).
-    Dense(DenseReason),
+    /// The dense solver (every mode; damped modes for a damped model), with
+    /// the reason when the rule chose it over the sparse one that was asked
+    /// for (`None`: the dense solver as asked).
+    Dense(Option<DenseReason>),
 }
 
 impl Solver {
@@ -72,9 +75,9 @@ impl Solver {
         if n > MAX_DENSE_DOF || above_hz.is_some() {
             Self::Sparse
         } else if model.is_damped() {
-            Self::Dense(DenseReason::Damped)
+            Self::Dense(Some(DenseReason::Damped))
         } else if DENSE_COUNT_DIVISOR * count >= n {
-            Self::Dense(DenseReason::LargeCount)
+            Self::Dense(Some(DenseReason::LargeCount))
         } else {
             Self::Sparse
         }
