@@ -1,6 +1,6 @@
 //! CSV writers for bulk data: time histories and spectra
 //! ([`write_response_csv`], [`write_spectrum_csv`]), sweeps
-//! ([`write_sweep_csv`], [`write_sparse_sweep_csv`]), maps ([`MapCsv`], [`write_map_csv`]) and
+//! ([`write_sweep_csv`], dense or sparse), maps ([`MapCsv`], [`write_map_csv`]) and
 //! frequency responses ([`write_frf_csv`]).
 //!
 //! Numbers are written in the shortest form that reads back to the same f64
@@ -14,9 +14,9 @@
 //! a bounded batch of blocks at a time, and written in order: the bytes are
 //! identical to a sequential writer's, and memory stays bounded.
 
+use crate::facade::SweepResult;
 use crate::response::{EnergyHistory, Trajectory};
 use crate::spectrum::AmplitudeSpectrum;
-use crate::study::{SparseSweep, Sweep};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -212,9 +212,10 @@ pub fn write_spectrum_csv(
 
 /// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` —
 /// one row per swept value (`beat_period_s` is `inf` where it is infinite
-/// or undefined).
-pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
-    let n = s.points.first().map_or(0, |p| p.modes.len());
+/// or undefined), with every mode of a dense sweep or the `count` lowest of
+/// a sparse one ([`SweepResult::modes_per_point`]).
+pub fn write_sweep_csv(w: &mut dyn Write, s: &SweepResult) -> io::Result<()> {
+    let n = s.modes_per_point();
     let mut head = sweep_head(&s.parameter, n);
     // Damped models: ζ and f_d of the n numbered damped modes (nan where a
     // non-classical pair has split into real poles, which `real_poles`
@@ -250,20 +251,6 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &Sweep) -> io::Result<()> {
             line.push_str(buf.format(d.damped_beat_period_s.unwrap_or(f64::INFINITY)));
             let _ = write!(line, ",{}", d.real_poles_per_s.len());
         }
-        writeln!(w, "{line}")?;
-    }
-    Ok(())
-}
-
-/// The columns of [`write_sweep_csv`] for a sweep of the sparse path:
-/// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` with
-/// the `count` lowest modes.
-pub fn write_sparse_sweep_csv(w: &mut dyn Write, s: &SparseSweep) -> io::Result<()> {
-    writeln!(w, "{}", sweep_head(&s.parameter, s.count))?;
-    let mut buf = zmij::Buffer::new();
-    for p in &s.points {
-        let modes = p.modes.iter().map(|m| (m.omega_rad_s, m.frequency_hz));
-        let line = sweep_row(&mut buf, p.value, modes, p.beat_period_s, p.degenerate);
         writeln!(w, "{line}")?;
     }
     Ok(())
