@@ -10,7 +10,7 @@ use crate::convert::{mode_number, names, natural, number, out_of_range, quantity
 use crate::recipe::Source;
 use crate::results::{Frf, Modes, Simulation, Sweep};
 use crate::{bad, error};
-use beatlab::model::{Model, MAX_DENSE_DOF};
+use beatlab::model::Model;
 use beatlab::study::ParamRange;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
@@ -60,10 +60,6 @@ impl PyModel {
         let n = self.model.dof();
         natural(k, "mode")?
             .ok_or_else(|| out_of_range("mode", k, format!("the model has modes 1 to {n}")))
-    }
-
-    fn sparse_path(&self, sparse: Option<bool>) -> bool {
-        sparse.unwrap_or(self.model.dof() > MAX_DENSE_DOF)
     }
 }
 

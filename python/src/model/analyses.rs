@@ -1,5 +1,6 @@
 //! The analyses of `beatlab.Model` that choose a path: `modes` and `sweep`
-//! (dense, or sparse past 5000 coordinates or with `sparse=True`) and `map`
+//! (the facade's `Study::modes` and `Study::sweep`: dense, or sparse past
+//! 5000 coordinates or with `sparse=True`) and `map`
 //! (a NumPy array written in place, whole or by row blocks). The
 //! `#[pymethods]` in the parent module keep the Python signatures and
 //! docstrings and call these; each checks its arguments, releases the GIL
@@ -16,11 +17,22 @@ use super::PyModel;
 use crate::convert::{natural, out_of_range};
 use crate::results::{Modes, Sweep};
 use crate::{bad, error};
+use beatlab::facade::{ModesOptions, Shapes, Solver, SolverChoice, Study, SweepOptions};
 use beatlab::study::{BeatMap, Quantity};
 use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 
 impl PyModel {
+    /// `sparse=`: None chooses by size, True the sparse solver whatever the
+    /// count, False the dense one.
+    fn solver(sparse: Option<bool>) -> SolverChoice {
+        match sparse {
+            None => SolverChoice::Auto,
+            Some(true) => SolverChoice::Sparse,
+            Some(false) => SolverChoice::Dense,
+        }
+    }
+
     /// `Model.modes` (its docstring is the parent's).
     pub(super) fn run_modes(
         &self,
@@ -30,44 +42,46 @@ impl PyModel {
         sparse: Option<bool>,
         above_hz: Option<f64>,
     ) -> PyResult<Modes> {
-        let keep = if shapes {
-            beatlab::report::Shapes::Include
-        } else {
-            beatlab::report::Shapes::Omit
+        let options = ModesOptions {
+            count,
+            above_hz,
+            shapes: if shapes { Shapes::Include } else { Shapes::Omit },
+            solver: Self::solver(sparse),
         };
         let n = self.model.dof();
-        let model = self.model.clone();
-        if self.sparse_path(sparse) {
-            let Some(count) = count else {
-                return Err(bad(format!(
-                    "count is required on the sparse path (model {} has {n} coordinates)",
-                    model.name()
-                )));
-            };
-            if let Some(f) = above_hz {
-                if !(f.is_finite() && f >= 0.0) {
-                    return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
+        let study = Study::from_shared(self.model.clone());
+        let solver = study.modes_solver(&options);
+        let work = move || study.modes(&options);
+        let r = match solver {
+            Solver::Sparse => {
+                if count.is_none() {
+                    return Err(bad(format!(
+                        "count is required on the sparse path (model {} has {n} coordinates)",
+                        self.model.name()
+                    )));
+                }
+                if let Some(f) = above_hz {
+                    if !(f.is_finite() && f >= 0.0) {
+                        return Err(bad(format!("above_hz = {f}: a frequency ≥ 0 Hz")));
+                    }
+                }
+                crate::interrupt::run(py, work)?
+            }
+            Solver::Dense(_) => {
+                if above_hz.is_some() {
+                    return Err(bad(
+                        "above_hz selects modes on the sparse path: add sparse=True",
+                    ));
+                }
+                if n <= crate::interrupt::BRIEF_DENSE_DOF {
+                    py.detach(work)
+                } else {
+                    crate::interrupt::run(py, work)?
                 }
             }
-            let r = crate::interrupt::run(py, move || {
-                beatlab::report_sparse::SparseModesReport::new(&model, count, above_hz, keep)
-            })?
-            .map_err(error)?;
-            return Modes::sparse(py, r);
-        }
-        if above_hz.is_some() {
-            return Err(bad(
-                "above_hz selects modes on the sparse path: add sparse=True",
-            ));
-        }
-        let work = move || beatlab::report::ModesReport::new(&model).map(|r| r.select(count, keep));
-        let r = if n <= crate::interrupt::BRIEF_DENSE_DOF {
-            py.detach(work)
-        } else {
-            crate::interrupt::run(py, work)?
         }
         .map_err(error)?;
-        Modes::dense(py, r)
+        Modes::new(py, r)
     }
 
     /// `Model.sweep`.
@@ -80,25 +94,23 @@ impl PyModel {
         sparse: Option<bool>,
     ) -> PyResult<Sweep> {
         let range = self.range(name, values)?;
-        let model = self.model.clone();
-        if self.sparse_path(sparse) {
-            let Some(count) = count else {
-                return Err(bad("count is required on the sparse path"));
-            };
-            let s = crate::interrupt::run(py, move || {
-                beatlab::study::SparseSweep::run(&model, &range, count)
-            })?
-            .map_err(error)?;
-            return Sweep::sparse(py, s);
+        let options = SweepOptions {
+            count,
+            solver: Self::solver(sparse),
+        };
+        let study = Study::from_shared(self.model.clone());
+        match (study.sweep_solver(&options), count) {
+            (Solver::Sparse, None) => return Err(bad("count is required on the sparse path")),
+            (Solver::Dense(_), Some(_)) => {
+                return Err(bad(
+                    "count chooses how many modes the sparse path follows: add sparse=True",
+                ))
+            }
+            _ => {}
         }
-        if count.is_some() {
-            return Err(bad(
-                "count chooses how many modes the sparse path follows: add sparse=True",
-            ));
-        }
-        let s = crate::interrupt::run(py, move || beatlab::study::Sweep::run(&model, &range))?
+        let s = crate::interrupt::run(py, move || study.sweep(&range, &options))?
             .map_err(error)?;
-        Sweep::dense(py, s)
+        Sweep::new(py, s)
     }
 
     /// `Model.map`: NumPy allocates the array, Rust fills it.

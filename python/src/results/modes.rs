@@ -1,7 +1,9 @@
-//! `Modes`: the result of `Model.modes` (dense or sparse path).
+//! `Modes`: the result of `Model.modes`, wrapping the facade's one
+//! `ModalResult` (dense or sparse solver).
 
 use super::{frozen, html_table, num};
 use crate::convert::{from_json, json, out1, out2};
+use beatlab::facade::{ModalResult, Mode};
 use pyo3::prelude::*;
 
 /// `beatlab modes`: natural frequencies and mass-normalised shapes.
@@ -29,14 +31,8 @@ pub struct Modes {
     /// "dense" or "sparse".
     #[pyo3(get)]
     path: &'static str,
-    report: Report,
-    model: String,
-}
-
-/// The library's report, serialised only when `to_dict` asks.
-enum Report {
-    Dense(Box<beatlab::report::ModesReport>),
-    Sparse(Box<beatlab::report_sparse::SparseModesReport>),
+    /// The library's result, serialised only when `to_dict` asks.
+    result: Box<ModalResult>,
 }
 
 /// The shapes as one n × count array (column j = mode j), or None when
@@ -60,24 +56,17 @@ fn shape_matrix<'a>(
 }
 
 impl Modes {
-    pub fn dense(py: Python<'_>, r: beatlab::report::ModesReport) -> PyResult<Self> {
-        let n = r.coordinates.len();
-        let count = r.modes.len();
-        let eig: Vec<f64> = r.modes.iter().map(|m| m.eigenvalue).collect();
-        let omega: Vec<f64> = r.modes.iter().map(|m| m.omega_rad_s).collect();
-        let f: Vec<f64> = r.modes.iter().map(|m| m.frequency_hz).collect();
-        let shapes = if r.modes.iter().all(|m| m.shape_mass_normalized.len() == n) {
-            let mut s = vec![0.0; n * count];
-            for (j, m) in r.modes.iter().enumerate() {
-                for i in 0..n {
-                    s[i * count + j] = m.shape_mass_normalized[i];
-                }
-            }
-            frozen(out2(py, s, n, count)?)?
-        } else {
-            py.None()
-        };
-        let zeta = match &r.damped {
+    /// Wraps the facade's result, dense or sparse.
+    pub fn new(py: Python<'_>, r: ModalResult) -> PyResult<Self> {
+        let columns = r.modes.iter().map(|m| m.shape_mass_normalized.as_slice());
+        let shapes = shape_matrix(py, r.degrees_of_freedom(), columns)?;
+        let col = |f: fn(&Mode) -> f64| -> Vec<f64> { r.modes.iter().map(f).collect() };
+        let (eig, omega, f) = (
+            col(|m| m.eigenvalue),
+            col(|m| m.omega_rad_s),
+            col(|m| m.frequency_hz),
+        );
+        let zeta = match r.dense().and_then(|d| d.damped.as_ref()) {
             Some(d) => {
                 let z: Vec<f64> = d
                     .numbered()
@@ -94,33 +83,8 @@ impl Modes {
             shapes,
             beat_period: r.beat_period_s.unwrap_or(f64::INFINITY),
             damping_ratio: zeta,
-            path: "dense",
-            model: r.model.clone(),
-            report: Report::Dense(Box::new(r)),
-        })
-    }
-
-    pub fn sparse(py: Python<'_>, r: beatlab::report_sparse::SparseModesReport) -> PyResult<Self> {
-        let columns = r.modes.iter().map(|m| m.shape_mass_normalized.as_slice());
-        let shapes = shape_matrix(py, r.degrees_of_freedom, columns)?;
-        let col = |f: fn(&beatlab::report_sparse::SparseMode) -> f64| -> Vec<f64> {
-            r.modes.iter().map(f).collect()
-        };
-        let (eig, omega, f) = (
-            col(|m| m.eigenvalue),
-            col(|m| m.omega_rad_s),
-            col(|m| m.frequency_hz),
-        );
-        Ok(Self {
-            eigenvalues: frozen(out1(py, eig))?,
-            omega: frozen(out1(py, omega))?,
-            frequency_hz: frozen(out1(py, f))?,
-            shapes,
-            beat_period: r.beat_period_s.unwrap_or(f64::INFINITY),
-            damping_ratio: py.None(),
-            path: "sparse",
-            model: r.model.clone(),
-            report: Report::Sparse(Box::new(r)),
+            path: r.path(),
+            result: Box::new(r),
         })
     }
 
@@ -144,11 +108,7 @@ impl Modes {
 impl Modes {
     /// The report as a dict: exactly ``beatlab modes --json``.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = match &self.report {
-            Report::Dense(r) => json(r)?,
-            Report::Sparse(r) => json(r)?,
-        };
-        from_json(py, &text)
+        from_json(py, &json(&*self.result)?)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
@@ -156,7 +116,7 @@ impl Modes {
         let shown: Vec<String> = f.iter().take(6).map(|x| num(*x)).collect();
         Ok(format!(
             "<beatlab.Modes of {:?} ({}): f = [{}{}] Hz, T_b = {} s>",
-            self.model,
+            self.result.model,
             self.path,
             shown.join(", "),
             if f.len() > 6 { ", …" } else { "" },
@@ -171,7 +131,7 @@ impl Modes {
         }
         let title = format!(
             "modes of {} — T<sub>b</sub> = {} s",
-            self.model, self.beat_period
+            self.result.model, self.beat_period
         );
         Ok(html_table(&title, &head, &self.rows(py)?))
     }

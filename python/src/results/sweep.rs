@@ -1,7 +1,9 @@
-//! `Sweep`: the result of `Model.sweep` (dense or sparse path).
+//! `Sweep`: the result of `Model.sweep`, wrapping the facade's one
+//! `SweepResult` (dense or sparse solver).
 
 use super::{frozen, html_table, num};
 use crate::convert::{from_json, json, out1, out2};
+use beatlab::facade::{SweepResult, SweepSolution};
 use pyo3::prelude::*;
 
 /// `beatlab sweep`: the modes along one parameter.
@@ -29,7 +31,7 @@ pub struct Sweep {
     text: String,
 }
 
-/// The columns a sweep result is made of (dense or sparse path).
+/// The columns a sweep result is made of.
 struct SweepColumns<'a> {
     parameter: &'a str,
     model: &'a str,
@@ -75,7 +77,8 @@ impl Sweep {
         })
     }
 
-    pub fn dense(py: Python<'_>, s: beatlab::study::Sweep) -> PyResult<Self> {
+    /// Wraps the facade's result, dense or sparse.
+    pub fn new(py: Python<'_>, s: SweepResult) -> PyResult<Self> {
         let json = json(&s)?;
         let omegas = s
             .points
@@ -84,7 +87,8 @@ impl Sweep {
             .collect();
         let beat = s.points.iter().map(|p| p.beat_period_s).collect();
         let n = s.points.first().map_or(0, |p| p.modes.len());
-        let zeta = s.points.iter().all(|p| p.damped.is_some()).then(|| {
+        let dense = matches!(s.solution, SweepSolution::Dense { .. });
+        let zeta = (dense && s.points.iter().all(|p| p.damped.is_some())).then(|| {
             s.points
                 .iter()
                 .map(|p| {
@@ -110,28 +114,6 @@ impl Sweep {
                 omegas,
                 beat,
                 zeta,
-                json,
-            },
-        )
-    }
-
-    pub fn sparse(py: Python<'_>, s: beatlab::study::SparseSweep) -> PyResult<Self> {
-        let json = json(&s)?;
-        let omegas = s
-            .points
-            .iter()
-            .map(|p| p.modes.iter().map(|m| m.omega_rad_s).collect())
-            .collect();
-        let beat = s.points.iter().map(|p| p.beat_period_s).collect();
-        Self::build(
-            py,
-            SweepColumns {
-                parameter: &s.parameter,
-                model: &s.model,
-                values: s.values.clone(),
-                omegas,
-                beat,
-                zeta: None,
                 json,
             },
         )

@@ -101,6 +101,11 @@ impl Study {
         Ok(s)
     }
 
+    /// A study of a model a front end already shares (as Python does).
+    pub fn from_shared(model: Arc<Model>) -> Self {
+        Self { model }
+    }
+
     /// The model, with the overrides applied.
     pub fn model(&self) -> &Model {
         &self.model
