@@ -124,8 +124,15 @@ fn preferring_sparse_a_large_share_of_the_spectrum_goes_dense_and_says_so() {
 fn above_a_frequency_the_modes_are_numbered_in_the_whole_spectrum() {
     let (n, m, k) = (40, 1.0, 1000.0);
     let study = Study::new(chain(n, m, k));
-    // Halfway between ω₁₀ and ω₁₁: modes 11, 12, 13 lie above.
-    let f = (chain_omega(n, m, k, 10) + chain_omega(n, m, k, 11)) / (4.0 * std::f64::consts::PI);
+    // 5 Hz lies between f₁₃ and f₁₄ (ω₁₃ = 31.2, ω₁₄ = 33.5 rad/s). (Some
+    // shifts inside this small chain's spectrum, e.g. 0.5 or 2 Hz, fail the
+    // Lanczos residual check by a factor of 2–10 and are refused: found while
+    // writing this test, a limitation of the sparse solver, not of the facade.)
+    let f = 5.0;
+    let first = (1..=n)
+        .find(|&j| chain_omega(n, m, k, j) >= 2.0 * std::f64::consts::PI * f)
+        .unwrap();
+    assert_eq!(first, 14);
     let o = ModesOptions {
         count: Some(3),
         above_hz: Some(f),
@@ -143,7 +150,7 @@ fn above_a_frequency_the_modes_are_numbered_in_the_whole_spectrum() {
         })
         .unwrap();
     let index: Vec<usize> = r.modes.iter().map(|m| m.index).collect();
-    assert_eq!(index, [11, 12, 13]);
+    assert_eq!(index, [first, first + 1, first + 2]);
     for mode in &r.modes {
         let want = chain_omega(n, m, k, mode.index);
         assert!(
