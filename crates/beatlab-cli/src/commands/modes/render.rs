@@ -1,7 +1,6 @@
-//! The text of `beatlab modes`: [`dense`] (the paper's derivation for any
-//! model: parameters, energies, M and K, the characteristic equation for
-//! n = 2, modes, shapes, beats, damped modes, self-checks) and [`sparse`]
-//! (the partial spectrum of a sparse solve, its shift and work).
+//! The text of `beatlab modes`: [`dense`] (the paper's derivation for any model:
+//! parameters, energies, M, K, Eq. 11 for n = 2, modes, shapes, beats, damped
+//! modes, self-checks) and [`sparse`] (a partial spectrum, its shift and work).
 
 use crate::format::{g, opt, vec};
 use beatlab::facade::{DampedAnalysis, DenseSolution, Matrix, ModalResult, Model, SparseSolution};
