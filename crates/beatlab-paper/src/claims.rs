@@ -7,8 +7,8 @@
 
 use crate::study::PaperStudy;
 use crate::verdict::{claim, Claim, Verdict};
+use beatlab::facade::SweepResult as Sweep;
 use beatlab::modal::ModalAnalysis;
-use beatlab::study::Sweep;
 use beatlab::Result;
 
 mod response;

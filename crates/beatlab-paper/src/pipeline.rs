@@ -6,14 +6,15 @@
 use crate::claims::evaluate;
 use crate::numbers::paper_numbers;
 use crate::study::{PaperOptions, PaperStudy};
+use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::SweepResult as Sweep;
 use beatlab::integrate::{Method, Rk45Options};
 use beatlab::modal::ModalAnalysis;
 use beatlab::model::Model;
-use beatlab::report::ModesReport;
 use beatlab::response::TimeGrid;
 use beatlab::simulation::{pure_mode_start, Simulation, SimulationSpec};
 use beatlab::spectrum::Window;
-use beatlab::study::{BeatMap, MapData, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapData, ParamRange, Quantity, Spacing};
 use beatlab::Result;
 use rayon::prelude::*;
 impl PaperStudy {
@@ -67,9 +68,10 @@ impl PaperStudy {
                     .map(|s| s.summary)
             })
             .collect::<Result<Vec<_>>>()?;
+        let swept = beatlab::Study::new(model.clone());
         let sweep = |name: &str, lo: f64, hi: f64| -> Result<Sweep> {
             let range = ParamRange::new(&model, name, Spacing::Log, lo, hi, opts.sweep_points)?;
-            Sweep::run(&model, &range)
+            swept.sweep(&range, &Default::default())
         };
         // SI ends: c3 in N/m, masses in kg, R in m (the units the model writes).
         let mut sweeps = [

@@ -11,10 +11,11 @@
 
 use crate::numbers::PaperNumber;
 use crate::verdict::Claim;
+use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::SweepResult as Sweep;
 use beatlab::model::{Model, System};
-use beatlab::report::ModesReport;
 use beatlab::simulation::{Simulation, SimulationSummary};
-use beatlab::study::{MapData, MapSummary, Sweep};
+use beatlab::study::{MapData, MapSummary};
 use serde::Serialize;
 
 /// Settings of the study.

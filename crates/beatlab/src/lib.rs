@@ -33,8 +33,6 @@ pub mod loads;
 pub mod modal;
 pub mod model;
 pub mod npy;
-pub mod report;
-pub mod report_sparse;
 pub mod response;
 pub mod rules;
 mod simd;

@@ -7,9 +7,17 @@ mod common;
 use super::map::map_column;
 use super::{write_map_csv, write_sweep_csv, MapCsv};
 use beatlab::model::Model;
-use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing, Sweep};
+use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
 use common::*;
 use std::f64::consts::PI;
+
+/// The sweep of `range` over `model` by the facade (the dense solver).
+fn sweep_of(
+    model: &beatlab::model::Model,
+    range: &beatlab::facade::ParamRange,
+) -> beatlab::Result<beatlab::facade::SweepResult> {
+    beatlab::Study::new(model.clone()).sweep(range, &Default::default())
+}
 
 /// Reads a CSV number as written (`inf` for +∞).
 fn number(s: &str) -> f64 {
@@ -25,7 +33,7 @@ fn pendulums() -> Model {
 fn sweep_csv_has_one_exact_line_per_value() {
     let model = pendulums();
     let range = ParamRange::parse("k=0:30:4", Spacing::Linear, &model).unwrap();
-    let sweep = Sweep::run(&model, &range).unwrap();
+    let sweep = sweep_of(&model, &range).unwrap();
     let mut out = Vec::new();
     write_sweep_csv(&mut out, &sweep).unwrap();
     let text = String::from_utf8(out).unwrap();
@@ -135,7 +143,9 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
     // pairs, some one pair and two real poles.
     let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
     let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
-    let sweep = Sweep::run(&qc, &range).unwrap();
+    let sweep = beatlab::Study::new(qc.clone())
+        .sweep(&range, &Default::default())
+        .unwrap();
     // The CSV has the same columns whatever the point: ζ1, ζ2, f_d1, f_d2, real_poles.
     let mut csv = Vec::new();
     write_sweep_csv(&mut csv, &sweep).unwrap();

@@ -39,7 +39,7 @@
 //! ```
 
 use crate::error::Result;
-use crate::model::Model;
+pub use crate::model::Model;
 use std::sync::Arc;
 
 mod frf;
@@ -99,6 +99,11 @@ impl Study {
         let mut s = self.clone();
         s.set(text)?;
         Ok(s)
+    }
+
+    /// A study of a model a front end already shares (as Python does).
+    pub fn from_shared(model: Arc<Model>) -> Self {
+        Self { model }
     }
 
     /// The model, with the overrides applied.
