@@ -172,7 +172,7 @@ pub fn write_frf_csv(
     w: &mut dyn Write,
     outputs: &[String],
     freqs_hz: &[f64],
-    values: &[Vec<faer::c64>],
+    values: &[Vec<crate::facade::Complex>],
 ) -> io::Result<()> {
     let mut header = vec!["f_hz".to_string()];
     for o in outputs {

@@ -19,8 +19,8 @@
 pub mod damping;
 pub mod error;
 pub mod export;
-pub mod facade;
 pub mod expr;
+pub mod facade;
 pub mod frf;
 pub mod integrate;
 pub mod interrupt;

@@ -3,6 +3,7 @@
 //! - [`ModelError`] (`model.rs`): model files and the values given with them;
 //! - [`NumericError`] (`numeric.rs`): matrices, solvers, self-checks;
 //! - [`StudyError`] (`study.rs`): ranges, sweeps and maps;
+//! - [`OptionError`] (`option.rs`): an analysis' options (the facade's);
 //! - I/O: [`Error::Io`], the file and the operating system's error as its
 //!   source; [`Error::InFile`], any error in a model file with the file;
 //!   and [`Error::AtPoint`], any error with the point of a sweep or map
@@ -19,6 +20,7 @@ mod matrix_file;
 mod model;
 mod number;
 mod numeric;
+mod option;
 mod study;
 
 pub use matrix_file::MatrixFileError;
@@ -26,6 +28,7 @@ pub use model::ModelError;
 pub use number::{fmt_value, Shown};
 pub(crate) use numeric::MASS_MATRIX;
 pub use numeric::{EigenFailure, NumericError};
+pub use option::OptionError;
 pub use study::StudyError;
 
 use std::fmt;
@@ -84,6 +87,9 @@ pub enum Error {
     /// The set-up of a sweep or map.
     #[error(transparent)]
     Study(#[from] StudyError),
+    /// An analysis' options ([`crate::facade`]).
+    #[error(transparent)]
+    Options(#[from] OptionError),
     /// A matrix file (Matrix Market or `.npy`) that cannot be read.
     #[error(transparent)]
     MatrixFile(#[from] MatrixFileError),
@@ -136,10 +142,12 @@ impl Error {
     }
 
     /// The innermost error of the library's own layers (through
-    /// [`Error::AtPoint`] and [`Error::InFile`]).
+    /// [`Error::AtPoint`], [`Error::InFile`] and [`OptionError::Invalid`]).
     pub fn root(&self) -> &Error {
         match self {
-            Error::AtPoint { cause, .. } | Error::InFile { cause, .. } => cause.root(),
+            Error::AtPoint { cause, .. }
+            | Error::InFile { cause, .. }
+            | Error::Options(OptionError::Invalid { cause, .. }) => cause.root(),
             other => other,
         }
     }

@@ -39,7 +39,7 @@
 //! ```
 
 use crate::error::Result;
-use crate::model::Model;
+pub use crate::model::Model;
 use std::sync::Arc;
 
 mod frf;

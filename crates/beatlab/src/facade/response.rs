@@ -1,1 +1,249 @@
-//! (being written: see facade/mod.rs)
+//! [`Study::simulate`]: the time response — free (exact modal
+//! superposition or integrated), damped, forced by forces on coordinates,
+//! base-excited, or of the full nonlinear equations — with energies,
+//! spectra, matched peaks, the Nyquist check and, for damped or forced runs,
+//! the power balance E(t) − E(0) = W_in − ∫q̇ᵀCq̇ dt ([`crate::simulation`]).
+//!
+//! The rules of composition live here once:
+//! - the method defaults to `exact` for a free linear run and to `rk45`
+//!   with loads or the nonlinear equations ([`SimulateOptions::chosen_method`]);
+//! - forces and base motions apply to the linear equations of motion: a
+//!   nonlinear run is a free vibration ([`OptionError::LoadsOnNonlinear`]);
+//! - the linear run is damped (with the loads) when the model is damped or
+//!   loaded, else the undamped modal run.
+//!
+//! Units: x₀ m (or rad), v₀ m/s (or rad/s), duration and Δt s, forces N
+//! (N·m), base motions m (rad), energies J.
+//!
+//! # Errors
+//! The model's assembly and modal errors as they are; a bad duration or
+//! Δt, mode, tolerance, load text or initial condition as
+//! [`OptionError::Invalid`] (`option` = `grid`, `mode`, `tolerances`,
+//! `loads`, `run`: the cause names the field and value); the damping's
+//! errors as they are; the refused combinations as the other
+//! [`OptionError`] variants, checked in this order: exact with loads,
+//! nonlinear without rk45, tolerances, max_steps = 0, rk45-only options with
+//! another method, loads with the nonlinear equations.
+
+use super::{Model, Study};
+use crate::damping::Damping;
+use crate::error::{OptionError, Result};
+use crate::integrate::{Method, Rk45Options, StepControl};
+use crate::loads::Loads;
+use crate::modal::ModalAnalysis;
+use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
+use std::sync::Arc;
+
+pub use crate::integrate::{Progress, DEFAULT_MAX_STEPS};
+pub use crate::response::TimeGrid;
+pub use crate::simulation::{LineKind, Simulation as SimulationResult, SimulationSummary};
+pub use crate::spectrum::nyquist::NyquistCheck;
+pub use crate::spectrum::Window;
+pub use crate::units::{parse_quantity, Dimension};
+
+/// A time-integration method, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// Exact modal superposition (free linear runs only).
+    Exact,
+    /// Dormand–Prince 5(4) with adaptive steps.
+    Rk45,
+    /// Velocity Verlet with the step Δt of the grid.
+    Verlet,
+    /// Newmark average acceleration with the step Δt of the grid.
+    Newmark,
+}
+
+impl Integrator {
+    /// Every method, in the order of the documentation.
+    pub const ALL: [Integrator; 4] = [Self::Exact, Self::Rk45, Self::Verlet, Self::Newmark];
+
+    /// The method's name (`exact`, `rk45`, `verlet`, `newmark`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Rk45 => "rk45",
+            Self::Verlet => "verlet",
+            Self::Newmark => "newmark",
+        }
+    }
+}
+
+/// What [`Study::simulate`] runs. Every field but `x0` has a default
+/// ([`SimulateOptions::new`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulateOptions {
+    /// Initial displacement x₀, one per coordinate, m or rad. No default.
+    pub x0: Vec<f64>,
+    /// Initial velocity v₀, m/s or rad/s; default `None`: zero.
+    pub v0: Option<Vec<f64>>,
+    /// Start in mode k alone (1-based; x₀ along its shape with the largest
+    /// |x₀ᵢ| as amplitude, v₀ = 0: [`pure_mode_start`]); default `None`.
+    pub mode: Option<usize>,
+    /// Duration T, s; default 10.
+    pub duration_s: f64,
+    /// Sample step Δt, s; default 1e-3.
+    pub dt_s: f64,
+    /// The method; default `None`: [`SimulateOptions::chosen_method`].
+    pub method: Option<Integrator>,
+    /// rk45's relative tolerance; default `None`: 1e-10.
+    pub rtol: Option<f64>,
+    /// rk45's absolute tolerance (units of x and v); default `None`: 1e-13.
+    pub atol: Option<f64>,
+    /// rk45's step budget; default `None`: [`DEFAULT_MAX_STEPS`].
+    pub max_steps: Option<usize>,
+    /// Forces `COORD=EXPR` (N or N·m, expressions of t and the
+    /// parameters); default none.
+    pub forces: Vec<String>,
+    /// Base motions `INPUT=EXPR` (m or rad); default none.
+    pub bases: Vec<String>,
+    /// Integrate the full nonlinear equations of an energies model about
+    /// its equilibrium; default `false`.
+    pub nonlinear: bool,
+    /// The spectra's window; default [`Window::Hann`].
+    pub window: Window,
+    /// Where rk45 reports the fraction of the duration done; default none.
+    pub progress: Option<Progress>,
+}
+
+impl SimulateOptions {
+    /// The defaults, starting from `x0`.
+    pub fn new(x0: Vec<f64>) -> Self {
+        Self {
+            x0,
+            v0: None,
+            mode: None,
+            duration_s: 10.0,
+            dt_s: 1e-3,
+            method: None,
+            rtol: None,
+            atol: None,
+            max_steps: None,
+            forces: Vec::new(),
+            bases: Vec::new(),
+            nonlinear: false,
+            window: Window::Hann,
+            progress: None,
+        }
+    }
+
+    /// Whether forces or base motions are given.
+    pub fn loaded(&self) -> bool {
+        !self.forces.is_empty() || !self.bases.is_empty()
+    }
+
+    /// The method that runs: `method` if given, else rk45 for the
+    /// nonlinear equations or with loads, else exact.
+    pub fn chosen_method(&self) -> Integrator {
+        self.method.unwrap_or(if self.nonlinear || self.loaded() {
+            Integrator::Rk45
+        } else {
+            Integrator::Exact
+        })
+    }
+
+    /// The integration method with its options, checked (module docs).
+    fn method_spec(&self) -> Result<Method> {
+        let chosen = self.chosen_method();
+        let rk45 = chosen == Integrator::Rk45;
+        if self.loaded() && chosen == Integrator::Exact {
+            return Err(OptionError::ExactWithLoads.into());
+        }
+        if self.nonlinear && !rk45 {
+            return Err(OptionError::NonlinearNeedsRk45 {
+                method: chosen.name(),
+            }
+            .into());
+        }
+        let method = match chosen {
+            Integrator::Exact => Method::Exact,
+            Integrator::Verlet => Method::Verlet,
+            Integrator::Newmark => Method::Newmark,
+            Integrator::Rk45 => {
+                let defaults = Rk45Options::default();
+                let StepControl::Adaptive { rtol, atol } = defaults.control else {
+                    unreachable!("the default is adaptive")
+                };
+                let control =
+                    StepControl::adaptive(self.rtol.unwrap_or(rtol), self.atol.unwrap_or(atol))
+                        .map_err(OptionError::invalid("tolerances"))?;
+                let max_steps = match self.max_steps {
+                    Some(0) => return Err(OptionError::ZeroMaxSteps.into()),
+                    Some(n) => n,
+                    None => DEFAULT_MAX_STEPS,
+                };
+                Method::Rk45(Rk45Options {
+                    control,
+                    max_steps,
+                    progress: self.progress,
+                })
+            }
+        };
+        if !rk45 && (self.rtol.is_some() || self.atol.is_some()) {
+            return Err(OptionError::TolerancesNeedRk45 {
+                method: chosen.name(),
+            }
+            .into());
+        }
+        if !rk45 && self.max_steps.is_some() {
+            return Err(OptionError::MaxStepsNeedRk45 {
+                method: chosen.name(),
+            }
+            .into());
+        }
+        Ok(method)
+    }
+}
+
+impl From<Arc<Model>> for Study {
+    /// A study of a shared model (a front end that keeps the model, as
+    /// Python does, runs analyses without copying it).
+    fn from(model: Arc<Model>) -> Self {
+        Self { model }
+    }
+}
+
+impl Study {
+    /// The run `options` asks for (module docs).
+    ///
+    /// # Errors
+    /// See the module documentation.
+    pub fn simulate(&self, options: &SimulateOptions) -> Result<SimulationResult> {
+        let model = self.model();
+        let system = model.assemble()?;
+        let modal = ModalAnalysis::new(&system)?;
+        let n = system.dof();
+        let grid = TimeGrid::new(options.duration_s, options.dt_s, n)
+            .map_err(OptionError::invalid("grid"))?;
+        let mut x0 = options.x0.clone();
+        let mut v0 = options.v0.clone().unwrap_or_else(|| vec![0.0; n]);
+        if let Some(k) = options.mode {
+            (x0, v0) = pure_mode_start(&modal, k, &x0).map_err(OptionError::invalid("mode"))?;
+        }
+        let method = options.method_spec()?;
+        let loaded = options.loaded();
+        if options.nonlinear && loaded {
+            return Err(OptionError::LoadsOnNonlinear.into());
+        }
+        let spec = SimulationSpec {
+            x0,
+            v0,
+            grid,
+            method,
+            window: options.window,
+        };
+        let run = OptionError::invalid("run");
+        if options.nonlinear {
+            return Simulation::run_nonlinear(model, &system, &modal, &spec).map_err(run);
+        }
+        if model.is_damped() || loaded {
+            let damping = Damping::new(model, &system, &modal)?;
+            let loads = Loads::new(model, &damping, &options.forces, &options.bases)
+                .map_err(OptionError::invalid("loads"))?;
+            Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
+                .map_err(run)
+        } else {
+            Simulation::run(model.name(), &system, &modal, &spec).map_err(run)
+        }
+    }
+}
