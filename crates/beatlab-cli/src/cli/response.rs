@@ -18,18 +18,6 @@ pub enum MethodArg {
     Rk45,
 }
 
-impl MethodArg {
-    /// The name as written on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Exact => "exact",
-            Self::Verlet => "verlet",
-            Self::Newmark => "newmark",
-            Self::Rk45 => "rk45",
-        }
-    }
-}
-
 /// Spectral windows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum WindowArg {

@@ -1,26 +1,16 @@
 //! `beatlab frf`: frequency response functions of a damped, excited model.
 
-use super::{flagged, load_model};
+use super::{flagged, load_study};
 use crate::cli::{FrfArgs, FrfKindArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Context, Result};
-use beatlab::damping::Damping;
+use beatlab::error::OptionError;
 use beatlab::export::write_frf_csv;
-use beatlab::frf::{frequency_grid, Excitation, Frf, FrfKind, FrfNames, FrfSummary};
-use beatlab::modal::ModalAnalysis;
-use beatlab::study::Spacing;
-use beatlab::units::{parse_quantity, Dimension};
+use beatlab::facade::{
+    parse_quantity, Dimension, Frequencies, FrfKind, FrfOptions, FrfPath, FrfResult, Spacing,
+};
 use std::io::Write;
-
-/// An FRF computed for the command line: the outputs' names, the grid, H
-/// per output and the summary.
-pub struct Computed {
-    pub names: Vec<String>,
-    pub freqs: Vec<f64>,
-    pub values: Vec<Vec<beatlab::frf::c64>>,
-    pub summary: FrfSummary,
-}
 
 /// What `frf` and `plot frf`/`plot nyquist` share.
 pub struct Request<'a> {
@@ -32,45 +22,30 @@ pub struct Request<'a> {
     pub kind: FrfKindArg,
 }
 
-/// Loads the model and computes H (arguments checked first).
-pub fn compute(r: &Request<'_>) -> Result<Computed> {
-    let model = load_model(r.model)?;
-    let system = model.assemble()?;
-    let modal = ModalAnalysis::new(&system)?;
-    let damping = Damping::new(&model, &system, &modal)?;
-    let coords = &system.coordinates;
-    let excitation =
-        Excitation::named(&model, r.input).with_context(|| format!("--input {}", r.input))?;
-    let outputs = beatlab::frf::output_indices(&model, r.outputs)
-        .with_context(|| format!("--output {}", r.outputs.join(" ")))?;
+/// Loads the model and computes H: the arguments read into
+/// [`FrfOptions`], [`beatlab::Study::frf`], its errors named by the flags.
+pub fn compute(r: &Request<'_>) -> Result<FrfResult> {
+    let study = load_study(r.model)?;
     let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
-    let freqs = parse_grid(r.freq, spacing)?;
+    let frequencies = parse_grid(r.freq, spacing)?;
     let kind = match r.kind {
         FrfKindArg::Receptance => FrfKind::Receptance,
         FrfKindArg::Mobility => FrfKind::Mobility,
         FrfKindArg::Accelerance => FrfKind::Accelerance,
     };
-    let frf = Frf::new(&system, &modal, &damping, excitation, &outputs, kind)?;
-    let values = frf.compute(&freqs);
-    let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
-    let summary = FrfSummary::new(
-        &frf,
-        &FrfNames {
-            model: model.name(),
-            input: r.input,
-            outputs: &names,
-            excitation,
-            spacing,
+    let options = FrfOptions {
+        kind,
+        ..FrfOptions::new(r.input, r.outputs, frequencies)
+    };
+    study.frf(&options).map_err(|e| match e {
+        beatlab::Error::Options(OptionError::Invalid { option, cause }) => match option {
+            "input" => anyhow::Error::from(*cause).context(format!("--input {}", r.input)),
+            "outputs" => {
+                anyhow::Error::from(*cause).context(format!("--output {}", r.outputs.join(" ")))
+            }
+            _ => flagged(*cause).into(),
         },
-        damping.class,
-        &freqs,
-        &values,
-    );
-    Ok(Computed {
-        names,
-        freqs,
-        values,
-        summary,
+        e => e.into(),
     })
 }
 
@@ -83,7 +58,7 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         log: args.log,
         kind: args.kind,
     })?;
-    let (names, freqs, values, summary) = (&c.names, &c.freqs, &c.values, &c.summary);
+    let (names, freqs, values, summary) = (&c.names, &c.frequencies_hz, &c.values, &c.summary);
     let json = serde_json::to_string_pretty(&summary)?;
     let mut csv = AtomicFile::create(&args.out.join("frf.csv"))?;
     let mut sum = AtomicFile::create(&args.out.join("summary.json"))?;
@@ -106,8 +81,8 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         g(freqs[freqs.len() - 1], 6),
         summary.damping.name(),
         match summary.path {
-            beatlab::frf::FrfPath::Modal => "modal",
-            beatlab::frf::FrfPath::Direct => "direct",
+            FrfPath::Modal => "modal",
+            FrfPath::Direct => "direct",
         },
         summary.unit
     );
@@ -156,8 +131,9 @@ pub(super) fn parse_hz(field: &str, v: &str) -> Result<f64> {
     Ok(q.si)
 }
 
-/// START:STOP:COUNT, frequencies in Hz unless a unit is given.
-fn parse_grid(text: &str, spacing: Spacing) -> Result<Vec<f64>> {
+/// START:STOP:COUNT, frequencies in Hz unless a unit is given (the
+/// facade checks the range).
+fn parse_grid(text: &str, spacing: Spacing) -> Result<Frequencies> {
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, c] = parts.as_slice() else {
         bail!("--freq = \"{text}\": expected START:STOP:COUNT, e.g. 0.1:50:2000 (Hz)");
@@ -169,7 +145,10 @@ fn parse_grid(text: &str, spacing: Spacing) -> Result<Vec<f64>> {
         .trim()
         .parse()
         .with_context(|| format!("--freq COUNT = \"{}\" is not a whole number", c.trim()))?;
-    frequency_grid(start, stop, count, spacing)
-        .map_err(flagged)
-        .map_err(Into::into)
+    Ok(Frequencies::Range {
+        start_hz: start,
+        stop_hz: stop,
+        count,
+        spacing,
+    })
 }

@@ -2,14 +2,15 @@
 //! map.csv chunk by chunk, with summary.json; all three files appear only
 //! when the whole run succeeded.
 
-use super::{load_model, parse_range};
+use super::{load_study, parse_range};
 use crate::cli::{LogAxes, MapArgs, MapFile, QuantityArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::Context;
 use beatlab::export::MapCsv;
-use beatlab::study::{
-    BeatMap, CoalescenceLine, MapChunk, MapSummary, NpyWriter, Quantity, Spacing,
+use beatlab::facade::{
+    Axis, Coalescence, CoalescenceLine, Location, MapChunk, MapOptions, MapSummary, NpyWriter,
+    Quantity, Spacing,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fmt::Write as _;
@@ -18,7 +19,8 @@ use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 pub fn run(args: &MapArgs) -> anyhow::Result<()> {
-    let model = load_model(&args.model)?;
+    let study = load_study(&args.model)?;
+    let model = study.model();
     let spacing = |log: bool| if log { Spacing::Log } else { Spacing::Linear };
     let (log_x, log_y) = match args.log {
         None => (false, false),
@@ -26,8 +28,8 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         Some(LogAxes::Y) => (false, true),
         Some(LogAxes::Both) => (true, true),
     };
-    let x = parse_range("--x", &args.x, spacing(log_x), &model)?;
-    let y = parse_range("--y", &args.y, spacing(log_y), &model)?;
+    let x = parse_range("--x", &args.x, spacing(log_x), model)?;
+    let y = parse_range("--y", &args.y, spacing(log_y), model)?;
     let quantity = match args.quantity {
         QuantityArg::BeatPeriod => Quantity::BeatPeriod,
         QuantityArg::Omega1 => Quantity::Omega1,
@@ -37,7 +39,7 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         QuantityArg::Zeta2 => Quantity::Zeta2,
         QuantityArg::DampedBeatPeriod => Quantity::DampedBeatPeriod,
     };
-    let map = BeatMap::new(&model, x, y, quantity)?;
+    let map = study.map_plan(&MapOptions { x, y, quantity })?;
     let [ny, nx] = map.shape();
 
     let want = |f: MapFile| args.files.contains(&f);
@@ -151,7 +153,7 @@ impl Progress {
 
 fn render(s: &MapSummary, paths: &[String]) -> String {
     let mut out = String::new();
-    let axis = |a: &beatlab::study::Axis| {
+    let axis = |a: &Axis| {
         format!(
             "{} = {} … {} {} ({} values)",
             a.range.parameter(),
@@ -175,8 +177,7 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
     let _ = writeln!(out, "  x: {}", axis(&s.x));
     let _ = writeln!(out, "  y: {}", axis(&s.y));
     let (xn, yn) = (&s.x.range.parameter(), &s.y.range.parameter());
-    let at =
-        |l: &beatlab::study::Location| format!("at {xn} = {}, {yn} = {}", g(l.x, 9), g(l.y, 9));
+    let at = |l: &Location| format!("at {xn} = {}, {yn} = {}", g(l.x, 9), g(l.y, 9));
     let _ = writeln!(out, "  min          {} {}", opt_g(s.min), s.unit);
     if let Some(l) = &s.argmax {
         let _ = writeln!(
@@ -213,7 +214,7 @@ fn render(s: &MapSummary, paths: &[String]) -> String {
             CoalescenceLine::X(x) => format!("{xn} = {} {}", g(x, 12), s.x.range.unit()),
             CoalescenceLine::Y(y) => format!("{yn} = {} {}", g(y, 12), s.y.range.unit()),
         });
-        let shown: Vec<&beatlab::study::Coalescence> = match &line {
+        let shown: Vec<&Coalescence> = match &line {
             Some(l) => {
                 let _ = writeln!(
                     out,

@@ -15,8 +15,7 @@ mod sweep_sparse;
 use crate::cli::{Cli, Command, ModelArgs};
 use anyhow::Context;
 use beatlab::error::ModelError;
-use beatlab::model::Model;
-use beatlab::study::{ParamRange, Spacing};
+use beatlab::facade::{Model, ParamRange, Spacing};
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {

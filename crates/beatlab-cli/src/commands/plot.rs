@@ -2,21 +2,18 @@
 //! parameter sweeps) for any model. Only the data the panel needs is
 //! computed; the file is written atomically, PNG or SVG by its extension.
 
-use super::{load_model, parse_range};
+use super::{load_study, parse_range};
 use crate::cli::PlotArgs;
 use crate::figures::{self, FigureData, Needs, PanelId};
 use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
-use beatlab::integrate::Method;
+use beatlab::facade::{
+    parse_quantity, Dimension, Integrator, MapOptions, Model, SimulateOptions, Spacing, TimeGrid,
+};
 use beatlab::modal::ModalAnalysis;
-use beatlab::model::Model;
 use beatlab::paper::MapData;
 use beatlab::report::ModesReport;
-use beatlab::response::TimeGrid;
-use beatlab::simulation::SimulationSpec;
-use beatlab::spectrum::Window;
-use beatlab::study::{BeatMap, Quantity, Spacing, Sweep};
-use beatlab::units::{parse_quantity, Dimension};
+use beatlab::study::Sweep;
 
 /// Output formats, chosen by the file's extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,7 +29,8 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     }
     let id = PanelId::parse(panel).map_err(|e| anyhow::anyhow!("PANEL: {e} (or frf, nyquist)"))?;
     let format = format_of(&args.out)?;
-    let model = load_model(&args.model)?;
+    let study = load_study(&args.model)?;
+    let model = study.model();
     let system = model.assemble()?;
     let modal = ModalAnalysis::new(&system)?;
     let n = system.dof();
@@ -46,7 +44,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             let duration =
                 parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
             let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
-            let grid = TimeGrid::new(duration, dt, n)?;
+            TimeGrid::new(duration, dt, n)?;
             let x0 = match &args.x0 {
                 Some(text) => super::simulate::components(
                     "--x0",
@@ -60,51 +58,46 @@ pub fn run(args: &PlotArgs) -> Result<()> {
                     x
                 }
             };
-            let spec = SimulationSpec {
-                x0,
-                v0: vec![0.0; n],
-                grid,
-                method: Method::Exact,
-                window: Window::Hann,
-            };
             // The same response as `simulate` (damped when the model is).
-            simulation = Some(super::simulate::linear(
-                &model,
-                &system,
-                &modal,
-                &spec,
-                &[],
-                &[],
-            )?);
+            let options = SimulateOptions {
+                duration_s: duration,
+                dt_s: dt,
+                method: Some(Integrator::Exact),
+                ..SimulateOptions::new(x0)
+            };
+            simulation = Some(study.simulate(&options).map_err(super::simulate::named)?);
         }
         Needs::Sweep => {
-            let text = default_or(&args.param, &model, &["c3"], "c3=100:1e6:241", "--param")?;
-            let range = parse_range("--param", &text, Spacing::Log, &model)?;
-            sweep = Some(Sweep::run(&model, &range)?);
+            let text = default_or(&args.param, model, &["c3"], "c3=100:1e6:241", "--param")?;
+            let range = parse_range("--param", &text, Spacing::Log, model)?;
+            sweep = Some(Sweep::run(model, &range)?);
         }
         Needs::Map => {
-            let x = default_or(&args.x, &model, &["c1", "c2"], "c1=100:1e4:400", "--x")?;
-            let y = default_or(&args.y, &model, &["c1", "c2"], "c2=100:1e4:400", "--y")?;
-            let x = parse_range("--x", &x, Spacing::Log, &model)?;
-            let y = parse_range("--y", &y, Spacing::Log, &model)?;
-            let beat_map = BeatMap::new(&model, x, y, Quantity::BeatPeriod)?;
-            map = Some(MapData::compute(&beat_map)?);
+            let x = default_or(&args.x, model, &["c1", "c2"], "c1=100:1e4:400", "--x")?;
+            let y = default_or(&args.y, model, &["c1", "c2"], "c2=100:1e4:400", "--y")?;
+            let x = parse_range("--x", &x, Spacing::Log, model)?;
+            let y = parse_range("--y", &y, Spacing::Log, model)?;
+            let beat_map = study.map(&MapOptions::new(x, y))?;
+            map = Some(MapData {
+                summary: beat_map.summary,
+                values: beat_map.values,
+            });
         }
         Needs::ParameterSweeps => {
             let texts = match &args.param {
                 Some(t) => vec![t.clone()],
-                None => default_parameter_sweeps(&model),
+                None => default_parameter_sweeps(model),
             };
             if texts.is_empty() {
                 bail!("--param: model {} has no positive parameter to sweep; give --param NAME=START:STOP:COUNT", model.name());
             }
             for t in texts {
-                let range = parse_range("--param", &t, Spacing::Log, &model)?;
-                parameter_sweeps.push(Sweep::run(&model, &range)?);
+                let range = parse_range("--param", &t, Spacing::Log, model)?;
+                parameter_sweeps.push(Sweep::run(model, &range)?);
             }
         }
     }
-    let modes = ModesReport::from_parts(&model, system, modal)?;
+    let modes = ModesReport::from_parts(model, system, modal)?;
     let sweeps: Vec<&Sweep> = parameter_sweeps.iter().collect();
     let data = FigureData {
         modes: &modes,
@@ -150,7 +143,7 @@ fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
     })?;
     let data = figures::frf::FrfData {
         names: &c.names,
-        freqs: &c.freqs,
+        freqs: &c.frequencies_hz,
         values: &c.values,
         summary: &c.summary,
     };

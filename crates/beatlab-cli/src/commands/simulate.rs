@@ -1,47 +1,30 @@
 //! `beatlab simulate`: time response, energies, spectra.
 
-use super::{flagged, load_model};
+use super::{flagged, load_study};
 use crate::cli::{MethodArg, SimulateArgs, WindowArg};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
-use anyhow::{bail, Context, Result};
-use beatlab::damping::Damping;
+use anyhow::{anyhow, bail, Context, Result};
+use beatlab::error::OptionError;
 use beatlab::export::{write_response_csv, write_spectrum_csv};
-use beatlab::integrate::{Method, Progress, Rk45Options, StepControl, DEFAULT_MAX_STEPS};
-use beatlab::loads::Loads;
-use beatlab::modal::ModalAnalysis;
-use beatlab::response::TimeGrid;
-use beatlab::simulation::{pure_mode_start, LineKind, Simulation, SimulationSpec};
-use beatlab::spectrum::nyquist::NyquistCheck;
-use beatlab::spectrum::Window;
-use beatlab::units::{parse_quantity, Dimension};
+use beatlab::facade::{
+    parse_quantity, Dimension, Integrator, LineKind, NyquistCheck, Progress, SimulateOptions,
+    TimeGrid, Window,
+};
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let model = load_model(&args.model)?;
-    let system = model.assemble()?;
-    let modal = ModalAnalysis::new(&system)?;
-    let n = system.dof();
-    let spec = spec_from_args(args, n, &modal)?;
-    let loaded = !args.forces.is_empty() || !args.bases.is_empty();
-    if args.nonlinear && loaded {
-        bail!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)");
-    }
-    let bar = ProgressBar::start(matches!(spec.method, Method::Rk45(_)) && !args.quiet);
-    let sim = if args.nonlinear {
-        Simulation::run_nonlinear(&model, &system, &modal, &spec)
-            .map_err(flagged)
-            .map_err(anyhow::Error::from)
-    } else {
-        linear(&model, &system, &modal, &spec, &args.forces, &args.bases)
-    };
+    let study = load_study(&args.model)?;
+    let options = options_from_args(args, study.model().dof())?;
+    let bar = ProgressBar::start(options.chosen_method() == Integrator::Rk45 && !args.quiet);
+    let sim = study.simulate(&options).map_err(named);
     bar.finish();
     let sim = sim?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
-    let coords = &system.coordinates;
+    let coords = &sim.summary.coordinates;
     // Everything is computed before the first file is written, and the
     // three files replace the previous ones together or not at all.
     let mut response = AtomicFile::create(&args.out.join("response.csv"))?;
@@ -128,26 +111,35 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     Ok(())
 }
 
-/// The run of the linear equations that `simulate` makes, and `plot`'s
-/// time panels show: damped and forced when the model or the loads say so
-/// (the same [`Simulation::run_damped`] for both commands), else undamped.
-pub(crate) fn linear(
-    model: &beatlab::model::Model,
-    system: &beatlab::model::System,
-    modal: &ModalAnalysis,
-    spec: &SimulationSpec,
-    forces: &[String],
-    bases: &[String],
-) -> Result<Simulation> {
-    let loaded = !forces.is_empty() || !bases.is_empty();
-    Ok(if model.is_damped() || loaded {
-        let damping = Damping::new(model, system, modal)?;
-        let loads = Loads::new(model, &damping, forces, bases)?;
-        Simulation::run_damped(model.name(), system, modal, &damping, &loads, spec)
-    } else {
-        Simulation::run(model.name(), system, modal, spec)
+/// The facade's error, with the options named as the flags: a refused
+/// value of `--duration`/`--dt`, `--mode`, `--rtol`/`--atol` or of the run
+/// names its flag ([`flagged`]), a bad `--force`/`--base` is as the library
+/// says it, and each refused combination is worded with the flags.
+pub(crate) fn named(e: beatlab::Error) -> anyhow::Error {
+    let beatlab::Error::Options(o) = e else {
+        return e.into();
+    };
+    let method = |m: &str| m.to_string();
+    match o {
+        OptionError::Invalid { option: "loads", cause } => (*cause).into(),
+        OptionError::Invalid { cause, .. } => flagged(*cause).into(),
+        OptionError::LoadsOnNonlinear => anyhow!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)"),
+        OptionError::ExactWithLoads => anyhow!("--method exact is the free response; with --force or --base use rk45 (the default), verlet or newmark"),
+        OptionError::NonlinearNeedsRk45 { method: m } => anyhow!(
+            "--method {} cannot integrate --nonlinear: exact is the modal solution of the linearised equations, and verlet and newmark here assume a constant mass matrix; use --method rk45 (the default with --nonlinear)",
+            method(m)
+        ),
+        OptionError::TolerancesNeedRk45 { method: m } => anyhow!(
+            "--rtol and --atol apply only to --method rk45 (got --method {})",
+            method(m)
+        ),
+        OptionError::MaxStepsNeedRk45 { method: m } => anyhow!(
+            "--max-steps applies only to --method rk45 (got --method {}, which takes one step per sample)",
+            method(m)
+        ),
+        OptionError::ZeroMaxSteps => anyhow!("--max-steps = 0: give at least 1 step"),
+        o => beatlab::Error::from(o).into(),
     }
-    .map_err(flagged)?)
 }
 
 /// Where rk45 reports the fraction of the duration done.
@@ -234,84 +226,46 @@ fn aliasing_note(n: &NyquistCheck, dt_text: &str) -> Option<String> {
     ))
 }
 
-/// Validates every option before anything is computed or written.
-fn spec_from_args(args: &SimulateArgs, n: usize, modal: &ModalAnalysis) -> Result<SimulationSpec> {
+/// Reads every option (the facade checks them before anything is
+/// computed or written). `--duration`/`--dt` are checked here first, so that
+/// their errors come before those of `--x0`, as the flags are listed.
+fn options_from_args(args: &SimulateArgs, n: usize) -> Result<SimulateOptions> {
     let duration = parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
     let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
-    let grid = TimeGrid::new(duration, dt, n).map_err(flagged)?;
-    let mut x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
-    let mut v0 = match &args.v0 {
-        Some(text) => components(
+    TimeGrid::new(duration, dt, n).map_err(flagged)?;
+    let x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
+    let v0 = match &args.v0 {
+        Some(text) => Some(components(
             "--v0",
             text,
             n,
             &[Dimension::VELOCITY, Dimension::FREQUENCY],
-        )?,
-        None => vec![0.0; n],
+        )?),
+        None => None,
     };
-    if let Some(k) = args.mode {
-        (x0, v0) = pure_mode_start(modal, k, &x0).map_err(flagged)?;
-    }
-    let loaded = !args.forces.is_empty() || !args.bases.is_empty();
-    let chosen = args.method.unwrap_or(if args.nonlinear || loaded {
-        MethodArg::Rk45
-    } else {
-        MethodArg::Exact
-    });
-    if loaded && chosen == MethodArg::Exact {
-        bail!("--method exact is the free response; with --force or --base use rk45 (the default), verlet or newmark");
-    }
-    if args.nonlinear && chosen != MethodArg::Rk45 {
-        bail!(
-            "--method {} cannot integrate --nonlinear: exact is the modal solution of the linearised equations, and verlet and newmark here assume a constant mass matrix; use --method rk45 (the default with --nonlinear)",
-            chosen.name()
-        );
-    }
-    let method = match chosen {
-        MethodArg::Exact => Method::Exact,
-        MethodArg::Verlet => Method::Verlet,
-        MethodArg::Newmark => Method::Newmark,
-        MethodArg::Rk45 => {
-            let StepControl::Adaptive { rtol, atol } = Rk45Options::default().control else {
-                unreachable!("default is adaptive")
-            };
-            let rtol = args.rtol.unwrap_or(rtol);
-            let atol = args.atol.unwrap_or(atol);
-            let control = StepControl::adaptive(rtol, atol).map_err(flagged)?;
-            let max_steps = match args.max_steps {
-                Some(0) => bail!("--max-steps = 0: give at least 1 step"),
-                Some(n) => n,
-                None => DEFAULT_MAX_STEPS,
-            };
-            Method::Rk45(Rk45Options {
-                control,
-                max_steps,
-                progress: Some(Progress(&PROGRESS)),
-            })
-        }
-    };
-    if chosen != MethodArg::Rk45 && (args.rtol.is_some() || args.atol.is_some()) {
-        bail!(
-            "--rtol and --atol apply only to --method rk45 (got --method {})",
-            chosen.name()
-        );
-    }
-    if chosen != MethodArg::Rk45 && args.max_steps.is_some() {
-        bail!(
-            "--max-steps applies only to --method rk45 (got --method {}, which takes one step per sample)",
-            chosen.name()
-        );
-    }
-    let window = match args.window {
-        WindowArg::Hann => Window::Hann,
-        WindowArg::Rect => Window::Rectangular,
-    };
-    Ok(SimulationSpec {
-        x0,
+    Ok(SimulateOptions {
         v0,
-        grid,
-        method,
-        window,
+        mode: args.mode,
+        duration_s: duration,
+        dt_s: dt,
+        method: args.method.map(|m| match m {
+            MethodArg::Exact => Integrator::Exact,
+            MethodArg::Verlet => Integrator::Verlet,
+            MethodArg::Newmark => Integrator::Newmark,
+            MethodArg::Rk45 => Integrator::Rk45,
+        }),
+        rtol: args.rtol,
+        atol: args.atol,
+        max_steps: args.max_steps,
+        forces: args.forces.clone(),
+        bases: args.bases.clone(),
+        nonlinear: args.nonlinear,
+        window: match args.window {
+            WindowArg::Hann => Window::Hann,
+            WindowArg::Rect => Window::Rectangular,
+        },
+        progress: Some(Progress(&PROGRESS)),
+        ..SimulateOptions::new(x0)
     })
 }
 

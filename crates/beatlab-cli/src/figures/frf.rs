@@ -1,7 +1,7 @@
 //! FRF figures: the Bode plot (|H| and phase against f, log axes) and the
 //! Nyquist plot (Im H against Re H), one curve per output.
 
-use beatlab::frf::{c64, FrfSummary};
+use beatlab::facade::{Complex, FrfSummary};
 use beatlab_plot::{Annotation, Figure, LinePanel, Series};
 
 /// What the FRF figures draw: output names, the grid (Hz), H per output
@@ -9,7 +9,7 @@ use beatlab_plot::{Annotation, Figure, LinePanel, Series};
 pub struct FrfData<'a> {
     pub names: &'a [String],
     pub freqs: &'a [f64],
-    pub values: &'a [Vec<c64>],
+    pub values: &'a [Vec<Complex>],
     pub summary: &'a FrfSummary,
 }
 
