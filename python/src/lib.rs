@@ -35,9 +35,16 @@ create_exception!(
     "An error of beatlab: bad input (the message names the field, the value and what is allowed) or a result refused by its own self-checks."
 );
 
-/// The library's error as a [`BeatlabError`] with its whole cause chain;
+/// The library's error as a [`BeatlabError`] with its whole cause chain
+/// (an option value refused by the facade as its cause);
 /// an interrupted computation (see `interrupt.rs`) as `KeyboardInterrupt`.
 pub(crate) fn error(e: beatlab::Error) -> PyErr {
+    // A value the facade refused: the cause names it (the bindings name
+    // their own arguments).
+    let e = match e {
+        beatlab::Error::Options(beatlab::error::OptionError::Invalid { cause, .. }) => *cause,
+        e => e,
+    };
     if matches!(e.root(), beatlab::Error::Interrupted) {
         return pyo3::exceptions::PyKeyboardInterrupt::new_err(e.report());
     }

@@ -3,15 +3,17 @@
 //! A model is immutable from Python: `with_parameters` returns a new one.
 //! It pickles as the recipe that made it (`recipe.rs`). Each analysis
 //! checks its arguments, releases the GIL and runs the library's command
-//! code path, so its numbers are those of the CLI; those that choose a path
-//! or write into NumPy (`modes`, `sweep`, `map`) are in `model/analyses.rs`.
+//! code path — `frf`, `simulate` and `map` the facade's `Study::frf`,
+//! `Study::simulate` and `Study::map_plan`, as the CLI does — so its numbers
+//! are those of the CLI; those that choose a path or write into NumPy
+//! (`modes`, `sweep`, `map`) are in `model/analyses.rs`.
 
 use crate::convert::{mode_number, names, natural, number, out_of_range, quantity, square, vector};
 use crate::recipe::Source;
 use crate::results::{Frf, Modes, Simulation, Sweep};
 use crate::{bad, error};
-use beatlab::model::{Model, MAX_DENSE_DOF};
-use beatlab::study::ParamRange;
+use beatlab::facade::{Model, ParamRange};
+use beatlab::model::MAX_DENSE_DOF;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use std::sync::Arc;
@@ -48,6 +50,11 @@ impl PyModel {
             source: self.source.clone(),
             overrides,
         })
+    }
+
+    /// The facade's study of this model (shared, not copied).
+    pub(crate) fn study(&self) -> beatlab::Study {
+        beatlab::Study::from(self.model.clone())
     }
 
     fn range(&self, name: &str, values: &Bound<'_, PyAny>) -> PyResult<ParamRange> {
@@ -265,7 +272,7 @@ impl PyModel {
         rtol: Option<&Bound<'_, PyAny>>,
         atol: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Simulation> {
-        use beatlab::units::Dimension;
+        use beatlab::facade::Dimension;
         let time = |x: Option<&Bound<'_, PyAny>>, field: &str, default: f64| match x {
             Some(x) => quantity(x, field, Some(Dimension::TIME)),
             None => Ok(default),
@@ -290,8 +297,8 @@ impl PyModel {
             rtol: rtol.map(|r| number(r, "rtol")).transpose()?,
             atol: atol.map(|a| number(a, "atol")).transpose()?,
         };
-        let model = self.model.clone();
-        let run = crate::interrupt::run(py, move || request.run(&model))??;
+        let study = self.study();
+        let run = crate::interrupt::run(py, move || request.run(&study))??;
         Simulation::new(py, run)
     }
 
@@ -354,8 +361,8 @@ impl PyModel {
             freqs_hz: freqs,
             kind: kind.to_string(),
         };
-        let model = self.model.clone();
-        let run = crate::interrupt::run(py, move || request.run(&model))??;
+        let study = self.study();
+        let run = crate::interrupt::run(py, move || request.run(&study))??;
         Frf::new(py, run)
     }
 

@@ -16,7 +16,7 @@ use super::PyModel;
 use crate::convert::{natural, out_of_range};
 use crate::results::{Modes, Sweep};
 use crate::{bad, error};
-use beatlab::study::{BeatMap, Quantity};
+use beatlab::facade::{MapOptions, Quantity};
 use numpy::PyArrayMethods;
 use pyo3::prelude::*;
 
@@ -135,7 +135,14 @@ impl PyModel {
             return Err(error(e.into()));
         }
         // Checked (sizes included) before anything is allocated.
-        let map = BeatMap::new(&self.model, xr, yr, q).map_err(error)?;
+        let study = self.study();
+        let map = study
+            .map_plan(&MapOptions {
+                x: xr,
+                y: yr,
+                quantity: q,
+            })
+            .map_err(error)?;
         // NumPy allocates the result (uninitialised, no zeroing) and Rust
         // writes every cell of it with the GIL released.
         let shape = (r1 - r0, nx);

@@ -1,12 +1,11 @@
-//! `Frf`: the result of `Model.frf`, and the checks of its arguments.
+//! `Frf`: the result of `Model.frf` (the facade's `Study::frf`), and the
+//! checks of its arguments.
 
 use super::{frozen, html_table, num};
 use crate::convert::{from_json, json, out1};
 use crate::{bad, error};
-use beatlab::damping::Damping;
-use beatlab::frf::{Excitation, FrfKind, FrfNames, FrfSummary};
-use beatlab::modal::ModalAnalysis;
-use beatlab::model::Model;
+use beatlab::facade::{FrfKind, FrfOptions, FrfResult, Frequencies};
+use beatlab::Study;
 use numpy::{Complex64, PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 
@@ -19,20 +18,12 @@ pub struct FrfRequest {
 }
 
 /// A computed FRF.
-pub struct FrfRun {
-    freqs: Vec<f64>,
-    values: Vec<Vec<beatlab::frf::c64>>,
-    summary: FrfSummary,
-}
+pub struct FrfRun(FrfResult);
 
 impl FrfRequest {
-    pub fn run(self, model: &Model) -> PyResult<FrfRun> {
-        let system = model.assemble().map_err(error)?;
-        let modal = ModalAnalysis::new(&system).map_err(error)?;
-        let damping = Damping::new(model, &system, &modal).map_err(error)?;
-        let coords = &system.coordinates;
-        let excitation = Excitation::named(model, &self.input).map_err(error)?;
-        let outputs = beatlab::frf::output_indices(model, &self.outputs).map_err(error)?;
+    /// The arguments checked (their messages name the arguments), then
+    /// [`Study::frf`].
+    pub fn run(self, study: &Study) -> PyResult<FrfRun> {
         if let Some((i, f)) = self
             .freqs_hz
             .iter()
@@ -56,30 +47,15 @@ impl FrfRequest {
                 )))
             }
         };
-        let frf = beatlab::frf::Frf::new(&system, &modal, &damping, excitation, &outputs, kind)
-            .map_err(error)?;
-        let values = frf.compute(&self.freqs_hz);
-        // Interrupted, `compute` stops early: its values are not returned.
-        beatlab::interrupt::check().map_err(error)?;
-        let names: Vec<String> = outputs.iter().map(|&j| coords[j].clone()).collect();
-        let summary = FrfSummary::new(
-            &frf,
-            &FrfNames {
-                model: model.name(),
-                input: &self.input,
-                outputs: &names,
-                excitation,
-                spacing: beatlab::study::Spacing::Explicit,
-            },
-            damping.class,
-            &self.freqs_hz,
-            &values,
-        );
-        Ok(FrfRun {
-            freqs: self.freqs_hz,
-            values,
-            summary,
-        })
+        let options = FrfOptions {
+            kind,
+            ..FrfOptions::new(
+                &self.input,
+                &self.outputs,
+                Frequencies::List(self.freqs_hz),
+            )
+        };
+        study.frf(&options).map(FrfRun).map_err(error)
     }
 }
 
@@ -102,8 +78,9 @@ pub struct Frf {
 
 impl Frf {
     pub fn new(py: Python<'_>, run: FrfRun) -> PyResult<Self> {
+        let FrfRun(run) = run;
         let k = run.values.len();
-        let n = run.freqs.len();
+        let n = run.frequencies_hz.len();
         let h: Vec<Complex64> = run
             .values
             .iter()
@@ -130,7 +107,7 @@ impl Frf {
             run.values.len()
         );
         Ok(Self {
-            freq_hz: frozen(out1(py, run.freqs))?,
+            freq_hz: frozen(out1(py, run.frequencies_hz))?,
             H: frozen(h)?,
             summary: json(&run.summary)?,
             text,

@@ -1,17 +1,14 @@
-//! `Simulation`: the result of `Model.simulate`, and the checks of its
-//! arguments (those of `beatlab simulate`).
+//! `Simulation`: the result of `Model.simulate` (the facade's
+//! `Study::simulate`, whose rules — the default method, loads on the linear
+//! equations only — are the CLI's), and the checks of its arguments, its
+//! refusals worded with them.
 
 use super::{frozen, html_table};
 use crate::convert::{from_json, json, out1, out2};
 use crate::{bad, error};
-use beatlab::damping::Damping;
-use beatlab::integrate::{Method, Rk45Options, StepControl};
-use beatlab::loads::Loads;
-use beatlab::modal::ModalAnalysis;
-use beatlab::model::Model;
-use beatlab::response::TimeGrid;
-use beatlab::simulation::{pure_mode_start, SimulationSpec};
-use beatlab::spectrum::Window;
+use beatlab::error::OptionError;
+use beatlab::facade::{Integrator, SimulateOptions, SimulationResult, TimeGrid, Window};
+use beatlab::Study;
 use pyo3::prelude::*;
 
 /// What `Model.simulate` asks for (checked as `beatlab simulate` checks it).
@@ -30,18 +27,20 @@ pub struct SimulationRequest {
     pub atol: Option<f64>,
 }
 
-/// A finished simulation and the coordinate names.
+/// A finished simulation and the number of coordinates.
 pub struct SimulationRun {
-    sim: beatlab::simulation::Simulation,
+    sim: SimulationResult,
     n: usize,
 }
 
 impl SimulationRequest {
-    pub fn run(self, model: &Model) -> PyResult<SimulationRun> {
-        let system = model.assemble().map_err(error)?;
-        let modal = ModalAnalysis::new(&system).map_err(error)?;
-        let n = system.dof();
-        let grid = TimeGrid::new(self.duration_s, self.dt_s, n).map_err(error)?;
+    /// The arguments read (their messages name the arguments), then
+    /// [`Study::simulate`]; its refusals of combinations worded with the
+    /// arguments.
+    pub fn run(self, study: &Study) -> PyResult<SimulationRun> {
+        let model = study.model();
+        let n = model.dof();
+        TimeGrid::new(self.duration_s, self.dt_s, n).map_err(error)?;
         let check_len = |v: &Vec<f64>, what: &str| {
             if v.len() == n {
                 Ok(())
@@ -54,64 +53,22 @@ impl SimulationRequest {
             }
         };
         check_len(&self.x0, "x0")?;
-        let mut x0 = self.x0;
-        let mut v0 = self.v0.unwrap_or_else(|| vec![0.0; n]);
-        check_len(&v0, "v0")?;
-        if let Some(k) = self.mode {
-            (x0, v0) = pure_mode_start(&modal, k, &x0).map_err(error)?;
+        if let Some(v0) = &self.v0 {
+            check_len(v0, "v0")?;
         }
-        let loaded = !self.forces.is_empty() || !self.bases.is_empty();
-        let chosen = self
-            .method
-            .as_deref()
-            .unwrap_or(if self.nonlinear || loaded {
-                "rk45"
-            } else {
-                "exact"
-            });
-        let rk45 = chosen == "rk45";
-        if !rk45 && (self.rtol.is_some() || self.atol.is_some()) {
-            return Err(bad(format!(
-                "rtol and atol apply only to method=\"rk45\" (got {chosen:?})"
-            )));
-        }
-        let method = match chosen {
-            "exact" if loaded => {
-                return Err(bad(
-                    "method=\"exact\" is the free response; with forces or bases use \"rk45\" (the default), \"verlet\" or \"newmark\"",
-                ))
-            }
-            "exact" => Method::Exact,
-            "verlet" => Method::Verlet,
-            "newmark" => Method::Newmark,
-            "rk45" => {
-                let StepControl::Adaptive { rtol, atol } = Rk45Options::default().control else {
-                    unreachable!("the default is adaptive")
-                };
-                let control =
-                    StepControl::adaptive(self.rtol.unwrap_or(rtol), self.atol.unwrap_or(atol))
-                        .map_err(error)?;
-                Method::Rk45(Rk45Options {
-                    control,
-                    ..Default::default()
-                })
-            }
-            other => {
-                return Err(bad(format!(
-                    "method = {other:?}: expected \"exact\", \"rk45\", \"verlet\" or \"newmark\""
-                )))
-            }
+        let method = match self.method.as_deref() {
+            None => None,
+            Some(name) => Some(
+                Integrator::ALL
+                    .into_iter()
+                    .find(|m| m.name() == name)
+                    .ok_or_else(|| {
+                        bad(format!(
+                            "method = {name:?}: expected \"exact\", \"rk45\", \"verlet\" or \"newmark\""
+                        ))
+                    })?,
+            ),
         };
-        if self.nonlinear && !rk45 {
-            return Err(bad(format!(
-                "method = {chosen:?} cannot integrate the nonlinear equations: use \"rk45\""
-            )));
-        }
-        if self.nonlinear && loaded {
-            return Err(bad(
-                "forces and bases apply to the linear equations; nonlinear runs are free vibrations",
-            ));
-        }
         let window = match self.window.as_str() {
             "hann" => Window::Hann,
             "rect" | "rectangular" => Window::Rectangular,
@@ -121,25 +78,44 @@ impl SimulationRequest {
                 )))
             }
         };
-        let spec = SimulationSpec {
-            x0,
-            v0,
-            grid,
+        let options = SimulateOptions {
+            v0: self.v0,
+            mode: self.mode,
+            duration_s: self.duration_s,
+            dt_s: self.dt_s,
             method,
+            rtol: self.rtol,
+            atol: self.atol,
+            forces: self.forces,
+            bases: self.bases,
+            nonlinear: self.nonlinear,
             window,
+            ..SimulateOptions::new(self.x0)
         };
-        use beatlab::simulation::Simulation as S;
-        let sim = if self.nonlinear {
-            S::run_nonlinear(model, &system, &modal, &spec)
-        } else if model.is_damped() || loaded {
-            let damping = Damping::new(model, &system, &modal).map_err(error)?;
-            let loads = Loads::new(model, &damping, &self.forces, &self.bases).map_err(error)?;
-            S::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
-        } else {
-            S::run(model.name(), &system, &modal, &spec)
-        }
-        .map_err(error)?;
+        let sim = study.simulate(&options).map_err(|e| match e {
+            beatlab::Error::Options(o) => refused(o),
+            e => error(e),
+        })?;
         Ok(SimulationRun { sim, n })
+    }
+}
+
+/// A refusal of the facade, worded with the arguments of `Model.simulate`.
+fn refused(o: OptionError) -> PyErr {
+    match o {
+        OptionError::ExactWithLoads => bad(
+            "method=\"exact\" is the free response; with forces or bases use \"rk45\" (the default), \"verlet\" or \"newmark\"",
+        ),
+        OptionError::NonlinearNeedsRk45 { method } => bad(format!(
+            "method = {method:?} cannot integrate the nonlinear equations: use \"rk45\""
+        )),
+        OptionError::TolerancesNeedRk45 { method } => bad(format!(
+            "rtol and atol apply only to method=\"rk45\" (got {method:?})"
+        )),
+        OptionError::LoadsOnNonlinear => bad(
+            "forces and bases apply to the linear equations; nonlinear runs are free vibrations",
+        ),
+        o => error(o.into()),
     }
 }
 
