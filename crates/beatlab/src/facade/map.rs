@@ -90,3 +90,7 @@ impl Study {
         Ok(MapResult { summary, values })
     }
 }
+
+#[cfg(test)]
+#[path = "map_tests.rs"]
+mod tests;

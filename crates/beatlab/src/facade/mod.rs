@@ -14,7 +14,7 @@
 //! | [`Study::sweep`] | [`SweepOptions`] | [`SweepResult`] (dense or sparse, one type) |
 //! | [`Study::frf`] | [`FrfOptions`] | [`FrfResult`] |
 //! | [`Study::simulate`] | [`SimulateOptions`] | [`SimulationResult`] (free, forced, base-excited, nonlinear) |
-//! | [`Study::map`] | [`MapOptions`] | [`MapResult`] |
+//! | [`Study::map`] ([`Study::map_plan`]: streamed or by row blocks) | [`MapOptions`] | [`MapResult`] ([`BeatMap`]) |
 //!
 //! The rules that compose the numerical layers live here once: which
 //! eigensolver runs (dense below [`crate::model::MAX_DENSE_DOF`] coordinates

@@ -247,3 +247,7 @@ impl Study {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "response_tests.rs"]
+mod tests;

@@ -1,0 +1,73 @@
+//! [`Study::map`] against the closed form of two equal masses coupled by a
+//! spring (T_b = 2π/(ω₂ − ω₁), ω₁² = k/m, ω₂² = (k + 2k2)/m), and the
+//! row blocks of [`Study::map_plan`] against the whole map, bit for bit.
+
+use super::*;
+use crate::facade::Spacing;
+use crate::model::Model;
+use std::f64::consts::PI;
+
+const PAIR: &str = r#"
+coordinates = ["x1", "x2"]
+[parameters]
+m = "1 kg"
+k = "100 N/m"
+k2 = "10 N/m"
+[[inertia]]
+value = "m"
+velocity = { x1 = 1 }
+[[inertia]]
+value = "m"
+velocity = { x2 = 1 }
+[[spring]]
+value = "k"
+stretch = { x1 = 1 }
+[[spring]]
+value = "k"
+stretch = { x2 = 1 }
+[[spring]]
+value = "k2"
+stretch = { x1 = 1, x2 = -1 }
+"#;
+
+fn options(study: &Study) -> MapOptions {
+    let m = study.model();
+    MapOptions::new(
+        ParamRange::parse("k2=1:50:7", Spacing::Linear, m).unwrap(),
+        ParamRange::parse("k=50:500:5", Spacing::Log, m).unwrap(),
+    )
+}
+
+#[test]
+fn the_beat_period_map_is_the_closed_form() {
+    let study = Study::new(Model::from_toml(PAIR).unwrap());
+    let o = options(&study);
+    let r = study.map(&o).unwrap();
+    assert_eq!(r.summary.shape, [5, 7]);
+    let (xs, ys) = (o.x.values(), o.y.values());
+    for (i, k) in ys.iter().enumerate() {
+        for (j, k2) in xs.iter().enumerate() {
+            let want = 2.0 * PI / ((k + 2.0 * k2).sqrt() - k.sqrt());
+            let got = r.values[i * 7 + j];
+            assert!(
+                (got - want).abs() < 1e-12 * want,
+                "k = {k}, k2 = {k2}: {got} s"
+            );
+        }
+    }
+}
+
+#[test]
+fn row_blocks_are_the_rows_of_the_whole_map() {
+    let study = Study::new(Model::from_toml(PAIR).unwrap());
+    let o = MapOptions {
+        quantity: Quantity::Omega2,
+        ..options(&study)
+    };
+    let whole = study.map(&o).unwrap().values;
+    let plan = study.map_plan(&o).unwrap();
+    let mut block = vec![f64::NAN; 2 * 7];
+    plan.values_into(2..4, &mut block).unwrap();
+    assert_eq!(block, whole[2 * 7..4 * 7]);
+    assert!(plan.values_into(4..6, &mut block).is_err());
+}
