@@ -10,7 +10,6 @@ use anyhow::{bail, Context, Result};
 use beatlab::facade::{
     parse_quantity, Dimension, Integrator, MapOptions, Model, SimulateOptions, Spacing, TimeGrid,
 };
-use beatlab::modal::ModalAnalysis;
 use beatlab::paper::MapData;
 use beatlab::report::ModesReport;
 use beatlab::study::Sweep;
@@ -31,9 +30,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     let format = format_of(&args.out)?;
     let study = load_study(&args.model)?;
     let model = study.model();
-    let system = model.assemble()?;
-    let modal = ModalAnalysis::new(&system)?;
-    let n = system.dof();
+    let n = model.dof();
 
     let mut simulation = None;
     let mut sweep = None;
@@ -97,7 +94,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
             }
         }
     }
-    let modes = ModesReport::from_parts(model, system, modal)?;
+    let modes = ModesReport::new(model)?;
     let sweeps: Vec<&Sweep> = parameter_sweeps.iter().collect();
     let data = FigureData {
         modes: &modes,
