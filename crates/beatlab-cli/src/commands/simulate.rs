@@ -119,7 +119,6 @@ pub(crate) fn named(e: beatlab::Error) -> anyhow::Error {
     let beatlab::Error::Options(o) = e else {
         return e.into();
     };
-    let method = |m: &str| m.to_string();
     match o {
         OptionError::Invalid { option: "loads", cause } => (*cause).into(),
         OptionError::Invalid { cause, .. } => flagged(*cause).into(),
@@ -127,15 +126,15 @@ pub(crate) fn named(e: beatlab::Error) -> anyhow::Error {
         OptionError::ExactWithLoads => anyhow!("--method exact is the free response; with --force or --base use rk45 (the default), verlet or newmark"),
         OptionError::NonlinearNeedsRk45 { method: m } => anyhow!(
             "--method {} cannot integrate --nonlinear: exact is the modal solution of the linearised equations, and verlet and newmark here assume a constant mass matrix; use --method rk45 (the default with --nonlinear)",
-            method(m)
+            m
         ),
         OptionError::TolerancesNeedRk45 { method: m } => anyhow!(
             "--rtol and --atol apply only to --method rk45 (got --method {})",
-            method(m)
+            m
         ),
         OptionError::MaxStepsNeedRk45 { method: m } => anyhow!(
             "--max-steps applies only to --method rk45 (got --method {}, which takes one step per sample)",
-            method(m)
+            m
         ),
         OptionError::ZeroMaxSteps => anyhow!("--max-steps = 0: give at least 1 step"),
         o => beatlab::Error::from(o).into(),
