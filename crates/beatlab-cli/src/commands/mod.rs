@@ -13,8 +13,7 @@ mod sweep;
 use crate::cli::{Cli, Command, ModelArgs};
 use anyhow::Context;
 use beatlab::error::ModelError;
-use beatlab::model::Model;
-use beatlab::study::{ParamRange, Spacing};
+use beatlab::facade::{Model, ParamRange, Spacing};
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
@@ -27,16 +26,6 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Paper(a) => paper::run(&a),
         Command::Plot(a) => plot::run(&a),
     }
-}
-
-/// Loads the model and applies `--set` overrides in order (errors of an
-/// override name the option).
-pub fn load_model(args: &ModelArgs) -> anyhow::Result<Model> {
-    let mut model = Model::load(&args.model)?;
-    for s in &args.set {
-        model.apply_override(s).context("--set")?;
-    }
-    Ok(model)
 }
 
 /// The study of `--model` with the `--set` overrides applied in order

@@ -5,6 +5,7 @@
 //! - [`SparseError`] (`sparse.rs`): the sparse path only (sparse matrices,
 //!   their factorisations, shift-invert Lanczos, Sturm checks);
 //! - [`StudyError`] (`study.rs`): ranges, sweeps and maps;
+//! - [`OptionError`] (`option.rs`): an analysis' options (the facade's);
 //! - I/O: [`Error::Io`], the file and the operating system's error as its
 //!   source; [`Error::InFile`], any error in a model file with the file;
 //!   and [`Error::AtPoint`], any error with the point of a sweep or map
@@ -21,6 +22,7 @@ mod matrix_file;
 mod model;
 mod number;
 mod numeric;
+mod option;
 mod sparse;
 mod study;
 
@@ -28,6 +30,7 @@ pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
 pub use number::{fmt_value, Shown};
 pub use numeric::{EigenFailure, NumericError};
+pub use option::OptionError;
 pub use sparse::SparseError;
 pub(crate) use sparse::MASS_MATRIX;
 pub use study::StudyError;
@@ -91,6 +94,9 @@ pub enum Error {
     /// The set-up of a sweep or map.
     #[error(transparent)]
     Study(#[from] StudyError),
+    /// An analysis' options ([`crate::facade`]).
+    #[error(transparent)]
+    Options(#[from] OptionError),
     /// A matrix file (Matrix Market or `.npy`) that cannot be read.
     #[error(transparent)]
     MatrixFile(#[from] MatrixFileError),
@@ -143,10 +149,12 @@ impl Error {
     }
 
     /// The innermost error of the library's own layers (through
-    /// [`Error::AtPoint`] and [`Error::InFile`]).
+    /// [`Error::AtPoint`], [`Error::InFile`] and [`OptionError::Invalid`]).
     pub fn root(&self) -> &Error {
         match self {
-            Error::AtPoint { cause, .. } | Error::InFile { cause, .. } => cause.root(),
+            Error::AtPoint { cause, .. }
+            | Error::InFile { cause, .. }
+            | Error::Options(OptionError::Invalid { cause, .. }) => cause.root(),
             other => other,
         }
     }

@@ -41,7 +41,6 @@ pub use crate::linalg::Matrix;
 pub use crate::modal::{BeatPeriod, CharacteristicPolynomial, Mode, SelfChecks};
 pub use crate::model::{Parameter, MAX_DENSE_DOF};
 /// The writer of the shapes file (`--shapes-out`, an n × count `.npy`).
-pub use crate::npy::NpyWriter;
 pub use crate::sparse::SparseChecks;
 pub use solver::{DenseReason, Solver, DENSE_COUNT_DIVISOR};
 pub(crate) use sparse::{from_pencil, refuse_damping, SymbolicCache};
