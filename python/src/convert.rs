@@ -127,11 +127,11 @@ pub fn number(x: &Bound<'_, PyAny>, what: &str) -> PyResult<f64> {
 pub fn quantity(
     x: &Bound<'_, PyAny>,
     field: &str,
-    allowed: Option<beatlab::units::Dimension>,
+    allowed: Option<beatlab::facade::Dimension>,
 ) -> PyResult<f64> {
     if x.is_instance_of::<PyString>() {
         let text: String = x.extract()?;
-        let q = beatlab::units::parse_quantity(field, &text, allowed).map_err(error)?;
+        let q = beatlab::facade::parse_quantity(field, &text, allowed).map_err(error)?;
         return Ok(q.si);
     }
     number(x, field).map_err(|_| {

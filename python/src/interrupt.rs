@@ -2,7 +2,7 @@
 //! calling thread waits without the GIL, waking every [`POLL`] to run
 //! Python's signal handlers ([`Python::check_signals`]). When one raises
 //! (`KeyboardInterrupt` for SIGINT), the library's interruption is
-//! requested ([`beatlab::interrupt::request`]): the work stops at its next
+//! requested ([`beatlab::facade::interrupt::request`]): the work stops at its next
 //! check (a map row, a sweep point, an integration step, a round of the
 //! sparse eigensolver, a frequency of an FRF) and the exception is
 //! raised once it has stopped — within a fraction of a second, not when the
@@ -50,7 +50,7 @@ pub fn run<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult
                 Err(RecvTimeoutError::Timeout) => {}
             }
             if let Err(e) = py.check_signals() {
-                let stop = beatlab::interrupt::request();
+                let stop = beatlab::facade::interrupt::request();
                 // The work returns at its next check; wait for it so that
                 // nothing it borrows (a NumPy buffer) outlives the call.
                 py.detach(move || drop(rx.recv()));

@@ -67,7 +67,7 @@ fn _beatlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add(
         "PRESETS",
-        beatlab::model::PRESETS
+        beatlab::facade::PRESETS
             .iter()
             .map(|p| p.to_string())
             .collect::<Vec<_>>(),

@@ -75,7 +75,7 @@ impl PyModel {
     /// "free-pair" (see ``beatlab.PRESETS``).
     #[staticmethod]
     fn preset(name: &str) -> PyResult<Self> {
-        let model = beatlab::model::preset(name).map_err(error)?;
+        let model = beatlab::facade::preset(name).map_err(error)?;
         Ok(Self::new(model, Source::Preset(name.to_string())))
     }
 

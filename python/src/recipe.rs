@@ -9,7 +9,7 @@
 
 use crate::convert::{out2, square};
 use crate::{bad, error};
-use beatlab::model::{MatrixData, MatrixRole, Model};
+use beatlab::facade::{MatrixData, MatrixRole, Model};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -35,7 +35,7 @@ pub(crate) enum Source {
 impl Source {
     pub fn build(&self) -> PyResult<Model> {
         match self {
-            Source::Preset(name) => beatlab::model::preset(name).map_err(error),
+            Source::Preset(name) => beatlab::facade::preset(name).map_err(error),
             Source::Toml { text, name, base } => {
                 Model::from_toml_in(text, name, base.as_deref().map(std::path::Path::new))
                     .map_err(error)

@@ -17,9 +17,9 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
+use beatlab::facade::AmplitudeSpectrum;
 use beatlab::facade::SweepResult;
-use beatlab::response::{EnergyHistory, Trajectory};
-use beatlab::spectrum::AmplitudeSpectrum;
+use beatlab::facade::{EnergyHistory, Trajectory};
 use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::{self, Write};

@@ -1,7 +1,7 @@
 //! Number formatting for text output: [`g`] (the library's one rule for
-//! numbers as text, `beatlab::text::g`) and the CLI's compositions of it.
+//! numbers as text, `beatlab::facade::text::g`) and the CLI's compositions of it.
 
-pub use beatlab::text::g;
+pub use beatlab::facade::text::g;
 
 /// A vector as `[a, b, c]` with `sig` digits.
 pub fn vec(v: &[f64], sig: usize) -> String {

@@ -2,7 +2,7 @@
 //! and their `--help` lines come from the library (one list of names), the
 //! CLI only offers them.
 
-use beatlab::choice::Choice;
+use beatlab::facade::Choice;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 
 /// A value parser accepting exactly `T`'s names (shown with their

@@ -18,8 +18,8 @@ pub enum MethodArg {
     Rk45,
 }
 
-/// Spectral windows: the library's list ([`beatlab::spectrum::Window`]).
-pub type WindowArg = beatlab::spectrum::Window;
+/// Spectral windows: the library's list ([`beatlab::facade::Window`]).
+pub type WindowArg = beatlab::facade::Window;
 
 /// `beatlab simulate`.
 #[derive(Debug, Args)]
@@ -108,8 +108,8 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-/// The kind of frequency response: the library's list ([`beatlab::frf::FrfKind`]).
-pub type FrfKindArg = beatlab::frf::FrfKind;
+/// The kind of frequency response: the library's list ([`beatlab::facade::FrfKind`]).
+pub type FrfKindArg = beatlab::facade::FrfKind;
 
 /// `beatlab frf`.
 #[derive(Debug, Args)]

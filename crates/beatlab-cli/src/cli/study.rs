@@ -43,8 +43,8 @@ pub struct SweepArgs {
 }
 
 /// What `beatlab map` computes in each cell: the library's list
-/// ([`beatlab::study::Quantity`]).
-pub type QuantityArg = beatlab::study::Quantity;
+/// ([`beatlab::facade::Quantity`]).
+pub type QuantityArg = beatlab::facade::Quantity;
 
 /// The data files of `beatlab map`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

@@ -16,8 +16,8 @@ use crate::export::{write_map_csv, write_response_csv, write_spectrum_csv, write
 use crate::figures::{self, FigureData, PanelId};
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{Context, Result};
+use beatlab::facade::NpyWriter;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab::study::NpyWriter;
 use beatlab_paper::report::{self, Panel};
 use beatlab_paper::{PaperOptions, PaperStudy};
 use beatlab_plot::{render_png, render_svg, Figure};

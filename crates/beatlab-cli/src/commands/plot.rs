@@ -7,12 +7,12 @@ use crate::cli::PlotArgs;
 use crate::figures::{self, FigureData, Needs, PanelId};
 use crate::output::write_atomic;
 use anyhow::{bail, Context, Result};
+use beatlab::facade::MapData;
 use beatlab::facade::SweepResult as Sweep;
 use beatlab::facade::{
     parse_quantity, Dimension, Integrator, MapOptions, Model, ModesOptions, SimulateOptions,
     SolverChoice, Spacing, TimeGrid,
 };
-use beatlab::study::MapData;
 
 /// Output formats, chosen by the file's extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -6,14 +6,14 @@
 mod common;
 use super::map::map_column;
 use super::{write_map_csv, write_sweep_csv, MapCsv};
-use beatlab::model::Model;
-use beatlab::study::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
+use beatlab::facade::Model;
+use beatlab::facade::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
 use common::*;
 use std::f64::consts::PI;
 
 /// The sweep of `range` over `model` by the facade (the dense solver).
 fn sweep_of(
-    model: &beatlab::model::Model,
+    model: &beatlab::facade::Model,
     range: &beatlab::facade::ParamRange,
 ) -> beatlab::Result<beatlab::facade::SweepResult> {
     beatlab::Study::new(model.clone()).sweep(range, &Default::default())

@@ -18,7 +18,7 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use beatlab::study::{MapChunk, MapSummary, Quantity};
+use beatlab::facade::{MapChunk, MapSummary, Quantity};
 use rayon::prelude::*;
 use std::io::{self, Write};
 

@@ -13,10 +13,10 @@ mod modal;
 mod spectra;
 mod time;
 
+use beatlab::facade::MapData;
 use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::Simulation;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab::simulation::Simulation;
-use beatlab::study::MapData;
 use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
 
 /// A panel that `beatlab plot` can draw.
@@ -226,10 +226,10 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     .colorbar_label("T_b (s)")
     .log_color()
     .contour_levels(log_levels(lo.max(1e-12), hi, 3));
-    if s.x.range.spacing() == beatlab::study::Spacing::Log {
+    if s.x.range.spacing() == beatlab::facade::Spacing::Log {
         p = p.log_x();
     }
-    if s.y.range.spacing() == beatlab::study::Spacing::Log {
+    if s.y.range.spacing() == beatlab::facade::Spacing::Log {
         p = p.log_y();
     }
     if let (Some(x), Some(y)) = (d.parameter(xn), d.parameter(yn)) {

@@ -3,8 +3,8 @@
 
 use super::FigureData;
 use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::Spacing;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab::study::Spacing;
 use beatlab_plot::{Annotation, LinePanel, Panel, Series, Style};
 
 fn omega(sw: &Sweep, i: usize) -> Vec<f64> {

@@ -2,7 +2,7 @@
 //! frequencies marked (7), and analytic-vs-numerical frequency errors (8).
 
 use beatlab::facade::ModalResult as ModesReport;
-use beatlab::simulation::{LineKind, Simulation};
+use beatlab::facade::{LineKind, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 
 /// Panel 7: one-sided amplitude spectrum of each coordinate up to 2·f_max

@@ -4,9 +4,9 @@
 //! The displayed window is the first max(2 s, 4·T_b) of the record (at most
 //! the whole record), decimated to at most 4000 points per curve.
 
-use beatlab::damping::DampingClass;
+use beatlab::facade::DampingClass;
 use beatlab::facade::ModalResult as ModesReport;
-use beatlab::simulation::{beat_envelope, Simulation};
+use beatlab::facade::{beat_envelope, Simulation};
 use beatlab_plot::{Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;

@@ -21,7 +21,6 @@ use crate::frf::{frequency_grid, output_indices, Excitation, Frf, FrfNames};
 use crate::modal::ModalAnalysis;
 use serde::Serialize;
 
-pub use crate::damping::DampingClass;
 pub use crate::frf::{
     FrequencyGrid, FrfExtremum, FrfKind, FrfPath, FrfPeak, FrfSummary, MAX_FREQUENCIES,
 };

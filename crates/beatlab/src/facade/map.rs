@@ -22,11 +22,10 @@ use super::Study;
 use crate::error::Result;
 use serde::Serialize;
 
-pub use crate::npy::NpyWriter;
 pub use crate::study::map::MAX_MAP_POINTS;
 pub use crate::study::{
-    Axis, BeatMap, Coalescence, CoalescenceLine, Location, MapChunk, MapPath, MapSummary,
-    ParamRange, Quantity,
+    Axis, BeatMap, Coalescence, CoalescenceLine, Location, MapPath, MapSummary, ParamRange,
+    Quantity,
 };
 
 /// What [`Study::map`] computes.

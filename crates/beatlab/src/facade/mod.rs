@@ -39,8 +39,21 @@
 //! ```
 
 use crate::error::Result;
-pub use crate::grid;
-pub use crate::model::Model;
+// What the front ends name besides the analyses' options and results:
+// re-exported here so that a front end imports this module only
+// (`tools/front_end_imports.py` checks it).
+pub use crate::choice::Choice;
+pub use crate::damping::DampingClass;
+pub use crate::frf::FrfKind;
+pub use crate::model::{preset, MatrixData, MatrixRole, Model, MAX_DENSE_DOF, PRESETS};
+pub use crate::response::{EnergyHistory, Trajectory};
+pub use crate::simulation::{beat_envelope, LineKind, Simulation};
+pub use crate::spectrum::{AmplitudeSpectrum, Window};
+pub use crate::study::{
+    BeatMap, MapChunk, MapData, MapSummary, NpyWriter, ParamRange, Quantity, Spacing,
+};
+pub use crate::units::{parse_quantity, Dimension};
+pub use crate::{grid, interrupt, text};
 use std::sync::Arc;
 
 mod frf;

@@ -36,10 +36,9 @@ use std::sync::Arc;
 
 pub use crate::integrate::{Progress, DEFAULT_MAX_STEPS};
 pub use crate::response::TimeGrid;
-pub use crate::simulation::{LineKind, Simulation as SimulationResult, SimulationSummary};
+pub use crate::simulation::{Simulation as SimulationResult, SimulationSummary};
 pub use crate::spectrum::nyquist::NyquistCheck;
 pub use crate::spectrum::Window;
-pub use crate::units::{parse_quantity, Dimension};
 
 /// A time-integration method, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
