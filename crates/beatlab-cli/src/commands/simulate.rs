@@ -18,10 +18,22 @@ use std::time::{Duration, Instant};
 
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let study = load_study(&args.model)?;
-    let options = options_from_args(args, study.model().dof())?;
-    let bar = ProgressBar::start(options.chosen_method() == Integrator::Rk45 && !args.quiet);
-    let sim = study.simulate(&options).map_err(named);
-    bar.finish();
+    // The options are read once the model is assembled and analysed (its
+    // errors come first).
+    let mut bar = None;
+    let sim = study.simulate_reading(
+        |n| {
+            let options = options_from_args(args, n)?;
+            bar = Some(ProgressBar::start(
+                options.chosen_method() == Integrator::Rk45 && !args.quiet,
+            ));
+            Ok(options)
+        },
+        named,
+    );
+    if let Some(bar) = bar {
+        bar.finish();
+    }
     let sim = sim?;
     let json = serde_json::to_string_pretty(&sim.summary)?;
     let coords = &sim.summary.coordinates;

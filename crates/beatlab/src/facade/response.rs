@@ -209,16 +209,45 @@ impl Study {
     /// # Errors
     /// See the module documentation.
     pub fn simulate(&self, options: &SimulateOptions) -> Result<SimulationResult> {
+        self.simulate_reading(|_| Ok(options.clone()), |e| e)
+    }
+
+    /// [`Study::simulate`] with the options read by `read(n)` (n: the
+    /// number of coordinates) once the model is assembled and analysed, so
+    /// that the model's errors come before those of the options; `read`'s
+    /// error is returned as it is, every other error through `map_err`.
+    ///
+    /// # Errors
+    /// As [`Study::simulate`], and `read`'s.
+    pub fn simulate_reading<E>(
+        &self,
+        read: impl FnOnce(usize) -> std::result::Result<SimulateOptions, E>,
+        map_err: impl Fn(crate::Error) -> E,
+    ) -> std::result::Result<SimulationResult, E> {
         let model = self.model();
-        let system = model.assemble()?;
-        let modal = ModalAnalysis::new(&system)?;
+        let system = model.assemble().map_err(&map_err)?;
+        let modal = ModalAnalysis::new(&system).map_err(&map_err)?;
+        let n = system.dof();
+        let options = read(n)?;
+        self.run_simulation(&system, &modal, &options)
+            .map_err(map_err)
+    }
+
+    /// The run of `options` on the assembled, analysed model.
+    fn run_simulation(
+        &self,
+        system: &crate::model::System,
+        modal: &ModalAnalysis,
+        options: &SimulateOptions,
+    ) -> Result<SimulationResult> {
+        let model = self.model();
         let n = system.dof();
         let grid = TimeGrid::new(options.duration_s, options.dt_s, n)
             .map_err(OptionError::invalid("grid"))?;
         let mut x0 = options.x0.clone();
         let mut v0 = options.v0.clone().unwrap_or_else(|| vec![0.0; n]);
         if let Some(k) = options.mode {
-            (x0, v0) = pure_mode_start(&modal, k, &x0).map_err(OptionError::invalid("mode"))?;
+            (x0, v0) = pure_mode_start(modal, k, &x0).map_err(OptionError::invalid("mode"))?;
         }
         let method = options.method_spec()?;
         let loaded = options.loaded();
@@ -234,16 +263,16 @@ impl Study {
         };
         let run = OptionError::invalid("run");
         if options.nonlinear {
-            return Simulation::run_nonlinear(model, &system, &modal, &spec).map_err(run);
+            return Simulation::run_nonlinear(model, system, modal, &spec).map_err(run);
         }
         if model.is_damped() || loaded {
-            let damping = Damping::new(model, &system, &modal)?;
+            let damping = Damping::new(model, system, modal)?;
             let loads = Loads::new(model, &damping, &options.forces, &options.bases)
                 .map_err(OptionError::invalid("loads"))?;
-            Simulation::run_damped(model.name(), &system, &modal, &damping, &loads, &spec)
+            Simulation::run_damped(model.name(), system, modal, &damping, &loads, &spec)
                 .map_err(run)
         } else {
-            Simulation::run(model.name(), &system, &modal, &spec).map_err(run)
+            Simulation::run(model.name(), system, modal, &spec).map_err(run)
         }
     }
 }
