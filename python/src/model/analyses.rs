@@ -46,7 +46,11 @@ impl PyModel {
         let options = ModesOptions {
             count,
             above_hz,
-            shapes: if shapes { Shapes::Include } else { Shapes::Omit },
+            shapes: if shapes {
+                Shapes::Include
+            } else {
+                Shapes::Omit
+            },
             solver: Self::solver(sparse),
         };
         let n = self.model.dof();
@@ -109,8 +113,7 @@ impl PyModel {
             }
             _ => {}
         }
-        let s = crate::interrupt::run(py, move || study.sweep(&range, &options))?
-            .map_err(error)?;
+        let s = crate::interrupt::run(py, move || study.sweep(&range, &options))?.map_err(error)?;
         Sweep::new(py, s)
     }
 

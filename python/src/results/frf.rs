@@ -4,7 +4,7 @@
 use super::{frozen, html_table, num};
 use crate::convert::{from_json, json, out1};
 use crate::{bad, error};
-use beatlab::facade::{FrfKind, FrfOptions, FrfResult, Frequencies};
+use beatlab::facade::{Frequencies, FrfKind, FrfOptions, FrfResult};
 use beatlab::Study;
 use numpy::{Complex64, PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -49,11 +49,7 @@ impl FrfRequest {
         };
         let options = FrfOptions {
             kind,
-            ..FrfOptions::new(
-                &self.input,
-                &self.outputs,
-                Frequencies::List(self.freqs_hz),
-            )
+            ..FrfOptions::new(&self.input, &self.outputs, Frequencies::List(self.freqs_hz))
         };
         study.frf(&options).map(FrfRun).map_err(error)
     }
