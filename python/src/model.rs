@@ -53,7 +53,7 @@ impl PyModel {
 
     /// The facade's study of this model (shared, not copied).
     pub(crate) fn study(&self) -> beatlab::Study {
-        beatlab::Study::from(self.model.clone())
+        beatlab::Study::from_shared(self.model.clone())
     }
 
     fn range(&self, name: &str, values: &Bound<'_, PyAny>) -> PyResult<ParamRange> {

@@ -25,14 +25,13 @@
 //! nonlinear without rk45, tolerances, max_steps = 0, rk45-only options with
 //! another method, loads with the nonlinear equations.
 
-use super::{Model, Study};
+use super::Study;
 use crate::damping::Damping;
 use crate::error::{OptionError, Result};
 use crate::integrate::{Method, Rk45Options, StepControl};
 use crate::loads::Loads;
 use crate::modal::ModalAnalysis;
 use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
-use std::sync::Arc;
 
 pub use crate::integrate::{Progress, DEFAULT_MAX_STEPS};
 pub use crate::response::TimeGrid;
@@ -191,14 +190,6 @@ impl SimulateOptions {
             .into());
         }
         Ok(method)
-    }
-}
-
-impl From<Arc<Model>> for Study {
-    /// A study of a shared model (a front end that keeps the model, as
-    /// Python does, runs analyses without copying it).
-    fn from(model: Arc<Model>) -> Self {
-        Self { model }
     }
 }
 
