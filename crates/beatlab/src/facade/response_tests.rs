@@ -6,6 +6,7 @@
 
 use super::*;
 use crate::error::{Error, OptionError};
+use crate::model::Model;
 
 /// Two unit masses, k = 100 N/m to the ground on each side, k2 = 10 N/m
 /// between: ω₁² = k, ω₂² = k + 2k2 (rad²/s²), shapes (1, ±1)/√2.
