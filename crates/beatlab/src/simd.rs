@@ -4,7 +4,7 @@
 //! The hot loops (map rows, the 3 × 3 closed form, exact sampling, DTFT
 //! moments, the sparse kernels) are plain Rust written so that LLVM
 //! vectorises them; each is an `#[inline(always)]` function called through
-//! [`run`] as `simd::run(|| kernel(args…))`, which compiles the closure a
+//! [`run!`] as `simd::run!(kernel(args…))`, which compiles the call a
 //! second and third time inside `#[target_feature]` functions for AVX-512F
 //! and AVX2 (with FMA) and calls the widest the CPU has ([`level`]). The
 //! operations are the same in every build: nothing is contracted into FMAs
@@ -72,38 +72,43 @@ pub(crate) fn level() -> Level {
     }
 }
 
-/// Calls `kernel` compiled for the widest instruction set of the CPU
-/// ([`level`]) and returns its value. `kernel` is a closure calling an
-/// `#[inline(always)]` kernel, so that the kernel is compiled inside the
-/// `#[target_feature]` function.
-#[inline]
-pub(crate) fn run<R>(kernel: impl FnOnce() -> R) -> R {
-    match level() {
-        #[cfg(target_arch = "x86_64")]
-        Level::Avx512 => {
-            // SAFETY: `level` is `Avx512` only when the CPU has AVX-512F.
-            unsafe { avx512(kernel) }
+/// `run!(kernel(args…))`: the value of the kernel call compiled for the
+/// widest instruction set of the CPU ([`level`]), a `match` on it that
+/// evaluates to the call in every arm (no early `return`).
+///
+/// A macro rather than a generic function taking a closure: each call site
+/// gets its own `#[target_feature]` functions, defined beside the closure,
+/// so that LLVM inlines the kernel into them. Through one shared generic
+/// function the closure was compiled apart, without the features (perf
+/// showed `closed_form_row::{{closure}}` outside `avx2_fma`), and a cell of
+/// `bench/map.sh`'s 3-DOF map took 43 ns instead of 22.
+macro_rules! run {
+    ($kernel:expr) => {
+        match $crate::simd::level() {
+            #[cfg(target_arch = "x86_64")]
+            $crate::simd::Level::Avx512 => {
+                #[target_feature(enable = "avx512f")]
+                fn avx512<R>(kernel: impl FnOnce() -> R) -> R {
+                    kernel()
+                }
+                // SAFETY: `level` is `Avx512` only when the CPU has AVX-512F.
+                unsafe { avx512(|| $kernel) }
+            }
+            #[cfg(target_arch = "x86_64")]
+            $crate::simd::Level::Avx2Fma => {
+                #[target_feature(enable = "avx2,fma")]
+                fn avx2_fma<R>(kernel: impl FnOnce() -> R) -> R {
+                    kernel()
+                }
+                // SAFETY: `level` is `Avx2Fma` only when the CPU has AVX2 and FMA.
+                unsafe { avx2_fma(|| $kernel) }
+            }
+            _ => $kernel,
         }
-        #[cfg(target_arch = "x86_64")]
-        Level::Avx2Fma => {
-            // SAFETY: `level` is `Avx2Fma` only when the CPU has AVX2 and FMA.
-            unsafe { avx2_fma(kernel) }
-        }
-        _ => kernel(),
-    }
+    };
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn avx512<R>(kernel: impl FnOnce() -> R) -> R {
-    kernel()
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn avx2_fma<R>(kernel: impl FnOnce() -> R) -> R {
-    kernel()
-}
+pub(crate) use run;
 
 #[cfg(test)]
 mod tests {
@@ -124,7 +129,7 @@ mod tests {
         // Whichever set is chosen, the kernel runs once and its value is returned.
         let mut calls = 0;
         assert_eq!(
-            run(|| {
+            run!({
                 calls += 1;
                 0.1f64.mul_add(3.0, 0.2)
             }),

@@ -239,7 +239,7 @@ impl FreeResponse {
         start: usize,
         cols: &mut [&mut [f64]],
     ) {
-        crate::simd::run(|| Self::sample_piece_kernel(self, vib, grid, start, cols))
+        crate::simd::run!(Self::sample_piece_kernel(self, vib, grid, start, cols))
     }
 
     #[inline(always)]

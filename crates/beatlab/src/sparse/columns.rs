@@ -15,7 +15,7 @@
 //! (each column's sum in the same order; each w_i updated by the columns in
 //! the order of `coefs`): grouping only changes which loads are in flight
 //! together. No `mul_add`, nothing contracted, so the instruction set
-//! (`crate::simd::run` in the callers) does not change the bits
+//! (`crate::simd::run!` in the callers) does not change the bits
 //! either. `#[inline(always)]`, so that they are compiled inside the
 //! callers' dispatched functions.
 //!

@@ -22,7 +22,7 @@
 //! every result is the same whatever the number of threads. Dot products
 //! against columns and updates by columns take four columns per pass
 //! (`columns.rs`: the same bits as one at a time). project, update and
-//! transform run through `crate::simd::run` (AVX-512/AVX2; no
+//! transform run through `crate::simd::run!` (AVX-512/AVX2; no
 //! `mul_add`, nothing contracted: the same bits on every path).
 
 use super::columns::{axpys, column_dots};
@@ -117,7 +117,7 @@ pub(super) fn map2(y: &mut [f64], a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> 
 }
 
 /// Σ a_i b_i with four lanes (vectorisable, fixed order; inlined into the
-/// kernels compiled per instruction set, `crate::simd::run`).
+/// kernels compiled per instruction set, `crate::simd::run!`).
 #[inline(always)]
 pub(super) fn dot_lanes(a: &[f64], b: &[f64]) -> f64 {
     let mut s = [0.0; 4];
@@ -196,7 +196,7 @@ pub(super) fn project(
 ) -> f64 {
     let cols = h.len();
     let parts = per_block_mut(w, |s, wb| {
-        crate::simd::run(|| project_block(v, n, d, coefs, cols, s, wb))
+        crate::simd::run!(project_block(v, n, d, coefs, cols, s, wb))
     });
     h.fill(0.0);
     let mut norm2 = 0.0;
@@ -248,7 +248,7 @@ fn update_block(
 /// Diagonal M = diag(d): w ← w − Σ coef_c v_c; returns wᵀDw. One pass.
 pub(super) fn update(v: &[f64], n: usize, d: &[f64], coefs: &[(usize, f64)], w: &mut [f64]) -> f64 {
     per_block_mut(w, |s, wb| {
-        crate::simd::run(|| update_block(v, n, d, coefs, s, wb))
+        crate::simd::run!(update_block(v, n, d, coefs, s, wb))
     })
     .into_iter()
     .sum()
@@ -307,7 +307,7 @@ pub(super) fn row_blocks(x: &mut [f64], n: usize, c: usize) -> Vec<Vec<&mut [f64
 /// other blocks).
 pub(super) fn transform(v: &mut [f64], n: usize, m: usize, y: &[f64], k: usize) {
     let mut pieces = row_blocks(v, n, m);
-    let kernel = |cols: &mut Vec<&mut [f64]>| crate::simd::run(|| transform_block(cols, y, m, k));
+    let kernel = |cols: &mut Vec<&mut [f64]>| crate::simd::run!(transform_block(cols, y, m, k));
     if n >= PARALLEL_MIN_DIM {
         pieces.par_iter_mut().for_each(kernel);
     } else {

@@ -126,7 +126,7 @@ fn residual_rows(
 }
 
 /// [`residual_rows`] compiled for the widest vector unit the CPU has, with
-/// its FMA ([`crate::simd::run`]; the results are the same on every
+/// its FMA ([`crate::simd::run!`]; the results are the same on every
 /// path: TwoProduct is exact either way).
 #[allow(clippy::too_many_arguments)]
 fn residual_block(
@@ -139,7 +139,7 @@ fn residual_block(
     rb: &mut [&mut [f64]],
     eb: &mut RowBounds<'_, '_>,
 ) {
-    crate::simd::run(|| residual_rows(k, m, lambdas, phi, start, len, rb, eb))
+    crate::simd::run!(residual_rows(k, m, lambdas, phi, start, len, rb, eb))
 }
 
 /// The bounds E of [`residuals`]: stored, or only the norms the checks need.

@@ -80,8 +80,8 @@ impl Twisted {
         let (top, bottom) = a.split_at_mut(2 * k + 1);
         let (up, down) = both(
             n,
-            || crate::simd::run(|| factor_top(top, k, kind)),
-            || crate::simd::run(|| factor_bottom(bottom, n, k, kind)),
+            || crate::simd::run!(factor_top(top, k, kind)),
+            || crate::simd::run!(factor_bottom(bottom, n, k, kind)),
         );
         let (up_negative, sub) = up?;
         let (down_negative, sup) = down?;
@@ -120,8 +120,8 @@ impl Twisted {
         let (mid, bottom) = rest.split_at_mut(1);
         let (up, down) = both(
             n,
-            || crate::simd::run(|| top_inward(a, top)),
-            || crate::simd::run(|| bottom_inward(a, k, bottom)),
+            || crate::simd::run!(top_inward(a, top)),
+            || crate::simd::run!(bottom_inward(a, k, bottom)),
         );
         let m_k = if k > 0 { a[2 * k - 1] } else { 0.0 };
         let p_k = if k + 1 < n { a[2 * k + 1] } else { 0.0 };
@@ -129,8 +129,8 @@ impl Twisted {
         mid[0] = xk;
         both(
             n,
-            || crate::simd::run(|| top_outward(a, xk, top)),
-            || crate::simd::run(|| bottom_outward(a, k, xk, bottom)),
+            || crate::simd::run!(top_outward(a, xk, top)),
+            || crate::simd::run!(bottom_outward(a, k, xk, bottom)),
         );
     }
 }

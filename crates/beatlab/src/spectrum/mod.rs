@@ -217,7 +217,7 @@ pub(crate) fn moments<const K: usize>(
     weights: &[f64],
     theta: f64,
 ) -> [(f64, f64); K] {
-    crate::simd::run(|| moments_kernel::<K>(signal, weights, theta))
+    crate::simd::run!(moments_kernel::<K>(signal, weights, theta))
 }
 
 #[inline(always)]

@@ -7,7 +7,7 @@
 //! (compared squared: no square root), an eigenvalue below −τ₀ or NaN
 //! fails the cell, and the beat rules of `BeatPeriod::from_eigenvalues` —
 //! but branch-free, so that the loops vectorise; they are compiled for
-//! AVX-512 and AVX2 as well and picked at run time (`crate::simd::run`). A failed cell makes the
+//! AVX-512 and AVX2 as well and picked at run time (`crate::simd::run!`). A failed cell makes the
 //! caller recompute the row cell by cell, which reports the error exactly.
 //!
 //! Each cell also gives the squared relative gap (Δω/ω₂)², exactly 0 where
@@ -69,7 +69,7 @@ pub(crate) fn closed_form_row(
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    crate::simd::run(|| closed_form_kernel(q, mass_min, m, k, values, gaps))
+    crate::simd::run!(closed_form_kernel(q, mass_min, m, k, values, gaps))
 }
 
 /// The cell rules over a row of n = 3 eigenvalues `ev` (ascending, per
@@ -83,7 +83,7 @@ pub(crate) fn three_dof_row(
     values: &mut [f64],
     gaps: &mut [f64],
 ) -> bool {
-    crate::simd::run(|| three_dof_kernel(q, mass_min, knorm2, ev, values, gaps))
+    crate::simd::run!(three_dof_kernel(q, mass_min, knorm2, ev, values, gaps))
 }
 
 /// Dispatches on the quantity, so that the loops have no branches.

@@ -1,6 +1,6 @@
 //! The map engine's vectorised kernels: loops over the cells of one row,
 //! branch-free so that they vectorise, compiled for AVX-512 and AVX2 as well
-//! and picked at run time (`crate::simd::run`).
+//! and picked at run time (`crate::simd::run!`).
 //!
 //! - [`fill`]: whole-row array updates of the row-wise assembly;
 //! - [`cells`]: the n = 2 closed form and the n = 3 cell rules over a row

@@ -49,7 +49,7 @@ pub(crate) fn eigenvalues(a: &[f64]) -> Option<[f64; 3]> {
 /// # Panics
 /// If the slices are shorter than `ok`.
 pub(crate) fn eigenvalues_row(c: [&[f64]; 6], out: [&mut [f64]; 3], ok: &mut [bool]) {
-    crate::simd::run(|| row_kernel(c, out, ok))
+    crate::simd::run!(row_kernel(c, out, ok))
 }
 
 #[inline(always)]
