@@ -222,7 +222,6 @@ mod symlink_tests {
 mod lock_tests {
     use super::*;
     use std::io::Write;
-    use std::os::fd::AsRawFd;
     use std::time::Duration;
 
     /// A commit waits while another open description of its folder holds
@@ -232,8 +231,7 @@ mod lock_tests {
     fn a_commit_waits_for_the_folders_lock() {
         let dir = tempfile::tempdir().unwrap();
         let holder = std::fs::File::open(dir.path()).unwrap();
-        // SAFETY: flock only acts on the open descriptor `holder` owns.
-        assert_eq!(unsafe { libc::flock(holder.as_raw_fd(), libc::LOCK_EX) }, 0);
+        holder.lock().unwrap();
         let path = dir.path().join("a.csv");
         let mut f = AtomicFile::create(&path).unwrap();
         f.writer().write_all(b"new").unwrap();

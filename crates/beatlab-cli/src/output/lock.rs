@@ -19,7 +19,6 @@
 //! by the kernel if the process dies.
 
 use std::fs::File;
-use std::os::fd::AsRawFd;
 use std::os::unix::fs::MetadataExt;
 use std::path::Path;
 
@@ -48,15 +47,14 @@ pub(super) fn lock_folders<'a>(folders: impl IntoIterator<Item = &'a Path>) -> F
     FolderLocks { _held: held }
 }
 
-/// `flock(LOCK_EX)` on `f`, retried when a signal interrupts the wait.
+/// An exclusive lock on `f` (`File::lock`: `flock(LOCK_EX)` on Linux),
+/// retried when a signal interrupts the wait.
 fn lock(f: &File) -> bool {
     loop {
-        // SAFETY: flock only acts on the open descriptor `f` owns.
-        if unsafe { libc::flock(f.as_raw_fd(), libc::LOCK_EX) } == 0 {
-            return true;
-        }
-        if std::io::Error::last_os_error().kind() != std::io::ErrorKind::Interrupted {
-            return false;
+        match f.lock() {
+            Ok(()) => return true,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => return false,
         }
     }
 }
