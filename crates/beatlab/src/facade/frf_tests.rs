@@ -5,25 +5,9 @@
 
 use super::*;
 use crate::error::{Error, OptionError};
+use crate::facade::test_models::{study, SDOF};
 use crate::model::Model;
 use std::f64::consts::PI;
-
-const SDOF: &str = r#"
-coordinates = ["x"]
-[parameters]
-m = "2 kg"
-k = "800 N/m"
-c = "8 N*s/m"
-[[inertia]]
-value = "m"
-velocity = { x = 1 }
-[[spring]]
-value = "k"
-stretch = { x = 1 }
-[[damper]]
-value = "c"
-rate = { x = 1 }
-"#;
 
 /// Two masses m1 = 1 kg, m2 = 2 kg; k1 = 1000 N/m to the ground, k2 = 500
 /// N/m between them; `damper` adds c1 = 2 N·s/m on x1 alone (not
@@ -80,7 +64,7 @@ fn close(got: Complex, want: Complex, tol: f64, what: &str) {
 
 #[test]
 fn sdof_receptance_is_one_over_k_minus_m_omega2_plus_i_c_omega() {
-    let study = Study::new(Model::from_toml(SDOF).unwrap());
+    let study = study(SDOF);
     let freqs = vec![0.0, 0.5, 3.1831, 7.0, 40.0];
     let r = study
         .frf(&FrfOptions::new(

@@ -3,32 +3,9 @@
 //! row blocks of [`Study::map_plan`] against the whole map, bit for bit.
 
 use super::*;
+use crate::facade::test_models::{study, PAIR};
 use crate::facade::Spacing;
-use crate::model::Model;
 use std::f64::consts::PI;
-
-const PAIR: &str = r#"
-coordinates = ["x1", "x2"]
-[parameters]
-m = "1 kg"
-k = "100 N/m"
-k2 = "10 N/m"
-[[inertia]]
-value = "m"
-velocity = { x1 = 1 }
-[[inertia]]
-value = "m"
-velocity = { x2 = 1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1 }
-[[spring]]
-value = "k"
-stretch = { x2 = 1 }
-[[spring]]
-value = "k2"
-stretch = { x1 = 1, x2 = -1 }
-"#;
 
 fn options(study: &Study) -> MapOptions {
     let m = study.model();
@@ -40,7 +17,7 @@ fn options(study: &Study) -> MapOptions {
 
 #[test]
 fn the_beat_period_map_is_the_closed_form() {
-    let study = Study::new(Model::from_toml(PAIR).unwrap());
+    let study = study(PAIR);
     let o = options(&study);
     let r = study.map(&o).unwrap();
     assert_eq!(r.summary.shape, [5, 7]);
@@ -59,7 +36,7 @@ fn the_beat_period_map_is_the_closed_form() {
 
 #[test]
 fn row_blocks_are_the_rows_of_the_whole_map() {
-    let study = Study::new(Model::from_toml(PAIR).unwrap());
+    let study = study(PAIR);
     let o = MapOptions {
         quantity: Quantity::Omega2,
         ..options(&study)

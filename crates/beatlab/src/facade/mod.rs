@@ -61,6 +61,8 @@ mod map;
 mod modes;
 mod response;
 mod sweep;
+#[cfg(test)]
+mod test_models;
 
 pub use frf::*;
 pub use map::*;
