@@ -65,12 +65,9 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
             source: e.into(),
         })?;
     l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    let vectors = (0..n)
-        .map(|j| (0..n).map(|i| y[(i, j)]).collect())
-        .collect();
     Ok(GeneralizedEigen {
         values,
-        vectors,
+        vectors: y,
         mass_min_eigenvalue: mass_min,
         mass_max_eigenvalue: mass_max,
         scaled_mass_condition: None,

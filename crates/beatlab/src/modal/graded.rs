@@ -130,20 +130,20 @@ pub(crate) fn solve(
         }
     }
     // φ = S L̃⁻ᵀ v, column by column (back substitution with L̃ᵀ).
-    let vectors = (0..n)
-        .map(|j| {
-            let mut y: Vec<f64> = (0..n).map(|i| v[i * n + j]).collect();
-            for i in (0..n).rev() {
-                let t: f64 = (i + 1..n).map(|p| l[p * n + i] * y[p]).sum();
-                y[i] = (y[i] - t) / l[i * n + i];
-            }
-            let mut phi = vec![0.0; n];
-            for (i, &p) in order.iter().enumerate() {
-                phi[p] = s[p] * y[i];
-            }
-            phi
-        })
-        .collect();
+    let mut vectors = faer::Mat::<f64>::zeros(n, n);
+    let mut y = vec![0.0; n];
+    for j in 0..n {
+        for i in 0..n {
+            y[i] = v[i * n + j];
+        }
+        for i in (0..n).rev() {
+            let t: f64 = (i + 1..n).map(|p| l[p * n + i] * y[p]).sum();
+            y[i] = (y[i] - t) / l[i * n + i];
+        }
+        for (i, &p) in order.iter().enumerate() {
+            vectors[(p, j)] = s[p] * y[i];
+        }
+    }
     Ok(GeneralizedEigen {
         values,
         vectors,

@@ -65,13 +65,13 @@ use crate::model::System;
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Eigenvalues (ascending, rad²/s²) and mass-normalised eigenvectors (as
-/// columns `vectors[i]`), with the extreme eigenvalues of M: the result of
+/// Eigenvalues (ascending, rad²/s²) and mass-normalised eigenvectors (the
+/// columns of `vectors`, n × n), with the extreme eigenvalues of M: the result of
 /// either reduction (`eigen`, or `graded` for graded pencils).
 #[derive(Debug, Clone)]
 pub(crate) struct GeneralizedEigen {
     pub values: Vec<f64>,
-    pub vectors: Vec<Vec<f64>>,
+    pub vectors: faer::Mat<f64>,
     pub mass_min_eigenvalue: f64,
     pub mass_max_eigenvalue: f64,
     /// κ(M̃) of the scaled mass matrix when the graded reduction was used.
@@ -323,12 +323,12 @@ fn refuse_uncertified(values: &[f64], rigid: &[bool]) -> Result<Vec<Option<f64>>
 fn make_modes(eig: &GeneralizedEigen, rigid: &[bool]) -> Vec<Mode> {
     eig.values
         .iter()
-        .zip(&eig.vectors)
         .zip(rigid)
         .enumerate()
-        .map(|(i, ((&lambda, phi), &rigid))| {
+        .map(|(i, (&lambda, &rigid))| {
             let lambda = if rigid { 0.0 } else { lambda };
-            make_mode(i + 1, lambda, phi.clone(), rigid)
+            let phi = eig.vectors.col(i).iter().copied().collect();
+            make_mode(i + 1, lambda, phi, rigid)
         })
         .collect()
 }

@@ -24,9 +24,9 @@ pub(crate) struct ModeProducts {
 
 impl ModeProducts {
     /// The products of the columns `vectors` with `mass` and `stiffness`.
-    pub(crate) fn new(mass: &Matrix, stiffness: &Matrix, vectors: &[Vec<f64>]) -> Self {
+    pub(crate) fn new(mass: &Matrix, stiffness: &Matrix, vectors: &Mat<f64>) -> Self {
         let n = mass.dim();
-        let phi = Mat::from_fn(n, vectors.len(), |i, j| vectors[j][i]);
+        let phi = vectors.clone();
         let kphi = product(stiffness, &phi, false);
         let mphi = product(mass, &phi, false);
         let phi_m_norm = (0..phi.ncols())
@@ -85,7 +85,7 @@ mod tests {
         let m = Matrix::from_rows(&[vec![2.0, 0.0], vec![0.0, 3.0]]);
         let k = Matrix::from_rows(&[vec![5.0, -1.0], vec![-1.0, 4.0]]);
         let v = vec![vec![1.0, -2.0], vec![0.5, 0.25]];
-        let p = ModeProducts::new(&m, &k, &v);
+        let p = ModeProducts::new(&m, &k, &Mat::from_fn(2, 2, |i, j| v[j][i]));
         for (j, x) in v.iter().enumerate() {
             let (kx, mx) = (k.mul_vec(x), m.mul_vec(x));
             for i in 0..2 {
