@@ -37,7 +37,8 @@ def main():
     with open(sys.argv[3], "w") as f:
         json.dump(out, f, indent=2)
     t3 = time.perf_counter()
-    print(f"read {t1 - t0:.3f} s, eigsh {t2 - t1:.3f} s, rest {t3 - t2:.3f} s", file=sys.stderr)
+    print(f"phases read={t1 - t0:.3f} eigsh={t2 - t1:.3f} rest={t3 - t2:.3f} total={t3 - t0:.3f}",
+          file=sys.stderr)
 
 
 if __name__ == "__main__":
