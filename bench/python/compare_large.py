@@ -36,7 +36,9 @@ non-zero):
 
 Then each side runs K times, alternating beatlab and scipy, each run writing
 fresh files; the table gives the best wall time, the largest peak RSS, and
-scipy's `eigh` alone (from its own phase times).
+scipy's `eigh` alone and its checks (from its own phase times, best of the
+runs; scipy without the checks, as the issue first measured it, takes about
+its time minus the checks).
 
 usage: compare_large.py [CASE ...] [--quick] [--repeat K] [--threads N]
                         [--keep DIR] [--no-build]
@@ -256,7 +258,7 @@ def measure(case, exe, d, repeat, env):
         agreement(case, b_json, b_npy, p_json, p_npy)
     t_b = t_p = float("inf")
     rss_b = rss_p = 0.0
-    eigh = float("inf")
+    eigh = chk = float("inf")
     for _ in range(repeat):
         remove(b_json, b_npy)
         t, rss, _ = run(b_cmd, b_json, env)
@@ -266,22 +268,28 @@ def measure(case, exe, d, repeat, env):
         t_p, rss_p = min(t_p, t), max(rss_p, rss)
         ph = phases(err)
         eigh = min(eigh, float(ph.get("eigh", ph.get("eigsh", "inf"))))
+        chk = min(chk, float(ph.get("checks", "nan")))
     size = (os.path.getsize(b_json) / 1e6, os.path.getsize(p_json) / 1e6)
-    return {"case": case, "t": (t_b, t_p), "rss": (rss_b, rss_p), "eigh": eigh, "json_mb": size,
+    return {"case": case, "t": (t_b, t_p), "rss": (rss_b, rss_p), "eigh": eigh, "checks": chk,
+            "json_mb": size,
             **acc}
+
+
+def seconds(t):
+    return f"{t:.2f} s" if np.isfinite(t) else "—"
 
 
 def table(rows, repeat):
     print(f"End to end (process start → JSON and shapes written), best of {repeat}; "
           "peak RSS the largest of the runs (/usr/bin/time %M).")
     print()
-    print("| case | n | beatlab | scipy | ratio scipy/beatlab | scipy `eigh` alone | peak RSS beatlab / scipy | RSS ratio | JSON beatlab / scipy |")
+    print("| case | n | beatlab | scipy | ratio scipy/beatlab | scipy `eigh` alone / its checks | peak RSS beatlab / scipy | RSS ratio | JSON beatlab / scipy |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         c = r["case"]
         (t_b, t_p), (m_b, m_p), (j_b, j_p) = r["t"], r["rss"], r["json_mb"]
         print(f"| {c['name']}: {c['kind']} | {c['n']} | {t_b:.2f} s | {t_p:.2f} s | **{t_p / t_b:.2f}×** "
-              f"| {r['eigh']:.2f} s | {m_b:.0f} MB / {m_p:.0f} MB | {m_b / m_p:.2f} | {j_b:.1f} MB / {j_p:.1f} MB |")
+              f"| {r['eigh']:.2f} s / {seconds(r['checks'])} | {m_b:.0f} MB / {m_p:.0f} MB | {m_b / m_p:.2f} | {j_b:.1f} MB / {j_p:.1f} MB |")
     print()
     print("Agreement, checked before timing (see compare_large.py). Δλ = |λ_beatlab − λ_scipy|; "
           "fallback = modes where scipy's own residual bound exceeds 1e-9·λ (tolerance then "
