@@ -28,8 +28,9 @@ non-zero):
   precision for chain): both sides' largest relative error, beatlab's
   ≤ 1e-9 required;
 - shapes, from the two .npy files: each side's normwise backward error
-  maxᵢ ‖Kφ − λMφ‖/((‖K‖_F + |λ|‖M‖_F)‖φ‖) and max|ΦᵀMΦ − I| (≤ 1e-10
-  required), and per mode ‖φ_b ∓ φ_s‖_M against the Davis–Kahan bound
+  maxᵢ ‖Kφ − λMφ‖/((‖K‖_F + |λ|‖M‖_F)‖φ‖) and max|ΦᵀMΦ − I|, both
+  ≤ 1e-10 required (beatlab's own tolerance is 256·n·ε·κ(M), 2.8e-10 at
+  n = 5000 for κ(M) = 1; both are ≈ 1e-16 and 1e-14 in practice), and per mode ‖φ_b ∓ φ_s‖_M against the Davis–Kahan bound
   1.1·(e_b + e_s)/gap + 64nε + 2·max|ΦᵀMΦ − I| (gap = distance to the
   neighbouring eigenvalues), for every mode whose bound is below 0.1; modes
   in tighter clusters are covered by the residual and orthogonality checks.
@@ -80,7 +81,7 @@ DEFAULT = ["fe1000", "fe1000-lumped", "fe3000", "fe3000-lumped", "fe5000", "fe50
            "chain3000", "dense2000", "sparse1000000"]
 QUICK = ["fe300", "fe300-lumped", "chain300", "dense300", "uchain300", "sparse10000"]
 EIG_RTOL = 1e-9
-ORTH_TOL = 1e-10
+ORTH_TOL = 1e-10  # max|ΦᵀMΦ − I| and the normwise backward error
 SPARSE_COUNT = 10
 EPS = np.finfo(float).eps
 EIGENVALUE = re.compile(rb'"eigenvalue":\s*(-?[0-9.]+(?:[eE][-+]?[0-9]+)?)')
@@ -174,7 +175,9 @@ def agreement(case, b_json, b_npy, p_json, p_npy):
         failures.append(f"eigenvalue {worst + 1}: beatlab {lb[worst]!r}, scipy {ls[worst]!r}, "
                         f"|Δ| = {d[worst]:.3e} > {tol[worst]:.3e}")
     for name, side in (("beatlab", b), ("scipy", s)):
-        if side.orth > ORTH_TOL:
+        if not side.backward <= ORTH_TOL:
+            failures.append(f"{name}: normwise backward error {side.backward:.2e} > {ORTH_TOL:g}")
+        if not side.orth <= ORTH_TOL:
             failures.append(f"{name}: max|ΦᵀMΦ − I| = {side.orth:.2e} > {ORTH_TOL:g}")
     # Shapes up to sign, where the Davis–Kahan bound resolves them.
     sign = np.sign(np.einsum("ij,ij->j", b.phi, s.mphi))
