@@ -172,7 +172,7 @@ def agreement(case, b_json, b_npy, p_json, p_npy):
     failures = []
     worst = int(np.argmax(d / tol))
     if d[worst] > tol[worst]:
-        failures.append(f"eigenvalue {worst + 1}: beatlab {lb[worst]!r}, scipy {ls[worst]!r}, "
+        failures.append(f"eigenvalue {worst + 1}: beatlab {float(lb[worst])!r}, scipy {float(ls[worst])!r}, "
                         f"|Δ| = {d[worst]:.3e} > {tol[worst]:.3e}")
     for name, side in (("beatlab", b), ("scipy", s)):
         if not side.backward <= ORTH_TOL:
