@@ -154,6 +154,19 @@ pub struct ModesArgs {
     #[arg(long, value_name = "FILE.npy")]
     pub shapes_out: Option<std::path::PathBuf>,
 
+    /// Write M and K to DIR/mass_matrix.npy and DIR/stiffness_matrix.npy
+    /// (float64, n × n, C order; DIR created if missing), which the JSON
+    /// then names instead of holding them. Without it the JSON has M and K
+    /// as rows only up to 50 coordinates, and says so above. Dense path.
+    #[arg(long, value_name = "DIR")]
+    pub matrices: Option<std::path::PathBuf>,
+
+    /// Print every mode, shape and beat of a model above 50 coordinates
+    /// (the text otherwise lists the 10 lowest and 5 highest modes, the
+    /// beats among them and every self-check).
+    #[arg(long)]
+    pub all: bool,
+
     /// Use the sparse path (shift-invert Lanczos on a sparse Cholesky
     /// factor) for the --count lowest modes; chosen automatically for models
     /// with more than 5000 coordinates.

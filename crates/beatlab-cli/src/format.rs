@@ -18,8 +18,11 @@ pub fn opt(v: Option<f64>, sig: usize, none: &str) -> String {
 
 /// The two self-check lines every modal report prints: the largest
 /// backward error and the M-orthogonality, each to 3 digits.
-pub fn residual_and_orthogonality(s: &mut String, residual_max: f64, orthogonality_max: f64) {
-    use std::fmt::Write;
+pub fn residual_and_orthogonality(
+    s: &mut dyn std::fmt::Write,
+    residual_max: f64,
+    orthogonality_max: f64,
+) {
     let _ = writeln!(
         s,
         "  residual max ‖Kφ − k²Mφ‖/((‖K‖ + k²‖M‖)‖φ‖) = {}",

@@ -6,7 +6,6 @@ mod map;
 mod modes;
 mod paper;
 mod plot;
-mod shapes_out;
 mod simulate;
 mod sweep;
 

@@ -3,14 +3,28 @@
 //! to `--shapes-out`. The solver is the facade's: dense up to 5000
 //! coordinates, sparse above; `--sparse` prefers the sparse one (the rule
 //! may still choose the dense solver, and says why).
+//!
+//! Outputs are sized to what was asked: shapes not asked for are neither
+//! kept nor formatted (`--shapes-out` with `--no-shapes` keeps only the
+//! mass-normalised ones, for the file); above a small model
+//! ([`beatlab::facade::SMALL_MODEL_MAX_DOF`] coordinates) the JSON leaves M and K out unless
+//! `--matrices DIR` writes them as `.npy`, and the text summarises the modes
+//! unless `--all` (`render.rs`). The files of a run (`--shapes-out`,
+//! `--matrices`) are committed together before anything is printed: all
+//! or none, and nothing on stdout when one cannot be written.
 
 use super::load_study;
-use super::shapes_out::write_shapes;
 use crate::cli::ModesArgs;
-use beatlab::facade::{ModalResult, ModesOptions, Shapes, Solver, SolverChoice};
+use crate::output::{commit_all, AtomicFile};
+use beatlab::facade::{Matrices, ModalResult, ModesOptions, Shapes, Solver, SolverChoice};
 use std::io::Write as _;
 
+mod damped;
+mod extent;
+mod files;
 mod render;
+
+use extent::Extent;
 
 pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
     let study = load_study(&args.model)?;
@@ -20,10 +34,10 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
         count: args.count,
         // Only whether it is given matters to the choice of solver.
         above_hz: args.above.as_ref().map(|_| 0.0),
-        shapes: if args.shapes_out.is_some() || !args.no_shapes {
-            Shapes::Include
-        } else {
-            Shapes::Omit
+        shapes: match (args.no_shapes, args.shapes_out.is_some()) {
+            (false, _) => Shapes::Include,
+            (true, true) => Shapes::MassNormalized,
+            (true, false) => Shapes::Omit,
         },
         solver: if args.sparse {
             SolverChoice::PreferSparse
@@ -49,58 +63,115 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
             if args.equations {
                 anyhow::bail!("--equations prints M and K row by row and needs the dense path");
             }
+            if args.matrices.is_some() {
+                anyhow::bail!(
+                    "--matrices writes the dense M and K and needs the dense path \
+                     (the sparse path reads them from the model's files)"
+                );
+            }
             options.above_hz = above_hz(args)?;
             // The study is spent: the model's file matrices become M and K
             // without a copy.
             (study.into_modes(&options)?, None)
         }
     };
+    let mut written: Vec<AtomicFile> = Vec::new();
     if let Some(path) = &args.shapes_out {
         let columns: Vec<&[f64]> = result
             .modes
             .iter()
             .map(|m| m.shape_mass_normalized.as_slice())
             .collect();
-        write_shapes(path, &columns)?;
+        written.push(files::shapes_file(path, &columns)?);
     }
+    let matrix_paths = args.matrices.as_deref().map(files::matrix_paths);
+    if let (Some([mass, stiffness]), Some(d)) = (&matrix_paths, result.dense()) {
+        written.push(files::matrix_file(mass, &d.mass_matrix)?);
+        written.push(files::matrix_file(stiffness, &d.stiffness_matrix)?);
+    }
+    commit_all(written)?;
     let result = if args.no_shapes {
         result.select(None, Shapes::Omit)
     } else {
         result
     };
     if args.json {
+        let matrices = match &matrix_paths {
+            Some([mass, stiffness]) => Matrices::Files { mass, stiffness },
+            None => Matrices::BySize,
+        };
         // Streamed through a buffer: the JSON of a large model (n = 1000
-        // holds 4·10⁶ numbers) is never held whole in memory.
+        // with shapes holds 3·10⁶ numbers) is never held whole in memory.
         let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
-        serde_json::to_writer_pretty(&mut out, &result)?;
+        serde_json::to_writer_pretty(&mut out, &result.json(matrices))?;
         writeln!(out)?;
         out.flush()?;
     } else {
-        print!("{}", text(args, &result, study.as_ref().map(|s| s.model())));
+        let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
+        text(
+            &mut out,
+            args,
+            &result,
+            study.as_ref().map(|s| s.model()),
+            matrix_paths.as_ref(),
+        )?;
+        out.flush()?;
     }
     Ok(())
 }
 
-/// The text output; `model` is there for a dense solve.
-fn text(args: &ModesArgs, r: &ModalResult, model: Option<&beatlab::facade::Model>) -> String {
+/// The text output to `out`; `model` is there for a dense solve, `files`
+/// where `--matrices` wrote M and K.
+///
+/// # Errors
+/// The writer's (a closed stdout).
+fn text(
+    out: &mut dyn std::io::Write,
+    args: &ModesArgs,
+    r: &ModalResult,
+    model: Option<&beatlab::facade::Model>,
+    files: Option<&[std::path::PathBuf; 2]>,
+) -> std::io::Result<()> {
+    use std::fmt::Write as _;
+    let mut s = IoText { out, error: None };
+    let extent = Extent::of(args.all, r.degrees_of_freedom());
     match (r.dense(), r.sparse(), model) {
         (Some(d), _, Some(model)) => {
-            let mut s = String::new();
             if let Some(reason) = d.chosen {
-                s += &format!(
-                    "dense solver instead of the sparse path: {}\n",
+                let _ = writeln!(
+                    s,
+                    "dense solver instead of the sparse path: {}",
                     reason.describe(r.modes.len(), r.degrees_of_freedom())
                 );
             }
-            s += &render::dense(model, r, d);
+            render::dense(&mut s, model, r, d, extent, files);
             if args.equations {
-                s += &super::equations::render(r, d);
+                let _ = s.write_str(&super::equations::render(r, d));
             }
-            s
         }
-        (_, Some(p), _) => render::sparse(r, p),
+        (_, Some(p), _) => render::sparse(&mut s, r, p, extent),
         // `into_modes` spends the study only for a sparse solve.
         _ => unreachable!("a dense solve keeps its model"),
+    }
+    s.error.map_or(Ok(()), Err)
+}
+
+/// Text formatted straight into a writer, the first error kept (and every
+/// later write refused).
+struct IoText<'a> {
+    out: &'a mut dyn std::io::Write,
+    error: Option<std::io::Error>,
+}
+
+impl std::fmt::Write for IoText<'_> {
+    fn write_str(&mut self, text: &str) -> std::fmt::Result {
+        if self.error.is_some() {
+            return Err(std::fmt::Error);
+        }
+        self.out.write_all(text.as_bytes()).map_err(|e| {
+            self.error = Some(e);
+            std::fmt::Error
+        })
     }
 }
 

@@ -54,6 +54,7 @@ mod sparse;
 mod tests;
 
 pub(crate) use json::SparseModes;
+pub use json::{is_small_model, Matrices, ModesJson, SMALL_MODEL_MAX_DOF};
 
 /// Whether a result carries the mode shape vectors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -64,6 +65,10 @@ pub enum Shapes {
     /// No shape vectors (`--no-shapes`): the JSON of a mode then has no
     /// `shape_unit`, `shape_mass_normalized` or `amplitude_ratios`.
     Omit,
+    /// Only the mass-normalised shapes, for a file of them (`--shapes-out`
+    /// with `--no-shapes`): no `shape_unit` or `amplitude_ratios`, which
+    /// for n = 3000 are 3 · 72 MB not kept.
+    MassNormalized,
 }
 
 /// Which eigensolver [`Study::modes`] and [`Study::sweep`] run.
@@ -217,7 +222,8 @@ impl ModalResult {
 
     /// Keeps the lowest `count` modes (all of them when `None` or ≥ the
     /// number reported) and the beats among them; with [`Shapes::Omit`]
-    /// drops their shape vectors. The checks (and a sparse solve's per-mode
+    /// drops their shape vectors ([`Shapes::MassNormalized`]: all but the
+    /// mass-normalised ones). The checks (and a sparse solve's per-mode
     /// bounds) stay those of the whole analysis, which every mode passed.
     pub fn select(mut self, count: Option<usize>, shapes: Shapes) -> Self {
         if let Some(c) = count {
@@ -226,11 +232,13 @@ impl ModalResult {
                 d.beat_periods.retain(|b| b.modes[1] <= c);
             }
         }
-        if shapes == Shapes::Omit {
+        if shapes != Shapes::Include {
             for m in &mut self.modes {
                 m.shape_unit = Vec::new();
-                m.shape_mass_normalized = Vec::new();
                 m.amplitude_ratios = Vec::new();
+                if shapes == Shapes::Omit {
+                    m.shape_mass_normalized = Vec::new();
+                }
             }
         }
         self

@@ -1,17 +1,30 @@
 //! The text of `beatlab modes`: [`dense`] (the paper's derivation for any model:
 //! parameters, energies, M, K, Eq. 11 for n = 2, modes, shapes, beats, damped
-//! modes, self-checks) and [`sparse`] (a partial spectrum, its shift and work).
+//! modes, self-checks) and [`sparse`] (a partial spectrum, its shift and work),
+//! written as they are formatted (no whole text in memory), as much of them
+//! as the [`Extent`] says.
 
+use super::extent::{each_listed, Extent};
 use crate::format::{g, opt, vec};
-use beatlab::facade::{DampedAnalysis, DenseSolution, Matrix, ModalResult, Model, SparseSolution};
+use beatlab::facade::{
+    is_small_model, DenseSolution, Matrix, ModalResult, Model, SparseSolution, SMALL_MODEL_MAX_DOF,
+};
 use std::fmt::Write;
+use std::path::PathBuf;
 
 /// The most coordinates whose M and K the text prints.
 const TEXT_MATRIX_MAX_DOF: usize = 12;
 
-/// The text of a dense solve (`d`: its part of `r`).
-pub fn dense(model: &Model, r: &ModalResult, d: &DenseSolution) -> String {
-    let mut s = String::new();
+/// The text of a dense solve (`d`: its part of `r`); `files`: where
+/// `--matrices` wrote M and K.
+pub fn dense(
+    s: &mut dyn Write,
+    model: &Model,
+    r: &ModalResult,
+    d: &DenseSolution,
+    extent: Extent,
+    files: Option<&[PathBuf; 2]>,
+) {
     let n = r.coordinates.len();
     let _ = writeln!(
         s,
@@ -64,17 +77,25 @@ pub fn dense(model: &Model, r: &ModalResult, d: &DenseSolution) -> String {
     }
     if n <= TEXT_MATRIX_MAX_DOF {
         let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
-        coefficients(&mut s, "a", &d.mass_matrix);
+        coefficients(s, "a", &d.mass_matrix);
         let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
-        coefficients(&mut s, "c", &d.stiffness_matrix);
+        coefficients(s, "c", &d.stiffness_matrix);
         let _ = writeln!(s, "\nM =");
-        matrix(&mut s, &d.mass_matrix);
+        matrix(s, &d.mass_matrix);
         let _ = writeln!(s, "K =");
-        matrix(&mut s, &d.stiffness_matrix);
+        matrix(s, &d.stiffness_matrix);
     } else {
         let _ = writeln!(
             s,
-            "\nM and K: {n} × {n}, not printed above {TEXT_MATRIX_MAX_DOF} coordinates (--json has them)"
+            "\nM and K: {n} × {n}, not printed above {TEXT_MATRIX_MAX_DOF} coordinates ({})",
+            match files {
+                Some([m, k]) => format!("written to {} and {}", m.display(), k.display()),
+                None if is_small_model(n) => "--json has them".into(),
+                None => format!(
+                    "--matrices DIR writes them as .npy; --json has them up to \
+                     {SMALL_MODEL_MAX_DOF} coordinates"
+                ),
+            }
         );
     }
     if let Some(p) = &d.characteristic_polynomial {
@@ -93,7 +114,8 @@ pub fn dense(model: &Model, r: &ModalResult, d: &DenseSolution) -> String {
         );
     }
     let _ = writeln!(s, "\nmodes (K − k² M) φ = 0");
-    let shapes = r.modes.first().is_some_and(|m| !m.shape_unit.is_empty());
+    let has_shapes = r.modes.first().is_some_and(|m| !m.shape_unit.is_empty());
+    let shapes = has_shapes && extent == Extent::Every;
     let _ = writeln!(
         s,
         "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}",
@@ -104,7 +126,8 @@ pub fn dense(model: &Model, r: &ModalResult, d: &DenseSolution) -> String {
         "period (s)",
         if shapes { "  shape (unit length)" } else { "" }
     );
-    for m in &r.modes {
+    each_listed(s, extent, r.modes.len(), "modes", |s, i| {
+        let m = &r.modes[i];
         let _ = writeln!(
             s,
             "  {:>4}  {:>16}  {:>13}  {:>12}  {:>12}{}{}",
@@ -124,19 +147,25 @@ pub fn dense(model: &Model, r: &ModalResult, d: &DenseSolution) -> String {
                 ""
             }
         );
+    });
+    if has_shapes && !shapes {
+        let _ = writeln!(
+            s,
+            "  shapes ({n} components each) not printed in this summary: \
+             --shapes-out FILE.npy writes them, --all prints them"
+        );
     }
     if shapes {
-        mass_normalised_and_ratios(&mut s, r);
+        mass_normalised_and_ratios(s, r);
     }
-    beats(&mut s, d);
+    beats(s, d, extent);
     if let Some(damped_modes) = &d.damped {
-        damped(&mut s, damped_modes);
+        super::damped::render(s, damped_modes, extent);
     }
-    checks(&mut s, d);
-    s
+    checks(s, d);
 }
 
-fn mass_normalised_and_ratios(s: &mut String, r: &ModalResult) {
+fn mass_normalised_and_ratios(s: &mut dyn Write, r: &ModalResult) {
     let _ = writeln!(s, "\nmass-normalised shapes (φᵀ M φ = 1)");
     for m in &r.modes {
         let _ = writeln!(
@@ -167,29 +196,46 @@ fn mass_normalised_and_ratios(s: &mut String, r: &ModalResult) {
     }
 }
 
-fn beats(s: &mut String, d: &DenseSolution) {
+/// The beats of adjacent pairs: every one, or in a summary those of the
+/// listed modes and the longest (the closest pair) wherever it is.
+fn beats(s: &mut dyn Write, d: &DenseSolution, extent: Extent) {
     let _ = writeln!(s, "\nbeat period T_b = 2π/|ω_{{i+1}} − ω_i|");
     if d.beat_periods.is_empty() {
         let _ = writeln!(s, "  (one mode: no beat)");
     }
-    for b in &d.beat_periods {
-        let tb = if b.degenerate {
-            "∞ (coincident frequencies)".to_string()
-        } else {
-            format!("{} s", opt(b.beat_period_s, 9, "∞"))
-        };
-        let _ = writeln!(
-            s,
-            "  modes {}–{}: |Δω| = {} rad/s, T_b = {}",
-            b.modes[0],
-            b.modes[1],
-            g(b.omega_difference_rad_s, 9),
-            tb
-        );
+    let pairs = d.beat_periods.len();
+    each_listed(s, extent, pairs, "pairs", |s, i| {
+        beat(s, &d.beat_periods[i], "")
+    });
+    if extent.omits(pairs) {
+        let closest = d.beat_periods.iter().min_by(|a, b| {
+            a.omega_difference_rad_s
+                .total_cmp(&b.omega_difference_rad_s)
+        });
+        if let Some(b) = closest {
+            beat(s, b, "longest (the closest pair): ");
+        }
     }
 }
 
-fn checks(s: &mut String, d: &DenseSolution) {
+/// One line of [`beats`], `label` before it.
+fn beat(s: &mut dyn Write, b: &beatlab::facade::BeatPeriod, label: &str) {
+    let tb = if b.degenerate {
+        "∞ (coincident frequencies)".to_string()
+    } else {
+        format!("{} s", opt(b.beat_period_s, 9, "∞"))
+    };
+    let _ = writeln!(
+        s,
+        "  {label}modes {}–{}: |Δω| = {} rad/s, T_b = {}",
+        b.modes[0],
+        b.modes[1],
+        g(b.omega_difference_rad_s, 9),
+        tb
+    );
+}
+
+fn checks(s: &mut dyn Write, d: &DenseSolution) {
     let c = &d.checks;
     let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
     crate::format::residual_and_orthogonality(s, c.residual_max, c.orthogonality_max);
@@ -213,72 +259,9 @@ fn checks(s: &mut String, d: &DenseSolution) {
     let _ = writeln!(s, "  all passed");
 }
 
-/// The damped modes of a damped model.
-fn damped(s: &mut String, d: &DampedAnalysis) {
-    let _ = writeln!(
-        s,
-        "\ndamping: {} (commutator ‖CM⁻¹K − KM⁻¹C‖/‖CM⁻¹K‖ = {})",
-        d.class.name(),
-        g(d.checks.commutator, 3)
-    );
-    let _ = writeln!(s, "damped modes (λ²M + λC + K)φ = 0, λ = −ζωₙ ± iω_d");
-    let _ = writeln!(
-        s,
-        "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
-        "mode", "λ (1/s)", "ζ", "f_d (Hz)", "δ", "Q"
-    );
-    for m in &d.modes {
-        let [re, im] = m.eigenvalue_complex;
-        let lambda = match m.real_poles {
-            Some([a, b]) => format!("{}, {} (real)", g(a, 8), g(b, 8)),
-            None if im == 0.0 => format!("{} (real)", g(re, 10)),
-            None => format!("{} ± {}i", g(re, 8), g(im, 9)),
-        };
-        let _ = writeln!(
-            s,
-            "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
-            m.index,
-            lambda,
-            opt(m.damping_ratio, 6, "—"),
-            g(m.damped_frequency_hz, 9),
-            opt(m.log_decrement, 6, "—"),
-            opt(m.quality_factor, 6, "∞")
-        );
-        if let Some(shape) = &m.shape_complex {
-            let parts: Vec<String> = shape
-                .iter()
-                .map(|[a, b]| {
-                    format!(
-                        "{} {} {}i",
-                        g(*a, 6),
-                        if *b < 0.0 { "−" } else { "+" },
-                        g(b.abs(), 6)
-                    )
-                })
-                .collect();
-            let _ = writeln!(s, "        complex shape [{}]", parts.join(", "));
-        }
-    }
-    let _ = writeln!(
-        s,
-        "  damped beat period T_b = 2π/|ω_d2 − ω_d1| = {}",
-        d.beat_period_s
-            .map_or("— (fewer than two oscillating modes)".into(), |t| format!(
-                "{} s",
-                g(t, 9)
-            ))
-    );
-    let _ = writeln!(
-        s,
-        "  damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖) = {} (tolerance {})",
-        g(d.checks.residual_max, 3),
-        g(d.checks.tolerance, 3)
-    );
-}
-
 /// Shape components below 1e-12·max|φ| shown as 0 (rounding noise of
 /// components that vanish exactly, e.g. nodes of symmetric modes).
-fn clean(v: &[f64]) -> Vec<f64> {
+pub(super) fn clean(v: &[f64]) -> Vec<f64> {
     let top = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     v.iter()
         .map(|x| if x.abs() <= 1e-12 * top { 0.0 } else { *x })
@@ -286,7 +269,7 @@ fn clean(v: &[f64]) -> Vec<f64> {
 }
 
 /// Upper-triangle coefficients; for n > 3 the zero off-diagonal ones are omitted.
-fn coefficients(s: &mut String, letter: &str, m: &Matrix) {
+fn coefficients(s: &mut dyn Write, letter: &str, m: &Matrix) {
     let n = m.dim();
     let mut parts = Vec::new();
     for i in 0..n {
@@ -305,7 +288,7 @@ fn coefficients(s: &mut String, letter: &str, m: &Matrix) {
     }
 }
 
-fn matrix(s: &mut String, m: &Matrix) {
+fn matrix(s: &mut dyn Write, m: &Matrix) {
     let cells: Vec<Vec<String>> = m
         .to_rows()
         .iter()
@@ -324,8 +307,7 @@ fn matrix(s: &mut String, m: &Matrix) {
 }
 
 /// The text of a sparse solve (`p`: its part of `r`).
-pub fn sparse(r: &ModalResult, p: &SparseSolution) -> String {
-    let mut s = String::new();
+pub fn sparse(s: &mut dyn Write, r: &ModalResult, p: &SparseSolution, extent: Extent) {
     let _ = writeln!(
         s,
         "model {} — {} degrees of freedom, sparse path (shift-invert Lanczos, σ = {} rad²/s²)",
@@ -349,7 +331,8 @@ pub fn sparse(r: &ModalResult, p: &SparseSolution) -> String {
         "  {:>7}  {:>20}  {:>14}  {:>14}  {:>13}  {:>10}",
         "mode", "k² (rad²/s²)", "ω (rad/s)", "f (Hz)", "period (s)", "bound"
     );
-    for (i, m) in r.modes.iter().enumerate() {
+    each_listed(s, extent, r.modes.len(), "modes", |s, i| {
+        let m = &r.modes[i];
         let bound = p.checks.relative_bounds.get(i).copied().flatten();
         let _ = writeln!(
             s,
@@ -366,7 +349,7 @@ pub fn sparse(r: &ModalResult, p: &SparseSolution) -> String {
                 ""
             }
         );
-    }
+    });
     if r.modes.len() >= 2 {
         let _ = writeln!(
             s,
@@ -382,7 +365,7 @@ pub fn sparse(r: &ModalResult, p: &SparseSolution) -> String {
     }
     let c = &p.checks;
     let _ = writeln!(s, "\nself-checks (tolerance {})", g(c.tolerance, 3));
-    crate::format::residual_and_orthogonality(&mut s, c.residual_max, c.orthogonality_max);
+    crate::format::residual_and_orthogonality(s, c.residual_max, c.orthogonality_max);
     let worst = c
         .relative_bounds
         .iter()
@@ -396,5 +379,4 @@ pub fn sparse(r: &ModalResult, p: &SparseSolution) -> String {
     );
     let _ = writeln!(s, "  Sturm count: every eigenvalue in the range found");
     let _ = writeln!(s, "  all passed");
-    s
 }

@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! dense:  [path: "dense", path_reason,]  model, coordinates, parameters {name: SI},
-//!         mass_matrix, stiffness_matrix, characteristic_polynomial, modes, beat_period_s,
-//!         degenerate, beat_periods, checks, damping, [damped,] [equilibrium]
+//!         mass_matrix, stiffness_matrix | matrices, characteristic_polynomial, modes,
+//!         beat_period_s, degenerate, beat_periods, checks, damping, [damped,] [equilibrium]
 //! sparse: model, degrees_of_freedom, path: "sparse-shift-invert-lanczos", shift_rad2_s2,
 //!         mass_nnz, stiffness_nnz, factor_nnz, iterations, restarts,
 //!         reorthogonalized_steps, modes, beat_period_s, degenerate, checks
@@ -15,11 +15,92 @@
 //! frequency_hz, period_s, rigid_body, relative_accuracy_bound,
 //! [shape_mass_normalized]` ([`SparseModes`], also the modes of a sparse
 //! sweep point).
+//!
+//! Where M and K go is the [`Matrices`] of a [`ModesJson`]: the rows of
+//! `mass_matrix` and `stiffness_matrix` (what [`ModalResult`]'s own
+//! `Serialize` writes, whatever n); by size, the rows for a small model
+//! (n ≤ [`SMALL_MODEL_MAX_DOF`]) and above it, in their place, `matrices:
+//! {omitted}` saying why and how to have them; or `matrices: {mass_matrix,
+//! stiffness_matrix}` naming the `.npy` files the caller wrote them to.
+//! Everything else is the same, and is written as it is serialised (no
+//! intermediate JSON value: `serde_json::to_writer` streams it).
 
 use super::{DenseReason, ModalResult, ModalSolution, Mode, SPARSE_PATH};
 use crate::model::{parameters_as_map, Parameter};
 use serde::ser::SerializeSeq;
 use serde::{Serialize, Serializer};
+use std::path::Path;
+
+/// The most coordinates of a *small* model, whose outputs hold every
+/// number: its JSON has M and K as rows, its text report every mode. 50:
+/// the paper and every shipped model (n ≤ 4) and every golden case below
+/// the sparse chains are far inside it, and at n = 50 the 2n² = 5000
+/// entries of M and K (≈ 0.15 MB of JSON) are still fewer than the 3n²
+/// numbers of the shapes the same JSON holds; above it M and K grow to
+/// most of the output (n = 3000: 18·10⁶ numbers, 200 MB) and are written
+/// as `.npy` only when asked (`modes --matrices DIR`).
+pub const SMALL_MODEL_MAX_DOF: usize = 50;
+
+/// Whether a model of `n` coordinates is small ([`SMALL_MODEL_MAX_DOF`]).
+pub fn is_small_model(n: usize) -> bool {
+    n <= SMALL_MODEL_MAX_DOF
+}
+
+/// Where the JSON of a dense [`ModalResult`] puts M and K.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Matrices<'a> {
+    /// As rows, whatever n (`mass_matrix`, `stiffness_matrix`).
+    Rows,
+    /// As rows for a small model ([`is_small_model`]); above it left out,
+    /// with `matrices: {omitted}` saying so.
+    BySize,
+    /// Written by the caller to these `.npy` files (float64, n × n, C
+    /// order), which `matrices: {mass_matrix, stiffness_matrix}` names.
+    Files {
+        /// The file of M.
+        mass: &'a Path,
+        /// The file of K.
+        stiffness: &'a Path,
+    },
+}
+
+/// A [`ModalResult`] with the choice of where its M and K go: the JSON of
+/// `modes --json` (module doc).
+#[derive(Debug, Clone, Copy)]
+pub struct ModesJson<'a> {
+    /// The result.
+    pub result: &'a ModalResult,
+    /// Where M and K go (ignored by a sparse solve, which has no dense M, K).
+    pub matrices: Matrices<'a>,
+}
+
+/// `matrices` in the JSON when M and K are not there as rows.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum MatricesField {
+    Omitted {
+        omitted: String,
+    },
+    Files {
+        mass_matrix: String,
+        stiffness_matrix: String,
+    },
+}
+
+/// A matrix as its rows, each serialised from the matrix itself (the same
+/// JSON as `Matrix`'s own, without its copy as `Vec<Vec<f64>>`).
+struct Rows<'a>(&'a crate::linalg::Matrix);
+
+impl Serialize for Rows<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let n = self.0.dim();
+        let mut seq = s.serialize_seq(Some(n))?;
+        for i in 0..n {
+            seq.serialize_element(self.0.row(i))?;
+        }
+        seq.end()
+    }
+}
 
 /// The dense layout.
 #[derive(Serialize)]
@@ -32,8 +113,12 @@ struct Dense<'a> {
     coordinates: &'a [String],
     #[serde(serialize_with = "parameters_as_map")]
     parameters: &'a [Parameter],
-    mass_matrix: &'a crate::linalg::Matrix,
-    stiffness_matrix: &'a crate::linalg::Matrix,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    mass_matrix: Option<Rows<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stiffness_matrix: Option<Rows<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    matrices: Option<MatricesField>,
     characteristic_polynomial: &'a Option<crate::modal::CharacteristicPolynomial>,
     modes: &'a [Mode],
     beat_period_s: Option<f64>,
@@ -104,30 +189,75 @@ impl Serialize for SparseModes<'_> {
 }
 
 impl Serialize for ModalResult {
+    /// The JSON with M and K as rows ([`Matrices::Rows`]).
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match &self.solution {
-            ModalSolution::Dense(d) => Dense {
-                path: d.chosen.map(|_| "dense"),
-                path_reason: d.chosen,
-                model: &self.model,
-                coordinates: &self.coordinates,
-                parameters: &self.parameters,
-                mass_matrix: &d.mass_matrix,
-                stiffness_matrix: &d.stiffness_matrix,
-                characteristic_polynomial: &d.characteristic_polynomial,
-                modes: &self.modes,
-                beat_period_s: self.beat_period_s,
-                degenerate: self.degenerate,
-                beat_periods: &d.beat_periods,
-                checks: &d.checks,
-                damping: d.damping,
-                damped: &d.damped,
-                equilibrium: &d.equilibrium,
+        self.json(Matrices::Rows).serialize(s)
+    }
+}
+
+impl ModalResult {
+    /// This result's JSON with M and K where `matrices` says.
+    pub fn json<'a>(&'a self, matrices: Matrices<'a>) -> ModesJson<'a> {
+        ModesJson {
+            result: self,
+            matrices,
+        }
+    }
+}
+
+impl Matrices<'_> {
+    /// Whether M and K go in as rows for a model of `n` coordinates, else
+    /// what `matrices` says instead.
+    fn field(&self, n: usize) -> Option<MatricesField> {
+        match self {
+            Matrices::Rows => None,
+            Matrices::BySize if is_small_model(n) => None,
+            Matrices::BySize => Some(MatricesField::Omitted {
+                omitted: format!(
+                    "n = {n} > {SMALL_MODEL_MAX_DOF}: M and K are not written as JSON \
+                     above {SMALL_MODEL_MAX_DOF} coordinates; --matrices DIR writes them \
+                     as DIR/mass_matrix.npy and DIR/stiffness_matrix.npy"
+                ),
+            }),
+            Matrices::Files { mass, stiffness } => Some(MatricesField::Files {
+                mass_matrix: mass.display().to_string(),
+                stiffness_matrix: stiffness.display().to_string(),
+            }),
+        }
+    }
+}
+
+impl Serialize for ModesJson<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let r = self.result;
+        match &r.solution {
+            ModalSolution::Dense(d) => {
+                let matrices = self.matrices.field(r.degrees_of_freedom());
+                let rows = matrices.is_none();
+                Dense {
+                    path: d.chosen.map(|_| "dense"),
+                    path_reason: d.chosen,
+                    model: &r.model,
+                    coordinates: &r.coordinates,
+                    parameters: &r.parameters,
+                    mass_matrix: rows.then_some(Rows(&d.mass_matrix)),
+                    stiffness_matrix: rows.then_some(Rows(&d.stiffness_matrix)),
+                    matrices,
+                    characteristic_polynomial: &d.characteristic_polynomial,
+                    modes: &r.modes,
+                    beat_period_s: r.beat_period_s,
+                    degenerate: r.degenerate,
+                    beat_periods: &d.beat_periods,
+                    checks: &d.checks,
+                    damping: d.damping,
+                    damped: &d.damped,
+                    equilibrium: &d.equilibrium,
+                }
+                .serialize(s)
             }
-            .serialize(s),
             ModalSolution::Sparse(p) => Sparse {
-                model: &self.model,
-                degrees_of_freedom: self.degrees_of_freedom(),
+                model: &r.model,
+                degrees_of_freedom: r.degrees_of_freedom(),
                 path: SPARSE_PATH,
                 shift_rad2_s2: p.shift_rad2_s2,
                 mass_nnz: p.mass_nnz,
@@ -136,9 +266,9 @@ impl Serialize for ModalResult {
                 iterations: p.iterations,
                 restarts: p.restarts,
                 reorthogonalized_steps: p.reorthogonalized_steps,
-                modes: SparseModes(&self.modes, &p.checks.relative_bounds),
-                beat_period_s: self.beat_period_s,
-                degenerate: self.degenerate,
+                modes: SparseModes(&r.modes, &p.checks.relative_bounds),
+                beat_period_s: r.beat_period_s,
+                degenerate: r.degenerate,
                 checks: &p.checks,
             }
             .serialize(s),

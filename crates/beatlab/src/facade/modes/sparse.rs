@@ -129,7 +129,7 @@ pub(crate) fn from_pencil(
                 rigid_body: r.rigid_body[i],
                 shape_unit: Vec::new(),
                 shape_mass_normalized: match shapes {
-                    Shapes::Include => r.vector(i).to_vec(),
+                    Shapes::Include | Shapes::MassNormalized => r.vector(i).to_vec(),
                     Shapes::Omit => Vec::new(),
                 },
                 amplitude_ratios: Vec::new(),

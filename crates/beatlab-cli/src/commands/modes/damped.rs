@@ -1,0 +1,72 @@
+//! The damped modes of `beatlab modes` for a damped model: λ, ζ, f_d, δ, Q
+//! and the complex shapes (those in a summary only for the listed modes,
+//! without shapes), the damped beat period and the damped residual.
+
+use super::extent::{each_listed, Extent};
+use crate::format::{g, opt};
+use beatlab::facade::DampedAnalysis;
+use std::fmt::Write;
+
+/// The damped modes of a damped model.
+pub fn render(s: &mut dyn Write, d: &DampedAnalysis, extent: Extent) {
+    let _ = writeln!(
+        s,
+        "\ndamping: {} (commutator ‖CM⁻¹K − KM⁻¹C‖/‖CM⁻¹K‖ = {})",
+        d.class.name(),
+        g(d.checks.commutator, 3)
+    );
+    let _ = writeln!(s, "damped modes (λ²M + λC + K)φ = 0, λ = −ζωₙ ± iω_d");
+    let _ = writeln!(
+        s,
+        "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
+        "mode", "λ (1/s)", "ζ", "f_d (Hz)", "δ", "Q"
+    );
+    each_listed(s, extent, d.modes.len(), "modes", |s, i| {
+        let m = &d.modes[i];
+        let [re, im] = m.eigenvalue_complex;
+        let lambda = match m.real_poles {
+            Some([a, b]) => format!("{}, {} (real)", g(a, 8), g(b, 8)),
+            None if im == 0.0 => format!("{} (real)", g(re, 10)),
+            None => format!("{} ± {}i", g(re, 8), g(im, 9)),
+        };
+        let _ = writeln!(
+            s,
+            "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
+            m.index,
+            lambda,
+            opt(m.damping_ratio, 6, "—"),
+            g(m.damped_frequency_hz, 9),
+            opt(m.log_decrement, 6, "—"),
+            opt(m.quality_factor, 6, "∞")
+        );
+        if let (Some(shape), Extent::Every) = (&m.shape_complex, extent) {
+            let parts: Vec<String> = shape
+                .iter()
+                .map(|[a, b]| {
+                    format!(
+                        "{} {} {}i",
+                        g(*a, 6),
+                        if *b < 0.0 { "−" } else { "+" },
+                        g(b.abs(), 6)
+                    )
+                })
+                .collect();
+            let _ = writeln!(s, "        complex shape [{}]", parts.join(", "));
+        }
+    });
+    let _ = writeln!(
+        s,
+        "  damped beat period T_b = 2π/|ω_d2 − ω_d1| = {}",
+        d.beat_period_s
+            .map_or("— (fewer than two oscillating modes)".into(), |t| format!(
+                "{} s",
+                g(t, 9)
+            ))
+    );
+    let _ = writeln!(
+        s,
+        "  damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖) = {} (tolerance {})",
+        g(d.checks.residual_max, 3),
+        g(d.checks.tolerance, 3)
+    );
+}
