@@ -195,10 +195,18 @@ fn the_text_summarises_a_large_model_and_all_prints_every_line() {
     assert!(rows[12].trim_start().starts_with("56 "));
     assert!(rows[16].trim_start().starts_with("60 "));
     assert!(rows[17].contains("--shapes-out FILE.npy writes them, --all prints them"));
+    // The beats of the adjacent listed modes (1–2 … 9–10, 56–57 … 59–60)
+    // and the longest.
     let beats = table(&summary, "beat period T_b");
-    assert_eq!(beats.len(), 10 + 1 + 5 + 1, "{summary}");
-    assert_eq!(beats[10], "  … 44 pairs omitted (11–54); --all prints them");
-    assert!(beats[16].starts_with("  longest (the closest pair): modes "));
+    assert_eq!(beats.len(), 9 + 1 + 4 + 1, "{summary}");
+    assert!(beats[0].starts_with("  modes 1–2: "));
+    assert!(beats[8].starts_with("  modes 9–10: "));
+    assert_eq!(
+        beats[9],
+        "  … 46 pairs omitted (modes 10–11 to 55–56); --all prints them"
+    );
+    assert!(beats[10].starts_with("  modes 56–57: "));
+    assert!(beats[14].starts_with("  longest (the closest pair): modes "));
     assert!(!summary.contains("mass-normalised shapes"));
     // --all: every mode with its shape, every shape and ratio, every beat.
     assert_eq!(table(&all, "modes (K − k² M) φ = 0").len(), 1 + n);

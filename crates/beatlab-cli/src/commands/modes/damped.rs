@@ -2,7 +2,7 @@
 //! and the complex shapes (those in a summary only for the listed modes,
 //! without shapes), the damped beat period and the damped residual.
 
-use super::extent::{each_listed, Extent};
+use super::extent::{each_listed, Extent, Items};
 use crate::format::{g, opt};
 use beatlab::facade::DampedAnalysis;
 use std::fmt::Write;
@@ -21,7 +21,7 @@ pub fn render(s: &mut dyn Write, d: &DampedAnalysis, extent: Extent) {
         "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
         "mode", "λ (1/s)", "ζ", "f_d (Hz)", "δ", "Q"
     );
-    each_listed(s, extent, d.modes.len(), "modes", |s, i| {
+    each_listed(s, extent, Items::Modes, d.modes.len(), |s, i| {
         let m = &d.modes[i];
         let [re, im] = m.eigenvalue_complex;
         let lambda = match m.real_poles {

@@ -1,8 +1,9 @@
 //! How much of a modal result the text prints: every number for a small
 //! model ([`beatlab::facade::is_small_model`]) or with `--all`; above it a
 //! summary of [`SUMMARY_LOWEST`] lowest and [`SUMMARY_HIGHEST`] highest
-//! modes, no shape vectors, and a line saying what was left out and that
-//! `--all` prints it. The checks are always printed whole.
+//! modes (and the beats of the adjacent pairs among them), no shape
+//! vectors, and a line saying what was left out and that `--all` prints
+//! it. The checks are always printed whole.
 
 use beatlab::facade::is_small_model;
 use std::fmt::Write;
@@ -13,6 +14,28 @@ pub const SUMMARY_LOWEST: usize = 10;
 /// The highest modes a summary lists (the top of the spectrum: the
 /// stiffest, least accurate relative to ‖K‖ modes).
 pub const SUMMARY_HIGHEST: usize = 5;
+
+/// What a list holds: modes, or the adjacent pairs of modes (pair i of
+/// modes i + 1 and i + 2), listed where both modes are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Items {
+    /// Modes, listed by [`SUMMARY_LOWEST`] and [`SUMMARY_HIGHEST`].
+    Modes,
+    /// Adjacent pairs of the listed modes: one fewer at each end.
+    Pairs,
+}
+
+impl Items {
+    /// How many of the lowest and of the highest a summary lists, and the
+    /// most it lists whole (of all the modes listed, all their pairs).
+    fn ends(self) -> (usize, usize, usize) {
+        let (lowest, highest) = (SUMMARY_LOWEST, SUMMARY_HIGHEST);
+        match self {
+            Items::Modes => (lowest, highest, lowest + highest),
+            Items::Pairs => (lowest - 1, highest - 1, lowest + highest - 1),
+        }
+    }
+}
 
 /// Every line or a summary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,17 +58,18 @@ impl Extent {
 
     /// The positions (0-based) of `count` items listed: the lowest and the
     /// highest (empty when the lowest are all of them).
-    pub fn listed(self, count: usize) -> [Range<usize>; 2] {
-        if self == Self::Every || count <= SUMMARY_LOWEST + SUMMARY_HIGHEST {
+    pub fn listed(self, items: Items, count: usize) -> [Range<usize>; 2] {
+        let (lowest, highest, whole) = items.ends();
+        if self == Self::Every || count <= whole {
             [0..count, count..count]
         } else {
-            [0..SUMMARY_LOWEST, count - SUMMARY_HIGHEST..count]
+            [0..lowest, count - highest..count]
         }
     }
 
     /// Whether some of `count` items are left out.
-    pub fn omits(self, count: usize) -> bool {
-        !self.listed(count)[1].is_empty()
+    pub fn omits(self, items: Items, count: usize) -> bool {
+        !self.listed(items, count)[1].is_empty()
     }
 }
 
@@ -54,27 +78,36 @@ impl Extent {
 pub fn each_listed(
     s: &mut dyn Write,
     extent: Extent,
+    items: Items,
     count: usize,
-    what: &str,
     mut row: impl FnMut(&mut dyn Write, usize),
 ) {
-    let [lowest, highest] = extent.listed(count);
+    let [lowest, highest] = extent.listed(items, count);
     lowest.clone().for_each(|i| row(s, i));
     if !highest.is_empty() {
-        omitted(s, lowest.end..highest.start, what);
+        omitted(s, items, lowest.end..highest.start);
         highest.for_each(|i| row(s, i));
     }
 }
 
-/// `  … 2985 modes omitted (11–2995); --all prints them`.
-pub fn omitted(s: &mut dyn Write, left_out: Range<usize>, what: &str) {
-    let _ = writeln!(
-        s,
-        "  … {} {what} omitted ({}–{}); --all prints them",
-        left_out.len(),
-        left_out.start + 1,
-        left_out.end
-    );
+/// `  … 2985 modes omitted (11–2995); --all prints them`, or for pairs
+/// `  … 2987 pairs omitted (modes 10–11 to 2996–2997); …`.
+fn omitted(s: &mut dyn Write, items: Items, left_out: Range<usize>) {
+    let (first, last) = (left_out.start + 1, left_out.end);
+    let _ = match items {
+        Items::Modes => writeln!(
+            s,
+            "  … {} modes omitted ({first}–{last}); --all prints them",
+            left_out.len()
+        ),
+        Items::Pairs => writeln!(
+            s,
+            "  … {} pairs omitted (modes {first}–{} to {last}–{}); --all prints them",
+            left_out.len(),
+            first + 1,
+            last + 1
+        ),
+    };
 }
 
 #[cfg(test)]
@@ -105,16 +138,28 @@ mod tests {
     fn a_summary_lists_the_lowest_and_highest_and_says_how_many_are_left_out() {
         let e = Extent::of(false, 3000);
         assert_eq!(e, Extent::Summary);
-        assert_eq!(e.listed(3000), [0..10, 2995..3000]);
-        assert!(e.omits(3000) && !e.omits(15));
-        assert_eq!(e.listed(15), [0..15, 15..15]);
+        assert_eq!(e.listed(Items::Modes, 3000), [0..10, 2995..3000]);
+        assert!(e.omits(Items::Modes, 3000) && !e.omits(Items::Modes, 15));
+        assert_eq!(e.listed(Items::Modes, 15), [0..15, 15..15]);
+        // The pairs of the listed modes: 1–2 … 9–10 and 2995–2996 … 2999–3000.
+        assert_eq!(e.listed(Items::Pairs, 2999), [0..9, 2995..2999]);
+        // 15 modes are listed whole, and so are their 14 pairs.
+        assert_eq!(e.listed(Items::Pairs, 14), [0..14, 14..14]);
+        assert_eq!(e.listed(Items::Pairs, 15), [0..9, 11..15]);
         let mut s = String::new();
-        each_listed(&mut s, e, 3000, "modes", |s, i| {
+        each_listed(&mut s, e, Items::Modes, 3000, |s, i| {
             let _ = writeln!(s, "{}", i + 1);
         });
         assert_eq!(s.lines().count(), 16);
         assert!(s.contains("… 2985 modes omitted (11–2995); --all prints them"));
-        assert_eq!(Extent::of(true, 3000).listed(3000), [0..3000, 3000..3000]);
+        let mut s = String::new();
+        each_listed(&mut s, e, Items::Pairs, 2999, |_, _| {});
+        assert_eq!(
+            s,
+            "  … 2986 pairs omitted (modes 10–11 to 2995–2996); --all prints them\n"
+        );
+        let every = Extent::of(true, 3000);
+        assert_eq!(every.listed(Items::Modes, 3000), [0..3000, 3000..3000]);
         assert_eq!(Extent::of(false, 50), Extent::Every);
         assert_eq!(Extent::of(false, 51), Extent::Summary);
     }

@@ -4,7 +4,7 @@
 //! written as they are formatted (no whole text in memory), as much of them
 //! as the [`Extent`] says.
 
-use super::extent::{each_listed, Extent};
+use super::extent::{each_listed, Extent, Items};
 use crate::format::{g, opt, vec};
 use beatlab::facade::{
     is_small_model, DenseSolution, Matrix, ModalResult, Model, SparseSolution, SMALL_MODEL_MAX_DOF,
@@ -126,7 +126,7 @@ pub fn dense(
         "period (s)",
         if shapes { "  shape (unit length)" } else { "" }
     );
-    each_listed(s, extent, r.modes.len(), "modes", |s, i| {
+    each_listed(s, extent, Items::Modes, r.modes.len(), |s, i| {
         let m = &r.modes[i];
         let _ = writeln!(
             s,
@@ -204,10 +204,10 @@ fn beats(s: &mut dyn Write, d: &DenseSolution, extent: Extent) {
         let _ = writeln!(s, "  (one mode: no beat)");
     }
     let pairs = d.beat_periods.len();
-    each_listed(s, extent, pairs, "pairs", |s, i| {
+    each_listed(s, extent, Items::Pairs, pairs, |s, i| {
         beat(s, &d.beat_periods[i], "")
     });
-    if extent.omits(pairs) {
+    if extent.omits(Items::Pairs, pairs) {
         let closest = d.beat_periods.iter().min_by(|a, b| {
             a.omega_difference_rad_s
                 .total_cmp(&b.omega_difference_rad_s)
@@ -331,7 +331,7 @@ pub fn sparse(s: &mut dyn Write, r: &ModalResult, p: &SparseSolution, extent: Ex
         "  {:>7}  {:>20}  {:>14}  {:>14}  {:>13}  {:>10}",
         "mode", "k² (rad²/s²)", "ω (rad/s)", "f (Hz)", "period (s)", "bound"
     );
-    each_listed(s, extent, r.modes.len(), "modes", |s, i| {
+    each_listed(s, extent, Items::Modes, r.modes.len(), |s, i| {
         let m = &r.modes[i];
         let bound = p.checks.relative_bounds.get(i).copied().flatten();
         let _ = writeln!(
