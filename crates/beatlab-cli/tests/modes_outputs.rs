@@ -267,6 +267,19 @@ fn a_bad_matrices_path_fails_with_status_2_and_writes_nothing() {
     );
     assert_eq!(names(&mats), ["stiffness_matrix.npy"]);
     assert!(!shapes.exists());
+    // Refused before the solve: a model whose solve fails (M not positive
+    // definite) is not solved at all when the path cannot be written.
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(
+        &bad,
+        "coordinates = [\"a\", \"b\"]\nmass_matrix = [[1, 2], [2, 1]]\n\
+         stiffness_matrix = [[1, 0], [0, 1]]\n",
+    )
+    .unwrap();
+    let bad = bad.to_str().unwrap();
+    fails(&["modes", bad, "--matrices", u], &["--matrices"]);
+    fails(&["modes", bad], &["mass matrix is not positive definite"]);
+    std::fs::remove_file(dir.path().join("bad.toml")).unwrap();
     // The sparse path has no dense M and K to write.
     let v: Vec<&str> = vec!["modes", model, "--sparse", "--count", "2", "--matrices", u];
     fails(

@@ -45,12 +45,12 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
             SolverChoice::Auto
         },
     };
-    let (result, study) = match study.modes_solver(&options) {
+    let solver = study.modes_solver(&options);
+    match solver {
         Solver::Dense(_) => {
             if args.above.is_some() {
                 anyhow::bail!("--above selects modes on the sparse path: add --sparse");
             }
-            (study.modes(&options)?, Some(study))
         }
         Solver::Sparse => {
             if args.count.is_none() {
@@ -70,24 +70,40 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
                 );
             }
             options.above_hz = above_hz(args)?;
-            // The study is spent: the model's file matrices become M and K
-            // without a copy.
-            (study.into_modes(&options)?, None)
         }
+    }
+    // The output files are created before the solve, so that a path that
+    // cannot be written is refused at once, not after minutes of work.
+    let mut shapes_file = args
+        .shapes_out
+        .as_deref()
+        .map(files::create_shapes)
+        .transpose()?;
+    let matrix_paths = args.matrices.as_deref().map(files::matrix_paths);
+    let mut matrix_files = matrix_paths
+        .as_ref()
+        .map(|[m, k]| anyhow::Ok([files::create_matrix(m)?, files::create_matrix(k)?]))
+        .transpose()?;
+    let (result, study) = match solver {
+        Solver::Dense(_) => (study.modes(&options)?, Some(study)),
+        // The study is spent: the model's file matrices become M and K
+        // without a copy.
+        Solver::Sparse => (study.into_modes(&options)?, None),
     };
     let mut written: Vec<AtomicFile> = Vec::new();
-    if let Some(path) = &args.shapes_out {
+    if let Some(mut file) = shapes_file.take() {
         let columns: Vec<&[f64]> = result
             .modes
             .iter()
             .map(|m| m.shape_mass_normalized.as_slice())
             .collect();
-        written.push(files::shapes_file(path, &columns)?);
+        files::write_shapes(&mut file, &columns)?;
+        written.push(file);
     }
-    let matrix_paths = args.matrices.as_deref().map(files::matrix_paths);
-    if let (Some([mass, stiffness]), Some(d)) = (&matrix_paths, result.dense()) {
-        written.push(files::matrix_file(mass, &d.mass_matrix)?);
-        written.push(files::matrix_file(stiffness, &d.stiffness_matrix)?);
+    if let (Some([mut mf, mut kf]), Some(d)) = (matrix_files.take(), result.dense()) {
+        files::write_matrix(&mut mf, &d.mass_matrix)?;
+        files::write_matrix(&mut kf, &d.stiffness_matrix)?;
+        written.extend([mf, kf]);
     }
     commit_all(written)?;
     let result = if args.no_shapes {

@@ -2,9 +2,10 @@
 //! paths) and `--matrices DIR` (M and K of a dense solve), all float64, C
 //! order, little-endian, streamed row by row (no copy of a matrix).
 //!
-//! Each is an [`AtomicFile`] filled here and committed by the caller with
-//! the others of the run ([`crate::output::commit_all`]): all of them or
-//! none, and no partial file.
+//! Each is an [`AtomicFile`] created before the solve (a path that cannot be
+//! written is refused at once), filled here after it and committed by the
+//! caller with the others of the run ([`crate::output::commit_all`]): all
+//! of them or none, and no partial file.
 //!
 //! # Errors
 //! A path that cannot be created or written (its folder cannot be made, a
@@ -25,11 +26,21 @@ pub fn matrix_paths(dir: &Path) -> [PathBuf; 2] {
     [dir.join(MASS_FILE), dir.join(STIFFNESS_FILE)]
 }
 
+/// The file of `--shapes-out FILE.npy`, created (for [`write_shapes`]).
+pub fn create_shapes(path: &Path) -> anyhow::Result<AtomicFile> {
+    create(path, "--shapes-out")
+}
+
+/// A file of `--matrices`, created (for [`write_matrix`]).
+pub fn create_matrix(path: &Path) -> anyhow::Result<AtomicFile> {
+    create(path, "--matrices")
+}
+
 /// `FILE.npy`: shape (n, count), column j the mass-normalised shape of
 /// mode j + 1.
-pub fn shapes_file(path: &Path, columns: &[&[f64]]) -> anyhow::Result<AtomicFile> {
+pub fn write_shapes(file: &mut AtomicFile, columns: &[&[f64]]) -> anyhow::Result<()> {
     let n = columns.first().map_or(0, |c| c.len());
-    fill(path, "--shapes-out", &[n, columns.len()], |npy| {
+    fill(file, "--shapes-out", &[n, columns.len()], |npy| {
         let mut row = vec![0.0; columns.len()];
         for i in 0..n {
             for (r, c) in row.iter_mut().zip(columns) {
@@ -41,10 +52,10 @@ pub fn shapes_file(path: &Path, columns: &[&[f64]]) -> anyhow::Result<AtomicFile
     })
 }
 
-/// `path`: the n × n matrix `m` (row i = row i of `m`).
-pub fn matrix_file(path: &Path, m: &Matrix) -> anyhow::Result<AtomicFile> {
+/// The n × n matrix `m` (row i = row i of `m`).
+pub fn write_matrix(file: &mut AtomicFile, m: &Matrix) -> anyhow::Result<()> {
     let n = m.dim();
-    fill(path, "--matrices", &[n, n], |npy| {
+    fill(file, "--matrices", &[n, n], |npy| {
         for i in 0..n {
             npy.write(m.row(i))?;
         }
@@ -52,16 +63,18 @@ pub fn matrix_file(path: &Path, m: &Matrix) -> anyhow::Result<AtomicFile> {
     })
 }
 
-/// An [`AtomicFile`] at `path` holding an array of `shape` that `rows`
-/// writes; `flag` names the option in messages.
+/// The [`AtomicFile`] at `path`; `flag` names the option in messages.
+fn create(path: &Path, flag: &str) -> anyhow::Result<AtomicFile> {
+    AtomicFile::create(path).with_context(|| format!("{flag} {}", path.display()))
+}
+
+/// Writes into `file` an array of `shape` that `rows` fills.
 fn fill(
-    path: &Path,
+    file: &mut AtomicFile,
     flag: &str,
     shape: &[usize],
     rows: impl FnOnce(&mut NpyWriter<&mut dyn std::io::Write>) -> std::io::Result<()>,
-) -> anyhow::Result<AtomicFile> {
-    let context = || format!("{flag} {}", path.display());
-    let mut file = AtomicFile::create(path).with_context(context)?;
+) -> anyhow::Result<()> {
     let written = (|| -> std::io::Result<()> {
         let w: &mut dyn std::io::Write = file.writer();
         let mut npy = NpyWriter::new(w, shape)?;
@@ -69,6 +82,7 @@ fn fill(
         npy.finish()?;
         Ok(())
     })();
-    written.map_err(anyhow::Error::from).with_context(context)?;
-    Ok(file)
+    written
+        .map_err(anyhow::Error::from)
+        .with_context(|| format!("{flag} {}", file.path().display()))
 }
