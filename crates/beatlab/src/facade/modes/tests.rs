@@ -199,3 +199,80 @@ fn counts_and_shapes_are_checked_and_selected() {
     assert_eq!(two.dense().unwrap().beat_periods.len(), 1);
     assert_eq!(all.dense().unwrap().beat_periods.len(), n - 1);
 }
+
+/// The JSON by size: the rows of M and K up to [`SMALL_MODEL_MAX_DOF`]
+/// coordinates, above it `matrices: {omitted}` in their place and every
+/// other field the same; `Rows` (a result's own `Serialize`, Python's
+/// `to_dict`) keeps them whatever n; `Files` names the files.
+#[test]
+fn the_json_holds_m_and_k_by_size_or_names_their_files() {
+    let value = |r: &ModalResult, m: Matrices| serde_json::to_value(r.json(m)).unwrap();
+    for (n, small) in [
+        (SMALL_MODEL_MAX_DOF, true),
+        (SMALL_MODEL_MAX_DOF + 1, false),
+    ] {
+        assert_eq!(is_small_model(n), small);
+        let r = Study::new(chain(n, 2.0, 1000.0))
+            .modes(&ModesOptions {
+                shapes: Shapes::Omit,
+                ..ModesOptions::default()
+            })
+            .unwrap();
+        let rows = serde_json::to_value(&r).unwrap();
+        assert_eq!(rows, value(&r, Matrices::Rows));
+        assert_eq!(rows["mass_matrix"][0][0], 2.0);
+        assert_eq!(rows["stiffness_matrix"][0][1], -1000.0);
+        assert_eq!(rows["stiffness_matrix"].as_array().unwrap().len(), n);
+        let by_size = value(&r, Matrices::BySize);
+        if small {
+            assert_eq!(by_size, rows);
+        } else {
+            let mut rest = rows.as_object().unwrap().clone();
+            rest.remove("mass_matrix");
+            rest.remove("stiffness_matrix");
+            let mut got = by_size.as_object().unwrap().clone();
+            let why = got.remove("matrices").unwrap();
+            assert_eq!(got, rest, "every other field the same");
+            let why = why["omitted"].as_str().unwrap().to_owned();
+            assert!(why.starts_with(&format!("n = {n} > {SMALL_MODEL_MAX_DOF}: ")));
+        }
+        let (m, k) = (
+            std::path::Path::new("d/M.npy"),
+            std::path::Path::new("d/K.npy"),
+        );
+        let files = value(
+            &r,
+            Matrices::Files {
+                mass: m,
+                stiffness: k,
+            },
+        );
+        assert!(files.get("mass_matrix").is_none());
+        assert_eq!(
+            files["matrices"],
+            serde_json::json!({"mass_matrix": "d/M.npy", "stiffness_matrix": "d/K.npy"})
+        );
+    }
+}
+
+/// [`Shapes::MassNormalized`] keeps exactly the mass-normalised shapes of
+/// [`Shapes::Include`] and nothing else of the shapes.
+#[test]
+fn mass_normalized_shapes_are_those_of_every_shape() {
+    let study = Study::new(chain(7, 2.0, 1000.0));
+    let with = |shapes| {
+        study
+            .modes(&ModesOptions {
+                shapes,
+                ..ModesOptions::default()
+            })
+            .unwrap()
+    };
+    let (all, mass) = (with(Shapes::Include), with(Shapes::MassNormalized));
+    for (a, b) in all.modes.iter().zip(&mass.modes) {
+        assert_eq!(a.shape_mass_normalized, b.shape_mass_normalized);
+        assert!(!a.shape_unit.is_empty() && b.shape_unit.is_empty());
+        assert!(b.amplitude_ratios.is_empty());
+        assert_eq!(a.eigenvalue, b.eigenvalue);
+    }
+}
