@@ -157,7 +157,8 @@ pub struct ModesArgs {
     /// Write M and K to DIR/mass_matrix.npy and DIR/stiffness_matrix.npy
     /// (float64, n × n, C order; DIR created if missing), which the JSON
     /// then names instead of holding them. Without it the JSON has M and K
-    /// as rows only up to 50 coordinates, and says so above. Dense path.
+    /// as rows only up to 50 coordinates, and says so above (dense path
+    /// only).
     #[arg(long, value_name = "DIR")]
     pub matrices: Option<std::path::PathBuf>,
 
