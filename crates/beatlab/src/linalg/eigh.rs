@@ -20,9 +20,17 @@
 //! unit norm before divide and conquer; this does the same with an exact
 //! power of two, so the eigenvalues change by nothing but that power.
 //!
-//! Error bound (faer's, on the scaled matrix): backward error O(n·ε)·‖C‖,
-//! |λ̂ − λ| ≤ O(n·ε)·‖C‖₂, whatever the units of C.
+//! Dispatch (one rule, [`super::band::band_pays`]): a C of half-bandwidth
+//! b ≪ n (a chain, a finite-element model with lumped mass: C = D^−½ K D^−½
+//! keeps the band of K) takes the band path of [`super::band`] — bulge
+//! chasing to tridiagonal form, divide and conquer, blocked Q·Z — which
+//! skips the dense O(n³) tridiagonalisation; any other C takes faer's dense
+//! `self_adjoint_eigen`. Both see the same scaled C_s.
+//!
+//! Error bound (both paths, on the scaled matrix): backward error
+//! O(n·ε)·‖C‖, |λ̂ − λ| ≤ O(n·ε)·‖C‖₂, whatever the units of C.
 
+use super::band::{band_eigen, band_pays, bandwidth};
 use faer::{Mat, Side};
 
 /// Eigenvalues (ascending) and orthonormal eigenvectors (columns of the
@@ -33,6 +41,24 @@ use faer::{Mat, Side};
 pub(crate) fn symmetric_eigen(
     c: &Mat<f64>,
 ) -> Result<(Vec<f64>, Mat<f64>), faer::linalg::evd::EvdError> {
+    eigen_on(c, Path::Auto)
+}
+
+/// Which algorithm decomposes the scaled C.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Path {
+    /// The dispatch rule [`band_pays`] on (n, bandwidth(C)).
+    Auto,
+    /// faer's dense decomposition (the tests' reference for the band path).
+    #[cfg(test)]
+    Dense,
+    /// The band path, whatever the bandwidth.
+    #[cfg(test)]
+    Band,
+}
+
+/// [`symmetric_eigen`] by the given path.
+fn eigen_on(c: &Mat<f64>, path: Path) -> Result<(Vec<f64>, Mat<f64>), faer::linalg::evd::EvdError> {
     let n = c.nrows();
     let top = (0..n)
         .flat_map(|j| (j..n).map(move |i| (i, j)))
@@ -46,8 +72,21 @@ pub(crate) fn symmetric_eigen(
         scaled = Mat::from_fn(n, n, |i, j| c[(i, j)] * s);
         &scaled
     };
-    let evd = input.self_adjoint_eigen(Side::Lower)?;
     let back = (e as f64).exp2();
+    let b = bandwidth(input);
+    let band = match path {
+        Path::Auto => band_pays(n, b),
+        #[cfg(test)]
+        Path::Dense => false,
+        #[cfg(test)]
+        Path::Band => true,
+    };
+    if band {
+        let (mut values, u) = band_eigen(input, b)?;
+        values.iter_mut().for_each(|v| *v *= back);
+        return Ok((values, u));
+    }
+    let evd = input.self_adjoint_eigen(Side::Lower)?;
     let values = (0..n).map(|i| evd.S()[i] * back).collect();
     Ok((values, evd.U().to_owned()))
 }
@@ -96,23 +135,37 @@ mod tests {
     fn the_backward_error_does_not_depend_on_the_scale() {
         // Without the scaling faer's divide and conquer reached a backward
         // error of 2e-10 at a scale of 1e-12 on this matrix.
+        // Both paths: the band path (b = 3) and faer's dense one.
         let n = 300;
         let tol = 4.0 * n as f64 * f64::EPSILON;
-        let (base, _) = symmetric_eigen(&wide(n, 1.0)).unwrap();
-        for p in [-12, -6, 0, 3, 6, 9, 11, 13] {
-            let scale = 10f64.powi(p);
-            let c = wide(n, scale);
-            let (values, u) = symmetric_eigen(&c).unwrap();
-            let be = backward_error(&c, &values, &u);
-            assert!(be <= tol, "scale 1e{p}: backward error {be:e} > {tol:e}");
-            for (a, b) in values.iter().zip(&base) {
-                let want = b * scale;
+        for path in [Path::Auto, Path::Dense, Path::Band] {
+            let (base, _) = eigen_on(&wide(n, 1.0), path).unwrap();
+            for p in [-12, -6, 0, 3, 6, 9, 11, 13] {
+                let scale = 10f64.powi(p);
+                let c = wide(n, scale);
+                let (values, u) = eigen_on(&c, path).unwrap();
+                let be = backward_error(&c, &values, &u);
                 assert!(
-                    (a - want).abs() <= tol * base[n - 1] * scale,
-                    "scale 1e{p}: {a} vs {want}"
+                    be <= tol,
+                    "{path:?}, scale 1e{p}: backward error {be:e} > {tol:e}"
                 );
+                for (a, b) in values.iter().zip(&base) {
+                    let want = b * scale;
+                    assert!(
+                        (a - want).abs() <= tol * base[n - 1] * scale,
+                        "{path:?}, scale 1e{p}: {a} vs {want}"
+                    );
+                }
             }
         }
+    }
+
+    #[test]
+    fn the_dispatch_takes_the_band_path_for_a_narrow_band_only() {
+        assert_eq!(bandwidth(&wide(300, 1.0)), 3);
+        assert!(band_pays(300, 3));
+        assert!(!band_pays(300, 299));
+        assert!(!band_pays(100, 1));
     }
 
     #[test]

@@ -18,6 +18,7 @@
 //! Norms: [`Matrix::norm_fro`] is the Frobenius norm ‖A‖_F = √(Σ a_ij²), which
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
 
+mod band;
 mod eigh;
 mod pow2;
 pub mod small;
