@@ -135,7 +135,7 @@ mod tests {
     fn the_backward_error_does_not_depend_on_the_scale() {
         // Without the scaling faer's divide and conquer reached a backward
         // error of 2e-10 at a scale of 1e-12 on this matrix.
-        // Both paths: the band path (b = 3) and faer's dense one.
+        // Both paths: the band path (forced: b = 3) and faer's dense one.
         let n = 300;
         let tol = 4.0 * n as f64 * f64::EPSILON;
         for path in [Path::Auto, Path::Dense, Path::Band] {
@@ -163,8 +163,8 @@ mod tests {
     #[test]
     fn the_dispatch_takes_the_band_path_for_a_narrow_band_only() {
         assert_eq!(bandwidth(&wide(300, 1.0)), 3);
-        assert!(band_pays(300, 3));
-        assert!(!band_pays(300, 299));
+        assert!(band_pays(300, 1) && band_pays(300, 0));
+        assert!(!band_pays(300, 3) && !band_pays(300, 299));
         assert!(!band_pays(100, 1));
     }
 

@@ -12,7 +12,7 @@
 //! A chain, or a finite-element model with a lumped (diagonal) mass, gives
 //! C = D^−½ K D^−½ with the band of K; the dense path spends O(n³) BLAS-2
 //! work (4n³/3 flops) reducing it to the tridiagonal form it nearly has.
-//! [`band_pays`] is the dispatch rule (measured; see its doc).
+//! [`band_pays`] is the dispatch rule (measured; see [`BAND_MAX_WIDTH`]).
 //!
 //! Error bound: backward error c·n·ε‖A‖₂ and orthogonality
 //! ‖UᵀU − I‖ ≤ c·n·ε (each stage is orthogonal up to O(n·ε); the divide and
@@ -40,15 +40,27 @@ use faer::Mat;
 /// decomposition takes under a millisecond whatever the band.
 pub(crate) const BAND_MIN_DIM: usize = 128;
 
-/// Sweeps grouped per block reflector in Q·Z.
-fn group_width(b: usize) -> usize {
-    b.clamp(16, 64)
+/// Sweeps grouped per block reflector in Q·Z (measured at n = 1000,
+/// b = 32 and 64: Q·Z took 0.38–0.50 s with 8, 0.58–0.63 s with 16,
+/// 0.57–0.80 s with 32, on the shared machine).
+fn group_width(_b: usize) -> usize {
+    8
 }
 
+/// The widest half-bandwidth that takes the band path. Measured (issue 26,
+/// 2 shared cores, load ≈ 8–11, so ≈ 4× slow; band path vs faer dense in
+/// the same run): n = 3000, b = 1: 3.0–4.0 s vs 27 s; b = 8: 30 s vs 18 s
+/// (Q·Z 26–27 s: 2n³ flops in parallelogram blocks of 8 × 15, far from
+/// GEMM speed); b = 32, 64: 18–24 s vs ≈ 18 s; n = 1000, b = 32, 64:
+/// 0.72–1.08 s vs 0.98–1.14 s. Only a tridiagonal (or diagonal) C wins
+/// clearly, so only it takes the band path; wider bands are reduced and
+/// tested but left to the dense path until Q·Z runs at GEMM speed.
+pub(crate) const BAND_MAX_WIDTH: usize = 1;
+
 /// Whether the band path pays for a symmetric n × n matrix of half-bandwidth
-/// b: n ≥ [`BAND_MIN_DIM`] and b ≤ n/16.
+/// b: n ≥ [`BAND_MIN_DIM`] and b ≤ [`BAND_MAX_WIDTH`].
 pub(crate) fn band_pays(n: usize, b: usize) -> bool {
-    n >= BAND_MIN_DIM && b <= n / 16
+    n >= BAND_MIN_DIM && b <= BAND_MAX_WIDTH
 }
 
 /// Eigenvalues (ascending) and orthonormal eigenvectors (columns) of the

@@ -98,7 +98,7 @@ impl Reflectors {
             return;
         }
         let nb = nb.clamp(1, self.sweeps());
-        let tasks = 4 * rayon::current_num_threads();
+        let tasks = 2 * rayon::current_num_threads();
         let width = z.ncols().div_ceil(tasks).max(16);
         use rayon::prelude::*;
         z.par_col_chunks_mut(width)
