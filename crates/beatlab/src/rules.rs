@@ -86,6 +86,33 @@ pub fn compensated_mode_budget(n: usize, terms: usize) -> usize {
     (by_cost.min(usize::MAX as f64) as usize).max(16)
 }
 
+/// The largest n whose modal self-checks and normwise bound are formed
+/// from the full n × n products (KΦ, MΦ, ΦᵀMΦ: O(n³), every entry exact to
+/// rounding). Above it the residuals are exact through the sparse products
+/// when K and M are sparse ([`sparse_check_terms`]) and probed otherwise,
+/// and the orthogonality is probed ([`RANDOMIZED_PROBES`]).
+pub const EXACT_CHECK_MAX_DIM: usize = 400;
+
+/// The most nonzeros of K and M together for which the residuals of all n
+/// modes are formed exactly from the sparse products, O(nnz·n): 64·n, so
+/// that they cost about what the probes of a dense pencil do
+/// (O(p·n²), p = [`RANDOMIZED_PROBES`]).
+pub fn sparse_check_terms(n: usize) -> usize {
+    64 * n
+}
+
+/// p, the Gaussian probe vectors of the randomised self-checks
+/// ([`crate::modal`], "Self-checks at scale"). Each probe of a residual r
+/// (or a row of ΦᵀMΦ − I) is zᵀr ~ N(0, ‖r‖²), so p·(estimate/‖r‖)² is
+/// χ²_p: a pair whose error is ρ times the tolerance passes with
+/// probability P(χ²_p ≤ p/ρ²), at p = 16 and ρ = [`PROBE_SAFETY`] = 10
+/// below 4e-14 ((p/(2ρ²))^(p/2)/(p/2)! = 0.08⁸/8!).
+pub const RANDOMIZED_PROBES: usize = 16;
+
+/// ρ: a probed norm is bounded by ρ·estimate (an upper bound that fails
+/// with probability below 4e-14 at p = [`RANDOMIZED_PROBES`]).
+pub const PROBE_SAFETY: f64 = 10.0;
+
 /// Whether the eigenvalue `k2` (rad²/s²) is a rigid-body zero: |k²| ≤ τ₀
 /// (`zero_tolerance`) and not certified nonzero, i.e. `relative_bound` (the
 /// b_i of the accuracy check, `None` when it could not be computed) is not

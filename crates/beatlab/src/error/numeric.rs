@@ -51,6 +51,19 @@ pub enum NumericError {
         /// The tolerance it had to meet.
         tolerance: f64,
     },
+    /// A self-check of one mode failed (the residual of its eigenpair, or
+    /// its row of ΦᵀMΦ − I); the numbers are withheld.
+    #[error("mode {index}: self-check failed: {check} = {value:.3e} exceeds tolerance {tolerance:.3e}; results withheld")]
+    ModeSelfCheckFailed {
+        /// 1-based mode index (the worst mode).
+        index: usize,
+        /// Which check.
+        check: &'static str,
+        /// Its value.
+        value: f64,
+        /// The tolerance it had to meet.
+        tolerance: f64,
+    },
     /// A non-rigid eigenvalue whose relative accuracy cannot be guaranteed:
     /// its componentwise bound b (|k̂² − k²|/k² ≤ b) exceeds the limit.
     #[error("mode {index}: relative accuracy of eigenvalue k² = {eigenvalue:.6e} rad²/s² cannot be guaranteed (bound {bound:.3e} exceeds {limit:.0e}); results withheld")]

@@ -18,6 +18,7 @@
 //! Norms: [`Matrix::norm_fro`] is the Frobenius norm ‖A‖_F = √(Σ a_ij²), which
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
 
+mod csr;
 mod eigh;
 mod pow2;
 pub mod small;
@@ -29,6 +30,7 @@ pub mod small;
 /// breaking users).
 pub use num_complex::Complex64;
 
+pub(crate) use csr::Csr;
 pub(crate) use eigh::symmetric_eigen;
 pub(crate) use pow2::{binary_exponent, ldexp};
 

@@ -65,11 +65,16 @@
 //!    mode of a coupled, graded M can need it. At most
 //!    [`INVERSE_ITERATION_LIMIT`] modes per analysis take it.
 //!
+//! Above [`crate::rules::EXACT_CHECK_MAX_DIM`], step 1 is replaced by the
+//! O(nnz·n) or O(p·n²) bound of `large.rs` (rigorous from sparse products,
+//! probabilistic from probes), and this step 1 runs only on the modes that
+//! one leaves above the limit.
+//!
 //! [`CertificateWork`] counts the modes of each step. The self-checks run
 //! before steps 2–3, so a wrong solve is refused before it costs anything.
 
 use super::compensated::{self, gamma, Pair, Pattern};
-use super::products::ModeProducts;
+use super::products::{MassScale, ModeProducts};
 use crate::linalg::Matrix;
 use crate::rules::{compensated_mode_budget, INVERSE_ITERATION_LIMIT, RELATIVE_ACCURACY_LIMIT};
 use faer::linalg::solvers::{Llt, Solve};
@@ -98,6 +103,10 @@ pub struct CertificateWork {
     pub over_budget_modes: usize,
     /// Steps of inverse iteration (a dense LU of K − k̂²M, O(n³), each).
     pub inverse_iterations: usize,
+    /// Of the normwise modes, those whose b_M is the probabilistic bound of
+    /// the residual probes (dense pencils above the exact-check size: it
+    /// fails with probability below 4e-14 per mode; `probes.rs`).
+    pub probed_modes: usize,
 }
 
 /// The state of one certificate: M's Cholesky factor, the nonzero pattern,
@@ -105,7 +114,8 @@ pub struct CertificateWork {
 pub(super) struct Certifier<'a> {
     mass: &'a Matrix,
     stiffness: &'a Matrix,
-    mass_llt: Llt<f64>,
+    /// M's Cholesky factor, formed on first use for large pencils.
+    mass_llt: Option<Llt<f64>>,
     pattern: Pattern,
     refinement: Refinement,
     budget: usize,
@@ -120,24 +130,58 @@ impl<'a> Certifier<'a> {
         refinement: Refinement,
     ) -> Option<Self> {
         let mass_llt = mass.to_faer().llt(faer::Side::Lower).ok()?;
+        let mut c = Self::deferred(mass, stiffness, refinement);
+        c.mass_llt = Some(mass_llt);
+        Some(c)
+    }
+
+    /// As [`Certifier::new`] with M's factor formed only when a mode needs
+    /// it (a mode whose bound then cannot be formed keeps ∞).
+    pub(super) fn deferred(
+        mass: &'a Matrix,
+        stiffness: &'a Matrix,
+        refinement: Refinement,
+    ) -> Self {
         let pattern = Pattern::new(mass, stiffness);
         let budget = compensated_mode_budget(mass.dim(), pattern.terms);
-        Some(Self {
+        Self {
             mass,
             stiffness,
-            mass_llt,
+            mass_llt: None,
             pattern,
             refinement,
             budget,
             work: CertificateWork::default(),
-        })
+        }
+    }
+
+    /// Forms M's factor if not yet done; whether it exists.
+    fn factor_mass(&mut self) -> bool {
+        if self.mass_llt.is_none() {
+            self.mass_llt = self.mass.to_faer().llt(faer::Side::Lower).ok();
+        }
+        self.mass_llt.is_some()
     }
 
     /// b_M of every mode (step 1): plain residuals and their rigorous
     /// rounding bound; ∞ where λ̂ ≤ 0.
     pub(super) fn normwise(&mut self, values: &[f64], p: &ModeProducts) -> Vec<f64> {
+        self.normwise_with(values, p, None)
+    }
+
+    /// As [`Certifier::normwise`] with ‖L_M⁻¹x‖₂ bounded by `scale` (no
+    /// factor of M) when given.
+    pub(super) fn normwise_with(
+        &mut self,
+        values: &[f64],
+        p: &ModeProducts,
+        scale: Option<&MassScale>,
+    ) -> Vec<f64> {
         let n = self.mass.dim();
         let count = values.len();
+        if scale.is_none() && !self.factor_mass() {
+            return vec![f64::INFINITY; count];
+        }
         let k = 1.01 * gamma(self.pattern.max_row_terms + 2);
         let abs_k = p.abs_product(self.stiffness);
         let abs_m = p.abs_product(self.mass);
@@ -153,15 +197,25 @@ impl<'a> Certifier<'a> {
             }
         }
         // ‖M⁻¹x‖_M = ‖L⁻¹x‖₂ with M = LLᵀ.
-        self.mass_llt
-            .L()
-            .solve_lower_triangular_in_place(re.as_mut());
+        let norms: Vec<f64> = match scale {
+            Some(scale) => (0..2 * count)
+                .map(|c| {
+                    let x: Vec<f64> = re.col(c).iter().copied().collect();
+                    scale.inverse_norm(&x)
+                })
+                .collect(),
+            None => {
+                if let Some(llt) = &self.mass_llt {
+                    llt.L().solve_lower_triangular_in_place(re.as_mut());
+                }
+                (0..2 * count).map(|c| re.col(c).norm_l2()).collect()
+            }
+        };
         self.work.normwise_modes += count;
         (0..count)
             .map(|j| {
                 let l = values[j];
-                let norm = |c: usize| re.col(c).norm_l2();
-                let bm = (norm(j) + norm(count + j)) / (p.phi_m_norm[j] * l);
+                let bm = (norms[j] + norms[count + j]) / (p.phi_m_norm[j] * l);
                 let bm = bm / (1.0 - bm);
                 if l > 0.0 && bm >= 0.0 && bm.is_finite() {
                     bm
@@ -179,7 +233,8 @@ impl<'a> Certifier<'a> {
     pub(super) fn refine(
         &mut self,
         values: &[f64],
-        p: &ModeProducts,
+        phi: &faer::Mat<f64>,
+        phi_m_norm: &[f64],
         normwise: &[f64],
         modes: &[usize],
         sigma: f64,
@@ -193,6 +248,10 @@ impl<'a> Certifier<'a> {
             shifted += faer::Scale(sigma) * mass.to_faer();
         }
         let pencil = shifted.llt(faer::Side::Lower).ok()?;
+        drop(shifted);
+        if !self.factor_mass() {
+            return None;
+        }
         let take = modes.len().min(self.budget);
         self.budget -= take;
         self.work.compensated_modes += take;
@@ -200,7 +259,7 @@ impl<'a> Certifier<'a> {
         let (now, later) = modes.split_at(take);
         let columns: Vec<Vec<f64>> = now
             .iter()
-            .map(|&j| p.phi.col(j).iter().copied().collect())
+            .map(|&j| phi.col(j).iter().copied().collect())
             .collect();
         let pairs: Vec<Pair<'_>> = now
             .iter()
@@ -208,14 +267,14 @@ impl<'a> Certifier<'a> {
             .map(|(&j, phi)| Pair {
                 lambda: values[j],
                 phi,
-                phi_m_norm: p.phi_m_norm[j],
+                phi_m_norm: phi_m_norm[j],
             })
             .collect();
         let b = compensated::bounds(
             mass,
             stiffness,
             &self.pattern,
-            &self.mass_llt,
+            self.mass_llt.as_ref()?,
             &pencil,
             sigma,
             &pairs,
@@ -267,11 +326,14 @@ impl<'a> Certifier<'a> {
                 phi: &x,
                 phi_m_norm: norm,
             };
+            let Some(mass_llt) = self.mass_llt.as_ref() else {
+                continue;
+            };
             let b = compensated::bounds(
                 mass,
                 stiffness,
                 &self.pattern,
-                &self.mass_llt,
+                mass_llt,
                 pencil,
                 sigma,
                 std::slice::from_ref(&pair),

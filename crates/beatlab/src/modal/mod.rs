@@ -17,7 +17,11 @@
 //! Every result carries [`SelfChecks`]; a result that fails them is returned
 //! as [`NumericError::SelfCheckFailed`], never as numbers. For n = 2 the
 //! characteristic polynomial (Eqs. 10–11) is solved independently and its
-//! roots must agree with the solver's.
+//! roots must agree with the solver's. Above
+//! [`crate::rules::EXACT_CHECK_MAX_DIM`] the checks cost O(nnz·n) or
+//! O(p·n²) instead of O(n³) (`large.rs`: exact sparse products, or
+//! Gaussian probes with a stated failure probability); [`SelfChecks`] says
+//! how each was made ([`CheckMethod`]).
 //!
 //! # Graded pencils and relative accuracy
 //!
@@ -45,11 +49,16 @@ mod checks;
 mod compensated;
 mod eigen;
 mod graded;
+mod large;
+mod probes;
 mod products;
+#[cfg(test)]
+mod scale_tests;
 
 pub use crate::rules::MASS_CONDITION_LIMIT;
 use crate::rules::{
-    check_mass_condition, is_rigid_body, zero_eigenvalue_tolerance, RELATIVE_ACCURACY_LIMIT,
+    check_mass_condition, is_rigid_body, zero_eigenvalue_tolerance, EXACT_CHECK_MAX_DIM,
+    RELATIVE_ACCURACY_LIMIT,
 };
 pub use accuracy::CertificateWork;
 pub use beat::{
@@ -57,7 +66,7 @@ pub use beat::{
     BeatPeriod, DEGENERATE_RELATIVE_GAP,
 };
 pub use charpoly::CharacteristicPolynomial;
-pub use checks::SelfChecks;
+pub use checks::{CheckMethod, SelfChecks};
 
 use crate::error::{NumericError, Result};
 use crate::linalg::{norm2, Matrix};
@@ -132,7 +141,9 @@ impl ModalAnalysis {
     ///
     /// # Errors
     /// [`NumericError::IllConditioned`] if κ(M) > [`MASS_CONDITION_LIMIT`],
-    /// [`NumericError::NegativeEigenvalue`], [`NumericError::SelfCheckFailed`], [`NumericError::Eigensolver`].
+    /// [`NumericError::NegativeEigenvalue`], [`NumericError::SelfCheckFailed`],
+    /// [`NumericError::ModeSelfCheckFailed`], [`NumericError::RelativeAccuracy`],
+    /// [`NumericError::Eigensolver`].
     pub fn new(system: &System) -> Result<Self> {
         Self::from_matrices(&system.mass_matrix, &system.stiffness_matrix)
     }
@@ -142,8 +153,18 @@ impl ModalAnalysis {
     /// # Errors
     /// As [`ModalAnalysis::new`], and [`NumericError::MassNotPositiveDefinite`].
     pub fn from_matrices(mass: &Matrix, stiffness: &Matrix) -> Result<Self> {
-        let n = mass.dim();
         let eig = eigen::solve(mass, stiffness)?;
+        Self::check(mass, stiffness, eig)
+    }
+
+    /// The checks of [`ModalAnalysis::from_matrices`] on a solved pencil
+    /// `eig` (its own entry point so that tests can corrupt a solution
+    /// before it is checked).
+    ///
+    /// # Errors
+    /// As [`ModalAnalysis::from_matrices`], except the solver's own.
+    pub(crate) fn check(mass: &Matrix, stiffness: &Matrix, eig: GeneralizedEigen) -> Result<Self> {
+        let n = mass.dim();
         let condition = check_mass_condition(eig.mass_min_eigenvalue, eig.mass_max_eigenvalue)?;
         // The graded reduction's accuracy depends on κ(M̃) of the scaled M,
         // which must meet the same limit.
@@ -161,15 +182,28 @@ impl ModalAnalysis {
                 .into());
             }
         }
-        let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
         let refinement = match eig.scaled_mass_condition {
             Some(_) => accuracy::Refinement::InverseIteration,
             None => accuracy::Refinement::None,
         };
-        let mut certifier = accuracy::Certifier::new(mass, stiffness, refinement);
-        let normwise = match certifier.as_mut() {
-            Some(c) => c.normwise(&eig.values, &products),
-            None => vec![f64::INFINITY; n],
+        let (certifier, measured, normwise, phi_m_norm) = if n <= EXACT_CHECK_MAX_DIM {
+            let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
+            let mut certifier = accuracy::Certifier::new(mass, stiffness, refinement);
+            let normwise = match certifier.as_mut() {
+                Some(c) => c.normwise(&eig.values, &products),
+                None => vec![f64::INFINITY; n],
+            };
+            let measured = checks::Measured::exact(&products, &eig.values);
+            (certifier, measured, normwise, products.phi_m_norm)
+        } else {
+            let mut certifier = accuracy::Certifier::deferred(mass, stiffness, refinement);
+            let large = large::measure(mass, stiffness, &eig, &mut certifier);
+            (
+                Some(certifier),
+                large.measured,
+                large.normwise,
+                large.phi_m_norm,
+            )
         };
         // Rigid-body modes as the cheap bound sees them; the self-checks
         // run on these before any costly step of the certificate.
@@ -191,7 +225,7 @@ impl ModalAnalysis {
                 mass,
                 stiffness,
                 &modes,
-                &products,
+                &measured,
                 condition,
                 characteristic_polynomial.as_ref(),
             )?;
@@ -200,7 +234,7 @@ impl ModalAnalysis {
         let (mut modes, mut checks) = check(&rigid)?;
         let (final_rigid, relative_accuracy, certificate_work) = match certifier {
             Some(mut c) => {
-                let (r, b) = certify(&mut c, &eig.values, &products, &normwise, zero_tol)?;
+                let (r, b) = certify(&mut c, &eig, &phi_m_norm, &normwise, zero_tol)?;
                 (r, b, c.work)
             }
             None => (
@@ -248,11 +282,12 @@ impl ModalAnalysis {
 /// every non-rigid mode, refused above [`RELATIVE_ACCURACY_LIMIT`].
 fn certify(
     c: &mut accuracy::Certifier<'_>,
-    values: &[f64],
-    products: &products::ModeProducts,
+    eig: &GeneralizedEigen,
+    phi_m_norm: &[f64],
     normwise: &[f64],
     zero_tol: f64,
 ) -> Result<(Vec<bool>, Vec<Option<f64>>)> {
+    let (values, phi) = (&eig.values[..], &eig.vectors);
     let n = values.len();
     let pending: Vec<usize> = (0..n)
         .filter(|&j| !(normwise[j] <= RELATIVE_ACCURACY_LIMIT))
@@ -260,7 +295,7 @@ fn certify(
     let (small, rest): (Vec<usize>, Vec<usize>) =
         pending.iter().partition(|&&j| values[j].abs() <= zero_tol);
     let mut bounds = normwise.to_vec();
-    let unshifted = c.refine(values, products, normwise, &small, 0.0);
+    let unshifted = c.refine(values, phi, phi_m_norm, normwise, &small, 0.0);
     let k_has_factor = unshifted.is_some();
     for (j, b) in unshifted.into_iter().flatten() {
         bounds[j] = b;
@@ -274,10 +309,10 @@ fn certify(
         .fold(f64::INFINITY, f64::min);
     let mut refined = None;
     if k_has_factor && !rigid.contains(&true) {
-        refined = c.refine(values, products, normwise, &rest, 0.0);
+        refined = c.refine(values, phi, phi_m_norm, normwise, &rest, 0.0);
     }
     if refined.is_none() && smallest.is_finite() {
-        refined = c.refine(values, products, normwise, &rest, smallest);
+        refined = c.refine(values, phi, phi_m_norm, normwise, &rest, smallest);
     }
     match refined {
         Some(r) => r.into_iter().for_each(|(j, b)| bounds[j] = b),
