@@ -201,7 +201,7 @@ mod tests {
     fn products_equal_matrix_vector_products() {
         let m = Matrix::from_rows(&[vec![2.0, 0.0], vec![0.0, 3.0]]);
         let k = Matrix::from_rows(&[vec![5.0, -1.0], vec![-1.0, 4.0]]);
-        let v = vec![vec![1.0, -2.0], vec![0.5, 0.25]];
+        let v = [vec![1.0, -2.0], vec![0.5, 0.25]];
         let p = ModeProducts::new(&m, &k, &Mat::from_fn(2, 2, |i, j| v[j][i]));
         for (j, x) in v.iter().enumerate() {
             let (kx, mx) = (k.mul_vec(x), m.mul_vec(x));
