@@ -19,6 +19,7 @@
 //! bounds the 2-norm from above; [`norm2`] is the Euclidean vector norm.
 
 mod band;
+mod csr;
 mod eigh;
 mod pow2;
 pub mod small;
@@ -30,6 +31,7 @@ pub mod small;
 /// breaking users).
 pub use num_complex::Complex64;
 
+pub(crate) use csr::Csr;
 pub(crate) use eigh::symmetric_eigen;
 pub(crate) use pow2::{binary_exponent, ldexp};
 
