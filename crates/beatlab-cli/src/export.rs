@@ -10,7 +10,8 @@
 //! acceleration `v…`/`a…` with the leading `x` replaced when `q` starts with
 //! `x` (`x1 → v1, a1`, as in the paper), else `v_q`, `a_q`.
 //!
-//! Rows are formatted in parallel (rayon) in blocks of [`BLOCK_ROWS`] rows,
+//! Rows are formatted in parallel (rayon) in blocks of [`BLOCK_ROWS`] rows
+//! (a streamed sweep: chunk by chunk, [`SweepCsv`]),
 //! a bounded batch of blocks at a time, and written in order: the bytes are
 //! identical to a sequential writer's, and memory stays bounded.
 //!
@@ -18,15 +19,15 @@
 //! The writer's [`std::io::Error`]s.
 
 use beatlab::facade::AmplitudeSpectrum;
-use beatlab::facade::SweepResult;
 use beatlab::facade::{EnergyHistory, Trajectory};
 use rayon::prelude::*;
-use std::fmt::Write as _;
 use std::io::{self, Write};
 
 mod map;
+mod sweep;
 
 pub use map::{write_map_csv, MapCsv};
+pub use sweep::{write_sweep_csv, SweepCsv};
 
 /// Rows formatted by one parallel task.
 pub const BLOCK_ROWS: usize = 2048;
@@ -36,7 +37,7 @@ const BATCH_BLOCKS: usize = 32;
 
 /// Writes `rows` rows, each formatted by `row(k, out, buf)` (which appends
 /// the row without its newline), in parallel blocks and in order.
-fn write_rows(
+pub(crate) fn write_rows(
     w: &mut dyn Write,
     rows: usize,
     row: impl Fn(usize, &mut Vec<u8>, &mut zmij::Buffer) + Sync,
@@ -103,7 +104,7 @@ const SHORT_MAX: usize = 32;
 
 /// Appends one number to `out`: the shortest round-trip form, or `nan`,
 /// `inf`, `-inf`.
-fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
+pub(crate) fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
     if v.is_finite() {
         push_short(out, buf.format_finite(v).as_bytes());
     } else if v.is_nan() {
@@ -200,88 +201,6 @@ pub fn write_spectrum_csv(
             push_f64(out, s.amplitude[k], buf);
         }
     })
-}
-
-/// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` —
-/// one row per swept value (`beat_period_s` is `inf` where it is infinite
-/// or undefined), with every mode of a dense sweep or the `count` lowest of
-/// a sparse one ([`SweepResult::modes_per_point`]).
-pub fn write_sweep_csv(w: &mut dyn Write, s: &SweepResult) -> io::Result<()> {
-    let n = s.modes_per_point();
-    let mut head = sweep_head(&s.parameter, n);
-    // Damped models: ζ and f_d of the n numbered damped modes (nan where a
-    // non-classical pair has split into real poles, which `real_poles`
-    // counts), and the damped T_b.
-    let nd = n;
-    let damped = s.points.iter().all(|p| p.damped.is_some());
-    if nd > 0 && damped {
-        for i in 1..=nd {
-            let _ = write!(head, ",zeta{i}");
-        }
-        for i in 1..=nd {
-            let _ = write!(head, ",damped_frequency{i}_hz");
-        }
-        head.push_str(",damped_beat_period_s,real_poles");
-    }
-    writeln!(w, "{head}")?;
-    let mut buf = zmij::Buffer::new();
-    for p in &s.points {
-        let modes = p.modes.iter().map(|m| (m.omega_rad_s, m.frequency_hz));
-        let mut line = sweep_row(&mut buf, p.value, modes, p.beat_period_s, p.degenerate);
-        if let (Some(d), true) = (&p.damped, nd > 0 && damped) {
-            for i in 0..nd {
-                line.push(',');
-                let z = d.damping_ratios.get(i).copied().flatten();
-                line.push_str(buf.format(z.unwrap_or(f64::NAN)));
-            }
-            for i in 0..nd {
-                line.push(',');
-                let f = d.damped_frequencies_hz.get(i).copied();
-                line.push_str(buf.format(f.unwrap_or(f64::NAN)));
-            }
-            line.push(',');
-            line.push_str(buf.format(d.damped_beat_period_s.unwrap_or(f64::INFINITY)));
-            let _ = write!(line, ",{}", d.real_poles_per_s.len());
-        }
-        writeln!(w, "{line}")?;
-    }
-    Ok(())
-}
-
-/// `<parameter>,omega1_rad_s…,frequency1_hz…,beat_period_s,degenerate` for n modes.
-fn sweep_head(parameter: &str, n: usize) -> String {
-    let mut head = parameter.to_string();
-    for i in 1..=n {
-        let _ = write!(head, ",omega{i}_rad_s");
-    }
-    for i in 1..=n {
-        let _ = write!(head, ",frequency{i}_hz");
-    }
-    head.push_str(",beat_period_s,degenerate");
-    head
-}
-
-/// One row of [`sweep_head`]'s columns: the value, each mode's (ω, f), T_b.
-fn sweep_row(
-    buf: &mut zmij::Buffer,
-    value: f64,
-    modes: impl Iterator<Item = (f64, f64)> + Clone,
-    beat_period_s: Option<f64>,
-    degenerate: bool,
-) -> String {
-    let mut line = buf.format(value).to_string();
-    for (w, _) in modes.clone() {
-        line.push(',');
-        line.push_str(buf.format(w));
-    }
-    for (_, f) in modes {
-        line.push(',');
-        line.push_str(buf.format(f));
-    }
-    line.push(',');
-    line.push_str(buf.format(beat_period_s.unwrap_or(f64::INFINITY)));
-    let _ = write!(line, ",{degenerate}");
-    line
 }
 
 #[cfg(test)]

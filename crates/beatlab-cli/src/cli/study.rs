@@ -13,7 +13,8 @@ pub struct SweepArgs {
 
     /// The parameter and its range, NAME=START:STOP:COUNT: COUNT ≥ 2 values
     /// from START to STOP, each in SI or with a unit (e.g. --param
-    /// c1=500:8000:100 or --param "c3=1 N/cm:1000 N/cm:200"). At most 100000 points.
+    /// c1=500:8000:100 or --param "c3=1 N/cm:1000 N/cm:200"). At most 1000000
+    /// points (100000 with --json or the sparse path).
     #[arg(long, value_name = "NAME=START:STOP:COUNT")]
     pub param: String,
 
@@ -22,7 +23,9 @@ pub struct SweepArgs {
     pub log: bool,
 
     /// Also write the table to this CSV file: the value (SI), ω_i (rad/s),
-    /// f_i (Hz), T_b (s, "inf" when degenerate) and the degenerate flag.
+    /// f_i (Hz), T_b (s, "inf" when degenerate) and the degenerate flag,
+    /// streamed as it is computed (then the text shows the first and last
+    /// rows of a sweep of more than 1000 points).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<std::path::PathBuf>,
 
@@ -40,6 +43,11 @@ pub struct SweepArgs {
     /// The number of lowest modes per point on the sparse path (required there).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub count: Option<usize>,
+
+    /// No progress bar (it is shown on stderr only when stderr is a terminal
+    /// and the run takes more than about a second).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// What `beatlab map` computes in each cell: the library's list

@@ -2,6 +2,7 @@
 //! map.csv chunk by chunk, with summary.json; all three files appear only
 //! when the whole run succeeded.
 
+use super::progress::Progress;
 use super::{load_study, parse_range};
 use crate::cli::{LogAxes, MapArgs, MapFile};
 use crate::export::MapCsv;
@@ -12,11 +13,8 @@ use beatlab::facade::{
     Axis, Coalescence, CoalescenceLine, Location, MapChunk, MapOptions, MapSummary, NpyWriter,
     Quantity, Spacing,
 };
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write};
-use std::sync::atomic::Ordering;
-use std::time::{Duration, Instant};
+use std::io::Write;
 
 pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     let study = load_study(&args.model)?;
@@ -46,7 +44,7 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     if let Some(csv) = csv_file.as_mut() {
         csv_format.write_header(csv.writer())?;
     }
-    let progress = Progress::new(ny as u64, args.quiet);
+    let progress = Progress::new(ny as u64, "rows", args.quiet);
     let summary = {
         let mut npy = npy_file
             .as_mut()
@@ -97,50 +95,6 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         print!("{}", render(&summary, &paths));
     }
     Ok(())
-}
-
-/// A progress bar on stderr, drawn only when stderr is a terminal, `--quiet`
-/// is not given, and the run has lasted over a second.
-struct Progress {
-    bar: Option<ProgressBar>,
-    start: Instant,
-    shown: std::sync::atomic::AtomicBool,
-}
-
-impl Progress {
-    fn new(rows: u64, quiet: bool) -> Self {
-        let bar = (!quiet && std::io::stderr().is_terminal()).then(|| {
-            let bar = ProgressBar::with_draw_target(Some(rows), ProgressDrawTarget::hidden());
-            if let Ok(style) =
-                ProgressStyle::with_template("{bar:40} {pos}/{len} rows  {elapsed} (eta {eta})")
-            {
-                bar.set_style(style);
-            }
-            bar
-        });
-        Self {
-            bar,
-            start: Instant::now(),
-            shown: std::sync::atomic::AtomicBool::new(false),
-        }
-    }
-
-    fn advance(&self, rows: u64) {
-        if let Some(bar) = &self.bar {
-            if !self.shown.load(Ordering::Relaxed) && self.start.elapsed() > Duration::from_secs(1)
-            {
-                bar.set_draw_target(ProgressDrawTarget::stderr());
-                self.shown.store(true, Ordering::Relaxed);
-            }
-            bar.inc(rows);
-        }
-    }
-
-    fn finish(&self) {
-        if let Some(bar) = &self.bar {
-            bar.finish_and_clear();
-        }
-    }
 }
 
 fn render(s: &MapSummary, paths: &[String]) -> String {

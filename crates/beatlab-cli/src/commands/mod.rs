@@ -6,6 +6,7 @@ mod map;
 mod modes;
 mod paper;
 mod plot;
+mod progress;
 mod shapes_out;
 mod simulate;
 mod sweep;

@@ -5,11 +5,16 @@
 //! symbolic factorisation for the sweep); `--sparse` prefers the sparse one
 //! (a damped model still gets the dense sweep, which says why).
 
+use super::progress::Progress;
 use super::{load_study, parse_range};
 use crate::cli::SweepArgs;
-use crate::export::write_sweep_csv;
+use crate::export::{write_sweep_csv, SweepCsv};
 use crate::format::{g, opt};
-use beatlab::facade::{Solver, SolverChoice, Spacing, SweepOptions, SweepResult, SweepSolution};
+use crate::output::{commit_all, AtomicFile};
+use beatlab::facade::{
+    Crossing, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions, SweepResult, SweepSolution,
+    SweepSummary, Veering, CHUNK_POINTS, MAX_SWEEP_POINTS,
+};
 use std::fmt::Write as _;
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
@@ -41,15 +46,230 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             model.name(),
             model.dof()
         ),
+        (Solver::Sparse, Some(_)) => {
+            let sweep = study.sweep(&range, &options)?;
+            return super::emit_sweep(
+                args,
+                &sweep,
+                |w| write_sweep_csv(w, &sweep),
+                || text(&sweep, model.dof()),
+            );
+        }
         _ => {}
     }
-    let sweep = study.sweep(&range, &options)?;
-    super::emit_sweep(
-        args,
-        &sweep,
-        |w| write_sweep_csv(w, &sweep),
-        || text(&sweep, model.dof()),
-    )
+    let plan = study.sweep_plan(&range, &options)?;
+    // The JSON needs every mode's shape at every point: the whole result.
+    let json = args
+        .json
+        .then(|| study.sweep(&range, &options))
+        .transpose()?;
+    let mut file = args.out.as_deref().map(AtomicFile::create).transpose()?;
+    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
+    if let Some(f) = file.as_mut() {
+        csv.write_header(f.writer())?;
+    }
+    let mut rows = (!args.json).then(|| {
+        let all = plan.points() <= TEXT_ALL_ROWS
+            || (args.out.is_none() && plan.points() <= MAX_SWEEP_POINTS);
+        TextRows::new(all)
+    });
+    let progress = Progress::new(plan.points() as u64, "points", args.quiet);
+    let summary = plan.run(CHUNK_POINTS, |chunk| -> anyhow::Result<()> {
+        if let Some(f) = file.as_mut() {
+            csv.write_chunk(f.writer(), &chunk)?;
+        }
+        if let Some(rows) = rows.as_mut() {
+            rows.take(&chunk);
+        }
+        progress.advance(chunk.values.len() as u64);
+        Ok(())
+    })?;
+    progress.finish();
+    if let Some(f) = file {
+        commit_all(vec![f])?;
+    }
+    match (json, rows) {
+        (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json)?),
+        (None, Some(rows)) => {
+            print!("{}", streamed_text(&summary, &rows, args.out.as_deref()));
+            if let Some(path) = &args.out {
+                println!("wrote {}", path.display());
+            }
+        }
+        (None, None) => {}
+    }
+    Ok(())
+}
+
+/// With `--out`, sweeps of more points show only their first and last
+/// [`EDGE_ROWS`] rows in the text (the CSV has every row).
+const TEXT_ALL_ROWS: usize = 1000;
+
+/// Rows shown at each end of a summarised table.
+const EDGE_ROWS: usize = 10;
+
+/// One row of the text table.
+struct TextRow {
+    value: f64,
+    omegas: Vec<f64>,
+    beat_period_s: Option<f64>,
+    /// ζ_i and the damped T_b (damped models).
+    damped: Option<(Vec<Option<f64>>, Option<f64>)>,
+}
+
+/// The rows the text shows: all, or the first and last [`EDGE_ROWS`].
+struct TextRows {
+    all: bool,
+    head: Vec<TextRow>,
+    tail: std::collections::VecDeque<TextRow>,
+    skipped: usize,
+}
+
+impl TextRows {
+    fn new(all: bool) -> Self {
+        Self {
+            all,
+            head: Vec::new(),
+            tail: std::collections::VecDeque::new(),
+            skipped: 0,
+        }
+    }
+
+    /// Keeps the rows of `c` the text shows.
+    fn take(&mut self, c: &SweepChunk<'_>) {
+        let n = c.modes;
+        for k in 0..c.values.len() {
+            if !self.all && self.head.len() == EDGE_ROWS && self.tail.len() == EDGE_ROWS {
+                // A row that the last ones will push out of the tail.
+                if k + EDGE_ROWS < c.values.len() {
+                    self.skipped += 1;
+                    continue;
+                }
+            }
+            let row = TextRow {
+                value: c.values[k],
+                omegas: c.omega_rad_s[k * n..(k + 1) * n].to_vec(),
+                beat_period_s: c.beat_period_s[k],
+                damped: c.damped.get(k).map(|d| {
+                    (
+                        (0..n)
+                            .map(|i| d.damping_ratios.get(i).copied().flatten())
+                            .collect(),
+                        d.damped_beat_period_s,
+                    )
+                }),
+            };
+            if self.all || self.head.len() < EDGE_ROWS {
+                self.head.push(row);
+            } else {
+                if self.tail.len() == EDGE_ROWS {
+                    self.tail.pop_front();
+                    self.skipped += 1;
+                }
+                self.tail.push_back(row);
+            }
+        }
+    }
+}
+
+/// The table of a streamed dense sweep (what `summary` says, the rows
+/// kept), then its veering and crossings; `out`: the CSV, named where rows
+/// are left out.
+fn streamed_text(s: &SweepSummary, rows: &TextRows, out: Option<&std::path::Path>) -> String {
+    let mut text = String::new();
+    if let SweepSolution::Dense {
+        chosen: Some(reason),
+    } = s.solution
+    {
+        let _ = writeln!(
+            text,
+            "dense solver instead of the sparse path (all {n} modes at every value): {}",
+            reason.describe(s.modes, s.modes),
+            n = s.modes
+        );
+    }
+    let table = Table {
+        parameter: &s.parameter,
+        unit: &s.unit,
+        model: &s.model,
+        spacing: s.spacing,
+        points: s.points,
+        modes: s.modes,
+        damped: s.damped,
+    };
+    table.head(&mut text);
+    for r in &rows.head {
+        table.row(&mut text, r);
+    }
+    if rows.skipped > 0 {
+        let _ = writeln!(
+            text,
+            "  … {} more rows{} …",
+            rows.skipped,
+            out.map_or_else(String::new, |p| format!(" in {}", p.display()))
+        );
+    }
+    for r in &rows.tail {
+        table.row(&mut text, r);
+    }
+    veering_text(&mut text, &s.parameter, &s.unit, &s.veering, &s.crossings);
+    text
+}
+
+/// The columns of a dense sweep's text table.
+struct Table<'a> {
+    parameter: &'a str,
+    unit: &'a str,
+    model: &'a str,
+    spacing: Spacing,
+    points: usize,
+    modes: usize,
+    damped: bool,
+}
+
+impl Table<'_> {
+    /// The title and the column heads.
+    fn head(&self, out: &mut String) {
+        let spacing = match self.spacing {
+            Spacing::Linear => "linear",
+            Spacing::Log => "log",
+            Spacing::Explicit => "explicit",
+        };
+        let _ = writeln!(
+            out,
+            "sweep of {} ({}) in model {}: {} values, {spacing} spacing",
+            self.parameter, self.unit, self.model, self.points
+        );
+        let mut head = format!("  {:>14}", format!("{} ({})", self.parameter, self.unit));
+        for i in 1..=self.modes {
+            let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
+        }
+        let _ = write!(head, "  {:>13}", "T_b (s)");
+        // Damped models: ζ of the damped modes and the damped beat period.
+        if self.damped {
+            for i in 1..=self.modes {
+                let _ = write!(head, "  {:>9}", format!("ζ{i}"));
+            }
+            let _ = write!(head, "  {:>13}", "damped T_b (s)");
+        }
+        let _ = writeln!(out, "{head}");
+    }
+
+    /// One row.
+    fn row(&self, out: &mut String, r: &TextRow) {
+        let mut line = format!("  {:>14}", g(r.value, 9));
+        for w in &r.omegas {
+            let _ = write!(line, "  {:>13}", g(*w, 9));
+        }
+        let _ = write!(line, "  {:>13}", opt(r.beat_period_s, 9, "∞"));
+        if let (Some((zetas, beat)), true) = (&r.damped, self.damped) {
+            for z in zetas {
+                let _ = write!(line, "  {:>9}", opt(*z, 5, "—"));
+            }
+            let _ = write!(line, "  {:>13}", opt(*beat, 9, "∞"));
+        }
+        let _ = writeln!(out, "{line}");
+    }
 }
 
 /// The text of either solver's sweep of a model of `n` coordinates.
@@ -71,63 +291,56 @@ fn text(s: &SweepResult, n: usize) -> String {
     }
 }
 
-/// The table of a dense sweep, then its veering and crossings.
+/// The table of a computed dense sweep, then its veering and crossings.
 fn dense(s: &SweepResult) -> String {
     let mut out = String::new();
-    let spacing = match s.spacing {
-        Spacing::Linear => "linear",
-        Spacing::Log => "log",
-        Spacing::Explicit => "explicit",
+    let n = s.modes_per_point();
+    let damped = s.points.iter().any(|p| p.damped.is_some());
+    let table = Table {
+        parameter: &s.parameter,
+        unit: &s.unit,
+        model: &s.model,
+        spacing: s.spacing,
+        points: s.values.len(),
+        modes: n,
+        damped,
     };
-    let _ = writeln!(
-        out,
-        "sweep of {} ({}) in model {}: {} values, {spacing} spacing",
-        s.parameter,
-        s.unit,
-        s.model,
-        s.values.len()
-    );
-    let n = s.points.first().map_or(0, |p| p.modes.len());
-    let mut head = format!("  {:>14}", format!("{} ({})", s.parameter, s.unit));
-    for i in 1..=n {
-        let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
-    }
-    let _ = write!(head, "  {:>13}", "T_b (s)");
-    // Damped models: ζ of the damped modes and the damped beat period.
-    let nd = if s.points.iter().any(|p| p.damped.is_some()) {
-        n
-    } else {
-        0
-    };
-    for i in 1..=nd {
-        let _ = write!(head, "  {:>9}", format!("ζ{i}"));
-    }
-    if nd > 0 {
-        let _ = write!(head, "  {:>13}", "damped T_b (s)");
-    }
-    let _ = writeln!(out, "{head}");
+    table.head(&mut out);
     for p in &s.points {
-        let mut line = format!("  {:>14}", g(p.value, 9));
-        for m in &p.modes {
-            let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
-        }
-        let _ = write!(line, "  {:>13}", opt(p.beat_period_s, 9, "∞"));
-        if let Some(d) = &p.damped {
-            for i in 0..nd {
-                let z = d.damping_ratios.get(i).copied().flatten();
-                let _ = write!(line, "  {:>9}", opt(z, 5, "—"));
-            }
-            let _ = write!(line, "  {:>13}", opt(d.damped_beat_period_s, 9, "∞"));
-        }
-        let _ = writeln!(out, "{line}");
+        let row = TextRow {
+            value: p.value,
+            omegas: p.modes.iter().map(|m| m.omega_rad_s).collect(),
+            beat_period_s: p.beat_period_s,
+            damped: p.damped.as_ref().map(|d| {
+                (
+                    (0..n)
+                        .map(|i| d.damping_ratios.get(i).copied().flatten())
+                        .collect(),
+                    d.damped_beat_period_s,
+                )
+            }),
+        };
+        table.row(&mut out, &row);
     }
-    if s.veering.is_empty() && s.crossings.is_empty() {
+    veering_text(&mut out, &s.parameter, &s.unit, &s.veering, &s.crossings);
+    out
+}
+
+/// The veering and crossings of a dense sweep of `parameter` (`unit`).
+fn veering_text(
+    out: &mut String,
+    parameter: &str,
+    unit: &str,
+    veering: &[Veering],
+    crossings: &[Crossing],
+) {
+    if veering.is_empty() && crossings.is_empty() {
         let _ = writeln!(
             out,
             "\nno veering and no crossing of neighbouring modes in this range"
         );
     }
-    for v in &s.veering {
+    for v in veering {
         let _ = writeln!(
             out,
             "\nveering of modes {}–{} between {p} = {} and {} {u}: shapes exchange (MAC {}), \
@@ -147,24 +360,23 @@ fn dense(s: &SweepResult) -> String {
             } else {
                 ""
             },
-            p = s.parameter,
-            u = s.unit,
+            p = parameter,
+            u = unit,
         );
     }
-    for c in &s.crossings {
+    for c in crossings {
         let _ = writeln!(
             out,
             "\ncrossing of modes {}–{} at {} = {} {}: ω = {} rad/s (relative gap {})",
             c.modes[0],
             c.modes[1],
-            s.parameter,
+            parameter,
             g(c.value, 12),
-            s.unit,
+            unit,
             g(c.omega_rad_s, 10),
             g(c.gap_relative, 3)
         );
     }
-    out
 }
 
 /// The table of a sparse sweep (`n` coordinates, `count` modes, `symbolic`

@@ -45,9 +45,15 @@ use serde::{Serialize, Serializer};
 
 pub use crate::study::{Crossing, ParamRange, Spacing, Veering};
 pub use dense::{DampedPoint, MAX_SWEEP_POINTS};
+pub use stream::{
+    SweepChunk, SweepPlan, SweepSummary, BLOCK_POINTS, CHUNK_POINTS, MAX_STREAMED_SWEEP_POINTS,
+};
 
 mod dense;
+mod points;
 mod sparse;
+mod stream;
+mod valleys;
 
 /// How [`Study::sweep`] solves each point; every field has a default.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -33,7 +33,7 @@
 
 mod cell;
 pub mod coalescence;
-mod engine;
+pub(crate) mod engine;
 mod grid;
 mod kernels;
 pub mod map;

@@ -88,12 +88,70 @@ pub fn mac(a: &[f64], b: &[f64]) -> f64 {
 
 /// (k²_{i+1} − k²_i, (ω_{i+1} − ω_i)/ω_{i+1}, ω_{i+1} − ω_i) of modes i, i+1.
 fn gaps(m: &ModalAnalysis, i: usize) -> (f64, f64, f64) {
-    let (lo, hi) = (m.modes[i].eigenvalue, m.modes[i + 1].eigenvalue);
+    eigen_gaps(m.modes[i].eigenvalue, m.modes[i + 1].eigenvalue)
+}
+
+/// [`gaps`] of ascending eigenvalues `lo`, `hi`.
+fn eigen_gaps(lo: f64, hi: f64) -> (f64, f64, f64) {
     (
-        (hi - lo).max(0.0),
+        eigen_gap(lo, hi),
         relative_gap(lo, hi),
         omega_difference(lo, hi),
     )
+}
+
+/// An interior local minimum `min` of the gap g of modes `pair`, `pair + 1`
+/// (0-based) on the grid, with its valley: g non-increasing from `left` to
+/// `min` and non-decreasing from `min` to `right` (each run maximal).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Valley {
+    pub(crate) pair: usize,
+    pub(crate) left: usize,
+    pub(crate) min: usize,
+    pub(crate) right: usize,
+}
+
+/// What a valley turned out to be.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Finding {
+    Veering(Veering),
+    Crossing(Crossing),
+}
+
+/// k²_{i+1} − k²_i ≥ 0 of ascending eigenvalues `lo`, `hi` (the g of the
+/// module doc).
+#[inline]
+pub(crate) fn eigen_gap(lo: f64, hi: f64) -> f64 {
+    (hi - lo).max(0.0)
+}
+
+/// The valleys of the gap curve `g` of modes `pair`, `pair + 1`: interior
+/// points with g[p] ≤ both neighbours and < one of them; a flat bottom
+/// counts once, at its first point.
+pub(crate) fn valleys(g: &[f64], pair: usize) -> Vec<Valley> {
+    let np = g.len();
+    let mut out = Vec::new();
+    for p in 1..np.saturating_sub(1) {
+        let is_min = g[p] <= g[p - 1] && g[p] <= g[p + 1] && (g[p] < g[p - 1] || g[p] < g[p + 1]);
+        if !is_min || (g[p] == g[p - 1]) {
+            continue;
+        }
+        let mut left = p;
+        while left > 0 && g[left - 1] >= g[left] {
+            left -= 1;
+        }
+        let mut right = p;
+        while right + 1 < np && g[right + 1] >= g[right] {
+            right += 1;
+        }
+        out.push(Valley {
+            pair,
+            left,
+            min: p,
+            right,
+        });
+    }
+    out
 }
 
 /// Finds veerings and crossings; `solve(v)` is the modal analysis at value v.
@@ -102,67 +160,103 @@ pub(crate) fn analyse(
     points: &[ModalAnalysis],
     solve: &(dyn Fn(f64) -> Result<ModalAnalysis> + Sync),
 ) -> Result<(Vec<Veering>, Vec<Crossing>)> {
-    let mut veerings = Vec::new();
-    let mut crossings = Vec::new();
-    let np = points.len();
     let n = points.first().map_or(0, |m| m.modes.len());
+    let eigenvalues =
+        |v: f64| -> Result<Vec<f64>> { Ok(solve(v)?.modes.iter().map(|m| m.eigenvalue).collect()) };
+    let mut found = Vec::new();
     for i in 0..n.saturating_sub(1) {
         let g: Vec<f64> = points.iter().map(|m| gaps(m, i).0).collect();
-        for p in 1..np.saturating_sub(1) {
-            let is_min =
-                g[p] <= g[p - 1] && g[p] <= g[p + 1] && (g[p] < g[p - 1] || g[p] < g[p + 1]);
-            // A flat bottom counts once, at its first point.
-            if !is_min || (g[p] == g[p - 1]) {
-                continue;
-            }
-            let (v_min, gap_rel, gap, omega, degenerate) =
-                refine(values[p - 1], values[p + 1], i, solve)?;
-            if degenerate {
-                crossings.push(Crossing {
-                    modes: [i + 1, i + 2],
-                    value: v_min,
-                    omega_rad_s: omega,
-                    gap_relative: gap_rel,
-                });
-                continue;
-            }
-            let mut pl = p;
-            while pl > 0 && g[pl - 1] >= g[pl] {
-                pl -= 1;
-            }
-            let mut pr = p;
-            while pr + 1 < np && g[pr + 1] >= g[pr] {
-                pr += 1;
-            }
-            let shape = |q: usize, j: usize| points[q].modes[j].shape_unit.as_slice();
-            let exchange =
-                mac(shape(pl, i), shape(pr, i + 1)).min(mac(shape(pl, i + 1), shape(pr, i)));
-            if exchange < 0.5 {
-                continue;
-            }
-            let start = (pl..=p)
-                .rev()
-                .find(|&q| mac(shape(q, i), shape(pl, i)) >= 0.9)
-                .unwrap_or(pl);
-            let end = (p..=pr)
-                .find(|&q| mac(shape(q, i), shape(pr, i)) >= 0.9)
-                .unwrap_or(pr);
-            let neighbour_mac_min = (start..end)
-                .map(|q| mac(shape(q, i), shape(q + 1, i)))
-                .fold(1.0, f64::min);
-            veerings.push(Veering {
-                modes: [i + 1, i + 2],
-                start_value: values[start],
-                end_value: values[end],
-                min_gap_value: v_min,
-                min_gap_rad_s: gap,
-                min_gap_relative: gap_rel,
-                exchange_mac: exchange,
-                neighbour_mac_min,
-            });
+        for valley in valleys(&g, i) {
+            let mut shape = |q: usize, j: usize| Ok(points[q].modes[j].shape_unit.clone());
+            found.extend(assess(&valley, &|q| values[q], &mut shape, &eigenvalues)?);
         }
     }
-    Ok((veerings, crossings))
+    Ok(split(found))
+}
+
+/// The veerings and the crossings of `found`, in its order.
+pub(crate) fn split(found: Vec<Finding>) -> (Vec<Veering>, Vec<Crossing>) {
+    let mut veerings = Vec::new();
+    let mut crossings = Vec::new();
+    for f in found {
+        match f {
+            Finding::Veering(v) => veerings.push(v),
+            Finding::Crossing(c) => crossings.push(c),
+        }
+    }
+    (veerings, crossings)
+}
+
+/// A unit shape of mode `j` (0-based) at grid point `q`.
+pub(crate) type ShapeAt<'a> = dyn FnMut(usize, usize) -> Result<Vec<f64>> + 'a;
+
+/// What `valley` is (module doc): `value(q)` is the grid's value q,
+/// `shape(q, j)` the unit shape of mode j there, `solve(v)` the ascending
+/// eigenvalues at value v (rad²/s²). `None`: the gap stays open and the
+/// shapes do not exchange.
+///
+/// # Errors
+/// Those of `shape` and `solve`.
+pub(crate) fn assess(
+    valley: &Valley,
+    value: &dyn Fn(usize) -> f64,
+    shape: &mut ShapeAt<'_>,
+    solve: &(dyn Fn(f64) -> Result<Vec<f64>> + Sync),
+) -> Result<Option<Finding>> {
+    let Valley {
+        pair: i,
+        left: pl,
+        min: p,
+        right: pr,
+    } = *valley;
+    let (v_min, gap_rel, gap, omega, degenerate) = refine(value(p - 1), value(p + 1), i, solve)?;
+    if degenerate {
+        return Ok(Some(Finding::Crossing(Crossing {
+            modes: [i + 1, i + 2],
+            value: v_min,
+            omega_rad_s: omega,
+            gap_relative: gap_rel,
+        })));
+    }
+    let (left_i, left_next) = (shape(pl, i)?, shape(pl, i + 1)?);
+    let (right_i, right_next) = (shape(pr, i)?, shape(pr, i + 1)?);
+    let exchange = mac(&left_i, &right_next).min(mac(&left_next, &right_i));
+    if exchange < 0.5 {
+        return Ok(None);
+    }
+    let mut start = pl;
+    for q in (pl..=p).rev() {
+        if mac(&shape(q, i)?, &left_i) >= 0.9 {
+            start = q;
+            break;
+        }
+    }
+    let mut end = pr;
+    for q in p..=pr {
+        if mac(&shape(q, i)?, &right_i) >= 0.9 {
+            end = q;
+            break;
+        }
+    }
+    let mut neighbour_mac_min = 1.0f64;
+    if start < end {
+        let mut prev = shape(start, i)?;
+        for q in start + 1..=end {
+            let next = shape(q, i)?;
+            neighbour_mac_min = neighbour_mac_min.min(mac(&prev, &next));
+            prev = next;
+        }
+    }
+    Ok(Some(Finding::Veering(Veering {
+        modes: [i + 1, i + 2],
+        start_value: value(start),
+        end_value: value(end),
+        min_gap_value: v_min,
+        min_gap_rad_s: gap,
+        min_gap_relative: gap_rel,
+        exchange_mac: exchange,
+        neighbour_mac_min,
+    })))
 }
 
 /// Golden-section minimisation of k²_{i+1} − k²_i on [a, b]: (value,
@@ -171,12 +265,13 @@ fn refine(
     a: f64,
     b: f64,
     i: usize,
-    solve: &(dyn Fn(f64) -> Result<ModalAnalysis> + Sync),
+    solve: &(dyn Fn(f64) -> Result<Vec<f64>> + Sync),
 ) -> Result<(f64, f64, f64, f64, bool)> {
     let eval = |v: f64| -> Result<(f64, f64, f64, f64, f64, bool)> {
-        let m = solve(v)?;
-        let (eig, rel, gap) = gaps(&m, i);
-        let (w_lo, w_hi) = (m.modes[i].omega_rad_s, m.modes[i + 1].omega_rad_s);
+        let ev = solve(v)?;
+        let (eig, rel, gap) = eigen_gaps(ev[i], ev[i + 1]);
+        // ω = √λ, as the modes have it.
+        let (w_lo, w_hi) = (ev[i].sqrt(), ev[i + 1].sqrt());
         let omega = 0.5 * (w_lo + w_hi);
         Ok((v, eig, rel, gap, omega, is_degenerate(gap, w_lo, w_hi)))
     };

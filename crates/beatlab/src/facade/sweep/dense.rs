@@ -145,7 +145,7 @@ pub(super) fn at_point(range: &ParamRange, value: f64, e: Error) -> Error {
 ///
 /// # Errors
 /// As [`run`].
-fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
+pub(super) fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalysis> {
     let mut params = model.parameter_values();
     params[range.index()] = value;
     let solve = || -> Result<ModalAnalysis> {
@@ -157,7 +157,7 @@ fn modal_at(model: &Model, range: &ParamRange, value: f64) -> Result<ModalAnalys
 }
 
 /// The damped modes at `value` (the modal analysis `modal` made there).
-fn damped_at(
+pub(super) fn damped_at(
     model: &Model,
     range: &ParamRange,
     value: f64,

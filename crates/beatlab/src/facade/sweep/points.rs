@@ -1,0 +1,246 @@
+//! The per-point solver of the streamed sweep ([`super::stream`]): every
+//! eigenvalue of K φ = λ M φ at one value of the swept parameter, by the map
+//! engine's allocation-free kernels, and the two shapes veering detection
+//! asks for.
+//!
+//! - Assembly: [`Parametric`] with the one swept parameter free — the static
+//!   part of M and K summed once, only the swept terms evaluated per point
+//!   (the walk's swept-term sink, same checks, same order as the map engine).
+//! - n = 2: the closed form of the characteristic polynomial
+//!   ([`pencil::closed_form`], the formula `modes` cross-checks its solver
+//!   with); κ(M) checked once when M does not depend on the parameter.
+//! - n ≥ 3: [`Pencil`] — M = LLᵀ (factored once for the whole sweep when M
+//!   is constant, else per point), C = L⁻¹KL⁻ᵀ by two triangular solves with
+//!   that factor, then the 3 × 3 closed form (n = 3, where it is accurate),
+//!   Jacobi (n ≤ `JACOBI_MAX_DOF`) or faer.
+//!
+//! Self-checks per point, those of a map cell (`crate::rules`): M positive
+//! definite with κ(M) ≤ 1e12, every eigenvalue ≥ −τ₀ and not NaN, |λ| ≤ τ₀ =
+//! 64·n·ε·‖K‖_F/λ_min(M) a rigid-body zero. The eigenvalues are backward
+//! stable (absolute error a small multiple of ε‖C‖), as the dense modal
+//! solver's; they agree with it to a few ulps of λ_max (tests).
+//!
+//! Shapes (veering detection only): for n = 2 the null vector of K − λM
+//! from its larger row (orthogonal to it), unit length; for n ≥ 3 the unit
+//! shapes of the full modal analysis at that point ([`super::dense`]).
+//! Units: λ in rad²/s², shapes dimensionless (unit length).
+//!
+//! # Errors
+//! The assembly's errors and the checks above, wrapped in
+//! [`crate::Error::AtPoint`] naming the value.
+
+use super::dense::{at_point, modal_at};
+use crate::error::Result;
+use crate::model::Model;
+use crate::study::engine::assembly::{Parametric, Scratch};
+use crate::study::engine::pencil::{self, Pencil};
+use crate::study::range::ParamRange;
+
+/// The prepared solver of one sweep's points.
+#[derive(Debug, Clone)]
+pub(super) struct PointSolver<'m> {
+    model: &'m Model,
+    range: &'m ParamRange,
+    sys: Parametric<'m>,
+    /// M factored (and checked) once when the parameter does not enter it.
+    pencil: Option<Pencil>,
+    /// λ_min(M) when M is constant and n = 2.
+    mass_min: Option<f64>,
+}
+
+/// Per-thread buffers of [`PointSolver`].
+pub(super) struct PointWorkspace {
+    scratch: Scratch,
+    m: Vec<f64>,
+    k: Vec<f64>,
+    pencil: Pencil,
+}
+
+impl<'m> PointSolver<'m> {
+    /// Prepares the points of `range` (of `model`, checked by the caller).
+    ///
+    /// # Errors
+    /// The model's errors for its static part; those of a constant M, at
+    /// the first value.
+    pub(super) fn new(model: &'m Model, range: &'m ParamRange) -> Result<Self> {
+        let sys = Parametric::new(model, &[range.index()])?;
+        let mut s = Self {
+            model,
+            range,
+            sys,
+            pencil: None,
+            mass_min: None,
+        };
+        if s.sys.mass_constant() {
+            let n = s.dof();
+            let v = range.value(0);
+            let mut ws = s.workspace();
+            let mut prepare = || -> Result<()> {
+                s.sys
+                    .assemble(&[v], &mut ws.scratch, &mut ws.m, &mut ws.k)?;
+                let mut p = Pencil::new(n);
+                p.set_mass(&ws.m)?;
+                if n == 2 {
+                    s.mass_min = Some(pencil::check_mass_2x2(&ws.m)?);
+                }
+                s.pencil = Some(p);
+                Ok(())
+            };
+            prepare().map_err(|e| at_point(range, v, e))?;
+        }
+        Ok(s)
+    }
+
+    /// Degrees of freedom (eigenvalues per point).
+    pub(super) fn dof(&self) -> usize {
+        self.sys.dof()
+    }
+
+    /// Fresh per-thread buffers.
+    pub(super) fn workspace(&self) -> PointWorkspace {
+        let n = self.dof();
+        PointWorkspace {
+            scratch: self.sys.scratch(),
+            m: vec![0.0; n * n],
+            k: vec![0.0; n * n],
+            pencil: self.pencil.clone().unwrap_or_else(|| Pencil::new(n)),
+        }
+    }
+
+    /// The n eigenvalues at `value`, ascending, into `out` (rad²/s²).
+    ///
+    /// # Errors
+    /// See the module documentation.
+    pub(super) fn eigenvalues(
+        &self,
+        value: f64,
+        ws: &mut PointWorkspace,
+        out: &mut [f64],
+    ) -> Result<()> {
+        self.solve(value, ws, out)
+            .map_err(|e| at_point(self.range, value, e))
+    }
+
+    fn solve(&self, value: f64, ws: &mut PointWorkspace, out: &mut [f64]) -> Result<()> {
+        self.sys
+            .assemble(&[value], &mut ws.scratch, &mut ws.m, &mut ws.k)?;
+        if self.dof() == 2 {
+            out.copy_from_slice(&pencil::closed_form(&ws.m, &ws.k, self.mass_min)?);
+            return Ok(());
+        }
+        if self.pencil.is_none() {
+            ws.pencil.set_mass(&ws.m)?;
+        }
+        ws.pencil.eigenvalues(&ws.k, out)
+    }
+
+    /// The unit shapes of modes `i` and `i + 1` (0-based) at `value`.
+    ///
+    /// # Errors
+    /// As [`PointSolver::eigenvalues`] (n = 2), or the modal analysis's.
+    pub(super) fn shapes(
+        &self,
+        value: f64,
+        i: usize,
+        ws: &mut PointWorkspace,
+    ) -> Result<[Vec<f64>; 2]> {
+        if self.dof() != 2 {
+            let m = modal_at(self.model, self.range, value)?;
+            return Ok([i, i + 1].map(|j| m.modes[j].shape_unit.clone()));
+        }
+        let mut ev = [0.0; 2];
+        self.eigenvalues(value, ws, &mut ev)?;
+        let (m, k) = (&ws.m, &ws.k);
+        Ok(ev.map(|l| null_vector_2x2([k[0] - l * m[0], k[1] - l * m[1], k[3] - l * m[3]])))
+    }
+}
+
+/// The unit null vector of the singular symmetric 2 × 2 matrix with upper
+/// entries (a11, a12, a22): orthogonal to its larger row; (1, 0) for the
+/// zero matrix (every vector is a null vector).
+fn null_vector_2x2([a11, a12, a22]: [f64; 3]) -> Vec<f64> {
+    let (r1, r2) = (a11.hypot(a12), a12.hypot(a22));
+    let (x, y, len) = if r1 >= r2 {
+        (a12, -a11, r1)
+    } else {
+        (a22, -a12, r2)
+    };
+    if len > 0.0 {
+        vec![x / len, y / len]
+    } else {
+        vec![1.0, 0.0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::veering::mac;
+    use crate::study::Spacing;
+
+    /// Eigenvalues and shapes against the dense modal solver: |Δλ| within
+    /// 64·n·ε·λ_max (both backward stable on these well-conditioned pencils,
+    /// κ(M) ≤ 10), shapes by MAC within 1e-12 of 1 where the two lowest
+    /// modes are separated.
+    #[test]
+    fn points_agree_with_the_modal_solver() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/");
+        for (name, range) in [
+            ("paper", "c3=100:20000:9"),
+            ("paper", "m1=0.5:20:9"),
+            ("chain", "k=50:200:7"),
+            ("three-mass.toml", "k2=250:1000:7"),
+            ("three-mass.toml", "m2=1:4:7"),
+            ("double-pendulum.toml", "L2=0.5:2:7"),
+        ] {
+            let model = if name.ends_with(".toml") {
+                Model::load(&format!("{dir}{name}")).unwrap()
+            } else {
+                Model::load(name).unwrap()
+            };
+            let r = ParamRange::parse(range, Spacing::Linear, &model).unwrap();
+            let solver = PointSolver::new(&model, &r).unwrap();
+            let n = solver.dof();
+            let mut ws = solver.workspace();
+            let mut ev = vec![0.0; n];
+            for v in r.values() {
+                solver.eigenvalues(v, &mut ws, &mut ev).unwrap();
+                let reference = modal_at(&model, &r, v).unwrap();
+                let top = reference.modes[n - 1].eigenvalue;
+                let tol = 64.0 * n as f64 * f64::EPSILON * top;
+                for (a, m) in ev.iter().zip(&reference.modes) {
+                    assert!(
+                        (a - m.eigenvalue).abs() <= tol,
+                        "{name} {range} at {v}: {a} vs {}",
+                        m.eigenvalue
+                    );
+                }
+                let shapes = solver.shapes(v, 0, &mut ws).unwrap();
+                for (j, s) in shapes.iter().enumerate() {
+                    let want = &reference.modes[j].shape_unit;
+                    let agree = mac(s, want);
+                    assert!((1.0 - agree).abs() <= 1e-12, "{name} at {v}: MAC {agree}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn null_vectors_are_unit_and_null() {
+        for a in [[2.0, -1.0, 0.5], [1e-3, 2.0, 4000.0], [0.0, 0.0, 3.0]] {
+            let det = a[0] * a[2] - a[1] * a[1];
+            // Make it singular: a22 = a12²/a11 when a11 ≠ 0.
+            let a = if a[0] != 0.0 && det != 0.0 {
+                [a[0], a[1], a[1] * a[1] / a[0]]
+            } else {
+                a
+            };
+            let v = null_vector_2x2(a);
+            let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!((v[0].hypot(v[1]) - 1.0).abs() <= 4.0 * f64::EPSILON);
+            assert!((a[0] * v[0] + a[1] * v[1]).abs() <= 8.0 * f64::EPSILON * scale);
+            assert!((a[1] * v[0] + a[2] * v[1]).abs() <= 8.0 * f64::EPSILON * scale);
+        }
+        assert_eq!(null_vector_2x2([0.0; 3]), vec![1.0, 0.0]);
+    }
+}
