@@ -5,7 +5,7 @@
 #[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
 use super::map::map_column;
-use super::{write_map_csv, write_sweep_csv, MapCsv};
+use super::{write_map_csv, write_sweep_csv, MapCsv, SweepCsv, BLOCK_ROWS};
 use beatlab::facade::Model;
 use beatlab::facade::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
 use common::*;
@@ -179,4 +179,54 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
         with_real_poles > 0 && with_real_poles < rows,
         "{with_real_poles} of {rows}"
     );
+}
+
+/// The CSV of a streamed sweep written in chunks of `chunk` points.
+fn streamed_csv(model: &Model, range: &ParamRange, chunk: usize) -> String {
+    let study = beatlab::Study::new(model.clone());
+    let plan = study.sweep_plan(range, &Default::default()).unwrap();
+    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
+    let mut out = Vec::new();
+    csv.write_header(&mut out).unwrap();
+    plan.run(chunk, |c| -> anyhow::Result<()> {
+        csv.write_chunk(&mut out, &c)?;
+        Ok(())
+    })
+    .unwrap();
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn a_streamed_sweep_csv_is_the_whole_ones() {
+    // Damped models: the same analyses per point, so the same bytes,
+    // whatever the chunks (including blocks of the parallel formatter).
+    let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
+    let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
+    let mut whole = Vec::new();
+    write_sweep_csv(&mut whole, &sweep_of(&qc, &range).unwrap()).unwrap();
+    let whole = String::from_utf8(whole).unwrap();
+    for chunk in [1, 3, 40, 1000] {
+        assert_eq!(streamed_csv(&qc, &range, chunk), whole, "chunks of {chunk}");
+    }
+    // Undamped: the map engine's kernels, so the numbers agree with the
+    // dense modal solver's to a few ulps (bounded in the library's tests),
+    // and chunks change no byte.
+    let model = Model::load("paper").unwrap();
+    let range = ParamRange::parse("c3=100:20000:5000", Spacing::Linear, &model).unwrap();
+    let mut dense = Vec::new();
+    write_sweep_csv(&mut dense, &sweep_of(&model, &range).unwrap()).unwrap();
+    let dense = String::from_utf8(dense).unwrap();
+    let one = streamed_csv(&model, &range, 1 << 20);
+    assert_eq!(streamed_csv(&model, &range, 7), one);
+    assert_eq!(streamed_csv(&model, &range, BLOCK_ROWS + 1), one);
+    assert_eq!(one.lines().count(), dense.lines().count());
+    assert_eq!(one.lines().next(), dense.lines().next());
+    for (a, b) in one.lines().zip(dense.lines()).skip(1) {
+        for (x, y) in a.split(',').zip(b.split(',')) {
+            match (x.parse::<f64>(), y.parse::<f64>()) {
+                (Ok(x), Ok(y)) => assert!(x == y || (x - y).abs() <= 1e-13 * x.abs()),
+                _ => assert_eq!(x, y),
+            }
+        }
+    }
 }
