@@ -274,9 +274,15 @@ fn bad_ranges_exit_2_and_write_nothing() {
         &["sweep", "--param", "c1=0:5:3", "--log"],
         &["log-spaced range needs START > 0"],
     );
+    // The streamed sweep (CSV, text) takes up to 10⁶ points, the whole
+    // result (--json, the sparse path) up to 10⁵.
     fails(
-        &["sweep", "--param", "c1=1:5:100001"],
+        &["sweep", "--param", "c1=1:5:100001", "--json"],
         &["100001 points", "limit of 100000"],
+    );
+    fails(
+        &["sweep", "--param", "c1=1:5:1000001"],
+        &["--param", "1000001 points, more than the limit of 1000000"],
     );
     fails(
         &["sweep", "--param", "c1x=1:5:3"],
