@@ -21,8 +21,9 @@
 //! solver's; they agree with it to a few ulps of λ_max (tests).
 //!
 //! Shapes (veering detection only): for n = 2 the null vector of K − λM
-//! from its larger row (orthogonal to it), unit length; for n ≥ 3 the unit
-//! shapes of the full modal analysis at that point ([`super::dense`]).
+//! from its larger row (orthogonal to it); up to `JACOBI_MAX_DOF` the
+//! eigenvectors y of C by Jacobi with vectors, φ = L⁻ᵀy; past it the shapes
+//! of the full modal analysis at that point ([`super::dense`]); unit length.
 //! Units: λ in rad²/s², shapes dimensionless (unit length).
 //!
 //! # Errors
@@ -30,7 +31,8 @@
 //! [`crate::Error::AtPoint`] naming the value.
 
 use super::dense::{at_point, modal_at};
-use crate::error::Result;
+use crate::error::{NumericError, Result};
+use crate::linalg::small::{cholesky, jacobi_eigen, reduce_congruence, JACOBI_MAX_DOF};
 use crate::model::Model;
 use crate::study::engine::assembly::{Parametric, Scratch};
 use crate::study::engine::pencil::{self, Pencil};
@@ -144,14 +146,70 @@ impl<'m> PointSolver<'m> {
         i: usize,
         ws: &mut PointWorkspace,
     ) -> Result<[Vec<f64>; 2]> {
-        if self.dof() != 2 {
+        let n = self.dof();
+        if n > JACOBI_MAX_DOF {
             let m = modal_at(self.model, self.range, value)?;
             return Ok([i, i + 1].map(|j| m.modes[j].shape_unit.clone()));
+        }
+        if n != 2 {
+            return self.jacobi_shapes(value, i, ws);
         }
         let mut ev = [0.0; 2];
         self.eigenvalues(value, ws, &mut ev)?;
         let (m, k) = (&ws.m, &ws.k);
         Ok(ev.map(|l| null_vector_2x2([k[0] - l * m[0], k[1] - l * m[1], k[3] - l * m[3]])))
+    }
+}
+
+impl PointSolver<'_> {
+    /// [`PointSolver::shapes`] for 3 ≤ n ≤ `JACOBI_MAX_DOF`: M = LLᵀ,
+    /// C = L⁻¹KL⁻ᵀ, C y = λ y by Jacobi with vectors, φ = L⁻ᵀy (a back
+    /// substitution), unit length.
+    fn jacobi_shapes(
+        &self,
+        value: f64,
+        i: usize,
+        ws: &mut PointWorkspace,
+    ) -> Result<[Vec<f64>; 2]> {
+        let n = self.dof();
+        let mut ev = vec![0.0; n];
+        // The checks of the point first (M, the eigenvalues), as its row had them.
+        self.eigenvalues(value, ws, &mut ev)?;
+        let (mut l, mut x, mut c) = (vec![0.0; n * n], vec![0.0; n * n], vec![0.0; n * n]);
+        if !cholesky(&ws.m, n, &mut l) {
+            return Err(at_point(
+                self.range,
+                value,
+                NumericError::MassNotPositiveDefinite {
+                    min_eigenvalue: f64::NAN,
+                }
+                .into(),
+            ));
+        }
+        reduce_congruence(&l, &ws.k, n, &mut x, &mut c);
+        let mut vectors = vec![0.0; n * n];
+        jacobi_eigen(&mut c, n, &mut ev, &mut vectors, &mut x).map_err(|e| {
+            at_point(
+                self.range,
+                value,
+                NumericError::Eigensolver {
+                    what: "the reduced matrix L⁻¹KL⁻ᵀ of a sweep point",
+                    source: e.into(),
+                }
+                .into(),
+            )
+        })?;
+        Ok([i, i + 1].map(|j| {
+            // Lᵀφ = y, from the last row up (Lᵀ[r][k] = L[k][r]).
+            let mut phi: Vec<f64> = (0..n).map(|r| vectors[r * n + j]).collect();
+            for r in (0..n).rev() {
+                let s: f64 = (r + 1..n).map(|k| l[k * n + r] * phi[k]).sum();
+                phi[r] = (phi[r] - s) / l[r * n + r];
+            }
+            let len = phi.iter().map(|v| v * v).sum::<f64>().sqrt();
+            phi.iter_mut().for_each(|v| *v /= len);
+            phi
+        }))
     }
 }
 
