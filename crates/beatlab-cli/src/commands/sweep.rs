@@ -1,9 +1,19 @@
-//! `beatlab sweep`: args → [`SweepOptions`] → [`Study::sweep`] → the text
-//! table, the JSON of the one [`SweepResult`], or the CSV of `--out`. The
-//! solver is the facade's: dense up to 5000 coordinates (every mode, with
-//! veering and crossings), sparse above (the `--count` lowest modes, one
-//! symbolic factorisation for the sweep); `--sparse` prefers the sparse one
-//! (a damped model still gets the dense sweep, which says why).
+//! `beatlab sweep`: args → [`SweepOptions`] → the text table, the JSON of
+//! [`Study::sweep`]'s one [`SweepResult`], and the CSV of `--out`.
+//!
+//! - Dense solver (up to 5000 coordinates): the sweep is streamed
+//!   ([`Study::sweep_plan`]): chunks of points by the map engine's kernels,
+//!   each written to the CSV as it comes (an atomic file, committed when the
+//!   run succeeded) with the progress bar; the text keeps every row, or with
+//!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`EDGE_ROWS`],
+//!   then the veering and crossings. `--json` also runs [`Study::sweep`]
+//!   (every mode's shapes, at most 10⁵ points) for the JSON.
+//! - Sparse solver (above, or `--sparse`): the `--count` lowest modes, one
+//!   symbolic factorisation for the sweep, as one [`SweepResult`] (a damped
+//!   model still gets the dense sweep, which says why).
+//!
+//! [`Study::sweep`]: beatlab::Study::sweep
+//! [`Study::sweep_plan`]: beatlab::Study::sweep_plan
 
 use super::progress::Progress;
 use super::{load_study, parse_range};

@@ -14,6 +14,12 @@
 //!   pattern is the same; no shapes are kept, so no veering or crossing
 //!   detection (both lists stay empty and are not in the JSON).
 //!
+//! - streamed (`stream.rs`, [`Study::sweep_plan`]): the dense sweep's
+//!   columns (ω, f, T_b, degenerate, damped) chunk by chunk by the map
+//!   engine's kernels (`points.rs`), with veering and crossings, up to
+//!   [`MAX_STREAMED_SWEEP_POINTS`] in the memory of one chunk — what the
+//!   CLI's CSV and text use.
+//!
 //! The solver: [`SolverChoice`] as for [`Study::modes`]; with
 //! [`SolverChoice::PreferSparse`] only a damped model within the dense
 //! limit is sent to the dense solver ([`DenseReason::Damped`], stated in
