@@ -6,6 +6,7 @@ mod map;
 mod modes;
 mod paper;
 mod plot;
+mod progress;
 mod simulate;
 mod sweep;
 
