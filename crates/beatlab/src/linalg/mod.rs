@@ -20,6 +20,7 @@
 
 mod eigh;
 mod pow2;
+pub(crate) mod profile;
 pub mod small;
 
 /// The crate's complex number (FRF values, damped eigenvalues and vectors):

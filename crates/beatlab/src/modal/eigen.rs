@@ -1,75 +1,133 @@
-//! The generalised symmetric-definite eigenproblem K φ = λ M φ, λ = k² = ω².
-//!
-//! Reduction to a standard problem by Cholesky (M = L Lᵀ):
+//! The generalised symmetric-definite eigenproblem K φ = λ M φ, λ = k² = ω²,
+//! reduced to a standard problem C y = λ y by a congruence chosen from the
+//! structure of the pencil (one O(n²) scan, [`Structure::detect`]):
 //!
 //! ```text
-//! C = L⁻¹ K L⁻ᵀ,   C y = λ y,   φ = L⁻ᵀ y,   so   Φᵀ M Φ = Yᵀ Y = I.
+//! M diagonal, M = D²:     C = D⁻¹ K D⁻¹ (entrywise),   φ = D⁻¹ y          (Reduction::Diagonal)
+//! M banded, b ≤ n/16:     M = L Lᵀ in band storage,   C = L⁻¹ K L⁻ᵀ,   φ = L⁻ᵀ y   (Reduction::Banded)
+//! otherwise:              dense blocked Cholesky and triangular solves (faer)     (Reduction::Dense)
+//! Φᵀ M Φ = Yᵀ Y = I in every case.
 //! ```
 //!
-//! C is formed with two triangular solves and symmetrised; its eigenpairs come
-//! from faer's self-adjoint eigensolver (ascending order), applied to C
-//! scaled to unit size by a power of two ([`crate::linalg::symmetric_eigen`]:
-//! faer's divide and conquer has an absolute tolerance, and on the unscaled
-//! C of a steel finite-element model, ‖C‖ ≈ 1e11 rad²/s², it returned
-//! vectors with backward errors of 1e-5). The eigenvectors φ
-//! returned are therefore mass-normalised. The eigenvalues of M are computed
-//! too: they give κ(M), on which the rounding tolerances depend. Graded
-//! pencils (diagonal spread > [`crate::rules::GRADING_RATIO`]) take the
-//! scaled reduction of [`super::graded`] instead.
+//! A sparse pencil that is not banded in the order given (a finite-element
+//! file in mesh order) is first permuted symmetrically, P M Pᵀ and P K Pᵀ,
+//! by reverse Cuthill–McKee ([`crate::linalg::profile::rcm`]) when that at
+//! least halves the half-bandwidth of the union pattern; the eigenvectors
+//! are permuted back (φ = Pᵀ φ̃). C is formed in one n × n buffer, its
+//! eigenpairs come from [`crate::linalg::symmetric_eigen`] (which takes its
+//! band path when C is banded: diagonal M and banded K), with C scaled
+//! first by an exact power of two to unit size (faer's divide and conquer
+//! has absolute tolerances; see `linalg/eigh.rs`). Costs and error bounds
+//! of each reduction are in `eigen/reduce.rs`; κ(M), on which the rounding
+//! tolerances depend, is in `eigen/spectrum.rs` (exact from the diagonal or
+//! for n ≤ [`spectrum::EXACT_MAX_DOF`], a Lanczos estimate from below
+//! otherwise). Graded pencils (diagonal spread >
+//! [`crate::rules::GRADING_RATIO`]) take the scaled reduction of
+//! [`super::graded`], on the same kernels.
+
+mod reduce;
+pub(crate) mod spectrum;
+#[cfg(test)]
+mod tests;
+
+pub(crate) use reduce::{dense, diagonal, Scaling};
 
 use super::GeneralizedEigen;
-use crate::error::{NumericError, Result};
+use crate::error::Result;
+use crate::linalg::profile::{pattern, rcm};
 use crate::linalg::Matrix;
-use faer::{Mat, Side};
+
+/// The reduction to standard form a pencil takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Reduction {
+    /// M is diagonal.
+    Diagonal,
+    /// M has half-bandwidth `mass` ≤ n/[`BAND_FRACTION`]; K has `stiffness`
+    /// (both in the chosen order).
+    Banded { mass: usize, stiffness: usize },
+    /// Neither: dense kernels.
+    Dense,
+}
+
+/// The band path is taken for half-bandwidths b ≤ n/`BAND_FRACTION`: there
+/// the band reduction's 3·n²·b flops are at most a fifth of the dense
+/// reduction's (n³/3 + 2n³ + n³) and the parallel blocked dense kernels do
+/// not catch up (measured at n = 1000 and 3000, docs/METHODS.md).
+pub(crate) const BAND_FRACTION: usize = 16;
+
+/// The structure of a pencil, and the ordering its reduction uses.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Structure {
+    pub reduction: Reduction,
+    /// New index k is old index `order[k]`; `None` for the given order.
+    pub order: Option<Vec<usize>>,
+}
+
+impl Structure {
+    /// Scans M and K (O(n²)): diagonal M, half-bandwidths, and when the
+    /// union pattern is sparse, whether reverse Cuthill–McKee at least
+    /// halves its half-bandwidth.
+    pub(crate) fn detect(mass: &Matrix, stiffness: &Matrix) -> Self {
+        let n = mass.dim();
+        let limit = n / BAND_FRACTION;
+        let diagonal = pattern::is_diagonal(mass);
+        let b_mass = if diagonal {
+            0
+        } else {
+            pattern::half_bandwidth(mass)
+        };
+        let b_stiffness = pattern::half_bandwidth(stiffness);
+        let b = b_mass.max(b_stiffness);
+        let mut order = None;
+        let mut narrowed = b;
+        // A vertex of degree d forces b ≥ d/2: past 2·limit no order helps.
+        if b > 2 {
+            if let Some(g) = pattern::Pattern::union(mass, stiffness, 2 * limit.max(1)) {
+                let rcm = rcm::reverse_cuthill_mckee(&g);
+                let width = g.bandwidth(&rcm);
+                if 2 * width <= b {
+                    narrowed = width;
+                    order = Some(rcm);
+                }
+            }
+        }
+        let (b_mass, b_stiffness) = match order {
+            Some(_) => (if diagonal { 0 } else { narrowed }, narrowed),
+            None => (b_mass, b_stiffness),
+        };
+        let reduction = if diagonal {
+            Reduction::Diagonal
+        } else if b_mass <= limit {
+            Reduction::Banded {
+                mass: b_mass,
+                stiffness: b_stiffness,
+            }
+        } else {
+            order = None;
+            Reduction::Dense
+        };
+        Self { reduction, order }
+    }
+}
 
 /// Solves K φ = λ M φ for symmetric K and symmetric positive definite M.
 ///
 /// # Errors
-/// [`NumericError::MassNotPositiveDefinite`] if the Cholesky factorisation fails,
-/// [`NumericError::Eigensolver`] if the eigensolver does not converge.
+/// [`crate::error::NumericError::MassNotPositiveDefinite`] if M has no
+/// Cholesky factor, [`crate::error::NumericError::Eigensolver`] if the
+/// eigensolver does not converge.
 pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
-    let n = mass.dim();
-    let m = mass.to_faer();
-    let k = stiffness.to_faer();
-    let mass_eigs =
-        m.self_adjoint_eigenvalues(Side::Lower)
-            .map_err(|e| NumericError::Eigensolver {
-                what: "the mass matrix",
-                source: e.into(),
-            })?;
-    let (mass_min, mass_max) = (mass_eigs[0], mass_eigs[n - 1]);
     if super::graded::is_graded(mass, stiffness) {
-        return super::graded::solve(mass, stiffness, mass_min, mass_max);
+        return super::graded::solve(mass, stiffness);
     }
-    let llt = m
-        .llt(Side::Lower)
-        .map_err(|_| NumericError::MassNotPositiveDefinite {
-            min_eigenvalue: mass_min,
-        })?;
-    let l = llt.L();
-    // X = L⁻¹ K; then C = L⁻¹ Xᵀ = L⁻¹ K L⁻ᵀ.
-    let mut x = k.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut c: Mat<f64> = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(c.as_mut());
-    for i in 0..n {
-        for j in i + 1..n {
-            let v = 0.5 * (c[(i, j)] + c[(j, i)]);
-            c[(i, j)] = v;
-            c[(j, i)] = v;
-        }
+    let structure = Structure::detect(mass, stiffness);
+    let order = structure.order.as_deref();
+    match structure.reduction {
+        Reduction::Diagonal => reduce::diagonal(mass, stiffness, order),
+        Reduction::Banded {
+            mass: b_mass,
+            stiffness: b_stiffness,
+        } => reduce::banded(mass, stiffness, b_mass, b_stiffness, order),
+        Reduction::Dense => reduce::dense(mass, stiffness, &reduce::Scaling::None),
     }
-    let (values, mut y) =
-        crate::linalg::symmetric_eigen(&c).map_err(|e| NumericError::Eigensolver {
-            what: "the reduced stiffness matrix L⁻¹KL⁻ᵀ",
-            source: e.into(),
-        })?;
-    l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    Ok(GeneralizedEigen {
-        values,
-        vectors: y,
-        mass_min_eigenvalue: mass_min,
-        mass_max_eigenvalue: mass_max,
-        scaled_mass_condition: None,
-    })
 }

@@ -28,9 +28,24 @@
 //! [`JACOBI_MAX_DOF`] faer solves C̃ (the mass scaling still applies). The
 //! relative accuracy actually reached is measured, per mode, by
 //! [`super::accuracy`], not assumed.
+//!
+//! # Large pencils
+//!
+//! Past [`JACOBI_MAX_DOF`] the same scaled pencil is reduced by the kernels
+//! of [`super::eigen`] instead of scalar O(n³) loops: with M diagonal the
+//! scaling changes nothing (√(s_i² m_ii) = s_i·√m_ii exactly, s_i a power
+//! of two, so D̃⁻¹K̃D̃⁻¹ = D⁻¹KD⁻¹ entry for entry) and the exact diagonal
+//! reduction is used in the given order (K's band is kept, and no ordering
+//! is needed: row i of D⁻¹K is row i of K divided); with M coupled, faer's
+//! blocked Cholesky and triangular solves on P S M S Pᵀ and P S K S Pᵀ
+//! (the same operations, summed in another order). κ(M) and κ(M̃) are then
+//! computed as in `eigen/spectrum.rs` (exact up to its size rule, Lanczos
+//! from below beyond).
 
+use super::eigen::{spectrum, Scaling};
 use super::GeneralizedEigen;
 use crate::error::{NumericError, Result};
+use crate::linalg::profile::pattern::is_diagonal;
 use crate::linalg::small::{
     cholesky, extreme_eigenvalues, jacobi_eigen, reduce_congruence, JACOBI_MAX_DOF,
 };
@@ -40,6 +55,20 @@ use crate::rules::GRADING_RATIO;
 /// Whether the diagonal of M or of K spans more than [`GRADING_RATIO`].
 pub(crate) fn is_graded(mass: &Matrix, stiffness: &Matrix) -> bool {
     spread(mass) > GRADING_RATIO || spread(stiffness) > GRADING_RATIO
+}
+
+/// s_i = 2^round(−log₂(m_ii)/2) (1 for a non-positive or non-finite m_ii).
+fn scale_factors(mass: &Matrix) -> Vec<f64> {
+    (0..mass.dim())
+        .map(|i| {
+            let m = mass[(i, i)];
+            if m > 0.0 && m.is_finite() {
+                (-(m.log2() / 2.0).round()).exp2()
+            } else {
+                1.0
+            }
+        })
+        .collect()
 }
 
 /// max/min of the positive diagonal entries (1 when there are none).
@@ -59,35 +88,37 @@ fn spread(a: &Matrix) -> f64 {
     }
 }
 
-/// The scaled solve; `mass_min`/`mass_max` are the extreme eigenvalues of M
-/// (reported as κ(M)); the returned `scaled_mass_condition` is κ(M̃).
+/// The scaled solve; the returned `mass_min`/`mass_max` are the extreme
+/// eigenvalues of M (reported as κ(M)), `scaled_mass_condition` is κ(M̃).
 ///
 /// # Errors
 /// [`NumericError::MassNotPositiveDefinite`] if M̃ has no Cholesky factor,
 /// [`NumericError::Eigensolver`] if Jacobi (or faer) does not converge.
-pub(crate) fn solve(
-    mass: &Matrix,
-    stiffness: &Matrix,
-    mass_min: f64,
-    mass_max: f64,
-) -> Result<GeneralizedEigen> {
+pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
     let n = mass.dim();
-    let s: Vec<f64> = (0..n)
-        .map(|i| {
-            let m = mass[(i, i)];
-            if m > 0.0 && m.is_finite() {
-                (-(m.log2() / 2.0).round()).exp2()
-            } else {
-                1.0
-            }
-        })
-        .collect();
+    if n > JACOBI_MAX_DOF && is_diagonal(mass) {
+        let mut eig = super::eigen::diagonal(mass, stiffness, None)?;
+        let scaled = scale_factors(mass);
+        let d = (0..n).map(|i| scaled[i] * scaled[i] * mass[(i, i)]);
+        let (lo, hi) = d.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+        eig.scaled_mass_condition = Some(hi / lo);
+        return Ok(eig);
+    }
+    let s = scale_factors(mass);
     // Coordinates ordered by ascending scaled stiffness s_i²k_ii, so that
     // each row of L̃⁻¹ adds only rows of smaller scale to its own.
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| {
         (s[i] * s[i] * stiffness[(i, i)]).total_cmp(&(s[j] * s[j] * stiffness[(j, j)]))
     });
+    if n > JACOBI_MAX_DOF {
+        let scaling = Scaling::Graded {
+            s: &s,
+            order: &order,
+        };
+        return super::eigen::dense(mass, stiffness, &scaling);
+    }
+    let (mass_min, mass_max) = spectrum::exact(mass)?;
     let scale = |a: &Matrix| -> Vec<f64> {
         let mut out = vec![0.0; n * n];
         for (i, &p) in order.iter().enumerate() {
@@ -115,20 +146,8 @@ pub(crate) fn solve(
     reduce_congruence(&l, &k, n, &mut x, &mut c);
     let mut values = vec![0.0; n];
     let mut v = vec![0.0; n * n];
-    if n <= JACOBI_MAX_DOF {
-        jacobi_eigen(&mut c, n, &mut values, &mut v, &mut x)
-            .map_err(|e| eigensolver(WHAT, e.into()))?;
-    } else {
-        let cm = faer::Mat::from_fn(n, n, |i, j| c[i * n + j]);
-        let (s, u) =
-            crate::linalg::symmetric_eigen(&cm).map_err(|e| eigensolver(WHAT, e.into()))?;
-        values.copy_from_slice(&s);
-        for j in 0..n {
-            for i in 0..n {
-                v[i * n + j] = u[(i, j)];
-            }
-        }
-    }
+    jacobi_eigen(&mut c, n, &mut values, &mut v, &mut x)
+        .map_err(|e| eigensolver(WHAT, e.into()))?;
     // φ = S L̃⁻ᵀ v, column by column (back substitution with L̃ᵀ).
     let mut vectors = faer::Mat::<f64>::zeros(n, n);
     let mut y = vec![0.0; n];

@@ -1,0 +1,296 @@
+//! The three reductions of K φ = λ M φ to C y = λ y, each in one n × n
+//! buffer for C (no copies of M or K, no explicit inverse):
+//!
+//! ```text
+//! Diagonal  d_i = √m_ii,  c_ij = (k_ij / d_i) / d_j,  φ_ij = y_ij / d_i         2n² flops
+//! Banded    M = L Lᵀ (band b_M),  X = L⁻¹ K  (column j starts at row j − b_K),
+//!           C = L⁻¹ Xᵀ,  symmetrised,  φ = L⁻ᵀ y                     n·b_M² + 3·n²·b_M
+//! Dense     M = L Lᵀ (faer, blocked),  the same two solves and φ = L⁻ᵀ y         n³/3 + 3n³
+//! ```
+//!
+//! (Xᵀ = K L⁻ᵀ because K is symmetric, so C = L⁻¹ K L⁻ᵀ; the transpose is
+//! done in place.) Rounding: in the diagonal reduction each c_ij is within
+//! 3u·|c_ij| of the exact D⁻¹KD⁻¹ (one rounding in each square root and
+//! division, u = 2⁻⁵³), a componentwise relative perturbation; φ likewise
+//! within 1.5u relatively. The banded and dense reductions are backward
+//! stable in the normwise sense of the dense Cholesky reduction (Higham §10,
+//! with n replaced by b + 1 in the band case, `linalg/profile/band.rs`):
+//! C is the exact reduction of a pencil (K + ΔK, M + ΔM) with
+//! ‖ΔM‖ ≲ (b+1)u‖M‖ and ‖ΔK‖ ≲ (b+1)u·κ(M)‖K‖ in the worst case. In all
+//! three C is then scaled by an exact power of two so that max|c_ij| lies in
+//! [1, 2) (what [`crate::linalg::symmetric_eigen`] would otherwise do on a
+//! copy) and the eigenvalues are scaled back exactly.
+
+use super::spectrum;
+use crate::error::{NumericError, Result};
+use crate::linalg::profile::band::Band;
+use crate::linalg::{binary_exponent, ldexp, Matrix};
+use crate::modal::GeneralizedEigen;
+use faer::Mat;
+
+const WHAT: &str = "the reduced stiffness matrix L⁻¹KL⁻ᵀ";
+
+/// Index map of a symmetric permutation: new k is old `p(order, k)`.
+fn p(order: Option<&[usize]>, k: usize) -> usize {
+    order.map_or(k, |o| o[k])
+}
+
+/// M diagonal (any order): C = D⁻¹ P K Pᵀ D⁻¹, exactly symmetric.
+///
+/// # Errors
+/// [`NumericError::MassNotPositiveDefinite`] when some m_ii ≤ 0 (the
+/// smallest diagonal entry is the smallest eigenvalue), or the eigensolver's.
+pub(crate) fn diagonal(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    order: Option<&[usize]>,
+) -> Result<GeneralizedEigen> {
+    let n = mass.dim();
+    let m: Vec<f64> = (0..n).map(|k| mass[(p(order, k), p(order, k))]).collect();
+    let (lo, hi) = m
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !(lo > 0.0 && hi.is_finite()) {
+        return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
+    }
+    let d: Vec<f64> = m.iter().map(|v| v.sqrt()).collect();
+    let c = Mat::from_fn(n, n, |i, j| {
+        let (r, s) = if i >= j { (i, j) } else { (j, i) };
+        let (pr, ps) = (p(order, r), p(order, s));
+        let k = 0.5 * (stiffness[(pr, ps)] + stiffness[(ps, pr)]);
+        (k / d[r]) / d[s]
+    });
+    let (values, mut y) = eigen_unit(c, WHAT)?;
+    for j in 0..n {
+        let col = column(&mut y, j);
+        col.iter_mut().zip(&d).for_each(|(v, d)| *v /= d);
+    }
+    Ok(GeneralizedEigen {
+        values,
+        vectors: unpermute(y, order),
+        mass_min_eigenvalue: lo,
+        mass_max_eigenvalue: hi,
+        scaled_mass_condition: None,
+    })
+}
+
+/// M banded with half-bandwidth `b_mass`, K with `b_stiffness` (in the
+/// order `order`).
+///
+/// # Errors
+/// [`NumericError::MassNotPositiveDefinite`], or the eigensolver's.
+pub(crate) fn banded(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    b_mass: usize,
+    b_stiffness: usize,
+    order: Option<&[usize]>,
+) -> Result<GeneralizedEigen> {
+    let n = mass.dim();
+    let m = Band::from_dense(mass, b_mass, order);
+    let mut l = m.clone();
+    if l.factor().is_err() {
+        return Err(spectrum::not_positive_definite(mass));
+    }
+    let (mass_min, mass_max) = if n <= spectrum::EXACT_MAX_DOF {
+        spectrum::exact(mass)?
+    } else {
+        spectrum::estimate(
+            n,
+            |x, y| m.mul_vec(x, y),
+            |x, y| {
+                y.copy_from_slice(x);
+                l.solve_lower(y, 0);
+                l.solve_upper(y);
+            },
+        )
+    };
+    drop(m);
+    let mut c = Mat::from_fn(n, n, |i, j| stiffness[(p(order, i), p(order, j))]);
+    l.solve_lower_columns(c.as_mut(), |j| j.saturating_sub(b_stiffness));
+    transpose_in_place(&mut c);
+    l.solve_lower_columns(c.as_mut(), |_| 0);
+    symmetrise(&mut c);
+    let (values, mut y) = eigen_unit(c, WHAT)?;
+    l.solve_upper_columns(y.as_mut());
+    Ok(GeneralizedEigen {
+        values,
+        vectors: unpermute(y, order),
+        mass_min_eigenvalue: mass_min,
+        mass_max_eigenvalue: mass_max,
+        scaled_mass_condition: None,
+    })
+}
+
+/// The exact diagonal scaling and ordering of the graded reduction:
+/// M̃ = P S M S Pᵀ, K̃ = P S K S Pᵀ, φ = S Pᵀ φ̃.
+pub(crate) enum Scaling<'a> {
+    /// M̃ = M.
+    None,
+    /// s_i (powers of two) and the order (new k is old `order[k]`).
+    Graded { s: &'a [f64], order: &'a [usize] },
+}
+
+/// Dense reduction with faer's blocked Cholesky and triangular solves, of
+/// the pencil scaled by `scaling`; `scaled_mass_condition` is κ(M̃) when
+/// graded.
+///
+/// # Errors
+/// [`NumericError::MassNotPositiveDefinite`], or the eigensolver's.
+pub(crate) fn dense(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    scaling: &Scaling<'_>,
+) -> Result<GeneralizedEigen> {
+    let n = mass.dim();
+    let (s, order) = match *scaling {
+        Scaling::None => (None, None),
+        Scaling::Graded { s, order } => (Some(s), Some(order)),
+    };
+    let at = |a: &Matrix, i: usize, j: usize| {
+        let (pi, pj) = (p(order, i), p(order, j));
+        match s {
+            Some(s) => s[pi] * a[(pi, pj)] * s[pj],
+            None => a[(pi, pj)],
+        }
+    };
+    let exact = if n <= spectrum::EXACT_MAX_DOF {
+        Some(spectrum::exact(mass)?)
+    } else {
+        None
+    };
+    let mut l = Mat::from_fn(n, n, |i, j| if i >= j { at(mass, i, j) } else { 0.0 });
+    if !spectrum::cholesky_in_place(&mut l) {
+        return Err(match exact {
+            Some((min_eigenvalue, _)) => {
+                NumericError::MassNotPositiveDefinite { min_eigenvalue }.into()
+            }
+            None => spectrum::not_positive_definite(mass),
+        });
+    }
+    let (mass_min, mass_max) = match exact {
+        Some(e) => e,
+        None => spectrum::estimate(
+            n,
+            |x, y| y.copy_from_slice(&mass.mul_vec(x)),
+            |x, y| {
+                // M⁻¹ = S Pᵀ M̃⁻¹ P S.
+                for k in 0..n {
+                    y[k] = x[p(order, k)] * s.map_or(1.0, |s| s[p(order, k)]);
+                }
+                spectrum::solve_factor(&l, y);
+                let z = y.to_vec();
+                for k in 0..n {
+                    y[p(order, k)] = z[k] * s.map_or(1.0, |s| s[p(order, k)]);
+                }
+            },
+        ),
+    };
+    let scaled_mass_condition = match s {
+        Some(_) => Some(spectrum::factor_condition(&l, |i, j| at(mass, i, j))?),
+        None => None,
+    };
+    let mut c = Mat::from_fn(n, n, |i, j| at(stiffness, i, j));
+    l.solve_lower_triangular_in_place(c.as_mut());
+    transpose_in_place(&mut c);
+    l.solve_lower_triangular_in_place(c.as_mut());
+    symmetrise(&mut c);
+    let what = match scaling {
+        Scaling::None => WHAT,
+        Scaling::Graded { .. } => "the scaled reduced stiffness matrix L̃⁻¹K̃L̃⁻ᵀ",
+    };
+    let (values, mut y) = eigen_unit(c, what)?;
+    l.transpose().solve_upper_triangular_in_place(y.as_mut());
+    drop(l);
+    if let Some(s) = s {
+        for j in 0..n {
+            let col = column(&mut y, j);
+            for (k, v) in col.iter_mut().enumerate() {
+                *v *= s[p(order, k)];
+            }
+        }
+    }
+    Ok(GeneralizedEigen {
+        values,
+        vectors: unpermute(y, order),
+        mass_min_eigenvalue: mass_min,
+        mass_max_eigenvalue: mass_max,
+        scaled_mass_condition,
+    })
+}
+
+/// Eigenpairs of C after scaling it in place by the exact power of two that
+/// puts max|c_ij| in [1, 2); C is consumed (freed before the caller's
+/// back-transformation).
+fn eigen_unit(mut c: Mat<f64>, what: &'static str) -> Result<(Vec<f64>, Mat<f64>)> {
+    let n = c.nrows();
+    let top = (0..n).fold(0.0f64, |m, j| {
+        column(&mut c, j)[j..].iter().fold(m, |m, v| m.max(v.abs()))
+    });
+    let e = binary_exponent(top).map_or(0, |e| e.clamp(-1000, 1000));
+    if e != 0 {
+        for j in 0..n {
+            column(&mut c, j)
+                .iter_mut()
+                .for_each(|v| *v = ldexp(*v, -e));
+        }
+    }
+    let (mut values, y) =
+        crate::linalg::symmetric_eigen(&c).map_err(|err| NumericError::Eigensolver {
+            what,
+            source: err.into(),
+        })?;
+    drop(c);
+    values.iter_mut().for_each(|v| *v = ldexp(*v, e));
+    Ok((values, y))
+}
+
+/// Column j of a faer matrix as a slice (faer columns are contiguous).
+pub(super) fn column(m: &mut Mat<f64>, j: usize) -> &mut [f64] {
+    m.col_mut(j)
+        .try_as_col_major_mut()
+        .expect("faer columns are contiguous")
+        .as_slice_mut()
+}
+
+/// A := Aᵀ in place (square).
+fn transpose_in_place(a: &mut Mat<f64>) {
+    let n = a.nrows();
+    for j in 0..n {
+        for i in j + 1..n {
+            let t = a[(i, j)];
+            a[(i, j)] = a[(j, i)];
+            a[(j, i)] = t;
+        }
+    }
+}
+
+/// A := (A + Aᵀ)/2 in place.
+fn symmetrise(a: &mut Mat<f64>) {
+    let n = a.nrows();
+    for i in 0..n {
+        for j in i + 1..n {
+            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
+            a[(i, j)] = v;
+            a[(j, i)] = v;
+        }
+    }
+}
+
+/// Rows of `y` back in the original order: row `order[k]` of the result is
+/// row k of `y` (in place, one column of scratch).
+fn unpermute(mut y: Mat<f64>, order: Option<&[usize]>) -> Mat<f64> {
+    if let Some(order) = order {
+        let mut scratch = vec![0.0; y.nrows()];
+        for j in 0..y.ncols() {
+            let col = column(&mut y, j);
+            scratch.copy_from_slice(col);
+            for (k, &o) in order.iter().enumerate() {
+                col[o] = scratch[k];
+            }
+        }
+    }
+    y
+}
