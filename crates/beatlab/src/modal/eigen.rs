@@ -9,6 +9,7 @@
 //! Φᵀ M Φ = Yᵀ Y = I in every case.
 //! ```
 //!
+//! Pencils of at most [`DENSE_MAX_DOF`] coordinates take the dense kernels.
 //! A sparse pencil that is not banded in the order given (a finite-element
 //! file in mesh order) is first permuted symmetrically, P M Pᵀ and P K Pᵀ,
 //! by reverse Cuthill–McKee ([`crate::linalg::profile::rcm`]) when that at
@@ -55,6 +56,12 @@ pub(crate) enum Reduction {
 /// not catch up (measured at n = 1000 and 3000, docs/METHODS.md).
 pub(crate) const BAND_FRACTION: usize = 16;
 
+/// Pencils up to this size take the dense kernels whatever their structure:
+/// their results are bit for bit those of earlier releases (the golden
+/// outputs), and at this size the dense reduction takes well under a
+/// millisecond.
+pub(crate) const DENSE_MAX_DOF: usize = 128;
+
 /// The structure of a pencil, and the ordering its reduction uses.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Structure {
@@ -64,11 +71,17 @@ pub(crate) struct Structure {
 }
 
 impl Structure {
-    /// Scans M and K (O(n²)): diagonal M, half-bandwidths, and when the
+    /// Scans M and K (O(n²), past [`DENSE_MAX_DOF`]): diagonal M, half-bandwidths, and when the
     /// union pattern is sparse, whether reverse Cuthill–McKee at least
     /// halves its half-bandwidth.
     pub(crate) fn detect(mass: &Matrix, stiffness: &Matrix) -> Self {
         let n = mass.dim();
+        if n <= DENSE_MAX_DOF {
+            return Self {
+                reduction: Reduction::Dense,
+                order: None,
+            };
+        }
         let limit = n / BAND_FRACTION;
         let diagonal = pattern::is_diagonal(mass);
         let b_mass = if diagonal {

@@ -2,7 +2,7 @@
 //! buffer for C (no copies of M or K, no explicit inverse):
 //!
 //! ```text
-//! Diagonal  d_i = √m_ii,  c_ij = (k_ij / d_i) / d_j,  φ_ij = y_ij / d_i         2n² flops
+//! Diagonal  r_i = 1/√m_ii,  c_ij = ½((k_ji r_j) r_i + (k_ij r_i) r_j),  φ_ij = y_ij r_i   4n²
 //! Banded    M = L Lᵀ (band b_M),  X = L⁻¹ K  (column j starts at row j − b_K),
 //!           C = L⁻¹ Xᵀ,  symmetrised,  φ = L⁻ᵀ y                     n·b_M² + 3·n²·b_M
 //! Dense     M = L Lᵀ (faer, blocked),  the same two solves and φ = L⁻ᵀ y         n³/3 + 3n³
@@ -10,9 +10,12 @@
 //!
 //! (Xᵀ = K L⁻ᵀ because K is symmetric, so C = L⁻¹ K L⁻ᵀ; the transpose is
 //! done in place.) Rounding: in the diagonal reduction each c_ij is within
-//! 3u·|c_ij| of the exact D⁻¹KD⁻¹ (one rounding in each square root and
-//! division, u = 2⁻⁵³), a componentwise relative perturbation; φ likewise
-//! within 1.5u relatively. The banded and dense reductions are backward
+//! 6u·|c_ij| of the exact D⁻¹KD⁻¹ (r_i within 1.5u: a square root and a
+//! reciprocal, u = 2⁻⁵³; two products and the average), a componentwise
+//! relative perturbation; φ within 2.5u relatively. The arithmetic is the
+//! one faer's triangular solves do with a diagonal factor (they multiply by
+//! the reciprocal of the pivot), so a diagonal-M pencil gives the bits of
+//! the dense reduction. The banded and dense reductions are backward
 //! stable in the normwise sense of the dense Cholesky reduction (Higham §10,
 //! with n replaced by b + 1 in the band case, `linalg/profile/band.rs`):
 //! C is the exact reduction of a pencil (K + ΔK, M + ΔM) with
@@ -52,20 +55,35 @@ pub(crate) fn diagonal(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
             (a.min(v), b.max(v))
         });
-    if !(lo > 0.0 && hi.is_finite()) {
-        return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue: lo }.into());
+    if m.iter().any(|v| !(*v > 0.0 && v.is_finite())) {
+        let min_eigenvalue = if m.iter().any(|v| v.is_nan()) {
+            f64::NAN
+        } else {
+            lo
+        };
+        return Err(NumericError::MassNotPositiveDefinite { min_eigenvalue }.into());
     }
-    let d: Vec<f64> = m.iter().map(|v| v.sqrt()).collect();
+    // r_i = 1/√m_ii, applied as faer's triangular solves apply the
+    // reciprocal of a diagonal factor (so that the result is the one of the
+    // dense reduction, bit for bit): x_ij = k_ij·r_i, c_ij = x_ji·r_i, then
+    // the two triangles averaged.
+    let r: Vec<f64> = m.iter().map(|v| v.sqrt().recip()).collect();
     let c = Mat::from_fn(n, n, |i, j| {
-        let (r, s) = if i >= j { (i, j) } else { (j, i) };
-        let (pr, ps) = (p(order, r), p(order, s));
-        let k = 0.5 * (stiffness[(pr, ps)] + stiffness[(ps, pr)]);
-        (k / d[r]) / d[s]
+        let (pi, pj) = (p(order, i), p(order, j));
+        let upper = (stiffness[(pj, pi)] * r[j]) * r[i];
+        let lower = (stiffness[(pi, pj)] * r[i]) * r[j];
+        if i == j {
+            upper
+        } else if i > j {
+            0.5 * (upper + lower)
+        } else {
+            0.5 * (lower + upper)
+        }
     });
     let (values, mut y) = eigen_unit(c, WHAT)?;
     for j in 0..n {
         let col = column(&mut y, j);
-        col.iter_mut().zip(&d).for_each(|(v, d)| *v /= d);
+        col.iter_mut().zip(&r).for_each(|(v, r)| *v *= r);
     }
     Ok(GeneralizedEigen {
         values,
@@ -255,28 +273,40 @@ pub(super) fn column(m: &mut Mat<f64>, j: usize) -> &mut [f64] {
         .as_slice_mut()
 }
 
-/// A := Aᵀ in place (square).
-fn transpose_in_place(a: &mut Mat<f64>) {
+/// Side of the square tiles of [`transpose_in_place`] and [`symmetrise`]
+/// (two 32 × 32 tiles of f64 fit in L1).
+const TILE: usize = 32;
+
+/// f(a_ij, a_ji) for every pair i > j, tile by tile (the column-major
+/// access to a_ji stays within a tile).
+fn pairs(a: &mut Mat<f64>, f: impl Fn(&mut f64, &mut f64)) {
     let n = a.nrows();
-    for j in 0..n {
-        for i in j + 1..n {
-            let t = a[(i, j)];
-            a[(i, j)] = a[(j, i)];
-            a[(j, i)] = t;
+    for jb in (0..n).step_by(TILE) {
+        for ib in (jb..n).step_by(TILE) {
+            for j in jb..(jb + TILE).min(n) {
+                for i in ib.max(j + 1)..(ib + TILE).min(n) {
+                    let (mut x, mut y) = (a[(i, j)], a[(j, i)]);
+                    f(&mut x, &mut y);
+                    a[(i, j)] = x;
+                    a[(j, i)] = y;
+                }
+            }
         }
     }
 }
 
+/// A := Aᵀ in place (square).
+fn transpose_in_place(a: &mut Mat<f64>) {
+    pairs(a, std::mem::swap);
+}
+
 /// A := (A + Aᵀ)/2 in place.
 fn symmetrise(a: &mut Mat<f64>) {
-    let n = a.nrows();
-    for i in 0..n {
-        for j in i + 1..n {
-            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
-            a[(i, j)] = v;
-            a[(j, i)] = v;
-        }
-    }
+    pairs(a, |x, y| {
+        let v = 0.5 * (*x + *y);
+        *x = v;
+        *y = v;
+    });
 }
 
 /// Rows of `y` back in the original order: row `order[k]` of the result is

@@ -82,6 +82,10 @@ fn a_uniform_chain_takes_the_diagonal_path_and_is_the_closed_form() {
     );
     let eig = solve(&mass, &stiffness).unwrap();
     assert_values(&eig.values, &exact, 16.0 * n as f64 * EPS, "chain");
+    // Small pencils take the dense kernels whatever their structure.
+    let (small_m, small_k, _) = chain(super::DENSE_MAX_DOF, 2.0, 1000.0, 0.0);
+    let small = Structure::detect(&small_m, &small_k);
+    assert_eq!(small.reduction, Reduction::Dense);
     assert_eq!(
         (eig.mass_min_eigenvalue, eig.mass_max_eigenvalue),
         (2.0, 2.0)
@@ -214,7 +218,7 @@ fn a_shuffled_pencil_is_reordered_and_gives_the_same_modes() {
 
 #[test]
 fn a_dense_pencil_takes_the_dense_path() {
-    let n = 64;
+    let n = 200;
     let (mass, stiffness, exact) = bar(n + 1, 1.0, 1.0, 1.0);
     // M + u uᵀ with u = e₁ + e_n couples the ends: not banded, not sparse
     // enough for an ordering to help once every row is coupled.
