@@ -27,11 +27,12 @@
 //! [`super::graded`], on the same kernels.
 
 mod reduce;
+mod scaled;
 pub(crate) mod spectrum;
 #[cfg(test)]
 mod tests;
 
-pub(crate) use reduce::{dense, diagonal, Scaling};
+use reduce::{dense, diagonal, Scaling};
 
 use super::GeneralizedEigen;
 use crate::error::Result;
@@ -131,7 +132,7 @@ impl Structure {
 /// eigensolver does not converge.
 pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
     if super::graded::is_graded(mass, stiffness) {
-        return super::graded::solve(mass, stiffness);
+        return scaled::solve(mass, stiffness);
     }
     let structure = Structure::detect(mass, stiffness);
     let order = structure.order.as_deref();

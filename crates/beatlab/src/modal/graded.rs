@@ -27,7 +27,7 @@
 //! where a QR-based solver only guarantees O(ε·‖C̃‖). Past
 //! [`JACOBI_MAX_DOF`] faer solves C̃ (the mass scaling still applies). The
 //! relative accuracy actually reached is measured, per mode, by
-//! [`super::accuracy`], not assumed.
+//! [`super::accuracy`], not assumed. The reduction is in `eigen/scaled.rs`.
 //!
 //! # Large pencils
 //!
@@ -42,13 +42,6 @@
 //! computed as in `eigen/spectrum.rs` (exact up to its size rule, Lanczos
 //! from below beyond).
 
-use super::eigen::{spectrum, Scaling};
-use super::GeneralizedEigen;
-use crate::error::{NumericError, Result};
-use crate::linalg::profile::pattern::is_diagonal;
-use crate::linalg::small::{
-    cholesky, extreme_eigenvalues, jacobi_eigen, reduce_congruence, JACOBI_MAX_DOF,
-};
 use crate::linalg::Matrix;
 use crate::rules::GRADING_RATIO;
 
@@ -58,7 +51,7 @@ pub(crate) fn is_graded(mass: &Matrix, stiffness: &Matrix) -> bool {
 }
 
 /// s_i = 2^round(−log₂(m_ii)/2) (1 for a non-positive or non-finite m_ii).
-fn scale_factors(mass: &Matrix) -> Vec<f64> {
+pub(crate) fn scale_factors(mass: &Matrix) -> Vec<f64> {
     (0..mass.dim())
         .map(|i| {
             let m = mass[(i, i)];
@@ -86,94 +79,4 @@ fn spread(a: &Matrix) -> f64 {
     } else {
         1.0
     }
-}
-
-/// The scaled solve; the returned `mass_min`/`mass_max` are the extreme
-/// eigenvalues of M (reported as κ(M)), `scaled_mass_condition` is κ(M̃).
-///
-/// # Errors
-/// [`NumericError::MassNotPositiveDefinite`] if M̃ has no Cholesky factor,
-/// [`NumericError::Eigensolver`] if Jacobi (or faer) does not converge.
-pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEigen> {
-    let n = mass.dim();
-    if n > JACOBI_MAX_DOF && is_diagonal(mass) {
-        let mut eig = super::eigen::diagonal(mass, stiffness, None)?;
-        let scaled = scale_factors(mass);
-        let d = (0..n).map(|i| scaled[i] * scaled[i] * mass[(i, i)]);
-        let (lo, hi) = d.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
-        eig.scaled_mass_condition = Some(hi / lo);
-        return Ok(eig);
-    }
-    let s = scale_factors(mass);
-    // Coordinates ordered by ascending scaled stiffness s_i²k_ii, so that
-    // each row of L̃⁻¹ adds only rows of smaller scale to its own.
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&i, &j| {
-        (s[i] * s[i] * stiffness[(i, i)]).total_cmp(&(s[j] * s[j] * stiffness[(j, j)]))
-    });
-    if n > JACOBI_MAX_DOF {
-        let scaling = Scaling::Graded {
-            s: &s,
-            order: &order,
-        };
-        return super::eigen::dense(mass, stiffness, &scaling);
-    }
-    let (mass_min, mass_max) = spectrum::exact(mass)?;
-    let scale = |a: &Matrix| -> Vec<f64> {
-        let mut out = vec![0.0; n * n];
-        for (i, &p) in order.iter().enumerate() {
-            for (j, &q) in order.iter().enumerate() {
-                out[i * n + j] = s[p] * a[(p, q)] * s[q];
-            }
-        }
-        out
-    };
-    let (m, k) = (scale(mass), scale(stiffness));
-    let mut l = vec![0.0; n * n];
-    if !cholesky(&m, n, &mut l) {
-        return Err(NumericError::MassNotPositiveDefinite {
-            min_eigenvalue: mass_min,
-        }
-        .into());
-    }
-    let mut work = m.clone();
-    let mut ev = vec![0.0; n];
-    let scaled_condition = match extreme_eigenvalues(&mut work, n, &mut ev) {
-        Ok((lo, hi)) => hi / lo,
-        Err(e) => return Err(eigensolver("the scaled mass matrix", e.into())),
-    };
-    let (mut x, mut c) = (vec![0.0; n * n], vec![0.0; n * n]);
-    reduce_congruence(&l, &k, n, &mut x, &mut c);
-    let mut values = vec![0.0; n];
-    let mut v = vec![0.0; n * n];
-    jacobi_eigen(&mut c, n, &mut values, &mut v, &mut x)
-        .map_err(|e| eigensolver(WHAT, e.into()))?;
-    // φ = S L̃⁻ᵀ v, column by column (back substitution with L̃ᵀ).
-    let mut vectors = faer::Mat::<f64>::zeros(n, n);
-    let mut y = vec![0.0; n];
-    for j in 0..n {
-        for i in 0..n {
-            y[i] = v[i * n + j];
-        }
-        for i in (0..n).rev() {
-            let t: f64 = (i + 1..n).map(|p| l[p * n + i] * y[p]).sum();
-            y[i] = (y[i] - t) / l[i * n + i];
-        }
-        for (i, &p) in order.iter().enumerate() {
-            vectors[(p, j)] = s[p] * y[i];
-        }
-    }
-    Ok(GeneralizedEigen {
-        values,
-        vectors,
-        mass_min_eigenvalue: mass_min,
-        mass_max_eigenvalue: mass_max,
-        scaled_mass_condition: Some(scaled_condition),
-    })
-}
-
-const WHAT: &str = "the scaled reduced stiffness matrix L̃⁻¹K̃L̃⁻ᵀ";
-
-fn eigensolver(what: &'static str, source: crate::error::EigenFailure) -> crate::Error {
-    NumericError::Eigensolver { what, source }.into()
 }

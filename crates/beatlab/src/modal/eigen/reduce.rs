@@ -72,12 +72,11 @@ pub(crate) fn diagonal(
         let (pi, pj) = (p(order, i), p(order, j));
         let upper = (stiffness[(pj, pi)] * r[j]) * r[i];
         let lower = (stiffness[(pi, pj)] * r[i]) * r[j];
+        // (x + y = y + x exactly: both triangles get the same value.)
         if i == j {
             upper
-        } else if i > j {
-            0.5 * (upper + lower)
         } else {
-            0.5 * (lower + upper)
+            0.5 * (upper + lower)
         }
     });
     let (values, mut y) = eigen_unit(c, WHAT)?;
