@@ -22,6 +22,7 @@ mod band;
 mod csr;
 mod eigh;
 mod pow2;
+pub(crate) mod profile;
 pub mod small;
 
 /// The crate's complex number (FRF values, damped eigenvalues and vectors):
