@@ -74,10 +74,11 @@
 //! before steps 2–3, so a wrong solve is refused before it costs anything.
 
 use super::compensated::{self, gamma, Pair, Pattern};
+use super::factor::Factor;
 use super::products::{MassScale, ModeProducts};
 use crate::linalg::Matrix;
 use crate::rules::{compensated_mode_budget, INVERSE_ITERATION_LIMIT, RELATIVE_ACCURACY_LIMIT};
-use faer::linalg::solvers::{Llt, Solve};
+use faer::linalg::solvers::Solve;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -115,7 +116,7 @@ pub(super) struct Certifier<'a> {
     mass: &'a Matrix,
     stiffness: &'a Matrix,
     /// M's Cholesky factor, formed on first use for large pencils.
-    mass_llt: Option<Llt<f64>>,
+    mass_llt: Option<Factor>,
     pattern: Pattern,
     refinement: Refinement,
     budget: usize,
@@ -129,7 +130,7 @@ impl<'a> Certifier<'a> {
         stiffness: &'a Matrix,
         refinement: Refinement,
     ) -> Option<Self> {
-        let mass_llt = mass.to_faer().llt(faer::Side::Lower).ok()?;
+        let mass_llt = Factor::new(mass, None)?;
         let mut c = Self::deferred(mass, stiffness, refinement);
         c.mass_llt = Some(mass_llt);
         Some(c)
@@ -158,7 +159,7 @@ impl<'a> Certifier<'a> {
     /// Forms M's factor if not yet done; whether it exists.
     fn factor_mass(&mut self) -> bool {
         if self.mass_llt.is_none() {
-            self.mass_llt = self.mass.to_faer().llt(faer::Side::Lower).ok();
+            self.mass_llt = Factor::new(self.mass, None);
         }
         self.mass_llt.is_some()
     }
@@ -206,7 +207,7 @@ impl<'a> Certifier<'a> {
                 .collect(),
             None => {
                 if let Some(llt) = &self.mass_llt {
-                    llt.L().solve_lower_triangular_in_place(re.as_mut());
+                    llt.solve_lower_in_place(re.as_mut());
                 }
                 (0..2 * count).map(|c| re.col(c).norm_l2()).collect()
             }
@@ -243,12 +244,7 @@ impl<'a> Certifier<'a> {
             return Some(Vec::new());
         }
         let (mass, stiffness) = (self.mass, self.stiffness);
-        let mut shifted = stiffness.to_faer();
-        if sigma != 0.0 {
-            shifted += faer::Scale(sigma) * mass.to_faer();
-        }
-        let pencil = shifted.llt(faer::Side::Lower).ok()?;
-        drop(shifted);
+        let pencil = Factor::new(stiffness, Some((sigma, mass)))?;
         if !self.factor_mass() {
             return None;
         }
@@ -297,7 +293,7 @@ impl<'a> Certifier<'a> {
         &mut self,
         values: &[f64],
         columns: &[Vec<f64>],
-        pencil: &Llt<f64>,
+        pencil: &Factor,
         sigma: f64,
         out: &mut [(usize, f64)],
     ) {

@@ -16,8 +16,9 @@
 //! cost O(nnz(K) + nnz(M)) per mode (sparse finite-element matrices: a few
 //! dozen terms a row, not n), the solves 4n² per mode at BLAS-3 speed.
 
+use super::factor::Factor;
+use crate::linalg::Csr;
 use crate::linalg::Matrix;
-use faer::linalg::solvers::{Llt, Solve};
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -84,8 +85,8 @@ pub(super) fn bounds(
     mass: &Matrix,
     stiffness: &Matrix,
     pattern: &Pattern,
-    mass_llt: &Llt<f64>,
-    pencil: &Llt<f64>,
+    mass_llt: &Factor,
+    pencil: &Factor,
     sigma: f64,
     pairs: &[Pair<'_>],
 ) -> Vec<f64> {
@@ -109,10 +110,18 @@ pub(super) fn bounds(
     });
     // ‖M⁻¹x‖_M = ‖L_M⁻¹x‖₂.
     let mut y = re.clone();
-    mass_llt.L().solve_lower_triangular_in_place(y.as_mut());
+    mass_llt.solve_lower_in_place(y.as_mut());
     // ‖A⁻¹x‖_M = √(xᵀA⁻¹MA⁻¹x).
     let x = pencil.solve(&re);
-    let mx = mass.to_faer() * &x;
+    // M·X by M's nonzeros when it is sparse (a dense product otherwise).
+    let mx = match Csr::from_dense(mass, n.saturating_mul(n) / 8) {
+        Some(csr) => {
+            let mut mx = Mat::zeros(n, x.ncols());
+            csr.mul_mat(x.as_ref(), mx.as_mut());
+            mx
+        }
+        None => mass.to_faer() * &x,
+    };
     let m_norm = |j: usize| {
         (0..n)
             .map(|i| x[(i, j)] * mx[(i, j)])

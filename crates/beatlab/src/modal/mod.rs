@@ -48,6 +48,7 @@ mod charpoly;
 mod checks;
 mod compensated;
 mod eigen;
+mod factor;
 mod graded;
 mod large;
 mod probes;

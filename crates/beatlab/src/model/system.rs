@@ -84,7 +84,10 @@ impl System {
 
 fn symmetrise(matrix: &'static str, mut a: Matrix) -> Result<Matrix> {
     let tol = SYMMETRY_ULPS * f64::EPSILON * a.max_abs();
-    if let Some((i, j)) = a.asymmetry(tol) {
+    // Tile by tile (a[(j, i)] is a column walk in row-major storage); the
+    // first offending entry in row order is found only if there is one.
+    if !for_each_tile_pair(&mut a, |x, y| (*x - *y).abs() <= tol) {
+        let (i, j) = a.asymmetry(tol).expect("an entry exceeded the tolerance");
         return Err(ModelError::NotSymmetric {
             matrix,
             row: i + 1,
@@ -94,19 +97,39 @@ fn symmetrise(matrix: &'static str, mut a: Matrix) -> Result<Matrix> {
         }
         .into());
     }
-    let n = a.dim();
-    for i in 0..n {
-        for j in i + 1..n {
-            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
-            a[(i, j)] = v;
-            a[(j, i)] = v;
-        }
-    }
+    for_each_tile_pair(&mut a, |x, y| {
+        let v = 0.5 * (*x + *y);
+        (*x, *y) = (v, v);
+        true
+    });
     Ok(a)
 }
 
+/// Calls `f(a_ij, a_ji)` for every i < j, in 32 × 32 tiles (so that both
+/// walks stay in cache); stops at, and returns false on, the first false.
+fn for_each_tile_pair(a: &mut Matrix, mut f: impl FnMut(&mut f64, &mut f64) -> bool) -> bool {
+    const TILE: usize = 32;
+    let n = a.dim();
+    for bi in (0..n).step_by(TILE) {
+        for bj in (bi..n).step_by(TILE) {
+            for i in bi..(bi + TILE).min(n) {
+                for j in bj.max(i + 1)..(bj + TILE).min(n) {
+                    let (x, y) = (a[(i, j)], a[(j, i)]);
+                    let (mut x2, mut y2) = (x, y);
+                    if !f(&mut x2, &mut y2) {
+                        return false;
+                    }
+                    a[(i, j)] = x2;
+                    a[(j, i)] = y2;
+                }
+            }
+        }
+    }
+    true
+}
+
 fn check_mass(m: &Matrix) -> Result<()> {
-    if m.to_faer().llt(faer::Side::Lower).is_ok() {
+    if crate::linalg::profile::band::has_cholesky_factor(m, 0.0) {
         return Ok(());
     }
     let min = smallest_eigenvalue(m)?;
@@ -120,11 +143,7 @@ fn check_stiffness(k: &Matrix) -> Result<()> {
     // The rigid-body rule with M = I.
     let tolerance = zero_eigenvalue_tolerance(k.dim(), k.norm_fro(), 1.0);
     // Fast accept: a Cholesky factor of K + τI exists for any PSD K.
-    let mut shifted = k.to_faer();
-    for i in 0..k.dim() {
-        shifted[(i, i)] += tolerance.max(f64::MIN_POSITIVE);
-    }
-    if shifted.llt(faer::Side::Lower).is_ok() {
+    if crate::linalg::profile::band::has_cholesky_factor(k, tolerance.max(f64::MIN_POSITIVE)) {
         return Ok(());
     }
     let min = smallest_eigenvalue(k)?;

@@ -59,6 +59,18 @@ impl Band {
 
     /// Row i of the band: entries j = i−b … i (the first b − i are padding
     /// when i < b).
+    /// The band of half-bandwidth `b` of the symmetric matrix whose
+    /// lower-triangle entries (i ≥ j) are `f(i, j)`.
+    pub(crate) fn from_fn(n: usize, b: usize, f: impl Fn(usize, usize) -> f64) -> Self {
+        let mut data = vec![0.0; n * (b + 1)];
+        for i in 0..n {
+            for j in i.saturating_sub(b)..=i {
+                data[i * (b + 1) + j + b - i] = f(i, j);
+            }
+        }
+        Self { n, b, data }
+    }
+
     fn row(&self, i: usize) -> &[f64] {
         &self.data[i * (self.b + 1)..(i + 1) * (self.b + 1)]
     }
@@ -163,6 +175,29 @@ impl Band {
 }
 
 /// Column j of a column-major faer matrix as a slice.
+/// Whether A + τI (A symmetric, its lower triangle read) has a Cholesky
+/// factor: in band storage when A's half-bandwidth b is at most n/16
+/// (O(n·b²)), with faer's dense factor otherwise (n³/3). The band factor
+/// is the dense one's arithmetic restricted to the band (the entries
+/// outside are exact zeros of L), so both decide alike up to rounding.
+pub(crate) fn has_cholesky_factor(a: &Matrix, tau: f64) -> bool {
+    let n = a.dim();
+    let b = super::pattern::half_bandwidth(a);
+    if b > n / 16 {
+        let mut dense = a.to_faer();
+        for i in 0..n {
+            dense[(i, i)] += tau;
+        }
+        return dense.llt(faer::Side::Lower).is_ok();
+    }
+    let mut band = Band::from_fn(
+        n,
+        b,
+        |i, j| if i == j { a[(i, i)] + tau } else { a[(i, j)] },
+    );
+    band.factor().is_ok()
+}
+
 fn column(m: MatMut<'_, f64>, j: usize) -> &mut [f64] {
     m.col_mut(j)
         .try_as_col_major_mut()
