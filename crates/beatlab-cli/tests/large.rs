@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{beatlab, fails, json, read_npy_f8};
+use common::{beatlab, fails, json, matrix_model, read_npy_f8};
 use std::f64::consts::PI;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -25,18 +25,7 @@ fn chain(dir: &Path, n: usize) -> PathBuf {
             let _ = writeln!(kk, "{} {i} -1000", i + 1);
         }
     }
-    std::fs::write(dir.join("M.mtx"), mm).unwrap();
-    std::fs::write(dir.join("K.mtx"), kk).unwrap();
-    let model = dir.join("chain.toml");
-    std::fs::write(
-        &model,
-        format!(
-            "coordinates = {{ count = {n} }}\nmass_matrix = {{ file = \"M.mtx\" }}\n\
-             stiffness_matrix = {{ file = \"K.mtx\" }}\n"
-        ),
-    )
-    .unwrap();
-    model
+    matrix_model(dir, n, &mm, &kk)
 }
 
 fn closed_form(n: usize, j: usize) -> f64 {

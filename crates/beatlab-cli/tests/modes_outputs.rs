@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{beatlab, fails, json, read_npy_f8};
+use common::{beatlab, fails, json, matrix_model, read_npy_f8};
 use serde_json::Value;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -39,17 +39,7 @@ fn chain(dir: &Path, n: usize) -> (PathBuf, Vec<f64>, Vec<f64>) {
             let _ = writeln!(kk, "{} {} -1000", i + 2, i + 1);
         }
     }
-    std::fs::write(dir.join("M.mtx"), mm).unwrap();
-    std::fs::write(dir.join("K.mtx"), kk).unwrap();
-    let model = dir.join("chain.toml");
-    std::fs::write(
-        &model,
-        format!(
-            "coordinates = {{ count = {n} }}\nmass_matrix = {{ file = \"M.mtx\" }}\n\
-             stiffness_matrix = {{ file = \"K.mtx\" }}\n"
-        ),
-    )
-    .unwrap();
+    let model = matrix_model(dir, n, &mm, &kk);
     (model, m, k)
 }
 

@@ -107,3 +107,21 @@ pub fn read_npy_f8(bytes: &[u8]) -> (Vec<usize>, Vec<f64>) {
         .collect();
     (shape, values)
 }
+
+/// Writes the Matrix Market texts `mm` and `kk` as `dir/M.mtx` and
+/// `dir/K.mtx` and a model `dir/chain.toml` of `n` coordinates that reads
+/// them; returns the model's path.
+pub fn matrix_model(dir: &std::path::Path, n: usize, mm: &str, kk: &str) -> std::path::PathBuf {
+    std::fs::write(dir.join("M.mtx"), mm).unwrap();
+    std::fs::write(dir.join("K.mtx"), kk).unwrap();
+    let model = dir.join("chain.toml");
+    std::fs::write(
+        &model,
+        format!(
+            "coordinates = {{ count = {n} }}\nmass_matrix = {{ file = \"M.mtx\" }}\n\
+             stiffness_matrix = {{ file = \"K.mtx\" }}\n"
+        ),
+    )
+    .unwrap();
+    model
+}
