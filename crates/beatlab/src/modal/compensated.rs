@@ -113,8 +113,9 @@ pub(super) fn bounds(
     mass_llt.solve_lower_in_place(y.as_mut());
     // ‖A⁻¹x‖_M = √(xᵀA⁻¹MA⁻¹x).
     let x = pencil.solve(&re);
-    // M·X by M's nonzeros when it is sparse (a dense product otherwise).
-    let mx = match Csr::from_dense(mass, n.saturating_mul(n) / 8) {
+    // M·X by M's nonzeros when it is sparse (the rule of the sparse
+    // self-checks), a dense product otherwise.
+    let mx = match Csr::from_dense(mass, crate::rules::sparse_check_terms(n)) {
         Some(csr) => {
             let mut mx = Mat::zeros(n, x.ncols());
             csr.mul_mat(x.as_ref(), mx.as_mut());

@@ -51,11 +51,7 @@ pub(crate) enum Reduction {
     Dense,
 }
 
-/// The band path is taken for half-bandwidths b ≤ n/`BAND_FRACTION`: there
-/// the band reduction's 3·n²·b flops are at most a fifth of the dense
-/// reduction's (n³/3 + 2n³ + n³) and the parallel blocked dense kernels do
-/// not catch up (measured at n = 1000 and 3000, docs/METHODS.md).
-pub(crate) const BAND_FRACTION: usize = 16;
+pub(crate) use crate::linalg::profile::band::BAND_FRACTION;
 
 /// Pencils up to this size take the dense kernels whatever their structure:
 /// their results are bit for bit those of earlier releases (the golden

@@ -39,6 +39,13 @@ pub(crate) struct Band {
 }
 
 /// Columns per parallel task of the multi-column solves.
+/// Band storage and the band reduction (`modal::eigen`, `modal::factor`,
+/// `linalg::profile::band::has_cholesky_factor`) are used for half-bandwidths b ≤ n/`BAND_FRACTION`: there
+/// the band reduction's 3·n²·b flops are at most a fifth of the dense
+/// reduction's (n³/3 + 2n³ + n³) and the parallel blocked dense kernels do
+/// not catch up (measured at n = 1000 and 3000, docs/METHODS.md).
+pub(crate) const BAND_FRACTION: usize = 16;
+
 const CHUNK: usize = 8;
 
 impl Band {
@@ -176,14 +183,15 @@ impl Band {
 
 /// Column j of a column-major faer matrix as a slice.
 /// Whether A + τI (A symmetric, its lower triangle read) has a Cholesky
-/// factor: in band storage when A's half-bandwidth b is at most n/16
+/// factor: in band storage when A's half-bandwidth b is at most
+/// n/[`BAND_FRACTION`]
 /// (O(n·b²)), with faer's dense factor otherwise (n³/3). The band factor
 /// is the dense one's arithmetic restricted to the band (the entries
 /// outside are exact zeros of L), so both decide alike up to rounding.
 pub(crate) fn has_cholesky_factor(a: &Matrix, tau: f64) -> bool {
     let n = a.dim();
     let b = super::pattern::half_bandwidth(a);
-    if b > n / 16 {
+    if b > n / BAND_FRACTION {
         let mut dense = a.to_faer();
         for i in 0..n {
             dense[(i, i)] += tau;
