@@ -42,28 +42,61 @@ pub(crate) fn write_rows(
     rows: usize,
     row: impl Fn(usize, &mut Vec<u8>, &mut zmij::Buffer) + Sync,
 ) -> io::Result<()> {
-    let blocks = rows.div_ceil(BLOCK_ROWS);
     // The block buffers are reused from batch to batch (no fresh pages).
-    let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); BATCH_BLOCKS.min(blocks)];
-    for batch in (0..blocks).step_by(BATCH_BLOCKS) {
-        let here = (blocks - batch).min(BATCH_BLOCKS);
-        bufs[..here]
+    let mut blocks = RowBlocks::default();
+    let batch = BATCH_BLOCKS * BLOCK_ROWS;
+    for start in (0..rows).step_by(batch) {
+        blocks.format(start..(start + batch).min(rows), &row);
+        blocks.write_to(w)?;
+    }
+    Ok(())
+}
+
+/// Rows formatted in parallel blocks of [`BLOCK_ROWS`], each ended by a
+/// newline, into buffers kept from one use to the next (so a long output
+/// formatted piece by piece touches no fresh memory after the first piece).
+#[derive(Debug, Default)]
+pub struct RowBlocks {
+    blocks: Vec<Vec<u8>>,
+    used: usize,
+}
+
+impl RowBlocks {
+    /// Formats `rows` (row indices), each by `row(k, out, buf)`, replacing
+    /// what was formatted before.
+    pub(crate) fn format(
+        &mut self,
+        rows: std::ops::Range<usize>,
+        row: &(impl Fn(usize, &mut Vec<u8>, &mut zmij::Buffer) + Sync),
+    ) {
+        let blocks = rows.len().div_ceil(BLOCK_ROWS);
+        if self.blocks.len() < blocks {
+            self.blocks.resize_with(blocks, Vec::new);
+        }
+        self.used = blocks;
+        self.blocks[..blocks]
             .par_iter_mut()
             .enumerate()
-            .for_each(|(i, out)| {
-                let b = batch + i;
+            .for_each(|(b, out)| {
                 out.clear();
                 let mut buf = zmij::Buffer::new();
-                for k in b * BLOCK_ROWS..((b + 1) * BLOCK_ROWS).min(rows) {
+                let first = rows.start + b * BLOCK_ROWS;
+                for k in first..(first + BLOCK_ROWS).min(rows.end) {
                     row(k, out, &mut buf);
                     out.push(b'\n');
                 }
             });
-        for block in &bufs[..here] {
-            w.write_all(block)?;
-        }
     }
-    Ok(())
+
+    /// Writes the rows formatted last, in order.
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn write_to(&self, w: &mut dyn Write) -> io::Result<()> {
+        self.blocks[..self.used]
+            .iter()
+            .try_for_each(|b| w.write_all(b))
+    }
 }
 
 /// Appends a short byte string with two overlapping fixed-size copies

@@ -5,7 +5,7 @@
 #[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
 use super::map::map_column;
-use super::{write_map_csv, write_sweep_csv, MapCsv, SweepCsv, BLOCK_ROWS};
+use super::{write_map_csv, write_sweep_csv, MapCsv, RowBlocks, SweepCsv, BLOCK_ROWS};
 use beatlab::facade::Model;
 use beatlab::facade::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
 use common::*;
@@ -181,15 +181,18 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
     );
 }
 
-/// The CSV of a streamed sweep written in chunks of `chunk` points.
+/// The CSV of a streamed sweep written in chunks of `chunk` points, each
+/// formatted into the same reused [`RowBlocks`] (as `beatlab sweep` does).
 fn streamed_csv(model: &Model, range: &ParamRange, chunk: usize) -> String {
     let study = beatlab::Study::new(model.clone());
     let plan = study.sweep_plan(range, &Default::default()).unwrap();
     let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
     let mut out = Vec::new();
     csv.write_header(&mut out).unwrap();
+    let mut blocks = RowBlocks::default();
     plan.run(chunk, |c| -> anyhow::Result<()> {
-        csv.write_chunk(&mut out, &c)?;
+        csv.format_chunk(&c, &mut blocks);
+        blocks.write_to(&mut out)?;
         Ok(())
     })
     .unwrap();

@@ -11,15 +11,16 @@
 //! N is every mode of a dense sweep or the `count` lowest of a sparse one.
 //! Units: the value SI, ω rad/s, f Hz, T_b s, ζ dimensionless; `real_poles`
 //! counts the lone real poles of non-classical damping. A streamed sweep is
-//! written chunk by chunk as it is computed ([`SweepCsv::write_chunk`], rows
-//! formatted in parallel blocks, written in order); a computed
+//! written chunk by chunk as it is computed ([`SweepCsv::format_chunk`] into
+//! reused [`RowBlocks`], rows formatted in parallel blocks, written in
+//! order); a computed
 //! [`SweepResult`] whole ([`write_sweep_csv`]); both format a row by the
 //! same function, so equal numbers give equal bytes.
 //!
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use super::{push_f64, write_rows};
+use super::{push_f64, write_rows, RowBlocks};
 use beatlab::facade::{DampedPoint, SweepChunk, SweepResult};
 use std::fmt::Write as _;
 use std::io::{self, Write};
@@ -76,23 +77,30 @@ impl SweepCsv {
         writeln!(w, "{}", self.header)
     }
 
-    /// Writes the rows of `chunk`, formatted in parallel blocks, in order.
-    pub fn write_chunk(&self, w: &mut dyn Write, c: &SweepChunk<'_>) -> io::Result<()> {
+    /// The rows of `chunk` into `blocks`, formatted in parallel blocks, in
+    /// order ([`RowBlocks::write_to`] writes them).
+    pub fn format_chunk(&self, c: &SweepChunk<'_>, blocks: &mut RowBlocks) {
+        blocks.format(
+            0..c.values.len(),
+            &|k, out: &mut Vec<u8>, buf: &mut zmij::Buffer| self.chunk_row(c, k, out, buf),
+        );
+    }
+
+    /// Appends row `k` of `c` (without its newline).
+    fn chunk_row(&self, c: &SweepChunk<'_>, k: usize, out: &mut Vec<u8>, buf: &mut zmij::Buffer) {
         let n = c.modes;
-        write_rows(w, c.values.len(), |k, out, buf| {
-            self.row(
-                out,
-                buf,
-                Row {
-                    value: c.values[k],
-                    omegas: c.omega_rad_s[k * n..(k + 1) * n].iter().copied(),
-                    frequencies: c.frequency_hz[k * n..(k + 1) * n].iter().copied(),
-                    beat_period_s: c.beat_period_s[k],
-                    degenerate: c.degenerate[k],
-                    damped: c.damped.get(k),
-                },
-            );
-        })
+        self.row(
+            out,
+            buf,
+            Row {
+                value: c.values[k],
+                omegas: c.omega_rad_s[k * n..(k + 1) * n].iter().copied(),
+                frequencies: c.frequency_hz[k * n..(k + 1) * n].iter().copied(),
+                beat_period_s: c.beat_period_s[k],
+                degenerate: c.degenerate[k],
+                damped: c.damped.get(k),
+            },
+        );
     }
 
     /// Appends one row (without its newline).

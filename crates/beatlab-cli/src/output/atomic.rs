@@ -88,11 +88,45 @@ impl AtomicFile {
         self.writer.as_mut().expect("writer present until commit")
     }
 
+    /// Flushes what is buffered and asks the kernel to start writing the
+    /// temporary's dirty pages to the disk now, without waiting (Linux
+    /// `sync_file_range(SYNC_FILE_RANGE_WRITE)`), so that the fsync of
+    /// [`commit_all`](super::commit_all) — which still runs, and is what the
+    /// atomic replace relies on — waits only for what was written since.
+    /// Called between pieces of a long output, it overlaps the disk with
+    /// the computing. A no-op for a FIFO or device, and off Linux.
+    ///
+    /// # Errors
+    /// The flush's [`std::io::Error`]; the writeback request's own failure
+    /// is ignored (the fsync at the commit reports any write error).
+    pub fn start_writeback(&mut self) -> std::io::Result<()> {
+        use std::io::Write;
+        let w = self.writer();
+        w.flush()?;
+        if self.tmp.is_some() {
+            start_writeback(self.writer().get_ref());
+        }
+        Ok(())
+    }
+
     /// The path as given.
     pub fn path(&self) -> &Path {
         &self.path
     }
 }
+
+/// `sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE)`: start the writeback
+/// of every dirty page of `file`, not waiting for it.
+#[cfg(target_os = "linux")]
+fn start_writeback(file: &std::fs::File) {
+    use std::os::fd::AsRawFd;
+    // SAFETY: sync_file_range only reads the descriptor, which `file` keeps
+    // open for the call, and takes no pointers; a failure is an error code.
+    let _ = unsafe { libc::sync_file_range(file.as_raw_fd(), 0, 0, libc::SYNC_FILE_RANGE_WRITE) };
+}
+
+#[cfg(not(target_os = "linux"))]
+fn start_writeback(_file: &std::fs::File) {}
 
 impl Drop for AtomicFile {
     fn drop(&mut self) {
