@@ -90,7 +90,8 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         let mut pipe = file.as_mut().map(|f| CsvPipe::spawn(s, f));
         let summary = plan.run(STREAM_CHUNK_POINTS, |chunk| -> anyhow::Result<()> {
             if let Some(p) = pipe.as_mut() {
-                p.send(|b| csv.format_chunk(&chunk, b))?;
+                let last = chunk.points.end == plan.points();
+                p.send(last, |b| csv.format_chunk(&chunk, b))?;
             }
             if let Some(rows) = rows.as_mut() {
                 rows.take(&chunk);
@@ -128,28 +129,34 @@ const STREAM_CHUNK_POINTS: usize = 8 * BLOCK_POINTS;
 
 /// Formatted chunks on their way to the CSV: a writer thread writes each
 /// (straight to the file, past its buffer) and starts its writeback
-/// ([`AtomicFile::start_writeback`]) while the next chunk is computed; two
-/// buffers circulate, so memory stays that of two chunks' text.
+/// ([`AtomicFile::start_writeback`]) while the next chunk is computed, and
+/// after the last one fsyncs the file ([`AtomicFile::sync_written`]) while
+/// the veering is assessed and the text made; two buffers circulate, so
+/// memory stays that of two chunks' text.
 struct CsvPipe<'s> {
-    full: std::sync::mpsc::SyncSender<RowBlocks>,
+    full: std::sync::mpsc::SyncSender<(RowBlocks, bool)>,
     empty: std::sync::mpsc::Receiver<RowBlocks>,
     writer: std::thread::ScopedJoinHandle<'s, anyhow::Result<()>>,
 }
 
 impl<'s> CsvPipe<'s> {
     fn spawn<'e>(s: &'s std::thread::Scope<'s, 'e>, file: &'s mut AtomicFile) -> Self {
-        let (full, written) = std::sync::mpsc::sync_channel::<RowBlocks>(1);
+        let (full, written) = std::sync::mpsc::sync_channel::<(RowBlocks, bool)>(1);
         let (recycle, empty) = std::sync::mpsc::channel();
         for _ in 0..2 {
             let _ = recycle.send(RowBlocks::default());
         }
         let writer = s.spawn(move || -> anyhow::Result<()> {
-            for blocks in written {
+            for (blocks, last) in written {
                 let piece = (|| -> std::io::Result<()> {
                     let w = file.writer();
                     w.flush()?;
                     blocks.write_to(w.get_mut())?;
-                    file.start_writeback()
+                    if last {
+                        file.sync_written()
+                    } else {
+                        file.start_writeback()
+                    }
                 })();
                 piece.with_context(|| format!("cannot write {}", file.path().display()))?;
                 if recycle.send(blocks).is_err() {
@@ -165,15 +172,16 @@ impl<'s> CsvPipe<'s> {
         }
     }
 
-    /// Formats a chunk by `fill` into a free buffer and hands it to the writer.
+    /// Formats a chunk by `fill` into a free buffer and hands it to the
+    /// writer; `last`: the file's last rows.
     ///
     /// # Errors
     /// When the writer has stopped (its error comes from [`CsvPipe::finish`]).
-    fn send(&mut self, fill: impl FnOnce(&mut RowBlocks)) -> anyhow::Result<()> {
+    fn send(&mut self, last: bool, fill: impl FnOnce(&mut RowBlocks)) -> anyhow::Result<()> {
         let stopped = || anyhow::anyhow!("the CSV writer stopped");
         let mut blocks = self.empty.recv().map_err(|_| stopped())?;
         fill(&mut blocks);
-        self.full.send(blocks).map_err(|_| stopped())
+        self.full.send((blocks, last)).map_err(|_| stopped())
     }
 
     /// Waits for every chunk sent to be written.

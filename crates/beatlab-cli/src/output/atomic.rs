@@ -109,6 +109,23 @@ impl AtomicFile {
         Ok(())
     }
 
+    /// Flushes and fsyncs what was written so far, when its writer knows
+    /// the file is complete but the run has more to do before its commit:
+    /// the wait for the disk then overlaps that work. The commit still
+    /// flushes and fsyncs (cheap when nothing was written since). A no-op
+    /// for a FIFO or device.
+    ///
+    /// # Errors
+    /// The flush's or the fsync's [`std::io::Error`].
+    pub fn sync_written(&mut self) -> std::io::Result<()> {
+        use std::io::Write;
+        self.writer().flush()?;
+        if self.tmp.is_some() {
+            self.writer().get_ref().sync_all()?;
+        }
+        Ok(())
+    }
+
     /// The path as given.
     pub fn path(&self) -> &Path {
         &self.path

@@ -21,7 +21,8 @@
 //! blocks ([`super::points::PointSolver::shapes`]).
 //!
 //! Memory: one chunk (values, n eigenvalues, ω, f per point), O(n) for the
-//! valley tracking, and one block of shapes of two modes per valley.
+//! valley tracking, and up to 16 MB of shapes of two modes per valley
+//! (blocks of them, at least four).
 //!
 //! # Errors
 //! As the dense [`Study::sweep`], the limit being
@@ -318,7 +319,7 @@ impl SweepPlan<'_> {
         };
         let mut found = Vec::new();
         for valley in valleys {
-            let mut cache = ShapeBlocks::new(valley.pair);
+            let mut cache = ShapeBlocks::new(valley.pair, model.dof());
             let mut shape = |q: usize, j: usize| cache.shape(q, j, range, model, solver);
             found.extend(veering::assess(
                 &valley,
@@ -333,20 +334,34 @@ impl SweepPlan<'_> {
 
 /// The unit shapes of modes `pair`, `pair + 1` at the points the MAC scans
 /// visit, computed a block of [`BLOCK_POINTS`] at a time in parallel; the
-/// last few blocks are kept.
+/// last blocks are kept, as many as fit in [`KEPT_BYTES`] (at least
+/// [`KEPT_BLOCKS`]), so that the scans of one valley — back from its
+/// minimum, then forward over the interval found — compute each block once.
 struct ShapeBlocks {
     pair: usize,
+    kept: usize,
     blocks: Vec<(usize, Vec<[Vec<f64>; 2]>)>,
+    /// The block of the last look-up (the scans move point by point).
+    last: usize,
 }
 
-/// Blocks of shapes kept per valley.
+/// Blocks of shapes kept per valley, at least.
 const KEPT_BLOCKS: usize = 4;
 
+/// Memory for the kept blocks of shapes, bytes (beyond [`KEPT_BLOCKS`]).
+const KEPT_BYTES: usize = 16 << 20;
+
 impl ShapeBlocks {
-    fn new(pair: usize) -> Self {
+    /// The cache of a valley of modes `pair`, `pair + 1` of `n` coordinates.
+    fn new(pair: usize, n: usize) -> Self {
+        // Two shapes a point: n values and the vector's header and
+        // allocation (≈ 40 bytes) each.
+        let block_bytes = BLOCK_POINTS * 2 * (8 * n + 40);
         Self {
             pair,
+            kept: (KEPT_BYTES / block_bytes).max(KEPT_BLOCKS),
             blocks: Vec::new(),
+            last: 0,
         }
     }
 
@@ -360,7 +375,11 @@ impl ShapeBlocks {
         solver: Option<&PointSolver<'_>>,
     ) -> Result<Vec<f64>> {
         let block = q / BLOCK_POINTS;
-        let k = match self.blocks.iter().position(|(b, _)| *b == block) {
+        let hit = match self.blocks.get(self.last) {
+            Some((b, _)) if *b == block => Some(self.last),
+            _ => self.blocks.iter().position(|(b, _)| *b == block),
+        };
+        let k = match hit {
             Some(k) => k,
             None => {
                 let pts = block * BLOCK_POINTS..((block + 1) * BLOCK_POINTS).min(range.count());
@@ -385,13 +404,14 @@ impl ShapeBlocks {
                         e @ crate::Error::AtPoint { .. } => e,
                         e => at_point(range, range.value(q), e),
                     })?;
-                if self.blocks.len() == KEPT_BLOCKS {
+                if self.blocks.len() == self.kept {
                     self.blocks.remove(0);
                 }
                 self.blocks.push((block, shapes));
                 self.blocks.len() - 1
             }
         };
+        self.last = k;
         Ok(self.blocks[k].1[q % BLOCK_POINTS][j - self.pair].clone())
     }
 }
