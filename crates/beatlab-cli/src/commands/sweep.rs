@@ -3,7 +3,8 @@
 //!
 //! - Dense solver (up to 5000 coordinates): the sweep is streamed
 //!   ([`Study::sweep_plan`]): chunks of points by the map engine's kernels,
-//!   each written to the CSV as it comes (an atomic file, committed when the
+//!   each written to the CSV as it comes by a writer thread ([`CsvPipe`]:
+//!   an atomic file, its writeback started per chunk, committed when the
 //!   run succeeded) with the progress bar; the text keeps every row, or with
 //!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`EDGE_ROWS`],
 //!   then the veering and crossings. `--json` also runs [`Study::sweep`]
