@@ -212,4 +212,28 @@ mod tests {
         );
         assert!(f.tmp.as_ref().unwrap().is_file());
     }
+
+    /// `start_writeback` and `sync_written` put what was buffered into the
+    /// temporary (and the commit still writes the rest and replaces the
+    /// target).
+    #[test]
+    fn writeback_and_early_sync_flush_into_the_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("a.csv");
+        std::fs::write(&target, "old").unwrap();
+        let mut f = AtomicFile::create(&target).unwrap();
+        let tmp = f.tmp.clone().unwrap();
+        f.writer().write_all(b"data").unwrap();
+        assert_eq!(std::fs::read(&tmp).unwrap(), b"");
+        f.start_writeback().unwrap();
+        assert_eq!(std::fs::read(&tmp).unwrap(), b"data");
+        f.writer().write_all(b",more").unwrap();
+        f.sync_written().unwrap();
+        assert_eq!(std::fs::read(&tmp).unwrap(), b"data,more");
+        f.writer().write_all(b",last").unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"old");
+        super::super::commit_all(vec![f]).unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"data,more,last");
+        assert!(!tmp.exists());
+    }
 }
