@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+mod csv_pipe;
 mod equations;
 pub mod frf;
 mod map;

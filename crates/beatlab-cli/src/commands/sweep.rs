@@ -16,19 +16,18 @@
 //! [`Study::sweep`]: beatlab::Study::sweep
 //! [`Study::sweep_plan`]: beatlab::Study::sweep_plan
 
+use super::csv_pipe::CsvPipe;
 use super::progress::Progress;
 use super::{load_study, parse_range};
 use crate::cli::SweepArgs;
-use crate::export::{write_sweep_csv, RowBlocks, SweepCsv};
+use crate::export::{write_sweep_csv, SweepCsv};
 use crate::format::{g, opt};
 use crate::output::{commit_all, AtomicFile};
-use anyhow::Context as _;
 use beatlab::facade::{
     Crossing, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions, SweepResult, SweepSolution,
     SweepSummary, Veering, BLOCK_POINTS, MAX_SWEEP_POINTS,
 };
 use std::fmt::Write as _;
-use std::io::Write as _;
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let study = load_study(&args.model)?;
@@ -127,76 +126,6 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
 /// paper's system, so that writing (and the disk's writeback) overlaps the
 /// computing of the next chunks, in little memory.
 const STREAM_CHUNK_POINTS: usize = 8 * BLOCK_POINTS;
-
-/// Formatted chunks on their way to the CSV: a writer thread writes each
-/// (straight to the file, past its buffer) and starts its writeback
-/// ([`AtomicFile::start_writeback`]) while the next chunk is computed, and
-/// after the last one fsyncs the file ([`AtomicFile::sync_written`]) while
-/// the veering is assessed and the text made; two buffers circulate, so
-/// memory stays that of two chunks' text.
-struct CsvPipe<'s> {
-    full: std::sync::mpsc::SyncSender<(RowBlocks, bool)>,
-    empty: std::sync::mpsc::Receiver<RowBlocks>,
-    writer: std::thread::ScopedJoinHandle<'s, anyhow::Result<()>>,
-}
-
-impl<'s> CsvPipe<'s> {
-    fn spawn<'e>(s: &'s std::thread::Scope<'s, 'e>, file: &'s mut AtomicFile) -> Self {
-        let (full, written) = std::sync::mpsc::sync_channel::<(RowBlocks, bool)>(1);
-        let (recycle, empty) = std::sync::mpsc::channel();
-        for _ in 0..2 {
-            let _ = recycle.send(RowBlocks::default());
-        }
-        let writer = s.spawn(move || -> anyhow::Result<()> {
-            for (blocks, last) in written {
-                let piece = (|| -> std::io::Result<()> {
-                    let w = file.writer();
-                    w.flush()?;
-                    blocks.write_to(w.get_mut())?;
-                    if last {
-                        file.sync_written()
-                    } else {
-                        file.start_writeback()
-                    }
-                })();
-                piece.with_context(|| format!("cannot write {}", file.path().display()))?;
-                if recycle.send(blocks).is_err() {
-                    break;
-                }
-            }
-            Ok(())
-        });
-        Self {
-            full,
-            empty,
-            writer,
-        }
-    }
-
-    /// Formats a chunk by `fill` into a free buffer and hands it to the
-    /// writer; `last`: the file's last rows.
-    ///
-    /// # Errors
-    /// When the writer has stopped (its error comes from [`CsvPipe::finish`]).
-    fn send(&mut self, last: bool, fill: impl FnOnce(&mut RowBlocks)) -> anyhow::Result<()> {
-        let stopped = || anyhow::anyhow!("the CSV writer stopped");
-        let mut blocks = self.empty.recv().map_err(|_| stopped())?;
-        fill(&mut blocks);
-        self.full.send((blocks, last)).map_err(|_| stopped())
-    }
-
-    /// Waits for every chunk sent to be written.
-    ///
-    /// # Errors
-    /// The writer's.
-    fn finish(self) -> anyhow::Result<()> {
-        drop(self.full);
-        match self.writer.join() {
-            Ok(result) => result,
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
-    }
-}
 
 /// With `--out`, sweeps of more points show only their first and last
 /// [`EDGE_ROWS`] rows in the text (the CSV has every row).
