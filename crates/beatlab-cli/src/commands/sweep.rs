@@ -3,7 +3,8 @@
 //!
 //! - Dense solver (up to 5000 coordinates): the sweep is streamed
 //!   ([`Study::sweep_plan`]): chunks of points by the map engine's kernels,
-//!   each written to the CSV as it comes (an atomic file, committed when the
+//!   each written to the CSV as it comes by a writer thread ([`CsvPipe`]:
+//!   an atomic file, its writeback started per chunk, committed when the
 //!   run succeeded) with the progress bar; the text keeps every row, or with
 //!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`EDGE_ROWS`],
 //!   then the veering and crossings. `--json` also runs [`Study::sweep`]
@@ -15,6 +16,7 @@
 //! [`Study::sweep`]: beatlab::Study::sweep
 //! [`Study::sweep_plan`]: beatlab::Study::sweep_plan
 
+use super::csv_pipe::CsvPipe;
 use super::progress::Progress;
 use super::{load_study, parse_range};
 use crate::cli::SweepArgs;
@@ -23,7 +25,7 @@ use crate::format::{g, opt};
 use crate::output::{commit_all, AtomicFile};
 use beatlab::facade::{
     Crossing, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions, SweepResult, SweepSolution,
-    SweepSummary, Veering, CHUNK_POINTS, MAX_SWEEP_POINTS,
+    SweepSummary, Veering, BLOCK_POINTS, MAX_SWEEP_POINTS,
 };
 use std::fmt::Write as _;
 
@@ -84,15 +86,24 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         TextRows::new(all)
     });
     let progress = Progress::new(plan.points() as u64, "points", args.quiet);
-    let summary = plan.run(CHUNK_POINTS, |chunk| -> anyhow::Result<()> {
-        if let Some(f) = file.as_mut() {
-            csv.write_chunk(f.writer(), &chunk)?;
+    let summary = std::thread::scope(|s| -> anyhow::Result<SweepSummary> {
+        let mut pipe = file.as_mut().map(|f| CsvPipe::spawn(s, f));
+        let summary = plan.run(STREAM_CHUNK_POINTS, |chunk| -> anyhow::Result<()> {
+            if let Some(p) = pipe.as_mut() {
+                let last = chunk.points.end == plan.points();
+                p.send(last, |b| csv.format_chunk(&chunk, b))?;
+            }
+            if let Some(rows) = rows.as_mut() {
+                rows.take(&chunk);
+            }
+            progress.advance(chunk.values.len() as u64);
+            Ok(())
+        });
+        // The writer's own error first: a failed send only says it stopped.
+        if let Some(p) = pipe {
+            p.finish()?;
         }
-        if let Some(rows) = rows.as_mut() {
-            rows.take(&chunk);
-        }
-        progress.advance(chunk.values.len() as u64);
-        Ok(())
+        summary
     })?;
     progress.finish();
     if let Some(f) = file {
@@ -110,6 +121,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// Points per chunk of the streamed sweep here: ≈ 1 MB of CSV for the
+/// paper's system, so that writing (and the disk's writeback) overlaps the
+/// computing of the next chunks, in little memory.
+const STREAM_CHUNK_POINTS: usize = 8 * BLOCK_POINTS;
 
 /// With `--out`, sweeps of more points show only their first and last
 /// [`EDGE_ROWS`] rows in the text (the CSV has every row).
