@@ -34,7 +34,8 @@ pub enum Command {
     /// polynomial A k⁴ − B k² + C (n = 2), eigenvalues k² (rad²/s²), ω (rad/s),
     /// f (Hz), periods (s), shapes, ratios r_i, T_b (s) and the self-checks.
     Modes(ModesArgs),
-    /// Free response in time: x(t), v(t), a(t), energies, FFT spectra and peaks.
+    /// Response in time (free, forced, base-excited or nonlinear): x(t),
+    /// v(t), a(t), energies, FFT spectra and peaks.
     ///
     /// Writes response.csv (t,x…,v…,a…,T,U,E), spectrum.csv (f and one
     /// amplitude column per coordinate) and summary.json to --out; --json
@@ -49,8 +50,10 @@ pub enum Command {
     /// one of the model's inputs (a unit harmonic base motion). Writes
     /// DIR/frf.csv (f_hz, then <output>_re,_im,_abs,_phase_deg per output)
     /// and DIR/summary.json (peaks with half-power bandwidth and damping
-    /// estimate, antiresonances, all refined off the grid); --json also
-    /// prints the summary. Exact at every frequency (no modal truncation).
+    /// estimate, and the minima: antiresonances where the undamped H has a
+    /// zero, else minima between peaks; all refined off the grid); --json
+    /// also prints the summary. Exact at every frequency (no modal
+    /// truncation), damped or undamped.
     Frf(FrfArgs),
 
     /// Sweep one parameter: the modal result at every value of a range.
@@ -80,8 +83,8 @@ pub enum Command {
     /// when the whole run succeeds.
     Paper(PaperArgs),
 
-    /// Draw one panel of Fig. 2 (1–10 or its name), the beat-period map or the
-    /// parameter sweeps, for any model.
+    /// Draw one panel for any model: of Fig. 2 (1–10 or its name), the
+    /// beat-period map, the parameter sweeps, or an FRF (frf: Bode, nyquist).
     Plot(PlotArgs),
 }
 
@@ -101,24 +104,14 @@ pub struct ModelArgs {
 /// The time grid of a free-response record.
 #[derive(Debug, Args, Clone)]
 pub struct RecordArgs {
-    /// Duration, s unless a unit is given (e.g. "10", "500 ms").
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "10",
-        allow_hyphen_values = true
-    )]
-    pub duration: String,
+    /// Duration, s unless a unit is given (e.g. "10", "500 ms"); default 10 s.
+    #[arg(long, value_name = "TIME", allow_hyphen_values = true)]
+    pub duration: Option<String>,
 
     /// Output time step (and the step of verlet/newmark), s unless a unit is
-    /// given (e.g. "1 ms").
-    #[arg(
-        long,
-        value_name = "TIME",
-        default_value = "0.001",
-        allow_hyphen_values = true
-    )]
-    pub dt: String,
+    /// given (e.g. "1 ms"); default 1 ms.
+    #[arg(long, value_name = "TIME", allow_hyphen_values = true)]
+    pub dt: Option<String>,
 }
 
 /// `beatlab modes`.
@@ -128,7 +121,8 @@ pub struct ModesArgs {
     pub model: ModelArgs,
 
     /// Also print the linearised equations of motion M x'' + K x = 0 row by
-    /// row, symbolically and with the numbers (the paper's Eq. 6).
+    /// row, symbolically and with the numbers (the paper's Eq. 6), with the
+    /// term C x' of a damped model and the inputs' terms on the right.
     #[arg(long)]
     pub equations: bool,
 

@@ -499,3 +499,93 @@ fn a_forced_rk45_run_stops_at_the_step_limit() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--max-steps"));
 }
+
+// ---- Issue 27 item 3: defaults that fit any model ----
+
+/// Without --x0 the start fits the model — x0 = (0.01, 0, 0) m on three
+/// masses, (0.01) m on one coordinate (the library's `default_x0`) — and
+/// the text says which start it took; its energy is ½x0ᵀKx0.
+#[test]
+fn the_default_start_fits_any_model_and_says_what_it_used() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one.toml");
+    std::fs::write(
+        &one,
+        "coordinates = [\"x\"]\n[parameters]\nm = \"2 kg\"\nk = \"800 N/m\"\n\
+         [[inertia]]\nvalue = \"m\"\nvelocity = { x = 1 }\n\
+         [[spring]]\nvalue = \"k\"\nstretch = { x = 1 }\n",
+    )
+    .unwrap();
+    let three = format!(
+        "{}/../../models/three-mass.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    // ½·(k1 + k2)·0.01² for the chain, ½·k·0.01² for the oscillator, J.
+    let cases = [
+        (
+            three.as_str(),
+            vec![0.01, 0.0, 0.0],
+            0.5 * 1500.0 * 1e-4,
+            "x1",
+        ),
+        (one.to_str().unwrap(), vec![0.01], 0.5 * 800.0 * 1e-4, "x"),
+    ];
+    for (model, x0, e0, first) in cases {
+        let out = run(
+            &dir.path().join("sim"),
+            &[model, "--duration", "1", "--json"],
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let used: Vec<f64> = v["x0_m"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(used, x0, "{model}");
+        let e = v["energy"]["initial_j"].as_f64().unwrap();
+        assert!((e - e0).abs() <= 1e-14 * e0, "{model}: E0 = {e}, want {e0}");
+        let out = run(&dir.path().join("sim"), &[model, "--duration", "1"]);
+        let text = String::from_utf8_lossy(&out.stdout);
+        let shown: Vec<String> = x0.iter().map(|x| x.to_string()).collect();
+        let want = format!(
+            "start x0 = ({}): the default, 0.01 m (or rad) on {first} and 0 elsewhere; give --x0 to choose",
+            shown.join(", ")
+        );
+        assert!(text.contains(&want), "{model}: lacks {want:?}:\n{text}");
+    }
+    // A start given is not announced as a default.
+    let out = run(
+        &dir.path().join("sim"),
+        &[&three, "--duration", "1", "--x0", "0,1 cm,0"],
+    );
+    assert!(out.status.success());
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("start x0"));
+}
+
+/// A wrong --x0 typed is still refused with the text typed; a default
+/// that does not fit is called the default, never quoted as if typed.
+#[test]
+fn a_wrong_x0_quotes_the_typed_text_and_a_refused_default_says_so() {
+    let three = format!(
+        "{}/../../models/three-mass.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    fails(
+        &[&three, "--x0", "0.01,0"],
+        "--x0 = \"0.01,0\" has 2 components, but the model has 3 coordinates",
+    );
+    fails(
+        &["--duration", "1e-4"],
+        "--dt = 0.001 (the default) is out of range: a step no longer than the duration",
+    );
+    fails(
+        &["--dt", "20"],
+        "--dt = 20 is out of range: a step no longer than the duration 10 s (the default --duration)",
+    );
+}

@@ -28,14 +28,11 @@ pub struct SimulateArgs {
     pub model: ModelArgs,
 
     /// Initial displacement, one component per coordinate, comma separated;
-    /// m (or rad) unless a unit is given, e.g. "1 cm,0".
-    #[arg(
-        long,
-        value_name = "X1,X2,...",
-        default_value = "0.01,0",
-        allow_hyphen_values = true
-    )]
-    pub x0: String,
+    /// m (or rad) unless a unit is given, e.g. "1 cm,0". Default: 0.01 m
+    /// (or rad) on the first coordinate, 0 on the others, for any number of
+    /// coordinates.
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    pub x0: Option<String>,
 
     /// Initial velocity, m/s (or rad/s) unless a unit is given; default zero.
     #[arg(
@@ -47,7 +44,8 @@ pub struct SimulateArgs {
     pub v0: Option<String>,
 
     /// Start from mode N's shape (1-based) scaled so that its largest
-    /// component equals the largest |x0| component: pure single-frequency motion.
+    /// component equals the largest |x0| component (0.01 m, or rad, without
+    /// --x0): pure single-frequency motion.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub mode: Option<usize>,
 

@@ -10,10 +10,13 @@ mod progress;
 mod simulate;
 mod sweep;
 
-use crate::cli::{Cli, Command, ModelArgs};
+use crate::cli::{Cli, Command, ModelArgs, RecordArgs};
 use anyhow::Context;
 use beatlab::error::ModelError;
-use beatlab::facade::{Model, ParamRange, Spacing};
+use beatlab::facade::{
+    parse_quantity, Dimension, Model, ParamRange, Spacing, TimeGrid, DEFAULT_DT_S,
+    DEFAULT_DURATION_S,
+};
 
 /// Runs the chosen subcommand.
 pub fn dispatch(cli: Cli) -> anyhow::Result<()> {
@@ -46,6 +49,55 @@ pub fn parse_range(
     model: &Model,
 ) -> anyhow::Result<ParamRange> {
     ParamRange::parse(text, spacing, model).with_context(|| flag.to_string())
+}
+
+/// `--duration` and `--dt` in s, each the library's default when not given
+/// ([`DEFAULT_DURATION_S`], [`DEFAULT_DT_S`]), checked as a grid for `n`
+/// coordinates. A refused default is called one (`--dt = 0.001 (the
+/// default) is out of range: …`, `… no longer than the duration 10 s (the
+/// default --duration)`), never quoted as if typed.
+pub fn record(args: &RecordArgs, n: usize) -> anyhow::Result<(f64, f64)> {
+    let read = |flag: &str, given: &Option<String>, default: f64| match given {
+        Some(text) => Ok(parse_quantity(flag, text, Some(Dimension::TIME))?.si),
+        None => Ok::<f64, anyhow::Error>(default),
+    };
+    let duration = read("--duration", &args.duration, DEFAULT_DURATION_S)?;
+    let dt = read("--dt", &args.dt, DEFAULT_DT_S)?;
+    TimeGrid::new(duration, dt, n).map_err(|e| match e {
+        beatlab::Error::Model(ModelError::OutOfRange {
+            field,
+            value,
+            allowed,
+        }) => {
+            let defaulted = match field.as_str() {
+                "duration" => args.duration.is_none(),
+                "dt" => args.dt.is_none(),
+                _ => false,
+            };
+            let value = if defaulted {
+                format!("{value} (the default)")
+            } else {
+                value
+            };
+            // "a step no longer than the duration 10 s": name a default one.
+            let allowed =
+                if field == "dt" && args.duration.is_none() && allowed.contains("duration") {
+                    format!("{allowed} (the default --duration)")
+                } else {
+                    allowed
+                };
+            flagged(
+                ModelError::OutOfRange {
+                    field,
+                    value,
+                    allowed,
+                }
+                .into(),
+            )
+        }
+        e => e,
+    })?;
+    Ok((duration, dt))
 }
 
 /// A library error about a value the user gave as flag `--F`, where `F` is

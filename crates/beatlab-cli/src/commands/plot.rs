@@ -10,8 +10,8 @@ use anyhow::{bail, Context, Result};
 use beatlab::facade::MapData;
 use beatlab::facade::SweepResult as Sweep;
 use beatlab::facade::{
-    parse_quantity, Dimension, Integrator, MapOptions, Model, ModesOptions, SimulateOptions,
-    SolverChoice, Spacing, TimeGrid,
+    default_x0, Dimension, Integrator, MapOptions, Model, ModesOptions, SimulateOptions,
+    SolverChoice, Spacing,
 };
 
 /// Output formats, chosen by the file's extension.
@@ -38,10 +38,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     let mut parameter_sweeps = Vec::new();
     match id.needs() {
         Needs::Simulation => {
-            let duration =
-                parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
-            let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
-            TimeGrid::new(duration, dt, n)?;
+            let (duration, dt) = super::record(&args.record, n)?;
             let x0 = match &args.x0 {
                 Some(text) => super::simulate::components(
                     "--x0",
@@ -49,11 +46,7 @@ pub fn run(args: &PlotArgs) -> Result<()> {
                     n,
                     &[Dimension::LENGTH, Dimension::NONE],
                 )?,
-                None => {
-                    let mut x = vec![0.0; n];
-                    x[0] = 0.01;
-                    x
-                }
+                None => default_x0(n),
             };
             // The same response as `simulate` (damped when the model is).
             let options = SimulateOptions {

@@ -8,8 +8,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    parse_quantity, Dimension, Integrator, LineKind, NyquistCheck, Progress, SimulateOptions,
-    TimeGrid,
+    default_x0, parse_quantity, Dimension, Integrator, LineKind, NyquistCheck, Progress,
+    SimulateOptions, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -46,7 +46,11 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     write_spectrum_csv(spectrum.writer(), coords, &sim.spectra)?;
     writeln!(summary.writer(), "{json}")?;
     commit_all(vec![response, spectrum, summary])?;
-    let aliasing = aliasing_note(&sim.summary.nyquist, &args.record.dt);
+    let dt_text = match &args.record.dt {
+        Some(text) => text.trim().to_string(),
+        None => format!("{} (the default)", g(sim.summary.dt_s, 6)),
+    };
+    let aliasing = aliasing_note(&sim.summary.nyquist, &dt_text);
     if let Some(note) = &aliasing {
         eprintln!("warning: {note}");
     }
@@ -58,6 +62,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             "{} on {}: {} samples, dt = {} s",
             s.method, s.model, s.samples, s.dt_s
         );
+        if args.x0.is_none() {
+            println!("{}", default_start_note(args.mode, coords, &s.x0_m));
+        }
         match &s.work {
             None => println!(
                 "energy E0 = {:.6e} J, max relative drift {:.3e}",
@@ -153,6 +160,28 @@ pub(crate) fn named(e: beatlab::Error) -> anyhow::Error {
     }
 }
 
+/// The line saying which start a run without `--x0` took (the library's
+/// [`default_x0`], or mode N scaled to its amplitude): the values used, so
+/// that a default is never mistaken for something typed.
+fn default_start_note(mode: Option<usize>, coords: &[String], x0: &[f64]) -> String {
+    let used: Vec<String> = x0.iter().map(|v| g(*v, 6)).collect();
+    let first = coords.first().map_or("x1", String::as_str);
+    let how = match mode {
+        Some(k) => format!(
+            "mode {k} scaled to the default amplitude {} m (or rad)",
+            g(DEFAULT_X0_AMPLITUDE, 6)
+        ),
+        None => format!(
+            "the default, {} m (or rad) on {first} and 0 elsewhere",
+            g(DEFAULT_X0_AMPLITUDE, 6)
+        ),
+    };
+    format!(
+        "start x0 = ({}): {how}; give --x0 to choose",
+        used.join(", ")
+    )
+}
+
 /// Where rk45 reports the fraction of the duration done.
 static PROGRESS: AtomicU64 = AtomicU64::new(0);
 
@@ -241,10 +270,11 @@ fn aliasing_note(n: &NyquistCheck, dt_text: &str) -> Option<String> {
 /// computed or written). `--duration`/`--dt` are checked here first, so that
 /// their errors come before those of `--x0`, as the flags are listed.
 fn options_from_args(args: &SimulateArgs, n: usize) -> Result<SimulateOptions> {
-    let duration = parse_quantity("--duration", &args.record.duration, Some(Dimension::TIME))?.si;
-    let dt = parse_quantity("--dt", &args.record.dt, Some(Dimension::TIME))?.si;
-    TimeGrid::new(duration, dt, n).map_err(flagged)?;
-    let x0 = components("--x0", &args.x0, n, &[Dimension::LENGTH, Dimension::NONE])?;
+    let (duration, dt) = super::record(&args.record, n)?;
+    let x0 = match &args.x0 {
+        Some(text) => components("--x0", text, n, &[Dimension::LENGTH, Dimension::NONE])?,
+        None => default_x0(n),
+    };
     let v0 = match &args.v0 {
         Some(text) => Some(components(
             "--v0",

@@ -67,8 +67,31 @@ impl Integrator {
     }
 }
 
+/// The default duration T of a record, s.
+pub const DEFAULT_DURATION_S: f64 = 10.0;
+
+/// The default sample step Δt of a record, s.
+pub const DEFAULT_DT_S: f64 = 1e-3;
+
+/// The amplitude of the default start, m (or rad): [`default_x0`].
+pub const DEFAULT_X0_AMPLITUDE: f64 = 0.01;
+
+/// The default initial displacement of a model with `n` coordinates, the
+/// one every front end uses when none is given: the first coordinate
+/// displaced by [`DEFAULT_X0_AMPLITUDE`] (0.01 m, or 0.01 rad for an
+/// angle), the others at zero — (0.01, 0) for the paper's model, (0.01) for
+/// one coordinate. Empty for `n` = 0.
+pub fn default_x0(n: usize) -> Vec<f64> {
+    let mut x0 = vec![0.0; n];
+    if let Some(first) = x0.first_mut() {
+        *first = DEFAULT_X0_AMPLITUDE;
+    }
+    x0
+}
+
 /// What [`Study::simulate`] runs. Every field but `x0` has a default
-/// ([`SimulateOptions::new`]).
+/// ([`SimulateOptions::new`]; a front end without an x₀ takes
+/// [`default_x0`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulateOptions {
     /// Initial displacement x₀, one per coordinate, m or rad. No default.
@@ -78,9 +101,9 @@ pub struct SimulateOptions {
     /// Start in mode k alone (1-based; x₀ along its shape with the largest
     /// |x₀ᵢ| as amplitude, v₀ = 0: [`pure_mode_start`]); default `None`.
     pub mode: Option<usize>,
-    /// Duration T, s; default 10.
+    /// Duration T, s; default [`DEFAULT_DURATION_S`] (10).
     pub duration_s: f64,
-    /// Sample step Δt, s; default 1e-3.
+    /// Sample step Δt, s; default [`DEFAULT_DT_S`] (1e-3).
     pub dt_s: f64,
     /// The method; default `None`: [`SimulateOptions::chosen_method`].
     pub method: Option<Integrator>,
@@ -111,8 +134,8 @@ impl SimulateOptions {
             x0,
             v0: None,
             mode: None,
-            duration_s: 10.0,
-            dt_s: 1e-3,
+            duration_s: DEFAULT_DURATION_S,
+            dt_s: DEFAULT_DT_S,
             method: None,
             rtol: None,
             atol: None,

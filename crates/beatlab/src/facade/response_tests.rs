@@ -178,3 +178,17 @@ fn the_rules_refuse_loads_on_the_nonlinear_equations_and_exact_with_loads() {
         }
     }
 }
+
+#[test]
+fn the_default_start_fits_every_model_size() {
+    assert_eq!(default_x0(0), Vec::<f64>::new());
+    assert_eq!(default_x0(1), vec![DEFAULT_X0_AMPLITUDE]);
+    assert_eq!(default_x0(3), vec![0.01, 0.0, 0.0]);
+    // The default of the paper's size is the start of the closed form above.
+    let s = study(PAIR);
+    let options = SimulateOptions {
+        duration_s: 2.0,
+        ..SimulateOptions::new(default_x0(2))
+    };
+    assert!(max_error(&s.simulate(&options).unwrap()) < 1e-15);
+}
