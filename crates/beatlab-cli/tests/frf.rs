@@ -322,3 +322,132 @@ fn frf_at_extreme_frequencies_takes_its_high_frequency_limit() {
         &["--freq", "Ω = 2πf"],
     );
 }
+
+// ---- Issue 27 item 5: antiresonance or minimum between peaks ----
+
+/// The minima of |H| by the undamped zeros. For two coordinates Cramer's
+/// rule gives H₁₁ = (k₂₂ − ω²m₂₂)/det and H₂₁ = −(k₁₂ − ω²m₁₂)/det: the
+/// undamped zeros ω² = k₂₂/m₂₂ and k₁₂/m₁₂. The paper's damped model
+/// (M = [[14, 6], [6, 6]] kg, K = [[5000, 1500], [1500, 4750]] N/m): x1 has
+/// its antiresonance at √(4750/6)/2π Hz between the peaks, x2 its zero at
+/// √(1500/6)/2π = 2.5165 Hz below the first peak, so the dip of x2 between
+/// the peaks (≈ 3.79 Hz) is only a minimum between peaks. The quarter car's
+/// road-to-body numerator is the constant kt·ks (no zero: a minimum), its
+/// road-to-wheel one kt(ks − ω²ms) (the zero √(ks/ms) = 8 rad/s).
+#[test]
+fn a_minimum_is_an_antiresonance_only_at_an_undamped_zero() {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f");
+    let run = |args: &[&str]| {
+        let mut all = vec!["frf"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--out", out.to_str().unwrap(), "--json"]);
+        json(&all)
+    };
+    let kinds = |v: &serde_json::Value| -> Vec<(String, String, Option<f64>)> {
+        v["antiresonances"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| {
+                (
+                    a["output"].as_str().unwrap().to_string(),
+                    a["kind"].as_str().unwrap().to_string(),
+                    a["undamped_zero_hz"].as_f64(),
+                )
+            })
+            .collect()
+    };
+    let close = |got: Option<f64>, want: f64| {
+        let got = got.expect("an undamped zero");
+        assert!((got - want).abs() <= 1e-9 * want, "{got} vs {want}");
+    };
+    let v = run(&[
+        &model("paper-damped"),
+        "--input",
+        "x1",
+        "--output",
+        "x1",
+        "x2",
+        "--freq",
+        "0.1:20:2000",
+    ]);
+    let k = kinds(&v);
+    assert_eq!(k.len(), 3, "{k:?}");
+    assert_eq!((k[0].0.as_str(), k[0].1.as_str()), ("x1", "antiresonance"));
+    close(k[0].2, (4750.0f64 / 6.0).sqrt() / two_pi);
+    assert_eq!((k[1].0.as_str(), k[1].1.as_str()), ("x2", "antiresonance"));
+    close(k[1].2, (1500.0f64 / 6.0).sqrt() / two_pi);
+    assert_eq!(
+        (k[2].0.as_str(), k[2].1.as_str(), k[2].2),
+        ("x2", "minimum-between-peaks", None)
+    );
+    let f = v["antiresonances"][2]["frequency_hz"].as_f64().unwrap();
+    assert!(f > 2.97 && f < 5.71, "{f}: between the peaks");
+    let v = run(&[
+        &model("quarter-car"),
+        "--input",
+        "road",
+        "--output",
+        "body",
+        "wheel",
+        "--freq",
+        "0.1:30:3000",
+        "--log",
+    ]);
+    let k = kinds(&v);
+    assert_eq!(k.len(), 2, "{k:?}");
+    assert_eq!(
+        (k[0].0.as_str(), k[0].1.as_str(), k[0].2),
+        ("body", "minimum-between-peaks", None)
+    );
+    assert_eq!(
+        (k[1].0.as_str(), k[1].1.as_str()),
+        ("wheel", "antiresonance")
+    );
+    close(k[1].2, 8.0 / two_pi);
+    // The text says which is which, and an undamped model's path in words.
+    let o = beatlab()
+        .args([
+            "frf",
+            &model("paper-damped"),
+            "--input",
+            "x1",
+            "--output",
+            "x2",
+            "--freq",
+            "0.1:20:2000",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("minimum           x2: 3.7"), "{text}");
+    assert!(
+        text.contains("(between peaks, not an antiresonance: the undamped H has no zero there)"),
+        "{text}"
+    );
+    assert!(text.contains("antiresonance     x2: 2.5"), "{text}");
+    let o = beatlab()
+        .args([
+            "frf",
+            &model("three-mass"),
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "--freq",
+            "0.1:20:200",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("(undamped model: modal superposition, no damping, m/N)"),
+        "{text}"
+    );
+}

@@ -129,3 +129,68 @@ fn help_explains_options_with_units() {
     let out = common::beatlab().arg("--help").output().unwrap();
     assert!(out.status.success());
 }
+
+/// `beatlab modes <args>`'s stdout (it must succeed).
+fn text(args: &[&str]) -> String {
+    let out = common::beatlab().arg("modes").args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Issue 27 item 5: the amplitude ratios' note fits the model's size (the
+/// paper's r_i is the entry j = 2, the last one only for n = 2).
+#[test]
+fn the_amplitude_ratio_note_fits_any_number_of_coordinates() {
+    let three = text(&[&common::model("three-mass")]);
+    assert!(
+        three.contains("amplitude ratios φ_j/φ_1, j = 1 … 3 (the paper's r_i"),
+        "{three}"
+    );
+    assert!(!three.contains("for n = 2"), "{three}");
+    let paper = text(&[]);
+    assert!(paper.contains("is the last entry for n = 2)"), "{paper}");
+}
+
+/// Issue 27 item 5: `--equations` writes the damping term and the inputs'
+/// terms with their entries. The quarter car: M = diag(250, 35) kg,
+/// C = cs·[[1, −1], [−1, 1]] with cs = 1000 N·s/m, K = [[16000, −16000],
+/// [−16000, 176000]] N/m, and the road pushes the wheel through the tyre:
+/// −K_u u = 160000·road on the wheel's row.
+#[test]
+fn equations_of_a_damped_model_with_an_input_have_every_term() {
+    let s = text(&[&common::model("quarter-car"), "--equations"]);
+    assert!(
+        s.contains(
+            "linearised equations of motion M x'' + C x' + K x = −(M_u u'' + C_u u' + K_u u)"
+        ),
+        "{s}"
+    );
+    assert!(
+        s.contains("a11·body'' + a12·wheel'' + d11·body' + d12·wheel' + c11·body + c12·wheel = 0"),
+        "{s}"
+    );
+    assert!(
+        s.contains("  250·body'' + 1000·body' − 1000·wheel' + 16000·body − 16000·wheel = 0"),
+        "{s}"
+    );
+    assert!(
+        s.contains(
+            "  35·wheel'' − 1000·body' + 1000·wheel' − 16000·body + 176000·wheel = 160000·road"
+        ),
+        "{s}"
+    );
+    // The undamped paper keeps Eq. 6 as it was.
+    let paper = text(&["--equations"]);
+    assert!(
+        paper.contains("linearised equations of motion M x'' + K x = 0 (Eq. 6;"),
+        "{paper}"
+    );
+    assert!(
+        !paper.contains("x1' ") && !paper.contains("C x'"),
+        "{paper}"
+    );
+}

@@ -493,3 +493,73 @@ fn a_frequency_whose_omega_overflows_is_refused() {
     assert!(e.to_string().contains("freq"), "{e}");
     assert!(beatlab::frf::frequency_grid(1.0, 2.8e307, 3, Spacing::Linear).is_ok());
 }
+
+/// Issue 27: a minimum of a damped |H| is an antiresonance only where the
+/// undamped H has a zero. The absorber of `tuned_mass_absorber` with a
+/// light damper c2 between the masses: undamped, H₁₁ = (k2 − m2ω²)/det
+/// vanishes at ωa = √(k2/m2) (between the peaks: the driving point's zero
+/// interlaces them), while H₂₁ = k2/det never does, so the dip of x2
+/// between its peaks is a minimum between peaks (no undamped zero).
+#[test]
+fn damped_minima_are_classified_by_the_undamped_zeros() {
+    use beatlab::frf::MinimumKind;
+    let text = r#"
+coordinates = ["x1", "x2"]
+[parameters]
+m1 = 10
+k1 = 4000
+m2 = 0.5
+k2 = 200
+c2 = 0.5
+[[inertia]]
+value = "m1"
+velocity = { x1 = 1 }
+[[inertia]]
+value = "m2"
+velocity = { x2 = 1 }
+[[spring]]
+value = "k1"
+stretch = { x1 = 1 }
+[[spring]]
+value = "k2"
+stretch = { x1 = 1, x2 = -1 }
+[[damper]]
+value = "c2"
+rate = { x1 = 1, x2 = -1 }
+"#;
+    let r = toml(text);
+    let freqs = beatlab::frf::frequency_grid(0.5, 6.0, 2000, Spacing::Linear).unwrap();
+    let fa = (200.0f64 / 0.5).sqrt() / (2.0 * PI);
+    let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
+    let s = summary(&f, &r, "x1", &freqs);
+    assert_eq!(s.antiresonances.len(), 1, "{:?}", s.antiresonances);
+    let a = &s.antiresonances[0];
+    assert_eq!(a.kind, MinimumKind::Antiresonance);
+    assert_rel(
+        a.undamped_zero_hz.unwrap(),
+        fa,
+        1e-9,
+        "undamped zero √(k2/m2)",
+    );
+    assert_rel(a.frequency_hz, fa, 1e-2, "the damped minimum near it");
+    let g = Frf::new(
+        &r.system,
+        &r.modal,
+        &r.damping,
+        Excitation::Force(0),
+        &[1],
+        FrfKind::Receptance,
+    )
+    .unwrap();
+    let s = summary(&g, &r, "x2", &freqs);
+    let p: Vec<f64> = s.peaks.iter().map(|p| p.frequency_hz).collect();
+    assert_eq!((p.len(), s.antiresonances.len()), (2, 1), "{s:?}");
+    for a in &s.antiresonances {
+        assert_eq!(a.kind, MinimumKind::MinimumBetweenPeaks, "{a:?}");
+        assert_eq!(a.undamped_zero_hz, None);
+        assert!(
+            a.frequency_hz > p[0] && a.frequency_hz < p[1],
+            "{a:?} {p:?}"
+        );
+    }
+}

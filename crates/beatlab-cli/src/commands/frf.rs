@@ -1,4 +1,5 @@
-//! `beatlab frf`: frequency response functions of a damped, excited model.
+//! `beatlab frf`: frequency response functions of an excited model, damped
+//! or not.
 
 use super::{flagged, load_study};
 use crate::cli::{FrfArgs, FrfKindArg};
@@ -8,7 +9,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    grid, parse_quantity, Dimension, Frequencies, FrfKind, FrfOptions, FrfPath, FrfResult, Spacing,
+    grid, parse_quantity, DampingClass, Dimension, Frequencies, FrfKind, FrfOptions, FrfPath,
+    FrfResult, MinimumKind, Spacing,
 };
 use std::io::Write;
 
@@ -65,8 +67,19 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         println!("{json}");
         return Ok(());
     }
+    let how = match (summary.damping, summary.path) {
+        (DampingClass::None, _) => "undamped model: modal superposition, no damping".to_string(),
+        (class, path) => format!(
+            "{} damping, {} path",
+            class.name(),
+            match path {
+                FrfPath::Modal => "modal",
+                FrfPath::Direct => "direct",
+            }
+        ),
+    };
     println!(
-        "{} {} of {} to {} on {}: {} frequencies {}–{} Hz ({} damping, {} path, {})",
+        "{} {} of {} to {} on {}: {} frequencies {}–{} Hz ({how}, {})",
         summary.input_kind,
         summary.kind.name(),
         names.join(", "),
@@ -75,11 +88,6 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         freqs.len(),
         g(freqs[0], 6),
         g(freqs[freqs.len() - 1], 6),
-        summary.damping.name(),
-        match summary.path {
-            FrfPath::Modal => "modal",
-            FrfPath::Direct => "direct",
-        },
         summary.unit
     );
     for p in &summary.peaks {
@@ -94,12 +102,20 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         );
     }
     for a in &summary.antiresonances {
-        println!(
-            "antiresonance {:>6}: {} Hz, |H| = {}",
-            a.output,
-            g(a.frequency_hz, 9),
-            g(a.magnitude, 6)
-        );
+        match a.kind {
+            MinimumKind::Antiresonance => println!(
+                "antiresonance {:>6}: {} Hz, |H| = {}",
+                a.output,
+                g(a.frequency_hz, 9),
+                g(a.magnitude, 6)
+            ),
+            MinimumKind::MinimumBetweenPeaks => println!(
+                "minimum       {:>6}: {} Hz, |H| = {} (between peaks, not an antiresonance: the undamped H has no zero there)",
+                a.output,
+                g(a.frequency_hz, 9),
+                g(a.magnitude, 6)
+            ),
+        }
     }
     println!("wrote {}", args.out.display());
     Ok(())

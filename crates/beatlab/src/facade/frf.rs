@@ -22,7 +22,7 @@ use crate::modal::ModalAnalysis;
 use serde::Serialize;
 
 pub use crate::frf::{
-    FrequencyGrid, FrfExtremum, FrfKind, FrfPath, FrfPeak, FrfSummary, MAX_FREQUENCIES,
+    FrequencyGrid, FrfExtremum, FrfKind, FrfPath, FrfPeak, FrfSummary, MinimumKind, MAX_FREQUENCIES,
 };
 pub use crate::study::Spacing;
 

@@ -39,6 +39,7 @@ pub use crate::damping::{DampedAnalysis, DampedMode, DampingClass};
 pub use crate::lagrange::NamedPoint;
 pub use crate::linalg::Matrix;
 pub use crate::modal::{BeatPeriod, CharacteristicPolynomial, Mode, SelfChecks};
+pub use crate::model::InputCoupling;
 pub use crate::model::{Parameter, MAX_DENSE_DOF};
 /// The writer of the shapes file (`--shapes-out`, an n × count `.npy`).
 pub use crate::sparse::SparseChecks;
@@ -146,6 +147,13 @@ pub struct DenseSolution {
     pub mass_matrix: Matrix,
     /// K (N/m, N·m/rad).
     pub stiffness_matrix: Matrix,
+    /// C (N·s/m, N·m·s/rad) of a viscously damped model, else `None`.
+    pub damping_matrix: Option<Matrix>,
+    /// η of the hysteretic damping K(1 + iη); 0 without it.
+    pub loss_factor: f64,
+    /// How the model's prescribed motions u enter, the generalised force
+    /// −(M_u ü + C_u u̇ + K_u u); `None` without inputs.
+    pub input_coupling: Option<InputCoupling>,
     /// A, B, C and roots for n = 2, else null.
     pub characteristic_polynomial: Option<CharacteristicPolynomial>,
     /// Beats of every adjacent pair of the reported modes.

@@ -8,9 +8,11 @@
 //! walking the grid outwards and bisecting; the bandwidth is f₂ − f₁ and the
 //! damping estimate ζ ≈ (f₂ − f₁)/(2f_p) (exact for a light, isolated SDOF
 //! peak). A half-power point off the grid, or behind a higher neighbour, is
-//! null. Antiresonances are minima, refined the same way (undamped: only
-//! minima that are zeros of H, below 1e-6 of their grid neighbours; a
-//! minimum between two poles that stays away from zero is not one). An undamped system
+//! null. Minima are refined the same way (undamped: only minima that are
+//! zeros of H, below 1e-6 of their grid neighbours; a minimum between two
+//! poles that stays away from zero is not one); a damped minimum is an
+//! antiresonance when the undamped H has a zero between the same two
+//! peaks, else a minimum between peaks ([`MinimumKind`], [`super::zeros`]). An undamped system
 //! has its peaks at the natural frequencies, of infinite height (null in
 //! JSON), with zero bandwidth and ζ = 0.
 
@@ -33,7 +35,21 @@ pub struct FrfPeak {
     pub damping_ratio_estimate: Option<f64>,
 }
 
-/// An antiresonance (a minimum of |H|) of one output.
+/// What a minimum of |H| is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MinimumKind {
+    /// A zero of the undamped H lies between the same two peaks: an
+    /// antiresonance (every minimum of an undamped H is one).
+    Antiresonance,
+    /// The undamped H has no zero between these peaks: |H| only dips where
+    /// the two modes' contributions cancel in part.
+    MinimumBetweenPeaks,
+}
+
+/// A minimum of |H| of one output: an antiresonance or a minimum between
+/// peaks (`antiresonances` in `summary.json` lists both, each with its
+/// `kind`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrfExtremum {
     /// The output coordinate.
@@ -42,6 +58,12 @@ pub struct FrfExtremum {
     pub frequency_hz: f64,
     /// |H| there.
     pub magnitude: f64,
+    /// `antiresonance` or `minimum-between-peaks`, by the undamped zeros
+    /// ([`super::zeros`]).
+    pub kind: MinimumKind,
+    /// The undamped antiresonance between the same peaks, Hz; null for a
+    /// minimum between peaks.
+    pub undamped_zero_hz: Option<f64>,
 }
 
 const GOLDEN_ITERATIONS: usize = 80;
@@ -184,10 +206,22 @@ pub fn antiresonances(
         if frf.undamped() && !(m <= UNDAMPED_ZERO * mags[k - 1].min(mags[k + 1])) {
             continue;
         }
+        // Undamped, the minimum is the zero itself; damped, the undamped
+        // zero between the same peaks decides.
+        let zero = if frf.undamped() {
+            Some(f)
+        } else {
+            frf.undamped_zero_near(j, f)
+        };
         out.push(FrfExtremum {
             output: name.to_string(),
             frequency_hz: f,
             magnitude: m,
+            kind: match zero {
+                Some(_) => MinimumKind::Antiresonance,
+                None => MinimumKind::MinimumBetweenPeaks,
+            },
+            undamped_zero_hz: zero,
         });
     }
     out

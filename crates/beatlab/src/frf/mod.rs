@@ -24,7 +24,9 @@
 //!   that limit, on both paths (see `response` and `zero_limit`);
 //! - peaks and antiresonances are located off the grid
 //!   ([`extrema`]): golden-section search on the exact |H| between a grid
-//!   extremum's neighbours, to rounding.
+//!   extremum's neighbours, to rounding; a minimum of a damped |H| is an
+//!   antiresonance only where the undamped H has a zero ([`zeros`]), else a
+//!   minimum between peaks.
 
 pub mod extrema;
 mod names;
@@ -32,11 +34,12 @@ mod response;
 mod scaled;
 mod summary;
 mod zero_limit;
+pub mod zeros;
 
 pub use crate::linalg::Complex64;
 /// The former name of [`Complex64`] (no longer faer's re-export).
 pub use crate::linalg::Complex64 as c64;
-pub use extrema::{FrfExtremum, FrfPeak};
+pub use extrema::{FrfExtremum, FrfPeak, MinimumKind};
 pub use names::output_indices;
 pub use response::FrfKind;
 pub use summary::{unit, FrequencyGrid, FrfNames, FrfSummary};
@@ -140,6 +143,8 @@ pub struct Frf {
     /// participation of each mode (for undamped peaks).
     natural_hz: Vec<f64>,
     participation: Vec<Vec<f64>>,
+    /// Per output, the undamped H (whose zeros are the antiresonances).
+    undamped_h: Vec<zeros::UndampedFrf>,
 }
 
 impl Frf {
@@ -192,6 +197,13 @@ impl Frf {
                 }
                 .into())
             }
+        };
+        let undamped_h = {
+            let re: Vec<f64> = f0.iter().map(|z| z.re).collect();
+            outputs
+                .iter()
+                .map(|&j| zeros::UndampedFrf::new(modal, j, &re, &f2))
+                .collect()
         };
         let zero = Matrix::zeros(n);
         let c = damping.matrix.as_ref().unwrap_or(&zero);
@@ -276,6 +288,7 @@ impl Frf {
             eta,
             natural_hz,
             participation,
+            undamped_h,
         })
     }
 
@@ -344,6 +357,13 @@ impl Frf {
             }
         }
         per
+    }
+
+    /// The undamped antiresonance of output `j` (index into the outputs)
+    /// nearest `f_hz` between the two natural frequencies it sees that
+    /// bracket `f_hz`, Hz; `None` if there is none ([`zeros`]).
+    pub(crate) fn undamped_zero_near(&self, j: usize, f_hz: f64) -> Option<f64> {
+        self.undamped_h[j].zero_near(f_hz)
     }
 
     /// Natural frequencies (Hz) at which output `j` (index into the

@@ -175,10 +175,7 @@ fn mass_normalised_and_ratios(s: &mut dyn Write, r: &ModalResult) {
             vec(&clean(&m.shape_mass_normalized), 9)
         );
     }
-    let _ = writeln!(
-        s,
-        "\namplitude ratios φ_j/φ_1 (the paper's r_i = A₂⁽ⁱ⁾/A₁⁽ⁱ⁾ is the last entry for n = 2)"
-    );
+    let _ = writeln!(s, "\n{}", ratios_heading(r.coordinates.len()));
     for m in &r.modes {
         let ratios: Vec<String> = m
             .amplitude_ratios
@@ -193,6 +190,22 @@ fn mass_normalised_and_ratios(s: &mut dyn Write, r: &ModalResult) {
             })
             .collect();
         let _ = writeln!(s, "  r{} = [{}]", m.index, ratios.join(", "));
+    }
+}
+
+/// The heading of the amplitude ratios of a model with `n` coordinates:
+/// the paper's r_i is the entry j = 2, the last one only for n = 2 (and
+/// there is none for one coordinate).
+fn ratios_heading(n: usize) -> String {
+    if n == 2 {
+        "amplitude ratios φ_j/φ_1 (the paper's r_i = A₂⁽ⁱ⁾/A₁⁽ⁱ⁾ is the last entry for n = 2)"
+            .to_string()
+    } else if n < 2 {
+        "amplitude ratios φ_j/φ_1 (one coordinate: φ_1/φ_1 = 1)".to_string()
+    } else {
+        format!(
+            "amplitude ratios φ_j/φ_1, j = 1 … {n} (the paper's r_i = A₂⁽ⁱ⁾/A₁⁽ⁱ⁾ of its two coordinates is the entry j = 2)"
+        )
     }
 }
 

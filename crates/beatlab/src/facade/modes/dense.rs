@@ -42,11 +42,20 @@ impl ModalResult {
     /// # Errors
     /// The errors of [`Damping::new`] and [`DampedAnalysis::new`].
     pub fn from_parts(model: &Model, system: System, modal: ModalAnalysis) -> Result<Self> {
-        let damped = if model.is_damped() {
-            let damping = Damping::new(model, &system, &modal)?;
-            Some(DampedAnalysis::new(&system, &modal, &damping)?)
+        // The damping (C, η and the inputs' coupling) of a damped model or
+        // one with inputs; the damped modes of a damped one.
+        let damping = if model.is_damped() || !model.inputs().is_empty() {
+            Some(Damping::new(model, &system, &modal)?)
         } else {
             None
+        };
+        let damped = match &damping {
+            Some(d) if model.is_damped() => Some(DampedAnalysis::new(&system, &modal, d)?),
+            _ => None,
+        };
+        let (damping_matrix, loss_factor, input_coupling) = match damping {
+            Some(d) => (d.matrix, d.loss_factor, d.coupling),
+            None => (None, 0.0, None),
         };
         // The assembly of `system` found this equilibrium already, with the
         // same parameters; it cannot fail now.
@@ -72,6 +81,9 @@ impl ModalResult {
                 damping: damped.as_ref().map_or(DampingClass::None, |d| d.class),
                 damped,
                 equilibrium,
+                damping_matrix,
+                loss_factor,
+                input_coupling,
                 mass_matrix: system.mass_matrix,
                 stiffness_matrix: system.stiffness_matrix,
                 characteristic_polynomial: modal.characteristic_polynomial,
