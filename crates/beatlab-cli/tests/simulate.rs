@@ -559,6 +559,26 @@ fn the_default_start_fits_any_model_and_says_what_it_used() {
         );
         assert!(text.contains(&want), "{model}: lacks {want:?}:\n{text}");
     }
+    // plot takes the same default start on one coordinate (it panicked
+    // drawing a two-mode envelope for one mode).
+    let out = Command::cargo_bin("beatlab")
+        .unwrap()
+        .args([
+            "plot",
+            "displacement",
+            one.to_str().unwrap(),
+            "--duration",
+            "1",
+            "--out",
+        ])
+        .arg(dir.path().join("d.svg"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     // A start given is not announced as a default.
     let out = run(
         &dir.path().join("sim"),
