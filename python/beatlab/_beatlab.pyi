@@ -63,14 +63,15 @@ class Model:
               above_hz: Optional[float] = None) -> "Modes":
         """Natural frequencies and mass-normalised shapes (``beatlab modes``);
         the sparse path (automatic past 5000 coordinates) needs ``count``."""
-    def simulate(self, x0: ArrayLike, v0: Optional[ArrayLike] = None,
+    def simulate(self, x0: Optional[ArrayLike] = None, v0: Optional[ArrayLike] = None,
                  duration: Optional[Quantity] = None, dt: Optional[Quantity] = None,
                  method: Optional[str] = None, nonlinear: bool = False,
                  forces: Optional[Names] = None,
                  bases: Optional[Names] = None, window: str = "hann",
                  mode: Optional[int] = None, rtol: Optional[float] = None,
                  atol: Optional[float] = None) -> "Simulation":
-        """Time response (``beatlab simulate``): x0 in m or rad, duration and
+        """Time response (``beatlab simulate``): x0 in m or rad (default 0.01
+        on the first coordinate, 0 elsewhere), duration and
         dt in s (defaults 10 s and 1 ms); method "exact" | "rk45" | "verlet" |
         "newmark"."""
     def sweep(self, name: str, values: ArrayLike, count: Optional[int] = None,

@@ -243,18 +243,19 @@ impl PyModel {
     }
 
     /// The free (or forced) response (``beatlab simulate``): ``x0`` (m or
-    /// rad, one per coordinate), ``v0`` (default 0), ``duration`` and
+    /// rad, one per coordinate; default 0.01 on the first coordinate and 0
+    /// elsewhere, the CLI's: ``default_x0``), ``v0`` (default 0), ``duration`` and
     /// ``dt`` (s, or strings with units); ``method``: "exact" (default for
     /// free linear motion), "rk45" (default with loads or ``nonlinear``),
     /// "verlet", "newmark"; ``forces``/``bases``: the CLI's ``--force`` and
     /// ``--base`` texts; ``mode``: start in pure mode k (1-based).
-    #[pyo3(signature = (x0, v0=None, duration=None, dt=None, method=None, nonlinear=false,
+    #[pyo3(signature = (x0=None, v0=None, duration=None, dt=None, method=None, nonlinear=false,
         forces=None, bases=None, window="hann", mode=None, rtol=None, atol=None))]
     #[allow(clippy::too_many_arguments)]
     fn simulate(
         &self,
         py: Python<'_>,
-        x0: &Bound<'_, PyAny>,
+        x0: Option<&Bound<'_, PyAny>>,
         v0: Option<&Bound<'_, PyAny>>,
         duration: Option<&Bound<'_, PyAny>>,
         dt: Option<&Bound<'_, PyAny>>,
@@ -273,10 +274,13 @@ impl PyModel {
             None => Ok(default),
         };
         let request = crate::results::SimulationRequest {
-            x0: vector(x0, "x0")?,
+            x0: match x0 {
+                Some(x0) => vector(x0, "x0")?,
+                None => beatlab::facade::default_x0(self.model.dof()),
+            },
             v0: v0.map(|v| vector(v, "v0")).transpose()?,
-            duration_s: time(duration, "duration", 10.0)?,
-            dt_s: time(dt, "dt", 1e-3)?,
+            duration_s: time(duration, "duration", beatlab::facade::DEFAULT_DURATION_S)?,
+            dt_s: time(dt, "dt", beatlab::facade::DEFAULT_DT_S)?,
             method: method.map(str::to_string),
             nonlinear,
             forces: forces

@@ -23,6 +23,14 @@ def test_exact_sdof_is_the_closed_form():
     np.testing.assert_allclose(s.T + s.U, s.E, rtol=1e-15)
 
 
+def test_the_default_start_is_the_clis_for_any_model_size():
+    # x0 = 0.01 on the first coordinate, 0 elsewhere (beatlab simulate's too).
+    s = SDOF.simulate(duration=2.0)
+    np.testing.assert_allclose(s.x[0], 0.01 * np.cos(20.0 * s.t), rtol=0, atol=1e-15)
+    three = beatlab.Model.from_matrices(np.eye(3), np.diag([100.0, 200.0, 300.0]))
+    assert three.simulate(duration=0.1).summary["x0_m"] == [0.01, 0.0, 0.0]
+
+
 def test_rk45_conserves_energy_and_follows_the_exact_motion():
     m = beatlab.Model.preset("paper")
     exact = m.simulate([0.01, 0.0], duration=2.0, dt=1e-3)
