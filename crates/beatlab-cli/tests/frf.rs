@@ -232,6 +232,12 @@ fn plots_of_the_frf() {
         );
         let svg = std::fs::read_to_string(&out).unwrap();
         assert!(svg.contains("quarter-car"), "the title is drawn");
+        if panel == "frf" {
+            assert!(
+                svg.contains("Phase of H (unwrapped)"),
+                "the phase is unwrapped"
+            );
+        }
     }
 }
 

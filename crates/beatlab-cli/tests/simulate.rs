@@ -274,11 +274,19 @@ fn plot_panels_of_a_damped_model_show_simulates_damped_response() {
     );
     let text = std::fs::read_to_string(&svg).unwrap();
     let label = format!(
-        "total E (dissipated {dissipated:.3e} J, {:.1} % over the record)",
+        "total E (dissipated {} J, {:.1} % over the record)",
+        beatlab_plot::format_value(dissipated),
         100.0 * fraction
     );
     assert!(text.contains(&label), "panel 6 lacks {label:?}");
-    assert!(text.contains("E + W_d − W_in (balance error"));
+    // "E + W_d − W_{in}": the subscripts are runs of their own (issue 27).
+    for run in ["E + W", "d", "− W", "in", "(balance error"] {
+        let element = text.split("<text").any(|t| {
+            t.split_once('>')
+                .is_some_and(|(_, body)| body.trim_start().starts_with(run))
+        });
+        assert!(element, "panel 6 lacks the text run {run:?}");
+    }
     assert!(
         !text.contains("drift"),
         "a damped run has no energy drift label"
@@ -293,13 +301,32 @@ fn plot_panels_of_a_damped_model_show_simulates_damped_response() {
         .success();
     let text = std::fs::read_to_string(&svg7).unwrap();
     for l in v["spectral_lines"]["natural"].as_array().unwrap() {
-        let label = format!(
-            "f_d{} = {:.3} Hz",
-            l["mode"].as_u64().unwrap(),
-            l["frequency_hz"].as_f64().unwrap()
-        );
-        assert!(text.contains(&label), "panel 7 lacks {label:?}");
+        // f_{d,i} = … Hz: "f", subscript "d,i", then the value.
+        let sub = format!("\nd,{}\n", l["mode"].as_u64().unwrap());
+        let value = format!("= {:.3} Hz", l["frequency_hz"].as_f64().unwrap());
+        assert!(text.contains(&sub), "panel 7 lacks {sub:?}");
+        assert!(text.contains(&value), "panel 7 lacks {value:?}");
     }
+}
+
+/// Panel 1 of a one-coordinate model (one mode: no beat envelope) is drawn;
+/// it used to index a second mode and panic.
+#[test]
+fn plot_displacement_of_a_one_mode_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = format!(
+        "{}/../../models/pendulum-pushed.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let svg = dir.path().join("1.svg");
+    Command::cargo_bin("beatlab")
+        .unwrap()
+        .args(["plot", "1", &model, "--out"])
+        .arg(&svg)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("\nth\n") && !text.contains("envelope"));
 }
 
 // ---- issue 24: aliasing (item 4) and the rk45 work bound (item 8) ----

@@ -33,6 +33,7 @@ use crate::encode::{placeholder, PendingRaster};
 use crate::error::{backend, PlotError};
 pub(crate) use crate::geom::Rect;
 use crate::geom::{clip_segment, dashes};
+use crate::markup;
 use crate::palette::Marker;
 
 /// The em of DejaVu Sans as a fraction of ab_glyph's pixel size (which is
@@ -92,8 +93,17 @@ impl<DB: DrawingBackend> Canvas<'_, DB> {
         FontDesc::new(FontFamily::Name(FAMILY), size, style)
     }
 
-    /// Width of `text` at device font size `size`.
+    /// Width of `text` (subscript markup, see [`crate::markup`]) at device
+    /// font size `size`.
     pub fn text_width(&self, text: &str, size: f64, bold: bool) -> Result<f64, PlotError> {
+        if markup::is_plain(text) {
+            return self.run_width(text, size, bold);
+        }
+        Ok(markup::layout(text, size, |t, sz| self.run_width(t, sz, bold))?.1)
+    }
+
+    /// Width of plain `text` (no markup) at device font size `size`.
+    fn run_width(&self, text: &str, size: f64, bold: bool) -> Result<f64, PlotError> {
         if text.is_empty() {
             return Ok(0.0);
         }
@@ -110,11 +120,59 @@ impl<DB: DrawingBackend> Canvas<'_, DB> {
         0.729 * EM * size
     }
 
-    /// Draws `text` with its baseline at `baseline` (device y; for rotated
-    /// text, which reads bottom to top, the baseline is a device x) and
-    /// anchored horizontally at `x` (for rotated text: vertically at `x`).
+    /// Draws `text` (subscript markup, see [`crate::markup`]) with its
+    /// baseline at `baseline` (device y; for rotated text, which reads
+    /// bottom to top, the baseline is a device x) and anchored horizontally
+    /// at `x` (for rotated text: vertically at `x`). Plain text is one
+    /// `<text>` element in SVG; marked-up text is one per run.
     #[allow(clippy::too_many_arguments)]
     pub fn text(
+        &self,
+        text: &str,
+        x: f64,
+        baseline: f64,
+        size: f64,
+        bold: bool,
+        color: RGBAColor,
+        h: HPos,
+        rotated: bool,
+    ) -> Result<(), PlotError> {
+        if markup::is_plain(text) {
+            return self.run(text, x, baseline, size, bold, color, h, rotated);
+        }
+        let (runs, total) = markup::layout(text, size, |t, sz| self.run_width(t, sz, bold))?;
+        let start = match h {
+            HPos::Left => 0.0,
+            HPos::Center => -0.5 * total,
+            HPos::Right => -total,
+        };
+        for r in runs {
+            // Along the text: right for horizontal text, up for rotated text
+            // (which reads bottom to top); the drop is towards the glyphs'
+            // bottom: down, or right for rotated text.
+            let along = if rotated {
+                x - (start + r.dx)
+            } else {
+                x + start + r.dx
+            };
+            let base = baseline + r.drop;
+            self.run(
+                &r.text,
+                along,
+                base,
+                r.size,
+                bold,
+                color,
+                HPos::Left,
+                rotated,
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Draws plain `text` (no markup); arguments as for [`Canvas::text`].
+    #[allow(clippy::too_many_arguments)]
+    fn run(
         &self,
         text: &str,
         x: f64,

@@ -171,6 +171,17 @@ pub(crate) fn plan<DB: DrawingBackend>(
     Ok(Placement::Inside(best))
 }
 
+/// The device rectangle of a legend at its planned place (for labels to
+/// avoid).
+pub(crate) fn rect<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    entries: &[Entry],
+    plot: &Rect,
+    placement: &Placement,
+) -> Result<Rect, PlotError> {
+    Ok(frame(c, entries, plot, placement)?.1)
+}
+
 /// The layout and device rectangle of a legend at its planned place.
 fn frame<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,

@@ -70,6 +70,16 @@
 //!   sans-serif"); map rasters are embedded as PNG `<image>`s at plot
 //!   resolution, so a 400×400 grid costs a few hundred kilobytes, not
 //!   160 000 `<rect>`s.
+//! * Every text (titles, axis and colour-bar labels, legend entries,
+//!   annotation labels) takes a small subscript markup: `T_b`, `f_{d,1}`,
+//!   `ω_2` are drawn with the subscript smaller and lower; [`escape`] makes
+//!   a name from a model file literal (`markup`).
+//! * Helpers for callers: [`unwrap_degrees`] (a continuous phase for phase
+//!   plots, jump rule in `phase`), [`Series::envelope_pair`] (±|a(t)|, never
+//!   crossing), [`round_end`] (an axis end on a round tick: 11.3 → 12),
+//!   [`format_value`] and [`format_sci`] (numbers as the tick labels write
+//!   them, `2×10⁻¹⁵`).
+//! * Vertical-line labels keep clear of the legend box and of each other.
 //! * Ten-colour palette (tab10) with marker shapes cycling per colour;
 //!   viridis for maps.
 //!
@@ -127,8 +137,10 @@ mod line_panel;
 mod map_check;
 mod map_panel;
 mod marks;
+mod markup;
 mod palette;
 mod panel;
+mod phase;
 mod raster;
 mod series;
 #[cfg(test)]
@@ -138,5 +150,8 @@ mod ticks;
 pub use contours::{contour_lines, Polyline};
 pub use error::PlotError;
 pub use figure::{log_levels, render_png, render_svg, Figure};
+pub use markup::escape;
 pub use panel::{LinePanel, MapFill, MapPanel, Panel};
+pub use phase::unwrap_degrees;
 pub use series::{Annotation, LegendPos, Scale, Series, Style};
+pub use ticks::{format_sci, format_value, round_end};

@@ -305,7 +305,11 @@ pub(crate) fn draw<DB: DrawingBackend>(
         ink: ANNOTATION,
         outline: WHITE,
     };
-    marks::draw(c, &f, &p.annotations, colors)?;
+    let legend_box = match &placement {
+        Some(pl) => vec![legend::rect(c, &entries, &plot, pl)?],
+        None => Vec::new(),
+    };
+    marks::draw(c, &f, &p.annotations, colors, &legend_box)?;
     axes::draw_axes(c, &f, &p.title, &p.x_label, &p.y_label)?;
     if let Some(placement) = placement {
         legend::draw(c, &entries, &plot, &placement)?;

@@ -63,7 +63,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
         ink: BLACK,
         outline: WHITE,
     };
-    marks::draw(c, &f, &p.points, colors)?;
+    marks::draw(c, &f, &p.points, colors, &[])?;
     axes::draw_axes(c, &f, &p.title, &p.x_label, &p.y_label)?;
     colorbar::draw(c, &f, k)
 }

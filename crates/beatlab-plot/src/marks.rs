@@ -2,10 +2,11 @@
 //! labels, and labelled point markers.
 //!
 //! Vertical-line labels sit at the top of the plot, right of their line (left
-//! of it when there is no room); a label that would overlap the previous one
-//! moves down a row, so closely spaced lines (two nearby natural
-//! frequencies) stay readable. Labels get a translucent white box so that
-//! they remain legible over data or a colour map.
+//! of it when there is no room); a label that would overlap another label,
+//! or a box to avoid (the legend), moves down a row, so closely spaced lines
+//! (two nearby natural frequencies) stay readable and no label hides the
+//! legend. Labels get a translucent white box so that they remain legible
+//! over data or a colour map.
 
 use plotters::prelude::DrawingBackend;
 use plotters::style::text_anchor::HPos;
@@ -24,49 +25,99 @@ pub(crate) struct MarkColors {
     pub outline: RGBColor,
 }
 
-/// Draws all annotations of a panel.
-pub(crate) fn draw<DB: DrawingBackend>(
-    c: &Canvas<'_, DB>,
-    f: &Frame,
-    marks: &[Annotation],
-    colors: MarkColors,
-) -> Result<(), PlotError> {
-    let fs = c.fs(0.8);
+/// A vertical-line label: text, anchor x, centre height, anchor side and
+/// its box (as drawn by [`label_box`]).
+pub(crate) struct VlineLabel {
+    pub text: String,
+    pub x: f64,
+    pub cy: f64,
+    pub anchor: HPos,
+    /// Read by the geometry tests (drawing recomputes it in [`label_box`]).
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub bounds: Rect,
+}
+
+/// The device x of every vertical line inside the plot, left to right.
+fn vlines<'m>(f: &Frame, marks: &'m [Annotation]) -> Vec<(f64, &'m Annotation)> {
     let p = &f.plot;
-    let gap = c.px(4.0);
-    let row_h = 1.35 * fs;
-    let mut rows: Vec<Vec<(f64, f64)>> = Vec::new();
-    let mut labels: Vec<(String, f64, f64, HPos)> = Vec::new();
-    let mut vlines: Vec<(f64, &Annotation)> = marks
+    let mut v: Vec<(f64, &Annotation)> = marks
         .iter()
         .filter(|a| a.y.is_none())
         .filter_map(|a| f.x.data(a.x).map(|x| (x, a)))
         .filter(|(x, _)| *x >= p.x0 - 0.5 && *x <= p.x1 + 0.5)
         .collect();
-    vlines.sort_by(|a, b| a.0.total_cmp(&b.0));
-    for (x, a) in &vlines {
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// Places the labels of the vertical lines: right of the line when it
+/// fits, else left; in the top row whose span keeps clear of the labels
+/// already there and whose box meets none of `avoid` (the legend).
+pub(crate) fn vline_labels<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    f: &Frame,
+    marks: &[Annotation],
+    avoid: &[Rect],
+) -> Result<Vec<VlineLabel>, PlotError> {
+    let fs = c.fs(0.8);
+    let p = &f.plot;
+    let gap = c.px(4.0);
+    let row_h = 1.35 * fs;
+    let mut rows: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut out = Vec::new();
+    for (x, a) in vlines(f, marks) {
+        if a.label.is_empty() {
+            continue;
+        }
+        let w = c.text_width(&a.label, fs, false)?;
+        let (x0, x1, anchor) = if x + gap + w <= p.x1 - gap {
+            (x + gap, x + gap + w, HPos::Left)
+        } else {
+            (x - gap - w, x - gap, HPos::Right)
+        };
+        let cy_of = |row: usize| p.y0 + c.px(4.0) + (row as f64 + 0.5) * row_h;
+        let ax = if matches!(anchor, HPos::Left) { x0 } else { x1 };
+        let bounds_of = |row: usize| box_rect(ax, w, cy_of(row), fs, anchor);
+        let last_row = ((p.h() - c.px(4.0)) / row_h).floor().max(1.0) as usize - 1;
+        let blocked =
+            |row: usize| row < last_row && avoid.iter().any(|r| r.intersects(&bounds_of(row)));
+        let row = stagger_avoiding(&mut rows, (x0, x1), gap, blocked);
+        out.push(VlineLabel {
+            text: a.label.clone(),
+            x: ax,
+            cy: cy_of(row),
+            anchor,
+            bounds: bounds_of(row),
+        });
+    }
+    Ok(out)
+}
+
+/// Draws all annotations of a panel; vertical-line labels keep clear of
+/// the boxes in `avoid` (the legend).
+pub(crate) fn draw<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    f: &Frame,
+    marks: &[Annotation],
+    colors: MarkColors,
+    avoid: &[Rect],
+) -> Result<(), PlotError> {
+    let fs = c.fs(0.8);
+    let p = &f.plot;
+    for (x, _) in vlines(f, marks) {
         let dash = Some((c.px(6.0), c.px(4.0)));
         c.polyline(
-            &[(*x, p.y0), (*x, p.y1)],
+            &[(x, p.y0), (x, p.y1)],
             p,
             colors.ink.mix(0.85),
             c.px(1.3),
             dash,
         )?;
-        if a.label.is_empty() {
-            continue;
-        }
-        let w = c.text_width(&a.label, fs, false)?;
-        let (x0, x1, anchor) = if *x + gap + w <= p.x1 - gap {
-            (*x + gap, *x + gap + w, HPos::Left)
-        } else {
-            (*x - gap - w, *x - gap, HPos::Right)
-        };
-        let row = stagger(&mut rows, (x0, x1), gap);
-        let cy = p.y0 + c.px(4.0) + (row as f64 + 0.5) * row_h;
-        let ax = if matches!(anchor, HPos::Left) { x0 } else { x1 };
-        labels.push((a.label.clone(), ax, cy, anchor));
     }
+    let mut labels: Vec<(String, f64, f64, HPos)> = vline_labels(c, f, marks, avoid)?
+        .into_iter()
+        .map(|l| (l.text, l.x, l.cy, l.anchor))
+        .collect();
     for a in marks {
         let Some(pl) = place_point(c, f, a)? else {
             continue;
@@ -85,12 +136,23 @@ pub(crate) fn draw<DB: DrawingBackend>(
 
 /// The first label row (0 = top) where the span `x0..x1` keeps `gap` clear
 /// of every span already there; the span is added to that row.
-fn stagger(rows: &mut Vec<Vec<(f64, f64)>>, (x0, x1): (f64, f64), gap: f64) -> usize {
+#[cfg(test)]
+fn stagger(rows: &mut Vec<Vec<(f64, f64)>>, span: (f64, f64), gap: f64) -> usize {
+    stagger_avoiding(rows, span, gap, |_| false)
+}
+
+/// As [`stagger`], also skipping the rows for which `blocked` is true.
+fn stagger_avoiding(
+    rows: &mut Vec<Vec<(f64, f64)>>,
+    (x0, x1): (f64, f64),
+    gap: f64,
+    blocked: impl Fn(usize) -> bool,
+) -> usize {
     let row = (0..)
         .find(|&r| {
             let free =
                 |spans: &Vec<(f64, f64)>| spans.iter().all(|s| x1 + gap < s.0 || x0 > s.1 + gap);
-            rows.get(r).map(free).unwrap_or(true)
+            !blocked(r) && rows.get(r).map(free).unwrap_or(true)
         })
         .unwrap_or(0);
     if rows.len() <= row {
@@ -98,6 +160,22 @@ fn stagger(rows: &mut Vec<Vec<(f64, f64)>>, (x0, x1): (f64, f64), gap: f64) -> u
     }
     rows[row].push((x0, x1));
     row
+}
+
+/// The box behind a label of width `w` anchored at `x`, centred at `cy`.
+fn box_rect(x: f64, w: f64, cy: f64, fs: f64, anchor: HPos) -> Rect {
+    let x0 = match anchor {
+        HPos::Left => x,
+        HPos::Right => x - w,
+        HPos::Center => x - 0.5 * w,
+    };
+    let m = 0.2 * fs;
+    Rect {
+        x0: x0 - m,
+        y0: cy - 0.6 * fs,
+        x1: x0 + w + m,
+        y1: cy + 0.55 * fs,
+    }
 }
 
 /// Text centred at height `cy`, anchored at `x`, on a translucent white box.
@@ -110,18 +188,7 @@ pub(crate) fn label_box<DB: DrawingBackend>(
     anchor: HPos,
 ) -> Result<(), PlotError> {
     let w = c.text_width(text, fs, false)?;
-    let x0 = match anchor {
-        HPos::Left => x,
-        HPos::Right => x - w,
-        HPos::Center => x - 0.5 * w,
-    };
-    let m = 0.2 * fs;
-    let r = Rect {
-        x0: x0 - m,
-        y0: cy - 0.6 * fs,
-        x1: x0 + w + m,
-        y1: cy + 0.55 * fs,
-    };
+    let r = box_rect(x, w, cy, fs, anchor);
     c.rect(&r, Some(RGBColor(255, 255, 255).mix(0.78)), None)?;
     c.text_mid(text, x, cy, fs, false, INK.to_rgba(), anchor)
 }
@@ -198,7 +265,103 @@ pub(crate) fn occupied<DB: DrawingBackend>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testkit::assert_disjoint;
+    use crate::axes::{layout, AxisSpec};
+    use crate::legend::{self, Entry, Placement};
+    use crate::palette::series_color;
+    use crate::series::{LegendPos, Scale, Style};
+    use crate::testkit::{assert_disjoint, with_canvas};
+
+    /// The Bode magnitude panels of `beatlab plot frf` on the presets
+    /// (760 × 420 panel, log f): the peak labels keep clear of the legend
+    /// in the upper right corner and of each other.
+    #[test]
+    fn bode_peak_labels_avoid_the_legend_on_the_presets() {
+        // (f range of the grid, outputs, peaks (output, f))
+        type Case<'a> = (f64, f64, &'a [&'a str], &'a [(&'a str, f64)]);
+        let cases: [Case; 2] = [
+            // paper-damped, --freq 0:10:2001 (first point > 0: 0.005 Hz)
+            (
+                0.005,
+                10.0,
+                &["x1", "x2"],
+                &[("x1", 2.966), ("x2", 2.977), ("x2", 5.711), ("x1", 5.714)],
+            ),
+            // a 3-DOF damped chain (three-mass with Rayleigh damping)
+            (
+                0.5,
+                10.0,
+                &["x1", "x2", "x3"],
+                &[
+                    ("x1", 2.884),
+                    ("x2", 2.892),
+                    ("x3", 2.893),
+                    ("x1", 5.97),
+                    ("x3", 6.031),
+                    ("x2", 6.579),
+                    ("x1", 6.649),
+                ],
+            ),
+        ];
+        for (lo, hi, outputs, peaks) in cases {
+            with_canvas(14.0, |c| {
+                let panel = Rect {
+                    x0: 0.0,
+                    y0: 0.0,
+                    x1: 760.0,
+                    y1: 420.0,
+                };
+                let xs = AxisSpec {
+                    label: "f (Hz)",
+                    scale: Scale::Log10,
+                    lo: lo.log10(),
+                    hi: hi.log10(),
+                };
+                let ys = AxisSpec {
+                    label: "|H| (m/N)",
+                    scale: Scale::Log10,
+                    lo: -5.0,
+                    hi: -2.0,
+                };
+                let f = layout(c, panel, true, &xs, &ys, 0.0, false).unwrap();
+                let entries: Vec<Entry> = outputs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, o)| Entry {
+                        label: o.to_string(),
+                        color: series_color(i),
+                        style: Style::Line,
+                        marker: Marker::Circle,
+                        width: 2.0,
+                    })
+                    .collect();
+                let placement = Placement::Inside(LegendPos::UpperRight);
+                let legend_box = legend::rect(c, &entries, &f.plot, &placement).unwrap();
+                let marks: Vec<Annotation> = peaks
+                    .iter()
+                    .map(|(o, hz)| Annotation::vline(*hz, format!("{o} {hz} Hz")))
+                    .collect();
+                let before = vline_labels(c, &f, &marks, &[]).unwrap();
+                let after = vline_labels(c, &f, &marks, &[legend_box]).unwrap();
+                assert!(
+                    before.iter().any(|l| l.bounds.intersects(&legend_box)),
+                    "{lo}..{hi}: the case no longer tests the legend"
+                );
+                assert_eq!(after.len(), peaks.len());
+                for l in &after {
+                    assert!(
+                        !l.bounds.intersects(&legend_box),
+                        "{}: {:?} meets the legend {legend_box:?}",
+                        l.text,
+                        l.bounds
+                    );
+                    assert!(l.bounds.x0 >= f.plot.x0 && l.bounds.x1 <= f.plot.x1);
+                    assert!(l.bounds.y1 <= f.plot.y1);
+                }
+                let boxes: Vec<Rect> = after.iter().map(|l| l.bounds).collect();
+                assert_disjoint(&boxes);
+            });
+        }
+    }
 
     #[test]
     fn close_vline_labels_move_down_a_row() {

@@ -107,6 +107,26 @@ impl Series {
         self.width = width;
         self
     }
+
+    /// An envelope as two dashed series, `+|a(t)|` (labelled) and `−|a(t)|`
+    /// (unlabelled), in palette colour `color`. Taking the magnitude means the
+    /// two lines never cross, even where a signed amplitude such as Eq. (13)'s
+    /// `2A cos(Δω t/2)` changes sign; a non-finite value stays non-finite
+    /// (a gap in both lines).
+    pub fn envelope_pair(
+        label: impl Into<String>,
+        t: &[f64],
+        a: &[f64],
+        color: usize,
+    ) -> [Series; 2] {
+        let upper: Vec<f64> = a.iter().map(|v| v.abs()).collect();
+        let lower: Vec<f64> = upper.iter().map(|v| -v).collect();
+        [(label.into(), upper), (String::new(), lower)].map(|(l, y)| {
+            Series::new(l, t.to_vec(), y)
+                .style(Style::Dashed)
+                .color(color)
+        })
+    }
 }
 
 /// A marked position in a panel.

@@ -95,6 +95,24 @@ pub(crate) fn choose(scale: Scale, lo: f64, hi: f64, fits: impl Fn(&Ticks) -> bo
     }
 }
 
+/// Most ticks a rounded axis end is aligned to (see [`round_end`]).
+const ROUND_END_TICKS: i64 = 7;
+
+/// The end of a linear axis from `lo` that covers `hi` and falls on a tick:
+/// `hi` rounded up to a multiple of the finest 1-2-2.5-5 step that puts at
+/// most seven ticks on `[lo, hi]` (`round_end(0, 11.3) = 12`, step 2). A
+/// range that is not finite and increasing is returned unchanged (`hi`).
+pub fn round_end(lo: f64, hi: f64) -> f64 {
+    let fits = |step: f64| {
+        let ticks = ((hi / step).floor() - (lo / step).ceil()) as i64 + 1;
+        ticks <= ROUND_END_TICKS
+    };
+    match linear_steps(lo, hi).into_iter().find(|&s| fits(s)) {
+        Some(step) => (hi / step - 1e-9).ceil() * step,
+        None => hi,
+    }
+}
+
 fn linear_steps(lo: f64, hi: f64) -> Vec<f64> {
     let span = hi - lo;
     if span.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) || !span.is_finite() {
@@ -265,8 +283,9 @@ fn value_labels(values: &[f64]) -> Vec<Tick> {
 }
 
 /// Compact label of a single value: up to four significant digits for
-/// 10⁻³ ≤ |v| < 10⁵, else `m×10ᵏ` (or `10ᵏ` when `m = 1`).
-pub(crate) fn format_value(v: f64) -> String {
+/// 10⁻³ ≤ |v| < 10⁵, else `m×10ᵏ` (or `10ᵏ` when `m = 1`) (as tick labels
+/// are written; for numbers in labels).
+pub fn format_value(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return if v == 0.0 {
             "0".into()
@@ -282,8 +301,9 @@ pub(crate) fn format_value(v: f64) -> String {
     format_sci(v)
 }
 
-/// `m×10ᵏ` (or `10ᵏ` when `m = 1`) with up to three significant digits.
-pub(crate) fn format_sci(v: f64) -> String {
+/// `m×10ᵏ` (or `10ᵏ` when `m = 1`) with up to three significant digits
+/// (as tick labels are written; for numbers in labels).
+pub fn format_sci(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format_value(v);
     }

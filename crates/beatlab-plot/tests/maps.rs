@@ -122,7 +122,17 @@ fn write_degenerate_map() {
     let map = (0, 0, w * 3 / 4, h);
     assert!(count_in(&rgb, w, map, [0x99, 0x99, 0x99], 0x18) > 800);
     let svg = render_svg(&fig).unwrap();
-    for text in ["degenerate diagonal", "∞", "n/a", "T_b (s)", "c₁", "c₂"] {
+    // "T_b (s)" is drawn as "T", subscript "b", " (s)".
+    for text in [
+        "degenerate diagonal",
+        "∞",
+        "n/a",
+        "T",
+        "b",
+        "(s)",
+        "c₁",
+        "c₂",
+    ] {
         assert!(has_text(&svg, text), "no text {text:?}");
     }
 }

@@ -324,3 +324,57 @@ fn write_stress_figure() {
         );
     }
 }
+
+#[test]
+fn subscripts_are_drawn_smaller_and_lower_and_escapes_literally() {
+    let panel = LinePanel::new("Beat period T_b", "f_{d,1} (Hz)", "x (m)").series(Series::new(
+        beatlab_plot::escape("k_left"),
+        vec![0.0, 1.0],
+        vec![0.0, 1.0],
+    ));
+    let svg = render_svg(&Figure::new(vec![panel.into()]).columns(1)).unwrap();
+    let texts = svg_texts(&svg);
+    let y_of = |s: &str| {
+        texts
+            .iter()
+            .find(|t| t.2 == s)
+            .unwrap_or_else(|| panic!("{s}: {texts:?}"))
+            .1
+    };
+    let size = |s: &str| font_size_of(&svg, s).unwrap_or_else(|| panic!("{s}"));
+    for (base, sub) in [("Beat period T", "b"), ("f", "d,1")] {
+        assert!(
+            size(sub) < size(base),
+            "{sub}: {} vs {}",
+            size(sub),
+            size(base)
+        );
+        assert!(
+            y_of(sub) > y_of(base),
+            "{sub}: y {} vs {}",
+            y_of(sub),
+            y_of(base)
+        );
+    }
+    assert!(!svg.contains("T_b") && !svg.contains("f_{d"));
+    assert!(has_text(&svg, "k_left"), "{texts:?}");
+}
+
+#[test]
+fn an_envelope_pair_never_crosses() {
+    // Eq. (13)'s signed envelope 2A cos(Δω t/2) changes sign at t = π/Δω.
+    let t: Vec<f64> = (0..500).map(|i| f64::from(i) * 0.01).collect();
+    let signed: Vec<f64> = t.iter().map(|t| 0.008 * (1.5 * t).cos()).collect();
+    assert!(signed.iter().any(|v| *v < 0.0) && signed.iter().any(|v| *v > 0.0));
+    let [upper, lower] = Series::envelope_pair("envelope of x2", &t, &signed, 3);
+    assert_eq!(
+        (upper.label.as_str(), lower.label.as_str()),
+        ("envelope of x2", "")
+    );
+    assert_eq!((upper.x.clone(), lower.x.clone()), (t.clone(), t));
+    for ((u, l), s) in upper.y.iter().zip(&lower.y).zip(&signed) {
+        assert!(u >= l && *u >= 0.0, "{u} < {l}");
+        assert_eq!((*u, *l), (s.abs(), -s.abs()));
+    }
+    assert_eq!((upper.style, upper.color), (Style::Dashed, Some(3)));
+}

@@ -2,7 +2,7 @@
 //! Nyquist plot (Im H against Re H), one curve per output.
 
 use beatlab::facade::{Complex, FrfSummary};
-use beatlab_plot::{Annotation, Figure, LinePanel, Series};
+use beatlab_plot::{escape, unwrap_degrees, Annotation, Figure, LinePanel, Series};
 
 /// What the FRF figures draw: output names, the grid (Hz), H per output
 /// and the run's summary.
@@ -23,32 +23,44 @@ fn finite_log(freqs: &[f64], y: impl Iterator<Item = f64>) -> (Vec<f64>, Vec<f64
         .unzip()
 }
 
+/// `s` with its first letter upper-case (a title's first word).
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
+}
+
 /// |H| (log–log) above the phase (degrees, log f), peaks marked.
 pub fn bode(c: &FrfData<'_>) -> Figure {
     let s = c.summary;
     let title = format!(
         "{} {} to {} ({}), model {}",
-        s.input_kind,
+        capitalised(s.input_kind),
         s.kind.name(),
-        s.input,
+        escape(&s.input),
         s.unit,
-        s.model
+        escape(&s.model)
     );
     let mut mag = LinePanel::new(title, "f (Hz)", format!("|H| ({})", s.unit))
         .log_x()
         .log_y();
-    let mut phase = LinePanel::new("Phase of H", "f (Hz)", "phase (°)").log_x();
+    let mut phase = LinePanel::new("Phase of H (unwrapped)", "f (Hz)", "phase ∠H (°)").log_x();
     for (i, (name, h)) in c.names.iter().zip(c.values).enumerate() {
         let (f, m) = finite_log(c.freqs, h.iter().map(|z| z.norm()));
         let (f, m): (Vec<f64>, Vec<f64>) = f.into_iter().zip(m).filter(|(_, m)| *m > 0.0).unzip();
-        mag = mag.series(Series::new(name.clone(), f, m).color(i).width(2));
+        mag = mag.series(Series::new(escape(name), f, m).color(i).width(2));
         let (f, p) = finite_log(c.freqs, h.iter().map(|z| z.im.atan2(z.re).to_degrees()));
-        phase = phase.series(Series::new(name.clone(), f, p).color(i).width(2));
+        let p = unwrap_degrees(&p);
+        phase = phase.series(Series::new(escape(name), f, p).color(i).width(2));
     }
     for p in &s.peaks {
         mag = mag.annotation(Annotation::vline(
             p.frequency_hz,
-            format!("{} {} Hz", p.output, crate::format::g(p.frequency_hz, 4)),
+            format!(
+                "{} {} Hz",
+                escape(&p.output),
+                crate::format::g(p.frequency_hz, 4)
+            ),
         ));
     }
     Figure::new(vec![mag.into(), phase.into()])
@@ -63,8 +75,8 @@ pub fn nyquist(c: &FrfData<'_>) -> Figure {
         format!(
             "Nyquist plot of the {} to {}, model {}",
             s.kind.name(),
-            s.input,
-            s.model
+            escape(&s.input),
+            escape(&s.model)
         ),
         format!("Re H ({})", s.unit),
         format!("Im H ({})", s.unit),
@@ -76,7 +88,7 @@ pub fn nyquist(c: &FrfData<'_>) -> Figure {
             .filter(|z| z.re.is_finite() && z.im.is_finite())
             .map(|z| (z.re, z.im))
             .unzip();
-        p = p.series(Series::new(name.clone(), re, im).color(i).width(2));
+        p = p.series(Series::new(escape(name), re, im).color(i).width(2));
     }
     Figure::new(vec![p.into()]).columns(1).panel_size(760, 620)
 }

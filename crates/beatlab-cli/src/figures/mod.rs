@@ -17,7 +17,7 @@ use beatlab::facade::MapData;
 use beatlab::facade::ModalResult as ModesReport;
 use beatlab::facade::Simulation;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
+use beatlab_plot::{escape, log_levels, Annotation, Figure, MapPanel, Panel};
 
 /// A panel that `beatlab plot` can draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -198,7 +198,7 @@ pub fn parameter_figure(d: &FigureData) -> Figure {
         .map(|s| modal::parameter_sweep(d, s).into())
         .collect();
     Figure::new(panels)
-        .title("Natural frequencies vs mass and radius")
+        .title("Natural frequencies vs each parameter")
         .columns(2)
         .panel_size(620, 430)
 }
@@ -207,6 +207,7 @@ pub fn parameter_figure(d: &FigureData) -> Figure {
 pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let s = &map.summary;
     let (xn, yn) = (&s.x.range.parameter(), &s.y.range.parameter());
+    let (xl, yl) = (escape(xn), escape(yn));
     let finite: Vec<f64> = map
         .values
         .iter()
@@ -216,9 +217,12 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
     let mut p = MapPanel::new(
-        format!("Beat period T_b({xn}, {yn}), model {}", d.modes.model),
-        format!("{xn} ({})", s.x.range.unit()),
-        format!("{yn} ({})", s.y.range.unit()),
+        format!(
+            "Beat period T_b({xl}, {yl}), model {}",
+            escape(&d.modes.model)
+        ),
+        format!("{xl} ({})", s.x.range.unit()),
+        format!("{yl} ({})", s.y.range.unit()),
         s.x.values.clone(),
         s.y.values.clone(),
         map.values.clone(),
@@ -239,7 +243,7 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
         p = p.point(Annotation::point(
             c.x,
             c.y,
-            format!("ω1 = ω2 ({:.0}, {:.0})", c.x, c.y),
+            format!("ω_1 = ω_2 ({:.0}, {:.0})", c.x, c.y),
         ));
     }
     p

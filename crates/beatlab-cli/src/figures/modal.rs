@@ -5,7 +5,7 @@ use super::FigureData;
 use beatlab::facade::ModalResult as ModesReport;
 use beatlab::facade::Spacing;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab_plot::{Annotation, LinePanel, Panel, Series, Style};
+use beatlab_plot::{escape, Annotation, LinePanel, Panel, Series, Style};
 
 fn omega(sw: &Sweep, i: usize) -> Vec<f64> {
     sw.points.iter().map(|p| p.modes[i].omega_rad_s).collect()
@@ -17,7 +17,7 @@ fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
             v,
             format!(
                 "model {} = {} {}",
-                sw.parameter,
+                escape(&sw.parameter),
                 crate::format::g(v, 6),
                 sw.unit
             ),
@@ -33,12 +33,12 @@ fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
 fn omega_panel(title: String, d: &FigureData, sw: &Sweep) -> LinePanel {
     let mut p = LinePanel::new(
         title,
-        format!("{} ({})", sw.parameter, sw.unit),
+        format!("{} ({})", escape(&sw.parameter), sw.unit),
         "ω (rad/s)",
     );
     for i in 0..d.modes.modes.len() {
         p = p.series(
-            Series::new(format!("ω{}", i + 1), sw.values.clone(), omega(sw, i))
+            Series::new(format!("ω_{}", i + 1), sw.values.clone(), omega(sw, i))
                 .color(i)
                 .width(2),
         );
@@ -49,14 +49,18 @@ fn omega_panel(title: String, d: &FigureData, sw: &Sweep) -> LinePanel {
 /// Panel 2: every ω_i against the swept parameter, with any veering marked.
 pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
     let mut p = omega_panel(
-        format!("(2) Natural frequencies vs {}", sw.parameter),
+        format!("(2) Natural frequencies vs {}", escape(&sw.parameter)),
         d,
         sw,
     );
     for v in &sw.veering {
         p = p.annotation(Annotation::vline(
             v.min_gap_value,
-            format!("veering at {}", crate::format::g(v.min_gap_value, 3)),
+            format!(
+                "veering at {} {}",
+                crate::format::g(v.min_gap_value, 3),
+                sw.unit
+            ),
         ));
     }
     with_nominal(p, d, sw)
@@ -66,10 +70,10 @@ pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
 pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
     let n = d.modes.coordinates.len();
     let q = &d.modes.coordinates;
-    let label = format!("r = {}/{}", q[n - 1], q[0]);
+    let label = format!("r = {}/{}", escape(&q[n - 1]), escape(&q[0]));
     let mut p = LinePanel::new(
-        format!("(3) Mode amplitude ratios vs {}", sw.parameter),
-        format!("{} ({})", sw.parameter, sw.unit),
+        format!("(3) Mode amplitude ratios vs {}", escape(&sw.parameter)),
+        format!("{} ({})", escape(&sw.parameter), sw.unit),
         label,
     );
     // Near a veering φ_1 of a mode passes through zero and its ratio through
@@ -88,12 +92,13 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
             }
         }
         let (x, r) = break_at_poles(&sw.values, &r);
-        p = p.series(Series::new(format!("r{}", i + 1), x, r).color(i).width(2));
+        p = p.series(Series::new(format!("r_{}", i + 1), x, r).color(i).width(2));
     }
-    for (y, l) in [(1.0, "+1"), (-1.0, "−1")] {
+    // One legend entry for both limits.
+    for (y, l) in [(1.0, "r = ±1 (the paper's limits)"), (-1.0, "")] {
         p = p.series(
             Series::new(
-                format!("r = {l} (the paper's limit)"),
+                l,
                 vec![sw.values[0], sw.values[sw.values.len() - 1]],
                 vec![y, y],
             )
@@ -149,7 +154,11 @@ pub fn mode_shapes(modes: &ModesReport) -> LinePanel {
 
 /// ω_i against one swept parameter (mass or length).
 pub fn parameter_sweep(d: &FigureData, sw: &Sweep) -> LinePanel {
-    let p = omega_panel(format!("Natural frequencies vs {}", sw.parameter), d, sw);
+    let p = omega_panel(
+        format!("Natural frequencies vs {}", escape(&sw.parameter)),
+        d,
+        sw,
+    );
     with_nominal(p, d, sw)
 }
 
@@ -165,15 +174,15 @@ fn coordinate_axis(q: &[String]) -> String {
         let named: Vec<String> = q
             .iter()
             .enumerate()
-            .map(|(i, c)| format!("{} = {c}", i + 1))
+            .map(|(i, c)| format!("{} = {}", i + 1, escape(c)))
             .collect();
         format!("coordinate ({})", named.join(", "))
     } else {
         format!(
             "coordinate (1 = {}, …, {} = {})",
-            q[0],
+            escape(&q[0]),
             q.len(),
-            q[q.len() - 1]
+            escape(&q[q.len() - 1])
         )
     }
 }

@@ -3,7 +3,7 @@
 
 use beatlab::facade::ModalResult as ModesReport;
 use beatlab::facade::{LineKind, Simulation};
-use beatlab_plot::{Annotation, LinePanel, Series, Style};
+use beatlab_plot::{escape, round_end, Annotation, LinePanel, Series, Style};
 
 /// Panel 7: one-sided amplitude spectrum of each coordinate up to 2·f_max
 /// (log amplitude), with vertical lines at the natural frequencies.
@@ -12,8 +12,9 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         .modes
         .iter()
         .fold(0.0f64, |m, x| m.max(x.frequency_hz));
+    // The axis ends at the tick at or above 2·f_max (12 Hz, not 11.4 Hz).
     let f_hi = if fmax > 0.0 {
-        2.0 * fmax
+        round_end(0.0, 2.0 * fmax)
     } else {
         f64::INFINITY
     };
@@ -31,24 +32,27 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         "amplitude (m)",
     )
     .log_y();
+    if f_hi.is_finite() {
+        p = p.x_range(0.0, f_hi);
+    }
     for (j, (q, s)) in modes.coordinates.iter().zip(&sim.spectra).enumerate() {
         let keep: Vec<usize> = (0..s.frequency_hz.len())
             .filter(|&k| s.frequency_hz[k] <= f_hi && s.amplitude[k] > 0.0)
             .collect();
         let f = keep.iter().map(|&k| s.frequency_hz[k]).collect();
         let a = keep.iter().map(|&k| s.amplitude[k]).collect();
-        p = p.series(Series::new(q.clone(), f, a).color(j).width(1));
+        p = p.series(Series::new(escape(q), f, a).color(j).width(1));
     }
     // The lines the peaks were matched with: f_i, or f_d,i for a damped run.
     let lines = &sim.summary.spectral_lines;
     let name = match lines.natural_kind {
-        LineKind::DampedMode => "f_d",
-        _ => "f",
+        LineKind::DampedMode => "d,",
+        _ => "",
     };
     for m in &lines.natural {
         p = p.annotation(Annotation::vline(
             m.frequency_hz,
-            format!("{name}{} = {:.3} Hz", m.mode, m.frequency_hz),
+            format!("f_{{{name}{}}} = {:.3} Hz", m.mode, m.frequency_hz),
         ));
     }
     for f in &lines.forcing_hz {
@@ -88,12 +92,12 @@ pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
             .map(|(_, pk)| pk.relative_error.max(1e-17))
             .collect();
         p = p.series(
-            Series::new(format!("{q}: plain FFT bin"), xs.clone(), plain)
+            Series::new(format!("{}: plain FFT bin", escape(q)), xs.clone(), plain)
                 .style(Style::Stems)
                 .color(j),
         );
         p = p.series(
-            Series::new(format!("{q}: refined peak"), xs, refined)
+            Series::new(format!("{}: refined peak", escape(q)), xs, refined)
                 .style(Style::Markers)
                 .color(j + n),
         );

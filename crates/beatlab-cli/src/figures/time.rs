@@ -7,7 +7,7 @@
 use beatlab::facade::DampingClass;
 use beatlab::facade::ModalResult as ModesReport;
 use beatlab::facade::{beat_envelope, Simulation};
-use beatlab_plot::{Annotation, LinePanel, Series, Style};
+use beatlab_plot::{escape, format_sci, format_value, Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;
 
@@ -30,8 +30,10 @@ fn times(sim: &Simulation, idx: &[usize]) -> Vec<f64> {
     idx.iter().map(|&k| sim.trajectory.grid.time(k)).collect()
 }
 
+/// A coordinate name from the model file, drawn literally (an `_` in it is
+/// not subscript markup).
 fn sub(q: &str) -> String {
-    q.to_string()
+    escape(q)
 }
 
 /// Panel 1: x_j(t), and for two vibrating modes the envelope
@@ -39,11 +41,15 @@ fn sub(q: &str) -> String {
 pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let t = times(sim, &idx);
-    let mut p = LinePanel::new(
-        "(1) Displacement and beat envelope",
-        "time t (s)",
-        "displacement (m)",
-    );
+    let two_vibrating = modes.modes.len() == 2 && modes.modes.iter().all(|m| !m.rigid_body);
+    // Only asked for two vibrating modes (a 1-DOF model has no second mode).
+    let rates = two_vibrating.then(|| envelope_rates(modes)).flatten();
+    // The title names the envelope only when one is drawn.
+    let title = match rates {
+        Some(_) => "(1) Displacement and beat envelope",
+        None => "(1) Displacement",
+    };
+    let mut p = LinePanel::new(title, "time t (s)", "displacement (m)");
     let n = modes.coordinates.len();
     for (j, q) in modes.coordinates.iter().enumerate() {
         p = p.series(
@@ -53,8 +59,7 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         );
     }
     let m = &sim.summary.modal;
-    let two_vibrating = modes.modes.len() == 2 && modes.modes.iter().all(|m| !m.rigid_body);
-    if let (true, Some(rates)) = (two_vibrating, envelope_rates(modes)) {
+    if let Some(rates) = rates {
         for (j, q) in modes.coordinates.iter().enumerate() {
             // Undamped: x_j = Σ Aᵢψᵢⱼ sin(ωᵢt + βᵢ), i.e. aᵢ cos + bᵢ sin with
             // aᵢ = Aᵢ sin βᵢ, bᵢ = Aᵢ cos βᵢ. Classical damping:
@@ -86,17 +91,11 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
                     })
                     .collect()
             };
-            let neg: Vec<f64> = env.iter().map(|v| -v).collect();
-            p = p.series(
-                Series::new(format!("envelope of {q}"), t.clone(), env)
-                    .style(Style::Dashed)
-                    .color(j + n),
-            );
-            p = p.series(
-                Series::new("", t.clone(), neg)
-                    .style(Style::Dashed)
-                    .color(j + n),
-            );
+            // ±|A(t)|: Eq. (13)'s signed envelope changes sign (x2 of the
+            // paper's system), and the two lines must not cross.
+            for s in Series::envelope_pair(format!("envelope of {}", sub(q)), &t, &env, j + n) {
+                p = p.series(s);
+            }
         }
     }
     if let Some(tb) = modes.beat_period_s {
@@ -151,20 +150,20 @@ pub fn orbit(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let q = &modes.coordinates;
     let y_label = if q.len() == 2 {
-        format!("{} (m)", q[1])
+        format!("{} (m)", sub(&q[1]))
     } else {
         "x_j (m)".to_string()
     };
     let mut p = LinePanel::new(
         "(5) Coupled motion trajectory",
-        format!("{} (m)", q[0]),
+        format!("{} (m)", sub(&q[0])),
         y_label,
     )
     .equal_aspect();
     for j in 1..q.len() {
         p = p.series(
             Series::new(
-                format!("{} vs {}", q[j], q[0]),
+                format!("{} vs {}", sub(&q[j]), sub(&q[0])),
                 pick(sim.trajectory.x(0), &idx),
                 pick(sim.trajectory.x(j), &idx),
             )
@@ -190,10 +189,10 @@ pub fn energy(sim: &Simulation) -> LinePanel {
         .map(|&k| e.kinetic_j[k] + e.potential_j[k])
         .collect();
     let label = match &sim.summary.work {
-        None => format!("total E (drift {:.1e})", e.max_relative_drift),
+        None => format!("total E (drift {})", format_sci(e.max_relative_drift)),
         Some(w) => format!(
-            "total E (dissipated {:.3e} J{} over the record)",
-            w.dissipated_energy_j,
+            "total E (dissipated {} J{} over the record)",
+            format_value(w.dissipated_energy_j),
             w.dissipated_fraction
                 .map_or(String::new(), |f| format!(", {:.1} %", 100.0 * f))
         ),
@@ -227,8 +226,8 @@ pub fn energy(sim: &Simulation) -> LinePanel {
         p = p.series(
             Series::new(
                 format!(
-                    "E + W_d − W_in (balance error {:.1e})",
-                    w.power_balance_relative_error
+                    "E + W_d − W_{{in}} (balance error {})",
+                    format_sci(w.power_balance_relative_error)
                 ),
                 t,
                 balance,
@@ -258,7 +257,7 @@ pub fn velocity_acceleration(modes: &ModesReport, sim: &Simulation) -> LinePanel
             .map_or(String::new(), |d| format!(" (a leads v by {d:.2}°)"));
         p = p.series(
             Series::new(
-                format!("{q}{lead}"),
+                format!("{}{lead}", sub(q)),
                 pick(sim.trajectory.v(j), &idx),
                 pick(sim.trajectory.a(j), &idx),
             )

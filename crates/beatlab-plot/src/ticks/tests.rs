@@ -347,3 +347,30 @@ fn ranges_are_padded_by_five_percent() {
         "{lo} {hi}"
     );
 }
+
+#[test]
+fn round_end_lands_on_a_tick_of_a_readable_step() {
+    // The spectrum's 2·f_max = 11.3 Hz (issue 27): step 2, end 12.
+    assert_eq!(round_end(0.0, 11.3), 12.0);
+    assert_eq!(round_end(0.0, 11.42), 12.0);
+    // Already on a tick: unchanged.
+    assert_eq!(round_end(0.0, 10.0), 10.0);
+    assert_eq!(round_end(0.0, 2.0), 2.0);
+    assert_eq!(round_end(0.0, 0.73), 0.8);
+    assert_eq!(round_end(-5.0, 37.0), 40.0);
+    // The end is a tick of a candidate set over the rounded range.
+    for hi in [0.37, 3.3, 11.3, 57.0, 613.0] {
+        let end = round_end(0.0, hi);
+        assert!(end >= hi && end < 1.5 * hi, "{hi} → {end}");
+        let ticks = &candidates(Scale::Linear, 0.0, end);
+        assert!(
+            ticks.iter().any(|t| t
+                .major
+                .last()
+                .is_some_and(|l| (l.pos - end).abs() <= 1e-9 * end)),
+            "{hi} → {end}"
+        );
+    }
+    assert!(round_end(1.0, f64::INFINITY).is_infinite());
+    assert_eq!(round_end(3.0, 3.0), 3.0);
+}
