@@ -51,7 +51,7 @@ fn vlines<'m>(f: &Frame, marks: &'m [Annotation]) -> Vec<(f64, &'m Annotation)> 
 }
 
 /// Places the labels of the vertical lines: right of the line when it
-/// fits, else left; in the top row whose span keeps clear of the labels
+/// fits and no other line crosses the label there, else left; in the top row whose span keeps clear of the labels
 /// already there and whose box meets none of `avoid` (the legend).
 pub(crate) fn vline_labels<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
@@ -65,15 +65,27 @@ pub(crate) fn vline_labels<DB: DrawingBackend>(
     let row_h = 1.35 * fs;
     let mut rows: Vec<Vec<(f64, f64)>> = Vec::new();
     let mut out = Vec::new();
-    for (x, a) in vlines(f, marks) {
+    let lines = vlines(f, marks);
+    let xs: Vec<f64> = lines.iter().map(|(x, _)| *x).collect();
+    for &(x, a) in &lines {
         if a.label.is_empty() {
             continue;
         }
         let w = c.text_width(&a.label, fs, false)?;
-        let (x0, x1, anchor) = if x + gap + w <= p.x1 - gap {
-            (x + gap, x + gap + w, HPos::Left)
-        } else {
-            (x - gap - w, x - gap, HPos::Right)
+        let right = (x + gap, x + gap + w, HPos::Left);
+        let left = (x - gap - w, x - gap, HPos::Right);
+        let fits_right = right.1 <= p.x1 - gap;
+        let fits_left = left.0 >= p.x0 + gap;
+        // A side whose span another line crosses (or passes within two gaps
+        // of) is taken only if the other side does too or does not fit.
+        let crosses = |(x0, x1, _): (f64, f64, HPos)| {
+            xs.iter()
+                .any(|&o| o > x0 - 2.0 * gap && o < x1 + 2.0 * gap && o != x)
+        };
+        let (x0, x1, anchor) = match (fits_right, fits_left) {
+            (true, true) if crosses(right) && !crosses(left) => left,
+            (true, _) => right,
+            (false, _) => left,
         };
         let cy_of = |row: usize| p.y0 + c.px(4.0) + (row as f64 + 0.5) * row_h;
         let ax = if matches!(anchor, HPos::Left) { x0 } else { x1 };
@@ -270,6 +282,46 @@ mod tests {
     use crate::palette::series_color;
     use crate::series::{LegendPos, Scale, Style};
     use crate::testkit::{assert_disjoint, with_canvas};
+
+    /// Panel 2 of the paper: the model's c3 and the veering point are
+    /// close (here closer than the first label is wide); it goes left of its line rather than across the
+    /// second line.
+    #[test]
+    fn a_label_does_not_straddle_another_line() {
+        with_canvas(14.0, |c| {
+            let panel = Rect {
+                x0: 0.0,
+                y0: 0.0,
+                x1: 760.0,
+                y1: 520.0,
+            };
+            let spec = |label, lo, hi| AxisSpec {
+                label,
+                scale: Scale::Log10,
+                lo,
+                hi,
+            };
+            let (xs, ys) = (spec("c3 (N/m)", 1.8, 6.2), spec("ω (rad/s)", 1.0, 2.5));
+            let f = layout(c, panel, true, &xs, &ys, 0.0, false).unwrap();
+            let marks = [
+                Annotation::vline(3000.0, "model c3 = 3000 N/m"),
+                Annotation::vline(10_000.0, "veering at 10⁴ N/m"),
+            ];
+            let labels = vline_labels(c, &f, &marks, &[]).unwrap();
+            let at: Vec<f64> = marks.iter().map(|m| f.x.data(m.x).unwrap()).collect();
+            for (l, own) in labels.iter().zip(&at) {
+                for x in at.iter().filter(|x| *x != own) {
+                    assert!(
+                        *x < l.bounds.x0 || *x > l.bounds.x1,
+                        "{}: {:?} straddles the line at {x}",
+                        l.text,
+                        l.bounds
+                    );
+                }
+            }
+            assert!(matches!(labels[0].anchor, HPos::Right));
+        });
+    }
 
     /// The Bode magnitude panels of `beatlab plot frf` on the presets
     /// (760 × 420 panel, log f): the peak labels keep clear of the legend

@@ -59,7 +59,7 @@ pub fn bode(c: &FrfData<'_>) -> Figure {
             format!(
                 "{} {} Hz",
                 escape(&p.output),
-                crate::format::g(p.frequency_hz, 4)
+                super::number(p.frequency_hz, 4)
             ),
         ));
     }

@@ -18,7 +18,7 @@ fn with_nominal(mut p: LinePanel, d: &FigureData, sw: &Sweep) -> LinePanel {
             format!(
                 "model {} = {} {}",
                 escape(&sw.parameter),
-                crate::format::g(v, 6),
+                super::number(v, 6),
                 sw.unit
             ),
         ));
@@ -58,7 +58,7 @@ pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
             v.min_gap_value,
             format!(
                 "veering at {} {}",
-                crate::format::g(v.min_gap_value, 3),
+                super::number(v.min_gap_value, 3),
                 sw.unit
             ),
         ));
