@@ -249,13 +249,15 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
         p = p.log_y();
     }
     if let (Some(x), Some(y)) = (d.parameter(xn), d.parameter(yn)) {
-        p = p.point(Annotation::point(x, y, format!("model ({x:.0}, {y:.0})")));
+        // 4 digits: `{:.0}` printed m2 = 1.5 kg as "2".
+        let label = format!("model ({}, {})", number(x, 4), number(y, 4));
+        p = p.point(Annotation::point(x, y, label));
     }
     for c in &s.coalescence {
         p = p.point(Annotation::point(
             c.x,
             c.y,
-            format!("ω_1 = ω_2 ({:.0}, {:.0})", c.x, c.y),
+            format!("ω_1 = ω_2 ({}, {})", number(c.x, 4), number(c.y, 4)),
         ));
     }
     p
@@ -273,5 +275,6 @@ mod tests {
         assert_eq!(number(374.2, 3), "374");
         assert_eq!(number(3000.0, 6), "3000");
         assert_eq!(number(2.9664, 4), "2.966");
+        assert_eq!(number(1.5, 4), "1.5");
     }
 }
