@@ -17,7 +17,19 @@ use beatlab::facade::MapData;
 use beatlab::facade::ModalResult as ModesReport;
 use beatlab::facade::Simulation;
 use beatlab::facade::SweepResult as Sweep;
-use beatlab_plot::{log_levels, Annotation, Figure, MapPanel, Panel};
+use beatlab_plot::{escape, log_levels, Annotation, Figure, MapPanel, Panel};
+
+/// A number in a figure label: the text report's rule ([`crate::format::g`],
+/// `sig` digits) unless that writes an exponent (`1.58e4`), which a figure
+/// shows as `1.58×10⁴` (as its tick labels do).
+pub(crate) fn number(v: f64, sig: usize) -> String {
+    let s = crate::format::g(v, sig);
+    if s.contains('e') {
+        beatlab_plot::format_sci(v)
+    } else {
+        s
+    }
+}
 
 /// A panel that `beatlab plot` can draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -198,7 +210,7 @@ pub fn parameter_figure(d: &FigureData) -> Figure {
         .map(|s| modal::parameter_sweep(d, s).into())
         .collect();
     Figure::new(panels)
-        .title("Natural frequencies vs mass and radius")
+        .title("Natural frequencies vs each parameter")
         .columns(2)
         .panel_size(620, 430)
 }
@@ -207,6 +219,7 @@ pub fn parameter_figure(d: &FigureData) -> Figure {
 pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let s = &map.summary;
     let (xn, yn) = (&s.x.range.parameter(), &s.y.range.parameter());
+    let (xl, yl) = (escape(xn), escape(yn));
     let finite: Vec<f64> = map
         .values
         .iter()
@@ -216,9 +229,12 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
     let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
     let mut p = MapPanel::new(
-        format!("Beat period T_b({xn}, {yn}), model {}", d.modes.model),
-        format!("{xn} ({})", s.x.range.unit()),
-        format!("{yn} ({})", s.y.range.unit()),
+        format!(
+            "Beat period T_b({xl}, {yl}), model {}",
+            escape(&d.modes.model)
+        ),
+        format!("{xl} ({})", s.x.range.unit()),
+        format!("{yl} ({})", s.y.range.unit()),
         s.x.values.clone(),
         s.y.values.clone(),
         map.values.clone(),
@@ -233,14 +249,32 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
         p = p.log_y();
     }
     if let (Some(x), Some(y)) = (d.parameter(xn), d.parameter(yn)) {
-        p = p.point(Annotation::point(x, y, format!("model ({x:.0}, {y:.0})")));
+        // 4 digits: `{:.0}` printed m2 = 1.5 kg as "2".
+        let label = format!("model ({}, {})", number(x, 4), number(y, 4));
+        p = p.point(Annotation::point(x, y, label));
     }
     for c in &s.coalescence {
         p = p.point(Annotation::point(
             c.x,
             c.y,
-            format!("ω1 = ω2 ({:.0}, {:.0})", c.x, c.y),
+            format!("ω_1 = ω_2 ({}, {})", number(c.x, 4), number(c.y, 4)),
         ));
     }
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn figure_numbers_never_show_a_code_exponent() {
+        // The veering point of the paper's c3 sweep, and plain values.
+        assert_eq!(crate::format::g(15_849.0, 3), "1.58e4");
+        assert_eq!(number(15_849.0, 3), "1.58×10⁴");
+        assert_eq!(number(374.2, 3), "374");
+        assert_eq!(number(3000.0, 6), "3000");
+        assert_eq!(number(2.9664, 4), "2.966");
+        assert_eq!(number(1.5, 4), "1.5");
+    }
 }
