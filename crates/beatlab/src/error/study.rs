@@ -81,6 +81,16 @@ pub enum StudyError {
         /// The model.
         model: String,
     },
+    /// An output unit of frequency asked of a quantity that is not one.
+    #[error("--units {unit} applies to frequencies, but {quantity} is {what}; give --units with omega1, omega2, separation, frequency1, frequency2 or beat-frequency")]
+    NotAFrequency {
+        /// The quantity (`beat-period`, …).
+        quantity: &'static str,
+        /// What it is instead (`a time (s)`).
+        what: &'static str,
+        /// The unit asked for (`rpm`).
+        unit: &'static str,
+    },
     /// ζᵢ of a damped mode that does not have one at a point.
     #[error("damped mode {mode} has no damping ratio here: {why}")]
     NoDampingRatio {

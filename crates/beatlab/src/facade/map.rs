@@ -20,6 +20,7 @@
 
 use super::Study;
 use crate::error::Result;
+use crate::units::FrequencyUnit;
 use serde::Serialize;
 
 pub use crate::study::map::MAX_MAP_POINTS;
@@ -37,6 +38,10 @@ pub struct MapOptions {
     pub y: ParamRange,
     /// The quantity; default [`Quantity::BeatPeriod`].
     pub quantity: Quantity,
+    /// The unit of a frequency quantity (rad/s, Hz, rpm, cpm); default
+    /// `None`, the quantity's own (rad/s for ω, Hz for f). Any other
+    /// quantity refuses a unit ([`crate::error::StudyError::NotAFrequency`]).
+    pub units: Option<FrequencyUnit>,
 }
 
 impl MapOptions {
@@ -46,6 +51,7 @@ impl MapOptions {
             x,
             y,
             quantity: Quantity::BeatPeriod,
+            units: None,
         }
     }
 }
@@ -66,12 +72,16 @@ impl Study {
     /// # Errors
     /// See the module documentation.
     pub fn map_plan(&self, options: &MapOptions) -> Result<BeatMap<'_>> {
-        BeatMap::new(
+        let map = BeatMap::new(
             self.model(),
             options.x.clone(),
             options.y.clone(),
             options.quantity,
-        )
+        )?;
+        match options.units {
+            Some(unit) => map.with_units(unit),
+            None => Ok(map),
+        }
     }
 
     /// The whole map of `options` with its summary (module docs).

@@ -48,3 +48,51 @@ fn row_blocks_are_the_rows_of_the_whole_map() {
     assert_eq!(block, whole[2 * 7..4 * 7]);
     assert!(plan.values_into(4..6, &mut block).is_err());
 }
+
+#[test]
+fn frequencies_in_hz_and_in_any_unit_are_the_angular_map_converted() {
+    let study = study(PAIR);
+    let map = |quantity, units| {
+        study
+            .map(&MapOptions {
+                quantity,
+                units,
+                ..options(&study)
+            })
+            .unwrap()
+    };
+    let w1 = map(Quantity::Omega1, None);
+    let f1 = map(Quantity::Frequency1, None);
+    let rpm = map(Quantity::Omega1, Some(FrequencyUnit::Rpm));
+    let hz = map(Quantity::Omega1, Some(FrequencyUnit::Hz));
+    assert_eq!((w1.summary.unit, f1.summary.unit), ("rad/s", "Hz"));
+    assert_eq!(rpm.summary.unit, "rpm");
+    // f = ω/2π bit for bit (the rule of `modes`), rpm = 60·f.
+    for (i, &w) in w1.values.iter().enumerate() {
+        assert_eq!(f1.values[i], w / (2.0 * std::f64::consts::PI));
+        assert_eq!(hz.values[i], f1.values[i]);
+        assert_eq!(rpm.values[i], 60.0 * f1.values[i]);
+    }
+    assert_eq!(
+        f1.summary.min,
+        Some(f1.values.iter().copied().fold(f64::INFINITY, f64::min))
+    );
+    // The beat frequency is 1/T_b.
+    let tb = map(Quantity::BeatPeriod, None).values;
+    let fb = map(Quantity::BeatFrequency, None).values;
+    for (t, f) in tb.iter().zip(&fb) {
+        assert!((t * f - 1.0).abs() < 1e-12, "{t} · {f}");
+    }
+    // A unit of frequency on a time is refused, naming both.
+    let e = study
+        .map_plan(&MapOptions {
+            units: Some(FrequencyUnit::Rpm),
+            ..options(&study)
+        })
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("--units rpm") && e.contains("beat-period"),
+        "{e}"
+    );
+}

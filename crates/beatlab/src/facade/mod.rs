@@ -52,7 +52,9 @@ pub use crate::spectrum::{AmplitudeSpectrum, Window};
 pub use crate::study::{
     BeatMap, MapChunk, MapData, MapSummary, NpyWriter, ParamRange, Quantity, Spacing,
 };
-pub use crate::units::{parse_quantity, Dimension};
+pub use crate::units::{
+    parse_frequency, parse_quantity, AngleCount, Dimension, FrequencyUnit, RADIANS_PER_TURN,
+};
 pub use crate::{grid, interrupt, text};
 use std::sync::Arc;
 

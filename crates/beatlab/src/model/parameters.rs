@@ -19,7 +19,7 @@
 use super::names::check_name;
 use super::Model;
 use crate::error::{join_names, ModelError, Result, Suggestion};
-use crate::units::parse_quantity;
+use crate::units::{parse_quantity, AngleCount};
 
 /// A named parameter with its value in SI units.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -34,6 +34,12 @@ pub struct Parameter {
     /// bare number): overrides must keep it (a bare number is taken as SI).
     #[serde(skip)]
     pub dimension: Option<crate::units::Dimension>,
+    /// How it counts angles, from the unit it was first written with
+    /// (`"10 rad/s"` radians, `"3 Hz"` or `"600 rpm"` turns; `None` for a
+    /// bare number or a unit without an angle): overrides are converted
+    /// into it.
+    #[serde(skip)]
+    pub angles: Option<AngleCount>,
 }
 
 impl Model {
@@ -56,6 +62,7 @@ impl Model {
             value_si: q.si,
             written: value.to_string(),
             dimension: q.dimension,
+            angles: q.angle_count(),
         });
         self.rebind_energies()?;
         Ok(self)
@@ -129,7 +136,29 @@ impl Model {
             value,
             self.parameters[i].dimension,
         )?;
-        self.parameters[i].value_si = q.si;
+        let p = &self.parameters[i];
+        let value_si = match (p.angles, q.angles.turns) {
+            // Into the parameter's own count: "600 rpm" for "10 rad/s" is
+            // 62.83…, "20 rad/s" for "3 Hz" is 3.18….
+            (Some(count), _) => q.counted_in(count),
+            (None, 0) => q.si,
+            // Turns for a parameter whose count is unknown: 600 rpm is
+            // 10 turns/s or 62.8 rad/s, and nothing says which.
+            (None, _) => {
+                return Err(ModelError::BadOverride {
+                    text: text.to_string(),
+                    reason: format!(
+                        "{name} = {} is written without an angle unit, so whether it counts \
+                         turns (Hz, rpm, cpm) or radians (rad/s) is unknown; write the override \
+                         in rad/s or deg (or as a number in {name}'s own convention), or give \
+                         {name} its unit in the model (\"10 rad/s\", \"1.6 Hz\")",
+                        p.written
+                    ),
+                }
+                .into())
+            }
+        };
+        self.parameters[i].value_si = value_si;
         self.parameters[i].written = value.trim().to_string();
         Ok(())
     }
@@ -142,4 +171,55 @@ pub fn parameters_as_map<S: serde::Serializer>(
     s: S,
 ) -> std::result::Result<S::Ok, S::Error> {
     s.collect_map(p.iter().map(|p| (&p.name, p.value_si)))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::model::preset;
+    use std::f64::consts::PI;
+
+    fn value(m: &crate::model::Model, name: &str) -> f64 {
+        m.parameter_values()[m.parameter_index(name).unwrap()]
+    }
+
+    #[test]
+    fn overrides_take_imperial_units_and_convert_into_the_parameter_count() {
+        let mut m = preset("paper")
+            .unwrap()
+            .with_parameter("w", "10 rad/s")
+            .unwrap()
+            .with_parameter("f", "3 Hz")
+            .unwrap()
+            .with_parameter("bare", "5")
+            .unwrap();
+        m.apply_override("c1=25 lbf/in").unwrap();
+        let lbf_in = 0.45359237 * 9.80665 / 0.0254;
+        assert!((value(&m, "c1") - 25.0 * lbf_in).abs() <= 4.0 * f64::EPSILON * 25.0 * lbf_in);
+        // Into the parameter's own count: rad/s, or Hz.
+        m.apply_override("w=600 rpm").unwrap();
+        assert!((value(&m, "w") - 20.0 * PI).abs() < 1e-12);
+        m.apply_override("w=3 Hz").unwrap();
+        assert!((value(&m, "w") - 6.0 * PI).abs() < 1e-12);
+        m.apply_override("f=2 rad/s").unwrap();
+        assert!((value(&m, "f") - 1.0 / PI).abs() < 1e-15);
+        m.apply_override("f=120 rpm").unwrap();
+        assert_eq!(value(&m, "f"), 2.0);
+        // As written when the count agrees or no angle is involved.
+        m.apply_override("w=7 rad/s").unwrap();
+        assert_eq!(value(&m, "w"), 7.0);
+        m.apply_override("bare=2 deg").unwrap();
+        assert_eq!(value(&m, "bare"), 2.0 * PI / 180.0);
+        // Turns on a parameter that never said how it counts: refused.
+        let e = m.apply_override("bare=600 rpm").unwrap_err().to_string();
+        assert!(
+            e.contains("bare=600 rpm") && e.contains("turns (Hz, rpm, cpm)"),
+            "{e}"
+        );
+        // The dimension is still checked.
+        let e = m.apply_override("c1=3 lb").unwrap_err().to_string();
+        assert!(
+            e.contains("a mass (kg)") && e.contains("a stiffness (N/m)"),
+            "{e}"
+        );
+    }
 }

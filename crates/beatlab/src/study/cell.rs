@@ -9,7 +9,15 @@
 //! omega1        ω₁                   (rad/s)
 //! omega2        ω₂                   (rad/s)
 //! separation    ω₂ − ω₁              (rad/s; 0 when degenerate)
+//! frequency1    f₁ = ω₁/2π           (Hz)
+//! frequency2    f₂ = ω₂/2π           (Hz)
+//! beat-frequency f_b = (ω₂ − ω₁)/2π = 1/T_b (Hz; 0 when degenerate)
 //! ```
+//!
+//! The kernels compute the angular ones ([`Quantity::kernel`]); a frequency
+//! in Hz, or any of them in the unit a map asks for (`--units`), is the
+//! angular value converted once per cell by
+//! [`crate::units::FrequencyUnit::convert`] (f = ω/2π, as `modes` does).
 //!
 //! Damped models also map ζ₁, ζ₂ (the damping ratios of damped modes 1
 //! and 2, dimensionless) and the damped beat period 2π/|ω_d2 − ω_d1| (s):
@@ -27,6 +35,7 @@
 //! [`crate::rules`].
 
 use crate::modal::{relative_gap, BeatPeriod};
+use crate::units::FrequencyUnit;
 use serde::Serialize;
 
 /// What a map holds.
@@ -41,6 +50,12 @@ pub enum Quantity {
     Omega2,
     /// ω₂ − ω₁, rad/s.
     Separation,
+    /// f₁ = ω₁/2π, Hz.
+    Frequency1,
+    /// f₂ = ω₂/2π, Hz.
+    Frequency2,
+    /// f_b = (ω₂ − ω₁)/2π = 1/T_b, Hz.
+    BeatFrequency,
     /// ζ₁ of damped mode 1 (damped models), dimensionless.
     Zeta1,
     /// ζ₂ of damped mode 2 (damped models), dimensionless.
@@ -52,11 +67,14 @@ pub enum Quantity {
 
 impl Quantity {
     /// Every quantity.
-    pub const ALL: [Self; 7] = [
+    pub const ALL: [Self; 10] = [
         Self::BeatPeriod,
         Self::Omega1,
         Self::Omega2,
         Self::Separation,
+        Self::Frequency1,
+        Self::Frequency2,
+        Self::BeatFrequency,
         Self::Zeta1,
         Self::Zeta2,
         Self::DampedBeatPeriod,
@@ -67,13 +85,43 @@ impl Quantity {
         matches!(self, Self::Zeta1 | Self::Zeta2 | Self::DampedBeatPeriod)
     }
 
-    /// What the undamped kernels compute for it: itself, or T_b for a damped
-    /// quantity (whose cells keep only the undamped gap).
+    /// What the undamped kernels compute for it: itself; the angular
+    /// frequency of a frequency in Hz (ω₁ for f₁, ω₂ − ω₁ for f_b); or T_b
+    /// for a damped quantity (whose cells keep only the undamped gap).
     pub(crate) fn kernel(self) -> Self {
-        if self.is_damped() {
-            Self::BeatPeriod
-        } else {
-            self
+        match self {
+            Self::Frequency1 => Self::Omega1,
+            Self::Frequency2 => Self::Omega2,
+            Self::BeatFrequency => Self::Separation,
+            q if q.is_damped() => Self::BeatPeriod,
+            q => q,
+        }
+    }
+
+    /// The unit it is given in when it is a frequency (rad/s for ω₁, ω₂,
+    /// ω₂ − ω₁; Hz for f₁, f₂, f_b); `None` for the others.
+    pub fn frequency_unit(self) -> Option<FrequencyUnit> {
+        match self {
+            Self::Omega1 | Self::Omega2 | Self::Separation => Some(FrequencyUnit::RadPerS),
+            Self::Frequency1 | Self::Frequency2 | Self::BeatFrequency => Some(FrequencyUnit::Hz),
+            _ => None,
+        }
+    }
+
+    /// Its name in a column or field, without the unit (`omega1`,
+    /// `beat_frequency`, `beat_period`).
+    pub fn column_stem(self) -> &'static str {
+        match self {
+            Self::BeatPeriod => "beat_period",
+            Self::Omega1 => "omega1",
+            Self::Omega2 => "omega2",
+            Self::Separation => "separation",
+            Self::Frequency1 => "frequency1",
+            Self::Frequency2 => "frequency2",
+            Self::BeatFrequency => "beat_frequency",
+            Self::Zeta1 => "zeta1",
+            Self::Zeta2 => "zeta2",
+            Self::DampedBeatPeriod => "damped_beat_period",
         }
     }
 
@@ -84,6 +132,9 @@ impl Quantity {
             Self::Omega1 => "omega1",
             Self::Omega2 => "omega2",
             Self::Separation => "separation",
+            Self::Frequency1 => "frequency1",
+            Self::Frequency2 => "frequency2",
+            Self::BeatFrequency => "beat-frequency",
             Self::Zeta1 => "zeta1",
             Self::Zeta2 => "zeta2",
             Self::DampedBeatPeriod => "damped-beat-period",
@@ -97,6 +148,9 @@ impl Quantity {
             Self::Omega1 => "ω1, the lowest angular frequency, in rad/s",
             Self::Omega2 => "ω2, the second angular frequency, in rad/s",
             Self::Separation => "ω2 − ω1 in rad/s (0 where ω1 = ω2)",
+            Self::Frequency1 => "f1 = ω1/2π, the lowest natural frequency, in Hz",
+            Self::Frequency2 => "f2 = ω2/2π, the second natural frequency, in Hz",
+            Self::BeatFrequency => "f_b = (ω2 − ω1)/2π = 1/T_b in Hz (0 where ω1 = ω2)",
             Self::Zeta1 => "ζ1, the damping ratio of damped mode 1 (damped models)",
             Self::Zeta2 => "ζ2, the damping ratio of damped mode 2 (damped models)",
             Self::DampedBeatPeriod => {
@@ -111,6 +165,7 @@ impl Quantity {
             Self::BeatPeriod | Self::DampedBeatPeriod => "s",
             Self::Zeta1 | Self::Zeta2 => "1",
             Self::Omega1 | Self::Omega2 | Self::Separation => "rad/s",
+            Self::Frequency1 | Self::Frequency2 | Self::BeatFrequency => "Hz",
         }
     }
 }
@@ -161,7 +216,7 @@ pub(crate) fn cell_value(q: Quantity, ev: [f64; 2]) -> (f64, f64) {
         Quantity::Omega2 => ev[1].sqrt(),
         Quantity::Separation if b.degenerate => 0.0,
         Quantity::Separation => b.omega_difference_rad_s,
-        Quantity::Zeta1 | Quantity::Zeta2 | Quantity::DampedBeatPeriod => f64::NAN,
+        _ => f64::NAN,
     };
     (value, gap)
 }
@@ -178,6 +233,7 @@ mod tests {
         let want = [2.0 * PI, 10.0, 11.0, 1.0];
         for (q, w) in Quantity::ALL.into_iter().zip(want) {
             assert!(!q.is_damped());
+            assert_eq!(q.kernel(), q);
             let (v, g) = cell_value(q, ev);
             assert!((v - w).abs() <= 4.0 * f64::EPSILON * w, "{q:?}: {v} vs {w}");
             assert!((g - 1.0 / 121.0).abs() <= 4.0 * f64::EPSILON / 121.0);
@@ -188,5 +244,32 @@ mod tests {
             (f64::INFINITY, 0.0)
         );
         assert_eq!(cell_value(Quantity::Separation, [4.0, 4.0]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn frequencies_in_hz_are_the_angular_ones_over_two_pi() {
+        let pairs = [
+            (Quantity::Frequency1, Quantity::Omega1),
+            (Quantity::Frequency2, Quantity::Omega2),
+            (Quantity::BeatFrequency, Quantity::Separation),
+        ];
+        for (f, w) in pairs {
+            assert_eq!(f.kernel(), w);
+            assert_eq!(f.frequency_unit(), Some(FrequencyUnit::Hz));
+            assert_eq!(w.frequency_unit(), Some(FrequencyUnit::RadPerS));
+            assert_eq!(f.unit(), "Hz");
+        }
+        // f_b = 1/T_b: ω = 10 and 11 rad/s give f_b = 1/(2π) Hz and T_b = 2π s.
+        let (tb, _) = cell_value(Quantity::BeatPeriod, [100.0, 121.0]);
+        let (dw, _) = cell_value(Quantity::BeatFrequency, [100.0, 121.0]);
+        let fb = FrequencyUnit::Hz.convert(dw, crate::units::AngleCount::Radians);
+        assert!((fb * tb - 1.0).abs() <= 4.0 * f64::EPSILON, "{fb} · {tb}");
+        for q in [
+            Quantity::BeatPeriod,
+            Quantity::Zeta1,
+            Quantity::DampedBeatPeriod,
+        ] {
+            assert_eq!(q.frequency_unit(), None);
+        }
     }
 }

@@ -69,7 +69,7 @@ pub struct MapSummary {
     pub model: String,
     /// The quantity mapped.
     pub quantity: Quantity,
-    /// Its SI unit.
+    /// Its unit: SI, or the unit of frequency asked for (`--units`).
     pub unit: &'static str,
     /// Closed form or general path.
     pub path: MapPath,
@@ -186,6 +186,36 @@ impl<'m> BeatMap<'m> {
         Ok(Self {
             engine: Engine::new(model, x, y, quantity)?,
         })
+    }
+
+    /// Gives a frequency quantity in `unit` (rad/s, Hz, rpm, cpm) instead
+    /// of its own (rad/s for ω, Hz for f): every value, extreme and the
+    /// summary's `unit` ([`crate::units::FrequencyUnit::convert`]).
+    ///
+    /// # Errors
+    /// [`StudyError::NotAFrequency`] for T_b, ζ and the damped T_b.
+    pub fn with_units(mut self, unit: crate::units::FrequencyUnit) -> Result<Self> {
+        let q = self.engine.quantity;
+        if q.frequency_unit().is_none() {
+            return Err(StudyError::NotAFrequency {
+                quantity: q.name(),
+                what: if q.unit() == "s" {
+                    "a time (s)"
+                } else {
+                    "dimensionless"
+                },
+                unit: unit.name(),
+            }
+            .into());
+        }
+        self.engine.unit = Some(unit);
+        Ok(self)
+    }
+
+    /// The unit of the values: the quantity's, or that of [`BeatMap::with_units`].
+    pub fn unit(&self) -> &'static str {
+        let e = &self.engine;
+        e.unit.map_or(e.quantity.unit(), |u| u.symbol())
     }
 
     /// Forces a path; [`MapPath::ClosedForm2Dof`] is ignored unless n = 2.
@@ -335,7 +365,7 @@ impl<'m> BeatMap<'m> {
         MapSummary {
             model: e.sys.model().name().to_string(),
             quantity: e.quantity,
-            unit: e.quantity.unit(),
+            unit: self.unit(),
             path: e.path,
             shape: self.shape(),
             x: Axis {

@@ -36,6 +36,7 @@ use super::cell::{cell_value, Quantity};
 use super::range::ParamRange;
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::units::{AngleCount, FrequencyUnit};
 use serde::Serialize;
 
 /// How the cells are computed.
@@ -58,6 +59,8 @@ pub(crate) struct Engine<'m> {
     pub(crate) xs: Vec<f64>,
     pub(crate) ys: Vec<f64>,
     pub(crate) quantity: Quantity,
+    /// The unit of a frequency quantity's cells (`None` for the others).
+    pub(crate) unit: Option<FrequencyUnit>,
     pub(crate) path: MapPath,
     /// M factored once when it does not depend on x or y.
     pencil: Option<Pencil>,
@@ -96,6 +99,7 @@ impl<'m> Engine<'m> {
             x,
             y,
             quantity,
+            unit: quantity.frequency_unit(),
             path: MapPath::General,
             pencil: None,
             mass_min: None,
@@ -223,6 +227,12 @@ impl<'m> Engine<'m> {
     ) -> Result<()> {
         let y = self.ys[i];
         self.undamped_row(i, vrow, grow, ws, rb)?;
+        // The kernels give ω in rad/s: other units are converted once here.
+        if let Some(unit) = self.unit.filter(|&u| u != FrequencyUnit::RadPerS) {
+            for v in vrow.iter_mut() {
+                *v = unit.convert(*v, AngleCount::Radians);
+            }
+        }
         if self.quantity.is_damped() {
             let mut params = self.sys.base.clone();
             params[self.sys.swept[1]] = y;

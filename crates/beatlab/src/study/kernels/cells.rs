@@ -95,9 +95,10 @@ macro_rules! by_quantity {
             | Quantity::Zeta1
             | Quantity::Zeta2
             | Quantity::DampedBeatPeriod => $f::<0 $(, $c)*>($($arg),*),
-            Quantity::Omega1 => $f::<1 $(, $c)*>($($arg),*),
-            Quantity::Omega2 => $f::<2 $(, $c)*>($($arg),*),
-            Quantity::Separation => $f::<3 $(, $c)*>($($arg),*),
+            // A frequency in Hz is its angular kernel's (converted by the engine).
+            Quantity::Omega1 | Quantity::Frequency1 => $f::<1 $(, $c)*>($($arg),*),
+            Quantity::Omega2 | Quantity::Frequency2 => $f::<2 $(, $c)*>($($arg),*),
+            Quantity::Separation | Quantity::BeatFrequency => $f::<3 $(, $c)*>($($arg),*),
         }
     };
 }
