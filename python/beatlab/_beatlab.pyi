@@ -78,11 +78,13 @@ class Model:
         """The modes at each value (SI, strictly monotone) of one parameter."""
     def map(self, x: str, xs: ArrayLike, y: str, ys: ArrayLike,
             quantity: str = "beat-period",
-            rows: Optional[Sequence[int]] = None) -> F64:
+            rows: Optional[Sequence[int]] = None,
+            units: Optional[str] = None) -> F64:
         """``quantity`` over xs × ys, shape (len(ys), len(xs)) (or the rows
         ``rows``); "beat-period" in s (inf where ω1 = ω2), "omega1",
-        "omega2", "separation" in rad/s, "zeta1", "zeta2",
-        "damped-beat-period"."""
+        "omega2", "separation" in rad/s, "frequency1", "frequency2",
+        "beat-frequency" in Hz, "zeta1", "zeta2", "damped-beat-period";
+        ``units`` "hz" | "rad/s" | "rpm" | "cpm" for a frequency quantity."""
     def frf(self, input: str, outputs: Names, freq_hz: ArrayLike,
             kind: str = "receptance") -> "Frf":
         """H(f) from ``input`` (coordinate: force; base input: motion) to each

@@ -317,11 +317,13 @@ impl PyModel {
     /// A quantity over two parameters (``beatlab map``), as an array of
     /// shape (len(ys), len(xs)): row i is y = ys[i]. ``quantity``:
     /// "beat-period" (s, inf where ω1 = ω2), "omega1", "omega2",
-    /// "separation" (rad/s), "zeta1", "zeta2", "damped-beat-period".
+    /// "separation" (rad/s), "frequency1", "frequency2", "beat-frequency"
+    /// (Hz), "zeta1", "zeta2", "damped-beat-period".
     /// ``rows=(start, stop)`` computes only those rows of the same map
     /// (bit-identical to the same rows of the whole map: for row blocks on
-    /// a cluster).
-    #[pyo3(signature = (x, xs, y, ys, quantity="beat-period", rows=None))]
+    /// a cluster). ``units`` ("hz", "rad/s", "rpm", "cpm"; ``beatlab map
+    /// --units``) gives a frequency quantity in that unit.
+    #[pyo3(signature = (x, xs, y, ys, quantity="beat-period", rows=None, units=None))]
     #[allow(clippy::too_many_arguments)] // the Python signature
     fn map<'py>(
         &self,
@@ -332,8 +334,9 @@ impl PyModel {
         ys: &Bound<'py, PyAny>,
         quantity: &str,
         rows: Option<&Bound<'py, PyAny>>,
+        units: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        self.run_map(py, x, xs, y, ys, quantity, rows)
+        self.run_map(py, x, xs, y, ys, quantity, rows, units)
     }
 
     /// Frequency response functions (``beatlab frf``) from ``input`` (a

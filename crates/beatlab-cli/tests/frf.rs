@@ -115,11 +115,14 @@ fn frf_refusals() {
             "--output",
             "x1",
             "--freq",
-            "0:10 rad/s:11",
+            "0:10 m:11",
             "--out",
             o,
         ],
-        &["not rad/s"],
+        &[
+            "--freq STOP = \"10 m\"",
+            "must be a frequency (Hz, rad/s, rpm, cpm)",
+        ],
     );
     assert!(!out.exists());
 }

@@ -1,11 +1,13 @@
 //! Closed sets of named choices: an FRF kind ([`crate::frf::FrfKind`]), a
 //! map quantity ([`crate::study::Quantity`]), a spectral window
-//! ([`crate::spectrum::Window`]). Each library enum is the one list of its
+//! ([`crate::spectrum::Window`]), an output unit of frequency
+//! ([`crate::units::FrequencyUnit`]). Each library enum is the one list of its
 //! names and their one-line descriptions, which every front end offers as
 //! is (the CLI's value lists and `--help`, the Python package's strings).
 //!
 //! Contract: [`Choice::ALL`] lists every variant once, in the order front
-//! ends show them; names are distinct, lowercase, `-`-separated;
+//! ends show them; names are distinct, lowercase, `-`-separated (a unit's
+//! `/` as written: `rad/s`);
 //! [`Choice::from_name`] is the inverse of [`Choice::name`] on them and
 //! `None` elsewhere (no case folding, no abbreviations); `tests/choice.rs`
 //! holds every list to this. (The enums import this module, not the other

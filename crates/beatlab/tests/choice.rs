@@ -5,6 +5,7 @@ use beatlab::choice::Choice;
 use beatlab::frf::FrfKind;
 use beatlab::spectrum::Window;
 use beatlab::study::Quantity;
+use beatlab::units::FrequencyUnit;
 
 fn check<T: Choice + std::fmt::Debug>(names: &[&str]) {
     assert_eq!(T::names(), names);
@@ -25,10 +26,15 @@ fn every_list_names_each_variant_once_and_reads_back() {
         "omega1",
         "omega2",
         "separation",
+        "frequency1",
+        "frequency2",
+        "beat-frequency",
         "zeta1",
         "zeta2",
         "damped-beat-period",
     ]);
+    check::<FrequencyUnit>(&["hz", "rad/s", "rpm", "cpm"]);
+    assert_eq!(FrequencyUnit::Rpm.to_string(), "rpm");
     assert_eq!(FrfKind::Mobility.to_string(), "mobility");
     assert_eq!(Quantity::Zeta1.to_string(), "zeta1");
     assert_eq!(Window::Rectangular.to_string(), "rect");

@@ -18,7 +18,8 @@ use crate::convert::{natural, out_of_range};
 use crate::results::{Modes, Sweep};
 use crate::{bad, error};
 use beatlab::facade::{
-    MapOptions, ModesOptions, Quantity, Shapes, Solver, SolverChoice, Study, SweepOptions,
+    Choice, FrequencyUnit, MapOptions, ModesOptions, Quantity, Shapes, Solver, SolverChoice, Study,
+    SweepOptions,
 };
 use numpy::PyArrayMethods;
 use pyo3::prelude::*;
@@ -128,7 +129,17 @@ impl PyModel {
         ys: &Bound<'py, PyAny>,
         quantity: &str,
         rows: Option<&Bound<'py, PyAny>>,
+        units: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let units = match units {
+            None => None,
+            Some(u) => Some(FrequencyUnit::from_name(u).ok_or_else(|| {
+                bad(format!(
+                    "units = {u:?}: expected one of {}",
+                    FrequencyUnit::names().join(", ")
+                ))
+            })?),
+        };
         let Some(q) = Quantity::ALL.into_iter().find(|q| q.name() == quantity) else {
             let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
             return Err(bad(format!(
@@ -157,6 +168,7 @@ impl PyModel {
                 x: xr,
                 y: yr,
                 quantity: q,
+                units,
             })
             .map_err(error)?;
         // NumPy allocates the result (uninitialised, no zeroing) and Rust

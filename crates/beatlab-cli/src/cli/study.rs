@@ -54,6 +54,10 @@ pub struct SweepArgs {
 /// ([`beatlab::facade::Quantity`]).
 pub type QuantityArg = beatlab::facade::Quantity;
 
+/// `--units`: the library's output units of frequency
+/// ([`beatlab::facade::FrequencyUnit`]).
+pub type FrequencyUnitArg = beatlab::facade::FrequencyUnit;
+
 /// The data files of `beatlab map`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum MapFile {
@@ -93,6 +97,13 @@ pub struct MapArgs {
     /// The quantity in each cell.
     #[arg(long, value_parser = choice::<QuantityArg>(), default_value_t = QuantityArg::BeatPeriod)]
     pub quantity: QuantityArg,
+
+    /// The unit of a frequency quantity (omega1, omega2, separation,
+    /// frequency1, frequency2, beat-frequency), in every value, the summary
+    /// and the CSV column (`omega1_rpm`); default the quantity's own (rad/s
+    /// for omega*, separation; Hz for frequency*, beat-frequency).
+    #[arg(long, value_parser = choice::<FrequencyUnitArg>(), value_name = "UNIT")]
+    pub units: Option<FrequencyUnitArg>,
 
     /// The data files to write besides summary.json, comma separated
     /// (map.csv has one line per cell, about 55 bytes each: skip it for

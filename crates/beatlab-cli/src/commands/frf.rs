@@ -8,7 +8,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    grid, parse_quantity, Dimension, Frequencies, FrfKind, FrfOptions, FrfPath, FrfResult, Spacing,
+    grid, parse_frequency, AngleCount, Frequencies, FrfKind, FrfOptions, FrfPath, FrfResult,
+    Spacing,
 };
 use std::io::Write;
 
@@ -105,26 +106,10 @@ pub fn run(args: &FrfArgs) -> Result<()> {
     Ok(())
 }
 
-/// A frequency in Hz (a bare number, or with a unit of frequency; rad/s is
-/// refused so that ω is never taken for f).
+/// A frequency in Hz: a bare number, or with any unit of frequency (Hz,
+/// kHz, rpm, cpm, rad/s, deg/s), converted into Hz (`"6.2832 rad/s"` is 1 Hz).
 pub(super) fn parse_hz(field: &str, v: &str) -> Result<f64> {
-    if v.contains("rad") {
-        bail!(
-            "{field} = \"{}\": give frequencies in Hz (or kHz), not rad/s",
-            v.trim()
-        );
-    }
-    let q = parse_quantity(field, v, None)?;
-    if let Some(d) = q.dimension {
-        if d != Dimension::FREQUENCY {
-            bail!(
-                "{field} = \"{}\" is {}, but must be a frequency",
-                v.trim(),
-                d.describe()
-            );
-        }
-    }
-    Ok(q.si)
+    Ok(parse_frequency(field, v, AngleCount::Turns)?)
 }
 
 /// START:STOP:COUNT, frequencies in Hz unless a unit is given.

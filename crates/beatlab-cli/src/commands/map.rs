@@ -29,7 +29,13 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
     let x = parse_range("--x", &args.x, spacing(log_x), model)?;
     let y = parse_range("--y", &args.y, spacing(log_y), model)?;
     let quantity: Quantity = args.quantity;
-    let map = study.map_plan(&MapOptions { x, y, quantity })?;
+    let units = args.units;
+    let map = study.map_plan(&MapOptions {
+        x,
+        y,
+        quantity,
+        units,
+    })?;
     let [ny, nx] = map.shape();
 
     let want = |f: MapFile| args.files.contains(&f);
@@ -40,7 +46,13 @@ pub fn run(args: &MapArgs) -> anyhow::Result<()> {
         .then(|| AtomicFile::create(&args.out.join("map.csv")))
         .transpose()?;
     let (xr, yr) = map.ranges();
-    let csv_format = MapCsv::new(xr.parameter(), yr.parameter(), quantity, map.xs(), map.ys());
+    let csv_format = MapCsv::new(
+        xr.parameter(),
+        yr.parameter(),
+        (quantity, units),
+        map.xs(),
+        map.ys(),
+    );
     if let Some(csv) = csv_file.as_mut() {
         csv_format.write_header(csv.writer())?;
     }

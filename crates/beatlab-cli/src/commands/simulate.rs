@@ -8,8 +8,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    parse_quantity, Dimension, Integrator, LineKind, NyquistCheck, Progress, SimulateOptions,
-    TimeGrid,
+    parse_quantity, AngleCount, Dimension, Integrator, LineKind, NyquistCheck, Progress,
+    SimulateOptions, TimeGrid,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -308,7 +308,8 @@ pub(crate) fn components(
                     );
                 }
             }
-            Ok(q.si)
+            // Coordinates count angles in radians: "90 deg" is π/2, "60 rpm" 2π rad/s.
+            Ok(q.counted_in(AngleCount::Radians))
         })
         .collect::<Result<Vec<f64>>>()
         .with_context(|| format!("reading {field}"))

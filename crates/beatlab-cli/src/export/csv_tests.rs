@@ -7,7 +7,7 @@ mod common;
 use super::map::map_column;
 use super::{write_map_csv, write_sweep_csv, MapCsv, SweepCsv, BLOCK_ROWS};
 use beatlab::facade::Model;
-use beatlab::facade::{BeatMap, MapChunk, MapData, ParamRange, Quantity, Spacing};
+use beatlab::facade::{BeatMap, FrequencyUnit, MapChunk, MapData, ParamRange, Quantity, Spacing};
 use common::*;
 use std::f64::consts::PI;
 
@@ -106,7 +106,7 @@ fn map_csv_lists_every_cell_row_by_row() {
     let csv = MapCsv::new(
         xr.parameter(),
         yr.parameter(),
-        map.quantity(),
+        (map.quantity(), None),
         map.xs(),
         map.ys(),
     );
@@ -130,10 +130,27 @@ fn map_columns_name_quantity_and_unit() {
         (Quantity::Omega1, "omega1_rad_s"),
         (Quantity::Omega2, "omega2_rad_s"),
         (Quantity::Separation, "separation_rad_s"),
+        (Quantity::Frequency1, "frequency1_hz"),
+        (Quantity::Frequency2, "frequency2_hz"),
+        (Quantity::BeatFrequency, "beat_frequency_hz"),
+        (Quantity::Zeta1, "zeta1"),
+        (Quantity::Zeta2, "zeta2"),
+        (Quantity::DampedBeatPeriod, "damped_beat_period_s"),
     ];
     for (q, name) in cases {
-        assert_eq!(map_column(q), name);
+        assert_eq!(map_column(q, None), name);
     }
+    // Asked in another unit, the column says it.
+    let rpm = Some(FrequencyUnit::Rpm);
+    assert_eq!(map_column(Quantity::Omega1, rpm), "omega1_rpm");
+    assert_eq!(map_column(Quantity::Frequency2, rpm), "frequency2_rpm");
+    let hz = Some(FrequencyUnit::Hz);
+    assert_eq!(map_column(Quantity::Separation, hz), "separation_hz");
+    let rad = Some(FrequencyUnit::RadPerS);
+    assert_eq!(
+        map_column(Quantity::BeatFrequency, rad),
+        "beat_frequency_rad_s"
+    );
 }
 
 #[test]

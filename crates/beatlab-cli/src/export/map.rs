@@ -18,20 +18,19 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use beatlab::facade::{MapChunk, MapSummary, Quantity};
+use beatlab::facade::{FrequencyUnit, MapChunk, MapSummary, Quantity};
 use rayon::prelude::*;
 use std::io::{self, Write};
 
-/// The CSV column of a map quantity, with its unit.
-pub fn map_column(q: Quantity) -> &'static str {
-    match q {
-        Quantity::BeatPeriod => "beat_period_s",
-        Quantity::Omega1 => "omega1_rad_s",
-        Quantity::Omega2 => "omega2_rad_s",
-        Quantity::Separation => "separation_rad_s",
-        Quantity::Zeta1 => "zeta1",
-        Quantity::Zeta2 => "zeta2",
-        Quantity::DampedBeatPeriod => "damped_beat_period_s",
+/// The CSV column of a map quantity, with its unit: `beat_period_s`,
+/// `omega1_rad_s`, `frequency1_hz`, `zeta1`, or the unit a map was asked
+/// in (`omega1_rpm`, [`FrequencyUnit::suffix`]).
+pub fn map_column(q: Quantity, unit: Option<FrequencyUnit>) -> String {
+    let stem = q.column_stem();
+    match (unit.or(q.frequency_unit()), q.unit()) {
+        (Some(u), _) => format!("{stem}_{}", u.suffix()),
+        (None, "s") => format!("{stem}_s"),
+        (None, _) => stem.to_string(),
     }
 }
 
@@ -51,24 +50,33 @@ const MAP_BLOCK_CELLS: usize = 8192;
 impl MapCsv {
     /// The writer of a map of `quantity` over parameters `x` (columns, values
     /// `xs`) and `y` (rows, values `ys`).
-    pub fn new(x: &str, y: &str, quantity: Quantity, xs: &[f64], ys: &[f64]) -> Self {
+    pub fn new(
+        x: &str,
+        y: &str,
+        (quantity, unit): (Quantity, Option<FrequencyUnit>),
+        xs: &[f64],
+        ys: &[f64],
+    ) -> Self {
         let numbers = |v: &[f64]| {
             let mut buf = zmij::Buffer::new();
             v.iter().map(|x| buf.format(*x).to_string()).collect()
         };
         Self {
-            header: format!("{x},{y},{}", map_column(quantity)),
+            header: format!("{x},{y},{}", map_column(quantity, unit)),
             xs: numbers(xs),
             ys: numbers(ys),
         }
     }
 
-    /// The writer of the map that `summary` describes.
+    /// The writer of the map that `summary` describes (in its unit).
     pub fn for_summary(summary: &MapSummary) -> Self {
+        let unit = FrequencyUnit::ALL
+            .into_iter()
+            .find(|u| u.symbol() == summary.unit);
         Self::new(
             summary.x.range.parameter(),
             summary.y.range.parameter(),
-            summary.quantity,
+            (summary.quantity, unit),
             &summary.x.values,
             &summary.y.values,
         )
