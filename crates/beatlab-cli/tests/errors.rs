@@ -352,3 +352,32 @@ fn overrides_keep_the_parameters_dimension() {
     ]);
     assert_eq!(s["unit"], "N/m");
 }
+
+#[test]
+fn override_in_imperial_units() {
+    // 25 lbf/in = 25·0.45359237·9.80665/0.0254 N/m exactly as defined.
+    let lbf_in = 0.45359237 * 9.80665 / 0.0254;
+    let imperial = json(&["modes", "--set", "c1=25 lbf/in", "--json"]);
+    let si = json(&["modes", "--set", &format!("c1={}", 25.0 * lbf_in), "--json"]);
+    assert_eq!(imperial["modes"], si["modes"]);
+    // Unknown imperial spellings suggest the known symbol and list them all.
+    fails(
+        &["--set", "c1=25 lbs/in"],
+        &[
+            "unknown unit `lbs`",
+            "did you mean `lb",
+            "known units:",
+            "slug",
+            "take the prefixes",
+        ],
+    );
+    // A mass for a stiffness: the dimension names both.
+    fails(
+        &["--set", "c1=25 lb"],
+        &[
+            "override c1 = \"25 lb\"",
+            "a mass (kg)",
+            "a stiffness (N/m)",
+        ],
+    );
+}

@@ -325,3 +325,61 @@ fn frf_at_extreme_frequencies_takes_its_high_frequency_limit() {
         &["--freq", "Ω = 2πf"],
     );
 }
+
+#[test]
+fn frf_grid_in_rad_s_and_rpm_is_the_grid_in_hz() {
+    let dir = tempfile::tempdir().unwrap();
+    let tau = 2.0 * std::f64::consts::PI;
+    let run = |freq: &str, out: &str| {
+        let out = dir.path().join(out);
+        json(&[
+            "frf",
+            &model("paper-damped"),
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "--freq",
+            freq,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ])
+    };
+    let hz = run("0.5:10:400", "hz");
+    let rad = run(
+        &format!("{} rad/s:{} rad/s:400", 0.5 * tau, 10.0 * tau),
+        "rad",
+    );
+    let rpm = run("30 rpm:600 rpm:400", "rpm");
+    let cpm = run("30 cpm:0.6e3 cpm:400", "cpm");
+    let close = |a: &serde_json::Value, b: &serde_json::Value, what: &str| {
+        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-14 * b.abs(), "{what}: {a} vs {b}");
+    };
+    for other in [&rad, &rpm, &cpm] {
+        close(
+            &other["frequencies"]["start_hz"],
+            &hz["frequencies"]["start_hz"],
+            "start",
+        );
+        close(
+            &other["frequencies"]["stop_hz"],
+            &hz["frequencies"]["stop_hz"],
+            "stop",
+        );
+        assert_eq!(other["peaks"].as_array().unwrap().len(), 2);
+        for (p, q) in other["peaks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(hz["peaks"].as_array().unwrap())
+        {
+            let (a, b) = (
+                p["frequency_hz"].as_f64().unwrap(),
+                q["frequency_hz"].as_f64().unwrap(),
+            );
+            assert!((a - b).abs() < 1e-9 * b, "peak {a} vs {b}");
+        }
+    }
+}

@@ -439,3 +439,82 @@ fn map_of_the_damping_ratio_is_the_rayleigh_closed_form() {
         &["zeta2 needs a damped model", "paper"],
     );
 }
+
+#[test]
+fn map_of_frequencies_in_hz_and_in_rpm() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |quantity: &str, units: Option<&str>, out: &str| -> (Value, String) {
+        let out = dir.path().join(out);
+        let mut cmd = beatlab();
+        cmd.args(["map", "--x", "c1=250:750:3", "--y", "c2=375:1125:3"])
+            .args(["--quantity", quantity, "--quiet", "--json", "--out"])
+            .arg(&out);
+        if let Some(u) = units {
+            cmd.args(["--units", u]);
+        }
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+        (serde_json::from_slice(&o.stdout).unwrap(), csv)
+    };
+    let values = |csv: &str| -> Vec<f64> {
+        csv.lines()
+            .skip(1)
+            .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
+            .collect()
+    };
+    let (w, w_csv) = run("omega1", None, "w");
+    let (f, f_csv) = run("frequency1", None, "f");
+    let (rpm, rpm_csv) = run("frequency1", Some("rpm"), "rpm");
+    let (wrpm, wrpm_csv) = run("omega1", Some("rpm"), "wrpm");
+    assert_eq!(
+        (w["unit"].as_str(), f["unit"].as_str()),
+        (Some("rad/s"), Some("Hz"))
+    );
+    assert_eq!(rpm["unit"], "rpm");
+    assert_eq!(f["quantity"], "frequency1");
+    assert_eq!(w_csv.lines().next(), Some("c1,c2,omega1_rad_s"));
+    assert_eq!(f_csv.lines().next(), Some("c1,c2,frequency1_hz"));
+    assert_eq!(rpm_csv.lines().next(), Some("c1,c2,frequency1_rpm"));
+    assert_eq!(wrpm_csv.lines().next(), Some("c1,c2,omega1_rpm"));
+    // f = ω/2π and rpm = 60·f, cell by cell; ω1 in rpm is f1 in rpm.
+    let (w, f, rpm) = (values(&w_csv), values(&f_csv), values(&rpm_csv));
+    for k in 0..9 {
+        assert_eq!(f[k], w[k] / (2.0 * PI), "cell {k}");
+        assert_eq!(rpm[k], 60.0 * f[k], "cell {k}");
+    }
+    assert_eq!(values(&wrpm_csv), rpm);
+    // The beat frequency is 1/T_b (0 at the coalescence cell, where T_b = ∞).
+    let (_, fb) = run("beat-frequency", None, "fb");
+    let (_, tb) = run("beat-period", None, "tb");
+    for (f, t) in values(&fb).iter().zip(values(&tb)) {
+        if t.is_infinite() {
+            assert_eq!(*f, 0.0);
+        } else {
+            assert!((f * t - 1.0).abs() < 1e-12, "{f} · {t}");
+        }
+    }
+    // A unit of frequency on a time: refused, exit 2, nothing written.
+    let bad = dir.path().join("bad");
+    let o = beatlab()
+        .args([
+            "map",
+            "--x",
+            "c1=250:750:3",
+            "--y",
+            "c2=375:1125:3",
+            "--units",
+            "rpm",
+        ])
+        .arg("--out")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--units rpm") && err.contains("beat-period"),
+        "{err}"
+    );
+    assert!(!bad.exists());
+}
