@@ -471,7 +471,10 @@ fn map_of_frequencies_in_hz_and_in_rpm() {
         (w["unit"].as_str(), f["unit"].as_str()),
         (Some("rad/s"), Some("Hz"))
     );
-    assert_eq!(rpm["unit"], "rpm");
+    assert_eq!(
+        (rpm["unit"].as_str(), wrpm["unit"].as_str()),
+        (Some("rpm"), Some("rpm"))
+    );
     assert_eq!(f["quantity"], "frequency1");
     assert_eq!(w_csv.lines().next(), Some("c1,c2,omega1_rad_s"));
     assert_eq!(f_csv.lines().next(), Some("c1,c2,frequency1_hz"));
