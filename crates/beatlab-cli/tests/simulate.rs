@@ -499,3 +499,21 @@ fn a_forced_rk45_run_stops_at_the_step_limit() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--max-steps"));
 }
+
+#[test]
+fn angular_initial_velocities_count_radians() {
+    // An angle coordinate's v0 in Hz or rpm is 2π rad/s per turn/s (it was
+    // taken as 1 rad/s per turn/s before turns were told from radians).
+    let dir = tempfile::tempdir().unwrap();
+    let text = |v0: &str| {
+        let o = run(dir.path(), &["pendulums", "--v0", v0, "--duration", "1"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let rad_s = text(&format!("{},0", 2.0 * PI));
+    assert_eq!(text("1 Hz,0"), rad_s);
+    assert_eq!(
+        text("360 deg/s,0 rpm"),
+        text(&format!("{} rad/s,0", 2.0 * PI))
+    );
+}
