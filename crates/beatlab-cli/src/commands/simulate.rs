@@ -8,8 +8,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    default_x0, parse_quantity, Dimension, Integrator, LineKind, NyquistCheck, Progress,
-    SimulateOptions, DEFAULT_X0_AMPLITUDE,
+    default_x0, parse_quantity, AngleCount, Dimension, Integrator, LineKind, NyquistCheck,
+    Progress, SimulateOptions, TimeGrid, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -338,7 +338,8 @@ pub(crate) fn components(
                     );
                 }
             }
-            Ok(q.si)
+            // Coordinates count angles in radians: "90 deg" is π/2, "60 rpm" 2π rad/s.
+            Ok(q.counted_in(AngleCount::Radians))
         })
         .collect::<Result<Vec<f64>>>()
         .with_context(|| format!("reading {field}"))
