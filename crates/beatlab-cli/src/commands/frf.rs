@@ -9,8 +9,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    grid, parse_frequency, parse_quantity, AngleCount, DampingClass, Dimension, Frequencies,
-    FrfKind, FrfOptions, FrfPath, FrfResult, MinimumKind, Spacing,
+    grid, parse_frequency, AngleCount, DampingClass, Frequencies, FrfKind, FrfOptions, FrfPath,
+    FrfResult, MinimumKind, Spacing,
 };
 use std::io::Write;
 

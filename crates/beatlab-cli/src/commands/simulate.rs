@@ -9,7 +9,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
     default_x0, parse_quantity, AngleCount, Dimension, Integrator, LineKind, NyquistCheck,
-    Progress, SimulateOptions, TimeGrid, DEFAULT_X0_AMPLITUDE,
+    Progress, SimulateOptions, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
