@@ -10,7 +10,7 @@
 //!
 //! ```text
 //! BEATLAB_FUZZ_SECONDS=600 nice -n 19 cargo test --release -p beatlab \
-//!     --test fuzz_parsers expressions -- --test-threads=1
+//!     --test all fuzz_parsers::expressions -- --test-threads=1
 //! ```
 //!
 //! Inputs that once failed, and tricky ones, are replayed from

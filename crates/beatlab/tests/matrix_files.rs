@@ -230,7 +230,7 @@ fn unknown_extensions_and_missing_files() {
 
 /// Parse time of a large Matrix Market file, e.g. a 10⁶ tridiagonal one:
 /// `BEATLAB_TIMING_MTX=/tmp/tridiag.mtx cargo test --release -p beatlab
-/// --test matrix_files -- --ignored --nocapture`.
+/// --test all matrix_files:: -- --ignored --nocapture`.
 #[test]
 #[ignore = "needs BEATLAB_TIMING_MTX, the path of a large .mtx file"]
 fn parse_time_of_a_large_file() {

@@ -1,0 +1,76 @@
+//! Every integration test of the library, in one test binary: one compile
+//! and one link instead of one per file (issue 27: each binary linked the
+//! whole dependency tree again). Each file is a module loaded by path, so its
+//! own `mod common;` still finds `tests/common/`; run one file's tests with
+//! `cargo test --release -p beatlab --test all <file>::`.
+//!
+//! `autotests = false` in Cargo.toml: a file in `tests/` is compiled only if
+//! it is listed here, which `every_test_file_is_a_module_here` checks.
+
+// Each file's `mod common;` loads its own copy of `tests/common/`, as when
+// each file was its own binary.
+#![allow(clippy::duplicate_mod)]
+
+#[path = "choice.rs"]
+mod choice;
+#[path = "closed_form.rs"]
+mod closed_form;
+#[path = "damped_backward_error.rs"]
+mod damped_backward_error;
+#[path = "damped_simulation.rs"]
+mod damped_simulation;
+#[path = "damped_studies.rs"]
+mod damped_studies;
+#[path = "damping.rs"]
+mod damping;
+#[path = "energies.rs"]
+mod energies;
+#[path = "fe_matrices.rs"]
+mod fe_matrices;
+#[path = "forced.rs"]
+mod forced;
+#[path = "frf.rs"]
+mod frf;
+#[path = "fuzz_energies.rs"]
+mod fuzz_energies;
+#[path = "fuzz_parsers.rs"]
+mod fuzz_parsers;
+#[path = "graded.rs"]
+mod graded;
+#[path = "identities.rs"]
+mod identities;
+#[path = "large_models.rs"]
+mod large_models;
+#[path = "matrix_files.rs"]
+mod matrix_files;
+#[path = "model_files.rs"]
+mod model_files;
+#[path = "paper.rs"]
+mod paper;
+#[path = "parser_regressions.rs"]
+mod parser_regressions;
+#[path = "simulate.rs"]
+mod simulate;
+#[path = "sparse_lanczos.rs"]
+mod sparse_lanczos;
+#[path = "study.rs"]
+mod study;
+
+#[test]
+fn every_test_file_is_a_module_here() {
+    let listing = include_str!("all.rs");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let mut files = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".rs") && name != "all.rs" {
+            files += 1;
+            let line = format!("#[path = \"{name}\"]\nmod {};", &name[..name.len() - 3]);
+            assert!(
+                listing.contains(&line),
+                "tests/{name} is not compiled: add `{line}` to tests/all.rs"
+            );
+        }
+    }
+    assert!(files > 0, "no test files in {}", dir.display());
+}
