@@ -9,7 +9,7 @@ mod study;
 pub use choice::choice;
 
 pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs};
-pub use study::{LogAxes, MapArgs, MapFile, SweepArgs};
+pub use study::{FrequencyUnitArg, LogAxes, MapArgs, MapFile, SweepArgs};
 
 /// Vibration analysis of coupled lumped-parameter oscillators.
 ///
@@ -167,6 +167,13 @@ pub struct ModesArgs {
     /// with more than 5000 coordinates.
     #[arg(long)]
     pub sparse: bool,
+
+    /// Frequencies also in this unit: rpm or cpm replace the text's f (Hz)
+    /// and f_d (Hz) columns (`f (rpm)`) and add `frequency_rpm` to every
+    /// mode of the JSON; hz and rad/s are there already (f, ω), so they
+    /// change nothing.
+    #[arg(long, value_parser = choice::<FrequencyUnitArg>(), value_name = "UNIT")]
+    pub units: Option<FrequencyUnitArg>,
 
     /// Print one JSON object instead of text.
     #[arg(long)]

@@ -18,7 +18,7 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use beatlab::facade::AmplitudeSpectrum;
+use beatlab::facade::{AmplitudeSpectrum, AngleCount, FrequencyUnit};
 use beatlab::facade::{EnergyHistory, Trajectory};
 use rayon::prelude::*;
 use std::io::{self, Write};
@@ -193,20 +193,21 @@ pub fn write_response_csv(
 }
 
 /// `f_hz,<out>_re,<out>_im,<out>_abs,<out>_phase_deg,…`: H of each output
-/// at each frequency (Hz); the phase is atan2(Im, Re) in degrees.
+/// at each frequency (Hz); the phase is atan2(Im, Re) in degrees. The
+/// frequencies in `unit` (`f_rpm`, [`FrequencyUnit::suffix`]).
 pub fn write_frf_csv(
     w: &mut dyn Write,
     outputs: &[String],
-    freqs_hz: &[f64],
+    (freqs_hz, unit): (&[f64], FrequencyUnit),
     values: &[Vec<beatlab::facade::Complex>],
 ) -> io::Result<()> {
-    let mut header = vec!["f_hz".to_string()];
+    let mut header = vec![format!("f_{}", unit.suffix())];
     for o in outputs {
         header.extend(["re", "im", "abs", "phase_deg"].map(|s| format!("{o}_{s}")));
     }
     writeln!(w, "{}", header.join(","))?;
     write_rows(w, freqs_hz.len(), |k, out, buf| {
-        push_f64(out, freqs_hz[k], buf);
+        push_f64(out, unit.convert(freqs_hz[k], AngleCount::Turns), buf);
         for h in values {
             let z = h[k];
             for v in [z.re, z.im, z.norm(), z.im.atan2(z.re).to_degrees()] {

@@ -2,7 +2,7 @@
 //! `beatlab simulate` (integration method, spectrum window) and `beatlab frf`.
 //! Every option states its unit.
 
-use super::{choice, ModelArgs, RecordArgs};
+use super::{choice, FrequencyUnitArg, ModelArgs, RecordArgs};
 use clap::Args;
 
 /// Time-integration methods.
@@ -134,6 +134,12 @@ pub struct FrfArgs {
     /// What H is.
     #[arg(long, value_parser = choice::<FrfKindArg>(), default_value_t = FrfKindArg::Receptance)]
     pub kind: FrfKindArg,
+
+    /// The unit of the frequencies reported: the CSV's first column
+    /// (`f_rpm`) and the grid, peaks and bandwidths of the text (default Hz;
+    /// summary.json keeps its `_hz` fields).
+    #[arg(long, value_parser = choice::<FrequencyUnitArg>(), value_name = "UNIT")]
+    pub units: Option<FrequencyUnitArg>,
 
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out/frf")]

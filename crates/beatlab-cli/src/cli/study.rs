@@ -29,6 +29,14 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<std::path::PathBuf>,
 
+    /// The unit of the modes' frequencies: the text's columns (`f1 (rpm)`,
+    /// `ω1 (rad/s)` by default) and the CSV's frequency columns
+    /// (`frequency1_rpm`, `damped_frequency1_rpm`; hz and rad/s keep
+    /// `frequency1_hz`, the ω columns are always rad/s); the JSON adds
+    /// `frequency_rpm` (or `_cpm`) to every mode.
+    #[arg(long, value_parser = choice::<FrequencyUnitArg>(), value_name = "UNIT")]
+    pub units: Option<FrequencyUnitArg>,
+
     /// Print one JSON object instead of text:
     /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}.
     #[arg(long)]

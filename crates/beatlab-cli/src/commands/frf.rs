@@ -9,8 +9,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{bail, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    grid, parse_frequency, AngleCount, DampingClass, Frequencies, FrfKind, FrfOptions, FrfPath,
-    FrfResult, MinimumKind, Spacing,
+    grid, parse_frequency, AngleCount, DampingClass, Frequencies, FrequencyUnit, FrfKind,
+    FrfOptions, FrfPath, FrfResult, MinimumKind, Spacing,
 };
 use std::io::Write;
 
@@ -60,7 +60,9 @@ pub fn run(args: &FrfArgs) -> Result<()> {
     let json = serde_json::to_string_pretty(&summary)?;
     let mut csv = AtomicFile::create(&args.out.join("frf.csv"))?;
     let mut sum = AtomicFile::create(&args.out.join("summary.json"))?;
-    write_frf_csv(csv.writer(), names, freqs, values)?;
+    let unit = args.units.unwrap_or(FrequencyUnit::Hz);
+    let f = |hz: f64| unit.convert(hz, AngleCount::Turns);
+    write_frf_csv(csv.writer(), names, (freqs, unit), values)?;
     writeln!(sum.writer(), "{json}")?;
     commit_all(vec![csv, sum])?;
     if args.json {
@@ -79,40 +81,40 @@ pub fn run(args: &FrfArgs) -> Result<()> {
         ),
     };
     println!(
-        "{} {} of {} to {} on {}: {} frequencies {}–{} Hz ({how}, {})",
+        "{} {} of {} to {} on {}: {} frequencies {}–{} {unit} ({how}, {})",
         summary.input_kind,
         summary.kind.name(),
         names.join(", "),
         args.input,
         summary.model,
         freqs.len(),
-        g(freqs[0], 6),
-        g(freqs[freqs.len() - 1], 6),
+        g(f(freqs[0]), 6),
+        g(f(freqs[freqs.len() - 1]), 6),
         summary.unit
     );
     for p in &summary.peaks {
         println!(
-            "peak {:>6}: {} Hz, |H| = {}, half-power bandwidth {}, ζ ≈ {}",
+            "peak {:>6}: {} {unit}, |H| = {}, half-power bandwidth {}, ζ ≈ {}",
             p.output,
-            g(p.frequency_hz, 9),
+            g(f(p.frequency_hz), 9),
             g(p.magnitude, 6),
             p.half_power_bandwidth_hz
-                .map_or("—".into(), |b| format!("{} Hz", g(b, 6))),
+                .map_or("—".into(), |b| format!("{} {unit}", g(f(b), 6))),
             p.damping_ratio_estimate.map_or("—".into(), |z| g(z, 4))
         );
     }
     for a in &summary.antiresonances {
         match a.kind {
             MinimumKind::Antiresonance => println!(
-                "antiresonance {:>6}: {} Hz, |H| = {}",
+                "antiresonance {:>6}: {} {unit}, |H| = {}",
                 a.output,
-                g(a.frequency_hz, 9),
+                g(f(a.frequency_hz), 9),
                 g(a.magnitude, 6)
             ),
             MinimumKind::MinimumBetweenPeaks => println!(
-                "minimum       {:>6}: {} Hz, |H| = {} (between peaks, not an antiresonance: the undamped H has no zero there)",
+                "minimum       {:>6}: {} {unit}, |H| = {} (between peaks, not an antiresonance: the undamped H has no zero there)",
                 a.output,
-                g(a.frequency_hz, 9),
+                g(f(a.frequency_hz), 9),
                 g(a.magnitude, 6)
             ),
         }

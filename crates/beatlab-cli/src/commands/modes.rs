@@ -16,7 +16,9 @@
 use super::load_study;
 use crate::cli::ModesArgs;
 use crate::output::{commit_all, AtomicFile};
-use beatlab::facade::{Matrices, ModalResult, ModesOptions, Shapes, Solver, SolverChoice};
+use beatlab::facade::{
+    FrequencyUnit, Matrices, ModalResult, ModesOptions, Shapes, Solver, SolverChoice,
+};
 use std::io::Write as _;
 
 mod damped;
@@ -119,7 +121,11 @@ pub fn run(args: &ModesArgs) -> anyhow::Result<()> {
         // Streamed through a buffer: the JSON of a large model (n = 1000
         // with shapes holds 3·10⁶ numbers) is never held whole in memory.
         let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
-        serde_json::to_writer_pretty(&mut out, &result.json(matrices))?;
+        let json = beatlab::facade::ModesJson {
+            units: args.units,
+            ..result.json(matrices)
+        };
+        serde_json::to_writer_pretty(&mut out, &json)?;
         writeln!(out)?;
         out.flush()?;
     } else {
@@ -151,6 +157,7 @@ fn text(
     use std::fmt::Write as _;
     let mut s = IoText { out, error: None };
     let extent = Extent::of(args.all, r.degrees_of_freedom());
+    let f_unit = FrequencyUnit::beside_hz_and_rad_s(args.units);
     match (r.dense(), r.sparse(), model) {
         (Some(d), _, Some(model)) => {
             if let Some(reason) = d.chosen {
@@ -160,12 +167,12 @@ fn text(
                     reason.describe(r.modes.len(), r.degrees_of_freedom())
                 );
             }
-            render::dense(&mut s, model, r, d, extent, files);
+            render::dense(&mut s, model, r, d, (extent, f_unit), files);
             if args.equations {
                 let _ = s.write_str(&super::equations::render(r, d));
             }
         }
-        (_, Some(p), _) => render::sparse(&mut s, r, p, extent),
+        (_, Some(p), _) => render::sparse(&mut s, r, p, (extent, f_unit)),
         // `into_modes` spends the study only for a sparse solve.
         _ => unreachable!("a dense solve keeps its model"),
     }

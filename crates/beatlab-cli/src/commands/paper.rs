@@ -136,7 +136,7 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
     put("data/spectrum.csv", &buf)?;
     for sw in std::iter::once(&study.stiffness_sweep).chain(sweeps.iter().copied()) {
         buf.clear();
-        write_sweep_csv(&mut buf, sw)?;
+        write_sweep_csv(&mut buf, sw, None)?;
         put(&format!("data/sweep_{}.csv", sw.parameter), &buf)?;
     }
     let m = &study.map;

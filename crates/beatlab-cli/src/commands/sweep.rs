@@ -24,8 +24,8 @@ use crate::export::{write_sweep_csv, SweepCsv};
 use crate::format::{g, opt};
 use crate::output::{commit_all, AtomicFile};
 use beatlab::facade::{
-    Crossing, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions, SweepResult, SweepSolution,
-    SweepSummary, Veering, BLOCK_POINTS, MAX_SWEEP_POINTS,
+    AngleCount, Crossing, FrequencyUnit, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions,
+    SweepResult, SweepSolution, SweepSummary, Veering, BLOCK_POINTS, MAX_SWEEP_POINTS,
 };
 use std::fmt::Write as _;
 
@@ -62,9 +62,9 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             let sweep = study.sweep(&range, &options)?;
             return super::emit_sweep(
                 args,
-                &sweep,
-                |w| write_sweep_csv(w, &sweep),
-                || text(&sweep, model.dof()),
+                &sweep.json(args.units),
+                |w| write_sweep_csv(w, &sweep, args.units),
+                || text(&sweep, model.dof(), frequency_unit(args)),
             );
         }
         _ => {}
@@ -76,7 +76,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         .then(|| study.sweep(&range, &options))
         .transpose()?;
     let mut file = args.out.as_deref().map(AtomicFile::create).transpose()?;
-    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
+    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped(), args.units);
     if let Some(f) = file.as_mut() {
         csv.write_header(f.writer())?;
     }
@@ -110,9 +110,12 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         commit_all(vec![f])?;
     }
     match (json, rows) {
-        (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json)?),
+        (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json.json(args.units))?),
         (None, Some(rows)) => {
-            print!("{}", streamed_text(&summary, &rows, args.out.as_deref()));
+            print!(
+                "{}",
+                streamed_text(&summary, &rows, args.out.as_deref(), frequency_unit(args))
+            );
             if let Some(path) = &args.out {
                 println!("wrote {}", path.display());
             }
@@ -120,6 +123,20 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         (None, None) => {}
     }
     Ok(())
+}
+
+/// The unit of the text's mode columns: `--units`, rad/s by default.
+fn frequency_unit(args: &SweepArgs) -> FrequencyUnit {
+    args.units.unwrap_or(FrequencyUnit::RadPerS)
+}
+
+/// The head of the text's column of mode `i` in `unit`: `ω1 (rad/s)`,
+/// `f1 (Hz)`, `f1 (rpm)`.
+fn mode_column(i: usize, unit: FrequencyUnit) -> String {
+    match unit.count() {
+        AngleCount::Radians => format!("ω{i} ({unit})"),
+        AngleCount::Turns => format!("f{i} ({unit})"),
+    }
 }
 
 /// Points per chunk of the streamed sweep here: ≈ 1 MB of CSV for the
@@ -201,7 +218,12 @@ impl TextRows {
 /// The table of a streamed dense sweep (what `summary` says, the rows
 /// kept), then its veering and crossings; `out`: the CSV, named where rows
 /// are left out.
-fn streamed_text(s: &SweepSummary, rows: &TextRows, out: Option<&std::path::Path>) -> String {
+fn streamed_text(
+    s: &SweepSummary,
+    rows: &TextRows,
+    out: Option<&std::path::Path>,
+    frequency: FrequencyUnit,
+) -> String {
     let mut text = String::new();
     if let SweepSolution::Dense {
         chosen: Some(reason),
@@ -222,6 +244,7 @@ fn streamed_text(s: &SweepSummary, rows: &TextRows, out: Option<&std::path::Path
         points: s.points,
         modes: s.modes,
         damped: s.damped,
+        frequency,
     };
     table.head(&mut text);
     for r in &rows.head {
@@ -251,6 +274,8 @@ struct Table<'a> {
     points: usize,
     modes: usize,
     damped: bool,
+    /// The unit of the mode columns.
+    frequency: FrequencyUnit,
 }
 
 impl Table<'_> {
@@ -268,7 +293,7 @@ impl Table<'_> {
         );
         let mut head = format!("  {:>14}", format!("{} ({})", self.parameter, self.unit));
         for i in 1..=self.modes {
-            let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
+            let _ = write!(head, "  {:>13}", mode_column(i, self.frequency));
         }
         let _ = write!(head, "  {:>13}", "T_b (s)");
         // Damped models: ζ of the damped modes and the damped beat period.
@@ -285,7 +310,8 @@ impl Table<'_> {
     fn row(&self, out: &mut String, r: &TextRow) {
         let mut line = format!("  {:>14}", g(r.value, 9));
         for w in &r.omegas {
-            let _ = write!(line, "  {:>13}", g(*w, 9));
+            let f = self.frequency.convert(*w, AngleCount::Radians);
+            let _ = write!(line, "  {:>13}", g(f, 9));
         }
         let _ = write!(line, "  {:>13}", opt(r.beat_period_s, 9, "∞"));
         if let (Some((zetas, beat)), true) = (&r.damped, self.damped) {
@@ -298,27 +324,32 @@ impl Table<'_> {
     }
 }
 
-/// The text of either solver's sweep of a model of `n` coordinates.
-fn text(s: &SweepResult, n: usize) -> String {
+/// The text of either solver's sweep of a model of `n` coordinates, the
+/// modes' frequencies in `unit`.
+fn text(s: &SweepResult, n: usize, unit: FrequencyUnit) -> String {
     match s.solution {
-        SweepSolution::Dense { chosen: None } => dense(s),
+        SweepSolution::Dense { chosen: None } => dense(s, unit),
         SweepSolution::Dense {
             chosen: Some(reason),
         } => format!(
             "dense solver instead of the sparse path (all {n} modes at every value): {}\n{}",
             reason.describe(n, n),
-            dense(s)
+            dense(s, unit)
         ),
         SweepSolution::Sparse {
             degrees_of_freedom,
             count,
             symbolic_factorizations,
-        } => sparse(s, degrees_of_freedom, count, symbolic_factorizations),
+        } => sparse(
+            s,
+            (degrees_of_freedom, count, symbolic_factorizations),
+            unit,
+        ),
     }
 }
 
 /// The table of a computed dense sweep, then its veering and crossings.
-fn dense(s: &SweepResult) -> String {
+fn dense(s: &SweepResult, frequency: FrequencyUnit) -> String {
     let mut out = String::new();
     let n = s.modes_per_point();
     let damped = s.points.iter().any(|p| p.damped.is_some());
@@ -330,6 +361,7 @@ fn dense(s: &SweepResult) -> String {
         points: s.values.len(),
         modes: n,
         damped,
+        frequency,
     };
     table.head(&mut out);
     for p in &s.points {
@@ -406,8 +438,13 @@ fn veering_text(
 }
 
 /// The table of a sparse sweep (`n` coordinates, `count` modes, `symbolic`
-/// factorisations), then the worst self-checks.
-fn sparse(s: &SweepResult, n: usize, count: usize, symbolic: usize) -> String {
+/// factorisations), the modes' frequencies in `unit`, then the worst
+/// self-checks.
+fn sparse(
+    s: &SweepResult,
+    (n, count, symbolic): (usize, usize, usize),
+    unit: FrequencyUnit,
+) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -424,7 +461,7 @@ fn sparse(s: &SweepResult, n: usize, count: usize, symbolic: usize) -> String {
     );
     let mut head = format!("  {:>14}", format!("{} ({})", s.parameter, s.unit));
     for i in 1..=count {
-        let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
+        let _ = write!(head, "  {:>13}", mode_column(i, unit));
     }
     let _ = write!(head, "  {:>13}  {:>9}", "T_b (s)", "max bound");
     let _ = writeln!(out, "{head}");
@@ -434,7 +471,8 @@ fn sparse(s: &SweepResult, n: usize, count: usize, symbolic: usize) -> String {
         let checks = p.lanczos.as_ref().map(|l| &l.checks);
         let mut line = format!("  {:>14}", g(p.value, 9));
         for m in &p.modes {
-            let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
+            let f = unit.convert(m.omega_rad_s, AngleCount::Radians);
+            let _ = write!(line, "  {:>13}", g(f, 9));
         }
         let bound = checks
             .into_iter()

@@ -35,7 +35,7 @@ fn sweep_csv_has_one_exact_line_per_value() {
     let range = ParamRange::parse("k=0:30:4", Spacing::Linear, &model).unwrap();
     let sweep = sweep_of(&model, &range).unwrap();
     let mut out = Vec::new();
-    write_sweep_csv(&mut out, &sweep).unwrap();
+    write_sweep_csv(&mut out, &sweep, None).unwrap();
     let text = String::from_utf8(out).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
@@ -165,7 +165,7 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
         .unwrap();
     // The CSV has the same columns whatever the point: ζ1, ζ2, f_d1, f_d2, real_poles.
     let mut csv = Vec::new();
-    write_sweep_csv(&mut csv, &sweep).unwrap();
+    write_sweep_csv(&mut csv, &sweep, None).unwrap();
     let csv = String::from_utf8(csv).unwrap();
     let mut lines = csv.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -203,7 +203,7 @@ fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
 fn streamed_csv(model: &Model, range: &ParamRange, chunk: usize) -> String {
     let study = beatlab::Study::new(model.clone());
     let plan = study.sweep_plan(range, &Default::default()).unwrap();
-    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
+    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped(), None);
     let mut out = Vec::new();
     csv.write_header(&mut out).unwrap();
     let mut blocks = RowBlocks::default();
@@ -223,7 +223,7 @@ fn a_streamed_sweep_csv_is_the_whole_ones() {
     let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
     let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();
     let mut whole = Vec::new();
-    write_sweep_csv(&mut whole, &sweep_of(&qc, &range).unwrap()).unwrap();
+    write_sweep_csv(&mut whole, &sweep_of(&qc, &range).unwrap(), None).unwrap();
     let whole = String::from_utf8(whole).unwrap();
     for chunk in [1, 3, 40, 1000] {
         assert_eq!(streamed_csv(&qc, &range, chunk), whole, "chunks of {chunk}");
@@ -234,7 +234,7 @@ fn a_streamed_sweep_csv_is_the_whole_ones() {
     let model = Model::load("paper").unwrap();
     let range = ParamRange::parse("c3=100:20000:5000", Spacing::Linear, &model).unwrap();
     let mut dense = Vec::new();
-    write_sweep_csv(&mut dense, &sweep_of(&model, &range).unwrap()).unwrap();
+    write_sweep_csv(&mut dense, &sweep_of(&model, &range).unwrap(), None).unwrap();
     let dense = String::from_utf8(dense).unwrap();
     let one = streamed_csv(&model, &range, 1 << 20);
     assert_eq!(streamed_csv(&model, &range, 7), one);

@@ -9,7 +9,9 @@
 //! ```
 //!
 //! N is every mode of a dense sweep or the `count` lowest of a sparse one.
-//! Units: the value SI, ω rad/s, f Hz, T_b s, ζ dimensionless; `real_poles`
+//! Units: the value SI, ω rad/s, f Hz (or the rpm or cpm of `--units`,
+//! `frequency1_rpm`, [`FrequencyUnit::beside_hz_and_rad_s`]), T_b s, ζ
+//! dimensionless; `real_poles`
 //! counts the lone real poles of non-classical damping. A streamed sweep is
 //! written chunk by chunk as it is computed ([`SweepCsv::format_chunk`] into
 //! reused [`RowBlocks`], rows formatted in parallel blocks, written in
@@ -21,7 +23,7 @@
 //! The writer's [`std::io::Error`]s.
 
 use super::{push_f64, write_rows, RowBlocks};
-use beatlab::facade::{DampedPoint, SweepChunk, SweepResult};
+use beatlab::facade::{AngleCount, DampedPoint, FrequencyUnit, SweepChunk, SweepResult};
 use std::fmt::Write as _;
 use std::io::{self, Write};
 
@@ -31,6 +33,8 @@ pub struct SweepCsv {
     header: String,
     modes: usize,
     damped: bool,
+    /// The unit of the f columns (Hz unless rpm or cpm were asked for).
+    frequency: FrequencyUnit,
 }
 
 /// One row's numbers, borrowed from a chunk or a [`SweepResult`] point.
@@ -45,15 +49,18 @@ struct Row<'a, W, F> {
 
 impl SweepCsv {
     /// The CSV of a sweep of `parameter` with `modes` modes per point;
-    /// `damped`: with the damped columns (a damped model's dense sweep).
-    pub fn new(parameter: &str, modes: usize, damped: bool) -> Self {
+    /// `damped`: with the damped columns (a damped model's dense sweep);
+    /// `units`: `--units`.
+    pub fn new(parameter: &str, modes: usize, damped: bool, units: Option<FrequencyUnit>) -> Self {
         let damped = damped && modes > 0;
+        let frequency = FrequencyUnit::beside_hz_and_rad_s(units);
+        let f = frequency.suffix();
         let mut header = parameter.to_string();
         for i in 1..=modes {
             let _ = write!(header, ",omega{i}_rad_s");
         }
         for i in 1..=modes {
-            let _ = write!(header, ",frequency{i}_hz");
+            let _ = write!(header, ",frequency{i}_{f}");
         }
         header.push_str(",beat_period_s,degenerate");
         if damped {
@@ -61,7 +68,7 @@ impl SweepCsv {
                 let _ = write!(header, ",zeta{i}");
             }
             for i in 1..=modes {
-                let _ = write!(header, ",damped_frequency{i}_hz");
+                let _ = write!(header, ",damped_frequency{i}_{f}");
             }
             header.push_str(",damped_beat_period_s,real_poles");
         }
@@ -69,6 +76,7 @@ impl SweepCsv {
             header,
             modes,
             damped,
+            frequency,
         }
     }
 
@@ -89,13 +97,33 @@ impl SweepCsv {
     /// Appends row `k` of `c` (without its newline).
     fn chunk_row(&self, c: &SweepChunk<'_>, k: usize, out: &mut Vec<u8>, buf: &mut zmij::Buffer) {
         let n = c.modes;
+        let hz = c.frequency_hz[k * n..(k + 1) * n].iter().copied();
+        // Hz, the default, by its own instance: no conversion per point.
+        match self.frequency {
+            FrequencyUnit::Hz => self.chunk_row_in(c, k, hz, (out, buf)),
+            u => {
+                let f = hz.map(move |f| u.convert(f, AngleCount::Turns));
+                self.chunk_row_in(c, k, f, (out, buf));
+            }
+        }
+    }
+
+    /// Appends row `k` of `c` with its f columns `frequencies`.
+    fn chunk_row_in<F: Iterator<Item = f64>>(
+        &self,
+        c: &SweepChunk<'_>,
+        k: usize,
+        frequencies: F,
+        (out, buf): (&mut Vec<u8>, &mut zmij::Buffer),
+    ) {
+        let n = c.modes;
         self.row(
             out,
             buf,
             Row {
                 value: c.values[k],
                 omegas: c.omega_rad_s[k * n..(k + 1) * n].iter().copied(),
-                frequencies: c.frequency_hz[k * n..(k + 1) * n].iter().copied(),
+                frequencies,
                 beat_period_s: c.beat_period_s[k],
                 degenerate: c.degenerate[k],
                 damped: c.damped.get(k),
@@ -125,6 +153,7 @@ impl SweepCsv {
             }
             for i in 0..self.modes {
                 let f = d.damped_frequencies_hz.get(i).copied();
+                let f = f.map(|f| self.frequency.convert(f, AngleCount::Turns));
                 out.push(b',');
                 push_number(out, f.unwrap_or(f64::NAN), buf);
             }
@@ -151,9 +180,15 @@ fn push_number(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
 /// dense sweep or the `count` lowest of a sparse one
 /// ([`SweepResult::modes_per_point`]), the damped columns when every point
 /// has them.
-pub fn write_sweep_csv(w: &mut dyn Write, s: &SweepResult) -> io::Result<()> {
+/// `units`: `--units`.
+pub fn write_sweep_csv(
+    w: &mut dyn Write,
+    s: &SweepResult,
+    units: Option<FrequencyUnit>,
+) -> io::Result<()> {
     let damped = s.points.iter().all(|p| p.damped.is_some());
-    let csv = SweepCsv::new(&s.parameter, s.modes_per_point(), damped);
+    let csv = SweepCsv::new(&s.parameter, s.modes_per_point(), damped, units);
+    let f = csv.frequency;
     csv.write_header(w)?;
     write_rows(w, s.points.len(), |k, out, buf| {
         let p = &s.points[k];
@@ -163,7 +198,10 @@ pub fn write_sweep_csv(w: &mut dyn Write, s: &SweepResult) -> io::Result<()> {
             Row {
                 value: p.value,
                 omegas: p.modes.iter().map(|m| m.omega_rad_s),
-                frequencies: p.modes.iter().map(|m| m.frequency_hz),
+                frequencies: p
+                    .modes
+                    .iter()
+                    .map(|m| f.convert(m.frequency_hz, AngleCount::Turns)),
                 beat_period_s: p.beat_period_s,
                 degenerate: p.degenerate,
                 damped: p.damped.as_ref(),

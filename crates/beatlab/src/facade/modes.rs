@@ -54,8 +54,8 @@ mod sparse;
 #[cfg(test)]
 mod tests;
 
-pub(crate) use json::SparseModes;
 pub use json::{is_small_model, Matrices, ModesJson, SMALL_MODEL_MAX_DOF};
+pub(crate) use json::{DenseModes, SparseModes};
 
 /// Whether a result carries the mode shape vectors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -43,10 +43,13 @@
 //! validation, solver or self-check error, wrapped in
 //! [`crate::Error::AtPoint`] naming the value.
 
-use super::modes::{DenseReason, Mode, Solver, SolverChoice, SparseModes, MAX_DENSE_DOF};
+use super::modes::{
+    DenseModes, DenseReason, Mode, Solver, SolverChoice, SparseModes, MAX_DENSE_DOF,
+};
 use super::Study;
 use crate::error::{ModelError, Result};
 use crate::sparse::SparseChecks;
+use crate::units::FrequencyUnit;
 use serde::{Serialize, Serializer};
 
 pub use crate::study::{Crossing, ParamRange, Spacing, Veering};
@@ -215,7 +218,7 @@ struct DenseJson<'a> {
     unit: &'a str,
     spacing: Spacing,
     values: &'a [f64],
-    points: &'a [SweepPoint],
+    points: Points<'a>,
     veering: &'a [Veering],
     crossings: &'a [Crossing],
 }
@@ -232,23 +235,67 @@ struct SparseJson<'a> {
     count: usize,
     symbolic_factorizations: usize,
     values: &'a [f64],
-    points: &'a [SweepPoint],
+    points: Points<'a>,
+}
+
+/// A [`SweepResult`]'s JSON with every mode's `frequency_rpm` (or
+/// `_cpm`) field of [`SweepResult::json`] (the modes' JSON,
+/// [`super::ModesJson`]).
+#[derive(Debug, Clone, Copy)]
+pub struct SweepJson<'a> {
+    /// The sweep.
+    pub result: &'a SweepResult,
+    /// The unit of an extra frequency field per mode; `None`: none.
+    pub units: Option<FrequencyUnit>,
+}
+
+impl SweepResult {
+    /// This sweep's JSON, each mode with a field in `units` (rpm or cpm;
+    /// Hz and rad/s are there already).
+    pub fn json(&self, units: Option<FrequencyUnit>) -> SweepJson<'_> {
+        SweepJson {
+            result: self,
+            units,
+        }
+    }
 }
 
 impl Serialize for SweepResult {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        match self.solution {
+        self.json(None).serialize(s)
+    }
+}
+
+/// The points of a sweep, their modes with the field in a unit.
+struct Points<'a>(&'a [SweepPoint], Option<FrequencyUnit>);
+
+impl Serialize for Points<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for p in self.0 {
+            seq.serialize_element(&PointJson(p, self.1))?;
+        }
+        seq.end()
+    }
+}
+
+impl Serialize for SweepJson<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let r = self.result;
+        let points = Points(&r.points, self.units);
+        match r.solution {
             SweepSolution::Dense { chosen } => DenseJson {
                 path: chosen.map(|_| "dense"),
                 path_reason: chosen,
-                model: &self.model,
-                parameter: &self.parameter,
-                unit: &self.unit,
-                spacing: self.spacing,
-                values: &self.values,
-                points: &self.points,
-                veering: &self.veering,
-                crossings: &self.crossings,
+                model: &r.model,
+                parameter: &r.parameter,
+                unit: &r.unit,
+                spacing: r.spacing,
+                values: &r.values,
+                points,
+                veering: &r.veering,
+                crossings: &r.crossings,
             }
             .serialize(s),
             SweepSolution::Sparse {
@@ -256,16 +303,16 @@ impl Serialize for SweepResult {
                 count,
                 symbolic_factorizations,
             } => SparseJson {
-                model: &self.model,
+                model: &r.model,
                 degrees_of_freedom,
                 path: super::modes::SPARSE_PATH,
-                parameter: &self.parameter,
-                unit: &self.unit,
-                spacing: self.spacing,
+                parameter: &r.parameter,
+                unit: &r.unit,
+                spacing: r.spacing,
                 count,
                 symbolic_factorizations,
-                values: &self.values,
-                points: &self.points,
+                values: &r.values,
+                points,
             }
             .serialize(s),
         }
@@ -276,7 +323,7 @@ impl Serialize for SweepResult {
 #[derive(Serialize)]
 struct DensePointJson<'a> {
     value: f64,
-    modes: &'a [Mode],
+    modes: DenseModes<'a>,
     beat_period_s: Option<f64>,
     degenerate: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -297,21 +344,31 @@ struct SparsePointJson<'a> {
 
 impl Serialize for SweepPoint {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        match &self.lanczos {
+        PointJson(self, None).serialize(s)
+    }
+}
+
+/// A point's JSON, its modes with the field in a unit.
+struct PointJson<'a>(&'a SweepPoint, Option<FrequencyUnit>);
+
+impl Serialize for PointJson<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let (p, units) = (self.0, self.1);
+        match &p.lanczos {
             None => DensePointJson {
-                value: self.value,
-                modes: &self.modes,
-                beat_period_s: self.beat_period_s,
-                degenerate: self.degenerate,
-                damped: &self.damped,
+                value: p.value,
+                modes: DenseModes(&p.modes, units),
+                beat_period_s: p.beat_period_s,
+                degenerate: p.degenerate,
+                damped: &p.damped,
             }
             .serialize(s),
             Some(l) => SparsePointJson {
-                value: self.value,
+                value: p.value,
                 shift_rad2_s2: l.shift_rad2_s2,
-                modes: SparseModes(&self.modes, &l.checks.relative_bounds),
-                beat_period_s: self.beat_period_s,
-                degenerate: self.degenerate,
+                modes: SparseModes(&p.modes, &l.checks.relative_bounds, units),
+                beat_period_s: p.beat_period_s,
+                degenerate: p.degenerate,
                 iterations: l.iterations,
                 checks: &l.checks,
             }

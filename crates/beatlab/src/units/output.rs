@@ -92,6 +92,17 @@ impl FrequencyUnit {
         }
     }
 
+    /// The unit of the frequency that an output which always gives f in Hz
+    /// and ω in rad/s shows for `--units` `chosen`: rpm or cpm when chosen
+    /// (a column or field added, or its Hz column replaced), else Hz (Hz and
+    /// rad/s are there already).
+    pub fn beside_hz_and_rad_s(chosen: Option<Self>) -> Self {
+        match chosen {
+            Some(u @ (Self::Rpm | Self::Cpm)) => u,
+            Some(Self::Hz | Self::RadPerS) | None => Self::Hz,
+        }
+    }
+
     /// The symbols, comma separated (for messages).
     pub fn symbols() -> String {
         let all: Vec<&str> = Self::ALL.iter().map(|u| u.symbol()).collect();

@@ -1,14 +1,15 @@
 //! The damped modes of `beatlab modes` for a damped model: λ, ζ, f_d, δ, Q
 //! and the complex shapes (those in a summary only for the listed modes,
-//! without shapes), the damped beat period and the damped residual.
+//! without shapes), the damped beat period and the damped residual; f_d in
+//! Hz, or in the rpm or cpm of `--units`.
 
 use super::extent::{each_listed, Extent, Items};
 use crate::format::{g, opt};
-use beatlab::facade::DampedAnalysis;
+use beatlab::facade::{AngleCount, DampedAnalysis, FrequencyUnit};
 use std::fmt::Write;
 
 /// The damped modes of a damped model.
-pub fn render(s: &mut dyn Write, d: &DampedAnalysis, extent: Extent) {
+pub fn render(s: &mut dyn Write, d: &DampedAnalysis, (extent, f_unit): (Extent, FrequencyUnit)) {
     let _ = writeln!(
         s,
         "\ndamping: {} (commutator ‖CM⁻¹K − KM⁻¹C‖/‖CM⁻¹K‖ = {})",
@@ -19,7 +20,12 @@ pub fn render(s: &mut dyn Write, d: &DampedAnalysis, extent: Extent) {
     let _ = writeln!(
         s,
         "  {:>4}  {:>28}  {:>10}  {:>12}  {:>10}  {:>10}",
-        "mode", "λ (1/s)", "ζ", "f_d (Hz)", "δ", "Q"
+        "mode",
+        "λ (1/s)",
+        "ζ",
+        format!("f_d ({f_unit})"),
+        "δ",
+        "Q"
     );
     each_listed(s, extent, Items::Modes, d.modes.len(), |s, i| {
         let m = &d.modes[i];
@@ -35,7 +41,7 @@ pub fn render(s: &mut dyn Write, d: &DampedAnalysis, extent: Extent) {
             m.index,
             lambda,
             opt(m.damping_ratio, 6, "—"),
-            g(m.damped_frequency_hz, 9),
+            g(f_unit.convert(m.damped_frequency_hz, AngleCount::Turns), 9),
             opt(m.log_decrement, 6, "—"),
             opt(m.quality_factor, 6, "∞")
         );

@@ -7,7 +7,8 @@
 use super::extent::{each_listed, Extent, Items};
 use crate::format::{g, opt, vec};
 use beatlab::facade::{
-    is_small_model, DenseSolution, Matrix, ModalResult, Model, SparseSolution, SMALL_MODEL_MAX_DOF,
+    is_small_model, AngleCount, DenseSolution, FrequencyUnit, Matrix, ModalResult, Model,
+    SparseSolution, SMALL_MODEL_MAX_DOF,
 };
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -22,7 +23,7 @@ pub fn dense(
     model: &Model,
     r: &ModalResult,
     d: &DenseSolution,
-    extent: Extent,
+    (extent, f_unit): (Extent, FrequencyUnit),
     files: Option<&[PathBuf; 2]>,
 ) {
     let n = r.coordinates.len();
@@ -122,7 +123,7 @@ pub fn dense(
         "mode",
         "k² (rad²/s²)",
         "ω (rad/s)",
-        "f (Hz)",
+        format!("f ({f_unit})"),
         "period (s)",
         if shapes { "  shape (unit length)" } else { "" }
     );
@@ -134,7 +135,7 @@ pub fn dense(
             m.index,
             g(m.eigenvalue, 12),
             g(m.omega_rad_s, 10),
-            g(m.frequency_hz, 9),
+            g(f_unit.convert(m.frequency_hz, AngleCount::Turns), 9),
             opt(m.period_s, 9, "∞"),
             if shapes {
                 format!("  {}", vec(&clean(&m.shape_unit), 7))
@@ -160,7 +161,7 @@ pub fn dense(
     }
     beats(s, d, extent);
     if let Some(damped_modes) = &d.damped {
-        super::damped::render(s, damped_modes, extent);
+        super::damped::render(s, damped_modes, (extent, f_unit));
     }
     checks(s, d);
 }
@@ -320,7 +321,12 @@ fn matrix(s: &mut dyn Write, m: &Matrix) {
 }
 
 /// The text of a sparse solve (`p`: its part of `r`).
-pub fn sparse(s: &mut dyn Write, r: &ModalResult, p: &SparseSolution, extent: Extent) {
+pub fn sparse(
+    s: &mut dyn Write,
+    r: &ModalResult,
+    p: &SparseSolution,
+    (extent, f_unit): (Extent, FrequencyUnit),
+) {
     let _ = writeln!(
         s,
         "model {} — {} degrees of freedom, sparse path (shift-invert Lanczos, σ = {} rad²/s²)",
@@ -342,7 +348,12 @@ pub fn sparse(s: &mut dyn Write, r: &ModalResult, p: &SparseSolution, extent: Ex
     let _ = writeln!(
         s,
         "  {:>7}  {:>20}  {:>14}  {:>14}  {:>13}  {:>10}",
-        "mode", "k² (rad²/s²)", "ω (rad/s)", "f (Hz)", "period (s)", "bound"
+        "mode",
+        "k² (rad²/s²)",
+        "ω (rad/s)",
+        format!("f ({f_unit})"),
+        "period (s)",
+        "bound"
     );
     each_listed(s, extent, Items::Modes, r.modes.len(), |s, i| {
         let m = &r.modes[i];
@@ -353,7 +364,7 @@ pub fn sparse(s: &mut dyn Write, r: &ModalResult, p: &SparseSolution, extent: Ex
             m.index,
             g(m.eigenvalue, 15),
             g(m.omega_rad_s, 11),
-            g(m.frequency_hz, 11),
+            g(f_unit.convert(m.frequency_hz, AngleCount::Turns), 11),
             opt(m.period_s, 9, "∞"),
             opt(bound, 2, "—"),
             if m.rigid_body {

@@ -16,6 +16,11 @@
 //! [shape_mass_normalized]` ([`SparseModes`], also the modes of a sparse
 //! sweep point).
 //!
+//! With [`ModesJson::units`] rpm or cpm, every mode (dense or sparse) also
+//! has `frequency_rpm` (or `frequency_cpm`) = 60·`frequency_hz`, after its
+//! other fields ([`FrequencyUnit::convert`]); Hz and rad/s are there already
+//! (`frequency_hz`, `omega_rad_s`), so they add nothing.
+//!
 //! Where M and K go is the [`Matrices`] of a [`ModesJson`]: the rows of
 //! `mass_matrix` and `stiffness_matrix` (what [`ModalResult`]'s own
 //! `Serialize` writes, whatever n); by size, the rows for a small model
@@ -27,7 +32,8 @@
 
 use super::{DenseReason, ModalResult, ModalSolution, Mode, SPARSE_PATH};
 use crate::model::{parameters_as_map, Parameter};
-use serde::ser::SerializeSeq;
+use crate::units::{AngleCount, FrequencyUnit};
+use serde::ser::{SerializeMap, SerializeSeq};
 use serde::{Serialize, Serializer};
 use std::path::Path;
 
@@ -72,6 +78,65 @@ pub struct ModesJson<'a> {
     pub result: &'a ModalResult,
     /// Where M and K go (ignored by a sparse solve, which has no dense M, K).
     pub matrices: Matrices<'a>,
+    /// The unit of an extra frequency field per mode (module doc); `None`:
+    /// none.
+    pub units: Option<FrequencyUnit>,
+}
+
+/// The extra field of a mode in `unit`: `frequency_<suffix>`, only for a
+/// unit that `frequency_hz` and `omega_rad_s` do not already give.
+#[derive(Clone, Copy)]
+struct InUnit {
+    unit: FrequencyUnit,
+    frequency_hz: f64,
+}
+
+impl InUnit {
+    /// The field of a mode of frequency `frequency_hz` in `unit`, if any.
+    fn of(unit: Option<FrequencyUnit>, frequency_hz: f64) -> Option<Self> {
+        let unit = FrequencyUnit::beside_hz_and_rad_s(unit);
+        (unit != FrequencyUnit::Hz).then_some(Self { unit, frequency_hz })
+    }
+}
+
+impl Serialize for InUnit {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(1))?;
+        map.serialize_entry(
+            &format!("frequency_{}", self.unit.suffix()),
+            &self.unit.convert(self.frequency_hz, AngleCount::Turns),
+        )?;
+        map.end()
+    }
+}
+
+/// The modes of a dense solve: [`Mode`]'s fields, each with its
+/// [`InUnit`] field when asked.
+pub(crate) struct DenseModes<'a>(pub &'a [Mode], pub Option<FrequencyUnit>);
+
+/// One mode of [`DenseModes`] with its extra field.
+#[derive(Serialize)]
+struct DenseMode<'a> {
+    #[serde(flatten)]
+    mode: &'a Mode,
+    #[serde(flatten)]
+    in_unit: Option<InUnit>,
+}
+
+impl Serialize for DenseModes<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if InUnit::of(self.1, 0.0).is_none() {
+            return self.0.serialize(s);
+        }
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for m in self.0 {
+            seq.serialize_element(&DenseMode {
+                mode: m,
+                in_unit: InUnit::of(self.1, m.frequency_hz),
+            })?;
+        }
+        seq.end()
+    }
 }
 
 /// `matrices` in the JSON when M and K are not there as rows.
@@ -120,7 +185,7 @@ struct Dense<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     matrices: Option<MatricesField>,
     characteristic_polynomial: &'a Option<crate::modal::CharacteristicPolynomial>,
-    modes: &'a [Mode],
+    modes: DenseModes<'a>,
     beat_period_s: Option<f64>,
     degenerate: bool,
     beat_periods: &'a [crate::modal::BeatPeriod],
@@ -152,8 +217,12 @@ struct Sparse<'a> {
 }
 
 /// Modes of a sparse solve in their layout, `bounds[i]` the certified
-/// relative bound of mode i.
-pub(crate) struct SparseModes<'a>(pub &'a [Mode], pub &'a [Option<f64>]);
+/// relative bound of mode i, with the [`InUnit`] field of a unit.
+pub(crate) struct SparseModes<'a>(
+    pub &'a [Mode],
+    pub &'a [Option<f64>],
+    pub Option<FrequencyUnit>,
+);
 
 /// One mode of [`SparseModes`].
 #[derive(Serialize)]
@@ -167,6 +236,8 @@ struct SparseMode<'a> {
     relative_accuracy_bound: Option<f64>,
     #[serde(skip_serializing_if = "<[f64]>::is_empty")]
     shape_mass_normalized: &'a [f64],
+    #[serde(flatten)]
+    in_unit: Option<InUnit>,
 }
 
 impl Serialize for SparseModes<'_> {
@@ -182,6 +253,7 @@ impl Serialize for SparseModes<'_> {
                 rigid_body: m.rigid_body,
                 relative_accuracy_bound: self.1.get(i).copied().flatten(),
                 shape_mass_normalized: &m.shape_mass_normalized,
+                in_unit: InUnit::of(self.2, m.frequency_hz),
             })?;
         }
         seq.end()
@@ -201,6 +273,7 @@ impl ModalResult {
         ModesJson {
             result: self,
             matrices,
+            units: None,
         }
     }
 }
@@ -244,7 +317,7 @@ impl Serialize for ModesJson<'_> {
                     stiffness_matrix: rows.then_some(Rows(&d.stiffness_matrix)),
                     matrices,
                     characteristic_polynomial: &d.characteristic_polynomial,
-                    modes: &r.modes,
+                    modes: DenseModes(&r.modes, self.units),
                     beat_period_s: r.beat_period_s,
                     degenerate: r.degenerate,
                     beat_periods: &d.beat_periods,
@@ -266,7 +339,7 @@ impl Serialize for ModesJson<'_> {
                 iterations: p.iterations,
                 restarts: p.restarts,
                 reorthogonalized_steps: p.reorthogonalized_steps,
-                modes: SparseModes(&r.modes, &p.checks.relative_bounds),
+                modes: SparseModes(&r.modes, &p.checks.relative_bounds, self.units),
                 beat_period_s: r.beat_period_s,
                 degenerate: r.degenerate,
                 checks: &p.checks,
