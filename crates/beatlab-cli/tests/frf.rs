@@ -518,3 +518,98 @@ fn frf_grid_in_rad_s_and_rpm_is_the_grid_in_hz() {
         }
     }
 }
+
+/// Issue 27 item 4: `frf --units`: the CSV's first column in the unit
+/// (`f_rpm` = 60·f_hz, `f_rad_s` = 2π·f_hz, value by value; every other
+/// column unchanged), the text's frequencies in it; summary.json keeps Hz;
+/// an unknown unit exits 2 naming the allowed ones.
+#[test]
+fn frf_in_rpm_and_rad_s() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |units: Option<&str>| -> (String, String, String) {
+        // One folder for every run: the text's last line names it.
+        let out = dir.path().join("f");
+        let mut cmd = beatlab();
+        cmd.args([
+            "frf",
+            &model("paper-damped"),
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "x2",
+        ])
+        .args(["--freq", "0.5:10:200", "--out"])
+        .arg(&out);
+        if let Some(u) = units {
+            cmd.args(["--units", u]);
+        }
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap();
+        (
+            String::from_utf8(o.stdout).unwrap(),
+            read("frf.csv"),
+            read("summary.json"),
+        )
+    };
+    let (text_hz, csv_hz, sum_hz) = run(None);
+    assert_eq!(
+        run(Some("hz")),
+        (text_hz.clone(), csv_hz.clone(), sum_hz.clone())
+    );
+    let split = |csv: &str| -> (String, Vec<f64>, Vec<String>) {
+        let mut lines = csv.lines();
+        let head = lines.next().unwrap().to_string();
+        let (fs, rest) = lines
+            .map(|l| {
+                let (f, rest) = l.split_once(',').unwrap();
+                (f.parse::<f64>().unwrap(), rest.to_string())
+            })
+            .unzip();
+        (head, fs, rest)
+    };
+    let (head_hz, f_hz, rest_hz) = split(&csv_hz);
+    assert!(head_hz.starts_with("f_hz,"));
+    let peak_hz = |text: &str, unit: &str| -> Vec<f64> {
+        text.lines()
+            .filter_map(|l| l.strip_prefix("peak "))
+            .map(|l| {
+                let v = l.split(": ").nth(1).unwrap();
+                let (number, rest) = v.split_once(' ').unwrap();
+                assert!(rest.starts_with(&format!("{unit}, |H|")), "{l}");
+                number.parse::<f64>().unwrap()
+            })
+            .collect()
+    };
+    let peaks = peak_hz(&text_hz, "Hz");
+    assert_eq!(peaks.len(), 4);
+    for (u, factor, column) in [
+        ("rpm", 60.0, "f_rpm"),
+        ("rad/s", 2.0 * std::f64::consts::PI, "f_rad_s"),
+    ] {
+        let (text, csv, sum) = run(Some(u));
+        assert_eq!(sum, sum_hz, "summary.json keeps Hz");
+        let (head, f, rest) = split(&csv);
+        assert_eq!(head, head_hz.replacen("f_hz", column, 1));
+        assert_eq!(rest, rest_hz);
+        for (got, hz) in f.iter().zip(&f_hz) {
+            assert_eq!(*got, factor * hz, "{u}");
+        }
+        let first = text.lines().next().unwrap();
+        assert!(first.contains(&format!(" {u} (")), "{first}");
+        // The text's peaks: the same frequencies in the unit (9 digits).
+        for (got, hz) in peak_hz(&text, u).iter().zip(&peaks) {
+            assert!(
+                (got / (factor * hz) - 1.0).abs() < 1e-8,
+                "{u}: {got} vs {hz} Hz"
+            );
+        }
+    }
+    fails(
+        &[
+            "frf", "paper", "--input", "x1", "--output", "x1", "--freq", "1:2:3", "--units", "Hz/2",
+        ],
+        &["Hz/2", "--units", "hz", "rad/s", "rpm", "cpm"],
+    );
+}

@@ -194,3 +194,46 @@ fn equations_of_a_damped_model_with_an_input_have_every_term() {
         "{paper}"
     );
 }
+
+/// Issue 27 item 4: `--units rpm|cpm` adds `frequency_rpm` = 60·f to every
+/// mode of the JSON (the other fields unchanged) and replaces the text's
+/// f (Hz) and f_d (Hz) columns; hz and rad/s are there already and change
+/// no byte; an unknown unit exits 2 naming the allowed ones.
+#[test]
+fn modes_in_rpm_and_cpm() {
+    let damped = common::model("paper-damped");
+    for m in ["paper", damped.as_str()] {
+        let base = json(&[m]);
+        for u in ["hz", "rad/s"] {
+            assert_eq!(json(&[m, "--units", u]), base, "{m} --units {u}");
+            assert_eq!(text(&[m, "--units", u]), text(&[m]), "{m} --units {u}");
+        }
+        for u in ["rpm", "cpm"] {
+            let v = json(&[m, "--units", u]);
+            let field = format!("frequency_{u}");
+            let modes = v["modes"].as_array().unwrap();
+            assert_eq!(modes.len(), 2);
+            for (got, want) in modes.iter().zip(base["modes"].as_array().unwrap()) {
+                let hz = want["frequency_hz"].as_f64().unwrap();
+                assert_eq!(got[&field].as_f64(), Some(60.0 * hz), "{m} {field}");
+                let mut rest = got.clone();
+                rest.as_object_mut().unwrap().remove(&field);
+                assert_eq!(&rest, want, "{m}: only {field} is added");
+            }
+            let mut rest = v.clone();
+            rest["modes"] = base["modes"].clone();
+            assert_eq!(rest, base, "{m}: nothing else changes");
+            let t = text(&[m, "--units", u]);
+            assert!(
+                t.contains(&format!("f ({u})")) && !t.contains("f (Hz)"),
+                "{t}"
+            );
+        }
+    }
+    let t = text(&[damped.as_str(), "--units", "rpm"]);
+    assert!(t.contains("f_d (rpm)") && !t.contains("f_d (Hz)"), "{t}");
+    common::fails(
+        &["modes", "--units", "furlong/s"],
+        &["furlong/s", "--units", "hz", "rad/s", "rpm", "cpm"],
+    );
+}

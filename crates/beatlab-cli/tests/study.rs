@@ -521,3 +521,128 @@ fn map_of_frequencies_in_hz_and_in_rpm() {
     );
     assert!(!bad.exists());
 }
+
+/// Issue 27 item 4: `sweep --units`: the CSV's f and damped f columns in
+/// rpm or cpm (`frequency1_rpm` = 60·`frequency1_hz`, value by value; the ω
+/// columns and the rest unchanged; hz and rad/s are there already and
+/// change no byte), the text's mode columns in the unit, and in the JSON
+/// every mode gains `frequency_rpm`; an unknown unit exits 2 naming the
+/// allowed ones.
+#[test]
+fn sweep_in_rpm_hz_and_rad_s() {
+    let dir = tempfile::tempdir().unwrap();
+    let damped = model("paper-damped");
+    let run = |units: Option<&str>, extra: &[&str]| -> (String, String) {
+        let csv = dir.path().join("s.csv");
+        let mut cmd = beatlab();
+        cmd.args(["sweep", &damped, "--param", "c1=1000:3000:5", "--out"])
+            .arg(&csv)
+            .args(extra);
+        if let Some(u) = units {
+            cmd.args(["--units", u]);
+        }
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let table = std::fs::read_to_string(&csv).unwrap();
+        (String::from_utf8(o.stdout).unwrap(), table)
+    };
+    let (text, csv) = run(None, &[]);
+    assert_eq!(run(Some("rad/s"), &[]), (text.clone(), csv.clone()));
+    assert_eq!(run(Some("hz"), &[]).1, csv);
+    let cells = |csv: &str| -> (Vec<String>, Vec<Vec<String>>) {
+        let mut lines = csv
+            .lines()
+            .map(|l| l.split(',').map(String::from).collect());
+        (lines.next().unwrap(), lines.collect())
+    };
+    let (head, rows) = cells(&csv);
+    for u in ["rpm", "cpm"] {
+        let (_, got) = run(Some(u), &[]);
+        let (got_head, got_rows) = cells(&got);
+        assert_eq!(got_rows.len(), 5);
+        for (j, name) in head.iter().enumerate() {
+            let hz_column = name.starts_with("frequency") || name.starts_with("damped_frequency");
+            if !hz_column {
+                assert_eq!(&got_head[j], name);
+                for (g, r) in got_rows.iter().zip(&rows) {
+                    assert_eq!(g[j], r[j], "{name}");
+                }
+                continue;
+            }
+            assert_eq!(got_head[j], name.replace("_hz", &format!("_{u}")));
+            for (g, r) in got_rows.iter().zip(&rows) {
+                let (g, hz): (f64, f64) = (g[j].parse().unwrap(), r[j].parse().unwrap());
+                assert_eq!(g, 60.0 * hz, "{name} in {u}");
+            }
+        }
+        assert!(got_head
+            .iter()
+            .any(|h| h == &format!("damped_frequency2_{u}")));
+    }
+    // The text: ω_i (rad/s) by default, f_i = ω_i/2π (Hz), 60·f_i (rpm).
+    let column = |text: &str, head: &str| -> Vec<f64> {
+        let lines: Vec<&str> = text.lines().collect();
+        let h = lines[1]
+            .split("  ")
+            .filter(|c| !c.is_empty())
+            .map(str::trim);
+        let j = h
+            .clone()
+            .position(|c| c == head)
+            .unwrap_or_else(|| panic!("{head}: {text}"));
+        lines[2..7]
+            .iter()
+            .map(|l| l.split_whitespace().nth(j).unwrap().parse().unwrap())
+            .collect()
+    };
+    let w = column(&text, "ω2 (rad/s)");
+    for (u, factor, head) in [
+        ("hz", 1.0 / (2.0 * PI), "f2 (Hz)"),
+        ("rpm", 60.0 / (2.0 * PI), "f2 (rpm)"),
+    ] {
+        let (t, _) = run(Some(u), &[]);
+        for (f, w) in column(&t, head).iter().zip(&w) {
+            assert!(
+                (f / (factor * w) - 1.0).abs() < 1e-8,
+                "{u}: {f} vs {w} rad/s"
+            );
+        }
+    }
+    // The JSON: a field per mode, the rest as without --units.
+    let json_of = |units: Option<&str>| -> Value {
+        let mut args = vec![
+            "sweep",
+            damped.as_str(),
+            "--param",
+            "c1=1000:3000:3",
+            "--json",
+        ];
+        args.extend(units.map(|u| ["--units", u]).into_iter().flatten());
+        json(&args)
+    };
+    let base = json_of(None);
+    assert_eq!(json_of(Some("hz")), base);
+    let mut v = json_of(Some("rpm"));
+    for (p, q) in v["points"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .zip(base["points"].as_array().unwrap())
+    {
+        for (m, n) in p["modes"]
+            .as_array_mut()
+            .unwrap()
+            .iter_mut()
+            .zip(q["modes"].as_array().unwrap())
+        {
+            let hz = n["frequency_hz"].as_f64().unwrap();
+            let rpm = m.as_object_mut().unwrap().remove("frequency_rpm");
+            assert_eq!(rpm.and_then(|r| r.as_f64()), Some(60.0 * hz));
+        }
+    }
+    assert_eq!(v, base);
+    common::fails(
+        &["sweep", "--param", "c1=1000:3000:3", "--units", "rps"],
+        &["rps", "--units", "hz", "rad/s", "rpm", "cpm"],
+    );
+}
