@@ -299,3 +299,17 @@ fn an_unknown_unit_suggests_and_lists_the_known_ones() {
     let e = parse_quantity("c1", "3 kpa", None).unwrap_err().to_string();
     assert!(e.contains("did you mean `kPa`"), "{e}");
 }
+
+#[test]
+fn the_unit_beside_hz_and_rad_s_is_rpm_or_cpm_else_hz() {
+    use FrequencyUnit::{Cpm, Hz, RadPerS, Rpm};
+    let beside = FrequencyUnit::beside_hz_and_rad_s;
+    assert_eq!(
+        [None, Some(Hz), Some(RadPerS), Some(Rpm), Some(Cpm)].map(beside),
+        [Hz, Hz, Hz, Rpm, Cpm]
+    );
+    // Hz, the default of every output, is returned as it is.
+    for f in [0.1, 2.97, 1e4, f64::INFINITY] {
+        assert_eq!(Hz.convert(f, AngleCount::Turns), f);
+    }
+}
