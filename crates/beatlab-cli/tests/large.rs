@@ -615,3 +615,43 @@ fn shifts_at_beyond_and_at_the_bottom_of_the_spectrum() {
         );
     }
 }
+
+/// Issue 27 item 4 on the sparse path: `--units cpm` adds `frequency_cpm` =
+/// 60·`frequency_hz` to every mode (nothing else changes) and the text's
+/// f column is in cpm.
+#[test]
+fn sparse_modes_in_cpm() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = chain(dir.path(), 1200);
+    let model = model.to_str().unwrap();
+    let args = ["modes", model, "--sparse", "--count", "3", "--no-shapes"];
+    let base = json(&[&args[..], &["--json"]].concat());
+    let mut v = json(&[&args[..], &["--json", "--units", "cpm"]].concat());
+    assert_eq!(v["path"], "sparse-shift-invert-lanczos");
+    for (m, b) in v["modes"]
+        .as_array_mut()
+        .unwrap()
+        .iter_mut()
+        .zip(base["modes"].as_array().unwrap())
+    {
+        let cpm = m.as_object_mut().unwrap().remove("frequency_cpm");
+        let hz = b["frequency_hz"].as_f64().unwrap();
+        // (serde_json's parser may round the last bit of either.)
+        let cpm = cpm.and_then(|c| c.as_f64()).unwrap();
+        assert!(
+            (cpm - 60.0 * hz).abs() <= 2.0 * f64::EPSILON * cpm,
+            "{cpm} vs 60·{hz}"
+        );
+    }
+    assert_eq!(v, base);
+    let out = common::beatlab()
+        .args(args)
+        .args(["--units", "cpm"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("f (cpm)") && !text.contains("f (Hz)"),
+        "{text}"
+    );
+}

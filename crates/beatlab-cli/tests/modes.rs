@@ -215,7 +215,12 @@ fn modes_in_rpm_and_cpm() {
             assert_eq!(modes.len(), 2);
             for (got, want) in modes.iter().zip(base["modes"].as_array().unwrap()) {
                 let hz = want["frequency_hz"].as_f64().unwrap();
-                assert_eq!(got[&field].as_f64(), Some(60.0 * hz), "{m} {field}");
+                // To 1 ulp: serde_json's parser may round the last bit.
+                let v = got[&field].as_f64().unwrap();
+                assert!(
+                    (v - 60.0 * hz).abs() <= 2.0 * f64::EPSILON * v,
+                    "{m} {field}: {v}"
+                );
                 let mut rest = got.clone();
                 rest.as_object_mut().unwrap().remove(&field);
                 assert_eq!(&rest, want, "{m}: only {field} is added");

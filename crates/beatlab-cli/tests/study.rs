@@ -637,7 +637,12 @@ fn sweep_in_rpm_hz_and_rad_s() {
         {
             let hz = n["frequency_hz"].as_f64().unwrap();
             let rpm = m.as_object_mut().unwrap().remove("frequency_rpm");
-            assert_eq!(rpm.and_then(|r| r.as_f64()), Some(60.0 * hz));
+            // To 1 ulp: serde_json's parser may round the last bit.
+            let rpm = rpm.and_then(|r| r.as_f64()).unwrap();
+            assert!(
+                (rpm - 60.0 * hz).abs() <= 2.0 * f64::EPSILON * rpm,
+                "{rpm} vs 60·{hz}"
+            );
         }
     }
     assert_eq!(v, base);
