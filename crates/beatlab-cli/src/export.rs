@@ -218,18 +218,24 @@ pub fn write_frf_csv(
     })
 }
 
-/// `f,<q1>,<q2>,…` — amplitude per coordinate at each bin frequency (Hz).
+/// `f,<q1>,<q2>,…` — amplitude per coordinate at each bin frequency (Hz);
+/// with `units` the frequencies in that unit and the column `f_rpm`
+/// ([`FrequencyUnit::suffix`]).
 pub fn write_spectrum_csv(
     w: &mut dyn Write,
     coordinates: &[String],
     spectra: &[AmplitudeSpectrum],
+    units: Option<FrequencyUnit>,
 ) -> io::Result<()> {
-    writeln!(w, "f,{}", coordinates.join(","))?;
+    let column = units.map_or_else(|| "f".to_string(), |u| format!("f_{}", u.suffix()));
+    writeln!(w, "{column},{}", coordinates.join(","))?;
     let Some(first) = spectra.first() else {
         return Ok(());
     };
+    let unit = units.unwrap_or(FrequencyUnit::Hz);
     write_rows(w, first.frequency_hz.len(), |k, out, buf| {
-        push_f64(out, first.frequency_hz[k], buf);
+        let f = unit.convert(first.frequency_hz[k], AngleCount::Turns);
+        push_f64(out, f, buf);
         for s in spectra {
             out.push(b',');
             push_f64(out, s.amplitude[k], buf);

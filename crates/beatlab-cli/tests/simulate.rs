@@ -654,3 +654,58 @@ fn angular_initial_velocities_count_radians() {
         text(&format!("{} rad/s,0", 2.0 * PI))
     );
 }
+
+/// Issue 27 item 4: `simulate --units rpm`: spectrum.csv's first column is
+/// `f_rpm` = 60·f value by value (the amplitudes unchanged), the text's
+/// spectral peaks are in rpm; summary.json and response.csv unchanged; an
+/// unknown unit exits 2 naming the allowed ones.
+#[test]
+fn spectrum_in_rpm() {
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let base = run(a.path(), &[]);
+    let rpm = run(b.path(), &["--units", "rpm"]);
+    assert!(base.status.success() && rpm.status.success());
+    let read = |d: &tempfile::TempDir, f: &str| std::fs::read_to_string(d.path().join(f)).unwrap();
+    for f in ["summary.json", "response.csv"] {
+        assert_eq!(read(&a, f), read(&b, f), "{f}");
+    }
+    let (hz, per_min) = (read(&a, "spectrum.csv"), read(&b, "spectrum.csv"));
+    assert_eq!(per_min.lines().next(), Some("f_rpm,x1,x2"));
+    assert_eq!(hz.lines().count(), per_min.lines().count());
+    for (h, r) in hz.lines().zip(per_min.lines()).skip(1) {
+        let (fh, rest_h) = h.split_once(',').unwrap();
+        let (fr, rest_r) = r.split_once(',').unwrap();
+        assert_eq!(rest_h, rest_r);
+        assert_eq!(
+            fr.parse::<f64>().unwrap(),
+            60.0 * fh.parse::<f64>().unwrap()
+        );
+    }
+    let peaks = |o: &std::process::Output, unit: &str| -> Vec<f64> {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.starts_with("peak "))
+            .map(|l| {
+                let v = l.split(": ").nth(1).unwrap();
+                let (n, rest) = v.split_once(' ').unwrap();
+                assert!(rest.starts_with(&format!("{unit} (FFT bin")), "{l}");
+                n.parse().unwrap()
+            })
+            .collect()
+    };
+    let (ph, pr) = (peaks(&base, "Hz"), peaks(&rpm, "rpm"));
+    assert!(!ph.is_empty() && ph.len() == pr.len());
+    for (h, r) in ph.iter().zip(&pr) {
+        // Both printed to 6 decimals.
+        assert!(
+            (r - 60.0 * h).abs() <= 60.0 * 5e-7 + 5e-7,
+            "{r} rpm vs {h} Hz"
+        );
+    }
+    let bad = run(a.path(), &["--units", "rev"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    for n in ["rev", "hz", "rad/s", "rpm", "cpm"] {
+        assert!(err.contains(n), "{err}");
+    }
+}

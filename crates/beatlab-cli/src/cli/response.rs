@@ -101,6 +101,12 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "DIR", default_value = "out/simulate")]
     pub out: std::path::PathBuf,
 
+    /// The unit of the spectrum's frequencies: spectrum.csv's first column
+    /// (`f_rpm`; `f` without --units) and the text's spectral peaks
+    /// (default Hz; summary.json keeps its `_hz` fields).
+    #[arg(long, value_parser = choice::<FrequencyUnitArg>(), value_name = "UNIT")]
+    pub units: Option<FrequencyUnitArg>,
+
     /// Also print summary.json on stdout.
     #[arg(long)]
     pub json: bool,

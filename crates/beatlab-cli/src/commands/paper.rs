@@ -132,7 +132,7 @@ pub(crate) fn write_report(study: &PaperStudy, out: &Path) -> Result<usize> {
     write_response_csv(&mut buf, coords, &sim.trajectory, &sim.energy)?;
     put("data/response.csv", &buf)?;
     buf.clear();
-    write_spectrum_csv(&mut buf, coords, &sim.spectra)?;
+    write_spectrum_csv(&mut buf, coords, &sim.spectra, None)?;
     put("data/spectrum.csv", &buf)?;
     for sw in std::iter::once(&study.stiffness_sweep).chain(sweeps.iter().copied()) {
         buf.clear();

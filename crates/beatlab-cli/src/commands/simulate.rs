@@ -8,8 +8,8 @@ use crate::output::{commit_all, AtomicFile};
 use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::OptionError;
 use beatlab::facade::{
-    default_x0, parse_quantity, AngleCount, Dimension, Integrator, LineKind, NyquistCheck,
-    Progress, SimulateOptions, DEFAULT_X0_AMPLITUDE,
+    default_x0, parse_quantity, AngleCount, Dimension, FrequencyUnit, Integrator, LineKind,
+    NyquistCheck, Progress, SimulateOptions, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -43,7 +43,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let mut spectrum = AtomicFile::create(&args.out.join("spectrum.csv"))?;
     let mut summary = AtomicFile::create(&args.out.join("summary.json"))?;
     write_response_csv(response.writer(), coords, &sim.trajectory, &sim.energy)?;
-    write_spectrum_csv(spectrum.writer(), coords, &sim.spectra)?;
+    write_spectrum_csv(spectrum.writer(), coords, &sim.spectra, args.units)?;
     writeln!(summary.writer(), "{json}")?;
     commit_all(vec![response, spectrum, summary])?;
     let dt_text = match &args.record.dt {
@@ -99,21 +99,28 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
                 nl.equilibrium, nl.max_deviation_from_linear
             );
         }
+        // The peaks' frequencies in --units (Hz by default).
+        let u = args.units.unwrap_or(FrequencyUnit::Hz);
+        let f = |hz: f64| u.convert(hz, AngleCount::Turns);
         for p in &s.spectrum_peaks {
             let line = match (p.line, p.mode) {
-                (LineKind::Forcing, _) => format!("forcing line {:.6} Hz", p.analytic_hz),
+                (LineKind::Forcing, _) => format!("forcing line {:.6} {u}", f(p.analytic_hz)),
                 (LineKind::DampedMode, Some(i)) => {
-                    format!("damped f_d{i} = {:.6} Hz", p.analytic_hz)
+                    format!("damped f_d{i} = {:.6} {u}", f(p.analytic_hz))
                 }
                 (_, i) => format!(
-                    "analytic f{} = {:.6} Hz",
+                    "analytic f{} = {:.6} {u}",
                     i.map_or("?".to_string(), |i| i.to_string()),
-                    p.analytic_hz
+                    f(p.analytic_hz)
                 ),
             };
             println!(
-                "peak {:>4}: {:.6} Hz (FFT bin {:.4} Hz), amplitude {:.4e}; {line}, relative error {:.2e}",
-                p.coordinate, p.frequency_hz, p.bin_frequency_hz, p.amplitude, p.relative_error
+                "peak {:>4}: {:.6} {u} (FFT bin {:.4} {u}), amplitude {:.4e}; {line}, relative error {:.2e}",
+                p.coordinate,
+                f(p.frequency_hz),
+                f(p.bin_frequency_hz),
+                p.amplitude,
+                p.relative_error
             );
         }
         if let Some(note) = &aliasing {
