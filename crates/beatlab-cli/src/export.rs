@@ -18,7 +18,7 @@
 //! # Errors
 //! The writer's [`std::io::Error`]s.
 
-use beatlab::facade::AmplitudeSpectrum;
+use beatlab::facade::{AmplitudeSpectrum, AngleCount, FrequencyUnit};
 use beatlab::facade::{EnergyHistory, Trajectory};
 use rayon::prelude::*;
 use std::io::{self, Write};
@@ -193,20 +193,21 @@ pub fn write_response_csv(
 }
 
 /// `f_hz,<out>_re,<out>_im,<out>_abs,<out>_phase_deg,…`: H of each output
-/// at each frequency (Hz); the phase is atan2(Im, Re) in degrees.
+/// at each frequency (Hz); the phase is atan2(Im, Re) in degrees. The
+/// frequencies in `unit` (`f_rpm`, [`FrequencyUnit::suffix`]).
 pub fn write_frf_csv(
     w: &mut dyn Write,
     outputs: &[String],
-    freqs_hz: &[f64],
+    (freqs_hz, unit): (&[f64], FrequencyUnit),
     values: &[Vec<beatlab::facade::Complex>],
 ) -> io::Result<()> {
-    let mut header = vec!["f_hz".to_string()];
+    let mut header = vec![format!("f_{}", unit.suffix())];
     for o in outputs {
         header.extend(["re", "im", "abs", "phase_deg"].map(|s| format!("{o}_{s}")));
     }
     writeln!(w, "{}", header.join(","))?;
     write_rows(w, freqs_hz.len(), |k, out, buf| {
-        push_f64(out, freqs_hz[k], buf);
+        push_f64(out, unit.convert(freqs_hz[k], AngleCount::Turns), buf);
         for h in values {
             let z = h[k];
             for v in [z.re, z.im, z.norm(), z.im.atan2(z.re).to_degrees()] {
@@ -217,18 +218,24 @@ pub fn write_frf_csv(
     })
 }
 
-/// `f,<q1>,<q2>,…` — amplitude per coordinate at each bin frequency (Hz).
+/// `f,<q1>,<q2>,…` — amplitude per coordinate at each bin frequency (Hz);
+/// with `units` the frequencies in that unit and the column `f_rpm`
+/// ([`FrequencyUnit::suffix`]).
 pub fn write_spectrum_csv(
     w: &mut dyn Write,
     coordinates: &[String],
     spectra: &[AmplitudeSpectrum],
+    units: Option<FrequencyUnit>,
 ) -> io::Result<()> {
-    writeln!(w, "f,{}", coordinates.join(","))?;
+    let column = units.map_or_else(|| "f".to_string(), |u| format!("f_{}", u.suffix()));
+    writeln!(w, "{column},{}", coordinates.join(","))?;
     let Some(first) = spectra.first() else {
         return Ok(());
     };
+    let unit = units.unwrap_or(FrequencyUnit::Hz);
     write_rows(w, first.frequency_hz.len(), |k, out, buf| {
-        push_f64(out, first.frequency_hz[k], buf);
+        let f = unit.convert(first.frequency_hz[k], AngleCount::Turns);
+        push_f64(out, f, buf);
         for s in spectra {
             out.push(b',');
             push_f64(out, s.amplitude[k], buf);

@@ -6,8 +6,8 @@
 //!   each written to the CSV as it comes by a writer thread ([`CsvPipe`]:
 //!   an atomic file, its writeback started per chunk, committed when the
 //!   run succeeded) with the progress bar; the text keeps every row, or with
-//!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`EDGE_ROWS`],
-//!   then the veering and crossings. `--json` also runs [`Study::sweep`]
+//!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`text::EDGE_ROWS`],
+//!   then the veering and crossings (`text.rs`). `--json` also runs [`Study::sweep`]
 //!   (every mode's shapes, at most 10⁵ points) for the JSON.
 //! - Sparse solver (above, or `--sparse`): the `--count` lowest modes, one
 //!   symbolic factorisation for the sweep, as one [`SweepResult`] (a damped
@@ -21,13 +21,14 @@ use super::progress::Progress;
 use super::{load_study, parse_range};
 use crate::cli::SweepArgs;
 use crate::export::{write_sweep_csv, SweepCsv};
-use crate::format::{g, opt};
 use crate::output::{commit_all, AtomicFile};
 use beatlab::facade::{
-    Crossing, Solver, SolverChoice, Spacing, SweepChunk, SweepOptions, SweepResult, SweepSolution,
-    SweepSummary, Veering, BLOCK_POINTS, MAX_SWEEP_POINTS,
+    FrequencyUnit, Solver, SolverChoice, Spacing, SweepOptions, SweepSummary, BLOCK_POINTS,
+    MAX_SWEEP_POINTS,
 };
-use std::fmt::Write as _;
+mod text;
+
+use text::{streamed_text, text, TextRows};
 
 pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let study = load_study(&args.model)?;
@@ -62,9 +63,9 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             let sweep = study.sweep(&range, &options)?;
             return super::emit_sweep(
                 args,
-                &sweep,
-                |w| write_sweep_csv(w, &sweep),
-                || text(&sweep, model.dof()),
+                &sweep.json(args.units),
+                |w| write_sweep_csv(w, &sweep, args.units),
+                || text(&sweep, model.dof(), frequency_unit(args)),
             );
         }
         _ => {}
@@ -76,7 +77,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         .then(|| study.sweep(&range, &options))
         .transpose()?;
     let mut file = args.out.as_deref().map(AtomicFile::create).transpose()?;
-    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped());
+    let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped(), args.units);
     if let Some(f) = file.as_mut() {
         csv.write_header(f.writer())?;
     }
@@ -110,9 +111,12 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         commit_all(vec![f])?;
     }
     match (json, rows) {
-        (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json)?),
+        (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json.json(args.units))?),
         (None, Some(rows)) => {
-            print!("{}", streamed_text(&summary, &rows, args.out.as_deref()));
+            print!(
+                "{}",
+                streamed_text(&summary, &rows, args.out.as_deref(), frequency_unit(args))
+            );
             if let Some(path) = &args.out {
                 println!("wrote {}", path.display());
             }
@@ -122,342 +126,16 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The unit of the text's mode columns: `--units`, rad/s by default.
+fn frequency_unit(args: &SweepArgs) -> FrequencyUnit {
+    args.units.unwrap_or(FrequencyUnit::RadPerS)
+}
+
 /// Points per chunk of the streamed sweep here: ≈ 1 MB of CSV for the
 /// paper's system, so that writing (and the disk's writeback) overlaps the
 /// computing of the next chunks, in little memory.
 const STREAM_CHUNK_POINTS: usize = 8 * BLOCK_POINTS;
 
 /// With `--out`, sweeps of more points show only their first and last
-/// [`EDGE_ROWS`] rows in the text (the CSV has every row).
+/// [`text::EDGE_ROWS`] rows in the text (the CSV has every row).
 const TEXT_ALL_ROWS: usize = 1000;
-
-/// Rows shown at each end of a summarised table.
-const EDGE_ROWS: usize = 10;
-
-/// One row of the text table.
-struct TextRow {
-    value: f64,
-    omegas: Vec<f64>,
-    beat_period_s: Option<f64>,
-    /// ζ_i and the damped T_b (damped models).
-    damped: Option<(Vec<Option<f64>>, Option<f64>)>,
-}
-
-/// The rows the text shows: all, or the first and last [`EDGE_ROWS`].
-struct TextRows {
-    all: bool,
-    head: Vec<TextRow>,
-    tail: std::collections::VecDeque<TextRow>,
-    skipped: usize,
-}
-
-impl TextRows {
-    fn new(all: bool) -> Self {
-        Self {
-            all,
-            head: Vec::new(),
-            tail: std::collections::VecDeque::new(),
-            skipped: 0,
-        }
-    }
-
-    /// Keeps the rows of `c` the text shows.
-    fn take(&mut self, c: &SweepChunk<'_>) {
-        let n = c.modes;
-        for k in 0..c.values.len() {
-            if !self.all && self.head.len() == EDGE_ROWS && self.tail.len() == EDGE_ROWS {
-                // A row that the last ones will push out of the tail.
-                if k + EDGE_ROWS < c.values.len() {
-                    self.skipped += 1;
-                    continue;
-                }
-            }
-            let row = TextRow {
-                value: c.values[k],
-                omegas: c.omega_rad_s[k * n..(k + 1) * n].to_vec(),
-                beat_period_s: c.beat_period_s[k],
-                damped: c.damped.get(k).map(|d| {
-                    (
-                        (0..n)
-                            .map(|i| d.damping_ratios.get(i).copied().flatten())
-                            .collect(),
-                        d.damped_beat_period_s,
-                    )
-                }),
-            };
-            if self.all || self.head.len() < EDGE_ROWS {
-                self.head.push(row);
-            } else {
-                if self.tail.len() == EDGE_ROWS {
-                    self.tail.pop_front();
-                    self.skipped += 1;
-                }
-                self.tail.push_back(row);
-            }
-        }
-    }
-}
-
-/// The table of a streamed dense sweep (what `summary` says, the rows
-/// kept), then its veering and crossings; `out`: the CSV, named where rows
-/// are left out.
-fn streamed_text(s: &SweepSummary, rows: &TextRows, out: Option<&std::path::Path>) -> String {
-    let mut text = String::new();
-    if let SweepSolution::Dense {
-        chosen: Some(reason),
-    } = s.solution
-    {
-        let _ = writeln!(
-            text,
-            "dense solver instead of the sparse path (all {n} modes at every value): {}",
-            reason.describe(s.modes, s.modes),
-            n = s.modes
-        );
-    }
-    let table = Table {
-        parameter: &s.parameter,
-        unit: &s.unit,
-        model: &s.model,
-        spacing: s.spacing,
-        points: s.points,
-        modes: s.modes,
-        damped: s.damped,
-    };
-    table.head(&mut text);
-    for r in &rows.head {
-        table.row(&mut text, r);
-    }
-    if rows.skipped > 0 {
-        let _ = writeln!(
-            text,
-            "  … {} more rows{} …",
-            rows.skipped,
-            out.map_or_else(String::new, |p| format!(" in {}", p.display()))
-        );
-    }
-    for r in &rows.tail {
-        table.row(&mut text, r);
-    }
-    veering_text(&mut text, &s.parameter, &s.unit, &s.veering, &s.crossings);
-    text
-}
-
-/// The columns of a dense sweep's text table.
-struct Table<'a> {
-    parameter: &'a str,
-    unit: &'a str,
-    model: &'a str,
-    spacing: Spacing,
-    points: usize,
-    modes: usize,
-    damped: bool,
-}
-
-impl Table<'_> {
-    /// The title and the column heads.
-    fn head(&self, out: &mut String) {
-        let spacing = match self.spacing {
-            Spacing::Linear => "linear",
-            Spacing::Log => "log",
-            Spacing::Explicit => "explicit",
-        };
-        let _ = writeln!(
-            out,
-            "sweep of {} ({}) in model {}: {} values, {spacing} spacing",
-            self.parameter, self.unit, self.model, self.points
-        );
-        let mut head = format!("  {:>14}", format!("{} ({})", self.parameter, self.unit));
-        for i in 1..=self.modes {
-            let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
-        }
-        let _ = write!(head, "  {:>13}", "T_b (s)");
-        // Damped models: ζ of the damped modes and the damped beat period.
-        if self.damped {
-            for i in 1..=self.modes {
-                let _ = write!(head, "  {:>9}", format!("ζ{i}"));
-            }
-            let _ = write!(head, "  {:>13}", "damped T_b (s)");
-        }
-        let _ = writeln!(out, "{head}");
-    }
-
-    /// One row.
-    fn row(&self, out: &mut String, r: &TextRow) {
-        let mut line = format!("  {:>14}", g(r.value, 9));
-        for w in &r.omegas {
-            let _ = write!(line, "  {:>13}", g(*w, 9));
-        }
-        let _ = write!(line, "  {:>13}", opt(r.beat_period_s, 9, "∞"));
-        if let (Some((zetas, beat)), true) = (&r.damped, self.damped) {
-            for z in zetas {
-                let _ = write!(line, "  {:>9}", opt(*z, 5, "—"));
-            }
-            let _ = write!(line, "  {:>13}", opt(*beat, 9, "∞"));
-        }
-        let _ = writeln!(out, "{line}");
-    }
-}
-
-/// The text of either solver's sweep of a model of `n` coordinates.
-fn text(s: &SweepResult, n: usize) -> String {
-    match s.solution {
-        SweepSolution::Dense { chosen: None } => dense(s),
-        SweepSolution::Dense {
-            chosen: Some(reason),
-        } => format!(
-            "dense solver instead of the sparse path (all {n} modes at every value): {}\n{}",
-            reason.describe(n, n),
-            dense(s)
-        ),
-        SweepSolution::Sparse {
-            degrees_of_freedom,
-            count,
-            symbolic_factorizations,
-        } => sparse(s, degrees_of_freedom, count, symbolic_factorizations),
-    }
-}
-
-/// The table of a computed dense sweep, then its veering and crossings.
-fn dense(s: &SweepResult) -> String {
-    let mut out = String::new();
-    let n = s.modes_per_point();
-    let damped = s.points.iter().any(|p| p.damped.is_some());
-    let table = Table {
-        parameter: &s.parameter,
-        unit: &s.unit,
-        model: &s.model,
-        spacing: s.spacing,
-        points: s.values.len(),
-        modes: n,
-        damped,
-    };
-    table.head(&mut out);
-    for p in &s.points {
-        let row = TextRow {
-            value: p.value,
-            omegas: p.modes.iter().map(|m| m.omega_rad_s).collect(),
-            beat_period_s: p.beat_period_s,
-            damped: p.damped.as_ref().map(|d| {
-                (
-                    (0..n)
-                        .map(|i| d.damping_ratios.get(i).copied().flatten())
-                        .collect(),
-                    d.damped_beat_period_s,
-                )
-            }),
-        };
-        table.row(&mut out, &row);
-    }
-    veering_text(&mut out, &s.parameter, &s.unit, &s.veering, &s.crossings);
-    out
-}
-
-/// The veering and crossings of a dense sweep of `parameter` (`unit`).
-fn veering_text(
-    out: &mut String,
-    parameter: &str,
-    unit: &str,
-    veering: &[Veering],
-    crossings: &[Crossing],
-) {
-    if veering.is_empty() && crossings.is_empty() {
-        let _ = writeln!(
-            out,
-            "\nno veering and no crossing of neighbouring modes in this range"
-        );
-    }
-    for v in veering {
-        let _ = writeln!(
-            out,
-            "\nveering of modes {}–{} between {p} = {} and {} {u}: shapes exchange (MAC {}), \
-             smallest gap ω{} − ω{} = {} rad/s ({} relative) at {p} = {} {u}{}",
-            v.modes[0],
-            v.modes[1],
-            g(v.start_value, 9),
-            g(v.end_value, 9),
-            g(v.exchange_mac, 3),
-            v.modes[1],
-            v.modes[0],
-            g(v.min_gap_rad_s, 6),
-            g(v.min_gap_relative, 3),
-            g(v.min_gap_value, 9),
-            if v.under_resolved() {
-                " — under-resolved: refine the range"
-            } else {
-                ""
-            },
-            p = parameter,
-            u = unit,
-        );
-    }
-    for c in crossings {
-        let _ = writeln!(
-            out,
-            "\ncrossing of modes {}–{} at {} = {} {}: ω = {} rad/s (relative gap {})",
-            c.modes[0],
-            c.modes[1],
-            parameter,
-            g(c.value, 12),
-            unit,
-            g(c.omega_rad_s, 10),
-            g(c.gap_relative, 3)
-        );
-    }
-}
-
-/// The table of a sparse sweep (`n` coordinates, `count` modes, `symbolic`
-/// factorisations), then the worst self-checks.
-fn sparse(s: &SweepResult, n: usize, count: usize, symbolic: usize) -> String {
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "sweep of {} ({}) in model {}: {} values, {} degrees of freedom, \
-         sparse path ({} lowest modes, {} symbolic factorisation{})",
-        s.parameter,
-        s.unit,
-        s.model,
-        s.values.len(),
-        n,
-        count,
-        symbolic,
-        if symbolic == 1 { "" } else { "s" }
-    );
-    let mut head = format!("  {:>14}", format!("{} ({})", s.parameter, s.unit));
-    for i in 1..=count {
-        let _ = write!(head, "  {:>13}", format!("ω{i} (rad/s)"));
-    }
-    let _ = write!(head, "  {:>13}  {:>9}", "T_b (s)", "max bound");
-    let _ = writeln!(out, "{head}");
-    let mut residual = 0.0f64;
-    let mut orthogonality = 0.0f64;
-    for p in &s.points {
-        let checks = p.lanczos.as_ref().map(|l| &l.checks);
-        let mut line = format!("  {:>14}", g(p.value, 9));
-        for m in &p.modes {
-            let _ = write!(line, "  {:>13}", g(m.omega_rad_s, 9));
-        }
-        let bound = checks
-            .into_iter()
-            .flat_map(|c| c.relative_bounds.iter().flatten())
-            .fold(0.0f64, |a, b| a.max(*b));
-        let _ = write!(
-            line,
-            "  {:>13}  {:>9}",
-            opt(p.beat_period_s, 9, "∞"),
-            g(bound, 2)
-        );
-        let _ = writeln!(out, "{line}");
-        if let Some(c) = checks {
-            residual = residual.max(c.residual_max);
-            orthogonality = orthogonality.max(c.orthogonality_max);
-        }
-    }
-    let _ = writeln!(out, "\nself-checks at every point (worst over the sweep)");
-    crate::format::residual_and_orthogonality(&mut out, residual, orthogonality);
-    let _ = writeln!(
-        out,
-        "  relative accuracy bounds and Sturm counts: all passed\n\
-         (veering and crossing detection need every shape: use the dense sweep)"
-    );
-    out
-}
