@@ -16,21 +16,10 @@ mod maps;
 #[path = "render.rs"]
 mod render;
 
+#[path = "../../beatlab/tests/common/listed.rs"]
+mod listed;
+
 #[test]
 fn every_test_file_is_a_module_here() {
-    let listing = include_str!("all.rs");
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
-    let mut files = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let name = entry.unwrap().file_name().into_string().unwrap();
-        if name.ends_with(".rs") && name != "all.rs" {
-            files += 1;
-            let line = format!("#[path = \"{name}\"]\nmod {};", &name[..name.len() - 3]);
-            assert!(
-                listing.contains(&line),
-                "tests/{name} is not compiled: add `{line}` to tests/all.rs"
-            );
-        }
-    }
-    assert!(files > 0, "no test files in {}", dir.display());
+    listed::every_test_file_is_listed(env!("CARGO_MANIFEST_DIR"), include_str!("all.rs"));
 }

@@ -97,32 +97,42 @@ fn base_excitation_transmissibility() {
     assert!(h(&f, 1.5 * fnat).norm() < 1.0 && h(&f, 1.3 * fnat).norm() > 1.0);
 }
 
-#[test]
-fn tuned_mass_absorber() {
-    // Primary m1, k1 with an undamped absorber m2, k2 tuned to √(k1/m1):
-    // the primary stands still at ωa = √(k2/m2), and the two resonances are
-    // the roots of (k1 + k2 − m1ω²)(k2 − m2ω²) − k2² = 0.
-    let text = r#"
+/// A primary m1 = 10 kg, k1 = 4000 N/m with an absorber m2 = 0.5 kg,
+/// k2 = 200 N/m tuned to √(k1/m1) = √(k2/m2) = 20 rad/s, with
+/// `parameters` and `elements` (TOML lines) appended to its tables.
+fn absorber(parameters: &str, elements: &str) -> String {
+    format!(
+        r#"
 coordinates = ["x1", "x2"]
 [parameters]
 m1 = 10
 k1 = 4000
 m2 = 0.5
 k2 = 200
+{parameters}
 [[inertia]]
 value = "m1"
-velocity = { x1 = 1 }
+velocity = {{ x1 = 1 }}
 [[inertia]]
 value = "m2"
-velocity = { x2 = 1 }
+velocity = {{ x2 = 1 }}
 [[spring]]
 value = "k1"
-stretch = { x1 = 1 }
+stretch = {{ x1 = 1 }}
 [[spring]]
 value = "k2"
-stretch = { x1 = 1, x2 = -1 }
-"#;
-    let r = toml(text);
+stretch = {{ x1 = 1, x2 = -1 }}
+{elements}
+"#
+    )
+}
+
+#[test]
+fn tuned_mass_absorber() {
+    // Primary m1, k1 with an undamped absorber m2, k2 tuned to √(k1/m1):
+    // the primary stands still at ωa = √(k2/m2), and the two resonances are
+    // the roots of (k1 + k2 − m1ω²)(k2 − m2ω²) − k2² = 0.
+    let r = toml(&absorber("", ""));
     let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
     let fa = (200.0f64 / 0.5).sqrt() / (2.0 * PI);
     let freqs = beatlab::frf::frequency_grid(0.5, 6.0, 500, Spacing::Linear).unwrap();
@@ -503,31 +513,10 @@ fn a_frequency_whose_omega_overflows_is_refused() {
 #[test]
 fn damped_minima_are_classified_by_the_undamped_zeros() {
     use beatlab::frf::MinimumKind;
-    let text = r#"
-coordinates = ["x1", "x2"]
-[parameters]
-m1 = 10
-k1 = 4000
-m2 = 0.5
-k2 = 200
-c2 = 0.5
-[[inertia]]
-value = "m1"
-velocity = { x1 = 1 }
-[[inertia]]
-value = "m2"
-velocity = { x2 = 1 }
-[[spring]]
-value = "k1"
-stretch = { x1 = 1 }
-[[spring]]
-value = "k2"
-stretch = { x1 = 1, x2 = -1 }
-[[damper]]
-value = "c2"
-rate = { x1 = 1, x2 = -1 }
-"#;
-    let r = toml(text);
+    let r = toml(&absorber(
+        "c2 = 0.5",
+        "[[damper]]\nvalue = \"c2\"\nrate = { x1 = 1, x2 = -1 }",
+    ));
     let freqs = beatlab::frf::frequency_grid(0.5, 6.0, 2000, Spacing::Linear).unwrap();
     let fa = (200.0f64 / 0.5).sqrt() / (2.0 * PI);
     let f = frf(&r, Excitation::Force(0), FrfKind::Receptance);
