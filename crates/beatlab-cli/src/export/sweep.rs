@@ -97,33 +97,16 @@ impl SweepCsv {
     /// Appends row `k` of `c` (without its newline).
     fn chunk_row(&self, c: &SweepChunk<'_>, k: usize, out: &mut Vec<u8>, buf: &mut zmij::Buffer) {
         let n = c.modes;
-        let hz = c.frequency_hz[k * n..(k + 1) * n].iter().copied();
-        // Hz, the default, by its own instance: no conversion per point.
-        match self.frequency {
-            FrequencyUnit::Hz => self.chunk_row_in(c, k, hz, (out, buf)),
-            u => {
-                let f = hz.map(move |f| u.convert(f, AngleCount::Turns));
-                self.chunk_row_in(c, k, f, (out, buf));
-            }
-        }
-    }
-
-    /// Appends row `k` of `c` with its f columns `frequencies`.
-    fn chunk_row_in<F: Iterator<Item = f64>>(
-        &self,
-        c: &SweepChunk<'_>,
-        k: usize,
-        frequencies: F,
-        (out, buf): (&mut Vec<u8>, &mut zmij::Buffer),
-    ) {
-        let n = c.modes;
+        let unit = self.frequency;
         self.row(
             out,
             buf,
             Row {
                 value: c.values[k],
                 omegas: c.omega_rad_s[k * n..(k + 1) * n].iter().copied(),
-                frequencies,
+                frequencies: c.frequency_hz[k * n..(k + 1) * n]
+                    .iter()
+                    .map(|&f| unit.convert(f, AngleCount::Turns)),
                 beat_period_s: c.beat_period_s[k],
                 degenerate: c.degenerate[k],
                 damped: c.damped.get(k),

@@ -108,11 +108,10 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
 
 /// (σᵢ, ω_d,i) of the two modes for the envelope: (0, ωᵢ) undamped; the
 /// damped decay rate and frequency for classical damping with both modes
-/// underdamped; `None` otherwise (complex modes, or one mode: no two-term
-/// envelope).
+/// underdamped; `None` otherwise (complex modes: no two-term envelope).
+/// Called only for two vibrating modes ([`displacement`]).
 fn envelope_rates(modes: &ModesReport) -> Option<[(f64, f64); 2]> {
     match modes.dense().and_then(|d| d.damped.as_ref()) {
-        _ if modes.modes.len() < 2 => None,
         Some(d) if d.class == DampingClass::NonClassical => None,
         Some(d) if d.class == DampingClass::Classical => {
             let dm: Vec<_> = d.numbered().take(2).collect();

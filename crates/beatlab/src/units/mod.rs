@@ -33,7 +33,7 @@ pub mod table;
 mod tests;
 
 pub use output::FrequencyUnit;
-pub use table::{known_units, RADIANS_PER_TURN};
+pub use table::{known_units, RADIANS_PER_TURN, SECONDS_PER_MINUTE};
 use table::{lookup, Angle};
 
 /// Physical dimension as exponents of (kg, m, s).

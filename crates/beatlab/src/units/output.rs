@@ -14,7 +14,7 @@
 //! and [`FrequencyUnit::suffix`] the unit in a column or field name
 //! (`frequency1_hz`, `omega1_rad_s`, `frequency1_rpm`).
 
-use super::{AngleCount, RADIANS_PER_TURN};
+use super::{AngleCount, RADIANS_PER_TURN, SECONDS_PER_MINUTE};
 use serde::Serialize;
 
 /// A unit for printed frequencies.
@@ -87,7 +87,7 @@ impl FrequencyUnit {
             _ => value,
         };
         match self {
-            Self::Rpm | Self::Cpm => per_second * 60.0,
+            Self::Rpm | Self::Cpm => per_second * SECONDS_PER_MINUTE,
             Self::Hz | Self::RadPerS => per_second,
         }
     }

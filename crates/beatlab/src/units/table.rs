@@ -34,6 +34,9 @@ use std::f64::consts::PI;
 /// 2π: the radians in one turn (one revolution, one cycle).
 pub const RADIANS_PER_TURN: f64 = 2.0 * PI;
 
+/// The seconds in a minute (`min`, and the "per minute" of `rpm` and `cpm`).
+pub const SECONDS_PER_MINUTE: f64 = 60.0;
+
 /// Standard gravity g₀, m/s² (exact by definition; `lbf` = lb·g₀).
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
@@ -151,8 +154,8 @@ fn symbols() -> &'static [Symbol] {
             decimal("Hz", 0, D(0, 0, -1), Turn, Si),
             decimal("rad", 0, D(0, 0, 0), Radian, Si),
             sym("t", 1e3, D(1, 0, 0), Plain),
-            sym("min", 60.0, D(0, 0, 1), Plain),
-            sym("h", 3600.0, D(0, 0, 1), Plain),
+            sym("min", SECONDS_PER_MINUTE, D(0, 0, 1), Plain),
+            sym("h", 60.0 * SECONDS_PER_MINUTE, D(0, 0, 1), Plain),
             sym("in", INCH, D(0, 1, 0), Plain),
             sym("ft", FOOT, D(0, 1, 0), Plain),
             sym("yd", 0.9144, D(0, 1, 0), Plain),
@@ -169,8 +172,8 @@ fn symbols() -> &'static [Symbol] {
             sym("rev", 1.0, D(0, 0, 0), Turn),
             sym("cycle", 1.0, D(0, 0, 0), Turn),
             sym("rps", 1.0, D(0, 0, -1), Turn),
-            sym("rpm", 1.0 / 60.0, D(0, 0, -1), Turn),
-            sym("cpm", 1.0 / 60.0, D(0, 0, -1), Turn),
+            sym("rpm", 1.0 / SECONDS_PER_MINUTE, D(0, 0, -1), Turn),
+            sym("cpm", 1.0 / SECONDS_PER_MINUTE, D(0, 0, -1), Turn),
         ]
     })
 }
