@@ -20,7 +20,11 @@ import re
 import sys
 
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
-FRONT_ENDS = {"cli": "crates/beatlab-cli/src", "python": "python/src"}
+FRONT_ENDS = {
+    "cli": "crates/beatlab-cli/src",
+    "explore": "crates/beatlab-explore/src",
+    "python": "python/src",
+}
 # The facade and the error types (a front end maps errors to exit codes or
 # Python exceptions by kind).
 ALLOWED = {"facade", "error"}

@@ -3,11 +3,13 @@
 use clap::{Args, Parser, Subcommand};
 
 mod choice;
+mod explore;
 mod response;
 mod study;
 mod tune;
 
 pub use choice::choice;
+pub use explore::ExploreArgs;
 
 pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs};
 pub use study::{FrequencyUnitArg, LogAxes, MapArgs, MapFile, SweepArgs};
@@ -96,6 +98,12 @@ pub enum Command {
     /// A target that cannot be met within the bounds is reported (the
     /// closest point, its residual, the active bounds) with exit status 1.
     Tune(TuneArgs),
+
+    /// The interactive explorer in the browser: sliders for every
+    /// parameter, the live modal table, the animation, the time history and
+    /// its beat envelope, the T_b map, sweeps and FRFs, served on
+    /// http://127.0.0.1:PORT/ until Ctrl-C.
+    Explore(ExploreArgs),
 }
 
 /// Which model, and parameter overrides.

@@ -2,6 +2,7 @@
 
 mod csv_pipe;
 mod equations;
+mod explore;
 pub mod frf;
 mod map;
 mod modes;
@@ -33,6 +34,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Paper(a) => done(paper::run(&a)),
         Command::Plot(a) => done(plot::run(&a)),
         Command::Tune(a) => tune::run(&a),
+        Command::Explore(a) => done(explore::run(&a)),
     }
 }
 
