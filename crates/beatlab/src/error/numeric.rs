@@ -15,6 +15,18 @@ pub enum NumericError {
         /// The smallest eigenvalue of M.
         min_eigenvalue: f64,
     },
+    /// A diagonal entry of the mass matrix is not positive: eᵢᵀ M eᵢ = M_ii ≤ 0
+    /// proves M is not positive definite without an eigenvalue (an O(n)
+    /// test, where the smallest eigenvalue costs O(n³)).
+    #[error("mass matrix is not positive definite: M[{coordinate}, {coordinate}] = {value:e} (coordinate {index} has no inertia); every coordinate needs inertia")]
+    MassWithoutInertia {
+        /// The coordinate's name.
+        coordinate: String,
+        /// Its 1-based index.
+        index: usize,
+        /// M_ii (kg or kg·m²).
+        value: f64,
+    },
     /// The stiffness matrix has a negative eigenvalue.
     #[error("stiffness matrix is not positive semidefinite (smallest eigenvalue {min_eigenvalue:.6e}, tolerance {tolerance:.3e}): the model is statically unstable")]
     StiffnessIndefinite {

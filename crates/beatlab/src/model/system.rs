@@ -57,7 +57,7 @@ impl System {
         }
         let mass = symmetrise("mass", mass)?;
         let stiffness = symmetrise("stiffness", stiffness)?;
-        check_mass(&mass)?;
+        check_mass(&coordinates, &mass)?;
         check_stiffness(&stiffness)?;
         Ok(Self {
             coordinates,
@@ -128,9 +128,19 @@ fn for_each_tile_pair(a: &mut Matrix, mut f: impl FnMut(&mut f64, &mut f64) -> b
     true
 }
 
-fn check_mass(m: &Matrix) -> Result<()> {
+fn check_mass(coordinates: &[String], m: &Matrix) -> Result<()> {
     if crate::linalg::profile::band::has_cholesky_factor(m, 0.0) {
         return Ok(());
+    }
+    // A coordinate without inertia is named at O(n) cost; the smallest
+    // eigenvalue (O(n³)) is left for an M whose diagonal is positive.
+    if let Some(i) = (0..m.dim()).find(|&i| !(m[(i, i)] > 0.0)) {
+        return Err(NumericError::MassWithoutInertia {
+            coordinate: coordinates[i].clone(),
+            index: i + 1,
+            value: m[(i, i)],
+        }
+        .into());
     }
     let min = smallest_eigenvalue(m)?;
     Err(NumericError::MassNotPositiveDefinite {

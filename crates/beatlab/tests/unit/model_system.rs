@@ -43,3 +43,45 @@ fn energies() {
     assert_eq!(s.kinetic_energy(&[1.0, 1.0]), 3.0);
     assert_eq!(s.potential_energy(&[1.0, 2.0]), 11.5);
 }
+
+/// A coordinate without inertia is named (M_ii ≤ 0 proves M indefinite),
+/// also where the smallest eigenvalue would cost O(n³): n = 5000 with one
+/// inertia, as the corpus's `too-many-coordinates.toml`.
+#[test]
+fn a_coordinate_without_inertia_is_named() {
+    use beatlab::error::NumericError::{MassNotPositiveDefinite, MassWithoutInertia};
+    let e = sys(
+        &[vec![1.0, 0.0], vec![0.0, 0.0]],
+        &[vec![0.0; 2], vec![0.0; 2]],
+    )
+    .unwrap_err();
+    assert!(
+        matches!(&e, beatlab::Error::Numeric(MassWithoutInertia { coordinate, index: 2, value }) if coordinate == "b" && *value == 0.0),
+        "{e}"
+    );
+    assert!(
+        e.to_string()
+            .contains("M[b, b] = 0e0 (coordinate 2 has no inertia)"),
+        "{e}"
+    );
+    // A positive diagonal with an indefinite M still reports its smallest
+    // eigenvalue (the diagonal test proves nothing there).
+    let e = sys(
+        &[vec![1.0, 2.0], vec![2.0, 1.0]],
+        &[vec![0.0; 2], vec![0.0; 2]],
+    )
+    .unwrap_err();
+    assert!(matches!(
+        e,
+        beatlab::Error::Numeric(MassNotPositiveDefinite { .. })
+    ));
+    let n = 5000;
+    let mut m = Matrix::zeros(n);
+    m[(1, 1)] = 1.0;
+    let names = (0..n).map(|i| format!("x{i}")).collect();
+    let e = System::new(names, m, Matrix::zeros(n)).unwrap_err();
+    assert!(
+        matches!(&e, beatlab::Error::Numeric(MassWithoutInertia { coordinate, index: 1, .. }) if coordinate == "x0"),
+        "{e}"
+    );
+}
