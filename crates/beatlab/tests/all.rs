@@ -31,6 +31,8 @@ mod design_sensitivity;
 mod design_targets;
 #[path = "design_tolerance.rs"]
 mod design_tolerance;
+#[path = "design_tolerance_fast.rs"]
+mod design_tolerance_fast;
 #[path = "energies.rs"]
 mod energies;
 #[path = "fe_matrices.rs"]

@@ -119,6 +119,15 @@ impl Expr {
         eval(&self.root, params)
     }
 
+    /// The parameter index when the expression is one bare parameter name
+    /// (its value is then that parameter's, bit for bit).
+    pub fn bare_parameter(&self) -> Option<usize> {
+        match self.root {
+            Node::Var(i) => Some(i),
+            _ => None,
+        }
+    }
+
     /// The expression as written.
     pub fn text(&self) -> &str {
         &self.text

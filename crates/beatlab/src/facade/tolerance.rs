@@ -8,7 +8,8 @@
 //!
 //! 1. the tolerances are read and resolved against the model (`spec`);
 //! 2. the first order from the exact gradients at the nominal point;
-//! 3. N samples by the fast point engine (`monte_carlo`), their statistics;
+//! 3. N samples by the fast point engine (`monte_carlo`), their statistics
+//!    without sorting (`statistics::summarize`);
 //! 4. the worst case over the box, started also from the extreme samples;
 //! 5. the limits checked against the 95 % interval.
 //!
@@ -26,7 +27,7 @@ use crate::design::tolerance::limit::{check, quantity_names, SPREAD_INTERVAL};
 use crate::design::tolerance::monte_carlo::{self, sample_point};
 use crate::design::tolerance::points::PointEngine;
 use crate::design::tolerance::spec::{resolve, TRUNCATION_SIGMAS};
-use crate::design::tolerance::statistics::{quantile_sorted, statistics};
+use crate::design::tolerance::statistics::{summarize, Summary};
 use crate::design::tolerance::worst_case::{worst_case, Problem};
 use crate::error::{ModelError, Result};
 use rayon::prelude::*;
@@ -208,7 +209,7 @@ impl Study {
         let nominal_at: Vec<f64> = tol.iter().map(|t| t.nominal_si).collect();
         let nominal = quantity_gradients(&engine, model, &tol, &nominal_at)?;
         let first = crate::design::tolerance::first_order::first_order(&nominal, &tol);
-        let table = match given {
+        let columns = match given {
             Some(t) if t.len() as u64 != o.samples * q as u64 => {
                 return Err(ModelError::OutOfRange {
                     field: "samples".into(),
@@ -217,27 +218,33 @@ impl Study {
                 }
                 .into())
             }
-            Some(t) => t,
-            None => monte_carlo::run(&engine, &tol, o.distribution, o.seed, 0..o.samples)?,
+            Some(t) => (0..q)
+                .map(|c| t.iter().skip(c).step_by(q).copied().collect())
+                .collect(),
+            None => monte_carlo::run_columns(&engine, &tol, o.distribution, o.seed, 0..o.samples)?,
         };
         let rows = o.samples as usize;
-        // Per quantity: its column, the samples of its extremes (worst-case starts).
-        let mut columns: Vec<Vec<f64>> = (0..q)
-            .map(|c| (0..rows).map(|r| table[r * q + c]).collect())
-            .collect();
-        let extra: Vec<[Vec<f64>; 2]> = columns
+        // Per quantity: the statistics (the spread interval's quantiles
+        // appended to the asked ones), and the samples of its extremes.
+        let asked = o.quantiles.len();
+        let probabilities: Vec<f64> = o
+            .quantiles
             .iter()
-            .map(|col| {
-                let arg = |better: fn(f64, f64) -> bool| {
-                    (0..rows).fold(0, |b, r| if better(col[r], col[b]) { r } else { b })
-                };
-                let at = |i: usize| {
-                    let mut p = vec![0.0; tol.len()];
-                    sample_point(&tol, o.distribution, o.seed, i as u64, &mut p);
-                    p
-                };
-                [at(arg(|a, b| a < b)), at(arg(|a, b| a > b))]
-            })
+            .chain(&SPREAD_INTERVAL)
+            .copied()
+            .collect();
+        let summaries: Vec<Summary> = columns
+            .par_iter()
+            .map(|col| summarize(col, &probabilities, o.histogram_bins))
+            .collect();
+        let at = |i: usize| {
+            let mut p = vec![0.0; tol.len()];
+            sample_point(&tol, o.distribution, o.seed, i as u64, &mut p);
+            p
+        };
+        let extra: Vec<[Vec<f64>; 2]> = summaries
+            .iter()
+            .map(|s| [at(s.argmin), at(s.argmax)])
             .collect();
         let problem = Problem {
             engine: &engine,
@@ -245,11 +252,13 @@ impl Study {
             tolerances: &tol,
         };
         let worst = worst_case(&problem, &extra)?;
-        let (stats, interval): (Vec<_>, Vec<_>) = columns
-            .par_iter_mut()
-            .map(|col| {
-                let s = statistics(col, &o.quantiles, o.histogram_bins);
-                (s, SPREAD_INTERVAL.map(|p| quantile_sorted(col, p)))
+        let (stats, interval): (Vec<_>, Vec<_>) = summaries
+            .into_iter()
+            .map(|s| {
+                let mut st = s.statistics;
+                let spread: Vec<QuantileValue> = st.quantiles.split_off(asked);
+                let value = |v: &QuantileValue| v.value.unwrap_or(f64::INFINITY);
+                (st, [value(&spread[0]), value(&spread[1])])
             })
             .unzip();
         let checks: Vec<LimitCheck> = limits
@@ -283,7 +292,7 @@ impl Study {
             }
             Samples {
                 parameters_si: p,
-                quantities: table,
+                quantities: monte_carlo::interleave(&columns),
                 names: names.clone(),
             }
         });

@@ -43,6 +43,7 @@ pub struct CharacteristicPolynomial {
 
 impl CharacteristicPolynomial {
     /// From the entries of M and K (2 × 2, symmetric).
+    #[inline]
     pub fn new(m: [[f64; 2]; 2], k: [[f64; 2]; 2]) -> Self {
         let (a11, a12, a22) = (m[0][0], m[0][1], m[1][1]);
         let (c11, c12, c22) = (k[0][0], k[0][1], k[1][1]);

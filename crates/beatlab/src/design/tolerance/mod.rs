@@ -7,9 +7,11 @@
 //! |---|---|
 //! | `spec` | what `c1=5%` and `c1=±100 N/m` mean under `normal` (σ, truncated at ±3σ) and `uniform` (±bound); the box |
 //! | `random` | the counter-based SplitMix64 and the normal inverse (AS 241): sample i a function of (seed, i) |
+//! | `batch` | the Monte Carlo's fast path for n = 2 (M constant, K linear in the springs): a chunk at a time, the same bits |
 //! | `points` | f_i and T_b at many parameter vectors by the map engine's kernels (the fast path) |
 //! | `monte_carlo` | N samples in parallel, reproducible bit for bit for any thread count or split |
-//! | `statistics` | mean, std, quantiles (definition 7), extremes, histogram |
+//! | `statistics` | mean, std, quantiles (definition 7), extremes, histogram (by sorting, and without: `summarize`) |
+//! | `order` | exact order statistics of a large sample by counting bins, then selecting inside one |
 //! | `gradient` | ∂f_i/∂p, ∂T_b/∂p at a point from ∂λ_i/∂p = φ_iᵀ(∂K/∂p − λ_i ∂M/∂p)φ_i |
 //! | `first_order` | σ_q² = Σ (∂q/∂p_j σ_j)², the linear worst case Σ \|∂q/∂p_j\| h_j |
 //! | `worst_case` | min and max over the box: vertices, then bounded projected-gradient ascent; coalescence in the box |
@@ -17,10 +19,12 @@
 //!
 //! The facade's [`crate::facade::Study::tolerances`] composes them.
 
+pub mod batch;
 pub mod first_order;
 pub mod gradient;
 pub mod limit;
 pub mod monte_carlo;
+pub mod order;
 pub mod points;
 pub mod random;
 pub mod spec;

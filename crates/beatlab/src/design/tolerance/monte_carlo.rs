@@ -12,16 +12,18 @@
 //! (seed, i) only, so the samples — and the statistics computed from them
 //! in index order — are the same bits for any number of threads and any
 //! split of [0, N) into ranges (the way `beatlab.distributed` spreads a run
-//! over a Dask cluster). The quantities of sample i are row i of a
-//! row-major N × q table (q = [`PointEngine::quantities`]), computed in
-//! chunks of [`CHUNK_SAMPLES`] by rayon; the first error, by sample index,
-//! is the one reported.
+//! over a Dask cluster). The quantities are kept one column per quantity
+//! (q = [`PointEngine::quantities`] columns of N; [`run`] gives the
+//! row-major N × q table), computed in chunks of [`CHUNK_SAMPLES`] by rayon
+//! — by the batched kernel of `batch.rs` where it applies, with the same
+//! bits — and the first error, by sample index, is the one reported.
 //!
 //! # Errors
 //! [`ModelError::OutOfRange`] for N = 0, more than [`MAX_SAMPLES`] samples
 //! or a table over [`MAX_TABLE_VALUES`] values; the errors of the points
 //! (`points.rs`) at the first failing sample, naming it.
 
+use super::batch::Batch;
 use super::points::PointEngine;
 use super::random::{truncated_normal, uniform};
 use super::spec::{Distribution, ResolvedTolerance};
@@ -56,7 +58,8 @@ pub fn sample_point(
     }
 }
 
-/// The quantities of samples `range` (row-major, `range.len()` × q).
+/// The quantities of samples `range` (row-major, `range.len()` × q): the
+/// columns of [`run_columns`] interleaved.
 ///
 /// # Errors
 /// See the module documentation.
@@ -67,32 +70,99 @@ pub fn run(
     seed: u64,
     range: Range<u64>,
 ) -> Result<Vec<f64>> {
+    let columns = run_columns(engine, tolerances, distribution, seed, range)?;
+    Ok(interleave(&columns))
+}
+
+/// The row-major table of `columns` (q columns of equal length).
+pub fn interleave(columns: &[Vec<f64>]) -> Vec<f64> {
+    let rows = columns.first().map_or(0, Vec::len);
+    let mut table = Vec::with_capacity(rows * columns.len());
+    for r in 0..rows {
+        table.extend(columns.iter().map(|c| c[r]));
+    }
+    table
+}
+
+/// The quantities of samples `range`, one column per quantity (f_1 … f_n,
+/// T_b): what the statistics read. Chunks of [`CHUNK_SAMPLES`] in parallel;
+/// each by the batched kernel (`batch.rs`) when it applies and no sample of
+/// the chunk fails a check, else sample by sample.
+///
+/// # Errors
+/// See the module documentation.
+pub fn run_columns(
+    engine: &PointEngine<'_>,
+    tolerances: &[ResolvedTolerance],
+    distribution: Distribution,
+    seed: u64,
+    range: Range<u64>,
+) -> Result<Vec<Vec<f64>>> {
     let count = range.end.saturating_sub(range.start);
     check_count(count, range.end, engine.quantities())?;
     let q = engine.quantities();
-    let mut table = vec![0.0; count as usize * q];
-    let results: Vec<Result<()>> = table
-        .par_chunks_mut(CHUNK_SAMPLES * q)
+    let mut columns = vec![vec![0.0; count as usize]; q];
+    // Per chunk, its slice of every column.
+    let mut chunks: Vec<Vec<&mut [f64]>> = Vec::new();
+    for column in &mut columns {
+        for (c, part) in column.chunks_mut(CHUNK_SAMPLES).enumerate() {
+            if c == chunks.len() {
+                chunks.push(Vec::with_capacity(q));
+            }
+            chunks[c].push(part);
+        }
+    }
+    let batch = Batch::new(engine, tolerances);
+    let results: Vec<Result<()>> = chunks
+        .into_par_iter()
         .enumerate()
-        .map(|(c, rows)| {
-            let mut ws = engine.workspace();
-            let mut at = vec![0.0; tolerances.len()];
-            let first = range.start + (c * CHUNK_SAMPLES) as u64;
-            for (r, row) in rows.chunks_exact_mut(q).enumerate() {
-                let i = first + r as u64;
-                sample_point(tolerances, distribution, seed, i, &mut at);
-                engine
-                    .evaluate(&at, &mut ws, row)
-                    .map_err(|e| at_sample(i, e))?;
-            }
-            if crate::interrupt::requested() {
-                return Err(Error::Interrupted);
-            }
-            Ok(())
-        })
+        .map_init(
+            || batch.as_ref().map(|b| b.buffers(CHUNK_SAMPLES)),
+            |buffers, (c, mut parts)| {
+                let first = range.start + (c * CHUNK_SAMPLES) as u64;
+                let done = batch
+                    .as_ref()
+                    .zip(buffers.as_mut())
+                    .is_some_and(|(b, buffers)| {
+                        b.run(tolerances, distribution, seed, first, buffers, &mut parts)
+                    });
+                if !done {
+                    per_sample(engine, tolerances, distribution, seed, first, &mut parts)?;
+                }
+                if crate::interrupt::requested() {
+                    return Err(Error::Interrupted);
+                }
+                Ok(())
+            },
+        )
         .collect();
     results.into_iter().collect::<Result<()>>()?;
-    Ok(table)
+    Ok(columns)
+}
+
+/// Samples `first ..` of one chunk by the per-sample path, into its column slices.
+fn per_sample(
+    engine: &PointEngine<'_>,
+    tolerances: &[ResolvedTolerance],
+    distribution: Distribution,
+    seed: u64,
+    first: u64,
+    parts: &mut [&mut [f64]],
+) -> Result<()> {
+    let mut ws = engine.workspace();
+    let mut at = vec![0.0; tolerances.len()];
+    let mut row = vec![0.0; parts.len()];
+    for r in 0..parts[0].len() {
+        let i = first + r as u64;
+        sample_point(tolerances, distribution, seed, i, &mut at);
+        engine
+            .evaluate(&at, &mut ws, &mut row)
+            .map_err(|e| at_sample(i, e))?;
+        for (part, v) in parts.iter_mut().zip(&row) {
+            part[r] = *v;
+        }
+    }
+    Ok(())
 }
 
 /// Refuses N = 0 and runs too large to keep.

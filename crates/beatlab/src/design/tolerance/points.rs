@@ -97,6 +97,16 @@ impl<'m> PointEngine<'m> {
         self.sys.dof()
     }
 
+    /// The assembly (for the batched path, `batch.rs`).
+    pub(crate) fn parametric(&self) -> &Parametric<'m> {
+        &self.sys
+    }
+
+    /// λ_min(M) when M is constant, checked, and n = 2.
+    pub(crate) fn mass_min_2x2(&self) -> Option<f64> {
+        self.mass_min
+    }
+
     /// Quantities per point: n frequencies, and T_b when n ≥ 2.
     pub fn quantities(&self) -> usize {
         let n = self.dof();

@@ -10,11 +10,16 @@
 //! 2. from each start — the best vertex (or, past that d, the vertex the
 //!    first-order signs predict), the nominal point, and any extra points a
 //!    caller gives (the Monte Carlo's extreme samples) — a bounded local
-//!    ascent: projected gradient steps x ← P(x + t·h∘∇q) with the exact
-//!    gradient (`gradient.rs`) and Armijo backtracking (sufficient increase
-//!    10⁻⁴·∇qᵀΔx, t halved up to 50 times, the next step starting at 2t),
-//!    at most [`MAX_ASCENT_STEPS`] steps, stopped when the projected step
-//!    vanishes or the gain is ≤ 1e-14 relative. This finds an interior
+//!    ascent: projected gradient steps x ← P(x + t·ĝ) along the exact
+//!    scaled gradient g = h∘∇q (`gradient.rs`) normalised to ĝ = g/‖g‖∞
+//!    (the norm over the coordinates free to move: not those on a face g
+//!    pushes outward), so that t is measured in box half-widths whatever the quantity's
+//!    unit (t = 2 crosses the box: a quantity monotone over the box reaches
+//!    its vertex in a step or two), with Armijo backtracking (sufficient
+//!    increase 10⁻⁴·gᵀΔx, t halved up to 50 times, the first step t = 2 and
+//!    each next one starting at min(2t, 2)), at most [`MAX_ASCENT_STEPS`]
+//!    steps, stopped when the projected step vanishes or the gain is
+//!    ≤ 1e-14 relative. This finds an interior
 //!    extreme (T_b near a coalescence is not monotone) and improves a vertex
 //!    whose neighbourhood rises along a face.
 //!
@@ -250,11 +255,22 @@ fn scaled(tolerances: &[ResolvedTolerance], p: &[f64]) -> Vec<f64> {
 
 /// Projected gradient ascent of sense·objective from `x` (module doc).
 fn ascend(problem: &Problem<'_>, q: usize, sense: f64, mut x: Vec<f64>) -> Result<(f64, Vec<f64>)> {
-    let mut t = 1.0;
+    const LONGEST: f64 = 2.0;
+    let mut t = LONGEST;
     let (mut v, mut g) = problem.gradient(q, &x)?;
     for _ in 0..MAX_ASCENT_STEPS {
         let Some(grad) = g else { break };
         if v == 0.0 && problem.is_beat(q) {
+            break;
+        }
+        // ‖g‖∞ over the coordinates the projection lets move (not those on
+        // a face that g pushes outward), so that they move by t.
+        let norm = grad
+            .iter()
+            .zip(&x)
+            .filter(|(g, x)| !(x.abs() == 1.0 && sense * **g * **x > 0.0))
+            .fold(0.0f64, |m, (g, _)| m.max(g.abs()));
+        if !(norm > 0.0 && norm.is_finite()) {
             break;
         }
         let mut accepted = None;
@@ -262,7 +278,7 @@ fn ascend(problem: &Problem<'_>, q: usize, sense: f64, mut x: Vec<f64>) -> Resul
             let y: Vec<f64> = x
                 .iter()
                 .zip(&grad)
-                .map(|(x, g)| (x + t * sense * g).clamp(-1.0, 1.0))
+                .map(|(x, g)| (x + t * sense * (g / norm)).clamp(-1.0, 1.0))
                 .collect();
             if y == x {
                 break;
@@ -282,7 +298,7 @@ fn ascend(problem: &Problem<'_>, q: usize, sense: f64, mut x: Vec<f64>) -> Resul
         let Some((vy, y)) = accepted else { break };
         let gain = sense * (vy - v);
         x = y;
-        t = (2.0 * t).min(4.0);
+        t = (2.0 * t).min(LONGEST);
         if gain <= 1e-14 * v.abs() {
             v = vy;
             break;

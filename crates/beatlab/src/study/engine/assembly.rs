@@ -168,6 +168,33 @@ impl<'m> Parametric<'m> {
         self.mass_constant
     }
 
+    /// The kept terms of a model whose M is constant and whose K is
+    /// `K_static + Σ value_e·h_e h_eᵀ` with every h_e fixed (no kept matrix
+    /// entry, no varying energy, every map coefficient known and finite): per
+    /// term, in the walk's order, the element and h_e. `None` otherwise. With
+    /// [`Parametric::static_parts`], what a batched caller needs to repeat
+    /// [`Parametric::assemble`]'s additions (`add_rank_one` of each term in
+    /// this order) bit for bit.
+    pub(crate) fn stiffness_terms(&self) -> Option<Vec<(&'m Element, &[(usize, f64)])>> {
+        if !self.mass_constant || !self.entries.is_empty() || self.energies_vary {
+            return None;
+        }
+        self.terms
+            .iter()
+            .map(|t| {
+                let map = t.map.as_deref()?;
+                map.iter()
+                    .all(|(_, c)| c.is_finite())
+                    .then_some((t.el, map))
+            })
+            .collect()
+    }
+
+    /// M_static and K_static (row-major n × n), and the base parameter values.
+    pub(crate) fn static_parts(&self) -> (&[f64], &[f64], &[f64]) {
+        (&self.m_static, &self.k_static, &self.base)
+    }
+
     /// A scratch buffer for [`Parametric::assemble`].
     pub fn scratch(&self) -> Scratch {
         Scratch {
