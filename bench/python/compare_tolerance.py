@@ -3,10 +3,12 @@ against numpy batched (see bench/README.md).
 
 The paper's system with c1, c2, c3 = 5 % (uniform), 10^6 samples: beatlab
 end to end (process start to the JSON printed: sampling, the quantities by
-the map engine's closed form, statistics, first order and the worst case
-over the box) against tolerance_numpy.py end to end (python start, numpy
-import, sampling, the batched closed form — and, second row, batched
-np.linalg.eigvalsh — quantiles, histograms). Best of 5 wall-clock runs each.
+the batched closed form with their self-checks, mean, std, seven exact
+quantiles and a histogram per quantity, first order and the worst case over
+the box; the samples themselves are not written) against tolerance_numpy.py
+end to end (python start, numpy import, sampling, the batched closed form —
+and, second row, batched np.linalg.eigvalsh — mean, std, five quantiles,
+histograms). Best of 5 wall-clock runs each.
 The generators differ, so the results are compared statistically: each
 mean within 5 standard errors of the difference, each std within 1 %.
 

@@ -99,11 +99,17 @@ fn batched_samples_equal_the_per_sample_path_bit_for_bit() {
 fn a_failing_sample_is_reported_by_index() {
     let model = Model::from_toml(&TWO.replace("\"2*ka\"", "\"2*ka - 700\"")).unwrap();
     let study = Study::new(model);
-    let o = options(&["ka=50%"], Distribution::Uniform, 50_000);
+    let o = ToleranceOptions {
+        seed: 1,
+        ..options(&["ka=50%"], Distribution::Uniform, 50_000)
+    };
     let first = (0..50_000u64)
         .find(|&i| 400.0 + 200.0 * (2.0 * uniform(o.seed, i) - 1.0) < 350.0)
         .unwrap();
-    assert!(first > 0, "the first sample fails: the test would not see the index");
+    assert!(
+        first > 0,
+        "the first sample fails: the test would not see the index"
+    );
     let e = format!("{:#}", study.tolerances(&o).unwrap_err());
     assert!(e.contains(&format!("sample {first} ")), "{e}");
 }
