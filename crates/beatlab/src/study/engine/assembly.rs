@@ -175,7 +175,7 @@ impl<'m> Parametric<'m> {
     /// [`Parametric::static_parts`], what a batched caller needs to repeat
     /// [`Parametric::assemble`]'s additions (`add_rank_one` of each term in
     /// this order) bit for bit.
-    pub(crate) fn stiffness_terms(&self) -> Option<Vec<(&'m Element, &[(usize, f64)])>> {
+    pub(crate) fn stiffness_terms(&self) -> Option<Vec<StiffnessTerm<'m, '_>>> {
         if !self.mass_constant || !self.entries.is_empty() || self.energies_vary {
             return None;
         }
@@ -233,6 +233,9 @@ impl<'m> Parametric<'m> {
         Ok(())
     }
 }
+
+/// A spring kept as a term, and its fixed map h (coordinate, coefficient).
+pub(crate) type StiffnessTerm<'m, 'a> = (&'m Element, &'a [(usize, f64)]);
 
 /// Per-thread buffers of [`Parametric::assemble`].
 #[derive(Debug, Clone)]
