@@ -20,15 +20,17 @@
 
 use super::{ModesOptions, Study};
 use crate::design::targets::{
-    check_modes, design, errors, parse_target, quantity, BranchEnd, Design, ModalPoint, Solve,
+    check_modes, design, errors_with, parse_target, quantity, BranchEnd, Design, ModalPoint, Solve,
 };
 use crate::error::{ModelError, OptionError, Result};
 use crate::model::Model;
 use std::collections::BTreeMap;
 
 mod problem;
+mod responses;
 
 pub use problem::ModelProblem;
+pub use responses::peak_grid;
 
 pub use crate::design::model_file::{rewrite_parameters, WRITE_TOLERANCE};
 pub use crate::design::targets::{
@@ -204,7 +206,9 @@ impl Study {
             .map(|t| parse_target(t))
             .collect::<Result<_>>()?;
         check_modes(&targets, model.dof())?;
-        let problem = ModelProblem::new(model.clone(), varied.clone(), targets.clone())?;
+        let problem = ModelProblem::new(model.clone(), varied.clone(), targets)?;
+        // With the coordinates of the response targets filled in.
+        let targets = problem.targets().to_vec();
         let bounds = problem.bounds();
         let origin = problem.origin();
         let found: Design = design(&problem, &bounds, &origin, &options.search)?;
@@ -256,7 +260,8 @@ impl Study {
         let tuned = Study::new(problem.model_at(u)?);
         let modes = tuned.modes(&ModesOptions::default())?;
         let f: Vec<f64> = modes.modes.iter().map(|m| m.frequency_hz).collect();
-        let errs = errors(problem.targets(), &f);
+        let responses = responses::responses(&tuned, problem.targets(), responses::Want::Values)?;
+        let errs = errors_with(problem.targets(), &f, &responses);
         let bounds = problem.bounds();
         let varied = problem.varied();
         let flat = ModalPoint {
@@ -267,11 +272,15 @@ impl Study {
             .targets()
             .iter()
             .zip(&errs)
-            .map(|(t, &e)| TargetOutcome {
+            .zip(&responses_or_none(&responses, problem.targets().len()))
+            .map(|((t, &e), r)| TargetOutcome {
                 target: t.text.clone(),
-                achieved_si: match t.kind {
-                    TargetKind::Separation => f.windows(2).map(|w| w[1] - w[0]).reduce(f64::min),
-                    TargetKind::Avoid { .. } => None,
+                achieved_si: match (&t.kind, r) {
+                    (_, Some(r)) => Some(r.value()),
+                    (TargetKind::Separation, _) => {
+                        f.windows(2).map(|w| w[1] - w[0]).reduce(f64::min)
+                    }
+                    (TargetKind::Avoid { .. }, _) => None,
                     _ => quantity(&t.kind, &flat).map(|(q, _)| q),
                 },
                 relative_error: e,
@@ -348,6 +357,16 @@ impl Study {
             ends: [end(&c.ends[0]), end(&c.ends[1])],
         })
     }
+}
+
+/// `responses` padded with `None` to one per target.
+fn responses_or_none(
+    responses: &[Option<crate::design::targets::Response>],
+    count: usize,
+) -> Vec<Option<crate::design::targets::Response>> {
+    let mut r = responses.to_vec();
+    r.resize(count, None);
+    r
 }
 
 fn named(varied: &[Vary], u: &[f64]) -> BTreeMap<String, f64> {

@@ -6,9 +6,12 @@ use clap::Args;
 #[derive(Debug, Args)]
 pub struct TargetArgs {
     /// A target the design must meet: beat-period=4s, frequencyN=3Hz (also
-    /// rad/s, rpm), ratioJI=2 (f_J/f_I), separation>=0.5Hz, avoid=5.5:6.0Hz;
-    /// `<=` or `>=` for a one-sided constraint, `@w=W` to weight it
-    /// (beat-period=4s@w=2). Repeatable.
+    /// rad/s, rpm), ratioJI=2 (f_J/f_I), separation>=0.5Hz, avoid=5.5:6.0Hz,
+    /// frf-peak[IN->OUT]<=2e-4m/N (the largest |H|, damped models; m/(N*s)
+    /// for a mobility), transfer[FROM->TO]=0.95 (the largest share of the
+    /// energy given to FROM that reaches TO within a beat; default the first
+    /// two coordinates); `<=` or `>=` for a one-sided constraint, `@w=W` to
+    /// weight it (beat-period=4s@w=2). Repeatable.
     #[arg(long = "target", value_name = "TARGET")]
     pub target: Vec<String>,
 

@@ -2,7 +2,8 @@
 //! the targets, found in the log-parameters u = ln p.
 //!
 //! ```text
-//! 1. targets → dimensionless rows e(u) with their exact Jacobian        residual.rs (spec.rs parses them)
+//! 1. targets → dimensionless rows e(u) with their exact Jacobian        residual.rs (spec.rs parses them;
+//!    frf-peak and transfer from the model's responses                   responses.rs, transfer.rs)
 //! 2. from each start (the model, then shifted Halton points of the box):
 //!    bounded Levenberg–Marquardt on ½‖W e‖²                             lm.rs, multistart.rs
 //! 3. each met end moved to the nearest point of its solution set,
@@ -30,14 +31,22 @@ mod lm;
 mod multistart;
 mod nearest;
 mod residual;
+mod responses;
 mod spec;
+mod transfer;
 
 pub use continuation::{Branch, BranchEnd, H_MAX, H_MIN, H_START, MAX_POINTS};
 pub use lm::{cost, solve, Bounds, LeastChange, Problem, Solve, Stop, Tolerances};
 pub use multistart::{distance, starts, DEFAULT_SEED, DEFAULT_STARTS, MERGE_DISTANCE};
 pub use nearest::nearest;
-pub use residual::{check_modes, errors, quantity, rows, ModalPoint, RowKind, Rows};
+pub use residual::{
+    check_modes, errors, errors_with, quantity, rows, rows_with, ModalPoint, RowKind, Rows,
+};
+pub use responses::{is_response, resolve, Response};
 pub use spec::{parse_target, parse_vary, Relation, Target, TargetKind, Vary, TARGET_KINDS};
+pub use transfer::{
+    transfer, transfer_derivative, Transfer, TransferDerivative, TransferModes, MAX_SAMPLES,
+};
 
 use crate::error::Result;
 

@@ -16,7 +16,12 @@
 //! >=  residual         max(0, −e)
 //! separation>=D        max(0, 1 − (f_{i+1} − f_i)/D) for each neighbouring pair i
 //! avoid=A:B            min(f_i − A, B − f_i)/(B − A) when f_i is in (A, B), else 0, for each mode i
+//! frf-peak<=P          max(0, q_k/P − 1) for each candidate peak q_k of the target's Response
+//! transfer REL τ       as = <= >= above, of the Response's one value
 //! ```
+//!
+//! frf-peak and transfer are read from a [`Response`] the problem computes
+//! at the point (`responses.rs`), given to [`rows_with`] and [`errors_with`].
 //!
 //! A one-sided constraint is a *hinge* residual: the solver sees the
 //! equation e = 0 while the constraint is violated and nothing once it is
@@ -31,6 +36,7 @@
 //! [`ModelError::OutOfRange`] (option `targets`) for a mode number above
 //! the model's number of modes.
 
+use super::responses::{is_response, Response};
 use super::spec::{Relation, Target, TargetKind};
 use crate::design::sensitivity::{
     frequency_ratio, frequency_ratio_derivative, frequency_separation,
@@ -106,7 +112,10 @@ pub fn check_modes(targets: &[Target], modes: usize) -> Result<()> {
                 upper.max(lower)
             }
             TargetKind::Frequency { mode } => mode,
-            TargetKind::Separation | TargetKind::Avoid { .. } => 1,
+            TargetKind::Separation
+            | TargetKind::Avoid { .. }
+            | TargetKind::FrfPeak { .. }
+            | TargetKind::Transfer { .. } => 1,
         };
         if highest > modes {
             return Err(OptionError::invalid("targets")(
@@ -124,7 +133,7 @@ pub fn check_modes(targets: &[Target], modes: usize) -> Result<()> {
 
 /// The quantity q of a scalar target (beat period, frequency, ratio) and
 /// its gradient; `None` for separation and avoid, which have one row per
-/// pair or mode.
+/// pair or mode, and for the response targets (frf-peak, transfer).
 pub fn quantity(kind: &TargetKind, point: &ModalPoint) -> Option<(f64, Vec<f64>)> {
     let f = &point.frequencies_hz;
     let g = &point.gradients;
@@ -150,12 +159,23 @@ pub fn quantity(kind: &TargetKind, point: &ModalPoint) -> Option<(f64, Vec<f64>)
                 .collect();
             Some((frequency_ratio(fi, fj).unwrap_or(f64::INFINITY), grad))
         }
-        TargetKind::Separation | TargetKind::Avoid { .. } => None,
+        TargetKind::Separation
+        | TargetKind::Avoid { .. }
+        | TargetKind::FrfPeak { .. }
+        | TargetKind::Transfer { .. } => None,
     }
 }
 
-/// The rows of every target at `point`.
+/// The rows of every target at `point`, for targets of the frequencies
+/// alone: a response target (frf-peak, transfer) needs [`rows_with`] and
+/// is here one row NaN (not evaluated), which no solve accepts.
 pub fn rows(targets: &[Target], point: &ModalPoint) -> Rows {
+    rows_with(targets, point, &[])
+}
+
+/// The rows of every target at `point`, `responses[k]` the [`Response`]
+/// of target k when it is frf-peak or transfer (module doc).
+pub fn rows_with(targets: &[Target], point: &ModalPoint, responses: &[Option<Response>]) -> Rows {
     let mut out = Rows::default();
     let f = &point.frequencies_hz;
     let g = &point.gradients;
@@ -185,18 +205,35 @@ pub fn rows(targets: &[Target], point: &ModalPoint) -> Rows {
                     out.push(k, t, RowKind::Constraint, e, grad);
                 }
             }
+            ref kind if is_response(kind) => {
+                let n = g.first().map_or(0, Vec::len);
+                match responses.get(k).and_then(Option::as_ref) {
+                    Some(r) => {
+                        for (q, grad) in &r.parts {
+                            relative(&mut out, k, t, *q, grad);
+                        }
+                    }
+                    None => out.push(k, t, RowKind::Equation, f64::NAN, vec![0.0; n]),
+                }
+            }
             _ => {
                 let (q, grad) = quantity(&t.kind, point).expect("a scalar target");
-                let (e, grad) = (q / t.value - 1.0, scale(&grad, 1.0 / t.value));
-                match t.relation {
-                    Relation::Equal => out.push(k, t, RowKind::Equation, e, grad),
-                    Relation::AtMost => hinge(&mut out, k, t, e, grad),
-                    Relation::AtLeast => hinge(&mut out, k, t, -e, scale(&grad, -1.0)),
-                }
+                relative(&mut out, k, t, q, &grad);
             }
         }
     }
     out
+}
+
+/// The row of q against the target's value under its relation.
+fn relative(out: &mut Rows, k: usize, t: &Target, q: f64, grad: &[f64]) {
+    let scale = |s: f64| grad.iter().map(|x| x * s).collect::<Vec<_>>();
+    let e = q / t.value - 1.0;
+    match t.relation {
+        Relation::Equal => out.push(k, t, RowKind::Equation, e, scale(1.0 / t.value)),
+        Relation::AtMost => hinge(out, k, t, e, scale(1.0 / t.value)),
+        Relation::AtLeast => hinge(out, k, t, -e, scale(-1.0 / t.value)),
+    }
 }
 
 /// max(0, e) with its gradient (zero where met).
@@ -212,11 +249,21 @@ fn hinge(out: &mut Rows, k: usize, t: &Target, e: f64, grad: Vec<f64>) {
 /// Each target's largest relative error (or violation) at the frequencies
 /// `f` alone (no gradients): the test the re-verification applies.
 pub fn errors(targets: &[Target], frequencies_hz: &[f64]) -> Vec<f64> {
+    errors_with(targets, frequencies_hz, &[])
+}
+
+/// [`errors`] with the response targets' values (`responses[k]` of
+/// target k, as [`rows_with`]; gradients may be empty).
+pub fn errors_with(
+    targets: &[Target],
+    frequencies_hz: &[f64],
+    responses: &[Option<Response>],
+) -> Vec<f64> {
     let point = ModalPoint {
         frequencies_hz: frequencies_hz.to_vec(),
         gradients: vec![Vec::new(); frequencies_hz.len()],
     };
-    let r = rows(targets, &point);
+    let r = rows_with(targets, &point, responses);
     let mut worst = vec![0.0_f64; targets.len()];
     for (v, &k) in r.values.iter().zip(&r.target) {
         worst[k] = worst[k].max(v.abs());

@@ -9,7 +9,10 @@
 //!         ratioJI=R             f_J/f_I (one digit each, or ratioJ/I for mode numbers above 9)
 //!         separation>=D         f_{i+1} − f_i ≥ D for every neighbouring pair, a frequency
 //!         avoid=A:B             no f_i in the open band (A, B), a frequency band (repeatable)
-//! REL     =  <=  >=             an equality, or a one-sided constraint (beat-period, frequency, ratio)
+//!         frf-peak[IN->OUT]<=P  the largest |H| from IN to OUT over frequency ≤ P, m/N or m/(N·s) (damped models)
+//!         transfer[FROM->TO]=τ  the largest share of FROM's energy reaching TO within a beat, 0 < τ ≤ 1
+//!                               (responses.rs; transfer alone: the first two coordinates)
+//! REL     =  <=  >=             an equality, or a one-sided constraint (beat-period, frequency, ratio, transfer)
 //! weight  @w=W                  W > 0 multiplies the target's residual (default 1), e.g. beat-period=4s@w=2
 //! ```
 //!
@@ -70,7 +73,7 @@ impl Relation {
 }
 
 /// What a target constrains.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum TargetKind {
     /// T_b = 1/|f_upper − f_lower|, s (modes numbered from 1).
@@ -101,6 +104,23 @@ pub enum TargetKind {
         /// B, Hz.
         upper_hz: f64,
     },
+    /// max over f ≥ 0 of |H_output,input(f)| ≤ value (the FRF's unit).
+    FrfPeak {
+        /// The input coordinate (a unit harmonic force on it).
+        input: String,
+        /// The output coordinate.
+        output: String,
+        /// Receptance or mobility, from the value's unit.
+        frf: crate::frf::FrfKind,
+    },
+    /// The largest share of the energy given to `from` that reaches `to`
+    /// within a beat (METHODS, "Energy transfer").
+    Transfer {
+        /// The coordinate displaced (`None` until resolved: the first).
+        from: Option<String>,
+        /// The coordinate receiving (`None` until resolved: the second).
+        to: Option<String>,
+    },
 }
 
 /// One target of a design.
@@ -111,9 +131,10 @@ pub struct Target {
     /// What it constrains.
     #[serde(flatten)]
     pub kind: TargetKind,
-    /// `=`, `<=` or `>=` (`>=` for separation; `=` for avoid).
+    /// `=`, `<=` or `>=` (`>=` for separation; `=` for avoid; `<=` for frf-peak).
     pub relation: Relation,
-    /// The value in SI (s, Hz, or a pure number); for avoid the band's width, Hz.
+    /// The value in SI (s, Hz, m/N, m/(N·s), or a pure number); for avoid
+    /// the band's width, Hz.
     pub value: f64,
     /// The weight W of its residual (default 1).
     pub weight: f64,
@@ -126,6 +147,8 @@ pub const TARGET_KINDS: &[&str] = &[
     "ratioJI",
     "separation",
     "avoid",
+    "frf-peak",
+    "transfer",
 ];
 
 /// Parses `--vary NAME=LO:HI` against `model`.
@@ -213,13 +236,18 @@ fn parse_target_inner(text: &str) -> Result<Target> {
         }
         None => (text, 1.0),
     };
-    let at = body.find(['=', '<', '>']).ok_or_else(|| {
-        out_of_range(
-            &field,
-            body.trim(),
-            "KIND=VALUE, KIND<=VALUE or KIND>=VALUE",
-        )
-    })?;
+    // A relation after the `[IN->OUT]` of a response target (its `->`).
+    let from = body.find(']').map_or(0, |i| i + 1);
+    let at = body[from..]
+        .find(['=', '<', '>'])
+        .map(|i| i + from)
+        .ok_or_else(|| {
+            out_of_range(
+                &field,
+                body.trim(),
+                "KIND=VALUE, KIND<=VALUE or KIND>=VALUE",
+            )
+        })?;
     let (name, rest) = body.split_at(at);
     let (relation, value_text) = if let Some(v) = rest.strip_prefix("<=") {
         (Relation::AtMost, v)
@@ -247,6 +275,10 @@ fn parse_target_inner(text: &str) -> Result<Target> {
         let (upper, lower) = mode_pair(&field, pair)?;
         let r = parse_quantity(&field, value_text, Some(Dimension::NONE))?.si;
         (TargetKind::Ratio { upper, lower }, r)
+    } else if let Some(rest) = name.strip_prefix("frf-peak") {
+        super::responses::parse_frf_peak(&field, rest, relation, value_text)?
+    } else if let Some(rest) = name.strip_prefix("transfer") {
+        super::responses::parse_transfer(&field, rest, value_text)?
     } else if name == "separation" {
         if relation != Relation::AtLeast {
             return Err(out_of_range(
@@ -289,7 +321,10 @@ fn parse_target_inner(text: &str) -> Result<Target> {
             name: name.to_string(),
             field: format!("target {}", text.trim()),
             suggestion: Suggestion::closest(
-                name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '/'),
+                name.split('[')
+                    .next()
+                    .unwrap_or(name)
+                    .trim_end_matches(|c: char| c.is_ascii_digit() || c == '/'),
                 TARGET_KINDS
                     .iter()
                     .map(|k| k.trim_end_matches(['N', 'J', 'I'])),

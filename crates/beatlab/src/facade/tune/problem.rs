@@ -9,17 +9,27 @@
 //!
 //! from [`Study::sensitivities`] ([`crate::design::sensitivity`]: φ_i
 //! mass-normalised, λ_i = (2π f_i)², a cluster's directional derivative),
-//! one dense modal solve per point.
+//! one dense modal solve per point; the frf-peak and transfer targets add
+//! their [`Response`] (`responses.rs`).
 //!
 //! # Errors
 //! [`ModelProblem::new`]: a target naming a mode the model does not have
-//! ([`check_modes`]). [`Problem::rows`]: the model's errors at the point
-//! (assembly, validation, self-checks), which the solver takes as a
-//! rejected step.
+//! ([`check_modes`]) or a coordinate it does not have ([`resolve`]); an
+//! frf-peak on an undamped model, or on one whose ∂C/∂p is not formed
+//! (modal damping) for a varied parameter. [`Problem::rows`]: the model's
+//! errors at the point (assembly, validation, self-checks), which the
+//! solver takes as a rejected step.
 
-use crate::design::targets::{check_modes, rows, Bounds, ModalPoint, Problem, Rows, Target, Vary};
-use crate::error::Result;
-use crate::facade::{SensitivityOptions, SolverChoice, Study};
+use super::responses::{responses, Want};
+use crate::design::targets::{
+    check_modes, resolve, rows_with, Bounds, ModalPoint, Problem, Response, Rows, Target,
+    TargetKind, Vary,
+};
+use crate::error::{ModelError, OptionError, Result};
+use crate::facade::{
+    matrix_derivatives, DampingClass, DampingDerivative, ModesOptions, SensitivityOptions,
+    SensitivityResult, SolverChoice, Study,
+};
 use crate::model::Model;
 
 /// A model's targets in the log-parameters of its varied parameters.
@@ -35,8 +45,15 @@ impl ModelProblem {
     ///
     /// # Errors
     /// As the module doc.
-    pub fn new(model: Model, varied: Vec<Vary>, targets: Vec<Target>) -> Result<Self> {
+    pub fn new(model: Model, varied: Vec<Vary>, mut targets: Vec<Target>) -> Result<Self> {
         check_modes(&targets, model.dof())?;
+        resolve(&mut targets, &model)?;
+        if let Some(t) = targets
+            .iter()
+            .find(|t| matches!(t.kind, TargetKind::FrfPeak { .. }))
+        {
+            check_damped(&model, &varied, t)?;
+        }
         Ok(Self {
             model,
             varied,
@@ -90,26 +107,88 @@ impl ModelProblem {
     /// As [`Problem::rows`].
     pub fn modal_point(&self, u: &[f64]) -> Result<ModalPoint> {
         let study = Study::new(self.model_at(u)?);
-        let s = study.sensitivities(&SensitivityOptions {
+        Ok(modal_point(&self.sensitivities(&study)?))
+    }
+
+    fn sensitivities(&self, study: &Study) -> Result<SensitivityResult> {
+        study.sensitivities(&SensitivityOptions {
             parameters: self.varied.iter().map(|v| v.name.clone()).collect(),
             count: None,
             solver: SolverChoice::Dense,
-        })?;
-        let frequencies_hz: Vec<f64> = s.modes.iter().map(|m| m.frequency_hz).collect();
-        // ∂f_i/∂u_j = p_j ∂f_i/∂p_j; a rigid-body mode (f = 0) has no
-        // derivative and no target can name it usefully: 0.
-        let gradients = (0..frequencies_hz.len())
-            .map(|i| {
-                s.parameters
-                    .iter()
-                    .map(|p| p.value_si * p.modes[i].frequency_hz_per_si.unwrap_or(0.0))
-                    .collect()
-            })
-            .collect();
-        Ok(ModalPoint {
-            frequencies_hz,
-            gradients,
         })
+    }
+
+    /// f_i, ∂f_i/∂u_j and the response targets' [`Response`] at `u`.
+    ///
+    /// # Errors
+    /// As [`Problem::rows`].
+    pub fn point(&self, u: &[f64]) -> Result<(ModalPoint, Vec<Option<Response>>)> {
+        let study = Study::new(self.model_at(u)?);
+        let s = self.sensitivities(&study)?;
+        let r = if self
+            .targets
+            .iter()
+            .any(|t| crate::design::targets::is_response(&t.kind))
+        {
+            responses(&study, &self.targets, Want::Gradients(&self.varied, &s))?
+        } else {
+            Vec::new()
+        };
+        Ok((modal_point(&s), r))
+    }
+}
+
+/// Refuses an frf-peak target where |H| has no finite peak or no exact
+/// derivative (module doc).
+fn check_damped(model: &Model, varied: &[Vary], t: &Target) -> Result<()> {
+    let refuse = |value: String, allowed: &str| -> crate::Error {
+        OptionError::invalid("targets")(
+            ModelError::OutOfRange {
+                field: format!("target {}", t.text),
+                value,
+                allowed: allowed.to_string(),
+            }
+            .into(),
+        )
+    };
+    let modes = Study::new(model.clone()).modes(&ModesOptions::default())?;
+    let undamped = modes
+        .dense()
+        .is_some_and(|d| d.damping == DampingClass::None && d.loss_factor == 0.0);
+    if undamped {
+        return Err(refuse(
+            format!("model {} (undamped)", model.name()),
+            "a damped model (dampers, Rayleigh or modal damping, a loss factor): undamped, |H| is infinite at every natural frequency",
+        ));
+    }
+    for v in varied {
+        if let DampingDerivative::Unavailable { reason } =
+            matrix_derivatives(model, &v.name)?.damping_state
+        {
+            return Err(refuse(
+                format!("varied {} ({reason})", v.name),
+                "damping whose ∂C/∂p is exact (dampers, damping matrices, Rayleigh, a loss factor)",
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn modal_point(s: &SensitivityResult) -> ModalPoint {
+    let frequencies_hz: Vec<f64> = s.modes.iter().map(|m| m.frequency_hz).collect();
+    // ∂f_i/∂u_j = p_j ∂f_i/∂p_j; a rigid-body mode (f = 0) has no
+    // derivative and no target can name it usefully: 0.
+    let gradients = (0..frequencies_hz.len())
+        .map(|i| {
+            s.parameters
+                .iter()
+                .map(|p| p.value_si * p.modes[i].frequency_hz_per_si.unwrap_or(0.0))
+                .collect()
+        })
+        .collect();
+    ModalPoint {
+        frequencies_hz,
+        gradients,
     }
 }
 
@@ -119,6 +198,7 @@ impl Problem for ModelProblem {
     }
 
     fn rows(&self, u: &[f64]) -> Result<Rows> {
-        Ok(rows(&self.targets, &self.modal_point(u)?))
+        let (point, responses) = self.point(u)?;
+        Ok(rows_with(&self.targets, &point, &responses))
     }
 }
