@@ -41,6 +41,8 @@ mod study;
 mod tune;
 #[path = "tune_absorber.rs"]
 mod tune_absorber;
+#[path = "tune_responses.rs"]
+mod tune_responses;
 #[path = "tune_tolerance.rs"]
 mod tune_tolerance;
 

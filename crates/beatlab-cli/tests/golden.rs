@@ -596,7 +596,53 @@ fn absorber_cases() -> Vec<(String, Vec<String>)> {
             "absorber-3dof/tune-hinf-out".into(),
             tune(&chain, &["--input", "x3", "--output", "x3", "--out", "t"]),
         ),
+        // tune --target frf-peak (issue 28): met (JSON), and a bound below
+        // the H∞ optimum (the closest point, status 1).
+        (
+            "absorber/tune-frf-peak-json".into(),
+            frf_peak(&sdof, "frf-peak[x1]<=1.7e-4 m/N", &["--json"]),
+        ),
+        (
+            "absorber/tune-frf-peak-unmet".into(),
+            frf_peak(&sdof, "frf-peak[x1]<=1.5e-4 m/N", &[]),
+        ),
+        // tune --target transfer (issue 28), with --write-model.
+        (
+            "paper/tune-transfer".into(),
+            [
+                "tune",
+                "paper",
+                "--vary",
+                "c3=100:20000",
+                "--target",
+                "transfer[x1->x2]=0.5",
+                "--write-model",
+                "tuned.toml",
+            ]
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        ),
     ]
+}
+
+/// `tune MODEL --vary ka --vary ca --target TARGET` on the absorber fixture.
+fn frf_peak(model: &str, target: &str, rest: &[&str]) -> Vec<String> {
+    let mut a: Vec<String> = [
+        "tune",
+        model,
+        "--vary",
+        "ka=500:8000",
+        "--vary",
+        "ca=0.5:100",
+        "--target",
+        target,
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    a.extend(rest.iter().map(|s| s.to_string()));
+    a
 }
 
 #[test]

@@ -6,7 +6,8 @@
 //! ```text
 //! frf-peak[IN->OUT]<=P     max over f ≥ 0 of |H_OUT,IN(f)| ≤ P; frf-peak[OUT] is IN = OUT (the driving point)
 //!                          P's unit chooses the FRF: a receptance m/N (kg⁻¹·s²), a mobility m/(N·s)
-//!                          (kg⁻¹·s); rad and N·m for angles (any power of m); a bare number is m/N
+//!                          (kg⁻¹·s), also written m/N/s; rad and N·m for angles (any power of m); a bare
+//!                          number is m/N
 //! transfer[FROM->TO]=τ     the largest share of the energy given to FROM that reaches TO within a
 //!                          beat, 0 < τ ≤ 1 (=, <= or >=); transfer alone is FROM, TO = the first
 //!                          two coordinates
@@ -116,7 +117,9 @@ pub(super) fn parse_frf_peak(
             &format!("frf-peak is a bound: frf-peak[IN->OUT]<=P, e.g. {example}"),
         ));
     }
-    let q = parse_quantity(field, value_text, None)?;
+    // The FRF's own unit text, m/(N·s), reads as m/N·s: `/` divides
+    // everything after it (crate::units), so the parentheses only group.
+    let q = parse_quantity(field, &value_text.replace(['(', ')'], ""), None)?;
     let frf = match q.dimension {
         None => FrfKind::Receptance,
         Some(d) if d.kg == -1 && d.s == 2 => FrfKind::Receptance,
