@@ -113,6 +113,7 @@ class Model:
              seed: Optional[int] = None) -> Dict[str, Any]:
         """``vary`` ("NAME=LO:HI") solved for ``targets`` ("beat-period=0.4s",
         "frequency1=3Hz", "ratio21=2", "separation>=0.5Hz", "avoid=5.5:6Hz",
+        "frf-peak[x1->x2]<=2e-4 m/N" (damped models), "transfer[x1->x2]=0.95",
         "…@w=2"): the ``beatlab tune --json`` dict, frequencies and the
         solution curve as float64 arrays; status "met" or "unmet"."""
 

@@ -431,7 +431,7 @@ impl PyModel {
 
     /// The parameters ``vary`` (``["c3=100:20000", ...]``, ``beatlab tune
     /// --vary``) solved for ``targets`` (``["beat-period=0.4s", ...]``,
-    /// ``--target``): a dict (the ``--json`` keys) with NumPy arrays for
+    /// ``"frf-peak[x1->x2]<=2e-4 m/N"``, ``"transfer=0.95"``, ``--target``): a dict (the ``--json`` keys) with NumPy arrays for
     /// the frequencies and the solution curve; ``status`` is ``"met"`` or
     /// ``"unmet"`` (then ``answer`` is the closest achievable point).
     #[pyo3(signature = (vary, targets, starts=None, seed=None))]

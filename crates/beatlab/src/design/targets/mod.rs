@@ -27,6 +27,7 @@
 
 mod continuation;
 mod dense;
+mod kind;
 mod lm;
 mod multistart;
 mod nearest;

@@ -36,8 +36,8 @@
 //! [`ModelError::OutOfRange`] (option `targets`) for a mode number above
 //! the model's number of modes.
 
+use super::kind::{Relation, Target, TargetKind};
 use super::responses::{is_response, Response};
-use super::spec::{Relation, Target, TargetKind};
 use crate::design::sensitivity::{
     frequency_ratio, frequency_ratio_derivative, frequency_separation,
     frequency_separation_derivative,

@@ -32,7 +32,7 @@
 //! a coordinate the model does not have (with the closest), OutOfRange for
 //! FROM = TO or a model with fewer than two coordinates.
 
-use super::spec::{Relation, Target, TargetKind};
+use super::kind::{Relation, Target, TargetKind};
 use crate::error::{ModelError, OptionError, Result, Suggestion};
 use crate::frf::FrfKind;
 use crate::model::Model;
