@@ -169,6 +169,26 @@ fn paper_transfer_is_the_envelope_a_long_simulation_reaches() {
 }
 
 #[test]
+fn paper_transfer_is_asymmetric_as_its_coupled_mass_matrix_makes_it() {
+    // Independently (numpy/scipy.linalg.eigh of the hand-derived
+    // M = [[14, 6], [6, 6]] kg, K = [[c1 + c3, c3/2], [c3/2, c2 + c3/4]],
+    // g sampled on 200001 points of [0, T_b], T_b/2 among them): METHODS'
+    // τ(x1→x2) = 0.0390 and τ(x2→x1) = 0.997.
+    let m = preset("paper").unwrap();
+    for (text, expected) in [
+        ("transfer[x1->x2]=0.5", 0.039_005_500_196_883_52),
+        ("transfer[x2->x1]=0.5", 0.996_927_614_599_976_5),
+    ] {
+        let p = problem(&m, &["c3=100:20000"], &[text]);
+        let tau = response(&p, &p.origin()).value();
+        assert!(
+            (tau / expected - 1.0).abs() < 1e-9,
+            "{text}: {tau} vs {expected}"
+        );
+    }
+}
+
+#[test]
 fn three_dof_transfer_is_the_maximum_of_a_dense_sampling() {
     let m = Model::load(concat!(
         env!("CARGO_MANIFEST_DIR"),
