@@ -9,7 +9,10 @@
 //!         ratioJI=R             f_J/f_I (one digit each, or ratioJ/I for mode numbers above 9)
 //!         separation>=D         f_{i+1} − f_i ≥ D for every neighbouring pair, a frequency
 //!         avoid=A:B             no f_i in the open band (A, B), a frequency band (repeatable)
-//! REL     =  <=  >=             an equality, or a one-sided constraint (beat-period, frequency, ratio)
+//!         frf-peak[IN->OUT]<=P  the largest |H| from IN to OUT over frequency ≤ P, m/N or m/(N·s) (damped models)
+//!         transfer[FROM->TO]=τ  the largest share of FROM's energy reaching TO within a beat, 0 < τ ≤ 1
+//!                               (responses.rs; transfer alone: the first two coordinates)
+//! REL     =  <=  >=             an equality, or a one-sided constraint (beat-period, frequency, ratio, transfer)
 //! weight  @w=W                  W > 0 multiplies the target's residual (default 1), e.g. beat-period=4s@w=2
 //! ```
 //!
@@ -28,6 +31,7 @@
 //! [`parse_quantity`]/[`parse_frequency`] for a malformed value or a unit of
 //! the wrong dimension.
 
+pub use super::kind::{Relation, Target, TargetKind, TARGET_KINDS};
 use crate::error::{ModelError, OptionError, Result, Suggestion};
 use crate::model::Model;
 use crate::units::{parse_frequency, parse_quantity, AngleCount, Dimension};
@@ -45,88 +49,6 @@ pub struct Vary {
     /// Upper bound, SI (> lower).
     pub upper_si: f64,
 }
-
-/// How a target's quantity must relate to its value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Relation {
-    /// `=`: a residual driven to zero.
-    Equal,
-    /// `<=`: a one-sided constraint, met when the quantity is at most the value.
-    AtMost,
-    /// `>=`: a one-sided constraint, met when the quantity is at least the value.
-    AtLeast,
-}
-
-impl Relation {
-    /// `=`, `<=` or `>=`.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Relation::Equal => "=",
-            Relation::AtMost => "<=",
-            Relation::AtLeast => ">=",
-        }
-    }
-}
-
-/// What a target constrains.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum TargetKind {
-    /// T_b = 1/|f_upper − f_lower|, s (modes numbered from 1).
-    BeatPeriod {
-        /// The higher mode J.
-        upper: usize,
-        /// The lower mode I.
-        lower: usize,
-    },
-    /// f_mode, Hz (from 1).
-    Frequency {
-        /// N.
-        mode: usize,
-    },
-    /// f_upper / f_lower.
-    Ratio {
-        /// J.
-        upper: usize,
-        /// I.
-        lower: usize,
-    },
-    /// f_{i+1} − f_i ≥ value (Hz) for every neighbouring pair.
-    Separation,
-    /// No natural frequency in the open band (lower_hz, upper_hz).
-    Avoid {
-        /// A, Hz.
-        lower_hz: f64,
-        /// B, Hz.
-        upper_hz: f64,
-    },
-}
-
-/// One target of a design.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Target {
-    /// The text as given (`beat-period=4s`).
-    pub text: String,
-    /// What it constrains.
-    #[serde(flatten)]
-    pub kind: TargetKind,
-    /// `=`, `<=` or `>=` (`>=` for separation; `=` for avoid).
-    pub relation: Relation,
-    /// The value in SI (s, Hz, or a pure number); for avoid the band's width, Hz.
-    pub value: f64,
-    /// The weight W of its residual (default 1).
-    pub weight: f64,
-}
-
-/// The target kinds, as a user writes them (for messages).
-pub const TARGET_KINDS: &[&str] = &[
-    "beat-period",
-    "frequencyN",
-    "ratioJI",
-    "separation",
-    "avoid",
-];
 
 /// Parses `--vary NAME=LO:HI` against `model`.
 ///
@@ -213,13 +135,18 @@ fn parse_target_inner(text: &str) -> Result<Target> {
         }
         None => (text, 1.0),
     };
-    let at = body.find(['=', '<', '>']).ok_or_else(|| {
-        out_of_range(
-            &field,
-            body.trim(),
-            "KIND=VALUE, KIND<=VALUE or KIND>=VALUE",
-        )
-    })?;
+    // A relation after the `[IN->OUT]` of a response target (its `->`).
+    let from = body.find(']').map_or(0, |i| i + 1);
+    let at = body[from..]
+        .find(['=', '<', '>'])
+        .map(|i| i + from)
+        .ok_or_else(|| {
+            out_of_range(
+                &field,
+                body.trim(),
+                "KIND=VALUE, KIND<=VALUE or KIND>=VALUE",
+            )
+        })?;
     let (name, rest) = body.split_at(at);
     let (relation, value_text) = if let Some(v) = rest.strip_prefix("<=") {
         (Relation::AtMost, v)
@@ -247,6 +174,10 @@ fn parse_target_inner(text: &str) -> Result<Target> {
         let (upper, lower) = mode_pair(&field, pair)?;
         let r = parse_quantity(&field, value_text, Some(Dimension::NONE))?.si;
         (TargetKind::Ratio { upper, lower }, r)
+    } else if let Some(rest) = name.strip_prefix("frf-peak") {
+        super::responses::parse_frf_peak(&field, rest, relation, value_text)?
+    } else if let Some(rest) = name.strip_prefix("transfer") {
+        super::responses::parse_transfer(&field, rest, value_text)?
     } else if name == "separation" {
         if relation != Relation::AtLeast {
             return Err(out_of_range(
@@ -289,7 +220,10 @@ fn parse_target_inner(text: &str) -> Result<Target> {
             name: name.to_string(),
             field: format!("target {}", text.trim()),
             suggestion: Suggestion::closest(
-                name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '/'),
+                name.split('[')
+                    .next()
+                    .unwrap_or(name)
+                    .trim_end_matches(|c: char| c.is_ascii_digit() || c == '/'),
                 TARGET_KINDS
                     .iter()
                     .map(|k| k.trim_end_matches(['N', 'J', 'I'])),
