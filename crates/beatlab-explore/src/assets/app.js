@@ -1,0 +1,300 @@
+// The explorer's page: loads /api/model, builds the controls and figures,
+// and wires the state (state.js) to the update pipeline (pipeline.js).
+// Every number shown comes from the API (the library); the page computes
+// drawing geometry only. Plain ES modules, no build step.
+
+import { getJson } from "./api.js";
+import { buildParams, buildInitial, withUnit } from "./controls.js";
+import { defaults, fromHash, toHash, History } from "./state.js";
+import { routesFor, ROUTES } from "./requests.js";
+import { Pipeline } from "./pipeline.js";
+import { drawModalTable, drawChecks } from "./modal-table.js";
+import { Animation } from "./animation.js";
+import { drawHistory, drawEnergy, drawSpectrum } from "./figures-time.js";
+import { drawMap } from "./figure-map.js";
+import { drawSweep, drawFrf } from "./figure-sweep.js";
+import { drawTune, describe, curvePoints } from "./figure-tune.js";
+import { exportSvg, exportPng, exportJson, exportToml } from "./export.js";
+import { buildFigures, chooser, status } from "./frames.js";
+import { installKeys } from "./keys.js";
+
+const $ = (sel) => document.querySelector(sel);
+const view = { model: null, base: null, state: null, answers: {}, hosts: {}, history: new History() };
+
+function current() {
+  return { state: view.state, model: view.model, modes: view.answers["/api/modes"] };
+}
+
+function si() {
+  const m = view.answers["/api/modes"];
+  return m ? m.parameters : Object.fromEntries(view.model.parameters.map((p) => [p.name, p.value_si]));
+}
+
+function scales() {
+  return Object.fromEntries(view.model.parameters.map((p) => [p.name, p.scale === "log" ? "log" : "linear"]));
+}
+
+const drawers = {
+  table() {
+    const m = view.answers["/api/modes"];
+    if (m) drawModalTable($("#modal-table"), m);
+  },
+  motion() {
+    const sim = view.answers["/api/simulate"];
+    if (!sim) return;
+    view.animation.setData(sim, view.model);
+    drawers.history();
+  },
+  history() {
+    const sim = view.answers["/api/simulate"];
+    if (!sim) return;
+    const t = view.animation.t;
+    drawHistory(view.hosts.history, sim, view.model, t);
+    drawEnergy(view.hosts.energy, sim, t);
+  },
+  spectrum() {
+    const sim = view.answers["/api/simulate"];
+    if (sim) drawSpectrum(view.hosts.spectrum, sim, view.answers["/api/modes"]);
+  },
+  map() {
+    const map = view.answers["/api/map"];
+    if (!map) return;
+    const p = si();
+    const curve = curvePoints(view.answers["/api/tune"], map.summary.x.parameter, map.summary.y.parameter);
+    view.mapPlot = drawMap(view.hosts.map, map, [p[map.summary.x.parameter], p[map.summary.y.parameter]], curve);
+  },
+  sweep() {
+    const sw = view.answers["/api/sweep"];
+    if (sw) drawSweep(view.hosts.sweep, sw, si()[sw.parameter]);
+  },
+  frf() {
+    const f = view.answers["/api/frf"];
+    if (f) drawFrf(view.hosts.frf, f);
+  },
+  tune() {
+    const tune = view.answers["/api/tune"];
+    const s = view.state;
+    const out = drawTune(view.hosts.tune, { tune, vary: s.tv, sweep: view.answers["/api/sweep"], target: s.tb, current: si(), scale: scales() });
+    view.tunePlot = out.dragsTarget ? out.plot : null;
+    $("#tune-answer").textContent = describe(tune);
+    $("#tune-apply").disabled = !(tune && tune.answer);
+  },
+};
+
+// Which drawings read which route's answer.
+const READERS = {
+  "/api/modes": ["table", "spectrum", "map", "sweep", "tune"],
+  "/api/simulate": ["motion", "spectrum"],
+  "/api/sweep": ["sweep", "tune"],
+  "/api/map": ["map"],
+  "/api/frf": ["frf"],
+  "/api/tune": ["tune", "map"],
+};
+const FIGURE_OF = { "/api/simulate": ["history", "energy", "spectrum"], "/api/sweep": ["sweep"], "/api/map": ["map"], "/api/frf": ["frf"], "/api/tune": ["tune"] };
+
+function draw(route, answer) {
+  view.answers[route] = answer;
+  for (const id of FIGURE_OF[route] || []) status(id, "");
+  if (route === "/api/modes") {
+    if (!view.booted) {
+      view.booted = true;
+      queueMicrotask(() => view.pipeline.ask(ROUTES.filter((r) => r !== "/api/modes"), view.pipeline.started));
+    }
+    view.pipeline.modelError = null;
+    drawChecks($("#check-status"), answer, null);
+    view.showParams(answer.parameters);
+  }
+  for (const d of READERS[route]) drawers[d]();
+}
+
+function fail(route, error) {
+  if (route === "/api/modes") {
+    view.pipeline.modelError = error.message;
+    drawChecks($("#check-status"), null, error.message);
+    return;
+  }
+  if (view.pipeline.modelError) return;
+  for (const id of FIGURE_OF[route] || []) status(id, error.message);
+}
+
+function publish() {
+  const hash = toHash(view.state, view.base);
+  history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
+}
+
+let editing = false;
+
+/** A change of the state: `mutate(state)`; `key` says which routes; phase input|commit. */
+function change(key, mutate, phase = "commit", t0 = performance.now()) {
+  if (!editing) view.history.push(view.state);
+  editing = phase === "input";
+  mutate(view.state);
+  publish();
+  $("#undo").disabled = view.history.empty;
+  view.pipeline.ask(routesFor(key), t0);
+}
+
+function restore(state) {
+  view.state = state;
+  editing = false;
+  publish();
+  rebuildInputs();
+  $("#undo").disabled = view.history.empty;
+  view.pipeline.ask(ROUTES);
+}
+
+function rebuildInputs() {
+  const m = view.model;
+  view.showParams = buildParams($("#params"), m, (name, text, phase) => change(name, (s) => { s.set[name] = text; }, phase));
+  const showStart = buildInitial($("#initial"), m, view.state, (key, i, value, phase) => change(key, (s) => {
+    if (key === "start") s.start = value;
+    else if (key === "dur") s.dur = value;
+    else s[key][i] = value;
+    if (key === "start") showStart(value);
+  }, phase));
+  view.showParams(si());
+  for (const sel of document.querySelectorAll("select[data-state-key]")) sel.value = String(view.state[sel.dataset.stateKey]);
+  $("#tune-target").value = String(view.state.tb);
+  for (const box of document.querySelectorAll("input[data-tune-vary]")) box.checked = view.state.tv.includes(box.dataset.tuneVary);
+}
+
+function setTarget(tb, phase) {
+  if (!(tb > 0)) return;
+  $("#tune-target").value = String(Number(tb.toPrecision(4)));
+  change("tb", (s) => { s.tb = Number(tb.toPrecision(4)); }, phase);
+}
+
+function wireFigures() {
+  const m = view.model;
+  const names = m.parameters.map((p) => p.name);
+  view.hosts = buildFigures(m.damped);
+  chooser("map", "x", names, "mx", (v) => change("mx", (s) => { s.mx = v; }));
+  chooser("map", "y", names, "my", (v) => change("my", (s) => { s.my = v; }));
+  chooser("map", "cells per axis", ["50", "100", "200"], "mn", (v) => change("mn", (s) => { s.mn = Number(v); }));
+  chooser("map", "quantity", ["beat-period", "frequency1", "frequency2", "beat-frequency", "separation"], "q", (v) => change("q", (s) => { s.q = v; }));
+  chooser("sweep", "parameter", names, "sw", (v) => change("sw", (s) => { s.sw = v; }));
+  chooser("frf", "force on", m.coordinates, "fin", (v) => change("fin", (s) => { s.fin = v; }));
+  view.hosts.map.addEventListener("click", (e) => {
+    const at = view.mapPlot && view.mapPlot.dataAt(e);
+    const map = view.answers["/api/map"];
+    if (!at || !map) return;
+    const [xp, yp] = [map.summary.x, map.summary.y].map((a) => m.parameters.find((p) => p.name === a.parameter));
+    change("params", (s) => {
+      s.set[xp.name] = withUnit(String(Number(at.x.toPrecision(5))), xp.unit);
+      s.set[yp.name] = withUnit(String(Number(at.y.toPrecision(5))), yp.unit);
+    });
+  });
+  const tuneBar = $("#tune .toolbar");
+  const target = document.createElement("input");
+  Object.assign(target, { type: "text", id: "tune-target", size: 6, inputMode: "decimal" });
+  target.setAttribute("aria-label", "target beat period in s");
+  const label = document.createElement("label");
+  label.append("target T_b ", target, " s");
+  tuneBar.prepend(label);
+  target.addEventListener("change", () => setTarget(Number(target.value), "commit"));
+  const vary = document.createElement("span");
+  vary.className = "vary";
+  vary.append("vary (1 or 2): ");
+  for (const n of names) {
+    const l = document.createElement("label");
+    const box = document.createElement("input");
+    box.type = "checkbox";
+    box.dataset.tuneVary = n;
+    box.addEventListener("change", () => {
+      const next = [...document.querySelectorAll("input[data-tune-vary]:checked")].map((b) => b.dataset.tuneVary);
+      if (next.length < 1 || next.length > 2) {
+        box.checked = !box.checked;
+        return;
+      }
+      change("tv", (s) => { s.tv = next; });
+    });
+    l.append(box, ` ${n} `);
+    vary.append(l);
+  }
+  tuneBar.append(vary);
+  const apply = $("#tune-apply");
+  apply.addEventListener("click", () => {
+    const a = view.answers["/api/tune"] && view.answers["/api/tune"].answer;
+    if (!a) return;
+    change("params", (s) => {
+      for (const [k, v] of Object.entries(a.parameters_si)) {
+        const p = m.parameters.find((q) => q.name === k);
+        s.set[k] = withUnit(String(v), p ? p.unit : "");
+      }
+    });
+  });
+  let dragging = false;
+  const drag = (e, phase) => {
+    const at = view.tunePlot && view.tunePlot.dataAt(e);
+    if (at) setTarget(at.y, phase);
+  };
+  view.hosts.tune.addEventListener("pointerdown", (e) => { dragging = Boolean(view.tunePlot); if (dragging) drag(e, "input"); });
+  view.hosts.tune.addEventListener("pointermove", (e) => dragging && drag(e, "input"));
+  window.addEventListener("pointerup", (e) => { if (dragging) { dragging = false; drag(e, "commit"); } });
+  document.addEventListener("click", (e) => {
+    const b = e.target.closest("button[data-export]");
+    if (!b) return;
+    const run = b.dataset.export === "png" ? exportPng : exportSvg;
+    Promise.resolve().then(() => run(b.dataset.figure)).catch((err) => status(b.dataset.figure, `export failed: ${err.message}`));
+  });
+}
+
+function wireHeader() {
+  const a = view.animation;
+  const play = $("#play");
+  const setPlay = (on) => {
+    a.play(on);
+    play.textContent = on ? "Pause" : "Play";
+    play.setAttribute("aria-pressed", String(on));
+  };
+  play.addEventListener("click", () => setPlay(!a.playing));
+  $("#step").addEventListener("click", () => { setPlay(false); a.step(); });
+  const speed = $("#speed");
+  const speedText = $("#speed-value");
+  const setSpeed = () => {
+    a.speed = 10 ** (Number(speed.value) / 2);
+    speedText.textContent = `${Number(a.speed.toPrecision(2))}×`;
+  };
+  speed.value = String(view.state.sp);
+  setSpeed();
+  speed.addEventListener("input", setSpeed);
+  speed.addEventListener("change", () => change("sp", (s) => { s.sp = Number(speed.value); }));
+  let lastCursor = 0;
+  a.onTime = (t) => {
+    const now = performance.now();
+    if (now - lastCursor > 100) {
+      lastCursor = now;
+      drawers.history();
+    }
+    void t;
+  };
+  $("#reset").addEventListener("click", () => { view.history.push(view.state); restore(structuredClone(view.base)); });
+  $("#undo").addEventListener("click", () => { const s = view.history.pop(); if (s) restore(s); });
+  $("#export-toml").addEventListener("click", () => exportToml(view.model.model.replace(/\.toml$/, ""), view.state.set).catch((e) => drawChecks($("#check-status"), null, `TOML export: ${e.message}`)));
+  $("#export-json").addEventListener("click", () => exportJson(view.model.model.replace(/\.toml$/, ""), { model: view.model, state: view.state, ...Object.fromEntries(Object.entries(view.answers).map(([k, v]) => [k.replace("/api/", ""), v])) }));
+  installKeys({ play: () => setPlay(!a.playing), step: () => $("#step").click(), undo: () => $("#undo").click() });
+}
+
+async function main() {
+  try {
+    view.model = await getJson("/api/model");
+  } catch (e) {
+    document.body.dataset.state = "error";
+    $("#check-status").textContent = `Cannot load the model: ${e.message}`;
+    return;
+  }
+  $("#model-name").textContent = view.model.model;
+  document.title = `beatlab explorer: ${view.model.model}`;
+  view.base = defaults(view.model);
+  view.state = fromHash(window.location.hash, view.base, view.model);
+  view.animation = new Animation($("#animation"));
+  view.pipeline = new Pipeline({ draw, fail, current });
+  wireFigures();
+  wireHeader();
+  rebuildInputs();
+  $("#undo").disabled = true;
+  view.pipeline.ask(["/api/modes"]);
+  window.addEventListener("hashchange", () => restore(fromHash(window.location.hash, view.base, view.model)));
+}
+
+main();

@@ -1,0 +1,68 @@
+// Contour lines of a grid by marching squares.
+//
+// `values` is row-major (ny rows of nx columns, row i = y[i]); non-finite or
+// null cells (a degenerate T_b = inf) leave their squares out. A square's
+// corners are classified above/below the level, the crossing on each edge is
+// placed by linear interpolation, and the two saddle cases are resolved by
+// the mean of the four corners. Segments come back in fractional grid
+// coordinates [column, row], which the caller maps onto its axes.
+
+// Edges: 0 bottom (c00–c10), 1 right (c10–c11), 2 top (c01–c11), 3 left (c00–c01).
+// For each 4-bit case (bit 0: c00, 1: c10, 2: c11, 3: c01 above) the edge pairs.
+const CASES = [
+  [], [[3, 0]], [[0, 1]], [[3, 1]], [[1, 2]], null, [[0, 2]], [[3, 2]],
+  [[2, 3]], [[0, 2]], null, [[1, 2]], [[1, 3]], [[0, 1]], [[3, 0]], [],
+];
+
+function finite(v) {
+  return v !== null && v !== undefined && Number.isFinite(v);
+}
+
+/** Segments [[c, r], [c, r]] of the level `level` through `values` (ny × nx). */
+export function contour(values, nx, ny, level) {
+  const out = [];
+  for (let r = 0; r + 1 < ny; r += 1) {
+    for (let c = 0; c + 1 < nx; c += 1) {
+      const v00 = values[r * nx + c];
+      const v10 = values[r * nx + c + 1];
+      const v01 = values[(r + 1) * nx + c];
+      const v11 = values[(r + 1) * nx + c + 1];
+      if (!finite(v00) || !finite(v10) || !finite(v01) || !finite(v11)) continue;
+      const k = (v00 > level ? 1 : 0) | (v10 > level ? 2 : 0) | (v11 > level ? 4 : 0) | (v01 > level ? 8 : 0);
+      if (k === 0 || k === 15) continue;
+      const at = (e) => {
+        const cross = (a, b) => (level - a) / (b - a);
+        switch (e) {
+          case 0: return [c + cross(v00, v10), r];
+          case 1: return [c + 1, r + cross(v10, v11)];
+          case 2: return [c + cross(v01, v11), r + 1];
+          default: return [c, r + cross(v00, v01)];
+        }
+      };
+      let pairs = CASES[k];
+      if (pairs === null) {
+        const centreAbove = (v00 + v10 + v01 + v11) / 4 > level;
+        // Centre above: the corners below are cut off; centre below: those above.
+        if (k === 5) pairs = centreAbove ? [[0, 1], [2, 3]] : [[3, 0], [1, 2]];
+        else pairs = centreAbove ? [[3, 0], [1, 2]] : [[0, 1], [2, 3]];
+      }
+      for (const [a, b] of pairs) out.push([at(a), at(b)]);
+    }
+  }
+  return out;
+}
+
+/** Contour levels: 1-2-5 steps of the value (of its log10 when `log`). */
+export function levels(lo, hi, log, count = 8) {
+  if (!(hi > lo)) return [];
+  const a = log ? Math.log10(lo) : lo;
+  const b = log ? Math.log10(hi) : hi;
+  const raw = (b - a) / count;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= raw);
+  const out = [];
+  for (let v = Math.ceil(a / step) * step; v < b; v += step) {
+    if (v > a) out.push(log ? 10 ** v : v);
+  }
+  return out;
+}

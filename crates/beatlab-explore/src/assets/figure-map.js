@@ -1,0 +1,115 @@
+// The map (#map): a quantity (T_b by default) over two parameters from
+// /api/map, as a heatmap with contour lines (contours.js), the current point
+// marked, and a solution curve of the design tool when it runs over the same
+// two parameters. A click inside the axes moves the view to that point;
+// `data-point` holds the current point "x,y" in SI.
+
+import { Plot, el } from "./plot.js";
+import { contour, levels } from "./contours.js";
+import { short } from "./ticks.js";
+
+// Viridis at 9 stops (matplotlib's, CC0): [r, g, b].
+const STOPS = [
+  [68, 1, 84], [71, 44, 122], [59, 81, 139], [44, 113, 142], [33, 144, 141],
+  [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
+];
+
+function colour(f) {
+  const u = Math.min(1, Math.max(0, f)) * (STOPS.length - 1);
+  const i = Math.min(STOPS.length - 2, Math.floor(u));
+  const w = u - i;
+  return STOPS[i].map((c, k) => Math.round(c + (STOPS[i + 1][k] - c) * w));
+}
+
+function finiteRange(values) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const v of values) {
+    if (v !== null && Number.isFinite(v)) {
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+  }
+  return lo <= hi ? [lo, hi] : [0, 1];
+}
+
+/** Axis value at a fractional index (geometric between log-spaced values). */
+function along(axis, f) {
+  const v = axis.values;
+  const i = Math.min(v.length - 2, Math.max(0, Math.floor(f)));
+  const w = f - i;
+  return axis.spacing === "log" ? v[i] * (v[i + 1] / v[i]) ** w : v[i] + (v[i + 1] - v[i]) * w;
+}
+
+/** Draws the map; `point` [x, y] SI; `curve` [[x, y], ...] or null. */
+export function drawMap(host, map, point, curve) {
+  const s = map.summary;
+  const nx = s.x.values.length;
+  const ny = s.y.values.length;
+  const values = map.values;
+  const [lo, hi] = finiteRange(values);
+  const log = lo > 0 && hi / lo > 20;
+  const norm = (v) => (log ? Math.log(v / lo) / Math.log(hi / lo) : (v - lo) / (hi - lo || 1));
+  const canvas = document.createElement("canvas");
+  canvas.width = nx;
+  canvas.height = ny;
+  const ctx = canvas.getContext("2d");
+  const img = ctx.createImageData(nx, ny);
+  for (let r = 0; r < ny; r += 1) {
+    for (let c = 0; c < nx; c += 1) {
+      const v = values[r * nx + c];
+      const o = ((ny - 1 - r) * nx + c) * 4;
+      if (v === null || !Number.isFinite(v)) {
+        img.data[o + 3] = 0;
+        continue;
+      }
+      const [R, G, B] = colour(norm(v));
+      img.data[o] = R;
+      img.data[o + 1] = G;
+      img.data[o + 2] = B;
+      img.data[o + 3] = 255;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  const label = (a) => `${a.parameter} (${a.unit})`;
+  const p = new Plot(host, {
+    title: `${s.quantity} (${s.unit}) over ${s.x.parameter} and ${s.y.parameter}${log ? ", log colour" : ""}`,
+    x: [s.x.values[0], s.x.values[nx - 1]], y: [s.y.values[0], s.y.values[ny - 1]],
+    xScale: s.x.spacing, yScale: s.y.spacing, xLabel: label(s.x), yLabel: label(s.y), right: 70, height: 340,
+  });
+  p.image(canvas, [s.x.values[0], s.x.values[nx - 1]], [s.y.values[0], s.y.values[ny - 1]]);
+  for (const level of levels(lo, hi, log)) {
+    const segs = contour(values, nx, ny, level).map((seg) => seg.map(([c, r]) => [along(s.x, c), along(s.y, r)]));
+    p.segments(segs, { color: "#ffffff", width: 0.8, opacity: 0.75 });
+    const mid = segs[Math.floor(segs.length / 2)];
+    if (mid) p.text(mid[0][0], mid[0][1], short(level), { color: "#ffffff", size: 10 });
+  }
+  if (curve && curve.length) {
+    p.line(curve.map((q) => q[0]), curve.map((q) => q[1]), { color: p.colors.accent, width: 2.5, label: "design solutions" });
+  }
+  if (point) p.points([point[0]], [point[1]], { color: p.colors.accent, r: 6, label: "current", fill: "#ffffff" });
+  colourbar(p, lo, hi, log);
+  p.legend();
+  host.closest("section").setAttribute("data-point", point ? `${point[0]},${point[1]}` : "");
+  return p;
+}
+
+function colourbar(p, lo, hi, log) {
+  const { x1, y0, y1 } = p.box;
+  const x = x1 + 14;
+  const canvas = document.createElement("canvas");
+  canvas.width = 1;
+  canvas.height = 64;
+  const ctx = canvas.getContext("2d");
+  const img = ctx.createImageData(1, 64);
+  for (let i = 0; i < 64; i += 1) {
+    const [R, G, B] = colour(1 - i / 63);
+    img.data.set([R, G, B, 255], i * 4);
+  }
+  ctx.putImageData(img, 0, 0);
+  el("image", { href: canvas.toDataURL("image/png"), x, y: y0, width: 12, height: y1 - y0, preserveAspectRatio: "none" }, p.svg);
+  const at = (f) => (log ? lo * (hi / lo) ** f : lo + (hi - lo) * f);
+  for (const f of [0, 0.5, 1]) {
+    el("text", { x: x + 15, y: y1 - f * (y1 - y0) + 4, fill: p.colors.fg, "font-size": 10 }, p.svg).textContent = short(at(f));
+  }
+}

@@ -1,0 +1,228 @@
+// A small SVG plotting module: axes with nice ticks, lines, bands, markers,
+// a heatmap image and contour paths.
+//
+// Why our own and not a vendored library: the figures need only these few
+// marks; the page's CSP forbids eval and inline styles (several plotting
+// libraries inject <style> or build functions from strings); and a figure
+// must export as a self-contained SVG/PNG, so colours are written as
+// presentation attributes (read from the CSS custom properties of the
+// current light/dark theme) rather than left to the stylesheet. ~250 lines
+// beat a 200 kB dependency. Drawing geometry only.
+
+import { Scale, short } from "./ticks.js";
+
+const NS = "http://www.w3.org/2000/svg";
+let clipSerial = 0;
+
+/** The theme's colours (CSS custom properties on :root). */
+export function palette() {
+  const css = getComputedStyle(document.documentElement);
+  const v = (name, fallback) => css.getPropertyValue(name).trim() || fallback;
+  return {
+    bg: v("--bg", "#fff"),
+    fg: v("--fg", "#111"),
+    muted: v("--muted", "#666"),
+    grid: v("--grid", "#ddd"),
+    accent: v("--accent", "#c2185b"),
+    series: [1, 2, 3, 4, 5, 6].map((i) => v(`--c${i}`, "#1f77b4")),
+  };
+}
+
+export function el(name, attrs = {}, parent = null) {
+  const e = document.createElementNS(NS, name);
+  for (const [k, val] of Object.entries(attrs)) {
+    if (val !== undefined && val !== null) e.setAttribute(k, String(val));
+  }
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+/** One figure: an SVG in `host` (replacing its previous one). */
+export class Plot {
+  constructor(host, o) {
+    this.o = o;
+    this.colors = palette();
+    const W = o.width || 640;
+    const H = o.height || 300;
+    const m = { l: 62, r: o.right || 16, t: o.title ? 26 : 10, b: 44 };
+    this.box = { x0: m.l, x1: W - m.r, y0: m.t, y1: H - m.b };
+    this.svg = el("svg", {
+      xmlns: NS,
+      viewBox: `0 0 ${W} ${H}`,
+      width: W,
+      height: H,
+      role: "img",
+      "aria-label": o.title || "",
+      "font-family": "system-ui, sans-serif",
+      "font-size": 12,
+    });
+    el("rect", { x: 0, y: 0, width: W, height: H, fill: this.colors.bg }, this.svg);
+    this.x = new Scale(o.xScale, o.x[0], o.x[1], this.box.x0, this.box.x1);
+    this.y = new Scale(o.yScale, o.y[0], o.y[1], this.box.y1, this.box.y0);
+    const id = `clip${(clipSerial += 1)}`;
+    const clip = el("clipPath", { id }, el("defs", {}, this.svg));
+    el("rect", { x: this.box.x0, y: this.box.y0, width: this.box.x1 - this.box.x0, height: this.box.y1 - this.box.y0 }, clip);
+    this.under = el("g", { "clip-path": `url(#${id})` }, this.svg);
+    this.axes();
+    this.layer = el("g", { "clip-path": `url(#${id})` }, this.svg);
+    this.top = el("g", {}, this.svg);
+    this.legendItems = [];
+    host.replaceChildren(this.svg);
+  }
+
+  axes() {
+    const { x0, x1, y0, y1 } = this.box;
+    const c = this.colors;
+    const g = el("g", { fill: c.fg }, this.svg);
+    for (const t of this.x.ticks(this.o.xTicks || 7)) {
+      const p = this.x.px(t);
+      el("line", { x1: p, x2: p, y1: y0, y2: y1, stroke: c.grid }, g);
+      el("text", { x: p, y: y1 + 16, "text-anchor": "middle" }, g).textContent = short(t);
+    }
+    for (const t of this.y.ticks(5)) {
+      const p = this.y.px(t);
+      el("line", { x1: x0, x2: x1, y1: p, y2: p, stroke: c.grid }, g);
+      el("text", { x: x0 - 6, y: p + 4, "text-anchor": "end" }, g).textContent = short(t);
+    }
+    el("rect", { x: x0, y: y0, width: x1 - x0, height: y1 - y0, fill: "none", stroke: c.muted }, g);
+    if (this.o.xLabel) {
+      el("text", { x: (x0 + x1) / 2, y: y1 + 36, "text-anchor": "middle" }, g).textContent = this.o.xLabel;
+    }
+    if (this.o.yLabel) {
+      const yc = (y0 + y1) / 2;
+      el("text", { x: 14, y: yc, "text-anchor": "middle", transform: `rotate(-90 14 ${yc})` }, g).textContent = this.o.yLabel;
+    }
+    if (this.o.title) {
+      el("text", { x: x0, y: 17, "font-weight": 600 }, g).textContent = this.o.title;
+    }
+  }
+
+  color(i) {
+    return this.colors.series[i % this.colors.series.length];
+  }
+
+  /** A polyline through (xs[i], ys[i]); non-finite values break it. */
+  line(xs, ys, s = {}) {
+    let d = "";
+    let pen = false;
+    for (let i = 0; i < xs.length; i += 1) {
+      const a = xs[i];
+      const b = ys[i];
+      if (a === null || b === null || !Number.isFinite(a) || !Number.isFinite(b)) {
+        pen = false;
+        continue;
+      }
+      d += `${pen ? "L" : "M"}${this.x.px(a).toFixed(1)},${this.y.px(b).toFixed(1)}`;
+      pen = true;
+    }
+    el("path", {
+      d,
+      fill: "none",
+      stroke: s.color || this.color(0),
+      "stroke-width": s.width || 1.5,
+      "stroke-dasharray": s.dash,
+      "stroke-linejoin": "round",
+      opacity: s.opacity,
+    }, this.layer);
+    if (s.label) this.legendItems.push({ label: s.label, color: s.color || this.color(0), dash: s.dash });
+  }
+
+  /** A vertical line at x (with an optional label at its top). */
+  vline(x, s = {}) {
+    if (!Number.isFinite(x)) return;
+    const p = this.x.px(x);
+    el("line", { x1: p, x2: p, y1: this.box.y0, y2: this.box.y1, stroke: s.color || this.colors.muted, "stroke-dasharray": s.dash || "4 3", "stroke-width": s.width || 1 }, this.layer);
+    if (s.label) el("text", { x: p + 3, y: this.box.y0 + 12, fill: s.color || this.colors.muted, "font-size": 11 }, this.top).textContent = s.label;
+  }
+
+  /** A shaded band between x = a and x = b. */
+  band(a, b, s = {}) {
+    const p = this.x.px(Math.min(a, b));
+    const q = this.x.px(Math.max(a, b));
+    el("rect", { x: p, y: this.box.y0, width: Math.max(1, q - p), height: this.box.y1 - this.box.y0, fill: s.color || this.colors.accent, opacity: s.opacity || 0.15 }, this.under);
+    if (s.label) el("text", { x: p + 3, y: this.box.y1 - 6, fill: this.colors.fg, "font-size": 11 }, this.top).textContent = s.label;
+  }
+
+  /** Markers at (xs[i], ys[i]): "circle" or "cross". */
+  points(xs, ys, s = {}) {
+    const color = s.color || this.colors.accent;
+    const r = s.r || 4;
+    for (let i = 0; i < xs.length; i += 1) {
+      if (!Number.isFinite(xs[i]) || !Number.isFinite(ys[i])) continue;
+      const px = this.x.px(xs[i]);
+      const py = this.y.px(ys[i]);
+      if (s.shape === "cross") {
+        el("path", { d: `M${px - r},${py - r}L${px + r},${py + r}M${px - r},${py + r}L${px + r},${py - r}`, stroke: color, "stroke-width": 2 }, this.layer);
+      } else {
+        el("circle", { cx: px, cy: py, r, fill: s.fill || "none", stroke: color, "stroke-width": 2 }, this.layer);
+      }
+      if (s.labels) el("text", { x: px + r + 2, y: py - r, fill: color, "font-size": 11 }, this.top).textContent = s.labels[i];
+    }
+    if (s.label) this.legendItems.push({ label: s.label, color, marker: true });
+  }
+
+  /** A canvas covering the data rectangle [x0, x1] × [y0, y1], as an image. */
+  image(canvas, [ax, bx], [ay, by]) {
+    const px = this.x.px(ax);
+    const qx = this.x.px(bx);
+    const py = this.y.px(by);
+    const qy = this.y.px(ay);
+    el("image", { href: canvas.toDataURL("image/png"), x: px, y: py, width: qx - px, height: qy - py, preserveAspectRatio: "none" }, this.under);
+  }
+
+  /** Paths of segments in data coordinates: [[[x, y], [x, y]], ...]. */
+  segments(segs, s = {}) {
+    let d = "";
+    for (const [[a, b], [c, e]] of segs) {
+      d += `M${this.x.px(a).toFixed(1)},${this.y.px(b).toFixed(1)}L${this.x.px(c).toFixed(1)},${this.y.px(e).toFixed(1)}`;
+    }
+    el("path", { d, fill: "none", stroke: s.color || this.colors.fg, "stroke-width": s.width || 1, opacity: s.opacity || 0.8 }, this.layer);
+  }
+
+  text(x, y, str, s = {}) {
+    el("text", { x: this.x.px(x) + (s.dx || 0), y: this.y.px(y) + (s.dy || 0), fill: s.color || this.colors.fg, "font-size": s.size || 11, "text-anchor": s.anchor }, this.top).textContent = str;
+  }
+
+  /** The legend, top right, of every labelled series. */
+  legend() {
+    if (!this.legendItems.length) return;
+    let y = this.box.y0 + 14;
+    const x = this.box.x1 - 8;
+    const wide = Math.max(...this.legendItems.map((it) => it.label.length)) * 6.2 + 36;
+    el("rect", { x: x - wide, y: y - 10, width: wide + 4, height: this.legendItems.length * 15 + 4, rx: 3, fill: this.colors.bg, opacity: 0.85 }, this.top);
+    for (const it of this.legendItems) {
+      el("text", { x: x - 26, y: y + 4, "text-anchor": "end", fill: this.colors.fg, "font-size": 11 }, this.top).textContent = it.label;
+      if (it.marker) el("circle", { cx: x - 12, cy: y, r: 4, fill: "none", stroke: it.color, "stroke-width": 2 }, this.top);
+      else el("line", { x1: x - 22, x2: x, y1: y, y2: y, stroke: it.color, "stroke-width": 2, "stroke-dasharray": it.dash }, this.top);
+      y += 15;
+    }
+  }
+
+  /** The data coordinates under a pointer event, or null outside the axes. */
+  dataAt(event) {
+    const r = this.svg.getBoundingClientRect();
+    const vb = this.svg.viewBox.baseVal;
+    const px = ((event.clientX - r.left) / r.width) * vb.width;
+    const py = ((event.clientY - r.top) / r.height) * vb.height;
+    const b = this.box;
+    if (px < b.x0 || px > b.x1 || py < b.y0 || py > b.y1) return null;
+    return { x: this.x.value(px), y: this.y.value(py) };
+  }
+}
+
+/** Data range [min, max] of finite values in arrays (with a margin). */
+export function extent(arrays, margin = 0.05) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const a of arrays) {
+    for (const v of a) {
+      if (v !== null && Number.isFinite(v)) {
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+      }
+    }
+  }
+  if (lo === Infinity) return [0, 1];
+  const pad = (hi - lo) * margin;
+  return [lo - pad, hi + pad];
+}

@@ -1,0 +1,93 @@
+// What each route is asked, from the view's state, /api/model and the latest
+// /api/modes answer; and which routes a change touches.
+//
+// Ranges come from /api/model (`min_si`, `max_si`, `scale`); a stiffness
+// (log scale) is swept and mapped on log-spaced values. Run length and output
+// step: the duration chosen, with about 5000 numbers per coordinate at most
+// (20 000 in all) so that a large model still answers in a frame.
+
+import { Start } from "./state.js";
+
+/** The routes, in the order they are asked. */
+export const ROUTES = ["/api/modes", "/api/simulate", "/api/sweep", "/api/map", "/api/frf", "/api/tune"];
+
+/** Which routes a change of `key` needs again. */
+export function routesFor(key) {
+  switch (key) {
+    case "x0": case "v0": case "amp": case "phase": case "start": case "dur":
+      return ["/api/simulate"];
+    case "mx": case "my": case "mn": case "q":
+      return ["/api/map"];
+    case "sw":
+      return ["/api/sweep", "/api/tune"];
+    case "tb": case "tv":
+      return ["/api/tune"];
+    case "fin":
+      return ["/api/frf"];
+    case "sp":
+      return [];
+    default:
+      return ROUTES;
+  }
+}
+
+function param(model, name) {
+  return model.parameters.find((p) => p.name === name);
+}
+
+function range(model, name, count) {
+  const p = param(model, name);
+  const tail = count ? `:${count}` : "";
+  return `${name}=${p.min_si}:${p.max_si}${tail}`;
+}
+
+function isLog(model, name) {
+  const p = param(model, name);
+  return Boolean(p && p.scale === "log" && p.min_si > 0);
+}
+
+/** The samples of a run: [duration_s, dt_s]. */
+export function runGrid(state, model) {
+  const n = model.coordinates.length;
+  const samples = Math.max(400, Math.min(2500, Math.floor(20000 / n)));
+  const dt = Number((state.dur / samples).toPrecision(2));
+  return [state.dur, Math.max(dt, 1e-4)];
+}
+
+/** The map's side (cells per axis) within the server's limit. */
+export function mapSide(state, model) {
+  const max = (model.limits && model.limits.max_map_cells) || 40000;
+  return Math.max(10, Math.min(state.mn, Math.floor(Math.sqrt(max))));
+}
+
+/** The body of `route` for `state`. */
+export function body(route, state, model, modes) {
+  const set = { ...state.set };
+  switch (route) {
+    case "/api/modes":
+      return { set };
+    case "/api/simulate": {
+      const [duration_s, dt_s] = runGrid(state, model);
+      if (state.start === Start.Modal) {
+        return { set, modal: { amplitudes: state.amp, phases_rad: state.phase }, duration_s, dt_s };
+      }
+      return { set, x0: state.x0, v0: state.v0, duration_s, dt_s };
+    }
+    case "/api/sweep":
+      return { set, param: range(model, state.sw, 200), log: isLog(model, state.sw) };
+    case "/api/map": {
+      const n = mapSide(state, model);
+      const log = [["x", state.mx], ["y", state.my]].filter(([, name]) => isLog(model, name)).map(([a]) => a);
+      return { set, x: range(model, state.mx, n), y: range(model, state.my, n), quantity: state.q, log };
+    }
+    case "/api/frf": {
+      const f = modes ? modes.modes.slice(0, 6).map((m) => m.frequency_hz) : [10];
+      const top = Math.max(...f.filter(Number.isFinite), 0.1) * 1.5;
+      return { set, input: state.fin, outputs: model.coordinates.slice(0, 6), from_hz: Number((top / 400).toPrecision(3)), to_hz: Number(top.toPrecision(3)), points: 800 };
+    }
+    case "/api/tune":
+      return { set, vary: state.tv.map((name) => range(model, name, 0)), targets: [`beat-period=${state.tb}s`] };
+    default:
+      throw new Error(`unknown route ${route}`);
+  }
+}
