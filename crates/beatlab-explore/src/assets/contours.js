@@ -52,17 +52,30 @@ export function contour(values, nx, ny, level) {
   return out;
 }
 
-/** Contour levels: 1-2-5 steps of the value (of its log10 when `log`). */
+/**
+ * Contour levels inside (lo, hi): 1-2-5 steps of the value, or with `log`
+ * the values 1, 2, 5 × 10^k (only 10^k when that gives more than `count`).
+ */
 export function levels(lo, hi, log, count = 8) {
   if (!(hi > lo)) return [];
-  const a = log ? Math.log10(lo) : lo;
-  const b = log ? Math.log10(hi) : hi;
-  const raw = (b - a) / count;
+  if (log) {
+    const out = [];
+    const all = [];
+    for (let k = Math.floor(Math.log10(lo)); k <= Math.ceil(Math.log10(hi)); k += 1) {
+      for (const m of [1, 2, 5]) {
+        const v = m * 10 ** k;
+        if (v > lo && v < hi) (m === 1 ? out : all).push(v);
+      }
+    }
+    const both = [...out, ...all].sort((a, b) => a - b);
+    return both.length <= count ? both : out;
+  }
+  const raw = (hi - lo) / count;
   const mag = 10 ** Math.floor(Math.log10(raw));
   const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= raw);
   const out = [];
-  for (let v = Math.ceil(a / step) * step; v < b; v += step) {
-    if (v > a) out.push(log ? 10 ** v : v);
+  for (let v = Math.ceil(lo / step) * step; v < hi; v += step) {
+    if (v > lo) out.push(Number(v.toPrecision(12)));
   }
   return out;
 }

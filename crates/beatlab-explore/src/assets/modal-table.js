@@ -17,8 +17,10 @@ function cell(tr, holder, key, mode, text) {
   return td;
 }
 
+/** A vector's text: its first six components (and how many more). */
 function vector(v) {
-  return `(${v.map((x) => short(x)).join(", ")})`;
+  const head = v.slice(0, 6).map((x) => short(x)).join(", ");
+  return v.length > 6 ? `(${head}, … ${v.length - 6} more)` : `(${head})`;
 }
 
 /** Fills the table from `modes`; returns nothing. */

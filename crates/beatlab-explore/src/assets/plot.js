@@ -106,13 +106,13 @@ export class Plot {
     let d = "";
     let pen = false;
     for (let i = 0; i < xs.length; i += 1) {
-      const a = xs[i];
-      const b = ys[i];
-      if (a === null || b === null || !Number.isFinite(a) || !Number.isFinite(b)) {
+      const a = xs[i] === null ? NaN : this.x.px(xs[i]);
+      const b = ys[i] === null ? NaN : this.y.px(ys[i]);
+      if (!Number.isFinite(a) || !Number.isFinite(b)) {
         pen = false;
         continue;
       }
-      d += `${pen ? "L" : "M"}${this.x.px(a).toFixed(1)},${this.y.px(b).toFixed(1)}`;
+      d += `${pen ? "L" : "M"}${a.toFixed(1)},${b.toFixed(1)}`;
       pen = true;
     }
     el("path", {
@@ -148,9 +148,9 @@ export class Plot {
     const color = s.color || this.colors.accent;
     const r = s.r || 4;
     for (let i = 0; i < xs.length; i += 1) {
-      if (!Number.isFinite(xs[i]) || !Number.isFinite(ys[i])) continue;
       const px = this.x.px(xs[i]);
       const py = this.y.px(ys[i]);
+      if (!Number.isFinite(px) || !Number.isFinite(py) || xs[i] === null || ys[i] === null) continue;
       if (s.shape === "cross") {
         el("path", { d: `M${px - r},${py - r}L${px + r},${py + r}M${px - r},${py + r}L${px + r},${py - r}`, stroke: color, "stroke-width": 2 }, this.layer);
       } else {
@@ -174,6 +174,7 @@ export class Plot {
   segments(segs, s = {}) {
     let d = "";
     for (const [[a, b], [c, e]] of segs) {
+      if (![a, b, c, e].every(Number.isFinite)) continue;
       d += `M${this.x.px(a).toFixed(1)},${this.y.px(b).toFixed(1)}L${this.x.px(c).toFixed(1)},${this.y.px(e).toFixed(1)}`;
     }
     el("path", { d, fill: "none", stroke: s.color || this.colors.fg, "stroke-width": s.width || 1, opacity: s.opacity || 0.8 }, this.layer);

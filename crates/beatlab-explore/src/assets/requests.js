@@ -54,10 +54,19 @@ export function runGrid(state, model) {
   return [state.dur, Math.max(dt, 1e-4)];
 }
 
-/** The map's side (cells per axis) within the server's limit. */
+/** A model this large gets lighter requests (fewer points, lowest modes only). */
+export const LARGE = 12;
+
+/**
+ * The map's side (cells per axis): the chosen one, within the server's
+ * limit, and at most √(4·10⁸/n³) so that a large model's map (one n × n
+ * eigenproblem per cell) stays interactive (n = 100: 20 × 20).
+ */
 export function mapSide(state, model) {
   const max = (model.limits && model.limits.max_map_cells) || 40000;
-  return Math.max(10, Math.min(state.mn, Math.floor(Math.sqrt(max))));
+  const n = model.coordinates.length;
+  const work = Math.floor(Math.sqrt(4e8 / n ** 3));
+  return Math.max(10, Math.min(state.mn, Math.floor(Math.sqrt(max)), work));
 }
 
 /** The body of `route` for `state`. */
@@ -73,8 +82,11 @@ export function body(route, state, model, modes) {
       }
       return { set, x0: state.x0, v0: state.v0, duration_s, dt_s };
     }
-    case "/api/sweep":
-      return { set, param: range(model, state.sw, 200), log: isLog(model, state.sw) };
+    case "/api/sweep": {
+      const large = model.coordinates.length > LARGE;
+      const b = { set, param: range(model, state.sw, large ? 40 : 200), log: isLog(model, state.sw) };
+      return large ? { ...b, sparse: true, count: 6 } : b;
+    }
     case "/api/map": {
       const n = mapSide(state, model);
       const log = [["x", state.mx], ["y", state.my]].filter(([, name]) => isLog(model, name)).map(([a]) => a);
@@ -83,7 +95,7 @@ export function body(route, state, model, modes) {
     case "/api/frf": {
       const f = modes ? modes.modes.slice(0, 6).map((m) => m.frequency_hz) : [10];
       const top = Math.max(...f.filter(Number.isFinite), 0.1) * 1.5;
-      return { set, input: state.fin, outputs: model.coordinates.slice(0, 6), from_hz: Number((top / 400).toPrecision(3)), to_hz: Number(top.toPrecision(3)), points: 800 };
+      return { set, input: state.fin, outputs: model.coordinates.slice(0, 6), from_hz: Number((top / 400).toPrecision(3)), to_hz: Number(top.toPrecision(3)), points: model.coordinates.length > LARGE ? 300 : 800 };
     }
     case "/api/tune":
       return { set, vary: state.tv.map((name) => range(model, name, 0)), targets: [`beat-period=${state.tb}s`] };
