@@ -6,6 +6,13 @@
 
 import { Plot, extent } from "./plot.js";
 
+/** At most this many coordinates are drawn as lines (the first ones). */
+const SHOWN = 6;
+
+function more(n) {
+  return n > SHOWN ? ` (x of the first ${SHOWN} of ${n} coordinates)` : "";
+}
+
 /** The longest run drawn: at most ~2000 points a line (by striding samples). */
 function stride(n) {
   return Math.max(1, Math.ceil(n / 2000));
@@ -21,11 +28,12 @@ function thin(a, k) {
 export function drawHistory(host, sim, model, cursor) {
   const k = stride(sim.time_s.length);
   const t = thin(sim.time_s, k);
-  const xs = sim.x.map((r) => thin(r, k));
-  const env = Array.isArray(sim.envelope) ? sim.envelope.map((r) => thin(r, k)) : null;
+  const xs = sim.x.slice(0, SHOWN).map((r) => thin(r, k));
+  const env = Array.isArray(sim.envelope) ? sim.envelope.slice(0, SHOWN).map((r) => (r ? thin(r, k) : null)) : null;
   const unit = (model.coordinate_units && model.coordinate_units[0]) || "m";
-  const range = extent(env ? [...xs, ...env, ...env.map((r) => r.map((v) => -v))] : xs);
-  const p = new Plot(host, { title: "Time history x_i(t) with the beat envelope", x: [t[0], t[t.length - 1]], y: range, xLabel: "t (s)", yLabel: `x (${unit})` });
+  const envs = env ? env.filter(Boolean) : [];
+  const range = extent([...xs, ...envs, ...envs.map((r) => r.map((v) => -v))]);
+  const p = new Plot(host, { title: `Time history x_i(t)${envs.length ? " with the beat envelope" : ""}${more(sim.x.length)}`, x: [t[0], t[t.length - 1]], y: range, xLabel: "t (s)", yLabel: `x (${unit})` });
   xs.forEach((row, i) => {
     p.line(t, row, { color: p.color(i), label: sim.summary.coordinates ? sim.summary.coordinates[i] : model.coordinates[i], width: 1.2 });
     if (env && env[i]) {
@@ -44,7 +52,7 @@ export function drawEnergy(host, sim, cursor) {
   const T = thin(sim.kinetic_j || [], k);
   const U = thin(sim.potential_j || [], k);
   const E = T.map((v, i) => v + U[i]);
-  const per = Array.isArray(sim.coordinate_energy_j) ? sim.coordinate_energy_j.map((r) => thin(r, k)) : null;
+  const per = Array.isArray(sim.coordinate_energy_j) ? sim.coordinate_energy_j.slice(0, SHOWN).map((r) => thin(r, k)) : null;
   const p = new Plot(host, { title: per ? "Energy exchange between coordinates" : "Kinetic, potential and total energy", x: [t[0], t[t.length - 1]], y: extent([E, T, U, ...(per || [])]), xLabel: "t (s)", yLabel: "energy (J)" });
   if (per) {
     per.forEach((row, i) => p.line(t, row, { color: p.color(i), label: `E(${sim.summary.coordinates[i]})` }));
@@ -59,18 +67,19 @@ export function drawEnergy(host, sim, cursor) {
 }
 
 export function drawSpectrum(host, sim, modes) {
-  const spectra = sim.spectra || [];
+  const spectra = (sim.spectra || []).slice(0, SHOWN);
   const fs = spectra.length ? spectra[0].frequency_hz : [0, 1];
-  const fn = modes ? modes.modes.map((m) => m.frequency_hz) : [];
+  const fn = modes ? modes.modes.slice(0, SHOWN).map((m) => m.frequency_hz) : [];
   const top = Math.max(10, ...fn.map((f) => f * 1.6));
   const fMax = Math.min(fs[fs.length - 1] || top, top);
   const cut = fs.findIndex((f) => f > fMax);
   const n = cut < 0 ? fs.length : cut;
   const amps = spectra.map((s) => s.amplitude.slice(0, n));
-  const p = new Plot(host, { title: "Amplitude spectrum (FFT of x_i)", x: [0, fMax], y: [0, extent(amps, 0)[1] * 1.1 || 1], xLabel: "f (Hz)", yLabel: "amplitude" });
+  const p = new Plot(host, { title: `Amplitude spectrum (FFT of x_i)${more((sim.spectra || []).length)}`, x: [0, fMax], y: [0, extent(amps, 0)[1] * 1.1 || 1], xLabel: "f (Hz)", yLabel: "amplitude" });
   fn.forEach((f, i) => p.vline(f, { label: `f${i + 1}`, dash: "4 3" }));
   spectra.forEach((s, i) => p.line(fs.slice(0, n), amps[i], { color: p.color(i), label: s.coordinate }));
-  const peaks = (sim.summary && sim.summary.spectrum_peaks) || [];
+  const names = new Set(spectra.map((q) => q.coordinate));
+  const peaks = ((sim.summary && sim.summary.spectrum_peaks) || []).filter((q) => names.has(q.coordinate) && q.frequency_hz <= fMax);
   if (peaks.length) {
     p.points(peaks.map((q) => q.frequency_hz), peaks.map((q) => q.amplitude), { label: "peaks", r: 3.5 });
   }

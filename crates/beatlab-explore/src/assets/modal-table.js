@@ -54,7 +54,9 @@ export function drawModalTable(table, modes) {
   if (Array.isArray(modes.beat_periods) && modes.beat_periods.length > 1) {
     const tr = node("tr", {}, foot);
     node("th", { scope: "row" }, tr, "pairs");
-    const all = modes.beat_periods.map((b) => `T(${b.modes.join(",")}) = ${short(b.beat_period_s)} s`).join("; ");
+    const pairs = modes.beat_periods.slice(0, 6).map((b) => `T(${b.modes.join(",")}) = ${short(b.beat_period_s)} s`);
+    if (modes.beat_periods.length > 6) pairs.push(`… ${modes.beat_periods.length - 6} more`);
+    const all = pairs.join("; ");
     node("td", { colspan: cols.length - 1 }, tr, all);
   }
 }

@@ -59,13 +59,13 @@ export const LARGE = 12;
 
 /**
  * The map's side (cells per axis): the chosen one, within the server's
- * limit, and at most √(4·10⁸/n³) so that a large model's map (one n × n
- * eigenproblem per cell) stays interactive (n = 100: 20 × 20).
+ * limit, and at most √(10⁸/n³) so that a large model's map (one n × n
+ * eigenproblem per cell) stays interactive (n = 100: 10 × 10).
  */
 export function mapSide(state, model) {
   const max = (model.limits && model.limits.max_map_cells) || 40000;
   const n = model.coordinates.length;
-  const work = Math.floor(Math.sqrt(4e8 / n ** 3));
+  const work = Math.floor(Math.sqrt(1e8 / n ** 3));
   return Math.max(10, Math.min(state.mn, Math.floor(Math.sqrt(max)), work));
 }
 

@@ -16,7 +16,9 @@ export function defaults(model) {
   const n = model.coordinates.length;
   const stiff = model.parameters.filter((p) => p.dimension === "stiffness").map((p) => p.name);
   const names = model.parameters.map((p) => p.name);
-  const pick = (i) => stiff[i] || names[i] || names[0];
+  // The map's axes: two different parameters, stiffnesses first (the paper's c1 and c3).
+  const order = [...stiff, ...names.filter((x) => !stiff.includes(x))];
+  const pick = (i) => order[Math.min(i, order.length - 1)];
   return {
     set: {},
     start: Start.Initial,
@@ -27,6 +29,7 @@ export function defaults(model) {
     dur: 10,
     mx: pick(0),
     my: stiff.length > 2 ? stiff[2] : pick(1),
+    // (a model with one parameter has no map: the server says so in #map)
     mn: 100,
     q: "beat-period",
     sw: stiff.length > 2 ? stiff[2] : pick(0),
