@@ -49,8 +49,7 @@ const drawers = {
     const sim = view.answers["/api/simulate"];
     if (!sim) return;
     const t = view.animation.t;
-    drawHistory(view.hosts.history, sim, view.model, t);
-    drawEnergy(view.hosts.energy, sim, t);
+    view.cursors = [drawHistory(view.hosts.history, sim, view.model, t), drawEnergy(view.hosts.energy, sim, t)];
   },
   spectrum() {
     const sim = view.answers["/api/simulate"];
@@ -92,6 +91,10 @@ const READERS = {
 };
 const FIGURE_OF = { "/api/simulate": ["history", "energy", "spectrum"], "/api/sweep": ["sweep"], "/api/map": ["map"], "/api/frf": ["frf"], "/api/tune": ["tune"] };
 
+// The route whose answer a drawing is mainly of: a drawing is not redrawn
+// for another route's answer while its own is on its way (it will be).
+const PRIMARY = { table: "/api/modes", motion: "/api/simulate", spectrum: "/api/simulate", map: "/api/map", sweep: "/api/sweep", frf: "/api/frf", tune: "/api/tune" };
+
 function draw(route, answer) {
   view.answers[route] = answer;
   for (const id of FIGURE_OF[route] || []) status(id, "");
@@ -104,7 +107,9 @@ function draw(route, answer) {
     drawChecks($("#check-status"), answer, null);
     view.showParams(answer.parameters);
   }
-  for (const d of READERS[route]) drawers[d]();
+  for (const d of READERS[route]) {
+    if (PRIMARY[d] === route || !view.pipeline.pending(PRIMARY[d])) drawers[d]();
+  }
 }
 
 function fail(route, error) {
@@ -117,9 +122,22 @@ function fail(route, error) {
   for (const id of FIGURE_OF[route] || []) status(id, error.message);
 }
 
-function publish() {
-  const hash = toHash(view.state, view.base);
-  history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
+// The address bar follows the state, at most once a second (replaceState is
+// slow and rate-limited by the browser) and always at the end of a change.
+let publishTimer = null;
+
+function publish(now = false) {
+  const write = () => {
+    publishTimer = null;
+    const hash = toHash(view.state, view.base);
+    history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
+  };
+  if (now) {
+    clearTimeout(publishTimer);
+    write();
+  } else if (publishTimer === null) {
+    publishTimer = setTimeout(write, 1000);
+  }
 }
 
 let editing = false;
@@ -129,7 +147,7 @@ function change(key, mutate, phase = "commit", t0 = performance.now()) {
   if (!editing) view.history.push(view.state);
   editing = phase === "input";
   mutate(view.state);
-  publish();
+  publish(phase !== "input");
   $("#undo").disabled = view.history.empty;
   view.pipeline.ask(routesFor(key), t0);
 }
@@ -137,7 +155,7 @@ function change(key, mutate, phase = "commit", t0 = performance.now()) {
 function restore(state) {
   view.state = state;
   editing = false;
-  publish();
+  publish(true);
   rebuildInputs();
   $("#undo").disabled = view.history.empty;
   view.pipeline.ask(ROUTES);
@@ -259,14 +277,8 @@ function wireHeader() {
   setSpeed();
   speed.addEventListener("input", setSpeed);
   speed.addEventListener("change", () => change("sp", (s) => { s.sp = Number(speed.value); }));
-  let lastCursor = 0;
   a.onTime = (t) => {
-    const now = performance.now();
-    if (now - lastCursor > 100) {
-      lastCursor = now;
-      drawers.history();
-    }
-    void t;
+    for (const p of view.cursors || []) p.cursor(t);
   };
   $("#reset").addEventListener("click", () => { view.history.push(view.state); restore(structuredClone(view.base)); });
   $("#undo").addEventListener("click", () => { const s = view.history.pop(); if (s) restore(s); });

@@ -14,11 +14,18 @@ const STOPS = [
   [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
 ];
 
-function colour(f) {
+function interpolate(f) {
   const u = Math.min(1, Math.max(0, f)) * (STOPS.length - 1);
   const i = Math.min(STOPS.length - 2, Math.floor(u));
   const w = u - i;
   return STOPS[i].map((c, k) => Math.round(c + (STOPS[i + 1][k] - c) * w));
+}
+
+// 256 colours, looked up per cell.
+const LUT = Array.from({ length: 256 }, (_, i) => interpolate(i / 255));
+
+function colour(f) {
+  return LUT[Math.round(Math.min(1, Math.max(0, f)) * 255) || 0];
 }
 
 function finiteRange(values) {
@@ -41,8 +48,13 @@ function along(axis, f) {
   return axis.spacing === "log" ? v[i] * (v[i + 1] / v[i]) ** w : v[i] + (v[i + 1] - v[i]) * w;
 }
 
-/** Draws the map; `point` [x, y] SI; `curve` [[x, y], ...] or null. */
-export function drawMap(host, map, point, curve) {
+// The heatmap image and contour segments of an answer, made once per answer
+// (the marker and the design curve are redrawn alone when they move).
+const layers = new WeakMap();
+
+function layer(map) {
+  const hit = layers.get(map);
+  if (hit) return hit;
   const s = map.summary;
   const nx = s.x.values.length;
   const ny = s.y.values.length;
@@ -59,10 +71,7 @@ export function drawMap(host, map, point, curve) {
     for (let c = 0; c < nx; c += 1) {
       const v = values[r * nx + c];
       const o = ((ny - 1 - r) * nx + c) * 4;
-      if (v === null || !Number.isFinite(v)) {
-        img.data[o + 3] = 0;
-        continue;
-      }
+      if (v === null || !Number.isFinite(v)) continue;
       const [R, G, B] = colour(norm(v));
       img.data[o] = R;
       img.data[o + 1] = G;
@@ -71,15 +80,27 @@ export function drawMap(host, map, point, curve) {
     }
   }
   ctx.putImageData(img, 0, 0);
+  const lines = levels(lo, hi, log).map((level) => ({
+    level,
+    segs: contour(values, nx, ny, level).map((seg) => seg.map(([c, r]) => [along(s.x, c), along(s.y, r)])),
+  }));
+  const made = { href: canvas.toDataURL("image/png"), lines, lo, hi, log, nx, ny };
+  layers.set(map, made);
+  return made;
+}
+
+/** Draws the map; `point` [x, y] SI; `curve` [[x, y], ...] or null. */
+export function drawMap(host, map, point, curve) {
+  const s = map.summary;
+  const { href, lines, lo, hi, log, nx, ny } = layer(map);
   const label = (a) => `${a.parameter} (${a.unit})`;
   const p = new Plot(host, {
     title: `${s.quantity} (${s.unit}) over ${s.x.parameter} and ${s.y.parameter}${log ? ", log colour" : ""}`,
     x: [s.x.values[0], s.x.values[nx - 1]], y: [s.y.values[0], s.y.values[ny - 1]],
     xScale: s.x.spacing, yScale: s.y.spacing, xLabel: label(s.x), yLabel: label(s.y), right: 70, height: 340,
   });
-  p.image(canvas, [s.x.values[0], s.x.values[nx - 1]], [s.y.values[0], s.y.values[ny - 1]]);
-  for (const level of levels(lo, hi, log)) {
-    const segs = contour(values, nx, ny, level).map((seg) => seg.map(([c, r]) => [along(s.x, c), along(s.y, r)]));
+  p.image(href, [s.x.values[0], s.x.values[nx - 1]], [s.y.values[0], s.y.values[ny - 1]]);
+  for (const { level, segs } of lines) {
     p.segments(segs, { color: "#ffffff", width: 0.8, opacity: 0.75 });
     const mid = segs[Math.floor(segs.length / 2)];
     if (mid) p.text(mid[0][0], mid[0][1], short(level), { color: "#ffffff", size: 10 });
@@ -94,9 +115,20 @@ export function drawMap(host, map, point, curve) {
   return p;
 }
 
+let barHref = null;
+
 function colourbar(p, lo, hi, log) {
   const { x1, y0, y1 } = p.box;
   const x = x1 + 14;
+  if (!barHref) barHref = barImage();
+  el("image", { href: barHref, x, y: y0, width: 12, height: y1 - y0, preserveAspectRatio: "none" }, p.svg);
+  const at = (f) => (log ? lo * (hi / lo) ** f : lo + (hi - lo) * f);
+  for (const f of [0, 0.5, 1]) {
+    el("text", { x: x + 15, y: y1 - f * (y1 - y0) + 4, fill: p.colors.fg, "font-size": 10 }, p.svg).textContent = short(at(f));
+  }
+}
+
+function barImage() {
   const canvas = document.createElement("canvas");
   canvas.width = 1;
   canvas.height = 64;
@@ -107,9 +139,5 @@ function colourbar(p, lo, hi, log) {
     img.data.set([R, G, B, 255], i * 4);
   }
   ctx.putImageData(img, 0, 0);
-  el("image", { href: canvas.toDataURL("image/png"), x, y: y0, width: 12, height: y1 - y0, preserveAspectRatio: "none" }, p.svg);
-  const at = (f) => (log ? lo * (hi / lo) ** f : lo + (hi - lo) * f);
-  for (const f of [0, 0.5, 1]) {
-    el("text", { x: x + 15, y: y1 - f * (y1 - y0) + 4, fill: p.colors.fg, "font-size": 10 }, p.svg).textContent = short(at(f));
-  }
+  return canvas.toDataURL("image/png");
 }

@@ -41,7 +41,7 @@ export function drawHistory(host, sim, model, cursor) {
       p.line(t, env[i].map((v) => -v), { color: p.color(i), dash: "5 3", width: 1, opacity: 0.9 });
     }
   });
-  if (Number.isFinite(cursor)) p.vline(cursor, { dash: "2 2" });
+  p.cursor(cursor);
   p.legend();
   return p;
 }
@@ -61,7 +61,7 @@ export function drawEnergy(host, sim, cursor) {
     p.line(t, U, { color: p.color(1), label: "U (potential)" });
   }
   p.line(t, E, { color: p.colors.fg, label: "E = T + U", dash: "6 3" });
-  if (Number.isFinite(cursor)) p.vline(cursor, { dash: "2 2" });
+  p.cursor(cursor);
   p.legend();
   return p;
 }

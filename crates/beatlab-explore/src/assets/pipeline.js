@@ -49,14 +49,21 @@ export class Pipeline {
 
   settle(route, v, paint) {
     if (this.want.get(route) !== v) return;
+    const t0 = performance.now();
     try {
       paint();
+      performance.measure(`draw ${route}`, { start: t0, end: performance.now() });
     } catch (e) {
       this.fail(route, new ApiError(route, 0, `drawing failed: ${e.message}`));
       console.warn(e);
     }
     this.have.set(route, v);
     this.check();
+  }
+
+  /** True while `route` has an answer on its way for a newer version. */
+  pending(route) {
+    return this.want.has(route) && this.want.get(route) !== this.have.get(route);
   }
 
   /** Sets the page's state when every route asked has been drawn. */

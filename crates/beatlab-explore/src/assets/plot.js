@@ -14,11 +14,17 @@ import { Scale, short } from "./ticks.js";
 const NS = "http://www.w3.org/2000/svg";
 let clipSerial = 0;
 
-/** The theme's colours (CSS custom properties on :root). */
+let cached = null;
+window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
+  cached = null;
+});
+
+/** The theme's colours (CSS custom properties on :root; read once per theme). */
 export function palette() {
+  if (cached) return cached;
   const css = getComputedStyle(document.documentElement);
   const v = (name, fallback) => css.getPropertyValue(name).trim() || fallback;
-  return {
+  cached = {
     bg: v("--bg", "#fff"),
     fg: v("--fg", "#111"),
     muted: v("--muted", "#666"),
@@ -26,6 +32,7 @@ export function palette() {
     accent: v("--accent", "#c2185b"),
     series: [1, 2, 3, 4, 5, 6].map((i) => v(`--c${i}`, "#1f77b4")),
   };
+  return cached;
 }
 
 export function el(name, attrs = {}, parent = null) {
@@ -135,6 +142,16 @@ export class Plot {
     if (s.label) el("text", { x: p + 3, y: this.box.y0 + 12, fill: s.color || this.colors.muted, "font-size": 11 }, this.top).textContent = s.label;
   }
 
+  /** A vertical cursor at x, moved in place on later calls (no redraw). */
+  cursor(x) {
+    if (!this.cursorLine) {
+      this.cursorLine = el("line", { y1: this.box.y0, y2: this.box.y1, stroke: this.colors.fg, "stroke-dasharray": "2 2", opacity: 0.7 }, this.top);
+    }
+    const p = Number.isFinite(x) ? this.x.px(x) : -10;
+    this.cursorLine.setAttribute("x1", p);
+    this.cursorLine.setAttribute("x2", p);
+  }
+
   /** A shaded band between x = a and x = b. */
   band(a, b, s = {}) {
     const p = this.x.px(Math.min(a, b));
@@ -162,12 +179,13 @@ export class Plot {
   }
 
   /** A canvas covering the data rectangle [x0, x1] × [y0, y1], as an image. */
-  image(canvas, [ax, bx], [ay, by]) {
+  image(source, [ax, bx], [ay, by]) {
     const px = this.x.px(ax);
     const qx = this.x.px(bx);
     const py = this.y.px(by);
     const qy = this.y.px(ay);
-    el("image", { href: canvas.toDataURL("image/png"), x: px, y: py, width: qx - px, height: qy - py, preserveAspectRatio: "none" }, this.under);
+    const href = typeof source === "string" ? source : source.toDataURL("image/png");
+    el("image", { href, x: px, y: py, width: qx - px, height: qy - py, preserveAspectRatio: "none" }, this.under);
   }
 
   /** Paths of segments in data coordinates: [[[x, y], [x, y]], ...]. */
