@@ -149,7 +149,7 @@ function change(key, mutate, phase = "commit", t0 = performance.now()) {
   mutate(view.state);
   publish(phase !== "input");
   $("#undo").disabled = view.history.empty;
-  view.pipeline.ask(routesFor(key), t0);
+  view.pipeline.ask(routesFor(key, view.state), t0);
 }
 
 function restore(state) {
@@ -163,7 +163,7 @@ function restore(state) {
 
 function rebuildInputs() {
   const m = view.model;
-  view.showParams = buildParams($("#params"), m, (name, text, phase) => change(name, (s) => { s.set[name] = text; }, phase));
+  view.showParams = buildParams($("#params"), m, (name, text, phase) => change([name], (s) => { s.set[name] = text; }, phase));
   const showStart = buildInitial($("#initial"), m, view.state, (key, i, value, phase) => change(key, (s) => {
     if (key === "start") s.start = value;
     else if (key === "dur") s.dur = value;
@@ -197,7 +197,7 @@ function wireFigures() {
     const map = view.answers["/api/map"];
     if (!at || !map) return;
     const [xp, yp] = [map.summary.x, map.summary.y].map((a) => m.parameters.find((p) => p.name === a.parameter));
-    change("params", (s) => {
+    change([xp.name, yp.name], (s) => {
       s.set[xp.name] = withUnit(String(Number(at.x.toPrecision(5))), xp.unit);
       s.set[yp.name] = withUnit(String(Number(at.y.toPrecision(5))), yp.unit);
     });
@@ -234,7 +234,7 @@ function wireFigures() {
   apply.addEventListener("click", () => {
     const a = view.answers["/api/tune"] && view.answers["/api/tune"].answer;
     if (!a) return;
-    change("params", (s) => {
+    change(Object.keys(a.parameters_si), (s) => {
       for (const [k, v] of Object.entries(a.parameters_si)) {
         const p = m.parameters.find((q) => q.name === k);
         s.set[k] = withUnit(String(v), p ? p.unit : "");

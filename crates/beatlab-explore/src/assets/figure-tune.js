@@ -51,9 +51,11 @@ export function drawTune(host, view) {
   const tb = own ? sweep.points.map((q) => (Number.isFinite(q.beat_period_s) ? q.beat_period_s : null)) : [];
   const sols = tune && tune.solutions ? tune.solutions.map((q) => q.parameters_si[name]) : [];
   const xr = own ? [xs[0], xs[xs.length - 1]] : extent([[...sols, current[name]]]);
-  const yr = extent([tb.filter((v) => v !== null), [target, 0]]);
+  // The T_b axis does not follow the target (a drag must not move it): 0 to
+  // the curve's highest finite value (at most 30 s), or 2× the target alone.
+  const top = tb.length ? Math.min(30, extent([tb], 0.05)[1]) : Math.max(2 * target, 1);
   const p = new Plot(host, {
-    title: `T_b over ${name}: drag to set the target`, x: xr, y: [Math.max(0, yr[0]), Math.min(yr[1], Math.max(target * 3, 1))],
+    title: `T_b over ${name}: drag to set the target`, x: xr, y: [0, top],
     xScale: own ? sweep.spacing : scale[name], xLabel: name, yLabel: "T_b (s)",
   });
   if (own) p.line(xs, tb, { color: p.color(0), label: "T_b", width: 2 });

@@ -11,8 +11,19 @@ import { Start } from "./state.js";
 /** The routes, in the order they are asked. */
 export const ROUTES = ["/api/modes", "/api/simulate", "/api/sweep", "/api/map", "/api/frf", "/api/tune"];
 
-/** Which routes a change of `key` needs again. */
-export function routesFor(key) {
+/**
+ * Which routes a change of `key` needs again: a state key, or a list of the
+ * parameters changed. A change of only the map's two axis parameters keeps
+ * the map (its values do not depend on them: only the marker moves), and a
+ * change of only the swept parameter keeps the sweep.
+ */
+export function routesFor(key, state) {
+  if (Array.isArray(key)) {
+    const names = new Set(key);
+    const keepMap = [...names].every((n) => n === state.mx || n === state.my);
+    const keepSweep = names.size === 1 && names.has(state.sw);
+    return ROUTES.filter((r) => !(keepMap && r === "/api/map") && !(keepSweep && r === "/api/sweep"));
+  }
   switch (key) {
     case "x0": case "v0": case "amp": case "phase": case "start": case "dur":
       return ["/api/simulate"];
