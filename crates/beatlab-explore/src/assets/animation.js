@@ -89,7 +89,7 @@ export class Animation {
     } else {
       const span = W - 44;
       this.pitch = span / (n + 1);
-      this.block = Math.max(6, Math.min(60, this.pitch * 0.5));
+      this.block = Math.max(2, Math.min(60, this.pitch * 0.6));
       this.springs = Array.from({ length: n + 1 }, () => el("path", { fill: "none", stroke: c.fg, "stroke-width": n > 30 ? 0.7 : 1.5 }, svg));
       this.blocks = Array.from({ length: n }, (_, i) => {
         const g = el("g", {}, svg);

@@ -69,8 +69,9 @@ export function drawEnergy(host, sim, cursor) {
 export function drawSpectrum(host, sim, modes) {
   const spectra = (sim.spectra || []).slice(0, SHOWN);
   const fs = spectra.length ? spectra[0].frequency_hz : [0, 1];
-  const fn = modes ? modes.modes.slice(0, SHOWN).map((m) => m.frequency_hz) : [];
-  const top = Math.max(10, ...fn.map((f) => f * 1.6));
+  const all = modes ? modes.modes.map((m) => m.frequency_hz).filter(Number.isFinite) : [];
+  const fn = all.length <= 8 ? all : [];
+  const top = all.length ? Math.max(...all) * 1.6 : 10;
   const fMax = Math.min(fs[fs.length - 1] || top, top);
   const cut = fs.findIndex((f) => f > fMax);
   const n = cut < 0 ? fs.length : cut;

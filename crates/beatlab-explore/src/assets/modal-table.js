@@ -17,16 +17,18 @@ function cell(tr, holder, key, mode, text) {
   return td;
 }
 
-/** A vector's text: its first six components (and how many more). */
+/** A vector's text: all of up to six components, else the first three and how many more. */
 function vector(v) {
-  const head = v.slice(0, 6).map((x) => short(x)).join(", ");
-  return v.length > 6 ? `(${head}, … ${v.length - 6} more)` : `(${head})`;
+  const k = v.length > 6 ? 3 : v.length;
+  const head = v.slice(0, k).map((x) => short(x)).join(", ");
+  return v.length > k ? `(${head}, … ${v.length - k} more)` : `(${head})`;
 }
 
 /** Fills the table from `modes`; returns nothing. */
 export function drawModalTable(table, modes) {
   table.replaceChildren();
-  node("caption", {}, table, `Modes of ${modes.model} (${modes.coordinates.join(", ")})`);
+  const names = modes.coordinates.length > 8 ? `${modes.coordinates.slice(0, 3).join(", ")}, … ${modes.coordinates.length} coordinates` : modes.coordinates.join(", ");
+  node("caption", {}, table, `Modes of ${modes.model} (${names})`);
   const head = node("tr", {}, node("thead", {}, table));
   const damped = modes.damped && Array.isArray(modes.damped.modes) ? modes.damped.modes : null;
   const cols = ["mode", "ω (rad/s)", "f (Hz)", "T (s)", "shape (unit)", "ratios"];
