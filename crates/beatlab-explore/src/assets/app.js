@@ -202,6 +202,28 @@ function wireFigures() {
       s.set[yp.name] = withUnit(String(Number(at.y.toPrecision(5))), yp.unit);
     });
   });
+  // The keyboard's map: arrows move the current point by one cell.
+  view.hosts.map.tabIndex = 0;
+  view.hosts.map.setAttribute("aria-label", "beat-period map: arrow keys move the current point by one cell");
+  view.hosts.map.addEventListener("keydown", (e) => {
+    const step = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowDown: [0, -1], ArrowUp: [0, 1] }[e.key];
+    const map = view.answers["/api/map"];
+    if (!step || !map) return;
+    e.preventDefault();
+    const p = si();
+    const axes = [map.summary.x, map.summary.y];
+    const next = axes.map((a, k) => {
+      const v = a.values;
+      let i = 0;
+      for (let j = 1; j < v.length; j += 1) if (Math.abs(v[j] - p[a.parameter]) < Math.abs(v[i] - p[a.parameter])) i = j;
+      return v[Math.min(v.length - 1, Math.max(0, i + step[k]))];
+    });
+    const [xp, yp] = axes.map((a) => m.parameters.find((q) => q.name === a.parameter));
+    change([xp.name, yp.name], (s) => {
+      s.set[xp.name] = withUnit(String(Number(next[0].toPrecision(5))), xp.unit);
+      s.set[yp.name] = withUnit(String(Number(next[1].toPrecision(5))), yp.unit);
+    });
+  });
   const tuneBar = $("#tune .toolbar");
   const target = document.createElement("input");
   Object.assign(target, { type: "text", id: "tune-target", size: 6, inputMode: "decimal" });

@@ -1,7 +1,8 @@
 // The keyboard: every control is a native element (Tab, arrows, Enter,
 // Space work as usual; sliders move by one step per arrow, by 10 % with
 // PageUp/PageDown). Outside text fields: Space or K plays/pauses, S or "."
-// steps, U or Ctrl/Cmd+Z undoes, "?" shows this list (#keys).
+// steps, U or Ctrl/Cmd+Z undoes, "?" shows this list (#keys). On the focused
+// map, arrows move the current point by one cell (app.js).
 
 function typing(target) {
   if (!target || !target.tagName) return false;
