@@ -136,12 +136,36 @@ pub fn install_signal_cleanup() -> std::io::Result<()> {
     std::thread::Builder::new()
         .name("signal-cleanup".into())
         .spawn(move || {
-            if let Some(sig) = signals.forever().next() {
+            for sig in signals.forever() {
                 // Held until exit: no temporary is created or committed after.
                 let mut live = lock();
                 live.clean_all();
-                std::process::exit(128 + sig);
+                let stop = ON_SIGNAL.lock().ok().and_then(|mut s| s.take());
+                match stop {
+                    // A server's stop: it returns and the run ends with 0;
+                    // a second signal exits at once.
+                    Some(stop) => {
+                        drop(live);
+                        stop();
+                    }
+                    None => std::process::exit(128 + sig),
+                }
             }
         })?;
     Ok(())
+}
+
+/// What the first SIGINT or SIGTERM does instead of exiting
+/// ([`on_signal`]).
+type Stop = Box<dyn FnOnce() + Send>;
+static ON_SIGNAL: Mutex<Option<Stop>> = Mutex::new(None);
+
+/// Makes the first SIGINT or SIGTERM call `stop` (after the cleanup)
+/// instead of exiting with 128 + signal: a command that serves until
+/// interrupted (`explore`) stops cleanly and exits with 0. A second signal
+/// exits as usual.
+pub fn on_signal(stop: impl FnOnce() + Send + 'static) {
+    if let Ok(mut slot) = ON_SIGNAL.lock() {
+        *slot = Some(Box::new(stop));
+    }
 }

@@ -33,7 +33,7 @@ mod target;
 
 pub use atomic::AtomicFile;
 pub use commit::commit_all;
-pub use live::install_signal_cleanup;
+pub use live::{install_signal_cleanup, on_signal};
 
 use anyhow::Result;
 use std::io::Write;

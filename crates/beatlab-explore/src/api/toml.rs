@@ -1,0 +1,86 @@
+//! `POST /api/model.toml` `{"set": {..}}` → the model as TOML (a download,
+//! `Content-Disposition: attachment`): the model's own text (its file, read
+//! once at start, or a preset's shipped file) with every parameter whose
+//! value differs from the text's written into its `[parameters]` table
+//! (`beatlab::facade::rewrite_parameters`, as `tune --write-model` does);
+//! comments, elements and order kept byte for byte.
+
+use super::{parse, study_with, ApiError, ApiResult, SetOnly};
+use crate::reply::{content_type, Reply};
+use crate::server::State;
+use beatlab::facade::{preset_source, rewrite_parameters, Model};
+use std::path::{Path, PathBuf};
+
+/// The model's text and the folder its relative paths start from.
+#[derive(Debug, Clone)]
+pub struct SourceText {
+    /// The TOML text.
+    pub text: String,
+    /// The model file's folder (`None` for a preset).
+    pub base: Option<PathBuf>,
+}
+
+/// The text of `source` (a preset's shipped file unless a file of that
+/// name exists, else the file's), `None` when it cannot be read (the
+/// route then says so).
+pub fn source_text(source: &str) -> Option<SourceText> {
+    match preset_source(source) {
+        Some(text) if !Path::new(source).exists() => Some(SourceText {
+            text: text.to_string(),
+            base: None,
+        }),
+        _ => {
+            let path = Path::new(source);
+            let text = std::fs::read_to_string(path).ok()?;
+            Some(SourceText {
+                text,
+                base: path.parent().map(Path::to_path_buf),
+            })
+        }
+    }
+}
+
+/// The answer of `POST /api/model.toml`.
+///
+/// # Errors
+/// The body's (400), the overrides' and the writer's (422); 404 for a
+/// model whose text could not be read at start.
+pub fn answer(state: &State, body: &[u8]) -> ApiResult {
+    let request: SetOnly = parse(body)?;
+    let study = study_with(&state.study, &request.set, &state.limits)?;
+    let Some(source) = &state.source_text else {
+        return Err(ApiError {
+            status: 404,
+            message: "the model's text could not be read at start: no TOML to export".into(),
+        });
+    };
+    let name = study.model().name();
+    let original = Model::from_toml_in(&source.text, name, source.base.as_deref())
+        .map_err(|e| ApiError::library("model.toml", &e))?;
+    let values: Vec<(String, f64)> = study
+        .model()
+        .parameters()
+        .iter()
+        .zip(original.parameters())
+        .filter(|(p, o)| p.value_si != o.value_si)
+        .map(|(p, _)| (p.name.clone(), p.value_si))
+        .collect();
+    let text = rewrite_parameters(&source.text, &original, &values, source.base.as_deref())
+        .map_err(|e| ApiError::library("model.toml", &e))?;
+    let file: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    Ok(
+        Reply::ok(content_type::TOML, text.into_bytes()).with_header(
+            "Content-Disposition",
+            format!("attachment; filename=\"{file}.toml\""),
+        ),
+    )
+}
