@@ -144,9 +144,17 @@ let editing = false;
 
 /** A change of the state: `mutate(state)`; `key` says which routes; phase input|commit. */
 function change(key, mutate, phase = "commit", t0 = performance.now()) {
-  if (!editing) view.history.push(view.state);
-  editing = phase === "input";
+  const before = structuredClone(view.state);
   mutate(view.state);
+  if (JSON.stringify(view.state) === JSON.stringify(before)) {
+    // A commit of what the last input already asked for (a slider's change
+    // event after its input events, a key press on a slider fires both).
+    if (phase !== "input") editing = false;
+    publish(true);
+    return;
+  }
+  if (!editing) view.history.push(before);
+  editing = phase === "input";
   publish(phase !== "input");
   $("#undo").disabled = view.history.empty;
   view.pipeline.ask(routesFor(key, view.state), t0);
