@@ -90,6 +90,19 @@ impl Reply {
         }
     }
 
+    /// A 200 JSON answer, compact (no indentation) with a final newline:
+    /// the same value as [`Reply::json`] in fewer bytes, for the large
+    /// answers (series, maps, sweeps).
+    pub fn json_compact<T: Serialize + ?Sized>(value: &T) -> Self {
+        match serde_json::to_vec(value) {
+            Ok(mut body) => {
+                body.push(b'\n');
+                Self::ok(content_type::JSON, body)
+            }
+            Err(e) => Self::error(500, &format!("cannot serialise the result: {e}")),
+        }
+    }
+
     /// The error `{"error": message, "status": status}`.
     pub fn error(status: u16, message: &str) -> Self {
         #[derive(Serialize)]

@@ -235,10 +235,11 @@ fn answer(state: &State, api: Api, request: &Request) -> ApiResult {
             *limits,
         ))),
         Api::Modes => api::modes::answer(study, body, limits),
-        Api::ModelToml => api::toml::answer(state, body),
-        Api::Simulate | Api::Map | Api::Sweep | Api::Frf | Api::Tune => Err(ApiError {
-            status: 501,
-            message: format!("{} is not built yet", request.path),
-        }),
+        Api::Simulate => api::simulate::answer(study, body, limits),
+        Api::Map => api::map::answer(study, body, limits),
+        Api::Sweep => api::sweep::answer(study, body, limits),
+        Api::Frf => api::frf::answer(study, body, limits),
+        Api::Tune => api::tune::answer(study, body, limits),
+        Api::ModelToml => api::toml::answer(study, state.source_text.as_ref(), body, limits),
     }
 }

@@ -4,6 +4,8 @@
 #[path = "api_support.rs"]
 mod api_support;
 
+#[path = "api_analyses.rs"]
+mod api_analyses;
 #[path = "api_hostile.rs"]
 mod api_hostile;
 #[path = "api_process.rs"]

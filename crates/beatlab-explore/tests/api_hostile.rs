@@ -25,7 +25,11 @@ fn bad_bodies_are_400_or_422_naming_the_field_and_value() {
             400,
             vec!["trailing"],
         ),
-        (r#"{"set": {"c1": true}}"#, 400, vec!["set.c1", "quantity"]),
+        (
+            r#"{"set": {"c1": true}}"#,
+            400,
+            vec!["set.c1", "true", "quantity"],
+        ),
         (r#"{"set": ["c1"]}"#, 400, vec!["set"]),
         (r#"{"sett": {}}"#, 400, vec!["sett"]),
         (r#"{"set": {"c9": "1 N/m"}}"#, 422, vec!["set.c9", "c9"]),

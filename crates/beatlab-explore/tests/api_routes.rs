@@ -131,6 +131,15 @@ fn the_model_describes_the_parameters_the_coordinates_and_the_limits() {
     assert_eq!(v["limits"]["max_map_cells"], 250_000);
     let chain = Served::model_with_limits("chain", beatlab_explore::Limits::DEFAULT);
     assert_eq!(chain.get("/api/model").json()["drawing"], "chain");
+    // The 100-mass chain: its closed-form lowest frequency through /api/modes.
+    let (_dir, file) = crate::api_support::chain_file(100);
+    let big = Served::model_with_limits(&file, beatlab_explore::Limits::DEFAULT);
+    let info = big.get("/api/model").json();
+    assert_eq!(info["coordinates"].as_array().unwrap().len(), 100);
+    let modes = big.post("/api/modes", "{}").json();
+    let w1 = 2.0 * 10.0 * (std::f64::consts::PI / 202.0).sin();
+    let got = modes["modes"][0]["omega_rad_s"].as_f64().unwrap();
+    assert!((got - w1).abs() <= 1e-9 * w1, "{got} vs {w1}");
 }
 
 /// `POST /api/modes` answers with the bytes `beatlab modes --json` prints.
@@ -144,6 +153,11 @@ fn modes_is_byte_for_byte_the_cli_json() {
         (
             r#"{"set": {"c3": 1500, "m1": "1.2 kg"}}"#,
             vec!["c3=1500", "m1=1.2 kg"],
+        ),
+        // Numbers reach the library as the digits sent.
+        (
+            r#"{"set": {"c3": 1500.3700000000001, "c2": 2.5e3}}"#,
+            vec!["c3=1500.3700000000001", "c2=2.5e3"],
         ),
     ] {
         let a = s.post("/api/modes", body);

@@ -247,3 +247,40 @@ impl Drop for Spawned {
         let _ = self.child.wait();
     }
 }
+
+/// The TOML of a fixed–fixed chain of `n` masses m = 1 kg and n + 1
+/// springs k = 100 N/m (models/chain.toml with n masses): ω_j =
+/// 2·√(k/m)·sin(jπ/(2(n + 1))).
+pub fn chain_toml(n: usize) -> String {
+    let mut s =
+        format!(
+        "name = \"chain{n}\"\ncoordinates = [{}]\n\n[parameters]\nm = \"1 kg\"\nk = \"100 N/m\"\n",
+        (1..=n).map(|i| format!("\"x{i}\"")).collect::<Vec<_>>().join(", ")
+    );
+    for i in 1..=n {
+        s.push_str(&format!(
+            "[[inertia]]\nvalue = \"m\"\nvelocity = {{ x{i} = 1 }}\n"
+        ));
+    }
+    s.push_str("[[spring]]\nvalue = \"k\"\nstretch = { x1 = 1 }\n");
+    for i in 1..n {
+        s.push_str(&format!(
+            "[[spring]]\nvalue = \"k\"\nstretch = {{ x{i} = -1, x{} = 1 }}\n",
+            i + 1
+        ));
+    }
+    s.push_str(&format!(
+        "[[spring]]\nvalue = \"k\"\nstretch = {{ x{n} = -1 }}\n"
+    ));
+    s
+}
+
+/// [`chain_toml`] written to a file of a fresh temporary folder (kept
+/// while the returned folder lives).
+pub fn chain_file(n: usize) -> (tempfile::TempDir, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(format!("chain{n}.toml"));
+    std::fs::write(&path, chain_toml(n)).unwrap();
+    let path = path.to_string_lossy().into_owned();
+    (dir, path)
+}

@@ -51,6 +51,8 @@ mod identities;
 mod large_models;
 #[path = "matrix_files.rs"]
 mod matrix_files;
+#[path = "modal_form.rs"]
+mod modal_form;
 #[path = "model_files.rs"]
 mod model_files;
 #[path = "paper.rs"]

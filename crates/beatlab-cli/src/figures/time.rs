@@ -4,9 +4,8 @@
 //! The displayed window is the first max(2 s, 4·T_b) of the record (at most
 //! the whole record), decimated to at most 4000 points per curve.
 
-use beatlab::facade::DampingClass;
 use beatlab::facade::ModalResult as ModesReport;
-use beatlab::facade::{beat_envelope, Simulation};
+use beatlab::facade::{beat_envelopes, Simulation};
 use beatlab_plot::{escape, format_sci, format_value, Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;
@@ -37,15 +36,14 @@ fn sub(q: &str) -> String {
 }
 
 /// Panel 1: x_j(t), and for two vibrating modes the envelope
-/// ±√(a² + b² + 2ab·cos((ω₂ − ω₁)t + β₂ − β₁)) with a = A₁ψ₁ⱼ, b = A₂ψ₂ⱼ.
+/// ±√(a² + b² + 2ab·cos((ω₂ − ω₁)t + β₂ − β₁)) with a = A₁ψ₁ⱼ, b = A₂ψ₂ⱼ
+/// (the facade's [`beat_envelopes`], damped too).
 pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let t = times(sim, &idx);
-    let two_vibrating = modes.modes.len() == 2 && modes.modes.iter().all(|m| !m.rigid_body);
-    // Only asked for two vibrating modes (a 1-DOF model has no second mode).
-    let rates = two_vibrating.then(|| envelope_rates(modes)).flatten();
+    let envelopes = beat_envelopes(modes, sim, &t);
     // The title names the envelope only when one is drawn.
-    let title = match rates {
+    let title = match envelopes {
         Some(_) => "(1) Displacement and beat envelope",
         None => "(1) Displacement",
     };
@@ -58,42 +56,11 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
                 .width(1),
         );
     }
-    let m = &sim.summary.modal;
-    if let Some(rates) = rates {
-        for (j, q) in modes.coordinates.iter().enumerate() {
-            // Undamped: x_j = Σ Aᵢψᵢⱼ sin(ωᵢt + βᵢ), i.e. aᵢ cos + bᵢ sin with
-            // aᵢ = Aᵢ sin βᵢ, bᵢ = Aᵢ cos βᵢ. Classical damping:
-            // e^{−σt}[aᵢ cos ω_d t + (bᵢωᵢ + σaᵢ)/ω_d sin ω_d t].
-            let terms = [0, 1].map(|i| {
-                let amp = m.amplitudes[i] * modes.modes[i].shape_unit[j];
-                let beta = m.phases_rad[i].unwrap_or(0.0);
-                let (a, b) = (amp * beta.sin(), amp * beta.cos());
-                let (sigma, wd) = rates[i];
-                let w = modes.modes[i].omega_rad_s;
-                let s = (b * w + sigma * a) / wd;
-                (a.hypot(s), a.atan2(s), sigma, wd)
-            });
-            let [(r1, b1, s1, w1), (r2, b2, s2, w2)] = terms;
-            let env: Vec<f64> = if s1 == 0.0 && s2 == 0.0 {
-                // Undamped: Eq. (13)'s envelope as the paper draws it.
-                let a = m.amplitudes[0] * modes.modes[0].shape_unit[j];
-                let b = m.amplitudes[1] * modes.modes[1].shape_unit[j];
-                let phases = [0, 1].map(|i| m.phases_rad[i].unwrap_or(0.0));
-                let w = [modes.modes[0].omega_rad_s, modes.modes[1].omega_rad_s];
-                beat_envelope([a, b], w, phases, &t)
-            } else {
-                t.iter()
-                    .map(|&t| {
-                        let (p, q) = (r1 * (-s1 * t).exp(), r2 * (-s2 * t).exp());
-                        (p * p + q * q + 2.0 * p * q * ((w2 - w1) * t + b2 - b1).cos())
-                            .max(0.0)
-                            .sqrt()
-                    })
-                    .collect()
-            };
+    if let Some(envelopes) = envelopes {
+        for (j, (q, env)) in modes.coordinates.iter().zip(&envelopes).enumerate() {
             // ±|A(t)|: Eq. (13)'s signed envelope changes sign (x2 of the
             // paper's system), and the two lines must not cross.
-            for s in Series::envelope_pair(format!("envelope of {}", sub(q)), &t, &env, j + n) {
+            for s in Series::envelope_pair(format!("envelope of {}", sub(q)), &t, env, j + n) {
                 p = p.series(s);
             }
         }
@@ -104,24 +71,6 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         }
     }
     p
-}
-
-/// (σᵢ, ω_d,i) of the two modes for the envelope: (0, ωᵢ) undamped; the
-/// damped decay rate and frequency for classical damping with both modes
-/// underdamped; `None` otherwise (complex modes: no two-term envelope).
-/// Called only for two vibrating modes ([`displacement`]).
-fn envelope_rates(modes: &ModesReport) -> Option<[(f64, f64); 2]> {
-    match modes.dense().and_then(|d| d.damped.as_ref()) {
-        Some(d) if d.class == DampingClass::NonClassical => None,
-        Some(d) if d.class == DampingClass::Classical => {
-            let dm: Vec<_> = d.numbered().take(2).collect();
-            if dm.len() < 2 || dm.iter().any(|m| !(m.damped_omega_rad_s > 0.0)) {
-                return None;
-            }
-            Some([0, 1].map(|i| (-dm[i].eigenvalue_complex[0], dm[i].damped_omega_rad_s)))
-        }
-        _ => Some([0, 1].map(|i| (0.0, modes.modes[i].omega_rad_s))),
-    }
 }
 
 /// Panel 4: v_j against x_j.

@@ -10,14 +10,20 @@
 
 use crate::limits::Limits;
 use crate::reply::Reply;
+use beatlab::facade::Choice;
 use beatlab::Study;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Deserializer};
 use std::collections::BTreeMap;
 
+pub mod frf;
+pub mod map;
 pub mod model;
 pub mod modes;
+pub mod simulate;
+pub mod sweep;
 pub mod toml;
+pub mod tune;
 
 /// A refused request: its status and message.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -37,14 +43,17 @@ impl ApiError {
         }
     }
 
-    /// The library's refusal of `field`'s value, 422.
+    /// The library's refusal of `field`'s value, 422: its message with
+    /// every cause ([`beatlab::Error::report`]: `input: unknown coordinate
+    /// …`).
     pub fn library(field: &str, e: &beatlab::Error) -> Self {
+        let report = e.report();
         Self {
             status: 422,
             message: if field.is_empty() {
-                e.to_string()
+                report
             } else {
-                format!("{field}: {e}")
+                format!("{field}: {report}")
             },
         }
     }
@@ -105,27 +114,22 @@ pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
 pub struct SetValue(pub String);
 
 impl<'de> Deserialize<'de> for SetValue {
+    /// A string as it is; a number as its JSON text (`1500.5`, `2e3`), so
+    /// that the library parses the digits sent (serde_json's own float
+    /// parser may round the last bit differently).
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct Visitor;
-        impl serde::de::Visitor<'_> for Visitor {
-            type Value = SetValue;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a quantity as text (\"2500 N/m\") or a number (SI)")
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<SetValue, E> {
-                Ok(SetValue(v.to_string()))
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<SetValue, E> {
-                Ok(SetValue(format!("{v:?}")))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<SetValue, E> {
-                Ok(SetValue(v.to_string()))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<SetValue, E> {
-                Ok(SetValue(v.to_string()))
-            }
+        use serde::de::Error;
+        let raw = Box::<serde_json::value::RawValue>::deserialize(d)?;
+        let text = raw.get();
+        match text.as_bytes().first() {
+            Some(b'"') => serde_json::from_str::<String>(text)
+                .map(SetValue)
+                .map_err(D::Error::custom),
+            Some(b'-' | b'0'..=b'9') => Ok(SetValue(text.to_string())),
+            _ => Err(D::Error::custom(format!(
+                "{text} is not a quantity: give text (\"2500 N/m\") or a number (SI)"
+            ))),
         }
-        d.deserialize_any(Visitor)
     }
 }
 
@@ -164,4 +168,30 @@ pub struct SetOnly {
     /// The overrides; default none.
     #[serde(default)]
     pub set: Overrides,
+}
+
+/// The choice named `text` of field `field`.
+///
+/// # Errors
+/// 400 naming the field, the value and every name allowed.
+pub fn choice<C: Choice>(field: &str, text: &str) -> Result<C, ApiError> {
+    C::from_name(text).ok_or_else(|| {
+        ApiError::bad(format!(
+            "{field} = \"{text}\": one of {}",
+            C::names().join(", ")
+        ))
+    })
+}
+
+/// Refuses `count` above `max` for `field`.
+///
+/// # Errors
+/// 400 naming the field, the count and the bound.
+pub fn at_most(field: &str, count: usize, max: usize, what: &str) -> Result<(), ApiError> {
+    if count > max {
+        return Err(ApiError::bad(format!(
+            "{field}: {count} {what} is too many: at most {max}"
+        )));
+    }
+    Ok(())
 }

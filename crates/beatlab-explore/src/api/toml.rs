@@ -6,9 +6,10 @@
 //! comments, elements and order kept byte for byte.
 
 use super::{parse, study_with, ApiError, ApiResult, SetOnly};
+use crate::limits::Limits;
 use crate::reply::{content_type, Reply};
-use crate::server::State;
 use beatlab::facade::{preset_source, rewrite_parameters, Model};
+use beatlab::Study;
 use std::path::{Path, PathBuf};
 
 /// The model's text and the folder its relative paths start from.
@@ -45,10 +46,15 @@ pub fn source_text(source: &str) -> Option<SourceText> {
 /// # Errors
 /// The body's (400), the overrides' and the writer's (422); 404 for a
 /// model whose text could not be read at start.
-pub fn answer(state: &State, body: &[u8]) -> ApiResult {
+pub fn answer(
+    base: &Study,
+    source: Option<&SourceText>,
+    body: &[u8],
+    limits: &Limits,
+) -> ApiResult {
     let request: SetOnly = parse(body)?;
-    let study = study_with(&state.study, &request.set, &state.limits)?;
-    let Some(source) = &state.source_text else {
+    let study = study_with(base, &request.set, limits)?;
+    let Some(source) = source else {
         return Err(ApiError {
             status: 404,
             message: "the model's text could not be read at start: no TOML to export".into(),

@@ -1,0 +1,73 @@
+//! `POST /api/sweep` → the JSON `beatlab sweep --json` prints (the facade's
+//! `SweepResult::json`: every mode at every value, the veering intervals
+//! and the crossings), compact.
+//!
+//! Body: `set`; `param` (required): `NAME=START:STOP:COUNT` as `--param`;
+//! `log` (default `false`); `sparse` (default `false`: the facade's
+//! choice; `true`: the sparse path, `sweep --sparse`) with `count`, the
+//! lowest modes it follows (required there, refused on the dense path:
+//! the dense sweep reports every mode). The points
+//! are bounded by [`Limits::max_points`].
+
+use super::{at_most, parse, study_with, ApiError, ApiResult, Overrides};
+use crate::limits::Limits;
+use crate::reply::Reply;
+use beatlab::facade::{ParamRange, Solver, SolverChoice, Spacing, SweepOptions};
+use beatlab::Study;
+use serde::Deserialize;
+
+/// The body of `POST /api/sweep` (module doc).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepRequest {
+    /// The overrides.
+    #[serde(default)]
+    pub set: Overrides,
+    /// The swept range.
+    pub param: String,
+    /// Logarithmic spacing.
+    #[serde(default)]
+    pub log: bool,
+    /// Prefer the sparse path.
+    #[serde(default)]
+    pub sparse: bool,
+    /// The modes of the sparse path.
+    pub count: Option<usize>,
+}
+
+/// The answer of `POST /api/sweep`.
+///
+/// # Errors
+/// The body's and the bounds' (400), the library's (422).
+pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
+    let r: SweepRequest = parse(body)?;
+    let study = study_with(base, &r.set, limits)?;
+    let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
+    let range = ParamRange::parse(&r.param, spacing, study.model())
+        .map_err(|e| ApiError::library("param", &e))?;
+    at_most("param", range.count(), limits.max_points, "points")?;
+    let options = SweepOptions {
+        count: r.count,
+        solver: if r.sparse {
+            SolverChoice::PreferSparse
+        } else {
+            SolverChoice::Auto
+        },
+    };
+    match (study.sweep_solver(&options), r.count) {
+        (Solver::Dense(None), Some(_)) => {
+            return Err(ApiError::bad(
+                "count chooses how many modes the sparse path follows: add \"sparse\": true",
+            ))
+        }
+        (Solver::Sparse, None) => {
+            return Err(ApiError::bad(format!(
+                "count is required on the sparse path (the model has {} coordinates)",
+                study.model().dof()
+            )))
+        }
+        _ => {}
+    }
+    let sweep = study.sweep(&range, &options)?;
+    Ok(Reply::json_compact(&sweep.json(None)))
+}
