@@ -4,7 +4,8 @@
 // new request aborts the one in flight (AbortController) and the superseded
 // caller's promise rejects with `Superseded`, which the app ignores. Every
 // request carries `X-Beatlab-Token` when the page was opened with `?token=`
-// (a server bound beyond loopback requires it). Errors are the server's
+// (a server bound beyond loopback requires it). Over all routes at most
+// `setConcurrency(n)` requests run at once (the server's analysis limit). Errors are the server's
 // `{"error": "...", "status": N}` bodies, raised as `ApiError`.
 
 import { parseKeepingRaw } from "./rawjson.js";
@@ -66,6 +67,38 @@ export async function getJson(path) {
 
 const channels = new Map();
 
+// At most `slots` requests in flight over all routes: the server runs at most
+// `limits.max_analyses` analyses at once and answers 503 beyond them.
+let slots = 2;
+const waiting = [];
+
+/** The number of requests the page keeps in flight at once (>= 1). */
+export function setConcurrency(n) {
+  if (Number.isInteger(n) && n >= 1) slots = n;
+}
+
+function acquire(signal) {
+  if (slots > 0) {
+    slots -= 1;
+    return Promise.resolve();
+  }
+  return new Promise((resolve, reject) => {
+    const entry = { resolve, reject };
+    waiting.push(entry);
+    signal.addEventListener("abort", () => {
+      const i = waiting.indexOf(entry);
+      if (i >= 0) waiting.splice(i, 1);
+      reject(new DOMException("superseded", "AbortError"));
+    }, { once: true });
+  });
+}
+
+function release() {
+  const next = waiting.shift();
+  if (next) next.resolve();
+  else slots += 1;
+}
+
 /**
  * POST `body` to `route`, superseding the request in flight there.
  * Resolves with the answer read as `how`; rejects with `Superseded` when a
@@ -80,7 +113,10 @@ export function post(route, body, how = Read.Json) {
     if (channels.get(route) === controller) channels.delete(route);
   };
   return (async () => {
+    let held = false;
     try {
+      await acquire(controller.signal);
+      held = true;
       const r = await fetch(route, {
         method: "POST",
         headers: headers(true),
@@ -97,6 +133,7 @@ export function post(route, body, how = Read.Json) {
       if (e instanceof ApiError) throw e;
       throw new ApiError(route, 0, `${route}: ${e && e.message ? e.message : e}`);
     } finally {
+      if (held) release();
       done();
     }
   })();

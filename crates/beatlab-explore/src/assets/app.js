@@ -3,7 +3,7 @@
 // Every number shown comes from the API (the library); the page computes
 // drawing geometry only. Plain ES modules, no build step.
 
-import { getJson } from "./api.js";
+import { getJson, setConcurrency } from "./api.js";
 import { buildParams, buildInitial, withUnit } from "./controls.js";
 import { defaults, fromHash, toHash, History } from "./state.js";
 import { routesFor, ROUTES } from "./requests.js";
@@ -325,6 +325,7 @@ async function main() {
     $("#check-status").textContent = `Cannot load the model: ${e.message}`;
     return;
   }
+  setConcurrency(view.model.limits && view.model.limits.max_analyses);
   $("#model-name").textContent = view.model.model;
   document.title = `beatlab explorer: ${view.model.model}`;
   view.base = defaults(view.model);
