@@ -70,12 +70,8 @@ fn main() {
             "/api/simulate",
             r#"{"set": {"k": "120 N/m"}, "duration_s": 10, "dt_s": 0.004}"#.into(),
         ),
-        (
-            "map 10 × 10",
-            "POST",
-            "/api/map",
-            r#"{"x": "k=50:200:10", "y": "m=0.5:2:10"}"#.into(),
-        ),
+        // (No map: one 10 × 10 map of 100 coordinates takes seconds in the
+        // library's general path; bench/README.md.)
         (
             "sweep 40 points, 6 modes",
             "POST",

@@ -12,11 +12,11 @@
 //! [`routes`].
 //!
 //! # Why a synchronous server
-//! Each request is a CPU-bound analysis of micro- to milliseconds (a modal
-//! solve of the paper's model: ~10 µs; a 200 × 200 map: tens of ms), asked
-//! by one page on this machine; an async runtime would only move them to a
-//! blocking pool, and axum on tokio and hyper adds some 60 crates to the
-//! build the README's two commands time (issue 27: ≤ 5 min on 2 cores).
+//! Each request is a CPU-bound analysis of micro- to milliseconds
+//! (bench/README.md, "Explorer"), asked by one page on this machine; an
+//! async runtime would only move them to a blocking pool, and axum on
+//! tokio, hyper and tower adds dozens of crates to the build the README's
+//! two commands time (issue 27: ≤ 5 min together on 2 cores).
 //! So: std's `TcpListener`, a thread per connection (bounded), `httparse`
 //! (hyper's request parser, no dependencies) for the head, and a bounded
 //! pool of analyses. The small synchronous servers were weighed and not

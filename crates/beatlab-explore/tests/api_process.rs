@@ -132,3 +132,21 @@ fn a_bind_to_all_addresses_prints_a_token_and_requires_it() {
     let again = Spawned::start(&["paper", "--bind", "0.0.0.0"]);
     assert_ne!(again.url.split_once("?token=").unwrap().1, token);
 }
+
+#[test]
+fn open_without_a_browser_still_serves() {
+    // No xdg-open (or open) on an empty PATH: a warning, and the server serves.
+    let empty = tempfile::tempdir().unwrap();
+    let mut s = Spawned::start_with_path(&["paper", "--open"], empty.path().to_str());
+    let a = send(
+        s.addr,
+        format!(
+            "GET /api/model HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+            s.addr
+        )
+        .as_bytes(),
+    );
+    assert_eq!(a.status, 200);
+    signal(&s.child, "INT");
+    assert_eq!(wait_exit(&mut s.child).code(), Some(0));
+}

@@ -218,8 +218,17 @@ pub struct Spawned {
 
 impl Spawned {
     pub fn start(args: &[&str]) -> Self {
+        Self::start_with_path(args, None)
+    }
+
+    /// As [`Spawned::start`], with `PATH` replaced by `path` when given.
+    pub fn start_with_path(args: &[&str], path: Option<&str>) -> Self {
         use std::io::BufRead;
-        let mut child = std::process::Command::new(beatlab())
+        let mut command = std::process::Command::new(beatlab());
+        if let Some(p) = path {
+            command.env("PATH", p);
+        }
+        let mut child = command
             .arg("explore")
             .args(args)
             .args(["--port", "0"])
