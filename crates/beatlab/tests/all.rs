@@ -25,6 +25,8 @@ mod damped_studies;
 mod damping;
 #[path = "design_absorber.rs"]
 mod design_absorber;
+#[path = "design_multistart.rs"]
+mod design_multistart;
 #[path = "design_sensitivity.rs"]
 mod design_sensitivity;
 #[path = "design_targets.rs"]

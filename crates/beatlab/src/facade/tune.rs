@@ -26,8 +26,10 @@ use crate::error::{ModelError, OptionError, Result};
 use crate::model::Model;
 use std::collections::BTreeMap;
 
+mod ends;
 mod problem;
 
+pub use ends::TuneEnds;
 pub use problem::ModelProblem;
 
 pub use crate::design::model_file::{rewrite_parameters, WRITE_TOLERANCE};
@@ -190,6 +192,21 @@ impl Study {
     /// # Errors
     /// As the module doc.
     pub fn tune(&self, options: &TuneOptions) -> Result<TuneResult> {
+        let problem = self.tune_problem(options)?;
+        let found = design(
+            &problem,
+            &problem.bounds(),
+            &problem.origin(),
+            &options.search,
+        )?;
+        self.tune_report(&problem, found)
+    }
+
+    /// The options' varied parameters and targets as the model's problem.
+    ///
+    /// # Errors
+    /// As the module doc.
+    fn tune_problem(&self, options: &TuneOptions) -> Result<ModelProblem> {
         let model = self.model();
         let varied = parse_all_vary(model, &options.vary)?;
         if options.targets.is_empty() {
@@ -204,15 +221,22 @@ impl Study {
             .map(|t| parse_target(t))
             .collect::<Result<_>>()?;
         check_modes(&targets, model.dof())?;
-        let problem = ModelProblem::new(model.clone(), varied.clone(), targets.clone())?;
-        let bounds = problem.bounds();
+        ModelProblem::new(model.clone(), varied, targets)
+    }
+
+    /// The result of a design, every point verified (module doc).
+    ///
+    /// # Errors
+    /// The model's errors at a reported point.
+    fn tune_report(&self, problem: &ModelProblem, found: Design) -> Result<TuneResult> {
+        let model = self.model();
+        let (varied, targets) = (problem.varied().to_vec(), problem.targets().to_vec());
         let origin = problem.origin();
-        let found: Design = design(&problem, &bounds, &origin, &options.search)?;
         let answer = found
             .answer()
             .expect("at least the model's own start")
             .clone();
-        let point = |s: &Solve| self.verified_point(&problem, &origin, s);
+        let point = |s: &Solve| self.verified_point(problem, &origin, s);
         let solutions: Vec<TunedPoint> =
             found.solutions.iter().map(point).collect::<Result<_>>()?;
         let answer_point = point(&answer)?;
@@ -222,7 +246,7 @@ impl Study {
             TuneStatus::Unmet
         };
         let curve = match &found.curve {
-            Some(c) => Some(self.curve(&problem, c)?),
+            Some(c) => Some(self.curve(problem, c)?),
             None => None,
         };
         let values = model.parameter_values();

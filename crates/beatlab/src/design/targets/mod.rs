@@ -6,8 +6,10 @@
 //! 2. from each start (the model, then shifted Halton points of the box):
 //!    bounded Levenberg–Marquardt on ½‖W e‖²                             lm.rs, multistart.rs
 //! 3. each met end moved to the nearest point of its solution set,
-//!    min ‖u − u⁰‖ s.t. e_A(u) = 0 (the minimum-change solution)         nearest.rs
-//! 4. distinct solutions (max |Δu_j| > 1e-6), nearest u⁰ first: the first is the answer
+//!    min ‖u − u⁰‖ s.t. e_A(u) = 0 (the minimum-change solution), in waves;
+//!    a projection entering the basin of a solution found stops           nearest.rs, multistart.rs
+//! 4. distinct solutions (max |Δu_j| > 1e-6; one-sided targets only: one per
+//!    connected feasible region), nearest u⁰ first: the first is the answer
 //! 5. one unknown more than active equations: the curve through it,
 //!    by pseudo-arclength continuation, both ways to the bounds           continuation.rs
 //! 6. no start met the targets: the end of lowest cost is the closest achievable point
@@ -34,8 +36,11 @@ mod spec;
 
 pub use continuation::{Branch, BranchEnd, H_MAX, H_MIN, H_START, MAX_POINTS};
 pub use lm::{cost, solve, Bounds, LeastChange, Problem, Solve, Stop, Tolerances};
-pub use multistart::{distance, starts, DEFAULT_SEED, DEFAULT_STARTS, MERGE_DISTANCE};
-pub use nearest::nearest;
+pub use multistart::{
+    distance, merge, solve_all, starts, Merged, BASIN_CAP, DEFAULT_SEED, DEFAULT_STARTS,
+    MERGE_DISTANCE, SEGMENT_POINTS, WAVE,
+};
+pub use nearest::{max_distance, nearest, nearest_or_known, Basin, Projected};
 pub use residual::{check_modes, errors, quantity, rows, ModalPoint, RowKind, Rows};
 pub use spec::{parse_target, parse_vary, Relation, Target, TargetKind, Vary, TARGET_KINDS};
 
@@ -103,7 +108,7 @@ pub struct Design {
     pub curve: Option<Curve>,
     /// Starts run.
     pub starts: usize,
-    /// Residual evaluations over all starts.
+    /// Residual evaluations over all starts (their solves and projections).
     pub evaluations: usize,
 }
 
@@ -129,18 +134,27 @@ pub fn design(
     problem.rows(&bounds.clamp(origin))?;
     let points = starts(bounds, origin, search.starts, search.seed);
     let ends = multistart::solve_all(problem, bounds, &points, tol);
-    let evaluations = ends.iter().map(|s| s.evaluations).sum();
-    let closest = ends
-        .iter()
-        .filter(|s| s.stop != Stop::Met)
-        .min_by(|a, b| cost(&a.rows).total_cmp(&cost(&b.rows)))
-        .cloned();
-    let moved: Vec<Solve> = ends
-        .into_iter()
-        .filter(|s| s.stop == Stop::Met)
-        .map(|s| nearest(problem, bounds, origin, s, tol))
-        .collect();
-    let solutions = multistart::distinct(moved, origin);
+    Ok(finish(problem, bounds, origin, ends, points.len(), search))
+}
+
+/// The design from the starts' Levenberg–Marquardt ends (in start order,
+/// [`solve_all`], computed here or elsewhere): steps 3 to 6 of the module
+/// doc, by [`merge`].
+pub fn finish(
+    problem: &dyn Problem,
+    bounds: &Bounds,
+    origin: &[f64],
+    ends: Vec<Solve>,
+    starts: usize,
+    search: &Search,
+) -> Design {
+    let tol = &search.tolerances;
+    let Merged {
+        solutions,
+        closest,
+        evaluations,
+        ..
+    } = merge(problem, bounds, origin, ends, tol);
     let (dimension, curve) = match solutions.first() {
         Some(best) => {
             let free = (0..best.u.len())
@@ -154,14 +168,14 @@ pub fn design(
         }
         None => (0, None),
     };
-    Ok(Design {
-        closest: if solutions.is_empty() { closest } else { None },
+    Design {
+        closest,
         solutions,
         dimension,
         curve,
-        starts: points.len(),
+        starts,
         evaluations,
-    })
+    }
 }
 
 fn trace_curve(
