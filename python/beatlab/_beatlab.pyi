@@ -1,6 +1,6 @@
 """Type stubs of the compiled module ``beatlab._beatlab`` (units in the docstrings)."""
 
-from typing import Any, Dict, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -110,11 +110,20 @@ class Model:
         output; kind "receptance" | "mobility" | "accelerance"."""
     def tune(self, vary: Sequence[str], targets: Sequence[str],
              starts: Optional[int] = None,
-             seed: Optional[int] = None) -> Dict[str, Any]:
+             seed: Optional[int] = None,
+             ends: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
         """``vary`` ("NAME=LO:HI") solved for ``targets`` ("beat-period=0.4s",
         "frequency1=3Hz", "ratio21=2", "separation>=0.5Hz", "avoid=5.5:6Hz",
         "…@w=2"): the ``beatlab tune --json`` dict, frequencies and the
-        solution curve as float64 arrays; status "met" or "unmet"."""
+        solution curve as float64 arrays; status "met" or "unmet".
+        ``ends``: the joined ``tune_ends`` of every start, merged instead of
+        solving (``beatlab.distributed.tune``)."""
+    def tune_ends(self, vary: Sequence[str], targets: Sequence[str], start: int,
+                  stop: int, starts: Optional[int] = None,
+                  seed: Optional[int] = None) -> Dict[str, List[Any]]:
+        """The Levenberg–Marquardt ends of starts start:stop of the multistart
+        ``tune`` runs with the same arguments (lists "start",
+        "log_parameters", "stop", "iterations", "evaluations", "failed")."""
 
     def tune_absorber(self, absorber: Names, input: str, output: str,
                       criterion: str = "hinf",

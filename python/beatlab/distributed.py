@@ -1,4 +1,6 @@
-"""Maps spread over a Dask cluster, in blocks of rows.
+"""Maps, Monte Carlo samples and multistarts spread over a Dask cluster.
+
+Maps go in blocks of rows:
 
 ``Model.map(..., rows=(start, stop))`` computes rows ``start:stop`` of a map
 exactly as the whole map computes them, so blocks computed on different
@@ -22,7 +24,7 @@ import numpy as np
 
 from ._beatlab import Model
 
-__all__ = ["map_blocks", "row_blocks", "tolerances"]
+__all__ = ["map_blocks", "row_blocks", "tolerances", "tune"]
 
 
 def row_blocks(rows: int, blocks: int) -> list[tuple[int, int]]:
@@ -89,3 +91,37 @@ def tolerances(client: Any, model: Model, tolerances: dict,
     table = np.vstack(client.gather(futures))
     return model.tolerances(tolerances, distribution=distribution, samples=samples,
                             seed=seed, limits=list(limits), sampled=table)
+
+
+def _ends(model: Model, vary: list, targets: list, starts: int, seed: Optional[int],
+          part: tuple[int, int]) -> dict:
+    return model.tune_ends(vary, targets, part[0], part[1], starts=starts, seed=seed)
+
+
+def tune(client: Any, model: Model, vary: Sequence[str], targets: Sequence[str],
+         starts: Optional[int] = None, seed: Optional[int] = None,
+         blocks: Optional[int] = None) -> dict:
+    """``model.tune(vary, targets, starts, seed)`` with the multistart's
+    Levenberg–Marquardt solves run on the workers of the ``dask.distributed``
+    ``client``, in ``blocks`` ranges of start indices (default: two per
+    worker thread; ``starts`` default 16, as ``Model.tune``).
+
+    Each start's end is a function of (seed, start index) alone, so the
+    ranges joined are the ends of the local run; the merge — the projections
+    to the minimum-change point, the basins, the distinct-solution rule, the
+    curve — is the library's own (``Model.tune(..., ends=...)``), run once on
+    the client, and the result equals ``model.tune(...)`` bit for bit.
+    """
+    starts = 16 if starts is None else max(1, int(starts))
+    if blocks is None:
+        blocks = max(1, 2 * sum(client.nthreads().values()))
+    vary, targets = list(vary), list(targets)
+    parts = row_blocks(starts, blocks)
+    mt = client.scatter(model, broadcast=True, hash=False)
+    futures = [client.submit(_ends, mt, vary, targets, starts, seed, p, pure=False)
+               for p in parts]
+    joined: dict = {}
+    for part in client.gather(futures):
+        for key, column in part.items():
+            joined.setdefault(key, []).extend(column)
+    return model.tune(vary, targets, starts=starts, seed=seed, ends=joined)

@@ -26,6 +26,7 @@ mod recipe;
 mod results;
 mod tolerance;
 mod tune;
+mod tune_ends;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;

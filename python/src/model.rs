@@ -434,7 +434,9 @@ impl PyModel {
     /// ``--target``): a dict (the ``--json`` keys) with NumPy arrays for
     /// the frequencies and the solution curve; ``status`` is ``"met"`` or
     /// ``"unmet"`` (then ``answer`` is the closest achievable point).
-    #[pyo3(signature = (vary, targets, starts=None, seed=None))]
+    /// ``ends`` (the joined ``tune_ends`` of every start) replaces the
+    /// starts' solves (``beatlab.distributed.tune``).
+    #[pyo3(signature = (vary, targets, starts=None, seed=None, ends=None))]
     fn tune<'py>(
         &self,
         py: Python<'py>,
@@ -442,8 +444,34 @@ impl PyModel {
         targets: Vec<String>,
         starts: Option<usize>,
         seed: Option<u64>,
+        ends: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        crate::tune::tune(py, self.study(), vary, targets, starts, seed)
+        match ends {
+            None => crate::tune::tune(py, self.study(), vary, targets, starts, seed),
+            Some(e) => {
+                let options = crate::tune::options(vary, targets, starts, seed);
+                crate::tune_ends::merge(py, self.study(), options, e)
+            }
+        }
+    }
+
+    /// The Levenberg–Marquardt ends of starts ``start:stop`` of the
+    /// multistart ``tune`` runs with the same arguments: a dict of lists
+    /// (``beatlab.distributed.tune``).
+    #[pyo3(signature = (vary, targets, start, stop, starts=None, seed=None))]
+    #[allow(clippy::too_many_arguments)] // the Python signature
+    fn tune_ends<'py>(
+        &self,
+        py: Python<'py>,
+        vary: Vec<String>,
+        targets: Vec<String>,
+        start: usize,
+        stop: usize,
+        starts: Option<usize>,
+        seed: Option<u64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let options = crate::tune::options(vary, targets, starts, seed);
+        crate::tune_ends::ends(py, self.study(), options, start..stop)
     }
 
     /// ``beatlab tune --absorber``: the spring and damper of each absorber

@@ -25,8 +25,20 @@ pub fn tune<'py>(
     starts: Option<usize>,
     seed: Option<u64>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let options = options(vary, targets, starts, seed);
+    let result = crate::interrupt::run(py, move || study.tune(&options))?.map_err(crate::error)?;
+    to_python(py, &result)
+}
+
+/// The options of `Model.tune`'s arguments (the defaults of [`Search`]).
+pub fn options(
+    vary: Vec<String>,
+    targets: Vec<String>,
+    starts: Option<usize>,
+    seed: Option<u64>,
+) -> TuneOptions {
     let defaults = Search::default();
-    let options = TuneOptions {
+    TuneOptions {
         vary,
         targets,
         search: Search {
@@ -34,12 +46,11 @@ pub fn tune<'py>(
             seed: seed.unwrap_or(defaults.seed),
             ..defaults
         },
-    };
-    let result = crate::interrupt::run(py, move || study.tune(&options))?.map_err(crate::error)?;
-    to_python(py, &result)
+    }
 }
 
-fn to_python<'py>(py: Python<'py>, r: &TuneResult) -> PyResult<Bound<'py, PyAny>> {
+/// The result as the `--json` dict with NumPy arrays (module doc).
+pub fn to_python<'py>(py: Python<'py>, r: &TuneResult) -> PyResult<Bound<'py, PyAny>> {
     let text = serde_json::to_string(r).map_err(|e| crate::bad(e.to_string()))?;
     let dict = py.import("json")?.call_method1("loads", (text,))?;
     let array = |v: &[f64]| PyArray1::from_vec(py, v.to_vec()).into_any();
