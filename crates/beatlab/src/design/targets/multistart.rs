@@ -32,8 +32,8 @@
 //! `beatlab.distributed.tune`) before [`merge`] projects and compares them.
 //! On a solution set of dimension > 0 every start ends somewhere on the set
 //! and most project to the same point; stopping them at its basin saves
-//! nearly all of their projections (the 20-DOF chain of bench/tune.sh: 15 of
-//! 16 starts).
+//! most of their projections (the 20-DOF chain of bench/tune.sh: the 14
+//! starts after the first wave stop after ≈ 3.6 updates, against 13–19).
 
 use super::dense::norm;
 use super::lm::{cost, solve, Bounds, LeastChange, Problem, Solve, Stop, Tolerances};

@@ -25,8 +25,9 @@
 //! in one step on a set that is flat in log-parameters (f = √(k/m)/2π:
 //! ln k − ln m = const); it converges only linearly on a curved set (the
 //! rate is the neglected curvature term Σ μ_r ∇²e_r), and the BFGS estimate
-//! of that term makes the convergence superlinear (20–25 updates → 8–10 on
-//! the 20-DOF chain of bench/tune.sh). A step longer than the one before
+//! of that term makes the convergence superlinear (on the 20-DOF chain of
+//! bench/tune.sh: from the model's own end 20 updates → 9, from the other
+//! starts' 19–25 → 13–19). A step longer than the one before
 //! resets H to I. It stops when the update is below 1e-12·(1 + ‖u‖) with
 //! every row met ([`LeastChange::Reached`]); if it does not within 100
 //! updates, or J_F loses full row rank, the solution it started from is kept
