@@ -27,6 +27,8 @@ mod damping;
 mod design_absorber;
 #[path = "design_responses.rs"]
 mod design_responses;
+#[path = "design_multistart.rs"]
+mod design_multistart;
 #[path = "design_sensitivity.rs"]
 mod design_sensitivity;
 #[path = "design_targets.rs"]
