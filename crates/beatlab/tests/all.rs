@@ -25,10 +25,10 @@ mod damped_studies;
 mod damping;
 #[path = "design_absorber.rs"]
 mod design_absorber;
-#[path = "design_responses.rs"]
-mod design_responses;
 #[path = "design_multistart.rs"]
 mod design_multistart;
+#[path = "design_responses.rs"]
+mod design_responses;
 #[path = "design_sensitivity.rs"]
 mod design_sensitivity;
 #[path = "design_targets.rs"]
