@@ -59,7 +59,9 @@ fn assert_documented(e: &Error, t: &str, u: &str) -> Result<(), TestCaseError> {
             | ModelError::NotSymmetric { .. },
         )
         | Error::Numeric(
-            NumericError::EquilibriumNotFound { .. } | NumericError::MassNotPositiveDefinite { .. },
+            NumericError::EquilibriumNotFound { .. }
+            | NumericError::MassNotPositiveDefinite { .. }
+            | NumericError::MassWithoutInertia { .. },
         ) => {}
         other => prop_assert!(false, "T = {t:?}, U = {u:?}: undocumented {other:?}"),
     }
@@ -142,6 +144,10 @@ fn outcome(model: Result<Model, Error>, t: &str, u: &str) -> Result<(), TestCase
             Error::Model(ModelError::UnstableEquilibrium { min_eigenvalue, .. }) => {
                 (true, Some((1, *min_eigenvalue)))
             }
+            // M_ii ≤ 0 (coordinate i has no inertia): 2 + i.
+            Error::Numeric(NumericError::MassWithoutInertia { index, value, .. }) => {
+                (true, Some((1 + index, *value)))
+            }
             _ => (false, None),
         },
     };
@@ -182,6 +188,28 @@ fn outcome(model: Result<Model, Error>, t: &str, u: &str) -> Result<(), TestCase
                         );
                     }
                 }
+            }
+        }
+        (Err(_), Some((which, reported))) if which >= 2 => {
+            // The diagonal entry named is the Hessian's and not positive,
+            // which proves M indefinite (eᵢᵀ M eᵢ = M_ii).
+            let i = which - 2;
+            if finite(&mass) {
+                let scale = mass
+                    .magnitude
+                    .iter()
+                    .flatten()
+                    .fold(0.0f64, |a, &b| a.max(b));
+                prop_assert!(
+                    agrees(reported, mass.h[i][i], mass.magnitude[i][i]),
+                    "T = {t:?}: M[{i}][{i}] reported {reported} vs hyper-dual {}",
+                    mass.h[i][i]
+                );
+                prop_assert!(
+                    mass.h[i][i] <= 1e-10 * scale,
+                    "T = {t:?}: M[{i}][{i}] = {} > 0",
+                    mass.h[i][i]
+                );
             }
         }
         (Err(_), Some((which, reported))) => {
@@ -400,6 +428,10 @@ proptest! {
                             "λ_min(M) = {min_eigenvalue} vs {}", ea[0]
                         );
                     }
+                    Error::Numeric(NumericError::MassWithoutInertia { index, value, .. }) => {
+                        let diagonal = [a[0], a[2]][index - 1];
+                        prop_assert!(diagonal <= 0.0 && *value == diagonal, "M = {a:?}: {value}");
+                    }
                     other => prop_assert!(false, "M = {a:?}: {other:?}"),
                 }
             }
@@ -410,6 +442,10 @@ proptest! {
                 Error::Numeric(NumericError::MassNotPositiveDefinite { min_eigenvalue }) => {
                     prop_assert!(ea[0] < 0.0, "M = {a:?} is positive definite");
                     prop_assert!((min_eigenvalue - ea[0]).abs() <= 1e-12 * scale(a));
+                }
+                Error::Numeric(NumericError::MassWithoutInertia { index, value, .. }) => {
+                    let diagonal = [a[0], a[2]][index - 1];
+                    prop_assert!(diagonal <= 0.0 && *value == diagonal, "M = {a:?}: {value}");
                 }
                 Error::Model(ModelError::UnstableEquilibrium { min_eigenvalue, .. }) => {
                     prop_assert!(ea[0] > 0.0, "M = {a:?} is not positive definite");
