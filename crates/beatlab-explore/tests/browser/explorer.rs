@@ -1,0 +1,204 @@
+//! The `beatlab` binary under test: `beatlab explore … --port 0` as a child
+//! process (its URL read from its first line of stdout, killed on drop), and
+//! `beatlab modes … --json`, the library's own answer the page is compared
+//! with.
+//!
+//! beatlab-explore cannot depend on beatlab-cli (the CLI depends on it), so
+//! the binary is found beside this test binary: `target/<profile>/beatlab`
+//! (the test binary is `target/<profile>/deps/all-…`; this follows
+//! `CARGO_TARGET_DIR`), or `BEATLAB_BIN`. `cargo test --workspace` builds it
+//! before running any test; `cargo test -p beatlab-explore` does not, and
+//! then these tests fail saying so — a test never builds.
+
+use std::io::{BufRead, BufReader, Read};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, SystemTime};
+
+/// How long `beatlab explore` may take to print its URL.
+const START_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// The `beatlab` binary: `BEATLAB_BIN`, else the one beside the test binary.
+///
+/// # Panics
+/// When it does not exist, or is older than a source file of the explorer
+/// or the CLI (a stale binary would test old code), saying how to build it.
+pub fn binary() -> PathBuf {
+    if let Some(bin) = std::env::var_os("BEATLAB_BIN") {
+        return PathBuf::from(bin);
+    }
+    let test = std::env::current_exe().expect("the test binary's path");
+    let profile = test
+        .parent()
+        .and_then(Path::parent)
+        .expect("the test binary is in target/<profile>/deps");
+    let bin = profile.join("beatlab");
+    let built = std::fs::metadata(&bin)
+        .and_then(|m| m.modified())
+        .unwrap_or_else(|_| {
+            panic!(
+                "{} does not exist: build it first (`cargo build --release -p beatlab-cli`, \
+                 or run `cargo test --release --workspace`, which builds it), or set BEATLAB_BIN",
+                bin.display()
+            )
+        });
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for dir in ["beatlab-explore/src", "beatlab-cli/src"] {
+        if let Some((newer, _)) = newest(&crates.join(dir)).filter(|(_, t)| *t > built) {
+            panic!(
+                "{} is older than {}: rebuild it (`cargo build --release -p beatlab-cli`)",
+                bin.display(),
+                newer.display()
+            );
+        }
+    }
+    bin
+}
+
+/// The most recently modified file under `dir`.
+fn newest(dir: &Path) -> Option<(PathBuf, SystemTime)> {
+    let mut best: Option<(PathBuf, SystemTime)> = None;
+    for entry in std::fs::read_dir(dir).ok()?.flatten() {
+        let path = entry.path();
+        let found = if path.is_dir() {
+            newest(&path)
+        } else {
+            entry
+                .metadata()
+                .and_then(|m| m.modified())
+                .ok()
+                .map(|t| (path, t))
+        };
+        if let Some((path, time)) = found {
+            if best.as_ref().is_none_or(|(_, t)| time > *t) {
+                best = Some((path, time));
+            }
+        }
+    }
+    best
+}
+
+/// A running `beatlab explore`.
+pub struct Explorer {
+    child: Child,
+    /// The URL it printed (with its `?token=` if any).
+    pub url: String,
+}
+
+impl Explorer {
+    /// Starts `beatlab explore ARGS --port 0` and reads its URL: the first
+    /// `http://` word of its first line of stdout.
+    ///
+    /// # Panics
+    /// When it does not start, exits, or prints no URL within 30 s (with
+    /// its stderr).
+    pub fn start(args: &[&str]) -> Self {
+        let mut child = Command::new(binary())
+            .arg("explore")
+            .args(args)
+            .args(["--port", "0"])
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("beatlab explore starts");
+        let stdout = child.stdout.take().expect("piped stdout");
+        let (sender, receiver) = mpsc::channel();
+        std::thread::spawn(move || {
+            let mut lines = BufReader::new(stdout).lines();
+            let _ = sender.send(lines.next());
+            // Keep reading so the server never blocks on a full pipe.
+            for _ in lines {}
+        });
+        let first = receiver.recv_timeout(START_TIMEOUT);
+        let url = first.ok().flatten().and_then(Result::ok).and_then(|line| {
+            line.split_whitespace()
+                .find(|w| w.starts_with("http://"))
+                .map(str::to_string)
+        });
+        let Some(url) = url else {
+            let _ = child.kill();
+            let mut stderr = String::new();
+            if let Some(mut e) = child.stderr.take() {
+                let _ = e.read_to_string(&mut stderr);
+            }
+            panic!("beatlab explore {args:?} printed no URL on its first line; stderr:\n{stderr}");
+        };
+        Self { child, url }
+    }
+
+    /// The URL of `path` on this server (keeping the token's query).
+    pub fn url_of(&self, path: &str) -> String {
+        let (base, query) = self.url.split_once('?').unwrap_or((&self.url, ""));
+        let origin = base.trim_end_matches('/');
+        let origin = origin
+            .find("://")
+            .and_then(|i| origin[i + 3..].find('/').map(|j| &origin[..i + 3 + j]))
+            .unwrap_or(origin);
+        if query.is_empty() {
+            format!("{origin}{path}")
+        } else {
+            format!("{origin}{path}?{query}")
+        }
+    }
+}
+
+impl Drop for Explorer {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The stdout of `beatlab ARGS` (which must succeed).
+///
+/// # Panics
+/// When it fails, with its stderr.
+pub fn beatlab(args: &[&str]) -> String {
+    let output = Command::new(binary())
+        .args(args)
+        .output()
+        .expect("beatlab runs");
+    assert!(
+        output.status.success(),
+        "beatlab {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+/// `beatlab modes MODEL --set NAME=VALUE… --json`.
+pub fn modes_json(model: &str, set: &[(String, String)]) -> String {
+    let sets: Vec<String> = set.iter().map(|(n, v)| format!("{n}={v}")).collect();
+    let mut args = vec!["modes", model];
+    for s in &sets {
+        args.extend(["--set", s]);
+    }
+    args.push("--json");
+    beatlab(&args)
+}
+
+/// The text of the number `"frequency_hz"` of mode 1 in the JSON text of
+/// `modes --json`, exactly as printed.
+///
+/// # Panics
+/// When the text has no `"modes"` array with a `frequency_hz`, or when the
+/// text read does not parse to the value serde_json reads there.
+pub fn f1_text(modes_json: &str) -> String {
+    let modes = modes_json.find("\"modes\"").expect("a \"modes\" key");
+    let key = "\"frequency_hz\":";
+    let at = modes + modes_json[modes..].find(key).expect("a frequency_hz") + key.len();
+    let text: String = modes_json[at..]
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || "+-.eE".contains(*c))
+        .collect();
+    let parsed: serde_json::Value = serde_json::from_str(modes_json).expect("JSON");
+    assert_eq!(
+        text.parse::<f64>().ok(),
+        parsed["modes"][0]["frequency_hz"].as_f64(),
+        "the text read as f1 is mode 1's frequency_hz"
+    );
+    text
+}
