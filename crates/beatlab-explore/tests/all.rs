@@ -4,8 +4,14 @@
 /// The browser tests' harness (DevTools client, fixtures, the server under test).
 #[path = "browser/mod.rs"]
 mod browser;
+#[path = "browser_explore.rs"]
+mod browser_explore;
+#[path = "browser_exports.rs"]
+mod browser_exports;
 #[path = "browser_harness.rs"]
 mod browser_harness;
+#[path = "browser_models.rs"]
+mod browser_models;
 
 #[path = "../../beatlab/tests/common/listed.rs"]
 mod listed;

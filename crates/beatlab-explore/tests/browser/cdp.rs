@@ -356,9 +356,4 @@ impl Page {
             })
             .collect()
     }
-
-    /// The browser's stderr so far (for failure messages).
-    pub fn browser_log(&self) -> String {
-        self.browser.log_tail()
-    }
 }

@@ -16,6 +16,8 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
 use std::time::{Duration, SystemTime};
 
+use super::cdp::Page;
+
 /// How long `beatlab explore` may take to print its URL.
 const START_TIMEOUT: Duration = Duration::from_secs(30);
 
@@ -127,21 +129,6 @@ impl Explorer {
         };
         Self { child, url }
     }
-
-    /// The URL of `path` on this server (keeping the token's query).
-    pub fn url_of(&self, path: &str) -> String {
-        let (base, query) = self.url.split_once('?').unwrap_or((&self.url, ""));
-        let origin = base.trim_end_matches('/');
-        let origin = origin
-            .find("://")
-            .and_then(|i| origin[i + 3..].find('/').map(|j| &origin[..i + 3 + j]))
-            .unwrap_or(origin);
-        if query.is_empty() {
-            format!("{origin}{path}")
-        } else {
-            format!("{origin}{path}?{query}")
-        }
-    }
 }
 
 impl Drop for Explorer {
@@ -201,4 +188,120 @@ pub fn f1_text(modes_json: &str) -> String {
         "the text read as f1 is mode 1's frequency_hz"
     );
     text
+}
+
+/// How long the page may take to load and draw every figure (generous:
+/// the machine is shared; a 100-DOF model's first answers take longest).
+pub const READY: Duration = Duration::from_secs(120);
+
+/// The page of a fresh `beatlab explore ARGS` in a fresh Chromium, loaded,
+/// its every figure drawn (`body[data-state=ready]`); `None` when the
+/// browser tests are skipped.
+///
+/// # Panics
+/// When the server or the page fails, with the page's problems.
+pub fn open(test: &str, args: &[&str]) -> Option<(Explorer, Page)> {
+    let mut page = super::page(test)?;
+    let explorer = Explorer::start(args);
+    page.goto(&explorer.url, READY)
+        .unwrap_or_else(|e| panic!("{test}: {e}"));
+    wait_ready(&mut page, test);
+    Some((explorer, page))
+}
+
+/// Waits for `body[data-state=ready]`.
+///
+/// # Panics
+/// After [`READY`], or when the page says "error", with `#check-status`
+/// and the page's problems.
+pub fn wait_ready(page: &mut Page, test: &str) {
+    let state = page
+        .wait_until(
+            "['ready', 'error'].includes(document.body.dataset.state) && document.body.dataset.state",
+            READY,
+            "body[data-state] ready",
+        )
+        .unwrap_or_else(|e| panic!("{test}: {e}"));
+    if state != "ready" {
+        let why = page.eval("document.querySelector('#check-status').textContent");
+        panic!(
+            "{test}: the page says {state}: {why:?}; problems: {:?}",
+            page.problems()
+        );
+    }
+}
+
+/// The `data-value` of the modal table's f1 cell.
+pub fn page_f1(page: &mut Page) -> String {
+    let f1 = page
+        .attribute(
+            r#"td[data-field=frequency_hz][data-mode="1"]"#,
+            "data-value",
+        )
+        .expect("the table is readable");
+    f1.as_str()
+        .unwrap_or_else(|| panic!("no f1 cell with a data-value ({f1})"))
+        .to_string()
+}
+
+/// The `set` of the last request to `route` (e.g. `/api/modes`) sent after
+/// the first `from` events, as (name, value) pairs.
+///
+/// # Panics
+/// When no such request was sent or its body has no `set` object.
+pub fn last_set(page: &mut Page, from: usize, route: &str) -> Vec<(String, String)> {
+    let requests = page.requests(from);
+    let (_, url, body) = requests
+        .iter()
+        .rev()
+        .find(|(method, url, _)| {
+            method == "POST" && url.split('?').next().unwrap_or(url).ends_with(route)
+        })
+        .unwrap_or_else(|| panic!("no POST {route} among {requests:?}"));
+    let body: serde_json::Value = serde_json::from_str(body.as_deref().unwrap_or("null"))
+        .unwrap_or_else(|e| panic!("the body of POST {url} is not JSON: {e}"));
+    body["set"]
+        .as_object()
+        .unwrap_or_else(|| panic!("POST {url}: no \"set\" object in {body}"))
+        .iter()
+        .map(|(name, value)| {
+            let text = value
+                .as_str()
+                .map_or_else(|| value.to_string(), str::to_string);
+            (name.clone(), text)
+        })
+        .collect()
+}
+
+/// The problems of the page other than the given routes' HTTP errors (an
+/// answer such as 422 with the library's message is how the API says a
+/// model fails its checks; Chromium logs each as a network error too).
+pub fn problems_except(page: &mut Page, routes: &[&str]) -> Vec<String> {
+    page.problems()
+        .into_iter()
+        .filter(|p| {
+            let http = p.starts_with("HTTP ") || p.starts_with("log: Failed to load resource");
+            !(http && routes.iter().any(|r| p.contains(r)))
+        })
+        .collect()
+}
+
+/// Waits until the page is ready with an f1 other than `before`, and
+/// returns it.
+///
+/// # Panics
+/// After [`READY`].
+pub fn wait_f1_change(page: &mut Page, test: &str, before: &str) -> String {
+    let f1 = page
+        .wait_until(
+            &format!(
+                "document.body.dataset.state === 'ready' && (v => v !== {} && v)(document.querySelector(\
+                 'td[data-field=frequency_hz][data-mode=\"1\"]')?.dataset.value)",
+                serde_json::json!(before)
+            ),
+            READY,
+            "f1 to change",
+        )
+        .unwrap_or_else(|e| panic!("{test}: {e}"));
+    f1.as_str().unwrap_or_default().to_string()
 }

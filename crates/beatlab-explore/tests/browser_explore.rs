@@ -1,0 +1,267 @@
+//! The explorer in a real browser, on the paper's model: the page loads
+//! clean, its f1 is the library's (byte for byte the text of `beatlab modes
+//! --json`, before and after a slider moves), a click on the map moves the
+//! point and the parameters follow, the animation advances, and the
+//! latencies of a slider move and a 200 × 200 map are measured (printed,
+//! and held only to generous bounds: speed targets are the benches').
+
+use std::time::Duration;
+
+use crate::browser::cdp::Page;
+use crate::browser::explorer::{self, last_set, page_f1, wait_ready};
+use crate::browser::notice;
+
+/// A sanity bound on one update's latency, far above the targets (16 ms for
+/// a slider move, 100 ms for a 200 × 200 map): only a hang or a pathology
+/// fails it on a loaded machine.
+const SANE_LATENCY_MS: f64 = 20_000.0;
+
+/// The `body[data-latency-ms]` of the update that `act` starts, once the
+/// page is ready again.
+fn latency_ms(page: &mut Page, test: &str, act: impl FnOnce(&mut Page)) -> f64 {
+    page.eval("delete document.body.dataset.latencyMs").unwrap();
+    act(page);
+    page.wait_until(
+        "document.body.dataset.state === 'ready' && document.body.dataset.latencyMs",
+        explorer::READY,
+        "the update's latency",
+    )
+    .unwrap_or_else(|e| panic!("{test}: {e}"));
+    let ms = page.attribute("body", "data-latency-ms").unwrap();
+    ms.as_str()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("{test}: data-latency-ms = {ms}"))
+}
+
+/// Picks `side` cells per axis in the map's chooser.
+fn map_side(page: &mut Page, side: u32) {
+    page.eval(&format!(
+        "(() => {{ const s = document.querySelector('select[data-state-key=mn]'); \
+         s.value = '{side}'; s.dispatchEvent(new Event('change')); }})()"
+    ))
+    .unwrap();
+}
+
+fn median(mut values: Vec<f64>) -> (f64, Vec<f64>) {
+    values.sort_by(f64::total_cmp);
+    (values[values.len() / 2], values)
+}
+
+#[test]
+fn the_page_loads_clean_and_its_f1_is_the_librarys() {
+    let Some((_server, mut page)) = explorer::open("explore load", &["paper"]) else {
+        return;
+    };
+    assert_eq!(
+        page.problems(),
+        Vec::<String>::new(),
+        "the page's first load"
+    );
+    assert_eq!(page.icon_problems().unwrap(), Vec::<String>::new());
+    let cli = explorer::f1_text(&explorer::modes_json("paper", &[]));
+    assert_eq!(page_f1(&mut page), cli, "f1 of the paper's model");
+    // Every figure drew something.
+    for figure in [
+        "animation",
+        "history",
+        "energy",
+        "spectrum",
+        "map",
+        "sweep",
+        "tune",
+    ] {
+        let drawn = page
+            .eval(&format!(
+                "document.querySelectorAll('#{figure} svg').length"
+            ))
+            .unwrap();
+        assert!(drawn.as_u64() >= Some(1), "#{figure} has no drawing");
+    }
+}
+
+#[test]
+fn a_slider_moves_f1_to_the_librarys_value() {
+    let Some((_server, mut page)) = explorer::open("explore slider", &["paper"]) else {
+        return;
+    };
+    let before = page_f1(&mut page);
+    let from = page.events().len();
+    page.focus("input[type=range][data-param=c1]").unwrap();
+    for _ in 0..5 {
+        page.press("ArrowRight").unwrap();
+    }
+    let after = explorer::wait_f1_change(&mut page, "explore slider", &before);
+    let set = last_set(&mut page, from, "/api/modes");
+    assert!(
+        set.iter().any(|(name, _)| name == "c1"),
+        "the page sent {set:?}"
+    );
+    let field = page
+        .eval("document.querySelector('input[data-param-value=c1]').value")
+        .unwrap();
+    let c1 = &set.iter().find(|(n, _)| n == "c1").unwrap().1;
+    assert!(
+        c1.starts_with(field.as_str().unwrap()),
+        "the field shows {field}, the page sent c1 = {c1}"
+    );
+    assert_eq!(
+        after,
+        explorer::f1_text(&explorer::modes_json("paper", &set)),
+        "f1 after c1 = {c1}"
+    );
+    // A stiffer spring never lowers a natural frequency (Rayleigh).
+    let (before, after): (f64, f64) = (before.parse().unwrap(), after.parse().unwrap());
+    assert!(
+        after > before,
+        "f1 went from {before} to {after} as c1 rose"
+    );
+    assert_eq!(
+        explorer::problems_except(&mut page, &[]),
+        Vec::<String>::new()
+    );
+}
+
+#[test]
+fn a_click_on_the_map_moves_the_point_and_the_parameters_follow() {
+    let Some((_server, mut page)) = explorer::open("explore map", &["paper"]) else {
+        return;
+    };
+    let before = page.attribute("#map", "data-point").unwrap();
+    let axes = last_set_axes(&mut page);
+    let from = page.events().len();
+    // Inside the axes' frame, away from the current point.
+    page.click_in("#map svg rect[fill=none]", 0.2, 0.7).unwrap();
+    page.wait_until(
+        &format!("document.body.dataset.state === 'ready' && document.querySelector('#map').dataset.point !== {}", before),
+        explorer::READY,
+        "the map's point to move",
+    )
+    .unwrap();
+    let point = page.attribute("#map", "data-point").unwrap();
+    let xy: Vec<f64> = point
+        .as_str()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(xy.len(), 2, "data-point = {point}");
+    // The fields show the point (6 significant digits; the paper's
+    // stiffnesses are shown in N/m, their SI unit).
+    for (name, value) in [&axes.0, &axes.1].into_iter().zip(&xy) {
+        let field = page
+            .eval(&format!(
+                "Number(document.querySelector('input[data-param-value={name}]').value)"
+            ))
+            .unwrap();
+        let field = field.as_f64().unwrap();
+        assert!(
+            (field - value).abs() <= 1e-5 * value.abs(),
+            "{name}: field {field}, point {value}"
+        );
+    }
+    let set = last_set(&mut page, from, "/api/modes");
+    for name in [&axes.0, &axes.1] {
+        assert!(
+            set.iter().any(|(n, _)| n == name),
+            "{name} not sent: {set:?}"
+        );
+    }
+    assert_eq!(
+        page_f1(&mut page),
+        explorer::f1_text(&explorer::modes_json("paper", &set))
+    );
+    assert_eq!(
+        explorer::problems_except(&mut page, &[]),
+        Vec::<String>::new()
+    );
+}
+
+/// The map's two parameters, from the last /api/map request (`"x": "c1=…"`).
+fn last_set_axes(page: &mut Page) -> (String, String) {
+    let requests = page.requests(0);
+    let body = requests
+        .iter()
+        .rev()
+        .find(|(_, url, _)| url.contains("/api/map"))
+        .and_then(|(_, _, body)| body.clone())
+        .expect("the page asked for a map");
+    let body: serde_json::Value = serde_json::from_str(&body).unwrap();
+    let name = |axis: &str| {
+        body[axis]
+            .as_str()
+            .and_then(|s| s.split('=').next())
+            .unwrap_or_else(|| panic!("map request {body}"))
+            .to_string()
+    };
+    (name("x"), name("y"))
+}
+
+#[test]
+fn the_animation_advances_and_pauses() {
+    let Some((_server, mut page)) = explorer::open("explore animation", &["paper"]) else {
+        return;
+    };
+    let time = |page: &mut Page| -> f64 {
+        page.attribute("#animation", "data-time")
+            .unwrap()
+            .as_str()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let t0 = time(&mut page);
+    page.click("#play").unwrap();
+    page.wait_until(
+        &format!("Number(document.querySelector('#animation').dataset.time) > {t0} + 0.2"),
+        Duration::from_secs(30),
+        "the animation's time to advance",
+    )
+    .unwrap();
+    page.click("#play").unwrap();
+    let paused = time(&mut page);
+    std::thread::sleep(Duration::from_millis(300));
+    assert_eq!(time(&mut page), paused, "the animation runs on after pause");
+    page.click("#step").unwrap();
+    page.wait_until(
+        &format!("Number(document.querySelector('#animation').dataset.time) > {paused}"),
+        Duration::from_secs(10),
+        "a step",
+    )
+    .unwrap();
+    assert_eq!(page.problems(), Vec::<String>::new());
+}
+
+#[test]
+fn latencies_of_a_slider_move_and_a_200_by_200_map() {
+    let test = "explore latency";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
+    page.focus("input[type=range][data-param=c2]").unwrap();
+    let slider: Vec<f64> = (0..7)
+        .map(|_| latency_ms(&mut page, test, |page| page.press("ArrowRight").unwrap()))
+        .collect();
+    let mut map = Vec::new();
+    for _ in 0..3 {
+        latency_ms(&mut page, test, |page| map_side(page, 100));
+        let from = page.events().len();
+        map.push(latency_ms(&mut page, test, |page| map_side(page, 200)));
+        let asked = page.requests(from);
+        assert!(
+            asked.iter().any(|(_, url, body)| url.contains("/api/map")
+                && body.as_deref().is_some_and(|b| b.contains(":200\""))),
+            "no 200-cell map asked: {asked:?}"
+        );
+    }
+    let (slider_ms, slider) = median(slider);
+    let (map_ms, map) = median(map);
+    notice(&format!(
+        "explorer latency in the browser (paper model): slider move median {slider_ms:.1} ms \
+         (of {slider:?}); 200 × 200 map redraw median {map_ms:.1} ms (of {map:?})"
+    ));
+    for ms in slider.iter().chain(&map) {
+        assert!(*ms > 0.0 && *ms < SANE_LATENCY_MS, "a latency of {ms} ms");
+    }
+    wait_ready(&mut page, test);
+    assert_eq!(page.problems(), Vec::<String>::new());
+}

@@ -1,0 +1,136 @@
+//! The explorer's exports, downloaded by a real browser and checked by
+//! other readers: the model's TOML runs through `beatlab modes` and gives the
+//! page's f1; the numbers' JSON parses (serde_json) and holds the same f1; a
+//! figure's PNG decodes (the png crate) at twice its SVG's size and is a
+//! picture; a figure's SVG is well-formed XML with an `<svg>` root in the
+//! SVG namespace (checked by the browser's strict XML parser, `DOMParser`
+//! with `image/svg+xml`, in a blank page, so no Rust XML crate is compiled).
+//!
+//! And the page's screenshot at 1280 × 900 is a picture, not a blank page;
+//! with `BEATLAB_BLESS=1` it is written to `docs/explore.png` (the GUIDE's
+//! picture of the explorer), as the golden tests bless.
+
+use std::path::Path;
+use std::time::Duration;
+
+use serde_json::json;
+
+use crate::browser::cdp::{Download, Page};
+use crate::browser::explorer::{self, page_f1};
+use crate::browser::{image, notice};
+
+const DOWNLOAD: Duration = Duration::from_secs(60);
+
+/// Clicks `selector` and returns the one download it starts.
+fn download(page: &mut Page, selector: &str) -> Download {
+    let from = page.events().len();
+    page.click(selector).unwrap();
+    let mut done = page
+        .downloads(from, 1, DOWNLOAD)
+        .unwrap_or_else(|e| panic!("{selector}: {e}; problems: {:?}", page.problems()));
+    done.remove(0)
+}
+
+#[test]
+fn exports_download_valid_files() {
+    let test = "explore exports";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
+    // A changed model, so that the TOML must carry the change.
+    let before = page_f1(&mut page);
+    page.focus("input[type=range][data-param=c3]").unwrap();
+    page.press("ArrowRight").unwrap();
+    page.press("ArrowRight").unwrap();
+    let f1 = explorer::wait_f1_change(&mut page, test, &before);
+
+    let toml = download(&mut page, "#export-toml");
+    assert!(
+        toml.suggested_name.ends_with(".toml"),
+        "{}",
+        toml.suggested_name
+    );
+    let named = toml.path.with_extension("toml");
+    std::fs::copy(&toml.path, &named).unwrap();
+    let path = named.to_str().unwrap();
+    assert_eq!(
+        explorer::f1_text(&explorer::modes_json(path, &[])),
+        f1,
+        "f1 of the exported model"
+    );
+
+    let numbers = download(&mut page, "#export-json");
+    assert!(
+        numbers.suggested_name.ends_with(".json"),
+        "{}",
+        numbers.suggested_name
+    );
+    let numbers: serde_json::Value = serde_json::from_slice(&std::fs::read(&numbers.path).unwrap())
+        .expect("the JSON export parses");
+    assert_eq!(
+        numbers["modes"]["modes"][0]["frequency_hz"].as_f64(),
+        f1.parse::<f64>().ok(),
+        "f1 in the numbers' JSON"
+    );
+
+    let png = download(&mut page, "button[data-export=png][data-figure=history]");
+    assert!(
+        png.suggested_name.ends_with(".png"),
+        "{}",
+        png.suggested_name
+    );
+    let picture = image::content(&std::fs::read(&png.path).unwrap()).unwrap();
+    let size = page.eval("(() => { const b = document.querySelector('#history svg').viewBox.baseVal; return [b.width, b.height]; })()").unwrap();
+    assert_eq!(
+        json!([picture.width, picture.height]),
+        json!([
+            size[0].as_f64().unwrap() as u32 * 2,
+            size[1].as_f64().unwrap() as u32 * 2
+        ]),
+        "the PNG is twice the SVG's size"
+    );
+    assert!(picture.is_picture(16), "the history's PNG: {picture:?}");
+
+    let svg = download(&mut page, "button[data-export=svg][data-figure=map]");
+    assert!(
+        svg.suggested_name.ends_with(".svg"),
+        "{}",
+        svg.suggested_name
+    );
+    let text = std::fs::read_to_string(&svg.path).unwrap();
+    page.goto("about:blank", DOWNLOAD).unwrap();
+    let root = page
+        .eval(&format!(
+            "(() => {{ const d = new DOMParser().parseFromString({}, 'image/svg+xml'); \
+             if (d.getElementsByTagName('parsererror').length) return 'parsererror: ' + d.documentElement.textContent; \
+             return d.documentElement.namespaceURI + ' ' + d.documentElement.localName; }})()",
+            json!(text)
+        ))
+        .unwrap();
+    assert_eq!(root, "http://www.w3.org/2000/svg svg", "the map's SVG");
+    assert_eq!(
+        explorer::problems_except(&mut page, &[]),
+        Vec::<String>::new()
+    );
+}
+
+#[test]
+fn the_screenshot_is_a_picture() {
+    let test = "explore screenshot";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
+    page.eval("window.scrollTo(0, 0)").unwrap();
+    // Let the last frame paint.
+    page.eval("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        .unwrap();
+    let png = page.screenshot().unwrap();
+    let shot = image::content(&png).unwrap();
+    assert_eq!((shot.width, shot.height), crate::browser::chromium::WINDOW);
+    assert!(shot.is_picture(64), "the explorer's screenshot: {shot:?}");
+    if std::env::var_os("BEATLAB_BLESS").is_some() {
+        let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/explore.png");
+        std::fs::write(&docs, &png).unwrap();
+        notice(&format!("wrote {} ({} bytes)", docs.display(), png.len()));
+    }
+}
