@@ -10,15 +10,19 @@ use crate::browser::{self, fixture, image};
 
 const LOAD: Duration = Duration::from_secs(30);
 
-/// The problems `path` of the fixture site leaves, after its load event and
-/// a moment for late events.
-fn problems_of(test: &str, path: &str) -> Option<Vec<String>> {
+/// The problems each of `paths` of the fixture site leaves, visited in
+/// turn by one page, after its load event and a moment for late events.
+fn problems_of(test: &str, paths: &[&str]) -> Option<Vec<Vec<String>>> {
     let mut page = browser::page(test)?;
-    page.goto(&format!("{}{path}", fixture::serve()), LOAD)
-        .unwrap();
-    // The icon is fetched after the load event; give late events a moment.
-    std::thread::sleep(Duration::from_millis(300));
-    Some(page.problems())
+    let site = fixture::serve();
+    let mut all = Vec::new();
+    for path in paths {
+        let from = page.events().len();
+        page.goto(&format!("{site}{path}"), LOAD).unwrap();
+        std::thread::sleep(Duration::from_millis(200));
+        all.push(page.problems_since(from));
+    }
+    Some(all)
 }
 
 #[test]
@@ -62,14 +66,24 @@ fn a_clean_page_has_no_problem_and_takes_real_input() {
 
 #[test]
 fn console_errors_exceptions_and_rejections_are_problems() {
-    for (path, expected) in [
+    let cases = [
         ("/console-error", "console.error: boom from the page"),
         ("/exception", "thrown by the page"),
         ("/rejection", "rejected by the page"),
-    ] {
-        let Some(problems) = problems_of("harness console", path) else {
-            return;
-        };
+        ("/blank", ""),
+    ];
+    let Some(found) = problems_of("harness console", &cases.map(|c| c.0)) else {
+        return;
+    };
+    for ((path, expected), problems) in cases.into_iter().zip(found) {
+        if expected.is_empty() {
+            assert_eq!(
+                problems,
+                Vec::<String>::new(),
+                "{path}: the problems of earlier pages"
+            );
+            continue;
+        }
         assert!(
             problems.iter().any(|p| p.contains(expected)),
             "{path}: {expected:?} not among {problems:?}"
@@ -79,8 +93,11 @@ fn console_errors_exceptions_and_rejections_are_problems() {
 
 #[test]
 fn failed_requests_are_problems() {
-    let Some(missing) = problems_of("harness 404", "/missing") else {
+    let Some(found) = problems_of("harness requests", &["/missing", "/unreachable"]) else {
         return;
+    };
+    let [missing, refused] = &found[..] else {
+        unreachable!()
     };
     assert!(
         missing
@@ -88,9 +105,6 @@ fn failed_requests_are_problems() {
             .any(|p| p.starts_with("HTTP 404") && p.ends_with("/missing.png")),
         "the 404 of /missing.png not among {missing:?}"
     );
-    let Some(refused) = problems_of("harness refused", "/unreachable") else {
-        return;
-    };
     assert!(
         refused
             .iter()

@@ -22,9 +22,15 @@ impl Page {
     /// the page cancelled) and responses with status ≥ 400, each as a line
     /// naming the message or the URL.
     pub fn problems(&mut self) -> Vec<String> {
+        self.problems_since(0)
+    }
+
+    /// [`Page::problems`] among the events after the first `from` (see
+    /// [`Page::events`]).
+    pub fn problems_since(&mut self, from: usize) -> Vec<String> {
         let mut urls = HashMap::new();
         let mut problems = Vec::new();
-        for event in self.events() {
+        for event in &self.events()[from..] {
             let params = &event["params"];
             match event["method"].as_str().unwrap_or_default() {
                 "Network.requestWillBeSent" => {
