@@ -22,7 +22,7 @@
 //! | client | CPU | crates built |
 //! |---|---|---|
 //! | `tungstenite` 0.30 (sync WebSocket, for a client of our own) | 24.7 + 3.5 s | 27 |
-//! | `chromiumoxide` 0.9 (tokio, generated CDP types) | see `COSTS` below | |
+//! | `chromiumoxide` 0.9 (tokio, reqwest, generated CDP types) | 401.1 + 26.3 s (peak 2.6 GB: `chromiumoxide_cdp` alone took 21 min of wall time, niced) | 113 |
 //! | `headless_chrome` 1.0 (generated CDP types, ureq, zip) | see `COSTS` below | |
 //! | these pipes (`libc`, `serde_json`, `base64`, `png`, `tempfile`: all already built by the workspace) | 0 s | 0 |
 //!
