@@ -23,7 +23,7 @@
 //! |---|---|---|
 //! | `tungstenite` 0.30 (sync WebSocket, for a client of our own) | 24.7 + 3.5 s | 27 |
 //! | `chromiumoxide` 0.9 (tokio, reqwest, generated CDP types) | 401.1 + 26.3 s (peak 2.6 GB: `chromiumoxide_cdp` alone took 21 min of wall time, niced) | 113 |
-//! | `headless_chrome` 1.0 (generated CDP types, ureq, zip) | see `COSTS` below | |
+//! | `headless_chrome` 1.0 (generated CDP types, ureq with rustls and aws-lc, zip) | 382.2 + 38.9 s (peak 2.6 GB) | 128 |
 //! | these pipes (`libc`, `serde_json`, `base64`, `png`, `tempfile`: all already built by the workspace) | 0 s | 0 |
 //!
 //! The generated CDP types of the two crates are what costs; these tests use
