@@ -116,7 +116,7 @@ fn a_slider_moves_f1_to_the_librarys_value() {
         "f1 went from {before} to {after} as c1 rose"
     );
     assert_eq!(
-        explorer::problems_except(&mut page, &[]),
+        explorer::problems_but_unbuilt(&mut page),
         Vec::<String>::new()
     );
 }

@@ -32,7 +32,7 @@ fn download(page: &mut Page, selector: &str) -> Download {
 }
 
 #[test]
-fn exports_download_valid_files() {
+fn the_model_and_numbers_export_as_valid_files() {
     let test = "explore exports";
     let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
         return;
@@ -73,6 +73,18 @@ fn exports_download_valid_files() {
         "f1 in the numbers' JSON"
     );
 
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
+}
+
+#[test]
+fn figures_export_as_valid_png_and_svg() {
+    let test = "explore figure exports";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
     let png = download(&mut page, "button[data-export=png][data-figure=history]");
     assert!(
         png.suggested_name.ends_with(".png"),

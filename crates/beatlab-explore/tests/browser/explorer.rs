@@ -305,3 +305,13 @@ pub fn wait_f1_change(page: &mut Page, test: &str, before: &str) -> String {
         .unwrap_or_else(|e| panic!("{test}: {e}"));
     f1.as_str().unwrap_or_default().to_string()
 }
+
+/// The page's problems other than answers `501 Not Implemented`: the
+/// server's word for a route not built yet. Tests whose subject is not that
+/// route use it; the clean-load test does not.
+pub fn problems_but_unbuilt(page: &mut Page) -> Vec<String> {
+    page.problems()
+        .into_iter()
+        .filter(|p| !(p.starts_with("HTTP 501:") || p.contains("status of 501")))
+        .collect()
+}
