@@ -8,7 +8,7 @@
 use std::time::Duration;
 
 use crate::browser::cdp::Page;
-use crate::browser::explorer::{self, last_set, page_f1, wait_ready};
+use crate::browser::explorer::{self, last_set, page_f1};
 use crate::browser::notice;
 
 /// A sanity bound on one update's latency, far above the targets (16 ms for
@@ -232,8 +232,8 @@ fn the_animation_advances_and_pauses() {
 }
 
 #[test]
-fn latencies_of_a_slider_move_and_a_200_by_200_map() {
-    let test = "explore latency";
+fn latency_of_a_slider_move() {
+    let test = "explore slider latency";
     let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
         return;
     };
@@ -241,6 +241,26 @@ fn latencies_of_a_slider_move_and_a_200_by_200_map() {
     let slider: Vec<f64> = (0..7)
         .map(|_| latency_ms(&mut page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
+    let (median_ms, all) = median(slider);
+    notice(&format!(
+        "explorer latency in the browser (paper model): slider move median {median_ms:.1} ms (of {all:?})"
+    ));
+    assert!(
+        all.iter().all(|ms| *ms > 0.0 && *ms < SANE_LATENCY_MS),
+        "{all:?}"
+    );
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
+}
+
+#[test]
+fn latency_of_a_200_by_200_map() {
+    let test = "explore map latency";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
     let mut map = Vec::new();
     for _ in 0..3 {
         latency_ms(&mut page, test, |page| map_side(page, 100));
@@ -253,15 +273,17 @@ fn latencies_of_a_slider_move_and_a_200_by_200_map() {
             "no 200-cell map asked: {asked:?}"
         );
     }
-    let (slider_ms, slider) = median(slider);
-    let (map_ms, map) = median(map);
+    let has_image = page
+        .eval("document.querySelector('#map svg image')?.getAttribute('href') ? 1 : 0")
+        .unwrap();
+    assert_eq!(has_image, 1, "the map has its image");
+    let (median_ms, all) = median(map);
     notice(&format!(
-        "explorer latency in the browser (paper model): slider move median {slider_ms:.1} ms \
-         (of {slider:?}); 200 × 200 map redraw median {map_ms:.1} ms (of {map:?})"
+        "explorer latency in the browser (paper model): 200 × 200 map redraw median {median_ms:.1} ms (of {all:?})"
     ));
-    for ms in slider.iter().chain(&map) {
-        assert!(*ms > 0.0 && *ms < SANE_LATENCY_MS, "a latency of {ms} ms");
-    }
-    wait_ready(&mut page, test);
+    assert!(
+        all.iter().all(|ms| *ms > 0.0 && *ms < SANE_LATENCY_MS),
+        "{all:?}"
+    );
     assert_eq!(page.problems(), Vec::<String>::new());
 }

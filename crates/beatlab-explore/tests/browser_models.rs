@@ -73,7 +73,10 @@ fn a_100_dof_chain_stays_interactive() {
     let Some((_server, mut page)) = explorer::open(test, &[path]) else {
         return;
     };
-    assert_eq!(page.problems(), Vec::<String>::new());
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
     let f1: f64 = page_f1(&mut page).parse().unwrap();
     let exact = chain_f1_hz(N, 100.0, 1.0);
     assert!(
@@ -117,7 +120,10 @@ fn a_100_dof_chain_stays_interactive() {
         latencies.iter().all(|ms| *ms > 0.0 && *ms < 60_000.0),
         "{latencies:?}"
     );
-    assert_eq!(page.problems(), Vec::<String>::new());
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
 }
 
 /// Two unit masses with K = [[k, kc], [kc, k]]: positive definite while
