@@ -263,7 +263,7 @@ fn latency_of_a_200_by_200_map() {
     };
     let mut map = Vec::new();
     for _ in 0..3 {
-        latency_ms(&mut page, test, |page| map_side(page, 100));
+        latency_ms(&mut page, test, |page| map_side(page, 50));
         let from = page.events().len();
         map.push(latency_ms(&mut page, test, |page| map_side(page, 200)));
         let asked = page.requests(from);

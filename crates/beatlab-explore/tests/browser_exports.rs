@@ -67,10 +67,15 @@ fn the_model_and_numbers_export_as_valid_files() {
     );
     let numbers: serde_json::Value = serde_json::from_slice(&std::fs::read(&numbers.path).unwrap())
         .expect("the JSON export parses");
-    assert_eq!(
-        numbers["modes"]["modes"][0]["frequency_hz"].as_f64(),
-        f1.parse::<f64>().ok(),
-        "f1 in the numbers' JSON"
+    // serde_json (without `float_roundtrip`) may read the last bit
+    // differently from `str::parse`.
+    let json_f1 = numbers["modes"]["modes"][0]["frequency_hz"]
+        .as_f64()
+        .expect("f1 in the numbers' JSON");
+    let page_f1: f64 = f1.parse().unwrap();
+    assert!(
+        (json_f1 - page_f1).abs() <= 4.0 * f64::EPSILON * page_f1,
+        "f1 {json_f1} in the numbers' JSON, {page_f1} on the page"
     );
 
     assert_eq!(

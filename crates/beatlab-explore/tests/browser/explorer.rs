@@ -173,7 +173,11 @@ pub fn modes_json(model: &str, set: &[(String, String)]) -> String {
 /// When the text has no `"modes"` array with a `frequency_hz`, or when the
 /// text read does not parse to the value serde_json reads there.
 pub fn f1_text(modes_json: &str) -> String {
-    let modes = modes_json.find("\"modes\"").expect("a \"modes\" key");
+    // The top-level key of the pretty JSON (indented by two spaces), not the
+    // `modes` of a beat-period pair.
+    let modes = modes_json
+        .find("\n  \"modes\": [")
+        .expect("a top-level \"modes\" key");
     let key = "\"frequency_hz\":";
     let at = modes + modes_json[modes..].find(key).expect("a frequency_hz") + key.len();
     let text: String = modes_json[at..]
@@ -181,11 +185,18 @@ pub fn f1_text(modes_json: &str) -> String {
         .chars()
         .take_while(|c| c.is_ascii_digit() || "+-.eE".contains(*c))
         .collect();
+    // serde_json (without `float_roundtrip`) may read the last bit
+    // differently from `str::parse`, which rounds correctly.
     let parsed: serde_json::Value = serde_json::from_str(modes_json).expect("JSON");
-    assert_eq!(
-        text.parse::<f64>().ok(),
-        parsed["modes"][0]["frequency_hz"].as_f64(),
-        "the text read as f1 is mode 1's frequency_hz"
+    let (read, json) = (
+        text.parse::<f64>().expect("a number"),
+        parsed["modes"][0]["frequency_hz"]
+            .as_f64()
+            .expect("mode 1's frequency_hz"),
+    );
+    assert!(
+        (read - json).abs() <= 4.0 * f64::EPSILON * json.abs(),
+        "the text {text} read as f1 is not mode 1's frequency_hz {json}"
     );
     text
 }
