@@ -12,3 +12,23 @@ mod api_hostile;
 mod api_process;
 #[path = "api_routes.rs"]
 mod api_routes;
+
+/// The browser tests' harness (DevTools client, fixtures, the server under test).
+#[path = "browser/mod.rs"]
+mod browser;
+#[path = "browser_explore.rs"]
+mod browser_explore;
+#[path = "browser_exports.rs"]
+mod browser_exports;
+#[path = "browser_harness.rs"]
+mod browser_harness;
+#[path = "browser_models.rs"]
+mod browser_models;
+
+#[path = "../../beatlab/tests/common/listed.rs"]
+mod listed;
+
+#[test]
+fn every_test_file_is_a_module_here() {
+    listed::every_test_file_is_listed(env!("CARGO_MANIFEST_DIR"), include_str!("all.rs"));
+}
