@@ -63,9 +63,10 @@ fn number(text: &str) -> f64 {
         .unwrap_or_else(|| panic!("{text:?} has no number"))
 }
 
+/// A 100-DOF model's analyses can outlast the server's 2 s wait for a free
+/// analysis (a superseded request's analysis still runs): the page retries
+/// the 503 busy answers, which are therefore not problems here.
 #[test]
-#[ignore = "the page does not retry a 503 (server busy) answer: on this loaded machine /api/frf of \
-            the 100-DOF chain got 503 Service Unavailable (page/server to fix; passes otherwise)"]
 fn a_100_dof_chain_stays_interactive() {
     let test = "explore 100 DOF";
     let dir = tempfile::tempdir().unwrap();
@@ -76,7 +77,7 @@ fn a_100_dof_chain_stays_interactive() {
         return;
     };
     assert_eq!(
-        explorer::problems_but_unbuilt(&mut page),
+        explorer::problems_but(&mut page, &[501, 503]),
         Vec::<String>::new()
     );
     let f1: f64 = page_f1(&mut page).parse().unwrap();
@@ -123,7 +124,7 @@ fn a_100_dof_chain_stays_interactive() {
         "{latencies:?}"
     );
     assert_eq!(
-        explorer::problems_but_unbuilt(&mut page),
+        explorer::problems_but(&mut page, &[501, 503]),
         Vec::<String>::new()
     );
 }

@@ -99,6 +99,39 @@ function release() {
   else slots += 1;
 }
 
+// A 503 (busy) is retried: an aborted request's analysis still holds its
+// permit on the server until it finishes, so a newer one may find the pool
+// full. Waits the answer's Retry-After (capped), at most BUSY_RETRIES times.
+const BUSY_RETRIES = 40;
+const BUSY_WAIT_MAX_MS = 250;
+
+function pause(ms, signal) {
+  return new Promise((resolve, reject) => {
+    const t = setTimeout(resolve, ms);
+    signal.addEventListener("abort", () => {
+      clearTimeout(t);
+      reject(new DOMException("superseded", "AbortError"));
+    }, { once: true });
+  });
+}
+
+async function fetchRetryingBusy(route, body, signal) {
+  for (let attempt = 0; ; attempt += 1) {
+    const r = await fetch(route, {
+      method: "POST",
+      headers: headers(true),
+      body: JSON.stringify(body),
+      signal,
+      credentials: "same-origin",
+    });
+    if (r.status !== 503 || attempt >= BUSY_RETRIES) return r;
+    await r.text();
+    const after = Number(r.headers.get("Retry-After"));
+    const ms = Math.min(BUSY_WAIT_MAX_MS, Number.isFinite(after) && after > 0 ? after * 1000 : 50);
+    await pause(Math.max(10, ms * Math.min(1, (attempt + 1) / 8)), signal);
+  }
+}
+
 /**
  * POST `body` to `route`, superseding the request in flight there.
  * Resolves with the answer read as `how`; rejects with `Superseded` when a
@@ -117,13 +150,7 @@ export function post(route, body, how = Read.Json) {
     try {
       await acquire(controller.signal);
       held = true;
-      const r = await fetch(route, {
-        method: "POST",
-        headers: headers(true),
-        body: JSON.stringify(body),
-        signal: controller.signal,
-        credentials: "same-origin",
-      });
+      const r = await fetchRetryingBusy(route, body, controller.signal);
       if (!r.ok) throw await failure(route, r);
       const value = await read(r, how);
       if (controller.signal.aborted) throw new Superseded(route);

@@ -321,8 +321,16 @@ pub fn wait_f1_change(page: &mut Page, test: &str, before: &str) -> String {
 /// server's word for a route not built yet. Tests whose subject is not that
 /// route use it; the clean-load test does not.
 pub fn problems_but_unbuilt(page: &mut Page) -> Vec<String> {
-    page.problems()
-        .into_iter()
-        .filter(|p| !(p.starts_with("HTTP 501:") || p.contains("status of 501")))
-        .collect()
+    problems_but(page, &[501])
+}
+
+/// The page's problems but answers of the given statuses (e.g. 503, the
+/// busy answer the page retries).
+pub fn problems_but(page: &mut Page, statuses: &[u16]) -> Vec<String> {
+    let skip = |p: &str| {
+        statuses
+            .iter()
+            .any(|s| p.starts_with(&format!("HTTP {s}:")) || p.contains(&format!("status of {s}")))
+    };
+    page.problems().into_iter().filter(|p| !skip(p)).collect()
 }
