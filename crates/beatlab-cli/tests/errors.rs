@@ -259,7 +259,8 @@ fn coordinate_without_inertia() {
         "velocity = { x1 = 1 }",
         &[
             "mass matrix is not positive definite",
-            "smallest eigenvalue",
+            // Named by its diagonal entry (M_ii = 0), not an eigenvalue.
+            "M[x2, x2] = 0e0 (coordinate 2 has no inertia)",
         ],
     );
 }
