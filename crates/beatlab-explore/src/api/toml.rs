@@ -2,13 +2,13 @@
 //! `Content-Disposition: attachment`): the model's own text (its file, read
 //! once at start, or a preset's shipped file) with every parameter whose
 //! value differs from the text's written into its `[parameters]` table
-//! (`beatlab::facade::rewrite_parameters`, as `tune --write-model` does);
+//! (`beatlab::facade::model_text`, as `tune --write-model` does);
 //! comments, elements and order kept byte for byte.
 
 use super::{parse, study_with, ApiError, ApiResult, SetOnly};
 use crate::limits::Limits;
 use crate::reply::{content_type, Reply};
-use beatlab::facade::{preset_source, rewrite_parameters, Model};
+use beatlab::facade::{model_text, preset_source};
 use beatlab::Study;
 use std::path::{Path, PathBuf};
 
@@ -61,17 +61,7 @@ pub fn answer(
         });
     };
     let name = study.model().name();
-    let original = Model::from_toml_in(&source.text, name, source.base.as_deref())
-        .map_err(|e| ApiError::library("model.toml", &e))?;
-    let values: Vec<(String, f64)> = study
-        .model()
-        .parameters()
-        .iter()
-        .zip(original.parameters())
-        .filter(|(p, o)| p.value_si != o.value_si)
-        .map(|(p, _)| (p.name.clone(), p.value_si))
-        .collect();
-    let text = rewrite_parameters(&source.text, &original, &values, source.base.as_deref())
+    let text = model_text(&source.text, source.base.as_deref(), study.model())
         .map_err(|e| ApiError::library("model.toml", &e))?;
     let file: String = name
         .chars()

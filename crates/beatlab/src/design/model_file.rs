@@ -27,6 +27,25 @@ use crate::units::parse_quantity;
 /// The largest relative difference between a value and its written form.
 pub const WRITE_TOLERANCE: f64 = 1e-14;
 
+/// `source` (a model's text, its matrix files read from `base`) with the
+/// value of every parameter in which `model` differs from it written in:
+/// the model file of `model` (`tune --write-model`, the explorer's TOML
+/// export), through [`rewrite_parameters`].
+///
+/// # Errors
+/// The errors of reading `source`, and as the module doc.
+pub fn model_text(source: &str, base: Option<&std::path::Path>, model: &Model) -> Result<String> {
+    let original = Model::from_toml_in(source, model.name(), base)?;
+    let values: Vec<(String, f64)> = model
+        .parameters()
+        .iter()
+        .zip(original.parameters())
+        .filter(|(p, o)| p.value_si != o.value_si)
+        .map(|(p, _)| (p.name.clone(), p.value_si))
+        .collect();
+    rewrite_parameters(source, &original, &values, base)
+}
+
 /// `source` (the text `original` was read from) with each `(name, SI
 /// value)` of `values` written into its `[parameters]` table; `base` is the
 /// folder its matrix files are read from.

@@ -34,7 +34,7 @@ pub use ends::TuneEnds;
 pub use problem::ModelProblem;
 pub use responses::peak_grid;
 
-pub use crate::design::model_file::{rewrite_parameters, WRITE_TOLERANCE};
+pub use crate::design::model_file::{model_text, rewrite_parameters, WRITE_TOLERANCE};
 pub use crate::design::targets::{
     parse_vary, CurveChoice, LeastChange, Relation, Search, Stop, Target, TargetKind, Tolerances,
     Vary, DEFAULT_SEED, DEFAULT_STARTS,

@@ -1,13 +1,13 @@
 //! `--write-model FILE.toml`, for every tune mode: the model's own text
 //! (its file, or a preset's shipped file) with the tuned and `--set`
 //! values written into its `[parameters]` table
-//! (`beatlab::facade::rewrite_parameters`), as an [`AtomicFile`] the mode
+//! (`beatlab::facade::model_text`), as an [`AtomicFile`] the mode
 //! commits with its other files, so that a refused run writes nothing.
 
 use crate::cli::TuneArgs;
 use crate::output::AtomicFile;
 use anyhow::Context;
-use beatlab::facade::{preset_source, rewrite_parameters, Model, Study};
+use beatlab::facade::{model_text, preset_source, Study};
 use std::io::Write;
 use std::path::Path;
 
@@ -37,21 +37,11 @@ pub fn tuned_model_file(
             (text, path.parent().map(Path::to_path_buf))
         }
     };
-    let original = Model::from_toml_in(&text, study.model().name(), base.as_deref())
-        .context("--write-model")?;
     let mut model = study.model().clone();
     for (name, value) in tuned {
         model.set_parameter(name, *value)?;
     }
-    let values: Vec<(String, f64)> = model
-        .parameters()
-        .iter()
-        .zip(original.parameters())
-        .filter(|(p, o)| p.value_si != o.value_si)
-        .map(|(p, _)| (p.name.clone(), p.value_si))
-        .collect();
-    let written =
-        rewrite_parameters(&text, &original, &values, base.as_deref()).context("--write-model")?;
+    let written = model_text(&text, base.as_deref(), &model).context("--write-model")?;
     let mut file = AtomicFile::create(out)?;
     file.writer().write_all(written.as_bytes())?;
     Ok(Some(file))
