@@ -40,6 +40,6 @@ pub mod study;
 pub mod verdict;
 
 pub use claims::frequency_spread;
-pub use numbers::{paper_numbers, PaperNumber};
+pub use numbers::{entry, paper_numbers, PaperNumber};
 pub use study::{PaperOptions, PaperResults, PaperStudy};
 pub use verdict::{Claim, Verdict};

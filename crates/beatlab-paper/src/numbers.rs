@@ -28,7 +28,9 @@ pub struct PaperNumber {
     pub note: String,
 }
 
-fn entry(quantity: &str, paper: f64, beatlab: f64, decimals: i32, note: &str) -> PaperNumber {
+/// One row: the paper's printed value against beatlab's, matched when
+/// beatlab's rounds to the printed one at `decimals` places.
+pub fn entry(quantity: &str, paper: f64, beatlab: f64, decimals: i32, note: &str) -> PaperNumber {
     let half = 0.5 * 10f64.powi(-decimals);
     PaperNumber {
         quantity: quantity.to_string(),
@@ -81,24 +83,4 @@ pub fn paper_numbers(r: &ModesReport) -> Vec<PaperNumber> {
         entry("r1 = A2/A1 of mode 1", 0.2206, ratio(m1), 4, ""),
         entry("r2 = A2/A1 of mode 2", -2.09, ratio(m2), 2, ""),
     ]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use beatlab::model::Model;
-
-    #[test]
-    fn every_printed_number_matches_and_a_wrong_one_would_not() {
-        let r = beatlab::Study::new(Model::load("paper").unwrap())
-            .modes(&Default::default())
-            .unwrap();
-        let table = paper_numbers(&r);
-        assert_eq!(table.len(), 21);
-        for row in &table {
-            assert!(row.matches, "{row:?}");
-        }
-        assert!(!entry("x", 18.6518, 18.65186, 4, "").matches);
-        assert!(entry("x", 18.6518, 18.65184, 4, "").matches);
-    }
 }

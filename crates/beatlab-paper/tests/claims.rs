@@ -4,7 +4,7 @@
 mod common;
 use beatlab::model::Model;
 use beatlab::study::{ParamRange, Spacing};
-use beatlab_paper::frequency_spread;
+use beatlab_paper::{entry, frequency_spread, paper_numbers};
 use common::*;
 
 #[test]
@@ -27,4 +27,19 @@ fn frequency_spread_of_the_pendulums_is_the_closed_form() {
         1e-12,
         "ω2 spread",
     );
+}
+
+/// Moved from `src/numbers.rs` (the crate has no unit-test harness, issue 27).
+#[test]
+fn every_printed_number_matches_and_a_wrong_one_would_not() {
+    let r = beatlab::Study::new(Model::load("paper").unwrap())
+        .modes(&Default::default())
+        .unwrap();
+    let table = paper_numbers(&r);
+    assert_eq!(table.len(), 21);
+    for row in &table {
+        assert!(row.matches, "{row:?}");
+    }
+    assert!(!entry("x", 18.6518, 18.65186, 4, "").matches);
+    assert!(entry("x", 18.6518, 18.65184, 4, "").matches);
 }

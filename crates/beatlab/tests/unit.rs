@@ -168,9 +168,15 @@ mod units;
 /// such a test would never be compiled or run.
 #[test]
 fn tests_stay_out_of_the_library() {
-    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    // Also the crates built with `[lib] test = false` (beatlab-paper,
+    // beatlab-explore), where a unit test would silently never run.
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = 0;
-    let mut stack = vec![src];
+    let mut stack = vec![
+        here.join("src"),
+        here.join("../beatlab-paper/src"),
+        here.join("../beatlab-explore/src"),
+    ];
     while let Some(dir) = stack.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
             let path = entry.unwrap().path();
@@ -186,7 +192,7 @@ fn tests_stay_out_of_the_library() {
                             && l.contains("test"));
                     assert!(
                         !test_attr,
-                        "{}:{}: `{l}`: the library's tests go to tests/unit/ (issue 27)",
+                        "{}:{}: `{l}`: a library's tests go to its tests/ (issue 27)",
                         path.display(),
                         i + 1
                     );
