@@ -122,6 +122,22 @@ fn agrees(got: f64, want: f64, magnitude: f64) -> bool {
     (got - want).abs() <= 1e-10 * (magnitude + want.abs()) + 1e-300
 }
 
+/// Which matrix a refusal speaks of.
+#[derive(Debug, Clone, Copy)]
+enum Matrix {
+    Mass,
+    Stiffness,
+}
+
+/// What a refusal of `assemble` reported, to check against the Hessians.
+#[derive(Debug, Clone, Copy)]
+enum Refused {
+    /// The smallest eigenvalue of M or K.
+    Smallest(Matrix, f64),
+    /// M_ii ≤ 0 (0-based `i`: the coordinate without inertia).
+    MassDiagonal { i: usize, value: f64 },
+}
+
 /// The property of every energy text: either a documented error (and, for
 /// a non-positive-definite M or an unstable q*, the smallest eigenvalue it
 /// reports is that of the independent Hessian at q*), or a system whose M
@@ -139,15 +155,19 @@ fn outcome(model: Result<Model, Error>, t: &str, u: &str) -> Result<(), TestCase
         Ok(_) => (true, None),
         Err(e) => match e.root() {
             Error::Numeric(NumericError::MassNotPositiveDefinite { min_eigenvalue }) => {
-                (true, Some((0, *min_eigenvalue)))
+                (true, Some(Refused::Smallest(Matrix::Mass, *min_eigenvalue)))
             }
-            Error::Model(ModelError::UnstableEquilibrium { min_eigenvalue, .. }) => {
-                (true, Some((1, *min_eigenvalue)))
-            }
-            // M_ii ≤ 0 (coordinate i has no inertia): 2 + i.
-            Error::Numeric(NumericError::MassWithoutInertia { index, value, .. }) => {
-                (true, Some((1 + index, *value)))
-            }
+            Error::Model(ModelError::UnstableEquilibrium { min_eigenvalue, .. }) => (
+                true,
+                Some(Refused::Smallest(Matrix::Stiffness, *min_eigenvalue)),
+            ),
+            Error::Numeric(NumericError::MassWithoutInertia { index, value, .. }) => (
+                true,
+                Some(Refused::MassDiagonal {
+                    i: index - 1,
+                    value: *value,
+                }),
+            ),
             _ => (false, None),
         },
     };
@@ -190,10 +210,9 @@ fn outcome(model: Result<Model, Error>, t: &str, u: &str) -> Result<(), TestCase
                 }
             }
         }
-        (Err(_), Some((which, reported))) if which >= 2 => {
+        (Err(_), Some(Refused::MassDiagonal { i, value: reported })) => {
             // The diagonal entry named is the Hessian's and not positive,
             // which proves M indefinite (eᵢᵀ M eᵢ = M_ii).
-            let i = which - 2;
             if finite(&mass) {
                 let scale = mass
                     .magnitude
@@ -212,8 +231,11 @@ fn outcome(model: Result<Model, Error>, t: &str, u: &str) -> Result<(), TestCase
                 );
             }
         }
-        (Err(_), Some((which, reported))) => {
-            let want = if which == 0 { &mass } else { &stiffness };
+        (Err(_), Some(Refused::Smallest(which, reported))) => {
+            let want = match which {
+                Matrix::Mass => &mass,
+                Matrix::Stiffness => &stiffness,
+            };
             if finite(want) {
                 let exact = smallest(want.h);
                 let scale = want
