@@ -26,6 +26,7 @@ pub mod expr;
 pub mod facade;
 pub mod frf;
 pub mod grid;
+pub mod identify;
 pub mod integrate;
 pub mod interrupt;
 pub mod lagrange;

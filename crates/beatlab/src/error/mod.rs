@@ -18,6 +18,7 @@
 //! message. No variant carries command-line words: the CLI adds the option
 //! as context. The CLI maps every error to exit status 2.
 
+mod identify;
 mod matrix_file;
 mod model;
 pub(crate) mod number;
@@ -26,6 +27,7 @@ mod option;
 mod sparse;
 mod study;
 
+pub use identify::IdentifyError;
 pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
 pub use number::{fmt_value, Shown};
@@ -100,6 +102,9 @@ pub enum Error {
     /// A matrix file (Matrix Market or `.npy`) that cannot be read.
     #[error(transparent)]
     MatrixFile(#[from] MatrixFileError),
+    /// A measured record or an identification ([`crate::identify`]).
+    #[error(transparent)]
+    Identify(#[from] IdentifyError),
     /// A file could not be read or written.
     #[error("{path}")]
     Io {

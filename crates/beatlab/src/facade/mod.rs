@@ -18,6 +18,7 @@
 //! | [`Study::sensitivities`] | [`SensitivityOptions`] | [`SensitivityResult`] (exact ∂λ, ∂ω, ∂f, ∂T_b per parameter) |
 //! | [`Study::tune`] | [`TuneOptions`] | [`TuneResult`] (targets solved) |
 //! | [`Study::tolerances`] | [`ToleranceOptions`] | [`ToleranceResult`] |
+//! | [`identify`] (a [`Measurement`], no model) | [`IdentifyOptions`] | [`IdentifyResult`] (poles, diagram, modes) |
 //!
 //! The rules that compose the numerical layers live here once: which
 //! eigensolver runs (dense below [`crate::model::MAX_DENSE_DOF`] coordinates
@@ -63,6 +64,7 @@ use std::sync::Arc;
 
 mod absorber;
 pub(crate) mod frf;
+mod identify;
 pub(crate) mod map;
 mod modal_form;
 pub(crate) mod modes;
@@ -74,6 +76,7 @@ mod tune;
 
 pub use absorber::*;
 pub use frf::*;
+pub use identify::*;
 pub use map::*;
 pub use modal_form::{beat_envelopes, modal_start};
 pub use modes::*;
