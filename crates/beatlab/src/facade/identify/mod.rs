@@ -34,21 +34,12 @@ pub enum Measurement {
 }
 
 /// What [`identify`] does with a measurement.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct IdentifyOptions {
     /// The method. Default `None`: ERA for a time record, LSCF for FRFs.
     pub method: Option<Method>,
     /// The orders of the diagram. Default [`Orders::default`] (2 to 40 in 2s).
     pub orders: Orders,
-}
-
-impl Default for IdentifyOptions {
-    fn default() -> Self {
-        Self {
-            method: None,
-            orders: Orders::default(),
-        }
-    }
 }
 
 /// What [`identify`] found.
