@@ -101,6 +101,10 @@ impl Chromium {
             .arg(format!("--window-size={},{}", WINDOW.0, WINDOW.1))
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .arg("about:blank")
+            // Chromium's singleton socket goes in a fresh folder of TMPDIR,
+            // which a killed browser leaves behind: inside the profile, it
+            // is removed with it.
+            .env("TMPDIR", profile.path())
             .stdin(Stdio::null())
             .stdout(Stdio::null())
             .stderr(log)
