@@ -2,8 +2,8 @@
 //! clean, its f1 is the library's (byte for byte the text of `beatlab modes
 //! --json`, before and after a slider moves), a click on the map moves the
 //! point and the parameters follow, the animation advances, and the
-//! latencies of a slider move and a 200 × 200 map are measured (printed,
-//! and held only to generous bounds: speed targets are the benches').
+//! latencies of a slider move (50 moves: median and p95, held to what was
+//! reached with a margin) and a 200 × 200 map are measured (printed).
 
 use std::time::Duration;
 
@@ -231,6 +231,26 @@ fn the_animation_advances_and_pauses() {
     assert_eq!(page.problems(), Vec::<String>::new());
 }
 
+/// Slider moves measured (the bench's sample: median and p95 over at least 50).
+const MOVES: usize = 50;
+
+/// What a slider move on the paper's model is held to in this test: the
+/// latency reached on this shared 2-core machine while the other helpers
+/// built and tested (load average ≈ 20; this test alone: median
+/// MEDIAN_REACHED_MS, p95 P95_REACHED_MS; see bench/README.md) times
+/// MARGIN, which also covers the run beside the other browser tests. The
+/// goal (16 ms, one frame) was not reached there; a quiet machine's numbers
+/// are the lead's to measure.
+const MEDIAN_REACHED_MS: f64 = 1003.0;
+const P95_REACHED_MS: f64 = 1622.0;
+const MARGIN: f64 = 3.0;
+
+/// The value at quantile `q` (nearest rank) of sorted `values`.
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let rank = ((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
+    sorted[rank - 1]
+}
+
 #[test]
 fn latency_of_a_slider_move() {
     let test = "explore slider latency";
@@ -238,16 +258,41 @@ fn latency_of_a_slider_move() {
         return;
     };
     page.focus("input[type=range][data-param=c2]").unwrap();
-    let slider: Vec<f64> = (0..7)
+    page.eval("performance.clearMeasures(); performance.clearMarks('updated')")
+        .unwrap();
+    let slider: Vec<f64> = (0..MOVES)
         .map(|_| latency_ms(&mut page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
+    // Each move ended in one "updated" mark (the page's own: after the last
+    // figure's drawing), and each figure's drawing is a measure.
+    let updated = page
+        .eval("performance.getEntriesByName('updated').length")
+        .unwrap();
+    assert_eq!(updated.as_u64(), Some(MOVES as u64), "updated marks");
+    let draws = page
+        .eval(
+            "(() => { const by = {}; for (const e of performance.getEntriesByType('measure')) \
+             if (e.name.startsWith('draw ')) (by[e.name.slice(5)] ||= []).push(e.duration); \
+             return Object.entries(by).map(([k, v]) => { v.sort((a, b) => a - b); \
+             return `${k} ${v[v.length >> 1].toFixed(2)} ms (${v.length}×)`; }).join(', '); })()",
+        )
+        .unwrap();
     let (median_ms, all) = median(slider);
+    let p95_ms = quantile(&all, 0.95);
     notice(&format!(
-        "explorer latency in the browser (paper model): slider move median {median_ms:.1} ms (of {all:?})"
+        "explorer latency in the browser (paper model): slider move median {median_ms:.1} ms, \
+         p95 {p95_ms:.1} ms over {MOVES} moves (min {:.1}, max {:.1}); drawing per figure, median: {}",
+        all[0],
+        all[all.len() - 1],
+        draws.as_str().unwrap_or_default()
     ));
     assert!(
         all.iter().all(|ms| *ms > 0.0 && *ms < SANE_LATENCY_MS),
         "{all:?}"
+    );
+    assert!(
+        median_ms <= MARGIN * MEDIAN_REACHED_MS && p95_ms <= MARGIN * P95_REACHED_MS,
+        "slider move median {median_ms:.1} ms, p95 {p95_ms:.1} ms: above {MARGIN} × the {MEDIAN_REACHED_MS} / {P95_REACHED_MS} ms reached; all {all:?}"
     );
     assert_eq!(
         explorer::problems_but_unbuilt(&mut page),

@@ -47,7 +47,13 @@ export class Animation {
     this.duration = sim.time_s[sim.time_s.length - 1] || 0;
     this.dt = sim.time_s.length > 1 ? sim.time_s[1] - sim.time_s[0] : 0.01;
     if (this.t > this.duration) this.t = 0;
-    this.build(n);
+    // The drawing is built once per model and theme; new data only move it.
+    const c = palette();
+    if (this.builtFor !== c || this.builtN !== n) {
+      this.build(n);
+      this.builtFor = c;
+      this.builtN = n;
+    }
     this.draw();
   }
 

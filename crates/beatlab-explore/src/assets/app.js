@@ -19,7 +19,7 @@ import { buildFigures, chooser, status } from "./frames.js";
 import { installKeys } from "./keys.js";
 
 const $ = (sel) => document.querySelector(sel);
-const view = { model: null, base: null, state: null, answers: {}, hosts: {}, history: new History() };
+const view = { model: null, base: null, state: null, answers: {}, hosts: {}, cursors: [], history: new History() };
 
 function current() {
   return { state: view.state, model: view.model, modes: view.answers["/api/modes"] };
@@ -41,15 +41,15 @@ const drawers = {
   },
   motion() {
     const sim = view.answers["/api/simulate"];
-    if (!sim) return;
-    view.animation.setData(sim, view.model);
-    drawers.history();
+    if (sim) view.animation.setData(sim, view.model);
   },
   history() {
     const sim = view.answers["/api/simulate"];
-    if (!sim) return;
-    const t = view.animation.t;
-    view.cursors = [drawHistory(view.hosts.history, sim, view.model, t), drawEnergy(view.hosts.energy, sim, t)];
+    if (sim) view.cursors[0] = drawHistory(view.hosts.history, sim, view.model, view.animation.t);
+  },
+  energy() {
+    const sim = view.answers["/api/simulate"];
+    if (sim) view.cursors[1] = drawEnergy(view.hosts.energy, sim, view.animation.t);
   },
   spectrum() {
     const sim = view.answers["/api/simulate"];
@@ -59,7 +59,8 @@ const drawers = {
     const map = view.answers["/api/map"];
     if (!map) return;
     const p = si();
-    const curve = curvePoints(view.answers["/api/tune"], map.summary.x.parameter, map.summary.y.parameter);
+    const curve = mapCurve(view.answers["/api/tune"]);
+    view.mapCurve = curve;
     view.mapPlot = drawMap(view.hosts.map, map, [p[map.summary.x.parameter], p[map.summary.y.parameter]], curve);
   },
   sweep() {
@@ -80,10 +81,11 @@ const drawers = {
   },
 };
 
-// Which drawings read which route's answer.
+// The order in which a frame draws, and which drawings read which route's answer.
+const ORDER = Object.keys(drawers);
 const READERS = {
   "/api/modes": ["table", "spectrum", "map", "sweep", "tune"],
-  "/api/simulate": ["motion", "spectrum"],
+  "/api/simulate": ["motion", "history", "energy", "spectrum"],
   "/api/sweep": ["sweep", "tune"],
   "/api/map": ["map"],
   "/api/frf": ["frf"],
@@ -93,9 +95,12 @@ const FIGURE_OF = { "/api/simulate": ["history", "energy", "spectrum"], "/api/sw
 
 // The route whose answer a drawing is mainly of: a drawing is not redrawn
 // for another route's answer while its own is on its way (it will be).
-const PRIMARY = { table: "/api/modes", motion: "/api/simulate", spectrum: "/api/simulate", map: "/api/map", sweep: "/api/sweep", frf: "/api/frf", tune: "/api/tune" };
+const PRIMARY = { table: "/api/modes", motion: "/api/simulate", history: "/api/simulate", energy: "/api/simulate", spectrum: "/api/simulate", map: "/api/map", sweep: "/api/sweep", frf: "/api/frf", tune: "/api/tune" };
 
-function draw(route, answer) {
+// The drawings an accepted answer asks for: name → true when by its own route.
+const dirty = new Map();
+
+function accept(route, answer) {
   view.answers[route] = answer;
   for (const id of FIGURE_OF[route] || []) status(id, "");
   if (route === "/api/modes") {
@@ -108,7 +113,33 @@ function draw(route, answer) {
     view.showParams(answer.parameters);
   }
   for (const d of READERS[route]) {
-    if (PRIMARY[d] === route || !view.pipeline.pending(PRIMARY[d])) drawers[d]();
+    // The map reads /api/tune only for a solution curve over its two axes.
+    if (d === "map" && route === "/api/tune" && !mapCurve(answer) && !view.mapCurve) continue;
+    dirty.set(d, dirty.get(d) || PRIMARY[d] === route);
+  }
+}
+
+/** The design curve over the map's two axes in `tune`, or null. */
+function mapCurve(tune) {
+  const map = view.answers["/api/map"];
+  return map ? curvePoints(tune, map.summary.x.parameter, map.summary.y.parameter) : null;
+}
+
+/** Draws, once each and in ORDER, the drawings the frame's answers changed. */
+function render() {
+  for (const d of ORDER) {
+    if (!dirty.has(d)) continue;
+    const own = dirty.get(d);
+    dirty.delete(d);
+    if (!own && view.pipeline.pending(PRIMARY[d])) continue;
+    const t0 = performance.now();
+    try {
+      drawers[d]();
+    } catch (e) {
+      for (const id of FIGURE_OF[PRIMARY[d]] || []) status(id, `drawing failed: ${e.message}`);
+      console.warn(e);
+    }
+    performance.measure(`draw ${d}`, { start: t0, end: performance.now() });
   }
 }
 
@@ -122,21 +153,32 @@ function fail(route, error) {
   for (const id of FIGURE_OF[route] || []) status(id, error.message);
 }
 
-// The address bar follows the state, at most once a second (replaceState is
-// slow and rate-limited by the browser) and always at the end of a change.
+// The address bar follows the state, at most once a second while a drag
+// goes on (replaceState is slow and rate-limited by the browser) and at the
+// end of a change: once the update is drawn and painted (after the next
+// frame), so that it never delays a figure.
 let publishTimer = null;
+let publishDue = false;
 
+function writeHash() {
+  clearTimeout(publishTimer);
+  publishTimer = null;
+  const hash = toHash(view.state, view.base);
+  history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
+}
+
+function publishAfterPaint() {
+  publishDue = false;
+  requestAnimationFrame(() => setTimeout(writeHash, 0));
+}
+
+/** `now`: at the end of the update; else within a second. */
 function publish(now = false) {
-  const write = () => {
-    publishTimer = null;
-    const hash = toHash(view.state, view.base);
-    history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
-  };
   if (now) {
-    clearTimeout(publishTimer);
-    write();
+    publishDue = true;
+    if (!view.pipeline.busy()) publishAfterPaint();
   } else if (publishTimer === null) {
-    publishTimer = setTimeout(write, 1000);
+    publishTimer = setTimeout(writeHash, 1000);
   }
 }
 
@@ -155,15 +197,15 @@ function change(key, mutate, phase = "commit", t0 = performance.now()) {
   }
   if (!editing) view.history.push(before);
   editing = phase === "input";
-  publish(phase !== "input");
   $("#undo").disabled = view.history.empty;
   view.pipeline.ask(routesFor(key, view.state), t0);
+  publish(phase !== "input");
 }
 
 function restore(state) {
   view.state = state;
   editing = false;
-  publish(true);
+  writeHash();
   rebuildInputs();
   $("#undo").disabled = view.history.empty;
   view.pipeline.ask(ROUTES);
@@ -331,7 +373,10 @@ async function main() {
   view.base = defaults(view.model);
   view.state = fromHash(window.location.hash, view.base, view.model);
   view.animation = new Animation($("#animation"));
-  view.pipeline = new Pipeline({ draw, fail, current });
+  view.pipeline = new Pipeline({ accept, render, fail, current });
+  view.pipeline.onReady = () => {
+    if (publishDue) publishAfterPaint();
+  };
   wireFigures();
   wireHeader();
   rebuildInputs();

@@ -14,39 +14,39 @@ const CASES = [
   [[2, 3]], [[0, 2]], null, [[1, 2]], [[1, 3]], [[0, 1]], [[3, 0]], [],
 ];
 
-function finite(v) {
-  return v !== null && v !== undefined && Number.isFinite(v);
+/** The crossing of `level` on edge `e` of the square at column c, row r. */
+function crossing(e, c, r, v00, v10, v01, v11, level) {
+  switch (e) {
+    case 0: return [c + (level - v00) / (v10 - v00), r];
+    case 1: return [c + 1, r + (level - v10) / (v11 - v10)];
+    case 2: return [c + (level - v01) / (v11 - v01), r + 1];
+    default: return [c, r + (level - v00) / (v01 - v00)];
+  }
 }
+
+// The saddles' edge pairs: centre above (the corners below cut off) or below.
+const SADDLE = {
+  5: [[[0, 1], [2, 3]], [[3, 0], [1, 2]]],
+  10: [[[3, 0], [1, 2]], [[0, 1], [2, 3]]],
+};
 
 /** Segments [[c, r], [c, r]] of the level `level` through `values` (ny × nx). */
 export function contour(values, nx, ny, level) {
   const out = [];
   for (let r = 0; r + 1 < ny; r += 1) {
+    const row = r * nx;
     for (let c = 0; c + 1 < nx; c += 1) {
-      const v00 = values[r * nx + c];
-      const v10 = values[r * nx + c + 1];
-      const v01 = values[(r + 1) * nx + c];
-      const v11 = values[(r + 1) * nx + c + 1];
-      if (!finite(v00) || !finite(v10) || !finite(v01) || !finite(v11)) continue;
+      const v00 = values[row + c];
+      const v10 = values[row + c + 1];
+      const v01 = values[row + nx + c];
+      const v11 = values[row + nx + c + 1];
+      // (Number.isFinite is false for null: a degenerate cell)
+      if (!Number.isFinite(v00) || !Number.isFinite(v10) || !Number.isFinite(v01) || !Number.isFinite(v11)) continue;
       const k = (v00 > level ? 1 : 0) | (v10 > level ? 2 : 0) | (v11 > level ? 4 : 0) | (v01 > level ? 8 : 0);
       if (k === 0 || k === 15) continue;
-      const at = (e) => {
-        const cross = (a, b) => (level - a) / (b - a);
-        switch (e) {
-          case 0: return [c + cross(v00, v10), r];
-          case 1: return [c + 1, r + cross(v10, v11)];
-          case 2: return [c + cross(v01, v11), r + 1];
-          default: return [c, r + cross(v00, v01)];
-        }
-      };
       let pairs = CASES[k];
-      if (pairs === null) {
-        const centreAbove = (v00 + v10 + v01 + v11) / 4 > level;
-        // Centre above: the corners below are cut off; centre below: those above.
-        if (k === 5) pairs = centreAbove ? [[0, 1], [2, 3]] : [[3, 0], [1, 2]];
-        else pairs = centreAbove ? [[3, 0], [1, 2]] : [[0, 1], [2, 3]];
-      }
-      for (const [a, b] of pairs) out.push([at(a), at(b)]);
+      if (pairs === null) pairs = SADDLE[k][(v00 + v10 + v01 + v11) / 4 > level ? 0 : 1];
+      for (const [a, b] of pairs) out.push([crossing(a, c, r, v00, v10, v01, v11, level), crossing(b, c, r, v00, v10, v01, v11, level)]);
     }
   }
   return out;

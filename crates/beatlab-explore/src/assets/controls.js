@@ -85,8 +85,11 @@ export function buildParams(host, model, change) {
     for (const [name, { p, slider, field }] of rows) {
       const v = si[name];
       if (!Number.isFinite(v)) continue;
-      if (document.activeElement !== slider) slider.value = toPos(p, v);
-      if (document.activeElement !== field) field.value = fieldText(v);
+      // (an unchanged value is not written: no style work for it)
+      const pos = String(toPos(p, v));
+      const text = fieldText(v);
+      if (document.activeElement !== slider && slider.value !== pos) slider.value = pos;
+      if (document.activeElement !== field && field.value !== text) field.value = text;
     }
   };
 }

@@ -1,9 +1,11 @@
 // Exports, as downloads (no file-system path reaches the API): a figure as
-// SVG (its markup, self-contained: colours are attributes, images are data
-// URLs) or PNG (the same SVG drawn on a canvas at twice its size), the
+// SVG (written at export time from the figure's data: its layers and its
+// canvas's lines as paths, self-contained: colours are attributes, images
+// are data URLs) or PNG (the same SVG drawn on a canvas at twice its size), the
 // numbers of the view as JSON, and the model as TOML (/api/model.toml).
 
 import { post, Read } from "./api.js";
+import { plotOf } from "./plot.js";
 
 /** Offers `blob` as a download named `name`. */
 export function download(name, blob) {
@@ -23,17 +25,23 @@ function svgText(svg) {
   return `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(copy)}\n`;
 }
 
+/** The figure `id` as one SVG element (made from its plot's data). */
+function figureSvg(id) {
+  const host = document.querySelector(`#${id} .plot`);
+  const plot = host && plotOf(host);
+  if (!plot) throw new Error(`figure ${id} has not been drawn yet`);
+  return plot.toSvg();
+}
+
 /** The figure `id`'s SVG as a download. */
 export function exportSvg(id) {
-  const svg = document.querySelector(`#${id} svg`);
-  if (!svg) throw new Error(`figure ${id} has not been drawn yet`);
+  const svg = figureSvg(id);
   download(`beatlab-${id}.svg`, new Blob([svgText(svg)], { type: "image/svg+xml" }));
 }
 
 /** The figure `id` as a PNG download (2× its SVG size). */
 export async function exportPng(id) {
-  const svg = document.querySelector(`#${id} svg`);
-  if (!svg) throw new Error(`figure ${id} has not been drawn yet`);
+  const svg = figureSvg(id);
   const vb = svg.viewBox.baseVal;
   const url = URL.createObjectURL(new Blob([svgText(svg)], { type: "image/svg+xml" }));
   try {

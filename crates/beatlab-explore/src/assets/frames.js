@@ -50,10 +50,15 @@ export function chooser(id, label, options, key, onPick) {
   return sel;
 }
 
+// Each status line's text shown, so that an unchanged one is not written again.
+const shown = new Map();
+
 /** The status line of figure `id` (empty: hidden). */
 export function status(id, text) {
+  if (shown.get(id) === text) return;
   const p = document.querySelector(`[data-status="${id}"]`);
   if (!p) return;
+  shown.set(id, text);
   p.textContent = text;
   p.hidden = !text;
 }

@@ -1,5 +1,17 @@
-// A small SVG plotting module: axes with nice ticks, lines, bands, markers,
+// A small plotting module: axes with nice ticks, lines, bands, markers,
 // a heatmap image and contour paths.
+//
+// A figure is three layers in its host (`.plot`): an SVG with the
+// background, the axes and the images (the first `svg`, whose viewBox is
+// the figure's size), a <canvas> over it with the dense marks (lines and
+// contour segments, decimated to the pixel: decimate.js), and a second SVG
+// on top with the sparse marks (markers, vertical lines, labels, the
+// cursor, the legend). Thousands of points cost one canvas stroke, not an
+// SVG path the browser must lay out and paint again. The canvas follows
+// the host's width (read once, then by a ResizeObserver: no layout is
+// forced while drawing). An export (`toSvg`) writes the canvas's marks as
+// SVG paths of every point between the two layers: the same figure, as one
+// self-contained SVG.
 //
 // Why our own and not a vendored library: the figures need only these few
 // marks; the page's CSP forbids eval and inline styles (several plotting
@@ -10,6 +22,7 @@
 // beat a 200 kB dependency. Drawing geometry only.
 
 import { Scale, short } from "./ticks.js";
+import { runs, trace, pathData } from "./decimate.js";
 
 const NS = "http://www.w3.org/2000/svg";
 let clipSerial = 0;
@@ -44,37 +57,132 @@ export function el(name, attrs = {}, parent = null) {
   return e;
 }
 
-/** One figure: an SVG in `host` (replacing its previous one). */
+/** A dash pattern ("5 3", "none") as canvas segment lengths. */
+function dashes(dash) {
+  return dash && dash !== "none" ? String(dash).split(/[\s,]+/).map(Number).filter(Number.isFinite) : [];
+}
+
+// Each host's CSS width (ResizeObserver, so drawing never reads layout) and
+// its current plot (redrawn on its canvas when the width changes).
+const widths = new WeakMap();
+const plots = new WeakMap();
+const resized = typeof ResizeObserver === "function" ? new ResizeObserver((entries) => {
+  for (const e of entries) {
+    const w = e.contentRect.width;
+    if (!(w > 0) || widths.get(e.target) === w) continue;
+    widths.set(e.target, w);
+    const p = plots.get(e.target);
+    if (p) p.paint();
+  }
+}) : null;
+
+function widthOf(host) {
+  let w = widths.get(host);
+  if (w === undefined) {
+    w = host.clientWidth;
+    widths.set(host, w);
+    if (resized) resized.observe(host);
+  }
+  return w;
+}
+
+/** The plot last drawn in `host`, or undefined. */
+export function plotOf(host) {
+  return plots.get(host);
+}
+
+/** One figure in `host` (replacing its previous one; its canvas is reused). */
 export class Plot {
   constructor(host, o) {
     this.o = o;
+    this.host = host;
     this.colors = palette();
     const W = o.width || 640;
     const H = o.height || 300;
+    this.W = W;
+    this.H = H;
     const m = { l: 62, r: o.right || 16, t: o.title ? 26 : 10, b: 44 };
     this.box = { x0: m.l, x1: W - m.r, y0: m.t, y1: H - m.b };
-    this.svg = el("svg", {
-      xmlns: NS,
-      viewBox: `0 0 ${W} ${H}`,
-      width: W,
-      height: H,
-      role: "img",
-      "aria-label": o.title || "",
-      "font-family": "system-ui, sans-serif",
-      "font-size": 12,
-    });
+    const frame = {
+      xmlns: NS, viewBox: `0 0 ${W} ${H}`, width: W, height: H,
+      "font-family": "system-ui, sans-serif", "font-size": 12,
+    };
+    this.svg = el("svg", { ...frame, role: "img", "aria-label": o.title || "" });
     el("rect", { x: 0, y: 0, width: W, height: H, fill: this.colors.bg }, this.svg);
     this.x = new Scale(o.xScale, o.x[0], o.x[1], this.box.x0, this.box.x1);
     this.y = new Scale(o.yScale, o.y[0], o.y[1], this.box.y1, this.box.y0);
-    const id = `clip${(clipSerial += 1)}`;
-    const clip = el("clipPath", { id }, el("defs", {}, this.svg));
-    el("rect", { x: this.box.x0, y: this.box.y0, width: this.box.x1 - this.box.x0, height: this.box.y1 - this.box.y0 }, clip);
-    this.under = el("g", { "clip-path": `url(#${id})` }, this.svg);
+    this.clipId = `clip${(clipSerial += 1)}`;
+    this.clipRect = { x: this.box.x0, y: this.box.y0, width: this.box.x1 - this.box.x0, height: this.box.y1 - this.box.y0 };
+    el("rect", this.clipRect, el("clipPath", { id: this.clipId }, el("defs", {}, this.svg)));
+    this.under = el("g", { "clip-path": `url(#${this.clipId})` }, this.svg);
     this.axes();
-    this.layer = el("g", { "clip-path": `url(#${id})` }, this.svg);
-    this.top = el("g", {}, this.svg);
+    // The top layer: its own clip (an id of its own, so that an export can
+    // hold both layers).
+    this.overlay = el("svg", { ...frame, class: "overlay", "aria-hidden": "true" });
+    const topClip = `clip${(clipSerial += 1)}`;
+    el("rect", this.clipRect, el("clipPath", { id: topClip }, el("defs", {}, this.overlay)));
+    this.layer = el("g", { "clip-path": `url(#${topClip})` }, this.overlay);
+    this.top = el("g", {}, this.overlay);
+    this.marks = [];
     this.legendItems = [];
-    host.replaceChildren(this.svg);
+    // The previous plot's layers are replaced in place around its canvas
+    // (a canvas kept in the document keeps its backing store).
+    const before = plots.get(host);
+    this.canvas = before ? before.canvas : document.createElement("canvas");
+    this.canvas.setAttribute("aria-hidden", "true");
+    this.paint();
+    if (before && before.svg.parentNode === host && before.overlay.parentNode === host && this.canvas.parentNode === host) {
+      before.svg.replaceWith(this.svg);
+      before.overlay.replaceWith(this.overlay);
+    } else {
+      host.replaceChildren(this.svg, this.canvas, this.overlay);
+    }
+    plots.set(host, this);
+  }
+
+  /** Sizes the canvas to the host (device pixels) and draws every mark. */
+  paint() {
+    const css = widthOf(this.host) || this.W;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(css * dpr));
+    const h = Math.max(1, Math.round(((css * this.H) / this.W) * dpr));
+    const c = this.canvas;
+    if (c.width !== w || c.height !== h) {
+      c.width = w;
+      c.height = h;
+    }
+    this.perUnit = w / this.W;
+    // A software canvas (willReadFrequently): a few strokes a frame are
+    // cheaper drawn on the CPU than handed to an accelerated canvas.
+    const ctx = c.getContext("2d", { willReadFrequently: true });
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+    ctx.setTransform(this.perUnit, 0, 0, this.perUnit, 0, 0);
+    this.ctx = ctx;
+    for (const mark of this.marks) this.stroke(mark);
+  }
+
+  stroke(mark) {
+    const ctx = this.ctx;
+    const b = this.box;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
+    ctx.clip();
+    ctx.beginPath();
+    trace(ctx, mark.kind === "line" ? runs(mark.px, mark.py, this.perUnit) : mark.runs);
+    ctx.strokeStyle = mark.color;
+    ctx.lineWidth = mark.width;
+    ctx.globalAlpha = mark.opacity === undefined ? 1 : mark.opacity;
+    ctx.setLineDash(dashes(mark.dash));
+    ctx.lineJoin = "round";
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  mark(m) {
+    this.marks.push(m);
+    this.stroke(m);
   }
 
   axes() {
@@ -110,28 +218,16 @@ export class Plot {
 
   /** A polyline through (xs[i], ys[i]); non-finite values break it. */
   line(xs, ys, s = {}) {
-    let d = "";
-    let pen = false;
-    for (let i = 0; i < xs.length; i += 1) {
-      const a = xs[i] === null ? NaN : this.x.px(xs[i]);
-      const b = ys[i] === null ? NaN : this.y.px(ys[i]);
-      if (!Number.isFinite(a) || !Number.isFinite(b)) {
-        pen = false;
-        continue;
-      }
-      d += `${pen ? "L" : "M"}${a.toFixed(1)},${b.toFixed(1)}`;
-      pen = true;
+    const n = Math.min(xs.length, ys.length);
+    const px = new Float64Array(n);
+    const py = new Float64Array(n);
+    for (let i = 0; i < n; i += 1) {
+      px[i] = xs[i] === null ? NaN : this.x.px(xs[i]);
+      py[i] = ys[i] === null ? NaN : this.y.px(ys[i]);
     }
-    el("path", {
-      d,
-      fill: "none",
-      stroke: s.color || this.color(0),
-      "stroke-width": s.width || 1.5,
-      "stroke-dasharray": s.dash,
-      "stroke-linejoin": "round",
-      opacity: s.opacity,
-    }, this.layer);
-    if (s.label) this.legendItems.push({ label: s.label, color: s.color || this.color(0), dash: s.dash });
+    const color = s.color || this.color(0);
+    this.mark({ kind: "line", px, py, color, width: s.width || 1.5, dash: s.dash, opacity: s.opacity });
+    if (s.label) this.legendItems.push({ label: s.label, color, dash: s.dash });
   }
 
   /** A vertical line at x (with an optional label at its top). */
@@ -190,12 +286,30 @@ export class Plot {
 
   /** Paths of segments in data coordinates: [[[x, y], [x, y]], ...]. */
   segments(segs, s = {}) {
-    let d = "";
+    const list = [];
     for (const [[a, b], [c, e]] of segs) {
       if (![a, b, c, e].every(Number.isFinite)) continue;
-      d += `M${this.x.px(a).toFixed(1)},${this.y.px(b).toFixed(1)}L${this.x.px(c).toFixed(1)},${this.y.px(e).toFixed(1)}`;
+      list.push([this.x.px(a), this.y.px(b), this.x.px(c), this.y.px(e)]);
     }
-    el("path", { d, fill: "none", stroke: s.color || this.colors.fg, "stroke-width": s.width || 1, opacity: s.opacity || 0.8 }, this.layer);
+    this.mark({ kind: "segments", runs: list, color: s.color || this.colors.fg, width: s.width || 1, opacity: s.opacity || 0.8 });
+  }
+
+  /**
+   * The figure as one self-contained SVG element: the base layer, the
+   * canvas's marks as paths (every point), then the top layer.
+   */
+  toSvg() {
+    const out = this.svg.cloneNode(true);
+    const g = el("g", { "clip-path": `url(#${this.clipId})` }, out);
+    for (const m of this.marks) {
+      const d = pathData(m.kind === "line" ? runs(m.px, m.py, 0) : m.runs);
+      el("path", {
+        d, fill: "none", stroke: m.color, "stroke-width": m.width, "stroke-dasharray": m.dash,
+        "stroke-linejoin": "round", opacity: m.opacity,
+      }, g);
+    }
+    for (const child of this.overlay.childNodes) out.appendChild(child.cloneNode(true));
+    return out;
   }
 
   text(x, y, str, s = {}) {

@@ -3,8 +3,9 @@
 //
 // Ranges come from /api/model (`min_si`, `max_si`, `scale`); a stiffness
 // (log scale) is swept and mapped on log-spaced values. Run length and output
-// step: the duration chosen, with about 5000 numbers per coordinate at most
-// (20 000 in all) so that a large model still answers in a frame.
+// step: the duration chosen, sampled as finely as the figures show and the
+// highest mode needs (runGrid), with 20 000 numbers in all at most so that a
+// large model still answers quickly.
 
 import { Start } from "./state.js";
 
@@ -57,10 +58,24 @@ function isLog(model, name) {
   return Boolean(p && p.scale === "log" && p.min_si > 0);
 }
 
-/** The samples of a run: [duration_s, dt_s]. */
-export function runGrid(state, model) {
+/** Samples a run has at least: two per device pixel column of a time-history figure. */
+const SHOWN_SAMPLES = 1200;
+
+/** Samples per period of the highest natural frequency a run has at least. */
+const PER_PERIOD = 20;
+
+/**
+ * The samples of a run: [duration_s, dt_s]. As many as the figures show
+ * (SHOWN_SAMPLES) and at least PER_PERIOD per period of the highest natural
+ * frequency of `modes` (the latest /api/modes answer), within ~20 000
+ * numbers over all coordinates (at most 2500 a coordinate).
+ */
+export function runGrid(state, model, modes) {
   const n = model.coordinates.length;
-  const samples = Math.max(400, Math.min(2500, Math.floor(20000 / n)));
+  const cap = Math.max(400, Math.min(2500, Math.floor(20000 / n)));
+  const f = modes ? modes.modes.map((m) => m.frequency_hz).filter(Number.isFinite) : [];
+  const top = f.length ? Math.max(...f) : Infinity;
+  const samples = Math.min(cap, Math.max(SHOWN_SAMPLES, Math.ceil(PER_PERIOD * top * state.dur)));
   const dt = Number((state.dur / samples).toPrecision(2));
   return [state.dur, Math.max(dt, 1e-4)];
 }
@@ -87,7 +102,7 @@ export function body(route, state, model, modes) {
     case "/api/modes":
       return { set };
     case "/api/simulate": {
-      const [duration_s, dt_s] = runGrid(state, model);
+      const [duration_s, dt_s] = runGrid(state, model, modes);
       if (state.start === Start.Modal) {
         return { set, modal: { amplitudes: state.amp, phases_rad: state.phase }, duration_s, dt_s };
       }
