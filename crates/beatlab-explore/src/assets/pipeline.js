@@ -8,8 +8,9 @@
 //
 // Per route the version asked (`want`) and the version drawn (`have`);
 // `body[data-state]` is "ready" when they agree everywhere, "loading" while
-// not (and `body[data-slow]` once loading lasts 250 ms: the figures dim), and "error" when /api/modes refused the model (#check-status says
-// why; the other figures keep their last drawing). `body[data-latency-ms]`
+// not (and `body[data-slow]` once loading lasts 250 ms: the figures dim),
+// and "error" when /api/modes refused the model (#check-status says why;
+// the other figures keep their last drawing). `body[data-latency-ms]`
 // is the time from the input event to the drawing of its last figure (the
 // performance mark "updated"; each drawing is a measure "draw <figure>").
 
