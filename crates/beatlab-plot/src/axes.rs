@@ -20,7 +20,7 @@ use crate::ticks::{self, Ticks};
 
 /// An axis: scale, label and axis-space range.
 #[derive(Debug, Clone)]
-pub(crate) struct AxisSpec<'a> {
+pub struct AxisSpec<'a> {
     pub label: &'a str,
     pub scale: Scale,
     pub lo: f64,
@@ -29,7 +29,7 @@ pub(crate) struct AxisSpec<'a> {
 
 /// Axis space → device pixels along one axis.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Mapping {
+pub struct Mapping {
     pub scale: Scale,
     pub lo: f64,
     pub hi: f64,
@@ -57,7 +57,7 @@ impl Mapping {
 }
 
 /// A laid-out panel: plotting rectangle, mappings and ticks.
-pub(crate) struct Frame {
+pub struct Frame {
     pub panel: Rect,
     pub plot: Rect,
     pub x: Mapping,
@@ -73,7 +73,7 @@ const TICK_GAP: f64 = 3.0;
 /// Lays out a panel. `right_reserve` (device px) is kept free right of the
 /// plot (colour bar); with `equal_aspect` the ranges are widened so that a
 /// data unit has the same length on both axes.
-pub(crate) fn layout<DB: DrawingBackend>(
+pub fn layout<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     panel: Rect,
     has_title: bool,
@@ -172,7 +172,7 @@ pub(crate) fn layout<DB: DrawingBackend>(
 }
 
 /// Widens one of two linear ranges so that both have the same units/pixel.
-fn equalise(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
+pub fn equalise(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
     let (ux, uy) = ((x.1 - x.0) / w, (y.1 - y.0) / h);
     if ux > uy {
         let (mid, half) = (0.5 * (y.0 + y.1), 0.5 * ux * h);
@@ -183,7 +183,7 @@ fn equalise(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, 
     }
 }
 
-fn choose_y(m: &Mapping, fs: f64) -> Ticks {
+pub fn choose_y(m: &Mapping, fs: f64) -> Ticks {
     let min_gap = (2.6 * fs).max((m.p0 - m.p1).abs() / 9.0);
     ticks::choose(m.scale, m.lo, m.hi, |t| {
         t.major
@@ -192,7 +192,7 @@ fn choose_y(m: &Mapping, fs: f64) -> Ticks {
     })
 }
 
-fn choose_x<DB: DrawingBackend>(
+pub fn choose_x<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     m: &Mapping,
     fs: f64,
@@ -216,7 +216,7 @@ fn choose_x<DB: DrawingBackend>(
 }
 
 /// Draws the grid (before the data). Minor lines only for log axes.
-pub(crate) fn draw_grid<DB: DrawingBackend>(
+pub fn draw_grid<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
 ) -> Result<(), PlotError> {
@@ -242,7 +242,7 @@ pub(crate) fn draw_grid<DB: DrawingBackend>(
 }
 
 /// Draws frame, ticks, tick labels, axis labels, multipliers and title.
-pub(crate) fn draw_axes<DB: DrawingBackend>(
+pub fn draw_axes<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
     title: &str,
@@ -346,7 +346,7 @@ pub(crate) fn draw_axes<DB: DrawingBackend>(
 
 /// `text` fitted into `avail` device pixels: the font shrinks down to 70 %
 /// of `size`, then the text is shortened with an ellipsis.
-pub(crate) fn fit_text<DB: DrawingBackend>(
+pub fn fit_text<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     text: &str,
     size: f64,
@@ -366,6 +366,3 @@ pub(crate) fn fit_text<DB: DrawingBackend>(
     }
     Ok((out, fs))
 }
-
-#[cfg(test)]
-mod tests;

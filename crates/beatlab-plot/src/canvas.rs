@@ -31,7 +31,7 @@ use plotters::style::{
 
 use crate::encode::{placeholder, PendingRaster};
 use crate::error::{backend, PlotError};
-pub(crate) use crate::geom::Rect;
+pub use crate::geom::Rect;
 use crate::geom::{clip_segment, dashes};
 use crate::markup;
 use crate::palette::Marker;
@@ -41,10 +41,10 @@ use crate::palette::Marker;
 const EM: f64 = 2048.0 / 2384.0;
 
 /// Font family name under which DejaVu Sans is registered.
-pub(crate) const FAMILY: &str = "DejaVu Sans, Verdana, sans-serif";
+pub const FAMILY: &str = "DejaVu Sans, Verdana, sans-serif";
 
 /// Registers the bundled fonts with plotters (idempotent, thread-safe).
-pub(crate) fn register_fonts() {
+pub fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The bytes are valid TrueType fonts shipped by the `dejavu` crate;
@@ -57,13 +57,13 @@ pub(crate) fn register_fonts() {
 
 /// Which backend a canvas draws on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Kind {
+pub enum Kind {
     Bitmap,
     Svg,
 }
 
 /// A drawing surface with its scale and base font size.
-pub(crate) struct Canvas<'a, DB: DrawingBackend> {
+pub struct Canvas<'a, DB: DrawingBackend> {
     pub area: &'a DrawingArea<DB, Shift>,
     pub kind: Kind,
     /// Device pixels per logical pixel.

@@ -19,10 +19,10 @@ use crate::palette::{INK, NAN_FILL};
 use crate::raster::hatch;
 use crate::ticks::{self, Ticks};
 
-struct Geometry {
-    gap: f64,
-    bar_w: f64,
-    tick: f64,
+pub struct Geometry {
+    pub gap: f64,
+    pub bar_w: f64,
+    pub tick: f64,
 }
 
 fn geometry<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> Geometry {
@@ -33,7 +33,7 @@ fn geometry<DB: DrawingBackend>(c: &Canvas<'_, DB>) -> Geometry {
     }
 }
 
-fn bar_ticks(m: &Mapping, fs: f64) -> Ticks {
+pub fn bar_ticks(m: &Mapping, fs: f64) -> Ticks {
     let min_gap = 2.4 * fs;
     ticks::choose(m.scale, m.lo, m.hi, |t| {
         t.major
@@ -42,7 +42,7 @@ fn bar_ticks(m: &Mapping, fs: f64) -> Ticks {
     })
 }
 
-fn label_text(k: &Checked<'_>, t: &Ticks) -> String {
+pub fn label_text(k: &Checked<'_>, t: &Ticks) -> String {
     match &t.multiplier {
         Some(m) if !k.p.colorbar_label.is_empty() => format!("{}  [{m}]", k.p.colorbar_label),
         Some(m) => m.clone(),
@@ -52,7 +52,7 @@ fn label_text(k: &Checked<'_>, t: &Ticks) -> String {
 
 /// Swatches for the map's special cells: "∞" (hatched) for `+inf`, "n/a"
 /// (grey) for missing values.
-fn swatches(k: &Checked<'_>) -> Vec<&'static str> {
+pub fn swatches(k: &Checked<'_>) -> Vec<&'static str> {
     let mut out = Vec::new();
     if k.has_inf {
         out.push("∞");
@@ -65,7 +65,7 @@ fn swatches(k: &Checked<'_>) -> Vec<&'static str> {
 
 /// The swatches, stacked down from the top of the plot (each a bar width
 /// square, 0.6 of it apart), and the bar below them down to the bottom.
-fn stack(plot: &Rect, g: &Geometry, k: &Checked<'_>) -> (Vec<(&'static str, Rect)>, Rect) {
+pub fn stack(plot: &Rect, g: &Geometry, k: &Checked<'_>) -> (Vec<(&'static str, Rect)>, Rect) {
     let x0 = plot.x1 + g.gap;
     let x1 = x0 + g.bar_w;
     let mut top = plot.y0;
@@ -90,7 +90,7 @@ fn stack(plot: &Rect, g: &Geometry, k: &Checked<'_>) -> (Vec<(&'static str, Rect
 }
 
 /// Device width to reserve right of the plot for a panel `panel_h` high.
-pub(crate) fn width<DB: DrawingBackend>(
+pub fn width<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     k: &Checked<'_>,
     panel_h: f64,
@@ -118,7 +118,7 @@ pub(crate) fn width<DB: DrawingBackend>(
 }
 
 /// Draws the colour bar right of the frame's plot.
-pub(crate) fn draw<DB: DrawingBackend>(
+pub fn draw<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
     k: &Checked<'_>,
@@ -215,6 +215,3 @@ pub(crate) fn draw<DB: DrawingBackend>(
     }
     Ok(())
 }
-
-#[cfg(test)]
-mod tests;

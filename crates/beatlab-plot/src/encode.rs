@@ -16,7 +16,7 @@ use base64::Engine;
 use crate::error::{backend, PlotError};
 
 /// A raster collected for SVG embedding: position, size, RGB bytes.
-pub(crate) struct PendingRaster {
+pub struct PendingRaster {
     pub x: i32,
     pub y: i32,
     pub w: u32,
@@ -25,15 +25,15 @@ pub(crate) struct PendingRaster {
 }
 
 /// Marker text of the SVG placeholder for raster `i`.
-pub(crate) fn placeholder(i: usize) -> String {
+pub fn placeholder(i: usize) -> String {
     format!("BEATLABRASTER{i}END")
 }
 
 /// Device pixels per output pixel for PNG rendering.
-pub(crate) const SUPERSAMPLE: u32 = 2;
+pub const SUPERSAMPLE: u32 = 2;
 
 /// Averages `f × f` blocks of an RGB image of size `(w·f) × (h·f)`.
-pub(crate) fn downsample(src: &[u8], w: u32, h: u32, f: u32) -> Vec<u8> {
+pub fn downsample(src: &[u8], w: u32, h: u32, f: u32) -> Vec<u8> {
     if f == 1 {
         return src.to_vec();
     }
@@ -85,7 +85,7 @@ pub(crate) fn downsample(src: &[u8], w: u32, h: u32, f: u32) -> Vec<u8> {
 }
 
 /// Encodes an RGB image as PNG.
-pub(crate) fn png_bytes(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError> {
+pub fn png_bytes(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, w, h);
@@ -104,7 +104,7 @@ pub(crate) fn png_bytes(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, PlotError
 /// Replaces every raster placeholder `<text>` element in `svg` by an
 /// `<image>` holding the raster as a base64 PNG, and declares the xlink
 /// namespace for older viewers.
-pub(crate) fn embed_rasters(svg: &mut String, rasters: &[PendingRaster]) -> Result<(), PlotError> {
+pub fn embed_rasters(svg: &mut String, rasters: &[PendingRaster]) -> Result<(), PlotError> {
     if rasters.is_empty() {
         return Ok(());
     }
@@ -126,39 +126,4 @@ pub(crate) fn embed_rasters(svg: &mut String, rasters: &[PendingRaster]) -> Resu
         svg.replace_range(start..end, &image);
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn downsample_averages_blocks() {
-        // 4×2 source, factor 2 → 2×1.
-        let mut src = vec![0u8; 4 * 2 * 3];
-        for px in [0usize, 1, 4, 5] {
-            src[3 * px] = 200;
-        }
-        let out = downsample(&src, 2, 1, 2);
-        assert_eq!(out, vec![200, 0, 0, 0, 0, 0]);
-    }
-
-    #[test]
-    fn placeholders_become_images() {
-        let mut svg = format!(
-            "<svg width=\"10\"><text x=\"1\" y=\"2\">{}</text></svg>",
-            placeholder(0)
-        );
-        let r = PendingRaster {
-            x: 1,
-            y: 2,
-            w: 1,
-            h: 1,
-            rgb: vec![1, 2, 3],
-        };
-        embed_rasters(&mut svg, &[r]).unwrap();
-        assert!(svg.contains("<image x=\"1\" y=\"2\" width=\"1\" height=\"1\""));
-        assert!(!svg.contains("<text"));
-        assert!(svg.contains("xmlns:xlink"));
-    }
 }

@@ -108,7 +108,7 @@ pub enum PlotError {
 }
 
 /// Name of a panel for error messages: 1-based position and title.
-pub(crate) fn panel_name(index: usize, title: &str) -> String {
+pub fn panel_name(index: usize, title: &str) -> String {
     if title.is_empty() {
         format!("panel {}", index + 1)
     } else {
@@ -117,6 +117,6 @@ pub(crate) fn panel_name(index: usize, title: &str) -> String {
 }
 
 /// Converts any displayable backend error into [`PlotError::Backend`].
-pub(crate) fn backend<E: std::fmt::Display>(e: E) -> PlotError {
+pub fn backend<E: std::fmt::Display>(e: E) -> PlotError {
     PlotError::Backend(e.to_string())
 }

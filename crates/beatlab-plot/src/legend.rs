@@ -17,7 +17,7 @@ use crate::palette::{Marker, INK};
 use crate::series::{LegendPos, Style};
 
 /// One legend entry.
-pub(crate) struct Entry {
+pub struct Entry {
     pub label: String,
     pub color: RGBColor,
     pub style: Style,
@@ -26,17 +26,17 @@ pub(crate) struct Entry {
     pub width: f64,
 }
 
-struct Layout {
-    rows: usize,
-    col_w: f64,
-    row_h: f64,
-    pad: f64,
-    sample: f64,
-    w: f64,
-    h: f64,
+pub struct Layout {
+    pub rows: usize,
+    pub col_w: f64,
+    pub row_h: f64,
+    pub pad: f64,
+    pub sample: f64,
+    pub w: f64,
+    pub h: f64,
 }
 
-fn measure<DB: DrawingBackend>(
+pub fn measure<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     max_h: f64,
@@ -64,7 +64,7 @@ fn measure<DB: DrawingBackend>(
     })
 }
 
-fn place(pos: LegendPos, plot: &Rect, w: f64, h: f64, inset: f64) -> Rect {
+pub fn place(pos: LegendPos, plot: &Rect, w: f64, h: f64, inset: f64) -> Rect {
     let (left, top) = match pos {
         LegendPos::UpperLeft => (true, true),
         LegendPos::LowerLeft => (true, false),
@@ -91,7 +91,7 @@ fn place(pos: LegendPos, plot: &Rect, w: f64, h: f64, inset: f64) -> Rect {
 
 /// Where a legend goes.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Placement {
+pub enum Placement {
     /// Inside the plot, in this corner.
     Inside(LegendPos),
     /// Inside, in this upper corner, after the y range has been extended
@@ -111,7 +111,7 @@ const INSET: f64 = 6.0;
 /// Decides where the legend goes. `points` are the device positions of the
 /// data, used by [`LegendPos::Auto`] to avoid covering them; `can_grow`
 /// says whether the y range is automatic and may be extended for headroom.
-pub(crate) fn plan<DB: DrawingBackend>(
+pub fn plan<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     plot: &Rect,
@@ -173,7 +173,7 @@ pub(crate) fn plan<DB: DrawingBackend>(
 
 /// The device rectangle of a legend at its planned place (for labels to
 /// avoid).
-pub(crate) fn rect<DB: DrawingBackend>(
+pub fn rect<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     plot: &Rect,
@@ -183,7 +183,7 @@ pub(crate) fn rect<DB: DrawingBackend>(
 }
 
 /// The layout and device rectangle of a legend at its planned place.
-fn frame<DB: DrawingBackend>(
+pub fn frame<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     plot: &Rect,
@@ -212,7 +212,7 @@ fn frame<DB: DrawingBackend>(
 impl Layout {
     /// Left end of the sample and vertical centre of entry `i` (entries
     /// fill columns top to bottom) in a legend box at `rect`.
-    fn entry_at(&self, rect: &Rect, i: usize, fs: f64) -> (f64, f64) {
+    pub fn entry_at(&self, rect: &Rect, i: usize, fs: f64) -> (f64, f64) {
         let (col, row) = (i / self.rows, i % self.rows);
         let x = rect.x0 + self.pad + col as f64 * self.col_w;
         let cy = rect.y0 + self.pad + (row as f64 + 0.5) * self.row_h - 0.15 * fs;
@@ -221,7 +221,7 @@ impl Layout {
 }
 
 /// Draws the legend at its planned place.
-pub(crate) fn draw<DB: DrawingBackend>(
+pub fn draw<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     entries: &[Entry],
     plot: &Rect,
@@ -297,9 +297,6 @@ fn sample<DB: DrawingBackend>(
 }
 
 /// Marker radius (device px) for a series of logical line width `width`.
-pub(crate) fn marker_radius<DB: DrawingBackend>(c: &Canvas<'_, DB>, width: f64) -> f64 {
+pub fn marker_radius<DB: DrawingBackend>(c: &Canvas<'_, DB>, width: f64) -> f64 {
     c.px(2.5 + 0.75 * width)
 }
-
-#[cfg(test)]
-mod tests;

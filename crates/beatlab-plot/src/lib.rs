@@ -119,7 +119,8 @@
 //! * it has no colour bar (with hatched "∞" and grey "n/a" swatches) and no
 //!   contour labels that avoid each other and the marked points.
 //!
-//! Each part has unit tests in its module (tick steps, counts and labels;
+//! Each part has unit tests of its own (`tests/unit/<module>.rs`, through
+//! the hidden `__internals` module: tick steps, counts and labels;
 //! data ↔ pixel mapping; tick-label, contour-label and annotation-label
 //! collisions; legend sizes and placement; colour-bar ticks and swatches;
 //! clipping and dash lengths), and `tests/render.rs` checks whole figures.
@@ -143,9 +144,11 @@ mod panel;
 mod phase;
 mod raster;
 mod series;
-#[cfg(test)]
-mod testkit;
 mod ticks;
+
+#[doc(hidden)]
+#[path = "internals.rs"]
+pub mod __internals;
 
 pub use contours::{contour_lines, Polyline};
 pub use error::PlotError;

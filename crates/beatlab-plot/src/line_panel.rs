@@ -23,7 +23,7 @@ use crate::series::{to_axis, Annotation, LegendPos, Scale, Style};
 use crate::ticks::padded_range;
 
 /// A checked line panel with its axis-space ranges.
-pub(crate) struct Checked<'a> {
+pub struct Checked<'a> {
     pub p: &'a LinePanel,
     pub x: (f64, f64),
     pub y: (f64, f64),
@@ -76,7 +76,7 @@ fn explicit(
 }
 
 /// Checks a panel and computes its ranges.
-pub(crate) fn check(index: usize, p: &LinePanel) -> Result<Checked<'_>, PlotError> {
+pub fn check(index: usize, p: &LinePanel) -> Result<Checked<'_>, PlotError> {
     let name = panel_name(index, &p.title);
     let (mut ex, mut ey) = (Extent::default(), Extent::default());
     for s in &p.series {
@@ -214,7 +214,7 @@ fn entries(p: &LinePanel) -> Vec<Entry> {
 }
 
 /// Draws a checked panel into `area` (device pixels).
-pub(crate) fn draw<DB: DrawingBackend>(
+pub fn draw<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     area: Rect,
     k: &Checked<'_>,

@@ -17,7 +17,7 @@ use crate::series::{to_axis, Scale};
 use crate::ticks::nondegenerate;
 
 /// A checked map in axis/colour space.
-pub(crate) struct Checked<'a> {
+pub struct Checked<'a> {
     pub p: &'a MapPanel,
     pub tx: Vec<f64>,
     pub ty: Vec<f64>,
@@ -45,7 +45,7 @@ fn on_axis(name: &str, axis: &'static str, scale: Scale, v: f64) -> Result<f64, 
 }
 
 /// Checks a map panel.
-pub(crate) fn check(index: usize, p: &MapPanel) -> Result<Checked<'_>, PlotError> {
+pub fn check(index: usize, p: &MapPanel) -> Result<Checked<'_>, PlotError> {
     let name = panel_name(index, &p.title);
     check_grid(&name, &p.x, &p.y, p.values.len())?;
     let tx =

@@ -18,29 +18,29 @@
 //! without markup is one normal run and is drawn exactly as before.
 
 /// Size of a subscript as a fraction of the surrounding font size.
-pub(crate) const SUB_SIZE: f64 = 0.7;
+pub const SUB_SIZE: f64 = 0.7;
 
 /// Drop of a subscript's baseline below the surrounding baseline, as a
 /// fraction of the surrounding font size.
-pub(crate) const SUB_DROP: f64 = 0.22;
+pub const SUB_DROP: f64 = 0.22;
 
 /// Whether a run sits on the baseline or below it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Level {
+pub enum Level {
     Normal,
     Sub,
 }
 
 /// A piece of text drawn at one level.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub(crate) struct Run {
+pub struct Run {
     pub text: String,
     pub level: Level,
 }
 
 /// Splits `s` into runs (adjacent runs of one level are merged; no run is
 /// empty).
-pub(crate) fn parse(s: &str) -> Vec<Run> {
+pub fn parse(s: &str) -> Vec<Run> {
     let mut runs: Vec<Run> = Vec::new();
     let mut push = |text: &str, level: Level| {
         if text.is_empty() {
@@ -92,7 +92,7 @@ pub(crate) fn parse(s: &str) -> Vec<Run> {
 /// the label, the drop of its baseline (towards the bottom of the glyphs)
 /// and its font size, all in the units of the size passed to [`layout`].
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Placed {
+pub struct Placed {
     pub text: String,
     pub dx: f64,
     pub drop: f64,
@@ -104,7 +104,7 @@ pub(crate) struct Placed {
 ///
 /// # Errors
 /// Whatever `width` returns.
-pub(crate) fn layout<E>(
+pub fn layout<E>(
     s: &str,
     size: f64,
     mut width: impl FnMut(&str, f64) -> Result<f64, E>,
@@ -141,86 +141,6 @@ pub fn escape(s: &str) -> String {
 }
 
 /// Whether `s` contains markup (if not, it is one normal run equal to `s`).
-pub(crate) fn is_plain(s: &str) -> bool {
+pub fn is_plain(s: &str) -> bool {
     !s.contains(['_', '\\'])
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn runs(s: &str) -> Vec<(&'static str, String)> {
-        parse(s)
-            .into_iter()
-            .map(|r| {
-                let tag = match r.level {
-                    Level::Normal => "n",
-                    Level::Sub => "s",
-                };
-                (tag, r.text)
-            })
-            .collect()
-    }
-
-    fn r(list: &[(&'static str, &str)]) -> Vec<(&'static str, String)> {
-        list.iter().map(|(t, s)| (*t, s.to_string())).collect()
-    }
-
-    #[test]
-    fn one_character_and_braced_subscripts() {
-        assert_eq!(
-            runs("T_b = 0.365 s"),
-            r(&[("n", "T"), ("s", "b"), ("n", " = 0.365 s")])
-        );
-        assert_eq!(runs("ω_2"), r(&[("n", "ω"), ("s", "2")]));
-        assert_eq!(
-            runs("f_{d,1} = 2.9 Hz"),
-            r(&[("n", "f"), ("s", "d,1"), ("n", " = 2.9 Hz")])
-        );
-        assert_eq!(
-            runs("|f − f_i|/f_i"),
-            r(&[("n", "|f − f"), ("s", "i"), ("n", "|/f"), ("s", "i")])
-        );
-        // Adjacent subscripts merge into one run.
-        assert_eq!(runs("x_1_2"), r(&[("n", "x"), ("s", "12")]));
-    }
-
-    #[test]
-    fn plain_text_is_one_run_and_escapes_are_literal() {
-        assert_eq!(runs("Displacement"), r(&[("n", "Displacement")]));
-        assert!(parse("").is_empty());
-        assert_eq!(runs(r"k\_left"), r(&[("n", "k_left")]));
-        assert_eq!(runs("a_"), r(&[("n", "a_")]));
-        assert_eq!(runs("a_{b"), r(&[("n", "a_{b")]));
-        for name in ["k_left", "m{1}", r"a\b", "_x_{y}", "plain"] {
-            assert_eq!(runs(&escape(name)), r(&[("n", name)]), "{name}");
-        }
-        assert!(is_plain("x1 (m)") && !is_plain("T_b") && !is_plain(r"a\_"));
-    }
-
-    #[test]
-    fn subscript_runs_are_smaller_lower_and_advance_by_their_width() {
-        // A monospaced stand-in measure: half an em per character.
-        let width =
-            |t: &str, size: f64| -> Result<f64, ()> { Ok(0.5 * size * t.chars().count() as f64) };
-        let (placed, total) = layout("T_b = 1 s", 20.0, width).unwrap();
-        assert_eq!(placed.len(), 3);
-        let (t, b, rest) = (&placed[0], &placed[1], &placed[2]);
-        assert_eq!(
-            (t.text.as_str(), t.dx, t.drop, t.size),
-            ("T", 0.0, 0.0, 20.0)
-        );
-        assert_eq!(b.text, "b");
-        assert!(b.size < t.size && b.drop > 0.0);
-        assert_eq!((b.size, b.drop), (SUB_SIZE * 20.0, SUB_DROP * 20.0));
-        // Each run starts where the previous one ends.
-        assert_eq!(b.dx, 10.0);
-        assert_eq!(rest.dx, 10.0 + 0.5 * (SUB_SIZE * 20.0));
-        assert_eq!(total, rest.dx + 0.5 * 20.0 * 6.0);
-        assert_eq!(rest.drop, 0.0);
-        // A subscript is narrower than the same text set normally.
-        let (_, sub) = layout("_{abc}", 20.0, width).unwrap();
-        let (_, normal) = layout("abc", 20.0, width).unwrap();
-        assert!(sub < normal);
-    }
 }

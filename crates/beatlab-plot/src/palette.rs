@@ -24,27 +24,27 @@ const TAB10: [RGBColor; 10] = [
 ];
 
 /// The palette colour for index `i` (modulo 10).
-pub(crate) fn series_color(i: usize) -> RGBColor {
+pub fn series_color(i: usize) -> RGBColor {
     TAB10[i % TAB10.len()]
 }
 
 /// Axis frame, ticks and text.
-pub(crate) const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
+pub const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
 /// Major grid lines.
-pub(crate) const GRID: RGBColor = RGBColor(0xdd, 0xdd, 0xdd);
+pub const GRID: RGBColor = RGBColor(0xdd, 0xdd, 0xdd);
 /// Minor grid lines.
-pub(crate) const GRID_MINOR: RGBColor = RGBColor(0xee, 0xee, 0xee);
+pub const GRID_MINOR: RGBColor = RGBColor(0xee, 0xee, 0xee);
 /// Annotation lines and markers on line panels.
-pub(crate) const ANNOTATION: RGBColor = RGBColor(0x33, 0x33, 0x33);
+pub const ANNOTATION: RGBColor = RGBColor(0x33, 0x33, 0x33);
 /// Background of `+inf` map cells (hatched with [`INF_HATCH`]).
-pub(crate) const INF_FILL: RGBColor = RGBColor(0xff, 0xff, 0xff);
+pub const INF_FILL: RGBColor = RGBColor(0xff, 0xff, 0xff);
 /// Hatching of `+inf` map cells.
-pub(crate) const INF_HATCH: RGBColor = RGBColor(0x99, 0x99, 0x99);
+pub const INF_HATCH: RGBColor = RGBColor(0x99, 0x99, 0x99);
 /// `NaN` / not-representable map cells.
-pub(crate) const NAN_FILL: RGBColor = RGBColor(0xcc, 0xcc, 0xcc);
+pub const NAN_FILL: RGBColor = RGBColor(0xcc, 0xcc, 0xcc);
 
 /// Viridis at `t` in `[0, 1]` (clamped) as RGB bytes.
-pub(crate) fn viridis(t: f64) -> [u8; 3] {
+pub fn viridis(t: f64) -> [u8; 3] {
     const C: [[f64; 3]; 7] = [
         [
             0.277_727_327_223_417_7,
@@ -93,7 +93,7 @@ pub(crate) fn viridis(t: f64) -> [u8; 3] {
 
 /// Marker shapes, cycled by palette index.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Marker {
+pub enum Marker {
     Circle,
     Square,
     Triangle,
@@ -102,7 +102,7 @@ pub(crate) enum Marker {
 }
 
 /// The marker shape for palette index `i`.
-pub(crate) fn marker_for(i: usize) -> Marker {
+pub fn marker_for(i: usize) -> Marker {
     const SHAPES: [Marker; 5] = [
         Marker::Circle,
         Marker::Square,
@@ -111,30 +111,4 @@ pub(crate) fn marker_for(i: usize) -> Marker {
         Marker::TriangleDown,
     ];
     SHAPES[i % SHAPES.len()]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn viridis_end_points() {
-        // matplotlib: viridis(0) = #440154, viridis(1) = #fde725.
-        let close = |a: [u8; 3], b: [u8; 3]| a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= 4);
-        assert!(
-            close(viridis(0.0), [0x44, 0x01, 0x54]),
-            "{:?}",
-            viridis(0.0)
-        );
-        assert!(
-            close(viridis(1.0), [0xfd, 0xe7, 0x25]),
-            "{:?}",
-            viridis(1.0)
-        );
-        assert!(
-            close(viridis(0.5), [0x21, 0x91, 0x8c]),
-            "{:?}",
-            viridis(0.5)
-        );
-    }
 }

@@ -13,7 +13,7 @@ use crate::palette::{viridis, INF_FILL, INF_HATCH, NAN_FILL};
 
 /// One grid node, classified for colouring.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Node {
+pub enum Node {
     /// A drawable value in colour space (log10 on a log colour scale).
     Value(f64),
     /// `+inf`: a degenerate node, drawn hatched.
@@ -24,7 +24,7 @@ pub(crate) enum Node {
 
 /// Colour-space range and optional band boundaries.
 #[derive(Debug, Clone)]
-pub(crate) struct ColorMap {
+pub struct ColorMap {
     pub lo: f64,
     pub hi: f64,
     /// Sorted band boundaries (colour space); empty = smooth.
@@ -56,7 +56,7 @@ impl ColorMap {
 }
 
 /// Pixel of a hatched `+inf` cell; `period` in device pixels.
-pub(crate) fn hatch(px: usize, py: usize, period: usize) -> [u8; 3] {
+pub fn hatch(px: usize, py: usize, period: usize) -> [u8; 3] {
     let on = (px + py) % period.max(2) < (period / 4).max(1);
     let c = if on { INF_HATCH } else { INF_FILL };
     [c.0, c.1, c.2]
@@ -73,7 +73,7 @@ fn locate(c: &[f64], t: f64) -> Option<(usize, f64)> {
 }
 
 /// A map grid in axis space.
-pub(crate) struct Grid<'a> {
+pub struct Grid<'a> {
     pub tx: &'a [f64],
     pub ty: &'a [f64],
     pub nodes: &'a [Node],
@@ -82,7 +82,7 @@ pub(crate) struct Grid<'a> {
 /// Renders the grid into a `w × h` RGB image whose top-left pixel is at
 /// device `(x0, y0)`; pixels outside the grid are white.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn rasterise(
+pub fn rasterise(
     g: &Grid<'_>,
     cmap: &ColorMap,
     xm: &Mapping,
@@ -124,73 +124,4 @@ pub(crate) fn rasterise(
         }
     }
     out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bilinear_and_special_nodes() {
-        let tx = [0.0, 1.0, 2.0];
-        let ty = [0.0, 1.0];
-        let nodes = [
-            Node::Value(0.0),
-            Node::Value(1.0),
-            Node::Inf,
-            Node::Value(0.0),
-            Node::Value(1.0),
-            Node::Missing,
-        ];
-        let g = Grid {
-            tx: &tx,
-            ty: &ty,
-            nodes: &nodes,
-        };
-        let cmap = ColorMap {
-            lo: 0.0,
-            hi: 1.0,
-            bands: vec![],
-        };
-        let xm = Mapping {
-            scale: crate::Scale::Linear,
-            lo: 0.0,
-            hi: 2.0,
-            p0: 0.0,
-            p1: 20.0,
-        };
-        let ym = Mapping {
-            scale: crate::Scale::Linear,
-            lo: 0.0,
-            hi: 1.0,
-            p0: 10.0,
-            p1: 0.0,
-        };
-        let img = rasterise(&g, &cmap, &xm, &ym, (0, 0), (20, 10), 8);
-        let px = |c: usize, r: usize| {
-            [
-                img[(r * 20 + c) * 3],
-                img[(r * 20 + c) * 3 + 1],
-                img[(r * 20 + c) * 3 + 2],
-            ]
-        };
-        assert_eq!(px(0, 5), viridis(0.05));
-        assert_eq!(px(9, 5), viridis(0.95));
-        let top_right = px(19, 0);
-        let bottom_right = px(19, 9);
-        assert_eq!(top_right, [NAN_FILL.0, NAN_FILL.1, NAN_FILL.2]);
-        assert!(bottom_right == hatch(19, 9, 8));
-    }
-
-    #[test]
-    fn bands_are_flat() {
-        let cmap = ColorMap {
-            lo: 0.0,
-            hi: 4.0,
-            bands: vec![1.0, 2.0, 3.0],
-        };
-        assert_eq!(cmap.rgb(1.1), cmap.rgb(1.9));
-        assert_ne!(cmap.rgb(0.9), cmap.rgb(1.1));
-        assert_eq!(cmap.rgb(3.5), viridis(0.875));
-    }
 }

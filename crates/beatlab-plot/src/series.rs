@@ -42,12 +42,12 @@ pub enum Style {
 
 impl Style {
     /// Whether the style draws a connecting line.
-    pub(crate) fn has_line(self) -> bool {
+    pub fn has_line(self) -> bool {
         matches!(self, Style::Line | Style::Dashed | Style::LineMarkers)
     }
 
     /// Whether the style draws markers.
-    pub(crate) fn has_markers(self) -> bool {
+    pub fn has_markers(self) -> bool {
         matches!(self, Style::Markers | Style::LineMarkers | Style::Stems)
     }
 }
@@ -193,7 +193,7 @@ pub enum LegendPos {
 
 /// Transforms a value into axis space: identity or `log10`; `None` when the
 /// value cannot be shown (non-finite, or `<= 0` on a log axis).
-pub(crate) fn to_axis(scale: Scale, v: f64) -> Option<f64> {
+pub fn to_axis(scale: Scale, v: f64) -> Option<f64> {
     match scale {
         Scale::Linear | Scale::Index => v.is_finite().then_some(v),
         Scale::Log10 => (v.is_finite() && v > 0.0).then(|| v.log10()),
@@ -201,7 +201,7 @@ pub(crate) fn to_axis(scale: Scale, v: f64) -> Option<f64> {
 }
 
 /// Inverse of [`to_axis`].
-pub(crate) fn from_axis(scale: Scale, t: f64) -> f64 {
+pub fn from_axis(scale: Scale, t: f64) -> f64 {
     match scale {
         Scale::Linear | Scale::Index => t,
         Scale::Log10 => 10f64.powf(t),

@@ -16,7 +16,7 @@ use crate::series::Scale;
 
 /// One labelled tick, at `pos` in axis space.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Tick {
+pub struct Tick {
     pub pos: f64,
     pub label: String,
 }
@@ -24,7 +24,7 @@ pub(crate) struct Tick {
 /// A tick set: labelled major ticks, unlabelled minor grid positions and an
 /// optional common multiplier of the labels (e.g. `"×10⁻³"`).
 #[derive(Debug, Clone, PartialEq, Default)]
-pub(crate) struct Ticks {
+pub struct Ticks {
     pub major: Vec<Tick>,
     pub minor: Vec<f64>,
     pub multiplier: Option<String>,
@@ -32,7 +32,7 @@ pub(crate) struct Ticks {
 
 /// Widens a degenerate axis-space range `lo == hi` (constant data) and pads a
 /// proper one by 5 % of its span on each side.
-pub(crate) fn padded_range(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
+pub fn padded_range(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
     let span = hi - lo;
     let tiny = 1e-12 * lo.abs().max(hi.abs()).max(1e-300);
     if span <= tiny {
@@ -49,7 +49,7 @@ pub(crate) fn padded_range(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
 
 /// Widens a degenerate range without padding a proper one (for maps, whose
 /// extent is exactly the grid, and for colour ranges).
-pub(crate) fn nondegenerate(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
+pub fn nondegenerate(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
     if hi - lo <= 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
         padded_range(scale, lo, hi)
     } else {
@@ -58,7 +58,7 @@ pub(crate) fn nondegenerate(scale: Scale, lo: f64, hi: f64) -> (f64, f64) {
 }
 
 /// Candidate tick sets for the axis-space range `[lo, hi]`, dense to sparse.
-pub(crate) fn candidates(scale: Scale, lo: f64, hi: f64) -> Vec<Ticks> {
+pub fn candidates(scale: Scale, lo: f64, hi: f64) -> Vec<Ticks> {
     match scale {
         Scale::Linear => linear_candidates(lo, hi),
         Scale::Index => {
@@ -87,7 +87,7 @@ pub(crate) fn candidates(scale: Scale, lo: f64, hi: f64) -> Vec<Ticks> {
 }
 
 /// The densest candidate accepted by `fits`, else the sparsest one.
-pub(crate) fn choose(scale: Scale, lo: f64, hi: f64, fits: impl Fn(&Ticks) -> bool) -> Ticks {
+pub fn choose(scale: Scale, lo: f64, hi: f64, fits: impl Fn(&Ticks) -> bool) -> Ticks {
     let mut all = candidates(scale, lo, hi);
     match all.iter().position(&fits) {
         Some(i) => all.swap_remove(i),
@@ -340,7 +340,7 @@ fn minus(s: &str) -> String {
 }
 
 /// An integer in Unicode superscript digits (DejaVu Sans has them all).
-pub(crate) fn superscript(n: i32) -> String {
+pub fn superscript(n: i32) -> String {
     n.to_string()
         .chars()
         .map(|c| match c {
@@ -358,6 +358,3 @@ pub(crate) fn superscript(n: i32) -> String {
         })
         .collect()
 }
-
-#[cfg(test)]
-mod tests;

@@ -16,10 +16,19 @@ mod maps;
 #[path = "render.rs"]
 mod render;
 
+// The unit tests of the modules of src/ (issue 27), in tests/unit/.
+#[path = "unit.rs"]
+mod unit;
+
 #[path = "../../beatlab/tests/common/listed.rs"]
 mod listed;
 
 #[test]
 fn every_test_file_is_a_module_here() {
     listed::every_test_file_is_listed(env!("CARGO_MANIFEST_DIR"), include_str!("all.rs"));
+}
+
+#[test]
+fn every_unit_test_file_is_a_module() {
+    listed::every_unit_file_is_listed(env!("CARGO_MANIFEST_DIR"), 10);
 }

@@ -168,14 +168,17 @@ mod units;
 /// such a test would never be compiled or run.
 #[test]
 fn tests_stay_out_of_the_library() {
-    // Also the crates built with `[lib] test = false` (beatlab-paper,
-    // beatlab-explore), where a unit test would silently never run.
+    // Also the other crates built with `[lib] test = false` (beatlab-paper,
+    // beatlab-explore, beatlab-plot, and beatlab-cli, whose binary has
+    // `test = false` too), where a unit test would silently never run.
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = 0;
     let mut stack = vec![
         here.join("src"),
         here.join("../beatlab-paper/src"),
         here.join("../beatlab-explore/src"),
+        here.join("../beatlab-plot/src"),
+        here.join("../beatlab-cli/src"),
     ];
     while let Some(dir) = stack.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
@@ -207,25 +210,5 @@ fn tests_stay_out_of_the_library() {
 /// another file of `tests/unit/` (a test module's own submodule).
 #[test]
 fn every_unit_test_file_is_a_module() {
-    let tests = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
-    let mut listing = std::fs::read_to_string(tests.join("unit.rs")).unwrap();
-    let mut names = Vec::new();
-    for entry in std::fs::read_dir(tests.join("unit")).unwrap() {
-        let path = entry.unwrap().path();
-        listing += &std::fs::read_to_string(&path).unwrap();
-        names.push(path.file_name().unwrap().to_str().unwrap().to_string());
-    }
-    assert!(
-        names.len() > 50,
-        "only {} files in tests/unit/",
-        names.len()
-    );
-    for name in names {
-        let here = format!("#[path = \"unit/{name}\"]");
-        let nested = format!("#[path = \"{name}\"]");
-        assert!(
-            listing.contains(&here) || listing.contains(&nested),
-            "tests/unit/{name} is not compiled: add `{here}` and its `mod` line to tests/unit.rs"
-        );
-    }
+    crate::listed::every_unit_file_is_listed(env!("CARGO_MANIFEST_DIR"), 50);
 }

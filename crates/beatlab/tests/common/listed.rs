@@ -26,3 +26,35 @@ pub fn every_test_file_is_listed(manifest_dir: &str, listing: &str) {
     }
     assert!(files > 0, "no test files in {}", dir.display());
 }
+
+/// Asserts that every file of the crate's `tests/unit/` is compiled: named
+/// by a `#[path = "unit/NAME.rs"]` in `tests/unit.rs` or by a
+/// `#[path = "NAME.rs"]` in another file of `tests/unit/` (a test module's
+/// own submodule), and that `tests/unit/` holds more than `min_files` files.
+///
+/// # Panics
+/// On the first file not listed (naming the line to add), or when there
+/// are `min_files` files or fewer.
+pub fn every_unit_file_is_listed(manifest_dir: &str, min_files: usize) {
+    let tests = std::path::Path::new(manifest_dir).join("tests");
+    let mut listing = std::fs::read_to_string(tests.join("unit.rs")).unwrap();
+    let mut names = Vec::new();
+    for entry in std::fs::read_dir(tests.join("unit")).unwrap() {
+        let path = entry.unwrap().path();
+        listing += &std::fs::read_to_string(&path).unwrap();
+        names.push(path.file_name().unwrap().to_str().unwrap().to_string());
+    }
+    assert!(
+        names.len() > min_files,
+        "only {} files in tests/unit/",
+        names.len()
+    );
+    for name in names {
+        let here = format!("#[path = \"unit/{name}\"]");
+        let nested = format!("#[path = \"{name}\"]");
+        assert!(
+            listing.contains(&here) || listing.contains(&nested),
+            "tests/unit/{name} is not compiled: add `{here}` and its `mod` line to tests/unit.rs"
+        );
+    }
+}

@@ -1,8 +1,11 @@
 //! Unit tests of tick choice (linear, index, log) and tick labels: nice
 //! steps, counts, ticks inside the range, degenerate, tiny, huge and
 //! negative ranges, multipliers and compact value labels.
+//!
+//! Moved from `crates/beatlab-plot/src/ticks/tests.rs` (issue 27: the library compiles once).
 
-use super::*;
+use beatlab_plot::__internals::ticks::*;
+use beatlab_plot::__internals::series::Scale;
 
 #[test]
 fn index_ticks_are_whole_numbers() {

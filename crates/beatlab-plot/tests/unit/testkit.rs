@@ -7,10 +7,10 @@ use std::cell::RefCell;
 
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 
-use crate::canvas::{register_fonts, Canvas, Kind, Rect};
+use beatlab_plot::__internals::canvas::{register_fonts, Canvas, Kind, Rect};
 
 /// Runs `f` on an 800 × 600 SVG canvas with base font size `font`.
-pub(crate) fn with_canvas<R>(font: f64, f: impl FnOnce(&Canvas<'_, SVGBackend<'_>>) -> R) -> R {
+pub fn with_canvas<R>(font: f64, f: impl FnOnce(&Canvas<'_, SVGBackend<'_>>) -> R) -> R {
     register_fonts();
     let mut svg = String::new();
     let area = SVGBackend::with_string(&mut svg, (800, 600)).into_drawing_area();
@@ -25,7 +25,7 @@ pub(crate) fn with_canvas<R>(font: f64, f: impl FnOnce(&Canvas<'_, SVGBackend<'_
 }
 
 /// Panics if two of the boxes overlap.
-pub(crate) fn assert_disjoint(boxes: &[Rect]) {
+pub fn assert_disjoint(boxes: &[Rect]) {
     for (i, a) in boxes.iter().enumerate() {
         for b in &boxes[i + 1..] {
             assert!(!a.intersects(b), "{a:?} overlaps {b:?}");
