@@ -95,11 +95,15 @@ def scc(nodes, edges):
 
 def check(src):
     files = sorted(src.rglob("*.rs"))
-    modules = {tuple(module_path(src, f)): f for f in files}
+    # A crate with a library and a binary has two roots (lib.rs, main.rs):
+    # every file of a module is read.
+    modules = {}
+    for f in files:
+        modules.setdefault(tuple(module_path(src, f)), []).append(f)
     known = set(modules)
     edges = {}
-    for mod, file in modules.items():
-        text = strip_comments(file.read_text())
+    for mod, paths in modules.items():
+        text = "\n".join(strip_comments(p.read_text()) for p in paths)
         for ref in references(list(mod), text):
             # The longest known module that `ref` names.
             target = None

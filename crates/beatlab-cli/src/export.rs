@@ -23,7 +23,7 @@ use beatlab::facade::{EnergyHistory, Trajectory};
 use rayon::prelude::*;
 use std::io::{self, Write};
 
-mod map;
+pub(crate) mod map;
 mod sweep;
 
 pub use map::{write_map_csv, MapCsv};
@@ -106,7 +106,7 @@ impl RowBlocks {
 /// unaligned reads and writes of one integer each, and the length is then cut
 /// to n.
 #[inline(always)]
-fn push_short(out: &mut Vec<u8>, s: &[u8]) {
+pub fn push_short(out: &mut Vec<u8>, s: &[u8]) {
     let n = s.len();
     if !(4..=SHORT_MAX).contains(&n) {
         out.extend_from_slice(s);
@@ -241,23 +241,4 @@ pub fn write_spectrum_csv(
             push_f64(out, s.amplitude[k], buf);
         }
     })
-}
-
-#[cfg(test)]
-mod csv_tests;
-
-#[cfg(test)]
-mod tests {
-    use super::push_short;
-
-    #[test]
-    fn short_pushes_append_exactly_the_bytes() {
-        let text: Vec<u8> = (0..40u8).map(|i| b'a' + i % 26).collect();
-        for n in 0..=40 {
-            let mut out = b"x,".to_vec();
-            push_short(&mut out, &text[..n]);
-            assert_eq!(&out[..2], b"x,");
-            assert_eq!(&out[2..], &text[..n], "length {n}");
-        }
-    }
 }

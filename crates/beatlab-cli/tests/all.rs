@@ -46,10 +46,19 @@ mod tune_responses;
 #[path = "tune_tolerance.rs"]
 mod tune_tolerance;
 
+// The unit tests of the modules of src/ (issue 27), in tests/unit/.
+#[path = "unit.rs"]
+mod unit;
+
 #[path = "../../beatlab/tests/common/listed.rs"]
 mod listed;
 
 #[test]
 fn every_test_file_is_a_module_here() {
     listed::every_test_file_is_listed(env!("CARGO_MANIFEST_DIR"), include_str!("all.rs"));
+}
+
+#[test]
+fn every_unit_test_file_is_a_module() {
+    listed::every_unit_file_is_listed(env!("CARGO_MANIFEST_DIR"), 5);
 }

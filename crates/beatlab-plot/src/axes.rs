@@ -216,10 +216,7 @@ pub fn choose_x<DB: DrawingBackend>(
 }
 
 /// Draws the grid (before the data). Minor lines only for log axes.
-pub fn draw_grid<DB: DrawingBackend>(
-    c: &Canvas<'_, DB>,
-    f: &Frame,
-) -> Result<(), PlotError> {
+pub fn draw_grid<DB: DrawingBackend>(c: &Canvas<'_, DB>, f: &Frame) -> Result<(), PlotError> {
     let w = c.px(1.0);
     let p = &f.plot;
     for &t in &f.xt.minor {

@@ -30,11 +30,7 @@ impl Rect {
 }
 
 /// Liang–Barsky clipping of the segment `a`–`b` to `r`.
-pub fn clip_segment(
-    a: (f64, f64),
-    b: (f64, f64),
-    r: &Rect,
-) -> Option<((f64, f64), (f64, f64))> {
+pub fn clip_segment(a: (f64, f64), b: (f64, f64), r: &Rect) -> Option<((f64, f64), (f64, f64))> {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let mut t0: f64 = 0.0;
     let mut t1: f64 = 1.0;

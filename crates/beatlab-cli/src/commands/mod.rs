@@ -5,7 +5,7 @@ mod equations;
 mod explore;
 pub mod frf;
 mod map;
-mod modes;
+pub(crate) mod modes;
 mod paper;
 mod plot;
 mod progress;

@@ -23,7 +23,7 @@ use beatlab::facade::{
 use std::io::Write as _;
 
 mod damped;
-mod extent;
+pub(crate) mod extent;
 mod files;
 mod render;
 mod sensitivity;

@@ -22,7 +22,7 @@ use beatlab_plot::{escape, log_levels, Annotation, Figure, MapPanel, Panel};
 /// A number in a figure label: the text report's rule ([`crate::format::g`],
 /// `sig` digits) unless that writes an exponent (`1.58e4`), which a figure
 /// shows as `1.58×10⁴` (as its tick labels do).
-pub(crate) fn number(v: f64, sig: usize) -> String {
+pub fn number(v: f64, sig: usize) -> String {
     let s = crate::format::g(v, sig);
     if s.contains('e') {
         beatlab_plot::format_sci(v)
@@ -261,20 +261,4 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
         ));
     }
     p
-}
-
-#[cfg(test)]
-mod tests {
-    use super::number;
-
-    #[test]
-    fn figure_numbers_never_show_a_code_exponent() {
-        // The veering point of the paper's c3 sweep, and plain values.
-        assert_eq!(crate::format::g(15_849.0, 3), "1.58e4");
-        assert_eq!(number(15_849.0, 3), "1.58×10⁴");
-        assert_eq!(number(374.2, 3), "374");
-        assert_eq!(number(3000.0, 6), "3000");
-        assert_eq!(number(2.9664, 4), "2.966");
-        assert_eq!(number(1.5, 4), "1.5");
-    }
 }

@@ -22,13 +22,11 @@
 //! - On SIGINT and SIGTERM every temporary and created folder is removed and
 //!   the process exits with 130 and 143 ([`live`]).
 
-mod atomic;
-mod commit;
-#[cfg(test)]
-mod commit_tests;
+pub(crate) mod atomic;
+pub(crate) mod commit;
 mod live;
 mod lock;
-mod stale;
+pub(crate) mod stale;
 mod target;
 
 pub use atomic::AtomicFile;

@@ -24,11 +24,11 @@ use std::time::{Duration, SystemTime};
 
 /// The uncertainty of a process's start time from `/proc` (the boot time
 /// is in whole seconds).
-const START_SLACK_S: u64 = 2;
+pub const START_SLACK_S: u64 = 2;
 
 /// The PID of a run's hidden file `name`, if `name` is `.NAME.tmp-PID` or
 /// `.NAME.old-PID` exactly.
-pub(super) fn owner(name: &str) -> Option<u32> {
+pub fn owner(name: &str) -> Option<u32> {
     let rest = name.strip_prefix('.')?;
     let (head, pid) = rest.rsplit_once('-')?;
     let base = head
@@ -67,7 +67,7 @@ pub(super) fn remove_stale(dir: &Path) {
 
 /// Whether a live process `pid` may have written a file last modified at
 /// `modified`.
-fn written_by_live(pid: u32, modified: Option<SystemTime>) -> bool {
+pub fn written_by_live(pid: u32, modified: Option<SystemTime>) -> bool {
     let Ok(raw) = i32::try_from(pid) else {
         return false;
     };
@@ -88,7 +88,7 @@ fn written_by_live(pid: u32, modified: Option<SystemTime>) -> bool {
 
 /// When process `pid` started, from `/proc` (Linux); `None` elsewhere or if
 /// it cannot be read.
-fn started(pid: u32) -> Option<SystemTime> {
+pub fn started(pid: u32) -> Option<SystemTime> {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
     // Field 22 (starttime); fields 3 on follow the `)` that ends the name.
     let after = &stat[stat.rfind(')')? + 1..];
@@ -107,39 +107,4 @@ fn started(pid: u32) -> Option<SystemTime> {
     let since_boot =
         Duration::from_secs(ticks / hz) + Duration::from_nanos((ticks % hz) * 1_000_000_000 / hz);
     Some(SystemTime::UNIX_EPOCH + Duration::from_secs(boot) + since_boot)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn only_exact_hidden_names_have_an_owner() {
-        assert_eq!(owner(".map.csv.tmp-1234"), Some(1234));
-        assert_eq!(owner(".summary.json.old-7"), Some(7));
-        assert_eq!(owner("..tmp-1"), None);
-        for name in [
-            "map.csv.tmp-1234",
-            ".map.csv.tmp-",
-            ".map.csv.tmp-01",
-            ".map.csv.tmp-12a",
-            ".map.csv.bak-12",
-            ".map.csv.tmp-1-x",
-            ".map.csv.tmp+12",
-        ] {
-            assert_eq!(owner(name), None, "{name}");
-        }
-    }
-
-    /// This process started before now and after the epoch; a file
-    /// modified now may be its; one from 1990 is not.
-    #[test]
-    fn a_live_process_owns_only_files_newer_than_itself() {
-        let me = std::process::id();
-        let s = started(me).expect("/proc is readable");
-        assert!(s <= SystemTime::now() + Duration::from_secs(START_SLACK_S));
-        assert!(written_by_live(me, Some(SystemTime::now())));
-        let old = SystemTime::UNIX_EPOCH + Duration::from_secs(631_152_000);
-        assert!(!written_by_live(me, Some(old)));
-    }
 }

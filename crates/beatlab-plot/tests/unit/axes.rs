@@ -4,12 +4,12 @@
 //!
 //! Moved from `crates/beatlab-plot/src/axes/tests.rs` (issue 27: the library compiles once).
 
+use super::testkit::{assert_disjoint, with_canvas};
 use beatlab_plot::__internals::axes::*;
-use plotters::prelude::DrawingBackend;
 use beatlab_plot::__internals::canvas::{Canvas, Rect};
 use beatlab_plot::__internals::series::Scale;
 use beatlab_plot::__internals::ticks::{self, Ticks};
-use super::testkit::{assert_disjoint, with_canvas};
+use plotters::prelude::DrawingBackend;
 
 fn mapping(scale: Scale, lo: f64, hi: f64, p0: f64, p1: f64) -> Mapping {
     Mapping {

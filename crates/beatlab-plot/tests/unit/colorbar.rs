@@ -5,14 +5,14 @@
 //!
 //! Moved from `crates/beatlab-plot/src/colorbar/tests.rs` (issue 27: the library compiles once).
 
-use beatlab_plot::__internals::colorbar::*;
+use super::testkit::{assert_disjoint, with_canvas};
 use beatlab_plot::__internals::axes::Mapping;
 use beatlab_plot::__internals::canvas::Rect;
-use beatlab_plot::__internals::ticks::Ticks;
+use beatlab_plot::__internals::colorbar::*;
 use beatlab_plot::__internals::map_check;
 use beatlab_plot::__internals::panel::MapPanel;
 use beatlab_plot::__internals::series::Scale;
-use super::testkit::{assert_disjoint, with_canvas};
+use beatlab_plot::__internals::ticks::Ticks;
 
 fn map(values: Vec<f64>) -> MapPanel {
     MapPanel::new("m", "x", "y", vec![1.0, 2.0], vec![1.0, 2.0], values)

@@ -4,13 +4,13 @@
 //!
 //! Moved from `crates/beatlab-plot/src/legend/tests.rs` (issue 27: the library compiles once).
 
-use beatlab_plot::__internals::legend::*;
-use plotters::prelude::DrawingBackend;
+use super::testkit::{assert_disjoint, with_canvas};
 use beatlab_plot::__internals::canvas::{Canvas, Rect};
+use beatlab_plot::__internals::legend::*;
+use beatlab_plot::__internals::palette::series_color;
 use beatlab_plot::__internals::palette::Marker;
 use beatlab_plot::__internals::series::{LegendPos, Style};
-use beatlab_plot::__internals::palette::series_color;
-use super::testkit::{assert_disjoint, with_canvas};
+use plotters::prelude::DrawingBackend;
 
 fn entries(n: usize) -> Vec<Entry> {
     (0..n)
@@ -161,7 +161,8 @@ fn auto_legend_avoids_the_data() {
         let e = entries(3);
         let l = measure(c, &e, 0.45 * PLOT.h()).unwrap();
         let plan = |pts: &[(f64, f64)], grow: bool| {
-            beatlab_plot::__internals::legend::plan(c, &e, &PLOT, LegendPos::Auto, pts, grow).unwrap()
+            beatlab_plot::__internals::legend::plan(c, &e, &PLOT, LegendPos::Auto, pts, grow)
+                .unwrap()
         };
         let quadrant = |x0: f64, y0: f64| Rect {
             x0,
@@ -226,7 +227,9 @@ fn auto_legend_avoids_the_data() {
         all.extend(strip(300.0, 250.0));
         assert_eq!(plan(&all, false), Placement::Inside(LegendPos::LowerLeft));
         let four = entries(4);
-        let got = beatlab_plot::__internals::legend::plan(c, &four, &PLOT, LegendPos::Auto, &all, false).unwrap();
+        let got =
+            beatlab_plot::__internals::legend::plan(c, &four, &PLOT, LegendPos::Auto, &all, false)
+                .unwrap();
         let w = measure(c, &four, PLOT.h()).unwrap().w;
         assert_eq!(got, Placement::Outside(w + 8.0));
         let (_, r) = frame(c, &four, &PLOT, &got).unwrap();

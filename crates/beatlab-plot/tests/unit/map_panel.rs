@@ -1,8 +1,8 @@
 //! Moved from `crates/beatlab-plot/src/map_panel.rs` (its `tests` module; issue 27: the library compiles once).
 
-use beatlab_plot::__internals::map_panel::*;
-use beatlab_plot::__internals::canvas::Rect;
 use super::testkit::assert_disjoint;
+use beatlab_plot::__internals::canvas::Rect;
+use beatlab_plot::__internals::map_panel::*;
 
 const PLOT: Rect = Rect {
     x0: 0.0,

@@ -1,15 +1,15 @@
 //! Moved from `crates/beatlab-plot/src/marks.rs` (its `tests` module; issue 27: the library compiles once).
 
-use beatlab_plot::__internals::marks::*;
-use plotters::style::text_anchor::HPos;
+use super::testkit::{assert_disjoint, with_canvas};
+use beatlab_plot::__internals::axes::{layout, AxisSpec};
 use beatlab_plot::__internals::canvas::Rect;
+use beatlab_plot::__internals::legend::{self, Entry, Placement};
+use beatlab_plot::__internals::marks::*;
+use beatlab_plot::__internals::palette::series_color;
 use beatlab_plot::__internals::palette::Marker;
 use beatlab_plot::__internals::series::Annotation;
-use beatlab_plot::__internals::axes::{layout, AxisSpec};
-use beatlab_plot::__internals::legend::{self, Entry, Placement};
-use beatlab_plot::__internals::palette::series_color;
 use beatlab_plot::__internals::series::{LegendPos, Scale, Style};
-use super::testkit::{assert_disjoint, with_canvas};
+use plotters::style::text_anchor::HPos;
 
 /// The first label row (0 = top) where the span `x0..x1` keeps `gap` clear
 /// of every span already there; the span is added to that row (the

@@ -1,8 +1,8 @@
 //! Moved from `crates/beatlab-plot/src/raster.rs` (its `tests` module; issue 27: the library compiles once).
 
-use beatlab_plot::__internals::raster::*;
 use beatlab_plot::__internals::axes::Mapping;
 use beatlab_plot::__internals::palette::{viridis, NAN_FILL};
+use beatlab_plot::__internals::raster::*;
 
 #[test]
 fn bilinear_and_special_nodes() {

@@ -4,8 +4,8 @@
 //!
 //! Moved from `crates/beatlab-plot/src/ticks/tests.rs` (issue 27: the library compiles once).
 
-use beatlab_plot::__internals::ticks::*;
 use beatlab_plot::__internals::series::Scale;
+use beatlab_plot::__internals::ticks::*;
 
 #[test]
 fn index_ticks_are_whole_numbers() {

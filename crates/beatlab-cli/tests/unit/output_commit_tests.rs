@@ -1,9 +1,11 @@
-//! Tests of [`commit_all`](super::commit_all): rollback after a failed
+//! Tests of [`commit_all`]: rollback after a failed
 //! rename, a previous version that cannot be kept, a folder appearing at a
 //! target, symlinked targets.
+//!
+//! Moved from `crates/beatlab-cli/src/output/commit_tests.rs` (issue 27: the CLI compiles once).
 
-use super::atomic::{hidden_name, AtomicFile};
-use super::commit::commit_all;
+use beatlab_cli::__internals::output::atomic::{hidden_name, AtomicFile};
+use beatlab_cli::__internals::output::commit::commit_all;
 use std::path::Path;
 
 mod tests {

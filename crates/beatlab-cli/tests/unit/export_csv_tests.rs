@@ -1,13 +1,17 @@
 //! The CSV writers of sweeps and maps: exact headers, one line per point or
 //! cell in order, numbers that read back to the written f64, and values
 //! checked against closed forms.
+//!
+//! Moved from `crates/beatlab-cli/src/export/csv_tests.rs` (issue 27: the CLI compiles once).
 
 #[path = "../../../beatlab/tests/common/mod.rs"]
 mod common;
-use super::map::map_column;
-use super::{write_map_csv, write_sweep_csv, MapCsv, RowBlocks, SweepCsv, BLOCK_ROWS};
 use beatlab::facade::Model;
 use beatlab::facade::{BeatMap, FrequencyUnit, MapChunk, MapData, ParamRange, Quantity, Spacing};
+use beatlab_cli::__internals::export::map::map_column;
+use beatlab_cli::__internals::export::{
+    write_map_csv, write_sweep_csv, MapCsv, RowBlocks, SweepCsv, BLOCK_ROWS,
+};
 use common::*;
 use std::f64::consts::PI;
 
