@@ -35,6 +35,8 @@ pub fn every_test_file_is_listed(manifest_dir: &str, listing: &str) {
 /// # Panics
 /// On the first file not listed (naming the line to add), or when there
 /// are `min_files` files or fewer.
+// Unused by the crates without a tests/unit/ (beatlab-explore).
+#[allow(dead_code)]
 pub fn every_unit_file_is_listed(manifest_dir: &str, min_files: usize) {
     let tests = std::path::Path::new(manifest_dir).join("tests");
     let mut listing = std::fs::read_to_string(tests.join("unit.rs")).unwrap();
