@@ -33,7 +33,6 @@ pub struct VlineLabel {
     pub cy: f64,
     pub anchor: HPos,
     /// Read by the geometry tests (drawing recomputes it in [`label_box`]).
-    #[cfg_attr(not(test), allow(dead_code))]
     pub bounds: Rect,
 }
 
