@@ -155,6 +155,19 @@ pub struct DiagramPole {
     pub shape: Vec<Complex64>,
 }
 
+impl DiagramPole {
+    /// The pole as drawn: its undamped frequency, damping ratio and shape,
+    /// status [`PoleStatus::New`] until [`stabilise::classify`] sets it.
+    pub fn from_pole(pole: &Pole) -> Self {
+        Self {
+            frequency_hz: pole.undamped_frequency_hz(),
+            damping_ratio: pole.damping_ratio(),
+            status: PoleStatus::New,
+            shape: pole.shape.clone(),
+        }
+    }
+}
+
 /// The poles of one model order.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OrderPoles {
@@ -162,6 +175,20 @@ pub struct OrderPoles {
     pub order: usize,
     /// The poles with Im λ > 0, ascending in frequency.
     pub poles: Vec<DiagramPole>,
+}
+
+impl OrderPoles {
+    /// The order's poles with Im λ > 0 (and a finite λ), ascending in
+    /// frequency, each of status [`PoleStatus::New`].
+    pub fn from_poles(order: usize, poles: &[Pole]) -> Self {
+        let mut poles: Vec<DiagramPole> = poles
+            .iter()
+            .filter(|p| p.lambda_rad_s.im > 0.0 && p.lambda_rad_s.is_finite())
+            .map(DiagramPole::from_pole)
+            .collect();
+        poles.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+        Self { order, poles }
+    }
 }
 
 /// The stabilisation diagram: each order's poles, in ascending order.
