@@ -34,6 +34,65 @@ pub enum IdentifyError {
         /// How many orders were fitted.
         orders: usize,
     },
+    /// Orders that cannot be fitted.
+    #[error("orders: {field} = {value} is not allowed: {allowed}")]
+    InvalidOrders {
+        /// `min`, `max` or `step`.
+        field: &'static str,
+        /// The value given.
+        value: usize,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// A Hankel size that cannot be used.
+    #[error("Hankel block rows = {value} with {channels} channels is not allowed: {allowed}")]
+    BlockRows {
+        /// The block rows r.
+        value: usize,
+        /// The record's channels.
+        channels: usize,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// A record too short for the Hankel matrix.
+    #[error("the record has {samples} samples; {block_rows} Hankel block rows need at least {needed} (fewer orders or block rows, or a longer record)")]
+    RecordTooShort {
+        /// Samples in the record.
+        samples: usize,
+        /// Samples needed.
+        needed: usize,
+        /// The block rows r.
+        block_rows: usize,
+    },
+    /// A decomposition that did not converge.
+    #[error("the {what} did not converge (order {order})")]
+    Decomposition {
+        /// Which decomposition.
+        what: &'static str,
+        /// The model order.
+        order: usize,
+    },
+    /// A frequency band that is not an interval of positive frequencies.
+    #[error("band {low_hz}:{high_hz} Hz is not allowed: 0 ≤ low < high, both finite")]
+    InvalidBand {
+        /// Lower edge, Hz.
+        low_hz: f64,
+        /// Upper edge, Hz.
+        high_hz: f64,
+    },
+    /// A method that does not apply to the measurement.
+    #[error("method {method} does not apply to {measurement}; allowed: {allowed}")]
+    MethodNotForMeasurement {
+        /// The method asked for.
+        method: &'static str,
+        /// `time records` or `FRFs`.
+        measurement: &'static str,
+        /// The methods that apply.
+        allowed: &'static str,
+    },
+    /// Identification from FRFs is not built in this version.
+    #[error("identification from FRFs (lscf) is not available in this build")]
+    FrfUnavailable,
     // --- frequency domain (freq) ---
     // --- beats and updating (update) ---
 }

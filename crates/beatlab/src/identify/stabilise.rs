@@ -7,7 +7,7 @@
 //!
 //! Each pole p of an order is matched one-to-one with a pole q of the order
 //! fitted just before it (pairs taken greedily by increasing relative
-//! frequency distance). With the [`Tolerances`] (defaults 1 %, 5 %, 0.98):
+//! frequency distance). With the [`StabilityTolerances`] (defaults 1 %, 5 %, 0.98):
 //!
 //! ```text
 //! frequency stable:  |f_p − f_q| ≤ δ_f · f_q
@@ -19,11 +19,11 @@
 //! without a shape (an LSCF pole before its residues) passes the shape test:
 //! its status is decided by frequency and damping alone.
 //!
-//! # Selection of the physical modes
+//! # ModeSelection of the physical modes
 //!
 //! The matches chain a pole through the orders. A chain is a mode candidate
-//! when it holds at least [`Selection::min_stable_orders`] poles of status
-//! [`PoleStatus::Stable`] whose damping is in (0, [`Selection::max_damping_ratio`]]:
+//! when it holds at least [`ModeSelection::min_stable_orders`] poles of status
+//! [`PoleStatus::Stable`] whose damping is in (0, [`ModeSelection::max_damping_ratio`]]:
 //! a noise pole moves from order to order and never builds such a chain
 //! (this is the clustering of stable poles across orders). The mode is the
 //! median frequency and median damping of those stable poles, the shape of
@@ -38,7 +38,7 @@
 //!
 //! (the squared normalised difference of the eigenvalues of the 2 × 2
 //! scatter matrix; 1 for a real shape, invariant under φ → c·φ), must be at
-//! least [`Selection::min_mpc`]. Two candidates within δ_f of each other
+//! least [`ModeSelection::min_mpc`]. Two candidates within δ_f of each other
 //! whose shapes have MAC ≥ MAC_min are one mode (a chain broken at one
 //! order): the longer is kept. Every rule is dimensionless, so the modes do
 //! not depend on the units of the record.
@@ -67,7 +67,7 @@ pub const DEFAULT_MIN_MPC: f64 = 0.5;
 
 /// The stability tolerances between consecutive orders.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tolerances {
+pub struct StabilityTolerances {
     /// Relative frequency tolerance δ_f. Default 0.01.
     pub frequency: f64,
     /// Relative damping tolerance δ_ζ. Default 0.05.
@@ -76,7 +76,7 @@ pub struct Tolerances {
     pub mac: f64,
 }
 
-impl Default for Tolerances {
+impl Default for StabilityTolerances {
     fn default() -> Self {
         Self {
             frequency: DEFAULT_FREQUENCY_TOLERANCE,
@@ -88,9 +88,9 @@ impl Default for Tolerances {
 
 /// The rules that select the physical modes of a diagram.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Selection {
-    /// Stability between consecutive orders. Default [`Tolerances::default`].
-    pub tolerances: Tolerances,
+pub struct ModeSelection {
+    /// Stability between consecutive orders. Default [`StabilityTolerances::default`].
+    pub tolerances: StabilityTolerances,
     /// Stable poles a mode needs across the orders. Default 5.
     pub min_stable_orders: usize,
     /// Largest damping ratio of a physical mode. Default 0.2.
@@ -99,10 +99,10 @@ pub struct Selection {
     pub min_mpc: f64,
 }
 
-impl Default for Selection {
+impl Default for ModeSelection {
     fn default() -> Self {
         Self {
-            tolerances: Tolerances::default(),
+            tolerances: StabilityTolerances::default(),
             min_stable_orders: DEFAULT_MIN_STABLE_ORDERS,
             max_damping_ratio: DEFAULT_MAX_DAMPING_RATIO,
             min_mpc: DEFAULT_MIN_MPC,
@@ -165,7 +165,10 @@ fn matches(lower: &OrderPoles, upper: &OrderPoles, frequency_tolerance: f64) -> 
 /// Sets every pole's status against the order below (module doc) and returns
 /// the matches: `links[k][i]` is the pole of order `k − 1` matched with pole
 /// `i` of order `k` (`links[0]` is all `None`).
-pub fn classify(diagram: &mut StabilisationDiagram, tol: &Tolerances) -> Vec<Vec<Option<usize>>> {
+pub fn classify(
+    diagram: &mut StabilisationDiagram,
+    tol: &StabilityTolerances,
+) -> Vec<Vec<Option<usize>>> {
     let mut links = Vec::with_capacity(diagram.orders.len());
     for k in 0..diagram.orders.len() {
         let m = match k {
@@ -202,7 +205,7 @@ type Chain = Vec<(usize, usize)>;
 fn chains(
     diagram: &StabilisationDiagram,
     links: &[Vec<Option<usize>>],
-    rules: &Selection,
+    rules: &ModeSelection,
 ) -> Vec<Chain> {
     // successor[k][j]: the pole of order k + 1 matched with pole j of order k.
     let mut has_pred: Vec<Vec<bool>> = Vec::with_capacity(links.len());
@@ -320,7 +323,7 @@ pub fn normalise(shape: &[Complex64]) -> Vec<Complex64> {
 /// [`IdentifyError::NoPhysicalMode`] when no chain of poles qualifies.
 pub fn stabilise(
     diagram: &mut StabilisationDiagram,
-    rules: &Selection,
+    rules: &ModeSelection,
 ) -> Result<Vec<IdentifiedMode>, IdentifyError> {
     let links = classify(diagram, &rules.tolerances);
     let mut candidates: Vec<IdentifiedMode> = chains(diagram, &links, rules)

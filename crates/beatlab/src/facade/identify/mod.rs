@@ -15,8 +15,12 @@
 //! (naming the file, line, column and what was expected), options that do
 //! not fit the record, no physical mode.
 
-use crate::error::Result;
+mod time;
+
+use crate::choice::Choice;
+use crate::error::{IdentifyError, Result};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
+pub use crate::identify::stabilise::{ModeSelection, StabilityTolerances};
 pub use crate::identify::time::Orders;
 pub use crate::identify::{
     DiagramPole, IdentifiedMode, Method, OrderPoles, PoleStatus, StabilisationDiagram, Uncertainty,
@@ -40,6 +44,17 @@ pub struct IdentifyOptions {
     pub method: Option<Method>,
     /// The orders of the diagram. Default [`Orders::default`] (2 to 40 in 2s).
     pub orders: Orders,
+    /// The stability tolerances and the selection of the physical modes.
+    /// Default [`ModeSelection::default`]: frequency 1 %, damping 5 %, MAC 0.98
+    /// between consecutive orders; stable at ≥ 5 orders; damping ratio in
+    /// (0, 0.2]; MPC ≥ 0.5.
+    pub selection: ModeSelection,
+    /// Block rows r of the time-domain Hankel matrix. Default `None`:
+    /// max(2, ⌈2·orders.max / channels⌉) (see [`crate::identify::time`]).
+    pub block_rows: Option<usize>,
+    /// Keep only poles (and, for FRFs, lines) with frequency in [lo, hi] Hz.
+    /// Default `None`: all.
+    pub band_hz: Option<(f64, f64)>,
 }
 
 /// What [`identify`] found.
@@ -58,6 +73,37 @@ pub struct IdentifyResult {
 /// # Errors
 /// See the module's `# Errors`.
 pub fn identify(measurement: &Measurement, options: &IdentifyOptions) -> Result<IdentifyResult> {
-    let _ = (measurement, options);
-    unimplemented!("helpers time/freq: dispatch")
+    if let Some((low_hz, high_hz)) = options.band_hz {
+        if !(low_hz.is_finite() && high_hz.is_finite() && 0.0 <= low_hz && low_hz < high_hz) {
+            return Err(IdentifyError::InvalidBand { low_hz, high_hz }.into());
+        }
+    }
+    match (measurement, options.method) {
+        (Measurement::Time(record), None | Some(Method::Era)) => {
+            time::identify(record, Method::Era, options)
+        }
+        (Measurement::Time(record), Some(Method::SsiCov)) => {
+            time::identify(record, Method::SsiCov, options)
+        }
+        (Measurement::Time(_), Some(method @ Method::Lscf)) => {
+            Err(IdentifyError::MethodNotForMeasurement {
+                method: method.name(),
+                measurement: "time records",
+                allowed: "era, ssi-cov",
+            }
+            .into())
+        }
+        (Measurement::Frf(_), Some(method @ (Method::Era | Method::SsiCov))) => {
+            Err(IdentifyError::MethodNotForMeasurement {
+                method: method.name(),
+                measurement: "FRFs",
+                allowed: "lscf",
+            }
+            .into())
+        }
+        // helper freq: the lscf arm.
+        (Measurement::Frf(_), None | Some(Method::Lscf)) => {
+            Err(IdentifyError::FrfUnavailable.into())
+        }
+    }
 }

@@ -1,0 +1,70 @@
+//! Covariance-driven stochastic subspace identification on an ambient record.
+//!
+//! Under white-noise excitation the output correlations of a linear system
+//! are R_k = E[y_{t+k} y_tᵀ] = C A^{k−1} G (k ≥ 1, G = E[x_{t+1} y_tᵀ]). They
+//! are estimated from the record with s = N − 2r terms each,
+//!
+//! ```text
+//! R̂_k = (1/s) Σ_{t<s} y_{t+k} y_tᵀ = P_kᵀ / s      (k = 0 … 2r, [`super::lags`])
+//! ```
+//!
+//! and arranged in the block Hankel matrix of correlations (the block
+//! Toeplitz matrix of the literature with its block columns reversed; the
+//! same singular values) H₀, block (i, j) = R̂_{i+j+1}, = O_r C_r, and its
+//! shift H₁, block (i, j) = R̂_{i+j+2}, = O_r A C_r (i, j = 0 … r − 1).
+//! H₀ is only rm × rm: its SVD is taken directly (faer), and the
+//! realisation ([`super::realise`]) is the same as ERA's.
+//!
+//! A DC offset in the record adds the same matrix to every R̂_k: a real pole
+//! at μ = 1 (0 Hz), which the diagram drops with the other real poles.
+
+use super::lags::lag_products;
+use super::realise::Realisation;
+use crate::error::IdentifyError;
+use faer::Mat;
+
+/// The realisation of an ambient record with `r` block rows; keeps `k`
+/// singular triplets. `data` is row-major N × m with N ≥ 2r + r·m.
+///
+/// # Errors
+/// [`IdentifyError::Decomposition`] if the SVD of H₀ fails.
+pub fn realise(
+    data: &[f64],
+    m: usize,
+    r: usize,
+    k: usize,
+    rate_hz: f64,
+) -> Result<Realisation, IdentifyError> {
+    let n = data.len() / m;
+    let s = (n - 2 * r) as f64;
+    let p = lag_products(data, m, 2 * r);
+    // R̂_k[(i, j)] = P_k[(j, i)] / s.
+    let rm = r * m;
+    let hankel = |shift: usize| {
+        Mat::<f64>::from_fn(rm, rm, |row, col| {
+            let (bi, i) = (row / m, row % m);
+            let (bj, j) = (col / m, col % m);
+            let lag = bi + bj + shift;
+            p[(j, lag * m + i)] / s
+        })
+    };
+    let h0 = hankel(1);
+    let h1 = hankel(2);
+    let svd = h0.thin_svd().map_err(|_| IdentifyError::Decomposition {
+        what: "singular values of the correlation Hankel matrix",
+        order: k,
+    })?;
+    let k = k.min(rm);
+    let u = svd.U().subcols(0, k).to_owned();
+    let v = svd.V().subcols(0, k).to_owned();
+    let sigma: Vec<f64> = (0..k).map(|i| svd.S().column_vector()[i]).collect();
+    let mm = u.transpose() * &h1 * &v;
+    Ok(Realisation {
+        u,
+        sigma,
+        m: mm,
+        channels: m,
+        rate_hz,
+        floor: rm as f64 * f64::EPSILON,
+    })
+}
