@@ -51,6 +51,10 @@ mod fuzz_energies;
 mod fuzz_parsers;
 #[path = "graded.rs"]
 mod graded;
+#[path = "identify_stabilise.rs"]
+mod identify_stabilise;
+#[path = "identify_time.rs"]
+mod identify_time;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

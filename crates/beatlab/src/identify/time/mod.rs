@@ -25,16 +25,22 @@
 //! record is used at its own rate (decimate first for a record sampled far
 //! above its band: the r block rows then span too short a time).
 //!
+//! # Noise
+//!
+//! A record none of whose Hankel singular directions stands above its noise
+//! floor (the rule of each method, [`realise`]) is noise:
+//! [`IdentifyError::NoPhysicalMode`] before any diagram is drawn.
+//!
 //! # The diagram
 //!
 //! Each order n of [`Orders`] up to the Hankel matrix's numerical rank gives
 //! its poles with Im λ > 0 (and, with a band, |λ|/2π inside it); orders
 //! above the rank are left out (see [`realise`]).
 
-pub mod era;
-pub mod lags;
-pub mod realise;
-pub mod ssi;
+mod era;
+mod lags;
+mod realise;
+mod ssi;
 
 use super::record::TimeRecord;
 use super::{Method, OrderPoles, StabilisationDiagram};
@@ -175,6 +181,11 @@ fn diagram(
         Method::SsiCov => ssi::realise(&record.data, m, r, k, record.rate_hz)?,
         _ => era::realise(&record.data, m, r, k, record.rate_hz)?,
     };
+    if realisation.significant == 0 {
+        return Err(IdentifyError::NoPhysicalMode {
+            orders: options.orders.list().len(),
+        });
+    }
     let mut orders = realisation.all_poles(&options.orders.list())?;
     orders.sort_by_key(|(n, _)| *n);
     let band = options.band_hz.unwrap_or((0.0, f64::INFINITY));

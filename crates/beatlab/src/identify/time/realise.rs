@@ -13,6 +13,13 @@
 //! serves the whole diagram (truncate, never recompute), and the orders are
 //! realised in parallel (rayon).
 //!
+//! Noise: each method counts the singular directions above the noise
+//! floor of its Hankel matrix (ERA: [`super::era`], SSI-cov:
+//! [`super::ssi`]), both at four times the random-matrix deviation of a
+//! white record's singular values (the edge of the Marchenko–Pastur law for
+//! ERA's Gram matrix, of the semicircle for SSI's correlations). None above
+//! it: the record holds no mode at all.
+//!
 //! Orders above the numerical rank (σ_n ≤ [`Realisation::floor`]·σ_1) are
 //! left out of the diagram: Σ_n^−½ would amplify rounding, not data.
 
@@ -37,6 +44,9 @@ pub struct Realisation {
     pub rate_hz: f64,
     /// Relative floor of the kept singular values (σ_n > floor · σ_1).
     pub floor: f64,
+    /// How many singular directions stand above the record's noise floor
+    /// (each method's rule); 0: the record is noise.
+    pub significant: usize,
 }
 
 impl Realisation {

@@ -15,6 +15,17 @@
 //! H₀ is only rm × rm: its SVD is taken directly (faer), and the
 //! realisation ([`super::realise`]) is the same as ERA's.
 //!
+//! Noise floor: the correlation coefficients R̂_k,ij/√(R̂_0,ii R̂_0,jj) of a
+//! white record (k ≥ 1) are estimates of 0 with standard deviation 1/√s, so
+//! the normalised H̃₀ = W H₀ W (W = I_r ⊗ diag(R̂_0)^−½) is a random rm × rm
+//! matrix whose largest singular value is ≈ 2√(rm/s) (the semicircle's
+//! edge). A direction is significant when its σ̃ exceeds 4√(rm/s).
+//! Measured (scaled by √(R̂_0,11 R̂_0,22 / s) instead of W, the same for
+//! equal channels): a white 2-channel record (s = 2·10⁴, rm = 80) has its
+//! largest at 1.1× the edge (threshold 2×); the paper's ambient response at
+//! 40 dB (s = 2·10⁵) its 4 modal directions at 87–1500× the edge, its
+//! largest noise direction at 0.7×.
+//!
 //! A DC offset in the record adds the same matrix to every R̂_k: a real pole
 //! at μ = 1 (0 Hz), which the diagram drops with the other real poles.
 
@@ -59,6 +70,20 @@ pub fn realise(
     let v = svd.V().subcols(0, k).to_owned();
     let sigma: Vec<f64> = (0..k).map(|i| svd.S().column_vector()[i]).collect();
     let mm = u.transpose() * &h1 * &v;
+    let w: Vec<f64> = (0..m)
+        .map(|j| p[(j, j)].max(f64::MIN_POSITIVE).sqrt().recip() * s.sqrt())
+        .collect();
+    let normalised = Mat::<f64>::from_fn(rm, rm, |i, j| w[i % m] * h0[(i, j)] * w[j % m]);
+    let threshold = 4.0 * (rm as f64 / s).sqrt();
+    let significant = normalised
+        .singular_values()
+        .map_err(|_| IdentifyError::Decomposition {
+            what: "singular values of the normalised correlation Hankel matrix",
+            order: k,
+        })?
+        .iter()
+        .filter(|v| **v > threshold)
+        .count();
     Ok(Realisation {
         u,
         sigma,
@@ -66,5 +91,6 @@ pub fn realise(
         channels: m,
         rate_hz,
         floor: rm as f64 * f64::EPSILON,
+        significant,
     })
 }
