@@ -55,11 +55,11 @@ pub const MAX_ORDER: usize = 600;
 /// The orders fitted: the state dimension from `min` to `max` in `step`s.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Orders {
-    /// Smallest order (even, ≥ 2). Default 2.
+    /// Smallest order (≥ 1; a mode is a complex pair: 2 states). Default 2.
     pub min: usize,
-    /// Largest order (even). Default 40.
+    /// Largest order (min … [`MAX_ORDER`]). Default 40.
     pub max: usize,
-    /// Step (even, ≥ 2). Default 2.
+    /// Step (≥ 1; even keeps whole pairs). Default 2.
     pub step: usize,
 }
 
