@@ -51,6 +51,8 @@ mod fuzz_energies;
 mod fuzz_parsers;
 #[path = "graded.rs"]
 mod graded;
+#[path = "identify_freq.rs"]
+mod identify_freq;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

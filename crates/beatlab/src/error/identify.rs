@@ -35,5 +35,24 @@ pub enum IdentifyError {
         orders: usize,
     },
     // --- frequency domain (freq) ---
+    /// An LSCF option that does not fit the record.
+    #[error("lscf: {field} = {value} does not fit: allowed {allowed}")]
+    LscfOption {
+        /// The option's field (`band_hz`, `orders`).
+        field: &'static str,
+        /// Its value (or what it selects).
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// A frequency-domain fit that fails its self-check.
+    #[error("lscf: {what} are not finite or fail their check (singular to working precision)")]
+    FrfFit {
+        /// What failed.
+        what: &'static str,
+    },
+    /// LSCF asked of a time record.
+    #[error("lscf fits measured FRFs; this measurement is a time record (use era or ssi-cov)")]
+    LscfNeedsFrf,
     // --- beats and updating (update) ---
 }

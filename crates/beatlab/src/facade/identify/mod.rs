@@ -16,6 +16,7 @@
 //! not fit the record, no physical mode.
 
 use crate::error::Result;
+pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::time::Orders;
 pub use crate::identify::{
@@ -23,6 +24,8 @@ pub use crate::identify::{
     UncertaintySource,
 };
 use serde::Serialize;
+
+mod lscf;
 
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +43,9 @@ pub struct IdentifyOptions {
     pub method: Option<Method>,
     /// The orders of the diagram. Default [`Orders::default`] (2 to 40 in 2s).
     pub orders: Orders,
+    /// The band (low, high), Hz: LSCF fits only the lines inside it and
+    /// keeps only poles inside it. Default `None`: every line.
+    pub band_hz: Option<(f64, f64)>,
 }
 
 /// What [`identify`] found.
@@ -51,6 +57,11 @@ pub struct IdentifyResult {
     pub modes: Vec<IdentifiedMode>,
     /// The stabilisation diagram.
     pub diagram: StabilisationDiagram,
+    /// LSCF: the fitted FRFs (LSFD) on the measured lines of the band, of
+    /// the record's kind; `None` for a time record. JSON: `{frequencies_hz,
+    /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
+    #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
+    pub synthesized: Option<FrfRecord>,
 }
 
 /// Identifies the modes of `measurement`.
@@ -58,6 +69,13 @@ pub struct IdentifyResult {
 /// # Errors
 /// See the module's `# Errors`.
 pub fn identify(measurement: &Measurement, options: &IdentifyOptions) -> Result<IdentifyResult> {
-    let _ = (measurement, options);
-    unimplemented!("helpers time/freq: dispatch")
+    match (options.method, measurement) {
+        (Some(Method::Lscf) | None, Measurement::Frf(record)) => {
+            lscf::identify_frf(record, options)
+        }
+        (Some(Method::Lscf), Measurement::Time(_)) => {
+            Err(crate::error::IdentifyError::LscfNeedsFrf.into())
+        }
+        _ => unimplemented!("helper time: dispatch"),
+    }
 }

@@ -1,3 +1,296 @@
 //! Frequency-domain identification: LSCF poles and LSFD residues.
 //!
 //! OWNER: helper `freq` (issue 30 item 3).
+//!
+//! [`lscf`] runs, on the lines of a measured [`FrfRecord`] inside the band:
+//!
+//! 1. [`lscf`](self::lscf) (`lscf.rs`): for each polynomial order n of
+//!    [`Orders`], the z-domain common-denominator model H_o ≈ B_o(Ω)/A(Ω),
+//!    Ω = exp(−iωΔt), Δt = 1/(2 f_max), by the reduced normal equations
+//!    M α = 0 (α_n = 1); the poles λ = −ln(Ω_r)/Δt of A(Ω_r) = 0 with Im λ > 0
+//!    form the stabilisation diagram (order n: up to n/2 modes);
+//! 2. `select.rs`: the statuses of the diagram's poles and the physical
+//!    modes (stable in frequency, damping and shape over orders, ζ > 0);
+//! 3. `lsfd.rs`: for the selected poles, each output's residues A_or and
+//!    its lower and upper residual terms by linear least squares; the
+//!    shapes are the residues (largest component 1 + 0i), the synthesized
+//!    FRFs the fitted model on the band's lines.
+//!
+//! Mobility and accelerance are fitted as given: LSCF's rational model
+//! holds for any of the three (the factor (iω)^p is a polynomial), and LSFD
+//! multiplies its receptance basis by (iω)^p, so the residues and shapes are
+//! those of the receptance whatever the kind.
+//!
+//! Self-checks (refused as [`IdentifyError::FrfFit`]): the normal equations
+//! and the companion matrix solved at every order (an order that fails is
+//! left out of the diagram, and all failing is an error); the LSFD solution
+//! finite, with a relative residual ‖H − H_fit‖/‖H‖ ≤ 1 (a least-squares fit
+//! can never be worse than zero). Every tolerance is relative: the result
+//! is the same for the data in m/N and in µm/N.
+//!
+//! # Errors
+//! [`IdentifyError::LscfOption`] for a band or orders that do not fit the
+//! record, [`IdentifyError::FrfFit`] for a failed self-check,
+//! [`IdentifyError::NoPhysicalMode`] when no pole is stable.
+
+mod lscf;
+mod lsfd;
+mod select;
+
+pub use select::{mac, DAMPING_TOLERANCE, FREQUENCY_TOLERANCE, MAC_MIN};
+
+use super::record::FrfRecord;
+use super::time::Orders;
+use super::{complex_pairs, UncertaintySource};
+use super::{DiagramPole, IdentifiedMode, OrderPoles, StabilisationDiagram, Uncertainty};
+use crate::error::{IdentifyError, Result};
+use crate::linalg::Complex64;
+use serde::Serialize;
+
+/// What [`lscf`] fits.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LscfOptions {
+    /// The band [low, high] in Hz: only the record's lines inside it (ends
+    /// included) are fitted, and only poles inside it are kept. Default
+    /// `None`: every line.
+    pub band_hz: Option<(f64, f64)>,
+    /// The polynomial orders n of the diagram (n poles, up to n/2 modes per
+    /// order). Default [`Orders::default`]: 2 to 40 in steps of 2.
+    pub orders: Orders,
+}
+
+/// What [`lscf`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LscfFit {
+    /// The physical modes, ascending in frequency.
+    pub modes: Vec<IdentifiedMode>,
+    /// The diagram over the polynomial orders.
+    pub diagram: StabilisationDiagram,
+    /// The fitted model (LSFD) on the band's measured lines, of the
+    /// record's kind.
+    pub synthesized: FrfRecord,
+    /// ‖H − H_fit‖/‖H‖ over the band's lines and all outputs.
+    pub relative_residual: f64,
+}
+
+/// LSCF poles and LSFD shapes of `record` (module docs).
+///
+/// # Errors
+/// See the module's `# Errors`.
+pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
+    let outputs = record.outputs.len();
+    let (lo, hi) = options
+        .band_hz
+        .unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+    if options.band_hz.is_some() && !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(option(
+            "band_hz",
+            format!("{lo}:{hi}"),
+            "finite low < high, Hz",
+        ));
+    }
+    let orders = options.orders;
+    if orders.min < 2 || orders.step == 0 || orders.min > orders.max {
+        return Err(option(
+            "orders",
+            format!("{}:{}:{}", orders.min, orders.max, orders.step),
+            "min ≥ 2, min ≤ max, step ≥ 1",
+        ));
+    }
+    let lines: Vec<usize> = (0..record.frequencies_hz.len())
+        .filter(|&k| (lo..=hi).contains(&record.frequencies_hz[k]))
+        .collect();
+    if lines.len() <= orders.max || outputs == 0 {
+        return Err(option(
+            "band_hz",
+            format!("{} lines of {} outputs", lines.len(), outputs),
+            "more lines than the largest order, and at least one output",
+        ));
+    }
+    let omega: Vec<f64> = lines
+        .iter()
+        .map(|&k| std::f64::consts::TAU * record.frequencies_hz[k])
+        .collect();
+    let h: Vec<Complex64> = lines
+        .iter()
+        .flat_map(|&k| {
+            record.values[k * outputs..(k + 1) * outputs]
+                .iter()
+                .copied()
+        })
+        .collect();
+    let (f_lo, f_hi) = (
+        record.frequencies_hz[lines[0]],
+        record.frequencies_hz[lines[lines.len() - 1]],
+    );
+    let fit = lscf::Lscf::new(&omega, &h, outputs, orders.max);
+    let mut diagram = StabilisationDiagram::default();
+    let mut candidates = Vec::new();
+    let mut n = orders.min;
+    while n <= orders.max {
+        if let Some(order) = fit.order(n) {
+            let kept: Vec<select::Candidate> = order
+                .poles
+                .into_iter()
+                .filter(|(l, _)| (f_lo..=f_hi).contains(&(l.norm() / std::f64::consts::TAU)))
+                .map(|(lambda_rad_s, shape)| select::Candidate {
+                    lambda_rad_s,
+                    shape,
+                })
+                .collect();
+            diagram.orders.push(OrderPoles {
+                order: n,
+                poles: kept.iter().map(diagram_pole).collect(),
+            });
+            candidates.push(kept);
+        }
+        n += orders.step;
+    }
+    if diagram.orders.is_empty() {
+        return Err(IdentifyError::FrfFit {
+            what: "the normal equations of every order",
+        }
+        .into());
+    }
+    let chains = select::select(&mut diagram, &candidates);
+    if chains.is_empty() {
+        return Err(IdentifyError::NoPhysicalMode {
+            orders: diagram.orders.len(),
+        }
+        .into());
+    }
+    let lscf_poles: Vec<Complex64> = chains.iter().map(|c| c.lambda_rad_s).collect();
+    let poles = lsfd::refine(&omega, &h, outputs, record.kind, &lscf_poles);
+    let res = lsfd::lsfd(&omega, &h, outputs, record.kind, &poles)
+        .filter(|r| r.relative_residual.is_finite() && r.relative_residual <= 1.0 + 1e-9)
+        .ok_or(IdentifyError::FrfFit {
+            what: "the LSFD residues",
+        })?;
+    let mut modes: Vec<IdentifiedMode> = chains
+        .iter()
+        .zip(&poles)
+        .zip(&res.residues)
+        .map(|((c, &l), a)| mode(c, l, a))
+        .collect();
+    modes.sort_by(|a, b| a.undamped_frequency_hz.total_cmp(&b.undamped_frequency_hz));
+    Ok(LscfFit {
+        modes,
+        diagram,
+        synthesized: FrfRecord {
+            frequencies_hz: lines.iter().map(|&k| record.frequencies_hz[k]).collect(),
+            outputs: record.outputs.clone(),
+            kind: record.kind,
+            values: res.synthesized,
+        },
+        relative_residual: res.relative_residual,
+    })
+}
+
+fn option(field: &'static str, value: String, allowed: &'static str) -> crate::error::Error {
+    IdentifyError::LscfOption {
+        field,
+        value,
+        allowed,
+    }
+    .into()
+}
+
+fn diagram_pole(c: &select::Candidate) -> DiagramPole {
+    DiagramPole {
+        frequency_hz: c.lambda_rad_s.norm() / std::f64::consts::TAU,
+        damping_ratio: -c.lambda_rad_s.re / c.lambda_rad_s.norm(),
+        status: super::PoleStatus::New,
+        shape: c.shape.clone(),
+    }
+}
+
+fn mode(c: &select::Chain, l: Complex64, residues: &[Complex64]) -> IdentifiedMode {
+    let shape = normalised(residues);
+    IdentifiedMode {
+        undamped_frequency_hz: l.norm() / std::f64::consts::TAU,
+        damped_frequency_hz: l.im / std::f64::consts::TAU,
+        damping_ratio: -l.re / l.norm(),
+        mpc: mpc(&shape),
+        shape,
+        uncertainty: Uncertainty {
+            frequency_hz: c.sigma.0,
+            damping_ratio: c.sigma.1,
+            source: UncertaintySource::AcrossOrders,
+        },
+        stable_orders: c.stable,
+    }
+}
+
+/// `v` divided by its largest component (which becomes 1 + 0i).
+fn normalised(v: &[Complex64]) -> Vec<Complex64> {
+    let big = v
+        .iter()
+        .copied()
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .unwrap_or(Complex64::new(1.0, 0.0));
+    if big.norm() == 0.0 {
+        return v.to_vec();
+    }
+    v.iter().map(|z| z / big).collect()
+}
+
+/// Modal phase collinearity of ψ = x + iy (Pappa): with Sxx = xᵀx,
+/// Syy = yᵀy, Sxy = xᵀy, MPC = ((Sxx − Syy)² + 4Sxy²)/(Sxx + Syy)² — the
+/// squared ratio (σ₁ − σ₂)/(σ₁ + σ₂) of the 2 × 2 matrix's eigenvalues;
+/// 1 for a real shape (up to a complex factor), 0 for a circular one.
+pub fn mpc(shape: &[Complex64]) -> f64 {
+    let sxx: f64 = shape.iter().map(|z| z.re * z.re).sum();
+    let syy: f64 = shape.iter().map(|z| z.im * z.im).sum();
+    let sxy: f64 = shape.iter().map(|z| z.re * z.im).sum();
+    let d = (sxx + syy).powi(2);
+    if d > 0.0 {
+        ((sxx - syy).powi(2) + 4.0 * sxy * sxy) / d
+    } else {
+        0.0
+    }
+}
+
+/// Serialises a synthesized [`FrfRecord`] as `{frequencies_hz, outputs,
+/// kind, unit, values_si}`, `values_si[k][o] = [re, im]` at
+/// `frequencies_hz[k]` (SI: m/N, m/(N·s) or m/(N·s²)).
+///
+/// # Errors
+/// The serializer's.
+pub fn synthesized_json<S: serde::Serializer>(
+    v: &Option<FrfRecord>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct Line<'a>(#[serde(serialize_with = "complex_pairs")] &'a [Complex64]);
+    #[derive(Serialize)]
+    struct Json<'a> {
+        frequencies_hz: &'a [f64],
+        outputs: &'a [String],
+        kind: &'static str,
+        unit: &'static str,
+        values_si: Vec<Line<'a>>,
+    }
+    match v {
+        None => s.serialize_none(),
+        Some(r) => {
+            let n = r.outputs.len().max(1);
+            Json {
+                frequencies_hz: &r.frequencies_hz,
+                outputs: &r.outputs,
+                kind: r.kind.name(),
+                unit: unit(r.kind),
+                values_si: r.values.chunks(n).map(Line).collect(),
+            }
+            .serialize(s)
+        }
+    }
+}
+
+/// The SI unit of an FRF of `kind` per force input.
+fn unit(kind: crate::frf::FrfKind) -> &'static str {
+    match kind {
+        crate::frf::FrfKind::Receptance => "m/N",
+        crate::frf::FrfKind::Mobility => "m/(N*s)",
+        crate::frf::FrfKind::Accelerance => "m/(N*s^2)",
+    }
+}
