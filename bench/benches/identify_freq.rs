@@ -18,7 +18,7 @@ use beatlab::facade::{
     identify, Frequencies, FrfKind, FrfOptions, FrfRecord, IdentifyOptions, Measurement,
     ModesOptions, Spacing, Study,
 };
-use beatlab::identify::freq::mac;
+use beatlab::identify::stabilise::mac;
 use beatlab::linalg::Complex64;
 use beatlab::model::Model;
 use std::fmt::Write as _;

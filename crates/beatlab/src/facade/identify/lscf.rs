@@ -21,6 +21,7 @@ pub(super) fn identify_frf(
         &LscfOptions {
             band_hz: options.band_hz,
             orders: options.orders,
+            selection: options.selection,
         },
     )?;
     Ok(IdentifyResult {
