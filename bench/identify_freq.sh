@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PY:-python3}
-DIR=target/identify_freq
+DIR="$PWD/target/identify_freq"
 cargo bench -q -p beatlab-bench --bench identify_freq -- "$DIR"
 for case in paper close-pairs; do
   "$PY" bench/python/lscf_sdypy.py "$DIR" "$case"

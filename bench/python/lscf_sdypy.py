@@ -1,7 +1,7 @@
 """Baseline for beatlab's LSCF + LSFD (bench/README.md, "Identification
-(frequency domain)"): sdypy-EMA's LSCF poles, its automatic pick of the
-stable poles closest to given frequencies (the true ones: the most favourable
-pick a user could make), and its LSFD constants, on the same noisy FRFs
+(frequency domain)"): sdypy-EMA's LSCF poles, the stable poles (its own
+stability test) nearest to the true frequencies (an oracle pick, the most
+favourable to sdypy; see `pick_closest_stable`), and its LSFD constants, on the same noisy FRFs
 beatlab identifies (written by `cargo bench -p beatlab-bench --bench
 identify_freq -- DIR`: DIR/<case>.csv and DIR/<case>.truth.json).
 
@@ -9,7 +9,7 @@ identify_freq -- DIR`: DIR/<case>.csv and DIR/<case>.truth.json).
     python3 lscf_sdypy.py DIR CASE [--order 40]
 
 Prints one JSON line: end-to-end time (Model + get_poles +
-select_closest_poles + get_constants; best and median of repeats) and the
+the pick + get_constants; best and median of repeats) and the
 largest relative frequency and damping errors and the smallest MAC against
 the truth. The data are receptance (frf_form='receptance'), the band all
 lines, the highest polynomial order that of beatlab's default (40).
@@ -51,9 +51,37 @@ def run(freq, frf, order, approx):
             frf_form="receptance",
         )
         m.get_poles(show_progress=False)
-        m.select_closest_poles(approx)
+        pick_closest_stable(m, approx)
         m.get_constants()
     return m
+
+
+def pick_closest_stable(m, approx):
+    """sdypy's `select_closest_poles` without its window search: that
+    search's windows are whole hertz (f_window // i, at least 2 Hz), wider
+    than these modes' spacing, and it drifts to a zero entry (f = 0 picked).
+    This keeps its stability test (`stabilization._stabilization`, default
+    tolerances 0.1 % and 5 %) and picks, for each true frequency, the stable
+    pole nearest to it at any order: an oracle pick, the most favourable to
+    sdypy."""
+    from sdypy.EMA import stabilization
+
+    fn, xi, test_fn, test_xi = stabilization._stabilization(
+        m.all_poles, m.n_bands * m.pol_order_high, err_fn=0.001, err_xi=0.05
+    )
+    ok = (test_fn > 0) & (test_xi > 0) & (xi > 0)
+    f_stable = np.where(ok, fn, np.inf)
+    pole_ind, nat_freq, nat_xi = [], [], []
+    for fr in approx:
+        k = np.unravel_index(np.argmin(np.abs(f_stable - fr)), f_stable.shape)
+        target = -xi[k] * 2 * np.pi * fn[k] + 1j * 2 * np.pi * fn[k] * np.sqrt(1 - xi[k] ** 2)
+        j = np.argmin(np.abs(m.all_poles[k[1]] - target))
+        pole_ind.append([k[1], j])
+        nat_freq.append(fn[k])
+        nat_xi.append(xi[k])
+    m.pole_ind = np.asarray(pole_ind, dtype=int)
+    m.nat_freq = np.asarray(nat_freq)
+    m.nat_xi = np.asarray(nat_xi)
 
 
 def main():

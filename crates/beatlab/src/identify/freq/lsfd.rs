@@ -171,25 +171,13 @@ pub(crate) fn refine(
         // (I − P) d.
         let proj = &d - &a * qr.solve_lstsq(&d);
         // J (2N_f·outputs × 2N_p): column θ stacks its outputs' projected columns.
-        let mut jtj = Mat::<f64>::zeros(2 * np, 2 * np);
-        let mut jtr = Mat::<f64>::zeros(2 * np, 1);
-        for t1 in 0..2 * np {
-            for o in 0..outputs {
-                let c1 = t1 * outputs + o;
-                jtr[(t1, 0)] += (0..2 * nf).map(|i| proj[(i, c1)] * r[(i, o)]).sum::<f64>();
-                for t2 in 0..=t1 {
-                    let c2 = t2 * outputs + o;
-                    jtj[(t1, t2)] += (0..2 * nf)
-                        .map(|i| proj[(i, c1)] * proj[(i, c2)])
-                        .sum::<f64>();
-                }
-            }
-        }
-        for t1 in 0..2 * np {
-            for t2 in 0..t1 {
-                jtj[(t2, t1)] = jtj[(t1, t2)];
-            }
-        }
+        let rows = 2 * nf;
+        let j = Mat::from_fn(rows * outputs, 2 * np, |i, t| {
+            proj[(i % rows, t * outputs + i / rows)]
+        });
+        let rs = Mat::from_fn(rows * outputs, 1, |i, _| r[(i % rows, i / rows)]);
+        let jtj = j.transpose() * &j;
+        let jtr = j.transpose() * &rs;
         let mut improved = false;
         for _ in 0..8 {
             let lm = Mat::from_fn(2 * np, 2 * np, |i, j| {
@@ -208,7 +196,7 @@ pub(crate) fn refine(
             }
             let c = cost(omega_rad_s, kind, &trial, &b);
             if c < now {
-                let done = (now - c) <= 1e-12 * now;
+                let done = (now - c) <= STOP_DECREASE * now;
                 poles = trial;
                 now = c;
                 mu = (mu / 10.0).max(1e-9);
@@ -226,6 +214,10 @@ pub(crate) fn refine(
 
 /// At most this many Levenberg–Marquardt steps in [`refine`].
 pub const REFINE_STEPS: usize = 20;
+
+/// [`refine`] stops when a step lowers the cost by less than this fraction
+/// (the poles then move by ~√ of it relative to their scatter: nothing).
+const STOP_DECREASE: f64 = 1e-9;
 
 /// LSFD on lines `omega_rad_s` of values `h[k * outputs + o]` of `kind`,
 /// for `poles` (Im λ > 0); `None` when the fit is not finite.
