@@ -9,8 +9,8 @@
 //! unknowns a_r, b_r, L_o, U_o real; rows Re and Im of each line: 2N_f × (2N + 2)
 //! ```
 //!
-//! L_o (N/m·s⁻² … : the inverse of a mass line) stands for the modes below
-//! the band, U_o (a stiffness line's inverse) for those above. The residue
+//! L_o (1/kg: L/(iω)² is a mass line, −L/ω²) stands for the modes below
+//! the band, U_o (m/N: a constant compliance) for those above. The residue
 //! of H_o at λ_r is A_or (receptance units × rad/s); the shape of mode r is
 //! (A_or)_o (the residue of one input column is ψ_r ψ_qr / a_r: proportional
 //! to the complex shape ψ_r). Each column of the design matrix is scaled to
