@@ -94,5 +94,21 @@ pub enum IdentifyError {
     #[error("identification from FRFs (lscf) is not available in this build")]
     FrfUnavailable,
     // --- frequency domain (freq) ---
+    /// An LSCF option that does not fit the record.
+    #[error("lscf: {field} = {value} does not fit: allowed {allowed}")]
+    LscfOption {
+        /// The option's field (`band_hz`, `orders`).
+        field: &'static str,
+        /// Its value (or what it selects).
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// A frequency-domain fit that fails its self-check.
+    #[error("lscf: {what} are not finite or fail their check (singular to working precision)")]
+    FrfFit {
+        /// What failed.
+        what: &'static str,
+    },
     // --- beats and updating (update) ---
 }

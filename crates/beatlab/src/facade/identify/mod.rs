@@ -15,10 +15,12 @@
 //! (naming the file, line, column and what was expected), options that do
 //! not fit the record, no physical mode.
 
+mod lscf;
 mod time;
 
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
+pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::stabilise::{ModeSelection, StabilityTolerances};
 pub use crate::identify::time::Orders;
@@ -66,6 +68,11 @@ pub struct IdentifyResult {
     pub modes: Vec<IdentifiedMode>,
     /// The stabilisation diagram.
     pub diagram: StabilisationDiagram,
+    /// LSCF: the fitted FRFs (LSFD) on the measured lines of the band, of
+    /// the record's kind; `None` for a time record. JSON: `{frequencies_hz,
+    /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
+    #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
+    pub synthesized: Option<FrfRecord>,
 }
 
 /// Identifies the modes of `measurement`.
@@ -101,9 +108,8 @@ pub fn identify(measurement: &Measurement, options: &IdentifyOptions) -> Result<
             }
             .into())
         }
-        // helper freq: the lscf arm.
-        (Measurement::Frf(_), None | Some(Method::Lscf)) => {
-            Err(IdentifyError::FrfUnavailable.into())
+        (Measurement::Frf(record), None | Some(Method::Lscf)) => {
+            lscf::identify_frf(record, options)
         }
     }
 }

@@ -35,5 +35,6 @@ pub(super) fn identify(
         method,
         modes,
         diagram,
+        synthesized: None,
     })
 }
