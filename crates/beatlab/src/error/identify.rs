@@ -36,4 +36,33 @@ pub enum IdentifyError {
     },
     // --- frequency domain (freq) ---
     // --- beats and updating (update) ---
+    /// No channel of the measurement maps to a coordinate of the model.
+    #[error("no channel of the measurement ({channels}) names a coordinate of the model ({coordinates}): name the channels as the coordinates, or map them (channel=coordinate)")]
+    UnmappedChannels {
+        /// The measurement's channels, comma-separated.
+        channels: String,
+        /// The model's coordinates, comma-separated.
+        coordinates: String,
+    },
+    /// A channel map naming a channel or coordinate that does not exist.
+    #[error("channel map: {kind} {name:?} does not exist; allowed: {allowed}")]
+    ChannelMapName {
+        /// `channel` or `coordinate`.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names that exist, comma-separated.
+        allowed: String,
+    },
+    /// An identified mode whose frequency uncertainty cannot weigh it.
+    #[error("identified mode {mode}: frequency σ {sigma_hz} Hz is not a positive finite number (updating weighs each mode by 1/σ)")]
+    FrequencySigma {
+        /// The mode, 1-based.
+        mode: usize,
+        /// σ, Hz.
+        sigma_hz: f64,
+    },
+    /// Nothing identified to compare the model with.
+    #[error("the identification has no mode to compare with the model")]
+    NoIdentifiedMode,
 }

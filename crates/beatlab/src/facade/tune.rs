@@ -410,7 +410,12 @@ fn required(option: &'static str, allowed: &str) -> crate::Error {
     )
 }
 
-fn parse_all_vary(model: &Model, texts: &[String]) -> Result<Vec<Vary>> {
+/// The `vary` texts parsed against `model`, each parameter once (also
+/// [`Study::update`]'s).
+///
+/// # Errors
+/// As the module doc.
+pub(crate) fn parse_all_vary(model: &Model, texts: &[String]) -> Result<Vec<Vary>> {
     if texts.is_empty() {
         return Err(required(
             "vary",

@@ -39,7 +39,10 @@ mod spec;
 mod transfer;
 
 pub use continuation::{Branch, BranchEnd, H_MAX, H_MIN, H_START, MAX_POINTS};
-pub use lm::{cost, solve, Bounds, LeastChange, Problem, Solve, Stop, Tolerances};
+pub use dense::solve_spd;
+pub use lm::{
+    cost, normal_equations, solve, Bounds, LeastChange, Problem, Solve, Stop, Tolerances,
+};
 pub use multistart::{
     distance, merge, solve_all, starts, Merged, BASIN_CAP, DEFAULT_SEED, DEFAULT_STARTS,
     MERGE_DISTANCE, SEGMENT_POINTS, WAVE,
@@ -51,7 +54,8 @@ pub use residual::{
 pub use responses::{is_response, resolve, Response};
 pub use spec::{parse_target, parse_vary, Relation, Target, TargetKind, Vary, TARGET_KINDS};
 pub use transfer::{
-    transfer, transfer_derivative, Transfer, TransferDerivative, TransferModes, MAX_SAMPLES,
+    transfer, transfer_denominator, transfer_derivative, Transfer, TransferDerivative,
+    TransferModes, MAX_SAMPLES,
 };
 
 use crate::error::Result;

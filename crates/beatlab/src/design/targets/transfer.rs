@@ -137,9 +137,23 @@ fn refine(c: &[f64], delta: &[f64], mut a: f64, mut b: f64, tol: f64) -> f64 {
     t
 }
 
+/// D = M_ss (M⁻¹)_tt and y = M⁻¹e_t; `None` when M is singular.
+fn denominator(mass: &[Vec<f64>], s: usize, t: usize) -> Option<(f64, Vec<f64>)> {
+    let mut e_t = vec![0.0; mass.len()];
+    e_t[t] = 1.0;
+    let y = solve_square(mass, &e_t)?;
+    Some((mass[s][s] * y[t], y))
+}
+
+/// D = M_ss (M⁻¹)_tt of τ(s→t) (module doc), the ratio μ_s/μ_t of the two
+/// energies' masses; `None` when M is singular. The measured exchange
+/// ([`crate::identify::beats`]) divides by the same D.
+pub fn transfer_denominator(mass: &[Vec<f64>], source: usize, target: usize) -> Option<f64> {
+    denominator(mass, source, target).map(|(d, _)| d)
+}
+
 /// τ of `m` (module doc); `None` when ω₂ = ω₁ (no beat) or M is singular.
 pub fn transfer(m: &TransferModes) -> Option<Transfer> {
-    let n = m.mass.len();
     let (s, t) = (m.source, m.target);
     let (w1, w2) = (m.omega[0], *m.omega.get(1)?);
     if w2 <= w1 {
@@ -151,10 +165,7 @@ pub fn transfer(m: &TransferModes) -> Option<Transfer> {
         .iter()
         .map(|phi| phi[t] * dot(&m.mass[s], phi))
         .collect();
-    let mut e_t = vec![0.0; n];
-    e_t[t] = 1.0;
-    let y = solve_square(m.mass, &e_t)?;
-    let d = m.mass[s][s] * y[t];
+    let (d, y) = denominator(m.mass, s, t)?;
     let delta: Vec<f64> = m.omega.iter().map(|w| w - w1).collect();
     let spread = delta.iter().fold(0.0_f64, |x, &v| x.max(v.abs()));
     let count = ((32.0 * spread / (w2 - w1)).ceil() as usize + 1).clamp(64, MAX_SAMPLES);

@@ -1,6 +1,7 @@
 //! [`identify`]: a measurement ([`Measurement`]: time records or FRFs) →
 //! the stabilisation diagram, the physical modes, the beat period; and,
-//! with a model, [`Study::compare`] and [`Study::update`] (issue 30).
+//! with a model, [`crate::facade::Study::compare`] and
+//! [`crate::facade::Study::update`] (issue 30).
 //!
 //! Units: frequencies in Hz, damping ratios dimensionless, times in s;
 //! shapes complex with the largest component 1 + 0i (see
@@ -16,6 +17,10 @@
 //! not fit the record, no physical mode.
 
 use crate::error::Result;
+pub use crate::identify::beats::{
+    Agreement, BeatReport, ChannelEnvelope, EnvelopeBeat, EnvelopeState, Exchange, ExchangeEntry,
+    ExchangeState, PoleBeat,
+};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::time::Orders;
 pub use crate::identify::{
@@ -23,6 +28,9 @@ pub use crate::identify::{
     UncertaintySource,
 };
 use serde::Serialize;
+
+mod update;
+pub use update::*;
 
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,6 +59,14 @@ pub struct IdentifyResult {
     pub modes: Vec<IdentifiedMode>,
     /// The stabilisation diagram.
     pub diagram: StabilisationDiagram,
+    /// The record's channel (or the FRFs' output) names: the order of every
+    /// shape's components, which [`crate::facade::Study::compare`] maps to the model's
+    /// coordinates.
+    pub channels: Vec<String>,
+    /// The beat period (poles and envelope) and the energy exchange, for a
+    /// time record with at least two channels and two modes
+    /// ([`crate::identify::beats::beat_report`]); `None` otherwise.
+    pub beats: Option<BeatReport>,
 }
 
 /// Identifies the modes of `measurement`.

@@ -1,0 +1,200 @@
+//! The Hilbert envelope of a channel and the beat period read from its
+//! spectrum (the module doc of [`super`] states the rule and resolution).
+//!
+//! ```text
+//! X_k = Σ_n x_n e^{−2πikn/N}             (realfft, r2c)
+//! Y_k = −i X_k (0 < k < N/2),  Y_0 = Y_{N/2} = 0     y = H[x] = c2r(Y)/N
+//! a_n = √(x_n² + y_n²)                      the envelope, units of x
+//! ```
+//!
+//! The FFT treats the record as periodic: near its two ends the envelope
+//! rings (the jump x_{N−1} → x_0), so the energy exchange trusts only the
+//! interval one beat period from either end (`exchange.rs`); the envelope
+//! spectrum's Hann window suppresses the ends.
+//!
+//! Before the spectrum the envelope's decay is divided out: ln a ≈ α + βt
+//! fitted by least squares weighted by a² (the beat's nodes, where ln a is
+//! ill-defined, weigh nothing), then the mean removed. The spectrum's
+//! candidates are those of [`crate::spectrum::peaks::peaks_in`]; the
+//! strongest at f ≥ 2Δf is the beat (f_e), its T_b = 1/f_e, and the
+//! channel whose line is the strongest against its mean envelope
+//! (`modulation`) gives the record's T_b.
+
+use crate::spectrum::peaks::peaks_in;
+use crate::spectrum::{Analyzer, Window};
+use realfft::RealFftPlanner;
+use serde::Serialize;
+
+/// Whether a channel's envelope gives a T_b.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EnvelopeState {
+    /// The envelope's spectrum has its beat line at f ≥ 2Δf.
+    Resolved,
+    /// No line at f ≥ 2Δf: the record holds fewer than two beats (or the
+    /// channel is not modulated).
+    ShorterThanTwoBeats,
+    /// The channel is constant (zero envelope).
+    Silent,
+}
+
+/// One channel's envelope beat.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChannelEnvelope {
+    /// The channel.
+    pub channel: String,
+    /// Resolved or why not.
+    pub state: EnvelopeState,
+    /// f_e, the envelope's beat line, Hz.
+    pub envelope_frequency_hz: Option<f64>,
+    /// 1/f_e, s.
+    pub beat_period_s: Option<f64>,
+    /// The line's amplitude over the detrended envelope's mean (dimensionless):
+    /// how strongly the channel beats.
+    pub modulation: f64,
+}
+
+/// The record's envelope beat.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EnvelopeBeat {
+    /// Per channel, in the record's order.
+    pub channels: Vec<ChannelEnvelope>,
+    /// The channel used (largest `modulation` among the resolved), 0-based.
+    pub channel: Option<usize>,
+    /// Its T_b, s.
+    pub beat_period_s: Option<f64>,
+    /// Δf = 1/T_rec of the envelope spectrum, Hz (T_rec = N/f_s).
+    pub frequency_resolution_hz: f64,
+    /// δT_b = T_b²·Δf, s; `None` without a T_b.
+    pub beat_period_resolution_s: Option<f64>,
+}
+
+/// The Hilbert envelope |x + iH[x]| of `x` (module doc); empty for empty x.
+pub fn analytic_envelope(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    if n < 2 {
+        return x.iter().map(|v| v.abs()).collect();
+    }
+    let mut planner = RealFftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(n);
+    let inverse = planner.plan_fft_inverse(n);
+    let mut input = x.to_vec();
+    let mut spectrum = forward.make_output_vec();
+    forward
+        .process(&mut input, &mut spectrum)
+        .expect("buffer sizes come from the plan");
+    let last = spectrum.len() - 1;
+    for (k, z) in spectrum.iter_mut().enumerate() {
+        if k == 0 || (n.is_multiple_of(2) && k == last) {
+            *z = realfft::num_complex::Complex::new(0.0, 0.0);
+        } else {
+            // −i·(re + i·im) = im − i·re
+            *z = realfft::num_complex::Complex::new(z.im, -z.re);
+        }
+    }
+    let mut hilbert = inverse.make_output_vec();
+    inverse
+        .process(&mut spectrum, &mut hilbert)
+        .expect("buffer sizes come from the plan");
+    let scale = 1.0 / n as f64;
+    x.iter()
+        .zip(&hilbert)
+        .map(|(a, b)| a.hypot(b * scale))
+        .collect()
+}
+
+/// The envelope divided by its fitted decay, mean removed (module doc);
+/// `None` for a zero envelope.
+fn detrended(a: &[f64], dt_s: f64) -> Option<(Vec<f64>, f64)> {
+    let top = a.iter().fold(0.0_f64, |m, v| m.max(*v));
+    if !(top > 0.0) {
+        return None;
+    }
+    // Weighted least squares of ln a on t, weights (a/top)².
+    let (mut s0, mut s1, mut s2, mut r0, mut r1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for (k, &v) in a.iter().enumerate() {
+        if v <= 0.0 {
+            continue;
+        }
+        let w = (v / top).powi(2);
+        let t = k as f64 * dt_s;
+        let l = (v / top).ln();
+        s0 += w;
+        s1 += w * t;
+        s2 += w * t * t;
+        r0 += w * l;
+        r1 += w * t * l;
+    }
+    let det = s0 * s2 - s1 * s1;
+    let beta = if det > 0.0 {
+        (s0 * r1 - s1 * r0) / det
+    } else {
+        0.0
+    };
+    let flat: Vec<f64> = a
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| v * (-beta * k as f64 * dt_s).exp())
+        .collect();
+    let mean = flat.iter().sum::<f64>() / flat.len() as f64;
+    Some((flat.iter().map(|v| v - mean).collect(), mean))
+}
+
+/// One channel's envelope beat (module doc).
+fn channel_beat(name: &str, a: &[f64], an: &Analyzer) -> ChannelEnvelope {
+    let silent = ChannelEnvelope {
+        channel: name.to_string(),
+        state: EnvelopeState::Silent,
+        envelope_frequency_hz: None,
+        beat_period_s: None,
+        modulation: 0.0,
+    };
+    let Some((flat, mean)) = detrended(a, an.dt_s()) else {
+        return silent;
+    };
+    let spec = an.spectrum(&flat);
+    let df = spec.resolution_hz;
+    let line = peaks_in(an, &flat, &spec, usize::MAX)
+        .into_iter()
+        .find(|p| p.bin_frequency_hz >= 2.0 * df - 1e-9 * df);
+    match line {
+        Some(p) => ChannelEnvelope {
+            channel: name.to_string(),
+            state: EnvelopeState::Resolved,
+            envelope_frequency_hz: Some(p.frequency_hz),
+            beat_period_s: Some(1.0 / p.frequency_hz),
+            modulation: p.amplitude / mean,
+        },
+        None => ChannelEnvelope {
+            state: EnvelopeState::ShorterThanTwoBeats,
+            ..silent
+        },
+    }
+}
+
+/// The envelope beat of the channels' `envelopes` sampled at `rate_hz`.
+pub fn envelope_beat(channels: &[String], envelopes: &[Vec<f64>], rate_hz: f64) -> EnvelopeBeat {
+    let n = envelopes.first().map_or(0, Vec::len);
+    let dt = 1.0 / rate_hz;
+    let an = Analyzer::new(n, dt, Window::Hann);
+    let per: Vec<ChannelEnvelope> = channels
+        .iter()
+        .zip(envelopes)
+        .map(|(c, a)| channel_beat(c, a, &an))
+        .collect();
+    let channel = per
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.state == EnvelopeState::Resolved)
+        .max_by(|a, b| a.1.modulation.total_cmp(&b.1.modulation))
+        .map(|(j, _)| j);
+    let df = 1.0 / (n as f64 * dt);
+    let tb = channel.and_then(|j| per[j].beat_period_s);
+    EnvelopeBeat {
+        channels: per,
+        channel,
+        beat_period_s: tb,
+        frequency_resolution_hz: df,
+        beat_period_resolution_s: tb.map(|t| t * t * df),
+    }
+}
