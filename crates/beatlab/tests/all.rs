@@ -51,6 +51,8 @@ mod fuzz_energies;
 mod fuzz_parsers;
 #[path = "graded.rs"]
 mod graded;
+#[path = "identify_update.rs"]
+mod identify_update;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

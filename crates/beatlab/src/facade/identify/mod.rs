@@ -69,6 +69,21 @@ pub struct IdentifyResult {
     pub beats: Option<BeatReport>,
 }
 
+impl IdentifyResult {
+    /// A result holding `modes` of `channels` alone (an empty diagram, no
+    /// beats): modes identified elsewhere, or a model's own, to compare a
+    /// model with ([`crate::facade::Study::compare`]) or update it from.
+    pub fn from_modes(method: Method, modes: Vec<IdentifiedMode>, channels: Vec<String>) -> Self {
+        Self {
+            method,
+            modes,
+            diagram: StabilisationDiagram::default(),
+            channels,
+            beats: None,
+        }
+    }
+}
+
 /// Identifies the modes of `measurement`.
 ///
 /// # Errors

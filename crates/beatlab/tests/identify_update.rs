@@ -1,0 +1,303 @@
+//! Beats, comparison and model updating of identified modes (issue 30
+//! items 4 and 5): against the model's own exact modes, a perturbed model's
+//! exact modes, closed-form two-mode records and the `transfer` target.
+
+use beatlab::facade::{
+    preset_source, IdentifiedMode, IdentifyResult, Method, ModelSource, ModesOptions, ShapeRows,
+    SimulateOptions, Study, TimeRecord, Uncertainty, UncertaintySource, UpdateOptions,
+};
+use beatlab::identify::beats::{
+    analytic_envelope, beat_report, envelope_beat, pole_beat, EnvelopeState, ExchangeState,
+};
+use beatlab::linalg::Complex64;
+use beatlab::model::Model;
+use std::f64::consts::TAU;
+
+/// The exact undamped modes of `study` as identified modes, each with
+/// frequency σ = `sigma_relative`·f.
+fn own_modes(study: &Study, sigma_relative: f64) -> IdentifyResult {
+    let modal = study.modes(&ModesOptions::default()).unwrap();
+    let modes = modal
+        .modes
+        .iter()
+        .map(|m| {
+            let top = m
+                .shape_unit
+                .iter()
+                .copied()
+                .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+                .unwrap();
+            IdentifiedMode {
+                undamped_frequency_hz: m.frequency_hz,
+                damped_frequency_hz: m.frequency_hz,
+                damping_ratio: 0.0,
+                shape: m
+                    .shape_unit
+                    .iter()
+                    .map(|x| Complex64::new(x / top, 0.0))
+                    .collect(),
+                mpc: 1.0,
+                uncertainty: Uncertainty {
+                    frequency_hz: sigma_relative * m.frequency_hz,
+                    damping_ratio: 0.0,
+                    source: UncertaintySource::Variance,
+                },
+                stable_orders: 1,
+            }
+        })
+        .collect();
+    IdentifyResult::from_modes(Method::Era, modes, modal.coordinates.clone())
+}
+
+#[test]
+fn comparison_with_the_models_own_modes_is_the_identity() {
+    for source in ["paper", "chain"] {
+        let study = Study::load(source).unwrap();
+        let id = own_modes(&study, 1e-3);
+        let c = study.compare(&id).unwrap();
+        let n = id.modes.len();
+        assert_eq!(c.pairs.len(), n);
+        for (k, p) in c.pairs.iter().enumerate() {
+            assert_eq!((p.model_mode, p.identified_mode), (k + 1, k + 1));
+            assert!(
+                (c.mac[k][k] - 1.0).abs() <= 4.0 * n as f64 * f64::EPSILON,
+                "{source}: MAC[{k}][{k}] = {}",
+                c.mac[k][k]
+            );
+            assert_eq!(p.frequency_error_relative, 0.0);
+        }
+        // T_b from the poles (1/|f₂ − f₁|) against the model's (2π/(ω₂ − ω₁)
+        // from its eigenvalues).
+        let tb = pole_beat(&id.modes).unwrap().beat_period_s.unwrap();
+        let model = c.model_beat_period_s.unwrap();
+        assert!(
+            (tb / model - 1.0).abs() < 1e-12,
+            "{source}: {tb} vs {model}"
+        );
+    }
+}
+
+#[test]
+fn the_papers_model_beat_period_is_its_printed_value() {
+    let study = Study::load("paper").unwrap();
+    let id = own_modes(&study, 1e-3);
+    let tb = pole_beat(&id.modes).unwrap().beat_period_s.unwrap();
+    // docs/PAPER.md: T_b = 0.364657914 s.
+    assert!((tb - 0.364_657_914).abs() < 1e-9, "{tb}");
+}
+
+#[test]
+fn channels_that_name_no_coordinate_are_refused_by_name() {
+    let study = Study::load("paper").unwrap();
+    let mut id = own_modes(&study, 1e-3);
+    id.channels = vec!["a".into(), "b".into()];
+    let e = study.compare(&id).unwrap_err().to_string();
+    assert!(e.contains("a, b") && e.contains("x1, x2"), "{e}");
+}
+
+/// The paper model with c1 and c2 scaled.
+fn perturbed(scale_c1: f64, scale_c2: f64) -> Study {
+    let mut m = Model::load("paper").unwrap();
+    let v = m.parameter_values();
+    let (i1, i2) = (
+        m.parameter_index("c1").unwrap(),
+        m.parameter_index("c2").unwrap(),
+    );
+    m.set_parameter("c1", v[i1] * scale_c1).unwrap();
+    m.set_parameter("c2", v[i2] * scale_c2).unwrap();
+    Study::new(m)
+}
+
+fn options(sigma_shape: f64) -> UpdateOptions {
+    UpdateOptions {
+        vary: vec!["c1=100:5000".into(), "c2=100:5000".into()],
+        shapes: ShapeRows::Included { sigma: sigma_shape },
+        source: Some(ModelSource {
+            text: preset_source("paper").unwrap().to_string(),
+            base: None,
+        }),
+        ..UpdateOptions::default()
+    }
+}
+
+#[test]
+fn updating_recovers_perturbed_stiffnesses_and_intervals_scale_with_sigma() {
+    let truth = perturbed(1.07, 0.94);
+    let model = Study::load("paper").unwrap();
+    let values = truth.model().parameter_values();
+    let want = |name: &str| values[truth.model().parameter_index(name).unwrap()];
+    let mut widths = Vec::new();
+    for k in [1.0, 10.0] {
+        let id = own_modes(&truth, 1e-4 * k);
+        let r = model.update(&id, &options(1e-3 * k)).unwrap();
+        for p in &r.parameters {
+            let rel = p.updated_si / want(&p.parameter) - 1.0;
+            assert!(
+                rel.abs() < 1e-8,
+                "{}: {} ({rel})",
+                p.parameter,
+                p.updated_si
+            );
+            let [lo, hi] = p.interval_95_si.unwrap();
+            assert!(lo < p.updated_si && p.updated_si < hi);
+        }
+        // After: the frequencies to rounding; 1 − MAC at its rounding
+        // floor (a few ε), whatever σ_shape divides it by.
+        for m in &r.after.modes {
+            assert!(m.normalized_residual.abs() < 1e-6, "{m:?}");
+            assert!((1.0 - m.mac).abs() <= 8.0 * f64::EPSILON, "{m:?}");
+        }
+        assert!(r.before.chi_square > 1.0, "{}", r.before.chi_square);
+        widths.push(
+            r.parameters
+                .iter()
+                .map(|p| p.sigma_si.unwrap())
+                .collect::<Vec<_>>(),
+        );
+        // The written model reads back with the updated values.
+        let text = r.model_text.unwrap();
+        let back = Model::from_toml_in(&text, "paper", None).unwrap();
+        for p in &r.parameters {
+            let v = back.parameter_values()[back.parameter_index(&p.parameter).unwrap()];
+            assert!((v / p.updated_si - 1.0).abs() < 1e-14);
+        }
+    }
+    // C_u = (JᵀW²J)⁻¹ with W ∝ 1/σ: σ(p) ∝ σ at the same solution.
+    for (a, b) in widths[0].iter().zip(&widths[1]) {
+        assert!((b / a / 10.0 - 1.0).abs() < 1e-6, "{a} → {b}");
+    }
+}
+
+#[test]
+fn updating_on_frequencies_alone_recovers_the_same_values() {
+    let truth = perturbed(0.9, 1.12);
+    let model = Study::load("paper").unwrap();
+    let id = own_modes(&truth, 1e-4);
+    let r = model
+        .update(
+            &id,
+            &UpdateOptions {
+                shapes: ShapeRows::Excluded,
+                ..options(1e-3)
+            },
+        )
+        .unwrap();
+    let values = truth.model().parameter_values();
+    for p in &r.parameters {
+        let want = values[truth.model().parameter_index(&p.parameter).unwrap()];
+        assert!((p.updated_si / want - 1.0).abs() < 1e-8, "{p:?}");
+    }
+}
+
+/// x(t) = cos ω₁t + cos ω₂t (and a second channel cos ω₁t − 0.5 cos ω₂t).
+fn two_tones(f1: f64, f2: f64, rate: f64, samples: usize) -> TimeRecord {
+    let mut data = Vec::with_capacity(2 * samples);
+    for k in 0..samples {
+        let t = k as f64 / rate;
+        let (a, b) = ((TAU * f1 * t).cos(), (TAU * f2 * t).cos());
+        data.push(a + b);
+        data.push(a - 0.5 * b);
+    }
+    TimeRecord {
+        rate_hz: rate,
+        channels: vec!["x1".into(), "x2".into()],
+        data,
+    }
+}
+
+#[test]
+fn hilbert_envelope_of_a_periodic_two_tone_record_is_its_closed_form() {
+    // 10 and 11 Hz over 10 s: whole periods of both, so the FFT's Hilbert
+    // transform is exact: a(t) = 2|cos(π(f₂ − f₁)t)|.
+    let (rate, n) = (1000.0, 10_000);
+    let rec = two_tones(10.0, 11.0, rate, n);
+    let x: Vec<f64> = (0..n).map(|k| rec.data[2 * k]).collect();
+    let a = analytic_envelope(&x);
+    for (k, v) in a.iter().enumerate() {
+        let closed = 2.0 * (std::f64::consts::PI * k as f64 / rate).cos().abs();
+        assert!((v - closed).abs() < 1e-10, "sample {k}: {v} vs {closed}");
+    }
+}
+
+#[test]
+fn envelope_beat_period_is_within_its_stated_resolution() {
+    // Not whole periods: 10.3 and 11.17 Hz over 7.3 s (6.35 beats).
+    let (f1, f2, rate) = (10.3, 11.17, 800.0);
+    let n = (7.3 * rate) as usize;
+    let rec = two_tones(f1, f2, rate, n);
+    let env: Vec<Vec<f64>> = (0..2)
+        .map(|j| analytic_envelope(&(0..n).map(|k| rec.data[2 * k + j]).collect::<Vec<_>>()))
+        .collect();
+    let beat = envelope_beat(&rec.channels, &env, rate);
+    let tb = 1.0 / (f2 - f1);
+    let got = beat.beat_period_s.unwrap();
+    let resolution = beat.beat_period_resolution_s.unwrap();
+    assert!((beat.frequency_resolution_hz - rate / n as f64).abs() < 1e-12);
+    assert!(
+        (got - tb).abs() <= resolution,
+        "{got} vs {tb} ± {resolution}"
+    );
+    // Equal amplitudes beat fully: channel x1 is the one read.
+    assert_eq!(beat.channel, Some(0));
+}
+
+#[test]
+fn a_record_shorter_than_two_beats_has_no_envelope_period() {
+    let (rate, n) = (800.0, 1200); // 1.5 s, 1.3 beats of 0.87 Hz
+    let rec = two_tones(10.3, 11.17, rate, n);
+    let env: Vec<Vec<f64>> = (0..2)
+        .map(|j| analytic_envelope(&(0..n).map(|k| rec.data[2 * k + j]).collect::<Vec<_>>()))
+        .collect();
+    let beat = envelope_beat(&rec.channels, &env, rate);
+    assert_eq!(beat.beat_period_s, None);
+    assert!(beat
+        .channels
+        .iter()
+        .all(|c| c.state == EnvelopeState::ShorterThanTwoBeats));
+}
+
+#[test]
+fn measured_exchange_of_the_papers_release_is_its_transfer_target() {
+    // The transfer target's values (tests/design_responses.rs, METHODS):
+    // τ(x1→x2) = 0.0390055…, τ(x2→x1) = 0.9969276….
+    let study = Study::load("paper").unwrap();
+    let id = own_modes(&study, 1e-4);
+    let tb = pole_beat(&id.modes).unwrap().beat_period_s.unwrap();
+    for (x0, source, target, expected) in [
+        ([1.0, 0.0], "x1", "x2", 0.039_005_500_196_883_52),
+        ([0.0, 1.0], "x2", "x1", 0.996_927_614_599_976_5),
+    ] {
+        let sim = study
+            .simulate(&SimulateOptions {
+                duration_s: 12.0 * tb,
+                dt_s: 5e-4,
+                ..SimulateOptions::new(x0.to_vec())
+            })
+            .unwrap();
+        let (x1, x2) = (sim.trajectory.x(0), sim.trajectory.x(1));
+        let record = TimeRecord {
+            rate_hz: 2000.0,
+            channels: vec!["x1".into(), "x2".into()],
+            data: x1.iter().zip(x2).flat_map(|(a, b)| [*a, *b]).collect(),
+        };
+        let mut with_beats = id.clone();
+        with_beats.beats = beat_report(&record, &id.modes);
+        let report = with_beats.beats.as_ref().unwrap();
+        assert_eq!(report.exchange.state, ExchangeState::Measured);
+        let c = study.compare(&with_beats).unwrap();
+        let e = c
+            .exchange
+            .iter()
+            .find(|e| e.source == source && e.target == target)
+            .unwrap();
+        let model = e.model_fraction.unwrap();
+        assert!((model / expected - 1.0).abs() < 1e-9, "{model}");
+        assert!(
+            // scipy.signal.hilbert on the closed-form release, the same
+            // window: 7.5e-6 relative.
+            (e.measured_fraction / expected - 1.0).abs() < 1e-4,
+            "{source}→{target}: {} vs {expected}",
+            e.measured_fraction
+        );
+    }
+}
