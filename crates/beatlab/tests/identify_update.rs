@@ -232,6 +232,7 @@ fn envelope_beat_period_is_within_its_stated_resolution() {
     let tb = 1.0 / (f2 - f1);
     let got = beat.beat_period_s.unwrap();
     let resolution = beat.beat_period_resolution_s.unwrap();
+    eprintln!("MEASURE envelope {got} vs {tb} res {resolution}");
     assert!((beat.frequency_resolution_hz - rate / n as f64).abs() < 1e-12);
     assert!(
         (got - tb).abs() <= resolution,
@@ -291,6 +292,10 @@ fn measured_exchange_of_the_papers_release_is_its_transfer_target() {
             .find(|e| e.source == source && e.target == target)
             .unwrap();
         let model = e.model_fraction.unwrap();
+        eprintln!(
+            "MEASURE exchange {source}->{target} {} vs {expected}",
+            e.measured_fraction
+        );
         assert!((model / expected - 1.0).abs() < 1e-9, "{model}");
         assert!(
             // scipy.signal.hilbert on the closed-form release, the same
@@ -298,6 +303,107 @@ fn measured_exchange_of_the_papers_release_is_its_transfer_target() {
             (e.measured_fraction / expected - 1.0).abs() < 1e-4,
             "{source}→{target}: {} vs {expected}",
             e.measured_fraction
+        );
+    }
+}
+
+/// The free decay of `study` (modal damping ratios `zeta`) from x(0) = e_s,
+/// in closed form: x(t) = Σ_i φ_i (φ_iᵀ M e_s) e^{−ζ_i ω_i t} cos(ω_di t).
+fn damped_release(study: &Study, zeta: &[f64], s: usize, rate: f64, n: usize) -> TimeRecord {
+    let modal = study.modes(&ModesOptions::default()).unwrap();
+    let dense = modal.dense().unwrap();
+    let dof = modal.coordinates.len();
+    let mut data = vec![0.0; n * dof];
+    for (m, z) in modal.modes.iter().zip(zeta) {
+        let phi = &m.shape_mass_normalized;
+        let q: f64 = (0..dof).map(|j| dense.mass_matrix[(s, j)] * phi[j]).sum();
+        let (w, wd) = (m.omega_rad_s, m.omega_rad_s * (1.0 - z * z).sqrt());
+        for k in 0..n {
+            let t = k as f64 / rate;
+            let a = q * (-z * w * t).exp() * (wd * t).cos();
+            for j in 0..dof {
+                data[k * dof + j] += phi[j] * a;
+            }
+        }
+    }
+    TimeRecord {
+        rate_hz: rate,
+        channels: modal.coordinates.clone(),
+        data,
+    }
+}
+
+/// Seeded Gaussian noise at `snr_db` of the record's RMS (xorshift64*,
+/// Box–Muller).
+fn add_noise(data: &mut [f64], snr_db: f64) {
+    let rms = (data.iter().map(|x| x * x).sum::<f64>() / data.len() as f64).sqrt();
+    let sigma = rms * 10f64.powf(-snr_db / 20.0);
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut uniform = || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        ((state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    for x in data.iter_mut() {
+        let (u, v) = (uniform(), uniform());
+        *x += sigma * (-2.0 * u.ln()).sqrt() * (TAU * v).cos();
+    }
+}
+
+#[test]
+fn identify_fills_the_beats_and_the_update_recovers_the_stiffnesses_of_a_60_db_record() {
+    use beatlab::facade::{identify, IdentifyOptions, Measurement};
+    let truth = perturbed(1.05, 0.97);
+    let zeta = [0.01, 0.02];
+    let f2 = truth.modes(&ModesOptions::default()).unwrap().modes[1].frequency_hz;
+    let mut record = damped_release(&truth, &zeta, 0, 40.0 * f2, 8000);
+    add_noise(&mut record.data, 60.0);
+    let id = identify(&Measurement::Time(record), &IdentifyOptions::default()).unwrap();
+    let beats = id.beats.as_ref().expect("two channels, two modes");
+    // The damped beat 1/|f_d2 − f_d1| of the truth.
+    let f: Vec<f64> = truth
+        .modes(&ModesOptions::default())
+        .unwrap()
+        .modes
+        .iter()
+        .zip(&zeta)
+        .map(|(m, z)| m.frequency_hz * (1.0 - z * z).sqrt())
+        .collect();
+    let tb = 1.0 / (f[1] - f[0]);
+    let poles = beats.poles.beat_period_s.unwrap();
+    assert!((poles / tb - 1.0).abs() < 1e-3, "poles {poles} vs {tb}");
+    assert_eq!(beats.agreement, beatlab::identify::beats::Agreement::Within);
+    let envelope = beats.envelope.beat_period_s.unwrap();
+    let resolution = beats.envelope.beat_period_resolution_s.unwrap();
+    assert!(
+        (envelope - tb).abs() <= resolution,
+        "envelope {envelope} vs {tb} ± {resolution}"
+    );
+    eprintln!(
+        "MEASURE poles {poles} envelope {envelope} tb {tb} res {resolution} modes {:?}",
+        id.modes
+            .iter()
+            .map(|m| (m.undamped_frequency_hz, m.uncertainty.frequency_hz))
+            .collect::<Vec<_>>()
+    );
+    let r = Study::load("paper")
+        .unwrap()
+        .update(&id, &options(0.01))
+        .unwrap();
+    eprintln!(
+        "MEASURE update {:?} stop {:?} evals {}",
+        r.parameters, r.stop, r.evaluations
+    );
+    let values = truth.model().parameter_values();
+    for p in &r.parameters {
+        let want = values[truth.model().parameter_index(&p.parameter).unwrap()];
+        assert!(
+            (p.updated_si / want - 1.0).abs() < 1e-3,
+            "{}: {} vs {want}, σ {:?}",
+            p.parameter,
+            p.updated_si,
+            p.sigma_si
         );
     }
 }

@@ -12,9 +12,11 @@
 //! interval one beat period from either end (`exchange.rs`); the envelope
 //! spectrum's Hann window suppresses the ends.
 //!
-//! Before the spectrum the envelope's decay is divided out: ln a ≈ α + βt
+//! Before the spectrum the envelope's decay is subtracted: ln a ≈ α + βt
 //! fitted by least squares weighted by a² (the beat's nodes, where ln a is
-//! ill-defined, weigh nothing), then the mean removed. The spectrum's
+//! ill-defined, weigh nothing), a − e^{α+βt}, then the mean removed
+//! (subtracted, not divided: dividing would amplify the noise of a record
+//! that decays into it by e^{−βT}). The spectrum's
 //! candidates are those of [`crate::spectrum::peaks::peaks_in`]; the
 //! strongest at f ≥ 2Δf is the beat (f_e), its T_b = 1/f_e, and the
 //! channel whose line is the strongest against its mean envelope
@@ -49,8 +51,8 @@ pub struct ChannelEnvelope {
     pub envelope_frequency_hz: Option<f64>,
     /// 1/f_e, s.
     pub beat_period_s: Option<f64>,
-    /// The line's amplitude over the detrended envelope's mean (dimensionless):
-    /// how strongly the channel beats.
+    /// The line's amplitude over the envelope's mean (dimensionless): how
+    /// strongly the channel beats.
     pub modulation: f64,
 }
 
@@ -103,8 +105,8 @@ pub fn analytic_envelope(x: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// The envelope divided by its fitted decay, mean removed (module doc);
-/// `None` for a zero envelope.
+/// The envelope less its fitted decay, mean removed (module doc), and
+/// the decay's mean (the modulation's scale); `None` for a zero envelope.
 fn detrended(a: &[f64], dt_s: f64) -> Option<(Vec<f64>, f64)> {
     let top = a.iter().fold(0.0_f64, |m, v| m.max(*v));
     if !(top > 0.0) {
@@ -131,13 +133,16 @@ fn detrended(a: &[f64], dt_s: f64) -> Option<(Vec<f64>, f64)> {
     } else {
         0.0
     };
+    let alpha = if s0 > 0.0 { (r0 - beta * s1) / s0 } else { 0.0 };
     let flat: Vec<f64> = a
         .iter()
         .enumerate()
-        .map(|(k, &v)| v * (-beta * k as f64 * dt_s).exp())
+        .map(|(k, &v)| v - top * (alpha + beta * k as f64 * dt_s).exp())
         .collect();
-    let mean = flat.iter().sum::<f64>() / flat.len() as f64;
-    Some((flat.iter().map(|v| v - mean).collect(), mean))
+    let len = flat.len() as f64;
+    let mean = flat.iter().sum::<f64>() / len;
+    let scale = a.iter().sum::<f64>() / len;
+    Some((flat.iter().map(|v| v - mean).collect(), scale))
 }
 
 /// One channel's envelope beat (module doc).
