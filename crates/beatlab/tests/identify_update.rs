@@ -232,7 +232,6 @@ fn envelope_beat_period_is_within_its_stated_resolution() {
     let tb = 1.0 / (f2 - f1);
     let got = beat.beat_period_s.unwrap();
     let resolution = beat.beat_period_resolution_s.unwrap();
-    eprintln!("MEASURE envelope {got} vs {tb} res {resolution}");
     assert!((beat.frequency_resolution_hz - rate / n as f64).abs() < 1e-12);
     assert!(
         (got - tb).abs() <= resolution,
@@ -292,10 +291,6 @@ fn measured_exchange_of_the_papers_release_is_its_transfer_target() {
             .find(|e| e.source == source && e.target == target)
             .unwrap();
         let model = e.model_fraction.unwrap();
-        eprintln!(
-            "MEASURE exchange {source}->{target} {} vs {expected}",
-            e.measured_fraction
-        );
         assert!((model / expected - 1.0).abs() < 1e-9, "{model}");
         assert!(
             // scipy.signal.hilbert on the closed-form release, the same
@@ -380,21 +375,10 @@ fn identify_fills_the_beats_and_the_update_recovers_the_stiffnesses_of_a_60_db_r
         (envelope - tb).abs() <= resolution,
         "envelope {envelope} vs {tb} ± {resolution}"
     );
-    eprintln!(
-        "MEASURE poles {poles} envelope {envelope} tb {tb} res {resolution} modes {:?}",
-        id.modes
-            .iter()
-            .map(|m| (m.undamped_frequency_hz, m.uncertainty.frequency_hz))
-            .collect::<Vec<_>>()
-    );
     let r = Study::load("paper")
         .unwrap()
         .update(&id, &options(0.01))
         .unwrap();
-    eprintln!(
-        "MEASURE update {:?} stop {:?} evals {}",
-        r.parameters, r.stop, r.evaluations
-    );
     let values = truth.model().parameter_values();
     for p in &r.parameters {
         let want = values[truth.model().parameter_index(&p.parameter).unwrap()];
