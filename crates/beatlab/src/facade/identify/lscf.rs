@@ -29,5 +29,7 @@ pub(super) fn identify_frf(
         modes: fit.modes,
         diagram: fit.diagram,
         synthesized: Some(fit.synthesized),
+        channels: record.outputs.clone(),
+        beats: None,
     })
 }

@@ -1,6 +1,7 @@
 //! [`identify`]: a measurement ([`Measurement`]: time records or FRFs) →
 //! the stabilisation diagram, the physical modes, the beat period; and,
-//! with a model, [`Study::compare`] and [`Study::update`] (issue 30).
+//! with a model, [`crate::facade::Study::compare`] and
+//! [`crate::facade::Study::update`] (issue 30).
 //!
 //! Units: frequencies in Hz, damping ratios dimensionless, times in s;
 //! shapes complex with the largest component 1 + 0i (see
@@ -21,6 +22,10 @@ mod time;
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
 pub use crate::identify::freq::{LscfFit, LscfOptions};
+pub use crate::identify::beats::{
+    Agreement, BeatReport, ChannelEnvelope, EnvelopeBeat, EnvelopeState, Exchange, ExchangeEntry,
+    ExchangeState, PoleBeat,
+};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::stabilise::{ModeSelection, StabilityTolerances};
 pub use crate::identify::time::Orders;
@@ -29,6 +34,9 @@ pub use crate::identify::{
     UncertaintySource,
 };
 use serde::Serialize;
+
+mod update;
+pub use update::*;
 
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
@@ -73,6 +81,30 @@ pub struct IdentifyResult {
     /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
     #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
     pub synthesized: Option<FrfRecord>,
+    /// The record's channel (or the FRFs' output) names: the order of every
+    /// shape's components, which [`crate::facade::Study::compare`] maps to the model's
+    /// coordinates.
+    pub channels: Vec<String>,
+    /// The beat period (poles and envelope) and the energy exchange, for a
+    /// time record with at least two channels and two modes
+    /// ([`crate::identify::beats::beat_report`]); `None` otherwise.
+    pub beats: Option<BeatReport>,
+}
+
+impl IdentifyResult {
+    /// A result holding `modes` of `channels` alone (an empty diagram, no
+    /// beats): modes identified elsewhere, or a model's own, to compare a
+    /// model with ([`crate::facade::Study::compare`]) or update it from.
+    pub fn from_modes(method: Method, modes: Vec<IdentifiedMode>, channels: Vec<String>) -> Self {
+        Self {
+            method,
+            modes,
+            diagram: StabilisationDiagram::default(),
+            synthesized: None,
+            channels,
+            beats: None,
+        }
+    }
 }
 
 /// Identifies the modes of `measurement`.

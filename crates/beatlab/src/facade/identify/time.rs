@@ -33,6 +33,8 @@ pub(super) fn identify(
     let modes = stabilise(&mut diagram, &options.selection)?;
     Ok(IdentifyResult {
         method,
+        channels: record.channels.clone(),
+        beats: crate::identify::beats::beat_report(record, &modes),
         modes,
         diagram,
         synthesized: None,
