@@ -8,6 +8,25 @@
 
 use std::path::PathBuf;
 
+/// How a record's positions are counted in messages: CSV files by line and
+/// column, arrays (`.npy`, in-memory samples) by sample and channel; both
+/// 1-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RecordLayout {
+    /// A CSV file: `line L, column C` (the header is a line).
+    Csv,
+    /// An array of samples × channels: `sample K, channel J`.
+    Array,
+}
+
+/// `line L, column C` or `sample K, channel J`.
+fn place(layout: RecordLayout, line: usize, column: usize) -> String {
+    match layout {
+        RecordLayout::Csv => format!("line {line}, column {column}"),
+        RecordLayout::Array => format!("sample {line}, channel {column}"),
+    }
+}
+
 /// A measurement or an identification that cannot be used.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -26,6 +45,189 @@ pub enum IdentifyError {
         found: String,
         /// What was expected there.
         expected: &'static str,
+    },
+    /// A record file with no data: no header line, or no row after it.
+    #[error("{}: {what}", file.display())]
+    RecordEmpty {
+        /// The file.
+        file: PathBuf,
+        /// What is missing (`no header line`, `no data row after the header`).
+        what: &'static str,
+    },
+    /// A CSV row with more or fewer cells than the header has columns.
+    #[error("{}: line {line}: {found} cells, but the header (line {header_line}) has {expected} columns; every row must have one cell per column", file.display())]
+    RecordRagged {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the row.
+        line: usize,
+        /// 1-based line of the header.
+        header_line: usize,
+        /// Cells in the row.
+        found: usize,
+        /// Columns of the header.
+        expected: usize,
+    },
+    /// A column name given twice in the header.
+    #[error("{}: line {line}, column {column}: the column {name:?} is also column {first}; each column name must be unique", file.display())]
+    RecordDuplicateColumn {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the header.
+        line: usize,
+        /// 1-based column of the second occurrence.
+        column: usize,
+        /// The name (without its unit).
+        name: String,
+        /// 1-based column of the first occurrence.
+        first: usize,
+    },
+    /// A header without a column the format needs, or with one it does not
+    /// know.
+    #[error("{}: line {line}, column {column}: {found}; allowed: {expected}", file.display())]
+    RecordColumn {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the header.
+        line: usize,
+        /// 1-based column (of the offending column; the header's last + 1 when one is missing).
+        column: usize,
+        /// What the header has (or lacks).
+        found: String,
+        /// What the format allows there.
+        expected: String,
+    },
+    /// A NaN or an infinity where a sample or a value belongs.
+    #[error("{}: {}: {value} is not finite; every sample must be a finite number (a lost sample cannot be identified around: cut the record or repair it)", file.display(), place(*layout, *line, *column))]
+    RecordNonFinite {
+        /// The file.
+        file: PathBuf,
+        /// CSV lines or array rows.
+        layout: RecordLayout,
+        /// 1-based line (CSV) or sample (array).
+        line: usize,
+        /// 1-based column (CSV) or channel (array).
+        column: usize,
+        /// The value as written (`nan`, `inf`, `-inf`).
+        value: String,
+    },
+    /// A time column whose samples are not uniformly spaced.
+    #[error("{}: line {line}, column {column}: t = {found_s} s, but a uniform record has t = {expected_s} s there ({basis}): {deviation:.3} sample periods off, allowed at most {tolerance} of a period", file.display())]
+    RecordSampling {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the sample.
+        line: usize,
+        /// 1-based column of `t`.
+        column: usize,
+        /// Its time, s.
+        found_s: f64,
+        /// The time of a uniform record there, s.
+        expected_s: f64,
+        /// |found − expected| in sample periods.
+        deviation: f64,
+        /// The tolerance in sample periods ([`crate::identify::record::SAMPLING_TOLERANCE`]).
+        tolerance: f64,
+        /// Where the uniform grid comes from (`from the first and last t`, `from the given rate`).
+        basis: &'static str,
+    },
+    /// A channel held at its largest or smallest value for several samples:
+    /// the sensor or the recorder saturated.
+    #[error("{}: {}: channel {channel:?} stays at its {extreme} value {value} for {run} consecutive samples; a run of {limit} or more samples at a channel's extreme is taken as clipping (saturated sensor or range): re-record with a larger range, or cut the record", file.display(), place(*layout, *line, *column))]
+    RecordClipped {
+        /// The file.
+        file: PathBuf,
+        /// CSV lines or array rows.
+        layout: RecordLayout,
+        /// 1-based line (CSV) or sample (array) of the run's first sample.
+        line: usize,
+        /// 1-based column (CSV) or channel (array).
+        column: usize,
+        /// The channel's name.
+        channel: String,
+        /// `largest` or `smallest`.
+        extreme: &'static str,
+        /// The value held.
+        value: f64,
+        /// The run's length, samples.
+        run: usize,
+        /// The shortest run taken as clipping ([`crate::identify::record::CLIP_RUN`]).
+        limit: usize,
+    },
+    /// A record with too few samples (or an FRF with too few lines) for
+    /// what is asked of it.
+    #[error("{what} has {found}, but {needed} are needed: {why}")]
+    RecordTooShort {
+        /// `the record` (or the file).
+        what: String,
+        /// How many samples (lines) it has, with the word.
+        found: String,
+        /// How many are needed, with the word.
+        needed: String,
+        /// The rule.
+        why: String,
+    },
+    /// FRF lines whose frequencies do not strictly increase from ≥ 0.
+    #[error("{}: line {line}, column {column}: f = {found} after f = {previous}; the frequencies must be ≥ 0 and strictly increasing", file.display())]
+    RecordFrequencies {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column of the frequency.
+        column: usize,
+        /// The frequency there, in the column's unit.
+        found: f64,
+        /// The frequency of the line before (NaN for the first line).
+        previous: f64,
+    },
+    /// A unit in a header (or given for the channels) that is not one of a
+    /// channel or of time.
+    #[error("{}: column {column} ({name:?}): {problem}; allowed: {expected}", file.display())]
+    RecordUnit {
+        /// The file.
+        file: PathBuf,
+        /// 1-based column (0: the unit given by option for every channel).
+        column: usize,
+        /// The column's name as written.
+        name: String,
+        /// What is wrong with its unit.
+        problem: String,
+        /// What is allowed.
+        expected: &'static str,
+    },
+    /// A reading option that does not fit the file.
+    #[error("{}: {option} = {value}: {problem}", file.display())]
+    RecordOption {
+        /// The file.
+        file: PathBuf,
+        /// The option (`rate_hz`, `kind`, `units`).
+        option: &'static str,
+        /// Its value.
+        value: String,
+        /// Why it does not fit.
+        problem: String,
+    },
+    /// A `.npy` record that is not a float64 array of shape (samples,) or
+    /// (samples, channels).
+    #[error("{}: byte {offset}: {reason}", file.display())]
+    RecordNpy {
+        /// The file.
+        file: PathBuf,
+        /// Byte offset of the problem.
+        offset: usize,
+        /// What is wrong, and what is allowed.
+        reason: String,
+    },
+    /// A sensor of a simulated measurement that cannot be made.
+    #[error("sensor {sensor:?}: {problem}; allowed: {expected}")]
+    Sensor {
+        /// The sensor (a coordinate's name) or the noise level as given.
+        sensor: String,
+        /// What is wrong.
+        problem: &'static str,
+        /// What is allowed.
+        expected: String,
     },
     // --- time domain (time) ---
     /// No order of the diagram gave a stable, positively damped pole.

@@ -27,7 +27,7 @@ mod option;
 mod sparse;
 mod study;
 
-pub use identify::IdentifyError;
+pub use identify::{IdentifyError, RecordLayout};
 pub use matrix_file::MatrixFileError;
 pub use model::ModelError;
 pub use number::{fmt_value, Shown};

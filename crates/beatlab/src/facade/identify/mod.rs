@@ -15,6 +15,10 @@
 //! (naming the file, line, column and what was expected), options that do
 //! not fit the record, no physical mode.
 
+mod read;
+
+pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
+
 use crate::error::Result;
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::time::Orders;

@@ -1,9 +1,54 @@
 //! Measured records: time records and FRFs, their readers and their checks.
 //!
-//! OWNER: helper `io` (issue 30 item 1) — readers for CSV (`t` column or a
-//! rate), `.npy` (samples × channels) and FRF CSV (`f_hz` and per output
-//! `NAME_re,NAME_im` or `NAME_abs,NAME_phase_deg`), with the checks for
-//! non-uniform sampling, NaNs, clipped samples and too-short records.
+//! OWNER: helper `io` (issue 30 item 1).
+//!
+//! # Formats
+//!
+//! - **Time record, CSV** ([`time`]): a header line of column names, then one
+//!   row per sample. A column `t` (s) gives the times; without it the rate
+//!   must be given. Every other column is a channel, named by its header.
+//! - **Time record, `.npy`** ([`time`]): a float64 array of shape
+//!   (samples, channels) or (samples,), C or Fortran order; the rate must be
+//!   given; the channels are named `ch1`, `ch2`, ….
+//! - **FRF, CSV** ([`frf`]): a frequency column `f_hz` (or `f_rad_s`,
+//!   `f_rpm`, `f_cpm`: the [`crate::units::FrequencyUnit`] suffixes), and per
+//!   output either `NAME_re,NAME_im` or `NAME_abs,NAME_phase_deg` (when both
+//!   pairs are present, as `beatlab frf` writes them, re/im is read and
+//!   abs/phase ignored). Values in SI: m/N, m/(N·s) or m/(N·s²) by the kind.
+//!
+//! In a CSV, cells are separated by `,` and trimmed of blanks; a header
+//! name may be in double quotes; empty lines and lines starting with `#`
+//! are skipped (before and after the header).
+//!
+//! **Units** ([`header`]): a header name may end with its unit in square
+//! brackets, `x1 [mm]`, `a1 [m/s^2]`, `t [ms]`, any unit of
+//! [`crate::units`] of a length, velocity or acceleration (or of an
+//! angle, angular velocity or angular acceleration: `rad`, `deg/s`); the
+//! samples are converted into SI. A name without a unit is SI, or in the
+//! unit given for every channel by the reading options.
+//!
+//! # Checks (each a named [`crate::error::IdentifyError`])
+//!
+//! - empty file, ragged rows, duplicate, missing or unknown columns, cells
+//!   that are not numbers, NaN or infinite values;
+//! - **uniform sampling**: every t_k within [`SAMPLING_TOLERANCE`] sample
+//!   periods of t₀ + k·Δt, with Δt = (t_last − t₀)/(N − 1) (or 1/rate when
+//!   a rate is given as well): a relative rule, the same at any rate;
+//! - **clipping**: a run of [`CLIP_RUN`] or more consecutive samples equal to
+//!   the channel's largest (or smallest) value, when that value is not 0;
+//!   exact equality, so a scale-free rule ([`ClipCheck::Allow`] skips it);
+//! - **too short**: fewer samples than [`TimeRecord::minimum_samples`] for
+//!   the orders asked ([`TimeRecord::check_orders`]), fewer lines than
+//!   [`FrfRecord::minimum_lines`] ([`FrfRecord::check_orders`]);
+//! - FRF frequencies ≥ 0 and strictly increasing.
+
+pub mod checks;
+pub mod frf;
+pub mod header;
+pub mod table;
+pub mod time;
+
+pub use checks::{ClipCheck, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::frf::FrfKind;
 use crate::linalg::Complex64;
@@ -28,12 +73,18 @@ impl TimeRecord {
             .checked_div(self.channels.len())
             .unwrap_or(0)
     }
+
+    /// Channel `j`'s samples (a strided copy).
+    pub fn channel(&self, j: usize) -> Vec<f64> {
+        let p = self.channels.len();
+        self.data.iter().skip(j).step_by(p).copied().collect()
+    }
 }
 
 /// Measured FRFs of one input: `frequencies_hz.len()` rows of `outputs` values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrfRecord {
-    /// The frequency lines, Hz, strictly increasing, > 0.
+    /// The frequency lines, Hz, strictly increasing, ≥ 0.
     pub frequencies_hz: Vec<f64>,
     /// The output names, one per column.
     pub outputs: Vec<String>,
