@@ -24,9 +24,11 @@ use rayon::prelude::*;
 use std::io::{self, Write};
 
 mod map;
+mod measurement;
 mod sweep;
 
 pub use map::{write_map_csv, MapCsv};
+pub use measurement::{write_measurement_csv, write_measurement_npy};
 pub use sweep::{write_sweep_csv, SweepCsv};
 
 /// Rows formatted by one parallel task.
@@ -149,13 +151,10 @@ pub(crate) fn push_f64(out: &mut Vec<u8>, v: f64, buf: &mut zmij::Buffer) {
     }
 }
 
-/// Velocity and acceleration column names of coordinate `q`.
-pub fn derivative_names(q: &str) -> (String, String) {
-    match q.strip_prefix('x') {
-        Some(rest) if !rest.is_empty() => (format!("v{rest}"), format!("a{rest}")),
-        _ => (format!("v_{q}"), format!("a_{q}")),
-    }
-}
+/// Velocity and acceleration column names of coordinate `q`: the
+/// library's rule ([`beatlab::facade::derivative_names`]), which the
+/// measurement's channels follow too.
+pub use beatlab::facade::derivative_names;
 
 /// `t,x…,v…,a…,T,U,E` — one row per sample.
 pub fn write_response_csv(

@@ -27,6 +27,8 @@ mod hostile_input;
 mod hostile_output;
 #[path = "large.rs"]
 mod large;
+#[path = "measurement.rs"]
+mod measurement;
 #[path = "modes.rs"]
 mod modes;
 #[path = "modes_outputs.rs"]

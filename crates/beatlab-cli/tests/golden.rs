@@ -554,6 +554,7 @@ fn cases() -> Vec<(String, Vec<String>)> {
         ),
     ]);
     cases.extend(absorber_cases());
+    cases.extend(measurement_cases());
     cases
 }
 
@@ -698,4 +699,66 @@ fn every_output_is_byte_identical_to_the_pinned_one() {
         actual_root.display(),
         diff.join("\n")
     );
+}
+
+/// `simulate --sensors/--sensor-kind/--noise-snr-db/--seed` (issue 30): the
+/// measurement-like record (CSV, npy, JSON) with seeded noise, without
+/// noise, with the defaults, and a refused sensor.
+fn measurement_cases() -> Vec<(String, Vec<String>)> {
+    let s = |args: &[&str]| args.iter().map(|a| a.to_string()).collect::<Vec<_>>();
+    let three = model("three-mass");
+    vec![
+        (
+            "paper/simulate-sensors-noise".into(),
+            s(&[
+                "simulate",
+                "paper",
+                "--duration",
+                "2",
+                "--sensors",
+                "x1,x2",
+                "--sensor-kind",
+                "acceleration",
+                "--noise-snr-db",
+                "40",
+                "--seed",
+                "1",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "three-mass/simulate-sensors-velocity".into(),
+            s(&[
+                "simulate",
+                &three,
+                "--duration",
+                "1",
+                "--sensors",
+                "x3,x1",
+                "--sensor-kind",
+                "velocity",
+                "--json",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "paper/simulate-noise-defaults".into(),
+            s(&[
+                "simulate",
+                "paper",
+                "--duration",
+                "1",
+                "--noise-snr-db",
+                "20",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "paper/simulate-sensors-unknown".into(),
+            s(&["simulate", "paper", "--sensors", "x1,x9", "--out", "d"]),
+        ),
+    ]
 }

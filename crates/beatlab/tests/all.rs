@@ -51,6 +51,10 @@ mod fuzz_energies;
 mod fuzz_parsers;
 #[path = "graded.rs"]
 mod graded;
+#[path = "identify_records.rs"]
+mod identify_records;
+#[path = "identify_sensors.rs"]
+mod identify_sensors;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

@@ -97,6 +97,28 @@ pub struct SimulateArgs {
     #[arg(long, value_parser = choice::<WindowArg>(), default_value_t = WindowArg::Hann)]
     pub window: WindowArg,
 
+    /// Also write a measurement-like record of these coordinates, comma
+    /// separated: measurement.csv (`t` and one column per sensor),
+    /// measurement.npy (samples × sensors) and measurement.json (the noise
+    /// levels). Default with --sensor-kind or --noise-snr-db alone: every
+    /// coordinate.
+    #[arg(long, value_name = "Q1,Q2,...", value_delimiter = ',')]
+    pub sensors: Option<Vec<String>>,
+
+    /// What the sensors measure: channels x1…, v1… or a1… [default: displacement].
+    #[arg(long, value_parser = choice::<SensorKindArg>(), value_name = "KIND")]
+    pub sensor_kind: Option<SensorKindArg>,
+
+    /// White Gaussian noise on every sensor channel at this signal-to-noise
+    /// ratio, dB, defined on the channel's RMS over the record (40: a noise
+    /// RMS of 1 % of the signal's) [default: no noise].
+    #[arg(long, value_name = "DB", allow_hyphen_values = true)]
+    pub noise_snr_db: Option<f64>,
+
+    /// The noise's seed: the same seed gives the same noise [default: 0].
+    #[arg(long, value_name = "N", requires = "noise_snr_db")]
+    pub seed: Option<u64>,
+
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out/simulate")]
     pub out: std::path::PathBuf,
@@ -111,6 +133,9 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub json: bool,
 }
+
+/// What a sensor measures: the library's list ([`beatlab::facade::SensorKind`]).
+pub type SensorKindArg = beatlab::facade::SensorKind;
 
 /// The kind of frequency response: the library's list ([`beatlab::facade::FrfKind`]).
 pub type FrfKindArg = beatlab::facade::FrfKind;

@@ -2,14 +2,16 @@
 
 use super::{flagged, load_study};
 use crate::cli::{MethodArg, SimulateArgs};
-use crate::export::{write_response_csv, write_spectrum_csv};
+use crate::export::{
+    write_measurement_csv, write_measurement_npy, write_response_csv, write_spectrum_csv,
+};
 use crate::format::g;
 use crate::output::{commit_all, AtomicFile};
 use anyhow::{anyhow, bail, Context, Result};
-use beatlab::error::OptionError;
+use beatlab::error::{IdentifyError, OptionError};
 use beatlab::facade::{
     default_x0, parse_quantity, AngleCount, Dimension, FrequencyUnit, Integrator, LineKind,
-    NyquistCheck, Progress, SimulateOptions, DEFAULT_X0_AMPLITUDE,
+    NyquistCheck, Progress, SensorOptions, SensorRecord, SimulateOptions, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -45,7 +47,19 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     write_response_csv(response.writer(), coords, &sim.trajectory, &sim.energy)?;
     write_spectrum_csv(spectrum.writer(), coords, &sim.spectra, args.units)?;
     writeln!(summary.writer(), "{json}")?;
-    commit_all(vec![response, spectrum, summary])?;
+    let mut files = vec![response, spectrum, summary];
+    if let Some(m) = &sim.measurement {
+        let grid = sim.trajectory.grid;
+        let mut csv = AtomicFile::create(&args.out.join("measurement.csv"))?;
+        let mut npy = AtomicFile::create(&args.out.join("measurement.npy"))?;
+        let mut levels = AtomicFile::create(&args.out.join("measurement.json"))?;
+        write_measurement_csv(csv.writer(), &m.record, |k| grid.time(k))?;
+        write_measurement_npy(npy.writer(), &m.record)?;
+        let text = serde_json::to_string_pretty(&measurement_json(args, m))?;
+        writeln!(levels.writer(), "{text}")?;
+        files.extend([csv, npy, levels]);
+    }
+    commit_all(files)?;
     let dt_text = match &args.record.dt {
         Some(text) => text.trim().to_string(),
         None => format!("{} (the default)", g(sim.summary.dt_s, 6)),
@@ -126,11 +140,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         if let Some(note) = &aliasing {
             println!("spectrum: {note}");
         }
+
         for (q, lead) in s.coordinates.iter().zip(&s.phase_lead_acc_vs_vel_deg) {
             println!(
                 "phase lead of a over v, {q}: {}",
                 lead.map_or("—".to_string(), |d| format!("{d:.4}°"))
             );
+        }
+        if let Some(m) = &sim.measurement {
+            println!("{}", measurement_line(args, m));
         }
         println!("wrote {}", args.out.display());
     }
@@ -147,6 +165,18 @@ pub(crate) fn named(e: beatlab::Error) -> anyhow::Error {
     };
     match o {
         OptionError::Invalid { option: "loads", cause } => (*cause).into(),
+        OptionError::Invalid {
+            option: "sensors",
+            cause,
+        } => {
+            let flag = match &*cause {
+                beatlab::Error::Identify(IdentifyError::Sensor { option, .. }) => {
+                    format!("--{}", option.replace('_', "-"))
+                }
+                _ => "--sensors".to_string(),
+            };
+            anyhow::Error::from(*cause).context(flag)
+        }
         OptionError::Invalid { cause, .. } => flagged(*cause).into(),
         OptionError::LoadsOnNonlinear => anyhow!("--force and --base apply to the linear equations; --nonlinear runs are free vibrations (give initial conditions)"),
         OptionError::ExactWithLoads => anyhow!("--method exact is the free response; with --force or --base use rk45 (the default), verlet or newmark"),
@@ -310,6 +340,7 @@ fn options_from_args(args: &SimulateArgs, n: usize) -> Result<SimulateOptions> {
         nonlinear: args.nonlinear,
         window: args.window,
         progress: Some(Progress(&PROGRESS)),
+        sensors: sensor_options(args),
         ..SimulateOptions::new(x0)
     })
 }
@@ -350,4 +381,73 @@ pub(crate) fn components(
         })
         .collect::<Result<Vec<f64>>>()
         .with_context(|| format!("reading {field}"))
+}
+
+/// The sensors of `--sensors`, `--sensor-kind`, `--noise-snr-db`, `--seed`
+/// (`None` without the first three: no measurement).
+fn sensor_options(args: &SimulateArgs) -> Option<SensorOptions> {
+    if args.sensors.is_none() && args.sensor_kind.is_none() && args.noise_snr_db.is_none() {
+        return None;
+    }
+    let defaults = SensorOptions::default();
+    Some(SensorOptions {
+        sensors: args.sensors.clone().unwrap_or_default(),
+        kind: args.sensor_kind.unwrap_or(defaults.kind),
+        noise_snr_db: args.noise_snr_db,
+        seed: args.seed.unwrap_or(defaults.seed),
+    })
+}
+
+/// measurement.json: the channels, the rate and each channel's noise levels.
+fn measurement_json(args: &SimulateArgs, m: &SensorRecord) -> serde_json::Value {
+    let r = &m.record;
+    let channels: Vec<serde_json::Value> = r
+        .channels
+        .iter()
+        .zip(&m.noise)
+        .map(|(name, n)| {
+            serde_json::json!({
+                "channel": name,
+                "signal_rms": n.signal_rms,
+                "noise_rms": n.noise_rms,
+                "realised_snr_db": n.realised_snr_db,
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "kind": args.sensor_kind.unwrap_or_default().name(),
+        "rate_hz": r.rate_hz,
+        "samples": r.samples(),
+        "noise_snr_db": args.noise_snr_db,
+        "seed": args.noise_snr_db.map(|_| args.seed.unwrap_or(SensorOptions::default().seed)),
+        "channels": channels,
+    })
+}
+
+/// The text's line on the measurement: channels, kind, samples, rate, noise.
+fn measurement_line(args: &SimulateArgs, m: &SensorRecord) -> String {
+    let r = &m.record;
+    let noise = match args.noise_snr_db {
+        None => "no noise".to_string(),
+        Some(db) => {
+            let realised: Vec<String> = m
+                .noise
+                .iter()
+                .map(|n| n.realised_snr_db.map_or("—".into(), |d| format!("{d:.3}")))
+                .collect();
+            format!(
+                "noise at {} dB SNR (seed {}): realised {} dB",
+                g(db, 6),
+                args.seed.unwrap_or(SensorOptions::default().seed),
+                realised.join(", ")
+            )
+        }
+    };
+    format!(
+        "measurement: {} ({}), {} samples at {} Hz; {noise}; measurement.csv, measurement.npy",
+        r.channels.join(", "),
+        args.sensor_kind.unwrap_or_default().name(),
+        r.samples(),
+        g(r.rate_hz, 9),
+    )
 }

@@ -168,7 +168,7 @@ pub enum IdentifyError {
         why: String,
     },
     /// FRF lines whose frequencies do not strictly increase from ≥ 0.
-    #[error("{}: line {line}, column {column}: f = {found} after f = {previous}; the frequencies must be ≥ 0 and strictly increasing", file.display())]
+    #[error("{}: line {line}, column {column}: f = {found}{}; the frequencies must be ≥ 0 and strictly increasing", file.display(), previous.map_or(String::new(), |p| format!(" after f = {p}")))]
     RecordFrequencies {
         /// The file.
         file: PathBuf,
@@ -178,8 +178,8 @@ pub enum IdentifyError {
         column: usize,
         /// The frequency there, in the column's unit.
         found: f64,
-        /// The frequency of the line before (NaN for the first line).
-        previous: f64,
+        /// The frequency of the line before (`None` on the first line).
+        previous: Option<f64>,
     },
     /// A unit in a header (or given for the channels) that is not one of a
     /// channel or of time.
@@ -219,11 +219,13 @@ pub enum IdentifyError {
         /// What is wrong, and what is allowed.
         reason: String,
     },
-    /// A sensor of a simulated measurement that cannot be made.
-    #[error("sensor {sensor:?}: {problem}; allowed: {expected}")]
+    /// A sensor or the noise of a simulated measurement that cannot be made.
+    #[error("{what}: {problem}; allowed: {expected}")]
     Sensor {
-        /// The sensor (a coordinate's name) or the noise level as given.
-        sensor: String,
+        /// The option refused: `sensors` or `noise_snr_db`.
+        option: &'static str,
+        /// The sensor (`sensor "x9"`) or the option (`noise_snr_db = nan`).
+        what: String,
         /// What is wrong.
         problem: &'static str,
         /// What is allowed.

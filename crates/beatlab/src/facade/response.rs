@@ -15,11 +15,18 @@
 //! Units: x₀ m (or rad), v₀ m/s (or rad/s), duration and Δt s, forces N
 //! (N·m), base motions m (rad), energies J.
 //!
+//! With [`SimulateOptions::sensors`], the run also gives a measurement-like
+//! record ([`crate::simulation::measurement`]: sensor channels of
+//! displacement, velocity or acceleration, white Gaussian noise at an SNR
+//! defined on each channel's RMS, a seed), readable back by
+//! [`crate::facade::Measurement::load`] once written.
+//!
 //! # Errors
 //! The model's assembly and modal errors as they are; a bad duration or
 //! Δt, mode, tolerance, load text or initial condition as
 //! [`OptionError::Invalid`] (`option` = `grid`, `mode`, `tolerances`,
-//! `loads`, `run`: the cause names the field and value); the damping's
+//! `loads`, `run`, `sensors`: the cause names the field and value; the
+//! sensors are checked before the run); the damping's
 //! errors as they are; the refused combinations as the other
 //! [`OptionError`] variants, checked in this order: exact with loads,
 //! nonlinear without rk45, tolerances, max_steps = 0, rk45-only options with
@@ -35,6 +42,9 @@ use crate::simulation::{pure_mode_start, Simulation, SimulationSpec};
 
 pub use crate::integrate::{Progress, DEFAULT_MAX_STEPS};
 pub use crate::response::TimeGrid;
+pub use crate::simulation::measurement::{
+    channel_name, derivative_names, ChannelNoise, SensorKind, SensorOptions, SensorRecord,
+};
 pub use crate::simulation::{Simulation as SimulationResult, SimulationSummary};
 pub use crate::spectrum::nyquist::NyquistCheck;
 pub use crate::spectrum::Window;
@@ -125,6 +135,10 @@ pub struct SimulateOptions {
     pub window: Window,
     /// Where rk45 reports the fraction of the duration done; default none.
     pub progress: Option<Progress>,
+    /// A measurement-like record to make of the run (sensor channels, noise
+    /// at an SNR, seed: [`SensorOptions`], whose fields have defaults);
+    /// default `None`: none ([`SimulationResult::measurement`] is `None`).
+    pub sensors: Option<SensorOptions>,
 }
 
 impl SimulateOptions {
@@ -145,6 +159,7 @@ impl SimulateOptions {
             nonlinear: false,
             window: Window::Hann,
             progress: None,
+            sensors: None,
         }
     }
 
@@ -253,6 +268,23 @@ impl Study {
         modal: &ModalAnalysis,
         options: &SimulateOptions,
     ) -> Result<SimulationResult> {
+        let mut sim = self.run_unmeasured(system, modal, options)?;
+        if let Some(sensors) = &options.sensors {
+            let measured = sensors
+                .measure(&sim.trajectory, &system.coordinates)
+                .map_err(OptionError::invalid("sensors"))?;
+            sim.measurement = Some(measured);
+        }
+        Ok(sim)
+    }
+
+    /// The run of `options` without its measurement.
+    fn run_unmeasured(
+        &self,
+        system: &crate::model::System,
+        modal: &ModalAnalysis,
+        options: &SimulateOptions,
+    ) -> Result<SimulationResult> {
         let model = self.model();
         let n = system.dof();
         let grid = TimeGrid::new(options.duration_s, options.dt_s, n)
@@ -263,6 +295,11 @@ impl Study {
             (x0, v0) = pure_mode_start(modal, k, &x0).map_err(OptionError::invalid("mode"))?;
         }
         let method = options.method_spec()?;
+        if let Some(sensors) = &options.sensors {
+            sensors
+                .check(&system.coordinates)
+                .map_err(OptionError::invalid("sensors"))?;
+        }
         let loaded = options.loaded();
         if options.nonlinear && loaded {
             return Err(OptionError::LoadsOnNonlinear.into());

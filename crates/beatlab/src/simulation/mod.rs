@@ -36,6 +36,7 @@ use serde::Serialize;
 pub(crate) mod balance;
 mod damped;
 pub mod lines;
+pub mod measurement;
 mod nonlinear;
 mod work;
 
@@ -243,6 +244,9 @@ pub struct Simulation {
     pub work_history: Option<WorkHistory>,
     /// The summary.
     pub summary: SimulationSummary,
+    /// The measurement-like record the options asked for
+    /// ([`measurement::SensorOptions`]), or `None`.
+    pub measurement: Option<measurement::SensorRecord>,
 }
 
 impl Simulation {
@@ -399,6 +403,7 @@ impl Simulation {
             spectra,
             work_history,
             summary,
+            measurement: None,
         })
     }
 }

@@ -211,7 +211,7 @@ impl FrfRecord {
             return Ok(());
         }
         Err(IdentifyError::RecordTooShort {
-            what: "the FRFs".into(),
+            what: "the FRF record".into(),
             found: format!("{l} frequency lines"),
             needed: needed.to_string(),
             why: format!("orders up to {max_order} for {p} output(s) need n + 1 + ⌈n/p⌉ = {needed} lines (as many equations as unknowns); ask for lower orders or measure more lines"),

@@ -180,10 +180,10 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
     let p = table.columns();
     let mut frequencies_hz = Vec::with_capacity(table.rows());
     let mut values = Vec::with_capacity(table.rows() * pairs.len());
-    let mut previous = f64::NAN;
+    let mut previous: Option<f64> = None;
     for (row, &line) in table.values.chunks_exact(p).zip(&table.lines) {
         let f = row[f_at];
-        if !(f >= 0.0 && (previous.is_nan() || f > previous)) {
+        if !(f >= 0.0 && previous.is_none_or(|before| f > before)) {
             return Err(IdentifyError::RecordFrequencies {
                 file: file.to_path_buf(),
                 line,
@@ -193,7 +193,7 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
             }
             .into());
         }
-        previous = f;
+        previous = Some(f);
         frequencies_hz.push(f / per_hz);
         values.extend(pairs.iter().map(|&(a, b, how)| match how {
             Part::Re => Complex64::new(row[a], row[b]),

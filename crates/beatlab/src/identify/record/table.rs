@@ -9,9 +9,11 @@
 //! # Errors
 //! [`IdentifyError::RecordEmpty`] (no header, or no row), [`IdentifyError::RecordRagged`],
 //! [`IdentifyError::RecordCell`] (not a number), [`IdentifyError::RecordNonFinite`];
-//! positions 1-based, as an editor shows them.
+//! positions 1-based, as an editor shows them. A row is checked for its
+//! cell count before its cells are read.
 
 use crate::error::{IdentifyError, RecordLayout, Result};
+use rayon::prelude::*;
 use std::path::Path;
 
 /// A CSV read into numbers.
@@ -55,6 +57,53 @@ fn skipped(line: &str) -> bool {
     t.is_empty() || t.starts_with('#')
 }
 
+/// Rows parsed by one parallel task.
+const BLOCK_ROWS: usize = 4096;
+
+/// Appends the `p` cells of `row` (at `line`; the header at `header_line`)
+/// to `values`.
+fn parse_row(
+    file: &Path,
+    (line, header_line): (usize, usize),
+    row: &str,
+    p: usize,
+    values: &mut Vec<f64>,
+) -> Result<()> {
+    let found = row.split(',').count();
+    if found != p {
+        return Err(IdentifyError::RecordRagged {
+            file: file.to_path_buf(),
+            line,
+            header_line,
+            found,
+            expected: p,
+        }
+        .into());
+    }
+    for (j, cell) in row.split(',').enumerate() {
+        let cell = cell.trim();
+        let v: f64 = cell.parse().map_err(|_| IdentifyError::RecordCell {
+            file: file.to_path_buf(),
+            line,
+            column: j + 1,
+            found: cell.to_string(),
+            expected: "a number",
+        })?;
+        if !v.is_finite() {
+            return Err(IdentifyError::RecordNonFinite {
+                file: file.to_path_buf(),
+                layout: RecordLayout::Csv,
+                line,
+                column: j + 1,
+                value: cell.to_string(),
+            }
+            .into());
+        }
+        values.push(v);
+    }
+    Ok(())
+}
+
 /// Reads `text`, the contents of `file`.
 ///
 /// # Errors
@@ -84,48 +133,25 @@ pub fn read(file: &Path, text: &str) -> Result<Table> {
         })
         .collect();
     let p = header.len();
-    let mut lines = Vec::new();
-    let mut values = Vec::with_capacity(text.len() / 8);
-    for (line, row) in numbered {
-        let before = values.len();
-        for (j, cell) in row.split(',').enumerate() {
-            if j == p {
-                break;
+    // Rows are parsed in parallel blocks; each block stops at its first bad
+    // row and the first block in file order with one reports it, so the
+    // error is the one a sequential reader finds.
+    let rows: Vec<(usize, &str)> = numbered.collect();
+    let blocks: Vec<Result<Vec<f64>>> = rows
+        .par_chunks(BLOCK_ROWS)
+        .map(|block| {
+            let mut values = Vec::with_capacity(block.len() * p);
+            for &(line, row) in block {
+                parse_row(file, (line, header_line), row, p, &mut values)?;
             }
-            let cell = cell.trim();
-            let v: f64 = cell.parse().map_err(|_| IdentifyError::RecordCell {
-                file: file.to_path_buf(),
-                line,
-                column: j + 1,
-                found: cell.to_string(),
-                expected: "a number",
-            })?;
-            if !v.is_finite() {
-                return Err(IdentifyError::RecordNonFinite {
-                    file: file.to_path_buf(),
-                    layout: RecordLayout::Csv,
-                    line,
-                    column: j + 1,
-                    value: cell.to_string(),
-                }
-                .into());
-            }
-            values.push(v);
-        }
-        let found = row.split(',').count();
-        if found != p {
-            values.truncate(before);
-            return Err(IdentifyError::RecordRagged {
-                file: file.to_path_buf(),
-                line,
-                header_line,
-                found,
-                expected: p,
-            }
-            .into());
-        }
-        lines.push(line);
+            Ok(values)
+        })
+        .collect();
+    let mut values = Vec::with_capacity(rows.len() * p);
+    for block in blocks {
+        values.extend(block?);
     }
+    let lines: Vec<usize> = rows.iter().map(|(line, _)| *line).collect();
     if lines.is_empty() {
         return Err(IdentifyError::RecordEmpty {
             file: file.to_path_buf(),
