@@ -94,3 +94,11 @@ pub struct FrfRecord {
     /// `frequencies_hz[k]`, SI.
     pub values: Vec<Complex64>,
 }
+
+impl FrfRecord {
+    /// The unit of the values for a force input: m/N, m/(N·s) or m/(N·s²)
+    /// by the kind ([`crate::frf::unit`]).
+    pub fn unit(&self) -> &'static str {
+        crate::frf::unit(crate::frf::Excitation::Force(0), self.kind)
+    }
+}
