@@ -53,6 +53,10 @@ mod fuzz_parsers;
 mod graded;
 #[path = "identify_freq.rs"]
 mod identify_freq;
+#[path = "identify_records.rs"]
+mod identify_records;
+#[path = "identify_sensors.rs"]
+mod identify_sensors;
 #[path = "identify_stabilise.rs"]
 mod identify_stabilise;
 #[path = "identify_time.rs"]

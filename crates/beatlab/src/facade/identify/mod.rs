@@ -17,7 +17,10 @@
 //! not fit the record, no physical mode.
 
 mod lscf;
+mod read;
 mod time;
+
+pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
