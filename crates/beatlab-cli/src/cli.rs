@@ -4,12 +4,14 @@ use clap::{Args, Parser, Subcommand};
 
 mod choice;
 mod explore;
+mod identify;
 mod response;
 mod study;
 mod tune;
 
 pub use choice::choice;
 pub use explore::ExploreArgs;
+pub use identify::IdentifyArgs;
 
 pub use response::{FrfArgs, FrfKindArg, MethodArg, SimulateArgs};
 pub use study::{FrequencyUnitArg, LogAxes, MapArgs, MapFile, SweepArgs};
@@ -104,6 +106,17 @@ pub enum Command {
     /// its beat envelope, the T_b map, sweeps and FRFs, served on
     /// http://127.0.0.1:PORT/ until Ctrl-C.
     Explore(ExploreArgs),
+
+    /// Identify modes from a measurement: time records (ERA, covariance
+    /// SSI) or measured FRFs (LSCF with LSFD residues).
+    ///
+    /// Prints the physical modes (f, f_d, ζ, MPC, σ, the orders where each
+    /// is stable) and the beat period from the poles and from the Hilbert
+    /// envelope; with --model the comparison (frequencies, T_b, MAC) and
+    /// with --vary the updated parameters with 95 % confidence intervals.
+    /// --out DIR writes the stabilisation diagram (figure and CSV), the
+    /// FRF fit, the comparison and summary.json.
+    Identify(IdentifyArgs),
 }
 
 /// Which model, and parameter overrides.

@@ -4,6 +4,7 @@ mod csv_pipe;
 mod equations;
 mod explore;
 pub mod frf;
+mod identify;
 mod map;
 mod modes;
 mod paper;
@@ -35,6 +36,7 @@ pub fn dispatch(cli: Cli) -> anyhow::Result<Outcome> {
         Command::Plot(a) => done(plot::run(&a)),
         Command::Tune(a) => tune::run(&a),
         Command::Explore(a) => done(explore::run(&a)),
+        Command::Identify(a) => done(identify::run(&a)),
     }
 }
 

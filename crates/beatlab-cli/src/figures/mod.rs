@@ -9,6 +9,7 @@
 //! and markers cycle through ten).
 
 pub mod frf;
+pub mod identify;
 mod modal;
 mod spectra;
 mod time;

@@ -24,6 +24,9 @@ pub use crate::identify::{
 };
 use serde::Serialize;
 
+mod spectrum;
+pub use spectrum::{MeasuredSpectrum, SpectrumOf};
+
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Measurement {
