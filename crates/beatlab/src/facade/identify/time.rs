@@ -31,9 +31,12 @@ pub(super) fn identify(
         _ => era(record, &time)?,
     };
     let modes = stabilise(&mut diagram, &options.selection)?;
+    let beats = crate::identify::beats::beat_report(record, &modes);
     Ok(IdentifyResult {
         method,
         modes,
         diagram,
+        channels: record.channels.clone(),
+        beats,
     })
 }
