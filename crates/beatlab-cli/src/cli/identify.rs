@@ -23,6 +23,19 @@ pub struct IdentifyArgs {
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub rate: Option<String>,
 
+    /// The unit of every channel whose header gives none (all of a `.npy`'s),
+    /// a length, velocity or acceleration (e.g. "mm", "m/s^2"); default SI
+    /// (m, m/s, m/s²). A header names a column's own unit in brackets:
+    /// `x1 [mm]`. For time records only.
+    #[arg(long, value_name = "UNIT")]
+    pub units: Option<String>,
+
+    /// Read channels that look clipped (a run of equal samples at their
+    /// extreme), e.g. a coarsely quantised, heavily oversampled record;
+    /// by default they are refused.
+    #[arg(long)]
+    pub allow_clipped: bool,
+
     /// What measured FRFs are (displacement, velocity or acceleration per
     /// force); default receptance. Ignored for time records.
     #[arg(long, value_parser = choice::<FrfKindArg>(), value_name = "KIND")]

@@ -6,8 +6,8 @@
 //!   per pole status, the selected modes f_i marked on both panels;
 //! - [`frf_fit`]: measured against synthesized FRFs (LSCF/LSFD), |H| and
 //!   phase, log frequency;
-//! - [`comparison`]: identified and model frequencies per mode (±2σ drawn
-//!   as a bar), and the MAC matrix of identified against model shapes as a
+//! - [`comparison`]: the identified frequencies' relative error against
+//!   the model's per mode (±2σ drawn as a bar), and the MAC matrix of identified against model shapes as a
 //!   heat map with each cell's value written in it.
 //!
 //! Each takes plain vectors (the command adapts the facade's results), so
@@ -47,9 +47,10 @@ fn peaks_kept(f: &[f64], y: &[f64], band: (f64, f64)) -> (Vec<f64>, Vec<f64>) {
     let group = pts.len().div_ceil(MAX_CURVE_POINTS).max(1);
     pts.chunks(group)
         .map(|c| {
-            c.iter()
-                .copied()
-                .fold((f64::NAN, f64::NEG_INFINITY), |m, p| if p.1 > m.1 { p } else { m })
+            c.iter().copied().fold(
+                (f64::NAN, f64::NEG_INFINITY),
+                |m, p| if p.1 > m.1 { p } else { m },
+            )
         })
         .unzip()
 }
@@ -66,7 +67,7 @@ pub fn stabilisation(
             (format!("|H| ({unit})"), format!("measured {}", kind.name()))
         }
         _ => (
-            "amplitude (record units)".to_string(),
+            "amplitude (SI: m, m/s or m/s²)".to_string(),
             "amplitude spectra (Hann window)".to_string(),
         ),
     };
@@ -77,7 +78,12 @@ pub fn stabilisation(
     )
     .log_y()
     .x_range(band.0, band.1);
-    for (j, (name, m)) in spectrum.channels.iter().zip(&spectrum.magnitude).enumerate() {
+    for (j, (name, m)) in spectrum
+        .channels
+        .iter()
+        .zip(&spectrum.magnitude)
+        .enumerate()
+    {
         let (f, y) = peaks_kept(&spectrum.frequencies_hz, m, band);
         if !f.is_empty() {
             top = top.series(Series::new(escape(name), f, y).color(j).width(1));
@@ -112,11 +118,7 @@ pub fn stabilisation(
         }
     }
     for (i, m) in r.modes.iter().enumerate() {
-        let label = format!(
-            "f_{} = {} Hz",
-            i + 1,
-            number(m.undamped_frequency_hz, 5)
-        );
+        let label = format!("f_{} = {} Hz", i + 1, number(m.undamped_frequency_hz, 5));
         top = top.annotation(Annotation::vline(m.undamped_frequency_hz, label.clone()));
         diagram = diagram.annotation(Annotation::vline(m.undamped_frequency_hz, ""));
     }
@@ -139,7 +141,10 @@ pub struct FrfFit<'a> {
 /// |H| (log–log) above the phase: measured solid, synthesized dashed.
 pub fn frf_fit(c: &FrfFit<'_>) -> Figure {
     let mut mag = LinePanel::new(
-        format!("Measured and synthesized {} (LSCF poles, LSFD residues)", c.kind),
+        format!(
+            "Measured and synthesized {} (LSCF poles, LSFD residues)",
+            c.kind
+        ),
         "f (Hz)",
         format!("|H| ({})", c.unit),
     )
@@ -180,18 +185,26 @@ pub fn frf_fit(c: &FrfFit<'_>) -> Figure {
         .panel_size(820, 420)
 }
 
+/// One identified mode paired with a model mode.
+pub struct Pair {
+    /// The model's mode, 1-based.
+    pub model_mode: usize,
+    /// The model's frequency, Hz.
+    pub model_hz: f64,
+    /// The identified undamped frequency, Hz, and its σ.
+    pub identified_hz: f64,
+    pub sigma_hz: f64,
+}
+
 /// The identified modes against a model's.
 pub struct Comparison<'a> {
     /// The model's name.
     pub model: &'a str,
-    /// Identified undamped frequencies, Hz, and their σ.
-    pub identified_hz: &'a [f64],
-    pub sigma_hz: &'a [f64],
-    /// The model's frequencies, Hz (its lowest modes).
-    pub model_hz: &'a [f64],
-    /// `mac[i][j]`: identified mode i against model mode j, in [0, 1].
+    /// The paired modes.
+    pub pairs: Vec<Pair>,
+    /// `mac[i][j]`: model mode i + 1 against identified mode j + 1, in [0, 1].
     pub mac: &'a [Vec<f64>],
-    /// The beat period T_b measured and the model's, s (when both exist).
+    /// The beat period T_b measured (poles) and the model's, s.
     pub beat_period_s: Option<(f64, f64)>,
 }
 
@@ -199,9 +212,8 @@ pub struct Comparison<'a> {
 /// between nodes; this many nodes per cell keep its edges sharp).
 const NODES_PER_CELL: usize = 24;
 
-/// Frequencies per mode (left) and the MAC matrix (right).
+/// Frequencies per paired mode (left) and the MAC matrix (right).
 pub fn comparison(c: &Comparison<'_>) -> Figure {
-    let idx = |n: usize| (1..=n).map(|i| i as f64).collect::<Vec<f64>>();
     let mut title = format!("Identified vs model {}", escape(c.model));
     if let Some((measured, model)) = c.beat_period_s {
         title.push_str(&format!(
@@ -210,44 +222,65 @@ pub fn comparison(c: &Comparison<'_>) -> Figure {
             number(model, 4)
         ));
     }
-    let mut freq = LinePanel::new(title, "mode i", "f_i (Hz)").index_x();
-    let n_id = c.identified_hz.len();
-    freq = freq.series(
-        Series::new("model", idx(c.model_hz.len()), c.model_hz.to_vec())
-            .style(Style::Markers)
-            .color(0)
-            .width(2),
-    );
-    freq = freq.series(
-        Series::new("identified", idx(n_id), c.identified_hz.to_vec())
-            .style(Style::Markers)
-            .color(1)
-            .width(2),
-    );
-    for (i, (f, s)) in c.identified_hz.iter().zip(c.sigma_hz).enumerate() {
-        let x = (i + 1) as f64;
-        freq = freq.series(
+    // The relative error (f̂ − f)/f in %, its ±2σ bar, each point named by
+    // the model's frequency.
+    let pct = |f: f64, p: &Pair| 100.0 * (f - p.model_hz) / p.model_hz;
+    let x: Vec<f64> = c.pairs.iter().map(|p| p.model_mode as f64).collect();
+    let top = c.pairs.iter().map(|p| p.model_mode).max().unwrap_or(1) as f64 + 0.5;
+    let mut freq = LinePanel::new(title, "model mode i", "(f̂_i − f_i)/f_i (%)")
+        .index_x()
+        .x_range(0.5, top)
+        .series(
             Series::new(
-                if i == 0 { "identified ± 2σ" } else { "" },
-                vec![x, x],
-                vec![f - 2.0 * s, f + 2.0 * s],
+                "identified",
+                x,
+                c.pairs.iter().map(|p| pct(p.identified_hz, p)).collect(),
             )
+            .style(Style::Markers)
             .color(1)
             .width(2),
+        )
+        .series(
+            Series::new("model", vec![0.5, top], vec![0.0, 0.0])
+                .style(Style::Dashed)
+                .color(0)
+                .width(1),
         );
+    for (k, p) in c.pairs.iter().enumerate() {
+        let x = p.model_mode as f64;
+        let (lo, hi) = (
+            pct(p.identified_hz - 2.0 * p.sigma_hz, p),
+            pct(p.identified_hz + 2.0 * p.sigma_hz, p),
+        );
+        freq = freq
+            .series(
+                Series::new(
+                    if k == 0 { "identified ± 2σ" } else { "" },
+                    vec![x, x],
+                    vec![lo, hi],
+                )
+                .color(1)
+                .width(2),
+            )
+            .annotation(Annotation::point(
+                x,
+                pct(p.identified_hz, p),
+                format!("f_{} = {} Hz", p.model_mode, number(p.model_hz, 5)),
+            ));
     }
     let mut panels = vec![freq.into()];
-    let (ni, nm) = (c.mac.len(), c.mac.first().map_or(0, Vec::len));
-    if ni > 0 && nm > 0 {
-        panels.push(mac_map(c.mac, ni, nm).into());
+    let (nm, ni) = (c.mac.len(), c.mac.first().map_or(0, Vec::len));
+    if nm > 0 && ni > 0 {
+        panels.push(mac_map(c.mac, nm, ni).into());
     }
     let columns = panels.len();
     Figure::new(panels).columns(columns).panel_size(620, 480)
 }
 
-/// The MAC matrix as flat cells: nodes at the cell centres' offsets, each
-/// holding its cell's value, colour range [0, 1].
-fn mac_map(mac: &[Vec<f64>], ni: usize, nm: usize) -> MapPanel {
+/// The MAC matrix (`mac[i][j]`, model i, identified j) as flat cells:
+/// [`NODES_PER_CELL`]² nodes per cell, each holding its cell's value;
+/// colour range [0, 1], each cell's value written at its centre.
+fn mac_map(mac: &[Vec<f64>], nm: usize, ni: usize) -> MapPanel {
     let nodes = |n: usize| -> Vec<f64> {
         (0..n * NODES_PER_CELL)
             .map(|k| 0.5 + (k as f64 + 0.5) / NODES_PER_CELL as f64)
@@ -258,12 +291,12 @@ fn mac_map(mac: &[Vec<f64>], ni: usize, nm: usize) -> MapPanel {
     let values: Vec<f64> = y
         .iter()
         .flat_map(|&yv| x.iter().map(move |&xv| (xv, yv)))
-        .map(|(xv, yv)| mac[cell(xv, ni)][cell(yv, nm)])
+        .map(|(xv, yv)| mac[cell(yv, nm)][cell(xv, ni)])
         .collect();
     let mut p = MapPanel::new(
-        "MAC of identified and model shapes",
-        "identified mode i",
-        "model mode j",
+        "MAC of model and identified shapes",
+        "identified mode j",
+        "model mode i",
         x,
         y,
         values,
@@ -275,8 +308,8 @@ fn mac_map(mac: &[Vec<f64>], ni: usize, nm: usize) -> MapPanel {
     for (i, row) in mac.iter().enumerate() {
         for (j, v) in row.iter().enumerate() {
             p = p.point(Annotation::point(
-                (i + 1) as f64,
                 (j + 1) as f64,
+                (i + 1) as f64,
                 number(*v, 3),
             ));
         }

@@ -14,9 +14,12 @@
 //! Numbers are shortest round-trip (as every CSV of the CLI).
 
 use crate::export::push_f64;
+use crate::figures::identify;
 use crate::output::AtomicFile;
 use anyhow::Result;
-use beatlab::facade::{Choice, IdentifiedMode, StabilisationDiagram};
+use beatlab::facade::{
+    Choice, Comparison, IdentifiedMode, IdentifyResult, Measurement, StabilisationDiagram,
+};
 use beatlab_plot::{render_png, render_svg, Figure};
 use std::io::Write;
 use std::path::Path;
@@ -105,4 +108,60 @@ pub fn file(
     let mut f = AtomicFile::create(&dir.join(name))?;
     fill(f.writer())?;
     Ok(f)
+}
+
+/// What `--out DIR` draws and writes.
+pub struct Parts<'a> {
+    pub measurement: &'a Measurement,
+    pub result: &'a IdentifyResult,
+    pub comparison: Option<&'a Comparison>,
+    /// The frequencies drawn, Hz.
+    pub band: (f64, f64),
+    /// The record's name (the figures' titles).
+    pub record: &'a str,
+    /// summary.json's text.
+    pub json: &'a str,
+}
+
+/// Every file of `--out DIR` (module documentation).
+pub fn write_dir(dir: &Path, p: &Parts<'_>) -> Result<Vec<AtomicFile>> {
+    let (m, r) = (p.measurement, p.result);
+    let channels = super::spec::channels(m);
+    let mut out = vec![
+        file(dir, "stabilisation.csv", |w| {
+            write_diagram_csv(w, &r.diagram)
+        })?,
+        file(dir, "modes.csv", |w| write_modes_csv(w, channels, &r.modes))?,
+        file(dir, "summary.json", |w| writeln!(w, "{}", p.json))?,
+    ];
+    let title = p.record.to_string();
+    let diagram = identify::stabilisation(r, &m.spectrum(), p.band, &title);
+    out.extend(figure(dir, "stabilisation", &diagram)?);
+    if let Some(c) = p.comparison {
+        out.extend(figure(
+            dir,
+            "comparison",
+            &identify::comparison(&comparison(c)),
+        )?);
+    }
+    Ok(out)
+}
+
+/// The figure's view of a [`Comparison`]: the paired modes by model mode.
+fn comparison(c: &Comparison) -> identify::Comparison<'_> {
+    identify::Comparison {
+        model: &c.model,
+        pairs: c
+            .pairs
+            .iter()
+            .map(|p| identify::Pair {
+                model_mode: p.model_mode,
+                model_hz: p.model_frequency_hz,
+                identified_hz: p.identified_frequency_hz,
+                sigma_hz: p.identified_frequency_sigma_hz,
+            })
+            .collect(),
+        mac: &c.mac,
+        beat_period_s: c.poles_beat_period_s.zip(c.model_beat_period_s),
+    }
 }

@@ -9,7 +9,24 @@ use crate::output::AtomicFile;
 use anyhow::Context;
 use beatlab::facade::{model_text, preset_source, Study};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// The text of the model `source` (its file, or a preset's shipped file)
+/// and the folder its matrix files are read from (`None` for a preset).
+///
+/// # Errors
+/// The model file cannot be read.
+pub fn model_source(source: &str) -> anyhow::Result<(String, Option<PathBuf>)> {
+    Ok(match preset_source(source) {
+        Some(text) if !Path::new(source).exists() => (text.to_string(), None),
+        _ => {
+            let path = Path::new(source);
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("--write-model: cannot read {}", path.display()))?;
+            (text, path.parent().map(Path::to_path_buf))
+        }
+    })
+}
 
 /// The tuned model file of `args.write_model` (None without the option):
 /// `study`'s model (with its `--set` overrides) with `tuned` (name, SI)
@@ -27,16 +44,7 @@ pub fn tuned_model_file(
     let Some(out) = &args.write_model else {
         return Ok(None);
     };
-    let source = &args.model.model;
-    let (text, base) = match preset_source(source) {
-        Some(text) if !Path::new(source).exists() => (text.to_string(), None),
-        _ => {
-            let path = Path::new(source);
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("--write-model: cannot read {}", path.display()))?;
-            (text, path.parent().map(Path::to_path_buf))
-        }
-    };
+    let (text, base) = model_source(&args.model.model)?;
     let mut model = study.model().clone();
     for (name, value) in tuned {
         model.set_parameter(name, *value)?;

@@ -39,10 +39,9 @@ impl MeasuredSpectrum {
     pub fn unit(&self) -> Option<&'static str> {
         match self.of {
             SpectrumOf::Amplitude => None,
-            SpectrumOf::FrfMagnitude(kind) => Some(crate::frf::unit(
-                crate::frf::Excitation::Force(0),
-                kind,
-            )),
+            SpectrumOf::FrfMagnitude(kind) => {
+                Some(crate::frf::unit(crate::frf::Excitation::Force(0), kind))
+            }
         }
     }
 }
