@@ -28,6 +28,7 @@ from ._beatlab import (
     Simulation,
     Sweep,
     __version__,
+    identify,
 )
 
 __all__ = [
@@ -39,4 +40,5 @@ __all__ = [
     "Simulation",
     "Sweep",
     "__version__",
+    "identify",
 ]

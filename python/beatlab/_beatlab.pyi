@@ -20,6 +20,28 @@ class BeatlabError(ValueError):
     (complex, bool and object arrays are refused, never truncated); counts,
     mode numbers and rows must be integers in range."""
 
+def identify(data: ArrayLike, rate: Optional[Quantity] = None, *,
+             frequencies_hz: Optional[ArrayLike] = None,
+             channels: Optional[Names] = None,
+             kind: Optional[str] = None,
+             method: Optional[str] = None,
+             orders: Optional[Tuple[int, int, int]] = None,
+             band_hz: Optional[Tuple[float, float]] = None,
+             allow_clipped: bool = False) -> Dict[str, Any]:
+    """Modes from a measurement (``beatlab identify``): a time record ``data``
+    (samples × channels, SI) at ``rate`` Hz — method "era" (default, free
+    decay) or "ssi-cov" (ambient) — or, with ``frequencies_hz``, measured
+    FRFs ``data`` (lines × outputs, complex; ``kind`` "receptance" (default)
+    | "mobility" | "accelerance") — method "lscf". ``orders`` (min, max,
+    step), default (2, 40, 2); ``band_hz`` (lo, hi) keeps only the poles in
+    it. Returns the ``--json`` dict (method, modes, diagram, channels,
+    beats) and arrays: ``frequency_hz``, ``damped_frequency_hz``,
+    ``damping_ratio``, ``mpc``, ``sigma_frequency_hz``,
+    ``sigma_damping_ratio`` (F64, one per mode), ``stable_orders`` (int64),
+    ``shapes`` (complex128, modes × channels, largest component 1+0j), and the
+    diagram one entry per pole: ``diagram_order``, ``diagram_frequency_hz``,
+    ``diagram_damping_ratio``, ``diagram_status`` (list of str)."""
+
 class Model:
     """A vibration model (coordinates, SI parameters, elements, matrices or
     energies). Immutable; pickles (by its recipe)."""

@@ -20,6 +20,7 @@
 
 mod absorber;
 mod convert;
+mod identify;
 mod interrupt;
 mod model;
 mod recipe;
@@ -68,6 +69,7 @@ fn _beatlab(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::Simulation>()?;
     m.add_class::<results::Sweep>()?;
     m.add_class::<results::Frf>()?;
+    m.add_function(wrap_pyfunction!(identify::identify, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add(
         "PRESETS",

@@ -25,6 +25,8 @@ mod graded;
 mod hostile_input;
 #[path = "hostile_output.rs"]
 mod hostile_output;
+#[path = "identify.rs"]
+mod identify;
 #[path = "large.rs"]
 mod large;
 #[path = "modes.rs"]

@@ -554,7 +554,52 @@ fn cases() -> Vec<(String, Vec<String>)> {
         ),
     ]);
     cases.extend(absorber_cases());
+    cases.extend(identify_cases());
     cases
+}
+
+/// `beatlab identify` (issue 30) on the checked-in free-decay record of
+/// the damped paper model (tests/fixtures/identify/free-decay.csv, see
+/// tests/identify.rs): the text with every file of `--out`, the JSON over a
+/// band and fewer orders, the comparison and update with `--write-model`,
+/// and a refused method (status 2, nothing written).
+fn identify_cases() -> Vec<(String, Vec<String>)> {
+    let rec = format!(
+        "{}/tests/fixtures/identify/free-decay.csv",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
+    vec![
+        (
+            "identify/era-out".into(),
+            s(&["identify", &rec, "--out", "d"]),
+        ),
+        (
+            "identify/era-json-band".into(),
+            s(&[
+                "identify", &rec, "--orders", "2:30:2", "--band", "1:20", "--json",
+            ]),
+        ),
+        (
+            "identify/model-update".into(),
+            s(&[
+                "identify",
+                &rec,
+                "--model",
+                &model("paper-damped"),
+                "--vary",
+                "c3=1000:10000",
+                "--write-model",
+                "updated.toml",
+                "--out",
+                "d",
+            ]),
+        ),
+        (
+            "identify/refused-method".into(),
+            s(&["identify", &rec, "--method", "lscf", "--out", "d"]),
+        ),
+    ]
 }
 
 /// `tune --absorber` on the absorber fixtures (issue 28): H∞ and H2 text,
