@@ -29,6 +29,8 @@ mod hostile_output;
 mod identify;
 #[path = "large.rs"]
 mod large;
+#[path = "measurement.rs"]
+mod measurement;
 #[path = "modes.rs"]
 mod modes;
 #[path = "modes_outputs.rs"]
