@@ -55,6 +55,10 @@ mod graded;
 mod identify_records;
 #[path = "identify_sensors.rs"]
 mod identify_sensors;
+#[path = "identify_stabilise.rs"]
+mod identify_stabilise;
+#[path = "identify_time.rs"]
+mod identify_time;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]
