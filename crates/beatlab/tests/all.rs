@@ -59,6 +59,8 @@ mod identify_sensors;
 mod identify_stabilise;
 #[path = "identify_time.rs"]
 mod identify_time;
+#[path = "identify_update.rs"]
+mod identify_update;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

@@ -34,6 +34,8 @@ pub(super) fn identify(
     let beats = crate::identify::beats::beat_report(record, &modes);
     Ok(IdentifyResult {
         method,
+        channels: record.channels.clone(),
+        beats: crate::identify::beats::beat_report(record, &modes),
         modes,
         diagram,
         channels: record.channels.clone(),
