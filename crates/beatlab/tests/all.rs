@@ -61,6 +61,8 @@ mod identify_stabilise;
 mod identify_time;
 #[path = "identify_update.rs"]
 mod identify_update;
+#[path = "identify_freq.rs"]
+mod identify_freq;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

@@ -260,7 +260,7 @@ pub enum IdentifyError {
     },
     /// A record too short for the Hankel matrix.
     #[error("the record has {samples} samples; {block_rows} Hankel block rows need at least {needed} (fewer orders or block rows, or a longer record)")]
-    RecordTooShort {
+    HankelTooShort {
         /// Samples in the record.
         samples: usize,
         /// Samples needed.
@@ -298,6 +298,25 @@ pub enum IdentifyError {
     #[error("identification from FRFs (lscf) is not available in this build")]
     FrfUnavailable,
     // --- frequency domain (freq) ---
+    /// An LSCF option that does not fit the record.
+    #[error("lscf: {field} = {value} does not fit: allowed {allowed}")]
+    LscfOption {
+        /// The option's field (`band_hz`, `orders`).
+        field: &'static str,
+        /// Its value (or what it selects).
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// A frequency-domain fit that fails its self-check.
+    #[error("lscf: {what} are not finite or fail their check (singular to working precision)")]
+    FrfFit {
+        /// What failed.
+        what: &'static str,
+    },
+    /// LSCF asked of a time record.
+    #[error("lscf fits measured FRFs; this measurement is a time record (use era or ssi-cov)")]
+    LscfNeedsFrf,
     // --- beats and updating (update) ---
     /// No channel of the measurement maps to a coordinate of the model.
     #[error("no channel of the measurement ({channels}) names a coordinate of the model ({coordinates}): name the channels as the coordinates, or map them (channel=coordinate)")]

@@ -23,6 +23,7 @@ pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
+pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::beats::{
     Agreement, BeatReport, ChannelEnvelope, EnvelopeBeat, EnvelopeState, Exchange, ExchangeEntry,
     ExchangeState, PoleBeat,
@@ -41,6 +42,8 @@ pub use spectrum::{MeasuredSpectrum, SpectrumOf};
 
 mod update;
 pub use update::*;
+
+mod lscf;
 
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,7 +70,7 @@ pub struct IdentifyOptions {
     /// max(2, ⌈2·orders.max / channels⌉) (see [`crate::identify::time`]).
     pub block_rows: Option<usize>,
     /// Keep only poles (and, for FRFs, lines) with frequency in [lo, hi] Hz.
-    /// Default `None`: all.
+    /// Default `None`: all. (LSCF fits only the lines inside it.)
     pub band_hz: Option<(f64, f64)>,
 }
 
@@ -88,6 +91,11 @@ pub struct IdentifyResult {
     /// time record with at least two channels and two modes
     /// ([`crate::identify::beats::beat_report`]); `None` otherwise.
     pub beats: Option<BeatReport>,
+    /// LSCF: the fitted FRFs (LSFD) on the measured lines of the band, of
+    /// the record's kind; `None` for a time record. JSON: `{frequencies_hz,
+    /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
+    #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
+    pub synthesized: Option<FrfRecord>,
 }
 
 impl IdentifyResult {
@@ -101,6 +109,7 @@ impl IdentifyResult {
             diagram: StabilisationDiagram::default(),
             channels,
             beats: None,
+            synthesized: None,
         }
     }
 }
@@ -138,9 +147,8 @@ pub fn identify(measurement: &Measurement, options: &IdentifyOptions) -> Result<
             }
             .into())
         }
-        // helper freq: the lscf arm.
-        (Measurement::Frf(_), None | Some(Method::Lscf)) => {
-            Err(IdentifyError::FrfUnavailable.into())
+        (Measurement::Frf(record), None | Some(Method::Lscf)) => {
+            lscf::identify_frf(record, options)
         }
     }
 }

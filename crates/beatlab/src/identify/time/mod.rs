@@ -21,7 +21,7 @@
 //! s = N − 2r terms each. Limits: r·m ≤ [`MAX_HANKEL_ROWS`] (the rm × rm
 //! decomposition is O((rm)³)); the record needs N ≥ r + r·m samples (ERA)
 //! or N ≥ 2r + 4·r·m (SSI-cov: at least 4 independent terms per correlation
-//! entry), else [`IdentifyError::RecordTooShort`]. No decimation: the
+//! entry), else [`IdentifyError::HankelTooShort`]. No decimation: the
 //! record is used at its own rate (decimate first for a record sampled far
 //! above its band: the r block rows then span too short a time).
 //!
@@ -127,7 +127,7 @@ pub fn block_rows(options: &TimeOptions, m: usize) -> usize {
 /// ERA's diagram of a free-decay record.
 ///
 /// # Errors
-/// [`IdentifyError::RecordTooShort`], [`IdentifyError::BlockRows`],
+/// [`IdentifyError::HankelTooShort`], [`IdentifyError::BlockRows`],
 /// [`IdentifyError::Decomposition`].
 pub fn era(
     record: &TimeRecord,
@@ -170,7 +170,7 @@ fn diagram(
         _ => r + r * m,
     };
     if m == 0 || n < needed {
-        return Err(IdentifyError::RecordTooShort {
+        return Err(IdentifyError::HankelTooShort {
             samples: n,
             needed,
             block_rows: r,
