@@ -140,7 +140,8 @@ fn frf_csv_reads_back_to_the_same_numbers_in_any_unit() {
             let tol = if units == "hz" { 0.0 } else { 4e-16 * f0 };
             assert!((f - f0).abs() <= tol, "{units}: line {k}: {f} vs {f0}");
             for (j, column) in want.values.iter().enumerate() {
-                assert_eq!(h.values[k * 2 + j], column[k], "{units}: {k}, {j}");
+                let (got, want) = (h.values[k * 2 + j], column[k]);
+                assert_eq!((got.re, got.im), (want.re, want.im), "{units}: {k}, {j}");
             }
         }
     }

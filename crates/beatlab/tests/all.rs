@@ -51,6 +51,8 @@ mod fuzz_energies;
 mod fuzz_parsers;
 #[path = "graded.rs"]
 mod graded;
+#[path = "identify_freq.rs"]
+mod identify_freq;
 #[path = "identify_records.rs"]
 mod identify_records;
 #[path = "identify_sensors.rs"]
@@ -61,8 +63,6 @@ mod identify_stabilise;
 mod identify_time;
 #[path = "identify_update.rs"]
 mod identify_update;
-#[path = "identify_freq.rs"]
-mod identify_freq;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

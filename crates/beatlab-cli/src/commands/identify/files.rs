@@ -18,7 +18,8 @@ use crate::figures::identify;
 use crate::output::AtomicFile;
 use anyhow::Result;
 use beatlab::facade::{
-    Choice, Comparison, IdentifiedMode, IdentifyResult, Measurement, StabilisationDiagram,
+    Choice, Comparison, FrfRecord, IdentifiedMode, IdentifyResult, Measurement,
+    StabilisationDiagram,
 };
 use beatlab_plot::{render_png, render_svg, Figure};
 use std::io::Write;
@@ -137,6 +138,9 @@ pub fn write_dir(dir: &Path, p: &Parts<'_>) -> Result<Vec<AtomicFile>> {
     let title = p.record.to_string();
     let diagram = identify::stabilisation(r, &m.spectrum(), p.band, &title);
     out.extend(figure(dir, "stabilisation", &diagram)?);
+    if let (Measurement::Frf(measured), Some(fit)) = (m, &r.synthesized) {
+        out.extend(figure(dir, "frf-fit", &frf_fit(measured, fit))?);
+    }
     if let Some(c) = p.comparison {
         out.extend(figure(
             dir,
@@ -164,4 +168,42 @@ fn comparison(c: &Comparison) -> identify::Comparison<'_> {
         mac: &c.mac,
         beat_period_s: c.poles_beat_period_s.zip(c.model_beat_period_s),
     }
+}
+
+/// The measured FRFs on the lines the fit was made on (those of
+/// `fit.frequencies_hz`, copies of measured lines) beside the fit.
+fn frf_fit(measured: &FrfRecord, fit: &FrfRecord) -> Figure {
+    let split = |r: &FrfRecord, rows: &[usize]| -> Vec<Vec<(f64, f64)>> {
+        let p = r.outputs.len();
+        (0..p)
+            .map(|j| {
+                rows.iter()
+                    .map(|&k| (r.values[k * p + j].re, r.values[k * p + j].im))
+                    .collect()
+            })
+            .collect()
+    };
+    let lines: Vec<usize> = fit
+        .frequencies_hz
+        .iter()
+        .filter_map(|f| measured.frequencies_hz.iter().position(|g| g == f))
+        .collect();
+    let all: Vec<usize> = (0..fit.frequencies_hz.len()).collect();
+    let (m, s) = if lines.len() == all.len() {
+        (split(measured, &lines), split(fit, &all))
+    } else {
+        // Lines that are not the measured ones: draw the fit alone.
+        (
+            vec![vec![(f64::NAN, f64::NAN); all.len()]; fit.outputs.len()],
+            split(fit, &all),
+        )
+    };
+    identify::frf_fit(&identify::FrfFit {
+        outputs: &fit.outputs,
+        frequencies_hz: &fit.frequencies_hz,
+        measured: &m,
+        synthesized: &s,
+        kind: fit.kind.name(),
+        unit: beatlab::facade::measured_frf_unit(fit.kind),
+    })
 }

@@ -23,11 +23,11 @@ pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
-pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::beats::{
     Agreement, BeatReport, ChannelEnvelope, EnvelopeBeat, EnvelopeState, Exchange, ExchangeEntry,
     ExchangeState, PoleBeat,
 };
+pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::stabilise::{ModeSelection, StabilityTolerances};
 pub use crate::identify::time::Orders;
@@ -38,7 +38,7 @@ pub use crate::identify::{
 use serde::Serialize;
 
 mod spectrum;
-pub use spectrum::{MeasuredSpectrum, SpectrumOf};
+pub use spectrum::{measured_frf_unit, MeasuredSpectrum, SpectrumOf};
 
 mod update;
 pub use update::*;

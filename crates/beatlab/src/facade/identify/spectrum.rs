@@ -33,6 +33,12 @@ pub struct MeasuredSpectrum {
     pub of: SpectrumOf,
 }
 
+/// The SI unit of a measured FRF of `kind` (one force input): m/N,
+/// m/(N·s), m/(N·s²).
+pub fn measured_frf_unit(kind: FrfKind) -> &'static str {
+    crate::frf::unit(crate::frf::Excitation::Force(0), kind)
+}
+
 impl MeasuredSpectrum {
     /// The unit of the magnitudes: the FRF kind's SI unit, or `None` for a
     /// time record (its own units).
