@@ -66,6 +66,17 @@ pub struct IdentifyArgs {
     #[arg(long = "set", value_name = "NAME=VALUE", requires = "model")]
     pub set: Vec<String>,
 
+    /// Which coordinate of --model each channel measures, CHANNEL=COORD,
+    /// comma separated (e.g. "acc1=x1,acc2=x2"); channels not listed are
+    /// left out. Default: a channel named as a coordinate is that coordinate.
+    #[arg(
+        long,
+        value_name = "CH=COORD,...",
+        value_delimiter = ',',
+        requires = "model"
+    )]
+    pub channel_map: Vec<String>,
+
     /// Update --model: a parameter to fit to the identified modes and its
     /// bounds, NAME=LO:HI, each in SI or with a unit (e.g. --vary
     /// c3=100:20000). Repeatable. Prints the updated values with their

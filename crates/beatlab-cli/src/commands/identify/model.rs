@@ -8,7 +8,9 @@ use crate::commands::load_study;
 use crate::commands::tune::model_file::model_source;
 use crate::output::AtomicFile;
 use anyhow::{Context, Result};
-use beatlab::facade::{Comparison, IdentifyResult, ModelSource, UpdateOptions, UpdateResult};
+use beatlab::facade::{
+    ChannelMap, Comparison, IdentifyResult, ModelSource, UpdateOptions, UpdateResult,
+};
 use std::io::Write;
 
 /// What `--model` computed.
@@ -27,7 +29,10 @@ pub fn against_model(args: &IdentifyArgs, r: &IdentifyResult) -> Result<Option<A
         model: model.clone(),
         set: args.set.clone(),
     })?;
-    let comparison = study.compare(r).context("--model")?;
+    let channels = channel_map(&args.channel_map)?;
+    let comparison = study
+        .compare_with(r, &channels)
+        .map_err(|e| anyhow::Error::new(e).context(flag(args)))?;
     let update = if args.vary.is_empty() {
         None
     } else {
@@ -40,12 +45,39 @@ pub fn against_model(args: &IdentifyArgs, r: &IdentifyResult) -> Result<Option<A
         };
         let options = UpdateOptions {
             vary: args.vary.clone(),
+            channels,
             source,
             ..UpdateOptions::default()
         };
         Some(study.update(r, &options).map_err(named)?)
     };
     Ok(Some(AgainstModel { comparison, update }))
+}
+
+/// `--channel-map CH=COORD,...` (empty: by name).
+fn channel_map(pairs: &[String]) -> Result<ChannelMap> {
+    if pairs.is_empty() {
+        return Ok(ChannelMap::ByName);
+    }
+    let pairs = pairs
+        .iter()
+        .map(|p| match p.split_once('=') {
+            Some((c, q)) if !c.trim().is_empty() && !q.trim().is_empty() => {
+                Ok((c.trim().to_string(), q.trim().to_string()))
+            }
+            _ => anyhow::bail!("--channel-map = \"{p}\": expected CHANNEL=COORD, e.g. acc1=x1"),
+        })
+        .collect::<Result<_>>()?;
+    Ok(ChannelMap::Explicit(pairs))
+}
+
+/// The option a comparison's error is about.
+fn flag(args: &IdentifyArgs) -> &'static str {
+    if args.channel_map.is_empty() {
+        "--model"
+    } else {
+        "--channel-map"
+    }
 }
 
 /// `--write-model`'s file (None without the option).
