@@ -164,10 +164,12 @@ fn frf(
     let p = match shape.as_slice() {
         [n] if *n == f.len() => 1,
         [n, p] if *n == f.len() => *p,
-        _ => return Err(bad(format!(
+        _ => {
+            return Err(bad(format!(
             "data: expected lines × outputs with {} lines (one per frequency), got shape {shape:?}",
             f.len()
-        ))),
+        )))
+        }
     };
     if let Some(k) = (1..f.len()).find(|&k| f[k] <= f[k - 1]) {
         return Err(bad(format!(
