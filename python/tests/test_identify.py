@@ -62,14 +62,14 @@ def test_the_arrays_are_the_dicts_numbers():
     assert r["diagram_status"] == [p["status"] for _, p in poles]
 
 
-def test_the_same_record_gives_the_clis_modes(cli, tmp_path):
+def test_the_same_record_gives_the_clis_modes(cli_json, tmp_path):
     x = free_decay()
     rate = 200.0
     path = tmp_path / "rec.csv"
     t = np.arange(len(x)) / rate
     np.savetxt(path, np.column_stack([t, x]), delimiter=",", header="t,x1,x2",
                comments="", fmt="%.17g")
-    want = cli("identify", path, "--json")
+    want = cli_json("identify", path, "--json")
     # The CLI reads t = k/rate back from 17 digits: the same samples.
     got = beatlab.identify(x, rate, channels=["x1", "x2"])
     assert [m["stable_orders"] for m in got["modes"]] == [m["stable_orders"] for m in want["modes"]]
