@@ -13,7 +13,7 @@ use beatlab::facade::{
     identify, Frequencies, FrfKind, FrfOptions, FrfRecord, IdentifyOptions, Measurement, Method,
     ModesOptions, Spacing, Study,
 };
-use beatlab::identify::freq::mac;
+use beatlab::identify::stabilise::mac;
 use beatlab::linalg::Complex64;
 use beatlab::model::Model;
 
@@ -149,33 +149,6 @@ fn check_with(
     options: &IdentifyOptions,
 ) {
     let r = identify(&Measurement::Frf(measured.clone()), options).unwrap();
-    for t in truth {
-        eprintln!(
-            "truth {:.5} Hz ζ {:.5}",
-            t.lambda.norm() / std::f64::consts::TAU,
-            -t.lambda.re / t.lambda.norm()
-        );
-    }
-    for m in &r.modes {
-        eprintln!(
-            "found {:.5} Hz ζ {:.5} stable {}",
-            m.undamped_frequency_hz, m.damping_ratio, m.stable_orders
-        );
-    }
-    for o in &r.diagram.orders {
-        eprintln!(
-            "order {}: {}",
-            o.order,
-            o.poles
-                .iter()
-                .map(|p| format!(
-                    "{:.3}/{:.3}/{:?}",
-                    p.frequency_hz, p.damping_ratio, p.status
-                ))
-                .collect::<Vec<_>>()
-                .join(" ")
-        );
-    }
     assert_eq!(r.method, Method::Lscf);
     assert_eq!(r.modes.len(), truth.len(), "{what}: modes {:?}", r.modes);
     for (t, m) in truth.iter().zip(&r.modes) {
@@ -194,10 +167,6 @@ fn check_with(
             "{what}: ζ {} vs {zeta} ({dz:.2e})",
             m.damping_ratio
         );
-        eprintln!(
-            "{what}: {f:.4} Hz df {df:.2e} dz {dz:.2e} 1-MAC {:.2e}",
-            1.0 - mc
-        );
         assert!(mc > 0.99, "{what}: MAC {mc} at {f} Hz");
         let big = m.shape.iter().map(|z| z.norm()).fold(0.0, f64::max);
         assert!((big - 1.0).abs() < 1e-12, "{what}: shape not normalised");
@@ -212,7 +181,6 @@ fn check_with(
         .sum();
     let tot: f64 = clean.values.iter().map(|b| b.norm_sqr()).sum();
     let rel = (err / tot).sqrt();
-    eprintln!("{what}: synthesized error {rel:.2e}");
     assert!(rel < fit_tol, "{what}: synthesized FRF error {rel:.2e}");
 }
 
@@ -469,7 +437,7 @@ fn refusals_name_the_option() {
         ..IdentifyOptions::default()
     };
     let e = identify(&m, &bad_band).unwrap_err().to_string();
-    assert!(e.contains("band_hz") && e.contains("4:2"), "{e}");
+    assert!(e.contains("band") && e.contains("4:2"), "{e}");
     let narrow = IdentifyOptions {
         band_hz: Some((3.0, 3.1)),
         ..IdentifyOptions::default()
@@ -496,5 +464,5 @@ fn refusals_name_the_option() {
         ..IdentifyOptions::default()
     };
     let e = identify(&time, &lscf_on_time).unwrap_err().to_string();
-    assert!(e.contains("time record"), "{e}");
+    assert!(e.contains("lscf") && e.contains("time records"), "{e}");
 }

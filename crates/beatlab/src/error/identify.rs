@@ -314,9 +314,6 @@ pub enum IdentifyError {
         /// What failed.
         what: &'static str,
     },
-    /// LSCF asked of a time record.
-    #[error("lscf fits measured FRFs; this measurement is a time record (use era or ssi-cov)")]
-    LscfNeedsFrf,
     // --- beats and updating (update) ---
     /// No channel of the measurement maps to a coordinate of the model.
     #[error("no channel of the measurement ({channels}) names a coordinate of the model ({coordinates}): name the channels as the coordinates, or map them (channel=coordinate)")]

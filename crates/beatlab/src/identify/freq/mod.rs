@@ -9,12 +9,16 @@
 //!    Ω = exp(−iωΔt), Δt = 1/(2 f_max), by the reduced normal equations
 //!    M α = 0 (α_n = 1); the poles λ = −ln(Ω_r)/Δt of A(Ω_r) = 0 with Im λ > 0
 //!    form the stabilisation diagram (order n: up to n/2 modes);
-//! 2. `select.rs`: the statuses of the diagram's poles and the physical
-//!    modes (stable in frequency, damping and shape over orders, ζ > 0);
-//! 3. `lsfd.rs`: for the selected poles, each output's residues A_or and
-//!    its lower and upper residual terms by linear least squares; the
-//!    shapes are the residues (largest component 1 + 0i), the synthesized
-//!    FRFs the fitted model on the band's lines.
+//! 2. [`stabilise`]: the statuses of the diagram's poles and the
+//!    physical modes (stable in frequency, damping and shape over orders,
+//!    ζ > 0), by the [`ModeSelection`] rules;
+//! 3. `lsfd.rs`: the selected poles refined to the minimum of the output
+//!    error (maximum likelihood for white noise; LSCF's linearised equation
+//!    error is biased), then each output's residues A_or and its lower and
+//!    upper residual terms by linear least squares; the shapes are the
+//!    residues (largest component 1 + 0i), the synthesized FRFs the fitted
+//!    model on the band's lines. The uncertainty and the count of stable
+//!    orders stay those of the diagram's chain.
 //!
 //! Mobility and accelerance are fitted as given: LSCF's rational model
 //! holds for any of the three (the factor (iω)^p is a polynomial), and LSFD
@@ -35,14 +39,11 @@
 
 mod lscf;
 mod lsfd;
-mod select;
-
-pub use select::{mac, DAMPING_TOLERANCE, FREQUENCY_TOLERANCE, MAC_MIN};
 
 use super::record::FrfRecord;
+use super::stabilise::{mpc, normalise, stabilise, ModeSelection};
 use super::time::Orders;
-use super::{complex_pairs, UncertaintySource};
-use super::{DiagramPole, IdentifiedMode, OrderPoles, StabilisationDiagram, Uncertainty};
+use super::{complex_pairs, IdentifiedMode, OrderPoles, Pole, StabilisationDiagram};
 use crate::error::{IdentifyError, Result};
 use crate::linalg::Complex64;
 use serde::Serialize;
@@ -57,6 +58,9 @@ pub struct LscfOptions {
     /// The polynomial orders n of the diagram (n poles, up to n/2 modes per
     /// order). Default [`Orders::default`]: 2 to 40 in steps of 2.
     pub orders: Orders,
+    /// The selection of the physical modes. Default
+    /// [`ModeSelection::default`] (see [`crate::identify::stabilise`]).
+    pub selection: ModeSelection,
 }
 
 /// What [`lscf`] found.
@@ -125,24 +129,19 @@ pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
     );
     let fit = lscf::Lscf::new(&omega, &h, outputs, orders.max);
     let mut diagram = StabilisationDiagram::default();
-    let mut candidates = Vec::new();
     let mut n = orders.min;
     while n <= orders.max {
         if let Some(order) = fit.order(n) {
-            let kept: Vec<select::Candidate> = order
+            let kept: Vec<Pole> = order
                 .poles
                 .into_iter()
                 .filter(|(l, _)| (f_lo..=f_hi).contains(&(l.norm() / std::f64::consts::TAU)))
-                .map(|(lambda_rad_s, shape)| select::Candidate {
+                .map(|(lambda_rad_s, shape)| Pole {
                     lambda_rad_s,
                     shape,
                 })
                 .collect();
-            diagram.orders.push(OrderPoles {
-                order: n,
-                poles: kept.iter().map(diagram_pole).collect(),
-            });
-            candidates.push(kept);
+            diagram.orders.push(OrderPoles::from_poles(n, &kept));
         }
         n += orders.step;
     }
@@ -152,25 +151,19 @@ pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
         }
         .into());
     }
-    let chains = select::select(&mut diagram, &candidates);
-    if chains.is_empty() {
-        return Err(IdentifyError::NoPhysicalMode {
-            orders: diagram.orders.len(),
-        }
-        .into());
-    }
-    let lscf_poles: Vec<Complex64> = chains.iter().map(|c| c.lambda_rad_s).collect();
+    let selected = stabilise(&mut diagram, &options.selection)?;
+    let lscf_poles: Vec<Complex64> = selected.iter().map(pole_of).collect();
     let poles = lsfd::refine(&omega, &h, outputs, record.kind, &lscf_poles);
     let res = lsfd::lsfd(&omega, &h, outputs, record.kind, &poles)
         .filter(|r| r.relative_residual.is_finite() && r.relative_residual <= 1.0 + 1e-9)
         .ok_or(IdentifyError::FrfFit {
             what: "the LSFD residues",
         })?;
-    let mut modes: Vec<IdentifiedMode> = chains
-        .iter()
+    let mut modes: Vec<IdentifiedMode> = selected
+        .into_iter()
         .zip(&poles)
         .zip(&res.residues)
-        .map(|((c, &l), a)| mode(c, l, a))
+        .map(|((m, &l), a)| refined(m, l, a))
         .collect();
     modes.sort_by(|a, b| a.undamped_frequency_hz.total_cmp(&b.undamped_frequency_hz));
     Ok(LscfFit {
@@ -195,58 +188,23 @@ fn option(field: &'static str, value: String, allowed: &'static str) -> crate::e
     .into()
 }
 
-fn diagram_pole(c: &select::Candidate) -> DiagramPole {
-    DiagramPole {
-        frequency_hz: c.lambda_rad_s.norm() / std::f64::consts::TAU,
-        damping_ratio: -c.lambda_rad_s.re / c.lambda_rad_s.norm(),
-        status: super::PoleStatus::New,
-        shape: c.shape.clone(),
-    }
+/// λ = ω(−ζ + i√(1 − ζ²)) of a selected mode.
+fn pole_of(m: &IdentifiedMode) -> Complex64 {
+    let w = std::f64::consts::TAU * m.undamped_frequency_hz;
+    let z = m.damping_ratio;
+    Complex64::new(-z * w, w * (1.0 - z * z).max(0.0).sqrt())
 }
 
-fn mode(c: &select::Chain, l: Complex64, residues: &[Complex64]) -> IdentifiedMode {
-    let shape = normalised(residues);
+/// A selected mode with its refined pole λ and its LSFD residues as shape.
+fn refined(m: IdentifiedMode, l: Complex64, residues: &[Complex64]) -> IdentifiedMode {
+    let shape = normalise(residues);
     IdentifiedMode {
         undamped_frequency_hz: l.norm() / std::f64::consts::TAU,
         damped_frequency_hz: l.im / std::f64::consts::TAU,
         damping_ratio: -l.re / l.norm(),
         mpc: mpc(&shape),
         shape,
-        uncertainty: Uncertainty {
-            frequency_hz: c.sigma.0,
-            damping_ratio: c.sigma.1,
-            source: UncertaintySource::AcrossOrders,
-        },
-        stable_orders: c.stable,
-    }
-}
-
-/// `v` divided by its largest component (which becomes 1 + 0i).
-fn normalised(v: &[Complex64]) -> Vec<Complex64> {
-    let big = v
-        .iter()
-        .copied()
-        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
-        .unwrap_or(Complex64::new(1.0, 0.0));
-    if big.norm() == 0.0 {
-        return v.to_vec();
-    }
-    v.iter().map(|z| z / big).collect()
-}
-
-/// Modal phase collinearity of ψ = x + iy (Pappa): with Sxx = xᵀx,
-/// Syy = yᵀy, Sxy = xᵀy, MPC = ((Sxx − Syy)² + 4Sxy²)/(Sxx + Syy)² — the
-/// squared ratio (σ₁ − σ₂)/(σ₁ + σ₂) of the 2 × 2 matrix's eigenvalues;
-/// 1 for a real shape (up to a complex factor), 0 for a circular one.
-pub fn mpc(shape: &[Complex64]) -> f64 {
-    let sxx: f64 = shape.iter().map(|z| z.re * z.re).sum();
-    let syy: f64 = shape.iter().map(|z| z.im * z.im).sum();
-    let sxy: f64 = shape.iter().map(|z| z.re * z.im).sum();
-    let d = (sxx + syy).powi(2);
-    if d > 0.0 {
-        ((sxx - syy).powi(2) + 4.0 * sxy * sxy) / d
-    } else {
-        0.0
+        ..m
     }
 }
 
