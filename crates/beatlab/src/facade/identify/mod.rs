@@ -17,7 +17,6 @@
 //! not fit the record, no physical mode.
 
 mod read;
-mod lscf;
 mod time;
 
 pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
@@ -72,7 +71,6 @@ pub struct IdentifyOptions {
     pub block_rows: Option<usize>,
     /// Keep only poles (and, for FRFs, lines) with frequency in [lo, hi] Hz.
     /// Default `None`: all. (LSCF fits only the lines inside it.)
-    /// Default `None`: all.
     pub band_hz: Option<(f64, f64)>,
 }
 
