@@ -388,7 +388,7 @@ fn options_that_do_not_fit_are_refused_with_their_value() {
     assert!(
         matches!(
             short,
-            Error::Identify(IdentifyError::RecordTooShort { samples: 50, .. })
+            Error::Identify(IdentifyError::HankelTooShort { samples: 50, .. })
         ),
         "{short}"
     );

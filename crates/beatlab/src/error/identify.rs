@@ -260,7 +260,7 @@ pub enum IdentifyError {
     },
     /// A record too short for the Hankel matrix.
     #[error("the record has {samples} samples; {block_rows} Hankel block rows need at least {needed} (fewer orders or block rows, or a longer record)")]
-    RecordTooShort {
+    HankelTooShort {
         /// Samples in the record.
         samples: usize,
         /// Samples needed.

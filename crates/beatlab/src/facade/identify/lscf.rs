@@ -28,8 +28,8 @@ pub(super) fn identify_frf(
         method: Method::Lscf,
         modes: fit.modes,
         diagram: fit.diagram,
-        synthesized: Some(fit.synthesized),
         channels: record.outputs.clone(),
         beats: None,
+        synthesized: Some(fit.synthesized),
     })
 }

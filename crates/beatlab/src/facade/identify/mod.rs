@@ -16,7 +16,6 @@
 //! (naming the file, line, column and what was expected), options that do
 //! not fit the record, no physical mode.
 
-mod lscf;
 mod read;
 mod time;
 
@@ -24,11 +23,11 @@ pub use read::{ClipCheck, ReadOptions, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::choice::Choice;
 use crate::error::{IdentifyError, Result};
-pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::beats::{
     Agreement, BeatReport, ChannelEnvelope, EnvelopeBeat, EnvelopeState, Exchange, ExchangeEntry,
     ExchangeState, PoleBeat,
 };
+pub use crate::identify::freq::{LscfFit, LscfOptions};
 pub use crate::identify::record::{FrfRecord, TimeRecord};
 pub use crate::identify::stabilise::{ModeSelection, StabilityTolerances};
 pub use crate::identify::time::Orders;
@@ -38,8 +37,13 @@ pub use crate::identify::{
 };
 use serde::Serialize;
 
+mod spectrum;
+pub use spectrum::{measured_frf_unit, MeasuredSpectrum, SpectrumOf};
+
 mod update;
 pub use update::*;
+
+mod lscf;
 
 /// A measurement: time records or FRFs.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,7 +70,7 @@ pub struct IdentifyOptions {
     /// max(2, ⌈2·orders.max / channels⌉) (see [`crate::identify::time`]).
     pub block_rows: Option<usize>,
     /// Keep only poles (and, for FRFs, lines) with frequency in [lo, hi] Hz.
-    /// Default `None`: all.
+    /// Default `None`: all. (LSCF fits only the lines inside it.)
     pub band_hz: Option<(f64, f64)>,
 }
 
@@ -79,11 +83,6 @@ pub struct IdentifyResult {
     pub modes: Vec<IdentifiedMode>,
     /// The stabilisation diagram.
     pub diagram: StabilisationDiagram,
-    /// LSCF: the fitted FRFs (LSFD) on the measured lines of the band, of
-    /// the record's kind; `None` for a time record. JSON: `{frequencies_hz,
-    /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
-    #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
-    pub synthesized: Option<FrfRecord>,
     /// The record's channel (or the FRFs' output) names: the order of every
     /// shape's components, which [`crate::facade::Study::compare`] maps to the model's
     /// coordinates.
@@ -92,6 +91,11 @@ pub struct IdentifyResult {
     /// time record with at least two channels and two modes
     /// ([`crate::identify::beats::beat_report`]); `None` otherwise.
     pub beats: Option<BeatReport>,
+    /// LSCF: the fitted FRFs (LSFD) on the measured lines of the band, of
+    /// the record's kind; `None` for a time record. JSON: `{frequencies_hz,
+    /// outputs, kind, unit, values_si: [[[re, im] per output] per line]}`.
+    #[serde(serialize_with = "crate::identify::freq::synthesized_json")]
+    pub synthesized: Option<FrfRecord>,
 }
 
 impl IdentifyResult {
@@ -103,9 +107,9 @@ impl IdentifyResult {
             method,
             modes,
             diagram: StabilisationDiagram::default(),
-            synthesized: None,
             channels,
             beats: None,
+            synthesized: None,
         }
     }
 }

@@ -31,12 +31,13 @@ pub(super) fn identify(
         _ => era(record, &time)?,
     };
     let modes = stabilise(&mut diagram, &options.selection)?;
+    let beats = crate::identify::beats::beat_report(record, &modes);
     Ok(IdentifyResult {
         method,
-        channels: record.channels.clone(),
-        beats: crate::identify::beats::beat_report(record, &modes),
         modes,
         diagram,
+        channels: record.channels.clone(),
+        beats,
         synthesized: None,
     })
 }
