@@ -63,7 +63,14 @@ pub fn run(args: &IdentifyArgs) -> Result<()> {
         let band = options
             .band_hz
             .unwrap_or_else(|| spec::whole_band(&measurement));
-        let record = args.record.display().to_string();
+        // The file's name, not its path: a figure does not depend on where
+        // the record lives (and a title's font is fitted to its length).
+        let record = args
+            .record
+            .file_name()
+            .unwrap_or(args.record.as_os_str())
+            .to_string_lossy()
+            .into_owned();
         let parts = files::Parts {
             record: &record,
             measurement: &measurement,
