@@ -14,6 +14,13 @@
 //! rewrites the manifest; the diff of the manifest is then part of the
 //! commit and says which outputs changed.
 //!
+//! Every case runs with `RAYON_NUM_THREADS=2`: the blocked decompositions
+//! of faer split their work by the thread count, so a result's last bits
+//! depend on it (identify's ERA on the 401-sample fixture differs in the
+//! 16th digit between 1 and 2 threads; 2, 3 and 4 agree). Pinning it makes
+//! the manifest hold on a runner of any size; the numbers' accuracy is not
+//! at stake (tests/identify.rs and the library's tests bound it).
+//!
 //! The hash is 64-bit FNV-1a, written here (ten lines) rather than taken from
 //! a crate: this is change detection, not security, and a dependency for it
 //! would lengthen every build.
@@ -76,6 +83,7 @@ fn run(args: &[String]) -> BTreeMap<String, Vec<u8>> {
     let dir_path = dir.path().canonicalize().unwrap();
     let out = beatlab()
         .current_dir(&dir_path)
+        .env("RAYON_NUM_THREADS", "2")
         .args(args)
         .output()
         .unwrap();
