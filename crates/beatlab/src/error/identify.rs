@@ -294,9 +294,6 @@ pub enum IdentifyError {
         /// The methods that apply.
         allowed: &'static str,
     },
-    /// Identification from FRFs is not built in this version.
-    #[error("identification from FRFs (lscf) is not available in this build")]
-    FrfUnavailable,
     // --- frequency domain (freq) ---
     /// An LSCF option that does not fit the record.
     #[error("lscf: {field} = {value} does not fit: allowed {allowed}")]
