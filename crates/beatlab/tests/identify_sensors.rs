@@ -12,30 +12,10 @@
 use beatlab::facade::{SensorKind, SensorOptions, SimulateOptions, SimulationResult, Study};
 use beatlab::model::Model;
 
-/// Two unit masses, 100 N/m to the ground each, 10 N/m between, undamped:
-/// the beat keeps both channels' RMS steady over the record.
-const PAIR: &str = r#"
-coordinates = ["x1", "x2"]
-[parameters]
-m = "1 kg"
-k = "100 N/m"
-k2 = "10 N/m"
-[[inertia]]
-value = "m"
-velocity = { x1 = 1 }
-[[inertia]]
-value = "m"
-velocity = { x2 = 1 }
-[[spring]]
-value = "k"
-stretch = { x1 = 1 }
-[[spring]]
-value = "k"
-stretch = { x2 = 1 }
-[[spring]]
-value = "k2"
-stretch = { x1 = 1, x2 = -1 }
-"#;
+// Two unit masses, 100 N/m to the ground each, 10 N/m between, undamped
+// (the facade tests' model): the beat keeps both channels' RMS steady over
+// the record.
+use crate::unit::facade_test_models::PAIR;
 
 fn run(sensors: SensorOptions, duration_s: f64) -> SimulationResult {
     let study = Study::new(Model::from_toml(PAIR).unwrap());

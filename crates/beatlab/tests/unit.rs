@@ -36,7 +36,7 @@ mod facade_sweep_stream;
 #[path = "unit/facade_sweep_valleys.rs"]
 mod facade_sweep_valleys;
 #[path = "unit/facade_test_models.rs"]
-mod facade_test_models;
+pub(crate) mod facade_test_models;
 #[path = "unit/frf_scaled.rs"]
 mod frf_scaled;
 #[path = "unit/grid.rs"]
