@@ -212,17 +212,23 @@ fn chain(masses: &[f64], k: &[f64], extra: &str) -> Study {
     Study::new(Model::from_toml(&t).unwrap())
 }
 
-#[test]
-fn paper_with_rayleigh_damping_at_40_db() {
+/// The receptances x1→x1 and x1→x2 of models/paper-damped.toml on `count`
+/// lines over 0.05–10 Hz, with its exact damped modes.
+fn paper_receptance(count: usize) -> (FrfRecord, Vec<Truth>) {
     let study =
         Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    let (clean, truth) = exact(
+    exact(
         &study,
         "x1",
         &["x1", "x2"],
         FrfKind::Receptance,
-        (0.05, 10.0, 2000),
-    );
+        (0.05, 10.0, count),
+    )
+}
+
+#[test]
+fn paper_with_rayleigh_damping_at_40_db() {
+    let (clean, truth) = paper_receptance(2000);
     assert_eq!(truth.len(), 2);
     check(&noisy(&clean, 40.0, 1), &clean, &truth, 5e-3, "paper");
 }
@@ -314,15 +320,7 @@ fn ten_mass_chain_mobility_at_40_db() {
 /// relative), and synthesized FRFs scaled by exactly the same factor.
 #[test]
 fn scale_invariance_si_and_micrometres() {
-    let study =
-        Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    let (clean, _) = exact(
-        &study,
-        "x1",
-        &["x1", "x2"],
-        FrfKind::Receptance,
-        (0.05, 10.0, 2000),
-    );
+    let (clean, _) = paper_receptance(2000);
     let si = noisy(&clean, 40.0, 5);
     let mut micro = si.clone();
     for v in &mut micro.values {
@@ -355,15 +353,7 @@ fn scale_invariance_si_and_micrometres() {
 /// synthesized FRF on exactly the band's lines.
 #[test]
 fn band_keeps_its_lines_and_poles() {
-    let study =
-        Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    let (clean, truth) = exact(
-        &study,
-        "x1",
-        &["x1", "x2"],
-        FrfKind::Receptance,
-        (0.05, 10.0, 2000),
-    );
+    let (clean, truth) = paper_receptance(2000);
     let options = IdentifyOptions {
         band_hz: Some((2.0, 4.0)),
         orders: beatlab::facade::Orders {
@@ -397,15 +387,7 @@ fn band_keeps_its_lines_and_poles() {
 /// `unit` = "m/N" for receptance, one `[re, im]` per output per line.
 #[test]
 fn synthesized_json_has_units() {
-    let study =
-        Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    let (clean, _) = exact(
-        &study,
-        "x1",
-        &["x1", "x2"],
-        FrfKind::Receptance,
-        (0.05, 10.0, 400),
-    );
+    let (clean, _) = paper_receptance(400);
     let r = identify(
         &Measurement::Frf(clean.clone()),
         &IdentifyOptions::default(),
@@ -422,15 +404,7 @@ fn synthesized_json_has_units() {
 
 #[test]
 fn refusals_name_the_option() {
-    let study =
-        Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    let (clean, _) = exact(
-        &study,
-        "x1",
-        &["x1", "x2"],
-        FrfKind::Receptance,
-        (0.05, 10.0, 400),
-    );
+    let (clean, _) = paper_receptance(400);
     let m = Measurement::Frf(clean);
     let bad_band = IdentifyOptions {
         band_hz: Some((4.0, 2.0)),
