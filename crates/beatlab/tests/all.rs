@@ -63,6 +63,8 @@ mod identify_stabilise;
 mod identify_time;
 #[path = "identify_update.rs"]
 mod identify_update;
+#[path = "identify_variance.rs"]
+mod identify_variance;
 #[path = "identities.rs"]
 mod identities;
 #[path = "large_models.rs"]

@@ -206,6 +206,10 @@ pub enum UncertaintySource {
     AcrossOrders,
     /// A first-order variance estimate from the fit's residual.
     Variance,
+    /// The first-order variance of the pole over independent blocks of the
+    /// record (an infinitesimal jackknife, [`time::blocks`]) added in
+    /// quadrature to the spread across orders.
+    Blocks,
 }
 
 /// One standard deviation of an identified mode's frequency and damping.

@@ -50,12 +50,27 @@ pub fn peaks_in(
     spec: &AmplitudeSpectrum,
     limit: usize,
 ) -> Vec<Peak> {
+    peaks_from(an, signal, spec, 1, limit)
+}
+
+/// As [`peaks_in`], with candidates only at bins ≥ `first_bin` (≥ 1): the
+/// `limit` candidates of largest bin amplitude are refined, so the cost is
+/// `limit` passes over the record however many local maxima a noisy
+/// spectrum has (a refinement's scalloping gain is ≤ 1.42 dB for Hann, so
+/// a few candidates hold the strongest refined peak).
+pub fn peaks_from(
+    an: &Analyzer,
+    signal: &[f64],
+    spec: &AmplitudeSpectrum,
+    first_bin: usize,
+    limit: usize,
+) -> Vec<Peak> {
     let a = &spec.amplitude;
     let top = a.iter().skip(1).fold(0.0f64, |m, v| m.max(*v));
     if !(top > 0.0) {
         return vec![];
     }
-    let mut candidates: Vec<usize> = (1..a.len().saturating_sub(1))
+    let mut candidates: Vec<usize> = (first_bin.max(1)..a.len().saturating_sub(1))
         .filter(|&k| {
             let (lo, hi) = (k.saturating_sub(3), (k + 3).min(a.len() - 1));
             a[k] >= RELATIVE_THRESHOLD * top && !(lo..=hi).any(|j| j != k && a[j] > a[k])

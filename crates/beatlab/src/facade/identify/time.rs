@@ -1,6 +1,7 @@
 //! The time-domain arm of [`super::identify`]: ERA or SSI-cov's diagram
 //! ([`crate::identify::time`]), then the physical modes
-//! ([`crate::identify::stabilise`]).
+//! ([`crate::identify::stabilise`]) with their uncertainty
+//! ([`crate::identify::time::TimeFit::uncertainties`]).
 //!
 //! OWNER: helper `time` (issue 30).
 
@@ -26,11 +27,16 @@ pub(super) fn identify(
         block_rows: options.block_rows,
         band_hz: options.band_hz,
     };
-    let mut diagram = match method {
+    let mut fit = match method {
         Method::SsiCov => ssi_cov(record, &time)?,
         _ => era(record, &time)?,
     };
-    let modes = stabilise(&mut diagram, &options.selection)?;
+    let mut modes = stabilise(&mut fit.diagram, &options.selection)?;
+    let sigma = fit.uncertainties(&modes, options.selection.tolerances.mac);
+    for (mode, u) in modes.iter_mut().zip(sigma) {
+        mode.uncertainty = u;
+    }
+    let diagram = fit.diagram;
     let beats = crate::identify::beats::beat_report(record, &modes);
     Ok(IdentifyResult {
         method,

@@ -22,10 +22,15 @@
 //! channel whose line is the strongest against its mean envelope
 //! (`modulation`) gives the record's T_b.
 
-use crate::spectrum::peaks::peaks_in;
+use crate::spectrum::peaks::peaks_from;
 use crate::spectrum::{Analyzer, Window};
-use realfft::RealFftPlanner;
+use rayon::prelude::*;
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use serde::Serialize;
+
+/// The envelope spectrum's candidate lines refined per channel (the
+/// strongest by bin amplitude).
+const ENVELOPE_CANDIDATES: usize = 3;
 
 /// Whether a channel's envelope gives a T_b.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -73,13 +78,37 @@ pub struct EnvelopeBeat {
 
 /// The Hilbert envelope |x + iH[x]| of `x` (module doc); empty for empty x.
 pub fn analytic_envelope(x: &[f64]) -> Vec<f64> {
+    analytic_envelopes(&[x.to_vec()]).pop().unwrap_or_default()
+}
+
+/// The Hilbert envelopes of several signals (a record's channels): the FFT
+/// plans made once per length (their twiddle factors cost as much as a
+/// transform), the channels in parallel; each as [`analytic_envelope`].
+pub fn analytic_envelopes(signals: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut planner = RealFftPlanner::<f64>::new();
+    let plans: Vec<_> = signals
+        .iter()
+        .map(|x| {
+            let n = x.len().max(2);
+            (planner.plan_fft_forward(n), planner.plan_fft_inverse(n))
+        })
+        .collect();
+    signals
+        .par_iter()
+        .zip(&plans)
+        .map(|(x, (forward, inverse))| envelope_with(forward.as_ref(), inverse.as_ref(), x))
+        .collect()
+}
+
+fn envelope_with(
+    forward: &dyn RealToComplex<f64>,
+    inverse: &dyn ComplexToReal<f64>,
+    x: &[f64],
+) -> Vec<f64> {
     let n = x.len();
     if n < 2 {
         return x.iter().map(|v| v.abs()).collect();
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(n);
-    let inverse = planner.plan_fft_inverse(n);
     let mut input = x.to_vec();
     let mut spectrum = forward.make_output_vec();
     forward
@@ -158,10 +187,11 @@ fn channel_beat(name: &str, a: &[f64], an: &Analyzer) -> ChannelEnvelope {
         return silent;
     };
     let spec = an.spectrum(&flat);
-    let df = spec.resolution_hz;
-    let line = peaks_in(an, &flat, &spec, usize::MAX)
+    // Bins k ≥ 2 (f ≥ 2Δf); the three strongest refined: one pass each
+    // over the record, however noisy its envelope's spectrum.
+    let line = peaks_from(an, &flat, &spec, 2, ENVELOPE_CANDIDATES)
         .into_iter()
-        .find(|p| p.bin_frequency_hz >= 2.0 * df - 1e-9 * df);
+        .next();
     match line {
         Some(p) => ChannelEnvelope {
             channel: name.to_string(),

@@ -47,7 +47,8 @@ mod envelope;
 mod exchange;
 
 pub use envelope::{
-    analytic_envelope, envelope_beat, ChannelEnvelope, EnvelopeBeat, EnvelopeState,
+    analytic_envelope, analytic_envelopes, envelope_beat, ChannelEnvelope, EnvelopeBeat,
+    EnvelopeState,
 };
 pub use exchange::{exchange, Exchange, ExchangeEntry, ExchangeState};
 
@@ -178,10 +179,8 @@ pub fn beat_report(record: &TimeRecord, modes: &[IdentifiedMode]) -> Option<Beat
 pub fn channel_envelopes(record: &TimeRecord) -> Vec<Vec<f64>> {
     let c = record.channels.len();
     let n = record.samples();
-    (0..c)
-        .map(|j| {
-            let x: Vec<f64> = (0..n).map(|k| record.data[k * c + j]).collect();
-            analytic_envelope(&x)
-        })
-        .collect()
+    let signals: Vec<Vec<f64>> = (0..c)
+        .map(|j| (0..n).map(|k| record.data[k * c + j]).collect())
+        .collect();
+    analytic_envelopes(&signals)
 }

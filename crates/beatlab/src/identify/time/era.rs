@@ -43,18 +43,11 @@ use crate::error::IdentifyError;
 use crate::linalg::symmetric_eigen;
 use faer::Mat;
 
-/// The realisation of a free decay with `r` block rows; keeps `k` singular
-/// triplets. `data` is row-major N × m with N ≥ r + r·m.
-///
-/// # Errors
-/// [`IdentifyError::Decomposition`] if the eigendecomposition of G₀ fails.
-pub fn realise(
-    data: &[f64],
-    m: usize,
-    r: usize,
-    k: usize,
-    rate_hz: f64,
-) -> Result<Realisation, IdentifyError> {
+/// The Gram matrices [G₀, G₁] (each rm × rm) of the Hankel matrix of
+/// `data` (row-major N × m) with `r` block rows and its s = N − r columns
+/// (module doc). They add over disjoint column ranges: the Gram matrices of
+/// the sub-records `data[a·m .. (b + r)·m]` (columns a … b − 1) sum to these.
+pub fn gram(data: &[f64], m: usize, r: usize) -> [Mat<f64>; 2] {
     let n = data.len() / m;
     let s = n - r;
     let p = lag_products(data, m, r);
@@ -93,7 +86,24 @@ pub fn realise(
                 .copy_from(block(i + 1, j));
         }
     }
-    let (values, vectors) = symmetric_eigen(&g0).map_err(|_| IdentifyError::Decomposition {
+    [g0, g1]
+}
+
+/// The realisation from the Gram matrices `[G₀, G₁]` of a Hankel matrix of
+/// `s` columns and `m` channels; keeps `k` singular triplets.
+///
+/// # Errors
+/// [`IdentifyError::Decomposition`] if the eigendecomposition of G₀ fails.
+pub fn realise(
+    gram: &[Mat<f64>],
+    s: usize,
+    m: usize,
+    k: usize,
+    rate_hz: f64,
+) -> Result<Realisation, IdentifyError> {
+    let (g0, g1) = (&gram[0], &gram[1]);
+    let rm = g0.nrows();
+    let (values, vectors) = symmetric_eigen(g0).map_err(|_| IdentifyError::Decomposition {
         what: "eigenvalues of the Hankel matrix's Gram matrix",
         order: k,
     })?;
@@ -106,7 +116,7 @@ pub fn realise(
     let order: Vec<usize> = (0..rm).rev().take(k).collect();
     let sigma: Vec<f64> = order.iter().map(|&c| values[c].max(0.0).sqrt()).collect();
     let u = Mat::<f64>::from_fn(rm, k, |i, j| vectors[(i, order[j])]);
-    let ug1u = u.transpose() * &g1 * &u;
+    let ug1u = u.transpose() * g1 * &u;
     let mm = Mat::<f64>::from_fn(k, k, |i, j| match sigma[j] > 0.0 {
         true => ug1u[(i, j)] / sigma[j],
         false => 0.0,

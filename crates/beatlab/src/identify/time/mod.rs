@@ -37,15 +37,20 @@
 //! its poles with Im λ > 0 (and, with a band, |λ|/2π inside it); orders
 //! above the rank are left out (see [`realise`]).
 
+pub mod blocks;
 mod era;
 mod lags;
 mod realise;
 mod ssi;
 
 use super::record::TimeRecord;
-use super::{Method, OrderPoles, StabilisationDiagram};
+use super::stabilise::mac;
+use super::{IdentifiedMode, Method, OrderPoles, PoleStatus, StabilisationDiagram};
+use super::{Uncertainty, UncertaintySource};
 use crate::error::IdentifyError;
-use realise::Realisation;
+use crate::linalg::Complex64;
+use blocks::Statistic;
+use std::f64::consts::TAU;
 
 /// The largest r·m (Hankel rows) accepted: 1200.
 pub const MAX_HANKEL_ROWS: usize = 1200;
@@ -124,26 +129,93 @@ pub fn block_rows(options: &TimeOptions, m: usize) -> usize {
         .unwrap_or_else(|| (2 * options.orders.max).div_ceil(m.max(1)).max(2))
 }
 
-/// ERA's diagram of a free-decay record.
+/// A time-domain fit: its diagram and the record's statistic (for the
+/// modes' variance, [`TimeFit::uncertainties`]).
+#[derive(Debug, Clone)]
+pub struct TimeFit {
+    /// The stabilisation diagram.
+    pub diagram: StabilisationDiagram,
+    /// The statistic the diagram was realised from, in blocks.
+    pub statistic: Statistic,
+}
+
+impl TimeFit {
+    /// Each mode's uncertainty: the block variance of its pole at the
+    /// diagram order whose stable pole is nearest the mode's frequency with
+    /// shape MAC ≥ `mac_min` ([`blocks`]), added in quadrature to the mode's
+    /// spread across orders ([`UncertaintySource::Blocks`]):
+    ///
+    /// ```text
+    /// σ_f² = σ_f,blocks² + σ_f,orders²,    σ_ζ² = σ_ζ,blocks² + σ_ζ,orders²
+    /// ```
+    ///
+    /// A mode without a block estimate (a record of fewer than
+    /// [`blocks::MIN_BLOCKS`] blocks, an ambiguous pole) keeps its spread
+    /// across orders ([`UncertaintySource::AcrossOrders`]).
+    pub fn uncertainties(&self, modes: &[IdentifiedMode], mac_min: f64) -> Vec<Uncertainty> {
+        let requests: Vec<Option<(usize, Complex64)>> = modes
+            .iter()
+            .map(|mode| representative(&self.diagram, mode, mac_min))
+            .collect();
+        let asked: Vec<(usize, Complex64)> = requests.iter().flatten().copied().collect();
+        let mut sigmas = self.statistic.sigmas(&asked).into_iter();
+        modes
+            .iter()
+            .zip(&requests)
+            .map(|(mode, request)| {
+                let spread = mode.uncertainty;
+                match request.and_then(|_| sigmas.next().flatten()) {
+                    Some(b) => Uncertainty {
+                        frequency_hz: b.frequency_hz.hypot(spread.frequency_hz),
+                        damping_ratio: b.damping_ratio.hypot(spread.damping_ratio),
+                        source: UncertaintySource::Blocks,
+                    },
+                    None => spread,
+                }
+            })
+            .collect()
+    }
+}
+
+/// The (order, λ) of the stable pole nearest `mode`'s frequency whose shape
+/// has MAC ≥ `mac_min` with the mode's.
+fn representative(
+    diagram: &StabilisationDiagram,
+    mode: &IdentifiedMode,
+    mac_min: f64,
+) -> Option<(usize, Complex64)> {
+    let f = mode.undamped_frequency_hz;
+    diagram
+        .orders
+        .iter()
+        .flat_map(|o| o.poles.iter().map(move |p| (o.order, p)))
+        .filter(|(_, p)| p.status == PoleStatus::Stable && mac(&p.shape, &mode.shape) >= mac_min)
+        .min_by(|a, b| {
+            (a.1.frequency_hz - f)
+                .abs()
+                .total_cmp(&(b.1.frequency_hz - f).abs())
+        })
+        .map(|(n, p)| {
+            let w = TAU * p.frequency_hz;
+            let z = p.damping_ratio;
+            (n, Complex64::new(-z * w, w * (1.0 - z * z).max(0.0).sqrt()))
+        })
+}
+
+/// ERA's fit of a free-decay record.
 ///
 /// # Errors
 /// [`IdentifyError::HankelTooShort`], [`IdentifyError::BlockRows`],
 /// [`IdentifyError::Decomposition`].
-pub fn era(
-    record: &TimeRecord,
-    options: &TimeOptions,
-) -> Result<StabilisationDiagram, IdentifyError> {
+pub fn era(record: &TimeRecord, options: &TimeOptions) -> Result<TimeFit, IdentifyError> {
     diagram(record, options, Method::Era)
 }
 
-/// SSI-cov's diagram of an ambient record.
+/// SSI-cov's fit of an ambient record.
 ///
 /// # Errors
 /// As [`era`].
-pub fn ssi_cov(
-    record: &TimeRecord,
-    options: &TimeOptions,
-) -> Result<StabilisationDiagram, IdentifyError> {
+pub fn ssi_cov(record: &TimeRecord, options: &TimeOptions) -> Result<TimeFit, IdentifyError> {
     diagram(record, options, Method::SsiCov)
 }
 
@@ -151,7 +223,7 @@ fn diagram(
     record: &TimeRecord,
     options: &TimeOptions,
     method: Method,
-) -> Result<StabilisationDiagram, IdentifyError> {
+) -> Result<TimeFit, IdentifyError> {
     let m = record.channels.len();
     let n = record.samples();
     let r = block_rows(options, m);
@@ -177,10 +249,8 @@ fn diagram(
         });
     }
     let k = options.orders.max.min(r * m);
-    let realisation: Realisation = match method {
-        Method::SsiCov => ssi::realise(&record.data, m, r, k, record.rate_hz)?,
-        _ => era::realise(&record.data, m, r, k, record.rate_hz)?,
-    };
+    let statistic = Statistic::new(method, &record.data, m, r, k, record.rate_hz);
+    let realisation = statistic.realise()?;
     if realisation.significant == 0 {
         return Err(IdentifyError::NoPhysicalMode {
             orders: options.orders.list().len(),
@@ -189,7 +259,7 @@ fn diagram(
     let mut orders = realisation.all_poles(&options.orders.list())?;
     orders.sort_by_key(|(n, _)| *n);
     let band = options.band_hz.unwrap_or((0.0, f64::INFINITY));
-    Ok(StabilisationDiagram {
+    let diagram = StabilisationDiagram {
         orders: orders
             .iter()
             .map(|(n, poles)| {
@@ -199,5 +269,6 @@ fn diagram(
                 o
             })
             .collect(),
-    })
+    };
+    Ok(TimeFit { diagram, statistic })
 }

@@ -34,21 +34,29 @@ use super::realise::Realisation;
 use crate::error::IdentifyError;
 use faer::Mat;
 
-/// The realisation of an ambient record with `r` block rows; keeps `k`
-/// singular triplets. `data` is row-major N × m with N ≥ 2r + r·m.
+/// The lag products [P_0 … P_2r] (m × (2r + 1)m, [`super::lags`]) of
+/// `data` (row-major N × m) with s = N − 2r terms each. They add over
+/// disjoint ranges of terms: those of the sub-records
+/// `data[a·m .. (b + 2r)·m]` (terms a … b − 1) sum to these.
+pub fn gram(data: &[f64], m: usize, r: usize) -> [Mat<f64>; 1] {
+    [lag_products(data, m, 2 * r)]
+}
+
+/// The realisation from the lag products `[P]` of `s` terms with `r` block
+/// rows and `m` channels; keeps `k` singular triplets.
 ///
 /// # Errors
 /// [`IdentifyError::Decomposition`] if the SVD of H₀ fails.
 pub fn realise(
-    data: &[f64],
+    lags: &[Mat<f64>],
+    s: usize,
     m: usize,
-    r: usize,
     k: usize,
     rate_hz: f64,
 ) -> Result<Realisation, IdentifyError> {
-    let n = data.len() / m;
-    let s = (n - 2 * r) as f64;
-    let p = lag_products(data, m, 2 * r);
+    let p = &lags[0];
+    let r = (p.ncols() / m - 1) / 2;
+    let s = s as f64;
     // R̂_k[(i, j)] = P_k[(j, i)] / s.
     let rm = r * m;
     let hankel = |shift: usize| {
