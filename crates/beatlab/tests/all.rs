@@ -53,6 +53,8 @@ mod fuzz_parsers;
 mod graded;
 #[path = "identify_freq.rs"]
 mod identify_freq;
+#[path = "identify_freq_variance.rs"]
+mod identify_freq_variance;
 #[path = "identify_records.rs"]
 mod identify_records;
 #[path = "identify_sensors.rs"]

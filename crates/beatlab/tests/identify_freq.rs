@@ -37,14 +37,14 @@ impl Noise {
 }
 
 /// One mode of the truth: λ (rad/s) and its shape at the outputs.
-struct Truth {
-    lambda: Complex64,
-    shape: Vec<Complex64>,
+pub(crate) struct Truth {
+    pub(crate) lambda: Complex64,
+    pub(crate) shape: Vec<Complex64>,
 }
 
 /// The exact FRF of `study` from `input` to `outputs` on `count` lines from
 /// `f0` to `f1` Hz, and the exact damped modes with their shapes there.
-fn exact(
+pub(crate) fn exact(
     study: &Study,
     input: &str,
     outputs: &[&str],
@@ -107,7 +107,7 @@ fn exact(
 
 /// `record` with complex Gaussian noise of `snr_db` per output (noise rms
 /// = the output's rms · 10^(−snr/20)), seeded.
-fn noisy(record: &FrfRecord, snr_db: f64, seed: u64) -> FrfRecord {
+pub(crate) fn noisy(record: &FrfRecord, snr_db: f64, seed: u64) -> FrfRecord {
     let n = record.outputs.len();
     let lines = record.frequencies_hz.len();
     let mut noise = Noise(seed);
@@ -214,7 +214,7 @@ fn chain(masses: &[f64], k: &[f64], extra: &str) -> Study {
 
 /// The receptances x1→x1 and x1→x2 of models/paper-damped.toml on `count`
 /// lines over 0.05–10 Hz, with its exact damped modes.
-fn paper_receptance(count: usize) -> (FrfRecord, Vec<Truth>) {
+pub(crate) fn paper_receptance(count: usize) -> (FrfRecord, Vec<Truth>) {
     let study =
         Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
     exact(

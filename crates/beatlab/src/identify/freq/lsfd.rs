@@ -91,7 +91,7 @@ fn design(
 
 /// The data as real rows (Re, Im of each line), each output scaled to unit
 /// norm, and the norms.
-fn normalised_data(h: &[Complex64], nf: usize, outputs: usize) -> (Mat<f64>, Vec<f64>) {
+pub(super) fn normalised_data(h: &[Complex64], nf: usize, outputs: usize) -> (Mat<f64>, Vec<f64>) {
     let hnorm: Vec<f64> = (0..outputs)
         .map(|o| {
             (0..nf)
@@ -141,41 +141,7 @@ pub(crate) fn refine(
     let mut now = cost(omega_rad_s, kind, &poles, &b);
     let mut mu = 1e-3;
     for _ in 0..REFINE_STEPS {
-        let (_, a, scale) = design(omega_rad_s, kind, &poles);
-        let qr = a.col_piv_qr();
-        let x = qr.solve_lstsq(&b);
-        let r = &b - &a * &x;
-        // ∂(A x_o)/∂θ for θ = Re λ_r, Im λ_r: (iω)^p [A p² ± Ā q²] (times i for Im).
-        let i1 = Complex64::new(0.0, 1.0);
-        let mut d = Mat::<f64>::zeros(2 * nf, 2 * np * outputs);
-        for (k, &w) in omega_rad_s.iter().enumerate() {
-            let iw = Complex64::new(0.0, w);
-            let f = factor(kind, w);
-            for (rr, &l) in poles.iter().enumerate() {
-                let (p, q) = (1.0 / (iw - l), 1.0 / (iw - l.conj()));
-                for o in 0..outputs {
-                    let res = Complex64::new(
-                        x[(2 * rr, o)] * scale[2 * rr],
-                        x[(2 * rr + 1, o)] * scale[2 * rr + 1],
-                    );
-                    let dre = f * (res * p * p + res.conj() * q * q);
-                    let dim = f * i1 * (res * p * p - res.conj() * q * q);
-                    let c = (2 * rr) * outputs + o;
-                    d[(2 * k, c)] = dre.re;
-                    d[(2 * k + 1, c)] = dre.im;
-                    d[(2 * k, c + outputs)] = dim.re;
-                    d[(2 * k + 1, c + outputs)] = dim.im;
-                }
-            }
-        }
-        // (I − P) d.
-        let proj = &d - &a * qr.solve_lstsq(&d);
-        // J (2N_f·outputs × 2N_p): column θ stacks its outputs' projected columns.
-        let rows = 2 * nf;
-        let j = Mat::from_fn(rows * outputs, 2 * np, |i, t| {
-            proj[(i % rows, t * outputs + i / rows)]
-        });
-        let rs = Mat::from_fn(rows * outputs, 1, |i, _| r[(i % rows, i / rows)]);
+        let (j, rs) = jacobian(omega_rad_s, kind, &poles, &b);
         let jtj = j.transpose() * &j;
         let jtr = j.transpose() * &rs;
         let mut improved = false;
@@ -210,6 +176,58 @@ pub(crate) fn refine(
         }
     }
     poles
+}
+
+/// Kaufman's projected Jacobian J = (I − P) ∂(A x)/∂θ of the output error
+/// at `poles` (θ = Re λ_r, Im λ_r; rows: output o's Re and Im rows of
+/// every line, then output o + 1's; column 2r + i: θ_r's real (i = 0) or
+/// imaginary (i = 1) part) and the residual r = b − A x stacked the same
+/// way, x the least-squares residues of the normalised data `b`.
+pub(super) fn jacobian(
+    omega_rad_s: &[f64],
+    kind: FrfKind,
+    poles: &[Complex64],
+    b: &Mat<f64>,
+) -> (Mat<f64>, Mat<f64>) {
+    let nf = omega_rad_s.len();
+    let np = poles.len();
+    let outputs = b.ncols();
+    let (_, a, scale) = design(omega_rad_s, kind, poles);
+    let qr = a.col_piv_qr();
+    let x = qr.solve_lstsq(b);
+    let r = b - &a * &x;
+    // ∂(A x_o)/∂θ for θ = Re λ_r, Im λ_r: (iω)^p [A p² ± Ā q²] (times i for Im).
+    let i1 = Complex64::new(0.0, 1.0);
+    let mut d = Mat::<f64>::zeros(2 * nf, 2 * np * outputs);
+    for (k, &w) in omega_rad_s.iter().enumerate() {
+        let iw = Complex64::new(0.0, w);
+        let f = factor(kind, w);
+        for (rr, &l) in poles.iter().enumerate() {
+            let (p, q) = (1.0 / (iw - l), 1.0 / (iw - l.conj()));
+            for o in 0..outputs {
+                let res = Complex64::new(
+                    x[(2 * rr, o)] * scale[2 * rr],
+                    x[(2 * rr + 1, o)] * scale[2 * rr + 1],
+                );
+                let dre = f * (res * p * p + res.conj() * q * q);
+                let dim = f * i1 * (res * p * p - res.conj() * q * q);
+                let c = (2 * rr) * outputs + o;
+                d[(2 * k, c)] = dre.re;
+                d[(2 * k + 1, c)] = dre.im;
+                d[(2 * k, c + outputs)] = dim.re;
+                d[(2 * k + 1, c + outputs)] = dim.im;
+            }
+        }
+    }
+    // (I − P) d.
+    let proj = &d - &a * qr.solve_lstsq(&d);
+    // J (2N_f·outputs × 2N_p): column θ stacks its outputs' projected columns.
+    let rows = 2 * nf;
+    let j = Mat::from_fn(rows * outputs, 2 * np, |i, t| {
+        proj[(i % rows, t * outputs + i / rows)]
+    });
+    let rs = Mat::from_fn(rows * outputs, 1, |i, _| r[(i % rows, i / rows)]);
+    (j, rs)
 }
 
 /// At most this many Levenberg–Marquardt steps in [`refine`].

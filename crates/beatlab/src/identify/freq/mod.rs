@@ -17,8 +17,32 @@
 //!    error is biased), then each output's residues A_or and its lower and
 //!    upper residual terms by linear least squares; the shapes are the
 //!    residues (largest component 1 + 0i), the synthesized FRFs the fitted
-//!    model on the band's lines. The uncertainty and the count of stable
-//!    orders stay those of the diagram's chain.
+//!    model on the band's lines. The count of stable orders stays that of
+//!    the diagram's chain;
+//! 4. `variance.rs`: each mode's uncertainty, the first-order variance of
+//!    the refined pole at the output-error optimum
+//!    ([`UncertaintySource::Variance`](super::UncertaintySource)):
+//!
+//! ```text
+//! C_θ = H⁻¹ (Σ_o s_o² J_oᵀJ_o) H⁻¹,  H = Σ_o J_oᵀJ_o,  s_o² = ‖r_o‖²/ν_o
+//!     = s²(JᵀJ)⁻¹ when every s_o = s,  s² = ‖r‖²/(rows − nonlinear − linear)
+//! θ = (Re λ_r, Im λ_r),  J_o = (I − P) ∂(A x_o)/∂θ (Kaufman's, of refine)
+//! σ_f² = ∇fᵀC_r∇f, σ_ζ² = ∇ζᵀC_r∇ζ,  f = |λ|/2π, ζ = −Re λ/|λ| (delta method)
+//! ```
+//!
+//!    for white noise of one variance per output (equal on every line of an
+//!    output; each output's data are normalised to unit norm, so each has
+//!    its own s_o², estimated from its residual with ν_o = 2N_f − (2N_p + 2)
+//!    − 2N_p/N_o degrees of freedom). First order: valid at high SNR, where
+//!    the error is small against the half-power bandwidth; it assumes the
+//!    model right (every mode of the band selected) and does not contain a
+//!    bias. When the information matrix is singular (no such estimate) the
+//!    mode keeps the diagram's spread ([`UncertaintySource::AcrossOrders`](
+//!    super::UncertaintySource)). The diagram's spread is kept for every mode
+//!    in [`LscfFit::across_orders`] (it measures the scatter of LSCF's
+//!    poles over orders, not the refined pole's error: 3–45× too wide on
+//!    the paper's and the close pairs' FRFs at 40 dB,
+//!    `tests/identify_freq_variance.rs`).
 //!
 //! Mobility and accelerance are fitted as given: LSCF's rational model
 //! holds for any of the three (the factor (iω)^p is a polynomial), and LSFD
@@ -39,11 +63,12 @@
 
 mod lscf;
 mod lsfd;
+mod variance;
 
 use super::record::FrfRecord;
 use super::stabilise::{mpc, normalise, stabilise, ModeSelection};
 use super::time::Orders;
-use super::{complex_pairs, IdentifiedMode, OrderPoles, Pole, StabilisationDiagram};
+use super::{complex_pairs, IdentifiedMode, OrderPoles, Pole, StabilisationDiagram, Uncertainty};
 use crate::error::{IdentifyError, Result};
 use crate::linalg::Complex64;
 use serde::Serialize;
@@ -75,6 +100,12 @@ pub struct LscfFit {
     pub synthesized: FrfRecord,
     /// ‖H − H_fit‖/‖H‖ over the band's lines and all outputs.
     pub relative_residual: f64,
+    /// Per mode (the order of `modes`): the standard deviation of its
+    /// LSCF pole over the diagram's stable orders
+    /// ([`UncertaintySource::AcrossOrders`](super::UncertaintySource)) —
+    /// the diagram's scatter, not the refined pole's error (that is each
+    /// mode's `uncertainty`, module docs).
+    pub across_orders: Vec<Uncertainty>,
 }
 
 /// LSCF poles and LSFD shapes of `record` (module docs).
@@ -159,13 +190,26 @@ pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
         .ok_or(IdentifyError::FrfFit {
             what: "the LSFD residues",
         })?;
-    let mut modes: Vec<IdentifiedMode> = selected
+    let variance = variance::pole_uncertainties(&omega, &h, outputs, record.kind, &poles);
+    let mut modes: Vec<(IdentifiedMode, Uncertainty)> = selected
         .into_iter()
         .zip(&poles)
         .zip(&res.residues)
-        .map(|((m, &l), a)| refined(m, l, a))
+        .enumerate()
+        .map(|(i, ((m, &l), a))| {
+            let spread = m.uncertainty;
+            let mut mode = refined(m, l, a);
+            if let Some(v) = &variance {
+                mode.uncertainty = v[i];
+            }
+            (mode, spread)
+        })
         .collect();
-    modes.sort_by(|a, b| a.undamped_frequency_hz.total_cmp(&b.undamped_frequency_hz));
+    modes.sort_by(|a, b| {
+        a.0.undamped_frequency_hz
+            .total_cmp(&b.0.undamped_frequency_hz)
+    });
+    let (modes, across_orders) = modes.into_iter().unzip();
     Ok(LscfFit {
         modes,
         diagram,
@@ -176,6 +220,7 @@ pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
             values: res.synthesized,
         },
         relative_residual: res.relative_residual,
+        across_orders,
     })
 }
 
