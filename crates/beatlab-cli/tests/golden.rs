@@ -571,10 +571,15 @@ fn cases() -> Vec<(String, Vec<String>)> {
 /// the damped paper model (tests/fixtures/identify/free-decay.csv, see
 /// tests/identify.rs): the text with every file of `--out`, the JSON over a
 /// band and fewer orders, the comparison and update with `--write-model`,
-/// and a refused method (status 2, nothing written).
+/// and a refused method (status 2, nothing written); LSCF on the FRF
+/// fixture (text with `--out`, JSON).
 fn identify_cases() -> Vec<(String, Vec<String>)> {
     let rec = format!(
         "{}/tests/fixtures/identify/free-decay.csv",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let frf = format!(
+        "{}/tests/fixtures/identify/frf.csv",
         env!("CARGO_MANIFEST_DIR")
     );
     let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
@@ -607,6 +612,21 @@ fn identify_cases() -> Vec<(String, Vec<String>)> {
         (
             "identify/refused-method".into(),
             s(&["identify", &rec, "--method", "lscf", "--out", "d"]),
+        ),
+        // LSCF (f30-freq2) on tests/fixtures/identify/frf.csv: the
+        // receptances x1→x1, x1→x2 of models/paper-damped.toml on 120 lines
+        // over 0.5–10 Hz with noise ~0.3 % of |H| on each line (multiplicative,
+        // not the equal-per-line noise the variance assumes: the errors
+        // against the exact modes are ~3.7 σ), seven significant digits
+        // (checked in with the cases above, d04d7c6): the text with every
+        // file of `--out` (frf-fit figure included), and the JSON.
+        (
+            "identify/lscf-out".into(),
+            s(&["identify", &frf, "--method", "lscf", "--out", "d"]),
+        ),
+        (
+            "identify/lscf-json".into(),
+            s(&["identify", &frf, "--method", "lscf", "--json"]),
         ),
     ]
 }
