@@ -34,7 +34,7 @@ pub(crate) struct Residues {
 }
 
 /// (iω)^p of a kind.
-fn factor(kind: FrfKind, omega: f64) -> Complex64 {
+pub(super) fn factor(kind: FrfKind, omega: f64) -> Complex64 {
     let iw = Complex64::new(0.0, omega);
     match kind {
         FrfKind::Receptance => Complex64::new(1.0, 0.0),
@@ -58,35 +58,34 @@ fn basis(kind: FrfKind, omega: f64, poles: &[Complex64], out: &mut Vec<Complex64
     out.push(f);
 }
 
-/// The scaled real design matrix of `poles` on the lines, and its column scales.
-fn design(
+/// The scaled real design matrix of `poles` on the lines into `a`
+/// (2N_f × (2N_p + 2), rows Re and Im of each line), each column scaled to
+/// unit 2-norm, and the scales into `scale`.
+pub(super) fn design_into(
     omega_rad_s: &[f64],
     kind: FrfKind,
     poles: &[Complex64],
-) -> (Vec<Vec<Complex64>>, Mat<f64>, Vec<f64>) {
-    let nf = omega_rad_s.len();
+    a: &mut Mat<f64>,
+    scale: &mut [f64],
+) {
     let cols = 2 * poles.len() + 2;
-    let mut rows: Vec<Vec<Complex64>> = Vec::with_capacity(nf);
     let mut buf = Vec::with_capacity(cols);
-    for &w in omega_rad_s {
+    let mut norm_sq = vec![0.0; cols];
+    for (k, &w) in omega_rad_s.iter().enumerate() {
         basis(kind, w, poles, &mut buf);
-        rows.push(buf.clone());
+        for (c, z) in buf.iter().enumerate() {
+            norm_sq[c] += z.norm_sqr();
+            a[(2 * k, c)] = z.re;
+            a[(2 * k + 1, c)] = z.im;
+        }
     }
-    let scale: Vec<f64> = (0..cols)
-        .map(|c| {
-            let n = rows.iter().map(|r| r[c].norm_sqr()).sum::<f64>().sqrt();
-            if n > 0.0 {
-                1.0 / n
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    let a = Mat::from_fn(2 * nf, cols, |i, c| {
-        let z = rows[i / 2][c];
-        (if i % 2 == 0 { z.re } else { z.im }) * scale[c]
-    });
-    (rows, a, scale)
+    for (c, s) in scale.iter_mut().enumerate() {
+        let n = norm_sq[c].sqrt();
+        *s = if n > 0.0 { 1.0 / n } else { 0.0 };
+        for i in 0..a.nrows() {
+            a[(i, c)] *= *s;
+        }
+    }
 }
 
 /// The data as real rows (Re, Im of each line), each output scaled to unit
@@ -108,135 +107,6 @@ pub(super) fn normalised_data(h: &[Complex64], nf: usize, outputs: usize) -> (Ma
     (b, hnorm)
 }
 
-/// Σ_o ‖b_o − A x_o‖² of the normalised data: the cost [`refine`] lowers.
-fn cost(omega_rad_s: &[f64], kind: FrfKind, poles: &[Complex64], b: &Mat<f64>) -> f64 {
-    let (_, a, _) = design(omega_rad_s, kind, poles);
-    let x = a.col_piv_qr().solve_lstsq(b);
-    let r = b - &a * &x;
-    r.squared_norm_l2()
-}
-
-/// The poles that minimise the output error Σ_o ‖H_o − H_fit,o‖²/‖H_o‖²
-/// of the LSFD model (each output weighing the same), from `poles` by
-/// Levenberg–Marquardt on (Re λ_r, Im λ_r) with the residues eliminated
-/// (variable projection, Kaufman's Jacobian: J = −(I − P) ∂A/∂θ x, P the
-/// projector on A's range). LSCF's linearised equation error
-/// B(Ω) − H A(Ω) weighs each line by |A(Ω_k)|, which is small at the
-/// resonances, and is biased by the noise (damping low, close poles pushed
-/// apart); this step is the maximum-likelihood estimate for white noise of
-/// the same variance on every line of an output. A step is taken only if it
-/// lowers the cost (so the result is never worse than LSCF's poles), Im λ
-/// stays > 0; at most [`REFINE_STEPS`] steps.
-pub(crate) fn refine(
-    omega_rad_s: &[f64],
-    h: &[Complex64],
-    outputs: usize,
-    kind: FrfKind,
-    poles: &[Complex64],
-) -> Vec<Complex64> {
-    let nf = omega_rad_s.len();
-    let (b, _) = normalised_data(h, nf, outputs);
-    let np = poles.len();
-    let mut poles = poles.to_vec();
-    let mut now = cost(omega_rad_s, kind, &poles, &b);
-    let mut mu = 1e-3;
-    for _ in 0..REFINE_STEPS {
-        let (j, rs) = jacobian(omega_rad_s, kind, &poles, &b);
-        let jtj = j.transpose() * &j;
-        let jtr = j.transpose() * &rs;
-        let mut improved = false;
-        for _ in 0..8 {
-            let lm = Mat::from_fn(2 * np, 2 * np, |i, j| {
-                jtj[(i, j)] + if i == j { mu * jtj[(i, i)] } else { 0.0 }
-            });
-            let step = lm.col_piv_qr().solve_lstsq(&jtr);
-            let trial: Vec<Complex64> = (0..np)
-                .map(|rr| {
-                    // r = b − A x: the model moves by +J δ when θ moves by δ.
-                    poles[rr] + Complex64::new(step[(2 * rr, 0)], step[(2 * rr + 1, 0)])
-                })
-                .collect();
-            if trial.iter().any(|l| !(l.im > 0.0) || !l.re.is_finite()) {
-                mu *= 10.0;
-                continue;
-            }
-            let c = cost(omega_rad_s, kind, &trial, &b);
-            if c < now {
-                let done = (now - c) <= STOP_DECREASE * now;
-                poles = trial;
-                now = c;
-                mu = (mu / 10.0).max(1e-9);
-                improved = !done;
-                break;
-            }
-            mu *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-    }
-    poles
-}
-
-/// Kaufman's projected Jacobian J = (I − P) ∂(A x)/∂θ of the output error
-/// at `poles` (θ = Re λ_r, Im λ_r; rows: output o's Re and Im rows of
-/// every line, then output o + 1's; column 2r + i: θ_r's real (i = 0) or
-/// imaginary (i = 1) part) and the residual r = b − A x stacked the same
-/// way, x the least-squares residues of the normalised data `b`.
-pub(super) fn jacobian(
-    omega_rad_s: &[f64],
-    kind: FrfKind,
-    poles: &[Complex64],
-    b: &Mat<f64>,
-) -> (Mat<f64>, Mat<f64>) {
-    let nf = omega_rad_s.len();
-    let np = poles.len();
-    let outputs = b.ncols();
-    let (_, a, scale) = design(omega_rad_s, kind, poles);
-    let qr = a.col_piv_qr();
-    let x = qr.solve_lstsq(b);
-    let r = b - &a * &x;
-    // ∂(A x_o)/∂θ for θ = Re λ_r, Im λ_r: (iω)^p [A p² ± Ā q²] (times i for Im).
-    let i1 = Complex64::new(0.0, 1.0);
-    let mut d = Mat::<f64>::zeros(2 * nf, 2 * np * outputs);
-    for (k, &w) in omega_rad_s.iter().enumerate() {
-        let iw = Complex64::new(0.0, w);
-        let f = factor(kind, w);
-        for (rr, &l) in poles.iter().enumerate() {
-            let (p, q) = (1.0 / (iw - l), 1.0 / (iw - l.conj()));
-            for o in 0..outputs {
-                let res = Complex64::new(
-                    x[(2 * rr, o)] * scale[2 * rr],
-                    x[(2 * rr + 1, o)] * scale[2 * rr + 1],
-                );
-                let dre = f * (res * p * p + res.conj() * q * q);
-                let dim = f * i1 * (res * p * p - res.conj() * q * q);
-                let c = (2 * rr) * outputs + o;
-                d[(2 * k, c)] = dre.re;
-                d[(2 * k + 1, c)] = dre.im;
-                d[(2 * k, c + outputs)] = dim.re;
-                d[(2 * k + 1, c + outputs)] = dim.im;
-            }
-        }
-    }
-    // (I − P) d.
-    let proj = &d - &a * qr.solve_lstsq(&d);
-    // J (2N_f·outputs × 2N_p): column θ stacks its outputs' projected columns.
-    let rows = 2 * nf;
-    let j = Mat::from_fn(rows * outputs, 2 * np, |i, t| {
-        proj[(i % rows, t * outputs + i / rows)]
-    });
-    let rs = Mat::from_fn(rows * outputs, 1, |i, _| r[(i % rows, i / rows)]);
-    (j, rs)
-}
-
-/// At most this many Levenberg–Marquardt steps in [`refine`].
-pub const REFINE_STEPS: usize = 20;
-
-/// [`refine`] stops when a step lowers the cost by less than this fraction
-/// (the poles then move by ~√ of it relative to their scatter: nothing).
-const STOP_DECREASE: f64 = 1e-9;
-
 /// LSFD on lines `omega_rad_s` of values `h[k * outputs + o]` of `kind`,
 /// for `poles` (Im λ > 0); `None` when the fit is not finite.
 pub(crate) fn lsfd(
@@ -248,7 +118,9 @@ pub(crate) fn lsfd(
 ) -> Option<Residues> {
     let nf = omega_rad_s.len();
     let cols = 2 * poles.len() + 2;
-    let (rows, a, scale) = design(omega_rad_s, kind, poles);
+    let mut a = Mat::zeros(2 * nf, cols);
+    let mut scale = vec![0.0; cols];
+    design_into(omega_rad_s, kind, poles, &mut a, &mut scale);
     let (b, hnorm) = normalised_data(h, nf, outputs);
     let x = a.col_piv_qr().solve_lstsq(&b);
     let coef = |c: usize, o: usize| x[(c, o)] * scale[c] * hnorm[o];
@@ -264,7 +136,9 @@ pub(crate) fn lsfd(
         .collect();
     let mut synthesized = vec![Complex64::new(0.0, 0.0); nf * outputs];
     let (mut err, mut tot) = (0.0, 0.0);
-    for (k, row) in rows.iter().enumerate() {
+    let mut row = Vec::with_capacity(cols);
+    for (k, &w) in omega_rad_s.iter().enumerate() {
+        basis(kind, w, poles, &mut row);
         for o in 0..outputs {
             let v: Complex64 = row.iter().enumerate().map(|(c, z)| z * coef(c, o)).sum();
             synthesized[k * outputs + o] = v;

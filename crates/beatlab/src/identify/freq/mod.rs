@@ -12,9 +12,9 @@
 //! 2. [`stabilise`]: the statuses of the diagram's poles and the
 //!    physical modes (stable in frequency, damping and shape over orders,
 //!    ζ > 0), by the [`ModeSelection`] rules;
-//! 3. `lsfd.rs`: the selected poles refined to the minimum of the output
+//! 3. `refine.rs`: the selected poles refined to the minimum of the output
 //!    error (maximum likelihood for white noise; LSCF's linearised equation
-//!    error is biased), then each output's residues A_or and its lower and
+//!    error is biased); `lsfd.rs`: then each output's residues A_or and its lower and
 //!    upper residual terms by linear least squares; the shapes are the
 //!    residues (largest component 1 + 0i), the synthesized FRFs the fitted
 //!    model on the band's lines. The count of stable orders stays that of
@@ -63,6 +63,7 @@
 
 mod lscf;
 mod lsfd;
+mod refine;
 mod variance;
 
 use super::record::FrfRecord;
@@ -184,13 +185,15 @@ pub fn lscf(record: &FrfRecord, options: &LscfOptions) -> Result<LscfFit> {
     }
     let selected = stabilise(&mut diagram, &options.selection)?;
     let lscf_poles: Vec<Complex64> = selected.iter().map(pole_of).collect();
-    let poles = lsfd::refine(&omega, &h, outputs, record.kind, &lscf_poles);
+    let (b, _) = lsfd::normalised_data(&h, omega.len(), outputs);
+    let ml = refine::refine(&omega, &b, record.kind, &lscf_poles);
+    let poles = ml.poles;
     let res = lsfd::lsfd(&omega, &h, outputs, record.kind, &poles)
         .filter(|r| r.relative_residual.is_finite() && r.relative_residual <= 1.0 + 1e-9)
         .ok_or(IdentifyError::FrfFit {
             what: "the LSFD residues",
         })?;
-    let variance = variance::pole_uncertainties(&omega, &h, outputs, record.kind, &poles);
+    let variance = variance::pole_uncertainties(&ml.at_optimum, omega.len(), &poles);
     let mut modes: Vec<(IdentifiedMode, Uncertainty)> = selected
         .into_iter()
         .zip(&poles)

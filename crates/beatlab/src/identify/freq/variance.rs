@@ -1,5 +1,5 @@
 //! The first-order variance of the refined poles (the output-error optimum
-//! of [`super::lsfd::refine`]) and, by the delta method, of each mode's
+//! of [`super::refine`]) and, by the delta method, of each mode's
 //! frequency and damping ratio.
 //!
 //! ```text
@@ -26,45 +26,36 @@
 //! estimate is first order: valid at high signal-to-noise ratio, where the
 //! pole's error is small against the half-power bandwidth and the
 //! cost is quadratic over ±σ; it holds only at the optimum (the refinement
-//! converged, which [`super::lsfd::refine`] checks by the cost decrease).
+//! converged, which [`super::refine`] checks by the cost decrease).
 //! A systematic error (a missing mode, a wrong kind) is not in σ.
 
-use super::lsfd::{jacobian, normalised_data};
-use crate::frf::FrfKind;
+use super::refine::Linearised;
 use crate::identify::{Uncertainty, UncertaintySource};
 use crate::linalg::Complex64;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 
-/// σ_f and σ_ζ of each pole of `poles` (the refined poles of the lines
-/// `omega_rad_s` and values `h[k * outputs + o]`), in the order of
-/// `poles`; `None` when the information matrix is singular, there are no
-/// degrees of freedom left, or a σ is not finite and positive.
+/// σ_f and σ_ζ of each of the refined `poles`, in their order, from the
+/// linearisation `at` them on `lines` lines; `None` when the information
+/// matrix is singular, there are no degrees of freedom left, or a σ is not
+/// finite and positive.
 pub(crate) fn pole_uncertainties(
-    omega_rad_s: &[f64],
-    h: &[Complex64],
-    outputs: usize,
-    kind: FrfKind,
+    at: &Linearised,
+    lines: usize,
     poles: &[Complex64],
 ) -> Option<Vec<Uncertainty>> {
-    let nf = omega_rad_s.len();
     let np = poles.len();
-    let rows = 2 * nf;
-    let dof = rows as f64 - (2 * np + 2) as f64 - (2 * np) as f64 / outputs as f64;
-    if np == 0 || !(dof > 0.0) {
+    let outputs = at.grams.len();
+    let dof = (2 * lines) as f64 - (2 * np + 2) as f64 - (2 * np) as f64 / outputs as f64;
+    if np == 0 || outputs == 0 || !(dof > 0.0) {
         return None;
     }
-    let (b, _) = normalised_data(h, nf, outputs);
-    let (j, r) = jacobian(omega_rad_s, kind, poles, &b);
     let n = 2 * np;
     let mut info = Mat::<f64>::zeros(n, n);
     let mut meat = Mat::<f64>::zeros(n, n);
-    for o in 0..outputs {
-        let jo = j.subrows(o * rows, rows);
-        let s2 = r.subrows(o * rows, rows).squared_norm_l2() / dof;
-        let g = jo.transpose() * jo;
-        info += &g;
-        meat += &g * faer::Scale(s2);
+    for (g, r2) in at.grams.iter().zip(&at.residual_sq) {
+        info += g;
+        meat += g * faer::Scale(r2 / dof);
     }
     // Scaled to unit diagonal before the Cholesky factorisation: θ's
     // columns span the band's decades (rad/s).
