@@ -615,9 +615,9 @@ fn identify_cases() -> Vec<(String, Vec<String>)> {
         ),
         // LSCF (f30-freq2) on tests/fixtures/identify/frf.csv: the
         // receptances x1→x1, x1→x2 of models/paper-damped.toml on 120 lines
-        // over 0.5–10 Hz with noise ~0.3 % of |H| on each line (multiplicative,
-        // not the equal-per-line noise the variance assumes: the errors
-        // against the exact modes are ~3.7 σ), seven significant digits
+        // over 0.5–10 Hz with noise (rms ~0.3 %, its size growing with |H|:
+        // not the equal-per-line noise the variance assumes, the frequency
+        // errors against the exact modes are ~3.7 σ), seven significant digits
         // (checked in with the cases above, d04d7c6): the text with every
         // file of `--out` (frf-fit figure included), and the JSON.
         (

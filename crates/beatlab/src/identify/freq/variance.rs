@@ -25,9 +25,11 @@
 //! the joint (θ, x) problem: Kaufman's J is exact to first order here). The
 //! estimate is first order: valid at high signal-to-noise ratio, where the
 //! pole's error is small against the half-power bandwidth and the
-//! cost is quadratic over ±σ; it holds only at the optimum (the refinement
-//! converged, which [`super::refine`] checks by the cost decrease).
-//! A systematic error (a missing mode, a wrong kind) is not in σ.
+//! cost is quadratic over ±σ; it holds at the optimum (the refinement
+//! stops when a step lowers the cost by less than 1e-9 of it, or after
+//! its 20 steps). A systematic error (a missing mode, a wrong kind) is not
+//! in σ, nor is noise whose variance follows |H| line by line (the golden
+//! fixture's: frequency errors ~3.7 σ there).
 
 use super::refine::Linearised;
 use crate::identify::{Uncertainty, UncertaintySource};
