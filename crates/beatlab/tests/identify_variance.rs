@@ -103,3 +103,56 @@ fn ssi_cov_ambient_sigma_is_calibrated_at_40_db() {
     assert_calibrated(&ef, "SSI-cov f");
     assert_calibrated(&ez, "SSI-cov ζ");
 }
+
+/// The updated stiffnesses' 95 % intervals hold the truth: the paper's
+/// model with c1 × 1.07 and c2 × 0.94 released from x1 = 1 (free decay at
+/// 40 dB, 16 seeds), identified by ERA, the paper's model updated on the
+/// two frequencies (shapes excluded: their σ is a user's guess, not a
+/// measurement).
+#[test]
+fn updated_intervals_hold_the_truth_at_40_db() {
+    use beatlab::facade::{ShapeRows, UpdateOptions};
+    use beatlab::model::Model;
+    let mut m = Model::load("paper").unwrap();
+    let v = m.parameter_values();
+    for (name, scale) in [("c1", 1.07), ("c2", 0.94)] {
+        let i = m.parameter_index(name).unwrap();
+        m.set_parameter(name, v[i] * scale).unwrap();
+    }
+    let want = m.parameter_values();
+    let index = |name: &str| m.parameter_index(name).unwrap();
+    let truth_study = Study::new(m.clone());
+    let truth = truth_of(&truth_study, &[0.01, 0.02]);
+    let rate = 40.0 * truth[1].f_hz;
+    let model = Study::load("paper").unwrap();
+    let options = UpdateOptions {
+        vary: vec!["c1=100:5000".into(), "c2=100:5000".into()],
+        shapes: ShapeRows::Excluded,
+        ..UpdateOptions::default()
+    };
+    let mut z = Vec::new();
+    for seed in 0..16 {
+        let mut data = free_decay(&truth, rate, 8000);
+        add_noise(&mut data, 2, 40.0, 500 + seed);
+        let mut rec = record(data, 2, rate);
+        if let beatlab::facade::Measurement::Time(t) = &mut rec {
+            t.channels = vec!["x1".into(), "x2".into()];
+        }
+        let id = identify(&rec, &IdentifyOptions::default()).unwrap();
+        let r = model.update(&id, &options).unwrap();
+        for p in &r.parameters {
+            let truth = want[index(&p.parameter)];
+            z.push((p.updated_si - truth) / p.sigma_si.unwrap());
+        }
+    }
+    // Measured: RMS 0.50, all 32 inside: wider than the frequencies' own
+    // calibration (RMS 0.92 here) would give, never narrower. The check is
+    // that they are not too narrow (the across-orders σ of the last
+    // session made them ~100× so).
+    let rms = (z.iter().map(|x| x * x).sum::<f64>() / z.len() as f64).sqrt();
+    let inside = z.iter().filter(|x| x.abs() <= 1.96).count() as f64 / z.len() as f64;
+    assert!(
+        rms <= 1.6 && inside >= 0.85,
+        "RMS {rms}, inside {inside}: {z:?}"
+    );
+}

@@ -65,16 +65,38 @@ pub fn modes(s: &mut dyn Write, src: &Source<'_>, r: &IdentifyResult) {
             orders.len()
         );
     }
-    let _ = writeln!(
-        s,
-        "  σ from {}",
-        match r.modes.first().map(|m| m.uncertainty.source) {
-            Some(beatlab::facade::UncertaintySource::Variance) =>
-                "a first-order variance estimate of the fit",
-            _ => "the spread across the stable orders",
-        }
-    );
+    sigma_sources(s, &r.modes);
     shapes(s, src.channels, &r.modes);
+}
+
+/// Where the σ columns come from: one line when every mode shares its
+/// source, else one line per source naming its modes.
+fn sigma_sources(s: &mut dyn Write, modes: &[IdentifiedMode]) {
+    use beatlab::facade::UncertaintySource as U;
+    let describe = |u: U| match u {
+        U::Variance => "a first-order variance estimate of the fit",
+        U::Blocks => {
+            "the record's delete-a-block jackknife and the spread across the stable orders"
+        }
+        U::AcrossOrders => "the spread across the stable orders",
+    };
+    let mut sources: Vec<U> = modes.iter().map(|m| m.uncertainty.source).collect();
+    sources.dedup();
+    if sources.len() <= 1 {
+        if let Some(u) = sources.first() {
+            let _ = writeln!(s, "  σ from {}", describe(*u));
+        }
+        return;
+    }
+    for u in [U::Variance, U::Blocks, U::AcrossOrders] {
+        let of: Vec<String> = (1..=modes.len())
+            .filter(|&i| modes[i - 1].uncertainty.source == u)
+            .map(|i| i.to_string())
+            .collect();
+        if !of.is_empty() {
+            let _ = writeln!(s, "  σ of mode {} from {}", of.join(", "), describe(u));
+        }
+    }
 }
 
 /// Each mode's complex shape as |φ|∠phase per channel (largest 1∠0°).

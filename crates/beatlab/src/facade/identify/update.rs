@@ -32,7 +32,14 @@
 //! is linear in u over the interval (C_u is not rescaled by χ²/(m − n): the
 //! σ are taken as given, so the intervals scale ∝ σ). A parameter at a
 //! bound, or a singular JᵀW²J (parameters the modes do not determine), has
-//! no interval.
+//! no interval. The σ are the identification's own: the delete-a-block
+//! jackknife of ERA and SSI-cov ([`crate::identify::time::blocks`]), the
+//! residual variance of LSCF's refined poles. Measured
+//! (`tests/identify_variance.rs`: the paper's model with c1 × 1.07 and
+//! c2 × 0.94, free decays at 40 dB, 16 seeds, frequencies only): the RMS of
+//! (p̂ − p)/σ(p) is 0.50 and every interval holds the truth — wider than
+//! needed there, where the frequencies' own errors are calibrated (RMS
+//! 0.92) but their correlation is not in W (independent errors assumed).
 //!
 //! **Self-check.** The residuals after are recomputed from an independent
 //! [`Study::modes`] run of the updated model (not the solver's rows), and
