@@ -73,12 +73,16 @@ pub fn modes(s: &mut dyn Write, src: &Source<'_>, r: &IdentifyResult) {
 /// source, else one line per source naming its modes.
 fn sigma_sources(s: &mut dyn Write, modes: &[IdentifiedMode]) {
     use beatlab::facade::UncertaintySource as U;
-    let describe = |u: U| match u {
+    let describe = |u: U| {
+        match u {
         U::Variance => "a first-order variance estimate of the fit",
         U::Blocks => {
             "the record's delete-a-block jackknife and the spread across the stable orders"
         }
-        U::AcrossOrders => "the spread across the stable orders",
+        U::AcrossOrders => {
+            "the spread across the stable orders (a record too short for the block variance: optimistic)"
+        }
+    }
     };
     let mut sources: Vec<U> = modes.iter().map(|m| m.uncertainty.source).collect();
     sources.dedup();
