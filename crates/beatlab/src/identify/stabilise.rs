@@ -43,9 +43,46 @@
 //! order): the longer is kept. Every rule is dimensionless, so the modes do
 //! not depend on the units of the record.
 //!
+//! # The contribution of a free-decay mode
+//!
+//! The rules above let pass the noise of a short record: past the order of
+//! the signal (2 × the modes), the realisation spends its extra states on
+//! the largest periodogram lines of the noise, and the nested truncation
+//! finds the same line at every higher order. Its frequency is stable (the
+//! same noise direction), its damping wanders, but 5 consecutive-order
+//! matches within 5 % in a chain of ~20 happen: the paper's 2-DOF system,
+//! 1–8 s at 200 Hz, 20–60 dB, gave such "modes" at 52–92 Hz with MPC ≥ 0.98
+//! for a third of the seeds (the same frequency at every SNR: the seed fixes
+//! the shape of the noise). A mode must therefore also explain the record:
+//! [`free_decay_modes`] fits the free decay y_t by least squares on the
+//! candidates' discrete poles (a constant and Re/Im μ_qᵗ, free coefficients
+//! per channel) and keeps mode q when its extra sum of squares over the
+//! residual's variance,
+//!
+//! ```text
+//! W_q = (E(all) − E(all \ q)) / σ̂²  ≥  2m · 10^(min_contribution_db/10)
+//! ```
+//!
+//! ([`ModeSelection::min_contribution_db`], default 20 dB; m channels;
+//! [`contributions`]). A mode absent from the record has W_q ~ χ²(2m), mean
+//! 2m: the rule asks 20 dB more per fitted degree of freedom, above the
+//! largest of ~N candidate lines of white noise (2·ln N/2 per degree of
+//! freedom: 11 dB at N = 10⁶). Measured on those paper records: the noise
+//! "modes" at −8 to +9 dB, the real ones at 26–90 dB; a real mode 30 dB
+//! below the strongest at 60 dB SNR, 400 samples: > 40 dB. W_q is a ratio
+//! of energies of the same record: dimensionless, independent of its units
+//! and scale. It applies to free decays (ERA): an ambient record is not a
+//! sum of decaying exponentials from t = 0 (SSI-cov keeps the rules above).
+//! A mode below the noise of its record, however real, is not identified.
+//!
 //! # Errors
 //! [`IdentifyError::NoPhysicalMode`] when no chain qualifies.
 
+mod significance;
+
+pub use significance::contributions;
+
+use super::record::TimeRecord;
 use super::{
     IdentifiedMode, OrderPoles, PoleStatus, StabilisationDiagram, Uncertainty, UncertaintySource,
 };
@@ -64,6 +101,9 @@ pub const DEFAULT_MIN_STABLE_ORDERS: usize = 5;
 pub const DEFAULT_MAX_DAMPING_RATIO: f64 = 0.2;
 /// Default smallest modal phase collinearity of a physical mode (0.5).
 pub const DEFAULT_MIN_MPC: f64 = 0.5;
+/// Default smallest contribution of a free-decay mode per fitted degree of
+/// freedom over the record's noise variance, dB (20 dB: 100×).
+pub const DEFAULT_MIN_CONTRIBUTION_DB: f64 = 20.0;
 
 /// The stability tolerances between consecutive orders.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -97,6 +137,9 @@ pub struct ModeSelection {
     pub max_damping_ratio: f64,
     /// Smallest MPC of a physical mode's shape. Default 0.5.
     pub min_mpc: f64,
+    /// Smallest contribution W_q/(2m) of a free-decay mode to its record,
+    /// dB over the noise variance ([`free_decay_modes`]). Default 20.
+    pub min_contribution_db: f64,
 }
 
 impl Default for ModeSelection {
@@ -106,6 +149,7 @@ impl Default for ModeSelection {
             min_stable_orders: DEFAULT_MIN_STABLE_ORDERS,
             max_damping_ratio: DEFAULT_MAX_DAMPING_RATIO,
             min_mpc: DEFAULT_MIN_MPC,
+            min_contribution_db: DEFAULT_MIN_CONTRIBUTION_DB,
         }
     }
 }
@@ -356,4 +400,33 @@ pub fn stabilise(
         });
     }
     Ok(modes)
+}
+
+/// The modes of [`stabilise`] that stand above the noise of the free decay
+/// `record` they were identified from: W_q ≥ 2m·10^(dB/10) with dB
+/// [`ModeSelection::min_contribution_db`] (module doc, [`contributions`]).
+/// A record too short for the fit keeps every mode.
+///
+/// # Errors
+/// [`IdentifyError::NoPhysicalMode`] when no mode stands above the noise.
+pub fn free_decay_modes(
+    modes: Vec<IdentifiedMode>,
+    record: &TimeRecord,
+    rules: &ModeSelection,
+    orders: usize,
+) -> Result<Vec<IdentifiedMode>, IdentifyError> {
+    let Some(w) = contributions(record, &modes) else {
+        return Ok(modes);
+    };
+    let least = 2.0 * record.channels.len() as f64 * 10f64.powf(rules.min_contribution_db / 10.0);
+    let kept: Vec<IdentifiedMode> = modes
+        .into_iter()
+        .zip(w)
+        .filter(|(_, w)| *w >= least)
+        .map(|(m, _)| m)
+        .collect();
+    if kept.is_empty() {
+        return Err(IdentifyError::NoPhysicalMode { orders });
+    }
+    Ok(kept)
 }

@@ -7,7 +7,7 @@
 use super::{IdentifyOptions, IdentifyResult};
 use crate::error::Result;
 use crate::identify::record::TimeRecord;
-use crate::identify::stabilise::stabilise;
+use crate::identify::stabilise::{free_decay_modes, stabilise};
 use crate::identify::time::{era, ssi_cov, TimeOptions};
 use crate::identify::Method;
 
@@ -31,6 +31,10 @@ pub(super) fn identify(
         _ => era(record, &time)?,
     };
     let modes = stabilise(&mut diagram, &options.selection)?;
+    let modes = match method {
+        Method::SsiCov => modes,
+        _ => free_decay_modes(modes, record, &options.selection, diagram.orders.len())?,
+    };
     let beats = crate::identify::beats::beat_report(record, &modes);
     Ok(IdentifyResult {
         method,
