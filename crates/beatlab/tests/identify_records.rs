@@ -82,7 +82,7 @@ fn a_csv_without_times_takes_the_rate_and_the_unit_option() {
     let m = refusal("r.csv", text.as_bytes(), &ReadOptions::default());
     assert_eq!(
         m,
-        "DIR/r.csv: rate_hz = none: a CSV without a column `t` has no times: give its sampling rate (Hz)"
+        "DIR/r.csv: rate_hz = none: a CSV without a time column (t, time, t_s, t [ms], …) has no times: give its sampling rate (Hz)"
     );
 }
 
@@ -403,4 +403,48 @@ fn too_short_records_name_the_rule() {
         .unwrap_err()
         .to_string();
     assert!(e.ends_with("one.csv has 1 sample, but 2 are needed: a time column gives a rate only from two samples or more"), "{e}");
+}
+
+#[test]
+fn the_usual_spellings_of_the_time_column_are_the_times_in_seconds() {
+    // The same three samples at 200 Hz, times in s or ms as the name says.
+    for (head, step) in [
+        ("t", 0.005),
+        ("time", 0.005),
+        ("Time", 0.005),
+        ("T", 0.005),
+        ("t_s", 0.005),
+        ("time_s", 0.005),
+        ("t [s]", 0.005),
+        ("time [ms]", 5.0),
+        ("t_ms", 5.0),
+        ("TIME_ms", 5.0),
+        ("Time [s]", 0.005),
+        ("t_us", 5000.0),
+    ] {
+        let text = format!("{head},x1 [mm],x2\n0,1,2\n{step},3,4\n{},5,6\n", 2.0 * step);
+        let (_d, path) = file("r.csv", text.as_bytes());
+        let r = time(load(&path, &ReadOptions::default()).unwrap());
+        assert_eq!(r.channels, ["x1", "x2"], "{head}");
+        assert!((r.rate_hz / 200.0 - 1.0).abs() < 1e-12, "{head}: {}", r.rate_hz);
+        assert_eq!(r.data, [1e-3, 2.0, 3e-3, 4.0, 5e-3, 6.0], "{head}");
+    }
+    // A name that only starts like one is a channel: without a rate, refused
+    // for the missing times.
+    let e = refusal("r.csv", b"t_x,tx,times\n0,1,2\n1,3,4\n", &ReadOptions::default());
+    assert!(e.contains("has no times"), "{e}");
+}
+
+#[test]
+fn two_time_columns_or_two_units_are_refused_naming_them() {
+    let e = refusal("r.csv", b"t,x1,time [ms]\n0,1,0\n1,2,1000\n", &ReadOptions::default());
+    assert_eq!(
+        e,
+        "DIR/r.csv: line 1, column 3: two time columns: column 1 \"t\" and column 3 \"time [ms]\"; allowed: one time column: t or time (any case), with its unit in brackets (t [ms]) or after an underscore (t_s, time_ms); rename the others"
+    );
+    let e = refusal("r.csv", b"x1,t_ms [s]\n1,0\n2,1\n", &ReadOptions::default());
+    assert!(
+        e.starts_with("DIR/r.csv: line 1, column 2: the time column \"t_ms [s]\" gives two units, ms and [s]"),
+        "{e}"
+    );
 }

@@ -8,9 +8,17 @@
 //! or angular acceleration ([`CHANNEL_DIMENSIONS`]); the time column's of a
 //! time.
 //!
+//! The time column ([`time_column`]) is the one named `t` or `time` (any
+//! case), its unit in brackets (`t [ms]`, `Time [s]`) or after an
+//! underscore (`t_s`, `time_ms`, `T_us`: a unit of time; `t_x` is a channel),
+//! seconds without one. A header with two such columns is refused: which
+//! one holds the times is not for the reader to guess.
+//!
 //! # Errors
 //! [`IdentifyError::RecordUnit`] (an unknown unit, or one of another
-//! dimension), [`IdentifyError::RecordDuplicateColumn`].
+//! dimension), [`IdentifyError::RecordDuplicateColumn`],
+//! [`IdentifyError::RecordColumn`] (two time columns, or a time column
+//! with a unit in its name and another in brackets).
 
 use crate::error::{IdentifyError, Result};
 use crate::units::{parse_quantity, AngleCount, Dimension};
@@ -104,6 +112,78 @@ pub fn time_factor(file: &Path, at: (usize, &str), unit: &str) -> Result<f64> {
         &[Dimension::TIME],
         "a unit of time (s, ms, us, min)",
     )
+}
+
+/// The names of the time column, case aside.
+pub const TIME_NAMES: [&str; 2] = ["t", "time"];
+
+/// What the reader accepts as a time column, for messages.
+pub const TIME_SPELLINGS: &str =
+    "t or time (any case), with its unit in brackets (t [ms]) or after an underscore (t_s, time_ms)";
+
+/// Whether `column` is a time column, with the unit its name gives:
+/// `Some(None)` for seconds (`t`, `Time`), `Some(Some("ms"))` for `t_ms`
+/// (the unit after `_` must be of a time), `None` for a channel.
+pub fn time_column(column: &Column) -> Option<Option<String>> {
+    let lower = column.name.to_lowercase();
+    if TIME_NAMES.contains(&lower.as_str()) {
+        return Some(None);
+    }
+    let (base, unit) = column.name.split_once('_')?;
+    let is_time = parse_quantity("t", &format!("1 {unit}"), None)
+        .is_ok_and(|q| q.dimension == Some(Dimension::TIME));
+    (TIME_NAMES.contains(&base.to_lowercase().as_str()) && is_time).then(|| Some(unit.into()))
+}
+
+/// The index of `columns`' time column, if any, and its unit (in the name
+/// or in brackets; `None`: seconds).
+///
+/// # Errors
+/// [`IdentifyError::RecordColumn`] for two time columns, or a unit both in
+/// the name and in brackets (`line` is the header's).
+pub fn find_time_column(
+    file: &Path,
+    line: usize,
+    columns: &[Column],
+) -> Result<Option<(usize, Option<String>)>> {
+    let found: Vec<(usize, Option<String>)> = columns
+        .iter()
+        .enumerate()
+        .filter_map(|(j, c)| time_column(c).map(|u| (j, u)))
+        .collect();
+    let shown = |j: usize| match &columns[j].unit {
+        Some(u) => format!("{} [{u}]", columns[j].name),
+        None => columns[j].name.clone(),
+    };
+    let bad = |column: usize, found: String| IdentifyError::RecordColumn {
+        file: file.to_path_buf(),
+        line,
+        column: column + 1,
+        found,
+        expected: format!("one time column: {TIME_SPELLINGS}; rename the others"),
+    };
+    match found.as_slice() {
+        [] => Ok(None),
+        [(j, named)] => match (named, &columns[*j].unit) {
+            (Some(a), Some(b)) => Err(bad(
+                *j,
+                format!("the time column {:?} gives two units, {a} and [{b}]", shown(*j)),
+            )
+            .into()),
+            (a, b) => Ok(Some((*j, a.clone().or_else(|| b.clone())))),
+        },
+        [(a, _), (b, _), ..] => Err(bad(
+            *b,
+            format!(
+                "two time columns: column {} {:?} and column {} {:?}",
+                a + 1,
+                shown(*a),
+                b + 1,
+                shown(*b)
+            ),
+        )
+        .into()),
+    }
 }
 
 /// Refuses a name given twice (`line` is the header's).

@@ -5,8 +5,9 @@
 //! # Formats
 //!
 //! - **Time record, CSV** ([`time`]): a header line of column names, then one
-//!   row per sample. A column `t` (s) gives the times; without it the rate
-//!   must be given. Every other column is a channel, named by its header.
+//!   row per sample. A time column (`t`, `time`, `t_s`, `time [ms]`, …:
+//!   [`header::time_column`]) gives the times; without one the rate must be
+//!   given. Every other column is a channel, named by its header.
 //! - **Time record, `.npy`** ([`time`]): a float64 array of shape
 //!   (samples, channels) or (samples,), C or Fortran order; the rate must be
 //!   given; the channels are named `ch1`, `ch2`, ….

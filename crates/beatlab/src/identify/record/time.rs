@@ -1,7 +1,8 @@
 //! Time records from a CSV (a `t` column, or a rate) or a `.npy` array of
 //! shape (samples, channels) (with a rate), in SI.
 //!
-//! A CSV's channels are its columns other than `t`, named by the header,
+//! A CSV's channels are its columns other than the time column (`t`,
+//! `time`, `t_s`, `time [ms]`, …: [`super::header::time_column`]), named by the header,
 //! in the header's units ([`super::header`]) or, for a name without one, in
 //! the unit given for every channel (`units`), else SI. A `.npy` holds
 //! float64 (`<f8`, or `>f8`), C or Fortran order, of shape (samples,) (one
@@ -74,7 +75,8 @@ pub fn from_csv(file: &Path, table: &Table, reading: TimeReading<'_>) -> Result<
     let columns: Vec<Column> = table.header.iter().map(|h| header::split(h)).collect();
     let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
     header::check_unique(file, table.header_line, &names)?;
-    let t_at = names.iter().position(|n| *n == "t");
+    let time = header::find_time_column(file, table.header_line, &columns)?;
+    let t_at = time.as_ref().map(|(j, _)| *j);
     let channel_at: Vec<usize> = (0..columns.len()).filter(|j| Some(*j) != t_at).collect();
     if channel_at.is_empty() {
         return Err(IdentifyError::RecordColumn {
@@ -88,7 +90,7 @@ pub fn from_csv(file: &Path, table: &Table, reading: TimeReading<'_>) -> Result<
     }
     let rate_hz = match t_at {
         Some(j) => {
-            let factor = match &columns[j].unit {
+            let factor = match time.as_ref().and_then(|(_, u)| u.as_ref()) {
                 Some(u) => header::time_factor(file, (j + 1, &table.header[j]), u)?,
                 None => 1.0,
             };
@@ -96,7 +98,7 @@ pub fn from_csv(file: &Path, table: &Table, reading: TimeReading<'_>) -> Result<
             let given = reading.rate_hz.map(|r| check_rate(file, r)).transpose()?;
             checks::uniform_rate(file, &t, (&table.lines, j + 1), given)?
         }
-        None => required_rate(file, reading.rate_hz, "a CSV without a column `t`")?,
+        None => required_rate(file, reading.rate_hz, "a CSV without a time column (t, time, t_s, t [ms], …)")?,
     };
     let default = option_factor(file, reading.units)?;
     let factors = channel_at
