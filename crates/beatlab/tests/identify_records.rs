@@ -448,3 +448,70 @@ fn two_time_columns_or_two_units_are_refused_naming_them() {
         "{e}"
     );
 }
+
+#[test]
+fn frf_units_in_the_header_are_converted_into_si_for_the_kind() {
+    let at = |kind| ReadOptions {
+        kind: Some(kind),
+        ..ReadOptions::default()
+    };
+    // Receptance: mm/N on re/im, um/N on a magnitude (phase in degrees).
+    let text = "f_hz,x1_re [mm/N],x1_im [mm/N],x2_abs [um/N],x2_phase_deg\n1,2,-3,4,90\n";
+    let (_d, path) = file("h.csv", text.as_bytes());
+    let r = frf(load(&path, &ReadOptions::default()).unwrap());
+    let want = [(2e-3, -3e-3), (0.0, 4e-6)];
+    for (z, (re, im)) in r.values.iter().zip(want) {
+        assert!((z.re - re).abs() < 1e-18 && (z.im - im).abs() < 1e-18, "{z}");
+    }
+    // Mobility in mm/s/N, accelerance in m/s^2/N and in/s^2/lbf; an
+    // angular receptance in rad/N/m.
+    for (kind, unit, factor) in [
+        (FrfKind::Mobility, "mm/s/N", 1e-3),
+        (FrfKind::Accelerance, "m/s^2/N", 1.0),
+        (FrfKind::Accelerance, "in/s^2/lbf", 0.0254 / (0.45359237 * 9.80665)),
+        (FrfKind::Receptance, "rad/N/m", 1.0),
+    ] {
+        let text = format!("f_hz,q_re [{unit}],q_im [{unit}]\n1,5,7\n");
+        let (_d, path) = file("h.csv", text.as_bytes());
+        let r = frf(load(&path, &at(kind)).unwrap());
+        let z = r.values[0];
+        assert!(
+            (z.re / (5.0 * factor) - 1.0).abs() < 1e-12 && (z.im / (7.0 * factor) - 1.0).abs() < 1e-12,
+            "{unit}: {z}"
+        );
+    }
+}
+
+#[test]
+fn frf_units_of_the_wrong_dimension_or_on_one_part_are_refused() {
+    let at = |kind| ReadOptions {
+        kind: Some(kind),
+        ..ReadOptions::default()
+    };
+    // A receptance unit for a mobility: the file, the column, the unit and
+    // what the kind allows.
+    let e = refusal(
+        "h.csv",
+        b"f_hz,x1_re [mm/N],x1_im [mm/N]\n1,2,3\n",
+        &at(FrfKind::Mobility),
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"x1_re [mm/N]\"): [mm/N] is ")
+            && e.contains("; allowed: a mobility, velocity per force (m/s/N"),
+        "{e}"
+    );
+    // g is the gram: a mass per force is no accelerance.
+    let e = refusal("h.csv", b"f_hz,a_re [g/N],a_im [g/N]\n1,2,3\n", &at(FrfKind::Accelerance));
+    assert!(e.starts_with("DIR/h.csv: column 2 (\"a_re [g/N]\"): [g/N] is ") && e.contains("g is the gram here"), "{e}");
+    let d = ReadOptions::default();
+    let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im\n1,2,3\n", &d);
+    assert_eq!(e, "DIR/h.csv: column 3 (\"x_im\"): no unit, but its pair \"x_re [mm/N]\" has one (it would be read as SI); allowed: a unit on both NAME_re and NAME_im, or on neither (SI)");
+    let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im [m/N]\n1,2,3\n", &d);
+    assert!(e.contains("[m/N] differs from [mm/N] of the real part"), "{e}");
+    let e = refusal("h.csv", b"f_hz,x_abs [mm/N],x_phase_deg [deg]\n1,2,3\n", &d);
+    assert!(e.contains("column 3 (\"x_phase_deg [deg]\"): [deg] on a phase column"), "{e}");
+    let e = refusal("h.csv", b"f_hz [Hz],x_re,x_im\n1,2,3\n", &d);
+    assert!(e.contains("column 1 (\"f_hz [Hz]\"): [Hz] on the frequency column"), "{e}");
+    let e = refusal("h.csv", b"f_hz,x_re [furlong/N],x_im [furlong/N]\n1,2,3\n", &d);
+    assert!(e.starts_with("DIR/h.csv: column 2 (\"x_re [furlong/N]\"): "), "{e}");
+}

@@ -7,20 +7,31 @@
 //! `NAME_abs,NAME_phase_deg` (H = |H|·e^{iφ}, φ in degrees), in any order;
 //! outputs are listed in the order of their first column. An output with
 //! all four (as `beatlab frf` writes them) is read from re/im, its abs/phase
-//! ignored. Values are SI for the kind (m/N, m/(N·s), m/(N·s²)).
+//! ignored. Values are SI for the kind (m/N, m/(N·s), m/(N·s²)) unless a
+//! value column names its unit in brackets, `x1_re [mm/N]`, `x1_abs [um/N]`,
+//! `v1_re [mm/s/N]`: any unit of [`crate::units`] of the kind's dimension
+//! ([`kind_dimensions`]: length, velocity or acceleration per force, or
+//! their angular counterparts per moment), converted into SI by its
+//! factor (`"1 mm/N"` is 0.001 m/N). Both columns of an output's pair give
+//! a unit or neither (a unit on one only would read the other as SI: a
+//! silent factor); the phase (degrees by its name) and the frequency column
+//! (unit in its name) take none. `g` is the gram, not the standard gravity:
+//! `[g/N]` is refused as a mass per force.
 //!
 //! # Errors
 //! Those of [`super::table`]; [`IdentifyError::RecordDuplicateColumn`];
 //! [`IdentifyError::RecordColumn`] (no or two frequency columns, a column
 //! that is not `NAME_<part>`, an output without both parts of a pair);
-//! [`IdentifyError::RecordFrequencies`] (not ≥ 0 and strictly increasing).
+//! [`IdentifyError::RecordFrequencies`] (not ≥ 0 and strictly increasing);
+//! [`IdentifyError::RecordUnit`] (a unit not of the kind's dimension, on a
+//! phase or frequency column, or on one part of a pair only).
 
 use super::table::Table;
 use super::FrfRecord;
 use crate::error::{IdentifyError, Result};
 use crate::frf::FrfKind;
 use crate::linalg::Complex64;
-use crate::units::{AngleCount, FrequencyUnit};
+use crate::units::{AngleCount, Dimension, FrequencyUnit};
 use std::path::Path;
 
 /// The frequency columns: `f_` and a [`FrequencyUnit::suffix`].
@@ -73,7 +84,30 @@ impl Part {
 
 /// Whether a header is an FRF's: it has a frequency column.
 pub fn is_frf_header(header: &[String]) -> bool {
-    header.iter().any(|h| frequency_unit(h.trim()).is_some())
+    header
+        .iter()
+        .any(|h| frequency_unit(&super::header::split(h).name).is_some())
+}
+
+/// The dimensions of an FRF value of `kind` for a force (or moment) input:
+/// receptance m/N (rad/(N·m)), mobility m/(N·s) (rad/(N·m·s)), accelerance
+/// m/(N·s²) (rad/(N·m·s²)); N = kg·m/s², angles dimensionless.
+pub fn kind_dimensions(kind: FrfKind) -> [Dimension; 2] {
+    let s = match kind {
+        FrfKind::Receptance => 2,
+        FrfKind::Mobility => 1,
+        FrfKind::Accelerance => 0,
+    };
+    [Dimension::new(-1, 0, s), Dimension::new(-1, -2, s)]
+}
+
+/// What [`kind_dimensions`] allows, for messages.
+fn kind_units(kind: FrfKind) -> &'static str {
+    match kind {
+        FrfKind::Receptance => "a receptance, displacement per force (m/N, mm/N, um/N, in/lbf) or rotation per moment (rad/N/m)",
+        FrfKind::Mobility => "a mobility, velocity per force (m/s/N, mm/s/N, in/s/lbf) or angular velocity per moment (rad/s/N/m)",
+        FrfKind::Accelerance => "an accelerance, acceleration per force (m/s^2/N, mm/s^2/N) or angular acceleration per moment (rad/s^2/N/m); g is the gram here, write m/s^2",
+    }
 }
 
 /// One output's columns (0-based), by part.
@@ -88,7 +122,9 @@ struct Output<'a> {
 /// # Errors
 /// See the module documentation.
 pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> {
-    let names: Vec<&str> = table.header.iter().map(|h| h.trim()).collect();
+    let columns: Vec<super::header::Column> =
+        table.header.iter().map(|h| super::header::split(h)).collect();
+    let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
     super::header::check_unique(file, table.header_line, &names)?;
     let column = |column: usize, found: String, expected: String| IdentifyError::RecordColumn {
         file: file.to_path_buf(),
@@ -176,6 +212,7 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
         };
         pairs.push(pair);
     }
+    let factors = unit_factors(file, table, &columns, &pairs, (f_at, kind))?;
     let per_hz = unit.convert(1.0, AngleCount::Turns);
     let p = table.columns();
     let mut frequencies_hz = Vec::with_capacity(table.rows());
@@ -195,9 +232,9 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
         }
         previous = Some(f);
         frequencies_hz.push(f / per_hz);
-        values.extend(pairs.iter().map(|&(a, b, how)| match how {
-            Part::Re => Complex64::new(row[a], row[b]),
-            _ => Complex64::from_polar(row[a], row[b].to_radians()),
+        values.extend(pairs.iter().zip(&factors).map(|(&(a, b, how), f)| match how {
+            Part::Re => Complex64::new(row[a], row[b]) * f,
+            _ => Complex64::from_polar(row[a] * f, row[b].to_radians()),
         }));
     }
     Ok(FrfRecord {
@@ -206,4 +243,79 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
         kind,
         values,
     })
+}
+
+/// The SI factor of each output's pair (module doc); refuses a unit on the
+/// frequency or a phase column, on one part of a pair only, or not of
+/// `kind`'s dimension.
+fn unit_factors(
+    file: &Path,
+    table: &Table,
+    columns: &[super::header::Column],
+    pairs: &[(usize, usize, Part)],
+    (f_at, kind): (usize, FrfKind),
+) -> Result<Vec<f64>> {
+    let bad = |j: usize, problem: String, expected: &'static str| IdentifyError::RecordUnit {
+        file: file.to_path_buf(),
+        column: j + 1,
+        name: table.header[j].trim().to_string(),
+        problem,
+        expected,
+    };
+    if let Some(u) = &columns[f_at].unit {
+        return Err(bad(
+            f_at,
+            format!("[{u}] on the frequency column, whose unit is in its name"),
+            "no unit in brackets: f_hz, f_rad_s, f_rpm, f_cpm",
+        )
+        .into());
+    }
+    let mut factors = Vec::with_capacity(pairs.len());
+    for &(a, b, how) in pairs {
+        let factor = match (how, &columns[a].unit, &columns[b].unit) {
+            (Part::Re, None, None) | (Part::Abs, None, None) => 1.0,
+            (Part::Abs, _, Some(u)) => {
+                return Err(bad(
+                    b,
+                    format!("[{u}] on a phase column, in degrees by its name"),
+                    "no unit on NAME_phase_deg",
+                )
+                .into())
+            }
+            (Part::Re, Some(ua), Some(ub)) => {
+                let fa = super::header::factor(file, (a + 1, &table.header[a]), ua, &kind_dimensions(kind), kind_units(kind))?;
+                let fb = super::header::factor(file, (b + 1, &table.header[b]), ub, &kind_dimensions(kind), kind_units(kind))?;
+                if fa != fb {
+                    return Err(bad(
+                        b,
+                        format!("[{ub}] differs from [{ua}] of the real part"),
+                        "the same unit on NAME_re and NAME_im",
+                    )
+                    .into());
+                }
+                fa
+            }
+            (Part::Abs, Some(u), None) => super::header::factor(
+                file,
+                (a + 1, &table.header[a]),
+                u,
+                &kind_dimensions(kind),
+                kind_units(kind),
+            )?,
+            (_, ua, _) => {
+                let (j, other) = if ua.is_some() { (b, a) } else { (a, b) };
+                return Err(bad(
+                    j,
+                    format!(
+                        "no unit, but its pair {:?} has one (it would be read as SI)",
+                        table.header[other].trim()
+                    ),
+                    "a unit on both NAME_re and NAME_im, or on neither (SI)",
+                )
+                .into());
+            }
+        };
+        factors.push(factor);
+    }
+    Ok(factors)
 }

@@ -15,7 +15,8 @@
 //!   `f_rpm`, `f_cpm`: the [`crate::units::FrequencyUnit`] suffixes), and per
 //!   output either `NAME_re,NAME_im` or `NAME_abs,NAME_phase_deg` (when both
 //!   pairs are present, as `beatlab frf` writes them, re/im is read and
-//!   abs/phase ignored). Values in SI: m/N, m/(N·s) or m/(N·s²) by the kind.
+//!   abs/phase ignored). Values in SI: m/N, m/(N·s) or m/(N·s²) by the
+//!   kind, or in the unit a value column names (`x1_re [mm/N]`, converted).
 //!
 //! In a CSV, cells are separated by `,` and trimmed of blanks; a header
 //! name may be in double quotes; empty lines and lines starting with `#`
