@@ -515,3 +515,47 @@ fn frf_units_of_the_wrong_dimension_or_on_one_part_are_refused() {
     let e = refusal("h.csv", b"f_hz,x_re [furlong/N],x_im [furlong/N]\n1,2,3\n", &d);
     assert!(e.starts_with("DIR/h.csv: column 2 (\"x_re [furlong/N]\"): "), "{e}");
 }
+
+/// A sine of amplitude `a` (V) at 2000 samples per period over 3 periods,
+/// limited to ±1 V by the recorder and quantised to 16 bits over ±1 V
+/// (q = 2/65536 V), in volts.
+fn recorded_sine(a: f64) -> Vec<f64> {
+    let q = 2.0 / 65536.0;
+    (0..6000)
+        .map(|k| {
+            let x = a * (std::f64::consts::TAU * k as f64 / 2000.0 + 0.1).sin();
+            (x.clamp(-1.0, 1.0) / q).round() * q
+        })
+        .collect()
+}
+
+#[test]
+fn a_quantised_oversampled_sine_is_not_clipped_and_a_clipped_one_is() {
+    // Clean, 0.9 of full scale: its peak code is held for ~5 samples (a
+    // run the rule of three alone took for clipping), and left one quantum
+    // at a time.
+    let clean = recorded_sine(0.9);
+    let top = clean.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let longest = clean
+        .split(|v| *v != top)
+        .map(<[f64]>::len)
+        .max()
+        .unwrap();
+    assert!(longest >= 3, "{longest}");
+    let read = Measurement::from_samples("clean", clean, vec!["v".into()], 2000.0, ClipCheck::Refuse);
+    assert!(read.is_ok(), "{}", read.err().unwrap());
+    // Driven to 1.2 of full scale: flat tops at ±1 V, left with a step of
+    // 27 quanta in the sample beside: ~370 samples at the rail per top
+    // against ~2 in the band beside it. Refused at the first top.
+    let m = match Measurement::from_samples("clipped", recorded_sine(1.2), vec!["v".into()], 2000.0, ClipCheck::Refuse) {
+        Ok(_) => panic!("a clipped sine was read"),
+        Err(e) => e.to_string(),
+    };
+    assert!(m.starts_with("clipped: sample ") && m.contains("channel \"v\" stays at its largest value 1 for "), "{m}");
+    // Coarse: 4 bits (range 15 quanta < 256) cannot tell a smooth peak
+    // from a clipped one: a run of 3 at the extreme is clipping, as before.
+    let coarse: Vec<f64> = (0..200)
+        .map(|k| ((0.9 * (std::f64::consts::TAU * k as f64 / 100.0).sin()) * 7.0).round())
+        .collect();
+    assert!(Measurement::from_samples("coarse", coarse, vec!["v".into()], 100.0, ClipCheck::Refuse).is_err());
+}

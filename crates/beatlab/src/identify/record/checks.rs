@@ -9,14 +9,27 @@
 //!   10⁵ samples and far below a lost or doubled sample (a whole period).
 //! - **Clipping** ([`check_clipping`]): a channel is clipped when its largest
 //!   value M (or its smallest m), not 0, is held for [`CLIP_RUN`] or more
-//!   consecutive samples. A smooth signal sampled as f64 does not repeat its
-//!   extreme exactly (the samples around a peak of A·cos(ωt) differ from A
-//!   by A(ωΔt)²/2, above f64's resolution for ωΔt > 10⁻⁸), a saturated
-//!   sensor holds its range for as long as the signal exceeds it. The rule
-//!   compares values for equality only, so it is scale-free. A record
-//!   quantised coarsely relative to its oversampling (a 16-bit recorder at
-//!   ≳ 1000 samples per period of a full-scale signal) can hold its peak code
-//!   for 3 samples without clipping: read it with [`ClipCheck::Allow`].
+//!   consecutive samples — a flat top — unless quantisation explains it.
+//!   A smooth signal sampled as f64 does not repeat its extreme exactly
+//!   (the samples around a peak of A·cos(ωt) differ from A by A(ωΔt)²/2,
+//!   above f64's resolution for ωΔt > 10⁻⁸); a quantised one heavily
+//!   oversampled holds its peak code for several samples (16 bits at 2000
+//!   samples per period: 5). The two differ in the pile-up at the extreme.
+//!   With d the largest step from M to the two samples beside the run (at
+//!   least one code), a smooth peak, a parabola near its top, spends in the
+//!   band (M − d, M) at least √2 − 1 = 0.41 of the time it spends at M
+//!   (√(q + d) − √q ≥ (√2 − 1)√q for the top code's width q ≤ d), and the
+//!   band holds the two samples beside the run: so
+//!   R = #(x = M) / #(0 < |M − x| ≤ d) ≤ 2.41 (≤ 2.5 for runs of ≤ 5,
+//!   by counting). A saturated sensor sits at M while the signal exceeds
+//!   its range and crosses the band in about one sample at each edge: R of
+//!   the order of the run's length. A run is quantisation when
+//!   R ≤ [`CLIP_PILE_UP`] (4) and the channel resolves its peak's shape:
+//!   at least [`CLIP_CODES`] (256: 8 bits) distinct values; otherwise it is
+//!   clipping (a channel of fewer values, or a run at the record's end with
+//!   no sample beside, keeps the rule of three). Counts and comparisons of
+//!   a channel's own values: scale-free. [`ClipCheck::Allow`] skips the
+//!   check.
 //! - **Too short** ([`minimum_samples`], [`minimum_lines`]): at least as
 //!   many equations as unknowns for the largest order n asked. A realisation
 //!   of state dimension n from p channels needs a block Hankel matrix of
@@ -39,6 +52,14 @@ pub const SAMPLING_TOLERANCE: f64 = 0.01;
 
 /// The shortest run of samples at a channel's extreme taken as clipping.
 pub const CLIP_RUN: usize = 3;
+
+/// The fewest distinct values a channel needs for a run at its extreme to
+/// be read as quantisation (256: 8 bits).
+pub const CLIP_CODES: usize = 256;
+
+/// The largest pile-up R at the extreme of a quantised smooth peak (module
+/// doc: ≤ 2.41, and ≤ 2.5 by counting for short runs).
+pub const CLIP_PILE_UP: f64 = 4.0;
 
 /// Whether a reader refuses clipped channels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -131,6 +152,7 @@ pub fn check_clipping(record: &TimeRecord, file: &Path, at: Positions<'_>) -> Re
             });
         let mut run = 0usize;
         let mut held = f64::NAN;
+        let mut channel: Option<Vec<f64>> = None;
         for (k, &v) in x.enumerate() {
             let extreme = v != 0.0 && (v == hi || v == lo);
             run = if extreme && v == held { run + 1 } else { 1 };
@@ -138,6 +160,15 @@ pub fn check_clipping(record: &TimeRecord, file: &Path, at: Positions<'_>) -> Re
             let ends = k + 1 == n || record.data[(k + 1) * p + j] != v;
             if extreme && run >= CLIP_RUN && ends {
                 let first = k + 1 - run;
+                let beside = [first.checked_sub(1), Some(k + 1).filter(|&b| b < n)];
+                let beside: Vec<f64> = beside
+                    .into_iter()
+                    .flatten()
+                    .map(|b| record.data[b * p + j])
+                    .collect();
+                if quantised(channel.get_or_insert_with(|| record.channel(j)), v, &beside) {
+                    continue;
+                }
                 return Err(IdentifyError::RecordClipped {
                     file: file.to_path_buf(),
                     layout: at.layout,
@@ -154,6 +185,26 @@ pub fn check_clipping(record: &TimeRecord, file: &Path, at: Positions<'_>) -> Re
         }
     }
     Ok(())
+}
+
+/// Whether a run at the extreme `v` of channel `x`, with the samples
+/// `beside` it, is quantisation of a smooth peak (module doc).
+fn quantised(x: &[f64], v: f64, beside: &[f64]) -> bool {
+    let Some(d) = beside.iter().map(|b| (v - b).abs()).reduce(f64::max) else {
+        return false;
+    };
+    let at = x.iter().filter(|&&y| y == v).count();
+    let band = x
+        .iter()
+        .filter(|&&y| y != v && (v - y).abs() <= d)
+        .count();
+    if band == 0 || at as f64 > CLIP_PILE_UP * band as f64 {
+        return false;
+    }
+    let mut sorted = x.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    sorted.len() >= CLIP_CODES
 }
 
 /// The fewest samples for orders up to `max_order` from `channels` channels:

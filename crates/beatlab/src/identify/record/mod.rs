@@ -37,8 +37,10 @@
 //!   periods of t₀ + k·Δt, with Δt = (t_last − t₀)/(N − 1) (or 1/rate when
 //!   a rate is given as well): a relative rule, the same at any rate;
 //! - **clipping**: a run of [`CLIP_RUN`] or more consecutive samples equal to
-//!   the channel's largest (or smallest) value, when that value is not 0;
-//!   exact equality, so a scale-free rule ([`ClipCheck::Allow`] skips it);
+//!   the channel's largest (or smallest) value, when that value is not 0 and
+//!   the samples pile up there (not the quantisation of a smooth peak:
+//!   [`CLIP_PILE_UP`], [`CLIP_CODES`]); counts of the channel's own values,
+//!   so a scale-free rule ([`ClipCheck::Allow`] skips it);
 //! - **too short**: fewer samples than [`TimeRecord::minimum_samples`] for
 //!   the orders asked ([`TimeRecord::check_orders`]), fewer lines than
 //!   [`FrfRecord::minimum_lines`] ([`FrfRecord::check_orders`]);
@@ -50,7 +52,7 @@ pub mod header;
 pub mod table;
 pub mod time;
 
-pub use checks::{ClipCheck, CLIP_RUN, SAMPLING_TOLERANCE};
+pub use checks::{ClipCheck, CLIP_CODES, CLIP_PILE_UP, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::frf::FrfKind;
 use crate::linalg::Complex64;
