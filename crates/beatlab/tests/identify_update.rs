@@ -391,3 +391,87 @@ fn identify_fills_the_beats_and_the_update_recovers_the_stiffnesses_of_a_60_db_r
         );
     }
 }
+
+#[test]
+fn without_a_model_the_exchange_is_a_named_ratio_and_the_drop_a_fraction() {
+    // The paper's undamped release of x2: x_j(t) = Σ_i φ_ij (φ_iᵀ M e_2)
+    // cos ω_i t (φ_i mass-normalised), so x2's envelope swings between
+    // |c₁ − c₂| and c₁ + c₂, c_i = φ_i2 (φ_iᵀ M e_2): over a beat its
+    // squared envelope drops by 1 − ((c₁ − c₂)/(c₁ + c₂))² = 4c₁c₂/(c₁ + c₂)².
+    let study = Study::load("paper").unwrap();
+    let id = own_modes(&study, 1e-4);
+    let tb = pole_beat(&id.modes).unwrap().beat_period_s.unwrap();
+    let modal = study.modes(&ModesOptions::default()).unwrap();
+    let mass = modal.dense().unwrap().mass_matrix.to_rows();
+    let c: Vec<f64> = modal
+        .modes
+        .iter()
+        .map(|m| {
+            let phi = &m.shape_mass_normalized;
+            phi[1] * (phi[0] * mass[0][1] + phi[1] * mass[1][1])
+        })
+        .collect();
+    let drop = 4.0 * c[0] * c[1] / (c[0] + c[1]).powi(2);
+    let sim = study
+        .simulate(&SimulateOptions {
+            duration_s: 12.0 * tb,
+            dt_s: 5e-4,
+            ..SimulateOptions::new(vec![0.0, 1.0])
+        })
+        .unwrap();
+    let (x1, x2) = (sim.trajectory.x(0), sim.trajectory.x(1));
+    let record = TimeRecord {
+        rate_hz: 2000.0,
+        channels: vec!["x1".into(), "x2".into()],
+        data: x1.iter().zip(x2).flat_map(|(a, b)| [*a, *b]).collect(),
+    };
+    let report = beat_report(&record, &id.modes).unwrap();
+    let e = report
+        .exchange
+        .pairs
+        .iter()
+        .find(|e| e.source == "x2")
+        .unwrap();
+    assert!((e.source_drop - drop).abs() < 1e-4, "{} vs {drop}", e.source_drop);
+    // The ratio of squared envelopes is not bounded: scaled channels scale it
+    // (x1 in mm: ×10⁶), the drop does not move.
+    let mut mm = record.clone();
+    mm.data.iter_mut().step_by(2).for_each(|v| *v *= 1e3);
+    let scaled = beat_report(&mm, &id.modes).unwrap();
+    let f = scaled
+        .exchange
+        .pairs
+        .iter()
+        .find(|e| e.source == "x2")
+        .unwrap();
+    assert!((f.squared_envelope_ratio / (1e6 * e.squared_envelope_ratio) - 1.0).abs() < 1e-9);
+    assert!(f.squared_envelope_ratio > 1.0);
+    assert_eq!(f.source_drop, e.source_drop);
+}
+
+#[test]
+fn the_source_drop_is_in_zero_one_on_noisy_records() {
+    use beatlab::facade::{identify, IdentifyOptions, Measurement, SensorOptions};
+    let study = Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
+    for (seed, snr, x0) in [(1, 20.0, [0.01, 0.0]), (2, 40.0, [0.0, 0.01]), (3, 10.0, [0.01, -0.005])] {
+        let sim = study
+            .simulate(&SimulateOptions {
+                duration_s: 4.0,
+                dt_s: 0.005,
+                sensors: Some(SensorOptions {
+                    noise_snr_db: Some(snr),
+                    seed,
+                    ..SensorOptions::default()
+                }),
+                ..SimulateOptions::new(x0.to_vec())
+            })
+            .unwrap();
+        let record = Measurement::Time(sim.measurement.unwrap().record);
+        let found = identify(&record, &IdentifyOptions::default()).unwrap();
+        let exchange = &found.beats.as_ref().unwrap().exchange;
+        assert_eq!(exchange.state, ExchangeState::Measured);
+        for e in &exchange.pairs {
+            assert!((0.0..=1.0).contains(&e.source_drop), "seed {seed}: {e:?}");
+        }
+    }
+}

@@ -149,12 +149,13 @@ pub fn beats(s: &mut dyn Write, b: &BeatReport) {
         (ExchangeState::Measured, Some(l)) => {
             let _ = writeln!(
                 s,
-                "  energy exchange (unit masses): largest {} → {}: τ = {} at {} s after t₀ = {} s",
-                l.source,
+                "  exchange without a model (amplitudes, not energy fractions): largest {1} → {0}: (a_{0}/a_{1})² = {2} at {3} s after t₀ = {4} s; {1} loses {5} of its a² within the beat",
                 l.target,
-                g(l.fraction, 4),
+                l.source,
+                g(l.squared_envelope_ratio, 4),
                 g(l.time_s, 4),
-                g(l.start_s, 4)
+                g(l.start_s, 4),
+                g(l.source_drop, 4)
             );
         }
         (ExchangeState::TooShort, _) => {

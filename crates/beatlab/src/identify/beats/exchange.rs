@@ -8,6 +8,20 @@
 //! through the largest sample of a² and its two neighbours (an error
 //! O((2πf·Δt)⁴) for a line of frequency f, against O((2πf·Δt)²) for the
 //! bare sample). A record shorter than 3w samples has no exchange.
+//!
+//! Two numbers per pair, because without a model the first is no fraction:
+//!
+//! - `squared_envelope_ratio` = max a_t²/(D·a_s(t₀)²): with the model's D
+//!   ([`crate::facade::Study::compare`] divides by it) the energy fraction τ
+//!   of the `transfer` target (≤ 1 for a release of s); without one
+//!   ([`super::beat_report`], D = 1) a ratio of squared amplitudes in the
+//!   channels' own units — 6.4 when the target moves 2.5 times more than
+//!   the source, or any number for channels in different units;
+//! - `source_drop` = 1 − min_{t₀ ≤ t ≤ t₀ + T_b} a_s(t)²/a_s(t₀)², in [0, 1]
+//!   by construction (t₀ is in the window, so the minimum is at most the
+//!   peak): the share of the source's squared envelope that leaves it
+//!   within one beat. Model-free and unit-free; it counts the decay over
+//!   that beat as well (1 − e^{−2ζωT_b} for one mode alone).
 
 use serde::Serialize;
 
@@ -18,9 +32,11 @@ pub struct ExchangeEntry {
     pub source: String,
     /// The target channel t.
     pub target: String,
-    /// τ = max a_t²/(D a_s(t₀)²), dimensionless (≤ 1 for a release of s
-    /// with the model's D).
-    pub fraction: f64,
+    /// max a_t²/(D a_s(t₀)²) (module doc): with D = 1 (no model) a ratio of
+    /// squared envelopes, not an energy fraction; τ with the model's D.
+    pub squared_envelope_ratio: f64,
+    /// 1 − min a_s²/a_s(t₀)² over the beat after t₀, in [0, 1] (module doc).
+    pub source_drop: f64,
     /// t₀, s from the record's start.
     pub start_s: f64,
     /// Where the maximum is reached, s after t₀.
@@ -48,7 +64,7 @@ pub struct Exchange {
     pub beat_period_s: Option<f64>,
     /// Every ordered pair s ≠ t.
     pub pairs: Vec<ExchangeEntry>,
-    /// The largest τ of `pairs`.
+    /// The pair of the largest `squared_envelope_ratio`.
     pub largest: Option<ExchangeEntry>,
 }
 
@@ -102,12 +118,21 @@ pub fn exchange(
     for s in 0..channels.len() {
         let (k0, peak) = refined_max(&squared[s], w, n - 2 * w + 1);
         let start = k0.round() as usize;
+        let low = squared[s][start..=start + w]
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let source_drop = match peak > 0.0 {
+            true => 1.0 - low / peak,
+            false => 0.0,
+        };
         for t in (0..channels.len()).filter(|&t| t != s) {
             let (kt, top) = refined_max(&squared[t], start, start + w + 1);
             pairs.push(ExchangeEntry {
                 source: channels[s].clone(),
                 target: channels[t].clone(),
-                fraction: top / (denominator[s][t] * peak),
+                squared_envelope_ratio: top / (denominator[s][t] * peak),
+                source_drop,
                 start_s: k0 * dt,
                 time_s: (kt - k0) * dt,
             });
@@ -115,7 +140,7 @@ pub fn exchange(
     }
     let largest = pairs
         .iter()
-        .max_by(|a, b| a.fraction.total_cmp(&b.fraction))
+        .max_by(|a, b| a.squared_envelope_ratio.total_cmp(&b.squared_envelope_ratio))
         .cloned();
     Exchange {
         state: ExchangeState::Measured,

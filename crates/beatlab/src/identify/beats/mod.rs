@@ -39,9 +39,13 @@
 //!
 //! For a release of s (x(0) = a e_s, ẋ(0) = 0) of an undamped system, x_t's
 //! analytic signal is exactly a·z(t) of the transfer target (all ω_i > 0),
-//! so τ is the target's value. Without a model D = 1 (unit masses: the
-//! ratio of squared envelopes); [`crate::facade::Study::compare`] gives D
-//! from the model's mass matrix ([`crate::design::targets::transfer_denominator`]).
+//! so τ is the target's value. Without a model there is no D and no energy:
+//! the report gives the ratio of squared envelopes (D = 1, named
+//! `squared_envelope_ratio`: 6.4 when the target moves 2.5 times more than
+//! the source, not a fraction) and, bounded in [0, 1] by construction, the
+//! source's drop 1 − min a_s²/a_s(t₀)² over the beat (`exchange.rs`);
+//! [`crate::facade::Study::compare`] gives τ with D from the model's mass
+//! matrix ([`crate::design::targets::transfer_denominator`]).
 
 mod envelope;
 mod exchange;
@@ -92,7 +96,8 @@ pub struct BeatReport {
     pub envelope: EnvelopeBeat,
     /// The poles' T_b against the envelope's.
     pub agreement: Agreement,
-    /// The energy exchange between channels, D = 1 (no model: unit masses).
+    /// The exchange between channels without a model: squared envelope
+    /// ratios (D = 1, not energy fractions) and the sources' drops.
     pub exchange: Exchange,
 }
 

@@ -376,7 +376,7 @@ fn exchange_comparison(
                 source_coordinate: s.coordinate.clone(),
                 target: e.target.clone(),
                 target_coordinate: t.coordinate.clone(),
-                measured_fraction: e.fraction / d,
+                measured_fraction: e.squared_envelope_ratio / d,
                 model_fraction: model.map(|x| x.value),
             })
         })
