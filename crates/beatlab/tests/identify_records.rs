@@ -426,25 +426,39 @@ fn the_usual_spellings_of_the_time_column_are_the_times_in_seconds() {
         let (_d, path) = file("r.csv", text.as_bytes());
         let r = time(load(&path, &ReadOptions::default()).unwrap());
         assert_eq!(r.channels, ["x1", "x2"], "{head}");
-        assert!((r.rate_hz / 200.0 - 1.0).abs() < 1e-12, "{head}: {}", r.rate_hz);
+        assert!(
+            (r.rate_hz / 200.0 - 1.0).abs() < 1e-12,
+            "{head}: {}",
+            r.rate_hz
+        );
         assert_eq!(r.data, [1e-3, 2.0, 3e-3, 4.0, 5e-3, 6.0], "{head}");
     }
     // A name that only starts like one is a channel: without a rate, refused
     // for the missing times.
-    let e = refusal("r.csv", b"t_x,tx,times\n0,1,2\n1,3,4\n", &ReadOptions::default());
+    let e = refusal(
+        "r.csv",
+        b"t_x,tx,times\n0,1,2\n1,3,4\n",
+        &ReadOptions::default(),
+    );
     assert!(e.contains("has no times"), "{e}");
 }
 
 #[test]
 fn two_time_columns_or_two_units_are_refused_naming_them() {
-    let e = refusal("r.csv", b"t,x1,time [ms]\n0,1,0\n1,2,1000\n", &ReadOptions::default());
+    let e = refusal(
+        "r.csv",
+        b"t,x1,time [ms]\n0,1,0\n1,2,1000\n",
+        &ReadOptions::default(),
+    );
     assert_eq!(
         e,
         "DIR/r.csv: line 1, column 3: two time columns: column 1 \"t\" and column 3 \"time [ms]\"; allowed: one time column: t or time (any case), with its unit in brackets (t [ms]) or after an underscore (t_s, time_ms); rename the others"
     );
     let e = refusal("r.csv", b"x1,t_ms [s]\n1,0\n2,1\n", &ReadOptions::default());
     assert!(
-        e.starts_with("DIR/r.csv: line 1, column 2: the time column \"t_ms [s]\" gives two units, ms and [s]"),
+        e.starts_with(
+            "DIR/r.csv: line 1, column 2: the time column \"t_ms [s]\" gives two units, ms and [s]"
+        ),
         "{e}"
     );
 }
@@ -461,14 +475,21 @@ fn frf_units_in_the_header_are_converted_into_si_for_the_kind() {
     let r = frf(load(&path, &ReadOptions::default()).unwrap());
     let want = [(2e-3, -3e-3), (0.0, 4e-6)];
     for (z, (re, im)) in r.values.iter().zip(want) {
-        assert!((z.re - re).abs() < 1e-18 && (z.im - im).abs() < 1e-18, "{z}");
+        assert!(
+            (z.re - re).abs() < 1e-18 && (z.im - im).abs() < 1e-18,
+            "{z}"
+        );
     }
     // Mobility in mm/s/N, accelerance in m/s^2/N and in/s^2/lbf; an
     // angular receptance in rad/N/m.
     for (kind, unit, factor) in [
         (FrfKind::Mobility, "mm/s/N", 1e-3),
         (FrfKind::Accelerance, "m/s^2/N", 1.0),
-        (FrfKind::Accelerance, "in/s^2/lbf", 0.0254 / (0.45359237 * 9.80665)),
+        (
+            FrfKind::Accelerance,
+            "in/s^2/lbf",
+            0.0254 / (0.45359237 * 9.80665),
+        ),
         (FrfKind::Receptance, "rad/N/m", 1.0),
     ] {
         let text = format!("f_hz,q_re [{unit}],q_im [{unit}]\n1,5,7\n");
@@ -476,7 +497,8 @@ fn frf_units_in_the_header_are_converted_into_si_for_the_kind() {
         let r = frf(load(&path, &at(kind)).unwrap());
         let z = r.values[0];
         assert!(
-            (z.re / (5.0 * factor) - 1.0).abs() < 1e-12 && (z.im / (7.0 * factor) - 1.0).abs() < 1e-12,
+            (z.re / (5.0 * factor) - 1.0).abs() < 1e-12
+                && (z.im / (7.0 * factor) - 1.0).abs() < 1e-12,
             "{unit}: {z}"
         );
     }
@@ -501,19 +523,43 @@ fn frf_units_of_the_wrong_dimension_or_on_one_part_are_refused() {
         "{e}"
     );
     // g is the gram: a mass per force is no accelerance.
-    let e = refusal("h.csv", b"f_hz,a_re [g/N],a_im [g/N]\n1,2,3\n", &at(FrfKind::Accelerance));
-    assert!(e.starts_with("DIR/h.csv: column 2 (\"a_re [g/N]\"): [g/N] is ") && e.contains("g is the gram here"), "{e}");
+    let e = refusal(
+        "h.csv",
+        b"f_hz,a_re [g/N],a_im [g/N]\n1,2,3\n",
+        &at(FrfKind::Accelerance),
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"a_re [g/N]\"): [g/N] is ")
+            && e.contains("g is the gram here"),
+        "{e}"
+    );
     let d = ReadOptions::default();
     let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im\n1,2,3\n", &d);
     assert_eq!(e, "DIR/h.csv: column 3 (\"x_im\"): no unit, but its pair \"x_re [mm/N]\" has one (it would be read as SI); allowed: a unit on both NAME_re and NAME_im, or on neither (SI)");
     let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im [m/N]\n1,2,3\n", &d);
-    assert!(e.contains("[m/N] differs from [mm/N] of the real part"), "{e}");
+    assert!(
+        e.contains("[m/N] differs from [mm/N] of the real part"),
+        "{e}"
+    );
     let e = refusal("h.csv", b"f_hz,x_abs [mm/N],x_phase_deg [deg]\n1,2,3\n", &d);
-    assert!(e.contains("column 3 (\"x_phase_deg [deg]\"): [deg] on a phase column"), "{e}");
+    assert!(
+        e.contains("column 3 (\"x_phase_deg [deg]\"): [deg] on a phase column"),
+        "{e}"
+    );
     let e = refusal("h.csv", b"f_hz [Hz],x_re,x_im\n1,2,3\n", &d);
-    assert!(e.contains("column 1 (\"f_hz [Hz]\"): [Hz] on the frequency column"), "{e}");
-    let e = refusal("h.csv", b"f_hz,x_re [furlong/N],x_im [furlong/N]\n1,2,3\n", &d);
-    assert!(e.starts_with("DIR/h.csv: column 2 (\"x_re [furlong/N]\"): "), "{e}");
+    assert!(
+        e.contains("column 1 (\"f_hz [Hz]\"): [Hz] on the frequency column"),
+        "{e}"
+    );
+    let e = refusal(
+        "h.csv",
+        b"f_hz,x_re [furlong/N],x_im [furlong/N]\n1,2,3\n",
+        &d,
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"x_re [furlong/N]\"): "),
+        "{e}"
+    );
 }
 
 /// A sine of amplitude `a` (V) at 2000 samples per period over 3 periods,
@@ -536,26 +582,40 @@ fn a_quantised_oversampled_sine_is_not_clipped_and_a_clipped_one_is() {
     // at a time.
     let clean = recorded_sine(0.9);
     let top = clean.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let longest = clean
-        .split(|v| *v != top)
-        .map(<[f64]>::len)
-        .max()
-        .unwrap();
+    let longest = clean.split(|v| *v != top).map(<[f64]>::len).max().unwrap();
     assert!(longest >= 3, "{longest}");
-    let read = Measurement::from_samples("clean", clean, vec!["v".into()], 2000.0, ClipCheck::Refuse);
+    let read =
+        Measurement::from_samples("clean", clean, vec!["v".into()], 2000.0, ClipCheck::Refuse);
     assert!(read.is_ok(), "{}", read.err().unwrap());
     // Driven to 1.2 of full scale: flat tops at ±1 V, left with a step of
     // 27 quanta in the sample beside: ~370 samples at the rail per top
     // against ~2 in the band beside it. Refused at the first top.
-    let m = match Measurement::from_samples("clipped", recorded_sine(1.2), vec!["v".into()], 2000.0, ClipCheck::Refuse) {
+    let m = match Measurement::from_samples(
+        "clipped",
+        recorded_sine(1.2),
+        vec!["v".into()],
+        2000.0,
+        ClipCheck::Refuse,
+    ) {
         Ok(_) => panic!("a clipped sine was read"),
         Err(e) => e.to_string(),
     };
-    assert!(m.starts_with("clipped: sample ") && m.contains("channel \"v\" stays at its largest value 1 for "), "{m}");
+    assert!(
+        m.starts_with("clipped: sample ")
+            && m.contains("channel \"v\" stays at its largest value 1 for "),
+        "{m}"
+    );
     // Coarse: 4 bits (range 15 quanta < 256) cannot tell a smooth peak
     // from a clipped one: a run of 3 at the extreme is clipping, as before.
     let coarse: Vec<f64> = (0..200)
         .map(|k| ((0.9 * (std::f64::consts::TAU * k as f64 / 100.0).sin()) * 7.0).round())
         .collect();
-    assert!(Measurement::from_samples("coarse", coarse, vec!["v".into()], 100.0, ClipCheck::Refuse).is_err());
+    assert!(Measurement::from_samples(
+        "coarse",
+        coarse,
+        vec!["v".into()],
+        100.0,
+        ClipCheck::Refuse
+    )
+    .is_err());
 }

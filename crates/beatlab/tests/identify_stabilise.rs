@@ -74,7 +74,9 @@ fn a_pole_repeated_across_orders_is_one_mode_and_wandering_poles_none() {
 /// --sensors x1,x2 --noise-snr-db SNR --seed S` (x1(0) = 1 cm), identified
 /// by ERA with the default options.
 fn paper_damped_era(duration_s: f64, snr_db: f64, seed: u64) -> Vec<f64> {
-    use beatlab::facade::{identify, IdentifyOptions, Measurement, SensorOptions, SimulateOptions, Study};
+    use beatlab::facade::{
+        identify, IdentifyOptions, Measurement, SensorOptions, SimulateOptions, Study,
+    };
     use beatlab::model::Model;
     let study =
         Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
@@ -93,7 +95,11 @@ fn paper_damped_era(duration_s: f64, snr_db: f64, seed: u64) -> Vec<f64> {
         .unwrap();
     let record = Measurement::Time(sim.measurement.unwrap().record);
     let found = identify(&record, &IdentifyOptions::default()).unwrap();
-    found.modes.iter().map(|m| m.undamped_frequency_hz).collect()
+    found
+        .modes
+        .iter()
+        .map(|m| m.undamped_frequency_hz)
+        .collect()
 }
 
 #[test]
@@ -122,7 +128,10 @@ fn a_real_mode_30_db_below_the_strongest_is_kept_at_60_db() {
     // 60 dB of each channel's RMS (a deterministic splitmix64 Gaussian).
     let rate = 100.0;
     let n = 400;
-    let modes = [(4.0, 0.01, 1.0, [1.0, 0.6]), (9.0, 0.02, 10f64.powf(-1.5), [0.5, -1.0])];
+    let modes = [
+        (4.0, 0.01, 1.0, [1.0, 0.6]),
+        (9.0, 0.02, 10f64.powf(-1.5), [0.5, -1.0]),
+    ];
     let mut data = vec![0.0; 2 * n];
     for (f, z, a, shape) in modes {
         let w = TAU * f;
@@ -153,10 +162,21 @@ fn a_real_mode_30_db_below_the_strongest_is_kept_at_60_db() {
         channels: vec!["a1".into(), "a2".into()],
         data,
     };
-    let found = identify(&Measurement::Time(record.clone()), &IdentifyOptions::default()).unwrap();
-    let f: Vec<f64> = found.modes.iter().map(|m| m.undamped_frequency_hz).collect();
+    let found = identify(
+        &Measurement::Time(record.clone()),
+        &IdentifyOptions::default(),
+    )
+    .unwrap();
+    let f: Vec<f64> = found
+        .modes
+        .iter()
+        .map(|m| m.undamped_frequency_hz)
+        .collect();
     assert_eq!(f.len(), 2, "{f:?}");
-    assert!((f[0] / 4.0 - 1.0).abs() < 1e-3 && (f[1] / 9.0 - 1.0).abs() < 1e-3, "{f:?}");
+    assert!(
+        (f[0] / 4.0 - 1.0).abs() < 1e-3 && (f[1] / 9.0 - 1.0).abs() < 1e-3,
+        "{f:?}"
+    );
     // Its contribution, W/(2m), far above the 20 dB rule.
     let w = contributions(&record, &found.modes).unwrap();
     assert!(10.0 * (w[1] / 4.0).log10() > 40.0, "{w:?}");

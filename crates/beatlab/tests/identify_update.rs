@@ -432,7 +432,11 @@ fn without_a_model_the_exchange_is_a_named_ratio_and_the_drop_a_fraction() {
         .iter()
         .find(|e| e.source == "x2")
         .unwrap();
-    assert!((e.source_drop - drop).abs() < 1e-4, "{} vs {drop}", e.source_drop);
+    assert!(
+        (e.source_drop - drop).abs() < 1e-4,
+        "{} vs {drop}",
+        e.source_drop
+    );
     // The ratio of squared envelopes is not bounded: scaled channels scale it
     // (x1 in mm: ×10⁶), the drop does not move.
     let mut mm = record.clone();
@@ -452,8 +456,13 @@ fn without_a_model_the_exchange_is_a_named_ratio_and_the_drop_a_fraction() {
 #[test]
 fn the_source_drop_is_in_zero_one_on_noisy_records() {
     use beatlab::facade::{identify, IdentifyOptions, Measurement, SensorOptions};
-    let study = Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
-    for (seed, snr, x0) in [(1, 20.0, [0.01, 0.0]), (2, 40.0, [0.0, 0.01]), (3, 10.0, [0.01, -0.005])] {
+    let study =
+        Study::new(Model::from_toml(include_str!("../../../models/paper-damped.toml")).unwrap());
+    for (seed, snr, x0) in [
+        (1, 20.0, [0.01, 0.0]),
+        (2, 40.0, [0.0, 0.01]),
+        (3, 10.0, [0.01, -0.005]),
+    ] {
         let sim = study
             .simulate(&SimulateOptions {
                 duration_s: 4.0,

@@ -140,7 +140,10 @@ pub fn exchange(
     }
     let largest = pairs
         .iter()
-        .max_by(|a, b| a.squared_envelope_ratio.total_cmp(&b.squared_envelope_ratio))
+        .max_by(|a, b| {
+            a.squared_envelope_ratio
+                .total_cmp(&b.squared_envelope_ratio)
+        })
         .cloned();
     Exchange {
         state: ExchangeState::Measured,

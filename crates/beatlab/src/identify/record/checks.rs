@@ -194,10 +194,7 @@ fn quantised(x: &[f64], v: f64, beside: &[f64]) -> bool {
         return false;
     };
     let at = x.iter().filter(|&&y| y == v).count();
-    let band = x
-        .iter()
-        .filter(|&&y| y != v && (v - y).abs() <= d)
-        .count();
+    let band = x.iter().filter(|&&y| y != v && (v - y).abs() <= d).count();
     if band == 0 || at as f64 > CLIP_PILE_UP * band as f64 {
         return false;
     }

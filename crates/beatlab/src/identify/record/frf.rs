@@ -122,8 +122,11 @@ struct Output<'a> {
 /// # Errors
 /// See the module documentation.
 pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> {
-    let columns: Vec<super::header::Column> =
-        table.header.iter().map(|h| super::header::split(h)).collect();
+    let columns: Vec<super::header::Column> = table
+        .header
+        .iter()
+        .map(|h| super::header::split(h))
+        .collect();
     let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
     super::header::check_unique(file, table.header_line, &names)?;
     let column = |column: usize, found: String, expected: String| IdentifyError::RecordColumn {
@@ -232,10 +235,15 @@ pub fn from_csv(file: &Path, table: &Table, kind: FrfKind) -> Result<FrfRecord> 
         }
         previous = Some(f);
         frequencies_hz.push(f / per_hz);
-        values.extend(pairs.iter().zip(&factors).map(|(&(a, b, how), f)| match how {
-            Part::Re => Complex64::new(row[a], row[b]) * f,
-            _ => Complex64::from_polar(row[a] * f, row[b].to_radians()),
-        }));
+        values.extend(
+            pairs
+                .iter()
+                .zip(&factors)
+                .map(|(&(a, b, how), f)| match how {
+                    Part::Re => Complex64::new(row[a], row[b]) * f,
+                    _ => Complex64::from_polar(row[a] * f, row[b].to_radians()),
+                }),
+        );
     }
     Ok(FrfRecord {
         frequencies_hz,
@@ -283,8 +291,20 @@ fn unit_factors(
                 .into())
             }
             (Part::Re, Some(ua), Some(ub)) => {
-                let fa = super::header::factor(file, (a + 1, &table.header[a]), ua, &kind_dimensions(kind), kind_units(kind))?;
-                let fb = super::header::factor(file, (b + 1, &table.header[b]), ub, &kind_dimensions(kind), kind_units(kind))?;
+                let fa = super::header::factor(
+                    file,
+                    (a + 1, &table.header[a]),
+                    ua,
+                    &kind_dimensions(kind),
+                    kind_units(kind),
+                )?;
+                let fb = super::header::factor(
+                    file,
+                    (b + 1, &table.header[b]),
+                    ub,
+                    &kind_dimensions(kind),
+                    kind_units(kind),
+                )?;
                 if fa != fb {
                     return Err(bad(
                         b,

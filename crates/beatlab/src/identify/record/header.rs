@@ -167,7 +167,10 @@ pub fn find_time_column(
         [(j, named)] => match (named, &columns[*j].unit) {
             (Some(a), Some(b)) => Err(bad(
                 *j,
-                format!("the time column {:?} gives two units, {a} and [{b}]", shown(*j)),
+                format!(
+                    "the time column {:?} gives two units, {a} and [{b}]",
+                    shown(*j)
+                ),
             )
             .into()),
             (a, b) => Ok(Some((*j, a.clone().or_else(|| b.clone())))),

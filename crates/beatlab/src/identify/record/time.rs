@@ -98,7 +98,11 @@ pub fn from_csv(file: &Path, table: &Table, reading: TimeReading<'_>) -> Result<
             let given = reading.rate_hz.map(|r| check_rate(file, r)).transpose()?;
             checks::uniform_rate(file, &t, (&table.lines, j + 1), given)?
         }
-        None => required_rate(file, reading.rate_hz, "a CSV without a time column (t, time, t_s, t [ms], …)")?,
+        None => required_rate(
+            file,
+            reading.rate_hz,
+            "a CSV without a time column (t, time, t_s, t [ms], …)",
+        )?,
     };
     let default = option_factor(file, reading.units)?;
     let factors = channel_at
