@@ -82,7 +82,7 @@ fn a_csv_without_times_takes_the_rate_and_the_unit_option() {
     let m = refusal("r.csv", text.as_bytes(), &ReadOptions::default());
     assert_eq!(
         m,
-        "DIR/r.csv: rate_hz = none: a CSV without a column `t` has no times: give its sampling rate (Hz)"
+        "DIR/r.csv: rate_hz = none: a CSV without a time column (t, time, t_s, t [ms], …) has no times: give its sampling rate (Hz)"
     );
 }
 
@@ -403,4 +403,219 @@ fn too_short_records_name_the_rule() {
         .unwrap_err()
         .to_string();
     assert!(e.ends_with("one.csv has 1 sample, but 2 are needed: a time column gives a rate only from two samples or more"), "{e}");
+}
+
+#[test]
+fn the_usual_spellings_of_the_time_column_are_the_times_in_seconds() {
+    // The same three samples at 200 Hz, times in s or ms as the name says.
+    for (head, step) in [
+        ("t", 0.005),
+        ("time", 0.005),
+        ("Time", 0.005),
+        ("T", 0.005),
+        ("t_s", 0.005),
+        ("time_s", 0.005),
+        ("t [s]", 0.005),
+        ("time [ms]", 5.0),
+        ("t_ms", 5.0),
+        ("TIME_ms", 5.0),
+        ("Time [s]", 0.005),
+        ("t_us", 5000.0),
+    ] {
+        let text = format!("{head},x1 [mm],x2\n0,1,2\n{step},3,4\n{},5,6\n", 2.0 * step);
+        let (_d, path) = file("r.csv", text.as_bytes());
+        let r = time(load(&path, &ReadOptions::default()).unwrap());
+        assert_eq!(r.channels, ["x1", "x2"], "{head}");
+        assert!(
+            (r.rate_hz / 200.0 - 1.0).abs() < 1e-12,
+            "{head}: {}",
+            r.rate_hz
+        );
+        assert_eq!(r.data, [1e-3, 2.0, 3e-3, 4.0, 5e-3, 6.0], "{head}");
+    }
+    // A name that only starts like one is a channel: without a rate, refused
+    // for the missing times.
+    let e = refusal(
+        "r.csv",
+        b"t_x,tx,times\n0,1,2\n1,3,4\n",
+        &ReadOptions::default(),
+    );
+    assert!(e.contains("has no times"), "{e}");
+}
+
+#[test]
+fn two_time_columns_or_two_units_are_refused_naming_them() {
+    let e = refusal(
+        "r.csv",
+        b"t,x1,time [ms]\n0,1,0\n1,2,1000\n",
+        &ReadOptions::default(),
+    );
+    assert_eq!(
+        e,
+        "DIR/r.csv: line 1, column 3: two time columns: column 1 \"t\" and column 3 \"time [ms]\"; allowed: one time column: t or time (any case), with its unit in brackets (t [ms]) or after an underscore (t_s, time_ms); rename the others"
+    );
+    let e = refusal("r.csv", b"x1,t_ms [s]\n1,0\n2,1\n", &ReadOptions::default());
+    assert!(
+        e.starts_with(
+            "DIR/r.csv: line 1, column 2: the time column \"t_ms [s]\" gives two units, ms and [s]"
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn frf_units_in_the_header_are_converted_into_si_for_the_kind() {
+    let at = |kind| ReadOptions {
+        kind: Some(kind),
+        ..ReadOptions::default()
+    };
+    // Receptance: mm/N on re/im, um/N on a magnitude (phase in degrees).
+    let text = "f_hz,x1_re [mm/N],x1_im [mm/N],x2_abs [um/N],x2_phase_deg\n1,2,-3,4,90\n";
+    let (_d, path) = file("h.csv", text.as_bytes());
+    let r = frf(load(&path, &ReadOptions::default()).unwrap());
+    let want = [(2e-3, -3e-3), (0.0, 4e-6)];
+    for (z, (re, im)) in r.values.iter().zip(want) {
+        assert!(
+            (z.re - re).abs() < 1e-18 && (z.im - im).abs() < 1e-18,
+            "{z}"
+        );
+    }
+    // Mobility in mm/s/N, accelerance in m/s^2/N and in/s^2/lbf; an
+    // angular receptance in rad/N/m.
+    for (kind, unit, factor) in [
+        (FrfKind::Mobility, "mm/s/N", 1e-3),
+        (FrfKind::Accelerance, "m/s^2/N", 1.0),
+        (
+            FrfKind::Accelerance,
+            "in/s^2/lbf",
+            0.0254 / (0.45359237 * 9.80665),
+        ),
+        (FrfKind::Receptance, "rad/N/m", 1.0),
+    ] {
+        let text = format!("f_hz,q_re [{unit}],q_im [{unit}]\n1,5,7\n");
+        let (_d, path) = file("h.csv", text.as_bytes());
+        let r = frf(load(&path, &at(kind)).unwrap());
+        let z = r.values[0];
+        assert!(
+            (z.re / (5.0 * factor) - 1.0).abs() < 1e-12
+                && (z.im / (7.0 * factor) - 1.0).abs() < 1e-12,
+            "{unit}: {z}"
+        );
+    }
+}
+
+#[test]
+fn frf_units_of_the_wrong_dimension_or_on_one_part_are_refused() {
+    let at = |kind| ReadOptions {
+        kind: Some(kind),
+        ..ReadOptions::default()
+    };
+    // A receptance unit for a mobility: the file, the column, the unit and
+    // what the kind allows.
+    let e = refusal(
+        "h.csv",
+        b"f_hz,x1_re [mm/N],x1_im [mm/N]\n1,2,3\n",
+        &at(FrfKind::Mobility),
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"x1_re [mm/N]\"): [mm/N] is ")
+            && e.contains("; allowed: a mobility, velocity per force (m/s/N"),
+        "{e}"
+    );
+    // g is the gram: a mass per force is no accelerance.
+    let e = refusal(
+        "h.csv",
+        b"f_hz,a_re [g/N],a_im [g/N]\n1,2,3\n",
+        &at(FrfKind::Accelerance),
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"a_re [g/N]\"): [g/N] is ")
+            && e.contains("g is the gram here"),
+        "{e}"
+    );
+    let d = ReadOptions::default();
+    let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im\n1,2,3\n", &d);
+    assert_eq!(e, "DIR/h.csv: column 3 (\"x_im\"): no unit, but its pair \"x_re [mm/N]\" has one (it would be read as SI); allowed: a unit on both NAME_re and NAME_im, or on neither (SI)");
+    let e = refusal("h.csv", b"f_hz,x_re [mm/N],x_im [m/N]\n1,2,3\n", &d);
+    assert!(
+        e.contains("[m/N] differs from [mm/N] of the real part"),
+        "{e}"
+    );
+    let e = refusal("h.csv", b"f_hz,x_abs [mm/N],x_phase_deg [deg]\n1,2,3\n", &d);
+    assert!(
+        e.contains("column 3 (\"x_phase_deg [deg]\"): [deg] on a phase column"),
+        "{e}"
+    );
+    let e = refusal("h.csv", b"f_hz [Hz],x_re,x_im\n1,2,3\n", &d);
+    assert!(
+        e.contains("column 1 (\"f_hz [Hz]\"): [Hz] on the frequency column"),
+        "{e}"
+    );
+    let e = refusal(
+        "h.csv",
+        b"f_hz,x_re [furlong/N],x_im [furlong/N]\n1,2,3\n",
+        &d,
+    );
+    assert!(
+        e.starts_with("DIR/h.csv: column 2 (\"x_re [furlong/N]\"): "),
+        "{e}"
+    );
+}
+
+/// A sine of amplitude `a` (V) at 2000 samples per period over 3 periods,
+/// limited to ±1 V by the recorder and quantised to 16 bits over ±1 V
+/// (q = 2/65536 V), in volts.
+fn recorded_sine(a: f64) -> Vec<f64> {
+    let q = 2.0 / 65536.0;
+    (0..6000)
+        .map(|k| {
+            let x = a * (std::f64::consts::TAU * k as f64 / 2000.0 + 0.1).sin();
+            (x.clamp(-1.0, 1.0) / q).round() * q
+        })
+        .collect()
+}
+
+#[test]
+fn a_quantised_oversampled_sine_is_not_clipped_and_a_clipped_one_is() {
+    // Clean, 0.9 of full scale: its peak code is held for ~5 samples (a
+    // run the rule of three alone took for clipping), and left one quantum
+    // at a time.
+    let clean = recorded_sine(0.9);
+    let top = clean.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let longest = clean.split(|v| *v != top).map(<[f64]>::len).max().unwrap();
+    assert!(longest >= 3, "{longest}");
+    let read =
+        Measurement::from_samples("clean", clean, vec!["v".into()], 2000.0, ClipCheck::Refuse);
+    assert!(read.is_ok(), "{}", read.err().unwrap());
+    // Driven to 1.2 of full scale: flat tops at ±1 V, left with a step of
+    // 27 quanta in the sample beside: ~370 samples at the rail per top
+    // against ~2 in the band beside it. Refused at the first top.
+    let m = match Measurement::from_samples(
+        "clipped",
+        recorded_sine(1.2),
+        vec!["v".into()],
+        2000.0,
+        ClipCheck::Refuse,
+    ) {
+        Ok(_) => panic!("a clipped sine was read"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        m.starts_with("clipped: sample ")
+            && m.contains("channel \"v\" stays at its largest value 1 for "),
+        "{m}"
+    );
+    // Coarse: 4 bits (range 15 quanta < 256) cannot tell a smooth peak
+    // from a clipped one: a run of 3 at the extreme is clipping, as before.
+    let coarse: Vec<f64> = (0..200)
+        .map(|k| ((0.9 * (std::f64::consts::TAU * k as f64 / 100.0).sin()) * 7.0).round())
+        .collect();
+    assert!(Measurement::from_samples(
+        "coarse",
+        coarse,
+        vec!["v".into()],
+        100.0,
+        ClipCheck::Refuse
+    )
+    .is_err());
 }

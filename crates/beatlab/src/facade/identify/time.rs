@@ -8,7 +8,7 @@
 use super::{IdentifyOptions, IdentifyResult};
 use crate::error::Result;
 use crate::identify::record::TimeRecord;
-use crate::identify::stabilise::stabilise;
+use crate::identify::stabilise::{free_decay_modes, stabilise};
 use crate::identify::time::{era, ssi_cov, TimeOptions};
 use crate::identify::Method;
 
@@ -31,7 +31,11 @@ pub(super) fn identify(
         Method::SsiCov => ssi_cov(record, &time)?,
         _ => era(record, &time)?,
     };
-    let mut modes = stabilise(&mut fit.diagram, &options.selection)?;
+    let modes = stabilise(&mut fit.diagram, &options.selection)?;
+    let mut modes = match method {
+        Method::SsiCov => modes,
+        _ => free_decay_modes(modes, record, &options.selection, fit.diagram.orders.len())?,
+    };
     let sigma = fit.uncertainties(&modes, options.selection.tolerances.mac);
     for (mode, u) in modes.iter_mut().zip(sigma) {
         mode.uncertainty = u;

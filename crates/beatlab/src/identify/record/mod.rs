@@ -5,8 +5,9 @@
 //! # Formats
 //!
 //! - **Time record, CSV** ([`time`]): a header line of column names, then one
-//!   row per sample. A column `t` (s) gives the times; without it the rate
-//!   must be given. Every other column is a channel, named by its header.
+//!   row per sample. A time column (`t`, `time`, `t_s`, `time [ms]`, …:
+//!   [`header::time_column`]) gives the times; without one the rate must be
+//!   given. Every other column is a channel, named by its header.
 //! - **Time record, `.npy`** ([`time`]): a float64 array of shape
 //!   (samples, channels) or (samples,), C or Fortran order; the rate must be
 //!   given; the channels are named `ch1`, `ch2`, ….
@@ -14,7 +15,8 @@
 //!   `f_rpm`, `f_cpm`: the [`crate::units::FrequencyUnit`] suffixes), and per
 //!   output either `NAME_re,NAME_im` or `NAME_abs,NAME_phase_deg` (when both
 //!   pairs are present, as `beatlab frf` writes them, re/im is read and
-//!   abs/phase ignored). Values in SI: m/N, m/(N·s) or m/(N·s²) by the kind.
+//!   abs/phase ignored). Values in SI: m/N, m/(N·s) or m/(N·s²) by the
+//!   kind, or in the unit a value column names (`x1_re [mm/N]`, converted).
 //!
 //! In a CSV, cells are separated by `,` and trimmed of blanks; a header
 //! name may be in double quotes; empty lines and lines starting with `#`
@@ -35,8 +37,10 @@
 //!   periods of t₀ + k·Δt, with Δt = (t_last − t₀)/(N − 1) (or 1/rate when
 //!   a rate is given as well): a relative rule, the same at any rate;
 //! - **clipping**: a run of [`CLIP_RUN`] or more consecutive samples equal to
-//!   the channel's largest (or smallest) value, when that value is not 0;
-//!   exact equality, so a scale-free rule ([`ClipCheck::Allow`] skips it);
+//!   the channel's largest (or smallest) value, when that value is not 0 and
+//!   the samples pile up there (not the quantisation of a smooth peak:
+//!   [`CLIP_PILE_UP`], [`CLIP_CODES`]); counts of the channel's own values,
+//!   so a scale-free rule ([`ClipCheck::Allow`] skips it);
 //! - **too short**: fewer samples than [`TimeRecord::minimum_samples`] for
 //!   the orders asked ([`TimeRecord::check_orders`]), fewer lines than
 //!   [`FrfRecord::minimum_lines`] ([`FrfRecord::check_orders`]);
@@ -48,7 +52,7 @@ pub mod header;
 pub mod table;
 pub mod time;
 
-pub use checks::{ClipCheck, CLIP_RUN, SAMPLING_TOLERANCE};
+pub use checks::{ClipCheck, CLIP_CODES, CLIP_PILE_UP, CLIP_RUN, SAMPLING_TOLERANCE};
 
 use crate::frf::FrfKind;
 use crate::linalg::Complex64;
