@@ -28,9 +28,16 @@ use rayon::prelude::*;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use serde::Serialize;
 
-/// The envelope spectrum's candidate lines refined per channel (the
-/// strongest by bin amplitude).
-const ENVELOPE_CANDIDATES: usize = 3;
+/// The envelope spectrum's candidate lines refined per channel: the
+/// strongest bin only (a refinement gains at most the Hann window's
+/// 1.42 dB scalloping loss, so a weaker bin's line is not the strongest
+/// unless the two are within 1.42 dB; each refinement is up to 12 passes
+/// over the record).
+const ENVELOPE_CANDIDATES: usize = 1;
+
+/// Below this magnitude a signal's squares (and the Hilbert transform's,
+/// at most ≈ ln N times larger) cannot overflow.
+const SQUARES_SAFE: f64 = 1e150;
 
 /// Whether a channel's envelope gives a T_b.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -128,10 +135,20 @@ fn envelope_with(
         .process(&mut spectrum, &mut hilbert)
         .expect("buffer sizes come from the plan");
     let scale = 1.0 / n as f64;
-    x.iter()
-        .zip(&hilbert)
-        .map(|(a, b)| a.hypot(b * scale))
-        .collect()
+    // √(a² + b²) directly (libm's hypot was 12 % of identifying a 10⁶ × 8
+    // record) unless the squares could overflow.
+    let top = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if top < SQUARES_SAFE {
+        x.iter()
+            .zip(&hilbert)
+            .map(|(a, b)| (a * a + (b * scale) * (b * scale)).sqrt())
+            .collect()
+    } else {
+        x.iter()
+            .zip(&hilbert)
+            .map(|(a, b)| a.hypot(b * scale))
+            .collect()
+    }
 }
 
 /// The envelope less its fitted decay, mean removed (module doc), and
@@ -187,8 +204,8 @@ fn channel_beat(name: &str, a: &[f64], an: &Analyzer) -> ChannelEnvelope {
         return silent;
     };
     let spec = an.spectrum(&flat);
-    // Bins k ≥ 2 (f ≥ 2Δf); the three strongest refined: one pass each
-    // over the record, however noisy its envelope's spectrum.
+    // Bins k ≥ 2 (f ≥ 2Δf); the strongest refined, however noisy the
+    // envelope's spectrum.
     let line = peaks_from(an, &flat, &spec, 2, ENVELOPE_CANDIDATES)
         .into_iter()
         .next();
