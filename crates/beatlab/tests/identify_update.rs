@@ -425,13 +425,17 @@ fn without_a_model_the_exchange_is_a_named_ratio_and_the_drop_a_fraction() {
         channels: vec!["x1".into(), "x2".into()],
         data: x1.iter().zip(x2).flat_map(|(a, b)| [*a, *b]).collect(),
     };
-    let report = beat_report(&record, &id.modes).unwrap();
-    let e = report
-        .exchange
-        .pairs
-        .iter()
-        .find(|e| e.source == "x2")
-        .unwrap();
+    // The pair whose source is x2, from a record's beat report.
+    let from_x2 = |r: &TimeRecord| {
+        let report = beat_report(r, &id.modes).unwrap();
+        report
+            .exchange
+            .pairs
+            .into_iter()
+            .find(|e| e.source == "x2")
+            .unwrap()
+    };
+    let e = from_x2(&record);
     assert!(
         (e.source_drop - drop).abs() < 1e-4,
         "{} vs {drop}",
@@ -441,13 +445,7 @@ fn without_a_model_the_exchange_is_a_named_ratio_and_the_drop_a_fraction() {
     // (x1 in mm: ×10⁶), the drop does not move.
     let mut mm = record.clone();
     mm.data.iter_mut().step_by(2).for_each(|v| *v *= 1e3);
-    let scaled = beat_report(&mm, &id.modes).unwrap();
-    let f = scaled
-        .exchange
-        .pairs
-        .iter()
-        .find(|e| e.source == "x2")
-        .unwrap();
+    let f = from_x2(&mm);
     assert!((f.squared_envelope_ratio / (1e6 * e.squared_envelope_ratio) - 1.0).abs() < 1e-9);
     assert!(f.squared_envelope_ratio > 1.0);
     assert_eq!(f.source_drop, e.source_drop);
