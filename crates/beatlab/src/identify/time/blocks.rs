@@ -60,7 +60,7 @@ pub const BLOCK_LAGS: usize = 8;
 pub struct Statistic {
     method: Method,
     /// The sum over all blocks (the record's statistic).
-    pub total: Vec<Mat<f64>>,
+    total: Vec<Mat<f64>>,
     /// One per block, in time order; empty when the record is too short.
     parts: Vec<Vec<Mat<f64>>>,
     /// Columns (terms) of the statistic.
@@ -77,8 +77,6 @@ pub struct PoleSigma {
     pub frequency_hz: f64,
     /// σ of −Re λ/|λ|.
     pub damping_ratio: f64,
-    /// The blocks K.
-    pub blocks: usize,
 }
 
 /// The lag window L of a method with `r` block rows.
@@ -225,7 +223,6 @@ impl Statistic {
                 Some(PoleSigma {
                     frequency_hz: jackknife_variance(&f).sqrt(),
                     damping_ratio: jackknife_variance(&z).sqrt(),
-                    blocks: k,
                 })
             })
             .collect()
