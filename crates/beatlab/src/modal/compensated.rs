@@ -96,10 +96,7 @@ pub(super) fn bounds(
         return Vec::new();
     }
     let gamma2 = gamma(3 * pattern.max_row_terms).powi(2);
-    let columns: Vec<(Vec<f64>, Vec<f64>)> = pairs
-        .par_iter()
-        .map(|pair| residual(mass, stiffness, pattern, pair, gamma2))
-        .collect();
+    let columns = residuals(mass, stiffness, pattern, pairs, gamma2);
     // [R E], n × 2c.
     let re = Mat::from_fn(n, 2 * c, |i, j| {
         if j < c {
@@ -154,7 +151,7 @@ pub(super) fn bounds(
 }
 
 /// r̂ and its rounding bound e of one pair, in compensated arithmetic over
-/// the pattern's nonzeros.
+/// the pattern's nonzeros ([`residuals`] of one pair).
 pub fn residual(
     mass: &Matrix,
     stiffness: &Matrix,
@@ -162,26 +159,139 @@ pub fn residual(
     pair: &Pair<'_>,
     gamma2: f64,
 ) -> (Vec<f64>, Vec<f64>) {
+    residuals(mass, stiffness, pattern, std::slice::from_ref(pair), gamma2)
+        .pop()
+        .expect("one pair, one residual")
+}
+
+/// Pairs computed side by side: one SIMD lane per pair (two AVX2 vectors:
+/// one row's Dot2 chain is latency-bound, eight independent ones fill the
+/// adders, and each entry of K and M is read once for eight pairs).
+const LANES: usize = 8;
+
+/// r̂ and e of every pair (in the order given): each entry of each residual
+/// is its own Dot2 sum over the row's pattern in increasing column order,
+/// the same operations whichever lane or instruction set computes it, so
+/// the results are the same to the bit as one pair at a time in scalar
+/// code. The fused multiply–adds are the instruction where the CPU has it
+/// ([`crate::simd::run!`]) and the library's exactly rounded `fma`
+/// otherwise (that call was 37 % of a dense n = 2000 `modes` run). Rows
+/// run in parallel.
+pub fn residuals(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    pattern: &Pattern,
+    pairs: &[Pair<'_>],
+    gamma2: f64,
+) -> Vec<(Vec<f64>, Vec<f64>)> {
     let n = mass.dim();
-    let (lambda, phi) = (pair.lambda, pair.phi);
-    let mut r = vec![0.0; n];
-    let mut e = vec![0.0; n];
-    for p in 0..n {
-        let mut acc = Dot2::default();
-        let mut abs = 0.0;
-        let (krow, mrow) = (stiffness.row(p), mass.row(p));
-        pattern.each(p, n, |q| {
-            let (k, m) = (krow[q], mrow[q]);
-            acc.add_product(k, phi[q]);
-            let (h, l) = two_prod(m, phi[q]);
-            acc.add_product(-lambda, h);
-            acc.add_product(-lambda, l);
-            abs += (k.abs() + lambda.abs() * m.abs()) * phi[q].abs();
-        });
-        r[p] = acc.value();
-        e[p] = f64::EPSILON * r[p].abs() + gamma2 * abs;
+    let mut out = Vec::with_capacity(pairs.len());
+    for group in pairs.chunks(LANES) {
+        // Unused lanes: φ = 0 and λ = 0, whose sums stay 0.
+        let mut lambda = [0.0; LANES];
+        let mut phi = vec![0.0; n * LANES];
+        for (l, pair) in group.iter().enumerate() {
+            lambda[l] = pair.lambda;
+            for (q, &x) in pair.phi.iter().enumerate() {
+                phi[q * LANES + l] = x;
+            }
+        }
+        let rows: Vec<[[f64; LANES]; 2]> = (0..n)
+            .into_par_iter()
+            .with_min_len(16)
+            .map(|p| {
+                crate::simd::run!(row_residuals(
+                    mass, stiffness, pattern, p, &lambda, &phi, gamma2
+                ))
+            })
+            .collect();
+        for l in 0..group.len() {
+            out.push((
+                rows.iter().map(|x| x[0][l]).collect(),
+                rows.iter().map(|x| x[1][l]).collect(),
+            ));
+        }
     }
-    (r, e)
+    out
+}
+
+/// Entry p of r̂ and e for the [`LANES`] pairs whose λ are `lambda` and
+/// whose vectors are interleaved in `phi` (φ_l[q] = `phi[q·LANES + l]`).
+#[inline(always)]
+fn row_residuals(
+    mass: &Matrix,
+    stiffness: &Matrix,
+    pattern: &Pattern,
+    p: usize,
+    lambda: &[f64; LANES],
+    phi: &[f64],
+    gamma2: f64,
+) -> [[f64; LANES]; 2] {
+    let n = mass.dim();
+    let (krow, mrow) = (stiffness.row(p), mass.row(p));
+    let (mut sum, mut err, mut abs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    // The columns of [`Pattern::each`], written out with a function, not a
+    // closure: a closure's body was compiled apart, without the kernel's
+    // target features (perf showed `row_residuals::{{closure}}`).
+    let mut acc = (&mut sum, &mut err, &mut abs);
+    match &pattern.rows {
+        Some((ptr, cols)) => {
+            for &q in &cols[ptr[p]..ptr[p + 1]] {
+                let q = q as usize;
+                column(
+                    &mut acc,
+                    krow[q],
+                    mrow[q],
+                    &phi[q * LANES..][..LANES],
+                    lambda,
+                );
+            }
+        }
+        None => {
+            for q in 0..n {
+                column(
+                    &mut acc,
+                    krow[q],
+                    mrow[q],
+                    &phi[q * LANES..][..LANES],
+                    lambda,
+                );
+            }
+        }
+    }
+    let (mut r, mut e) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        r[l] = sum[l] + err[l];
+        e[l] = f64::EPSILON * r[l].abs() + gamma2 * abs[l];
+    }
+    [r, e]
+}
+
+type Lanes<'a> = (
+    &'a mut [f64; LANES],
+    &'a mut [f64; LANES],
+    &'a mut [f64; LANES],
+);
+
+/// Column q's terms of one row for every lane: (sum, err, abs) += [`term`].
+#[inline(always)]
+fn column(acc: &mut Lanes<'_>, k: f64, m: f64, x: &[f64], lambda: &[f64; LANES]) {
+    let (sum, err, abs) = acc;
+    for l in 0..LANES {
+        term(&mut sum[l], &mut err[l], &mut abs[l], k, m, x[l], lambda[l]);
+    }
+}
+
+/// One column's terms of row p: k·φ_q − λ·(m·φ_q), the product m·φ_q split
+/// exactly into h + l first, and the magnitude (|k| + |λ||m|)|φ_q|.
+/// `sum + err` is the Dot2 sum so far ([`add_product`]).
+#[inline(always)]
+fn term(sum: &mut f64, err: &mut f64, abs: &mut f64, k: f64, m: f64, x: f64, lambda: f64) {
+    add_product(sum, err, k, x);
+    let (h, l) = two_prod(m, x);
+    add_product(sum, err, -lambda, h);
+    add_product(sum, err, -lambda, l);
+    *abs += (k.abs() + lambda.abs() * m.abs()) * x.abs();
 }
 
 /// γ_m = mε/(1 − mε).
@@ -191,28 +301,20 @@ pub(super) fn gamma(m: usize) -> f64 {
 }
 
 /// a·b = p + e exactly (fused multiply–add).
+#[inline(always)]
 fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
     (p, a.mul_add(b, -p))
 }
 
-/// A compensated sum of products (Dot2): the sum plus its rounding errors.
-#[derive(Default)]
-struct Dot2 {
-    sum: f64,
-    err: f64,
-}
-
-impl Dot2 {
-    fn add_product(&mut self, a: f64, b: f64) {
-        let (p, pe) = two_prod(a, b);
-        let s = self.sum + p;
-        let z = s - self.sum;
-        self.err += (self.sum - (s - z)) + (p - z) + pe;
-        self.sum = s;
-    }
-
-    fn value(&self) -> f64 {
-        self.sum + self.err
-    }
+/// One step of a compensated sum of products (Dot2, Ogita, Rump & Oishi
+/// 2005): sum + a·b by TwoSum of the product's high part, the rounding errors
+/// (the sum's and the product's) added to `err`; `sum + err` is the value.
+#[inline(always)]
+fn add_product(sum: &mut f64, err: &mut f64, a: f64, b: f64) {
+    let (p, pe) = two_prod(a, b);
+    let s = *sum + p;
+    let z = s - *sum;
+    *err += (*sum - (s - z)) + (p - z) + pe;
+    *sum = s;
 }
