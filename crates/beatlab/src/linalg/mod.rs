@@ -142,8 +142,28 @@ impl Matrix {
     /// As a faer matrix.
     #[doc(hidden)]
     pub fn to_faer(&self) -> faer::Mat<f64> {
-        faer::Mat::from_fn(self.n, self.n, |i, j| self[(i, j)])
+        tiled_from_fn(self.n, self.n, |i, j| self[(i, j)])
     }
+}
+
+/// `faer::Mat::from_fn(rows, cols, f)` (the same entries, f called once per
+/// entry), with f called tile by tile (32 × 32) instead of column by column.
+/// When f reads a row-major n × n array (a [`Matrix`]), a column-by-column
+/// walk touches a new memory page per entry; at n = 3000 those TLB misses
+/// made each conversion ≈ 0.2 s, a quarter of a dense self-check.
+pub fn tiled_from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> f64) -> faer::Mat<f64> {
+    const TILE: usize = 32;
+    let mut out = faer::Mat::<f64>::zeros(rows, cols);
+    for i0 in (0..rows).step_by(TILE) {
+        for j0 in (0..cols).step_by(TILE) {
+            for j in j0..(j0 + TILE).min(cols) {
+                for i in i0..(i0 + TILE).min(rows) {
+                    out[(i, j)] = f(i, j);
+                }
+            }
+        }
+    }
+    out
 }
 
 impl std::ops::Index<(usize, usize)> for Matrix {

@@ -335,7 +335,7 @@ impl<'a> Certifier<'a> {
 /// x = (K − λ̂M)⁻¹ M φ (LU with partial pivoting); `None` if not finite.
 fn inverse_step(mass: &Matrix, stiffness: &Matrix, lambda: f64, phi: &[f64]) -> Option<Vec<f64>> {
     let n = mass.dim();
-    let a = faer::Mat::from_fn(n, n, |i, j| stiffness[(i, j)] - lambda * mass[(i, j)]);
+    let a = crate::linalg::tiled_from_fn(n, n, |i, j| stiffness[(i, j)] - lambda * mass[(i, j)]);
     let mphi = mass.mul_vec(phi);
     let rhs = faer::Mat::from_fn(n, 1, |i, _| mphi[i]);
     let x = a.partial_piv_lu().solve(&rhs);

@@ -173,7 +173,7 @@ fn product(a: &Matrix, phi: &Mat<f64>, abs: bool) -> Mat<f64> {
     if is_diagonal(a) {
         return Mat::from_fn(n, phi.ncols(), |i, j| f(a[(i, i)]) * f(phi[(i, j)]));
     }
-    let am = Mat::from_fn(n, n, |i, j| f(a[(i, j)]));
+    let am = crate::linalg::tiled_from_fn(n, n, |i, j| f(a[(i, j)]));
     if abs {
         let pm = Mat::from_fn(n, phi.ncols(), |i, j| phi[(i, j)].abs());
         &am * &pm

@@ -125,7 +125,7 @@ pub fn banded(
         )
     };
     drop(m);
-    let mut c = Mat::from_fn(n, n, |i, j| stiffness[(p(order, i), p(order, j))]);
+    let mut c = crate::linalg::tiled_from_fn(n, n, |i, j| stiffness[(p(order, i), p(order, j))]);
     l.solve_lower_columns(c.as_mut(), |j| j.saturating_sub(b_stiffness));
     transpose_in_place(&mut c);
     l.solve_lower_columns(c.as_mut(), |_| 0);
@@ -174,7 +174,8 @@ pub fn dense(mass: &Matrix, stiffness: &Matrix, scaling: &Scaling<'_>) -> Result
     } else {
         None
     };
-    let mut l = Mat::from_fn(n, n, |i, j| if i >= j { at(mass, i, j) } else { 0.0 });
+    let mut l =
+        crate::linalg::tiled_from_fn(n, n, |i, j| if i >= j { at(mass, i, j) } else { 0.0 });
     if !spectrum::cholesky_in_place(&mut l) {
         return Err(match exact {
             Some((min_eigenvalue, _)) => {
@@ -205,7 +206,7 @@ pub fn dense(mass: &Matrix, stiffness: &Matrix, scaling: &Scaling<'_>) -> Result
         Some(_) => Some(spectrum::factor_condition(&l, |i, j| at(mass, i, j))?),
         None => None,
     };
-    let mut c = Mat::from_fn(n, n, |i, j| at(stiffness, i, j));
+    let mut c = crate::linalg::tiled_from_fn(n, n, |i, j| at(stiffness, i, j));
     l.solve_lower_triangular_in_place(c.as_mut());
     transpose_in_place(&mut c);
     l.solve_lower_triangular_in_place(c.as_mut());
