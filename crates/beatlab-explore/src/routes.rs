@@ -36,6 +36,8 @@ pub enum Api {
     Tune,
     /// `POST /api/model.toml`.
     ModelToml,
+    /// `POST /api/update`: several analyses of one state in one answer.
+    Update,
 }
 
 /// The method a route takes.
@@ -58,7 +60,7 @@ impl Verb {
 }
 
 /// The API's routes.
-pub const API: [(&str, Verb, Api); 8] = [
+pub const API: [(&str, Verb, Api); 9] = [
     ("/api/model", Verb::Get, Api::Model),
     ("/api/modes", Verb::Post, Api::Modes),
     ("/api/simulate", Verb::Post, Api::Simulate),
@@ -67,6 +69,7 @@ pub const API: [(&str, Verb, Api); 8] = [
     ("/api/frf", Verb::Post, Api::Frf),
     ("/api/tune", Verb::Post, Api::Tune),
     ("/api/model.toml", Verb::Post, Api::ModelToml),
+    ("/api/update", Verb::Post, Api::Update),
 ];
 
 /// Where a path goes.

@@ -12,6 +12,8 @@ mod api_hostile;
 mod api_process;
 #[path = "api_routes.rs"]
 mod api_routes;
+#[path = "api_update.rs"]
+mod api_update;
 
 /// The browser tests' harness (DevTools client, fixtures, the server under test).
 #[path = "browser/mod.rs"]

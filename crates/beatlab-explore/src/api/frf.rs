@@ -46,7 +46,14 @@ pub struct FrfRequest {
 /// The body's and the bounds' (400), the library's (422).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let r: FrfRequest = parse(body)?;
-    let study = study_with(base, &r.set, limits)?;
+    run(&study_with(base, &r.set, limits)?, &r, limits)
+}
+
+/// The answer of `r` for `study` (`r.set` already applied).
+///
+/// # Errors
+/// The bounds' (400), the library's (422).
+pub fn run(study: &Study, r: &FrfRequest, limits: &Limits) -> ApiResult {
     at_most("points", r.points, limits.max_points, "frequencies")?;
     at_most("outputs", r.outputs.len(), limits.max_parameters, "outputs")?;
     let kind: FrfKind = match &r.kind {

@@ -52,7 +52,14 @@ pub struct MapRequest {
 /// for a range).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let r: MapRequest = parse(body)?;
-    let study = study_with(base, &r.set, limits)?;
+    run(&study_with(base, &r.set, limits)?, &r, limits)
+}
+
+/// The answer of `r` for `study` (`r.set` already applied).
+///
+/// # Errors
+/// The bounds' (400), the library's (422, naming `x` or `y`).
+pub fn run(study: &Study, r: &MapRequest, limits: &Limits) -> ApiResult {
     let (log_x, log_y) = (r.log.contains(&MapAxis::X), r.log.contains(&MapAxis::Y));
     let spacing = |log: bool| if log { Spacing::Log } else { Spacing::Linear };
     let range = |field: &str, text: &str, log: bool| {

@@ -24,6 +24,7 @@ pub mod simulate;
 pub mod sweep;
 pub mod toml;
 pub mod tune;
+pub mod update;
 
 /// A refused request: its status and message.
 #[derive(Debug, Clone, PartialEq, Eq)]

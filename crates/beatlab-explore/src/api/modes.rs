@@ -25,7 +25,14 @@ pub fn cli_defaults() -> ModesOptions {
 /// The body's (400) and the library's (422).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let request: SetOnly = parse(body)?;
-    let study = study_with(base, &request.set, limits)?;
+    run(&study_with(base, &request.set, limits)?)
+}
+
+/// The answer for `study` (the overrides applied).
+///
+/// # Errors
+/// The library's (422).
+pub fn run(study: &Study) -> ApiResult {
     let result = study.modes(&cli_defaults())?;
     Ok(Reply::json(&result.json(Matrices::BySize)))
 }

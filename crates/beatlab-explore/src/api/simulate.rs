@@ -104,7 +104,14 @@ pub struct SimulateAnswer<'a> {
 /// The body's and the bounds' (400), the library's (422).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let r: SimulateRequest = parse(body)?;
-    let study = study_with(base, &r.set, limits)?;
+    run(&study_with(base, &r.set, limits)?, r, limits)
+}
+
+/// The answer of `r` for `study` (`r.set` already applied).
+///
+/// # Errors
+/// The bounds' (400), the library's (422).
+pub fn run(study: &Study, r: SimulateRequest, limits: &Limits) -> ApiResult {
     let n = study.model().dof();
     for (field, v) in [("x0", &r.x0), ("v0", &r.v0)] {
         if let Some(v) = v {

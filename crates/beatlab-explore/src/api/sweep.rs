@@ -41,7 +41,14 @@ pub struct SweepRequest {
 /// The body's and the bounds' (400), the library's (422).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let r: SweepRequest = parse(body)?;
-    let study = study_with(base, &r.set, limits)?;
+    run(&study_with(base, &r.set, limits)?, &r, limits)
+}
+
+/// The answer of `r` for `study` (`r.set` already applied).
+///
+/// # Errors
+/// The bounds' (400), the library's (422).
+pub fn run(study: &Study, r: &SweepRequest, limits: &Limits) -> ApiResult {
     let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
     let range = ParamRange::parse(&r.param, spacing, study.model())
         .map_err(|e| ApiError::library("param", &e))?;

@@ -33,7 +33,14 @@ pub struct TuneRequest {
 /// The body's and the bounds' (400), the library's (422).
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let r: TuneRequest = parse(body)?;
-    let study = study_with(base, &r.set, limits)?;
+    run(&study_with(base, &r.set, limits)?, r, limits)
+}
+
+/// The answer of `r` for `study` (`r.set` already applied).
+///
+/// # Errors
+/// The bounds' (400), the library's (422).
+pub fn run(study: &Study, r: TuneRequest, limits: &Limits) -> ApiResult {
     at_most("vary", r.vary.len(), limits.max_parameters, "parameters")?;
     at_most("targets", r.targets.len(), limits.max_parameters, "targets")?;
     let result: TuneResult = study.tune(&TuneOptions {

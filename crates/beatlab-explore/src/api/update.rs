@@ -1,0 +1,220 @@
+//! `POST /api/update`: several analyses of one state in one request — what
+//! a slider move of the page asks (one request and one answer a move instead
+//! of six; bench/README.md, "Explorer").
+//!
+//! Body: `set` (the overrides, applied once for every member) and one member
+//! per analysis wanted, each the body its single route takes without `set`:
+//! `modes` (`{}`), `simulate`, `sweep`, `map`, `frf`, `tune` (e.g.
+//! `{"set": {"c2": "2100 N/m"}, "modes": {}, "map": {"x": "c1=…", "y":
+//! "c3=…"}}`). The page asks the members of the figures on screen.
+//!
+//! Answer: a JSON object with the members asked, in the order above, each
+//! the bytes its single route answers for the body `{"set": …, …member}`
+//! (its errors included: a bound is 400, a value the library refuses 422,
+//! as `{"error", "status"}`), so `modes` is byte for byte `beatlab modes
+//! --json`. The header `X-Beatlab-Parts` gives each member's place in the
+//! body as `NAME=OFFSET+LENGTH` (bytes), comma-separated, so that a reader
+//! can take one member's text without parsing the others (the page keeps
+//! the number texts of `modes` for its table).
+//!
+//! Refused whole (400): a body that is not a JSON object, an unknown
+//! member, a member that is not of its route's shape (the message names
+//! `member.field`), a member with its own `set`, no member; and `set` as
+//! the single routes refuse it (400 above [`Limits::max_parameters`], 422
+//! for a value the library refuses).
+//!
+//! The members run on up to `workers` threads at once (the server gives
+//! one per free analysis permit): each member is one analysis of the pool.
+
+use super::{frf, map, modes, parse, simulate, study_with, sweep, tune, ApiError, ApiResult};
+use super::{Overrides, SetOnly};
+use crate::limits::Limits;
+use crate::reply::{content_type, Reply};
+use beatlab::Study;
+use serde::de::DeserializeOwned;
+use serde::Deserialize;
+use serde_json::value::RawValue;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// The header that locates each member in the answer.
+pub const PARTS_HEADER: &str = "X-Beatlab-Parts";
+
+/// The members, in the order of the answer.
+pub const MEMBERS: [&str; 6] = ["modes", "simulate", "sweep", "map", "frf", "tune"];
+
+/// The body of `POST /api/update` (module doc): the members unparsed.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct UpdateRequest {
+    #[serde(default)]
+    set: Overrides,
+    modes: Option<Box<RawValue>>,
+    simulate: Option<Box<RawValue>>,
+    sweep: Option<Box<RawValue>>,
+    map: Option<Box<RawValue>>,
+    frf: Option<Box<RawValue>>,
+    tune: Option<Box<RawValue>>,
+}
+
+/// One member, parsed into its route's request.
+#[derive(Debug)]
+enum Member {
+    Modes,
+    Simulate(simulate::SimulateRequest),
+    Sweep(sweep::SweepRequest),
+    Map(map::MapRequest),
+    Frf(frf::FrfRequest),
+    Tune(tune::TuneRequest),
+}
+
+impl Member {
+    /// Runs the member's analysis on `study` as its route does.
+    fn run(self, study: &Study, limits: &Limits) -> ApiResult {
+        match self {
+            Self::Modes => modes::run(study),
+            Self::Simulate(r) => simulate::run(study, r, limits),
+            Self::Sweep(r) => sweep::run(study, &r, limits),
+            Self::Map(r) => map::run(study, &r, limits),
+            Self::Frf(r) => frf::run(study, &r, limits),
+            Self::Tune(r) => tune::run(study, r, limits),
+        }
+    }
+}
+
+/// `raw` as the request of member `name`, refusing its own `set`.
+fn member<T: DeserializeOwned>(
+    name: &str,
+    raw: &RawValue,
+    set: impl Fn(&T) -> &Overrides,
+) -> Result<T, ApiError> {
+    let request: T =
+        parse(raw.get().as_bytes()).map_err(|e| ApiError::bad(format!("{name}: {}", e.message)))?;
+    if !set(&request).is_empty() {
+        return Err(ApiError::bad(format!(
+            "{name}.set: the overrides are the update's own \"set\", for every member"
+        )));
+    }
+    Ok(request)
+}
+
+/// The members of `r` in answer order, parsed.
+fn members(r: &UpdateRequest) -> Result<Vec<(&'static str, Member)>, ApiError> {
+    let mut out = Vec::new();
+    if let Some(raw) = &r.modes {
+        member::<SetOnly>("modes", raw, |q| &q.set)?;
+        out.push(("modes", Member::Modes));
+    }
+    if let Some(raw) = &r.simulate {
+        out.push((
+            "simulate",
+            Member::Simulate(member("simulate", raw, |q: &simulate::SimulateRequest| {
+                &q.set
+            })?),
+        ));
+    }
+    if let Some(raw) = &r.sweep {
+        out.push((
+            "sweep",
+            Member::Sweep(member("sweep", raw, |q: &sweep::SweepRequest| &q.set)?),
+        ));
+    }
+    if let Some(raw) = &r.map {
+        out.push((
+            "map",
+            Member::Map(member("map", raw, |q: &map::MapRequest| &q.set)?),
+        ));
+    }
+    if let Some(raw) = &r.frf {
+        out.push((
+            "frf",
+            Member::Frf(member("frf", raw, |q: &frf::FrfRequest| &q.set)?),
+        ));
+    }
+    if let Some(raw) = &r.tune {
+        out.push((
+            "tune",
+            Member::Tune(member("tune", raw, |q: &tune::TuneRequest| &q.set)?),
+        ));
+    }
+    if out.is_empty() {
+        return Err(ApiError::bad(format!(
+            "the update asks no analysis: give at least one of {}",
+            MEMBERS.join(", ")
+        )));
+    }
+    Ok(out)
+}
+
+/// The answer of `POST /api/update`, its members run on up to `workers`
+/// threads.
+///
+/// # Errors
+/// The body's (400) and its `set`'s (400, 422); a member's own refusal is
+/// its part of the answer, not an error of the update.
+pub fn answer(base: &Study, body: &[u8], limits: &Limits, workers: usize) -> ApiResult {
+    let request: UpdateRequest = parse(body)?;
+    let jobs = members(&request)?;
+    let study = study_with(base, &request.set, limits)?;
+    let names: Vec<&'static str> = jobs.iter().map(|(n, _)| *n).collect();
+    let replies = run_all(&study, jobs, limits, workers.max(1));
+    Ok(assemble(&names, &replies))
+}
+
+/// Runs every job, `workers` at a time; the replies in the jobs' order.
+fn run_all(
+    study: &Study,
+    jobs: Vec<(&'static str, Member)>,
+    limits: &Limits,
+    workers: usize,
+) -> Vec<Reply> {
+    let count = jobs.len();
+    let jobs: Vec<Mutex<Option<Member>>> =
+        jobs.into_iter().map(|(_, m)| Mutex::new(Some(m))).collect();
+    let replies: Vec<Mutex<Option<Reply>>> = (0..count).map(|_| Mutex::new(None)).collect();
+    let next = AtomicUsize::new(0);
+    let work = || loop {
+        let i = next.fetch_add(1, Ordering::SeqCst);
+        if i >= count {
+            break;
+        }
+        let job = jobs[i].lock().unwrap_or_else(|p| p.into_inner()).take();
+        if let Some(job) = job {
+            let reply = job.run(study, limits).unwrap_or_else(|e| e.reply());
+            *replies[i].lock().unwrap_or_else(|p| p.into_inner()) = Some(reply);
+        }
+    };
+    let threads = workers.min(count);
+    std::thread::scope(|scope| {
+        for _ in 1..threads {
+            scope.spawn(work);
+        }
+        work();
+    });
+    replies
+        .into_iter()
+        .map(|r| {
+            r.into_inner()
+                .unwrap_or_else(|p| p.into_inner())
+                .unwrap_or_else(|| Reply::error(500, "an analysis of the update did not run"))
+        })
+        .collect()
+}
+
+/// The answer's body `{"NAME":<reply bytes>,…}` and its [`PARTS_HEADER`].
+fn assemble(names: &[&str], replies: &[Reply]) -> Reply {
+    let size: usize = replies.iter().map(|r| r.body.len() + 16).sum();
+    let mut body = Vec::with_capacity(size + 2);
+    let mut parts = Vec::with_capacity(names.len());
+    body.push(b'{');
+    for (k, (name, reply)) in names.iter().zip(replies).enumerate() {
+        if k > 0 {
+            body.push(b',');
+        }
+        body.extend_from_slice(format!("\"{name}\":").as_bytes());
+        parts.push(format!("{name}={}+{}", body.len(), reply.body.len()));
+        body.extend_from_slice(&reply.body);
+    }
+    body.extend_from_slice(b"}\n");
+    Reply::ok(content_type::JSON, body).with_header(PARTS_HEADER, parts.join(","))
+}
