@@ -55,7 +55,24 @@ fn main() {
             r#"{"vary": ["c3=100:20000"], "targets": ["beat-period=4s"]}"#.into(),
         ),
         ("model.toml", "POST", "/api/model.toml", r#"{"set": {"c1": "2500 N/m"}}"#.into()),
+        // A slider move of the page (c2 one step), as it asks it: the
+        // figures on screen at the page's top, then every figure.
+        ("update: page top (modes, simulate)", "POST", "/api/update", page_update(&["modes", "simulate"])),
+        ("update: every figure (6 analyses)", "POST", "/api/update", page_update(&PAGE_MEMBERS.map(|(n, _)| n))),
     ];
+    let paper_cases: Vec<Case> = paper_cases
+        .into_iter()
+        .chain(PAGE_MEMBERS.iter().map(|(name, member)| {
+            let rest = member.trim_start_matches('{').trim_end_matches('}').trim();
+            let body = if rest.is_empty() {
+                format!(r#"{{"set": {PAGE_SET}}}"#)
+            } else {
+                format!(r#"{{"set": {PAGE_SET}, {rest}}}"#)
+            };
+            let (path, label) = single_path(name);
+            (label, "POST", path, body)
+        }))
+        .collect();
     let chain_cases: Vec<Case> = vec![
         ("model", "GET", "/api/model", String::new()),
         (
@@ -87,10 +104,11 @@ fn main() {
         } else {
             chain.to_string_lossy().into_owned()
         };
+        let limits = Limits::for_this_machine();
         let server = Server::bind(&ExploreOptions {
             model: source,
             port: 0,
-            limits: Limits::for_this_machine(),
+            limits,
             ..ExploreOptions::default()
         })
         .expect("the server binds");
@@ -123,6 +141,55 @@ fn main() {
         stopper.stop();
         let _ = thread.join();
     }
+}
+
+/// The overrides of the page's slider move (c2 one step up).
+const PAGE_SET: &str = r#"{"c2": "2100 N/m"}"#;
+
+/// What the page asks per analysis on the paper's model (requests.js, its
+/// defaults: a 10 s run of 1200 samples, a 200-point log sweep of c3, a
+/// 100 × 100 log map of c1 × c3, an 800-point FRF, T_b = 4 s by c3).
+const PAGE_MEMBERS: [(&str, &str); 6] = [
+    ("modes", "{}"),
+    (
+        "simulate",
+        r#"{"x0": [0.01, 0], "v0": [0, 0], "duration_s": 10, "dt_s": 0.0083}"#,
+    ),
+    ("sweep", r#"{"param": "c3=300:30000:200", "log": true}"#),
+    (
+        "map",
+        r#"{"x": "c1=200:20000:100", "y": "c3=300:30000:100", "quantity": "beat-period", "log": ["x", "y"]}"#,
+    ),
+    (
+        "frf",
+        r#"{"input": "x1", "outputs": ["x1", "x2"], "from_hz": 0.0214, "to_hz": 8.57, "points": 800}"#,
+    ),
+    (
+        "tune",
+        r#"{"vary": ["c3=300:30000"], "targets": ["beat-period=4s"]}"#,
+    ),
+];
+
+/// The single route of a member and its label in the table.
+fn single_path(name: &str) -> (&'static str, &'static str) {
+    match name {
+        "modes" => ("/api/modes", "page's modes, alone"),
+        "simulate" => ("/api/simulate", "page's simulate (1200 samples), alone"),
+        "sweep" => ("/api/sweep", "page's sweep (200 points), alone"),
+        "map" => ("/api/map", "page's map (100 × 100), alone"),
+        "frf" => ("/api/frf", "page's frf (800 points), alone"),
+        _ => ("/api/tune", "page's tune, alone"),
+    }
+}
+
+/// The body of `POST /api/update` with the page's `members`.
+fn page_update(members: &[&str]) -> String {
+    let parts: Vec<String> = PAGE_MEMBERS
+        .iter()
+        .filter(|(n, _)| members.contains(n))
+        .map(|(n, m)| format!("\"{n}\": {m}"))
+        .collect();
+    format!(r#"{{"set": {PAGE_SET}, {}}}"#, parts.join(", "))
 }
 
 fn request(host: &str, method: &str, path: &str, body: &str) -> Vec<u8> {

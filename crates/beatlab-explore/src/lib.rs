@@ -7,7 +7,9 @@
 //! facade's options, calls one method and answers with the same serialised
 //! result the CLI's `--json` prints (`POST /api/modes` with
 //! `{"set": {"c1": "2500 N/m"}}` answers with the bytes of
-//! `beatlab modes MODEL --set "c1=2500 N/m" --json`). The routes, bodies,
+//! `beatlab modes MODEL --set "c1=2500 N/m" --json`); `POST /api/update`
+//! answers several of them for one state in one request, each member those
+//! same bytes (a slider move of the page). The routes, bodies,
 //! answers and limits are in docs/GUIDE.md ("The explorer's API") and
 //! [`routes`].
 //!

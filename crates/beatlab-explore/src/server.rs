@@ -229,13 +229,6 @@ fn answer(state: &State, api: Api, request: &Request) -> ApiResult {
         });
     };
     let (study, body, limits) = (&state.study, request.body.as_slice(), &state.limits);
-    // An update's members run at once on the permits free now (no wait).
-    let extra: Vec<_> = match api {
-        Api::Update => (1..limits.max_analyses)
-            .map_while(|_| state.permits.acquire(std::time::Duration::ZERO))
-            .collect(),
-        _ => Vec::new(),
-    };
     match api {
         Api::Model => Ok(Reply::json(&api::model::ModelInfo::of(
             study.model(),
@@ -248,6 +241,6 @@ fn answer(state: &State, api: Api, request: &Request) -> ApiResult {
         Api::Frf => api::frf::answer(study, body, limits),
         Api::Tune => api::tune::answer(study, body, limits),
         Api::ModelToml => api::toml::answer(study, state.source_text.as_ref(), body, limits),
-        Api::Update => api::update::answer(study, body, limits, 1 + extra.len()),
+        Api::Update => api::update::answer(study, body, limits),
     }
 }

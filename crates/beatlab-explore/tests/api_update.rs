@@ -3,8 +3,7 @@
 //! `beatlab modes --json`), found where `X-Beatlab-Parts` says; a member's
 //! refusal is its part, the same bytes as the single route's refusal; a
 //! malformed body, an unknown or malformed member, a member's own `set` and
-//! too many overrides are refused whole; the answer does not depend on how
-//! many analyses run at once.
+//! too many overrides are refused whole.
 
 use crate::api_support::{beatlab, send, Answer, Served};
 use beatlab_explore::Limits;
@@ -110,34 +109,6 @@ fn each_member_is_the_bytes_of_its_single_route() {
         .unwrap();
     assert!(cli.status.success());
     assert!(found[0].1 == cli.stdout, "modes differs from the CLI's");
-}
-
-#[test]
-fn the_answer_does_not_depend_on_the_analyses_run_at_once() {
-    let asked = members();
-    let body = update_body(&asked);
-    let one = Served::model_with_limits(
-        "paper",
-        Limits {
-            max_analyses: 1,
-            ..Limits::DEFAULT
-        },
-    )
-    .post("/api/update", &body);
-    let four = Served::model_with_limits(
-        "paper",
-        Limits {
-            max_analyses: 4,
-            ..Limits::DEFAULT
-        },
-    )
-    .post("/api/update", &body);
-    assert_eq!((one.status, four.status), (200, 200), "{}", one.text());
-    assert!(one.body == four.body, "1 and 4 workers answer differently");
-    assert_eq!(
-        one.header("x-beatlab-parts"),
-        four.header("x-beatlab-parts")
-    );
 }
 
 #[test]

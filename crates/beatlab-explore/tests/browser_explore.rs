@@ -16,10 +16,21 @@ use crate::browser::notice;
 /// fails it on a loaded machine.
 const SANE_LATENCY_MS: f64 = 20_000.0;
 
-/// The `body[data-latency-ms]` of the update that `act` starts, once the
-/// page is ready again.
-fn latency_ms(page: &mut Page, test: &str, act: impl FnOnce(&mut Page)) -> f64 {
-    page.eval("delete document.body.dataset.latencyMs").unwrap();
+/// The times of one update, from its input event (the page's own marks).
+#[derive(Debug, Clone, Copy)]
+struct Timing {
+    /// `body[data-answer-ms]`: until the answer is read and parsed (compute
+    /// and transfer).
+    answer_ms: f64,
+    /// `body[data-latency-ms]`: until the last figure on screen is drawn.
+    drawn_ms: f64,
+}
+
+/// The [`Timing`] of the update that `act` starts, once the page is ready
+/// again.
+fn latency_ms(page: &mut Page, test: &str, act: impl FnOnce(&mut Page)) -> Timing {
+    page.eval("delete document.body.dataset.latencyMs; delete document.body.dataset.answerMs")
+        .unwrap();
     act(page);
     page.wait_until(
         "document.body.dataset.state === 'ready' && document.body.dataset.latencyMs",
@@ -27,13 +38,21 @@ fn latency_ms(page: &mut Page, test: &str, act: impl FnOnce(&mut Page)) -> f64 {
         "the update's latency",
     )
     .unwrap_or_else(|e| panic!("{test}: {e}"));
-    let ms = page.attribute("body", "data-latency-ms").unwrap();
-    ms.as_str()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or_else(|| panic!("{test}: data-latency-ms = {ms}"))
+    let read = |page: &mut Page, name: &str| -> f64 {
+        let ms = page.attribute("body", name).unwrap();
+        ms.as_str()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| panic!("{test}: {name} = {ms}"))
+    };
+    Timing {
+        answer_ms: read(page, "data-answer-ms"),
+        drawn_ms: read(page, "data-latency-ms"),
+    }
 }
 
 /// Picks `side` cells per axis in the map's chooser.
+/// (The map is on screen, as it is for whoever picks in its toolbar: the
+/// page asks only what the figures on screen show.)
 fn map_side(page: &mut Page, side: u32) {
     page.eval(&format!(
         "(() => {{ const s = document.querySelector('select[data-state-key=mn]'); \
@@ -91,7 +110,7 @@ fn a_slider_moves_f1_to_the_librarys_value() {
         page.press("ArrowRight").unwrap();
     }
     let after = explorer::wait_f1_change(&mut page, "explore slider", &before);
-    let set = last_set(&mut page, from, "/api/modes");
+    let set = last_set(&mut page, from, "/api/update");
     assert!(
         set.iter().any(|(name, _)| name == "c1"),
         "the page sent {set:?}"
@@ -159,7 +178,7 @@ fn a_click_on_the_map_moves_the_point_and_the_parameters_follow() {
             "{name}: field {field}, point {value}"
         );
     }
-    let set = last_set(&mut page, from, "/api/modes");
+    let set = last_set(&mut page, from, "/api/update");
     for name in [&axes.0, &axes.1] {
         assert!(
             set.iter().any(|(n, _)| n == name),
@@ -176,18 +195,19 @@ fn a_click_on_the_map_moves_the_point_and_the_parameters_follow() {
     );
 }
 
-/// The map's two parameters, from the last /api/map request (`"x": "c1=…"`).
+/// The map's two parameters, from the map of the last /api/update request
+/// that asked one (`"map": {"x": "c1=…", …}`).
 fn last_set_axes(page: &mut Page) -> (String, String) {
     let requests = page.requests(0);
-    let body = requests
+    let body: serde_json::Value = requests
         .iter()
         .rev()
-        .find(|(_, url, _)| url.contains("/api/map"))
-        .and_then(|(_, _, body)| body.clone())
+        .filter(|(_, url, _)| url.contains("/api/update"))
+        .filter_map(|(_, _, body)| serde_json::from_str(body.as_deref()?).ok())
+        .find(|body: &serde_json::Value| body["map"].is_object())
         .expect("the page asked for a map");
-    let body: serde_json::Value = serde_json::from_str(&body).unwrap();
     let name = |axis: &str| {
-        body[axis]
+        body["map"][axis]
             .as_str()
             .and_then(|s| s.split('=').next())
             .unwrap_or_else(|| panic!("map request {body}"))
@@ -235,14 +255,16 @@ fn the_animation_advances_and_pauses() {
 const MOVES: usize = 50;
 
 /// What a slider move on the paper's model is held to in this test: the
-/// latency reached on this shared 2-core machine while the other helpers
-/// built and tested (load average ≈ 15), beside the other browser tests as
-/// `cargo test` runs them (median MEDIAN_REACHED_MS, p95 P95_REACHED_MS;
-/// alone at load ≈ 20: 1003 and 1622 ms; see bench/README.md), times
-/// MARGIN. The goal (16 ms, one frame) was not reached there; a quiet
-/// machine's numbers are the lead's to measure.
-const MEDIAN_REACHED_MS: f64 = 1975.0;
-const P95_REACHED_MS: f64 = 4720.0;
+/// worst of what was reached on this shared 2-core machine while the other
+/// helpers built (load 4.5–7; alone and beside the other browser tests;
+/// bench/README.md, "Explorer"), times MARGIN — a pathology fails it, the
+/// machine's load does not. Per screen, (answer median, answer p95, drawn
+/// median, drawn p95) in ms: the page at its top (the figures on screen of
+/// a 1280 × 900 window: the table, the animation), and every figure on
+/// screen (a window 7000 px tall: all six analyses asked, every figure
+/// drawn). The goal (16 ms to the answer) is for a quiet machine.
+const REACHED_TOP_MS: [f64; 4] = [50.0, 164.0, 63.0, 180.0];
+const REACHED_ALL_MS: [f64; 4] = [111.0, 171.0, 142.0, 211.0];
 const MARGIN: f64 = 2.0;
 
 /// The value at quantile `q` (nearest rank) of sorted `values`.
@@ -251,48 +273,131 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[rank - 1]
 }
 
+/// [`MOVES`] moves of the c2 slider (ArrowRight), each to ready; prints
+/// and checks the answer and drawing times against `reached`, and returns
+/// the names of the analyses the last move asked.
+fn slider_moves(page: &mut Page, test: &str, screen: &str, reached: [f64; 4]) -> Vec<String> {
+    page.focus("input[type=range][data-param=c2]").unwrap();
+    explorer::wait_ready(page, test);
+    page.eval("performance.clearMeasures(); performance.clearMarks('updated'); performance.clearMarks('answered')")
+        .unwrap();
+    let from = page.events().len();
+    let timings: Vec<Timing> = (0..MOVES)
+        .map(|_| latency_ms(page, test, |page| page.press("ArrowRight").unwrap()))
+        .collect();
+    // Each move ended in one answer and one "updated" mark (the page's own:
+    // after the last figure's drawing), and each drawing is a measure.
+    let marks = page
+        .eval("[performance.getEntriesByName('answered').length, performance.getEntriesByName('updated').length]")
+        .unwrap();
+    assert_eq!(
+        marks,
+        serde_json::json!([MOVES, MOVES]),
+        "{screen}: answered, updated marks"
+    );
+    let requests = page.requests(from);
+    let updates: Vec<_> = requests
+        .iter()
+        .filter(|(_, url, _)| url.contains("/api/"))
+        .collect();
+    assert!(
+        updates
+            .iter()
+            .all(|(_, url, _)| url.contains("/api/update")),
+        "{screen}: one route for a move: {updates:?}"
+    );
+    assert!(
+        updates.len() >= MOVES,
+        "{screen}: {} requests",
+        updates.len()
+    );
+    let last: serde_json::Value =
+        serde_json::from_str(updates.last().unwrap().2.as_deref().unwrap()).unwrap();
+    let asked: Vec<String> = last
+        .as_object()
+        .unwrap()
+        .keys()
+        .filter(|k| *k != "set")
+        .cloned()
+        .collect();
+    let draws = page
+        .eval(
+            "(() => { const by = {}; for (const e of performance.getEntriesByType('measure')) \
+             (by[e.name.replace(/^draw /, '')] ||= []).push(e.duration); \
+             return Object.entries(by).map(([k, v]) => { v.sort((a, b) => a - b); \
+             return `${k} ${v[v.length >> 1].toFixed(2)} ms (${v.length}×)`; }).join(', '); })()",
+        )
+        .unwrap();
+    let (answer, _) = median(timings.iter().map(|t| t.answer_ms).collect());
+    let (drawn, all) = median(timings.iter().map(|t| t.drawn_ms).collect());
+    let answers = median(timings.iter().map(|t| t.answer_ms).collect()).1;
+    let got = [
+        answer,
+        quantile(&answers, 0.95),
+        drawn,
+        quantile(&all, 0.95),
+    ];
+    notice(&format!(
+        "explorer latency in the browser (paper model, {screen}; asks {asked:?}): slider move \
+         input → answer in hand median {:.1} ms, p95 {:.1} ms; input → every figure on screen drawn \
+         median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {MOVES} moves; \
+         per drawing and the parse, median: {}",
+        got[0],
+        got[1],
+        got[2],
+        got[3],
+        all[0],
+        all[all.len() - 1],
+        draws.as_str().unwrap_or_default()
+    ));
+    assert!(
+        timings.iter().all(|t| t.answer_ms > 0.0
+            && t.answer_ms <= t.drawn_ms
+            && t.drawn_ms < SANE_LATENCY_MS),
+        "{screen}: {timings:?}"
+    );
+    for (k, what) in ["answer median", "answer p95", "drawn median", "drawn p95"]
+        .iter()
+        .enumerate()
+    {
+        assert!(
+            got[k] <= MARGIN * reached[k],
+            "{screen}: slider move {what} {:.1} ms: above {MARGIN} × the {} ms reached; {timings:?}",
+            got[k],
+            reached[k]
+        );
+    }
+    asked
+}
+
 #[test]
 fn latency_of_a_slider_move() {
     let test = "explore slider latency";
     let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
         return;
     };
-    page.focus("input[type=range][data-param=c2]").unwrap();
-    page.eval("performance.clearMeasures(); performance.clearMarks('updated')")
-        .unwrap();
-    let slider: Vec<f64> = (0..MOVES)
-        .map(|_| latency_ms(&mut page, test, |page| page.press("ArrowRight").unwrap()))
-        .collect();
-    // Each move ended in one "updated" mark (the page's own: after the last
-    // figure's drawing), and each figure's drawing is a measure.
-    let updated = page
-        .eval("performance.getEntriesByName('updated').length")
-        .unwrap();
-    assert_eq!(updated.as_u64(), Some(MOVES as u64), "updated marks");
-    let draws = page
-        .eval(
-            "(() => { const by = {}; for (const e of performance.getEntriesByType('measure')) \
-             if (e.name.startsWith('draw ')) (by[e.name.slice(5)] ||= []).push(e.duration); \
-             return Object.entries(by).map(([k, v]) => { v.sort((a, b) => a - b); \
-             return `${k} ${v[v.length >> 1].toFixed(2)} ms (${v.length}×)`; }).join(', '); })()",
-        )
-        .unwrap();
-    let (median_ms, all) = median(slider);
-    let p95_ms = quantile(&all, 0.95);
-    notice(&format!(
-        "explorer latency in the browser (paper model): slider move median {median_ms:.1} ms, \
-         p95 {p95_ms:.1} ms over {MOVES} moves (min {:.1}, max {:.1}); drawing per figure, median: {}",
-        all[0],
-        all[all.len() - 1],
-        draws.as_str().unwrap_or_default()
-    ));
+    let top = slider_moves(&mut page, test, "the page's top on screen", REACHED_TOP_MS);
     assert!(
-        all.iter().all(|ms| *ms > 0.0 && *ms < SANE_LATENCY_MS),
-        "{all:?}"
+        top.iter().any(|m| m == "modes") && top.len() < 6,
+        "at the page's top a move asks {top:?}"
     );
-    assert!(
-        median_ms <= MARGIN * MEDIAN_REACHED_MS && p95_ms <= MARGIN * P95_REACHED_MS,
-        "slider move median {median_ms:.1} ms, p95 {p95_ms:.1} ms: above {MARGIN} × the {MEDIAN_REACHED_MS} / {P95_REACHED_MS} ms reached; all {all:?}"
+    // Every figure on screen: all six analyses, every figure drawn.
+    page.call(
+        "Emulation.setDeviceMetricsOverride",
+        serde_json::json!({"width": 1280, "height": 7000, "deviceScaleFactor": 1, "mobile": false}),
+    )
+    .unwrap();
+    page.eval("window.scrollTo(0, 0)").unwrap();
+    // The figures come into view at the next frames: their stale analyses
+    // are asked then (the update of what came into view), before the moves.
+    page.eval("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 50))))")
+        .unwrap();
+    explorer::wait_ready(&mut page, test);
+    let all = slider_moves(&mut page, test, "every figure on screen", REACHED_ALL_MS);
+    assert_eq!(
+        all,
+        ["frf", "map", "modes", "simulate", "sweep", "tune"],
+        "with every figure on screen a move asks every analysis"
     );
     assert_eq!(
         explorer::problems_but_unbuilt(&mut page),
@@ -306,15 +411,21 @@ fn latency_of_a_200_by_200_map() {
     let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
         return;
     };
+    page.rect("#map").unwrap();
+    explorer::wait_ready(&mut page, test);
     let mut map = Vec::new();
     for _ in 0..3 {
         latency_ms(&mut page, test, |page| map_side(page, 50));
         let from = page.events().len();
-        map.push(latency_ms(&mut page, test, |page| map_side(page, 200)));
+        map.push(latency_ms(&mut page, test, |page| map_side(page, 200)).drawn_ms);
         let asked = page.requests(from);
         assert!(
-            asked.iter().any(|(_, url, body)| url.contains("/api/map")
-                && body.as_deref().is_some_and(|b| b.contains(":200\""))),
+            asked
+                .iter()
+                .any(|(_, url, body)| url.contains("/api/update")
+                    && body
+                        .as_deref()
+                        .is_some_and(|b| b.contains("\"map\":") && b.contains(":200\""))),
             "no 200-cell map asked: {asked:?}"
         );
     }

@@ -100,7 +100,7 @@ fn a_100_dof_chain_stays_interactive() {
                 .and_then(|s| s.parse::<f64>().ok())
                 .unwrap_or_else(|| panic!("data-latency-ms = {ms}")),
         );
-        let set = last_set(&mut page, from, "/api/modes");
+        let set = last_set(&mut page, from, "/api/update");
         assert_eq!(
             after,
             explorer::f1_text(&explorer::modes_json(path, &set)),

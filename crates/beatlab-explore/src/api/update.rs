@@ -23,8 +23,12 @@
 //! the single routes refuse it (400 above [`Limits::max_parameters`], 422
 //! for a value the library refuses).
 //!
-//! The members run on up to `workers` threads at once (the server gives
-//! one per free analysis permit): each member is one analysis of the pool.
+//! The members run one after the other in the request's one analysis
+//! permit: the library's sweep, map and tune already use every core (on the
+//! page's six members, 16.9 ms one after the other against 17.8 ms on two
+//! threads at once; bench/README.md, "Explorer").
+//! The header `Server-Timing: analyses;dur=MS` says how long the server
+//! took, body read to answer written (the analyses and their JSON).
 
 use super::{frf, map, modes, parse, simulate, study_with, sweep, tune, ApiError, ApiResult};
 use super::{Overrides, SetOnly};
@@ -34,8 +38,6 @@ use beatlab::Study;
 use serde::de::DeserializeOwned;
 use serde::Deserialize;
 use serde_json::value::RawValue;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 /// The header that locates each member in the answer.
 pub const PARTS_HEADER: &str = "X-Beatlab-Parts";
@@ -146,59 +148,24 @@ fn members(r: &UpdateRequest) -> Result<Vec<(&'static str, Member)>, ApiError> {
     Ok(out)
 }
 
-/// The answer of `POST /api/update`, its members run on up to `workers`
-/// threads.
+/// The answer of `POST /api/update`, its members run one after the other.
 ///
 /// # Errors
 /// The body's (400) and its `set`'s (400, 422); a member's own refusal is
 /// its part of the answer, not an error of the update.
-pub fn answer(base: &Study, body: &[u8], limits: &Limits, workers: usize) -> ApiResult {
+pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
+    let begun = std::time::Instant::now();
     let request: UpdateRequest = parse(body)?;
     let jobs = members(&request)?;
     let study = study_with(base, &request.set, limits)?;
     let names: Vec<&'static str> = jobs.iter().map(|(n, _)| *n).collect();
-    let replies = run_all(&study, jobs, limits, workers.max(1));
-    Ok(assemble(&names, &replies))
-}
-
-/// Runs every job, `workers` at a time; the replies in the jobs' order.
-fn run_all(
-    study: &Study,
-    jobs: Vec<(&'static str, Member)>,
-    limits: &Limits,
-    workers: usize,
-) -> Vec<Reply> {
-    let count = jobs.len();
-    let jobs: Vec<Mutex<Option<Member>>> =
-        jobs.into_iter().map(|(_, m)| Mutex::new(Some(m))).collect();
-    let replies: Vec<Mutex<Option<Reply>>> = (0..count).map(|_| Mutex::new(None)).collect();
-    let next = AtomicUsize::new(0);
-    let work = || loop {
-        let i = next.fetch_add(1, Ordering::SeqCst);
-        if i >= count {
-            break;
-        }
-        let job = jobs[i].lock().unwrap_or_else(|p| p.into_inner()).take();
-        if let Some(job) = job {
-            let reply = job.run(study, limits).unwrap_or_else(|e| e.reply());
-            *replies[i].lock().unwrap_or_else(|p| p.into_inner()) = Some(reply);
-        }
-    };
-    let threads = workers.min(count);
-    std::thread::scope(|scope| {
-        for _ in 1..threads {
-            scope.spawn(work);
-        }
-        work();
-    });
-    replies
+    let replies: Vec<Reply> = jobs
         .into_iter()
-        .map(|r| {
-            r.into_inner()
-                .unwrap_or_else(|p| p.into_inner())
-                .unwrap_or_else(|| Reply::error(500, "an analysis of the update did not run"))
-        })
-        .collect()
+        .map(|(_, job)| job.run(&study, limits).unwrap_or_else(|e| e.reply()))
+        .collect();
+    let reply = assemble(&names, &replies);
+    let ms = begun.elapsed().as_secs_f64() * 1e3;
+    Ok(reply.with_header("Server-Timing", format!("analyses;dur={ms:.2}")))
 }
 
 /// The answer's body `{"NAME":<reply bytes>,…}` and its [`PARTS_HEADER`].

@@ -9,6 +9,7 @@
 // `{"error": "...", "status": N}` bodies, raised as `ApiError`.
 
 import { parseKeepingRaw } from "./rawjson.js";
+import { readParts, PARTS_HEADER } from "./parts.js";
 
 const TOKEN = new URLSearchParams(window.location.search).get("token");
 
@@ -49,10 +50,24 @@ async function failure(route, response) {
   return new ApiError(route, response.status, message);
 }
 
-/** How an answer is read: JSON, JSON keeping the numbers' text, or text. */
-export const Read = Object.freeze({ Json: "json", JsonRaw: "json-raw", Text: "text" });
+/** How an answer is read: JSON, JSON keeping the numbers' text, text, or an update's parts (parts.js). */
+export const Read = Object.freeze({ Json: "json", JsonRaw: "json-raw", Text: "text", Parts: "parts" });
+
+/** The members of an update's answer read keeping their numbers' text. */
+const RAW_PARTS = new Set(["modes"]);
 
 async function read(response, how) {
+  if (how === Read.Parts) {
+    const t = performance.now();
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    const t0 = performance.now();
+    performance.measure("read update", { start: t, end: t0 });
+    const server = /analyses;dur=([0-9.]+)/.exec(response.headers.get("Server-Timing") || "");
+    if (server) performance.measure("server update", { start: t, duration: Number(server[1]) });
+    const parts = readParts(bytes, response.headers.get(PARTS_HEADER), RAW_PARTS);
+    performance.measure("parse update", { start: t0, end: performance.now() });
+    return parts;
+  }
   const text = await response.text();
   if (how === Read.Text) return text;
   return how === Read.JsonRaw ? parseKeepingRaw(text) : JSON.parse(text);
@@ -150,7 +165,9 @@ export function post(route, body, how = Read.Json) {
     try {
       await acquire(controller.signal);
       held = true;
+      const t = performance.now();
       const r = await fetchRetryingBusy(route, body, controller.signal);
+      performance.measure(`fetch ${route.slice(5)}`, { start: t, end: performance.now() });
       if (!r.ok) throw await failure(route, r);
       const value = await read(r, how);
       if (controller.signal.aborted) throw new Superseded(route);

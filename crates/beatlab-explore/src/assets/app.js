@@ -7,7 +7,7 @@ import { getJson, setConcurrency } from "./api.js";
 import { buildParams, buildInitial, withUnit } from "./controls.js";
 import { defaults, fromHash, toHash, History } from "./state.js";
 import { routesFor, ROUTES } from "./requests.js";
-import { Pipeline } from "./pipeline.js";
+import { Pipeline, Scope } from "./pipeline.js";
 import { drawModalTable, drawChecks } from "./modal-table.js";
 import { Animation } from "./animation.js";
 import { drawHistory, drawEnergy, drawSpectrum } from "./figures-time.js";
@@ -100,13 +100,54 @@ const PRIMARY = { table: "/api/modes", motion: "/api/simulate", history: "/api/s
 // The drawings an accepted answer asks for: name → true when by its own route.
 const dirty = new Map();
 
+// The element of each drawing, and the drawings on screen (IntersectionObserver):
+// the others are neither asked for nor drawn until they come into view. The
+// modal table is always drawn (it is cheap, and its numbers are the page's).
+const ELEMENT = { table: "#modal", motion: "#animation-panel", history: "#history", energy: "#energy", spectrum: "#spectrum", map: "#map", sweep: "#sweep", frf: "#frf", tune: "#tune" };
+const onScreen = new Set(["table"]);
+
+// The drawings that need each route's answer to be current (the map reads
+// /api/tune too when two parameters are varied: its design curve).
+const NEEDS = { "/api/simulate": ["motion", "history", "energy", "spectrum"], "/api/sweep": ["sweep", "tune"], "/api/map": ["map"], "/api/frf": ["frf"], "/api/tune": ["tune"] };
+
+/** True when a drawing on screen reads `route` (/api/modes always: the table, the fields). */
+function needed(route) {
+  if (route === "/api/modes") return true;
+  if (route === "/api/tune" && onScreen.has("map") && view.state.tv.length === 2) return true;
+  return (NEEDS[route] || []).some((d) => onScreen.has(d));
+}
+
+function watchScreen() {
+  const byElement = new Map();
+  const seen = new IntersectionObserver((entries) => {
+    let revealed = false;
+    for (const e of entries) {
+      const d = byElement.get(e.target);
+      if (e.isIntersecting && !onScreen.has(d)) {
+        onScreen.add(d);
+        revealed = true;
+      } else if (!e.isIntersecting && d !== "table") {
+        onScreen.delete(d);
+      }
+    }
+    if (!revealed) return;
+    view.pipeline.reveal();
+    requestAnimationFrame(() => render(Scope.Screen));
+  }, { rootMargin: "64px" });
+  for (const [d, sel] of Object.entries(ELEMENT)) {
+    const el = $(sel);
+    byElement.set(el, d);
+    seen.observe(el);
+  }
+}
+
 function accept(route, answer) {
   view.answers[route] = answer;
   for (const id of FIGURE_OF[route] || []) status(id, "");
   if (route === "/api/modes") {
     if (!view.booted) {
       view.booted = true;
-      queueMicrotask(() => view.pipeline.ask(ROUTES.filter((r) => r !== "/api/modes"), view.pipeline.started));
+      queueMicrotask(() => view.pipeline.ask(ROUTES.filter((r) => r !== "/api/modes"), view.pipeline.started, Scope.All));
     }
     view.pipeline.modelError = null;
     drawChecks($("#check-status"), answer, null);
@@ -125,10 +166,10 @@ function mapCurve(tune) {
   return map ? curvePoints(tune, map.summary.x.parameter, map.summary.y.parameter) : null;
 }
 
-/** Draws, once each and in ORDER, the drawings the frame's answers changed. */
-function render() {
+/** Draws, once each and in ORDER, the drawings on screen (all for Scope.All) the answers changed. */
+function render(scope) {
   for (const d of ORDER) {
-    if (!dirty.has(d)) continue;
+    if (!dirty.has(d) || (scope !== Scope.All && !onScreen.has(d))) continue;
     const own = dirty.get(d);
     dirty.delete(d);
     if (!own && view.pipeline.pending(PRIMARY[d])) continue;
@@ -355,7 +396,7 @@ function wireHeader() {
   $("#reset").addEventListener("click", () => { view.history.push(view.state); restore(structuredClone(view.base)); });
   $("#undo").addEventListener("click", () => { const s = view.history.pop(); if (s) restore(s); });
   $("#export-toml").addEventListener("click", () => exportToml(view.model.model.replace(/\.toml$/, ""), view.state.set).catch((e) => drawChecks($("#check-status"), null, `TOML export: ${e.message}`)));
-  $("#export-json").addEventListener("click", () => exportJson(view.model.model.replace(/\.toml$/, ""), { model: view.model, state: view.state, ...Object.fromEntries(Object.entries(view.answers).map(([k, v]) => [k.replace("/api/", ""), v])) }));
+  $("#export-json").addEventListener("click", () => view.pipeline.everything().then(() => exportJson(view.model.model.replace(/\.toml$/, ""), { model: view.model, state: view.state, ...Object.fromEntries(Object.entries(view.answers).map(([k, v]) => [k.replace("/api/", ""), v])) })));
   installKeys({ play: () => setPlay(!a.playing), step: () => $("#step").click(), undo: () => $("#undo").click() });
 }
 
@@ -373,12 +414,13 @@ async function main() {
   view.base = defaults(view.model);
   view.state = fromHash(window.location.hash, view.base, view.model);
   view.animation = new Animation($("#animation"));
-  view.pipeline = new Pipeline({ accept, render, fail, current });
+  view.pipeline = new Pipeline({ accept, render, fail, current, needed });
   view.pipeline.onReady = () => {
     if (publishDue) publishAfterPaint();
   };
   wireFigures();
   wireHeader();
+  watchScreen();
   rebuildInputs();
   $("#undo").disabled = true;
   view.pipeline.ask(["/api/modes"]);

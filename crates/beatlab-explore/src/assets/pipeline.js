@@ -1,115 +1,169 @@
-// The update pipeline: a change asks its routes again (api.js coalesces and
-// cancels), the answers are taken in (`accept`) as they come and the
-// figures that read them are drawn (`render`) once per animation frame:
-// answers that arrive within one frame cost one drawing of each figure.
-// The answer that completes an update is drawn at once, with whatever is
-// still waiting for the next frame (nothing left to coalesce with), so an
-// update is on screen at the first frame after its last answer.
+// The update pipeline: a change marks its routes stale, and one request,
+// POST /api/update, asks every stale route that a figure on screen reads
+// (`needed`); a newer change supersedes the request in flight (api.js aborts
+// it: a drag is coalesced into the latest state), and a figure scrolled into
+// view asks its stale routes then (`reveal`). The answer's members are taken
+// in (`accept`) and every figure they change that is on screen is drawn
+// (`render`) at once, in the task that read the answer: one frame shows
+// the whole update. Off-screen figures keep their last drawing until they
+// come into view. The first load asks and draws everything (Scope.All).
 //
-// Per route the version asked (`want`) and the version drawn (`have`);
-// `body[data-state]` is "ready" when they agree everywhere, "loading" while
-// not (and `body[data-slow]` once loading lasts 250 ms: the figures dim),
-// and "error" when /api/modes refused the model (#check-status says why;
-// the other figures keep their last drawing). `body[data-latency-ms]`
-// is the time from the input event to the drawing of its last figure (the
-// performance mark "updated"; each drawing is a measure "draw <figure>").
+// `body[data-state]` is "ready" when nothing on screen is stale or in
+// flight, "loading" while something is (and `body[data-slow]` once loading
+// lasts 250 ms: the figures dim), and "error" when /api/modes refused the
+// model (#check-status says why; the other figures keep their last
+// drawing). From the input event: `body[data-answer-ms]`, the time until
+// the answer was read and parsed (the performance mark "answered": compute
+// and transfer), and `body[data-latency-ms]`, until the drawing of the last
+// figure (the mark "updated"; each drawing is a measure "draw <figure>",
+// the parse of the answer the measure "parse update").
 
 import { post, Read, Superseded, ApiError } from "./api.js";
-import { body } from "./requests.js";
+import { body, ROUTES } from "./requests.js";
 
 /** An update still loading after this long dims the figures (`body[data-slow]`). */
 const SLOW_MS = 250;
 
+/** The combined route. */
+const UPDATE = "/api/update";
+
+/** Which routes a request asks: the ones on screen, or all (the first load). */
+export const Scope = Object.freeze({ Screen: "screen", All: "all" });
+
+/** The member of /api/update that stands for `route` ("/api/modes" → "modes"). */
+const member = (route) => route.slice("/api/".length);
+
 export class Pipeline {
   /**
-   * `accept(route, answer)` takes an answer in; `render()` draws every
-   * figure an accepted answer changed; `fail(route, error)` shows an error;
-   * `current()` gives { state, model, modes }.
+   * `accept(route, answer)` takes an answer in; `render(scope)` draws the
+   * figures on screen (every figure for Scope.All) an accepted answer
+   * changed; `fail(route, error)` shows an error; `current()` gives
+   * { state, model, modes }; `needed(route)` is true when a figure on
+   * screen reads the route.
    */
-  constructor({ accept, render, fail, current }) {
+  constructor({ accept, render, fail, current, needed }) {
     this.accept = accept;
     this.render = render;
     this.fail = fail;
     this.current = current;
-    this.queue = [];
-    this.frame = 0;
+    this.needed = needed;
+    // Route → the version that last made it stale.
+    this.stale = new Map();
+    this.inflight = null;
+    this.scope = Scope.Screen;
     this.slow = 0;
-    this.want = new Map();
-    this.have = new Map();
     this.version = 0;
     this.started = 0;
     this.modelError = null;
+    this.waiters = [];
   }
 
-  /** Asks `routes` again for the current state; `t0` the input's time. */
-  ask(routes, t0 = performance.now()) {
+  /** Asks every stale route, on screen or not; resolves once all are drawn (an export of every number). */
+  everything() {
+    if (!this.stale.size && !this.inflight) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.waiters.push(resolve);
+      this.ask([], performance.now(), Scope.All);
+    });
+  }
+
+  /** Marks `routes` stale for the current state and asks them; `t0` the input's time. */
+  ask(routes, t0 = performance.now(), scope = Scope.Screen) {
     this.version += 1;
     this.started = t0;
-    const v = this.version;
+    this.scope = scope;
+    for (const r of routes) this.stale.set(r, this.version);
+    this.loading();
+    this.request(true);
+  }
+
+  /** A figure came into view: asks what it reads that is stale. */
+  reveal() {
+    if (this.inflight || !this.wanted().length) return;
+    this.started = performance.now();
+    this.loading();
+    this.request(false);
+  }
+
+  loading() {
     if (document.body.dataset.state !== "loading") document.body.dataset.state = "loading";
     if (!this.slow) {
       this.slow = setTimeout(() => {
         if (this.busy()) document.body.dataset.slow = "";
       }, SLOW_MS);
     }
-    for (const route of routes) {
-      this.want.set(route, v);
-      const { state, model, modes } = this.current();
-      const how = route === "/api/modes" ? Read.JsonRaw : Read.Json;
-      post(route, body(route, state, model, modes), how).then(
-        (answer) => this.settle(route, v, () => this.accept(route, answer)),
-        (error) => {
-          if (error instanceof Superseded) return;
-          this.settle(route, v, () => this.fail(route, error instanceof ApiError ? error : new ApiError(route, 0, String(error))));
-        },
-      );
-    }
-    if (!routes.length) this.check();
   }
 
-  /** Queues what an answer (or a failure) does; drawn at the next frame, or now when it completes the update. */
-  settle(route, v, take) {
-    if (this.want.get(route) !== v) return;
-    this.queue.push({ route, v, take });
-    const complete = [...this.want].every(([r, w]) => r === route || this.have.get(r) === w || this.queue.some((q) => q.route === r && q.v === w));
-    if (complete) {
-      if (this.frame) cancelAnimationFrame(this.frame);
-      this.flush();
-    } else if (!this.frame) {
-      this.frame = requestAnimationFrame(() => this.flush());
-    }
+  /** The stale routes to ask now. */
+  wanted() {
+    return ROUTES.filter((r) => this.stale.has(r) && (this.scope === Scope.All || this.needed(r)));
   }
 
-  flush() {
-    this.frame = 0;
-    const queue = this.queue;
-    this.queue = [];
-    for (const { route, v, take } of queue) {
-      if (this.want.get(route) !== v) continue;
+  /** One request for the wanted routes; `supersede`: replaces the one in flight. */
+  request(supersede) {
+    if (this.inflight && !supersede) return;
+    const routes = this.wanted();
+    if (!routes.length) {
+      this.check();
+      return;
+    }
+    const v = this.version;
+    const { state, model, modes } = this.current();
+    const asked = { set: { ...state.set } };
+    for (const r of routes) {
+      const { set, ...rest } = body(r, state, model, modes);
+      void set;
+      asked[member(r)] = rest;
+    }
+    const flight = { v, routes };
+    this.inflight = flight;
+    post(UPDATE, asked, Read.Parts).then(
+      (parts) => this.arrive(flight, parts, null),
+      (error) => {
+        if (error instanceof Superseded) return;
+        this.arrive(flight, null, error instanceof ApiError ? error : new ApiError(UPDATE, 0, String(error)));
+      },
+    );
+  }
+
+  /** Takes in an answer (or the update's failure) and draws it at once. */
+  arrive(flight, parts, error) {
+    if (this.inflight !== flight) return;
+    this.inflight = null;
+    performance.mark("answered");
+    document.body.dataset.answerMs = (performance.now() - this.started).toFixed(1);
+    for (const route of flight.routes) {
+      // Unless a newer change made the route stale again (its request follows).
+      if (this.stale.get(route) <= flight.v) this.stale.delete(route);
+      const part = parts && parts[member(route)];
       try {
-        take();
+        if (error) this.fail(route, error);
+        else if (part && typeof part.error === "string" && part.status >= 400) this.fail(route, new ApiError(route, part.status, part.error));
+        else if (part === undefined) this.fail(route, new ApiError(route, 0, `${route}: not in the update's answer`));
+        else this.accept(route, part);
       } catch (e) {
         this.fail(route, new ApiError(route, 0, `drawing failed: ${e.message}`));
         console.warn(e);
       }
-      this.have.set(route, v);
     }
-    this.render();
+    this.render(this.scope);
+    if (this.scope === Scope.All && !this.stale.size) this.scope = Scope.Screen;
     this.check();
+    // What came into view meanwhile.
+    if (this.wanted().length) this.request(false);
   }
 
-  /** True while any route asked has not been drawn. */
+  /** True while a route on screen is stale or an answer is on its way. */
   busy() {
-    for (const [route, v] of this.want) if (this.have.get(route) !== v) return true;
-    return false;
+    return Boolean(this.inflight) || this.wanted().length > 0;
   }
 
-  /** True while `route` has an answer on its way for a newer version. */
+  /** True while `route`'s answer is older than the state. */
   pending(route) {
-    return this.want.has(route) && this.want.get(route) !== this.have.get(route);
+    return this.stale.has(route);
   }
 
-  /** Sets the page's state when every route asked has been drawn. */
+  /** Sets the page's state when nothing on screen waits. */
   check() {
     if (this.busy()) return;
     const end = performance.now();
@@ -120,5 +174,6 @@ export class Pipeline {
     document.body.dataset.state = this.modelError ? "error" : "ready";
     document.body.dataset.latencyMs = (end - this.started).toFixed(1);
     if (this.onReady) this.onReady();
+    if (!this.stale.size) for (const w of this.waiters.splice(0)) w();
   }
 }
