@@ -195,6 +195,65 @@ fn a_click_on_the_map_moves_the_point_and_the_parameters_follow() {
     );
 }
 
+/// The analyses asked by the /api/update requests sent after event `from`:
+/// (members, set) per request.
+fn updates_since(page: &mut Page, from: usize) -> Vec<(Vec<String>, serde_json::Value)> {
+    page.requests(from)
+        .iter()
+        .filter(|(_, url, _)| url.contains("/api/update"))
+        .filter_map(|(_, _, body)| serde_json::from_str(body.as_deref()?).ok())
+        .map(|body: serde_json::Value| {
+            let members = body
+                .as_object()
+                .unwrap()
+                .keys()
+                .filter(|k| *k != "set")
+                .cloned()
+                .collect();
+            (members, body["set"].clone())
+        })
+        .collect()
+}
+
+#[test]
+fn an_off_screen_figure_is_asked_and_drawn_when_it_comes_into_view() {
+    let test = "explore off screen";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
+    let before = page_f1(&mut page);
+    let from = page.events().len();
+    page.focus("input[type=range][data-param=c2]").unwrap();
+    page.eval("window.scrollTo(0, 0)").unwrap();
+    page.press("ArrowRight").unwrap();
+    explorer::wait_f1_change(&mut page, test, &before);
+    let moved = updates_since(&mut page, from);
+    let (asked, set) = moved.last().expect("the move asked an update").clone();
+    assert!(
+        asked.iter().any(|m| m == "modes") && !asked.iter().any(|m| m == "map" || m == "frf"),
+        "at the page's top the move asked {asked:?}"
+    );
+    // The map comes into view: its analysis is asked for the moved state,
+    // and drawn.
+    let from = page.events().len();
+    page.eval("performance.clearMeasures()").unwrap();
+    page.rect("#map").unwrap();
+    page.wait_until(
+        "performance.getEntriesByName('draw map').length > 0 && document.body.dataset.state === 'ready'",
+        explorer::READY,
+        "the map drawn once in view",
+    )
+    .unwrap_or_else(|e| panic!("{test}: {e}"));
+    let revealed = updates_since(&mut page, from);
+    assert!(
+        revealed
+            .iter()
+            .any(|(members, s)| members.iter().any(|m| m == "map") && *s == set),
+        "no map asked for {set} once in view: {revealed:?}"
+    );
+    assert_eq!(page.problems(), Vec::<String>::new());
+}
+
 /// The map's two parameters, from the map of the last /api/update request
 /// that asked one (`"map": {"x": "c1=…", …}`).
 fn last_set_axes(page: &mut Page) -> (String, String) {
@@ -276,15 +335,26 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 /// [`MOVES`] moves of the c2 slider (ArrowRight), each to ready; prints
 /// and checks the answer and drawing times against `reached`, and returns
 /// the names of the analyses the last move asked.
-fn slider_moves(page: &mut Page, test: &str, screen: &str, reached: [f64; 4]) -> Vec<String> {
+fn slider_moves(
+    server: &explorer::Explorer,
+    page: &mut Page,
+    test: &str,
+    screen: &str,
+    reached: [f64; 4],
+) -> Vec<String> {
     page.focus("input[type=range][data-param=c2]").unwrap();
     explorer::wait_ready(page, test);
-    page.eval("performance.clearMeasures(); performance.clearMarks('updated'); performance.clearMarks('answered')")
+    page.eval("performance.clearMeasures(); performance.clearMarks('updated'); performance.clearMarks('answered'); performance.clearResourceTimings()")
         .unwrap();
     let from = page.events().len();
+    let cpu_before = server.cpu_ms();
     let timings: Vec<Timing> = (0..MOVES)
         .map(|_| latency_ms(page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
+    let server_cpu = cpu_before.zip(server.cpu_ms()).map_or_else(
+        || "unknown".to_string(),
+        |(a, b)| format!("{:.1} ms", (b - a) / MOVES as f64),
+    );
     // Each move ended in one answer and one "updated" mark (the page's own:
     // after the last figure's drawing), and each drawing is a measure.
     let marks = page
@@ -320,6 +390,16 @@ fn slider_moves(page: &mut Page, test: &str, screen: &str, reached: [f64; 4]) ->
         .filter(|k| *k != "set")
         .cloned()
         .collect();
+    // The fetches' own phases (Resource Timing): queued, request sent →
+    // first byte of the answer, the answer's bytes; medians.
+    let phases = page
+        .eval(
+            "(() => { const e = performance.getEntriesByType('resource').filter(r => r.name.includes('/api/update')); \
+             const med = f => { const v = e.map(f).sort((a, b) => a - b); return v.length ? v[v.length >> 1].toFixed(2) : 'none'; }; \
+             return `queued ${med(r => r.requestStart - r.startTime)} ms, sent → first byte ${med(r => r.responseStart - r.requestStart)} ms, \
+             body ${med(r => r.responseEnd - r.responseStart)} ms, ${med(r => r.encodedBodySize)} bytes (${e.length}×)`; })()",
+        )
+        .unwrap();
     let draws = page
         .eval(
             "(() => { const by = {}; for (const e of performance.getEntriesByType('measure')) \
@@ -341,14 +421,15 @@ fn slider_moves(page: &mut Page, test: &str, screen: &str, reached: [f64; 4]) ->
         "explorer latency in the browser (paper model, {screen}; asks {asked:?}): slider move \
          input → answer in hand median {:.1} ms, p95 {:.1} ms; input → every figure on screen drawn \
          median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {MOVES} moves; \
-         per drawing and the parse, median: {}",
+         per drawing and the parse, median: {}; the fetch: {}; the server's CPU per move {server_cpu}",
         got[0],
         got[1],
         got[2],
         got[3],
         all[0],
         all[all.len() - 1],
-        draws.as_str().unwrap_or_default()
+        draws.as_str().unwrap_or_default(),
+        phases.as_str().unwrap_or_default()
     ));
     assert!(
         timings.iter().all(|t| t.answer_ms > 0.0
@@ -373,10 +454,16 @@ fn slider_moves(page: &mut Page, test: &str, screen: &str, reached: [f64; 4]) ->
 #[test]
 fn latency_of_a_slider_move() {
     let test = "explore slider latency";
-    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+    let Some((server, mut page)) = explorer::open(test, &["paper"]) else {
         return;
     };
-    let top = slider_moves(&mut page, test, "the page's top on screen", REACHED_TOP_MS);
+    let top = slider_moves(
+        &server,
+        &mut page,
+        test,
+        "the page's top on screen",
+        REACHED_TOP_MS,
+    );
     assert!(
         top.iter().any(|m| m == "modes") && top.len() < 6,
         "at the page's top a move asks {top:?}"
@@ -393,7 +480,13 @@ fn latency_of_a_slider_move() {
     page.eval("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 50))))")
         .unwrap();
     explorer::wait_ready(&mut page, test);
-    let all = slider_moves(&mut page, test, "every figure on screen", REACHED_ALL_MS);
+    let all = slider_moves(
+        &server,
+        &mut page,
+        test,
+        "every figure on screen",
+        REACHED_ALL_MS,
+    );
     assert_eq!(
         all,
         ["frf", "map", "modes", "simulate", "sweep", "tune"],
