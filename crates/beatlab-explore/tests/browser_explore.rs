@@ -349,6 +349,7 @@ fn slider_moves(
         .unwrap();
     let from = page.events().len();
     let cpu_before = server.cpu_ms();
+    let browser_before = page.browser_cpu_ms();
     let timings: Vec<Timing> = (0..MOVES)
         .map(|_| latency_ms(page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
@@ -356,6 +357,31 @@ fn slider_moves(
         || "unknown".to_string(),
         |(a, b)| format!("{:.1} ms", (b - a) / MOVES as f64),
     );
+    let browser_after = page.browser_cpu_ms();
+    // The harness's own share: the same reads of the page, with no move
+    // (each eval is a DevTools round trip the renderer and browser serve).
+    for _ in 0..MOVES {
+        page.eval("delete document.body.dataset.latencyMs").unwrap();
+        page.wait_until(
+            "document.body.dataset.state === 'ready'",
+            explorer::READY,
+            "ready",
+        )
+        .unwrap();
+        let _ = page.attribute("body", "data-answer-ms");
+        let _ = page.attribute("body", "data-state");
+        std::thread::sleep(std::time::Duration::from_millis(40));
+    }
+    let idle_after = page.browser_cpu_ms();
+    let browser_cpu: Vec<String> = browser_after
+        .iter()
+        .filter(|(kind, _)| !matches!(kind.as_str(), "storage" | "zygote"))
+        .map(|(kind, ms)| {
+            let per_move = (ms - browser_before.get(kind).copied().unwrap_or(0.0)) / MOVES as f64;
+            let idle = (idle_after.get(kind).copied().unwrap_or(0.0) - ms) / MOVES as f64;
+            format!("{kind} {per_move:.1} ms (without a move {idle:.1})")
+        })
+        .collect();
     // Each move ended in one answer and one "updated" mark (the page's own:
     // after the last figure's drawing), and each drawing is a measure.
     let marks = page
@@ -422,7 +448,7 @@ fn slider_moves(
         "explorer latency in the browser (paper model, {screen}; asks {asked:?}): slider move \
          input → answer in hand median {:.1} ms, p95 {:.1} ms; input → every figure on screen drawn \
          median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {MOVES} moves; \
-         per drawing and the parse, median: {}; the fetch: {}; the server's CPU per move {server_cpu}",
+         per drawing and the parse, median: {}; the fetch: {}; CPU per move: the server {server_cpu}, the browser's {}",
         got[0],
         got[1],
         got[2],
@@ -430,7 +456,8 @@ fn slider_moves(
         all[0],
         all[all.len() - 1],
         draws.as_str().unwrap_or_default(),
-        phases.as_str().unwrap_or_default()
+        phases.as_str().unwrap_or_default(),
+        browser_cpu.join(", ")
     ));
     assert!(
         timings.iter().all(|t| t.answer_ms > 0.0

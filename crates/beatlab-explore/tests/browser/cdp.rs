@@ -36,6 +36,11 @@ pub struct Download {
 }
 
 impl Page {
+    /// The CPU time the browser's processes have used, ms, by kind.
+    pub fn browser_cpu_ms(&self) -> std::collections::BTreeMap<String, f64> {
+        self.browser.cpu_ms()
+    }
+
     /// Opens a page in `browser`: a new target attached with a flat session,
     /// the Page, Runtime, Log and Network domains enabled, the viewport set to
     /// [`WINDOW`] and downloads allowed into a directory of the profile.

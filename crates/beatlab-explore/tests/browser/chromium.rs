@@ -202,6 +202,12 @@ impl Chromium {
         String::from_utf8_lossy(&log[log.len().saturating_sub(2000)..]).into_owned()
     }
 
+    /// The CPU time its processes have used, ms, by kind (renderer,
+    /// gpu-process, network, browser, …; [`super::cpu::group_cpu_ms`]).
+    pub fn cpu_ms(&self) -> std::collections::BTreeMap<String, f64> {
+        super::cpu::group_cpu_ms(self.child.id())
+    }
+
     /// The profile directory (fresh, removed on drop).
     pub fn profile(&self) -> &Path {
         self.profile.path()

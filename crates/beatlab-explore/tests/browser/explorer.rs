@@ -135,14 +135,7 @@ impl Explorer {
     /// The CPU time (user + system) the server has used so far, in ms, from
     /// `/proc/PID/stat` (Linux; `None` elsewhere).
     pub fn cpu_ms(&self) -> Option<f64> {
-        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.child.id())).ok()?;
-        // After the command's ") ": state is field 3, utime and stime 14, 15.
-        let fields: Vec<&str> = stat.rsplit_once(") ")?.1.split(' ').collect();
-        let ticks: f64 =
-            fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
-        // SAFETY: sysconf reads a constant of the system; no memory is touched.
-        let per_s = unsafe { libc::sysconf(libc::_SC_CLK_TCK) } as f64;
-        (per_s > 0.0).then(|| ticks * 1e3 / per_s)
+        super::cpu::cpu_ms(self.child.id())
     }
 }
 

@@ -52,6 +52,7 @@
 
 pub mod cdp;
 pub mod chromium;
+pub mod cpu;
 pub mod explorer;
 pub mod fixture;
 pub mod image;
