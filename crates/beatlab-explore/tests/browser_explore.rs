@@ -333,6 +333,24 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[rank - 1]
 }
 
+/// The renderer's main-thread totals so far, s (the DevTools Performance
+/// domain's TaskDuration, ScriptDuration, LayoutDuration,
+/// RecalcStyleDuration).
+fn main_thread(page: &mut Page) -> std::collections::BTreeMap<String, f64> {
+    let _ = page.call("Performance.enable", serde_json::json!({}));
+    let metrics = page
+        .call("Performance.getMetrics", serde_json::json!({}))
+        .unwrap_or_default();
+    metrics["metrics"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|m| Some((m["name"].as_str()?.to_string(), m["value"].as_f64()?)))
+        .filter(|(name, _)| name.ends_with("Duration"))
+        .map(|(name, v)| (name.trim_end_matches("Duration").to_string(), v))
+        .collect()
+}
+
 /// [`MOVES`] moves of the c2 slider (ArrowRight), each to ready; prints
 /// and checks the answer and drawing times against `reached`, and returns
 /// the names of the analyses the last move asked.
@@ -350,6 +368,7 @@ fn slider_moves(
     let from = page.events().len();
     let cpu_before = server.cpu_ms();
     let browser_before = page.browser_cpu_ms();
+    let main_before = main_thread(page);
     let timings: Vec<Timing> = (0..MOVES)
         .map(|_| latency_ms(page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
@@ -358,6 +377,14 @@ fn slider_moves(
         |(a, b)| format!("{:.1} ms", (b - a) / MOVES as f64),
     );
     let browser_after = page.browser_cpu_ms();
+    let main_after = main_thread(page);
+    let main_split: Vec<String> = main_after
+        .iter()
+        .map(|(k, v)| {
+            let per_move = (v - main_before.get(k).copied().unwrap_or(0.0)) * 1e3 / MOVES as f64;
+            format!("{k} {per_move:.1} ms")
+        })
+        .collect();
     // The harness's own share: the same reads of the page, with no move
     // (each eval is a DevTools round trip the renderer and browser serve).
     for _ in 0..MOVES {
@@ -448,7 +475,7 @@ fn slider_moves(
         "explorer latency in the browser (paper model, {screen}; asks {asked:?}): slider move \
          input → answer in hand median {:.1} ms, p95 {:.1} ms; input → every figure on screen drawn \
          median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {MOVES} moves; \
-         per drawing and the parse, median: {}; the fetch: {}; CPU per move: the server {server_cpu}, the browser's {}",
+         per drawing and the parse, median: {}; the fetch: {}; CPU per move: the server {server_cpu}, the browser's {}; the renderer's main thread per move (Performance.getMetrics): {}",
         got[0],
         got[1],
         got[2],
@@ -457,7 +484,8 @@ fn slider_moves(
         all[all.len() - 1],
         draws.as_str().unwrap_or_default(),
         phases.as_str().unwrap_or_default(),
-        browser_cpu.join(", ")
+        browser_cpu.join(", "),
+        main_split.join(", ")
     ));
     assert!(
         timings.iter().all(|t| t.answer_ms > 0.0
