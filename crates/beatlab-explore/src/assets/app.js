@@ -15,6 +15,7 @@ import { drawMap } from "./figure-map.js";
 import { drawSweep, drawFrf } from "./figure-sweep.js";
 import { drawTune, describe, curvePoints } from "./figure-tune.js";
 import { exportSvg, exportPng, exportJson, exportToml } from "./export.js";
+import { commitAll } from "./plot.js";
 import { buildFigures, chooser, status } from "./frames.js";
 import { installKeys } from "./keys.js";
 
@@ -176,6 +177,8 @@ function render(scope) {
     const t0 = performance.now();
     try {
       drawers[d]();
+      // Its SVG layers into the page now, within the drawing's measure.
+      commitAll();
     } catch (e) {
       for (const id of FIGURE_OF[PRIMARY[d]] || []) status(id, `drawing failed: ${e.message}`);
       console.warn(e);
@@ -197,20 +200,31 @@ function fail(route, error) {
 // The address bar follows the state, at most once a second while a drag
 // goes on (replaceState is slow and rate-limited by the browser) and at the
 // end of a change: once the update is drawn and painted (after the next
-// frame), so that it never delays a figure.
+// frame), so that it never delays a figure, and at most once per
+// HASH_GAP_MS: a run of key presses (each a change that ends) writes the
+// address every HASH_GAP_MS and at its end, not at every press (each
+// replaceState is work for the browser process, on the cores the next
+// move needs).
+const HASH_GAP_MS = 400;
 let publishTimer = null;
 let publishDue = false;
+let hashWritten = -Infinity;
 
 function writeHash() {
   clearTimeout(publishTimer);
   publishTimer = null;
+  hashWritten = performance.now();
   const hash = toHash(view.state, view.base);
+  if (hash === window.location.hash || (hash === "" && window.location.hash === "#")) return;
   history.replaceState(null, "", `${window.location.pathname}${window.location.search}${hash}`);
 }
 
 function publishAfterPaint() {
   publishDue = false;
-  requestAnimationFrame(() => setTimeout(writeHash, 0));
+  requestAnimationFrame(() => {
+    clearTimeout(publishTimer);
+    publishTimer = setTimeout(writeHash, Math.max(0, hashWritten + HASH_GAP_MS - performance.now()));
+  });
 }
 
 /** `now`: at the end of the update; else within a second. */

@@ -8,6 +8,7 @@
 import { rawOf } from "./rawjson.js";
 import { short } from "./ticks.js";
 import { node } from "./controls.js";
+import { morphChildren } from "./morph.js";
 
 function cell(tr, holder, key, mode, text) {
   const v = holder[key];
@@ -24,9 +25,13 @@ function vector(v) {
   return v.length > k ? `(${head}, … ${v.length - k} more)` : `(${head})`;
 }
 
-/** Fills the table from `modes`; returns nothing. */
-export function drawModalTable(table, modes) {
-  table.replaceChildren();
+/**
+ * Fills the table from `modes`; returns nothing. The rows are built
+ * detached and morphed into the live table: a move writes only the cells
+ * whose text or value changed.
+ */
+export function drawModalTable(live, modes) {
+  const table = document.createElement("table");
   const names = modes.coordinates.length > 8 ? `${modes.coordinates.slice(0, 3).join(", ")}, … ${modes.coordinates.length} coordinates` : modes.coordinates.join(", ");
   node("caption", {}, table, `Modes of ${modes.model} (${names})`);
   const head = node("tr", {}, node("thead", {}, table));
@@ -61,22 +66,24 @@ export function drawModalTable(table, modes) {
     const all = pairs.join("; ");
     node("td", { colspan: cols.length - 1 }, tr, all);
   }
+  morphChildren(live, table);
 }
 
 /** The checks' line: passed (with the largest residuals), or why not. */
 export function drawChecks(p, modes, error) {
-  p.replaceChildren();
   if (error) {
     p.className = "status-error";
     p.textContent = `Model refused: ${error}`;
     return;
   }
   const c = modes.checks || {};
-  p.className = "status-ok";
   const parts = [
     `residual ${short(c.residual_max)}`,
     `M-orthogonality ${short(c.orthogonality_max)}`,
     `symmetry ${short(c.symmetry_max)}`,
   ];
-  p.textContent = `Self-checks passed (tolerance ${short(c.tolerance)}): ${parts.join(", ")}.`;
+  const text = `Self-checks passed (tolerance ${short(c.tolerance)}): ${parts.join(", ")}.`;
+  // (unchanged, as after most moves: not written)
+  if (p.className !== "status-ok") p.className = "status-ok";
+  if (p.textContent !== text) p.textContent = text;
 }

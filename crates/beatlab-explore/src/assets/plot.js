@@ -23,8 +23,20 @@
 
 import { Scale, short } from "./ticks.js";
 import { runs, trace, pathData } from "./decimate.js";
+import { morph, pathTo, atPath } from "./morph.js";
 
 const NS = "http://www.w3.org/2000/svg";
+
+// A canvas line whose width is at most HAIRLINE_MAX_PX device pixels is
+// drawn HAIRLINE_PX wide: at or under one device pixel Skia draws a stroke
+// as a hairline (no stroke outline to scan-convert), which for the dense
+// runs of a beat record (a zigzag over the whole height in every column)
+// measured 2.5–7× cheaper than the 1.1–1.4 px strokes (history 10.6 →
+// 4.3 ms, energy 23.6 → 3.2 ms a redraw, under load; bench/README.md),
+// and at that width the two look alike. Wider lines (a HiDPI screen) are
+// stroked at their width; an export keeps every width.
+const HAIRLINE_MAX_PX = 1.5;
+const HAIRLINE_PX = 0.99;
 let clipSerial = 0;
 
 let cached = null;
@@ -86,9 +98,19 @@ function widthOf(host) {
   return w;
 }
 
+// The plots drawn but not yet put in the page (commit()).
+const pending = new Set();
+
+/** Puts every plot drawn so far in the page (at the end of a drawing). */
+export function commitAll() {
+  for (const p of [...pending]) p.commit();
+}
+
 /** The plot last drawn in `host`, or undefined. */
 export function plotOf(host) {
-  return plots.get(host);
+  const p = plots.get(host);
+  if (p) p.commit();
+  return p;
 }
 
 /** One figure in `host` (replacing its previous one; its canvas is reused). */
@@ -107,11 +129,16 @@ export class Plot {
       xmlns: NS, viewBox: `0 0 ${W} ${H}`, width: W, height: H,
       "font-family": "system-ui, sans-serif", "font-size": 12,
     };
+    // The plot this one replaces (its layers are morphed to this one's,
+    // its clip ids and canvas kept: commit()).
+    const before = plots.get(host);
+    if (before) before.commit();
+    this.before = before;
     this.svg = el("svg", { ...frame, role: "img", "aria-label": o.title || "" });
     el("rect", { x: 0, y: 0, width: W, height: H, fill: this.colors.bg }, this.svg);
     this.x = new Scale(o.xScale, o.x[0], o.x[1], this.box.x0, this.box.x1);
     this.y = new Scale(o.yScale, o.y[0], o.y[1], this.box.y1, this.box.y0);
-    this.clipId = `clip${(clipSerial += 1)}`;
+    this.clipId = before ? before.clipId : `clip${(clipSerial += 1)}`;
     this.clipRect = { x: this.box.x0, y: this.box.y0, width: this.box.x1 - this.box.x0, height: this.box.y1 - this.box.y0 };
     el("rect", this.clipRect, el("clipPath", { id: this.clipId }, el("defs", {}, this.svg)));
     this.under = el("g", { "clip-path": `url(#${this.clipId})` }, this.svg);
@@ -119,25 +146,49 @@ export class Plot {
     // The top layer: its own clip (an id of its own, so that an export can
     // hold both layers).
     this.overlay = el("svg", { ...frame, class: "overlay", "aria-hidden": "true" });
-    const topClip = `clip${(clipSerial += 1)}`;
+    const topClip = before ? before.topClip : `clip${(clipSerial += 1)}`;
+    this.topClip = topClip;
     el("rect", this.clipRect, el("clipPath", { id: topClip }, el("defs", {}, this.overlay)));
     this.layer = el("g", { "clip-path": `url(#${topClip})` }, this.overlay);
     this.top = el("g", {}, this.overlay);
     this.marks = [];
     this.legendItems = [];
-    // The previous plot's layers are replaced in place around its canvas
-    // (a canvas kept in the document keeps its backing store).
-    const before = plots.get(host);
+    // The previous plot's canvas is reused (a canvas kept in the document
+    // keeps its backing store).
     this.canvas = before ? before.canvas : document.createElement("canvas");
-    this.canvas.setAttribute("aria-hidden", "true");
+    if (!before) this.canvas.setAttribute("aria-hidden", "true");
     this.paint();
+    this.committed = false;
+    pending.add(this);
+    queueMicrotask(() => this.commit());
+    plots.set(host, this);
+  }
+
+  /**
+   * Puts the figure in the page (once; commitAll() or a microtask calls
+   * it after the drawing): the previous plot's two SVG layers are morphed
+   * to this one's (morph.js), so the axes, ticks and labels that did not
+   * change are not written; a first plot is inserted.
+   */
+  commit() {
+    if (this.committed) return;
+    this.committed = true;
+    pending.delete(this);
+    const before = this.before;
+    this.before = null;
+    const host = this.host;
     if (before && before.svg.parentNode === host && before.overlay.parentNode === host && this.canvas.parentNode === host) {
-      before.svg.replaceWith(this.svg);
-      before.overlay.replaceWith(this.overlay);
+      // The layers this plot's methods write to, found again in the live trees.
+      const rootOf = (k) => (k === "under" ? "svg" : "overlay");
+      const refs = ["under", "layer", "top", "cursorLine"].map((k) => [k, this[k] ? pathTo(this[rootOf(k)], this[k]) : null]);
+      morph(before.svg, this.svg);
+      morph(before.overlay, this.overlay);
+      this.svg = before.svg;
+      this.overlay = before.overlay;
+      for (const [k, path] of refs) if (path) this[k] = atPath(this[rootOf(k)], path);
     } else {
       host.replaceChildren(this.svg, this.canvas, this.overlay);
     }
-    plots.set(host, this);
   }
 
   /** Sizes the canvas to the host (device pixels) and draws every mark. */
@@ -172,7 +223,7 @@ export class Plot {
     ctx.beginPath();
     trace(ctx, mark.kind === "line" ? runs(mark.px, mark.py, this.perUnit) : mark.runs);
     ctx.strokeStyle = mark.color;
-    ctx.lineWidth = mark.width;
+    ctx.lineWidth = mark.width * this.perUnit <= HAIRLINE_MAX_PX ? HAIRLINE_PX / this.perUnit : mark.width;
     ctx.globalAlpha = mark.opacity === undefined ? 1 : mark.opacity;
     ctx.setLineDash(dashes(mark.dash));
     ctx.lineJoin = "round";
@@ -299,6 +350,7 @@ export class Plot {
    * canvas's marks as paths (every point), then the top layer.
    */
   toSvg() {
+    this.commit();
     const out = this.svg.cloneNode(true);
     const g = el("g", { "clip-path": `url(#${this.clipId})` }, out);
     for (const m of this.marks) {
@@ -333,6 +385,7 @@ export class Plot {
 
   /** The data coordinates under a pointer event, or null outside the axes. */
   dataAt(event) {
+    this.commit();
     const r = this.svg.getBoundingClientRect();
     const vb = this.svg.viewBox.baseVal;
     const px = ((event.clientX - r.left) / r.width) * vb.width;
