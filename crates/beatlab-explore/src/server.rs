@@ -241,5 +241,6 @@ fn answer(state: &State, api: Api, request: &Request) -> ApiResult {
         Api::Frf => api::frf::answer(study, body, limits),
         Api::Tune => api::tune::answer(study, body, limits),
         Api::ModelToml => api::toml::answer(study, state.source_text.as_ref(), body, limits),
+        Api::Update => api::update::answer(study, body, limits),
     }
 }

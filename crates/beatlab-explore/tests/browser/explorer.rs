@@ -131,6 +131,14 @@ impl Explorer {
     }
 }
 
+impl Explorer {
+    /// The CPU time (user + system) the server has used so far, in ms, from
+    /// `/proc/PID/stat` (Linux; `None` elsewhere).
+    pub fn cpu_ms(&self) -> Option<f64> {
+        super::cpu::cpu_ms(self.child.id())
+    }
+}
+
 impl Drop for Explorer {
     fn drop(&mut self) {
         let _ = self.child.kill();
