@@ -37,6 +37,8 @@ mod design_targets;
 mod design_tolerance;
 #[path = "design_tolerance_fast.rs"]
 mod design_tolerance_fast;
+#[path = "design_tune_fast.rs"]
+mod design_tune_fast;
 #[path = "energies.rs"]
 mod energies;
 #[path = "fe_matrices.rs"]

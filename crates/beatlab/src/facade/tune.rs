@@ -27,6 +27,7 @@ use crate::model::Model;
 use std::collections::BTreeMap;
 
 mod ends;
+mod point;
 mod problem;
 mod responses;
 

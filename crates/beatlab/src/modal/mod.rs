@@ -356,7 +356,7 @@ fn refuse_uncertified(values: &[f64], rigid: &[bool]) -> Result<Vec<Option<f64>>
 }
 
 /// The modes of `eig`, with k² := 0 for the rigid-body ones.
-fn make_modes(eig: &GeneralizedEigen, rigid: &[bool]) -> Vec<Mode> {
+pub(crate) fn make_modes(eig: &GeneralizedEigen, rigid: &[bool]) -> Vec<Mode> {
     eig.values
         .iter()
         .zip(rigid)

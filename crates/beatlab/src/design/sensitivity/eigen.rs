@@ -78,18 +78,40 @@ pub(crate) fn eigenvalue_derivatives(
     numbers: &[usize],
     t: &Terms,
 ) -> Vec<EigenvalueDerivative> {
+    let all = vec![true; eigenvalues.len()];
+    eigenvalue_derivatives_of(eigenvalues, shapes, numbers, t, &all)
+        .into_iter()
+        .map(|d| d.expect("every mode asked for"))
+        .collect()
+}
+
+/// [`eigenvalue_derivatives`] of the modes `needed` marks (by position),
+/// with the whole cluster of each (its derivatives need every member);
+/// `None` for a mode of a cluster no needed mode is in. The derivatives
+/// given are [`eigenvalue_derivatives`]'s, bit for bit.
+pub(crate) fn eigenvalue_derivatives_of(
+    eigenvalues: &[f64],
+    shapes: &[&[f64]],
+    numbers: &[usize],
+    t: &Terms,
+    needed: &[bool],
+) -> Vec<Option<EigenvalueDerivative>> {
     let mut out = Vec::with_capacity(eigenvalues.len());
     for c in clusters(eigenvalues) {
         let s = c.len();
+        if !needed[c.clone()].iter().any(|&x| x) {
+            out.extend(c.map(|_| None));
+            continue;
+        }
         if s == 1 {
             let (i, phi) = (c.start, shapes[c.start]);
             let d = t.quad(MatrixRole::Stiffness, phi, phi)
                 - eigenvalues[i] * t.quad(MatrixRole::Mass, phi, phi);
-            out.push(EigenvalueDerivative {
+            out.push(Some(EigenvalueDerivative {
                 mode: numbers[i],
                 derivative: d,
                 state: EigenvalueState::Distinct,
-            });
+            }));
             continue;
         }
         let mean = eigenvalues[c.clone()].iter().sum::<f64>() / s as f64;
@@ -118,14 +140,14 @@ pub(crate) fn eigenvalue_derivatives(
         let split = mu[s - 1] - mu[0] > 64.0 * f64::EPSILON * s as f64 * scale;
         let modes: Vec<usize> = numbers[c.clone()].to_vec();
         for (a, m) in mu.into_iter().enumerate() {
-            out.push(EigenvalueDerivative {
+            out.push(Some(EigenvalueDerivative {
                 mode: numbers[c.start + a],
                 derivative: m,
                 state: EigenvalueState::Cluster {
                     modes: modes.clone(),
                     split,
                 },
-            });
+            }));
         }
     }
     out

@@ -152,6 +152,37 @@ pub(crate) fn derivative_terms(model: &Model, p: usize, params: &[f64]) -> Resul
     Ok(t)
 }
 
+/// [`derivative_terms`] when they do not depend on the parameter values
+/// at all, so that one evaluation serves every point (`None` otherwise).
+/// Provably constant: an undamped model without energies or expression
+/// matrix entries that mention p, each element p enters having p itself
+/// as its value (v′ = 1) and map coefficients that mention no parameter
+/// (g′ = 0, g fixed) — then ∂A/∂p = Σ g gᵀ, the same bits at any point.
+///
+/// # Errors
+/// As [`derivative_terms`].
+pub(crate) fn constant_terms(model: &Model, p: usize, params: &[f64]) -> Result<Option<Terms>> {
+    if model.energies().is_some() || model.is_damped() {
+        return Ok(None);
+    }
+    let mut sink = Collect {
+        p,
+        entries: Vec::new(),
+        elements: Vec::new(),
+    };
+    model.walk(params, &mut sink)?;
+    let fixed = |e: &Expr| (0..params.len()).all(|q| !e.depends_on(q));
+    let linear = sink.entries.is_empty()
+        && sink
+            .elements
+            .iter()
+            .all(|el| el.value.bare_parameter() == Some(p) && el.map.iter().all(|(_, c)| fixed(c)));
+    if !linear {
+        return Ok(None);
+    }
+    derivative_terms(model, p, params).map(Some)
+}
+
 /// The viscous part of ∂C/∂p: dampers, the damping matrix, Rayleigh
 /// (dissipation functions are the energies', energy.rs).
 fn damping_terms(model: &Model, p: usize, params: &[f64], t: &mut Terms) -> Result<()> {

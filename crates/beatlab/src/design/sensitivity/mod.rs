@@ -38,10 +38,10 @@ mod vectors;
 
 pub use damped::DampedModeDerivative;
 pub(crate) use damped::{damped_derivative, Pencil};
-pub(crate) use eigen::{clusters, eigenvalue_derivatives};
+pub(crate) use eigen::{clusters, eigenvalue_derivatives, eigenvalue_derivatives_of};
 pub use eigen::{EigenvalueDerivative, EigenvalueState};
 pub(crate) use frf_peak::{receptance_derivative, refine_peak, Impedance};
-pub(crate) use matrices::derivative_terms;
+pub(crate) use matrices::{constant_terms, derivative_terms};
 pub use matrices::{matrix_derivatives, MatrixDerivatives};
 pub use pairs::{
     frequency_ratio, frequency_ratio_derivative, frequency_separation,

@@ -20,6 +20,7 @@
 //! errors at the point (assembly, validation, self-checks), which the
 //! solver takes as a rejected step.
 
+use super::point::FastPoint;
 use super::responses::{responses, Want};
 use crate::design::targets::{
     check_modes, resolve, rows_with, Bounds, ModalPoint, Problem, Response, Rows, Target,
@@ -38,6 +39,8 @@ pub struct ModelProblem {
     model: Model,
     varied: Vec<Vary>,
     targets: Vec<Target>,
+    /// The fast rows (`point.rs`), where they apply.
+    fast: Option<FastPoint>,
 }
 
 impl ModelProblem {
@@ -54,11 +57,20 @@ impl ModelProblem {
         {
             check_damped(&model, &varied, t)?;
         }
+        let fast = FastPoint::new(&model, &varied, &targets);
         Ok(Self {
             model,
             varied,
             targets,
+            fast,
         })
+    }
+
+    /// Whether the rows are evaluated by the fast path (`point.rs`): for the
+    /// tests that compare it with the general one.
+    #[doc(hidden)]
+    pub fn uses_fast_rows(&self) -> bool {
+        self.fast.is_some()
     }
 
     /// The varied parameters.
@@ -123,6 +135,15 @@ impl ModelProblem {
     /// # Errors
     /// As [`Problem::rows`].
     pub fn point(&self, u: &[f64]) -> Result<(ModalPoint, Vec<Option<Response>>)> {
+        // A failed fast point is evaluated again below, for the general
+        // path's error (the same numbers, an unstable model explained).
+        if let Some(Ok(p)) = self
+            .fast
+            .as_ref()
+            .map(|f| f.point(&self.model, &self.varied, u))
+        {
+            return Ok((p, Vec::new()));
+        }
         let study = Study::new(self.model_at(u)?);
         let s = self.sensitivities(&study)?;
         let r = if self
