@@ -279,3 +279,69 @@ fn the_batched_run_does_not_depend_on_the_thread_count() {
     let from = study.tolerances_from_samples(&o, joined).unwrap();
     assert_eq!(serde_json::to_string(&from).unwrap(), one);
 }
+
+/// Values on and beside the histogram's bin edges lo + b·w (the float
+/// before, at and after each), where a fine bin of the selection straddles
+/// every edge, for several bin counts and sizes; with the extremes first,
+/// last and repeated, and −0 beside +0: `summarize`'s histogram (read off
+/// the fine counts) equals the direct one, and its extremes and their
+/// first indices the strict scan's.
+#[test]
+fn histogram_from_fine_counts_equals_the_direct_one_at_its_edges() {
+    for (bins, n, lo, hi) in [
+        (40, 50_000, 2.0, 3.0),
+        (7, 3 * BLOCK + 1, -1.0, 5.0),
+        (1000, 20_000, 0.0, 1e-3),
+        (40, 300, -0.0, 1.0),
+    ] {
+        let w = (hi - lo) / bins as f64;
+        let step = |x: f64, up: bool| {
+            let b = x.to_bits() as i64;
+            let s = if (x > 0.0) == up { 1 } else { -1 };
+            if x == 0.0 {
+                return if up {
+                    f64::from_bits(1)
+                } else {
+                    -f64::from_bits(1)
+                };
+            }
+            f64::from_bits((b + s) as u64)
+        };
+        let mut x: Vec<f64> = (0..n as u64)
+            .map(|i| {
+                let b = (i as usize * 13) % (bins + 1);
+                let edge = if b == bins { hi } else { lo + b as f64 * w };
+                match i % 4 {
+                    0 => edge,
+                    1 => step(edge, true),
+                    2 => step(edge, false),
+                    _ => lo + (hi - lo) * uniform(3, i),
+                }
+                .clamp(lo, hi)
+            })
+            .collect();
+        // The extremes: first and last, repeated; −0 beside +0 when lo is 0.
+        x[0] = lo;
+        x[n - 1] = hi;
+        x[n / 2] = hi;
+        if lo == 0.0 {
+            x[1] = 0.0;
+        }
+        let mut sorted = x.clone();
+        let reference = statistics(&mut sorted, &[0.5], bins);
+        let s = summarize(&x, &[0.5], bins);
+        assert_eq!(
+            s.statistics.histogram, reference.histogram,
+            "{bins} bins, n = {n}"
+        );
+        assert_eq!(s.statistics.histogram.counts.iter().sum::<u64>(), n as u64);
+        let first = |better: fn(f64, f64) -> bool| {
+            (0..n).fold(0, |b, r| if better(x[r], x[b]) { r } else { b })
+        };
+        assert_eq!(
+            (s.argmin, s.argmax),
+            (first(|a, b| a < b), first(|a, b| a > b))
+        );
+        assert_eq!(s.statistics.min.to_bits(), x[s.argmin].to_bits());
+    }
+}

@@ -27,7 +27,7 @@ use crate::design::tolerance::limit::{check, quantity_names, SPREAD_INTERVAL};
 use crate::design::tolerance::monte_carlo::{self, sample_point};
 use crate::design::tolerance::points::PointEngine;
 use crate::design::tolerance::spec::{resolve, TRUNCATION_SIGMAS};
-use crate::design::tolerance::statistics::{summarize, Summary};
+use crate::design::tolerance::statistics::{summarize, summarize_blocks, Summary};
 use crate::design::tolerance::worst_case::{worst_case, Problem};
 use crate::error::{ModelError, Result};
 use rayon::prelude::*;
@@ -209,7 +209,7 @@ impl Study {
         let nominal_at: Vec<f64> = tol.iter().map(|t| t.nominal_si).collect();
         let nominal = quantity_gradients(&engine, model, &tol, &nominal_at)?;
         let first = crate::design::tolerance::first_order::first_order(&nominal, &tol);
-        let columns = match given {
+        let (columns, blocks): (Vec<Vec<f64>>, _) = match given {
             Some(t) if t.len() as u64 != o.samples * q as u64 => {
                 return Err(ModelError::OutOfRange {
                     field: "samples".into(),
@@ -218,10 +218,22 @@ impl Study {
                 }
                 .into())
             }
-            Some(t) => (0..q)
-                .map(|c| t.iter().skip(c).step_by(q).copied().collect())
-                .collect(),
-            None => monte_carlo::run_columns(&engine, &tol, o.distribution, o.seed, 0..o.samples)?,
+            Some(t) => (
+                (0..q)
+                    .map(|c| t.iter().skip(c).step_by(q).copied().collect())
+                    .collect(),
+                None,
+            ),
+            None => {
+                let (columns, blocks) = monte_carlo::run_summarised(
+                    &engine,
+                    &tol,
+                    o.distribution,
+                    o.seed,
+                    0..o.samples,
+                )?;
+                (columns, Some(blocks))
+            }
         };
         let rows = o.samples as usize;
         // Per quantity: the statistics (the spread interval's quantiles
@@ -235,7 +247,11 @@ impl Study {
             .collect();
         let summaries: Vec<Summary> = columns
             .par_iter()
-            .map(|col| summarize(col, &probabilities, o.histogram_bins))
+            .enumerate()
+            .map(|(c, col)| match &blocks {
+                Some(b) => summarize_blocks(col, &b[c], &probabilities, o.histogram_bins),
+                None => summarize(col, &probabilities, o.histogram_bins),
+            })
             .collect();
         let at = |i: usize| {
             let mut p = vec![0.0; tol.len()];

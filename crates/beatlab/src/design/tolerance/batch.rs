@@ -26,7 +26,7 @@
 //! sample exactly.
 
 use super::points::{quantities_of, PointEngine};
-use super::random::{truncated_normal, uniform};
+use super::random::{state, state_step, truncated_normal, uniform_of};
 use super::spec::{Distribution, ResolvedTolerance};
 use crate::modal::CharacteristicPolynomial;
 use crate::model::{element_value, Element};
@@ -147,24 +147,41 @@ impl<'m> Batch<'m> {
         b: &mut BatchBuffers,
         out: &mut [&mut [f64]],
     ) -> bool {
+        crate::simd::run!(self.run_chunk(tolerances, distribution, seed, first, b, out))
+    }
+
+    /// [`Batch::run`]'s body, compiled for each SIMD level by `simd::run!`.
+    #[inline(always)]
+    fn run_chunk(
+        &self,
+        tolerances: &[ResolvedTolerance],
+        distribution: Distribution,
+        seed: u64,
+        first: u64,
+        b: &mut BatchBuffers,
+        out: &mut [&mut [f64]],
+    ) -> bool {
         let len = out[0].len();
         let d = tolerances.len() as u64;
         // The parameters, as `sample_point` draws them.
         for (j, (t, p)) in tolerances.iter().zip(&mut b.params).enumerate() {
             let p = &mut p[..len];
-            let at = |r: usize| {
-                let i = first + r as u64;
-                uniform(seed, i.wrapping_mul(d).wrapping_add(j as u64))
-            };
+            // Positions i·d + j, i = first, first + 1, …: states d·γ apart.
+            let x0 = state(seed, first.wrapping_mul(d).wrapping_add(j as u64));
+            let step = state_step(d);
             match distribution {
                 Distribution::Uniform => {
-                    crate::simd::run!(for (r, p) in p.iter_mut().enumerate() {
-                        *p = t.nominal_si + t.scale_si * (2.0 * at(r) - 1.0);
-                    })
+                    let mut x = x0;
+                    for p in p.iter_mut() {
+                        *p = t.nominal_si + t.scale_si * (2.0 * uniform_of(x) - 1.0);
+                        x = x.wrapping_add(step);
+                    }
                 }
                 Distribution::Normal => {
-                    for (r, p) in p.iter_mut().enumerate() {
-                        *p = t.nominal_si + t.scale_si * truncated_normal(at(r));
+                    let mut x = x0;
+                    for p in p.iter_mut() {
+                        *p = t.nominal_si + t.scale_si * truncated_normal(uniform_of(x));
+                        x = x.wrapping_add(step);
                     }
                 }
             }
@@ -175,9 +192,8 @@ impl<'m> Batch<'m> {
             let values = &mut values[..len];
             match *v {
                 Value::Parameter(j) => {
-                    let p = &b.params[j][..len];
-                    values.copy_from_slice(p);
-                    ok &= p
+                    // Read from the parameter's own array below (no copy).
+                    ok &= b.params[j][..len]
                         .iter()
                         .fold(true, |ok, x| ok & x.is_finite() & (*x >= 0.0));
                 }
@@ -202,7 +218,10 @@ impl<'m> Batch<'m> {
             k[..len].fill(s);
         }
         for a in &self.additions {
-            let v = &b.values[a.term][..len];
+            let v = match self.values[a.term] {
+                Value::Parameter(j) => &b.params[j][..len],
+                Value::Expression(_) => &b.values[a.term][..len],
+            };
             let k = &mut b.k[a.target][..len];
             for (k, v) in k.iter_mut().zip(v) {
                 *k += *v * a.hi * a.hj;
@@ -213,8 +232,7 @@ impl<'m> Batch<'m> {
         let [f1, f2, tb] = out else {
             unreachable!("n = 2 has three quantities")
         };
-        let (mass, mass_min) = (&self.mass, self.mass_min);
-        !crate::simd::run!(lanes(mass, mass_min, k, [f1, f2, tb]))
+        !lanes(&self.mass, self.mass_min, k, [f1, f2, tb])
     }
 }
 

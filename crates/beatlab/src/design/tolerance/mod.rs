@@ -11,6 +11,8 @@
 //! | `points` | f_i and T_b at many parameter vectors by the map engine's kernels (the fast path) |
 //! | `monte_carlo` | N samples in parallel, reproducible bit for bit for any thread count or split |
 //! | `statistics` | mean, std, quantiles (definition 7), extremes, histogram (by sorting, and without: `summarize`) |
+//! | `blocks` | the first pass over a block (Neumaier sum, extremes, finite range), the compensated sums |
+//! | `histogram` | the histogram's counts from the selection's fine counts (no division per value), exactly |
 //! | `order` | exact order statistics of a large sample by counting bins, then selecting inside one |
 //! | `gradient` | ∂f_i/∂p, ∂T_b/∂p at a point from ∂λ_i/∂p = φ_iᵀ(∂K/∂p − λ_i ∂M/∂p)φ_i |
 //! | `first_order` | σ_q² = Σ (∂q/∂p_j σ_j)², the linear worst case Σ \|∂q/∂p_j\| h_j |
@@ -20,8 +22,10 @@
 //! The facade's [`crate::facade::Study::tolerances`] composes them.
 
 pub mod batch;
+pub mod blocks;
 pub mod first_order;
 pub mod gradient;
+mod histogram;
 pub mod limit;
 pub mod monte_carlo;
 pub mod order;

@@ -24,15 +24,19 @@
 //! (`points.rs`) at the first failing sample, naming it.
 
 use super::batch::Batch;
+use super::blocks::{first_passes, Block};
 use super::points::PointEngine;
 use super::random::{truncated_normal, uniform};
 use super::spec::{Distribution, ResolvedTolerance};
+use super::statistics::BLOCK;
 use crate::error::{Error, ModelError, Result};
 use rayon::prelude::*;
 use std::ops::Range;
 
-/// Samples per parallel task (fixed: the work split, not the result, depends on it).
+/// Samples per parallel task (fixed: the work split, not the result, depends
+/// on it); one block of the statistics' sums.
 pub const CHUNK_SAMPLES: usize = 4096;
+const _: () = assert!(CHUNK_SAMPLES == BLOCK);
 /// Most samples of one run (the counter i·d + j stays far below 2⁶⁴).
 pub const MAX_SAMPLES: u64 = 1 << 32;
 /// Most values N × q kept in memory (8 bytes each: 1 GiB).
@@ -98,6 +102,22 @@ pub fn run_columns(
     seed: u64,
     range: Range<u64>,
 ) -> Result<Vec<Vec<f64>>> {
+    run_summarised(engine, tolerances, distribution, seed, range).map(|(columns, _)| columns)
+}
+
+/// [`run_columns`] and, per column, the first pass of its statistics
+/// ([`super::blocks::first_pass_of`] of each block of [`BLOCK`] values, in order), made
+/// chunk by chunk while the chunk is in cache.
+///
+/// # Errors
+/// See the module documentation.
+pub fn run_summarised(
+    engine: &PointEngine<'_>,
+    tolerances: &[ResolvedTolerance],
+    distribution: Distribution,
+    seed: u64,
+    range: Range<u64>,
+) -> Result<(Vec<Vec<f64>>, Vec<Vec<Block>>)> {
     let count = range.end.saturating_sub(range.start);
     check_count(count, range.end, engine.quantities())?;
     let q = engine.quantities();
@@ -113,7 +133,7 @@ pub fn run_columns(
         }
     }
     let batch = Batch::new(engine, tolerances);
-    let results: Vec<Result<()>> = chunks
+    let results: Vec<Result<Vec<Block>>> = chunks
         .into_par_iter()
         .enumerate()
         .map_init(
@@ -132,12 +152,19 @@ pub fn run_columns(
                 if crate::interrupt::requested() {
                     return Err(Error::Interrupted);
                 }
-                Ok(())
+                let offset = c * CHUNK_SAMPLES;
+                let views: Vec<&[f64]> = parts.iter().map(|p| &**p).collect();
+                Ok(first_passes(&views, offset))
             },
         )
         .collect();
-    results.into_iter().collect::<Result<()>>()?;
-    Ok(columns)
+    let mut blocks = vec![Vec::with_capacity(results.len()); q];
+    for chunk in results {
+        for (column, b) in blocks.iter_mut().zip(chunk?) {
+            column.push(b);
+        }
+    }
+    Ok((columns, blocks))
 }
 
 /// Samples `first ..` of one chunk by the per-sample path, into its column slices.

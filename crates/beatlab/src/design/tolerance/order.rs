@@ -108,6 +108,27 @@ pub fn order_statistics(
     select(values, &bins, &counts, infinite, ranks)
 }
 
+/// Values per group of [`for_each_bin`]'s index buffer.
+const GROUP: usize = 512;
+
+/// `f(x, bins.index(x))` for every x of `part`, in order, the indices
+/// computed a group at a time in a loop that vectorises. A non-finite x
+/// gets some index < `bins.count()` (`f` tests finiteness itself).
+#[inline(always)]
+pub fn for_each_bin(bins: &Bins, part: &[f64], mut f: impl FnMut(f64, usize)) {
+    let mut index = [0u32; GROUP];
+    for group in part.chunks(GROUP) {
+        let index = &mut index[..group.len()];
+        for (i, &x) in index.iter_mut().zip(group) {
+            // < count ≤ 2¹⁶ (`bins_for`), so u32 holds it.
+            *i = bins.index(x) as u32;
+        }
+        for (&x, &i) in group.iter().zip(index.iter()) {
+            f(x, i as usize);
+        }
+    }
+}
+
 /// Adds the finite values of `part` to their bins' `counts`.
 #[inline(always)]
 pub fn count_into(bins: &Bins, part: &[f64], counts: &mut [usize]) {
@@ -136,6 +157,20 @@ pub fn select(
     infinite: usize,
     ranks: &[usize],
 ) -> Vec<f64> {
+    select_with(values, bins, counts, infinite, ranks, &[]).0
+}
+
+/// [`select`], and the values of the bins `extra` (each bin's, in any
+/// order) gathered by the same pass.
+pub fn select_with(
+    values: &[f64],
+    bins: &Bins,
+    counts: &[usize],
+    infinite: usize,
+    ranks: &[usize],
+    extra: &[usize],
+) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let bins = *bins;
     let finite = values.len() - infinite;
     let mut before = Vec::with_capacity(counts.len());
     let mut total = 0;
@@ -152,8 +187,8 @@ pub fn select(
     const NONE: u32 = u32::MAX;
     let mut slot = vec![NONE; counts.len()];
     let mut wanted = 0u32;
-    for &k in ranks.iter().filter(|&&k| k < finite) {
-        let i = place(k).0;
+    let rank_bins = ranks.iter().filter(|&&k| k < finite).map(|&k| place(k).0);
+    for i in rank_bins.chain(extra.iter().copied()) {
         if slot[i] == NONE {
             slot[i] = wanted;
             wanted += 1;
@@ -163,14 +198,12 @@ pub fn select(
     let mut gathered = values
         .par_chunks(CHUNK)
         .fold(empty, |mut g, part| {
-            crate::simd::run!(for &x in part {
-                if x.is_finite() {
-                    let s = slot[bins.index(x)];
-                    if s != NONE {
-                        g[s as usize].push(x);
-                    }
+            crate::simd::run!(for_each_bin(&bins, part, |x, i| {
+                let s = slot[i];
+                if s != NONE && x.is_finite() {
+                    g[s as usize].push(x);
                 }
-            });
+            }));
             g
         })
         .reduce(empty, |mut a, b| {
@@ -179,7 +212,7 @@ pub fn select(
             }
             a
         });
-    ranks
+    let x = ranks
         .iter()
         .map(|&k| {
             if k >= finite {
@@ -190,5 +223,10 @@ pub fn select(
                 .select_nth_unstable_by(r, f64::total_cmp)
                 .1
         })
-        .collect()
+        .collect();
+    let extra = extra
+        .iter()
+        .map(|&i| gathered[slot[i] as usize].clone())
+        .collect();
+    (x, extra)
 }

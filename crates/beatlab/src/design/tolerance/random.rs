@@ -41,7 +41,26 @@ fn mix(mut z: u64) -> u64 {
 /// u ∈ (0, 1) (never 0 or 1) at counter position `position` of `seed`.
 #[inline(always)]
 pub fn uniform(seed: u64, position: u64) -> f64 {
-    let x = seed.wrapping_add(position.wrapping_add(1).wrapping_mul(GAMMA));
+    uniform_of(state(seed, position))
+}
+
+/// x = seed + (position + 1)·γ (mod 2⁶⁴), the state u is mixed from.
+#[inline(always)]
+pub fn state(seed: u64, position: u64) -> u64 {
+    seed.wrapping_add(position.wrapping_add(1).wrapping_mul(GAMMA))
+}
+
+/// The state's step between positions `stride` apart: the state of
+/// position p + stride is that of p plus stride·γ (mod 2⁶⁴), so a run of
+/// positions costs an addition each instead of a multiplication.
+#[inline(always)]
+pub fn state_step(stride: u64) -> u64 {
+    stride.wrapping_mul(GAMMA)
+}
+
+/// u ∈ (0, 1) of state `x` ([`state`]).
+#[inline(always)]
+pub fn uniform_of(x: u64) -> f64 {
     ((mix(x) >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64)
 }
 

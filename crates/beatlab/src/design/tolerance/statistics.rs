@@ -26,9 +26,13 @@
 //! summed in order by the same rule. That is deterministic (the blocks do
 //! not depend on the thread count), equals the sequential sum bit for bit
 //! up to one block, and keeps its error bound: |error| ≤ 2ε·|Σx| +
-//! O(Nε²)·Σ|x|. Its quantiles and histogram equal the reference's exactly.
+//! O(Nε²)·Σ|x|. Its quantiles and histogram equal the reference's exactly
+//! (the histogram read off the selection's counts, `histogram.rs`).
 
-use super::order::{add_counts, order_statistics, select, Bins};
+use super::blocks::{combine, neumaier};
+pub use super::blocks::{compensated_sum, first_pass_of, Block};
+use super::histogram::{Coarse, Split};
+use super::order::{add_counts, for_each_bin, order_statistics, select_with, Bins};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -150,27 +154,29 @@ pub struct Summary {
     pub argmax: usize,
 }
 
-/// One block's part of the first pass.
-#[derive(Debug, Clone, Copy)]
-struct Block {
-    sum: (f64, f64),
-    min: (f64, usize),
-    max: (f64, usize),
-    finite: (f64, f64),
-    infinite: usize,
-}
-
 /// The statistics of `values` (N ≥ 1, finite or +∞) at `probabilities`
 /// (each in [0, 1]) with `bins` ≥ 1 histogram bins, without sorting: a
-/// first pass (sums, extremes), a second (the squared deviations, the
-/// histogram, the counts of the selection's bins), the selection's gathering.
+/// first pass (sums, extremes: `blocks.rs`), a second (the squared
+/// deviations, the counts of the selection's bins), the selection's
+/// gathering, which also gathers what the histogram needs (`histogram.rs`).
 pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary {
-    let n = values.len();
     let blocks: Vec<Block> = values
         .par_chunks(BLOCK)
         .enumerate()
-        .map(|(b, part)| crate::simd::run!(first_pass(part, b * BLOCK)))
+        .map(|(b, part)| first_pass_of(part, b * BLOCK))
         .collect();
+    summarize_blocks(values, &blocks, probabilities, bins)
+}
+
+/// [`summarize`] with the first pass already made: `blocks[b]` is
+/// [`first_pass_of`] of `values`' block b (every block, in order).
+pub fn summarize_blocks(
+    values: &[f64],
+    blocks: &[Block],
+    probabilities: &[f64],
+    bins: usize,
+) -> Summary {
+    let n = values.len();
     let mut total = blocks[0];
     for b in &blocks[1..] {
         if b.min.0 < total.min.0 {
@@ -192,6 +198,7 @@ pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary 
     let spread = lo < hi;
     let coarse = Coarse {
         lo,
+        hi,
         width: (hi - lo) / bins as f64,
         bins,
     };
@@ -200,13 +207,13 @@ pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary 
         .par_chunks(BLOCK)
         .enumerate()
         .fold(
-            || Second::new(spread, bins, fine.count()),
+            || Second::new(spread, fine.count()),
             |mut acc, (b, part)| {
-                crate::simd::run!(acc.add(b, part, mean, spread.then_some((&coarse, &fine))));
+                crate::simd::run!(acc.add(b, part, mean, spread.then_some(&fine)));
                 acc
             },
         )
-        .reduce(|| Second::new(spread, bins, fine.count()), Second::join);
+        .reduce(|| Second::new(spread, fine.count()), Second::join);
     let std = mean.map(|_| {
         let mut squares = second.squares;
         squares.sort_unstable_by_key(|s| s.0);
@@ -222,10 +229,20 @@ pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary 
         .map(|&p| quantile_ranks(n, p))
         .collect();
     let wanted: Vec<usize> = ranks.iter().flat_map(|&(a, b, _)| [a, b]).collect();
-    let x = if spread {
-        select(values, &fine, &second.fine, infinite, &wanted)
+    let (x, coarse_counts) = if spread {
+        let split = Split::new(&coarse, &fine);
+        let (x, gathered) = select_with(
+            values,
+            &fine,
+            &second.fine,
+            infinite,
+            &wanted,
+            &split.straddling,
+        );
+        (x, split.counts(&coarse, &second.fine, &gathered))
     } else {
-        order_statistics(values, lo, hi, infinite, &wanted)
+        let x = order_statistics(values, lo, hi, infinite, &wanted);
+        (x, Vec::new())
     };
     let quantiles = probabilities
         .iter()
@@ -241,8 +258,8 @@ pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary 
         .collect();
     let histogram = if spread {
         Histogram {
-            edges: edges(lo, hi, bins, coarse.width),
-            counts: second.coarse,
+            edges: coarse.edges(),
+            counts: coarse_counts,
         }
     } else if finite > 0 {
         Histogram {
@@ -269,98 +286,39 @@ pub fn summarize(values: &[f64], probabilities: &[f64], bins: usize) -> Summary 
     }
 }
 
-/// The histogram's bins: [`histogram`]'s formula.
-#[derive(Debug, Clone, Copy)]
-struct Coarse {
-    lo: f64,
-    width: f64,
-    bins: usize,
-}
-
-impl Coarse {
-    #[inline(always)]
-    fn index(&self, v: f64) -> usize {
-        (((v - self.lo) / self.width) as usize).min(self.bins - 1)
-    }
-}
-
 /// The second pass's accumulator: per block its squared deviations' sum
-/// (block index, Neumaier pair), the histogram and the selection's counts.
+/// (block index, Neumaier pair), and the selection's fine counts.
 struct Second {
     squares: Vec<(usize, (f64, f64))>,
-    coarse: Vec<u64>,
     fine: Vec<usize>,
 }
 
 impl Second {
-    fn new(spread: bool, bins: usize, fine: usize) -> Self {
+    fn new(spread: bool, fine: usize) -> Self {
         Self {
             squares: Vec::new(),
-            coarse: vec![0; if spread { bins } else { 0 }],
             fine: vec![0; if spread { fine } else { 0 }],
         }
     }
 
-    /// Block `b`'s squared deviations from `mean` and its counts in `bins`.
+    /// Block `b`'s squared deviations from `mean` and its counts in `fine`.
     #[inline(always)]
-    fn add(&mut self, b: usize, part: &[f64], mean: Option<f64>, bins: Option<(&Coarse, &Bins)>) {
+    fn add(&mut self, b: usize, part: &[f64], mean: Option<f64>, fine: Option<&Bins>) {
         if let Some(mean) = mean {
             let squares = neumaier(part.iter().map(|v| (v - mean) * (v - mean)));
             self.squares.push((b, squares));
         }
-        if let Some((coarse, fine)) = bins {
-            for &v in part {
-                if v.is_finite() {
-                    self.coarse[coarse.index(v)] += 1;
-                    self.fine[fine.index(v)] += 1;
-                }
-            }
+        if let Some(fine) = fine {
+            let counts = &mut self.fine[..];
+            for_each_bin(fine, part, |v, i| counts[i] += v.is_finite() as usize);
         }
     }
 
     fn join(mut self, other: Self) -> Self {
         self.squares.extend(other.squares);
-        self.coarse
-            .iter_mut()
-            .zip(other.coarse)
-            .for_each(|(a, b)| *a += b);
         self.fine = add_counts(self.fine, other.fine);
         self
     }
-}
-
-/// The Neumaier sum, extremes (first index, strict comparisons) and
-/// infinite count of one block starting at index `offset`.
-#[inline(always)]
-fn first_pass(part: &[f64], offset: usize) -> Block {
-    let mut b = Block {
-        sum: neumaier(part.iter().copied()),
-        min: (part[0], offset),
-        max: (part[0], offset),
-        finite: (f64::INFINITY, f64::NEG_INFINITY),
-        infinite: 0,
-    };
-    for (r, &v) in part.iter().enumerate() {
-        if v < b.min.0 {
-            b.min = (v, offset + r);
-        }
-        if v > b.max.0 {
-            b.max = (v, offset + r);
-        }
-        if v.is_infinite() {
-            b.infinite += 1;
-        } else {
-            b.finite = (b.finite.0.min(v), b.finite.1.max(v));
-        }
-    }
-    b
-}
-
-/// The bins + 1 edges of [lo, hi], the last one hi exactly.
-fn edges(lo: f64, hi: f64, bins: usize, width: f64) -> Vec<f64> {
-    (0..=bins)
-        .map(|b| if b == bins { hi } else { lo + b as f64 * width })
-        .collect()
 }
 
 /// The histogram of sorted finite `x` in `bins` equal bins.
@@ -377,40 +335,18 @@ fn histogram(x: &[f64], bins: usize) -> Histogram {
             counts: vec![x.len() as u64],
         };
     }
-    let width = (hi - lo) / bins as f64;
-    let edges = edges(lo, hi, bins, width);
+    let coarse = Coarse {
+        lo,
+        hi,
+        width: (hi - lo) / bins as f64,
+        bins,
+    };
     let mut counts = vec![0u64; bins];
     for &v in x {
-        let b = (((v - lo) / width) as usize).min(bins - 1);
-        counts[b] += 1;
+        counts[coarse.index(v)] += 1;
     }
-    Histogram { edges, counts }
-}
-
-/// Σ of `values` with Neumaier's compensation (error ≈ ε·Σ|x|, not N·ε).
-pub fn compensated_sum(values: impl Iterator<Item = f64>) -> f64 {
-    let (s, c) = neumaier(values);
-    s + c
-}
-
-/// Neumaier's running sum and compensation of `values`.
-#[inline(always)]
-fn neumaier(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut s, mut c) = (0.0f64, 0.0f64);
-    for v in values {
-        let t = s + v;
-        c += if s.abs() >= v.abs() {
-            (s - t) + v
-        } else {
-            (v - t) + s
-        };
-        s = t;
+    Histogram {
+        edges: coarse.edges(),
+        counts,
     }
-    (s, c)
-}
-
-/// The sum of blocks' (sum, compensation) pairs, in order, by the same rule:
-/// one block gives its s + c exactly (module doc).
-fn combine(blocks: impl Iterator<Item = (f64, f64)>) -> f64 {
-    compensated_sum(blocks.flat_map(|(s, c)| [s, c]))
 }
