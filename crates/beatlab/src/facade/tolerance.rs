@@ -225,14 +225,14 @@ impl Study {
                 None,
             ),
             None => {
-                let (columns, blocks) = monte_carlo::run_summarised(
+                let s = monte_carlo::run_summarised(
                     &engine,
                     &tol,
                     o.distribution,
                     o.seed,
                     0..o.samples,
                 )?;
-                (columns, Some(blocks))
+                (s.columns, Some(s.blocks))
             }
         };
         let rows = o.samples as usize;

@@ -102,7 +102,16 @@ pub fn run_columns(
     seed: u64,
     range: Range<u64>,
 ) -> Result<Vec<Vec<f64>>> {
-    run_summarised(engine, tolerances, distribution, seed, range).map(|(columns, _)| columns)
+    run_summarised(engine, tolerances, distribution, seed, range).map(|s| s.columns)
+}
+
+/// What [`run_summarised`] gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summarised {
+    /// The columns of [`run_columns`].
+    pub columns: Vec<Vec<f64>>,
+    /// Per column, the first pass of each of its blocks, in order.
+    pub blocks: Vec<Vec<Block>>,
 }
 
 /// [`run_columns`] and, per column, the first pass of its statistics
@@ -117,7 +126,7 @@ pub fn run_summarised(
     distribution: Distribution,
     seed: u64,
     range: Range<u64>,
-) -> Result<(Vec<Vec<f64>>, Vec<Vec<Block>>)> {
+) -> Result<Summarised> {
     let count = range.end.saturating_sub(range.start);
     check_count(count, range.end, engine.quantities())?;
     let q = engine.quantities();
@@ -164,7 +173,7 @@ pub fn run_summarised(
             column.push(b);
         }
     }
-    Ok((columns, blocks))
+    Ok(Summarised { columns, blocks })
 }
 
 /// Samples `first ..` of one chunk by the per-sample path, into its column slices.
