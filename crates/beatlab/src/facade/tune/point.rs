@@ -17,15 +17,19 @@
 //! independent `modes` run (`tune.rs`, `verified_point`) and refused if it
 //! fails. The mass condition and the sign of the eigenvalues are still
 //! refused at every point, and a point with an eigenvalue within τ₀ of zero
-//! (a rigid-body mode is the checks' to decide) is solved checked.
+//! (a rigid-body mode is the checks' to decide) is solved checked. A point
+//! the checks would refuse (a mode whose relative accuracy is not
+//! certified) is not refused here: the solver may step there, and if it
+//! ends there the reported point's checked run refuses it.
 //!
 //! K′_j = ∂K/∂p_j, M′_j = ∂M/∂p_j are formed once (they do not depend on
-//! p), and only for the modes the targets read (their sensitivity
-//! clusters whole, `eigenvalue_derivatives_of`); the gradients of the
-//! other modes are left 0 and no row reads them. Every operation is the
-//! general path's ([`crate::facade::Study::sensitivities`] on a copy of the
-//! model), in the same order, so the rows are the same bits — the tests
-//! compare the two paths point by point. Where the general path would
+//! p), and ∂λ_i/∂p_j is computed only for the modes the targets read
+//! (their sensitivity clusters whole, `eigenvalue_derivatives_of`); the
+//! gradients of the other modes are left 0 and no row reads them. Every
+//! operation is the general path's ([`crate::facade::Study::sensitivities`]
+//! on a copy of the model), in the same order, so wherever the checks pass
+//! the rows are the same bits — the tests compare the two paths point by
+//! point. Where the general path would
 //! report a different error text (an unstable model's explanation), the
 //! caller re-evaluates a failed point by the general path.
 //!
