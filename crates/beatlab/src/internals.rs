@@ -92,6 +92,10 @@ pub mod linalg {
         }
     }
 }
+pub mod buffer {
+    pub use crate::buffer::*;
+}
+
 pub mod modal {
     pub mod accuracy {
         pub use crate::modal::accuracy::*;

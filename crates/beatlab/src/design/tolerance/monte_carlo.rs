@@ -130,7 +130,11 @@ pub fn run_summarised(
     let count = range.end.saturating_sub(range.start);
     check_count(count, range.end, engine.quantities())?;
     let q = engine.quantities();
-    let mut columns = vec![vec![0.0; count as usize]; q];
+    // One fresh buffer per column (huge pages where the kernel allows:
+    // their first-touch faults were as much time as the sampling).
+    let mut columns: Vec<Vec<f64>> = (0..q)
+        .map(|_| crate::buffer::zeroed(count as usize))
+        .collect();
     // Per chunk, its slice of every column.
     let mut chunks: Vec<Vec<&mut [f64]>> = Vec::new();
     for column in &mut columns {
