@@ -202,16 +202,17 @@ fn updates_since(page: &mut Page, from: usize) -> Vec<(Vec<String>, serde_json::
         .iter()
         .filter(|(_, url, _)| url.contains("/api/update"))
         .filter_map(|(_, _, body)| serde_json::from_str(body.as_deref()?).ok())
-        .map(|body: serde_json::Value| {
-            let members = body
-                .as_object()
-                .unwrap()
-                .keys()
-                .filter(|k| *k != "set")
-                .cloned()
-                .collect();
-            (members, body["set"].clone())
-        })
+        .map(|body: serde_json::Value| (members(&body), body["set"].clone()))
+        .collect()
+}
+
+/// The analyses an `/api/update` body asks for (its members but `set`).
+fn members(body: &serde_json::Value) -> Vec<String> {
+    body.as_object()
+        .unwrap()
+        .keys()
+        .filter(|k| *k != "set")
+        .cloned()
         .collect()
 }
 
@@ -437,13 +438,7 @@ fn slider_moves(
     );
     let last: serde_json::Value =
         serde_json::from_str(updates.last().unwrap().2.as_deref().unwrap()).unwrap();
-    let asked: Vec<String> = last
-        .as_object()
-        .unwrap()
-        .keys()
-        .filter(|k| *k != "set")
-        .cloned()
-        .collect();
+    let asked = members(&last);
     // The fetches' own phases (Resource Timing): queued, request sent →
     // first byte of the answer, the answer's bytes; medians.
     let phases = page

@@ -228,36 +228,18 @@ fn row_residuals(
     gamma2: f64,
 ) -> [[f64; LANES]; 2] {
     let n = mass.dim();
-    let (krow, mrow) = (stiffness.row(p), mass.row(p));
     let (mut sum, mut err, mut abs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-    // The columns of [`Pattern::each`], written out with a function, not a
-    // closure: a closure's body was compiled apart, without the kernel's
-    // target features (perf showed `row_residuals::{{closure}}`).
+    // The columns of [`Pattern::each`], swept by a function, not through
+    // its closure: a closure's body was compiled apart, without the
+    // kernel's target features (perf showed `row_residuals::{{closure}}`).
     let mut acc = (&mut sum, &mut err, &mut abs);
+    let (krow, mrow) = (stiffness.row(p), mass.row(p));
     match &pattern.rows {
         Some((ptr, cols)) => {
-            for &q in &cols[ptr[p]..ptr[p + 1]] {
-                let q = q as usize;
-                column(
-                    &mut acc,
-                    krow[q],
-                    mrow[q],
-                    &phi[q * LANES..][..LANES],
-                    lambda,
-                );
-            }
+            let cols = cols[ptr[p]..ptr[p + 1]].iter().map(|&q| q as usize);
+            columns(&mut acc, krow, mrow, phi, lambda, cols)
         }
-        None => {
-            for q in 0..n {
-                column(
-                    &mut acc,
-                    krow[q],
-                    mrow[q],
-                    &phi[q * LANES..][..LANES],
-                    lambda,
-                );
-            }
-        }
+        None => columns(&mut acc, krow, mrow, phi, lambda, 0..n),
     }
     let (mut r, mut e) = ([0.0; LANES], [0.0; LANES]);
     for l in 0..LANES {
@@ -273,12 +255,23 @@ type Lanes<'a> = (
     &'a mut [f64; LANES],
 );
 
-/// Column q's terms of one row for every lane: (sum, err, abs) += [`term`].
+/// The terms of one row's columns `cols` for every lane: (sum, err, abs)
+/// += [`term`] of (k_q, m_q, φ_l[q], λ_l), column by column in order.
 #[inline(always)]
-fn column(acc: &mut Lanes<'_>, k: f64, m: f64, x: &[f64], lambda: &[f64; LANES]) {
+fn columns(
+    acc: &mut Lanes<'_>,
+    krow: &[f64],
+    mrow: &[f64],
+    phi: &[f64],
+    lambda: &[f64; LANES],
+    cols: impl Iterator<Item = usize>,
+) {
     let (sum, err, abs) = acc;
-    for l in 0..LANES {
-        term(&mut sum[l], &mut err[l], &mut abs[l], k, m, x[l], lambda[l]);
+    for q in cols {
+        let (k, m, x) = (krow[q], mrow[q], &phi[q * LANES..][..LANES]);
+        for l in 0..LANES {
+            term(&mut sum[l], &mut err[l], &mut abs[l], k, m, x[l], lambda[l]);
+        }
     }
 }
 
