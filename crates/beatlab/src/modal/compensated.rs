@@ -62,13 +62,13 @@ impl Pattern {
         }
     }
 
-    /// Calls f(q) for every column q of row p's pattern.
+    /// The columns of row p's pattern, ascending; `None` when the pattern
+    /// is dense (every column).
     #[inline]
-    pub fn each(&self, p: usize, n: usize, mut f: impl FnMut(usize)) {
-        match &self.rows {
-            Some((ptr, cols)) => cols[ptr[p]..ptr[p + 1]].iter().for_each(|&q| f(q as usize)),
-            None => (0..n).for_each(f),
-        }
+    pub fn row(&self, p: usize) -> Option<&[u32]> {
+        self.rows
+            .as_ref()
+            .map(|(ptr, cols)| &cols[ptr[p]..ptr[p + 1]])
     }
 }
 
@@ -228,49 +228,49 @@ fn row_residuals(
     gamma2: f64,
 ) -> [[f64; LANES]; 2] {
     let n = mass.dim();
-    let (mut sum, mut err, mut abs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-    // The columns of [`Pattern::each`], swept by a function, not through
-    // its closure: a closure's body was compiled apart, without the
-    // kernel's target features (perf showed `row_residuals::{{closure}}`).
-    let mut acc = (&mut sum, &mut err, &mut abs);
+    let mut acc = LaneSums::default();
+    // The columns swept by a function, not through a closure: a closure's
+    // body was compiled apart, without the kernel's target features (perf
+    // showed `row_residuals::{{closure}}`).
     let (krow, mrow) = (stiffness.row(p), mass.row(p));
-    match &pattern.rows {
-        Some((ptr, cols)) => {
-            let cols = cols[ptr[p]..ptr[p + 1]].iter().map(|&q| q as usize);
-            columns(&mut acc, krow, mrow, phi, lambda, cols)
-        }
-        None => columns(&mut acc, krow, mrow, phi, lambda, 0..n),
+    match pattern.row(p) {
+        Some(cols) => acc.add_columns(krow, mrow, phi, lambda, cols.iter().map(|&q| q as usize)),
+        None => acc.add_columns(krow, mrow, phi, lambda, 0..n),
     }
     let (mut r, mut e) = ([0.0; LANES], [0.0; LANES]);
     for l in 0..LANES {
-        r[l] = sum[l] + err[l];
-        e[l] = f64::EPSILON * r[l].abs() + gamma2 * abs[l];
+        r[l] = acc.sum[l] + acc.err[l];
+        e[l] = f64::EPSILON * r[l].abs() + gamma2 * acc.abs[l];
     }
     [r, e]
 }
 
-type Lanes<'a> = (
-    &'a mut [f64; LANES],
-    &'a mut [f64; LANES],
-    &'a mut [f64; LANES],
-);
+/// One row's Dot2 sums (`sum + err`) and magnitudes, a lane per pair.
+#[derive(Default)]
+struct LaneSums {
+    sum: [f64; LANES],
+    err: [f64; LANES],
+    abs: [f64; LANES],
+}
 
-/// The terms of one row's columns `cols` for every lane: (sum, err, abs)
-/// += [`term`] of (k_q, m_q, φ_l[q], λ_l), column by column in order.
-#[inline(always)]
-fn columns(
-    acc: &mut Lanes<'_>,
-    krow: &[f64],
-    mrow: &[f64],
-    phi: &[f64],
-    lambda: &[f64; LANES],
-    cols: impl Iterator<Item = usize>,
-) {
-    let (sum, err, abs) = acc;
-    for q in cols {
-        let (k, m, x) = (krow[q], mrow[q], &phi[q * LANES..][..LANES]);
-        for l in 0..LANES {
-            term(&mut sum[l], &mut err[l], &mut abs[l], k, m, x[l], lambda[l]);
+impl LaneSums {
+    /// += [`term`] of (k_q, m_q, φ_l[q], λ_l) for the columns `cols` of one
+    /// row, column by column in order, every lane.
+    #[inline(always)]
+    fn add_columns(
+        &mut self,
+        krow: &[f64],
+        mrow: &[f64],
+        phi: &[f64],
+        lambda: &[f64; LANES],
+        cols: impl Iterator<Item = usize>,
+    ) {
+        for q in cols {
+            let (k, m, x) = (krow[q], mrow[q], &phi[q * LANES..][..LANES]);
+            for l in 0..LANES {
+                let (sum, err, abs) = (&mut self.sum[l], &mut self.err[l], &mut self.abs[l]);
+                term(sum, err, abs, k, m, x[l], lambda[l]);
+            }
         }
     }
 }

@@ -18,9 +18,21 @@ fn the_pattern_counts_the_nonzeros_of_either_matrix() {
     let p = Pattern::new(&m, &k);
     assert_eq!(p.max_row_terms, 3);
     assert_eq!(p.terms, 7);
-    let mut row = Vec::new();
-    p.each(1, 3, |q| row.push(q));
-    assert_eq!(row, vec![0, 1, 2]);
+    // 7 of 9 entries: dense, every column of every row.
+    assert_eq!(p.row(1), None);
+    // A 12-mass chain: 34 of 144 entries, stored by rows.
+    let chain: Vec<Vec<f64>> = (0..12)
+        .map(|i: usize| {
+            (0..12)
+                .map(|j: usize| if i.abs_diff(j) <= 1 { 1.0 } else { 0.0 })
+                .collect()
+        })
+        .collect();
+    let chain = Matrix::from_rows(&chain);
+    let p = Pattern::new(&Matrix::identity(12), &chain);
+    assert_eq!((p.terms, p.max_row_terms), (34, 3));
+    assert_eq!(p.row(0), Some(&[0u32, 1][..]));
+    assert_eq!(p.row(5), Some(&[4u32, 5, 6][..]));
 }
 
 #[test]
