@@ -10,6 +10,11 @@
 //! (or `cargo bench -p beatlab-bench --bench explore`).
 
 use beatlab_explore::{ExploreOptions, Limits, Server};
+
+/// The binary's allocator (`beatlab::alloc`), so the routes cost what
+/// `beatlab explore` makes them cost.
+#[global_allocator]
+static ALLOCATOR: beatlab::alloc::Allocator = beatlab::alloc::Allocator;
 use std::io::{Read, Write};
 use std::net::TcpStream;
 use std::time::{Duration, Instant};

@@ -18,6 +18,7 @@
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+pub mod alloc;
 pub(crate) mod buffer;
 pub mod choice;
 pub mod damping;

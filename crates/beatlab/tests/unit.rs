@@ -7,6 +7,8 @@
 //! `beatlab::__internals` (not a stable API) or the public API.
 //! `tests_stay_out_of_the_library` (below) fails on any test left in `src/`.
 
+#[path = "unit/alloc.rs"]
+mod alloc;
 #[path = "unit/buffer.rs"]
 mod buffer;
 #[path = "unit/damping_rayleigh.rs"]
