@@ -4,7 +4,9 @@
 //! figure's PNG decodes (the png crate) at twice its SVG's size and is a
 //! picture; a figure's SVG is well-formed XML with an `<svg>` root in the
 //! SVG namespace (checked by the browser's strict XML parser, `DOMParser`
-//! with `image/svg+xml`, in a blank page, so no Rust XML crate is compiled).
+//! with `image/svg+xml`, in a blank page, so no Rust XML crate is compiled);
+//! a figure exported in the task that scrolls it into view, its analysis
+//! stale, is its drawing of the current state (the export waits for it).
 //!
 //! And the page's screenshot at 1280 × 900 is a picture, not a blank page;
 //! with `BEATLAB_BLESS=1` it is written to `docs/explore.png` (the GUIDE's
@@ -127,6 +129,57 @@ fn figures_export_as_valid_png_and_svg() {
     assert_eq!(root, "http://www.w3.org/2000/svg svg", "the map's SVG");
     assert_eq!(
         explorer::problems_except(&mut page, &[]),
+        Vec::<String>::new()
+    );
+}
+
+/// Runs `script` (one task: nothing of the page runs between its
+/// statements) and returns the one download it starts.
+fn download_by(page: &mut Page, script: &str) -> Download {
+    let from = page.events().len();
+    page.eval(script).unwrap();
+    let mut done = page
+        .downloads(from, 1, DOWNLOAD)
+        .unwrap_or_else(|e| panic!("{script}: {e}; problems: {:?}", page.problems()));
+    done.remove(0)
+}
+
+#[test]
+fn a_figure_exported_as_it_comes_into_view_is_its_current_drawing() {
+    let test = "explore export on reveal";
+    let Some((_server, mut page)) = explorer::open(test, &["paper"]) else {
+        return;
+    };
+    let export = "document.querySelector('button[data-export=svg][data-figure=sweep]').click()";
+    // At the page's top the sweep is off screen, drawn by the first load.
+    let before = std::fs::read(download_by(&mut page, export).path).unwrap();
+    // A move asks only what is on screen: the sweep's drawing is now old.
+    page.focus("input[type=range][data-param=c2]").unwrap();
+    for _ in 0..3 {
+        page.press("ArrowRight").unwrap();
+    }
+    explorer::wait_ready(&mut page, test);
+    // Scrolled into view and exported in the same task, before the page
+    // has seen it come into view or asked its sweep.
+    let revealed = download_by(
+        &mut page,
+        &format!("document.querySelector('#sweep').scrollIntoView(); {export}"),
+    );
+    let revealed = std::fs::read(revealed.path).unwrap();
+    explorer::wait_ready(&mut page, test);
+    let settled = std::fs::read(download_by(&mut page, export).path).unwrap();
+    assert_ne!(before, settled, "the move changed the sweep's drawing");
+    assert!(
+        revealed == settled,
+        "the export as the sweep came into view is its drawing of the current state \
+         ({} bytes), not the one before the move ({} bytes; got {} bytes, {})",
+        settled.len(),
+        before.len(),
+        revealed.len(),
+        if revealed == before { "the old drawing" } else { "another" }
+    );
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
         Vec::<String>::new()
     );
 }

@@ -118,6 +118,24 @@ function needed(route) {
   return (NEEDS[route] || []).some((d) => onScreen.has(d));
 }
 
+/** The routes whose answers drawing `d` shows (the map's design curve: /api/tune with two varied parameters). */
+function routesOf(d) {
+  const own = Object.keys(NEEDS).filter((r) => NEEDS[r].includes(d));
+  const curve = d === "map" && view.state.tv.length === 2 ? ["/api/tune"] : [];
+  return ["/api/modes", ...own, ...curve];
+}
+
+/**
+ * Resolves once drawing `d` shows the current state: it counts as on screen
+ * (its export button was pressed, whether or not the IntersectionObserver
+ * has said so yet), its stale routes are asked and their answers drawn, and
+ * whatever it still owes is drawn now. An export exports this drawing.
+ */
+function drawnNow(d) {
+  if (!onScreen.has(d)) onScreen.add(d);
+  return view.pipeline.settle(routesOf(d)).then(() => render(Scope.Screen));
+}
+
 function watchScreen() {
   const byElement = new Map();
   const seen = new IntersectionObserver((entries) => {
@@ -380,7 +398,8 @@ function wireFigures() {
     const b = e.target.closest("button[data-export]");
     if (!b) return;
     const run = b.dataset.export === "png" ? exportPng : exportSvg;
-    Promise.resolve().then(() => run(b.dataset.figure)).catch((err) => status(b.dataset.figure, `export failed: ${err.message}`));
+    const id = b.dataset.figure;
+    drawnNow(id).then(() => run(id)).catch((err) => status(id, `export failed: ${err.message}`));
   });
 }
 

@@ -56,6 +56,24 @@ export class Pipeline {
     this.started = 0;
     this.modelError = null;
     this.waiters = [];
+    this.settling = [];
+  }
+
+  /**
+   * Resolves once none of `routes` is stale or on its way, their answers
+   * taken in and drawn (`render` ran after them): asks the stale ones now
+   * (an export of a figure that just came into view, before its update).
+   */
+  settle(routes) {
+    if (!routes.some((r) => this.stale.has(r))) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.settling.push({ routes, resolve });
+      if (!this.inflight) {
+        this.started = performance.now();
+        this.loading();
+        this.request(false);
+      }
+    });
   }
 
   /** Asks every stale route, on screen or not; resolves once all are drawn (an export of every number). */
@@ -147,6 +165,11 @@ export class Pipeline {
       }
     }
     this.render(this.scope);
+    this.settling = this.settling.filter((w) => {
+      if (w.routes.some((r) => this.stale.has(r))) return true;
+      w.resolve();
+      return false;
+    });
     if (this.scope === Scope.All && !this.stale.size) this.scope = Scope.Screen;
     this.check();
     // What came into view meanwhile.
