@@ -17,7 +17,7 @@
 
 use crate::limits::Limits;
 use crate::reply::{reason, Reply, SECURITY_HEADERS};
-use std::io::{ErrorKind, Read, Write};
+use std::io::{ErrorKind, IoSlice, Read, Write};
 use std::net::TcpStream;
 use std::time::{Duration, Instant};
 
@@ -137,11 +137,18 @@ pub fn write_reply(
         head.push_str("Connection: close\r\n");
     }
     head.push_str("\r\n");
-    let mut out = head.into_bytes();
-    if !head_only {
-        out.extend_from_slice(&reply.body);
+    let body: &[u8] = if head_only { &[] } else { &reply.body };
+    // The head and the body in one writev (no copy of a large body).
+    let mut parts = [IoSlice::new(head.as_bytes()), IoSlice::new(body)];
+    let mut left = &mut parts[..];
+    while !left.is_empty() {
+        match stream.write_vectored(left) {
+            Ok(0) => return Err(ErrorKind::WriteZero.into()),
+            Ok(n) => IoSlice::advance_slices(&mut left, n),
+            Err(e) if e.kind() == ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
     }
-    stream.write_all(&out)?;
     stream.flush()
 }
 

@@ -446,7 +446,9 @@ fn slider_moves(
             "(() => { const e = performance.getEntriesByType('resource').filter(r => r.name.includes('/api/update')); \
              const med = f => { const v = e.map(f).sort((a, b) => a - b); return v.length ? v[v.length >> 1].toFixed(2) : 'none'; }; \
              return `queued ${med(r => r.requestStart - r.startTime)} ms, sent → first byte ${med(r => r.responseStart - r.requestStart)} ms, \
-             body ${med(r => r.responseEnd - r.responseStart)} ms, ${med(r => r.encodedBodySize)} bytes (${e.length}×)`; })()",
+             body ${med(r => r.responseEnd - r.responseStart)} ms, ${med(r => r.encodedBodySize)} bytes (${e.length}×); \
+             the server (Server-Timing): ${[...new Set(e.flatMap(r => r.serverTiming.map(t => t.name)))].map(n => \
+             `${n} ${med(r => (r.serverTiming.find(t => t.name === n) || {duration: NaN}).duration)} ms`).join(', ')}`; })()",
         )
         .unwrap();
     let draws = page

@@ -23,21 +23,26 @@
 //! the single routes refuse it (400 above [`Limits::max_parameters`], 422
 //! for a value the library refuses).
 //!
-//! The members run one after the other in the request's one analysis
-//! permit: the library's sweep, map and tune already use every core (on the
-//! page's six members, 16.9 ms one after the other against 17.8 ms on two
-//! threads at once; bench/README.md, "Explorer").
-//! The header `Server-Timing: analyses;dur=MS` says how long the server
-//! took, body read to answer written (the analyses and their JSON).
+//! The members run at once, each a task of the library's thread pool
+//! (rayon), in the request's one analysis permit: the library's own
+//! parallel loops (sweep, map, tune) and the other members share the
+//! cores, and a member's serial work (its JSON, simulate, tune's merge)
+//! fills what the others leave idle. A member's bytes do not depend on
+//! which thread ran it.
+//! The header `Server-Timing: analyses;dur=MS, modes;dur=MS, …` says how
+//! long the server took, body read to the answer assembled (the analyses
+//! and their JSON), and each member within it (ms; members overlap).
 
 use super::{frf, map, modes, parse, simulate, study_with, sweep, tune, ApiError, ApiResult};
 use super::{Overrides, SetOnly};
 use crate::limits::Limits;
 use crate::reply::{content_type, Reply};
 use beatlab::Study;
+use rayon::prelude::*;
 use serde::de::DeserializeOwned;
 use serde::Deserialize;
 use serde_json::value::RawValue;
+use std::time::Instant;
 
 /// The header that locates each member in the answer.
 pub const PARTS_HEADER: &str = "X-Beatlab-Parts";
@@ -148,24 +153,40 @@ fn members(r: &UpdateRequest) -> Result<Vec<(&'static str, Member)>, ApiError> {
     Ok(out)
 }
 
-/// The answer of `POST /api/update`, its members run one after the other.
+/// The answer of `POST /api/update`, its members run at once.
 ///
 /// # Errors
 /// The body's (400) and its `set`'s (400, 422); a member's own refusal is
 /// its part of the answer, not an error of the update.
 pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
-    let begun = std::time::Instant::now();
+    let begun = Instant::now();
     let request: UpdateRequest = parse(body)?;
     let jobs = members(&request)?;
     let study = study_with(base, &request.set, limits)?;
     let names: Vec<&'static str> = jobs.iter().map(|(n, _)| *n).collect();
-    let replies: Vec<Reply> = jobs
-        .into_iter()
-        .map(|(_, job)| job.run(&study, limits).unwrap_or_else(|e| e.reply()))
+    // Each member a task of the library's pool: its own parallel loops and
+    // the other members' share the cores (module doc).
+    let timed: Vec<(Reply, f64)> = jobs
+        .into_par_iter()
+        .with_max_len(1)
+        .map(|(_, job)| {
+            let t = Instant::now();
+            let reply = job.run(&study, limits).unwrap_or_else(|e| e.reply());
+            (reply, t.elapsed().as_secs_f64() * 1e3)
+        })
         .collect();
+    let (replies, times): (Vec<Reply>, Vec<f64>) = timed.into_iter().unzip();
     let reply = assemble(&names, &replies);
     let ms = begun.elapsed().as_secs_f64() * 1e3;
-    Ok(reply.with_header("Server-Timing", format!("analyses;dur={ms:.2}")))
+    let timing: Vec<String> = std::iter::once(format!("analyses;dur={ms:.2}"))
+        .chain(
+            names
+                .iter()
+                .zip(&times)
+                .map(|(n, t)| format!("{n};dur={t:.2}")),
+        )
+        .collect();
+    Ok(reply.with_header("Server-Timing", timing.join(", ")))
 }
 
 /// The answer's body `{"NAME":<reply bytes>,…}` and its [`PARTS_HEADER`].
