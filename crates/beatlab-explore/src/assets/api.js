@@ -9,7 +9,7 @@
 // `{"error": "...", "status": N}` bodies, raised as `ApiError`.
 
 import { parseKeepingRaw } from "./rawjson.js";
-import { readParts, PARTS_HEADER } from "./parts.js";
+import { Parts, PARTS_HEADER } from "./parts.js";
 
 const TOKEN = new URLSearchParams(window.location.search).get("token");
 
@@ -59,18 +59,42 @@ const RAW_PARTS = new Set(["modes"]);
 async function read(response, how) {
   if (how === Read.Parts) {
     const t = performance.now();
-    const bytes = new Uint8Array(await response.arrayBuffer());
-    const t0 = performance.now();
-    performance.measure("read update", { start: t, end: t0 });
     const server = /analyses;dur=([0-9.]+)/.exec(response.headers.get("Server-Timing") || "");
     if (server) performance.measure("server update", { start: t, duration: Number(server[1]) });
-    const parts = readParts(bytes, response.headers.get(PARTS_HEADER), RAW_PARTS);
-    performance.measure("parse update", { start: t0, end: performance.now() });
+    const parts = await readStreaming(response);
+    performance.measure("read update", { start: t, end: performance.now() });
     return parts;
   }
   const text = await response.text();
   if (how === Read.Text) return text;
   return how === Read.JsonRaw ? parseKeepingRaw(text) : JSON.parse(text);
+}
+
+/**
+ * An update's members, each parsed as soon as its bytes are in (parts.js):
+ * the parse of the first members overlaps the transfer of the rest. The
+ * time spent parsing is the measure "parse update".
+ */
+async function readStreaming(response) {
+  const parts = new Parts(response.headers.get(PARTS_HEADER), RAW_PARTS);
+  const bytes = new Uint8Array(parts.length);
+  const reader = response.body.getReader();
+  let received = 0;
+  let parsing = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    if (received + value.length > bytes.length) throw new SyntaxError(`${PARTS_HEADER}: the body is longer than its parts`);
+    bytes.set(value, received);
+    received += value.length;
+    const t = performance.now();
+    parts.take(bytes, received);
+    parsing += performance.now() - t;
+  }
+  const t = performance.now();
+  const out = parts.finish(bytes.subarray(0, received));
+  performance.measure("parse update", { start: t - parsing, end: performance.now() });
+  return out;
 }
 
 /** GET `path` as JSON. */
