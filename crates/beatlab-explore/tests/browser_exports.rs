@@ -176,7 +176,11 @@ fn a_figure_exported_as_it_comes_into_view_is_its_current_drawing() {
         settled.len(),
         before.len(),
         revealed.len(),
-        if revealed == before { "the old drawing" } else { "another" }
+        if revealed == before {
+            "the old drawing"
+        } else {
+            "another"
+        }
     );
     assert_eq!(
         explorer::problems_but_unbuilt(&mut page),
