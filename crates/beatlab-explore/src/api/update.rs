@@ -23,8 +23,10 @@
 //! the single routes refuse it (400 above [`Limits::max_parameters`], 422
 //! for a value the library refuses).
 //!
-//! The members run at once, each a task of the library's thread pool
-//! (rayon), in the request's one analysis permit: the library's own
+//! The members run at once, in the request's one analysis permit: the
+//! last on the request's thread, each other a task of the library's thread
+//! pool (rayon), so that the page's top (`modes`, `simulate`) waits for no
+//! hand-off (a pool task for every member cost it 0.4 ms). The library's own
 //! parallel loops (sweep, map, tune) and the other members share the
 //! cores, and a member's serial work (its JSON, simulate, tune's merge)
 //! fills what the others leave idle. A member's bytes do not depend on
@@ -38,7 +40,6 @@ use super::{Overrides, SetOnly};
 use crate::limits::Limits;
 use crate::reply::{content_type, Reply};
 use beatlab::Study;
-use rayon::prelude::*;
 use serde::de::DeserializeOwned;
 use serde::Deserialize;
 use serde_json::value::RawValue;
@@ -164,18 +165,8 @@ pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     let jobs = members(&request)?;
     let study = study_with(base, &request.set, limits)?;
     let names: Vec<&'static str> = jobs.iter().map(|(n, _)| *n).collect();
-    // Each member a task of the library's pool: its own parallel loops and
-    // the other members' share the cores (module doc).
-    let timed: Vec<(Reply, f64)> = jobs
-        .into_par_iter()
-        .with_max_len(1)
-        .map(|(_, job)| {
-            let t = Instant::now();
-            let reply = job.run(&study, limits).unwrap_or_else(|e| e.reply());
-            (reply, t.elapsed().as_secs_f64() * 1e3)
-        })
-        .collect();
-    let (replies, times): (Vec<Reply>, Vec<f64>) = timed.into_iter().unzip();
+    let replies = run_all(jobs, &study, limits);
+    let (replies, times): (Vec<Reply>, Vec<f64>) = replies.into_iter().unzip();
     let reply = assemble(&names, &replies);
     let ms = begun.elapsed().as_secs_f64() * 1e3;
     let timing: Vec<String> = std::iter::once(format!("analyses;dur={ms:.2}"))
@@ -187,6 +178,31 @@ pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
         )
         .collect();
     Ok(reply.with_header("Server-Timing", timing.join(", ")))
+}
+
+/// Each member's reply and its time (ms), in answer order: the last member
+/// runs on this thread while the others are tasks of the library's pool
+/// (module doc), so one member alone, or a cheap pair, costs no hand-off.
+fn run_all(jobs: Vec<(&'static str, Member)>, study: &Study, limits: &Limits) -> Vec<(Reply, f64)> {
+    let timed = |job: Member| {
+        let t = Instant::now();
+        let reply = job.run(study, limits).unwrap_or_else(|e| e.reply());
+        (reply, t.elapsed().as_secs_f64() * 1e3)
+    };
+    let mut jobs: Vec<Member> = jobs.into_iter().map(|(_, job)| job).collect();
+    let last = jobs.pop().expect("members() refuses an update without one");
+    let mut out: Vec<Option<(Reply, f64)>> = (0..jobs.len()).map(|_| None).collect();
+    let mut own = None;
+    rayon::in_place_scope(|scope| {
+        for (slot, job) in out.iter_mut().zip(jobs) {
+            scope.spawn(move |_| *slot = Some(timed(job)));
+        }
+        own = Some(timed(last));
+    });
+    out.into_iter()
+        .map(|r| r.expect("every task ran"))
+        .chain(own)
+        .collect()
 }
 
 /// The answer's body `{"NAME":<reply bytes>,…}` and its [`PARTS_HEADER`].
