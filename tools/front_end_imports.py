@@ -26,8 +26,9 @@ FRONT_ENDS = {
     "python": "python/src",
 }
 # The facade and the error types (a front end maps errors to exit codes or
-# Python exceptions by kind).
-ALLOWED = {"facade", "error"}
+# Python exceptions by kind), and the binaries' global allocator (`alloc`:
+# process plumbing that a binary installs, not an analysis).
+ALLOWED = {"facade", "error", "alloc"}
 ROOT_ITEMS = {"Error", "Result", "Study"}
 
 PATH = re.compile(r"\bbeatlab::([A-Za-z_][A-Za-z0-9_]*)")
