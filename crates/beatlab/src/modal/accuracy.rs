@@ -124,12 +124,31 @@ pub struct Certifier<'a> {
 }
 
 impl<'a> Certifier<'a> {
-    /// `None` when M has no Cholesky factor (then no mode is certified).
-    pub fn new(mass: &'a Matrix, stiffness: &'a Matrix, refinement: Refinement) -> Option<Self> {
-        let mass_llt = Factor::new(mass, None)?;
-        let mut c = Self::deferred(mass, stiffness, refinement);
-        c.mass_llt = Some(mass_llt);
+    /// `None` when M has no Cholesky factor (then no mode is certified);
+    /// `mass_factor`: M's dense lower factor if the reduction made it
+    /// ([`Certifier::with_mass_factor`]).
+    pub fn new(
+        mass: &'a Matrix,
+        stiffness: &'a Matrix,
+        refinement: Refinement,
+        mass_factor: Option<faer::Mat<f64>>,
+    ) -> Option<Self> {
+        let mut c = Self::deferred(mass, stiffness, refinement).with_mass_factor(mass_factor);
+        if !c.factor_mass() {
+            return None;
+        }
         Some(c)
+    }
+
+    /// Takes M's factor from `l`, the lower factor the dense reduction made
+    /// of this M ([`Factor::from_dense_lower`]: the factor `Factor::new`
+    /// would form, bit for bit), instead of forming it again; `None`, or a
+    /// band-stored M, leaves it to be formed.
+    pub fn with_mass_factor(mut self, l: Option<faer::Mat<f64>>) -> Self {
+        if let Some(l) = l {
+            self.mass_llt = Factor::from_dense_lower(self.mass, l);
+        }
+        self
     }
 
     /// As [`Certifier::new`] with M's factor formed only when a mode needs

@@ -10,6 +10,10 @@
 //! [`super::eigen::DENSE_MAX_DOF`] coordinates keep the dense factor (their
 //! certificate is bit for bit the one of earlier releases).
 //!
+//! The dense reduction of [`super::eigen`] factors M itself (the same
+//! algorithm, so the same bits); [`Factor::from_dense_lower`] keeps that
+//! factor instead of forming it a second time.
+//!
 //! Error bound: both are backward stable, (A + δA) = L̂L̂ᵀ with
 //! |δA| ≤ γ_{w+1}|L̂||L̂ᵀ| (w = b for the band, n for the dense factor), so
 //! the banded factor is at least as accurate as the dense one.
@@ -18,19 +22,26 @@
 //! Never on finite input; a matrix that is not positive definite gives
 //! `None` from the constructors.
 
+use super::eigen::spectrum::cholesky_in_place;
 use super::eigen::{BAND_FRACTION, DENSE_MAX_DOF};
 use crate::linalg::profile::band::Band;
 use crate::linalg::profile::pattern::half_bandwidth;
 use crate::linalg::Matrix;
-use faer::linalg::solvers::{Llt, Solve};
 use faer::{Mat, MatMut};
 
 /// A Cholesky factor A = L Lᵀ, banded or dense.
 pub enum Factor {
-    /// faer's dense factor.
-    Dense(Llt<f64>),
+    /// L of faer's blocked dense factorisation (strict upper triangle zero,
+    /// as `faer::Mat::llt` leaves it).
+    Dense(Mat<f64>),
     /// The factor in band storage.
     Band(Band),
+}
+
+/// Whether [`Factor::new`] factors the n × n matrix of half-bandwidth
+/// `width` densely.
+fn dense(n: usize, width: usize) -> bool {
+    n <= DENSE_MAX_DOF || width > n / BAND_FRACTION
 }
 
 impl Factor {
@@ -42,14 +53,20 @@ impl Factor {
             Some((sigma, m)) if sigma != 0.0 => half_bandwidth(a).max(half_bandwidth(m)),
             _ => half_bandwidth(a),
         };
-        if n <= DENSE_MAX_DOF || width > n / BAND_FRACTION {
-            let mut dense = a.to_faer();
+        if dense(n, width) {
+            let mut l = a.to_faer();
             if let Some((sigma, m)) = shift {
                 if sigma != 0.0 {
-                    dense += faer::Scale(sigma) * m.to_faer();
+                    l += faer::Scale(sigma) * m.to_faer();
                 }
             }
-            return dense.llt(faer::Side::Lower).ok().map(Self::Dense);
+            // faer's `Llt::new` factors a copy of the lower triangle alone.
+            for j in 1..n {
+                for i in 0..j {
+                    l[(i, j)] = 0.0;
+                }
+            }
+            return cholesky_in_place(&mut l).then_some(Self::Dense(l));
         }
         let mut band = Band::from_fn(n, width, |i, j| match shift {
             Some((sigma, m)) if sigma != 0.0 => a[(i, j)] + sigma * m[(i, j)],
@@ -59,10 +76,34 @@ impl Factor {
         Some(Self::Band(band))
     }
 
+    /// The factor of `a` when [`Factor::new`] would form it densely, taken
+    /// from `l`: the lower factor of `a` by faer's blocked Cholesky with its
+    /// strict upper triangle zeroed (what the dense reduction made), so the
+    /// result is the one `Factor::new(a, None)` would give, bit for bit.
+    /// `None` when `Factor::new` would use band storage instead.
+    /// Also `None` for an `l` that is not `a`'s: the diagonal of L Lᵀ must
+    /// be `a`'s within the Cholesky factor's backward error, 4nε·a_ii (an
+    /// O(n²) guard against a factor of another matrix).
+    pub fn from_dense_lower(a: &Matrix, l: Mat<f64>) -> Option<Self> {
+        let n = a.dim();
+        if l.nrows() != n || l.ncols() != n || !dense(n, half_bandwidth(a)) {
+            return None;
+        }
+        let mut diagonal = vec![0.0; n];
+        for k in 0..n {
+            for i in k..n {
+                diagonal[i] += l[(i, k)] * l[(i, k)];
+            }
+        }
+        let tolerance = 4.0 * n as f64 * f64::EPSILON;
+        let own = (0..n).all(|i| (diagonal[i] - a[(i, i)]).abs() <= tolerance * a[(i, i)].abs());
+        own.then_some(Self::Dense(l))
+    }
+
     /// X := L⁻¹X.
     pub fn solve_lower_in_place(&self, x: MatMut<'_, f64>) {
         match self {
-            Self::Dense(llt) => llt.L().solve_lower_triangular_in_place(x),
+            Self::Dense(l) => l.solve_lower_triangular_in_place(x),
             Self::Band(band) => band.solve_lower_columns(x, |_| 0),
         }
     }
@@ -70,7 +111,26 @@ impl Factor {
     /// A⁻¹X.
     pub fn solve(&self, x: &Mat<f64>) -> Mat<f64> {
         match self {
-            Self::Dense(llt) => llt.solve(x),
+            Self::Dense(l) => {
+                // faer's `Llt::solve`, on this L.
+                use faer::dyn_stack::{MemBuffer, MemStack};
+                use faer::linalg::cholesky::llt::solve;
+                let par = faer::get_global_parallelism();
+                let mut y = x.clone();
+                let mut mem = MemBuffer::new(solve::solve_in_place_scratch::<f64>(
+                    l.nrows(),
+                    y.ncols(),
+                    par,
+                ));
+                solve::solve_in_place_with_conj(
+                    l.as_ref(),
+                    faer::Conj::No,
+                    y.as_mut(),
+                    par,
+                    MemStack::new(&mut mem),
+                );
+                y
+            }
             Self::Band(band) => {
                 let mut y = x.clone();
                 band.solve_lower_columns(y.as_mut(), |_| 0);

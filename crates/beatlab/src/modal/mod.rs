@@ -85,6 +85,10 @@ pub struct GeneralizedEigen {
     pub mass_max_eigenvalue: f64,
     /// κ(M̃) of the scaled mass matrix when the graded reduction was used.
     pub scaled_mass_condition: Option<f64>,
+    /// L of M = L Lᵀ (faer's blocked Cholesky, strict upper triangle zero)
+    /// when the dense reduction factored M itself, unscaled and in its own
+    /// order: the certificate's M-factor, so that it is not formed again.
+    pub mass_factor: Option<faer::Mat<f64>>,
 }
 
 /// One natural mode.
@@ -164,8 +168,9 @@ impl ModalAnalysis {
     /// # Errors
     /// As [`ModalAnalysis::from_matrices`], except the solver's own.
     #[doc(hidden)]
-    pub fn check(mass: &Matrix, stiffness: &Matrix, eig: GeneralizedEigen) -> Result<Self> {
+    pub fn check(mass: &Matrix, stiffness: &Matrix, mut eig: GeneralizedEigen) -> Result<Self> {
         let n = mass.dim();
+        let mass_factor = eig.mass_factor.take();
         let condition = check_mass_condition(eig.mass_min_eigenvalue, eig.mass_max_eigenvalue)?;
         // The graded reduction's accuracy depends on κ(M̃) of the scaled M,
         // which must meet the same limit.
@@ -189,7 +194,7 @@ impl ModalAnalysis {
         };
         let (certifier, measured, normwise, phi_m_norm) = if n <= EXACT_CHECK_MAX_DIM {
             let products = products::ModeProducts::new(mass, stiffness, &eig.vectors);
-            let mut certifier = accuracy::Certifier::new(mass, stiffness, refinement);
+            let mut certifier = accuracy::Certifier::new(mass, stiffness, refinement, mass_factor);
             let normwise = match certifier.as_mut() {
                 Some(c) => c.normwise(&eig.values, &products),
                 None => vec![f64::INFINITY; n],
@@ -197,7 +202,8 @@ impl ModalAnalysis {
             let measured = checks::Measured::exact(&products, &eig.values);
             (certifier, measured, normwise, products.phi_m_norm)
         } else {
-            let mut certifier = accuracy::Certifier::deferred(mass, stiffness, refinement);
+            let mut certifier = accuracy::Certifier::deferred(mass, stiffness, refinement)
+                .with_mass_factor(mass_factor);
             let large = large::measure(mass, stiffness, &eig, &mut certifier);
             (
                 Some(certifier),

@@ -126,6 +126,7 @@ fn uniform_chain(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
         mass_min_eigenvalue: m,
         mass_max_eigenvalue: m,
         scaled_mass_condition: None,
+        mass_factor: None,
     };
     (mm, kk, eig)
 }
@@ -189,6 +190,7 @@ fn dense_known(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
         mass_min_eigenvalue: s2.clone().fold(f64::INFINITY, f64::min),
         mass_max_eigenvalue: s2.fold(0.0, f64::max),
         scaled_mass_condition: None,
+        mass_factor: None,
     };
     (to_matrix(&m), to_matrix(&k), eig)
 }
@@ -317,7 +319,8 @@ fn the_probes_estimate_the_exact_checks_at_n_500() {
                 assert!((0.25..=4.0 * (n as f64).sqrt()).contains(&o), "{o}");
             }
             // The probabilistic b_M bounds the exact one's residual part.
-            let mut exact_c = accuracy::Certifier::new(&m, &k, accuracy::Refinement::None).unwrap();
+            let mut exact_c =
+                accuracy::Certifier::new(&m, &k, accuracy::Refinement::None, None).unwrap();
             let exact_bm = exact_c.normwise(&g.values, &p);
             for j in 0..n {
                 assert!(

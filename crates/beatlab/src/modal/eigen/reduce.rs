@@ -90,6 +90,7 @@ pub fn diagonal(
         mass_min_eigenvalue: lo,
         mass_max_eigenvalue: hi,
         scaled_mass_condition: None,
+        mass_factor: None,
     })
 }
 
@@ -138,6 +139,7 @@ pub fn banded(
         mass_min_eigenvalue: mass_min,
         mass_max_eigenvalue: mass_max,
         scaled_mass_condition: None,
+        mass_factor: None,
     })
 }
 
@@ -217,7 +219,11 @@ pub fn dense(mass: &Matrix, stiffness: &Matrix, scaling: &Scaling<'_>) -> Result
     };
     let (values, mut y) = eigen_unit(c, what)?;
     l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    drop(l);
+    // M's factor, for the certificate, when it is M's own (not M̃'s).
+    let mass_factor = match s {
+        None => Some(l),
+        Some(_) => None,
+    };
     if let Some(s) = s {
         for j in 0..n {
             let col = column(&mut y, j);
@@ -232,6 +238,7 @@ pub fn dense(mass: &Matrix, stiffness: &Matrix, scaling: &Scaling<'_>) -> Result
         mass_min_eigenvalue: mass_min,
         mass_max_eigenvalue: mass_max,
         scaled_mass_condition,
+        mass_factor,
     })
 }
 

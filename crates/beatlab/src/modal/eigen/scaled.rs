@@ -95,6 +95,7 @@ pub(crate) fn solve(mass: &Matrix, stiffness: &Matrix) -> Result<GeneralizedEige
         mass_min_eigenvalue: mass_min,
         mass_max_eigenvalue: mass_max,
         scaled_mass_condition: Some(scaled_condition),
+        mass_factor: None,
     })
 }
 
