@@ -115,7 +115,9 @@ pub struct CertificateWork {
 pub struct Certifier<'a> {
     mass: &'a Matrix,
     stiffness: &'a Matrix,
-    /// M's Cholesky factor, formed on first use for large pencils.
+    /// M's Cholesky factor: the dense reduction's when it made one
+    /// ([`Certifier::with_mass_factor`]), else formed on first use for large
+    /// pencils.
     mass_llt: Option<Factor>,
     pattern: Pattern,
     refinement: Refinement,
