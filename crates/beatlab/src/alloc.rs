@@ -69,6 +69,27 @@ unsafe fn base(ptr: *mut u8) -> *mut u8 {
     unsafe { ptr.cast::<*mut u8>().sub(1).read() }
 }
 
+/// `make` (System's `alloc` or `alloc_zeroed`) for `layout`: the layout
+/// itself at an ordinary alignment, else a block of `size + align` bytes
+/// and the aligned range inside it (null when the size overflows or
+/// `make` fails).
+///
+/// # Safety
+/// `layout` has a non-zero size; `make` is one of System's allocation
+/// functions.
+unsafe fn allocate(layout: Layout, make: impl FnOnce(Layout) -> *mut u8) -> *mut u8 {
+    if layout.align() <= ORDINARY_ALIGN {
+        return make(layout);
+    }
+    let Some(block) = block(layout) else {
+        return std::ptr::null_mut();
+    };
+    // SAFETY: `block` has a non-zero size and System's alignment, so
+    // `inside`'s conditions hold; a zeroed block stays zeroed in the aligned
+    // range (`inside` writes only before it).
+    unsafe { inside(make(block), layout.align()) }
+}
+
 // SAFETY: alignments ≤ 16 are System's with the caller's layout; a larger
 // one is a System block of `size + align` bytes (alloc_zeroed: zeroed by
 // System) holding an `align`-aligned range of `size` bytes (`inside`),
@@ -76,28 +97,13 @@ unsafe fn base(ptr: *mut u8) -> *mut u8 {
 // function of the layout, which the caller passes unchanged to dealloc).
 unsafe impl GlobalAlloc for Allocator {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if layout.align() <= ORDINARY_ALIGN {
-            // SAFETY: the caller's contract is System's.
-            return unsafe { System.alloc(layout) };
-        }
-        let Some(block) = block(layout) else {
-            return std::ptr::null_mut();
-        };
-        // SAFETY: `block` has a non-zero size; `inside`'s conditions hold.
-        unsafe { inside(System.alloc(block), layout.align()) }
+        // SAFETY: the caller's contract (non-zero size) is passed on.
+        unsafe { allocate(layout, |l| System.alloc(l)) }
     }
 
     unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        if layout.align() <= ORDINARY_ALIGN {
-            // SAFETY: the caller's contract is System's.
-            return unsafe { System.alloc_zeroed(layout) };
-        }
-        let Some(block) = block(layout) else {
-            return std::ptr::null_mut();
-        };
-        // SAFETY: as alloc; the whole block is zeroed, and `inside` writes
-        // only before the aligned range.
-        unsafe { inside(System.alloc_zeroed(block), layout.align()) }
+        // SAFETY: as alloc.
+        unsafe { allocate(layout, |l| System.alloc_zeroed(l)) }
     }
 
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
