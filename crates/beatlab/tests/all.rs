@@ -29,6 +29,8 @@ mod design_absorber;
 mod design_multistart;
 #[path = "design_responses.rs"]
 mod design_responses;
+#[path = "design_secant.rs"]
+mod design_secant;
 #[path = "design_sensitivity.rs"]
 mod design_sensitivity;
 #[path = "design_targets.rs"]

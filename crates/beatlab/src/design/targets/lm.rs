@@ -5,8 +5,11 @@
 //! cost      c(u) = ½ Σ_r (W_r e_r)²               A = Jᵀ W² J,  g = Jᵀ W² e
 //! bounds    ln LO_j ≤ u_j ≤ ln HI_j
 //! active    j held at its bound when u_j = ln LO_j and g_j > 0, or u_j = ln HI_j and g_j < 0
-//! step      (A_FF + λ I) δ_F = −g_F over the free set F, u' = clamp(u + δ)   (projection)
-//! gain      ρ = (c(u) − c(u')) / (−gᵀs − ½ sᵀ A s),  s = u' − u
+//! model     H = A, or A + S where the targets cannot be met (secant.rs: S the
+//!           second-order term Gauss–Newton drops, by a structured secant update)
+//! step      (H_FF + λ I) δ_F = −g_F over the free set F, u' = clamp(u + δ)   (projection)
+//!           (H + λI not positive definite: the step is retried with H = A)
+//! gain      ρ = (c(u) − c(u')) / (−gᵀs − ½ sᵀ H s),  s = u' − u
 //! accept    ρ > 1e-4: λ ← λ·max(1/3, 1 − (2ρ − 1)³), ν ← 2;  else λ ← λ·ν, ν ← 2ν   (Nielsen 1999)
 //! λ₀        1e-3 · max_j A_jj
 //! ```
@@ -20,7 +23,9 @@
 //!    point that does not meet the targets (a least-squares compromise, or
 //!    a bound in the way);
 //! 3. [`Stop::Step`]: ‖s‖₂ ≤ `step` · (1 + ‖u‖₂) (default 1e-13) for an
-//!    accepted step, or λ above 1e16 after rejections: no progress left;
+//!    accepted step, a rejected step whose predicted decrease is below the
+//!    rounding of c itself ((m + 2) ε c over m rows), or λ above 1e16
+//!    after rejections: no progress left;
 //! 4. [`Stop::IterationCap`]: `max_iterations` (default 200) steps.
 //!
 //! The clamp is the projection onto the box; holding the active set fixed
@@ -35,6 +40,7 @@
 
 use super::dense::{dot, norm, solve_spd};
 use super::residual::Rows;
+use super::secant::{Model, Secant};
 use crate::error::Result;
 
 /// A target system: residual rows e(u) and ∂e/∂u at log-parameters u.
@@ -164,6 +170,12 @@ pub fn cost(rows: &Rows) -> f64 {
         .sum::<f64>()
 }
 
+/// (m + 2) ε c: the rounding bound of c = ½ Σ (W_r e_r)² over m rows; a
+/// decrease predicted below it cannot be told from rounding.
+fn unresolved(rows: &Rows, c: f64) -> f64 {
+    (rows.values.len() + 2) as f64 * f64::EPSILON * c
+}
+
 /// A = JᵀW²J and g = JᵀW²e.
 pub fn normal_equations(rows: &Rows, n: usize) -> (Vec<Vec<f64>>, Vec<f64>) {
     let mut a = vec![vec![0.0; n]; n];
@@ -199,6 +211,7 @@ pub fn solve(
     let mut lambda = 1e-3 * (0..n).map(|j| a0[j][j]).fold(1e-12, f64::max);
     let mut nu = 2.0;
     let mut iterations = 0;
+    let mut secant = Secant::new(n);
     let stop = loop {
         if rows.max_abs() <= tol.residual {
             break Stop::Met;
@@ -226,14 +239,21 @@ pub fn solve(
             break Stop::Step;
         }
         iterations += 1;
-        let a_ff: Vec<Vec<f64>> = free
+        let h = secant.hessian(&a);
+        let h_ff: Vec<Vec<f64>> = free
             .iter()
-            .map(|&i| free.iter().map(|&j| a[i][j]).collect())
+            .map(|&i| free.iter().map(|&j| h[i][j]).collect())
             .collect();
         let g_f: Vec<f64> = free.iter().map(|&j| -g[j]).collect();
-        let Some(delta) = solve_spd(&a_ff, lambda, &g_f) else {
-            lambda *= nu;
-            nu *= 2.0;
+        let Some(delta) = solve_spd(&h_ff, lambda, &g_f) else {
+            match secant.model {
+                // A + S + λI not positive definite: Gauss–Newton's model.
+                Model::Augmented => secant.model = Model::GaussNewton,
+                Model::GaussNewton => {
+                    lambda *= nu;
+                    nu *= 2.0;
+                }
+            }
             continue;
         };
         let mut trial = u.clone();
@@ -243,7 +263,11 @@ pub fn solve(
         let trial = bounds.clamp(&trial);
         let s: Vec<f64> = trial.iter().zip(&u).map(|(t, x)| t - x).collect();
         let as_: Vec<f64> = a.iter().map(|row| dot(row, &s)).collect();
-        let predicted = -dot(&g, &s) - 0.5 * dot(&s, &as_);
+        let gauss_newton = -dot(&g, &s) - 0.5 * dot(&s, &as_);
+        let predicted = match secant.model {
+            Model::GaussNewton => gauss_newton,
+            Model::Augmented => gauss_newton - secant.half_curvature(&s),
+        };
         let evaluated = problem.rows(&trial);
         evaluations += 1;
         let accepted = match evaluated {
@@ -258,6 +282,7 @@ pub fn solve(
                     lambda *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
                     nu = 2.0;
                     let small = norm(&s) <= tol.step * (1.0 + norm(&u));
+                    secant.update(&s, &rows, &new_rows, c - c_new, gauss_newton);
                     u = trial;
                     rows = new_rows;
                     c = c_new;
@@ -271,6 +296,9 @@ pub fn solve(
             }
             Err(_) => false,
         };
+        if !accepted && predicted.abs() <= unresolved(&rows, c) {
+            break Stop::Step;
+        }
         if !accepted {
             lambda *= nu;
             nu *= 2.0;

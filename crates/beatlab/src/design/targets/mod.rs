@@ -35,6 +35,7 @@ mod multistart;
 mod nearest;
 mod residual;
 mod responses;
+mod secant;
 mod spec;
 mod transfer;
 
@@ -52,6 +53,7 @@ pub use residual::{
     check_modes, errors, errors_with, quantity, rows, rows_with, ModalPoint, RowKind, Rows,
 };
 pub use responses::{is_response, resolve, Response};
+pub use secant::{Model, Secant};
 pub use spec::{parse_target, parse_vary, Relation, Target, TargetKind, Vary, TARGET_KINDS};
 pub use transfer::{
     transfer, transfer_denominator, transfer_derivative, Transfer, TransferDerivative,
