@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Reference eigenvalues of graded pencils K φ = λ M φ at 50 digits (mpmath).
 
-Writes crates/beatlab/tests/fixtures/graded.json, read by
-crates/beatlab/tests/graded.rs. Each case stores M and K as the exact
+Writes crates/beatlab-tests/tests/fixtures/graded.json, read by
+crates/beatlab-tests/tests/graded.rs. Each case stores M and K as the exact
 binary64 values the test feeds to beatlab (printed with repr, which round-
 trips) and the eigenvalues of that very pencil, ascending, computed in
 50-digit arithmetic twice — Cholesky reduction + mpmath.eigsy, and the
@@ -98,7 +98,7 @@ def main():
             # constants would); beatlab must certify or refuse, not 1e-12.
             "well_determined": "alternating springs" not in name,
         })
-    path = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab",
+    path = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab-tests",
                         "tests", "fixtures", "graded.json")
     with open(path, "w") as f:
         json.dump({"generator": "tools/graded_reference.py (mpmath, 50 digits)",

@@ -8,7 +8,7 @@ cut in two), clamped on x = 0, in SI units: E = 200e9 Pa, ν = 0.3,
 M the consistent mass (kg); the 2·nx·(ny + 1) coordinates are the free
 nodal displacements. Eigenvalues are k² = ω² (rad²/s²).
 
-Writes, into crates/beatlab/tests/fixtures/fe_cantilever/ (or --out DIR):
+Writes, into crates/beatlab-tests/tests/fixtures/fe_cantilever/ (or --out DIR):
 
 - K.mtx, M.mtx: Matrix Market `coordinate real symmetric` (lower triangle,
   values printed with repr, which round-trips), of the symmetrised matrices
@@ -38,7 +38,7 @@ from skfem import Basis, BilinearForm, ElementTriP1, ElementVector, MeshTri, asm
 from skfem.helpers import dot
 from skfem.models.elasticity import linear_elasticity
 
-OUT = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab", "tests", "fixtures", "fe_cantilever")
+OUT = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab-tests", "tests", "fixtures", "fe_cantilever")
 LENGTH_M, DEPTH_M = 1.0, 0.1
 YOUNG_PA, POISSON, DENSITY = 200e9, 0.3, 7850.0
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Fixtures for the matrix-file readers (crates/beatlab/src/model/matrix_file).
 
-Writes crates/beatlab/tests/fixtures/matrices/, read by
-crates/beatlab/tests/matrix_files.rs:
+Writes crates/beatlab-tests/tests/fixtures/matrices/, read by
+crates/beatlab-tests/tests/matrix_files.rs:
 
 - the 5 × 5 symmetric positive definite matrix (0-based i, j)
 
@@ -37,7 +37,7 @@ import numpy as np
 import scipy.io as sio
 import scipy.sparse as sp
 
-OUT = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab", "tests", "fixtures", "matrices")
+OUT = os.path.join(os.path.dirname(__file__), "..", "crates", "beatlab-tests", "tests", "fixtures", "matrices")
 N = 5
 
 

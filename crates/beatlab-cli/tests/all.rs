@@ -54,7 +54,7 @@ mod tune_tolerance;
 #[path = "unit.rs"]
 mod unit;
 
-#[path = "../../beatlab/tests/common/listed.rs"]
+#[path = "../../beatlab-tests/tests/common/listed.rs"]
 mod listed;
 
 #[test]

@@ -5,7 +5,7 @@
 //! build made. Each file is the test module of one CLI module (named by its
 //! path, `output_atomic` for `output::atomic`) and reaches that module's
 //! tested items through `beatlab_cli::__internals` (not a stable API).
-//! `tests_stay_out_of_the_library` (crates/beatlab/tests/unit.rs) fails on
+//! `tests_stay_out_of_the_library` (crates/beatlab-tests/tests/unit.rs) fails on
 //! any test left in `src/`.
 #[path = "unit/cli.rs"]
 mod cli;

@@ -27,7 +27,7 @@ mod browser_harness;
 #[path = "browser_models.rs"]
 mod browser_models;
 
-#[path = "../../beatlab/tests/common/listed.rs"]
+#[path = "../../beatlab-tests/tests/common/listed.rs"]
 mod listed;
 
 #[test]

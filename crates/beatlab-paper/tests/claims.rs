@@ -1,6 +1,6 @@
 //! The rules the claims use, on models with closed forms.
 
-#[path = "../../beatlab/tests/common/mod.rs"]
+#[path = "../../beatlab-tests/tests/common/mod.rs"]
 mod common;
 use beatlab::model::Model;
 use beatlab::study::{ParamRange, Spacing};

@@ -20,7 +20,7 @@ mod render;
 #[path = "unit.rs"]
 mod unit;
 
-#[path = "../../beatlab/tests/common/listed.rs"]
+#[path = "../../beatlab-tests/tests/common/listed.rs"]
 mod listed;
 
 #[test]

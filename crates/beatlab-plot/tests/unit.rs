@@ -6,7 +6,7 @@
 //! tested items through `beatlab_plot::__internals` (not a stable API) or the
 //! public API; `testkit` is their shared support (a canvas that measures text
 //! with the bundled fonts, a check that boxes do not overlap).
-//! `tests_stay_out_of_the_library` (crates/beatlab/tests/unit.rs) fails on
+//! `tests_stay_out_of_the_library` (crates/beatlab-tests/tests/unit.rs) fails on
 //! any test left in `src/`.
 #[path = "unit/axes.rs"]
 mod axes;

@@ -4,7 +4,7 @@
 //!
 //! Moved from `crates/beatlab-cli/src/export/csv_tests.rs` (issue 27: the CLI compiles once).
 
-#[path = "../../../beatlab/tests/common/mod.rs"]
+#[path = "../../../beatlab-tests/tests/common/mod.rs"]
 mod common;
 use beatlab::facade::Model;
 use beatlab::facade::{BeatMap, FrequencyUnit, MapChunk, MapData, ParamRange, Quantity, Spacing};
@@ -160,7 +160,7 @@ fn map_columns_name_quantity_and_unit() {
 #[test]
 fn damped_sweep_csv_keeps_its_columns_when_a_pair_splits() {
     // The quarter car's body mode becomes overdamped as cs grows (see
-    // crates/beatlab/tests/damped_studies.rs): some points have two damped
+    // crates/beatlab-tests/tests/damped_studies.rs): some points have two damped
     // pairs, some one pair and two real poles.
     let qc = Model::from_path(&model_path("quarter-car.toml")).unwrap();
     let range = ParamRange::parse("cs=500:20000:40", Spacing::Log, &qc).unwrap();

@@ -23,8 +23,9 @@
 //! box allows, a compromise between conflicting targets) S is of the
 //! size of JᵀW²J or larger — at a maximum of T_b, J → 0 and S is all the
 //! curvature there is — and without it the iteration converges linearly
-//! (the paper's c3 for an unreachable T_b: 38 evaluations a start, against
-//! 18 with S; bench/README.md, "tune"). The update keeps S symmetric and
+//! (the paper's c3 for an unreachable T_b: 38 evaluations a start, 32 with
+//! only the rounding stop of `lm.rs`, 21 with S; bench/README.md, "Tune
+//! where the targets cannot be met"). The update keeps S symmetric and
 //! meets the secant condition S₊ s = y# exactly (the module's tests).
 //!
 //! # Panics

@@ -9,7 +9,7 @@
 //! random seeds for `BEATLAB_FUZZ_SECONDS` seconds (see docs/FUZZING.md):
 //!
 //! ```text
-//! BEATLAB_FUZZ_SECONDS=600 nice -n 19 cargo test --release -p beatlab \
+//! BEATLAB_FUZZ_SECONDS=600 nice -n 19 cargo test --release -p beatlab-tests \
 //!     --test all fuzz_parsers::expressions -- --test-threads=1
 //! ```
 //!

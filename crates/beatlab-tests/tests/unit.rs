@@ -178,7 +178,7 @@ fn tests_stay_out_of_the_library() {
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = 0;
     let mut stack = vec![
-        here.join("src"),
+        here.join("../beatlab/src"),
         here.join("../beatlab-paper/src"),
         here.join("../beatlab-explore/src"),
         here.join("../beatlab-plot/src"),

@@ -76,7 +76,7 @@ fn dense_pencil(n: usize, seed: u64) -> (Matrix, Matrix) {
 }
 
 /// Times the checks of solved pencils (run by hand:
-/// `cargo test --release -p beatlab --lib scale_tests::time -- --ignored --nocapture`).
+/// `cargo test --release -p beatlab-tests --test all unit::modal_scale_tests::time -- --ignored --nocapture`).
 #[test]
 #[ignore]
 fn time_the_checks() {

@@ -2,7 +2,7 @@
 //! and one link instead of one per file (issue 27: each binary linked the
 //! whole dependency tree again). Each file is a module loaded by path, so its
 //! own `mod common;` still finds `tests/common/`; run one file's tests with
-//! `cargo test --release -p beatlab --test all <file>::`.
+//! `cargo test --release -p beatlab-tests --test all <file>::`.
 //!
 //! `autotests = false` in Cargo.toml: a file in `tests/` is compiled only if
 //! it is listed here, which `every_test_file_is_a_module_here` checks.

@@ -122,7 +122,7 @@ fn fixed_fixed_chain_of_100000_matches_the_closed_form() {
 }
 
 #[test]
-#[ignore = "timing: cargo test --release -p beatlab --test all sparse_lanczos:: -- --ignored"]
+#[ignore = "timing: cargo test --release -p beatlab-tests --test all sparse_lanczos:: -- --ignored"]
 fn fixed_fixed_chain_of_a_million_timing() {
     let (r, s) = fixed_fixed(1_000_000, 10);
     report("fixed-fixed n = 1e6", &r, s);
