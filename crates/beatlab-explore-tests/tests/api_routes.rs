@@ -23,7 +23,10 @@ fn the_page_is_the_embedded_index_html() {
     let a = s.get("/");
     assert_eq!(a.status, 200);
     assert_eq!(a.header("content-type"), Some("text/html; charset=utf-8"));
-    assert_eq!(a.body, include_bytes!("../src/assets/index.html"));
+    assert_eq!(
+        a.body,
+        include_bytes!("../../beatlab-explore/src/assets/index.html")
+    );
     assert_security_headers(&a);
     // Revalidated by its tag: a second request with it is 304, empty.
     let tag = a.header("etag").expect("an ETag").to_string();
@@ -42,7 +45,8 @@ fn the_page_is_the_embedded_index_html() {
 #[test]
 fn every_asset_is_served_with_its_type_and_the_icon_under_both_names() {
     let s = Served::paper();
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/assets");
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../beatlab-explore/src/assets");
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         let name = path.file_name().unwrap().to_str().unwrap().to_string();

@@ -7,7 +7,7 @@
 //! the binary is found beside this test binary: `target/<profile>/beatlab`
 //! (the test binary is `target/<profile>/deps/all-…`; this follows
 //! `CARGO_TARGET_DIR`), or `BEATLAB_BIN`. `cargo test --workspace` builds it
-//! before running any test; `cargo test -p beatlab-explore` does not, and
+//! before running any test; `cargo test -p beatlab-explore-tests` does not, and
 //! then these tests fail saying so — a test never builds.
 
 use std::io::{BufRead, BufReader, Read};
