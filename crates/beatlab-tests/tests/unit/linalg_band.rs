@@ -9,7 +9,8 @@ use beatlab::__internals::linalg::band::band_eigen;
 use beatlab::__internals::linalg::band::reduce::tridiagonalize;
 use beatlab::__internals::linalg::band::storage::bandwidth;
 use beatlab::__internals::linalg::band::tridiag::{bisection_eigenvalues, tridiagonal_eigen};
-use faer::{Mat, Side};
+use beatlab::__internals::linalg::eigh::{eigen_on, Path};
+use faer::Mat;
 
 /// SplitMix64 in [−1, 1).
 struct Rng(u64);
@@ -105,11 +106,13 @@ fn the_reduction_keeps_the_eigenvalues_and_q_is_orthogonal() {
         let t = tridiagonalize(&a, b);
         let tol = 8.0 * n as f64 * f64::EPSILON;
         let norm = a.norm_l2();
-        // The spectrum of T is that of A (faer's dense decomposition of A).
-        let want = a.self_adjoint_eigen(Side::Lower).unwrap();
+        // The spectrum of T is that of A (faer's dense decomposition of A,
+        // through the library: instantiated here it would run unoptimised,
+        // this package being built at opt-level 0).
+        let (want, _) = eigen_on(&a, Path::Dense).unwrap();
         let (got, _) = tridiagonal_eigen(&t.d, &t.e).unwrap();
         for (i, g) in got.iter().enumerate() {
-            let w = want.S()[i];
+            let w = want[i];
             assert!((g - w).abs() <= tol * norm, "n {n} b {b}: λ{i} {g} vs {w}");
         }
         // Q explicitly (Q·I), orthogonal, and A = Q T Qᵀ.
