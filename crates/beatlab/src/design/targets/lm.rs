@@ -5,8 +5,10 @@
 //! cost      c(u) = ½ Σ_r (W_r e_r)²               A = Jᵀ W² J,  g = Jᵀ W² e
 //! bounds    ln LO_j ≤ u_j ≤ ln HI_j
 //! active    j held at its bound when u_j = ln LO_j and g_j > 0, or u_j = ln HI_j and g_j < 0
-//! model     H = A, or A + S where the targets cannot be met (secant.rs: S the
-//!           second-order term Gauss–Newton drops, by a structured secant update)
+//! model     H = A, or A + S when that model predicted the last accepted step's
+//!           decrease better (secant.rs: S the second-order term Gauss–Newton
+//!           drops, by a structured secant update; it decides where the targets
+//!           cannot be met, and S → 0 where they are)
 //! step      (H_FF + λ I) δ_F = −g_F over the free set F, u' = clamp(u + δ)   (projection)
 //!           (H + λI not positive definite: the step is retried with H = A)
 //! gain      ρ = (c(u) − c(u')) / (−gᵀs − ½ sᵀ H s),  s = u' − u

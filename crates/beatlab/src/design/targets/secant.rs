@@ -26,7 +26,8 @@
 //! (the paper's c3 for an unreachable T_b: 38 evaluations a start, 32 with
 //! only the rounding stop of `lm.rs`, 21 with S; bench/README.md, "Tune
 //! where the targets cannot be met"). The update keeps S symmetric and
-//! meets the secant condition S₊ s = y# exactly (the module's tests).
+//! meets the secant condition S₊ s = y# to rounding
+//! (`crates/beatlab-tests/tests/design_secant.rs`).
 //!
 //! # Panics
 //! Never: the vectors have the unknowns' length n by construction
