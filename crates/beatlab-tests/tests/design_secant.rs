@@ -4,7 +4,9 @@
 //! (a large residual, where Gauss–Newton alone converges linearly).
 
 use beatlab::design::targets::{Model, RowKind, Rows, Search, Secant, Stop};
-use beatlab::facade::{ModesOptions, Study, TuneOptions, TuneStatus};
+use beatlab::facade::{Study, TuneOptions, TuneStatus};
+
+mod common;
 
 /// Rows of a small problem: values e, Jacobian J, unit weights but one.
 fn rows(values: Vec<f64>, jacobian: Vec<Vec<f64>>) -> Rows {
@@ -91,8 +93,9 @@ fn the_model_that_predicted_better_is_chosen() {
     assert_eq!(secant.model, Model::GaussNewton);
 }
 
-/// The beat period of the paper's model at `c2` and `c3` (N/m), by a
-/// fresh modes run.
+/// The beat period of the paper's model at `c2` and `c3` (N/m), by the
+/// paper's closed form (Eq. 11, [`common::eq11_beat_period`]) on its
+/// assembled M and K: independent of the eigensolver the tune uses.
 fn beat_period_s(c2: f64, c3: f64) -> f64 {
     let study = Study::load("paper")
         .unwrap()
@@ -100,8 +103,8 @@ fn beat_period_s(c2: f64, c3: f64) -> f64 {
         .unwrap()
         .with(&format!("c3={c3}"))
         .unwrap();
-    let f = study.modes(&ModesOptions::default()).unwrap().modes;
-    1.0 / (f[1].frequency_hz - f[0].frequency_hz)
+    let s = study.model().assemble().unwrap();
+    common::eq11_beat_period(&s.mass_matrix, &s.stiffness_matrix)
 }
 
 #[test]
@@ -128,6 +131,7 @@ fn an_unreachable_beat_period_ends_at_the_maximum_of_t_b_in_few_evaluations() {
     assert_eq!(r.stop, Stop::Step);
     let c3 = r.answer.parameters_si["c3"];
     let peak = beat_period_s(5000.0, c3);
+    // The tune's T_b (its checked modes run) is Eq. 11's to 1e-12.
     assert!((r.answer.beat_period_s.unwrap() / peak - 1.0).abs() < 1e-12);
     // A maximum: a 1e-4 change either way lowers T_b (by ≈ ½ T_b'' δ²,
     // 1e-9 relative, far above rounding).
