@@ -119,7 +119,14 @@ fn uniform_chain(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
     let values = (1..=n)
         .map(|j| 4.0 * k / m * (0.5 * j as f64 * h).sin().powi(2))
         .collect();
-    let vectors = Mat::from_fn(n, n, |i, j| c * (((i + 1) * (j + 1)) as f64 * h).sin());
+    // By column slices, not `Mat::from_fn`: see `dense_known`.
+    let mut vectors = Mat::<f64>::zeros(n, n);
+    for j in 0..n {
+        let col = vectors.col_as_slice_mut(j);
+        for i in 0..n {
+            col[i] = c * (((i + 1) * (j + 1)) as f64 * h).sin();
+        }
+    }
     let eig = GeneralizedEigen {
         values,
         vectors,
@@ -134,6 +141,10 @@ fn uniform_chain(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
 /// A dense pencil with known eigenpairs: with Householder reflectors
 /// H_a, H_b and S = H_a·diag(s), M = SSᵀ, K = S H_b Λ H_b Sᵀ and
 /// Φ = S⁻ᵀH_b (ΦᵀMΦ = I, ΦᵀKΦ = Λ), each formed in O(n²).
+///
+/// Built in column-major buffers by plain loops: this crate is compiled at
+/// opt-level 0 (issue 27), where faer's closures and indexing are not
+/// inlined and the same passes through `Mat::from_fn` took 10 s at n = 3000.
 fn dense_known(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
     let mut rng = Rng(11);
     let unit = |rng: &mut Rng| {
@@ -144,45 +155,49 @@ fn dense_known(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
     let (a, b) = (unit(&mut rng), unit(&mut rng));
     let s: Vec<f64> = (0..n).map(|_| 0.8 + 0.45 * rng.next()).collect();
     let values: Vec<f64> = (0..n).map(|j| 1000.0 + 10.0 * j as f64).collect();
-    // X = H_b Λ H_b = Λ − 2v(Λv)ᵀ − 2(Λv)vᵀ + 4(vᵀΛv)vvᵀ.
+    // X = H_b Λ H_b = Λ − 2b(Λb)ᵀ − 2(Λb)bᵀ + 4(bᵀΛb)bbᵀ.
     let lb: Vec<f64> = (0..n).map(|i| values[i] * b[i]).collect();
     let blb: f64 = (0..n).map(|i| b[i] * lb[i]).sum();
-    let reflect = |x: &Mat<f64>, v: &[f64]| -> Mat<f64> {
-        // H X H for symmetric X: X − 2v(Xv)ᵀ − 2(Xv)vᵀ + 4(vᵀXv)vvᵀ.
-        let xv: Vec<f64> = (0..n)
-            .map(|i| (0..n).map(|j| x[(i, j)] * v[j]).sum())
-            .collect();
-        let vxv: f64 = (0..n).map(|i| v[i] * xv[i]).sum();
-        Mat::from_fn(n, n, |i, j| {
-            x[(i, j)] - 2.0 * v[i] * xv[j] - 2.0 * xv[i] * v[j] + 4.0 * vxv * v[i] * v[j]
-        })
-    };
-    let x = Mat::from_fn(n, n, |i, j| {
-        let d = if i == j { values[i] } else { 0.0 };
-        d - 2.0 * b[i] * lb[j] - 2.0 * lb[i] * b[j] + 4.0 * blb * b[i] * b[j]
-    });
-    let k = reflect(&Mat::from_fn(n, n, |i, j| s[i] * x[(i, j)] * s[j]), &a);
-    let m = reflect(
-        &Mat::from_fn(n, n, |i, j| if i == j { s[i] * s[i] } else { 0.0 }),
-        &a,
-    );
-    // Φ = H_a diag(1/s) H_b.
-    let y = Mat::from_fn(n, n, |i, j| {
-        (if i == j { 1.0 } else { 0.0 } - 2.0 * b[i] * b[j]) / s[i]
-    });
-    let ay: Vec<f64> = (0..n)
-        .map(|j| (0..n).map(|i| a[i] * y[(i, j)]).sum())
-        .collect();
-    let vectors = Mat::from_fn(n, n, |i, j| y[(i, j)] - 2.0 * a[i] * ay[j]);
-    let to_matrix = |x: &Mat<f64>| {
-        let mut out = Matrix::zeros(n);
+    let mut x = vec![0.0; n * n];
+    for j in 0..n {
+        let col = &mut x[j * n..(j + 1) * n];
         for i in 0..n {
-            for j in 0..n {
-                out[(i, j)] = 0.5 * (x[(i, j)] + x[(j, i)]);
-            }
+            let d = if i == j { values[i] } else { 0.0 };
+            col[i] = d - 2.0 * b[i] * lb[j] - 2.0 * lb[i] * b[j] + 4.0 * blb * b[i] * b[j];
         }
-        out
-    };
+    }
+    for j in 0..n {
+        let col = &mut x[j * n..(j + 1) * n];
+        for i in 0..n {
+            col[i] = s[i] * col[i] * s[j];
+        }
+    }
+    let k = reflect(n, &x, &a);
+    let mut m = vec![0.0; n * n];
+    for i in 0..n {
+        m[i * n + i] = s[i] * s[i];
+    }
+    let m = reflect(n, &m, &a);
+    // Φ = H_a Y with Y = S⁻¹ H_b: Φ = Y − 2a(aᵀY).
+    let mut y = vec![0.0; n * n];
+    for j in 0..n {
+        let col = &mut y[j * n..(j + 1) * n];
+        for i in 0..n {
+            col[i] = (if i == j { 1.0 } else { 0.0 } - 2.0 * b[i] * b[j]) / s[i];
+        }
+    }
+    let mut vectors = Mat::<f64>::zeros(n, n);
+    for j in 0..n {
+        let yc = &y[j * n..(j + 1) * n];
+        let mut ay = 0.0;
+        for i in 0..n {
+            ay += a[i] * yc[i];
+        }
+        let out = vectors.col_as_slice_mut(j);
+        for i in 0..n {
+            out[i] = yc[i] - 2.0 * a[i] * ay;
+        }
+    }
     let s2 = s.iter().map(|v| v * v);
     let eig = GeneralizedEigen {
         values,
@@ -192,7 +207,43 @@ fn dense_known(n: usize) -> (Matrix, Matrix, GeneralizedEigen) {
         scaled_mass_condition: None,
         mass_factor: None,
     };
-    (to_matrix(&m), to_matrix(&k), eig)
+    (symmetric_part(n, &m), symmetric_part(n, &k), eig)
+}
+
+/// H X H for a symmetric column-major X and a unit v:
+/// X − 2v(Xv)ᵀ − 2(Xv)vᵀ + 4(vᵀXv)vvᵀ.
+fn reflect(n: usize, x: &[f64], v: &[f64]) -> Vec<f64> {
+    let mut xv = vec![0.0; n];
+    for j in 0..n {
+        let col = &x[j * n..(j + 1) * n];
+        for i in 0..n {
+            xv[i] += col[i] * v[j];
+        }
+    }
+    let mut vxv = 0.0;
+    for i in 0..n {
+        vxv += v[i] * xv[i];
+    }
+    let mut out = vec![0.0; n * n];
+    for j in 0..n {
+        let (col, o) = (&x[j * n..(j + 1) * n], &mut out[j * n..(j + 1) * n]);
+        for i in 0..n {
+            o[i] = col[i] - 2.0 * v[i] * xv[j] - 2.0 * xv[i] * v[j] + 4.0 * vxv * v[i] * v[j];
+        }
+    }
+    out
+}
+
+/// (X + Xᵀ)/2 of a column-major n × n buffer, exactly symmetric.
+fn symmetric_part(n: usize, x: &[f64]) -> Matrix {
+    let mut out = Matrix::zeros(n);
+    let o = out.as_mut_slice();
+    for i in 0..n {
+        for j in 0..n {
+            o[i * n + j] = 0.5 * (x[j * n + i] + x[i * n + j]);
+        }
+    }
+    out
 }
 
 /// The 1-based mode a refusal names.
@@ -206,13 +257,34 @@ fn refused_mode(r: Result<ModalAnalysis>) -> usize {
     }
 }
 
+/// A copy of `eig` by column slices (memcpy). `eig.clone()` goes through
+/// faer's element-wise clone, which this opt-level-0 crate instantiates
+/// unoptimised: 72 MB at n = 3000 took about a second a copy.
+fn copy(eig: &GeneralizedEigen) -> GeneralizedEigen {
+    let v = &eig.vectors;
+    let mut vectors = Mat::<f64>::zeros(v.nrows(), v.ncols());
+    for j in 0..v.ncols() {
+        vectors
+            .col_as_slice_mut(j)
+            .copy_from_slice(v.col_as_slice(j));
+    }
+    GeneralizedEigen {
+        values: eig.values.clone(),
+        vectors,
+        mass_min_eigenvalue: eig.mass_min_eigenvalue,
+        mass_max_eigenvalue: eig.mass_max_eigenvalue,
+        scaled_mass_condition: eig.scaled_mass_condition,
+        mass_factor: eig.mass_factor.clone(),
+    }
+}
+
 /// Corrupts mode `j` (0-based) of `eig` three ways and checks each is
 /// refused naming it (or, for a duplicated vector, its neighbour).
 fn corruptions_are_refused(m: &Matrix, k: &Matrix, eig: &GeneralizedEigen, j: usize) {
     let n = m.dim();
     let mut rng = Rng(99);
     // φ_j + 1e-6·‖φ_j‖·u, u a random unit vector.
-    let mut bad = eig.clone();
+    let mut bad = copy(eig);
     let u: Vec<f64> = (0..n).map(|_| rng.normal()).collect();
     let (ul, pl) = (norm2(&u), bad.vectors.col(j).norm_l2());
     for i in 0..n {
@@ -220,14 +292,14 @@ fn corruptions_are_refused(m: &Matrix, k: &Matrix, eig: &GeneralizedEigen, j: us
     }
     assert_eq!(refused_mode(ModalAnalysis::check(m, k, bad)), j + 1);
     // φ_j := φ_{j+1}.
-    let mut bad = eig.clone();
+    let mut bad = copy(eig);
     for i in 0..n {
         bad.vectors[(i, j)] = bad.vectors[(i, j + 1)];
     }
     let named = refused_mode(ModalAnalysis::check(m, k, bad));
     assert!(named == j + 1 || named == j + 2, "named mode {named}");
     // k²_j·(1 + 1e-7).
-    let mut bad = eig.clone();
+    let mut bad = copy(eig);
     bad.values[j] *= 1.0 + 1e-7;
     assert_eq!(refused_mode(ModalAnalysis::check(m, k, bad)), j + 1);
 }
@@ -235,7 +307,7 @@ fn corruptions_are_refused(m: &Matrix, k: &Matrix, eig: &GeneralizedEigen, j: us
 #[test]
 fn a_corrupted_sparse_chain_at_n_3000_is_refused_naming_the_mode() {
     let (m, k, eig) = uniform_chain(3000);
-    let a = ModalAnalysis::check(&m, &k, eig.clone()).unwrap();
+    let a = ModalAnalysis::check(&m, &k, copy(&eig)).unwrap();
     assert_eq!(a.checks.residual_method, CheckMethod::Exact);
     assert!(a.checks.orthogonality_max <= 1e-10);
     corruptions_are_refused(&m, &k, &eig, 1234);
@@ -245,7 +317,7 @@ fn a_corrupted_sparse_chain_at_n_3000_is_refused_naming_the_mode() {
 #[test]
 fn a_corrupted_dense_pencil_at_n_3000_is_refused_naming_the_mode() {
     let (m, k, eig) = dense_known(3000);
-    let a = ModalAnalysis::check(&m, &k, eig.clone()).unwrap();
+    let a = ModalAnalysis::check(&m, &k, copy(&eig)).unwrap();
     let randomized = CheckMethod::Randomized {
         probes: beatlab::rules::RANDOMIZED_PROBES,
     };
