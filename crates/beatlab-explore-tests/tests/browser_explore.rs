@@ -311,8 +311,23 @@ fn the_animation_advances_and_pauses() {
     assert_eq!(page.problems(), Vec::<String>::new());
 }
 
-/// Slider moves measured (the bench's sample: median and p95 over at least 50).
-const MOVES: usize = 50;
+/// Slider moves measured per screen: 20 in the test suite (its bounds are
+/// 2 × the worst reached, which 20 moves tell as well as 50), and what
+/// `BEATLAB_LATENCY_MOVES` says for a measurement (bench/README.md's
+/// figures: 50, median and p95). Each move with its idle twin costs
+/// ≈ 0.15 s: 50 moves made this test 14 s of the suite's run (issue 27).
+fn moves() -> usize {
+    match std::env::var("BEATLAB_LATENCY_MOVES") {
+        Ok(v) => v
+            .parse()
+            .ok()
+            .filter(|&n: &usize| n >= 10)
+            .unwrap_or_else(|| {
+                panic!("BEATLAB_LATENCY_MOVES = {v:?}: give a count of at least 10")
+            }),
+        Err(_) => 20,
+    }
+}
 
 /// What a slider move on the paper's model is held to in this test: the
 /// worst of what was reached on this shared 2-core machine while the other
@@ -352,7 +367,7 @@ fn main_thread(page: &mut Page) -> std::collections::BTreeMap<String, f64> {
         .collect()
 }
 
-/// [`MOVES`] moves of the c2 slider (ArrowRight), each to ready; prints
+/// [`moves`]() moves of the c2 slider (ArrowRight), each to ready; prints
 /// and checks the answer and drawing times against `reached`, and returns
 /// the names of the analyses the last move asked.
 fn slider_moves(
@@ -362,6 +377,7 @@ fn slider_moves(
     screen: &str,
     reached: [f64; 4],
 ) -> Vec<String> {
+    let moves = moves();
     page.focus("input[type=range][data-param=c2]").unwrap();
     explorer::wait_ready(page, test);
     page.eval("performance.clearMeasures(); performance.clearMarks('updated'); performance.clearMarks('answered'); performance.clearResourceTimings()")
@@ -370,25 +386,25 @@ fn slider_moves(
     let cpu_before = server.cpu_ms();
     let browser_before = page.browser_cpu_ms();
     let main_before = main_thread(page);
-    let timings: Vec<Timing> = (0..MOVES)
+    let timings: Vec<Timing> = (0..moves)
         .map(|_| latency_ms(page, test, |page| page.press("ArrowRight").unwrap()))
         .collect();
     let server_cpu = cpu_before.zip(server.cpu_ms()).map_or_else(
         || "unknown".to_string(),
-        |(a, b)| format!("{:.1} ms", (b - a) / MOVES as f64),
+        |(a, b)| format!("{:.1} ms", (b - a) / moves as f64),
     );
     let browser_after = page.browser_cpu_ms();
     let main_after = main_thread(page);
     let main_split: Vec<String> = main_after
         .iter()
         .map(|(k, v)| {
-            let per_move = (v - main_before.get(k).copied().unwrap_or(0.0)) * 1e3 / MOVES as f64;
+            let per_move = (v - main_before.get(k).copied().unwrap_or(0.0)) * 1e3 / moves as f64;
             format!("{k} {per_move:.1} ms")
         })
         .collect();
     // The harness's own share: the same reads of the page, with no move
     // (each eval is a DevTools round trip the renderer and browser serve).
-    for _ in 0..MOVES {
+    for _ in 0..moves {
         page.eval("delete document.body.dataset.latencyMs").unwrap();
         page.wait_until(
             "document.body.dataset.state === 'ready'",
@@ -405,8 +421,8 @@ fn slider_moves(
         .iter()
         .filter(|(kind, _)| !matches!(kind.as_str(), "storage" | "zygote"))
         .map(|(kind, ms)| {
-            let per_move = (ms - browser_before.get(kind).copied().unwrap_or(0.0)) / MOVES as f64;
-            let idle = (idle_after.get(kind).copied().unwrap_or(0.0) - ms) / MOVES as f64;
+            let per_move = (ms - browser_before.get(kind).copied().unwrap_or(0.0)) / moves as f64;
+            let idle = (idle_after.get(kind).copied().unwrap_or(0.0) - ms) / moves as f64;
             format!("{kind} {per_move:.1} ms (without a move {idle:.1})")
         })
         .collect();
@@ -417,7 +433,7 @@ fn slider_moves(
         .unwrap();
     assert_eq!(
         marks,
-        serde_json::json!([MOVES, MOVES]),
+        serde_json::json!([moves, moves]),
         "{screen}: answered, updated marks"
     );
     let requests = page.requests(from);
@@ -432,7 +448,7 @@ fn slider_moves(
         "{screen}: one route for a move: {updates:?}"
     );
     assert!(
-        updates.len() >= MOVES,
+        updates.len() >= moves,
         "{screen}: {} requests",
         updates.len()
     );
@@ -471,7 +487,7 @@ fn slider_moves(
     notice(&format!(
         "explorer latency in the browser (paper model, {screen}; asks {asked:?}): slider move \
          input → answer in hand median {:.1} ms, p95 {:.1} ms; input → every figure on screen drawn \
-         median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {MOVES} moves; \
+         median {:.1} ms, p95 {:.1} ms (min {:.1}, max {:.1}) over {moves} moves; \
          per drawing and the parse, median: {}; the fetch: {}; CPU per move: the server {server_cpu}, the browser's {}; the renderer's main thread per move (Performance.getMetrics): {}",
         got[0],
         got[1],
