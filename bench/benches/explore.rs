@@ -160,7 +160,10 @@ const PAGE_MEMBERS: [(&str, &str); 6] = [
         "simulate",
         r#"{"x0": [0.01, 0], "v0": [0, 0], "duration_s": 10, "dt_s": 0.0083}"#,
     ),
-    ("sweep", r#"{"param": "c3=300:30000:200", "log": true}"#),
+    (
+        "sweep",
+        r#"{"param": "c3=300:30000:200", "log": true, "shapes": false}"#,
+    ),
     (
         "map",
         r#"{"x": "c1=200:20000:100", "y": "c3=300:30000:100", "quantity": "beat-period", "log": ["x", "y"]}"#,

@@ -240,6 +240,45 @@ fn sweep_is_the_cli_json() {
         false,
     );
     assert_eq!(a.json(), cli);
+    // "shapes": false is `sweep --no-shapes`: the same object less the
+    // three shape fields of every mode (the veering still found from them).
+    let lean = s.post(
+        "/api/sweep",
+        r#"{"set": {"c1": "2500 N/m"}, "param": "c3=100:20000:40", "shapes": false}"#,
+    );
+    assert_eq!(lean.status, 200, "{}", lean.text());
+    let cli_lean = cli_json(
+        &[
+            "sweep",
+            "paper",
+            "--set",
+            "c1=2500 N/m",
+            "--param",
+            "c3=100:20000:40",
+            "--no-shapes",
+        ],
+        false,
+    );
+    assert_eq!(lean.json(), cli_lean);
+    let mut stripped = cli;
+    let mut modes = 0;
+    for point in stripped["points"].as_array_mut().unwrap() {
+        for mode in point["modes"].as_array_mut().unwrap() {
+            let m = mode.as_object_mut().unwrap();
+            for field in ["shape_unit", "shape_mass_normalized", "amplitude_ratios"] {
+                assert!(m.remove(field).is_some(), "{field} in the full sweep");
+            }
+            modes += 1;
+        }
+    }
+    assert_eq!(modes, 80);
+    assert!(!stripped["veering"].as_array().unwrap().is_empty());
+    assert_eq!(lean.json(), stripped);
+    let (lean_bytes, full_bytes) = (lean.text().len(), a.text().len());
+    assert!(
+        lean_bytes * 3 < full_bytes * 2,
+        "{lean_bytes} bytes without shapes, {full_bytes} with"
+    );
     let a = s.post("/api/sweep", r#"{"param": "c3=100:20000:10", "count": 1}"#);
     assert_eq!(a.status, 400);
     assert!(a.error().contains("sparse"), "{}", a.text());

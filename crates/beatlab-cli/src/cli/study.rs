@@ -42,6 +42,13 @@ pub struct SweepArgs {
     #[arg(long)]
     pub json: bool,
 
+    /// Leave the shape vectors (`shape_unit`, `shape_mass_normalized`,
+    /// `amplitude_ratios`) out of the JSON's modes, as `modes --no-shapes`
+    /// does; the veering is still found from the shapes. The text and the
+    /// CSV have no shapes.
+    #[arg(long, requires = "json")]
+    pub no_shapes: bool,
+
     /// Use the sparse path of `modes --sparse` at every point (the --count
     /// lowest modes, one symbolic factorisation for the whole sweep); chosen
     /// automatically for models with more than 5000 coordinates.

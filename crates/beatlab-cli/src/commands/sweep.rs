@@ -8,12 +8,14 @@
 //!   run succeeded) with the progress bar; the text keeps every row, or with
 //!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`text::EDGE_ROWS`],
 //!   then the veering and crossings (`text.rs`). `--json` also runs [`Study::sweep`]
-//!   (every mode's shapes, at most 10⁵ points) for the JSON.
+//!   (every mode's shapes, at most 10⁵ points) for the JSON; `--no-shapes`
+//!   drops them from it ([`SweepResult::with_shapes`]).
 //! - Sparse solver (above, or `--sparse`): the `--count` lowest modes, one
 //!   symbolic factorisation for the sweep, as one [`SweepResult`] (a damped
 //!   model still gets the dense sweep, which says why).
 //!
 //! [`Study::sweep`]: beatlab::Study::sweep
+//! [`SweepResult::with_shapes`]: beatlab::facade::SweepResult::with_shapes
 //! [`Study::sweep_plan`]: beatlab::Study::sweep_plan
 
 use super::csv_pipe::CsvPipe;
@@ -23,7 +25,7 @@ use crate::cli::SweepArgs;
 use crate::export::{write_sweep_csv, SweepCsv};
 use crate::output::{commit_all, AtomicFile};
 use beatlab::facade::{
-    FrequencyUnit, Solver, SolverChoice, Spacing, SweepOptions, SweepSummary, BLOCK_POINTS,
+    FrequencyUnit, Shapes, Solver, SolverChoice, Spacing, SweepOptions, SweepSummary, BLOCK_POINTS,
     MAX_SWEEP_POINTS,
 };
 mod text;
@@ -60,7 +62,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             model.dof()
         ),
         (Solver::Sparse, Some(_)) => {
-            let sweep = study.sweep(&range, &options)?;
+            let sweep = study.sweep(&range, &options)?.with_shapes(shapes(args));
             return super::emit_sweep(
                 args,
                 &sweep.json(args.units),
@@ -74,7 +76,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     // The JSON needs every mode's shape at every point: the whole result.
     let json = args
         .json
-        .then(|| study.sweep(&range, &options))
+        .then(|| {
+            study
+                .sweep(&range, &options)
+                .map(|r| r.with_shapes(shapes(args)))
+        })
         .transpose()?;
     let mut file = args.out.as_deref().map(AtomicFile::create).transpose()?;
     let csv = SweepCsv::new(range.parameter(), plan.modes(), plan.damped(), args.units);
@@ -124,6 +130,15 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         (None, None) => {}
     }
     Ok(())
+}
+
+/// The shapes the JSON keeps: `--no-shapes` leaves them out.
+fn shapes(args: &SweepArgs) -> Shapes {
+    if args.no_shapes {
+        Shapes::Omit
+    } else {
+        Shapes::Include
+    }
 }
 
 /// The unit of the text's mode columns: `--units`, rad/s by default.

@@ -6,13 +6,14 @@
 //! `log` (default `false`); `sparse` (default `false`: the facade's
 //! choice; `true`: the sparse path, `sweep --sparse`) with `count`, the
 //! lowest modes it follows (required there, refused on the dense path:
-//! the dense sweep reports every mode). The points
+//! the dense sweep reports every mode); `shapes` (default `true`;
+//! `false`: no shape vectors in the modes, `sweep --no-shapes`). The points
 //! are bounded by [`Limits::max_points`].
 
 use super::{at_most, parse, study_with, ApiError, ApiResult, Overrides};
 use crate::limits::Limits;
 use crate::reply::Reply;
-use beatlab::facade::{ParamRange, Solver, SolverChoice, Spacing, SweepOptions};
+use beatlab::facade::{ParamRange, Shapes, Solver, SolverChoice, Spacing, SweepOptions};
 use beatlab::Study;
 use serde::Deserialize;
 
@@ -33,6 +34,14 @@ pub struct SweepRequest {
     pub sparse: bool,
     /// The modes of the sparse path.
     pub count: Option<usize>,
+    /// Each mode's shape vectors (`false`: `sweep --no-shapes`).
+    #[serde(default = "shapes_by_default")]
+    pub shapes: bool,
+}
+
+/// `shapes` when the body does not say.
+fn shapes_by_default() -> bool {
+    true
 }
 
 /// The answer of `POST /api/sweep`.
@@ -75,6 +84,11 @@ pub fn run(study: &Study, r: &SweepRequest, limits: &Limits) -> ApiResult {
         }
         _ => {}
     }
-    let sweep = study.sweep(&range, &options)?;
+    let shapes = if r.shapes {
+        Shapes::Include
+    } else {
+        Shapes::Omit
+    };
+    let sweep = study.sweep(&range, &options)?.with_shapes(shapes);
     Ok(Reply::json_compact(&sweep.json(None)))
 }

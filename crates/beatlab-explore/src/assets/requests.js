@@ -110,7 +110,9 @@ export function body(route, state, model, modes) {
     }
     case "/api/sweep": {
       const large = model.coordinates.length > LARGE;
-      const b = { set, param: range(model, state.sw, large ? 40 : 200), log: isLog(model, state.sw) };
+      // The figure draws the frequencies and the veering: no shapes (a
+      // third of the bytes of a 200-point sweep of the paper's model).
+      const b = { set, param: range(model, state.sw, large ? 40 : 200), log: isLog(model, state.sw), shapes: false };
       return large ? { ...b, sparse: true, count: 6 } : b;
     }
     case "/api/map": {

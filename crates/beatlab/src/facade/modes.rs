@@ -238,16 +238,25 @@ impl ModalResult {
                 d.beat_periods.retain(|b| b.modes[1] <= c);
             }
         }
-        if shapes != Shapes::Include {
-            for m in &mut self.modes {
-                m.shape_unit = Vec::new();
-                m.amplitude_ratios = Vec::new();
-                if shapes == Shapes::Omit {
-                    m.shape_mass_normalized = Vec::new();
-                }
-            }
-        }
+        keep_shapes(&mut self.modes, shapes);
         self
+    }
+}
+
+/// Drops the shape vectors of `modes` that `shapes` leaves out (the one
+/// rule of [`ModesReport::select`] and [`super::SweepResult::with_shapes`]):
+/// [`Shapes::Omit`] all three, [`Shapes::MassNormalized`] all but
+/// `shape_mass_normalized`. Empty vectors are not serialised.
+pub(crate) fn keep_shapes(modes: &mut [Mode], shapes: Shapes) {
+    if shapes == Shapes::Include {
+        return;
+    }
+    for m in modes {
+        m.shape_unit = Vec::new();
+        m.amplitude_ratios = Vec::new();
+        if shapes == Shapes::Omit {
+            m.shape_mass_normalized = Vec::new();
+        }
     }
 }
 

@@ -44,7 +44,7 @@
 //! [`crate::Error::AtPoint`] naming the value.
 
 use super::modes::{
-    DenseModes, DenseReason, Mode, Solver, SolverChoice, SparseModes, MAX_DENSE_DOF,
+    DenseModes, DenseReason, Mode, Shapes, Solver, SolverChoice, SparseModes, MAX_DENSE_DOF,
 };
 use super::Study;
 use crate::error::{ModelError, Result};
@@ -250,6 +250,17 @@ pub struct SweepJson<'a> {
 }
 
 impl SweepResult {
+    /// This sweep with each point's shape vectors that `shapes` leaves out
+    /// dropped (`sweep --no-shapes`: [`Shapes::Omit`]), so that its JSON
+    /// has none of those fields. The veering intervals, found from the
+    /// shapes while the sweep ran, stay.
+    pub fn with_shapes(mut self, shapes: Shapes) -> Self {
+        for p in &mut self.points {
+            super::modes::keep_shapes(&mut p.modes, shapes);
+        }
+        self
+    }
+
     /// This sweep's JSON, each mode with a field in `units` (rpm or cpm;
     /// Hz and rad/s are there already).
     pub fn json(&self, units: Option<FrequencyUnit>) -> SweepJson<'_> {
