@@ -246,11 +246,12 @@ pub struct PlotArgs {
     #[arg(long, value_name = "NAME")]
     pub input: Option<String>,
 
-    /// For frf and nyquist: output coordinates (default: the input's, for a force).
+    /// For frf and nyquist: output coordinates (default: the input's own
+    /// coordinate; for a base input, every coordinate).
     #[arg(long = "output", value_name = "NAME", num_args = 1..)]
     pub outputs: Vec<String>,
 
-    /// For frf and nyquist: START:STOP:COUNT in Hz.
+    /// For frf and nyquist: START:STOP:COUNT, Hz unless a unit is given (e.g. "1 rad/s:60 rad/s:500").
     #[arg(long, value_name = "START:STOP:COUNT", allow_hyphen_values = true)]
     pub freq: Option<String>,
 

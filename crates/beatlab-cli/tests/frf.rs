@@ -244,6 +244,47 @@ fn plots_of_the_frf() {
     }
 }
 
+#[test]
+fn plot_frf_defaults_its_outputs_to_what_fits_the_input() {
+    // Issue 27 item 3: a base input is no coordinate, so its default
+    // outputs are every coordinate (never an `--output road` not typed); a
+    // force's is its own coordinate. An undamped H's phase is the ζ → 0
+    // limit, said in the title.
+    let dir = tempfile::tempdir().unwrap();
+    let run = |model_name: &str, input: &str| {
+        let out = dir.path().join(format!("{model_name}-{input}.svg"));
+        let r = beatlab()
+            .args([
+                "plot",
+                "frf",
+                &model(model_name),
+                "--input",
+                input,
+                "--freq",
+                "0.5:20:300",
+                "--out",
+                out.to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        std::fs::read_to_string(&out).unwrap()
+    };
+    // The legend's entries: a text element's whole line.
+    let legend = |svg: &str, name: &str| svg.lines().any(|l| l.trim() == name);
+    let base = run("quarter-car", "road");
+    for name in ["body", "wheel"] {
+        assert!(legend(&base, name), "{name} in the legend");
+    }
+    assert!(base.contains("Phase of H (unwrapped)"));
+    let undamped = run("paper", "x1");
+    assert!(legend(&undamped, "x1") && !legend(&undamped, "x2"));
+    assert!(
+        undamped.contains("the ζ → 0 limit"),
+        "the undamped phase says what it is"
+    );
+}
+
 // ---- issue 24 (item 5): H where Ω² or |Z|² overflows ----
 
 /// The first output's (re, im) per row of frf.csv.

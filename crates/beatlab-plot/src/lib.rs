@@ -155,6 +155,6 @@ pub use error::PlotError;
 pub use figure::{log_levels, render_png, render_svg, Figure};
 pub use markup::escape;
 pub use panel::{LinePanel, MapFill, MapPanel, Panel};
-pub use phase::unwrap_degrees;
+pub use phase::{undamped_limit_degrees, unwrap_degrees};
 pub use series::{Annotation, LegendPos, Scale, Series, Style};
 pub use ticks::{format_sci, format_value, round_end};

@@ -122,8 +122,15 @@ fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
     let Some(freq) = &args.freq else {
         bail!("plot {panel}: give --freq START:STOP:COUNT (Hz)");
     };
+    // Default outputs: the input's own coordinate (a driving-point FRF),
+    // or every coordinate for a base input, which is none of them.
     let outputs = if args.outputs.is_empty() {
-        vec![input.clone()]
+        let coordinates = load_study(&args.model)?.model().coordinates().to_vec();
+        if coordinates.contains(input) {
+            vec![input.clone()]
+        } else {
+            coordinates
+        }
     } else {
         args.outputs.clone()
     };

@@ -2,7 +2,9 @@
 //! Nyquist plot (Im H against Re H), one curve per output.
 
 use beatlab::facade::{Complex, FrfSummary};
-use beatlab_plot::{escape, unwrap_degrees, Annotation, Figure, LinePanel, Series};
+use beatlab_plot::{
+    escape, undamped_limit_degrees, unwrap_degrees, Annotation, Figure, LinePanel, Series,
+};
 
 /// What the FRF figures draw: output names, the grid (Hz), H per output
 /// and the run's summary.
@@ -44,13 +46,26 @@ pub fn bode(c: &FrfData<'_>) -> Figure {
     let mut mag = LinePanel::new(title, "f (Hz)", format!("|H| ({})", s.unit))
         .log_x()
         .log_y();
-    let mut phase = LinePanel::new("Phase of H (unwrapped)", "f (Hz)", "phase ∠H (°)").log_x();
+    // An undamped H is real: its phase is drawn as the limit of light
+    // damping (beatlab_plot::undamped_limit_degrees), said in the title.
+    let real = c.values.iter().flatten().all(|z| z.im == 0.0);
+    let phase_title = if real {
+        "Phase of H (undamped: the ζ → 0 limit, −180° at each resonance, +180° at each antiresonance)"
+    } else {
+        "Phase of H (unwrapped)"
+    };
+    let mut phase = LinePanel::new(phase_title, "f (Hz)", "phase ∠H (°)").log_x();
     for (i, (name, h)) in c.names.iter().zip(c.values).enumerate() {
         let (f, m) = finite_log(c.freqs, h.iter().map(|z| z.norm()));
         let (f, m): (Vec<f64>, Vec<f64>) = f.into_iter().zip(m).filter(|(_, m)| *m > 0.0).unzip();
         mag = mag.series(Series::new(escape(name), f, m).color(i).width(2));
-        let (f, p) = finite_log(c.freqs, h.iter().map(|z| z.im.atan2(z.re).to_degrees()));
-        let p = unwrap_degrees(&p);
+        let (f, p) = if real {
+            let (f, re) = finite_log(c.freqs, h.iter().map(|z| z.re));
+            (f, undamped_limit_degrees(&re))
+        } else {
+            let (f, p) = finite_log(c.freqs, h.iter().map(|z| z.im.atan2(z.re).to_degrees()));
+            (f, unwrap_degrees(&p))
+        };
         phase = phase.series(Series::new(escape(name), f, p).color(i).width(2));
     }
     for p in &s.peaks {
