@@ -702,6 +702,29 @@ fn spectrum_in_rpm() {
             "{r} rpm vs {h} Hz"
         );
     }
+    // The analytic lines name their quantity: f in Hz and rpm, ω in rad/s.
+    let c = tempfile::tempdir().unwrap();
+    let rad = run(c.path(), &["--units", "rad/s"]);
+    assert!(rad.status.success());
+    let named = |o: &std::process::Output, what: &str| {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.starts_with("peak "))
+            .all(|l| l.contains(what))
+    };
+    assert!(named(&base, "analytic f") && named(&rpm, "analytic f"));
+    assert!(
+        named(&rad, "analytic ω"),
+        "{}",
+        String::from_utf8_lossy(&rad.stdout)
+    );
+    let (pw, ph2) = (peaks(&rad, "rad/s"), peaks(&base, "Hz"));
+    for (w, h) in pw.iter().zip(&ph2) {
+        assert!(
+            (w - 2.0 * std::f64::consts::PI * h).abs() <= 2e-6 * w.max(1.0),
+            "{w} vs {h}"
+        );
+    }
     let bad = run(a.path(), &["--units", "rev"]);
     assert_eq!(bad.status.code(), Some(2));
     let err = String::from_utf8_lossy(&bad.stderr);

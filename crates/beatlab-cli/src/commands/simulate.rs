@@ -116,14 +116,20 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         // The peaks' frequencies in --units (Hz by default).
         let u = args.units.unwrap_or(FrequencyUnit::Hz);
         let f = |hz: f64| u.convert(hz, AngleCount::Turns);
+        // The symbol of the unit's quantity: ω in rad/s, f otherwise.
+        let sym = if u == FrequencyUnit::RadPerS {
+            "ω"
+        } else {
+            "f"
+        };
         for p in &s.spectrum_peaks {
             let line = match (p.line, p.mode) {
                 (LineKind::Forcing, _) => format!("forcing line {:.6} {u}", f(p.analytic_hz)),
                 (LineKind::DampedMode, Some(i)) => {
-                    format!("damped f_d{i} = {:.6} {u}", f(p.analytic_hz))
+                    format!("damped {sym}_d{i} = {:.6} {u}", f(p.analytic_hz))
                 }
                 (_, i) => format!(
-                    "analytic f{} = {:.6} {u}",
+                    "analytic {sym}{} = {:.6} {u}",
                     i.map_or("?".to_string(), |i| i.to_string()),
                     f(p.analytic_hz)
                 ),
