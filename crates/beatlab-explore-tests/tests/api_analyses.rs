@@ -228,17 +228,19 @@ fn sweep_is_the_cli_json() {
         r#"{"set": {"c1": "2500 N/m"}, "param": "c3=100:20000:40"}"#,
     );
     assert_eq!(a.status, 200, "{}", a.text());
-    let cli = cli_json(
-        &[
+    let sweep = |extra: &[&str]| {
+        let mut args = vec![
             "sweep",
             "paper",
             "--set",
             "c1=2500 N/m",
             "--param",
             "c3=100:20000:40",
-        ],
-        false,
-    );
+        ];
+        args.extend_from_slice(extra);
+        cli_json(&args, false)
+    };
+    let cli = sweep(&[]);
     assert_eq!(a.json(), cli);
     // "shapes": false is `sweep --no-shapes`: the same object less the
     // three shape fields of every mode (the veering still found from them).
@@ -247,18 +249,7 @@ fn sweep_is_the_cli_json() {
         r#"{"set": {"c1": "2500 N/m"}, "param": "c3=100:20000:40", "shapes": false}"#,
     );
     assert_eq!(lean.status, 200, "{}", lean.text());
-    let cli_lean = cli_json(
-        &[
-            "sweep",
-            "paper",
-            "--set",
-            "c1=2500 N/m",
-            "--param",
-            "c3=100:20000:40",
-            "--no-shapes",
-        ],
-        false,
-    );
+    let cli_lean = sweep(&["--no-shapes"]);
     assert_eq!(lean.json(), cli_lean);
     let mut stripped = cli;
     let mut modes = 0;
