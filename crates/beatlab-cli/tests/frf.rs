@@ -283,6 +283,76 @@ fn plot_frf_defaults_its_outputs_to_what_fits_the_input() {
         undamped.contains("the ζ → 0 limit"),
         "the undamped phase says what it is"
     );
+    // The peaks: a damped one is a point on its own curve, named by its
+    // output; an undamped resonance one line however many outputs share it.
+    assert!(legend(&base, "body 1.178 Hz") && legend(&base, "wheel 1.121 Hz"));
+    assert!(legend(&undamped, "x1 2.969 Hz"), "one output: named");
+    let out = dir.path().join("both.svg");
+    let r = beatlab()
+        .args([
+            "plot",
+            "frf",
+            &model("paper"),
+            "--input",
+            "x1",
+            "--output",
+            "x1",
+            "x2",
+        ])
+        .args(["--freq", "0.5:10:300", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let both = std::fs::read_to_string(&out).unwrap();
+    let lines = |svg: &str, text: &str| svg.lines().filter(|l| l.trim() == text).count();
+    assert_eq!((lines(&both, "2.969 Hz"), lines(&both, "5.711 Hz")), (1, 1));
+    assert!(!both.contains("x2 2.969 Hz") && !both.contains("x1 2.969 Hz"));
+    // The Nyquist plot: where f starts (once) and the peaks' frequencies.
+    let out = dir.path().join("nyquist.svg");
+    let r = beatlab()
+        .args(["plot", "nyquist", &model("paper-damped"), "--input", "x1"])
+        .args(["--output", "x1", "x2", "--freq", "0.5:10:600"])
+        .args(["--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let ny = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(lines(&ny, "f from 0.5 Hz"), 1);
+    assert_eq!(lines(&ny, "2.974 Hz"), 2, "mode 1's peak on both curves");
+}
+
+#[test]
+fn three_dof_figures_name_the_mode_pairs_of_their_beats() {
+    // The displacement panel marks every adjacent pair's T_b within the
+    // window (three-mass: 0.322 s of modes 1–2, 1.620 s of modes 2–3), and
+    // the T_b map says it is of modes 1–2.
+    let dir = tempfile::tempdir().unwrap();
+    let svg = |args: &[&str], name: &str| {
+        let out = dir.path().join(name);
+        let r = beatlab()
+            .args(args)
+            .args(["--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        std::fs::read_to_string(&out).unwrap()
+    };
+    let d = svg(&["plot", "displacement", &model("three-mass")], "d.svg");
+    let texts: Vec<&str> = d.lines().map(str::trim).collect();
+    assert!(texts.contains(&"(1,2) = 0.322 s") && texts.contains(&"(2,3) = 1.620 s"));
+    let m = svg(
+        &[
+            "plot",
+            "beat-period-map",
+            &model("three-mass"),
+            "--x",
+            "k1=100:1e4:20",
+            "--y",
+            "k2=100:1e4:20",
+        ],
+        "m.svg",
+    );
+    assert!(m.contains("of modes 1–2, model three-mass"));
 }
 
 // ---- issue 24 (item 5): H where Ω² or |Z|² overflows ----

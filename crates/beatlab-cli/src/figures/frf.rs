@@ -1,7 +1,7 @@
 //! FRF figures: the Bode plot (|H| and phase against f, log axes) and the
 //! Nyquist plot (Im H against Re H), one curve per output.
 
-use beatlab::facade::{Complex, FrfSummary};
+use beatlab::facade::{Complex, FrfPeak, FrfSummary};
 use beatlab_plot::{
     escape, undamped_limit_degrees, unwrap_degrees, Annotation, Figure, LinePanel, Series,
 };
@@ -68,19 +68,50 @@ pub fn bode(c: &FrfData<'_>) -> Figure {
         };
         phase = phase.series(Series::new(escape(name), f, p).color(i).width(2));
     }
-    for p in &s.peaks {
-        mag = mag.annotation(Annotation::vline(
-            p.frequency_hz,
-            format!(
-                "{} {} Hz",
-                escape(&p.output),
-                super::number(p.frequency_hz, 4)
-            ),
-        ));
+    for a in peak_marks(&s.peaks) {
+        mag = mag.annotation(a);
     }
     Figure::new(vec![mag.into(), phase.into()])
         .columns(1)
         .panel_size(760, 420)
+}
+
+/// The peaks' marks: a finite peak is a point on its own curve, labelled
+/// with its output and frequency (a damped mode peaks at a slightly
+/// different f in each output, so one line per output stacked 2–3 dashed
+/// lines on one mode); an undamped resonance (|H| = ∞) is one dashed line
+/// per frequency, however many outputs share it, named by its output only
+/// when it is the only one.
+fn peak_marks(peaks: &[FrfPeak]) -> Vec<Annotation> {
+    let label = |output: Option<&str>, f: f64| match output {
+        Some(o) => format!("{} {} Hz", escape(o), super::number(f, 4)),
+        None => format!("{} Hz", super::number(f, 4)),
+    };
+    let mut marks: Vec<Annotation> = peaks
+        .iter()
+        .filter(|p| p.magnitude.is_finite() && p.magnitude > 0.0)
+        .map(|p| {
+            Annotation::point(
+                p.frequency_hz,
+                p.magnitude,
+                label(Some(&p.output), p.frequency_hz),
+            )
+        })
+        .collect();
+    let mut lines: Vec<(f64, Vec<&str>)> = Vec::new();
+    for p in peaks.iter().filter(|p| !p.magnitude.is_finite()) {
+        match lines
+            .iter_mut()
+            .find(|(f, _)| (f - p.frequency_hz).abs() <= 1e-9 * f.abs())
+        {
+            Some((_, outputs)) => outputs.push(&p.output),
+            None => lines.push((p.frequency_hz, vec![&p.output])),
+        }
+    }
+    marks.extend(lines.into_iter().map(|(f, outputs)| {
+        Annotation::vline(f, label((outputs.len() == 1).then(|| outputs[0]), f))
+    }));
+    marks
 }
 
 /// Im H against Re H, equal axes.
@@ -104,6 +135,45 @@ pub fn nyquist(c: &FrfData<'_>) -> Figure {
             .map(|z| (z.re, z.im))
             .unzip();
         p = p.series(Series::new(escape(name), re, im).color(i).width(2));
+        for a in nyquist_marks(name, c.freqs, h, &s.peaks, i == 0) {
+            p = p.annotation(a);
+        }
     }
     Figure::new(vec![p.into()]).columns(1).panel_size(760, 620)
+}
+
+/// Frequencies on a Nyquist curve: the sample nearest each finite peak of
+/// `name`, and on the `first` curve its first finite sample ("f from …
+/// Hz": where f starts, so the direction of increasing f reads off the
+/// curves; every curve starts at the same f, often at the same point).
+fn nyquist_marks(
+    name: &str,
+    freqs: &[f64],
+    h: &[Complex],
+    peaks: &[FrfPeak],
+    first: bool,
+) -> Vec<Annotation> {
+    let finite = |k: usize| h[k].re.is_finite() && h[k].im.is_finite();
+    let mut marks = Vec::new();
+    if let Some(k) = (0..h.len().min(freqs.len())).find(|&k| first && finite(k)) {
+        let label = format!("f from {} Hz", super::number(freqs[k], 3));
+        marks.push(Annotation::point(h[k].re, h[k].im, label));
+    }
+    for peak in peaks
+        .iter()
+        .filter(|q| q.output == name && q.magnitude.is_finite())
+    {
+        let nearest = (0..h.len().min(freqs.len()))
+            .filter(|&k| finite(k))
+            .min_by(|&a, &b| {
+                (freqs[a] - peak.frequency_hz)
+                    .abs()
+                    .total_cmp(&(freqs[b] - peak.frequency_hz).abs())
+            });
+        if let Some(k) = nearest {
+            let label = format!("{} Hz", super::number(freqs[k], 4));
+            marks.push(Annotation::point(h[k].re, h[k].im, label));
+        }
+    }
+    marks
 }

@@ -16,6 +16,7 @@ mod time;
 
 use beatlab::facade::MapData;
 use beatlab::facade::ModalResult as ModesReport;
+use beatlab::facade::ModalSolution;
 use beatlab::facade::Simulation;
 use beatlab::facade::SweepResult as Sweep;
 use beatlab_plot::{escape, log_levels, Annotation, Figure, MapPanel, Panel};
@@ -229,9 +230,18 @@ pub fn beat_map(d: &FigureData, map: &MapData) -> MapPanel {
         .collect();
     let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
+    // The map is of the undamped modes 1–2 (the map engine's quantity):
+    // said where it could be read as another pair or the damped T_b.
+    let damped = matches!(&d.modes.solution, ModalSolution::Dense(s) if s.damped.is_some());
+    let which = match (d.modes.modes.len() > 2, damped) {
+        (false, false) => "",
+        (true, false) => " of modes 1–2",
+        (false, true) => " (undamped)",
+        (true, true) => " of modes 1–2 (undamped)",
+    };
     let mut p = MapPanel::new(
         format!(
-            "Beat period T_b({xl}, {yl}), model {}",
+            "Beat period T_b({xl}, {yl}){which}, model {}",
             escape(&d.modes.model)
         ),
         format!("{xl} ({})", s.x.range.unit()),

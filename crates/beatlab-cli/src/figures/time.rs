@@ -5,7 +5,7 @@
 //! the whole record), decimated to at most 4000 points per curve.
 
 use beatlab::facade::ModalResult as ModesReport;
-use beatlab::facade::{beat_envelopes, Simulation};
+use beatlab::facade::{beat_envelopes, ModalSolution, Simulation};
 use beatlab_plot::{escape, format_sci, format_value, Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;
@@ -65,9 +65,23 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
             }
         }
     }
-    if let Some(tb) = modes.beat_period_s {
-        if tb < *t.last().unwrap_or(&0.0) {
-            p = p.annotation(Annotation::vline(tb, format!("T_b = {tb:.3} s")));
+    let end = *t.last().unwrap_or(&0.0);
+    match &modes.solution {
+        // More than two modes: every adjacent pair's beat that fits the
+        // window, named by its pair (modes 1–2 alone missed a slower beat
+        // of modes 2–3 that the record shows).
+        ModalSolution::Dense(s) if modes.modes.len() > 2 => {
+            for b in &s.beat_periods {
+                if let Some(tb) = b.beat_period_s.filter(|&tb| tb < end) {
+                    let [i, j] = b.modes;
+                    p = p.annotation(Annotation::vline(tb, format!("T_b({i},{j}) = {tb:.3} s")));
+                }
+            }
+        }
+        _ => {
+            if let Some(tb) = modes.beat_period_s.filter(|&tb| tb < end) {
+                p = p.annotation(Annotation::vline(tb, format!("T_b = {tb:.3} s")));
+            }
         }
     }
     p

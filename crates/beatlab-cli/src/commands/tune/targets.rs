@@ -180,12 +180,25 @@ fn point(out: &mut String, r: &TuneResult, p: &TunedPoint) {
             g(v.upper_si, 6)
         );
     }
-    for t in &p.targets {
+    for (t, target) in p.targets.iter().zip(&r.targets) {
+        // The achieved value in SI, with its unit (the target may be
+        // written in another: 180 rpm is achieved as 3 Hz).
+        let unit = target.kind.unit();
+        let achieved = t.achieved_si.map_or_else(
+            || "—".to_string(),
+            |a| {
+                if unit.is_empty() {
+                    g(a, 10)
+                } else {
+                    format!("{} {unit}", g(a, 10))
+                }
+            },
+        );
         let _ = writeln!(
             out,
             "  target {:<22} achieved {:<14} relative error {:<9} {}",
             t.target,
-            t.achieved_si.map_or_else(|| "—".to_string(), |a| g(a, 10)),
+            achieved,
             g(t.relative_error, 3),
             if t.met { "met" } else { "NOT met" }
         );

@@ -76,6 +76,19 @@ pub enum TargetKind {
     },
 }
 
+impl TargetKind {
+    /// The SI unit of the quantity it constrains ("" for a pure number):
+    /// s, Hz, or the FRF's unit (a unit harmonic force on `input`).
+    pub fn unit(&self) -> &'static str {
+        match self {
+            Self::BeatPeriod { .. } => "s",
+            Self::Frequency { .. } | Self::Separation | Self::Avoid { .. } => "Hz",
+            Self::Ratio { .. } | Self::Transfer { .. } => "",
+            Self::FrfPeak { frf, .. } => crate::frf::unit(crate::frf::Excitation::Force(0), *frf),
+        }
+    }
+}
+
 /// One target of a design.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Target {
