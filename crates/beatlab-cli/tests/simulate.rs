@@ -273,12 +273,25 @@ fn plot_panels_of_a_damped_model_show_simulates_damped_response() {
         String::from_utf8_lossy(&plot.stderr)
     );
     let text = std::fs::read_to_string(&svg).unwrap();
+    // What the window (2 s) dissipated, then the whole record (10 s).
     let label = format!(
-        "total E (dissipated {} J, {:.1} % over the record)",
+        " J by t = 2 s, {} J over the {} s record)",
         beatlab_plot::format_value(dissipated),
-        100.0 * fraction
+        beatlab_plot::format_value(v["duration_s"].as_f64().unwrap())
     );
     assert!(text.contains(&label), "panel 6 lacks {label:?}");
+    let by_window: f64 = text
+        .split("total E (dissipated ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .expect("the window's dissipated energy");
+    // E(0) = ½·c-weighted x0² is 0.25 J here; by 2 s most of it is gone,
+    // not all of what the record dissipates.
+    assert!(
+        by_window > 0.5 * dissipated && by_window < dissipated,
+        "{by_window} of {dissipated}"
+    );
     // "E + W_d − W_{in}": the subscripts are runs of their own (issue 27).
     for run in ["E + W", "d", "− W", "in", "(balance error"] {
         let element = text.split("<text").any(|t| {

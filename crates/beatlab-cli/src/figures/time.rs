@@ -152,14 +152,25 @@ pub fn energy(sim: &Simulation) -> LinePanel {
         .iter()
         .map(|&k| e.kinetic_j[k] + e.potential_j[k])
         .collect();
-    let label = match &sim.summary.work {
-        None => format!("total E (drift {})", format_sci(e.max_relative_drift)),
-        Some(w) => format!(
-            "total E (dissipated {} J{} over the record)",
-            format_value(w.dissipated_energy_j),
-            w.dissipated_fraction
-                .map_or(String::new(), |f| format!(", {:.1} %", 100.0 * f))
-        ),
+    // A damped run: what was dissipated within the panel's window and over
+    // the whole record, each said with its time (the window is the first
+    // 2 s; "100.0 % over the record" read as if of the window).
+    let label = match (&sim.summary.work, &sim.work_history) {
+        (None, _) => format!("total E (drift {})", format_sci(e.max_relative_drift)),
+        (Some(w), history) => {
+            let by_window = history.as_ref().map_or(String::new(), |h| {
+                format!(
+                    "{} J by t = {} s, ",
+                    format_value(h.dissipated_j[last]),
+                    format_value(grid.time(last))
+                )
+            });
+            format!(
+                "total E (dissipated {by_window}{} J over the {} s record)",
+                format_value(w.dissipated_energy_j),
+                format_value(total)
+            )
+        }
     };
     let mut p = LinePanel::new(
         "(6) Kinetic, potential and total energy",
