@@ -207,6 +207,59 @@ fn forced_simulation_reports_work_and_refuses_exact() {
 }
 
 #[test]
+fn a_half_power_estimate_spoiled_by_a_nearby_zero_is_withheld() {
+    // paper-damped's driving point x2: mode 1 (ζ = 0.02) peaks at 2.93 Hz
+    // with an antiresonance at 3.05 Hz, so |H| falls through the
+    // half-power level 0.1 Hz above the peak but 0.4 Hz below it — the
+    // estimate would be ζ ≈ 0.088. Mode 2's peak is isolated: ζ ≈ 0.02.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x2");
+    let r = beatlab()
+        .args([
+            "frf",
+            &model("paper-damped"),
+            "--input",
+            "x2",
+            "--output",
+            "x2",
+        ])
+        .args([
+            "--freq",
+            "0.5:10:2000",
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    let peaks = v["peaks"].as_array().unwrap();
+    assert_eq!(peaks.len(), 2, "{peaks:?}");
+    assert!(peaks[0]["half_power_bandwidth_hz"].as_f64().is_some());
+    assert!(peaks[0]["damping_ratio_estimate"].is_null(), "{}", peaks[0]);
+    let z = peaks[1]["damping_ratio_estimate"].as_f64().unwrap();
+    assert!((z - 0.02).abs() < 1e-3, "ζ ≈ {z}");
+    let text = beatlab()
+        .args([
+            "frf",
+            &model("paper-damped"),
+            "--input",
+            "x2",
+            "--output",
+            "x2",
+        ])
+        .args(["--freq", "0.5:10:2000", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("withheld: the half-power points are lopsided"),
+        "{text}"
+    );
+}
+
+#[test]
 fn plots_of_the_frf() {
     let dir = tempfile::tempdir().unwrap();
     for panel in ["frf", "nyquist"] {

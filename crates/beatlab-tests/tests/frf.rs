@@ -552,3 +552,31 @@ fn damped_minima_are_classified_by_the_undamped_zeros() {
         );
     }
 }
+
+#[test]
+fn an_isolated_modes_half_power_points_pass_the_symmetry_rule_and_a_lopsided_pair_does_not() {
+    use beatlab::frf::extrema::isolated_mode;
+    // SDOF receptance: half-power points r² = 1 − 2ζ² ∓ 2ζ√(1 − ζ²), the
+    // peak r_p = √(1 − 2ζ²) (in units of fₙ); a lower point exists up to
+    // 1 − 2ζ² > 2ζ√(1 − ζ²), ζ < 0.3827; the rule admits them up to
+    // ζ = 0.3732 (lopsided by exactly a third there).
+    for zeta in [1e-3_f64, 0.01, 0.1, 0.2, 0.3, 0.37] {
+        let z2 = zeta * zeta;
+        let root = 2.0 * zeta * (1.0 - z2).sqrt();
+        let (r1, r2, rp) = (
+            (1.0 - 2.0 * z2 - root).sqrt(),
+            (1.0 - 2.0 * z2 + root).sqrt(),
+            (1.0 - 2.0 * z2).sqrt(),
+        );
+        assert!(isolated_mode(r1, rp, r2), "ζ = {zeta}: {r1} {rp} {r2}");
+    }
+    let (z2, root) = (
+        0.376_f64 * 0.376,
+        2.0 * 0.376 * (1.0 - 0.376_f64 * 0.376).sqrt(),
+    );
+    let r = |s: f64| (1.0 - 2.0 * z2 + s * root).sqrt();
+    assert!(!isolated_mode(r(-1.0), (1.0 - 2.0 * z2).sqrt(), r(1.0)));
+    // A zero just above the peak: the upper point close, the lower far.
+    assert!(!isolated_mode(2.5, 2.93, 3.01));
+    assert!(isolated_mode(0.9, 1.0, 1.1) && !isolated_mode(0.6, 1.0, 1.1));
+}

@@ -100,7 +100,13 @@ pub fn run(args: &FrfArgs) -> Result<()> {
             g(p.magnitude, 6),
             p.half_power_bandwidth_hz
                 .map_or("—".into(), |b| format!("{} {unit}", g(f(b), 6))),
-            p.damping_ratio_estimate.map_or("—".into(), |z| g(z, 4))
+            match (p.half_power_bandwidth_hz, p.damping_ratio_estimate) {
+                (_, Some(z)) => g(z, 4),
+                (Some(_), None) => "— (withheld: the half-power points are lopsided, \
+                                    not an isolated mode's)"
+                    .to_string(),
+                (None, None) => "—".to_string(),
+            }
         );
     }
     for a in &summary.antiresonances {

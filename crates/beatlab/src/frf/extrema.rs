@@ -31,8 +31,23 @@ pub struct FrfPeak {
     pub magnitude: f64,
     /// f₂ − f₁ between the half-power points, Hz; null if one is off the grid.
     pub half_power_bandwidth_hz: Option<f64>,
-    /// (f₂ − f₁)/(2·f_p).
+    /// (f₂ − f₁)/(2·f_p); null with the bandwidth, and null where the
+    /// half-power points are not those of an isolated mode
+    /// ([`isolated_mode`]: a nearby zero or mode makes them lopsided, and
+    /// the estimate would be several times the true ζ).
     pub damping_ratio_estimate: Option<f64>,
+}
+
+/// Whether half-power points `f1 < fp < f2` can be an isolated mode's:
+/// |(f₂ − f_p) − (f_p − f₁)| ≤ (f₂ − f₁)/3. A single-DOF receptance's are
+/// lopsided by about ζ·(f₂ − f₁) (5 % at ζ = 0.1, 20 % at ζ = 0.3), so
+/// this admits an isolated mode up to ζ = 0.373, where (f₂ − f₁)/(2f_p)
+/// already overstates ζ by 61 % (above ζ = 0.383 there is no lower
+/// half-power point at all); the paper's damped driving
+/// point x2 → x2 at 2.93 Hz, an antiresonance 0.12 Hz above it, is refused
+/// (its half-power points give ζ ≈ 0.088 where the mode's ζ is 0.02).
+pub fn isolated_mode(f1: f64, fp: f64, f2: f64) -> bool {
+    ((f2 - fp) - (fp - f1)).abs() <= (f2 - f1) / 3.0
 }
 
 /// What a minimum of |H| is.
@@ -174,12 +189,13 @@ pub fn peaks(frf: &Frf, j: usize, name: &str, freqs: &[f64], mags: &[f64]) -> Ve
         };
         let (f1, f2) = (side(-1, &mut buf), side(1, &mut buf));
         let bandwidth = f1.zip(f2).map(|(a, b)| b - a);
+        let isolated = f1.zip(f2).is_some_and(|(a, b)| isolated_mode(a, fp, b));
         out.push(FrfPeak {
             output: name.to_string(),
             frequency_hz: fp,
             magnitude: peak,
             half_power_bandwidth_hz: bandwidth,
-            damping_ratio_estimate: bandwidth.map(|b| b / (2.0 * fp)),
+            damping_ratio_estimate: bandwidth.filter(|_| isolated).map(|b| b / (2.0 * fp)),
         });
     }
     out
