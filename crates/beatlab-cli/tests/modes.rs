@@ -356,3 +356,39 @@ fn sensitivity_bad_input_is_refused_and_nothing_is_written() {
         "a temporary was left"
     );
 }
+
+#[test]
+fn a_damped_model_of_more_than_two_modes_lists_every_pairs_damped_beat() {
+    // The four-mode absorber: the text gives T_b = 1/|f_d,j+1 − f_d,j| of
+    // each adjacent pair, from the JSON's damped frequencies.
+    let path = format!(
+        "{}/tests/fixtures/absorber-3dof.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let v = json(&[&path]);
+    let fd: Vec<f64> = v["damped"]["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["damped_frequency_hz"].as_f64().unwrap())
+        .collect();
+    assert_eq!(fd.len(), 4);
+    let out = common::beatlab().args(["modes", &path]).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    for j in 0..3 {
+        let line = text
+            .lines()
+            .find(|l| {
+                l.trim_start()
+                    .starts_with(&format!("damped modes {}–{}:", j + 1, j + 2))
+            })
+            .unwrap_or_else(|| panic!("no pair {}–{} in {text}", j + 1, j + 2));
+        let tb: f64 = line
+            .split("T_b = ")
+            .nth(1)
+            .and_then(|r| r.trim_end_matches(" s").parse().ok())
+            .unwrap();
+        let want = 1.0 / (fd[j + 1] - fd[j]).abs();
+        assert!((tb - want).abs() <= 1e-8 * want, "{line}: {want}");
+    }
+}

@@ -69,6 +69,28 @@ pub fn render(s: &mut dyn Write, d: &DampedAnalysis, (extent, f_unit): (Extent, 
                 g(t, 9)
             ))
     );
+    // More than two oscillating modes: every adjacent pair's damped beat,
+    // as the undamped part lists every pair's.
+    let oscillating: Vec<_> = d
+        .modes
+        .iter()
+        .filter(|m| m.real_poles.is_none() && m.damped_frequency_hz > 0.0)
+        .collect();
+    if oscillating.len() > 2 {
+        for w in oscillating.windows(2) {
+            let df = (w[1].damped_frequency_hz - w[0].damped_frequency_hz).abs();
+            let tb = if df > 0.0 {
+                format!("{} s", g(1.0 / df, 9))
+            } else {
+                "∞ (equal damped frequencies)".to_string()
+            };
+            let _ = writeln!(
+                s,
+                "    damped modes {}–{}: T_b = {tb}",
+                w[0].index, w[1].index
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "  damped residual max ‖(λ²M + λC + K)φ‖/((|λ|²‖M‖ + |λ|‖C‖ + ‖K‖)‖φ‖) = {} (tolerance {})",
