@@ -30,6 +30,10 @@ fn dimensions_are_checked() {
     let e = parse_quantity("duration", "20 N/cm", Some(Dimension::TIME)).unwrap_err();
     assert!(e.to_string().contains("a time (s)"), "{e}");
     assert!(e.to_string().contains("a stiffness (N/m)"), "{e}");
+    // A pressure given for a stiffness is named as one (psi is lbf/in²).
+    let e = parse_quantity("c1", "1 psi", Some(Dimension::STIFFNESS)).unwrap_err();
+    assert!(e.to_string().contains("a pressure or stress (Pa"), "{e}");
+    assert_eq!(Dimension::new(1, -1, -2).si_unit(), "Pa");
     // rad is dimensionless: rad/s is a frequency.
     let q = parse_quantity("w", "3 rad/s", Some(Dimension::FREQUENCY)).unwrap();
     assert_eq!(q.si, 3.0);

@@ -81,6 +81,7 @@ impl Dimension {
             (Self::new(0, 1, -2), "an acceleration (m/s²)"),
             (Self::new(1, 2, -2), "an energy or torque (J, N·m)"),
             (Self::new(1, 0, -1), "a damping coefficient (N·s/m)"),
+            (Self::new(1, -1, -2), "a pressure or stress (Pa; psi, bar)"),
         ];
         for (d, name) in named {
             if d == self {
@@ -109,6 +110,7 @@ impl Dimension {
             (Self::new(1, 2, -2), "N·m"),
             (Self::new(1, 0, -1), "N·s/m"),
             (Self::new(1, 2, -1), "N·m·s"),
+            (Self::new(1, -1, -2), "Pa"),
         ];
         named
             .iter()
