@@ -372,6 +372,23 @@ fn plot_frf_defaults_its_outputs_to_what_fits_the_input() {
     let ny = std::fs::read_to_string(&out).unwrap();
     assert_eq!(lines(&ny, "f from 0.5 Hz"), 1);
     assert_eq!(lines(&ny, "2.974 Hz"), 2, "mode 1's peak on both curves");
+    // An undamped H is real: no Nyquist plot, said why, no file.
+    let never = dir.path().join("undamped-nyquist.png");
+    fails(
+        &[
+            "plot",
+            "nyquist",
+            &model("paper"),
+            "--input",
+            "x1",
+            "--freq",
+            "0.5:10:300",
+            "--out",
+            never.to_str().unwrap(),
+        ],
+        &["undamped", "H is real", "plot frf"],
+    );
+    assert!(!never.exists());
 }
 
 #[test]

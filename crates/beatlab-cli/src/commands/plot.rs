@@ -148,6 +148,15 @@ fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
         values: &c.values,
         summary: &c.summary,
     };
+    // An undamped H is real: its Nyquist "curve" is the real axis, run
+    // through ∞ at every resonance — nothing to draw.
+    if panel == "nyquist" && c.values.iter().flatten().all(|z| z.im == 0.0) {
+        bail!(
+            "plot nyquist: model {} is undamped, so H is real (the Nyquist curve is the Re H axis, \
+             through ∞ at each resonance); give the model damping, or draw `plot frf` (|H| and phase)",
+            c.summary.model
+        );
+    }
     let figure = if panel == "frf" {
         figures::frf::bode(&data)
     } else {
