@@ -129,10 +129,33 @@ pub fn draw<DB: DrawingBackend>(
         .into_iter()
         .map(|l| (l.text, l.x, l.cy, l.anchor))
         .collect();
+    // Point labels keep clear of the legend, the line labels, every
+    // marker and the point labels placed before them.
+    let r = c.px(4.5);
+    let mut taken: Vec<Rect> = avoid.to_vec();
+    taken.extend(
+        vline_labels(c, f, marks, avoid)?
+            .into_iter()
+            .map(|l| l.bounds),
+    );
     for a in marks {
-        let Some(pl) = place_point(c, f, a)? else {
+        if let (Some(y), Some(px)) = (a.y, f.x.data(a.x)) {
+            if let Some(py) = f.y.data(y) {
+                taken.push(Rect {
+                    x0: px - r,
+                    y0: py - r,
+                    x1: px + r,
+                    y1: py + r,
+                });
+            }
+        }
+    }
+    for a in marks {
+        let Some(pl) = place_point(c, f, a, &taken)? else {
             continue;
         };
+        let w = c.text_width(&a.label, fs, false)?;
+        taken.push(box_rect(pl.label_x, w, pl.label_cy, fs, pl.anchor));
         let outline = Some((colors.outline.to_rgba(), c.px(1.5)));
         c.marker(Marker::Circle, pl.at, pl.r, colors.ink.to_rgba(), outline)?;
         if !a.label.is_empty() {
@@ -210,10 +233,17 @@ struct PointPlacement {
     bounds: Rect,
 }
 
+/// Where the point annotation `a` and its label go, the label clear of
+/// every box in `taken` (the legend, other labels, other markers) when
+/// one of its places allows: first the usual one (right of the marker if
+/// it fits, else left; above if there is room, else below), then the other
+/// three, then one and two rows further up and down. When none is clear,
+/// the place inside the plot that `taken` covers least (else the usual one).
 fn place_point<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
     a: &Annotation,
+    taken: &[Rect],
 ) -> Result<Option<PointPlacement>, PlotError> {
     let p = &f.plot;
     let Some(y) = a.y else { return Ok(None) };
@@ -225,30 +255,100 @@ fn place_point<DB: DrawingBackend>(
     }
     let (fs, gap, r) = (c.fs(0.8), c.px(4.0), c.px(4.5));
     let w = c.text_width(&a.label, fs, false)?;
-    let right = px + r + gap + w <= p.x1 - gap;
-    let cy = if py - r - 0.8 * fs > p.y0 {
-        py - r - 0.45 * fs
+    let fits_right = px + r + gap + w <= p.x1 - gap;
+    let room_above = py - r - 0.8 * fs > p.y0;
+    let (above, below) = (py - r - 0.45 * fs, py + r + 0.6 * fs);
+    let row = 1.3 * fs;
+    let sides = if fits_right {
+        [true, false]
     } else {
-        py + r + 0.6 * fs
+        [false, true]
     };
-    let (label_x, anchor, lx0, lx1) = if right {
-        (px + r + 0.5 * gap, HPos::Left, px + r, px + r + gap + w)
+    let heights = if room_above {
+        [
+            above,
+            below,
+            above - row,
+            below + row,
+            above - 2.0 * row,
+            below + 2.0 * row,
+        ]
     } else {
-        (px - r - 0.5 * gap, HPos::Right, px - r - gap - w, px - r)
+        [
+            below,
+            above,
+            below + row,
+            above - row,
+            below + 2.0 * row,
+            above - 2.0 * row,
+        ]
     };
-    let bounds = Rect {
-        x0: lx0.min(px - r),
-        y0: (cy - 0.7 * fs).min(py - r),
-        x1: lx1.max(px + r),
-        y1: (cy + 0.7 * fs).max(py + r),
+    let place = |right: bool, cy: f64| {
+        let (label_x, anchor, lx0, lx1) = if right {
+            (px + r + 0.5 * gap, HPos::Left, px + r, px + r + gap + w)
+        } else {
+            (px - r - 0.5 * gap, HPos::Right, px - r - gap - w, px - r)
+        };
+        let label = Rect {
+            x0: lx0,
+            y0: cy - 0.7 * fs,
+            x1: lx1,
+            y1: cy + 0.7 * fs,
+        };
+        let bounds = Rect {
+            x0: lx0.min(px - r),
+            y0: (cy - 0.7 * fs).min(py - r),
+            x1: lx1.max(px + r),
+            y1: (cy + 0.7 * fs).max(py + r),
+        };
+        (
+            PointPlacement {
+                at: (px, py),
+                r,
+                label_x,
+                label_cy: cy,
+                anchor,
+                bounds,
+            },
+            label,
+        )
     };
-    Ok(Some(PointPlacement {
-        at: (px, py),
-        r,
-        label_x,
-        label_cy: cy,
-        anchor,
-        bounds,
+    let inside = |l: &Rect| l.x0 >= p.x0 && l.x1 <= p.x1 && l.y0 >= p.y0 && l.y1 <= p.y1;
+    // The area of `l` that `taken` covers (overlaps counted once each).
+    let covered = |l: &Rect| -> f64 {
+        taken
+            .iter()
+            .map(|t| {
+                let (w, h) = (
+                    l.x1.min(t.x1) - l.x0.max(t.x0),
+                    l.y1.min(t.y1) - l.y0.max(t.y0),
+                );
+                w.max(0.0) * h.max(0.0)
+            })
+            .sum()
+    };
+    let candidates: Vec<(PointPlacement, Rect)> = heights
+        .iter()
+        .flat_map(|&cy| sides.iter().map(move |&right| (right, cy)))
+        .map(|(right, cy)| place(right, cy))
+        .filter(|(_, l)| inside(l))
+        .collect();
+    // The first clear place; else the least covered inside the plot; else
+    // the usual one.
+    let best = candidates
+        .iter()
+        .position(|(_, l)| covered(l) == 0.0)
+        .or_else(|| {
+            (0..candidates.len())
+                .min_by(|&i, &j| covered(&candidates[i].1).total_cmp(&covered(&candidates[j].1)))
+        });
+    Ok(Some(match best {
+        Some(i) => candidates
+            .into_iter()
+            .nth(i)
+            .map(|(pl, _)| pl)
+            .expect("an index of candidates"),
+        None => place(sides[0], heights[0]).0,
     }))
 }
 
@@ -261,7 +361,7 @@ pub fn occupied<DB: DrawingBackend>(
 ) -> Result<Vec<Rect>, PlotError> {
     let mut out = Vec::new();
     for a in marks {
-        if let Some(pl) = place_point(c, f, a)? {
+        if let Some(pl) = place_point(c, f, a, &[])? {
             out.push(pl.bounds);
         }
     }
