@@ -25,6 +25,15 @@ fn finite_log(freqs: &[f64], y: impl Iterator<Item = f64>) -> (Vec<f64>, Vec<f64
         .unzip()
 }
 
+/// What drives H, for a title: "a force at x1" or "the motion of road"
+/// ("receptance to x1" read as the response at x1).
+fn excitation(s: &FrfSummary) -> String {
+    match s.input_kind {
+        "base" => format!("the motion of {}", escape(&s.input)),
+        _ => format!("a force at {}", escape(&s.input)),
+    }
+}
+
 /// `s` with its first letter upper-case (a title's first word).
 fn capitalised(s: &str) -> String {
     let mut c = s.chars();
@@ -36,11 +45,10 @@ fn capitalised(s: &str) -> String {
 pub fn bode(c: &FrfData<'_>) -> Figure {
     let s = c.summary;
     let title = format!(
-        "{} {} to {} ({}), model {}",
-        capitalised(s.input_kind),
-        s.kind.name(),
-        escape(&s.input),
+        "{} ({}): the response to {}, model {}",
+        capitalised(s.kind.name()),
         s.unit,
+        excitation(s),
         escape(&s.model)
     );
     let mut mag = LinePanel::new(title, "f (Hz)", format!("|H| ({})", s.unit))
@@ -119,9 +127,9 @@ pub fn nyquist(c: &FrfData<'_>) -> Figure {
     let s = c.summary;
     let mut p = LinePanel::new(
         format!(
-            "Nyquist plot of the {} to {}, model {}",
+            "Nyquist plot of the {}: the response to {}, model {}",
             s.kind.name(),
-            escape(&s.input),
+            excitation(s),
             escape(&s.model)
         ),
         format!("Re H ({})", s.unit),

@@ -54,7 +54,7 @@ fn figure(r: &AbsorberResult) -> Figure {
         Criterion::H2 => "H2",
     };
     let title = format!(
-        "{criterion} absorber: |H| of {} to {} ({}), model {}",
+        "{criterion} absorber: |H| of {} to a force at {} ({}), model {}",
         escape(&r.output),
         escape(&r.input),
         r.unit,
