@@ -410,6 +410,18 @@ fn three_dof_figures_name_the_mode_pairs_of_their_beats() {
     let d = svg(&["plot", "displacement", &model("three-mass")], "d.svg");
     let texts: Vec<&str> = d.lines().map(str::trim).collect();
     assert!(texts.contains(&"(1,2) = 0.322 s") && texts.contains(&"(2,3) = 1.620 s"));
+    // A pair with a rigid-body mode has no beat: free-pair's "T_b" would
+    // be its elastic mode's period, 0.157 s.
+    let free = svg(&["plot", "displacement", "free-pair"], "free.svg");
+    assert!(
+        !free.lines().any(|l| l.trim().starts_with("= ")),
+        "no T_b on free-pair"
+    );
+    let paper = svg(&["plot", "displacement", "paper"], "paper.svg");
+    assert!(
+        paper.lines().any(|l| l.trim() == "= 0.365 s"),
+        "the paper's T_b stays"
+    );
     let m = svg(
         &[
             "plot",

@@ -66,23 +66,37 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         }
     }
     let end = *t.last().unwrap_or(&0.0);
+    // A beat needs two vibrating modes: with a rigid-body mode in the pair
+    // "T_b" is the other mode's period, not a beat (free-pair).
+    let vibrating = |index: usize| {
+        modes
+            .modes
+            .iter()
+            .find(|m| m.index == index)
+            .is_some_and(|m| !m.rigid_body)
+    };
     match &modes.solution {
         // More than two modes: every adjacent pair's beat that fits the
         // window, named by its pair (modes 1–2 alone missed a slower beat
         // of modes 2–3 that the record shows).
         ModalSolution::Dense(s) if modes.modes.len() > 2 => {
-            for b in &s.beat_periods {
+            for b in s
+                .beat_periods
+                .iter()
+                .filter(|b| b.modes.iter().all(|&i| vibrating(i)))
+            {
                 if let Some(tb) = b.beat_period_s.filter(|&tb| tb < end) {
                     let [i, j] = b.modes;
                     p = p.annotation(Annotation::vline(tb, format!("T_b({i},{j}) = {tb:.3} s")));
                 }
             }
         }
-        _ => {
+        _ if vibrating(1) && vibrating(2) => {
             if let Some(tb) = modes.beat_period_s.filter(|&tb| tb < end) {
                 p = p.annotation(Annotation::vline(tb, format!("T_b = {tb:.3} s")));
             }
         }
+        _ => {}
     }
     p
 }
