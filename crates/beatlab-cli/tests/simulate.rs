@@ -745,3 +745,24 @@ fn spectrum_in_rpm() {
         assert!(err.contains(n), "{err}");
     }
 }
+
+/// free-pair has a rigid-body mode: its drift and offset are low-frequency
+/// content that is no line, not a peak of mode 2 at 100 % error (issue 27's
+/// figure review: panel 8 drew it as a refined peak).
+#[test]
+fn a_rigid_body_modes_content_is_no_spectral_peak() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(dir.path(), &["free-pair", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let peaks = v["spectrum_peaks"].as_array().unwrap();
+    assert!(!peaks.is_empty());
+    for p in peaks {
+        assert_eq!(p["mode"], 2, "{p}");
+        assert!(p["relative_error"].as_f64().unwrap() < 1e-6, "{p}");
+    }
+}

@@ -26,6 +26,7 @@ fn a_peak_takes_the_nearest_line_and_a_tie_goes_to_the_forcing() {
             },
         ],
         forcing_hz: vec![5.0, 24.0],
+        rigid_body: false,
     };
     let a = lines.classify("x1", peak(23.9));
     assert_eq!(
@@ -41,4 +42,27 @@ fn a_peak_takes_the_nearest_line_and_a_tie_goes_to_the_forcing() {
         forcing_lines([peak(5.0), peak(5.05), peak(7.0)], 0.1),
         vec![5.0, 7.0]
     );
+}
+
+#[test]
+fn a_rigid_body_modes_content_is_what_lies_nearer_0_hz_than_every_line() {
+    let mut lines = SpectralLines {
+        natural_kind: LineKind::UndampedMode,
+        natural: vec![ModeLine {
+            mode: 2,
+            frequency_hz: 6.0,
+        }],
+        forcing_hz: vec![],
+        rigid_body: true,
+    };
+    assert!(lines.is_rigid_body_content(&peak(0.1)));
+    assert!(lines.is_rigid_body_content(&peak(2.99)));
+    assert!(!lines.is_rigid_body_content(&peak(3.01)));
+    // A forcing line at 2 Hz claims what is nearer it.
+    lines.forcing_hz = vec![2.0];
+    assert!(!lines.is_rigid_body_content(&peak(1.5)));
+    assert!(lines.is_rigid_body_content(&peak(0.5)));
+    // Without a rigid-body mode nothing is set aside.
+    lines.rigid_body = false;
+    assert!(!lines.is_rigid_body_content(&peak(0.1)));
 }

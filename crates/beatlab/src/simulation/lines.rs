@@ -49,6 +49,11 @@ pub struct SpectralLines {
     pub natural: Vec<ModeLine>,
     /// The forcing lines, Hz, ascending (empty for a free vibration).
     pub forcing_hz: Vec<f64>,
+    /// Whether the model has a rigid-body mode, whose drift and offset
+    /// show as low-frequency content that is no line ([`Self::is_rigid_body_content`]).
+    /// Not serialised.
+    #[serde(skip)]
+    pub rigid_body: bool,
 }
 
 /// One spectral peak matched to a line.
@@ -103,7 +108,20 @@ impl SpectralLines {
                 })
                 .collect(),
             forcing_hz: Vec::new(),
+            rigid_body: modal.modes.iter().any(|m| m.rigid_body),
         }
+    }
+
+    /// Whether `p` is the rigid-body motion's content (the line at 0 Hz a
+    /// rigid-body mode makes): the model has one, and `p` is nearer 0 Hz
+    /// than every natural and forcing line. Such a peak is no mode's:
+    /// matched to the lowest elastic line it read as that mode at 100 %
+    /// error (free-pair's x2).
+    pub fn is_rigid_body_content(&self, p: &Peak) -> bool {
+        let f = p.frequency_hz;
+        self.rigid_body
+            && self.natural.iter().all(|m| f < 0.5 * m.frequency_hz)
+            && self.forcing_hz.iter().all(|&g| f < 0.5 * g)
     }
 
     /// The damped frequencies f_d,i of the oscillatory numbered damped
@@ -121,6 +139,7 @@ impl SpectralLines {
                 })
                 .collect(),
             forcing_hz,
+            rigid_body: damped.modes.iter().any(|m| m.natural_omega_rad_s == 0.0),
         }
     }
 

@@ -329,6 +329,7 @@ impl Simulation {
                 );
                 let matched: Vec<_> = found
                     .into_iter()
+                    .filter(|p| !lines.is_rigid_body_content(p))
                     .map(|p| lines.classify(&system.coordinates[j], p))
                     .collect();
                 (spectrum, matched, lead)
