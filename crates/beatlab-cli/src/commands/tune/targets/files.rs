@@ -7,12 +7,11 @@
 //! | `curve.csv` | the solution curve (when there is one): `arclength_log`, `NAME_si` …, `f1_hz` … |
 //! | `curve.png` | the curve over the T_b map of the two varied parameters (two varied parameters only) |
 
-use crate::figures::single;
-use crate::format::g;
+use crate::figures::{number, single};
 use crate::output::AtomicFile;
 use anyhow::Context;
 use beatlab::facade::{MapOptions, ParamRange, Spacing, Study, TuneResult};
-use beatlab_plot::{log_levels, render_png, Annotation, MapPanel};
+use beatlab_plot::{escape, log_levels, render_png, Annotation, MapPanel};
 use std::io::Write;
 use std::path::Path;
 
@@ -114,10 +113,19 @@ fn figure(study: &Study, r: &TuneResult) -> anyhow::Result<Vec<u8>> {
         .collect();
     let lo = finite.iter().fold(f64::INFINITY, |m, v| m.min(*v));
     let hi = finite.iter().fold(0.0f64, |m, v| m.max(*v));
+    // The targets in the title (what the curve solves), the parameters'
+    // units on the axes.
+    let targets: Vec<String> = r.targets.iter().map(|t| escape(&t.text)).collect();
     let mut panel = MapPanel::new(
-        format!("Solution curve over T_b({xn}, {yn}), model {}", r.model),
-        format!("{xn} (SI)"),
-        format!("{yn} (SI)"),
+        format!(
+            "Solutions of {} over T_b({}, {}), model {}",
+            targets.join(", "),
+            escape(xn),
+            escape(yn),
+            escape(&r.model)
+        ),
+        format!("{} ({})", escape(xn), map.summary.x.range.unit()),
+        format!("{} ({})", escape(yn), map.summary.y.range.unit()),
         map.summary.x.values.clone(),
         map.summary.y.values.clone(),
         map.values.clone(),
@@ -141,7 +149,7 @@ fn figure(study: &Study, r: &TuneResult) -> anyhow::Result<Vec<u8>> {
     panel = panel.point(Annotation::point(
         a[xn],
         a[yn],
-        format!("answer ({}, {})", g(a[xn], 4), g(a[yn], 4)),
+        format!("answer ({}, {})", number(a[xn], 4), number(a[yn], 4)),
     ));
     Ok(render_png(&single(panel.into()))?)
 }
