@@ -214,8 +214,9 @@ fn a_half_power_estimate_spoiled_by_a_nearby_zero_is_withheld() {
     // estimate would be ζ ≈ 0.088. Mode 2's peak is isolated: ζ ≈ 0.02.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x2");
-    let r = beatlab()
-        .args([
+    let driving_point = |json: bool| {
+        let mut cmd = beatlab();
+        cmd.args([
             "frf",
             &model("paper-damped"),
             "--input",
@@ -223,36 +224,22 @@ fn a_half_power_estimate_spoiled_by_a_nearby_zero_is_withheld() {
             "--output",
             "x2",
         ])
-        .args([
-            "--freq",
-            "0.5:10:2000",
-            "--json",
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+        .args(["--freq", "0.5:10:2000", "--out", out.to_str().unwrap()]);
+        if json {
+            cmd.arg("--json");
+        }
+        let r = cmd.output().unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        String::from_utf8_lossy(&r.stdout).into_owned()
+    };
+    let v: serde_json::Value = serde_json::from_str(&driving_point(true)).unwrap();
     let peaks = v["peaks"].as_array().unwrap();
     assert_eq!(peaks.len(), 2, "{peaks:?}");
     assert!(peaks[0]["half_power_bandwidth_hz"].as_f64().is_some());
     assert!(peaks[0]["damping_ratio_estimate"].is_null(), "{}", peaks[0]);
     let z = peaks[1]["damping_ratio_estimate"].as_f64().unwrap();
     assert!((z - 0.02).abs() < 1e-3, "ζ ≈ {z}");
-    let text = beatlab()
-        .args([
-            "frf",
-            &model("paper-damped"),
-            "--input",
-            "x2",
-            "--output",
-            "x2",
-        ])
-        .args(["--freq", "0.5:10:2000", "--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&text.stdout);
+    let text = driving_point(false);
     assert!(
         text.contains("withheld: the half-power points are lopsided"),
         "{text}"
@@ -304,25 +291,22 @@ fn plot_frf_defaults_its_outputs_to_what_fits_the_input() {
     // force's is its own coordinate. An undamped H's phase is the ζ → 0
     // limit, said in the title.
     let dir = tempfile::tempdir().unwrap();
-    let run = |model_name: &str, input: &str| {
-        let out = dir.path().join(format!("{model_name}-{input}.svg"));
+    // `plot PANEL MODEL --input INPUT [EXTRA…]` as SVG, its text.
+    let plot = |panel: &str, model_name: &str, input: &str, extra: &[&str]| {
+        let out = dir
+            .path()
+            .join(format!("{panel}-{model_name}-{input}-{}.svg", extra.len()));
         let r = beatlab()
-            .args([
-                "plot",
-                "frf",
-                &model(model_name),
-                "--input",
-                input,
-                "--freq",
-                "0.5:20:300",
-                "--out",
-                out.to_str().unwrap(),
-            ])
+            .args(["plot", panel, &model(model_name), "--input", input])
+            .args(extra)
+            .args(["--out", out.to_str().unwrap()])
             .output()
             .unwrap();
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         std::fs::read_to_string(&out).unwrap()
     };
+    let run =
+        |model_name: &str, input: &str| plot("frf", model_name, input, &["--freq", "0.5:20:300"]);
     // The legend's entries: a text element's whole line.
     let legend = |svg: &str, name: &str| svg.lines().any(|l| l.trim() == name);
     let base = run("quarter-car", "road");
@@ -340,36 +324,22 @@ fn plot_frf_defaults_its_outputs_to_what_fits_the_input() {
     // output; an undamped resonance one line however many outputs share it.
     assert!(legend(&base, "body 1.178 Hz") && legend(&base, "wheel 1.121 Hz"));
     assert!(legend(&undamped, "x1 2.969 Hz"), "one output: named");
-    let out = dir.path().join("both.svg");
-    let r = beatlab()
-        .args([
-            "plot",
-            "frf",
-            &model("paper"),
-            "--input",
-            "x1",
-            "--output",
-            "x1",
-            "x2",
-        ])
-        .args(["--freq", "0.5:10:300", "--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let both = std::fs::read_to_string(&out).unwrap();
+    let both = plot(
+        "frf",
+        "paper",
+        "x1",
+        &["--output", "x1", "x2", "--freq", "0.5:10:300"],
+    );
     let lines = |svg: &str, text: &str| svg.lines().filter(|l| l.trim() == text).count();
     assert_eq!((lines(&both, "2.969 Hz"), lines(&both, "5.711 Hz")), (1, 1));
     assert!(!both.contains("x2 2.969 Hz") && !both.contains("x1 2.969 Hz"));
     // The Nyquist plot: where f starts (once) and the peaks' frequencies.
-    let out = dir.path().join("nyquist.svg");
-    let r = beatlab()
-        .args(["plot", "nyquist", &model("paper-damped"), "--input", "x1"])
-        .args(["--output", "x1", "x2", "--freq", "0.5:10:600"])
-        .args(["--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let ny = std::fs::read_to_string(&out).unwrap();
+    let ny = plot(
+        "nyquist",
+        "paper-damped",
+        "x1",
+        &["--output", "x1", "x2", "--freq", "0.5:10:600"],
+    );
     assert_eq!(lines(&ny, "f from 0.5 Hz"), 1);
     assert_eq!(lines(&ny, "2.974 Hz"), 2, "mode 1's peak on both curves");
     // An undamped H is real: no Nyquist plot, said why, no file.
