@@ -125,47 +125,89 @@ pub fn draw<DB: DrawingBackend>(
             dash,
         )?;
     }
-    let mut labels: Vec<(String, f64, f64, HPos)> = vline_labels(c, f, marks, avoid)?
+    let vline = vline_labels(c, f, marks, avoid)?;
+    let mut taken: Vec<Rect> = avoid.to_vec();
+    taken.extend(vline.iter().map(|l| l.bounds));
+    let points = point_labels(c, f, marks, taken)?;
+    let mut labels: Vec<(String, f64, f64, HPos)> = vline
         .into_iter()
         .map(|l| (l.text, l.x, l.cy, l.anchor))
         .collect();
-    // Point labels keep clear of the legend, the line labels, every
-    // marker and the point labels placed before them.
-    let r = c.px(4.5);
-    let mut taken: Vec<Rect> = avoid.to_vec();
-    taken.extend(
-        vline_labels(c, f, marks, avoid)?
-            .into_iter()
-            .map(|l| l.bounds),
-    );
-    for a in marks {
-        if let (Some(y), Some(px)) = (a.y, f.x.data(a.x)) {
-            if let Some(py) = f.y.data(y) {
-                taken.push(Rect {
-                    x0: px - r,
-                    y0: py - r,
-                    x1: px + r,
-                    y1: py + r,
-                });
-            }
-        }
-    }
-    for a in marks {
-        let Some(pl) = place_point(c, f, a, &taken)? else {
-            continue;
-        };
-        let w = c.text_width(&a.label, fs, false)?;
-        taken.push(box_rect(pl.label_x, w, pl.label_cy, fs, pl.anchor));
+    for pl in points {
         let outline = Some((colors.outline.to_rgba(), c.px(1.5)));
         c.marker(Marker::Circle, pl.at, pl.r, colors.ink.to_rgba(), outline)?;
-        if !a.label.is_empty() {
-            labels.push((a.label.clone(), pl.label_x, pl.label_cy, pl.anchor));
+        if !pl.text.is_empty() {
+            labels.push((pl.text, pl.x, pl.cy, pl.anchor));
         }
     }
     for (text, x, cy, anchor) in labels {
         label_box(c, &text, x, cy, fs, anchor)?;
     }
     Ok(())
+}
+
+/// A point annotation as placed: its marker (centre, radius) and its
+/// label (text, anchor x, centre height, side, box as drawn).
+pub struct PointLabel {
+    pub at: (f64, f64),
+    pub r: f64,
+    pub text: String,
+    pub x: f64,
+    pub cy: f64,
+    pub anchor: HPos,
+    pub bounds: Rect,
+}
+
+/// The point annotations of `marks` placed in order, each label clear of
+/// `taken` (the legend and the line labels), of every marker, and of the
+/// labels placed before it where one of its places allows ([`place_point`]).
+pub fn point_labels<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    f: &Frame,
+    marks: &[Annotation],
+    mut taken: Vec<Rect>,
+) -> Result<Vec<PointLabel>, PlotError> {
+    let (fs, r) = (c.fs(0.8), c.px(4.5));
+    let markers: Vec<Option<Rect>> = marks
+        .iter()
+        .map(|a| {
+            let (px, py) = a.y.and_then(|y| f.x.data(a.x).zip(f.y.data(y)))?;
+            Some(Rect {
+                x0: px - r,
+                y0: py - r,
+                x1: px + r,
+                y1: py + r,
+            })
+        })
+        .collect();
+    let mut out = Vec::new();
+    for (k, a) in marks.iter().enumerate() {
+        // Every other marker (a label touches its own).
+        let others = markers
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+            .filter_map(|(_, m)| *m);
+        let avoid: Vec<Rect> = taken.iter().copied().chain(others).collect();
+        let Some(pl) = place_point(c, f, a, &avoid)? else {
+            continue;
+        };
+        let w = c.text_width(&a.label, fs, false)?;
+        let bounds = box_rect(pl.label_x, w, pl.label_cy, fs, pl.anchor);
+        if !a.label.is_empty() {
+            taken.push(bounds);
+        }
+        out.push(PointLabel {
+            at: pl.at,
+            r: pl.r,
+            text: a.label.clone(),
+            x: pl.label_x,
+            cy: pl.label_cy,
+            anchor: pl.anchor,
+            bounds,
+        });
+    }
+    Ok(out)
 }
 
 /// The first label row (0 = top) where the span `x0..x1` keeps `gap` clear
@@ -289,12 +331,8 @@ fn place_point<DB: DrawingBackend>(
         } else {
             (px - r - 0.5 * gap, HPos::Right, px - r - gap - w, px - r)
         };
-        let label = Rect {
-            x0: lx0,
-            y0: cy - 0.7 * fs,
-            x1: lx1,
-            y1: cy + 0.7 * fs,
-        };
+        // The box `label_box` draws behind the text.
+        let label = box_rect(label_x, w, cy, fs, anchor);
         let bounds = Rect {
             x0: lx0.min(px - r),
             y0: (cy - 0.7 * fs).min(py - r),

@@ -180,3 +180,76 @@ fn close_vline_labels_move_down_a_row() {
         .collect();
     assert_disjoint(&boxes);
 }
+
+/// The 3-DOF Bode plot's peaks (issue 27's figure review): six points
+/// within 6 % in f near the legend. Their labels, placed in turn, keep
+/// clear of each other, of the legend and of every marker — before, each
+/// went right-and-above its marker and three printed over one another.
+#[test]
+fn clustered_point_labels_keep_clear_of_each_other_the_legend_and_the_markers() {
+    with_canvas(14.0, |c| {
+        let panel = Rect {
+            x0: 0.0,
+            y0: 0.0,
+            x1: 760.0,
+            y1: 420.0,
+        };
+        let spec = |label, lo, hi| AxisSpec {
+            label,
+            scale: Scale::Log10,
+            lo,
+            hi,
+        };
+        let (xs, ys) = (spec("f (Hz)", -0.3, 1.0), spec("|H| (m/N)", -5.2, -1.8));
+        let f = layout(c, panel, true, &xs, &ys, 0.0, false).unwrap();
+        let peaks = [
+            (2.884, 6.5e-3, "x1 2.884 Hz"),
+            (2.892, 1.2e-2, "x2 2.892 Hz"),
+            (2.893, 5.4e-3, "x3 2.893 Hz"),
+            (5.984, 7.8e-3, "x1 5.984 Hz"),
+            (6.015, 7.1e-3, "x3 6.015 Hz"),
+            (6.107, 1.6e-3, "x2 6.107 Hz"),
+            (6.576, 4.6e-3, "x3 6.576 Hz"),
+            (6.605, 3.3e-3, "x2 6.605 Hz"),
+            (6.637, 7.6e-3, "x1 6.637 Hz"),
+        ];
+        let marks: Vec<Annotation> = peaks
+            .iter()
+            .map(|&(x, y, l)| Annotation::point(x, y, l))
+            .collect();
+        let legend_box = Rect {
+            x0: f.plot.x1 - 70.0,
+            y0: f.plot.y0 + 5.0,
+            x1: f.plot.x1 - 5.0,
+            y1: f.plot.y0 + 60.0,
+        };
+        let placed = point_labels(c, &f, &marks, vec![legend_box]).unwrap();
+        assert_eq!(placed.len(), marks.len());
+        let boxes: Vec<Rect> = placed.iter().map(|p| p.bounds).collect();
+        assert_disjoint(&boxes);
+        for p in &placed {
+            assert!(
+                !p.bounds.intersects(&legend_box),
+                "{} under the legend",
+                p.text
+            );
+            for q in placed.iter().filter(|q| q.text != p.text) {
+                let marker = Rect {
+                    x0: q.at.0 - q.r,
+                    y0: q.at.1 - q.r,
+                    x1: q.at.0 + q.r,
+                    y1: q.at.1 + q.r,
+                };
+                assert!(
+                    !p.bounds.intersects(&marker),
+                    "{} covers {}'s marker",
+                    p.text,
+                    q.text
+                );
+            }
+        }
+        // A lone point keeps the usual place: right of and above its marker.
+        let one = point_labels(c, &f, &marks[..1], vec![]).unwrap();
+        assert!(matches!(one[0].anchor, HPos::Left) && one[0].cy < one[0].at.1);
+    });
+}
