@@ -964,3 +964,26 @@ fn twenty_thousand_terms_and_factors_are_not_too_deep() {
     let want = (20_000.0 * 2.0 / 5.0_f64).sqrt();
     assert!((w - want).abs() <= 1e-12 * want, "ω = {w}, want {want}");
 }
+
+#[test]
+fn a_folder_named_like_a_preset_does_not_shadow_it() {
+    // `paper/` in the working directory is not a model file: the preset is
+    // meant (as for a name that does not exist at all).
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("paper")).unwrap();
+    let out = beatlab()
+        .current_dir(dir.path())
+        .args(["modes", "paper", "--json", "--no-shapes"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f1 = v["modes"][0]["frequency_hz"].as_f64().unwrap();
+    // The paper's f1 = ω1/2π, ω1² = 347.888951298 rad²/s² (Eqs. 10–11).
+    let expected = 347.888_951_298_f64.sqrt() / std::f64::consts::TAU;
+    assert!((f1 / expected - 1.0).abs() < 1e-11, "{f1}");
+}

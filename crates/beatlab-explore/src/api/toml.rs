@@ -8,9 +8,9 @@
 use super::{parse, study_with, ApiError, ApiResult, SetOnly};
 use crate::limits::Limits;
 use crate::reply::{content_type, Reply};
-use beatlab::facade::{model_text, preset_source};
+use beatlab::facade::{model_source_text, model_text};
 use beatlab::Study;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The model's text and the folder its relative paths start from.
 #[derive(Debug, Clone)]
@@ -25,20 +25,8 @@ pub struct SourceText {
 /// name exists, else the file's), `None` when it cannot be read (the
 /// route then says so).
 pub fn source_text(source: &str) -> Option<SourceText> {
-    match preset_source(source) {
-        Some(text) if !Path::new(source).exists() => Some(SourceText {
-            text: text.to_string(),
-            base: None,
-        }),
-        _ => {
-            let path = Path::new(source);
-            let text = std::fs::read_to_string(path).ok()?;
-            Some(SourceText {
-                text,
-                base: path.parent().map(Path::to_path_buf),
-            })
-        }
-    }
+    let (text, base) = model_source_text(source).ok()?;
+    Some(SourceText { text, base })
 }
 
 /// The answer of `POST /api/model.toml`.

@@ -40,7 +40,7 @@ pub use crate::design::targets::{
     parse_vary, CurveChoice, LeastChange, Relation, Search, Stop, Target, TargetKind, Tolerances,
     Vary, DEFAULT_SEED, DEFAULT_STARTS,
 };
-pub use crate::model::preset_source;
+pub use crate::model::{model_source_text, names_a_file, preset_source};
 
 /// The largest relative error of a target, read from an independent modes
 /// run, for the design to count as met.

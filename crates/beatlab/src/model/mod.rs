@@ -45,7 +45,7 @@ pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
 pub use matrix_file::{MatrixData, Symmetry};
 pub use parameters::{parameters_as_map, Parameter};
-pub use presets::{preset, preset_source, PRESETS};
+pub use presets::{model_source_text, names_a_file, preset, preset_source, PRESETS};
 pub use system::System;
 
 use crate::error::{join_names, Error, ModelError, Result, Suggestion};
@@ -155,14 +155,14 @@ impl Model {
         })
     }
 
-    /// A preset name (`paper`, …) or a path to a TOML file.
+    /// A preset name (`paper`, …) or a path to a TOML file; which one by
+    /// [`names_a_file`].
     ///
     /// # Errors
     /// [`ModelError::UnknownPreset`] if `spec` is neither; otherwise as [`Model::from_path`].
     pub fn load(spec: &str) -> Result<Self> {
-        let path = std::path::Path::new(spec);
-        if path.exists() || spec.ends_with(".toml") {
-            return Self::from_path(path);
+        if names_a_file(spec) {
+            return Self::from_path(std::path::Path::new(spec));
         }
         preset(spec)
     }

@@ -12,6 +12,33 @@ use crate::error::{ModelError, Result, Suggestion};
 /// Preset names.
 pub const PRESETS: &[&str] = &["paper", "chain", "pendulums", "free-pair"];
 
+/// Whether the model argument `spec` names a file rather than a preset:
+/// it ends in `.toml`, or it is an existing file, or it exists and is not
+/// a preset's name. So a folder that happens to be called `paper` (or
+/// `chain`, …) in the working directory does not shadow the preset, while
+/// a model *file* of that name is read as the user asked.
+pub fn names_a_file(spec: &str) -> bool {
+    let path = std::path::Path::new(spec);
+    spec.ends_with(".toml") || path.is_file() || (path.exists() && !PRESETS.contains(&spec))
+}
+
+/// The TOML text of the model argument `spec` and the folder its relative
+/// paths start from (`None` for a preset): the preset's shipped file, or
+/// the file's text, as [`names_a_file`] decides.
+///
+/// # Errors
+/// The file cannot be read (the operating system's error).
+pub fn model_source_text(spec: &str) -> std::io::Result<(String, Option<std::path::PathBuf>)> {
+    match preset_source(spec) {
+        Some(text) if !names_a_file(spec) => Ok((text.to_string(), None)),
+        _ => {
+            let path = std::path::Path::new(spec);
+            let text = std::fs::read_to_string(path)?;
+            Ok((text, path.parent().map(std::path::Path::to_path_buf)))
+        }
+    }
+}
+
 /// A built-in model by name.
 ///
 /// # Errors

@@ -7,9 +7,9 @@
 use crate::cli::TuneArgs;
 use crate::output::AtomicFile;
 use anyhow::Context;
-use beatlab::facade::{model_text, preset_source, Study};
+use beatlab::facade::{model_source_text, model_text, Study};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The text of the model `source` (its file, or a preset's shipped file)
 /// and the folder its matrix files are read from (`None` for a preset).
@@ -17,15 +17,7 @@ use std::path::{Path, PathBuf};
 /// # Errors
 /// The model file cannot be read.
 pub fn model_source(source: &str) -> anyhow::Result<(String, Option<PathBuf>)> {
-    Ok(match preset_source(source) {
-        Some(text) if !Path::new(source).exists() => (text.to_string(), None),
-        _ => {
-            let path = Path::new(source);
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("--write-model: cannot read {}", path.display()))?;
-            (text, path.parent().map(Path::to_path_buf))
-        }
-    })
+    model_source_text(source).with_context(|| format!("--write-model: cannot read {source}"))
 }
 
 /// The tuned model file of `args.write_model` (None without the option):
