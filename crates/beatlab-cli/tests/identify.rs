@@ -298,3 +298,36 @@ fn the_model_comparison_pairs_the_modes_and_writes_its_figure() {
         assert!(out.join(f).exists(), "{f}");
     }
 }
+
+#[test]
+fn simulates_response_csv_is_refused_with_the_file_to_use_instead() {
+    // `simulate`'s response.csv has `t` and the energies `T`, `U`, `E`: two
+    // time columns by the header rule, and the message names the
+    // measurement-like file that identify reads.
+    let dir = tempfile::tempdir().unwrap();
+    let sim = dir.path().join("sim");
+    let sim_s = sim.display().to_string();
+    beatlab()
+        .args([
+            "simulate",
+            "paper",
+            "--duration",
+            "1",
+            "--quiet",
+            "--out",
+            &sim_s,
+        ])
+        .assert()
+        .success();
+    let response = sim.join("response.csv").display().to_string();
+    refused_without_output(
+        dir.path(),
+        &[&response],
+        &[
+            &response,
+            "column 8",
+            "two time columns",
+            "simulate --sensors",
+        ],
+    );
+}

@@ -155,12 +155,22 @@ pub fn find_time_column(
         Some(u) => format!("{} [{u}]", columns[j].name),
         None => columns[j].name.clone(),
     };
+    // `beatlab simulate`'s response.csv has `t` and its energies T, U, E:
+    // the measurement-like file is the one to identify.
+    let energies = ["T", "U", "E"].map(|e| columns.iter().any(|c| c.name == e));
+    let hint = if energies.iter().all(|&e| e) {
+        "; T, U, E look like the energies of `beatlab simulate`'s response.csv: \
+         identify the measurement.csv of `simulate --sensors` (e.g. --sensors x1,x2), \
+         or keep only t and the motion columns"
+    } else {
+        ""
+    };
     let bad = |column: usize, found: String| IdentifyError::RecordColumn {
         file: file.to_path_buf(),
         line,
         column: column + 1,
         found,
-        expected: format!("one time column: {TIME_SPELLINGS}; rename the others"),
+        expected: format!("one time column: {TIME_SPELLINGS}; rename the others{hint}"),
     };
     match found.as_slice() {
         [] => Ok(None),
