@@ -273,6 +273,7 @@ pub fn draw<DB: DrawingBackend>(
         x1: plot.x1 + slack,
         y1: plot.y1 + slack,
     };
+    marks::draw_vlines(c, &f, &p.annotations, ANNOTATION)?;
     for (i, (s, pts)) in p.series.iter().zip(&pts).enumerate() {
         let ci = s.color.unwrap_or(i);
         let color = series_color(ci).to_rgba();

@@ -63,6 +63,7 @@ pub fn draw<DB: DrawingBackend>(
         ink: BLACK,
         outline: WHITE,
     };
+    marks::draw_vlines(c, &f, &p.points, colors.ink)?;
     marks::draw(c, &f, &p.points, colors, &[])?;
     axes::draw_axes(c, &f, &p.title, &p.x_label, &p.y_label)?;
     colorbar::draw(c, &f, k)
@@ -116,7 +117,7 @@ fn draw_contours<DB: DrawingBackend>(
 /// three label widths long, each at the first of the fractions 0.5, 0.3,
 /// 0.7, 0.15, 0.85 of the piece's length where the label's box (1.2 × its
 /// width, 1.4 × `fs` high) lies inside `plot` and clear of every box in
-/// `placed`, to which it is then added.
+/// `placed` by 0.1 `fs`, to which it is then added.
 pub fn label_spots(
     device: &[Vec<(f64, f64)>],
     tw: f64,
@@ -138,7 +139,9 @@ pub fn label_spots(
                 y1: y + 0.7 * fs,
             };
             let inside = r.x0 > plot.x0 && r.x1 < plot.x1 && r.y0 > plot.y0 && r.y1 < plot.y1;
-            if inside && !placed.iter().any(|q| q.intersects(&r)) {
+            // Clear of the others by a tenth of the font size.
+            let spaced = r.grown(0.1 * fs);
+            if inside && !placed.iter().any(|q| q.intersects(&spaced)) {
                 placed.push(r);
                 spots.push((x, y));
                 break;

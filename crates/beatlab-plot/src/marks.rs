@@ -104,8 +104,25 @@ pub fn vline_labels<DB: DrawingBackend>(
     Ok(out)
 }
 
-/// Draws all annotations of a panel; vertical-line labels keep clear of
-/// the boxes in `avoid` (the legend).
+/// Draws the vertical lines of a panel's annotations (dashed, in `ink`):
+/// before the data, so that a reference line never hides a marker.
+pub fn draw_vlines<DB: DrawingBackend>(
+    c: &Canvas<'_, DB>,
+    f: &Frame,
+    marks: &[Annotation],
+    ink: RGBColor,
+) -> Result<(), PlotError> {
+    let p = &f.plot;
+    for (x, _) in vlines(f, marks) {
+        let dash = Some((c.px(6.0), c.px(4.0)));
+        c.polyline(&[(x, p.y0), (x, p.y1)], p, ink.mix(0.85), c.px(1.3), dash)?;
+    }
+    Ok(())
+}
+
+/// Draws the rest of a panel's annotations over the data (after
+/// [`draw_vlines`]): the point markers and every label; vertical-line
+/// labels keep clear of the boxes in `avoid` (the legend).
 pub fn draw<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
@@ -114,17 +131,6 @@ pub fn draw<DB: DrawingBackend>(
     avoid: &[Rect],
 ) -> Result<(), PlotError> {
     let fs = c.fs(0.8);
-    let p = &f.plot;
-    for (x, _) in vlines(f, marks) {
-        let dash = Some((c.px(6.0), c.px(4.0)));
-        c.polyline(
-            &[(x, p.y0), (x, p.y1)],
-            p,
-            colors.ink.mix(0.85),
-            c.px(1.3),
-            dash,
-        )?;
-    }
     let vline = vline_labels(c, f, marks, avoid)?;
     let mut taken: Vec<Rect> = avoid.to_vec();
     taken.extend(vline.iter().map(|l| l.bounds));
@@ -249,7 +255,8 @@ fn box_rect(x: f64, w: f64, cy: f64, fs: f64, anchor: HPos) -> Rect {
     }
 }
 
-/// Text centred at height `cy`, anchored at `x`, on a translucent white box.
+/// Text centred at height `cy`, anchored at `x`, on a white box at 90 % opacity (a line that crosses the label passes
+/// behind it; curves still show faintly).
 pub fn label_box<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     text: &str,
@@ -260,7 +267,7 @@ pub fn label_box<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     let w = c.text_width(text, fs, false)?;
     let r = box_rect(x, w, cy, fs, anchor);
-    c.rect(&r, Some(RGBColor(255, 255, 255).mix(0.78)), None)?;
+    c.rect(&r, Some(RGBColor(255, 255, 255).mix(0.9)), None)?;
     c.text_mid(text, x, cy, fs, false, INK.to_rgba(), anchor)
 }
 
@@ -390,8 +397,8 @@ fn place_point<DB: DrawingBackend>(
     }))
 }
 
-/// Rectangles covered by point annotations and their labels (so that other
-/// labels can avoid them).
+/// Rectangles covered by point annotations and their labels, each grown by
+/// 6 px (so that other labels keep a visible gap from the marker).
 pub fn occupied<DB: DrawingBackend>(
     c: &Canvas<'_, DB>,
     f: &Frame,
@@ -400,7 +407,7 @@ pub fn occupied<DB: DrawingBackend>(
     let mut out = Vec::new();
     for a in marks {
         if let Some(pl) = place_point(c, f, a, &[])? {
-            out.push(pl.bounds);
+            out.push(pl.bounds.grown(c.px(6.0)));
         }
     }
     Ok(out)

@@ -169,6 +169,13 @@ impl FigureData<'_> {
     }
 }
 
+/// Whether `modes` is of the paper's model (a preset or file named
+/// `paper`, with any overrides): only then do the panels call a bound "the
+/// paper's".
+pub fn is_paper(modes: &ModesReport) -> bool {
+    modes.model == "paper"
+}
+
 /// One panel.
 ///
 /// # Panics

@@ -57,7 +57,9 @@ pub fn frequencies(d: &FigureData, sw: &Sweep) -> LinePanel {
         p = p.annotation(Annotation::vline(
             v.min_gap_value,
             format!(
-                "veering at {} {}",
+                "veering of modes {}–{} at {} {}",
+                v.modes[0],
+                v.modes[1],
                 super::number(v.min_gap_value, 3),
                 sw.unit
             ),
@@ -77,9 +79,10 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
         label,
     );
     // Near a veering φ_1 of a mode passes through zero and its ratio through
-    // ±∞; the axis is limited to twice the largest ratio at the ends of the
-    // sweep (at least ±2) so that the asymptotes stay readable.
-    let mut bound = 1.0f64;
+    // ±∞; the axis is limited to twice the most negative and the largest
+    // ratios at the ends of the sweep (at least −2 to 2) so that the
+    // asymptotes stay readable without empty room on a side no ratio goes.
+    let (mut lo, mut hi) = (-1.0f64, 1.0f64);
     for i in 0..d.modes.modes.len() {
         let r: Vec<f64> = sw
             .points
@@ -88,14 +91,19 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
             .collect();
         for end in [r[0], r[r.len() - 1]] {
             if end.is_finite() {
-                bound = bound.max(end.abs());
+                (lo, hi) = (lo.min(end), hi.max(end));
             }
         }
         let (x, r) = break_at_poles(&sw.values, &r);
         p = p.series(Series::new(format!("r_{}", i + 1), x, r).color(i).width(2));
     }
     // One legend entry for both limits.
-    for (y, l) in [(1.0, "r = ±1 (the paper's limits)"), (-1.0, "")] {
+    let limits = if super::is_paper(d.modes) {
+        "r = ±1 (the paper's limits)"
+    } else {
+        "r = ±1"
+    };
+    for (y, l) in [(1.0, limits), (-1.0, "")] {
         p = p.series(
             Series::new(
                 l,
@@ -106,7 +114,7 @@ pub fn ratios(d: &FigureData, sw: &Sweep) -> LinePanel {
             .color(7),
         );
     }
-    with_nominal(p.y_range(-2.0 * bound, 2.0 * bound), d, sw)
+    with_nominal(p.y_range(2.0 * lo, 2.0 * hi), d, sw)
 }
 
 /// Inserts a gap (NaN) where the ratio jumps through ±∞ between two

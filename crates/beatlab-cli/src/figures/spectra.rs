@@ -66,7 +66,7 @@ pub fn spectrum(modes: &ModesReport, sim: &Simulation) -> LinePanel {
 pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let mut p = LinePanel::new(
         "(8) Frequency errors: FFT vs analytic",
-        "mode i (one stem per coordinate)",
+        "mode i (a stem per coordinate whose spectrum shows the mode)",
         "relative error |f − f_i|/f_i",
     )
     .log_y()
@@ -99,14 +99,22 @@ pub fn frequency_errors(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         p = p.series(
             Series::new(format!("{}: refined peak", escape(q)), xs, refined)
                 .style(Style::Markers)
-                .color(j + n),
+                .color(j),
         );
     }
     let top = modes.modes.len() as f64 + 0.5;
     p.series(
-        Series::new("2 % (the paper's bound)", vec![0.5, top], vec![0.02, 0.02])
-            .style(Style::Dashed)
-            .color(7),
+        Series::new(
+            if super::is_paper(modes) {
+                "2 % (the paper's bound)"
+            } else {
+                "2 %"
+            },
+            vec![0.5, top],
+            vec![0.02, 0.02],
+        )
+        .style(Style::Dashed)
+        .color(7),
     )
     .x_range(0.5, top)
 }

@@ -253,3 +253,31 @@ fn clustered_point_labels_keep_clear_of_each_other_the_legend_and_the_markers() 
         assert!(matches!(one[0].anchor, HPos::Left) && one[0].cy < one[0].at.1);
     });
 }
+
+/// A reference line (a mode's f in the stabilisation diagram) passes
+/// *behind* the data: in the SVG every dash of the vertical line comes
+/// before the first marker of the series. Before,
+/// the dashes were drawn over the stable poles' markers on the line.
+#[test]
+fn vertical_lines_are_drawn_behind_the_data() {
+    use beatlab_plot::{render_svg, Figure, LinePanel, Panel, Series};
+    let panel = LinePanel::new("t", "f (Hz)", "order")
+        .series(
+            Series::new("stable", vec![1.0, 1.0, 1.0], vec![2.0, 4.0, 6.0]).style(Style::Markers),
+        )
+        .annotation(Annotation::vline(1.0, "f_1 = 1 Hz"));
+    let svg = render_svg(&Figure::new(vec![Panel::Lines(panel)])).unwrap();
+    // The vline: ANNOTATION (#333333) at 85 % opacity; the markers: the
+    // first series colour as a fill.
+    let dash = svg
+        .find(r##"opacity="0.85" stroke="#333333""##)
+        .expect("the vertical line");
+    let last_dash = svg.rfind(r##"opacity="0.85" stroke="#333333""##).unwrap();
+    let fill = format!(r#"fill="{}""#, svg_hex(series_color(0)));
+    let marker = svg.find(&fill).expect("a marker");
+    assert!(dash < marker && last_dash < marker, "a dash after a marker");
+}
+
+fn svg_hex(c: plotters::style::RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
