@@ -392,3 +392,28 @@ fn a_damped_model_of_more_than_two_modes_lists_every_pairs_damped_beat() {
         assert!((tb - want).abs() <= 1e-8 * want, "{line}: {want}");
     }
 }
+
+/// `coordinate_units` says which coordinates are angles (the model's
+/// `angles`) and is absent when every one is a length; the text names the
+/// units of M's and K's entries accordingly.
+#[test]
+fn coordinate_units_follow_the_models_angles() {
+    let cart = json(&[&common::model("pendulum-cart")]);
+    assert_eq!(cart["coordinate_units"], serde_json::json!(["m", "rad"]));
+    let pendulums = json(&["pendulums"]);
+    assert_eq!(
+        pendulums["coordinate_units"],
+        serde_json::json!(["rad", "rad"])
+    );
+    assert!(json(&["paper"]).get("coordinate_units").is_none());
+    let out = common::beatlab()
+        .args(["modes", "pendulums"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("inertia coefficients a_ij (kg·m²;"), "{text}");
+    assert!(
+        text.contains("stiffness coefficients c_ij (N·m/rad;"),
+        "{text}"
+    );
+}

@@ -166,3 +166,43 @@ fn generated_coordinates_are_the_prefix_and_the_decimal_index() {
         assert!(m.coordinates().iter().all(|c| c.capacity() == c.len()));
     }
 }
+
+/// `angles` marks coordinates as angles (rad), the rest stay lengths; a
+/// name that is not a coordinate is refused with the closest one, a name
+/// listed twice too.
+#[test]
+fn angles_mark_coordinates_in_rad_and_unknown_names_are_refused() {
+    use beatlab::model::CoordinateKind::{Angle, Length};
+    let text = "coordinates = [\"x\", \"th\"]\nangles = [\"th\"]\n\
+                [[inertia]]\nvalue = 2\nvelocity = { x = 1 }\n\
+                [[inertia]]\nvalue = 0.5\nvelocity = { th = 1 }\n\
+                [[spring]]\nvalue = 8\nstretch = { x = 1 }\n\
+                [[spring]]\nvalue = 4.905\nstretch = { th = 1 }\n";
+    let m = Model::from_toml(text).unwrap();
+    assert_eq!(
+        (m.coordinate_kind(0), m.coordinate_kind(1)),
+        (Length, Angle)
+    );
+    assert_eq!(m.coordinate_kinds(), Some(vec![Length, Angle]));
+    assert_eq!((Angle.unit(), Angle.velocity_unit()), ("rad", "rad/s"));
+    let plain = Model::from_toml(BODY).unwrap();
+    assert_eq!(
+        (plain.coordinate_kind(0), plain.coordinate_kinds()),
+        (Length, None)
+    );
+    let e = Model::from_toml(&text.replace("angles = [\"th\"]", "angles = [\"tha\"]"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("angles") && e.contains("tha") && e.contains("th"),
+        "{e}"
+    );
+    let e = Model::from_toml(&text.replace("angles = [\"th\"]", "angles = [\"th\", \"th\"]"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`th`") && e.contains("twice"), "{e}");
+    let e = Model::from_toml(&text.replace("angles = [\"th\"]", "angles = \"th\""))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("angles"), "{e}");
+}

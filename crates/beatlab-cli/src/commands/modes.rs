@@ -25,6 +25,7 @@ use std::io::Write as _;
 mod damped;
 pub(crate) mod extent;
 mod files;
+mod matrix_text;
 mod render;
 mod sensitivity;
 

@@ -5,7 +5,7 @@
 //! the whole record), decimated to at most 4000 points per curve.
 
 use beatlab::facade::ModalResult as ModesReport;
-use beatlab::facade::{beat_envelopes, ModalSolution, Simulation};
+use beatlab::facade::{beat_envelopes, CoordinateKind, ModalSolution, Simulation};
 use beatlab_plot::{escape, format_sci, format_value, Annotation, LinePanel, Series, Style};
 
 const MAX_POINTS: usize = 4000;
@@ -35,6 +35,62 @@ fn sub(q: &str) -> String {
     escape(q)
 }
 
+/// The axis label of a quantity of the coordinates `js`: `length` or
+/// `angle` with its unit by `unit` (the model's `angles`), both when they
+/// mix — "displacement (m)", "angle (rad)", "displacement (m) or angle
+/// (rad)".
+fn axis_label(
+    modes: &ModesReport,
+    js: impl Iterator<Item = usize>,
+    (length, angle): (&str, &str),
+    unit: fn(CoordinateKind) -> &'static str,
+) -> String {
+    let kinds: Vec<CoordinateKind> = js.map(|j| modes.coordinate_kind(j)).collect();
+    let l = format!("{length} ({})", unit(CoordinateKind::Length));
+    let a = format!("{angle} ({})", unit(CoordinateKind::Angle));
+    match (
+        kinds.contains(&CoordinateKind::Length),
+        kinds.contains(&CoordinateKind::Angle),
+    ) {
+        (_, false) => l,
+        (false, true) => a,
+        (true, true) => format!("{l} or {a}"),
+    }
+}
+
+/// The labels of q, q̇ and q̈ of every coordinate.
+fn displacement_label(modes: &ModesReport, symbol: bool) -> String {
+    let names = if symbol {
+        ("displacement x", "angle θ")
+    } else {
+        ("displacement", "angle")
+    };
+    axis_label(
+        modes,
+        0..modes.coordinates.len(),
+        names,
+        CoordinateKind::unit,
+    )
+}
+
+fn velocity_label(modes: &ModesReport) -> String {
+    axis_label(
+        modes,
+        0..modes.coordinates.len(),
+        ("velocity v", "angular velocity ω"),
+        CoordinateKind::velocity_unit,
+    )
+}
+
+fn acceleration_label(modes: &ModesReport) -> String {
+    axis_label(
+        modes,
+        0..modes.coordinates.len(),
+        ("acceleration a", "angular acceleration α"),
+        CoordinateKind::acceleration_unit,
+    )
+}
+
 /// Panel 1: x_j(t), and for two vibrating modes the envelope
 /// ±√(a² + b² + 2ab·cos((ω₂ − ω₁)t + β₂ − β₁)) with a = A₁ψ₁ⱼ, b = A₂ψ₂ⱼ
 /// (the facade's [`beat_envelopes`], damped too).
@@ -47,7 +103,7 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         Some(_) => "(1) Displacement and beat envelope",
         None => "(1) Displacement",
     };
-    let mut p = LinePanel::new(title, "time t (s)", "displacement (m)");
+    let mut p = LinePanel::new(title, "time t (s)", displacement_label(modes, false));
     let n = modes.coordinates.len();
     for (j, q) in modes.coordinates.iter().enumerate() {
         p = p.series(
@@ -106,8 +162,8 @@ pub fn phase_portrait(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let mut p = LinePanel::new(
         "(4) Phase portraits",
-        "displacement x (m)",
-        "velocity v (m/s)",
+        displacement_label(modes, true),
+        velocity_label(modes),
     );
     for (j, q) in modes.coordinates.iter().enumerate() {
         p = p.series(
@@ -127,17 +183,21 @@ pub fn phase_portrait(modes: &ModesReport, sim: &Simulation) -> LinePanel {
 pub fn orbit(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let q = &modes.coordinates;
+    let unit = |j: usize| modes.coordinate_kind(j).unit();
     let y_label = if q.len() == 2 {
-        format!("{} (m)", sub(&q[1]))
+        format!("{} ({})", sub(&q[1]), unit(1))
     } else {
-        "x_j (m)".to_string()
+        axis_label(modes, 1..q.len(), ("x_j", "θ_j"), CoordinateKind::unit)
     };
     let mut p = LinePanel::new(
         "(5) Coupled motion trajectory",
-        format!("{} (m)", sub(&q[0])),
+        format!("{} ({})", sub(&q[0]), unit(0)),
         y_label,
-    )
-    .equal_aspect();
+    );
+    // Equal scales only compare like with like (m with m, rad with rad).
+    if (1..q.len()).all(|j| modes.coordinate_kind(j) == modes.coordinate_kind(0)) {
+        p = p.equal_aspect();
+    }
     for j in 1..q.len() {
         p = p.series(
             Series::new(
@@ -235,8 +295,8 @@ pub fn velocity_acceleration(modes: &ModesReport, sim: &Simulation) -> LinePanel
     let leads = &sim.summary.phase_lead_acc_vs_vel_deg;
     let mut p = LinePanel::new(
         "(10) Velocity vs acceleration",
-        "velocity v (m/s)",
-        "acceleration a (m/s²)",
+        velocity_label(modes),
+        acceleration_label(modes),
     );
     for (j, q) in modes.coordinates.iter().enumerate() {
         let lead = leads

@@ -22,6 +22,8 @@ pub struct ModelInfo {
     pub model: String,
     /// The coordinates' names, in order.
     pub coordinates: Vec<String>,
+    /// Each coordinate's unit, `m` or `rad` (the model's `angles`).
+    pub coordinate_units: Vec<&'static str>,
     /// The parameters, in file order.
     pub parameters: Vec<ParameterInfo>,
     /// Whether the model has damping (the FRF and damped modes apply).
@@ -105,6 +107,9 @@ impl ModelInfo {
         Self {
             model: model.name().to_string(),
             coordinates: model.coordinates().to_vec(),
+            coordinate_units: (0..model.dof())
+                .map(|i| model.coordinate_kind(i).unit())
+                .collect(),
             parameters,
             damped: model.is_damped(),
             drawing: if model.name() == "paper" {

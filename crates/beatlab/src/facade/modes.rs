@@ -40,7 +40,7 @@ pub use crate::lagrange::NamedPoint;
 pub use crate::linalg::Matrix;
 pub use crate::modal::{BeatPeriod, CharacteristicPolynomial, Mode, SelfChecks};
 pub use crate::model::InputCoupling;
-pub use crate::model::{Parameter, MAX_DENSE_DOF};
+pub use crate::model::{CoordinateKind, Parameter, MAX_DENSE_DOF};
 /// The writer of the shapes file (`--shapes-out`, an n × count `.npy`).
 pub use crate::sparse::SparseChecks;
 pub use solver::{DenseReason, Solver, DENSE_COUNT_DIVISOR};
@@ -111,6 +111,9 @@ pub struct ModalResult {
     pub model: String,
     /// Coordinate names (n of them).
     pub coordinates: Vec<String>,
+    /// What each coordinate measures, when any is an angle (`None`: all
+    /// lengths); `coordinate_units` in the JSON, absent when `None`.
+    pub coordinate_kinds: Option<Vec<CoordinateKind>>,
     /// Parameters by name, SI values.
     pub parameters: Vec<Parameter>,
     /// The modes, ascending, numbered in the whole spectrum (from ν(σ) + 1
@@ -195,6 +198,22 @@ impl ModalResult {
     /// n.
     pub fn degrees_of_freedom(&self) -> usize {
         self.coordinates.len()
+    }
+
+    /// What coordinate `i` measures (a length unless the model lists it
+    /// among its `angles`).
+    pub fn coordinate_kind(&self, i: usize) -> CoordinateKind {
+        self.coordinate_kinds
+            .as_ref()
+            .map_or(CoordinateKind::Length, |k| k[i])
+    }
+
+    /// Each coordinate's unit (`m`, `rad`) when any is an angle, else
+    /// `None` (the JSON's `coordinate_units`, absent then).
+    pub fn coordinate_units(&self) -> Option<Vec<&'static str>> {
+        self.coordinate_kinds
+            .as_ref()
+            .map(|k| k.iter().map(|k| k.unit()).collect())
     }
 
     /// The modes, ascending.

@@ -4,6 +4,7 @@
 //! name = "paper"                       # optional: the file stem, else "model"
 //! description = "..."                  # optional
 //! coordinates = ["x1", "x2"]           # required, generalised coordinates
+//! # angles = ["th1"]                   # optional: the coordinates in rad (others m)
 //! [parameters]                         # numbers are SI; strings may carry units
 //! m3 = "8 kg"
 //! R = 0.4
@@ -42,6 +43,7 @@ const TOP_KEYS: &[&str] = &[
     "name",
     "description",
     "coordinates",
+    "angles",
     "parameters",
     "inertia",
     "spring",
@@ -94,6 +96,14 @@ pub(super) fn parse(
             Model::new(&name, &coords)?
         }
     };
+    if let Some(v) = table.get("angles") {
+        let names: Vec<&str> = array_of("angles", v)?
+            .iter()
+            .enumerate()
+            .map(|(i, v)| str_of(&format!("angles[{}]", i + 1), v))
+            .collect::<Result<_>>()?;
+        model = model.with_angles(&names)?;
+    }
     if let Some(d) = table.get("description") {
         model = model.with_description(str_of("description", d)?);
     }

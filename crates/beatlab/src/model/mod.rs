@@ -23,6 +23,7 @@
 //! parameters, which are stored in SI units, so any parameter can be changed
 //! ([`Model::set_parameter`]) and the model re-assembled.
 
+mod angles;
 pub(crate) mod assembly;
 pub(crate) mod coordinates;
 mod damping;
@@ -40,6 +41,7 @@ pub(crate) mod system;
 mod toml_values;
 mod walk;
 
+pub use angles::CoordinateKind;
 pub use damping::{Damper, DampingSpec, InputCoupling, ModalDamping, Rayleigh};
 pub use energy::EquilibriumText;
 pub use file_matrices::{FileMatrices, FileMatrix, MatrixRole, MAX_DENSE_DOF};
@@ -101,6 +103,8 @@ pub struct Model {
     stiffness_matrix: Option<Vec<Vec<Expr>>>,
     energies: Option<crate::lagrange::Energies>,
     inputs: Vec<String>,
+    /// The angular coordinates' indices, ascending (the rest are lengths).
+    angles: Vec<usize>,
     dampers: Vec<Damper>,
     damping: DampingSpec,
     file_matrices: FileMatrices,
@@ -231,6 +235,7 @@ impl Model {
             stiffness_matrix: None,
             energies: None,
             inputs: Vec::new(),
+            angles: Vec::new(),
             dampers: Vec::new(),
             damping: DampingSpec::default(),
             file_matrices: FileMatrices::default(),

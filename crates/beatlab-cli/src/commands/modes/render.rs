@@ -5,10 +5,11 @@
 //! as the [`Extent`] says.
 
 use super::extent::{each_listed, Extent, Items};
+use super::matrix_text::{coefficient_units, coefficients, matrix};
 use crate::format::{g, opt, vec};
 use beatlab::facade::{
-    is_small_model, AngleCount, DenseSolution, FrequencyUnit, Matrix, ModalResult, Model,
-    SparseSolution, SMALL_MODEL_MAX_DOF,
+    is_small_model, AngleCount, DenseSolution, FrequencyUnit, ModalResult, Model, SparseSolution,
+    SMALL_MODEL_MAX_DOF,
 };
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -77,9 +78,16 @@ pub fn dense(
         );
     }
     if n <= TEXT_MATRIX_MAX_DOF {
-        let _ = writeln!(s, "\ninertia coefficients a_ij (kg; T = ½ Σ a_ij ẋ_i ẋ_j)");
+        let (mass_unit, stiffness_unit) = coefficient_units(r);
+        let _ = writeln!(
+            s,
+            "\ninertia coefficients a_ij ({mass_unit}; T = ½ Σ a_ij ẋ_i ẋ_j)"
+        );
         coefficients(s, "a", &d.mass_matrix);
-        let _ = writeln!(s, "stiffness coefficients c_ij (N/m; U = ½ Σ c_ij x_i x_j)");
+        let _ = writeln!(
+            s,
+            "stiffness coefficients c_ij ({stiffness_unit}; U = ½ Σ c_ij x_i x_j)"
+        );
         coefficients(s, "c", &d.stiffness_matrix);
         let _ = writeln!(s, "\nM =");
         matrix(s, &d.mass_matrix);
@@ -280,44 +288,6 @@ pub(super) fn clean(v: &[f64]) -> Vec<f64> {
     v.iter()
         .map(|x| if x.abs() <= 1e-12 * top { 0.0 } else { *x })
         .collect()
-}
-
-/// Upper-triangle coefficients; for n > 3 the zero off-diagonal ones are omitted.
-fn coefficients(s: &mut dyn Write, letter: &str, m: &Matrix) {
-    let n = m.dim();
-    let mut parts = Vec::new();
-    for i in 0..n {
-        for j in i..n {
-            if n > 3 && i != j && m[(i, j)] == 0.0 {
-                continue;
-            }
-            parts.push(format!("{letter}{}{} = {}", i + 1, j + 1, g(m[(i, j)], 12)));
-        }
-    }
-    if n > 3 {
-        parts.push("(others 0)".into());
-    }
-    for chunk in parts.chunks(4) {
-        let _ = writeln!(s, "  {}", chunk.join("   "));
-    }
-}
-
-fn matrix(s: &mut dyn Write, m: &Matrix) {
-    let cells: Vec<Vec<String>> = m
-        .to_rows()
-        .iter()
-        .map(|r| r.iter().map(|v| g(*v, 10)).collect())
-        .collect();
-    let width = cells
-        .iter()
-        .flatten()
-        .map(|c| c.chars().count())
-        .max()
-        .unwrap_or(1);
-    for row in cells {
-        let row: Vec<String> = row.iter().map(|c| format!("{c:>width$}")).collect();
-        let _ = writeln!(s, "  [ {} ]", row.join("  "));
-    }
 }
 
 /// The text of a sparse solve (`p`: its part of `r`).

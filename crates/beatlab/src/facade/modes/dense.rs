@@ -72,6 +72,7 @@ impl ModalResult {
         Ok(Self {
             model: model.name().to_string(),
             coordinates: system.coordinates,
+            coordinate_kinds: model.coordinate_kinds(),
             parameters: model.parameters().to_vec(),
             beat_period_s,
             degenerate: modal.degenerate(),

@@ -176,6 +176,8 @@ struct Dense<'a> {
     path_reason: Option<DenseReason>,
     model: &'a str,
     coordinates: &'a [String],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    coordinate_units: Option<Vec<&'static str>>,
     #[serde(serialize_with = "parameters_as_map")]
     parameters: &'a [Parameter],
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -312,6 +314,7 @@ impl Serialize for ModesJson<'_> {
                     path_reason: d.chosen,
                     model: &r.model,
                     coordinates: &r.coordinates,
+                    coordinate_units: r.coordinate_units(),
                     parameters: &r.parameters,
                     mass_matrix: rows.then_some(Rows(&d.mass_matrix)),
                     stiffness_matrix: rows.then_some(Rows(&d.stiffness_matrix)),

@@ -75,6 +75,7 @@ impl PartialSpectrum {
         ModalResult {
             model: model.name().to_string(),
             coordinates: model.coordinates().to_vec(),
+            coordinate_kinds: model.coordinate_kinds(),
             parameters: model.parameters().to_vec(),
             modes: self.modes,
             beat_period_s: self.beat_period_s,
