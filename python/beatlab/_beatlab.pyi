@@ -99,7 +99,8 @@ class Model:
                  atol: Optional[float] = None) -> "Simulation":
         """Time response (``beatlab simulate``): x0 in m or rad (default 0.01
         on the first coordinate, 0 elsewhere), duration and
-        dt in s (defaults 10 s and 1 ms); method "exact" | "rk45" | "verlet" |
+        dt in s (defaults: the model's, at least 10 s and four beat periods
+        of modes 1–2 when longer, at most 200 s; and 1 ms); method "exact" | "rk45" | "verlet" |
         "newmark"."""
     def sweep(self, name: str, values: ArrayLike, count: Optional[int] = None,
               sparse: Optional[bool] = None) -> "Sweep":

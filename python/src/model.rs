@@ -300,7 +300,9 @@ impl PyModel {
                 None => beatlab::facade::default_x0(self.model.dof()),
             },
             v0: v0.map(|v| vector(v, "v0")).transpose()?,
-            duration_s: time(duration, "duration", beatlab::facade::DEFAULT_DURATION_S)?,
+            duration_s: duration
+                .map(|d| quantity(d, "duration", Some(Dimension::TIME)))
+                .transpose()?,
             dt_s: time(dt, "dt", beatlab::facade::DEFAULT_DT_S)?,
             method: method.map(str::to_string),
             nonlinear,

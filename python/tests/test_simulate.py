@@ -93,3 +93,14 @@ def test_nonlinear_motion_is_the_cli_run_and_conserves_energy(cli, tmp_path, mod
     assert s.summary["equations"] == "nonlinear"
     assert s.summary["max_deviation_from_linear"] > 1e-2  # truly nonlinear
     assert s.summary["energy"]["max_relative_drift"] <= 1e-7
+
+
+def test_the_default_duration_is_the_models_as_in_the_cli(cli, tmp_path):
+    # The coupled pendulums beat with T_b = 8.77 s: four beat periods,
+    # ceil(35.09) = 36 s, by the one rule the CLI uses too.
+    cli("simulate", "pendulums", "--out", tmp_path)
+    want = json.loads((tmp_path / "summary.json").read_text())
+    s = beatlab.Model.preset("pendulums").simulate()
+    assert want["duration_s"] == 36.0
+    assert s.summary == want
+    assert beatlab.Model.preset("paper").simulate().summary["duration_s"] == 10.0

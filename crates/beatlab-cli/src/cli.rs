@@ -135,7 +135,8 @@ pub struct ModelArgs {
 /// The time grid of a free-response record.
 #[derive(Debug, Args, Clone)]
 pub struct RecordArgs {
-    /// Duration, s unless a unit is given (e.g. "10", "500 ms"); default 10 s.
+    /// Duration, s unless a unit is given (e.g. "10", "500 ms"); default 10 s,
+    /// or four beat periods of modes 1–2 when longer (at most 200 s).
     #[arg(long, value_name = "TIME", allow_hyphen_values = true)]
     pub duration: Option<String>,
 

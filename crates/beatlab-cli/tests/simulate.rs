@@ -766,3 +766,40 @@ fn a_rigid_body_modes_content_is_no_spectral_peak() {
         assert!(p["relative_error"].as_f64().unwrap() < 1e-6, "{p}");
     }
 }
+
+/// The coupled pendulums beat with T_b = 8.77 s (f1 = 0.4985, f2 = 0.6125
+/// Hz): the default record is ⌈4·T_b⌉ = 36 s, the text says so, and each
+/// coordinate's spectrum shows both lines within 1e-3 of the closed form
+/// (a 10 s record merged them into one peak, 7–11 % off). `--duration`
+/// given is used as given.
+#[test]
+fn a_slow_beat_gets_a_record_long_enough_to_resolve_its_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(dir.path(), &["pendulums", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["duration_s"], 36.0);
+    let peaks = v["spectrum_peaks"].as_array().unwrap();
+    for q in ["th1", "th2"] {
+        for mode in [1, 2] {
+            let p = peaks
+                .iter()
+                .find(|p| p["coordinate"] == q && p["mode"] == mode)
+                .unwrap_or_else(|| panic!("{q} has no peak of mode {mode}: {peaks:?}"));
+            assert!(p["relative_error"].as_f64().unwrap() < 1e-3, "{p}");
+        }
+    }
+    let text = run(dir.path(), &["pendulums"]);
+    let text = String::from_utf8(text.stdout).unwrap();
+    assert!(
+        text.contains("duration 36 s: the default for this model"),
+        "{text}"
+    );
+    let given = run(dir.path(), &["pendulums", "--duration", "10", "--json"]);
+    let v: Value = serde_json::from_slice(&given.stdout).unwrap();
+    assert_eq!(v["duration_s"], 10.0);
+}

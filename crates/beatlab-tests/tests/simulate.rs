@@ -455,3 +455,44 @@ fn an_impossible_run_is_refused_before_it_starts() {
         .to_string();
     assert!(e.contains("1e8 steps"), "{e}");
 }
+
+/// The default record length: ⌈4·T_b⌉ s of the two lowest modes, between
+/// 10 s and min(200 s, 1000 s / n); 10 s without a beat. The coupled
+/// pendulums' closed form: ω1² = g/L, ω2² = g/L + 2ka²/(mL²), T_b =
+/// 2π/(ω2 − ω1) = 8.772 s → 36 s.
+#[test]
+fn the_default_duration_covers_four_beat_periods_within_its_bounds() {
+    use beatlab::facade::{default_duration_s, MAX_DEFAULT_DURATION_S};
+    use beatlab::Study;
+    let (g, l, k, a, m) = (9.81_f64, 1.0_f64, 10.0, 0.5, 1.0);
+    let (w1, w2) = (
+        (g / l).sqrt(),
+        (g / l + 2.0 * k * a * a / (m * l * l)).sqrt(),
+    );
+    let tb = std::f64::consts::TAU / (w2 - w1);
+    assert!((tb - 8.772).abs() < 1e-3, "{tb}");
+    let pendulums = Study::load("pendulums")
+        .unwrap()
+        .default_duration_s()
+        .unwrap();
+    assert_eq!(pendulums, (4.0 * tb).ceil());
+    assert_eq!(pendulums, 36.0);
+    // The paper (T_b = 0.95 s) and a rigid-body pair keep 10 s.
+    assert_eq!(
+        Study::load("paper").unwrap().default_duration_s().unwrap(),
+        10.0
+    );
+    assert_eq!(
+        Study::load("free-pair")
+            .unwrap()
+            .default_duration_s()
+            .unwrap(),
+        10.0
+    );
+    // The bounds.
+    assert_eq!(default_duration_s(2, Some(1e3)), MAX_DEFAULT_DURATION_S);
+    assert_eq!(default_duration_s(50, Some(1e3)), 20.0);
+    assert_eq!(default_duration_s(100, Some(1e3)), 10.0);
+    assert_eq!(default_duration_s(2, None), 10.0);
+    assert_eq!(default_duration_s(2, Some(f64::INFINITY)), 10.0);
+}

@@ -15,7 +15,8 @@ use pyo3::prelude::*;
 pub struct SimulationRequest {
     pub x0: Vec<f64>,
     pub v0: Option<Vec<f64>>,
-    pub duration_s: f64,
+    /// `None`: the model's default ([`Study::default_duration_s`]).
+    pub duration_s: Option<f64>,
     pub dt_s: f64,
     pub method: Option<String>,
     pub nonlinear: bool,
@@ -40,7 +41,11 @@ impl SimulationRequest {
     pub fn run(self, study: &Study) -> PyResult<SimulationRun> {
         let model = study.model();
         let n = model.dof();
-        TimeGrid::new(self.duration_s, self.dt_s, n).map_err(error)?;
+        let duration_s = match self.duration_s {
+            Some(t) => t,
+            None => study.default_duration_s().map_err(error)?,
+        };
+        TimeGrid::new(duration_s, self.dt_s, n).map_err(error)?;
         let check_len = |v: &Vec<f64>, what: &str| {
             if v.len() == n {
                 Ok(())
@@ -81,7 +86,7 @@ impl SimulationRequest {
         let options = SimulateOptions {
             v0: self.v0,
             mode: self.mode,
-            duration_s: self.duration_s,
+            duration_s,
             dt_s: self.dt_s,
             method,
             rtol: self.rtol,

@@ -19,8 +19,7 @@ use crate::Outcome;
 use anyhow::Context;
 use beatlab::error::ModelError;
 use beatlab::facade::{
-    parse_quantity, Dimension, Model, ParamRange, Spacing, TimeGrid, DEFAULT_DT_S,
-    DEFAULT_DURATION_S,
+    parse_quantity, Dimension, Model, ParamRange, RecordDefaults, Spacing, TimeGrid, DEFAULT_DT_S,
 };
 
 /// Runs the chosen subcommand.
@@ -60,17 +59,19 @@ pub fn parse_range(
     ParamRange::parse(text, spacing, model).with_context(|| flag.to_string())
 }
 
-/// `--duration` and `--dt` in s, each the library's default when not given
-/// ([`DEFAULT_DURATION_S`], [`DEFAULT_DT_S`]), checked as a grid for `n`
+/// `--duration` and `--dt` in s, each the default when not given (the
+/// model's [`RecordDefaults::duration_s`]: at least 10 s, four beat
+/// periods when longer; [`DEFAULT_DT_S`]), checked as a grid for `n`
 /// coordinates. A refused default is called one (`--dt = 0.001 (the
 /// default) is out of range: …`, `… no longer than the duration 10 s (the
 /// default --duration)`), never quoted as if typed.
-pub fn record(args: &RecordArgs, n: usize) -> anyhow::Result<(f64, f64)> {
+pub fn record(args: &RecordArgs, defaults: RecordDefaults) -> anyhow::Result<(f64, f64)> {
+    let n = defaults.dof;
     let read = |flag: &str, given: &Option<String>, default: f64| match given {
         Some(text) => Ok(parse_quantity(flag, text, Some(Dimension::TIME))?.si),
         None => Ok::<f64, anyhow::Error>(default),
     };
-    let duration = read("--duration", &args.duration, DEFAULT_DURATION_S)?;
+    let duration = read("--duration", &args.duration, defaults.duration_s)?;
     let dt = read("--dt", &args.dt, DEFAULT_DT_S)?;
     TimeGrid::new(duration, dt, n).map_err(|e| match e {
         beatlab::Error::Model(ModelError::OutOfRange {

@@ -10,8 +10,8 @@ use anyhow::{bail, Context, Result};
 use beatlab::facade::MapData;
 use beatlab::facade::SweepResult as Sweep;
 use beatlab::facade::{
-    default_x0, Dimension, Integrator, MapOptions, Model, ModesOptions, SimulateOptions,
-    SolverChoice, Spacing,
+    default_x0, Dimension, Integrator, MapOptions, Model, ModesOptions, RecordDefaults,
+    SimulateOptions, SolverChoice, Spacing,
 };
 
 /// Output formats, chosen by the file's extension.
@@ -38,7 +38,11 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     let mut parameter_sweeps = Vec::new();
     match id.needs() {
         Needs::Simulation => {
-            let (duration, dt) = super::record(&args.record, n)?;
+            let defaults = RecordDefaults {
+                dof: n,
+                duration_s: study.default_duration_s()?,
+            };
+            let (duration, dt) = super::record(&args.record, defaults)?;
             let x0 = match &args.x0 {
                 Some(text) => super::simulate::components(
                     "--x0",

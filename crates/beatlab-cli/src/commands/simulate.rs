@@ -11,7 +11,8 @@ use anyhow::{anyhow, bail, Context, Result};
 use beatlab::error::{IdentifyError, OptionError};
 use beatlab::facade::{
     default_x0, parse_quantity, AngleCount, Dimension, FrequencyUnit, Integrator, LineKind,
-    NyquistCheck, Progress, SensorOptions, SensorRecord, SimulateOptions, DEFAULT_X0_AMPLITUDE,
+    NyquistCheck, Progress, RecordDefaults, SensorOptions, SensorRecord, SimulateOptions,
+    DEFAULT_DURATION_S, DEFAULT_X0_AMPLITUDE,
 };
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -24,8 +25,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     // errors come first).
     let mut bar = None;
     let sim = study.simulate_reading(
-        |n| {
-            let options = options_from_args(args, n)?;
+        |defaults| {
+            let options = options_from_args(args, defaults)?;
             bar = Some(ProgressBar::start(
                 options.chosen_method() == Integrator::Rk45 && !args.quiet,
             ));
@@ -76,6 +77,14 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             "{} on {}: {} samples, dt = {} s",
             s.method, s.model, s.samples, s.dt_s
         );
+        if args.record.duration.is_none() && s.duration_s != DEFAULT_DURATION_S {
+            println!(
+                "duration {} s: the default for this model, four beat periods of modes 1–2 \
+                 (at least {} s), so that the spectrum resolves them; give --duration to choose",
+                g(s.duration_s, 6),
+                g(DEFAULT_DURATION_S, 6)
+            );
+        }
         if args.x0.is_none() {
             println!("{}", default_start_note(args.mode, coords, &s.x0_m));
         }
@@ -312,8 +321,9 @@ fn aliasing_note(n: &NyquistCheck, dt_text: &str) -> Option<String> {
 /// Reads every option (the facade checks them before anything is
 /// computed or written). `--duration`/`--dt` are checked here first, so that
 /// their errors come before those of `--x0`, as the flags are listed.
-fn options_from_args(args: &SimulateArgs, n: usize) -> Result<SimulateOptions> {
-    let (duration, dt) = super::record(&args.record, n)?;
+fn options_from_args(args: &SimulateArgs, defaults: RecordDefaults) -> Result<SimulateOptions> {
+    let n = defaults.dof;
+    let (duration, dt) = super::record(&args.record, defaults)?;
     let x0 = match &args.x0 {
         Some(text) => components("--x0", text, n, &[Dimension::LENGTH, Dimension::NONE])?,
         None => default_x0(n),

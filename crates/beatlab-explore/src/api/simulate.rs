@@ -5,7 +5,7 @@
 //! Body (every field optional): `set`; `x0`, `v0`: one number per
 //! coordinate, SI (m or rad, m/s or rad/s; default the library's
 //! [`default_x0`] and rest); `mode`: start in mode k alone (1-based);
-//! `duration_s` (default 10), `dt_s` (default 0.001); `method`: `exact`,
+//! `duration_s` (default the model's, `Study::default_duration_s`: 10 s or four beat periods), `dt_s` (default 0.001); `method`: `exact`,
 //! `rk45`, `verlet`, `newmark` (default: the facade's choice). The samples
 //! `duration_s/dt_s + 1` are bounded by [`Limits::max_samples`], and by
 //! [`Limits::max_series_values`] times the coordinates: ask a coarser
@@ -28,7 +28,7 @@ use crate::limits::Limits;
 use crate::reply::Reply;
 use beatlab::facade::{
     beat_envelopes, default_x0, modal_start, Integrator, SimulateOptions, SimulationSummary,
-    TimeGrid, DEFAULT_DT_S, DEFAULT_DURATION_S,
+    TimeGrid, DEFAULT_DT_S,
 };
 use beatlab::Study;
 use serde::{Deserialize, Serialize};
@@ -123,7 +123,12 @@ pub fn run(study: &Study, r: SimulateRequest, limits: &Limits) -> ApiResult {
             }
         }
     }
-    let duration_s = r.duration_s.unwrap_or(DEFAULT_DURATION_S);
+    let duration_s = match r.duration_s {
+        Some(t) => t,
+        None => study
+            .default_duration_s()
+            .map_err(|e| ApiError::library("", &e))?,
+    };
     let dt_s = r.dt_s.unwrap_or(DEFAULT_DT_S);
     let grid = TimeGrid::new(duration_s, dt_s, n).map_err(|e| ApiError::library("", &e))?;
     at_most(

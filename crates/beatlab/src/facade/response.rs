@@ -99,6 +99,15 @@ pub fn default_x0(n: usize) -> Vec<f64> {
     x0
 }
 
+/// What [`Study::simulate_reading`] tells its reader of the options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordDefaults {
+    /// The number of coordinates n.
+    pub dof: usize,
+    /// The model's default duration, s ([`super::default_duration_s`]).
+    pub duration_s: f64,
+}
+
 /// What [`Study::simulate`] runs. Every field but `x0` has a default
 /// ([`SimulateOptions::new`]; a front end without an x₀ takes
 /// [`default_x0`]).
@@ -111,7 +120,9 @@ pub struct SimulateOptions {
     /// Start in mode k alone (1-based; x₀ along its shape with the largest
     /// |x₀ᵢ| as amplitude, v₀ = 0: [`pure_mode_start`]); default `None`.
     pub mode: Option<usize>,
-    /// Duration T, s; default [`DEFAULT_DURATION_S`] (10).
+    /// Duration T, s; default [`DEFAULT_DURATION_S`] (10). The front ends
+    /// take the model's instead when none is given
+    /// ([`Study::default_duration_s`], [`RecordDefaults::duration_s`]).
     pub duration_s: f64,
     /// Sample step Δt, s; default [`DEFAULT_DT_S`] (1e-3).
     pub dt_s: f64,
@@ -240,23 +251,26 @@ impl Study {
         self.simulate_reading(|_| Ok(options.clone()), |e| e)
     }
 
-    /// [`Study::simulate`] with the options read by `read(n)` (n: the
-    /// number of coordinates) once the model is assembled and analysed, so
-    /// that the model's errors come before those of the options; `read`'s
-    /// error is returned as it is, every other error through `map_err`.
+    /// [`Study::simulate`] with the options read by `read(defaults)` once
+    /// the model is assembled and analysed (so that the model's errors come
+    /// before those of the options, and the defaults can depend on its
+    /// modes); `read`'s error is returned as it is, every other error
+    /// through `map_err`.
     ///
     /// # Errors
     /// As [`Study::simulate`], and `read`'s.
     pub fn simulate_reading<E>(
         &self,
-        read: impl FnOnce(usize) -> std::result::Result<SimulateOptions, E>,
+        read: impl FnOnce(RecordDefaults) -> std::result::Result<SimulateOptions, E>,
         map_err: impl Fn(crate::Error) -> E,
     ) -> std::result::Result<SimulationResult, E> {
         let model = self.model();
         let system = model.assemble().map_err(&map_err)?;
         let modal = ModalAnalysis::new(&system).map_err(&map_err)?;
-        let n = system.dof();
-        let options = read(n)?;
+        let options = read(RecordDefaults {
+            dof: system.dof(),
+            duration_s: super::record_length::default_duration_of(&modal),
+        })?;
         self.run_simulation(&system, &modal, &options)
             .map_err(map_err)
     }
