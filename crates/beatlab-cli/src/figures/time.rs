@@ -43,7 +43,7 @@ fn axis_label(
     modes: &ModesReport,
     js: impl Iterator<Item = usize>,
     (length, angle): (&str, &str),
-    unit: fn(CoordinateKind) -> &'static str,
+    unit: UnitOf,
 ) -> String {
     let kinds: Vec<CoordinateKind> = js.map(|j| modes.coordinate_kind(j)).collect();
     let l = format!("{length} ({})", unit(CoordinateKind::Length));
@@ -58,37 +58,37 @@ fn axis_label(
     }
 }
 
-/// The labels of q, q̇ and q̈ of every coordinate.
-fn displacement_label(modes: &ModesReport, symbol: bool) -> String {
-    let names = if symbol {
-        ("displacement x", "angle θ")
-    } else {
-        ("displacement", "angle")
+/// A quantity of every coordinate, as an axis names it.
+#[derive(Clone, Copy)]
+enum Quantity {
+    /// q, in words ("displacement", "angle").
+    Displacement,
+    /// q with its symbol ("displacement x", "angle θ").
+    DisplacementSymbol,
+    /// q̇.
+    Velocity,
+    /// q̈.
+    Acceleration,
+}
+
+/// The unit of a quantity of a coordinate of a kind.
+type UnitOf = fn(CoordinateKind) -> &'static str;
+
+/// The axis label of `what` for every coordinate ([`axis_label`]).
+fn label(modes: &ModesReport, what: Quantity) -> String {
+    let (names, unit): ((&str, &str), UnitOf) = match what {
+        Quantity::Displacement => (("displacement", "angle"), CoordinateKind::unit),
+        Quantity::DisplacementSymbol => (("displacement x", "angle θ"), CoordinateKind::unit),
+        Quantity::Velocity => (
+            ("velocity v", "angular velocity ω"),
+            CoordinateKind::velocity_unit,
+        ),
+        Quantity::Acceleration => (
+            ("acceleration a", "angular acceleration α"),
+            CoordinateKind::acceleration_unit,
+        ),
     };
-    axis_label(
-        modes,
-        0..modes.coordinates.len(),
-        names,
-        CoordinateKind::unit,
-    )
-}
-
-fn velocity_label(modes: &ModesReport) -> String {
-    axis_label(
-        modes,
-        0..modes.coordinates.len(),
-        ("velocity v", "angular velocity ω"),
-        CoordinateKind::velocity_unit,
-    )
-}
-
-fn acceleration_label(modes: &ModesReport) -> String {
-    axis_label(
-        modes,
-        0..modes.coordinates.len(),
-        ("acceleration a", "angular acceleration α"),
-        CoordinateKind::acceleration_unit,
-    )
+    axis_label(modes, 0..modes.coordinates.len(), names, unit)
 }
 
 /// Panel 1: x_j(t), and for two vibrating modes the envelope
@@ -103,7 +103,7 @@ pub fn displacement(modes: &ModesReport, sim: &Simulation) -> LinePanel {
         Some(_) => "(1) Displacement and beat envelope",
         None => "(1) Displacement",
     };
-    let mut p = LinePanel::new(title, "time t (s)", displacement_label(modes, false));
+    let mut p = LinePanel::new(title, "time t (s)", label(modes, Quantity::Displacement));
     let n = modes.coordinates.len();
     for (j, q) in modes.coordinates.iter().enumerate() {
         p = p.series(
@@ -162,8 +162,8 @@ pub fn phase_portrait(modes: &ModesReport, sim: &Simulation) -> LinePanel {
     let idx = window(modes, sim);
     let mut p = LinePanel::new(
         "(4) Phase portraits",
-        displacement_label(modes, true),
-        velocity_label(modes),
+        label(modes, Quantity::DisplacementSymbol),
+        label(modes, Quantity::Velocity),
     );
     for (j, q) in modes.coordinates.iter().enumerate() {
         p = p.series(
@@ -295,8 +295,8 @@ pub fn velocity_acceleration(modes: &ModesReport, sim: &Simulation) -> LinePanel
     let leads = &sim.summary.phase_lead_acc_vs_vel_deg;
     let mut p = LinePanel::new(
         "(10) Velocity vs acceleration",
-        velocity_label(modes),
-        acceleration_label(modes),
+        label(modes, Quantity::Velocity),
+        label(modes, Quantity::Acceleration),
     );
     for (j, q) in modes.coordinates.iter().enumerate() {
         let lead = leads

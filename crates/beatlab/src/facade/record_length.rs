@@ -16,10 +16,16 @@
 //! coordinate-samples at the default step of 1 ms (10 s for 100
 //! coordinates). A front end that is given a duration uses it as given.
 
-use super::response::{DEFAULT_DT_S, DEFAULT_DURATION_S};
 use super::Study;
 use crate::error::Result;
 use crate::modal::ModalAnalysis;
+
+/// The default duration T of a record without a beat, s (the least the
+/// model's default is).
+pub const DEFAULT_DURATION_S: f64 = 10.0;
+
+/// The default sample step Δt of a record, s.
+pub const DEFAULT_DT_S: f64 = 1e-3;
 
 /// The longest default duration, s.
 pub const MAX_DEFAULT_DURATION_S: f64 = 200.0;

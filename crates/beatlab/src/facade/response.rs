@@ -77,11 +77,7 @@ impl Integrator {
     }
 }
 
-/// The default duration T of a record, s.
-pub const DEFAULT_DURATION_S: f64 = 10.0;
-
-/// The default sample step Δt of a record, s.
-pub const DEFAULT_DT_S: f64 = 1e-3;
+pub use super::record_length::{DEFAULT_DT_S, DEFAULT_DURATION_S};
 
 /// The amplitude of the default start, m (or rad): [`default_x0`].
 pub const DEFAULT_X0_AMPLITUDE: f64 = 0.01;
