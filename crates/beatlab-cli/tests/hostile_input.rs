@@ -974,14 +974,9 @@ fn a_folder_named_like_a_preset_does_not_shadow_it() {
     let out = beatlab()
         .current_dir(dir.path())
         .args(["modes", "paper", "--json", "--no-shapes"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
     let f1 = v["modes"][0]["frequency_hz"].as_f64().unwrap();
     // The paper's f1 = ω1/2π, ω1² = 347.888951298 rad²/s² (Eqs. 10–11).
     let expected = 347.888_951_298_f64.sqrt() / std::f64::consts::TAU;

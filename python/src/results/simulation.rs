@@ -39,21 +39,31 @@ impl SimulationRequest {
     /// [`Study::simulate`]; its refusals of combinations worded with the
     /// arguments.
     pub fn run(self, study: &Study) -> PyResult<SimulationRun> {
-        let model = study.model();
-        let n = model.dof();
-        let duration_s = match self.duration_s {
-            Some(t) => t,
-            None => study.default_duration_s().map_err(error)?,
-        };
+        let n = study.model().dof();
+        // The options are read once the model is analysed: the default
+        // duration is the model's (`RecordDefaults`), as in the CLI.
+        let sim = study.simulate_reading(
+            |defaults| self.options(defaults.duration_s, n, study.model().name()),
+            |e| match e {
+                beatlab::Error::Options(o) => refused(o),
+                e => error(e),
+            },
+        )?;
+        Ok(SimulationRun { sim, n })
+    }
+
+    /// The options, checked (`default_duration_s`: the model's, for no
+    /// `duration`; `n` coordinates of model `name`).
+    fn options(self, default_duration_s: f64, n: usize, name: &str) -> PyResult<SimulateOptions> {
+        let duration_s = self.duration_s.unwrap_or(default_duration_s);
         TimeGrid::new(duration_s, self.dt_s, n).map_err(error)?;
         let check_len = |v: &Vec<f64>, what: &str| {
             if v.len() == n {
                 Ok(())
             } else {
                 Err(bad(format!(
-                    "{what} has {} components, but model {} has {n} coordinates",
-                    v.len(),
-                    model.name()
+                    "{what} has {} components, but model {name} has {n} coordinates",
+                    v.len()
                 )))
             }
         };
@@ -83,7 +93,7 @@ impl SimulationRequest {
                 )))
             }
         };
-        let options = SimulateOptions {
+        Ok(SimulateOptions {
             v0: self.v0,
             mode: self.mode,
             duration_s,
@@ -96,12 +106,7 @@ impl SimulationRequest {
             nonlinear: self.nonlinear,
             window,
             ..SimulateOptions::new(self.x0)
-        };
-        let sim = study.simulate(&options).map_err(|e| match e {
-            beatlab::Error::Options(o) => refused(o),
-            e => error(e),
-        })?;
-        Ok(SimulationRun { sim, n })
+        })
     }
 }
 

@@ -16,7 +16,7 @@ use std::io::Write;
 
 /// What `frf` and `plot frf`/`plot nyquist` share.
 pub struct Request<'a> {
-    pub model: &'a crate::cli::ModelArgs,
+    pub study: &'a beatlab::Study,
     pub input: &'a str,
     pub outputs: &'a [String],
     pub freq: &'a str,
@@ -24,10 +24,9 @@ pub struct Request<'a> {
     pub kind: FrfKindArg,
 }
 
-/// Loads the model and computes H: the arguments read into
-/// [`FrfOptions`], [`beatlab::Study::frf`], its errors named by the flags.
+/// Computes H: the arguments read into [`FrfOptions`],
+/// [`beatlab::Study::frf`], its errors named by the flags.
 pub fn compute(r: &Request<'_>) -> Result<FrfResult> {
-    let study = load_study(r.model)?;
     let spacing = if r.log { Spacing::Log } else { Spacing::Linear };
     let frequencies = parse_grid(r.freq, spacing)?;
     let kind: FrfKind = r.kind;
@@ -35,7 +34,7 @@ pub fn compute(r: &Request<'_>) -> Result<FrfResult> {
         kind,
         ..FrfOptions::new(r.input, r.outputs, frequencies)
     };
-    study.frf(&options).map_err(|e| match e {
+    r.study.frf(&options).map_err(|e| match e {
         beatlab::Error::Options(OptionError::Invalid { option, cause }) => match option {
             "input" => anyhow::Error::from(*cause).context(format!("--input {}", r.input)),
             "outputs" => {
@@ -48,8 +47,9 @@ pub fn compute(r: &Request<'_>) -> Result<FrfResult> {
 }
 
 pub fn run(args: &FrfArgs) -> Result<()> {
+    let study = load_study(&args.model)?;
     let c = compute(&Request {
-        model: &args.model,
+        study: &study,
         input: &args.input,
         outputs: &args.outputs,
         freq: &args.freq,

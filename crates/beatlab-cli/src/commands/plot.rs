@@ -10,8 +10,8 @@ use anyhow::{bail, Context, Result};
 use beatlab::facade::MapData;
 use beatlab::facade::SweepResult as Sweep;
 use beatlab::facade::{
-    default_x0, Dimension, Integrator, MapOptions, Model, ModesOptions, RecordDefaults,
-    SimulateOptions, SolverChoice, Spacing,
+    default_x0, Dimension, Integrator, MapOptions, Model, ModesOptions, SimulateOptions,
+    SolverChoice, Spacing,
 };
 
 /// Output formats, chosen by the file's extension.
@@ -38,28 +38,31 @@ pub fn run(args: &PlotArgs) -> Result<()> {
     let mut parameter_sweeps = Vec::new();
     match id.needs() {
         Needs::Simulation => {
-            let defaults = RecordDefaults {
-                dof: n,
-                duration_s: study.default_duration_s()?,
-            };
-            let (duration, dt) = super::record(&args.record, defaults)?;
-            let x0 = match &args.x0 {
-                Some(text) => super::simulate::components(
-                    "--x0",
-                    text,
-                    n,
-                    &[Dimension::LENGTH, Dimension::NONE],
-                )?,
-                None => default_x0(n),
-            };
-            // The same response as `simulate` (damped when the model is).
-            let options = SimulateOptions {
-                duration_s: duration,
-                dt_s: dt,
-                method: Some(Integrator::Exact),
-                ..SimulateOptions::new(x0)
-            };
-            simulation = Some(study.simulate(&options).map_err(super::simulate::named)?);
+            // The same response as `simulate` (damped when the model is),
+            // its options read once the model is analysed (the default
+            // duration is the model's).
+            let sim = study.simulate_reading(
+                |defaults| {
+                    let (duration, dt) = super::record(&args.record, defaults)?;
+                    let x0 = match &args.x0 {
+                        Some(text) => super::simulate::components(
+                            "--x0",
+                            text,
+                            n,
+                            &[Dimension::LENGTH, Dimension::NONE],
+                        )?,
+                        None => default_x0(n),
+                    };
+                    Ok(SimulateOptions {
+                        duration_s: duration,
+                        dt_s: dt,
+                        method: Some(Integrator::Exact),
+                        ..SimulateOptions::new(x0)
+                    })
+                },
+                super::simulate::named,
+            )?;
+            simulation = Some(sim);
         }
         Needs::Sweep => {
             let text = default_or(&args.param, model, &["c3"], "c3=100:1e6:241", "--param")?;
@@ -128,8 +131,9 @@ fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
     };
     // Default outputs: the input's own coordinate (a driving-point FRF),
     // or every coordinate for a base input, which is none of them.
+    let study = load_study(&args.model)?;
     let outputs = if args.outputs.is_empty() {
-        let coordinates = load_study(&args.model)?.model().coordinates().to_vec();
+        let coordinates = study.model().coordinates().to_vec();
         if coordinates.contains(input) {
             vec![input.clone()]
         } else {
@@ -139,7 +143,7 @@ fn frf_plot(args: &PlotArgs, panel: &str) -> Result<()> {
         args.outputs.clone()
     };
     let c = super::frf::compute(&super::frf::Request {
-        model: &args.model,
+        study: &study,
         input,
         outputs: &outputs,
         freq,

@@ -27,13 +27,14 @@ pub fn names_a_file(spec: &str) -> bool {
 /// the file's text, as [`names_a_file`] decides.
 ///
 /// # Errors
-/// The file cannot be read (the operating system's error).
+/// The file cannot be read, or is not a regular file (a FIFO or a device:
+/// refused before it is opened, as [`super::Model::from_path`] does).
 pub fn model_source_text(spec: &str) -> std::io::Result<(String, Option<std::path::PathBuf>)> {
     match preset_source(spec) {
         Some(text) if !names_a_file(spec) => Ok((text.to_string(), None)),
         _ => {
             let path = std::path::Path::new(spec);
-            let text = std::fs::read_to_string(path)?;
+            let text = super::input_file::read_regular_to_string(path)?;
             Ok((text, path.parent().map(std::path::Path::to_path_buf)))
         }
     }
