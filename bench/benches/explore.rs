@@ -162,7 +162,7 @@ const PAGE_MEMBERS: [(&str, &str); 6] = [
     ),
     (
         "sweep",
-        r#"{"param": "c3=300:30000:200", "log": true, "shapes": false}"#,
+        r#"{"param": "c3=300:30000:200", "log": true, "layout": "columns"}"#,
     ),
     (
         "map",

@@ -651,3 +651,85 @@ fn sweep_in_rpm_hz_and_rad_s() {
         &["rps", "--units", "hz", "rad/s", "rpm", "cpm"],
     );
 }
+
+/// `sweep --json --layout columns`: one array per mode, the CSV's numbers
+/// (the same kernels, one run writing both): every ω, f, f in rpm, T_b and
+/// damping ratio equal to the CSV's cell, bit for bit; the layout refused
+/// without `--json` and on the sparse path (exit 2, nothing written).
+#[test]
+fn sweep_json_columns_are_the_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("s.csv");
+    let o = beatlab()
+        .args(["sweep", &model("paper-damped"), "--param", "c1=1000:3000:5"])
+        .args(["--json", "--layout", "columns", "--units", "rpm", "--out"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(j["layout"], "columns");
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .map(|c| match c {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    c => c.parse().unwrap(),
+                })
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 5);
+    let column = |name: &str| -> Vec<f64> {
+        let k = head
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{name} in {head:?}"));
+        rows.iter().map(|r| r[k]).collect()
+    };
+    let numbers = |v: &Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    assert_eq!(numbers(&j["values"]), column("c1"));
+    for i in 0..2 {
+        assert_eq!(
+            numbers(&j["omega_rad_s"][i]),
+            column(&format!("omega{}_rad_s", i + 1))
+        );
+        assert_eq!(
+            numbers(&j["frequency_rpm"][i]),
+            column(&format!("frequency{}_rpm", i + 1))
+        );
+        let f = numbers(&j["frequency_hz"][i]);
+        for (f, rpm) in f.iter().zip(numbers(&j["frequency_rpm"][i])) {
+            assert_eq!(rpm, 60.0 * f);
+        }
+        let zeta: Vec<f64> = j["damped"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["damping_ratios"][i].as_f64().unwrap())
+            .collect();
+        assert_eq!(zeta, column(&format!("zeta{}", i + 1)));
+    }
+    assert_eq!(numbers(&j["beat_period_s"]), column("beat_period_s"));
+    fails(
+        &["sweep", "--param", "c1=1:5:3", "--layout", "columns"],
+        &["--json"],
+    );
+    fails(
+        &[
+            "sweep", "--param", "c1=1:5:3", "--json", "--layout", "columns", "--sparse", "--count",
+            "1",
+        ],
+        &["--layout points"],
+    );
+}

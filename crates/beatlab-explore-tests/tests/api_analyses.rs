@@ -279,6 +279,84 @@ fn sweep_is_the_cli_json() {
 }
 
 #[test]
+fn sweep_columns_are_the_cli_json_and_the_points_values() {
+    let s = Served::paper();
+    let body = |extra: &str| {
+        format!(
+            r#"{{"set": {{"c1": "2500 N/m"}}, "param": "c3=100:20000:40", "log": true{extra}}}"#
+        )
+    };
+    let a = s.post("/api/sweep", &body(r#", "layout": "columns""#));
+    assert_eq!(a.status, 200, "{}", a.text());
+    let cli = cli_json(
+        &[
+            "sweep",
+            "paper",
+            "--set",
+            "c1=2500 N/m",
+            "--param",
+            "c3=100:20000:40",
+            "--log",
+            "--layout",
+            "columns",
+        ],
+        false,
+    );
+    assert_eq!(a.json(), cli);
+    // The same numbers as the per-point layout's full modal analyses (the
+    // kernels' own rounding apart), the same veering.
+    let points = s.post("/api/sweep", &body(r#", "shapes": false"#)).json();
+    let columns = a.json();
+    assert_eq!(columns["layout"], "columns");
+    assert_eq!(columns["values"], points["values"]);
+    let close = |a: &serde_json::Value, b: &serde_json::Value, what: &str| {
+        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-12 * b.abs(), "{what}: {a} against {b}");
+    };
+    for (q, p) in points["points"].as_array().unwrap().iter().enumerate() {
+        for (i, m) in p["modes"].as_array().unwrap().iter().enumerate() {
+            close(&columns["frequency_hz"][i][q], &m["frequency_hz"], "f");
+            close(&columns["omega_rad_s"][i][q], &m["omega_rad_s"], "ω");
+        }
+        close(&columns["beat_period_s"][q], &p["beat_period_s"], "T_b");
+        assert_eq!(columns["degenerate"][q], p["degenerate"]);
+    }
+    assert_eq!(columns["frequency_hz"].as_array().unwrap().len(), 2);
+    let (vc, vp) = (&columns["veering"][0], &points["veering"][0]);
+    assert_eq!(vc["modes"], vp["modes"]);
+    assert_eq!(vc["start_value"], vp["start_value"]);
+    assert_eq!(vc["end_value"], vp["end_value"]);
+    close(
+        &vc["min_gap_value"],
+        &vp["min_gap_value"],
+        "the veering's minimum",
+    );
+    assert!(
+        a.text().len() * 2
+            < s.post("/api/sweep", &body(r#", "shapes": false"#))
+                .text()
+                .len(),
+        "columns {} bytes",
+        a.text().len()
+    );
+    for (extra, says) in [
+        (
+            r#", "layout": "columns", "shapes": true"#,
+            "no shape vectors",
+        ),
+        (r#", "layout": "column""#, "columns"),
+        (
+            r#", "layout": "columns", "sparse": true, "count": 1"#,
+            "dense",
+        ),
+    ] {
+        let bad = s.post("/api/sweep", &body(extra));
+        assert_eq!(bad.status, 400, "{extra}: {}", bad.text());
+        assert!(bad.error().contains(says), "{extra}: {}", bad.text());
+    }
+}
+
+#[test]
 fn frf_has_the_cli_summary_and_its_peak_is_at_the_largest_value() {
     let model = fixture("absorber.toml");
     let s = Served::model_with_limits(&model, Limits::DEFAULT);

@@ -2,6 +2,7 @@
 //! names each variant once, reads back, and describes it in one line.
 
 use beatlab::choice::Choice;
+use beatlab::facade::SweepLayout;
 use beatlab::frf::FrfKind;
 use beatlab::spectrum::Window;
 use beatlab::study::Quantity;
@@ -34,6 +35,7 @@ fn every_list_names_each_variant_once_and_reads_back() {
         "damped-beat-period",
     ]);
     check::<FrequencyUnit>(&["hz", "rad/s", "rpm", "cpm"]);
+    check::<SweepLayout>(&["points", "columns"]);
     assert_eq!(FrequencyUnit::Rpm.to_string(), "rpm");
     assert_eq!(FrfKind::Mobility.to_string(), "mobility");
     assert_eq!(Quantity::Zeta1.to_string(), "zeta1");

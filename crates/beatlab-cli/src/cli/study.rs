@@ -38,9 +38,18 @@ pub struct SweepArgs {
     pub units: Option<FrequencyUnitArg>,
 
     /// Print one JSON object instead of text:
-    /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}.
+    /// {parameter, unit, values, points: [{value, modes, beat_period_s, degenerate}], veering, crossings}
+    /// (or, with --layout columns, one array per mode).
     #[arg(long)]
     pub json: bool,
+
+    /// The JSON's layout: `points` (default: one object per point with
+    /// every mode's fields, at most 100000 points) or `columns` (one array
+    /// per mode over the values — {values, omega_rad_s: [[mode 1 …], …],
+    /// frequency_hz, beat_period_s, degenerate, veering, crossings} — by the
+    /// CSV's kernels, no shapes, up to 1000000 points; dense path only).
+    #[arg(long, requires = "json", value_parser = choice::<SweepLayoutArg>(), value_name = "LAYOUT")]
+    pub layout: Option<SweepLayoutArg>,
 
     /// Leave the shape vectors (`shape_unit`, `shape_mass_normalized`,
     /// `amplitude_ratios`) out of the JSON's modes, as `modes --no-shapes`
@@ -68,6 +77,10 @@ pub struct SweepArgs {
 /// What `beatlab map` computes in each cell: the library's list
 /// ([`beatlab::facade::Quantity`]).
 pub type QuantityArg = beatlab::facade::Quantity;
+
+/// `--layout`: the library's layouts of a sweep's JSON
+/// ([`beatlab::facade::SweepLayout`]).
+pub type SweepLayoutArg = beatlab::facade::SweepLayout;
 
 /// `--units`: the library's output units of frequency
 /// ([`beatlab::facade::FrequencyUnit`]).

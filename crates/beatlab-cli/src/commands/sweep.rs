@@ -9,7 +9,9 @@
 //!   `--out` past [`TEXT_ALL_ROWS`] points the first and last [`text::EDGE_ROWS`],
 //!   then the veering and crossings (`text.rs`). `--json` also runs [`Study::sweep`]
 //!   (every mode's shapes, at most 10⁵ points) for the JSON; `--no-shapes`
-//!   drops them from it ([`SweepResult::with_shapes`]).
+//!   drops them from it ([`SweepResult::with_shapes`]); `--json --layout
+//!   columns` gathers the streamed chunks instead ([`ColumnCollector`]: one
+//!   array per mode, no shapes), one run for the CSV and the JSON.
 //! - Sparse solver (above, or `--sparse`): the `--count` lowest modes, one
 //!   symbolic factorisation for the sweep, as one [`SweepResult`] (a damped
 //!   model still gets the dense sweep, which says why).
@@ -25,8 +27,8 @@ use crate::cli::SweepArgs;
 use crate::export::{write_sweep_csv, SweepCsv};
 use crate::output::{commit_all, AtomicFile};
 use beatlab::facade::{
-    FrequencyUnit, Shapes, Solver, SolverChoice, Spacing, SweepOptions, SweepSummary, BLOCK_POINTS,
-    MAX_SWEEP_POINTS,
+    ColumnCollector, FrequencyUnit, Shapes, Solver, SolverChoice, Spacing, SweepLayout,
+    SweepOptions, SweepSummary, BLOCK_POINTS, MAX_SWEEP_POINTS,
 };
 mod text;
 
@@ -61,6 +63,10 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             model.name(),
             model.dof()
         ),
+        (Solver::Sparse, Some(_)) if layout(args) == SweepLayout::Columns => anyhow::bail!(
+            "--layout columns is the dense sweep's (the map engine's kernels); \
+             the sparse path's JSON has one object per point: leave out --layout or say --layout points"
+        ),
         (Solver::Sparse, Some(_)) => {
             let sweep = study.sweep(&range, &options)?.with_shapes(shapes(args));
             return super::emit_sweep(
@@ -73,9 +79,12 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         _ => {}
     }
     let plan = study.sweep_plan(&range, &options)?;
-    // The JSON needs every mode's shape at every point: the whole result.
-    let json = args
-        .json
+    let mut columns = (args.json && layout(args) == SweepLayout::Columns)
+        .then(|| ColumnCollector::new(&plan, range.parameter()))
+        .transpose()?;
+    // The per-point JSON needs every mode's shape at every point: the
+    // whole result.
+    let json = (args.json && columns.is_none())
         .then(|| {
             study
                 .sweep(&range, &options)
@@ -103,6 +112,9 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
             if let Some(rows) = rows.as_mut() {
                 rows.take(&chunk);
             }
+            if let Some(c) = columns.as_mut() {
+                c.take(&chunk);
+            }
             progress.advance(chunk.values.len() as u64);
             Ok(())
         });
@@ -117,6 +129,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         commit_all(vec![f])?;
     }
     match (json, rows) {
+        _ if columns.is_some() => {
+            let columns = columns.take().map(|c| c.finish(summary));
+            let json = columns.as_ref().map(|c| c.json(args.units));
+            println!("{}", serde_json::to_string_pretty(&json)?);
+        }
         (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json.json(args.units))?),
         (None, Some(rows)) => {
             print!(
@@ -130,6 +147,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         (None, None) => {}
     }
     Ok(())
+}
+
+/// The JSON's layout: `--layout`, points by default.
+fn layout(args: &SweepArgs) -> SweepLayout {
+    args.layout.unwrap_or_default()
 }
 
 /// The shapes the JSON keeps: `--no-shapes` leaves them out.

@@ -1,19 +1,24 @@
 //! `POST /api/sweep` → the JSON `beatlab sweep --json` prints (the facade's
 //! `SweepResult::json`: every mode at every value, the veering intervals
-//! and the crossings), compact.
+//! and the crossings; with `"layout": "columns"` that of `sweep --json
+//! --layout columns`, `SweepColumns::json`: one array per mode), compact.
 //!
 //! Body: `set`; `param` (required): `NAME=START:STOP:COUNT` as `--param`;
 //! `log` (default `false`); `sparse` (default `false`: the facade's
 //! choice; `true`: the sparse path, `sweep --sparse`) with `count`, the
 //! lowest modes it follows (required there, refused on the dense path:
 //! the dense sweep reports every mode); `shapes` (default `true`;
-//! `false`: no shape vectors in the modes, `sweep --no-shapes`). The points
-//! are bounded by [`Limits::max_points`].
+//! `false`: no shape vectors in the modes, `sweep --no-shapes`; the
+//! columns have none, and refuse `true`); `layout` (`points`, the default,
+//! or `columns`: dense path only). The points are bounded by
+//! [`Limits::max_points`].
 
-use super::{at_most, parse, study_with, ApiError, ApiResult, Overrides};
+use super::{at_most, choice, parse, study_with, ApiError, ApiResult, Overrides};
 use crate::limits::Limits;
 use crate::reply::Reply;
-use beatlab::facade::{ParamRange, Shapes, Solver, SolverChoice, Spacing, SweepOptions};
+use beatlab::facade::{
+    ParamRange, Shapes, Solver, SolverChoice, Spacing, SweepLayout, SweepOptions,
+};
 use beatlab::Study;
 use serde::Deserialize;
 
@@ -34,14 +39,11 @@ pub struct SweepRequest {
     pub sparse: bool,
     /// The modes of the sparse path.
     pub count: Option<usize>,
-    /// Each mode's shape vectors (`false`: `sweep --no-shapes`).
-    #[serde(default = "shapes_by_default")]
-    pub shapes: bool,
-}
-
-/// `shapes` when the body does not say.
-fn shapes_by_default() -> bool {
-    true
+    /// Each mode's shape vectors (`false`: `sweep --no-shapes`); `None`:
+    /// as the layout has them (points: yes).
+    pub shapes: Option<bool>,
+    /// The JSON's layout's name (`points` when `None`).
+    pub layout: Option<String>,
 }
 
 /// The answer of `POST /api/sweep`.
@@ -70,6 +72,10 @@ pub fn run(study: &Study, r: &SweepRequest, limits: &Limits) -> ApiResult {
             SolverChoice::Auto
         },
     };
+    let layout: SweepLayout = match &r.layout {
+        Some(name) => choice("layout", name)?,
+        None => SweepLayout::Points,
+    };
     match (study.sweep_solver(&options), r.count) {
         (Solver::Dense(None), Some(_)) => {
             return Err(ApiError::bad(
@@ -82,9 +88,23 @@ pub fn run(study: &Study, r: &SweepRequest, limits: &Limits) -> ApiResult {
                 study.model().dof()
             )))
         }
+        (Solver::Sparse, _) if layout == SweepLayout::Columns => {
+            return Err(ApiError::bad(
+                "layout columns is the dense sweep's; the sparse path answers one object per point (layout points)",
+            ))
+        }
         _ => {}
     }
-    let shapes = if r.shapes {
+    if layout == SweepLayout::Columns {
+        if r.shapes == Some(true) {
+            return Err(ApiError::bad(
+                "shapes: the columns layout has no shape vectors (layout points has them)",
+            ));
+        }
+        let columns = study.sweep_columns(&range, &options)?;
+        return Ok(Reply::json_compact(&columns.json(None)));
+    }
+    let shapes = if r.shapes.unwrap_or(true) {
         Shapes::Include
     } else {
         Shapes::Omit

@@ -6,11 +6,29 @@
 import { Plot, extent } from "./plot.js";
 import { short } from "./ticks.js";
 
+/**
+ * f_i over the sweep's values, one array per mode (Hz): the columns layout
+ * has them as they are (`sweep --json --layout columns`), the points
+ * layout (the sparse path's) one object per point.
+ */
+export function sweepFrequencies(sweep) {
+  if (sweep.layout === "columns") return sweep.frequency_hz;
+  const n = sweep.points.length ? sweep.points[0].modes.length : 0;
+  return Array.from({ length: n }, (_, i) => sweep.points.map((pt) => (pt.modes[i] ? pt.modes[i].frequency_hz : null)));
+}
+
+/** T_b of the two lowest modes over the sweep's values (s; null: none). */
+export function sweepBeatPeriods(sweep) {
+  const tb = sweep.layout === "columns" ? sweep.beat_period_s : sweep.points.map((q) => q.beat_period_s);
+  return tb.map((t) => (Number.isFinite(t) ? t : null));
+}
+
 export function drawSweep(host, sweep, current) {
   const xs = sweep.values;
-  const n = sweep.points.length ? sweep.points[0].modes.length : 0;
+  const all = sweepFrequencies(sweep);
+  const n = all.length;
   const shown = Math.min(n, 6);
-  const f = Array.from({ length: shown }, (_, i) => sweep.points.map((pt) => (pt.modes[i] ? pt.modes[i].frequency_hz : null)));
+  const f = all.slice(0, shown);
   const p = new Plot(host, {
     title: `Natural frequencies over ${sweep.parameter}${n > shown ? ` (lowest ${shown} of ${n})` : ""}`,
     x: [xs[0], xs[xs.length - 1]], y: extent(f), xScale: sweep.spacing,

@@ -7,6 +7,7 @@
 
 import { Plot, extent } from "./plot.js";
 import { short } from "./ticks.js";
+import { sweepBeatPeriods } from "./figure-sweep.js";
 
 /** The answer's text. */
 export function describe(tune) {
@@ -48,7 +49,7 @@ export function drawTune(host, view) {
   const name = vary[0];
   const own = sweep && sweep.parameter === name;
   const xs = own ? sweep.values : [];
-  const tb = own ? sweep.points.map((q) => (Number.isFinite(q.beat_period_s) ? q.beat_period_s : null)) : [];
+  const tb = own ? sweepBeatPeriods(sweep) : [];
   const sols = tune && tune.solutions ? tune.solutions.map((q) => q.parameters_si[name]) : [];
   const xr = own ? [xs[0], xs[xs.length - 1]] : extent([[...sols, current[name]]]);
   // The T_b axis does not follow the target (a drag must not move it): 0 to

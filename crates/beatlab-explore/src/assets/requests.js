@@ -110,10 +110,11 @@ export function body(route, state, model, modes) {
     }
     case "/api/sweep": {
       const large = model.coordinates.length > LARGE;
-      // The figure draws the frequencies and the veering: no shapes (a
-      // third of the bytes of a 200-point sweep of the paper's model).
-      const b = { set, param: range(model, state.sw, large ? 40 : 200), log: isLog(model, state.sw), shapes: false };
-      return large ? { ...b, sparse: true, count: 6 } : b;
+      // The figure draws the frequencies, T_b and the veering: the columns
+      // of the map engine's kernels (`sweep --json --layout columns`), no
+      // shapes; the sparse path has the points layout only.
+      const b = { set, param: range(model, state.sw, large ? 40 : 200), log: isLog(model, state.sw) };
+      return large ? { ...b, sparse: true, count: 6, shapes: false } : { ...b, layout: "columns" };
     }
     case "/api/map": {
       const n = mapSide(state, model);

@@ -18,7 +18,9 @@
 //!   columns (ω, f, T_b, degenerate, damped) chunk by chunk by the map
 //!   engine's kernels (`points.rs`), with veering and crossings, up to
 //!   [`MAX_STREAMED_SWEEP_POINTS`] in the memory of one chunk — what the
-//!   CLI's CSV and text use.
+//!   CLI's CSV and text use;
+//! - columns (`columns.rs`, [`Study::sweep_columns`]): the streamed sweep's
+//!   columns held together, one array per mode (`sweep --json --layout columns`, [`SweepLayout`]).
 //!
 //! The solver: [`SolverChoice`] as for [`Study::modes`]; with
 //! [`SolverChoice::PreferSparse`] only a damped model within the dense
@@ -53,11 +55,13 @@ use crate::units::FrequencyUnit;
 use serde::{Serialize, Serializer};
 
 pub use crate::study::{Crossing, ParamRange, Spacing, Veering};
+pub use columns::{ColumnCollector, ColumnsJson, SweepColumns, SweepLayout, MAX_COLUMN_VALUES};
 pub use dense::{DampedPoint, MAX_SWEEP_POINTS};
 pub use stream::{
     SweepChunk, SweepPlan, SweepSummary, BLOCK_POINTS, CHUNK_POINTS, MAX_STREAMED_SWEEP_POINTS,
 };
 
+mod columns;
 pub(crate) mod dense;
 pub(crate) mod points;
 mod sparse;
