@@ -158,7 +158,7 @@ const PAGE_MEMBERS: [(&str, &str); 6] = [
     ("modes", "{}"),
     (
         "simulate",
-        r#"{"x0": [0.01, 0], "v0": [0, 0], "duration_s": 10, "dt_s": 0.0083}"#,
+        r#"{"x0": [0.01, 0], "v0": [0, 0], "duration_s": 10, "dt_s": 0.0083, "series": ["x", "coordinate_energy_j", "envelope", "spectra"]}"#,
     ),
     (
         "sweep",

@@ -112,6 +112,70 @@ fn simulate_has_the_cli_summary_and_series_that_keep_their_laws() {
     assert!(v["envelope"].is_null());
 }
 
+/// `series` answers the series named and no other (the page's four); the
+/// energy at each coordinate sums to T + U of the full answer, sample by
+/// sample, and the paper's start x1 = 10 mm holds all of it at t = 0; an
+/// unknown series is a 400 naming the allowed ones.
+#[test]
+fn simulate_answers_the_series_asked_and_the_energy_at_each_coordinate() {
+    let s = Served::paper();
+    let full = s.post("/api/simulate", r#"{"duration_s": 2, "dt_s": 0.01}"#);
+    assert_eq!(full.status, 200, "{}", full.text());
+    let full = full.json();
+    let asked = r#"{"duration_s": 2, "dt_s": 0.01, "series": ["x", "coordinate_energy_j", "envelope", "spectra"]}"#;
+    let lean = s.post("/api/simulate", asked);
+    assert_eq!(lean.status, 200, "{}", lean.text());
+    let lean = lean.json();
+    let keys: Vec<&String> = lean.as_object().unwrap().keys().collect();
+    // (serde_json's map is sorted by key)
+    assert_eq!(
+        keys,
+        [
+            "coordinate_energy_j",
+            "envelope",
+            "spectra",
+            "summary",
+            "time_s",
+            "x"
+        ]
+    );
+    for f in [
+        "summary",
+        "time_s",
+        "x",
+        "coordinate_energy_j",
+        "envelope",
+        "spectra",
+    ] {
+        assert_eq!(lean[f], full[f], "{f}");
+    }
+    let e = full["coordinate_energy_j"].as_array().unwrap();
+    assert_eq!(e.len(), 2);
+    let e0 = full["summary"]["energy"]["initial_j"].as_f64().unwrap();
+    let at = |f: &str, k: usize| full[f][k].as_f64().unwrap();
+    let mut moved = 0.0f64;
+    for k in 0..full["time_s"].as_array().unwrap().len() {
+        let (e1, e2) = (e[0][k].as_f64().unwrap(), e[1][k].as_f64().unwrap());
+        let total = at("kinetic_j", k) + at("potential_j", k);
+        assert!(
+            (e1 + e2 - total).abs() <= 1e-14 * e0,
+            "sample {k}: {e1} + {e2} against {total}"
+        );
+        moved = moved.max(e2 / e0);
+    }
+    // All at x1 at the start (x2 = 0, at rest); then a part of it moves
+    // to x2 and back each beat (0.32 of E for the paper's unequal pair).
+    assert!((e[0][0].as_f64().unwrap() - e0).abs() <= 1e-14 * e0);
+    assert!((0.3..0.34).contains(&moved), "E(x2) reached {moved} of E");
+    let bad = s.post("/api/simulate", r#"{"series": ["x", "velocity"]}"#);
+    assert_eq!(bad.status, 400, "{}", bad.text());
+    assert!(
+        bad.error().contains("\"velocity\"") && bad.error().contains("coordinate_energy_j"),
+        "{}",
+        bad.text()
+    );
+}
+
 #[test]
 fn simulate_starts_from_modal_amplitudes_and_phases_and_reports_them_back() {
     let s = Served::paper();

@@ -96,6 +96,22 @@ fn the_page_loads_clean_and_its_f1_is_the_librarys() {
             .unwrap();
         assert!(drawn.as_u64() >= Some(1), "#{figure} has no drawing");
     }
+    // The energy figure shows the exchange between the coordinates (the
+    // API's E_i), and the sweep its f1 and f2 from the columns layout.
+    for (figure, says) in [
+        ("energy", "Energy exchange between coordinates"),
+        ("energy", "E(x1)"),
+        ("energy", "E(x2)"),
+        ("sweep", "f2"),
+    ] {
+        let text = page
+            .eval(&format!("document.querySelector('#{figure}').textContent"))
+            .unwrap();
+        assert!(
+            text.as_str().is_some_and(|t| t.contains(says)),
+            "#{figure} lacks {says:?}: {text}"
+        );
+    }
 }
 
 #[test]

@@ -496,3 +496,115 @@ fn the_default_duration_covers_four_beat_periods_within_its_bounds() {
     assert_eq!(default_duration_s(2, None), 10.0);
     assert_eq!(default_duration_s(2, Some(f64::INFINITY)), 10.0);
 }
+
+/// The energy at each coordinate, E_i = ½ v_i (Mv)_i + ½ x_i (Kx)_i,
+/// against the closed form of a symmetric pair (m, k to ground each, k_c
+/// between; x0 = (A, 0)): x_1,2 = (A/2)(cos ω₁t ± cos ω₂t), ω₁² = k/m,
+/// ω₂² = (k + 2k_c)/m. The energy leaves x1 and is all at x2 half a beat
+/// later, E_2(T_b/2)/E = 1 − O(k_c/k); and at every sample Σ E_i = T + U.
+#[test]
+fn the_energy_moves_between_the_coordinates_as_the_closed_form() {
+    use beatlab::facade::SimulateOptions;
+    use beatlab::Study;
+    let (m, k, kc, a) = (2.0_f64, 8000.0_f64, 400.0_f64, 0.01_f64);
+    let text = format!(
+        r#"name = "pair"
+coordinates = ["x1", "x2"]
+[parameters]
+m = "{m} kg"
+k = "{k} N/m"
+kc = "{kc} N/m"
+[[inertia]]
+value = "m"
+velocity = {{ x1 = 1 }}
+[[inertia]]
+value = "m"
+velocity = {{ x2 = 1 }}
+[[spring]]
+value = "k"
+stretch = {{ x1 = 1 }}
+[[spring]]
+value = "k"
+stretch = {{ x2 = 1 }}
+[[spring]]
+value = "kc"
+stretch = {{ x2 = 1, x1 = -1 }}
+"#
+    );
+    let study = Study::new(Model::from_toml(&text).unwrap());
+    let (w1, w2) = ((k / m).sqrt(), ((k + 2.0 * kc) / m).sqrt());
+    let tb = std::f64::consts::TAU / (w2 - w1);
+    let dt = 1e-3;
+    let sim = study
+        .simulate(&SimulateOptions {
+            duration_s: tb,
+            dt_s: dt,
+            ..SimulateOptions::new(vec![a, 0.0])
+        })
+        .unwrap();
+    let e = study.coordinate_energies(&sim).unwrap().unwrap();
+    let total = 0.5 * (k + kc) * a * a;
+    for (s, t) in (0..sim.trajectory.grid.samples).map(|s| (s, s as f64 * dt)) {
+        let (c1, c2) = ((w1 * t).cos(), (w2 * t).cos());
+        let (s1, s2) = (w1 * (w1 * t).sin(), w2 * (w2 * t).sin());
+        let (x1, x2) = (0.5 * a * (c1 + c2), 0.5 * a * (c1 - c2));
+        let (v1, v2) = (-0.5 * a * (s1 + s2), -0.5 * a * (s1 - s2));
+        let e1 = 0.5 * m * v1 * v1 + 0.5 * x1 * ((k + kc) * x1 - kc * x2);
+        let e2 = 0.5 * m * v2 * v2 + 0.5 * x2 * ((k + kc) * x2 - kc * x1);
+        assert!(
+            (e[0][s] - e1).abs() <= 1e-10 * total,
+            "E_1({t}) = {} against {e1}",
+            e[0][s]
+        );
+        assert!(
+            (e[1][s] - e2).abs() <= 1e-10 * total,
+            "E_2({t}) = {} against {e2}",
+            e[1][s]
+        );
+        let sum = sim.energy.kinetic_j[s] + sim.energy.potential_j[s];
+        assert!((e[0][s] + e[1][s] - sum).abs() <= 8.0 * f64::EPSILON * total);
+    }
+    let half = (0.5 * tb / dt).round() as usize;
+    assert!(
+        e[1][half] / total > 0.99 && e[0][half] / total < 0.01,
+        "{} {}",
+        e[0][half],
+        e[1][half]
+    );
+}
+
+/// Σ_i E_i = T + U on a damped 4-DOF chain with an absorber in SI units,
+/// to 8ε·n of the largest term at every sample (the split shares each
+/// coupling term between its two coordinates; nothing is lost).
+#[test]
+fn the_coordinate_energies_sum_to_the_total_on_a_damped_chain() {
+    use beatlab::facade::SimulateOptions;
+    use beatlab::Study;
+    let study = Study::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../beatlab-cli/tests/fixtures/absorber-3dof.toml"
+    ))
+    .unwrap();
+    let sim = study
+        .simulate(&SimulateOptions {
+            duration_s: 5.0,
+            dt_s: 1e-3,
+            ..SimulateOptions::new(vec![0.01, -0.02, 0.015, 0.03])
+        })
+        .unwrap();
+    let e = study.coordinate_energies(&sim).unwrap().unwrap();
+    assert_eq!(e.len(), 4);
+    let e0 = sim.energy.kinetic_j[0] + sim.energy.potential_j[0];
+    let mut decayed = false;
+    for s in 0..sim.trajectory.grid.samples {
+        let sum: f64 = e.iter().map(|r| r[s]).sum();
+        let total = sim.energy.kinetic_j[s] + sim.energy.potential_j[s];
+        let scale = e.iter().map(|r| r[s].abs()).fold(total, f64::max);
+        assert!(
+            (sum - total).abs() <= 8.0 * 4.0 * f64::EPSILON * scale,
+            "sample {s}: {sum} against {total}"
+        );
+        decayed |= total < 0.5 * e0;
+    }
+    assert!(decayed, "the dampers took energy out");
+}

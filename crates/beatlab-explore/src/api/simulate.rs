@@ -15,13 +15,19 @@
 //! instead of `x0`/`v0`: the start x = Σ A_i ψ_i sin(ω_i t + β_i) on the
 //! unit shapes ([`modal_start`], the convention of `summary.modal`).
 //!
+//! `series`: the names of the series to answer (default every one of
+//! [`SERIES`]); `summary` and `time_s` are always there.
+//!
 //! Answer, compact JSON: `{"summary": SimulationSummary, "time_s": [..],
 //! "x": [[..] per coordinate], "v": [..], "kinetic_j": [..],
-//! "potential_j": [..], "envelope": [[..] per coordinate] | null,
+//! "potential_j": [..], "coordinate_energy_j": [[..] per coordinate],
+//! "envelope": [[..] per coordinate] | null,
 //! "spectra": [{"coordinate", "frequency_hz": [..], "amplitude": [..]}]}`
-//! (the columns of `response.csv` and `spectrum.csv`); the envelope is
-//! there for two vibrating modes, undamped or classically damped
-//! ([`beat_envelopes`]).
+//! (the columns of `response.csv` and `spectrum.csv`, the series `series`
+//! names); `coordinate_energy_j` is E_i = ½ v_i (M v)_i + ½ x_i (K x)_i
+//! ([`Study::coordinate_energies`]: Σ_i E_i = T + U, the energy exchange
+//! between the coordinates); the envelope is there for two vibrating
+//! modes, undamped or classically damped ([`beat_envelopes`]).
 
 use super::{at_most, parse, study_with, ApiError, ApiResult, Overrides};
 use crate::limits::Limits;
@@ -54,7 +60,20 @@ pub struct SimulateRequest {
     pub method: Option<String>,
     /// The start by modal amplitudes and phases.
     pub modal: Option<ModalStart>,
+    /// The series to answer (names of [`SERIES`]); `None`: all.
+    pub series: Option<Vec<String>>,
 }
+
+/// The series an answer can hold, by their fields' names.
+pub const SERIES: [&str; 7] = [
+    "x",
+    "v",
+    "kinetic_j",
+    "potential_j",
+    "coordinate_energy_j",
+    "envelope",
+    "spectra",
+];
 
 /// `modal` of the body: one amplitude (m or rad) and phase (rad) per mode.
 #[derive(Debug, Deserialize)]
@@ -85,17 +104,32 @@ pub struct SimulateAnswer<'a> {
     /// tₖ = k·Δt, s.
     pub time_s: Vec<f64>,
     /// x per coordinate, m or rad.
-    pub x: Vec<&'a [f64]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub x: Option<Vec<&'a [f64]>>,
     /// v per coordinate, m/s or rad/s.
-    pub v: Vec<&'a [f64]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub v: Option<Vec<&'a [f64]>>,
     /// T(t) = ½vᵀMv, J.
-    pub kinetic_j: &'a [f64],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kinetic_j: Option<&'a [f64]>,
     /// U(t) = ½xᵀKx, J.
-    pub potential_j: &'a [f64],
-    /// The beat envelope per coordinate, m or rad, or `None`.
-    pub envelope: Option<Vec<Vec<f64>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub potential_j: Option<&'a [f64]>,
+    /// E_i(t) per coordinate, J (module doc).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coordinate_energy_j: Option<Vec<Vec<f64>>>,
+    /// The beat envelope per coordinate, m or rad (inner `None`: none for
+    /// this model, `null`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<Option<Vec<Vec<f64>>>>,
     /// The amplitude spectrum per coordinate.
-    pub spectra: Vec<SpectrumSeries<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectra: Option<Vec<SpectrumSeries<'a>>>,
+}
+
+/// Whether the series `name` is asked (every one when `asked` is `None`).
+fn wants(asked: &Option<Vec<String>>, name: &str) -> bool {
+    asked.as_ref().is_none_or(|a| a.iter().any(|s| s == name))
 }
 
 /// The answer of `POST /api/simulate`.
@@ -122,6 +156,17 @@ pub fn run(study: &Study, r: SimulateRequest, limits: &Limits) -> ApiResult {
                 )));
             }
         }
+    }
+    if let Some(bad) = r
+        .series
+        .iter()
+        .flatten()
+        .find(|s| !SERIES.contains(&s.as_str()))
+    {
+        return Err(ApiError::bad(format!(
+            "series: \"{bad}\" is not a series: any of {}",
+            SERIES.join(", ")
+        )));
     }
     let duration_s = match r.duration_s {
         Some(t) => t,
@@ -185,28 +230,38 @@ pub fn run(study: &Study, r: SimulateRequest, limits: &Limits) -> ApiResult {
     let sim = study.simulate(&options)?;
     let tr = &sim.trajectory;
     let time_s: Vec<f64> = (0..tr.grid.samples).map(|k| tr.grid.time(k)).collect();
-    let envelope = modes
-        .as_ref()
-        .filter(|_| n == 2)
-        .and_then(|m| beat_envelopes(m, &sim, &time_s));
+    let want = |name: &str| wants(&r.series, name);
+    let envelope = want("envelope").then(|| {
+        modes
+            .as_ref()
+            .filter(|_| n == 2)
+            .and_then(|m| beat_envelopes(m, &sim, &time_s))
+    });
+    let coordinate_energy_j = if want("coordinate_energy_j") {
+        study.coordinate_energies(&sim)?
+    } else {
+        None
+    };
     let answer = SimulateAnswer {
         summary: &sim.summary,
-        x: (0..n).map(|j| tr.x(j)).collect(),
-        v: (0..n).map(|j| tr.v(j)).collect(),
-        kinetic_j: &sim.energy.kinetic_j,
-        potential_j: &sim.energy.potential_j,
+        x: want("x").then(|| (0..n).map(|j| tr.x(j)).collect()),
+        v: want("v").then(|| (0..n).map(|j| tr.v(j)).collect()),
+        kinetic_j: want("kinetic_j").then_some(&sim.energy.kinetic_j[..]),
+        potential_j: want("potential_j").then_some(&sim.energy.potential_j[..]),
+        coordinate_energy_j,
         envelope,
-        spectra: sim
-            .summary
-            .coordinates
-            .iter()
-            .zip(&sim.spectra)
-            .map(|(q, s)| SpectrumSeries {
-                coordinate: q,
-                frequency_hz: &s.frequency_hz,
-                amplitude: &s.amplitude,
-            })
-            .collect(),
+        spectra: want("spectra").then(|| {
+            sim.summary
+                .coordinates
+                .iter()
+                .zip(&sim.spectra)
+                .map(|(q, s)| SpectrumSeries {
+                    coordinate: q,
+                    frequency_hz: &s.frequency_hz,
+                    amplitude: &s.amplitude,
+                })
+                .collect()
+        }),
         time_s,
     };
     Ok(Reply::json_compact(&answer))

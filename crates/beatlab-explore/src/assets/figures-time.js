@@ -49,11 +49,13 @@ export function drawHistory(host, sim, model, cursor) {
 export function drawEnergy(host, sim, cursor) {
   const k = stride(sim.time_s.length);
   const t = thin(sim.time_s, k);
-  const T = thin(sim.kinetic_j || [], k);
-  const U = thin(sim.potential_j || [], k);
-  const E = T.map((v, i) => v + U[i]);
-  const per = Array.isArray(sim.coordinate_energy_j) ? sim.coordinate_energy_j.slice(0, SHOWN).map((r) => thin(r, k)) : null;
-  const p = new Plot(host, { title: per ? "Energy exchange between coordinates" : "Kinetic, potential and total energy", x: [t[0], t[t.length - 1]], y: extent([E, T, U, ...(per || [])]), xLabel: "t (s)", yLabel: "energy (J)" });
+  // E_i = ½ v_i (Mv)_i + ½ x_i (Kx)_i at each coordinate, Σ E_i = E = T + U.
+  const all = Array.isArray(sim.coordinate_energy_j) ? sim.coordinate_energy_j.map((r) => thin(r, k)) : null;
+  const T = all ? [] : thin(sim.kinetic_j || [], k);
+  const U = all ? [] : thin(sim.potential_j || [], k);
+  const E = all ? t.map((_, i) => all.reduce((a, r) => a + r[i], 0)) : T.map((v, i) => v + U[i]);
+  const per = all ? all.slice(0, SHOWN) : null;
+  const p = new Plot(host, { title: per ? `Energy exchange between coordinates${more(all.length)}` : "Kinetic, potential and total energy", x: [t[0], t[t.length - 1]], y: extent([E, T, U, ...(per || [])]), xLabel: "t (s)", yLabel: "energy (J)" });
   if (per) {
     per.forEach((row, i) => p.line(t, row, { color: p.color(i), label: `E(${sim.summary.coordinates[i]})` }));
   } else {

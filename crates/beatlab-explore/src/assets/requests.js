@@ -10,6 +10,9 @@
 import { Start } from "./state.js";
 
 /** The routes, in the order they are asked. */
+/** The series of /api/simulate the figures draw. */
+export const SIMULATE_SERIES = ["x", "coordinate_energy_j", "envelope", "spectra"];
+
 export const ROUTES = ["/api/modes", "/api/simulate", "/api/sweep", "/api/map", "/api/frf", "/api/tune"];
 
 /**
@@ -103,10 +106,13 @@ export function body(route, state, model, modes) {
       return { set };
     case "/api/simulate": {
       const [duration_s, dt_s] = runGrid(state, model, modes);
+      // What the figures draw: x (history, animation), the energy at each
+      // coordinate (their sum is E), the envelope and the spectra.
+      const series = SIMULATE_SERIES;
       if (state.start === Start.Modal) {
-        return { set, modal: { amplitudes: state.amp, phases_rad: state.phase }, duration_s, dt_s };
+        return { set, modal: { amplitudes: state.amp, phases_rad: state.phase }, duration_s, dt_s, series };
       }
-      return { set, x0: state.x0, v0: state.v0, duration_s, dt_s };
+      return { set, x0: state.x0, v0: state.v0, duration_s, dt_s, series };
     }
     case "/api/sweep": {
       const large = model.coordinates.length > LARGE;

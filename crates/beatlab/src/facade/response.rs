@@ -239,6 +239,41 @@ impl SimulateOptions {
 }
 
 impl Study {
+    /// The energy at each coordinate of a linear run `sim` of this study's
+    /// model, E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i in J, one history per
+    /// coordinate ([`crate::response::coordinate_energies`]: Σ_i E_i = T + U);
+    /// `None` for a run of the nonlinear equations, whose energy is not a
+    /// quadratic form to split.
+    ///
+    /// # Errors
+    /// The model's assembly errors; [`OptionError::Invalid`] (`run`) if
+    /// `sim` has another number of coordinates than the model.
+    pub fn coordinate_energies(&self, sim: &SimulationResult) -> Result<Option<Vec<Vec<f64>>>> {
+        if sim.summary.nonlinear.is_some() {
+            return Ok(None);
+        }
+        let system = self.model().assemble()?;
+        if system.dof() != sim.trajectory.dof() {
+            return Err(OptionError::invalid("run")(
+                crate::error::ModelError::OutOfRange {
+                    field: "run".into(),
+                    value: format!("{} coordinates", sim.trajectory.dof()),
+                    allowed: format!(
+                        "a run of model {} ({} coordinates)",
+                        self.model().name(),
+                        system.dof()
+                    ),
+                }
+                .into(),
+            ));
+        }
+        Ok(Some(crate::response::coordinate_energies(
+            &sim.trajectory,
+            &system.mass_matrix,
+            &system.stiffness_matrix,
+        )))
+    }
+
     /// The run `options` asks for (module docs).
     ///
     /// # Errors

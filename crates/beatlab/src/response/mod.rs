@@ -11,4 +11,4 @@ pub mod trajectory;
 
 pub use damped::DampedFreeResponse;
 pub use modal::{FreeResponse, ModalTerm};
-pub use trajectory::{EnergyHistory, TimeGrid, Trajectory};
+pub use trajectory::{coordinate_energies, EnergyHistory, TimeGrid, Trajectory};

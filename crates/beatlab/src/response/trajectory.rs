@@ -3,7 +3,11 @@
 //! Displacements x (m or rad), velocities v (m/s or rad/s) and accelerations
 //! a (m/s² or rad/s²) are stored coordinate-major: coordinate j of sample k
 //! is at `j·N + k`. Energies follow from the system matrices:
-//! T = ½ vᵀ M v, U = ½ xᵀ K x, E = T + U (J).
+//! T = ½ vᵀ M v, U = ½ xᵀ K x, E = T + U (J), and the energy at each
+//! coordinate ([`coordinate_energies`])
+//! E_i = ½ v_i (M v)_i + ½ x_i (K x)_i, each coupling term shared equally
+//! between its two coordinates, so that Σ_i E_i = E exactly (in exact
+//! arithmetic; to a few ε·n·max_i |terms| in floating point).
 
 use crate::error::{Error, ModelError, Result};
 use crate::linalg::Matrix;
@@ -256,6 +260,46 @@ impl EnergyHistory {
             .map(|(t, u)| t + u)
             .collect()
     }
+}
+
+/// One coordinate's history of a trajectory: [`Trajectory::x`] or [`Trajectory::v`].
+type Series = fn(&Trajectory, usize) -> &[f64];
+
+/// E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i of every coordinate i of `traj`
+/// (module doc), J: one history per coordinate, `traj`'s samples each.
+/// Where a coordinate's coupling terms outweigh its own (strong coupling,
+/// a stiffness against the ground much smaller than to a neighbour) E_i
+/// can dip below zero for a moment; the sum is the total energy.
+///
+/// # Panics
+/// If `m` or `k` is not n × n for `traj`'s n coordinates.
+pub fn coordinate_energies(traj: &Trajectory, m: &Matrix, k: &Matrix) -> Vec<Vec<f64>> {
+    let n = traj.dof();
+    assert!(
+        m.dim() == n && k.dim() == n,
+        "coordinate_energies: {n} coordinates, M {0} × {0}, K {1} × {1}",
+        m.dim(),
+        k.dim()
+    );
+    let samples = traj.grid.samples;
+    (0..n)
+        .map(|i| {
+            let mut e = vec![0.0; samples];
+            let series: [(&Matrix, Series); 2] = [(m, Trajectory::v), (k, Trajectory::x)];
+            for (a, z) in series {
+                for j in 0..n {
+                    let w = 0.5 * a[(i, j)];
+                    if w == 0.0 {
+                        continue;
+                    }
+                    for ((o, p), q) in e.iter_mut().zip(z(traj, i)).zip(z(traj, j)) {
+                        *o += w * p * q;
+                    }
+                }
+            }
+            e
+        })
+        .collect()
 }
 
 /// ½ z(t)ᵀ A z(t) for every sample, with z's histories given per coordinate.
