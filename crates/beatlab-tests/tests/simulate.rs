@@ -499,39 +499,16 @@ fn the_default_duration_covers_four_beat_periods_within_its_bounds() {
 
 /// The energy at each coordinate, E_i = ½ v_i (Mv)_i + ½ x_i (Kx)_i,
 /// against the closed form of a symmetric pair (m, k to ground each, k_c
-/// between; x0 = (A, 0)): x_1,2 = (A/2)(cos ω₁t ± cos ω₂t), ω₁² = k/m,
+/// between: the facade tests' `PAIR`; x0 = (A, 0)): x_1,2 = (A/2)(cos ω₁t ± cos ω₂t), ω₁² = k/m,
 /// ω₂² = (k + 2k_c)/m. The energy leaves x1 and is all at x2 half a beat
 /// later, E_2(T_b/2)/E = 1 − O(k_c/k); and at every sample Σ E_i = T + U.
 #[test]
 fn the_energy_moves_between_the_coordinates_as_the_closed_form() {
     use beatlab::facade::SimulateOptions;
     use beatlab::Study;
-    let (m, k, kc, a) = (2.0_f64, 8000.0_f64, 400.0_f64, 0.01_f64);
-    let text = format!(
-        r#"name = "pair"
-coordinates = ["x1", "x2"]
-[parameters]
-m = "{m} kg"
-k = "{k} N/m"
-kc = "{kc} N/m"
-[[inertia]]
-value = "m"
-velocity = {{ x1 = 1 }}
-[[inertia]]
-value = "m"
-velocity = {{ x2 = 1 }}
-[[spring]]
-value = "k"
-stretch = {{ x1 = 1 }}
-[[spring]]
-value = "k"
-stretch = {{ x2 = 1 }}
-[[spring]]
-value = "kc"
-stretch = {{ x2 = 1, x1 = -1 }}
-"#
-    );
-    let study = Study::new(Model::from_toml(&text).unwrap());
+    // The facade tests' pair: m = 1 kg, k = 100 N/m, k_c = 10 N/m.
+    let (m, k, kc, a) = (1.0_f64, 100.0_f64, 10.0_f64, 0.01_f64);
+    let study = Study::new(Model::from_toml(crate::unit::facade_test_models::PAIR).unwrap());
     let (w1, w2) = ((k / m).sqrt(), ((k + 2.0 * kc) / m).sqrt());
     let tb = std::f64::consts::TAU / (w2 - w1);
     let dt = 1e-3;
