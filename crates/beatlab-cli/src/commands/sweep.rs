@@ -128,12 +128,15 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     if let Some(f) = file {
         commit_all(vec![f])?;
     }
+    if let Some(columns) = columns {
+        let columns = columns.finish(summary);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&columns.json(args.units))?
+        );
+        return Ok(());
+    }
     match (json, rows) {
-        _ if columns.is_some() => {
-            let columns = columns.take().map(|c| c.finish(summary));
-            let json = columns.as_ref().map(|c| c.json(args.units));
-            println!("{}", serde_json::to_string_pretty(&json)?);
-        }
         (Some(json), _) => println!("{}", serde_json::to_string_pretty(&json.json(args.units))?),
         (None, Some(rows)) => {
             print!(
