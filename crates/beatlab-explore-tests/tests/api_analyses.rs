@@ -284,6 +284,20 @@ fn map_bounds_its_cells_and_names_a_bad_range() {
     assert!(a.error().contains("`x`"), "{}", a.text());
 }
 
+/// `beatlab sweep paper --set c1=2500 N/m --param c3=100:20000:40 EXTRA --json`.
+fn cli_sweep(extra: &[&str]) -> Value {
+    let mut args = vec![
+        "sweep",
+        "paper",
+        "--set",
+        "c1=2500 N/m",
+        "--param",
+        "c3=100:20000:40",
+    ];
+    args.extend_from_slice(extra);
+    cli_json(&args, false)
+}
+
 #[test]
 fn sweep_is_the_cli_json() {
     let s = Served::paper();
@@ -292,19 +306,7 @@ fn sweep_is_the_cli_json() {
         r#"{"set": {"c1": "2500 N/m"}, "param": "c3=100:20000:40"}"#,
     );
     assert_eq!(a.status, 200, "{}", a.text());
-    let sweep = |extra: &[&str]| {
-        let mut args = vec![
-            "sweep",
-            "paper",
-            "--set",
-            "c1=2500 N/m",
-            "--param",
-            "c3=100:20000:40",
-        ];
-        args.extend_from_slice(extra);
-        cli_json(&args, false)
-    };
-    let cli = sweep(&[]);
+    let cli = cli_sweep(&[]);
     assert_eq!(a.json(), cli);
     // "shapes": false is `sweep --no-shapes`: the same object less the
     // three shape fields of every mode (the veering still found from them).
@@ -313,7 +315,7 @@ fn sweep_is_the_cli_json() {
         r#"{"set": {"c1": "2500 N/m"}, "param": "c3=100:20000:40", "shapes": false}"#,
     );
     assert_eq!(lean.status, 200, "{}", lean.text());
-    let cli_lean = sweep(&["--no-shapes"]);
+    let cli_lean = cli_sweep(&["--no-shapes"]);
     assert_eq!(lean.json(), cli_lean);
     let mut stripped = cli;
     let mut modes = 0;
@@ -352,20 +354,7 @@ fn sweep_columns_are_the_cli_json_and_the_points_values() {
     };
     let a = s.post("/api/sweep", &body(r#", "layout": "columns""#));
     assert_eq!(a.status, 200, "{}", a.text());
-    let cli = cli_json(
-        &[
-            "sweep",
-            "paper",
-            "--set",
-            "c1=2500 N/m",
-            "--param",
-            "c3=100:20000:40",
-            "--log",
-            "--layout",
-            "columns",
-        ],
-        false,
-    );
+    let cli = cli_sweep(&["--log", "--layout", "columns"]);
     assert_eq!(a.json(), cli);
     // The same numbers as the per-point layout's full modal analyses (the
     // kernels' own rounding apart), the same veering.

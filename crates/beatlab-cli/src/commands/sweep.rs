@@ -80,7 +80,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     }
     let plan = study.sweep_plan(&range, &options)?;
     let mut columns = (args.json && layout(args) == SweepLayout::Columns)
-        .then(|| ColumnCollector::new(&plan, range.parameter()))
+        .then(|| ColumnCollector::new(&plan))
         .transpose()?;
     // The per-point JSON needs every mode's shape at every point: the
     // whole result.

@@ -201,9 +201,9 @@ pub fn run(study: &Study, r: SimulateRequest, limits: &Limits) -> ApiResult {
                 })
         })
         .transpose()?;
-    // The modes: for a modal start, and for the two-mode envelope (no
-    // solve for other models).
-    let modes = (r.modal.is_some() || n == 2)
+    // The modes: for a modal start, and for the two-mode envelope when it
+    // is asked (no solve for other models).
+    let modes = (r.modal.is_some() || (n == 2 && wants(&r.series, "envelope")))
         .then(|| study.modes(&super::modes::cli_defaults()))
         .transpose()?;
     let (x0, v0) = match (&r.modal, &modes) {

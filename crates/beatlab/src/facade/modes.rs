@@ -52,8 +52,8 @@ pub(crate) mod shift;
 mod solver;
 mod sparse;
 
+pub(crate) use json::{frequency_field, DenseModes, SparseModes};
 pub use json::{is_small_model, Matrices, ModesJson, SMALL_MODEL_MAX_DOF};
-pub(crate) use json::{DenseModes, SparseModes};
 
 /// Whether a result carries the mode shape vectors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -83,6 +83,13 @@ pub struct ModesJson<'a> {
     pub units: Option<FrequencyUnit>,
 }
 
+/// The JSON field of a frequency in `unit` beside `frequency_hz`:
+/// `frequency_<suffix>` (`frequency_rpm`), one rule for the modes and the
+/// sweep's columns.
+pub(crate) fn frequency_field(unit: FrequencyUnit) -> String {
+    format!("frequency_{}", unit.suffix())
+}
+
 /// The extra field of a mode in `unit`: `frequency_<suffix>`, only for a
 /// unit that `frequency_hz` and `omega_rad_s` do not already give.
 #[derive(Clone, Copy)]
@@ -103,7 +110,7 @@ impl Serialize for InUnit {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut map = s.serialize_map(Some(1))?;
         map.serialize_entry(
-            &format!("frequency_{}", self.unit.suffix()),
+            &frequency_field(self.unit),
             &self.unit.convert(self.frequency_hz, AngleCount::Turns),
         )?;
         map.end()

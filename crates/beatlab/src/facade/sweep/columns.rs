@@ -33,6 +33,7 @@
 use super::stream::{SweepChunk, SweepPlan, SweepSummary};
 use super::{DampedPoint, SweepOptions, SweepSolution};
 use crate::error::{Result, StudyError};
+use crate::facade::modes::frequency_field;
 use crate::facade::Study;
 use crate::study::range::{ParamRange, Spacing};
 use crate::study::veering::{Crossing, Veering};
@@ -108,11 +109,14 @@ impl ColumnCollector {
     ///
     /// # Errors
     /// [`StudyError::TooManyPoints`] past [`MAX_COLUMN_VALUES`] (module doc).
-    pub fn new(plan: &SweepPlan<'_>, parameter: &str) -> Result<Self> {
+    pub fn new(plan: &SweepPlan<'_>) -> Result<Self> {
         let (count, n) = (plan.points(), plan.modes().max(1));
         if count.saturating_mul(n) > MAX_COLUMN_VALUES {
             return Err(StudyError::TooManyPoints {
-                what: format!("sweep of {parameter} as columns ({n} modes a point)"),
+                what: format!(
+                    "sweep of {} as columns ({n} modes a point)",
+                    plan.parameter()
+                ),
                 points: count as u64,
                 limit: MAX_COLUMN_VALUES / n,
             }
@@ -163,7 +167,7 @@ impl Study {
     /// See the module documentation.
     pub fn sweep_columns(&self, range: &ParamRange, o: &SweepOptions) -> Result<SweepColumns> {
         let plan = self.sweep_plan(range, o)?;
-        let mut columns = ColumnCollector::new(&plan, range.parameter())?;
+        let mut columns = ColumnCollector::new(&plan)?;
         let summary = plan.run(plan.points().max(1), |chunk| -> Result<()> {
             columns.take(&chunk);
             Ok(())
@@ -236,7 +240,7 @@ impl Serialize for InUnit<'_> {
             })
             .collect();
         let mut map = s.serialize_map(Some(1))?;
-        map.serialize_entry(&format!("frequency_{}", self.unit.suffix()), &converted)?;
+        map.serialize_entry(&frequency_field(self.unit), &converted)?;
         map.end()
     }
 }

@@ -178,6 +178,11 @@ impl SweepPlan<'_> {
         self.range.count()
     }
 
+    /// The swept parameter.
+    pub fn parameter(&self) -> &str {
+        self.range.parameter()
+    }
+
     /// Modes per point.
     pub fn modes(&self) -> usize {
         self.model.dof()
