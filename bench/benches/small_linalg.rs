@@ -4,13 +4,13 @@
 //! one per n), per call, as the map engine makes them once per grid cell.
 //! `JACOBI_MAX_DOF` is set from this measurement (see bench/README.md).
 
-use beatlab::linalg::small::jacobi_eigenvalues;
+use beatlab::linalg::small::{jacobi_eigen, jacobi_eigenvalues};
 
 fn main() {
     divan::main();
 }
 
-const SIZES: [usize; 9] = [2, 3, 4, 6, 8, 12, 16, 24, 32];
+const SIZES: [usize; 10] = [2, 3, 4, 5, 6, 8, 12, 16, 24, 32];
 
 /// B Bᵀ + n·I with B from a fixed linear congruential sequence.
 fn matrix(n: usize) -> Vec<f64> {
@@ -53,5 +53,39 @@ fn faer_self_adjoint(bencher: divan::Bencher, n: usize) {
             .self_adjoint_eigenvalues(faer::Side::Lower)
             .unwrap();
         divan::black_box(ev[0])
+    });
+}
+
+/// Eigenvalues and eigenvectors by Jacobi (the rotations accumulated): the
+/// small-n path of the modal analysis's reduced eigenproblem.
+#[divan::bench(args = SIZES)]
+fn jacobi_with_vectors(bencher: divan::Bencher, n: usize) {
+    let a = matrix(n);
+    let mut work = a.clone();
+    let (mut ev, mut v, mut scratch) = (vec![0.0; n], vec![0.0; n * n], vec![0.0; n * n]);
+    bencher.bench_local(|| {
+        work.copy_from_slice(&a);
+        jacobi_eigen(
+            divan::black_box(&mut work),
+            n,
+            &mut ev,
+            &mut v,
+            &mut scratch,
+        )
+        .unwrap();
+        divan::black_box(v[0])
+    });
+}
+
+/// faer's eigenvalues and eigenvectors (allocates).
+#[divan::bench(args = SIZES)]
+fn faer_self_adjoint_with_vectors(bencher: divan::Bencher, n: usize) {
+    let a = matrix(n);
+    bencher.bench_local(|| {
+        let m = faer::Mat::from_fn(n, n, |i, j| a[i * n + j]);
+        let evd = divan::black_box(m)
+            .self_adjoint_eigen(faer::Side::Lower)
+            .unwrap();
+        divan::black_box(evd.U()[(0, 0)])
     });
 }

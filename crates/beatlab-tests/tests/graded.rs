@@ -93,28 +93,46 @@ fn graded_pencils_are_right_to_1e_12_relative() {
 }
 
 #[track_caller]
-fn refused_mode(m: &[Vec<f64>], k: &[Vec<f64>]) -> (usize, f64) {
+fn refused_mode(m: &[Vec<f64>], k: &[Vec<f64>]) -> (usize, f64, f64) {
     let e = ModalAnalysis::from_matrices(&Matrix::from_rows(m), &Matrix::from_rows(k)).unwrap_err();
     let text = e.to_string();
     match e {
         Error::Numeric(NumericError::RelativeAccuracy {
             index,
+            eigenvalue,
             bound,
             limit,
-            ..
         }) => {
             assert!(bound > limit, "{text}");
             assert!(text.contains(&format!("mode {index}")), "{text}");
             assert!(text.contains("cannot be guaranteed"), "{text}");
-            (index, bound)
+            (index, eigenvalue, bound)
         }
         other => panic!("expected a relative-accuracy refusal, got {other}"),
     }
 }
 
+/// The smaller eigenvalue of the stored symmetric 2 × 2 `k` to a few ulps:
+/// det = k₁₁k₂₂ − k₁₂² from error-free products (the difference of the two
+/// leading parts is exact, Sterbenz, when det cancels), λ₁ = det/λ₂.
+fn small_eigenvalue_2x2(k: &[Vec<f64>]) -> f64 {
+    let two_product = |a: f64, b: f64| {
+        let p = a * b;
+        (p, a.mul_add(b, -p))
+    };
+    let (p1, e1) = two_product(k[0][0], k[1][1]);
+    let (p2, e2) = two_product(k[0][1], k[0][1]);
+    let det = (p1 - p2) + (e1 - e2);
+    let (t, d) = (k[0][0] + k[1][1], k[0][0] - k[1][1]);
+    let large = 0.5 * (t + (d * d + 4.0 * k[0][1] * k[0][1]).sqrt());
+    det / large
+}
+
 /// K = R(θ) diag(2, 2·10⁻¹¹) R(θ)ᵀ formed in floating point: λ₁ ≈ 1e-11
-/// is set by cancellation in every scaling, and no binary64 method gets it
-/// to better than ~ε‖K‖/λ₁ ≈ 1e-5 relative.
+/// is set by cancellation in every scaling. A backward-stable solver may
+/// miss it by ~ε‖K‖/λ₁ ≈ 1e-5 relative (faer's tridiagonal QR: 6.9e-6);
+/// the cyclic Jacobi of the small path misses the stored K's λ₁ by 4.3e-8,
+/// still more than the 1e-8 a certified mode must meet.
 fn cancelling_stiffness(d: [f64; 2]) -> Vec<Vec<f64>> {
     let (s, c) = 0.3f64.sin_cos();
     let (a, b) = (2.0, 2e-11);
@@ -130,9 +148,18 @@ fn cancelling_stiffness(d: [f64; 2]) -> Vec<Vec<f64>> {
 #[test]
 fn an_eigenvalue_set_by_cancellation_is_refused_naming_the_mode() {
     let eye = [vec![1.0, 0.0], vec![0.0, 1.0]];
-    let (index, bound) = refused_mode(&eye, &cancelling_stiffness([1.0, 1.0]));
+    let k = cancelling_stiffness([1.0, 1.0]);
+    let (index, eigenvalue, bound) = refused_mode(&eye, &k);
     assert_eq!(index, 1);
-    assert!(bound > 1e-7, "bound {bound:e}");
+    // The refusal is honest: the bound covers the computed eigenvalue's
+    // true error against the stored K's λ₁ (and is not loose by more than
+    // a factor 10 here).
+    let exact = small_eigenvalue_2x2(&k);
+    let error = ((eigenvalue - exact) / exact).abs();
+    assert!(
+        error <= bound && bound <= 10.0 * error.max(1e-8),
+        "error {error:e}, bound {bound:e}"
+    );
     // The same block scaled by 1e6 (λ ≈ 2e-5, 2e6) next to an uncoupled
     // coordinate with k = 1e-6 (λ = 1e-6): diag(K) spans 1e12, so the scaled
     // path runs; mode 1 is certified, mode 2 refused — scaling cannot create
@@ -146,7 +173,7 @@ fn an_eigenvalue_set_by_cancellation_is_refused_naming_the_mode() {
     let eye3: Vec<Vec<f64>> = (0..3)
         .map(|i| (0..3).map(|j| if i == j { 1.0 } else { 0.0 }).collect())
         .collect();
-    let (index, _) = refused_mode(&eye3, &k);
+    let (index, _, _) = refused_mode(&eye3, &k);
     assert_eq!(index, 2);
 }
 

@@ -20,17 +20,25 @@
 //! unit norm before divide and conquer; this does the same with an exact
 //! power of two, so the eigenvalues change by nothing but that power.
 //!
-//! Dispatch (one rule, [`super::band::band_pays`]): a C of half-bandwidth
-//! b ≪ n (a chain, a finite-element model with lumped mass: C = D^−½ K D^−½
-//! keeps the band of K) takes the band path of [`super::band`] — bulge
-//! chasing to tridiagonal form, divide and conquer, blocked Q·Z — which
-//! skips the dense O(n³) tridiagonalisation; any other C takes faer's dense
-//! `self_adjoint_eigen`. Both see the same scaled C_s.
+//! Dispatch: n ≤ [`JACOBI_VECTORS_MAX_DOF`] (the paper's pair, the small
+//! models users write) takes cyclic Jacobi with the rotations accumulated
+//! ([`super::small::jacobi_eigen`]: no allocation past the result, 0.17 µs
+//! at n = 2 against faer's 2.1 µs; a 2 × 2 is diagonalised by its one
+//! rotation). Otherwise (one rule, [`super::band::band_pays`]) a C of
+//! half-bandwidth b ≪ n (a chain, a finite-element model with lumped mass:
+//! C = D^−½ K D^−½ keeps the band of K) takes the band path of
+//! [`super::band`] — bulge chasing to tridiagonal form, divide and conquer,
+//! blocked Q·Z — which skips the dense O(n³) tridiagonalisation; any other C
+//! takes faer's dense `self_adjoint_eigen`. All see the same scaled C_s.
 //!
-//! Error bound (both paths, on the scaled matrix): backward error
-//! O(n·ε)·‖C‖, |λ̂ − λ| ≤ O(n·ε)·‖C‖₂, whatever the units of C.
+//! Error bound (every path, on the scaled matrix): backward error
+//! O(n·ε)·‖C‖, |λ̂ − λ| ≤ O(n·ε)·‖C‖₂, whatever the units of C; Jacobi
+//! besides keeps the relative accuracy of small eigenvalues of a positive
+//! definite C that is scaled diagonally dominant (Demmel & Veselić 1992).
 
 use super::band::{band_eigen, band_pays, bandwidth};
+use super::small::{jacobi_eigen, JACOBI_VECTORS_MAX_DOF};
+use faer::linalg::evd::EvdError;
 use faer::{Mat, Side};
 
 /// Eigenvalues (ascending) and orthonormal eigenvectors (columns of the
@@ -45,8 +53,11 @@ pub fn symmetric_eigen(c: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>), faer::linal
 /// Which algorithm decomposes the scaled C.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Path {
-    /// The dispatch rule [`band_pays`] on (n, bandwidth(C)).
+    /// Jacobi for n ≤ [`JACOBI_VECTORS_MAX_DOF`], then the rule
+    /// [`band_pays`] on (n, bandwidth(C)).
     Auto,
+    /// Cyclic Jacobi, whatever n (the tests' second opinion).
+    Jacobi,
     /// faer's dense decomposition (the tests' reference for the band path).
     Dense,
     /// The band path, whatever the bandwidth.
@@ -72,10 +83,15 @@ pub fn eigen_on(
         &scaled
     };
     let back = (e as f64).exp2();
+    if path == Path::Jacobi || (path == Path::Auto && n <= JACOBI_VECTORS_MAX_DOF) {
+        let (mut values, u) = jacobi(input)?;
+        values.iter_mut().for_each(|v| *v *= back);
+        return Ok((values, u));
+    }
     let b = bandwidth(input);
     let band = match path {
         Path::Auto => band_pays(n, b),
-        Path::Dense => false,
+        Path::Dense | Path::Jacobi => false,
         Path::Band => true,
     };
     if band {
@@ -86,6 +102,23 @@ pub fn eigen_on(
     let evd = input.self_adjoint_eigen(Side::Lower)?;
     let values = (0..n).map(|i| evd.S()[i] * back).collect();
     Ok((values, evd.U().to_owned()))
+}
+
+/// [`jacobi_eigen`] on the lower triangle of `c` (mirrored), as faer's
+/// shapes: ascending values, the vectors as columns.
+fn jacobi(c: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>), EvdError> {
+    let n = c.nrows();
+    let mut a = vec![0.0; n * n];
+    for j in 0..n {
+        for i in j..n {
+            a[i * n + j] = c[(i, j)];
+            a[j * n + i] = c[(i, j)];
+        }
+    }
+    let mut values = vec![0.0; n];
+    let (mut v, mut work) = (vec![0.0; n * n], vec![0.0; n * n]);
+    jacobi_eigen(&mut a, n, &mut values, &mut v, &mut work).map_err(|_| EvdError::NoConvergence)?;
+    Ok((values, Mat::from_fn(n, n, |i, j| v[i * n + j])))
 }
 
 /// The e with 2^e ≤ `top` < 2^(e+1), clamped to ±1000 so that 2^−e is a

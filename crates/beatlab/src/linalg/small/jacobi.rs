@@ -15,6 +15,13 @@ use std::fmt;
 /// (faster from n ≈ 7; why 12, see the module doc of [`super`]).
 pub const JACOBI_MAX_DOF: usize = 12;
 
+/// Largest n for which the modal analysis's reduced eigenproblem (values
+/// and vectors, [`crate::linalg::symmetric_eigen`]) takes [`jacobi_eigen`]
+/// rather than faer: the measured crossover (bench/README.md, "Small dense
+/// eigenvalues"): 0.17 µs against 2.1 µs at n = 2, 7.5 µs against 11.4 µs
+/// at n = 6, 19 µs against 16 µs at n = 8.
+pub const JACOBI_VECTORS_MAX_DOF: usize = 6;
+
 /// Sweeps before giving up.
 pub const JACOBI_MAX_SWEEPS: usize = 64;
 

@@ -54,7 +54,7 @@ pub(crate) mod jacobi;
 pub use cholesky::{cholesky, cholesky_solve, congruence, inverse_lower, reduce_congruence};
 pub use jacobi::{
     extreme_eigenvalues, jacobi_eigen, jacobi_eigenvalues, NotConverged, JACOBI_MAX_DOF,
-    JACOBI_MAX_SWEEPS,
+    JACOBI_MAX_SWEEPS, JACOBI_VECTORS_MAX_DOF,
 };
 
 /// y = A x for the n × n row-major `a`.

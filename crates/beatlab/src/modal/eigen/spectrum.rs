@@ -22,6 +22,7 @@
 use crate::error::{NumericError, Result};
 use crate::linalg::profile::band::dot;
 use crate::linalg::profile::lanczos::largest_eigenvalue;
+use crate::linalg::small::{jacobi_eigenvalues, JACOBI_MAX_DOF};
 use crate::linalg::Matrix;
 use faer::{Mat, Side};
 
@@ -29,12 +30,24 @@ use faer::{Mat, Side};
 /// at n = 200); above it, the Lanczos estimate.
 pub const EXACT_MAX_DOF: usize = 200;
 
-/// λ_min(M), λ_max(M) from all eigenvalues of M (faer).
+/// λ_min(M), λ_max(M) from all eigenvalues of M: cyclic Jacobi for n ≤
+/// [`JACOBI_MAX_DOF`] (relative accuracy for a λ_min(M) far below ‖M‖ on a
+/// well-scaled M, and no allocation set-up: 0.12 µs at n = 2 against faer's
+/// 1.5 µs), faer beyond.
 ///
 /// # Errors
-/// [`NumericError::Eigensolver`] if faer does not converge.
+/// [`NumericError::Eigensolver`] if the iteration does not converge.
 pub fn exact(mass: &Matrix) -> Result<(f64, f64)> {
     let n = mass.dim();
+    if n <= JACOBI_MAX_DOF {
+        let mut a: Vec<f64> = (0..n * n).map(|k| mass[(k / n, k % n)]).collect();
+        let mut eigs = vec![0.0; n];
+        jacobi_eigenvalues(&mut a, n, &mut eigs).map_err(|e| NumericError::Eigensolver {
+            what: "the mass matrix",
+            source: e.into(),
+        })?;
+        return Ok((eigs[0], eigs[n - 1]));
+    }
     let eigs = mass
         .to_faer()
         .self_adjoint_eigenvalues(Side::Lower)
