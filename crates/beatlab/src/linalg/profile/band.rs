@@ -177,15 +177,30 @@ impl Band {
     }
 }
 
-/// Column j of a column-major faer matrix as a slice.
+/// Largest n for which [`has_cholesky_factor`] factors on the stack.
+const SMALL_FACTOR_MAX_DOF: usize = 8;
+
 /// Whether A + τI (A symmetric, its lower triangle read) has a Cholesky
 /// factor: in band storage when A's half-bandwidth b is at most
 /// n/[`BAND_FRACTION`]
-/// (O(n·b²)), with faer's dense factor otherwise (n³/3). The band factor
-/// is the dense one's arithmetic restricted to the band (the entries
-/// outside are exact zeros of L), so both decide alike up to rounding.
+/// (O(n·b²)), with faer's dense factor otherwise (n³/3), and for n ≤
+/// [`SMALL_FACTOR_MAX_DOF`] with the allocation-free
+/// [`crate::linalg::small::cholesky`] (0.1 µs at n = 2, where faer's set-up
+/// costs 1 µs: the tune loop's trial points check two factors each). All
+/// are the same Cholesky arithmetic up to the order of the sums, so they
+/// decide alike up to rounding.
 pub(crate) fn has_cholesky_factor(a: &Matrix, tau: f64) -> bool {
     let n = a.dim();
+    if n <= SMALL_FACTOR_MAX_DOF {
+        let mut shifted = [0.0; SMALL_FACTOR_MAX_DOF * SMALL_FACTOR_MAX_DOF];
+        let mut l = [0.0; SMALL_FACTOR_MAX_DOF * SMALL_FACTOR_MAX_DOF];
+        for i in 0..n {
+            for j in 0..n {
+                shifted[i * n + j] = a[(i, j)] + if i == j { tau } else { 0.0 };
+            }
+        }
+        return crate::linalg::small::cholesky(&shifted, n, &mut l);
+    }
     let b = super::pattern::half_bandwidth(a);
     if b > n / BAND_FRACTION {
         let mut dense = a.to_faer();
@@ -202,6 +217,7 @@ pub(crate) fn has_cholesky_factor(a: &Matrix, tau: f64) -> bool {
     band.factor().is_ok()
 }
 
+/// Column j of a column-major faer matrix as a slice.
 fn column(m: MatMut<'_, f64>, j: usize) -> &mut [f64] {
     m.col_mut(j)
         .try_as_col_major_mut()
