@@ -23,14 +23,19 @@
 //! the single routes refuse it (400 above [`Limits::max_parameters`], 422
 //! for a value the library refuses).
 //!
-//! The members run at once, in the request's one analysis permit: the
-//! last on the request's thread, each other a task of the library's thread
-//! pool (rayon), so that the page's top (`modes`, `simulate`) waits for no
-//! hand-off (a pool task for every member cost it 0.4 ms). The library's own
-//! parallel loops (sweep, map, tune) and the other members share the
-//! cores, and a member's serial work (its JSON, simulate, tune's merge)
+//! The members run at once, in the request's one analysis permit: one on
+//! the request's thread, each other a task of the library's thread pool
+//! (rayon), so that the page's top (`modes`, `simulate`) waits for no
+//! hand-off (a pool task for every member cost it 0.4 ms). They start in
+//! the order tune, map, sweep, frf, modes, simulate, the last of those asked
+//! on the request's thread: the members with the library's parallel loops
+//! first, because a loop started from the request's thread (not one of the
+//! pool's) queues behind every task spawned before it and leaves that
+//! thread idle meanwhile (tune there, last in the answer's order, took
+//! 10–12 ms of a 10.5–12.7 ms update in the browser test; bench/README.md,
+//! "A slider move's server half"). A member's serial work (its JSON, simulate, tune's merge)
 //! fills what the others leave idle. A member's bytes do not depend on
-//! which thread ran it.
+//! which thread ran it, nor the answer's order on the order they ran.
 //! The header `Server-Timing: analyses;dur=MS, modes;dur=MS, …` says how
 //! long the server took, body read to the answer assembled (the analyses
 //! and their JSON), and each member within it (ms; members overlap).
@@ -77,6 +82,19 @@ enum Member {
 }
 
 impl Member {
+    /// The order in which the members start (module doc): the library's
+    /// parallel loops first, the request thread's own member last.
+    fn pool_rank(&self) -> u8 {
+        match self {
+            Self::Tune(_) => 0,
+            Self::Map(_) => 1,
+            Self::Sweep(_) => 2,
+            Self::Frf(_) => 3,
+            Self::Modes => 4,
+            Self::Simulate(_) => 5,
+        }
+    }
+
     /// Runs the member's analysis on `study` as its route does.
     fn run(self, study: &Study, limits: &Limits) -> ApiResult {
         match self {
@@ -180,28 +198,34 @@ pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     Ok(reply.with_header("Server-Timing", timing.join(", ")))
 }
 
-/// Each member's reply and its time (ms), in answer order: the last member
-/// runs on this thread while the others are tasks of the library's pool
-/// (module doc), so one member alone, or a cheap pair, costs no hand-off.
+/// Each member's reply and its time (ms), in answer order: the member of
+/// the highest [`Member::pool_rank`] runs on this thread while the others
+/// are tasks of the library's pool, spawned by rank (module doc), so one
+/// member alone, or a cheap pair, costs no hand-off.
 fn run_all(jobs: Vec<(&'static str, Member)>, study: &Study, limits: &Limits) -> Vec<(Reply, f64)> {
     let timed = |job: Member| {
         let t = Instant::now();
         let reply = job.run(study, limits).unwrap_or_else(|e| e.reply());
         (reply, t.elapsed().as_secs_f64() * 1e3)
     };
-    let mut jobs: Vec<Member> = jobs.into_iter().map(|(_, job)| job).collect();
-    let last = jobs.pop().expect("members() refuses an update without one");
-    let mut out: Vec<Option<(Reply, f64)>> = (0..jobs.len()).map(|_| None).collect();
-    let mut own = None;
+    let mut order: Vec<(usize, Member)> =
+        jobs.into_iter().map(|(_, job)| job).enumerate().collect();
+    order.sort_by_key(|(_, job)| job.pool_rank());
+    let (own_at, own_job) = order
+        .pop()
+        .expect("members() refuses an update without one");
+    let mut out: Vec<Option<(Reply, f64)>> = (0..=order.len()).map(|_| None).collect();
+    let mut slots: Vec<Option<&mut Option<(Reply, f64)>>> = out.iter_mut().map(Some).collect();
+    let own = slots[own_at].take().expect("one job a slot");
     rayon::in_place_scope(|scope| {
-        for (slot, job) in out.iter_mut().zip(jobs) {
+        for (at, job) in order {
+            let slot = slots[at].take().expect("one job a slot");
             scope.spawn(move |_| *slot = Some(timed(job)));
         }
-        own = Some(timed(last));
+        *own = Some(timed(own_job));
     });
     out.into_iter()
         .map(|r| r.expect("every task ran"))
-        .chain(own)
         .collect()
 }
 
