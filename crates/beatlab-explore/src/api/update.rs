@@ -33,9 +33,10 @@
 //! pool's) queues behind every task spawned before it and leaves that
 //! thread idle meanwhile (tune there, last in the answer's order, took
 //! 10–12 ms of a 10.5–12.7 ms update in the browser test; bench/README.md,
-//! "A slider move's server half"). A member's serial work (its JSON, simulate, tune's merge)
-//! fills what the others leave idle. A member's bytes do not depend on
-//! which thread ran it, nor the answer's order on the order they ran.
+//! "A slider move's server half"). A member's serial work (its JSON,
+//! simulate, tune's merge) fills what the others leave idle. A member's
+//! bytes do not depend on which thread ran it, nor the answer's order on
+//! the order they ran.
 //! The header `Server-Timing: analyses;dur=MS, modes;dur=MS, …` says how
 //! long the server took, body read to the answer assembled (the analyses
 //! and their JSON), and each member within it (ms; members overlap).

@@ -185,8 +185,9 @@ const SMALL_FACTOR_MAX_DOF: usize = 8;
 /// n/[`BAND_FRACTION`]
 /// (O(n·b²)), with faer's dense factor otherwise (n³/3), and for n ≤
 /// [`SMALL_FACTOR_MAX_DOF`] with the allocation-free
-/// [`crate::linalg::small::cholesky`] (0.1 µs at n = 2, where faer's set-up
-/// costs 1 µs: the tune loop's trial points check two factors each). All
+/// [`crate::linalg::small::cholesky`] on the stack (faer's factor, its
+/// allocation and set-up, was 5 % of the tune loop's time on the paper's
+/// pair, whose trial points check two factors each). All
 /// are the same Cholesky arithmetic up to the order of the sums, so they
 /// decide alike up to rounding.
 pub(crate) fn has_cholesky_factor(a: &Matrix, tau: f64) -> bool {
