@@ -803,3 +803,44 @@ fn a_slow_beat_gets_a_record_long_enough_to_resolve_its_lines() {
     let v: Value = serde_json::from_slice(&given.stdout).unwrap();
     assert_eq!(v["duration_s"], 10.0);
 }
+
+/// The 5-mass chain started in its mode 2: x3 is that mode's node and moves
+/// by rounding only (~1e-18 m against 1e-2 m), so it has no peaks and a
+/// null phase lead; every moving coordinate has its peak at f₂ and
+/// a leading v by 90°.
+#[test]
+fn a_coordinate_at_a_node_has_no_peaks_and_no_phase() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run(
+        dir.path(),
+        &["chain", "--mode", "2", "--duration", "1", "--json"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let leads = v["phase_lead_acc_vs_vel_deg"].as_array().unwrap();
+    assert_eq!(leads.len(), 5);
+    for (j, lead) in leads.iter().enumerate() {
+        if j == 2 {
+            assert!(lead.is_null(), "x3's phase lead {lead}");
+        } else {
+            let deg = lead.as_f64().unwrap();
+            assert!((deg - 90.0).abs() < 1.0, "x{}'s phase lead {deg}", j + 1);
+        }
+    }
+    let peaks = v["spectrum_peaks"].as_array().unwrap();
+    let f2 = v["modal"]["frequencies_hz"][1].as_f64().unwrap();
+    let mut coordinates: Vec<&str> = peaks
+        .iter()
+        .map(|p| p["coordinate"].as_str().unwrap())
+        .collect();
+    coordinates.dedup();
+    assert_eq!(coordinates, ["x1", "x2", "x4", "x5"], "{peaks:?}");
+    for p in peaks {
+        let f = p["frequency_hz"].as_f64().unwrap();
+        assert!((f - f2).abs() < 0.05 * f2, "{p}");
+    }
+}

@@ -82,6 +82,13 @@ pub fn exceeds_mass_condition(mass_min: f64, mass_max: f64) -> bool {
 /// bit-identical to earlier releases.
 pub const GRADING_RATIO: f64 = 1e3;
 
+/// A mode of a run whose amplitude, or a coordinate whose largest |x| over
+/// the record, is at most this fraction of the run's largest is not excited
+/// (at rest): its phase, spectral peaks and phase lead would be rounding
+/// noise (a node of the excited mode moves by ~ε of the others), so they
+/// are withheld (null, none) rather than printed.
+pub const AT_REST_RATIO: f64 = 1e-12;
+
 /// Largest accepted relative error bound b_i of a non-rigid eigenvalue; a
 /// larger one is refused ([`crate::error::NumericError::RelativeAccuracy`]).
 pub const RELATIVE_ACCURACY_LIMIT: f64 = 1e-8;

@@ -17,6 +17,12 @@
 //! record) and, on the usual grids, the FFT length is smooth (10 s at
 //! 0.1 ms: 10⁵ = 2⁵·5⁵ rather than the prime-factor-heavy 100 001).
 //!
+//! A coordinate at rest — its largest |x| over the record at most
+//! [`AT_REST_RATIO`] of the largest coordinate's — has no peaks and a null
+//! phase lead: what it shows is rounding noise (the node of a mode moves by
+//! ~ε of the others, and two backward-stable eigensolvers put its "phase"
+//! 20° apart).
+//!
 //! When a natural frequency is at or above the Nyquist frequency 1/(2Δt),
 //! a peak may be its alias ([`crate::spectrum::nyquist`]): the peaks and
 //! phases are then withheld (empty, null) and `nyquist` names the
@@ -28,6 +34,7 @@ use crate::lagrange::NamedPoint;
 use crate::modal::ModalAnalysis;
 use crate::model::System;
 use crate::response::{EnergyHistory, FreeResponse, TimeGrid, Trajectory};
+use crate::rules::AT_REST_RATIO;
 use crate::spectrum::nyquist::{Comparison, NyquistCheck};
 use crate::spectrum::{peaks::peaks_in, phase, AmplitudeSpectrum, Analyzer, Window};
 use rayon::prelude::*;
@@ -113,7 +120,8 @@ pub struct ModalSummary {
     /// A_i, m, along the unit shapes (0 for rigid-body modes).
     pub amplitudes: Vec<f64>,
     /// β_i, rad; `None` (null) for a mode that is not excited, i.e. whose
-    /// amplitude is at most 1e-12 of the largest (its phase is rounding noise).
+    /// amplitude is at most [`AT_REST_RATIO`] of the largest (its phase is
+    /// rounding noise).
     pub phases_rad: Vec<Option<f64>>,
     /// f_i, Hz.
     pub frequencies_hz: Vec<f64>,
@@ -175,10 +183,12 @@ pub struct SimulationSummary {
     pub spectrum_resolution_hz: f64,
     /// The natural and forcing lines the peaks are matched with.
     pub spectral_lines: SpectralLines,
-    /// Peaks of every coordinate, each matched to its line.
+    /// Peaks of every coordinate not at rest (module docs), each matched to
+    /// its line.
     pub spectrum_peaks: Vec<MatchedPeak>,
     /// Measured phase lead of a over v per coordinate, degrees (null if v ≡ 0,
-    /// or if the comparison is withheld for aliasing).
+    /// for a coordinate at rest, or if the comparison is withheld for
+    /// aliasing).
     pub phase_lead_acc_vs_vel_deg: Vec<Option<f64>>,
     /// The Nyquist frequency and the natural frequencies at or above it
     /// (then `spectrum_peaks` is empty and the phases null: module docs).
@@ -313,6 +323,10 @@ impl Simulation {
         // The half-open record [0, T) (module docs).
         let len = spectral_length(spec.grid.samples);
         let an = Analyzer::new(len, dt, spec.window);
+        let reach: Vec<f64> = (0..n)
+            .map(|j| traj.x(j)[..len].iter().fold(0.0f64, |m, v| m.max(v.abs())))
+            .collect();
+        let top = reach.iter().fold(0.0f64, |m, &v| m.max(v));
         // Per coordinate, in parallel: the spectrum of x with its peaks, and
         // the phase of a against v (each FFT and refinement is independent).
         let per: Vec<_> = (0..n)
@@ -338,10 +352,14 @@ impl Simulation {
         let mut spectra = Vec::with_capacity(n);
         let mut peaks = Vec::new();
         let mut leads = Vec::with_capacity(n);
-        for (spectrum, matched, lead) in per {
+        for ((spectrum, matched, lead), &reach) in per.into_iter().zip(&reach) {
             spectra.push(spectrum);
-            peaks.extend(matched);
-            leads.push(lead);
+            if reach > AT_REST_RATIO * top {
+                peaks.extend(matched);
+                leads.push(lead);
+            } else {
+                leads.push(None);
+            }
         }
         let nyquist = NyquistCheck::new(
             modal
@@ -386,7 +404,7 @@ impl Simulation {
                         .fold(0.0f64, |m, t| m.max(t.amplitude_m.abs()));
                     free.terms()
                         .iter()
-                        .map(|t| (t.amplitude_m.abs() > 1e-12 * top).then_some(t.phase_rad))
+                        .map(|t| (t.amplitude_m.abs() > AT_REST_RATIO * top).then_some(t.phase_rad))
                         .collect()
                 },
                 frequencies_hz: modal.modes.iter().map(|m| m.frequency_hz).collect(),
