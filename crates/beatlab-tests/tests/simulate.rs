@@ -499,8 +499,8 @@ fn the_default_duration_covers_four_beat_periods_within_its_bounds() {
 
 /// The energy at each coordinate, E_i = ½ v_i (Mv)_i + ½ x_i (Kx)_i,
 /// against the closed form of a symmetric pair (m, k to ground each, k_c
-/// between: the facade tests' `PAIR`; x0 = (A, 0)): x_1,2 = (A/2)(cos ω₁t ± cos ω₂t), ω₁² = k/m,
-/// ω₂² = (k + 2k_c)/m. The energy leaves x1 and is all at x2 half a beat
+/// between: the facade tests' `PAIR`; x0 = (A, 0)):
+/// x_1,2 = (A/2)(cos ω₁t ± cos ω₂t), ω₁² = k/m, ω₂² = (k + 2k_c)/m. The energy leaves x1 and is all at x2 half a beat
 /// later, E_2(T_b/2)/E = 1 − O(k_c/k); and at every sample Σ E_i = T + U.
 #[test]
 fn the_energy_moves_between_the_coordinates_as_the_closed_form() {

@@ -209,18 +209,17 @@ fn run_all(jobs: Vec<(&'static str, Member)>, study: &Study, limits: &Limits) ->
         let reply = job.run(study, limits).unwrap_or_else(|e| e.reply());
         (reply, t.elapsed().as_secs_f64() * 1e3)
     };
-    let mut order: Vec<(usize, Member)> =
-        jobs.into_iter().map(|(_, job)| job).enumerate().collect();
+    let mut out: Vec<Option<(Reply, f64)>> = jobs.iter().map(|_| None).collect();
+    let mut order: Vec<(&mut Option<(Reply, f64)>, Member)> = out
+        .iter_mut()
+        .zip(jobs.into_iter().map(|(_, job)| job))
+        .collect();
     order.sort_by_key(|(_, job)| job.pool_rank());
-    let (own_at, own_job) = order
+    let (own, own_job) = order
         .pop()
         .expect("members() refuses an update without one");
-    let mut out: Vec<Option<(Reply, f64)>> = (0..=order.len()).map(|_| None).collect();
-    let mut slots: Vec<Option<&mut Option<(Reply, f64)>>> = out.iter_mut().map(Some).collect();
-    let own = slots[own_at].take().expect("one job a slot");
     rayon::in_place_scope(|scope| {
-        for (at, job) in order {
-            let slot = slots[at].take().expect("one job a slot");
+        for (slot, job) in order {
             scope.spawn(move |_| *slot = Some(timed(job)));
         }
         *own = Some(timed(own_job));

@@ -328,18 +328,28 @@ impl Simulation {
             .collect();
         let top = reach.iter().fold(0.0f64, |m, &v| m.max(v));
         // Per coordinate, in parallel: the spectrum of x with its peaks, and
-        // the phase of a against v (each FFT and refinement is independent).
+        // the phase of a against v (each FFT and refinement is independent);
+        // a coordinate at rest has its spectrum only (module docs).
         let per: Vec<_> = (0..n)
             .into_par_iter()
             .map(|j| {
                 let x = &traj.x(j)[..len];
+                let moving = reach[j] > AT_REST_RATIO * top;
                 let ((spectrum, found), lead) = rayon::join(
                     || {
                         let spectrum = an.spectrum(x);
-                        let found = peaks_in(&an, x, &spectrum, usize::MAX);
+                        let found = if moving {
+                            peaks_in(&an, x, &spectrum, usize::MAX)
+                        } else {
+                            Vec::new()
+                        };
                         (spectrum, found)
                     },
-                    || phase::lead(&an, &traj.v(j)[..len], &traj.a(j)[..len]),
+                    || {
+                        moving
+                            .then(|| phase::lead(&an, &traj.v(j)[..len], &traj.a(j)[..len]))
+                            .flatten()
+                    },
                 );
                 let matched: Vec<_> = found
                     .into_iter()
@@ -352,14 +362,10 @@ impl Simulation {
         let mut spectra = Vec::with_capacity(n);
         let mut peaks = Vec::new();
         let mut leads = Vec::with_capacity(n);
-        for ((spectrum, matched, lead), &reach) in per.into_iter().zip(&reach) {
+        for (spectrum, matched, lead) in per {
             spectra.push(spectrum);
-            if reach > AT_REST_RATIO * top {
-                peaks.extend(matched);
-                leads.push(lead);
-            } else {
-                leads.push(None);
-            }
+            peaks.extend(matched);
+            leads.push(lead);
         }
         let nyquist = NyquistCheck::new(
             modal
