@@ -23,20 +23,23 @@
 //! the single routes refuse it (400 above [`Limits::max_parameters`], 422
 //! for a value the library refuses).
 //!
-//! The members run at once, in the request's one analysis permit: one on
-//! the request's thread, each other a task of the library's thread pool
-//! (rayon), so that the page's top (`modes`, `simulate`) waits for no
-//! hand-off (a pool task for every member cost it 0.4 ms). They start in
-//! the order tune, map, sweep, frf, modes, simulate, the last of those asked
-//! on the request's thread: the members with the library's parallel loops
-//! first, because a loop started from the request's thread (not one of the
-//! pool's) queues behind every task spawned before it and leaves that
-//! thread idle meanwhile (tune there, last in the answer's order, took
-//! 10–12 ms of a 10.5–12.7 ms update in the browser test; bench/README.md,
-//! "A slider move's server half"). A member's serial work (its JSON,
-//! simulate, tune's merge) fills what the others leave idle. A member's
-//! bytes do not depend on which thread ran it, nor the answer's order on
-//! the order they ran.
+//! The members run at once, in the request's one analysis permit, on the
+//! library's thread pool (rayon): the request's thread hands the whole
+//! update to one pool thread (`rayon::scope`), which spawns every member
+//! but one as a task and runs that one itself. They start in the order
+//! tune, map, sweep, frf, modes, simulate, the last of those asked run by
+//! the scope's own thread: the members with the library's parallel loops
+//! are spawned first, so that the other pool thread takes them first
+//! (it steals the oldest task), and the scope's thread finds its own
+//! member's parallel loops on its own deque, not behind the spawned members
+//! in the pool's queue, as a loop started from outside the pool was (the
+//! request's thread then idled until a pool thread was free: simulate took
+//! 1.8–1.9 ms of a 2.8–3.3 ms update over curl, 0.9 ms of 2.3 ms from the
+//! pool; bench/README.md, "A slider move's server half"). One member alone
+//! runs on the request's thread (no hand-off). A member's serial work (its
+//! JSON, simulate, tune's merge) fills what the others leave idle. A
+//! member's bytes do not depend on which thread ran it, nor the answer's
+//! order on the order they ran.
 //! The header `Server-Timing: analyses;dur=MS, modes;dur=MS, …` says how
 //! long the server took, body read to the answer assembled (the analyses
 //! and their JSON), and each member within it (ms; members overlap).
@@ -199,10 +202,10 @@ pub fn answer(base: &Study, body: &[u8], limits: &Limits) -> ApiResult {
     Ok(reply.with_header("Server-Timing", timing.join(", ")))
 }
 
-/// Each member's reply and its time (ms), in answer order: the member of
-/// the highest [`Member::pool_rank`] runs on this thread while the others
-/// are tasks of the library's pool, spawned by rank (module doc), so one
-/// member alone, or a cheap pair, costs no hand-off.
+/// Each member's reply and its time (ms), in answer order: on one pool
+/// thread, which runs the member of the highest [`Member::pool_rank`]
+/// itself while the others are tasks spawned by rank (module doc); one
+/// member alone on this thread.
 fn run_all(jobs: Vec<(&'static str, Member)>, study: &Study, limits: &Limits) -> Vec<(Reply, f64)> {
     let timed = |job: Member| {
         let t = Instant::now();
@@ -218,12 +221,19 @@ fn run_all(jobs: Vec<(&'static str, Member)>, study: &Study, limits: &Limits) ->
     let (own, own_job) = order
         .pop()
         .expect("members() refuses an update without one");
-    rayon::in_place_scope(|scope| {
-        for (slot, job) in order {
-            scope.spawn(move |_| *slot = Some(timed(job)));
-        }
+    if order.is_empty() {
         *own = Some(timed(own_job));
-    });
+    } else {
+        // `rayon::scope` called from outside the pool runs on a pool
+        // thread: the own member's parallel loops go to that thread's
+        // deque, not behind the spawned members in the pool's queue.
+        rayon::scope(|scope| {
+            for (slot, job) in order {
+                scope.spawn(move |_| *slot = Some(timed(job)));
+            }
+            *own = Some(timed(own_job));
+        });
+    }
     out.into_iter()
         .map(|r| r.expect("every task ran"))
         .collect()

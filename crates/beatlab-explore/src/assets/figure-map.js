@@ -21,11 +21,17 @@ function interpolate(f) {
   return STOPS[i].map((c, k) => Math.round(c + (STOPS[i + 1][k] - c) * w));
 }
 
-// 256 colours, looked up per cell.
-const LUT = Array.from({ length: 256 }, (_, i) => interpolate(i / 255));
+// 256 colours, looked up per cell: LUT[3i..3i+3] is [r, g, b] of i / 255.
+const LUT = Uint8Array.from({ length: 3 * 256 }, (_, k) => interpolate(Math.floor(k / 3) / 255)[k % 3]);
+
+/** The LUT's index of the fraction `f` (clamped to [0, 1]; NaN → 0). */
+function lutIndex(f) {
+  return Math.round(Math.min(1, Math.max(0, f)) * 255) || 0;
+}
 
 function colour(f) {
-  return LUT[Math.round(Math.min(1, Math.max(0, f)) * 255) || 0];
+  const i = 3 * lutIndex(f);
+  return [LUT[i], LUT[i + 1], LUT[i + 2]];
 }
 
 function finiteRange(values) {
@@ -61,22 +67,29 @@ function layer(map) {
   const values = map.values;
   const [lo, hi] = finiteRange(values);
   const log = lo > 0 && hi / lo > 20;
-  const norm = (v) => (log ? Math.log(v / lo) / Math.log(hi / lo) : (v - lo) / (hi - lo || 1));
+  // The colour fraction is (v − lo) / (hi − lo), or ln(v / lo) / ln(hi / lo)
+  // with `log`: one scale and one logarithm a cell, the constants hoisted
+  // (10⁴–4·10⁴ cells a move).
+  const logLo = log ? Math.log(lo) : 0;
+  const scale = log ? 1 / Math.log(hi / lo) : 1 / (hi - lo || 1);
   const canvas = document.createElement("canvas");
   canvas.width = nx;
   canvas.height = ny;
   const ctx = canvas.getContext("2d");
   const img = ctx.createImageData(nx, ny);
+  const px = img.data;
   for (let r = 0; r < ny; r += 1) {
-    for (let c = 0; c < nx; c += 1) {
-      const v = values[r * nx + c];
-      const o = ((ny - 1 - r) * nx + c) * 4;
-      if (v === null || !Number.isFinite(v)) continue;
-      const [R, G, B] = colour(norm(v));
-      img.data[o] = R;
-      img.data[o + 1] = G;
-      img.data[o + 2] = B;
-      img.data[o + 3] = 255;
+    const row = r * nx;
+    let o = (ny - 1 - r) * nx * 4;
+    for (let c = 0; c < nx; c += 1, o += 4) {
+      const v = values[row + c];
+      // (Number.isFinite is false for null: a degenerate cell stays clear)
+      if (!Number.isFinite(v)) continue;
+      const i = 3 * lutIndex(log ? (Math.log(v) - logLo) * scale : (v - lo) * scale);
+      px[o] = LUT[i];
+      px[o + 1] = LUT[i + 1];
+      px[o + 2] = LUT[i + 2];
+      px[o + 3] = 255;
     }
   }
   ctx.putImageData(img, 0, 0);
