@@ -193,6 +193,9 @@ class Simulation:
     """Potential energy, J, (N,)."""
     E: F64
     """T + U, J, (N,)."""
+    coordinate_energy: F64 | None
+    """The energy at each coordinate, ½ v_i (M v)_i + ½ x_i (K x)_i, J, (n, N):
+    its rows sum to E; None for a nonlinear run."""
     spectrum_hz: F64
     """Spectrum bins, Hz."""
     spectrum: F64

@@ -93,6 +93,31 @@ def test_nonlinear_motion_is_the_cli_run_and_conserves_energy(cli, tmp_path, mod
     assert s.summary["equations"] == "nonlinear"
     assert s.summary["max_deviation_from_linear"] > 1e-2  # truly nonlinear
     assert s.summary["energy"]["max_relative_drift"] <= 1e-7
+    # The nonlinear energy is not a quadratic form to split per coordinate.
+    assert s.coordinate_energy is None
+
+
+def test_coordinate_energies_split_the_total_by_the_quadratic_forms():
+    # A 3-DOF chain with SI masses and stiffnesses, damped-free, started off
+    # a mode: E_i = ½ v_i (M v)_i + ½ x_i (K x)_i from the run's own x, v,
+    # and the rows sum to E (T + U) to rounding.
+    M = np.diag([2.0, 1.5, 3.0])
+    K = np.array([[3000.0, -1200.0, 0.0], [-1200.0, 2500.0, -1300.0], [0.0, -1300.0, 1300.0]])
+    m = beatlab.Model.from_matrices(M, K)
+    s = m.simulate([0.01, -0.004, 0.002], v0=[0.0, 0.3, 0.0], duration=1.0, dt="1 ms")
+    assert s.coordinate_energy.shape == (3, s.t.size)
+    want = 0.5 * s.v * (M @ s.v) + 0.5 * s.x * (K @ s.x)
+    scale = s.E.max()
+    np.testing.assert_allclose(s.coordinate_energy, want, rtol=0, atol=32 * np.finfo(float).eps * scale)
+    np.testing.assert_allclose(s.coordinate_energy.sum(axis=0), s.E, rtol=0, atol=32 * np.finfo(float).eps * scale)
+    # Energy moves between the coordinates (the split is not a constant share).
+    share = s.coordinate_energy[0] / s.E
+    assert share.max() - share.min() > 0.1
+    # An uncoupled pair: each coordinate keeps its own SDOF energy ½ k x0².
+    two = beatlab.Model.from_matrices(np.diag([1.0, 4.0]), np.diag([100.0, 900.0]))
+    u = two.simulate([0.01, 0.02], duration=0.5, dt="1 ms", method="exact")
+    np.testing.assert_allclose(u.coordinate_energy[0], 0.5 * 100.0 * 0.01 ** 2, rtol=1e-13)
+    np.testing.assert_allclose(u.coordinate_energy[1], 0.5 * 900.0 * 0.02 ** 2, rtol=1e-13)
 
 
 def test_the_default_duration_is_the_models_as_in_the_cli(cli, tmp_path):

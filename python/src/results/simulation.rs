@@ -28,9 +28,11 @@ pub struct SimulationRequest {
     pub atol: Option<f64>,
 }
 
-/// A finished simulation and the number of coordinates.
+/// A finished simulation, the energy at each coordinate of a linear run
+/// ([`Study::coordinate_energies`]) and the number of coordinates.
 pub struct SimulationRun {
     sim: SimulationResult,
+    coordinate_energy: Option<Vec<Vec<f64>>>,
     n: usize,
 }
 
@@ -49,7 +51,12 @@ impl SimulationRequest {
                 e => error(e),
             },
         )?;
-        Ok(SimulationRun { sim, n })
+        let coordinate_energy = study.coordinate_energies(&sim).map_err(error)?;
+        Ok(SimulationRun {
+            sim,
+            coordinate_energy,
+            n,
+        })
     }
 
     /// The options, checked (`default_duration_s`: the model's, for no
@@ -154,6 +161,11 @@ pub struct Simulation {
     /// Total energy E = T + U, J, (N,).
     #[pyo3(get)]
     E: Py<PyAny>,
+    /// The energy at each coordinate, E_i = ½ v_i (M v)_i + ½ x_i (K x)_i,
+    /// J, (n, N) (Σ_i E_i = E); None for a run of the nonlinear equations,
+    /// whose energy is not a quadratic form to split.
+    #[pyo3(get)]
+    coordinate_energy: Py<PyAny>,
     /// Spectrum bin frequencies, Hz, (F,).
     #[pyo3(get)]
     spectrum_hz: Py<PyAny>,
@@ -166,7 +178,11 @@ pub struct Simulation {
 
 impl Simulation {
     pub fn new(py: Python<'_>, run: SimulationRun) -> PyResult<Self> {
-        let SimulationRun { sim, n } = run;
+        let SimulationRun {
+            sim,
+            coordinate_energy,
+            n,
+        } = run;
         let summary = json(&sim.summary)?;
         let s = &sim.summary;
         let text = format!(
@@ -204,6 +220,10 @@ impl Simulation {
             T: frozen(out1(py, energy.kinetic_j))?,
             U: frozen(out1(py, energy.potential_j))?,
             E: frozen(out1(py, e))?,
+            coordinate_energy: match coordinate_energy {
+                Some(rows) => frozen(out2(py, rows.concat(), n, samples)?)?,
+                None => py.None(),
+            },
             spectrum_hz: frozen(out1(py, spectrum_hz))?,
             spectrum: frozen(out2(py, spectrum, sim.spectra.len(), bins)?)?,
             summary,
