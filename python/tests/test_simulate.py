@@ -113,11 +113,31 @@ def test_coordinate_energies_split_the_total_by_the_quadratic_forms():
     # Energy moves between the coordinates (the split is not a constant share).
     share = s.coordinate_energy[0] / s.E
     assert share.max() - share.min() > 0.1
+    # Computed once, kept, read-only.
+    assert s.coordinate_energy is s.coordinate_energy
+    assert not s.coordinate_energy.flags.writeable
     # An uncoupled pair: each coordinate keeps its own SDOF energy ½ k x0².
     two = beatlab.Model.from_matrices(np.diag([1.0, 4.0]), np.diag([100.0, 900.0]))
     u = two.simulate([0.01, 0.02], duration=0.5, dt="1 ms", method="exact")
     np.testing.assert_allclose(u.coordinate_energy[0], 0.5 * 100.0 * 0.01 ** 2, rtol=1e-13)
     np.testing.assert_allclose(u.coordinate_energy[1], 0.5 * 900.0 * 0.02 ** 2, rtol=1e-13)
+
+
+def test_coordinate_energies_of_a_dense_20_dof_pencil_are_its_quadratic_forms():
+    # Dense SPD M and K in SI magnitudes (every coupling term present; the
+    # rows are computed in parallel from 16 coordinates on).
+    rng = np.random.default_rng(7)
+    n = 20
+    b = rng.standard_normal((n, n))
+    M = np.eye(n) * 3.0 + 0.1 * b @ b.T / n
+    a = rng.standard_normal((n, n))
+    K = 1e4 * (a @ a.T / n + np.eye(n))
+    m = beatlab.Model.from_matrices(M, K)
+    s = m.simulate(rng.standard_normal(n) * 1e-3, duration=0.5, dt="0.5 ms")
+    want = 0.5 * s.v * (M @ s.v) + 0.5 * s.x * (K @ s.x)
+    tol = 8 * n * np.finfo(float).eps * s.E.max()
+    np.testing.assert_allclose(s.coordinate_energy, want, rtol=0, atol=tol)
+    np.testing.assert_allclose(s.coordinate_energy.sum(axis=0), s.E, rtol=0, atol=tol)
 
 
 def test_the_default_duration_is_the_models_as_in_the_cli(cli, tmp_path):

@@ -585,3 +585,79 @@ fn the_coordinate_energies_sum_to_the_total_on_a_damped_chain() {
     }
     assert!(decayed, "the dampers took energy out");
 }
+
+/// The energies at each coordinate of a 20-mass chain (rows in parallel,
+/// from 16 coordinates on) are the quadratic forms of the run's own x and
+/// v written out for the chain's tridiagonal K, each row to 8ε·n of the
+/// largest term; and histories of the wrong length are refused, naming
+/// their lengths and the model's.
+#[test]
+fn the_energies_of_a_20_mass_chain_and_histories_of_the_wrong_length() {
+    use beatlab::facade::SimulateOptions;
+    use beatlab::Study;
+    const N: usize = 20;
+    let (mass, k) = (2.5_f64, 4000.0_f64);
+    let mut toml = format!(
+        "name = \"chain{N}\"\ncoordinates = [{}]\n\n[parameters]\nm = \"{mass} kg\"\nk = \"{k} N/m\"\n",
+        (1..=N).map(|i| format!("\"x{i}\"")).collect::<Vec<_>>().join(", ")
+    );
+    for i in 1..=N {
+        toml += &format!("\n[[inertia]]\nvalue = \"m\"\nvelocity = {{ x{i} = 1 }}\n");
+    }
+    toml += "\n[[spring]]\nvalue = \"k\"\nstretch = { x1 = 1 }\n";
+    for i in 1..N {
+        toml += &format!(
+            "\n[[spring]]\nvalue = \"k\"\nstretch = {{ x{i} = -1, x{} = 1 }}\n",
+            i + 1
+        );
+    }
+    let study = Study::new(Model::from_toml(&toml).unwrap());
+    let mut x0 = vec![0.0; N];
+    x0[0] = 0.01;
+    x0[N / 2] = -0.005;
+    let sim = study
+        .simulate(&SimulateOptions {
+            duration_s: 2.0,
+            dt_s: 1e-3,
+            ..SimulateOptions::new(x0)
+        })
+        .unwrap();
+    let e = study.coordinate_energies(&sim).unwrap().unwrap();
+    let t = &sim.trajectory;
+    let total = sim.energy.kinetic_j[0] + sim.energy.potential_j[0];
+    for i in 0..N {
+        for s in 0..t.grid.samples {
+            // (Kx)_i of the chain fixed at x1's end, free at x20's.
+            let x = |j: usize| t.x(j)[s];
+            let left = if i == 0 { 0.0 } else { x(i - 1) };
+            let kx = if i + 1 < N {
+                k * (2.0 * x(i) - left - x(i + 1))
+            } else {
+                k * (x(i) - left)
+            };
+            let want = 0.5 * mass * t.v(i)[s].powi(2) + 0.5 * x(i) * kx;
+            assert!(
+                (e[i][s] - want).abs() <= 8.0 * N as f64 * f64::EPSILON * total,
+                "E_{}({s}) = {} against {want}",
+                i + 1,
+                e[i][s]
+            );
+        }
+    }
+    let (xs, vs, _) = t.histories();
+    let refused = study
+        .coordinate_energies_of(&xs[1..], vs, t.grid.samples)
+        .unwrap_err();
+    // The field, then its cause's message (the error's source chain).
+    let mut err = refused.to_string();
+    let mut cause = std::error::Error::source(&refused);
+    while let Some(c) = cause {
+        err += &format!(": {c}");
+        cause = c.source();
+    }
+    assert!(
+        err.contains(&format!("{} displacement", xs.len() - 1))
+            && err.contains(&format!("{N} coordinates × {} samples", t.grid.samples)),
+        "{err}"
+    );
+}

@@ -9,7 +9,9 @@ use crate::{bad, error};
 use beatlab::error::OptionError;
 use beatlab::facade::{Integrator, SimulateOptions, SimulationResult, TimeGrid, Window};
 use beatlab::Study;
+use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use std::sync::OnceLock;
 
 /// What `Model.simulate` asks for (checked as `beatlab simulate` checks it).
 pub struct SimulationRequest {
@@ -28,11 +30,11 @@ pub struct SimulationRequest {
     pub atol: Option<f64>,
 }
 
-/// A finished simulation, the energy at each coordinate of a linear run
-/// ([`Study::coordinate_energies`]) and the number of coordinates.
+/// A finished simulation, the study that ran it (for the energies at each
+/// coordinate, on demand) and the number of coordinates.
 pub struct SimulationRun {
     sim: SimulationResult,
-    coordinate_energy: Option<Vec<Vec<f64>>>,
+    study: Study,
     n: usize,
 }
 
@@ -51,10 +53,9 @@ impl SimulationRequest {
                 e => error(e),
             },
         )?;
-        let coordinate_energy = study.coordinate_energies(&sim).map_err(error)?;
         Ok(SimulationRun {
             sim,
-            coordinate_energy,
+            study: study.clone(),
             n,
         })
     }
@@ -161,11 +162,11 @@ pub struct Simulation {
     /// Total energy E = T + U, J, (N,).
     #[pyo3(get)]
     E: Py<PyAny>,
-    /// The energy at each coordinate, E_i = ½ v_i (M v)_i + ½ x_i (K x)_i,
-    /// J, (n, N) (Σ_i E_i = E); None for a run of the nonlinear equations,
-    /// whose energy is not a quadratic form to split.
-    #[pyo3(get)]
-    coordinate_energy: Py<PyAny>,
+    /// The study that ran it, for a linear run (`coordinate_energy`);
+    /// None for a run of the nonlinear equations.
+    linear: Option<Study>,
+    /// `coordinate_energy` once computed.
+    coordinate_energy: OnceLock<Py<PyAny>>,
     /// Spectrum bin frequencies, Hz, (F,).
     #[pyo3(get)]
     spectrum_hz: Py<PyAny>,
@@ -178,11 +179,8 @@ pub struct Simulation {
 
 impl Simulation {
     pub fn new(py: Python<'_>, run: SimulationRun) -> PyResult<Self> {
-        let SimulationRun {
-            sim,
-            coordinate_energy,
-            n,
-        } = run;
+        let SimulationRun { sim, study, n } = run;
+        let linear = sim.summary.nonlinear.is_none().then_some(study);
         let summary = json(&sim.summary)?;
         let s = &sim.summary;
         let text = format!(
@@ -220,10 +218,8 @@ impl Simulation {
             T: frozen(out1(py, energy.kinetic_j))?,
             U: frozen(out1(py, energy.potential_j))?,
             E: frozen(out1(py, e))?,
-            coordinate_energy: match coordinate_energy {
-                Some(rows) => frozen(out2(py, rows.concat(), n, samples)?)?,
-                None => py.None(),
-            },
+            linear,
+            coordinate_energy: OnceLock::new(),
             spectrum_hz: frozen(out1(py, spectrum_hz))?,
             spectrum: frozen(out2(py, spectrum, sim.spectra.len(), bins)?)?,
             summary,
@@ -239,6 +235,35 @@ impl Simulation {
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         from_json(py, &self.summary)
+    }
+
+    /// The energy at each coordinate, E_i = ½ v_i (M v)_i + ½ x_i (K x)_i,
+    /// J, (n, N): its rows sum to E (``Study::coordinate_energies_of``, the
+    /// numbers of the explorer's energy figure); None for a run of the
+    /// nonlinear equations, whose energy is not a quadratic form to split.
+    /// Computed on first access (O(n·N) a row for dense M and K), without
+    /// the GIL, and kept.
+    #[getter]
+    fn coordinate_energy(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        if let Some(e) = self.coordinate_energy.get() {
+            return Ok(e.clone_ref(py));
+        }
+        let Some(study) = &self.linear else {
+            return Ok(py.None());
+        };
+        // Copies: the arrays are read-only, but their owner may make them
+        // writeable again while the energies are computed without the GIL.
+        let read = |a: &Py<PyAny>| -> PyResult<(Vec<f64>, usize, usize)> {
+            let a = a.bind(py).cast::<PyArray2<f64>>()?.readonly();
+            let (n, samples) = (a.shape()[0], a.shape()[1]);
+            Ok((a.as_slice()?.to_vec(), n, samples))
+        };
+        let (x, n, samples) = read(&self.x)?;
+        let (v, _, _) = read(&self.v)?;
+        let rows = crate::interrupt::run(py, || study.coordinate_energies_of(&x, &v, samples))?
+            .map_err(error)?;
+        let e = frozen(out2(py, rows.concat(), n, samples)?)?;
+        Ok(self.coordinate_energy.get_or_init(|| e).clone_ref(py))
     }
 
     fn __repr__(&self) -> String {

@@ -241,37 +241,65 @@ impl SimulateOptions {
 impl Study {
     /// The energy at each coordinate of a linear run `sim` of this study's
     /// model, E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i in J, one history per
-    /// coordinate ([`crate::response::coordinate_energies`]: Σ_i E_i = T + U);
+    /// coordinate ([`Study::coordinate_energies_of`] of its x and v);
     /// `None` for a run of the nonlinear equations, whose energy is not a
     /// quadratic form to split.
     ///
     /// # Errors
-    /// The model's assembly errors; [`OptionError::Invalid`] (`run`) if
-    /// `sim` has another number of coordinates than the model.
+    /// As [`Study::coordinate_energies_of`].
     pub fn coordinate_energies(&self, sim: &SimulationResult) -> Result<Option<Vec<Vec<f64>>>> {
         if sim.summary.nonlinear.is_some() {
             return Ok(None);
         }
+        let (x, v, _) = sim.trajectory.histories();
+        self.coordinate_energies_of(x, v, sim.trajectory.grid.samples)
+            .map(Some)
+    }
+
+    /// The energy at each coordinate, E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i
+    /// in J ([`crate::response::coordinate_energies_of`]: Σ_i E_i = T + U),
+    /// of the coordinate-major histories `x` and `v` of a linear run of this
+    /// study's model (coordinate j of sample k at `j·samples + k`, as
+    /// `Simulation.x` and `.v` in Python): one history per coordinate. Rows
+    /// are O(N) for a chain and O(n·N) for a dense model, in parallel from
+    /// 16 coordinates on.
+    ///
+    /// # Errors
+    /// The model's assembly errors; [`OptionError::Invalid`] (`run`) if
+    /// `x` or `v` is not the model's n coordinates × `samples` long;
+    /// [`crate::Error::Interrupted`].
+    pub fn coordinate_energies_of(
+        &self,
+        x: &[f64],
+        v: &[f64],
+        samples: usize,
+    ) -> Result<Vec<Vec<f64>>> {
         let system = self.model().assemble()?;
-        if system.dof() != sim.trajectory.dof() {
+        let n = system.dof();
+        if x.len() != n * samples || v.len() != n * samples {
             return Err(OptionError::invalid("run")(
                 crate::error::ModelError::OutOfRange {
                     field: "run".into(),
-                    value: format!("{} coordinates", sim.trajectory.dof()),
+                    value: format!(
+                        "{} displacement and {} velocity values for {samples} samples",
+                        x.len(),
+                        v.len()
+                    ),
                     allowed: format!(
-                        "a run of model {} ({} coordinates)",
-                        self.model().name(),
-                        system.dof()
+                        "a run of model {} ({n} coordinates × {samples} samples)",
+                        self.model().name()
                     ),
                 }
                 .into(),
             ));
         }
-        Ok(Some(crate::response::coordinate_energies(
-            &sim.trajectory,
+        crate::response::coordinate_energies_of(
+            x,
+            v,
+            samples,
             &system.mass_matrix,
             &system.stiffness_matrix,
-        )))
+        )
     }
 
     /// The run `options` asks for (module docs).

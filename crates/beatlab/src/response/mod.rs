@@ -11,4 +11,6 @@ pub mod trajectory;
 
 pub use damped::DampedFreeResponse;
 pub use modal::{FreeResponse, ModalTerm};
-pub use trajectory::{coordinate_energies, EnergyHistory, TimeGrid, Trajectory};
+pub use trajectory::{
+    coordinate_energies, coordinate_energies_of, EnergyHistory, TimeGrid, Trajectory,
+};

@@ -133,6 +133,12 @@ impl Trajectory {
         (self.x, self.v, self.a)
     }
 
+    /// The displacement, velocity and acceleration histories, coordinate-major
+    /// (module doc), borrowed.
+    pub fn histories(&self) -> (&[f64], &[f64], &[f64]) {
+        (&self.x, &self.v, &self.a)
+    }
+
     /// Mutable histories (x, v, a) of coordinate j.
     pub fn columns_mut(&mut self, j: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
         let n = self.grid.samples;
@@ -263,43 +269,86 @@ impl EnergyHistory {
 }
 
 /// One coordinate's history of a trajectory: [`Trajectory::x`] or [`Trajectory::v`].
-type Series = fn(&Trajectory, usize) -> &[f64];
-
 /// E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i of every coordinate i of `traj`
-/// (module doc), J: one history per coordinate, `traj`'s samples each.
-/// Where a coordinate's coupling terms outweigh its own (strong coupling,
-/// a stiffness against the ground much smaller than to a neighbour) E_i
-/// can dip below zero for a moment; the sum is the total energy.
+/// (module doc), J: one history per coordinate, `traj`'s samples each
+/// ([`coordinate_energies_of`] of its x and v).
+///
+/// # Errors
+/// As [`coordinate_energies_of`] (an interruption).
 ///
 /// # Panics
 /// If `m` or `k` is not n × n for `traj`'s n coordinates.
-pub fn coordinate_energies(traj: &Trajectory, m: &Matrix, k: &Matrix) -> Vec<Vec<f64>> {
-    let n = traj.dof();
+pub fn coordinate_energies(traj: &Trajectory, m: &Matrix, k: &Matrix) -> Result<Vec<Vec<f64>>> {
+    let (x, v, _) = traj.histories();
+    coordinate_energies_of(x, v, traj.grid.samples, m, k)
+}
+
+/// Coordinates from which [`coordinate_energies_of`] computes its rows in
+/// parallel: each row costs O(n·N) for a dense M and K, so a few coordinates
+/// are cheaper on one thread than handed to the pool.
+const PARALLEL_FROM_DOF: usize = 16;
+
+/// E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i (module doc), J, of the
+/// coordinate-major histories `x` and `v` (coordinate j of sample k at
+/// `j·samples + k`): one history per coordinate, `samples` each. Where a
+/// coordinate's coupling terms outweigh its own (strong coupling, a
+/// stiffness against the ground much smaller than to a neighbour) E_i can
+/// dip below zero for a moment; the sum is the total energy. Each row sums
+/// the terms of M, then those of K, in column order (the same bits on any
+/// number of threads); a zero entry of M or K costs nothing, so a chain's
+/// rows are O(N) each and a dense model's O(n·N).
+///
+/// # Errors
+/// [`Error::Interrupted`] when [`crate::interrupt::request`] stops it
+/// (checked once a coordinate, rows from [`PARALLEL_FROM_DOF`] on in
+/// parallel).
+///
+/// # Panics
+/// If `m` or `k` is not n × n, or `x` or `v` not n·`samples` long.
+pub fn coordinate_energies_of(
+    x: &[f64],
+    v: &[f64],
+    samples: usize,
+    m: &Matrix,
+    k: &Matrix,
+) -> Result<Vec<Vec<f64>>> {
+    use rayon::prelude::*;
+    let n = m.dim();
     assert!(
-        m.dim() == n && k.dim() == n,
-        "coordinate_energies: {n} coordinates, M {0} × {0}, K {1} × {1}",
-        m.dim(),
-        k.dim()
+        k.dim() == n && x.len() == n * samples && v.len() == n * samples,
+        "coordinate_energies_of: M {n} × {n}, K {0} × {0}, x {1} and v {2} values for {samples} samples",
+        k.dim(),
+        x.len(),
+        v.len()
     );
-    let samples = traj.grid.samples;
-    (0..n)
-        .map(|i| {
-            let mut e = vec![0.0; samples];
-            let series: [(&Matrix, Series); 2] = [(m, Trajectory::v), (k, Trajectory::x)];
-            for (a, z) in series {
-                for j in 0..n {
-                    let w = 0.5 * a[(i, j)];
-                    if w == 0.0 {
-                        continue;
-                    }
-                    for ((o, p), q) in e.iter_mut().zip(z(traj, i)).zip(z(traj, j)) {
-                        *o += w * p * q;
-                    }
+    fn history(z: &[f64], j: usize, samples: usize) -> &[f64] {
+        &z[j * samples..(j + 1) * samples]
+    }
+    let row = |i: usize| -> Result<Vec<f64>> {
+        crate::interrupt::check()?;
+        let mut e = vec![0.0; samples];
+        for (a, z) in [(m, v), (k, x)] {
+            for j in 0..n {
+                let w = 0.5 * a[(i, j)];
+                if w == 0.0 {
+                    continue;
+                }
+                for ((o, p), q) in e
+                    .iter_mut()
+                    .zip(history(z, i, samples))
+                    .zip(history(z, j, samples))
+                {
+                    *o += w * p * q;
                 }
             }
-            e
-        })
-        .collect()
+        }
+        Ok(e)
+    };
+    if n >= PARALLEL_FROM_DOF {
+        (0..n).into_par_iter().map(row).collect()
+    } else {
+        (0..n).map(row).collect()
+    }
 }
 
 /// ½ z(t)ᵀ A z(t) for every sample, with z's histories given per coordinate.
