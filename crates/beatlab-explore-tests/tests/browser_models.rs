@@ -190,3 +190,124 @@ fn a_model_failing_its_checks_shows_why_and_recovers() {
     assert_eq!(again, good);
     wait_ready(&mut page, test);
 }
+
+/// Every number of the modal table of a damped model (ω, f, T of each mode;
+/// ζ and f_d of each damped mode; T_b) carries in `data-value` the text of
+/// `beatlab modes --json` for that number, exactly; and the page's reader of
+/// those texts (rawjson.js) takes a key only where it is one (not a
+/// key-like text inside a string) and gives no text for a value written two
+/// ways.
+#[test]
+fn the_modal_tables_numbers_are_the_librarys_texts() {
+    let test = "explore damped table";
+    let model = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../models/paper-damped.toml"
+    );
+    let Some((_server, mut page)) = explorer::open(test, &[model]) else {
+        return;
+    };
+    let cells = page
+        .eval(
+            "JSON.stringify([...document.querySelectorAll('#modal-table td[data-value]')]\
+             .map(td => [td.dataset.field, td.dataset.mode, td.dataset.value]))",
+        )
+        .unwrap();
+    let cells: Vec<(String, String, String)> =
+        serde_json::from_str(cells.as_str().expect("a JSON text")).unwrap();
+    let json = explorer::modes_json(model, &[]);
+    let modes: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let mut want: Vec<(String, String, f64)> = Vec::new();
+    let damped = modes["damped"]["modes"].as_array().expect("damped modes");
+    for (m, d) in modes["modes"].as_array().unwrap().iter().zip(damped) {
+        let index = m["index"].as_u64().expect("a mode index").to_string();
+        for (holder, key) in [
+            (m, "omega_rad_s"),
+            (m, "frequency_hz"),
+            (m, "period_s"),
+            (d, "damping_ratio"),
+            (d, "damped_frequency_hz"),
+        ] {
+            want.push((key.into(), index.clone(), holder[key].as_f64().unwrap()));
+        }
+    }
+    want.push((
+        "beat_period_s".into(),
+        "beat".into(),
+        modes["beat_period_s"].as_f64().unwrap(),
+    ));
+    assert_eq!(cells.len(), want.len(), "{cells:?}");
+    for ((field, mode, text), (key, index, value)) in cells.iter().zip(&want) {
+        assert_eq!((field, mode), (key, index));
+        // The text is the one the CLI printed after that key (pretty JSON)…
+        assert!(
+            json.contains(&format!("\"{key}\": {text}")),
+            "{key} of mode {mode}: {text} is not a text of `modes --json`"
+        );
+        // … and it is that number.
+        assert_eq!(text.parse::<f64>().unwrap(), *value, "{key} of mode {mode}");
+    }
+    let hostile = page
+        .eval(
+            r#"import('/assets/rawjson.js').then(m => {
+                 const s = m.parseKeepingRaw('{"name":"{\\"f\\":5.00,","f":5.0}');
+                 const two = m.parseKeepingRaw('{"a":[{"f":1.0},{"f":1.00}]}');
+                 return JSON.stringify([m.rawOf(s, 'f', 5), m.rawOf(two, 'f', 1) ?? null]);
+               })"#,
+        )
+        .unwrap();
+    assert_eq!(hostile.as_str(), Some(r#"["5.0",null]"#));
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
+}
+
+/// A model of numbers only (no parameters) loads clean: its sweep, map and
+/// design figures say why they are empty and nothing is asked of them; and
+/// its table's ω1 = √(100 N/m / 1 kg) = 10 rad/s exactly is the library's
+/// text "10.0", where JavaScript would print "10".
+#[test]
+fn a_model_without_parameters_loads_clean_and_keeps_the_librarys_texts() {
+    let test = "explore model without parameters";
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole.toml");
+    std::fs::write(&whole, WHOLE).unwrap();
+    let Some((_server, mut page)) = explorer::open(test, &[whole.to_str().unwrap()]) else {
+        return;
+    };
+    let omega = page
+        .attribute(
+            "#modal-table td[data-field=omega_rad_s][data-mode='1']",
+            "data-value",
+        )
+        .unwrap();
+    assert_eq!(omega.as_str(), Some("10.0"));
+    assert!(explorer::modes_json(whole.to_str().unwrap(), &[]).contains("\"omega_rad_s\": 10.0,"));
+    // A model of numbers only has no parameter to sweep, map or tune: those
+    // figures say so, nothing is asked of them, and nothing fails.
+    for figure in ["sweep", "map", "tune"] {
+        let why = page
+            .eval(&format!(
+                "document.querySelector('[data-status={figure}]').textContent"
+            ))
+            .unwrap();
+        assert!(
+            why.as_str()
+                .unwrap_or("")
+                .contains("whole has no parameters to vary"),
+            "#{figure}: {why}"
+        );
+    }
+    assert_eq!(
+        explorer::problems_but_unbuilt(&mut page),
+        Vec::<String>::new()
+    );
+}
+
+/// Two uncoupled unit masses on 100 and 400 N/m: ω = 10 and 20 rad/s, exactly.
+const WHOLE: &str = r#"name = "whole"
+coordinates = ["x1", "x2"]
+mass_matrix = [[1, 0], [0, 1]]
+stiffness_matrix = [[100, 0], [0, 400]]
+"#;

@@ -118,6 +118,15 @@ function needed(route) {
   return (NEEDS[route] || []).some((d) => onScreen.has(d));
 }
 
+// The routes that vary the model's parameters: a model without parameters
+// (numbers only) has no sweep, map or design to ask; its figures say so.
+const BY_PARAMETERS = ["/api/sweep", "/api/map", "/api/tune"];
+
+/** False for a route this model cannot be asked (BY_PARAMETERS without parameters). */
+function available(route) {
+  return view.model.parameters.length > 0 || !BY_PARAMETERS.includes(route);
+}
+
 /** The routes whose answers drawing `d` shows (the map's design curve: /api/tune with two varied parameters). */
 function routesOf(d) {
   const own = Object.keys(NEEDS).filter((r) => NEEDS[r].includes(d));
@@ -447,11 +456,14 @@ async function main() {
   view.base = defaults(view.model);
   view.state = fromHash(window.location.hash, view.base, view.model);
   view.animation = new Animation($("#animation"));
-  view.pipeline = new Pipeline({ accept, render, fail, current, needed });
+  view.pipeline = new Pipeline({ accept, render, fail, current, needed, available });
   view.pipeline.onReady = () => {
     if (publishDue) publishAfterPaint();
   };
   wireFigures();
+  for (const route of BY_PARAMETERS.filter((r) => !available(r))) {
+    for (const id of FIGURE_OF[route]) status(id, `${view.model.model} has no parameters to vary: give the model a [parameters] table to sweep, map or tune them.`);
+  }
   wireHeader();
   watchScreen();
   rebuildInputs();

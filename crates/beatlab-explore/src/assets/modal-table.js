@@ -10,10 +10,11 @@ import { short } from "./ticks.js";
 import { node } from "./controls.js";
 import { morphChildren } from "./morph.js";
 
-function cell(tr, holder, key, mode, text) {
+/** A number cell of `holder[key]`, a value within the answer `root`. */
+function cell(tr, root, holder, key, mode, text) {
   const v = holder[key];
   const td = node("td", { "data-field": key, "data-mode": mode }, tr, text ?? short(v));
-  const raw = rawOf(holder, key);
+  const raw = rawOf(root, key, v);
   td.setAttribute("data-value", raw !== undefined ? raw : String(v));
   return td;
 }
@@ -43,20 +44,20 @@ export function drawModalTable(live, modes) {
   modes.modes.forEach((m, i) => {
     const tr = node("tr", {}, body);
     node("th", { scope: "row" }, tr, String(m.index) + (m.rigid_body ? " (rigid)" : ""));
-    cell(tr, m, "omega_rad_s", m.index);
-    cell(tr, m, "frequency_hz", m.index);
-    cell(tr, m, "period_s", m.index);
+    cell(tr, modes, m, "omega_rad_s", m.index);
+    cell(tr, modes, m, "frequency_hz", m.index);
+    cell(tr, modes, m, "period_s", m.index);
     node("td", { "data-field": "shape_unit", "data-mode": m.index }, tr, vector(m.shape_unit));
     node("td", { "data-field": "amplitude_ratios", "data-mode": m.index }, tr, vector(m.amplitude_ratios));
     if (damped && damped[i]) {
-      cell(tr, damped[i], "damping_ratio", m.index);
-      cell(tr, damped[i], "damped_frequency_hz", m.index);
+      cell(tr, modes, damped[i], "damping_ratio", m.index);
+      cell(tr, modes, damped[i], "damped_frequency_hz", m.index);
     }
   });
   const foot = node("tfoot", {}, table);
   const tb = node("tr", {}, foot);
   node("th", { scope: "row" }, tb, "T_b");
-  const td = cell(tb, modes, "beat_period_s", "beat", `${short(modes.beat_period_s)} s${modes.degenerate ? " (degenerate: ω1 = ω2)" : ""}`);
+  const td = cell(tb, modes, modes, "beat_period_s", "beat", `${short(modes.beat_period_s)} s${modes.degenerate ? " (degenerate: ω1 = ω2)" : ""}`);
   td.colSpan = cols.length - 1;
   if (Array.isArray(modes.beat_periods) && modes.beat_periods.length > 1) {
     const tr = node("tr", {}, foot);

@@ -39,14 +39,17 @@ export class Pipeline {
    * figures on screen (every figure for Scope.All) an accepted answer
    * changed; `fail(route, error)` shows an error; `current()` gives
    * { state, model, modes }; `needed(route)` is true when a figure on
-   * screen reads the route.
+   * screen reads the route; `available(route)` is false for a route the
+   * model cannot be asked (a sweep, map or design of a model without
+   * parameters): it is never marked stale, so never asked (default: all).
    */
-  constructor({ accept, render, fail, current, needed }) {
+  constructor({ accept, render, fail, current, needed, available = () => true }) {
     this.accept = accept;
     this.render = render;
     this.fail = fail;
     this.current = current;
     this.needed = needed;
+    this.available = available;
     // Route → the version that last made it stale.
     this.stale = new Map();
     this.inflight = null;
@@ -90,7 +93,7 @@ export class Pipeline {
     this.version += 1;
     this.started = t0;
     this.scope = scope;
-    for (const r of routes) this.stale.set(r, this.version);
+    for (const r of routes) if (this.available(r)) this.stale.set(r, this.version);
     this.loading();
     this.request(true);
   }

@@ -35,7 +35,8 @@ export function defaults(model) {
     sw: stiff.length > 2 ? stiff[2] : pick(0),
     fin: model.coordinates[0],
     tb: 4,
-    tv: [stiff.length > 2 ? stiff[2] : pick(0)],
+    // (none for a model without parameters: it has no design to ask)
+    tv: order.length ? [stiff.length > 2 ? stiff[2] : pick(0)] : [],
     sp: 0,
   };
 }
