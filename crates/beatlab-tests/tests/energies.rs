@@ -173,6 +173,21 @@ fn a_solved_equilibrium_matches_its_closed_form() {
         1e-12,
         "ω",
     );
+    // Light bobs hang far out (θ* → π/2): from θ = 0 the first Newton step
+    // F/(m·g) overshoots past the next maximum of U; a step that raises U is
+    // refused, so the iteration still walks down to θ* (it had climbed,
+    // accepted for lowering |∂U/∂θ| alone, and ended at θ = −2e15).
+    for mass in [0.05, 0.1, 0.2, 0.5, 5.0] {
+        let mut light = model.clone();
+        light.apply_override(&format!("m={mass}")).unwrap();
+        let q = light.equilibrium().unwrap().unwrap();
+        assert_rel(
+            q[0],
+            (f / (mass * g)).atan(),
+            1e-13,
+            &format!("θ* at m = {mass} kg"),
+        );
+    }
     // A spring hanging under gravity: x* = m·g/k from any guess.
     for guess in ["0", "-3", "7"] {
         let text = format!(

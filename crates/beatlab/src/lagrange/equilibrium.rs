@@ -14,7 +14,10 @@
 //!
 //! `"solve"` minimises U from the guess (default 0) by Newton's method with
 //! Levenberg–Marquardt damping: the step solves (H + λI) δ = −g, with λ = 0
-//! while H is positive definite and the step lowers U or ‖g‖, and λ raised
+//! while H is positive definite and the step lowers U (or, where U changes
+//! by no more than its rounding, ‖g‖: near q* U is flat to rounding while
+//! ‖g‖ still falls; a step that raises U beyond its rounding is refused, as
+//! it climbs towards a maximum or saddle), and λ raised
 //! tenfold (from 10⁻¹²·max|Hᵢᵢ|) when it is not, until a step is accepted
 //! or no longer changes q — not a fixed number of times, since far out on a
 //! flat potential H can round to 0 (k·ln cosh x at x = 30: ∂²U =
@@ -52,6 +55,8 @@ pub(super) struct Statics {
     pub hessian: Vec<f64>,
     pub mass: Vec<f64>,
     pub potential: f64,
+    /// The magnitude of U's terms (its rounding is a few ε of it).
+    pub potential_magnitude: f64,
 }
 
 /// Evaluates the statics of `d` at (params, q), with the elements' K_el
@@ -73,6 +78,7 @@ pub(super) fn statics(d: &Derived, params: &[f64], q: &[f64], k_el: &[f64]) -> S
         hessian: vec![0.0; n * n],
         mass: vec![0.0; n * n],
         potential: values[n + 2 * u],
+        potential_magnitude: mags[n + 2 * u],
     };
     for i in 0..n {
         for j in 0..n {
@@ -84,6 +90,7 @@ pub(super) fn statics(d: &Derived, params: &[f64], q: &[f64], k_el: &[f64]) -> S
             s.gradient[i] += kq;
             s.magnitude[i] += kq.abs();
             s.potential += 0.5 * q[i] * kq;
+            s.potential_magnitude += (0.5 * q[i] * kq).abs();
         }
     }
     s
@@ -174,6 +181,21 @@ fn gradient_norm(g: &[f64]) -> f64 {
     top * g.iter().map(|x| (x / top).powi(2)).sum::<f64>().sqrt()
 }
 
+/// U's change from `s` to `t` is within the rounding of U (a few ε of the
+/// magnitude of its terms, [`POTENTIAL_ROUNDING`]): there a step can be
+/// judged only by ‖∇U‖ (module doc). A step that raises U beyond its
+/// rounding climbs, whatever it does to ‖∇U‖: a pendulum with a light bob,
+/// whose first Newton step from θ = 0 jumped past the next maximum of U to
+/// a point of smaller |∂U/∂θ|, had been walked off to θ = −2e15.
+fn flat(s: &Statics, t: &Statics) -> bool {
+    let magnitude = s.potential_magnitude.max(t.potential_magnitude);
+    t.potential - s.potential <= POTENTIAL_ROUNDING * magnitude
+}
+
+/// The rounding of a computed U in units of the magnitude of its terms: 64ε
+/// (a potential of a few dozen operations, each of error ε).
+const POTENTIAL_ROUNDING: f64 = 64.0 * f64::EPSILON;
+
 /// Newton steps after acceptance ([`polish`]).
 const POLISH_STEPS: usize = 3;
 
@@ -240,7 +262,10 @@ pub(super) fn solve(
                 }
                 let t = statics(d, params, &trial, k_el);
                 let finite = t.potential.is_finite() && t.gradient.iter().all(|g| g.is_finite());
-                if finite && (t.potential < s.potential || norm(&t.gradient) < norm(&s.gradient)) {
+                if finite
+                    && (t.potential < s.potential
+                        || flat(&s, &t) && norm(&t.gradient) < norm(&s.gradient))
+                {
                     q = trial;
                     s = t;
                     lambda = if lambda <= floor { 0.0 } else { lambda / 10.0 };
