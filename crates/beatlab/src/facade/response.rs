@@ -261,8 +261,8 @@ impl Study {
     /// of the coordinate-major histories `x` and `v` of a linear run of this
     /// study's model (coordinate j of sample k at `j·samples + k`, as
     /// `Simulation.x` and `.v` in Python): one history per coordinate. Rows
-    /// are O(N) for a chain and O(n·N) for a dense model, in parallel from
-    /// 16 coordinates on.
+    /// are O(N) for a chain and O(n·N) for a dense model, in parallel for
+    /// larger models (the function's doc).
     ///
     /// # Errors
     /// The model's assembly errors; [`OptionError::Invalid`] (`run`) if

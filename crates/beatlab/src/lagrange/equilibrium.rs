@@ -264,7 +264,7 @@ pub(super) fn solve(
                 let finite = t.potential.is_finite() && t.gradient.iter().all(|g| g.is_finite());
                 if finite
                     && (t.potential < s.potential
-                        || flat(&s, &t) && norm(&t.gradient) < norm(&s.gradient))
+                        || (flat(&s, &t) && norm(&t.gradient) < norm(&s.gradient)))
                 {
                     q = trial;
                     s = t;

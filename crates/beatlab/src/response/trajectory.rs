@@ -268,7 +268,6 @@ impl EnergyHistory {
     }
 }
 
-/// One coordinate's history of a trajectory: [`Trajectory::x`] or [`Trajectory::v`].
 /// E_i(t) = ½ v_i (M v)_i + ½ x_i (K x)_i of every coordinate i of `traj`
 /// (module doc), J: one history per coordinate, `traj`'s samples each
 /// ([`coordinate_energies_of`] of its x and v).
