@@ -285,7 +285,22 @@ fn a_model_without_parameters_loads_clean_and_keeps_the_librarys_texts() {
     assert_eq!(omega.as_str(), Some("10.0"));
     assert!(explorer::modes_json(whole.to_str().unwrap(), &[]).contains("\"omega_rad_s\": 10.0,"));
     // A model of numbers only has no parameter to sweep, map or tune: those
-    // figures say so, nothing is asked of them, and nothing fails.
+    // figures say so, no update asks them, and nothing fails.
+    let asked: Vec<serde_json::Value> = page
+        .requests(0)
+        .into_iter()
+        .filter(|(_, url, _)| url.ends_with("/api/update"))
+        .map(|(_, _, body)| serde_json::from_str(&body.expect("a body")).unwrap())
+        .collect();
+    assert!(!asked.is_empty(), "the page asked no update");
+    for body in &asked {
+        for member in ["sweep", "map", "tune"] {
+            assert!(
+                body.get(member).is_none(),
+                "an update asked {member}: {body}"
+            );
+        }
+    }
     for figure in ["sweep", "map", "tune"] {
         let why = page
             .eval(&format!(
