@@ -97,6 +97,19 @@ def test_nonlinear_motion_is_the_cli_run_and_conserves_energy(cli, tmp_path, mod
     assert s.coordinate_energy is None
 
 
+def assert_quadratic_forms(s, M, K):
+    # E_i = ½ v_i (Mv)_i + ½ x_i (Kx)_i from the run's own x and v, each
+    # sample to 4nε of the magnitude of its 2n terms (both sides round once
+    # a term and once a sum, in other orders), and Σ_i E_i = E (T + U, other
+    # sums of the same terms) to 4nε of all of them.
+    n = M.shape[0]
+    want = 0.5 * s.v * (M @ s.v) + 0.5 * s.x * (K @ s.x)
+    terms = 0.5 * np.abs(s.v) * (np.abs(M) @ np.abs(s.v)) + 0.5 * np.abs(s.x) * (np.abs(K) @ np.abs(s.x))
+    tol = 4 * n * np.finfo(float).eps
+    assert np.all(np.abs(s.coordinate_energy - want) <= tol * terms)
+    assert np.all(np.abs(s.coordinate_energy.sum(axis=0) - s.E) <= tol * terms.sum(axis=0))
+
+
 def test_coordinate_energies_split_the_total_by_the_quadratic_forms():
     # A 3-DOF chain with SI masses and stiffnesses, damped-free, started off
     # a mode: E_i = ½ v_i (M v)_i + ½ x_i (K x)_i from the run's own x, v,
@@ -106,10 +119,7 @@ def test_coordinate_energies_split_the_total_by_the_quadratic_forms():
     m = beatlab.Model.from_matrices(M, K)
     s = m.simulate([0.01, -0.004, 0.002], v0=[0.0, 0.3, 0.0], duration=1.0, dt="1 ms")
     assert s.coordinate_energy.shape == (3, s.t.size)
-    want = 0.5 * s.v * (M @ s.v) + 0.5 * s.x * (K @ s.x)
-    scale = s.E.max()
-    np.testing.assert_allclose(s.coordinate_energy, want, rtol=0, atol=32 * np.finfo(float).eps * scale)
-    np.testing.assert_allclose(s.coordinate_energy.sum(axis=0), s.E, rtol=0, atol=32 * np.finfo(float).eps * scale)
+    assert_quadratic_forms(s, M, K)
     # Energy moves between the coordinates (the split is not a constant share).
     share = s.coordinate_energy[0] / s.E
     assert share.max() - share.min() > 0.1
@@ -134,10 +144,7 @@ def test_coordinate_energies_of_a_dense_20_dof_pencil_are_its_quadratic_forms():
     K = 1e4 * (a @ a.T / n + np.eye(n))
     m = beatlab.Model.from_matrices(M, K)
     s = m.simulate(rng.standard_normal(n) * 1e-3, duration=0.5, dt="0.5 ms")
-    want = 0.5 * s.v * (M @ s.v) + 0.5 * s.x * (K @ s.x)
-    tol = 8 * n * np.finfo(float).eps * s.E.max()
-    np.testing.assert_allclose(s.coordinate_energy, want, rtol=0, atol=tol)
-    np.testing.assert_allclose(s.coordinate_energy.sum(axis=0), s.E, rtol=0, atol=tol)
+    assert_quadratic_forms(s, M, K)
 
 
 def test_the_default_duration_is_the_models_as_in_the_cli(cli, tmp_path):

@@ -588,8 +588,9 @@ fn the_coordinate_energies_sum_to_the_total_on_a_damped_chain() {
 
 /// The energies at each coordinate of a 20-mass chain (rows in parallel,
 /// from 16 coordinates on) are the quadratic forms of the run's own x and
-/// v written out for the chain's tridiagonal K, each row to 8ε·n of the
-/// largest term; and histories of the wrong length are refused, naming
+/// v written out for the chain's tridiagonal K, each sample to 16ε of the
+/// magnitude of its at most four terms (both sums round a few times, in
+/// other orders); and histories of the wrong length are refused, naming
 /// their lengths and the model's.
 #[test]
 fn the_energies_of_a_20_mass_chain_and_histories_of_the_wrong_length() {
@@ -624,20 +625,26 @@ fn the_energies_of_a_20_mass_chain_and_histories_of_the_wrong_length() {
         .unwrap();
     let e = study.coordinate_energies(&sim).unwrap().unwrap();
     let t = &sim.trajectory;
-    let total = sim.energy.kinetic_j[0] + sim.energy.potential_j[0];
     for i in 0..N {
         for s in 0..t.grid.samples {
-            // (Kx)_i of the chain fixed at x1's end, free at x20's.
+            // (Kx)_i of the chain fixed at x1's end, free at x20's, and the
+            // magnitude of its terms.
             let x = |j: usize| t.x(j)[s];
             let left = if i == 0 { 0.0 } else { x(i - 1) };
-            let kx = if i + 1 < N {
-                k * (2.0 * x(i) - left - x(i + 1))
+            let (kx, kx_terms) = if i + 1 < N {
+                let right = x(i + 1);
+                (
+                    k * (2.0 * x(i) - left - right),
+                    k * (2.0 * x(i).abs() + left.abs() + right.abs()),
+                )
             } else {
-                k * (x(i) - left)
+                (k * (x(i) - left), k * (x(i).abs() + left.abs()))
             };
-            let want = 0.5 * mass * t.v(i)[s].powi(2) + 0.5 * x(i) * kx;
+            let kinetic = 0.5 * mass * t.v(i)[s].powi(2);
+            let want = kinetic + 0.5 * x(i) * kx;
+            let terms = kinetic + 0.5 * x(i).abs() * kx_terms;
             assert!(
-                (e[i][s] - want).abs() <= 8.0 * N as f64 * f64::EPSILON * total,
+                (e[i][s] - want).abs() <= 16.0 * f64::EPSILON * terms,
                 "E_{}({s}) = {} against {want}",
                 i + 1,
                 e[i][s]

@@ -4,12 +4,11 @@
 //! refusals worded with them.
 
 use super::{frozen, html_table};
-use crate::convert::{from_json, json, out1, out2};
+use crate::convert::{array, from_json, json, out1, out2};
 use crate::{bad, error};
 use beatlab::error::OptionError;
 use beatlab::facade::{Integrator, SimulateOptions, SimulationResult, TimeGrid, Window};
 use beatlab::Study;
-use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::sync::OnceLock;
 
@@ -251,15 +250,12 @@ impl Simulation {
         let Some(study) = &self.linear else {
             return Ok(py.None());
         };
-        // Copies: the arrays are read-only, but their owner may make them
-        // writeable again while the energies are computed without the GIL.
-        let read = |a: &Py<PyAny>| -> PyResult<(Vec<f64>, usize, usize)> {
-            let a = a.bind(py).cast::<PyArray2<f64>>()?.readonly();
-            let (n, samples) = (a.shape()[0], a.shape()[1]);
-            Ok((a.as_slice()?.to_vec(), n, samples))
-        };
-        let (x, n, samples) = read(&self.x)?;
-        let (v, _, _) = read(&self.v)?;
+        // Copies (`convert::array`): the arrays are read-only, but their
+        // owner may make them writeable again while the energies are
+        // computed without the GIL.
+        let (x, shape) = array(self.x.bind(py), "x")?;
+        let (v, _) = array(self.v.bind(py), "v")?;
+        let (n, samples) = (shape[0], shape[1]);
         let rows = crate::interrupt::run(py, || study.coordinate_energies_of(&x, &v, samples))?
             .map_err(error)?;
         let e = frozen(out2(py, rows.concat(), n, samples)?)?;

@@ -44,7 +44,6 @@ export function parseKeepingRaw(text) {
  * `root` (from `parseKeepingRaw`), or undefined.
  */
 export function rawOf(root, key, value) {
-  const texts = textsOf.get(root);
-  const source = texts && texts.get(key) ? texts.get(key).get(value) : undefined;
-  return source === null ? undefined : source;
+  // (null: the value was met with two texts)
+  return textsOf.get(root)?.get(key)?.get(value) ?? undefined;
 }
